@@ -1,0 +1,155 @@
+# gyrowec: gyroscopic wave energy converter library.
+# Two object libraries kept apart by the build: the runtime tier (libm only:
+# common cummins gyro pto wave sim) and the host tier (hydro radfit ...:
+# LAPACKE/CBLAS, stdio, heap). Both go into libgyrowec (shared + static).
+cmake_minimum_required(VERSION 3.25)
+
+# ---- version: the header is the single source --------------------------------
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/gyrowec/version.h" _gw_vlines
+     REGEX "^#define GW_VERSION_(MAJOR|MINOR|PATCH) +[0-9]+")
+foreach(_part MAJOR MINOR PATCH)
+  string(REGEX MATCH "GW_VERSION_${_part} +([0-9]+)" _m "${_gw_vlines}")
+  if(NOT _m)
+    message(FATAL_ERROR "cannot parse GW_VERSION_${_part} from include/gyrowec/version.h")
+  endif()
+  set(_gw_${_part} "${CMAKE_MATCH_1}")
+endforeach()
+
+project(gyrowec VERSION ${_gw_MAJOR}.${_gw_MINOR}.${_gw_PATCH}
+        DESCRIPTION "Gyroscopic wave energy converter modelling, identification and control"
+        LANGUAGES C)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(GW_BUILD_TESTS "Build the cmocka tests" ON)
+option(GW_BUILD_EXAMPLES "Build the examples" ON)
+option(GW_BUILD_BENCH "Build the benchmark programs (never run by ctest)" ON)
+option(GW_WERROR "Treat warnings as errors" ON)
+option(GW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+set(GW_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Shared test data (BEM files); tests skip visibly when it is absent")
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(GW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+if(GW_WERROR)
+  list(APPEND GW_WARNINGS -Werror)
+endif()
+if(GW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+# Debian has no cblas.pc: libblas exports cblas_* (see docs/user-guide.md).
+find_library(GW_BLAS_LIBRARY NAMES blas cblas REQUIRED)
+option(GW_WITH_NETCDF "Read Capytaine NetCDF files (needs libnetcdf-dev)" ON)
+if(GW_WITH_NETCDF)
+  pkg_check_modules(NETCDF IMPORTED_TARGET netcdf)
+endif()
+
+# ---- sources -------------------------------------------------------------
+set(GW_RUNTIME_MODULES common cummins gyro pto wave sim)
+set(GW_HOST_MODULES hydro radfit)
+set(GW_RUNTIME_SOURCES)
+foreach(m IN LISTS GW_RUNTIME_MODULES)
+  file(GLOB _s CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lib/${m}/*.c")
+  list(APPEND GW_RUNTIME_SOURCES ${_s})
+endforeach()
+set(GW_HOST_SOURCES)
+foreach(m IN LISTS GW_HOST_MODULES)
+  file(GLOB _s CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lib/${m}/*.c")
+  list(APPEND GW_HOST_SOURCES ${_s})
+endforeach()
+
+# Runtime tier: libm only. GW_BUILDING_RUNTIME makes host headers #error.
+add_library(gyrowec_runtime OBJECT ${GW_RUNTIME_SOURCES})
+target_include_directories(gyrowec_runtime PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}/include" "${CMAKE_CURRENT_SOURCE_DIR}/lib")
+target_compile_definitions(gyrowec_runtime PRIVATE GW_BUILDING_LIBRARY GW_BUILDING_RUNTIME)
+target_compile_options(gyrowec_runtime PRIVATE ${GW_WARNINGS} -Wdouble-promotion)
+
+# Host tier: may use LAPACKE/CBLAS, stdio and the heap.
+add_library(gyrowec_host OBJECT ${GW_HOST_SOURCES})
+target_include_directories(gyrowec_host PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}/include" "${CMAKE_CURRENT_SOURCE_DIR}/lib")
+target_compile_definitions(gyrowec_host PRIVATE GW_BUILDING_LIBRARY _POSIX_C_SOURCE=200809L)
+target_compile_options(gyrowec_host PRIVATE ${GW_WARNINGS})
+target_link_libraries(gyrowec_host PRIVATE PkgConfig::LAPACKE)
+if(NETCDF_FOUND)
+  target_compile_definitions(gyrowec_host PRIVATE GW_HAVE_NETCDF=1)
+  target_link_libraries(gyrowec_host PRIVATE PkgConfig::NETCDF)
+endif()
+
+set(GW_PUBLIC_INCLUDE
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+
+add_library(gyrowec SHARED $<TARGET_OBJECTS:gyrowec_runtime> $<TARGET_OBJECTS:gyrowec_host>)
+target_include_directories(gyrowec PUBLIC ${GW_PUBLIC_INCLUDE})
+target_link_libraries(gyrowec PRIVATE PkgConfig::LAPACKE ${GW_BLAS_LIBRARY} m)
+if(NETCDF_FOUND)
+  target_link_libraries(gyrowec PRIVATE PkgConfig::NETCDF)
+endif()
+set_target_properties(gyrowec PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME gyrowec)
+target_link_options(gyrowec PRIVATE "LINKER:--no-undefined")
+
+add_library(gyrowec_static STATIC $<TARGET_OBJECTS:gyrowec_runtime> $<TARGET_OBJECTS:gyrowec_host>)
+target_include_directories(gyrowec_static PUBLIC ${GW_PUBLIC_INCLUDE})
+target_link_libraries(gyrowec_static INTERFACE ${LAPACKE_LINK_LIBRARIES} ${NETCDF_LINK_LIBRARIES} blas m)
+set_target_properties(gyrowec_static PROPERTIES OUTPUT_NAME gyrowec EXPORT_NAME gyrowec_static)
+
+add_library(gyrowec::gyrowec ALIAS gyrowec)
+add_library(gyrowec::gyrowec_static ALIAS gyrowec_static)
+
+# ---- install ---------------------------------------------------------------
+install(DIRECTORY include/gyrowec DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(TARGETS gyrowec gyrowec_static EXPORT gyrowecTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT gyrowecTargets NAMESPACE gyrowec::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrowec)
+configure_package_config_file(cmake/gyrowecConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/gyrowecConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrowec)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/gyrowecConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gyrowecConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/gyrowecConfigVersion.cmake"
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gyrowec)
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(GW_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH _gw_rel "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+  string(REGEX REPLACE "/$" "" _gw_rel "${_gw_rel}")
+  set(GW_PC_PREFIX "\${pcfiledir}/${_gw_rel}")
+endif()
+configure_file(pkgconfig/gyrowec.pc.in "${CMAKE_CURRENT_BINARY_DIR}/gyrowec.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gyrowec.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(FILES README.md CHANGELOG.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} OPTIONAL)
+
+# ---- tests, examples, benchmarks ------------------------------------------------
+enable_testing()
+if(GW_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(GW_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(GW_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

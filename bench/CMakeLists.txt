@@ -1,0 +1,11 @@
+# Benchmark programs: built, never run by ctest (timing is not a test).
+# Results go to docs/benchmarks.md with machine and date.
+file(GLOB GW_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.c")
+foreach(src IN LISTS GW_BENCH_SOURCES)
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} "${src}")
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L)
+  target_compile_options(${name} PRIVATE ${GW_WARNINGS})
+  target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/lib")
+  target_link_libraries(${name} PRIVATE gyrowec_static m)
+endforeach()

@@ -1,0 +1,18 @@
+# Examples link the shared library exactly as users do. Each examples/<name>.c
+# is one program. The "demo" test runs the main example (README Quick start).
+file(GLOB GW_EXAMPLE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.c")
+foreach(src IN LISTS GW_EXAMPLE_SOURCES)
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} "${src}")
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L)
+  target_compile_options(${name} PRIVATE ${GW_WARNINGS})
+  target_link_libraries(${name} PRIVATE gyrowec::gyrowec m)
+endforeach()
+
+# The main example run by `cmake --workflow --preset demo`.
+if(TARGET auv_paper)
+  add_test(NAME demo COMMAND auv_paper --out "${CMAKE_CURRENT_BINARY_DIR}/auv_paper")
+else()
+  add_test(NAME demo COMMAND hydro_info "${CMAKE_CURRENT_SOURCE_DIR}/data/paper_kernel.csv")
+endif()
+set_tests_properties(demo PROPERTIES LABELS "demo;examples")

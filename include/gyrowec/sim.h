@@ -1,0 +1,146 @@
+/**
+ * @file sim.h
+ * @brief Coupled hull + gyro + PTO simulator with a fixed-step RK4
+ *        (runtime tier).
+ *
+ * One RK4 advances the hull (pitch, pitch rate), the gimbal (precession,
+ * precession rate), the spin (FREE mode), the radiation states and the energy
+ * integrals together, so the energy balance
+ *   W_exc + W_motor = dE_mech + W_pto + W_rad + W_visc (+ end stop)
+ * closes to the integrator's truncation error.
+ *
+ * Memory (zstd static mode): gw_sim_create() = malloc + gw_sim_init_static();
+ * gw_sim_workspace_size() tells how many bytes gw_sim_init_static() needs.
+ * Nothing allocates after creation; gw_sim_step() never allocates.
+ *
+ * @note Threads: one gw_sim belongs to one thread at a time; different
+ *       simulators run concurrently.
+ */
+#ifndef GYROWEC_SIM_H
+#define GYROWEC_SIM_H
+
+#include "common.h"
+#include "cummins.h"
+#include "gyro.h"
+#include "pto.h"
+#include "wave.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Simulation parameters; fill with gw_sim_params_init(). */
+typedef struct gw_sim_params {
+    size_t struct_size;     /**< sizeof(gw_sim_params), set by init */
+    gw_real dt;             /**< time step [s], > 0; default 0.01 */
+    gw_real pitch0;         /**< initial pitch [rad]; default 0 */
+    gw_real pitch_rate0;    /**< initial pitch rate [rad/s]; default 0 */
+    gw_real precession0;    /**< initial precession [rad]; default 0 */
+    gw_real precession_rate0; /**< initial precession rate [rad/s]; default 0 */
+} gw_sim_params;
+
+/** @brief Fill p with defaults (dt 0.01 s, start at rest). @return GW_OK; GW_EINVAL. */
+GW_API gw_status gw_sim_params_init(gw_sim_params *p);
+
+/** Opaque simulator handle. */
+typedef struct gw_sim gw_sim;
+
+/**
+ * @brief Create a simulator on the heap.
+ * @param p    simulation parameters (required).
+ * @param hull hull parameters (required).
+ * @param gyro gyro parameters, or NULL for the hull alone.
+ * @param pto  PTO parameters, or NULL for a free gimbal (k = c = 0).
+ * @param wave prescribed excitation (copied), or NULL: the moment then comes
+ *             from gw_sim_set_moment() (co-simulation), initially 0.
+ * @param out  receives the handle; untouched on failure.
+ * @return GW_OK; GW_EINVAL / GW_ENONFINITE (a parameter set is invalid:
+ *         nothing is built); GW_ENOMEM.
+ */
+GW_API gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hull,
+                               const gw_gyro_params *gyro, const gw_pto_params *pto,
+                               const gw_wave *wave, gw_sim **out);
+
+/**
+ * @brief Bytes gw_sim_init_static() needs for this configuration.
+ * @return GW_OK; the statuses of gw_sim_create for invalid parameters.
+ */
+GW_API gw_status gw_sim_workspace_size(const gw_sim_params *p, const gw_hull_params *hull,
+                                       const gw_gyro_params *gyro, const gw_pto_params *pto,
+                                       const gw_wave *wave, size_t *bytes);
+
+/**
+ * @brief Place a simulator in caller memory (no heap at all).
+ * @param mem   at least gw_sim_workspace_size() bytes, aligned to
+ *              GW_SIM_ALIGN; must outlive the simulator; never freed by gyrowec.
+ * @param bytes size of mem.
+ * @return GW_OK; GW_EINVAL (NULL, misaligned mem, invalid parameters);
+ *         GW_ENONFINITE; GW_ENOMEM (bytes too small).
+ * @note Do not call gw_sim_free() on a static simulator: just drop the memory.
+ */
+GW_API gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
+                                    const gw_gyro_params *gyro, const gw_pto_params *pto,
+                                    const gw_wave *wave, void *mem, size_t bytes, gw_sim **out);
+
+/** Alignment required of the memory given to gw_sim_init_static(). */
+#define GW_SIM_ALIGN 16
+
+/**
+ * @brief Advance nsteps fixed RK4 steps of dt. Never allocates.
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ENONFINITE (the state became
+ *         non-finite: the simulator stays stopped until gw_sim_reset()).
+ */
+GW_API gw_status gw_sim_step(gw_sim *s, size_t nsteps);
+
+/**
+ * @brief Set the external excitation moment [N m], held constant over the
+ *        following steps (co-simulation). Added to the wave's moment if any.
+ * @return GW_OK; GW_EINVAL; GW_ENONFINITE.
+ */
+GW_API gw_status gw_sim_set_moment(gw_sim *s, gw_real m);
+
+/**
+ * @brief Replace the PTO gains from the next step on.
+ * @return GW_OK; GW_EINVAL / GW_ENONFINITE (pto invalid: s unchanged);
+ *         GW_ESTATE (the simulator has no gyro).
+ */
+GW_API gw_status gw_sim_set_pto(gw_sim *s, const gw_pto_params *pto);
+
+/** Instantaneous state and moments (SI, radians). */
+typedef struct gw_sim_state {
+    gw_real t, pitch, pitch_rate, precession, precession_rate, spin_speed;
+    gw_real excitation_moment;   /**< tau_exc on the hull [N m] */
+    gw_real radiation_moment;    /**< mu, fluid-memory moment [N m] */
+    gw_real gyro_moment;         /**< moment of the gyro on the hull [N m] */
+    gw_real pto_torque;          /**< T on the precession axis [N m] */
+    gw_real pto_power;           /**< shaft power -T eps' [W]; < 0 while the PTO drives the gimbal */
+    gw_real pto_damping_power;   /**< c eps'^2 [W]: the damping term alone (the paper's P_d) */
+    gw_real motor_torque;        /**< spin motor torque [N m] (HELD spin) */
+} gw_sim_state;
+
+/** @brief Current state. @return GW_OK; GW_EINVAL. */
+GW_API gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out);
+
+/** Energy integrals since t0 [J]. */
+typedef struct gw_sim_energy {
+    gw_real excitation_work;   /**< int tau_exc delta' dt */
+    gw_real pto_energy;        /**< int -T eps' dt (absorbed by the PTO) */
+    gw_real radiated_energy;   /**< int mu delta' dt */
+    gw_real damping_loss;      /**< int b_v delta'^2 dt (+ end-stop dissipation, see docs) */
+    gw_real motor_work;        /**< int T_m phi' dt */
+    gw_real mechanical_energy; /**< current kinetic + potential */
+} gw_sim_energy;
+
+/** @brief Energy integrals. @return GW_OK; GW_EINVAL. */
+GW_API gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out);
+
+/** @brief Back to t0 and the initial state; clears a GW_ENONFINITE stop. @return GW_OK; GW_EINVAL. */
+GW_API gw_status gw_sim_reset(gw_sim *s);
+
+/** @brief Free a gw_sim_create() handle; NULL is a no-op; never for static ones. */
+GW_API void gw_sim_free(gw_sim *s);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* GYROWEC_SIM_H */

@@ -1,0 +1,177 @@
+/*
+ * gw_hydro_load: detect a file's format from its content (not its name) and
+ * hand it to the matching reader. Readers report every problem through the
+ * reader context (file:line:column) and never leave a half-built object.
+ */
+#include "hydro_internal.h"
+#include "readers.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#define GWI_MAX_FILE_BYTES ((size_t)512 * 1024 * 1024)
+
+gw_status gw_hydro_load_params_init(gw_hydro_load_params *p)
+{
+    if (!p) return GW_EINVAL;
+    memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    p->dof_i = 5;
+    p->dof_j = 5;
+    p->body = 0;
+    p->rho = 0.0;
+    p->g = 0.0;
+    p->heading = NAN;
+    p->log = NULL;
+    p->log_user = NULL;
+    return GW_OK;
+}
+
+static gw_status check_params(const gw_hydro_load_params *p)
+{
+    if (p->struct_size != sizeof *p) return GW_EINVAL;
+    if (p->dof_i < 1 || p->dof_i > 6 || p->dof_j < 1 || p->dof_j > 6) return GW_EINVAL;
+    if (p->body < 0) return GW_EINVAL;
+    if (!isfinite(p->rho) || !isfinite(p->g)) return GW_ENONFINITE;
+    if (p->rho < 0.0 || p->g < 0.0) return GW_EINVAL;
+    if (isinf(p->heading)) return GW_ENONFINITE;
+    return GW_OK;
+}
+
+static int has_prefix_ci(const char *s, const char *end, const char *pre)
+{
+    for (; *pre; ++s, ++pre)
+        if (s >= end || ((*s | 0x20) != (*pre | 0x20))) return 0;
+    return 1;
+}
+
+static int contains_ci(const char *s, size_t len, const char *needle)
+{
+    size_t m = strlen(needle);
+    for (size_t i = 0; i + m <= len; ++i)
+        if (has_prefix_ci(s + i, s + len, needle)) return 1;
+    return 0;
+}
+
+gwi_format gwi_detect_format(const char *buf, size_t len)
+{
+    if (len == 0) return GWI_FMT_EMPTY;
+    if (len >= 4 && (memcmp(buf, "CDF\x01", 4) == 0 || memcmp(buf, "CDF\x02", 4) == 0 ||
+                     memcmp(buf, "\x89HDF", 4) == 0))
+        return GWI_FMT_NETCDF;
+    size_t head = len < 8192 ? len : 8192;
+    for (size_t i = 0; i < head; ++i) {
+        unsigned char c = (unsigned char)buf[i];
+        if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t' && c != '\f')) return GWI_FMT_BINARY;
+    }
+    /* first meaningful line */
+    const char *s = buf, *end = buf + len;
+    while (s < end) {
+        const char *e = memchr(s, '\n', (size_t)(end - s));
+        if (!e) e = end;
+        const char *t = s;
+        while (t < e && (*t == ' ' || *t == '\t' || *t == '\r')) ++t;
+        if (t < e && *t != '#') {
+            if (memchr(t, ',', (size_t)(e - t))) return GWI_FMT_CSV;
+            break;
+        }
+        s = e + 1;
+    }
+    if (contains_ci(buf, head, "WAMIT")) return GWI_FMT_WAMIT_OUT;
+    if (contains_ci(buf, head, "VARIABLES") && contains_ci(buf, head, "ZONE")) return GWI_FMT_NEMOH_TEC;
+    if (contains_ci(buf, head, "AQWA")) return GWI_FMT_AQWA;
+    /* WAMIT numeric .1/.3: rows of whitespace-separated numbers only */
+    int numeric = 1, rows = 0;
+    s = buf;
+    while (s < end && rows < 5) {
+        const char *e = memchr(s, '\n', (size_t)(end - s));
+        if (!e) e = end;
+        for (const char *t = s; t < e; ++t) {
+            char c = *t;
+            if (!((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'E' ||
+                  c == 'e' || c == ' ' || c == '\t' || c == '\r'))
+                numeric = 0;
+        }
+        if (e > s) ++rows;
+        s = e + 1;
+    }
+    if (numeric && rows > 0) return GWI_FMT_WAMIT_NUMERIC;
+    return GWI_FMT_UNKNOWN;
+}
+
+const char *gwi_format_name(gwi_format f)
+{
+    switch (f) {
+    case GWI_FMT_CSV: return "gyrowec CSV";
+    case GWI_FMT_WAMIT_OUT: return "WAMIT .out";
+    case GWI_FMT_WAMIT_NUMERIC: return "WAMIT numeric (.1/.3)";
+    case GWI_FMT_NEMOH_TEC: return "NEMOH Tecplot";
+    case GWI_FMT_NEMOH_DIR: return "NEMOH run folder";
+    case GWI_FMT_AQWA: return "AQWA listing";
+    case GWI_FMT_NETCDF: return "NetCDF (Capytaine)";
+    case GWI_FMT_EMPTY: return "empty file";
+    case GWI_FMT_BINARY: return "binary data";
+    case GWI_FMT_UNKNOWN: break;
+    }
+    return "unknown";
+}
+
+gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p, gw_hydro **out)
+{
+    gw_hydro_load_params defaults;
+    if (!path || !out) return GW_EINVAL;
+    if (!p) {
+        gw_hydro_load_params_init(&defaults);
+        p = &defaults;
+    }
+    gw_status st = check_params(p);
+    if (st != GW_OK) return st;
+
+    gwi_reader r;
+    gwi_reader_init(&r, path, p);
+
+    struct stat sb;
+    if (stat(path, &sb) != 0) {
+        gwi_reader_error(&r, GW_EIO, 0, 0, "cannot open: no such file or directory");
+        gwi_reader_close(&r);
+        return GW_EIO;
+    }
+    if (S_ISDIR(sb.st_mode)) {
+        st = gwi_read_dir(&r, out);
+        gwi_reader_close(&r);
+        return st;
+    }
+
+    char *buf = NULL;
+    size_t len = 0;
+    st = gwi_read_file(&r, &buf, &len, GWI_MAX_FILE_BYTES);
+    if (st != GW_OK) {
+        gwi_reader_close(&r);
+        return st;
+    }
+    gwi_format fmt = gwi_detect_format(buf, len);
+    switch (fmt) {
+    case GWI_FMT_CSV:
+        st = gwi_read_csv(&r, buf, len, out);
+        break;
+    case GWI_FMT_EMPTY:
+        gwi_reader_error(&r, GW_EPARSE, 0, 0, "empty file: no header row and no data");
+        st = GW_EPARSE;
+        break;
+    case GWI_FMT_BINARY:
+    case GWI_FMT_UNKNOWN:
+        gwi_reader_error(&r, GW_EPARSE, 1, 0,
+                         "unrecognised content (%s): expected CSV, WAMIT, NEMOH, AQWA or NetCDF",
+                         gwi_format_name(fmt));
+        st = GW_EPARSE;
+        break;
+    default:
+        st = gwi_read_other(&r, fmt, buf, len, out);
+        break;
+    }
+    free(buf);
+    gwi_reader_close(&r);
+    return st;
+}

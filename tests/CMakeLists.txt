@@ -1,0 +1,29 @@
+# One cmocka executable per tests/test_<module>_<topic>.c, registered with
+# ctest under the label <module>. Tests link the static library with the
+# heap wrapped (--wrap=malloc,...) so tests/support can count and fail
+# allocations made by the library.
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+add_library(gw_test_support STATIC support/gw_test.c)
+target_include_directories(gw_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
+target_compile_definitions(gw_test_support PUBLIC _POSIX_C_SOURCE=200809L
+  PRIVATE GW_TEST_DEFAULT_DATA_DIR="${GW_DATA_DIR}" GW_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_options(gw_test_support PRIVATE ${GW_WARNINGS})
+target_link_libraries(gw_test_support PUBLIC PkgConfig::CMOCKA gyrowec_static m)
+
+file(GLOB GW_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.c")
+foreach(src IN LISTS GW_TEST_SOURCES)
+  get_filename_component(name "${src}" NAME_WE)
+  string(REGEX MATCH "^test_([a-z0-9]+)" _m "${name}")
+  set(label "${CMAKE_MATCH_1}")
+  add_executable(${name} "${src}")
+  target_compile_options(${name} PRIVATE ${GW_WARNINGS})
+  target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/lib")
+  target_link_libraries(${name} PRIVATE gw_test_support gyrowec_static PkgConfig::CMOCKA m)
+  target_link_options(${name} PRIVATE
+    "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${label}"
+    ENVIRONMENT "GW_DATA_DIR=${GW_DATA_DIR};OPENBLAS_NUM_THREADS=1"
+    TIMEOUT 600)
+endforeach()

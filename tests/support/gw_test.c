@@ -1,0 +1,115 @@
+/*
+ * Implementation of the shared test helpers (see gw_test.h): assertions
+ * that print both values, a wrapped heap that counts and can fail, log
+ * capture and the shared-data location.
+ */
+#include "gw_test.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+void gw_test_assert_near_(double a, double b, double rtol, double atol, const char *sa,
+                          const char *sb, const char *file, int line)
+{
+    double diff = fabs(a - b);
+    double tol = atol + rtol * fabs(b);
+    if (!(diff <= tol)) { /* NaN fails */
+        print_error("%s = %.17g\n%s = %.17g\n|diff| = %.3e > tol %.3e (rtol %.1e, atol %.1e)\n",
+                    sa, a, sb, b, diff, tol, rtol, atol);
+        _fail(file, line);
+    }
+}
+
+void gw_test_assert_status_(int got, int expected, const char *expr, const char *file, int line)
+{
+    if (got != expected) {
+        print_error("%s\n  returned %s (%d: %s)\n  expected %s (%d: %s)\n", expr,
+                    gw_status_name((gw_status)got), got, gw_strerror((gw_status)got),
+                    gw_status_name((gw_status)expected), expected,
+                    gw_strerror((gw_status)expected));
+        _fail(file, line);
+    }
+}
+
+/* ---- wrapped heap ------------------------------------------------------- */
+static long alloc_calls, free_calls, fail_nth;
+static int fail_all;
+
+void *__real_malloc(size_t n);
+void *__real_calloc(size_t m, size_t n);
+void *__real_realloc(void *p, size_t n);
+void __real_free(void *p);
+void *__wrap_malloc(size_t n);
+void *__wrap_calloc(size_t m, size_t n);
+void *__wrap_realloc(void *p, size_t n);
+void __wrap_free(void *p);
+
+static int should_fail(void)
+{
+    ++alloc_calls;
+    if (fail_all) return 1;
+    if (fail_nth > 0 && --fail_nth == 0) return 1;
+    return 0;
+}
+void *__wrap_malloc(size_t n) { return should_fail() ? NULL : __real_malloc(n); }
+void *__wrap_calloc(size_t m, size_t n) { return should_fail() ? NULL : __real_calloc(m, n); }
+void *__wrap_realloc(void *p, size_t n) { return should_fail() ? NULL : __real_realloc(p, n); }
+void __wrap_free(void *p)
+{
+    if (p) ++free_calls;
+    __real_free(p);
+}
+
+void gw_alloc_reset(void) { alloc_calls = free_calls = 0; }
+long gw_alloc_count(void) { return alloc_calls; }
+long gw_free_count(void) { return free_calls; }
+void gw_alloc_set_fail(int on) { fail_all = on; }
+void gw_alloc_fail_nth(long k) { fail_nth = k; }
+
+/* ---- log capture -------------------------------------------------------- */
+void gw_test_log_fn(void *user, gw_status s, const char *message)
+{
+    gw_test_log *log = (gw_test_log *)user;
+    if (!log) return;
+    log->count++;
+    log->last_status = s;
+    size_t used = strlen(log->text);
+    if (used + 2 < sizeof log->text)
+        snprintf(log->text + used, sizeof log->text - used, "%s\n", message ? message : "(null)");
+    if (getenv("GW_TEST_VERBOSE")) fprintf(stderr, "[log %s] %s\n", gw_status_name(s), message);
+}
+
+int gw_test_log_contains(const gw_test_log *log, const char *needle)
+{
+    return log && needle && strstr(log->text, needle) != NULL;
+}
+
+/* ---- shared data -------------------------------------------------------- */
+#ifndef GW_TEST_DEFAULT_DATA_DIR
+#define GW_TEST_DEFAULT_DATA_DIR "../shared/data"
+#endif
+#ifndef GW_TEST_TMP_DIR
+#define GW_TEST_TMP_DIR "."
+#endif
+
+const char *gw_test_data_dir(void)
+{
+    const char *d = getenv("GW_DATA_DIR");
+    if (!d || !*d) d = GW_TEST_DEFAULT_DATA_DIR;
+    struct stat st;
+    if (stat(d, &st) != 0 || !S_ISDIR(st.st_mode)) return NULL;
+    return d;
+}
+
+const char *gw_test_data_path(char *buf, size_t cap, const char *rel)
+{
+    const char *d = gw_test_data_dir();
+    if (!d || !buf || !rel) return NULL;
+    int n = snprintf(buf, cap, "%s/%s", d, rel);
+    return (n > 0 && (size_t)n < cap) ? buf : NULL;
+}
+
+const char *gw_test_tmp_dir(void) { return GW_TEST_TMP_DIR; }

@@ -1,0 +1,84 @@
+/*
+ * Shared helpers for gyrowec's cmocka tests: near-equality and status
+ * assertions that print both sides, a counting (and failing) heap for the
+ * no-allocation tests, a log-message collector, and the location of the
+ * shared test data (../shared/data) with a visible skip when it is absent.
+ */
+#ifndef GW_TEST_H
+#define GW_TEST_H
+
+/* cmocka.h needs these first (Debian cmocka 1.1.5). */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <gyrowec/common.h>
+
+/* ---- assertions --------------------------------------------------------- */
+
+/** Fails unless |a - b| <= atol + rtol*|b| (NaN always fails); prints both. */
+#define gw_assert_near(a, b, rtol, atol) \
+    gw_test_assert_near_((double)(a), (double)(b), (rtol), (atol), #a, #b, __FILE__, __LINE__)
+
+/** Fails unless expr returns the status `expected`; prints both names and messages. */
+#define gw_assert_status(expr, expected) \
+    gw_test_assert_status_((int)(expr), (int)(expected), #expr, __FILE__, __LINE__)
+
+/** Shorthand: the call must succeed. */
+#define gw_assert_ok(expr) gw_assert_status((expr), GW_OK)
+
+void gw_test_assert_near_(double a, double b, double rtol, double atol, const char *sa,
+                          const char *sb, const char *file, int line);
+void gw_test_assert_status_(int got, int expected, const char *expr, const char *file, int line);
+
+/* ---- heap accounting ------------------------------------------------------
+ * Test executables link the static library with -Wl,--wrap=malloc,calloc,
+ * realloc,free (see tests/CMakeLists.txt), so every heap call the library
+ * makes passes through these counters. Calls made inside shared libraries
+ * (LAPACK, libc itself) are not seen. */
+
+/** Zero the counters. */
+void gw_alloc_reset(void);
+/** Number of malloc + calloc + realloc calls since the last reset. */
+long gw_alloc_count(void);
+/** Number of free calls (of non-NULL pointers) since the last reset. */
+long gw_free_count(void);
+/** While on (nonzero), every malloc/calloc/realloc fails and returns NULL. */
+void gw_alloc_set_fail(int on);
+/** Fail only the k-th (1-based) allocation from now on; 0 disables. */
+void gw_alloc_fail_nth(long k);
+
+/* ---- log capture -------------------------------------------------------- */
+typedef struct gw_test_log {
+    int count;            /**< messages received */
+    gw_status last_status;
+    char text[8192];      /**< all messages, one per line (truncated when full) */
+} gw_test_log;
+
+/** A gw_log_fn that appends to the gw_test_log passed as user. */
+void gw_test_log_fn(void *user, gw_status s, const char *message);
+/** 1 if any captured message contains needle. */
+int gw_test_log_contains(const gw_test_log *log, const char *needle);
+
+/* ---- shared data -------------------------------------------------------- */
+/** Directory of the shared test data (env GW_DATA_DIR, else the build-time
+ *  default), or NULL when it does not exist. */
+const char *gw_test_data_dir(void);
+/** Join the data dir and a relative path into buf; returns buf or NULL. */
+const char *gw_test_data_path(char *buf, size_t cap, const char *rel);
+/** Skip the current test, visibly, when the shared data is absent. */
+#define GW_REQUIRE_DATA()                                                                  \
+    do {                                                                                   \
+        if (!gw_test_data_dir()) {                                                         \
+            print_message("[  SKIP    ] shared data not found (set GW_DATA_DIR): %s\n",   \
+                          __func__);                                                       \
+            skip();                                                                        \
+        }                                                                                  \
+    } while (0)
+
+/** Directory for files a test writes (build tree), never NULL. */
+const char *gw_test_tmp_dir(void);
+
+#endif /* GW_TEST_H */
