@@ -62,11 +62,9 @@ gwi_format gwi_detect_format(const char *buf, size_t len)
                      memcmp(buf, "\x89HDF", 4) == 0))
         return GWI_FMT_NETCDF;
     size_t head = len < 8192 ? len : 8192;
-    for (size_t i = 0; i < head; ++i) {
-        unsigned char c = (unsigned char)buf[i];
-        if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t' && c != '\f')) return GWI_FMT_BINARY;
-    }
-    /* first meaningful line */
+    /* A CSV is recognised by its first meaningful line (printable text with a
+       comma); binary bytes later in the file are then reported by the CSV
+       reader with their line and column. */
     const char *s = buf, *end = buf + len;
     while (s < end) {
         const char *e = memchr(s, '\n', (size_t)(end - s));
@@ -74,10 +72,19 @@ gwi_format gwi_detect_format(const char *buf, size_t len)
         const char *t = s;
         while (t < e && (*t == ' ' || *t == '\t' || *t == '\r')) ++t;
         if (t < e && *t != '#') {
-            if (memchr(t, ',', (size_t)(e - t))) return GWI_FMT_CSV;
+            int printable = 1;
+            for (const char *q = t; q < e; ++q) {
+                unsigned char c = (unsigned char)*q;
+                if (c < 32 && c != '\t' && c != '\r') printable = 0;
+            }
+            if (printable && memchr(t, ',', (size_t)(e - t))) return GWI_FMT_CSV;
             break;
         }
         s = e + 1;
+    }
+    for (size_t i = 0; i < head; ++i) {
+        unsigned char c = (unsigned char)buf[i];
+        if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t' && c != '\f')) return GWI_FMT_BINARY;
     }
     if (contains_ci(buf, head, "WAMIT")) return GWI_FMT_WAMIT_OUT;
     if (contains_ci(buf, head, "VARIABLES") && contains_ci(buf, head, "ZONE")) return GWI_FMT_NEMOH_TEC;

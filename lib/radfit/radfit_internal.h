@@ -1,0 +1,59 @@
+/*
+ * Private interface of the radfit module: the layout of a fitted (or given)
+ * radiation model, polynomial helpers (roots by LAPACK eigenvalues of a
+ * balanced companion matrix, products of root factors, complex Horner) and
+ * the model constructor shared by gw_radfit_from_tf and gw_radfit_identify.
+ * Polynomials are stored in ASCENDING powers internally (c[0] = constant);
+ * the public API uses descending powers.
+ */
+#ifndef GW_RADFIT_INTERNAL_H
+#define GW_RADFIT_INTERNAL_H
+
+#include <complex.h>
+#include <stddef.h>
+#include <gyrowec/radfit.h>
+
+#define GWI_RF_MAX GW_MAX_RAD_ORDER
+
+struct gw_radfit {
+    size_t n;                       /* order, 1..GWI_RF_MAX */
+    double num[GWI_RF_MAX];         /* P, ascending, n coefficients (degree n-1) */
+    double den[GWI_RF_MAX + 1];     /* Q, ascending, monic: den[n] = 1 */
+    double a_inf;                   /* [kg m^2] */
+    gw_status pole_status;          /* GW_OK when poles/realisation are valid */
+    double pole_re[GWI_RF_MAX], pole_im[GWI_RF_MAX]; /* pairs: +imag first, then conjugate */
+    double complex residue[GWI_RF_MAX];              /* K = sum r_i/(s - p_i) (modal only) */
+    int modal;                      /* 1: ss is block-diagonal modal; 0: balanced observer form */
+    gw_radiation ss;                /* real realisation, D = 0 */
+    int has_quality;
+    gw_radfit_quality quality;
+};
+
+/* Roots of the monic polynomial sum_{k<n} c[k] s^k + s^n (c: n entries).
+   Eigenvalues of the balanced companion matrix (dgebal + dhseqr), then
+   Newton-polished; complex pairs are returned as exact conjugates, +imag
+   first; real roots have im = 0 exactly. GW_ESING when LAPACK fails. */
+gw_status gwi_poly_roots(size_t n, const double *c, double *re, double *im);
+
+/* Monic real polynomial (ascending, n+1 entries, out[n] = 1) with the given
+   roots (complex roots must come in conjugate pairs, +imag first). */
+void gwi_poly_from_roots(size_t n, const double *re, const double *im, double *out);
+
+/* p(z) for ascending coefficients c[0..deg]. */
+double complex gwi_poly_eval(size_t deg, const double *c, double complex z);
+
+/* Build a model from ascending num (n) and monic ascending den (n+1); computes
+   poles and the realisation. Never fails except GW_ENOMEM. */
+gw_status gwi_radfit_make(size_t n, const double *num_asc, const double *den_asc, double a_inf,
+                          gw_radfit **out);
+
+/* Passivity margin of K = num/den: min Re K / max |K| over a dense log grid on
+   [wlo, whi] and at the interior minima found by the exact check; *passive is
+   set by the exact check (1: Re K(jw) >= 0 for every w > 0). When wneg is
+   not NULL, up to cap frequencies [rad/s] of the most negative Re K in each
+   violating interval are stored there (count in *nneg); wneg may hold
+   0 (violation as w -> 0) or INFINITY (as w -> infinity). */
+void gwi_passivity(size_t n, const double *num, const double *den, double wlo, double whi,
+                   double *margin, int *passive, double *wneg, size_t cap, size_t *nneg);
+
+#endif /* GW_RADFIT_INTERNAL_H */

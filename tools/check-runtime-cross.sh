@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Cross-compile the runtime tier (common cummins gyro pto wave sim) for a
+# Cortex-M4F with arm-none-eabi-gcc, in double and in float (GW_USE_FLOAT),
+# and check with arm-none-eabi-nm -u that it needs nothing beyond libm,
+# memcpy and memset (plus, in the double build only, libgcc's soft-double
+# helpers __aeabi_d*: the M4F FPU is single precision).
+# This is also the documented no-CMake build of the runtime (docs/embedding.md).
+# Usage: tools/check-runtime-cross.sh [OUTDIR]
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-$here/build/cross}
+mkdir -p "$out"
+CC=${CC_ARM:-arm-none-eabi-gcc}
+NM=${NM_ARM:-arm-none-eabi-nm}
+SIZE=${SIZE_ARM:-arm-none-eabi-size}
+FLAGS=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -std=c11
+       -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -ffunction-sections -fdata-sections
+       -I"$here/include" -I"$here/lib" -DGW_BUILDING_RUNTIME)
+shopt -s nullglob
+srcs=()
+for m in common cummins gyro pto wave sim; do
+  srcs+=("$here"/lib/$m/*.c)
+done
+libm='sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|expm1|log|log1p|log10|pow|sqrt|hypot|fabs|fmod|floor|ceil|round|trunc|fmax|fmin|copysign|sincos|ldexp|frexp|cbrt|remainder|j1|jn'
+status=0
+for prec in double float; do
+  dir="$out/$prec"
+  rm -rf "$dir"; mkdir -p "$dir"
+  extra=()
+  [ "$prec" = float ] && extra=(-DGW_USE_FLOAT)
+  objs=()
+  for s in "${srcs[@]}"; do
+    o="$dir/$(basename "$(dirname "$s")")_$(basename "${s%.c}").o"
+    "$CC" "${FLAGS[@]}" "${extra[@]}" -c "$s" -o "$o"
+    objs+=("$o")
+  done
+  arm-none-eabi-ar rcs "$dir/libgyrowec_rt.a" "${objs[@]}"
+  und=$("$NM" -u "$dir/libgyrowec_rt.a" | awk 'NF==2 {print $2} NF==1 && $1 !~ /:$/ {print $1}' | sort -u)
+  if [ "$prec" = double ]; then
+    allow="^(($libm)f?|memcpy|memset|__aeabi_(d[a-z0-9]+|f2d|i2d|ui2d|l2d|ul2d|d2f|d2iz|d2uiz|d2lz|d2ulz|memcpy[48]?|memset[48]?|memclr[48]?))$"
+  else
+    allow="^(($libm)f|memcpy|memset|__aeabi_(memcpy[48]?|memset[48]?|memclr[48]?))$"
+  fi
+  badsyms=$(printf '%s\n' "$und" | grep -v -E "$allow" | grep -v '^$' || true)
+  echo "runtime tier ($prec): ${#srcs[@]} sources; undefined symbols: $(printf '%s ' $und)"
+  if [ -n "$badsyms" ]; then
+    echo "check-runtime-cross: FORBIDDEN undefined symbols in the $prec runtime: $badsyms" >&2
+    status=1
+  fi
+  "$SIZE" -t "$dir/libgyrowec_rt.a" | tail -1 | awk -v p="$prec" '{print "  size (" p "): text " $1 " B, data " $2 " B, bss " $3 " B"}'
+done
+exit $status
