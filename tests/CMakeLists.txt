@@ -14,6 +14,11 @@ target_link_libraries(gw_test_support PUBLIC PkgConfig::CMOCKA gyrowec_static m)
 file(GLOB GW_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.c")
 foreach(src IN LISTS GW_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
+  # tests/test_*_mpi.c: built and run under mpiexec -n 2 only when MPI is found.
+  if(name MATCHES "_mpi$" AND NOT MPI_C_FOUND)
+    message(STATUS "MPI not found: skipping ${name}")
+    continue()
+  endif()
   string(REGEX MATCH "^test_([a-z0-9]+)" _m "${name}")
   set(label "${CMAKE_MATCH_1}")
   add_executable(${name} "${src}")
@@ -22,8 +27,14 @@ foreach(src IN LISTS GW_TEST_SOURCES)
   target_link_libraries(${name} PRIVATE gw_test_support gyrowec_static PkgConfig::CMOCKA m)
   target_link_options(${name} PRIVATE
     "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")
-  add_test(NAME ${name} COMMAND ${name})
+  if(name MATCHES "_mpi$")
+    target_link_libraries(${name} PRIVATE MPI::MPI_C)
+    add_test(NAME ${name} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
+             --oversubscribe --allow-run-as-root $<TARGET_FILE:${name}>)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
   set_tests_properties(${name} PROPERTIES LABELS "${label}"
-    ENVIRONMENT "GW_DATA_DIR=${GW_DATA_DIR};OPENBLAS_NUM_THREADS=1"
+    ENVIRONMENT "GW_DATA_DIR=${GW_DATA_DIR};OPENBLAS_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1"
     TIMEOUT 600)
 endforeach()
