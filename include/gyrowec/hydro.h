@@ -128,20 +128,98 @@ GW_API gw_status gw_hydro_load_params_init(gw_hydro_load_params *p);
  * Formats: the CSV of shared/data/hydro (`#` comment lines, one header row,
  * rows `omega,A,B[,Fexc_re,Fexc_im]`; comment lines of the form
  * `# Aij_inf = <number>` and `# Cij = <number>` give A_inf and restoring).
- * WAMIT, NEMOH, AQWA and Capytaine files are recognised and return
- * GW_EUNSUP until their readers land.
+ * WAMIT `.out` and numeric `.1` (with `.3` and `.hst` found beside it),
+ * NEMOH v3 results (the run folder or any file in it), AQWA `.LIS` and
+ * `.AH1`, and Capytaine NetCDF (needs a build with libnetcdf, else
+ * GW_EUNSUP). docs/formats.md lists what is read from each, the unit and
+ * phase conversions (excitation always ends up in e^{+iwt}) and the
+ * detection rules. Nondimensional WAMIT data is scaled with p->rho, p->g
+ * (when > 0), else the file's values, else 1025 and 9.81, and ULEN from the
+ * `.out` (else 1). Frequencies are sorted ascending; zero and infinite
+ * frequency rows become A(0) (dropped) and A_inf.
  *
  * @param path file path (UTF-8 / native), not NULL.
  * @param p    options, or NULL for the defaults.
  * @param out  receives the new handle; untouched on failure.
- * @return GW_OK; GW_EINVAL (NULL path/out, bad params, or the file holds
- *         another DOF pair than requested); GW_EIO (cannot open or read);
+ * @return GW_OK; GW_EINVAL (NULL path/out, bad params, or the file does not
+ *         hold the requested DOF pair, body or heading); GW_EIO (cannot open or read);
  *         GW_EPARSE (malformed content: every error is logged with
  *         file:line:column); GW_EUNSUP (recognised but unsupported format);
  *         GW_ENOMEM.
  */
 GW_API gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p,
                                             gw_hydro **out);
+
+/**
+ * @name Provenance of loaded data
+ * What gw_hydro_load found in the file besides the chosen pair. For data
+ * built with gw_hydro_create these report "arrays", 0 or "unknown".
+ * All are read-only and may be called from several threads at once.
+ * @{
+ */
+
+/**
+ * @brief Name of the format the data came from.
+ * @return a static string, never NULL: "gyrowec CSV", "WAMIT .out",
+ *         "WAMIT numeric (.1/.3/.hst)", "NEMOH v3 results", "AQWA .LIS",
+ *         "AQWA .AH1", "Capytaine NetCDF"; "arrays" for gw_hydro_create;
+ *         "none" when h is NULL.
+ */
+GW_API const char *gw_hydro_source_format(const gw_hydro *h);
+
+/**
+ * @brief The DOF pair and body that were read.
+ * @param dof_i, dof_j receive 1..6; body receives the 0-based body index;
+ *        each may be NULL.
+ * @return 1 if known (loaded data), 0 otherwise or h NULL.
+ */
+GW_API int gw_hydro_dof_pair(const gw_hydro *h, int *dof_i, int *dof_j, int *body);
+
+/** @brief Number of bodies in the source file; 0 if unknown or h NULL. */
+GW_API int gw_hydro_body_count(const gw_hydro *h);
+
+/** @brief Number of DOFs per body in the source file (usually 6); 0 if unknown. */
+GW_API int gw_hydro_dof_count(const gw_hydro *h);
+
+/** @brief Number of wave headings in the source file; 0 if none/unknown or h NULL. */
+GW_API size_t gw_hydro_heading_count(const gw_hydro *h);
+
+/**
+ * @brief Wave heading k of the source file [rad], in file order.
+ * @param k 0 <= k < gw_hydro_heading_count(h) (at most the first 128 are kept).
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (k out of range). *heading
+ *         untouched on failure.
+ */
+GW_API gw_status gw_hydro_heading_get(const gw_hydro *h, size_t k, double *heading);
+
+/**
+ * @brief Heading of the excitation held [rad].
+ * @return 1 and writes *heading (if not NULL) when the data has excitation
+ *         of a known heading; 0 otherwise or h NULL.
+ */
+GW_API int gw_hydro_excitation_heading(const gw_hydro *h, double *heading);
+
+/**
+ * @brief Water density [kg/m^3] and gravity [m/s^2] of the data: the values
+ *        used to dimensionalise it (WAMIT) or stated by the file.
+ * @return 1 and writes *rho, *g (each may be NULL) if known; 0 otherwise.
+ */
+GW_API int gw_hydro_fluid(const gw_hydro *h, double *rho, double *g);
+
+/**
+ * @brief High-frequency added mass that is NOT the infinite-frequency limit,
+ *        such as AQWA's ADDEDMASS_HF (A at 100 rad/s, LHFR option).
+ *
+ * gw_hydro_load never stores such a value as A_inf (gw_hydro_ainf); it is
+ * reported here (and noted through the log callback) so a caller may
+ * choose to use it.
+ * @param omega      receives the frequency it was computed at [rad/s]; may be NULL.
+ * @param added_mass receives A(omega); may be NULL.
+ * @return 1 if the file had one, 0 otherwise or h NULL.
+ */
+GW_API int gw_hydro_ainf_high_frequency(const gw_hydro *h, double *omega, double *added_mass);
+
+/** @} */
 
 /** @brief Release h; NULL is a no-op. */
 GW_API void gw_hydro_free(gw_hydro *h);

@@ -138,3 +138,57 @@ void gw_hydro_free(gw_hydro *h)
     free(h->omega);
     free(h);
 }
+
+/* ---- provenance of loaded data (zero/"arrays" for gw_hydro_create) ------- */
+
+const char *gw_hydro_source_format(const gw_hydro *h)
+{
+    if (!h) return "none";
+    return h->src.format ? h->src.format : "arrays";
+}
+
+int gw_hydro_body_count(const gw_hydro *h) { return h ? h->src.n_bodies : 0; }
+
+int gw_hydro_dof_count(const gw_hydro *h) { return h ? h->src.n_dofs : 0; }
+
+size_t gw_hydro_heading_count(const gw_hydro *h) { return h ? h->src.n_headings : 0; }
+
+gw_status gw_hydro_heading_get(const gw_hydro *h, size_t k, double *heading)
+{
+    if (!h || !heading) return GW_EINVAL;
+    if (k >= h->src.n_headings || k >= GWI_MAX_HEADINGS) return GW_ESIZE;
+    *heading = h->src.headings[k];
+    return GW_OK;
+}
+
+int gw_hydro_excitation_heading(const gw_hydro *h, double *heading)
+{
+    if (!h || !h->has_excitation || !h->src.has_heading) return 0;
+    if (heading) *heading = h->src.heading;
+    return 1;
+}
+
+int gw_hydro_fluid(const gw_hydro *h, double *rho, double *g)
+{
+    if (!h || !h->src.has_fluid) return 0;
+    if (rho) *rho = h->src.rho;
+    if (g) *g = h->src.g;
+    return 1;
+}
+
+int gw_hydro_ainf_high_frequency(const gw_hydro *h, double *omega, double *added_mass)
+{
+    if (!h || !h->src.has_hf) return 0;
+    if (omega) *omega = h->src.omega_hf;
+    if (added_mass) *added_mass = h->src.a_hf;
+    return 1;
+}
+
+int gw_hydro_dof_pair(const gw_hydro *h, int *dof_i, int *dof_j, int *body)
+{
+    if (!h || h->src.dof_i == 0) return 0;
+    if (dof_i) *dof_i = h->src.dof_i;
+    if (dof_j) *dof_j = h->src.dof_j;
+    if (body) *body = h->src.body;
+    return 1;
+}

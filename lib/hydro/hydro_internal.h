@@ -11,12 +11,31 @@
 #include <stddef.h>
 #include <gyrowec/hydro.h>
 
+/* Largest number of wave headings remembered per data set (more are counted). */
+#define GWI_MAX_HEADINGS 128
+
+/* What a loaded file held besides the chosen pair (all zero for gw_hydro_create). */
+typedef struct gwi_source {
+    const char *format;      /* static string; NULL = built from arrays */
+    int dof_i, dof_j, body;  /* the pair read (1-based DOFs, 0-based body); 0,0,0 unknown */
+    int n_bodies, n_dofs;    /* in the file (n_dofs per body); 0 = unknown */
+    size_t n_headings;       /* in the file (may exceed GWI_MAX_HEADINGS) */
+    double headings[GWI_MAX_HEADINGS]; /* [rad], file order */
+    int has_heading;         /* heading of the excitation is known */
+    double heading;          /* [rad] */
+    int has_fluid;           /* rho and g known (used or stated by the file) */
+    double rho, g;
+    int has_hf;              /* AQWA-style high-frequency added mass (not A_inf) */
+    double omega_hf, a_hf;
+} gwi_source;
+
 struct gw_hydro {
     size_t n;
     double *omega, *added_mass, *damping; /* n each, in one block with exc_* */
     double *exc_re, *exc_im;              /* n each; valid when has_excitation */
     int has_excitation, has_ainf, has_restoring;
     double a_inf, restoring;
+    gwi_source src;                       /* provenance (zero when built from arrays) */
 };
 
 /* Validate (as gw_hydro_create) and build; exc_re/exc_im may both be NULL. */

@@ -86,25 +86,67 @@ gwi_format gwi_detect_format(const char *buf, size_t len)
         unsigned char c = (unsigned char)buf[i];
         if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t' && c != '\f')) return GWI_FMT_BINARY;
     }
-    if (contains_ci(buf, head, "WAMIT")) return GWI_FMT_WAMIT_OUT;
-    if (contains_ci(buf, head, "VARIABLES") && contains_ci(buf, head, "ZONE")) return GWI_FMT_NEMOH_TEC;
+    if (head >= 1 && buf[0] == '*' && contains_ci(buf, head < 1024 ? head : 1024, "AQWA"))
+        return GWI_FMT_AQWA_AH1;
     if (contains_ci(buf, head, "AQWA")) return GWI_FMT_AQWA;
-    /* WAMIT numeric .1/.3: rows of whitespace-separated numbers only */
-    int numeric = 1, rows = 0;
-    s = buf;
-    while (s < end && rows < 5) {
-        const char *e = memchr(s, '\n', (size_t)(end - s));
-        if (!e) e = end;
-        for (const char *t = s; t < e; ++t) {
-            char c = *t;
-            if (!((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'E' ||
-                  c == 'e' || c == ' ' || c == '\t' || c == '\r'))
-                numeric = 0;
+    if (contains_ci(buf, head, "VARIABLES") && contains_ci(buf, head, "ZONE")) return GWI_FMT_NEMOH_TEC;
+    if (contains_ci(buf, head, "--- Environment") && contains_ci(buf, head, "RHO"))
+        return GWI_FMT_NEMOH_CAL;
+    /* numeric tables: classify by the shape of the first rows (one text line allowed first) */
+    {
+        int rows = 0, shape = -1, text_lines = 0;
+        s = buf;
+        while (s < end && rows < 6) {
+            const char *e = memchr(s, '\n', (size_t)(end - s));
+            if (!e) e = end;
+            const char *t = s;
+            int nf = 0, nint = 0, intpos = 0, bad = 0;
+            while (t < e) {
+                while (t < e && (*t == ' ' || *t == '\t' || *t == '\r')) ++t;
+                if (t >= e) break;
+                const char *a = t;
+                int isint = 1, isnum = 1;
+                for (; t < e && *t != ' ' && *t != '\t' && *t != '\r'; ++t) {
+                    char c = *t;
+                    if (!(c >= '0' && c <= '9') && !(c == '-' || c == '+')) isint = 0;
+                    if (!((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'E' ||
+                          c == 'e' || c == 'D' || c == 'd'))
+                        isnum = 0;
+                }
+                if (!isnum || t == a) bad = 1;
+                if (isint && nf < 8) intpos |= 1 << nf, ++nint;
+                ++nf;
+            }
+            s = e + 1;
+            if (nf == 0) continue;
+            if (bad) {
+                if (rows == 0 && text_lines == 0) {
+                    text_lines = 1;
+                    continue;
+                }
+                shape = -2;
+                break;
+            }
+            int sh = 0;
+            if ((nf == 4 || nf == 5) && (intpos & 6) == 6) sh = 1;
+            else if (nf == 7 && (intpos & 4)) sh = 3;
+            else if (nf == 3 && (intpos & 3) == 3) sh = 4;
+            else if (nf == 6) sh = 6;
+            if (sh == 0 || (shape >= 0 && shape != sh && !(shape == 1 && sh == 1))) {
+                shape = -2;
+                break;
+            }
+            shape = sh;
+            ++rows;
         }
-        if (e > s) ++rows;
-        s = e + 1;
+        if (rows > 0 && shape > 0) {
+            if (shape == 1) return GWI_FMT_WAMIT_NUMERIC;
+            if (shape == 3) return GWI_FMT_WAMIT_3;
+            if (shape == 4) return GWI_FMT_WAMIT_HST;
+            if (shape == 6 && !text_lines) return GWI_FMT_NEMOH_KH;
+        }
     }
-    if (numeric && rows > 0) return GWI_FMT_WAMIT_NUMERIC;
+    if (contains_ci(buf, head, "WAMIT")) return GWI_FMT_WAMIT_OUT;
     return GWI_FMT_UNKNOWN;
 }
 
@@ -113,10 +155,15 @@ const char *gwi_format_name(gwi_format f)
     switch (f) {
     case GWI_FMT_CSV: return "gyrowec CSV";
     case GWI_FMT_WAMIT_OUT: return "WAMIT .out";
-    case GWI_FMT_WAMIT_NUMERIC: return "WAMIT numeric (.1/.3)";
+    case GWI_FMT_WAMIT_NUMERIC: return "WAMIT numeric .1";
+    case GWI_FMT_WAMIT_3: return "WAMIT numeric .3";
+    case GWI_FMT_WAMIT_HST: return "WAMIT numeric .hst";
     case GWI_FMT_NEMOH_TEC: return "NEMOH Tecplot";
     case GWI_FMT_NEMOH_DIR: return "NEMOH run folder";
-    case GWI_FMT_AQWA: return "AQWA listing";
+    case GWI_FMT_NEMOH_CAL: return "NEMOH Nemoh.cal";
+    case GWI_FMT_NEMOH_KH: return "NEMOH KH.dat";
+    case GWI_FMT_AQWA: return "AQWA .LIS listing";
+    case GWI_FMT_AQWA_AH1: return "AQWA .AH1 database";
     case GWI_FMT_NETCDF: return "NetCDF (Capytaine)";
     case GWI_FMT_EMPTY: return "empty file";
     case GWI_FMT_BINARY: return "binary data";
@@ -162,6 +209,12 @@ gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p, gw_hydr
     switch (fmt) {
     case GWI_FMT_CSV:
         st = gwi_read_csv(&r, buf, len, out);
+        if (st == GW_OK) {
+            (*out)->src.format = "gyrowec CSV";
+            (*out)->src.dof_i = p->dof_i;
+            (*out)->src.dof_j = p->dof_j;
+            (*out)->src.body = p->body;
+        }
         break;
     case GWI_FMT_EMPTY:
         gwi_reader_error(&r, GW_EPARSE, 0, 0, "empty file: no header row and no data");

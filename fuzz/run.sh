@@ -1,0 +1,74 @@
+#!/bin/sh
+# Build the hydro-reader fuzz targets (libFuzzer, ASan, UBSan) and run each
+# for a bounded time, seeded from shared/data/hydro/raw.
+#   fuzz/run.sh SECONDS [BUILD_DIR]
+# SECONDS is per target (6 targets: 50 s each keeps a CI run under ~6 min).
+# BUILD_DIR defaults to ./build-fuzz. GW_DATA_DIR overrides the data location
+# (default: ../shared/data beside the repository, as the tests use).
+# Exits non-zero when a target fails to build or finds a crash, leak or
+# sanitizer error; the reproducer is left in BUILD_DIR/<target>/.
+# Needs clang with the libFuzzer runtime (Debian: clang-14 + libclang-rt-14-dev
+# on bookworm and later; on bullseye libFuzzer ships inside clang-14 itself).
+set -eu
+secs=${1:?usage: fuzz/run.sh SECONDS [BUILD_DIR]}
+here=$(cd "$(dirname "$0")/.." && pwd)
+out=${2:-$here/build-fuzz}
+data=${GW_DATA_DIR:-$here/../shared/data}
+raw=$data/hydro/raw
+CC=${CC:-clang}
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+
+nc_cflags= ; nc_libs=
+if pkg-config --exists netcdf 2>/dev/null; then
+  nc_cflags="-DGW_HAVE_NETCDF=1 $(pkg-config --cflags netcdf)"
+  nc_libs=$(pkg-config --libs netcdf)
+fi
+
+echo 'int LLVMFuzzerTestOneInput(const unsigned char *d, unsigned long n) { (void)d; (void)n; return 0; }' > "$out/probe.c"
+if ! $CC -fsanitize=fuzzer "$out/probe.c" -o "$out/probe" 2>/dev/null; then
+  echo "fuzz/run.sh: $CC cannot link -fsanitize=fuzzer (install libclang-rt-14-dev)" >&2
+  exit 2
+fi
+
+srcs="$here/lib/hydro/*.c $here/lib/common/*.c"
+flags="-std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+  -D_POSIX_C_SOURCE=200809L -DGW_BUILDING_LIBRARY -I$here/include -I$here/lib $nc_cflags"
+
+# name of the file the target writes | seeds
+targets="wamit1:fpso.1:$raw/wamit_numeric_fpso/fpso.1
+wamitout:cyl.out:$raw/wamit_out_cylinder/cyl.out
+aqwaah1:cylinder.AH1:$raw/aqwa_cylinder/cylinder.AH1
+aqwalis:cylinder.LIS:$raw/aqwa_cylinder/cylinder.LIS
+nemoh:RadiationCoefficients.tec:$raw/nemoh_v3_cylinder/RadiationCoefficients.tec
+capytaine:x.nc:$raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc"
+
+status=0
+echo "$targets" | while IFS=: read -r t name seed; do
+  [ -n "$t" ] || continue
+  if [ "$t" = capytaine ] && [ -z "$nc_libs" ]; then
+    echo "fuzz/run.sh: $t skipped (no libnetcdf)"; continue
+  fi
+  d="$out/$t"; mkdir -p "$d/corpus" "$d/work"
+  # shellcheck disable=SC2086
+  $CC $flags -DGW_FUZZ_NAME="\"$name\"" "$here/fuzz/fuzz_hydro.c" $srcs -o "$d/fuzz_$t" \
+      $nc_libs -lm
+  if [ -f "$seed" ]; then
+    cp "$seed" "$d/corpus/seed_full"
+    # small seeds make mutation effective: the head of the file
+    head -c 6000 "$seed" > "$d/corpus/seed_head"
+  fi
+  echo "fuzz/run.sh: $t for ${secs}s"
+  # Capytaine's NetCDF/HDF5 are not instrumented; their leaks on junk are not ours
+  extra=; [ "$t" = capytaine ] && extra="-detect_leaks=0"
+  ( cd "$d" && GW_FUZZ_DIR="$d/work" ASAN_OPTIONS=abort_on_error=0 \
+      UBSAN_OPTIONS=print_stacktrace=1 \
+      "./fuzz_$t" -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -max_len=1300000 \
+      -print_final_stats=1 $extra "$d/corpus" > "$d/log.txt" 2>&1 ) || {
+    echo "fuzz/run.sh: $t FAILED, see $d/log.txt" >&2
+    tail -40 "$d/log.txt" >&2
+    exit 1
+  }
+  grep -E 'stat::number_of_executed_units|cov:' "$d/log.txt" | tail -2
+done || status=1
+exit $status
