@@ -18,7 +18,7 @@ endforeach()
 
 # The main example run by `cmake --workflow --preset demo`.
 if(TARGET auv_paper)
-  add_test(NAME demo COMMAND auv_paper --out "${CMAKE_CURRENT_BINARY_DIR}/auv_paper")
+  add_test(NAME demo COMMAND auv_paper --out "${CMAKE_CURRENT_BINARY_DIR}/auv_paper_out")
 else()
   add_test(NAME demo COMMAND hydro_info "${CMAKE_CURRENT_SOURCE_DIR}/data/paper_kernel.csv")
 endif()

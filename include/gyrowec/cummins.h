@@ -73,6 +73,11 @@ GW_API gw_status gw_hull_response(const gw_hull_params *p, gw_real omega, gw_rea
 /**
  * @brief Radiation kernel of the state space, K(jw) = C (jwI - A)^{-1} B
  *        [N m s/rad]; B(w) = Re K, A(w) - A_inf = Im K / w.
+ *
+ * Block-diagonal A (1x1 and 2x2 blocks) is evaluated block by block in
+ * closed form; any other A by complex Gaussian elimination with partial
+ * pivoting (on the stack, no heap).
+ * @param omega [rad/s], finite, >= 0.
  * @return GW_OK; GW_EINVAL; GW_ENONFINITE; GW_ESING.
  */
 GW_API gw_status gw_radiation_kernel(const gw_radiation *r, gw_real omega, gw_real *re, gw_real *im);

@@ -37,9 +37,11 @@ typedef struct gw_gyro_params {
     gw_real transverse_inertia;    /**< I of the flywheel about a diameter [kg m^2], >= 0 */
     gw_real gimbal_inertia[3];     /**< I_gx (precession axis), I_gy, I_gz [kg m^2], >= 0; default 0 */
     gw_real spin_speed;            /**< [rad/s]: held value, or initial value for FREE */
-    gw_spin_mode spin_mode;        /**< default GW_SPIN_HELD */
+    gw_spin_mode spin_mode;        /**< default GW_SPIN_HELD; only the FULL model has spin
+                                        dynamics (REDUCED/LINEAR keep H = J spin_speed) */
     gw_gyro_model model;           /**< default GW_GYRO_FULL */
-    gw_real precession_limit;      /**< end stop |eps| [rad], > 0; default INFINITY (none) */
+    gw_real precession_limit;      /**< end stop |eps| [rad], > 0; default INFINITY (none);
+                                        contact model: gw_sim_set_endstop() in sim.h */
 } gw_gyro_params;
 
 /**
@@ -51,7 +53,8 @@ GW_API gw_status gw_gyro_params_init(gw_gyro_params *p);
 /**
  * @brief Check a gyro parameter set in full (what gw_sim_create checks).
  * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, J <= 0, negative
- *         inertia, unknown enum, limit <= 0); GW_ENONFINITE.
+ *         inertia, I + I_gx = 0, unknown enum, limit <= 0); GW_ENONFINITE
+ *         (a non-finite inertia or spin speed, NaN limit).
  */
 GW_API gw_status gw_gyro_params_check(const gw_gyro_params *p);
 

@@ -7,7 +7,21 @@
  * precession rate), the spin (FREE mode), the radiation states and the energy
  * integrals together, so the energy balance
  *   W_exc + W_motor = dE_mech + W_pto + W_rad + W_visc (+ end stop)
- * closes to the integrator's truncation error.
+ * closes to the integrator's truncation error (docs/physics.md section 5).
+ *
+ * Equations (docs/physics.md section 2): FULL, REDUCED or LINEAR gyro model;
+ * sign convention: spin along +z_g, a positive pitch rate drives precession
+ * negative (the gimbal gets -H delta' cos eps, the hull +H eps' cos eps).
+ *
+ * Radiation: the block structure of hull->radiation.a is detected at
+ * creation. Block diagonal with 1x1/2x2 blocks (what gw_radfit_state_space
+ * produces): stepped block by block, cost linear in the order. Any other A
+ * is accepted and stepped densely (O(order^2)); nothing is rejected for
+ * its structure. Stability of A is not checked here (radfit enforces it).
+ *
+ * End stop (gyro->precession_limit): see gw_sim_set_endstop(). Steps in
+ * contact with the stop, or in which the PTO saturation switches, are
+ * integrated with RK4 substeps so the energy balance still closes.
  *
  * Memory (zstd static mode): gw_sim_create() = malloc + gw_sim_init_static();
  * gw_sim_workspace_size() tells how many bytes gw_sim_init_static() needs.
@@ -50,7 +64,8 @@ typedef struct gw_sim gw_sim;
  * @param p    simulation parameters (required).
  * @param hull hull parameters (required).
  * @param gyro gyro parameters, or NULL for the hull alone.
- * @param pto  PTO parameters, or NULL for a free gimbal (k = c = 0).
+ * @param pto  PTO parameters, or NULL for a free gimbal (k = c = 0);
+ *             ignored when gyro is NULL.
  * @param wave prescribed excitation (copied), or NULL: the moment then comes
  *             from gw_sim_set_moment() (co-simulation), initially 0.
  * @param out  receives the handle; untouched on failure.
@@ -72,7 +87,9 @@ GW_API gw_status gw_sim_workspace_size(const gw_sim_params *p, const gw_hull_par
 /**
  * @brief Place a simulator in caller memory (no heap at all).
  * @param mem   at least gw_sim_workspace_size() bytes, aligned to
- *              GW_SIM_ALIGN; must outlive the simulator; never freed by gyrowec.
+ *              GW_SIM_ALIGN; must outlive the simulator and must not be
+ *              moved or copied (the object points into it); never freed
+ *              by gyrowec.
  * @param bytes size of mem.
  * @return GW_OK; GW_EINVAL (NULL, misaligned mem, invalid parameters);
  *         GW_ENONFINITE; GW_ENOMEM (bytes too small).
@@ -86,9 +103,14 @@ GW_API gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params
 #define GW_SIM_ALIGN 16
 
 /**
- * @brief Advance nsteps fixed RK4 steps of dt. Never allocates.
- * @return GW_OK; GW_EINVAL (s NULL); GW_ENONFINITE (the state became
- *         non-finite: the simulator stays stopped until gw_sim_reset()).
+ * @brief Advance nsteps fixed RK4 steps of dt. Never allocates, no I/O.
+ *
+ * The excitation at each RK4 stage is the wave at the stage time plus the
+ * moment of gw_sim_set_moment() (held over the step). Time is step count x dt.
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ENONFINITE (a step produced a
+ *         non-finite state: that step is discarded, the last finite state
+ *         is kept, and the simulator stays stopped, returning GW_ENONFINITE,
+ *         until gw_sim_reset()).
  */
 GW_API gw_status gw_sim_step(gw_sim *s, size_t nsteps);
 
@@ -100,45 +122,105 @@ GW_API gw_status gw_sim_step(gw_sim *s, size_t nsteps);
 GW_API gw_status gw_sim_set_moment(gw_sim *s, gw_real m);
 
 /**
- * @brief Replace the PTO gains from the next step on.
+ * @brief Replace the PTO gains (k, c, torque_max) from the next step on;
+ *        the state is not touched.
  * @return GW_OK; GW_EINVAL / GW_ENONFINITE (pto invalid: s unchanged);
  *         GW_ESTATE (the simulator has no gyro).
  */
 GW_API gw_status gw_sim_set_pto(gw_sim *s, const gw_pto_params *pto);
 
-/** Instantaneous state and moments (SI, radians). */
+/**
+ * Instantaneous state and moments (SI, radians): t [s], pitch delta [rad],
+ * pitch_rate [rad/s], precession eps [rad], precession_rate [rad/s],
+ * spin_speed phi' relative to the gimbal [rad/s] (varies only for FULL +
+ * FREE; constant otherwise; 0 without a gyro).
+ */
 typedef struct gw_sim_state {
     gw_real t, pitch, pitch_rate, precession, precession_rate, spin_speed;
     gw_real excitation_moment;   /**< tau_exc on the hull [N m] */
     gw_real radiation_moment;    /**< mu, fluid-memory moment [N m] */
-    gw_real gyro_moment;         /**< moment of the gyro on the hull [N m] */
+    gw_real gyro_moment;         /**< moment of the gyro on the hull [N m]:
+                                      (I_h + A_inf) delta'' = tau - mu - b_v delta' - G delta + gyro_moment
+                                      (includes the gyro's inertial reaction) */
     gw_real pto_torque;          /**< T on the precession axis [N m] */
     gw_real pto_power;           /**< shaft power -T eps' [W]; < 0 while the PTO drives the gimbal */
     gw_real pto_damping_power;   /**< c eps'^2 [W]: the damping term alone (the paper's P_d) */
-    gw_real motor_torque;        /**< spin motor torque [N m] (HELD spin) */
+    gw_real motor_torque;        /**< spin motor torque T_m = -J (delta'' sin eps + delta' eps' cos eps) [N m]
+                                      (FULL + HELD; 0 otherwise) */
 } gw_sim_state;
 
-/** @brief Current state. @return GW_OK; GW_EINVAL. */
+/** @brief Current state (derived moments evaluated at the current time). @return GW_OK; GW_EINVAL. */
 GW_API gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out);
 
-/** Energy integrals since t0 [J]. */
+/**
+ * Energy integrals since t0 [J]. Balance (closes to RK4 truncation error):
+ * excitation_work + motor_work = (mechanical_energy - initial) + pto_energy
+ *                                + radiated_energy + damping_loss.
+ */
 typedef struct gw_sim_energy {
     gw_real excitation_work;   /**< int tau_exc delta' dt */
     gw_real pto_energy;        /**< int -T eps' dt (absorbed by the PTO) */
     gw_real radiated_energy;   /**< int mu delta' dt */
-    gw_real damping_loss;      /**< int b_v delta'^2 dt (+ end-stop dissipation, see docs) */
+    gw_real damping_loss;      /**< int b_v delta'^2 dt + end-stop dissipation (the stop part alone:
+                                    gw_sim_get_endstop()) */
     gw_real motor_work;        /**< int T_m phi' dt */
-    gw_real mechanical_energy; /**< current kinetic + potential */
+    gw_real mechanical_energy; /**< current kinetic (incl. A_inf and the spin) + potential
+                                    (G delta^2 / 2 + end-stop spring); the PTO spring is not
+                                    included: its energy is part of pto_energy */
 } gw_sim_energy;
 
 /** @brief Energy integrals. @return GW_OK; GW_EINVAL. */
 GW_API gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out);
 
-/** @brief Back to t0 and the initial state; clears a GW_ENONFINITE stop. @return GW_OK; GW_EINVAL. */
+/**
+ * @brief Back to t0 and the initial state; clears a GW_ENONFINITE stop.
+ *
+ * Restores time, state and every energy integral. Inputs stay as last set:
+ * the PTO gains (gw_sim_set_pto), the external moment (gw_sim_set_moment)
+ * and the end-stop constants (gw_sim_set_endstop).
+ * @return GW_OK; GW_EINVAL.
+ */
 GW_API gw_status gw_sim_reset(gw_sim *s);
 
-/** @brief Free a gw_sim_create() handle; NULL is a no-op; never for static ones. */
+/**
+ * @brief Free a gw_sim_create() handle. NULL is a no-op; a simulator placed
+ *        with gw_sim_init_static() is left alone (its memory is the caller's).
+ */
 GW_API void gw_sim_free(gw_sim *s);
+
+/* ---- extensions (not in API.md v0.1; no struct changes) --------------- */
+
+/**
+ * @brief Replace the end-stop constants of the precession axis.
+ *
+ * Beyond |eps| = precession_limit the stop acts as a Hunt-Crossley contact:
+ * with penetration p = |eps| - limit and outward rate v = sign(eps) eps',
+ * the stop torque is -sign(eps) k p max(0, 1 + beta v). Its spring energy
+ * (k p^2 / 2) is part of mechanical_energy; its dissipation
+ * k beta p v^2 (>= 0) is counted in gw_sim_energy.damping_loss and, alone,
+ * by gw_sim_get_endstop(). Defaults at creation: k = I_eps (100 rad/s)^2,
+ * beta = 0.3 s/rad. A step during which the gimbal is in contact, or could
+ * reach the stop (|eps| + dt |eps'| > limit at a stage), is integrated as
+ * n RK4 substeps with sqrt(k / I_eps) dt / n <= 0.03 (n <= 256), so the
+ * contact is resolved and the energy balance still closes.
+ * @param stiffness k [N m/rad], finite, > 0.
+ * @param damping   beta [s/rad], finite, >= 0.
+ * @return GW_OK; GW_EINVAL (s NULL, out of range); GW_ENONFINITE;
+ *         GW_ESTATE (no gyro). Takes effect from the next step.
+ */
+GW_API gw_status gw_sim_set_endstop(gw_sim *s, gw_real stiffness, gw_real damping);
+
+/**
+ * @brief End-stop constants, current stop torque and its dissipated energy.
+ * @param stiffness k [N m/rad] (NULL: not wanted).
+ * @param damping   beta [s/rad] (NULL: not wanted).
+ * @param torque    current stop torque on the precession axis [N m] (NULL ok).
+ * @param loss      energy dissipated by the stop since t0 [J] (NULL ok);
+ *                  already included in gw_sim_energy.damping_loss.
+ * @return GW_OK; GW_EINVAL (s NULL).
+ */
+GW_API gw_status gw_sim_get_endstop(const gw_sim *s, gw_real *stiffness, gw_real *damping,
+                                    gw_real *torque, gw_real *loss);
 
 #ifdef __cplusplus
 }

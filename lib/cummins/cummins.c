@@ -1,0 +1,244 @@
+/*
+ * Hull pitch model (Cummins equation with a state-space radiation model):
+ * parameter defaults and validation, the radiation kernel K(jw) of a state
+ * space and the hull's linear frequency response. Block-diagonal (modal)
+ * state spaces are evaluated block by block in closed form; any other A is
+ * handled by complex Gaussian elimination with partial pivoting on the stack
+ * (no heap, no I/O).
+ */
+#include <string.h>
+
+#include "common/gw_internal.h"
+#include "cummins/cummins_internal.h"
+
+gw_status gw_hull_params_init(gw_hull_params *p)
+{
+    if (!p) return GW_EINVAL;
+    memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    return GW_OK;
+}
+
+gw_status gwi_radiation_check(const gw_radiation *r)
+{
+    size_t n, i;
+    if (!r) return GW_EINVAL;
+    n = r->order;
+    if (n > GW_MAX_RAD_ORDER) return GW_EINVAL;
+    for (i = 0; i < n * n; ++i)
+        if (!GW_FINITE(r->a[i])) return GW_ENONFINITE;
+    for (i = 0; i < n; ++i)
+        if (!GW_FINITE(r->b[i]) || !GW_FINITE(r->c[i])) return GW_ENONFINITE;
+    return GW_OK;
+}
+
+void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out)
+{
+    size_t n = r->order, i, row, col;
+    unsigned char blk[GW_MAX_RAD_ORDER];
+    memset(out, 0, sizeof *out);
+    out->modal = 1;
+    i = 0;
+    while (i < n) {
+        size_t sz = 1;
+        if (i + 1 < n && (r->a[i * n + i + 1] != GW_R(0.0) || r->a[(i + 1) * n + i] != GW_R(0.0)))
+            sz = 2;
+        out->start[out->nblocks] = (unsigned char)i;
+        out->size[out->nblocks] = (unsigned char)sz;
+        blk[i] = (unsigned char)out->nblocks;
+        if (sz == 2) blk[i + 1] = (unsigned char)out->nblocks;
+        out->nblocks++;
+        i += sz;
+    }
+    for (row = 0; row < n; ++row)
+        for (col = 0; col < n; ++col)
+            if (blk[row] != blk[col] && r->a[row * n + col] != GW_R(0.0)) {
+                out->modal = 0;
+                return;
+            }
+}
+
+gw_status gw_hull_params_check(const gw_hull_params *p)
+{
+    gw_status st;
+    if (!GW_CHECK_PARAMS(p, gw_hull_params)) return GW_EINVAL;
+    if (!GW_FINITE(p->inertia) || !GW_FINITE(p->a_inf) || !GW_FINITE(p->restoring) ||
+        !GW_FINITE(p->linear_damping))
+        return GW_ENONFINITE;
+    if (!(p->inertia > GW_R(0.0)) || p->a_inf < GW_R(0.0) || p->linear_damping < GW_R(0.0))
+        return GW_EINVAL;
+    st = gwi_radiation_check(&p->radiation);
+    return st;
+}
+
+/* K(jw) of a modal state space, block by block. */
+static gw_status kernel_modal(const gw_radiation *r, const gwi_rad_blocks *bl, gw_real w,
+                              gw_real *kre, gw_real *kim)
+{
+    size_t n = r->order, k;
+    gw_real sre = GW_R(0.0), sim = GW_R(0.0);
+    for (k = 0; k < bl->nblocks; ++k) {
+        size_t i = bl->start[k];
+        if (bl->size[k] == 1) {
+            /* c b / (jw - a) = c b (-a - jw) / (a^2 + w^2) */
+            gw_real a = r->a[i * n + i];
+            gw_real den = a * a + w * w;
+            gw_real cb = r->c[i] * r->b[i];
+            if (!(den > GW_R(0.0))) return GW_ESING;
+            sre += cb * (-a) / den;
+            sim += -cb * w / den;
+        } else {
+            /* M = jwI - A (2x2), z = M^{-1} b, K = c.z */
+            gw_real a11 = r->a[i * n + i], a12 = r->a[i * n + i + 1];
+            gw_real a21 = r->a[(i + 1) * n + i], a22 = r->a[(i + 1) * n + i + 1];
+            /* det = (jw - a11)(jw - a22) - a12 a21 */
+            gw_real dre = -w * w + a11 * a22 - a12 * a21;
+            gw_real dim = -w * (a11 + a22);
+            gw_real dd = dre * dre + dim * dim;
+            gw_real b1 = r->b[i], b2 = r->b[i + 1], c1 = r->c[i], c2 = r->c[i + 1];
+            /* adj(M) b: z1 = (jw - a22) b1 + a12 b2, z2 = a21 b1 + (jw - a11) b2 */
+            gw_real n1re = -a22 * b1 + a12 * b2, n1im = w * b1;
+            gw_real n2re = a21 * b1 - a11 * b2, n2im = w * b2;
+            gw_real nre = c1 * n1re + c2 * n2re, nim = c1 * n1im + c2 * n2im;
+            if (!(dd > GW_R(0.0))) return GW_ESING;
+            sre += (nre * dre + nim * dim) / dd;
+            sim += (nim * dre - nre * dim) / dd;
+        }
+    }
+    *kre = sre;
+    *kim = sim;
+    return GW_OK;
+}
+
+/* K(jw) for a general A: solve (jwI - A) z = b by complex Gaussian elimination. */
+static gw_status kernel_dense(const gw_radiation *r, gw_real w, gw_real *kre, gw_real *kim)
+{
+    size_t n = r->order, i, j, k;
+    gw_real mre[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER], mim[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
+    gw_real zre[GW_MAX_RAD_ORDER], zim[GW_MAX_RAD_ORDER];
+    gw_real scale = GW_R(0.0), sre = GW_R(0.0), sim = GW_R(0.0);
+    for (i = 0; i < n; ++i) {
+        for (j = 0; j < n; ++j) {
+            mre[i * n + j] = -r->a[i * n + j];
+            mim[i * n + j] = GW_R(0.0);
+            scale = gw_fmax(scale, gw_fabs(r->a[i * n + j]));
+        }
+        mim[i * n + i] = w;
+        zre[i] = r->b[i];
+        zim[i] = GW_R(0.0);
+    }
+    scale = gw_fmax(scale, gw_fabs(w));
+    for (k = 0; k < n; ++k) {
+        size_t piv = k;
+        gw_real best = gw_hypot(mre[k * n + k], mim[k * n + k]);
+        for (i = k + 1; i < n; ++i) {
+            gw_real m = gw_hypot(mre[i * n + k], mim[i * n + k]);
+            if (m > best) {
+                best = m;
+                piv = i;
+            }
+        }
+        if (!(best > scale * GW_R(1e-13))) return GW_ESING;
+        if (piv != k) {
+            for (j = 0; j < n; ++j) {
+                gw_real t = mre[k * n + j];
+                mre[k * n + j] = mre[piv * n + j];
+                mre[piv * n + j] = t;
+                t = mim[k * n + j];
+                mim[k * n + j] = mim[piv * n + j];
+                mim[piv * n + j] = t;
+            }
+            {
+                gw_real t = zre[k];
+                zre[k] = zre[piv];
+                zre[piv] = t;
+                t = zim[k];
+                zim[k] = zim[piv];
+                zim[piv] = t;
+            }
+        }
+        {
+            gw_real pre = mre[k * n + k], pim = mim[k * n + k];
+            gw_real pd = pre * pre + pim * pim;
+            for (i = k + 1; i < n; ++i) {
+                /* f = m(i,k) / pivot */
+                gw_real are = mre[i * n + k], aim = mim[i * n + k];
+                gw_real fre = (are * pre + aim * pim) / pd;
+                gw_real fim = (aim * pre - are * pim) / pd;
+                for (j = k; j < n; ++j) {
+                    gw_real xre = mre[k * n + j], xim = mim[k * n + j];
+                    mre[i * n + j] -= fre * xre - fim * xim;
+                    mim[i * n + j] -= fre * xim + fim * xre;
+                }
+                {
+                    gw_real xre = zre[k], xim = zim[k];
+                    zre[i] -= fre * xre - fim * xim;
+                    zim[i] -= fre * xim + fim * xre;
+                }
+            }
+        }
+    }
+    for (k = n; k-- > 0;) {
+        gw_real are = zre[k], aim = zim[k];
+        gw_real pre, pim, pd;
+        for (j = k + 1; j < n; ++j) {
+            gw_real mr = mre[k * n + j], mi = mim[k * n + j];
+            are -= mr * zre[j] - mi * zim[j];
+            aim -= mr * zim[j] + mi * zre[j];
+        }
+        pre = mre[k * n + k];
+        pim = mim[k * n + k];
+        pd = pre * pre + pim * pim;
+        zre[k] = (are * pre + aim * pim) / pd;
+        zim[k] = (aim * pre - are * pim) / pd;
+    }
+    for (i = 0; i < n; ++i) {
+        sre += r->c[i] * zre[i];
+        sim += r->c[i] * zim[i];
+    }
+    *kre = sre;
+    *kim = sim;
+    return GW_OK;
+}
+
+gw_status gw_radiation_kernel(const gw_radiation *r, gw_real omega, gw_real *re, gw_real *im)
+{
+    gw_status st;
+    gwi_rad_blocks bl;
+    gw_real kre = GW_R(0.0), kim = GW_R(0.0);
+    if (!r || !re || !im) return GW_EINVAL;
+    st = gwi_radiation_check(r);
+    if (st != GW_OK) return st;
+    if (!GW_FINITE(omega)) return GW_ENONFINITE;
+    if (omega < GW_R(0.0)) return GW_EINVAL;
+    if (r->order > 0) {
+        gwi_radiation_blocks(r, &bl);
+        st = bl.modal ? kernel_modal(r, &bl, omega, &kre, &kim) : kernel_dense(r, omega, &kre, &kim);
+        if (st != GW_OK) return st;
+        if (!GW_FINITE(kre) || !GW_FINITE(kim)) return GW_ESING;
+    }
+    *re = kre;
+    *im = kim;
+    return GW_OK;
+}
+
+gw_status gw_hull_response(const gw_hull_params *p, gw_real omega, gw_real *re, gw_real *im)
+{
+    gw_status st;
+    gw_real kre, kim, dre, dim, dd;
+    if (!re || !im) return GW_EINVAL;
+    st = gw_hull_params_check(p);
+    if (st != GW_OK) return st;
+    if (!GW_FINITE(omega)) return GW_ENONFINITE;
+    if (!(omega > GW_R(0.0))) return GW_EINVAL;
+    st = gw_radiation_kernel(&p->radiation, omega, &kre, &kim);
+    if (st != GW_OK) return st;
+    /* D = -w^2 (I + A_inf) + G + jw (K + b_v) */
+    dre = -omega * omega * (p->inertia + p->a_inf) + p->restoring - omega * kim;
+    dim = omega * (kre + p->linear_damping);
+    dd = dre * dre + dim * dim;
+    if (!(dd > GW_R(0.0)) || !GW_FINITE(dd)) return GW_ESING;
+    *re = dre / dd;
+    *im = -dim / dd;
+    return GW_OK;
+}

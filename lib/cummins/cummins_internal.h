@@ -1,0 +1,26 @@
+/*
+ * Private helpers of the hull model shared with the simulator: validation
+ * of a radiation state space and detection of its block-diagonal (modal)
+ * structure, which lets the simulator and gw_hull_response work block by
+ * block (1x1 and 2x2 blocks) at a cost linear in the order.
+ */
+#ifndef GW_CUMMINS_INTERNAL_H
+#define GW_CUMMINS_INTERNAL_H
+
+#include <gyrowec/cummins.h>
+
+/** Block structure of a radiation A matrix. */
+typedef struct gwi_rad_blocks {
+    size_t nblocks;                         /**< number of diagonal blocks (modal case) */
+    int modal;                              /**< 1: block diagonal with blocks of size 1 or 2 */
+    unsigned char start[GW_MAX_RAD_ORDER];  /**< first state of each block */
+    unsigned char size[GW_MAX_RAD_ORDER];   /**< 1 or 2 */
+} gwi_rad_blocks;
+
+/** Validates order and finiteness of the used entries (GW_OK, GW_EINVAL, GW_ENONFINITE). */
+gw_status gwi_radiation_check(const gw_radiation *r);
+
+/** Detects the block-diagonal structure of r->a (r must be valid). */
+void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out);
+
+#endif /* GW_CUMMINS_INTERNAL_H */

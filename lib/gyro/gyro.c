@@ -1,0 +1,41 @@
+/*
+ * Flywheel and gimbal parameters: defaults and full validation (what
+ * gw_sim_create checks). The equations that use them live in lib/sim.
+ */
+#include <string.h>
+
+#include "common/gw_internal.h"
+#include <gyrowec/gyro.h>
+
+gw_status gw_gyro_params_init(gw_gyro_params *p)
+{
+    if (!p) return GW_EINVAL;
+    memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    p->spin_mode = GW_SPIN_HELD;
+    p->model = GW_GYRO_FULL;
+    p->precession_limit = (gw_real)INFINITY;
+    return GW_OK;
+}
+
+gw_status gw_gyro_params_check(const gw_gyro_params *p)
+{
+    int i;
+    if (!GW_CHECK_PARAMS(p, gw_gyro_params)) return GW_EINVAL;
+    if (!GW_FINITE(p->spin_inertia) || !GW_FINITE(p->transverse_inertia) ||
+        !GW_FINITE(p->spin_speed))
+        return GW_ENONFINITE;
+    for (i = 0; i < 3; ++i)
+        if (!GW_FINITE(p->gimbal_inertia[i])) return GW_ENONFINITE;
+    if (isnan(p->precession_limit)) return GW_ENONFINITE;
+    if (!(p->spin_inertia > GW_R(0.0)) || p->transverse_inertia < GW_R(0.0)) return GW_EINVAL;
+    for (i = 0; i < 3; ++i)
+        if (p->gimbal_inertia[i] < GW_R(0.0)) return GW_EINVAL;
+    /* the precession axis needs inertia: I_eps = I + I_gx > 0 */
+    if (!(p->transverse_inertia + p->gimbal_inertia[0] > GW_R(0.0))) return GW_EINVAL;
+    if (p->spin_mode != GW_SPIN_HELD && p->spin_mode != GW_SPIN_FREE) return GW_EINVAL;
+    if (p->model != GW_GYRO_FULL && p->model != GW_GYRO_REDUCED && p->model != GW_GYRO_LINEAR)
+        return GW_EINVAL;
+    if (!(p->precession_limit > GW_R(0.0))) return GW_EINVAL;
+    return GW_OK;
+}

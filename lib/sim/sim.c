@@ -1,0 +1,756 @@
+/*
+ * Coupled hull + gyro + PTO simulator: one classical RK4 over the hull
+ * (pitch, pitch rate), the gimbal (precession, precession rate), the spin
+ * rate (FREE mode), the radiation states and the energy integrals, so the
+ * energy balance closes to the integrator's truncation error
+ * (docs/physics.md sections 2 and 5). The radiation state space is stepped
+ * block by block when A is block diagonal with 1x1/2x2 blocks (cost linear
+ * in the order), densely otherwise. The object and the copied wave live in
+ * one caller- or malloc-provided block; stepping never allocates.
+ */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "common/gw_internal.h"
+#include "cummins/cummins_internal.h"
+#include "sim/sim_internal.h"
+
+#define GWI_SIM_MAGIC 0x67775331u /* "gwS1" */
+
+/* State vector layout. */
+enum {
+    Y_D = 0,   /* pitch delta [rad] */
+    Y_DD = 1,  /* pitch rate [rad/s] */
+    Y_E = 2,   /* precession eps [rad] */
+    Y_ED = 3,  /* precession rate [rad/s] */
+    Y_W = 4,   /* spin rate phi' relative to the gimbal [rad/s] */
+    Y_EN = 5,  /* the energy integrals (W_COUNT of them) */
+    Y_X = 11   /* radiation states (order of them) */
+};
+/* Energy integrals, offset from Y_EN. The fixed head y[0 .. Y_X) has a
+ * compile-time length, so the RK4 loops over it are unrolled. */
+enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_COUNT };
+#define GWI_NY_MAX (Y_X + GW_MAX_RAD_ORDER)
+
+/* End-stop defaults (docs/physics.md section 4): contact frequency
+ * sqrt(k / I_eps) = GWI_STOP_W [rad/s] and Hunt-Crossley damping factor.
+ * Steps during which the gimbal is at or near the stop are integrated with
+ * substeps so that (contact frequency) x (substep) <= GWI_STOP_WH. */
+#define GWI_STOP_W GW_R(100.0)
+#define GWI_STOP_BETA GW_R(0.3)
+#define GWI_STOP_WH GW_R(0.03)
+#define GWI_STOP_MAXSUB 256
+/* Substeps of a step in which the PTO saturation switches on or off. */
+#define GWI_SAT_SUB 8
+
+typedef struct gwi_wave_comp {
+    gw_real amp, omega, phase;
+    gw_real ch, sh; /* cos, sin of omega dt/2 */
+    gw_real c1, s1; /* cos, sin of omega dt */
+    gw_real cn, sn; /* cos, sin of omega t_k + phase at the current step k */
+} gwi_wave_comp;
+
+/* The wave phasor is advanced by exact rotation each step and recomputed
+ * with libm every GWI_WAVE_RESYNC steps (rounding drift < 1e-14). */
+#define GWI_WAVE_RESYNC 256u
+
+/* Quantities derived in the right-hand side besides the derivatives. */
+typedef struct gwi_aux {
+    gw_real mu, hull_force, pto_torque, stop_torque, motor_torque, pitch_acc;
+} gwi_aux;
+
+struct gw_sim {
+    unsigned magic;
+    int heap;         /* 1: made by gw_sim_create (gw_sim_free frees it) */
+    int stopped;      /* non-finite state seen: stays stopped until reset */
+    int has_gyro;
+    int model, spin_mode;
+    int modal;
+    unsigned test_flags;
+    size_t nrad, npairs, ny, nwave;
+    size_t step_count;
+    gw_real dt;
+    /* hull */
+    gw_real m0, inv_m0, g, bv;
+    /* gyro */
+    gw_real ieps, inv_ieps, J, ia, iz, kc, mr, inv_mr, omega_held, H, limit;
+    gw_real stop_k, stop_beta;
+    size_t nsub; /* RK4 substeps per step while in (or near) contact */
+    /* PTO */
+    gw_real pk, pc, ptmax;
+    gw_real ext_moment;
+    /* radiation: modal form (pairs first, then 1x1) or dense A */
+    gw_real ra[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
+    gw_real rb[GW_MAX_RAD_ORDER], rc[GW_MAX_RAD_ORDER];
+    gw_real y[GWI_NY_MAX], y0[GWI_NY_MAX];
+    gwi_wave_comp *wave;
+};
+
+#define GWI_ALIGN_UP(x) (((x) + (size_t)(GW_SIM_ALIGN - 1)) & ~(size_t)(GW_SIM_ALIGN - 1))
+
+/* ------------------------------------------------------------------ */
+/* right-hand side                                                       */
+
+#if defined(__GNUC__)
+#  define GWI_INLINE static inline __attribute__((always_inline))
+#else
+#  define GWI_INLINE static inline
+#endif
+
+/* sin and cos of e = e0 + d from those of e0: angle addition with Taylor
+ * polynomials of d (truncation < 1e-16 for |d| <= 0.3); libm otherwise. */
+GWI_INLINE void sincos_near(gw_real s0, gw_real c0, gw_real e, gw_real d, gw_real *sn, gw_real *cs)
+{
+    if (gw_fabs(d) <= GW_R(0.3)) {
+        const gw_real d2 = d * d;
+        const gw_real sd =
+            d * (GW_R(1.0) +
+                 d2 * (GW_R(-1.0) / GW_R(6.0) +
+                       d2 * (GW_R(1.0) / GW_R(120.0) +
+                             d2 * (GW_R(-1.0) / GW_R(5040.0) +
+                                   d2 * (GW_R(1.0) / GW_R(362880.0) + d2 * (GW_R(-1.0) / GW_R(39916800.0)))))));
+        const gw_real cd =
+            GW_R(1.0) +
+            d2 * (GW_R(-0.5) +
+                  d2 * (GW_R(1.0) / GW_R(24.0) +
+                        d2 * (GW_R(-1.0) / GW_R(720.0) +
+                              d2 * (GW_R(1.0) / GW_R(40320.0) +
+                                    d2 * (GW_R(-1.0) / GW_R(3628800.0) + d2 * (GW_R(1.0) / GW_R(479001600.0)))))));
+        *sn = s0 * cd + c0 * sd;
+        *cs = c0 * cd - s0 * sd;
+    } else {
+        *sn = gw_sin(e);
+        *cs = gw_cos(e);
+    }
+}
+
+/* Right-hand side at state y with excitation tau; sn, cs = sin, cos of
+ * y[Y_E] (used by the FULL and REDUCED models). */
+GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real tau, gw_real sn,
+                    gw_real cs, gw_real *restrict dy, gwi_aux *restrict aux, int *restrict saturated)
+{
+    const size_t n = s->nrad;
+    const gw_real *x = y + Y_X;
+    gw_real *dx = dy + Y_X;
+    gw_real *dw = dy + Y_EN;
+    const gw_real d = y[Y_D], v = y[Y_DD], e = y[Y_E], ed = y[Y_ED];
+    gw_real mu = GW_R(0.0), hull_f, vdot, eacc = GW_R(0.0), wdot = GW_R(0.0);
+    gw_real T = GW_R(0.0), ts = GW_R(0.0), diss = GW_R(0.0), tm = GW_R(0.0), pmot = GW_R(0.0);
+    size_t k;
+
+    /* radiation x' = A x + B v, mu = C x */
+    if (s->modal) {
+        const size_t np = s->npairs;
+        for (k = 0; k < np; ++k) {
+            const gw_real *a = &s->ra[4 * k];
+            gw_real x1 = x[2 * k], x2 = x[2 * k + 1];
+            dx[2 * k] = a[0] * x1 + a[1] * x2 + s->rb[2 * k] * v;
+            dx[2 * k + 1] = a[2] * x1 + a[3] * x2 + s->rb[2 * k + 1] * v;
+        }
+        for (k = 2 * np; k < n; ++k) dx[k] = s->ra[4 * np + k - 2 * np] * x[k] + s->rb[k] * v;
+    } else {
+        size_t j;
+        for (k = 0; k < n; ++k) {
+            gw_real acc = s->rb[k] * v;
+            for (j = 0; j < n; ++j) acc += s->ra[k * n + j] * x[j];
+            dx[k] = acc;
+        }
+    }
+    for (k = 0; k < n; ++k) mu += s->rc[k] * x[k];
+
+    hull_f = tau - mu - s->bv * v - s->g * d;
+
+    if (!s->has_gyro) {
+        vdot = hull_f * s->inv_m0;
+    } else {
+        gw_real pen;
+        /* PTO spring-damper with saturation */
+        T = -s->pk * e - s->pc * ed;
+        if (T > s->ptmax) {
+            T = s->ptmax;
+            *saturated = 1;
+        } else if (T < -s->ptmax) {
+            T = -s->ptmax;
+            *saturated = 1;
+        }
+        /* end stop: Hunt-Crossley contact beyond |eps| = limit */
+        pen = gw_fabs(e) - s->limit;
+        if (pen > GW_R(0.0)) {
+            gw_real sg = e > GW_R(0.0) ? GW_R(1.0) : GW_R(-1.0);
+            gw_real vout = sg * ed;
+            gw_real f = s->stop_k * pen * (GW_R(1.0) + s->stop_beta * vout);
+            if (f < GW_R(0.0)) f = GW_R(0.0);
+            ts = -sg * f;
+            diss = f * vout - s->stop_k * pen * vout;
+        }
+        if (s->model == GW_GYRO_FULL) {
+            gw_real w = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : s->omega_held;
+            gw_real Jw = s->J * w;
+            gw_real sc = sn * cs;
+            gw_real num = hull_f - s->kc * sc * ed * v + Jw * ed * cs;
+            eacc = (T + ts + GW_R(0.5) * s->kc * sc * v * v - Jw * v * cs) * s->inv_ieps;
+            if (s->spin_mode == GW_SPIN_FREE) {
+                gw_real meff = s->m0 + s->ia * cs * cs + s->iz * sn * sn;
+                num += s->J * sc * v * ed;
+                vdot = num / meff;
+                wdot = vdot * sn + v * ed * cs;
+            } else {
+                gw_real meff = s->m0 + s->ia * cs * cs + (s->J + s->iz) * sn * sn;
+                vdot = num / meff;
+                tm = -s->J * (vdot * sn + v * ed * cs);
+                pmot = tm * w;
+            }
+        } else if (s->model == GW_GYRO_REDUCED) {
+            gw_real cg = (s->test_flags & GWI_SIM_TEST_ONE_SIDED_COS) ? GW_R(1.0) : cs;
+            vdot = (hull_f + s->H * ed * cs) * s->inv_mr;
+            eacc = (T + ts - s->H * v * cg) * s->inv_ieps;
+        } else {
+            vdot = (hull_f + s->H * ed) * s->inv_mr;
+            eacc = (T + ts - s->H * v) * s->inv_ieps;
+        }
+    }
+
+    dy[Y_D] = v;
+    dy[Y_DD] = vdot;
+    dy[Y_E] = ed;
+    dy[Y_ED] = eacc;
+    dy[Y_W] = wdot;
+    dw[W_EXC] = tau * v;
+    dw[W_PTO] = -T * ed;
+    dw[W_RAD] = mu * v;
+    dw[W_LOSS] = s->bv * v * v + diss;
+    dw[W_STOP] = diss;
+    dw[W_MOT] = pmot;
+    if (aux) {
+        aux->mu = mu;
+        aux->hull_force = hull_f;
+        aux->pto_torque = T;
+        aux->stop_torque = ts;
+        aux->motor_torque = tm;
+        aux->pitch_acc = vdot;
+    }
+}
+
+/* Kinetic + potential energy of the state (PTO spring excluded: its energy
+ * is in the PTO's shaft energy; end-stop spring included). */
+static gw_real mech_energy(const gw_sim *s, const gw_real *y)
+{
+    const gw_real d = y[Y_D], v = y[Y_DD], e = y[Y_E], ed = y[Y_ED];
+    gw_real E = GW_R(0.5) * s->g * d * d;
+    gw_real pen;
+    if (!s->has_gyro) return E + GW_R(0.5) * s->m0 * v * v;
+    pen = gw_fabs(e) - s->limit;
+    if (pen > GW_R(0.0)) E += GW_R(0.5) * s->stop_k * pen * pen;
+    E += GW_R(0.5) * s->ieps * ed * ed;
+    if (s->model == GW_GYRO_FULL) {
+        gw_real sn = gw_sin(e), cs = gw_cos(e);
+        gw_real w = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : s->omega_held;
+        gw_real rel = w - v * sn;
+        E += GW_R(0.5) * (s->m0 + s->ia * cs * cs + s->iz * sn * sn) * v * v;
+        E += GW_R(0.5) * s->J * rel * rel;
+    } else {
+        E += GW_R(0.5) * s->mr * v * v + GW_R(0.5) * s->J * s->omega_held * s->omega_held;
+    }
+    return E;
+}
+
+/* Excitation at time t: prescribed wave (exact cosines) + external moment. */
+static gw_real moment_at(const gw_sim *s, gw_real t)
+{
+    gw_real m = s->ext_moment;
+    size_t i;
+    for (i = 0; i < s->nwave; ++i)
+        m += s->wave[i].amp * gw_cos(s->wave[i].omega * t + s->wave[i].phase);
+    return m;
+}
+
+/* Wave phasors at step s->step_count (exact). */
+static void wave_sync(gw_sim *s)
+{
+    const gw_real t = (gw_real)s->step_count * s->dt;
+    size_t i;
+    for (i = 0; i < s->nwave; ++i) {
+        gwi_wave_comp *w = &s->wave[i];
+        gw_real th = w->omega * t + w->phase;
+        w->cn = gw_cos(th);
+        w->sn = gw_sin(th);
+    }
+}
+
+/* Advance the wave phasors to the new s->step_count. */
+static void wave_advance(gw_sim *s)
+{
+    size_t i;
+    if (s->step_count % GWI_WAVE_RESYNC == 0) {
+        wave_sync(s);
+        return;
+    }
+    for (i = 0; i < s->nwave; ++i) {
+        gwi_wave_comp *w = &s->wave[i];
+        const gw_real c0 = w->cn, s0 = w->sn;
+        w->cn = c0 * w->c1 - s0 * w->s1;
+        w->sn = s0 * w->c1 + c0 * w->s1;
+    }
+}
+
+/* ------------------------------------------------------------------ */
+/* creation                                                              */
+
+gw_status gw_sim_params_init(gw_sim_params *p)
+{
+    if (!p) return GW_EINVAL;
+    memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    p->dt = GW_R(0.01);
+    return GW_OK;
+}
+
+static gw_status check_all(const gw_sim_params *p, const gw_hull_params *hull,
+                           const gw_gyro_params *gyro, const gw_pto_params *pto,
+                           const gw_wave *wave, size_t *bytes)
+{
+    gw_status st;
+    if (!GW_CHECK_PARAMS(p, gw_sim_params)) return GW_EINVAL;
+    if (!GW_FINITE(p->dt) || !GW_FINITE(p->pitch0) || !GW_FINITE(p->pitch_rate0) ||
+        !GW_FINITE(p->precession0) || !GW_FINITE(p->precession_rate0))
+        return GW_ENONFINITE;
+    if (!(p->dt > GW_R(0.0))) return GW_EINVAL;
+    st = gw_hull_params_check(hull);
+    if (st != GW_OK) return st;
+    if (gyro) {
+        st = gw_gyro_params_check(gyro);
+        if (st != GW_OK) return st;
+    }
+    if (pto) {
+        st = gw_pto_params_check(pto);
+        if (st != GW_OK) return st;
+    }
+    if (wave) {
+        st = gw_wave_check(wave);
+        if (st != GW_OK) return st;
+        if (wave->n > (SIZE_MAX - 2 * GW_SIM_ALIGN - sizeof(gw_sim)) / sizeof(gwi_wave_comp))
+            return GW_ESIZE;
+    }
+    *bytes = GWI_ALIGN_UP(sizeof(gw_sim)) + (wave ? wave->n : 0) * sizeof(gwi_wave_comp);
+    return GW_OK;
+}
+
+gw_status gw_sim_workspace_size(const gw_sim_params *p, const gw_hull_params *hull,
+                                const gw_gyro_params *gyro, const gw_pto_params *pto,
+                                const gw_wave *wave, size_t *bytes)
+{
+    size_t b = 0;
+    gw_status st;
+    if (!bytes) return GW_EINVAL;
+    st = check_all(p, hull, gyro, pto, wave, &b);
+    if (st != GW_OK) return st;
+    *bytes = b;
+    return GW_OK;
+}
+
+/* Copies the radiation model into s, in modal (pairs first) or dense form. */
+static void setup_radiation(gw_sim *s, const gw_radiation *r)
+{
+    gwi_rad_blocks bl;
+    size_t n = r->order, k, pos = 0;
+    s->nrad = n;
+    s->npairs = 0;
+    s->modal = 1;
+    if (n == 0) return;
+    gwi_radiation_blocks(r, &bl);
+    if (!bl.modal) {
+        s->modal = 0;
+        memcpy(s->ra, r->a, n * n * sizeof(gw_real));
+        memcpy(s->rb, r->b, n * sizeof(gw_real));
+        memcpy(s->rc, r->c, n * sizeof(gw_real));
+        return;
+    }
+    for (k = 0; k < bl.nblocks; ++k) {
+        size_t i = bl.start[k];
+        if (bl.size[k] != 2) continue;
+        s->ra[4 * s->npairs + 0] = r->a[i * n + i];
+        s->ra[4 * s->npairs + 1] = r->a[i * n + i + 1];
+        s->ra[4 * s->npairs + 2] = r->a[(i + 1) * n + i];
+        s->ra[4 * s->npairs + 3] = r->a[(i + 1) * n + i + 1];
+        s->rb[pos] = r->b[i];
+        s->rc[pos] = r->c[i];
+        s->rb[pos + 1] = r->b[i + 1];
+        s->rc[pos + 1] = r->c[i + 1];
+        pos += 2;
+        s->npairs++;
+    }
+    for (k = 0; k < bl.nblocks; ++k) {
+        size_t i = bl.start[k];
+        if (bl.size[k] != 1) continue;
+        s->ra[4 * s->npairs + (pos - 2 * s->npairs)] = r->a[i * n + i];
+        s->rb[pos] = r->b[i];
+        s->rc[pos] = r->c[i];
+        pos++;
+    }
+}
+
+/* Substeps that resolve the contact: w_s (dt / nsub) <= GWI_STOP_WH. */
+static size_t stop_substeps(const gw_sim *s)
+{
+    gw_real ws = gw_sqrt(s->stop_k * s->inv_ieps);
+    gw_real m = ws * s->dt / GWI_STOP_WH;
+    size_t n;
+    if (!(m < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
+    n = (size_t)m;
+    if ((gw_real)n < m) n++;
+    return n < 1 ? 1 : n;
+}
+
+static void set_pto_gains(gw_sim *s, const gw_pto_params *pto)
+{
+    if (pto) {
+        s->pk = pto->stiffness;
+        s->pc = pto->damping;
+        s->ptmax = pto->torque_max;
+    } else {
+        s->pk = s->pc = GW_R(0.0);
+        s->ptmax = (gw_real)INFINITY;
+    }
+}
+
+gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
+                             const gw_gyro_params *gyro, const gw_pto_params *pto,
+                             const gw_wave *wave, void *mem, size_t bytes, gw_sim **out)
+{
+    size_t need = 0, i;
+    gw_status st;
+    gw_sim *s;
+    if (!mem || !out) return GW_EINVAL;
+    if (((uintptr_t)mem & (uintptr_t)(GW_SIM_ALIGN - 1)) != 0) return GW_EINVAL;
+    st = check_all(p, hull, gyro, pto, wave, &need);
+    if (st != GW_OK) return st;
+    if (bytes < need) return GW_ENOMEM;
+
+    s = (gw_sim *)mem;
+    memset(s, 0, sizeof *s);
+    s->dt = p->dt;
+    s->m0 = hull->inertia + hull->a_inf;
+    s->inv_m0 = GW_R(1.0) / s->m0;
+    s->g = hull->restoring;
+    s->bv = hull->linear_damping;
+    setup_radiation(s, &hull->radiation);
+    s->ny = Y_X + s->nrad;
+    s->limit = (gw_real)INFINITY;
+    s->ptmax = (gw_real)INFINITY;
+    if (gyro) {
+        s->has_gyro = 1;
+        s->model = (int)gyro->model;
+        s->spin_mode = (int)gyro->spin_mode;
+        s->J = gyro->spin_inertia;
+        s->ieps = gyro->transverse_inertia + gyro->gimbal_inertia[0];
+        s->inv_ieps = GW_R(1.0) / s->ieps;
+        s->ia = gyro->transverse_inertia + gyro->gimbal_inertia[1];
+        s->iz = gyro->gimbal_inertia[2];
+        s->kc = GW_R(2.0) * (s->J + s->iz - s->ia);
+        s->mr = s->m0 + s->ia;
+        s->inv_mr = GW_R(1.0) / s->mr;
+        s->omega_held = gyro->spin_speed;
+        s->H = s->J * gyro->spin_speed;
+        s->limit = gyro->precession_limit;
+        s->stop_k = s->ieps * GWI_STOP_W * GWI_STOP_W;
+        s->stop_beta = GWI_STOP_BETA;
+        s->nsub = stop_substeps(s);
+        set_pto_gains(s, pto);
+    }
+    s->nwave = wave ? wave->n : 0;
+    s->wave = (gwi_wave_comp *)(void *)((unsigned char *)mem + GWI_ALIGN_UP(sizeof(gw_sim)));
+    for (i = 0; i < s->nwave; ++i) {
+        const gw_wave_component *c = &wave->components[i];
+        gwi_wave_comp *w = &s->wave[i];
+        w->amp = c->amplitude;
+        w->omega = c->omega;
+        w->phase = c->phase;
+        w->ch = gw_cos(GW_R(0.5) * c->omega * p->dt);
+        w->sh = gw_sin(GW_R(0.5) * c->omega * p->dt);
+        w->c1 = gw_cos(c->omega * p->dt);
+        w->s1 = gw_sin(c->omega * p->dt);
+    }
+    s->y0[Y_D] = p->pitch0;
+    s->y0[Y_DD] = p->pitch_rate0;
+    if (gyro) {
+        s->y0[Y_E] = p->precession0;
+        s->y0[Y_ED] = p->precession_rate0;
+        s->y0[Y_W] = gyro->spin_speed;
+    }
+    memcpy(s->y, s->y0, sizeof s->y);
+    wave_sync(s);
+    s->magic = GWI_SIM_MAGIC;
+    *out = s;
+    return GW_OK;
+}
+
+gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hull,
+                        const gw_gyro_params *gyro, const gw_pto_params *pto,
+                        const gw_wave *wave, gw_sim **out)
+{
+    size_t bytes = 0;
+    gw_status st;
+    void *mem;
+    gw_sim *s = NULL;
+    if (!out) return GW_EINVAL;
+    st = check_all(p, hull, gyro, pto, wave, &bytes);
+    if (st != GW_OK) return st;
+    /* malloc's alignment (>= 16 on the supported ABIs) satisfies GW_SIM_ALIGN */
+    mem = malloc(bytes);
+    if (!mem) return GW_ENOMEM;
+    st = gw_sim_init_static(p, hull, gyro, pto, wave, mem, bytes, &s);
+    if (st != GW_OK) {
+        free(mem);
+        return st;
+    }
+    s->heap = 1;
+    *out = s;
+    return GW_OK;
+}
+
+void gw_sim_free(gw_sim *s)
+{
+    if (!s || s->magic != GWI_SIM_MAGIC || !s->heap) return;
+    s->magic = 0;
+    free(s);
+}
+
+/* ------------------------------------------------------------------ */
+/* stepping                                                              */
+
+static int valid(const gw_sim *s) { return s && s->magic == GWI_SIM_MAGIC; }
+
+/* 1 if the gimbal is in contact with the stop, or may reach it within h. */
+GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw_real h)
+{
+    return gw_fabs(y[Y_E]) + h * gw_fabs(y[Y_ED]) > s->limit;
+}
+
+/* One classical RK4 step of size h from y into out, with the excitation
+ * tau0, tau1, tau2 at t, t + h/2 and t + h. Returns 1 when some stage was
+ * at or near the end stop, 2 when the PTO saturation switched between
+ * stages (a kink in the right-hand side), 0 otherwise. */
+static int rk4(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, gw_real tau0,
+               gw_real tau1, gw_real tau2, gw_real *restrict out)
+{
+    gw_real k1[GWI_NY_MAX], k2[GWI_NY_MAX], k3[GWI_NY_MAX], k4[GWI_NY_MAX], yt[GWI_NY_MAX];
+    const size_t ny = s->ny;
+    const gw_real hh = GW_R(0.5) * h, h6 = h / GW_R(6.0);
+    int near = near_stop(s, y, h);
+    int sat[4] = {0, 0, 0, 0};
+    const int trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
+    gw_real s0 = GW_R(0.0), c0 = GW_R(1.0), sn = GW_R(0.0), cs = GW_R(1.0);
+    size_t i;
+    /* the mechanical head (fixed size) and the radiation/energy tail */
+#define GWI_AXPY(dst, a, k)                                        \
+    do {                                                           \
+        for (i = 0; i < Y_X; ++i) dst[i] = y[i] + (a) * (k)[i];   \
+        for (i = Y_X; i < ny; ++i) dst[i] = y[i] + (a) * (k)[i];  \
+    } while (0)
+    if (trig) {
+        s0 = gw_sin(y[Y_E]);
+        c0 = gw_cos(y[Y_E]);
+    }
+    rhs(s, y, tau0, s0, c0, k1, NULL, &sat[0]);
+    GWI_AXPY(yt, hh, k1);
+    near |= near_stop(s, yt, h);
+    if (trig) sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
+    rhs(s, yt, tau1, sn, cs, k2, NULL, &sat[1]);
+    GWI_AXPY(yt, hh, k2);
+    near |= near_stop(s, yt, h);
+    if (trig) sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
+    rhs(s, yt, tau1, sn, cs, k3, NULL, &sat[2]);
+    GWI_AXPY(yt, h, k3);
+    near |= near_stop(s, yt, h);
+    if (trig) sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
+    rhs(s, yt, tau2, sn, cs, k4, NULL, &sat[3]);
+#undef GWI_AXPY
+    for (i = 0; i < Y_X; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    near |= near_stop(s, out, h);
+    if (near) return 1;
+    return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? 2 : 0;
+}
+
+gw_status gw_sim_step(gw_sim *s, size_t nsteps)
+{
+    gw_real yn[GWI_NY_MAX];
+    size_t ny, i, st;
+    gw_real h;
+    if (!valid(s)) return GW_EINVAL;
+    if (s->stopped) return GW_ENONFINITE;
+    ny = s->ny;
+    h = s->dt;
+    for (st = 0; st < nsteps; ++st) {
+        gw_real t = (gw_real)s->step_count * h;
+        gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
+        gw_real bad = GW_R(0.0);
+        int ev;
+        for (i = 0; i < s->nwave; ++i) {
+            const gwi_wave_comp *w = &s->wave[i];
+            const gw_real c0 = w->cn, s0 = w->sn;
+            tau0 += w->amp * c0;
+            tau1 += w->amp * (c0 * w->ch - s0 * w->sh);
+            tau2 += w->amp * (c0 * w->c1 - s0 * w->s1);
+        }
+        ev = rk4(s, s->y, h, tau0, tau1, tau2, yn);
+        if ((ev == 1 && s->nsub > 1) || ev == 2) {
+            /* stiff contact or a saturation switch: redo the step with
+             * substeps that resolve it (the contact's period, or the kink) */
+            const size_t m = ev == 1 ? s->nsub : GWI_SAT_SUB;
+            const gw_real hs = h / (gw_real)m;
+            size_t j;
+            memcpy(yn, s->y, ny * sizeof(gw_real));
+            for (j = 0; j < m; ++j) {
+                gw_real ts = t + (gw_real)j * hs;
+                gw_real ys[GWI_NY_MAX];
+                (void)rk4(s, yn, hs, moment_at(s, ts), moment_at(s, ts + GW_R(0.5) * hs),
+                          moment_at(s, ts + hs), ys);
+                memcpy(yn, ys, ny * sizeof(gw_real));
+            }
+        }
+        {
+            /* NaN iff some yn[i] is not finite (independent partial sums) */
+            gw_real b1 = GW_R(0.0), b2 = GW_R(0.0);
+            for (i = 0; i < Y_X; i += 2) {
+                bad += yn[i] * GW_R(0.0);
+                if (i + 1 < Y_X) b1 += yn[i + 1] * GW_R(0.0);
+            }
+            for (i = Y_X; i < ny; ++i) b2 += yn[i] * GW_R(0.0);
+            bad += b1 + b2;
+        }
+        if (bad != GW_R(0.0) || !GW_FINITE(bad)) {
+            s->stopped = 1; /* keep the last finite state */
+            return GW_ENONFINITE;
+        }
+        memcpy(s->y, yn, ny * sizeof(gw_real));
+        s->step_count++;
+        wave_advance(s);
+    }
+    return GW_OK;
+}
+
+gw_status gw_sim_set_moment(gw_sim *s, gw_real m)
+{
+    if (!valid(s)) return GW_EINVAL;
+    if (!GW_FINITE(m)) return GW_ENONFINITE;
+    s->ext_moment = m;
+    return GW_OK;
+}
+
+gw_status gw_sim_set_pto(gw_sim *s, const gw_pto_params *pto)
+{
+    gw_status st;
+    if (!valid(s)) return GW_EINVAL;
+    st = gw_pto_params_check(pto);
+    if (st != GW_OK) return st;
+    if (!s->has_gyro) return GW_ESTATE;
+    set_pto_gains(s, pto);
+    return GW_OK;
+}
+
+gw_status gw_sim_set_endstop(gw_sim *s, gw_real stiffness, gw_real damping)
+{
+    if (!valid(s)) return GW_EINVAL;
+    if (!GW_FINITE(stiffness) || !GW_FINITE(damping)) return GW_ENONFINITE;
+    if (!(stiffness > GW_R(0.0)) || damping < GW_R(0.0)) return GW_EINVAL;
+    if (!s->has_gyro) return GW_ESTATE;
+    s->stop_k = stiffness;
+    s->stop_beta = damping;
+    s->nsub = stop_substeps(s);
+    return GW_OK;
+}
+
+gw_status gw_sim_get_endstop(const gw_sim *s, gw_real *stiffness, gw_real *damping,
+                             gw_real *torque, gw_real *loss)
+{
+    gwi_aux aux;
+    gw_real dy[GWI_NY_MAX];
+    int sat = 0;
+    if (!valid(s)) return GW_EINVAL;
+    memset(&aux, 0, sizeof aux);
+    if (s->has_gyro) rhs(s, s->y, moment_at(s, (gw_real)s->step_count * s->dt), gw_sin(s->y[Y_E]),
+                        gw_cos(s->y[Y_E]), dy, &aux, &sat);
+    if (stiffness) *stiffness = s->stop_k;
+    if (damping) *damping = s->stop_beta;
+    if (torque) *torque = aux.stop_torque;
+    if (loss) *loss = s->y[Y_EN + W_STOP];
+    return GW_OK;
+}
+
+gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
+{
+    gwi_aux aux;
+    gw_real dy[GWI_NY_MAX];
+    gw_real t, tau;
+    int sat = 0;
+    gw_sim_state o;
+    if (!valid(s) || !out) return GW_EINVAL;
+    t = (gw_real)s->step_count * s->dt;
+    tau = moment_at(s, t);
+    rhs(s, s->y, tau, gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]), dy, &aux, &sat);
+    memset(&o, 0, sizeof o);
+    o.t = t;
+    o.pitch = s->y[Y_D];
+    o.pitch_rate = s->y[Y_DD];
+    o.precession = s->y[Y_E];
+    o.precession_rate = s->y[Y_ED];
+    o.spin_speed = s->has_gyro ? (s->model == GW_GYRO_FULL && s->spin_mode == GW_SPIN_FREE
+                                      ? s->y[Y_W]
+                                      : s->omega_held)
+                               : GW_R(0.0);
+    o.excitation_moment = tau;
+    o.radiation_moment = aux.mu;
+    /* moment of the gyro on the hull: (I_h + A_inf) delta'' = hull_force + gyro_moment */
+    o.gyro_moment = s->has_gyro ? s->m0 * aux.pitch_acc - aux.hull_force : GW_R(0.0);
+    o.pto_torque = aux.pto_torque;
+    o.pto_power = -aux.pto_torque * s->y[Y_ED];
+    o.pto_damping_power = s->has_gyro ? s->pc * s->y[Y_ED] * s->y[Y_ED] : GW_R(0.0);
+    o.motor_torque = aux.motor_torque;
+    *out = o;
+    return GW_OK;
+}
+
+gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out)
+{
+    const gw_real *w;
+    gw_sim_energy o;
+    if (!valid(s) || !out) return GW_EINVAL;
+    w = s->y + Y_EN;
+    memset(&o, 0, sizeof o);
+    o.excitation_work = w[W_EXC];
+    o.pto_energy = w[W_PTO];
+    o.radiated_energy = w[W_RAD];
+    o.damping_loss = w[W_LOSS];
+    o.motor_work = w[W_MOT];
+    o.mechanical_energy = mech_energy(s, s->y);
+    *out = o;
+    return GW_OK;
+}
+
+gw_status gw_sim_reset(gw_sim *s)
+{
+    if (!valid(s)) return GW_EINVAL;
+    memcpy(s->y, s->y0, sizeof s->y);
+    s->step_count = 0;
+    s->stopped = 0;
+    wave_sync(s);
+    return GW_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* test hooks (internal)                                                 */
+
+gw_status gwi_sim_set_test_flags(gw_sim *s, unsigned flags)
+{
+    if (!valid(s)) return GW_EINVAL;
+    s->test_flags = flags;
+    return GW_OK;
+}
+
+int gwi_sim_radiation_modal(const gw_sim *s)
+{
+    if (!valid(s)) return -1;
+    return s->modal;
+}

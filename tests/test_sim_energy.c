@@ -1,0 +1,190 @@
+/*
+ * Energy balance of the simulator (docs/physics.md section 5):
+ *   W_exc + W_motor = dE_mech + W_pto + W_rad + W_loss
+ * to < 1e-6 of the largest term at dt = 0.01 for every gyro model, both
+ * spin modes, with PTO saturation and with the end stop engaged; and, with
+ * no radiation, no PTO and no excitation, conservation of the mechanical
+ * energy to truncation error (the drift falls ~16x when dt halves).
+ */
+#include "gw_test.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gyrowec/sim.h>
+
+static const double PI = 3.14159265358979323846;
+
+/* The paper's hull (physics.md section 7) with Eq. 19 in controllable
+ * canonical form (a dense A: exercises the dense radiation path too). */
+static void paper_hull(gw_hull_params *h, int dense)
+{
+    gw_hull_params_init(h);
+    h->inertia = 5418;
+    h->a_inf = 4453.64;
+    h->restoring = 176604;
+    const double num[4] = {6.3731e04, 1.4265e05, 9.8207e04, 0};
+    const double den[5] = {1, 8.1557, 26.2967, 51.6648, 34.5994};
+    gw_radiation *r = &h->radiation;
+    r->order = 4;
+    for (int j = 0; j < 4; ++j) r->a[j] = -den[j + 1];
+    for (int i = 1; i < 4; ++i) r->a[i * 4 + i - 1] = 1;
+    for (int i = 0; i < 4; ++i) {
+        r->b[i] = i == 0;
+        r->c[i] = num[i];
+    }
+    (void)dense;
+}
+
+static void paper_gyro(gw_gyro_params *g, gw_gyro_model model, gw_spin_mode spin, double limit)
+{
+    gw_gyro_params_init(g);
+    g->spin_inertia = 3.07;
+    g->transverse_inertia = 1.53;
+    g->gimbal_inertia[0] = 0.3; /* gimbal inertias on, so every term of the FULL model acts */
+    g->gimbal_inertia[1] = 0.4;
+    g->gimbal_inertia[2] = 0.5;
+    g->spin_speed = 2400 * 2 * PI / 60;
+    g->model = model;
+    g->spin_mode = spin;
+    g->precession_limit = limit;
+}
+
+typedef struct run_result {
+    double rel_residual, stop_loss, max_abs_torque, max_abs_eps;
+} run_result;
+
+static run_result run_balance(gw_gyro_model model, gw_spin_mode spin, double limit, double tmax,
+                              double seconds)
+{
+    gw_hull_params h;
+    paper_hull(&h, 1);
+    h.linear_damping = 800; /* viscous damping on */
+    gw_gyro_params g;
+    paper_gyro(&g, model, spin, limit);
+    gw_pto_params p;
+    gw_pto_params_init(&p);
+    p.stiffness = 28.42;
+    p.damping = 40;
+    p.torque_max = tmax;
+    gw_wave_component wc = {9434, 4.31, -PI / 2};
+    gw_wave w = {1, &wc};
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    gw_sim *s = NULL;
+    gw_assert_ok(gw_sim_create(&sp, &h, &g, &p, &w, &s));
+    gw_sim_energy e0, e;
+    gw_assert_ok(gw_sim_get_energy(s, &e0));
+    run_result rr = {0, 0, 0, 0};
+    size_t n = (size_t)(seconds / sp.dt + 0.5);
+    for (size_t i = 0; i < n; ++i) {
+        gw_sim_state x;
+        gw_assert_ok(gw_sim_step(s, 1));
+        gw_assert_ok(gw_sim_get_state(s, &x));
+        rr.max_abs_torque = fmax(rr.max_abs_torque, fabs(x.pto_torque));
+        rr.max_abs_eps = fmax(rr.max_abs_eps, fabs(x.precession));
+    }
+    gw_assert_ok(gw_sim_get_energy(s, &e));
+    double dE = e.mechanical_energy - e0.mechanical_energy;
+    double res = e.excitation_work + e.motor_work - dE - e.pto_energy - e.radiated_energy - e.damping_loss;
+    double scale = fmax(fmax(fabs(e.excitation_work), fabs(e.motor_work)),
+                        fmax(fmax(fabs(dE), fabs(e.pto_energy)), fmax(fabs(e.radiated_energy), fabs(e.damping_loss))));
+    rr.rel_residual = fabs(res) / scale;
+    gw_assert_ok(gw_sim_get_endstop(s, NULL, NULL, NULL, &rr.stop_loss));
+    print_message("model %d spin %d limit %g tmax %g: W_exc %.6e W_mot %.3e dE %.3e W_pto %.6e "
+                  "W_rad %.6e W_loss %.6e (stop %.3e) residual %.2e relative\n",
+                  (int)model, (int)spin, limit, tmax, e.excitation_work, e.motor_work, dE,
+                  e.pto_energy, e.radiated_energy, e.damping_loss, rr.stop_loss, rr.rel_residual);
+    assert_true(e.pto_energy > 0 && e.radiated_energy > 0 && e.damping_loss > 0);
+    gw_sim_free(s);
+    return rr;
+}
+
+static void test_balance_all_models(void **state)
+{
+    (void)state;
+    const gw_gyro_model models[3] = {GW_GYRO_FULL, GW_GYRO_REDUCED, GW_GYRO_LINEAR};
+    const gw_spin_mode spins[2] = {GW_SPIN_HELD, GW_SPIN_FREE};
+    for (int m = 0; m < 3; ++m)
+        for (int sp = 0; sp < 2; ++sp) {
+            /* no stop, no saturation */
+            run_result r = run_balance(models[m], spins[sp], INFINITY, INFINITY, 60);
+            assert_true(r.rel_residual < 1e-6);
+            assert_true(r.stop_loss == 0);
+            /* saturated PTO */
+            r = run_balance(models[m], spins[sp], INFINITY, 220, 60); /* 150 N m would let the gimbal tumble */
+            assert_true(r.rel_residual < 1e-6);
+            gw_assert_near(r.max_abs_torque, 220, 1e-12, 0); /* saturation was reached */
+            /* end stop at 0.9 rad (the free precession exceeds 1.2 rad) */
+            r = run_balance(models[m], spins[sp], 0.9, INFINITY, 60);
+            assert_true(r.rel_residual < 1e-6);
+            assert_true(r.stop_loss > 0);
+            assert_true(r.max_abs_eps > 0.9);
+        }
+}
+
+/* Conservative system: no radiation, no PTO, no wave; E(t) = E(0) (FREE spin
+ * or reduced models) or E(t) = E(0) + W_motor (HELD, FULL). */
+static double drift(gw_gyro_model model, gw_spin_mode spin, double dt, double *scale_out)
+{
+    gw_hull_params h;
+    gw_hull_params_init(&h);
+    h.inertia = 20;
+    h.a_inf = 5;
+    h.restoring = 300;
+    gw_gyro_params g;
+    paper_gyro(&g, model, spin, INFINITY);
+    g.spin_speed = 10; /* nutation ~4.5 rad/s: omega dt ~ 0.05 */
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    sp.dt = dt;
+    sp.pitch0 = 0.2;
+    sp.precession_rate0 = 1.5;
+    gw_sim *s = NULL;
+    gw_assert_ok(gw_sim_create(&sp, &h, &g, NULL, NULL, &s));
+    gw_sim_energy e0, e;
+    gw_sim_get_energy(s, &e0);
+    double maxd = 0;
+    size_t n = (size_t)(20.0 / dt + 0.5);
+    double spin_e = 0.5 * g.spin_inertia * g.spin_speed * g.spin_speed;
+    double exch = e0.mechanical_energy - spin_e; /* exchangeable part at t = 0 */
+    for (size_t i = 0; i < n; ++i) {
+        gw_assert_ok(gw_sim_step(s, 1));
+        gw_sim_get_energy(s, &e);
+        assert_true(e.excitation_work == 0 && e.pto_energy == 0 && e.radiated_energy == 0 && e.damping_loss == 0);
+        maxd = fmax(maxd, fabs(e.mechanical_energy - e0.mechanical_energy - e.motor_work));
+    }
+    gw_sim_state x;
+    gw_sim_get_state(s, &x);
+    assert_true(fabs(x.precession) > 0.1); /* the gyro really moved */
+    *scale_out = exch;
+    gw_sim_free(s);
+    return maxd / exch;
+}
+
+static void test_conservation(void **state)
+{
+    (void)state;
+    const gw_gyro_model models[3] = {GW_GYRO_FULL, GW_GYRO_REDUCED, GW_GYRO_LINEAR};
+    for (int m = 0; m < 3; ++m)
+        for (int sp = 0; sp < 2; ++sp) {
+            double sc;
+            double d1 = drift(models[m], (gw_spin_mode)sp, 0.01, &sc);
+            double d2 = drift(models[m], (gw_spin_mode)sp, 0.005, &sc);
+            print_message("model %d spin %d: max |E - E0 - W_mot| / E_exch = %.2e (dt 0.01), %.2e (dt 0.005), ratio %.1f\n",
+                          m, sp, d1, d2, d1 / d2);
+            assert_true(d1 < 1e-6);
+            /* truncation error, not a modelling defect: falls ~2^4 (roundoff floor allowed) */
+            assert_true(d1 / d2 > 10 || d2 < 1e-13);
+        }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_balance_all_models),
+        cmocka_unit_test(test_conservation),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

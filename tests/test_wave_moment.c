@@ -1,0 +1,66 @@
+/*
+ * Wave tests: the cosine sum against direct evaluation, the paper's
+ * 9434 sin(4.31 t) as {9434, 4.31, -pi/2}, and bad inputs.
+ */
+#include "gw_test.h"
+
+#include <math.h>
+
+#include <gyrowec/wave.h>
+
+static const double PI = 3.14159265358979323846;
+
+static void test_moment(void **state)
+{
+    (void)state;
+    gw_wave_component paper = {9434.0, 4.31, -PI / 2};
+    gw_wave w = {1, &paper};
+    gw_assert_ok(gw_wave_check(&w));
+    for (double t = 0; t < 5; t += 0.37) {
+        gw_real m;
+        gw_assert_ok(gw_wave_moment(&w, t, &m));
+        gw_assert_near(m, 9434.0 * sin(4.31 * t), 0, 1e-9);
+    }
+    gw_wave_component c[3] = {{1.0, 0.5, 0.1}, {-2.0, 1.5, 2.0}, {0.25, 0.0, 0.3}};
+    gw_wave w3 = {3, c};
+    gw_real m;
+    gw_assert_ok(gw_wave_moment(&w3, 1.7, &m));
+    gw_assert_near(m, cos(0.85 + 0.1) - 2.0 * cos(2.55 + 2.0) + 0.25 * cos(0.3), 1e-15, 1e-15);
+    gw_wave empty = {0, NULL};
+    gw_assert_ok(gw_wave_moment(&empty, 3.0, &m));
+    assert_true(m == 0.0);
+}
+
+static void test_bad(void **state)
+{
+    (void)state;
+    gw_wave_component c = {1.0, 1.0, 0.0};
+    gw_wave w = {1, &c};
+    gw_real m = 123;
+    gw_assert_status(gw_wave_moment(NULL, 0, &m), GW_EINVAL);
+    gw_assert_status(gw_wave_moment(&w, 0, NULL), GW_EINVAL);
+    gw_assert_status(gw_wave_moment(&w, NAN, &m), GW_ENONFINITE);
+    gw_assert_status(gw_wave_check(NULL), GW_EINVAL);
+    gw_wave nul = {2, NULL};
+    gw_assert_status(gw_wave_check(&nul), GW_EINVAL);
+    gw_assert_status(gw_wave_moment(&nul, 0, &m), GW_EINVAL);
+    c.omega = -1;
+    gw_assert_status(gw_wave_check(&w), GW_EINVAL);
+    c.omega = 1;
+    c.amplitude = INFINITY;
+    gw_assert_status(gw_wave_check(&w), GW_ENONFINITE);
+    gw_assert_status(gw_wave_moment(&w, 0, &m), GW_ENONFINITE);
+    c.amplitude = 1;
+    c.phase = NAN;
+    gw_assert_status(gw_wave_check(&w), GW_ENONFINITE);
+    assert_true(m == 123);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_moment),
+        cmocka_unit_test(test_bad),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
