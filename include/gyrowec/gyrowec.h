@@ -18,6 +18,9 @@
 #ifndef GW_BUILDING_RUNTIME
 #include "hydro.h"
 #include "radfit.h"
+#include "sea.h"
+#include "analysis.h"
+#include "sweep.h"
 #endif
 
 #endif /* GYROWEC_GYROWEC_H */

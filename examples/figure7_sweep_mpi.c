@@ -1,0 +1,99 @@
+/*
+ * figure7_sweep_mpi: the Figure 7 sweep of figure7_sweep (resonant
+ * k = I_eps w^2, FULL model) sharded over MPI ranks. Each rank runs the
+ * points with index % nranks == rank (gw_sweep_params.shard_index/count) on
+ * its own threads; rank 0 combines the zero-filled result arrays with
+ * MPI_Reduce(MPI_BOR) on MPI_BYTE (every entry is non-zero on exactly one
+ * rank) and writes figure7_mpi.csv. The numbers are bit-identical to a
+ * single-process run. libgyrowec does not link MPI; this file is the glue.
+ *
+ * Usage: mpiexec -n 2 figure7_sweep_mpi [--out DIR] [--full] [--threads N]
+ */
+#include <gyrowec/gyrowec.h>
+
+#include <math.h>
+#include <mpi.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+int main(int argc, char **argv)
+{
+    int rank = 0, size = 1;
+    MPI_Init(&argc, &argv);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    const char *out = ".";
+    int full = 0;
+    unsigned threads = 1;
+    for (int i = 1; i < argc; ++i) {
+        if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+        else if (!strcmp(argv[i], "--full")) full = 1;
+        else if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = (unsigned)atoi(argv[++i]);
+    }
+    const double omegas[4] = {1.5, 3.0, 4.31, 6.0};
+    const size_t nc = full ? 40 : 12, ns = full ? 30 : 8;
+    double cs[40], speeds[30];
+    for (size_t i = 0; i < nc; ++i) cs[i] = 2.0 * pow(200.0, (double)i / (double)(nc - 1));
+    for (size_t i = 0; i < ns; ++i) speeds[i] = (full ? 300.0 : 600.0) * (double)(i + 1) * 2 * PI / 60;
+
+    gw_sweep_params p;
+    gw_sweep_params_init(&p);
+    const double num[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
+    const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
+    gw_radfit *f = NULL;
+    p.hull.inertia = 5418.0, p.hull.a_inf = 4453.64, p.hull.restoring = 176604.0;
+    if (gw_radfit_from_tf(4, num, den, p.hull.a_inf, &f) != GW_OK ||
+        gw_radfit_state_space(f, &p.hull.radiation) != GW_OK)
+        MPI_Abort(MPI_COMM_WORLD, 1);
+    gw_radfit_free(f);
+    p.gyro.spin_inertia = 3.07, p.gyro.transverse_inertia = 1.53;
+    gw_wave_component comp[4];
+    gw_wave waves[4];
+    for (int i = 0; i < 4; ++i) {
+        comp[i].amplitude = 9434.0, comp[i].omega = omegas[i], comp[i].phase = -PI / 2;
+        waves[i].n = 1, waves[i].components = &comp[i];
+    }
+    p.waves = waves, p.n_waves = 4;
+    p.speeds = speeds, p.n_speeds = ns;
+    p.damping = cs, p.n_damping = nc;
+    p.k_rule = GW_SWEEP_K_RESONANT;
+    p.duration = full ? 200.0 : 100.0, p.window = full ? 100.0 : 40.0;
+    p.threads = threads;
+    p.shard_index = (size_t)rank, p.shard_count = (size_t)size;
+
+    size_t n = 0;
+    if (gw_sweep_check(&p, &n) != GW_OK) MPI_Abort(MPI_COMM_WORLD, 1);
+    gw_sweep_result *mine = calloc(n, sizeof *mine), *all = calloc(n, sizeof *all);
+    if (!mine || !all) MPI_Abort(MPI_COMM_WORLD, 1);
+    double t0 = MPI_Wtime();
+    gw_status st = gw_sweep_run(&p, mine, n);
+    if (st != GW_OK) {
+        fprintf(stderr, "rank %d: %s\n", rank, gw_strerror(st));
+        MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+    MPI_Reduce(mine, all, (int)(n * sizeof *mine), MPI_BYTE, MPI_BOR, 0, MPI_COMM_WORLD);
+    double t1 = MPI_Wtime();
+    if (rank == 0) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/figure7_mpi.csv", out);
+        FILE *csv = fopen(path, "w");
+        if (!csv) MPI_Abort(MPI_COMM_WORLD, 1);
+        fprintf(csv, "omega_rad_s,rpm,c_Nms_rad,k_Nm_rad,mean_power_W,rms_power_W,peak_power_W,"
+                     "pitch_amp_deg,precession_amp_deg,status\n");
+        for (size_t i = 0; i < n; ++i) {
+            const gw_sweep_result *x = &all[i];
+            fprintf(csv, "%.4f,%.1f,%.6g,%.6g,%.6g,%.6g,%.6g,%.5g,%.5g,%s\n", x->omega,
+                    x->spin_speed * 60 / (2 * PI), x->damping, x->stiffness, x->mean_power,
+                    x->rms_power, x->peak_power, x->pitch_amp * 180 / PI,
+                    x->precession_amp * 180 / PI, gw_status_name(x->status));
+        }
+        fclose(csv);
+        printf("%zu points on %d ranks in %.2f s -> %s\n", n, size, t1 - t0, path);
+    }
+    free(mine), free(all);
+    MPI_Finalize();
+    return 0;
+}

@@ -1,0 +1,209 @@
+/*
+ * power_matrix: mean absorbed power of the seed paper's AUV over significant
+ * wave height Hs x peak period Tp (JONSWAP, gamma 3.3) with a chosen
+ * flywheel, and the capture width P / J (the width of wave front whose
+ * energy flux the device absorbs), with the deep-water energy flux
+ * J = rho g^2 Hs^2 Te / (64 pi) [W/m] (gw_sea_energy_flux; Te = energy period).
+ *
+ * Excitation RAO: the paper gives one number, 9434 N m for its regular wave
+ * at 4.31 rad/s, and its hull has no BEM excitation data. By default the RAO
+ * is taken flat: |X(w)| = 9434 N m per metre of wave amplitude at every
+ * frequency, phase 0 (an assumption, see docs/analysis.md: a real slender
+ * hull's pitch moment falls for waves much longer or much shorter than the
+ * hull). --rao FILE uses the excitation columns of a BEM CSV instead.
+ *
+ * Each point is a FULL-model time-domain run (default 300 s, statistics over
+ * the last 240 s) of a sea built with gw_sea_wave on the band
+ * [0.5, 3] w_p (>= 98.5 % of m0); the PTO is tuned to the peak:
+ * k = I_eps w_p^2 and c = H^2/|Z_h(w_p)| (the linear tuned optimum), unless
+ * --c is given. The linear frequency-domain power is written beside it.
+ *
+ * Output: power_matrix.csv and, with gnuplot on PATH, power_matrix.png.
+ * Usage: power_matrix [--out DIR] [--full] [--rpm R] [--c C] [--rao FILE]
+ *                     [--model full|reduced|linear] [--threads N] [--seed S] [--quiet]
+ */
+#include <gyrowec/gyrowec.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+#define RHO 1025.0
+#define GRAV 9.81
+#define X_FLAT 9434.0 /* N m per m of wave amplitude (assumption) */
+
+static int quiet;
+static size_t done_before, grand_total;
+
+static void progress(void *user, size_t done, size_t total)
+{
+    (void)user, (void)total;
+    if (!quiet)
+        fprintf(stderr, "\rpower_matrix: %zu/%zu sea states", done_before + done, grand_total);
+}
+
+int main(int argc, char **argv)
+{
+    const char *out = ".", *rao_path = NULL;
+    int full = 0;
+    double rpm = 2400.0, c_fixed = -1.0;
+    unsigned threads = 0;
+    unsigned long long seed = 1;
+    gw_gyro_model model = GW_GYRO_FULL;
+    for (int i = 1; i < argc; ++i) {
+        if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+        else if (!strcmp(argv[i], "--full")) full = 1;
+        else if (!strcmp(argv[i], "--rpm") && i + 1 < argc) rpm = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--c") && i + 1 < argc) c_fixed = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--rao") && i + 1 < argc) rao_path = argv[++i];
+        else if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = (unsigned)atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--seed") && i + 1 < argc) seed = strtoull(argv[++i], NULL, 10);
+        else if (!strcmp(argv[i], "--quiet")) quiet = 1;
+        else if (!strcmp(argv[i], "--model") && i + 1 < argc) {
+            const char *m = argv[++i];
+            model = !strcmp(m, "linear") ? GW_GYRO_LINEAR : !strcmp(m, "reduced") ? GW_GYRO_REDUCED : GW_GYRO_FULL;
+        } else {
+            fprintf(stderr, "usage: %s [--out DIR] [--full] [--rpm R] [--c C] [--rao FILE] "
+                            "[--model full|reduced|linear] [--threads N] [--seed S] [--quiet]\n", argv[0]);
+            return !strcmp(argv[i], "--help") ? 0 : 2;
+        }
+    }
+    gw_hydro *rao = NULL;
+    if (rao_path && gw_hydro_load(rao_path, NULL, &rao) != GW_OK) {
+        fprintf(stderr, "cannot read %s\n", rao_path);
+        return 1;
+    }
+
+    /* the paper's AUV */
+    gw_sweep_params p;
+    gw_sweep_params_init(&p);
+    const double num[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
+    const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
+    gw_radfit *fit = NULL;
+    p.hull.inertia = 5418.0, p.hull.a_inf = 4453.64, p.hull.restoring = 176604.0;
+    if (gw_radfit_from_tf(4, num, den, p.hull.a_inf, &fit) != GW_OK ||
+        gw_radfit_state_space(fit, &p.hull.radiation) != GW_OK)
+        return 1;
+    gw_radfit_free(fit);
+    p.gyro.spin_inertia = 3.07, p.gyro.transverse_inertia = 1.53;
+    p.gyro.spin_speed = rpm * 2 * PI / 60;
+    p.gyro.model = model;
+    p.k_rule = GW_SWEEP_K_RESONANT;
+    p.duration = full ? 1200.0 : 300.0;
+    p.window = p.duration - 60.0;
+    p.threads = threads;
+    p.progress = progress;
+
+    const size_t nh = full ? 10 : 5, nt = full ? 21 : 8, ncomp = full ? 200 : 80;
+    double hs[10], tp[21];
+    for (size_t i = 0; i < nh; ++i) hs[i] = full ? 0.25 * (double)(i + 1) : (i < 4 ? 0.25 * (double)(i + 1) : 1.5);
+    static const double tp_short[8] = {1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0, 4.0};
+    for (size_t i = 0; i < nt; ++i) tp[i] = full ? 1.0 + 0.25 * (double)i : tp_short[i];
+    grand_total = nh * nt;
+
+    gw_wave_component *comp = malloc(nh * ncomp * sizeof *comp);
+    gw_wave *waves = malloc(nh * sizeof *waves);
+    double *wd = malloc(nh * sizeof *wd);
+    gw_sweep_result *res = malloc(nh * sizeof *res);
+    if (!comp || !waves || !wd || !res) return 1;
+
+    char path[1024];
+    snprintf(path, sizeof path, "%s/power_matrix.csv", out);
+    FILE *csv = fopen(path, "w");
+    if (!csv) {
+        fprintf(stderr, "cannot write %s\n", path);
+        return 1;
+    }
+    fprintf(csv, "hs_m,tp_s,te_s,flux_W_m,mean_power_W,linear_fd_power_W,capture_width_m,"
+                 "rms_power_W,peak_power_W,pitch_amp_deg,precession_max_deg,c_Nms_rad,k_Nm_rad,status\n");
+    printf("power matrix: %zu Hs x %zu Tp, JONSWAP gamma 3.3, %zu components, %.0f s runs, %.0f rpm\n",
+           nh, nt, ncomp, p.duration, rpm);
+    printf("mean absorbed power [W] (FULL model, time domain)\n%8s", "Hs\\Tp");
+    for (size_t j = 0; j < nt; ++j) printf(" %7.2f", tp[j]);
+    printf("\n");
+    double *table = malloc(nh * nt * sizeof *table);
+    if (!table) return 1;
+
+    for (size_t j = 0; j < nt; ++j) {
+        const double wp = 2 * PI / tp[j];
+        gw_sea_params sp;
+        gw_sea_params_init(&sp);
+        sp.spectrum = GW_SPECTRUM_JONSWAP;
+        sp.gamma = 3.3;
+        sp.tp = tp[j];
+        sp.components = ncomp;
+        sp.omega_min = 0.5 * wp, sp.omega_max = 3.0 * wp;
+        for (size_t i = 0; i < nh; ++i) {
+            sp.hs = hs[i];
+            sp.seed = seed + 1000 * j + i;
+            gw_status st = gw_sea_wave(&sp, rao, comp + i * ncomp, ncomp, &waves[i]);
+            if (st != GW_OK) {
+                fprintf(stderr, "\nsea state Hs %.2f Tp %.2f: %s (is the band inside the RAO data?)\n",
+                        hs[i], tp[j], gw_strerror(st));
+                return 1;
+            }
+            if (!rao)
+                for (size_t k = 0; k < ncomp; ++k) comp[i * ncomp + k].amplitude *= X_FLAT;
+            wd[i] = wp;
+        }
+        /* tuned PTO at the peak */
+        double c = c_fixed;
+        if (c < 0) {
+            gw_linear_optimum o;
+            if (gw_linear_optimize(&p.hull, &p.gyro, wp, 1.0, INFINITY, &o) != GW_OK) return 1;
+            c = o.c_tuned;
+        }
+        p.damping = &c, p.n_damping = 1;
+        p.waves = waves, p.n_waves = nh, p.wave_omega = wd;
+        done_before = j * nh;
+        gw_status st = gw_sweep_run(&p, res, nh);
+        if (st != GW_OK) {
+            fprintf(stderr, "\nsweep: %s\n", gw_strerror(st));
+            return 1;
+        }
+        for (size_t i = 0; i < nh; ++i) {
+            gw_sea_params s2 = sp;
+            s2.hs = hs[i];
+            double te = NAN, flux = NAN, fd = NAN;
+            gw_pto_params pt = p.pto;
+            pt.stiffness = res[i].stiffness, pt.damping = res[i].damping;
+            (void)gw_sea_energy_period(&s2, &te);
+            (void)gw_sea_energy_flux(&s2, RHO, GRAV, &flux);
+            (void)gw_linear_sea_power(&p.hull, &p.gyro, &pt, &waves[i], &fd);
+            table[i * nt + j] = res[i].mean_power;
+            fprintf(csv, "%.3f,%.3f,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.5g,%.5g,%.6g,%.6g,%s\n",
+                    hs[i], tp[j], te, flux, res[i].mean_power, fd, res[i].mean_power / flux,
+                    res[i].rms_power, res[i].peak_power, res[i].pitch_amp * 180 / PI,
+                    res[i].precession_max * 180 / PI, res[i].damping, res[i].stiffness,
+                    gw_status_name(res[i].status));
+        }
+    }
+    fclose(csv);
+    if (!quiet) fprintf(stderr, "\n");
+    for (size_t i = 0; i < nh; ++i) {
+        printf("%8.2f", hs[i]);
+        for (size_t j = 0; j < nt; ++j) printf(" %7.1f", table[i * nt + j]);
+        printf("\n");
+    }
+    printf("-> %s\n", path);
+
+    if (system("command -v gnuplot >/dev/null 2>&1") == 0) {
+        FILE *gp = popen("gnuplot", "w");
+        if (gp) {
+            fprintf(gp, "set terminal pngcairo noenhanced size 1300,550\nset output '%s/power_matrix.png'\n"
+                        "set datafile separator ','\nset multiplot layout 1,2 title "
+                        "'Paper AUV, %.0f rpm, JONSWAP; |X| = 9434 N m/m flat unless --rao'\n"
+                        "set xlabel 'Tp [s]'\nset ylabel 'Hs [m]'\nset palette rgb 33,13,10\nunset key\n"
+                        "set title 'mean power [W]'\nplot '%s' skip 1 using 2:1:5 with points pt 5 ps 4 palette\n"
+                        "set title 'capture width P/J [m]'\nplot '%s' skip 1 using 2:1:7 with points pt 5 ps 4 palette\n"
+                        "unset multiplot\n",
+                    out, rpm, path, path);
+            if (pclose(gp) == 0) printf("plot: %s/power_matrix.png\n", out);
+        }
+    }
+    free(table), free(comp), free(waves), free(wd), free(res);
+    gw_hydro_free(rao);
+    return 0;
+}

@@ -1,0 +1,375 @@
+/*
+ * Linear frequency-domain analysis of the gyroscopic WEC (physics.md
+ * section 4): the hull impedance from the radiation state space, the
+ * gyrator response to a regular moment, the tuned and conjugate PTO optima,
+ * the absorption bound, the momentum needed for a precession limit, the
+ * describing-function rule H_eff = H 2 J1(eps0)/eps0 for large precession,
+ * and the mean power of a sum of cosines. Complex arithmetic in C99
+ * <complex.h>; nothing allocates except the sort of an unsorted wave.
+ */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "common/gw_internal.h"
+#include <gyrowec/analysis.h>
+
+/* first maximum of J1: J1'(x) = 0 at x = 1.84118...; 2 J1 there */
+#define GWI_DF_XMAX 1.8411837813406593
+#define GWI_DF_2J1MAX 1.1637304484960267
+/* first zero of J1 */
+#define GWI_DF_XZERO 3.8317059702075123
+
+/* ---- hull impedance ------------------------------------------------------------ */
+static gw_status hull_z(const gw_hull_params *hull, const gw_gyro_params *gyro, double w,
+                        double complex *zh)
+{
+    gw_status st;
+    gw_real kre = 0.0, kim = 0.0;
+    double m;
+    st = gw_hull_params_check(hull);
+    if (st != GW_OK) return st;
+    if (gyro) {
+        st = gw_gyro_params_check(gyro);
+        if (st != GW_OK) return st;
+    }
+    if (!isfinite(w)) return GW_ENONFINITE;
+    if (!(w > 0.0)) return GW_EINVAL;
+    st = gw_radiation_kernel(&hull->radiation, (gw_real)w, &kre, &kim);
+    if (st != GW_OK) return st;
+    m = hull->inertia + hull->a_inf;
+    if (gyro) m += gyro->transverse_inertia + gyro->gimbal_inertia[1];
+    /* Z_h = jw (I_h + A_inf + I + I_gy) + K(jw) + b_v + G/(jw) */
+    *zh = (kre + hull->linear_damping) + I * (w * m + kim - hull->restoring / w);
+    if (!isfinite(creal(*zh)) || !isfinite(cimag(*zh))) return GW_ESING;
+    return GW_OK;
+}
+
+gw_status gw_linear_hull_impedance(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                   double omega, double *re, double *im)
+{
+    double complex z;
+    gw_status st;
+    if (!re || !im) return GW_EINVAL;
+    st = hull_z(hull, gyro, omega, &z);
+    if (st != GW_OK) return st;
+    *re = creal(z);
+    *im = cimag(z);
+    return GW_OK;
+}
+
+/* ---- the gyrator response -------------------------------------------------------- */
+static double momentum(const gw_gyro_params *g) { return g->spin_inertia * g->spin_speed; }
+static double i_eps(const gw_gyro_params *g) { return g->transverse_inertia + g->gimbal_inertia[0]; }
+
+/* v = F Zp / (Zh Zp + H^2), u = -H F / (Zh Zp + H^2) */
+static gw_status core(double complex zh, double h, double ieps, double k, double c, double w,
+                      double f, gw_linear_result *r)
+{
+    double complex zp = c + I * (w * ieps - k / w);
+    double complex d = zh * zp + h * h;
+    double complex v, u;
+    double ad = cabs(d);
+    if (!(ad > 0.0) || !isfinite(ad)) return GW_ESING;
+    v = f * zp / d;
+    u = -h * f / d;
+    r->pitch_amp = cabs(v) / w;
+    r->precession_amp = cabs(u) / w;
+    r->mean_power = 0.5 * c * creal(u * conj(u));
+    r->peak_power = c * creal(u * conj(u));
+    if (!isfinite(r->pitch_amp) || !isfinite(r->precession_amp) || !isfinite(r->mean_power))
+        return GW_ESING;
+    return GW_OK;
+}
+
+static gw_status check_common(const gw_gyro_params *gyro, const gw_pto_params *pto, double f)
+{
+    gw_status st;
+    if (!gyro) return GW_EINVAL;
+    st = gw_gyro_params_check(gyro);
+    if (st != GW_OK) return st;
+    if (pto) {
+        st = gw_pto_params_check(pto);
+        if (st != GW_OK) return st;
+    }
+    if (!isfinite(f)) return GW_ENONFINITE;
+    if (f < 0.0) return GW_EINVAL;
+    return GW_OK;
+}
+
+gw_status gw_linear_response(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                             const gw_pto_params *pto, double omega, double moment_amp,
+                             gw_linear_result *out)
+{
+    gw_status st;
+    double complex zh;
+    gw_linear_result r;
+    if (!out || !pto) return GW_EINVAL;
+    st = check_common(gyro, pto, moment_amp);
+    if (st != GW_OK) return st;
+    st = hull_z(hull, gyro, omega, &zh);
+    if (st != GW_OK) return st;
+    st = core(zh, momentum(gyro), i_eps(gyro), pto->stiffness, pto->damping, omega, moment_amp, &r);
+    if (st != GW_OK) return st;
+    *out = r;
+    return GW_OK;
+}
+
+/* ---- optima ------------------------------------------------------------------------ */
+static gw_status optimum_setup(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                               double omega, double f, double lim, double complex *zh)
+{
+    gw_status st = check_common(gyro, NULL, f);
+    if (st != GW_OK) return st;
+    if (isnan(lim)) return GW_ENONFINITE;
+    if (!(lim > 0.0)) return GW_EINVAL;
+    if (!(momentum(gyro) != 0.0)) return GW_EINVAL;
+    st = hull_z(hull, gyro, omega, zh);
+    if (st != GW_OK) return st;
+    if (!(creal(*zh) > 0.0)) return GW_ESING;
+    return GW_OK;
+}
+
+gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_params *gyro, double omega,
+                             double moment_amp, double precession_limit, gw_linear_optimum *out)
+{
+    gw_status st;
+    double complex zh;
+    double r, x, az, h, f = moment_amp, w = omega;
+    gw_linear_optimum o;
+    if (!out) return GW_EINVAL;
+    st = optimum_setup(hull, gyro, omega, moment_amp, precession_limit, &zh);
+    if (st != GW_OK) return st;
+    r = creal(zh), x = cimag(zh), az = cabs(zh), h = momentum(gyro);
+    o.k_resonant = i_eps(gyro) * w * w;
+    o.c_tuned = h * h / az;
+    o.power_tuned = f * f / (4.0 * (az + r));
+    o.c_conjugate = h * h * r / (az * az);
+    o.k_conjugate = o.k_resonant - w * h * h * x / (az * az);
+    o.power_bound = f * f / (8.0 * r);
+    o.min_momentum = isinf(precession_limit) ? 0.0 : f * az / (2.0 * r * w * precession_limit);
+    *out = o;
+    return GW_OK;
+}
+
+/* ---- describing function --------------------------------------------------------- */
+/* 2 J1(x)/x = sum_m (-1)^m (x^2/4)^m / (m! (m+1)!) */
+static double df_ratio(double x)
+{
+    double q = 0.25 * x * x, t = 1.0, s = 1.0;
+    int m;
+    for (m = 0; m < 80; ++m) {
+        t *= -q / ((m + 1.0) * (m + 2.0));
+        s += t;
+        if (fabs(t) < 1e-17 * fabs(s) && (double)m > x) break;
+    }
+    return s;
+}
+
+gw_status gw_linear_df_ratio(double eps0, double *ratio)
+{
+    if (!ratio) return GW_EINVAL;
+    if (!isfinite(eps0)) return GW_ENONFINITE;
+    if (fabs(eps0) > 4.0 * 3.14159265358979323846) return GW_EINVAL;
+    *ratio = df_ratio(eps0);
+    return GW_OK;
+}
+
+/* Solve 2 J1(x) = q on the rising branch [0, GWI_DF_XMAX]; -1 if q > max. */
+static double df_invert(double q)
+{
+    double lo = 0.0, hi = GWI_DF_XMAX;
+    int i;
+    if (q <= 0.0) return 0.0;
+    if (q > GWI_DF_2J1MAX) return -1.0;
+    for (i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+        double mid = 0.5 * (lo + hi);
+        if (mid * df_ratio(mid) < q)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+gw_status gw_linear_response_df(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                const gw_pto_params *pto, double omega, double moment_amp,
+                                gw_linear_result *out)
+{
+    gw_status st;
+    double complex zh;
+    double h, ie, lo, hi;
+    gw_linear_result r;
+    const int scan = 400;
+    int i;
+    if (!out || !pto) return GW_EINVAL;
+    st = check_common(gyro, pto, moment_amp);
+    if (st != GW_OK) return st;
+    st = hull_z(hull, gyro, omega, &zh);
+    if (st != GW_OK) return st;
+    h = momentum(gyro), ie = i_eps(gyro);
+    /* g(e) = eps_lin(H ratio(e)) - e: g(0) >= 0, g(XZERO) = -XZERO < 0 */
+    st = core(zh, h, ie, pto->stiffness, pto->damping, omega, moment_amp, &r);
+    if (st != GW_OK) return st;
+    if (r.precession_amp == 0.0) {
+        *out = r;
+        return GW_OK;
+    }
+    lo = 0.0, hi = GWI_DF_XZERO;
+    for (i = 1; i <= scan; ++i) {
+        double e = GWI_DF_XZERO * i / scan;
+        gw_linear_result t;
+        st = core(zh, h * df_ratio(e), ie, pto->stiffness, pto->damping, omega, moment_amp, &t);
+        if (st != GW_OK) return st;
+        if (t.precession_amp - e <= 0.0) {
+            hi = e;
+            break;
+        }
+        lo = e;
+    }
+    for (i = 0; i < 200 && hi - lo > 1e-14 * hi; ++i) {
+        double mid = 0.5 * (lo + hi);
+        gw_linear_result t;
+        st = core(zh, h * df_ratio(mid), ie, pto->stiffness, pto->damping, omega, moment_amp, &t);
+        if (st != GW_OK) return st;
+        if (t.precession_amp - mid > 0.0)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    st = core(zh, h * df_ratio(0.5 * (lo + hi)), ie, pto->stiffness, pto->damping, omega,
+              moment_amp, &r);
+    if (st != GW_OK) return st;
+    *out = r;
+    return GW_OK;
+}
+
+gw_status gw_linear_optimize_df(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                double omega, double moment_amp, double precession_limit,
+                                gw_linear_optimum *out)
+{
+    gw_status st;
+    double complex zh;
+    double r, x, az, h, f = moment_amp, w = omega, qc, qt, ec, et, lim;
+    gw_linear_optimum o;
+    if (!out) return GW_EINVAL;
+    st = optimum_setup(hull, gyro, omega, moment_amp, precession_limit, &zh);
+    if (st != GW_OK) return st;
+    r = creal(zh), x = cimag(zh), az = cabs(zh), h = fabs(momentum(gyro));
+    o.k_resonant = i_eps(gyro) * w * w;
+    o.power_bound = f * f / (8.0 * r);
+    /* linear precession amplitudes of the two optima: the right-hand sides of 2 J1(e) = q */
+    qc = f * az / (2.0 * r * w * h);
+    qt = f * az / (w * h * sqrt(2.0 * az * (az + r)));
+    ec = df_invert(qc);
+    et = df_invert(qt);
+    if (ec < 0.0) {
+        o.c_conjugate = o.k_conjugate = NAN;
+    } else {
+        double he = h * (ec > 0.0 ? qc / ec : 1.0);
+        o.c_conjugate = he * he * r / (az * az);
+        o.k_conjugate = o.k_resonant - w * he * he * x / (az * az);
+    }
+    if (et < 0.0) {
+        o.c_tuned = o.power_tuned = NAN;
+    } else {
+        double he = h * (et > 0.0 ? qt / et : 1.0);
+        o.c_tuned = he * he / az;
+        o.power_tuned = f * f / (4.0 * (az + r));
+    }
+    lim = precession_limit < GWI_DF_XMAX ? precession_limit : GWI_DF_XMAX;
+    o.min_momentum = f * az / (2.0 * r * w * lim * df_ratio(lim));
+    *out = o;
+    return GW_OK;
+}
+
+/* ---- irregular sea ------------------------------------------------------------------ */
+typedef struct phasor {
+    double w;
+    double complex a;
+    size_t idx;
+} phasor;
+
+static int phasor_cmp(const void *pa, const void *pb)
+{
+    const phasor *a = pa, *b = pb;
+    if (a->w < b->w) return -1;
+    if (a->w > b->w) return 1;
+    return (a->idx > b->idx) - (a->idx < b->idx);
+}
+
+static gw_status add_component(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                               const gw_pto_params *pto, double w, double f, double *p,
+                               double *d2, double *e2)
+{
+    gw_linear_result r;
+    gw_status st;
+    if (w == 0.0 || f == 0.0) return GW_OK;
+    st = gw_linear_response(hull, gyro, pto, w, f, &r);
+    if (st != GW_OK) return st;
+    *p += r.mean_power;
+    *d2 += 0.5 * r.pitch_amp * r.pitch_amp;
+    *e2 += 0.5 * r.precession_amp * r.precession_amp;
+    return GW_OK;
+}
+
+gw_status gw_linear_sea_response(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                 const gw_pto_params *pto, const gw_wave *wave,
+                                 gw_linear_sea_result *out)
+{
+    gw_status st;
+    double p = 0.0, d2 = 0.0, e2 = 0.0;
+    size_t i, n, sorted = 1;
+    if (!out || !pto || !wave) return GW_EINVAL;
+    st = check_common(gyro, pto, 0.0);
+    if (st != GW_OK) return st;
+    st = gw_hull_params_check(hull);
+    if (st != GW_OK) return st;
+    st = gw_wave_check(wave);
+    if (st != GW_OK) return st;
+    n = wave->n;
+    for (i = 1; i < n; ++i)
+        if (!(wave->components[i].omega > wave->components[i - 1].omega)) sorted = 0;
+    if (sorted) {
+        for (i = 0; i < n; ++i) {
+            const gw_wave_component *c = &wave->components[i];
+            st = add_component(hull, gyro, pto, c->omega, fabs(c->amplitude), &p, &d2, &e2);
+            if (st != GW_OK) return st;
+        }
+    } else {
+        phasor *ph = malloc(n * sizeof *ph);
+        if (!ph) return GW_ENOMEM;
+        for (i = 0; i < n; ++i) {
+            const gw_wave_component *c = &wave->components[i];
+            ph[i].w = c->omega;
+            ph[i].a = c->amplitude * cexp(I * c->phase);
+            ph[i].idx = i;
+        }
+        qsort(ph, n, sizeof *ph, phasor_cmp);
+        for (i = 0; i < n && st == GW_OK;) {
+            size_t j = i + 1;
+            double complex a = ph[i].a;
+            while (j < n && ph[j].w == ph[i].w) a += ph[j++].a;
+            st = add_component(hull, gyro, pto, ph[i].w, cabs(a), &p, &d2, &e2);
+            i = j;
+        }
+        free(ph);
+        if (st != GW_OK) return st;
+    }
+    out->mean_power = p;
+    out->pitch_rms = sqrt(d2);
+    out->precession_rms = sqrt(e2);
+    return GW_OK;
+}
+
+gw_status gw_linear_sea_power(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                              const gw_pto_params *pto, const gw_wave *wave, double *mean_power)
+{
+    gw_linear_sea_result r;
+    gw_status st;
+    if (!mean_power) return GW_EINVAL;
+    st = gw_linear_sea_response(hull, gyro, pto, wave, &r);
+    if (st != GW_OK) return st;
+    *mean_power = r.mean_power;
+    return GW_OK;
+}

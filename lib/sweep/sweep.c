@@ -1,0 +1,359 @@
+/*
+ * Parameter sweeps: the grid (wave x spin speed x PTO stiffness x PTO
+ * damping), one deterministic gw_sim run per point with the power
+ * statistics of physics.md section 6 over a steady window, and a pool of
+ * POSIX threads that hands points out dynamically. Each point depends only
+ * on its inputs, so results are bit-identical for any thread count, shard
+ * layout or schedule. Shards (index % shard_count == shard_index) let a
+ * launcher such as MPI split a sweep across processes without this library
+ * linking MPI.
+ */
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "common/gw_internal.h"
+#include <gyrowec/sweep.h>
+
+#define GWI_TWO_PI 6.28318530717958647692
+
+gw_status gw_sweep_params_init(gw_sweep_params *p)
+{
+    if (!p) return GW_EINVAL;
+    memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    (void)gw_sim_params_init(&p->sim);
+    (void)gw_hull_params_init(&p->hull);
+    (void)gw_gyro_params_init(&p->gyro);
+    (void)gw_pto_params_init(&p->pto);
+    p->k_rule = GW_SWEEP_K_LIST;
+    p->duration = 60.0;
+    p->window = 20.0;
+    p->threads = 0;
+    p->shard_index = 0;
+    p->shard_count = 1;
+    return GW_OK;
+}
+
+/* ---- grid ------------------------------------------------------------------------ */
+typedef struct grid {
+    size_t nw, ns, nk, nc, count;
+} grid;
+
+static size_t axis_speed(const gw_sweep_params *p) { return p->n_speeds ? p->n_speeds : 1; }
+static size_t axis_stiff(const gw_sweep_params *p)
+{
+    return (p->k_rule == GW_SWEEP_K_LIST && p->n_stiffness) ? p->n_stiffness : 1;
+}
+static size_t axis_damp(const gw_sweep_params *p) { return p->n_damping ? p->n_damping : 1; }
+
+static int mul_ok(size_t a, size_t b, size_t *r)
+{
+    if (a != 0 && b > SIZE_MAX / a) return 0;
+    *r = a * b;
+    return 1;
+}
+
+static gw_status check_list(size_t n, const double *v, int nonneg)
+{
+    size_t i;
+    if (n > 0 && !v) return GW_EINVAL;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(v[i])) return GW_ENONFINITE;
+        if (nonneg && v[i] < 0.0) return GW_EINVAL;
+    }
+    return GW_OK;
+}
+
+static gw_status check_all(const gw_sweep_params *p, grid *g)
+{
+    gw_status st;
+    size_t i, bytes, c;
+    gw_pto_params pto;
+    if (!GW_CHECK_PARAMS(p, gw_sweep_params)) return GW_EINVAL;
+    if (p->n_waves < 1 || !p->waves) return GW_EINVAL;
+    if (p->k_rule != GW_SWEEP_K_LIST && p->k_rule != GW_SWEEP_K_RESONANT &&
+        p->k_rule != GW_SWEEP_K_SPIN_INERTIA)
+        return GW_EINVAL;
+    if ((st = check_list(p->n_speeds, p->speeds, 0)) != GW_OK) return st;
+    if (p->k_rule == GW_SWEEP_K_LIST && (st = check_list(p->n_stiffness, p->stiffness, 0)) != GW_OK)
+        return st;
+    if ((st = check_list(p->n_damping, p->damping, 1)) != GW_OK) return st;
+    if (p->wave_omega && (st = check_list(p->n_waves, p->wave_omega, 1)) != GW_OK) return st;
+    if (!isfinite(p->duration) || !isfinite(p->window)) return GW_ENONFINITE;
+    if (p->shard_count < 1 || p->shard_index >= p->shard_count) return GW_EINVAL;
+    /* base sets and every wave, as the simulator checks them (a permissive PTO stands
+       in for the swept gains, which were checked above) */
+    pto = p->pto;
+    if (GW_CHECK_PARAMS(&p->pto, gw_pto_params)) pto.stiffness = 0.0, pto.damping = 0.0;
+    for (i = 0; i < p->n_waves; ++i) {
+        st = gw_sim_workspace_size(&p->sim, &p->hull, &p->gyro, &pto, &p->waves[i], &bytes);
+        if (st != GW_OK) return st;
+    }
+    if ((st = gw_pto_params_check(&p->pto)) != GW_OK) return st;
+    if (!(p->sim.dt > 0.0)) return GW_EINVAL;
+    if (!(p->duration >= p->sim.dt) || !(p->window >= p->sim.dt) || !(p->window <= p->duration))
+        return GW_EINVAL;
+    if (p->duration / p->sim.dt > 1e15) return GW_EINVAL;
+    g->nw = p->n_waves, g->ns = axis_speed(p), g->nk = axis_stiff(p), g->nc = axis_damp(p);
+    if (!mul_ok(g->nw, g->ns, &c) || !mul_ok(c, g->nk, &c) || !mul_ok(c, g->nc, &c))
+        return GW_ESIZE;
+    g->count = c;
+    return GW_OK;
+}
+
+gw_status gw_sweep_check(const gw_sweep_params *p, size_t *count)
+{
+    grid g;
+    gw_status st;
+    if (!p) return GW_EINVAL;
+    st = check_all(p, &g);
+    if (st != GW_OK) return st;
+    if (count) *count = g.count;
+    return GW_OK;
+}
+
+/* ---- statistics ------------------------------------------------------------------ */
+/* Running maximum of samples, refined by the vertex of the parabola through the
+ * three samples around each discrete local maximum. */
+typedef struct peak {
+    double a, b, best;
+    size_t n;
+} peak;
+
+static void peak_push(peak *t, double y)
+{
+    if (t->n == 0 || y > t->best) t->best = y;
+    if (t->n >= 2 && t->b >= t->a && t->b >= y) {
+        double den = 2.0 * t->b - t->a - y;
+        if (den > 0.0) {
+            double v = t->b + (y - t->a) * (y - t->a) / (8.0 * den);
+            if (v > t->best) t->best = v;
+        }
+    }
+    t->a = t->b;
+    t->b = y;
+    t->n++;
+}
+
+typedef struct stats {
+    peak pitch_hi, pitch_lo, eps_hi, eps_lo, eps_abs, pow_hi, dpow_hi, mot;
+    double sum_p2;
+    size_t n;
+} stats;
+
+static void stats_push(stats *s, const gw_sim_state *x, double c)
+{
+    double p = x->pto_power;
+    peak_push(&s->pitch_hi, x->pitch);
+    peak_push(&s->pitch_lo, -x->pitch);
+    peak_push(&s->eps_hi, x->precession);
+    peak_push(&s->eps_lo, -x->precession);
+    peak_push(&s->eps_abs, fabs(x->precession));
+    peak_push(&s->pow_hi, p);
+    peak_push(&s->dpow_hi, c * x->precession_rate * x->precession_rate);
+    peak_push(&s->mot, fabs(x->motor_torque));
+    s->sum_p2 += p * p;
+    s->n++;
+}
+
+/* ---- one point ---------------------------------------------------------------------- */
+static double design_omega(const gw_sweep_params *p, size_t iw)
+{
+    const gw_wave *w = &p->waves[iw];
+    double best = -1.0, om = 0.0;
+    size_t i;
+    if (p->wave_omega) return p->wave_omega[iw];
+    for (i = 0; i < w->n; ++i)
+        if (fabs(w->components[i].amplitude) > best) {
+            best = fabs(w->components[i].amplitude);
+            om = w->components[i].omega;
+        }
+    return om;
+}
+
+static void set_nan(gw_sweep_result *r)
+{
+    r->mean_power = r->rms_power = r->peak_power = r->damping_peak_power = NAN;
+    r->pitch_amp = r->precession_amp = r->precession_max = r->motor_torque_peak = NAN;
+    r->energy_residual = NAN;
+}
+
+/* Computes point `index` of a checked sweep into *r (padding zeroed). */
+static void compute_point(const gw_sweep_params *p, const grid *g, size_t index, gw_sweep_result *r)
+{
+    gw_gyro_params gyro = p->gyro;
+    gw_pto_params pto = p->pto;
+    gw_sim *sim = NULL;
+    gw_sim_energy e0, e1, ebeg;
+    gw_sim_state x;
+    stats s;
+    size_t rem = index, ntot, nwin, k;
+    double wd, win, ieps, denom;
+    gw_status st;
+
+    memset(r, 0, sizeof *r);
+    memset(&s, 0, sizeof s);
+    r->index = index;
+    r->i_damping = rem % g->nc, rem /= g->nc;
+    r->i_stiffness = rem % g->nk, rem /= g->nk;
+    r->i_speed = rem % g->ns, rem /= g->ns;
+    r->i_wave = rem;
+    wd = design_omega(p, r->i_wave);
+    r->omega = wd;
+    if (p->n_speeds) gyro.spin_speed = (gw_real)p->speeds[r->i_speed];
+    r->spin_speed = gyro.spin_speed;
+    ieps = gyro.transverse_inertia + gyro.gimbal_inertia[0];
+    switch (p->k_rule) {
+    case GW_SWEEP_K_RESONANT: pto.stiffness = (gw_real)(ieps * wd * wd); break;
+    case GW_SWEEP_K_SPIN_INERTIA: pto.stiffness = (gw_real)(gyro.spin_inertia * wd * wd); break;
+    default:
+        if (p->n_stiffness) pto.stiffness = (gw_real)p->stiffness[r->i_stiffness];
+        break;
+    }
+    if (p->n_damping) pto.damping = (gw_real)p->damping[r->i_damping];
+    r->stiffness = pto.stiffness;
+    r->damping = pto.damping;
+
+    /* steps: total, and a window of whole periods of w_d when there is one */
+    ntot = (size_t)llround(p->duration / p->sim.dt);
+    win = p->window;
+    if (wd > 0.0) {
+        double per = GWI_TWO_PI / wd, np = floor(win / per + 1e-9);
+        if (np >= 1.0) win = np * per;
+    }
+    nwin = (size_t)llround(win / p->sim.dt);
+    if (nwin < 1) nwin = 1;
+    if (nwin > ntot) nwin = ntot;
+    r->window = (double)nwin * p->sim.dt;
+
+    st = gw_sim_create(&p->sim, &p->hull, &gyro, &pto, &p->waves[r->i_wave], &sim);
+    if (st == GW_OK) st = gw_sim_get_energy(sim, &ebeg);
+    if (st == GW_OK) st = gw_sim_step(sim, ntot - nwin);
+    if (st == GW_OK) st = gw_sim_get_energy(sim, &e0);
+    if (st == GW_OK) st = gw_sim_get_state(sim, &x);
+    if (st == GW_OK) stats_push(&s, &x, pto.damping);
+    for (k = 0; k < nwin && st == GW_OK; ++k) {
+        st = gw_sim_step(sim, 1);
+        if (st == GW_OK) st = gw_sim_get_state(sim, &x);
+        if (st == GW_OK) stats_push(&s, &x, pto.damping);
+    }
+    if (st == GW_OK) st = gw_sim_get_energy(sim, &e1);
+    gw_sim_free(sim);
+    r->status = st;
+    if (st != GW_OK) {
+        set_nan(r);
+        return;
+    }
+    r->mean_power = (e1.pto_energy - e0.pto_energy) / r->window;
+    r->rms_power = sqrt(s.sum_p2 / (double)s.n);
+    r->peak_power = s.pow_hi.best;
+    r->damping_peak_power = s.dpow_hi.best;
+    r->pitch_amp = 0.5 * (s.pitch_hi.best + s.pitch_lo.best);
+    r->precession_amp = 0.5 * (s.eps_hi.best + s.eps_lo.best);
+    r->precession_max = s.eps_abs.best;
+    r->motor_torque_peak = s.mot.best;
+    denom = fmax(fabs(e1.excitation_work), fabs(e1.pto_energy));
+    r->energy_residual =
+        denom > 0.0 ? fabs(e1.excitation_work + e1.motor_work -
+                           (e1.mechanical_energy - ebeg.mechanical_energy) - e1.pto_energy -
+                           e1.radiated_energy - e1.damping_loss) /
+                          denom
+                    : 0.0;
+}
+
+gw_status gw_sweep_point(const gw_sweep_params *p, size_t index, gw_sweep_result *out)
+{
+    grid g;
+    gw_status st;
+    gw_sweep_result r;
+    if (!p || !out) return GW_EINVAL;
+    st = check_all(p, &g);
+    if (st != GW_OK) return st;
+    if (index >= g.count) return GW_ESIZE;
+    compute_point(p, &g, index, &r);
+    if (r.status == GW_ENOMEM) return GW_ENOMEM;
+    memcpy(out, &r, sizeof r);
+    return GW_OK;
+}
+
+/* ---- thread pool -------------------------------------------------------------------- */
+typedef struct pool {
+    const gw_sweep_params *p;
+    const grid *g;
+    gw_sweep_result *res;
+    size_t nshard, next, done;
+    int nomem;
+    pthread_mutex_t mu;
+} pool;
+
+static void *worker(void *arg)
+{
+    pool *w = arg;
+    for (;;) {
+        size_t k, idx;
+        gw_sweep_result r;
+        pthread_mutex_lock(&w->mu);
+        k = w->next < w->nshard ? w->next++ : w->nshard;
+        pthread_mutex_unlock(&w->mu);
+        if (k >= w->nshard) break;
+        idx = w->p->shard_index + k * w->p->shard_count;
+        compute_point(w->p, w->g, idx, &r);
+        memcpy(&w->res[idx], &r, sizeof r);
+        pthread_mutex_lock(&w->mu);
+        w->done++;
+        if (r.status == GW_ENOMEM) w->nomem = 1;
+        if (w->p->progress) w->p->progress(w->p->progress_user, w->done, w->nshard);
+        pthread_mutex_unlock(&w->mu);
+    }
+    return NULL;
+}
+
+static unsigned online_cpus(void)
+{
+#ifdef _SC_NPROCESSORS_ONLN
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    if (n >= 1 && n <= 4096) return (unsigned)n;
+#endif
+    return 1;
+}
+
+gw_status gw_sweep_run(const gw_sweep_params *p, gw_sweep_result *results, size_t cap)
+{
+    grid g;
+    gw_status st;
+    pool w;
+    pthread_t *tid = NULL;
+    size_t nthreads, started = 0, i;
+    if (!p || !results) return GW_EINVAL;
+    st = check_all(p, &g);
+    if (st != GW_OK) return st;
+    if (cap < g.count) return GW_ENOMEM;
+    memset(&w, 0, sizeof w);
+    w.p = p;
+    w.g = &g;
+    w.res = results;
+    w.nshard = g.count > p->shard_index
+                   ? (g.count - p->shard_index + p->shard_count - 1) / p->shard_count
+                   : 0;
+    nthreads = p->threads ? p->threads : online_cpus();
+    if (nthreads > w.nshard) nthreads = w.nshard;
+    if (nthreads < 1) nthreads = 1;
+    if (pthread_mutex_init(&w.mu, NULL) != 0) return GW_ENOMEM;
+    if (nthreads > 1) {
+        tid = malloc((nthreads - 1) * sizeof *tid);
+        if (tid)
+            for (i = 0; i + 1 < nthreads; ++i) {
+                if (pthread_create(&tid[i], NULL, worker, &w) != 0) break;
+                started++;
+            }
+    }
+    (void)worker(&w); /* the calling thread works too */
+    for (i = 0; i < started; ++i) pthread_join(tid[i], NULL);
+    free(tid);
+    pthread_mutex_destroy(&w.mu);
+    return w.nomem ? GW_ENOMEM : GW_OK;
+}

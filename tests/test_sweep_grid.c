@@ -1,0 +1,311 @@
+/*
+ * sweep: the grid layout (flat index, axis values, the k rules), the
+ * statistics of one point against the linear theory in closed form (mean,
+ * RMS and peak of P(t) = k eps eps' + c eps'^2, peak of c eps'^2, half
+ * peak-to-peak amplitudes), results bitwise identical (memcmp) for 1, 2 and
+ * 3 threads and for any sharding, failures reported per point, progress
+ * reported, and bad inputs rejected with the outputs untouched.
+ */
+#include "gw_test.h"
+
+#include <math.h>
+#include <string.h>
+#include <gyrowec/analysis.h>
+#include <gyrowec/sweep.h>
+
+#define PI 3.14159265358979323846
+
+static const double NUM[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
+static const double DEN[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
+
+static gw_wave_component regular[3][1] = {{{9434.0, 2.5, -PI / 2}},
+                                          {{9434.0, 4.31, -PI / 2}},
+                                          {{9434.0, 6.0, 0.1}}};
+static gw_wave waves[3];
+
+static gw_sweep_params paper_sweep(void)
+{
+    gw_sweep_params p;
+    gw_sweep_params_init(&p);
+    p.hull.inertia = 5418.0;
+    p.hull.a_inf = 4453.64;
+    p.hull.restoring = 176604.0;
+    p.hull.radiation.order = 4;
+    for (int i = 0; i < 3; ++i) p.hull.radiation.a[i * 4 + i + 1] = 1.0;
+    for (int j = 0; j < 4; ++j) p.hull.radiation.a[3 * 4 + j] = -DEN[4 - j];
+    p.hull.radiation.b[3] = 1.0;
+    for (int j = 0; j < 4; ++j) p.hull.radiation.c[j] = NUM[3 - j];
+    p.gyro.spin_inertia = 3.07;
+    p.gyro.transverse_inertia = 1.53;
+    p.gyro.spin_speed = 2400.0 * 2 * PI / 60.0;
+    p.gyro.model = GW_GYRO_LINEAR;
+    p.pto.stiffness = 57.02;
+    p.pto.damping = 40.0;
+    for (int i = 0; i < 3; ++i) waves[i].n = 1, waves[i].components = regular[i];
+    p.waves = waves;
+    p.n_waves = 3;
+    p.duration = 30.0;
+    p.window = 10.0;
+    return p;
+}
+
+static void grid_layout_and_k_rules(void **state)
+{
+    (void)state;
+    gw_sweep_params p = paper_sweep();
+    const double speeds[2] = {150.0, 250.0};
+    const double ks[3] = {10.0, 20.0, 30.0};
+    const double cs[4] = {10.0, 40.0, 100.0, 400.0};
+    p.speeds = speeds, p.n_speeds = 2;
+    p.stiffness = ks, p.n_stiffness = 3;
+    p.damping = cs, p.n_damping = 4;
+    p.duration = 2.0, p.window = 1.0;
+    size_t n = 0;
+    gw_assert_ok(gw_sweep_check(&p, &n));
+    assert_int_equal(n, 3 * 2 * 3 * 4);
+    static gw_sweep_result r[72];
+    gw_assert_ok(gw_sweep_run(&p, r, 72));
+    for (size_t iw = 0, idx = 0; iw < 3; ++iw)
+        for (size_t is = 0; is < 2; ++is)
+            for (size_t ik = 0; ik < 3; ++ik)
+                for (size_t ic = 0; ic < 4; ++ic, ++idx) {
+                    assert_int_equal(r[idx].index, idx);
+                    assert_int_equal(r[idx].status, GW_OK);
+                    assert_true(r[idx].i_wave == iw && r[idx].i_speed == is &&
+                                r[idx].i_stiffness == ik && r[idx].i_damping == ic);
+                    assert_true(r[idx].omega == regular[iw][0].omega);
+                    assert_true(r[idx].spin_speed == speeds[is]);
+                    assert_true(r[idx].stiffness == ks[ik] && r[idx].damping == cs[ic]);
+                }
+    /* k rules: resonant I_eps w^2 (I + I_gx), spin-inertia J w^2; the list is ignored */
+    p.gyro.gimbal_inertia[0] = 0.47;
+    p.k_rule = GW_SWEEP_K_RESONANT;
+    gw_assert_ok(gw_sweep_check(&p, &n));
+    assert_int_equal(n, 3 * 2 * 4);
+    gw_assert_ok(gw_sweep_run(&p, r, 72));
+    for (size_t i = 0; i < n; ++i)
+        gw_assert_near(r[i].stiffness, 2.0 * r[i].omega * r[i].omega, 1e-15, 0.0);
+    p.k_rule = GW_SWEEP_K_SPIN_INERTIA;
+    gw_assert_ok(gw_sweep_run(&p, r, 72));
+    for (size_t i = 0; i < n; ++i)
+        gw_assert_near(r[i].stiffness, 3.07 * r[i].omega * r[i].omega, 1e-15, 0.0);
+    /* explicit design frequencies override the largest component's */
+    const double wd[3] = {1.0, 2.0, 0.0};
+    p.wave_omega = wd;
+    gw_assert_ok(gw_sweep_run(&p, r, 72));
+    assert_true(r[0].omega == 1.0 && r[n - 1].omega == 0.0 && r[n - 1].stiffness == 0.0);
+    /* empty axes take the base values */
+    gw_sweep_params q = paper_sweep();
+    q.n_waves = 1;
+    gw_assert_ok(gw_sweep_check(&q, &n));
+    assert_int_equal(n, 1);
+    gw_assert_ok(gw_sweep_point(&q, 0, &r[0]));
+    assert_true(r[0].stiffness == 57.02 && r[0].damping == 40.0 &&
+                r[0].spin_speed == q.gyro.spin_speed);
+}
+
+static void statistics_match_the_linear_theory(void **state)
+{
+    (void)state;
+    gw_sweep_params p = paper_sweep();
+    const double cs[2] = {40.0, 300.0};
+    p.damping = cs, p.n_damping = 2;
+    p.sim.dt = 0.005;
+    p.duration = 60.0;
+    p.window = 20.0;
+    static gw_sweep_result r[6];
+    gw_assert_ok(gw_sweep_run(&p, r, 6));
+    for (int i = 0; i < 6; ++i) {
+        gw_pto_params pto;
+        gw_pto_params_init(&pto);
+        pto.stiffness = r[i].stiffness, pto.damping = r[i].damping;
+        double w = r[i].omega;
+        gw_linear_result lin;
+        gw_assert_ok(gw_linear_response(&p.hull, &p.gyro, &pto, w, 9434.0, &lin));
+        /* whole periods of w within the window */
+        double periods = r[i].window * w / (2 * PI);
+        assert_true(r[i].window <= 20.0 && r[i].window > 20.0 - 2 * PI / w - p.sim.dt);
+        gw_assert_near(periods, round(periods), 0.0, 0.5 * p.sim.dt * w / (2 * PI) + 1e-9);
+        /* P(t) = (k w e0^2/2) sin 2t + (c w^2 e0^2/2)(1 + cos 2t) */
+        double e0 = lin.precession_amp, pk = 0.5 * pto.stiffness * w * e0 * e0;
+        double pc = 0.5 * pto.damping * w * w * e0 * e0;
+        gw_assert_near(r[i].mean_power, lin.mean_power, 1e-3, 0.0);
+        gw_assert_near(r[i].rms_power, sqrt(pc * pc + 0.5 * (pk * pk + pc * pc)), 1e-3, 0.0);
+        gw_assert_near(r[i].peak_power, pc + hypot(pk, pc), 1e-3, 0.0);
+        gw_assert_near(r[i].damping_peak_power, lin.peak_power, 1e-3, 0.0);
+        gw_assert_near(r[i].pitch_amp, lin.pitch_amp, 1e-3, 0.0);
+        gw_assert_near(r[i].precession_amp, lin.precession_amp, 1e-3, 0.0);
+        gw_assert_near(r[i].precession_max, lin.precession_amp, 1e-3, 0.0);
+        assert_true(r[i].motor_torque_peak == 0.0); /* LINEAR: no spin motor torque */
+        assert_true(r[i].energy_residual < 1e-5);
+    }
+}
+
+typedef struct prog {
+    size_t calls, last, total;
+    int monotone;
+} prog;
+
+static void on_progress(void *user, size_t done, size_t total)
+{
+    prog *g = user;
+    if (done != g->last + 1) g->monotone = 0;
+    g->last = done, g->total = total, g->calls++;
+}
+
+static void bitwise_identical_for_any_threads_and_shards(void **state)
+{
+    (void)state;
+    gw_sweep_params p = paper_sweep();
+    p.gyro.model = GW_GYRO_FULL;
+    const double speeds[3] = {100.0, 200.0, 300.0};
+    const double cs[5] = {5.0, 20.0, 40.0, 80.0, 160.0};
+    p.speeds = speeds, p.n_speeds = 3;
+    p.damping = cs, p.n_damping = 5;
+    p.k_rule = GW_SWEEP_K_RESONANT;
+    p.duration = 4.0, p.window = 2.0;
+    enum { N = 45 };
+    static gw_sweep_result r1[N], r2[N], r3[N], rs[N];
+    memset(r1, 0xEE, sizeof r1), memset(r2, 0x11, sizeof r2), memset(r3, 0x77, sizeof r3);
+    prog g = {0, 0, 0, 1};
+    p.progress = on_progress, p.progress_user = &g;
+    p.threads = 1;
+    gw_assert_ok(gw_sweep_run(&p, r1, N));
+    assert_true(g.calls == N && g.last == N && g.total == N && g.monotone);
+    p.threads = 2;
+    gw_assert_ok(gw_sweep_run(&p, r2, N));
+    p.threads = 3;
+    p.progress = NULL;
+    gw_assert_ok(gw_sweep_run(&p, r3, N));
+    assert_memory_equal(r1, r2, sizeof r1);
+    assert_memory_equal(r1, r3, sizeof r1);
+    /* shards: each fills only its own entries; together they are the whole sweep */
+    memset(rs, 0, sizeof rs);
+    p.threads = 2;
+    p.shard_count = 4;
+    for (size_t s = 0; s < 4; ++s) {
+        static gw_sweep_result part[N];
+        memset(part, 0, sizeof part);
+        p.shard_index = s;
+        gw_assert_ok(gw_sweep_run(&p, part, N));
+        for (size_t i = 0; i < N; ++i) {
+            static const gw_sweep_result zero;
+            if (i % 4 == s)
+                memcpy(&rs[i], &part[i], sizeof part[i]);
+            else
+                assert_memory_equal(&part[i], &zero, sizeof zero); /* untouched */
+        }
+    }
+    assert_memory_equal(r1, rs, sizeof r1);
+    /* one point on its own equals its entry */
+    gw_sweep_result one;
+    gw_assert_ok(gw_sweep_point(&p, 17, &one));
+    assert_memory_equal(&one, &r1[17], sizeof one);
+    /* a different input changes the bits (the comparison can fail) */
+    p.shard_count = 1, p.shard_index = 0;
+    p.duration = 4.01;
+    gw_assert_ok(gw_sweep_point(&p, 17, &one));
+    assert_true(memcmp(&one, &r1[17], sizeof one) != 0);
+}
+
+static void a_failing_point_is_reported_and_the_others_run(void **state)
+{
+    (void)state;
+    gw_sweep_params p = paper_sweep();
+    const double ks[2] = {57.02, -1e9}; /* the second gimbal diverges */
+    p.stiffness = ks, p.n_stiffness = 2;
+    p.n_waves = 1;
+    p.duration = 5.0, p.window = 1.0;
+    gw_sweep_result r[2];
+    gw_assert_ok(gw_sweep_run(&p, r, 2));
+    assert_int_equal(r[0].status, GW_OK);
+    assert_true(isfinite(r[0].mean_power));
+    assert_int_equal(r[1].status, GW_ENONFINITE);
+    assert_true(isnan(r[1].mean_power) && isnan(r[1].pitch_amp));
+    assert_true(r[1].stiffness == -1e9 && r[1].index == 1);
+}
+
+static void bad_inputs_leave_results_untouched(void **state)
+{
+    (void)state;
+    gw_sweep_params p = paper_sweep(), q;
+    static gw_sweep_result r[3], keep[3];
+    memset(r, 0x3C, sizeof r);
+    memcpy(keep, r, sizeof r);
+    size_t n = 99;
+    const double bad_c[1] = {-1.0}, nan_v[1] = {NAN};
+    gw_assert_status(gw_sweep_params_init(NULL), GW_EINVAL);
+    gw_assert_status(gw_sweep_run(NULL, r, 3), GW_EINVAL);
+    gw_assert_status(gw_sweep_run(&p, NULL, 3), GW_EINVAL);
+    gw_assert_status(gw_sweep_run(&p, r, 2), GW_ENOMEM); /* cap < count */
+    q = p, q.struct_size = 0;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.n_waves = 0;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.waves = NULL;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.n_damping = 1, q.damping = bad_c;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.n_damping = 1, q.damping = NULL;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.n_speeds = 1, q.speeds = nan_v;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_ENONFINITE);
+    q = p, q.n_stiffness = 1, q.stiffness = nan_v;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_ENONFINITE);
+    q = p, q.k_rule = (gw_sweep_k_rule)9;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.window = 40.0; /* longer than duration */
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.duration = NAN;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_ENONFINITE);
+    q = p, q.sim.dt = 0.0;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.shard_count = 0;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.shard_count = 2, q.shard_index = 2;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.hull.inertia = -1.0;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.gyro.spin_inertia = 0.0;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.pto.torque_max = -1.0;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p;
+    gw_wave_component badc = {1.0, NAN, 0.0};
+    gw_wave badw[3] = {waves[0], {1, &badc}, waves[2]};
+    q.waves = badw;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_ENONFINITE);
+    q = p;
+    const double wd_bad[3] = {1.0, -1.0, 1.0};
+    q.wave_omega = wd_bad;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    gw_assert_status(gw_sweep_check(&q, &n), GW_EINVAL);
+    gw_assert_status(gw_sweep_point(&p, 3, &r[0]), GW_ESIZE);
+    assert_memory_equal(r, keep, sizeof r);
+    assert_true(n == 99);
+    /* allocation failure: every point reports GW_ENOMEM, the call says so */
+    p.threads = 1;
+    gw_alloc_set_fail(1);
+    gw_status st = gw_sweep_run(&p, r, 3);
+    gw_alloc_set_fail(0);
+    gw_assert_status(st, GW_ENOMEM);
+    for (int i = 0; i < 3; ++i) assert_int_equal(r[i].status, GW_ENOMEM);
+    memcpy(r, keep, sizeof r);
+    gw_alloc_set_fail(1);
+    st = gw_sweep_point(&p, 0, &r[0]);
+    gw_alloc_set_fail(0);
+    gw_assert_status(st, GW_ENOMEM);
+    assert_memory_equal(r, keep, sizeof r);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(grid_layout_and_k_rules),
+        cmocka_unit_test(statistics_match_the_linear_theory),
+        cmocka_unit_test(bitwise_identical_for_any_threads_and_shards),
+        cmocka_unit_test(a_failing_point_is_reported_and_the_others_run),
+        cmocka_unit_test(bad_inputs_leave_results_untouched),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
