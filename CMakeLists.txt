@@ -27,6 +27,7 @@ option(GW_BUILD_EXAMPLES "Build the examples" ON)
 option(GW_BUILD_BENCH "Build the benchmark programs (never run by ctest)" ON)
 option(GW_WERROR "Treat warnings as errors" ON)
 option(GW_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(GW_BUILD_FLOAT "Also build the float runtime tier (libgyrowec_f, gw_real = float)" ON)
 set(GW_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Shared test data (BEM files); tests skip visibly when it is absent")
 
@@ -64,7 +65,7 @@ if(GW_WITH_NETCDF)
 endif()
 
 # ---- sources -------------------------------------------------------------
-set(GW_RUNTIME_MODULES common cummins gyro pto wave sim)
+set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control)
 set(GW_HOST_MODULES hydro radfit sea analysis sweep)
 set(GW_RUNTIME_SOURCES)
 foreach(m IN LISTS GW_RUNTIME_MODULES)
@@ -119,9 +120,40 @@ set_target_properties(gyrowec_static PROPERTIES OUTPUT_NAME gyrowec EXPORT_NAME 
 add_library(gyrowec::gyrowec ALIAS gyrowec)
 add_library(gyrowec::gyrowec_static ALIAS gyrowec_static)
 
+# Float runtime (GW_USE_FLOAT): the runtime tier alone, gw_real = float, libm
+# only. A different ABI, so a different name: libgyrowec_f / gyrowec_f.pc /
+# gyrowec::gyrowec_f. Programs using it must define GW_USE_FLOAT (the targets
+# and gyrowec_f.pc do that for them).
+set(GW_INSTALL_TARGETS gyrowec gyrowec_static)
+if(GW_BUILD_FLOAT)
+  add_library(gyrowec_runtime_f OBJECT ${GW_RUNTIME_SOURCES})
+  target_include_directories(gyrowec_runtime_f PRIVATE
+    "${CMAKE_CURRENT_SOURCE_DIR}/include" "${CMAKE_CURRENT_SOURCE_DIR}/lib")
+  target_compile_definitions(gyrowec_runtime_f PRIVATE GW_BUILDING_LIBRARY GW_BUILDING_RUNTIME GW_USE_FLOAT)
+  target_compile_options(gyrowec_runtime_f PRIVATE ${GW_WARNINGS} -Wdouble-promotion)
+
+  add_library(gyrowec_f SHARED $<TARGET_OBJECTS:gyrowec_runtime_f>)
+  target_include_directories(gyrowec_f PUBLIC ${GW_PUBLIC_INCLUDE})
+  target_compile_definitions(gyrowec_f INTERFACE GW_USE_FLOAT)
+  target_link_libraries(gyrowec_f PRIVATE m)
+  target_link_options(gyrowec_f PRIVATE "LINKER:--no-undefined")
+  set_target_properties(gyrowec_f PROPERTIES
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME gyrowec_f)
+
+  add_library(gyrowec_f_static STATIC $<TARGET_OBJECTS:gyrowec_runtime_f>)
+  target_include_directories(gyrowec_f_static PUBLIC ${GW_PUBLIC_INCLUDE})
+  target_compile_definitions(gyrowec_f_static INTERFACE GW_USE_FLOAT)
+  target_link_libraries(gyrowec_f_static INTERFACE m)
+  set_target_properties(gyrowec_f_static PROPERTIES OUTPUT_NAME gyrowec_f EXPORT_NAME gyrowec_f_static)
+
+  add_library(gyrowec::gyrowec_f ALIAS gyrowec_f)
+  add_library(gyrowec::gyrowec_f_static ALIAS gyrowec_f_static)
+  list(APPEND GW_INSTALL_TARGETS gyrowec_f gyrowec_f_static)
+endif()
+
 # ---- install ---------------------------------------------------------------
 install(DIRECTORY include/gyrowec DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
-install(TARGETS gyrowec gyrowec_static EXPORT gyrowecTargets
+install(TARGETS ${GW_INSTALL_TARGETS} EXPORT gyrowecTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
@@ -145,6 +177,10 @@ else()
 endif()
 configure_file(pkgconfig/gyrowec.pc.in "${CMAKE_CURRENT_BINARY_DIR}/gyrowec.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gyrowec.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(GW_BUILD_FLOAT)
+  configure_file(pkgconfig/gyrowec_f.pc.in "${CMAKE_CURRENT_BINARY_DIR}/gyrowec_f.pc" @ONLY)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gyrowec_f.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()
 install(FILES README.md CHANGELOG.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} OPTIONAL)
 
 # ---- tests, examples, benchmarks ------------------------------------------------

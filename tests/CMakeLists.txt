@@ -9,7 +9,8 @@ target_include_directories(gw_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/s
 target_compile_definitions(gw_test_support PUBLIC _POSIX_C_SOURCE=200809L
   PRIVATE GW_TEST_DEFAULT_DATA_DIR="${GW_DATA_DIR}" GW_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 target_compile_options(gw_test_support PRIVATE ${GW_WARNINGS})
-target_link_libraries(gw_test_support PUBLIC PkgConfig::CMOCKA gyrowec_static m)
+target_link_libraries(gw_test_support PUBLIC PkgConfig::CMOCKA m)
+target_include_directories(gw_test_support PUBLIC "${CMAKE_SOURCE_DIR}/include")
 
 file(GLOB GW_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.c")
 foreach(src IN LISTS GW_TEST_SOURCES)
@@ -37,4 +38,17 @@ foreach(src IN LISTS GW_TEST_SOURCES)
   set_tests_properties(${name} PROPERTIES LABELS "${label}"
     ENVIRONMENT "GW_DATA_DIR=${GW_DATA_DIR};OPENBLAS_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1"
     TIMEOUT 600)
+
+  # Runtime-tier tests run again against the float runtime (libgyrowec_f),
+  # with the float tolerances of GW_TOL() (tests/support/gw_test.h).
+  if(GW_BUILD_FLOAT AND label IN_LIST GW_RUNTIME_MODULES AND NOT name MATCHES "_mpi$")
+    add_executable(${name}_f "${src}")
+    target_compile_options(${name}_f PRIVATE ${GW_WARNINGS})
+    target_include_directories(${name}_f PRIVATE "${CMAKE_SOURCE_DIR}/lib")
+    target_link_libraries(${name}_f PRIVATE gw_test_support gyrowec_f_static PkgConfig::CMOCKA m)
+    target_link_options(${name}_f PRIVATE
+      "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")
+    add_test(NAME ${name}_f COMMAND ${name}_f)
+    set_tests_properties(${name}_f PROPERTIES LABELS "${label};float" TIMEOUT 600)
+  endif()
 endforeach()

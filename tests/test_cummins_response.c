@@ -86,14 +86,14 @@ static void test_kernel_modal_and_dense(void **state)
         double complex k = kernel_exact(ws[i]);
         gw_real re, im;
         gw_assert_ok(gw_radiation_kernel(&rm, ws[i], &re, &im));
-        gw_assert_near(re, creal(k), 1e-12, 1e-14);
-        gw_assert_near(im, cimag(k), 1e-12, 1e-14);
+        gw_assert_near(re, creal(k), GW_TOL(1e-12, 2e-5), GW_TOL(1e-14, 1e-6));
+        gw_assert_near(im, cimag(k), GW_TOL(1e-12, 2e-5), GW_TOL(1e-14, 1e-6));
         gw_assert_ok(gw_radiation_kernel(&rs, ws[i], &re, &im));
-        gw_assert_near(re, creal(k), 1e-12, 1e-14);
-        gw_assert_near(im, cimag(k), 1e-12, 1e-14);
+        gw_assert_near(re, creal(k), GW_TOL(1e-12, 2e-5), GW_TOL(1e-14, 1e-6));
+        gw_assert_near(im, cimag(k), GW_TOL(1e-12, 2e-5), GW_TOL(1e-14, 1e-6));
         gw_assert_ok(gw_radiation_kernel(&rd, ws[i], &re, &im));
-        gw_assert_near(re, creal(k), 1e-10, 1e-12);
-        gw_assert_near(im, cimag(k), 1e-10, 1e-12);
+        gw_assert_near(re, creal(k), GW_TOL(1e-10, 2e-5), GW_TOL(1e-12, 1e-6));
+        gw_assert_near(im, cimag(k), GW_TOL(1e-10, 2e-5), GW_TOL(1e-12, 1e-6));
     }
     /* order 0: no fluid memory */
     gw_radiation r0;
@@ -184,8 +184,8 @@ static void test_hull_response(void **state)
         double complex h = 1.0 / z;
         gw_real re, im;
         gw_assert_ok(gw_hull_response(&p, w, &re, &im));
-        gw_assert_near(re, creal(h), 1e-12, 1e-15);
-        gw_assert_near(im, cimag(h), 1e-12, 1e-15);
+        gw_assert_near(re, creal(h), GW_TOL(1e-12, 2e-5), GW_TOL(1e-15, 1e-9));
+        gw_assert_near(im, cimag(h), GW_TOL(1e-12, 2e-5), GW_TOL(1e-15, 1e-9));
     }
     /* undamped hull at its natural frequency: singular; outputs untouched */
     gw_hull_params u;
@@ -206,8 +206,8 @@ static void test_hull_response(void **state)
     /* an undamped hull away from resonance is fine: 1 / (G - w^2 I) */
     u.struct_size = sizeof u;
     gw_assert_ok(gw_hull_response(&u, 1.0, &re, &im));
-    gw_assert_near(re, 1.0 / 3.0, 1e-15, 0);
-    gw_assert_near(im, 0.0, 0, 1e-15);
+    gw_assert_near(re, 1.0 / 3.0, GW_TOL(1e-15, 1e-6), 0);
+    gw_assert_near(im, 0.0, 0, GW_TOL(1e-15, 1e-7));
 }
 
 int main(void)

@@ -23,14 +23,14 @@ static void test_law(void **state)
     p.damping = 40;
     gw_real t;
     gw_assert_ok(gw_pto_torque(&p, 0.3, -2.0, &t));
-    gw_assert_near(t, -28.42 * 0.3 + 80.0, 1e-15, 0);
+    gw_assert_near(t, -28.42 * 0.3 + 80.0, GW_TOL(1e-15, 1e-6), 0);
     p.torque_max = 50;
     gw_assert_ok(gw_pto_torque(&p, 0.3, -2.0, &t));
     gw_assert_near(t, 50.0, 0, 0);
     gw_assert_ok(gw_pto_torque(&p, -0.3, 2.0, &t));
     gw_assert_near(t, -50.0, 0, 0);
     gw_assert_ok(gw_pto_torque(&p, 0.1, 0.5, &t)); /* below the limit */
-    gw_assert_near(t, -2.842 - 20.0, 1e-15, 0);
+    gw_assert_near(t, -2.842 - 20.0, GW_TOL(1e-15, 1e-6), 0);
     p.stiffness = -5; /* negative stiffness is allowed (reactive control) */
     gw_assert_ok(gw_pto_params_check(&p));
 }
@@ -73,14 +73,14 @@ static void test_resonant(void **state)
     g.transverse_inertia = 1.53;
     gw_real k = -1;
     gw_assert_ok(gw_pto_resonant_stiffness(&g, 4.31, &k));
-    gw_assert_near(k, 1.53 * 4.31 * 4.31, 1e-15, 0);
+    gw_assert_near(k, 1.53 * 4.31 * 4.31, GW_TOL(1e-15, 1e-6), 0);
     gw_assert_near(k, 28.42, 0, 5e-3);           /* not the paper's 57.02 */
     assert_true(fabs(k - 3.07 * 4.31 * 4.31) > 20); /* which is J w^2 */
     g.gimbal_inertia[0] = 0.4; /* I_eps = I + I_gx; I_gy, I_gz do not count */
     g.gimbal_inertia[1] = 7;
     g.gimbal_inertia[2] = 9;
     gw_assert_ok(gw_pto_resonant_stiffness(&g, 2.0, &k));
-    gw_assert_near(k, (1.53 + 0.4) * 4.0, 1e-15, 0);
+    gw_assert_near(k, (1.53 + 0.4) * 4.0, GW_TOL(1e-15, 1e-6), 0);
     k = 77;
     gw_assert_status(gw_pto_resonant_stiffness(NULL, 2.0, &k), GW_EINVAL);
     gw_assert_status(gw_pto_resonant_stiffness(&g, 2.0, NULL), GW_EINVAL);

@@ -59,7 +59,7 @@ static void test_defaults(void **state)
     memset(&sp, 0x33, sizeof sp);
     gw_assert_ok(gw_sim_params_init(&sp));
     assert_int_equal(sp.struct_size, sizeof sp);
-    assert_true(sp.dt == 0.01 && sp.pitch0 == 0 && sp.pitch_rate0 == 0 && sp.precession0 == 0 &&
+    assert_true(sp.dt == (gw_real)0.01 && sp.pitch0 == 0 && sp.pitch_rate0 == 0 && sp.precession0 == 0 &&
                 sp.precession_rate0 == 0);
 }
 
@@ -120,7 +120,7 @@ static void test_init_static(void **state)
     gw_assert_ok(gw_sim_step(s, 500));
     gw_sim_state x;
     gw_assert_ok(gw_sim_get_state(s, &x));
-    gw_assert_near(x.excitation_moment, 40 * cos(3.0 * 5.0 - PI / 2) + 10 * cos(4.0 * 5.0 + 0.3), 1e-12, 1e-12);
+    gw_assert_near(x.excitation_moment, 40 * cos(3.0 * 5.0 - PI / 2) + 10 * cos(4.0 * 5.0 + 0.3), GW_TOL(1e-12, 1e-5), GW_TOL(1e-12, 1e-4));
     gw_sim_free(s); /* static: left alone */
     gw_assert_ok(gw_sim_step(s, 1));
     /* create fails cleanly while the heap fails */
@@ -233,7 +233,7 @@ static void test_reset_and_pto_gains(void **state)
     gw_sim_state a0, a, b;
     gw_sim_energy ea, eb;
     gw_sim_get_state(s, &a0);
-    assert_true(a0.t == 0 && a0.pitch == 0.1 && a0.precession == 0.2 && a0.spin_speed == 30);
+    assert_true(a0.t == 0 && a0.pitch == (gw_real)0.1 && a0.precession == (gw_real)0.2 && a0.spin_speed == 30);
     gw_assert_ok(gw_sim_step(s, 700));
     gw_sim_get_state(s, &a);
     gw_sim_get_energy(s, &ea);
@@ -254,9 +254,9 @@ static void test_reset_and_pto_gains(void **state)
     p2.stiffness = -1.0;
     gw_assert_ok(gw_sim_set_pto(s, &p2));
     gw_sim_get_state(s, &b);
-    gw_assert_near(b.pto_torque, 1.0 * b.precession - 3.0 * b.precession_rate, 1e-14, 1e-14);
-    gw_assert_near(b.pto_damping_power, 3.0 * b.precession_rate * b.precession_rate, 1e-14, 1e-14);
-    gw_assert_near(b.pto_power, -b.pto_torque * b.precession_rate, 1e-14, 1e-14);
+    gw_assert_near(b.pto_torque, 1.0 * b.precession - 3.0 * b.precession_rate, GW_TOL(1e-14, 1e-6), GW_TOL(1e-14, 1e-6));
+    gw_assert_near(b.pto_damping_power, 3.0 * b.precession_rate * b.precession_rate, GW_TOL(1e-14, 1e-6), GW_TOL(1e-14, 1e-6));
+    gw_assert_near(b.pto_power, -b.pto_torque * b.precession_rate, GW_TOL(1e-14, 1e-6), GW_TOL(1e-14, 1e-6));
     gw_sim_free(s);
 }
 
@@ -274,15 +274,15 @@ static void test_state_fields(void **state)
         gw_sim_state x;
         gw_assert_ok(gw_sim_step(s, 1));
         gw_assert_ok(gw_sim_get_state(s, &x));
-        gw_assert_near(x.t, (i + 1) * 0.01, 1e-13, 0);
+        gw_assert_near(x.t, (i + 1) * 0.01, GW_TOL(1e-13, 1e-6), 0);
         gw_assert_near(x.excitation_moment,
-                       2.5 + 40 * cos(3.0 * x.t - PI / 2) + 10 * cos(4.0 * x.t + 0.3), 1e-12, 1e-12);
+                       2.5 + 40 * cos(3.0 * x.t - PI / 2) + 10 * cos(4.0 * x.t + 0.3), GW_TOL(1e-12, 1e-5), GW_TOL(1e-12, 1e-4));
         double t_lin = -2 * x.precession - 0.7 * x.precession_rate;
         double t_sat = fmax(-0.5, fmin(0.5, t_lin));
-        gw_assert_near(x.pto_torque, t_sat, 1e-14, 1e-15);
+        gw_assert_near(x.pto_torque, t_sat, GW_TOL(1e-14, 1e-6), GW_TOL(1e-15, 1e-7));
         if (fabs(t_lin) > 0.5) saturated = 1;
-        gw_assert_near(x.pto_power, -x.pto_torque * x.precession_rate, 1e-14, 1e-15);
-        gw_assert_near(x.pto_damping_power, 0.7 * x.precession_rate * x.precession_rate, 1e-14, 1e-15);
+        gw_assert_near(x.pto_power, -x.pto_torque * x.precession_rate, GW_TOL(1e-14, 1e-6), GW_TOL(1e-15, 1e-7));
+        gw_assert_near(x.pto_damping_power, 0.7 * x.precession_rate * x.precession_rate, GW_TOL(1e-14, 1e-6), GW_TOL(1e-15, 1e-7));
         assert_true(x.spin_speed == 30);
         assert_true(isfinite(x.radiation_moment) && isfinite(x.gyro_moment) && isfinite(x.motor_torque));
     }
@@ -327,7 +327,7 @@ static void test_nonfinite_stop(void **state)
     gw_sim *s = NULL;
     gw_assert_ok(gw_sim_create(&c.sp, &c.h, &c.g, &c.p, &c.w, &s));
     gw_assert_ok(gw_sim_step(s, 10));
-    gw_assert_ok(gw_sim_set_moment(s, 1e307));
+    gw_assert_ok(gw_sim_set_moment(s, GW_TOL(1e307, 1e37))); /* finite, but the state overflows */
     gw_status st = GW_OK;
     int n = 0;
     while (st == GW_OK && n < 100) {

@@ -52,7 +52,8 @@ static void paper_gyro(gw_gyro_params *g, gw_gyro_model model, gw_spin_mode spin
 }
 
 typedef struct run_result {
-    double rel_residual, stop_loss, max_abs_torque, max_abs_eps;
+    double rel_residual, max_abs_torque, max_abs_eps;
+    gw_real stop_loss;
 } run_result;
 
 static run_result run_balance(gw_gyro_model model, gw_spin_mode spin, double limit, double tmax,
@@ -110,15 +111,17 @@ static void test_balance_all_models(void **state)
         for (int sp = 0; sp < 2; ++sp) {
             /* no stop, no saturation */
             run_result r = run_balance(models[m], spins[sp], INFINITY, INFINITY, 60);
-            assert_true(r.rel_residual < 1e-6);
+            assert_true(r.rel_residual < GW_TOL(1e-6, 2e-5));
             assert_true(r.stop_loss == 0);
             /* saturated PTO */
             r = run_balance(models[m], spins[sp], INFINITY, 220, 60); /* 150 N m would let the gimbal tumble */
-            assert_true(r.rel_residual < 1e-6);
-            gw_assert_near(r.max_abs_torque, 220, 1e-12, 0); /* saturation was reached */
+            assert_true(r.rel_residual < GW_TOL(1e-6, 2e-5));
+            gw_assert_near(r.max_abs_torque, 220, GW_TOL(1e-12, 1e-6), 0); /* saturation was reached */
             /* end stop at 0.9 rad (the free precession exceeds 1.2 rad) */
             r = run_balance(models[m], spins[sp], 0.9, INFINITY, 60);
-            assert_true(r.rel_residual < 1e-6);
+            /* float: ~30 RK4 substeps per contact step accumulate round-off in the
+               energy integrals (~1e5 J each, ulp ~1e-2 J): measured 9e-5 */
+            assert_true(r.rel_residual < GW_TOL(1e-6, 3e-4));
             assert_true(r.stop_loss > 0);
             assert_true(r.max_abs_eps > 0.9);
         }
@@ -174,9 +177,12 @@ static void test_conservation(void **state)
             double d2 = drift(models[m], (gw_spin_mode)sp, 0.005, &sc);
             print_message("model %d spin %d: max |E - E0 - W_mot| / E_exch = %.2e (dt 0.01), %.2e (dt 0.005), ratio %.1f\n",
                           m, sp, d1, d2, d1 / d2);
-            assert_true(d1 < 1e-6);
-            /* truncation error, not a modelling defect: falls ~2^4 (roundoff floor allowed) */
-            assert_true(d1 / d2 > 10 || d2 < 1e-13);
+            /* float: E includes the flywheel's ~1e5 J kinetic energy, whose round-off
+               (~1e-2 J per evaluation) is what float costs against E_exch (measured 1.2e-4) */
+            assert_true(d1 < GW_TOL(1e-6, 5e-4));
+            /* truncation error, not a modelling defect: falls ~2^4 (roundoff floor allowed);
+               in float the round-off floor (~1e-5) is above the truncation error */
+            if (!GW_TEST_FLOAT) assert_true(d1 / d2 > 10 || d2 < 1e-13);
         }
 }
 

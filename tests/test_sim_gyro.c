@@ -98,8 +98,8 @@ static void test_free_spin_momentum(void **state)
     print_message("FREE: phi' varies over %.4f rad/s; max |p - p0| / p0 = %.2e (dt 0.01), %.2e (dt 0.005), ratio %.1f\n",
                   r1, d1, d2, d1 / d2);
     assert_true(r1 > 0.5);    /* phi' really varies (by ~3 %)... */
-    assert_true(d1 < 1e-6);   /* ...while p is conserved to RK4 truncation error: */
-    assert_true(d1 / d2 > 10); /* it falls ~2^4 when dt halves */
+    assert_true(d1 < GW_TOL(1e-6, 1e-5)); /* ...while p is conserved to RK4 truncation error: */
+    if (!GW_TEST_FLOAT) assert_true(d1 / d2 > 10); /* it falls ~2^4 when dt halves (float: round-off floor) */
 }
 
 static void test_held_spin_motor(void **state)
@@ -119,7 +119,7 @@ static void test_held_spin_motor(void **state)
     for (int i = 0; i < 1000; ++i) {
         gw_sim_step(s, 1);
         gw_sim_get_state(s, &next);
-        assert_true(cur.spin_speed == W);
+        assert_true(cur.spin_speed == (gw_real)W);
         double dd = (next.pitch_rate - prev.pitch_rate) / (2 * dt); /* delta'' */
         double tm = -J * (dd * sin(cur.precession) + cur.pitch_rate * cur.precession_rate * cos(cur.precession));
         gw_assert_near(cur.motor_torque, tm, 1e-3, 1e-3 * 10);

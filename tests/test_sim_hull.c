@@ -151,13 +151,13 @@ static void test_dense_equals_modal(void **state)
     gw_sim_state a, b;
     gw_sim_get_state(sm, &a);
     gw_sim_get_state(sd, &b);
-    gw_assert_near(b.pitch, a.pitch, 1e-9, 1e-12);
-    gw_assert_near(b.pitch_rate, a.pitch_rate, 1e-9, 1e-12);
-    gw_assert_near(b.radiation_moment, a.radiation_moment, 1e-9, 1e-12);
+    gw_assert_near(b.pitch, a.pitch, GW_TOL(1e-9, 2e-4), GW_TOL(1e-12, 1e-9));
+    gw_assert_near(b.pitch_rate, a.pitch_rate, GW_TOL(1e-9, 2e-4), GW_TOL(1e-12, 1e-9));
+    gw_assert_near(b.radiation_moment, a.radiation_moment, GW_TOL(1e-9, 2e-4), GW_TOL(1e-12, 1e-9));
     gw_sim_energy ea, eb;
     gw_sim_get_energy(sm, &ea);
     gw_sim_get_energy(sd, &eb);
-    gw_assert_near(eb.radiated_energy, ea.radiated_energy, 1e-9, 1e-12);
+    gw_assert_near(eb.radiated_energy, ea.radiated_energy, GW_TOL(1e-9, 1e-5), GW_TOL(1e-12, 1e-9));
     gw_sim_free(sm);
     gw_sim_free(sd);
 }
@@ -177,11 +177,11 @@ static void test_cosim_constant_moment(void **state)
     gw_assert_ok(gw_sim_get_state(s, &x));
     gw_assert_near(x.pitch, 4.5 / 9.0, 1e-7, 0);
     gw_assert_near(x.excitation_moment, 4.5, 0, 0);
-    gw_assert_near(x.t, 80.0, 1e-12, 0);
+    gw_assert_near(x.t, 80.0, GW_TOL(1e-12, 1e-6), 0);
     /* work of a constant moment = M * (delta - delta0) */
     gw_sim_energy e;
     gw_assert_ok(gw_sim_get_energy(s, &e));
-    gw_assert_near(e.excitation_work, 4.5 * x.pitch, 1e-9, 0);
+    gw_assert_near(e.excitation_work, 4.5 * x.pitch, GW_TOL(1e-9, 1e-5), 0);
     gw_sim_free(s);
 }
 

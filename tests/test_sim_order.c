@@ -93,6 +93,7 @@ static double order_for(gw_spin_mode spin, int idx_lo, int idx_hi)
 
 static void test_order(void **state)
 {
+    GW_SKIP_IN_FLOAT("float round-off (~1e-7 relative) is above the RK4 truncation error at dt/4");
     (void)state;
     for (int sp = 0; sp < 2; ++sp) {
         double p = order_for((gw_spin_mode)sp, 0, 3);

@@ -19,13 +19,13 @@ static void test_moment(void **state)
     for (double t = 0; t < 5; t += 0.37) {
         gw_real m;
         gw_assert_ok(gw_wave_moment(&w, t, &m));
-        gw_assert_near(m, 9434.0 * sin(4.31 * t), 0, 1e-9);
+        gw_assert_near(m, 9434.0 * sin(4.31 * t), 0, GW_TOL(1e-9, 5e-2)); /* float: 5e-6 of the amplitude */
     }
     gw_wave_component c[3] = {{1.0, 0.5, 0.1}, {-2.0, 1.5, 2.0}, {0.25, 0.0, 0.3}};
     gw_wave w3 = {3, c};
     gw_real m;
     gw_assert_ok(gw_wave_moment(&w3, 1.7, &m));
-    gw_assert_near(m, cos(0.85 + 0.1) - 2.0 * cos(2.55 + 2.0) + 0.25 * cos(0.3), 1e-15, 1e-15);
+    gw_assert_near(m, cos(0.85 + 0.1) - 2.0 * cos(2.55 + 2.0) + 0.25 * cos(0.3), GW_TOL(1e-15, 1e-6), GW_TOL(1e-15, 1e-6));
     gw_wave empty = {0, NULL};
     gw_assert_ok(gw_wave_moment(&empty, 3.0, &m));
     assert_true(m == 0.0);

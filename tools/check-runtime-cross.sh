@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Cross-compile the runtime tier (common cummins gyro pto wave sim) for a
-# Cortex-M4F with arm-none-eabi-gcc, in double and in float (GW_USE_FLOAT),
-# and check with arm-none-eabi-nm -u that it needs nothing beyond libm,
-# memcpy and memset (plus, in the double build only, libgcc's soft-double
-# helpers __aeabi_d*: the M4F FPU is single precision).
-# This is also the documented no-CMake build of the runtime (docs/embedding.md).
+# Cross-compile the runtime tier (common cummins gyro pto wave sim control)
+# for a Cortex-M4F with arm-none-eabi-gcc, in double and in float
+# (GW_USE_FLOAT), as firmware would build it (GW_NO_HEAP: no allocator), and
+#  - check with arm-none-eabi-nm -u on the whole tier (one relocatable
+#    object) that it needs nothing beyond libm, memcpy and memset (plus, in
+#    the double build only, libgcc's soft-double helpers __aeabi_d*: the
+#    M4F FPU is single precision); never malloc, free, printf, abort;
+#  - link a firmware-style main (tools/firmware/fw_main.c) against newlib
+#    nano with nosys specs and print arm-none-eabi-size figures.
+# The compiler line below is the documented no-CMake build of the runtime
+# (docs/embedding.md).
 # Usage: tools/check-runtime-cross.sh [OUTDIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -13,15 +18,16 @@ mkdir -p "$out"
 CC=${CC_ARM:-arm-none-eabi-gcc}
 NM=${NM_ARM:-arm-none-eabi-nm}
 SIZE=${SIZE_ARM:-arm-none-eabi-size}
+LD=${LD_ARM:-arm-none-eabi-ld}
 FLAGS=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -std=c11
        -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -ffunction-sections -fdata-sections
-       -I"$here/include" -I"$here/lib" -DGW_BUILDING_RUNTIME)
+       -I"$here/include" -I"$here/lib" -DGW_BUILDING_RUNTIME -DGW_NO_HEAP)
 shopt -s nullglob
 srcs=()
-for m in common cummins gyro pto wave sim; do
+for m in common cummins gyro pto wave sim control; do
   srcs+=("$here"/lib/$m/*.c)
 done
-libm='sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|expm1|log|log1p|log10|pow|sqrt|hypot|fabs|fmod|floor|ceil|round|trunc|fmax|fmin|copysign|sincos|ldexp|frexp|cbrt|remainder|j1|jn'
+libm='sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|expm1|log|log1p|log10|pow|sqrt|hypot|fabs|fmod|floor|ceil|round|lround|trunc|fmax|fmin|copysign|sincos|ldexp|frexp|cbrt|remainder'
 status=0
 for prec in double float; do
   dir="$out/$prec"
@@ -35,18 +41,24 @@ for prec in double float; do
     objs+=("$o")
   done
   arm-none-eabi-ar rcs "$dir/libgyrowec_rt.a" "${objs[@]}"
-  und=$("$NM" -u "$dir/libgyrowec_rt.a" | awk 'NF==2 {print $2} NF==1 && $1 !~ /:$/ {print $1}' | sort -u)
+  "$LD" -r -o "$dir/runtime_all.o" "${objs[@]}"
+  und=$("$NM" -u "$dir/runtime_all.o" | awk '{print $NF}' | sort -u)
   if [ "$prec" = double ]; then
-    allow="^(($libm)f?|memcpy|memset|__aeabi_(d[a-z0-9]+|f2d|i2d|ui2d|l2d|ul2d|d2f|d2iz|d2uiz|d2lz|d2ulz|memcpy[48]?|memset[48]?|memclr[48]?))$"
+    allow="^(($libm)f?|memcpy|memset|__aeabi_(d[a-z0-9]+|f2d|i2d|ui2d|l2d|ul2d|d2f|memcpy[48]?|memset[48]?|memclr[48]?))$"
   else
     allow="^(($libm)f|memcpy|memset|__aeabi_(memcpy[48]?|memset[48]?|memclr[48]?))$"
   fi
   badsyms=$(printf '%s\n' "$und" | grep -v -E "$allow" | grep -v '^$' || true)
-  echo "runtime tier ($prec): ${#srcs[@]} sources; undefined symbols: $(printf '%s ' $und)"
+  echo "runtime tier ($prec): ${#srcs[@]} sources; needs: $(printf '%s ' $und)"
   if [ -n "$badsyms" ]; then
-    echo "check-runtime-cross: FORBIDDEN undefined symbols in the $prec runtime: $badsyms" >&2
+    echo "check-runtime-cross: FORBIDDEN undefined symbols in the $prec runtime: $(printf '%s ' $badsyms)" >&2
     status=1
   fi
-  "$SIZE" -t "$dir/libgyrowec_rt.a" | tail -1 | awk -v p="$prec" '{print "  size (" p "): text " $1 " B, data " $2 " B, bss " $3 " B"}'
+  text=$("$SIZE" -t "$dir/libgyrowec_rt.a" | tail -1 | awk '{print $1}')
+  echo "  flash of the runtime tier ($prec, all functions, -O2): $text B text"
+  "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_main.c" \
+      --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_main.elf"
+  "$SIZE" "$dir/fw_main.elf" | tail -1 | awk -v p="$prec" \
+      '{print "  firmware main (" p ", newlib nano, gc-sections): text " $1 " B, data " $2 " B, bss " $3 " B"}'
 done
 exit $status

@@ -37,6 +37,23 @@
 #  define GW_REAL_MAX 1.7976931348623157e+308
 #endif
 
+/*
+ * The runtime tier's only heap entry points, used by the create and free
+ * conveniences (malloc + init_static). Firmware builds define GW_NO_HEAP:
+ * then no allocator is referenced at all and *_create returns GW_EUNSUP;
+ * objects are placed in caller memory with *_init_static.
+ */
+#ifdef GW_NO_HEAP
+#  define GW_HAVE_HEAP 0
+#  define gwi_malloc(n) ((void)(n), (void *)0)
+#  define gwi_free(p) ((void)(p))
+#else
+#  include <stdlib.h>
+#  define GW_HAVE_HEAP 1
+#  define gwi_malloc(n) malloc(n)
+#  define gwi_free(p) free(p)
+#endif
+
 /** 1 if x is finite (not NaN, not +-Inf). */
 #define GW_FINITE(x) (isfinite(x))
 

@@ -33,6 +33,27 @@ void gw_test_assert_near_(double a, double b, double rtol, double atol, const ch
                           const char *sb, const char *file, int line);
 void gw_test_assert_status_(int got, int expected, const char *expr, const char *file, int line);
 
+/* ---- precision --------------------------------------------------------
+ * Runtime-tier tests are built twice: against libgyrowec (gw_real = double)
+ * and against libgyrowec_f (GW_USE_FLOAT). GW_TOL(d, f) is the tolerance
+ * each precision must meet: the float value states what float costs. */
+#ifdef GW_USE_FLOAT
+#  define GW_TEST_FLOAT 1
+#  define GW_TOL(dbl, flt) (flt)
+#else
+#  define GW_TEST_FLOAT 0
+#  define GW_TOL(dbl, flt) (dbl)
+#endif
+/** Skip, visibly, a check that is meaningless in float (e.g. an observed
+ *  convergence order below float round-off). */
+#define GW_SKIP_IN_FLOAT(reason)                                                   \
+    do {                                                                           \
+        if (GW_TEST_FLOAT) {                                                       \
+            print_message("[  SKIP    ] float build: %s (%s)\n", reason, __func__); \
+            skip();                                                                \
+        }                                                                          \
+    } while (0)
+
 /* ---- heap accounting ------------------------------------------------------
  * Test executables link the static library with -Wl,--wrap=malloc,calloc,
  * realloc,free (see tests/CMakeLists.txt), so every heap call the library
