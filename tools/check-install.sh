@@ -22,7 +22,15 @@ cc -std=c11 -Wall -Wextra -Wpedantic -Werror "$here/tests/consumer/consumer.c" \
    -L"$libdir" $(pkg-config --static --libs-only-l lapacke) -lblas -lm -o "$tmp/consumer_static" \
    $(pkg-config --exists netcdf && pkg-config --libs netcdf)
 "$tmp/consumer_static"
+# float runtime through gyrowec_f.pc (shared, then static)
+cc -std=c11 -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion "$here/tests/consumer/consumer_f.c" \
+   $(pkg-config --cflags gyrowec_f) $(pkg-config --libs gyrowec_f) -lm -o "$tmp/consumer_f_pc"
+LD_LIBRARY_PATH="$libdir" "$tmp/consumer_f_pc"
+cc -std=c11 -Wall -Wextra -Wpedantic -Werror "$here/tests/consumer/consumer_f.c" \
+   $(pkg-config --cflags gyrowec_f) -L"$libdir" -Wl,-Bstatic -lgyrowec_f -Wl,-Bdynamic -lm -o "$tmp/consumer_f_static"
+"$tmp/consumer_f_static"
 cmake -S "$here/tests/consumer" -B "$tmp/cmake-build" -DCMAKE_PREFIX_PATH="$prefix" > "$tmp/cmake.log"
 cmake --build "$tmp/cmake-build" > "$tmp/cmake-build.log"
 LD_LIBRARY_PATH="$libdir" "$tmp/cmake-build/consumer"
-echo "check-install: pkg-config (shared, static) and find_package consumers built and ran"
+LD_LIBRARY_PATH="$libdir" "$tmp/cmake-build/consumer_f"
+echo "check-install: pkg-config (shared, static; double and float) and find_package consumers built and ran"

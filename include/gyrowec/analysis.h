@@ -36,6 +36,9 @@
 #if defined(GW_BUILDING_RUNTIME)
 #  error "analysis.h is host tier: the runtime tier must not include it"
 #endif
+#if defined(GW_USE_FLOAT) && !defined(GW_BUILDING_LIBRARY)
+#  error "analysis.h is host tier (double): it is not part of the float runtime libgyrowec_f"
+#endif
 
 #include "common.h"
 #include "cummins.h"
