@@ -3,7 +3,9 @@
  * @brief Umbrella header: everything public in gyrowec.
  *
  * Runtime-tier programs (firmware) may include only the runtime headers
- * (common.h, cummins.h, gyro.h, pto.h, wave.h, sim.h).
+ * (common.h, cummins.h, gyro.h, pto.h, wave.h, sim.h, control.h). With
+ * GW_USE_FLOAT (the float runtime, libgyrowec_f) this header includes only
+ * those: the host tier is double only.
  */
 #ifndef GYROWEC_GYROWEC_H
 #define GYROWEC_GYROWEC_H
@@ -15,7 +17,8 @@
 #include "pto.h"
 #include "wave.h"
 #include "sim.h"
-#ifndef GW_BUILDING_RUNTIME
+#include "control.h"
+#if !defined(GW_BUILDING_RUNTIME) && !defined(GW_USE_FLOAT)
 #include "hydro.h"
 #include "radfit.h"
 #include "sea.h"

@@ -34,6 +34,7 @@
 #define GYROWEC_SIM_H
 
 #include "common.h"
+#include "control.h"
 #include "cummins.h"
 #include "gyro.h"
 #include "pto.h"
@@ -162,7 +163,8 @@ typedef struct gw_sim_energy {
     gw_real pto_energy;        /**< int -T eps' dt (absorbed by the PTO) */
     gw_real radiated_energy;   /**< int mu delta' dt */
     gw_real damping_loss;      /**< int b_v delta'^2 dt + end-stop dissipation (the stop part alone:
-                                    gw_sim_get_endstop()) */
+                                    gw_sim_get_endstop()) + spin-bearing friction loss when
+                                    gw_sim_set_losses() set one (alone: gw_sim_power.friction_loss) */
     gw_real motor_work;        /**< int T_m phi' dt */
     gw_real mechanical_energy; /**< current kinetic (incl. A_inf and the spin) + potential
                                     (G delta^2 / 2 + end-stop spring); the PTO spring is not
@@ -221,6 +223,92 @@ GW_API gw_status gw_sim_set_endstop(gw_sim *s, gw_real stiffness, gw_real dampin
  */
 GW_API gw_status gw_sim_get_endstop(const gw_sim *s, gw_real *stiffness, gw_real *damping,
                                     gw_real *torque, gw_real *loss);
+
+/* ---- controller, losses, electrical power (extensions, new structs) --- */
+
+/**
+ * @brief Drive the PTO with a controller (control.h) instead of the
+ *        gw_pto_params law; NULL goes back to the gw_pto_params law.
+ *
+ * Each gw_sim_step() step first lets the controller adapt once from the state
+ * at the step start (t, eps, eps', pitch rate), then integrates the step
+ * with the controller's torque law (k, c(eps), ratings) evaluated at every
+ * RK4 stage, so the energy integrals stay exact. A step in which a rating
+ * starts or stops clipping is substepped like a PTO saturation.
+ * gw_sim_reset() also resets the attached controller.
+ * @param ctrl a live controller (not owned: it must outlive its use here,
+ *             and nothing else may update it meanwhile), or NULL.
+ * @return GW_OK; GW_EINVAL (s NULL, ctrl not a controller); GW_ESTATE (no gyro).
+ *         gw_sim_step() returns GW_ESTATE if the controller was updated
+ *         elsewhere with a later time.
+ */
+GW_API gw_status gw_sim_set_controller(gw_sim *s, gw_control *ctrl);
+
+/** Losses of the PTO generator, the spin motor and the spin bearings;
+ *  fill with gw_loss_params_init(). */
+typedef struct gw_loss_params {
+    size_t struct_size;             /**< sizeof(gw_loss_params), set by init */
+    gw_real generator_efficiency;   /**< eta_g in (0, 1]: P_elec = eta_g P while the PTO absorbs
+                                         (P = -T eps' >= 0), P / eta_g while it drives; default 1 */
+    gw_real motor_efficiency;       /**< eta_m in (0, 1]: spin-motor electrical power
+                                         P_m / eta_m while it drives (P_m = T_m phi' >= 0),
+                                         eta_m P_m while it brakes; default 1 */
+    gw_real bearing_viscous;        /**< b_s [N m s/rad], >= 0: T_f = -b_s phi' - ...; default 0 */
+    gw_real bearing_coulomb;        /**< T_c [N m], >= 0: ... - T_c phi'/sqrt(phi'^2 + w_c^2); default 0 */
+    gw_real coulomb_smoothing;      /**< w_c [rad/s], > 0 (smooth sign); default 1 */
+} gw_loss_params;
+
+/** @brief Fill p with defaults (lossless). @return GW_OK; GW_EINVAL. */
+GW_API gw_status gw_loss_params_init(gw_loss_params *p);
+
+/**
+ * @brief Check a loss parameter set.
+ * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, efficiency outside (0, 1],
+ *         negative friction, w_c <= 0); GW_ENONFINITE.
+ */
+GW_API gw_status gw_loss_params_check(const gw_loss_params *p);
+
+/**
+ * @brief Set the losses from the next step on (default: lossless).
+ *
+ * The bearing friction torque T_f acts between gimbal and flywheel on the
+ * spin axis (relative rate phi'). HELD spin: the motor supplies it
+ * (T_m = -J(delta'' sin eps + delta' eps' cos eps) - T_f in FULL, -T_f in
+ * REDUCED/LINEAR). FREE spin: it decelerates the flywheel
+ * (J (phi'' - delta'' sin eps - delta' eps' cos eps) = T_f in FULL;
+ * J phi'' = T_f with H = J phi' in REDUCED/LINEAR). Its loss -T_f phi' >= 0
+ * is integrated into gw_sim_energy.damping_loss, so the API.md balance
+ * still closes. Efficiencies change only the electrical integrals.
+ * @return GW_OK; GW_EINVAL / GW_ENONFINITE (loss invalid: s unchanged);
+ *         GW_ESTATE (no gyro).
+ */
+GW_API gw_status gw_sim_set_losses(gw_sim *s, const gw_loss_params *loss);
+
+/** Mechanical and electrical power, instantaneous [W] and integrated since t0 [J].
+ *  Set struct_size = sizeof(gw_sim_power) before gw_sim_get_power(). */
+typedef struct gw_sim_power {
+    size_t struct_size;               /**< caller sets sizeof(gw_sim_power) */
+    gw_real pto_power;                /**< -T eps' [W] (mechanical, absorbed by the PTO) */
+    gw_real generator_power;          /**< generator electrical output [W] (< 0: drawn) */
+    gw_real motor_power;              /**< T_m phi' [W] (mechanical, delivered by the spin motor) */
+    gw_real motor_electrical_power;   /**< spin-motor electrical input [W] (< 0: regenerated) */
+    gw_real friction_torque;          /**< T_f on the flywheel [N m] */
+    gw_real friction_power;           /**< -T_f phi' >= 0 [W] */
+    gw_real net_electrical_power;     /**< generator_power - motor_electrical_power [W] */
+    gw_real pto_energy;               /**< int pto_power dt [J] (= gw_sim_energy.pto_energy) */
+    gw_real generator_energy;         /**< int generator_power dt [J] */
+    gw_real motor_work;               /**< int motor_power dt [J] (= gw_sim_energy.motor_work) */
+    gw_real motor_electrical_energy;  /**< int motor_electrical_power dt [J] */
+    gw_real friction_loss;            /**< int friction_power dt [J] */
+    gw_real net_electrical_energy;    /**< generator_energy - motor_electrical_energy [J] */
+} gw_sim_power;
+
+/**
+ * @brief Power and energy figures of the current state (instantaneous ones
+ *        with the law in effect during the last step).
+ * @return GW_OK; GW_EINVAL (NULL, wrong struct_size). *out untouched on failure.
+ */
+GW_API gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out);
 
 #ifdef __cplusplus
 }

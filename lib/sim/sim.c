@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "control/control_internal.h"
 #include "cummins/cummins_internal.h"
 #include "sim/sim_internal.h"
 
@@ -26,11 +27,13 @@ enum {
     Y_ED = 3,  /* precession rate [rad/s] */
     Y_W = 4,   /* spin rate phi' relative to the gimbal [rad/s] */
     Y_EN = 5,  /* the energy integrals (W_COUNT of them) */
-    Y_X = 11   /* radiation states (order of them) */
+    Y_X = 14   /* radiation states (order of them) */
 };
 /* Energy integrals, offset from Y_EN. The fixed head y[0 .. Y_X) has a
  * compile-time length, so the RK4 loops over it are unrolled. */
-enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_COUNT };
+enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_FRIC, W_GEN, W_MEL, W_COUNT };
+/* W_FRIC: bearing friction loss (also inside W_LOSS); W_GEN: generator
+ * electrical energy; W_MEL: spin-motor electrical energy. */
 #define GWI_NY_MAX (Y_X + GW_MAX_RAD_ORDER)
 
 /* End-stop defaults (docs/physics.md section 4): contact frequency
@@ -41,6 +44,9 @@ enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_COUNT };
 #define GWI_STOP_BETA GW_R(0.3)
 #define GWI_STOP_WH GW_R(0.03)
 #define GWI_STOP_MAXSUB 256
+/* Largest c(eps) h / I_eps of one RK4 (sub)step: the gimbal's damping
+ * eigenvalue times the step (RK4's stability limit is 2.78). */
+#define GWI_DAMP_H GW_R(0.5)
 /* Substeps of a step in which the PTO saturation switches on or off. */
 #define GWI_SAT_SUB 8
 
@@ -58,6 +64,7 @@ typedef struct gwi_wave_comp {
 /* Quantities derived in the right-hand side besides the derivatives. */
 typedef struct gwi_aux {
     gw_real mu, hull_force, pto_torque, stop_torque, motor_torque, pitch_acc;
+    gw_real pto_damping, fric_torque, spin, motor_power;
 } gwi_aux;
 
 struct gw_sim {
@@ -77,8 +84,13 @@ struct gw_sim {
     gw_real ieps, inv_ieps, J, ia, iz, kc, mr, inv_mr, omega_held, H, limit;
     gw_real stop_k, stop_beta;
     size_t nsub; /* RK4 substeps per step while in (or near) contact */
-    /* PTO */
-    gw_real pk, pc, ptmax;
+    /* PTO: the law in effect (the gw_pto_params law, or the controller's
+     * law of the current step) */
+    gwi_control_law law, pd_law;
+    gw_control *ctrl;  /* attached controller (not owned), or NULL */
+    /* losses */
+    int has_fric;
+    gw_real eta_g, eta_m, fric_b, fric_c, fric_w;
     gw_real ext_moment;
     /* radiation: modal form (pairs first, then 1x1) or dense A */
     gw_real ra[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
@@ -137,6 +149,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     const gw_real d = y[Y_D], v = y[Y_DD], e = y[Y_E], ed = y[Y_ED];
     gw_real mu = GW_R(0.0), hull_f, vdot, eacc = GW_R(0.0), wdot = GW_R(0.0);
     gw_real T = GW_R(0.0), ts = GW_R(0.0), diss = GW_R(0.0), tm = GW_R(0.0), pmot = GW_R(0.0);
+    gw_real ceff = GW_R(0.0), tf = GW_R(0.0), pfric = GW_R(0.0), w = s->omega_held, pel, mel;
     size_t k;
 
     /* radiation x' = A x + B v, mu = C x */
@@ -165,14 +178,13 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
         vdot = hull_f * s->inv_m0;
     } else {
         gw_real pen;
-        /* PTO spring-damper with saturation */
-        T = -s->pk * e - s->pc * ed;
-        if (T > s->ptmax) {
-            T = s->ptmax;
-            *saturated = 1;
-        } else if (T < -s->ptmax) {
-            T = -s->ptmax;
-            *saturated = 1;
+        /* PTO law (spring-damper, limiting damping, torque/power ratings) */
+        T = gwi_control_law_eval(&s->law, e, ed, &ceff, saturated);
+        /* bearing friction on the spin axis (relative rate w) */
+        if (s->has_fric) {
+            w = (s->spin_mode == GW_SPIN_FREE) ? y[Y_W] : s->omega_held;
+            tf = -(s->fric_b * w + s->fric_c * w / gw_sqrt(w * w + s->fric_w * s->fric_w));
+            pfric = -tf * w;
         }
         /* end stop: Hunt-Crossley contact beyond |eps| = limit */
         pen = gw_fabs(e) - s->limit;
@@ -185,29 +197,48 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
             diss = f * vout - s->stop_k * pen * vout;
         }
         if (s->model == GW_GYRO_FULL) {
-            gw_real w = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : s->omega_held;
-            gw_real Jw = s->J * w;
+            gw_real Jw;
+            w = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : s->omega_held;
+            Jw = s->J * w;
             gw_real sc = sn * cs;
             gw_real num = hull_f - s->kc * sc * ed * v + Jw * ed * cs;
             eacc = (T + ts + GW_R(0.5) * s->kc * sc * v * v - Jw * v * cs) * s->inv_ieps;
             if (s->spin_mode == GW_SPIN_FREE) {
                 gw_real meff = s->m0 + s->ia * cs * cs + s->iz * sn * sn;
                 num += s->J * sc * v * ed;
+                if (s->has_fric) num += tf * sn;
                 vdot = num / meff;
                 wdot = vdot * sn + v * ed * cs;
+                if (s->has_fric) wdot += tf / s->J;
             } else {
                 gw_real meff = s->m0 + s->ia * cs * cs + (s->J + s->iz) * sn * sn;
                 vdot = num / meff;
                 tm = -s->J * (vdot * sn + v * ed * cs);
+                if (s->has_fric) tm -= tf;
                 pmot = tm * w;
             }
-        } else if (s->model == GW_GYRO_REDUCED) {
-            gw_real cg = (s->test_flags & GWI_SIM_TEST_ONE_SIDED_COS) ? GW_R(1.0) : cs;
-            vdot = (hull_f + s->H * ed * cs) * s->inv_mr;
-            eacc = (T + ts - s->H * v * cg) * s->inv_ieps;
         } else {
-            vdot = (hull_f + s->H * ed) * s->inv_mr;
-            eacc = (T + ts - s->H * v) * s->inv_ieps;
+            /* REDUCED / LINEAR: H = J spin_speed, except a FREE spin that
+             * bearing friction decelerates (J w' = T_f); a HELD spin's
+             * motor supplies the friction torque */
+            gw_real Hn = s->H;
+            if (s->has_fric) {
+                if (s->spin_mode == GW_SPIN_FREE) {
+                    Hn = s->J * w;
+                    wdot = tf / s->J;
+                } else {
+                    tm = -tf;
+                    pmot = tm * w;
+                }
+            }
+            if (s->model == GW_GYRO_REDUCED) {
+                gw_real cg = (s->test_flags & GWI_SIM_TEST_ONE_SIDED_COS) ? GW_R(1.0) : cs;
+                vdot = (hull_f + Hn * ed * cs) * s->inv_mr;
+                eacc = (T + ts - Hn * v * cg) * s->inv_ieps;
+            } else {
+                vdot = (hull_f + Hn * ed) * s->inv_mr;
+                eacc = (T + ts - Hn * v) * s->inv_ieps;
+            }
         }
     }
 
@@ -219,9 +250,16 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dw[W_EXC] = tau * v;
     dw[W_PTO] = -T * ed;
     dw[W_RAD] = mu * v;
-    dw[W_LOSS] = s->bv * v * v + diss;
+    dw[W_LOSS] = s->bv * v * v + diss + pfric;
     dw[W_STOP] = diss;
     dw[W_MOT] = pmot;
+    dw[W_FRIC] = pfric;
+    /* electrical: eta P while generating, P / eta while supplying power */
+    pel = -T * ed;
+    pel = pel >= GW_R(0.0) ? s->eta_g * pel : pel / s->eta_g;
+    mel = pmot >= GW_R(0.0) ? pmot / s->eta_m : s->eta_m * pmot;
+    dw[W_GEN] = pel;
+    dw[W_MEL] = mel;
     if (aux) {
         aux->mu = mu;
         aux->hull_force = hull_f;
@@ -229,6 +267,10 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
         aux->stop_torque = ts;
         aux->motor_torque = tm;
         aux->pitch_acc = vdot;
+        aux->pto_damping = ceff;
+        aux->fric_torque = tf;
+        aux->spin = w;
+        aux->motor_power = pmot;
     }
 }
 
@@ -250,7 +292,8 @@ static gw_real mech_energy(const gw_sim *s, const gw_real *y)
         E += GW_R(0.5) * (s->m0 + s->ia * cs * cs + s->iz * sn * sn) * v * v;
         E += GW_R(0.5) * s->J * rel * rel;
     } else {
-        E += GW_R(0.5) * s->mr * v * v + GW_R(0.5) * s->J * s->omega_held * s->omega_held;
+        gw_real w = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : s->omega_held;
+        E += GW_R(0.5) * s->mr * v * v + GW_R(0.5) * s->J * w * w;
     }
     return E;
 }
@@ -404,14 +447,9 @@ static size_t stop_substeps(const gw_sim *s)
 
 static void set_pto_gains(gw_sim *s, const gw_pto_params *pto)
 {
-    if (pto) {
-        s->pk = pto->stiffness;
-        s->pc = pto->damping;
-        s->ptmax = pto->torque_max;
-    } else {
-        s->pk = s->pc = GW_R(0.0);
-        s->ptmax = (gw_real)INFINITY;
-    }
+    if (pto) gwi_control_law_pd(&s->pd_law, pto->stiffness, pto->damping, pto->torque_max);
+    else gwi_control_law_pd(&s->pd_law, GW_R(0.0), GW_R(0.0), (gw_real)INFINITY);
+    if (!s->ctrl) s->law = s->pd_law;
 }
 
 gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
@@ -437,7 +475,10 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
     setup_radiation(s, &hull->radiation);
     s->ny = Y_X + s->nrad;
     s->limit = (gw_real)INFINITY;
-    s->ptmax = (gw_real)INFINITY;
+    gwi_control_law_pd(&s->pd_law, GW_R(0.0), GW_R(0.0), (gw_real)INFINITY);
+    s->law = s->pd_law;
+    s->eta_g = s->eta_m = GW_R(1.0);
+    s->fric_w = GW_R(1.0);
     if (gyro) {
         s->has_gyro = 1;
         s->model = (int)gyro->model;
@@ -496,12 +537,13 @@ gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hull,
     if (!out) return GW_EINVAL;
     st = check_all(p, hull, gyro, pto, wave, &bytes);
     if (st != GW_OK) return st;
+    if (!GW_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_sim_init_static */
     /* malloc's alignment (>= 16 on the supported ABIs) satisfies GW_SIM_ALIGN */
-    mem = malloc(bytes);
+    mem = gwi_malloc(bytes);
     if (!mem) return GW_ENOMEM;
     st = gw_sim_init_static(p, hull, gyro, pto, wave, mem, bytes, &s);
     if (st != GW_OK) {
-        free(mem);
+        gwi_free(mem);
         return st;
     }
     s->heap = 1;
@@ -513,7 +555,7 @@ void gw_sim_free(gw_sim *s)
 {
     if (!s || s->magic != GWI_SIM_MAGIC || !s->heap) return;
     s->magic = 0;
-    free(s);
+    gwi_free(s);
 }
 
 /* ------------------------------------------------------------------ */
@@ -573,6 +615,29 @@ static int rk4(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, g
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? 2 : 0;
 }
 
+/* Substeps a step needs so that the PTO damping is resolved:
+ * c(eps) h / I_eps <= GWI_DAMP_H with eps bounded by |eps| + h |eps'|
+ * (1 when it already is, at most GWI_STOP_MAXSUB). Plain RK4 is unstable
+ * for c h / I_eps > 2.78 and inaccurate well before. */
+static size_t damping_substeps(const gw_sim *s, const gw_real *y, gw_real h)
+{
+    gw_real ae, c, lam;
+    size_t n;
+    if (!s->has_gyro) return 1;
+    ae = gw_fabs(y[Y_E]) + h * gw_fabs(y[Y_ED]);
+    c = s->law.c;
+    if (ae > s->law.x0) {
+        gw_real u = (ae - s->law.x0) * s->law.inv_span;
+        c = c * (GW_R(1.0) + s->law.gain * u * u * u);
+    }
+    lam = c * h * s->inv_ieps / GWI_DAMP_H;
+    if (!(lam > GW_R(1.0))) return 1;
+    if (!(lam < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
+    n = (size_t)lam;
+    if ((gw_real)n < lam) n++;
+    return n;
+}
+
 gw_status gw_sim_step(gw_sim *s, size_t nsteps)
 {
     gw_real yn[GWI_NY_MAX];
@@ -586,7 +651,14 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         gw_real t = (gw_real)s->step_count * h;
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
         gw_real bad = GW_R(0.0);
+        size_t mdamp;
         int ev;
+        if (s->ctrl) {
+            /* the controller adapts once per step from the state at its start */
+            gw_status cst = gwi_control_adapt(s->ctrl, t, s->y[Y_E], s->y[Y_ED], s->y[Y_DD]);
+            if (cst != GW_OK) return cst == GW_EINVAL ? GW_ESTATE : cst;
+            s->law = *gwi_control_law_get(s->ctrl);
+        }
         for (i = 0; i < s->nwave; ++i) {
             const gwi_wave_comp *w = &s->wave[i];
             const gw_real c0 = w->cn, s0 = w->sn;
@@ -594,11 +666,18 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             tau1 += w->amp * (c0 * w->ch - s0 * w->sh);
             tau2 += w->amp * (c0 * w->c1 - s0 * w->s1);
         }
-        ev = rk4(s, s->y, h, tau0, tau1, tau2, yn);
-        if ((ev == 1 && s->nsub > 1) || ev == 2) {
-            /* stiff contact or a saturation switch: redo the step with
-             * substeps that resolve it (the contact's period, or the kink) */
-            const size_t m = ev == 1 ? s->nsub : GWI_SAT_SUB;
+        mdamp = damping_substeps(s, s->y, h);
+        if (mdamp > 1) {
+            /* stiff PTO damping (c(eps) dt / I_eps > GWI_DAMP_H): substeps */
+            ev = near_stop(s, s->y, h) && s->nsub > mdamp ? 3 : 4;
+        } else {
+            ev = rk4(s, s->y, h, tau0, tau1, tau2, yn);
+        }
+        if ((ev == 1 && s->nsub > 1) || ev >= 2) {
+            /* stiff contact, a saturation switch or stiff damping: redo the
+             * step with substeps that resolve it (the contact's period, the
+             * kink, or the damping's time constant) */
+            const size_t m = (ev == 1 || ev == 3) ? s->nsub : ev == 2 ? GWI_SAT_SUB : mdamp;
             const gw_real hs = h / (gw_real)m;
             size_t j;
             memcpy(yn, s->y, ny * sizeof(gw_real));
@@ -696,9 +775,7 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     o.pitch_rate = s->y[Y_DD];
     o.precession = s->y[Y_E];
     o.precession_rate = s->y[Y_ED];
-    o.spin_speed = s->has_gyro ? (s->model == GW_GYRO_FULL && s->spin_mode == GW_SPIN_FREE
-                                      ? s->y[Y_W]
-                                      : s->omega_held)
+    o.spin_speed = s->has_gyro ? (s->spin_mode == GW_SPIN_FREE ? s->y[Y_W] : s->omega_held)
                                : GW_R(0.0);
     o.excitation_moment = tau;
     o.radiation_moment = aux.mu;
@@ -706,7 +783,7 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     o.gyro_moment = s->has_gyro ? s->m0 * aux.pitch_acc - aux.hull_force : GW_R(0.0);
     o.pto_torque = aux.pto_torque;
     o.pto_power = -aux.pto_torque * s->y[Y_ED];
-    o.pto_damping_power = s->has_gyro ? s->pc * s->y[Y_ED] * s->y[Y_ED] : GW_R(0.0);
+    o.pto_damping_power = s->has_gyro ? aux.pto_damping * s->y[Y_ED] * s->y[Y_ED] : GW_R(0.0);
     o.motor_torque = aux.motor_torque;
     *out = o;
     return GW_OK;
@@ -736,6 +813,100 @@ gw_status gw_sim_reset(gw_sim *s)
     s->step_count = 0;
     s->stopped = 0;
     wave_sync(s);
+    if (s->ctrl) {
+        (void)gw_control_reset(s->ctrl);
+        s->law = *gwi_control_law_get(s->ctrl);
+    } else {
+        s->law = s->pd_law;
+    }
+    return GW_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* controller, losses and electrical power                               */
+
+gw_status gw_sim_set_controller(gw_sim *s, gw_control *ctrl)
+{
+    if (!valid(s)) return GW_EINVAL;
+    if (ctrl && !gwi_control_valid(ctrl)) return GW_EINVAL;
+    if (!s->has_gyro) return GW_ESTATE;
+    s->ctrl = ctrl;
+    s->law = ctrl ? *gwi_control_law_get(ctrl) : s->pd_law;
+    return GW_OK;
+}
+
+gw_status gw_loss_params_init(gw_loss_params *p)
+{
+    if (!p) return GW_EINVAL;
+    memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    p->generator_efficiency = GW_R(1.0);
+    p->motor_efficiency = GW_R(1.0);
+    p->coulomb_smoothing = GW_R(1.0);
+    return GW_OK;
+}
+
+gw_status gw_loss_params_check(const gw_loss_params *p)
+{
+    if (!GW_CHECK_PARAMS(p, gw_loss_params)) return GW_EINVAL;
+    if (!GW_FINITE(p->generator_efficiency) || !GW_FINITE(p->motor_efficiency) ||
+        !GW_FINITE(p->bearing_viscous) || !GW_FINITE(p->bearing_coulomb) ||
+        !GW_FINITE(p->coulomb_smoothing))
+        return GW_ENONFINITE;
+    if (!(p->generator_efficiency > GW_R(0.0)) || p->generator_efficiency > GW_R(1.0) ||
+        !(p->motor_efficiency > GW_R(0.0)) || p->motor_efficiency > GW_R(1.0))
+        return GW_EINVAL;
+    if (p->bearing_viscous < GW_R(0.0) || p->bearing_coulomb < GW_R(0.0) ||
+        !(p->coulomb_smoothing > GW_R(0.0)))
+        return GW_EINVAL;
+    return GW_OK;
+}
+
+gw_status gw_sim_set_losses(gw_sim *s, const gw_loss_params *loss)
+{
+    gw_status st;
+    if (!valid(s)) return GW_EINVAL;
+    st = gw_loss_params_check(loss);
+    if (st != GW_OK) return st;
+    if (!s->has_gyro) return GW_ESTATE;
+    s->eta_g = loss->generator_efficiency;
+    s->eta_m = loss->motor_efficiency;
+    s->fric_b = loss->bearing_viscous;
+    s->fric_c = loss->bearing_coulomb;
+    s->fric_w = loss->coulomb_smoothing;
+    s->has_fric = loss->bearing_viscous > GW_R(0.0) || loss->bearing_coulomb > GW_R(0.0);
+    return GW_OK;
+}
+
+gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
+{
+    gwi_aux aux;
+    gw_real dy[GWI_NY_MAX];
+    const gw_real *w;
+    gw_sim_power o;
+    int sat = 0;
+    if (!valid(s) || !out || out->struct_size != sizeof(gw_sim_power)) return GW_EINVAL;
+    memset(&aux, 0, sizeof aux);
+    memset(dy, 0, sizeof dy);
+    rhs(s, s->y, moment_at(s, (gw_real)s->step_count * s->dt), gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]),
+        dy, &aux, &sat);
+    w = s->y + Y_EN;
+    memset(&o, 0, sizeof o);
+    o.struct_size = sizeof o;
+    o.pto_power = dy[Y_EN + W_PTO];
+    o.generator_power = dy[Y_EN + W_GEN];
+    o.motor_power = dy[Y_EN + W_MOT];
+    o.motor_electrical_power = dy[Y_EN + W_MEL];
+    o.friction_torque = aux.fric_torque;
+    o.friction_power = dy[Y_EN + W_FRIC];
+    o.net_electrical_power = o.generator_power - o.motor_electrical_power;
+    o.pto_energy = w[W_PTO];
+    o.generator_energy = w[W_GEN];
+    o.motor_work = w[W_MOT];
+    o.motor_electrical_energy = w[W_MEL];
+    o.friction_loss = w[W_FRIC];
+    o.net_electrical_energy = w[W_GEN] - w[W_MEL];
+    *out = o;
     return GW_OK;
 }
 

@@ -1,0 +1,438 @@
+/*
+ * PTO controller: fixed PD or frequency tracking with the tuned-gimbal rule
+ * k = I_eps w^2, c = H_eff^2/|Z_h(w)| (physics.md section 4, describing-
+ * function H_eff = H 2 J1(eps0)/eps0), precession limiting by a damping
+ * multiplier that grows as (|eps| - x0)^3, and torque/power saturation.
+ * The frequency estimator measures half periods between zero crossings
+ * (confirmed with hysteresis) of the pitch or precession rate, averages them
+ * in a fixed ring buffer and low-pass filters the result; all filters are
+ * first order with exact discretisation (alpha = 1 - exp(-dt/tau)), so any
+ * sample rate works. Fixed-size object, no heap after creation, no I/O.
+ */
+#include <stdint.h>
+#include <string.h>
+
+#include "control/control_internal.h"
+
+#define GWI_CONTROL_MAGIC 0x67774331u /* "gwC1" */
+#define GWI_PI GW_R(3.14159265358979323846)
+/* first zero of J1: 2 J1(x)/x >= 0 below it */
+#define GWI_J1_ZERO GW_R(3.8317059702075123)
+
+/* Everything that changes after creation (saved and restored by a failing
+ * gw_control_update). */
+typedef struct gwi_control_dyn {
+    gwi_control_law law;
+    int started, side, have_last;
+    gw_real t_last, s_prev, t_prev;
+    gw_real t_up, t_dn, t_cross;
+    gw_real rms2, amp2;
+    gw_real ring[GW_CONTROL_MAX_HALF_PERIODS];
+    size_t ring_n, ring_pos;
+    gw_real w_est, w_f, df, zmag;
+    unsigned long crossings, rejected;
+} gwi_control_dyn;
+
+struct gw_control {
+    unsigned magic;
+    int heap;
+    gw_control_params p;
+    /* plant constants */
+    gw_real ieps, H, m_hull, bv, g;   /* m_hull = I_h + A_inf + I_a */
+    gw_radiation rad;
+    int has_hull;
+    gw_real k0, c0;                   /* gains after creation */
+    gwi_control_dyn d;
+};
+
+/* ------------------------------------------------------------------ */
+
+gw_status gw_control_df_factor(gw_real x, gw_real *out)
+{
+    gw_real q, term, sum;
+    int m;
+    if (!out) return GW_EINVAL;
+    if (!GW_FINITE(x)) return GW_ENONFINITE;
+    if (x < GW_R(0.0) || x > GW_R(6.0)) return GW_EINVAL;
+    /* 2 J1(x)/x = sum_m (-1)^m (x^2/4)^m / (m! (m+1)!) */
+    q = GW_R(0.25) * x * x;
+    term = GW_R(1.0);
+    sum = GW_R(1.0);
+    for (m = 0; m < 24; ++m) {
+        term = -term * q / ((gw_real)(m + 1) * (gw_real)(m + 2));
+        sum += term;
+    }
+    *out = sum;
+    return GW_OK;
+}
+
+gw_status gw_control_params_init(gw_control_params *p)
+{
+    if (!p) return GW_EINVAL;
+    memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    p->mode = GW_CONTROL_FIXED;
+    p->torque_max = (gw_real)INFINITY;
+    p->power_max = (gw_real)INFINITY;
+    p->precession_limit = (gw_real)INFINITY;
+    p->limit_onset = GW_R(0.7);
+    p->limit_gain = GW_R(50.0);
+    p->source = GW_CONTROL_SOURCE_PITCH_RATE;
+    p->omega_init = GW_R(0.0);
+    p->omega_min = GW_R(0.2);
+    p->omega_max = GW_R(20.0);
+    p->half_periods = 16;
+    p->hysteresis = GW_R(0.3);
+    p->rms_time = GW_R(5.0);
+    p->frequency_time = GW_R(5.0);
+    p->amplitude_time = GW_R(5.0);
+    p->damping_scale = GW_R(1.0);
+    p->describing_function = 1;
+    p->df_min = GW_R(0.5);
+    return GW_OK;
+}
+
+gw_status gw_control_params_check(const gw_control_params *p)
+{
+    if (!GW_CHECK_PARAMS(p, gw_control_params)) return GW_EINVAL;
+    if (p->mode != GW_CONTROL_FIXED && p->mode != GW_CONTROL_TRACKING) return GW_EINVAL;
+    if (p->source != GW_CONTROL_SOURCE_PITCH_RATE && p->source != GW_CONTROL_SOURCE_PRECESSION_RATE)
+        return GW_EINVAL;
+    if (!GW_FINITE(p->stiffness) || !GW_FINITE(p->damping) || isnan(p->torque_max) ||
+        isnan(p->power_max) || isnan(p->precession_limit) || !GW_FINITE(p->limit_onset) ||
+        !GW_FINITE(p->limit_gain) || !GW_FINITE(p->omega_init) || !GW_FINITE(p->omega_min) ||
+        !GW_FINITE(p->omega_max) || !GW_FINITE(p->hysteresis) || !GW_FINITE(p->rms_time) ||
+        !GW_FINITE(p->frequency_time) || !GW_FINITE(p->amplitude_time) ||
+        !GW_FINITE(p->damping_scale) || !GW_FINITE(p->df_min))
+        return GW_ENONFINITE;
+    if (p->damping < GW_R(0.0) || !(p->torque_max > GW_R(0.0)) || !(p->power_max > GW_R(0.0)) ||
+        !(p->precession_limit > GW_R(0.0)))
+        return GW_EINVAL;
+    if (p->limit_onset < GW_R(0.0) || !(p->limit_onset < GW_R(1.0)) || p->limit_gain < GW_R(0.0))
+        return GW_EINVAL;
+    if (!(p->omega_min > GW_R(0.0)) || !(p->omega_max > p->omega_min)) return GW_EINVAL;
+    if (p->half_periods < 2 || p->half_periods > GW_CONTROL_MAX_HALF_PERIODS || (p->half_periods & 1u))
+        return GW_EINVAL;
+    if (p->hysteresis < GW_R(0.0) || p->hysteresis > GW_R(2.0)) return GW_EINVAL;
+    if (!(p->rms_time > GW_R(0.0)) || p->frequency_time < GW_R(0.0) || !(p->amplitude_time > GW_R(0.0)))
+        return GW_EINVAL;
+    if (!(p->damping_scale > GW_R(0.0))) return GW_EINVAL;
+    if (p->describing_function != 0 && p->describing_function != 1) return GW_EINVAL;
+    if (!(p->df_min > GW_R(0.0)) || p->df_min > GW_R(1.0)) return GW_EINVAL;
+    if (p->mode == GW_CONTROL_TRACKING &&
+        (!(p->omega_init >= p->omega_min) || !(p->omega_init <= p->omega_max)))
+        return GW_EINVAL;
+    return GW_OK;
+}
+
+static gw_status check_all(const gw_control_params *p, const gw_hull_params *hull,
+                           const gw_gyro_params *gyro)
+{
+    gw_status st = gw_control_params_check(p);
+    if (st != GW_OK) return st;
+    st = gw_gyro_params_check(gyro);
+    if (st != GW_OK) return st;
+    if (hull) {
+        st = gw_hull_params_check(hull);
+        if (st != GW_OK) return st;
+    } else if (p->mode == GW_CONTROL_TRACKING) {
+        return GW_EINVAL;
+    }
+    return GW_OK;
+}
+
+gw_status gw_control_workspace_size(const gw_control_params *p, const gw_hull_params *hull,
+                                    const gw_gyro_params *gyro, size_t *bytes)
+{
+    gw_status st;
+    if (!bytes) return GW_EINVAL;
+    st = check_all(p, hull, gyro);
+    if (st != GW_OK) return st;
+    *bytes = sizeof(gw_control);
+    return GW_OK;
+}
+
+/* |Z_h(w)|, Z_h = jw(I_h + A_inf + I_a) + K(jw) + b_v + G/(jw). */
+static gw_status hull_impedance(const gw_control *c, gw_real w, gw_real *mag)
+{
+    gw_real kre = GW_R(0.0), kim = GW_R(0.0), re, im, z;
+    if (c->rad.order > 0) {
+        gw_status st = gw_radiation_kernel(&c->rad, w, &kre, &kim);
+        if (st != GW_OK) return st;
+    }
+    re = kre + c->bv;
+    im = w * c->m_hull + kim - c->g / w;
+    z = gw_hypot(re, im);
+    if (!GW_FINITE(z) || !(z > GW_R(0.0))) return GW_ESING;
+    *mag = z;
+    return GW_OK;
+}
+
+/* Describing-function factor for amplitude a, bounded below by df_min. */
+static gw_real df_of(const gw_control *c, gw_real a)
+{
+    gw_real f = GW_R(0.0);
+    if (!c->p.describing_function) return GW_R(1.0);
+    if (a < GWI_J1_ZERO) (void)gw_control_df_factor(a, &f);
+    return f > c->p.df_min ? f : c->p.df_min;
+}
+
+/* Tuned gains at the filtered frequency and amplitude; keeps the old gains
+ * if |Z_h| is singular there. */
+static void retune(gw_control *c)
+{
+    gw_real z;
+    if (hull_impedance(c, c->d.w_f, &z) != GW_OK) return;
+    c->d.zmag = z;
+    c->d.law.k = c->ieps * c->d.w_f * c->d.w_f;
+    c->d.law.c = c->p.damping_scale * (c->H * c->d.df) * (c->H * c->d.df) / z;
+}
+
+static void init_state(gw_control *c)
+{
+    const gw_control_params *p = &c->p;
+    c->d.started = 0;
+    c->d.side = 0;
+    c->d.have_last = 0;
+    c->d.t_last = c->d.s_prev = c->d.t_prev = GW_R(0.0);
+    c->d.t_up = c->d.t_dn = c->d.t_cross = GW_R(0.0);
+    c->d.rms2 = c->d.amp2 = GW_R(0.0);
+    memset(c->d.ring, 0, sizeof c->d.ring);
+    c->d.ring_n = c->d.ring_pos = 0;
+    c->d.crossings = c->d.rejected = 0;
+    c->d.df = GW_R(1.0);
+    c->d.law.k = c->k0;
+    c->d.law.c = c->c0;
+    c->d.w_est = c->d.w_f = p->mode == GW_CONTROL_TRACKING ? p->omega_init : GW_R(0.0);
+    if (p->mode == GW_CONTROL_TRACKING) (void)hull_impedance(c, c->d.w_f, &c->d.zmag);
+    else c->d.zmag = GW_R(0.0);
+}
+
+gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_params *hull,
+                                 const gw_gyro_params *gyro, void *mem, size_t bytes,
+                                 gw_control **out)
+{
+    gw_status st;
+    gw_control *c;
+    gw_real ieps, H, z = GW_R(0.0);
+    if (!mem || !out) return GW_EINVAL;
+    if (((uintptr_t)mem & (uintptr_t)(GW_CONTROL_ALIGN - 1)) != 0) return GW_EINVAL;
+    st = check_all(p, hull, gyro);
+    if (st != GW_OK) return st;
+    if (bytes < sizeof(gw_control)) return GW_ENOMEM;
+    ieps = gyro->transverse_inertia + gyro->gimbal_inertia[0];
+    H = gyro->spin_inertia * gyro->spin_speed;
+    if (!GW_FINITE(H * H)) return GW_ENONFINITE;
+
+    c = (gw_control *)mem;
+    memset(c, 0, sizeof *c);
+    c->p = *p;
+    c->ieps = ieps;
+    c->H = H;
+    if (hull) {
+        c->has_hull = 1;
+        c->m_hull = hull->inertia + hull->a_inf + gyro->transverse_inertia + gyro->gimbal_inertia[1];
+        c->bv = hull->linear_damping;
+        c->g = hull->restoring;
+        c->rad = hull->radiation;
+    }
+    gwi_control_law_pd(&c->d.law, p->stiffness, p->damping, p->torque_max);
+    c->d.law.pmax = p->power_max;
+    if (p->precession_limit < (gw_real)INFINITY) {
+        c->d.law.x0 = p->limit_onset * p->precession_limit;
+        c->d.law.inv_span = GW_R(1.0) / (p->precession_limit - c->d.law.x0);
+        c->d.law.gain = p->limit_gain;
+    }
+    if (p->mode == GW_CONTROL_TRACKING) {
+        c->d.w_f = p->omega_init;
+        st = hull_impedance(c, p->omega_init, &z);
+        if (st != GW_OK) {
+            memset(c, 0, sizeof *c);
+            return st;
+        }
+        c->k0 = ieps * p->omega_init * p->omega_init;
+        c->c0 = p->damping_scale * H * H / z;
+    } else {
+        c->k0 = p->stiffness;
+        c->c0 = p->damping;
+    }
+    init_state(c);
+    c->magic = GWI_CONTROL_MAGIC;
+    *out = c;
+    return GW_OK;
+}
+
+gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hull,
+                            const gw_gyro_params *gyro, gw_control **out)
+{
+    gw_status st;
+    void *mem;
+    gw_control *c = NULL;
+    if (!out) return GW_EINVAL;
+    st = check_all(p, hull, gyro);
+    if (st != GW_OK) return st;
+    if (!GW_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_control_init_static */
+    mem = gwi_malloc(sizeof(gw_control));
+    if (!mem) return GW_ENOMEM;
+    st = gw_control_init_static(p, hull, gyro, mem, sizeof(gw_control), &c);
+    if (st != GW_OK) {
+        gwi_free(mem);
+        return st;
+    }
+    c->heap = 1;
+    *out = c;
+    return GW_OK;
+}
+
+int gwi_control_valid(const gw_control *c) { return c && c->magic == GWI_CONTROL_MAGIC; }
+
+void gw_control_free(gw_control *c)
+{
+    if (!gwi_control_valid(c) || !c->heap) return;
+    c->magic = 0;
+    gwi_free(c);
+}
+
+gw_status gw_control_reset(gw_control *c)
+{
+    if (!gwi_control_valid(c)) return GW_EINVAL;
+    init_state(c);
+    return GW_OK;
+}
+
+const gwi_control_law *gwi_control_law_get(const gw_control *c) { return &c->d.law; }
+
+/* ------------------------------------------------------------------ */
+/* adaptation                                                          */
+
+static gw_real lp_alpha(gw_real dt, gw_real tau)
+{
+    if (!(tau > GW_R(0.0))) return GW_R(1.0);
+    return GW_R(1.0) - gw_exp(-dt / tau);
+}
+
+/* A confirmed crossing at time tc: the half period since the previous one
+ * enters the ring when it is inside the accepted band. */
+static void crossing(gw_control *c, gw_real tc)
+{
+    c->d.crossings++;
+    if (c->d.have_last) {
+        gw_real hp = tc - c->d.t_cross;
+        if (hp >= GWI_PI / c->p.omega_max && hp <= GWI_PI / c->p.omega_min) {
+            c->d.ring[c->d.ring_pos] = hp;
+            c->d.ring_pos = (c->d.ring_pos + 1) % c->p.half_periods;
+            if (c->d.ring_n < c->p.half_periods) c->d.ring_n++;
+        } else {
+            c->d.rejected++;
+        }
+    }
+    c->d.t_cross = tc;
+    c->d.have_last = 1;
+}
+
+gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
+{
+    const int track = c->p.mode == GW_CONTROL_TRACKING;
+    const gw_real s = c->p.source == GW_CONTROL_SOURCE_PITCH_RATE ? pitch_rate : eps_dot;
+    gw_real dt, a;
+    if (!GW_FINITE(t) || !GW_FINITE(eps) || !GW_FINITE(eps_dot)) return GW_ENONFINITE;
+    if (track && !GW_FINITE(s)) return GW_ENONFINITE;
+    if (c->d.started && !(t > c->d.t_last)) return GW_EINVAL;
+    dt = c->d.started ? t - c->d.t_last : GW_R(0.0);
+
+    /* precession amplitude eps0 = sqrt(2) RMS(eps) */
+    a = lp_alpha(dt, c->p.amplitude_time);
+    c->d.amp2 += a * (eps * eps - c->d.amp2);
+
+    if (track) {
+        gw_real h;
+        a = lp_alpha(dt, c->p.rms_time);
+        c->d.rms2 += a * (s * s - c->d.rms2);
+        if (c->d.started) {
+            /* candidate zero crossings, linearly interpolated */
+            if (c->d.s_prev < GW_R(0.0) && s >= GW_R(0.0))
+                c->d.t_up = c->d.t_prev + (t - c->d.t_prev) * (-c->d.s_prev) / (s - c->d.s_prev);
+            else if (c->d.s_prev >= GW_R(0.0) && s < GW_R(0.0))
+                c->d.t_dn = c->d.t_prev + (t - c->d.t_prev) * c->d.s_prev / (c->d.s_prev - s);
+            h = c->p.hysteresis * gw_sqrt(c->d.rms2);
+            if (c->d.side <= 0 && s > h) {
+                if (c->d.side < 0) crossing(c, c->d.t_up);
+                c->d.side = 1;
+            } else if (c->d.side >= 0 && s < -h) {
+                if (c->d.side > 0) crossing(c, c->d.t_dn);
+                c->d.side = -1;
+            }
+        }
+        if (c->d.ring_n >= 2) {
+            gw_real sum = GW_R(0.0);
+            size_t i;
+            for (i = 0; i < c->d.ring_n; ++i) sum += c->d.ring[i];
+            c->d.w_est = GWI_PI * (gw_real)c->d.ring_n / sum;
+        }
+        a = lp_alpha(dt, c->p.frequency_time);
+        c->d.w_f += a * (c->d.w_est - c->d.w_f);
+        c->d.df = df_of(c, gw_sqrt(GW_R(2.0) * c->d.amp2));
+        retune(c);
+    }
+    c->d.s_prev = track ? s : GW_R(0.0);
+    c->d.t_prev = t;
+    c->d.t_last = t;
+    c->d.started = 1;
+    return GW_OK;
+}
+
+gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot,
+                            gw_real pitch_rate, gw_real *torque)
+{
+    gwi_control_dyn save;
+    gw_real ceff, T;
+    int sat = 0;
+    gw_status st;
+    if (!gwi_control_valid(c) || !torque) return GW_EINVAL;
+    memcpy(&save, &c->d, sizeof save);
+    st = gwi_control_adapt(c, t, eps, eps_dot, pitch_rate);
+    if (st != GW_OK) {
+        memcpy(&c->d, &save, sizeof save);
+        return st;
+    }
+    T = gwi_control_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
+    if (!GW_FINITE(T)) {
+        memcpy(&c->d, &save, sizeof save);
+        return GW_ENONFINITE;
+    }
+    *torque = T;
+    return GW_OK;
+}
+
+gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, gw_real *torque)
+{
+    gw_real ceff, T;
+    int sat = 0;
+    if (!gwi_control_valid(c) || !torque) return GW_EINVAL;
+    if (!GW_FINITE(eps) || !GW_FINITE(eps_dot)) return GW_ENONFINITE;
+    T = gwi_control_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
+    if (!GW_FINITE(T)) return GW_ENONFINITE;
+    *torque = T;
+    return GW_OK;
+}
+
+gw_status gw_control_get_status(const gw_control *c, gw_control_status *out)
+{
+    gw_control_status o;
+    if (!gwi_control_valid(c) || !out || out->struct_size != sizeof(gw_control_status))
+        return GW_EINVAL;
+    memset(&o, 0, sizeof o);
+    o.struct_size = sizeof o;
+    o.omega_estimate = c->d.w_est;
+    o.omega_filtered = c->d.w_f;
+    o.precession_amplitude = gw_sqrt(GW_R(2.0) * c->d.amp2);
+    o.describing_factor = c->p.mode == GW_CONTROL_TRACKING ? c->d.df : GW_R(1.0);
+    o.stiffness = c->d.law.k;
+    o.damping = c->d.law.c;
+    o.impedance = c->d.zmag;
+    o.half_periods = c->d.ring_n;
+    o.crossings = c->d.crossings;
+    o.rejected = c->d.rejected;
+    *out = o;
+    return GW_OK;
+}
