@@ -48,6 +48,8 @@ static stats run(const gw_gyro_params *gyro, const gw_pto_params *pto)
     size_t bytes = 0;
     gw_assert_ok(gw_sim_workspace_size(&sp, &hull, gyro, pto, &wave, &bytes));
     assert_true(bytes <= sizeof mem);
+    /* firmware budget: an order-4 simulator in under 2 KiB of RAM (float build) */
+    if (GW_TEST_FLOAT) assert_true(bytes < 2048);
 
     gw_alloc_reset();
     gw_alloc_set_fail(1); /* firmware: there is no heap */

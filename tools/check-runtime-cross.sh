@@ -9,7 +9,8 @@
 #  - link a firmware-style main (tools/firmware/fw_main.c) against newlib
 #    nano with nosys specs and print arm-none-eabi-size figures.
 # The compiler line below is the documented no-CMake build of the runtime
-# (docs/embedding.md).
+# (docs/embedding.md). -Os, as firmware is built: it also keeps one copy of the
+# simulator right-hand side instead of four inlined ones.
 # Usage: tools/check-runtime-cross.sh [OUTDIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,7 +20,7 @@ CC=${CC_ARM:-arm-none-eabi-gcc}
 NM=${NM_ARM:-arm-none-eabi-nm}
 SIZE=${SIZE_ARM:-arm-none-eabi-size}
 LD=${LD_ARM:-arm-none-eabi-ld}
-FLAGS=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -std=c11
+FLAGS=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c11
        -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -ffunction-sections -fdata-sections
        -I"$here/include" -I"$here/lib" -DGW_BUILDING_RUNTIME -DGW_NO_HEAP)
 shopt -s nullglob
@@ -55,7 +56,11 @@ for prec in double float; do
     status=1
   fi
   text=$("$SIZE" -t "$dir/libgyrowec_rt.a" | tail -1 | awk '{print $1}')
-  echo "  flash of the runtime tier ($prec, all functions, -O2): $text B text"
+  echo "  flash of the runtime tier ($prec, all functions, -Os): $text B text"
+  if [ "$prec" = float ] && [ "$text" -gt 16384 ]; then
+    echo "check-runtime-cross: the float runtime tier is $text B of flash, over the 16 KiB budget" >&2
+    status=1
+  fi
   "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_main.c" \
       --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_main.elf"
   "$SIZE" "$dir/fw_main.elf" | tail -1 | awk -v p="$prec" \

@@ -131,6 +131,19 @@ GW_API gw_status gw_sim_set_moment(gw_sim *s, gw_real m);
 GW_API gw_status gw_sim_set_pto(gw_sim *s, const gw_pto_params *pto);
 
 /**
+ * @brief Command a PTO torque [N m] on the precession axis from outside
+ *        (firmware or a host controller driving the plant model), held
+ *        constant over the following steps (zero-order hold, as a drive
+ *        applies a commanded torque). It is added to the torque of the PTO
+ *        law (give pto = NULL, i.e. k = c = 0, for a purely external
+ *        command), and counted like it in pto_torque, pto_power, pto_energy
+ *        and the losses; gw_sim_reset() keeps it, like gw_sim_set_moment().
+ *        Default 0.
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ENONFINITE; GW_ESTATE (no gyro).
+ */
+GW_API gw_status gw_sim_set_pto_torque(gw_sim *s, gw_real torque);
+
+/**
  * Instantaneous state and moments (SI, radians): t [s], pitch delta [rad],
  * pitch_rate [rad/s], precession eps [rad], precession_rate [rad/s],
  * spin_speed phi' relative to the gimbal [rad/s] (varies only for FULL +

@@ -92,6 +92,7 @@ struct gw_sim {
     int has_fric;
     gw_real eta_g, eta_m, fric_b, fric_c, fric_w;
     gw_real ext_moment;
+    gw_real ext_torque; /* commanded PTO torque added to the law (gw_sim_set_pto_torque) */
     /* radiation: modal form (pairs first, then 1x1) or dense A */
     gw_real ra[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
     gw_real rb[GW_MAX_RAD_ORDER], rc[GW_MAX_RAD_ORDER];
@@ -104,7 +105,10 @@ struct gw_sim {
 /* ------------------------------------------------------------------ */
 /* right-hand side                                                       */
 
-#if defined(__GNUC__)
+/* Forced inlining of the right-hand side into the four RK4 stages is what
+ * makes a step fast on a host; firmware built for size (-Os defines
+ * __OPTIMIZE_SIZE__) keeps one copy instead (docs/embedding.md). */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
 #  define GWI_INLINE static inline __attribute__((always_inline))
 #else
 #  define GWI_INLINE static inline
@@ -179,7 +183,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     } else {
         gw_real pen;
         /* PTO law (spring-damper, limiting damping, torque/power ratings) */
-        T = gwi_control_law_eval(&s->law, e, ed, &ceff, saturated);
+        T = gwi_control_law_eval(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
         /* bearing friction on the spin axis (relative rate w) */
         if (s->has_fric) {
             w = (s->spin_mode == GW_SPIN_FREE) ? y[Y_W] : s->omega_held;
@@ -715,6 +719,15 @@ gw_status gw_sim_set_moment(gw_sim *s, gw_real m)
     if (!valid(s)) return GW_EINVAL;
     if (!GW_FINITE(m)) return GW_ENONFINITE;
     s->ext_moment = m;
+    return GW_OK;
+}
+
+gw_status gw_sim_set_pto_torque(gw_sim *s, gw_real torque)
+{
+    if (!valid(s)) return GW_EINVAL;
+    if (!GW_FINITE(torque)) return GW_ENONFINITE;
+    if (!s->has_gyro) return GW_ESTATE;
+    s->ext_torque = torque;
     return GW_OK;
 }
 
