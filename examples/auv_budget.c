@@ -106,9 +106,9 @@ int main(int argc, char **argv)
         return 1;
     }
     for (int i = 0; i < nv; ++i) {
-        char *f[16];
-        split(rows[i], f, 16);
-        snprintf(veh[i].name, sizeof veh[i].name, "%s", f[0]);
+        char *f[16] = {0};
+        if (split(rows[i], f, 16) < 7) return 1; /* read_rows kept only complete rows */
+        snprintf(veh[i].name, sizeof veh[i].name, "%.*s", (int)sizeof veh[i].name - 1, f[0]);
         veh[i].mass = atof(f[1]);
         veh[i].energy_kwh = atof(f[4]);
         veh[i].endurance_h = atof(f[5]);
@@ -121,10 +121,10 @@ int main(int argc, char **argv)
         return 1;
     }
     for (int i = 0; i < ns; ++i) {
-        char *f[16];
-        split(rows[i], f, 16);
-        snprintf(sen[i].name, sizeof sen[i].name, "%s", f[0]);
-        snprintf(sen[i].mode, sizeof sen[i].mode, "%s", f[1]);
+        char *f[16] = {0};
+        if (split(rows[i], f, 16) < 4) return 1; /* read_rows kept only complete rows */
+        snprintf(sen[i].name, sizeof sen[i].name, "%.*s", (int)sizeof sen[i].name - 1, f[0]);
+        snprintf(sen[i].mode, sizeof sen[i].mode, "%.*s", (int)sizeof sen[i].mode - 1, f[1]);
         sen[i].pmin = atof(f[2]);
         sen[i].pmax = atof(f[3]);
     }
