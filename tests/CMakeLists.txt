@@ -38,6 +38,11 @@ foreach(src IN LISTS GW_TEST_SOURCES)
   set_tests_properties(${name} PROPERTIES LABELS "${label}"
     ENVIRONMENT "GW_DATA_DIR=${GW_DATA_DIR};OPENBLAS_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1"
     TIMEOUT 600)
+  if(name MATCHES "_mpi$")
+    # OpenMPI's own start-up allocations are never freed (not gyrowec's):
+    # leak checking is off for the MPI processes only; ASan/UBSan stay on.
+    set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
 
   # Runtime-tier tests run again against the float runtime (libgyrowec_f),
   # with the float tolerances of GW_TOL() (tests/support/gw_test.h).
