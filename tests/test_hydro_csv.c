@@ -132,6 +132,8 @@ static void broken_files_are_rejected_naming_the_line(void **state)
         {"empty_field.csv", "omega,A,B\n0.1,1,0\n0.2,,1\n0.3,3,2\n0.4,4,3\n", 3, GW_EPARSE},
         {"short_row.csv", "omega,A,B\n0.1,1,0\n0.2,2,1\n0.3,3\n0.4,4,3\n0.5,5,4\n", 4, GW_EPARSE},
         {"long_row.csv", "omega,A,B\n0.1,1,0\n0.2,2,1,7\n0.3,3,2\n0.4,4,3\n0.5,5,4\n", 3, GW_EPARSE},
+        /* found by fuzz/run.sh: a 6-field row after a 5-column header */
+        {"long_row5.csv", "omega,A,B,X,Y\n0.1,1,0,1,1\n0.2,2,1,1,1\n0.3,3,2,1,1,9\n0.4,4,3,1,1\n", 4, GW_EPARSE},
         {"unsorted.csv", "omega,A,B\n0.1,1,0\n0.3,2,1\n0.2,3,2\n0.4,4,3\n0.5,5,4\n", 4, GW_EPARSE},
         {"repeated.csv", "omega,A,B\n0.1,1,0\n0.2,2,1\n0.2,3,2\n0.4,4,3\n0.5,5,4\n", 4, GW_EPARSE},
         {"zero_omega.csv", "omega,A,B\n0,1,0\n0.2,2,1\n0.3,3,2\n0.4,4,3\n", 2, GW_EPARSE},

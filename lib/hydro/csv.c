@@ -105,7 +105,7 @@ gw_status gwi_read_csv(gwi_reader *r, const char *buf, size_t len, gw_hydro **ou
     int has_ainf = 0, has_c = 0, header_seen = 0;
     size_t prev_line = 0;
     gw_status st = GW_OK;
-    field f[CSV_MAX_FIELDS];
+    field f[CSV_MAX_FIELDS + 1]; /* one more than a row may have, to locate a long row's extra field */
 
     while (p < end) {
         const char *e = memchr(p, '\n', (size_t)(end - p));
@@ -130,7 +130,7 @@ gw_status gwi_read_csv(gwi_reader *r, const char *buf, size_t len, gw_hydro **ou
             parse_meta(r, t, e, line, &ainf, &has_ainf, &c55, &has_c);
             continue;
         }
-        size_t nf = split(s, e, f, CSV_MAX_FIELDS);
+        size_t nf = split(s, e, f, CSV_MAX_FIELDS + 1);
         if (!header_seen) {
             header_seen = 1;
             double dummy;
