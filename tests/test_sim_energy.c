@@ -120,8 +120,8 @@ static void test_balance_all_models(void **state)
             /* end stop at 0.9 rad (the free precession exceeds 1.2 rad) */
             r = run_balance(models[m], spins[sp], 0.9, INFINITY, 60);
             /* float: ~30 RK4 substeps per contact step accumulate round-off in the
-               energy integrals (~1e5 J each, ulp ~1e-2 J): measured 9e-5 */
-            assert_true(r.rel_residual < GW_TOL(1e-6, 3e-4));
+               energy integrals (~1e5 J each, ulp ~1e-2 J): measured 1e-4 */
+            assert_true(r.rel_residual < GW_TOL(1e-6, 2e-4));
             assert_true(r.stop_loss > 0);
             assert_true(r.max_abs_eps > 0.9);
         }
@@ -178,8 +178,8 @@ static void test_conservation(void **state)
             print_message("model %d spin %d: max |E - E0 - W_mot| / E_exch = %.2e (dt 0.01), %.2e (dt 0.005), ratio %.1f\n",
                           m, sp, d1, d2, d1 / d2);
             /* float: E includes the flywheel's ~1e5 J kinetic energy, whose round-off
-               (~1e-2 J per evaluation) is what float costs against E_exch (measured 1.2e-4) */
-            assert_true(d1 < GW_TOL(1e-6, 5e-4));
+               (~1e-2 J per evaluation) is what float costs against E_exch (measured 3e-5) */
+            assert_true(d1 < GW_TOL(1e-6, 1e-4));
             /* truncation error, not a modelling defect: falls ~2^4 (roundoff floor allowed);
                in float the round-off floor (~1e-5) is above the truncation error */
             if (!GW_TEST_FLOAT) assert_true(d1 / d2 > 10 || d2 < 1e-13);

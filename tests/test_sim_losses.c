@@ -93,11 +93,11 @@ static void test_balance_with_losses(void **state)
                           "(friction %.4e) net elec %.4e, max eps %.3f; residual %.2e\n",
                           m, sp_, e.excitation_work, e.motor_work, dE, e.pto_energy, e.damping_loss,
                           pw.friction_loss, pw.net_electrical_energy, maxeps, fabs(res) / scale);
-            /* float: a FREE spin that friction decelerates is a large state
-             * (~251 rad/s, ulp 1.5e-5) with tiny increments per end-stop
-             * substep, so its rounding is biased: up to 1.3e-2 measured (a
-             * delta-spin state would cure it; docs/control.md section 8) */
-            assert_true(fabs(res) / scale < GW_TOL(1e-6, 2e-2));
+            /* float: round-off of the energy integrals over ~30 RK4
+             * substeps per contact step: up to 2.2e-4 measured (the spin is
+             * stepped as its deviation from the initial value; as an
+             * absolute ~251 rad/s state it rounded to 1.3e-2) */
+            assert_true(fabs(res) / scale < GW_TOL(1e-6, 5e-4));
             assert_true(pw.friction_loss > 0);
             assert_true(e.damping_loss > pw.friction_loss);
             gw_assert_near(pw.pto_energy, e.pto_energy, 0, 0);

@@ -25,7 +25,8 @@ enum {
     Y_DD = 1,  /* pitch rate [rad/s] */
     Y_E = 2,   /* precession eps [rad] */
     Y_ED = 3,  /* precession rate [rad/s] */
-    Y_W = 4,   /* spin rate phi' relative to the gimbal [rad/s] */
+    Y_W = 4,   /* spin rate phi' relative to the gimbal, as the deviation from its initial
+                  value (omega_held) [rad/s]: a small state rounds finely in float */
     Y_EN = 5,  /* the energy integrals (W_COUNT of them) */
     Y_X = 14   /* radiation states (order of them) */
 };
@@ -186,7 +187,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
         T = gwi_control_law_eval(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
         /* bearing friction on the spin axis (relative rate w) */
         if (s->has_fric) {
-            w = (s->spin_mode == GW_SPIN_FREE) ? y[Y_W] : s->omega_held;
+            w = (s->spin_mode == GW_SPIN_FREE) ? s->omega_held + y[Y_W] : s->omega_held;
             tf = -(s->fric_b * w + s->fric_c * w / gw_sqrt(w * w + s->fric_w * s->fric_w));
             pfric = -tf * w;
         }
@@ -202,7 +203,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
         }
         if (s->model == GW_GYRO_FULL) {
             gw_real Jw;
-            w = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : s->omega_held;
+            w = s->spin_mode == GW_SPIN_FREE ? s->omega_held + y[Y_W] : s->omega_held;
             Jw = s->J * w;
             gw_real sc = sn * cs;
             gw_real num = hull_f - s->kc * sc * ed * v + Jw * ed * cs;
@@ -291,13 +292,16 @@ static gw_real mech_energy(const gw_sim *s, const gw_real *y)
     E += GW_R(0.5) * s->ieps * ed * ed;
     if (s->model == GW_GYRO_FULL) {
         gw_real sn = gw_sin(e), cs = gw_cos(e);
-        gw_real w = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : s->omega_held;
-        gw_real rel = w - v * sn;
+        /* spin energy 1/2 J (W0 + r)^2 with r = dW - delta' sin(eps) small:
+           expanded so that changes are not lost against 1/2 J W0^2 */
+        gw_real r = (s->spin_mode == GW_SPIN_FREE ? y[Y_W] : GW_R(0.0)) - v * sn;
         E += GW_R(0.5) * (s->m0 + s->ia * cs * cs + s->iz * sn * sn) * v * v;
-        E += GW_R(0.5) * s->J * rel * rel;
+        E += s->J * r * (s->omega_held + GW_R(0.5) * r);
+        E += GW_R(0.5) * s->J * s->omega_held * s->omega_held;
     } else {
-        gw_real w = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : s->omega_held;
-        E += GW_R(0.5) * s->mr * v * v + GW_R(0.5) * s->J * w * w;
+        gw_real r = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : GW_R(0.0);
+        E += GW_R(0.5) * s->mr * v * v + s->J * r * (s->omega_held + GW_R(0.5) * r);
+        E += GW_R(0.5) * s->J * s->omega_held * s->omega_held;
     }
     return E;
 }
@@ -521,7 +525,7 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
     if (gyro) {
         s->y0[Y_E] = p->precession0;
         s->y0[Y_ED] = p->precession_rate0;
-        s->y0[Y_W] = gyro->spin_speed;
+        s->y0[Y_W] = GW_R(0.0); /* deviation from omega_held = spin_speed */
     }
     memcpy(s->y, s->y0, sizeof s->y);
     wave_sync(s);
@@ -788,7 +792,7 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     o.pitch_rate = s->y[Y_DD];
     o.precession = s->y[Y_E];
     o.precession_rate = s->y[Y_ED];
-    o.spin_speed = s->has_gyro ? (s->spin_mode == GW_SPIN_FREE ? s->y[Y_W] : s->omega_held)
+    o.spin_speed = s->has_gyro ? (s->spin_mode == GW_SPIN_FREE ? s->omega_held + s->y[Y_W] : s->omega_held)
                                : GW_R(0.0);
     o.excitation_moment = tau;
     o.radiation_moment = aux.mu;
