@@ -7,6 +7,7 @@
  * energy to truncation error (the drift falls ~16x when dt halves).
  */
 #include "gw_test.h"
+#include "gw_paper.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -20,20 +21,7 @@ static const double PI = 3.14159265358979323846;
  * canonical form (a dense A: exercises the dense radiation path too). */
 static void paper_hull(gw_hull_params *h, int dense)
 {
-    gw_hull_params_init(h);
-    h->inertia = 5418;
-    h->a_inf = 4453.64;
-    h->restoring = 176604;
-    const double num[4] = {6.3731e04, 1.4265e05, 9.8207e04, 0};
-    const double den[5] = {1, 8.1557, 26.2967, 51.6648, 34.5994};
-    gw_radiation *r = &h->radiation;
-    r->order = 4;
-    for (int j = 0; j < 4; ++j) r->a[j] = -den[j + 1];
-    for (int i = 1; i < 4; ++i) r->a[i * 4 + i - 1] = 1;
-    for (int i = 0; i < 4; ++i) {
-        r->b[i] = i == 0;
-        r->c[i] = num[i];
-    }
+    gw_paper_hull_canonical(h);
     (void)dense;
 }
 

@@ -91,7 +91,7 @@ struct gw_sim {
     gw_control *ctrl;  /* attached controller (not owned), or NULL */
     /* losses */
     int has_fric;
-    gw_real eta_g, eta_m, fric_b, fric_c, fric_w;
+    gw_real eta_g, eta_m, inv_eta_g, inv_eta_m, fric_b, fric_c, fric_w;
     gw_real ext_moment;
     gw_real ext_torque; /* commanded PTO torque added to the law (gw_sim_set_pto_torque) */
     /* radiation: modal form (pairs first, then 1x1) or dense A */
@@ -261,8 +261,8 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dw[W_FRIC] = pfric;
     /* electrical: eta P while generating, P / eta while supplying power */
     pel = -T * ed;
-    pel = pel >= GW_R(0.0) ? s->eta_g * pel : pel / s->eta_g;
-    mel = pmot >= GW_R(0.0) ? pmot / s->eta_m : s->eta_m * pmot;
+    pel = pel >= GW_R(0.0) ? s->eta_g * pel : pel * s->inv_eta_g;
+    mel = pmot >= GW_R(0.0) ? pmot * s->inv_eta_m : s->eta_m * pmot;
     dw[W_GEN] = pel;
     dw[W_MEL] = mel;
     if (aux) {
@@ -485,7 +485,7 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
     s->limit = (gw_real)INFINITY;
     gwi_control_law_pd(&s->pd_law, GW_R(0.0), GW_R(0.0), (gw_real)INFINITY);
     s->law = s->pd_law;
-    s->eta_g = s->eta_m = GW_R(1.0);
+    s->eta_g = s->eta_m = s->inv_eta_g = s->inv_eta_m = GW_R(1.0);
     s->fric_w = GW_R(1.0);
     if (gyro) {
         s->has_gyro = 1;
@@ -888,6 +888,8 @@ gw_status gw_sim_set_losses(gw_sim *s, const gw_loss_params *loss)
     if (!s->has_gyro) return GW_ESTATE;
     s->eta_g = loss->generator_efficiency;
     s->eta_m = loss->motor_efficiency;
+    s->inv_eta_g = GW_R(1.0) / s->eta_g;
+    s->inv_eta_m = GW_R(1.0) / s->eta_m;
     s->fric_b = loss->bearing_viscous;
     s->fric_c = loss->bearing_coulomb;
     s->fric_w = loss->coulomb_smoothing;

@@ -35,6 +35,26 @@ static inline void gw_paper_hull(gw_hull_params *h)
     }
 }
 
+/* The same hull with Eq. 19 in controllable canonical form (a dense A:
+ * exercises the simulator's dense radiation path). */
+static inline void gw_paper_hull_canonical(gw_hull_params *h)
+{
+    static const double num[4] = {6.3731e04, 1.4265e05, 9.8207e04, 0};
+    static const double den[5] = {1, 8.1557, 26.2967, 51.6648, 34.5994};
+    gw_hull_params_init(h);
+    h->inertia = (gw_real)5418.0;
+    h->a_inf = (gw_real)4453.64;
+    h->restoring = (gw_real)176604.0;
+    gw_radiation *r = &h->radiation;
+    r->order = 4;
+    for (int j = 0; j < 4; ++j) r->a[j] = (gw_real)-den[j + 1];
+    for (int i = 1; i < 4; ++i) r->a[i * 4 + i - 1] = 1;
+    for (int i = 0; i < 4; ++i) {
+        r->b[i] = (gw_real)(i == 0);
+        r->c[i] = (gw_real)num[i];
+    }
+}
+
 static inline void gw_paper_gyro(gw_gyro_params *g)
 {
     gw_gyro_params_init(g);
