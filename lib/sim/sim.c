@@ -260,9 +260,13 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dw[W_MOT] = pmot;
     dw[W_FRIC] = pfric;
     /* electrical: eta P while generating, P / eta while supplying power */
-    pel = -T * ed;
-    pel = pel >= GW_R(0.0) ? s->eta_g * pel : pel * s->inv_eta_g;
-    mel = pmot >= GW_R(0.0) ? pmot * s->inv_eta_m : s->eta_m * pmot;
+    /* branch-free (the signs alternate every half wave: branches would mispredict) */
+    {
+        gw_real pp = -T * ed, ppos = pp > GW_R(0.0) ? pp : GW_R(0.0);
+        gw_real mpos = pmot > GW_R(0.0) ? pmot : GW_R(0.0);
+        pel = s->eta_g * ppos + s->inv_eta_g * (pp - ppos);
+        mel = s->inv_eta_m * mpos + s->eta_m * (pmot - mpos);
+    }
     dw[W_GEN] = pel;
     dw[W_MEL] = mel;
     if (aux) {
