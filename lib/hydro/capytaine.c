@@ -13,6 +13,7 @@
  * Without libnetcdf at build time the reader returns GW_EUNSUP.
  */
 #include "bem.h"
+#include "netcdf_check.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -194,6 +195,14 @@ gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gw_hydr
     memset(&om, 0, sizeof om);
     am = bd = ex = fk = df = hs = wd = om;
     gwi_result_init(&res, "Capytaine NetCDF", r);
+    if (len >= 3 && memcmp(buf, "CDF", 3) == 0) {
+        /* libnetcdf trusts header counts: check them before it allocates */
+        char why[256];
+        if (!gwi_netcdf_classic_check(buf, len, why, sizeof why)) {
+            gwi_reader_error(r, GW_EPARSE, 0, 0, "malformed NetCDF file: %s", why);
+            return GW_EPARSE;
+        }
+    }
     char *copy = malloc(len ? len : 1);
     if (!copy) return GW_ENOMEM;
     memcpy(copy, buf, len);
