@@ -3,7 +3,7 @@
 # for a bounded time, seeded from shared/data/hydro/raw.
 #   fuzz/run.sh SECONDS [BUILD_DIR]
 # SECONDS is per target (6 targets: 50 s each keeps a CI run under ~6 min).
-# BUILD_DIR defaults to ./build-fuzz. GW_DATA_DIR overrides the data location
+# BUILD_DIR defaults to ./build-fuzz. GW_FUZZ_ONLY="wamit1 nemoh" runs only those targets. GW_DATA_DIR overrides the data location
 # (default: ../shared/data beside the repository, as the tests use).
 # Exits non-zero when a target fails to build or finds a crash, leak or
 # sanitizer error; the reproducer is left in BUILD_DIR/<target>/.
@@ -46,6 +46,7 @@ capytaine:x.nc:$raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc"
 status=0
 echo "$targets" | while IFS=: read -r t name seed; do
   [ -n "$t" ] || continue
+  case " ${GW_FUZZ_ONLY:-$t} " in *" $t "*) ;; *) continue ;; esac
   if [ "$t" = capytaine ] && [ -z "$nc_libs" ]; then
     echo "fuzz/run.sh: $t skipped (no libnetcdf)"; continue
   fi
