@@ -26,6 +26,9 @@
  *   track+limit  tracking + precession limiting at L = 70 deg
  *   track+lim+sat tracking + limiting + ratings T_max = 500 N m, P_max = 3000 W
  *   fixed+lim+sat the fixed PD with the same limiting and ratings
+ *   band         tracking with the irregular-sea rule (impedance_band 0.3,
+ *                reactive_scale 0.5; docs/control.md section 2), no limits
+ *   band+limit   the same with precession limiting at L = 70 deg
  * Each run: 100 s warm-up, then statistics over MEASURE seconds.
  *
  * Usage: irregular_control [--csv] [--seeds N] [--measure SECONDS] [--out DIR]
@@ -52,12 +55,13 @@
 
 typedef struct strategy {
     const char *name;
-    int tracking, limit, sat;
+    int tracking, limit, sat, band; /* band: the irregular-sea rule (impedance_band, reactive_scale) */
 } strategy;
 
 static const strategy STRATS[] = {
-    {"fixed", 0, 0, 0},         {"tracking", 1, 0, 0},      {"track+limit", 1, 1, 0},
-    {"track+lim+sat", 1, 1, 1}, {"fixed+lim+sat", 0, 1, 1},
+    {"fixed", 0, 0, 0, 0},         {"tracking", 1, 0, 0, 0},      {"track+limit", 1, 1, 0, 0},
+    {"track+lim+sat", 1, 1, 1, 0}, {"fixed+lim+sat", 0, 1, 1, 0}, {"band", 1, 0, 0, 1},
+    {"band+limit", 1, 1, 0, 1},
 };
 #define NSTRAT (sizeof STRATS / sizeof STRATS[0])
 
@@ -119,6 +123,10 @@ static int run_one(const gw_hull_params *hull, const gw_gyro_params *gyro, const
     cp.damping = H * H / hull_impedance(hull, gyro, wp);
     cp.omega_init = wp;
     if (sg->limit) cp.precession_limit = LIMIT_DEG * PI / 180;
+    if (sg->band) {
+        cp.impedance_band = 0.3;
+        cp.reactive_scale = 0.5;
+    }
     if (sg->sat) {
         cp.torque_max = TMAX;
         cp.power_max = PMAX;

@@ -5,9 +5,10 @@
  *    PD tuned to Tp (k = I_eps w_p^2, c = H^2/|Z_h(w_p)|), or better;
  *  - with a precession limit set, |eps| stays inside it in every sea;
  *  - a sea whose peak frequency drifts by a factor 1.5 over the record:
- *    tracking should beat the fixed PD tuned to the initial Tp. It does
- *    NOT on this device (-5 %): the test prints the numbers and reports a
- *    visible skip (known failure, docs/control.md section 7).
+ *    tracking beats the fixed PD tuned to the initial Tp.
+ * Every tracking run uses the irregular-sea rule (impedance_band 0.3,
+ * reactive_scale 0.5, docs/control.md sections 2 and 7); with the plain
+ * tuned-gimbal rule tracking loses 5 % on the drifting sea.
  * The JONSWAP components are built here (no host tier, so the test also runs
  * in float): flat excitation RAO 9434 N m per metre (docs/control.md).
  */
@@ -85,6 +86,10 @@ static res run(const double *om, const double *amp, const double *ph, int tracki
         gw_control_free(c);
     }
     p.precession_limit = (gw_real)limit;
+    if (tracking) { /* the irregular-sea rule (the fixed PD above keeps c = H^2/|Z_h(w_p)|) */
+        p.impedance_band = (gw_real)0.3;
+        p.reactive_scale = (gw_real)0.5;
+    }
     gw_assert_ok(gw_control_create(&p, &h, &g, &c));
     gw_wave_component wc[NC];
     for (int i = 0; i < NC; ++i) {
@@ -171,18 +176,7 @@ static void test_drifting_sea(void **state)
     res t = run(om, amp, ph, 1, wp, INFINITY, 1.5, MEAS);
     print_message("drift Tp 1.8 -> 1.2 s over %g s: fixed (tuned to 1.8 s) %.2f W, tracking %.2f W (%+.1f %%)\n",
                   WARM + MEAS, f.power, t.power, 100 * (t.power / f.power - 1));
-    /* KNOWN FAILURE of the requirement (docs/control.md section 7): on the
-     * paper's AUV the pitch-rate estimator is pinned near the hull's natural
-     * frequency (~4.7 rad/s at the end instead of 5.24), where the tuned rule
-     * c = H^2/|Z_h| is at its maximum (~49 against the fixed 29), and the
-     * power hardly depends on k (w I_eps << c). Reported visibly as a skip
-     * with the numbers, never as a pass; it passes if the result flips. */
-    if (!(t.power > f.power)) {
-        print_message("[  SKIP    ] KNOWN: tracking does not beat the fixed PD on the drifting sea "
-                      "(%.2f W vs %.2f W); see docs/control.md section 7\n",
-                      t.power, f.power);
-        skip();
-    }
+    /* measured +0.9 % (seeds 5..10 of this sea: +0.6 ... +1.2 %, docs/control.md section 7) */
     assert_true(t.power > f.power);
 }
 

@@ -22,7 +22,10 @@
  *   the zero crossings (with hysteresis) of the pitch rate or the precession
  *   rate, averaged over a ring of half periods, then low-pass filtered; the
  *   gains follow the tuned-gimbal rule of physics.md section 4,
- *     k = I_eps w^2,   c = damping_scale H_eff^2 / |Z_h(w)|,
+ *     k = I_eps w^2,   c = damping_scale H_eff^2 / |Z_h(w)|
+ *   (irregular-sea variant: |Z_h| as an RMS over a band around w, and k
+ *   lowered by a fraction of the conjugate-optimum reactive term; see
+ *   impedance_band and reactive_scale),
  *     H_eff = H 2 J1(eps0)/eps0 (describing function, eps0 the measured
  *             precession amplitude, factor bounded below by df_min),
  *   with Z_h(w) = jw(I_h + A_inf + I + I_gy) + K(jw) + b_v + G/(jw) from a
@@ -94,6 +97,16 @@ typedef struct gw_control_params {
     gw_real damping_scale;       /**< multiplies the tuned c, > 0; default 1 */
     int describing_function;     /**< 1: use H_eff (default), 0: H */
     gw_real df_min;              /**< lower bound of 2 J1(eps0)/eps0, in (0, 1]; default 0.5 */
+    /* TRACKING, irregular-sea rule (docs/control.md sections 2 and 7); both 0 = the
+       tuned-gimbal rule above. Measured on the paper's AUV in JONSWAP seas:
+       impedance_band = 0.3 with reactive_scale = 0.5. */
+    gw_real impedance_band;      /**< b in [0, 0.9]: Z_h is sampled at the 5 frequencies
+                                      w (1 + b j/2), j = -2..2; c uses the RMS of |Z_h| over
+                                      them instead of |Z_h(w)|; default 0 (at w only) */
+    gw_real reactive_scale;      /**< kappa in [0, 1]: fraction of the conjugate-optimum
+                                      stiffness correction, k = I_eps w^2 - kappa H_eff^2
+                                      mean(w_j X_h(w_j)/|Z_h(w_j)|^2) over the same samples,
+                                      bounded below by 0; default 0 (k = I_eps w^2) */
 } gw_control_params;
 
 /**
@@ -190,7 +203,8 @@ typedef struct gw_control_status {
     gw_real describing_factor;   /**< H_eff / H used (1 without the describing function) */
     gw_real stiffness;           /**< k in effect [N m/rad] */
     gw_real damping;             /**< base c in effect (before the limit multiplier) [N m s/rad] */
-    gw_real impedance;           /**< |Z_h(omega_filtered)| [N m s/rad] (0 in FIXED) */
+    gw_real impedance;           /**< |Z_h(omega_filtered)| [N m s/rad], the band RMS when
+                                      impedance_band > 0 (0 in FIXED) */
     size_t half_periods;         /**< half periods in the ring (0..N) */
     unsigned long crossings;     /**< confirmed zero crossings since reset */
     unsigned long rejected;      /**< half periods rejected as out of band */

@@ -89,6 +89,8 @@ gw_status gw_control_params_init(gw_control_params *p)
     p->damping_scale = GW_R(1.0);
     p->describing_function = 1;
     p->df_min = GW_R(0.5);
+    p->impedance_band = GW_R(0.0);
+    p->reactive_scale = GW_R(0.0);
     return GW_OK;
 }
 
@@ -103,7 +105,8 @@ gw_status gw_control_params_check(const gw_control_params *p)
         !GW_FINITE(p->limit_gain) || !GW_FINITE(p->omega_init) || !GW_FINITE(p->omega_min) ||
         !GW_FINITE(p->omega_max) || !GW_FINITE(p->hysteresis) || !GW_FINITE(p->rms_time) ||
         !GW_FINITE(p->frequency_time) || !GW_FINITE(p->amplitude_time) ||
-        !GW_FINITE(p->damping_scale) || !GW_FINITE(p->df_min))
+        !GW_FINITE(p->damping_scale) || !GW_FINITE(p->df_min) ||
+        !GW_FINITE(p->impedance_band) || !GW_FINITE(p->reactive_scale))
         return GW_ENONFINITE;
     if (p->damping < GW_R(0.0) || !(p->torque_max > GW_R(0.0)) || !(p->power_max > GW_R(0.0)) ||
         !(p->precession_limit > GW_R(0.0)))
@@ -119,6 +122,9 @@ gw_status gw_control_params_check(const gw_control_params *p)
     if (!(p->damping_scale > GW_R(0.0))) return GW_EINVAL;
     if (p->describing_function != 0 && p->describing_function != 1) return GW_EINVAL;
     if (!(p->df_min > GW_R(0.0)) || p->df_min > GW_R(1.0)) return GW_EINVAL;
+    if (p->impedance_band < GW_R(0.0) || p->impedance_band > GW_R(0.9) ||
+        p->reactive_scale < GW_R(0.0) || p->reactive_scale > GW_R(1.0))
+        return GW_EINVAL;
     if (p->mode == GW_CONTROL_TRACKING &&
         (!(p->omega_init >= p->omega_min) || !(p->omega_init <= p->omega_max)))
         return GW_EINVAL;
@@ -152,8 +158,9 @@ gw_status gw_control_workspace_size(const gw_control_params *p, const gw_hull_pa
     return GW_OK;
 }
 
-/* |Z_h(w)|, Z_h = jw(I_h + A_inf + I_a) + K(jw) + b_v + G/(jw). */
-static gw_status hull_impedance(const gw_control *c, gw_real w, gw_real *mag)
+/* |Z_h(w)| and *xh = Im Z_h (xh may be NULL),
+ * Z_h = jw(I_h + A_inf + I_a) + K(jw) + b_v + G/(jw). */
+static gw_status hull_impedance(const gw_control *c, gw_real w, gw_real *mag, gw_real *xh)
 {
     gw_real kre = GW_R(0.0), kim = GW_R(0.0), re, im, z;
     if (c->rad.order > 0) {
@@ -165,7 +172,43 @@ static gw_status hull_impedance(const gw_control *c, gw_real w, gw_real *mag)
     z = gw_hypot(re, im);
     if (!GW_FINITE(z) || !(z > GW_R(0.0))) return GW_ESING;
     *mag = z;
+    if (xh) *xh = im;
     return GW_OK;
+}
+
+/* The rule's impedance at w: |Z_h(w)| (band 0), or the RMS of |Z_h| at the
+ * 5 samples w_j = w (1 + b j/2), j = -2..2 (for a flat band, the resistive
+ * load H^2/c that maximises the summed linear power is near this RMS).
+ * *react receives mean(w_j X_h(w_j)/|Z_h(w_j)|^2), the conjugate-optimum
+ * reactive term of physics.md section 4 averaged over the same samples. */
+static gw_status rule_impedance(const gw_control *c, gw_real w, gw_real *mag, gw_real *react)
+{
+    const gw_real b = c->p.impedance_band;
+    gw_real z, x, z2 = GW_R(0.0), r = GW_R(0.0);
+    int j, n = b > GW_R(0.0) ? 2 : 0;
+    for (j = -n; j <= n; ++j) {
+        gw_real wj = w * (GW_R(1.0) + GW_R(0.5) * b * (gw_real)j);
+        gw_status st = hull_impedance(c, wj, &z, &x);
+        if (st != GW_OK) return st;
+        z2 += z * z;
+        r += wj * x / (z * z);
+    }
+    *mag = n ? gw_sqrt(z2 / (gw_real)(2 * n + 1)) : z;
+    *react = r / (gw_real)(2 * n + 1);
+    return GW_OK;
+}
+
+/* Tuned gains at w for the effective ratio he = H_eff. */
+static void tuned_gains(const gw_control *c, gw_real w, gw_real he, gw_real z, gw_real react,
+                        gw_real *k, gw_real *cd)
+{
+    gw_real kk = c->ieps * w * w;
+    if (c->p.reactive_scale > GW_R(0.0)) {
+        kk -= c->p.reactive_scale * he * he * react;
+        if (kk < GW_R(0.0)) kk = GW_R(0.0);
+    }
+    *k = kk;
+    *cd = c->p.damping_scale * he * he / z;
 }
 
 /* Describing-function factor for amplitude a, bounded below by df_min. */
@@ -181,11 +224,10 @@ static gw_real df_of(const gw_control *c, gw_real a)
  * if |Z_h| is singular there. */
 static void retune(gw_control *c)
 {
-    gw_real z;
-    if (hull_impedance(c, c->d.w_f, &z) != GW_OK) return;
+    gw_real z, r;
+    if (rule_impedance(c, c->d.w_f, &z, &r) != GW_OK) return;
     c->d.zmag = z;
-    c->d.law.k = c->ieps * c->d.w_f * c->d.w_f;
-    c->d.law.c = c->p.damping_scale * (c->H * c->d.df) * (c->H * c->d.df) / z;
+    tuned_gains(c, c->d.w_f, c->H * c->d.df, z, r, &c->d.law.k, &c->d.law.c);
 }
 
 static void init_state(gw_control *c)
@@ -204,8 +246,12 @@ static void init_state(gw_control *c)
     c->d.law.k = c->k0;
     c->d.law.c = c->c0;
     c->d.w_est = c->d.w_f = p->mode == GW_CONTROL_TRACKING ? p->omega_init : GW_R(0.0);
-    if (p->mode == GW_CONTROL_TRACKING) (void)hull_impedance(c, c->d.w_f, &c->d.zmag);
-    else c->d.zmag = GW_R(0.0);
+    if (p->mode == GW_CONTROL_TRACKING) {
+        gw_real r;
+        (void)rule_impedance(c, c->d.w_f, &c->d.zmag, &r);
+    } else {
+        c->d.zmag = GW_R(0.0);
+    }
 }
 
 gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_params *hull,
@@ -214,7 +260,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
 {
     gw_status st;
     gw_control *c;
-    gw_real ieps, H, z = GW_R(0.0);
+    gw_real ieps, H, z = GW_R(0.0), r = GW_R(0.0);
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_CONTROL_ALIGN - 1)) != 0) return GW_EINVAL;
     st = check_all(p, hull, gyro);
@@ -245,13 +291,12 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     }
     if (p->mode == GW_CONTROL_TRACKING) {
         c->d.w_f = p->omega_init;
-        st = hull_impedance(c, p->omega_init, &z);
+        st = rule_impedance(c, p->omega_init, &z, &r);
         if (st != GW_OK) {
             memset(c, 0, sizeof *c);
             return st;
         }
-        c->k0 = ieps * p->omega_init * p->omega_init;
-        c->c0 = p->damping_scale * H * H / z;
+        tuned_gains(c, p->omega_init, H, z, r, &c->k0, &c->c0);
     } else {
         c->k0 = p->stiffness;
         c->c0 = p->damping;
