@@ -61,39 +61,6 @@ static void hull_dense(gw_hull_params *p)
     }
 }
 
-/* Least-squares fit x ~ a cos(wt) + b sin(wt) + c0 (normal equations). */
-typedef struct fit { double n[3][3], r[3]; } fit;
-static void fit_add(fit *f, double w, double t, double x)
-{
-    double phi[3] = {cos(w * t), sin(w * t), 1.0};
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) f->n[i][j] += phi[i] * phi[j];
-        f->r[i] += phi[i] * x;
-    }
-}
-static void fit_solve(fit *f, double *a, double *b, double *c0)
-{
-    double m[3][4];
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) m[i][j] = f->n[i][j];
-        m[i][3] = f->r[i];
-    }
-    for (int k = 0; k < 3; ++k)
-        for (int i = k + 1; i < 3; ++i) {
-            double q = m[i][k] / m[k][k];
-            for (int j = k; j < 4; ++j) m[i][j] -= q * m[k][j];
-        }
-    double x[3];
-    for (int k = 2; k >= 0; --k) {
-        double s = m[k][3];
-        for (int j = k + 1; j < 3; ++j) s -= m[k][j] * x[j];
-        x[k] = s / m[k][k];
-    }
-    *a = x[0];
-    *b = x[1];
-    *c0 = x[2];
-}
-
 static void test_steady_response(void **state)
 {
     (void)state;
@@ -108,16 +75,16 @@ static void test_steady_response(void **state)
     gw_assert_ok(gw_sim_create(&sp, &h, NULL, NULL, &wave, &s));
     assert_int_equal(gwi_sim_radiation_modal(s), 1);
     gw_assert_ok(gw_sim_step(s, 8000)); /* 80 s: transients decay below 1e-7 */
-    fit f;
-    memset(&f, 0, sizeof f);
+    gw_sine_fit f;
+    gw_sine_fit_init(&f);
     for (int i = 0; i < 2000; ++i) {
         gw_sim_state x;
         gw_assert_ok(gw_sim_step(s, 1));
         gw_assert_ok(gw_sim_get_state(s, &x));
-        fit_add(&f, W, x.t, x.pitch);
+        gw_sine_fit_add(&f, W, x.t, x.pitch);
     }
     double a, b, c0;
-    fit_solve(&f, &a, &b, &c0);
+    gw_sine_fit_solve(&f, &a, &b, &c0);
     /* expected: pitch = Re{H F e^{j(wt + p)}} = a cos wt + b sin wt */
     gw_real hre, him;
     gw_assert_ok(gw_hull_response(&h, W, &hre, &him));

@@ -78,34 +78,11 @@ static lin freq_domain(const gw_hull_params *h, const gw_gyro_params *g, double 
 }
 
 /* amplitude of x at w by least squares a cos + b sin + c0 over samples */
-typedef struct fit { double n[3][3], r[3]; } fit;
-static void fit_add(fit *f, double w, double t, double x)
+static double fit_amp(const gw_sine_fit *f)
 {
-    double phi[3] = {cos(w * t), sin(w * t), 1.0};
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) f->n[i][j] += phi[i] * phi[j];
-        f->r[i] += phi[i] * x;
-    }
-}
-static double fit_amp(const fit *f)
-{
-    double m[3][4];
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) m[i][j] = f->n[i][j];
-        m[i][3] = f->r[i];
-    }
-    for (int k = 0; k < 3; ++k)
-        for (int i = k + 1; i < 3; ++i) {
-            double q = m[i][k] / m[k][k];
-            for (int j = k; j < 4; ++j) m[i][j] -= q * m[k][j];
-        }
-    double x[3];
-    for (int k = 2; k >= 0; --k) {
-        double s = m[k][3];
-        for (int j = k + 1; j < 3; ++j) s -= m[k][j] * x[j];
-        x[k] = s / m[k][k];
-    }
-    return hypot(x[0], x[1]);
+    double a, b;
+    gw_sine_fit_solve(f, &a, &b, NULL);
+    return hypot(a, b);
 }
 
 typedef struct simres { double pitch, prec, power, residual; } simres;
@@ -129,16 +106,16 @@ static simres simulate(const gw_hull_params *h, const gw_gyro_params *g, double 
     gw_sim_get_energy(s, &e0);
     gw_assert_ok(gw_sim_step(s, (size_t)(settle / sp.dt + 0.5)));
     size_t nwin = (size_t)(window_periods * 2 * PI / w / sp.dt + 0.5);
-    fit fp, fe;
-    memset(&fp, 0, sizeof fp);
-    memset(&fe, 0, sizeof fe);
+    gw_sine_fit fp, fe;
+    gw_sine_fit_init(&fp);
+    gw_sine_fit_init(&fe);
     gw_sim_get_energy(s, &ea);
     for (size_t i = 0; i < nwin; ++i) {
         gw_sim_state x;
         gw_assert_ok(gw_sim_step(s, 1));
         gw_sim_get_state(s, &x);
-        fit_add(&fp, w, x.t, x.pitch);
-        fit_add(&fe, w, x.t, x.precession);
+        gw_sine_fit_add(&fp, w, x.t, x.pitch);
+        gw_sine_fit_add(&fe, w, x.t, x.precession);
     }
     gw_sim_get_energy(s, &eb);
     simres r;

@@ -87,6 +87,40 @@ int gw_test_log_contains(const gw_test_log *log, const char *needle)
     return log && needle && strstr(log->text, needle) != NULL;
 }
 
+/* ---- steady sinusoid fit ---------------------------------------------------- */
+void gw_sine_fit_init(gw_sine_fit *f) { memset(f, 0, sizeof *f); }
+
+void gw_sine_fit_add(gw_sine_fit *f, double w, double t, double x)
+{
+    double phi[3] = {cos(w * t), sin(w * t), 1.0};
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) f->n[i][j] += phi[i] * phi[j];
+        f->r[i] += phi[i] * x;
+    }
+}
+
+void gw_sine_fit_solve(const gw_sine_fit *f, double *a, double *b, double *c0)
+{
+    double m[3][4], x[3];
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) m[i][j] = f->n[i][j];
+        m[i][3] = f->r[i];
+    }
+    for (int k = 0; k < 3; ++k) /* Gaussian elimination: the matrix is SPD */
+        for (int i = k + 1; i < 3; ++i) {
+            double q = m[i][k] / m[k][k];
+            for (int j = k; j < 4; ++j) m[i][j] -= q * m[k][j];
+        }
+    for (int k = 2; k >= 0; --k) {
+        double s = m[k][3];
+        for (int j = k + 1; j < 3; ++j) s -= m[k][j] * x[j];
+        x[k] = s / m[k][k];
+    }
+    if (a) *a = x[0];
+    if (b) *b = x[1];
+    if (c0) *c0 = x[2];
+}
+
 /* ---- shared data -------------------------------------------------------- */
 #ifndef GW_TEST_DEFAULT_DATA_DIR
 #define GW_TEST_DEFAULT_DATA_DIR "../shared/data"

@@ -83,6 +83,20 @@ void gw_test_log_fn(void *user, gw_status s, const char *message);
 /** 1 if any captured message contains needle. */
 int gw_test_log_contains(const gw_test_log *log, const char *needle);
 
+/* ---- steady sinusoid fit ----------------------------------------------------
+ * Least squares x(t) ~ a cos(wt) + b sin(wt) + c0 over samples (normal
+ * equations of a 3x3 system, well conditioned over whole periods): the
+ * steady amplitude and phase of a simulated response. */
+typedef struct gw_sine_fit {
+    double n[3][3], r[3];
+} gw_sine_fit;
+/** Start a fit (all sums zero). */
+void gw_sine_fit_init(gw_sine_fit *f);
+/** Add the sample x at time t for the angular frequency w. */
+void gw_sine_fit_add(gw_sine_fit *f, double w, double t, double x);
+/** Solve for a, b, c0 (any output may be NULL). */
+void gw_sine_fit_solve(const gw_sine_fit *f, double *a, double *b, double *c0);
+
 /* ---- shared data -------------------------------------------------------- */
 /** Directory of the shared test data (env GW_DATA_DIR, else the build-time
  *  default), or NULL when it does not exist. */
