@@ -11,6 +11,7 @@
  * sum against its components. Bad inputs leave outputs untouched.
  */
 #include "gw_test.h"
+#include "gw_paper.h"
 
 #include <complex.h>
 #include <math.h>
@@ -32,20 +33,11 @@ static double complex k_poly(double w)
     return n / d;
 }
 
-/* the paper's hull with the kernel in controllable canonical form */
+/* the paper's hull with the kernel in controllable canonical form (tests/support/gw_paper.h) */
 static gw_hull_params paper_hull(void)
 {
     gw_hull_params h;
-    gw_hull_params_init(&h);
-    h.inertia = 5418.0;
-    h.a_inf = 4453.64;
-    h.restoring = 176604.0;
-    h.radiation.order = 4;
-    memset(h.radiation.a, 0, sizeof h.radiation.a);
-    for (int i = 0; i < 3; ++i) h.radiation.a[i * 4 + i + 1] = 1.0;
-    for (int j = 0; j < 4; ++j) h.radiation.a[3 * 4 + j] = -DEN[4 - j];
-    for (int j = 0; j < 4; ++j) h.radiation.b[j] = j == 3 ? 1.0 : 0.0;
-    for (int j = 0; j < 4; ++j) h.radiation.c[j] = NUM[3 - j];
+    gw_paper_hull_canonical(&h);
     return h;
 }
 

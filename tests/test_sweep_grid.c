@@ -7,6 +7,7 @@
  * reported, and bad inputs rejected with the outputs untouched.
  */
 #include "gw_test.h"
+#include "gw_paper.h"
 
 #include <math.h>
 #include <string.h>
@@ -15,8 +16,6 @@
 
 #define PI 3.14159265358979323846
 
-static const double NUM[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
-static const double DEN[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
 
 static gw_wave_component regular[3][1] = {{{9434.0, 2.5, -PI / 2}},
                                           {{9434.0, 4.31, -PI / 2}},
@@ -27,14 +26,7 @@ static gw_sweep_params paper_sweep(void)
 {
     gw_sweep_params p;
     gw_sweep_params_init(&p);
-    p.hull.inertia = 5418.0;
-    p.hull.a_inf = 4453.64;
-    p.hull.restoring = 176604.0;
-    p.hull.radiation.order = 4;
-    for (int i = 0; i < 3; ++i) p.hull.radiation.a[i * 4 + i + 1] = 1.0;
-    for (int j = 0; j < 4; ++j) p.hull.radiation.a[3 * 4 + j] = -DEN[4 - j];
-    p.hull.radiation.b[3] = 1.0;
-    for (int j = 0; j < 4; ++j) p.hull.radiation.c[j] = NUM[3 - j];
+    gw_paper_hull_canonical(&p.hull);
     p.gyro.spin_inertia = 3.07;
     p.gyro.transverse_inertia = 1.53;
     p.gyro.spin_speed = 2400.0 * 2 * PI / 60.0;
