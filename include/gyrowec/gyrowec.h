@@ -18,8 +18,10 @@
 #include "wave.h"
 #include "sim.h"
 #include "control.h"
+#include "body.h"
 #if !defined(GW_BUILDING_RUNTIME) && !defined(GW_USE_FLOAT)
 #include "hydro.h"
+#include "bem.h"
 #include "radfit.h"
 #include "sea.h"
 #include "analysis.h"

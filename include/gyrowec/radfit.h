@@ -30,6 +30,8 @@
 #include "common.h"
 #include "hydro.h"
 #include "cummins.h"
+#include "bem.h"
+#include "body.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -236,6 +238,30 @@ GW_API gw_status gw_radfit_impulse_from_data(const gw_hydro *data, size_t nt, co
  */
 GW_API gw_status gw_radfit_ogilvie_ainf(const gw_hydro *data, double omega_min, double omega_max,
                                         double *ainf, double *median);
+
+
+/* ---- MIMO radiation of one body (v0.2 contract, design/API.md) ---------- */
+
+/** MIMO radiation model of one body: every significant DOF pair i <= j. */
+typedef struct gw_radfit_mimo gw_radfit_mimo;
+
+/** Fit every significant pair i <= j of the active DOFs of one body (K_ij = K_ji),
+ *  drop and report negligible ones, enforce MIMO passivity (docs/physics.md). */
+GW_API gw_status gw_radfit_identify_body(const gw_bem *b, size_t body, unsigned dof_mask,
+                                         const gw_radfit_params *p, gw_radfit_mimo **out);
+/** View into f's arrays, valid until gw_radfit_mimo_free. */
+GW_API gw_status gw_radfit_mimo_radiation(const gw_radfit_mimo *f, gw_radiation_mimo *view);
+/** K(jw) of the model, 6x6 row-major real and imaginary parts. */
+GW_API gw_status gw_radfit_mimo_eval(const gw_radfit_mimo *f, double omega, double re[36], double im[36]);
+/** Quality of one pair (dof 1..6); GW_ESTATE: pair dropped. */
+GW_API gw_status gw_radfit_mimo_pair_quality(const gw_radfit_mimo *f, int dof_i, int dof_j,
+                                             gw_radfit_quality *q);
+/** min over omega of lambda_min(Hermitian part of K) / max ||K||; >= 0 when passive. */
+GW_API gw_status gw_radfit_mimo_margin(const gw_radfit_mimo *f, double *margin);
+/** A_inf used (given or estimated), 6x6 row-major. */
+GW_API gw_status gw_radfit_mimo_ainf(const gw_radfit_mimo *f, double a_inf[36]);
+/** Free; NULL is a no-op. */
+GW_API void gw_radfit_mimo_free(gw_radfit_mimo *f);
 
 #ifdef __cplusplus
 }
