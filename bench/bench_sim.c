@@ -262,7 +262,7 @@ int main(int argc, char **argv)
     }
     for (i = 0; i < 5; ++i) med[i] = median(t[i], reps);
     {
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_sim_get_state(sims[1], &x);
         c_lib4 = x.pitch;
     }

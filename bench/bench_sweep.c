@@ -56,15 +56,24 @@ int main(int argc, char **argv)
     }
     gw_sweep_params p;
     gw_sweep_params_init(&p);
+    static gw_sim_params sw_sim;
+    static gw_hull_params sw_hull;
+    static gw_gyro_params sw_gyro;
+    static gw_pto_params sw_pto;
+    gw_sim_params_init(&sw_sim);
+    gw_hull_params_init(&sw_hull);
+    gw_gyro_params_init(&sw_gyro);
+    gw_pto_params_init(&sw_pto);
+    p.sim = &sw_sim, p.hull = &sw_hull, p.gyro = &sw_gyro, p.pto = &sw_pto;
     const double num[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
     const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
     gw_radfit *fit = NULL;
-    p.hull.inertia = 5418.0, p.hull.a_inf = 4453.64, p.hull.restoring = 176604.0;
-    if (gw_radfit_from_tf(4, num, den, p.hull.a_inf, &fit) != GW_OK ||
-        gw_radfit_state_space(fit, &p.hull.radiation) != GW_OK)
+    sw_hull.inertia = 5418.0, sw_hull.a_inf = 4453.64, sw_hull.restoring = 176604.0;
+    if (gw_radfit_from_tf(4, num, den, sw_hull.a_inf, &fit) != GW_OK ||
+        gw_radfit_state_space(fit, &sw_hull.radiation) != GW_OK)
         return 1;
     gw_radfit_free(fit);
-    p.gyro.spin_inertia = 3.07, p.gyro.transverse_inertia = 1.53;
+    sw_gyro.spin_inertia = 3.07, sw_gyro.transverse_inertia = 1.53;
     static gw_wave_component comp[100];
     gw_wave w;
     double wd = 4.31;
@@ -89,6 +98,7 @@ int main(int argc, char **argv)
     size_t n = 0;
     if (gw_sweep_check(&p, &n) != GW_OK) return 1;
     gw_sweep_result *r1 = calloc(n, sizeof *r1), *rn = calloc(n, sizeof *rn);
+    if (r1 && rn && n) r1[0].struct_size = rn[0].struct_size = sizeof *r1; /* the arrays' stride */
     if (!r1 || !rn) return 1;
 
     p.threads = 1;
@@ -97,11 +107,11 @@ int main(int argc, char **argv)
     double tn = best_time(&p, rn, n, repeat);
     double simulated = (double)n * p.duration;
     printf("bench_sweep: %zu points x %.0f s (dt %.3g s, %zu wave component%s, FULL model)\n", n,
-           p.duration, p.sim.dt, w.n, w.n == 1 ? "" : "s");
+           p.duration, sw_sim.dt, w.n, w.n == 1 ? "" : "s");
     printf("  1 thread : %8.3f s wall  %10.0f simulated s / wall s  (%.2f Msteps/s)\n", t1,
-           simulated / t1, simulated / p.sim.dt / t1 * 1e-6);
+           simulated / t1, simulated / sw_sim.dt / t1 * 1e-6);
     printf("  %u threads: %8.3f s wall  %10.0f simulated s / wall s  (%.2f Msteps/s)\n", threads, tn,
-           simulated / tn, simulated / p.sim.dt / tn * 1e-6);
+           simulated / tn, simulated / sw_sim.dt / tn * 1e-6);
     printf("  speed-up 1 -> %u threads: %.2fx\n", threads, t1 / tn);
     printf("  results bit-identical across thread counts: %s\n",
            memcmp(r1, rn, n * sizeof *r1) == 0 ? "yes" : "NO");

@@ -132,16 +132,25 @@ int main(int argc, char **argv)
     /* ---- harvest: the paper's AUV ---- */
     gw_sweep_params p;
     gw_sweep_params_init(&p);
+    static gw_sim_params sw_sim;
+    static gw_hull_params sw_hull;
+    static gw_gyro_params sw_gyro;
+    static gw_pto_params sw_pto;
+    gw_sim_params_init(&sw_sim);
+    gw_hull_params_init(&sw_hull);
+    gw_gyro_params_init(&sw_gyro);
+    gw_pto_params_init(&sw_pto);
+    p.sim = &sw_sim, p.hull = &sw_hull, p.gyro = &sw_gyro, p.pto = &sw_pto;
     const double num[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
     const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
     gw_radfit *fit = NULL;
-    p.hull.inertia = 5418.0, p.hull.a_inf = 4453.64, p.hull.restoring = 176604.0;
-    if (gw_radfit_from_tf(4, num, den, p.hull.a_inf, &fit) != GW_OK ||
-        gw_radfit_state_space(fit, &p.hull.radiation) != GW_OK)
+    sw_hull.inertia = 5418.0, sw_hull.a_inf = 4453.64, sw_hull.restoring = 176604.0;
+    if (gw_radfit_from_tf(4, num, den, sw_hull.a_inf, &fit) != GW_OK ||
+        gw_radfit_state_space(fit, &sw_hull.radiation) != GW_OK)
         return 1;
     gw_radfit_free(fit);
-    p.gyro.spin_inertia = 3.07, p.gyro.transverse_inertia = 1.53;
-    p.gyro.spin_speed = rpm * 2 * PI / 60;
+    sw_gyro.spin_inertia = 3.07, sw_gyro.transverse_inertia = 1.53;
+    sw_gyro.spin_speed = rpm * 2 * PI / 60;
     p.duration = 300.0, p.window = 240.0;
     p.threads = 1;
 
@@ -154,7 +163,7 @@ int main(int argc, char **argv)
     for (int c = 0; c < NCASE; ++c) {
         gw_wave w = {1, &reg};
         double wd = 4.31;
-        gw_linear_optimum o;
+        gw_linear_optimum o = {.struct_size = sizeof(gw_linear_optimum)};
         if (c >= 2) {
             gw_sea_params sp;
             gw_sea_params_init(&sp);
@@ -167,11 +176,11 @@ int main(int argc, char **argv)
             for (int k = 0; k < 150; ++k) comp[c - 2][k].amplitude *= 9434.0;
             wd = wp;
         }
-        if (gw_linear_optimize(&p.hull, &p.gyro, wd, 1.0, INFINITY, &o) != GW_OK) return 1;
-        p.pto.stiffness = c == 0 ? 57.02 : o.k_resonant;
-        p.pto.damping = c == 0 ? 40.0 : o.c_tuned;
+        if (gw_linear_optimize(&sw_hull, &sw_gyro, wd, 1.0, INFINITY, &o) != GW_OK) return 1;
+        sw_pto.stiffness = c == 0 ? 57.02 : o.k_resonant;
+        sw_pto.damping = c == 0 ? 40.0 : o.c_tuned;
         p.waves = &w, p.n_waves = 1, p.wave_omega = &wd;
-        gw_sweep_result r;
+        gw_sweep_result r = {.struct_size = sizeof(gw_sweep_result)};
         if (gw_sweep_point(&p, 0, &r) != GW_OK || r.status != GW_OK) return 1;
         harvest[c] = r.mean_power;
         rmsp[c] = r.rms_power;

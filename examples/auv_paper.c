@@ -55,7 +55,7 @@ static int simulate(const gw_hull_params *hull, run *r)
     gw_pto_params p;
     gw_sim_params sp;
     gw_sim *s = NULL;
-    gw_sim_energy e0, ea, eb;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, ea = {.struct_size = sizeof(gw_sim_energy)}, eb = {.struct_size = sizeof(gw_sim_energy)};
     const gw_wave_component wc = {9434.0, OMEGA, -PI / 2}; /* 9434 sin(4.31 t) */
     const gw_wave wave = {1, &wc};
     const size_t nwin = (size_t)(NPER * 2 * PI / OMEGA / DT + 0.5);
@@ -79,7 +79,7 @@ static int simulate(const gw_hull_params *hull, run *r)
     gw_sim_get_energy(s, &e0);
     r->p_peak = r->motor_peak = r->shaft_peak = r->max_eps = 0;
     for (i = 0; i <= NSTEPS; ++i) {
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         if (i > 0 && check(gw_sim_step(s, 1), "gw_sim_step")) {
             gw_sim_free(s);
             return 1;

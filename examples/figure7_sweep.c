@@ -93,14 +93,23 @@ int main(int argc, char **argv)
 
     gw_sweep_params p;
     gw_sweep_params_init(&p);
-    if (paper_hull(&p.hull) != 0) {
+    static gw_sim_params sw_sim;
+    static gw_hull_params sw_hull;
+    static gw_gyro_params sw_gyro;
+    static gw_pto_params sw_pto;
+    gw_sim_params_init(&sw_sim);
+    gw_hull_params_init(&sw_hull);
+    gw_gyro_params_init(&sw_gyro);
+    gw_pto_params_init(&sw_pto);
+    p.sim = &sw_sim, p.hull = &sw_hull, p.gyro = &sw_gyro, p.pto = &sw_pto;
+    if (paper_hull(&sw_hull) != 0) {
         fprintf(stderr, "cannot build the paper's radiation model\n");
         return 1;
     }
-    p.gyro.spin_inertia = 3.07;      /* J [kg m^2] */
-    p.gyro.transverse_inertia = 1.53; /* I [kg m^2] */
-    p.gyro.model = model;
-    if (limit_deg > 0) p.gyro.precession_limit = limit_deg * PI / 180.0;
+    sw_gyro.spin_inertia = 3.07;      /* J [kg m^2] */
+    sw_gyro.transverse_inertia = 1.53; /* I [kg m^2] */
+    sw_gyro.model = model;
+    if (limit_deg > 0) sw_gyro.precession_limit = limit_deg * PI / 180.0;
     gw_wave_component comp[NW];
     gw_wave waves[NW];
     for (int i = 0; i < NW; ++i) {
@@ -121,6 +130,8 @@ int main(int argc, char **argv)
     size_t n = 0;
     if (gw_sweep_check(&p, &n) != GW_OK) return 1;
     gw_sweep_result *res[2] = {malloc(n * sizeof(gw_sweep_result)), malloc(n * sizeof(gw_sweep_result))};
+    if (res[0]) res[0][0].struct_size = sizeof(gw_sweep_result); /* the array's stride */
+    if (res[1]) res[1][0].struct_size = sizeof(gw_sweep_result);
     if (!res[0] || !res[1]) return 1;
     printf("Figure 7: %zu points per stiffness rule (%zu c x %zu speeds x %d frequencies), %.0f s runs\n",
            n, nc, ns, NW, p.duration);
@@ -144,11 +155,11 @@ int main(int argc, char **argv)
                    "pitch_amp_deg,precession_amp_deg,precession_max_deg,linear_power_W,status\n");
         for (size_t i = 0; i < n; ++i) {
             const gw_sweep_result *x = &res[r][i];
-            gw_gyro_params g = p.gyro;
-            gw_pto_params pt = p.pto;
-            gw_linear_result lin = {NAN, NAN, NAN, NAN};
+            gw_gyro_params g = sw_gyro;
+            gw_pto_params pt = sw_pto;
+            gw_linear_result lin = {sizeof(gw_linear_result), NAN, NAN, NAN, NAN};
             g.spin_speed = x->spin_speed, pt.stiffness = x->stiffness, pt.damping = x->damping;
-            (void)gw_linear_response(&p.hull, &g, &pt, x->omega, 9434.0, &lin);
+            (void)gw_linear_response(&sw_hull, &g, &pt, x->omega, 9434.0, &lin);
             fprintf(f, "%.4f,%.1f,%.6g,%.6g,%.6g,%.6g,%.6g,%.5g,%.5g,%.5g,%.6g,%s\n", x->omega,
                     x->spin_speed * 60 / (2 * PI), x->damping, x->stiffness, x->mean_power,
                     x->rms_power, x->peak_power, x->pitch_amp * 180 / PI,
@@ -175,11 +186,11 @@ int main(int argc, char **argv)
                 if (x->i_wave != (size_t)w || x->status != GW_OK) continue;
                 if (!best || x->mean_power > best->mean_power) best = x;
             }
-            gw_linear_optimum o;
-            gw_gyro_params g = p.gyro;
+            gw_linear_optimum o = {.struct_size = sizeof(gw_linear_optimum)};
+            gw_gyro_params g = sw_gyro;
             g.spin_speed = 2400 * 2 * PI / 60;
             double bound = NAN;
-            if (gw_linear_optimize(&p.hull, &g, OMEGAS[w], 9434.0, INFINITY, &o) == GW_OK)
+            if (gw_linear_optimize(&sw_hull, &g, OMEGAS[w], 9434.0, INFINITY, &o) == GW_OK)
                 bound = o.power_bound;
             if (best)
                 printf("%-8.2f %-10s %12.1f %8.0f %10.3g %12.1f %14.1f\n", OMEGAS[w], names[r],

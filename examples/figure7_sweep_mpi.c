@@ -41,15 +41,24 @@ int main(int argc, char **argv)
 
     gw_sweep_params p;
     gw_sweep_params_init(&p);
+    static gw_sim_params sw_sim;
+    static gw_hull_params sw_hull;
+    static gw_gyro_params sw_gyro;
+    static gw_pto_params sw_pto;
+    gw_sim_params_init(&sw_sim);
+    gw_hull_params_init(&sw_hull);
+    gw_gyro_params_init(&sw_gyro);
+    gw_pto_params_init(&sw_pto);
+    p.sim = &sw_sim, p.hull = &sw_hull, p.gyro = &sw_gyro, p.pto = &sw_pto;
     const double num[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
     const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
     gw_radfit *f = NULL;
-    p.hull.inertia = 5418.0, p.hull.a_inf = 4453.64, p.hull.restoring = 176604.0;
-    if (gw_radfit_from_tf(4, num, den, p.hull.a_inf, &f) != GW_OK ||
-        gw_radfit_state_space(f, &p.hull.radiation) != GW_OK)
+    sw_hull.inertia = 5418.0, sw_hull.a_inf = 4453.64, sw_hull.restoring = 176604.0;
+    if (gw_radfit_from_tf(4, num, den, sw_hull.a_inf, &f) != GW_OK ||
+        gw_radfit_state_space(f, &sw_hull.radiation) != GW_OK)
         MPI_Abort(MPI_COMM_WORLD, 1);
     gw_radfit_free(f);
-    p.gyro.spin_inertia = 3.07, p.gyro.transverse_inertia = 1.53;
+    sw_gyro.spin_inertia = 3.07, sw_gyro.transverse_inertia = 1.53;
     gw_wave_component comp[4];
     gw_wave waves[4];
     for (int i = 0; i < 4; ++i) {
@@ -67,6 +76,7 @@ int main(int argc, char **argv)
     size_t n = 0;
     if (gw_sweep_check(&p, &n) != GW_OK) MPI_Abort(MPI_COMM_WORLD, 1);
     gw_sweep_result *mine = calloc(n, sizeof *mine), *all = calloc(n, sizeof *all);
+    if (mine && n) mine[0].struct_size = sizeof *mine; /* the array's stride */
     if (!mine || !all) MPI_Abort(MPI_COMM_WORLD, 1);
     double t0 = MPI_Wtime();
     gw_status st = gw_sweep_run(&p, mine, n);

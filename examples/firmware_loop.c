@@ -130,8 +130,8 @@ int main(int argc, char **argv)
     unsigned seed = 2463534242u;
     double eps_prev = 0, rate_f = 0, max_eps = 0, max_t = 0, e_report = 0, t_report = 0;
     const size_t nticks = (size_t)(seconds / TICK + 0.5);
-    gw_sim_state x;
-    gw_sim_energy e;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
+    gw_sim_energy e = {.struct_size = sizeof(gw_sim_energy)};
     for (size_t tick = 0; tick < nticks; ++tick) {
         if (check(gw_sim_get_state(plant, &x), "read plant")) return 1;
         /* measurements */

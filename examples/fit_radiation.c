@@ -149,7 +149,7 @@ int main(int argc, char **argv)
     size_t ord = gw_radfit_order(f);
     double num[GW_MAX_RAD_ORDER], den[GW_MAX_RAD_ORDER + 1];
     double pr[GW_MAX_RAD_ORDER], pi[GW_MAX_RAD_ORDER];
-    gw_radfit_quality q;
+    gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
     (void)gw_radfit_tf(f, num, den);
     (void)gw_radfit_get_quality(f, &q);
     int mode_known = p.ainf_mode == GW_AINF_KNOWN || (p.ainf_mode == GW_AINF_AUTO && has_ainf);

@@ -117,7 +117,7 @@ int main(int argc, char **argv)
         if (fs != GW_OK) {
             printf("\n  radiation fit   failed: %s (%s)\n", gw_strerror(fs), gw_status_name(fs));
         } else {
-            gw_radfit_quality q;
+            gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
             printf("\n  radiation fit   order %zu, A_inf %.6e\n", gw_radfit_order(rf),
                    gw_radfit_ainf(rf));
             if (gw_radfit_get_quality(rf, &q) == GW_OK)

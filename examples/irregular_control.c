@@ -149,7 +149,7 @@ static int run_one(const gw_hull_params *hull, const gw_gyro_params *gyro, const
     memset(out, 0, sizeof *out);
     p0.struct_size = p1.struct_size = sizeof(gw_sim_power);
     for (i = 0; i < nwarm + nmeas && !rc; ++i) {
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         if (i == nwarm) rc |= check(gw_sim_get_power(s, &p0), "gw_sim_get_power");
         rc |= check(gw_sim_step(s, 1), "gw_sim_step");
         rc |= check(gw_sim_get_state(s, &x), "gw_sim_get_state");

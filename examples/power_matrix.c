@@ -79,17 +79,26 @@ int main(int argc, char **argv)
     /* the paper's AUV */
     gw_sweep_params p;
     gw_sweep_params_init(&p);
+    static gw_sim_params sw_sim;
+    static gw_hull_params sw_hull;
+    static gw_gyro_params sw_gyro;
+    static gw_pto_params sw_pto;
+    gw_sim_params_init(&sw_sim);
+    gw_hull_params_init(&sw_hull);
+    gw_gyro_params_init(&sw_gyro);
+    gw_pto_params_init(&sw_pto);
+    p.sim = &sw_sim, p.hull = &sw_hull, p.gyro = &sw_gyro, p.pto = &sw_pto;
     const double num[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
     const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
     gw_radfit *fit = NULL;
-    p.hull.inertia = 5418.0, p.hull.a_inf = 4453.64, p.hull.restoring = 176604.0;
-    if (gw_radfit_from_tf(4, num, den, p.hull.a_inf, &fit) != GW_OK ||
-        gw_radfit_state_space(fit, &p.hull.radiation) != GW_OK)
+    sw_hull.inertia = 5418.0, sw_hull.a_inf = 4453.64, sw_hull.restoring = 176604.0;
+    if (gw_radfit_from_tf(4, num, den, sw_hull.a_inf, &fit) != GW_OK ||
+        gw_radfit_state_space(fit, &sw_hull.radiation) != GW_OK)
         return 1;
     gw_radfit_free(fit);
-    p.gyro.spin_inertia = 3.07, p.gyro.transverse_inertia = 1.53;
-    p.gyro.spin_speed = rpm * 2 * PI / 60;
-    p.gyro.model = model;
+    sw_gyro.spin_inertia = 3.07, sw_gyro.transverse_inertia = 1.53;
+    sw_gyro.spin_speed = rpm * 2 * PI / 60;
+    sw_gyro.model = model;
     p.k_rule = GW_SWEEP_K_RESONANT;
     p.duration = full ? 1200.0 : 300.0;
     p.window = p.duration - 60.0;
@@ -107,6 +116,7 @@ int main(int argc, char **argv)
     gw_wave *waves = malloc(nh * sizeof *waves);
     double *wd = malloc(nh * sizeof *wd);
     gw_sweep_result *res = malloc(nh * sizeof *res);
+    if (res && nh) res[0].struct_size = sizeof *res; /* the array's stride */
     if (!comp || !waves || !wd || !res) return 1;
 
     char path[1024];
@@ -151,8 +161,8 @@ int main(int argc, char **argv)
         /* tuned PTO at the peak */
         double c = c_fixed;
         if (c < 0) {
-            gw_linear_optimum o;
-            if (gw_linear_optimize(&p.hull, &p.gyro, wp, 1.0, INFINITY, &o) != GW_OK) return 1;
+            gw_linear_optimum o = {.struct_size = sizeof(gw_linear_optimum)};
+            if (gw_linear_optimize(&sw_hull, &sw_gyro, wp, 1.0, INFINITY, &o) != GW_OK) return 1;
             c = o.c_tuned;
         }
         p.damping = &c, p.n_damping = 1;
@@ -167,11 +177,11 @@ int main(int argc, char **argv)
             gw_sea_params s2 = sp;
             s2.hs = hs[i];
             double te = NAN, flux = NAN, fd = NAN;
-            gw_pto_params pt = p.pto;
+            gw_pto_params pt = sw_pto;
             pt.stiffness = res[i].stiffness, pt.damping = res[i].damping;
             (void)gw_sea_energy_period(&s2, &te);
             (void)gw_sea_energy_flux(&s2, RHO, GRAV, &flux);
-            (void)gw_linear_sea_power(&p.hull, &p.gyro, &pt, &waves[i], &fd);
+            (void)gw_linear_sea_power(&sw_hull, &sw_gyro, &pt, &waves[i], &fd);
             table[i * nt + j] = res[i].mean_power;
             fprintf(csv, "%.3f,%.3f,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.5g,%.5g,%.6g,%.6g,%s\n",
                     hs[i], tp[j], te, flux, res[i].mean_power, fd, res[i].mean_power / flux,

@@ -65,7 +65,7 @@ static double power(const gw_hull_params *h, const gw_gyro_params *g, double k, 
                     double f)
 {
     gw_pto_params p = pto(k, c);
-    gw_linear_result r;
+    gw_linear_result r = {.struct_size = sizeof(gw_linear_result)};
     gw_assert_ok(gw_linear_response(h, g, &p, w, f, &r));
     return r.mean_power;
 }
@@ -103,7 +103,7 @@ static void response_identities(void **state)
         for (int b = 0; b < 4; ++b)
             for (double w = 1.0; w <= 6.0; w += 1.25) {
                 gw_pto_params p = pto(ks[a], cs[b]);
-                gw_linear_result r;
+                gw_linear_result r = {.struct_size = sizeof(gw_linear_result)};
                 gw_assert_ok(gw_linear_response(&h, &g, &p, w, F, &r));
                 /* prescribed-pitch ratio: eps0/delta0 = H w / sqrt((k - I w^2)^2 + c^2 w^2) */
                 double ratio = H * w / hypot(ks[a] - 1.53 * w * w, cs[b] * w);
@@ -121,7 +121,7 @@ static void response_identities(void **state)
                 gw_assert_near(r.mean_power,
                                0.5 * cs[b] * w * w * r.precession_amp * r.precession_amp, 1e-12, 0.0);
                 /* linear in F: power scales with F^2 */
-                gw_linear_result r2;
+                gw_linear_result r2 = {.struct_size = sizeof(gw_linear_result)};
                 gw_assert_ok(gw_linear_response(&h, &g, &p, w, 0.5 * F, &r2));
                 gw_assert_near(r2.mean_power, 0.25 * r.mean_power, 1e-13, 0.0);
             }
@@ -138,7 +138,7 @@ static void hull_alone_limit(void **state)
     g.transverse_inertia = 0.0, g.gimbal_inertia[0] = 2.0; /* I_eps > 0 */
     gw_pto_params p = pto(50.0, 40.0);
     for (double w = 0.5; w < 10.0; w += 0.7) {
-        gw_linear_result r;
+        gw_linear_result r = {.struct_size = sizeof(gw_linear_result)};
         gw_real re, im;
         gw_assert_ok(gw_linear_response(&h, &g, &p, w, 9434.0, &r));
         gw_assert_ok(gw_hull_response(&h, w, &re, &im));
@@ -146,7 +146,7 @@ static void hull_alone_limit(void **state)
         assert_true(r.precession_amp == 0.0 && r.mean_power == 0.0);
     }
     /* the paper's no-gyro pitch amplitude 10.63 deg at 4.31 rad/s (A_inf chosen for it) */
-    gw_linear_result r;
+    gw_linear_result r = {.struct_size = sizeof(gw_linear_result)};
     gw_assert_ok(gw_linear_response(&h, &g, &p, 4.31, 9434.0, &r));
     gw_assert_near(r.pitch_amp * 180 / PI, 10.63, 2e-3, 0.0);
 }
@@ -158,7 +158,7 @@ static void optima_beat_their_neighbours_and_the_bound_holds(void **state)
     gw_gyro_params g = paper_gyro();
     const double F = 9434.0;
     for (double w = 1.0; w <= 6.0; w += 0.5) {
-        gw_linear_optimum o;
+        gw_linear_optimum o = {.struct_size = sizeof(gw_linear_optimum)};
         gw_assert_ok(gw_linear_optimize(&h, &g, w, F, INFINITY, &o));
         double re, im;
         gw_assert_ok(gw_linear_hull_impedance(&h, &g, w, &re, &im));
@@ -199,14 +199,14 @@ static void minimum_momentum_meets_the_precession_limit(void **state)
     gw_hull_params h = paper_hull();
     gw_gyro_params g = paper_gyro();
     const double F = 9434.0, w = 4.31, lim = 60 * PI / 180;
-    gw_linear_optimum o, o2;
+    gw_linear_optimum o = {.struct_size = sizeof(gw_linear_optimum)}, o2 = {.struct_size = sizeof(gw_linear_optimum)};
     gw_assert_ok(gw_linear_optimize(&h, &g, w, F, lim, &o));
     /* conjugate precession eps0 = F |Z_h| / (2 R_h w H) for the paper's H */
     double re, im;
     gw_assert_ok(gw_linear_hull_impedance(&h, &g, w, &re, &im));
     double H = 3.07 * g.spin_speed;
     gw_pto_params p = pto(o.k_conjugate, o.c_conjugate);
-    gw_linear_result r;
+    gw_linear_result r = {.struct_size = sizeof(gw_linear_result)};
     gw_assert_ok(gw_linear_response(&h, &g, &p, w, F, &r));
     gw_assert_near(r.precession_amp, F * hypot(re, im) / (2 * re * w * H), 1e-9, 0.0);
     /* a flywheel of exactly min_momentum reaches the bound at exactly the limit */
@@ -262,7 +262,7 @@ static void describing_function(void **state)
     gw_hull_params h = paper_hull();
     gw_gyro_params g = paper_gyro();
     gw_pto_params p = pto(28.42, 40.0);
-    gw_linear_result lin, df, chk;
+    gw_linear_result lin = {.struct_size = sizeof(gw_linear_result)}, df = {.struct_size = sizeof(gw_linear_result)}, chk = {.struct_size = sizeof(gw_linear_result)};
     gw_assert_ok(gw_linear_response(&h, &g, &p, 4.31, 9434.0, &lin));
     gw_assert_ok(gw_linear_response_df(&h, &g, &p, 4.31, 9434.0, &df));
     gw_gyro_params ge = g;
@@ -278,7 +278,7 @@ static void describing_function(void **state)
 
     /* DF optimum: at its conjugate gains the DF response absorbs the bound, with
        2 J1(eps0) = F |Z_h| / (2 R_h w H) */
-    gw_linear_optimum o, ol;
+    gw_linear_optimum o = {.struct_size = sizeof(gw_linear_optimum)}, ol = {.struct_size = sizeof(gw_linear_optimum)};
     const double w = 4.31, F = 9434.0;
     /* the paper's flywheel needs eps0 = 1.43 rad at the linear optimum, beyond
        max 2 J1 = 1.164: by the DF rule it cannot reach either optimum at 4.31 rad/s */
@@ -324,11 +324,11 @@ static void sea_sum_of_components(void **state)
     gw_wave_component c[5] = {{1000, 3.0, 0.3}, {2000, 4.31, -1.0}, {500, 5.5, 2.0},
                               {-700, 6.0, 0.0}, {300, 0.0, 0.0}};
     gw_wave w = {5, c};
-    gw_linear_sea_result s;
+    gw_linear_sea_result s = {.struct_size = sizeof(gw_linear_sea_result)};
     gw_assert_ok(gw_linear_sea_response(&h, &g, &p, &w, &s));
     double sum = 0, d2 = 0, e2 = 0;
     for (int i = 0; i < 4; ++i) {
-        gw_linear_result r;
+        gw_linear_result r = {.struct_size = sizeof(gw_linear_result)};
         gw_assert_ok(gw_linear_response(&h, &g, &p, c[i].omega, fabs(c[i].amplitude), &r));
         sum += r.mean_power, d2 += r.pitch_amp * r.pitch_amp / 2, e2 += r.precession_amp * r.precession_amp / 2;
     }
@@ -366,7 +366,7 @@ static void bad_inputs_leave_outputs_untouched(void **state)
     gw_hull_params h = paper_hull(), hb;
     gw_gyro_params g = paper_gyro(), gb;
     gw_pto_params p = pto(28.0, 40.0), pb;
-    gw_linear_result r, keep;
+    gw_linear_result r = {.struct_size = sizeof(gw_linear_result)}, keep = {.struct_size = sizeof(gw_linear_result)};
     memset(&r, 0x5A, sizeof r);
     keep = r;
     gw_assert_status(gw_linear_response(NULL, &g, &p, 4.0, 1.0, &r), GW_EINVAL);
@@ -393,7 +393,7 @@ static void bad_inputs_leave_outputs_untouched(void **state)
     gw_assert_status(gw_linear_response(&hb, &gb, &pb, 4.0, 1.0, &r), GW_ESING);
     assert_memory_equal(&r, &keep, sizeof r);
 
-    gw_linear_optimum o, ko;
+    gw_linear_optimum o = {.struct_size = sizeof(gw_linear_optimum)}, ko = {.struct_size = sizeof(gw_linear_optimum)};
     memset(&o, 0x5A, sizeof o);
     ko = o;
     gw_assert_status(gw_linear_optimize(&h, &g, 4.0, 1.0, 1.0, NULL), GW_EINVAL);
@@ -418,7 +418,7 @@ static void bad_inputs_leave_outputs_untouched(void **state)
     gw_assert_status(gw_linear_hull_impedance(&h, NULL, 1.0, NULL, &im), GW_EINVAL);
     assert_true(re == 7 && im == 7);
 
-    gw_linear_sea_result s, ks;
+    gw_linear_sea_result s = {.struct_size = sizeof(gw_linear_sea_result)}, ks = {.struct_size = sizeof(gw_linear_sea_result)};
     memset(&s, 0x5A, sizeof s);
     ks = s;
     gw_wave_component c[1] = {{1, NAN, 0}};

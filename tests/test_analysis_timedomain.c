@@ -77,8 +77,8 @@ static td run_regular(const gw_hull_params *h, const gw_gyro_params *g, const gw
     size_t nwin = (size_t)periods * per_period;
     size_t ntot = (size_t)ceil(t_total / sp.dt);
     gw_assert_ok(gw_sim_step(s, ntot - nwin));
-    gw_sim_energy e0, e1;
-    gw_sim_state x;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, e1 = {.struct_size = sizeof(gw_sim_energy)};
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
     gw_assert_ok(gw_sim_get_energy(s, &e0));
     double dhi = -1e300, dlo = 1e300, ehi = -1e300, elo = 1e300;
     for (size_t k = 0; k < nwin; ++k) {
@@ -118,7 +118,7 @@ static void regular_wave_linear_and_small_amplitude_full(void **state)
                     double k = kk ? 3.07 * w * w : 1.53 * w * w; /* paper's J w^2, resonant */
                     gw_pto_params p = pto(k, cs[b]);
                     /* LINEAR: the paper's moment; FULL: small enough for eps0 ~ 0.5 deg */
-                    gw_linear_result lin;
+                    gw_linear_result lin = {.struct_size = sizeof(gw_linear_result)};
                     double f = 9434.0;
                     gw_assert_ok(gw_linear_response(&h, &g, &p, w, f, &lin));
                     if (models[m] == GW_GYRO_FULL) {
@@ -142,7 +142,7 @@ static void full_model_departs_at_large_precession(void **state)
     gw_hull_params h = paper_hull();
     gw_gyro_params g = paper_gyro(GW_GYRO_FULL);
     gw_pto_params p = pto(57.02, 40.0);
-    gw_linear_result lin, df;
+    gw_linear_result lin = {.struct_size = sizeof(gw_linear_result)}, df = {.struct_size = sizeof(gw_linear_result)};
     gw_assert_ok(gw_linear_response(&h, &g, &p, 4.31, 9434.0, &lin));
     gw_assert_ok(gw_linear_response_df(&h, &g, &p, 4.31, 9434.0, &df));
     td t = run_regular(&h, &g, &p, 4.31, 9434.0, 100.0, 20);
@@ -192,7 +192,7 @@ static void irregular_sea_time_domain_equals_frequency_domain(void **state)
     gw_sim *s = NULL;
     gw_assert_ok(gw_sim_create(&simp, &h, &g, &p, &wave, &s));
     size_t n0 = (size_t)llround(t_skip / dt), n1 = (size_t)llround(T / dt);
-    gw_sim_energy e0, e1;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, e1 = {.struct_size = sizeof(gw_sim_energy)};
     gw_assert_ok(gw_sim_step(s, n0));
     gw_assert_ok(gw_sim_get_energy(s, &e0));
     gw_assert_ok(gw_sim_step(s, n1));

@@ -104,7 +104,7 @@ static res run(const double *om, const double *amp, const double *ph, int tracki
     gw_assert_ok(gw_sim_create(&sp, &h, &g, NULL, drift > 0 ? NULL : &w, &s));
     gw_assert_ok(gw_sim_set_controller(s, c));
     const size_t nw = (size_t)(WARM / DT + 0.5), n = nw + (size_t)(seconds / DT + 0.5);
-    gw_sim_energy e0, e1;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, e1 = {.struct_size = sizeof(gw_sim_energy)};
     res r = {0, 0};
     gw_alloc_reset();
     for (size_t i = 0; i < n; ++i) {
@@ -116,7 +116,7 @@ static res run(const double *om, const double *amp, const double *ph, int tracki
             gw_assert_ok(gw_sim_set_moment(s, (gw_real)m));
         }
         gw_assert_ok(gw_sim_step(s, 1));
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_get_state(s, &x));
         r.max_eps = fmax(r.max_eps, fabs(x.precession));
     }

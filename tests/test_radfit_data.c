@@ -85,7 +85,7 @@ static gw_radfit *fit(const expect *e, gw_hydro **hout, gw_test_log *lg)
     if (st != GW_OK)
         print_message("%s\n", lg->text);
     gw_assert_ok(st);
-    gw_radfit_quality q;
+    gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
     gw_assert_ok(gw_radfit_get_quality(f, &q));
     print_message("  %-26s %-5s order %2zu  R2_A %.5f  R2_B %.5f  max Re p %.3g  margin %.2g  "
                   "pts %zu  band %.3g..%.3g  A_inf %.6g\n",
@@ -183,7 +183,7 @@ static void test_nemoh_bad_points(void **state)
     for (const char *c = lg.text; (c = strstr(c, "negative damping")) != NULL; ++c)
         neg++;
     assert_int_equal(neg, 38);
-    gw_radfit_quality q;
+    gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
     gw_assert_ok(gw_radfit_get_quality(f, &q));
     assert_true(q.points_used <= 525 - 38);
     gw_radfit_free(f);
@@ -215,7 +215,7 @@ static void test_s175(void **state)
         p.r2_min = 0.5;
         gw_radfit *f = NULL;
         gw_assert_ok(gw_radfit_identify(h, &p, &f));
-        gw_radfit_quality q;
+        gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
         gw_assert_ok(gw_radfit_get_quality(f, &q));
         print_message("  s175 naive order %d: max Re p = %.3g rad/s\n", o, q.max_pole_real);
         assert_true(q.max_pole_real > 0.0);

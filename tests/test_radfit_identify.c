@@ -192,7 +192,7 @@ static void roundtrip(const sys *s, gw_ainf_mode mode)
     } else {
         gw_assert_near(gw_radfit_ainf(f), s->ainf, 0, 0);
     }
-    gw_radfit_quality q;
+    gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
     gw_assert_ok(gw_radfit_get_quality(f, &q));
     assert_true(q.max_pole_real < 0.0);
     assert_true(q.passivity_margin >= 0.0);
@@ -249,7 +249,7 @@ static void test_noise(void **state)
             p.ainf_mode = mode == 0 ? GW_AINF_KNOWN : GW_AINF_ESTIMATE;
             gw_radfit *f = NULL;
             gw_assert_ok(gw_radfit_identify(h, &p, &f));
-            gw_radfit_quality q;
+            gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
             gw_assert_ok(gw_radfit_get_quality(f, &q));
             print_message("  noisy order %zu %s: R2 %.4f/%.4f, max Re p %.3g, margin %.3g, A_inf %.6g\n",
                           n, mode ? "est" : "known", q.r2_added_mass, q.r2_damping,

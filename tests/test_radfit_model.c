@@ -122,7 +122,7 @@ static void test_eq19_poles(void **state)
             gw_assert_near(re[i + 1], re[i], 0, 0);
             gw_assert_near(im[i + 1], -im[i], 0, 0);
         }
-    gw_radfit_quality q;
+    gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
     gw_assert_ok(gw_radfit_get_quality(f, &q));
     assert_true(q.max_pole_real < 0.0);
     assert_true(isnan(q.r2_added_mass));

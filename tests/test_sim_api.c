@@ -73,8 +73,8 @@ static void test_no_heap_after_create(void **state)
     gw_assert_ok(gw_sim_create(&c.sp, &c.h, &c.g, &c.p, &c.w, &s));
     assert_int_equal(gw_alloc_count(), 1); /* one block: object + wave */
     gw_alloc_reset();
-    gw_sim_state x;
-    gw_sim_energy e;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
+    gw_sim_energy e = {.struct_size = sizeof(gw_sim_energy)};
     gw_assert_ok(gw_sim_step(s, 1000));
     gw_assert_ok(gw_sim_set_moment(s, 3.0));
     gw_assert_ok(gw_sim_set_pto(s, &c.p));
@@ -118,7 +118,7 @@ static void test_init_static(void **state)
     /* the wave was copied: scribbling on the caller's array changes nothing */
     c.wc[0].amplitude = 1e6;
     gw_assert_ok(gw_sim_step(s, 500));
-    gw_sim_state x;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
     gw_assert_ok(gw_sim_get_state(s, &x));
     gw_assert_near(x.excitation_moment, 40 * cos(3.0 * 5.0 - PI / 2) + 10 * cos(4.0 * 5.0 + 0.3), GW_TOL(1e-12, 1e-5), GW_TOL(1e-12, 1e-4));
     gw_sim_free(s); /* static: left alone */
@@ -186,8 +186,8 @@ static void test_bad_calls(void **state)
     gw_sim *s = NULL, *hull_only = NULL;
     gw_assert_ok(gw_sim_create(&c.sp, &c.h, &c.g, &c.p, &c.w, &s));
     gw_assert_ok(gw_sim_create(&c.sp, &c.h, NULL, NULL, NULL, &hull_only));
-    gw_sim_state x;
-    gw_sim_energy e;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
+    gw_sim_energy e = {.struct_size = sizeof(gw_sim_energy)};
     gw_assert_status(gw_sim_step(NULL, 1), GW_EINVAL);
     gw_assert_status(gw_sim_set_moment(NULL, 1), GW_EINVAL);
     gw_assert_status(gw_sim_set_moment(s, NAN), GW_ENONFINITE);
@@ -212,7 +212,7 @@ static void test_bad_calls(void **state)
     gw_assert_ok(gw_sim_create(&c.sp, &c.h, &c.g, &c.p, &c.w, &ref));
     gw_assert_ok(gw_sim_step(s, 300));
     gw_assert_ok(gw_sim_step(ref, 300));
-    gw_sim_state a, b;
+    gw_sim_state a = {.struct_size = sizeof(gw_sim_state)}, b = {.struct_size = sizeof(gw_sim_state)};
     gw_sim_get_state(s, &a);
     gw_sim_get_state(ref, &b);
     assert_memory_equal(&a, &b, sizeof a);
@@ -230,8 +230,8 @@ static void test_reset_and_pto_gains(void **state)
     c.sp.precession0 = 0.2;
     gw_sim *s = NULL;
     gw_assert_ok(gw_sim_create(&c.sp, &c.h, &c.g, &c.p, &c.w, &s));
-    gw_sim_state a0, a, b;
-    gw_sim_energy ea, eb;
+    gw_sim_state a0 = {.struct_size = sizeof(gw_sim_state)}, a = {.struct_size = sizeof(gw_sim_state)}, b = {.struct_size = sizeof(gw_sim_state)};
+    gw_sim_energy ea = {.struct_size = sizeof(gw_sim_energy)}, eb = {.struct_size = sizeof(gw_sim_energy)};
     gw_sim_get_state(s, &a0);
     assert_true(a0.t == 0 && a0.pitch == (gw_real)0.1 && a0.precession == (gw_real)0.2 && a0.spin_speed == 30);
     gw_assert_ok(gw_sim_step(s, 700));
@@ -271,7 +271,7 @@ static void test_state_fields(void **state)
     gw_assert_ok(gw_sim_set_moment(s, 2.5));
     int saturated = 0;
     for (int i = 0; i < 400; ++i) {
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_step(s, 1));
         gw_assert_ok(gw_sim_get_state(s, &x));
         gw_assert_near(x.t, (i + 1) * 0.01, GW_TOL(1e-13, 1e-6), 0);
@@ -289,8 +289,9 @@ static void test_state_fields(void **state)
     assert_true(saturated);
     /* hull moments: (I_h + A_inf) delta'' = tau - mu - b_v delta' - G delta + gyro_moment,
      * with delta'' by a central difference of the pitch rate */
-    gw_sim_state q[5], p0;
+    gw_sim_state q[5] = {{.struct_size = sizeof(gw_sim_state)}}, p0 = {.struct_size = sizeof(gw_sim_state)};
     for (int i = 0; i < 5; ++i) {
+        q[i].struct_size = sizeof q[i];
         gw_sim_get_state(s, &q[i]);
         gw_sim_step(s, 1);
     }
@@ -303,8 +304,8 @@ static void test_state_fields(void **state)
     assert_true(fabs(q[2].gyro_moment) > 0.05 * fabs(rhs));
     gw_assert_near(lhs, rhs, 1e-4, 1e-4 * fabs(q[2].excitation_moment));
     /* radiation moment: its power mu delta' is the rate of radiated_energy */
-    gw_sim_energy e1, e2;
-    gw_sim_state r0, r2;
+    gw_sim_energy e1 = {.struct_size = sizeof(gw_sim_energy)}, e2 = {.struct_size = sizeof(gw_sim_energy)};
+    gw_sim_state r0 = {.struct_size = sizeof(gw_sim_state)}, r2 = {.struct_size = sizeof(gw_sim_state)};
     gw_sim_get_energy(s, &e1);
     gw_sim_get_state(s, &r0);
     gw_sim_step(s, 1);
@@ -336,7 +337,7 @@ static void test_nonfinite_stop(void **state)
     }
     gw_assert_status(st, GW_ENONFINITE);
     gw_assert_status(gw_sim_step(s, 1), GW_ENONFINITE); /* stays stopped */
-    gw_sim_state x;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
     gw_assert_ok(gw_sim_get_state(s, &x));
     assert_true(isfinite(x.pitch) && isfinite(x.pitch_rate)); /* last finite state kept */
     gw_assert_ok(gw_sim_set_moment(s, 0));

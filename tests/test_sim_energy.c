@@ -63,12 +63,12 @@ static run_result run_balance(gw_gyro_model model, gw_spin_mode spin, double lim
     gw_sim_params_init(&sp);
     gw_sim *s = NULL;
     gw_assert_ok(gw_sim_create(&sp, &h, &g, &p, &w, &s));
-    gw_sim_energy e0, e;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, e = {.struct_size = sizeof(gw_sim_energy)};
     gw_assert_ok(gw_sim_get_energy(s, &e0));
     run_result rr = {0, 0, 0, 0};
     size_t n = (size_t)(seconds / sp.dt + 0.5);
     for (size_t i = 0; i < n; ++i) {
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_step(s, 1));
         gw_assert_ok(gw_sim_get_state(s, &x));
         rr.max_abs_torque = fmax(rr.max_abs_torque, fabs(x.pto_torque));
@@ -134,7 +134,7 @@ static double drift(gw_gyro_model model, gw_spin_mode spin, double dt, double *s
     sp.precession_rate0 = 1.5;
     gw_sim *s = NULL;
     gw_assert_ok(gw_sim_create(&sp, &h, &g, NULL, NULL, &s));
-    gw_sim_energy e0, e;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, e = {.struct_size = sizeof(gw_sim_energy)};
     gw_sim_get_energy(s, &e0);
     double maxd = 0;
     size_t n = (size_t)(20.0 / dt + 0.5);
@@ -146,7 +146,7 @@ static double drift(gw_gyro_model model, gw_spin_mode spin, double dt, double *s
         assert_true(e.excitation_work == 0 && e.pto_energy == 0 && e.radiated_energy == 0 && e.damping_loss == 0);
         maxd = fmax(maxd, fabs(e.mechanical_energy - e0.mechanical_energy - e.motor_work));
     }
-    gw_sim_state x;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
     gw_sim_get_state(s, &x);
     assert_true(fabs(x.precession) > 0.1); /* the gyro really moved */
     *scale_out = exch;

@@ -31,7 +31,7 @@ static void gimbal_alone_follows_the_commanded_torque(void **state)
     gw_assert_ok(gw_sim_create(&sp, &hull, &gyro, NULL, NULL, &s));
     gw_assert_ok(gw_sim_set_pto_torque(s, 0.5));
     gw_assert_ok(gw_sim_step(s, 100));
-    gw_sim_state x;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
     gw_assert_ok(gw_sim_get_state(s, &x));
     const double t = x.t, a = 0.5 / 2.0;
     gw_assert_near(x.precession, 0.5 * a * t * t, GW_TOL(1e-12, 1e-6), 0);
@@ -39,14 +39,14 @@ static void gimbal_alone_follows_the_commanded_torque(void **state)
     gw_assert_near(x.pto_torque, 0.5, GW_TOL(1e-15, 1e-7), 0);
     gw_assert_near(x.pto_power, -0.5 * x.precession_rate, GW_TOL(1e-14, 1e-6), 0);
     gw_assert_near(x.pitch, 0, 0, 1e-15); /* nothing reaches the hull */
-    gw_sim_energy e;
+    gw_sim_energy e = {.struct_size = sizeof(gw_sim_energy)};
     gw_assert_ok(gw_sim_get_energy(s, &e));
     /* the PTO did work on the gimbal: absorbed energy = -kinetic energy gained */
     gw_assert_near(e.pto_energy, -0.5 * 2.0 * x.precession_rate * x.precession_rate, GW_TOL(1e-12, 1e-5), 0);
     /* reset keeps the command, like gw_sim_set_moment */
     gw_assert_ok(gw_sim_reset(s));
     gw_assert_ok(gw_sim_step(s, 100));
-    gw_sim_state y;
+    gw_sim_state y = {.struct_size = sizeof(gw_sim_state)};
     gw_assert_ok(gw_sim_get_state(s, &y));
     assert_true(y.precession == x.precession);
     gw_sim_free(s);
@@ -70,11 +70,11 @@ static void external_pd_matches_internal_pd(void **state)
     gw_sim *in = NULL, *ex = NULL;
     gw_assert_ok(gw_sim_create(&sp, &hull, &gyro, &pto, &wave, &in));
     gw_assert_ok(gw_sim_create(&sp, &hull, &gyro, NULL, &wave, &ex));
-    gw_sim_energy e0;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)};
     gw_assert_ok(gw_sim_get_energy(ex, &e0)); /* E_mech(0) = the flywheel's spin energy */
     double pmin = 1e9, pmax = -1e9, qmin = 1e9, qmax = -1e9;
     for (int i = 0; i < 6000; ++i) { /* 60 s */
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_get_state(ex, &x));
         gw_real T;
         gw_assert_ok(gw_pto_torque(&pto, x.precession, x.precession_rate, &T));
@@ -82,14 +82,14 @@ static void external_pd_matches_internal_pd(void **state)
         gw_assert_ok(gw_sim_step(ex, 1));
         gw_assert_ok(gw_sim_step(in, 1));
         if (i >= 4000) {
-            gw_sim_state a, b;
+            gw_sim_state a = {.struct_size = sizeof(gw_sim_state)}, b = {.struct_size = sizeof(gw_sim_state)};
             gw_sim_get_state(in, &a);
             gw_sim_get_state(ex, &b);
             pmin = fmin(pmin, a.precession), pmax = fmax(pmax, a.precession);
             qmin = fmin(qmin, b.precession), qmax = fmax(qmax, b.precession);
         }
     }
-    gw_sim_energy ei, ee;
+    gw_sim_energy ei = {.struct_size = sizeof(gw_sim_energy)}, ee = {.struct_size = sizeof(gw_sim_energy)};
     gw_sim_get_energy(in, &ei);
     gw_sim_get_energy(ex, &ee);
     double amp_in = 0.5 * (pmax - pmin), amp_ex = 0.5 * (qmax - qmin);
@@ -123,7 +123,7 @@ static void bad_calls(void **state)
     gw_assert_ok(gw_sim_create(&sp, &hull, &gyro, NULL, NULL, &s));
     gw_assert_status(gw_sim_set_pto_torque(s, NAN), GW_ENONFINITE);
     gw_assert_status(gw_sim_set_pto_torque(s, INFINITY), GW_ENONFINITE);
-    gw_sim_state x;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
     gw_assert_ok(gw_sim_step(s, 1));
     gw_assert_ok(gw_sim_get_state(s, &x));
     assert_true(x.pto_torque == 0); /* the failed calls left the command at 0 */

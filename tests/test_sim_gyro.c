@@ -61,7 +61,7 @@ static double free_spin_dev(double dt, double *range)
     double p0 = w0, maxdev = 0, spin_min = w0, spin_max = w0;
     size_t n = (size_t)(60 / dt + 0.5);
     for (size_t i = 0; i < n; ++i) {
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_step(s, 1));
         gw_sim_get_state(s, &x);
         double p = x.spin_speed - x.pitch_rate * sin(x.precession);
@@ -70,7 +70,7 @@ static double free_spin_dev(double dt, double *range)
         spin_max = fmax(spin_max, x.spin_speed);
         assert_true(x.motor_torque == 0);
     }
-    gw_sim_energy e;
+    gw_sim_energy e = {.struct_size = sizeof(gw_sim_energy)};
     gw_sim_get_energy(s, &e);
     assert_true(e.motor_work == 0);
     gw_sim_free(s);
@@ -95,12 +95,12 @@ static void test_held_spin_motor(void **state)
     (void)state;
     const double W = 2400 * 2 * PI / 60, J = 3.07, dt = 0.01;
     gw_sim *s = paper_sim(GW_SPIN_HELD, INFINITY, 40, W);
-    gw_sim_state prev, cur, next;
+    gw_sim_state prev = {.struct_size = sizeof(gw_sim_state)}, cur = {.struct_size = sizeof(gw_sim_state)}, next = {.struct_size = sizeof(gw_sim_state)};
     gw_assert_ok(gw_sim_step(s, 5000));
     gw_sim_get_state(s, &prev);
     gw_sim_step(s, 1);
     gw_sim_get_state(s, &cur);
-    gw_sim_energy e0, e1;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, e1 = {.struct_size = sizeof(gw_sim_energy)};
     gw_sim_get_energy(s, &e0);
     double tq[1001], peak = 0;
     tq[0] = cur.motor_torque;
@@ -138,7 +138,7 @@ static void test_end_stop(void **state)
     gw_sim *s = paper_sim(GW_SPIN_HELD, lim, 5, W);
     double max_free = 0, max_stop = 0, max_stop_torque = 0, max_rate = 0;
     for (int i = 0; i < 6000; ++i) {
-        gw_sim_state a, b;
+        gw_sim_state a = {.struct_size = sizeof(gw_sim_state)}, b = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_step(f, 1));
         gw_assert_ok(gw_sim_step(s, 1));
         gw_sim_get_state(f, &a);
@@ -154,7 +154,7 @@ static void test_end_stop(void **state)
     }
     gw_real k, beta, loss;
     gw_assert_ok(gw_sim_get_endstop(s, &k, &beta, NULL, &loss));
-    gw_sim_energy e;
+    gw_sim_energy e = {.struct_size = sizeof(gw_sim_energy)};
     gw_sim_get_energy(s, &e);
     print_message("end stop %.2f rad: max |eps| %.4f rad (free gimbal %.3f rad), stop torque peak %.0f N m, "
                   "k %.0f N m/rad, loss %.1f J, max |eps'| %.2f rad/s\n", lim, max_stop, max_free, max_stop_torque, k, loss, max_rate);
@@ -172,7 +172,7 @@ static void test_end_stop(void **state)
     gw_assert_ok(gw_sim_set_endstop(s, 4 * k, beta));
     double max_stiff = 0;
     for (int i = 0; i < 6000; ++i) {
-        gw_sim_state b;
+        gw_sim_state b = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_step(s, 1));
         gw_sim_get_state(s, &b);
         max_stiff = fmax(max_stiff, fabs(b.precession));

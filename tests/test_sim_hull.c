@@ -78,7 +78,7 @@ static void test_steady_response(void **state)
     gw_sine_fit f;
     gw_sine_fit_init(&f);
     for (int i = 0; i < 2000; ++i) {
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_step(s, 1));
         gw_assert_ok(gw_sim_get_state(s, &x));
         gw_sine_fit_add(&f, W, x.t, x.pitch);
@@ -115,13 +115,13 @@ static void test_dense_equals_modal(void **state)
     assert_int_equal(gwi_sim_radiation_modal(sd), 0);
     gw_assert_ok(gw_sim_step(sm, 3000));
     gw_assert_ok(gw_sim_step(sd, 3000));
-    gw_sim_state a, b;
+    gw_sim_state a = {.struct_size = sizeof(gw_sim_state)}, b = {.struct_size = sizeof(gw_sim_state)};
     gw_sim_get_state(sm, &a);
     gw_sim_get_state(sd, &b);
     gw_assert_near(b.pitch, a.pitch, GW_TOL(1e-9, 2e-4), GW_TOL(1e-12, 1e-9));
     gw_assert_near(b.pitch_rate, a.pitch_rate, GW_TOL(1e-9, 2e-4), GW_TOL(1e-12, 1e-9));
     gw_assert_near(b.radiation_moment, a.radiation_moment, GW_TOL(1e-9, 2e-4), GW_TOL(1e-12, 1e-9));
-    gw_sim_energy ea, eb;
+    gw_sim_energy ea = {.struct_size = sizeof(gw_sim_energy)}, eb = {.struct_size = sizeof(gw_sim_energy)};
     gw_sim_get_energy(sm, &ea);
     gw_sim_get_energy(sd, &eb);
     gw_assert_near(eb.radiated_energy, ea.radiated_energy, GW_TOL(1e-9, 1e-5), GW_TOL(1e-12, 1e-9));
@@ -140,13 +140,13 @@ static void test_cosim_constant_moment(void **state)
     gw_assert_ok(gw_sim_create(&sp, &h, NULL, NULL, NULL, &s));
     gw_assert_ok(gw_sim_set_moment(s, 4.5));
     for (int i = 0; i < 8000; ++i) gw_assert_ok(gw_sim_step(s, 1)); /* host loop */
-    gw_sim_state x;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
     gw_assert_ok(gw_sim_get_state(s, &x));
     gw_assert_near(x.pitch, 4.5 / 9.0, 1e-7, 0);
     gw_assert_near(x.excitation_moment, 4.5, 0, 0);
     gw_assert_near(x.t, 80.0, GW_TOL(1e-12, 1e-6), 0);
     /* work of a constant moment = M * (delta - delta0) */
-    gw_sim_energy e;
+    gw_sim_energy e = {.struct_size = sizeof(gw_sim_energy)};
     gw_assert_ok(gw_sim_get_energy(s, &e));
     gw_assert_near(e.excitation_work, 4.5 * x.pitch, GW_TOL(1e-9, 1e-5), 0);
     gw_sim_free(s);

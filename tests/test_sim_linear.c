@@ -102,7 +102,7 @@ static simres simulate(const gw_hull_params *h, const gw_gyro_params *g, double 
     gw_sim *s = NULL;
     gw_assert_ok(gw_sim_create(&sp, h, g, &p, &wave, &s));
     if (flags) gw_assert_ok(gwi_sim_set_test_flags(s, flags));
-    gw_sim_energy e0, ea, eb;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, ea = {.struct_size = sizeof(gw_sim_energy)}, eb = {.struct_size = sizeof(gw_sim_energy)};
     gw_sim_get_energy(s, &e0);
     gw_assert_ok(gw_sim_step(s, (size_t)(settle / sp.dt + 0.5)));
     size_t nwin = (size_t)(window_periods * 2 * PI / w / sp.dt + 0.5);
@@ -111,7 +111,7 @@ static simres simulate(const gw_hull_params *h, const gw_gyro_params *g, double 
     gw_sine_fit_init(&fe);
     gw_sim_get_energy(s, &ea);
     for (size_t i = 0; i < nwin; ++i) {
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_step(s, 1));
         gw_sim_get_state(s, &x);
         gw_sine_fit_add(&fp, w, x.t, x.pitch);

@@ -15,6 +15,7 @@
 #include "gw_paper.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include <gyrowec/control.h>
@@ -70,13 +71,13 @@ static void test_balance_with_losses(void **state)
             losses(&l);
             gw_assert_ok(gw_sim_set_losses(s, &l));
             gw_assert_ok(gw_sim_set_controller(s, c));
-            gw_sim_energy e0, e;
+            gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, e = {.struct_size = sizeof(gw_sim_energy)};
             gw_assert_ok(gw_sim_get_energy(s, &e0));
             gw_alloc_reset();
             double maxeps = 0;
             for (int i = 0; i < 6000; ++i) {
                 gw_assert_ok(gw_sim_step(s, 1));
-                gw_sim_state x;
+                gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
                 gw_assert_ok(gw_sim_get_state(s, &x));
                 maxeps = fmax(maxeps, fabs(x.precession));
             }
@@ -132,7 +133,7 @@ static void test_free_spin_decay(void **state)
         l.bearing_viscous = b;
         gw_assert_ok(gw_sim_set_losses(s, &l));
         gw_assert_ok(gw_sim_step(s, 1000));
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_get_state(s, &x));
         double want = (double)g.spin_speed * exp(-(double)b * 10 / (double)g.spin_inertia);
         gw_assert_near(x.spin_speed, want, GW_TOL(1e-10, 1e-5), 0);
@@ -169,7 +170,7 @@ static void test_held_motor_supplies_friction(void **state)
         gw_assert_ok(gw_sim_step(s, 500));
         const double w = g.spin_speed;
         const double tf = -((double)BV * w + (double)TC * w / sqrt(w * w + (double)WC * WC));
-        gw_sim_state x;
+        gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_sim_power pw;
         pw.struct_size = sizeof pw;
         gw_assert_ok(gw_sim_get_state(s, &x));
@@ -276,8 +277,8 @@ static void test_fixed_controller_is_pd(void **state)
     gw_assert_ok(gw_sim_set_controller(s2, c));
     gw_assert_ok(gw_sim_step(s1, 3000));
     gw_assert_ok(gw_sim_step(s2, 3000));
-    gw_sim_state x1, x2;
-    gw_sim_energy e1, e2;
+    gw_sim_state x1 = {.struct_size = sizeof(gw_sim_state)}, x2 = {.struct_size = sizeof(gw_sim_state)};
+    gw_sim_energy e1 = {.struct_size = sizeof(gw_sim_energy)}, e2 = {.struct_size = sizeof(gw_sim_energy)};
     gw_assert_ok(gw_sim_get_state(s1, &x1));
     gw_assert_ok(gw_sim_get_state(s2, &x2));
     gw_assert_ok(gw_sim_get_energy(s1, &e1));
@@ -333,9 +334,20 @@ static void test_bad_inputs(void **state)
     gw_assert_status(gw_sim_set_losses(sh, &l), GW_ESTATE);
     gw_sim_power pw, pw0;
     memset(&pw, 0x5a, sizeof pw);
-    pw.struct_size = sizeof pw - 1;
+    pw.struct_size = sizeof(size_t) - 1; /* smaller than the struct_size field */
     pw0 = pw;
     gw_assert_status(gw_sim_get_power(s, &pw), GW_EINVAL);
+    assert_true(memcmp(&pw, &pw0, sizeof pw) == 0);
+    /* a short (older or mirrored) struct: only the fields that fit are written */
+    pw.struct_size = offsetof(gw_sim_power, net_electrical_energy);
+    pw0 = pw;
+    gw_assert_ok(gw_sim_get_power(s, &pw));
+    assert_true(pw.struct_size == pw0.struct_size && pw.pto_power == 0);
+    assert_true(memcmp(&pw.net_electrical_energy, &pw0.net_electrical_energy, sizeof pw.net_electrical_energy) == 0);
+    pw.struct_size = sizeof(size_t); /* nothing but the size: nothing written */
+    memset((char *)&pw + sizeof(size_t), 0x5a, sizeof pw - sizeof(size_t));
+    pw0 = pw;
+    gw_assert_ok(gw_sim_get_power(s, &pw));
     assert_true(memcmp(&pw, &pw0, sizeof pw) == 0);
     gw_assert_status(gw_sim_get_power(NULL, &pw), GW_EINVAL);
     gw_assert_status(gw_sim_get_power(s, NULL), GW_EINVAL);

@@ -55,8 +55,8 @@ static void final_state(double dt, gw_spin_mode spin, double out[NV])
     gw_sim *s = NULL;
     gw_assert_ok(gw_sim_create(&sp, &h, &g, &p, &w, &s));
     gw_assert_ok(gw_sim_step(s, (size_t)(5.0 / dt + 0.5)));
-    gw_sim_state x;
-    gw_sim_energy e;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
+    gw_sim_energy e = {.struct_size = sizeof(gw_sim_energy)};
     gw_sim_get_state(s, &x);
     gw_sim_get_energy(s, &e);
     gw_assert_near(x.t, 5.0, 1e-12, 0);

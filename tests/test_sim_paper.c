@@ -58,13 +58,13 @@ static stats run(const gw_gyro_params *gyro, const gw_pto_params *pto)
     const double period = 2 * GW_PI / GW_PAPER_OMEGA;
     const size_t kwin = NSTEPS - (size_t)(NPER * period / DT + 0.5);
     double pmin = 1e9, pmax = -1e9, emin = 1e9, emax = -1e9;
-    gw_sim_energy e0, ea, eb;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, ea = {.struct_size = sizeof(gw_sim_energy)}, eb = {.struct_size = sizeof(gw_sim_energy)};
     if (st == GW_OK) st = gw_sim_get_energy(s, &e0);
     for (size_t i = 1; st == GW_OK && i <= NSTEPS; ++i) {
         st = gw_sim_step(s, 1);
         if (i == kwin) gw_sim_get_energy(s, &ea);
         if (i > kwin) {
-            gw_sim_state x;
+            gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
             gw_sim_get_state(s, &x);
             pmin = fmin(pmin, x.pitch), pmax = fmax(pmax, x.pitch);
             emin = fmin(emin, x.precession), emax = fmax(emax, x.precession);

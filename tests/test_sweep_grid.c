@@ -22,17 +22,27 @@ static gw_wave_component regular[3][1] = {{{9434.0, 2.5, -PI / 2}},
                                           {{9434.0, 6.0, 0.1}}};
 static gw_wave waves[3];
 
+/* the sets the sweep points to (reset by paper_sweep) */
+static gw_sim_params g_sim;
+static gw_hull_params g_hull;
+static gw_gyro_params g_gyro;
+static gw_pto_params g_pto;
+
 static gw_sweep_params paper_sweep(void)
 {
     gw_sweep_params p;
     gw_sweep_params_init(&p);
-    gw_paper_hull_canonical(&p.hull);
-    p.gyro.spin_inertia = 3.07;
-    p.gyro.transverse_inertia = 1.53;
-    p.gyro.spin_speed = 2400.0 * 2 * PI / 60.0;
-    p.gyro.model = GW_GYRO_LINEAR;
-    p.pto.stiffness = 57.02;
-    p.pto.damping = 40.0;
+    gw_sim_params_init(&g_sim);
+    gw_paper_hull_canonical(&g_hull);
+    gw_gyro_params_init(&g_gyro);
+    gw_pto_params_init(&g_pto);
+    g_gyro.spin_inertia = 3.07;
+    g_gyro.transverse_inertia = 1.53;
+    g_gyro.spin_speed = 2400.0 * 2 * PI / 60.0;
+    g_gyro.model = GW_GYRO_LINEAR;
+    g_pto.stiffness = 57.02;
+    g_pto.damping = 40.0;
+    p.sim = &g_sim, p.hull = &g_hull, p.gyro = &g_gyro, p.pto = &g_pto;
     for (int i = 0; i < 3; ++i) waves[i].n = 1, waves[i].components = regular[i];
     p.waves = waves;
     p.n_waves = 3;
@@ -55,7 +65,7 @@ static void grid_layout_and_k_rules(void **state)
     size_t n = 0;
     gw_assert_ok(gw_sweep_check(&p, &n));
     assert_int_equal(n, 3 * 2 * 3 * 4);
-    static gw_sweep_result r[72];
+    static gw_sweep_result r[72] = {{.struct_size = sizeof(gw_sweep_result)}};
     gw_assert_ok(gw_sweep_run(&p, r, 72));
     for (size_t iw = 0, idx = 0; iw < 3; ++iw)
         for (size_t is = 0; is < 2; ++is)
@@ -70,7 +80,7 @@ static void grid_layout_and_k_rules(void **state)
                     assert_true(r[idx].stiffness == ks[ik] && r[idx].damping == cs[ic]);
                 }
     /* k rules: resonant I_eps w^2 (I + I_gx), spin-inertia J w^2; the list is ignored */
-    p.gyro.gimbal_inertia[0] = 0.47;
+    g_gyro.gimbal_inertia[0] = 0.47;
     p.k_rule = GW_SWEEP_K_RESONANT;
     gw_assert_ok(gw_sweep_check(&p, &n));
     assert_int_equal(n, 3 * 2 * 4);
@@ -93,7 +103,7 @@ static void grid_layout_and_k_rules(void **state)
     assert_int_equal(n, 1);
     gw_assert_ok(gw_sweep_point(&q, 0, &r[0]));
     assert_true(r[0].stiffness == 57.02 && r[0].damping == 40.0 &&
-                r[0].spin_speed == q.gyro.spin_speed);
+                r[0].spin_speed == g_gyro.spin_speed);
 }
 
 static void statistics_match_the_linear_theory(void **state)
@@ -102,22 +112,22 @@ static void statistics_match_the_linear_theory(void **state)
     gw_sweep_params p = paper_sweep();
     const double cs[2] = {40.0, 300.0};
     p.damping = cs, p.n_damping = 2;
-    p.sim.dt = 0.005;
+    g_sim.dt = 0.005;
     p.duration = 60.0;
     p.window = 20.0;
-    static gw_sweep_result r[6];
+    static gw_sweep_result r[6] = {{.struct_size = sizeof(gw_sweep_result)}};
     gw_assert_ok(gw_sweep_run(&p, r, 6));
     for (int i = 0; i < 6; ++i) {
         gw_pto_params pto;
         gw_pto_params_init(&pto);
         pto.stiffness = r[i].stiffness, pto.damping = r[i].damping;
         double w = r[i].omega;
-        gw_linear_result lin;
-        gw_assert_ok(gw_linear_response(&p.hull, &p.gyro, &pto, w, 9434.0, &lin));
+        gw_linear_result lin = {.struct_size = sizeof(gw_linear_result)};
+        gw_assert_ok(gw_linear_response(&g_hull, &g_gyro, &pto, w, 9434.0, &lin));
         /* whole periods of w within the window */
         double periods = r[i].window * w / (2 * PI);
-        assert_true(r[i].window <= 20.0 && r[i].window > 20.0 - 2 * PI / w - p.sim.dt);
-        gw_assert_near(periods, round(periods), 0.0, 0.5 * p.sim.dt * w / (2 * PI) + 1e-9);
+        assert_true(r[i].window <= 20.0 && r[i].window > 20.0 - 2 * PI / w - g_sim.dt);
+        gw_assert_near(periods, round(periods), 0.0, 0.5 * g_sim.dt * w / (2 * PI) + 1e-9);
         /* P(t) = (k w e0^2/2) sin 2t + (c w^2 e0^2/2)(1 + cos 2t) */
         double e0 = lin.precession_amp, pk = 0.5 * pto.stiffness * w * e0 * e0;
         double pc = 0.5 * pto.damping * w * w * e0 * e0;
@@ -149,7 +159,7 @@ static void bitwise_identical_for_any_threads_and_shards(void **state)
 {
     (void)state;
     gw_sweep_params p = paper_sweep();
-    p.gyro.model = GW_GYRO_FULL;
+    g_gyro.model = GW_GYRO_FULL;
     const double speeds[3] = {100.0, 200.0, 300.0};
     const double cs[5] = {5.0, 20.0, 40.0, 80.0, 160.0};
     p.speeds = speeds, p.n_speeds = 3;
@@ -157,8 +167,9 @@ static void bitwise_identical_for_any_threads_and_shards(void **state)
     p.k_rule = GW_SWEEP_K_RESONANT;
     p.duration = 4.0, p.window = 2.0;
     enum { N = 45 };
-    static gw_sweep_result r1[N], r2[N], r3[N], rs[N];
+    static gw_sweep_result r1[N] = {{.struct_size = sizeof(gw_sweep_result)}}, r2[N] = {{.struct_size = sizeof(gw_sweep_result)}}, r3[N] = {{.struct_size = sizeof(gw_sweep_result)}}, rs[N] = {{.struct_size = sizeof(gw_sweep_result)}};
     memset(r1, 0xEE, sizeof r1), memset(r2, 0x11, sizeof r2), memset(r3, 0x77, sizeof r3);
+    r1[0].struct_size = r2[0].struct_size = r3[0].struct_size = sizeof(gw_sweep_result);
     prog g = {0, 0, 0, 1};
     p.progress = on_progress, p.progress_user = &g;
     p.threads = 1;
@@ -176,12 +187,15 @@ static void bitwise_identical_for_any_threads_and_shards(void **state)
     p.threads = 2;
     p.shard_count = 4;
     for (size_t s = 0; s < 4; ++s) {
-        static gw_sweep_result part[N];
+        static gw_sweep_result part[N] = {{.struct_size = sizeof(gw_sweep_result)}};
         memset(part, 0, sizeof part);
+        part[0].struct_size = sizeof(gw_sweep_result);
         p.shard_index = s;
         gw_assert_ok(gw_sweep_run(&p, part, N));
         for (size_t i = 0; i < N; ++i) {
-            static const gw_sweep_result zero;
+            gw_sweep_result zero;
+            memset(&zero, 0, sizeof zero);
+            if (i == 0) zero.struct_size = sizeof zero;
             if (i % 4 == s)
                 memcpy(&rs[i], &part[i], sizeof part[i]);
             else
@@ -190,7 +204,7 @@ static void bitwise_identical_for_any_threads_and_shards(void **state)
     }
     assert_memory_equal(r1, rs, sizeof r1);
     /* one point on its own equals its entry */
-    gw_sweep_result one;
+    gw_sweep_result one = {.struct_size = sizeof(gw_sweep_result)};
     gw_assert_ok(gw_sweep_point(&p, 17, &one));
     assert_memory_equal(&one, &r1[17], sizeof one);
     /* a different input changes the bits (the comparison can fail) */
@@ -208,7 +222,7 @@ static void a_failing_point_is_reported_and_the_others_run(void **state)
     p.stiffness = ks, p.n_stiffness = 2;
     p.n_waves = 1;
     p.duration = 5.0, p.window = 1.0;
-    gw_sweep_result r[2];
+    gw_sweep_result r[2] = {{.struct_size = sizeof(gw_sweep_result)}};
     gw_assert_ok(gw_sweep_run(&p, r, 2));
     assert_int_equal(r[0].status, GW_OK);
     assert_true(isfinite(r[0].mean_power));
@@ -221,8 +235,9 @@ static void bad_inputs_leave_results_untouched(void **state)
 {
     (void)state;
     gw_sweep_params p = paper_sweep(), q;
-    static gw_sweep_result r[3], keep[3];
+    static gw_sweep_result r[3] = {{.struct_size = sizeof(gw_sweep_result)}}, keep[3] = {{.struct_size = sizeof(gw_sweep_result)}};
     memset(r, 0x3C, sizeof r);
+    for (int i = 0; i < 3; ++i) r[i].struct_size = sizeof(gw_sweep_result);
     memcpy(keep, r, sizeof r);
     size_t n = 99;
     const double bad_c[1] = {-1.0}, nan_v[1] = {NAN};
@@ -250,17 +265,26 @@ static void bad_inputs_leave_results_untouched(void **state)
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
     q = p, q.duration = NAN;
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_ENONFINITE);
-    q = p, q.sim.dt = 0.0;
+    gw_sim_params bsim = g_sim;
+    gw_hull_params bhull = g_hull;
+    gw_gyro_params bgyro = g_gyro;
+    gw_pto_params bpto = g_pto;
+    bsim.dt = 0.0, bhull.inertia = -1.0, bgyro.spin_inertia = 0.0, bpto.torque_max = -1.0;
+    q = p, q.sim = &bsim;
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
     q = p, q.shard_count = 0;
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
     q = p, q.shard_count = 2, q.shard_index = 2;
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
-    q = p, q.hull.inertia = -1.0;
+    q = p, q.hull = &bhull;
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
-    q = p, q.gyro.spin_inertia = 0.0;
+    q = p, q.gyro = &bgyro;
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
-    q = p, q.pto.torque_max = -1.0;
+    q = p, q.pto = &bpto;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.hull = NULL;
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    q = p, q.gyro = NULL;
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
     q = p;
     gw_wave_component badc = {1.0, NAN, 0.0};

@@ -40,10 +40,19 @@ static gw_sweep_params make_sweep(void)
 {
     gw_sweep_params p;
     gw_sweep_params_init(&p);
-    gw_paper_hull_canonical(&p.hull);
-    p.gyro.spin_inertia = 3.07;
-    p.gyro.transverse_inertia = 1.53;
-    p.gyro.model = GW_GYRO_FULL;
+    static gw_sim_params sw_sim;
+    static gw_hull_params sw_hull;
+    static gw_gyro_params sw_gyro;
+    static gw_pto_params sw_pto;
+    gw_sim_params_init(&sw_sim);
+    gw_hull_params_init(&sw_hull);
+    gw_gyro_params_init(&sw_gyro);
+    gw_pto_params_init(&sw_pto);
+    p.sim = &sw_sim, p.hull = &sw_hull, p.gyro = &sw_gyro, p.pto = &sw_pto;
+    gw_paper_hull_canonical(&sw_hull);
+    sw_gyro.spin_inertia = 3.07;
+    sw_gyro.transverse_inertia = 1.53;
+    sw_gyro.model = GW_GYRO_FULL;
     p.waves = waves, p.n_waves = 2;
     p.speeds = speeds, p.n_speeds = 3;
     p.k_rule = GW_SWEEP_K_RESONANT;
@@ -63,6 +72,7 @@ static void shards_over_ranks_equal_the_whole_sweep(void **state)
     gw_sweep_result *mine = calloc(n, sizeof *mine);
     gw_sweep_result *all = calloc(n, sizeof *all);
     gw_sweep_result *ref = calloc(n, sizeof *ref);
+    if (mine && all && ref && n) mine[0].struct_size = ref[0].struct_size = sizeof *mine;
     assert_true(mine && all && ref);
     p.shard_index = (size_t)g_rank;
     p.shard_count = (size_t)g_size;

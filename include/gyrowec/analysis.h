@@ -50,8 +50,10 @@
 extern "C" {
 #endif
 
-/** Steady response to a regular excitation moment F cos(w t + p). */
+/** Steady response to a regular excitation moment F cos(w t + p)
+ *  (output: set struct_size before the call). */
 typedef struct gw_linear_result {
+    size_t struct_size;          /**< set by the caller (sizeof, or an older layout's size): the library writes only the fields that fit */
     double pitch_amp;       /**< delta_0 = |v|/w [rad] */
     double precession_amp;  /**< eps_0 = |u|/w [rad] */
     double mean_power;      /**< P = c w^2 eps_0^2 / 2 [W], mean absorbed power */
@@ -88,8 +90,10 @@ GW_API gw_status gw_linear_response(const gw_hull_params *hull, const gw_gyro_pa
                                     const gw_pto_params *pto, double omega, double moment_amp,
                                     gw_linear_result *out);
 
-/** Optimal PTO gains and the powers they reach at one frequency. */
+/** Optimal PTO gains and the powers they reach at one frequency
+ *  (output: set struct_size before the call). */
 typedef struct gw_linear_optimum {
+    size_t struct_size;          /**< set by the caller (sizeof, or an older layout's size): the library writes only the fields that fit */
     double k_resonant;   /**< I_eps w^2 [N m/rad]: tunes the gimbal (not J w^2) */
     double c_tuned;      /**< H^2 / |Z_h| [N m s/rad]: best c with k = k_resonant */
     double power_tuned;  /**< F^2 / (4 (|Z_h| + R_h)) [W] at (k_resonant, c_tuned) */
@@ -167,8 +171,10 @@ GW_API gw_status gw_linear_optimize_df(const gw_hull_params *hull, const gw_gyro
                                        double omega, double moment_amp, double precession_limit,
                                        gw_linear_optimum *out);
 
-/** Linear statistics in an irregular sea (a sum of cosines). */
+/** Linear statistics in an irregular sea (a sum of cosines)
+ *  (output: set struct_size before the call). */
 typedef struct gw_linear_sea_result {
+    size_t struct_size;          /**< set by the caller (sizeof, or an older layout's size): the library writes only the fields that fit */
     double mean_power;     /**< sum_i c w_i^2 eps_i^2 / 2 [W] */
     double pitch_rms;      /**< sqrt(sum_i delta_i^2 / 2) [rad] */
     double precession_rms; /**< sqrt(sum_i eps_i^2 / 2) [rad] */

@@ -132,6 +132,16 @@ typedef struct gw_control gw_control;
 #define GW_CONTROL_ALIGN 16
 
 /**
+ * Compile-time upper bound of gw_control_workspace_size() (a constant: the
+ * object has a fixed size), for a static buffer in firmware:
+ *   static _Alignas(GW_CONTROL_ALIGN) unsigned char mem[GW_CONTROL_WORKSPACE_BYTES];
+ * The library checks at build time that its object fits.
+ */
+#define GW_CONTROL_WORKSPACE_BYTES \
+    ((size_t)1024 + ((size_t)GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER + 2u * GW_MAX_RAD_ORDER +     \
+                     GW_CONTROL_MAX_HALF_PERIODS + 128u) * sizeof(gw_real))
+
+/**
  * @brief Bytes gw_control_init_static() needs (a constant: the ring buffer
  *        is a fixed array).
  * @param p    controller parameters.
@@ -194,7 +204,8 @@ GW_API gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_rea
  */
 GW_API gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, gw_real *torque);
 
-/** Controller internals for logging and tests; set struct_size before the call. */
+/** Controller internals for logging and tests; set struct_size (sizeof, or an
+ *  older layout's size) before the call: the library writes only the fields that fit. */
 typedef struct gw_control_status {
     size_t struct_size;          /**< caller sets sizeof(gw_control_status) */
     gw_real omega_estimate;      /**< ring-buffer frequency estimate [rad/s] (omega_init until measured) */
@@ -210,7 +221,7 @@ typedef struct gw_control_status {
     unsigned long rejected;      /**< half periods rejected as out of band */
 } gw_control_status;
 
-/** @brief Current controller internals. @return GW_OK; GW_EINVAL (NULL, wrong struct_size). */
+/** @brief Current controller internals. @return GW_OK; GW_EINVAL (NULL, struct_size < sizeof(size_t)). */
 GW_API gw_status gw_control_get_status(const gw_control *c, gw_control_status *out);
 
 /**

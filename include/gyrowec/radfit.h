@@ -159,8 +159,9 @@ GW_API gw_status gw_radfit_eval(const gw_radfit *f, double omega, double *added_
  */
 GW_API gw_status gw_radfit_impulse(const gw_radfit *f, double t, double *k);
 
-/** Fit quality. */
+/** Fit quality (output: set struct_size before the call). */
 typedef struct gw_radfit_quality {
+    size_t struct_size;          /**< set by the caller (sizeof, or an older layout's size): the library writes only the fields that fit */
     double r2_added_mass, r2_damping;  /**< 1 - SSE/SST of A and of B on the points used */
     double max_pole_real;              /**< < 0 when stable [rad/s] */
     double passivity_margin;           /**< min Re K(jw) / max |K(jw)| on a dense log grid
@@ -176,7 +177,7 @@ typedef struct gw_radfit_quality {
  * @brief Quality of the model. For a model from gw_radfit_from_tf (no data)
  *        r2_*, omega_* are NaN, points_used and iterations 0, and the margin
  *        grid spans 0.01 min|p| .. 100 max|p| of the poles.
- * @return GW_OK; GW_EINVAL (NULL).
+ * @return GW_OK; GW_EINVAL (NULL, q->struct_size < sizeof(size_t)).
  */
 GW_API gw_status gw_radfit_get_quality(const gw_radfit *f, gw_radfit_quality *q);
 

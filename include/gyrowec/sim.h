@@ -104,6 +104,19 @@ GW_API gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params
 #define GW_SIM_ALIGN 16
 
 /**
+ * Compile-time upper bound of gw_sim_workspace_size() for a wave of n_wave
+ * components (any hull, gyro and PTO; radiation order <= GW_MAX_RAD_ORDER),
+ * for firmware that places a simulator in a static buffer:
+ *   static _Alignas(GW_SIM_ALIGN) unsigned char mem[GW_SIM_WORKSPACE_BYTES(1)];
+ * The library checks at build time that its object fits (the run-time size
+ * never exceeds this); the exact need is still gw_sim_workspace_size().
+ */
+#define GW_SIM_WORKSPACE_BYTES(n_wave)                                                        \
+    ((size_t)1024 + ((size_t)GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER + 4u * GW_MAX_RAD_ORDER + 128u) * \
+                        sizeof(gw_real) +                                                     \
+     (size_t)(n_wave) * 9u * sizeof(gw_real))
+
+/**
  * @brief Advance nsteps fixed RK4 steps of dt. Never allocates, no I/O.
  *
  * The excitation at each RK4 stage is the wave at the stage time plus the
@@ -148,8 +161,11 @@ GW_API gw_status gw_sim_set_pto_torque(gw_sim *s, gw_real torque);
  * pitch_rate [rad/s], precession eps [rad], precession_rate [rad/s],
  * spin_speed phi' relative to the gimbal [rad/s] (varies only for FULL +
  * FREE; constant otherwise; 0 without a gyro).
+ * Output struct: set struct_size before gw_sim_get_state().
  */
 typedef struct gw_sim_state {
+    size_t struct_size;          /**< set by the caller (sizeof(gw_sim_state), or an older
+                                      layout's size): the library writes only the fields that fit */
     gw_real t, pitch, pitch_rate, precession, precession_rate, spin_speed;
     gw_real excitation_moment;   /**< tau_exc on the hull [N m] */
     gw_real radiation_moment;    /**< mu, fluid-memory moment [N m] */
@@ -163,15 +179,22 @@ typedef struct gw_sim_state {
                                       (FULL + HELD; 0 otherwise) */
 } gw_sim_state;
 
-/** @brief Current state (derived moments evaluated at the current time). @return GW_OK; GW_EINVAL. */
+/**
+ * @brief Current state (derived moments evaluated at the current time).
+ * @return GW_OK; GW_EINVAL (NULL, out->struct_size < sizeof(size_t));
+ *         GW_ESTATE (s is not a live simulator: see gw_sim_step).
+ */
 GW_API gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out);
 
 /**
  * Energy integrals since t0 [J]. Balance (closes to RK4 truncation error):
  * excitation_work + motor_work = (mechanical_energy - initial) + pto_energy
  *                                + radiated_energy + damping_loss.
+ * Output struct: set struct_size before gw_sim_get_energy().
  */
 typedef struct gw_sim_energy {
+    size_t struct_size;        /**< set by the caller (sizeof(gw_sim_energy), or an older
+                                    layout's size): the library writes only the fields that fit */
     gw_real excitation_work;   /**< int tau_exc delta' dt */
     gw_real pto_energy;        /**< int -T eps' dt (absorbed by the PTO) */
     gw_real radiated_energy;   /**< int mu delta' dt */
@@ -184,7 +207,8 @@ typedef struct gw_sim_energy {
                                     included: its energy is part of pto_energy */
 } gw_sim_energy;
 
-/** @brief Energy integrals. @return GW_OK; GW_EINVAL. */
+/** @brief Energy integrals. @return GW_OK; GW_EINVAL (NULL, out->struct_size < sizeof(size_t));
+ *         GW_ESTATE (s is not a live simulator). */
 GW_API gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out);
 
 /**
@@ -298,7 +322,8 @@ GW_API gw_status gw_loss_params_check(const gw_loss_params *p);
 GW_API gw_status gw_sim_set_losses(gw_sim *s, const gw_loss_params *loss);
 
 /** Mechanical and electrical power, instantaneous [W] and integrated since t0 [J].
- *  Set struct_size = sizeof(gw_sim_power) before gw_sim_get_power(). */
+ *  Set struct_size (sizeof(gw_sim_power), or an older layout's size) before
+ *  gw_sim_get_power(): the library writes only the fields that fit. */
 typedef struct gw_sim_power {
     size_t struct_size;               /**< caller sets sizeof(gw_sim_power) */
     gw_real pto_power;                /**< -T eps' [W] (mechanical, absorbed by the PTO) */
@@ -319,7 +344,7 @@ typedef struct gw_sim_power {
 /**
  * @brief Power and energy figures of the current state (instantaneous ones
  *        with the law in effect during the last step).
- * @return GW_OK; GW_EINVAL (NULL, wrong struct_size). *out untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL, struct_size < sizeof(size_t)). *out untouched on failure.
  */
 GW_API gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out);
 

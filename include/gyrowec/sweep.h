@@ -80,10 +80,13 @@ typedef void (*gw_sweep_progress_fn)(void *user, size_t done, size_t total);
 /** A sweep; fill with gw_sweep_params_init(), then set the base model and the axes. */
 typedef struct gw_sweep_params {
     size_t struct_size;          /**< sizeof(gw_sweep_params), set by init */
-    gw_sim_params sim;           /**< time step and initial state of every run */
-    gw_hull_params hull;         /**< the hull (not swept) */
-    gw_gyro_params gyro;         /**< base gyro; spin_speed is replaced by the speed axis */
-    gw_pto_params pto;           /**< base PTO; stiffness and damping replaced by their axes */
+    const gw_sim_params *sim;    /**< time step and initial state of every run; NULL (default):
+                                      gw_sim_params_init's */
+    const gw_hull_params *hull;  /**< the hull (not swept); required */
+    const gw_gyro_params *gyro;  /**< base gyro, required; spin_speed is replaced by the speed axis */
+    const gw_pto_params *pto;    /**< base PTO; stiffness and damping replaced by their axes;
+                                      NULL (default): gw_pto_params_init's */
+    /* the four sets are read (copied) by each call, never kept */
 
     size_t n_waves;              /**< >= 1 */
     const gw_wave *waves;        /**< n_waves excitations (each copied by its simulator) */
@@ -109,8 +112,10 @@ typedef struct gw_sweep_params {
     void *progress_user;         /**< passed to progress */
 } gw_sweep_params;
 
-/** Statistics of one grid point (physics.md section 6). */
+/** Statistics of one grid point (physics.md section 6); output: set struct_size
+ *  (of the first entry of an array: it is the array's stride) before the call. */
 typedef struct gw_sweep_result {
+    size_t struct_size;          /**< set by the caller (sizeof, or an older layout's size): the library writes only the fields that fit */
     gw_status status;            /**< GW_OK, or the simulator's failure (e.g. GW_ENONFINITE:
                                       the run blew up; the statistics are then NAN) */
     size_t index;                /**< flat index */
@@ -133,7 +138,7 @@ typedef struct gw_sweep_result {
 } gw_sweep_result;
 
 /**
- * @brief Defaults: sim/hull/gyro/pto from their own inits, no axes, K_LIST,
+ * @brief Defaults: sim/hull/gyro/pto NULL (set hull and gyro), no axes, K_LIST,
  *        duration 60 s, window 20 s, threads 0, one shard.
  * @return GW_OK; GW_EINVAL (p NULL).
  */
@@ -143,7 +148,7 @@ GW_API gw_status gw_sweep_params_init(gw_sweep_params *p);
  * @brief Check a sweep in full (every base set, every axis value, every wave)
  *        and count its points.
  * @param count receives the number of grid points (all shards); may be NULL.
- * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, no waves, NULL array
+ * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, hull or gyro NULL, no waves, NULL array
  *         with n > 0, negative damping, bad window/duration/shard, invalid
  *         base parameter sets); GW_ENONFINITE; GW_ESIZE (the grid overflows
  *         size_t). *count untouched on failure.
@@ -153,7 +158,8 @@ GW_API gw_status gw_sweep_check(const gw_sweep_params *p, size_t *count);
 /**
  * @brief Compute one grid point on the calling thread (ignores threads and shards).
  * @param index 0 <= index < count.
- * @param out   receives the point (padding zeroed); untouched on failure.
+ * @param out   receives the point (padding zeroed) as far as out->struct_size
+ *              (set by the caller) reaches; untouched on failure.
  * @return GW_OK (also when the run itself failed: see out->status);
  *         the statuses of gw_sweep_check; GW_ESIZE (index out of range);
  *         GW_ENOMEM.
@@ -162,10 +168,13 @@ GW_API gw_status gw_sweep_point(const gw_sweep_params *p, size_t index, gw_sweep
 
 /**
  * @brief Run this shard's points on p->threads threads.
- * @param results array of cap >= count entries; entry i receives point i for
- *                every i of this shard, the others are untouched.
+ * @param results array of cap >= count entries whose element size the caller
+ *                gives in results[0].struct_size (sizeof(gw_sweep_result), or an
+ *                older layout's size): it is the array's stride. Entry i receives
+ *                point i (with that struct_size, the fields that fit) for every i
+ *                of this shard, the others are untouched.
  * @return GW_OK (per-point failures are in results[i].status); the statuses
- *         of gw_sweep_check; GW_ENOMEM (cap < count, or no memory for a
+ *         of gw_sweep_check; GW_EINVAL (results[0].struct_size < sizeof(size_t)); GW_ENOMEM (cap < count, or no memory for a
  *         simulator: then the affected entries have status GW_ENOMEM).
  * @note Fewer threads are used if some cannot be created; the results do
  *       not depend on it.

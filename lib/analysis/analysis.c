@@ -20,6 +20,36 @@
 /* first zero of J1 */
 #define GWI_DF_XZERO 3.8317059702075123
 
+/* The caller's sets copied (any accepted struct_size) and validated; the
+ * pointers of a public call are redirected to these copies. */
+typedef struct an_in {
+    gw_hull_params hull;
+    gw_gyro_params gyro;
+    gw_pto_params pto;
+} an_in;
+
+static gw_status copy_in(an_in *in, const gw_hull_params **hull, const gw_gyro_params **gyro,
+                         const gw_pto_params **pto)
+{
+    gw_status st;
+    if (hull && *hull) {
+        st = gwi_hull_params_in(&in->hull, *hull);
+        if (st != GW_OK) return st;
+        *hull = &in->hull;
+    }
+    if (gyro && *gyro) {
+        st = gwi_gyro_params_in(&in->gyro, *gyro);
+        if (st != GW_OK) return st;
+        *gyro = &in->gyro;
+    }
+    if (pto && *pto) {
+        st = gwi_pto_params_in(&in->pto, *pto);
+        if (st != GW_OK) return st;
+        *pto = &in->pto;
+    }
+    return GW_OK;
+}
+
 /* ---- hull impedance ------------------------------------------------------------ */
 static gw_status hull_z(const gw_hull_params *hull, const gw_gyro_params *gyro, double w,
                         double complex *zh)
@@ -27,12 +57,7 @@ static gw_status hull_z(const gw_hull_params *hull, const gw_gyro_params *gyro, 
     gw_status st;
     gw_real kre = 0.0, kim = 0.0;
     double m;
-    st = gw_hull_params_check(hull);
-    if (st != GW_OK) return st;
-    if (gyro) {
-        st = gw_gyro_params_check(gyro);
-        if (st != GW_OK) return st;
-    }
+    if (!hull) return GW_EINVAL;
     if (!isfinite(w)) return GW_ENONFINITE;
     if (!(w > 0.0)) return GW_EINVAL;
     st = gw_radiation_kernel(&hull->radiation, (gw_real)w, &kre, &kim);
@@ -48,6 +73,9 @@ static gw_status hull_z(const gw_hull_params *hull, const gw_gyro_params *gyro, 
 gw_status gw_linear_hull_impedance(const gw_hull_params *hull, const gw_gyro_params *gyro,
                                    double omega, double *re, double *im)
 {
+    an_in in_;
+    gw_status in_st_ = copy_in(&in_, &hull, &gyro, NULL);
+    if (in_st_ != GW_OK) return in_st_;
     double complex z;
     gw_status st;
     if (!re || !im) return GW_EINVAL;
@@ -84,14 +112,8 @@ static gw_status core(double complex zh, double h, double ieps, double k, double
 
 static gw_status check_common(const gw_gyro_params *gyro, const gw_pto_params *pto, double f)
 {
-    gw_status st;
+    (void)pto; /* checked by copy_in */
     if (!gyro) return GW_EINVAL;
-    st = gw_gyro_params_check(gyro);
-    if (st != GW_OK) return st;
-    if (pto) {
-        st = gw_pto_params_check(pto);
-        if (st != GW_OK) return st;
-    }
     if (!isfinite(f)) return GW_ENONFINITE;
     if (f < 0.0) return GW_EINVAL;
     return GW_OK;
@@ -101,18 +123,20 @@ gw_status gw_linear_response(const gw_hull_params *hull, const gw_gyro_params *g
                              const gw_pto_params *pto, double omega, double moment_amp,
                              gw_linear_result *out)
 {
+    an_in in_;
+    gw_status in_st_ = copy_in(&in_, &hull, &gyro, &pto);
+    if (in_st_ != GW_OK) return in_st_;
     gw_status st;
     double complex zh;
     gw_linear_result r;
-    if (!out || !pto) return GW_EINVAL;
+    if (!out || !pto || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     st = check_common(gyro, pto, moment_amp);
     if (st != GW_OK) return st;
     st = hull_z(hull, gyro, omega, &zh);
     if (st != GW_OK) return st;
     st = core(zh, momentum(gyro), i_eps(gyro), pto->stiffness, pto->damping, omega, moment_amp, &r);
     if (st != GW_OK) return st;
-    *out = r;
-    return GW_OK;
+    return gwi_struct_out(out, &r, sizeof r);
 }
 
 /* ---- optima ------------------------------------------------------------------------ */
@@ -133,11 +157,14 @@ static gw_status optimum_setup(const gw_hull_params *hull, const gw_gyro_params 
 gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_params *gyro, double omega,
                              double moment_amp, double precession_limit, gw_linear_optimum *out)
 {
+    an_in in_;
+    gw_status in_st_ = copy_in(&in_, &hull, &gyro, NULL);
+    if (in_st_ != GW_OK) return in_st_;
     gw_status st;
     double complex zh;
     double r, x, az, h, f = moment_amp, w = omega;
-    gw_linear_optimum o;
-    if (!out) return GW_EINVAL;
+    gw_linear_optimum o = {.struct_size = sizeof o};
+    if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     st = optimum_setup(hull, gyro, omega, moment_amp, precession_limit, &zh);
     if (st != GW_OK) return st;
     r = creal(zh), x = cimag(zh), az = cabs(zh), h = momentum(gyro);
@@ -148,8 +175,7 @@ gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_params *g
     o.k_conjugate = o.k_resonant - w * h * h * x / (az * az);
     o.power_bound = f * f / (8.0 * r);
     o.min_momentum = isinf(precession_limit) ? 0.0 : f * az / (2.0 * r * w * precession_limit);
-    *out = o;
-    return GW_OK;
+    return gwi_struct_out(out, &o, sizeof o);
 }
 
 /* ---- describing function --------------------------------------------------------- */
@@ -196,13 +222,16 @@ gw_status gw_linear_response_df(const gw_hull_params *hull, const gw_gyro_params
                                 const gw_pto_params *pto, double omega, double moment_amp,
                                 gw_linear_result *out)
 {
+    an_in in_;
+    gw_status in_st_ = copy_in(&in_, &hull, &gyro, &pto);
+    if (in_st_ != GW_OK) return in_st_;
     gw_status st;
     double complex zh;
     double h, ie, lo, hi;
     gw_linear_result r;
     const int scan = 400;
     int i;
-    if (!out || !pto) return GW_EINVAL;
+    if (!out || !pto || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     st = check_common(gyro, pto, moment_amp);
     if (st != GW_OK) return st;
     st = hull_z(hull, gyro, omega, &zh);
@@ -212,8 +241,7 @@ gw_status gw_linear_response_df(const gw_hull_params *hull, const gw_gyro_params
     st = core(zh, h, ie, pto->stiffness, pto->damping, omega, moment_amp, &r);
     if (st != GW_OK) return st;
     if (r.precession_amp == 0.0) {
-        *out = r;
-        return GW_OK;
+        return gwi_struct_out(out, &r, sizeof r);
     }
     lo = 0.0, hi = GWI_DF_XZERO;
     for (i = 1; i <= scan; ++i) {
@@ -240,19 +268,21 @@ gw_status gw_linear_response_df(const gw_hull_params *hull, const gw_gyro_params
     st = core(zh, h * df_ratio(0.5 * (lo + hi)), ie, pto->stiffness, pto->damping, omega,
               moment_amp, &r);
     if (st != GW_OK) return st;
-    *out = r;
-    return GW_OK;
+    return gwi_struct_out(out, &r, sizeof r);
 }
 
 gw_status gw_linear_optimize_df(const gw_hull_params *hull, const gw_gyro_params *gyro,
                                 double omega, double moment_amp, double precession_limit,
                                 gw_linear_optimum *out)
 {
+    an_in in_;
+    gw_status in_st_ = copy_in(&in_, &hull, &gyro, NULL);
+    if (in_st_ != GW_OK) return in_st_;
     gw_status st;
     double complex zh;
     double r, x, az, h, f = moment_amp, w = omega, qc, qt, ec, et, lim;
-    gw_linear_optimum o;
-    if (!out) return GW_EINVAL;
+    gw_linear_optimum o = {.struct_size = sizeof o};
+    if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     st = optimum_setup(hull, gyro, omega, moment_amp, precession_limit, &zh);
     if (st != GW_OK) return st;
     r = creal(zh), x = cimag(zh), az = cabs(zh), h = fabs(momentum(gyro));
@@ -279,8 +309,7 @@ gw_status gw_linear_optimize_df(const gw_hull_params *hull, const gw_gyro_params
     }
     lim = precession_limit < GWI_DF_XMAX ? precession_limit : GWI_DF_XMAX;
     o.min_momentum = f * az / (2.0 * r * w * lim * df_ratio(lim));
-    *out = o;
-    return GW_OK;
+    return gwi_struct_out(out, &o, sizeof o);
 }
 
 /* ---- irregular sea ------------------------------------------------------------------ */
@@ -302,7 +331,7 @@ static gw_status add_component(const gw_hull_params *hull, const gw_gyro_params 
                                const gw_pto_params *pto, double w, double f, double *p,
                                double *d2, double *e2)
 {
-    gw_linear_result r;
+    gw_linear_result r = {.struct_size = sizeof r};
     gw_status st;
     if (w == 0.0 || f == 0.0) return GW_OK;
     st = gw_linear_response(hull, gyro, pto, w, f, &r);
@@ -317,14 +346,16 @@ gw_status gw_linear_sea_response(const gw_hull_params *hull, const gw_gyro_param
                                  const gw_pto_params *pto, const gw_wave *wave,
                                  gw_linear_sea_result *out)
 {
+    an_in in_;
+    gw_status in_st_ = copy_in(&in_, &hull, &gyro, &pto);
+    if (in_st_ != GW_OK) return in_st_;
     gw_status st;
     double p = 0.0, d2 = 0.0, e2 = 0.0;
     size_t i, n, sorted = 1;
-    if (!out || !pto || !wave) return GW_EINVAL;
+    if (!out || !pto || !wave || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     st = check_common(gyro, pto, 0.0);
     if (st != GW_OK) return st;
-    st = gw_hull_params_check(hull);
-    if (st != GW_OK) return st;
+    if (!hull) return GW_EINVAL;
     st = gw_wave_check(wave);
     if (st != GW_OK) return st;
     n = wave->n;
@@ -356,16 +387,19 @@ gw_status gw_linear_sea_response(const gw_hull_params *hull, const gw_gyro_param
         free(ph);
         if (st != GW_OK) return st;
     }
-    out->mean_power = p;
-    out->pitch_rms = sqrt(d2);
-    out->precession_rms = sqrt(e2);
-    return GW_OK;
+    {
+        gw_linear_sea_result r = {.struct_size = sizeof r};
+        r.mean_power = p;
+        r.pitch_rms = sqrt(d2);
+        r.precession_rms = sqrt(e2);
+        return gwi_struct_out(out, &r, sizeof r);
+    }
 }
 
 gw_status gw_linear_sea_power(const gw_hull_params *hull, const gw_gyro_params *gyro,
                               const gw_pto_params *pto, const gw_wave *wave, double *mean_power)
 {
-    gw_linear_sea_result r;
+    gw_linear_sea_result r = {.struct_size = sizeof r};
     gw_status st;
     if (!mean_power) return GW_EINVAL;
     st = gw_linear_sea_response(hull, gyro, pto, wave, &r);

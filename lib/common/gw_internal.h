@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Private helpers shared by every module: real-type literals and libm
  * wrappers for the runtime tier (double or, under GW_USE_FLOAT, float, with
@@ -57,7 +58,46 @@
 /** 1 if x is finite (not NaN, not +-Inf). */
 #define GW_FINITE(x) (isfinite(x))
 
-/** Checks a params struct pointer and its struct_size field. */
-#define GW_CHECK_PARAMS(p, type) ((p) != NULL && (p)->struct_size == sizeof(type))
+/*
+ * struct_size rules (lib/common/struct_io.c; docs/user-guide.md "Versioning").
+ *
+ * gwi_struct_in: src is a caller's input struct (struct_size first). dst
+ * (dst_size bytes, the current layout) must already hold the defaults. If
+ * src->struct_size is dst_size, src is copied whole; if it is old_size (the
+ * v0.1.0 layout's sizeof; old_end = the end of its last field), only the
+ * old fields are copied and the newer ones keep their defaults; any other
+ * size (0 = unset, smaller, larger, unknown) is GW_EINVAL. dst->struct_size
+ * stays dst_size. For a struct unchanged since v0.1.0 pass
+ * old_size = old_end = dst_size.
+ *
+ * gwi_struct_out: dst is a caller's output struct whose struct_size the
+ * caller set; copies the bytes of src (src_size, the current layout) after
+ * the struct_size field, up to min(dst->struct_size, src_size). The
+ * caller's struct_size is kept. GW_EINVAL (nothing written) when dst is
+ * NULL or its struct_size is smaller than the struct_size field itself.
+ * gwi_struct_out_check: the same test alone, for an early refusal.
+ */
+gw_status gwi_struct_in(void *dst, size_t dst_size, const void *src, size_t old_size, size_t old_end);
+gw_status gwi_struct_out(void *dst, const void *src, size_t src_size);
+gw_status gwi_struct_out_check(const void *dst);
+
+/* Copies of the caller's runtime parameter sets (any accepted struct_size)
+ * over the defaults, validated like gw_*_params_check; *dst is a local of
+ * the current layout. GW_EINVAL for src NULL. */
+struct gw_hull_params;
+struct gw_gyro_params;
+struct gw_pto_params;
+struct gw_sim_params;
+gw_status gwi_hull_params_in(struct gw_hull_params *dst, const struct gw_hull_params *src);
+gw_status gwi_gyro_params_in(struct gw_gyro_params *dst, const struct gw_gyro_params *src);
+gw_status gwi_pto_params_in(struct gw_pto_params *dst, const struct gw_pto_params *src);
+gw_status gwi_sim_params_in(struct gw_sim_params *dst, const struct gw_sim_params *src);
+
+/** Layout arguments of gwi_struct_in for a struct unchanged since v0.1.0. */
+#define GWI_LAYOUT_SAME(type) sizeof(type), sizeof(type)
+/** Layout arguments for a struct whose v0.1.0 layout is the private mirror
+ *  type v010 (same leading fields) ending with field last. */
+#define GWI_LAYOUT_V010(v010, last) \
+    sizeof(v010), (offsetof(v010, last) + sizeof(((v010 *)0)->last))
 
 #endif /* GW_INTERNAL_H */

@@ -45,6 +45,8 @@ struct gw_control {
     gwi_control_dyn d;
 };
 
+_Static_assert(sizeof(gw_control) <= GW_CONTROL_WORKSPACE_BYTES, "GW_CONTROL_WORKSPACE_BYTES");
+
 /* ------------------------------------------------------------------ */
 
 gw_status gw_control_df_factor(gw_real x, gw_real *out)
@@ -94,9 +96,8 @@ gw_status gw_control_params_init(gw_control_params *p)
     return GW_OK;
 }
 
-gw_status gw_control_params_check(const gw_control_params *p)
+static gw_status control_validate(const gw_control_params *p)
 {
-    if (!GW_CHECK_PARAMS(p, gw_control_params)) return GW_EINVAL;
     if (p->mode != GW_CONTROL_FIXED && p->mode != GW_CONTROL_TRACKING) return GW_EINVAL;
     if (p->source != GW_CONTROL_SOURCE_PITCH_RATE && p->source != GW_CONTROL_SOURCE_PRECESSION_RATE)
         return GW_EINVAL;
@@ -131,17 +132,41 @@ gw_status gw_control_params_check(const gw_control_params *p)
     return GW_OK;
 }
 
-static gw_status check_all(const gw_control_params *p, const gw_hull_params *hull,
-                           const gw_gyro_params *gyro)
+/* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
+static gw_status gwi_control_params_in(gw_control_params *dst, const gw_control_params *src)
 {
-    gw_status st = gw_control_params_check(p);
+    gw_status st;
+    if (!dst || !src) return GW_EINVAL;
+    (void)gw_control_params_init(dst);
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_control_params));
     if (st != GW_OK) return st;
-    st = gw_gyro_params_check(gyro);
+    return control_validate(dst);
+}
+
+gw_status gw_control_params_check(const gw_control_params *p)
+{
+    gw_control_params tmp;
+    return gwi_control_params_in(&tmp, p);
+}
+
+/* The caller's sets copied (any accepted struct_size) and validated. */
+typedef struct ctl_in {
+    gw_control_params p;
+    gw_hull_params hull;
+    gw_gyro_params gyro;
+} ctl_in;
+
+static gw_status check_all(const gw_control_params *p, const gw_hull_params *hull,
+                           const gw_gyro_params *gyro, ctl_in *in)
+{
+    gw_status st = gwi_control_params_in(&in->p, p);
+    if (st != GW_OK) return st;
+    st = gwi_gyro_params_in(&in->gyro, gyro);
     if (st != GW_OK) return st;
     if (hull) {
-        st = gw_hull_params_check(hull);
+        st = gwi_hull_params_in(&in->hull, hull);
         if (st != GW_OK) return st;
-    } else if (p->mode == GW_CONTROL_TRACKING) {
+    } else if (in->p.mode == GW_CONTROL_TRACKING) {
         return GW_EINVAL;
     }
     return GW_OK;
@@ -151,8 +176,9 @@ gw_status gw_control_workspace_size(const gw_control_params *p, const gw_hull_pa
                                     const gw_gyro_params *gyro, size_t *bytes)
 {
     gw_status st;
+    ctl_in in;
     if (!bytes) return GW_EINVAL;
-    st = check_all(p, hull, gyro);
+    st = check_all(p, hull, gyro, &in);
     if (st != GW_OK) return st;
     *bytes = sizeof(gw_control);
     return GW_OK;
@@ -263,8 +289,12 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     gw_real ieps, H, z = GW_R(0.0), r = GW_R(0.0);
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_CONTROL_ALIGN - 1)) != 0) return GW_EINVAL;
-    st = check_all(p, hull, gyro);
+    ctl_in in;
+    st = check_all(p, hull, gyro, &in);
     if (st != GW_OK) return st;
+    p = &in.p;
+    gyro = &in.gyro;
+    if (hull) hull = &in.hull;
     if (bytes < sizeof(gw_control)) return GW_ENOMEM;
     ieps = gyro->transverse_inertia + gyro->gimbal_inertia[0];
     H = gyro->spin_inertia * gyro->spin_speed;
@@ -313,8 +343,9 @@ gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hu
     gw_status st;
     void *mem;
     gw_control *c = NULL;
+    ctl_in in;
     if (!out) return GW_EINVAL;
-    st = check_all(p, hull, gyro);
+    st = check_all(p, hull, gyro, &in);
     if (st != GW_OK) return st;
     if (!GW_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_control_init_static */
     mem = gwi_malloc(sizeof(gw_control));
@@ -464,8 +495,7 @@ gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, g
 gw_status gw_control_get_status(const gw_control *c, gw_control_status *out)
 {
     gw_control_status o;
-    if (!gwi_control_valid(c) || !out || out->struct_size != sizeof(gw_control_status))
-        return GW_EINVAL;
+    if (!gwi_control_valid(c) || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
     o.omega_estimate = c->d.w_est;
@@ -478,6 +508,5 @@ gw_status gw_control_get_status(const gw_control *c, gw_control_status *out)
     o.half_periods = c->d.ring_n;
     o.crossings = c->d.crossings;
     o.rejected = c->d.rejected;
-    *out = o;
-    return GW_OK;
+    return gwi_struct_out(out, &o, sizeof o);
 }

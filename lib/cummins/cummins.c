@@ -58,10 +58,9 @@ void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out)
             }
 }
 
-gw_status gw_hull_params_check(const gw_hull_params *p)
+static gw_status hull_validate(const gw_hull_params *p)
 {
     gw_status st;
-    if (!GW_CHECK_PARAMS(p, gw_hull_params)) return GW_EINVAL;
     if (!GW_FINITE(p->inertia) || !GW_FINITE(p->a_inf) || !GW_FINITE(p->restoring) ||
         !GW_FINITE(p->linear_damping))
         return GW_ENONFINITE;
@@ -69,6 +68,23 @@ gw_status gw_hull_params_check(const gw_hull_params *p)
         return GW_EINVAL;
     st = gwi_radiation_check(&p->radiation);
     return st;
+}
+
+/* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
+gw_status gwi_hull_params_in(gw_hull_params *dst, const gw_hull_params *src)
+{
+    gw_status st;
+    if (!dst || !src) return GW_EINVAL;
+    (void)gw_hull_params_init(dst);
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_hull_params));
+    if (st != GW_OK) return st;
+    return hull_validate(dst);
+}
+
+gw_status gw_hull_params_check(const gw_hull_params *p)
+{
+    gw_hull_params tmp;
+    return gwi_hull_params_in(&tmp, p);
 }
 
 /* K(jw) of a modal state space, block by block. */
@@ -226,9 +242,11 @@ gw_status gw_hull_response(const gw_hull_params *p, gw_real omega, gw_real *re, 
 {
     gw_status st;
     gw_real kre, kim, dre, dim, dd;
+    gw_hull_params lp;
     if (!re || !im) return GW_EINVAL;
-    st = gw_hull_params_check(p);
+    st = gwi_hull_params_in(&lp, p);
     if (st != GW_OK) return st;
+    p = &lp;
     if (!GW_FINITE(omega)) return GW_ENONFINITE;
     if (!(omega > GW_R(0.0))) return GW_EINVAL;
     st = gw_radiation_kernel(&p->radiation, omega, &kre, &kim);

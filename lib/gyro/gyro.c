@@ -18,10 +18,9 @@ gw_status gw_gyro_params_init(gw_gyro_params *p)
     return GW_OK;
 }
 
-gw_status gw_gyro_params_check(const gw_gyro_params *p)
+static gw_status gyro_validate(const gw_gyro_params *p)
 {
     int i;
-    if (!GW_CHECK_PARAMS(p, gw_gyro_params)) return GW_EINVAL;
     if (!GW_FINITE(p->spin_inertia) || !GW_FINITE(p->transverse_inertia) ||
         !GW_FINITE(p->spin_speed))
         return GW_ENONFINITE;
@@ -38,4 +37,21 @@ gw_status gw_gyro_params_check(const gw_gyro_params *p)
         return GW_EINVAL;
     if (!(p->precession_limit > GW_R(0.0))) return GW_EINVAL;
     return GW_OK;
+}
+
+/* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
+gw_status gwi_gyro_params_in(gw_gyro_params *dst, const gw_gyro_params *src)
+{
+    gw_status st;
+    if (!dst || !src) return GW_EINVAL;
+    (void)gw_gyro_params_init(dst);
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_gyro_params));
+    if (st != GW_OK) return st;
+    return gyro_validate(dst);
+}
+
+gw_status gw_gyro_params_check(const gw_gyro_params *p)
+{
+    gw_gyro_params tmp;
+    return gwi_gyro_params_in(&tmp, p);
 }

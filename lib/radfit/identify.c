@@ -713,10 +713,8 @@ static size_t detect_bad(const gw_radfit_params *p, size_t n, const double *w, c
 
 /* ------------------------------------------------------------------------ */
 
-static gw_status check_params(const gw_radfit_params *p)
+static gw_status radfit_validate(const gw_radfit_params *p)
 {
-    if (!GW_CHECK_PARAMS(p, gw_radfit_params))
-        return GW_EINVAL;
     if (!isfinite(p->r2_min) || !isfinite(p->omega_min) || !isfinite(p->omega_max))
         return GW_ENONFINITE;
     if (p->order_min < 1 || p->order_max < p->order_min || p->order_max > GWI_RF_MAX)
@@ -735,6 +733,17 @@ static gw_status check_params(const gw_radfit_params *p)
         p->ainf_mode != GW_AINF_ESTIMATE)
         return GW_EINVAL;
     return GW_OK;
+}
+
+/* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
+static gw_status radfit_params_in(gw_radfit_params *dst, const gw_radfit_params *src)
+{
+    gw_status st;
+    if (!dst || !src) return GW_EINVAL;
+    (void)gw_radfit_params_init(dst);
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_radfit_params));
+    if (st != GW_OK) return st;
+    return radfit_validate(dst);
 }
 
 static gw_status build_model(const rf_work *wk, const order_fit *of, gw_radfit **out)
@@ -777,7 +786,9 @@ gw_status gw_radfit_identify(const gw_hydro *data, const gw_radfit_params *p, gw
 {
     if (!data || !out)
         return GW_EINVAL;
-    gw_status st = check_params(p);
+    gw_radfit_params p_in;
+    gw_status st = radfit_params_in(&p_in, p);
+    p = &p_in;
     if (st != GW_OK)
         return st;
     size_t N = data->n;

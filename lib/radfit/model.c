@@ -500,6 +500,9 @@ gw_status gw_radfit_get_quality(const gw_radfit *f, gw_radfit_quality *q)
     if (!f || !q)
         return GW_EINVAL;
     gw_radfit_quality r;
+    if (gwi_struct_out_check(q) != GW_OK)
+        return GW_EINVAL;
+    memset(&r, 0, sizeof r);
     if (f->has_quality) {
         r = f->quality;
     } else {
@@ -528,6 +531,5 @@ gw_status gw_radfit_get_quality(const gw_radfit *f, gw_radfit_quality *q)
             }
         }
     }
-    *q = r;
-    return GW_OK;
+    return gwi_struct_out(q, &r, sizeof r);
 }

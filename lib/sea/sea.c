@@ -47,9 +47,8 @@ gw_status gw_sea_params_init(gw_sea_params *p)
     return GW_OK;
 }
 
-gw_status gw_sea_params_check(const gw_sea_params *p)
+static gw_status sea_validate(const gw_sea_params *p)
 {
-    if (!GW_CHECK_PARAMS(p, gw_sea_params)) return GW_EINVAL;
     if (p->spectrum != GW_SPECTRUM_PM && p->spectrum != GW_SPECTRUM_JONSWAP) return GW_EINVAL;
     if (!isfinite(p->hs) || !isfinite(p->tp) || !isfinite(p->gamma) || !isfinite(p->omega_min) ||
         !isfinite(p->omega_max))
@@ -65,6 +64,23 @@ gw_status gw_sea_params_check(const gw_sea_params *p)
     /* the peak frequency must be representable (tp not denormal-small) */
     if (!isfinite(2.0 * GWI_PI / p->tp)) return GW_EINVAL;
     return GW_OK;
+}
+
+/* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
+static gw_status gwi_sea_params_in(gw_sea_params *dst, const gw_sea_params *src)
+{
+    gw_status st;
+    if (!dst || !src) return GW_EINVAL;
+    (void)gw_sea_params_init(dst);
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sea_params));
+    if (st != GW_OK) return st;
+    return sea_validate(dst);
+}
+
+gw_status gw_sea_params_check(const gw_sea_params *p)
+{
+    gw_sea_params tmp;
+    return gwi_sea_params_in(&tmp, p);
 }
 
 /* ---- spectrum shape ------------------------------------------------------------ */
@@ -164,7 +180,9 @@ gw_status gw_sea_spectrum(const gw_sea_params *p, double omega, double *s)
     gw_status st;
     double v;
     if (!s) return GW_EINVAL;
-    st = gw_sea_params_check(p);
+    gw_sea_params p_in;
+    st = gwi_sea_params_in(&p_in, p);
+    p = &p_in;
     if (st != GW_OK) return st;
     if (!isfinite(omega)) return GW_ENONFINITE;
     if (omega < 0.0) return GW_EINVAL;
@@ -179,7 +197,9 @@ gw_status gw_sea_moment(const gw_sea_params *p, int k, double *m)
     gw_status st;
     double wp, v;
     if (!m) return GW_EINVAL;
-    st = gw_sea_params_check(p);
+    gw_sea_params p_in;
+    st = gwi_sea_params_in(&p_in, p);
+    p = &p_in;
     if (st != GW_OK) return st;
     if (k < -4 || k > 3) return GW_EINVAL;
     wp = 2.0 * GWI_PI / p->tp;
@@ -194,7 +214,9 @@ gw_status gw_sea_energy_period(const gw_sea_params *p, double *te)
     gw_status st;
     double m0, mm1, v;
     if (!te) return GW_EINVAL;
-    st = gw_sea_params_check(p);
+    gw_sea_params p_in;
+    st = gwi_sea_params_in(&p_in, p);
+    p = &p_in;
     if (st != GW_OK) return st;
     if (!(p->hs > 0.0)) return GW_EINVAL;
     /* the ratio does not depend on Hs or alpha: use the shape integrals */
@@ -211,7 +233,9 @@ gw_status gw_sea_energy_flux(const gw_sea_params *p, double rho, double g, doubl
     gw_status st;
     double mm1, v;
     if (!flux) return GW_EINVAL;
-    st = gw_sea_params_check(p);
+    gw_sea_params p_in;
+    st = gwi_sea_params_in(&p_in, p);
+    p = &p_in;
     if (st != GW_OK) return st;
     if (!isfinite(rho) || !isfinite(g)) return GW_ENONFINITE;
     if (!(rho > 0.0) || !(g > 0.0)) return GW_EINVAL;
@@ -240,7 +264,9 @@ gw_status gw_sea_band(const gw_sea_params *p, double *omega_min, double *omega_m
     gw_status st;
     double lo, hi;
     if (!omega_min || !omega_max) return GW_EINVAL;
-    st = gw_sea_params_check(p);
+    gw_sea_params p_in;
+    st = gwi_sea_params_in(&p_in, p);
+    p = &p_in;
     if (st != GW_OK) return st;
     resolve_band(p, &lo, &hi);
     *omega_min = lo;
@@ -313,7 +339,9 @@ gw_status gw_sea_wave(const gw_sea_params *p, const gw_hydro *rao, gw_wave_compo
     size_t i, n;
     rao_cursor cur;
     if (!buf || !out) return GW_EINVAL;
-    st = gw_sea_params_check(p);
+    gw_sea_params p_in;
+    st = gwi_sea_params_in(&p_in, p);
+    p = &p_in;
     if (st != GW_OK) return st;
     n = p->components;
     if (cap < n) return GW_ENOMEM;

@@ -101,7 +101,11 @@ struct gw_sim {
     gwi_wave_comp *wave;
 };
 
+_Static_assert(sizeof(gwi_wave_comp) <= 9u * sizeof(gw_real), "GW_SIM_WORKSPACE_BYTES per component");
+
 #define GWI_ALIGN_UP(x) (((x) + (size_t)(GW_SIM_ALIGN - 1)) & ~(size_t)(GW_SIM_ALIGN - 1))
+
+_Static_assert(GWI_ALIGN_UP(sizeof(gw_sim)) <= GW_SIM_WORKSPACE_BYTES(0), "GW_SIM_WORKSPACE_BYTES base");
 
 /* ------------------------------------------------------------------ */
 /* right-hand side                                                       */
@@ -361,25 +365,56 @@ gw_status gw_sim_params_init(gw_sim_params *p)
     return GW_OK;
 }
 
-static gw_status check_all(const gw_sim_params *p, const gw_hull_params *hull,
-                           const gw_gyro_params *gyro, const gw_pto_params *pto,
-                           const gw_wave *wave, size_t *bytes)
+static gw_status sim_validate(const gw_sim_params *p)
 {
-    gw_status st;
-    if (!GW_CHECK_PARAMS(p, gw_sim_params)) return GW_EINVAL;
     if (!GW_FINITE(p->dt) || !GW_FINITE(p->pitch0) || !GW_FINITE(p->pitch_rate0) ||
         !GW_FINITE(p->precession0) || !GW_FINITE(p->precession_rate0))
         return GW_ENONFINITE;
     if (!(p->dt > GW_R(0.0))) return GW_EINVAL;
-    st = gw_hull_params_check(hull);
+    return GW_OK;
+}
+
+gw_status gwi_sim_params_in(gw_sim_params *dst, const gw_sim_params *src)
+{
+    gw_status st;
+    if (!dst || !src) return GW_EINVAL;
+    (void)gw_sim_params_init(dst);
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sim_params));
     if (st != GW_OK) return st;
+    return sim_validate(dst);
+}
+
+/* The caller's sets copied (any accepted struct_size) and validated; gyro
+ * and pto point into it or are NULL. */
+typedef struct sim_in {
+    gw_sim_params p;
+    gw_hull_params hull;
+    gw_gyro_params gyro_v;
+    gw_pto_params pto_v;
+    const gw_gyro_params *gyro;
+    const gw_pto_params *pto;
+} sim_in;
+
+static gw_status check_all(const gw_sim_params *p, const gw_hull_params *hull,
+                           const gw_gyro_params *gyro, const gw_pto_params *pto,
+                           const gw_wave *wave, size_t *bytes, sim_in *in)
+{
+    gw_status st;
+    st = gwi_sim_params_in(&in->p, p);
+    if (st != GW_OK) return st;
+    st = gwi_hull_params_in(&in->hull, hull);
+    if (st != GW_OK) return st;
+    in->gyro = NULL;
+    in->pto = NULL;
     if (gyro) {
-        st = gw_gyro_params_check(gyro);
+        st = gwi_gyro_params_in(&in->gyro_v, gyro);
         if (st != GW_OK) return st;
+        in->gyro = &in->gyro_v;
     }
     if (pto) {
-        st = gw_pto_params_check(pto);
+        st = gwi_pto_params_in(&in->pto_v, pto);
         if (st != GW_OK) return st;
+        in->pto = &in->pto_v;
     }
     if (wave) {
         st = gw_wave_check(wave);
@@ -397,8 +432,9 @@ gw_status gw_sim_workspace_size(const gw_sim_params *p, const gw_hull_params *hu
 {
     size_t b = 0;
     gw_status st;
+    sim_in in;
     if (!bytes) return GW_EINVAL;
-    st = check_all(p, hull, gyro, pto, wave, &b);
+    st = check_all(p, hull, gyro, pto, wave, &b, &in);
     if (st != GW_OK) return st;
     *bytes = b;
     return GW_OK;
@@ -473,9 +509,14 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
     gw_sim *s;
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_SIM_ALIGN - 1)) != 0) return GW_EINVAL;
-    st = check_all(p, hull, gyro, pto, wave, &need);
+    sim_in in;
+    st = check_all(p, hull, gyro, pto, wave, &need, &in);
     if (st != GW_OK) return st;
     if (bytes < need) return GW_ENOMEM;
+    p = &in.p;
+    hull = &in.hull;
+    gyro = in.gyro;
+    pto = in.pto;
 
     s = (gw_sim *)mem;
     memset(s, 0, sizeof *s);
@@ -546,8 +587,9 @@ gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hull,
     gw_status st;
     void *mem;
     gw_sim *s = NULL;
+    sim_in in;
     if (!out) return GW_EINVAL;
-    st = check_all(p, hull, gyro, pto, wave, &bytes);
+    st = check_all(p, hull, gyro, pto, wave, &bytes, &in);
     if (st != GW_OK) return st;
     if (!GW_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_sim_init_static */
     /* malloc's alignment (>= 16 on the supported ABIs) satisfies GW_SIM_ALIGN */
@@ -742,11 +784,12 @@ gw_status gw_sim_set_pto_torque(gw_sim *s, gw_real torque)
 gw_status gw_sim_set_pto(gw_sim *s, const gw_pto_params *pto)
 {
     gw_status st;
+    gw_pto_params lp;
     if (!valid(s)) return GW_EINVAL;
-    st = gw_pto_params_check(pto);
+    st = gwi_pto_params_in(&lp, pto);
     if (st != GW_OK) return st;
     if (!s->has_gyro) return GW_ESTATE;
-    set_pto_gains(s, pto);
+    set_pto_gains(s, &lp);
     return GW_OK;
 }
 
@@ -786,7 +829,7 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     gw_real t, tau;
     int sat = 0;
     gw_sim_state o;
-    if (!valid(s) || !out) return GW_EINVAL;
+    if (!valid(s) || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     t = (gw_real)s->step_count * s->dt;
     tau = moment_at(s, t);
     rhs(s, s->y, tau, gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]), dy, &aux, &sat);
@@ -806,15 +849,14 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     o.pto_power = -aux.pto_torque * s->y[Y_ED];
     o.pto_damping_power = s->has_gyro ? aux.pto_damping * s->y[Y_ED] * s->y[Y_ED] : GW_R(0.0);
     o.motor_torque = aux.motor_torque;
-    *out = o;
-    return GW_OK;
+    return gwi_struct_out(out, &o, sizeof o);
 }
 
 gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out)
 {
     const gw_real *w;
     gw_sim_energy o;
-    if (!valid(s) || !out) return GW_EINVAL;
+    if (!valid(s) || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     w = s->y + Y_EN;
     memset(&o, 0, sizeof o);
     o.excitation_work = w[W_EXC];
@@ -823,8 +865,7 @@ gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out)
     o.damping_loss = w[W_LOSS];
     o.motor_work = w[W_MOT];
     o.mechanical_energy = mech_energy(s, s->y);
-    *out = o;
-    return GW_OK;
+    return gwi_struct_out(out, &o, sizeof o);
 }
 
 gw_status gw_sim_reset(gw_sim *s)
@@ -867,9 +908,8 @@ gw_status gw_loss_params_init(gw_loss_params *p)
     return GW_OK;
 }
 
-gw_status gw_loss_params_check(const gw_loss_params *p)
+static gw_status loss_validate(const gw_loss_params *p)
 {
-    if (!GW_CHECK_PARAMS(p, gw_loss_params)) return GW_EINVAL;
     if (!GW_FINITE(p->generator_efficiency) || !GW_FINITE(p->motor_efficiency) ||
         !GW_FINITE(p->bearing_viscous) || !GW_FINITE(p->bearing_coulomb) ||
         !GW_FINITE(p->coulomb_smoothing))
@@ -883,13 +923,32 @@ gw_status gw_loss_params_check(const gw_loss_params *p)
     return GW_OK;
 }
 
+/* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
+static gw_status gwi_loss_params_in(gw_loss_params *dst, const gw_loss_params *src)
+{
+    gw_status st;
+    if (!dst || !src) return GW_EINVAL;
+    (void)gw_loss_params_init(dst);
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_loss_params));
+    if (st != GW_OK) return st;
+    return loss_validate(dst);
+}
+
+gw_status gw_loss_params_check(const gw_loss_params *p)
+{
+    gw_loss_params tmp;
+    return gwi_loss_params_in(&tmp, p);
+}
+
 gw_status gw_sim_set_losses(gw_sim *s, const gw_loss_params *loss)
 {
     gw_status st;
+    gw_loss_params ll;
     if (!valid(s)) return GW_EINVAL;
-    st = gw_loss_params_check(loss);
+    st = gwi_loss_params_in(&ll, loss);
     if (st != GW_OK) return st;
     if (!s->has_gyro) return GW_ESTATE;
+    loss = &ll;
     s->eta_g = loss->generator_efficiency;
     s->eta_m = loss->motor_efficiency;
     s->inv_eta_g = GW_R(1.0) / s->eta_g;
@@ -908,7 +967,7 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
     const gw_real *w;
     gw_sim_power o;
     int sat = 0;
-    if (!valid(s) || !out || out->struct_size != sizeof(gw_sim_power)) return GW_EINVAL;
+    if (!valid(s) || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     memset(&aux, 0, sizeof aux);
     memset(dy, 0, sizeof dy);
     rhs(s, s->y, moment_at(s, (gw_real)s->step_count * s->dt), gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]),
@@ -929,8 +988,7 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
     o.motor_electrical_energy = w[W_MEL];
     o.friction_loss = w[W_FRIC];
     o.net_electrical_energy = w[W_GEN] - w[W_MEL];
-    *out = o;
-    return GW_OK;
+    return gwi_struct_out(out, &o, sizeof o);
 }
 
 /* ------------------------------------------------------------------ */

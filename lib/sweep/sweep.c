@@ -20,15 +20,26 @@
 
 #define GWI_TWO_PI 6.28318530717958647692
 
+/* A checked sweep: the caller's gw_sweep_params (any accepted struct_size)
+ * with copies of the sets it points to (internal; the code below reads
+ * these, never the caller's structs). */
+typedef struct sweep_in {
+    gw_sim_params sim;
+    gw_hull_params hull;
+    gw_gyro_params gyro;
+    gw_pto_params pto;
+    gw_sweep_params q; /* the caller's scalars, arrays and callback */
+} sweep_in;
+
 gw_status gw_sweep_params_init(gw_sweep_params *p)
 {
     if (!p) return GW_EINVAL;
     memset(p, 0, sizeof *p);
     p->struct_size = sizeof *p;
-    (void)gw_sim_params_init(&p->sim);
-    (void)gw_hull_params_init(&p->hull);
-    (void)gw_gyro_params_init(&p->gyro);
-    (void)gw_pto_params_init(&p->pto);
+    p->sim = NULL;
+    p->hull = NULL;
+    p->gyro = NULL;
+    p->pto = NULL;
     p->k_rule = GW_SWEEP_K_LIST;
     p->duration = 60.0;
     p->window = 20.0;
@@ -68,12 +79,36 @@ static gw_status check_list(size_t n, const double *v, int nonneg)
     return GW_OK;
 }
 
-static gw_status check_all(const gw_sweep_params *p, grid *g)
+/* Copies the caller's sweep and its sets into *in (defaults for sim and pto
+ * when NULL; hull and gyro are required). */
+static gw_status load(const gw_sweep_params *src, sweep_in *in)
+{
+    gw_status st;
+    if (!src) return GW_EINVAL;
+    (void)gw_sweep_params_init(&in->q);
+    st = gwi_struct_in(&in->q, sizeof in->q, src, GWI_LAYOUT_SAME(gw_sweep_params));
+    if (st != GW_OK) return st;
+    if (!in->q.hull || !in->q.gyro) return GW_EINVAL;
+    (void)gw_sim_params_init(&in->sim);
+    (void)gw_pto_params_init(&in->pto);
+    if (in->q.sim && (st = gwi_sim_params_in(&in->sim, in->q.sim)) != GW_OK) return st;
+    if ((st = gwi_hull_params_in(&in->hull, in->q.hull)) != GW_OK) return st;
+    if ((st = gwi_gyro_params_in(&in->gyro, in->q.gyro)) != GW_OK) return st;
+    if (in->q.pto && (st = gwi_pto_params_in(&in->pto, in->q.pto)) != GW_OK) return st;
+    in->q.sim = &in->sim;
+    in->q.hull = &in->hull;
+    in->q.gyro = &in->gyro;
+    in->q.pto = &in->pto;
+    return GW_OK;
+}
+
+static gw_status check_all(const gw_sweep_params *src, sweep_in *in, grid *g)
 {
     gw_status st;
     size_t i, bytes, c;
     gw_pto_params pto;
-    if (!GW_CHECK_PARAMS(p, gw_sweep_params)) return GW_EINVAL;
+    const gw_sweep_params *p = &in->q;
+    if ((st = load(src, in)) != GW_OK) return st;
     if (p->n_waves < 1 || !p->waves) return GW_EINVAL;
     if (p->k_rule != GW_SWEEP_K_LIST && p->k_rule != GW_SWEEP_K_RESONANT &&
         p->k_rule != GW_SWEEP_K_SPIN_INERTIA)
@@ -87,17 +122,16 @@ static gw_status check_all(const gw_sweep_params *p, grid *g)
     if (p->shard_count < 1 || p->shard_index >= p->shard_count) return GW_EINVAL;
     /* base sets and every wave, as the simulator checks them (a permissive PTO stands
        in for the swept gains, which were checked above) */
-    pto = p->pto;
-    if (GW_CHECK_PARAMS(&p->pto, gw_pto_params)) pto.stiffness = 0.0, pto.damping = 0.0;
+    pto = in->pto;
+    pto.stiffness = 0.0, pto.damping = 0.0;
     for (i = 0; i < p->n_waves; ++i) {
-        st = gw_sim_workspace_size(&p->sim, &p->hull, &p->gyro, &pto, &p->waves[i], &bytes);
+        st = gw_sim_workspace_size(&in->sim, &in->hull, &in->gyro, &pto, &p->waves[i], &bytes);
         if (st != GW_OK) return st;
     }
-    if ((st = gw_pto_params_check(&p->pto)) != GW_OK) return st;
-    if (!(p->sim.dt > 0.0)) return GW_EINVAL;
-    if (!(p->duration >= p->sim.dt) || !(p->window >= p->sim.dt) || !(p->window <= p->duration))
+    if (!(in->sim.dt > 0.0)) return GW_EINVAL;
+    if (!(p->duration >= in->sim.dt) || !(p->window >= in->sim.dt) || !(p->window <= p->duration))
         return GW_EINVAL;
-    if (p->duration / p->sim.dt > 1e15) return GW_EINVAL;
+    if (p->duration / in->sim.dt > 1e15) return GW_EINVAL;
     g->nw = p->n_waves, g->ns = axis_speed(p), g->nk = axis_stiff(p), g->nc = axis_damp(p);
     if (!mul_ok(g->nw, g->ns, &c) || !mul_ok(c, g->nk, &c) || !mul_ok(c, g->nc, &c))
         return GW_ESIZE;
@@ -109,8 +143,9 @@ gw_status gw_sweep_check(const gw_sweep_params *p, size_t *count)
 {
     grid g;
     gw_status st;
+    sweep_in in;
     if (!p) return GW_EINVAL;
-    st = check_all(p, &g);
+    st = check_all(p, &in, &g);
     if (st != GW_OK) return st;
     if (count) *count = g.count;
     return GW_OK;
@@ -185,11 +220,11 @@ static void set_nan(gw_sweep_result *r)
 /* Computes point `index` of a checked sweep into *r (padding zeroed). */
 static void compute_point(const gw_sweep_params *p, const grid *g, size_t index, gw_sweep_result *r)
 {
-    gw_gyro_params gyro = p->gyro;
-    gw_pto_params pto = p->pto;
+    gw_gyro_params gyro = *p->gyro;
+    gw_pto_params pto = *p->pto;
     gw_sim *sim = NULL;
-    gw_sim_energy e0, e1, ebeg;
-    gw_sim_state x;
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, e1 = e0, ebeg = e0;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
     stats s;
     size_t rem = index, ntot, nwin, k;
     double wd, win, ieps, denom;
@@ -197,6 +232,7 @@ static void compute_point(const gw_sweep_params *p, const grid *g, size_t index,
 
     memset(r, 0, sizeof *r);
     memset(&s, 0, sizeof s);
+    r->struct_size = sizeof *r;
     r->index = index;
     r->i_damping = rem % g->nc, rem /= g->nc;
     r->i_stiffness = rem % g->nk, rem /= g->nk;
@@ -219,18 +255,18 @@ static void compute_point(const gw_sweep_params *p, const grid *g, size_t index,
     r->damping = pto.damping;
 
     /* steps: total, and a window of whole periods of w_d when there is one */
-    ntot = (size_t)llround(p->duration / p->sim.dt);
+    ntot = (size_t)llround(p->duration / p->sim->dt);
     win = p->window;
     if (wd > 0.0) {
         double per = GWI_TWO_PI / wd, np = floor(win / per + 1e-9);
         if (np >= 1.0) win = np * per;
     }
-    nwin = (size_t)llround(win / p->sim.dt);
+    nwin = (size_t)llround(win / p->sim->dt);
     if (nwin < 1) nwin = 1;
     if (nwin > ntot) nwin = ntot;
-    r->window = (double)nwin * p->sim.dt;
+    r->window = (double)nwin * p->sim->dt;
 
-    st = gw_sim_create(&p->sim, &p->hull, &gyro, &pto, &p->waves[r->i_wave], &sim);
+    st = gw_sim_create(p->sim, p->hull, &gyro, &pto, &p->waves[r->i_wave], &sim);
     if (st == GW_OK) st = gw_sim_get_energy(sim, &ebeg);
     if (st == GW_OK) st = gw_sim_step(sim, ntot - nwin);
     if (st == GW_OK) st = gw_sim_get_energy(sim, &e0);
@@ -270,21 +306,23 @@ gw_status gw_sweep_point(const gw_sweep_params *p, size_t index, gw_sweep_result
     grid g;
     gw_status st;
     gw_sweep_result r;
+    sweep_in in;
     if (!p || !out) return GW_EINVAL;
-    st = check_all(p, &g);
+    if ((st = gwi_struct_out_check(out)) != GW_OK) return st;
+    st = check_all(p, &in, &g);
     if (st != GW_OK) return st;
     if (index >= g.count) return GW_ESIZE;
-    compute_point(p, &g, index, &r);
+    compute_point(&in.q, &g, index, &r);
     if (r.status == GW_ENOMEM) return GW_ENOMEM;
-    memcpy(out, &r, sizeof r);
-    return GW_OK;
+    return gwi_struct_out(out, &r, sizeof r);
 }
 
 /* ---- thread pool -------------------------------------------------------------------- */
 typedef struct pool {
     const gw_sweep_params *p;
     const grid *g;
-    gw_sweep_result *res;
+    unsigned char *res; /* the caller's array */
+    size_t stride;      /* its entries' size: results[0].struct_size */
     size_t nshard, next, done;
     int nomem;
     pthread_mutex_t mu;
@@ -302,7 +340,11 @@ static void *worker(void *arg)
         if (k >= w->nshard) break;
         idx = w->p->shard_index + k * w->p->shard_count;
         compute_point(w->p, w->g, idx, &r);
-        memcpy(&w->res[idx], &r, sizeof r);
+        {
+            unsigned char *e = w->res + idx * w->stride;
+            memcpy(e, &w->stride, sizeof w->stride);
+            (void)gwi_struct_out(e, &r, sizeof r);
+        }
         pthread_mutex_lock(&w->mu);
         w->done++;
         if (r.status == GW_ENOMEM) w->nomem = 1;
@@ -327,15 +369,21 @@ gw_status gw_sweep_run(const gw_sweep_params *p, gw_sweep_result *results, size_
     gw_status st;
     pool w;
     pthread_t *tid = NULL;
-    size_t nthreads, started = 0, i;
+    size_t nthreads, started = 0, i, stride;
+    sweep_in in;
     if (!p || !results) return GW_EINVAL;
-    st = check_all(p, &g);
+    if ((st = gwi_struct_out_check(results)) != GW_OK) return st;
+    stride = results[0].struct_size;
+    st = check_all(p, &in, &g);
     if (st != GW_OK) return st;
     if (cap < g.count) return GW_ENOMEM;
+    if (g.count > 0 && g.count - 1 > SIZE_MAX / stride) return GW_ESIZE;
+    p = &in.q;
     memset(&w, 0, sizeof w);
     w.p = p;
     w.g = &g;
-    w.res = results;
+    w.res = (unsigned char *)results;
+    w.stride = stride;
     w.nshard = g.count > p->shard_index
                    ? (g.count - p->shard_index + p->shard_count - 1) / p->shard_count
                    : 0;

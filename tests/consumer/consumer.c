@@ -59,7 +59,7 @@ int main(void)
             return fail("gw_sim_create", st);
         double lo = 1e9, hi = -1e9;
         for (int i = 0; i < 20000; ++i) {
-            gw_sim_state x;
+            gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
             if ((st = gw_sim_step(s, 1)) != GW_OK) return fail("gw_sim_step", st);
             gw_sim_get_state(s, &x);
             if (i >= 17000) lo = fmin(lo, x.pitch), hi = fmax(hi, x.pitch);

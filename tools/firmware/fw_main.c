@@ -41,7 +41,7 @@ int main(void)
         fw_status = gw_sim_step(sim, 1);
         if (fw_status != GW_OK) return 3;
     }
-    gw_sim_state st;
+    gw_sim_state st = {.struct_size = sizeof(gw_sim_state)};
     gw_sim_get_state(sim, &st);
     fw_result[0] = st.pitch;
     fw_result[1] = st.precession;
