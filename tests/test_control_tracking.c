@@ -330,7 +330,7 @@ static void test_bad_inputs(void **state)
     gw_assert_ok(gw_sim_create(&sp, &h, &g, NULL, NULL, &s));
     gw_assert_ok(gw_sim_create(&sp, &h, NULL, NULL, NULL, &sh));
     gw_assert_status(gw_sim_set_controller(NULL, NULL), GW_EINVAL);
-    gw_assert_status(gw_sim_set_controller(s, (gw_control *)&q), GW_EINVAL);
+    gw_assert_status(gw_sim_set_controller(s, (gw_control *)&q), GW_ESTATE);
     gw_control *ch = NULL;
     gw_assert_ok(gw_control_create(&p, NULL, &g, &ch));
     gw_assert_status(gw_sim_set_controller(sh, ch), GW_ESTATE);

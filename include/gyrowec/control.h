@@ -48,6 +48,8 @@
 #include "common.h"
 #include "cummins.h"
 #include "gyro.h"
+#include "pto.h"
+#include "sim.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -230,6 +232,27 @@ GW_API gw_status gw_control_get_status(const gw_control *c, gw_control_status *o
  * @return GW_OK; GW_EINVAL (x out of range, out NULL); GW_ENONFINITE.
  */
 GW_API gw_status gw_control_df_factor(gw_real x, gw_real *out);
+
+/* ---- driving a simulator (lib/control/control_sim.c) ------------------ */
+
+/**
+ * @brief Let a controller drive the PTO of a simulator; NULL detaches it
+ *        (back to the law told with gw_sim_set_pto / gw_sim_set_pto_law).
+ *
+ * At the start of each gw_sim_step() step the controller adapts once from the
+ * state at the step start (t, eps, eps', pitch rate) and tells the simulator
+ * its law (k, c(eps), ratings), which is evaluated at every RK4 stage, so the
+ * energy integrals stay exact. A step in which a rating starts or stops
+ * clipping is substepped like a PTO saturation. After gw_sim_reset() the
+ * controller is reset at the next step (the simulator itself never calls
+ * the controller: this glue does).
+ * @param ctrl a live controller (not owned: it must outlive its use here,
+ *             and nothing else may update it meanwhile), or NULL.
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ESTATE (s or ctrl not live, no gyro).
+ *         gw_sim_step() returns GW_ESTATE if the controller was updated
+ *         elsewhere with a later time, or is no longer a live controller.
+ */
+GW_API gw_status gw_sim_set_controller(gw_sim *s, gw_control *ctrl);
 
 #ifdef __cplusplus
 }

@@ -1,9 +1,17 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file pto.h
- * @brief Power take-off on the precession axis: spring-damper (PD) law with
- *        torque saturation (runtime tier).
+ * @brief Power take-off on the precession axis: the PTO torque law (runtime
+ *        tier). The one implementation of the law, used by the simulator at
+ *        every RK4 stage, by the controller and by six-DOF units.
  *
- * T = sat(-k eps - c eps', torque_max). Shaft power absorbed: -T eps'.
+ * T = sat_P(sat_T(-k s(eps) - c(eps) eps')) with
+ *   s(eps) = eps (linear spring) or sin(eps) (sine spring, potential k (1 - cos eps)),
+ *   c(eps) = c (1 + g_L u^3), u = max(0, (|eps| - x0) / (L - x0)) (limiting damping; off
+ *            unless set), sat_T: |T| <= torque_max, sat_P: |T eps'| <= power_max.
+ * Shaft power absorbed: -T eps' (< 0 while the PTO drives the gimbal: reactive power).
+ * c < 0 (power fed into the gimbal on average) is refused unless the caller
+ * asks for reactive control (gw_pto_params.reactive = 1).
  */
 #ifndef GYROWEC_PTO_H
 #define GYROWEC_PTO_H
@@ -15,29 +23,42 @@
 extern "C" {
 #endif
 
-/** PTO parameters; fill with gw_pto_params_init(). */
+/** Spring term of the PTO law. */
+typedef enum gw_pto_spring {
+    GW_PTO_SPRING_LINEAR = 0,   /**< -k eps (default) */
+    GW_PTO_SPRING_SINE = 1      /**< -k sin(eps): potential k (1 - cos eps); = linear for small eps */
+} gw_pto_spring;
+
+/** PTO parameters; fill with gw_pto_params_init(). The v0.1.0 layout (up to
+ *  torque_max) is still accepted: the later fields then take their defaults. */
 typedef struct gw_pto_params {
     size_t struct_size;     /**< sizeof(gw_pto_params), set by init */
     gw_real stiffness;      /**< k [N m/rad], finite (may be negative) */
-    gw_real damping;        /**< c [N m s/rad], >= 0 */
+    gw_real damping;        /**< c [N m s/rad], >= 0 (any finite value when reactive = 1) */
     gw_real torque_max;     /**< |T| limit [N m], > 0; default INFINITY */
+    /* v0.2 */
+    gw_pto_spring spring;   /**< spring term; default GW_PTO_SPRING_LINEAR */
+    int reactive;           /**< 1: negative damping allowed (reactive control: the PTO then
+                                 feeds power into the gimbal); 0 (default): c >= 0 */
 } gw_pto_params;
 
 /**
- * @brief Fill p with defaults: k = c = 0, no torque limit.
+ * @brief Fill p with defaults: k = c = 0, no torque limit, linear spring, not reactive.
  * @return GW_OK; GW_EINVAL (p NULL).
  */
 GW_API gw_status gw_pto_params_init(gw_pto_params *p);
 
 /**
  * @brief Check a PTO parameter set in full.
- * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, c < 0, torque_max <= 0);
+ * @return GW_OK; GW_EINVAL (NULL; struct_size neither sizeof(gw_pto_params) nor the
+ *         v0.1.0 size (0 = unset, smaller, larger); c < 0 without reactive; reactive
+ *         not 0/1; unknown spring; torque_max <= 0);
  *         GW_ENONFINITE (k or c not finite; torque_max NaN).
  */
 GW_API gw_status gw_pto_params_check(const gw_pto_params *p);
 
 /**
- * @brief PTO torque on the precession axis T = sat(-k angle - c rate) [N m].
+ * @brief PTO torque on the precession axis T = sat(-k s(angle) - c rate) [N m].
  * @return GW_OK; GW_EINVAL; GW_ENONFINITE. *torque untouched on failure.
  */
 GW_API gw_status gw_pto_torque(const gw_pto_params *p, gw_real angle, gw_real rate, gw_real *torque);
@@ -49,6 +70,50 @@ GW_API gw_status gw_pto_torque(const gw_pto_params *p, gw_real angle, gw_real ra
  * @return GW_OK; GW_EINVAL; GW_ENONFINITE.
  */
 GW_API gw_status gw_pto_resonant_stiffness(const gw_gyro_params *g, gw_real omega, gw_real *k);
+
+/**
+ * The PTO torque law as a value: what a simulator is told (gw_sim_set_pto_law)
+ * and evaluates at every RK4 stage, what the controller computes. Build it
+ * with gw_pto_law_init() + gw_pto_law_from_params(), or edit the fields
+ * (then gw_pto_law_check()). Input struct: struct_size first, set by init.
+ */
+typedef struct gw_pto_law {
+    size_t struct_size;      /**< sizeof(gw_pto_law), set by init */
+    gw_pto_spring spring;    /**< spring term; default linear */
+    int reactive;            /**< 1: c < 0 allowed; default 0 */
+    gw_real stiffness;       /**< k [N m/rad], finite */
+    gw_real damping;         /**< base c [N m s/rad], finite, >= 0 unless reactive */
+    gw_real torque_max;      /**< |T| rating [N m], > 0; default INFINITY */
+    gw_real power_max;       /**< |T eps'| rating [W], > 0; default INFINITY */
+    gw_real limit_onset;     /**< x0 [rad], > 0 or INFINITY (default: no limiting damping) */
+    gw_real limit_inv_span;  /**< 1 / (L - x0) [1/rad], finite, >= 0 (L the allowed |eps|); default 0 */
+    gw_real limit_gain;      /**< g_L >= 0: c(eps) = c (1 + g_L u^3); default 0 */
+} gw_pto_law;
+
+/** @brief Defaults: k = c = 0, linear, no ratings, no limiting. @return GW_OK; GW_EINVAL (NULL). */
+GW_API gw_status gw_pto_law_init(gw_pto_law *law);
+
+/**
+ * @brief Check a law in full.
+ * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, out of range as documented
+ *         on each field); GW_ENONFINITE (NaN, or infinite where finite is required).
+ */
+GW_API gw_status gw_pto_law_check(const gw_pto_law *law);
+
+/**
+ * @brief The law of a gw_pto_params set (k, c, torque_max, spring, reactive;
+ *        no power rating, no limiting damping).
+ * @return GW_OK; the statuses of gw_pto_params_check. *law untouched on failure.
+ */
+GW_API gw_status gw_pto_law_from_params(const gw_pto_params *p, gw_pto_law *law);
+
+/**
+ * @brief Evaluate the law: torque T [N m] at precession angle [rad] and rate [rad/s].
+ * @param damping_used receives c(eps) [N m s/rad] (NULL: not wanted).
+ * @return GW_OK; GW_EINVAL; GW_ENONFINITE (inputs or result). Outputs untouched on failure.
+ */
+GW_API gw_status gw_pto_law_torque(const gw_pto_law *law, gw_real angle, gw_real rate,
+                                   gw_real *torque, gw_real *damping_used);
 
 #ifdef __cplusplus
 }

@@ -34,7 +34,6 @@
 #define GYROWEC_SIM_H
 
 #include "common.h"
-#include "control.h"
 #include "cummins.h"
 #include "gyro.h"
 #include "pto.h"
@@ -264,22 +263,24 @@ GW_API gw_status gw_sim_get_endstop(const gw_sim *s, gw_real *stiffness, gw_real
 /* ---- controller, losses, electrical power (extensions, new structs) --- */
 
 /**
- * @brief Drive the PTO with a controller (control.h) instead of the
- *        gw_pto_params law; NULL goes back to the gw_pto_params law.
- *
- * Each gw_sim_step() step first lets the controller adapt once from the state
- * at the step start (t, eps, eps', pitch rate), then integrates the step
- * with the controller's torque law (k, c(eps), ratings) evaluated at every
- * RK4 stage, so the energy integrals stay exact. A step in which a rating
- * starts or stops clipping is substepped like a PTO saturation.
- * gw_sim_reset() also resets the attached controller.
- * @param ctrl a live controller (not owned: it must outlive its use here,
- *             and nothing else may update it meanwhile), or NULL.
- * @return GW_OK; GW_EINVAL (s NULL, ctrl not a controller); GW_ESTATE (no gyro).
- *         gw_sim_step() returns GW_ESTATE if the controller was updated
- *         elsewhere with a later time.
+ * @brief Tell the simulator its PTO law (control.h's controllers compute
+ *        such laws; a six-DOF unit uses the same type) from the next step on;
+ *        the state is not touched. Evaluated at every RK4 stage. Replaces
+ *        the law of gw_sim_set_pto() (which is the law of its gw_pto_params).
+ *        While a controller is attached (gw_sim_set_controller), it sets the
+ *        law at each step and this one applies after it is detached.
+ * @return GW_OK; GW_EINVAL / GW_ENONFINITE (law invalid: s unchanged);
+ *         GW_ESTATE (s not a live simulator, or no gyro).
  */
-GW_API gw_status gw_sim_set_controller(gw_sim *s, gw_control *ctrl);
+GW_API gw_status gw_sim_set_pto_law(gw_sim *s, const gw_pto_law *law);
+
+/**
+ * @brief The PTO law in effect (the told one, or the attached controller's
+ *        of the last step).
+ * @param law output: set law->struct_size (gw_pto_law_init) before the call.
+ * @return GW_OK; GW_EINVAL (NULL, struct_size < sizeof(size_t)); GW_ESTATE.
+ */
+GW_API gw_status gw_sim_get_pto_law(const gw_sim *s, gw_pto_law *law);
 
 /** Losses of the PTO generator, the spin motor and the spin bearings;
  *  fill with gw_loss_params_init(). */

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 
 #include "common/gw_internal.h"
+#include "cummins/cummins_internal.h"
 #include <gyrowec/analysis.h>
 
 /* first maximum of J1: J1'(x) = 0 at x = 1.84118...; 2 J1 there */
@@ -55,18 +56,19 @@ static gw_status hull_z(const gw_hull_params *hull, const gw_gyro_params *gyro, 
                         double complex *zh)
 {
     gw_status st;
-    gw_real kre = 0.0, kim = 0.0;
+    gwi_rad_blocks bl;
+    gw_real re = 0.0, im = 0.0;
     double m;
     if (!hull) return GW_EINVAL;
     if (!isfinite(w)) return GW_ENONFINITE;
     if (!(w > 0.0)) return GW_EINVAL;
-    st = gw_radiation_kernel(&hull->radiation, (gw_real)w, &kre, &kim);
-    if (st != GW_OK) return st;
+    gwi_radiation_blocks(&hull->radiation, &bl);
     m = hull->inertia + hull->a_inf;
     if (gyro) m += gyro->transverse_inertia + gyro->gimbal_inertia[1];
     /* Z_h = jw (I_h + A_inf + I + I_gy) + K(jw) + b_v + G/(jw) */
-    *zh = (kre + hull->linear_damping) + I * (w * m + kim - hull->restoring / w);
-    if (!isfinite(creal(*zh)) || !isfinite(cimag(*zh))) return GW_ESING;
+    st = gwi_hull_impedance(&hull->radiation, &bl, m, hull->linear_damping, hull->restoring, w, &re, &im);
+    if (st != GW_OK) return st;
+    *zh = re + I * im;
     return GW_OK;
 }
 

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "control/control_internal.h"
+#include "cummins/cummins_internal.h"
 
 #define GWI_CONTROL_MAGIC 0x67774331u /* "gwC1" */
 #define GWI_PI GW_R(3.14159265358979323846)
@@ -22,7 +23,7 @@
 /* Everything that changes after creation (saved and restored by a failing
  * gw_control_update). */
 typedef struct gwi_control_dyn {
-    gwi_control_law law;
+    gw_pto_law law;
     int started, side, have_last;
     gw_real t_last, s_prev, t_prev;
     gw_real t_up, t_dn, t_cross;
@@ -35,11 +36,13 @@ typedef struct gwi_control_dyn {
 
 struct gw_control {
     unsigned magic;
+    const struct gw_control *self; /* == this object: a memcpy'd block is detected */
     int heap;
     gw_control_params p;
     /* plant constants */
     gw_real ieps, H, m_hull, bv, g;   /* m_hull = I_h + A_inf + I_a */
     gw_radiation rad;
+    gwi_rad_blocks bl;                /* block structure of rad (found once) */
     int has_hull;
     gw_real k0, c0;                   /* gains after creation */
     gwi_control_dyn d;
@@ -184,21 +187,16 @@ gw_status gw_control_workspace_size(const gw_control_params *p, const gw_hull_pa
     return GW_OK;
 }
 
-/* |Z_h(w)| and *xh = Im Z_h (xh may be NULL),
- * Z_h = jw(I_h + A_inf + I_a) + K(jw) + b_v + G/(jw). */
+/* |Z_h(w)| and *xh = Im Z_h (gwi_hull_impedance; the model was checked at creation). */
 static gw_status hull_impedance(const gw_control *c, gw_real w, gw_real *mag, gw_real *xh)
 {
-    gw_real kre = GW_R(0.0), kim = GW_R(0.0), re, im, z;
-    if (c->rad.order > 0) {
-        gw_status st = gw_radiation_kernel(&c->rad, w, &kre, &kim);
-        if (st != GW_OK) return st;
-    }
-    re = kre + c->bv;
-    im = w * c->m_hull + kim - c->g / w;
+    gw_real re, im, z;
+    gw_status st = gwi_hull_impedance(&c->rad, &c->bl, c->m_hull, c->bv, c->g, w, &re, &im);
+    if (st != GW_OK) return st;
     z = gw_hypot(re, im);
     if (!GW_FINITE(z) || !(z > GW_R(0.0))) return GW_ESING;
     *mag = z;
-    if (xh) *xh = im;
+    *xh = im;
     return GW_OK;
 }
 
@@ -253,7 +251,7 @@ static void retune(gw_control *c)
     gw_real z, r;
     if (rule_impedance(c, c->d.w_f, &z, &r) != GW_OK) return;
     c->d.zmag = z;
-    tuned_gains(c, c->d.w_f, c->H * c->d.df, z, r, &c->d.law.k, &c->d.law.c);
+    tuned_gains(c, c->d.w_f, c->H * c->d.df, z, r, &c->d.law.stiffness, &c->d.law.damping);
 }
 
 static void init_state(gw_control *c)
@@ -269,8 +267,8 @@ static void init_state(gw_control *c)
     c->d.ring_n = c->d.ring_pos = 0;
     c->d.crossings = c->d.rejected = 0;
     c->d.df = GW_R(1.0);
-    c->d.law.k = c->k0;
-    c->d.law.c = c->c0;
+    c->d.law.stiffness = c->k0;
+    c->d.law.damping = c->c0;
     c->d.w_est = c->d.w_f = p->mode == GW_CONTROL_TRACKING ? p->omega_init : GW_R(0.0);
     if (p->mode == GW_CONTROL_TRACKING) {
         gw_real r;
@@ -311,13 +309,17 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
         c->bv = hull->linear_damping;
         c->g = hull->restoring;
         c->rad = hull->radiation;
+        gwi_radiation_blocks(&c->rad, &c->bl);
     }
-    gwi_control_law_pd(&c->d.law, p->stiffness, p->damping, p->torque_max);
-    c->d.law.pmax = p->power_max;
+    (void)gw_pto_law_init(&c->d.law);
+    c->d.law.stiffness = p->stiffness;
+    c->d.law.damping = p->damping;
+    c->d.law.torque_max = p->torque_max;
+    c->d.law.power_max = p->power_max;
     if (p->precession_limit < (gw_real)INFINITY) {
-        c->d.law.x0 = p->limit_onset * p->precession_limit;
-        c->d.law.inv_span = GW_R(1.0) / (p->precession_limit - c->d.law.x0);
-        c->d.law.gain = p->limit_gain;
+        c->d.law.limit_onset = p->limit_onset * p->precession_limit;
+        c->d.law.limit_inv_span = GW_R(1.0) / (p->precession_limit - c->d.law.limit_onset);
+        c->d.law.limit_gain = p->limit_gain;
     }
     if (p->mode == GW_CONTROL_TRACKING) {
         c->d.w_f = p->omega_init;
@@ -333,6 +335,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     }
     init_state(c);
     c->magic = GWI_CONTROL_MAGIC;
+    c->self = c;
     *out = c;
     return GW_OK;
 }
@@ -360,23 +363,29 @@ gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hu
     return GW_OK;
 }
 
-int gwi_control_valid(const gw_control *c) { return c && c->magic == GWI_CONTROL_MAGIC; }
+gw_status gwi_control_live(const gw_control *c)
+{
+    if (!c) return GW_EINVAL;
+    return (c->magic == GWI_CONTROL_MAGIC && c->self == c) ? GW_OK : GW_ESTATE;
+}
 
 void gw_control_free(gw_control *c)
 {
-    if (!gwi_control_valid(c) || !c->heap) return;
+    if (gwi_control_live(c) != GW_OK || !c->heap) return;
     c->magic = 0;
+    c->self = NULL;
     gwi_free(c);
 }
 
 gw_status gw_control_reset(gw_control *c)
 {
-    if (!gwi_control_valid(c)) return GW_EINVAL;
+    gw_status st = gwi_control_live(c);
+    if (st != GW_OK) return st;
     init_state(c);
     return GW_OK;
 }
 
-const gwi_control_law *gwi_control_law_get(const gw_control *c) { return &c->d.law; }
+const gw_pto_law *gwi_control_law_get(const gw_control *c) { return &c->d.law; }
 
 /* ------------------------------------------------------------------ */
 /* adaptation                                                          */
@@ -463,15 +472,16 @@ gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
     gwi_control_dyn save;
     gw_real ceff, T;
     int sat = 0;
-    gw_status st;
-    if (!gwi_control_valid(c) || !torque) return GW_EINVAL;
+    gw_status st = gwi_control_live(c);
+    if (st != GW_OK) return st;
+    if (!torque) return GW_EINVAL;
     memcpy(&save, &c->d, sizeof save);
     st = gwi_control_adapt(c, t, eps, eps_dot, pitch_rate);
     if (st != GW_OK) {
         memcpy(&c->d, &save, sizeof save);
         return st;
     }
-    T = gwi_control_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
+    T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
     if (!GW_FINITE(T)) {
         memcpy(&c->d, &save, sizeof save);
         return GW_ENONFINITE;
@@ -484,9 +494,11 @@ gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, g
 {
     gw_real ceff, T;
     int sat = 0;
-    if (!gwi_control_valid(c) || !torque) return GW_EINVAL;
+    gw_status st = gwi_control_live(c);
+    if (st != GW_OK) return st;
+    if (!torque) return GW_EINVAL;
     if (!GW_FINITE(eps) || !GW_FINITE(eps_dot)) return GW_ENONFINITE;
-    T = gwi_control_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
+    T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
     if (!GW_FINITE(T)) return GW_ENONFINITE;
     *torque = T;
     return GW_OK;
@@ -495,15 +507,17 @@ gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, g
 gw_status gw_control_get_status(const gw_control *c, gw_control_status *out)
 {
     gw_control_status o;
-    if (!gwi_control_valid(c) || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+    gw_status st = gwi_control_live(c);
+    if (st != GW_OK) return st;
+    if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
     o.omega_estimate = c->d.w_est;
     o.omega_filtered = c->d.w_f;
     o.precession_amplitude = gw_sqrt(GW_R(2.0) * c->d.amp2);
     o.describing_factor = c->p.mode == GW_CONTROL_TRACKING ? c->d.df : GW_R(1.0);
-    o.stiffness = c->d.law.k;
-    o.damping = c->d.law.c;
+    o.stiffness = c->d.law.stiffness;
+    o.damping = c->d.law.damping;
     o.impedance = c->d.zmag;
     o.half_periods = c->d.ring_n;
     o.crossings = c->d.crossings;

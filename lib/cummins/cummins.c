@@ -217,25 +217,48 @@ static gw_status kernel_dense(const gw_radiation *r, gw_real w, gw_real *kre, gw
     return GW_OK;
 }
 
-gw_status gw_radiation_kernel(const gw_radiation *r, gw_real omega, gw_real *re, gw_real *im)
+gw_status gwi_radiation_kernel(const gw_radiation *r, const gwi_rad_blocks *bl, gw_real omega,
+                               gw_real *re, gw_real *im)
 {
     gw_status st;
-    gwi_rad_blocks bl;
     gw_real kre = GW_R(0.0), kim = GW_R(0.0);
-    if (!r || !re || !im) return GW_EINVAL;
-    st = gwi_radiation_check(r);
-    if (st != GW_OK) return st;
-    if (!GW_FINITE(omega)) return GW_ENONFINITE;
-    if (omega < GW_R(0.0)) return GW_EINVAL;
     if (r->order > 0) {
-        gwi_radiation_blocks(r, &bl);
-        st = bl.modal ? kernel_modal(r, &bl, omega, &kre, &kim) : kernel_dense(r, omega, &kre, &kim);
+        st = bl->modal ? kernel_modal(r, bl, omega, &kre, &kim) : kernel_dense(r, omega, &kre, &kim);
         if (st != GW_OK) return st;
         if (!GW_FINITE(kre) || !GW_FINITE(kim)) return GW_ESING;
     }
     *re = kre;
     *im = kim;
     return GW_OK;
+}
+
+gw_status gwi_hull_impedance(const gw_radiation *r, const gwi_rad_blocks *bl, gw_real mass,
+                             gw_real bv, gw_real g, gw_real omega, gw_real *re, gw_real *im)
+{
+    gw_real kre = GW_R(0.0), kim = GW_R(0.0), zr, zi;
+    gw_status st = gwi_radiation_kernel(r, bl, omega, &kre, &kim);
+    if (st != GW_OK) return st;
+    /* Z_h = jw m + K(jw) + b_v + G/(jw) */
+    zr = kre + bv;
+    zi = omega * mass + kim - g / omega;
+    if (!GW_FINITE(zr) || !GW_FINITE(zi)) return GW_ESING;
+    *re = zr;
+    *im = zi;
+    return GW_OK;
+}
+
+gw_status gw_radiation_kernel(const gw_radiation *r, gw_real omega, gw_real *re, gw_real *im)
+{
+    gw_status st;
+    gwi_rad_blocks bl;
+    if (!r || !re || !im) return GW_EINVAL;
+    st = gwi_radiation_check(r);
+    if (st != GW_OK) return st;
+    if (!GW_FINITE(omega)) return GW_ENONFINITE;
+    if (omega < GW_R(0.0)) return GW_EINVAL;
+    if (r->order > 0) gwi_radiation_blocks(r, &bl);
+    else bl.modal = 1, bl.nblocks = 0;
+    return gwi_radiation_kernel(r, &bl, omega, re, im);
 }
 
 gw_status gw_hull_response(const gw_hull_params *p, gw_real omega, gw_real *re, gw_real *im)

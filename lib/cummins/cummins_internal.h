@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Private helpers of the hull model shared with the simulator: validation
  * of a radiation state space and detection of its block-diagonal (modal)
@@ -22,5 +23,16 @@ gw_status gwi_radiation_check(const gw_radiation *r);
 
 /** Detects the block-diagonal structure of r->a (r must be valid). */
 void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out);
+
+/** K(jw) of a valid radiation model with its block structure bl (no checks;
+ *  omega >= 0 finite). GW_OK or GW_ESING. */
+gw_status gwi_radiation_kernel(const gw_radiation *r, const gwi_rad_blocks *bl, gw_real omega,
+                               gw_real *re, gw_real *im);
+
+/** The one hull impedance: Z_h(w) = jw mass + K(jw) + b_v + G/(jw) = re + j im
+ *  [N m s/rad] (mass = I_h + A_inf + the inertia the hull carries), of a
+ *  valid model (no checks; omega > 0 finite). GW_OK or GW_ESING. */
+gw_status gwi_hull_impedance(const gw_radiation *r, const gwi_rad_blocks *bl, gw_real mass,
+                             gw_real bv, gw_real g, gw_real omega, gw_real *re, gw_real *im);
 
 #endif /* GW_CUMMINS_INTERNAL_H */

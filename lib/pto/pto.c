@@ -1,12 +1,20 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Power take-off on the precession axis: the spring-damper law with torque
- * saturation, T = sat(-k eps - c eps'), and the stiffness that tunes the
- * gimbal to a wave frequency, k = I_eps w^2 (I_eps = I + I_gx).
+ * Power take-off on the precession axis: parameters, the torque law value
+ * (linear or sine spring, damping, limiting damping, torque and power
+ * ratings; evaluated by gwi_pto_law_eval in pto_internal.h, the only
+ * implementation) and the stiffness that tunes the gimbal to a wave
+ * frequency, k = I_eps w^2 (I_eps = I + I_gx).
  */
 #include <string.h>
 
-#include "common/gw_internal.h"
-#include <gyrowec/pto.h>
+#include "pto/pto_internal.h"
+
+/* The v0.1.0 layout of gw_pto_params (accepted by gwi_struct_in). */
+typedef struct gwi_pto_params_v010 {
+    size_t struct_size;
+    gw_real stiffness, damping, torque_max;
+} gwi_pto_params_v010;
 
 gw_status gw_pto_params_init(gw_pto_params *p)
 {
@@ -14,6 +22,8 @@ gw_status gw_pto_params_init(gw_pto_params *p)
     memset(p, 0, sizeof *p);
     p->struct_size = sizeof *p;
     p->torque_max = (gw_real)INFINITY;
+    p->spring = GW_PTO_SPRING_LINEAR;
+    p->reactive = 0;
     return GW_OK;
 }
 
@@ -21,7 +31,9 @@ static gw_status pto_validate(const gw_pto_params *p)
 {
     if (!GW_FINITE(p->stiffness) || !GW_FINITE(p->damping) || isnan(p->torque_max))
         return GW_ENONFINITE;
-    if (p->damping < GW_R(0.0) || !(p->torque_max > GW_R(0.0))) return GW_EINVAL;
+    if (p->reactive != 0 && p->reactive != 1) return GW_EINVAL;
+    if (p->spring != GW_PTO_SPRING_LINEAR && p->spring != GW_PTO_SPRING_SINE) return GW_EINVAL;
+    if ((!p->reactive && p->damping < GW_R(0.0)) || !(p->torque_max > GW_R(0.0))) return GW_EINVAL;
     return GW_OK;
 }
 
@@ -31,7 +43,7 @@ gw_status gwi_pto_params_in(gw_pto_params *dst, const gw_pto_params *src)
     gw_status st;
     if (!dst || !src) return GW_EINVAL;
     (void)gw_pto_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_pto_params));
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_V010(gwi_pto_params_v010, torque_max));
     if (st != GW_OK) return st;
     return pto_validate(dst);
 }
@@ -42,22 +54,100 @@ gw_status gw_pto_params_check(const gw_pto_params *p)
     return gwi_pto_params_in(&tmp, p);
 }
 
-gw_status gw_pto_torque(const gw_pto_params *p, gw_real angle, gw_real rate, gw_real *torque)
+/* ---- the law ---------------------------------------------------------------- */
+
+gw_status gw_pto_law_init(gw_pto_law *law)
+{
+    if (!law) return GW_EINVAL;
+    memset(law, 0, sizeof *law);
+    law->struct_size = sizeof *law;
+    law->spring = GW_PTO_SPRING_LINEAR;
+    law->torque_max = (gw_real)INFINITY;
+    law->power_max = (gw_real)INFINITY;
+    law->limit_onset = (gw_real)INFINITY;
+    law->limit_inv_span = GW_R(0.0);
+    law->limit_gain = GW_R(0.0);
+    return GW_OK;
+}
+
+static gw_status law_validate(const gw_pto_law *l)
+{
+    if (!GW_FINITE(l->stiffness) || !GW_FINITE(l->damping) || isnan(l->torque_max) ||
+        isnan(l->power_max) || isnan(l->limit_onset) || !GW_FINITE(l->limit_inv_span) ||
+        !GW_FINITE(l->limit_gain))
+        return GW_ENONFINITE;
+    if (l->reactive != 0 && l->reactive != 1) return GW_EINVAL;
+    if (l->spring != GW_PTO_SPRING_LINEAR && l->spring != GW_PTO_SPRING_SINE) return GW_EINVAL;
+    if (!l->reactive && l->damping < GW_R(0.0)) return GW_EINVAL;
+    if (!(l->torque_max > GW_R(0.0)) || !(l->power_max > GW_R(0.0))) return GW_EINVAL;
+    if (!(l->limit_onset > GW_R(0.0)) || l->limit_inv_span < GW_R(0.0) || l->limit_gain < GW_R(0.0))
+        return GW_EINVAL;
+    return GW_OK;
+}
+
+gw_status gwi_pto_law_in(gw_pto_law *dst, const gw_pto_law *src)
 {
     gw_status st;
-    gw_real t;
+    if (!dst || !src) return GW_EINVAL;
+    (void)gw_pto_law_init(dst);
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_pto_law));
+    if (st != GW_OK) return st;
+    return law_validate(dst);
+}
+
+gw_status gw_pto_law_check(const gw_pto_law *law)
+{
+    gw_pto_law tmp;
+    return gwi_pto_law_in(&tmp, law);
+}
+
+void gwi_pto_law_of(const gw_pto_params *p, gw_pto_law *law)
+{
+    (void)gw_pto_law_init(law);
+    law->spring = p->spring;
+    law->reactive = p->reactive;
+    law->stiffness = p->stiffness;
+    law->damping = p->damping;
+    law->torque_max = p->torque_max;
+}
+
+gw_status gw_pto_law_from_params(const gw_pto_params *p, gw_pto_law *law)
+{
     gw_pto_params lp;
-    if (!torque) return GW_EINVAL;
+    gw_status st;
+    if (!law) return GW_EINVAL;
     st = gwi_pto_params_in(&lp, p);
     if (st != GW_OK) return st;
-    p = &lp;
-    if (!GW_FINITE(angle) || !GW_FINITE(rate)) return GW_ENONFINITE;
-    t = -p->stiffness * angle - p->damping * rate;
-    if (!GW_FINITE(t)) return GW_ENONFINITE;
-    if (t > p->torque_max) t = p->torque_max;
-    if (t < -p->torque_max) t = -p->torque_max;
-    *torque = t;
+    gwi_pto_law_of(&lp, law);
     return GW_OK;
+}
+
+gw_status gw_pto_law_torque(const gw_pto_law *law, gw_real angle, gw_real rate, gw_real *torque,
+                            gw_real *damping_used)
+{
+    gw_pto_law l;
+    gw_real t, c = GW_R(0.0);
+    int sat = 0;
+    gw_status st;
+    if (!torque) return GW_EINVAL;
+    st = gwi_pto_law_in(&l, law);
+    if (st != GW_OK) return st;
+    if (!GW_FINITE(angle) || !GW_FINITE(rate)) return GW_ENONFINITE;
+    t = gwi_pto_law_eval(&l, angle, rate, &c, &sat);
+    if (!GW_FINITE(t) || !GW_FINITE(c)) return GW_ENONFINITE;
+    *torque = t;
+    if (damping_used) *damping_used = c;
+    return GW_OK;
+}
+
+gw_status gw_pto_torque(const gw_pto_params *p, gw_real angle, gw_real rate, gw_real *torque)
+{
+    gw_pto_law l;
+    gw_status st;
+    if (!torque) return GW_EINVAL;
+    st = gw_pto_law_from_params(p, &l);
+    if (st != GW_OK) return st;
+    return gw_pto_law_torque(&l, angle, rate, torque, NULL);
 }
 
 gw_status gw_pto_resonant_stiffness(const gw_gyro_params *g, gw_real omega, gw_real *k)

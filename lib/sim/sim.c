@@ -13,8 +13,8 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
-#include "control/control_internal.h"
 #include "cummins/cummins_internal.h"
+#include "pto/pto_internal.h"
 #include "sim/sim_internal.h"
 
 #define GWI_SIM_MAGIC 0x67775331u /* "gwS1" */
@@ -70,6 +70,7 @@ typedef struct gwi_aux {
 
 struct gw_sim {
     unsigned magic;
+    const struct gw_sim *self; /* == this object: a block copied with memcpy is detected */
     int heap;         /* 1: made by gw_sim_create (gw_sim_free frees it) */
     int stopped;      /* non-finite state seen: stays stopped until reset */
     int has_gyro;
@@ -85,10 +86,13 @@ struct gw_sim {
     gw_real ieps, inv_ieps, J, ia, iz, kc, mr, inv_mr, omega_held, H, limit;
     gw_real stop_k, stop_beta;
     size_t nsub; /* RK4 substeps per step while in (or near) contact */
-    /* PTO: the law in effect (the gw_pto_params law, or the controller's
-     * law of the current step) */
-    gwi_control_law law, pd_law;
-    gw_control *ctrl;  /* attached controller (not owned), or NULL */
+    /* PTO: the law in effect, and the law the simulator was told
+     * (gw_sim_set_pto / gw_sim_set_pto_law); a law source (the controller
+     * glue, lib/control/control_sim.c) may replace the law at each step */
+    gw_pto_law law, told;
+    gwi_sim_law_fn law_fn;
+    void *law_user;
+    int restart; /* reset since the law source last ran */
     /* losses */
     int has_fric;
     gw_real eta_g, eta_m, inv_eta_g, inv_eta_m, fric_b, fric_c, fric_w;
@@ -188,7 +192,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     } else {
         gw_real pen;
         /* PTO law (spring-damper, limiting damping, torque/power ratings) */
-        T = gwi_control_law_eval(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
+        T = gwi_pto_law_eval(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
         /* bearing friction on the spin axis (relative rate w) */
         if (s->has_fric) {
             w = (s->spin_mode == GW_SPIN_FREE) ? s->omega_held + y[Y_W] : s->omega_held;
@@ -493,11 +497,12 @@ static size_t stop_substeps(const gw_sim *s)
     return n < 1 ? 1 : n;
 }
 
+/* The law of a (validated) PTO set, or the free gimbal's (NULL). */
 static void set_pto_gains(gw_sim *s, const gw_pto_params *pto)
 {
-    if (pto) gwi_control_law_pd(&s->pd_law, pto->stiffness, pto->damping, pto->torque_max);
-    else gwi_control_law_pd(&s->pd_law, GW_R(0.0), GW_R(0.0), (gw_real)INFINITY);
-    if (!s->ctrl) s->law = s->pd_law;
+    if (pto) gwi_pto_law_of(pto, &s->told);
+    else (void)gw_pto_law_init(&s->told);
+    if (!s->law_fn) s->law = s->told;
 }
 
 gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
@@ -528,8 +533,8 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
     setup_radiation(s, &hull->radiation);
     s->ny = Y_X + s->nrad;
     s->limit = (gw_real)INFINITY;
-    gwi_control_law_pd(&s->pd_law, GW_R(0.0), GW_R(0.0), (gw_real)INFINITY);
-    s->law = s->pd_law;
+    (void)gw_pto_law_init(&s->told);
+    s->law = s->told;
     s->eta_g = s->eta_m = s->inv_eta_g = s->inv_eta_m = GW_R(1.0);
     s->fric_w = GW_R(1.0);
     if (gyro) {
@@ -575,6 +580,7 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
     memcpy(s->y, s->y0, sizeof s->y);
     wave_sync(s);
     s->magic = GWI_SIM_MAGIC;
+    s->self = s;
     *out = s;
     return GW_OK;
 }
@@ -607,15 +613,20 @@ gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hull,
 
 void gw_sim_free(gw_sim *s)
 {
-    if (!s || s->magic != GWI_SIM_MAGIC || !s->heap) return;
+    if (gwi_sim_live(s) != GW_OK || !s->heap) return;
     s->magic = 0;
+    s->self = NULL;
     gwi_free(s);
 }
 
 /* ------------------------------------------------------------------ */
 /* stepping                                                              */
 
-static int valid(const gw_sim *s) { return s && s->magic == GWI_SIM_MAGIC; }
+gw_status gwi_sim_live(const gw_sim *s)
+{
+    if (!s) return GW_EINVAL;
+    return (s->magic == GWI_SIM_MAGIC && s->self == s) ? GW_OK : GW_ESTATE;
+}
 
 /* 1 if the gimbal is in contact with the stop, or may reach it within h. */
 GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw_real h)
@@ -679,10 +690,10 @@ static size_t damping_substeps(const gw_sim *s, const gw_real *y, gw_real h)
     size_t n;
     if (!s->has_gyro) return 1;
     ae = gw_fabs(y[Y_E]) + h * gw_fabs(y[Y_ED]);
-    c = s->law.c;
-    if (ae > s->law.x0) {
-        gw_real u = (ae - s->law.x0) * s->law.inv_span;
-        c = c * (GW_R(1.0) + s->law.gain * u * u * u);
+    c = s->law.damping;
+    if (ae > s->law.limit_onset) {
+        gw_real u = (ae - s->law.limit_onset) * s->law.limit_inv_span;
+        c = c * (GW_R(1.0) + s->law.limit_gain * u * u * u);
     }
     lam = c * h * s->inv_ieps / GWI_DAMP_H;
     if (!(lam > GW_R(1.0))) return 1;
@@ -697,7 +708,8 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
     gw_real yn[GWI_NY_MAX];
     size_t ny, i, st;
     gw_real h;
-    if (!valid(s)) return GW_EINVAL;
+    gw_status live = gwi_sim_live(s);
+    if (live != GW_OK) return live;
     if (s->stopped) return GW_ENONFINITE;
     ny = s->ny;
     h = s->dt;
@@ -707,11 +719,12 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         gw_real bad = GW_R(0.0);
         size_t mdamp;
         int ev;
-        if (s->ctrl) {
-            /* the controller adapts once per step from the state at its start */
-            gw_status cst = gwi_control_adapt(s->ctrl, t, s->y[Y_E], s->y[Y_ED], s->y[Y_DD]);
-            if (cst != GW_OK) return cst == GW_EINVAL ? GW_ESTATE : cst;
-            s->law = *gwi_control_law_get(s->ctrl);
+        if (s->law_fn) {
+            /* the law source sets the law once per step from the state at its start */
+            const gwi_sim_sample x = {t, s->y[Y_DD], s->y[Y_E], s->y[Y_ED], s->restart};
+            gw_status cst = s->law_fn(s->law_user, &x, &s->law);
+            if (cst != GW_OK) return cst;
+            s->restart = 0;
         }
         for (i = 0; i < s->nwave; ++i) {
             const gwi_wave_comp *w = &s->wave[i];
@@ -766,7 +779,8 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
 
 gw_status gw_sim_set_moment(gw_sim *s, gw_real m)
 {
-    if (!valid(s)) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
     if (!GW_FINITE(m)) return GW_ENONFINITE;
     s->ext_moment = m;
     return GW_OK;
@@ -774,7 +788,8 @@ gw_status gw_sim_set_moment(gw_sim *s, gw_real m)
 
 gw_status gw_sim_set_pto_torque(gw_sim *s, gw_real torque)
 {
-    if (!valid(s)) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
     if (!GW_FINITE(torque)) return GW_ENONFINITE;
     if (!s->has_gyro) return GW_ESTATE;
     s->ext_torque = torque;
@@ -785,7 +800,8 @@ gw_status gw_sim_set_pto(gw_sim *s, const gw_pto_params *pto)
 {
     gw_status st;
     gw_pto_params lp;
-    if (!valid(s)) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
     st = gwi_pto_params_in(&lp, pto);
     if (st != GW_OK) return st;
     if (!s->has_gyro) return GW_ESTATE;
@@ -795,7 +811,8 @@ gw_status gw_sim_set_pto(gw_sim *s, const gw_pto_params *pto)
 
 gw_status gw_sim_set_endstop(gw_sim *s, gw_real stiffness, gw_real damping)
 {
-    if (!valid(s)) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
     if (!GW_FINITE(stiffness) || !GW_FINITE(damping)) return GW_ENONFINITE;
     if (!(stiffness > GW_R(0.0)) || damping < GW_R(0.0)) return GW_EINVAL;
     if (!s->has_gyro) return GW_ESTATE;
@@ -811,7 +828,8 @@ gw_status gw_sim_get_endstop(const gw_sim *s, gw_real *stiffness, gw_real *dampi
     gwi_aux aux;
     gw_real dy[GWI_NY_MAX];
     int sat = 0;
-    if (!valid(s)) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
     memset(&aux, 0, sizeof aux);
     if (s->has_gyro) rhs(s, s->y, moment_at(s, (gw_real)s->step_count * s->dt), gw_sin(s->y[Y_E]),
                         gw_cos(s->y[Y_E]), dy, &aux, &sat);
@@ -829,7 +847,9 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     gw_real t, tau;
     int sat = 0;
     gw_sim_state o;
-    if (!valid(s) || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
+    if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     t = (gw_real)s->step_count * s->dt;
     tau = moment_at(s, t);
     rhs(s, s->y, tau, gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]), dy, &aux, &sat);
@@ -856,7 +876,9 @@ gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out)
 {
     const gw_real *w;
     gw_sim_energy o;
-    if (!valid(s) || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
+    if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     w = s->y + Y_EN;
     memset(&o, 0, sizeof o);
     o.excitation_work = w[W_EXC];
@@ -870,31 +892,51 @@ gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out)
 
 gw_status gw_sim_reset(gw_sim *s)
 {
-    if (!valid(s)) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
     memcpy(s->y, s->y0, sizeof s->y);
     s->step_count = 0;
     s->stopped = 0;
     wave_sync(s);
-    if (s->ctrl) {
-        (void)gw_control_reset(s->ctrl);
-        s->law = *gwi_control_law_get(s->ctrl);
-    } else {
-        s->law = s->pd_law;
-    }
+    if (s->law_fn) s->restart = 1; /* the law source is told at the next step */
+    else s->law = s->told;
     return GW_OK;
 }
 
 /* ------------------------------------------------------------------ */
 /* controller, losses and electrical power                               */
 
-gw_status gw_sim_set_controller(gw_sim *s, gw_control *ctrl)
+gw_status gwi_sim_set_law_source(gw_sim *s, gwi_sim_law_fn fn, void *user, const gw_pto_law *initial)
 {
-    if (!valid(s)) return GW_EINVAL;
-    if (ctrl && !gwi_control_valid(ctrl)) return GW_EINVAL;
+    gw_status st = gwi_sim_live(s);
+    if (st != GW_OK) return st;
     if (!s->has_gyro) return GW_ESTATE;
-    s->ctrl = ctrl;
-    s->law = ctrl ? *gwi_control_law_get(ctrl) : s->pd_law;
+    s->law_fn = fn;
+    s->law_user = fn ? user : NULL;
+    s->restart = 0;
+    s->law = (fn && initial) ? *initial : s->told;
     return GW_OK;
+}
+
+gw_status gw_sim_set_pto_law(gw_sim *s, const gw_pto_law *law)
+{
+    gw_pto_law l;
+    gw_status st = gwi_sim_live(s);
+    if (st != GW_OK) return st;
+    st = gwi_pto_law_in(&l, law);
+    if (st != GW_OK) return st;
+    if (!s->has_gyro) return GW_ESTATE;
+    s->told = l;
+    if (!s->law_fn) s->law = l;
+    return GW_OK;
+}
+
+gw_status gw_sim_get_pto_law(const gw_sim *s, gw_pto_law *law)
+{
+    gw_status st = gwi_sim_live(s);
+    if (st != GW_OK) return st;
+    if (!law || gwi_struct_out_check(law) != GW_OK) return GW_EINVAL;
+    return gwi_struct_out(law, &s->law, sizeof s->law);
 }
 
 gw_status gw_loss_params_init(gw_loss_params *p)
@@ -944,7 +986,8 @@ gw_status gw_sim_set_losses(gw_sim *s, const gw_loss_params *loss)
 {
     gw_status st;
     gw_loss_params ll;
-    if (!valid(s)) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
     st = gwi_loss_params_in(&ll, loss);
     if (st != GW_OK) return st;
     if (!s->has_gyro) return GW_ESTATE;
@@ -967,7 +1010,9 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
     const gw_real *w;
     gw_sim_power o;
     int sat = 0;
-    if (!valid(s) || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
+    if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     memset(&aux, 0, sizeof aux);
     memset(dy, 0, sizeof dy);
     rhs(s, s->y, moment_at(s, (gw_real)s->step_count * s->dt), gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]),
@@ -996,13 +1041,14 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
 
 gw_status gwi_sim_set_test_flags(gw_sim *s, unsigned flags)
 {
-    if (!valid(s)) return GW_EINVAL;
+    gw_status live_ = gwi_sim_live(s);
+    if (live_ != GW_OK) return live_;
     s->test_flags = flags;
     return GW_OK;
 }
 
 int gwi_sim_radiation_modal(const gw_sim *s)
 {
-    if (!valid(s)) return -1;
+    if (gwi_sim_live(s) != GW_OK) return -1;
     return s->modal;
 }
