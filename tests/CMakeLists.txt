@@ -57,3 +57,17 @@ foreach(src IN LISTS GW_TEST_SOURCES)
     set_tests_properties(${name}_f PROPERTIES LABELS "${label};float" TIMEOUT 600)
   endif()
 endforeach()
+
+# ---- "old caller": the v0.1.0 public headers (frozen in tests/abi_v010/gyrowec)
+# against the current shared library, compared with a current-header build.
+foreach(_v old new)
+  add_executable(abi_v010_caller_${_v} abi_v010/old_caller.c)
+  target_link_libraries(abi_v010_caller_${_v} PRIVATE gyrowec m)
+  target_compile_options(abi_v010_caller_${_v} PRIVATE ${GW_WARNINGS})
+endforeach()
+# the frozen headers replace the current ones (BEFORE: searched first)
+target_include_directories(abi_v010_caller_old BEFORE PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/abi_v010")
+add_test(NAME abi_v010_old_caller
+         COMMAND ${CMAKE_COMMAND} -DOLD=$<TARGET_FILE:abi_v010_caller_old>
+                 -DNEW=$<TARGET_FILE:abi_v010_caller_new> -P "${CMAKE_CURRENT_SOURCE_DIR}/abi_v010/compare.cmake")
+set_tests_properties(abi_v010_old_caller PROPERTIES LABELS "common" TIMEOUT 120)

@@ -1,0 +1,29 @@
+/**
+ * @file gyrowec.h
+ * @brief Umbrella header: everything public in gyrowec.
+ *
+ * Runtime-tier programs (firmware) may include only the runtime headers
+ * (common.h, cummins.h, gyro.h, pto.h, wave.h, sim.h, control.h). With
+ * GW_USE_FLOAT (the float runtime, libgyrowec_f) this header includes only
+ * those: the host tier is double only.
+ */
+#ifndef GYROWEC_GYROWEC_H
+#define GYROWEC_GYROWEC_H
+
+#include "version.h"
+#include "common.h"
+#include "cummins.h"
+#include "gyro.h"
+#include "pto.h"
+#include "wave.h"
+#include "sim.h"
+#include "control.h"
+#if !defined(GW_BUILDING_RUNTIME) && !defined(GW_USE_FLOAT)
+#include "hydro.h"
+#include "radfit.h"
+#include "sea.h"
+#include "analysis.h"
+#include "sweep.h"
+#endif
+
+#endif /* GYROWEC_GYROWEC_H */

@@ -1,0 +1,243 @@
+/**
+ * @file radfit.h
+ * @brief Radiation identification: a stable, passive rational kernel
+ *        K(s) = P(s)/Q(s) fitted to A(w), B(w) (host tier).
+ *
+ * K(jw) = B(w) + jw (A(w) - A_inf). deg Q = n (monic), deg P = n-1,
+ * P(0) = 0. Levy then Sanathanan-Koerner iterations, real stacked least
+ * squares by QR (LAPACK), stability enforced inside the iteration,
+ * passivity checked exactly and repaired. See docs/physics.md section 3
+ * and docs/radfit.md (method, references, results on the shared data).
+ *
+ * Lifecycle: gw_radfit_identify() or gw_radfit_from_tf() -> accessors ->
+ * gw_radfit_state_space() for the runtime tier -> gw_radfit_free().
+ *
+ * @note Threads: no global state; every function is reentrant. A gw_radfit
+ *       is immutable after creation and may be shared read-only between
+ *       threads. Host tier: allocates only in identify/from_tf (and the
+ *       Ogilvie helper); never prints (progress goes to the log callback).
+ */
+#ifndef GYROWEC_RADFIT_H
+#define GYROWEC_RADFIT_H
+
+#if defined(GW_BUILDING_RUNTIME)
+#  error "radfit.h is host tier: the runtime tier must not include it"
+#endif
+#if defined(GW_USE_FLOAT) && !defined(GW_BUILDING_LIBRARY)
+#  error "radfit.h is host tier (double): it is not part of the float runtime libgyrowec_f"
+#endif
+
+#include "common.h"
+#include "hydro.h"
+#include "cummins.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** How A_inf is obtained. */
+typedef enum gw_ainf_mode {
+    GW_AINF_AUTO,      /**< KNOWN if the data has A_inf, else ESTIMATE */
+    GW_AINF_KNOWN,     /**< use the data's A_inf (GW_ESTATE if it has none) */
+    GW_AINF_ESTIMATE   /**< estimate A_inf jointly with K(s) */
+} gw_ainf_mode;
+
+/** Identification options; fill with gw_radfit_params_init(). */
+typedef struct gw_radfit_params {
+    size_t struct_size;        /**< sizeof(gw_radfit_params), set by init */
+    int order_min, order_max;  /**< 1 <= min <= max <= GW_MAX_RAD_ORDER; default 2, 12.
+                                    Order 1 cannot have both K(0) = 0 and relative
+                                    degree 1, so the search starts at max(2, order_min)
+                                    and order_max must be >= 2. */
+    double r2_min;             /**< R^2 of BOTH A and B must reach it; (0, 1]; default 0.99 */
+    int iterations;            /**< Sanathanan-Koerner iterations after the Levy step,
+                                    1..10000; default 20 (stops earlier when converged) */
+    double omega_min, omega_max; /**< fitting band [rad/s], >= 0; 0 = no lower / upper
+                                      bound (whole data range); max > min when both set */
+    gw_ainf_mode ainf_mode;    /**< default GW_AINF_AUTO */
+    int enforce_stability;     /**< default 1 */
+    int enforce_passivity;     /**< default 1 */
+    gw_log_fn log;             /**< optional progress and bad-point reports */
+    void *log_user;
+} gw_radfit_params;
+
+/**
+ * @brief Fill p with the defaults documented on each field.
+ * @return GW_OK; GW_EINVAL (p NULL).
+ */
+GW_API gw_status gw_radfit_params_init(gw_radfit_params *p);
+
+/** Opaque fitted (or given) radiation model. */
+typedef struct gw_radfit gw_radfit;
+
+/**
+ * @brief Identify K(s) from data.
+ *
+ * Points of the band [omega_min, omega_max] with negative damping (B < 0 on
+ * the diagonal is unphysical) and isolated spikes (irregular frequencies:
+ * a point further than 5 % of the range, and 50x the median, from the cubic
+ * through its two neighbours on each side) are dropped, each reported
+ * through the log. Orders order_min..order_max are fitted in turn until R^2
+ * of A and of B both reach r2_min with a stable (if enforce_stability) and
+ * passive (if enforce_passivity) model; each order's result is logged.
+ * @param data   frequency-domain data (A, B; A_inf when known).
+ * @param p      options (see gw_radfit_params).
+ * @param out    out: the model (free with gw_radfit_free); untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL, bad params); GW_ENONFINITE (NaN/Inf in
+ *         params or data); GW_ESIZE (empty band, or too few points in the
+ *         band for order_min: need 2 n (known A_inf) or 2 n + 1 points);
+ *         GW_ESTATE (KNOWN without A_inf); GW_ESING (A or B constant on the
+ *         band, LAPACK failure); GW_ENOCONV (no order reaches r2_min: *out
+ *         is untouched; the log names the best order); GW_ENOMEM.
+ */
+GW_API gw_status gw_radfit_identify(const gw_hydro *data, const gw_radfit_params *p, gw_radfit **out);
+
+/**
+ * @brief Build a model from a transfer function.
+ * @param order n, 1..GW_MAX_RAD_ORDER.
+ * @param num   n coefficients of P, descending powers (degree n-1).
+ * @param den   n+1 coefficients of Q, descending powers; normalised to monic.
+ * @param a_inf infinite-frequency added mass [kg m^2], finite.
+ * @param out   out: the model (poles and realisation computed here); untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL, order out of range, den[0] == 0);
+ *         GW_ENONFINITE; GW_ENOMEM.
+ * @note The structural properties (P(0) = 0, stability, passivity) are not
+ *       required here; gw_radfit_get_quality reports stability and the margin.
+ */
+GW_API gw_status gw_radfit_from_tf(size_t order, const double *num, const double *den, double a_inf,
+                                   gw_radfit **out);
+
+/** @brief Order n of the model (1..GW_MAX_RAD_ORDER); 0 when f is NULL. */
+GW_API size_t gw_radfit_order(const gw_radfit *f);
+
+/**
+ * @brief Transfer function in descending powers of s.
+ * @param num out: n values [N m s/rad * (rad/s)^k], degree n-1 first.
+ * @param den out: n + 1 values, den[0] = 1 (monic).
+ * @return GW_OK; GW_EINVAL (NULL).
+ */
+GW_API gw_status gw_radfit_tf(const gw_radfit *f, double *num, double *den);
+
+/** @brief A_inf, known or estimated [kg m^2]; NAN when f is NULL. */
+GW_API double gw_radfit_ainf(const gw_radfit *f);
+
+/**
+ * @brief Poles of K(s) [rad/s]: eigenvalues (LAPACK dhseqr) of the
+ *        companion matrix balanced by dgebal, Newton-polished.
+ * @param re, im out: n entries each; a complex pair is stored as two
+ *        consecutive entries, +imag first, exact conjugates; real poles have
+ *        im = 0 exactly.
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESING (eigenvalue failure).
+ */
+GW_API gw_status gw_radfit_poles(const gw_radfit *f, double *re, double *im);
+
+/**
+ * @brief K(jw) [N m s/rad] = B(w) + jw (A(w) - A_inf).
+ * @param omega [rad/s], finite (any sign; K(-jw) = conj K(jw)).
+ * @return GW_OK; GW_EINVAL (NULL); GW_ENONFINITE (omega not finite, or on a pole).
+ */
+GW_API gw_status gw_radfit_kernel(const gw_radfit *f, double omega, double *re, double *im);
+
+/**
+ * @brief Model added mass A(w) = A_inf + Im K(jw) / w [kg m^2] and damping
+ *        B(w) = Re K(jw) [N m s] at one frequency.
+ * @param omega [rad/s], finite, > 0.
+ * @return GW_OK; GW_EINVAL (NULL, omega <= 0); GW_ENONFINITE. Outputs untouched on failure.
+ */
+GW_API gw_status gw_radfit_eval(const gw_radfit *f, double omega, double *added_mass, double *damping);
+
+/**
+ * @brief Impulse response (retardation function) k(t) [N m/rad], analytic
+ *        from the modal realisation: sum of c b e^{pt} (real poles) and
+ *        e^{st} C [cos wt, sin wt; -sin wt, cos wt] B (pairs); k(0) = num[0].
+ *        For (nearly) repeated poles the balanced realisation is used with a
+ *        scaling-and-squaring matrix exponential.
+ * @param t [s], finite, >= 0.
+ * @return GW_OK; GW_EINVAL (NULL, t < 0); GW_ENONFINITE; GW_ESING (no realisation).
+ */
+GW_API gw_status gw_radfit_impulse(const gw_radfit *f, double t, double *k);
+
+/** Fit quality. */
+typedef struct gw_radfit_quality {
+    double r2_added_mass, r2_damping;  /**< 1 - SSE/SST of A and of B on the points used */
+    double max_pole_real;              /**< < 0 when stable [rad/s] */
+    double passivity_margin;           /**< min Re K(jw) / max |K(jw)| on a dense log grid
+                                            (60 points/decade) spanning 0.01x..100x the
+                                            band, and at the minima located by the exact
+                                            check; >= 0 passive */
+    int iterations;                    /**< SK iterations performed at the chosen order */
+    size_t points_used;                /**< data points in the band after bad-point removal */
+    double omega_min, omega_max;       /**< band actually fitted [rad/s] */
+} gw_radfit_quality;
+
+/**
+ * @brief Quality of the model. For a model from gw_radfit_from_tf (no data)
+ *        r2_*, omega_* are NaN, points_used and iterations 0, and the margin
+ *        grid spans 0.01 min|p| .. 100 max|p| of the poles.
+ * @return GW_OK; GW_EINVAL (NULL).
+ */
+GW_API gw_status gw_radfit_get_quality(const gw_radfit *f, gw_radfit_quality *q);
+
+/**
+ * @brief Real state-space realisation into a gw_radiation for the runtime tier:
+ *        x' = A x + B v, mu = C x, D = 0, with C (sI - A)^{-1} B = K(s).
+ *
+ * Block-diagonal modal form: 1x1 blocks [p] for real poles, 2x2 blocks
+ * [s w; -w s] for pairs s +- jw, with B and C of equal norm in each block
+ * (B = [g, 0], g = sqrt(2 |residue|)). When poles are repeated to within
+ * 1e-7 relative (modal residues ill-conditioned) the observer canonical form
+ * balanced by a diagonal similarity (dgebal) is returned instead.
+ * @param out out: the realisation (order n); untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (order > GW_MAX_RAD_ORDER);
+ *         GW_ESING (no realisation could be computed).
+ */
+GW_API gw_status gw_radfit_state_space(const gw_radfit *f, gw_radiation *out);
+
+/** @brief Release f; NULL is a no-op. */
+GW_API void gw_radfit_free(gw_radfit *f);
+
+/* ---- non-parametric cross-checks (no fitted model involved) ---------- */
+
+/**
+ * @brief Retardation function from the damping data alone,
+ *        k(t) = (2/pi) int_0^inf B(w) cos(w t) dw [N m/rad].
+ *
+ * B is interpolated linearly between the data points, linearly from B(0) = 0
+ * to the first point, and taken as zero above the last one (truncation: the
+ * data should extend to where B has decayed). Each segment is integrated in
+ * closed form, so large t is as accurate as small t.
+ * @param data damping data (added mass is not used).
+ * @param nt   number of times (0 allowed).
+ * @param t    nt times [s], finite, >= 0.
+ * @param k    out: nt values [N m/rad]; untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL, t < 0); GW_ENONFINITE (t not finite).
+ * @note Reentrant, no allocation.
+ */
+GW_API gw_status gw_radfit_impulse_from_data(const gw_hydro *data, size_t nt, const double *t,
+                                             double *k);
+
+/**
+ * @brief Ogilvie's (1964) infinite-frequency added mass from the data alone,
+ *        A_inf = A(w) + (1/w) int_0^inf k(t) sin(w t) dt, at each data
+ *        frequency in [omega_min, omega_max].
+ *
+ * With k(t) from gw_radfit_impulse_from_data the time integral (taken to
+ * t = infinity) equals the Kramers-Kronig principal value
+ * (2/pi) PV int_0^inf B(v) / (w^2 - v^2) dv, which is evaluated in closed form
+ * for the piecewise-linear B. Estimates are NaN outside the band and at the
+ * last data point (the truncation edge). Truncating B biases the estimate most
+ * near the top of the data; the median over the band is a robust summary.
+ * @param omega_min, omega_max band [rad/s]; 0 = no bound (omega_max 0 = all).
+ * @param ainf   out (optional): gw_hydro_size(data) values [kg m^2], NaN where not estimated.
+ * @param median out (optional): median of the finite estimates [kg m^2].
+ * @return GW_OK; GW_EINVAL (NULL data, both outputs NULL, bad band);
+ *         GW_ENONFINITE; GW_ESIZE (no frequency in the band); GW_ENOMEM.
+ *         Outputs untouched on failure.
+ */
+GW_API gw_status gw_radfit_ogilvie_ainf(const gw_hydro *data, double omega_min, double omega_max,
+                                        double *ainf, double *median);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* GYROWEC_RADFIT_H */

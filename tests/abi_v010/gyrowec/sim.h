@@ -1,0 +1,329 @@
+/**
+ * @file sim.h
+ * @brief Coupled hull + gyro + PTO simulator with a fixed-step RK4
+ *        (runtime tier).
+ *
+ * One RK4 advances the hull (pitch, pitch rate), the gimbal (precession,
+ * precession rate), the spin (FREE mode), the radiation states and the energy
+ * integrals together, so the energy balance
+ *   W_exc + W_motor = dE_mech + W_pto + W_rad + W_visc (+ end stop)
+ * closes to the integrator's truncation error (docs/physics.md section 5).
+ *
+ * Equations (docs/physics.md section 2): FULL, REDUCED or LINEAR gyro model;
+ * sign convention: spin along +z_g, a positive pitch rate drives precession
+ * negative (the gimbal gets -H delta' cos eps, the hull +H eps' cos eps).
+ *
+ * Radiation: the block structure of hull->radiation.a is detected at
+ * creation. Block diagonal with 1x1/2x2 blocks (what gw_radfit_state_space
+ * produces): stepped block by block, cost linear in the order. Any other A
+ * is accepted and stepped densely (O(order^2)); nothing is rejected for
+ * its structure. Stability of A is not checked here (radfit enforces it).
+ *
+ * End stop (gyro->precession_limit): see gw_sim_set_endstop(). Steps in
+ * contact with the stop, or in which the PTO saturation switches, are
+ * integrated with RK4 substeps so the energy balance still closes.
+ *
+ * Memory (zstd static mode): gw_sim_create() = malloc + gw_sim_init_static();
+ * gw_sim_workspace_size() tells how many bytes gw_sim_init_static() needs.
+ * Nothing allocates after creation; gw_sim_step() never allocates.
+ *
+ * @note Threads: one gw_sim belongs to one thread at a time; different
+ *       simulators run concurrently.
+ */
+#ifndef GYROWEC_SIM_H
+#define GYROWEC_SIM_H
+
+#include "common.h"
+#include "control.h"
+#include "cummins.h"
+#include "gyro.h"
+#include "pto.h"
+#include "wave.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Simulation parameters; fill with gw_sim_params_init(). */
+typedef struct gw_sim_params {
+    size_t struct_size;     /**< sizeof(gw_sim_params), set by init */
+    gw_real dt;             /**< time step [s], > 0; default 0.01 */
+    gw_real pitch0;         /**< initial pitch [rad]; default 0 */
+    gw_real pitch_rate0;    /**< initial pitch rate [rad/s]; default 0 */
+    gw_real precession0;    /**< initial precession [rad]; default 0 */
+    gw_real precession_rate0; /**< initial precession rate [rad/s]; default 0 */
+} gw_sim_params;
+
+/** @brief Fill p with defaults (dt 0.01 s, start at rest). @return GW_OK; GW_EINVAL. */
+GW_API gw_status gw_sim_params_init(gw_sim_params *p);
+
+/** Opaque simulator handle. */
+typedef struct gw_sim gw_sim;
+
+/**
+ * @brief Create a simulator on the heap.
+ * @param p    simulation parameters (required).
+ * @param hull hull parameters (required).
+ * @param gyro gyro parameters, or NULL for the hull alone.
+ * @param pto  PTO parameters, or NULL for a free gimbal (k = c = 0);
+ *             ignored when gyro is NULL.
+ * @param wave prescribed excitation (copied), or NULL: the moment then comes
+ *             from gw_sim_set_moment() (co-simulation), initially 0.
+ * @param out  receives the handle; untouched on failure.
+ * @return GW_OK; GW_EINVAL / GW_ENONFINITE (a parameter set is invalid:
+ *         nothing is built); GW_ENOMEM.
+ */
+GW_API gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hull,
+                               const gw_gyro_params *gyro, const gw_pto_params *pto,
+                               const gw_wave *wave, gw_sim **out);
+
+/**
+ * @brief Bytes gw_sim_init_static() needs for this configuration.
+ * @return GW_OK; the statuses of gw_sim_create for invalid parameters.
+ */
+GW_API gw_status gw_sim_workspace_size(const gw_sim_params *p, const gw_hull_params *hull,
+                                       const gw_gyro_params *gyro, const gw_pto_params *pto,
+                                       const gw_wave *wave, size_t *bytes);
+
+/**
+ * @brief Place a simulator in caller memory (no heap at all).
+ * @param mem   at least gw_sim_workspace_size() bytes, aligned to
+ *              GW_SIM_ALIGN; must outlive the simulator and must not be
+ *              moved or copied (the object points into it); never freed
+ *              by gyrowec.
+ * @param bytes size of mem.
+ * @return GW_OK; GW_EINVAL (NULL, misaligned mem, invalid parameters);
+ *         GW_ENONFINITE; GW_ENOMEM (bytes too small).
+ * @note Do not call gw_sim_free() on a static simulator: just drop the memory.
+ */
+GW_API gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
+                                    const gw_gyro_params *gyro, const gw_pto_params *pto,
+                                    const gw_wave *wave, void *mem, size_t bytes, gw_sim **out);
+
+/** Alignment required of the memory given to gw_sim_init_static(). */
+#define GW_SIM_ALIGN 16
+
+/**
+ * @brief Advance nsteps fixed RK4 steps of dt. Never allocates, no I/O.
+ *
+ * The excitation at each RK4 stage is the wave at the stage time plus the
+ * moment of gw_sim_set_moment() (held over the step). Time is step count x dt.
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ENONFINITE (a step produced a
+ *         non-finite state: that step is discarded, the last finite state
+ *         is kept, and the simulator stays stopped, returning GW_ENONFINITE,
+ *         until gw_sim_reset()).
+ */
+GW_API gw_status gw_sim_step(gw_sim *s, size_t nsteps);
+
+/**
+ * @brief Set the external excitation moment [N m], held constant over the
+ *        following steps (co-simulation). Added to the wave's moment if any.
+ * @return GW_OK; GW_EINVAL; GW_ENONFINITE.
+ */
+GW_API gw_status gw_sim_set_moment(gw_sim *s, gw_real m);
+
+/**
+ * @brief Replace the PTO gains (k, c, torque_max) from the next step on;
+ *        the state is not touched.
+ * @return GW_OK; GW_EINVAL / GW_ENONFINITE (pto invalid: s unchanged);
+ *         GW_ESTATE (the simulator has no gyro).
+ */
+GW_API gw_status gw_sim_set_pto(gw_sim *s, const gw_pto_params *pto);
+
+/**
+ * @brief Command a PTO torque [N m] on the precession axis from outside
+ *        (firmware or a host controller driving the plant model), held
+ *        constant over the following steps (zero-order hold, as a drive
+ *        applies a commanded torque). It is added to the torque of the PTO
+ *        law (give pto = NULL, i.e. k = c = 0, for a purely external
+ *        command), and counted like it in pto_torque, pto_power, pto_energy
+ *        and the losses; gw_sim_reset() keeps it, like gw_sim_set_moment().
+ *        Default 0.
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ENONFINITE; GW_ESTATE (no gyro).
+ */
+GW_API gw_status gw_sim_set_pto_torque(gw_sim *s, gw_real torque);
+
+/**
+ * Instantaneous state and moments (SI, radians): t [s], pitch delta [rad],
+ * pitch_rate [rad/s], precession eps [rad], precession_rate [rad/s],
+ * spin_speed phi' relative to the gimbal [rad/s] (varies only for FULL +
+ * FREE; constant otherwise; 0 without a gyro).
+ */
+typedef struct gw_sim_state {
+    gw_real t, pitch, pitch_rate, precession, precession_rate, spin_speed;
+    gw_real excitation_moment;   /**< tau_exc on the hull [N m] */
+    gw_real radiation_moment;    /**< mu, fluid-memory moment [N m] */
+    gw_real gyro_moment;         /**< moment of the gyro on the hull [N m]:
+                                      (I_h + A_inf) delta'' = tau - mu - b_v delta' - G delta + gyro_moment
+                                      (includes the gyro's inertial reaction) */
+    gw_real pto_torque;          /**< T on the precession axis [N m] */
+    gw_real pto_power;           /**< shaft power -T eps' [W]; < 0 while the PTO drives the gimbal */
+    gw_real pto_damping_power;   /**< c eps'^2 [W]: the damping term alone (the paper's P_d) */
+    gw_real motor_torque;        /**< spin motor torque T_m = -J (delta'' sin eps + delta' eps' cos eps) [N m]
+                                      (FULL + HELD; 0 otherwise) */
+} gw_sim_state;
+
+/** @brief Current state (derived moments evaluated at the current time). @return GW_OK; GW_EINVAL. */
+GW_API gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out);
+
+/**
+ * Energy integrals since t0 [J]. Balance (closes to RK4 truncation error):
+ * excitation_work + motor_work = (mechanical_energy - initial) + pto_energy
+ *                                + radiated_energy + damping_loss.
+ */
+typedef struct gw_sim_energy {
+    gw_real excitation_work;   /**< int tau_exc delta' dt */
+    gw_real pto_energy;        /**< int -T eps' dt (absorbed by the PTO) */
+    gw_real radiated_energy;   /**< int mu delta' dt */
+    gw_real damping_loss;      /**< int b_v delta'^2 dt + end-stop dissipation (the stop part alone:
+                                    gw_sim_get_endstop()) + spin-bearing friction loss when
+                                    gw_sim_set_losses() set one (alone: gw_sim_power.friction_loss) */
+    gw_real motor_work;        /**< int T_m phi' dt */
+    gw_real mechanical_energy; /**< current kinetic (incl. A_inf and the spin) + potential
+                                    (G delta^2 / 2 + end-stop spring); the PTO spring is not
+                                    included: its energy is part of pto_energy */
+} gw_sim_energy;
+
+/** @brief Energy integrals. @return GW_OK; GW_EINVAL. */
+GW_API gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out);
+
+/**
+ * @brief Back to t0 and the initial state; clears a GW_ENONFINITE stop.
+ *
+ * Restores time, state and every energy integral. Inputs stay as last set:
+ * the PTO gains (gw_sim_set_pto), the external moment (gw_sim_set_moment)
+ * and the end-stop constants (gw_sim_set_endstop).
+ * @return GW_OK; GW_EINVAL.
+ */
+GW_API gw_status gw_sim_reset(gw_sim *s);
+
+/**
+ * @brief Free a gw_sim_create() handle. NULL is a no-op; a simulator placed
+ *        with gw_sim_init_static() is left alone (its memory is the caller's).
+ */
+GW_API void gw_sim_free(gw_sim *s);
+
+/* ---- extensions (not in API.md v0.1; no struct changes) --------------- */
+
+/**
+ * @brief Replace the end-stop constants of the precession axis.
+ *
+ * Beyond |eps| = precession_limit the stop acts as a Hunt-Crossley contact:
+ * with penetration p = |eps| - limit and outward rate v = sign(eps) eps',
+ * the stop torque is -sign(eps) k p max(0, 1 + beta v). Its spring energy
+ * (k p^2 / 2) is part of mechanical_energy; its dissipation
+ * k beta p v^2 (>= 0) is counted in gw_sim_energy.damping_loss and, alone,
+ * by gw_sim_get_endstop(). Defaults at creation: k = I_eps (100 rad/s)^2,
+ * beta = 0.3 s/rad. A step during which the gimbal is in contact, or could
+ * reach the stop (|eps| + dt |eps'| > limit at a stage), is integrated as
+ * n RK4 substeps with sqrt(k / I_eps) dt / n <= 0.03 (n <= 256), so the
+ * contact is resolved and the energy balance still closes.
+ * @param stiffness k [N m/rad], finite, > 0.
+ * @param damping   beta [s/rad], finite, >= 0.
+ * @return GW_OK; GW_EINVAL (s NULL, out of range); GW_ENONFINITE;
+ *         GW_ESTATE (no gyro). Takes effect from the next step.
+ */
+GW_API gw_status gw_sim_set_endstop(gw_sim *s, gw_real stiffness, gw_real damping);
+
+/**
+ * @brief End-stop constants, current stop torque and its dissipated energy.
+ * @param stiffness k [N m/rad] (NULL: not wanted).
+ * @param damping   beta [s/rad] (NULL: not wanted).
+ * @param torque    current stop torque on the precession axis [N m] (NULL ok).
+ * @param loss      energy dissipated by the stop since t0 [J] (NULL ok);
+ *                  already included in gw_sim_energy.damping_loss.
+ * @return GW_OK; GW_EINVAL (s NULL).
+ */
+GW_API gw_status gw_sim_get_endstop(const gw_sim *s, gw_real *stiffness, gw_real *damping,
+                                    gw_real *torque, gw_real *loss);
+
+/* ---- controller, losses, electrical power (extensions, new structs) --- */
+
+/**
+ * @brief Drive the PTO with a controller (control.h) instead of the
+ *        gw_pto_params law; NULL goes back to the gw_pto_params law.
+ *
+ * Each gw_sim_step() step first lets the controller adapt once from the state
+ * at the step start (t, eps, eps', pitch rate), then integrates the step
+ * with the controller's torque law (k, c(eps), ratings) evaluated at every
+ * RK4 stage, so the energy integrals stay exact. A step in which a rating
+ * starts or stops clipping is substepped like a PTO saturation.
+ * gw_sim_reset() also resets the attached controller.
+ * @param ctrl a live controller (not owned: it must outlive its use here,
+ *             and nothing else may update it meanwhile), or NULL.
+ * @return GW_OK; GW_EINVAL (s NULL, ctrl not a controller); GW_ESTATE (no gyro).
+ *         gw_sim_step() returns GW_ESTATE if the controller was updated
+ *         elsewhere with a later time.
+ */
+GW_API gw_status gw_sim_set_controller(gw_sim *s, gw_control *ctrl);
+
+/** Losses of the PTO generator, the spin motor and the spin bearings;
+ *  fill with gw_loss_params_init(). */
+typedef struct gw_loss_params {
+    size_t struct_size;             /**< sizeof(gw_loss_params), set by init */
+    gw_real generator_efficiency;   /**< eta_g in (0, 1]: P_elec = eta_g P while the PTO absorbs
+                                         (P = -T eps' >= 0), P / eta_g while it drives; default 1 */
+    gw_real motor_efficiency;       /**< eta_m in (0, 1]: spin-motor electrical power
+                                         P_m / eta_m while it drives (P_m = T_m phi' >= 0),
+                                         eta_m P_m while it brakes; default 1 */
+    gw_real bearing_viscous;        /**< b_s [N m s/rad], >= 0: T_f = -b_s phi' - ...; default 0 */
+    gw_real bearing_coulomb;        /**< T_c [N m], >= 0: ... - T_c phi'/sqrt(phi'^2 + w_c^2); default 0 */
+    gw_real coulomb_smoothing;      /**< w_c [rad/s], > 0 (smooth sign); default 1 */
+} gw_loss_params;
+
+/** @brief Fill p with defaults (lossless). @return GW_OK; GW_EINVAL. */
+GW_API gw_status gw_loss_params_init(gw_loss_params *p);
+
+/**
+ * @brief Check a loss parameter set.
+ * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, efficiency outside (0, 1],
+ *         negative friction, w_c <= 0); GW_ENONFINITE.
+ */
+GW_API gw_status gw_loss_params_check(const gw_loss_params *p);
+
+/**
+ * @brief Set the losses from the next step on (default: lossless).
+ *
+ * The bearing friction torque T_f acts between gimbal and flywheel on the
+ * spin axis (relative rate phi'). HELD spin: the motor supplies it
+ * (T_m = -J(delta'' sin eps + delta' eps' cos eps) - T_f in FULL, -T_f in
+ * REDUCED/LINEAR). FREE spin: it decelerates the flywheel
+ * (J (phi'' - delta'' sin eps - delta' eps' cos eps) = T_f in FULL;
+ * J phi'' = T_f with H = J phi' in REDUCED/LINEAR). Its loss -T_f phi' >= 0
+ * is integrated into gw_sim_energy.damping_loss, so the API.md balance
+ * still closes. Efficiencies change only the electrical integrals.
+ * @return GW_OK; GW_EINVAL / GW_ENONFINITE (loss invalid: s unchanged);
+ *         GW_ESTATE (no gyro).
+ */
+GW_API gw_status gw_sim_set_losses(gw_sim *s, const gw_loss_params *loss);
+
+/** Mechanical and electrical power, instantaneous [W] and integrated since t0 [J].
+ *  Set struct_size = sizeof(gw_sim_power) before gw_sim_get_power(). */
+typedef struct gw_sim_power {
+    size_t struct_size;               /**< caller sets sizeof(gw_sim_power) */
+    gw_real pto_power;                /**< -T eps' [W] (mechanical, absorbed by the PTO) */
+    gw_real generator_power;          /**< generator electrical output [W] (< 0: drawn) */
+    gw_real motor_power;              /**< T_m phi' [W] (mechanical, delivered by the spin motor) */
+    gw_real motor_electrical_power;   /**< spin-motor electrical input [W] (< 0: regenerated) */
+    gw_real friction_torque;          /**< T_f on the flywheel [N m] */
+    gw_real friction_power;           /**< -T_f phi' >= 0 [W] */
+    gw_real net_electrical_power;     /**< generator_power - motor_electrical_power [W] */
+    gw_real pto_energy;               /**< int pto_power dt [J] (= gw_sim_energy.pto_energy) */
+    gw_real generator_energy;         /**< int generator_power dt [J] */
+    gw_real motor_work;               /**< int motor_power dt [J] (= gw_sim_energy.motor_work) */
+    gw_real motor_electrical_energy;  /**< int motor_electrical_power dt [J] */
+    gw_real friction_loss;            /**< int friction_power dt [J] */
+    gw_real net_electrical_energy;    /**< generator_energy - motor_electrical_energy [J] */
+} gw_sim_power;
+
+/**
+ * @brief Power and energy figures of the current state (instantaneous ones
+ *        with the law in effect during the last step).
+ * @return GW_OK; GW_EINVAL (NULL, wrong struct_size). *out untouched on failure.
+ */
+GW_API gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* GYROWEC_SIM_H */
