@@ -6,8 +6,9 @@
  * (I_h + A_inf) d'' + mu + b_v d' + G d = tau_exc,   mu = C x,
  * x' = A x + B d'  (d = pitch angle [rad]). See docs/physics.md section 3.
  *
- * @note Plain C structs (MATLAB loadlibrary, ctypes, cffi can parse them);
- *       no allocation, no I/O; every function is reentrant.
+ * @note Plain C structs (ctypes and cffi parse them; MATLAB loadlibrary cannot
+ *       pass gw_hull_params, which nests gw_radiation); no allocation, no I/O;
+ *       every function is reentrant.
  */
 #ifndef GYROWEC_CUMMINS_H
 #define GYROWEC_CUMMINS_H
