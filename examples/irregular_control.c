@@ -100,7 +100,7 @@ static int run_one(const gw_hull_params *hull, const gw_gyro_params *gyro, const
     gw_wave wave;
     gw_sim_params sp;
     gw_control_params cp;
-    gw_loss_params lp;
+    gw_sim_loss_params lp;
     gw_control *ctrl = NULL;
     gw_sim *s = NULL;
     gw_sim_power p0, p1;
@@ -139,7 +139,7 @@ static int run_one(const gw_hull_params *hull, const gw_gyro_params *gyro, const
         gw_control_free(ctrl);
         return 1;
     }
-    gw_loss_params_init(&lp);
+    gw_sim_loss_params_init(&lp);
     lp.generator_efficiency = 0.9;
     lp.motor_efficiency = 0.9;
     lp.bearing_viscous = 6.3e-4;

@@ -240,22 +240,22 @@ static void describing_function(void **state)
 {
     (void)state;
     double r;
-    gw_assert_ok(gw_linear_df_ratio(0.0, &r));
+    gw_assert_ok(gw_gyro_df_ratio(0.0, &r));
     assert_true(r == 1.0);
     for (double x = 0.05; x < 4 * PI; x += 0.31) {
-        gw_assert_ok(gw_linear_df_ratio(x, &r));
+        gw_assert_ok(gw_gyro_df_ratio(x, &r));
         gw_assert_near(r, 2 * bessel_j1(x) / x, 1e-10, 1e-12);
-        gw_assert_ok(gw_linear_df_ratio(-x, &r)); /* even */
+        gw_assert_ok(gw_gyro_df_ratio(-x, &r)); /* even */
         gw_assert_near(r, 2 * bessel_j1(x) / x, 1e-10, 1e-12);
     }
-    gw_assert_ok(gw_linear_df_ratio(1.8411837813406593, &r));
+    gw_assert_ok(gw_gyro_df_ratio(1.8411837813406593, &r));
     gw_assert_near(r * 1.8411837813406593, 2 * bessel_j1(1.8411837813406593), 1e-12, 0.0);
-    gw_assert_ok(gw_linear_df_ratio(3.8317059702075123, &r));
+    gw_assert_ok(gw_gyro_df_ratio(3.8317059702075123, &r));
     gw_assert_near(r, 0.0, 0.0, 1e-12);
     r = 5;
-    gw_assert_status(gw_linear_df_ratio(NAN, &r), GW_ENONFINITE);
-    gw_assert_status(gw_linear_df_ratio(13.0, &r), GW_EINVAL);
-    gw_assert_status(gw_linear_df_ratio(1.0, NULL), GW_EINVAL);
+    gw_assert_status(gw_gyro_df_ratio(NAN, &r), GW_ENONFINITE);
+    gw_assert_status(gw_gyro_df_ratio(13.0, &r), GW_EINVAL);
+    gw_assert_status(gw_gyro_df_ratio(1.0, NULL), GW_EINVAL);
     assert_true(r == 5);
 
     /* the DF response is self-consistent: eps0 = eps_lin(H 2 J1(eps0)/eps0) */

@@ -30,24 +30,26 @@ static double zh_mag(const gw_hull_params *h, const gw_gyro_params *g, double w)
     return hypot(zr, zi);
 }
 
-static void test_df_factor(void **state)
+static void test_df_ratio(void **state)
 {
     (void)state;
     /* J1 from Abramowitz & Stegun table 9.1 */
     const double x[5] = {0.5, 1.0, 2.0, 3.0, 5.0};
     const double j1[5] = {0.2422684577, 0.4400505857, 0.5767248078, 0.3390589585, -0.3275791376};
     gw_real f = 0;
-    gw_assert_ok(gw_control_df_factor(0, &f));
+    gw_assert_ok(gw_gyro_df_ratio(0, &f));
     gw_assert_near(f, 1.0, 0, 1e-15);
     for (int i = 0; i < 5; ++i) {
-        gw_assert_ok(gw_control_df_factor((gw_real)x[i], &f));
+        gw_assert_ok(gw_gyro_df_ratio((gw_real)x[i], &f));
         gw_assert_near(f, 2 * j1[i] / x[i], 0, GW_TOL(2e-10, 2e-6));
     }
     f = 7;
-    gw_assert_status(gw_control_df_factor(-0.1f, &f), GW_EINVAL);
-    gw_assert_status(gw_control_df_factor(6.5f, &f), GW_EINVAL);
-    gw_assert_status(gw_control_df_factor((gw_real)NAN, &f), GW_ENONFINITE);
-    gw_assert_status(gw_control_df_factor(1, NULL), GW_EINVAL);
+    gw_assert_ok(gw_gyro_df_ratio(-0.5f, &f)); /* even */
+    gw_assert_near(f, 2 * j1[0] / x[0], 0, GW_TOL(2e-10, 2e-6));
+    f = 7;
+    gw_assert_status(gw_gyro_df_ratio(13.0f, &f), GW_EINVAL); /* |x| > 4 pi */
+    gw_assert_status(gw_gyro_df_ratio((gw_real)NAN, &f), GW_ENONFINITE);
+    gw_assert_status(gw_gyro_df_ratio(1, NULL), GW_EINVAL);
     assert_true(f == 7);
 }
 
@@ -349,7 +351,7 @@ static void test_bad_inputs(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_df_factor),
+        cmocka_unit_test(test_df_ratio),
         cmocka_unit_test(test_alone_documented_torque),
         cmocka_unit_test(test_converges_regular),
         cmocka_unit_test(test_follows_step),

@@ -25,9 +25,9 @@
 /* loss constants as gw_real (the expectations use the same rounded values) */
 static const gw_real ETA_G = 0.85f, ETA_M = 0.8f, BV = 2e-3f, TC = 0.08f, WC = 2;
 
-static void losses(gw_loss_params *l)
+static void losses(gw_sim_loss_params *l)
 {
-    gw_assert_ok(gw_loss_params_init(l));
+    gw_assert_ok(gw_sim_loss_params_init(l));
     l->generator_efficiency = ETA_G;
     l->motor_efficiency = ETA_M;
     l->bearing_viscous = BV;
@@ -67,7 +67,7 @@ static void test_balance_with_losses(void **state)
             gw_wave w = {1, &wc};
             gw_sim *s = NULL;
             gw_assert_ok(gw_sim_create(&sp, &h, &g, NULL, &w, &s));
-            gw_loss_params l;
+            gw_sim_loss_params l;
             losses(&l);
             gw_assert_ok(gw_sim_set_losses(s, &l));
             gw_assert_ok(gw_sim_set_controller(s, c));
@@ -127,8 +127,8 @@ static void test_free_spin_decay(void **state)
         gw_sim_params_init(&sp);
         gw_sim *s = NULL;
         gw_assert_ok(gw_sim_create(&sp, &h, &g, NULL, NULL, &s));
-        gw_loss_params l;
-        gw_loss_params_init(&l);
+        gw_sim_loss_params l;
+        gw_sim_loss_params_init(&l);
         const gw_real b = 0.05f;
         l.bearing_viscous = b;
         gw_assert_ok(gw_sim_set_losses(s, &l));
@@ -164,7 +164,7 @@ static void test_held_motor_supplies_friction(void **state)
         gw_sim_params_init(&sp);
         gw_sim *s = NULL;
         gw_assert_ok(gw_sim_create(&sp, &h, &g, NULL, NULL, &s));
-        gw_loss_params l;
+        gw_sim_loss_params l;
         losses(&l);
         gw_assert_ok(gw_sim_set_losses(s, &l));
         gw_assert_ok(gw_sim_step(s, 500));
@@ -206,7 +206,7 @@ static void test_electrical_rule(void **state)
     gw_wave w = {1, &wc};
     gw_sim *s = NULL;
     gw_assert_ok(gw_sim_create(&sp, &h, &g, &p, &w, &s));
-    gw_loss_params l;
+    gw_sim_loss_params l;
     losses(&l);
     gw_assert_ok(gw_sim_set_losses(s, &l));
     gw_sim_power a, b;
@@ -236,8 +236,8 @@ static void test_electrical_rule(void **state)
     gw_assert_near(b.net_electrical_energy, b.generator_energy - b.motor_electrical_energy, 1e-12, 0);
 
     /* lossless: the electrical integrals are the mechanical ones */
-    gw_loss_params l1;
-    gw_loss_params_init(&l1);
+    gw_sim_loss_params l1;
+    gw_sim_loss_params_init(&l1);
     gw_assert_ok(gw_sim_set_losses(s, &l1));
     gw_assert_ok(gw_sim_reset(s));
     gw_assert_ok(gw_sim_step(s, 2000));
@@ -294,16 +294,16 @@ static void test_fixed_controller_is_pd(void **state)
 static void test_bad_inputs(void **state)
 {
     (void)state;
-    gw_loss_params l, q;
-    gw_assert_status(gw_loss_params_init(NULL), GW_EINVAL);
-    gw_assert_ok(gw_loss_params_init(&l));
-    gw_assert_ok(gw_loss_params_check(&l));
-    gw_assert_status(gw_loss_params_check(NULL), GW_EINVAL);
+    gw_sim_loss_params l, q;
+    gw_assert_status(gw_sim_loss_params_init(NULL), GW_EINVAL);
+    gw_assert_ok(gw_sim_loss_params_init(&l));
+    gw_assert_ok(gw_sim_loss_params_check(&l));
+    gw_assert_status(gw_sim_loss_params_check(NULL), GW_EINVAL);
 #define BAD(field, value, status)                              \
     do {                                                       \
         q = l;                                                 \
         q.field = value;                                       \
-        gw_assert_status(gw_loss_params_check(&q), status);    \
+        gw_assert_status(gw_sim_loss_params_check(&q), status);    \
     } while (0)
     BAD(struct_size, 0, GW_EINVAL);
     BAD(generator_efficiency, 0, GW_EINVAL);

@@ -128,20 +128,6 @@ GW_API gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_pa
                                     gw_linear_optimum *out);
 
 /**
- * @brief Describing-function ratio 2 J1(eps0) / eps0 (1 at eps0 = 0).
- *
- * The fundamental of sin(eps) for eps = eps0 sin(wt) is 2 J1(eps0) sin(wt),
- * so the gyroscopic moment H eps' cos(eps) = H d/dt sin(eps) acts, at the
- * wave frequency, like a linear gyrator of ratio H_eff = H 2 J1(eps0)/eps0.
- * Maximum of 2 J1: 1.16363 at eps0 = 1.84118 rad (105.5 deg); zero of the
- * ratio at 3.83171 rad.
- * @param eps0  precession amplitude [rad], finite, |eps0| <= 4 pi.
- * @param ratio receives the ratio; untouched on failure.
- * @return GW_OK; GW_EINVAL; GW_ENONFINITE.
- */
-GW_API gw_status gw_linear_df_ratio(double eps0, double *ratio);
-
-/**
  * @brief Response with the describing-function rule: the linear response with
  *        H replaced by H_eff(eps0) = H 2 J1(eps0)/eps0, where eps0 is the
  *        smallest positive solution of eps0 = eps_lin(H_eff(eps0))

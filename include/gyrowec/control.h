@@ -26,8 +26,8 @@
  *   (irregular-sea variant: |Z_h| as an RMS over a band around w, and k
  *   lowered by a fraction of the conjugate-optimum reactive term; see
  *   impedance_band and reactive_scale),
- *     H_eff = H 2 J1(eps0)/eps0 (describing function, eps0 the measured
- *             precession amplitude, factor bounded below by df_min),
+ *     H_eff = H 2 J1(eps0)/eps0 (describing function gw_gyro_df_ratio, eps0
+ *             the measured precession amplitude, factor bounded below by df_min),
  *   with Z_h(w) = jw(I_h + A_inf + I + I_gy) + K(jw) + b_v + G/(jw) from a
  *   copy of the hull parameters taken at creation.
  *
@@ -225,13 +225,6 @@ typedef struct gw_control_status {
 
 /** @brief Current controller internals. @return GW_OK; GW_EINVAL (NULL, struct_size < sizeof(size_t)). */
 GW_API gw_status gw_control_get_status(const gw_control *c, gw_control_status *out);
-
-/**
- * @brief 2 J1(x)/x (the describing-function factor of sin for an amplitude x),
- *        by its power series, for 0 <= x <= 6 (relative error < 1e-12 in double).
- * @return GW_OK; GW_EINVAL (x out of range, out NULL); GW_ENONFINITE.
- */
-GW_API gw_status gw_control_df_factor(gw_real x, gw_real *out);
 
 /* ---- driving a simulator (lib/control/control_sim.c) ------------------ */
 

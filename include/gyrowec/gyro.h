@@ -58,6 +58,20 @@ GW_API gw_status gw_gyro_params_init(gw_gyro_params *p);
  */
 GW_API gw_status gw_gyro_params_check(const gw_gyro_params *p);
 
+/**
+ * @brief Describing-function ratio 2 J1(eps0)/eps0 of the gyroscopic coupling
+ *        (1 at eps0 = 0): for eps = eps0 sin(wt) the fundamental of sin(eps)
+ *        is 2 J1(eps0) sin(wt), so H eps' cos(eps) = H d/dt sin(eps) acts at
+ *        the wave frequency like a gyrator of ratio H 2 J1(eps0)/eps0.
+ *        Maximum of 2 J1: 1.16363 at eps0 = 1.84118 rad; the ratio's first
+ *        zero is at 3.83171 rad. Power series (relative error < 1e-12 in
+ *        double for |eps0| <= 6).
+ * @param eps0  precession amplitude [rad], finite, |eps0| <= 4 pi (even function).
+ * @param ratio receives the ratio; untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL, out of range); GW_ENONFINITE.
+ */
+GW_API gw_status gw_gyro_df_ratio(gw_real eps0, gw_real *ratio);
+
 #ifdef __cplusplus
 }
 #endif

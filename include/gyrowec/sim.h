@@ -283,9 +283,9 @@ GW_API gw_status gw_sim_set_pto_law(gw_sim *s, const gw_pto_law *law);
 GW_API gw_status gw_sim_get_pto_law(const gw_sim *s, gw_pto_law *law);
 
 /** Losses of the PTO generator, the spin motor and the spin bearings;
- *  fill with gw_loss_params_init(). */
-typedef struct gw_loss_params {
-    size_t struct_size;             /**< sizeof(gw_loss_params), set by init */
+ *  fill with gw_sim_loss_params_init(). */
+typedef struct gw_sim_loss_params {
+    size_t struct_size;             /**< sizeof(gw_sim_loss_params), set by init */
     gw_real generator_efficiency;   /**< eta_g in (0, 1]: P_elec = eta_g P while the PTO absorbs
                                          (P = -T eps' >= 0), P / eta_g while it drives; default 1 */
     gw_real motor_efficiency;       /**< eta_m in (0, 1]: spin-motor electrical power
@@ -294,17 +294,17 @@ typedef struct gw_loss_params {
     gw_real bearing_viscous;        /**< b_s [N m s/rad], >= 0: T_f = -b_s phi' - ...; default 0 */
     gw_real bearing_coulomb;        /**< T_c [N m], >= 0: ... - T_c phi'/sqrt(phi'^2 + w_c^2); default 0 */
     gw_real coulomb_smoothing;      /**< w_c [rad/s], > 0 (smooth sign); default 1 */
-} gw_loss_params;
+} gw_sim_loss_params;
 
 /** @brief Fill p with defaults (lossless). @return GW_OK; GW_EINVAL. */
-GW_API gw_status gw_loss_params_init(gw_loss_params *p);
+GW_API gw_status gw_sim_loss_params_init(gw_sim_loss_params *p);
 
 /**
  * @brief Check a loss parameter set.
  * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, efficiency outside (0, 1],
  *         negative friction, w_c <= 0); GW_ENONFINITE.
  */
-GW_API gw_status gw_loss_params_check(const gw_loss_params *p);
+GW_API gw_status gw_sim_loss_params_check(const gw_sim_loss_params *p);
 
 /**
  * @brief Set the losses from the next step on (default: lossless).
@@ -320,7 +320,7 @@ GW_API gw_status gw_loss_params_check(const gw_loss_params *p);
  * @return GW_OK; GW_EINVAL / GW_ENONFINITE (loss invalid: s unchanged);
  *         GW_ESTATE (no gyro).
  */
-GW_API gw_status gw_sim_set_losses(gw_sim *s, const gw_loss_params *loss);
+GW_API gw_status gw_sim_set_losses(gw_sim *s, const gw_sim_loss_params *loss);
 
 /** Mechanical and electrical power, instantaneous [W] and integrated since t0 [J].
  *  Set struct_size (sizeof(gw_sim_power), or an older layout's size) before

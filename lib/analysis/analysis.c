@@ -13,6 +13,7 @@
 
 #include "common/gw_internal.h"
 #include "cummins/cummins_internal.h"
+#include "gyro/gyro_internal.h"
 #include <gyrowec/analysis.h>
 
 /* first maximum of J1: J1'(x) = 0 at x = 1.84118...; 2 J1 there */
@@ -181,27 +182,8 @@ gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_params *g
 }
 
 /* ---- describing function --------------------------------------------------------- */
-/* 2 J1(x)/x = sum_m (-1)^m (x^2/4)^m / (m! (m+1)!) */
-static double df_ratio(double x)
-{
-    double q = 0.25 * x * x, t = 1.0, s = 1.0;
-    int m;
-    for (m = 0; m < 80; ++m) {
-        t *= -q / ((m + 1.0) * (m + 2.0));
-        s += t;
-        if (fabs(t) < 1e-17 * fabs(s) && (double)m > x) break;
-    }
-    return s;
-}
-
-gw_status gw_linear_df_ratio(double eps0, double *ratio)
-{
-    if (!ratio) return GW_EINVAL;
-    if (!isfinite(eps0)) return GW_ENONFINITE;
-    if (fabs(eps0) > 4.0 * 3.14159265358979323846) return GW_EINVAL;
-    *ratio = df_ratio(eps0);
-    return GW_OK;
-}
+/* 2 J1(x)/x: the one implementation (lib/gyro) */
+static double df_ratio(double x) { return gwi_df_ratio(x); }
 
 /* Solve 2 J1(x) = q on the rising branch [0, GWI_DF_XMAX]; -1 if q > max. */
 static double df_invert(double q)

@@ -14,6 +14,7 @@
 
 #include "control/control_internal.h"
 #include "cummins/cummins_internal.h"
+#include "gyro/gyro_internal.h"
 
 #define GWI_CONTROL_MAGIC 0x67774331u /* "gwC1" */
 #define GWI_PI GW_R(3.14159265358979323846)
@@ -51,25 +52,6 @@ struct gw_control {
 _Static_assert(sizeof(gw_control) <= GW_CONTROL_WORKSPACE_BYTES, "GW_CONTROL_WORKSPACE_BYTES");
 
 /* ------------------------------------------------------------------ */
-
-gw_status gw_control_df_factor(gw_real x, gw_real *out)
-{
-    gw_real q, term, sum;
-    int m;
-    if (!out) return GW_EINVAL;
-    if (!GW_FINITE(x)) return GW_ENONFINITE;
-    if (x < GW_R(0.0) || x > GW_R(6.0)) return GW_EINVAL;
-    /* 2 J1(x)/x = sum_m (-1)^m (x^2/4)^m / (m! (m+1)!) */
-    q = GW_R(0.25) * x * x;
-    term = GW_R(1.0);
-    sum = GW_R(1.0);
-    for (m = 0; m < 24; ++m) {
-        term = -term * q / ((gw_real)(m + 1) * (gw_real)(m + 2));
-        sum += term;
-    }
-    *out = sum;
-    return GW_OK;
-}
 
 gw_status gw_control_params_init(gw_control_params *p)
 {
@@ -240,7 +222,7 @@ static gw_real df_of(const gw_control *c, gw_real a)
 {
     gw_real f = GW_R(0.0);
     if (!c->p.describing_function) return GW_R(1.0);
-    if (a < GWI_J1_ZERO) (void)gw_control_df_factor(a, &f);
+    if (a < GWI_J1_ZERO) f = gwi_df_ratio(a);
     return f > c->p.df_min ? f : c->p.df_min;
 }
 

@@ -4,8 +4,7 @@
  */
 #include <string.h>
 
-#include "common/gw_internal.h"
-#include <gyrowec/gyro.h>
+#include "gyro/gyro_internal.h"
 
 gw_status gw_gyro_params_init(gw_gyro_params *p)
 {
@@ -54,4 +53,30 @@ gw_status gw_gyro_params_check(const gw_gyro_params *p)
 {
     gw_gyro_params tmp;
     return gwi_gyro_params_in(&tmp, p);
+}
+
+/* 2 J1(x)/x = sum_m (-1)^m (x^2/4)^m / (m! (m+1)!), summed until the terms no
+ * longer change the sum (and past the largest term, m > x). */
+gw_real gwi_df_ratio(gw_real x)
+{
+    gw_real q = GW_R(0.25) * x * x, term = GW_R(1.0), sum = GW_R(1.0);
+    int m;
+    for (m = 0; m < 80; ++m) {
+        term = -term * q / ((gw_real)(m + 1) * (gw_real)(m + 2));
+        sum += term;
+        if (gw_fabs(term) < GW_R(1e-17) * gw_fabs(sum) && (gw_real)m > x) break;
+    }
+    return sum;
+}
+
+gw_status gw_gyro_df_ratio(gw_real eps0, gw_real *ratio)
+{
+    gw_real r;
+    if (!ratio) return GW_EINVAL;
+    if (!GW_FINITE(eps0)) return GW_ENONFINITE;
+    if (gw_fabs(eps0) > GW_R(4.0) * GW_R(3.14159265358979323846)) return GW_EINVAL;
+    r = gwi_df_ratio(eps0);
+    if (!GW_FINITE(r)) return GW_ENONFINITE;
+    *ratio = r;
+    return GW_OK;
 }

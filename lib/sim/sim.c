@@ -939,7 +939,7 @@ gw_status gw_sim_get_pto_law(const gw_sim *s, gw_pto_law *law)
     return gwi_struct_out(law, &s->law, sizeof s->law);
 }
 
-gw_status gw_loss_params_init(gw_loss_params *p)
+gw_status gw_sim_loss_params_init(gw_sim_loss_params *p)
 {
     if (!p) return GW_EINVAL;
     memset(p, 0, sizeof *p);
@@ -950,7 +950,7 @@ gw_status gw_loss_params_init(gw_loss_params *p)
     return GW_OK;
 }
 
-static gw_status loss_validate(const gw_loss_params *p)
+static gw_status loss_validate(const gw_sim_loss_params *p)
 {
     if (!GW_FINITE(p->generator_efficiency) || !GW_FINITE(p->motor_efficiency) ||
         !GW_FINITE(p->bearing_viscous) || !GW_FINITE(p->bearing_coulomb) ||
@@ -966,29 +966,29 @@ static gw_status loss_validate(const gw_loss_params *p)
 }
 
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
-static gw_status gwi_loss_params_in(gw_loss_params *dst, const gw_loss_params *src)
+static gw_status gwi_sim_loss_params_in(gw_sim_loss_params *dst, const gw_sim_loss_params *src)
 {
     gw_status st;
     if (!dst || !src) return GW_EINVAL;
-    (void)gw_loss_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_loss_params));
+    (void)gw_sim_loss_params_init(dst);
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sim_loss_params));
     if (st != GW_OK) return st;
     return loss_validate(dst);
 }
 
-gw_status gw_loss_params_check(const gw_loss_params *p)
+gw_status gw_sim_loss_params_check(const gw_sim_loss_params *p)
 {
-    gw_loss_params tmp;
-    return gwi_loss_params_in(&tmp, p);
+    gw_sim_loss_params tmp;
+    return gwi_sim_loss_params_in(&tmp, p);
 }
 
-gw_status gw_sim_set_losses(gw_sim *s, const gw_loss_params *loss)
+gw_status gw_sim_set_losses(gw_sim *s, const gw_sim_loss_params *loss)
 {
     gw_status st;
-    gw_loss_params ll;
+    gw_sim_loss_params ll;
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
-    st = gwi_loss_params_in(&ll, loss);
+    st = gwi_sim_loss_params_in(&ll, loss);
     if (st != GW_OK) return st;
     if (!s->has_gyro) return GW_ESTATE;
     loss = &ll;
