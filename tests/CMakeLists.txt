@@ -2,7 +2,11 @@
 # ctest under the label <module>. Tests link the static library with the
 # heap wrapped (--wrap=malloc,...) so tests/support can count and fail
 # allocations made by the library.
-pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+pkg_check_modules(CMOCKA QUIET IMPORTED_TARGET cmocka)
+if(NOT CMOCKA_FOUND)
+  message(FATAL_ERROR "cmocka not found: the tests need it (apt-get install libcmocka-dev), "
+                      "or configure with -DGW_BUILD_TESTS=OFF (the release/demo preset does)")
+endif()
 
 add_library(gw_test_support STATIC support/gw_test.c)
 target_include_directories(gw_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
@@ -16,8 +20,8 @@ file(GLOB GW_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.
 foreach(src IN LISTS GW_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
   # tests/test_*_mpi.c: built and run under mpiexec -n 2 only when MPI is found.
-  if(name MATCHES "_mpi$" AND NOT MPI_C_FOUND)
-    message(STATUS "MPI not found: skipping ${name}")
+  if(name MATCHES "_mpi$" AND (NOT MPI_C_FOUND OR NOT MPIEXEC_EXECUTABLE))
+    message(STATUS "MPI (or mpiexec) not found: skipping ${name}")
     continue()
   endif()
   string(REGEX MATCH "^test_([a-z0-9]+)" _m "${name}")
