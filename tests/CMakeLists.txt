@@ -1,5 +1,9 @@
 # One cmocka executable per tests/test_<module>_<topic>.c, registered with
-# ctest under the label <module>. Tests link the static library with the
+# ctest under the label <module>. Every test has SKIP_RETURN_CODE 77: a test
+# that needs the shared data (GW_DATA_DIR, compiled in as the default; the
+# environment variable GW_DATA_DIR overrides it at run time) and does not
+# find it exits 77 (tests/support/gw_test.h gw_run_tests) and ctest reports
+# it as Skipped. Tests link the static library with the
 # heap wrapped (--wrap=malloc,...) so tests/support can count and fail
 # allocations made by the library.
 pkg_check_modules(CMOCKA QUIET IMPORTED_TARGET cmocka)
@@ -40,8 +44,8 @@ foreach(src IN LISTS GW_TEST_SOURCES)
     add_test(NAME ${name} COMMAND ${name})
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${label}"
-    ENVIRONMENT "GW_DATA_DIR=${GW_DATA_DIR};OPENBLAS_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1"
-    TIMEOUT 600)
+    ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    TIMEOUT 600 SKIP_RETURN_CODE 77)
   if(name MATCHES "_mpi$")
     # OpenMPI's own start-up allocations are never freed (not gyrowec's):
     # leak checking is off for the MPI processes only; ASan/UBSan stay on.
@@ -58,6 +62,6 @@ foreach(src IN LISTS GW_TEST_SOURCES)
     target_link_options(${name}_f PRIVATE
       "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")
     add_test(NAME ${name}_f COMMAND ${name}_f)
-    set_tests_properties(${name}_f PROPERTIES LABELS "${label};float" TIMEOUT 600)
+    set_tests_properties(${name}_f PROPERTIES LABELS "${label};float" TIMEOUT 600 SKIP_RETURN_CODE 77)
   endif()
 endforeach()

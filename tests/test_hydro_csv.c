@@ -384,5 +384,5 @@ int main(void)
         cmocka_unit_test(every_shared_csv_loads_with_its_values),
         cmocka_unit_test(shared_csv_headers_give_ainf_and_restoring),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return gw_run_tests(tests);
 }

@@ -114,5 +114,5 @@ int main(void)
         cmocka_unit_test(valid_header_passes_and_corruptions_fail),
         cmocka_unit_test(real_file_passes_and_corrupted_file_is_rejected),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return gw_run_tests(tests);
 }

@@ -310,5 +310,5 @@ int main(void)
         cmocka_unit_test(cylinder_nemoh),   cmocka_unit_test(ellipsoid_capytaine),
         cmocka_unit_test(wrong_requests),   cmocka_unit_test(wamit_scaling),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return gw_run_tests(tests);
 }

@@ -105,7 +105,7 @@ static void run_set(const set *s, tally *t)
 {
     char src[1024], rel[512], dir[1536], path[4096];
     snprintf(rel, sizeof rel, "hydro/raw/%s", s->dir);
-    if (!gw_test_data_path(src, sizeof src, rel)) return;
+    assert_non_null(gw_test_data_path(src, sizeof src, rel));
     snprintf(dir, sizeof dir, "%s/hydro_corpus", gw_test_tmp_dir());
     mkdir_p(dir);
     snprintf(dir, sizeof dir, "%s/hydro_corpus/%s_%s", gw_test_tmp_dir(), s->dir,
@@ -263,5 +263,5 @@ int main(void)
         cmocka_unit_test(garbage),
         cmocka_unit_test(alloc_failures),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return gw_run_tests(tests);
 }

@@ -308,5 +308,5 @@ int main(void)
         cmocka_unit_test(test_ellipsoid), cmocka_unit_test(test_s175),
         cmocka_unit_test(test_fpso_nonparametric),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return gw_run_tests(tests);
 }

@@ -259,5 +259,5 @@ int main(void)
         cmocka_unit_test(real_bem_excitation),
         cmocka_unit_test(bad_inputs),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return gw_run_tests(tests);
 }

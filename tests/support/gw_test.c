@@ -134,8 +134,43 @@ const char *gw_test_data_dir(void)
     const char *d = getenv("GW_DATA_DIR");
     if (!d || !*d) d = GW_TEST_DEFAULT_DATA_DIR;
     struct stat st;
+    char sub[4096];
     if (stat(d, &st) != 0 || !S_ISDIR(st.st_mode)) return NULL;
+    /* an empty or unrelated directory is "absent": the layout has hydro/ */
+    int n = snprintf(sub, sizeof sub, "%s/hydro", d);
+    if (n <= 0 || (size_t)n >= sizeof sub || stat(sub, &st) != 0 || !S_ISDIR(st.st_mode)) return NULL;
     return d;
+}
+
+/* test-support bookkeeping only (one test process, tests run in sequence) */
+static int data_skips;
+
+int gw_test_require_data(void)
+{
+    if (gw_test_data_dir()) return 1;
+    if (data_skips++ == 0) {
+        const char *d = getenv("GW_DATA_DIR");
+        print_message("[  SKIP    ] shared data (a folder with hydro/) not found at %s: "
+                      "set GW_DATA_DIR or put the data at ../shared/data\n",
+                      (d && *d) ? d : GW_TEST_DEFAULT_DATA_DIR);
+    }
+    return 0;
+}
+
+int gw_test_data_skips(void)
+{
+    return data_skips;
+}
+
+int gw_test_exit_code(int failures)
+{
+    if (failures) return failures;
+    if (data_skips) {
+        print_message("[  SKIPPED ] %d test(s) skipped for missing shared data: exit %d (ctest: Skipped)\n",
+                      data_skips, GW_TEST_SKIP_CODE);
+        return GW_TEST_SKIP_CODE;
+    }
+    return 0;
 }
 
 const char *gw_test_data_path(char *buf, size_t cap, const char *rel)

@@ -97,21 +97,44 @@ void gw_sine_fit_add(gw_sine_fit *f, double w, double t, double x);
 /** Solve for a, b, c0 (any output may be NULL). */
 void gw_sine_fit_solve(const gw_sine_fit *f, double *a, double *b, double *c0);
 
-/* ---- shared data -------------------------------------------------------- */
+/* ---- shared data and visible skips --------------------------------------
+ * The shared data (../shared/data, or GW_DATA_DIR) counts as present when
+ * its hydro/ folder exists. A test that needs it starts with
+ * GW_REQUIRE_DATA(); main ends with `return gw_run_tests(tests);`, which
+ * returns GW_TEST_SKIP_CODE (77, ctest's SKIP_RETURN_CODE set on every test
+ * by tests/CMakeLists.txt) when no test failed but one was skipped for
+ * missing data: ctest then reports the executable as "Skipped", not
+ * "Passed". A file whose every test needs the data may instead start main
+ * with `if (!gw_test_require_data()) return GW_TEST_SKIP_CODE;`. */
+
+/** Exit code of a test executable that skipped for missing data. */
+#define GW_TEST_SKIP_CODE 77
+
 /** Directory of the shared test data (env GW_DATA_DIR, else the build-time
- *  default), or NULL when it does not exist. */
+ *  default), or NULL when it (or its hydro/ folder) does not exist. */
 const char *gw_test_data_dir(void);
-/** Join the data dir and a relative path into buf; returns buf or NULL. */
+/** Join the data dir and a relative path into buf; returns buf or NULL
+ *  (no data dir, or the path does not fit). */
 const char *gw_test_data_path(char *buf, size_t cap, const char *rel);
+/** 1 when the shared data is present; else prints why, records a data skip
+ *  (see gw_run_tests) and returns 0. */
+int gw_test_require_data(void);
 /** Skip the current test, visibly, when the shared data is absent. */
 #define GW_REQUIRE_DATA()                                                                  \
     do {                                                                                   \
-        if (!gw_test_data_dir()) {                                                         \
+        if (!gw_test_require_data()) {                                                     \
             print_message("[  SKIP    ] shared data not found (set GW_DATA_DIR): %s\n",   \
                           __func__);                                                       \
             skip();                                                                        \
         }                                                                                  \
     } while (0)
+/** Number of data skips recorded so far by gw_test_require_data. */
+int gw_test_data_skips(void);
+/** Exit code of a test executable from cmocka's failure count: the failures
+ *  if any, else GW_TEST_SKIP_CODE when a test skipped for missing data, else 0. */
+int gw_test_exit_code(int failures);
+/** Run a cmocka group and return gw_test_exit_code of its failures. */
+#define gw_run_tests(group) gw_test_exit_code(cmocka_run_group_tests(group, NULL, NULL))
 
 /** Directory for files a test writes (build tree), never NULL. */
 const char *gw_test_tmp_dir(void);
