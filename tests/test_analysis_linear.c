@@ -430,9 +430,53 @@ static void bad_inputs_leave_outputs_untouched(void **state)
     assert_memory_equal(&s, &ks, sizeof s);
 }
 
+/* Finite inputs whose results overflow: GW_ENONFINITE, outputs untouched
+   (the results are checked, not only the inputs). */
+static void overflowing_results_are_refused(void **state)
+{
+    (void)state;
+    gw_hull_params h = paper_hull();
+    gw_gyro_params g = paper_gyro();
+    gw_pto_params p = pto(28.0, 40.0);
+    gw_linear_optimum o1, o, keep;
+    gw_assert_ok(gw_linear_optimize(&h, &g, 4.31, 1.0, 1.0, &o1));
+    memset(&o, 0x5A, sizeof o);
+    keep = o;
+    /* F = 1e300: F^2 overflows */
+    gw_assert_status(gw_linear_optimize(&h, &g, 4.31, 1e300, 1.0, &o), GW_ENONFINITE);
+    gw_assert_status(gw_linear_optimize_df(&h, &g, 4.31, 1e300, 1.0, &o), GW_ENONFINITE);
+    /* a denormal precession limit: min_momentum = F |Z_h| / (2 R_h w eps_max) overflows */
+    gw_assert_status(gw_linear_optimize(&h, &g, 4.31, 1.0, 4.9406564584124654e-324, &o), GW_ENONFINITE);
+    gw_assert_status(gw_linear_optimize_df(&h, &g, 4.31, 1.0, 4.9406564584124654e-324, &o), GW_ENONFINITE);
+    assert_memory_equal(&o, &keep, sizeof o);
+    /* just inside the range the results are finite and scale as they must:
+       powers with F^2, min_momentum with F / eps_max */
+    gw_assert_ok(gw_linear_optimize(&h, &g, 4.31, 1e150, 1e-10, &o));
+    gw_assert_near(o.power_bound, o1.power_bound * 1e300, 1e-13, 0);
+    gw_assert_near(o.power_tuned, o1.power_tuned * 1e300, 1e-13, 0);
+    gw_assert_near(o.min_momentum, o1.min_momentum * 1e160, 1e-13, 0);
+    gw_assert_near(o.c_conjugate, o1.c_conjugate, 1e-15, 0);
+
+    gw_linear_result r, kr;
+    memset(&r, 0x5A, sizeof r);
+    kr = r;
+    gw_assert_status(gw_linear_response(&h, &g, &p, 4.31, 1e300, &r), GW_ENONFINITE);
+    gw_assert_status(gw_linear_response_df(&h, &g, &p, 4.31, 1e300, &r), GW_ENONFINITE);
+    assert_memory_equal(&r, &kr, sizeof r);
+
+    gw_linear_sea_result sr, ks;
+    memset(&sr, 0x5A, sizeof sr);
+    ks = sr;
+    gw_wave_component c[2] = {{1e300, 4.0, 0.0}, {1e300, 5.0, 0.0}};
+    gw_wave w = {2, c};
+    gw_assert_status(gw_linear_sea_response(&h, &g, &p, &w, &sr), GW_ENONFINITE);
+    assert_memory_equal(&sr, &ks, sizeof sr);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(overflowing_results_are_refused),
         cmocka_unit_test(impedance_matches_the_transfer_function),
         cmocka_unit_test(response_identities),
         cmocka_unit_test(hull_alone_limit),

@@ -222,6 +222,33 @@ static void real_bem_excitation(void **state)
     gw_hydro_free(h);
 }
 
+/* The documented range of tp holds at its ends: tp = 1e-300 s is accepted
+   and gives the same wave in x = w_p / w as tp = 8 s (the spectrum is
+   self-similar: a_i^2 ~ S dw does not depend on w_p), so the variance
+   sum a_i^2 / 2 is the same. hs = 1e150 (hs^2 = 1e300) still fits. */
+static void extreme_but_valid_inputs(void **state)
+{
+    (void)state;
+    gw_sea_params p = sea(1.0, 8.0, 300, 5), q = sea(1.0, 1e-300, 300, 5);
+    gw_wave a, b;
+    double va = 0, vb = 0;
+    gw_assert_ok(gw_sea_params_check(&q));
+    gw_assert_ok(gw_sea_wave(&p, NULL, buf_a, NMAX, &a));
+    gw_assert_ok(gw_sea_wave(&q, NULL, buf_b, NMAX, &b));
+    for (size_t i = 0; i < a.n; ++i) {
+        assert_true(isfinite(b.components[i].amplitude) && isfinite(b.components[i].omega));
+        gw_assert_near(b.components[i].omega * 1e-300 / 8.0, a.components[i].omega, 1e-12, 0);
+        va += 0.5 * a.components[i].amplitude * a.components[i].amplitude;
+        vb += 0.5 * b.components[i].amplitude * b.components[i].amplitude;
+    }
+    gw_assert_near(vb, va, 1e-12, 0);
+    gw_assert_near(va, 1.0 / 16.0, 0.05, 0); /* most of m0 = Hs^2/16 is in the band */
+    q = sea(1e150, 8.0, 300, 5);
+    gw_assert_ok(gw_sea_wave(&q, NULL, buf_b, NMAX, &b));
+    for (size_t i = 0; i < a.n; ++i)
+        gw_assert_near(b.components[i].amplitude, a.components[i].amplitude * 1e150, 1e-13, 0);
+}
+
 static void bad_inputs(void **state)
 {
     (void)state;
@@ -241,6 +268,13 @@ static void bad_inputs(void **state)
     gw_assert_status(gw_sea_wave(&q, NULL, buf_b, NMAX, &out), GW_ENONFINITE);
     q = p, q.omega_max = NAN;
     gw_assert_status(gw_sea_wave(&q, NULL, buf_b, NMAX, &out), GW_ENONFINITE);
+    /* finite inputs, overflowing result: Hs^2 for hs = 1e300 (checked before any write) */
+    q = p, q.hs = 1e300;
+    gw_assert_status(gw_sea_wave(&q, NULL, buf_b, NMAX, &out), GW_ENONFINITE);
+    /* tp below the documented minimum 1e-300 s (a denormal): no peak frequency */
+    q = p, q.tp = 4.9406564584124654e-324;
+    gw_assert_status(gw_sea_params_check(&q), GW_EINVAL);
+    gw_assert_status(gw_sea_wave(&q, NULL, buf_b, NMAX, &out), GW_EINVAL);
     assert_memory_equal(buf_a, buf_b, sizeof buf_b);
     assert_true(out.n == 77 && out.components == NULL);
     /* nothing allocates */
@@ -257,6 +291,7 @@ int main(void)
         cmocka_unit_test(time_series_variance_matches),
         cmocka_unit_test(rao_interpolated_in_magnitude_and_unwrapped_phase),
         cmocka_unit_test(real_bem_excitation),
+        cmocka_unit_test(extreme_but_valid_inputs),
         cmocka_unit_test(bad_inputs),
     };
     return gw_run_tests(tests);

@@ -252,6 +252,16 @@ static void bad_inputs_leave_results_untouched(void **state)
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_ENONFINITE);
     q = p, q.sim.dt = 0.0;
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    /* the documented step limit duration / dt <= 1e15 (sweep.h), both sides of it */
+    q = p, q.duration = 2e15 * q.sim.dt;
+    gw_assert_status(gw_sweep_check(&q, &n), GW_EINVAL);
+    gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
+    {
+        size_t n_ok = 0;
+        q = p, q.duration = 0.5e15 * q.sim.dt;
+        gw_assert_ok(gw_sweep_check(&q, &n_ok));
+        assert_int_equal(n_ok, 3);
+    }
     q = p, q.shard_count = 0;
     gw_assert_status(gw_sweep_run(&q, r, 3), GW_EINVAL);
     q = p, q.shard_count = 2, q.shard_index = 2;

@@ -4,6 +4,7 @@
  */
 #include "gw_test.h"
 
+#include <float.h>
 #include <math.h>
 
 #include <gyrowec/wave.h>
@@ -56,11 +57,36 @@ static void test_bad(void **state)
     assert_true(m == 123);
 }
 
+/* Finite inputs, infinite result: the result is checked, not only the inputs. */
+static void test_overflow(void **state)
+{
+    (void)state;
+    /* 0.6 of the largest gw_real: each component finite, the sum of three is not */
+    const gw_real big = (gw_real)(0.6 * (GW_TEST_FLOAT ? (double)FLT_MAX : DBL_MAX));
+    gw_wave_component c[3] = {{big, 0.0, 0.0}, {big, 0.0, 0.0}, {big, 0.0, 0.0}};
+    gw_wave w = {3, c};
+    gw_real m = 123;
+    gw_assert_ok(gw_wave_check(&w));
+    gw_assert_status(gw_wave_moment(&w, 0.0, &m), GW_ENONFINITE);
+    assert_true(m == 123);
+    /* two of them still fit: 1.2 max overflows too; one is fine */
+    w.n = 1;
+    gw_assert_ok(gw_wave_moment(&w, 0.0, &m));
+    gw_assert_near(m, big, 1e-15, 0);
+    /* omega t overflows: cos(inf) is NaN */
+    c[0].amplitude = 1.0;
+    c[0].omega = big;
+    m = 123;
+    gw_assert_status(gw_wave_moment(&w, big, &m), GW_ENONFINITE);
+    assert_true(m == 123);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_moment),
         cmocka_unit_test(test_bad),
+        cmocka_unit_test(test_overflow),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -81,8 +81,9 @@ GW_API gw_status gw_linear_hull_impedance(const gw_hull_params *hull, const gw_g
  * @param moment_amp excitation moment amplitude F [N m], finite, >= 0.
  * @param out        receives the response; untouched on failure.
  * @return GW_OK; GW_EINVAL (NULL, invalid parameter sets, omega <= 0,
- *         moment_amp < 0); GW_ENONFINITE; GW_ESING (Z_h Z_p + H^2 = 0: an
- *         undamped resonance).
+ *         moment_amp < 0); GW_ENONFINITE (an input not finite, or a result
+ *         overflows, e.g. the power for F = 1e300); GW_ESING (Z_h Z_p + H^2 = 0:
+ *         an undamped resonance).
  */
 GW_API gw_status gw_linear_response(const gw_hull_params *hull, const gw_gyro_params *gyro,
                                     const gw_pto_params *pto, double omega, double moment_amp,
@@ -116,7 +117,9 @@ typedef struct gw_linear_optimum {
  * @param precession_limit eps_max [rad], > 0 (INFINITY allowed).
  * @param out              receives the optimum; untouched on failure.
  * @return GW_OK; GW_EINVAL (NULL, invalid sets, H = 0, omega <= 0, F < 0,
- *         limit <= 0 or NaN); GW_ENONFINITE; GW_ESING (R_h <= 0: a hull
+ *         limit <= 0 or NaN); GW_ENONFINITE (an input not finite, or a result
+ *         overflows: the powers for F = 1e300, min_momentum for a denormal
+ *         limit); GW_ESING (R_h <= 0: a hull
  *         without damping has no bound and no conjugate optimum).
  */
 GW_API gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_params *gyro,
@@ -182,8 +185,8 @@ typedef struct gw_linear_sea_result {
  *        (phasors summed) first; components with w = 0 (a static moment)
  *        add no power and are ignored.
  * @param wave the wave (as gw_wave_check; n may be 0: all zero).
- * @return GW_OK; GW_EINVAL; GW_ENONFINITE; GW_ESING; GW_ENOMEM.
- *         *out untouched on failure.
+ * @return GW_OK; GW_EINVAL; GW_ENONFINITE (also when a sum overflows);
+ *         GW_ESING; GW_ENOMEM. *out untouched on failure.
  */
 GW_API gw_status gw_linear_sea_response(const gw_hull_params *hull, const gw_gyro_params *gyro,
                                         const gw_pto_params *pto, const gw_wave *wave,

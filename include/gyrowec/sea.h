@@ -62,7 +62,8 @@ typedef struct gw_sea_params {
     size_t struct_size;        /**< sizeof(gw_sea_params), set by init */
     gw_spectrum spectrum;      /**< default GW_SPECTRUM_JONSWAP */
     double hs;                 /**< significant wave height Hs = 4 sqrt(m0) [m], >= 0; default 1 */
-    double tp;                 /**< peak period [s], > 0; default 8 */
+    double tp;                 /**< peak period [s], >= 1e-300 (smaller, e.g. denormal, values
+                                    have no representable peak frequency: GW_EINVAL); default 8 */
     double gamma;              /**< JONSWAP peak enhancement, 1..20 (1 = PM); default 3.3;
                                     must be finite, range checked only for JONSWAP */
     size_t components;         /**< number of wave components, 1..GW_SEA_MAX_COMPONENTS; default 200 */
@@ -82,7 +83,7 @@ GW_API gw_status gw_sea_params_init(gw_sea_params *p);
 /**
  * @brief Check a sea-state parameter set in full.
  * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, unknown spectrum,
- *         hs < 0, tp <= 0, gamma out of 1..20 for JONSWAP, components 0 or
+ *         hs < 0, tp < 1e-300 (including tp <= 0 and denormal tp), gamma out of 1..20 for JONSWAP, components 0 or
  *         too many, band edges negative, only one edge set, or
  *         omega_max <= omega_min); GW_ENONFINITE (NaN/Inf anywhere).
  */
@@ -148,7 +149,8 @@ GW_API gw_status gw_sea_band(const gw_sea_params *p, double *omega_min, double *
  * @param buf caller array of cap components, receives p->components entries.
  * @param cap number of entries in buf.
  * @param out receives n = p->components and components = buf.
- * @return GW_OK; GW_EINVAL (NULL, invalid p); GW_ENONFINITE;
+ * @return GW_OK; GW_EINVAL (NULL, invalid p); GW_ENONFINITE (an input not
+ *         finite, or a component's amplitude overflows, e.g. hs = 1e300);
  *         GW_ESTATE (rao has no excitation columns);
  *         GW_ESIZE (the band is not inside rao's frequency range);
  *         GW_ENOMEM (cap < p->components).

@@ -99,7 +99,8 @@ typedef struct gw_sweep_params {
     size_t n_damping;            /**< 0 = the base pto's damping */
     const double *damping;       /**< [N m s/rad], finite, >= 0 */
 
-    double duration;             /**< simulated time per point [s], >= dt; default 60 */
+    double duration;             /**< simulated time per point [s], >= dt, at most 1e15 steps
+                                      (duration / sim.dt <= 1e15, else GW_EINVAL); default 60 */
     double window;               /**< statistics over the last window [s], dt <= window <= duration;
                                       default 20 */
     unsigned threads;            /**< worker threads; 0 (default) = online processors */
@@ -144,7 +145,8 @@ GW_API gw_status gw_sweep_params_init(gw_sweep_params *p);
  *        and count its points.
  * @param count receives the number of grid points (all shards); may be NULL.
  * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, no waves, NULL array
- *         with n > 0, negative damping, bad window/duration/shard, invalid
+ *         with n > 0, negative damping, bad window/duration/shard, more
+ *         than 1e15 steps per point (duration / sim.dt > 1e15), invalid
  *         base parameter sets); GW_ENONFINITE; GW_ESIZE (the grid overflows
  *         size_t). *count untouched on failure.
  */

@@ -34,7 +34,9 @@ GW_API gw_status gw_wave_check(const gw_wave *w);
 /**
  * @brief Moment at time t [s].
  * @return GW_OK; GW_EINVAL (NULL, components NULL with n > 0);
- *         GW_ENONFINITE (t or a component not finite). *m untouched on failure.
+ *         GW_ENONFINITE (t or a component not finite, or the moment is not:
+ *         the sum overflows, e.g. three components of 1e308 N m, or
+ *         omega t does). *m untouched on failure.
  */
 GW_API gw_status gw_wave_moment(const gw_wave *w, gw_real t, gw_real *m);
 

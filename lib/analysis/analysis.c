@@ -77,8 +77,10 @@ static gw_status core(double complex zh, double h, double ieps, double k, double
     r->precession_amp = cabs(u) / w;
     r->mean_power = 0.5 * c * creal(u * conj(u));
     r->peak_power = c * creal(u * conj(u));
-    if (!isfinite(r->pitch_amp) || !isfinite(r->precession_amp) || !isfinite(r->mean_power))
-        return GW_ESING;
+    /* d is finite and nonzero: a non-finite result is an overflow (e.g. F = 1e300) */
+    if (!isfinite(r->pitch_amp) || !isfinite(r->precession_amp) || !isfinite(r->mean_power) ||
+        !isfinite(r->peak_power))
+        return GW_ENONFINITE;
     return GW_OK;
 }
 
@@ -116,6 +118,22 @@ gw_status gw_linear_response(const gw_hull_params *hull, const gw_gyro_params *g
 }
 
 /* ---- optima ------------------------------------------------------------------------ */
+/* Results are checked, not only inputs: F = 1e300 overflows F^2, a
+   denormal precession limit overflows min_momentum. nan_ok: the _df rule
+   sets unreachable optima to NAN on purpose (documented); infinities are
+   never accepted. */
+static gw_status optimum_finite(const gw_linear_optimum *o, int nan_ok)
+{
+    const double v[7] = {o->k_resonant,  o->c_tuned,     o->power_tuned, o->c_conjugate,
+                         o->k_conjugate, o->power_bound, o->min_momentum};
+    int i;
+    for (i = 0; i < 7; ++i) {
+        if (isinf(v[i])) return GW_ENONFINITE;
+        if (isnan(v[i]) && !(nan_ok && i >= 1 && i <= 4)) return GW_ENONFINITE;
+    }
+    return GW_OK;
+}
+
 static gw_status optimum_setup(const gw_hull_params *hull, const gw_gyro_params *gyro,
                                double omega, double f, double lim, double complex *zh)
 {
@@ -148,6 +166,8 @@ gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_params *g
     o.k_conjugate = o.k_resonant - w * h * h * x / (az * az);
     o.power_bound = f * f / (8.0 * r);
     o.min_momentum = isinf(precession_limit) ? 0.0 : f * az / (2.0 * r * w * precession_limit);
+    st = optimum_finite(&o, 0);
+    if (st != GW_OK) return st;
     *out = o;
     return GW_OK;
 }
@@ -279,6 +299,8 @@ gw_status gw_linear_optimize_df(const gw_hull_params *hull, const gw_gyro_params
     }
     lim = precession_limit < GWI_DF_XMAX ? precession_limit : GWI_DF_XMAX;
     o.min_momentum = f * az / (2.0 * r * w * lim * df_ratio(lim));
+    st = optimum_finite(&o, 1);
+    if (st != GW_OK) return st;
     *out = o;
     return GW_OK;
 }
@@ -356,6 +378,7 @@ gw_status gw_linear_sea_response(const gw_hull_params *hull, const gw_gyro_param
         free(ph);
         if (st != GW_OK) return st;
     }
+    if (!isfinite(p) || !isfinite(d2) || !isfinite(e2)) return GW_ENONFINITE; /* sums overflowed */
     out->mean_power = p;
     out->pitch_rms = sqrt(d2);
     out->precession_rms = sqrt(e2);

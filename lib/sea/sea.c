@@ -14,6 +14,7 @@
 #include <gyrowec/sea.h>
 
 #define GWI_PI 3.14159265358979323846
+#define GWI_TP_MIN 1e-300 /* smallest peak period [s] (sea.h) */
 
 /* ---- random numbers: splitmix64 (Steele, Lea, Flood 2014) ----------------- */
 static uint64_t splitmix64(uint64_t *state)
@@ -54,7 +55,9 @@ gw_status gw_sea_params_check(const gw_sea_params *p)
     if (!isfinite(p->hs) || !isfinite(p->tp) || !isfinite(p->gamma) || !isfinite(p->omega_min) ||
         !isfinite(p->omega_max))
         return GW_ENONFINITE;
-    if (p->hs < 0.0 || !(p->tp > 0.0)) return GW_EINVAL;
+    /* tp >= GWI_TP_MIN: the peak frequency 2 pi / tp and the default band
+       [w_p / 2, 4 w_p] are representable (a denormal tp has w_p = inf) */
+    if (p->hs < 0.0 || !(p->tp >= GWI_TP_MIN)) return GW_EINVAL;
     if (p->spectrum == GW_SPECTRUM_JONSWAP && !(p->gamma >= 1.0 && p->gamma <= 20.0))
         return GW_EINVAL;
     if (p->components < 1 || p->components > GW_SEA_MAX_COMPONENTS) return GW_EINVAL;
@@ -62,8 +65,6 @@ gw_status gw_sea_params_check(const gw_sea_params *p)
     if (!(p->omega_min == 0.0 && p->omega_max == 0.0)) {
         if (!(p->omega_max > p->omega_min)) return GW_EINVAL;
     }
-    /* the peak frequency must be representable (tp not denormal-small) */
-    if (!isfinite(2.0 * GWI_PI / p->tp)) return GW_EINVAL;
     return GW_OK;
 }
 
@@ -311,6 +312,7 @@ gw_status gw_sea_wave(const gw_sea_params *p, const gw_hydro *rao, gw_wave_compo
     double lo, hi, dw, alpha;
     uint64_t state;
     size_t i, n;
+    int pass;
     rao_cursor cur;
     if (!buf || !out) return GW_EINVAL;
     st = gw_sea_params_check(p);
@@ -326,25 +328,34 @@ gw_status gw_sea_wave(const gw_sea_params *p, const gw_hydro *rao, gw_wave_compo
         if (gw_hydro_get(rao, 0, &w_first, &a, &b) != GW_OK) return GW_EINVAL;
         if (gw_hydro_get(rao, nd - 1, &w_last, &a, &b) != GW_OK) return GW_EINVAL;
         if (lo < w_first || hi > w_last) return GW_ESIZE;
-        rao_start(&cur, rao);
     }
     dw = (hi - lo) / (double)n;
     if (!(dw > 0.0) || !isfinite(dw)) return GW_EINVAL;
     alpha = normalisation(p);
-    state = (uint64_t)p->seed;
-    /* Validate every value before the first write, so a failure leaves buf untouched:
-       all inputs are checked, and every expression below is finite for them. */
-    for (i = 0; i < n; ++i) {
-        double u = uniform01(&state);
-        double theta = 2.0 * GWI_PI * uniform01(&state);
-        double w = lo + ((double)i + u) * dw;
-        double a = sqrt(2.0 * spectrum_value(p, alpha, w) * dw);
-        double mag = 1.0, ph = 0.0;
-        if (w > hi) w = hi; /* rounding guard */
-        if (rao) rao_eval(&cur, w, &mag, &ph);
-        buf[i].amplitude = (gw_real)(mag * a);
-        buf[i].omega = (gw_real)w;
-        buf[i].phase = (gw_real)wrap_pi(ph + theta);
+    /* Two passes over the same random sequence: the first computes and
+       checks every component (inputs are checked, but results can still
+       overflow, e.g. Hs^2 for hs = 1e300), the second writes; a failure
+       leaves buf untouched. */
+    for (pass = 0; pass < 2; ++pass) {
+        state = (uint64_t)p->seed;
+        if (rao) rao_start(&cur, rao);
+        for (i = 0; i < n; ++i) {
+            double u = uniform01(&state);
+            double theta = 2.0 * GWI_PI * uniform01(&state);
+            double w = lo + ((double)i + u) * dw;
+            double a, mag = 1.0, ph = 0.0;
+            if (w > hi) w = hi; /* rounding guard */
+            a = sqrt(2.0 * spectrum_value(p, alpha, w) * dw);
+            if (rao) rao_eval(&cur, w, &mag, &ph);
+            if (pass == 0) {
+                gw_real ga = (gw_real)(mag * a), gw = (gw_real)w, gp = (gw_real)wrap_pi(ph + theta);
+                if (!GW_FINITE(ga) || !GW_FINITE(gw) || !GW_FINITE(gp)) return GW_ENONFINITE;
+            } else {
+                buf[i].amplitude = (gw_real)(mag * a);
+                buf[i].omega = (gw_real)w;
+                buf[i].phase = (gw_real)wrap_pi(ph + theta);
+            }
+        }
     }
     out->n = n;
     out->components = buf;

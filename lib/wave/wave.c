@@ -32,6 +32,9 @@ gw_status gw_wave_moment(const gw_wave *w, gw_real t, gw_real *m)
         const gw_wave_component *c = &w->components[i];
         sum += c->amplitude * gw_cos(c->omega * t + c->phase);
     }
+    /* finite inputs can still give an infinite sum (three 1e308 components)
+       or a NaN (omega t overflows: cos(inf)) */
+    if (!GW_FINITE(sum)) return GW_ENONFINITE;
     *m = sum;
     return GW_OK;
 }
