@@ -11,7 +11,9 @@ foreach(src IN LISTS GW_EXAMPLE_SOURCES)
   if(name MATCHES "_mpi$")
     target_link_libraries(${name} PRIVATE MPI::MPI_C)
   endif()
-  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L)
+  # outputs go to <name>_out/ here (examples/gw_example.h), never the current directory
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L
+    GW_EXAMPLES_OUT_BASE="${CMAKE_CURRENT_BINARY_DIR}")
   target_compile_options(${name} PRIVATE ${GW_WARNINGS})
   target_link_libraries(${name} PRIVATE gyrowec::gyrowec m)
 endforeach()

@@ -29,19 +29,28 @@
  *   band         tracking with the irregular-sea rule (impedance_band 0.3,
  *                reactive_scale 0.5; docs/control.md section 2), no limits
  *   band+limit   the same with precession limiting at L = 70 deg
- * Each run: 100 s warm-up, then statistics over MEASURE seconds.
+ * Each run: 100 s warm-up, then statistics over MEASURE seconds. The runs
+ * (strategy x sea x seed, 42 per seed) are independent and shared among
+ * --threads POSIX threads (the sweep module cannot run a controller or
+ * losses, so the example hands out runs itself); progress goes to stderr.
+ * Default: 2 seeds x 200 s (about 30 s on two idle cores); --full: the
+ * table of docs/control.md, 3 seeds x 500 s (about 4x longer).
  *
- * Usage: irregular_control [--csv] [--seeds N] [--measure SECONDS] [--out DIR]
- *   --csv prints lines strategy,hs,tp,seed,mean_power,mean_net_power,
- *         max_precession_deg,peak_torque
- *   a PNG bar chart DIR/irregular_control.png when gnuplot is on PATH.
+ * Run `irregular_control --help` for the options. Writes DIR/irregular_control.dat
+ * (seed-mean net power per strategy and sea) and, when gnuplot is on PATH,
+ * DIR/irregular_control.png; DIR defaults to irregular_control_out/ in the
+ * build tree (examples/gw_example.h).
  */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <gyrowec/gyrowec.h>
+
+#include "gw_example.h"
 
 #define PI 3.14159265358979323846
 #define DT 0.01
@@ -74,6 +83,20 @@ typedef struct result {
     double mean_power, mean_net, max_prec_deg, peak_torque;
 } result;
 
+#define MAXSEEDS 16
+
+/* the run list shared by the worker threads */
+typedef struct pool {
+    const gw_hull_params *hull;
+    const gw_gyro_params *gyro;
+    const gw_hydro *rao;
+    double measure;
+    int nseeds, quiet, rc;
+    size_t njobs, next, done;
+    result (*res)[NHS][NTP][MAXSEEDS];
+    pthread_mutex_t mu;
+} pool;
+
 static int check(gw_status st, const char *what)
 {
     if (st != GW_OK) {
@@ -95,7 +118,7 @@ static double hull_impedance(const gw_hull_params *h, const gw_gyro_params *g, d
 static int run_one(const gw_hull_params *hull, const gw_gyro_params *gyro, const gw_hydro *rao,
                    const strategy *sg, double hs, double tp, unsigned seed, double measure, result *out)
 {
-    static gw_wave_component comps[NCOMP];
+    gw_wave_component comps[NCOMP]; /* per run: runs execute on several threads */
     gw_sea_params sea;
     gw_wave wave;
     gw_sim_params sp;
@@ -164,11 +187,40 @@ static int run_one(const gw_hull_params *hull, const gw_gyro_params *gyro, const
     return rc;
 }
 
-static void plot(const char *dir, const char *dat)
+/* Job k -> (strategy, Hs, Tp, seed); the worker loop of the pool. */
+static void *worker(void *arg)
+{
+    pool *w = arg;
+    for (;;) {
+        size_t k, a, b, c;
+        int sd, rc;
+        pthread_mutex_lock(&w->mu);
+        k = w->rc ? w->njobs : w->next;
+        if (k < w->njobs) w->next++;
+        pthread_mutex_unlock(&w->mu);
+        if (k >= w->njobs) return NULL;
+        sd = (int)(k % (size_t)w->nseeds);
+        k /= (size_t)w->nseeds;
+        c = k % NTP, k /= NTP;
+        b = k % NHS, k /= NHS;
+        a = k;
+        rc = run_one(w->hull, w->gyro, w->rao, &STRATS[a], HS[b], TP[c], (unsigned)(sd + 1), w->measure,
+                     &w->res[a][b][c][sd]);
+        pthread_mutex_lock(&w->mu);
+        w->rc |= rc;
+        w->done++;
+        if (!w->quiet)
+            fprintf(stderr, "\rirregular_control: %zu/%zu runs", w->done, w->njobs);
+        pthread_mutex_unlock(&w->mu);
+    }
+}
+
+static void plot(const char *dir, const char *dat, const double ylo[NHS], const double yhi[NHS])
 {
     char gp[4096], png[4096], cmd[8300];
     FILE *f;
-    if (system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    size_t b;
+    if (!gwx_have_gnuplot()) {
         printf("gnuplot not on PATH: no plot\n");
         return;
     }
@@ -176,51 +228,93 @@ static void plot(const char *dir, const char *dat)
     snprintf(gp, sizeof gp, "%s/irregular_control.gp", dir);
     f = fopen(gp, "w");
     if (!f) return;
+    /* one panel per Hs, each on its own scale (Hs = 2 m gives ~6x the power
+       of Hs = 1 m: on one axis the Hs = 1 m bars were too small to compare) */
     fprintf(f,
-            "set terminal pngcairo size 1100,600\nset output '%s'\n"
-            "set title 'Gyro WEC in JONSWAP seas: mean net electrical power (seed mean)'\n"
-            "set style data histograms\nset style histogram clustered gap 1\n"
-            "set style fill solid 0.8 border -1\nset ylabel 'mean net electrical power [W]'\n"
-            "set key outside right\nset xtics rotate by -30\nset grid ytics\n"
-            "plot for [i=2:%d] '%s' using i:xtic(1) title columnheader(i)\n",
-            png, (int)NSTRAT + 1, dat);
+            "set terminal pngcairo size 1300,620 font ',11' noenhanced\nset output '%s'\n"
+            "set multiplot layout 1,%d title 'Gyro WEC (paper AUV) in JONSWAP seas: mean NET electrical power "
+            "per strategy (seed mean)'\n"
+            "set style data histograms\nset style histogram clustered gap 1.5\n"
+            "set style fill solid 0.85 border -1\nset boxwidth 0.9\n"
+            "set ylabel 'mean net electrical power [W]'\nset xlabel 'peak period Tp [s]'\n"
+            "set grid ytics\nset xzeroaxis lt -1 lw 1.5\nset key off\n"
+            "set lmargin 10\nset bmargin 5\n",
+            png, (int)NHS);
+    for (b = 0; b < NHS; ++b) {
+        if (b + 1 == NHS)
+            fprintf(f, "set key outside right top vertical title 'strategy'\n");
+        fprintf(f, "set title 'Hs = %g m'\nset yrange [%g:%g]\n", HS[b], ylo[b], yhi[b]);
+        fprintf(f, "plot for [i=2:%d] '%s' index %zu using i:xtic(1) title columnheader(i)\n",
+                (int)NSTRAT + 1, dat, b);
+    }
+    fprintf(f, "unset multiplot\n");
     fclose(f);
     snprintf(cmd, sizeof cmd, "gnuplot '%s'", gp);
-    FILE *pp = popen(cmd, "r");
-    if (pp && pclose(pp) == 0) printf("plot: %s\n", png);
+    if (system(cmd) == 0) printf("plot: %s\n", png);
     else printf("gnuplot failed: no plot\n");
+}
+
+static void usage(FILE *f, const char *prog)
+{
+    fprintf(f,
+            "usage: %s [--full] [--seeds N] [--measure S] [--threads N] [--csv] [--out DIR] [--quiet]\n"
+            "PTO strategies for the paper's gyro AUV in JONSWAP seas (Hs 1, 2 m x Tp 1.2, 1.46, 1.8 s):\n"
+            "mean mechanical and net electrical power (docs/control.md).\n"
+            "  --full        the docs table: 3 seeds x 500 s (default 2 seeds x 200 s)\n"
+            "  --seeds N     random sea realisations per sea state, 1..%d (default 2; --full 3)\n"
+            "  --measure S   statistics window after the %g s warm-up [s], >= 10 (default 200; --full 500)\n"
+            "  --threads N   worker threads, 1..256 (default: online processors)\n"
+            "  --csv         one CSV line per run on stdout instead of the table:\n"
+            "                strategy,hs_m,tp_s,seed,mean_power_W,mean_net_power_W,max_precession_deg,peak_torque_Nm\n"
+            "  --out DIR     output folder (default: irregular_control_out/ in the build tree):\n"
+            "                irregular_control.dat and, with gnuplot, irregular_control.png\n"
+            "  --quiet       no progress on stderr\n"
+            "  --help        this text\n",
+            prog, MAXSEEDS, WARMUP);
 }
 
 int main(int argc, char **argv)
 {
     const double num[4] = {6.3731e04, 1.4265e05, 9.8207e04, 0.0};
     const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
-    int csv = 0, nseeds = 3, rc = 0;
-    double measure = 500;
-    const char *dir = ".";
+    int csv = 0, nseeds = -1, quiet = 0, rc = 0;
+    double measure = -1;
+    long threads = sysconf(_SC_NPROCESSORS_ONLN);
+    const char *given = NULL;
+    char dir[4096];
     gw_radfit *fit = NULL;
     gw_hull_params hull;
     gw_gyro_params g;
     gw_hydro *rao = NULL;
     double om[64], am[64], bd[64], xr[64], xi[64];
-    static result res[NSTRAT][NHS][NTP][16];
+    static result res[NSTRAT][NHS][NTP][MAXSEEDS];
     size_t a, b, c, i;
-    int sd;
+    int sd, full = 0;
 
     for (i = 1; i < (size_t)argc; ++i) {
-        if (strcmp(argv[i], "--csv") == 0) csv = 1;
-        else if (strcmp(argv[i], "--seeds") == 0 && i + 1 < (size_t)argc) nseeds = atoi(argv[++i]);
-        else if (strcmp(argv[i], "--measure") == 0 && i + 1 < (size_t)argc) measure = atof(argv[++i]);
-        else if (strcmp(argv[i], "--out") == 0 && i + 1 < (size_t)argc) dir = argv[++i];
+        const char *o = argv[i], *v = i + 1 < (size_t)argc ? argv[i + 1] : NULL;
+        long l;
+        if (!strcmp(o, "--help") || !strcmp(o, "-h")) {
+            usage(stdout, argv[0]);
+            return 0;
+        } else if (!strcmp(o, "--csv")) csv = 1;
+        else if (!strcmp(o, "--full")) full = 1;
+        else if (!strcmp(o, "--quiet")) quiet = 1;
+        else if (!strcmp(o, "--seeds") && !gwx_parse_long(v, 1, MAXSEEDS, &l)) nseeds = (int)l, ++i;
+        else if (!strcmp(o, "--measure") && !gwx_parse_double(v, 10, 1e6, &measure)) ++i;
+        else if (!strcmp(o, "--threads") && !gwx_parse_long(v, 1, 256, &threads)) ++i;
+        else if (!strcmp(o, "--out") && v) given = v, ++i;
         else {
-            fprintf(stderr, "usage: %s [--csv] [--seeds N (1..16)] [--measure SECONDS] [--out DIR]\n", argv[0]);
+            fprintf(stderr, "irregular_control: bad option or value: %s%s%s\n", o, v ? " " : "", v ? v : "");
+            usage(stderr, argv[0]);
             return 2;
         }
     }
-    if (nseeds < 1 || nseeds > 16 || !(measure >= 10)) {
-        fprintf(stderr, "irregular_control: --seeds 1..16, --measure >= 10\n");
-        return 2;
-    }
+    if (nseeds < 0) nseeds = full ? 3 : 2;
+    if (measure < 0) measure = full ? 500 : 200;
+    if (threads < 1) threads = 1;
+    if (threads > 256) threads = 256;
+    if (gwx_out_dir("irregular_control", given, dir, sizeof dir)) return 1;
 
     gw_hull_params_init(&hull);
     hull.inertia = 5418;
@@ -247,17 +341,37 @@ int main(int argc, char **argv)
     g.spin_speed = 2400 * 2 * PI / 60;
     g.precession_limit = STOP_DEG * PI / 180;
 
-    if (csv) printf("strategy,hs,tp,seed,mean_power,mean_net_power,max_precession_deg,peak_torque\n");
-    for (a = 0; a < NSTRAT && !rc; ++a)
-        for (b = 0; b < NHS && !rc; ++b)
-            for (c = 0; c < NTP && !rc; ++c)
-                for (sd = 0; sd < nseeds && !rc; ++sd) {
-                    result *r = &res[a][b][c][sd];
-                    rc = run_one(&hull, &g, rao, &STRATS[a], HS[b], TP[c], (unsigned)(sd + 1), measure, r);
-                    if (csv && !rc)
+    {
+        pool w;
+        pthread_t th[256];
+        long t, started = 0;
+        memset(&w, 0, sizeof w);
+        w.hull = &hull, w.gyro = &g, w.rao = rao, w.measure = measure, w.nseeds = nseeds, w.quiet = quiet;
+        w.njobs = NSTRAT * NHS * NTP * (size_t)nseeds;
+        w.res = res;
+        pthread_mutex_init(&w.mu, NULL);
+        if (!quiet)
+            fprintf(stderr, "irregular_control: %zu runs of %g s (%d seed(s)) on %ld thread(s)\n", w.njobs,
+                    WARMUP + measure, nseeds, threads);
+        for (t = 0; t < threads; ++t)
+            if (pthread_create(&th[t], NULL, worker, &w) == 0) started++;
+        if (started == 0) worker(&w); /* no thread could start: run here */
+        for (t = 0; t < started; ++t) pthread_join(th[t], NULL);
+        pthread_mutex_destroy(&w.mu);
+        if (!quiet) fprintf(stderr, "\n");
+        rc = w.rc;
+    }
+    if (csv && !rc) {
+        printf("strategy,hs_m,tp_s,seed,mean_power_W,mean_net_power_W,max_precession_deg,peak_torque_Nm\n");
+        for (a = 0; a < NSTRAT; ++a)
+            for (b = 0; b < NHS; ++b)
+                for (c = 0; c < NTP; ++c)
+                    for (sd = 0; sd < nseeds; ++sd) {
+                        const result *r = &res[a][b][c][sd];
                         printf("%s,%g,%g,%d,%.2f,%.2f,%.2f,%.2f\n", STRATS[a].name, HS[b], TP[c], sd + 1,
                                r->mean_power, r->mean_net, r->max_prec_deg, r->peak_torque);
-                }
+                    }
+    }
     if (rc) return 1;
 
     if (!csv) {
@@ -291,12 +405,14 @@ int main(int argc, char **argv)
         snprintf(dat, sizeof dat, "%s/irregular_control.dat", dir);
         f = fopen(dat, "w");
         if (f) {
-            fprintf(f, "sea");
-            for (a = 0; a < NSTRAT; ++a) fprintf(f, " \"%s\"", STRATS[a].name);
-            fprintf(f, "\n");
-            for (b = 0; b < NHS; ++b)
+            /* one block per Hs (gnuplot index b), each with its header line */
+            for (b = 0; b < NHS; ++b) {
+                if (b) fprintf(f, "\n\n");
+                fprintf(f, "# Hs = %g m: seed-mean net electrical power [W] per strategy\n\"Tp [s]\"", HS[b]);
+                for (a = 0; a < NSTRAT; ++a) fprintf(f, " \"%s\"", STRATS[a].name);
+                fprintf(f, "\n");
                 for (c = 0; c < NTP; ++c) {
-                    fprintf(f, "\"Hs%g/Tp%g\"", HS[b], TP[c]);
+                    fprintf(f, "\"%g\"", TP[c]);
                     for (a = 0; a < NSTRAT; ++a) {
                         double pn = 0;
                         for (sd = 0; sd < nseeds; ++sd) pn += res[a][b][c][sd].mean_net / nseeds;
@@ -304,8 +420,25 @@ int main(int argc, char **argv)
                     }
                     fprintf(f, "\n");
                 }
+            }
             fclose(f);
-            if (!csv) plot(dir, dat);
+            if (!csv) {
+                /* bars start at 0: each panel's range holds 0 and every bar, 8 % margin */
+                double ylo[NHS], yhi[NHS];
+                for (b = 0; b < NHS; ++b) {
+                    double lo = 0, hi = 0;
+                    for (c = 0; c < NTP; ++c)
+                        for (a = 0; a < NSTRAT; ++a) {
+                            double pn = 0;
+                            for (sd = 0; sd < nseeds; ++sd) pn += res[a][b][c][sd].mean_net / nseeds;
+                            lo = fmin(lo, pn), hi = fmax(hi, pn);
+                        }
+                    ylo[b] = lo - 0.08 * (hi - lo), yhi[b] = hi + 0.08 * (hi - lo);
+                    if (lo == 0) ylo[b] = 0;
+                }
+                printf("data: %s\n", dat);
+                plot(dir, dat, ylo, yhi);
+            }
         }
     }
     gw_hydro_free(rao);
