@@ -6,18 +6,21 @@
  * (Table 4) of the paper's data: which loads it covers, and how much longer
  * each vehicle lasts when the harvest offsets its demand:
  *   endurance' = E / (P_demand - P_harvest), or indefinite when P_harvest >= P_demand.
- * The mean power is "the power" (never the RMS of P(t), which the paper quotes).
+ * The mean absorbed power is "the power". Beside it, named as in auv_paper and
+ * docs/physics.md section 8: the RMS of P_shaft(t) = -T eps' (the PTO shaft
+ * power) and the RMS of P_d(t) = c eps'^2 (the paper's P_d, whose RMS is the
+ * paper's "1300 W"); neither RMS is a power level.
  *
  * Caveat: the harvest is that of the paper's 7 m, 1703 kg hull for every
  * vehicle (as the paper compares); a smaller hull would harvest less. Sea
  * states use a flat excitation RAO of 9434 N m per metre of wave amplitude
  * (see power_matrix and docs/analysis.md).
  *
- * Usage: auv_budget [DATA_DIR] [--case N] [--rpm R]
- *   DATA_DIR holds auv_vehicles.csv and auv_sensors.csv (default ../shared/data/paper,
- *   relative to the current directory, i.e. run it from the repository root);
+ * Usage: auv_budget [DATA_DIR] [--case N] [--rpm R]  (see --help)
+ *   DATA_DIR holds auv_vehicles.csv and auv_sensors.csv (default: the shared
+ *   data the build was configured with, GW_DATA_DIR/paper);
  *   --case 0..4 selects the harvest used for the endurance and sensor tables
- *   (default 3: JONSWAP Hs 1 m, Tp 1.5 s).
+ *   (default 3: JONSWAP Hs 1 m, Tp 1.5 s). Writes no files.
  */
 #include <gyrowec/gyrowec.h>
 
@@ -25,6 +28,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "gw_example.h"
+
+#ifndef GW_EXAMPLES_DATA_DIR
+#  define GW_EXAMPLES_DATA_DIR "../shared/data"
+#endif
 
 #define PI 3.14159265358979323846
 #define NCASE 5
@@ -79,26 +88,88 @@ static int read_rows(const char *path, int want, char rows[][256], int max)
     return n;
 }
 
+/* One case as gw_sweep_point computes it (same duration, whole-period
+ * window, samples at every step of the window including its start), with the
+ * two RMS of section 8 of docs/physics.md. */
+typedef struct harvest_stats {
+    double mean, rms_shaft, rms_d;
+} harvest_stats;
+
+static int run_case(const gw_sweep_params *p, const gw_wave *w, double wd, harvest_stats *out)
+{
+    const double dt = p->sim.dt;
+    size_t ntot = (size_t)llround(p->duration / dt), nwin, k;
+    double win = floor(p->window / (2 * PI / wd) + 1e-9) * (2 * PI / wd), s2 = 0, d2 = 0;
+    gw_sim *sim = NULL;
+    gw_sim_energy e0, e1;
+    gw_sim_state x;
+    nwin = (size_t)llround(win / dt);
+    if (gw_sim_create(&p->sim, &p->hull, &p->gyro, &p->pto, w, &sim) != GW_OK) return 1;
+    int bad = gw_sim_step(sim, ntot - nwin) != GW_OK || gw_sim_get_energy(sim, &e0) != GW_OK;
+    for (k = 0; k <= nwin && !bad; ++k) {
+        if (k > 0) bad |= gw_sim_step(sim, 1) != GW_OK;
+        bad |= gw_sim_get_state(sim, &x) != GW_OK;
+        s2 += x.pto_power * x.pto_power;
+        d2 += x.pto_damping_power * x.pto_damping_power;
+    }
+    bad |= gw_sim_get_energy(sim, &e1) != GW_OK;
+    gw_sim_free(sim);
+    if (bad) return 1;
+    out->mean = (e1.pto_energy - e0.pto_energy) / ((double)nwin * dt);
+    out->rms_shaft = sqrt(s2 / (double)(nwin + 1));
+    out->rms_d = sqrt(d2 / (double)(nwin + 1));
+    return 0;
+}
+
+static void usage(FILE *f, const char *prog)
+{
+    fprintf(f,
+            "usage: %s [DATA_DIR] [--case N] [--rpm R]\n"
+            "Mean harvested power of the paper's gyro AUV (FULL model, 300 s runs, 240 s window) in its\n"
+            "regular wave and three JONSWAP seas, against the vehicles and sensors of the paper's tables.\n"
+            "  DATA_DIR   folder with auv_vehicles.csv and auv_sensors.csv\n"
+            "             (default %s/paper)\n"
+            "  --case N   harvest used for the endurance and sensor tables, 0..4 (default 3):\n"
+            "             0 paper wave + paper gains, 1 paper wave + tuned gains,\n"
+            "             2..4 JONSWAP Hs 0.5, 1.0, 1.5 m, Tp 1.5 s (flat RAO 9434 N m/m)\n"
+            "  --rpm R    flywheel speed [rpm], 100..10000 (default 2400)\n"
+            "  --help     this text\n"
+            "Writes no files (the tables go to stdout).\n",
+            prog, GW_EXAMPLES_DATA_DIR);
+}
+
 int main(int argc, char **argv)
 {
-    const char *dir = "../shared/data/paper";
+    char dirbuf[4096];
+    const char *dir = NULL;
     int sel = 3;
     double rpm = 2400.0;
     for (int i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--case") && i + 1 < argc) sel = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--rpm") && i + 1 < argc) rpm = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--help")) {
-            fprintf(stderr, "usage: %s [DATA_DIR] [--case 0..4] [--rpm R]\n", argv[0]);
+        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        double d;
+        long l;
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            usage(stdout, argv[0]);
             return 0;
-        } else dir = argv[i];
+        } else if (!strcmp(argv[i], "--case") && !gwx_parse_long(v, 0, NCASE - 1, &l)) sel = (int)l, ++i;
+        else if (!strcmp(argv[i], "--rpm") && !gwx_parse_double(v, 100, 10000, &d)) rpm = d, ++i;
+        else if (argv[i][0] != '-' && !dir) dir = argv[i];
+        else {
+            fprintf(stderr, "auv_budget: bad option or value: %s%s%s\n", argv[i], v ? " " : "", v ? v : "");
+            usage(stderr, argv[0]);
+            return 2;
+        }
     }
-    if (sel < 0 || sel >= NCASE) sel = 3;
+    if (!dir) {
+        snprintf(dirbuf, sizeof dirbuf, "%s/paper", GW_EXAMPLES_DATA_DIR);
+        dir = dirbuf;
+    }
 
     /* ---- data ---- */
     static char rows[MAXROWS][256];
     vehicle veh[MAXROWS];
     sensor sen[MAXROWS];
-    char path[1024];
+    char path[4200];
     snprintf(path, sizeof path, "%s/auv_vehicles.csv", dir);
     int nv = read_rows(path, 7, rows, MAXROWS);
     if (nv < 0) {
@@ -147,7 +218,7 @@ int main(int argc, char **argv)
 
     const char *cname[NCASE] = {"paper wave, paper gains", "paper wave, tuned", "JONSWAP Hs 0.5 Tp 1.5",
                                 "JONSWAP Hs 1.0 Tp 1.5", "JONSWAP Hs 1.5 Tp 1.5"};
-    double harvest[NCASE], rmsp[NCASE];
+    double harvest[NCASE], rms_shaft[NCASE], rms_d[NCASE];
     static gw_wave_component comp[3][150];
     gw_wave_component reg = {9434.0, 4.31, -PI / 2};
     const double wp = 2 * PI / 1.5;
@@ -171,17 +242,24 @@ int main(int argc, char **argv)
         p.pto.stiffness = c == 0 ? 57.02 : o.k_resonant;
         p.pto.damping = c == 0 ? 40.0 : o.c_tuned;
         p.waves = &w, p.n_waves = 1, p.wave_omega = &wd;
-        gw_sweep_result r;
-        if (gw_sweep_point(&p, 0, &r) != GW_OK || r.status != GW_OK) return 1;
-        harvest[c] = r.mean_power;
-        rmsp[c] = r.rms_power;
+        harvest_stats hsx;
+        if (run_case(&p, &w, wd, &hsx)) {
+            fprintf(stderr, "auv_budget: the run of case %d failed\n", c);
+            return 1;
+        }
+        harvest[c] = hsx.mean;
+        rms_shaft[c] = hsx.rms_shaft;
+        rms_d[c] = hsx.rms_d;
     }
 
-    printf("Harvested mean power, paper AUV, %.0f rpm (FULL model, %.0f s window)\n", rpm, p.window);
+    printf("Harvested power, paper AUV, %.0f rpm (FULL model, %.0f s window of whole periods)\n", rpm,
+           p.window);
+    printf("  %-30s %12s %16s %13s\n", "case", "MEAN [W]", "RMS P_shaft [W]", "RMS P_d [W]");
+    printf("  %-30s %12s %16s %13s\n", "", "(the power)", "(-T eps')", "(c eps'^2)");
     for (int c = 0; c < NCASE; ++c)
-        printf("  [%d] %-26s %8.1f W   (RMS of P(t) %.1f W)%s\n", c, cname[c], harvest[c], rmsp[c],
+        printf("  [%d] %-26s %12.1f %16.1f %13.1f%s\n", c, cname[c], harvest[c], rms_shaft[c], rms_d[c],
                c == sel ? "  <- used below" : "");
-    printf("  (paper: \"1300 W\" for its regular wave is the RMS of P(t), not the mean)\n\n");
+    printf("  (paper: \"1300 W\" for its regular wave is the RMS of P_d, not the mean; docs/physics.md 8-9)\n\n");
 
     printf("%-18s %8s %8s %9s %9s | coverage P_h / P_demand per case [%%]\n", "vehicle", "P [W]",
            "E [kWh]", "end. [h]", "E/P [h]");

@@ -1,6 +1,6 @@
 /*
  * auv_paper: reproduces the seed paper's gyroscopic AUV case
- * (docs/physics.md section 7) with gyrowec and prints the paper's numbers
+ * (docs/physics.md section 9) with gyrowec and prints the paper's numbers
  * beside gyrowec's. The hull is I55 = 5418 kg m^2, G = 176604 N m/rad, the
  * radiation kernel of the paper's Eq. 19 (realised by gw_radfit_from_tf +
  * gw_radfit_state_space) and A_inf = 4453.64 kg m^2; the gyro is J = 3.07,
@@ -9,19 +9,27 @@
  * paper's PTO (k = 57.02 = J w^2, c = 40) and with the resonant
  * k = I_eps w^2 = 28.42 (c = 40). Amplitudes are half peak-to-peak over the
  * last 20 whole wave periods; the mean power is the PTO energy over those
- * periods; RMS and peak are of P(t) = c eps'^2, the paper's P_d.
+ * periods. Two instantaneous powers are reported, named everywhere alike
+ * (docs/physics.md section 8):
+ *   P_shaft(t) = -T eps'   the PTO shaft power, the physical one (its mean is
+ *                          "the power"; its RMS includes the reactive k eps eps');
+ *   P_d(t)     = c eps'^2  the damping term alone, the paper's P_d (the
+ *                          paper's "rms 1300 W" and peak 3085 W are of P_d).
+ * Over whole periods both have the same mean.
  *
- * Usage: auv_paper [--out DIR]   (default DIR: current directory)
- * Writes DIR/auv_paper.csv and, when gnuplot is on PATH, DIR/auv_paper.png.
+ * Usage: auv_paper [--out DIR] (see --help). Writes DIR/auv_paper.csv and,
+ * when gnuplot is on PATH, DIR/auv_paper.png; DIR defaults to auv_paper_out/
+ * in the build tree (examples/gw_example.h).
  */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include <gyrowec/gyrowec.h>
+
+#include "gw_example.h"
 
 #define PI 3.14159265358979323846
 #define DT 0.01
@@ -34,10 +42,10 @@ typedef struct run {
     double k, c;
     int gyro;
     /* results */
-    double pitch_amp, prec_amp, p_peak, p_mean, p_rms, motor_peak, shaft_peak, max_eps;
+    double pitch_amp, prec_amp, pd_peak, p_mean, pd_rms, shaft_rms, motor_peak, shaft_peak, max_eps;
     double energy_residual;
     /* time series (NSTEPS + 1 samples) */
-    float *pitch, *prec, *power, *motor;
+    float *pitch, *prec, *power, *shaft, *motor;
 } run;
 
 static int check(gw_status st, const char *what)
@@ -60,7 +68,7 @@ static int simulate(const gw_hull_params *hull, run *r)
     const gw_wave wave = {1, &wc};
     const size_t nwin = (size_t)(NPER * 2 * PI / OMEGA / DT + 0.5);
     const size_t kwin = NSTEPS - nwin;
-    double pmax = -1e300, pmin = 1e300, emax = -1e300, emin = 1e300, sum2 = 0, sum = 0;
+    double pmax = -1e300, pmin = 1e300, emax = -1e300, emin = 1e300, sum2 = 0, sum2s = 0;
     size_t i, nw = 0;
 
     gw_gyro_params_init(&g);
@@ -77,7 +85,7 @@ static int simulate(const gw_hull_params *hull, run *r)
     if (check(gw_sim_create(&sp, hull, r->gyro ? &g : NULL, r->gyro ? &p : NULL, &wave, &s), "gw_sim_create"))
         return 1;
     gw_sim_get_energy(s, &e0);
-    r->p_peak = r->motor_peak = r->shaft_peak = r->max_eps = 0;
+    r->pd_peak = r->motor_peak = r->shaft_peak = r->max_eps = 0;
     for (i = 0; i <= NSTEPS; ++i) {
         gw_sim_state x;
         if (i > 0 && check(gw_sim_step(s, 1), "gw_sim_step")) {
@@ -88,6 +96,7 @@ static int simulate(const gw_hull_params *hull, run *r)
         r->pitch[i] = (float)(x.pitch * 180 / PI);
         r->prec[i] = (float)(x.precession * 180 / PI);
         r->power[i] = (float)x.pto_damping_power;
+        r->shaft[i] = (float)x.pto_power;
         r->motor[i] = (float)x.motor_torque;
         if (fabs(x.precession) > r->max_eps) r->max_eps = fabs(x.precession);
         if (i == kwin) gw_sim_get_energy(s, &ea);
@@ -96,9 +105,9 @@ static int simulate(const gw_hull_params *hull, run *r)
             pmin = fmin(pmin, x.pitch);
             emax = fmax(emax, x.precession);
             emin = fmin(emin, x.precession);
-            sum += x.pto_damping_power;
             sum2 += x.pto_damping_power * x.pto_damping_power;
-            r->p_peak = fmax(r->p_peak, x.pto_damping_power);
+            sum2s += x.pto_power * x.pto_power;
+            r->pd_peak = fmax(r->pd_peak, x.pto_damping_power);
             r->shaft_peak = fmax(r->shaft_peak, x.pto_power);
             r->motor_peak = fmax(r->motor_peak, fabs(x.motor_torque));
             nw++;
@@ -108,8 +117,8 @@ static int simulate(const gw_hull_params *hull, run *r)
     r->pitch_amp = 0.5 * (pmax - pmin) * 180 / PI;
     r->prec_amp = r->gyro ? 0.5 * (emax - emin) * 180 / PI : 0;
     r->p_mean = (eb.pto_energy - ea.pto_energy) / ((double)nwin * DT);
-    r->p_rms = sqrt(sum2 / (double)nw);
-    (void)sum;
+    r->pd_rms = sqrt(sum2 / (double)nw);
+    r->shaft_rms = sqrt(sum2s / (double)nw);
     {
         double res = eb.excitation_work + eb.motor_work - (eb.mechanical_energy - e0.mechanical_energy) -
                      eb.pto_energy - eb.radiated_energy - eb.damping_loss;
@@ -130,13 +139,14 @@ static int write_csv(const char *path, run *runs, int nrun)
     fprintf(f, "# gyrowec auv_paper: FULL model, held spin 2400 rpm, tau = 9434 sin(4.31 t) N m, dt %.2f s\n", DT);
     fprintf(f, "t_s,pitch_nogyro_deg");
     for (j = 1; j < nrun; ++j)
-        fprintf(f, ",pitch_%s_deg,precession_%s_deg,power_%s_W,motor_torque_%s_Nm", runs[j].label, runs[j].label,
-                runs[j].label, runs[j].label);
+        fprintf(f, ",pitch_%s_deg,precession_%s_deg,p_d_%s_W,p_shaft_%s_W,motor_torque_%s_Nm", runs[j].label,
+                runs[j].label, runs[j].label, runs[j].label, runs[j].label);
     fprintf(f, "\n");
     for (i = 0; i <= NSTEPS; ++i) {
         fprintf(f, "%.2f,%.6g", i * DT, runs[0].pitch[i]);
         for (j = 1; j < nrun; ++j)
-            fprintf(f, ",%.6g,%.6g,%.6g,%.6g", runs[j].pitch[i], runs[j].prec[i], runs[j].power[i], runs[j].motor[i]);
+            fprintf(f, ",%.6g,%.6g,%.6g,%.6g,%.6g", runs[j].pitch[i], runs[j].prec[i], runs[j].power[i],
+                    runs[j].shaft[i], runs[j].motor[i]);
         fprintf(f, "\n");
     }
     if (fclose(f) != 0) {
@@ -150,7 +160,7 @@ static void plot(const char *dir, const char *csv)
 {
     char gp[4096], png[4096], cmd[8400];
     FILE *f;
-    if (system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    if (!gwx_have_gnuplot()) {
         printf("gnuplot not on PATH: no plot\n");
         return;
     }
@@ -158,18 +168,25 @@ static void plot(const char *dir, const char *csv)
     snprintf(png, sizeof png, "%s/auv_paper.png", dir);
     f = fopen(gp, "w");
     if (!f) return;
+    /* CSV columns: 1 t, 2 pitch (no gyro); k57: 3 pitch 4 precession 5 P_d 6 P_shaft 7 T_m;
+       k28: 8 9 10 11 12. Keys sit above each panel (never over the curves),
+       the same margins keep the three time axes aligned. */
     fprintf(f,
-            "set terminal pngcairo size 1000,900 noenhanced\n"
+            "set terminal pngcairo size 1000,1000 noenhanced font ',11'\n"
             "set output '%s'\n"
             "set datafile separator ','\n"
-            "set multiplot layout 3,1 title 'gyrowec: seed paper AUV case, last 15 s of 200 s'\n"
-            "set xrange [185:200]\nset grid\n"
+            "set multiplot layout 3,1 title 'gyrowec: seed paper AUV case, last 10 s of 200 s (FULL model, 2400 rpm)'\n"
+            "set xrange [190:200]\nset grid\nset lmargin 12\nset rmargin 4\n"
+            "set key outside top center horizontal samplen 3\n"
             "set ylabel 'pitch [deg]'\n"
-            "plot '%s' u 1:2 w l t 'no gyro', '' u 1:3 w l t 'k = 57.02 (paper)', '' u 1:7 w l t 'k = 28.42 (resonant)'\n"
+            "plot '%s' u 1:2 w l lw 2 lc rgb '#777777' t 'no gyro', '' u 1:3 w l lw 2 lc rgb '#0060c0' t 'k = 57.02 (paper)', "
+            "'' u 1:8 w l lw 2 lc rgb '#d04000' t 'k = 28.42 (resonant)'\n"
             "set ylabel 'precession [deg]'\n"
-            "plot '%s' u 1:4 w l t 'k = 57.02 (paper)', '' u 1:8 w l t 'k = 28.42 (resonant)'\n"
-            "set ylabel 'P(t) = c eps''^2 [W]'\nset xlabel 't [s]'\n"
-            "plot '%s' u 1:5 w l t 'k = 57.02 (paper)', '' u 1:9 w l t 'k = 28.42 (resonant)'\n"
+            "plot '%s' u 1:4 w l lw 2 lc rgb '#0060c0' t 'k = 57.02 (paper)', '' u 1:9 w l lw 2 lc rgb '#d04000' t 'k = 28.42 (resonant)'\n"
+            "set ylabel 'power [W]'\nset xlabel 't [s]'\n"
+            "plot '%s' u 1:5 w l lw 2 lc rgb '#0060c0' t 'P_d = c eps''^2, k = 57.02', "
+            "'' u 1:10 w l lw 2 lc rgb '#d04000' t 'P_d, k = 28.42', "
+            "'' u 1:6 w l lw 1.5 dt 2 lc rgb 'black' t 'P_shaft = -T eps'', k = 57.02'\n"
             "unset multiplot\n",
             png, csv, csv, csv);
     fclose(f);
@@ -178,9 +195,23 @@ static void plot(const char *dir, const char *csv)
     else printf("gnuplot failed: no plot\n");
 }
 
+static void usage(FILE *f, const char *prog)
+{
+    fprintf(f,
+            "usage: %s [--out DIR]\n"
+            "The seed paper's gyroscopic AUV (docs/physics.md section 9): three 200 s runs at dt = 0.01 s\n"
+            "(no gyro; paper's PTO k = 57.02 N m/rad, c = 40 N m s/rad; resonant k = 28.42 N m/rad),\n"
+            "the paper's numbers beside gyrowec's. No other inputs: the case is fixed.\n"
+            "  --out DIR   output folder, created if needed (default: auv_paper_out/ in the build tree):\n"
+            "              auv_paper.csv (time series: t [s], pitch and precession [deg], P_d and P_shaft [W],\n"
+            "              spin-motor torque [N m]) and, with gnuplot on PATH, auv_paper.png\n"
+            "  --help      this text\n",
+            prog);
+}
+
 int main(int argc, char **argv)
 {
-    const char *dir = ".";
+    const char *given = NULL;
     const double num[4] = {6.3731e04, 1.4265e05, 9.8207e04, 0.0};
     const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
     const double a_inf = 4453.64;
@@ -188,35 +219,23 @@ int main(int argc, char **argv)
     gw_hull_params hull;
     gw_gyro_params g;
     double k_res, kre, kim, bound;
-    char csv[4096], outbuf[2048];
+    char csv[4200], dir[4096];
     run runs[3];
     int i, rc = 0;
 
     for (i = 1; i < argc; ++i) {
         if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
-            dir = argv[++i];
+            given = argv[++i];
         } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            printf("usage: %s [--out DIR]\n", argv[0]);
+            usage(stdout, argv[0]);
             return 0;
         } else {
-            fprintf(stderr, "usage: %s [--out DIR]\n", argv[0]);
+            fprintf(stderr, "auv_paper: unknown option %s\n", argv[i]);
+            usage(stderr, argv[0]);
             return 2;
         }
     }
-    {
-        struct stat st;
-        if (stat(dir, &st) == 0 && !S_ISDIR(st.st_mode)) {
-            /* e.g. a build tree where DIR is the path of this very program */
-            snprintf(outbuf, sizeof outbuf, "%s_out", dir);
-            fprintf(stderr, "auv_paper: %s exists and is not a directory; writing to %s instead\n", dir,
-                    outbuf);
-            dir = outbuf;
-        }
-    }
-    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
-        fprintf(stderr, "auv_paper: cannot create %s: %s\n", dir, strerror(errno));
-        return 1;
-    }
+    if (gwx_out_dir("auv_paper", given, dir, sizeof dir)) return 1;
 
     /* hull: the paper's Eq. 19 kernel realised as a state space */
     gw_hull_params_init(&hull);
@@ -249,8 +268,9 @@ int main(int argc, char **argv)
         runs[i].pitch = malloc((NSTEPS + 1) * sizeof(float));
         runs[i].prec = malloc((NSTEPS + 1) * sizeof(float));
         runs[i].power = malloc((NSTEPS + 1) * sizeof(float));
+        runs[i].shaft = malloc((NSTEPS + 1) * sizeof(float));
         runs[i].motor = malloc((NSTEPS + 1) * sizeof(float));
-        if (!runs[i].pitch || !runs[i].prec || !runs[i].power || !runs[i].motor) {
+        if (!runs[i].pitch || !runs[i].prec || !runs[i].power || !runs[i].shaft || !runs[i].motor) {
             fprintf(stderr, "auv_paper: out of memory\n");
             rc = 1;
             goto done;
@@ -261,13 +281,14 @@ int main(int argc, char **argv)
         }
     }
 
-    printf("gyrowec %s: the seed paper's AUV case (docs/physics.md section 7)\n", gw_version_string());
+    printf("gyrowec %s: the seed paper's AUV case (docs/physics.md section 9)\n", gw_version_string());
     printf("FULL gyro model, spin held at 2400 rpm, tau = 9434 sin(4.31 t) N m, dt = %.2f s, 200 s from rest\n", DT);
     printf("radiation: paper's Eq. 19 (order %zu state space), A_inf = %.2f kg m^2, B(4.31) = %.1f N m s/rad\n",
            hull.radiation.order, a_inf, kre);
     printf("statistics over the last %d wave periods (%.2f s); amplitude = half peak-to-peak;\n", NPER,
            NPER * 2 * PI / OMEGA);
-    printf("P(t) = c eps'^2 (the paper's P_d); mean power = PTO energy / window\n\n");
+    printf("P_shaft(t) = -T eps' (PTO shaft power), P_d(t) = c eps'^2 (the paper's P_d); "
+           "mean absorbed power = PTO energy / window\n\n");
     printf("%-40s %-5s %9s %12s %12s\n", "quantity", "unit", "paper", "gyrowec", "gyrowec");
     printf("%-40s %-5s %9s %12s %12s\n", "", "", "", "k = 57.02", "k = 28.42");
     printf("%-40s %-5s %9s %12s %12s\n", "", "", "", "(paper's)", "(I_eps w^2)");
@@ -277,14 +298,20 @@ int main(int argc, char **argv)
            runs[2].pitch_amp);
     printf("%-40s %-5s %9s %12.1f %12.1f\n", "precession amplitude", "deg", "72.7", runs[1].prec_amp,
            runs[2].prec_amp);
-    printf("%-40s %-5s %9s %12.0f %12.0f\n", "peak of P(t)", "W", "3085", runs[1].p_peak, runs[2].p_peak);
     printf("%-40s %-5s %9s %12.0f %12.0f\n", "MEAN absorbed power (the power)", "W", "-", runs[1].p_mean,
            runs[2].p_mean);
-    printf("%-40s %-5s %9s %12.0f %12.0f\n", "RMS of P(t) (not a power level)", "W", "1300*", runs[1].p_rms,
-           runs[2].p_rms);
+    printf("%-40s %-5s %9s %12.0f %12.0f\n", "peak of P_d(t) = c eps'^2", "W", "3085", runs[1].pd_peak,
+           runs[2].pd_peak);
+    printf("%-40s %-5s %9s %12.0f %12.0f\n", "RMS of P_d(t) = c eps'^2", "W", "1300*", runs[1].pd_rms,
+           runs[2].pd_rms);
+    printf("%-40s %-5s %9s %12.0f %12.0f\n", "peak of P_shaft(t) = -T eps'", "W", "-", runs[1].shaft_peak,
+           runs[2].shaft_peak);
+    printf("%-40s %-5s %9s %12.0f %12.0f\n", "RMS of P_shaft(t) = -T eps'", "W", "-", runs[1].shaft_rms,
+           runs[2].shaft_rms);
     printf("%-40s %-5s %9s %12.1f %12.1f\n", "spin-motor peak torque (held spin)", "N m", "-", runs[1].motor_peak,
            runs[2].motor_peak);
-    printf("\n* the paper calls its RMS \"the power\"; the mean is the power (docs/physics.md section 6).\n");
+    printf("\n* the paper calls the RMS of P_d \"the power\"; the mean is the power, and no RMS is a power\n"
+           "  level (docs/physics.md section 8).\n");
     printf("upper bound on the mean power for any PTO, |F|^2/(8 R_h): %.0f W\n", bound);
     printf("energy balance residual |W_exc + W_mot - dE - W_pto - W_rad - W_loss| / W_exc: %.1e, %.1e, %.1e\n",
            runs[0].energy_residual, runs[1].energy_residual, runs[2].energy_residual);
@@ -301,6 +328,7 @@ done:
         free(runs[i].pitch);
         free(runs[i].prec);
         free(runs[i].power);
+        free(runs[i].shaft);
         free(runs[i].motor);
     }
     return rc;
