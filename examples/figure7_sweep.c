@@ -15,9 +15,11 @@
  *
  * Usage: figure7_sweep [--out DIR] [--full] [--threads N]
  *                      [--model full|reduced|linear] [--limit DEG] [--quiet]
+ *   (all options with units and defaults: --help)
  *   --full   40 x 30 grid, 200 s runs (about 20 s on two cores);
  *            the default is 12 x 8 with 100 s runs (a few seconds).
  *   --limit  gimbal end stop at +-DEG (default: none, the gimbal may tumble).
+ * DIR defaults to figure7_sweep_out/ in the build tree (examples/gw_example.h).
  */
 #include <gyrowec/gyrowec.h>
 
@@ -25,6 +27,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "gw_example.h"
 
 #define PI 3.14159265358979323846
 #define NW 4
@@ -58,30 +62,56 @@ static void progress(void *user, size_t done, size_t total)
                 done == total ? "\n" : "");
 }
 
-static int have_gnuplot(void) { return system("command -v gnuplot >/dev/null 2>&1") == 0; }
+static void usage(FILE *f, const char *prog)
+{
+    fprintf(f,
+            "usage: %s [--out DIR] [--full] [--threads N] [--model full|reduced|linear] [--limit DEG] [--quiet]\n"
+            "The seed paper's Figure 7 done right: mean absorbed power of the paper's AUV over PTO damping c\n"
+            "and flywheel speed at w = 1.5, 3, 4.31, 6 rad/s (moment 9434 N m), with the resonant\n"
+            "k = I_eps w^2 and with the paper's k = J w^2; time-domain runs beside the linear theory.\n"
+            "  --out DIR      output folder, created if needed (default: figure7_sweep_out/ in the build tree):\n"
+            "                 figure7_resonant.csv, figure7_paper_k.csv, figure7_*.dat and, with gnuplot,\n"
+            "                 figure7_resonant.png, figure7_paper_k.png, figure7_curves.png\n"
+            "  --full         40 c x 30 speeds, 200 s runs (100 s window); default 12 x 8, 100 s (40 s window)\n"
+            "                 c is log-spaced on [2, 400] N m s/rad; speeds in steps of 300 (--full) or 600 rpm\n"
+            "  --threads N    worker threads, 0..256 (default 0: online processors)\n"
+            "  --model M      gyro model: full (default), reduced or linear\n"
+            "  --limit DEG    gimbal end stop at +-DEG [deg], 0..180 (default 0: none, the gimbal may tumble)\n"
+            "  --quiet        no progress on stderr\n"
+            "  --help         this text\n",
+            prog);
+}
 
 int main(int argc, char **argv)
 {
-    const char *out = ".";
+    const char *given = NULL;
+    char out[4096];
     int full = 0;
     unsigned threads = 0;
     double limit_deg = 0.0;
     gw_gyro_model model = GW_GYRO_FULL;
     for (int i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        long l;
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            usage(stdout, argv[0]);
+            return 0;
+        } else if (!strcmp(argv[i], "--out") && v) given = v, ++i;
         else if (!strcmp(argv[i], "--full")) full = 1;
-        else if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = (unsigned)atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--limit") && i + 1 < argc) limit_deg = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--threads") && !gwx_parse_long(v, 0, 256, &l)) threads = (unsigned)l, ++i;
+        else if (!strcmp(argv[i], "--limit") && !gwx_parse_double(v, 0, 180, &limit_deg)) ++i;
         else if (!strcmp(argv[i], "--quiet")) quiet = 1;
-        else if (!strcmp(argv[i], "--model") && i + 1 < argc) {
-            const char *m = argv[++i];
-            model = !strcmp(m, "linear") ? GW_GYRO_LINEAR : !strcmp(m, "reduced") ? GW_GYRO_REDUCED : GW_GYRO_FULL;
+        else if (!strcmp(argv[i], "--model") && v &&
+                 (!strcmp(v, "full") || !strcmp(v, "reduced") || !strcmp(v, "linear"))) {
+            model = !strcmp(v, "linear") ? GW_GYRO_LINEAR : !strcmp(v, "reduced") ? GW_GYRO_REDUCED : GW_GYRO_FULL;
+            ++i;
         } else {
-            fprintf(stderr, "usage: %s [--out DIR] [--full] [--threads N] "
-                            "[--model full|reduced|linear] [--limit DEG] [--quiet]\n", argv[0]);
-            return !strcmp(argv[i], "--help") ? 0 : 2;
+            fprintf(stderr, "figure7_sweep: bad option or value: %s%s%s\n", argv[i], v ? " " : "", v ? v : "");
+            usage(stderr, argv[0]);
+            return 2;
         }
     }
+    if (gwx_out_dir("figure7_sweep", given, out, sizeof out)) return 1;
 
     /* grid: c log-spaced, speeds in rpm steps that include the paper's 2400 rpm */
     const size_t nc = full ? 40 : 12, ns = full ? 30 : 8;
@@ -132,7 +162,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "sweep failed: %s\n", gw_strerror(st));
             return 1;
         }
-        char path[1024], dpath[1024];
+        char path[4200], dpath[4200];
         snprintf(path, sizeof path, "%s/figure7_%s.csv", out, names[r]);
         snprintf(dpath, sizeof dpath, "%s/figure7_%s.dat", out, names[r]);
         FILE *f = fopen(path, "w"), *d = fopen(dpath, "w");
@@ -187,7 +217,7 @@ int main(int argc, char **argv)
                        best->precession_max * 180 / PI, bound);
         }
 
-    if (have_gnuplot()) {
+    if (gwx_have_gnuplot()) {
         FILE *gp = popen("gnuplot", "w");
         if (gp) {
             for (int r = 0; r < 2; ++r) {
@@ -195,16 +225,22 @@ int main(int argc, char **argv)
                         out, names[r]);
                 fprintf(gp, "set multiplot layout 2,2 title 'Mean absorbed power [W], %s, FULL model'\n",
                         titles[r]);
+                /* margins wide enough for the y label and the colour-bar label; axes
+                   tight to the grid (no empty band around the data) */
                 fprintf(gp, "set view map\nset logscale x\nset xlabel 'PTO damping c [N m s/rad]'\n"
-                            "set ylabel 'flywheel speed [rpm]'\nset palette rgb 33,13,10\nunset key\n");
+                            "set ylabel 'flywheel speed [rpm]'\nset palette rgb 33,13,10\nunset key\n"
+                            "set lmargin 12\nset rmargin 11\nset autoscale xfix\nset autoscale yfix\n"
+                            "set cblabel 'mean power [W]'\nset format x '%%g'\n");
                 for (int w = 0; w < NW; ++w)
                     fprintf(gp, "set title 'w = %.2f rad/s'\nsplot '%s/figure7_%s.dat' index %d "
                                 "using 1:2:3 with pm3d\n", OMEGAS[w], out, names[r], w);
-                fprintf(gp, "unset multiplot\nunset view\nunset logscale\n");
+                fprintf(gp, "unset multiplot\nunset view\nunset logscale\nunset cblabel\n"
+                            "set lmargin -1\nset rmargin -1\nset autoscale x\nset autoscale y\n");
             }
             /* curves at 2400 rpm from the CSVs */
             fprintf(gp, "set terminal pngcairo noenhanced size 1000,700\nset output '%s/figure7_curves.png'\n"
-                        "set datafile separator ','\nset logscale x\nset key outside right\n"
+                        "set datafile separator ','\nset logscale x\nset key outside right\nset format x '%%g'\n"
+                        "set xrange [1.5:500]\nset grid\n"
                         "set xlabel 'PTO damping c [N m s/rad]'\nset ylabel 'mean power [W]'\n"
                         "set title 'Mean power at 2400 rpm: resonant k (solid) vs paper k (dashed)'\n",
                     out);

@@ -7,7 +7,8 @@
  * rank) and writes figure7_mpi.csv. The numbers are bit-identical to a
  * single-process run. libgyrowec does not link MPI; this file is the glue.
  *
- * Usage: mpiexec -n 2 figure7_sweep_mpi [--out DIR] [--full] [--threads N]
+ * Usage: mpiexec -n 2 figure7_sweep_mpi [--out DIR] [--full] [--threads N]  (see --help)
+ * DIR defaults to figure7_sweep_mpi_out/ in the build tree (examples/gw_example.h).
  */
 #include <gyrowec/gyrowec.h>
 
@@ -17,7 +18,23 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "gw_example.h"
+
 #define PI 3.14159265358979323846
+
+static void usage(FILE *f, const char *prog)
+{
+    fprintf(f,
+            "usage: mpiexec -n NRANKS %s [--out DIR] [--full] [--threads N]\n"
+            "The Figure 7 sweep of figure7_sweep (resonant k = I_eps w^2, FULL model) sharded over MPI ranks;\n"
+            "rank 0 combines the shards (bit-identical to one process) and writes figure7_mpi.csv.\n"
+            "  --out DIR     output folder, created by rank 0 if needed\n"
+            "                (default: figure7_sweep_mpi_out/ in the build tree)\n"
+            "  --full        40 c x 30 speeds, 200 s runs; default 12 x 8, 100 s runs\n"
+            "  --threads N   worker threads per rank, 0..256 (default 1; 0 = online processors)\n"
+            "  --help        this text (exit 0)\n",
+            prog);
+}
 
 int main(int argc, char **argv)
 {
@@ -25,14 +42,33 @@ int main(int argc, char **argv)
     MPI_Init(&argc, &argv);
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &size);
-    const char *out = ".";
-    int full = 0;
+    const char *given = NULL;
+    char out[4096];
+    int full = 0, bad = 0;
     unsigned threads = 1;
-    for (int i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+    for (int i = 1; i < argc && !bad; ++i) {
+        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        long l;
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            if (rank == 0) usage(stdout, argv[0]);
+            MPI_Finalize();
+            return 0;
+        } else if (!strcmp(argv[i], "--out") && v) given = v, ++i;
         else if (!strcmp(argv[i], "--full")) full = 1;
-        else if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = (unsigned)atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--threads") && !gwx_parse_long(v, 0, 256, &l)) threads = (unsigned)l, ++i;
+        else {
+            if (rank == 0) {
+                fprintf(stderr, "figure7_sweep_mpi: bad option or value: %s\n", argv[i]);
+                usage(stderr, argv[0]);
+            }
+            bad = 1;
+        }
     }
+    if (bad) {
+        MPI_Finalize();
+        return 2;
+    }
+    if (rank == 0 && gwx_out_dir("figure7_sweep_mpi", given, out, sizeof out)) MPI_Abort(MPI_COMM_WORLD, 1);
     const double omegas[4] = {1.5, 3.0, 4.31, 6.0};
     const size_t nc = full ? 40 : 12, ns = full ? 30 : 8;
     double cs[40], speeds[30];
@@ -77,7 +113,7 @@ int main(int argc, char **argv)
     MPI_Reduce(mine, all, (int)(n * sizeof *mine), MPI_BYTE, MPI_BOR, 0, MPI_COMM_WORLD);
     double t1 = MPI_Wtime();
     if (rank == 0) {
-        char path[1024];
+        char path[4200];
         snprintf(path, sizeof path, "%s/figure7_mpi.csv", out);
         FILE *csv = fopen(path, "w");
         if (!csv) MPI_Abort(MPI_COMM_WORLD, 1);

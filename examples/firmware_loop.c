@@ -13,7 +13,7 @@
  *     command;
  *   - the command is applied to the plant (gw_sim_set_pto_torque: on a rig,
  *     the drive) and the plant advances one tick.
- * Usage: firmware_loop [--seconds T] [--quiet]
+ * Usage: firmware_loop [--seconds T] [--quiet]  (see --help). Writes no files.
  */
 #include <gyrowec/gyrowec.h>
 
@@ -57,6 +57,19 @@ static double noise(unsigned *s)
     return (double)(*s) / 4294967295.0 * 2.0 - 1.0;
 }
 
+static void usage(FILE *f, const char *prog)
+{
+    fprintf(f,
+            "usage: %s [--seconds T] [--quiet]\n"
+            "The embedded pattern on a host: static memory, a 100 Hz tick, measured inputs (12-bit encoder,\n"
+            "noisy pitch-rate gyro), frequency-tracking PTO control of the paper's AUV in its regular wave.\n"
+            "  --seconds T   simulated time [s], 0 < T < 1e6 (default 120)\n"
+            "  --quiet       only the final summary (no table every 10 s)\n"
+            "  --help        this text\n"
+            "Writes no files (the table goes to stdout).\n",
+            prog);
+}
+
 static int check(gw_status st, const char *what)
 {
     if (st != GW_OK) fprintf(stderr, "firmware_loop: %s: %s\n", what, gw_strerror(st));
@@ -68,10 +81,14 @@ int main(int argc, char **argv)
     double seconds = 120;
     int quiet = 0;
     for (int i = 1; i < argc; ++i) {
-        if (strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) seconds = atof(argv[++i]);
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            usage(stdout, argv[0]);
+            return 0;
+        } else if (strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) seconds = atof(argv[++i]);
         else if (strcmp(argv[i], "--quiet") == 0) quiet = 1;
         else {
-            fprintf(stderr, "usage: %s [--seconds T] [--quiet]\n", argv[0]);
+            fprintf(stderr, "firmware_loop: unknown option %s\n", argv[i]);
+            usage(stderr, argv[0]);
             return 2;
         }
     }
