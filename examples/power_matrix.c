@@ -18,9 +18,12 @@
  * k = I_eps w_p^2 and c = H^2/|Z_h(w_p)| (the linear tuned optimum), unless
  * --c is given. The linear frequency-domain power is written beside it.
  *
- * Output: power_matrix.csv and, with gnuplot on PATH, power_matrix.png.
+ * Output (in --out DIR, default power_matrix_out/ in the build tree):
+ * power_matrix.csv, power_matrix.dat (the grid by index, for the plot) and,
+ * with gnuplot on PATH, power_matrix.png.
  * Usage: power_matrix [--out DIR] [--full] [--rpm R] [--c C] [--rao FILE]
  *                     [--model full|reduced|linear] [--threads N] [--seed S] [--quiet]
+ *   (all options with units and defaults: --help)
  */
 #include <gyrowec/gyrowec.h>
 
@@ -28,6 +31,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "gw_example.h"
 
 #define PI 3.14159265358979323846
 #define RHO 1025.0
@@ -44,32 +49,65 @@ static void progress(void *user, size_t done, size_t total)
         fprintf(stderr, "\rpower_matrix: %zu/%zu sea states", done_before + done, grand_total);
 }
 
+static void usage(FILE *f, const char *prog)
+{
+    fprintf(f,
+            "usage: %s [--out DIR] [--full] [--rpm R] [--c C] [--rao FILE] [--model full|reduced|linear]\n"
+            "       [--threads N] [--seed S] [--quiet]\n"
+            "Mean absorbed power and capture width of the paper's AUV over Hs x Tp (JONSWAP gamma 3.3),\n"
+            "FULL-model time-domain runs, PTO tuned to the peak (k = I_eps w_p^2, c = H^2/|Z_h(w_p)|).\n"
+            "  --out DIR       output folder, created if needed (default: power_matrix_out/ in the build tree):\n"
+            "                  power_matrix.csv, power_matrix.dat and, with gnuplot, power_matrix.png\n"
+            "  --full          10 Hs (0.25..2.5 m) x 21 Tp (1..6 s), 200 components, 1200 s runs;\n"
+            "                  default 5 Hs (0.25..1, 1.5 m) x 8 Tp (1..4 s), 80 components, 300 s runs\n"
+            "                  (statistics over the run minus its first 60 s)\n"
+            "  --rpm R         flywheel speed [rpm], 1..100000 (default 2400)\n"
+            "  --c C           fixed PTO damping [N m s/rad], >= 0 (default: tuned to each Tp)\n"
+            "  --rao FILE      excitation RAO from a BEM file's excitation columns [N m/m]\n"
+            "                  (default: flat |X| = 9434 N m/m, phase 0)\n"
+            "  --model M       gyro model: full (default), reduced or linear\n"
+            "  --threads N     worker threads, 0..256 (default 0: online processors)\n"
+            "  --seed S        random seed of the sea realisations, integer >= 0 (default 1)\n"
+            "  --quiet         no progress on stderr\n"
+            "  --help          this text\n",
+            prog);
+}
+
 int main(int argc, char **argv)
 {
-    const char *out = ".", *rao_path = NULL;
+    const char *given = NULL, *rao_path = NULL;
+    char out[4096];
     int full = 0;
     double rpm = 2400.0, c_fixed = -1.0;
     unsigned threads = 0;
     unsigned long long seed = 1;
     gw_gyro_model model = GW_GYRO_FULL;
     for (int i = 1; i < argc; ++i) {
-        if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        long l;
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            usage(stdout, argv[0]);
+            return 0;
+        } else if (!strcmp(argv[i], "--out") && v) given = v, ++i;
         else if (!strcmp(argv[i], "--full")) full = 1;
-        else if (!strcmp(argv[i], "--rpm") && i + 1 < argc) rpm = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--c") && i + 1 < argc) c_fixed = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--rao") && i + 1 < argc) rao_path = argv[++i];
-        else if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = (unsigned)atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--seed") && i + 1 < argc) seed = strtoull(argv[++i], NULL, 10);
+        else if (!strcmp(argv[i], "--rpm") && !gwx_parse_double(v, 1, 1e5, &rpm)) ++i;
+        else if (!strcmp(argv[i], "--c") && !gwx_parse_double(v, 0, 1e12, &c_fixed)) ++i;
+        else if (!strcmp(argv[i], "--rao") && v) rao_path = v, ++i;
+        else if (!strcmp(argv[i], "--threads") && !gwx_parse_long(v, 0, 256, &l)) threads = (unsigned)l, ++i;
+        else if (!strcmp(argv[i], "--seed") && !gwx_parse_long(v, 0, 2147483647L, &l))
+            seed = (unsigned long long)l, ++i;
         else if (!strcmp(argv[i], "--quiet")) quiet = 1;
-        else if (!strcmp(argv[i], "--model") && i + 1 < argc) {
-            const char *m = argv[++i];
-            model = !strcmp(m, "linear") ? GW_GYRO_LINEAR : !strcmp(m, "reduced") ? GW_GYRO_REDUCED : GW_GYRO_FULL;
+        else if (!strcmp(argv[i], "--model") && v &&
+                 (!strcmp(v, "full") || !strcmp(v, "reduced") || !strcmp(v, "linear"))) {
+            model = !strcmp(v, "linear") ? GW_GYRO_LINEAR : !strcmp(v, "reduced") ? GW_GYRO_REDUCED : GW_GYRO_FULL;
+            ++i;
         } else {
-            fprintf(stderr, "usage: %s [--out DIR] [--full] [--rpm R] [--c C] [--rao FILE] "
-                            "[--model full|reduced|linear] [--threads N] [--seed S] [--quiet]\n", argv[0]);
-            return !strcmp(argv[i], "--help") ? 0 : 2;
+            fprintf(stderr, "power_matrix: bad option or value: %s%s%s\n", argv[i], v ? " " : "", v ? v : "");
+            usage(stderr, argv[0]);
+            return 2;
         }
     }
+    if (gwx_out_dir("power_matrix", given, out, sizeof out)) return 1;
     gw_hydro *rao = NULL;
     if (rao_path && gw_hydro_load(rao_path, NULL, &rao) != GW_OK) {
         fprintf(stderr, "cannot read %s\n", rao_path);
@@ -109,8 +147,9 @@ int main(int argc, char **argv)
     gw_sweep_result *res = malloc(nh * sizeof *res);
     if (!comp || !waves || !wd || !res) return 1;
 
-    char path[1024];
+    char path[4200], dpath[4200];
     snprintf(path, sizeof path, "%s/power_matrix.csv", out);
+    snprintf(dpath, sizeof dpath, "%s/power_matrix.dat", out);
     FILE *csv = fopen(path, "w");
     if (!csv) {
         fprintf(stderr, "cannot write %s\n", path);
@@ -123,8 +162,8 @@ int main(int argc, char **argv)
     printf("mean absorbed power [W] (FULL model, time domain)\n%8s", "Hs\\Tp");
     for (size_t j = 0; j < nt; ++j) printf(" %7.2f", tp[j]);
     printf("\n");
-    double *table = malloc(nh * nt * sizeof *table);
-    if (!table) return 1;
+    double *table = malloc(nh * nt * sizeof *table), *cw = malloc(nh * nt * sizeof *cw);
+    if (!table || !cw) return 1;
 
     for (size_t j = 0; j < nt; ++j) {
         const double wp = 2 * PI / tp[j];
@@ -173,6 +212,7 @@ int main(int argc, char **argv)
             (void)gw_sea_energy_flux(&s2, RHO, GRAV, &flux);
             (void)gw_linear_sea_power(&p.hull, &p.gyro, &pt, &waves[i], &fd);
             table[i * nt + j] = res[i].mean_power;
+            cw[i * nt + j] = res[i].mean_power / flux;
             fprintf(csv, "%.3f,%.3f,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.5g,%.5g,%.6g,%.6g,%s\n",
                     hs[i], tp[j], te, flux, res[i].mean_power, fd, res[i].mean_power / flux,
                     res[i].rms_power, res[i].peak_power, res[i].pitch_amp * 180 / PI,
@@ -189,21 +229,44 @@ int main(int argc, char **argv)
     }
     printf("-> %s\n", path);
 
-    if (system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    /* the grid by index (the Tp and Hs steps are uneven): one cell per point,
+       whole cells at the edges, the value printed in each */
+    FILE *dat = fopen(dpath, "w");
+    if (!dat) {
+        fprintf(stderr, "cannot write %s\n", dpath);
+        return 1;
+    }
+    fprintf(dat, "# i_tp i_hs tp_s hs_m mean_power_W capture_width_m\n");
+    for (size_t i = 0; i < nh; ++i)
+        for (size_t j = 0; j < nt; ++j)
+            fprintf(dat, "%zu %zu %.3f %.3f %.6g %.6g\n", j, i, tp[j], hs[i], table[i * nt + j], cw[i * nt + j]);
+    fclose(dat);
+    if (gwx_have_gnuplot()) {
         FILE *gp = popen("gnuplot", "w");
         if (gp) {
-            fprintf(gp, "set terminal pngcairo noenhanced size 1300,550\nset output '%s/power_matrix.png'\n"
-                        "set datafile separator ','\nset multiplot layout 1,2 title "
-                        "'Paper AUV, %.0f rpm, JONSWAP; |X| = 9434 N m/m flat unless --rao'\n"
-                        "set xlabel 'Tp [s]'\nset ylabel 'Hs [m]'\nset palette rgb 33,13,10\nunset key\n"
-                        "set title 'mean power [W]'\nplot '%s' skip 1 using 2:1:5 with points pt 5 ps 4 palette\n"
-                        "set title 'capture width P/J [m]'\nplot '%s' skip 1 using 2:1:7 with points pt 5 ps 4 palette\n"
+            fprintf(gp, "set terminal pngcairo noenhanced size %d,%d font ',11'\nset output '%s/power_matrix.png'\n"
+                        "set multiplot layout 1,2 title "
+                        "'Paper AUV, %.0f rpm, JONSWAP gamma 3.3; |X| = %s'\n"
+                        "set xlabel 'peak period Tp [s]'\nset ylabel 'significant wave height Hs [m]'\n"
+                        "set palette rgb 33,13,10\nunset key\nset tics out\nset lmargin 9\nset rmargin 9\n"
+                        "set xrange [-0.5:%zu.5]\nset yrange [-0.5:%zu.5]\n",
+                    full ? 1800 : 1300, full ? 700 : 560, out, rpm, rao_path ? rao_path : "9434 N m/m flat",
+                    nt - 1, nh - 1);
+            fprintf(gp, "set xtics (");
+            for (size_t j = 0; j < nt; ++j) fprintf(gp, "%s'%g' %zu", j ? ", " : "", tp[j], j);
+            fprintf(gp, ")\nset ytics (");
+            for (size_t i = 0; i < nh; ++i) fprintf(gp, "%s'%g' %zu", i ? ", " : "", hs[i], i);
+            fprintf(gp, ")\n");
+            fprintf(gp, "set title 'mean absorbed power [W]'\nset cblabel 'W'\n"
+                        "plot '%s' using 1:2:5 with image, '' using 1:2:(sprintf('%%.%df', $5)) with labels\n"
+                        "set title 'capture width P/J [m]'\nset cblabel 'm'\n"
+                        "plot '%s' using 1:2:6 with image, '' using 1:2:(sprintf('%%.3f', $6)) with labels\n"
                         "unset multiplot\n",
-                    out, rpm, path, path);
+                    dpath, full ? 0 : 1, dpath);
             if (pclose(gp) == 0) printf("plot: %s/power_matrix.png\n", out);
         }
     }
-    free(table), free(comp), free(waves), free(wd), free(res);
+    free(cw), free(table), free(comp), free(waves), free(wd), free(res);
     gw_hydro_free(rao);
     return 0;
 }
