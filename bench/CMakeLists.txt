@@ -9,3 +9,11 @@ foreach(src IN LISTS GW_BENCH_SOURCES)
   target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/lib")
   target_link_libraries(${name} PRIVATE gyrowec_static m)
 endforeach()
+
+# bench_sizes again against the float runtime (docs/embedding.md quotes both).
+if(GW_BUILD_FLOAT AND TARGET gyrowec_f_static)
+  add_executable(bench_sizes_f bench_sizes.c)
+  target_compile_definitions(bench_sizes_f PRIVATE _POSIX_C_SOURCE=200809L)
+  target_compile_options(bench_sizes_f PRIVATE ${GW_WARNINGS})
+  target_link_libraries(bench_sizes_f PRIVATE gyrowec_f_static m)
+endif()

@@ -16,7 +16,7 @@
  * of wave amplitude, phase 0, so that a 1 m amplitude regular wave at
  * 4.31 rad/s gives the paper's 9434 N m at every frequency. (A real hull's
  * |X| varies with w; the paper's waves are far too steep for its size, so
- * the moment is treated as a prescribed input, physics.md section 8.)
+ * the moment is treated as a prescribed input, docs/physics.md section 10.)
  * Sea states: JONSWAP gamma 3.3 from gw_sea_wave (sea.h) with 200 components
  * on [0.5 w_p, 4 w_p].
  *

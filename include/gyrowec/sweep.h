@@ -2,7 +2,7 @@
  * @file sweep.h
  * @brief Parameter sweeps: many independent time-domain simulations over a
  *        grid of waves, flywheel speeds, PTO stiffnesses and dampings, with
- *        the power statistics of physics.md section 6, run on parallel
+ *        the power statistics of docs/physics.md section 8, run on parallel
  *        threads and shardable over processes (host tier).
  *
  * The grid is the Cartesian product of four axes, outermost first:
@@ -110,7 +110,7 @@ typedef struct gw_sweep_params {
     void *progress_user;         /**< passed to progress */
 } gw_sweep_params;
 
-/** Statistics of one grid point (physics.md section 6). */
+/** Statistics of one grid point (docs/physics.md section 8). */
 typedef struct gw_sweep_result {
     gw_status status;            /**< GW_OK, or the simulator's failure (e.g. GW_ENONFINITE:
                                       the run blew up; the statistics are then NAN) */

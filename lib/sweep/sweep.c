@@ -1,7 +1,7 @@
 /*
  * Parameter sweeps: the grid (wave x spin speed x PTO stiffness x PTO
  * damping), one deterministic gw_sim run per point with the power
- * statistics of physics.md section 6 over a steady window, and a pool of
+ * statistics of docs/physics.md section 8 over a steady window, and a pool of
  * POSIX threads that hands points out dynamically. Each point depends only
  * on its inputs, so results are bit-identical for any thread count, shard
  * layout or schedule. Shards (index % shard_count == shard_index) let a

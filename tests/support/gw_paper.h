@@ -1,5 +1,5 @@
 /*
- * The seed paper's AUV case (docs/physics.md section 7) for the runtime
+ * The seed paper's AUV case (docs/physics.md section 9) for the runtime
  * tests and the firmware link check, without the host tier: the radiation
  * state space is the order-4 modal realisation of the paper's Eq. 19 as
  * gw_radfit_state_space() produces it (test_radfit_model checks that
