@@ -16,8 +16,9 @@
  * a whole number of periods of the wave's design frequency when it has one):
  * - mean_power: PTO shaft energy over the window / window length (from the
  *   simulator's energy integral, so exact to the RK4 truncation error);
- * - rms_power, peak_power: RMS and maximum of P(t) = -T eps' sampled at every
- *   step; damping_peak_power: maximum of c eps'^2 (the paper's P_d);
+ * - rms_power, peak_power: RMS and maximum of P_shaft(t) = -T eps' (the PTO
+ *   shaft power) sampled at every step; damping_peak_power: maximum of
+ *   P_d(t) = c eps'^2 (the paper's P_d);
  * - pitch_amp, precession_amp: half peak-to-peak over the window;
  *   precession_max: max |eps|; motor_torque_peak: max |T_m| (HELD spin).
  * Maxima and minima are refined by a parabola through the three samples
@@ -122,9 +123,9 @@ typedef struct gw_sweep_result {
     double damping;              /**< PTO c used [N m s/rad] */
     double window;               /**< statistics window actually used [s] */
     double mean_power;           /**< mean absorbed (shaft) power over the window [W] */
-    double rms_power;            /**< RMS of P(t) = -T eps' [W] (not "the power") */
-    double peak_power;           /**< max P(t) [W] */
-    double damping_peak_power;   /**< max c eps'^2 [W] */
+    double rms_power;            /**< RMS of P_shaft(t) = -T eps' [W] (not "the power") */
+    double peak_power;           /**< max P_shaft(t) [W] */
+    double damping_peak_power;   /**< max P_d(t) = c eps'^2 [W] (the paper's P_d) */
     double pitch_amp;            /**< half peak-to-peak pitch [rad] */
     double precession_amp;       /**< half peak-to-peak precession [rad] */
     double precession_max;       /**< max |eps| [rad] (end stop / tumbling check) */
