@@ -2,7 +2,7 @@
  * @file sweep.h
  * @brief Parameter sweeps: many independent time-domain simulations over a
  *        grid of waves, flywheel speeds, PTO stiffnesses and dampings, with
- *        the power statistics of physics.md section 6, run on parallel
+ *        the power statistics of docs/physics.md section 8, run on parallel
  *        threads and shardable over processes (host tier).
  *
  * The grid is the Cartesian product of four axes, outermost first:
@@ -16,8 +16,9 @@
  * a whole number of periods of the wave's design frequency when it has one):
  * - mean_power: PTO shaft energy over the window / window length (from the
  *   simulator's energy integral, so exact to the RK4 truncation error);
- * - rms_power, peak_power: RMS and maximum of P(t) = -T eps' sampled at every
- *   step; damping_peak_power: maximum of c eps'^2 (the paper's P_d);
+ * - rms_power, peak_power: RMS and maximum of P_shaft(t) = -T eps' (the PTO
+ *   shaft power) sampled at every step; damping_peak_power: maximum of
+ *   P_d(t) = c eps'^2 (the paper's P_d);
  * - pitch_amp, precession_amp: half peak-to-peak over the window;
  *   precession_max: max |eps|; motor_torque_peak: max |T_m| (HELD spin).
  * Maxima and minima are refined by a parabola through the three samples
@@ -102,7 +103,8 @@ typedef struct gw_sweep_params {
     size_t n_damping;            /**< 0 = the base pto's damping */
     const double *damping;       /**< [N m s/rad], finite, >= 0 */
 
-    double duration;             /**< simulated time per point [s], >= dt; default 60 */
+    double duration;             /**< simulated time per point [s], >= dt, at most 1e15 steps
+                                      (duration / sim.dt <= 1e15, else GW_EINVAL); default 60 */
     double window;               /**< statistics over the last window [s], dt <= window <= duration;
                                       default 20 */
     unsigned threads;            /**< worker threads; 0 (default) = online processors */
@@ -112,7 +114,7 @@ typedef struct gw_sweep_params {
     void *progress_user;         /**< passed to progress */
 } gw_sweep_params;
 
-/** Statistics of one grid point (physics.md section 6); output: set struct_size
+/** Statistics of one grid point (docs/physics.md section 8); output: set struct_size
  *  (of the first entry of an array: it is the array's stride) before the call. */
 typedef struct gw_sweep_result {
     size_t struct_size;          /**< set by the caller (sizeof, or an older layout's size): the library writes only the fields that fit */
@@ -126,9 +128,9 @@ typedef struct gw_sweep_result {
     double damping;              /**< PTO c used [N m s/rad] */
     double window;               /**< statistics window actually used [s] */
     double mean_power;           /**< mean absorbed (shaft) power over the window [W] */
-    double rms_power;            /**< RMS of P(t) = -T eps' [W] (not "the power") */
-    double peak_power;           /**< max P(t) [W] */
-    double damping_peak_power;   /**< max c eps'^2 [W] */
+    double rms_power;            /**< RMS of P_shaft(t) = -T eps' [W] (not "the power") */
+    double peak_power;           /**< max P_shaft(t) [W] */
+    double damping_peak_power;   /**< max P_d(t) = c eps'^2 [W] (the paper's P_d) */
     double pitch_amp;            /**< half peak-to-peak pitch [rad] */
     double precession_amp;       /**< half peak-to-peak precession [rad] */
     double precession_max;       /**< max |eps| [rad] (end stop / tumbling check) */
@@ -149,7 +151,8 @@ GW_API gw_status gw_sweep_params_init(gw_sweep_params *p);
  *        and count its points.
  * @param count receives the number of grid points (all shards); may be NULL.
  * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, hull or gyro NULL, no waves, NULL array
- *         with n > 0, negative damping, bad window/duration/shard, invalid
+ *         with n > 0, negative damping, bad window/duration/shard, more
+ *         than 1e15 steps per point (duration / sim.dt > 1e15), invalid
  *         base parameter sets); GW_ENONFINITE; GW_ESIZE (the grid overflows
  *         size_t). *count untouched on failure.
  */
