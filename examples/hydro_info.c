@@ -69,7 +69,7 @@ int main(int argc, char **argv)
         printf("  headings        %zu:", nh);
         for (size_t k = 0; k < nh && k < 12; ++k) {
             double hd;
-            if (gw_hydro_heading_get(h, k, &hd) == GW_OK) printf(" %g", hd * 180.0 / M_PI);
+            if (gw_hydro_get_heading(h, k, &hd) == GW_OK) printf(" %g", hd * 180.0 / M_PI);
         }
         printf("%s deg\n", nh > 12 ? " ..." : "");
     }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file hydro.h
  * @brief Frequency-domain hydrodynamic data of one DOF pair (host tier).
@@ -193,7 +194,7 @@ GW_API size_t gw_hydro_heading_count(const gw_hydro *h);
  * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (k out of range). *heading
  *         untouched on failure.
  */
-GW_API gw_status gw_hydro_heading_get(const gw_hydro *h, size_t k, double *heading);
+GW_API gw_status gw_hydro_get_heading(const gw_hydro *h, size_t k, double *heading);
 
 /**
  * @brief Heading of the excitation held [rad].

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * AQWA readers: the .AH1 hydrodynamic database (header with bodies,
  * headings and frequencies, then keyword sections GENERAL, HYDSTIFFNESS,
@@ -8,7 +9,8 @@
  * get e^{+iwt}: X = amp * exp(-i phase). AQWA has no A_inf; the added mass
  * at 100 rad/s (LHFR option) is reported separately, never as A_inf.
  */
-#include "bem.h"
+#include "readers.h"
+#include "scan.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -37,259 +39,272 @@ static void note_dimensional(gwi_reader *r, double rho, double g)
 
 /* ---- .AH1 ------------------------------------------------------------------ */
 
-gw_status gwi_read_aqwa_ah1(gwi_reader *r, const char *buf, size_t len, gw_hydro **out)
-{
-    const gw_hydro_load_params *p = r->params;
-    gwi_lines L;
-    const char *s, *e;
-    gwi_tok t[12];
-    gw_status st = GW_OK;
-    long nb = -1, nh = -1, nf = -1;
-    size_t got = 0; /* header numbers after nb nh nf */
-    double *heads = NULL, *freqs = NULL, *A = NULL, *B = NULL, *XA = NULL, *XP = NULL;
-    unsigned char *fl = NULL;
-    double rho = NAN, g = NAN, c = 0.0, ahf = 0.0;
-    int have_c = 0, have_hf = 0;
-    size_t hi = 0;
-    gwi_result res;
-    gwi_result_init(&res, "AQWA .AH1", r);
-    int di = p->dof_i, dj = p->dof_j, body = p->body + 1;
+typedef struct ah1 {
+    gwi_reader *r;
+    gwi_acc *a;
+    long nb, nh, nf;      /* from the header block(s) */
+    double *heads, *freqs;
+    size_t *hk;           /* accumulator heading index of each AH1 heading */
+    int blocks;           /* header blocks (one per structure in multi-body files) */
+    int have_c, have_hf;
+} ah1;
 
-    gwi_lines_init(&L, buf, len);
-    /* header */
-    while (gwi_lines_next(&L, &s, &e)) {
-        const char *q = s;
-        while (q < e && *q == ' ') ++q;
-        if (q == e || *q == '*') continue;
-        if (is_keyword_line(s, e)) break;
-        size_t n = gwi_tokens(s, s, e, t, 12);
-        if (n > 12) n = 12;
-        for (size_t k = 0; k < n; ++k) {
-            long v;
-            if (nb < 0 || nh < 0 || nf < 0) {
-                const char *what = nb < 0 ? "number of bodies" : nh < 0 ? "number of headings"
-                                                                        : "number of frequencies";
-                if (!gwi_tok_int(r, &t[k], L.line, what, 1, AQWA_MAX_FREQ, &v)) {
-                    st = GW_EPARSE;
-                    goto done;
-                }
-                if (nb < 0) nb = v;
-                else if (nh < 0) nh = v;
-                else {
-                    nf = v;
-                    heads = malloc((size_t)nh * sizeof *heads);
-                    freqs = malloc((size_t)nf * sizeof *freqs);
-                    if (!heads || !freqs) {
-                        st = GW_ENOMEM;
-                        goto done;
-                    }
+/* One header block "n nh nf headings... frequencies..." starting on line (s,e). */
+static gw_status ah1_header_block(ah1 *h, gwi_lines *L, const char **s, const char **e)
+{
+    gwi_reader *r = h->r;
+    gwi_tok t[12];
+    long v[3] = {-1, -1, -1};
+    size_t nv = 0, got = 0, want = 0;
+    double *hd = NULL, *fq = NULL;
+    gw_status st = GW_OK;
+    for (;;) {
+        size_t n = gwi_tokens(*s, *s, *e, t, 12);
+        for (size_t k = 0; k < n && k < 12; ++k) {
+            if (nv < 3) {
+                static const char *const what[3] = {"structure/bodies", "number of headings",
+                                                    "number of frequencies"};
+                if (!gwi_tok_int(r, &t[k], L->line, what[nv], 1, AQWA_MAX_FREQ, &v[nv]))
+                    GWI_TRY(st, GW_EPARSE);
+                if (++nv == 3) {
+                    want = (size_t)(v[1] + v[2]);
+                    hd = malloc((size_t)v[1] * sizeof *hd);
+                    fq = malloc((size_t)v[2] * sizeof *fq);
+                    if (!hd || !fq) GWI_TRY(st, GW_ENOMEM);
                 }
                 continue;
             }
+            if (got >= want)
+                GWI_FAIL(r, st, GW_EPARSE, L->line, t[k].col,
+                         "extra number: the header announces %ld headings and %ld frequencies",
+                         v[1], v[2]);
             double x;
-            if (got >= (size_t)(nh + nf)) {
-                gwi_reader_error(r, GW_EPARSE, L.line, t[k].col,
-                                 "extra number: the header announces %ld headings and %ld "
-                                 "frequencies",
-                                 nh, nf);
-                st = GW_EPARSE;
-                goto done;
-            }
-            if (!gwi_tok_double(r, &t[k], L.line, got < (size_t)nh ? "heading" : "frequency", &x)) {
-                st = GW_EPARSE;
-                goto done;
-            }
-            if (got < (size_t)nh) heads[got] = x;
-            else freqs[got - (size_t)nh] = x;
+            if (!gwi_tok_double(r, &t[k], L->line, got < (size_t)v[1] ? "heading" : "frequency",
+                                &x))
+                GWI_TRY(st, GW_EPARSE);
+            if (got < (size_t)v[1]) hd[got] = x;
+            else fq[got - (size_t)v[1]] = x;
             ++got;
         }
+        if (nv == 3 && got == want) break;
+        if (!gwi_lines_next(L, s, e) || is_keyword_line(*s, *e)) break;
     }
-    if (nf < 0 || got != (size_t)(nh + nf)) {
-        gwi_reader_error(r, GW_EPARSE, L.line, 0,
-                         "incomplete header: expected 'bodies headings frequencies', the "
-                         "headings [deg] and the frequencies [rad/s]");
-        st = GW_EPARSE;
-        goto done;
+    if (nv < 3 || got != want)
+        GWI_FAIL(r, st, GW_EPARSE, L->line, 0,
+                 "incomplete header: expected 'bodies headings frequencies', the headings [deg] "
+                 "and the frequencies [rad/s]");
+    if (h->blocks == 0) {
+        h->nb = v[0];
+        h->nh = v[1];
+        h->nf = v[2];
+        h->heads = hd;
+        h->freqs = fq;
+        hd = fq = NULL;
+    } else if (v[1] != h->nh || v[2] != h->nf ||
+               memcmp(hd, h->heads, (size_t)v[1] * sizeof *hd) != 0 ||
+               memcmp(fq, h->freqs, (size_t)v[2] * sizeof *fq) != 0) {
+        GWI_FAIL(r, st, GW_EUNSUP, L->line, 0,
+                 "header block %d: headings or frequencies differ from the first block (not "
+                 "supported)",
+                 h->blocks + 1);
     }
-    if (body > nb) {
-        gwi_reader_error(r, GW_EINVAL, 0, 0, "body %d requested: the file has %ld", p->body, nb);
-        st = GW_EINVAL;
-        goto done;
+    h->blocks++;
+    if (h->blocks > h->nb) h->nb = h->blocks;
+done:
+    free(hd);
+    free(fq);
+    return st;
+}
+
+/* Header: one block, or one per structure (multi-body files); stops on the first keyword. */
+static gw_status ah1_header(ah1 *h, gwi_lines *L, const char **s, const char **e, int *more)
+{
+    gw_status st = GW_OK;
+    *more = 0;
+    while (gwi_lines_next(L, s, e)) {
+        const char *q = *s;
+        while (q < *e && *q == ' ') ++q;
+        if (q == *e || *q == '*') continue;
+        if (is_keyword_line(*s, *e)) {
+            *more = 1;
+            break;
+        }
+        GWI_TRY(st, ah1_header_block(h, L, s, e));
+        if (*s < *e && is_keyword_line(*s, *e)) {
+            *more = 1;
+            break;
+        }
     }
-    st = gwi_pick_heading(r, heads, (size_t)nh, "the .AH1", &hi);
-    if (st != GW_OK) goto done;
-    A = calloc((size_t)nf, sizeof *A);
-    B = calloc((size_t)nf, sizeof *B);
-    XA = calloc((size_t)nf, sizeof *XA);
-    XP = calloc((size_t)nf, sizeof *XP);
-    fl = calloc((size_t)nf, 1);
-    if (!A || !B || !XA || !XP || !fl) {
-        st = GW_ENOMEM;
-        goto done;
+    if (h->blocks == 0)
+        GWI_FAIL(h->r, st, GW_EPARSE, L->line, 0,
+                 "incomplete header: expected 'bodies headings frequencies', the headings [deg] "
+                 "and the frequencies [rad/s]");
+    h->hk = malloc((size_t)h->nh * sizeof *h->hk);
+    if (!h->hk) GWI_TRY(st, GW_ENOMEM);
+    for (long k = 0; k < h->nh; ++k) GWI_TRY(st, gwi_acc_heading(h->a, h->heads[k], &h->hk[k]));
+done:
+    return st;
+}
+
+/* GENERAL: "n depth rho g ..." (18.2 and later) or "depth rho g ..." (older): g
+   is the value near 9.8 and rho the one before it. */
+static gw_status ah1_general(ah1 *h, const gwi_tok *t, size_t n, size_t line)
+{
+    double v[8];
+    size_t nv = n < 8 ? n : 8;
+    for (size_t k = 0; k < nv; ++k)
+        if (!gwi_tok_double(h->r, &t[k], line, "GENERAL value", &v[k])) return GW_EPARSE;
+    for (size_t k = 1; k < nv; ++k)
+        if (v[k] > 9.0 && v[k] < 10.5 && v[k - 1] > 500.0 && v[k - 1] < 2000.0) {
+            gwi_acc_fluid(h->a, v[k - 1], v[k]);
+            note_dimensional(h->r, v[k - 1], v[k]);
+            if (k >= 2) h->a->depth = v[k - 2] > 0.0 ? v[k - 2] : NAN;
+            return GW_OK;
+        }
+    gwi_reader_error(h->r, GW_EPARSE, line, 0,
+                     "GENERAL: expected '[n] depth rho g' (rho ~ 1000 kg/m^3, g ~ 9.8 m/s^2)");
+    return GW_EPARSE;
+}
+
+/* The 6 (or 2) rows of a matrix record; the first row's values follow nint indices. */
+static gw_status ah1_matrix(ah1 *h, gwi_lines *L, const gwi_tok *t0, size_t nint, size_t nrow,
+                            const char *kw, double m[6][6])
+{
+    gwi_tok t[12];
+    const char *s, *e;
+    for (size_t row = 0; row < nrow; ++row) {
+        const gwi_tok *tt = t0 + nint;
+        if (row > 0) {
+            if (!gwi_lines_next(L, &s, &e)) {
+                gwi_reader_error(h->r, GW_EPARSE, L->line, 0, "%s: file ends inside a matrix",
+                                 kw);
+                return GW_EPARSE;
+            }
+            size_t n = gwi_tokens(s, s, e, t, 12);
+            if (n != 6) {
+                gwi_reader_error(h->r, GW_EPARSE, L->line, 0,
+                                 "%s: %zu fields: expected 6 values (row %zu)", kw, n, row + 1);
+                return GW_EPARSE;
+            }
+            tt = t;
+        }
+        for (size_t k = 0; k < 6; ++k)
+            if (!gwi_tok_double(h->r, &tt[k], L->line, kw, &m[row][k])) return GW_EPARSE;
     }
-    /* sections; L is on the first keyword line */
+    return GW_OK;
+}
+
+enum { AH_OTHER, AH_STIFF, AH_A, AH_B, AH_HF, AH_X, AH_GENERAL };
+
+static gw_status ah1_store(ah1 *h, int kind, const long *idx, double m[6][6], size_t line)
+{
+    gw_status st = GW_OK;
+    int bi = 6 * (int)(idx[0] - 1), bj = 6 * (int)(idx[1] - 1);
+    for (int i = 0; i < 6 && st == GW_OK; ++i)
+        for (int j = 0; j < 6 && st == GW_OK; ++j) {
+            if (kind == AH_STIFF) st = gwi_acc_rest(h->a, line, bi + i, bi + j, m[i][j]);
+            else if (kind == AH_HF) st = gwi_acc_hf(h->a, AQWA_OMEGA_HF, bi + i, bj + j, m[i][j]);
+            else if (kind == AH_A || kind == AH_B) {
+                double w = h->freqs[idx[2] - 1];
+                st = gwi_acc_rad_part(h->a, line, w, bi + i, bj + j, kind == AH_A ? 1u : 2u,
+                                      m[i][j]);
+            }
+        }
+    if (kind == AH_STIFF) h->have_c = 1;
+    if (kind == AH_HF) h->have_hf = 1;
+    if (kind == AH_X) {
+        double w = h->freqs[idx[2] - 1];
+        size_t k = h->hk[idx[1] - 1];
+        for (int i = 0; i < 6 && st == GW_OK; ++i)
+            st = gwi_acc_exc(h->a, line, w, k, bi + i, m[0][i] * cos(m[1][i] * M_PI / 180.0),
+                             -m[0][i] * sin(m[1][i] * M_PI / 180.0));
+    }
+    return st;
+}
+
+static int ah1_kind(const char *s, const char *e, char *kw, size_t cap)
+{
+    size_t kl = 0;
+    while (s + kl < e && kl < cap - 1 && s[kl] != ' ' && s[kl] != '\t') {
+        kw[kl] = s[kl];
+        ++kl;
+    }
+    kw[kl] = '\0';
+    static const char *const names[] = {"HYDSTIFFNESS", "ADDEDMASS", "DAMPING",
+                                        "ADDEDMASS_HF", "FORCERAO",  "GENERAL"};
+    for (int k = 0; k < 6; ++k)
+        if (strcmp(kw, names[k]) == 0) return k + 1;
+    return AH_OTHER;
+}
+
+/* One record of section kind on line (s,e). */
+static gw_status ah1_record(ah1 *h, gwi_lines *L, int kind, const char *kw, const char *s,
+                            const char *e)
+{
+    gwi_tok t[12];
+    size_t n = gwi_tokens(s, s, e, t, 12);
+    if (kind == AH_GENERAL) return ah1_general(h, t, n, L->line);
+    size_t nint = kind == AH_STIFF ? 1 : kind == AH_HF ? 2 : 3;
+    if (n != nint + 6) {
+        gwi_reader_error(h->r, GW_EPARSE, L->line, 0,
+                         "%s: %zu fields: expected %zu indices and 6 values", kw, n, nint);
+        return GW_EPARSE;
+    }
+    long idx[3] = {1, 1, 1};
+    static const char *const iname[3] = {"body", "index", "frequency index"};
+    for (size_t k = 0; k < nint; ++k) {
+        long hiv = (k == 0) ? h->nb : (kind == AH_X && k == 1) ? h->nh : (k == 2) ? h->nf : h->nb;
+        if (!gwi_tok_int(h->r, &t[k], L->line, iname[k], 1, hiv, &idx[k])) return GW_EPARSE;
+    }
+    if (kind == AH_STIFF) idx[1] = idx[0];
+    double m[6][6];
+    size_t line = L->line;
+    gw_status st = ah1_matrix(h, L, t, nint, kind == AH_X ? 2 : 6, kw, m);
+    return st == GW_OK ? ah1_store(h, kind, idx, m, line) : st;
+}
+
+static gw_status ah1_sections(ah1 *h, gwi_lines *L, const char *s, const char *e)
+{
+    gw_status st = GW_OK;
     for (;;) {
         char kw[32];
-        size_t kl = 0;
-        while (s + kl < e && kl < sizeof kw - 1 && s[kl] != ' ' && s[kl] != '\t') {
-            kw[kl] = s[kl];
-            ++kl;
-        }
-        kw[kl] = '\0';
-        size_t kw_line = L.line;
-        int kind = 0; /* 1 stiff, 2 A, 3 B, 4 A_HF, 5 FORCERAO, 6 GENERAL */
-        if (strcmp(kw, "HYDSTIFFNESS") == 0) kind = 1;
-        else if (strcmp(kw, "ADDEDMASS") == 0) kind = 2;
-        else if (strcmp(kw, "DAMPING") == 0) kind = 3;
-        else if (strcmp(kw, "ADDEDMASS_HF") == 0) kind = 4;
-        else if (strcmp(kw, "FORCERAO") == 0) kind = 5;
-        else if (strcmp(kw, "GENERAL") == 0) kind = 6;
-        int more = 0;
-        /* records of the section */
-        while ((more = gwi_lines_next(&L, &s, &e)) != 0) {
+        int kind = ah1_kind(s, e, kw, sizeof kw), more = 0;
+        while ((more = gwi_lines_next(L, &s, &e)) != 0) {
             if (gwi_blank(s, e)) continue;
             if (is_keyword_line(s, e)) break;
-            size_t n = gwi_tokens(s, s, e, t, 12);
-            if (kind == 0) continue;
-            if (kind == 6) {
-                if (n < 4) {
-                    gwi_reader_error(r, GW_EPARSE, L.line, 0,
-                                     "GENERAL: expected 'n depth rho g', found %zu fields", n);
-                    st = GW_EPARSE;
-                    goto done;
-                }
-                if (!gwi_tok_double(r, &t[2], L.line, "rho", &rho) ||
-                    !gwi_tok_double(r, &t[3], L.line, "g", &g)) {
-                    st = GW_EPARSE;
-                    goto done;
-                }
-                continue;
-            }
-            size_t nint = kind == 1 ? 1 : kind == 4 ? 2 : 3;
-            size_t nrow = kind == 5 ? 2 : 6;
-            if (n != nint + 6) {
-                gwi_reader_error(r, GW_EPARSE, L.line, 0,
-                                 "%s: %zu fields: expected %zu indices and 6 values", kw, n, nint);
-                st = GW_EPARSE;
-                goto done;
-            }
-            long idx[3] = {0, 0, 0};
-            static const char *const iname[3] = {"body", "index", "frequency index"};
-            for (size_t k = 0; k < nint; ++k) {
-                long hiv = (k == 0) ? nb : (kind == 5 && k == 1) ? nh : (k == 2) ? nf : nb;
-                if (!gwi_tok_int(r, &t[k], L.line, iname[k], 1, hiv, &idx[k])) {
-                    st = GW_EPARSE;
-                    goto done;
-                }
-            }
-            double m[6][6];
-            for (size_t row = 0; row < nrow; ++row) {
-                size_t off = 0;
-                if (row > 0) {
-                    if (!gwi_lines_next(&L, &s, &e)) {
-                        gwi_reader_error(r, GW_EPARSE, L.line, 0,
-                                         "%s: file ends inside a matrix (line %zu)", kw, kw_line);
-                        st = GW_EPARSE;
-                        goto done;
-                    }
-                    n = gwi_tokens(s, s, e, t, 12);
-                    if (n != 6) {
-                        gwi_reader_error(r, GW_EPARSE, L.line, 0,
-                                         "%s: %zu fields: expected 6 values (row %zu)", kw, n,
-                                         row + 1);
-                        st = GW_EPARSE;
-                        goto done;
-                    }
-                } else {
-                    off = nint;
-                }
-                for (size_t k = 0; k < 6; ++k)
-                    if (!gwi_tok_double(r, &t[off + k], L.line, kw, &m[row][k])) {
-                        st = GW_EPARSE;
-                        goto done;
-                    }
-            }
-            int mine = idx[0] == body && (kind == 1 || kind == 5 || idx[1] == body);
-            if (!mine) continue;
-            if (kind == 1) {
-                c = m[di - 1][dj - 1];
-                have_c = 1;
-            } else if (kind == 4) {
-                ahf = m[di - 1][dj - 1];
-                have_hf = 1;
-            } else if (kind == 2 || kind == 3) {
-                size_t f = (size_t)idx[2] - 1;
-                (kind == 2 ? A : B)[f] = m[di - 1][dj - 1];
-                fl[f] |= (unsigned char)(kind == 2 ? 1 : 2);
-            } else if (kind == 5 && (size_t)idx[1] - 1 == hi) {
-                size_t f = (size_t)idx[2] - 1;
-                XA[f] = m[0][di - 1];
-                XP[f] = m[1][di - 1];
-                fl[f] |= 4;
-            }
+            if (kind != AH_OTHER) GWI_TRY(st, ah1_record(h, L, kind, kw, s, e));
         }
         if (!more) break;
     }
-    res.src.n_bodies = (int)nb;
-    res.src.n_dofs = 6;
-    for (long k = 0; k < nh; ++k) gwi_result_add_heading(&res, heads[k] * M_PI / 180.0);
-    int anyx = 0;
-    for (long f = 0; f < nf; ++f) anyx |= (fl[f] & 4) != 0;
-    if (anyx) {
-        res.src.has_heading = 1;
-        res.src.heading = heads[hi] * M_PI / 180.0;
-    }
-    for (long f = 0; f < nf; ++f) {
-        if ((fl[f] & 3) != 3) {
-            gwi_reader_error(r, GW_EPARSE, 0, 0,
-                             "frequency %ld (%g rad/s): no %s matrix for body %d", f + 1,
-                             freqs[f], (fl[f] & 1) ? "DAMPING" : "ADDEDMASS", p->body + 1);
-            st = GW_EPARSE;
-            goto done;
-        }
-        gwi_row *row = gwi_result_add(&res);
-        if (!row) {
-            st = GW_ENOMEM;
-            goto done;
-        }
-        row->w = freqs[f];
-        row->a = A[f];
-        row->b = B[f];
-        row->line = (size_t)f + 1;
-        row->flags = GWI_ROW_AB;
-        if (fl[f] & 4) {
-            row->xr = XA[f] * cos(XP[f] * M_PI / 180.0);
-            row->xi = -XA[f] * sin(XP[f] * M_PI / 180.0);
-            row->flags |= GWI_ROW_X;
-        }
-    }
-    if (isfinite(rho) && isfinite(g)) {
-        res.src.has_fluid = 1;
-        res.src.rho = rho;
-        res.src.g = g;
-        note_dimensional(r, rho, g);
-    }
-    if (have_c) res.has_c = 1, res.c = c;
-    if (have_hf) {
-        res.src.has_hf = 1;
-        res.src.omega_hf = AQWA_OMEGA_HF;
-        res.src.a_hf = ahf;
-        gwi_reader_note(r,
-                        "ADDEDMASS_HF (A at %g rad/s) = %.6g is not A_inf: not used as A_inf "
-                        "(gw_hydro_ainf_high_frequency reports it)",
-                        AQWA_OMEGA_HF, ahf);
-    }
-    if (!have_c) gwi_reader_note(r, "no HYDSTIFFNESS for body %d: no restoring", p->body + 1);
-    st = gwi_result_finish(r, &res, "FORCERAO", out);
 done:
-    gwi_result_free(&res);
-    free(heads);
-    free(freqs);
-    free(A);
-    free(B);
-    free(XA);
-    free(XP);
-    free(fl);
+    return st;
+}
+
+gw_status gwi_read_aqwa_ah1(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
+{
+    ah1 h;
+    memset(&h, 0, sizeof h);
+    h.r = r;
+    h.a = a;
+    a->format = "AQWA .AH1";
+    a->what_x = "FORCERAO";
+    gwi_lines L;
+    const char *s = NULL, *e = NULL;
+    int more;
+    gwi_lines_init(&L, buf, len);
+    gw_status st = ah1_header(&h, &L, &s, &e, &more);
+    if (st == GW_OK && more) st = ah1_sections(&h, &L, s, e);
+    if (st == GW_OK) {
+        a->nbodies = (int)h.nb;
+        if (h.have_hf)
+            gwi_reader_note(r, "ADDEDMASS_HF (A at %g rad/s) is not A_inf: not used as A_inf "
+                               "(gw_hydro_ainf_high_frequency reports it)",
+                            AQWA_OMEGA_HF);
+        if (!h.have_c) gwi_reader_note(r, "no HYDSTIFFNESS: no restoring");
+    }
+    free(h.heads);
+    free(h.freqs);
+    free(h.hk);
     return st;
 }
 
@@ -366,389 +381,349 @@ static gw_status lis_matrix(gwi_reader *r, gwi_lines *L, const char *what, doubl
     return GW_OK;
 }
 
-typedef struct lis_freq {
+/* Frequencies of each structure's table (rad/s, 7 digits). */
+typedef struct lis_table {
+    long st;
     double w;
-    double a, b, xa, xp;
-    unsigned flags; /* 1 A, 2 B, 4 X */
-    size_t line;
-} lis_freq;
+} lis_table;
 
-gw_status gwi_read_aqwa_lis(gwi_reader *r, const char *buf, size_t len, gw_hydro **out)
+typedef struct lis {
+    gwi_reader *r;
+    gwi_acc *a;
+    lis_table *tab;
+    size_t nt, capt;
+    long cur, max_struct;
+    int lh_mode, lh_struct;
+    double lh_freq, cur_w;
+    size_t cur_w_line;
+    unsigned char have_c[1000];
+    int have_hf, any_rad;
+    double rho, g;
+} lis;
+
+static gw_status lis_add_table(lis *L, long st, double w)
 {
-    const gw_hydro_load_params *p = r->params;
-    gwi_lines L;
+    if (L->nt == L->capt) {
+        size_t ncap = L->capt ? L->capt * 2 : 64;
+        if (ncap > (size_t)AQWA_MAX_FREQ) return GW_EPARSE;
+        lis_table *nt = realloc(L->tab, ncap * sizeof *nt);
+        if (!nt) return GW_ENOMEM;
+        L->tab = nt;
+        L->capt = ncap;
+    }
+    L->tab[L->nt].st = st;
+    L->tab[L->nt].w = w;
+    L->nt++;
+    return GW_OK;
+}
+
+/* The table frequency of structure st nearest w (within tol); NAN if none. */
+static double lis_table_w(const lis *L, long st, double w, double tol, size_t row, int by_row)
+{
+    size_t k = 0;
+    double best = INFINITY, bw = NAN;
+    for (size_t q = 0; q < L->nt; ++q) {
+        if (L->tab[q].st != st) continue;
+        if (by_row) {
+            if (k++ == row) return fabs(L->tab[q].w - w) <= tol ? L->tab[q].w : NAN;
+            continue;
+        }
+        if (fabs(L->tab[q].w - w) < best) best = fabs(L->tab[q].w - w), bw = L->tab[q].w;
+    }
+    return best <= tol ? bw : NAN;
+}
+
+/* Frequency table: "-----" then rows [struct] idx freq ... */
+static gw_status lis_freq_table(lis *L, gwi_lines *lines)
+{
     const char *s, *e;
     gwi_tok t[20];
-    gw_status st = GW_OK;
-    int di = p->dof_i, dj = p->dof_j;
-    long body = p->body + 1, cur_struct = 0, max_struct = 0;
-    double rho = NAN, g = NAN, c = 0.0, ahf = 0.0;
-    int have_c = 0, have_hf = 0, lh_mode = 0, lh_struct = 0;
-    double lh_freq = 0.0, cur_w = -1.0, w_hf = AQWA_OMEGA_HF;
-    size_t cur_w_line = 0;
-    lis_freq *fq = NULL;
-    size_t nf = 0, capf = 0;
-    double heads[GWI_MAX_HEADINGS];
-    size_t nh = 0, nh_total = 0, hi = 0;
-    int have_table = 0;
-    gwi_result res;
-    gwi_result_init(&res, "AQWA .LIS", r);
+    long tab_struct = 0;
+    while (gwi_lines_next(lines, &s, &e)) {
+        size_t n = gwi_tokens(s, s, e, t, 20);
+        if (n == 0) break;
+        if (t[0].s[0] == '-') continue;
+        long a, b2;
+        size_t fi;
+        if (n >= 3 && gwi_tok_is_int(&t[0], &a) && gwi_tok_is_int(&t[1], &b2)) {
+            tab_struct = a;
+            fi = 2;
+        } else if (n >= 2 && gwi_tok_is_int(&t[0], &a)) {
+            fi = 1;
+        } else {
+            break;
+        }
+        double w;
+        if (!gwi_tok_double(L->r, &t[fi], lines->line, "frequency", &w)) return GW_EPARSE;
+        gw_status st = lis_add_table(L, tab_struct ? tab_struct : 1, w);
+        if (st == GW_EPARSE)
+            gwi_reader_error(L->r, GW_EPARSE, lines->line, 0, "too many frequencies");
+        if (st != GW_OK) return st;
+    }
+    return GW_OK;
+}
 
-    for (int pass = 0; pass < 2; ++pass) {
-        gwi_lines_init(&L, buf, len);
-        cur_struct = 0;
-        lh_mode = 0;
-        while (gwi_lines_next(&L, &s, &e)) {
-            if (gwi_blank(s, e)) continue;
-            long sn = lis_structure(s, e);
-            if (sn > 0) {
-                cur_struct = sn;
-                if (sn > max_struct) max_struct = sn;
-                if (gwi_find(s, e, "L O W   &   H I G H")) lh_mode = 1;
-                else if (gwi_find(s, e, "* * * *")) lh_mode = 0;
-                if (lh_mode) lh_struct = (int)sn;
-                continue;
-            }
-            if (gwi_find(s, e, "* * * *")) {
-                lh_mode = gwi_find(s, e, "L O W   &   H I G H") != NULL;
-                lh_struct = 0;
-                continue;
-            }
-            if (pass == 0) {
-                double v;
-                if (gwi_find(s, e, "DENSITY  OF  WATER")) {
-                    const char *q = gwi_find(s, e, "=");
-                    if (q && gwi_tokens(s, q + 1, e, t, 1) == 1 &&
-                        gwi_tok_double(r, &t[0], L.line, "density", &v))
-                        rho = v;
-                    continue;
-                }
-                if (gwi_find(s, e, "ACCELERATION  DUE  TO GRAVITY")) {
-                    const char *q = gwi_find(s, e, "=");
-                    if (q && gwi_tokens(s, q + 1, e, t, 1) == 1 &&
-                        gwi_tok_double(r, &t[0], L.line, "gravity", &v))
-                        g = v;
-                    continue;
-                }
-                if (gwi_find(s, e, "(RAD/SEC)  (HERTZ)")) {
-                    /* frequency table: "-----" then rows [struct] idx freq ... */
-                    long tab_struct = 0;
-                    while (gwi_lines_next(&L, &s, &e)) {
-                        size_t n = gwi_tokens(s, s, e, t, 20);
-                        if (n == 0) break;
-                        if (t[0].s[0] == '-') continue;
-                        long a, b2;
-                        size_t fi;
-                        if (n >= 3 && gwi_tok_is_int(&t[0], &a) && gwi_tok_is_int(&t[1], &b2)) {
-                            tab_struct = a;
-                            fi = 2;
-                        } else if (n >= 2 && gwi_tok_is_int(&t[0], &a)) {
-                            b2 = a;
-                            fi = 1;
-                        } else {
-                            break;
-                        }
-                        double w;
-                        if (!gwi_tok_double(r, &t[fi], L.line, "frequency", &w)) {
-                            st = GW_EPARSE;
-                            goto done;
-                        }
-                        if (tab_struct != body) continue;
-                        if (nf == capf) {
-                            size_t ncap = capf ? capf * 2 : 64;
-                            if (ncap > (size_t)AQWA_MAX_FREQ) {
-                                gwi_reader_error(r, GW_EPARSE, L.line, 0, "too many frequencies");
-                                st = GW_EPARSE;
-                                goto done;
-                            }
-                            lis_freq *nfq = realloc(fq, ncap * sizeof *nfq);
-                            if (!nfq) {
-                                st = GW_ENOMEM;
-                                goto done;
-                            }
-                            fq = nfq;
-                            capf = ncap;
-                        }
-                        memset(&fq[nf], 0, sizeof fq[nf]);
-                        fq[nf].w = w;
-                        fq[nf].line = L.line;
-                        ++nf;
-                        have_table = 1;
-                    }
-                    continue;
-                }
-            }
-            if (gwi_find(s, e, "FROUDE KRYLOV + DIFFRACTION FORCES-VARIATION WITH WAVE PERIOD")) {
-                if (cur_struct != body) continue;
-                /* skip to the data: after the line starting "(SECS)" and its underline */
-                int in_data = 0;
-                size_t k = 0;
-                double dir = NAN;
-                while (gwi_lines_next(&L, &s, &e)) {
-                    size_t n = gwi_tokens(s, s, e, t, 20);
-                    if (!in_data) {
-                        if (n > 0 && gwi_find(s, e, "(SECS)")) in_data = 1;
-                        if (L.line > 0 && n > 0 && gwi_find(s, e, "* * * *")) break;
-                        continue;
-                    }
-                    if (n == 0) {
-                        if (k > 0) break;
-                        continue;
-                    }
-                    if (t[0].s[0] == '-') continue;
-                    if (n != 14 && n != 15) break;
-                    size_t off = n == 15 ? 3 : 2;
-                    double w, amp, ph;
-                    if (!gwi_tok_double(r, &t[1], L.line, "frequency", &w) ||
-                        (n == 15 && !gwi_tok_double(r, &t[2], L.line, "direction", &dir)) ||
-                        !gwi_tok_double(r, &t[off + 2 * (size_t)(di - 1)], L.line, "amplitude",
-                                        &amp) ||
-                        !gwi_tok_double(r, &t[off + 2 * (size_t)(di - 1) + 1], L.line, "phase",
-                                        &ph)) {
-                        st = GW_EPARSE;
-                        goto done;
-                    }
-                    if (isnan(dir)) {
-                        gwi_reader_error(r, GW_EPARSE, L.line, 0,
-                                         "expected 'PERIOD FREQ DIRECTION' and 6 amplitude/phase "
-                                         "pairs in the first row");
-                        st = GW_EPARSE;
-                        goto done;
-                    }
-                    if (k == 0 && pass == 0) {
-                        size_t h = 0;
-                        while (h < nh && heads[h] != dir) ++h;
-                        if (h == nh) {
-                            ++nh_total;
-                            if (nh < GWI_MAX_HEADINGS) heads[nh++] = dir;
-                        }
-                    }
-                    if (pass == 1 && nh > 0 && dir == heads[hi]) {
-                        if (k >= nf || fabs(fq[k].w - w) > 6e-4 + 1e-3 * fabs(w)) {
-                            gwi_reader_error(r, GW_EPARSE, L.line, t[1].col,
-                                             "frequency %g rad/s: row %zu of the force table "
-                                             "does not match the frequency table",
-                                             w, k + 1);
-                            st = GW_EPARSE;
-                            goto done;
-                        }
-                        if (!(fq[k].flags & 4)) {
-                            fq[k].xa = amp;
-                            fq[k].xp = ph;
-                            fq[k].flags |= 4;
-                        }
-                    }
-                    ++k;
-                }
-                continue;
-            }
-            if (pass == 0) continue;
-            /* pass 1: hydrodynamic parameters and stiffness of the chosen structure */
-            if (gwi_find(s, e, "WAVE PERIOD =") && gwi_find(s, e, "WAVE FREQUENCY =")) {
-                const char *q = gwi_find(s, e, "WAVE FREQUENCY =");
-                if (gwi_tokens(s, q + 16, e, t, 1) != 1 ||
-                    !gwi_tok_double(r, &t[0], L.line, "wave frequency", &cur_w)) {
-                    st = GW_EPARSE;
-                    goto done;
-                }
-                cur_w_line = L.line;
-                continue;
-            }
-            if (lh_mode && gwi_find(s, e, "WAVE FREQUENCY =")) {
-                const char *q = gwi_find(s, e, "WAVE FREQUENCY =");
-                const char *q2 = gwi_find(q, e, "(");
-                if (gwi_tokens(s, q + 16, q2 ? q2 : e, t, 1) != 1 ||
-                    !gwi_tok_double(r, &t[0], L.line, "wave frequency", &lh_freq)) {
-                    st = GW_EPARSE;
-                    goto done;
-                }
-                continue;
-            }
-            size_t n = gwi_tokens(s, s, e, t, 4);
-            int is_am2 = n == 2 && t[0].len == 5 && memcmp(t[0].s, "ADDED", 5) == 0 &&
-                         t[1].len == 4 && memcmp(t[1].s, "MASS", 4) == 0;
-            int is_damp = n == 1 && t[0].len == 7 && memcmp(t[0].s, "DAMPING", 7) == 0;
-            if ((is_am2 || is_damp) && !lh_mode && cur_struct == body && cur_w > 0 &&
-                gwi_find(s, e, "ADDED  MASS") == NULL && is_am2) {
-                /* "ADDED MASS" with one space outside the low/high section: not ours */
-                continue;
-            }
-            if (is_am2 || is_damp) {
-                double m[6][6];
-                int two_space = gwi_find(s, e, "ADDED  MASS") != NULL;
-                st = lis_matrix(r, &L, is_damp ? "DAMPING" : "ADDED MASS", m);
-                if (st != GW_OK) goto done;
-                if (lh_mode) {
-                    if (is_am2 && lh_struct == body && lh_freq > 10.0) {
-                        ahf = m[di - 1][dj - 1];
-                        w_hf = lh_freq;
-                        have_hf = 1;
-                    }
-                    continue;
-                }
-                if (cur_struct != body || cur_w <= 0) continue;
-                if (is_am2 && !two_space) continue;
-                size_t k = 0;
-                double best = INFINITY;
-                for (size_t q = 0; q < nf; ++q)
-                    if (fabs(fq[q].w - cur_w) < best) best = fabs(fq[q].w - cur_w), k = q;
-                if (!have_table) {
-                    /* no frequency table: use the printed (4-decimal) frequency */
-                    if (nf == capf) {
-                        size_t ncap = capf ? capf * 2 : 64;
-                        if (ncap > (size_t)AQWA_MAX_FREQ) {
-                            st = GW_EPARSE;
-                            goto done;
-                        }
-                        lis_freq *nfq = realloc(fq, ncap * sizeof *nfq);
-                        if (!nfq) {
-                            st = GW_ENOMEM;
-                            goto done;
-                        }
-                        fq = nfq;
-                        capf = ncap;
-                    }
-                    if (nf == 0 || fq[nf - 1].w != cur_w) {
-                        memset(&fq[nf], 0, sizeof fq[nf]);
-                        fq[nf].w = cur_w;
-                        fq[nf].line = cur_w_line;
-                        ++nf;
-                    }
-                    k = nf - 1;
-                    best = 0;
-                }
-                if (best > 6e-5 + 1e-6 * cur_w) {
-                    gwi_reader_error(r, GW_EPARSE, cur_w_line, 0,
-                                     "wave frequency %g rad/s is not in the frequency table",
-                                     cur_w);
-                    st = GW_EPARSE;
-                    goto done;
-                }
-                unsigned bit = is_damp ? 2u : 1u;
-                if (!(fq[k].flags & bit)) {
-                    if (is_damp) fq[k].b = m[di - 1][dj - 1];
-                    else fq[k].a = m[di - 1][dj - 1];
-                    fq[k].flags |= bit;
-                    fq[k].line = cur_w_line;
-                }
-                continue;
-            }
-            if (gwi_find(s, e, "TOTAL HYDROSTATIC STIFFNESS") && cur_struct == body && !have_c) {
-                /* rows HEAVE( Z) / ROLL (RX) / PITCH(RY) = v v v v (columns Z RX RY RZ) */
-                int rows = 0;
-                double cm[7][7];
-                memset(cm, 0, sizeof cm);
-                while (rows < 3 && gwi_lines_next(&L, &s, &e)) {
-                    const char *eq = memchr(s, '=', (size_t)(e - s));
-                    int ri = gwi_find(s, e, "HEAVE") ? 3 : gwi_find(s, e, "ROLL") ? 4
-                           : gwi_find(s, e, "PITCH")                            ? 5 : 0;
-                    if (!ri || !eq) continue;
-                    size_t nv = gwi_tokens(s, eq + 1, e, t, 8);
-                    if (nv != 4) {
-                        gwi_reader_error(r, GW_EPARSE, L.line, 0,
-                                         "hydrostatic stiffness: %zu values, expected 4 (Z RX RY "
-                                         "RZ)",
-                                         nv);
-                        st = GW_EPARSE;
-                        goto done;
-                    }
-                    for (int k = 0; k < 4; ++k)
-                        if (!gwi_tok_double(r, &t[k], L.line, "stiffness", &cm[ri][3 + k])) {
-                            st = GW_EPARSE;
-                            goto done;
-                        }
-                    ++rows;
-                }
-                if (rows != 3) {
-                    gwi_reader_error(r, GW_EPARSE, L.line, 0,
-                                     "hydrostatic stiffness: expected HEAVE, ROLL and PITCH rows");
-                    st = GW_EPARSE;
-                    goto done;
-                }
-                c = cm[di][dj];
-                have_c = 1;
-                continue;
-            }
-        }
-        if (pass == 0) {
-            if (max_struct < 1) {
-                gwi_reader_error(r, GW_EPARSE, 0, 0,
-                                 "no 'S T R U C T U R E' sections: not an AQWA-LINE listing");
-                st = GW_EPARSE;
-                goto done;
-            }
-            if (body > max_struct) {
-                gwi_reader_error(r, GW_EINVAL, 0, 0,
-                                 "body %d requested: the listing has %ld structure(s)", p->body,
-                                 max_struct);
-                st = GW_EINVAL;
-                goto done;
-            }
-            if (nh > 0) {
-                st = gwi_pick_heading(r, heads, nh, "the listing", &hi);
-                if (st != GW_OK) goto done;
-            }
-        }
+static void lis_value_after_eq(lis *L, const char *s, const char *e, size_t line,
+                               const char *what, double *v)
+{
+    gwi_tok t[2];
+    const char *q = gwi_find(s, e, "=");
+    double x;
+    if (q && gwi_tokens(s, q + 1, e, t, 2) == 1 && gwi_tok_double(L->r, &t[0], line, what, &x))
+        *v = x;
+}
+
+/* Structure headings and low/high-frequency section marks; 1 if the line was one. */
+static int lis_marks(lis *L, const char *s, const char *e)
+{
+    long sn = lis_structure(s, e);
+    if (sn > 0) {
+        L->cur = sn;
+        if (sn > L->max_struct) L->max_struct = sn;
+        if (gwi_find(s, e, "L O W   &   H I G H")) L->lh_mode = 1;
+        else if (gwi_find(s, e, "* * * *")) L->lh_mode = 0;
+        if (L->lh_mode) L->lh_struct = (int)sn;
+        return 1;
     }
-    res.src.n_bodies = (int)max_struct;
-    res.src.n_dofs = 6;
-    for (size_t h = 0; h < nh; ++h) gwi_result_add_heading(&res, heads[h] * M_PI / 180.0);
-    res.src.n_headings = nh_total;
-    if (nh > 0) {
-        res.src.has_heading = 1;
-        res.src.heading = heads[hi] * M_PI / 180.0;
+    if (gwi_find(s, e, "* * * *")) {
+        L->lh_mode = gwi_find(s, e, "L O W   &   H I G H") != NULL;
+        L->lh_struct = 0;
+        return 1;
     }
-    if (nf == 0) {
-        gwi_reader_error(r, GW_EPARSE, 0, 0,
-                         "no HYDRODYNAMIC PARAMETERS (ADDED  MASS / DAMPING) for structure %ld",
-                         body);
-        st = GW_EPARSE;
-        goto done;
+    return 0;
+}
+
+/* Pass 0: fluid and frequency tables. */
+static gw_status lis_pass0(lis *L, const char *buf, size_t len)
+{
+    gwi_lines lines;
+    const char *s, *e;
+    gw_status st = GW_OK;
+    gwi_lines_init(&lines, buf, len);
+    while (gwi_lines_next(&lines, &s, &e)) {
+        if (gwi_blank(s, e) || lis_marks(L, s, e)) continue;
+        if (gwi_find(s, e, "DENSITY  OF  WATER"))
+            lis_value_after_eq(L, s, e, lines.line, "density", &L->rho);
+        else if (gwi_find(s, e, "ACCELERATION  DUE  TO GRAVITY"))
+            lis_value_after_eq(L, s, e, lines.line, "gravity", &L->g);
+        else if (gwi_find(s, e, "WATER  DEPTH"))
+            lis_value_after_eq(L, s, e, lines.line, "water depth", &L->a->depth);
+        else if (gwi_find(s, e, "(RAD/SEC)  (HERTZ)"))
+            GWI_TRY(st, lis_freq_table(L, &lines));
     }
-    for (size_t k = 0; k < nf; ++k) {
-        if ((fq[k].flags & 3) != 3) {
-            gwi_reader_error(r, GW_EPARSE, fq[k].line, 0,
-                             "frequency %g rad/s: no %s matrix for structure %ld", fq[k].w,
-                             (fq[k].flags & 1) ? "DAMPING" : "ADDED  MASS", body);
-            st = GW_EPARSE;
-            goto done;
-        }
-        gwi_row *row = gwi_result_add(&res);
-        if (!row) {
-            st = GW_ENOMEM;
-            goto done;
-        }
-        row->w = fq[k].w;
-        row->a = fq[k].a;
-        row->b = fq[k].b;
-        row->line = fq[k].line;
-        row->flags = GWI_ROW_AB;
-        if (fq[k].flags & 4) {
-            row->xr = fq[k].xa * cos(fq[k].xp * M_PI / 180.0);
-            row->xi = -fq[k].xa * sin(fq[k].xp * M_PI / 180.0);
-            row->flags |= GWI_ROW_X;
-        }
-    }
-    if (isfinite(rho) && isfinite(g)) {
-        res.src.has_fluid = 1;
-        res.src.rho = rho;
-        res.src.g = g;
-        note_dimensional(r, rho, g);
-    }
-    if (have_c) res.has_c = 1, res.c = c;
-    else gwi_reader_note(r, "no TOTAL HYDROSTATIC STIFFNESS: no restoring");
-    if (have_hf) {
-        res.src.has_hf = 1;
-        res.src.omega_hf = w_hf;
-        res.src.a_hf = ahf;
-        gwi_reader_note(r,
-                        "high-frequency added mass (A at %g rad/s) = %.6g is not A_inf: not used "
-                        "as A_inf (gw_hydro_ainf_high_frequency reports it)",
-                        w_hf, ahf);
-    }
-    st = gwi_result_finish(r, &res, "the force tables", out);
+    if (L->max_struct < 1)
+        GWI_FAIL(L->r, st, GW_EPARSE, 0, 0,
+                 "no 'S T R U C T U R E' sections: not an AQWA-LINE listing");
+    if (L->max_struct > 999)
+        GWI_FAIL(L->r, st, GW_EUNSUP, 0, 0, "%ld structures: at most 999", L->max_struct);
 done:
-    gwi_result_free(&res);
-    free(fq);
+    return st;
+}
+
+/* One row "PERIOD FREQ [DIRECTION] amp pha x 6" of a force table. */
+static gw_status lis_force_row(lis *L, const gwi_tok *t, size_t n, size_t line, size_t k,
+                               double *dir, size_t *hk)
+{
+    size_t off = n == 15 ? 3 : 2;
+    double w, v[12];
+    if (!gwi_tok_double(L->r, &t[1], line, "frequency", &w) ||
+        (n == 15 && !gwi_tok_double(L->r, &t[2], line, "direction", dir)))
+        return GW_EPARSE;
+    if (isnan(*dir)) {
+        gwi_reader_error(L->r, GW_EPARSE, line, 0,
+                         "expected 'PERIOD FREQ DIRECTION' and 6 amplitude/phase pairs in the "
+                         "first row");
+        return GW_EPARSE;
+    }
+    if (n == 15) {
+        gw_status st = gwi_acc_heading(L->a, *dir, hk);
+        if (st != GW_OK) return st;
+    }
+    for (size_t q = 0; q < 12; ++q)
+        if (!gwi_tok_double(L->r, &t[off + q], line, q % 2 ? "phase" : "amplitude", &v[q]))
+            return GW_EPARSE;
+    double wt = lis_table_w(L, L->cur, w, 6e-4 + 1e-3 * fabs(w), k, L->nt > 0);
+    if (L->nt == 0) wt = w;
+    if (isnan(wt)) {
+        gwi_reader_error(L->r, GW_EPARSE, line, t[1].col,
+                         "frequency %g rad/s: row %zu of the force table does not match the "
+                         "frequency table",
+                         w, k + 1);
+        return GW_EPARSE;
+    }
+    int base = 6 * (int)(L->cur - 1);
+    for (int d = 0; d < 6; ++d) {
+        double amp = v[2 * d], ph = v[2 * d + 1] * M_PI / 180.0;
+        gw_status st = gwi_acc_exc(L->a, line, wt, *hk, base + d, amp * cos(ph), -amp * sin(ph));
+        if (st != GW_OK) return st;
+    }
+    return GW_OK;
+}
+
+static gw_status lis_forces(lis *L, gwi_lines *lines)
+{
+    const char *s, *e;
+    gwi_tok t[20];
+    int in_data = 0;
+    size_t k = 0, hk = 0;
+    double dir = NAN;
+    while (gwi_lines_next(lines, &s, &e)) {
+        size_t n = gwi_tokens(s, s, e, t, 20);
+        if (!in_data) {
+            if (n > 0 && gwi_find(s, e, "(SECS)")) in_data = 1;
+            if (n > 0 && gwi_find(s, e, "* * * *")) break;
+            continue;
+        }
+        if (n == 0) {
+            if (k > 0) break;
+            continue;
+        }
+        if (t[0].s[0] == '-') continue;
+        if (n != 14 && n != 15) break;
+        gw_status st = lis_force_row(L, t, n, lines->line, k, &dir, &hk);
+        if (st != GW_OK) return st;
+        ++k;
+    }
+    return GW_OK;
+}
+
+static gw_status lis_matrix_section(lis *L, gwi_lines *lines, int is_damp, int two_space)
+{
+    double m[6][6];
+    gw_status st = lis_matrix(L->r, lines, is_damp ? "DAMPING" : "ADDED MASS", m);
+    if (st != GW_OK) return st;
+    if (L->lh_mode) {
+        if (!is_damp && L->lh_struct > 0 && L->lh_freq > 10.0) {
+            int b = 6 * (L->lh_struct - 1);
+            for (int i = 0; i < 6 && st == GW_OK; ++i)
+                for (int j = 0; j < 6 && st == GW_OK; ++j)
+                    st = gwi_acc_hf(L->a, L->lh_freq, b + i, b + j, m[i][j]);
+            L->have_hf = 1;
+        }
+        return st;
+    }
+    if (L->cur < 1 || L->cur_w <= 0 || (!is_damp && !two_space)) return GW_OK;
+    double w = L->nt ? lis_table_w(L, L->cur, L->cur_w, 6e-5 + 1e-6 * L->cur_w, 0, 0) : L->cur_w;
+    if (isnan(w)) {
+        gwi_reader_error(L->r, GW_EPARSE, L->cur_w_line, 0,
+                         "wave frequency %g rad/s is not in the frequency table", L->cur_w);
+        return GW_EPARSE;
+    }
+    int b = 6 * (int)(L->cur - 1);
+    for (int i = 0; i < 6 && st == GW_OK; ++i)
+        for (int j = 0; j < 6 && st == GW_OK; ++j)
+            st = gwi_acc_rad_part(L->a, L->cur_w_line, w, b + i, b + j, is_damp ? 2u : 1u,
+                                  m[i][j]);
+    L->any_rad = 1;
+    return st;
+}
+
+/* Rows HEAVE( Z) / ROLL (RX) / PITCH(RY) = v v v v (columns Z RX RY RZ). */
+static gw_status lis_stiffness(lis *L, gwi_lines *lines)
+{
+    const char *s, *e;
+    gwi_tok t[8];
+    long body = L->cur > 0 ? L->cur : 1; /* a listing may print it before any heading */
+    int rows = 0;
+    double cm[6][6];
+    memset(cm, 0, sizeof cm);
+    while (rows < 3 && gwi_lines_next(lines, &s, &e)) {
+        const char *eq = memchr(s, '=', (size_t)(e - s));
+        int ri = gwi_find(s, e, "HEAVE") ? 2 : gwi_find(s, e, "ROLL") ? 3
+               : gwi_find(s, e, "PITCH")                           ? 4 : -1;
+        if (ri < 0 || !eq) continue;
+        size_t nv = gwi_tokens(s, eq + 1, e, t, 8);
+        if (nv != 4) {
+            gwi_reader_error(L->r, GW_EPARSE, lines->line, 0,
+                             "hydrostatic stiffness: %zu values, expected 4 (Z RX RY RZ)", nv);
+            return GW_EPARSE;
+        }
+        for (int k = 0; k < 4; ++k)
+            if (!gwi_tok_double(L->r, &t[k], lines->line, "stiffness", &cm[ri][2 + k]))
+                return GW_EPARSE;
+        ++rows;
+    }
+    if (rows != 3) {
+        gwi_reader_error(L->r, GW_EPARSE, lines->line, 0,
+                         "hydrostatic stiffness: expected HEAVE, ROLL and PITCH rows");
+        return GW_EPARSE;
+    }
+    if (L->have_c[body]) return GW_OK; /* the first table of a structure is the total */
+    L->have_c[body] = 1;
+    gw_status st = GW_OK;
+    int b = 6 * (int)(body - 1);
+    for (int i = 0; i < 6 && st == GW_OK; ++i)
+        for (int j = 0; j < 6 && st == GW_OK; ++j)
+            st = gwi_acc_rest(L->a, lines->line, b + i, b + j, cm[i][j]);
+    return st;
+}
+
+/* "WAVE PERIOD = .. WAVE FREQUENCY = w" (and in the low/high section "(..)"). */
+static gw_status lis_wave_frequency(lis *L, const char *s, const char *e, size_t line)
+{
+    gwi_tok t[1];
+    const char *q = gwi_find(s, e, "WAVE FREQUENCY =");
+    const char *q2 = L->lh_mode ? gwi_find(q, e, "(") : NULL;
+    double *dst = L->lh_mode ? &L->lh_freq : &L->cur_w;
+    if (gwi_tokens(s, q + 16, q2 ? q2 : e, t, 1) != 1 ||
+        !gwi_tok_double(L->r, &t[0], line, "wave frequency", dst))
+        return GW_EPARSE;
+    if (!L->lh_mode) L->cur_w_line = line;
+    return GW_OK;
+}
+
+static gw_status lis_line1(lis *L, gwi_lines *lines, const char *s, const char *e)
+{
+    if (gwi_find(s, e, "FROUDE KRYLOV + DIFFRACTION FORCES-VARIATION WITH WAVE PERIOD"))
+        return L->cur > 0 ? lis_forces(L, lines) : GW_OK;
+    if (gwi_find(s, e, "WAVE FREQUENCY =") &&
+        (L->lh_mode || gwi_find(s, e, "WAVE PERIOD =")))
+        return lis_wave_frequency(L, s, e, lines->line);
+    if (gwi_find(s, e, "TOTAL HYDROSTATIC STIFFNESS")) return lis_stiffness(L, lines);
+    gwi_tok t[4];
+    size_t n = gwi_tokens(s, s, e, t, 4);
+    int is_am2 = n == 2 && t[0].len == 5 && memcmp(t[0].s, "ADDED", 5) == 0 && t[1].len == 4 &&
+                 memcmp(t[1].s, "MASS", 4) == 0;
+    int is_damp = n == 1 && t[0].len == 7 && memcmp(t[0].s, "DAMPING", 7) == 0;
+    if (!is_am2 && !is_damp) return GW_OK;
+    return lis_matrix_section(L, lines, is_damp, gwi_find(s, e, "ADDED  MASS") != NULL);
+}
+
+gw_status gwi_read_aqwa_lis(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
+{
+    lis L;
+    memset(&L, 0, sizeof L);
+    L.r = r;
+    L.a = a;
+    L.rho = L.g = NAN;
+    a->format = "AQWA .LIS";
+    a->what_x = "the force tables";
+    gw_status st = lis_pass0(&L, buf, len);
+    if (st != GW_OK) goto done;
+    gwi_lines lines;
+    const char *s, *e;
+    L.cur = 0;
+    L.lh_mode = 0;
+    gwi_lines_init(&lines, buf, len);
+    while (gwi_lines_next(&lines, &s, &e)) {
+        if (gwi_blank(s, e) || lis_marks(&L, s, e)) continue;
+        GWI_TRY(st, lis_line1(&L, &lines, s, e));
+    }
+    if (!L.any_rad)
+        GWI_FAIL(r, st, GW_EPARSE, 0, 0, "no HYDRODYNAMIC PARAMETERS (ADDED  MASS / DAMPING)");
+    a->nbodies = (int)L.max_struct;
+    if (isfinite(L.rho) && isfinite(L.g)) {
+        gwi_acc_fluid(a, L.rho, L.g);
+        note_dimensional(r, L.rho, L.g);
+    }
+    if (L.have_hf)
+        gwi_reader_note(r, "high-frequency added mass (A at %g rad/s) is not A_inf: not used "
+                           "as A_inf (gw_hydro_ainf_high_frequency reports it)",
+                        L.lh_freq);
+    int anyc = 0;
+    for (int k = 0; k < 1000; ++k) anyc |= L.have_c[k];
+    if (!anyc) gwi_reader_note(r, "no TOTAL HYDROSTATIC STIFFNESS: no restoring");
+done:
+    free(L.tab);
     return st;
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Capytaine NetCDF reader (through libnetcdf, opened from memory): the
  * dataset written by capytaine's assemble_dataset/export_dataset, with
@@ -9,10 +10,14 @@
  *   omega [rad/s], wave_direction [rad], rho, g; DOF names from radiating_dof
  *   ("Pitch" or "<body>__Pitch" for several bodies).
  * Capytaine is dimensional SI with e^{-iwt}: the excitation is conjugated.
- * omega = inf (when present) gives A_inf; omega = 0 is dropped.
+ * omega = inf (when present) gives A_inf; omega = 0 is dropped; a frequency
+ * whose added mass or damping is NaN (Capytaine 2.x leaves unsolved rows as
+ * NaN) is skipped with a message. Extra dimensions of length 1 (such as
+ * Capytaine 1.2's body_name) are accepted.
  * Without libnetcdf at build time the reader returns GW_EUNSUP.
  */
-#include "bem.h"
+#include "readers.h"
+#include "scan.h"
 #include "netcdf_check.h"
 
 #include <math.h>
@@ -91,16 +96,21 @@ static gw_status get_var(gwi_reader *r, int nc, const char *name, int required, 
 static int at(int nc, const capy_var *v, size_t nn, const char *const *names, const size_t *idx,
               double *out)
 {
-    size_t off = 0;
-    if ((size_t)v->ndims != nn) return 0;
+    size_t off = 0, named = 0;
     for (int k = 0; k < v->ndims; ++k) {
         char n[NC_MAX_NAME + 1];
         if (nc_inq_dimname(nc, v->dims[k], n) != NC_NOERR) return 0;
         size_t q = 0;
         while (q < nn && strcmp(n, names[q]) != 0) ++q;
-        if (q == nn || idx[q] >= v->len[k]) return 0;
+        if (q == nn) {
+            if (v->len[k] != 1) return 0; /* e.g. body_name of one body */
+            continue;
+        }
+        if (idx[q] >= v->len[k]) return 0;
         off = off * v->len[k] + idx[q];
+        ++named;
     }
+    if (named != nn) return 0;
     *out = v->v[off];
     return 1;
 }
@@ -183,18 +193,187 @@ static int scalar(int nc, const char *name, double *v)
     return nc_get_var_double(nc, id, v) == NC_NOERR && isfinite(*v);
 }
 
-gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gw_hydro **out)
+/* Named dimensions of v, ignoring extra dimensions of length 1. */
+static int shape_is(int nc, const capy_var *v, size_t nn, const char *const *names)
 {
-    const gw_hydro_load_params *p = r->params;
-    gw_status st = GW_OK;
-    int nc = -1;
+    size_t named = 0;
+    for (size_t q = 0; q < nn; ++q)
+        if (dim_index(nc, v, names[q]) >= 0) ++named;
+    size_t extra = 0;
+    for (int k = 0; k < v->ndims; ++k) {
+        char n[NC_MAX_NAME + 1];
+        if (nc_inq_dimname(nc, v->dims[k], n) != NC_NOERR) return 0;
+        size_t q = 0;
+        while (q < nn && strcmp(n, names[q]) != 0) ++q;
+        if (q == nn && v->len[k] != 1) ++extra;
+    }
+    return named == nn && extra == 0;
+}
+
+typedef struct capy {
+    gwi_reader *r;
+    gwi_acc *a;
+    int nc;
     capy_var om, am, bd, ex, fk, df, hs, wd;
     int rdof[CAPY_MAX_DOFS], rbody[CAPY_MAX_DOFS], idof[CAPY_MAX_DOFS], ibody[CAPY_MAX_DOFS];
-    int nb = 0, nbi = 0;
-    gwi_result res;
-    memset(&om, 0, sizeof om);
-    am = bd = ex = fk = df = hs = wd = om;
-    gwi_result_init(&res, "Capytaine NetCDF", r);
+    size_t nrd, nid;
+    int nb, have_x, xsum;
+    size_t *hk;
+} capy;
+
+static const char *const an[3] = {"omega", "radiating_dof", "influenced_dof"};
+static const char *const xn[4] = {"omega", "wave_direction", "influenced_dof", "complex"};
+
+static int mode_of(int body, int dof) { return dof > 0 ? 6 * body + dof - 1 : -1; }
+
+static gw_status capy_shapes(capy *c)
+{
+    gwi_reader *r = c->r;
+    gw_status st = GW_OK;
+    GWI_TRY(st, get_var(r, c->nc, "omega", 1, &c->om));
+    GWI_TRY(st, get_var(r, c->nc, "added_mass", 1, &c->am));
+    GWI_TRY(st, get_var(r, c->nc, "radiation_damping", 1, &c->bd));
+    if (c->om.ndims != 1 || dim_index(c->nc, &c->om, "omega") != 0)
+        GWI_FAIL(r, st, GW_EUNSUP, 0, 0,
+                 "'omega' is not the frequency dimension (datasets indexed by period or "
+                 "wavenumber are not supported)");
+    if (!shape_is(c->nc, &c->am, 3, an) || !shape_is(c->nc, &c->bd, 3, an))
+        GWI_FAIL(r, st, GW_EPARSE, 0, 0,
+                 "added_mass, radiation_damping: expected dimensions (omega, radiating_dof, "
+                 "influenced_dof)");
+    c->nrd = c->am.len[dim_index(c->nc, &c->am, "radiating_dof")];
+    c->nid = c->am.len[dim_index(c->nc, &c->am, "influenced_dof")];
+    if (c->nrd > CAPY_MAX_DOFS || c->nid > CAPY_MAX_DOFS)
+        GWI_FAIL(r, st, GW_EUNSUP, 0, 0, "more than %d DOFs", CAPY_MAX_DOFS);
+    int nbi = 0;
+    GWI_TRY(st, dof_names(r, c->nc, "radiating_dof", c->nrd, c->rdof, c->rbody, &c->nb));
+    GWI_TRY(st, dof_names(r, c->nc, "influenced_dof", c->nid, c->idof, c->ibody, &nbi));
+    if (nbi > c->nb) c->nb = nbi;
+done:
+    return st;
+}
+
+static gw_status capy_excitation_vars(capy *c)
+{
+    gw_status st = GW_OK;
+    if (get_var(c->r, c->nc, "excitation_force", 0, &c->ex) == GW_OK) {
+        c->have_x = 1;
+    } else if (get_var(c->r, c->nc, "diffraction_force", 0, &c->df) == GW_OK &&
+               get_var(c->r, c->nc, "Froude_Krylov_force", 0, &c->fk) == GW_OK) {
+        c->have_x = c->xsum = 1;
+    }
+    if (!c->have_x) {
+        gwi_reader_note(c->r, "no excitation_force: no excitation");
+        return GW_OK;
+    }
+    const capy_var *xv = c->xsum ? &c->df : &c->ex;
+    if (!shape_is(c->nc, xv, 4, xn) || (c->xsum && !shape_is(c->nc, &c->fk, 4, xn)))
+        GWI_FAIL(c->r, st, GW_EUNSUP, 0, 0,
+                 "excitation: expected dimensions (omega, wave_direction, influenced_dof, "
+                 "complex)");
+    GWI_TRY(st, get_var(c->r, c->nc, "wave_direction", 1, &c->wd));
+    c->hk = malloc(c->wd.total * sizeof *c->hk);
+    if (!c->hk) GWI_TRY(st, GW_ENOMEM);
+    for (size_t k = 0; k < c->wd.total; ++k)
+        GWI_TRY(st, gwi_acc_heading(c->a, c->wd.v[k] * 180.0 / M_PI, &c->hk[k]));
+done:
+    return st;
+}
+
+static gw_status capy_restoring(capy *c)
+{
+    if (get_var(c->r, c->nc, "hydrostatic_stiffness", 0, &c->hs) != GW_OK) return GW_OK;
+    static const char *const hn[2] = {"influenced_dof", "radiating_dof"};
+    for (size_t i = 0; i < c->nid; ++i)
+        for (size_t j = 0; j < c->nrd; ++j) {
+            size_t idx[2] = {i, j};
+            double v;
+            int I = mode_of(c->ibody[i], c->idof[i]), J = mode_of(c->rbody[j], c->rdof[j]);
+            if (I < 0 || J < 0 || !at(c->nc, &c->hs, 2, hn, idx, &v) || !isfinite(v)) continue;
+            gw_status st = gwi_acc_rest(c->a, 0, I, J, v);
+            if (st != GW_OK) return st;
+        }
+    return GW_OK;
+}
+
+/* 1 if every added mass and damping of frequency f is finite. */
+static int capy_row_finite(const capy *c, size_t f)
+{
+    for (size_t j = 0; j < c->nrd; ++j)
+        for (size_t i = 0; i < c->nid; ++i) {
+            size_t idx[3] = {f, j, i};
+            double a, b;
+            if (!at(c->nc, &c->am, 3, an, idx, &a) || !at(c->nc, &c->bd, 3, an, idx, &b) ||
+                !isfinite(a) || !isfinite(b))
+                return 0;
+        }
+    return 1;
+}
+
+static gw_status capy_excitation_row(capy *c, size_t f, double w)
+{
+    const capy_var *xv = c->xsum ? &c->df : &c->ex;
+    for (size_t h = 0; h < c->wd.total; ++h)
+        for (size_t i = 0; i < c->nid; ++i) {
+            int I = mode_of(c->ibody[i], c->idof[i]);
+            double re, im, re2 = 0, im2 = 0;
+            size_t i0[4] = {f, h, i, 0}, i1[4] = {f, h, i, 1};
+            if (!at(c->nc, xv, 4, xn, i0, &re) || !at(c->nc, xv, 4, xn, i1, &im) ||
+                (c->xsum && (!at(c->nc, &c->fk, 4, xn, i0, &re2) ||
+                             !at(c->nc, &c->fk, 4, xn, i1, &im2)))) {
+                gwi_reader_error(c->r, GW_EPARSE, 0, 0, "excitation: unexpected shape");
+                return GW_EPARSE;
+            }
+            if (I < 0) continue;
+            /* e^{-iwt} -> e^{+iwt}: conjugate */
+            gw_status st = gwi_acc_exc(c->a, f + 1, w, c->hk[h], I, re + re2, -(im + im2));
+            if (st != GW_OK) return st;
+        }
+    return GW_OK;
+}
+
+static gw_status capy_frequency(capy *c, size_t f)
+{
+    double w = c->om.v[f];
+    if (isnan(w) || w < 0) {
+        gwi_reader_error(c->r, GW_EPARSE, 0, 0, "omega[%zu] = %g: expected >= 0", f, w);
+        return GW_EPARSE;
+    }
+    if (w == 0.0) return GW_OK;
+    if (!isinf(w) && !capy_row_finite(c, f)) {
+        gwi_reader_note(c->r, "omega[%zu] = %g rad/s: added mass or damping is NaN (not solved): "
+                              "frequency skipped",
+                        f, w);
+        return GW_OK;
+    }
+    for (size_t j = 0; j < c->nrd; ++j)
+        for (size_t i = 0; i < c->nid; ++i) {
+            size_t idx[3] = {f, j, i};
+            double a, b;
+            int I = mode_of(c->ibody[i], c->idof[i]), J = mode_of(c->rbody[j], c->rdof[j]);
+            if (!at(c->nc, &c->am, 3, an, idx, &a) || !at(c->nc, &c->bd, 3, an, idx, &b)) {
+                gwi_reader_error(c->r, GW_EPARSE, 0, 0,
+                                 "radiation_damping: shape differs from added_mass");
+                return GW_EPARSE;
+            }
+            if (I < 0 || J < 0) continue;
+            gw_status st = isinf(w) ? (isfinite(a) ? gwi_acc_ainf(c->a, 0, I, J, a) : GW_OK)
+                                    : gwi_acc_rad(c->a, f + 1, w, I, J, a, b);
+            if (st != GW_OK) return st;
+        }
+    return (c->have_x && !isinf(w)) ? capy_excitation_row(c, f, w) : GW_OK;
+}
+
+static void capy_free(capy *c)
+{
+    capy_var *vs[8] = {&c->om, &c->am, &c->bd, &c->ex, &c->fk, &c->df, &c->hs, &c->wd};
+    for (int k = 0; k < 8; ++k) free(vs[k]->v);
+    free(c->hk);
+    if (c->nc >= 0) nc_close(c->nc);
+}
+
+static gw_status capy_open(gwi_reader *r, const char *buf, size_t len, char **copy, int *nc)
+{
     if (len >= 3 && memcmp(buf, "CDF", 3) == 0) {
         /* libnetcdf trusts header counts: check them before it allocates */
         char why[256];
@@ -203,183 +382,59 @@ gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gw_hydr
             return GW_EPARSE;
         }
     }
-    char *copy = malloc(len ? len : 1);
-    if (!copy) return GW_ENOMEM;
-    memcpy(copy, buf, len);
-    int ncst = nc_open_mem("gyrowec.nc", NC_NOWRITE, len, copy, &nc);
+    *copy = malloc(len ? len : 1);
+    if (!*copy) return GW_ENOMEM;
+    memcpy(*copy, buf, len);
+    int ncst = nc_open_mem("gyrowec.nc", NC_NOWRITE, len, *copy, nc);
     if (ncst != NC_NOERR) {
         gwi_reader_error(r, GW_EPARSE, 0, 0, "not a readable NetCDF file: %s", nc_strerror(ncst));
-        free(copy);
+        *nc = -1;
         return GW_EPARSE;
     }
-    if ((st = get_var(r, nc, "omega", 1, &om)) != GW_OK) goto done;
-    if ((st = get_var(r, nc, "added_mass", 1, &am)) != GW_OK) goto done;
-    if ((st = get_var(r, nc, "radiation_damping", 1, &bd)) != GW_OK) goto done;
-    if (om.ndims != 1 || dim_index(nc, &om, "omega") != 0) {
-        gwi_reader_error(r, GW_EUNSUP, 0, 0,
-                         "'omega' is not the frequency dimension (datasets indexed by period or "
-                         "wavenumber are not supported)");
-        st = GW_EUNSUP;
-        goto done;
-    }
-    int kr = dim_index(nc, &am, "radiating_dof"), ki = dim_index(nc, &am, "influenced_dof");
-    if (kr < 0 || ki < 0 || dim_index(nc, &am, "omega") < 0 || am.ndims != 3) {
-        gwi_reader_error(r, GW_EPARSE, 0, 0,
-                         "added_mass: expected dimensions (omega, radiating_dof, influenced_dof)");
-        st = GW_EPARSE;
-        goto done;
-    }
-    size_t nrd = am.len[kr], nid = am.len[ki];
-    if (nrd > CAPY_MAX_DOFS || nid > CAPY_MAX_DOFS) {
-        gwi_reader_error(r, GW_EUNSUP, 0, 0, "more than %d DOFs", CAPY_MAX_DOFS);
-        st = GW_EUNSUP;
-        goto done;
-    }
-    if ((st = dof_names(r, nc, "radiating_dof", nrd, rdof, rbody, &nb)) != GW_OK) goto done;
-    if ((st = dof_names(r, nc, "influenced_dof", nid, idof, ibody, &nbi)) != GW_OK) goto done;
-    size_t jr = nrd, ii = nid;
-    for (size_t k = 0; k < nrd; ++k)
-        if (rbody[k] == p->body && rdof[k] == p->dof_j) { jr = k; break; }
-    for (size_t k = 0; k < nid; ++k)
-        if (ibody[k] == p->body && idof[k] == p->dof_i) { ii = k; break; }
-    res.src.n_bodies = nb;
-    res.src.n_dofs = nb > 0 ? (int)(nrd / (size_t)nb) : 0;
-    if (p->body >= nb || jr == nrd || ii == nid) {
-        gwi_reader_error(r, GW_EINVAL, 0, 0,
-                         "DOF pair (%d,%d) of body %d not in the file (%d bod%s, %zu radiating "
-                         "DOFs)",
-                         p->dof_i, p->dof_j, p->body, nb, nb == 1 ? "y" : "ies", nrd);
-        st = GW_EINVAL;
-        goto done;
-    }
+    return GW_OK;
+}
+
+gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
+{
+    capy c;
+    memset(&c, 0, sizeof c);
+    c.r = r;
+    c.a = a;
+    c.nc = -1;
+    char *copy = NULL;
+    a->format = "Capytaine NetCDF";
+    a->what_x = "excitation_force";
+    gw_status st = capy_open(r, buf, len, &copy, &c.nc);
+    if (st != GW_OK) goto done;
+    GWI_TRY(st, capy_shapes(&c));
+    a->nbodies = c.nb;
     double rho = NAN, g = NAN;
-    if (scalar(nc, "rho", &rho) && scalar(nc, "g", &g)) {
-        res.src.has_fluid = 1;
-        res.src.rho = rho;
-        res.src.g = g;
+    if (scalar(c.nc, "rho", &rho) && scalar(c.nc, "g", &g)) {
+        gwi_acc_fluid(a, rho, g);
+        const gw_hydro_load_params *p = r->params;
         if ((p->rho > 0 && p->rho != rho) || (p->g > 0 && p->g != g))
             gwi_reader_note(r, "Capytaine output is dimensional: rho = %g, g = %g of the file are "
                                "kept (the requested rho/g are not applied)",
                             rho, g);
     }
-    /* excitation */
-    int have_x = 0, xsum = 0;
-    if (get_var(r, nc, "excitation_force", 0, &ex) == GW_OK) {
-        have_x = 1;
-    } else if (get_var(r, nc, "diffraction_force", 0, &df) == GW_OK &&
-               get_var(r, nc, "Froude_Krylov_force", 0, &fk) == GW_OK) {
-        have_x = 1;
-        xsum = 1;
-    }
-    size_t hi = 0;
-    const capy_var *xv = xsum ? &df : &ex;
-    if (have_x) {
-        if (dim_index(nc, xv, "complex") < 0 || dim_index(nc, xv, "wave_direction") < 0 ||
-            dim_index(nc, xv, "influenced_dof") < 0 || dim_index(nc, xv, "omega") < 0 ||
-            xv->ndims != 4) {
-            gwi_reader_error(r, GW_EUNSUP, 0, 0,
-                             "excitation: expected dimensions (omega, wave_direction, "
-                             "influenced_dof, complex)");
-            st = GW_EUNSUP;
-            goto done;
-        }
-        if ((st = get_var(r, nc, "wave_direction", 1, &wd)) != GW_OK) goto done;
-        double heads[GWI_MAX_HEADINGS];
-        size_t nh = wd.total < GWI_MAX_HEADINGS ? wd.total : GWI_MAX_HEADINGS;
-        for (size_t k = 0; k < nh; ++k) {
-            heads[k] = wd.v[k] * 180.0 / M_PI;
-            gwi_result_add_heading(&res, wd.v[k]);
-        }
-        res.src.n_headings = wd.total;
-        if ((st = gwi_pick_heading(r, heads, nh, "wave_direction", &hi)) != GW_OK) goto done;
-        res.src.has_heading = 1;
-        res.src.heading = wd.v[hi];
-    } else {
-        gwi_reader_note(r, "no excitation_force: no excitation");
-    }
-    /* restoring */
-    if (get_var(r, nc, "hydrostatic_stiffness", 0, &hs) == GW_OK) {
-        static const char *const hn[2] = {"influenced_dof", "radiating_dof"};
-        size_t idx[2] = {ii, jr};
-        double c;
-        if (at(nc, &hs, 2, hn, idx, &c) && isfinite(c)) {
-            res.has_c = 1;
-            res.c = c;
-        }
-    }
-    static const char *const an[3] = {"omega", "radiating_dof", "influenced_dof"};
-    static const char *const xn[4] = {"omega", "wave_direction", "influenced_dof", "complex"};
-    for (size_t f = 0; f < om.total; ++f) {
-        double w = om.v[f], a, b;
-        size_t idx[3] = {f, jr, ii};
-        if (!at(nc, &am, 3, an, idx, &a) || !at(nc, &bd, 3, an, idx, &b)) {
-            gwi_reader_error(r, GW_EPARSE, 0, 0, "radiation_damping: shape differs from added_mass");
-            st = GW_EPARSE;
-            goto done;
-        }
-        if (isnan(w) || w < 0) {
-            gwi_reader_error(r, GW_EPARSE, 0, 0, "omega[%zu] = %g: expected >= 0", f, w);
-            st = GW_EPARSE;
-            goto done;
-        }
-        if (w == 0.0) continue;
-        if (isinf(w)) {
-            if (isfinite(a)) res.has_ainf = 1, res.ainf = a;
-            continue;
-        }
-        if (!isfinite(a) || !isfinite(b)) {
-            gwi_reader_error(r, GW_EPARSE, 0, 0,
-                             "omega = %g rad/s: added mass or damping missing (fill value)", w);
-            st = GW_EPARSE;
-            goto done;
-        }
-        gwi_row *row = gwi_result_add(&res);
-        if (!row) {
-            st = GW_ENOMEM;
-            goto done;
-        }
-        row->w = w;
-        row->a = a;
-        row->b = b;
-        row->line = f + 1;
-        row->flags = GWI_ROW_AB;
-        if (have_x) {
-            double re, im, re2 = 0, im2 = 0;
-            size_t i0[4] = {f, hi, ii, 0}, i1[4] = {f, hi, ii, 1};
-            if (!at(nc, xv, 4, xn, i0, &re) || !at(nc, xv, 4, xn, i1, &im) ||
-                (xsum && (!at(nc, &fk, 4, xn, i0, &re2) || !at(nc, &fk, 4, xn, i1, &im2)))) {
-                gwi_reader_error(r, GW_EPARSE, 0, 0, "excitation: unexpected shape");
-                st = GW_EPARSE;
-                goto done;
-            }
-            row->xr = re + re2;
-            row->xi = -(im + im2); /* e^{-iwt} -> e^{+iwt} */
-            row->flags |= GWI_ROW_X;
-        }
-    }
-    st = gwi_result_finish(r, &res, "excitation_force", out);
+    double depth;
+    if (scalar(c.nc, "water_depth", &depth)) a->depth = depth > 0 ? depth : INFINITY;
+    GWI_TRY(st, capy_excitation_vars(&c));
+    GWI_TRY(st, capy_restoring(&c));
+    for (size_t f = 0; f < c.om.total; ++f) GWI_TRY(st, capy_frequency(&c, f));
 done:
-    gwi_result_free(&res);
-    free(om.v);
-    free(am.v);
-    free(bd.v);
-    free(ex.v);
-    free(fk.v);
-    free(df.v);
-    free(hs.v);
-    free(wd.v);
-    if (nc >= 0) nc_close(nc);
+    capy_free(&c);
     free(copy);
     return st;
 }
 
 #else /* !GW_HAVE_NETCDF */
 
-gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gw_hydro **out)
+gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
 {
     (void)buf;
     (void)len;
-    (void)out;
+    (void)a;
     gwi_reader_error(r, GW_EUNSUP, 0, 0,
                      "NetCDF (Capytaine) file: this gyrowec was built without libnetcdf "
                      "(install libnetcdf-dev and rebuild)");

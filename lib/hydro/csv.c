@@ -1,10 +1,12 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Reader for the gyrowec CSV format (the checked CSVs of shared/data/hydro):
  *   '#' comment lines (anywhere), one header row, then rows
  *   omega,A,B            or   omega,A,B,Fexc_re,Fexc_im
  * Comment lines "# Aij_inf = <number>" and "# Cij = <number>" give A_inf and
- * the restoring coefficient. A header naming a DOF pair (A55, B33, ...) must
- * match the requested pair. Every malformed field is reported with
+ * the restoring coefficient. A header naming a DOF pair (A55, B33, ...)
+ * says which pair the file holds; without one it holds the requested pair
+ * (default 5,5). The file is one body. Every malformed field is reported with
  * file:line:column; the whole file is checked before anything is built.
  */
 #include "readers.h"
@@ -96,8 +98,11 @@ static int header_pair(const field *f, int *di, int *dj)
     return 0;
 }
 
-gw_status gwi_read_csv(gwi_reader *r, const char *buf, size_t len, gw_hydro **out)
+gw_status gwi_read_csv(gwi_reader *r, const char *buf, size_t len, int *pair_i, int *pair_j,
+                       gw_hydro **out)
 {
+    int hi = r->params->dof_i, hj = r->params->dof_j;
+    if (hi < 1 || hi > 6 || hj < 1 || hj > 6) hi = hj = 5;
     const char *p = buf, *end = buf + len;
     size_t line = 0, ncols = 0, rows = 0, cap = 0;
     double *data = NULL; /* rows x 5, row-major */
@@ -150,14 +155,15 @@ gw_status gwi_read_csv(gwi_reader *r, const char *buf, size_t len, gw_hydro **ou
             ncols = nf;
             for (size_t k = 1; k < 3; ++k) {
                 int di, dj;
-                if (header_pair(&f[k], &di, &dj) &&
-                    (di != r->params->dof_i || dj != r->params->dof_j)) {
+                if (!header_pair(&f[k], &di, &dj)) continue;
+                if (r->pair_requested && (di != r->params->dof_i || dj != r->params->dof_j)) {
                     gwi_reader_error(r, GW_EINVAL, line, f[k].col,
                                      "file holds DOF pair (%d,%d); (%d,%d) was requested", di, dj,
                                      r->params->dof_i, r->params->dof_j);
                     free(data);
                     return GW_EINVAL;
                 }
+                hi = di, hj = dj;
             }
             continue;
         }
@@ -247,5 +253,18 @@ gw_status gwi_read_csv(gwi_reader *r, const char *buf, size_t len, gw_hydro **ou
     if (has_ainf) (void)gw_hydro_set_ainf(h, ainf);
     if (has_c) (void)gw_hydro_set_restoring(h, c55);
     *out = h;
+    *pair_i = hi;
+    *pair_j = hj;
     return GW_OK;
+}
+
+gw_status gwi_read_csv_acc(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
+{
+    gw_hydro *h = NULL;
+    int di = 5, dj = 5;
+    gw_status st = gwi_read_csv(r, buf, len, &di, &dj, &h);
+    if (st != GW_OK) return st;
+    st = gwi_acc_push_hydro(a, h, di, dj);
+    gw_hydro_free(h);
+    return st;
 }

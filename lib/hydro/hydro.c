@@ -1,9 +1,11 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * gw_hydro: frequency-domain data of one DOF pair. Creation validates the
  * arrays in full (sizes, ordering, finiteness) before anything is allocated,
  * and copies them into a single block owned by the handle.
  */
 #include "hydro_internal.h"
+#include "hydro_view.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -153,7 +155,7 @@ int gw_hydro_dof_count(const gw_hydro *h) { return h ? h->src.n_dofs : 0; }
 
 size_t gw_hydro_heading_count(const gw_hydro *h) { return h ? h->src.n_headings : 0; }
 
-gw_status gw_hydro_heading_get(const gw_hydro *h, size_t k, double *heading)
+gw_status gw_hydro_get_heading(const gw_hydro *h, size_t k, double *heading)
 {
     if (!h || !heading) return GW_EINVAL;
     if (k >= h->src.n_headings || k >= GWI_MAX_HEADINGS) return GW_ESIZE;
@@ -191,4 +193,14 @@ int gw_hydro_dof_pair(const gw_hydro *h, int *dof_i, int *dof_j, int *body)
     if (dof_j) *dof_j = h->src.dof_j;
     if (body) *body = h->src.body;
     return 1;
+}
+
+void gwi_hydro_view_of(const gw_hydro *h, gwi_hydro_view *v)
+{
+    v->n = h->n;
+    v->omega = h->omega;
+    v->added_mass = h->added_mass;
+    v->damping = h->damping;
+    v->has_ainf = h->has_ainf;
+    v->a_inf = h->a_inf;
 }

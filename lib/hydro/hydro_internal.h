@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Private interface of the hydro module, shared by gw_hydro itself and the
  * file readers (CSV now; WAMIT, NEMOH, AQWA, Capytaine as they land): the
@@ -50,6 +51,7 @@ typedef struct gwi_reader {
     int errors;                         /* error messages reported */
     int max_messages;                   /* stop logging after this many (a summary follows) */
     void *locale;                       /* C numeric locale where available */
+    int pair_requested;                 /* gw_hydro_load: params' DOF pair is wanted */
 } gwi_reader;
 
 void gwi_reader_init(gwi_reader *r, const char *path, const gw_hydro_load_params *p);

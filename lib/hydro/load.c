@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * gw_hydro_load: detect a file's format from its content (not its name) and
- * hand it to the matching reader. Readers report every problem through the
- * reader context (file:line:column) and never leave a half-built object.
+ * gw_bem_load and gw_hydro_load: the one format table (id, name, detector,
+ * reader), bounded reading of regular files only, and gw_hydro_load as
+ * gw_bem_load + gw_bem_pair.
  */
-#include "hydro_internal.h"
 #include "readers.h"
+#include "scan.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -29,16 +30,17 @@ gw_status gw_hydro_load_params_init(gw_hydro_load_params *p)
     return GW_OK;
 }
 
-static gw_status check_params(const gw_hydro_load_params *p)
+/* The options every load uses (the DOF pair and body are checked by the pair). */
+static gw_status check_common(const gw_hydro_load_params *p)
 {
     if (p->struct_size != sizeof *p) return GW_EINVAL;
-    if (p->dof_i < 1 || p->dof_i > 6 || p->dof_j < 1 || p->dof_j > 6) return GW_EINVAL;
-    if (p->body < 0) return GW_EINVAL;
     if (!isfinite(p->rho) || !isfinite(p->g)) return GW_ENONFINITE;
     if (p->rho < 0.0 || p->g < 0.0) return GW_EINVAL;
     if (isinf(p->heading)) return GW_ENONFINITE;
     return GW_OK;
 }
+
+/* ---- detectors ------------------------------------------------------------- */
 
 static int has_prefix_ci(const char *s, const char *end, const char *pre)
 {
@@ -55,16 +57,20 @@ static int contains_ci(const char *s, size_t len, const char *needle)
     return 0;
 }
 
-gwi_format gwi_detect_format(const char *buf, size_t len)
+static size_t head_len(size_t len) { return len < 8192 ? len : 8192; }
+
+static int det_empty(const char *buf, size_t len) { (void)buf; return len == 0; }
+
+static int det_netcdf(const char *buf, size_t len)
 {
-    if (len == 0) return GWI_FMT_EMPTY;
-    if (len >= 4 && (memcmp(buf, "CDF\x01", 4) == 0 || memcmp(buf, "CDF\x02", 4) == 0 ||
-                     memcmp(buf, "\x89HDF", 4) == 0))
-        return GWI_FMT_NETCDF;
-    size_t head = len < 8192 ? len : 8192;
-    /* A CSV is recognised by its first meaningful line (printable text with a
-       comma); binary bytes later in the file are then reported by the CSV
-       reader with their line and column. */
+    return len >= 4 && (memcmp(buf, "CDF\x01", 4) == 0 || memcmp(buf, "CDF\x02", 4) == 0 ||
+                        memcmp(buf, "\x89HDF", 4) == 0);
+}
+
+/* A CSV: the first meaningful line is printable text with a comma (binary
+   bytes later are reported by the CSV reader with their line and column). */
+static int det_csv(const char *buf, size_t len)
+{
     const char *s = buf, *end = buf + len;
     while (s < end) {
         const char *e = memchr(s, '\n', (size_t)(end - s));
@@ -72,104 +78,205 @@ gwi_format gwi_detect_format(const char *buf, size_t len)
         const char *t = s;
         while (t < e && (*t == ' ' || *t == '\t' || *t == '\r')) ++t;
         if (t < e && *t != '#') {
-            int printable = 1;
             for (const char *q = t; q < e; ++q) {
                 unsigned char c = (unsigned char)*q;
-                if (c < 32 && c != '\t' && c != '\r') printable = 0;
+                if (c < 32 && c != '\t' && c != '\r') return 0;
             }
-            if (printable && memchr(t, ',', (size_t)(e - t))) return GWI_FMT_CSV;
-            break;
+            return memchr(t, ',', (size_t)(e - t)) != NULL;
         }
         s = e + 1;
     }
-    for (size_t i = 0; i < head; ++i) {
-        unsigned char c = (unsigned char)buf[i];
-        if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t' && c != '\f')) return GWI_FMT_BINARY;
-    }
-    if (head >= 1 && buf[0] == '*' && contains_ci(buf, head < 1024 ? head : 1024, "AQWA"))
-        return GWI_FMT_AQWA_AH1;
-    if (contains_ci(buf, head, "AQWA")) return GWI_FMT_AQWA;
-    if (contains_ci(buf, head, "VARIABLES") && contains_ci(buf, head, "ZONE")) return GWI_FMT_NEMOH_TEC;
-    if (contains_ci(buf, head, "--- Environment") && contains_ci(buf, head, "RHO"))
-        return GWI_FMT_NEMOH_CAL;
-    /* numeric tables: classify by the shape of the first rows (one text line allowed first) */
-    {
-        int rows = 0, shape = -1, text_lines = 0;
-        s = buf;
-        while (s < end && rows < 6) {
-            const char *e = memchr(s, '\n', (size_t)(end - s));
-            if (!e) e = end;
-            const char *t = s;
-            int nf = 0, nint = 0, intpos = 0, bad = 0;
-            while (t < e) {
-                while (t < e && (*t == ' ' || *t == '\t' || *t == '\r')) ++t;
-                if (t >= e) break;
-                const char *a = t;
-                int isint = 1, isnum = 1;
-                for (; t < e && *t != ' ' && *t != '\t' && *t != '\r'; ++t) {
-                    char c = *t;
-                    if (!(c >= '0' && c <= '9') && !(c == '-' || c == '+')) isint = 0;
-                    if (!((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'E' ||
-                          c == 'e' || c == 'D' || c == 'd'))
-                        isnum = 0;
-                }
-                if (!isnum || t == a) bad = 1;
-                if (isint && nf < 8) intpos |= 1 << nf, ++nint;
-                ++nf;
-            }
-            s = e + 1;
-            if (nf == 0) continue;
-            if (bad) {
-                if (rows == 0 && text_lines == 0) {
-                    text_lines = 1;
-                    continue;
-                }
-                shape = -2;
-                break;
-            }
-            int sh = 0;
-            if ((nf == 4 || nf == 5) && (intpos & 6) == 6) sh = 1;
-            else if (nf == 7 && (intpos & 4)) sh = 3;
-            else if (nf == 3 && (intpos & 3) == 3) sh = 4;
-            else if (nf == 6) sh = 6;
-            if (sh == 0 || (shape >= 0 && shape != sh && !(shape == 1 && sh == 1))) {
-                shape = -2;
-                break;
-            }
-            shape = sh;
-            ++rows;
-        }
-        if (rows > 0 && shape > 0) {
-            if (shape == 1) return GWI_FMT_WAMIT_NUMERIC;
-            if (shape == 3) return GWI_FMT_WAMIT_3;
-            if (shape == 4) return GWI_FMT_WAMIT_HST;
-            if (shape == 6 && !text_lines) return GWI_FMT_NEMOH_KH;
-        }
-    }
-    if (contains_ci(buf, head, "WAMIT")) return GWI_FMT_WAMIT_OUT;
-    return GWI_FMT_UNKNOWN;
+    return 0;
 }
 
-const char *gwi_format_name(gwi_format f)
+static int det_binary(const char *buf, size_t len)
 {
-    switch (f) {
-    case GWI_FMT_CSV: return "gyrowec CSV";
-    case GWI_FMT_WAMIT_OUT: return "WAMIT .out";
-    case GWI_FMT_WAMIT_NUMERIC: return "WAMIT numeric .1";
-    case GWI_FMT_WAMIT_3: return "WAMIT numeric .3";
-    case GWI_FMT_WAMIT_HST: return "WAMIT numeric .hst";
-    case GWI_FMT_NEMOH_TEC: return "NEMOH Tecplot";
-    case GWI_FMT_NEMOH_DIR: return "NEMOH run folder";
-    case GWI_FMT_NEMOH_CAL: return "NEMOH Nemoh.cal";
-    case GWI_FMT_NEMOH_KH: return "NEMOH KH.dat";
-    case GWI_FMT_AQWA: return "AQWA .LIS listing";
-    case GWI_FMT_AQWA_AH1: return "AQWA .AH1 database";
-    case GWI_FMT_NETCDF: return "NetCDF (Capytaine)";
-    case GWI_FMT_EMPTY: return "empty file";
-    case GWI_FMT_BINARY: return "binary data";
-    case GWI_FMT_UNKNOWN: break;
+    for (size_t i = 0; i < head_len(len); ++i) {
+        unsigned char c = (unsigned char)buf[i];
+        if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t' && c != '\f')) return 1;
     }
-    return "unknown";
+    return 0;
+}
+
+static int det_ah1(const char *buf, size_t len)
+{
+    return len >= 1 && buf[0] == '*' && contains_ci(buf, len < 1024 ? len : 1024, "AQWA");
+}
+static int det_lis(const char *buf, size_t len) { return contains_ci(buf, head_len(len), "AQWA"); }
+static int det_tec(const char *buf, size_t len)
+{
+    return contains_ci(buf, head_len(len), "VARIABLES") && contains_ci(buf, head_len(len), "ZONE");
+}
+static int det_cal(const char *buf, size_t len)
+{
+    return contains_ci(buf, head_len(len), "--- Environment") &&
+           contains_ci(buf, head_len(len), "RHO");
+}
+static int det_wamit_out(const char *buf, size_t len)
+{
+    return contains_ci(buf, head_len(len), "WAMIT");
+}
+
+/* Token classes of one line: number of fields, bit k = field k is an integer. */
+static int line_shape(const char *t, const char *e, int *nf, int *intpos)
+{
+    int bad = 0;
+    *nf = 0;
+    *intpos = 0;
+    while (t < e) {
+        while (t < e && (*t == ' ' || *t == '\t' || *t == '\r')) ++t;
+        if (t >= e) break;
+        const char *a = t;
+        int isint = 1, isnum = 1;
+        for (; t < e && *t != ' ' && *t != '\t' && *t != '\r'; ++t) {
+            char c = *t;
+            if (!(c >= '0' && c <= '9') && !(c == '-' || c == '+')) isint = 0;
+            if (!((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'E' ||
+                  c == 'e' || c == 'D' || c == 'd'))
+                isnum = 0;
+        }
+        if (!isnum || t == a) bad = 1;
+        if (isint && *nf < 8) *intpos |= 1 << *nf;
+        ++*nf;
+    }
+    return !bad;
+}
+
+static int shape_of(int nf, int intpos)
+{
+    if ((nf == 4 || nf == 5) && (intpos & 6) == 6) return 1; /* .1 */
+    if (nf == 7 && (intpos & 4)) return 3;                   /* .3 */
+    if (nf == 3 && (intpos & 3) == 3) return 4;              /* .hst */
+    if (nf == 6) return 6;                                   /* KH.dat */
+    return 0;
+}
+
+/* Shape shared by the first numeric rows (one text line allowed first; a
+   text line makes a 6-column table not a KH.dat); 0 = none. */
+static int numeric_shape(const char *buf, size_t len)
+{
+    const char *s = buf, *end = buf + len;
+    int rows = 0, shape = -1, text = 0;
+    while (s < end && rows < 6) {
+        const char *e = memchr(s, '\n', (size_t)(end - s));
+        if (!e) e = end;
+        int nf, ip, ok = line_shape(s, e, &nf, &ip);
+        s = e + 1;
+        if (nf == 0) continue;
+        if (!ok) {
+            if (rows == 0 && !text) {
+                text = 1;
+                continue;
+            }
+            return 0;
+        }
+        int sh = shape_of(nf, ip);
+        if (sh == 0 || (shape >= 0 && shape != sh)) return 0;
+        shape = sh;
+        ++rows;
+    }
+    if (rows == 0 || shape <= 0 || (shape == 6 && text)) return 0;
+    return shape;
+}
+
+static int det_dot1(const char *b, size_t n) { return numeric_shape(b, n) == 1; }
+static int det_dot3(const char *b, size_t n) { return numeric_shape(b, n) == 3; }
+static int det_hst(const char *b, size_t n) { return numeric_shape(b, n) == 4; }
+static int det_kh(const char *b, size_t n) { return numeric_shape(b, n) == 6; }
+static int det_any(const char *b, size_t n) { (void)b; (void)n; return 1; }
+
+/* Priority order: the first detector that accepts the content wins. */
+static const gwi_format_desc formats[] = {
+    {GWI_FMT_EMPTY, "empty file", det_empty, NULL},
+    {GWI_FMT_NETCDF, "NetCDF (Capytaine)", det_netcdf, gwi_read_capytaine},
+    {GWI_FMT_CSV, "gyrowec CSV", det_csv, gwi_read_csv_acc},
+    {GWI_FMT_BINARY, "binary data", det_binary, NULL},
+    {GWI_FMT_AQWA_AH1, "AQWA .AH1 database", det_ah1, gwi_read_aqwa_ah1},
+    {GWI_FMT_AQWA, "AQWA .LIS listing", det_lis, gwi_read_aqwa_lis},
+    {GWI_FMT_NEMOH_TEC, "NEMOH Tecplot", det_tec, gwi_read_nemoh_file},
+    {GWI_FMT_NEMOH_CAL, "NEMOH Nemoh.cal", det_cal, gwi_read_nemoh_file},
+    {GWI_FMT_WAMIT_NUMERIC, "WAMIT numeric .1", det_dot1, gwi_read_wamit_numeric},
+    {GWI_FMT_WAMIT_3, "WAMIT numeric .3", det_dot3, gwi_read_wamit_companion},
+    {GWI_FMT_WAMIT_HST, "WAMIT numeric .hst", det_hst, gwi_read_wamit_companion},
+    {GWI_FMT_NEMOH_KH, "NEMOH KH.dat", det_kh, gwi_read_nemoh_file},
+    {GWI_FMT_WAMIT_OUT, "WAMIT .out", det_wamit_out, gwi_read_wamit_out},
+    {GWI_FMT_UNKNOWN, "unknown", det_any, NULL},
+};
+
+const gwi_format_desc *gwi_detect(const char *buf, size_t len)
+{
+    size_t k = 0;
+    while (!formats[k].detect(buf, len)) ++k;
+    return &formats[k];
+}
+
+/* ---- loading ---------------------------------------------------------------- */
+
+static gw_status read_regular(gwi_reader *r, const struct stat *sb, gwi_acc *a)
+{
+    if (!S_ISREG(sb->st_mode)) {
+        gwi_reader_error(r, GW_EIO, 0, 0,
+                         "not a regular file or folder (a device, pipe or socket): not read");
+        return GW_EIO;
+    }
+    if ((unsigned long long)sb->st_size > (unsigned long long)GWI_MAX_FILE_BYTES) {
+        gwi_reader_error(r, GW_EIO, 0, 0, "file is %llu bytes: larger than the %zu-byte limit",
+                         (unsigned long long)sb->st_size, GWI_MAX_FILE_BYTES);
+        return GW_EIO;
+    }
+    char *buf = NULL;
+    size_t len = 0;
+    gw_status st = gwi_read_file(r, &buf, &len, GWI_MAX_FILE_BYTES);
+    if (st != GW_OK) return st;
+    const gwi_format_desc *f = gwi_detect(buf, len);
+    if (f->read) {
+        st = f->read(r, buf, len, a);
+    } else if (f->id == GWI_FMT_EMPTY) {
+        gwi_reader_error(r, GW_EPARSE, 0, 0, "empty file: no header row and no data");
+        st = GW_EPARSE;
+    } else {
+        gwi_reader_error(r, GW_EPARSE, 1, 0,
+                         "unrecognised content (%s): expected CSV, WAMIT, NEMOH, AQWA, "
+                         "Capytaine NetCDF or BEMIO .h5",
+                         f->name);
+        st = GW_EPARSE;
+    }
+    free(buf);
+    return st;
+}
+
+static gw_status load_bem(gwi_reader *r, gw_bem **out)
+{
+    struct stat sb;
+    gwi_acc a;
+    if (stat(r->path, &sb) != 0) {
+        gwi_reader_error(r, GW_EIO, 0, 0, "cannot open: no such file or directory");
+        return GW_EIO;
+    }
+    gwi_acc_init(&a, r, "unknown");
+    gw_status st = S_ISDIR(sb.st_mode) ? gwi_read_nemoh_dir(r, &a) : read_regular(r, &sb, &a);
+    if (st != GW_OK) {
+        gwi_acc_free(&a);
+        return st;
+    }
+    return gwi_acc_finish(&a, out);
+}
+
+gw_status gw_bem_load(const char *path, const gw_hydro_load_params *p, gw_bem **out)
+{
+    gw_hydro_load_params defaults;
+    if (!path || !out) return GW_EINVAL;
+    if (!p) {
+        gw_hydro_load_params_init(&defaults);
+        p = &defaults;
+    }
+    gw_status st = check_common(p);
+    if (st != GW_OK) return st;
+    gwi_reader r;
+    gwi_reader_init(&r, path, p);
+    st = load_bem(&r, out);
+    gwi_reader_close(&r);
+    return st;
 }
 
 gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p, gw_hydro **out)
@@ -180,58 +287,27 @@ gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p, gw_hydr
         gw_hydro_load_params_init(&defaults);
         p = &defaults;
     }
-    gw_status st = check_params(p);
+    gw_status st = check_common(p);
     if (st != GW_OK) return st;
-
     gwi_reader r;
     gwi_reader_init(&r, path, p);
-
-    struct stat sb;
-    if (stat(path, &sb) != 0) {
-        gwi_reader_error(&r, GW_EIO, 0, 0, "cannot open: no such file or directory");
+    if (p->body < 0 || p->dof_i < 1 || p->dof_i > 6 || p->dof_j < 1 || p->dof_j > 6) {
+        if (p->body < 0)
+            gwi_reader_error(&r, GW_EINVAL, 0, 0,
+                             "body %d: body indices are 0-based (0 = the first body)", p->body);
+        else
+            gwi_reader_error(&r, GW_EINVAL, 0, 0,
+                             "DOF pair (%d,%d) is impossible: DOFs are 1..6 (surge, sway, "
+                             "heave, roll, pitch, yaw)",
+                             p->dof_i, p->dof_j);
         gwi_reader_close(&r);
-        return GW_EIO;
+        return GW_EINVAL;
     }
-    if (S_ISDIR(sb.st_mode)) {
-        st = gwi_read_dir(&r, out);
-        gwi_reader_close(&r);
-        return st;
-    }
-
-    char *buf = NULL;
-    size_t len = 0;
-    st = gwi_read_file(&r, &buf, &len, GWI_MAX_FILE_BYTES);
-    if (st != GW_OK) {
-        gwi_reader_close(&r);
-        return st;
-    }
-    gwi_format fmt = gwi_detect_format(buf, len);
-    switch (fmt) {
-    case GWI_FMT_CSV:
-        st = gwi_read_csv(&r, buf, len, out);
-        if (st == GW_OK) {
-            (*out)->src.format = "gyrowec CSV";
-            (*out)->src.dof_i = p->dof_i;
-            (*out)->src.dof_j = p->dof_j;
-            (*out)->src.body = p->body;
-        }
-        break;
-    case GWI_FMT_EMPTY:
-        gwi_reader_error(&r, GW_EPARSE, 0, 0, "empty file: no header row and no data");
-        st = GW_EPARSE;
-        break;
-    case GWI_FMT_BINARY:
-    case GWI_FMT_UNKNOWN:
-        gwi_reader_error(&r, GW_EPARSE, 1, 0,
-                         "unrecognised content (%s): expected CSV, WAMIT, NEMOH, AQWA or NetCDF",
-                         gwi_format_name(fmt));
-        st = GW_EPARSE;
-        break;
-    default:
-        st = gwi_read_other(&r, fmt, buf, len, out);
-        break;
-    }
-    free(buf);
+    gw_bem *b = NULL;
+    r.pair_requested = 1;
+    st = load_bem(&r, &b);
+    if (st == GW_OK) st = gwi_bem_pair(b, &r, p->body, p->dof_i, p->dof_j, p->heading, out);
+    gw_bem_free(b);
     gwi_reader_close(&r);
     return st;
 }

@@ -1,15 +1,20 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * NEMOH v3 reader: a run folder (or any file in it) with
- *   Nemoh.cal                       rho, g, bodies and their DOF/force definitions
- *   [results/]RadiationCoefficients.tec   one Tecplot zone per (body, DoF) of motion;
- *                                   columns w, then (A, B) pairs per force
- *   [results/]ExcitationForce.tec   one zone per heading; columns w, then
- *                                   (abs, angle [rad]) pairs per force
- *   [mesh/]KH.dat                   6x6 hydrostatic stiffness (KH_<b>.dat for body b > 0)
+ * NEMOH reader (v2, v3 and the 2013 release): a run folder (or any file in
+ * it) with
+ *   Nemoh.cal                       rho, g, depth, bodies and their DOF/force definitions
+ *   [results/|Results/]RadiationCoefficients.tec   one Tecplot zone per
+ *                                   (body, DoF) of motion; columns w, then
+ *                                   (A, B) pairs per force of every body
+ *   [results/|Results/]ExcitationForce.tec   one zone per heading; columns w,
+ *                                   then (abs, angle [rad]) pairs per force
+ *   [mesh/|Mesh/|Mechanics/]KH.dat  6x6 hydrostatic stiffness; KH_<b>.dat
+ *                                   (or Kh_<b>.dat) for body b, 0-based
  * NEMOH is dimensional SI; its e^{-iwt} phase is converted to e^{+iwt} by
  * negating the angle: X = abs * exp(-i angle).
  */
-#include "bem.h"
+#include "readers.h"
+#include "scan.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -28,8 +33,10 @@ typedef struct nemoh_cal {
     double rho, g;
     int nbodies;
     int ndof[NEMOH_MAX_BODIES], nforce[NEMOH_MAX_BODIES];
-    /* index (0-based within the body) of DOF/force 1..6, -1 if absent */
-    int dof_idx[NEMOH_MAX_BODIES][7], force_idx[NEMOH_MAX_BODIES][7];
+    /* mode 1..6 of each DOF / force of a body (0 = not a unit axis) */
+    int dof_mode[NEMOH_MAX_BODIES][NEMOH_MAX_DOF], force_mode[NEMOH_MAX_BODIES][NEMOH_MAX_DOF];
+    int v3;        /* "Freq type" on the frequency line */
+    double depth;
 } nemoh_cal;
 
 /* Next line that is neither blank nor a '---' separator. */
@@ -108,7 +115,7 @@ static gw_status parse_cal(gwi_reader *r, const char *buf, size_t len, nemoh_cal
     gwi_lines_init(&L, buf, len);
     memset(c, 0, sizeof *c);
     if (!cal_first_double(r, &L, "RHO", &c->rho) || !cal_first_double(r, &L, "G", &c->g) ||
-        !cal_first_double(r, &L, "DEPTH", &x) ||
+        !cal_first_double(r, &L, "DEPTH", &c->depth) ||
         !cal_first_double(r, &L, "wave measurement point", &x) ||
         !cal_first_int(r, &L, "number of bodies", 1, NEMOH_MAX_BODIES, &nb))
         return GW_EPARSE;
@@ -119,7 +126,6 @@ static gw_status parse_cal(gwi_reader *r, const char *buf, size_t len, nemoh_cal
     c->nbodies = (int)nb;
     for (int b = 0; b < c->nbodies; ++b) {
         const char *s, *e;
-        for (int k = 0; k < 7; ++k) c->dof_idx[b][k] = c->force_idx[b][k] = -1;
         if (!cal_next(&L, &s, &e)) { /* mesh file name */
             gwi_reader_error(r, GW_EPARSE, L.line, 0, "file ends in body %d", b + 1);
             return GW_EPARSE;
@@ -131,7 +137,7 @@ static gw_status parse_cal(gwi_reader *r, const char *buf, size_t len, nemoh_cal
         for (int k = 0; k < c->ndof[b]; ++k) {
             int m = cal_motion(r, &L, "degree of freedom");
             if (m < 0) return GW_EPARSE;
-            if (m > 0 && c->dof_idx[b][m] < 0) c->dof_idx[b][m] = k;
+            c->dof_mode[b][k] = m;
         }
         if (!cal_first_int(r, &L, "number of generalised forces", 0, NEMOH_MAX_DOF, &v))
             return GW_EPARSE;
@@ -139,7 +145,7 @@ static gw_status parse_cal(gwi_reader *r, const char *buf, size_t len, nemoh_cal
         for (int k = 0; k < c->nforce[b]; ++k) {
             int m = cal_motion(r, &L, "generalised force");
             if (m < 0) return GW_EPARSE;
-            if (m > 0 && c->force_idx[b][m] < 0) c->force_idx[b][m] = k;
+            c->force_mode[b][k] = m;
         }
         if (!cal_first_int(r, &L, "number of lines of additional information", 0, 10000, &v))
             return GW_EPARSE;
@@ -149,6 +155,7 @@ static gw_status parse_cal(gwi_reader *r, const char *buf, size_t len, nemoh_cal
                 return GW_EPARSE;
             }
     }
+    c->v3 = gwi_find_ci(buf, buf + len, "Freq type") != NULL;
     c->ok = 1;
     return GW_OK;
 }
@@ -164,10 +171,13 @@ typedef struct tec_zone {
 } tec_zone;
 
 typedef struct tec_file {
-    size_t ncol;
+    gwi_reader sub;    /* messages name the .tec */
+    char *buf;
+    size_t len, ncol;
     int freq_unit;     /* 0 rad/s, 1 Hz, 2 s */
+    int no_deg;        /* excitation zone titles without " deg" (NEMOH 2013) */
     tec_zone *z;
-    size_t nz;
+    size_t nz, cap;
 } tec_file;
 
 static int parse_int_after(const char *s, const char *e, const char *key, long *v)
@@ -184,97 +194,122 @@ static int parse_int_after(const char *s, const char *e, const char *key, long *
     return 1;
 }
 
+/* Header lines: the quoted variable names (and the frequency unit of the first). */
+static gw_status tec_header_line(tec_file *tf, const char *s, const char *e, size_t line,
+                                 size_t *quotes)
+{
+    if (line == 1 && !gwi_find_ci(s, e, "VARIABLES")) {
+        gwi_reader_error(&tf->sub, GW_EPARSE, 1, 1, "expected a Tecplot 'VARIABLES=' line");
+        return GW_EPARSE;
+    }
+    for (const char *q = s; q < e; ++q) {
+        if (*q != '"') continue;
+        const char *q2 = memchr(q + 1, '"', (size_t)(e - q - 1));
+        if (!q2) {
+            gwi_reader_error(&tf->sub, GW_EPARSE, line, (size_t)(q - s) + 1,
+                             "unterminated quoted variable name");
+            return GW_EPARSE;
+        }
+        if (*quotes == 0) {
+            if (gwi_find_ci(q, q2, "(hz)")) tf->freq_unit = 1;
+            else if (gwi_find_ci(q, q2, "(s)")) tf->freq_unit = 2;
+        }
+        ++*quotes;
+        q = q2;
+    }
+    return GW_OK;
+}
+
+/* "beta = 30.000 deg" or (2013) "beta =  30.000\",I=": the number after "beta =". */
+static int zone_beta(const gwi_reader *r, const char *s, const char *e, double *beta, int *deg)
+{
+    const char *p = gwi_find_ci(s, e, "beta =");
+    if (!p) return 0;
+    p += 6;
+    while (p < e && *p == ' ') ++p;
+    const char *a = p;
+    while (p < e && strchr("0123456789+-.eEdD", *p)) ++p;
+    gwi_tok t = {a, (size_t)(p - a), (size_t)(a - s) + 1};
+    *deg = gwi_find_ci(p, e, "deg") != NULL;
+    return t.len > 0 && gwi_tok_is_double(r, &t, beta);
+}
+
+static gw_status tec_zone_line(tec_file *tf, int excitation, const char *s, const char *e,
+                               gwi_lines *L)
+{
+    gwi_reader *r = &tf->sub;
+    if (tf->nz == tf->cap) {
+        size_t ncap = tf->cap ? tf->cap * 2 : 16;
+        if (ncap > 100000) {
+            gwi_reader_error(r, GW_EPARSE, L->line, 1, "too many zones");
+            return GW_EPARSE;
+        }
+        tec_zone *nzp = realloc(tf->z, ncap * sizeof *nzp);
+        if (!nzp) return GW_ENOMEM;
+        tf->z = nzp;
+        tf->cap = ncap;
+    }
+    tec_zone *z = &tf->z[tf->nz];
+    memset(z, 0, sizeof *z);
+    z->line = L->line;
+    z->data = L->p;
+    long ni, a, b;
+    const char *ip = gwi_find_ci(s, e, ",I=");
+    if (!ip || !parse_int_after(ip + 1, e, "I", &ni) || ni < 1) {
+        gwi_reader_error(r, GW_EPARSE, L->line, 0, "zone header: expected ',I= <rows>'");
+        return GW_EPARSE;
+    }
+    if ((size_t)ni > tf->len / 4 + 1) {
+        gwi_reader_error(r, GW_EPARSE, L->line, 0, "I = %ld rows cannot fit in the file", ni);
+        return GW_EPARSE;
+    }
+    z->nrows = (size_t)ni;
+    if (excitation) {
+        int deg = 1;
+        if (!zone_beta(r, s, e, &z->beta, &deg)) {
+            gwi_reader_error(r, GW_EPARSE, L->line, 0, "zone header: expected 'beta = <deg>'");
+            return GW_EPARSE;
+        }
+        if (!deg) tf->no_deg = 1;
+    } else {
+        if (!parse_int_after(s, e, "body", &a) || !parse_int_after(s, e, "DoF", &b)) {
+            gwi_reader_error(r, GW_EPARSE, L->line, 0,
+                             "zone header: expected 'Motion of body <n> in DoF <k>'");
+            return GW_EPARSE;
+        }
+        z->body = (int)a;
+        z->dof = (int)b;
+    }
+    tf->nz++;
+    return GW_OK;
+}
+
 /* Scan header and zone headers (data is read later). */
-static gw_status tec_scan(gwi_reader *r, const char *buf, size_t len, int excitation,
-                          tec_file *tf)
+static gw_status tec_scan(tec_file *tf, int excitation)
 {
     gwi_lines L;
     const char *s, *e;
-    size_t quotes = 0, cap = 0;
-    int in_header = 1, first_label = 1;
-    memset(tf, 0, sizeof *tf);
-    gwi_lines_init(&L, buf, len);
+    size_t quotes = 0;
+    int in_header = 1;
+    gw_status st = GW_OK;
+    gwi_lines_init(&L, tf->buf, tf->len);
     while (gwi_lines_next(&L, &s, &e)) {
         const char *t = s;
         while (t < e && (*t == ' ' || *t == '\t')) ++t;
         if (t == e) continue;
         int is_zone = (e - t >= 4 && gwi_find_ci(t, t + 4, "zone") == t);
-        if (in_header && !is_zone) {
-            if (L.line == 1 && !gwi_find_ci(s, e, "VARIABLES")) {
-                gwi_reader_error(r, GW_EPARSE, 1, 1, "expected a Tecplot 'VARIABLES=' line");
-                return GW_EPARSE;
-            }
-            for (const char *q = s; q < e; ++q)
-                if (*q == '"') {
-                    const char *q2 = memchr(q + 1, '"', (size_t)(e - q - 1));
-                    if (!q2) {
-                        gwi_reader_error(r, GW_EPARSE, L.line, (size_t)(q - s) + 1,
-                                         "unterminated quoted variable name");
-                        return GW_EPARSE;
-                    }
-                    if (first_label) {
-                        first_label = 0;
-                        if (gwi_find_ci(q, q2, "(hz)")) tf->freq_unit = 1;
-                        else if (gwi_find_ci(q, q2, "(s)")) tf->freq_unit = 2;
-                    }
-                    ++quotes;
-                    q = q2;
-                }
-            continue;
-        }
+        if (in_header && !is_zone) GWI_TRY(st, tec_header_line(tf, s, e, L.line, &quotes));
         if (!is_zone) continue; /* data lines */
         in_header = 0;
-        if (tf->nz == cap) {
-            size_t ncap = cap ? cap * 2 : 16;
-            if (ncap > 100000) {
-                gwi_reader_error(r, GW_EPARSE, L.line, 1, "too many zones");
-                return GW_EPARSE;
-            }
-            tec_zone *nzp = realloc(tf->z, ncap * sizeof *nzp);
-            if (!nzp) return GW_ENOMEM;
-            tf->z = nzp;
-            cap = ncap;
-        }
-        tec_zone *z = &tf->z[tf->nz];
-        memset(z, 0, sizeof *z);
-        z->line = L.line;
-        z->data = L.p;
-        long ni, a, b;
-        const char *ip = gwi_find_ci(s, e, ",I=");
-        if (!ip || !parse_int_after(ip + 1, e, "I", &ni) || ni < 1) {
-            gwi_reader_error(r, GW_EPARSE, L.line, 0, "zone header: expected ',I= <rows>'");
-            return GW_EPARSE;
-        }
-        z->nrows = (size_t)ni;
-        if (excitation) {
-            const char *bp = gwi_find_ci(s, e, "beta =");
-            gwi_tok bt[1];
-            if (!bp || gwi_tokens(s, bp + 6, e, bt, 1) < 1 ||
-                !gwi_tok_double(r, &bt[0], L.line, "beta", &z->beta))
-                return GW_EPARSE;
-        } else {
-            if (!parse_int_after(s, e, "body", &a) || !parse_int_after(s, e, "DoF", &b)) {
-                gwi_reader_error(r, GW_EPARSE, L.line, 0,
-                                 "zone header: expected 'Motion of body <n> in DoF <k>'");
-                return GW_EPARSE;
-            }
-            z->body = (int)a;
-            z->dof = (int)b;
-        }
-        tf->nz++;
+        GWI_TRY(st, tec_zone_line(tf, excitation, s, e, &L));
     }
-    if (quotes < 3 || quotes % 2 == 0) {
-        gwi_reader_error(r, GW_EPARSE, 1, 0,
-                         "%zu variable names: expected the frequency then pairs of columns",
-                         quotes);
-        return GW_EPARSE;
-    }
-    if (tf->nz == 0) {
-        gwi_reader_error(r, GW_EPARSE, L.line, 0, "no 'Zone' found");
-        return GW_EPARSE;
-    }
+    if (quotes < 3 || quotes % 2 == 0)
+        GWI_FAIL(&tf->sub, st, GW_EPARSE, 1, 0,
+                 "%zu variable names: expected the frequency then pairs of columns", quotes);
+    if (tf->nz == 0) GWI_FAIL(&tf->sub, st, GW_EPARSE, L.line, 0, "no 'Zone' found");
     tf->ncol = quotes;
-    return GW_OK;
+done:
+    return st;
 }
 
 static double tec_omega(const tec_file *tf, double v)
@@ -284,16 +319,15 @@ static double tec_omega(const tec_file *tf, double v)
     return v;
 }
 
-/* Read zone z's rows: column 0 and columns c1, c2 into w, v1, v2 (nrows each). */
-static gw_status tec_read_zone(gwi_reader *r, const char *buf, size_t len, const tec_file *tf,
-                               const tec_zone *z, size_t c1, size_t c2, double *w, double *v1,
-                               double *v2)
+/* Zone z's values: nrows x ncol, row-major, into v (column 0 as omega). */
+static gw_status tec_read_zone(tec_file *tf, const tec_zone *z, double *v)
 {
+    gwi_reader *r = &tf->sub;
     gwi_lines L;
     const char *s, *e;
     gwi_tok t[1];
     L.p = z->data;
-    L.end = buf + len;
+    L.end = tf->buf + tf->len;
     L.line = z->line;
     size_t row = 0, col = 0;
     while (row < z->nrows) {
@@ -305,62 +339,152 @@ static gw_status tec_read_zone(gwi_reader *r, const char *buf, size_t len, const
         }
         const char *p = s;
         while (p < e && row < z->nrows) {
-            size_t n = gwi_tokens(s, p, e, t, 1);
-            if (n == 0) break;
-            double v;
-            if (!gwi_tok_double(r, &t[0], L.line, "zone value", &v)) {
-                if (t[0].len >= 4 && gwi_find_ci(t[0].s, t[0].s + 4, "zone"))
-                    gwi_reader_note(r, "line %zu: zone of line %zu has %zu rows, %zu expected",
-                                    L.line, z->line, row, z->nrows);
-                return GW_EPARSE;
-            }
-            if (col == 0) w[row] = tec_omega(tf, v);
-            if (col == c1) v1[row] = v;
-            if (col == c2) v2[row] = v;
+            if (gwi_tokens(s, p, e, t, 1) == 0) break;
+            double x;
+            if (!gwi_tok_double(r, &t[0], L.line, "zone value", &x)) return GW_EPARSE;
+            v[row * tf->ncol + col] = col == 0 ? tec_omega(tf, x) : x;
             if (++col == tf->ncol) col = 0, ++row;
             p = t[0].s + t[0].len;
         }
     }
-    if (col != 0) {
-        gwi_reader_error(r, GW_EPARSE, L.line, 0, "incomplete row");
-        return GW_EPARSE;
-    }
     return GW_OK;
+}
+
+/* ---- mapping columns and zones to modes -------------------------------------- */
+
+typedef struct nemoh_map {
+    const nemoh_cal *cal; /* NULL: 6 DOFs and forces per body in surge..yaw order */
+    int nbodies;
+} nemoh_map;
+
+/* 0-based global mode of force column pair p; -1 if not a unit axis or beyond. */
+static int force_mode(const nemoh_map *m, size_t p)
+{
+    if (!m->cal) return (int)p;
+    for (int b = 0; b < m->cal->nbodies; ++b) {
+        if (p < (size_t)m->cal->nforce[b]) {
+            int fm = m->cal->force_mode[b][p];
+            return fm > 0 ? 6 * b + fm - 1 : -1;
+        }
+        p -= (size_t)m->cal->nforce[b];
+    }
+    return -1;
+}
+
+/* 0-based global mode of zone (body, dof), 1-based inputs; body 2 of NEMOH 2013
+   numbers its DoFs 7..12 (after body 1's). -1 if unknown. */
+static int motion_mode(const nemoh_map *m, int body, int dof)
+{
+    if (body < 1 || dof < 1) return -1;
+    int nd = m->cal ? (body <= m->cal->nbodies ? m->cal->ndof[body - 1] : 0) : 6;
+    if (dof > nd) {
+        int before = 0;
+        for (int q = 1; q < body; ++q) before += m->cal ? m->cal->ndof[q - 1] : 6;
+        dof -= before;
+    }
+    if (dof < 1 || dof > nd) return -1;
+    int dm = m->cal ? m->cal->dof_mode[body - 1][dof - 1] : dof;
+    return dm > 0 ? 6 * (body - 1) + dm - 1 : -1;
+}
+
+static gw_status rad_zone(tec_file *tf, const tec_zone *z, const nemoh_map *m, gwi_acc *a,
+                          double *v)
+{
+    gw_status st = tec_read_zone(tf, z, v);
+    if (st != GW_OK) return st;
+    int J = motion_mode(m, z->body, z->dof);
+    if (J < 0) {
+        gwi_reader_note(&tf->sub, "line %zu: zone of body %d DoF %d is not a rigid-body mode: "
+                                  "not read",
+                        z->line, z->body, z->dof);
+        return GW_OK;
+    }
+    for (size_t p = 0; 2 + 2 * p < tf->ncol && st == GW_OK; ++p) {
+        int I = force_mode(m, p);
+        if (I < 0) continue;
+        for (size_t i = 0; i < z->nrows && st == GW_OK; ++i) {
+            const double *row = v + i * tf->ncol;
+            st = gwi_acc_rad(a, z->line + 1 + i, row[0], I, J, row[1 + 2 * p], row[2 + 2 * p]);
+        }
+    }
+    return st;
+}
+
+static gw_status exc_zone(tec_file *tf, const tec_zone *z, const nemoh_map *m, gwi_acc *a,
+                          double *v)
+{
+    gw_status st = tec_read_zone(tf, z, v);
+    size_t k = 0;
+    if (st == GW_OK) st = gwi_acc_heading(a, z->beta, &k);
+    for (size_t p = 0; 2 + 2 * p < tf->ncol && st == GW_OK; ++p) {
+        int I = force_mode(m, p);
+        if (I < 0) continue;
+        for (size_t i = 0; i < z->nrows && st == GW_OK; ++i) {
+            const double *row = v + i * tf->ncol;
+            double mag = row[1 + 2 * p], ang = row[2 + 2 * p];
+            st = gwi_acc_exc(a, z->line + 1 + i, row[0], k, I, mag * cos(ang), -mag * sin(ang));
+        }
+    }
+    return st;
+}
+
+/* Read a .tec and push every zone; rows with omega <= 0 are dropped by the reader. */
+static gw_status read_tec(gwi_reader *r, const char *path, int excitation, const nemoh_map *m,
+                          gwi_acc *a, int *no_deg)
+{
+    tec_file tf;
+    memset(&tf, 0, sizeof tf);
+    double *v = NULL;
+    gw_status st = gwi_read_neighbour(r, path, &tf.sub, &tf.buf, &tf.len);
+    if (st == GW_OK) st = tec_scan(&tf, excitation);
+    for (size_t k = 0; k < tf.nz && st == GW_OK; ++k) {
+        free(v);
+        v = malloc(tf.z[k].nrows * tf.ncol * sizeof *v);
+        if (!v) {
+            st = GW_ENOMEM;
+            break;
+        }
+        st = excitation ? exc_zone(&tf, &tf.z[k], m, a, v) : rad_zone(&tf, &tf.z[k], m, a, v);
+    }
+    if (no_deg) *no_deg = tf.no_deg;
+    gwi_neighbour_done(r, &tf.sub);
+    free(v);
+    free(tf.buf);
+    free(tf.z);
+    return st;
 }
 
 /* ---- KH.dat ----------------------------------------------------------------- */
 
-gw_status gwi_read_kh(gwi_reader *r, const char *buf, size_t len, int di, int dj, double *c)
+static gw_status read_kh(gwi_reader *r, const char *path, int body, gwi_acc *a)
 {
+    gwi_reader sub;
+    char *buf = NULL;
+    size_t len = 0, rows = 0;
+    gw_status st = gwi_read_neighbour(r, path, &sub, &buf, &len);
     gwi_lines L;
     const char *s, *e;
     gwi_tok t[7];
-    size_t rows = 0;
+    if (st != GW_OK) goto done;
     gwi_lines_init(&L, buf, len);
     while (gwi_lines_next(&L, &s, &e)) {
         if (gwi_blank(s, e)) continue;
         size_t n = gwi_tokens(s, s, e, t, 7);
-        if (n != 6) {
-            gwi_reader_error(r, GW_EPARSE, L.line, 0, "%zu fields: expected 6 numbers (KH row)",
-                             n);
-            return GW_EPARSE;
-        }
-        if (rows >= 6) {
-            gwi_reader_error(r, GW_EPARSE, L.line, 1, "more than 6 rows: expected a 6x6 matrix");
-            return GW_EPARSE;
-        }
+        if (n != 6) GWI_FAIL(&sub, st, GW_EPARSE, L.line, 0, "%zu fields: expected 6 numbers (KH row)", n);
+        if (rows >= 6)
+            GWI_FAIL(&sub, st, GW_EPARSE, L.line, 1, "more than 6 rows: expected a 6x6 matrix");
         for (size_t k = 0; k < 6; ++k) {
             double v;
-            if (!gwi_tok_double(r, &t[k], L.line, "KH value", &v)) return GW_EPARSE;
-            if ((int)rows == di - 1 && (int)k == dj - 1) *c = v;
+            if (!gwi_tok_double(&sub, &t[k], L.line, "KH value", &v)) GWI_TRY(st, GW_EPARSE);
+            GWI_TRY(st, gwi_acc_rest(a, L.line, 6 * body + (int)rows, 6 * body + (int)k, v));
         }
         ++rows;
     }
-    if (rows != 6) {
-        gwi_reader_error(r, GW_EPARSE, L.line, 0, "%zu rows: expected a 6x6 matrix", rows);
-        return GW_EPARSE;
-    }
-    return GW_OK;
+    if (rows != 6) GWI_FAIL(&sub, st, GW_EPARSE, L.line, 0, "%zu rows: expected a 6x6 matrix", rows);
+done:
+    gwi_neighbour_done(r, &sub);
+    free(buf);
+    return st;
 }
 
 /* ---- folder ------------------------------------------------------------------- */
@@ -379,241 +503,146 @@ static char *first_existing(const char *dir, const char *const *rel, size_t n, i
     return NULL;
 }
 
-static gw_status load_file(gwi_reader *r, const char *path, gwi_reader *sub, char **buf,
-                           size_t *len)
+static char *find_results(const char *dir, const char *name, int *oom)
 {
-    return gwi_read_neighbour(r, path, sub, buf, len);
+    static const char *const sub[] = {"", "results/", "Results/", "../results/", "../Results/"};
+    char rel[5][64];
+    const char *list[5];
+    for (int k = 0; k < 5; ++k) {
+        snprintf(rel[k], sizeof rel[k], "%s%s", sub[k], name);
+        list[k] = rel[k];
+    }
+    return first_existing(dir, list, 5, oom);
 }
 
-gw_status gwi_read_nemoh(gwi_reader *r, const char *dir, gw_hydro **out)
+/* KH file of body b (0-based) in a folder of nb bodies: KH_<b>.dat (any case of
+   the h) first; KH.dat only for a single body or when body 0 has no KH_0.dat. */
+static char *find_kh(const char *dir, int b, int nb, int *oom)
 {
-    const gw_hydro_load_params *p = r->params;
-    static const char *const rad_rel[] = {"RadiationCoefficients.tec",
-                                          "results/RadiationCoefficients.tec",
-                                          "../results/RadiationCoefficients.tec"};
-    static const char *const exc_rel[] = {"ExcitationForce.tec", "results/ExcitationForce.tec",
-                                          "../results/ExcitationForce.tec"};
-    static const char *const cal_rel[] = {"Nemoh.cal", "../Nemoh.cal"};
-    char kh0[32], kh1[40], kh2[40], kh3[40];
-    gw_status st = GW_OK;
-    char *prad = NULL, *pexc = NULL, *pcal = NULL, *pkh = NULL;
+    static const char *const sub[] = {"", "mesh/", "Mesh/", "Mechanics/", "../mesh/", "../Mesh/",
+                                      "../Mechanics/"};
+    static const char *const stem[] = {"KH", "Kh", "kh"};
+    char rel[2 * 7 * 3][48];
+    const char *list[2 * 7 * 3];
+    size_t n = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 1 && b > 0 && nb > 1) break;
+        for (int d = 0; d < 7; ++d)
+            for (int k = 0; k < 3; ++k) {
+                if (pass == 0 && nb > 1) snprintf(rel[n], sizeof rel[n], "%s%s_%d.dat", sub[d], stem[k], b);
+                else if (pass == 0) snprintf(rel[n], sizeof rel[n], "%s%s.dat", sub[d], stem[k]);
+                else if (nb > 1) snprintf(rel[n], sizeof rel[n], "%s%s.dat", sub[d], stem[k]);
+                else snprintf(rel[n], sizeof rel[n], "%s%s_%d.dat", sub[d], stem[k], b);
+                list[n] = rel[n];
+                ++n;
+            }
+    }
+    return first_existing(dir, list, n, oom);
+}
+
+typedef struct nemoh_files {
+    char *rad, *exc, *cal;
+} nemoh_files;
+
+static gw_status read_cal(gwi_reader *r, const char *path, nemoh_cal *cal, gwi_acc *a)
+{
+    gwi_reader sub;
     char *b = NULL;
     size_t blen = 0;
-    gwi_reader sub;
-    nemoh_cal cal;
-    tec_file rt, et;
-    double *w = NULL, *v1 = NULL, *v2 = NULL;
-    gwi_result res;
-    memset(&rt, 0, sizeof rt);
-    memset(&et, 0, sizeof et);
-    memset(&cal, 0, sizeof cal);
-    gwi_result_init(&res, "NEMOH v3 results", r);
-
-    int oom = 0;
-    prad = first_existing(dir, rad_rel, 3, &oom);
-    pexc = first_existing(dir, exc_rel, 3, &oom);
-    pcal = first_existing(dir, cal_rel, 2, &oom);
-    if (oom) {
-        st = GW_ENOMEM;
-        goto done;
-    }
-    if (!prad) {
-        gwi_reader_error(r, GW_EIO, 0, 0,
-                         "NEMOH run folder %s: no RadiationCoefficients.tec in it or in "
-                         "results/",
-                         dir);
-        st = GW_EIO;
-        goto done;
-    }
-    /* Nemoh.cal */
-    if (pcal) {
-        st = load_file(r, pcal, &sub, &b, &blen);
-        if (st == GW_OK) st = parse_cal(&sub, b, blen, &cal);
-        gwi_neighbour_done(r, &sub);
-        free(b);
-        b = NULL;
-        if (st != GW_OK) goto done;
-        res.src.has_fluid = 1;
-        res.src.rho = cal.rho;
-        res.src.g = cal.g;
-        if ((p->rho > 0 && p->rho != cal.rho) || (p->g > 0 && p->g != cal.g))
-            gwi_reader_note(r, "NEMOH output is dimensional: rho = %g, g = %g of Nemoh.cal are "
-                               "kept (the requested rho/g are not applied)",
-                            cal.rho, cal.g);
-    } else {
-        gwi_reader_note(r, "no Nemoh.cal found: assuming 6 DOFs and 6 forces per body in "
-                           "surge..yaw order");
-    }
-    int body = p->body;
-    int nb = cal.ok ? cal.nbodies : 0;
-    int zone_dof, pair;
-    if (cal.ok) {
-        if (body >= nb) {
-            gwi_reader_error(r, GW_EINVAL, 0, 0, "body %d requested: Nemoh.cal has %d", body, nb);
-            st = GW_EINVAL;
-            goto done;
-        }
-        if (cal.dof_idx[body][p->dof_j] < 0 || cal.force_idx[body][p->dof_i] < 0) {
-            gwi_reader_error(r, GW_EINVAL, 0, 0,
-                             "DOF pair (%d,%d) of body %d: Nemoh.cal defines no such %s", p->dof_i,
-                             p->dof_j, body,
-                             cal.dof_idx[body][p->dof_j] < 0 ? "degree of freedom"
-                                                             : "generalised force");
-            st = GW_EINVAL;
-            goto done;
-        }
-        zone_dof = cal.dof_idx[body][p->dof_j] + 1;
-        pair = cal.force_idx[body][p->dof_i];
-        for (int q = 0; q < body; ++q) pair += cal.nforce[q];
-        res.src.n_bodies = nb;
-        res.src.n_dofs = cal.ndof[body];
-    } else {
-        zone_dof = p->dof_j;
-        pair = 6 * body + p->dof_i - 1;
-    }
-    /* radiation */
-    st = load_file(r, prad, &sub, &b, &blen);
-    if (st == GW_OK) st = tec_scan(&sub, b, blen, 0, &rt);
-    if (st == GW_OK) {
-        const tec_zone *z = NULL;
-        int maxbody = 0;
-        for (size_t k = 0; k < rt.nz; ++k) {
-            if (rt.z[k].body > maxbody) maxbody = rt.z[k].body;
-            if (!z && rt.z[k].body == body + 1 && rt.z[k].dof == zone_dof) z = &rt.z[k];
-        }
-        if (!cal.ok) {
-            res.src.n_bodies = maxbody;
-            res.src.n_dofs = 6;
-        }
-        size_t ca = 1 + 2 * (size_t)pair;
-        if (!z || ca + 1 >= rt.ncol) {
-            gwi_reader_error(&sub, GW_EINVAL, 0, 0,
-                             "DOF pair (%d,%d) of body %d not in the file (zone for body %d DoF "
-                             "%d, column %zu of %zu)",
-                             p->dof_i, p->dof_j, body, body + 1, zone_dof, ca + 1, rt.ncol);
-            st = GW_EINVAL;
-        } else if (z->nrows > blen / 4 + 1) {
-            gwi_reader_error(&sub, GW_EPARSE, z->line, 0, "I = %zu rows cannot fit in the file",
-                             z->nrows);
-            st = GW_EPARSE;
-        } else {
-            w = malloc(z->nrows * sizeof *w);
-            v1 = malloc(z->nrows * sizeof *v1);
-            v2 = malloc(z->nrows * sizeof *v2);
-            if (!w || !v1 || !v2) st = GW_ENOMEM;
-            if (st == GW_OK) st = tec_read_zone(&sub, b, blen, &rt, z, ca, ca + 1, w, v1, v2);
-            for (size_t i = 0; st == GW_OK && i < z->nrows; ++i) {
-                gwi_row *row = gwi_result_add(&res);
-                if (!row) {
-                    st = GW_ENOMEM;
-                    break;
-                }
-                row->w = w[i];
-                row->key = w[i];
-                row->a = v1[i];
-                row->b = v2[i];
-                row->line = z->line + 1 + i;
-                row->flags = GWI_ROW_AB;
-            }
-        }
-    }
+    gw_status st = gwi_read_neighbour(r, path, &sub, &b, &blen);
+    if (st == GW_OK) st = parse_cal(&sub, b, blen, cal);
     gwi_neighbour_done(r, &sub);
     free(b);
-    b = NULL;
-    free(w);
-    free(v1);
-    free(v2);
-    w = v1 = v2 = NULL;
-    if (st != GW_OK) goto done;
-    /* excitation */
-    if (pexc) {
-        st = load_file(r, pexc, &sub, &b, &blen);
-        if (st == GW_OK) st = tec_scan(&sub, b, blen, 1, &et);
-        if (st == GW_OK) {
-            double heads[GWI_MAX_HEADINGS];
-            size_t nh = et.nz < GWI_MAX_HEADINGS ? et.nz : GWI_MAX_HEADINGS, hi = 0;
-            for (size_t k = 0; k < nh; ++k) heads[k] = et.z[k].beta;
-            st = gwi_pick_heading(&sub, heads, nh, "ExcitationForce.tec", &hi);
-            size_t ca = 1 + 2 * (size_t)pair;
-            const tec_zone *z = st == GW_OK ? &et.z[hi] : NULL;
-            if (z && ca + 1 >= et.ncol) {
-                gwi_reader_error(&sub, GW_EINVAL, 0, 0,
-                                 "force %d of body %d not in the file (column %zu of %zu)",
-                                 p->dof_i, body, ca + 1, et.ncol);
-                st = GW_EINVAL;
-            } else if (z && z->nrows > blen / 4 + 1) {
-                gwi_reader_error(&sub, GW_EPARSE, z->line, 0,
-                                 "I = %zu rows cannot fit in the file", z->nrows);
-                st = GW_EPARSE;
-            } else if (z) {
-                for (size_t k = 0; k < nh; ++k) gwi_result_add_heading(&res, heads[k] * M_PI / 180.0);
-                res.src.n_headings = et.nz;
-                res.src.has_heading = 1;
-                res.src.heading = heads[hi] * M_PI / 180.0;
-                w = malloc(z->nrows * sizeof *w);
-                v1 = malloc(z->nrows * sizeof *v1);
-                v2 = malloc(z->nrows * sizeof *v2);
-                if (!w || !v1 || !v2) st = GW_ENOMEM;
-                if (st == GW_OK) st = tec_read_zone(&sub, b, blen, &et, z, ca, ca + 1, w, v1, v2);
-                for (size_t i = 0; st == GW_OK && i < z->nrows; ++i) {
-                    size_t q = 0;
-                    while (q < res.n && !(fabs(res.rows[q].key - w[i]) <= 1e-9 * fabs(w[i])))
-                        ++q;
-                    if (q == res.n) continue;
-                    res.rows[q].xr = v1[i] * cos(v2[i]);
-                    res.rows[q].xi = -v1[i] * sin(v2[i]);
-                    res.rows[q].flags |= GWI_ROW_X;
-                }
-            }
-        }
-        gwi_neighbour_done(r, &sub);
-        free(b);
-        b = NULL;
-        if (st != GW_OK) goto done;
-    } else {
-        gwi_reader_note(r, "no ExcitationForce.tec found: no excitation");
+    if (st != GW_OK) return st;
+    gwi_acc_fluid(a, cal->rho, cal->g);
+    a->depth = cal->depth > 0.0 ? cal->depth : INFINITY;
+    a->nbodies = cal->nbodies;
+    const gw_hydro_load_params *p = r->params;
+    if ((p->rho > 0 && p->rho != cal->rho) || (p->g > 0 && p->g != cal->g))
+        gwi_reader_note(r, "NEMOH output is dimensional: rho = %g, g = %g of Nemoh.cal are kept "
+                           "(the requested rho/g are not applied)",
+                        cal->rho, cal->g);
+    return GW_OK;
+}
+
+static gw_status read_restoring(gwi_reader *r, const char *dir, int nb, gwi_acc *a)
+{
+    int found = 0, oom = 0;
+    for (int b = 0; b < nb; ++b) {
+        char *pkh = find_kh(dir, b, nb, &oom);
+        if (oom) return GW_ENOMEM;
+        if (!pkh) continue;
+        gw_status st = read_kh(r, pkh, b, a);
+        free(pkh);
+        if (st != GW_OK) return st;
+        ++found;
     }
-    /* restoring */
-    snprintf(kh0, sizeof kh0, "KH_%d.dat", body);
-    snprintf(kh1, sizeof kh1, "mesh/KH_%d.dat", body);
-    snprintf(kh2, sizeof kh2, "../mesh/KH_%d.dat", body);
-    snprintf(kh3, sizeof kh3, "%s", body == 0 ? "KH.dat" : kh0);
-    {
-        const char *kh_rel[] = {kh3, "mesh/KH.dat", "../mesh/KH.dat", kh0, kh1, kh2};
-        const char *const *list = kh_rel;
-        size_t nlist = 6;
-        const char *kh_rel_b[] = {kh0, kh1, kh2};
-        if (body > 0) list = kh_rel_b, nlist = 3;
-        pkh = first_existing(dir, list, nlist, &oom);
-    }
-    if (oom) {
-        st = GW_ENOMEM;
-        goto done;
-    }
-    if (pkh) {
-        double c = 0.0;
-        st = load_file(r, pkh, &sub, &b, &blen);
-        if (st == GW_OK) st = gwi_read_kh(&sub, b, blen, p->dof_i, p->dof_j, &c);
-        gwi_neighbour_done(r, &sub);
-        free(b);
-        b = NULL;
-        if (st != GW_OK) goto done;
-        res.has_c = 1;
-        res.c = c;
-    } else {
-        gwi_reader_note(r, "no KH.dat found: no restoring coefficient");
-    }
-    st = gwi_result_finish(r, &res, pexc ? pexc : "ExcitationForce.tec", out);
+    if (found < nb)
+        gwi_reader_note(r, "KH.dat (KH_<body>.dat) found for %d of %d bodies: no restoring for "
+                           "the others",
+                        found, nb);
+    return GW_OK;
+}
+
+static const char *version_name(const nemoh_cal *cal, int no_deg)
+{
+    if (no_deg) return "NEMOH 2013 results";
+    if (cal->ok) return cal->v3 ? "NEMOH v3 results" : "NEMOH v2 results";
+    return "NEMOH results";
+}
+
+gw_status gwi_read_nemoh_dir(gwi_reader *r, gwi_acc *a)
+{
+    const char *dir = r->path;
+    gw_status st = GW_OK;
+    int oom = 0, no_deg = 0;
+    nemoh_files f = {find_results(dir, "RadiationCoefficients.tec", &oom),
+                     find_results(dir, "ExcitationForce.tec", &oom), NULL};
+    static const char *const cal_rel[] = {"Nemoh.cal", "../Nemoh.cal"};
+    f.cal = first_existing(dir, cal_rel, 2, &oom);
+    nemoh_cal *cal = calloc(1, sizeof *cal);
+    if (oom || !cal) GWI_TRY(st, GW_ENOMEM);
+    a->format = "NEMOH results";
+    if (!f.rad && !f.cal)
+        GWI_FAIL(r, st, GW_EIO, 0, 0,
+                 "a folder without BEM output: gyrowec reads a folder only as a NEMOH run "
+                 "folder (RadiationCoefficients.tec in it or in results/); pass a file");
+    if (!f.rad)
+        GWI_FAIL(r, st, GW_EIO, 0, 0,
+                 "NEMOH run folder (Nemoh.cal found): no RadiationCoefficients.tec in it or in "
+                 "results/ or Results/ (has NEMOH been run?)");
+    if (f.cal) GWI_TRY(st, read_cal(r, f.cal, cal, a));
+    else gwi_reader_note(r, "no Nemoh.cal found: assuming 6 DOFs and 6 forces per body in "
+                            "surge..yaw order");
+    nemoh_map m = {cal->ok ? cal : NULL, cal->ok ? cal->nbodies : 0};
+    GWI_TRY(st, read_tec(r, f.rad, 0, &m, a, NULL));
+    a->what_x = "ExcitationForce.tec";
+    if (f.exc) GWI_TRY(st, read_tec(r, f.exc, 1, &m, a, &no_deg));
+    else gwi_reader_note(r, "no ExcitationForce.tec found: no excitation");
+    int nb = a->nbodies;
+    for (size_t k = 0; k < a->n; ++k)
+        if (a->e[k].i / 6 + 1 > nb) nb = a->e[k].i / 6 + 1;
+    GWI_TRY(st, read_restoring(r, dir, nb, a));
+    a->format = version_name(cal, no_deg);
 done:
-    free(w);
-    free(v1);
-    free(v2);
-    gwi_result_free(&res);
-    free(rt.z);
-    free(et.z);
-    free(prad);
-    free(pexc);
-    free(pcal);
-    free(pkh);
+    free(f.rad);
+    free(f.exc);
+    free(f.cal);
+    free(cal);
+    return st;
+}
+
+/* Any file of a run folder (Nemoh.cal, KH.dat, a .tec) leads to the folder. */
+gw_status gwi_read_nemoh_file(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
+{
+    (void)buf;
+    (void)len;
+    char *dir = gwi_path_dir(r->path);
+    if (!dir) return GW_ENOMEM;
+    gwi_reader sub = *r;
+    sub.path = dir;
+    gw_status st = gwi_read_nemoh_dir(&sub, a);
+    r->errors = sub.errors;
+    free(dir);
     return st;
 }

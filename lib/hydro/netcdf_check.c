@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Structural check of a classic NetCDF header (CDF-1, CDF-2 64-bit offset,
  * CDF-5) before the bytes are handed to libnetcdf. libnetcdf trusts the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Structural check of a classic NetCDF header before libnetcdf parses it
  * (see netcdf_check.c). Returns 1 if sane; else 0 with a reason in why. */
 #ifndef GW_NETCDF_CHECK_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Shared machinery of the hydro file readers: the file:line:column logger,
  * bounded whole-file reading and strict, locale-independent parsing of
@@ -28,6 +29,7 @@ void gwi_reader_init(gwi_reader *r, const char *path, const gw_hydro_load_params
     r->errors = 0;
     r->max_messages = 20;
     r->locale = NULL;
+    r->pair_requested = 0;
 #ifdef GWI_HAVE_STRTOD_L
     locale_t loc = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
     r->locale = (void *)loc;

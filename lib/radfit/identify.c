@@ -17,7 +17,7 @@
  */
 #include "radfit/radfit_internal.h"
 #include "common/gw_internal.h"
-#include "hydro/hydro_internal.h"
+#include "hydro/hydro_view.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -773,13 +773,16 @@ static gw_status build_model(const rf_work *wk, const order_fit *of, gw_radfit *
     return GW_OK;
 }
 
-gw_status gw_radfit_identify(const gw_hydro *data, const gw_radfit_params *p, gw_radfit **out)
+gw_status gw_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p, gw_radfit **out)
 {
-    if (!data || !out)
+    gwi_hydro_view dv;
+    const gwi_hydro_view *data = &dv;
+    if (!hdata || !out)
         return GW_EINVAL;
     gw_status st = check_params(p);
     if (st != GW_OK)
         return st;
+    gwi_hydro_view_of(hdata, &dv);
     size_t N = data->n;
     if (N < 1 || !data->omega || !data->added_mass || !data->damping)
         return GW_EINVAL;

@@ -8,7 +8,7 @@
  * interpolation and the truncation at the last frequency.
  */
 #include "radfit/radfit_internal.h"
-#include "hydro/hydro_internal.h"
+#include "hydro/hydro_view.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -17,7 +17,7 @@
 #define GWI_PI 3.14159265358979323846
 
 /* nodes: (0, 0), then the data */
-static void node(const gw_hydro *h, size_t j, double *w, double *b)
+static void node(const gwi_hydro_view *h, size_t j, double *w, double *b)
 {
     if (j == 0) {
         *w = 0.0;
@@ -28,7 +28,7 @@ static void node(const gw_hydro *h, size_t j, double *w, double *b)
     }
 }
 
-static double impulse_np(const gw_hydro *h, double t)
+static double impulse_np(const gwi_hydro_view *h, double t)
 {
     size_t nn = h->n + 1;
     double acc = 0.0;
@@ -59,9 +59,12 @@ static double impulse_np(const gw_hydro *h, double t)
     return 2.0 / GWI_PI * acc;
 }
 
-gw_status gw_radfit_impulse_from_data(const gw_hydro *data, size_t nt, const double *t, double *k)
+gw_status gw_radfit_impulse_from_data(const gw_hydro *hdata, size_t nt, const double *t, double *k)
 {
-    if (!data || (nt > 0 && (!t || !k)))
+    gwi_hydro_view dv;
+    const gwi_hydro_view *data = &dv;
+    if (hdata) gwi_hydro_view_of(hdata, &dv);
+    if (!hdata || (nt > 0 && (!t || !k)))
         return GW_EINVAL;
     for (size_t i = 0; i < nt; ++i) {
         if (!isfinite(t[i]))
@@ -79,7 +82,7 @@ gw_status gw_radfit_impulse_from_data(const gw_hydro *data, size_t nt, const dou
    (a + s v)/(w -+ v) = (a +- s w)/(w -+ v) -+ s integrated in closed form;
    the log|w - v| terms at v = w cancel between the two adjacent segments
    (principal value) and are omitted. */
-static double kk_term(const gw_hydro *h, double w)
+static double kk_term(const gwi_hydro_view *h, double w)
 {
     size_t nn = h->n + 1;
     double acc = 0.0;
@@ -105,10 +108,13 @@ static int cmp_d(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-gw_status gw_radfit_ogilvie_ainf(const gw_hydro *data, double omega_min, double omega_max,
+gw_status gw_radfit_ogilvie_ainf(const gw_hydro *hdata, double omega_min, double omega_max,
                                  double *ainf, double *median)
 {
-    if (!data || (!ainf && !median))
+    gwi_hydro_view dv;
+    const gwi_hydro_view *data = &dv;
+    if (hdata) gwi_hydro_view_of(hdata, &dv);
+    if (!hdata || (!ainf && !median))
         return GW_EINVAL;
     if (!isfinite(omega_min) || !isfinite(omega_max))
         return GW_ENONFINITE;
