@@ -10,9 +10,8 @@
  * 0-based; excitation uses e^{+iwt} and is per metre of wave amplitude.
  * A gw_bem is immutable after gw_bem_load and may be shared read-only
  * between threads.
- *
- * (Contract skeleton: declarations from API.md; the BEM-files work fills in
- * the documentation of statuses and the implementation.)
+ * @note Memory: gw_bem_load allocates; gw_bem_free releases. Getters copy
+ *       into caller arrays of the documented lengths.
  */
 #ifndef GYROWEC_BEM_H
 #define GYROWEC_BEM_H
@@ -27,38 +26,115 @@ extern "C" {
 /** All bodies, DOFs, frequencies and headings of one BEM file. */
 typedef struct gw_bem gw_bem;
 
-/** Load a BEM file; same formats and detection as gw_hydro_load.
- *  dof_i, dof_j and body of p are ignored (NULL p = defaults). */
+/**
+ * @brief Load a BEM file whole: same formats and content detection as
+ *        gw_hydro_load (CSV, WAMIT .out / .1+.3+.hst, NEMOH run folder,
+ *        AQWA .AH1 / .LIS, Capytaine NetCDF), every body and DOF pair.
+ *
+ * Values are SI and e^{+iwt} (docs/formats.md lists each format's
+ * conversions). Modes omitted by the file (WAMIT leaves out pairs that are
+ * zero by symmetry) read as 0. A CSV holds one pair of one body: the pair
+ * its header names (A55...), else p->dof_i, p->dof_j. Only regular files
+ * (or a NEMOH folder) are read, at most 512 MiB.
+ * @param path file or NEMOH run folder, not NULL.
+ * @param p    options (rho, g for nondimensional WAMIT data, log); dof_i,
+ *             dof_j, body and heading are not used. NULL = defaults.
+ * @param out  receives the new object; untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL path/out, bad params); GW_ENONFINITE (rho,
+ *         g or heading not finite); GW_EIO (cannot open or read, not a
+ *         regular file, too large); GW_EPARSE (malformed content, every
+ *         problem logged with file:line:column); GW_EUNSUP (a format or
+ *         layout this build cannot read, e.g. NetCDF without libnetcdf);
+ *         GW_ENOMEM.
+ */
 GW_API gw_status gw_bem_load(const char *path, const gw_hydro_load_params *p, gw_bem **out);
-/** Number of bodies (0 for NULL). */
+
+/** @brief Number of bodies Nb (0 for NULL). Cannot fail. */
 GW_API size_t gw_bem_bodies(const gw_bem *b);
-/** Number of frequencies (0 for NULL). */
+
+/** @brief Number of frequencies n (0 for NULL); at least GW_HYDRO_MIN_POINTS. Cannot fail. */
 GW_API size_t gw_bem_frequencies(const gw_bem *b);
-/** Number of wave headings (0 for NULL or a file without excitation). */
+
+/** @brief Number of wave headings (0 for NULL or a file without excitation). Cannot fail. */
 GW_API size_t gw_bem_headings(const gw_bem *b);
-/** The n frequencies [rad/s], strictly increasing, into omega[n]. */
+
+/**
+ * @brief The n frequencies [rad/s], strictly increasing, finite, > 0.
+ * @param omega caller array of gw_bem_frequencies(b) values.
+ * @return GW_OK; GW_EINVAL (NULL).
+ */
 GW_API gw_status gw_bem_get_omega(const gw_bem *b, double *omega);
-/** Heading k [rad]. */
+
+/**
+ * @brief Heading k [rad], in file order (0 = waves travelling along +x).
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (k >= gw_bem_headings(b)).
+ *         *beta untouched on failure.
+ */
 GW_API gw_status gw_bem_get_heading(const gw_bem *b, size_t k, double *beta);
-/** Radiation block (body_i rows, body_j columns): added_mass and damping
- *  each n x 36, row-major 6x6 per frequency, SI. Either pointer may be NULL. */
+
+/**
+ * @brief Radiation block of body_i (force rows) and body_j (motion columns).
+ * @param added_mass, damping caller arrays of n x 36 values each, row-major
+ *        6x6 per frequency (entry [f*36 + 6*(i-1) + (j-1)] for DOFs i, j in
+ *        1..6): [kg], [kg m], [kg m^2] and [N s/m], [N s], [N m s/rad].
+ *        Either may be NULL.
+ * @return GW_OK; GW_EINVAL (b NULL); GW_ESIZE (a body index >= Nb; 0-based).
+ */
 GW_API gw_status gw_bem_get_radiation(const gw_bem *b, size_t body_i, size_t body_j,
                                       double *added_mass, double *damping);
-/** Infinite-frequency added mass of the block; GW_ESTATE when the file has none. */
+
+/**
+ * @brief Infinite-frequency added mass of the block (6x6 row-major, SI).
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (body index out of range);
+ *         GW_ESTATE (the file gives no A_inf for this block). a_inf is
+ *         untouched on failure.
+ */
 GW_API gw_status gw_bem_get_ainf(const gw_bem *b, size_t body_i, size_t body_j, double a_inf[36]);
-/** Hydrostatic restoring of one body (6x6, SI); GW_ESTATE when the file has none. */
+
+/**
+ * @brief Hydrostatic restoring of one body (6x6 row-major: [N/m], [N/rad],
+ *        [N m/rad]), as the file gives it (may include gravity terms).
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (body >= Nb); GW_ESTATE (the
+ *         file gives no restoring for this body).
+ */
 GW_API gw_status gw_bem_get_restoring(const gw_bem *b, size_t body, double c[36]);
-/** Excitation of one body at heading k: re, im each n x 6 (per m of wave
- *  amplitude, e^{+iwt}); GW_ESTATE when the file has none. */
+
+/**
+ * @brief Excitation of one body at heading k, per metre of wave amplitude,
+ *        e^{+iwt}: force [N/m] or moment [N m/m] of DOF d at frequency f in
+ *        re[f*6 + d-1], im[f*6 + d-1].
+ * @param re, im caller arrays of n x 6 values each, not NULL.
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (body or heading out of range);
+ *         GW_ESTATE (no excitation for this body / the file has none).
+ */
 GW_API gw_status gw_bem_get_excitation(const gw_bem *b, size_t body, size_t heading,
                                        double *re, double *im);
-/** Fluid density [kg/m^3], gravity [m/s^2], water depth [m] (INFINITY = deep). */
+
+/**
+ * @brief Fluid density [kg/m^3], gravity [m/s^2] and water depth [m]
+ *        (INFINITY = deep water, NAN = not stated by the file): the values
+ *        the file states or, for nondimensional WAMIT data, the ones used.
+ *        Each output may be NULL.
+ * @return GW_OK; GW_EINVAL (b NULL); GW_ESTATE (the file states neither
+ *         rho nor g, e.g. a NEMOH folder without Nemoh.cal or a CSV).
+ */
 GW_API gw_status gw_bem_get_fluid(const gw_bem *b, double *rho, double *g, double *depth);
-/** One DOF pair of one body as a gw_hydro (dof 1..6, heading [rad] or NAN
- *  for the file's first). */
+
+/**
+ * @brief One DOF pair of one body as a gw_hydro (what gw_hydro_load returns).
+ * @param body    0-based body index.
+ * @param dof_i, dof_j 1..6 (surge, sway, heave, roll, pitch, yaw).
+ * @param heading [rad] for the excitation (within 0.01 deg, modulo 360), or
+ *        NAN for the file's first.
+ * @param out receives the new object; untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL, body or DOF out of range, the pair is not
+ *         in the file, heading infinite or not in the file); GW_ENOMEM.
+ *         gw_hydro_load reports the same refusals through its log.
+ */
 GW_API gw_status gw_bem_pair(const gw_bem *b, size_t body, int dof_i, int dof_j,
                              double heading, gw_hydro **out);
-/** Free; NULL is a no-op. */
+
+/** @brief Free; NULL is a no-op. */
 GW_API void gw_bem_free(gw_bem *b);
 
 #ifdef __cplusplus

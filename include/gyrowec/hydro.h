@@ -133,7 +133,8 @@ GW_API gw_status gw_hydro_load_params_init(gw_hydro_load_params *p);
  * rows `omega,A,B[,Fexc_re,Fexc_im]`; comment lines of the form
  * `# Aij_inf = <number>` and `# Cij = <number>` give A_inf and restoring).
  * WAMIT `.out` and numeric `.1` (with `.3` and `.hst` found beside it),
- * NEMOH v3 results (the run folder or any file in it), AQWA `.LIS` and
+ * NEMOH v2/v3/2013 results (the run folder or any file in it; results/ or
+ * Results/, mesh/, Mesh/ or Mechanics/ beside it), AQWA `.LIS` and
  * `.AH1`, and Capytaine NetCDF (needs a build with libnetcdf, else
  * GW_EUNSUP). docs/formats.md lists what is read from each, the unit and
  * phase conversions (excitation always ends up in e^{+iwt}) and the
@@ -141,6 +142,10 @@ GW_API gw_status gw_hydro_load_params_init(gw_hydro_load_params *p);
  * (when > 0), else the file's values, else 1025 and 9.81, and ULEN from the
  * `.out` (else 1). Frequencies are sorted ascending; zero and infinite
  * frequency rows become A(0) (dropped) and A_inf.
+ *
+ * It is gw_bem_load (bem.h) followed by gw_bem_pair: every refusal (a body
+ * index that is not 0-based in range, an impossible DOF pair, a pair or
+ * heading the file does not hold) is logged.
  *
  * @param path file path (UTF-8 / native), not NULL.
  * @param p    options, or NULL for the defaults.
@@ -165,7 +170,8 @@ GW_API gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p,
 /**
  * @brief Name of the format the data came from.
  * @return a static string, never NULL: "gyrowec CSV", "WAMIT .out",
- *         "WAMIT numeric (.1/.3/.hst)", "NEMOH v3 results", "AQWA .LIS",
+ *         "WAMIT numeric (.1/.3/.hst)", "NEMOH v3 results", "NEMOH v2 results",
+ *         "NEMOH 2013 results", "NEMOH results" (no Nemoh.cal), "AQWA .LIS",
  *         "AQWA .AH1", "Capytaine NetCDF"; "arrays" for gw_hydro_create;
  *         "none" when h is NULL.
  */
