@@ -93,6 +93,9 @@ static void rf_log(const gw_radfit_params *p, gw_status s, const char *fmt, ...)
 static gw_status ls_solve(rf_work *wk, size_t rows, size_t cols, double *M, double *r, double *x)
 {
     double cs[NCOL_MAX];
+    /* LAPACK must never see (and print about) an illegal size */
+    if (cols < 1 || cols > NCOL_MAX || rows < cols || (size_t)wk->lwork < rows + 4 * cols)
+        return GW_ESIZE;
     for (size_t j = 0; j < cols; ++j) {
         double s = 0.0;
         for (size_t i = 0; i < rows; ++i)
@@ -154,6 +157,10 @@ static gw_status lse_solve(rf_work *wk, size_t rows, size_t cols, double *M, dou
                            size_t ncon, double *C, double *d, double *x)
 {
     double cs[NCOL_MAX];
+    /* dgglse: 0 <= P <= N <= M + P, and the workspace of the query */
+    if (cols < 1 || cols > NCOL_MAX || ncon < 1 || ncon > cols || cols > rows + ncon ||
+        (size_t)wk->lwork < rows + cols + ncon)
+        return GW_ESIZE;
     for (size_t j = 0; j < cols; ++j) {
         double s = 0.0;
         for (size_t i = 0; i < rows; ++i)
@@ -631,7 +638,8 @@ static gw_status fit_order(rf_work *wk, size_t n, order_fit *of)
         if (st != GW_OK)
             return st;
     }
-    (void)scaled_passive(wk, n, of->q, of->pp, &of->margin, NULL, 0, NULL);
+    /* the flag and the margin logged come from the same check */
+    of->passive = scaled_passive(wk, n, of->q, of->pp, &of->margin, NULL, 0, NULL);
     objective(wk, n, of->q, of->pp, of->ahat, &of->r2a, &of->r2b);
     of->maxre = max_real_root(n, of->q) * wk->ws;
     of->stable = of->maxre < 0.0;
@@ -946,10 +954,12 @@ gw_status gw_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p, g
     double qwork = 0.0, qw2 = 0.0, qw3 = 0.0;
     double dummy[1] = {0};
     lapack_int dj[1] = {0}, rk = 0;
+    /* workspace queries: LDB >= max(M, N) even when the band has few points */
+    size_t ldq = rows > ncolmax ? rows : ncolmax;
     LAPACKE_dgels_work(LAPACK_COL_MAJOR, 'N', (lapack_int)rows, (lapack_int)ncolmax, 1, dummy,
-                       (lapack_int)rows, dummy, (lapack_int)rows, &qwork, -1);
+                       (lapack_int)rows, dummy, (lapack_int)ldq, &qwork, -1);
     LAPACKE_dgelsy_work(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncolmax, 1, dummy,
-                        (lapack_int)rows, dummy, (lapack_int)rows, dj, 1e-13, &rk, &qw2, -1);
+                        (lapack_int)rows, dummy, (lapack_int)ldq, dj, 1e-13, &rk, &qw2, -1);
     LAPACKE_dgglse_work(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncolmax,
                         (lapack_int)(ncolmax - 1), dummy, (lapack_int)rows, dummy,
                         (lapack_int)(ncolmax - 1), dummy, dummy, dummy, &qw3, -1);
@@ -1009,8 +1019,10 @@ gw_status gw_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p, g
                "%s (margin %.2g%s), %d SK iterations, min rcond %.2g%s, A_inf %s %.6g",
                n, cur.r2a, cur.r2b, cur.maxre,
                cur.reflected ? " (unstable poles reflected in the iteration)" : "",
-               cur.passive ? "passive" : "NOT passive", cur.margin,
-               cur.ncon ? ", repaired" : "", cur.iterations, wk.rcond_min,
+               cur.passive ? (cur.ncon ? "passive after repair" : "passive")
+                           : (cur.ncon ? "NOT passive (the repair did not reach passivity)"
+                                       : "NOT passive"),
+               cur.margin, "", cur.iterations, wk.rcond_min,
                wk.rank_def ? " (rank-deficient, dgelsy)" : "", known ? "known" : "estimate",
                cur.ahat * wk.ks / wk.ws);
         double score = fmin(cur.r2a, cur.r2b);
