@@ -63,6 +63,28 @@ option(GW_WITH_NETCDF "Read Capytaine NetCDF files (needs libnetcdf-dev)" ON)
 if(GW_WITH_NETCDF)
   pkg_check_modules(NETCDF IMPORTED_TARGET netcdf)
 endif()
+# ---- HDF5: WEC-Sim BEMIO .h5 files (bem work, optional) -------------------
+# Off with a message when libhdf5-dev is absent or half-installed (a .pc
+# without a usable hdf5.h); GW_HDF5_BUILT records the outcome for CI.
+option(GW_WITH_HDF5 "Read WEC-Sim BEMIO .h5 files (needs libhdf5-dev)" ON)
+set(GW_HDF5_BUILT OFF CACHE INTERNAL "BEMIO .h5 reader built")
+if(GW_WITH_HDF5)
+  pkg_check_modules(HDF5 IMPORTED_TARGET hdf5)
+  if(HDF5_FOUND)
+    include(CheckIncludeFile)
+    set(CMAKE_REQUIRED_INCLUDES ${HDF5_INCLUDE_DIRS})
+    check_include_file(hdf5.h GW_HDF5_HEADER_OK)
+    unset(CMAKE_REQUIRED_INCLUDES)
+    if(GW_HDF5_HEADER_OK)
+      set(GW_HDF5_BUILT ON CACHE INTERNAL "BEMIO .h5 reader built")
+    else()
+      message(STATUS "HDF5: pkg-config finds it but hdf5.h is not usable: BEMIO .h5 reading is off")
+    endif()
+  else()
+    message(STATUS "HDF5 not found (install libhdf5-dev): BEMIO .h5 reading is off")
+  endif()
+endif()
+# ---- end HDF5 ----------------------------------------------------------------
 
 # ---- sources -------------------------------------------------------------
 set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control)
@@ -96,6 +118,10 @@ if(NETCDF_FOUND)
   target_compile_definitions(gyrowec_host PRIVATE GW_HAVE_NETCDF=1)
   target_link_libraries(gyrowec_host PRIVATE PkgConfig::NETCDF)
 endif()
+if(GW_HDF5_BUILT) # bem work: BEMIO .h5
+  target_compile_definitions(gyrowec_host PRIVATE GW_HAVE_HDF5=1)
+  target_link_libraries(gyrowec_host PRIVATE PkgConfig::HDF5)
+endif()
 
 set(GW_PUBLIC_INCLUDE
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
@@ -107,6 +133,9 @@ target_link_libraries(gyrowec PRIVATE PkgConfig::LAPACKE ${GW_BLAS_LIBRARY} Thre
 if(NETCDF_FOUND)
   target_link_libraries(gyrowec PRIVATE PkgConfig::NETCDF)
 endif()
+if(GW_HDF5_BUILT) # bem work: BEMIO .h5
+  target_link_libraries(gyrowec PRIVATE PkgConfig::HDF5)
+endif()
 set_target_properties(gyrowec PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME gyrowec)
@@ -114,7 +143,11 @@ target_link_options(gyrowec PRIVATE "LINKER:--no-undefined")
 
 add_library(gyrowec_static STATIC $<TARGET_OBJECTS:gyrowec_runtime> $<TARGET_OBJECTS:gyrowec_host>)
 target_include_directories(gyrowec_static PUBLIC ${GW_PUBLIC_INCLUDE})
-target_link_libraries(gyrowec_static INTERFACE ${LAPACKE_LINK_LIBRARIES} ${NETCDF_LINK_LIBRARIES} blas Threads::Threads m)
+set(GW_HDF5_STATIC_LIBS)
+if(GW_HDF5_BUILT) # bem work: BEMIO .h5
+  set(GW_HDF5_STATIC_LIBS ${HDF5_LINK_LIBRARIES})
+endif()
+target_link_libraries(gyrowec_static INTERFACE ${LAPACKE_LINK_LIBRARIES} ${NETCDF_LINK_LIBRARIES} ${GW_HDF5_STATIC_LIBS} blas Threads::Threads m)
 set_target_properties(gyrowec_static PROPERTIES OUTPUT_NAME gyrowec EXPORT_NAME gyrowec_static)
 
 add_library(gyrowec::gyrowec ALIAS gyrowec)
@@ -187,6 +220,11 @@ install(FILES README.md CHANGELOG.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR}
 enable_testing()
 if(GW_BUILD_TESTS)
   add_subdirectory(tests)
+  # bem work: the BEMIO test writes its fixture .h5 with the HDF5 API
+  if(GW_HDF5_BUILT AND TARGET test_hydro_bemio)
+    target_link_libraries(test_hydro_bemio PRIVATE PkgConfig::HDF5)
+    target_compile_definitions(test_hydro_bemio PRIVATE GW_TEST_HAVE_HDF5=1)
+  endif()
 endif()
 if(GW_BUILD_EXAMPLES)
   add_subdirectory(examples)

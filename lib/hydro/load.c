@@ -61,6 +61,17 @@ static size_t head_len(size_t len) { return len < 8192 ? len : 8192; }
 
 static int det_empty(const char *buf, size_t len) { (void)buf; return len == 0; }
 
+/* An HDF5 file naming the BEMIO group /simulation_parameters (NetCDF-4
+   files are HDF5 too: they go to the Capytaine reader). */
+static int det_bemio(const char *buf, size_t len)
+{
+    static const char key[] = "simulation_parameters";
+    if (len < 8 || memcmp(buf, "\x89HDF\r\n\x1a\n", 8) != 0) return 0;
+    for (size_t i = 0; i + sizeof key - 1 <= len; ++i)
+        if (buf[i] == 's' && memcmp(buf + i, key, sizeof key - 1) == 0) return 1;
+    return 0;
+}
+
 static int det_netcdf(const char *buf, size_t len)
 {
     return len >= 4 && (memcmp(buf, "CDF\x01", 4) == 0 || memcmp(buf, "CDF\x02", 4) == 0 ||
@@ -188,6 +199,7 @@ static int det_any(const char *b, size_t n) { (void)b; (void)n; return 1; }
 /* Priority order: the first detector that accepts the content wins. */
 static const gwi_format_desc formats[] = {
     {GWI_FMT_EMPTY, "empty file", det_empty, NULL},
+    {GWI_FMT_BEMIO_H5, "WEC-Sim BEMIO .h5", det_bemio, gwi_read_bemio},
     {GWI_FMT_NETCDF, "NetCDF (Capytaine)", det_netcdf, gwi_read_capytaine},
     {GWI_FMT_CSV, "gyrowec CSV", det_csv, gwi_read_csv_acc},
     {GWI_FMT_BINARY, "binary data", det_binary, NULL},

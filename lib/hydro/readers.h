@@ -53,5 +53,7 @@ gw_status gwi_read_nemoh_dir(gwi_reader *r, gwi_acc *a);
 gw_status gwi_read_aqwa_ah1(gwi_reader *r, const char *buf, size_t len, gwi_acc *a);
 gw_status gwi_read_aqwa_lis(gwi_reader *r, const char *buf, size_t len, gwi_acc *a);
 gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gwi_acc *a);
+/* WEC-Sim BEMIO .h5 (reads r->path through libhdf5; GW_EUNSUP without it). */
+gw_status gwi_read_bemio(gwi_reader *r, const char *buf, size_t len, gwi_acc *a);
 
 #endif /* GW_HYDRO_READERS_H */

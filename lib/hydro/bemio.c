@@ -1,0 +1,380 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * WEC-Sim BEMIO .h5 reader (through libhdf5), the file WEC-Sim's
+ * writeBEMIOH5 writes. Layout (C / row-major view of the MATLAB arrays):
+ *   /simulation_parameters/w          [rad/s], n values
+ *   /simulation_parameters/wave_dir   [deg], nh values
+ *   /simulation_parameters/rho, g     scalars
+ *   /simulation_parameters/water_depth  [m] or the string "infinite"
+ *   /body<k>/properties/dof, dof_start  (default 6 and 6(k-1)+1)
+ *   /body<k>/hydro_coeffs/added_mass/all        (m, Ntot, n): A / rho
+ *   /body<k>/hydro_coeffs/added_mass/inf_freq   (m, Ntot): A_inf / rho
+ *   /body<k>/hydro_coeffs/radiation_damping/all (m, Ntot, n): B / (rho w)
+ *   /body<k>/hydro_coeffs/excitation/re, im     (m, nh, n): X / (rho g)
+ *   /body<k>/hydro_coeffs/linear_restoring_stiffness (6, 6): C / (rho g)
+ * m = DOFs of body k (6, more with generalised body modes: only the first
+ * six are kept), Ntot = all DOFs. BEMIO keeps WAMIT's e^{+iwt} convention
+ * (its readers convert NEMOH, AQWA and Capytaine), so values are only
+ * dimensionalised here. HDF5's own error printing is switched off while a
+ * file is read (and restored after).
+ */
+#include "readers.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#if defined(GW_HAVE_HDF5)
+#include <hdf5.h>
+
+#define BEMIO_MAX_BODIES 1000
+#define BEMIO_MAX_VALUES ((size_t)1 << 26)
+
+typedef struct bemio {
+    gwi_reader *r;
+    gwi_acc *a;
+    hid_t f;
+    double *w, *dir;
+    size_t n, nh, ntot;
+    int nb;
+    double rho, g;
+    int *gmode; /* global DOF index -> 0-based mode, -1 for generalised modes */
+} bemio;
+
+/* Does every component of path exist? */
+static int h5_exists(hid_t f, const char *path)
+{
+    char buf[256];
+    size_t l = strlen(path);
+    if (l >= sizeof buf) return 0;
+    memcpy(buf, path, l + 1);
+    for (size_t k = 1; k <= l; ++k) {
+        if (buf[k] != '/' && buf[k] != '\0') continue;
+        char c = buf[k];
+        buf[k] = '\0';
+        htri_t e = H5Lexists(f, buf, H5P_DEFAULT);
+        buf[k] = c;
+        if (e <= 0) return 0;
+    }
+    return 1;
+}
+
+/* Read a numeric dataset into a new array; dims (rank <= 4) reported. GW_EINVAL
+   (silent) when optional and absent. */
+static gw_status h5_read(bemio *b, const char *path, int required, double **v, size_t *total,
+                         hsize_t dims[4], int *rank)
+{
+    gw_status st = GW_OK;
+    hid_t d = -1, sp = -1, ty = -1;
+    *v = NULL;
+    if (!h5_exists(b->f, path)) {
+        if (required) gwi_reader_error(b->r, GW_EPARSE, 0, 0, "no dataset %s: not a BEMIO file", path);
+        return required ? GW_EPARSE : GW_EINVAL;
+    }
+    d = H5Dopen2(b->f, path, H5P_DEFAULT);
+    sp = d >= 0 ? H5Dget_space(d) : -1;
+    ty = d >= 0 ? H5Dget_type(d) : -1;
+    int rk = sp >= 0 ? H5Sget_simple_extent_ndims(sp) : -1;
+    if (d < 0 || sp < 0 || ty < 0 || rk < 0 || rk > 4)
+        GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "%s: cannot read its shape", path);
+    H5T_class_t cl = H5Tget_class(ty);
+    if (cl != H5T_FLOAT && cl != H5T_INTEGER) {
+        st = GW_EUNSUP; /* e.g. the string "infinite": the caller decides */
+        goto done;
+    }
+    hsize_t dd[4] = {1, 1, 1, 1};
+    H5Sget_simple_extent_dims(sp, dd, NULL);
+    size_t tot = 1;
+    for (int k = 0; k < rk; ++k) {
+        if (dd[k] == 0 || tot > BEMIO_MAX_VALUES / dd[k])
+            GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "%s: empty or too large", path);
+        tot *= (size_t)dd[k];
+        if (dims) dims[k] = dd[k];
+    }
+    *v = malloc(tot * sizeof **v);
+    if (!*v) GWI_TRY(st, GW_ENOMEM);
+    if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, *v) < 0) {
+        free(*v);
+        *v = NULL;
+        GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "%s: cannot read its values", path);
+    }
+    for (size_t k = 0; k < tot; ++k)
+        if (!isfinite((*v)[k])) {
+            free(*v);
+            *v = NULL;
+            GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "%s: value %zu is not finite", path, k);
+        }
+    *total = tot;
+    if (rank) *rank = rk;
+done:
+    if (ty >= 0) H5Tclose(ty);
+    if (sp >= 0) H5Sclose(sp);
+    if (d >= 0) H5Dclose(d);
+    return st;
+}
+
+static gw_status h5_scalar(bemio *b, const char *path, double *out)
+{
+    double *v = NULL;
+    size_t n = 0;
+    gw_status st = h5_read(b, path, 1, &v, &n, NULL, NULL);
+    if (st == GW_OK && n != 1) {
+        gwi_reader_error(b->r, GW_EPARSE, 0, 0, "%s: expected one value, found %zu", path, n);
+        st = GW_EPARSE;
+    }
+    if (st == GW_OK) *out = v[0];
+    free(v);
+    return st;
+}
+
+/* Simulation parameters: frequencies, headings, rho, g, depth. */
+static gw_status bemio_parameters(bemio *b)
+{
+    gw_status st = GW_OK;
+    double depth = NAN;
+    GWI_TRY(st, h5_read(b, "/simulation_parameters/w", 1, &b->w, &b->n, NULL, NULL));
+    st = h5_read(b, "/simulation_parameters/wave_dir", 0, &b->dir, &b->nh, NULL, NULL);
+    if (st == GW_EINVAL) b->nh = 0, st = GW_OK;
+    GWI_TRY(st, st);
+    GWI_TRY(st, h5_scalar(b, "/simulation_parameters/rho", &b->rho));
+    GWI_TRY(st, h5_scalar(b, "/simulation_parameters/g", &b->g));
+    if (!(b->rho > 0.0) || !(b->g > 0.0))
+        GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "rho = %g, g = %g: expected > 0", b->rho, b->g);
+    if (h5_exists(b->f, "/simulation_parameters/water_depth")) {
+        st = h5_scalar(b, "/simulation_parameters/water_depth", &depth);
+        if (st == GW_EUNSUP) depth = INFINITY, st = GW_OK; /* the string "infinite" */
+        GWI_TRY(st, st);
+    }
+    gwi_acc_fluid(b->a, b->rho, b->g);
+    b->a->depth = depth;
+    const gw_hydro_load_params *p = b->r->params;
+    if ((p->rho > 0 && p->rho != b->rho) || (p->g > 0 && p->g != b->g))
+        gwi_reader_note(b->r, "BEMIO stores rho = %g, g = %g with its normalised coefficients: "
+                              "those are used (the requested rho/g are not applied)",
+                        b->rho, b->g);
+done:
+    return st;
+}
+
+static double prop(bemio *b, int k, const char *name, double dflt)
+{
+    char path[96];
+    double v = dflt;
+    snprintf(path, sizeof path, "/body%d/properties/%s", k, name);
+    if (h5_exists(b->f, path) && h5_scalar(b, path, &v) != GW_OK) v = dflt;
+    return v;
+}
+
+/* Bodies and the global DOF -> mode map. */
+static gw_status bemio_bodies(bemio *b)
+{
+    char path[64];
+    int nb = 0;
+    size_t ntot = 0;
+    for (;;) {
+        snprintf(path, sizeof path, "/body%d", nb + 1);
+        if (nb >= BEMIO_MAX_BODIES || !h5_exists(b->f, path)) break;
+        double dof = prop(b, nb + 1, "dof", 6.0);
+        if (!(dof >= 1.0 && dof <= 1000.0)) {
+            gwi_reader_error(b->r, GW_EPARSE, 0, 0, "/body%d/properties/dof = %g", nb + 1, dof);
+            return GW_EPARSE;
+        }
+        ntot += (size_t)dof;
+        ++nb;
+    }
+    if (nb == 0) {
+        gwi_reader_error(b->r, GW_EPARSE, 0, 0, "no /body1 group: not a BEMIO file");
+        return GW_EPARSE;
+    }
+    b->nb = nb;
+    b->ntot = ntot;
+    b->gmode = malloc(ntot * sizeof *b->gmode);
+    if (!b->gmode) return GW_ENOMEM;
+    for (size_t j = 0; j < ntot; ++j) b->gmode[j] = -1;
+    for (int k = 1; k <= nb; ++k) {
+        double dof = prop(b, k, "dof", 6.0), start = prop(b, k, "dof_start", 6.0 * (k - 1) + 1);
+        for (int d = 0; d < 6 && d < (int)dof; ++d) {
+            double g0 = start - 1 + d;
+            if (g0 >= 0 && g0 < (double)ntot) b->gmode[(size_t)g0] = 6 * (k - 1) + d;
+        }
+        if (dof > 6) gwi_reader_note(b->r, "body%d: %g DOFs: the generalised modes beyond the six "
+                                           "rigid-body DOFs are not read", k, dof);
+    }
+    return GW_OK;
+}
+
+static int shape_ok(bemio *b, const char *what, int k, int rank, const hsize_t *d, int want_rank,
+                    size_t d0, size_t d1, size_t d2)
+{
+    size_t want[3] = {d0, d1, d2};
+    int ok = rank == want_rank;
+    for (int q = 0; ok && q < want_rank; ++q) ok = d[q] == want[q];
+    if (!ok)
+        gwi_reader_error(b->r, GW_EPARSE, 0, 0,
+                         "/body%d/hydro_coeffs/%s: dimensions do not match (%zu DOFs of the body, "
+                         "%zu in all, %zu frequencies, %zu headings)",
+                         k, what, d0, b->ntot, b->n, b->nh);
+    return ok;
+}
+
+/* added_mass/all, radiation_damping/all, added_mass/inf_freq of body k. */
+static gw_status bemio_radiation(bemio *b, int k, size_t m, size_t start)
+{
+    char pa[128], pb[128], pi[128];
+    double *A = NULL, *B = NULL, *Ai = NULL;
+    size_t na, nbv, ni;
+    hsize_t da[4], db[4], di[4];
+    int ra, rb, ri;
+    gw_status st = GW_OK;
+    snprintf(pa, sizeof pa, "/body%d/hydro_coeffs/added_mass/all", k);
+    snprintf(pb, sizeof pb, "/body%d/hydro_coeffs/radiation_damping/all", k);
+    snprintf(pi, sizeof pi, "/body%d/hydro_coeffs/added_mass/inf_freq", k);
+    GWI_TRY(st, h5_read(b, pa, 1, &A, &na, da, &ra));
+    GWI_TRY(st, h5_read(b, pb, 1, &B, &nbv, db, &rb));
+    if (!shape_ok(b, "added_mass/all", k, ra, da, 3, m, b->ntot, b->n) ||
+        !shape_ok(b, "radiation_damping/all", k, rb, db, 3, m, b->ntot, b->n))
+        GWI_TRY(st, GW_EPARSE);
+    for (size_t i = 0; i < m && i < 6; ++i) {
+        int I = b->gmode[start + i];
+        for (size_t j = 0; j < b->ntot && I >= 0; ++j) {
+            int J = b->gmode[j];
+            for (size_t f = 0; f < b->n && J >= 0; ++f) {
+                size_t o = (i * b->ntot + j) * b->n + f;
+                GWI_TRY(st, gwi_acc_rad(b->a, 0, b->w[f], I, J, b->rho * A[o],
+                                        b->rho * b->w[f] * B[o]));
+            }
+        }
+    }
+    st = h5_read(b, pi, 0, &Ai, &ni, di, &ri);
+    if (st == GW_EINVAL) {
+        st = GW_OK;
+        goto done;
+    }
+    GWI_TRY(st, st);
+    if (!shape_ok(b, "added_mass/inf_freq", k, ri, di, 2, m, b->ntot, 0)) GWI_TRY(st, GW_EPARSE);
+    for (size_t i = 0; i < m && i < 6; ++i)
+        for (size_t j = 0; j < b->ntot; ++j)
+            if (b->gmode[start + i] >= 0 && b->gmode[j] >= 0)
+                GWI_TRY(st, gwi_acc_ainf(b->a, 0, b->gmode[start + i], b->gmode[j],
+                                         b->rho * Ai[i * b->ntot + j]));
+done:
+    free(A);
+    free(B);
+    free(Ai);
+    return st;
+}
+
+/* excitation re/im and the restoring matrix of body k. */
+static gw_status bemio_excitation(bemio *b, int k, size_t m, size_t start)
+{
+    char pr[128], pm[128], pc[128];
+    double *re = NULL, *im = NULL, *C = NULL;
+    size_t nr, ni, nc;
+    hsize_t dr[4], dm[4], dc[4];
+    int rr, ri, rc;
+    gw_status st = GW_OK;
+    snprintf(pr, sizeof pr, "/body%d/hydro_coeffs/excitation/re", k);
+    snprintf(pm, sizeof pm, "/body%d/hydro_coeffs/excitation/im", k);
+    snprintf(pc, sizeof pc, "/body%d/hydro_coeffs/linear_restoring_stiffness", k);
+    double rg = b->rho * b->g;
+    if (b->nh > 0 && h5_exists(b->f, pr) && h5_exists(b->f, pm)) {
+        GWI_TRY(st, h5_read(b, pr, 1, &re, &nr, dr, &rr));
+        GWI_TRY(st, h5_read(b, pm, 1, &im, &ni, dm, &ri));
+        if (!shape_ok(b, "excitation/re", k, rr, dr, 3, m, b->nh, b->n) ||
+            !shape_ok(b, "excitation/im", k, ri, dm, 3, m, b->nh, b->n))
+            GWI_TRY(st, GW_EPARSE);
+        for (size_t h = 0; h < b->nh; ++h) {
+            size_t hk;
+            GWI_TRY(st, gwi_acc_heading(b->a, b->dir[h], &hk));
+            for (size_t i = 0; i < m && i < 6; ++i)
+                for (size_t f = 0; f < b->n && b->gmode[start + i] >= 0; ++f) {
+                    size_t o = (i * b->nh + h) * b->n + f;
+                    GWI_TRY(st, gwi_acc_exc(b->a, 0, b->w[f], hk, b->gmode[start + i],
+                                            rg * re[o], rg * im[o]));
+                }
+        }
+    }
+    st = h5_read(b, pc, 0, &C, &nc, dc, &rc);
+    if (st == GW_EINVAL) {
+        st = GW_OK;
+        goto done;
+    }
+    GWI_TRY(st, st);
+    if (rc != 2 || dc[0] < 6 || dc[1] < 6)
+        GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "%s: expected a 6x6 matrix", pc);
+    for (size_t i = 0; i < 6; ++i)
+        for (size_t j = 0; j < 6; ++j)
+            GWI_TRY(st, gwi_acc_rest(b->a, 0, 6 * (k - 1) + (int)i, 6 * (k - 1) + (int)j,
+                                     rg * C[i * dc[1] + j]));
+done:
+    free(re);
+    free(im);
+    free(C);
+    return st;
+}
+
+static gw_status bemio_read(bemio *b)
+{
+    gw_status st = GW_OK;
+    GWI_TRY(st, bemio_parameters(b));
+    GWI_TRY(st, bemio_bodies(b));
+    b->a->nbodies = b->nb;
+    size_t start = 0;
+    for (int k = 1; k <= b->nb; ++k) {
+        size_t m = (size_t)prop(b, k, "dof", 6.0);
+        start = (size_t)(prop(b, k, "dof_start", (double)start + 1.0) - 1.0);
+        if (start + m > b->ntot)
+            GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "/body%d: DOFs %zu..%zu beyond the %zu in all", k,
+                     start + 1, start + m, b->ntot);
+        GWI_TRY(st, bemio_radiation(b, k, m, start));
+        GWI_TRY(st, bemio_excitation(b, k, m, start));
+        start += m;
+    }
+done:
+    return st;
+}
+
+gw_status gwi_read_bemio(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
+{
+    (void)buf;
+    (void)len;
+    H5E_auto2_t old_fn = NULL;
+    void *old_data = NULL;
+    H5Eget_auto2(H5E_DEFAULT, &old_fn, &old_data);
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    bemio b;
+    memset(&b, 0, sizeof b);
+    b.r = r;
+    b.a = a;
+    a->format = "WEC-Sim BEMIO .h5";
+    a->what_x = "excitation/re, im";
+    gw_status st = GW_OK;
+    b.f = H5Fopen(r->path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (b.f < 0) {
+        gwi_reader_error(r, GW_EPARSE, 0, 0, "not a readable HDF5 file");
+        st = GW_EPARSE;
+    } else {
+        st = bemio_read(&b);
+        H5Fclose(b.f);
+    }
+    free(b.w);
+    free(b.dir);
+    free(b.gmode);
+    H5Eset_auto2(H5E_DEFAULT, old_fn, old_data);
+    return st;
+}
+
+#else /* !GW_HAVE_HDF5 */
+
+gw_status gwi_read_bemio(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
+{
+    (void)buf;
+    (void)len;
+    (void)a;
+    gwi_reader_error(r, GW_EUNSUP, 0, 0,
+                     "WEC-Sim BEMIO .h5 file: this gyrowec was built without libhdf5 (install "
+                     "libhdf5-dev and rebuild)");
+    return GW_EUNSUP;
+}
+
+#endif

@@ -1,0 +1,233 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * WEC-Sim BEMIO .h5: a fixture written here with the HDF5 API in the layout
+ * of WEC-Sim's writeBEMIOH5 (two bodies, known normalised arrays: A / rho,
+ * B / (rho w), X / (rho g), C / (rho g); C-order dimensions (dof, Ntot, n)
+ * and (dof, nh, n)) is read back and every value compared with the arrays
+ * it was written from, dimensionalised. Without libhdf5 the library says
+ * GW_EUNSUP (and the fixture cannot be written: the test is skipped).
+ */
+#include "gw_test.h"
+
+#include <gyrowec/bem.h>
+#include <gyrowec/hydro.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#if defined(GW_TEST_HAVE_HDF5)
+#include <hdf5.h>
+
+#define NB 2
+#define NT (6 * NB)
+#define NF 5
+#define NH 2
+
+static const double RHO = 1025.0, G = 9.81;
+static double wf(int f) { return 0.3 + 0.4 * f; }
+static double an(int i, int j, int f) { return 1.0 + 0.1 * i + 0.01 * j + 0.001 * f; }
+static double bn(int i, int j, int f) { return 0.5 + 0.02 * i + 0.003 * j + 0.0001 * f; }
+static double xre(int i, int h, int f) { return 1.0 + i + 0.1 * h + 0.01 * f; }
+static double xim(int i, int h, int f) { return -0.5 * i + 0.2 * h - 0.03 * f; }
+static double cn(int b, int i, int j) { return i == j ? 1.0 + i + b : 0.01 * (i + j); }
+
+static void put(hid_t f, const char *path, int rank, const hsize_t *dims, const double *v)
+{
+    hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+    H5Pset_create_intermediate_group(lcpl, 1);
+    hid_t sp = rank ? H5Screate_simple(rank, dims, NULL) : H5Screate(H5S_SCALAR);
+    hid_t d = H5Dcreate2(f, path, H5T_IEEE_F64LE, sp, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    assert_true(d >= 0);
+    assert_true(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0);
+    H5Dclose(d);
+    H5Sclose(sp);
+    H5Pclose(lcpl);
+}
+
+static void put_string(hid_t f, const char *path, const char *text)
+{
+    hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+    H5Pset_create_intermediate_group(lcpl, 1);
+    hid_t ty = H5Tcopy(H5T_C_S1);
+    H5Tset_size(ty, strlen(text));
+    hid_t sp = H5Screate(H5S_SCALAR);
+    hid_t d = H5Dcreate2(f, path, ty, sp, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(d, ty, H5S_ALL, H5S_ALL, H5P_DEFAULT, text);
+    H5Dclose(d);
+    H5Sclose(sp);
+    H5Tclose(ty);
+    H5Pclose(lcpl);
+}
+
+static void write_fixture(const char *path, int deep)
+{
+    hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    assert_true(f >= 0);
+    double w[NF], T[NF], dir[NH] = {0.0, 45.0};
+    for (int k = 0; k < NF; ++k) w[k] = wf(k), T[k] = 2 * 3.14159265358979323846 / w[k];
+    hsize_t d1[2] = {NF, 1}, dh[2] = {NH, 1};
+    put(f, "/simulation_parameters/w", 2, d1, w);
+    put(f, "/simulation_parameters/T", 2, d1, T);
+    put(f, "/simulation_parameters/wave_dir", 2, dh, dir);
+    put(f, "/simulation_parameters/rho", 0, NULL, &RHO);
+    put(f, "/simulation_parameters/g", 0, NULL, &G);
+    if (deep) {
+        put_string(f, "/simulation_parameters/water_depth", "infinite");
+    } else {
+        double h = 40.0;
+        put(f, "/simulation_parameters/water_depth", 0, NULL, &h);
+    }
+    static double A[6 * NT * NF], B[6 * NT * NF], AI[6 * NT], XR[6 * NH * NF], XI[6 * NH * NF], C[36];
+    for (int b = 0; b < NB; ++b) {
+        char p[128];
+        double v = b + 1, six = 6, start = 6 * b + 1;
+        snprintf(p, sizeof p, "/body%d/properties/body_number", b + 1);
+        put(f, p, 0, NULL, &v);
+        snprintf(p, sizeof p, "/body%d/properties/dof", b + 1);
+        put(f, p, 0, NULL, &six);
+        snprintf(p, sizeof p, "/body%d/properties/dof_start", b + 1);
+        put(f, p, 0, NULL, &start);
+        for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < NT; ++j) {
+                AI[i * NT + j] = 0.5 * an(6 * b + i, j, 0);
+                for (int k = 0; k < NF; ++k) {
+                    A[(i * NT + j) * NF + k] = an(6 * b + i, j, k);
+                    B[(i * NT + j) * NF + k] = bn(6 * b + i, j, k);
+                }
+            }
+        for (int i = 0; i < 6; ++i)
+            for (int h = 0; h < NH; ++h)
+                for (int k = 0; k < NF; ++k) {
+                    XR[(i * NH + h) * NF + k] = xre(6 * b + i, h, k);
+                    XI[(i * NH + h) * NF + k] = xim(6 * b + i, h, k);
+                }
+        for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j) C[6 * i + j] = cn(b, i, j);
+        hsize_t dr[3] = {6, NT, NF}, di[2] = {6, NT}, dx[3] = {6, NH, NF}, dc[2] = {6, 6};
+        snprintf(p, sizeof p, "/body%d/hydro_coeffs/added_mass/all", b + 1);
+        put(f, p, 3, dr, A);
+        snprintf(p, sizeof p, "/body%d/hydro_coeffs/added_mass/inf_freq", b + 1);
+        put(f, p, 2, di, AI);
+        snprintf(p, sizeof p, "/body%d/hydro_coeffs/radiation_damping/all", b + 1);
+        put(f, p, 3, dr, B);
+        snprintf(p, sizeof p, "/body%d/hydro_coeffs/excitation/re", b + 1);
+        put(f, p, 3, dx, XR);
+        snprintf(p, sizeof p, "/body%d/hydro_coeffs/excitation/im", b + 1);
+        put(f, p, 3, dx, XI);
+        snprintf(p, sizeof p, "/body%d/hydro_coeffs/linear_restoring_stiffness", b + 1);
+        put(f, p, 2, dc, C);
+    }
+    H5Fclose(f);
+}
+
+static void round_trip(void **state)
+{
+    (void)state;
+    for (int deep = 0; deep < 2; ++deep) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/bemio_fixture_%d.h5", gw_test_tmp_dir(), deep);
+        write_fixture(path, deep);
+        gw_hydro_load_params p;
+        gw_hydro_load_params_init(&p);
+        gw_test_log lg;
+        memset(&lg, 0, sizeof lg);
+        p.log = gw_test_log_fn;
+        p.log_user = &lg;
+        gw_bem *b = NULL;
+        gw_status st = gw_bem_load(path, &p, &b);
+        if (st != GW_OK) print_message("%s\n", lg.text);
+        gw_assert_ok(st);
+        assert_int_equal(gw_bem_bodies(b), NB);
+        assert_int_equal(gw_bem_frequencies(b), NF);
+        assert_int_equal(gw_bem_headings(b), NH);
+        double w[NF], A[36 * NF], B[36 * NF], ai[36], xr[6 * NF], xi[6 * NF], C[36];
+        gw_assert_ok(gw_bem_get_omega(b, w));
+        for (int bi = 0; bi < NB; ++bi)
+            for (int bj = 0; bj < NB; ++bj) {
+                gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
+                gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
+                for (int r = 0; r < 6; ++r)
+                    for (int c = 0; c < 6; ++c) {
+                        int I = 6 * bi + r, J = 6 * bj + c;
+                        gw_assert_near(ai[6 * r + c], RHO * 0.5 * an(I, J, 0), 1e-14, 0);
+                        for (int k = 0; k < NF; ++k) {
+                            gw_assert_near(w[k], wf(k), 1e-15, 0);
+                            gw_assert_near(A[36 * k + 6 * r + c], RHO * an(I, J, k), 1e-14, 0);
+                            gw_assert_near(B[36 * k + 6 * r + c], RHO * wf(k) * bn(I, J, k), 1e-14, 0);
+                        }
+                    }
+            }
+        for (int bb = 0; bb < NB; ++bb) {
+            gw_assert_ok(gw_bem_get_restoring(b, (size_t)bb, C));
+            for (int i = 0; i < 36; ++i) gw_assert_near(C[i], RHO * G * cn(bb, i / 6, i % 6), 1e-14, 0);
+            for (int h = 0; h < NH; ++h) {
+                gw_assert_ok(gw_bem_get_excitation(b, (size_t)bb, (size_t)h, xr, xi));
+                for (int k = 0; k < NF; ++k)
+                    for (int d = 0; d < 6; ++d) {
+                        gw_assert_near(xr[6 * k + d], RHO * G * xre(6 * bb + d, h, k), 1e-14, 0);
+                        gw_assert_near(xi[6 * k + d], RHO * G * xim(6 * bb + d, h, k), 1e-14, 1e-12);
+                    }
+            }
+        }
+        double beta, rho, g, depth;
+        gw_assert_ok(gw_bem_get_heading(b, 1, &beta));
+        gw_assert_near(beta, 3.14159265358979323846 / 4, 1e-15, 0);
+        gw_assert_ok(gw_bem_get_fluid(b, &rho, &g, &depth));
+        gw_assert_near(rho, RHO, 0, 0);
+        gw_assert_near(g, G, 0, 0);
+        if (deep) assert_true(isinf(depth));
+        else gw_assert_near(depth, 40.0, 0, 0);
+        gw_bem_free(b);
+        /* gw_hydro_load: body 1 (0-based), pitch-pitch */
+        p.body = 1;
+        gw_hydro *hy = NULL;
+        gw_assert_ok(gw_hydro_load(path, &p, &hy));
+        assert_string_equal(gw_hydro_source_format(hy), "WEC-Sim BEMIO .h5");
+        double w1, a1, b1;
+        gw_assert_ok(gw_hydro_get(hy, 2, &w1, &a1, &b1));
+        gw_assert_near(a1, RHO * an(10, 10, 2), 1e-14, 0);
+        gw_hydro_free(hy);
+    }
+}
+
+/* A dimension that does not match (a transposed writer): refused with a message. */
+static void wrong_shape(void **state)
+{
+    (void)state;
+    char path[1024];
+    snprintf(path, sizeof path, "%s/bemio_bad.h5", gw_test_tmp_dir());
+    write_fixture(path, 1);
+    hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Ldelete(f, "/body2/hydro_coeffs/radiation_damping/all", H5P_DEFAULT);
+    static double v[NF * NT * 6];
+    hsize_t d[3] = {NF, NT, 6};
+    put(f, "/body2/hydro_coeffs/radiation_damping/all", 3, d, v);
+    H5Fclose(f);
+    gw_hydro_load_params p;
+    gw_hydro_load_params_init(&p);
+    gw_test_log lg;
+    memset(&lg, 0, sizeof lg);
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_bem *b = NULL;
+    gw_assert_status(gw_bem_load(path, &p, &b), GW_EPARSE);
+    assert_null(b);
+    assert_true(gw_test_log_contains(&lg, "dimensions do not match"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {cmocka_unit_test(round_trip), cmocka_unit_test(wrong_shape)};
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
+
+#else
+
+int main(void)
+{
+    printf("[  SKIP    ] test_hydro_bemio: built without libhdf5 (the fixture cannot be written)\n");
+    return 77;
+}
+
+#endif
