@@ -1,13 +1,15 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * fit_radiation: identify a stable, passive radiation kernel K(s) = P(s)/Q(s)
  * from hydrodynamic data, print it (transfer function, poles, A_inf, fit
  * quality, Ogilvie cross-check), and optionally write a CSV of data vs fit
  * and a PNG plot (through gnuplot, when it is on PATH).
  *
- * Usage: fit_radiation FILE [--order-min N] [--order-max N] [--band WMIN WMAX]
+ * Usage: fit_radiation FILE [--body N] [--dof I J] [--heading DEG] [--whole-body]
+ *                           [--order-min N] [--order-max N] [--band WMIN WMAX]
  *                           [--ainf auto|known|estimate] [--r2 X] [--iterations N]
  *                           [--no-stability] [--no-passivity] [--verbose]
- *                           [--csv OUT.csv] [--png OUT.png]
+ *                           [--csv OUT.csv] [--png OUT.png]   (see --help)
  */
 #include <gyrowec/gyrowec.h>
 
@@ -25,13 +27,26 @@ static void print_log(void *user, gw_status s, const char *msg)
         fprintf(stderr, "  %s %s\n", s == GW_OK ? "." : "!", msg);
 }
 
-static void usage(const char *prog)
+static void usage(FILE *o, const char *prog)
 {
-    fprintf(stderr,
-            "usage: %s FILE [--order-min N] [--order-max N] [--band WMIN WMAX]\n"
-            "       [--ainf auto|known|estimate] [--r2 X] [--iterations N]\n"
-            "       [--no-stability] [--no-passivity] [--verbose]\n"
-            "       [--csv OUT.csv] [--png OUT.png]\n",
+    fprintf(o,
+            "usage: %s FILE [options]\n"
+            "  FILE               hydrodynamic data: CSV, WAMIT, NEMOH, AQWA, Capytaine, BEMIO .h5\n"
+            "  --body N           body index, 0-BASED: 0 is the first body (default 0)\n"
+            "  --dof I J          DOF pair, 1..6 = surge sway heave roll pitch yaw (default 5 5)\n"
+            "  --heading DEG      wave heading [deg] of the excitation read (default: file's first)\n"
+            "  --whole-body       fit all 36 pairs of the body (gw_radfit_identify_body)\n"
+            "  --order-min N      lowest order tried (default 2)\n"
+            "  --order-max N      highest order tried (default 12)\n"
+            "  --band WMIN WMAX   fitting band [rad/s] (default 0 0 = all frequencies)\n"
+            "  --ainf MODE        auto|known|estimate: A_inf from the file or fitted (default auto)\n"
+            "  --r2 X             R^2 of A and B to accept an order (default 0.99)\n"
+            "  --iterations N     Sanathanan-Koerner iterations (default 20)\n"
+            "  --no-stability     do not enforce stable poles\n"
+            "  --no-passivity     do not enforce a passive kernel\n"
+            "  --verbose          print the fit log\n"
+            "  --csv OUT.csv      write omega [rad/s], A, B (data and fit, SI) and in-band flags\n"
+            "  --png OUT.png      plot the CSV with gnuplot (needs --csv)\n",
             prog);
 }
 
@@ -70,17 +85,28 @@ static int have_gnuplot(void)
 int main(int argc, char **argv)
 {
     if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
-        usage(argv[0]);
+        usage(argc < 2 ? stderr : stdout, argv[0]);
         return argc < 2 ? 2 : 0;
     }
     const char *file = argv[1], *csv = NULL, *png = NULL;
+    int body = 0, di = 5, dj = 5, whole = 0;
+    double heading = NAN;
     gw_radfit_params p;
     gw_radfit_params_init(&p);
     p.log = print_log;
     for (int i = 2; i < argc; ++i) {
         const char *a = argv[i];
         int more = argc - i - 1;
-        if (strcmp(a, "--order-min") == 0 && more >= 1) {
+        if (strcmp(a, "--body") == 0 && more >= 1) {
+            body = atoi(argv[++i]);
+        } else if (strcmp(a, "--dof") == 0 && more >= 2) {
+            di = atoi(argv[++i]);
+            dj = atoi(argv[++i]);
+        } else if (strcmp(a, "--heading") == 0 && more >= 1) {
+            heading = atof(argv[++i]) * 3.14159265358979323846 / 180.0;
+        } else if (strcmp(a, "--whole-body") == 0) {
+            whole = 1;
+        } else if (strcmp(a, "--order-min") == 0 && more >= 1) {
             p.order_min = atoi(argv[++i]);
         } else if (strcmp(a, "--order-max") == 0 && more >= 1) {
             p.order_max = atoi(argv[++i]);
@@ -115,26 +141,44 @@ int main(int argc, char **argv)
             png = argv[++i];
         } else {
             fprintf(stderr, "unknown or incomplete option '%s'\n", a);
-            usage(argv[0]);
+            usage(stderr, argv[0]);
             return 2;
         }
     }
 
+    if (whole) {
+        fprintf(stderr, "--whole-body: the whole-body (MIMO) fit gw_radfit_identify_body is not "
+                        "part of this build yet (GW_EUNSUP); fit one pair with --dof I J\n");
+        return 2;
+    }
+    if (body < 0) {
+        fprintf(stderr, "--body %d: body indices are 0-based (0 = the first body)\n", body);
+        return 2;
+    }
     gw_hydro_load_params lp;
     gw_hydro_load_params_init(&lp);
     lp.log = print_log;
+    lp.body = body;
+    lp.dof_i = di;
+    lp.dof_j = dj;
+    lp.heading = heading;
     gw_hydro *h = NULL;
     gw_status st = gw_hydro_load(file, &lp, &h);
     if (st != GW_OK) {
-        fprintf(stderr, "%s: %s (%s)\n", file, gw_strerror(st), gw_status_name(st));
+        fprintf(stderr, "%s, body %d (0-based), DOF pair (%d,%d): %s (%s)\n", file, body, di, dj,
+                gw_strerror(st), gw_status_name(st));
         return 1;
     }
+    int rot = (di > 3) + (dj > 3);
+    const char *ua = rot == 0 ? "kg" : rot == 1 ? "kg m" : "kg m^2";
+    const char *ub = rot == 0 ? "N s/m" : rot == 1 ? "N s" : "N m s/rad";
     size_t n = gw_hydro_size(h);
     double w0, w1, tmp, data_ainf;
     (void)gw_hydro_get(h, 0, &w0, &tmp, &tmp);
     (void)gw_hydro_get(h, n - 1, &w1, &tmp, &tmp);
     int has_ainf = gw_hydro_ainf(h, &data_ainf);
-    printf("gyrowec %s radiation fit: %s\n", gw_version_string(), file);
+    printf("gyrowec %s radiation fit: %s, body %d (0-based), DOF pair (%d,%d)\n",
+           gw_version_string(), file, body, di, dj);
     printf("  data        %zu frequencies, %.4g .. %.4g rad/s; A_inf %s\n", n, w0, w1,
            has_ainf ? "given in the file" : "not given");
 
@@ -171,11 +215,11 @@ int main(int argc, char **argv)
     }
     double og = NAN;
     (void)gw_radfit_ogilvie_ainf(h, q.omega_min, q.omega_max, NULL, &og);
-    printf("\nA_inf        %.6g kg m^2 (%s)", gw_radfit_ainf(f), mode_known ? "known" : "estimated");
+    printf("\nA_inf        %.6g %s (%s)", gw_radfit_ainf(f), ua, mode_known ? "known" : "estimated");
     if (has_ainf && !mode_known)
         printf(", file %.6g (%+.3f %%)", data_ainf,
                100.0 * (gw_radfit_ainf(f) - data_ainf) / data_ainf);
-    printf("\n  Ogilvie    %.6g kg m^2 (non-parametric, median over the band)\n", og);
+    printf("\n  Ogilvie    %.6g %s (non-parametric, median over the band)\n", og, ua);
     printf("\nquality on the band %.4g .. %.4g rad/s (%zu points used)\n", q.omega_min,
            q.omega_max, q.points_used);
     printf("  R^2 A      %.5f\n  R^2 B      %.5f\n", q.r2_added_mass, q.r2_damping);
@@ -187,7 +231,7 @@ int main(int argc, char **argv)
     printf("  SK iterations at this order: %d\n", q.iterations);
     double k0 = NAN;
     (void)gw_radfit_impulse(f, 0.0, &k0);
-    printf("  k(0+)      %.6g N m/rad\n", k0);
+    printf("  k(0+)      %.6g %s/s (impulse response at t = 0+)\n", k0, ub);
 
     if (csv) {
         FILE *o = fopen(csv, "w");
@@ -219,10 +263,10 @@ int main(int argc, char **argv)
                 fprintf(g, "set output '%s'\nset datafile separator ','\n", png);
                 fprintf(g, "set multiplot layout 2,1 title '%s: order %zu'\n", file, ord);
                 fprintf(g, "set logscale x\nset grid\nset key right top\n");
-                fprintf(g, "set ylabel 'A [kg m^2]'\n");
+                fprintf(g, "set ylabel 'A%d%d [%s]'\n", di, dj, ua);
                 fprintf(g, "plot '%s' skip 2 using 1:2 with points pt 7 ps 0.6 title 'data', "
                            "'' skip 2 using 1:4 with lines lw 2 title 'fit'\n", csv);
-                fprintf(g, "set ylabel 'B [N m s]'\nset xlabel 'omega [rad/s]'\n");
+                fprintf(g, "set ylabel 'B%d%d [%s]'\nset xlabel 'omega [rad/s]'\n", di, dj, ub);
                 fprintf(g, "plot '%s' skip 2 using 1:3 with points pt 7 ps 0.6 title 'data', "
                            "'' skip 2 using 1:5 with lines lw 2 title 'fit'\n", csv);
                 fprintf(g, "unset multiplot\n");

@@ -1,10 +1,12 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * hydro_info FILE: what a hydrodynamic data file holds (format, bodies,
- * DOFs, headings, frequency range, A_inf, restoring, excitation) and a short
- * table of its rows; with --fit, the radiation fit of the chosen pair.
- * Usage: hydro_info FILE [--dof I J] [--body N] [--heading DEG] [--fit]
+ * hydro_info FILE: what a hydrodynamic data file holds (format, every body,
+ * the DOF pairs present, headings, frequency range, A_inf, restoring,
+ * excitation, fluid) and the rows of one DOF pair with units; with --fit,
+ * the radiation fit of that pair. Prints to stdout only (no files).
  */
 #include <gyrowec/gyrowec.h>
+#include <gyrowec/bem.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -15,119 +17,279 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+static const char *const dof_name[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
 static void print_log(void *user, gw_status s, const char *msg)
 {
     (void)user;
     fprintf(stderr, "%s: %s\n", s == GW_OK ? "note" : "error", msg);
 }
 
+static void usage(const char *prog)
+{
+    printf("usage: %s FILE [options]\n"
+           "  FILE              CSV, WAMIT .out/.1, NEMOH folder (or a file in it), AQWA\n"
+           "                    .AH1/.LIS, Capytaine .nc or WEC-Sim BEMIO .h5\n"
+           "  --body N          body index, 0-BASED: 0 is the first body (default 0)\n"
+           "  --dof I J         DOF pair, 1..6 = surge sway heave roll pitch yaw (default 5 5)\n"
+           "  --heading DEG     wave heading of the excitation [deg] (default: the file's first)\n"
+           "  --rows N          rows of the table (default 0 = all; elided rows are counted)\n"
+           "  --fit             fit a radiation kernel K(s) to the pair\n"
+           "  --band WMIN WMAX  fitting band [rad/s] (default: all frequencies)\n"
+           "  --ainf MODE       auto|known|estimate: A_inf for the fit (default auto)\n"
+           "  --whole-body      fit every DOF pair of the body (gw_radfit_identify_body)\n"
+           "  --help            this text\n",
+           prog);
+}
+
+/* Units of A, B, X, C for DOFs i, j (1..6). */
+static const char *unit_a(int i, int j)
+{
+    int r = (i > 3) + (j > 3);
+    return r == 0 ? "kg" : r == 1 ? "kg m" : "kg m^2";
+}
+static const char *unit_b(int i, int j)
+{
+    int r = (i > 3) + (j > 3);
+    return r == 0 ? "N s/m" : r == 1 ? "N s" : "N m s/rad";
+}
+static const char *unit_x(int i) { return i > 3 ? "N m/m" : "N/m"; }
+static const char *unit_c(int i, int j)
+{
+    int r = (i > 3) + (j > 3);
+    return r == 0 ? "N/m" : r == 1 ? "N/rad" : "N m/rad";
+}
+
+typedef struct opts {
+    int body, di, dj, fit, whole;
+    double heading_deg;
+    size_t rows;
+    gw_radfit_params fp;
+} opts;
+
+static int parse(int argc, char **argv, opts *o)
+{
+    o->body = 0;
+    o->di = o->dj = 5;
+    o->heading_deg = NAN;
+    o->rows = 0;
+    gw_radfit_params_init(&o->fp);
+    o->fp.log = print_log;
+    for (int i = 2; i < argc; ++i) {
+        const char *a = argv[i];
+        int more = argc - i - 1;
+        if (strcmp(a, "--dof") == 0 && more >= 2) {
+            o->di = atoi(argv[i + 1]);
+            o->dj = atoi(argv[i + 2]);
+            i += 2;
+        } else if (strcmp(a, "--body") == 0 && more >= 1) {
+            o->body = atoi(argv[++i]);
+        } else if (strcmp(a, "--heading") == 0 && more >= 1) {
+            o->heading_deg = atof(argv[++i]);
+        } else if (strcmp(a, "--rows") == 0 && more >= 1) {
+            o->rows = (size_t)strtoul(argv[++i], NULL, 10);
+        } else if (strcmp(a, "--fit") == 0) {
+            o->fit = 1;
+        } else if (strcmp(a, "--whole-body") == 0) {
+            o->whole = 1;
+        } else if (strcmp(a, "--band") == 0 && more >= 2) {
+            o->fp.omega_min = atof(argv[++i]);
+            o->fp.omega_max = atof(argv[++i]);
+            o->fit = 1;
+        } else if (strcmp(a, "--ainf") == 0 && more >= 1) {
+            const char *m = argv[++i];
+            o->fp.ainf_mode = strcmp(m, "known") == 0      ? GW_AINF_KNOWN
+                              : strcmp(m, "estimate") == 0 ? GW_AINF_ESTIMATE
+                                                           : GW_AINF_AUTO;
+            if (strcmp(m, "known") && strcmp(m, "estimate") && strcmp(m, "auto")) {
+                fprintf(stderr, "--ainf wants auto, known or estimate, not '%s'\n", m);
+                return 0;
+            }
+        } else {
+            fprintf(stderr, "unknown or incomplete option '%s' (see --help)\n", a);
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* Bodies, the DOF pairs each holds, headings, fluid. */
+static void overview(const char *file, const gw_bem *b)
+{
+    size_t nb = gw_bem_bodies(b), n = gw_bem_frequencies(b), nh = gw_bem_headings(b);
+    double *w = malloc(n * sizeof *w), *A = malloc(36 * n * sizeof *A);
+    double *xr = malloc(6 * n * sizeof *xr), *xi = malloc(6 * n * sizeof *xi);
+    if (!w || !A || !xr || !xi) exit(1);
+    gw_bem_get_omega(b, w);
+    printf("gyrowec %s: %s\n", gw_version_string(), file);
+    printf("  bodies          %zu (indices 0..%zu; --body is 0-based)\n", nb, nb - 1);
+    printf("  frequencies     %zu, %.6g .. %.6g rad/s\n", n, w[0], w[n - 1]);
+    if (nh > 0) {
+        printf("  headings        %zu:", nh);
+        for (size_t k = 0; k < nh; ++k) {
+            double beta;
+            if (gw_bem_get_heading(b, k, &beta) == GW_OK) printf(" %g", beta * 180.0 / M_PI);
+        }
+        printf(" deg\n");
+    } else {
+        printf("  headings        none (no excitation in the file)\n");
+    }
+    double rho, g, depth;
+    if (gw_bem_get_fluid(b, &rho, &g, &depth) == GW_OK)
+    {
+        char dtxt[48];
+        if (isinf(depth)) snprintf(dtxt, sizeof dtxt, "infinite (deep water)");
+        else if (isnan(depth)) snprintf(dtxt, sizeof dtxt, "not stated");
+        else snprintf(dtxt, sizeof dtxt, "%.6g m", depth);
+        printf("  fluid           rho %g kg/m^3, g %g m/s^2, depth %s\n", rho, g, dtxt);
+    }
+    for (size_t k = 0; k < nb; ++k) {
+        double C[36], ai[36];
+        gw_bem_get_radiation(b, k, k, A, NULL);
+        printf("  body %zu         radiation pairs (i,j) with data:", k);
+        int any = 0;
+        for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j) {
+                int nz = 0;
+                for (size_t f = 0; f < n && !nz; ++f) nz = A[36 * f + 6 * i + j] != 0.0;
+                if (nz) printf(" %d%d", i + 1, j + 1), any = 1;
+            }
+        printf("%s\n", any ? "" : " none");
+        printf("                  A_inf %s, restoring %s, excitation %s\n",
+               gw_bem_get_ainf(b, k, k, ai) == GW_OK ? "given" : "not given",
+               gw_bem_get_restoring(b, k, C) == GW_OK ? "given" : "not given",
+               nh > 0 && gw_bem_get_excitation(b, k, 0, xr, xi) == GW_OK ? "given" : "none");
+    }
+    free(w);
+    free(A);
+    free(xr);
+    free(xi);
+}
+
+static void table(const gw_hydro *h, const opts *o)
+{
+    size_t n = gw_hydro_size(h);
+    int hx = gw_hydro_has_excitation(h);
+    size_t shown = o->rows == 0 || o->rows >= n ? n : o->rows;
+    size_t step = shown == n ? 1 : (n + shown - 1) / shown;
+    char ua[32], ub[32], ux[32];
+    snprintf(ua, sizeof ua, "A%d%d [%s]", o->di, o->dj, unit_a(o->di, o->dj));
+    snprintf(ub, sizeof ub, "B%d%d [%s]", o->di, o->dj, unit_b(o->di, o->dj));
+    snprintf(ux, sizeof ux, "|X%d| [%s]", o->di, unit_x(o->di));
+    printf("\n  %14s %16s %18s", "omega [rad/s]", ua, ub);
+    if (hx) printf(" %16s %14s", ux, "arg X [deg]");
+    printf("\n");
+    size_t printed = 0;
+    for (size_t i = 0; i < n; i += step) {
+        double w, a, b, xr = 0, xi = 0;
+        (void)gw_hydro_get(h, i, &w, &a, &b);
+        printf("  %14.6g %16.6e %18.6e", w, a, b);
+        if (hx) {
+            (void)gw_hydro_get_excitation(h, i, &xr, &xi);
+            printf(" %16.6e %14.2f", hypot(xr, xi), atan2(xi, xr) * 180.0 / M_PI);
+        }
+        printf("\n");
+        ++printed;
+    }
+    if (printed < n)
+        printf("  (%zu of %zu rows shown, every %zu-th; --rows 0 shows all)\n", printed, n, step);
+    else
+        printf("  (all %zu rows)\n", n);
+}
+
+static void pair_summary(const gw_hydro *h, const opts *o)
+{
+    double ainf, c, whf, ahf, hdx;
+    printf("\n  body %d (0-based), DOF pair (%d,%d) = %s-%s, format %s\n", o->body, o->di, o->dj,
+           dof_name[o->di - 1], dof_name[o->dj - 1], gw_hydro_source_format(h));
+    if (gw_hydro_ainf(h, &ainf)) printf("  A_inf           %.6e %s\n", ainf, unit_a(o->di, o->dj));
+    else printf("  A_inf           not in file (estimate it with --fit --ainf estimate)\n");
+    if (gw_hydro_restoring(h, &c)) printf("  restoring       %.6e %s\n", c, unit_c(o->di, o->dj));
+    else printf("  restoring       not in file\n");
+    if (gw_hydro_ainf_high_frequency(h, &whf, &ahf))
+        printf("  A(%g rad/s)     %.6e %s (high-frequency value, not A_inf)\n", whf, ahf,
+               unit_a(o->di, o->dj));
+    if (gw_hydro_excitation_heading(h, &hdx))
+        printf("  excitation      heading %g deg, per metre of wave amplitude, e^{+iwt}\n",
+               hdx * 180.0 / M_PI);
+    double bmin = 0;
+    for (size_t i = 0; i < gw_hydro_size(h); ++i) {
+        double w, a, b;
+        (void)gw_hydro_get(h, i, &w, &a, &b);
+        if (b < bmin) bmin = b;
+    }
+    if (bmin < 0 && o->di == o->dj)
+        printf("  min B           %.6e %s (negative diagonal damping: check the data)\n", bmin,
+               unit_b(o->di, o->dj));
+}
+
+static void fit(const gw_hydro *h, const opts *o)
+{
+    gw_radfit *rf = NULL;
+    gw_status fs = gw_radfit_identify(h, &o->fp, &rf);
+    if (fs != GW_OK) {
+        printf("\n  radiation fit   failed: %s (%s)\n", gw_strerror(fs), gw_status_name(fs));
+        return;
+    }
+    gw_radfit_quality q;
+    printf("\n  radiation fit   order %zu, A_inf %.6e %s\n", gw_radfit_order(rf),
+           gw_radfit_ainf(rf), unit_a(o->di, o->dj));
+    if (gw_radfit_get_quality(rf, &q) == GW_OK)
+        printf("                  R2(A) %.4f, R2(B) %.4f, max Re(pole) %.3g rad/s, passivity "
+               "margin %.3g, %zu points on %.4g..%.4g rad/s\n",
+               q.r2_added_mass, q.r2_damping, q.max_pole_real, q.passivity_margin,
+               q.points_used, q.omega_min, q.omega_max);
+    gw_radfit_free(rf);
+}
+
 int main(int argc, char **argv)
 {
-    if (argc < 2 || strcmp(argv[1], "--help") == 0) {
-        fprintf(stderr, "usage: %s FILE [--dof I J] [--body N] [--heading DEG] [--fit]\n",
-                argv[0]);
+    if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+        usage(argv[0]);
         return argc < 2 ? 2 : 0;
     }
+    opts o;
+    memset(&o, 0, sizeof o);
+    if (!parse(argc, argv, &o)) return 2;
     gw_hydro_load_params lp;
     gw_hydro_load_params_init(&lp);
     lp.log = print_log;
-    int fit = 0;
-    for (int i = 2; i < argc; ++i) {
-        if (strcmp(argv[i], "--dof") == 0 && i + 2 < argc) {
-            lp.dof_i = atoi(argv[i + 1]);
-            lp.dof_j = atoi(argv[i + 2]);
-            i += 2;
-        } else if (strcmp(argv[i], "--body") == 0 && i + 1 < argc) {
-            lp.body = atoi(argv[++i]);
-        } else if (strcmp(argv[i], "--heading") == 0 && i + 1 < argc) {
-            lp.heading = atof(argv[++i]) * M_PI / 180.0;
-        } else if (strcmp(argv[i], "--fit") == 0) {
-            fit = 1;
-        } else {
-            fprintf(stderr, "unknown option %s\n", argv[i]);
-            return 2;
-        }
-    }
-    gw_hydro *h = NULL;
-    gw_status st = gw_hydro_load(argv[1], &lp, &h);
+    gw_bem *b = NULL;
+    gw_status st = gw_bem_load(argv[1], &lp, &b);
     if (st != GW_OK) {
         fprintf(stderr, "%s: %s (%s)\n", argv[1], gw_strerror(st), gw_status_name(st));
         return 1;
     }
-    size_t n = gw_hydro_size(h);
-    double w0, a0, b0, w1, a1, b1, ainf, c;
-    (void)gw_hydro_get(h, 0, &w0, &a0, &b0);
-    (void)gw_hydro_get(h, n - 1, &w1, &a1, &b1);
-    printf("gyrowec %s: %s\n", gw_version_string(), argv[1]);
-    printf("  format          %s\n", gw_hydro_source_format(h));
-    if (gw_hydro_body_count(h) > 0)
-        printf("  bodies          %d (%d DOFs each); reading body %d\n", gw_hydro_body_count(h),
-               gw_hydro_dof_count(h), lp.body);
-    printf("  DOF pair        (%d,%d)\n", lp.dof_i, lp.dof_j);
-    size_t nh = gw_hydro_heading_count(h);
-    if (nh > 0) {
-        printf("  headings        %zu:", nh);
-        for (size_t k = 0; k < nh && k < 12; ++k) {
-            double hd;
-            if (gw_hydro_get_heading(h, k, &hd) == GW_OK) printf(" %g", hd * 180.0 / M_PI);
-        }
-        printf("%s deg\n", nh > 12 ? " ..." : "");
+    overview(argv[1], b);
+    if (o.body < 0 || (size_t)o.body >= gw_bem_bodies(b)) {
+        fprintf(stderr, "--body %d: body indices are 0-based; this file has %zu bod%s (0..%zu)\n",
+                o.body, gw_bem_bodies(b), gw_bem_bodies(b) == 1 ? "y" : "ies",
+                gw_bem_bodies(b) - 1);
+        gw_bem_free(b);
+        return 2;
     }
-    double rho, g, whf, ahf, hdx;
-    if (gw_hydro_fluid(h, &rho, &g)) printf("  rho, g          %g kg/m^3, %g m/s^2\n", rho, g);
-    printf("  frequencies     %zu, %.6g .. %.6g rad/s\n", n, w0, w1);
-    if (gw_hydro_ainf(h, &ainf))
-        printf("  A_inf           %.6e\n", ainf);
-    else
-        printf("  A_inf           not in file (estimate it with gw_radfit, GW_AINF_ESTIMATE)\n");
-    if (gw_hydro_restoring(h, &c))
-        printf("  restoring       %.6e\n", c);
-    else
-        printf("  restoring       not in file\n");
-    if (gw_hydro_ainf_high_frequency(h, &whf, &ahf))
-        printf("  A(%g rad/s)     %.6e  (high-frequency value, not A_inf)\n", whf, ahf);
-    if (gw_hydro_excitation_heading(h, &hdx))
-        printf("  excitation      yes, heading %g deg\n", hdx * 180.0 / M_PI);
-    else
-        printf("  excitation      %s\n", gw_hydro_has_excitation(h) ? "yes" : "no");
-    double bmax = 0, bmin = 0;
-    for (size_t i = 0; i < n; ++i) {
-        double w, a, b;
-        (void)gw_hydro_get(h, i, &w, &a, &b);
-        if (b > bmax) bmax = b;
-        if (b < bmin) bmin = b;
+    if (o.di < 1 || o.di > 6 || o.dj < 1 || o.dj > 6) {
+        fprintf(stderr, "--dof %d %d: DOFs are 1..6 (surge sway heave roll pitch yaw)\n", o.di,
+                o.dj);
+        gw_bem_free(b);
+        return 2;
     }
-    printf("  max B           %.6e\n", bmax);
-    if (bmin < 0) printf("  min B           %.6e  (negative damping: check the data)\n", bmin);
-    printf("\n  %12s %14s %14s\n", "omega", "A", "B");
-    size_t step = n > 10 ? n / 10 : 1;
-    for (size_t i = 0; i < n; i += step) {
-        double w, a, b;
-        (void)gw_hydro_get(h, i, &w, &a, &b);
-        printf("  %12.6g %14.6e %14.6e\n", w, a, b);
+    gw_hydro *h = NULL;
+    double hd = isnan(o.heading_deg) ? NAN : o.heading_deg * M_PI / 180.0;
+    st = gw_bem_pair(b, (size_t)o.body, o.di, o.dj, hd, &h);
+    if (st != GW_OK) {
+        fprintf(stderr, "body %d (0-based), DOF pair (%d,%d)%s: not in the file (%s)\n", o.body,
+                o.di, o.dj, isnan(hd) ? "" : " at that heading", gw_strerror(st));
+        gw_bem_free(b);
+        return 1;
     }
-    if (fit) {
-        gw_radfit_params fp;
-        gw_radfit *rf = NULL;
-        gw_status fs = gw_radfit_params_init(&fp);
-        if (fs == GW_OK) {
-            fp.log = print_log;
-            fs = gw_radfit_identify(h, &fp, &rf);
-        }
-        if (fs != GW_OK) {
-            printf("\n  radiation fit   failed: %s (%s)\n", gw_strerror(fs), gw_status_name(fs));
-        } else {
-            gw_radfit_quality q;
-            printf("\n  radiation fit   order %zu, A_inf %.6e\n", gw_radfit_order(rf),
-                   gw_radfit_ainf(rf));
-            if (gw_radfit_get_quality(rf, &q) == GW_OK)
-                printf("                  R2(A) %.4f, R2(B) %.4f, max Re(pole) %.3g, passivity "
-                       "margin %.3g, %zu points on %.4g..%.4g rad/s\n",
-                       q.r2_added_mass, q.r2_damping, q.max_pole_real, q.passivity_margin,
-                       q.points_used, q.omega_min, q.omega_max);
-            gw_radfit_free(rf);
-        }
-    }
+    pair_summary(h, &o);
+    table(h, &o);
+    if (o.fit) fit(h, &o);
+    if (o.whole)
+        printf("\n  whole-body fit  not available in this build: gw_radfit_identify_body (MIMO "
+               "radiation fit) is not part of it yet (GW_EUNSUP)\n");
     gw_hydro_free(h);
+    gw_bem_free(b);
     return 0;
 }
