@@ -662,17 +662,17 @@ static int cmp_double(const void *a, const void *b)
 }
 
 /* Mark points: keep[i] = 0 for negative damping and isolated spikes. */
-static size_t detect_bad(const gw_radfit_params *p, size_t n, const double *w, const double *A,
-                         const double *B, unsigned char *keep, double *tmp)
+static size_t detect_bad(const gw_radfit_params *p, int offdiag, size_t n, const double *w,
+                         const double *A, const double *B, unsigned char *keep, double *tmp)
 {
     size_t dropped = 0;
     double bmax = 0.0, amin = INFINITY, amax = -INFINITY;
     for (size_t i = 0; i < n; ++i) {
-        bmax = fmax(bmax, B[i]);
+        bmax = fmax(bmax, offdiag ? fabs(B[i]) : B[i]);
         amin = fmin(amin, A[i]);
         amax = fmax(amax, A[i]);
     }
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t i = 0; i < n && !offdiag; ++i) {
         if (keep[i] && B[i] < 0.0) {
             keep[i] = 0;
             dropped++;
@@ -775,8 +775,16 @@ static gw_status build_model(const rf_work *wk, const order_fit *of, gw_radfit *
 
 gw_status gw_radfit_identify(const gw_hydro *data, const gw_radfit_params *p, gw_radfit **out)
 {
+    return gwi_radfit_identify(data, p, NULL, out, NULL);
+}
+
+gw_status gwi_radfit_identify(const gw_hydro *data, const gw_radfit_params *p,
+                              const gwi_rf_opts *o, gw_radfit **out, int *accepted_out)
+{
     if (!data || !out)
         return GW_EINVAL;
+    const int offdiag = o ? o->offdiag : 0;
+    const int keep_best = o ? o->keep_best : 0;
     gw_status st = check_params(p);
     if (st != GW_OK)
         return st;
@@ -854,7 +862,7 @@ gw_status gw_radfit_identify(const gw_hydro *data, const gw_radfit_params *p, gw
                 ck[c] = 1;
                 idx[c++] = i;
             }
-        dropped = detect_bad(p, c, cw, ca, cb, ck, pts + 3 * N);
+        dropped = detect_bad(p, offdiag, c, cw, ca, cb, ck, pts + 3 * N);
         for (size_t j = 0; j < c; ++j)
             keep[idx[j]] = ck[j];
         free(idx);
@@ -898,7 +906,7 @@ gw_status gw_radfit_identify(const gw_hydro *data, const gw_radfit_params *p, gw
     /* scales: ws = frequency of the largest damping, ks = max |K| */
     size_t imax = 0;
     for (size_t i = 0; i < m; ++i)
-        if (wk.b[i] > wk.b[imax])
+        if ((offdiag ? fabs(wk.b[i]) > fabs(wk.b[imax]) : wk.b[i] > wk.b[imax]))
             imax = i;
     wk.ws = wk.w[imax];
     double aref = known ? ainf : wk.a[m - 1];
@@ -1022,7 +1030,13 @@ gw_status gw_radfit_identify(const gw_hydro *data, const gw_radfit_params *p, gw
             break;
         }
     }
-    if (st == GW_OK && !accepted) {
+    if (st == GW_OK && !accepted && keep_best && isfinite(bestscore)) {
+        rf_log(p, GW_ENOCONV,
+               "radfit: no order in %d..%d reaches R^2 >= %g for A and B; keeping the best "
+               "stable%s fit, order %zu (R2_A = %.5f, R2_B = %.5f)",
+               p->order_min, p->order_max, p->r2_min, p->enforce_passivity ? ", passive" : "",
+               best.n, best.r2a, best.r2b);
+    } else if (st == GW_OK && !accepted) {
         if (isfinite(bestscore))
             rf_log(p, GW_ENOCONV,
                    "radfit: no order in %d..%d reaches R^2 >= %g for A and B; best order %zu "
@@ -1036,8 +1050,11 @@ gw_status gw_radfit_identify(const gw_hydro *data, const gw_radfit_params *p, gw
     if (st == GW_OK) {
         gw_radfit *f = NULL;
         st = build_model(&wk, &best, &f);
-        if (st == GW_OK)
+        if (st == GW_OK) {
             *out = f;
+            if (accepted_out)
+                *accepted_out = accepted;
+        }
     }
     free(blk);
     free(jp);

@@ -56,4 +56,20 @@ gw_status gwi_radfit_make(size_t n, const double *num_asc, const double *den_asc
 void gwi_passivity(size_t n, const double *num, const double *den, double wlo, double whi,
                    double *margin, int *passive, double *wneg, size_t cap, size_t *nneg);
 
+/* Options of the per-pair identification used by the MIMO fit (mimo.c).
+   offdiag: the data is a coupling term K_ij, i != j: negative B is physical
+   (no negative-damping point removal; the frequency scale is that of the
+   largest |B|). keep_best: when no order reaches r2_min, return the best
+   stable (and, if enforced, passive) order instead of GW_ENOCONV. */
+typedef struct gwi_rf_opts {
+    int offdiag;
+    int keep_best;
+} gwi_rf_opts;
+
+/* gw_radfit_identify with options (o NULL = the public behaviour). On GW_OK
+   *accepted (optional) is 1 when the model reaches r2_min, 0 when it is the
+   best kept by keep_best (logged as GW_ENOCONV). */
+gw_status gwi_radfit_identify(const gw_hydro *data, const gw_radfit_params *p,
+                              const gwi_rf_opts *o, gw_radfit **out, int *accepted);
+
 #endif /* GW_RADFIT_INTERNAL_H */
