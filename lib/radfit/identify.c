@@ -871,6 +871,8 @@ gw_status gwi_radfit_identify(const gw_hydro *data, const gw_radfit_params *p,
     size_t m = 0;
     for (size_t i = 0; i < N; ++i)
         m += keep[i];
+    if (o && o->keep_out)
+        memcpy(o->keep_out, keep, N);
     size_t nmin = (size_t)(p->order_min < 2 ? 2 : p->order_min);
     size_t need = known ? 2 * nmin - 1 : 2 * nmin;
     /* 2m real rows; ask for at least one more point than unknowns */

@@ -64,6 +64,7 @@ void gwi_passivity(size_t n, const double *num, const double *den, double wlo, d
 typedef struct gwi_rf_opts {
     int offdiag;
     int keep_best;
+    unsigned char *keep_out; /* optional, gw_hydro_size entries: 1 for the points used */
 } gwi_rf_opts;
 
 /* gw_radfit_identify with options (o NULL = the public behaviour). On GW_OK

@@ -1,0 +1,81 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Private interface of the MIMO radiation fit (mimo.c): the layout of a
+ * gw_radfit_mimo, the array-based fitting core that gw_radfit_identify_body
+ * (mimo_bem.c) feeds from a gw_bem, and its thresholds. Tests include this
+ * header to drive the core with synthetic and per-pair loaded data.
+ */
+#ifndef GW_RADFIT_MIMO_INTERNAL_H
+#define GW_RADFIT_MIMO_INTERNAL_H
+
+#include <complex.h>
+#include "radfit/radfit_internal.h"
+
+/* Relative thresholds for dropping negligible pairs (physics.md section 9). */
+#define GWI_MIMO_DIAG_REL 1e-3 /* max|K_ii| < this x largest diagonal of the same kind */
+#define GWI_MIMO_OFF_REL  1e-3 /* max|K_ij| < this x sqrt(max|K_ii| max|K_jj|) */
+
+/* Pair states (i <= j, 0-based DOFs). */
+enum { GWI_PAIR_INACTIVE = 0, GWI_PAIR_DROPPED = 1, GWI_PAIR_FITTED = 2 };
+
+typedef struct gwi_mimo_opts {
+    double diag_rel, off_rel; /* thresholds above; >= 0 */
+} gwi_mimo_opts;
+
+void gwi_mimo_opts_init(gwi_mimo_opts *o);
+
+/* One fitted pair: K_ij(s) = sum_k res[k] / (s - pole[k]); complex poles come
+   as (p, conj p) consecutive with conjugate residues, +imag first. */
+typedef struct gwi_mimo_pair {
+    int state;                         /* GWI_PAIR_* */
+    int accepted;                      /* reached r2_min (else best kept, warned) */
+    int repaired;                      /* residues changed by the MIMO repair */
+    size_t n;                          /* order */
+    double complex pole[GW_MAX_RAD_ORDER], res[GW_MAX_RAD_ORDER];
+    double complex res0[GW_MAX_RAD_ORDER]; /* residues of the SISO fit (before repair) */
+    double scale;                      /* max |K_ij| of the data on the band */
+    double sst_a, sst_b;               /* sum of squares about the mean of A and B on the band */
+    gw_radfit_quality q;
+} gwi_mimo_pair;
+
+struct gw_radfit_mimo {
+    unsigned mask;                     /* active DOFs (GW_DOF_*) */
+    gwi_mimo_pair pair[21];            /* i <= j, index gwi_pair_index(i, j) */
+    double a_inf[36];                  /* symmetric */
+    double wlo, whi;                   /* band fitted [rad/s] */
+    double ds[6];                      /* 1/sqrt(max|K_ii|): congruence scaling of the checks */
+    double coupling_scale;             /* factor applied to every coupling term by the
+                                          last-resort repair (1: not applied) */
+    double margin;                     /* MIMO passivity margin */
+    int repaired;                      /* the MIMO repair ran */
+    size_t order;                      /* total states */
+    gw_real *a, *b, *c;                /* order^2, order x 6, 6 x order (one block) */
+};
+
+/* index of pair (i, j), 0-based DOFs, any order */
+static inline size_t gwi_pair_index(int i, int j)
+{
+    if (i > j) {
+        int t = i;
+        i = j;
+        j = t;
+    }
+    return (size_t)(i * 6 - i * (i - 1) / 2 + (j - i));
+}
+
+/* The array core of gw_radfit_identify_body: n frequencies omega (increasing,
+   > 0), added_mass and damping n x 36 (row-major 6x6 per frequency, SI),
+   a_inf 36 or NULL (then p->ainf_mode must not be KNOWN), active DOFs
+   dof_mask (1..GW_DOF_ALL). Only the entries of active DOFs are read; the
+   two triangles are averaged (K_ij = K_ji; the asymmetry is logged). o NULL:
+   defaults. Statuses as gw_radfit_identify_body. */
+gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added_mass,
+                              const double *damping, const double *a_inf, unsigned dof_mask,
+                              const gw_radfit_params *p, const gwi_mimo_opts *o,
+                              gw_radfit_mimo **out);
+
+/* MIMO passivity margin (the public definition) of f; when wmin is not NULL
+   the frequency of the minimum of lambda_min is stored. */
+gw_status gwi_mimo_margin(const gw_radfit_mimo *f, double *margin, double *wmin);
+
+#endif /* GW_RADFIT_MIMO_INTERNAL_H */

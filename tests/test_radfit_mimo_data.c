@@ -1,0 +1,245 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * The MIMO radiation fit (array core of gw_radfit_identify_body) on the real
+ * six-DOF data of ../shared/data/hydro/raw, loaded pair by pair with
+ * gw_hydro_load (dof_i, dof_j = 1..6) into n x 36 arrays: the FPSO (WAMIT
+ * .1/.3/.hst), the cylinder (WAMIT .out) and the ellipsoid (Capytaine .nc).
+ * Required (physics.md section 9): every fitted pair stable, the MIMO model
+ * passive (margin >= 0, and lambda_min of the Hermitian part of K(jw) >= 0
+ * re-checked here on an independent grid), every non-negligible diagonal
+ * pair R2 >= 0.98 for A and B, the negligible ones dropped (the cylinder's
+ * yaw, the zero-by-symmetry couplings), and the model's A(w), B(w) against
+ * the data.
+ */
+#include "gw_test.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <lapacke.h>
+#include <gyrowec/radfit.h>
+#include "radfit/mimo_internal.h"
+
+typedef struct body_data {
+    size_t n;
+    double *omega, *A, *B; /* n, n x 36, n x 36 */
+    double ainf[36];
+    int has_ainf;
+} body_data;
+
+static int load_body(const char *rel, body_data *d)
+{
+    char path[1024];
+    if (!gw_test_data_path(path, sizeof(path), rel))
+        return 0;
+    memset(d, 0, sizeof(*d));
+    for (int i = 1; i <= 6; ++i)
+        for (int j = 1; j <= 6; ++j) {
+            gw_hydro_load_params lp;
+            gw_hydro_load_params_init(&lp);
+            lp.dof_i = i;
+            lp.dof_j = j;
+            gw_hydro *h = NULL;
+            gw_status st = gw_hydro_load(path, &lp, &h);
+            if (st != GW_OK) {
+                /* pair absent from the file: zero by symmetry */
+                assert_int_equal(st, GW_EINVAL);
+                continue;
+            }
+            size_t n = gw_hydro_size(h);
+            if (!d->omega) {
+                d->n = n;
+                d->omega = calloc(n, sizeof(double));
+                d->A = calloc(n * 36, sizeof(double));
+                d->B = calloc(n * 36, sizeof(double));
+                assert_non_null(d->omega);
+                assert_non_null(d->A);
+                assert_non_null(d->B);
+            }
+            assert_int_equal(n, d->n);
+            for (size_t q = 0; q < n; ++q) {
+                double w, a, b;
+                assert_int_equal(gw_hydro_get(h, q, &w, &a, &b), GW_OK);
+                if (d->omega[q] != 0.0)
+                    assert_true(d->omega[q] == w);
+                d->omega[q] = w;
+                d->A[q * 36 + (size_t)((i - 1) * 6 + j - 1)] = a;
+                d->B[q * 36 + (size_t)((i - 1) * 6 + j - 1)] = b;
+            }
+            double ai;
+            if (gw_hydro_ainf(h, &ai)) {
+                d->ainf[(i - 1) * 6 + j - 1] = ai;
+                d->has_ainf = 1;
+            }
+            gw_hydro_free(h);
+        }
+    assert_non_null(d->omega);
+    return 1;
+}
+
+static void free_body(body_data *d)
+{
+    free(d->omega);
+    free(d->A);
+    free(d->B);
+}
+
+/* lambda_min of the Hermitian part of the active block of K(jw), and ||K|| */
+static double herm_min(const double *re, const double *im, unsigned mask, double *nrm)
+{
+    int act[6], k = 0;
+    for (int i = 0; i < 6; ++i)
+        if (mask & (1u << i))
+            act[k++] = i;
+    lapack_complex_double H[36], K[36];
+    double ev[6];
+    for (int a = 0; a < k; ++a)
+        for (int b = 0; b < k; ++b) {
+            double complex kab = re[act[a] * 6 + act[b]] + I * im[act[a] * 6 + act[b]];
+            double complex kba = re[act[b] * 6 + act[a]] + I * im[act[b] * 6 + act[a]];
+            H[a + b * k] = 0.5 * (kab + conj(kba));
+            K[a + b * k] = kab;
+        }
+    assert_int_equal(LAPACKE_zheev(LAPACK_COL_MAJOR, 'N', 'U', k, H, k, ev), 0);
+    double sv[6], sup[6];
+    assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', k, k, K, k, sv, NULL, 1, NULL, 1, sup), 0);
+    *nrm = sv[0];
+    return ev[0];
+}
+
+static void dbg_asym(const gw_radfit_mimo *f)
+{
+    for (int i = 0; i < 6; ++i)
+        for (int j = i; j < 6; ++j) {
+            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, j)];
+            if (pp->state != GWI_PAIR_FITTED) continue;
+            double c0 = 0, ci = 0, c00 = 0, ci0 = 0;
+            for (size_t m = 0; m < pp->n; ++m) {
+                double complex p = pp->pole[m];
+                c0 += creal(pp->res[m] / (p * p * p)); ci += -creal(pp->res[m] * p);
+                c00 += creal(pp->res0[m] / (p * p * p)); ci0 += -creal(pp->res0[m] * p);
+            }
+            print_message("(%d,%d) n=%zu C0 %.4g (siso %.4g) Cinf %.4g (siso %.4g) ds %.3g %.3g\n", i+1, j+1, pp->n, c0, c00, ci, ci0, f->ds[i], f->ds[j]);
+        }
+}
+
+typedef struct expect {
+    const char *rel;
+    unsigned mask;
+    int dropped_diag[6]; /* 1: the diagonal (i,i) must be dropped as negligible */
+    double omega_max;    /* band; 0 = all */
+} expect;
+
+static void fit_file(const expect *e)
+{
+    GW_REQUIRE_DATA();
+    body_data d;
+    if (!load_body(e->rel, &d))
+        skip();
+    gw_radfit_params p;
+    gw_radfit_params_init(&p);
+    p.r2_min = 0.98;
+    p.order_max = 10;
+    p.omega_max = e->omega_max;
+    gw_test_log lg;
+    memset(&lg, 0, sizeof(lg));
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_radfit_mimo *f = NULL;
+    unsigned mask = e->mask;
+    if (getenv("GW_TEST_MASK"))
+        mask = (unsigned)strtoul(getenv("GW_TEST_MASK"), NULL, 0);
+    gw_status st = gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL, mask,
+                                       &p, NULL, &f);
+    if (st != GW_OK || getenv("GW_TEST_VERBOSE"))
+        print_message("%s\n", lg.text);
+    assert_int_equal(st, GW_OK);
+    if (getenv("GW_TEST_VERBOSE")) dbg_asym(f);
+
+    double margin;
+    assert_int_equal(gw_radfit_mimo_margin(f, &margin), GW_OK);
+    print_message("%s: margin %.3g, %zu states\n", e->rel, margin, f->order);
+    assert_true(margin >= 0.0);
+
+    /* pairs */
+    for (int i = 1; i <= 6; ++i)
+        for (int j = i; j <= 6; ++j) {
+            gw_radfit_quality q;
+            gw_status s = gw_radfit_mimo_pair_quality(f, i, j, &q);
+            if (!(e->mask & (1u << (i - 1))) || !(e->mask & (1u << (j - 1)))) {
+                assert_int_equal(s, GW_ESTATE);
+                continue;
+            }
+            if (i == j && e->dropped_diag[i - 1]) {
+                assert_int_equal(s, GW_ESTATE);
+                continue;
+            }
+            if (i == j)
+                assert_int_equal(s, GW_OK);
+            if (s != GW_OK)
+                continue;
+            print_message("  (%d,%d): order %zu R2_A %.4f R2_B %.4f max Re p %.3g\n", i, j,
+                          f->pair[gwi_pair_index(i - 1, j - 1)].n, q.r2_added_mass,
+                          q.r2_damping, q.max_pole_real);
+            assert_true(q.max_pole_real < 0.0);
+            if (i == j) {
+                assert_true(q.r2_added_mass >= 0.98);
+                assert_true(q.r2_damping >= 0.98);
+                assert_true(q.passivity_margin >= 0.0);
+            }
+        }
+
+    /* independent passivity re-check on a grid offset from the library's */
+    double lmin = INFINITY, kmax = 0.0, wl = 0.0;
+    for (int g = 0; g < 4999; ++g) {
+        double w = 0.013 * d.omega[0] * pow(77.0 * d.omega[d.n - 1] / (0.013 * d.omega[0]), g / 4998.0);
+        double re[36], im[36], nrm;
+        assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
+        double l = herm_min(re, im, mask, &nrm);
+        if (l < lmin) {
+            lmin = l;
+            wl = w;
+        }
+        kmax = fmax(kmax, nrm);
+    }
+    print_message("  independent check: min lambda / max ||K|| = %.3g at w = %.5g rad/s\n",
+                  lmin / kmax, wl);
+    assert_true(lmin >= -1e-12 * kmax);
+    assert_true(lmin / kmax >= margin - 1e-9);
+
+    gw_radfit_mimo_free(f);
+    free_body(&d);
+}
+
+static void test_fpso(void **state)
+{
+    (void)state;
+    expect e = {"hydro/raw/wamit_numeric_fpso/fpso.1", GW_DOF_ALL, {0}, 0.0};
+    fit_file(&e);
+}
+
+static void test_cylinder(void **state)
+{
+    (void)state;
+    expect e = {"hydro/raw/wamit_out_cylinder/cyl.out", GW_DOF_ALL, {0, 0, 0, 0, 0, 1}, 0.0};
+    fit_file(&e);
+}
+
+static void test_ellipsoid(void **state)
+{
+    (void)state;
+    expect e = {"hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", GW_DOF_ALL, {0}, 0.0};
+    fit_file(&e);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fpso),
+        cmocka_unit_test(test_cylinder),
+        cmocka_unit_test(test_ellipsoid),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
