@@ -109,28 +109,22 @@ static double herm_min(const double *re, const double *im, unsigned mask, double
     return ev[0];
 }
 
-static void dbg_asym(const gw_radfit_mimo *f)
-{
-    for (int i = 0; i < 6; ++i)
-        for (int j = i; j < 6; ++j) {
-            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, j)];
-            if (pp->state != GWI_PAIR_FITTED) continue;
-            double c0 = 0, ci = 0, c00 = 0, ci0 = 0;
-            for (size_t m = 0; m < pp->n; ++m) {
-                double complex p = pp->pole[m];
-                c0 += creal(pp->res[m] / (p * p * p)); ci += -creal(pp->res[m] * p);
-                c00 += creal(pp->res0[m] / (p * p * p)); ci0 += -creal(pp->res0[m] * p);
-            }
-            print_message("(%d,%d) n=%zu C0 %.4g (siso %.4g) Cinf %.4g (siso %.4g) ds %.3g %.3g\n", i+1, j+1, pp->n, c0, c00, ci, ci0, f->ds[i], f->ds[j]);
-        }
-}
-
 typedef struct expect {
     const char *rel;
     unsigned mask;
     int dropped_diag[6]; /* 1: the diagonal (i,i) must be dropped as negligible */
     double omega_max;    /* band; 0 = all */
+    const char *couplings; /* the coupling pairs that must be fitted, e.g. "15 24"; all
+                              others are zero by symmetry and must be dropped */
 } expect;
+
+static int coupling_expected(const expect *e, int i, int j)
+{
+    for (const char *c = e->couplings; c[0] && c[1]; c += (c[2] ? 3 : 2))
+        if (c[0] - '0' == i && c[1] - '0' == j)
+            return 1;
+    return 0;
+}
 
 static void fit_file(const expect *e)
 {
@@ -149,14 +143,11 @@ static void fit_file(const expect *e)
     p.log_user = &lg;
     gw_radfit_mimo *f = NULL;
     unsigned mask = e->mask;
-    if (getenv("GW_TEST_MASK"))
-        mask = (unsigned)strtoul(getenv("GW_TEST_MASK"), NULL, 0);
     gw_status st = gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL, mask,
                                        &p, NULL, &f);
     if (st != GW_OK || getenv("GW_TEST_VERBOSE"))
         print_message("%s\n", lg.text);
     assert_int_equal(st, GW_OK);
-    if (getenv("GW_TEST_VERBOSE")) dbg_asym(f);
 
     double margin;
     assert_int_equal(gw_radfit_mimo_margin(f, &margin), GW_OK);
@@ -178,6 +169,8 @@ static void fit_file(const expect *e)
             }
             if (i == j)
                 assert_int_equal(s, GW_OK);
+            else
+                assert_int_equal(s, coupling_expected(e, i, j) ? GW_OK : GW_ESTATE);
             if (s != GW_OK)
                 continue;
             print_message("  (%d,%d): order %zu R2_A %.4f R2_B %.4f max Re p %.3g\n", i, j,
@@ -216,21 +209,24 @@ static void fit_file(const expect *e)
 static void test_fpso(void **state)
 {
     (void)state;
-    expect e = {"hydro/raw/wamit_numeric_fpso/fpso.1", GW_DOF_ALL, {0}, 0.0};
+    expect e = {"hydro/raw/wamit_numeric_fpso/fpso.1", GW_DOF_ALL, {0}, 0.0,
+                "13 15 24 26 35 46"}; /* port-starboard symmetric hull */
     fit_file(&e);
 }
 
 static void test_cylinder(void **state)
 {
     (void)state;
-    expect e = {"hydro/raw/wamit_out_cylinder/cyl.out", GW_DOF_ALL, {0, 0, 0, 0, 0, 1}, 0.0};
+    /* axisymmetric: yaw radiation is numerical noise */
+    expect e = {"hydro/raw/wamit_out_cylinder/cyl.out", GW_DOF_ALL, {0, 0, 0, 0, 0, 1}, 0.0, "15 24"};
     fit_file(&e);
 }
 
 static void test_ellipsoid(void **state)
 {
     (void)state;
-    expect e = {"hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", GW_DOF_ALL, {0}, 0.0};
+    /* a spheroid (axisymmetric about z): yaw radiation is numerical noise */
+    expect e = {"hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", GW_DOF_ALL, {0, 0, 0, 0, 0, 1}, 0.0, "15 24"};
     fit_file(&e);
 }
 

@@ -311,7 +311,7 @@ static gw_status candidate(const lam_eval *le, check *c, double w, double l, dou
 static gw_status mimo_check(const gw_radfit_mimo *f, int scaled, double trel, check *c)
 {
     int act[6];
-    int k = active_list(f->mask, act);
+    int k = active_list(f->fitmask, act);
     lam_eval le = {f, act, k, scaled};
     memset(c, 0, sizeof(*c));
     c->passive = 1;
@@ -884,7 +884,7 @@ static gw_status mimo_repair(gw_radfit_mimo *f, const gw_radfit_params *p, size_
     memset(&rc, 0, sizeof(rc));
     rc.f = f;
     rc.p = p;
-    rc.k = active_list(f->mask, rc.act);
+    rc.k = active_list(f->fitmask, rc.act);
     for (size_t pi = 0; pi < 21; ++pi)
         if (f->pair[pi].state == GWI_PAIR_FITTED) {
             rc.off[pi] = rc.npar;
@@ -1374,8 +1374,17 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
                      j + 1, pp->n, pp->q.r2_added_mass, pp->q.r2_damping);
         }
 
-    /* MIMO passivity: check, repair */
+    /* MIMO passivity: check, repair (on the DOFs with a fitted diagonal:
+       the others have zero rows) */
+    f->fitmask = 0;
+    for (int a = 0; a < k; ++a)
+        if (f->pair[gwi_pair_index(act[a], act[a])].state == GWI_PAIR_FITTED)
+            f->fitmask |= 1u << act[a];
     check c;
+    if (st == GW_OK && f->fitmask == 0) {
+        mlog(p, GW_ESING, "mimo: no diagonal pair has radiation: nothing to fit");
+        st = GW_ESING;
+    }
     if (st == GW_OK)
         st = mimo_check(f, 1, MIMO_DELTA, &c);
     if (st == GW_OK) {

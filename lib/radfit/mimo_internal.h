@@ -40,6 +40,7 @@ typedef struct gwi_mimo_pair {
 
 struct gw_radfit_mimo {
     unsigned mask;                     /* active DOFs (GW_DOF_*) */
+    unsigned fitmask;                  /* active DOFs whose diagonal is fitted */
     gwi_mimo_pair pair[21];            /* i <= j, index gwi_pair_index(i, j) */
     double a_inf[36];                  /* symmetric */
     double wlo, whi;                   /* band fitted [rad/s] */
