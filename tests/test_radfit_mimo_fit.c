@@ -1,0 +1,406 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * The MIMO radiation fit core (gwi_radfit_mimo_fit) on synthetic data from
+ * a known passive MIMO kernel K(s) = sum_m M_m k_m(s), with k_m(s) =
+ * a_m s / (s^2 + 2 z_m w_m s + w_m^2) passive SISO kernels and M_m
+ * symmetric positive definite 3x3 matrices (surge, heave, pitch), so
+ * Re K(jw) = sum_m Re k_m(jw) M_m is positive definite for every w > 0:
+ * - round trip: every pair's poles within 1e-6 relative, K(jw) within 1e-6
+ *   of the truth, margin >= 0, no repair;
+ * - gw_radfit_mimo_eval equals C (jwI - A)^{-1} B of the stacked state space
+ *   (LAPACK zgesv here), A is 1x1/2x2 block diagonal, B has one input per state;
+ * - a model with each K_ii passive but the Hermitian part indefinite (one
+ *   coupling scaled up): the check finds it (enforce_passivity = 0 reports a
+ *   negative margin) and the repair fixes it (margin >= 0, lambda_min >= 0 on
+ *   an independent grid, the diagonal pairs still R2 >= 0.98);
+ * - bad input: statuses, outputs untouched, allocation failures.
+ */
+#include "gw_test.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <lapacke.h>
+#include <gyrowec/radfit.h>
+#include "radfit/mimo_internal.h"
+
+#define NW 240
+static const int dofs[3] = {0, 2, 4}; /* surge, heave, pitch */
+
+typedef struct truth {
+    double a[2], z[2], w[2];
+    double M[2][9]; /* symmetric PD, over dofs[] */
+    double ainf[36];
+} truth;
+
+static void truth_init(truth *t, double coupling_boost)
+{
+    memset(t, 0, sizeof(*t));
+    t->a[0] = 2.0e5;
+    t->z[0] = 0.45;
+    t->w[0] = 0.9;
+    t->a[1] = 7.0e4;
+    t->z[1] = 0.3;
+    t->w[1] = 2.1;
+    /* M = L L^T with scales 1 (surge), 3 (heave), 10 (pitch, a lever arm) */
+    const double L0[9] = {1.0, 0.0, 0.0, 0.4, 2.8, 0.0, 6.0, 1.5, 7.0};
+    const double L1[9] = {0.8, 0.0, 0.0, -0.5, 2.0, 0.0, -5.0, 3.0, 6.0};
+    for (int m = 0; m < 2; ++m) {
+        const double *L = m ? L1 : L0;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                double v = 0.0;
+                for (int k = 0; k < 3; ++k)
+                    v += L[i * 3 + k] * L[j * 3 + k];
+                t->M[m][i * 3 + j] = v;
+            }
+    }
+    /* surge-pitch coupling scaled: each K_ii unchanged (passive), the
+       Hermitian part indefinite when boosted enough */
+    for (int m = 0; m < 2; ++m) {
+        t->M[m][0 * 3 + 2] *= coupling_boost;
+        t->M[m][2 * 3 + 0] *= coupling_boost;
+    }
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            t->ainf[dofs[i] * 6 + dofs[j]] = 1.0e4 * (i == j ? 3.0 + i : 0.5);
+}
+
+static double complex kt(const truth *t, int i, int j, double complex s)
+{
+    double complex v = 0.0;
+    for (int m = 0; m < 2; ++m)
+        v += t->M[m][i * 3 + j] * t->a[m] * s / (s * s + 2.0 * t->z[m] * t->w[m] * s + t->w[m] * t->w[m]);
+    return v;
+}
+
+typedef struct data {
+    double omega[NW], A[NW * 36], B[NW * 36];
+} data;
+
+static void make_data(const truth *t, data *d)
+{
+    memset(d, 0, sizeof(*d));
+    for (int q = 0; q < NW; ++q) {
+        double w = 0.05 * pow(10.0 / 0.05, q / (double)(NW - 1));
+        d->omega[q] = w;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                double complex k = kt(t, i, j, I * w);
+                size_t e = (size_t)q * 36 + (size_t)(dofs[i] * 6 + dofs[j]);
+                d->B[e] = creal(k);
+                d->A[e] = t->ainf[dofs[i] * 6 + dofs[j]] + cimag(k) / w;
+            }
+    }
+}
+
+static const unsigned MASK = GW_DOF_SURGE | GW_DOF_HEAVE | GW_DOF_PITCH;
+
+static void params(gw_radfit_params *p, double r2)
+{
+    gw_radfit_params_init(p);
+    p->r2_min = r2;
+    p->order_max = 8;
+    p->ainf_mode = GW_AINF_KNOWN;
+}
+
+/* lambda_min of the Hermitian part of the active 3x3 block / ||K|| */
+static double lam_min(const double *re, const double *im, double *nrm)
+{
+    lapack_complex_double H[9], K[9];
+    double ev[3], sv[3], sup[3];
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            double complex kab = re[dofs[a] * 6 + dofs[b]] + I * im[dofs[a] * 6 + dofs[b]];
+            double complex kba = re[dofs[b] * 6 + dofs[a]] + I * im[dofs[b] * 6 + dofs[a]];
+            H[a + 3 * b] = 0.5 * (kab + conj(kba));
+            K[a + 3 * b] = kab;
+        }
+    assert_int_equal(LAPACKE_zheev(LAPACK_COL_MAJOR, 'N', 'U', 3, H, 3, ev), 0);
+    assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', 3, 3, K, 3, sv, NULL, 1, NULL, 1, sup), 0);
+    *nrm = sv[0];
+    return ev[0];
+}
+
+/* K from the stacked state space: C (jwI - A)^{-1} B */
+static void ss_eval(const gw_radiation_mimo *v, double w, double complex *K)
+{
+    size_t n = v->order;
+    lapack_complex_double *M = calloc(n * n, sizeof(*M)), *X = calloc(n * 6, sizeof(*X));
+    lapack_int *piv = calloc(n, sizeof(*piv));
+    assert_non_null(M);
+    assert_non_null(X);
+    assert_non_null(piv);
+    for (size_t r = 0; r < n; ++r) {
+        for (size_t c = 0; c < n; ++c)
+            M[r + c * n] = (r == c ? I * w : 0.0) - v->a[r * n + c];
+        for (size_t c = 0; c < 6; ++c)
+            X[r + c * n] = v->b[r * 6 + c];
+    }
+    assert_int_equal(LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 6, M, (lapack_int)n, piv, X,
+                                   (lapack_int)n), 0);
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+            double complex s = 0.0;
+            for (size_t r = 0; r < n; ++r)
+                s += v->c[(size_t)i * n + r] * X[r + (size_t)j * n];
+            K[i * 6 + j] = s;
+        }
+    free(M);
+    free(X);
+    free(piv);
+}
+
+static void test_round_trip(void **state)
+{
+    (void)state;
+    truth t;
+    truth_init(&t, 1.0);
+    data *d = malloc(sizeof(*d));
+    assert_non_null(d);
+    make_data(&t, d);
+    gw_radfit_params p;
+    params(&p, 0.999999);
+    gw_test_log lg;
+    memset(&lg, 0, sizeof(lg));
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_radfit_mimo *f = NULL;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_OK);
+    assert_true(gw_test_log_contains(&lg, "MIMO passivity holds"));
+    assert_false(f->repaired);
+    double margin;
+    assert_int_equal(gw_radfit_mimo_margin(f, &margin), GW_OK);
+    assert_true(margin > 0.0);
+
+    /* poles of every pair: the union of the two modes' poles */
+    double complex tp[4];
+    for (int m = 0; m < 2; ++m) {
+        double wd = t.w[m] * sqrt(1.0 - t.z[m] * t.z[m]);
+        tp[2 * m] = -t.z[m] * t.w[m] + I * wd;
+        tp[2 * m + 1] = -t.z[m] * t.w[m] - I * wd;
+    }
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dofs[a], dofs[b])];
+            assert_int_equal(pp->state, GWI_PAIR_FITTED);
+            assert_int_equal(pp->n, 4);
+            for (int k = 0; k < 4; ++k) {
+                double best = INFINITY;
+                for (size_t m = 0; m < pp->n; ++m)
+                    best = fmin(best, cabs(pp->pole[m] - tp[k]) / cabs(tp[k]));
+                assert_true(best < 1e-6);
+            }
+            gw_radfit_quality q;
+            assert_int_equal(gw_radfit_mimo_pair_quality(f, dofs[a] + 1, dofs[b] + 1, &q), GW_OK);
+            assert_true(q.r2_added_mass > 0.999999 && q.r2_damping > 0.999999);
+            assert_true(q.max_pole_real < 0.0);
+        }
+    /* pairs outside the mask are reported dropped */
+    gw_radfit_quality q;
+    assert_int_equal(gw_radfit_mimo_pair_quality(f, 2, 2, &q), GW_ESTATE);
+    assert_int_equal(gw_radfit_mimo_pair_quality(f, 1, 2, &q), GW_ESTATE);
+    assert_int_equal(gw_radfit_mimo_pair_quality(f, 0, 2, &q), GW_EINVAL);
+    assert_int_equal(gw_radfit_mimo_pair_quality(f, 1, 7, &q), GW_EINVAL);
+
+    /* K(jw) against the truth, and against the stacked state space */
+    gw_radiation_mimo v;
+    memset(&v, 0, sizeof(v));
+    v.struct_size = sizeof(v);
+    assert_int_equal(gw_radfit_mimo_radiation(f, &v), GW_OK);
+    assert_int_equal(v.order, 3 * 4 + 3 * 2 * 4); /* 3 diagonal + 3 coupling pairs (two copies) */
+    for (size_t r = 0; r < v.order; ++r) {
+        int nb = 0;
+        for (size_t c = 0; c < 6; ++c)
+            nb += v.b[r * 6 + c] != 0.0;
+        assert_true(nb <= 1); /* each state is driven by one DOF velocity */
+        for (size_t c = 0; c < v.order; ++c) {
+            size_t lo = r > 0 && v.a[r * v.order + r - 1] != 0.0 ? r - 1 : r;
+            if (c + 1 < lo || c > r + 1)
+                assert_true(v.a[r * v.order + c] == 0.0); /* 1x1 / 2x2 blocks only */
+        }
+    }
+    for (int g = 0; g < 41; ++g) {
+        double w = 0.01 * pow(10.0, g / 10.0);
+        double re[36], im[36];
+        assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
+        double complex Kss[36];
+        ss_eval(&v, w, Kss);
+        double kn = 0.0;
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+                kn = fmax(kn, cabs(kt(&t, a, b, I * w)));
+        for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j) {
+                double complex ke = re[i * 6 + j] + I * im[i * 6 + j];
+                double complex tr = 0.0;
+                int ai = -1, bj = -1;
+                for (int a = 0; a < 3; ++a) {
+                    if (dofs[a] == i)
+                        ai = a;
+                    if (dofs[a] == j)
+                        bj = a;
+                }
+                if (ai >= 0 && bj >= 0)
+                    tr = kt(&t, ai, bj, I * w);
+                assert_true(cabs(ke - tr) <= 1e-6 * kn);
+                assert_true(cabs(ke - Kss[i * 6 + j]) <= 1e-10 * kn);
+            }
+    }
+    double ai[36];
+    assert_int_equal(gw_radfit_mimo_ainf(f, ai), GW_OK);
+    for (int e = 0; e < 36; ++e)
+        assert_true(ai[e] == t.ainf[e]);
+    gw_radfit_mimo_free(f);
+    free(d);
+}
+
+static void test_repair(void **state)
+{
+    (void)state;
+    truth t;
+    truth_init(&t, 2.5);
+    data *d = malloc(sizeof(*d));
+    assert_non_null(d);
+    make_data(&t, d);
+    /* the truth is diagonally passive but not MIMO passive */
+    double tmin = INFINITY;
+    for (int g = 0; g < 400; ++g) {
+        double w = 0.01 * pow(10.0, g / 100.0);
+        double re[36] = {0}, im[36] = {0}, nrm;
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) {
+                double complex k = kt(&t, a, b, I * w);
+                re[dofs[a] * 6 + dofs[b]] = creal(k);
+                im[dofs[a] * 6 + dofs[b]] = cimag(k);
+                if (a == b)
+                    assert_true(creal(k) > 0.0);
+            }
+        tmin = fmin(tmin, lam_min(re, im, &nrm) / nrm);
+    }
+    print_message("  truth: min lambda / ||K|| = %.3g\n", tmin);
+    assert_true(tmin < -1e-3);
+
+    gw_radfit_params p;
+    params(&p, 0.999);
+    p.enforce_passivity = 0;
+    gw_radfit_mimo *f = NULL;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_OK);
+    double margin;
+    assert_int_equal(gw_radfit_mimo_margin(f, &margin), GW_OK);
+    print_message("  unrepaired fit: margin %.3g\n", margin);
+    assert_true(margin < -1e-3); /* the check finds it */
+    gw_radfit_mimo_free(f);
+
+    p.enforce_passivity = 1;
+    gw_test_log lg;
+    memset(&lg, 0, sizeof(lg));
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    f = NULL;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_OK);
+    assert_true(gw_test_log_contains(&lg, "VIOLATED"));
+    assert_true(f->repaired);
+    assert_int_equal(gw_radfit_mimo_margin(f, &margin), GW_OK);
+    assert_true(margin >= 0.0);
+    double lmin = INFINITY, kmax = 0.0;
+    for (int g = 0; g < 3001; ++g) {
+        double w = 0.0003 * pow(1000.0 / 0.0003, g / 3000.0);
+        double re[36], im[36], nrm;
+        assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
+        lmin = fmin(lmin, lam_min(re, im, &nrm));
+        kmax = fmax(kmax, nrm);
+    }
+    assert_true(lmin >= 0.0);
+    for (int a = 0; a < 3; ++a) {
+        gw_radfit_quality q;
+        assert_int_equal(gw_radfit_mimo_pair_quality(f, dofs[a] + 1, dofs[a] + 1, &q), GW_OK);
+        print_message("  repaired (%d,%d): R2_A %.5f R2_B %.5f\n", dofs[a] + 1, dofs[a] + 1,
+                      q.r2_added_mass, q.r2_damping);
+        assert_true(q.r2_added_mass >= 0.98 && q.r2_damping >= 0.98); /* physics.md section 9 */
+        assert_true(q.passivity_margin >= 0.0);
+    }
+    gw_radfit_quality q;
+    assert_int_equal(gw_radfit_mimo_pair_quality(f, 1, 5, &q), GW_OK);
+    print_message("  repaired (1,5): R2_A %.5f R2_B %.5f\n", q.r2_added_mass, q.r2_damping);
+    assert_true(q.r2_damping < 0.999); /* the indefinite coupling had to change */
+    gw_radfit_mimo_free(f);
+    free(d);
+}
+
+static void test_bad_input(void **state)
+{
+    (void)state;
+    truth t;
+    truth_init(&t, 1.0);
+    data *d = malloc(sizeof(*d));
+    assert_non_null(d);
+    make_data(&t, d);
+    gw_radfit_params p;
+    params(&p, 0.99);
+    gw_radfit_mimo *sentinel = (gw_radfit_mimo *)&p, *f = sentinel;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, NULL, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_EINVAL);
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, NULL, NULL, &f), GW_EINVAL);
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, 0, &p, NULL, &f), GW_EINVAL);
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, 0x40, &p, NULL, &f), GW_EINVAL);
+    assert_int_equal(gwi_radfit_mimo_fit(3, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_ESIZE);
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, NULL, MASK, &p, NULL, &f), GW_ESTATE);
+    gw_radfit_params bad = p;
+    bad.struct_size = 3;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &bad, NULL, &f), GW_EINVAL);
+    bad = p;
+    bad.r2_min = 2.0;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &bad, NULL, &f), GW_EINVAL);
+    double keep = d->B[10 * 36 + 2 * 6 + 4];
+    d->B[10 * 36 + 2 * 6 + 4] = NAN; /* heave-pitch, active */
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_ENONFINITE);
+    d->B[10 * 36 + 2 * 6 + 4] = keep;
+    d->B[10 * 36 + 1 * 6 + 1] = NAN; /* sway: not active, not read */
+    keep = d->omega[7];
+    d->omega[7] = d->omega[6];
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_EINVAL);
+    d->omega[7] = keep;
+    assert_ptr_equal(f, sentinel);
+
+    /* allocation failures: a clean status, nothing returned */
+    gw_status st = GW_ENOMEM;
+    for (long k = 1; st == GW_ENOMEM && k < 5000; k += 7) {
+        f = sentinel;
+        gw_alloc_fail_nth(k);
+        st = gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, GW_DOF_HEAVE | GW_DOF_PITCH,
+                                 &p, NULL, &f);
+        gw_alloc_fail_nth(0);
+        if (st == GW_ENOMEM)
+            assert_ptr_equal(f, sentinel);
+    }
+    assert_int_equal(st, GW_OK);
+    assert_true(f != sentinel);
+
+    /* accessors */
+    double re[36], im[36], m;
+    gw_radiation_mimo v;
+    memset(&v, 0, sizeof(v));
+    assert_int_equal(gw_radfit_mimo_radiation(f, &v), GW_EINVAL); /* struct_size unset */
+    assert_int_equal(gw_radfit_mimo_radiation(NULL, &v), GW_EINVAL);
+    assert_int_equal(gw_radfit_mimo_eval(f, NAN, re, im), GW_ENONFINITE);
+    assert_int_equal(gw_radfit_mimo_eval(NULL, 1.0, re, im), GW_EINVAL);
+    assert_int_equal(gw_radfit_mimo_eval(f, 1.0, NULL, im), GW_EINVAL);
+    assert_int_equal(gw_radfit_mimo_margin(NULL, &m), GW_EINVAL);
+    assert_int_equal(gw_radfit_mimo_margin(f, NULL), GW_EINVAL);
+    assert_int_equal(gw_radfit_mimo_ainf(f, NULL), GW_EINVAL);
+    assert_int_equal(gw_radfit_mimo_pair_quality(f, 3, 5, NULL), GW_EINVAL);
+    gw_radfit_mimo_free(f);
+    gw_radfit_mimo_free(NULL);
+    free(d);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_round_trip),
+        cmocka_unit_test(test_repair),
+        cmocka_unit_test(test_bad_input),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
