@@ -77,6 +77,10 @@ foreach(m IN LISTS GW_HOST_MODULES)
   file(GLOB _s CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lib/${m}/*.c")
   list(APPEND GW_HOST_SOURCES ${_s})
 endforeach()
+# enable when lib/hydro provides gw_bem (bem branch): gw_radfit_identify_body
+# (lib/radfit/mimo_bem.c) calls the gw_bem_* getters. Until then the MIMO fit
+# core (lib/radfit/mimo.c) is built and tested on arrays.
+list(FILTER GW_HOST_SOURCES EXCLUDE REGEX "/lib/radfit/mimo_bem\\.c$")
 
 # Runtime tier: libm only. GW_BUILDING_RUNTIME makes host headers #error.
 add_library(gyrowec_runtime OBJECT ${GW_RUNTIME_SOURCES})

@@ -13,6 +13,9 @@ target_link_libraries(gw_test_support PUBLIC PkgConfig::CMOCKA m)
 target_include_directories(gw_test_support PUBLIC "${CMAKE_SOURCE_DIR}/include")
 
 file(GLOB GW_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.c")
+# enable when lib/hydro provides gw_bem (bem branch): the test of
+# gw_radfit_identify_body (lib/radfit/mimo_bem.c, excluded likewise).
+list(FILTER GW_TEST_SOURCES EXCLUDE REGEX "/test_radfit_mimo_bem\\.c$")
 foreach(src IN LISTS GW_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
   # tests/test_*_mpi.c: built and run under mpiexec -n 2 only when MPI is found.
