@@ -242,25 +242,115 @@ GW_API gw_status gw_radfit_ogilvie_ainf(const gw_hydro *data, double omega_min, 
 
 /* ---- MIMO radiation of one body (v0.2 contract, design/API.md) ---------- */
 
-/** MIMO radiation model of one body: every significant DOF pair i <= j. */
+/**
+ * MIMO radiation model of one body: K_ij(s) for every significant DOF pair
+ * i <= j (K_ji = K_ij), a real state space for the six-DOF runtime, the
+ * quality of each pair and the MIMO passivity margin. Immutable after
+ * creation; may be shared read-only between threads. docs/radfit.md
+ * ("MIMO radiation of one body") describes the method.
+ */
 typedef struct gw_radfit_mimo gw_radfit_mimo;
 
-/** Fit every significant pair i <= j of the active DOFs of one body (K_ij = K_ji),
- *  drop and report negligible ones, enforce MIMO passivity (docs/physics.md). */
+/**
+ * @brief Fit the radiation of one body: every significant pair i <= j of
+ *        the active DOFs (reciprocity K_ij = K_ji, the two triangles of the
+ *        data averaged), with a passive MIMO result.
+ *
+ * Each pair is fitted by the SISO identification of gw_radfit_identify
+ * (band, bad points, Levy + SK, stability, order search; SISO passivity only
+ * for the diagonal pairs). Negligible pairs are dropped and reported (log,
+ * and GW_ESTATE from gw_radfit_mimo_pair_quality): a diagonal pair when
+ * max|K_ii| < 1e-3 x the largest diagonal of the same kind (translation or
+ * rotation), a coupling when max|K_ij| < 1e-3 x sqrt(max|K_ii| max|K_jj|) or
+ * when one of its diagonals is dropped. The pair fits aim at
+ * 1 - (1 - r2_min)/10 so that the passivity repair has room; a pair that
+ * does not reach r2_min keeps its best stable (passive, when diagonal) order,
+ * with a logged warning, without failing the fit. MIMO passivity (the
+ * Hermitian part of K(jw) positive semidefinite at every w, including the
+ * limits w -> 0 and w -> infinity) is checked and, if p->enforce_passivity,
+ * repaired by the smallest R^2-weighted change of the residues of all pairs
+ * (poles unchanged, K(0) = 0 kept).
+ * @param b        BEM data (all frequencies of the file are used, limited to
+ *                 p's band); A_inf from the file when it has one.
+ * @param body     0-based body index, < gw_bem_bodies(b).
+ * @param dof_mask active DOFs (GW_DOF_*), nonzero, within GW_DOF_ALL; only
+ *                 their entries are read.
+ * @param p        options as for gw_radfit_identify (order range per pair,
+ *                 r2_min, band, A_inf mode, stability and passivity, log).
+ * @param out      out: the model (free with gw_radfit_mimo_free); untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL, body out of range, bad mask or params, omega
+ *         not increasing); GW_ENONFINITE (NaN/Inf in an active entry);
+ *         GW_ESIZE (fewer than GW_HYDRO_MIN_POINTS frequencies in the band);
+ *         GW_ESTATE (GW_AINF_KNOWN and the file has no A_inf); GW_ESING (no
+ *         diagonal pair has radiation, LAPACK failure); GW_ESING, GW_ESIZE or
+ *         GW_ENOCONV of gw_radfit_identify when a non-negligible diagonal pair
+ *         cannot be fitted at all (a coupling pair that cannot is dropped with
+ *         a warning); GW_ENOCONV (the passivity repair failed); GW_ENOMEM;
+ *         the statuses of the gw_bem getters.
+ * @note Host tier; allocates; reentrant.
+ */
 GW_API gw_status gw_radfit_identify_body(const gw_bem *b, size_t body, unsigned dof_mask,
                                          const gw_radfit_params *p, gw_radfit_mimo **out);
-/** View into f's arrays, valid until gw_radfit_mimo_free. */
+
+/**
+ * @brief State-space view z' = A z + B v, mu = C z (D = 0) with
+ *        C (sI - A)^{-1} B = K(s), for gw_body_params.radiation.
+ *
+ * A is block diagonal with 1x1 blocks [p] (real poles) and 2x2 blocks
+ * [s w; -w s] (pairs s +- jw); every state is driven by one DOF velocity.
+ * Each diagonal pair contributes its order n_ii of states; each coupling
+ * pair i != j contributes two copies of its modal realisation (2 n_ij
+ * states): one driven by v_j feeding mu_i, one driven by v_i feeding mu_j.
+ * Total order = sum n_ii + 2 sum n_ij.
+ * @param view out: caller sets view->struct_size = sizeof(gw_radiation_mimo);
+ *             order, a (order x order), b (order x 6), c (6 x order), all
+ *             row-major, point into f and are valid until gw_radfit_mimo_free.
+ * @return GW_OK; GW_EINVAL (NULL, struct_size smaller than the v0.2 layout).
+ */
 GW_API gw_status gw_radfit_mimo_radiation(const gw_radfit_mimo *f, gw_radiation_mimo *view);
-/** K(jw) of the model, 6x6 row-major real and imaginary parts. */
+
+/**
+ * @brief K(jw) = B(w) + jw (A(w) - A_inf) of the model, 6x6 row-major, SI
+ *        (zero rows and columns for inactive DOFs and dropped pairs);
+ *        equal to C (jwI - A)^{-1} B of gw_radfit_mimo_radiation.
+ * @param omega [rad/s], finite (any sign).
+ * @return GW_OK; GW_EINVAL (NULL); GW_ENONFINITE (omega not finite, or on a
+ *         pole). Outputs untouched on failure.
+ */
 GW_API gw_status gw_radfit_mimo_eval(const gw_radfit_mimo *f, double omega, double re[36], double im[36]);
-/** Quality of one pair (dof 1..6); GW_ESTATE: pair dropped. */
+
+/**
+ * @brief Quality of one pair (either order of dof_i, dof_j).
+ *
+ * r2_*: on the points the pair's fit used (band, bad points removed),
+ * recomputed after a passivity repair; max_pole_real of the pair's poles;
+ * passivity_margin: the SISO margin min Re K_ii / max |K_ii| for a diagonal
+ * pair, NaN for a coupling (Re K_ij < 0 is physical; see gw_radfit_mimo_margin).
+ * @param dof_i, dof_j 1..6 (surge..yaw).
+ * @return GW_OK; GW_EINVAL (NULL, dof out of range); GW_ESTATE (the pair is
+ *         inactive or was dropped). *q untouched on failure.
+ */
 GW_API gw_status gw_radfit_mimo_pair_quality(const gw_radfit_mimo *f, int dof_i, int dof_j,
                                              gw_radfit_quality *q);
-/** min over omega of lambda_min(Hermitian part of K) / max ||K||; >= 0 when passive. */
+
+/**
+ * @brief MIMO passivity margin: min over w of lambda_min(1/2 (K + K^H)) /
+ *        max over w of ||K||_2, on a log grid over 0.01x..100x the band
+ *        (400 points/decade on the band, 60 outside) refined at every local
+ *        minimum and at each lightly damped pole; >= 0 when passive.
+ * @return GW_OK; GW_EINVAL (NULL).
+ */
 GW_API gw_status gw_radfit_mimo_margin(const gw_radfit_mimo *f, double *margin);
-/** A_inf used (given or estimated), 6x6 row-major. */
+
+/**
+ * @brief A_inf used, 6x6 row-major, symmetric [kg, kg m, kg m^2]: given (from
+ *        the data) or estimated per pair; for a dropped pair the given value,
+ *        else A at the highest frequency of the band; 0 for inactive DOFs.
+ * @return GW_OK; GW_EINVAL (NULL).
+ */
 GW_API gw_status gw_radfit_mimo_ainf(const gw_radfit_mimo *f, double a_inf[36]);
-/** Free; NULL is a no-op. */
+
+/** @brief Release f; NULL is a no-op. */
 GW_API void gw_radfit_mimo_free(gw_radfit_mimo *f);
 
 #ifdef __cplusplus
