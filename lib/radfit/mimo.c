@@ -1279,6 +1279,9 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
                 mlog(p, GW_OK, "mimo: pair (%d,%d) dropped: max|K| = %.3g is %.2g of sqrt(max|K_ii| max|K_jj|)%s",
                      i + 1, j + 1, pp->scale, ref > 0.0 ? pp->scale / ref : 0.0,
                      (di->state == GWI_PAIR_DROPPED || dj->state == GWI_PAIR_DROPPED) ? " (a diagonal is dropped)" : "");
+            } else {
+                mlog(p, GW_OK, "mimo: pair (%d,%d) kept: max|K| = %.3g is %.2g of sqrt(max|K_ii| max|K_jj|)",
+                     i + 1, j + 1, pp->scale, pp->scale / ref);
             }
         }
 
