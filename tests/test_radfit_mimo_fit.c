@@ -13,6 +13,7 @@
  *   coupling scaled up): the check finds it (enforce_passivity = 0 reports a
  *   negative margin) and the repair fixes it (margin >= 0, lambda_min >= 0 on
  *   an independent grid, the diagonal pairs still R2 >= 0.98);
+ * - a noisy coupling pair that cannot reach r2_min: kept, reported, warned;
  * - bad input: statuses, outputs untouched, allocation failures.
  */
 #include "gw_test.h"
@@ -329,6 +330,59 @@ static void test_repair(void **state)
     free(d);
 }
 
+/* a coupling pair with 3 % noise cannot reach r2_min: kept with its quality
+   and a warning, the rest of the fit unaffected */
+static void test_noisy_coupling(void **state)
+{
+    (void)state;
+    truth t;
+    truth_init(&t, 1.0);
+    data *d = malloc(sizeof(*d));
+    assert_non_null(d);
+    make_data(&t, d);
+    unsigned long long x = 12345u;
+    double smax = 0.0;
+    for (int q = 0; q < NW; ++q)
+        smax = fmax(smax, cabs(kt(&t, 1, 2, I * d->omega[q])));
+    for (int q = 0; q < NW; ++q)
+        for (int c = 0; c < 2; ++c) {
+            x = x * 6364136223846793005ull + 1442695040888963407ull;
+            double u = (double)(x >> 11) / 9007199254740992.0 - 0.5;
+            double dv = 0.06 * smax * u;
+            size_t e1 = (size_t)q * 36 + 2 * 6 + 4, e2 = (size_t)q * 36 + 4 * 6 + 2;
+            if (c == 0) {
+                d->B[e1] += dv;
+                d->B[e2] += dv;
+            } else {
+                d->A[e1] += dv / d->omega[q];
+                d->A[e2] += dv / d->omega[q];
+            }
+        }
+    gw_radfit_params p;
+    params(&p, 0.999);
+    gw_test_log lg;
+    memset(&lg, 0, sizeof(lg));
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_radfit_mimo *f = NULL;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_OK);
+    assert_true(gw_test_log_contains(&lg, "WARNING pair (3,5)"));
+    gw_radfit_quality q;
+    assert_int_equal(gw_radfit_mimo_pair_quality(f, 3, 5, &q), GW_OK);
+    print_message("  noisy (3,5): R2_A %.4f R2_B %.4f\n", q.r2_added_mass, q.r2_damping);
+    assert_true(fmin(q.r2_added_mass, q.r2_damping) < 0.999);
+    assert_true(q.max_pole_real < 0.0);
+    for (int a = 0; a < 3; ++a) {
+        assert_int_equal(gw_radfit_mimo_pair_quality(f, dofs[a] + 1, dofs[a] + 1, &q), GW_OK);
+        assert_true(q.r2_added_mass >= 0.999 && q.r2_damping >= 0.999);
+    }
+    double margin;
+    assert_int_equal(gw_radfit_mimo_margin(f, &margin), GW_OK);
+    assert_true(margin >= 0.0);
+    gw_radfit_mimo_free(f);
+    free(d);
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -400,6 +454,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_repair),
+        cmocka_unit_test(test_noisy_coupling),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1199,7 +1199,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
         return GW_ESIZE;
     }
     gw_radfit_mimo *f = calloc(1, sizeof(*f));
-    double *buf = malloc(sizeof(double) * 3 * n);
+    double *buf = malloc(sizeof(double) * 2 * n);
     unsigned char *keepbuf = calloc(21 * n, 1);
     if (!f || !buf || !keepbuf) {
         free(f);
@@ -1211,8 +1211,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
     f->wlo = omega[q0];
     f->whi = omega[q0 + m - 1];
     const double *wb = omega + q0; /* band points (contiguous: omega increasing) */
-    double *As = buf, *Bs = buf + n, *tmp = buf + 2 * n;
-    (void)tmp;
+    double *As = buf, *Bs = buf + n;
     gw_status st = GW_OK;
 
     /* symmetrised data, scales, asymmetry */
