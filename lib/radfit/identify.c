@@ -670,17 +670,17 @@ static int cmp_double(const void *a, const void *b)
 }
 
 /* Mark points: keep[i] = 0 for negative damping and isolated spikes. */
-static size_t detect_bad(const gw_radfit_params *p, size_t n, const double *w, const double *A,
-                         const double *B, unsigned char *keep, double *tmp)
+static size_t detect_bad(const gw_radfit_params *p, int offdiag, size_t n, const double *w,
+                         const double *A, const double *B, unsigned char *keep, double *tmp)
 {
     size_t dropped = 0;
     double bmax = 0.0, amin = INFINITY, amax = -INFINITY;
     for (size_t i = 0; i < n; ++i) {
-        bmax = fmax(bmax, B[i]);
+        bmax = fmax(bmax, offdiag ? fabs(B[i]) : B[i]);
         amin = fmin(amin, A[i]);
         amax = fmax(amax, A[i]);
     }
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t i = 0; i < n && !offdiag; ++i) {
         if (keep[i] && B[i] < 0.0) {
             keep[i] = 0;
             dropped++;
@@ -744,7 +744,7 @@ static gw_status radfit_validate(const gw_radfit_params *p)
 }
 
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
-static gw_status radfit_params_in(gw_radfit_params *dst, const gw_radfit_params *src)
+gw_status gwi_radfit_params_in(gw_radfit_params *dst, const gw_radfit_params *src)
 {
     gw_status st;
     if (!dst || !src) return GW_EINVAL;
@@ -792,12 +792,20 @@ static gw_status build_model(const rf_work *wk, const order_fit *of, gw_radfit *
 
 gw_status gw_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p, gw_radfit **out)
 {
+    return gwi_radfit_identify(hdata, p, NULL, out, NULL);
+}
+
+gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
+                              const gwi_rf_opts *o, gw_radfit **out, int *accepted_out)
+{
     gwi_hydro_view dv;
     const gwi_hydro_view *data = &dv;
     if (!hdata || !out)
         return GW_EINVAL;
+    const int offdiag = o ? o->offdiag : 0;
+    const int keep_best = o ? o->keep_best : 0;
     gw_radfit_params p_in;
-    gw_status st = radfit_params_in(&p_in, p);
+    gw_status st = gwi_radfit_params_in(&p_in, p);
     p = &p_in;
     if (st != GW_OK)
         return st;
@@ -876,7 +884,7 @@ gw_status gw_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p, g
                 ck[c] = 1;
                 idx[c++] = i;
             }
-        dropped = detect_bad(p, c, cw, ca, cb, ck, pts + 3 * N);
+        dropped = detect_bad(p, offdiag, c, cw, ca, cb, ck, pts + 3 * N);
         for (size_t j = 0; j < c; ++j)
             keep[idx[j]] = ck[j];
         free(idx);
@@ -885,6 +893,8 @@ gw_status gw_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p, g
     size_t m = 0;
     for (size_t i = 0; i < N; ++i)
         m += keep[i];
+    if (o && o->keep_out)
+        memcpy(o->keep_out, keep, N);
     size_t nmin = (size_t)(p->order_min < 2 ? 2 : p->order_min);
     size_t need = known ? 2 * nmin - 1 : 2 * nmin;
     /* 2m real rows; ask for at least one more point than unknowns */
@@ -920,7 +930,7 @@ gw_status gw_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p, g
     /* scales: ws = frequency of the largest damping, ks = max |K| */
     size_t imax = 0;
     for (size_t i = 0; i < m; ++i)
-        if (wk.b[i] > wk.b[imax])
+        if ((offdiag ? fabs(wk.b[i]) > fabs(wk.b[imax]) : wk.b[i] > wk.b[imax]))
             imax = i;
     wk.ws = wk.w[imax];
     double aref = known ? ainf : wk.a[m - 1];
@@ -1048,7 +1058,13 @@ gw_status gw_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p, g
             break;
         }
     }
-    if (st == GW_OK && !accepted) {
+    if (st == GW_OK && !accepted && keep_best && isfinite(bestscore)) {
+        rf_log(p, GW_ENOCONV,
+               "radfit: no order in %d..%d reaches R^2 >= %g for A and B; keeping the best "
+               "stable%s fit, order %zu (R2_A = %.5f, R2_B = %.5f)",
+               p->order_min, p->order_max, p->r2_min, p->enforce_passivity ? ", passive" : "",
+               best.n, best.r2a, best.r2b);
+    } else if (st == GW_OK && !accepted) {
         if (isfinite(bestscore))
             rf_log(p, GW_ENOCONV,
                    "radfit: no order in %d..%d reaches R^2 >= %g for A and B; best order %zu "
@@ -1062,8 +1078,11 @@ gw_status gw_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p, g
     if (st == GW_OK) {
         gw_radfit *f = NULL;
         st = build_model(&wk, &best, &f);
-        if (st == GW_OK)
+        if (st == GW_OK) {
             *out = f;
+            if (accepted_out)
+                *accepted_out = accepted;
+        }
     }
     free(blk);
     free(jp);
