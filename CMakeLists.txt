@@ -66,7 +66,7 @@ endif()
 
 # ---- sources -------------------------------------------------------------
 set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control)
-set(GW_HOST_MODULES hydro radfit sea analysis sweep)
+set(GW_HOST_MODULES hydro radfit sea analysis sweep bind)
 set(GW_RUNTIME_SOURCES)
 foreach(m IN LISTS GW_RUNTIME_MODULES)
   file(GLOB _s CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lib/${m}/*.c")

@@ -19,7 +19,15 @@ extern "C" {
 #endif
 
 /* ---- export macro --------------------------------------------------- */
-#if defined(GW_STATIC_DEFINE) || defined(GW_BUILDING_STATIC)
+/*
+ * GW_NO_API_ATTRIBUTES: define it before including any gyrowec header to
+ * make GW_API expand to nothing, for binding generators that parse the
+ * declarations but not compiler attributes (cffi's cdef, ctypesgen, SWIG
+ * without GCC extensions), e.g. `gcc -E -P -DGW_NO_API_ATTRIBUTES gyrowec.h`.
+ * Never define it when compiling or linking against the shared library on
+ * Windows (the dllimport is then lost). See docs/embedding.md.
+ */
+#if defined(GW_NO_API_ATTRIBUTES) || defined(GW_STATIC_DEFINE) || defined(GW_BUILDING_STATIC)
 #  define GW_API
 #elif defined(_WIN32)
 #  ifdef GW_BUILDING_LIBRARY

@@ -17,6 +17,7 @@
 #include "pto.h"
 #include "wave.h"
 #include "sim.h"
+#include "sim_io.h"
 #include "control.h"
 #include "body.h"
 #if !defined(GW_BUILDING_RUNTIME) && !defined(GW_USE_FLOAT)

@@ -948,3 +948,6 @@ int gwi_sim_radiation_modal(const gw_sim *s)
     if (!valid(s)) return -1;
     return s->modal;
 }
+
+/* state snapshot hooks for sim_io.c (they need struct gw_sim) */
+#include "sim/sim_snapshot.inc"
