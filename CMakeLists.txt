@@ -194,3 +194,8 @@ endif()
 if(GW_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# ---- embedding: FMI co-simulation FMU, Python package, Octave/MATLAB MEX -------
+option(GW_BUILD_FMU "Build the FMI 2.0 co-simulation FMU gyrowec_gyro_wec.fmu" ON)
+if(GW_BUILD_FMU)
+  add_subdirectory(bindings/fmi)
+endif()

@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Unpacks the FMU (a zip) into DIR: cmake -DFMU=x.fmu -DDIR=dir -P unpack.cmake
+if(NOT EXISTS "${FMU}")
+  message(FATAL_ERROR "no FMU at ${FMU} (build the gyrowec_gyro_wec_fmu target)")
+endif()
+file(REMOVE_RECURSE "${DIR}")
+file(MAKE_DIRECTORY "${DIR}")
+execute_process(COMMAND ${CMAKE_COMMAND} -E tar xf "${FMU}" WORKING_DIRECTORY "${DIR}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cannot unpack ${FMU}")
+endif()
+foreach(f modelDescription.xml binaries/linux64/gyrowec_gyro_wec.so resources/radiation_paper.csv)
+  if(NOT EXISTS "${DIR}/${f}")
+    message(FATAL_ERROR "${FMU} lacks ${f}")
+  endif()
+endforeach()
