@@ -199,3 +199,7 @@ option(GW_BUILD_FMU "Build the FMI 2.0 co-simulation FMU gyrowec_gyro_wec.fmu" O
 if(GW_BUILD_FMU)
   add_subdirectory(bindings/fmi)
 endif()
+option(GW_BUILD_PYTHON "Install the gyrowec Python package (ctypes + numpy) and test it" ON)
+if(GW_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -271,7 +271,7 @@ static void foreign_truncated_and_garbage_buffers_are_refused(void **state)
     }
     /* truncated, at every length of the header and a few of the payload */
     for (size_t k = 0; k < n; k += (k < 64 ? 1 : 97))
-        gw_assert_status(gw_sim_restore_state(t, buf, k), k < 40 ? GW_ESIZE : GW_EPARSE);
+        gw_assert_status(gw_sim_restore_state(t, buf, k), GW_ESIZE);
     /* a longer buffer whose header says n: refused */
     memcpy(bad, buf, n);
     gw_assert_status(gw_sim_restore_state(t, bad, n + 8), GW_EPARSE);

@@ -149,10 +149,11 @@ GW_API gw_status gw_sim_save_state(const gw_sim *s, void *buf, size_t bytes);
  * @param buf   the saved bytes, any alignment.
  * @param bytes their length.
  * @return GW_OK; GW_EINVAL (NULL; or a buffer from a simulator made from
- *         different parameters: fingerprint mismatch); GW_ESIZE (bytes is
- *         not the length this simulator's state has: truncated or from
- *         another configuration); GW_EPARSE (not a saved state: bad magic,
- *         inconsistent header, checksum or contents); GW_EUNSUP (other
+ *         different parameters: fingerprint mismatch); GW_ESIZE (truncated:
+ *         fewer bytes than the header says, or shorter than a header; or a
+ *         state of another configuration, whose length differs); GW_EPARSE
+ *         (not a saved state: bad magic, more bytes than the header says,
+ *         checksum or contents); GW_EUNSUP (other
  *         format version or real precision; or a controller is attached).
  *         s is unchanged on failure.
  */

@@ -185,8 +185,9 @@ gw_status gw_sim_restore_state(gw_sim *s, const void *buf, size_t bytes)
     if (bytes < GWI_STATE_HEADER) return GW_ESIZE;
     if (get_u32(b + 0) != GWI_STATE_MAGIC || get_u64(b + 32) != 0u) return GW_EPARSE;
     if (get_u16(b + 4) != GW_SIM_STATE_VERSION || get_u16(b + 6) != sizeof(gw_real)) return GW_EUNSUP;
+    if (get_u64(b + 8) > (uint64_t)bytes) return GW_ESIZE;  /* truncated */
     if (get_u64(b + 8) != (uint64_t)bytes) return GW_EPARSE; /* header and length disagree */
-    if (bytes != need) return GW_ESIZE;
+    if (bytes != need) return GW_ESIZE;                      /* another configuration */
     if (get_u64(b + 16) != gwi_sim_fingerprint(s)) return GW_EINVAL;
     if (get_u64(b + 24) != checksum(b + GWI_STATE_HEADER, need - GWI_STATE_HEADER)) return GW_EPARSE;
     return gwi_sim_payload_read(s, b + GWI_STATE_HEADER);
