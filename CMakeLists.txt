@@ -203,3 +203,7 @@ option(GW_BUILD_PYTHON "Install the gyrowec Python package (ctypes + numpy) and 
 if(GW_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+option(GW_BUILD_OCTAVE "Build the Octave MEX gateway when mkoctfile is found" ON)
+if(GW_BUILD_OCTAVE)
+  add_subdirectory(bindings/matlab)
+endif()
