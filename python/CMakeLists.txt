@@ -30,6 +30,11 @@ install(FILES examples/auv_paper.py DESTINATION "${CMAKE_INSTALL_DOCDIR}/python-
 if(NOT GW_BUILD_TESTS)
   return()
 endif()
+if(GW_SANITIZE)
+  # an ASan-instrumented libgyrowec cannot be loaded into an uninstrumented python3
+  message(STATUS "GW_SANITIZE: Python tests not registered (python3 cannot load an ASan library)")
+  return()
+endif()
 set(_gw_have_numpy FALSE)
 if(EXISTS "${GW_PYTHON}")
   execute_process(COMMAND "${GW_PYTHON}" -c "import numpy" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)

@@ -5,6 +5,10 @@
 # (mex -I<prefix>/include gyrowec_mex.c -L<prefix>/lib -lgyrowec).
 find_program(GW_MKOCTFILE mkoctfile)
 find_program(GW_OCTAVE_CLI NAMES octave-cli octave)
+if(GW_SANITIZE)
+  message(STATUS "GW_SANITIZE: Octave MEX gateway not built (Octave cannot load an ASan library)")
+  return()
+endif()
 if(NOT GW_MKOCTFILE)
   message(STATUS "mkoctfile not found (Debian: apt-get install octave-dev): Octave MEX gateway not built")
   return()
