@@ -553,28 +553,26 @@ static int params_writable(const fmu *m) { return m->state == ST_INSTANTIATED ||
 
 static fmi2Status outputs(fmu *m, double out[VR_OUT_LAST - VR_OUT_FIRST + 1])
 {
-    gw_real v[10];
+    /* one gw_sim_sample call (no output structs: immune to their layout) */
+    gw_real v[11];
     const unsigned long mask = GW_SIM_MASK(GW_SIM_CH_T) | GW_SIM_MASK(GW_SIM_CH_PITCH) |
                                GW_SIM_MASK(GW_SIM_CH_PITCH_RATE) | GW_SIM_MASK(GW_SIM_CH_PRECESSION) |
                                GW_SIM_MASK(GW_SIM_CH_PRECESSION_RATE) | GW_SIM_MASK(GW_SIM_CH_SPIN_SPEED) |
                                GW_SIM_MASK(GW_SIM_CH_EXCITATION_MOMENT) | GW_SIM_MASK(GW_SIM_CH_PTO_TORQUE) |
-                               GW_SIM_MASK(GW_SIM_CH_PTO_POWER) | GW_SIM_MASK(GW_SIM_CH_MOTOR_TORQUE);
-    gw_sim_energy e;
+                               GW_SIM_MASK(GW_SIM_CH_PTO_POWER) | GW_SIM_MASK(GW_SIM_CH_MOTOR_TORQUE) |
+                               GW_SIM_MASK(GW_SIM_CH_PTO_ENERGY);
     gw_status st;
     if (!m->sim && build_sim(m) != fmi2OK) return fmi2Error;
     st = gw_sim_sample(m->sim, mask, v);
-    if (st == GW_OK) {
-        memset(&e, 0, sizeof e);
-        st = gw_sim_get_energy(m->sim, &e);
-    }
     if (st != GW_OK) return FAIL(m, "outputs: %s", gw_status_name(st));
-    /* v: t, pitch, pitch_rate, precession, precession_rate, spin, excitation, pto_torque, pto_power, motor */
+    /* v: t, pitch, pitch_rate, precession, precession_rate, spin, excitation, pto_torque, pto_power,
+     * motor_torque, pto_energy (ascending channel order) */
     out[0] = v[1];
     out[1] = v[2];
     out[2] = v[3];
     out[3] = v[4];
     out[4] = v[8];
-    out[5] = e.pto_energy;
+    out[5] = v[10];
     out[6] = v[9];
     out[7] = v[7];
     out[8] = v[6];
