@@ -30,6 +30,10 @@ install(FILES examples/auv_paper.py DESTINATION "${CMAKE_INSTALL_DOCDIR}/python-
 if(NOT GW_BUILD_TESTS)
   return()
 endif()
+# the binding-generator macro of common.h (cffi's cdef reads attribute-free headers)
+add_test(NAME bind_no_api_attributes
+  COMMAND sh "${CMAKE_SOURCE_DIR}/bindings/check_no_api_attributes.sh" "${CMAKE_C_COMPILER}" "${CMAKE_SOURCE_DIR}/include")
+set_tests_properties(bind_no_api_attributes PROPERTIES LABELS "bind;python")
 if(GW_SANITIZE)
   # an ASan-instrumented libgyrowec cannot be loaded into an uninstrumented python3
   message(STATUS "GW_SANITIZE: Python tests not registered (python3 cannot load an ASan library)")
