@@ -8,10 +8,15 @@
  * own fields, not just the header's) and the dynamic fields that bound
  * loops (ny, nsub), then copies everything but the target's pointers.
  */
+#include <stddef.h>
+
 #include "sim/sim_snapshot.h"
 
 #define GWI_FNV_PRIME 0x100000001b3ull
 
+#if defined(__GNUC__)
+__attribute__((noinline)) /* one copy: small code on firmware */
+#endif
 uint64_t gwi_sim_hash(uint64_t h, const void *p, size_t n)
 {
     const unsigned char *b = (const unsigned char *)p;
@@ -23,32 +28,42 @@ uint64_t gwi_sim_hash(uint64_t h, const void *p, size_t n)
     return h;
 }
 
-/* Fingerprint of the creation constants of s; the wave components are read
+/* The creation constants of a simulator, as (offset, size) in struct gw_sim:
+ * a table keeps the code small on firmware. */
+#define GWI_FP_FIELD(f) {(unsigned short)offsetof(gw_sim, f), (unsigned short)sizeof(((gw_sim *)0)->f)}
+static const struct {
+    unsigned short off, len;
+} gwi_fp_fields[] = {GWI_FP_FIELD(dt),       GWI_FP_FIELD(m0),        GWI_FP_FIELD(g),
+                     GWI_FP_FIELD(bv),       GWI_FP_FIELD(nrad),      GWI_FP_FIELD(npairs),
+                     GWI_FP_FIELD(modal),    GWI_FP_FIELD(has_gyro),  GWI_FP_FIELD(model),
+                     GWI_FP_FIELD(spin_mode), GWI_FP_FIELD(J),        GWI_FP_FIELD(ieps),
+                     GWI_FP_FIELD(ia),       GWI_FP_FIELD(iz),        GWI_FP_FIELD(omega_held),
+                     GWI_FP_FIELD(limit),    GWI_FP_FIELD(y0),        GWI_FP_FIELD(nwave)};
+#undef GWI_FP_FIELD
+
+/* Fingerprint of the creation constants of s (the table above, the
+ * radiation matrices and the wave components); the components are read
  * from wave_bytes (payload layout, possibly unaligned) when given, from
- * s->wave otherwise. Hashed as a few arrays (compact code on firmware). */
+ * s->wave otherwise. */
 static uint64_t fingerprint_of(const gw_sim *s, const unsigned char *wave_bytes)
 {
     uint64_t h = GWI_SIM_HASH_INIT;
+    const size_t layout[2] = {sizeof(gw_sim), sizeof(gw_real)};
     size_t i, n = s->nrad > GW_MAX_RAD_ORDER ? GW_MAX_RAD_ORDER : s->nrad;
-    const size_t na = s->modal ? 4 * s->npairs + (n - 2 * s->npairs) : n * n;
-    const size_t z[9] = {sizeof(gw_sim), sizeof(gw_real), s->nrad, s->npairs, s->nwave,
-                         (size_t)s->modal, (size_t)s->has_gyro, (size_t)s->model, (size_t)s->spin_mode};
-    const gw_real r[10] = {s->dt, s->m0, s->g, s->bv, s->J, s->ieps, s->ia, s->iz, s->omega_held, s->limit};
-    h = gwi_sim_hash(h, z, sizeof z);
-    h = gwi_sim_hash(h, r, sizeof r);
-    h = gwi_sim_hash(h, s->ra, (na <= GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER ? na : 0) * sizeof(gw_real));
+    size_t na = s->modal ? 4 * s->npairs + (n - 2 * s->npairs) : n * n;
+    if (na > GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER) na = 0;
+    h = gwi_sim_hash(h, layout, sizeof layout);
+    for (i = 0; i < sizeof gwi_fp_fields / sizeof gwi_fp_fields[0]; ++i)
+        h = gwi_sim_hash(h, (const unsigned char *)s + gwi_fp_fields[i].off, gwi_fp_fields[i].len);
+    h = gwi_sim_hash(h, s->ra, na * sizeof(gw_real));
     h = gwi_sim_hash(h, s->rb, n * sizeof(gw_real));
     h = gwi_sim_hash(h, s->rc, n * sizeof(gw_real));
-    h = gwi_sim_hash(h, s->y0, sizeof s->y0);
     for (i = 0; i < s->nwave; ++i) {
         gwi_wave_comp w;
-        gw_real c[3];
         if (wave_bytes) memcpy(&w, wave_bytes + i * sizeof w, sizeof w);
         else w = s->wave[i];
-        c[0] = w.amp;
-        c[1] = w.omega;
-        c[2] = w.phase;
-        h = gwi_sim_hash(h, c, sizeof c);
+        /* amp, omega, phase: the first three members, no padding between */
+        h = gwi_sim_hash(h, &w.amp, 3 * sizeof(gw_real));
     }
     return h;
 }
