@@ -32,8 +32,12 @@ target_include_directories(gyrowec_gyro_wec PRIVATE "${CMAKE_SOURCE_DIR}/include
 target_compile_definitions(gyrowec_gyro_wec PRIVATE GW_FMU_GUID="${GW_FMU_GUID}" _POSIX_C_SOURCE=200809L)
 target_compile_options(gyrowec_gyro_wec PRIVATE ${GW_WARNINGS})
 target_link_libraries(gyrowec_gyro_wec PRIVATE m)
-target_link_options(gyrowec_gyro_wec PRIVATE
-  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmu.map" "LINKER:--no-undefined")
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE AND NOT WIN32)
+  # GNU ld / lld: export fmi2* only (elsewhere the hidden default visibility
+  # leaves the FMI2_EXPORT functions and gyrowec's GW_API ones visible)
+  target_link_options(gyrowec_gyro_wec PRIVATE
+    "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmu.map" "LINKER:--no-undefined")
+endif()
 set_target_properties(gyrowec_gyro_wec PROPERTIES PREFIX "" OUTPUT_NAME gyrowec_gyro_wec
   LIBRARY_OUTPUT_DIRECTORY "${GW_FMU_STAGE}/binaries/${_gw_fmu_platform}"
   LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fmu.map")
