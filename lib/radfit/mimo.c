@@ -6,17 +6,18 @@
  * search; SISO passivity for the diagonal pairs only, since a coupling term
  * may have Re K_ij < 0). Negligible pairs are dropped by relative
  * thresholds. Passivity of the MIMO model, Hermitian part of K(jw) positive
- * semidefinite at every w, is checked on a dense log grid refined around
- * each local minimum and each lightly damped pole, plus the exact
- * asymptotes w -> 0 and w -> infinity (both leading matrix coefficients are
- * linear in the residues), with LAPACK zheev. A violation is repaired by
- * changing the residues of all pairs for fixed poles: the smallest change of
- * K on the data band (per-pair weights 1/sqrt(max|K_ii| max|K_jj|), QR by
- * dgeqrf) subject to u^H H(w_k) u = delta at each violating minimum (u its
- * eigenvector) and K(0) = 0 per pair, a minimum-norm problem solved by
- * dgelsy, repeated with the growing constraint set until the check passes.
- * The state space stacks a modal realisation per pair: a coupling pair gives
- * two copies (v_j -> mu_i and v_i -> mu_j).
+ * semidefinite at every w, is checked (LAPACK zheev, on D K D with D the
+ * diagonal scaling) on a dense log grid refined around each local minimum
+ * and each lightly damped pole, plus the exact limits w -> 0 and
+ * w -> infinity (both leading matrix coefficients are linear in the
+ * residues). A violation is repaired by changing the residues of all pairs
+ * for fixed poles: the smallest R^2-weighted change of A and B on each
+ * pair's points (QR by dgeqrf) subject to K(0) = 0 and u^H H(w_k) u >= delta
+ * at the violating minima (u the eigenvectors there), a least-distance
+ * problem solved exactly by Lawson-Hanson LDP/NNLS (subproblems by dgelsy);
+ * the constraint set grows over rounds until the check passes. The state
+ * space stacks a modal realisation per pair: a coupling pair gives two
+ * copies (v_j -> mu_i and v_i -> mu_j).
  */
 #include "radfit/mimo_internal.h"
 #include "common/gw_internal.h"
@@ -28,7 +29,8 @@
 #include <string.h>
 #include <lapacke.h>
 
-#define MIMO_DELTA 1e-5        /* repaired lambda_min target, fraction of the local ||D K D|| */
+#define MIMO_DELTA 1e-5        /* repaired lambda_min target, fraction of the local spectral
+                                  radius of the Hermitian part of D K D */
 #define MIMO_ROUNDS 40         /* repair rounds */
 #define MIMO_CON_MAX 400       /* constraints in the repair */
 #define MIMO_PER_DECADE 60     /* margin grid density outside the band [points/decade] */
@@ -285,14 +287,13 @@ static gw_status candidate(const lam_eval *le, check *c, double w, double l, dou
     /* every eigenvector below the target (repeated eigenvalues of
        symmetric bodies need all of theirs) */
     double complex K[36], V[36];
-    double lu, nrm, ev[6];
+    double lu, ev[6];
     kmat_active(le->f, le->act, le->k, w, le->scaled, K);
-    gw_status st = herm_eig(le->k, K, &lu, ev, V, &nrm);
+    gw_status st = herm_eig(le->k, K, &lu, ev, V, NULL);
     if (st != GW_OK)
         return st;
     /* target relative to the spectral radius of the Hermitian part there */
     double t = trel * fmax(fabs(ev[0]), fabs(ev[le->k - 1]));
-    (void)nrm;
     for (int e = 0; e < le->k && ev[e] < t; ++e) {
         double complex *u = V + e * le->k;
         if (le->scaled)
@@ -374,14 +375,13 @@ static gw_status mimo_check(const gw_radfit_mimo *f, int scaled, double trel, ch
     for (int which = 0; which < 2 && st == GW_OK; ++which) {
         double complex Cm[36], V[36];
         asym_mat(f, act, k, which, scaled, Cm);
-        double l, nrm, ev[6];
-        st = herm_eig(k, Cm, &l, ev, V, &nrm);
+        double l, ev[6];
+        st = herm_eig(k, Cm, &l, ev, V, NULL);
         if (st != GW_OK)
             break;
         if (l < 0.0)
             c->passive = 0;
         double rho = fmax(fabs(ev[0]), fabs(ev[k - 1]));
-        (void)nrm;
         for (int e = 0; e < k && isfinite(trel) && ev[e] < fabs(trel) * rho; ++e) {
             double complex *u = V + e * k;
             if (scaled)
