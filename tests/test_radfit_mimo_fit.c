@@ -14,6 +14,7 @@
  *   negative margin) and the repair fixes it (margin >= 0, lambda_min >= 0 on
  *   an independent grid, the diagonal pairs still R2 >= 0.98);
  * - a noisy coupling pair that cannot reach r2_min: kept, reported, warned;
+ * - a pair model with a repeated pole (no modal residues) keeps its K(jw);
  * - bad input: statuses, outputs untouched, allocation failures.
  */
 #include "gw_test.h"
@@ -383,6 +384,37 @@ static void test_noisy_coupling(void **state)
     free(d);
 }
 
+/* a pair model with a repeated pole (no modal residues): poles separated,
+   residues fitted, K(jw) kept */
+static void test_repeated_pole(void **state)
+{
+    (void)state;
+    const double num[3] = {5.0, 15.0, 0.0};      /* 5 s^2 + 15 s */
+    const double den[4] = {1.0, 4.0, 5.0, 2.0};  /* (s + 1)^2 (s + 2) */
+    gw_radfit *g = NULL;
+    assert_int_equal(gw_radfit_from_tf(3, num, den, 0.0, &g), GW_OK);
+    assert_int_equal(g->modal, 0); /* the branch under test */
+    double w[60];
+    for (int i = 0; i < 60; ++i)
+        w[i] = 0.05 * pow(400.0, i / 59.0);
+    gwi_mimo_pair pp;
+    memset(&pp, 0, sizeof(pp));
+    assert_int_equal(gwi_mimo_pair_from_radfit(g, 60, w, &pp), GW_OK);
+    assert_int_equal(pp.n, 3);
+    double worst = 0.0;
+    for (int i = 0; i < 200; ++i) {
+        double om = 0.01 * pow(1e4, i / 199.0), kr, ki;
+        assert_int_equal(gw_radfit_kernel(g, om, &kr, &ki), GW_OK);
+        double complex k = 0.0;
+        for (size_t m = 0; m < pp.n; ++m)
+            k += pp.res[m] / (I * om - pp.pole[m]);
+        worst = fmax(worst, cabs(k - (kr + I * ki)) / cabs(kr + I * ki));
+    }
+    print_message("  repeated pole: max relative error of K %.2g\n", worst);
+    assert_true(worst < 1e-5); /* poles moved by 1e-6 relative */
+    gw_radfit_free(g);
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -455,6 +487,7 @@ int main(void)
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_repair),
         cmocka_unit_test(test_noisy_coupling),
+        cmocka_unit_test(test_repeated_pole),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

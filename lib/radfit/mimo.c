@@ -1047,8 +1047,8 @@ static gw_status stack(gw_radfit_mimo *f)
    separated by 1e-6 relative and the residues least-squares fitted to the
    transfer function on the band)                                            */
 
-static gw_status pair_from_radfit(const gw_radfit *g, size_t m, const double *w,
-                                  gwi_mimo_pair *pp)
+gw_status gwi_mimo_pair_from_radfit(const gw_radfit *g, size_t m, const double *w,
+                                    gwi_mimo_pair *pp)
 {
     size_t n = g->n;
     pp->n = n;
@@ -1216,6 +1216,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
 
     /* symmetrised data, scales, asymmetry */
     double asym = 0.0, dmxs[21] = {0};
+    int ai = 0, aj = 0;
     for (int a = 0; a < k && st == GW_OK; ++a)
         for (int b = a; b < k; ++b) {
             int i = act[a], j = act[b];
@@ -1245,13 +1246,16 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
         for (int b = a + 1; b < k; ++b) {
             int i = act[a], j = act[b];
             double ref = sqrt(f->pair[gwi_pair_index(i, i)].scale * f->pair[gwi_pair_index(j, j)].scale);
-            if (ref > 0.0)
-                asym = fmax(asym, 0.5 * dmxs[gwi_pair_index(i, j)] / ref);
+            if (ref > 0.0 && 0.5 * dmxs[gwi_pair_index(i, j)] / ref > asym) {
+                asym = 0.5 * dmxs[gwi_pair_index(i, j)] / ref;
+                ai = i;
+                aj = j;
+            }
         }
     if (k > 1)
         mlog(p, GW_OK,
-             "mimo: largest asymmetry max|K_ij - K_ji| / 2 sqrt(max|K_ii| max|K_jj|) = %.3g "
-             "(the two triangles are averaged)", asym);
+             "mimo: largest asymmetry max|K_ij - K_ji| / 2 sqrt(max|K_ii| max|K_jj|) = %.3g at "
+             "(%d,%d) (the two triangles are averaged)", asym, ai + 1, aj + 1);
     /* negligible pairs */
     double dmax[2] = {0.0, 0.0};
     for (int a = 0; a < k; ++a)
@@ -1336,7 +1340,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
             gw_status s2 = gwi_radfit_identify(h, &pq, &ro, &g, &acc);
             gw_hydro_free(h);
             if (s2 == GW_OK) {
-                s2 = pair_from_radfit(g, m, wb, pp);
+                s2 = gwi_mimo_pair_from_radfit(g, m, wb, pp);
                 pp->q = g->quality;
                 pp->accepted = acc;
                 f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = g->a_inf;

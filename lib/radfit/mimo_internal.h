@@ -75,6 +75,13 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
                               const gw_radfit_params *p, const gwi_mimo_opts *o,
                               gw_radfit_mimo **out);
 
+/* Poles and residues of a SISO model into pp (n, pole, res). A model whose
+   realisation is not modal ((nearly) repeated poles) gets its coincident
+   poles separated by 1e-6 relative and its residues least-squares fitted to
+   the transfer function at the m frequencies w. */
+gw_status gwi_mimo_pair_from_radfit(const gw_radfit *g, size_t m, const double *w,
+                                    gwi_mimo_pair *pp);
+
 /* MIMO passivity margin (the public definition) of f; when wmin is not NULL
    the frequency of the minimum of lambda_min is stored. */
 gw_status gwi_mimo_margin(const gw_radfit_mimo *f, double *margin, double *wmin);
