@@ -71,7 +71,7 @@ static void fit_file(const expect *e)
     assert_true(margin >= 0.0);
     for (int i = 1; i <= 6; ++i)
         for (int j = i; j <= 6; ++j) {
-            gw_radfit_quality q;
+            gw_radfit_quality q = {.struct_size = sizeof q};
             gw_status s = gw_radfit_mimo_pair_quality(f, i, j, &q);
             if (i == j)
                 assert_int_equal(s, e->dropped_diag[i - 1] ? GW_ESTATE : GW_OK);

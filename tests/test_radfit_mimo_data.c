@@ -157,7 +157,7 @@ static void fit_file(const expect *e)
     /* pairs */
     for (int i = 1; i <= 6; ++i)
         for (int j = i; j <= 6; ++j) {
-            gw_radfit_quality q;
+            gw_radfit_quality q = {.struct_size = sizeof q};
             gw_status s = gw_radfit_mimo_pair_quality(f, i, j, &q);
             if (!(e->mask & (1u << (i - 1))) || !(e->mask & (1u << (j - 1)))) {
                 assert_int_equal(s, GW_ESTATE);

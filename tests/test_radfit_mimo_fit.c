@@ -194,13 +194,13 @@ static void test_round_trip(void **state)
                     best = fmin(best, cabs(pp->pole[m] - tp[k]) / cabs(tp[k]));
                 assert_true(best < 1e-6);
             }
-            gw_radfit_quality q;
+            gw_radfit_quality q = {.struct_size = sizeof q};
             assert_int_equal(gw_radfit_mimo_pair_quality(f, dofs[a] + 1, dofs[b] + 1, &q), GW_OK);
             assert_true(q.r2_added_mass > 0.999999 && q.r2_damping > 0.999999);
             assert_true(q.max_pole_real < 0.0);
         }
     /* pairs outside the mask are reported dropped */
-    gw_radfit_quality q;
+    gw_radfit_quality q = {.struct_size = sizeof q};
     assert_int_equal(gw_radfit_mimo_pair_quality(f, 2, 2, &q), GW_ESTATE);
     assert_int_equal(gw_radfit_mimo_pair_quality(f, 1, 2, &q), GW_ESTATE);
     assert_int_equal(gw_radfit_mimo_pair_quality(f, 0, 2, &q), GW_EINVAL);
@@ -316,14 +316,14 @@ static void test_repair(void **state)
     }
     assert_true(lmin >= 0.0);
     for (int a = 0; a < 3; ++a) {
-        gw_radfit_quality q;
+        gw_radfit_quality q = {.struct_size = sizeof q};
         assert_int_equal(gw_radfit_mimo_pair_quality(f, dofs[a] + 1, dofs[a] + 1, &q), GW_OK);
         print_message("  repaired (%d,%d): R2_A %.5f R2_B %.5f\n", dofs[a] + 1, dofs[a] + 1,
                       q.r2_added_mass, q.r2_damping);
         assert_true(q.r2_added_mass >= 0.98 && q.r2_damping >= 0.98); /* physics.md section 9 */
         assert_true(q.passivity_margin >= 0.0);
     }
-    gw_radfit_quality q;
+    gw_radfit_quality q = {.struct_size = sizeof q};
     assert_int_equal(gw_radfit_mimo_pair_quality(f, 1, 5, &q), GW_OK);
     print_message("  repaired (1,5): R2_A %.5f R2_B %.5f\n", q.r2_added_mass, q.r2_damping);
     assert_true(q.r2_damping < 0.999); /* the indefinite coupling had to change */
@@ -368,7 +368,7 @@ static void test_noisy_coupling(void **state)
     gw_radfit_mimo *f = NULL;
     assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_OK);
     assert_true(gw_test_log_contains(&lg, "WARNING pair (3,5)"));
-    gw_radfit_quality q;
+    gw_radfit_quality q = {.struct_size = sizeof q};
     assert_int_equal(gw_radfit_mimo_pair_quality(f, 3, 5, &q), GW_OK);
     print_message("  noisy (3,5): R2_A %.4f R2_B %.4f\n", q.r2_added_mass, q.r2_damping);
     assert_true(fmin(q.r2_added_mass, q.r2_damping) < 0.999);

@@ -1522,7 +1522,7 @@ gw_status gw_radfit_mimo_eval(const gw_radfit_mimo *f, double omega, double re[3
 gw_status gw_radfit_mimo_pair_quality(const gw_radfit_mimo *f, int dof_i, int dof_j,
                                       gw_radfit_quality *q)
 {
-    if (!f || !q || dof_i < 1 || dof_i > 6 || dof_j < 1 || dof_j > 6)
+    if (!f || !q || dof_i < 1 || dof_i > 6 || dof_j < 1 || dof_j > 6 || gwi_struct_out_check(q) != GW_OK)
         return GW_EINVAL;
     const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dof_i - 1, dof_j - 1)];
     if (pp->state != GWI_PAIR_FITTED)
@@ -1532,8 +1532,8 @@ gw_status gw_radfit_mimo_pair_quality(const gw_radfit_mimo *f, int dof_i, int do
     for (size_t m = 0; m < pp->n; ++m)
         mx = fmax(mx, creal(pp->pole[m]));
     out.max_pole_real = mx;
-    *q = out;
-    return GW_OK;
+    out.struct_size = sizeof out;
+    return gwi_struct_out(q, &out, sizeof out);
 }
 
 gw_status gw_radfit_mimo_margin(const gw_radfit_mimo *f, double *margin)
