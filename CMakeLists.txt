@@ -42,6 +42,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 set(GW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+# One C dialect: C11 (declarations after statements allowed, used throughout),
+# no GNU extensions (C_EXTENSIONS OFF above), and a warning for anything whose
+# meaning C2x changes, so the code stays plain C11.
+include(CheckCCompilerFlag)
+check_c_compiler_flag(-Wc11-c2x-compat GW_HAVE_WC11_C2X_COMPAT)
+if(GW_HAVE_WC11_C2X_COMPAT)
+  list(APPEND GW_WARNINGS -Wc11-c2x-compat)
+endif()
 if(GW_WERROR)
   list(APPEND GW_WARNINGS -Werror)
 endif()

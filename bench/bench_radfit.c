@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench_radfit: microseconds per radiation identification.
  *  1. a fixed order-4 fit of 100 points (the paper's Eq. 19 kernel sampled on

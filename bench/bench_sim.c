@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench_sim: nanoseconds per RK4 step of gw_sim_step (FULL gyro model, held
  * spin, PTO, one-component wave, energy integrals) for modal radiation of

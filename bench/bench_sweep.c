@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench_sweep: throughput of gw_sweep_run in simulated seconds per wall
  * second, on 1 thread and on every online processor (or --threads N), and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * auv_budget: what the harvested power buys an AUV. Mean absorbed power of
  * the seed paper's gyroscopic harvester (FULL model, time domain) in the

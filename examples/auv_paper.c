@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * auv_paper: reproduces the seed paper's gyroscopic AUV case
  * (docs/physics.md section 7) with gyrowec and prints the paper's numbers

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * figure7_sweep: the seed paper's Figure 7, done right. Mean absorbed power
  * of the paper's AUV (hull of Table 3 with the Eq. 19 radiation kernel, the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * figure7_sweep_mpi: the Figure 7 sweep of figure7_sweep (resonant
  * k = I_eps w^2, FULL model) sharded over MPI ranks. Each rank runs the

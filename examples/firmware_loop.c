@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * firmware_loop: the embedded pattern of gyrowec, runnable on a host.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * fit_radiation: identify a stable, passive radiation kernel K(s) = P(s)/Q(s)
  * from hydrodynamic data, print it (transfer function, poles, A_inf, fit

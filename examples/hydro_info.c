@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * hydro_info FILE: what a hydrodynamic data file holds (format, bodies,
  * DOFs, headings, frequency range, A_inf, restoring, excitation) and a short

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * irregular_control: PTO control strategies for the seed paper's gyroscopic
  * AUV in irregular (JONSWAP) seas, judged by mean mechanical PTO power and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * power_matrix: mean absorbed power of the seed paper's AUV over significant
  * wave height Hs x peak period Tp (JONSWAP, gamma 3.3) with a chosen

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * analysis: the linear gyrator formulas of physics.md section 4, checked
  * against independent truth: the hull impedance against K(jw) evaluated

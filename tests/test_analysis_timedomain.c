@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * analysis against the time domain: gw_linear_response equals gw_sim runs of
  * the LINEAR model (and of the FULL model at small precession, its

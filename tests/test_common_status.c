@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * common: the status table (codes fixed by API.md, names, messages) and the
  * version queries agree with the headers.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * control: strategies in irregular seas on the seed paper's AUV
  * (tests/support/gw_paper.h), short records, one seed each:

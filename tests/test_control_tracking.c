@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * control: the controller's torque law, its describing-function factor and
  * its frequency tracker, alone and inside the simulator, on the seed paper's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Hull model tests: parameter defaults and validation, the radiation kernel
  * K(jw) of modal and dense state spaces against the closed form of a known

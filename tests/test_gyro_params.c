@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Gyro parameter tests: documented defaults and full validation (every
  * field, every invalid class), with the struct left as given.

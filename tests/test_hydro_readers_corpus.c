@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Broken-file corpus for the BEM readers, generated into the build tree:
  * every raw file truncated at many offsets, numeric fields replaced by

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * PTO tests: the spring-damper law with saturation on both sides, the
  * resonant stiffness k = I_eps w^2 (the paper's case gives 28.42, not its

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * gw_radfit_identify on every shared BEM / strip-theory dataset: each model
  * must be stable and passive with R^2 >= 0.99 for A and for B on a sensible

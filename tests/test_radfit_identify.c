@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * gw_radfit_identify on synthetic data generated from known stable, passive
  * kernels of orders 2..8 (including the paper's Eq. 19): the search must stop

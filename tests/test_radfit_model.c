@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * radfit model object without identification: gw_radfit_from_tf and the
  * accessors, checked against independent truth (the paper's Eq. 19 kernel:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * sea: the spectra. Both integrate to Hs^2/16 and peak at 2 pi/Tp (checked
  * by an independent Simpson quadrature in ln omega, not by the library's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * sea: irregular waves from a spectrum. The same seed gives the same wave
  * bit for bit and a different seed a different one; frequencies are

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Simulator API contract: no heap during gw_sim_step (or any call after
  * creation), gw_sim_init_static in a static buffer while every heap call

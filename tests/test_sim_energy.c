@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Energy balance of the simulator (docs/physics.md section 5):
  *   W_exc + W_motor = dE_mech + W_pto + W_rad + W_loss

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * sim: a PTO torque commanded from outside (gw_sim_set_pto_torque), as
  * firmware or a host controller drives the plant. With the flywheel not

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Gyro behaviour in the simulator: FREE spin conserves the absolute spin
  * p = phi' - delta' sin(eps) while phi' itself varies; HELD spin keeps

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Simulator, hull alone: the steady response to a regular moment equals
  * gw_hull_response (amplitude and phase, 1e-4), a dense realisation of the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The LINEAR model against the coupled frequency-domain solution of
  * docs/physics.md section 4 (the gyro as a gyrator of ratio H loading the

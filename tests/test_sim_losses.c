@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * sim: losses (generator and spin-motor efficiencies, spin-bearing
  * friction) and the controller inside the simulator, on the seed paper's AUV.

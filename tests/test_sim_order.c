@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Observed convergence order of the simulator: the differences between
  * solutions at dt, dt/2 and dt/4 must shrink by 2^p with p in [3.8, 4.2]

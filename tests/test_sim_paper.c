@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * sim: the seed paper's AUV case, run the way firmware runs it: the
  * simulator in a static buffer while every heap call fails. Built in double

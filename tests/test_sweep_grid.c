@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * sweep: the grid layout (flat index, axis values, the k rules), the
  * statistics of one point against the linear theory in closed form (mean,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * sweep under MPI (run by ctest as mpiexec -n 2): each rank computes its
  * shard (index % nranks == rank) of a FULL-model sweep with gw_sweep_run;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Wave tests: the cosine sum against direct evaluation, the paper's
  * 9434 sin(4.31 t) as {9434, 4.31, -pi/2}, and bad inputs.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Install a build tree into a temporary prefix and build the consumer in
 # tests/consumer against the *installed* library, both through pkg-config
 # (shared and static) and through CMake find_package(gyrowec).

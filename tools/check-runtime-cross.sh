@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Cross-compile the runtime tier (common cummins gyro pto wave sim control)
 # for a Cortex-M4F with arm-none-eabi-gcc, in double and in float
 # (GW_USE_FLOAT), as firmware would build it (GW_NO_HEAP: no allocator), and

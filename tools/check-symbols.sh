@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Check the dynamic symbols exported by a gyrowec shared library: every one
 # starts with gw_, and the sorted list equals the committed list
 # (abi/gyrowec.symbols for libgyrowec.so, abi/gyrowec_f.symbols for

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file analysis.h
  * @brief Linear frequency-domain design analysis of the gyroscopic WEC:

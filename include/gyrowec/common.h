@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file common.h
  * @brief Status codes, the log callback, the real type and version queries

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file control.h
  * @brief PTO controller for regular and irregular seas: fixed PD, online

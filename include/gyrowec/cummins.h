@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file cummins.h
  * @brief Hull pitch model: Cummins equation with the fluid-memory convolution

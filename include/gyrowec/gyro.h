@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file gyro.h
  * @brief Flywheel and gimbal parameters of the gyroscopic WEC (runtime tier).

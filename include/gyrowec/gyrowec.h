@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file gyrowec.h
  * @brief Umbrella header: everything public in gyrowec.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file radfit.h
  * @brief Radiation identification: a stable, passive rational kernel

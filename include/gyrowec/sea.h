@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file sea.h
  * @brief Sea states: wave spectra and irregular excitation moments built

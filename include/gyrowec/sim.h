@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file sim.h
  * @brief Coupled hull + gyro + PTO simulator with a fixed-step RK4

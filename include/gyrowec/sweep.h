@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file sweep.h
  * @brief Parameter sweeps: many independent time-domain simulations over a

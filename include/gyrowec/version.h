@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file version.h
  * @brief gyrowec version: the single source of the version number.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /**
  * @file wave.h
  * @brief Prescribed excitation moment as a sum of cosines (runtime tier).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Linear frequency-domain analysis of the gyroscopic WEC (physics.md
  * section 4): the hull impedance from the radiation state space, the
@@ -182,8 +183,7 @@ gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_params *g
 }
 
 /* ---- describing function --------------------------------------------------------- */
-/* 2 J1(x)/x: the one implementation (lib/gyro) */
-static double df_ratio(double x) { return gwi_df_ratio(x); }
+
 
 /* Solve 2 J1(x) = q on the rising branch [0, GWI_DF_XMAX]; -1 if q > max. */
 static double df_invert(double q)
@@ -194,7 +194,7 @@ static double df_invert(double q)
     if (q > GWI_DF_2J1MAX) return -1.0;
     for (i = 0; i < 200 && hi - lo > 1e-15; ++i) {
         double mid = 0.5 * (lo + hi);
-        if (mid * df_ratio(mid) < q)
+        if (mid * gwi_df_ratio(mid) < q)
             lo = mid;
         else
             hi = mid;
@@ -231,7 +231,7 @@ gw_status gw_linear_response_df(const gw_hull_params *hull, const gw_gyro_params
     for (i = 1; i <= scan; ++i) {
         double e = GWI_DF_XZERO * i / scan;
         gw_linear_result t;
-        st = core(zh, h * df_ratio(e), ie, pto->stiffness, pto->damping, omega, moment_amp, &t);
+        st = core(zh, h * gwi_df_ratio(e), ie, pto->stiffness, pto->damping, omega, moment_amp, &t);
         if (st != GW_OK) return st;
         if (t.precession_amp - e <= 0.0) {
             hi = e;
@@ -242,14 +242,14 @@ gw_status gw_linear_response_df(const gw_hull_params *hull, const gw_gyro_params
     for (i = 0; i < 200 && hi - lo > 1e-14 * hi; ++i) {
         double mid = 0.5 * (lo + hi);
         gw_linear_result t;
-        st = core(zh, h * df_ratio(mid), ie, pto->stiffness, pto->damping, omega, moment_amp, &t);
+        st = core(zh, h * gwi_df_ratio(mid), ie, pto->stiffness, pto->damping, omega, moment_amp, &t);
         if (st != GW_OK) return st;
         if (t.precession_amp - mid > 0.0)
             lo = mid;
         else
             hi = mid;
     }
-    st = core(zh, h * df_ratio(0.5 * (lo + hi)), ie, pto->stiffness, pto->damping, omega,
+    st = core(zh, h * gwi_df_ratio(0.5 * (lo + hi)), ie, pto->stiffness, pto->damping, omega,
               moment_amp, &r);
     if (st != GW_OK) return st;
     return gwi_struct_out(out, &r, sizeof r);
@@ -292,7 +292,7 @@ gw_status gw_linear_optimize_df(const gw_hull_params *hull, const gw_gyro_params
         o.power_tuned = f * f / (4.0 * (az + r));
     }
     lim = precession_limit < GWI_DF_XMAX ? precession_limit : GWI_DF_XMAX;
-    o.min_momentum = f * az / (2.0 * r * w * lim * df_ratio(lim));
+    o.min_momentum = f * az / (2.0 * r * w * lim * gwi_df_ratio(lim));
     return gwi_struct_out(out, &o, sizeof o);
 }
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Status messages and names, generated from GW_STATUS_TABLE in common.h so
  * that codes, names and messages are defined in exactly one place.

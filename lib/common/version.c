@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Version and build queries of the loaded library (libsodium practice: a
  * program can check the library it actually runs against).

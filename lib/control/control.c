@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * PTO controller: fixed PD or frequency tracking with the tuned-gimbal rule
  * k = I_eps w^2, c = H_eff^2/|Z_h(w)| (physics.md section 4, describing-

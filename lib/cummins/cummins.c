@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Hull pitch model (Cummins equation with a state-space radiation model):
  * parameter defaults and validation, the radiation kernel K(jw) of a state

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Flywheel and gimbal parameters: defaults and full validation (what
  * gw_sim_create checks). The equations that use them live in lib/sim.

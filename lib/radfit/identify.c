@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * gw_radfit_identify: rational radiation kernel K(s) = s P'(s) / Q(s) from
  * frequency-domain data (physics.md section 3). Frequencies are scaled by a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The gw_radfit model object: construction from a transfer function, the
  * accessors (transfer function, A_inf, poles, K(jw), A(w)/B(w)), the
@@ -371,11 +372,6 @@ static double complex k_at(size_t n, const double *num, const double *den, doubl
     return (pr * qr + pi * qi) / d + I * ((pi * qr - pr * qi) / d);
 }
 
-static double re_k(size_t n, const double *num, const double *den, double w)
-{
-    return creal(k_at(n, num, den, w));
-}
-
 void gwi_passivity(size_t n, const double *num, const double *den, double wlo, double whi,
                    double *margin, int *passive, double *wneg, size_t cap, size_t *nneg)
 {
@@ -471,7 +467,7 @@ void gwi_passivity(size_t n, const double *num, const double *den, double wlo, d
             for (int g = 1; g < 24; ++g) {
                 double y = ya * pow(yb / ya, (double)g / 24.0);
                 double w = w0 * sqrt(y);
-                double v = re_k(n, num, den, w);
+                double v = creal(k_at(n, num, den, w));
                 if (v < best) {
                     best = v;
                     wbest = w;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Non-parametric cross-checks on the frequency-domain data, independent of
  * any fitted model: the retardation function k(t) = (2/pi) int B(w) cos(wt)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Polynomial helpers of the radfit module: roots of a real monic polynomial
  * as LAPACK eigenvalues of its balanced companion matrix (dgebal scaling

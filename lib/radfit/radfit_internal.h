@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Private interface of the radfit module: the layout of a fitted (or given)
  * radiation model, polynomial helpers (roots by LAPACK eigenvalues of a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Sea states: Pierson-Moskowitz and JONSWAP spectra normalised to
  * m0 = Hs^2/16, their moments (by Gauss-Legendre quadrature in x = w_p / w,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Coupled hull + gyro + PTO simulator: one classical RK4 over the hull
  * (pitch, pitch rate), the gimbal (precession, precession rate), the spin
@@ -76,7 +77,6 @@ struct gw_sim {
     int has_gyro;
     int model, spin_mode;
     int modal;
-    unsigned test_flags;
     size_t nrad, npairs, ny, nwave;
     size_t step_count;
     gw_real dt;
@@ -245,11 +245,13 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
                 }
             }
             if (s->model == GW_GYRO_REDUCED) {
-                gw_real cg = (s->test_flags & GWI_SIM_TEST_ONE_SIDED_COS) ? GW_R(1.0) : cs;
                 vdot = (hull_f + Hn * ed * cs) * s->inv_mr;
-                eacc = (T + ts - Hn * v * cg) * s->inv_ieps;
-            } else {
+                eacc = (T + ts - Hn * v * cs) * s->inv_ieps;
+            } else if (s->model == GW_GYRO_LINEAR) {
                 vdot = (hull_f + Hn * ed) * s->inv_mr;
+                eacc = (T + ts - Hn * v) * s->inv_ieps;
+            } else { /* GWI_SIM_MODEL_ONE_SIDED_COS (tests only, sim_internal.h) */
+                vdot = (hull_f + Hn * ed * cs) * s->inv_mr;
                 eacc = (T + ts - Hn * v) * s->inv_ieps;
             }
         }
@@ -634,11 +636,20 @@ GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw
     return gw_fabs(y[Y_E]) + h * gw_fabs(y[Y_ED]) > s->limit;
 }
 
+/* What a step needs: one plain RK4, or substeps that resolve a contact, a
+ * kink or stiff damping. */
+typedef enum gwi_step_kind {
+    GWI_STEP_SMOOTH = 0,      /* one RK4 step was enough */
+    GWI_STEP_NEAR_STOP,       /* some stage was at or near the end stop */
+    GWI_STEP_SAT_SWITCH,      /* the PTO saturation switched between stages (a kink) */
+    GWI_STEP_STIFF_AT_STOP,   /* stiff damping and near the stop: the contact's substeps */
+    GWI_STEP_STIFF_DAMPING    /* stiff damping: the damping's substeps */
+} gwi_step_kind;
+
 /* One classical RK4 step of size h from y into out, with the excitation
- * tau0, tau1, tau2 at t, t + h/2 and t + h. Returns 1 when some stage was
- * at or near the end stop, 2 when the PTO saturation switched between
- * stages (a kink in the right-hand side), 0 otherwise. */
-static int rk4(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, gw_real tau0,
+ * tau0, tau1, tau2 at t, t + h/2 and t + h. Returns GWI_STEP_NEAR_STOP,
+ * GWI_STEP_SAT_SWITCH or GWI_STEP_SMOOTH. */
+static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, gw_real tau0,
                gw_real tau1, gw_real tau2, gw_real *restrict out)
 {
     gw_real k1[GWI_NY_MAX], k2[GWI_NY_MAX], k3[GWI_NY_MAX], k4[GWI_NY_MAX], yt[GWI_NY_MAX];
@@ -676,8 +687,9 @@ static int rk4(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, g
     for (i = 0; i < Y_X; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     near |= near_stop(s, out, h);
-    if (near) return 1;
-    return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? 2 : 0;
+    if (near) return GWI_STEP_NEAR_STOP;
+    return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
+                                                                                      : GWI_STEP_SMOOTH;
 }
 
 /* Substeps a step needs so that the PTO damping is resolved:
@@ -718,7 +730,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
         gw_real bad = GW_R(0.0);
         size_t mdamp;
-        int ev;
+        gwi_step_kind ev;
         if (s->law_fn) {
             /* the law source sets the law once per step from the state at its start */
             const gwi_sim_sample x = {t, s->y[Y_DD], s->y[Y_E], s->y[Y_ED], s->restart};
@@ -736,15 +748,17 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         mdamp = damping_substeps(s, s->y, h);
         if (mdamp > 1) {
             /* stiff PTO damping (c(eps) dt / I_eps > GWI_DAMP_H): substeps */
-            ev = near_stop(s, s->y, h) && s->nsub > mdamp ? 3 : 4;
+            ev = near_stop(s, s->y, h) && s->nsub > mdamp ? GWI_STEP_STIFF_AT_STOP : GWI_STEP_STIFF_DAMPING;
         } else {
             ev = rk4(s, s->y, h, tau0, tau1, tau2, yn);
         }
-        if ((ev == 1 && s->nsub > 1) || ev >= 2) {
+        if ((ev == GWI_STEP_NEAR_STOP && s->nsub > 1) || ev >= GWI_STEP_SAT_SWITCH) {
             /* stiff contact, a saturation switch or stiff damping: redo the
              * step with substeps that resolve it (the contact's period, the
              * kink, or the damping's time constant) */
-            const size_t m = (ev == 1 || ev == 3) ? s->nsub : ev == 2 ? GWI_SAT_SUB : mdamp;
+            const size_t m = (ev == GWI_STEP_NEAR_STOP || ev == GWI_STEP_STIFF_AT_STOP) ? s->nsub
+                             : ev == GWI_STEP_SAT_SWITCH                             ? GWI_SAT_SUB
+                                                                                     : mdamp;
             const gw_real hs = h / (gw_real)m;
             size_t j;
             memcpy(yn, s->y, ny * sizeof(gw_real));
@@ -1041,9 +1055,14 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
 
 gw_status gwi_sim_set_test_flags(gw_sim *s, unsigned flags)
 {
-    gw_status live_ = gwi_sim_live(s);
-    if (live_ != GW_OK) return live_;
-    s->test_flags = flags;
+    gw_status st = gwi_sim_live(s);
+    if (st != GW_OK) return st;
+    /* the test variant is a model of its own, chosen here once, so the
+     * right-hand side tests no flags */
+    if ((flags & GWI_SIM_TEST_ONE_SIDED_COS) && s->model == GW_GYRO_REDUCED)
+        s->model = GWI_SIM_MODEL_ONE_SIDED_COS;
+    else if (!(flags & GWI_SIM_TEST_ONE_SIDED_COS) && s->model == GWI_SIM_MODEL_ONE_SIDED_COS)
+        s->model = GW_GYRO_REDUCED;
     return GW_OK;
 }
 

@@ -15,6 +15,10 @@
  *  Not power conserving: it creates H eps' delta' (cos eps - 1) > 0. */
 #define GWI_SIM_TEST_ONE_SIDED_COS 1u
 
+/** The internal model id the flag selects (REDUCED simulators only): the
+ *  right-hand side tests no flags, it dispatches on the model. */
+#define GWI_SIM_MODEL_ONE_SIDED_COS 100
+
 /** GW_OK if s is a live simulator; GW_EINVAL (NULL); GW_ESTATE (not a
  *  simulator: zeroed, freed, or a block copied with memcpy). */
 gw_status gwi_sim_live(const gw_sim *s);
@@ -34,7 +38,8 @@ typedef gw_status (*gwi_sim_law_fn)(void *user, const gwi_sim_sample *x, gw_pto_
  *  GW_ESTATE (not live, or no gyro). The simulator knows nothing else of it. */
 gw_status gwi_sim_set_law_source(gw_sim *s, gwi_sim_law_fn fn, void *user, const gw_pto_law *initial);
 
-/** Sets test flags (0 = normal physics). Returns GW_EINVAL for s NULL. */
+/** Sets test flags (0 = normal physics) on a REDUCED simulator (no effect
+ *  on the others). Returns GW_EINVAL for s NULL, GW_ESTATE if not live. */
 gw_status gwi_sim_set_test_flags(gw_sim *s, unsigned flags);
 
 /** 1 if the radiation is stepped block by block (modal), 0 if dense, -1 if s invalid. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Parameter sweeps: the grid (wave x spin speed x PTO stiffness x PTO
  * damping), one deterministic gw_sim run per point with the power

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Prescribed excitation moment as a sum of cosines,
  * M(t) = sum_i a_i cos(w_i t + p_i): validation and evaluation.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * A minimal outside program, built against the *installed* gyrowec only
  * (tools/check-install.sh): checks the loaded library's version against the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * An outside program against the installed float runtime (libgyrowec_f):
  * built with -DGW_USE_FLOAT (from gyrowec_f.pc or gyrowec::gyrowec_f), it

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The seed paper's AUV case (docs/physics.md section 7) for the runtime
  * tests and the firmware link check, without the host tier: the radiation

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Implementation of the shared test helpers (see gw_test.h): assertions
  * that print both values, a wrapped heap that counts and can fail, log

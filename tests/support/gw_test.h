@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Shared helpers for gyrowec's cmocka tests: near-equality and status
  * assertions that print both sides, a counting (and failing) heap for the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Firmware-style main for the Cortex-M4F link check (tools/check-runtime-cross.sh):
  * the paper's AUV model stepped in a static buffer with no heap and no stdio,
