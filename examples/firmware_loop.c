@@ -29,9 +29,10 @@
 #define PITCH_GYRO_NOISE 0.002    /* [rad/s] uniform noise on the pitch-rate sensor */
 #define PI 3.14159265358979323846
 
-/* Static memory: sizes are checked against gw_*_workspace_size at start-up. */
-static unsigned char plant_mem[8192] __attribute__((aligned(GW_SIM_ALIGN)));
-static unsigned char ctrl_mem[4096] __attribute__((aligned(GW_CONTROL_ALIGN)));
+/* Static memory sized at compile time by the library's bounds (one wave
+ * component); still checked against gw_*_workspace_size at start-up. */
+static _Alignas(GW_SIM_ALIGN) unsigned char plant_mem[GW_SIM_WORKSPACE_BYTES(1)];
+static _Alignas(GW_CONTROL_ALIGN) unsigned char ctrl_mem[GW_CONTROL_WORKSPACE_BYTES];
 
 /* the paper's hull: Eq. 19 kernel identified on the host, embedded as a modal state space */
 static void paper_hull(gw_hull_params *h)

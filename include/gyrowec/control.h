@@ -140,9 +140,9 @@ typedef struct gw_control gw_control;
  *   static _Alignas(GW_CONTROL_ALIGN) unsigned char mem[GW_CONTROL_WORKSPACE_BYTES];
  * The library checks at build time that its object fits.
  */
-#define GW_CONTROL_WORKSPACE_BYTES \
-    ((size_t)1024 + ((size_t)GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER + 2u * GW_MAX_RAD_ORDER +     \
-                     GW_CONTROL_MAX_HALF_PERIODS + 128u) * sizeof(gw_real))
+#define GW_CONTROL_WORKSPACE_BYTES                                                        \
+    ((size_t)256 + ((size_t)GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER + 2u * GW_MAX_RAD_ORDER + \
+                    GW_CONTROL_MAX_HALF_PERIODS + 64u) * sizeof(gw_real))
 
 /**
  * @brief Bytes gw_control_init_static() needs (a constant: the ring buffer

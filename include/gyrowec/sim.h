@@ -111,9 +111,9 @@ GW_API gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params
  * The library checks at build time that its object fits (the run-time size
  * never exceeds this); the exact need is still gw_sim_workspace_size().
  */
-#define GW_SIM_WORKSPACE_BYTES(n_wave)                                                        \
-    ((size_t)1024 + ((size_t)GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER + 4u * GW_MAX_RAD_ORDER + 128u) * \
-                        sizeof(gw_real) +                                                     \
+#define GW_SIM_WORKSPACE_BYTES(n_wave)                                                          \
+    ((size_t)320 + ((size_t)GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER + 4u * GW_MAX_RAD_ORDER + 80u) * \
+                       sizeof(gw_real) +                                                       \
      (size_t)(n_wave) * 9u * sizeof(gw_real))
 
 /**

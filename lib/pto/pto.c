@@ -27,25 +27,20 @@ gw_status gw_pto_params_init(gw_pto_params *p)
     return GW_OK;
 }
 
-static gw_status pto_validate(const gw_pto_params *p)
-{
-    if (!GW_FINITE(p->stiffness) || !GW_FINITE(p->damping) || isnan(p->torque_max))
-        return GW_ENONFINITE;
-    if (p->reactive != 0 && p->reactive != 1) return GW_EINVAL;
-    if (p->spring != GW_PTO_SPRING_LINEAR && p->spring != GW_PTO_SPRING_SINE) return GW_EINVAL;
-    if ((!p->reactive && p->damping < GW_R(0.0)) || !(p->torque_max > GW_R(0.0))) return GW_EINVAL;
-    return GW_OK;
-}
 
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
+static gw_status law_validate(const gw_pto_law *l);
+
 gw_status gwi_pto_params_in(gw_pto_params *dst, const gw_pto_params *src)
 {
+    gw_pto_law l;
     gw_status st;
     if (!dst || !src) return GW_EINVAL;
     (void)gw_pto_params_init(dst);
     st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_V010(gwi_pto_params_v010, torque_max));
     if (st != GW_OK) return st;
-    return pto_validate(dst);
+    gwi_pto_law_of(dst, &l); /* the set is valid iff its law is */
+    return law_validate(&l);
 }
 
 gw_status gw_pto_params_check(const gw_pto_params *p)

@@ -9,8 +9,9 @@
 #include <gyrowec/sim.h>
 #include "../../tests/support/gw_paper.h"
 
-/* caller memory for the simulator (gw_sim_workspace_size is checked below) */
-static unsigned char sim_mem[2048] __attribute__((aligned(GW_SIM_ALIGN)));
+/* caller memory for the simulator, sized at compile time by the library's
+ * bound for a one-component wave (gw_sim_workspace_size is checked below) */
+static _Alignas(GW_SIM_ALIGN) unsigned char sim_mem[GW_SIM_WORKSPACE_BYTES(1)];
 volatile gw_real fw_result[3];
 volatile int fw_status;
 volatile size_t fw_sim_bytes;
