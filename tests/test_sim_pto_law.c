@@ -280,6 +280,43 @@ static void test_copied_and_zeroed_handles(void **state)
     gw_sim_free(s);
 }
 
+/* the compile-time bounds hold for the largest radiation order and any wave length */
+static void test_workspace_bounds(void **state)
+{
+    (void)state;
+    gw_hull_params h;
+    gw_gyro_params g;
+    gw_pto_params p;
+    gw_sim_params sp;
+    gw_hull_params_init(&h);
+    h.inertia = 5418, h.a_inf = 4453.64, h.restoring = 176604;
+    h.radiation.order = GW_MAX_RAD_ORDER;
+    for (size_t i = 0; i < GW_MAX_RAD_ORDER; ++i) {
+        h.radiation.a[i * GW_MAX_RAD_ORDER + i] = (gw_real)(-1.0 - (double)i);
+        h.radiation.b[i] = 1, h.radiation.c[i] = 10;
+    }
+    h.radiation.a[1] = (gw_real)0.5; /* not block diagonal: the dense form */
+    gw_paper_gyro(&g);
+    gw_pto_params_init(&p);
+    gw_sim_params_init(&sp);
+    static gw_wave_component wc[200];
+    for (size_t n = 0; n < 200; n += 37) {
+        for (size_t i = 0; i < n; ++i) wc[i] = gw_paper_component();
+        gw_wave w = {n, wc};
+        size_t bytes = 0;
+        gw_assert_ok(gw_sim_workspace_size(&sp, &h, &g, &p, &w, &bytes));
+        assert_true(bytes <= GW_SIM_WORKSPACE_BYTES(n));
+        gw_assert_ok(gw_sim_workspace_size(&sp, &h, NULL, NULL, &w, &bytes));
+        assert_true(bytes <= GW_SIM_WORKSPACE_BYTES(n));
+    }
+    gw_control_params cp;
+    gw_control_params_init(&cp);
+    cp.mode = GW_CONTROL_TRACKING, cp.omega_init = 4.31f;
+    size_t cb = 0;
+    gw_assert_ok(gw_control_workspace_size(&cp, &h, &g, &cb));
+    assert_true(cb <= GW_CONTROL_WORKSPACE_BYTES);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -288,6 +325,7 @@ int main(void)
         cmocka_unit_test(test_reactive_damping),
         cmocka_unit_test(test_v010_layout_accepted),
         cmocka_unit_test(test_copied_and_zeroed_handles),
+        cmocka_unit_test(test_workspace_bounds),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
