@@ -225,6 +225,11 @@ if(GW_BUILD_TESTS)
     target_link_libraries(test_hydro_bemio PRIVATE PkgConfig::HDF5)
     target_compile_definitions(test_hydro_bemio PRIVATE GW_TEST_HAVE_HDF5=1)
   endif()
+  # bem work: the broken-file corpus also corrupts the layouts of fuzz/seeds
+  if(TARGET test_hydro_readers_corpus)
+    target_compile_definitions(test_hydro_readers_corpus PRIVATE
+      GW_FUZZ_SEEDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds")
+  endif()
   # bem work: the Capytaine layout test writes its fixtures with libnetcdf
   if(NETCDF_FOUND AND TARGET test_hydro_capytaine)
     target_link_libraries(test_hydro_capytaine PRIVATE PkgConfig::NETCDF)

@@ -2,7 +2,7 @@
 # Build the hydro-reader fuzz targets (libFuzzer, ASan, UBSan) and run each
 # for a bounded time, seeded from shared/data/hydro/raw.
 #   fuzz/run.sh SECONDS [BUILD_DIR]
-# SECONDS is per target (6 targets: 50 s each keeps a CI run under ~6 min).
+# SECONDS is per target (10 targets: 30 s each keeps a CI run under ~6 min).
 # BUILD_DIR defaults to ./build-fuzz. GW_FUZZ_ONLY="wamit1 nemoh" runs only those targets. GW_DATA_DIR overrides the data location
 # (default: ../shared/data beside the repository, as the tests use).
 # Exits non-zero when a target fails to build or finds a crash, leak or
@@ -31,20 +31,31 @@ if ! $CC -fsanitize=fuzzer "$out/probe.c" -o "$out/probe" 2>/dev/null; then
   exit 2
 fi
 
+h5_cflags= ; h5_libs=
+if pkg-config --exists hdf5 2>/dev/null; then
+  h5_cflags="-DGW_HAVE_HDF5=1 $(pkg-config --cflags hdf5)"
+  h5_libs=$(pkg-config --libs hdf5)
+fi
+seeds=$here/fuzz/seeds
+
 srcs="$here/lib/hydro/*.c $here/lib/common/*.c"
 flags="-std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -D_POSIX_C_SOURCE=200809L -DGW_BUILDING_LIBRARY -I$here/include -I$here/lib $nc_cflags"
+  -D_POSIX_C_SOURCE=200809L -DGW_BUILDING_LIBRARY -I$here/include -I$here/lib $nc_cflags $h5_cflags"
 
-# name of the file the target writes | seeds
-targets="wamit1:fpso.1:$raw/wamit_numeric_fpso/fpso.1
-wamitout:cyl.out:$raw/wamit_out_cylinder/cyl.out
-aqwaah1:cylinder.AH1:$raw/aqwa_cylinder/cylinder.AH1
-aqwalis:cylinder.LIS:$raw/aqwa_cylinder/cylinder.LIS
-nemoh:RadiationCoefficients.tec:$raw/nemoh_v3_cylinder/RadiationCoefficients.tec
-capytaine:x.nc:$raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc"
+# target | name of the file the target writes | seed | companion folder (copied beside it)
+targets="wamit1:fpso.1:$raw/wamit_numeric_fpso/fpso.1:$raw/wamit_numeric_fpso
+wamitout:cyl.out:$raw/wamit_out_cylinder/cyl.out:
+wamit2body:two.out:$seeds/two_body.out:
+aqwaah1:cylinder.AH1:$raw/aqwa_cylinder/cylinder.AH1:
+aqwah1multi:two.AH1:$seeds/two_body_headers.AH1:
+aqwah1old:old.AH1:$seeds/two_body_old_general.AH1:
+aqwalis:cylinder.LIS:$raw/aqwa_cylinder/cylinder.LIS:
+nemoh:RadiationCoefficients.tec:$raw/nemoh_v3_cylinder/RadiationCoefficients.tec:$raw/nemoh_v3_cylinder
+nemoh2013:RadiationCoefficients.tec:$seeds/nemoh_2013/RadiationCoefficients.tec:$seeds/nemoh_2013
+capytaine:x.nc:$raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc:"
 
 status=0
-echo "$targets" | while IFS=: read -r t name seed; do
+echo "$targets" | while IFS=: read -r t name seed comp; do
   [ -n "$t" ] || continue
   case " ${GW_FUZZ_ONLY:-$t} " in *" $t "*) ;; *) continue ;; esac
   if [ "$t" = capytaine ] && [ -z "$nc_libs" ]; then
@@ -53,7 +64,7 @@ echo "$targets" | while IFS=: read -r t name seed; do
   d="$out/$t"; mkdir -p "$d/corpus" "$d/work"
   # shellcheck disable=SC2086
   $CC $flags -DGW_FUZZ_NAME="\"$name\"" "$here/fuzz/fuzz_hydro.c" $srcs -o "$d/fuzz_$t" \
-      $nc_libs -lm
+      $nc_libs $h5_libs -lm
   if [ -f "$seed" ]; then
     cp "$seed" "$d/corpus/seed_full"
     # small seeds make mutation effective: the head of the file
@@ -62,7 +73,7 @@ echo "$targets" | while IFS=: read -r t name seed; do
   echo "fuzz/run.sh: $t for ${secs}s"
   # Capytaine's NetCDF/HDF5 are not instrumented; their leaks on junk are not ours
   extra=; [ "$t" = capytaine ] && extra="-detect_leaks=0"
-  ( cd "$d" && GW_FUZZ_DIR="$d/work" ASAN_OPTIONS=abort_on_error=0 \
+  ( cd "$d" && GW_FUZZ_DIR="$d/work" GW_FUZZ_COMPANIONS="$comp" ASAN_OPTIONS=abort_on_error=0 \
       UBSAN_OPTIONS=print_stacktrace=1 \
       "./fuzz_$t" -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -max_len=1300000 \
       -print_final_stats=1 $extra "$d/corpus" > "$d/log.txt" 2>&1 ) || {

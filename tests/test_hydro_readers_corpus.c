@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Broken-file corpus for the BEM readers, generated into the build tree:
  * every raw file truncated at many offsets, numeric fields replaced by
@@ -6,10 +7,15 @@
  * must either succeed with a consistent object or fail with GW_EPARSE,
  * GW_EIO or GW_EINVAL, leave *out untouched and log a message naming the
  * file. Run under ASan/UBSan this also proves bounded reads. Allocation
- * failures are injected on a small file to check the cleanup paths.
+ * failures are injected on a small file to check the cleanup paths. The
+ * multi-body layouts of fuzz/seeds (two-body WAMIT .out, AQWA .AH1 with a
+ * header block per structure and the old GENERAL line, a NEMOH 2013 folder)
+ * are corrupted the same way, and every successful load is also read whole
+ * with gw_bem_load.
  */
 #include "gw_test.h"
 
+#include <gyrowec/bem.h>
 #include <gyrowec/hydro.h>
 
 #include <errno.h>
@@ -37,6 +43,16 @@ static const set sets[] = {
      {"RadiationCoefficients.tec", "ExcitationForce.tec", "Nemoh.cal"}, "", 0.0},
     {"capytaine_ellipsoid", {"ellipsoid_hydrodynamics.nc"}, {"ellipsoid_hydrodynamics.nc"},
      "ellipsoid_hydrodynamics.nc", 0.0},
+};
+
+/* The layouts of fuzz/seeds (written by tests/test_hydro_layouts.c and test_hydro_bem.c). */
+static const set seed_sets[] = {
+    {"", {"two_body.out"}, {"two_body.out"}, "two_body.out", 0.0},
+    {"", {"two_body_headers.AH1"}, {"two_body_headers.AH1"}, "two_body_headers.AH1", 0.0},
+    {"", {"two_body_old_general.AH1"}, {"two_body_old_general.AH1"}, "two_body_old_general.AH1", 0.0},
+    {"nemoh_2013",
+     {"RadiationCoefficients.tec", "ExcitationForce.tec", "Nemoh.cal"},
+     {"RadiationCoefficients.tec", "ExcitationForce.tec", "Nemoh.cal"}, "", 0.0},
 };
 
 static char *slurp(const char *path, size_t *len)
@@ -91,6 +107,10 @@ static void check_load(const char *dir, const set *s, tally *t)
         double w, a, b;
         gw_assert_ok(gw_hydro_get(h, gw_hydro_size(h) - 1, &w, &a, &b));
         gw_hydro_free(h);
+        gw_bem *bem = NULL;
+        gw_assert_ok(gw_bem_load(path, &p, &bem));
+        assert_true(gw_bem_frequencies(bem) >= GW_HYDRO_MIN_POINTS);
+        gw_bem_free(bem);
         return;
     }
     t->rejected++;
@@ -101,15 +121,13 @@ static void check_load(const char *dir, const set *s, tally *t)
     if (!strstr(lg.text, dir)) fail_msg("%s: message does not name the file: %s", path, lg.text);
 }
 
-static void run_set(const set *s, tally *t)
+static void run_set_from(const char *src, const set *s, tally *t)
 {
-    char src[1024], rel[512], dir[1536], path[4096];
-    snprintf(rel, sizeof rel, "hydro/raw/%s", s->dir);
-    if (!gw_test_data_path(src, sizeof src, rel)) return;
+    char dir[1536], path[4096];
     snprintf(dir, sizeof dir, "%s/hydro_corpus", gw_test_tmp_dir());
     mkdir_p(dir);
-    snprintf(dir, sizeof dir, "%s/hydro_corpus/%s_%s", gw_test_tmp_dir(), s->dir,
-             s->load[0] ? s->load : "dir");
+    snprintf(dir, sizeof dir, "%s/hydro_corpus/%s_%s", gw_test_tmp_dir(),
+             s->dir[0] ? s->dir : "seed", s->load[0] ? s->load : "dir");
     mkdir_p(dir);
     char *orig[6] = {0};
     size_t olen[6] = {0};
@@ -170,6 +188,33 @@ static void run_set(const set *s, tally *t)
         free(w);
     }
     for (size_t k = 0; k < nfiles; ++k) free(orig[k]);
+}
+
+static void run_set(const set *s, tally *t)
+{
+    char src[1024], rel[512];
+    snprintf(rel, sizeof rel, "hydro/raw/%s", s->dir);
+    if (!gw_test_data_path(src, sizeof src, rel)) return;
+    run_set_from(src, s, t);
+}
+
+/* The multi-body layouts (no shared data needed). */
+static void seed_layouts(void **state)
+{
+    (void)state;
+#if defined(GW_FUZZ_SEEDS_DIR)
+    tally t = {0, 0};
+    for (size_t k = 0; k < sizeof seed_sets / sizeof *seed_sets; ++k) {
+        char src[1024];
+        snprintf(src, sizeof src, "%s/%s", GW_FUZZ_SEEDS_DIR, seed_sets[k].dir);
+        run_set_from(src, &seed_sets[k], &t);
+    }
+    print_message("seed layouts: %d loads, %d rejected\n", t.loads, t.rejected);
+    assert_true(t.loads > 200);
+    assert_true(t.rejected * 10 > t.loads * 5);
+#else
+    skip();
+#endif
 }
 
 static void corpus(void **state)
@@ -260,6 +305,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(corpus),
+        cmocka_unit_test(seed_layouts),
         cmocka_unit_test(garbage),
         cmocka_unit_test(alloc_failures),
     };
