@@ -10,6 +10,7 @@
  * file:line:column; the whole file is checked before anything is built.
  */
 #include "readers.h"
+#include "scan.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -98,164 +99,182 @@ static int header_pair(const field *f, int *di, int *dj)
     return 0;
 }
 
+typedef struct csv_state {
+    gwi_reader *r;
+    double *data; /* rows x 5, row-major */
+    size_t rows, cap, ncols, prev_line;
+    int hi, hj, header_seen, has_ainf, has_c;
+    double ainf, c55;
+} csv_state;
+
+/* NUL or control bytes anywhere: binary junk, one message, stop. */
+static gw_status csv_binary(csv_state *c, const char *s, const char *e, size_t line)
+{
+    for (const char *t = s; t < e; ++t) {
+        unsigned char ch = (unsigned char)*t;
+        if (ch == 0 || (ch < 32 && ch != '\t' && ch != '\r' && ch != '\f')) {
+            gwi_reader_error(c->r, GW_EPARSE, line, (size_t)(t - s) + 1,
+                             "binary data (byte 0x%02x): not a text CSV file", ch);
+            return GW_EPARSE;
+        }
+    }
+    return GW_OK;
+}
+
+static gw_status csv_header(csv_state *c, const field *f, size_t nf, size_t line)
+{
+    gwi_reader *r = c->r;
+    double dummy;
+    c->header_seen = 1;
+    if (nf >= 1 && gwi_parse_double(r, f[0].s, f[0].len, &dummy) == GWI_NUM_OK) {
+        gwi_reader_error(r, GW_EPARSE, line, 1,
+                         "expected a header row (omega,A,B[,Fexc_re,Fexc_im]) before the data");
+        return GW_EPARSE;
+    }
+    if (nf != 3 && nf != 5) {
+        gwi_reader_error(r, GW_EPARSE, line, 1,
+                         "header has %zu columns; expected 3 (omega,A,B) or 5 "
+                         "(omega,A,B,Fexc_re,Fexc_im)",
+                         nf);
+        return GW_EPARSE;
+    }
+    c->ncols = nf;
+    for (size_t k = 1; k < 3; ++k) {
+        int di, dj;
+        if (!header_pair(&f[k], &di, &dj)) continue;
+        if (r->pair_requested && (di != r->params->dof_i || dj != r->params->dof_j)) {
+            gwi_reader_error(r, GW_EINVAL, line, f[k].col,
+                             "file holds DOF pair (%d,%d); (%d,%d) was requested", di, dj,
+                             r->params->dof_i, r->params->dof_j);
+            return GW_EINVAL;
+        }
+        c->hi = di;
+        c->hj = dj;
+    }
+    return GW_OK;
+}
+
+/* One data row; GW_EPARSE (logged) lets the caller go on to report more rows. */
+static gw_status csv_row(csv_state *c, const field *f, size_t nf, size_t linelen, size_t line)
+{
+    gwi_reader *r = c->r;
+    size_t ncols = c->ncols;
+    if (nf != ncols) {
+        gwi_reader_error(r, GW_EPARSE, line, nf < ncols ? linelen + 1 : f[ncols].col,
+                         "%s row: %zu fields, the header has %zu", nf < ncols ? "short" : "long",
+                         nf, ncols);
+        return GW_EPARSE;
+    }
+    if (c->rows == c->cap) {
+        size_t ncap = c->cap ? c->cap * 2 : 256;
+        double *nd = realloc(c->data, ncap * 5 * sizeof(double));
+        if (!nd) return GW_ENOMEM;
+        c->data = nd;
+        c->cap = ncap;
+    }
+    double *row = c->data + c->rows * 5;
+    int row_ok = 1;
+    for (size_t k = 0; k < ncols; ++k) {
+        gwi_num_result res = gwi_parse_double(r, f[k].s, f[k].len, &row[k]);
+        if (res != GWI_NUM_OK) {
+            int shown = (int)(f[k].len > 40 ? 40 : f[k].len);
+            gwi_reader_error(r, GW_EPARSE, line, f[k].col, "field %zu: %s '%.*s'", k + 1,
+                             res == GWI_NUM_RANGE       ? "number out of range of double"
+                             : res == GWI_NUM_NONFINITE ? "non-finite value"
+                                                        : "expected a number, found",
+                             shown, f[k].s);
+            row_ok = 0;
+        }
+    }
+    if (!row_ok) return GW_EPARSE;
+    if (ncols == 3) row[3] = row[4] = 0.0;
+    if (!(row[0] > 0.0)) {
+        gwi_reader_error(r, GW_EPARSE, line, f[0].col, "omega = %g: must be > 0", row[0]);
+        return GW_EPARSE;
+    }
+    if (c->rows > 0 && !(row[0] > c->data[(c->rows - 1) * 5])) {
+        gwi_reader_error(r, GW_EPARSE, line, f[0].col,
+                         "omega = %.10g is not greater than %.10g on line %zu (rows must be "
+                         "strictly increasing in omega)",
+                         row[0], c->data[(c->rows - 1) * 5], c->prev_line);
+        return GW_EPARSE;
+    }
+    c->prev_line = line;
+    ++c->rows;
+    return GW_OK;
+}
+
+/* Columns for the builder, then the gw_hydro. */
+static gw_status csv_build(csv_state *c, gw_hydro **out)
+{
+    size_t rows = c->rows;
+    double *cols = malloc(rows * 5 * sizeof(double));
+    if (!cols) return GW_ENOMEM;
+    for (size_t i = 0; i < rows; ++i)
+        for (size_t k = 0; k < 5; ++k) cols[k * rows + i] = c->data[i * 5 + k];
+    gw_hydro *h = NULL;
+    int x = c->ncols == 5;
+    gw_status st = gwi_hydro_build(rows, cols, cols + rows, cols + 2 * rows,
+                                   x ? cols + 3 * rows : NULL, x ? cols + 4 * rows : NULL, &h);
+    free(cols);
+    if (st != GW_OK) {
+        gwi_reader_error(c->r, st, 0, 0, "invalid data: %s", gw_strerror(st));
+        return st;
+    }
+    if (c->has_ainf) (void)gw_hydro_set_ainf(h, c->ainf);
+    if (c->has_c) (void)gw_hydro_set_restoring(h, c->c55);
+    *out = h;
+    return GW_OK;
+}
+
 gw_status gwi_read_csv(gwi_reader *r, const char *buf, size_t len, int *pair_i, int *pair_j,
                        gw_hydro **out)
 {
-    int hi = r->params->dof_i, hj = r->params->dof_j;
-    if (hi < 1 || hi > 6 || hj < 1 || hj > 6) hi = hj = 5;
+    csv_state c;
+    memset(&c, 0, sizeof c);
+    c.r = r;
+    c.hi = r->params->dof_i;
+    c.hj = r->params->dof_j;
+    if (c.hi < 1 || c.hi > 6 || c.hj < 1 || c.hj > 6) c.hi = c.hj = 5;
     const char *p = buf, *end = buf + len;
-    size_t line = 0, ncols = 0, rows = 0, cap = 0;
-    double *data = NULL; /* rows x 5, row-major */
-    double ainf = 0, c55 = 0;
-    int has_ainf = 0, has_c = 0, header_seen = 0;
-    size_t prev_line = 0;
-    gw_status st = GW_OK;
+    size_t line = 0;
+    gw_status st = GW_OK, s1;
     field f[CSV_MAX_FIELDS + 1]; /* one more than a row may have, to locate a long row's extra field */
-
     while (p < end) {
         const char *e = memchr(p, '\n', (size_t)(end - p));
         if (!e) e = end;
         ++line;
         const char *s = p;
         p = e + 1;
-        /* NUL or control bytes anywhere: binary junk, one message, stop. */
-        for (const char *t = s; t < e; ++t) {
-            unsigned char ch = (unsigned char)*t;
-            if (ch == 0 || (ch < 32 && ch != '\t' && ch != '\r' && ch != '\f')) {
-                gwi_reader_error(r, GW_EPARSE, line, (size_t)(t - s) + 1,
-                                 "binary data (byte 0x%02x): not a text CSV file", ch);
-                free(data);
-                return GW_EPARSE;
-            }
-        }
+        if ((s1 = csv_binary(&c, s, e, line)) != GW_OK) GWI_TRY(st, s1);
         const char *t = s;
         while (t < e && is_space(*t)) ++t;
         if (t == e) continue; /* blank */
         if (*t == '#') {
-            parse_meta(r, t, e, line, &ainf, &has_ainf, &c55, &has_c);
+            parse_meta(r, t, e, line, &c.ainf, &c.has_ainf, &c.c55, &c.has_c);
             continue;
         }
         size_t nf = split(s, e, f, CSV_MAX_FIELDS + 1);
-        if (!header_seen) {
-            header_seen = 1;
-            double dummy;
-            if (nf >= 1 && gwi_parse_double(r, f[0].s, f[0].len, &dummy) == GWI_NUM_OK) {
-                gwi_reader_error(r, GW_EPARSE, line, 1,
-                                 "expected a header row (omega,A,B[,Fexc_re,Fexc_im]) before the data");
-                free(data);
-                return GW_EPARSE;
-            }
-            if (nf != 3 && nf != 5) {
-                gwi_reader_error(r, GW_EPARSE, line, 1,
-                                 "header has %zu columns; expected 3 (omega,A,B) or 5 (omega,A,B,Fexc_re,Fexc_im)",
-                                 nf);
-                free(data);
-                return GW_EPARSE;
-            }
-            ncols = nf;
-            for (size_t k = 1; k < 3; ++k) {
-                int di, dj;
-                if (!header_pair(&f[k], &di, &dj)) continue;
-                if (r->pair_requested && (di != r->params->dof_i || dj != r->params->dof_j)) {
-                    gwi_reader_error(r, GW_EINVAL, line, f[k].col,
-                                     "file holds DOF pair (%d,%d); (%d,%d) was requested", di, dj,
-                                     r->params->dof_i, r->params->dof_j);
-                    free(data);
-                    return GW_EINVAL;
-                }
-                hi = di, hj = dj;
-            }
+        if (!c.header_seen) {
+            if ((s1 = csv_header(&c, f, nf, line)) != GW_OK) GWI_TRY(st, s1);
             continue;
         }
-        if (nf != ncols) {
-            gwi_reader_error(r, GW_EPARSE, line, nf < ncols ? (size_t)(e - s) + 1 : f[ncols].col,
-                             "%s row: %zu fields, the header has %zu", nf < ncols ? "short" : "long",
-                             nf, ncols);
-            st = GW_EPARSE;
-            continue;
-        }
-        if (rows == cap) {
-            size_t ncap = cap ? cap * 2 : 256;
-            double *nd = realloc(data, ncap * 5 * sizeof(double));
-            if (!nd) {
-                free(data);
-                return GW_ENOMEM;
-            }
-            data = nd;
-            cap = ncap;
-        }
-        double *row = data + rows * 5;
-        int row_ok = 1;
-        for (size_t k = 0; k < ncols; ++k) {
-            gwi_num_result res = gwi_parse_double(r, f[k].s, f[k].len, &row[k]);
-            if (res != GWI_NUM_OK) {
-                int shown = (int)(f[k].len > 40 ? 40 : f[k].len);
-                gwi_reader_error(r, GW_EPARSE, line, f[k].col, "field %zu: %s '%.*s'", k + 1,
-                                 res == GWI_NUM_RANGE       ? "number out of range of double"
-                                 : res == GWI_NUM_NONFINITE ? "non-finite value"
-                                                            : "expected a number, found",
-                                 shown, f[k].s);
-                row_ok = 0;
-            }
-        }
-        if (!row_ok) {
-            st = GW_EPARSE;
-            continue;
-        }
-        if (ncols == 3) row[3] = row[4] = 0.0;
-        if (!(row[0] > 0.0)) {
-            gwi_reader_error(r, GW_EPARSE, line, f[0].col, "omega = %g: must be > 0", row[0]);
-            st = GW_EPARSE;
-            continue;
-        }
-        if (rows > 0 && !(row[0] > data[(rows - 1) * 5])) {
-            gwi_reader_error(r, GW_EPARSE, line, f[0].col,
-                             "omega = %.10g is not greater than %.10g on line %zu (rows must be "
-                             "strictly increasing in omega)",
-                             row[0], data[(rows - 1) * 5], prev_line);
-            st = GW_EPARSE;
-            continue;
-        }
-        prev_line = line;
-        ++rows;
+        s1 = csv_row(&c, f, nf, (size_t)(e - s), line);
+        if (s1 == GW_ENOMEM) GWI_TRY(st, s1);
+        if (s1 != GW_OK) st = s1; /* keep reporting the other rows */
     }
-    if (!header_seen) {
-        gwi_reader_error(r, GW_EPARSE, line, 0, "no header row and no data");
-        free(data);
-        return GW_EPARSE;
+    if (!c.header_seen) GWI_FAIL(r, st, GW_EPARSE, line, 0, "no header row and no data");
+    if (st == GW_OK && c.rows < GW_HYDRO_MIN_POINTS)
+        GWI_FAIL(r, st, GW_EPARSE, line, 0, "%zu data rows; at least %d are needed", c.rows,
+                 GW_HYDRO_MIN_POINTS);
+    if (st == GW_OK) st = csv_build(&c, out);
+    if (st == GW_OK) {
+        *pair_i = c.hi;
+        *pair_j = c.hj;
     }
-    if (st == GW_OK && rows < GW_HYDRO_MIN_POINTS) {
-        gwi_reader_error(r, GW_EPARSE, line, 0, "%zu data rows; at least %d are needed", rows,
-                         GW_HYDRO_MIN_POINTS);
-        st = GW_EPARSE;
-    }
-    if (st != GW_OK) {
-        free(data);
-        return st;
-    }
-    /* transpose into columns for the builder */
-    double *cols = malloc(rows * 5 * sizeof(double));
-    if (!cols) {
-        free(data);
-        return GW_ENOMEM;
-    }
-    for (size_t i = 0; i < rows; ++i)
-        for (size_t k = 0; k < 5; ++k) cols[k * rows + i] = data[i * 5 + k];
-    free(data);
-    gw_hydro *h = NULL;
-    st = gwi_hydro_build(rows, cols, cols + rows, cols + 2 * rows, ncols == 5 ? cols + 3 * rows : NULL,
-                         ncols == 5 ? cols + 4 * rows : NULL, &h);
-    free(cols);
-    if (st != GW_OK) {
-        gwi_reader_error(r, st, 0, 0, "invalid data: %s", gw_strerror(st));
-        return st;
-    }
-    if (has_ainf) (void)gw_hydro_set_ainf(h, ainf);
-    if (has_c) (void)gw_hydro_set_restoring(h, c55);
-    *out = h;
-    *pair_i = hi;
-    *pair_j = hj;
-    return GW_OK;
+done:
+    free(c.data);
+    return st;
 }
 
 gw_status gwi_read_csv_acc(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
