@@ -470,7 +470,6 @@ done:
 size_t gw_bem_bodies(const gw_bem *b) { return b ? b->nb : 0; }
 size_t gw_bem_frequencies(const gw_bem *b) { return b ? b->n : 0; }
 size_t gw_bem_headings(const gw_bem *b) { return b ? b->nh : 0; }
-const char *gwi_bem_format(const gw_bem *b) { return b ? b->format : "none"; }
 
 gw_status gw_bem_get_omega(const gw_bem *b, double *omega)
 {

@@ -65,8 +65,6 @@ gw_status gwi_bem_pair(const gw_bem *b, gwi_reader *r, int body, int dof_i, int 
                        double heading, gw_hydro **out);
 /* The one pair (di, dj) of h as body 0 (the CSV; heading unstated). */
 gw_status gwi_acc_push_hydro(gwi_acc *a, const gw_hydro *h, int di, int dj);
-/* The format name of a gw_bem (static). */
-const char *gwi_bem_format(const gw_bem *b);
 
 /* Fail-and-log: report (file:line:col) with status s and jump to done. */
 #define GWI_FAIL(r, st, s, line, col, ...)                                                   \
