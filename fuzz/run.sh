@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Build the hydro-reader fuzz targets (libFuzzer, ASan, UBSan) and run each
 # for a bounded time, seeded from shared/data/hydro/raw.
 #   fuzz/run.sh SECONDS [BUILD_DIR]

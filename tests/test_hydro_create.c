@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * hydro: building a data set from arrays. Valid data round-trips exactly;
  * every invalid input gives its documented status and leaves *out (and the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * hydro: the CSV reader. Valid files load exactly (checked against an
  * independent line-by-line parse in this file); every kind of broken file is

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * hydro: the classic-NetCDF header check that runs before libnetcdf sees a
  * file (libnetcdf trusts header counts; a fuzzed header made it hang). A

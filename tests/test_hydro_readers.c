@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * BEM readers against the independently extracted CSVs of shared/data/hydro:
  * every raw file must load to the CSV's omega, A, B, excitation (e^{+iwt}),
