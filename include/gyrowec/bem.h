@@ -35,7 +35,9 @@ typedef struct gw_bem gw_bem;
  * conversions). Modes omitted by the file (WAMIT leaves out pairs that are
  * zero by symmetry) read as 0. A CSV holds one pair of one body: the pair
  * its header names (A55...), else p->dof_i, p->dof_j. Only regular files
- * (or a NEMOH folder) are read, at most 512 MiB.
+ * (or a NEMOH folder) are read, at most 512 MiB. Loads are reentrant, except
+ * that BEMIO .h5 files go through libhdf5, which (as Debian builds it) is not
+ * thread-safe: do not load .h5 files from several threads at once.
  * @param path file or NEMOH run folder, not NULL.
  * @param p    options (rho, g for nondimensional WAMIT data, log); dof_i,
  *             dof_j, body and heading are not used. NULL = defaults.

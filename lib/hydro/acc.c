@@ -428,6 +428,11 @@ gw_status gwi_acc_finish(gwi_acc *a, gw_bem **out)
     }
     GWI_TRY(st, fill_radiation(a, b, seen));
     GWI_TRY(st, fill_excitation(a, b, seen));
+    {
+        int any = 0;
+        for (size_t k = 0; k < b->nh * b->nm; ++k) any |= b->has_x[k];
+        if (!any) b->nh = 0; /* headings without excitation: none to choose from */
+    }
     fill_others(a, b);
     b->has_fluid = a->has_fluid;
     b->rho = a->rho;
