@@ -5,6 +5,8 @@
  * stdout/stderr on an illegal argument). stdout and stderr are redirected
  * to a file while fits on 4..14 points run at every order range; the file
  * must stay empty, and the fits either succeed or fail with a status.
+ * The fit log after a successful passivity repair says "passive after
+ * repair" (it said "NOT passive (... repaired)").
  */
 #include "gw_test.h"
 
@@ -79,8 +81,36 @@ static void no_lapack_output(void **state)
     assert_true(ok > 0); /* the second-order function is found where the points allow */
 }
 
+/* FPSO pitch (the shared data): B55 has small negative dips, the higher
+   orders need the passivity repair, and the accepted fit is passive. */
+static void repair_is_logged_as_passive(void **state)
+{
+    (void)state;
+    GW_REQUIRE_DATA();
+    char path[1024];
+    assert_non_null(gw_test_data_path(path, sizeof path, "hydro/fpso_wamit.csv"));
+    gw_hydro *h = NULL;
+    gw_assert_ok(gw_hydro_load(path, NULL, &h));
+    gw_radfit_params p;
+    gw_radfit_params_init(&p);
+    gw_test_log lg;
+    memset(&lg, 0, sizeof lg);
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_radfit *f = NULL;
+    gw_assert_ok(gw_radfit_identify(h, &p, &f));
+    gw_radfit_quality q;
+    gw_assert_ok(gw_radfit_get_quality(f, &q));
+    assert_true(q.passivity_margin >= 0.0);
+    assert_true(gw_test_log_contains(&lg, "passive after repair"));
+    assert_false(gw_test_log_contains(&lg, "NOT passive (the repair"));
+    gw_radfit_free(f);
+    gw_hydro_free(h);
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(no_lapack_output)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(no_lapack_output),
+                                       cmocka_unit_test(repair_is_logged_as_passive)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
