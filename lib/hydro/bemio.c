@@ -28,7 +28,7 @@
 #include <hdf5.h>
 
 #define BEMIO_MAX_BODIES 1000
-#define BEMIO_MAX_VALUES ((size_t)1 << 26)
+#define BEMIO_MAX_VALUES ((size_t)1 << 25) /* per dataset, as gw_bem's arrays */
 
 typedef struct bemio {
     gwi_reader *r;

@@ -438,6 +438,14 @@ static gw_status read_tec(gwi_reader *r, const char *path, int excitation, const
     gw_status st = gwi_read_neighbour(r, path, &tf.sub, &tf.buf, &tf.len);
     if (st == GW_OK) st = tec_scan(&tf, excitation);
     for (size_t k = 0; k < tf.nz && st == GW_OK; ++k) {
+        if (tf.z[k].nrows > tf.len / 2 / tf.ncol + 1) {
+            /* every value takes at least two bytes: the zone cannot be in the file */
+            gwi_reader_error(&tf.sub, GW_EPARSE, tf.z[k].line, 0,
+                             "I = %zu rows of %zu columns cannot fit in the file", tf.z[k].nrows,
+                             tf.ncol);
+            st = GW_EPARSE;
+            break;
+        }
         free(v);
         v = malloc(tf.z[k].nrows * tf.ncol * sizeof *v);
         if (!v) {
