@@ -132,7 +132,7 @@ int main(int argc, char **argv)
             nd += keep->pair[pi].state == GWI_PAIR_DROPPED;
         }
         for (int i = 1; i <= 6; ++i) {
-            gw_radfit_quality q;
+            gw_radfit_quality q = {.struct_size = sizeof q};
             if (gw_radfit_mimo_pair_quality(keep, i, i, &q) == GW_OK)
                 r2 = fmin(r2, fmin(q.r2_added_mass, q.r2_damping));
         }

@@ -428,6 +428,11 @@ gw_status gwi_acc_finish(gwi_acc *a, gw_bem **out)
     }
     GWI_TRY(st, fill_radiation(a, b, seen));
     GWI_TRY(st, fill_excitation(a, b, seen));
+    {
+        int any = 0;
+        for (size_t k = 0; k < b->nh * b->nm; ++k) any |= b->has_x[k];
+        if (!any) b->nh = 0; /* headings without excitation: none to choose from */
+    }
     fill_others(a, b);
     b->has_fluid = a->has_fluid;
     b->rho = a->rho;
@@ -470,7 +475,6 @@ done:
 size_t gw_bem_bodies(const gw_bem *b) { return b ? b->nb : 0; }
 size_t gw_bem_frequencies(const gw_bem *b) { return b ? b->n : 0; }
 size_t gw_bem_headings(const gw_bem *b) { return b ? b->nh : 0; }
-const char *gwi_bem_format(const gw_bem *b) { return b ? b->format : "none"; }
 
 gw_status gw_bem_get_omega(const gw_bem *b, double *omega)
 {
