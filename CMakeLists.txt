@@ -65,7 +65,7 @@ if(GW_WITH_NETCDF)
 endif()
 
 # ---- sources -------------------------------------------------------------
-set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control)
+set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control body)
 set(GW_HOST_MODULES hydro radfit sea analysis sweep)
 set(GW_RUNTIME_SOURCES)
 foreach(m IN LISTS GW_RUNTIME_MODULES)

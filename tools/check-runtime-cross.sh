@@ -25,7 +25,7 @@ FLAGS=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c11
        -I"$here/include" -I"$here/lib" -DGW_BUILDING_RUNTIME -DGW_NO_HEAP)
 shopt -s nullglob
 srcs=()
-for m in common cummins gyro pto wave sim control; do
+for m in common cummins gyro pto wave sim control body; do
   srcs+=("$here"/lib/$m/*.c)
 done
 libm='sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|expm1|log|log1p|log10|pow|sqrt|hypot|fabs|fmod|floor|ceil|round|lround|trunc|fmax|fmin|copysign|sincos|ldexp|frexp|cbrt|remainder'

@@ -8,8 +8,20 @@
  * (six DOF section). DOF order surge, sway, heave, roll, pitch, yaw; 6x6
  * matrices row-major, SI, about the BEM reference point.
  *
- * (Contract skeleton: declarations from API.md; the six-DOF work fills in
- * the documentation of statuses and the implementation.)
+ * Model (docs/body.md): (M + A_inf) v' + mu + B_v v + C x = f_exc + f_ext +
+ * sum_u f_u on the active DOFs, MIMO radiation z' = A z + B v, mu = C z;
+ * each unit's moment on the hull f_u = -R_u (l' + w x l) with the unit's
+ * angular momentum l of the FULL, REDUCED or LINEAR kinetic energy; the
+ * precession by Lagrange with the PTO law of pto.h and the end stop of
+ * sim.h. One classical RK4 step (with lib/sim's substeps at end stops,
+ * saturation switches and stiff damping), one Cholesky solve of the
+ * generalised mass matrix per stage, no heap after creation.
+ *
+ * Memory: gw_body_sim_workspace_size() / gw_body_sim_init_static() place the
+ * simulator in caller memory (GW_BODY_ALIGN aligned);
+ * GW_BODY_WORKSPACE_BYTES() bounds the size at compile time.
+ * Thread safety: a simulator is used by one thread at a time; distinct
+ * simulators are independent (no global state).
  */
 #ifndef GYROWEC_BODY_H
 #define GYROWEC_BODY_H
@@ -34,6 +46,34 @@ extern "C" {
 /** Most gyro units one body can carry. */
 #define GW_MAX_UNITS 4
 
+/** Most radiation states of a gw_radiation_mimo (bounds the workspace arithmetic). */
+#define GW_BODY_MAX_RAD_ORDER 256
+
+/** Alignment [bytes] that gw_body_sim_init_static() requires of its memory. */
+#define GW_BODY_ALIGN 16
+
+/** Bytes of the fixed part of the simulator object (an upper bound, checked at
+ *  compile time inside the library). */
+#define GW_BODY_FIXED_BYTES 1536
+
+/** Bytes per gyro unit inside the simulator (an upper bound, checked at compile time). */
+#define GW_BODY_UNIT_BYTES 320
+
+/**
+ * Upper bound of gw_body_sim_workspace_size() at compile time, for a static
+ * buffer in firmware: @p order radiation states (dense or block diagonal),
+ * @p nunits gyro units, @p ncomponents wave components, any DOF mask.
+ * Example: `static unsigned char buf[GW_BODY_WORKSPACE_BYTES(16, 2, 0)]`
+ * (align it to GW_BODY_ALIGN).
+ */
+#define GW_BODY_WORKSPACE_BYTES(order, nunits, ncomponents)                              \
+    ((size_t)GW_BODY_FIXED_BYTES + (size_t)8 * GW_BODY_ALIGN +                           \
+     (size_t)(nunits) * (size_t)GW_BODY_UNIT_BYTES +                                    \
+     sizeof(gw_real) * ((size_t)(order) * (size_t)(order) + (size_t)14 * (size_t)(order) + \
+                        (size_t)19 * (size_t)(ncomponents) +                             \
+                        (size_t)4 * ((size_t)20 + (size_t)3 * (size_t)(nunits) + (size_t)(order)) + \
+                        (size_t)16))
+
 /** MIMO radiation state space z' = A z + B v, mu = C z (v: the 6 DOF velocities). */
 typedef struct gw_radiation_mimo {
     size_t struct_size;      /**< sizeof(gw_radiation_mimo) */
@@ -54,7 +94,24 @@ typedef struct gw_body_params {
     const gw_radiation_mimo *radiation;   /**< NULL: none; copied at creation */
 } gw_body_params;
 
+/**
+ * @brief Fill p with defaults: pitch only, all matrices zero, no radiation
+ *        (the caller must at least give a positive mass on the active DOFs).
+ * @return GW_OK; GW_EINVAL (p NULL).
+ */
 GW_API gw_status gw_body_params_init(gw_body_params *p);
+
+/**
+ * @brief Check a hull parameter set in full (what gw_body_sim_create checks).
+ * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, dof_mask 0 or with bits
+ *         beyond GW_DOF_ALL, mass or a_inf not symmetric to 1e-9 (float:
+ *         1e-5) of its largest entry, M + A_inf not positive definite on the
+ *         active DOFs, radiation struct_size wrong); GW_ENONFINITE (NaN/Inf in
+ *         any matrix or radiation array); GW_ESIZE (radiation order >
+ *         GW_BODY_MAX_RAD_ORDER, arrays NULL with order > 0 or non-NULL with
+ *         order 0). restoring and damping may be non-symmetric.
+ */
+GW_API gw_status gw_body_params_check(const gw_body_params *p);
 
 /** One gyro unit on the hull; fill with gw_unit_params_init(). */
 typedef struct gw_unit_params {
@@ -65,7 +122,22 @@ typedef struct gw_unit_params {
                                         spin axis at eps = 0, in hull axes; default identity */
 } gw_unit_params;
 
+/**
+ * @brief Fill p with defaults: no gyro (must be set), no PTO, identity mount.
+ * @return GW_OK; GW_EINVAL (p NULL).
+ */
 GW_API gw_status gw_unit_params_init(gw_unit_params *p);
+
+/**
+ * @brief Check a unit in full: its gyro (gw_gyro_params_check), its PTO
+ *        (gw_pto_params_check) and its mount.
+ * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, gyro NULL, invalid gyro
+ *         or PTO, mount not orthonormal to 1e-9 (float 1e-5), mount a
+ *         reflection (det < 0)); GW_ENONFINITE (NaN/Inf in the mount, gyro or PTO).
+ *         A FREE spin has spin dynamics in the FULL model only; REDUCED and
+ *         LINEAR keep H = J spin_speed (as gw_sim).
+ */
+GW_API gw_status gw_unit_params_check(const gw_unit_params *p);
 
 /** Per-DOF excitation f_i(t) = sum_k amplitude[6k+i] cos(omega[k] t + phase[6k+i]). */
 typedef struct gw_body_wave {
@@ -78,17 +150,87 @@ typedef struct gw_body_wave {
 
 typedef struct gw_body_sim gw_body_sim;
 
+/**
+ * @brief Bytes gw_body_sim_init_static() needs for this configuration
+ *        (at most GW_BODY_WORKSPACE_BYTES(order, nunits, wave->n)).
+ * @param p      only p->dt [s] (> 0, finite) is used.
+ * @param body   hull (gw_body_params_check).
+ * @param units  array of nunits units (NULL when nunits = 0).
+ * @param nunits 0..GW_MAX_UNITS.
+ * @param wave   per-DOF excitation, or NULL (force from gw_body_sim_set_force only).
+ * @param bytes  receives the size.
+ * @return GW_OK; GW_EINVAL, GW_ENONFINITE, GW_ESIZE as in the checks of the
+ *         parameters (GW_ESIZE also for nunits > GW_MAX_UNITS); *bytes
+ *         untouched on failure.
+ */
 GW_API gw_status gw_body_sim_workspace_size(const gw_sim_params *p, const gw_body_params *body,
     const gw_unit_params *units, size_t nunits, const gw_body_wave *wave, size_t *bytes);
+
+/**
+ * @brief Build a simulator in caller memory (no heap). Everything given is
+ *        copied (the radiation, the wave, the gyro and PTO parameters).
+ * @param mem   GW_BODY_ALIGN-aligned block that outlives the simulator.
+ * @param bytes its size (>= gw_body_sim_workspace_size()).
+ * @param out   receives the handle (inside mem); do not gw_body_sim_free() it.
+ * @return GW_OK; GW_EINVAL (NULL, misaligned mem, bad parameters);
+ *         GW_ENONFINITE; GW_ESIZE; GW_ENOMEM (bytes too small). Nothing is
+ *         built and *out is untouched on failure.
+ */
 GW_API gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *body,
     const gw_unit_params *units, size_t nunits, const gw_body_wave *wave,
     void *mem, size_t bytes, gw_body_sim **out);
-/** Only p->dt of gw_sim_params is used; start at rest (set_state to change). */
+
+/**
+ * @brief Build a simulator on the heap (one malloc). Only p->dt of
+ *        gw_sim_params is used; start at rest at t = 0 (gw_body_sim_set_state,
+ *        gw_body_sim_set_unit_state to change).
+ * @return as gw_body_sim_init_static(); GW_ENOMEM (allocation failed);
+ *         GW_EUNSUP (GW_NO_HEAP build). *out untouched on failure.
+ */
 GW_API gw_status gw_body_sim_create(const gw_sim_params *p, const gw_body_params *body,
     const gw_unit_params *units, size_t nunits, const gw_body_wave *wave, gw_body_sim **out);
+
+/**
+ * @brief Set the hull displacements x [m, rad] and velocities v [m/s, rad/s]
+ *        (entries of inactive DOFs are ignored: they stay 0). Before the first
+ *        step this is also the state gw_body_sim_reset() returns to.
+ * @return GW_OK; GW_EINVAL (NULL); GW_ENONFINITE (state unchanged).
+ */
 GW_API gw_status gw_body_sim_set_state(gw_body_sim *s, const gw_real x[6], const gw_real v[6]);
+
+/**
+ * @brief Set unit u's precession [rad] and precession rate [rad/s]; before the
+ *        first step also the reset state.
+ * @return GW_OK; GW_EINVAL (s invalid); GW_ESIZE (u >= nunits); GW_ENONFINITE.
+ */
+GW_API gw_status gw_body_sim_set_unit_state(gw_body_sim *s, size_t u, gw_real precession,
+                                            gw_real precession_rate);
+
+/**
+ * @brief New PTO law for unit u from the next step (NULL: free gimbal).
+ * @return GW_OK; GW_EINVAL (s invalid, bad PTO); GW_ENONFINITE; GW_ESIZE (u).
+ */
+GW_API gw_status gw_body_sim_set_pto(gw_body_sim *s, size_t u, const gw_pto_params *pto);
+
+/**
+ * @brief Advance nsteps fixed RK4 steps of dt. Never allocates.
+ * @return GW_OK; GW_EINVAL (s invalid); GW_ENONFINITE (the state became
+ *         non-finite: the last finite state is kept and the simulator stays
+ *         stopped until gw_body_sim_reset or gw_body_sim_set_state).
+ */
 GW_API gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps);
+
+/**
+ * @brief External force/moment on the six DOFs [N, N m] (co-simulation), held
+ *        constant until the next call; added to the wave excitation.
+ * @return GW_OK; GW_EINVAL (NULL); GW_ENONFINITE (unchanged).
+ */
 GW_API gw_status gw_body_sim_set_force(gw_body_sim *s, const gw_real f[6]);
+
+/**
+ * @brief Back to t = 0, the initial state and zero energy integrals.
+ * @return GW_OK; GW_EINVAL (s invalid).
+ */
 GW_API gw_status gw_body_sim_reset(gw_body_sim *s);
 
 typedef struct gw_body_state {
@@ -100,22 +242,52 @@ typedef struct gw_body_state {
 
 typedef struct gw_unit_state {
     size_t struct_size;      /**< caller sets sizeof(gw_unit_state) */
-    gw_real precession, precession_rate, spin_rate, pto_torque, pto_power, motor_torque;
-    gw_real moment_on_hull[3];   /**< -R_u (dl/dt + w x l), hull axes [N m] */
+    gw_real precession;          /**< eps [rad] */
+    gw_real precession_rate;     /**< eps' [rad/s] */
+    gw_real spin_rate;           /**< phi' relative to the gimbal [rad/s] */
+    gw_real pto_torque;          /**< T on the precession axis [N m] */
+    gw_real pto_power;           /**< -T eps' [W] */
+    gw_real motor_torque;        /**< spin motor torque (FULL, HELD) [N m] */
+    gw_real moment_on_hull[3];   /**< -R_u (dl/dt + w x l), hull axes (roll, pitch, yaw) [N m] */
 } gw_unit_state;
 
-/** Energy flows [J]: excitation_work + external_work + motor_work =
+/** Energy flows [J] integrated from t = 0 as RK4 states:
+ *  excitation_work + external_work + motor_work =
  *  (mechanical_energy - initial) + pto_energy + radiated_energy + damping_loss
- *  + restoring_work + endstop_loss + friction_loss. */
+ *  + restoring_work + endstop_loss + friction_loss, to truncation error.
+ *  pto_energy is the shaft energy int -T eps' dt (it includes the PTO
+ *  spring's stored energy, as in gw_sim); restoring_work is the work of the
+ *  antisymmetric part of C; mechanical_energy is the kinetic energy of hull
+ *  and units (REDUCED/LINEAR: without the velocity-linear H terms) plus
+ *  1/2 x' C_s x and the end-stop springs; friction_loss is 0 (no bearing
+ *  friction in this model yet). */
 typedef struct gw_body_energy {
     size_t struct_size;      /**< caller sets sizeof(gw_body_energy) */
     gw_real excitation_work, external_work, pto_energy, radiated_energy, damping_loss,
             restoring_work, motor_work, endstop_loss, friction_loss, mechanical_energy;
 } gw_body_energy;
 
+/**
+ * @brief Current hull state (inactive DOFs read 0).
+ * @param out caller sets out->struct_size; only the fields that fit are written.
+ * @return GW_OK; GW_EINVAL (s invalid, out NULL, struct_size < sizeof(size_t)).
+ */
 GW_API gw_status gw_body_sim_get_state(const gw_body_sim *s, gw_body_state *out);
+
+/**
+ * @brief Current state of unit u, with its PTO torque and power, motor torque
+ *        and moment on the hull (evaluated at the current state and time).
+ * @return GW_OK; GW_EINVAL (as get_state); GW_ESIZE (u >= nunits).
+ */
 GW_API gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_state *out);
+
+/**
+ * @brief Energy flows since t = 0 and the current mechanical energy.
+ * @return GW_OK; GW_EINVAL (as get_state).
+ */
 GW_API gw_status gw_body_sim_get_energy(const gw_body_sim *s, gw_body_energy *out);
+
+/** @brief Free a gw_body_sim_create() simulator; NULL or a static one: no-op. */
 GW_API void gw_body_sim_free(gw_body_sim *s);
 
 #ifdef __cplusplus

@@ -1,0 +1,1203 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Six-DOF hull with 1..GW_MAX_UNITS gyro units (docs/body.md, physics.md
+ * section 9): hull rotations in the body-frame (Hamel) form, precession
+ * and spin by Lagrange, one classical RK4 over the active DOFs, the units'
+ * precessions, the FREE spins, the energy integrals and the MIMO radiation
+ * states. At each stage the accelerations solve one symmetric positive
+ * definite system (the generalised mass matrix, at most 6 + GW_MAX_UNITS
+ * unknowns: a FREE spin's absolute rate is conserved and eliminated), by a
+ * Cholesky factorisation on the stack. Everything lives in one caller- or
+ * malloc-provided block; stepping never allocates.
+ *
+ * The stepping logic (substeps at the end stop, at a saturation switch and
+ * for stiff PTO damping, the wave phasors, the NaN stop) is the pitch-only
+ * simulator's (lib/sim/sim.c), so that a pitch mask with one unit mounted
+ * with identity reproduces gw_sim to rounding.
+ */
+#include <stdint.h>
+#include <string.h>
+
+#include "common/gw_internal.h"
+#include <gyrowec/body.h>
+
+#define GWI_BODY_MAGIC 0x67774231u /* "gwB1" */
+#define GWI_NG_MAX (6 + GW_MAX_UNITS)
+
+/* End stop, damping and saturation substeps: the constants of lib/sim. */
+#define GWI_STOP_W GW_R(100.0)
+#define GWI_STOP_BETA GW_R(0.3)
+#define GWI_STOP_WH GW_R(0.03)
+#define GWI_STOP_MAXSUB 256
+#define GWI_DAMP_H GW_R(0.5)
+#define GWI_SAT_SUB 8
+#define GWI_WAVE_RESYNC 256u
+
+/* Tolerances of the input checks (relative). */
+#ifdef GW_USE_FLOAT
+#  define GWI_SYM_TOL GW_R(1e-5)
+#  define GWI_ORTH_TOL GW_R(1e-5)
+#else
+#  define GWI_SYM_TOL GW_R(1e-9)
+#  define GWI_ORTH_TOL GW_R(1e-9)
+#endif
+
+/* Energy integrals (offset from s->ow). */
+enum { W_EXC = 0, W_EXT, W_PTO, W_RAD, W_DAMP, W_REST, W_MOT, W_STOP, W_COUNT };
+
+typedef struct gwi_unit {
+    gw_real R[9];       /* mount, row-major (columns p, q, r in hull axes) */
+    gw_real ie, iy, igz, J, izs;  /* I_eps, I + I_gy, I_gz, J, I_gz + J (HELD) or I_gz (FREE) */
+    gw_real omega0, H, limit, stop_k, stop_beta;
+    gw_real cinv_ie;    /* damping c / I_eps (substep rule) */
+    gw_pto_params pto;
+    int has_pto, model, spin, free_spin; /* free_spin: FULL with FREE spin (carries a state) */
+    size_t nsub;
+    size_t ir;          /* index of its spin state among the FREE ones */
+} gwi_unit;
+
+typedef struct gwi_wcomp {
+    gw_real omega, ch, sh, c1, s1, cn, sn;
+} gwi_wcomp;
+
+/* Per-unit quantities a right-hand side evaluation can report. */
+typedef struct gwi_uaux {
+    gw_real T, ts, diss, tm, moment[3];
+} gwi_uaux;
+
+struct gw_body_sim {
+    unsigned magic;
+    int heap, stopped, modal;
+    unsigned mask;
+    size_t na, nu, nfree, nrad, npairs, nwave, ny, nhead;
+    size_t ox, ov, oe, orr, ow, oz;
+    size_t step_count;
+    unsigned char act[6];   /* active DOF indices */
+    int rot[6];             /* act[i] - 3 for rotational active DOFs, -1 otherwise */
+    gw_real dt;
+    gw_real g0[36];         /* symmetrised M + A_inf + the constant unit inertias
+                               (REDUCED/LINEAR units), na x na */
+    gw_real bv[36], cr[36], ca[36];   /* na x na: B_v, C, antisym(C) */
+    gw_real fext[6];
+    gwi_unit *unit;
+    gw_real *ra, *rb, *rc;  /* radiation: A (modal blocks or dense), B (nrad x na), C (na x nrad) */
+    gwi_wcomp *wave;
+    gw_real *wac, *was;     /* nwave x na: amplitude cos(phase), amplitude sin(phase) */
+    gw_real *y, *y0, *yt, *yk, *yo, *ys;
+};
+
+#define GWI_UP(x) (((x) + (size_t)(GW_BODY_ALIGN - 1)) & ~(size_t)(GW_BODY_ALIGN - 1))
+
+_Static_assert(sizeof(struct gw_body_sim) <= GW_BODY_FIXED_BYTES, "raise GW_BODY_FIXED_BYTES");
+_Static_assert(sizeof(gwi_unit) <= GW_BODY_UNIT_BYTES, "raise GW_BODY_UNIT_BYTES");
+
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+#  define GWI_INLINE static inline __attribute__((always_inline))
+#else
+#  define GWI_INLINE static inline
+#endif
+
+/* ------------------------------------------------------------------ */
+/* parameters                                                            */
+
+gw_status gw_body_params_init(gw_body_params *p)
+{
+    int i;
+    if (!p) return GW_EINVAL;
+    memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    p->dof_mask = GW_DOF_PITCH;
+    for (i = 0; i < 6; ++i) p->mass[7 * i] = GW_R(0.0);
+    p->radiation = NULL;
+    return GW_OK;
+}
+
+gw_status gw_unit_params_init(gw_unit_params *p)
+{
+    if (!p) return GW_EINVAL;
+    memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    p->gyro = NULL;
+    p->pto = NULL;
+    p->mount[0] = p->mount[4] = p->mount[8] = GW_R(1.0);
+    return GW_OK;
+}
+
+static int all_finite(const gw_real *a, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i)
+        if (!GW_FINITE(a[i])) return 0;
+    return 1;
+}
+
+static int symmetric(const gw_real *m)
+{
+    gw_real big = GW_R(0.0);
+    int i, j;
+    for (i = 0; i < 36; ++i) big = gw_fmax(big, gw_fabs(m[i]));
+    for (i = 0; i < 6; ++i)
+        for (j = i + 1; j < 6; ++j)
+            if (gw_fabs(m[6 * i + j] - m[6 * j + i]) > GWI_SYM_TOL * big) return 0;
+    return 1;
+}
+
+/* In-place Cholesky of the n x n lower triangle of a (row stride ld);
+ * returns 0 when a is not positive definite (to working precision). */
+static int cholesky(gw_real *a, size_t n, size_t ld)
+{
+    size_t i, j, k;
+    for (j = 0; j < n; ++j) {
+        gw_real d = a[j * ld + j];
+        for (k = 0; k < j; ++k) d -= a[j * ld + k] * a[j * ld + k];
+        if (!(d > GW_R(0.0))) return 0;
+        d = gw_sqrt(d);
+        a[j * ld + j] = d;
+        for (i = j + 1; i < n; ++i) {
+            gw_real t = a[i * ld + j];
+            for (k = 0; k < j; ++k) t -= a[i * ld + k] * a[j * ld + k];
+            a[i * ld + j] = t / d;
+        }
+    }
+    return 1;
+}
+
+static gw_status check_radiation(const gw_radiation_mimo *r)
+{
+    size_t n;
+    if (!r) return GW_OK;
+    if (r->struct_size != sizeof(gw_radiation_mimo)) return GW_EINVAL;
+    n = r->order;
+    if (n > GW_BODY_MAX_RAD_ORDER) return GW_ESIZE;
+    if (n == 0) return (r->a || r->b || r->c) ? GW_ESIZE : GW_OK;
+    if (!r->a || !r->b || !r->c) return GW_ESIZE;
+    if (!all_finite(r->a, n * n) || !all_finite(r->b, 6 * n) || !all_finite(r->c, 6 * n))
+        return GW_ENONFINITE;
+    return GW_OK;
+}
+
+gw_status gw_body_params_check(const gw_body_params *p)
+{
+    gw_real m[36], g[36];
+    size_t act[6], na = 0, i, j;
+    gw_status st;
+    if (!GW_CHECK_PARAMS(p, gw_body_params)) return GW_EINVAL;
+    if (p->dof_mask == 0u || (p->dof_mask & ~GW_DOF_ALL) != 0u) return GW_EINVAL;
+    if (!all_finite(p->mass, 36) || !all_finite(p->a_inf, 36) || !all_finite(p->restoring, 36) ||
+        !all_finite(p->damping, 36))
+        return GW_ENONFINITE;
+    st = check_radiation(p->radiation);
+    if (st != GW_OK) return st;
+    if (!symmetric(p->mass) || !symmetric(p->a_inf)) return GW_EINVAL;
+    for (i = 0; i < 36; ++i) m[i] = p->mass[i] + p->a_inf[i];
+    for (i = 0; i < 6; ++i)
+        if (p->dof_mask & (1u << i)) act[na++] = i;
+    /* M + A_inf on the active DOFs must be positive definite (the units'
+     * inertias only add a positive semidefinite part) */
+    for (i = 0; i < na; ++i)
+        for (j = 0; j < na; ++j)
+            g[i * na + j] = GW_R(0.5) * (m[6 * act[i] + act[j]] + m[6 * act[j] + act[i]]);
+    if (!cholesky(g, na, na)) return GW_EINVAL;
+    return GW_OK;
+}
+
+gw_status gw_unit_params_check(const gw_unit_params *p)
+{
+    gw_status st;
+    const gw_real *R;
+    gw_real det;
+    int i, j, k;
+    if (!GW_CHECK_PARAMS(p, gw_unit_params) || !p->gyro) return GW_EINVAL;
+    st = gw_gyro_params_check(p->gyro);
+    if (st != GW_OK) return st;
+    if (p->pto) {
+        st = gw_pto_params_check(p->pto);
+        if (st != GW_OK) return st;
+    }
+    R = p->mount;
+    if (!all_finite(R, 9)) return GW_ENONFINITE;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+            gw_real d = i == j ? GW_R(-1.0) : GW_R(0.0);
+            for (k = 0; k < 3; ++k) d += R[3 * k + i] * R[3 * k + j];
+            if (gw_fabs(d) > GWI_ORTH_TOL) return GW_EINVAL;
+        }
+    det = R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) +
+          R[2] * (R[3] * R[7] - R[4] * R[6]);
+    if (!(det > GW_R(0.0))) return GW_EINVAL; /* a proper rotation (right-handed frame) */
+    return GW_OK;
+}
+
+static gw_status check_wave(const gw_body_wave *w)
+{
+    size_t k;
+    if (!w) return GW_OK;
+    if (w->struct_size != sizeof(gw_body_wave)) return GW_EINVAL;
+    if (w->n > 0 && (!w->omega || !w->amplitude || !w->phase)) return GW_EINVAL;
+    if (w->n > (SIZE_MAX / 4) / (19 * sizeof(gw_real))) return GW_ESIZE;
+    for (k = 0; k < w->n; ++k) {
+        if (!GW_FINITE(w->omega[k])) return GW_ENONFINITE;
+        if (w->omega[k] < GW_R(0.0)) return GW_EINVAL;
+    }
+    if (!all_finite(w->amplitude, 6 * w->n) || !all_finite(w->phase, 6 * w->n)) return GW_ENONFINITE;
+    return GW_OK;
+}
+
+/* 1 if the radiation A is block diagonal with 1x1 / 2x2 blocks; fills
+ * start/size (at most n blocks). */
+static int rad_blocks(const gw_radiation_mimo *r, unsigned short *start, unsigned char *size,
+                      size_t *nblocks)
+{
+    const size_t n = r->order;
+    const gw_real *a = r->a;
+    size_t i = 0, nb = 0, row, col;
+    while (i < n) {
+        size_t bs = 1;
+        if (i + 1 < n && (a[i * n + i + 1] != GW_R(0.0) || a[(i + 1) * n + i] != GW_R(0.0))) bs = 2;
+        start[nb] = (unsigned short)i;
+        size[nb] = (unsigned char)bs;
+        nb++;
+        i += bs;
+    }
+    /* every entry outside the blocks must be zero */
+    for (i = 0; i < nb; ++i)
+        for (row = start[i]; row < (size_t)start[i] + size[i]; ++row)
+            for (col = 0; col < n; ++col) {
+                if (col >= start[i] && col < (size_t)start[i] + size[i]) continue;
+                if (a[row * n + col] != GW_R(0.0)) return 0;
+            }
+    *nblocks = nb;
+    return 1;
+}
+
+typedef struct gwi_layout {
+    size_t na, nu, nfree, nrad, nwave, ny, nhead, ra_len;
+    int modal;
+    size_t o_unit, o_ra, o_rb, o_rc, o_wave, o_wac, o_was, o_y, o_y0, o_yt, o_yk, o_yo, o_ys, bytes;
+} gwi_layout;
+
+static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
+                           const gw_unit_params *units, size_t nunits, const gw_body_wave *wave,
+                           gwi_layout *L)
+{
+    gw_status st;
+    size_t u, i, off;
+    if (!GW_CHECK_PARAMS(p, gw_sim_params)) return GW_EINVAL;
+    if (!GW_FINITE(p->dt)) return GW_ENONFINITE;
+    if (!(p->dt > GW_R(0.0))) return GW_EINVAL;
+    st = gw_body_params_check(body);
+    if (st != GW_OK) return st;
+    if (nunits > GW_MAX_UNITS) return GW_ESIZE;
+    if (nunits > 0 && !units) return GW_EINVAL;
+    memset(L, 0, sizeof *L);
+    for (u = 0; u < nunits; ++u) {
+        st = gw_unit_params_check(&units[u]);
+        if (st != GW_OK) return st;
+        if (units[u].gyro->model == GW_GYRO_FULL && units[u].gyro->spin_mode == GW_SPIN_FREE) L->nfree++;
+    }
+    st = check_wave(wave);
+    if (st != GW_OK) return st;
+    for (i = 0; i < 6; ++i)
+        if (body->dof_mask & (1u << i)) L->na++;
+    L->nu = nunits;
+    L->nrad = body->radiation ? body->radiation->order : 0;
+    L->nwave = wave ? wave->n : 0;
+    L->modal = 1;
+    L->ra_len = 2 * L->nrad;
+    if (L->nrad > 0) {
+        unsigned short start[GW_BODY_MAX_RAD_ORDER];
+        unsigned char size[GW_BODY_MAX_RAD_ORDER];
+        size_t nb;
+        L->modal = rad_blocks(body->radiation, start, size, &nb);
+        if (!L->modal) L->ra_len = L->nrad * L->nrad;
+    }
+    L->nhead = 2 * L->na + 2 * L->nu + L->nfree;
+    L->ny = L->nhead + W_COUNT + L->nrad;
+    off = GWI_UP(sizeof(struct gw_body_sim));
+    L->o_unit = off;
+    off += GWI_UP(L->nu * sizeof(gwi_unit));
+    L->o_ra = off;
+    off += GWI_UP(L->ra_len * sizeof(gw_real));
+    L->o_rb = off;
+    off += GWI_UP(L->nrad * L->na * sizeof(gw_real));
+    L->o_rc = off;
+    off += GWI_UP(L->nrad * L->na * sizeof(gw_real));
+    L->o_wave = off;
+    off += GWI_UP(L->nwave * sizeof(gwi_wcomp));
+    L->o_wac = off;
+    off += GWI_UP(L->nwave * L->na * sizeof(gw_real));
+    L->o_was = off;
+    off += GWI_UP(L->nwave * L->na * sizeof(gw_real));
+    L->o_y = off;
+    off += GWI_UP(L->ny * sizeof(gw_real));
+    L->o_y0 = off;
+    off += GWI_UP(L->nhead * sizeof(gw_real));
+    L->o_yt = off;
+    off += GWI_UP(L->ny * sizeof(gw_real));
+    L->o_yk = off;
+    off += GWI_UP(L->ny * sizeof(gw_real));
+    L->o_yo = off;
+    off += GWI_UP(L->ny * sizeof(gw_real));
+    L->o_ys = off;
+    off += GWI_UP(L->ny * sizeof(gw_real));
+    L->bytes = off;
+    return GW_OK;
+}
+
+gw_status gw_body_sim_workspace_size(const gw_sim_params *p, const gw_body_params *body,
+                                     const gw_unit_params *units, size_t nunits,
+                                     const gw_body_wave *wave, size_t *bytes)
+{
+    gwi_layout L;
+    gw_status st;
+    if (!bytes) return GW_EINVAL;
+    st = check_all(p, body, units, nunits, wave, &L);
+    if (st != GW_OK) return st;
+    *bytes = L.bytes;
+    return GW_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* right-hand side                                                       */
+
+/* Right-hand side at y with the active-DOF excitation f; ua (NULL or nu
+ * entries) receives per-unit torques and the moment on the hull; *sat gets
+ * bit u set when unit u's PTO saturates. */
+static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
+                gw_real *restrict dy, gwi_uaux *restrict ua, unsigned *restrict sat)
+{
+    const size_t na = s->na, nu = s->nu, nr = s->nrad, ng = na + nu;
+    const gw_real *x = y + s->ox, *v = y + s->ov, *z = y + s->oz;
+    gw_real *dz = dy + s->oz, *dw = dy + s->ow;
+    gw_real G[GWI_NG_MAX * GWI_NG_MAX], r[GWI_NG_MAX];
+    gw_real wh[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)};
+    gw_real mu[6], F;
+    gw_real cc[GW_MAX_UNITS], ss[GW_MAX_UNITS], aa[GW_MAX_UNITS], qq[GW_MAX_UNITS][3];
+    gw_real p_exc = GW_R(0.0), p_ext = GW_R(0.0), p_rad = GW_R(0.0), p_damp = GW_R(0.0);
+    gw_real p_rest = GW_R(0.0), p_pto = GW_R(0.0), p_mot = GW_R(0.0), p_stop = GW_R(0.0);
+    size_t i, j, k, u;
+
+    for (i = 0; i < na; ++i)
+        if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
+
+    /* radiation z' = A z + B v, mu = C z */
+    if (nr > 0) {
+        if (s->modal) {
+            const size_t np = s->npairs;
+            for (k = 0; k < np; ++k) {
+                const gw_real *a = &s->ra[4 * k];
+                const gw_real z1 = z[2 * k], z2 = z[2 * k + 1];
+                dz[2 * k] = a[0] * z1 + a[1] * z2;
+                dz[2 * k + 1] = a[2] * z1 + a[3] * z2;
+            }
+            for (k = 2 * np; k < nr; ++k) dz[k] = s->ra[2 * np + k] * z[k];
+        } else {
+            for (k = 0; k < nr; ++k) {
+                gw_real acc = GW_R(0.0);
+                for (j = 0; j < nr; ++j) acc += s->ra[k * nr + j] * z[j];
+                dz[k] = acc;
+            }
+        }
+        for (k = 0; k < nr; ++k) {
+            const gw_real *b = &s->rb[k * na];
+            gw_real acc = dz[k];
+            for (i = 0; i < na; ++i) acc += b[i] * v[i];
+            dz[k] = acc;
+        }
+        for (i = 0; i < na; ++i) {
+            const gw_real *c = &s->rc[i * nr];
+            gw_real acc = GW_R(0.0);
+            for (k = 0; k < nr; ++k) acc += c[k] * z[k];
+            mu[i] = acc;
+        }
+    } else {
+        for (i = 0; i < na; ++i) mu[i] = GW_R(0.0);
+    }
+
+    /* hull: generalised mass (lower triangle) and forces */
+    for (i = 0; i < na; ++i) {
+        gw_real bvv = GW_R(0.0), cx = GW_R(0.0), cax = GW_R(0.0);
+        for (j = 0; j <= i; ++j) G[i * GWI_NG_MAX + j] = s->g0[i * na + j];
+        for (j = 0; j < na; ++j) {
+            bvv += s->bv[i * na + j] * v[j];
+            cx += s->cr[i * na + j] * x[j];
+            cax += s->ca[i * na + j] * x[j];
+        }
+        F = f[i] + s->fext[s->act[i]] - mu[i] - bvv - cx;
+        r[i] = F;
+        p_exc += f[i] * v[i];
+        p_ext += s->fext[s->act[i]] * v[i];
+        p_rad += mu[i] * v[i];
+        p_damp += bvv * v[i];
+        p_rest += cax * v[i];
+    }
+
+    /* units */
+    for (u = 0; u < nu; ++u) {
+        const gwi_unit *un = &s->unit[u];
+        const gw_real *R = un->R;
+        const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
+        gw_real w1, w2, w3, l1, l2, l3, b1 = GW_R(0.0), b2, b3, gb, T = GW_R(0.0), ts = GW_R(0.0);
+        gw_real q1, q2, q3, pen, h1, h2, h3;
+        const size_t iu = na + u;
+        /* w = R^T w_h */
+        w1 = R[0] * wh[0] + R[3] * wh[1] + R[6] * wh[2];
+        w2 = R[1] * wh[0] + R[4] * wh[1] + R[7] * wh[2];
+        w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
+        /* PTO law (pto.h) and end stop (the Hunt-Crossley contact of lib/sim) */
+        if (un->has_pto) {
+            if (gw_pto_torque(&un->pto, e, ed, &T) != GW_OK) T = (gw_real)NAN;
+            if (gw_fabs(T) >= un->pto.torque_max) *sat |= 1u << u;
+        }
+        pen = gw_fabs(e) - un->limit;
+        if (pen > GW_R(0.0)) {
+            gw_real sg = e > GW_R(0.0) ? GW_R(1.0) : GW_R(-1.0);
+            gw_real vout = sg * ed;
+            gw_real fs = un->stop_k * pen * (GW_R(1.0) + un->stop_beta * vout);
+            if (fs < GW_R(0.0)) fs = GW_R(0.0);
+            ts = -sg * fs;
+            p_stop += fs * vout - un->stop_k * pen * vout;
+        }
+        p_pto += -T * ed;
+        l1 = un->ie * (w1 + ed);
+        if (un->model == GW_GYRO_FULL) {
+            const gw_real c = gw_cos(e), sn = gw_sin(e);
+            const gw_real a = w2 * c + w3 * sn, b = -w2 * sn + w3 * c;
+            const gw_real of = un->free_spin ? un->omega0 + y[s->orr + un->ir] + b : un->omega0 + b;
+            const gw_real gy = un->iy * a, gz = un->igz * b + un->J * of;
+            const gw_real ka = ed * (un->iy * b - gz), kb = ed * (gy - un->izs * a);
+            /* hull-axis directions of the gimbal's y and z axes */
+            const gw_real al[3] = {c * R[1] + sn * R[2], c * R[4] + sn * R[5], c * R[7] + sn * R[8]};
+            const gw_real be[3] = {-sn * R[1] + c * R[2], -sn * R[4] + c * R[5], -sn * R[7] + c * R[8]};
+            l2 = c * gy - sn * gz;
+            l3 = sn * gy + c * gz;
+            b2 = ka * c - kb * sn;
+            b3 = ka * sn + kb * c;
+            gb = (un->iy - un->igz) * a * b - un->J * of * a;
+            cc[u] = c;
+            ss[u] = sn;
+            aa[u] = a;
+            /* R I~ R^T = I_eps p p^T + I_y' al al^T + I_z* be be^T (rotational rows) */
+            for (i = 0; i < na; ++i) {
+                const int di = s->rot[i];
+                if (di < 0) continue;
+                for (j = 0; j <= i; ++j) {
+                    const int dj = s->rot[j];
+                    if (dj < 0) continue;
+                    G[i * GWI_NG_MAX + j] += un->ie * R[3 * di] * R[3 * dj] + un->iy * al[di] * al[dj] +
+                                             un->izs * be[di] * be[dj];
+                }
+            }
+        } else if (un->model == GW_GYRO_REDUCED) {
+            const gw_real c = gw_cos(e), sn = gw_sin(e);
+            l2 = un->iy * w2 - un->H * sn;
+            l3 = un->izs * w3 + un->H * c;
+            b2 = -un->H * c * ed;
+            b3 = -un->H * sn * ed;
+            gb = -un->H * (w2 * c + w3 * sn);
+            cc[u] = c;
+            ss[u] = sn;
+            aa[u] = GW_R(0.0);
+        } else {
+            l2 = un->iy * w2 - un->H * e;
+            l3 = un->izs * w3 + un->H;
+            b2 = -un->H * ed;
+            b3 = GW_R(0.0);
+            gb = -un->H * w2;
+            cc[u] = GW_R(1.0);
+            ss[u] = GW_R(0.0);
+            aa[u] = GW_R(0.0);
+        }
+        /* q = beta + w x l (unit axes); the hull gets -R (I~ w' + I_eps e1 eps'' + q) */
+        q1 = b1 + w2 * l3 - w3 * l2;
+        q2 = b2 + w3 * l1 - w1 * l3;
+        q3 = b3 + w1 * l2 - w2 * l1;
+        h1 = R[0] * q1 + R[1] * q2 + R[2] * q3;
+        h2 = R[3] * q1 + R[4] * q2 + R[5] * q3;
+        h3 = R[6] * q1 + R[7] * q2 + R[8] * q3;
+        for (i = 0; i < na; ++i) {
+            const int di = s->rot[i];
+            if (di < 0) {
+                G[iu * GWI_NG_MAX + i] = GW_R(0.0);
+                continue;
+            }
+            r[i] -= di == 0 ? h1 : di == 1 ? h2 : h3;
+            G[iu * GWI_NG_MAX + i] = un->ie * R[3 * di];
+        }
+        for (j = na; j < iu; ++j) G[iu * GWI_NG_MAX + j] = GW_R(0.0);
+        G[iu * GWI_NG_MAX + iu] = un->ie;
+        r[iu] = T + ts + gb;
+        qq[u][0] = q1;
+        qq[u][1] = q2;
+        qq[u][2] = q3;
+        if (ua) {
+            ua[u].T = T;
+            ua[u].ts = ts;
+        }
+    }
+
+    /* one Cholesky solve of the generalised mass matrix */
+    if (!cholesky(G, ng, GWI_NG_MAX)) {
+        for (i = 0; i < ng; ++i) r[i] = (gw_real)NAN;
+    } else {
+        for (i = 0; i < ng; ++i) {
+            gw_real t = r[i];
+            for (k = 0; k < i; ++k) t -= G[i * GWI_NG_MAX + k] * r[k];
+            r[i] = t / G[i * GWI_NG_MAX + i];
+        }
+        for (i = ng; i-- > 0;) {
+            gw_real t = r[i];
+            for (k = i + 1; k < ng; ++k) t -= G[k * GWI_NG_MAX + i] * r[k];
+            r[i] = t / G[i * GWI_NG_MAX + i];
+        }
+    }
+
+    for (i = 0; i < na; ++i) {
+        dy[s->ox + i] = v[i];
+        dy[s->ov + i] = r[i];
+    }
+    /* spin: FREE spin phi'' = -b', HELD motor T_m = J b' (b' = be . w' - eps' a) */
+    if (nu > 0) {
+        gw_real awh[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)};
+        for (i = 0; i < na; ++i)
+            if (s->rot[i] >= 0) awh[s->rot[i]] = r[i];
+        for (u = 0; u < nu; ++u) {
+            const gwi_unit *un = &s->unit[u];
+            const gw_real *R = un->R;
+            const gw_real ed = y[s->oe + 2 * u + 1], eacc = r[na + u];
+            gw_real wd1, wd2, wd3, tm = GW_R(0.0);
+            dy[s->oe + 2 * u] = ed;
+            dy[s->oe + 2 * u + 1] = eacc;
+            wd1 = R[0] * awh[0] + R[3] * awh[1] + R[6] * awh[2];
+            wd2 = R[1] * awh[0] + R[4] * awh[1] + R[7] * awh[2];
+            wd3 = R[2] * awh[0] + R[5] * awh[1] + R[8] * awh[2];
+            if (un->model == GW_GYRO_FULL) {
+                const gw_real bd = -wd2 * ss[u] + wd3 * cc[u] - ed * aa[u];
+                if (un->free_spin) dy[s->orr + un->ir] = -bd;
+                else {
+                    tm = un->J * bd;
+                    p_mot += tm * un->omega0;
+                }
+            }
+            if (ua) {
+                /* l' = I~ w' + I_eps e1 eps'' + beta; moment = -R (l' + w x l) */
+                gw_real m1, m2, m3;
+                m1 = un->ie * (wd1 + eacc);
+                if (un->model == GW_GYRO_FULL) {
+                    const gw_real c = cc[u], sn = ss[u];
+                    const gw_real pa = un->iy * (wd2 * c + wd3 * sn);
+                    const gw_real pb = un->izs * (-wd2 * sn + wd3 * c);
+                    m2 = c * pa - sn * pb;
+                    m3 = sn * pa + c * pb;
+                } else {
+                    m2 = un->iy * wd2;
+                    m3 = un->izs * wd3;
+                }
+                m1 += qq[u][0];
+                m2 += qq[u][1];
+                m3 += qq[u][2];
+                ua[u].moment[0] = -(R[0] * m1 + R[1] * m2 + R[2] * m3);
+                ua[u].moment[1] = -(R[3] * m1 + R[4] * m2 + R[5] * m3);
+                ua[u].moment[2] = -(R[6] * m1 + R[7] * m2 + R[8] * m3);
+                ua[u].tm = tm;
+            }
+        }
+    }
+    dw[W_EXC] = p_exc;
+    dw[W_EXT] = p_ext;
+    dw[W_PTO] = p_pto;
+    dw[W_RAD] = p_rad;
+    dw[W_DAMP] = p_damp;
+    dw[W_REST] = p_rest;
+    dw[W_MOT] = p_mot;
+    dw[W_STOP] = p_stop;
+}
+
+/* Kinetic + potential energy (PTO spring excluded: its energy is in the
+ * PTO's shaft energy, as in gw_sim; end-stop springs included). */
+static gw_real mech_energy(const gw_body_sim *s, const gw_real *y)
+{
+    const size_t na = s->na;
+    const gw_real *x = y + s->ox, *v = y + s->ov;
+    gw_real E = GW_R(0.0), wh[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)};
+    size_t i, j, u;
+    for (i = 0; i < na; ++i) {
+        gw_real mv = GW_R(0.0), cx = GW_R(0.0);
+        for (j = 0; j < na; ++j) {
+            mv += s->g0[i * na + j] * v[j];
+            cx += (s->cr[i * na + j] - s->ca[i * na + j]) * x[j];
+        }
+        E += GW_R(0.5) * (v[i] * mv + x[i] * cx);
+        if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
+    }
+    for (u = 0; u < s->nu; ++u) {
+        const gwi_unit *un = &s->unit[u];
+        const gw_real *R = un->R;
+        const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
+        const gw_real w1 = R[0] * wh[0] + R[3] * wh[1] + R[6] * wh[2];
+        const gw_real w2 = R[1] * wh[0] + R[4] * wh[1] + R[7] * wh[2];
+        const gw_real w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
+        const gw_real pen = gw_fabs(e) - un->limit;
+        if (pen > GW_R(0.0)) E += GW_R(0.5) * un->stop_k * pen * pen;
+        E += GW_R(0.5) * un->J * un->omega0 * un->omega0;
+        if (un->model == GW_GYRO_FULL) {
+            E += GW_R(0.5) * un->ie * (w1 + ed) * (w1 + ed);
+            const gw_real c = gw_cos(e), sn = gw_sin(e);
+            const gw_real a = w2 * c + w3 * sn, b = -w2 * sn + w3 * c;
+            /* 1/2 J Of^2 = 1/2 J W0^2 + J rho (W0 + rho/2), rho = Of - W0 small */
+            const gw_real rho = b + (un->free_spin ? y[s->orr + un->ir] : GW_R(0.0));
+            E += GW_R(0.5) * (un->iy * a * a + un->igz * b * b) + un->J * rho * (un->omega0 + GW_R(0.5) * rho);
+        } else {
+            /* the quadratic form in w is in g0 (1/2 v' g0 v above) */
+            E += un->ie * ed * (w1 + GW_R(0.5) * ed);
+        }
+    }
+    return E;
+}
+
+/* Excitation of the active DOFs at time t, exact cosines. */
+static void force_at(const gw_body_sim *s, gw_real t, gw_real *f)
+{
+    size_t i, k;
+    for (i = 0; i < s->na; ++i) f[i] = GW_R(0.0);
+    for (k = 0; k < s->nwave; ++k) {
+        const gw_real th = s->wave[k].omega * t;
+        const gw_real c = gw_cos(th), sn = gw_sin(th);
+        for (i = 0; i < s->na; ++i) f[i] += s->wac[k * s->na + i] * c - s->was[k * s->na + i] * sn;
+    }
+}
+
+static void wave_sync(gw_body_sim *s)
+{
+    const gw_real t = (gw_real)s->step_count * s->dt;
+    size_t k;
+    for (k = 0; k < s->nwave; ++k) {
+        gwi_wcomp *w = &s->wave[k];
+        w->cn = gw_cos(w->omega * t);
+        w->sn = gw_sin(w->omega * t);
+    }
+}
+
+static void wave_advance(gw_body_sim *s)
+{
+    size_t k;
+    if (s->step_count % GWI_WAVE_RESYNC == 0) {
+        wave_sync(s);
+        return;
+    }
+    for (k = 0; k < s->nwave; ++k) {
+        gwi_wcomp *w = &s->wave[k];
+        const gw_real c0 = w->cn, s0 = w->sn;
+        w->cn = c0 * w->c1 - s0 * w->s1;
+        w->sn = s0 * w->c1 + c0 * w->s1;
+    }
+}
+
+/* ------------------------------------------------------------------ */
+/* creation                                                              */
+
+static size_t stop_substeps(const gwi_unit *un, gw_real dt)
+{
+    gw_real ws = gw_sqrt(un->stop_k / un->ie);
+    gw_real m = ws * dt / GWI_STOP_WH;
+    size_t n;
+    if (!(m < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
+    n = (size_t)m;
+    if ((gw_real)n < m) n++;
+    return n < 1 ? 1 : n;
+}
+
+static void setup_unit(gwi_unit *un, const gw_unit_params *up, gw_real dt)
+{
+    const gw_gyro_params *g = up->gyro;
+    memset(un, 0, sizeof *un);
+    memcpy(un->R, up->mount, sizeof un->R);
+    un->model = (int)g->model;
+    un->spin = (int)g->spin_mode;
+    un->free_spin = g->model == GW_GYRO_FULL && g->spin_mode == GW_SPIN_FREE;
+    un->J = g->spin_inertia;
+    un->ie = g->transverse_inertia + g->gimbal_inertia[0];
+    un->iy = g->transverse_inertia + g->gimbal_inertia[1];
+    un->igz = g->gimbal_inertia[2];
+    un->izs = un->free_spin ? un->igz : un->igz + un->J;
+    un->omega0 = g->spin_speed;
+    un->H = un->J * g->spin_speed;
+    un->limit = g->precession_limit;
+    un->stop_k = un->ie * GWI_STOP_W * GWI_STOP_W;
+    un->stop_beta = GWI_STOP_BETA;
+    un->nsub = stop_substeps(un, dt);
+    if (up->pto) {
+        un->pto = *up->pto;
+        un->has_pto = 1;
+        un->cinv_ie = up->pto->damping / un->ie;
+    } else {
+        gw_pto_params_init(&un->pto);
+    }
+}
+
+static void setup_g0(gw_body_sim *s)
+{
+    const size_t na = s->na;
+    size_t i, j, u;
+    for (u = 0; u < s->nu; ++u) {
+        const gwi_unit *un = &s->unit[u];
+        const gw_real *R = un->R;
+        /* REDUCED/LINEAR: R diag(I_eps, I_y', I_gz + J) R^T, constant */
+        const gw_real d[3] = {un->ie, un->iy, un->igz + un->J};
+        if (un->model == GW_GYRO_FULL) continue;
+        for (i = 0; i < na; ++i)
+            for (j = 0; j < na; ++j) {
+                const int a = s->rot[i], b = s->rot[j];
+                if (a < 0 || b < 0) continue;
+                s->g0[i * na + j] += R[3 * a] * d[0] * R[3 * b] + R[3 * a + 1] * d[1] * R[3 * b + 1] +
+                                     R[3 * a + 2] * d[2] * R[3 * b + 2];
+            }
+    }
+}
+
+static void setup_radiation(gw_body_sim *s, const gw_radiation_mimo *r)
+{
+    const size_t n = s->nrad, na = s->na;
+    size_t perm[GW_BODY_MAX_RAD_ORDER];
+    size_t i, k, pos = 0;
+    s->npairs = 0;
+    if (n == 0) return;
+    if (!s->modal) {
+        memcpy(s->ra, r->a, n * n * sizeof(gw_real));
+        for (k = 0; k < n; ++k) perm[k] = k;
+    } else {
+        unsigned short start[GW_BODY_MAX_RAD_ORDER];
+        unsigned char size[GW_BODY_MAX_RAD_ORDER];
+        size_t nb = 0, b;
+        (void)rad_blocks(r, start, size, &nb);
+        for (b = 0; b < nb; ++b) {
+            size_t i0 = start[b];
+            if (size[b] != 2) continue;
+            s->ra[4 * s->npairs + 0] = r->a[i0 * n + i0];
+            s->ra[4 * s->npairs + 1] = r->a[i0 * n + i0 + 1];
+            s->ra[4 * s->npairs + 2] = r->a[(i0 + 1) * n + i0];
+            s->ra[4 * s->npairs + 3] = r->a[(i0 + 1) * n + i0 + 1];
+            perm[pos++] = i0;
+            perm[pos++] = i0 + 1;
+            s->npairs++;
+        }
+        for (b = 0; b < nb; ++b) {
+            size_t i0 = start[b];
+            if (size[b] != 1) continue;
+            s->ra[2 * s->npairs + pos] = r->a[i0 * n + i0];
+            perm[pos++] = i0;
+        }
+    }
+    for (k = 0; k < n; ++k)
+        for (i = 0; i < na; ++i) {
+            s->rb[k * na + i] = r->b[perm[k] * 6 + s->act[i]];
+            s->rc[i * n + k] = r->c[(size_t)s->act[i] * n + perm[k]];
+        }
+}
+
+gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *body,
+                                  const gw_unit_params *units, size_t nunits,
+                                  const gw_body_wave *wave, void *mem, size_t bytes,
+                                  gw_body_sim **out)
+{
+    gwi_layout L;
+    gw_status st;
+    gw_body_sim *s;
+    unsigned char *base = (unsigned char *)mem;
+    size_t i, j, u, k, na, nfree = 0;
+    if (!mem || !out) return GW_EINVAL;
+    if (((uintptr_t)mem & (uintptr_t)(GW_BODY_ALIGN - 1)) != 0) return GW_EINVAL;
+    st = check_all(p, body, units, nunits, wave, &L);
+    if (st != GW_OK) return st;
+    if (bytes < L.bytes) return GW_ENOMEM;
+
+    s = (gw_body_sim *)mem;
+    memset(mem, 0, L.bytes);
+    s->dt = p->dt;
+    s->mask = body->dof_mask;
+    s->na = na = L.na;
+    s->nu = L.nu;
+    s->nfree = L.nfree;
+    s->nrad = L.nrad;
+    s->modal = L.modal;
+    s->nwave = L.nwave;
+    s->ny = L.ny;
+    s->nhead = L.nhead;
+    s->unit = (gwi_unit *)(void *)(base + L.o_unit);
+    s->ra = (gw_real *)(void *)(base + L.o_ra);
+    s->rb = (gw_real *)(void *)(base + L.o_rb);
+    s->rc = (gw_real *)(void *)(base + L.o_rc);
+    s->wave = (gwi_wcomp *)(void *)(base + L.o_wave);
+    s->wac = (gw_real *)(void *)(base + L.o_wac);
+    s->was = (gw_real *)(void *)(base + L.o_was);
+    s->y = (gw_real *)(void *)(base + L.o_y);
+    s->y0 = (gw_real *)(void *)(base + L.o_y0);
+    s->yt = (gw_real *)(void *)(base + L.o_yt);
+    s->yk = (gw_real *)(void *)(base + L.o_yk);
+    s->yo = (gw_real *)(void *)(base + L.o_yo);
+    s->ys = (gw_real *)(void *)(base + L.o_ys);
+    s->ox = 0;
+    s->ov = na;
+    s->oe = 2 * na;
+    s->orr = s->oe + 2 * s->nu;
+    s->ow = s->orr + s->nfree;
+    s->oz = s->ow + W_COUNT;
+    k = 0;
+    for (i = 0; i < 6; ++i)
+        if (body->dof_mask & (1u << i)) s->act[k++] = (unsigned char)i;
+    for (i = 0; i < na; ++i) {
+        s->rot[i] = s->act[i] >= 3 ? (int)s->act[i] - 3 : -1;
+        for (j = 0; j < na; ++j) {
+            const size_t a = s->act[i], b = s->act[j];
+            const gw_real mij = body->mass[6 * a + b] + body->a_inf[6 * a + b];
+            const gw_real mji = body->mass[6 * b + a] + body->a_inf[6 * b + a];
+            const gw_real cij = body->restoring[6 * a + b], cji = body->restoring[6 * b + a];
+            s->g0[i * na + j] = GW_R(0.5) * (mij + mji);
+            s->bv[i * na + j] = body->damping[6 * a + b];
+            s->cr[i * na + j] = cij;
+            s->ca[i * na + j] = GW_R(0.5) * (cij - cji);
+        }
+    }
+    for (u = 0; u < s->nu; ++u) {
+        setup_unit(&s->unit[u], &units[u], p->dt);
+        if (s->unit[u].free_spin) s->unit[u].ir = nfree++;
+    }
+    setup_g0(s);
+    setup_radiation(s, body->radiation);
+    for (k = 0; k < s->nwave; ++k) {
+        gwi_wcomp *w = &s->wave[k];
+        w->omega = wave->omega[k];
+        w->ch = gw_cos(GW_R(0.5) * w->omega * p->dt);
+        w->sh = gw_sin(GW_R(0.5) * w->omega * p->dt);
+        w->c1 = gw_cos(w->omega * p->dt);
+        w->s1 = gw_sin(w->omega * p->dt);
+        for (i = 0; i < na; ++i) {
+            const gw_real a = wave->amplitude[6 * k + s->act[i]], ph = wave->phase[6 * k + s->act[i]];
+            s->wac[k * na + i] = a * gw_cos(ph);
+            s->was[k * na + i] = a * gw_sin(ph);
+        }
+    }
+    /* start at rest */
+    memset(s->y, 0, s->ny * sizeof(gw_real));
+    memset(s->y0, 0, s->nhead * sizeof(gw_real));
+    wave_sync(s);
+    s->magic = GWI_BODY_MAGIC;
+    *out = s;
+    return GW_OK;
+}
+
+gw_status gw_body_sim_create(const gw_sim_params *p, const gw_body_params *body,
+                             const gw_unit_params *units, size_t nunits, const gw_body_wave *wave,
+                             gw_body_sim **out)
+{
+    gwi_layout L;
+    gw_status st;
+    void *mem;
+    gw_body_sim *s = NULL;
+    if (!out) return GW_EINVAL;
+    st = check_all(p, body, units, nunits, wave, &L);
+    if (st != GW_OK) return st;
+    if (!GW_HAVE_HEAP) return GW_EUNSUP;
+    mem = gwi_malloc(L.bytes);
+    if (!mem) return GW_ENOMEM;
+    st = gw_body_sim_init_static(p, body, units, nunits, wave, mem, L.bytes, &s);
+    if (st != GW_OK) {
+        gwi_free(mem);
+        return st;
+    }
+    s->heap = 1;
+    *out = s;
+    return GW_OK;
+}
+
+void gw_body_sim_free(gw_body_sim *s)
+{
+    if (!s || s->magic != GWI_BODY_MAGIC || !s->heap) return;
+    s->magic = 0;
+    gwi_free(s);
+}
+
+static int valid(const gw_body_sim *s) { return s && s->magic == GWI_BODY_MAGIC; }
+
+/* ------------------------------------------------------------------ */
+/* stepping                                                              */
+
+GWI_INLINE int near_stop(const gw_body_sim *restrict s, const gw_real *restrict y, gw_real h)
+{
+    size_t u;
+    for (u = 0; u < s->nu; ++u)
+        if (gw_fabs(y[s->oe + 2 * u]) + h * gw_fabs(y[s->oe + 2 * u + 1]) > s->unit[u].limit) return 1;
+    return 0;
+}
+
+/* One RK4 step of size h from y into out (out != y) with the excitation at
+ * t, t + h/2, t + h. Returns 1 near an end stop, 2 when a PTO saturation
+ * switched between stages, 0 otherwise (lib/sim's rule). */
+static int rk4(gw_body_sim *restrict s, const gw_real *restrict y, gw_real h, const gw_real *f0,
+               const gw_real *f1, const gw_real *f2, gw_real *restrict out)
+{
+    gw_real *yt = s->yt, *k = s->yk;
+    const size_t ny = s->ny;
+    const gw_real hh = GW_R(0.5) * h, h6 = h / GW_R(6.0), h3 = h / GW_R(3.0);
+    unsigned sat[4] = {0u, 0u, 0u, 0u};
+    int near = near_stop(s, y, h);
+    size_t i;
+    rhs(s, y, f0, k, NULL, &sat[0]);
+    for (i = 0; i < ny; ++i) {
+        out[i] = y[i] + h6 * k[i];
+        yt[i] = y[i] + hh * k[i];
+    }
+    near |= near_stop(s, yt, h);
+    rhs(s, yt, f1, k, NULL, &sat[1]);
+    for (i = 0; i < ny; ++i) {
+        out[i] += h3 * k[i];
+        yt[i] = y[i] + hh * k[i];
+    }
+    near |= near_stop(s, yt, h);
+    rhs(s, yt, f1, k, NULL, &sat[2]);
+    for (i = 0; i < ny; ++i) {
+        out[i] += h3 * k[i];
+        yt[i] = y[i] + h * k[i];
+    }
+    near |= near_stop(s, yt, h);
+    rhs(s, yt, f2, k, NULL, &sat[3]);
+    for (i = 0; i < ny; ++i) out[i] += h6 * k[i];
+    near |= near_stop(s, out, h);
+    if (near) return 1;
+    return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? 2 : 0;
+}
+
+static size_t damping_substeps(const gw_body_sim *s, gw_real h)
+{
+    size_t u, best = 1;
+    for (u = 0; u < s->nu; ++u) {
+        gw_real lam = s->unit[u].cinv_ie * h / GWI_DAMP_H;
+        size_t n;
+        if (!(lam > GW_R(1.0))) continue;
+        if (!(lam < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
+        n = (size_t)lam;
+        if ((gw_real)n < lam) n++;
+        if (n > best) best = n;
+    }
+    return best;
+}
+
+static size_t max_nsub(const gw_body_sim *s)
+{
+    size_t u, n = 1;
+    for (u = 0; u < s->nu; ++u)
+        if (s->unit[u].nsub > n) n = s->unit[u].nsub;
+    return n;
+}
+
+gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
+{
+    size_t st, i, k;
+    gw_real h;
+    if (!valid(s)) return GW_EINVAL;
+    if (s->stopped) return GW_ENONFINITE;
+    h = s->dt;
+    for (st = 0; st < nsteps; ++st) {
+        const size_t na = s->na, ny = s->ny;
+        const gw_real t = (gw_real)s->step_count * h;
+        gw_real f0[6], f1[6], f2[6], bad = GW_R(0.0);
+        gw_real *yn = s->yo;
+        size_t mdamp, nsub = max_nsub(s);
+        int ev;
+        for (i = 0; i < na; ++i) f0[i] = f1[i] = f2[i] = GW_R(0.0);
+        for (k = 0; k < s->nwave; ++k) {
+            const gwi_wcomp *w = &s->wave[k];
+            const gw_real c0 = w->cn, s0 = w->sn;
+            const gw_real c1 = c0 * w->ch - s0 * w->sh, s1 = s0 * w->ch + c0 * w->sh;
+            const gw_real c2 = c0 * w->c1 - s0 * w->s1, s2 = s0 * w->c1 + c0 * w->s1;
+            const gw_real *ac = &s->wac[k * na], *as = &s->was[k * na];
+            for (i = 0; i < na; ++i) {
+                f0[i] += ac[i] * c0 - as[i] * s0;
+                f1[i] += ac[i] * c1 - as[i] * s1;
+                f2[i] += ac[i] * c2 - as[i] * s2;
+            }
+        }
+        mdamp = damping_substeps(s, h);
+        if (mdamp > 1) ev = near_stop(s, s->y, h) && nsub > mdamp ? 3 : 4;
+        else ev = rk4(s, s->y, h, f0, f1, f2, yn);
+        if ((ev == 1 && nsub > 1) || ev >= 2) {
+            const size_t m = (ev == 1 || ev == 3) ? nsub : ev == 2 ? GWI_SAT_SUB : mdamp;
+            const gw_real hs = h / (gw_real)m;
+            size_t j;
+            gw_real *cur = s->ys, *nxt = s->yo;
+            memcpy(cur, s->y, ny * sizeof(gw_real));
+            for (j = 0; j < m; ++j) {
+                const gw_real ts = t + (gw_real)j * hs;
+                gw_real *tmp;
+                force_at(s, ts, f0);
+                force_at(s, ts + GW_R(0.5) * hs, f1);
+                force_at(s, ts + hs, f2);
+                (void)rk4(s, cur, hs, f0, f1, f2, nxt);
+                tmp = cur;
+                cur = nxt;
+                nxt = tmp;
+            }
+            yn = cur;
+        }
+        for (i = 0; i < ny; ++i) bad += yn[i] * GW_R(0.0);
+        if (bad != GW_R(0.0) || !GW_FINITE(bad)) {
+            s->stopped = 1;
+            return GW_ENONFINITE;
+        }
+        memcpy(s->y, yn, ny * sizeof(gw_real));
+        s->step_count++;
+        wave_advance(s);
+    }
+    return GW_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* state access                                                          */
+
+gw_status gw_body_sim_set_state(gw_body_sim *s, const gw_real x[6], const gw_real v[6])
+{
+    size_t i;
+    if (!valid(s) || !x || !v) return GW_EINVAL;
+    if (!all_finite(x, 6) || !all_finite(v, 6)) return GW_ENONFINITE;
+    for (i = 0; i < s->na; ++i) {
+        s->y[s->ox + i] = x[s->act[i]];
+        s->y[s->ov + i] = v[s->act[i]];
+    }
+    if (s->step_count == 0) memcpy(s->y0, s->y, 2 * s->na * sizeof(gw_real));
+    s->stopped = 0;
+    return GW_OK;
+}
+
+gw_status gw_body_sim_set_unit_state(gw_body_sim *s, size_t u, gw_real precession,
+                                     gw_real precession_rate)
+{
+    if (!valid(s)) return GW_EINVAL;
+    if (u >= s->nu) return GW_ESIZE;
+    if (!GW_FINITE(precession) || !GW_FINITE(precession_rate)) return GW_ENONFINITE;
+    s->y[s->oe + 2 * u] = precession;
+    s->y[s->oe + 2 * u + 1] = precession_rate;
+    if (s->step_count == 0) {
+        s->y0[s->oe + 2 * u] = precession;
+        s->y0[s->oe + 2 * u + 1] = precession_rate;
+    }
+    return GW_OK;
+}
+
+gw_status gw_body_sim_set_pto(gw_body_sim *s, size_t u, const gw_pto_params *pto)
+{
+    gw_status st;
+    gwi_unit *un;
+    if (!valid(s)) return GW_EINVAL;
+    if (u >= s->nu) return GW_ESIZE;
+    if (pto) {
+        st = gw_pto_params_check(pto);
+        if (st != GW_OK) return st;
+    }
+    un = &s->unit[u];
+    if (pto) {
+        un->pto = *pto;
+        un->has_pto = 1;
+        un->cinv_ie = pto->damping / un->ie;
+    } else {
+        gw_pto_params_init(&un->pto);
+        un->has_pto = 0;
+        un->cinv_ie = GW_R(0.0);
+    }
+    return GW_OK;
+}
+
+gw_status gw_body_sim_set_force(gw_body_sim *s, const gw_real f[6])
+{
+    if (!valid(s) || !f) return GW_EINVAL;
+    if (!all_finite(f, 6)) return GW_ENONFINITE;
+    memcpy(s->fext, f, sizeof s->fext);
+    return GW_OK;
+}
+
+gw_status gw_body_sim_reset(gw_body_sim *s)
+{
+    if (!valid(s)) return GW_EINVAL;
+    memset(s->y, 0, s->ny * sizeof(gw_real));
+    memcpy(s->y, s->y0, s->nhead * sizeof(gw_real));
+    s->step_count = 0;
+    s->stopped = 0;
+    wave_sync(s);
+    return GW_OK;
+}
+
+/* Output structs: the caller sets struct_size; only the fields that fit are written. */
+#define GWI_OUT_OK(o, type) ((o) && (o)->struct_size >= sizeof(size_t) && (o)->struct_size <= ((size_t)1 << 20))
+
+static void write_out(void *dst, const void *src, size_t caller_size, size_t full)
+{
+    size_t n = caller_size < full ? caller_size : full;
+    /* struct_size (first) stays the caller's value */
+    memcpy((unsigned char *)dst + sizeof(size_t), (const unsigned char *)src + sizeof(size_t),
+           n - sizeof(size_t));
+}
+
+gw_status gw_body_sim_get_state(const gw_body_sim *s, gw_body_state *out)
+{
+    gw_body_state o;
+    size_t i;
+    if (!valid(s) || !GWI_OUT_OK(out, gw_body_state)) return GW_EINVAL;
+    memset(&o, 0, sizeof o);
+    o.struct_size = sizeof o;
+    o.t = (gw_real)s->step_count * s->dt;
+    for (i = 0; i < s->na; ++i) {
+        o.x[s->act[i]] = s->y[s->ox + i];
+        o.v[s->act[i]] = s->y[s->ov + i];
+    }
+    write_out(out, &o, out->struct_size, sizeof o);
+    return GW_OK;
+}
+
+gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_state *out)
+{
+    gwi_uaux ua[GW_MAX_UNITS];
+    gw_real f[6];
+    gw_unit_state o;
+    unsigned sat = 0u;
+    const gwi_unit *un;
+    if (!valid(s) || !GWI_OUT_OK(out, gw_unit_state)) return GW_EINVAL;
+    if (u >= s->nu) return GW_ESIZE;
+    un = &s->unit[u];
+    force_at(s, (gw_real)s->step_count * s->dt, f);
+    memset(ua, 0, sizeof ua);
+    rhs(s, s->y, f, s->yk, ua, &sat);
+    memset(&o, 0, sizeof o);
+    o.struct_size = sizeof o;
+    o.precession = s->y[s->oe + 2 * u];
+    o.precession_rate = s->y[s->oe + 2 * u + 1];
+    o.spin_rate = un->free_spin ? un->omega0 + s->y[s->orr + un->ir] : un->omega0;
+    o.pto_torque = ua[u].T;
+    o.pto_power = -ua[u].T * o.precession_rate;
+    o.motor_torque = ua[u].tm;
+    o.moment_on_hull[0] = ua[u].moment[0];
+    o.moment_on_hull[1] = ua[u].moment[1];
+    o.moment_on_hull[2] = ua[u].moment[2];
+    write_out(out, &o, out->struct_size, sizeof o);
+    return GW_OK;
+}
+
+gw_status gw_body_sim_get_energy(const gw_body_sim *s, gw_body_energy *out)
+{
+    const gw_real *w;
+    gw_body_energy o;
+    if (!valid(s) || !GWI_OUT_OK(out, gw_body_energy)) return GW_EINVAL;
+    w = s->y + s->ow;
+    memset(&o, 0, sizeof o);
+    o.struct_size = sizeof o;
+    o.excitation_work = w[W_EXC];
+    o.external_work = w[W_EXT];
+    o.pto_energy = w[W_PTO];
+    o.radiated_energy = w[W_RAD];
+    o.damping_loss = w[W_DAMP];
+    o.restoring_work = w[W_REST];
+    o.motor_work = w[W_MOT];
+    o.endstop_loss = w[W_STOP];
+    o.friction_loss = GW_R(0.0);
+    o.mechanical_energy = mech_energy(s, s->y);
+    write_out(out, &o, out->struct_size, sizeof o);
+    return GW_OK;
+}
