@@ -1,0 +1,245 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Energy balance of the six-DOF body (physics.md section 9, body.h):
+ *   W_exc + W_ext + W_motor = dE_mech + W_pto + W_rad + W_damp + W_rest + W_stop
+ * to < 1e-6 of the largest term over long runs, for every variant (FULL
+ * HELD / FREE, REDUCED, LINEAR), all six DOFs, two tilted units, with and
+ * without radiation (modal and dense), PTO saturation, end stops and an
+ * external force; no heap call while stepping; and, with every source and
+ * sink off, conservation of the mechanical energy with fourth-order
+ * convergence in dt (an error in any gyroscopic term breaks it at O(1)).
+ */
+#include "gw_test.h"
+#include "gw_body_fixture.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+typedef struct cfg {
+    gw_gyro_model model;
+    gw_spin_mode spin;
+    int rad;          /* 0 none, 1 modal, 2 dense */
+    int pto;          /* 0 none, 1 PD, 2 PD with saturation */
+    double limit;     /* end stop [rad] (INFINITY: none) */
+    double seconds;
+    double dt;        /* 0: default 0.01 s */
+} cfg;
+
+static const double W_OMEGA[2] = {1.3, 2.1};
+/* per-DOF amplitudes (N, N m) and phases of the two components */
+static const double W_AMP[12] = {800, 500, 3000, 900, 2500, 400, 300, 200, 1500, 600, 1200, 300};
+static const double W_PH[12] = {0.1, 0.5, -0.3, 1.2, 0.7, -1.0, 2.0, -0.2, 0.4, 0.9, -0.6, 1.5};
+
+static double run(const cfg *c, long *allocs, double *max_eps, double *stop_loss)
+{
+    gw_body_params b;
+    gwt_rad R;
+    gw_gyro_params g[2];
+    gw_pto_params p[2];
+    gw_unit_params u[2];
+    gw_real om[2], amp[12], ph[12];
+    for (int i = 0; i < 2; ++i) om[i] = (gw_real)W_OMEGA[i];
+    for (int i = 0; i < 12; ++i) {
+        amp[i] = (gw_real)W_AMP[i];
+        ph[i] = (gw_real)W_PH[i];
+    }
+    gw_body_wave w = {sizeof w, 2, om, amp, ph};
+    gwt_hull(&b, GW_DOF_ALL);
+    if (c->rad) {
+        gwt_radiation(&R, c->rad == 2);
+        b.radiation = &R.r;
+    }
+    for (int k = 0; k < 2; ++k) {
+        gwt_gyro(&g[k], c->model, c->spin);
+        g[k].precession_limit = (gw_real)c->limit;
+        gw_pto_params_init(&p[k]);
+        p[k].stiffness = (gw_real)(k == 0 ? 20.0 : 35.0);
+        p[k].damping = (gw_real)(k == 0 ? 30.0 : 45.0);
+        if (c->pto == 2) p[k].torque_max = (gw_real)25.0;
+        gw_unit_params_init(&u[k]);
+        u[k].gyro = &g[k];
+        u[k].pto = c->pto ? &p[k] : NULL;
+    }
+    gwt_mount(u[0].mount, 0.3, -0.2, 0.5);
+    gwt_mount(u[1].mount, -0.7, 0.4, 2.0);
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    if (c->dt > 0) sp.dt = (gw_real)c->dt;
+    gw_body_sim *s = NULL;
+    gw_assert_ok(gw_body_sim_create(&sp, &b, u, 2, &w, &s));
+    const gw_real x0[6] = {0.01, -0.02, 0.03, 0.02, -0.01, 0.015};
+    const gw_real v0[6] = {0.02, 0.01, -0.03, 0.05, 0.04, -0.03};
+    gw_assert_ok(gw_body_sim_set_state(s, x0, v0));
+    gw_assert_ok(gw_body_sim_set_unit_state(s, 0, (gw_real)0.2, (gw_real)-0.5));
+    const gw_real fx[6] = {100, -50, 200, 30, -80, 20};
+    gw_assert_ok(gw_body_sim_set_force(s, fx));
+    GWT_OUT(gw_body_energy, e0);
+    GWT_OUT(gw_body_energy, e);
+    gw_assert_ok(gw_body_sim_get_energy(s, &e0));
+    size_t n = (size_t)(c->seconds / (double)sp.dt + 0.5);
+    gw_alloc_reset();
+    double me = 0;
+    for (size_t i = 0; i < n; ++i) {
+        gw_assert_ok(gw_body_sim_step(s, 1));
+        if (i % 10 == 0) {
+            GWT_OUT(gw_unit_state, us);
+            gw_assert_ok(gw_body_sim_get_unit(s, 1, &us));
+            me = fmax(me, fabs(us.precession));
+        }
+    }
+    *allocs = gw_alloc_count();
+    gw_assert_ok(gw_body_sim_get_energy(s, &e));
+    double sc = 0;
+    double res = gwt_balance(&e, e0.mechanical_energy, &sc);
+    if (max_eps) *max_eps = me;
+    if (stop_loss) *stop_loss = e.endstop_loss;
+    print_message("max|eps1| %.3g dt %g; model %d spin %d rad %d pto %d limit %g: residual %.3e of %.4g J "
+                  "(exc %.4g ext %.4g pto %.4g rad %.4g damp %.4g rest %.4g mot %.4g stop %.4g)\n",
+                  me, (double)sp.dt, (int)c->model, (int)c->spin, c->rad, c->pto, c->limit, res, sc, (double)e.excitation_work,
+                  (double)e.external_work, (double)e.pto_energy, (double)e.radiated_energy,
+                  (double)e.damping_loss, (double)e.restoring_work, (double)e.motor_work,
+                  (double)e.endstop_loss);
+    /* physical signs: passive radiation, positive damping */
+    if (c->rad) assert_true(e.radiated_energy > 0);
+    assert_true(e.damping_loss > 0);
+    gw_body_sim_free(s);
+    return res;
+}
+
+static void check_cfg(const cfg *c)
+{
+    long allocs = -1;
+    double me = 0, sl = 0;
+    double res = run(c, &allocs, &me, &sl);
+    assert_true(res < GW_TOL(1e-6, 1e-3));
+    assert_int_equal(allocs, 0);
+    if (isfinite(c->limit)) {
+        assert_true(me > c->limit); /* the stop was reached */
+        assert_true(sl > 0);
+    }
+}
+
+static void test_balance_full_held(void **st)
+{
+    (void)st;
+    for (int rad = 0; rad <= 2; ++rad) {
+        cfg c = {GW_GYRO_FULL, GW_SPIN_HELD, rad, 1, INFINITY, 100, 0};
+        check_cfg(&c);
+    }
+}
+
+static void test_balance_full_free(void **st)
+{
+    (void)st;
+    cfg c = {GW_GYRO_FULL, GW_SPIN_FREE, 1, 1, INFINITY, 100, 0};
+    check_cfg(&c);
+    cfg d = {GW_GYRO_FULL, GW_SPIN_FREE, 0, 0, INFINITY, 60, 0};
+    check_cfg(&d);
+}
+
+static void test_balance_reduced_linear(void **st)
+{
+    (void)st;
+    cfg c = {GW_GYRO_REDUCED, GW_SPIN_HELD, 1, 1, INFINITY, 100, 0};
+    check_cfg(&c);
+    cfg d = {GW_GYRO_LINEAR, GW_SPIN_HELD, 2, 1, INFINITY, 100, 0};
+    check_cfg(&d);
+    cfg e = {GW_GYRO_LINEAR, GW_SPIN_HELD, 0, 1, INFINITY, 60, 0};
+    check_cfg(&e);
+}
+
+static void test_balance_saturation_endstop(void **st)
+{
+    (void)st;
+    const gw_gyro_model m[3] = {GW_GYRO_FULL, GW_GYRO_REDUCED, GW_GYRO_LINEAR};
+    for (int k = 0; k < 3; ++k) {
+        cfg c = {m[k], GW_SPIN_HELD, 1, 2, INFINITY, 60, 0};
+        check_cfg(&c);
+        /* a free gimbal against the stops */
+        cfg d = {m[k], GW_SPIN_HELD, 1, 0, 0.35, 60, 0};
+        check_cfg(&d);
+    }
+    cfg f = {GW_GYRO_FULL, GW_SPIN_FREE, 1, 2, 0.35, 60, 0};
+    check_cfg(&f);
+}
+
+/* Balance residual [J] with no sources or sinks but the spin motor (HELD),
+ * after T seconds at dt; *scale: the kinetic energy exchanged. */
+static double drift(gw_gyro_model model, gw_spin_mode spin, double dt, double T, double *E0)
+{
+    gw_body_params b;
+    gwt_hull(&b, GW_DOF_ALL);
+    memset(b.damping, 0, sizeof b.damping);
+    b.restoring[3 * 6 + 5] = b.restoring[5 * 6 + 3]; /* symmetric C: no restoring work */
+    gw_gyro_params g[2];
+    gw_unit_params u[2];
+    for (int k = 0; k < 2; ++k) {
+        gwt_gyro(&g[k], model, spin);
+        gw_unit_params_init(&u[k]);
+        u[k].gyro = &g[k];
+    }
+    gwt_mount(u[0].mount, 0.3, -0.2, 0.5);
+    gwt_mount(u[1].mount, -0.7, 0.4, 2.0);
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    sp.dt = (gw_real)dt;
+    gw_body_sim *s = NULL;
+    gw_assert_ok(gw_body_sim_create(&sp, &b, u, 2, NULL, &s));
+    const gw_real x0[6] = {0.01, -0.02, 0.03, 0.02, -0.01, 0.015};
+    const gw_real v0[6] = {0.02, 0.01, -0.03, 0.05, 0.04, -0.03};
+    gw_assert_ok(gw_body_sim_set_state(s, x0, v0));
+    gw_assert_ok(gw_body_sim_set_unit_state(s, 0, (gw_real)0.4, (gw_real)1.5));
+    gw_assert_ok(gw_body_sim_set_unit_state(s, 1, (gw_real)-0.3, (gw_real)-1.0));
+    GWT_OUT(gw_body_energy, e0);
+    GWT_OUT(gw_body_energy, e);
+    gw_assert_ok(gw_body_sim_get_energy(s, &e0));
+    gw_assert_ok(gw_body_sim_step(s, (size_t)(T / dt + 0.5)));
+    gw_assert_ok(gw_body_sim_get_energy(s, &e));
+    gw_body_sim_free(s);
+    assert_true(e.excitation_work == 0 && e.external_work == 0 && e.damping_loss == 0 &&
+                e.restoring_work == 0 && e.pto_energy == 0);
+    double sc = 0;
+    double r = gwt_balance(&e, e0.mechanical_energy, &sc);
+    /* scale: the hull and gimbal energy (without the spins' 1/2 J W0^2) for a
+     * conservative system, the motor work for a HELD FULL spin */
+    const double espin = 2 * 0.5 * 3.07 * 251.32741228718345 * 251.32741228718345;
+    *E0 = model == GW_GYRO_FULL && spin == GW_SPIN_HELD ? sc : fabs((double)e0.mechanical_energy - espin);
+    return r * sc;
+}
+
+static void test_conservation_order(void **st)
+{
+    (void)st;
+    GW_SKIP_IN_FLOAT("a fourth-order drift is below float round-off");
+    const gw_gyro_model m[3] = {GW_GYRO_FULL, GW_GYRO_REDUCED, GW_GYRO_LINEAR};
+    for (int k = 0; k < 4; ++k) {
+        gw_gyro_model model = k < 3 ? m[k] : GW_GYRO_FULL;
+        gw_spin_mode spin = k < 3 ? GW_SPIN_HELD : GW_SPIN_FREE;
+        double E0 = 0;
+        double d1 = drift(model, spin, 0.01, 20, &E0);
+        double d2 = drift(model, spin, 0.005, 20, &E0);
+        double d3 = drift(model, spin, 0.0025, 20, &E0);
+        print_message("model %d spin %d: residual %.3e, %.3e, %.3e J at dt 0.01, 0.005, 0.0025 "
+                      "(ratios %.1f, %.1f), largest term %.4g J\n", (int)model, (int)spin, d1, d2, d3,
+                      d1 / d2, d2 / d3, E0);
+        assert_true(E0 > 1.0);
+        assert_true(d3 < 1e-6 * E0);
+        /* fourth order: the ratio tends to 16 (pre-asymptotic at dt = 0.01
+         * for the fast gimbal-hull nutation of the tilted units) */
+        assert_true(fmax(d1 / d2, d2 / d3) > 11.0);
+        assert_true(d1 / d3 > 40.0);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_balance_full_held),
+        cmocka_unit_test(test_balance_full_free),
+        cmocka_unit_test(test_balance_reduced_linear),
+        cmocka_unit_test(test_balance_saturation_endstop),
+        cmocka_unit_test(test_conservation_order),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
