@@ -1,0 +1,388 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Body API contract: defaults, bad input (non-symmetric or indefinite
+ * M + A_inf, mount not orthonormal or a reflection, mask 0, too many
+ * units, inconsistent radiation sizes, NaN/Inf in every field) gives a
+ * clear status, builds nothing and leaves outputs untouched; caller memory
+ * (workspace_size <= GW_BODY_WORKSPACE_BYTES, a static buffer, too small,
+ * misaligned); output structs written only as far as struct_size; reset;
+ * the 8 KiB target for 6 DOF, 2 units, 32 radiation states.
+ */
+#include "gw_test.h"
+#include "gw_body_fixture.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+typedef struct setup {
+    gw_sim_params sp;
+    gw_body_params b;
+    gwt_rad R;
+    gw_gyro_params g[2];
+    gw_pto_params p[2];
+    gw_unit_params u[2];
+    gw_real om[2], amp[12], ph[12];
+    gw_body_wave w;
+} setup;
+
+static void mk(setup *s)
+{
+    memset(s, 0, sizeof *s);
+    gw_sim_params_init(&s->sp);
+    gwt_hull(&s->b, GW_DOF_ALL);
+    gwt_radiation(&s->R, 0);
+    s->b.radiation = &s->R.r;
+    for (int k = 0; k < 2; ++k) {
+        gwt_gyro(&s->g[k], GW_GYRO_FULL, GW_SPIN_HELD);
+        gw_pto_params_init(&s->p[k]);
+        s->p[k].damping = (gw_real)40;
+        gw_unit_params_init(&s->u[k]);
+        s->u[k].gyro = &s->g[k];
+        s->u[k].pto = &s->p[k];
+    }
+    gwt_mount(s->u[1].mount, 0.2, 0.1, -0.3);
+    for (int k = 0; k < 2; ++k) s->om[k] = (gw_real)(1.0 + k);
+    for (int i = 0; i < 12; ++i) {
+        s->amp[i] = (gw_real)(100 * (i + 1));
+        s->ph[i] = (gw_real)(0.1 * i);
+    }
+    s->w.struct_size = sizeof s->w;
+    s->w.n = 2;
+    s->w.omega = s->om;
+    s->w.amplitude = s->amp;
+    s->w.phase = s->ph;
+}
+
+/* create must fail with `want`, allocate nothing and leave out alone */
+static void expect_fail(setup *s, size_t nunits, gw_status want)
+{
+    gw_body_sim *sentinel = (gw_body_sim *)(void *)&want;
+    gw_body_sim *out = sentinel;
+    size_t bytes = 12345;
+    gw_alloc_reset();
+    gw_assert_status(gw_body_sim_create(&s->sp, &s->b, s->u, nunits, &s->w, &out), want);
+    assert_true(out == sentinel);
+    assert_int_equal(gw_alloc_count(), 0);
+    gw_assert_status(gw_body_sim_workspace_size(&s->sp, &s->b, s->u, nunits, &s->w, &bytes), want);
+    assert_true(bytes == 12345);
+}
+
+static void test_defaults(void **st)
+{
+    (void)st;
+    gw_body_params b;
+    gw_assert_status(gw_body_params_init(NULL), GW_EINVAL);
+    gw_assert_ok(gw_body_params_init(&b));
+    assert_int_equal(b.struct_size, sizeof b);
+    assert_int_equal(b.dof_mask, GW_DOF_PITCH);
+    assert_null(b.radiation);
+    /* defaults have no mass: not positive definite */
+    gw_assert_status(gw_body_params_check(&b), GW_EINVAL);
+    b.mass[4 * 7] = 10;
+    gw_assert_ok(gw_body_params_check(&b));
+    gw_unit_params u;
+    gw_assert_status(gw_unit_params_init(NULL), GW_EINVAL);
+    gw_assert_ok(gw_unit_params_init(&u));
+    assert_null(u.gyro);
+    assert_null(u.pto);
+    for (int i = 0; i < 9; ++i) assert_true(u.mount[i] == (i % 4 == 0 ? 1 : 0));
+    gw_assert_status(gw_unit_params_check(&u), GW_EINVAL); /* gyro required */
+    assert_int_equal(GW_DOF_ALL, GW_DOF_SURGE | GW_DOF_SWAY | GW_DOF_HEAVE | GW_DOF_ROLL | GW_DOF_PITCH | GW_DOF_YAW);
+}
+
+static void test_bad_matrices(void **st)
+{
+    (void)st;
+    setup s;
+    mk(&s);
+    s.b.mass[0 * 6 + 4] += 1; /* non-symmetric mass */
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.b.a_inf[2 * 6 + 4] += 1;
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.b.a_inf[3 * 7] = -2000; /* M + A_inf indefinite in roll */
+    expect_fail(&s, 2, GW_EINVAL);
+    s.b.dof_mask = GW_DOF_ALL & ~GW_DOF_ROLL; /* ... but roll inactive: fine */
+    gw_body_sim *o = NULL;
+    gw_assert_ok(gw_body_sim_create(&s.sp, &s.b, s.u, 2, &s.w, &o));
+    gw_body_sim_free(o);
+    mk(&s);
+    s.b.mass[1 * 6 + 3] = s.b.mass[3 * 6 + 1] = 5000; /* symmetric, indefinite coupling */
+    expect_fail(&s, 2, GW_EINVAL);
+    /* restoring and damping may be non-symmetric */
+    mk(&s);
+    s.b.restoring[0 * 6 + 5] = 77;
+    s.b.damping[1 * 6 + 2] = 5;
+    gw_assert_ok(gw_body_params_check(&s.b));
+    /* masks */
+    mk(&s);
+    s.b.dof_mask = 0;
+    expect_fail(&s, 2, GW_EINVAL);
+    s.b.dof_mask = 0x40;
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.b.struct_size = sizeof s.b - 1;
+    expect_fail(&s, 2, GW_EINVAL);
+}
+
+static void test_nonfinite_everywhere(void **st)
+{
+    (void)st;
+    setup s;
+    const double bad[2] = {NAN, INFINITY};
+    for (int k = 0; k < 2; ++k) {
+        for (int m = 0; m < 4; ++m)
+            for (int i = 0; i < 36; ++i) {
+                mk(&s);
+                gw_real *a = m == 0 ? s.b.mass : m == 1 ? s.b.a_inf : m == 2 ? s.b.restoring : s.b.damping;
+                a[i] = (gw_real)bad[k];
+                expect_fail(&s, 2, GW_ENONFINITE);
+            }
+        for (int i = 0; i < GWT_NRAD * GWT_NRAD; ++i) {
+            mk(&s);
+            s.R.a[i] = (gw_real)bad[k];
+            expect_fail(&s, 2, GW_ENONFINITE);
+        }
+        for (int i = 0; i < GWT_NRAD * 6; ++i) {
+            mk(&s);
+            s.R.b[i] = (gw_real)bad[k];
+            expect_fail(&s, 2, GW_ENONFINITE);
+            mk(&s);
+            s.R.c[i] = (gw_real)bad[k];
+            expect_fail(&s, 2, GW_ENONFINITE);
+        }
+        for (int i = 0; i < 9; ++i) {
+            mk(&s);
+            s.u[1].mount[i] = (gw_real)bad[k];
+            expect_fail(&s, 2, GW_ENONFINITE);
+        }
+        for (int i = 0; i < 2; ++i) {
+            mk(&s);
+            s.om[i] = (gw_real)bad[k];
+            expect_fail(&s, 2, GW_ENONFINITE);
+        }
+        for (int i = 0; i < 12; ++i) {
+            mk(&s);
+            s.amp[i] = (gw_real)bad[k];
+            expect_fail(&s, 2, GW_ENONFINITE);
+            mk(&s);
+            s.ph[i] = (gw_real)bad[k];
+            expect_fail(&s, 2, GW_ENONFINITE);
+        }
+        mk(&s);
+        s.sp.dt = (gw_real)bad[k];
+        expect_fail(&s, 2, GW_ENONFINITE);
+        mk(&s);
+        s.g[1].spin_speed = (gw_real)bad[k];
+        expect_fail(&s, 2, GW_ENONFINITE);
+        mk(&s);
+        s.p[0].stiffness = (gw_real)bad[k];
+        expect_fail(&s, 2, GW_ENONFINITE);
+    }
+}
+
+static void test_bad_units_radiation_wave(void **st)
+{
+    (void)st;
+    setup s;
+    mk(&s);
+    s.u[1].mount[0] *= (gw_real)1.01; /* not orthonormal */
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    for (int i = 0; i < 3; ++i) s.u[1].mount[3 * i + 2] = -s.u[1].mount[3 * i + 2]; /* a reflection */
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.u[0].gyro = NULL;
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.g[0].spin_inertia = 0;
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.p[1].damping = -1;
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.u[0].struct_size = 3;
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    expect_fail(&s, GW_MAX_UNITS + 1, GW_ESIZE);
+    {
+        gw_body_sim *o = NULL;
+        gw_assert_status(gw_body_sim_create(&s.sp, &s.b, NULL, 1, &s.w, &o), GW_EINVAL);
+        assert_null(o);
+        gw_assert_ok(gw_body_sim_create(&s.sp, &s.b, NULL, 0, &s.w, &o)); /* hull alone */
+        gw_body_sim_free(o);
+    }
+    /* radiation sizes */
+    mk(&s);
+    s.R.r.a = NULL;
+    expect_fail(&s, 2, GW_ESIZE);
+    mk(&s);
+    s.R.r.order = 0;
+    expect_fail(&s, 2, GW_ESIZE);
+    mk(&s);
+    s.R.r.order = GW_BODY_MAX_RAD_ORDER + 1;
+    expect_fail(&s, 2, GW_ESIZE);
+    mk(&s);
+    s.R.r.struct_size = 8;
+    expect_fail(&s, 2, GW_EINVAL);
+    /* wave */
+    mk(&s);
+    s.w.amplitude = NULL;
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.om[1] = -1;
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.w.struct_size = 0;
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.sp.dt = 0;
+    expect_fail(&s, 2, GW_EINVAL);
+    mk(&s);
+    s.sp.struct_size = 1;
+    expect_fail(&s, 2, GW_EINVAL);
+}
+
+static void test_memory(void **st)
+{
+    (void)st;
+    setup s;
+    mk(&s);
+    /* a static buffer sized at compile time */
+    static _Alignas(GW_BODY_ALIGN) unsigned char buf[GW_BODY_WORKSPACE_BYTES(GWT_NRAD, 2, 2)];
+    size_t bytes = 0;
+    gw_assert_ok(gw_body_sim_workspace_size(&s.sp, &s.b, s.u, 2, &s.w, &bytes));
+    print_message("workspace: %zu B (bound %zu B)\n", bytes, sizeof buf);
+    assert_true(bytes <= sizeof buf);
+    gw_body_sim *o = NULL, *sentinel = (gw_body_sim *)(void *)&bytes;
+    o = sentinel;
+    gw_assert_status(gw_body_sim_init_static(&s.sp, &s.b, s.u, 2, &s.w, buf, bytes - 1, &o), GW_ENOMEM);
+    assert_true(o == sentinel);
+    gw_assert_status(gw_body_sim_init_static(&s.sp, &s.b, s.u, 2, &s.w, buf + 1, bytes, &o), GW_EINVAL);
+    assert_true(o == sentinel);
+    gw_alloc_reset();
+    gw_assert_ok(gw_body_sim_init_static(&s.sp, &s.b, s.u, 2, &s.w, buf, sizeof buf, &o));
+    gw_assert_ok(gw_body_sim_step(o, 100));
+    assert_int_equal(gw_alloc_count(), 0);
+    gw_body_sim_free(o); /* static: no-op */
+    gw_body_sim_free(NULL);
+    gw_assert_ok(gw_body_sim_step(o, 1));
+
+    /* the macro bounds every configuration: masks, units, dense/modal, components */
+    for (int dense = 0; dense < 2; ++dense)
+        for (unsigned mask = 1; mask <= GW_DOF_ALL; mask = mask * 2 + 1)
+            for (size_t nu = 0; nu <= GW_MAX_UNITS; ++nu) {
+                gw_unit_params uu[GW_MAX_UNITS];
+                for (size_t k = 0; k < nu; ++k) uu[k] = s.u[k % 2];
+                mk(&s);
+                gwt_radiation(&s.R, dense);
+                s.b.dof_mask = mask;
+                size_t need = 0;
+                gw_assert_ok(gw_body_sim_workspace_size(&s.sp, &s.b, nu ? uu : NULL, nu, &s.w, &need));
+                assert_true(need <= GW_BODY_WORKSPACE_BYTES(GWT_NRAD, nu, 2));
+            }
+
+    /* heap failure: GW_ENOMEM, nothing built */
+    gw_alloc_set_fail(1);
+    o = sentinel;
+    gw_assert_status(gw_body_sim_create(&s.sp, &s.b, s.u, 2, &s.w, &o), GW_ENOMEM);
+    gw_alloc_set_fail(0);
+    assert_true(o == sentinel);
+}
+
+static void test_workspace_target(void **st)
+{
+    (void)st;
+    /* 6 DOF, 2 units, 32 modal radiation states: <= 8 KiB (issue 12) */
+    setup s;
+    mk(&s);
+    enum { N = 32 };
+    static gw_real a[N * N], b[N * 6], c[6 * N];
+    memset(a, 0, sizeof a);
+    for (int k = 0; k < N / 2; ++k) {
+        a[(2 * k) * N + 2 * k] = a[(2 * k + 1) * N + 2 * k + 1] = (gw_real)-1;
+        a[(2 * k) * N + 2 * k + 1] = (gw_real)(1 + k);
+        a[(2 * k + 1) * N + 2 * k] = (gw_real)-(1 + k);
+    }
+    for (int i = 0; i < N * 6; ++i) b[i] = c[i] = (gw_real)0.1;
+    gw_radiation_mimo r = {sizeof r, N, a, b, c};
+    s.b.radiation = &r;
+    size_t bytes = 0;
+    gw_assert_ok(gw_body_sim_workspace_size(&s.sp, &s.b, s.u, 2, NULL, &bytes));
+    print_message("workspace, 6 DOF, 2 units, 32 radiation states (%s): %zu B\n",
+                  sizeof(gw_real) == 8 ? "double" : "float", bytes);
+    assert_true(bytes <= 8192);
+    assert_true(bytes <= GW_BODY_WORKSPACE_BYTES(N, 2, 0));
+}
+
+static void test_outputs(void **st)
+{
+    (void)st;
+    setup s;
+    mk(&s);
+    gw_body_sim *o = NULL;
+    gw_assert_ok(gw_body_sim_create(&s.sp, &s.b, s.u, 2, &s.w, &o));
+    gw_assert_ok(gw_body_sim_step(o, 50));
+    /* partial struct: fields beyond struct_size untouched */
+    gw_body_state x;
+    memset(&x, 0x5a, sizeof x);
+    x.struct_size = offsetof(gw_body_state, v);
+    gw_assert_ok(gw_body_sim_get_state(o, &x));
+    assert_int_equal(x.struct_size, offsetof(gw_body_state, v));
+    gw_body_state ref;
+    memset(&ref, 0x5a, sizeof ref);
+    assert_memory_equal(&x.v, &ref.v, sizeof x.v);
+    assert_true(x.t > (gw_real)0.49 && x.t < (gw_real)0.51);
+    assert_true(x.x[4] != 0);
+    x.struct_size = 0;
+    gw_assert_status(gw_body_sim_get_state(o, &x), GW_EINVAL);
+    GWT_OUT(gw_unit_state, us);
+    gw_assert_status(gw_body_sim_get_unit(o, 2, &us), GW_ESIZE);
+    gw_assert_status(gw_body_sim_get_unit(NULL, 0, &us), GW_EINVAL);
+    gw_body_energy e;
+    memset(&e, 0x5a, sizeof e);
+    e.struct_size = offsetof(gw_body_energy, pto_energy);
+    gw_assert_ok(gw_body_sim_get_energy(o, &e));
+    gw_body_energy eref;
+    memset(&eref, 0x5a, sizeof eref);
+    assert_memory_equal(&e.pto_energy, &eref.pto_energy, sizeof e - offsetof(gw_body_energy, pto_energy));
+    assert_true(e.excitation_work != 0);
+    /* set_state: NaN refused, state unchanged */
+    GWT_OUT(gw_body_state, a);
+    GWT_OUT(gw_body_state, b2);
+    gw_assert_ok(gw_body_sim_get_state(o, &a));
+    gw_real xs[6] = {0, 0, 0, 0, 0, 0}, vs[6] = {0, 0, 0, 0, 0, 0};
+    xs[2] = (gw_real)NAN;
+    gw_assert_status(gw_body_sim_set_state(o, xs, vs), GW_ENONFINITE);
+    gw_assert_ok(gw_body_sim_get_state(o, &b2));
+    assert_memory_equal(&a, &b2, sizeof a);
+    gw_real f[6] = {0, 0, (gw_real)INFINITY, 0, 0, 0};
+    gw_assert_status(gw_body_sim_set_force(o, f), GW_ENONFINITE);
+    gw_assert_status(gw_body_sim_set_unit_state(o, 2, 0, 0), GW_ESIZE);
+    gw_assert_status(gw_body_sim_set_pto(o, 5, NULL), GW_ESIZE);
+    gw_assert_status(gw_body_sim_step(NULL, 1), GW_EINVAL);
+    /* reset replays the same run */
+    gw_assert_ok(gw_body_sim_reset(o));
+    gw_assert_ok(gw_body_sim_step(o, 50));
+    GWT_OUT(gw_body_state, c);
+    gw_assert_ok(gw_body_sim_get_state(o, &c));
+    assert_memory_equal(&a, &c, sizeof a);
+    gw_body_sim_free(o);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_defaults),
+        cmocka_unit_test(test_bad_matrices),
+        cmocka_unit_test(test_nonfinite_everywhere),
+        cmocka_unit_test(test_bad_units_radiation_wave),
+        cmocka_unit_test(test_memory),
+        cmocka_unit_test(test_workspace_target),
+        cmocka_unit_test(test_outputs),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
