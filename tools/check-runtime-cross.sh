@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cross-compile the runtime tier (common cummins gyro pto wave sim control)
+# Cross-compile the runtime tier (common cummins gyro pto wave sim control body)
 # for a Cortex-M4F with arm-none-eabi-gcc, in double and in float
 # (GW_USE_FLOAT), as firmware would build it (GW_NO_HEAP: no allocator), and
 #  - check with arm-none-eabi-nm -u on the whole tier (one relocatable
@@ -56,9 +56,17 @@ for prec in double float; do
     status=1
   fi
   text=$("$SIZE" -t "$dir/libgyrowec_rt.a" | tail -1 | awk '{print $1}')
-  echo "  flash of the runtime tier ($prec, all functions, -Os): $text B text"
-  if [ "$prec" = float ] && [ "$text" -gt 16384 ]; then
-    echo "check-runtime-cross: the float runtime tier is $text B of flash, over the 16 KiB budget" >&2
+  # the six-DOF module (lib/body) is optional for a pitch-only firmware
+  # (gc-sections drops it): its flash has its own budget
+  btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
+  ptext=$((text - btext))
+  echo "  flash of the runtime tier ($prec, all functions, -Os): $text B text ($ptext B pitch-only tier + $btext B six-DOF body)"
+  if [ "$prec" = float ] && [ "$ptext" -gt 16384 ]; then
+    echo "check-runtime-cross: the float pitch-only runtime tier is $ptext B of flash, over the 16 KiB budget" >&2
+    status=1
+  fi
+  if [ "$prec" = float ] && [ "$btext" -gt 12288 ]; then
+    echo "check-runtime-cross: the float six-DOF body module is $btext B of flash, over its 12 KiB budget" >&2
     status=1
   fi
   "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_main.c" \
