@@ -25,6 +25,7 @@
 #include "radfit.h"
 #include "sea.h"
 #include "analysis.h"
+#include "body_analysis.h"
 #include "sweep.h"
 #endif
 

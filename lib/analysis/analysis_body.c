@@ -1,0 +1,251 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Six-DOF linear frequency-domain response with LINEAR gyro units, and
+ * six-DOF irregular excitation from a sea spectrum (include/gyrowec/
+ * body_analysis.h, docs/body.md). Host tier: LAPACKE for the complex
+ * solves, the heap for temporaries.
+ */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <lapacke.h>
+
+#include <stdint.h>
+#include <gyrowec/body_analysis.h>
+
+#define GWI_PI 3.14159265358979323846
+#define NG_MAX (6 + GW_MAX_UNITS)
+
+static int finite_arr(const double *a, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i)
+        if (!isfinite(a[i])) return 0;
+    return 1;
+}
+
+/* K(jw) (6 x 6, row-major) of the MIMO radiation: C (jwI - A)^{-1} B. */
+static gw_status radiation_kernel(const gw_radiation_mimo *r, double w, double complex K[36])
+{
+    const size_t n = r->order;
+    lapack_complex_double *m, *y;
+    lapack_int *ipiv, info;
+    size_t i, j, k;
+    memset(K, 0, 36 * sizeof *K);
+    if (n == 0) return GW_OK;
+    if (n > (size_t)INT32_MAX / 8) return GW_ESIZE;
+    m = malloc(n * n * sizeof *m);
+    y = malloc(n * 6 * sizeof *y);
+    ipiv = malloc(n * sizeof *ipiv);
+    if (!m || !y || !ipiv) {
+        free(m);
+        free(y);
+        free(ipiv);
+        return GW_ENOMEM;
+    }
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < n; ++j) m[i * n + j] = (i == j ? I * w : 0.0) - (double)r->a[i * n + j];
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < 6; ++j) y[i * 6 + j] = (double)r->b[i * 6 + j];
+    info = LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)n, 6, m, (lapack_int)n, ipiv, y, 6);
+    if (info == 0) {
+        for (i = 0; i < 6; ++i)
+            for (j = 0; j < 6; ++j) {
+                double complex acc = 0;
+                for (k = 0; k < n; ++k) acc += (double)r->c[i * n + k] * y[k * 6 + j];
+                K[i * 6 + j] = acc;
+            }
+    }
+    free(m);
+    free(y);
+    free(ipiv);
+    return info == 0 ? GW_OK : GW_ESING;
+}
+
+gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_params *units,
+                                  size_t nunits, double omega, const double exc_re[6],
+                                  const double exc_im[6], gw_body_linear_result *out)
+{
+    gw_status st;
+    double complex K[36], Z[NG_MAX * NG_MAX], F[NG_MAX];
+    const double complex s = I * omega;
+    size_t act[6], na = 0, ng, i, j, u;
+    lapack_int ipiv[NG_MAX], info;
+    gw_body_linear_result o;
+    double big = 0.0;
+    if (!out || !exc_re || !exc_im || out->struct_size < sizeof(size_t)) return GW_EINVAL;
+    st = gw_body_params_check(body);
+    if (st != GW_OK) return st;
+    if (nunits > GW_MAX_UNITS) return GW_ESIZE;
+    if (nunits > 0 && !units) return GW_EINVAL;
+    for (u = 0; u < nunits; ++u) {
+        st = gw_unit_params_check(&units[u]);
+        if (st != GW_OK) return st;
+    }
+    if (!isfinite(omega) || !finite_arr(exc_re, 6) || !finite_arr(exc_im, 6)) return GW_ENONFINITE;
+    if (!(omega > 0.0)) return GW_EINVAL;
+    for (i = 0; i < 6; ++i)
+        if (body->dof_mask & (1u << i)) act[na++] = i;
+    ng = na + nunits;
+    if (body->radiation) {
+        st = radiation_kernel(body->radiation, omega, K);
+        if (st != GW_OK) return st;
+    } else {
+        memset(K, 0, sizeof K);
+    }
+    memset(Z, 0, sizeof Z);
+    /* hull: s^2 (M + A_inf) + s (K + B_v) + C on the active DOFs */
+    for (i = 0; i < na; ++i) {
+        for (j = 0; j < na; ++j) {
+            const size_t a = act[i], b = act[j];
+            const double m = 0.5 * ((double)body->mass[6 * a + b] + (double)body->mass[6 * b + a] +
+                                    (double)body->a_inf[6 * a + b] + (double)body->a_inf[6 * b + a]);
+            Z[i * NG_MAX + j] = s * s * m + s * (K[6 * a + b] + (double)body->damping[6 * a + b]) +
+                                (double)body->restoring[6 * a + b];
+        }
+        F[i] = exc_re[act[i]] + I * exc_im[act[i]];
+    }
+    for (u = 0; u < nunits; ++u) {
+        const gw_gyro_params *g = units[u].gyro;
+        const gw_real *R = units[u].mount;
+        const double ie = (double)g->transverse_inertia + (double)g->gimbal_inertia[0];
+        const double d[3] = {ie, (double)g->transverse_inertia + (double)g->gimbal_inertia[1],
+                             (double)g->gimbal_inertia[2] + (double)g->spin_inertia};
+        const double H = (double)g->spin_inertia * (double)g->spin_speed;
+        double k = 0.0, c = 0.0;
+        const size_t iu = na + u;
+        if (units[u].pto) {
+            k = (double)units[u].pto->stiffness;
+            c = (double)units[u].pto->damping;
+        }
+        for (i = 0; i < na; ++i) {
+            int di = (int)act[i] - 3;
+            if (di < 0) continue;
+            const double pi = (double)R[3 * di], qi = (double)R[3 * di + 1];
+            for (j = 0; j < na; ++j) {
+                int dj = (int)act[j] - 3;
+                if (dj < 0) continue;
+                const double pj = (double)R[3 * dj], qj = (double)R[3 * dj + 1];
+                double rr = 0.0;
+                int m;
+                for (m = 0; m < 3; ++m) rr += (double)R[3 * di + m] * d[m] * (double)R[3 * dj + m];
+                /* rotor inertia and the gyroscopic matrix H (p q^T - q p^T) */
+                Z[i * NG_MAX + j] += s * s * rr + s * H * (pi * qj - qi * pj);
+            }
+            /* coupling to the precession: s^2 I_eps p (hull row), -s H q */
+            Z[i * NG_MAX + iu] = s * s * ie * pi - s * H * qi;
+            /* gimbal row: s^2 I_eps p^T + s H q^T */
+            Z[iu * NG_MAX + i] = s * s * ie * pi + s * H * qi;
+        }
+        Z[iu * NG_MAX + iu] = s * s * ie + s * c + k;
+        F[iu] = 0.0;
+    }
+    for (i = 0; i < ng; ++i)
+        for (j = 0; j < ng; ++j) big = fmax(big, cabs(Z[i * NG_MAX + j]));
+    if (!(big > 0.0) || !isfinite(big)) return GW_ESING;
+    info = LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)ng, 1, (lapack_complex_double *)Z, NG_MAX, ipiv,
+                         (lapack_complex_double *)F, 1);
+    if (info != 0) return GW_ESING;
+    for (i = 0; i < ng; ++i)
+        if (!isfinite(creal(F[i])) || !isfinite(cimag(F[i]))) return GW_ESING;
+    memset(&o, 0, sizeof o);
+    o.struct_size = sizeof o;
+    for (i = 0; i < na; ++i) {
+        o.x_re[act[i]] = creal(F[i]);
+        o.x_im[act[i]] = cimag(F[i]);
+    }
+    for (u = 0; u < nunits; ++u) {
+        const double complex e = F[na + u];
+        const double c = units[u].pto ? (double)units[u].pto->damping : 0.0;
+        o.precession_re[u] = creal(e);
+        o.precession_im[u] = cimag(e);
+        o.unit_power[u] = 0.5 * c * omega * omega * (creal(e) * creal(e) + cimag(e) * cimag(e));
+        o.mean_power += o.unit_power[u];
+    }
+    {
+        size_t n = out->struct_size < sizeof o ? out->struct_size : sizeof o;
+        memcpy((unsigned char *)out + sizeof(size_t), (unsigned char *)&o + sizeof(size_t),
+               n - sizeof(size_t));
+    }
+    return GW_OK;
+}
+
+static double wrap_pi(double a)
+{
+    while (a > GWI_PI) a -= 2.0 * GWI_PI;
+    while (a <= -GWI_PI) a += 2.0 * GWI_PI;
+    return a;
+}
+
+gw_status gw_body_sea_wave(const gw_sea_params *sea, size_t nfreq, const double *omega,
+                           const double *exc_re, const double *exc_im, gw_real *omega_out,
+                           gw_real *amp_out, gw_real *phase_out, size_t cap, gw_body_wave *out)
+{
+    gw_status st;
+    gw_wave_component *buf;
+    gw_wave w;
+    double lo, hi;
+    double ph_prev[6], ph_next[6], mg_prev[6], mg_next[6];
+    size_t i, k, j = 0, n;
+    if (!omega || !exc_re || !exc_im || !omega_out || !amp_out || !phase_out || !out) return GW_EINVAL;
+    st = gw_sea_params_check(sea);
+    if (st != GW_OK) return st;
+    if (nfreq < 2) return GW_ESIZE;
+    if (!finite_arr(omega, nfreq) || !finite_arr(exc_re, 6 * nfreq) || !finite_arr(exc_im, 6 * nfreq))
+        return GW_ENONFINITE;
+    for (i = 0; i < nfreq; ++i)
+        if (!(omega[i] > 0.0) || (i > 0 && !(omega[i] > omega[i - 1]))) return GW_EINVAL;
+    n = sea->components;
+    if (cap < n) return GW_ENOMEM;
+    st = gw_sea_band(sea, &lo, &hi);
+    if (st != GW_OK) return st;
+    if (lo < omega[0] || hi > omega[nfreq - 1]) return GW_ESIZE;
+    buf = malloc(n * sizeof *buf);
+    if (!buf) return GW_ENOMEM;
+    /* the spectrum's components (a_k, w_k, theta_k), as gw_sea_wave makes them */
+    st = gw_sea_wave(sea, NULL, buf, n, &w);
+    if (st != GW_OK) {
+        free(buf);
+        return st;
+    }
+    /* per-DOF magnitude and unwrapped phase of the RAO, interpolated linearly */
+    for (i = 0; i < 6; ++i) {
+        mg_prev[i] = hypot(exc_re[i], exc_im[i]);
+        ph_prev[i] = atan2(exc_im[i], exc_re[i]);
+        mg_next[i] = hypot(exc_re[6 + i], exc_im[6 + i]);
+        ph_next[i] = ph_prev[i] + wrap_pi(atan2(exc_im[6 + i], exc_re[6 + i]) - ph_prev[i]);
+    }
+    for (k = 0; k < n; ++k) {
+        const double wk = (double)buf[k].omega;
+        double t;
+        while (wk > omega[j + 1] && j + 2 < nfreq) {
+            j++;
+            for (i = 0; i < 6; ++i) {
+                const size_t r = 6 * (j + 1) + i;
+                mg_prev[i] = mg_next[i];
+                ph_prev[i] = ph_next[i];
+                mg_next[i] = hypot(exc_re[r], exc_im[r]);
+                ph_next[i] = ph_prev[i] + wrap_pi(atan2(exc_im[r], exc_re[r]) - ph_prev[i]);
+            }
+        }
+        t = (wk - omega[j]) / (omega[j + 1] - omega[j]);
+        if (t < 0.0) t = 0.0;
+        if (t > 1.0) t = 1.0;
+        omega_out[k] = buf[k].omega;
+        for (i = 0; i < 6; ++i) {
+            const double mg = mg_prev[i] + t * (mg_next[i] - mg_prev[i]);
+            const double ph = ph_prev[i] + t * (ph_next[i] - ph_prev[i]);
+            amp_out[6 * k + i] = (gw_real)(mg * (double)buf[k].amplitude);
+            phase_out[6 * k + i] = (gw_real)wrap_pi(ph + (double)buf[k].phase);
+        }
+    }
+    free(buf);
+    out->struct_size = sizeof *out;
+    out->n = n;
+    out->omega = omega_out;
+    out->amplitude = amp_out;
+    out->phase = phase_out;
+    return GW_OK;
+}
