@@ -134,7 +134,7 @@ static void test_balance_full_free(void **st)
     (void)st;
     cfg c = {GW_GYRO_FULL, GW_SPIN_FREE, 1, 1, INFINITY, 100, 0};
     check_cfg(&c);
-    cfg d = {GW_GYRO_FULL, GW_SPIN_FREE, 0, 0, INFINITY, 60, 0};
+    cfg d = {GW_GYRO_FULL, GW_SPIN_FREE, 0, 1, INFINITY, 60, 0};
     check_cfg(&d);
 }
 

@@ -360,11 +360,13 @@ gw_status gw_body_sim_workspace_size(const gw_sim_params *p, const gw_body_param
 /* ------------------------------------------------------------------ */
 /* right-hand side                                                       */
 
-/* Right-hand side at y with the active-DOF excitation f; ua (NULL or nu
- * entries) receives per-unit torques and the moment on the hull; *sat gets
- * bit u set when unit u's PTO saturates. */
+/* Right-hand side at y with the active-DOF excitation f; trig holds
+ * sin, cos of each unit's precession (2 per unit); ua (NULL or nu entries)
+ * receives per-unit torques and the moment on the hull; *sat gets bit u set
+ * when unit u's PTO saturates. */
 static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
-                gw_real *restrict dy, gwi_uaux *restrict ua, unsigned *restrict sat)
+                const gw_real *restrict trig, gw_real *restrict dy, gwi_uaux *restrict ua,
+                unsigned *restrict sat)
 {
     const size_t na = s->na, nu = s->nu, nr = s->nrad, ng = na + nu;
     const gw_real *x = y + s->ox, *v = y + s->ov, *z = y + s->oz;
@@ -461,7 +463,7 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
         p_pto += -T * ed;
         l1 = un->ie * (w1 + ed);
         if (un->model == GW_GYRO_FULL) {
-            const gw_real c = gw_cos(e), sn = gw_sin(e);
+            const gw_real sn = trig[2 * u], c = trig[2 * u + 1];
             const gw_real a = w2 * c + w3 * sn, b = -w2 * sn + w3 * c;
             const gw_real of = un->free_spin ? un->omega0 + y[s->orr + un->ir] + b : un->omega0 + b;
             const gw_real gy = un->iy * a, gz = un->igz * b + un->J * of;
@@ -489,7 +491,7 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
                 }
             }
         } else if (un->model == GW_GYRO_REDUCED) {
-            const gw_real c = gw_cos(e), sn = gw_sin(e);
+            const gw_real sn = trig[2 * u], c = trig[2 * u + 1];
             l2 = un->iy * w2 - un->H * sn;
             l3 = un->izs * w3 + un->H * c;
             b2 = -un->H * c * ed;
@@ -536,19 +538,38 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
         }
     }
 
-    /* one Cholesky solve of the generalised mass matrix */
-    if (!cholesky(G, ng, GWI_NG_MAX)) {
-        for (i = 0; i < ng; ++i) r[i] = (gw_real)NAN;
-    } else {
-        for (i = 0; i < ng; ++i) {
-            gw_real t = r[i];
-            for (k = 0; k < i; ++k) t -= G[i * GWI_NG_MAX + k] * r[k];
-            r[i] = t / G[i * GWI_NG_MAX + i];
+    /* one Cholesky solve of the generalised mass matrix (G = L L^T, the
+     * reciprocals of L's diagonal kept: one division per column) */
+    {
+        gw_real dinv[GWI_NG_MAX];
+        int ok = 1;
+        for (j = 0; j < ng && ok; ++j) {
+            gw_real d = G[j * GWI_NG_MAX + j];
+            for (k = 0; k < j; ++k) d -= G[j * GWI_NG_MAX + k] * G[j * GWI_NG_MAX + k];
+            if (!(d > GW_R(0.0))) {
+                ok = 0;
+                break;
+            }
+            dinv[j] = GW_R(1.0) / gw_sqrt(d);
+            for (i = j + 1; i < ng; ++i) {
+                gw_real t = G[i * GWI_NG_MAX + j];
+                for (k = 0; k < j; ++k) t -= G[i * GWI_NG_MAX + k] * G[j * GWI_NG_MAX + k];
+                G[i * GWI_NG_MAX + j] = t * dinv[j];
+            }
         }
-        for (i = ng; i-- > 0;) {
-            gw_real t = r[i];
-            for (k = i + 1; k < ng; ++k) t -= G[k * GWI_NG_MAX + i] * r[k];
-            r[i] = t / G[i * GWI_NG_MAX + i];
+        if (!ok) {
+            for (i = 0; i < ng; ++i) r[i] = (gw_real)NAN;
+        } else {
+            for (i = 0; i < ng; ++i) {
+                gw_real t = r[i];
+                for (k = 0; k < i; ++k) t -= G[i * GWI_NG_MAX + k] * r[k];
+                r[i] = t * dinv[i];
+            }
+            for (i = ng; i-- > 0;) {
+                gw_real t = r[i];
+                for (k = i + 1; k < ng; ++k) t -= G[k * GWI_NG_MAX + i] * r[k];
+                r[i] = t * dinv[i];
+            }
         }
     }
 
@@ -611,6 +632,43 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
     dw[W_REST] = p_rest;
     dw[W_MOT] = p_mot;
     dw[W_STOP] = p_stop;
+}
+
+/* sin and cos of each unit's precession by libm. */
+static void trig_exact(const gw_body_sim *s, const gw_real *y, gw_real *trig)
+{
+    size_t u;
+    for (u = 0; u < s->nu; ++u) {
+        const gw_real e = y[s->oe + 2 * u];
+        trig[2 * u] = gw_sin(e);
+        trig[2 * u + 1] = gw_cos(e);
+    }
+}
+
+/* sin, cos of e0 + d from those of e0 (angle addition; sin d and cos d by
+ * their Taylor series to d^11 / d^12, truncation below 1e-16 for |d| <= 0.3);
+ * libm beyond. One libm pair per unit and step instead of four. */
+GWI_INLINE void trig_near(const gw_body_sim *restrict s, const gw_real *restrict y0,
+                          const gw_real *restrict y, const gw_real *restrict t0, gw_real *restrict t)
+{
+    size_t u;
+    for (u = 0; u < s->nu; ++u) {
+        const gw_real e = y[s->oe + 2 * u], d = e - y0[s->oe + 2 * u];
+        if (gw_fabs(d) <= GW_R(0.3)) {
+            const gw_real q = d * d;
+            const gw_real sd = d * (GW_R(1.0) - q / GW_R(6.0) * (GW_R(1.0) - q / GW_R(20.0) *
+                               (GW_R(1.0) - q / GW_R(42.0) * (GW_R(1.0) - q / GW_R(72.0) *
+                               (GW_R(1.0) - q / GW_R(110.0))))));
+            const gw_real cd = GW_R(1.0) - q / GW_R(2.0) * (GW_R(1.0) - q / GW_R(12.0) *
+                               (GW_R(1.0) - q / GW_R(30.0) * (GW_R(1.0) - q / GW_R(56.0) *
+                               (GW_R(1.0) - q / GW_R(90.0) * (GW_R(1.0) - q / GW_R(132.0))))));
+            t[2 * u] = t0[2 * u] * cd + t0[2 * u + 1] * sd;
+            t[2 * u + 1] = t0[2 * u + 1] * cd - t0[2 * u] * sd;
+        } else {
+            t[2 * u] = gw_sin(e);
+            t[2 * u + 1] = gw_cos(e);
+        }
+    }
 }
 
 /* Kinetic + potential energy (PTO spring excluded: its energy is in the
@@ -941,26 +999,31 @@ static int rk4(gw_body_sim *restrict s, const gw_real *restrict y, gw_real h, co
     const gw_real hh = GW_R(0.5) * h, h6 = h / GW_R(6.0), h3 = h / GW_R(3.0);
     unsigned sat[4] = {0u, 0u, 0u, 0u};
     int near = near_stop(s, y, h);
+    gw_real t0[2 * GW_MAX_UNITS], t[2 * GW_MAX_UNITS] = {GW_R(0.0)};
     size_t i;
-    rhs(s, y, f0, k, NULL, &sat[0]);
+    trig_exact(s, y, t0);
+    rhs(s, y, f0, t0, k, NULL, &sat[0]);
     for (i = 0; i < ny; ++i) {
         out[i] = y[i] + h6 * k[i];
         yt[i] = y[i] + hh * k[i];
     }
     near |= near_stop(s, yt, h);
-    rhs(s, yt, f1, k, NULL, &sat[1]);
+    trig_near(s, y, yt, t0, t);
+    rhs(s, yt, f1, t, k, NULL, &sat[1]);
     for (i = 0; i < ny; ++i) {
         out[i] += h3 * k[i];
         yt[i] = y[i] + hh * k[i];
     }
     near |= near_stop(s, yt, h);
-    rhs(s, yt, f1, k, NULL, &sat[2]);
+    trig_near(s, y, yt, t0, t);
+    rhs(s, yt, f1, t, k, NULL, &sat[2]);
     for (i = 0; i < ny; ++i) {
         out[i] += h3 * k[i];
         yt[i] = y[i] + h * k[i];
     }
     near |= near_stop(s, yt, h);
-    rhs(s, yt, f2, k, NULL, &sat[3]);
+    trig_near(s, y, yt, t0, t);
+    rhs(s, yt, f2, t, k, NULL, &sat[3]);
     for (i = 0; i < ny; ++i) out[i] += h6 * k[i];
     near |= near_stop(s, out, h);
     if (near) return 1;
@@ -1155,7 +1218,7 @@ gw_status gw_body_sim_get_state(const gw_body_sim *s, gw_body_state *out)
 gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_state *out)
 {
     gwi_uaux ua[GW_MAX_UNITS];
-    gw_real f[6];
+    gw_real f[6], trig[2 * GW_MAX_UNITS];
     gw_unit_state o;
     unsigned sat = 0u;
     const gwi_unit *un;
@@ -1164,7 +1227,8 @@ gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_state *ou
     un = &s->unit[u];
     force_at(s, (gw_real)s->step_count * s->dt, f);
     memset(ua, 0, sizeof ua);
-    rhs(s, s->y, f, s->yk, ua, &sat);
+    trig_exact(s, s->y, trig);
+    rhs(s, s->y, f, trig, s->yk, ua, &sat);
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
     o.precession = s->y[s->oe + 2 * u];
