@@ -285,6 +285,30 @@ static void test_memory(void **st)
                 assert_true(need <= GW_BODY_WORKSPACE_BYTES(GWT_NRAD, nu, 2));
             }
 
+    /* tight corners: order 1 and 2, four units, many components, pitch only */
+    for (size_t order = 1; order <= 3; ++order) {
+        static gw_real a1[9], b1[18], c1[18];
+        for (size_t i = 0; i < 9; ++i) a1[i] = i % 4 == 0 ? (gw_real)-1 : (gw_real)(order == 3 && i == 1 ? 0.5 : 0);
+        for (size_t i = 0; i < 18; ++i) b1[i] = c1[i] = (gw_real)1;
+        gw_radiation_mimo r1 = {sizeof r1, order, a1, b1, c1};
+        static gw_real om[64], am[64 * 6], pp[64 * 6];
+        for (int i = 0; i < 64; ++i) om[i] = (gw_real)(0.5 + 0.01 * i);
+        for (int i = 0; i < 64 * 6; ++i) am[i] = pp[i] = (gw_real)0.1;
+        gw_body_wave w64 = {sizeof w64, 64, om, am, pp};
+        gw_unit_params uu[GW_MAX_UNITS];
+        for (size_t k = 0; k < GW_MAX_UNITS; ++k) uu[k] = s.u[k % 2];
+        for (unsigned mask = 1; mask <= GW_DOF_ALL; mask = mask * 2 + 1) {
+            mk(&s);
+            s.b.dof_mask = mask;
+            s.b.radiation = &r1;
+            size_t need = 0;
+            gw_assert_ok(gw_body_sim_workspace_size(&s.sp, &s.b, uu, GW_MAX_UNITS, &w64, &need));
+            assert_true(need <= GW_BODY_WORKSPACE_BYTES(order, GW_MAX_UNITS, 64));
+            gw_assert_ok(gw_body_sim_workspace_size(&s.sp, &s.b, NULL, 0, NULL, &need));
+            assert_true(need <= GW_BODY_WORKSPACE_BYTES(order, 0, 0));
+        }
+    }
+
     /* heap failure: GW_ENOMEM, nothing built */
     gw_alloc_set_fail(1);
     o = sentinel;

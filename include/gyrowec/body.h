@@ -63,16 +63,20 @@ extern "C" {
  * Upper bound of gw_body_sim_workspace_size() at compile time, for a static
  * buffer in firmware: @p order radiation states (dense or block diagonal),
  * @p nunits gyro units, @p ncomponents wave components, any DOF mask.
+ * Terms: the object, per-unit records, radiation A (order^2 dense or
+ * 2 order modal), B and C (6 order each), per-component wave records
+ * (7 + 2 x 6 reals), five state-length arrays (state and RK4 scratch), the
+ * initial head, and one alignment pad per block.
  * Example: `static unsigned char buf[GW_BODY_WORKSPACE_BYTES(16, 2, 0)]`
  * (align it to GW_BODY_ALIGN).
  */
-#define GW_BODY_WORKSPACE_BYTES(order, nunits, ncomponents)                              \
-    ((size_t)GW_BODY_FIXED_BYTES + (size_t)8 * GW_BODY_ALIGN +                           \
-     (size_t)(nunits) * (size_t)GW_BODY_UNIT_BYTES +                                    \
-     sizeof(gw_real) * ((size_t)(order) * (size_t)(order) + (size_t)14 * (size_t)(order) + \
-                        (size_t)19 * (size_t)(ncomponents) +                             \
-                        (size_t)4 * ((size_t)20 + (size_t)3 * (size_t)(nunits) + (size_t)(order)) + \
-                        (size_t)16))
+#define GW_BODY_WORKSPACE_BYTES(order, nunits, ncomponents)                                  \
+    ((size_t)GW_BODY_FIXED_BYTES + (size_t)16 * GW_BODY_ALIGN +                              \
+     (size_t)(nunits) * (size_t)GW_BODY_UNIT_BYTES +                                        \
+     sizeof(gw_real) * ((size_t)(order) * (size_t)(order) + (size_t)14 * (size_t)(order) +     \
+                        (size_t)19 * (size_t)(ncomponents) +                                 \
+                        (size_t)5 * ((size_t)20 + (size_t)3 * (size_t)(nunits) + (size_t)(order)) + \
+                        (size_t)12 + (size_t)3 * (size_t)(nunits)))
 
 /** MIMO radiation state space z' = A z + B v, mu = C z (v: the 6 DOF velocities). */
 typedef struct gw_radiation_mimo {

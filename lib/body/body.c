@@ -102,12 +102,10 @@ _Static_assert(sizeof(gwi_unit) <= GW_BODY_UNIT_BYTES, "raise GW_BODY_UNIT_BYTES
 
 gw_status gw_body_params_init(gw_body_params *p)
 {
-    int i;
     if (!p) return GW_EINVAL;
     memset(p, 0, sizeof *p);
     p->struct_size = sizeof *p;
     p->dof_mask = GW_DOF_PITCH;
-    for (i = 0; i < 6; ++i) p->mass[7 * i] = GW_R(0.0);
     p->radiation = NULL;
     return GW_OK;
 }
