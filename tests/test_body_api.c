@@ -388,6 +388,24 @@ static void test_outputs(void **st)
     gw_assert_status(gw_body_sim_set_unit_state(o, 2, 0, 0), GW_ESIZE);
     gw_assert_status(gw_body_sim_set_pto(o, 5, NULL), GW_ESIZE);
     gw_assert_status(gw_body_sim_step(NULL, 1), GW_EINVAL);
+    /* a non-finite state stops the simulator: the last finite state is kept */
+    {
+        GWT_OUT(gw_body_state, before);
+        GWT_OUT(gw_body_state, after);
+        gw_real big[6] = {0, 0, (gw_real)1e30, 0, 0, 0};
+        gw_assert_ok(gw_body_sim_set_force(o, big));
+        gw_status st2 = GW_OK;
+        for (int i = 0; i < 2000 && st2 == GW_OK; ++i) {
+            gw_assert_ok(gw_body_sim_get_state(o, &before));
+            st2 = gw_body_sim_step(o, 1);
+        }
+        gw_assert_status(st2, GW_ENONFINITE);
+        gw_assert_ok(gw_body_sim_get_state(o, &after));
+        assert_memory_equal(&before, &after, sizeof before);
+        gw_assert_status(gw_body_sim_step(o, 1), GW_ENONFINITE);
+        const gw_real zero[6] = {0, 0, 0, 0, 0, 0};
+        gw_assert_ok(gw_body_sim_set_force(o, zero));
+    }
     /* reset replays the same run */
     gw_assert_ok(gw_body_sim_reset(o));
     gw_assert_ok(gw_body_sim_step(o, 50));

@@ -88,7 +88,16 @@ static void compare(const rcase *rc)
     gw_assert_ok(gw_body_sim_create(&sp, &b, rc->nogyro ? NULL : &u, rc->nogyro ? 0 : 1, &bw, &s));
 
     double maxd = 0, maxe = 0, errd = 0, erre = 0, errm = 0, maxm = 0;
+    gw_pto_params p2 = p;
+    p2.stiffness = (gw_real)10;
+    p2.damping = (gw_real)(rc->c * 1.5);
     for (int i = 0; i < 6000; ++i) {
+        if (i == 3000 && !rc->nogyro && isinf(rc->tmax) && isinf(rc->limit)) {
+            /* new PTO gains from the next step, in both (not in the cases with
+             * kinks: the second half would tumble the gimbal, a chaotic motion) */
+            gw_assert_ok(gw_sim_set_pto(ref, &p2));
+            gw_assert_ok(gw_body_sim_set_pto(s, 0, &p2));
+        }
         gw_assert_ok(gw_sim_step(ref, 1));
         gw_assert_ok(gw_body_sim_step(s, 1));
         gw_sim_state a;
