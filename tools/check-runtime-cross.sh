@@ -73,5 +73,9 @@ for prec in double float; do
       --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_main.elf"
   "$SIZE" "$dir/fw_main.elf" | tail -1 | awk -v p="$prec" \
       '{print "  firmware main (" p ", newlib nano, gc-sections): text " $1 " B, data " $2 " B, bss " $3 " B"}'
+  "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_body.c" \
+      --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_body.elf"
+  "$SIZE" "$dir/fw_body.elf" | tail -1 | awk -v p="$prec" \
+      '{print "  six-DOF firmware (" p ", 3 DOF, twin units, 8 states; newlib nano, gc-sections): text " $1 " B, data " $2 " B, bss " $3 " B"}'
 done
 exit $status
