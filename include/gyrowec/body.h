@@ -35,6 +35,8 @@
 extern "C" {
 #endif
 
+/** @name DOF mask bits (gw_body_params.dof_mask), in the order of x and v */
+/** @{ */
 #define GW_DOF_SURGE 0x01u
 #define GW_DOF_SWAY  0x02u
 #define GW_DOF_HEAVE 0x04u
@@ -42,6 +44,7 @@ extern "C" {
 #define GW_DOF_PITCH 0x10u
 #define GW_DOF_YAW   0x20u
 #define GW_DOF_ALL   0x3Fu
+/** @} */
 
 /** Most gyro units one body can carry. */
 #define GW_MAX_UNITS 4
@@ -152,6 +155,7 @@ typedef struct gw_body_wave {
     const gw_real *phase;    /**< n x 6 [rad] */
 } gw_body_wave;
 
+/** Opaque six-DOF simulator (in caller memory or from gw_body_sim_create). */
 typedef struct gw_body_sim gw_body_sim;
 
 /**
@@ -237,6 +241,7 @@ GW_API gw_status gw_body_sim_set_force(gw_body_sim *s, const gw_real f[6]);
  */
 GW_API gw_status gw_body_sim_reset(gw_body_sim *s);
 
+/** Hull state (output struct: the caller sets struct_size). */
 typedef struct gw_body_state {
     size_t struct_size;      /**< caller sets sizeof(gw_body_state) */
     gw_real t;               /**< [s] */
@@ -244,6 +249,7 @@ typedef struct gw_body_state {
     gw_real v[6];            /**< velocities [m/s, rad/s] */
 } gw_body_state;
 
+/** State of one unit (output struct: the caller sets struct_size). */
 typedef struct gw_unit_state {
     size_t struct_size;      /**< caller sets sizeof(gw_unit_state) */
     gw_real precession;          /**< eps [rad] */
@@ -267,8 +273,16 @@ typedef struct gw_unit_state {
  *  friction in this model yet). */
 typedef struct gw_body_energy {
     size_t struct_size;      /**< caller sets sizeof(gw_body_energy) */
-    gw_real excitation_work, external_work, pto_energy, radiated_energy, damping_loss,
-            restoring_work, motor_work, endstop_loss, friction_loss, mechanical_energy;
+    gw_real excitation_work;   /**< int f_exc . v dt (wave) */
+    gw_real external_work;     /**< int f_ext . v dt (gw_body_sim_set_force) */
+    gw_real pto_energy;        /**< sum over units of int -T eps' dt */
+    gw_real radiated_energy;   /**< int mu . v dt (>= 0 for a passive model) */
+    gw_real damping_loss;      /**< int v^T B_v v dt */
+    gw_real restoring_work;    /**< int v^T C_a x dt, C_a = (C - C^T)/2 */
+    gw_real motor_work;        /**< sum of int T_m phi' dt (HELD spins, FULL) */
+    gw_real endstop_loss;      /**< end-stop dissipation */
+    gw_real friction_loss;     /**< 0 (no bearing friction yet) */
+    gw_real mechanical_energy; /**< current kinetic + potential energy */
 } gw_body_energy;
 
 /**
