@@ -224,6 +224,62 @@ static void test_sea_wave(void **st)
     gw_hydro_free(hy);
 }
 
+/* irregular sea: LINEAR time domain mean power vs the sum over components */
+static void test_sea_power(void **st)
+{
+    (void)st;
+    gw_body_params b;
+    gwt_rad R;
+    gwt_hull(&b, GW_DOF_ALL);
+    for (int i = 0; i < 6; ++i) b.damping[7 * i] *= 8;
+    gwt_radiation(&R, 0);
+    b.radiation = &R.r;
+    gw_gyro_params g[2];
+    gw_pto_params p[2];
+    gw_unit_params u[2];
+    for (int k = 0; k < 2; ++k) {
+        gwt_gyro(&g[k], GW_GYRO_LINEAR, GW_SPIN_HELD);
+        gw_pto_params_init(&p[k]);
+        p[k].stiffness = 15 + 10 * k;
+        p[k].damping = 40 + 20 * k;
+        gw_unit_params_init(&u[k]);
+        u[k].gyro = &g[k];
+        u[k].pto = &p[k];
+    }
+    gwt_mount(u[0].mount, 0.3, -0.2, 0.5);
+    gwt_mount(u[1].mount, -0.7, 0.4, 2.0);
+    /* 12 components on a grid of 2 pi / 400 s: a 400 s window holds whole periods of all */
+    enum { NC = 12 };
+    gw_real om[NC], amp[NC * 6], ph[NC * 6];
+    for (int k = 0; k < NC; ++k) {
+        om[k] = (gw_real)(2 * 3.14159265358979323846 / 400.0 * (double)(40 + 9 * k));
+        for (int d = 0; d < 6; ++d) {
+            amp[6 * k + d] = (gw_real)(0.5 + 0.1 * d + 0.05 * k);
+            ph[6 * k + d] = (gw_real)(0.7 * k + 1.3 * d);
+        }
+    }
+    gw_body_wave bw = {sizeof bw, NC, om, amp, ph};
+    double up[2] = {0, 0}, P = 0;
+    gw_assert_ok(gw_body_linear_sea_power(&b, u, 2, &bw, up, &P));
+    gw_assert_near(up[0] + up[1], P, 1e-14, 0);
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    gw_body_sim *s = NULL;
+    gw_assert_ok(gw_body_sim_create(&sp, &b, u, 2, &bw, &s));
+    gw_assert_ok(gw_body_sim_step(s, 20000));
+    GWT_OUT(gw_body_energy, e0);
+    gw_assert_ok(gw_body_sim_get_energy(s, &e0));
+    gw_assert_ok(gw_body_sim_step(s, 40000));
+    GWT_OUT(gw_body_energy, e1);
+    gw_assert_ok(gw_body_sim_get_energy(s, &e1));
+    gw_body_sim_free(s);
+    const double ptd = ((double)e1.pto_energy - (double)e0.pto_energy) / 400.0;
+    print_message("irregular mean power: time domain %.6e W, sum over components %.6e W (rel. %.2e)\n", ptd, P,
+                  fabs(ptd - P) / P);
+    assert_true(fabs(ptd - P) < 1e-5 * P);
+    gw_assert_status(gw_body_linear_sea_power(&b, u, 2, NULL, up, &P), GW_EINVAL);
+}
+
 static void test_bad_input(void **st)
 {
     (void)st;
@@ -265,6 +321,7 @@ int main(void)
         cmocka_unit_test(test_time_vs_frequency),
         cmocka_unit_test(test_pitch_reduction),
         cmocka_unit_test(test_sea_wave),
+        cmocka_unit_test(test_sea_power),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

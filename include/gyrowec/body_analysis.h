@@ -71,6 +71,21 @@ GW_API gw_status gw_body_linear_response(const gw_body_params *body, const gw_un
                                          const double exc_im[6], gw_body_linear_result *out);
 
 /**
+ * @brief Mean PTO power in an irregular sea by linear superposition: the sum
+ *        over the wave components k of gw_body_linear_response's mean power
+ *        for F_i = amplitude[6k+i] e^{j phase[6k+i]} at omega[k] (components
+ *        at distinct frequencies are orthogonal over a long record).
+ * @param wave  per-DOF excitation (e.g. from gw_body_sea_wave), every omega > 0.
+ * @param unit_power NULL or nunits values: each unit's mean power [W].
+ * @param power receives the total mean power [W].
+ * @return as gw_body_linear_response; GW_EINVAL (wave NULL, wrong
+ *         struct_size, arrays NULL with n > 0). Outputs untouched on failure.
+ */
+GW_API gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_params *units,
+                                          size_t nunits, const gw_body_wave *wave, double *unit_power,
+                                          double *power);
+
+/**
  * @brief Irregular six-DOF excitation from a sea spectrum and per-DOF
  *        excitation RAOs at one heading: the same wave components (a_k,
  *        w_k, theta_k) as gw_sea_wave() for the same gw_sea_params, for all

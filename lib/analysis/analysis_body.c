@@ -172,6 +172,42 @@ gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_para
     return GW_OK;
 }
 
+gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_params *units,
+                                   size_t nunits, const gw_body_wave *wave, double *unit_power,
+                                   double *power)
+{
+    double up[GW_MAX_UNITS] = {0, 0, 0, 0}, tot = 0.0;
+    size_t k, i, u;
+    if (!power || !wave || wave->struct_size != sizeof(gw_body_wave)) return GW_EINVAL;
+    if (wave->n > 0 && (!wave->omega || !wave->amplitude || !wave->phase)) return GW_EINVAL;
+    if (nunits > GW_MAX_UNITS) return GW_ESIZE;
+    for (k = 0; k < wave->n; ++k) {
+        double re[6], im[6];
+        gw_body_linear_result r;
+        gw_status st;
+        for (i = 0; i < 6; ++i) {
+            const double a = (double)wave->amplitude[6 * k + i], ph = (double)wave->phase[6 * k + i];
+            re[i] = a * cos(ph);
+            im[i] = a * sin(ph);
+        }
+        memset(&r, 0, sizeof r);
+        r.struct_size = sizeof r;
+        st = gw_body_linear_response(body, units, nunits, (double)wave->omega[k], re, im, &r);
+        if (st != GW_OK) return st;
+        for (u = 0; u < nunits; ++u) up[u] += r.unit_power[u];
+        tot += r.mean_power;
+    }
+    if (wave->n == 0) {
+        /* still validate the model */
+        gw_status st = gw_body_params_check(body);
+        if (st != GW_OK) return st;
+    }
+    if (unit_power)
+        for (u = 0; u < nunits; ++u) unit_power[u] = up[u];
+    *power = tot;
+    return GW_OK;
+}
+
 static double wrap_pi(double a)
 {
     while (a > GWI_PI) a -= 2.0 * GWI_PI;
