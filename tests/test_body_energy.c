@@ -112,7 +112,10 @@ static void check_cfg(const cfg *c)
     long allocs = -1;
     double me = 0, sl = 0;
     double res = run(c, &allocs, &me, &sl);
-    assert_true(res < GW_TOL(1e-6, 1e-3));
+    /* float: the energy integrals accumulate round-off over n steps (~n eps_f
+     * per flow, eps_f = 6e-8), so the float bound grows with the run length */
+    const double nsteps = c->seconds / 0.01;
+    assert_true(res < GW_TOL(1e-6, fmax(1e-3, 2e-7 * nsteps)));
     assert_int_equal(allocs, 0);
     if (isfinite(c->limit)) {
         assert_true(me > c->limit); /* the stop was reached */
@@ -127,6 +130,9 @@ static void test_balance_full_held(void **st)
         cfg c = {GW_GYRO_FULL, GW_SPIN_HELD, rad, 1, INFINITY, 100, 0};
         check_cfg(&c);
     }
+    /* a long run: 600 s (60000 steps) */
+    cfg l = {GW_GYRO_FULL, GW_SPIN_HELD, 1, 2, 0.9, 600, 0};
+    check_cfg(&l);
 }
 
 static void test_balance_full_free(void **st)
