@@ -114,8 +114,7 @@ static void check_cfg(const cfg *c)
     double res = run(c, &allocs, &me, &sl);
     /* float: the energy integrals accumulate round-off over n steps (~n eps_f
      * per flow, eps_f = 6e-8), so the float bound grows with the run length */
-    const double nsteps = c->seconds / 0.01;
-    assert_true(res < GW_TOL(1e-6, fmax(1e-3, 2e-7 * nsteps)));
+    assert_true(res < GW_TOL(1e-6, fmax(1e-3, 2e-7 * c->seconds / 0.01)));
     assert_int_equal(allocs, 0);
     if (isfinite(c->limit)) {
         assert_true(me > c->limit); /* the stop was reached */
