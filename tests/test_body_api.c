@@ -310,6 +310,7 @@ static void test_memory(void **st)
     }
 
     /* heap failure: GW_ENOMEM, nothing built */
+    mk(&s); /* (s pointed at the loop's radiation) */
     gw_alloc_set_fail(1);
     o = sentinel;
     gw_assert_status(gw_body_sim_create(&s.sp, &s.b, s.u, 2, &s.w, &o), GW_ENOMEM);
