@@ -296,6 +296,8 @@ GW_API gw_status gw_body_sim_get_state(const gw_body_sim *s, gw_body_state *out)
  * @brief Current state of unit u, with its PTO torque and power, motor torque
  *        and moment on the hull (evaluated at the current state and time).
  * @return GW_OK; GW_EINVAL (as get_state); GW_ESIZE (u >= nunits).
+ * @note It evaluates the right-hand side in the simulator's scratch memory:
+ *       like every call on one simulator, not concurrently with another.
  */
 GW_API gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_state *out);
 
