@@ -104,7 +104,7 @@ endif()
 # ---- end HDF5 ----------------------------------------------------------------
 
 # ---- sources -------------------------------------------------------------
-set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control)
+set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control body)
 set(GW_HOST_MODULES hydro radfit sea analysis sweep bind)
 set(GW_RUNTIME_SOURCES)
 foreach(m IN LISTS GW_RUNTIME_MODULES)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# Cross-compile the runtime tier (common cummins gyro pto wave sim control)
+# Cross-compile the runtime tier (common cummins gyro pto wave sim control body)
 # for a Cortex-M4F with arm-none-eabi-gcc, in double and in float
 # (GW_USE_FLOAT), as firmware would build it (GW_NO_HEAP: no allocator), and
 #  - check with arm-none-eabi-nm -u on the whole tier (one relocatable
@@ -26,7 +26,7 @@ FLAGS=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c11
        -I"$here/include" -I"$here/lib" -DGW_BUILDING_RUNTIME -DGW_NO_HEAP)
 shopt -s nullglob
 srcs=()
-for m in common cummins gyro pto wave sim control; do
+for m in common cummins gyro pto wave sim control body; do
   srcs+=("$here"/lib/$m/*.c)
 done
 libm='sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|expm1|log|log1p|log10|pow|sqrt|hypot|fabs|fmod|floor|ceil|round|lround|trunc|fmax|fmin|copysign|sincos|ldexp|frexp|cbrt|remainder'
@@ -57,14 +57,26 @@ for prec in double float; do
     status=1
   fi
   text=$("$SIZE" -t "$dir/libgyrowec_rt.a" | tail -1 | awk '{print $1}')
-  echo "  flash of the runtime tier ($prec, all functions, -Os): $text B text"
-  if [ "$prec" = float ] && [ "$text" -gt 16384 ]; then
-    echo "check-runtime-cross: the float runtime tier is $text B of flash, over the 16 KiB budget" >&2
+  # the six-DOF module (lib/body) is optional for a pitch-only firmware
+  # (gc-sections drops it): its flash has its own budget
+  btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
+  ptext=$((text - btext))
+  echo "  flash of the runtime tier ($prec, all functions, -Os): $text B text ($ptext B pitch-only tier + $btext B six-DOF body)"
+  if [ "$prec" = float ] && [ "$ptext" -gt 16384 ]; then
+    echo "check-runtime-cross: the float pitch-only runtime tier is $ptext B of flash, over the 16 KiB budget" >&2
+    status=1
+  fi
+  if [ "$prec" = float ] && [ "$btext" -gt 12288 ]; then
+    echo "check-runtime-cross: the float six-DOF body module is $btext B of flash, over its 12 KiB budget" >&2
     status=1
   fi
   "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_main.c" \
       --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_main.elf"
   "$SIZE" "$dir/fw_main.elf" | tail -1 | awk -v p="$prec" \
       '{print "  firmware main (" p ", newlib nano, gc-sections): text " $1 " B, data " $2 " B, bss " $3 " B"}'
+  "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_body.c" \
+      --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_body.elf"
+  "$SIZE" "$dir/fw_body.elf" | tail -1 | awk -v p="$prec" \
+      '{print "  six-DOF firmware (" p ", 3 DOF, twin units, 8 states; newlib nano, gc-sections): text " $1 " B, data " $2 " B, bss " $3 " B"}'
 done
 exit $status

@@ -27,6 +27,7 @@
 #include "radfit.h"
 #include "sea.h"
 #include "analysis.h"
+#include "body_analysis.h"
 #include "sweep.h"
 #endif
 
