@@ -63,10 +63,19 @@ option(GW_WITH_NETCDF "Read Capytaine NetCDF files (needs libnetcdf-dev)" ON)
 if(GW_WITH_NETCDF)
   pkg_check_modules(NETCDF IMPORTED_TARGET netcdf)
 endif()
+# NLopt (Debian libnlopt-dev) for the design optimiser; without it the
+# gw_design_* optimisers return GW_EUNSUP (the scatter reader still works).
+option(GW_WITH_NLOPT "Optimise designs with NLopt (needs libnlopt-dev)" ON)
+if(GW_WITH_NLOPT)
+  pkg_check_modules(NLOPT IMPORTED_TARGET nlopt)
+  if(NOT NLOPT_FOUND)
+    message(STATUS "NLopt not found (apt-get install libnlopt-dev): gw_design_optimize returns GW_EUNSUP")
+  endif()
+endif()
 
 # ---- sources -------------------------------------------------------------
 set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control)
-set(GW_HOST_MODULES hydro radfit sea analysis sweep)
+set(GW_HOST_MODULES hydro radfit sea analysis sweep design)
 set(GW_RUNTIME_SOURCES)
 foreach(m IN LISTS GW_RUNTIME_MODULES)
   file(GLOB _s CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lib/${m}/*.c")
@@ -96,6 +105,10 @@ if(NETCDF_FOUND)
   target_compile_definitions(gyrowec_host PRIVATE GW_HAVE_NETCDF=1)
   target_link_libraries(gyrowec_host PRIVATE PkgConfig::NETCDF)
 endif()
+if(NLOPT_FOUND)
+  target_compile_definitions(gyrowec_host PRIVATE GW_HAVE_NLOPT=1)
+  target_link_libraries(gyrowec_host PRIVATE PkgConfig::NLOPT)
+endif()
 
 set(GW_PUBLIC_INCLUDE
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
@@ -107,6 +120,9 @@ target_link_libraries(gyrowec PRIVATE PkgConfig::LAPACKE ${GW_BLAS_LIBRARY} Thre
 if(NETCDF_FOUND)
   target_link_libraries(gyrowec PRIVATE PkgConfig::NETCDF)
 endif()
+if(NLOPT_FOUND)
+  target_link_libraries(gyrowec PRIVATE PkgConfig::NLOPT)
+endif()
 set_target_properties(gyrowec PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME gyrowec)
@@ -114,7 +130,7 @@ target_link_options(gyrowec PRIVATE "LINKER:--no-undefined")
 
 add_library(gyrowec_static STATIC $<TARGET_OBJECTS:gyrowec_runtime> $<TARGET_OBJECTS:gyrowec_host>)
 target_include_directories(gyrowec_static PUBLIC ${GW_PUBLIC_INCLUDE})
-target_link_libraries(gyrowec_static INTERFACE ${LAPACKE_LINK_LIBRARIES} ${NETCDF_LINK_LIBRARIES} blas Threads::Threads m)
+target_link_libraries(gyrowec_static INTERFACE ${LAPACKE_LINK_LIBRARIES} ${NETCDF_LINK_LIBRARIES} ${NLOPT_LINK_LIBRARIES} blas Threads::Threads m)
 set_target_properties(gyrowec_static PROPERTIES OUTPUT_NAME gyrowec EXPORT_NAME gyrowec_static)
 
 add_library(gyrowec::gyrowec ALIAS gyrowec)
@@ -174,6 +190,10 @@ else()
   file(RELATIVE_PATH _gw_rel "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
   string(REGEX REPLACE "/$" "" _gw_rel "${_gw_rel}")
   set(GW_PC_PREFIX "\${pcfiledir}/${_gw_rel}")
+endif()
+set(GW_PC_REQUIRES_PRIVATE "lapacke")
+if(NLOPT_FOUND)
+  string(APPEND GW_PC_REQUIRES_PRIVATE " nlopt")
 endif()
 configure_file(pkgconfig/gyrowec.pc.in "${CMAKE_CURRENT_BINARY_DIR}/gyrowec.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gyrowec.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -20,7 +20,7 @@ LD_LIBRARY_PATH="$libdir" "$tmp/consumer_pc"
 cc -std=c11 -Wall -Wextra -Wpedantic -Werror "$here/tests/consumer/consumer.c" \
    $(pkg-config --cflags gyrowec) -Wl,-Bstatic $(pkg-config --libs-only-l gyrowec) -Wl,-Bdynamic \
    -L"$libdir" $(pkg-config --static --libs-only-l lapacke) -lblas -lm -o "$tmp/consumer_static" \
-   $(pkg-config --exists netcdf && pkg-config --libs netcdf)
+   $(pkg-config --exists netcdf && pkg-config --libs netcdf) $(pkg-config --exists nlopt && pkg-config --libs nlopt)
 "$tmp/consumer_static"
 # float runtime through gyrowec_f.pc (shared, then static)
 cc -std=c11 -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion "$here/tests/consumer/consumer_f.c" \

@@ -198,6 +198,83 @@ GW_API gw_status gw_linear_sea_power(const gw_hull_params *hull, const gw_gyro_p
                                      const gw_pto_params *pto, const gw_wave *wave,
                                      double *mean_power);
 
+/* ---- stability of the coupled linear system (v0.2) ------------------------------ */
+
+/** Verdict of gw_linear_stability(). */
+typedef enum gw_stability_verdict {
+    GW_STABILITY_STABLE = 0,   /**< every eigenvalue has Re < -tolerance */
+    GW_STABILITY_MARGINAL = 1, /**< the rightmost eigenvalue is within tolerance of the
+                                    imaginary axis (e.g. k = 0: the gimbal angle drifts) */
+    GW_STABILITY_UNSTABLE = 2  /**< some eigenvalue has Re > tolerance: the LINEAR time
+                                    domain grows without bound */
+} gw_stability_verdict;
+
+/** Stability of the coupled linear hull-gyro-PTO system (output struct:
+ *  the caller sets struct_size = sizeof(gw_linear_stability_result); the
+ *  library writes only the fields that fit and keeps struct_size). */
+typedef struct gw_linear_stability_result {
+    size_t struct_size;       /**< set by the caller */
+    int verdict;              /**< a gw_stability_verdict */
+    double max_real;          /**< largest Re(lambda) [1/s] (> 0: growth rate of the instability) */
+    double max_real_imag;     /**< |Im(lambda)| of that eigenvalue [rad/s] (0: a real root) */
+    size_t order;             /**< number of states: 4 + radiation order */
+    size_t n_unstable;        /**< eigenvalues with Re > tolerance */
+    double tolerance;         /**< 1e-9 max|lambda| [1/s]: the marginal band */
+} gw_linear_stability_result;
+
+/**
+ * @brief Eigenvalues of the state matrix of the coupled LINEAR model
+ *        (physics.md section 2) with the radiation state space and the PTO
+ *        spring-damper: states (delta, delta', x_rad, eps, eps'),
+ *        M delta'' = -G delta - b_v delta' - C x + H eps', x' = A x + B delta',
+ *        I_eps eps'' = -k eps - c eps' - H delta', M = I_h + A_inf + I + I_gy.
+ *        Computed with LAPACK dgeev (balanced, no eigenvectors).
+ * @param hull,gyro,pto parameter sets (checked in full; torque_max, the gyro
+ *                  model, spin mode and end stop are ignored: the theory is linear).
+ * @param re,im     receive the n eigenvalues [1/s] (LAPACK order: conjugate
+ *                  pairs adjacent, positive imaginary part first).
+ * @param cap       entries in re and im; 4 + GW_MAX_RAD_ORDER always suffices.
+ * @param n         receives the number of eigenvalues (4 + radiation order).
+ * @return GW_OK; GW_EINVAL (NULL, invalid sets); GW_ENONFINITE; GW_ENOMEM
+ *         (cap < n); GW_ENOCONV (the QR algorithm failed). Outputs untouched
+ *         on failure.
+ * @note Reentrant; no heap (the matrix is on the stack).
+ */
+GW_API gw_status gw_linear_eigenvalues(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                       const gw_pto_params *pto, double *re, double *im, size_t cap,
+                                       size_t *n);
+
+/**
+ * @brief Stability verdict of the coupled linear system (see
+ *        gw_linear_eigenvalues): asymptotically stable, marginal or unstable.
+ *
+ * With G > 0, a passive radiation kernel and c > 0 the system is stable
+ * exactly when k > 0 (the stored energy 1/2 M delta'^2 + 1/2 G delta^2 +
+ * 1/2 I_eps eps'^2 + 1/2 k eps^2 + radiation is then positive definite and
+ * dissipated); k < 0 makes the constant term G k of the characteristic
+ * polynomial negative, hence a positive real root. This is what happens to the
+ * conjugate optimum when H > H_max (gw_linear_momentum_max).
+ * @param out output struct, out->struct_size set by the caller (>= sizeof(size_t)).
+ * @return GW_OK; the statuses of gw_linear_eigenvalues except GW_ENOMEM;
+ *         GW_EINVAL (out NULL or struct_size too small). *out untouched on failure.
+ */
+GW_API gw_status gw_linear_stability(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                     const gw_pto_params *pto, gw_linear_stability_result *out);
+
+/**
+ * @brief Largest flywheel momentum whose conjugate optimum at omega is stable:
+ *        H_max = sqrt(I_eps w |Z_h|^2 / X_h) [N m s], where the conjugate
+ *        stiffness k* = I_eps w^2 - w H^2 X_h / |Z_h|^2 crosses zero.
+ *        INFINITY when X_h <= 0 (the hull is mass-like: k* > I_eps w^2 > 0).
+ * @param hull  hull parameters.
+ * @param gyro  gyro parameters (I_eps = I + I_gx; J and spin speed not used).
+ * @param omega [rad/s], finite, > 0.
+ * @param h_max receives H_max; untouched on failure.
+ * @return GW_OK; the statuses of gw_linear_hull_impedance; GW_EINVAL (NULL).
+ */
+GW_API gw_status gw_linear_momentum_max(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                        double omega, double *h_max);
+
 #ifdef __cplusplus
 }
 #endif
