@@ -26,6 +26,7 @@
 #include "sea.h"
 #include "analysis.h"
 #include "sweep.h"
+#include "design.h"
 #endif
 
 #endif /* GYROWEC_GYROWEC_H */

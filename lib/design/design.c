@@ -1,0 +1,1038 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Design for a site: the flywheel (J, spin speed) and the PTO gains that
+ * maximise the annual mean net electrical power over a scatter diagram
+ * within the ratings, by a deterministic global search (NLopt GN_DIRECT_L)
+ * and a local polish (LN_BOBYQA / LN_COBYLA) on the linear frequency-domain
+ * model, then an optional local refinement (LN_COBYLA) on the time-domain
+ * model through gw_sweep_run. Only asymptotically stable gains
+ * (gw_linear_stability) are accepted. docs/design.md gives every formula:
+ * the Gaussian-product estimate of the generator's reactive losses, the
+ * peak estimates of the linear stage and the automatic bounds.
+ */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <stdio.h>
+
+#ifdef GW_HAVE_NLOPT
+#include <nlopt.h>
+#endif
+
+#include "common/gw_internal.h"
+#include "design/design_internal.h"
+#include <gyrowec/analysis.h>
+#include <gyrowec/sweep.h>
+
+#define GWI_PI 3.14159265358979323846
+#define GWI_RHO 1025.0
+#define GWI_G 9.81
+#define GWI_HOURS_PER_YEAR 8766.0
+#define GWI_ACTIVE_TOL 1e-3
+
+static void dlog(const gw_design_params *p, gw_status st, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+static void dlog(const gw_design_params *p, gw_status st, const char *fmt, ...)
+{
+    char buf[512];
+    va_list ap;
+    if (!p->log) return;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    p->log(p->log_user, st, buf);
+}
+
+gw_status gw_design_params_init(gw_design_params *p)
+{
+    if (!p) return GW_EINVAL;
+    memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    p->sea_kind = GW_DESIGN_SEA_SPECTRUM;
+    p->spectrum = GW_SPECTRUM_JONSWAP;
+    p->gamma = 3.3;
+    p->components = 64;
+    p->band_low = 0.5;
+    p->band_high = 3.0;
+    p->seed = 1;
+    p->inertia_min = p->inertia_max = NAN;
+    p->speed_min = p->speed_max = NAN;
+    p->transverse_ratio = NAN;
+    p->pto_mode = GW_DESIGN_PTO_ONE;
+    p->stiffness_min = p->stiffness_max = NAN;
+    p->damping_min = p->damping_max = NAN;
+    p->precession_limit = INFINITY;
+    p->torque_max = INFINITY;
+    p->power_max = INFINITY;
+    p->motor_power_max = INFINITY;
+    p->generator_efficiency = 1.0;
+    p->motor_efficiency = 1.0;
+    p->peak_factor = 3.5;
+    p->min_decay_rate = 0.05;
+    p->global_evals = 600;
+    p->local_evals = 400;
+    p->xtol_rel = 1e-10;
+    p->refine = 0;
+    p->refine_evals = 40;
+    p->dt = 0.01;
+    p->duration = 200.0;
+    p->window = 150.0;
+    p->threads = 0;
+    return GW_OK;
+}
+
+/* ---- the problem, precomputed -------------------------------------------------- */
+typedef struct sea_data {
+    double hs, tp, p, wp, flux, bound;
+    size_t n;
+    double *w, *f;                /* component frequency [rad/s], |F| [N m] */
+    double complex *zh0;          /* hull impedance without the gyro's inertia */
+    gw_wave_component *comp;      /* time-domain wave */
+    gw_wave wave;
+} sea_data;
+
+typedef struct problem {
+    const gw_design_params *p;
+    size_t ns;
+    sea_data *sea;
+    double ratio, igx, igy;
+    double j_lo, j_hi, w_lo, w_hi;
+    double k_lo, k_hi, c_lo, c_hi; /* c bounds; when c_scaled, bounds of c / H^2 */
+    int c_scaled;
+    int regular;
+    double bound;                 /* sum p_s (absorption bound of sea s) [W] */
+    double flux;                  /* sum p_s flux_s */
+    /* optimiser state */
+    int stage;                    /* 1 linear, 2 time domain */
+    int free_j, free_w, dim;      /* which variables are free */
+    size_t sea_index;             /* schedule inner problem: the sea */
+    double fix_j, fix_w;          /* schedule inner problem: the device */
+    size_t nevals, budget, nevals_total_lin, nevals_td;
+    gw_status fail;               /* first hard failure inside a callback */
+    /* best feasible point seen (deterministic: strict improvement only) */
+    double best_f;
+    double best_x[4];
+    int have_best;
+    gw_sweep_result *td;          /* time-domain results, ns */
+} problem;
+
+typedef struct sea_eval {
+    double mean, net, prec, torque, ppeak, motor; /* [W] [W] [rad] [N m] [W] [W] */
+    int status;
+} sea_eval;
+
+static void problem_free(problem *pb)
+{
+    if (!pb->sea) return;
+    for (size_t s = 0; s < pb->ns; ++s) {
+        free(pb->sea[s].w), free(pb->sea[s].f), free(pb->sea[s].zh0), free(pb->sea[s].comp);
+    }
+    free(pb->sea);
+    free(pb->td);
+    pb->sea = NULL;
+}
+
+static int finite_pos(double x) { return isfinite(x) && x > 0.0; }
+static int limit_ok(double x) { return !isnan(x) && x > 0.0; }
+
+static gw_status check_params(const gw_design_params *p)
+{
+    gw_status st;
+    if (!p || p->struct_size != sizeof(gw_design_params)) return GW_EINVAL;
+    if (!p->hull || !p->gyro || !p->scatter) return GW_EINVAL;
+    st = gw_hull_params_check(p->hull);
+    if (st == GW_OK) st = gw_gyro_params_check(p->gyro);
+    if (st != GW_OK) return st;
+    if (p->sea_kind != GW_DESIGN_SEA_SPECTRUM && p->sea_kind != GW_DESIGN_SEA_REGULAR) return GW_EINVAL;
+    if (p->pto_mode != GW_DESIGN_PTO_ONE && p->pto_mode != GW_DESIGN_PTO_SCHEDULE) return GW_EINVAL;
+    if (!p->rao && !finite_pos(p->excitation_flat)) {
+        dlog(p, GW_EINVAL, "design: no excitation: set rao or excitation_flat > 0");
+        return GW_EINVAL;
+    }
+    if (p->sea_kind == GW_DESIGN_SEA_SPECTRUM &&
+        (p->components < 1 || p->components > 4096 || !finite_pos(p->band_low) ||
+         !isfinite(p->band_high) || !(p->band_high > p->band_low)))
+        return GW_EINVAL;
+    if (!limit_ok(p->precession_limit) || !limit_ok(p->torque_max) || !limit_ok(p->power_max) ||
+        !limit_ok(p->motor_power_max))
+        return isnan(p->precession_limit) || isnan(p->torque_max) || isnan(p->power_max) ||
+                       isnan(p->motor_power_max)
+                   ? GW_ENONFINITE
+                   : GW_EINVAL;
+    if (!(p->generator_efficiency > 0.0 && p->generator_efficiency <= 1.0) ||
+        !(p->motor_efficiency > 0.0 && p->motor_efficiency <= 1.0) || !finite_pos(p->peak_factor) ||
+        !isfinite(p->min_decay_rate) || p->min_decay_rate < 0.0)
+        return GW_EINVAL;
+    if (!finite_pos(p->xtol_rel) || !finite_pos(p->dt) || !finite_pos(p->duration) ||
+        !finite_pos(p->window) || p->window > p->duration || p->dt > p->window)
+        return GW_EINVAL;
+    if (p->rim_radius < 0.0 || isnan(p->rim_radius) || (p->rim_radius > 0.0 && !finite_pos(p->rim_speed_max)))
+        return GW_EINVAL;
+    return GW_OK;
+}
+
+static gw_status range(const gw_design_params *p, double lo, double hi, double base, double *rlo,
+                       double *rhi, const char *what)
+{
+    if (isnan(lo) && isnan(hi)) lo = hi = base;
+    else if (isnan(lo)) lo = base < hi ? base : hi;
+    else if (isnan(hi)) hi = base > lo ? base : lo;
+    if (!isfinite(lo) || !isfinite(hi)) return GW_ENONFINITE;
+    if (!(lo > 0.0) || lo > hi) {
+        dlog(p, GW_EINVAL, "design: %s range [%g, %g] is empty or not positive", what, lo, hi);
+        return GW_EINVAL;
+    }
+    *rlo = lo, *rhi = hi;
+    return GW_OK;
+}
+
+static gw_status problem_setup(const gw_design_params *p, problem *pb)
+{
+    gw_status st = check_params(p);
+    const gw_gyro_params *g = p->gyro;
+    double te_over_tp = 1.0;
+    if (st != GW_OK) return st;
+    memset(pb, 0, sizeof *pb);
+    pb->p = p;
+    pb->ns = p->scatter->n;
+    pb->regular = p->sea_kind == GW_DESIGN_SEA_REGULAR;
+    pb->ratio = isnan(p->transverse_ratio) ? (double)g->transverse_inertia / (double)g->spin_inertia
+                                           : p->transverse_ratio;
+    if (!isfinite(pb->ratio) || pb->ratio < 0.0) return GW_EINVAL;
+    pb->igx = (double)g->gimbal_inertia[0];
+    pb->igy = (double)g->gimbal_inertia[1];
+    st = range(p, p->inertia_min, p->inertia_max, (double)g->spin_inertia, &pb->j_lo, &pb->j_hi, "spin inertia");
+    if (st == GW_OK)
+        st = range(p, p->speed_min, p->speed_max, (double)g->spin_speed, &pb->w_lo, &pb->w_hi, "spin speed");
+    if (st != GW_OK) return st;
+    if (p->rim_radius > 0.0) {
+        double cap = p->rim_speed_max / p->rim_radius;
+        if (cap < pb->w_lo) {
+            dlog(p, GW_EINVAL, "design: infeasible: rim speed %g m/s at radius %g m allows %g rad/s < "
+                 "speed_min %g rad/s", p->rim_speed_max, p->rim_radius, cap, pb->w_lo);
+            return GW_EINVAL;
+        }
+        if (cap < pb->w_hi) pb->w_hi = cap;
+    }
+    if (!(pb->ratio * pb->j_lo + pb->igx > 0.0)) return GW_EINVAL;
+    if (p->scatter->kind == GW_DESIGN_PERIOD_TE && !pb->regular) {
+        gw_sea_params sp;
+        gw_sea_params_init(&sp);
+        sp.spectrum = p->spectrum, sp.gamma = p->gamma, sp.tp = 1.0, sp.hs = 1.0;
+        st = gw_sea_energy_period(&sp, &te_over_tp);
+        if (st != GW_OK) return st;
+    }
+    pb->sea = calloc(pb->ns, sizeof *pb->sea);
+    pb->td = calloc(pb->ns, sizeof *pb->td);
+    if (!pb->sea || !pb->td) {
+        problem_free(pb);
+        return GW_ENOMEM;
+    }
+    for (size_t s = 0; s < pb->ns && st == GW_OK; ++s) {
+        sea_data *d = &pb->sea[s];
+        const gwi_scatter_bin *b = &p->scatter->bins[s];
+        d->hs = b->hs, d->p = b->p;
+        d->tp = b->period / te_over_tp;
+        d->wp = 2.0 * GWI_PI / d->tp;
+        d->n = pb->regular ? 1 : p->components;
+        d->w = malloc(d->n * sizeof *d->w);
+        d->f = malloc(d->n * sizeof *d->f);
+        d->zh0 = malloc(d->n * sizeof *d->zh0);
+        d->comp = malloc(d->n * sizeof *d->comp);
+        if (!d->w || !d->f || !d->zh0 || !d->comp) {
+            st = GW_ENOMEM;
+            break;
+        }
+        if (pb->regular) {
+            double xre = p->excitation_flat, xim = 0.0;
+            if (p->rao) {
+                /* |X| at w_p from the RAO columns (linear interpolation) */
+                size_t n = gw_hydro_size(p->rao);
+                int found = 0;
+                for (size_t i = 0; i + 1 < n && !found; ++i) {
+                    double w0, w1, a, bb, r0, i0, r1, i1;
+                    if (gw_hydro_get(p->rao, i, &w0, &a, &bb) != GW_OK ||
+                        gw_hydro_get(p->rao, i + 1, &w1, &a, &bb) != GW_OK)
+                        break;
+                    if (d->wp >= w0 && d->wp <= w1) {
+                        st = gw_hydro_get_excitation(p->rao, i, &r0, &i0);
+                        if (st == GW_OK) st = gw_hydro_get_excitation(p->rao, i + 1, &r1, &i1);
+                        if (st != GW_OK) break;
+                        double t = (d->wp - w0) / (w1 - w0);
+                        xre = (1 - t) * hypot(r0, i0) + t * hypot(r1, i1);
+                        found = 1;
+                    }
+                }
+                if (st == GW_OK && !found) st = GW_ESIZE;
+                if (st != GW_OK) break;
+            }
+            d->w[0] = d->wp;
+            d->f[0] = hypot(xre, xim) * 0.5 * d->hs;
+            d->comp[0].amplitude = d->f[0], d->comp[0].omega = d->wp, d->comp[0].phase = 0.0;
+            d->wave.n = 1, d->wave.components = d->comp;
+            /* deep-water regular wave: J = rho g^2 H^2 T / (32 pi) */
+            d->flux = GWI_RHO * GWI_G * GWI_G * d->hs * d->hs * d->tp / (32.0 * GWI_PI);
+        } else {
+            gw_sea_params sp;
+            gw_sea_params_init(&sp);
+            sp.spectrum = p->spectrum, sp.gamma = p->gamma;
+            sp.hs = d->hs, sp.tp = d->tp, sp.components = d->n;
+            sp.omega_min = p->band_low * d->wp, sp.omega_max = p->band_high * d->wp;
+            sp.seed = p->seed + s;
+            st = gw_sea_wave(&sp, p->rao, d->comp, d->n, &d->wave);
+            if (st != GW_OK) break;
+            if (!p->rao)
+                for (size_t i = 0; i < d->n; ++i) d->comp[i].amplitude *= p->excitation_flat;
+            for (size_t i = 0; i < d->n; ++i) {
+                d->w[i] = d->comp[i].omega;
+                d->f[i] = fabs((double)d->comp[i].amplitude);
+            }
+            st = gw_sea_energy_flux(&sp, GWI_RHO, GWI_G, &d->flux);
+            if (st != GW_OK) d->flux = 0.0, st = GW_OK; /* Hs = 0 */
+        }
+        d->bound = 0.0;
+        for (size_t i = 0; i < d->n && st == GW_OK; ++i) {
+            double re, im;
+            st = gw_linear_hull_impedance(p->hull, NULL, d->w[i], &re, &im);
+            if (st != GW_OK) break;
+            if (!(re > 0.0)) {
+                dlog(p, GW_ESING, "design: hull has no damping at %g rad/s", d->w[i]);
+                st = GW_ESING;
+                break;
+            }
+            d->zh0[i] = re + I * im;
+            d->bound += d->f[i] * d->f[i] / (8.0 * re);
+        }
+        pb->bound += d->p * d->bound;
+        pb->flux += d->p * d->flux;
+    }
+    if (st == GW_OK && !(pb->bound > 0.0)) {
+        dlog(p, GW_EINVAL, "design: every sea state has zero excitation (all Hs = 0)");
+        st = GW_EINVAL;
+    }
+    if (st != GW_OK) {
+        problem_free(pb);
+        return st;
+    }
+    /* gain bounds: automatic ones from the linear optima at each w_p (docs/design.md) */
+    {
+        double hhi = pb->j_hi * pb->w_hi, hlo = pb->j_lo * pb->w_lo, ieps_hi = pb->ratio * pb->j_hi + pb->igx;
+        double kmax = 0.0, gmax = 0.0;
+        for (size_t s = 0; s < pb->ns; ++s) {
+            double w = pb->sea[s].wp, re, im, az2;
+            gw_gyro_params gg = *g;
+            gg.spin_inertia = pb->j_hi, gg.transverse_inertia = pb->ratio * pb->j_hi;
+            st = gw_linear_hull_impedance(p->hull, &gg, w, &re, &im);
+            if (st != GW_OK) break;
+            az2 = re * re + im * im;
+            kmax = fmax(kmax, ieps_hi * w * w);
+            kmax = fmax(kmax, ieps_hi * w * w - w * fmin(hhi * hhi, hlo * hlo) * im / az2);
+            kmax = fmax(kmax, ieps_hi * w * w - w * hhi * hhi * im / az2);
+            gmax = fmax(gmax, 1.0 / sqrt(az2));
+        }
+        if (st != GW_OK) {
+            problem_free(pb);
+            return st;
+        }
+        pb->k_lo = isnan(p->stiffness_min) ? 1e-9 * kmax : p->stiffness_min;
+        pb->k_hi = isnan(p->stiffness_max) ? 2.0 * kmax : p->stiffness_max;
+        if (isnan(p->damping_min) && isnan(p->damping_max)) {
+            pb->c_scaled = 1;
+            pb->c_lo = 0.0;
+            pb->c_hi = 4.0 * gmax; /* c / H^2 */
+        } else {
+            pb->c_lo = isnan(p->damping_min) ? 0.0 : p->damping_min;
+            pb->c_hi = isnan(p->damping_max) ? 4.0 * gmax * hhi * hhi : p->damping_max;
+        }
+        if (!isfinite(pb->k_lo) || !isfinite(pb->k_hi) || !isfinite(pb->c_lo) || !isfinite(pb->c_hi) ||
+            pb->k_lo > pb->k_hi || pb->c_lo < 0.0 || pb->c_lo > pb->c_hi) {
+            dlog(p, GW_EINVAL, "design: gain ranges k [%g, %g], c [%g, %g] are empty or invalid",
+                 pb->k_lo, pb->k_hi, pb->c_lo, pb->c_hi);
+            problem_free(pb);
+            return GW_EINVAL;
+        }
+    }
+    return GW_OK;
+}
+
+/* ---- electrical power from mean and RMS of P(t) --------------------------------- */
+/* Generator: eta P while absorbing (P > 0), P / eta while driving. Sinusoid
+   P = a + b cos x: E[P+] = (a x0 + b sin x0)/pi, x0 = acos(-a/b). */
+static double net_sine(double a, double b, double eta)
+{
+    double pp;
+    if (b <= fabs(a)) return a >= 0.0 ? eta * a : a / eta;
+    double x0 = acos(-a / b);
+    pp = (a * x0 + b * sin(x0)) / GWI_PI;
+    return eta * pp + (a - pp) / eta;
+}
+/* Product of zero-mean jointly Gaussian T, u with sigma_T sigma_u = s and
+   E[T u] = m = rho s: E|Tu| = (2 s / pi)(sqrt(1 - rho^2) + rho asin rho). */
+static double net_gauss(double m, double s, double eta)
+{
+    if (!(s > fabs(m))) return m >= 0.0 ? eta * m : m / eta;
+    double rho = m / s, eabs = 2.0 * s / GWI_PI * (sqrt(1.0 - rho * rho) + rho * asin(rho));
+    double pp = 0.5 * (m + eabs), pn = 0.5 * (m - eabs);
+    return eta * pp + pn / eta;
+}
+
+/* ---- linear model of one sea state -------------------------------------------------- */
+static void eval_linear(const problem *pb, size_t s, double j, double w, double k, double c, sea_eval *o)
+{
+    const sea_data *d = &pb->sea[s];
+    const gw_design_params *p = pb->p;
+    const double ii = pb->ratio * j, ieps = ii + pb->igx, h = j * w, extra = ii + pb->igy;
+    double m = 0, se = 0, su = 0, sx = 0, sv = 0, sa = 0;
+    double reg_b = 0, reg_u = 0, reg_v = 0, reg_x = 0;
+    for (size_t i = 0; i < d->n; ++i) {
+        const double wi = d->w[i];
+        double complex zh = d->zh0[i] + I * wi * extra;
+        double complex zp = c + I * (wi * ieps - k / wi);
+        double complex den = zh * zp + h * h;
+        double complex u = -h * d->f[i] / den, v = d->f[i] * zp / den;
+        double u2 = creal(u * conj(u)), v2 = creal(v * conj(v));
+        double zt2 = c * c + k * k / (wi * wi); /* |k/(jw) + c|^2: torque per precession rate */
+        m += 0.5 * c * u2;
+        su += 0.5 * u2;
+        se += 0.5 * u2 / (wi * wi);
+        sx += 0.5 * zt2 * u2;
+        sv += 0.5 * v2;
+        sa += 0.5 * v2 * wi * wi;
+        reg_u = sqrt(u2), reg_v = sqrt(v2), reg_x = sqrt(zt2 * u2), reg_b = 0.5 * sqrt(zt2) * u2;
+    }
+    o->mean = m;
+    o->status = GW_OK;
+    if (pb->regular) {
+        const double wi = d->w[0];
+        o->net = net_sine(m, reg_b, p->generator_efficiency);
+        o->prec = reg_u / wi;
+        o->torque = reg_x;
+        o->ppeak = m + reg_b;
+        /* T_m = -J d/dt(delta' sin eps) ~ -J d/dt(delta' eps): amplitude J w^2 delta0 eps0 */
+        o->motor = j * w * reg_v * reg_u / p->motor_efficiency;
+    } else {
+        const double pf = p->peak_factor, s_tu = sqrt(sx * su);
+        double rho = s_tu > 0.0 ? m / s_tu : 1.0;
+        o->net = net_gauss(m, s_tu, p->generator_efficiency);
+        o->prec = pf * sqrt(se);
+        o->torque = pf * sqrt(sx);
+        o->ppeak = pf * pf * s_tu * 0.5 * (1.0 + rho);
+        o->motor = j * w * 0.5 * pf * pf * (sqrt(sa * se) + sqrt(sv * su)) / p->motor_efficiency;
+    }
+}
+
+/* ---- time-domain model: one sweep of the given sea states ---------------------------- */
+static gw_status eval_td(problem *pb, double j, double w, const double *k, const double *c, size_t ngain,
+                         sea_eval *o)
+{
+    const gw_design_params *p = pb->p;
+    gw_sweep_params sp;
+    gw_status st;
+    gw_sweep_params_init(&sp);
+    sp.sim.dt = p->dt;
+    sp.hull = *p->hull;
+    sp.gyro = *p->gyro;
+    sp.gyro.spin_inertia = j;
+    sp.gyro.transverse_inertia = pb->ratio * j;
+    sp.gyro.spin_speed = w;
+    sp.pto.torque_max = p->torque_max;
+    sp.duration = p->duration;
+    sp.window = p->window;
+    sp.threads = p->threads;
+    double *wd = malloc(pb->ns * sizeof *wd);
+    gw_wave *waves = malloc(pb->ns * sizeof *waves);
+    if (!wd || !waves) {
+        free(wd), free(waves);
+        return GW_ENOMEM;
+    }
+    for (size_t s = 0; s < pb->ns; ++s) wd[s] = pb->sea[s].wp, waves[s] = pb->sea[s].wave;
+    st = GW_OK;
+    if (ngain == 1) {
+        sp.n_waves = pb->ns, sp.waves = waves, sp.wave_omega = wd;
+        sp.n_stiffness = 1, sp.stiffness = k, sp.n_damping = 1, sp.damping = c;
+        st = gw_sweep_run(&sp, pb->td, pb->ns);
+    } else {
+        for (size_t s = 0; s < pb->ns && st == GW_OK; ++s) {
+            sp.n_waves = 1, sp.waves = &waves[s], sp.wave_omega = &wd[s];
+            sp.n_stiffness = 1, sp.stiffness = &k[s], sp.n_damping = 1, sp.damping = &c[s];
+            st = gw_sweep_run(&sp, &pb->td[s], 1);
+        }
+    }
+    free(wd), free(waves);
+    if (st != GW_OK) return st;
+    for (size_t s = 0; s < pb->ns; ++s) {
+        const gw_sweep_result *r = &pb->td[s];
+        sea_eval lin;
+        eval_linear(pb, s, j, w, k[ngain == 1 ? 0 : s], c[ngain == 1 ? 0 : s], &lin);
+        o[s].status = r->status;
+        if (r->status != GW_OK) {
+            o[s].mean = o[s].net = o[s].prec = o[s].ppeak = o[s].motor = NAN;
+            o[s].torque = lin.torque;
+            continue;
+        }
+        o[s].mean = r->mean_power;
+        if (pb->regular) {
+            double b2 = 2.0 * (r->rms_power * r->rms_power - r->mean_power * r->mean_power);
+            o[s].net = net_sine(r->mean_power, sqrt(fmax(b2, 0.0)), p->generator_efficiency);
+        } else {
+            double s2 = r->rms_power * r->rms_power - 2.0 * r->mean_power * r->mean_power;
+            o[s].net = net_gauss(r->mean_power, sqrt(fmax(s2, 0.0)), p->generator_efficiency);
+        }
+        o[s].prec = r->precession_max;
+        o[s].ppeak = r->peak_power;
+        o[s].torque = fmin(lin.torque, p->torque_max); /* the simulator saturates it */
+        o[s].motor = r->motor_torque_peak * fabs(w) / p->motor_efficiency;
+    }
+    return GW_OK;
+}
+
+/* constraint values g <= 0 (relative), over the sea states in [s0, s1) */
+#define NCON 4
+static void constraints(const problem *pb, const sea_eval *o, size_t s0, size_t s1, double g[NCON])
+{
+    const gw_design_params *p = pb->p;
+    double mp = 0, mt = 0, mw = 0, mm = 0;
+    for (size_t s = s0; s < s1; ++s) {
+        if (o[s].status != GW_OK) {
+            mp = mt = mw = mm = INFINITY;
+            break;
+        }
+        mp = fmax(mp, o[s].prec), mt = fmax(mt, o[s].torque);
+        mw = fmax(mw, o[s].ppeak), mm = fmax(mm, o[s].motor);
+    }
+    g[0] = isinf(p->precession_limit) ? -1.0 : mp / p->precession_limit - 1.0;
+    /* the time domain saturates the torque at the rating: not a constraint there */
+    g[1] = isinf(p->torque_max) || pb->stage == 2 ? -1.0 : mt / p->torque_max - 1.0;
+    g[2] = isinf(p->power_max) ? -1.0 : mw / p->power_max - 1.0;
+    g[3] = isinf(p->motor_power_max) ? -1.0 : mm / p->motor_power_max - 1.0;
+    for (int i = 0; i < NCON; ++i)
+        if (isnan(g[i])) g[i] = INFINITY;
+}
+
+static double stability_margin(const problem *pb, double j, double w, double k, double c, double *max_re)
+{
+    gw_gyro_params g = *pb->p->gyro;
+    gw_pto_params pt;
+    gw_linear_stability_result r;
+    g.spin_inertia = j, g.transverse_inertia = pb->ratio * j, g.spin_speed = w;
+    gw_pto_params_init(&pt);
+    pt.stiffness = k, pt.damping = c;
+    r.struct_size = sizeof r;
+    if (gw_linear_stability(pb->p->hull, &g, &pt, &r) != GW_OK) {
+        *max_re = NAN;
+        return 1.0;
+    }
+    *max_re = r.max_real;
+    if (r.verdict != GW_STABILITY_STABLE) return 1.0 + fmax(r.max_real, 0.0);
+    /* <= 0 when Re(lambda) <= -min_decay_rate everywhere */
+    return (r.max_real + pb->p->min_decay_rate) / fmax(pb->p->min_decay_rate, 1.0);
+}
+
+/* ---- the map from the unit box to the physical variables ------------------------------- */
+typedef struct point {
+    double j, w, k, c;
+} point;
+
+static point decode(const problem *pb, const double *x)
+{
+    point q;
+    int i = 0;
+    q.j = pb->fix_j, q.w = pb->fix_w;
+    if (pb->stage != 3) { /* not the schedule's inner problem */
+        q.j = pb->free_j ? pb->j_lo * pow(pb->j_hi / pb->j_lo, x[i++]) : pb->j_lo;
+        q.w = pb->free_w ? pb->w_lo + (pb->w_hi - pb->w_lo) * x[i++] : pb->w_lo;
+    }
+    if (pb->p->pto_mode == GW_DESIGN_PTO_ONE || pb->stage == 3) {
+        q.k = pb->k_lo + (pb->k_hi - pb->k_lo) * x[i++];
+        double cc = pb->c_lo + (pb->c_hi - pb->c_lo) * x[i++];
+        q.c = pb->c_scaled ? cc * (q.j * q.w) * (q.j * q.w) : cc;
+    } else {
+        q.k = q.c = NAN;
+    }
+    return q;
+}
+
+#ifdef GW_HAVE_NLOPT
+/* ---- schedule: best (k, c) of one sea state for a given device (linear) ----------------- */
+typedef struct inner_ctx {
+    problem *pb;
+    size_t s;
+} inner_ctx;
+
+static double inner_obj(unsigned n, const double *x, double *grad, void *data)
+{
+    inner_ctx *ic = data;
+    problem *pb = ic->pb;
+    point q;
+    sea_eval o;
+    double g[NCON], pen = 0, mre;
+    (void)n, (void)grad;
+    q = decode(pb, x);
+    eval_linear(pb, ic->s, pb->fix_j, pb->fix_w, q.k, q.c, &o);
+    constraints(pb, &o, ic->s, ic->s + 1, g);
+    for (int i = 0; i < NCON; ++i) pen += fmax(g[i], 0.0);
+    pen += fmax(stability_margin(pb, pb->fix_j, pb->fix_w, q.k, q.c, &mre), 0.0);
+    return -o.net / pb->sea[ic->s].bound + 10.0 * pen;
+}
+
+static void inner_best(problem *pb, size_t s, double j, double w, double *k, double *c, double *fval)
+{
+    inner_ctx ic = {pb, s};
+    double x[2] = {0.5, 0.5}, f = 0, xg[2];
+    int saved = pb->stage;
+    pb->stage = 3;
+    pb->fix_j = j, pb->fix_w = w;
+    double lb[2] = {0, 0}, ub[2] = {1, 1};
+    nlopt_opt o = nlopt_create(NLOPT_GN_DIRECT_L, 2);
+    if (o) {
+        nlopt_set_lower_bounds(o, lb), nlopt_set_upper_bounds(o, ub);
+        nlopt_set_min_objective(o, inner_obj, &ic);
+        nlopt_set_maxeval(o, 150);
+        (void)nlopt_optimize(o, x, &f);
+        nlopt_destroy(o);
+    }
+    xg[0] = x[0], xg[1] = x[1];
+    o = nlopt_create(NLOPT_LN_BOBYQA, 2);
+    if (o) {
+        nlopt_set_lower_bounds(o, lb), nlopt_set_upper_bounds(o, ub);
+        nlopt_set_min_objective(o, inner_obj, &ic);
+        nlopt_set_maxeval(o, 200);
+        nlopt_set_xtol_rel(o, pb->p->xtol_rel);
+        double f2 = f;
+        if (nlopt_optimize(o, x, &f2) < 0 || !(f2 <= f)) x[0] = xg[0], x[1] = xg[1];
+        else f = f2;
+        nlopt_destroy(o);
+    }
+    point q = decode(pb, x);
+    *k = q.k, *c = q.c, *fval = f;
+    pb->stage = saved;
+}
+#endif
+
+/* evaluate a full design (linear or time domain) into per-sea records */
+static gw_status eval_design(problem *pb, int stage, double j, double w, const double *k, const double *c,
+                             size_t ngain, sea_eval *o)
+{
+    if (stage == 2) return eval_td(pb, j, w, k, c, ngain, o);
+    for (size_t s = 0; s < pb->ns; ++s) eval_linear(pb, s, j, w, k[ngain == 1 ? 0 : s], c[ngain == 1 ? 0 : s], &o[s]);
+    return GW_OK;
+}
+
+static double total_net(const problem *pb, const sea_eval *o)
+{
+    double t = 0;
+    for (size_t s = 0; s < pb->ns; ++s) t += pb->sea[s].p * o[s].net;
+    return t;
+}
+
+/* ---- write the outputs -------------------------------------------------------------- */
+static void write_outputs(problem *pb, int stage, double j, double w, const double *k, const double *c,
+                          size_t ngain, const sea_eval *o, const sea_eval *lin, double lin_opt,
+                          gw_design_result *out, gw_design_sea *seas, size_t evl, size_t evt)
+{
+    const gw_design_params *p = pb->p;
+    gw_design_result r;
+    double absorbed = 0, maxp = 0, maxre = -INFINITY, kk = 0, cc = 0, g[NCON];
+    memset(&r, 0, sizeof r);
+    for (size_t s = 0; s < pb->ns; ++s) {
+        double mre;
+        size_t gi = ngain == 1 ? 0 : s;
+        (void)stability_margin(pb, j, w, k[gi], c[gi], &mre);
+        maxre = fmax(maxre, mre);
+        absorbed += pb->sea[s].p * o[s].mean;
+        maxp = fmax(maxp, o[s].prec);
+        kk += pb->sea[s].p * k[gi], cc += pb->sea[s].p * c[gi];
+    }
+    r.struct_size = out->struct_size;
+    r.spin_inertia = j, r.spin_speed = w, r.transverse_inertia = pb->ratio * j;
+    r.stiffness = kk, r.damping = cc;
+    r.mean_net_power = total_net(pb, o);
+    r.aep_kwh = r.mean_net_power * GWI_HOURS_PER_YEAR / 1000.0;
+    r.mean_absorbed_power = absorbed;
+    r.mean_net_power_linear = total_net(pb, lin);
+    r.linear_optimum_power = lin_opt;
+    r.mean_flux = pb->flux;
+    r.capture_width = pb->flux > 0 ? absorbed / pb->flux : 0.0;
+    r.max_precession = maxp;
+    {
+        int saved = pb->stage;
+        pb->stage = stage;
+        constraints(pb, o, 0, pb->ns, g);
+        pb->stage = saved;
+        /* the torque rating in the time domain: active if the linear estimate reaches it */
+        if (stage == 2 && !isinf(p->torque_max)) {
+            double mt = 0;
+            for (size_t s = 0; s < pb->ns; ++s) mt = fmax(mt, lin[s].torque);
+            g[1] = mt / p->torque_max - 1.0;
+        }
+    }
+    for (int i = 0; i < NCON; ++i)
+        if (g[i] > -GWI_ACTIVE_TOL) r.active |= 1u << i;
+    if (pb->w_hi > pb->w_lo && w >= pb->w_hi * (1 - GWI_ACTIVE_TOL)) r.active |= GW_DESIGN_ACTIVE_SPEED;
+    if (pb->j_hi > pb->j_lo && (j >= pb->j_hi * (1 - GWI_ACTIVE_TOL) || j <= pb->j_lo * (1 + GWI_ACTIVE_TOL)))
+        r.active |= GW_DESIGN_ACTIVE_INERTIA;
+    for (size_t i = 0; i < ngain; ++i) {
+        double h2 = (j * w) * (j * w), cs = pb->c_scaled ? c[i] / h2 : c[i];
+        double kr = pb->k_hi - pb->k_lo, cr = pb->c_hi - pb->c_lo;
+        if ((kr > 0 && (k[i] - pb->k_lo < GWI_ACTIVE_TOL * kr || pb->k_hi - k[i] < GWI_ACTIVE_TOL * kr)) ||
+            (cr > 0 && (cs - pb->c_lo < GWI_ACTIVE_TOL * cr || pb->c_hi - cs < GWI_ACTIVE_TOL * cr)))
+            r.active |= GW_DESIGN_ACTIVE_GAINS;
+    }
+    r.refined = stage == 2;
+    r.max_real_eig = maxre;
+    r.evaluations_linear = evl;
+    r.evaluations_time = evt;
+    memcpy(out, &r, out->struct_size < sizeof r ? out->struct_size : sizeof r);
+    if (seas) {
+        const size_t stride = seas[0].struct_size;
+        for (size_t s = 0; s < pb->ns; ++s) {
+            gw_design_sea e;
+            gw_design_sea *dst = (gw_design_sea *)(void *)((unsigned char *)seas + s * stride);
+            size_t gi = ngain == 1 ? 0 : s;
+            memset(&e, 0, sizeof e);
+            e.struct_size = stride;
+            e.hs = pb->sea[s].hs, e.tp = pb->sea[s].tp, e.probability = pb->sea[s].p;
+            e.stiffness = k[gi], e.damping = c[gi];
+            e.absorbed_power = o[s].mean;
+            e.net_power = o[s].net;
+            e.net_power_linear = lin[s].net;
+            e.flux = pb->sea[s].flux;
+            e.capture_width = e.flux > 0 ? o[s].mean / e.flux : 0.0;
+            e.precession = o[s].prec;
+            e.peak_torque = o[s].torque;
+            e.peak_power = o[s].ppeak;
+            e.motor_peak_power = o[s].motor;
+            e.status = o[s].status;
+            memcpy(dst, &e, stride < sizeof e ? stride : sizeof e);
+        }
+    }
+}
+
+static gw_status check_outputs(const problem *pb, const gw_design_result *out, const gw_design_sea *seas,
+                               size_t cap)
+{
+    if (!out || out->struct_size < sizeof(size_t)) return GW_EINVAL;
+    if (seas) {
+        size_t stride = seas[0].struct_size;
+        if (stride < sizeof(size_t) || stride % sizeof(double) != 0 || cap < pb->ns) return GW_EINVAL;
+        for (size_t s = 1; s < pb->ns; ++s)
+            if (((const gw_design_sea *)(const void *)((const unsigned char *)seas + s * stride))->struct_size !=
+                stride)
+                return GW_EINVAL;
+    }
+    return GW_OK;
+}
+
+gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, double spin_speed,
+                             size_t n_gains, const double *stiffness, const double *damping, int stage,
+                             gw_design_result *out, gw_design_sea *seas, size_t cap)
+{
+    problem pb;
+    gw_status st;
+    sea_eval *o = NULL, *lin = NULL;
+    if (!stiffness || !damping || (stage != GW_DESIGN_STAGE_LINEAR && stage != GW_DESIGN_STAGE_TIME_DOMAIN))
+        return GW_EINVAL;
+    if (!isfinite(spin_inertia) || !isfinite(spin_speed)) return GW_ENONFINITE;
+    if (!(spin_inertia > 0.0)) return GW_EINVAL;
+    st = problem_setup(p, &pb);
+    if (st != GW_OK) return st;
+    st = check_outputs(&pb, out, seas, cap);
+    if (st == GW_OK && n_gains != 1 && n_gains != pb.ns) st = GW_EINVAL;
+    for (size_t i = 0; st == GW_OK && i < n_gains; ++i) {
+        double mre;
+        if (!isfinite(stiffness[i]) || !isfinite(damping[i])) st = GW_ENONFINITE;
+        else if (damping[i] < 0.0) st = GW_EINVAL;
+        else if (stability_margin(&pb, spin_inertia, spin_speed, stiffness[i], damping[i], &mre) >= 1.0) {
+            dlog(p, GW_EUNSTABLE, "design: gains k %g, c %g are not stable (max Re lambda %g 1/s)",
+                 stiffness[i], damping[i], mre);
+            st = GW_EUNSTABLE;
+        }
+    }
+    if (st == GW_OK) {
+        o = calloc(pb.ns, sizeof *o);
+        lin = calloc(pb.ns, sizeof *lin);
+        if (!o || !lin) st = GW_ENOMEM;
+    }
+    if (st == GW_OK) st = eval_design(&pb, 1, spin_inertia, spin_speed, stiffness, damping, n_gains, lin);
+    if (st == GW_OK && stage == 2) {
+        pb.stage = 2;
+        st = eval_design(&pb, 2, spin_inertia, spin_speed, stiffness, damping, n_gains, o);
+    } else if (st == GW_OK) {
+        memcpy(o, lin, pb.ns * sizeof *o);
+    }
+    if (st == GW_OK)
+        write_outputs(&pb, stage, spin_inertia, spin_speed, stiffness, damping, n_gains, o, lin,
+                      total_net(&pb, lin), out, seas, 0, stage == 2 ? 1 : 0);
+    free(o), free(lin);
+    problem_free(&pb);
+    return st;
+}
+
+#ifndef GW_HAVE_NLOPT
+gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, gw_design_sea *seas,
+                             size_t cap)
+{
+    (void)out, (void)seas, (void)cap;
+    if (p && p->log) p->log(p->log_user, GW_EUNSUP, "design: gyrowec was built without NLopt");
+    return GW_EUNSUP;
+}
+#else
+/* ---- the outer optimisation ------------------------------------------------------------- */
+typedef struct outer_ctx {
+    problem *pb;
+    sea_eval *o;
+    double *ks, *cs;   /* schedule gains of the current evaluation */
+    double *best_ks, *best_cs;
+    double cons[NCON + 1];
+    double last_x[4];
+    int last_valid;
+} outer_ctx;
+
+/* evaluates x: fills ctx->o, ctx->cons, returns the net power (or -inf) */
+static double outer_eval(outer_ctx *cx, const double *x)
+{
+    problem *pb = cx->pb;
+    point q = decode(pb, x);
+    size_t ngain = 1;
+    double mre, net;
+    gw_status st;
+    int d = pb->dim;
+    if (cx->last_valid && memcmp(cx->last_x, x, (size_t)d * sizeof *x) == 0) return total_net(pb, cx->o);
+    if (pb->p->pto_mode == GW_DESIGN_PTO_SCHEDULE) {
+        ngain = pb->ns;
+        for (size_t s = 0; s < pb->ns; ++s) {
+            double f;
+            inner_best(pb, s, q.j, q.w, &cx->ks[s], &cx->cs[s], &f);
+        }
+        cx->cons[NCON] = -1.0;
+        for (size_t s = 0; s < pb->ns; ++s)
+            cx->cons[NCON] = fmax(cx->cons[NCON], stability_margin(pb, q.j, q.w, cx->ks[s], cx->cs[s], &mre));
+    } else {
+        cx->ks[0] = q.k, cx->cs[0] = q.c;
+        cx->cons[NCON] = stability_margin(pb, q.j, q.w, q.k, q.c, &mre);
+    }
+    st = eval_design(pb, pb->stage, q.j, q.w, cx->ks, cx->cs, ngain, cx->o);
+    if (st != GW_OK) {
+        if (pb->fail == GW_OK) pb->fail = st;
+        for (int i = 0; i <= NCON; ++i) cx->cons[i] = INFINITY;
+        cx->last_valid = 0;
+        return -INFINITY;
+    }
+    constraints(pb, cx->o, 0, pb->ns, cx->cons);
+    net = total_net(pb, cx->o);
+    if (!isfinite(net)) {
+        for (int i = 0; i <= NCON; ++i) cx->cons[i] = INFINITY;
+        net = -INFINITY;
+    }
+    memcpy(cx->last_x, x, (size_t)d * sizeof *x);
+    cx->last_valid = 1;
+    ++pb->nevals;
+    if (pb->stage == 2) ++pb->nevals_td;
+    else ++pb->nevals_total_lin;
+    if (pb->p->progress) pb->p->progress(pb->p->progress_user, pb->stage, pb->nevals, pb->budget);
+    /* keep the best feasible point (strictly better only: deterministic) */
+    {
+        int feas = 1;
+        for (int i = 0; i <= NCON; ++i)
+            if (!(cx->cons[i] <= 0.0)) feas = 0;
+        if (feas && (!pb->have_best || net > pb->best_f)) {
+            pb->best_f = net;
+            pb->have_best = 1;
+            memcpy(pb->best_x, x, (size_t)d * sizeof *x);
+            memcpy(cx->best_ks, cx->ks, ngain * sizeof *cx->ks);
+            memcpy(cx->best_cs, cx->cs, ngain * sizeof *cx->cs);
+        }
+    }
+    return net;
+}
+
+static double obj_penalised(unsigned n, const double *x, double *grad, void *data)
+{
+    outer_ctx *cx = data;
+    double net = outer_eval(cx, x), pen = 0;
+    (void)n, (void)grad;
+    if (!isfinite(net)) return 1e3;
+    for (int i = 0; i <= NCON; ++i) pen += fmax(cx->cons[i], 0.0);
+    return -net / cx->pb->bound + 10.0 * pen;
+}
+
+static double obj_plain(unsigned n, const double *x, double *grad, void *data)
+{
+    outer_ctx *cx = data;
+    double net = outer_eval(cx, x);
+    (void)n, (void)grad;
+    return isfinite(net) ? -net / cx->pb->bound : 1e3;
+}
+
+typedef struct con_ctx {
+    outer_ctx *cx;
+    int i;
+} con_ctx;
+
+static double con_fn(unsigned n, const double *x, double *grad, void *data)
+{
+    con_ctx *cc = data;
+    (void)n, (void)grad;
+    (void)outer_eval(cc->cx, x);
+    return fmin(cc->cx->cons[cc->i], 1e3);
+}
+
+static int any_constraint(const problem *pb)
+{
+    const gw_design_params *p = pb->p;
+    return !isinf(p->precession_limit) || !isinf(p->torque_max) || !isinf(p->power_max) ||
+           !isinf(p->motor_power_max);
+}
+
+static gw_status local_stage(outer_ctx *cx, double *x, unsigned budget, double step, int plain_ok)
+{
+    problem *pb = cx->pb;
+    const unsigned d = (unsigned)pb->dim;
+    double lb[4] = {0, 0, 0, 0}, ub[4] = {1, 1, 1, 1}, f = 0, dx[4];
+    con_ctx cc[NCON + 1];
+    int constrained = any_constraint(pb) || pb->stage == 2;
+    nlopt_opt o = nlopt_create(constrained || !plain_ok ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, d);
+    if (!o) return GW_ENOMEM;
+    nlopt_set_lower_bounds(o, lb);
+    nlopt_set_upper_bounds(o, ub);
+    if (constrained || !plain_ok) {
+        nlopt_set_min_objective(o, obj_plain, cx);
+        for (int i = 0; i <= NCON; ++i) {
+            cc[i].cx = cx, cc[i].i = i;
+            nlopt_add_inequality_constraint(o, con_fn, &cc[i], 1e-9);
+        }
+    } else {
+        nlopt_set_min_objective(o, obj_penalised, cx);
+    }
+    nlopt_set_maxeval(o, (int)budget);
+    nlopt_set_xtol_rel(o, pb->p->xtol_rel);
+    nlopt_set_xtol_abs1(o, pb->p->xtol_rel);
+    for (unsigned i = 0; i < d; ++i) dx[i] = step;
+    nlopt_set_initial_step(o, dx);
+    for (unsigned i = 0; i < d; ++i) x[i] = fmin(fmax(x[i], 0.0), 1.0);
+    nlopt_result res = nlopt_optimize(o, x, &f);
+    nlopt_destroy(o);
+    if (pb->fail != GW_OK) return pb->fail;
+    if (res < 0 && res != NLOPT_ROUNDOFF_LIMITED && res != NLOPT_FORCED_STOP) {
+        dlog(pb->p, GW_ENOCONV, "design: NLopt local stage failed (%d)", (int)res);
+        return GW_ENOCONV;
+    }
+    return GW_OK;
+}
+
+gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, gw_design_sea *seas,
+                             size_t cap)
+{
+    problem pb;
+    outer_ctx cx;
+    gw_status st;
+    double x[4] = {0.5, 0.5, 0.5, 0.5}, lin_opt, lin_x[4];
+    size_t ngain;
+    sea_eval *lin = NULL;
+    st = problem_setup(p, &pb);
+    if (st != GW_OK) return st;
+    st = check_outputs(&pb, out, seas, cap);
+    if (st != GW_OK) {
+        problem_free(&pb);
+        return st;
+    }
+    ngain = p->pto_mode == GW_DESIGN_PTO_SCHEDULE ? pb.ns : 1;
+    memset(&cx, 0, sizeof cx);
+    cx.pb = &pb;
+    cx.o = calloc(pb.ns, sizeof *cx.o);
+    lin = calloc(pb.ns, sizeof *lin);
+    cx.ks = calloc(ngain, sizeof *cx.ks), cx.cs = calloc(ngain, sizeof *cx.cs);
+    cx.best_ks = calloc(ngain, sizeof *cx.ks), cx.best_cs = calloc(ngain, sizeof *cx.cs);
+    if (!cx.o || !lin || !cx.ks || !cx.cs || !cx.best_ks || !cx.best_cs) st = GW_ENOMEM;
+    pb.free_j = pb.j_hi > pb.j_lo;
+    pb.free_w = pb.w_hi > pb.w_lo;
+    pb.dim = pb.free_j + pb.free_w + (p->pto_mode == GW_DESIGN_PTO_ONE ? 2 : 0);
+    pb.stage = 1;
+    pb.budget = (size_t)p->global_evals + p->local_evals;
+
+    if (st == GW_OK && pb.dim == 0) {
+        /* schedule with a fixed device: one evaluation */
+        (void)outer_eval(&cx, x);
+        st = pb.fail;
+    } else if (st == GW_OK) {
+        if (p->global_evals > 0) {
+            double lb[4] = {0, 0, 0, 0}, ub[4] = {1, 1, 1, 1}, f = 0;
+            nlopt_opt o = nlopt_create(NLOPT_GN_DIRECT_L, (unsigned)pb.dim);
+            if (!o) st = GW_ENOMEM;
+            else {
+                nlopt_set_lower_bounds(o, lb);
+                nlopt_set_upper_bounds(o, ub);
+                nlopt_set_min_objective(o, obj_penalised, &cx);
+                nlopt_set_maxeval(o, (int)p->global_evals);
+                (void)nlopt_optimize(o, x, &f);
+                nlopt_destroy(o);
+                st = pb.fail;
+            }
+            if (st == GW_OK && pb.have_best) memcpy(x, pb.best_x, sizeof x);
+        }
+        if (st == GW_OK && p->local_evals > 0) st = local_stage(&cx, x, p->local_evals, 0.05, 1);
+    }
+    if (st == GW_OK && !pb.have_best) {
+        dlog(p, GW_EINVAL, "design: infeasible: no stable design within the bounds meets the constraints "
+             "(%zu linear evaluations)", pb.nevals_total_lin);
+        st = GW_EINVAL;
+    }
+    point q = {0, 0, 0, 0};
+    if (st == GW_OK) {
+        memcpy(lin_x, pb.best_x, sizeof lin_x);
+        q = decode(&pb, lin_x);
+        if (ngain == 1) cx.best_ks[0] = q.k, cx.best_cs[0] = q.c;
+        memcpy(cx.ks, cx.best_ks, ngain * sizeof *cx.ks);
+        memcpy(cx.cs, cx.best_cs, ngain * sizeof *cx.cs);
+        st = eval_design(&pb, 1, q.j, q.w, cx.ks, cx.cs, ngain, lin);
+        lin_opt = total_net(&pb, lin);
+        dlog(p, GW_OK, "design: linear optimum %.6g W (J %g kg m^2, speed %g rad/s) after %zu evaluations",
+             lin_opt, q.j, q.w, pb.nevals_total_lin);
+    }
+    if (st == GW_OK && p->refine && ngain == 1 && pb.dim > 0) {
+        /* stage 2: time-domain refinement from the linear optimum */
+        pb.stage = 2;
+        pb.have_best = 0;
+        pb.nevals = 0;
+        pb.budget = p->refine_evals;
+        cx.last_valid = 0;
+        memcpy(x, lin_x, sizeof x);
+        (void)outer_eval(&cx, x); /* the start point */
+        st = pb.fail;
+        if (st == GW_OK && p->refine_evals > 1) st = local_stage(&cx, x, p->refine_evals - 1, 0.02, 0);
+        if (st == GW_OK && !pb.have_best) {
+            dlog(p, GW_EINVAL, "design: infeasible in the time domain: no evaluated design met every "
+                 "constraint (%zu runs of all sea states)", pb.nevals_td);
+            st = GW_EINVAL;
+        }
+        if (st == GW_OK) {
+            q = decode(&pb, pb.best_x);
+            cx.best_ks[0] = q.k, cx.best_cs[0] = q.c;
+            st = eval_design(&pb, 2, q.j, q.w, cx.best_ks, cx.best_cs, 1, cx.o);
+        }
+        if (st == GW_OK) {
+            sea_eval *lin2 = calloc(pb.ns, sizeof *lin2);
+            if (!lin2) st = GW_ENOMEM;
+            else {
+                (void)eval_design(&pb, 1, q.j, q.w, cx.best_ks, cx.best_cs, 1, lin2);
+                write_outputs(&pb, 2, q.j, q.w, cx.best_ks, cx.best_cs, 1, cx.o, lin2, lin_opt, out, seas,
+                              pb.nevals_total_lin, pb.nevals_td);
+                free(lin2);
+            }
+        }
+    } else if (st == GW_OK) {
+        if (p->refine && ngain != 1)
+            dlog(p, GW_OK, "design: the time-domain refinement tunes one PTO set only; the schedule "
+                 "is the linear one (use gw_design_evaluate to check it in the time domain)");
+        write_outputs(&pb, 1, q.j, q.w, cx.best_ks, cx.best_cs, ngain, lin, lin, lin_opt, out, seas,
+                      pb.nevals_total_lin, 0);
+    }
+    free(cx.o), free(lin), free(cx.ks), free(cx.cs), free(cx.best_ks), free(cx.best_cs);
+    problem_free(&pb);
+    return st;
+}
+#endif

@@ -1,0 +1,372 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Site design (gw_design_optimize, gw_design_evaluate) on the paper's hull:
+ * - regular sea: the optimiser recovers the analytic optima of physics.md
+ *   section 4 (conjugate c*, k* and the bound F^2/(8 R_h); tuned c = H^2/|Z_h|
+ *   at k = I_eps w^2 and F^2/(4(|Z_h| + R_h))) to 1e-4; a schedule recovers
+ *   the conjugate gains of each sea state;
+ * - the unstable conjugate case (paper flywheel at 5 rad/s, H ~ 2 H_max) is
+ *   refused by gw_design_evaluate and the optimiser returns a stable design
+ *   (eigenvalues checked here);
+ * - small irregular scatter: the optimum is at least as good as the best
+ *   feasible point of a dense grid over the same variables; after the
+ *   time-domain refinement every constraint holds in the time domain;
+ * - same inputs, same optimum, bit for bit;
+ * - infeasible constraints and inverted bounds: GW_EINVAL, nothing written.
+ */
+#include "gw_test.h"
+#include "gw_paper.h"
+
+#include <gyrowec/analysis.h>
+#include <gyrowec/design.h>
+
+#include <math.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+static gw_hull_params hull;
+static gw_gyro_params gyro;
+
+static int setup(void **state)
+{
+    (void)state;
+    gw_paper_hull(&hull);
+    gw_paper_gyro(&gyro);
+    return 0;
+}
+
+static gw_design_scatter *one_bin(double height, double period)
+{
+    gw_design_scatter *s = NULL;
+    double p = 1.0;
+    gw_assert_ok(gw_design_scatter_create(1, &height, &period, &p, GW_DESIGN_PERIOD_TP, NULL, NULL, &s));
+    return s;
+}
+
+static void regular_params(gw_design_params *p, const gw_design_scatter *s)
+{
+    gw_assert_ok(gw_design_params_init(p));
+    p->hull = &hull, p->gyro = &gyro, p->scatter = s;
+    p->sea_kind = GW_DESIGN_SEA_REGULAR;
+    p->excitation_flat = GW_PAPER_MOMENT; /* H = 2 m: F = 9434 N m */
+}
+
+static void test_regular_conjugate(void **state)
+{
+    (void)state;
+    const double w = GW_PAPER_OMEGA;
+    gw_design_scatter *s = one_bin(2.0, 2 * PI / w);
+    gw_design_params p;
+    regular_params(&p, s);
+    gw_linear_optimum o;
+    gw_assert_ok(gw_linear_optimize(&hull, &gyro, w, GW_PAPER_MOMENT, INFINITY, &o));
+    gw_design_result r;
+    memset(&r, 0, sizeof r);
+    r.struct_size = sizeof r;
+    gw_assert_ok(gw_design_optimize(&p, &r, NULL, 0));
+    print_message("conjugate: k %.8g (%.8g), c %.8g (%.8g), P %.8g W (bound %.8g W), %zu evaluations\n",
+                  r.stiffness, o.k_conjugate, r.damping, o.c_conjugate, r.mean_net_power, o.power_bound,
+                  r.evaluations_linear);
+    gw_assert_near(r.stiffness, o.k_conjugate, 1e-4, 0);
+    gw_assert_near(r.damping, o.c_conjugate, 1e-4, 0);
+    gw_assert_near(r.mean_net_power, o.power_bound, 1e-8, 0);
+    gw_assert_near(r.spin_inertia, gyro.spin_inertia, 0, 0);
+    gw_assert_near(r.spin_speed, gyro.spin_speed, 0, 0);
+    assert_true(r.max_real_eig < 0.0);
+    assert_int_equal(r.refined, 0);
+    assert_int_equal(r.active, 0);
+    /* the tuned optimum: k fixed at I_eps w^2 */
+    p.stiffness_min = p.stiffness_max = o.k_resonant;
+    gw_assert_ok(gw_design_optimize(&p, &r, NULL, 0));
+    gw_assert_near(r.stiffness, o.k_resonant, 1e-15, 0);
+    gw_assert_near(r.damping, o.c_tuned, 1e-4, 0);
+    gw_assert_near(r.mean_net_power, o.power_tuned, 1e-8, 0);
+    print_message("tuned: c %.8g (%.8g), P %.8g W (%.8g W)\n", r.damping, o.c_tuned, r.mean_net_power,
+                  o.power_tuned);
+    gw_design_scatter_free(s);
+}
+
+static void test_regular_schedule(void **state)
+{
+    (void)state;
+    const double w[3] = {3.5, 4.31, 4.0}, hgt[3] = {2.0, 1.0, 0.5}, pr[3] = {0.2, 0.5, 0.3};
+    double per[3];
+    for (int i = 0; i < 3; ++i) per[i] = 2 * PI / w[i];
+    gw_design_scatter *s = NULL;
+    gw_assert_ok(gw_design_scatter_create(3, hgt, per, pr, GW_DESIGN_PERIOD_TP, NULL, NULL, &s));
+    gw_design_params p;
+    regular_params(&p, s);
+    p.pto_mode = GW_DESIGN_PTO_SCHEDULE;
+    gw_design_result r;
+    r.struct_size = sizeof r;
+    gw_design_sea seas[3];
+    for (int i = 0; i < 3; ++i) seas[i].struct_size = sizeof seas[i];
+    gw_assert_ok(gw_design_optimize(&p, &r, seas, 3));
+    double total = 0;
+    for (int i = 0; i < 3; ++i) {
+        gw_linear_optimum o;
+        const double f = GW_PAPER_MOMENT * hgt[i] / 2;
+        gw_assert_ok(gw_linear_optimize(&hull, &gyro, w[i], f, INFINITY, &o));
+        gw_assert_near(seas[i].tp, per[i], 1e-15, 0);
+        gw_assert_near(seas[i].stiffness, o.k_conjugate, 1e-4, 0);
+        gw_assert_near(seas[i].damping, o.c_conjugate, 1e-4, 0);
+        gw_assert_near(seas[i].net_power, o.power_bound, 1e-8, 0);
+        total += pr[i] * o.power_bound;
+    }
+    gw_assert_near(r.mean_net_power, total, 1e-8, 0);
+    gw_assert_near(r.aep_kwh, total * 8.766, 1e-12, 0);
+    gw_design_scatter_free(s);
+}
+
+static void test_unstable_case_refused_and_avoided(void **state)
+{
+    (void)state;
+    const double w = 5.0;
+    gw_design_scatter *s = one_bin(2.0, 2 * PI / w);
+    gw_design_params p;
+    regular_params(&p, s);
+    gw_linear_optimum o;
+    gw_assert_ok(gw_linear_optimize(&hull, &gyro, w, GW_PAPER_MOMENT, INFINITY, &o));
+    assert_true(o.k_conjugate < 0); /* H > H_max: the conjugate optimum is unstable */
+    gw_design_result r, keep;
+    memset(&r, 0x77, sizeof r);
+    r.struct_size = sizeof r;
+    keep = r;
+    double k = o.k_conjugate, c = o.c_conjugate;
+    gw_assert_status(gw_design_evaluate(&p, gyro.spin_inertia, gyro.spin_speed, 1, &k, &c,
+                                        GW_DESIGN_STAGE_LINEAR, &r, NULL, 0),
+                     GW_EUNSTABLE);
+    assert_memory_equal(&r, &keep, sizeof r);
+    /* the optimiser, even allowed negative stiffness, returns a stable design */
+    p.stiffness_min = 2.0 * o.k_conjugate;
+    p.stiffness_max = 2.0 * o.k_resonant;
+    gw_assert_ok(gw_design_optimize(&p, &r, NULL, 0));
+    gw_gyro_params g = gyro;
+    gw_pto_params pt;
+    gw_pto_params_init(&pt);
+    pt.stiffness = r.stiffness, pt.damping = r.damping;
+    double re[20], im[20];
+    size_t n = 0;
+    gw_assert_ok(gw_linear_eigenvalues(&hull, &g, &pt, re, im, 20, &n));
+    double mx = -INFINITY;
+    for (size_t i = 0; i < n; ++i) mx = fmax(mx, re[i]);
+    print_message("unstable conjugate k* = %.4g; returned k %.4g, c %.4g, P %.6g W of bound %.6g W, max Re %.3g\n",
+                  o.k_conjugate, r.stiffness, r.damping, r.mean_net_power, o.power_bound, mx);
+    assert_true(mx <= -p.min_decay_rate * (1 - 1e-9));
+    assert_true(r.stiffness > 0.0);
+    gw_assert_near(r.max_real_eig, mx, 1e-12, 1e-12);
+    assert_true(r.mean_net_power < o.power_bound);
+    assert_true(r.mean_net_power > 0.5 * o.power_bound);
+    gw_design_scatter_free(s);
+}
+
+/* 2 x 2 irregular scatter, J and speed free */
+static gw_design_scatter *small_scatter(void)
+{
+    const double hs[4] = {0.5, 0.5, 1.0, 1.0}, tp[4] = {1.5, 2.0, 1.5, 2.0}, pr[4] = {0.4, 0.3, 0.2, 0.1};
+    gw_design_scatter *s = NULL;
+    gw_assert_ok(gw_design_scatter_create(4, hs, tp, pr, GW_DESIGN_PERIOD_TP, NULL, NULL, &s));
+    return s;
+}
+
+static void site_params(gw_design_params *p, const gw_design_scatter *s)
+{
+    gw_assert_ok(gw_design_params_init(p));
+    p->hull = &hull, p->gyro = &gyro, p->scatter = s;
+    p->excitation_flat = GW_PAPER_MOMENT;
+    p->components = 32;
+    p->inertia_min = 1.5, p->inertia_max = 4.0;
+    p->speed_min = 100.0, p->speed_max = 300.0;
+    p->precession_limit = 60.0 * PI / 180.0;
+    p->generator_efficiency = 0.9;
+}
+
+static void test_scatter_beats_dense_grid(void **state)
+{
+    (void)state;
+    gw_design_scatter *s = small_scatter();
+    gw_design_params p;
+    site_params(&p, s);
+    gw_design_result r;
+    r.struct_size = sizeof r;
+    gw_assert_ok(gw_design_optimize(&p, &r, NULL, 0));
+    /* dense grid over the same box: J (log), speed, k, c; feasible (precession) and stable only */
+    gw_design_result g;
+    g.struct_size = sizeof g;
+    double best = -INFINITY, bj = 0, bw = 0, bk = 0, bc = 0;
+    const int n = 9;
+    const double kmax = 2.5 * r.stiffness, cmax = 2.5 * r.damping;
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b)
+            for (int i = 1; i <= n; ++i)
+                for (int j = 1; j <= n; ++j) {
+                    double jj = 1.5 * pow(4.0 / 1.5, a / (n - 1.0)), ww = 100.0 + 200.0 * b / (n - 1.0);
+                    double k = kmax * i / n, c = cmax * j / n * pow(jj * ww / (r.spin_inertia * r.spin_speed), 2);
+                    gw_status st = gw_design_evaluate(&p, jj, ww, 1, &k, &c, GW_DESIGN_STAGE_LINEAR, &g, NULL, 0);
+                    if (st == GW_EUNSTABLE) continue;
+                    gw_assert_ok(st);
+                    if (g.max_precession > p.precession_limit) continue;
+                    if (g.mean_net_power > best) best = g.mean_net_power, bj = jj, bw = ww, bk = k, bc = c;
+                }
+    print_message("optimum %.6g W (J %.4g, speed %.4g, k %.4g, c %.4g, active 0x%x, %zu evals); "
+                  "best of a %d^4 grid %.6g W (J %.4g, speed %.4g, k %.4g, c %.4g)\n",
+                  r.mean_net_power, r.spin_inertia, r.spin_speed, r.stiffness, r.damping, r.active,
+                  r.evaluations_linear, n, best, bj, bw, bk, bc);
+    assert_true(isfinite(best));
+    assert_true(r.mean_net_power >= best);
+    assert_true(r.max_precession <= p.precession_limit * (1 + 1e-9));
+    assert_true(r.max_real_eig < 0);
+    gw_design_scatter_free(s);
+}
+
+static void test_time_domain_refinement_constraints_hold(void **state)
+{
+    (void)state;
+    gw_design_scatter *s = small_scatter();
+    gw_design_params p;
+    site_params(&p, s);
+    p.power_max = 1500.0;
+    p.refine = 1;
+    p.refine_evals = 12;
+    p.duration = 80.0, p.window = 60.0;
+    p.threads = 2;
+    gw_design_result r;
+    gw_design_sea seas[4];
+    r.struct_size = sizeof r;
+    for (int i = 0; i < 4; ++i) seas[i].struct_size = sizeof seas[i];
+    gw_assert_ok(gw_design_optimize(&p, &r, seas, 4));
+    assert_int_equal(r.refined, 1);
+    print_message("refined: %.6g W (linear optimum %.6g W; linear model at the refined design %.6g W), "
+                  "J %.4g speed %.4g k %.4g c %.4g, max precession %.2f deg, active 0x%x, %zu runs\n",
+                  r.mean_net_power, r.linear_optimum_power, r.mean_net_power_linear, r.spin_inertia,
+                  r.spin_speed, r.stiffness, r.damping, r.max_precession * 180 / PI, r.active,
+                  r.evaluations_time);
+    /* check it again independently through gw_design_evaluate in the time domain */
+    gw_design_result e;
+    gw_design_sea es[4];
+    e.struct_size = sizeof e;
+    for (int i = 0; i < 4; ++i) es[i].struct_size = sizeof es[i];
+    gw_assert_ok(gw_design_evaluate(&p, r.spin_inertia, r.spin_speed, 1, &r.stiffness, &r.damping,
+                                    GW_DESIGN_STAGE_TIME_DOMAIN, &e, es, 4));
+    gw_assert_near(e.mean_net_power, r.mean_net_power, 1e-12, 0);
+    for (int i = 0; i < 4; ++i) {
+        assert_int_equal(es[i].status, GW_OK);
+        assert_true(es[i].precession <= p.precession_limit);
+        assert_true(es[i].peak_power <= p.power_max);
+        gw_assert_near(es[i].absorbed_power, seas[i].absorbed_power, 1e-12, 0);
+        assert_true(es[i].net_power <= es[i].absorbed_power); /* eta_g < 1 */
+    }
+    assert_true(r.max_real_eig < 0);
+    gw_design_scatter_free(s);
+}
+
+static void test_reproducible(void **state)
+{
+    (void)state;
+    gw_design_scatter *s = small_scatter();
+    gw_design_params p;
+    site_params(&p, s);
+    gw_design_result r1, r2;
+    gw_design_sea s1[4], s2[4];
+    memset(&r1, 0, sizeof r1), memset(&r2, 0xff, sizeof r2);
+    memset(s1, 0, sizeof s1), memset(s2, 0xff, sizeof s2);
+    r1.struct_size = r2.struct_size = sizeof r1;
+    for (int i = 0; i < 4; ++i) s1[i].struct_size = s2[i].struct_size = sizeof s1[i];
+    /* a PTO power rating at half the unconstrained optimum's peak power */
+    gw_assert_ok(gw_design_optimize(&p, &r1, s1, 4));
+    double pk = 0;
+    for (int i = 0; i < 4; ++i) pk = fmax(pk, s1[i].peak_power);
+    p.power_max = 0.5 * pk;
+    memset(s1, 0, sizeof s1);
+    for (int i = 0; i < 4; ++i) s1[i].struct_size = sizeof s1[i];
+    gw_assert_ok(gw_design_optimize(&p, &r1, s1, 4));
+    gw_assert_ok(gw_design_optimize(&p, &r2, s2, 4));
+    assert_memory_equal(&r1, &r2, offsetof(gw_design_result, evaluations_time) + sizeof(size_t));
+    for (int i = 0; i < 4; ++i) {
+        assert_memory_equal(&s1[i].stiffness, &s2[i].stiffness, sizeof(double));
+        assert_memory_equal(&s1[i].net_power, &s2[i].net_power, sizeof(double));
+    }
+    assert_true(r1.active & GW_DESIGN_ACTIVE_POWER);
+    for (int i = 0; i < 4; ++i) assert_true(s1[i].peak_power <= p.power_max * (1 + 1e-9));
+    print_message("power rating %.4g W: %.6g W, active 0x%x (twice bit-identical)\n", p.power_max,
+                  r1.mean_net_power, r1.active);
+    gw_design_scatter_free(s);
+}
+
+static void test_infeasible_and_bad_input(void **state)
+{
+    (void)state;
+    gw_design_scatter *s = small_scatter();
+    gw_design_params p;
+    site_params(&p, s);
+    gw_test_log log;
+    memset(&log, 0, sizeof log);
+    p.log = gw_test_log_fn, p.log_user = &log;
+    gw_design_result r, keep;
+    gw_design_sea seas[4], seas_keep[4];
+    memset(&r, 0x3c, sizeof r);
+    r.struct_size = sizeof r;
+    keep = r;
+    memset(seas, 0x3c, sizeof seas);
+    for (int i = 0; i < 4; ++i) seas[i].struct_size = sizeof seas[i];
+    memcpy(seas_keep, seas, sizeof seas);
+    /* a motor rating no spinning flywheel can meet */
+    p.motor_power_max = 1e-9;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    assert_true(gw_test_log_contains(&log, "infeasible"));
+    assert_memory_equal(&r, &keep, sizeof r);
+    assert_memory_equal(seas, seas_keep, sizeof seas);
+    p.motor_power_max = INFINITY;
+    /* rim speed below the minimum speed */
+    p.rim_radius = 0.2, p.rim_speed_max = 10.0;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    p.rim_radius = 0;
+    /* inverted bounds, bad values */
+    p.inertia_min = 5.0;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    p.inertia_min = 1.5;
+    p.damping_min = 10, p.damping_max = 1;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    p.damping_min = p.damping_max = NAN;
+    p.precession_limit = NAN;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_ENONFINITE);
+    p.precession_limit = 1.0;
+    p.generator_efficiency = 1.5;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    p.generator_efficiency = 1.0;
+    p.excitation_flat = 0.0;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    p.excitation_flat = GW_PAPER_MOMENT;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 3), GW_EINVAL);  /* cap too small */
+    gw_assert_status(gw_design_optimize(NULL, &r, seas, 4), GW_EINVAL);
+    gw_assert_status(gw_design_optimize(&p, NULL, seas, 4), GW_EINVAL);
+    p.struct_size = 8;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    p.struct_size = sizeof p;
+    assert_memory_equal(&r, &keep, sizeof r);
+    assert_memory_equal(seas, seas_keep, sizeof seas);
+    double k = 100, c = -1;
+    gw_assert_status(gw_design_evaluate(&p, 3.0, 200.0, 1, &k, &c, GW_DESIGN_STAGE_LINEAR, &r, NULL, 0),
+                     GW_EINVAL);
+    c = 1;
+    gw_assert_status(gw_design_evaluate(&p, 3.0, 200.0, 2, &k, &c, GW_DESIGN_STAGE_LINEAR, &r, NULL, 0),
+                     GW_EINVAL);
+    gw_assert_status(gw_design_evaluate(&p, 3.0, 200.0, 1, &k, &c, 7, &r, NULL, 0), GW_EINVAL);
+    assert_memory_equal(&r, &keep, sizeof r);
+    gw_design_scatter_free(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup(test_regular_conjugate, setup),
+        cmocka_unit_test_setup(test_regular_schedule, setup),
+        cmocka_unit_test_setup(test_unstable_case_refused_and_avoided, setup),
+        cmocka_unit_test_setup(test_scatter_beats_dense_grid, setup),
+        cmocka_unit_test_setup(test_time_domain_refinement_constraints_hold, setup),
+        cmocka_unit_test_setup(test_reproducible, setup),
+        cmocka_unit_test_setup(test_infeasible_and_bad_input, setup),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
