@@ -23,3 +23,9 @@ else()
   add_test(NAME demo COMMAND hydro_info "${CMAKE_CURRENT_SOURCE_DIR}/data/paper_kernel.csv")
 endif()
 set_tests_properties(demo PROPERTIES LABELS "demo;examples")
+
+# design_site writes into the build tree by default, never the source tree.
+if(TARGET design_site)
+  target_compile_definitions(design_site PRIVATE
+    GW_EXAMPLE_OUT_DEFAULT="${CMAKE_CURRENT_BINARY_DIR}/design_site_out")
+endif()
