@@ -57,3 +57,8 @@ foreach(src IN LISTS GW_TEST_SOURCES)
     set_tests_properties(${name}_f PROPERTIES LABELS "${label};float" TIMEOUT 600)
   endif()
 endforeach()
+
+# The design optimiser needs NLopt; without it its test exits 77 (skipped, visibly).
+if(TEST test_design_optimize)
+  set_tests_properties(test_design_optimize PROPERTIES SKIP_RETURN_CODE 77)
+endif()

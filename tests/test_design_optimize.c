@@ -21,6 +21,7 @@
 #include <gyrowec/design.h>
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #define PI 3.14159265358979323846
@@ -359,6 +360,11 @@ static void test_infeasible_and_bad_input(void **state)
 
 int main(void)
 {
+    /* built without NLopt: the optimiser is GW_EUNSUP; skip visibly (ctest SKIP_RETURN_CODE 77) */
+    if (gw_design_optimize(NULL, NULL, NULL, 0) == GW_EUNSUP) {
+        printf("[  SKIP    ] gyrowec was built without NLopt (libnlopt-dev): gw_design_optimize unsupported\n");
+        return 77;
+    }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup(test_regular_conjugate, setup),
         cmocka_unit_test_setup(test_regular_schedule, setup),
