@@ -73,6 +73,7 @@ static void usage(FILE *f, const char *argv0)
             "  --motor-power-max W   spin-motor rating (peak electrical) [W]; default 5000\n"
             "  --eta-g X, --eta-m X  generator, motor efficiency (0, 1]; default 0.9, 0.85\n"
             "  --schedule            PTO gains per sea state (linear stage only)\n"
+            "  --df                  linear stage with the describing-function rule (analysis.h)\n"
             "  --no-refine           skip the time-domain refinement\n"
             "  --refine-evals N      time-domain refinement budget [runs of all sea states]; default 25\n"
             "  --duration S          time-domain run length [s] (statistics over the last 3/4); default 160\n"
@@ -86,7 +87,7 @@ static void usage(FILE *f, const char *argv0)
 int main(int argc, char **argv)
 {
     const char *scatter_path = NULL, *out = GW_EXAMPLE_OUT_DEFAULT;
-    int csv = 0, schedule = 0, refine = 1;
+    int csv = 0, schedule = 0, refine = 1, dfrule = 0;
     double jmin = 1.5, jmax = 6.0, rpm_min = 1000, rpm_max = 3000, rim_r = 0, rim_v = 0;
     double prec_deg = 60, pmax = 3000, tmax = INFINITY, mmax = 5000, eta_g = 0.9, eta_m = 0.85, dur = 160;
     unsigned refine_evals = 25, threads = 0;
@@ -113,6 +114,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--eta-g") && more) eta_g = atof(argv[++i]);
         else if (!strcmp(a, "--eta-m") && more) eta_m = atof(argv[++i]);
         else if (!strcmp(a, "--schedule")) schedule = 1;
+        else if (!strcmp(a, "--df")) dfrule = 1;
         else if (!strcmp(a, "--no-refine")) refine = 0;
         else if (!strcmp(a, "--refine-evals") && more) refine_evals = (unsigned)atoi(argv[++i]);
         else if (!strcmp(a, "--duration") && more) dur = atof(argv[++i]);
@@ -181,6 +183,7 @@ int main(int argc, char **argv)
     p.generator_efficiency = eta_g, p.motor_efficiency = eta_m;
     p.pto_mode = schedule ? GW_DESIGN_PTO_SCHEDULE : GW_DESIGN_PTO_ONE;
     p.refine = refine && !schedule;
+    p.describing_function = dfrule;
     p.refine_evals = refine_evals;
     p.duration = dur, p.window = 0.75 * dur;
     p.threads = threads;

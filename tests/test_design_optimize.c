@@ -88,6 +88,41 @@ static void test_regular_conjugate(void **state)
     gw_design_scatter_free(s);
 }
 
+/* with the describing-function rule the optimum is gw_linear_optimize_df's conjugate one */
+static void test_regular_describing_function(void **state)
+{
+    (void)state;
+    const double w = GW_PAPER_OMEGA, f = 0.5 * GW_PAPER_MOMENT;
+    gw_design_scatter *s = one_bin(1.0, 2 * PI / w);
+    gw_design_params p;
+    regular_params(&p, s);
+    p.describing_function = 1;
+    gw_linear_optimum o, ol;
+    gw_assert_ok(gw_linear_optimize_df(&hull, &gyro, w, f, INFINITY, &o));
+    gw_assert_ok(gw_linear_optimize(&hull, &gyro, w, f, INFINITY, &ol));
+    gw_design_result r;
+    r.struct_size = sizeof r;
+    gw_design_sea sea;
+    sea.struct_size = sizeof sea;
+    gw_assert_ok(gw_design_optimize(&p, &r, &sea, 1));
+    print_message("describing function: k %.8g (%.8g; linear %.8g), c %.8g (%.8g; linear %.8g), eps0 %.4f rad, "
+                  "P %.8g W (bound %.8g W)\n",
+                  r.stiffness, o.k_conjugate, ol.k_conjugate, r.damping, o.c_conjugate, ol.c_conjugate,
+                  r.max_precession, r.mean_net_power, o.power_bound);
+    gw_assert_near(r.stiffness, o.k_conjugate, 1e-4, 0);
+    gw_assert_near(r.damping, o.c_conjugate, 1e-4, 0);
+    gw_assert_near(r.mean_net_power, o.power_bound, 1e-8, 0);
+    /* the DF gains differ from the linear ones (the test can fail) */
+    assert_true(fabs(o.c_conjugate / ol.c_conjugate - 1.0) > 0.05);
+    /* 2 J1(eps0) = F |Z_h| / (2 R_h w H) at the optimum */
+    double re, im, ratio;
+    gw_assert_ok(gw_linear_hull_impedance(&hull, &gyro, w, &re, &im));
+    gw_assert_ok(gw_linear_df_ratio(r.max_precession, &ratio));
+    gw_assert_near(ratio * r.max_precession, f * hypot(re, im) / (2 * re * w * gyro.spin_inertia * gyro.spin_speed),
+                   1e-6, 0);
+    gw_design_scatter_free(s);
+}
+
 static void test_regular_schedule(void **state)
 {
     (void)state;
@@ -367,6 +402,7 @@ int main(void)
     }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup(test_regular_conjugate, setup),
+        cmocka_unit_test_setup(test_regular_describing_function, setup),
         cmocka_unit_test_setup(test_regular_schedule, setup),
         cmocka_unit_test_setup(test_unstable_case_refused_and_avoided, setup),
         cmocka_unit_test_setup(test_scatter_beats_dense_grid, setup),

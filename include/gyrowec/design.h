@@ -176,6 +176,10 @@ typedef struct gw_design_params {
                                         coupled linear system has Re <= -min_decay_rate [1/s], >= 0;
                                         default 0.05 (a gimbal that drifts back within ~20 s) */
 
+    int describing_function;       /**< 1 = linear stage with the describing-function rule
+                                        H_eff = H 2 J1(eps_a)/eps_a (analysis.h), eps_a = the precession
+                                        amplitude (regular) or sqrt(2) x RMS (irregular), solved per sea
+                                        state (smallest root); default 0 (plain linear) */
     unsigned global_evals;         /**< DIRECT budget (0 = skip the global stage); default 600 */
     unsigned local_evals;          /**< linear local polish budget; default 400 */
     double xtol_rel;               /**< relative tolerance on the variables; default 1e-10 */

@@ -381,11 +381,12 @@ static double net_gauss(double m, double s, double eta)
 }
 
 /* ---- linear model of one sea state -------------------------------------------------- */
-static void eval_linear(const problem *pb, size_t s, double j, double w, double k, double c, sea_eval *o)
+static void eval_linear_h(const problem *pb, size_t s, double j, double w, double h, double k, double c,
+                          sea_eval *o)
 {
     const sea_data *d = &pb->sea[s];
     const gw_design_params *p = pb->p;
-    const double ii = pb->ratio * j, ieps = ii + pb->igx, h = j * w, extra = ii + pb->igy;
+    const double ii = pb->ratio * j, ieps = ii + pb->igx, extra = ii + pb->igy;
     double m = 0, se = 0, su = 0, sx = 0, sv = 0, sa = 0;
     double reg_b = 0, reg_u = 0, reg_v = 0, reg_x = 0;
     for (size_t i = 0; i < d->n; ++i) {
@@ -423,6 +424,56 @@ static void eval_linear(const problem *pb, size_t s, double j, double w, double 
         o->ppeak = pf * pf * s_tu * 0.5 * (1.0 + rho);
         o->motor = j * w * 0.5 * pf * pf * (sqrt(sa * se) + sqrt(sv * su)) / p->motor_efficiency;
     }
+}
+
+/* equivalent precession amplitude of a linear evaluation */
+static double eps_amp(const problem *pb, const sea_eval *o)
+{
+    return pb->regular ? o->prec : sqrt(2.0) * o->prec / pb->p->peak_factor;
+}
+
+/* 2 J1(x)/x (x >= 0, < 4 pi) through the analysis module */
+static double df(double x)
+{
+    double r = 1.0;
+    if (gw_linear_df_ratio(x, &r) != GW_OK) r = 0.0;
+    return r;
+}
+
+/* linear model, or with the describing-function rule: the smallest eps_a > 0
+   with eps_a = eps_lin(H 2 J1(eps_a)/eps_a), by a scan and bisection on
+   (0, 3.8317) (the first zero of J1); the eps_lin(H) branch when none */
+static void eval_linear(const problem *pb, size_t s, double j, double w, double k, double c, sea_eval *o)
+{
+    const double h = j * w, xz = 3.8317059702075123;
+    if (!pb->p->describing_function) {
+        eval_linear_h(pb, s, j, w, h, k, c, o);
+        return;
+    }
+    sea_eval t;
+    double lo = 0.0, glo, hi = 0.0, ghi = 0.0;
+    eval_linear_h(pb, s, j, w, h, k, c, &t);
+    glo = 0.0 - eps_amp(pb, &t); /* g(0) = -eps_lin(H) <= 0 */
+    int found = 0;
+    for (int i = 1; i <= 24 && !found; ++i) {
+        double x = xz * i / 25.0;
+        eval_linear_h(pb, s, j, w, h * df(x), k, c, &t);
+        double g = x - eps_amp(pb, &t);
+        if (g >= 0.0) hi = x, ghi = g, found = 1;
+        else lo = x, glo = g;
+    }
+    if (!found || glo == 0.0) {
+        eval_linear_h(pb, s, j, w, h, k, c, o);
+        return;
+    }
+    (void)ghi;
+    for (int it = 0; it < 40; ++it) {
+        double x = 0.5 * (lo + hi);
+        eval_linear_h(pb, s, j, w, h * df(x), k, c, &t);
+        if (x - eps_amp(pb, &t) >= 0.0) hi = x;
+        else lo = x;
+    }
+    eval_linear_h(pb, s, j, w, h * df(hi), k, c, o);
 }
 
 /* ---- time-domain model: one sweep of the given sea states ---------------------------- */
