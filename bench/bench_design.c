@@ -96,6 +96,7 @@ int main(int argc, char **argv)
            "%.4g W (J %.4g, %.0f rpm, k %.4g, c %.4g)\n",
            t[1], r.evaluations_linear, r.mean_net_power, r.spin_inertia, r.spin_speed * 30 / PI, r.stiffness,
            r.damping);
+    fflush(stdout);
     p.refine = 1;
     p.refine_evals = full ? 40 : 10;
     p.duration = full ? 200.0 : 100.0;
