@@ -294,6 +294,12 @@ static void test_time_domain_refinement_constraints_hold(void **state)
         assert_true(es[i].net_power <= es[i].absorbed_power); /* eta_g < 1 */
     }
     assert_true(r.max_real_eig < 0);
+    /* the same optimum bit for bit on one thread instead of two */
+    gw_design_result r1;
+    r1.struct_size = sizeof r1;
+    p.threads = 1;
+    gw_assert_ok(gw_design_optimize(&p, &r1, NULL, 0));
+    assert_memory_equal(&r1, &r, sizeof r);
     gw_design_scatter_free(s);
 }
 
@@ -393,6 +399,45 @@ static void test_infeasible_and_bad_input(void **state)
     gw_design_scatter_free(s);
 }
 
+/* every allocation of the library can fail: a clear GW_ENOMEM, nothing written, nothing leaked */
+static void test_allocation_failures(void **state)
+{
+    (void)state;
+    gw_design_scatter *s = small_scatter();
+    gw_design_params p;
+    site_params(&p, s);
+    p.global_evals = 20, p.local_evals = 10;
+    gw_design_result r, keep;
+    gw_design_sea seas[4];
+    memset(&r, 0x21, sizeof r);
+    r.struct_size = sizeof r;
+    keep = r;
+    for (int i = 0; i < 4; ++i) seas[i].struct_size = sizeof seas[i];
+    gw_alloc_reset();
+    gw_assert_ok(gw_design_optimize(&p, &r, seas, 4));
+    const long n = gw_alloc_count();
+    assert_int_equal(gw_alloc_count(), gw_free_count());
+    assert_true(n > 0);
+    int failures = 0;
+    for (long k = 1; k <= n; ++k) {
+        gw_design_result t = keep;
+        gw_alloc_reset();
+        gw_alloc_fail_nth(k);
+        gw_status st = gw_design_optimize(&p, &t, seas, 4);
+        gw_alloc_fail_nth(0);
+        /* the failed call returned NULL (counted, never freed); everything else was freed */
+        assert_int_equal(gw_alloc_count(), gw_free_count() + 1);
+        if (st != GW_OK) {
+            gw_assert_status(st, GW_ENOMEM);
+            assert_memory_equal(&t, &keep, sizeof t);
+            ++failures;
+        }
+    }
+    assert_true(failures > 0);
+    print_message("%ld allocations per run; each failed once: %d runs returned GW_ENOMEM\n", n, failures);
+    gw_design_scatter_free(s);
+}
+
 int main(void)
 {
     /* built without NLopt: the optimiser is GW_EUNSUP; skip visibly (ctest SKIP_RETURN_CODE 77) */
@@ -409,6 +454,7 @@ int main(void)
         cmocka_unit_test_setup(test_time_domain_refinement_constraints_hold, setup),
         cmocka_unit_test_setup(test_reproducible, setup),
         cmocka_unit_test_setup(test_infeasible_and_bad_input, setup),
+        cmocka_unit_test_setup(test_allocation_failures, setup),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

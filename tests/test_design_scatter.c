@@ -150,12 +150,47 @@ static void test_bad_input(void **state)
     gw_design_scatter_free(NULL);
 }
 
+static void test_load_allocation_failures(void **state)
+{
+    (void)state;
+    char text[8192] = "hs,tp,p\n";
+    for (int i = 0; i < 150; ++i) {
+        char row[64];
+        snprintf(row, sizeof row, "%.2f,%.2f,1\n", 0.1 + 0.01 * i, 1.0 + 0.01 * i);
+        strcat(text, row);
+    }
+    const char *path = write_file("scatter_big.csv", text);
+    gw_design_scatter *s = NULL, *keep = (gw_design_scatter *)&text;
+    gw_alloc_reset();
+    gw_assert_ok(gw_design_scatter_load(path, NULL, NULL, &s));
+    assert_int_equal(gw_design_scatter_size(s), 150);
+    bin(s, 149, 0.1 + 1.49, 1.0 + 1.49, 1.0 / 150);
+    gw_design_scatter_free(s);
+    const long n = gw_alloc_count();
+    for (long k = 1; k <= n; ++k) {
+        s = keep;
+        gw_alloc_reset();
+        gw_alloc_fail_nth(k);
+        gw_status st = gw_design_scatter_load(path, NULL, NULL, &s);
+        gw_alloc_fail_nth(0);
+        if (st == GW_OK) {
+            gw_design_scatter_free(s);
+        } else {
+            gw_assert_status(st, GW_ENOMEM);
+            assert_ptr_equal(s, keep);
+        }
+        /* (leaks: the reader grows its rows with realloc, which the counters cannot
+           balance; the asan preset checks them) */
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_long_format),
         cmocka_unit_test(test_matrix_format),
         cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_load_allocation_failures),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -127,13 +127,13 @@ typedef struct sea_eval {
 
 static void problem_free(problem *pb)
 {
-    if (!pb->sea) return;
-    for (size_t s = 0; s < pb->ns; ++s) {
-        free(pb->sea[s].w), free(pb->sea[s].f), free(pb->sea[s].zh0), free(pb->sea[s].comp);
-    }
+    if (pb->sea)
+        for (size_t s = 0; s < pb->ns; ++s)
+            free(pb->sea[s].w), free(pb->sea[s].f), free(pb->sea[s].zh0), free(pb->sea[s].comp);
     free(pb->sea);
     free(pb->td);
     pb->sea = NULL;
+    pb->td = NULL;
 }
 
 static int finite_pos(double x) { return isfinite(x) && x > 0.0; }
