@@ -583,6 +583,7 @@ static double stability_margin(const problem *pb, double j, double w, double k, 
     return (r.max_real + pb->p->min_decay_rate) / fmax(pb->p->min_decay_rate, 1.0);
 }
 
+#ifdef GW_HAVE_NLOPT
 /* ---- the map from the unit box to the physical variables ------------------------------- */
 typedef struct point {
     double j, w, k, c;
@@ -607,7 +608,6 @@ static point decode(const problem *pb, const double *x)
     return q;
 }
 
-#ifdef GW_HAVE_NLOPT
 /* ---- schedule: best (k, c) of one sea state for a given device (linear) ----------------- */
 typedef struct inner_ctx {
     problem *pb;
