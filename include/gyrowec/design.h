@@ -139,6 +139,17 @@ typedef enum gw_design_pto_mode {
 /** Progress callback: stage 1 (linear) or 2 (time domain), evaluations done, budget. */
 typedef void (*gw_design_progress_fn)(void *user, int stage, size_t done, size_t budget);
 
+/**
+ * Combine callback for sharded time-domain stages (MPI or any launcher):
+ * `buf` holds `bytes` bytes, zero except for this process's shard; on return
+ * it must hold the bitwise OR of every process's buffer (each byte is non-zero
+ * in one shard at most), e.g. MPI_Allreduce(MPI_IN_PLACE, buf, bytes,
+ * MPI_BYTE, MPI_BOR, comm). Called collectively after every time-domain
+ * evaluation; every process then continues with the same numbers, so every
+ * process returns the same optimum. Return GW_OK or an error to abort.
+ */
+typedef gw_status (*gw_design_combine_fn)(void *user, void *buf, size_t bytes);
+
 /** A design problem; fill with gw_design_params_init(), then set the pointers. */
 typedef struct gw_design_params {
     size_t struct_size;            /**< sizeof(gw_design_params), set by init */
@@ -188,6 +199,11 @@ typedef struct gw_design_params {
     double dt;                     /**< time step [s]; default 0.01 */
     double duration, window;       /**< per run and statistics window [s]; default 200, 150 */
     unsigned threads;              /**< stage 2 threads; 0 = online processors */
+    size_t shard_index;            /**< stage 2: this process computes the sea states with
+                                        index % shard_count == shard_index; default 0 */
+    size_t shard_count;            /**< >= 1; default 1; > 1 needs combine */
+    gw_design_combine_fn combine;  /**< required when shard_count > 1 (see the type) */
+    void *combine_user;            /**< passed to combine */
 
     gw_log_fn log;                 /**< optional notes (normalisation, infeasibility, stages) */
     void *log_user;

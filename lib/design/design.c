@@ -82,6 +82,8 @@ gw_status gw_design_params_init(gw_design_params *p)
     p->duration = 200.0;
     p->window = 150.0;
     p->threads = 0;
+    p->shard_index = 0;
+    p->shard_count = 1;
     return GW_OK;
 }
 
@@ -169,6 +171,8 @@ static gw_status check_params(const gw_design_params *p)
         return GW_EINVAL;
     if (!finite_pos(p->xtol_rel) || !finite_pos(p->dt) || !finite_pos(p->duration) ||
         !finite_pos(p->window) || p->window > p->duration || p->dt > p->window)
+        return GW_EINVAL;
+    if (p->shard_count < 1 || p->shard_index >= p->shard_count || (p->shard_count > 1 && !p->combine))
         return GW_EINVAL;
     if (p->rim_radius < 0.0 || isnan(p->rim_radius) || (p->rim_radius > 0.0 && !finite_pos(p->rim_speed_max)))
         return GW_EINVAL;
@@ -502,18 +506,33 @@ static gw_status eval_td(problem *pb, double j, double w, const double *k, const
     }
     for (size_t s = 0; s < pb->ns; ++s) wd[s] = pb->sea[s].wp, waves[s] = pb->sea[s].wave;
     st = GW_OK;
+    /* zero-filled so that the shards of several processes combine by OR */
+    memset(pb->td, 0, pb->ns * sizeof *pb->td);
     if (ngain == 1) {
         sp.n_waves = pb->ns, sp.waves = waves, sp.wave_omega = wd;
         sp.n_stiffness = 1, sp.stiffness = k, sp.n_damping = 1, sp.damping = c;
+        sp.shard_index = p->shard_index, sp.shard_count = p->shard_count;
         st = gw_sweep_run(&sp, pb->td, pb->ns);
     } else {
         for (size_t s = 0; s < pb->ns && st == GW_OK; ++s) {
+            if (s % p->shard_count != p->shard_index) continue;
             sp.n_waves = 1, sp.waves = &waves[s], sp.wave_omega = &wd[s];
             sp.n_stiffness = 1, sp.stiffness = &k[s], sp.n_damping = 1, sp.damping = &c[s];
             st = gw_sweep_run(&sp, &pb->td[s], 1);
         }
     }
     free(wd), free(waves);
+    /* every process must take part in the combine, even after a local failure:
+       a failed shard is marked so that all processes see it */
+    if (p->shard_count > 1) {
+        if (st != GW_OK)
+            for (size_t s = p->shard_index; s < pb->ns; s += p->shard_count) pb->td[s].status = st;
+        gw_status cs = p->combine(p->combine_user, pb->td, pb->ns * sizeof *pb->td);
+        if (cs != GW_OK) return cs;
+        st = GW_OK;
+        for (size_t s = 0; s < pb->ns; ++s)
+            if (pb->td[s].status == GW_ENOMEM) st = GW_ENOMEM;
+    }
     if (st != GW_OK) return st;
     for (size_t s = 0; s < pb->ns; ++s) {
         const gw_sweep_result *r = &pb->td[s];
