@@ -152,6 +152,29 @@ static void test_regular_schedule(void **state)
     }
     gw_assert_near(r.mean_net_power, total, 1e-8, 0);
     gw_assert_near(r.aep_kwh, total * 8.766, 1e-12, 0);
+    /* with a precession limit below the conjugate amplitude of the largest sea
+       state, that sea's gains change and its precession sits at the limit;
+       the others keep their conjugate gains */
+    gw_linear_optimum o0;
+    gw_assert_ok(gw_linear_optimize(&hull, &gyro, w[0], GW_PAPER_MOMENT, INFINITY, &o0));
+    gw_linear_result lr;
+    gw_pto_params pt;
+    gw_pto_params_init(&pt);
+    pt.stiffness = o0.k_conjugate, pt.damping = o0.c_conjugate;
+    gw_assert_ok(gw_linear_response(&hull, &gyro, &pt, w[0], GW_PAPER_MOMENT, &lr));
+    p.precession_limit = 0.8 * lr.precession_amp;
+    gw_assert_ok(gw_design_optimize(&p, &r, seas, 3));
+    gw_assert_near(seas[0].precession, p.precession_limit, 1e-6, 0);
+    assert_true(seas[0].net_power < o0.power_bound);
+    assert_true(r.active & GW_DESIGN_ACTIVE_PRECESSION);
+    for (int i = 1; i < 3; ++i) {
+        gw_linear_optimum o;
+        gw_assert_ok(gw_linear_optimize(&hull, &gyro, w[i], GW_PAPER_MOMENT * hgt[i] / 2, INFINITY, &o));
+        assert_true(seas[i].precession < p.precession_limit);
+        gw_assert_near(seas[i].damping, o.c_conjugate, 1e-4, 0);
+    }
+    print_message("schedule with a precession limit %.4f rad: sea 0 at %.6f rad, %.6g W of %.6g W\n",
+                  p.precession_limit, seas[0].precession, seas[0].net_power, o0.power_bound);
     gw_design_scatter_free(s);
 }
 

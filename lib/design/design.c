@@ -560,13 +560,13 @@ static gw_status eval_td(problem *pb, double j, double w, const double *k, const
     return GW_OK;
 }
 
-/* constraint values g <= 0 (relative), over the sea states in [s0, s1) */
+/* constraint values g <= 0 (relative), over the n sea-state records o[0..n) */
 #define NCON 4
-static void constraints(const problem *pb, const sea_eval *o, size_t s0, size_t s1, double g[NCON])
+static void constraints(const problem *pb, const sea_eval *o, size_t n, double g[NCON])
 {
     const gw_design_params *p = pb->p;
     double mp = 0, mt = 0, mw = 0, mm = 0;
-    for (size_t s = s0; s < s1; ++s) {
+    for (size_t s = 0; s < n; ++s) {
         if (o[s].status != GW_OK) {
             mp = mt = mw = mm = INFINITY;
             break;
@@ -643,7 +643,7 @@ static double inner_obj(unsigned n, const double *x, double *grad, void *data)
     (void)n, (void)grad;
     q = decode(pb, x);
     eval_linear(pb, ic->s, pb->fix_j, pb->fix_w, q.k, q.c, &o);
-    constraints(pb, &o, ic->s, ic->s + 1, g);
+    constraints(pb, &o, 1, g);
     for (int i = 0; i < NCON; ++i) pen += fmax(g[i], 0.0);
     pen += fmax(stability_margin(pb, pb->fix_j, pb->fix_w, q.k, q.c, &mre), 0.0);
     return -o.net / pb->sea[ic->s].bound + 10.0 * pen;
@@ -731,7 +731,7 @@ static void write_outputs(problem *pb, int stage, double j, double w, const doub
     {
         int saved = pb->stage;
         pb->stage = stage;
-        constraints(pb, o, 0, pb->ns, g);
+        constraints(pb, o, pb->ns, g);
         pb->stage = saved;
         /* the torque rating in the time domain: active if the linear estimate reaches it */
         if (stage == 2 && !isinf(p->torque_max)) {
@@ -892,7 +892,7 @@ static double outer_eval(outer_ctx *cx, const double *x)
         cx->last_valid = 0;
         return -INFINITY;
     }
-    constraints(pb, cx->o, 0, pb->ns, cx->cons);
+    constraints(pb, cx->o, pb->ns, cx->cons);
     net = total_net(pb, cx->o);
     if (!isfinite(net)) {
         for (int i = 0; i <= NCON; ++i) cx->cons[i] = INFINITY;
