@@ -275,7 +275,8 @@ typedef enum gw_design_stage {
  * @param cap         entries in seas (>= the scatter size when seas is not NULL).
  * @return GW_OK; GW_EINVAL (NULL, invalid params or values, bad struct_size);
  *         GW_ENONFINITE; GW_ENOMEM; GW_ESIZE (band outside the RAO data);
- *         GW_EUNSTABLE (the gains are not asymptotically stable: nothing written).
+ *         GW_EUNSTABLE (the gains are not asymptotically stable: nothing written);
+ *         the status of p->combine (time domain with shard_count > 1: collective).
  */
 GW_API gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, double spin_speed,
                                     size_t n_gains, const double *stiffness, const double *damping,
@@ -289,7 +290,10 @@ GW_API gw_status gw_design_evaluate(const gw_design_params *p, double spin_inert
  * @return GW_OK; the statuses of gw_design_evaluate; GW_EINVAL with a log
  *         message when no feasible stable design exists within the bounds
  *         (infeasible constraints) or a bound is inverted; GW_ENOCONV (NLopt
- *         failed); GW_EUNSUP (built without NLopt). Nothing is written on failure.
+ *         failed); GW_EUNSUP (built without NLopt); the status of p->combine.
+ *         Nothing is written on failure.
+ * @note With shard_count > 1 every process must call it with the same
+ *       parameters (except shard_index): the combine callback is collective.
  */
 GW_API gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out,
                                     gw_design_sea *seas, size_t cap);
