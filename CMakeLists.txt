@@ -103,9 +103,19 @@ if(GW_WITH_HDF5)
 endif()
 # ---- end HDF5 ----------------------------------------------------------------
 
+# NLopt (Debian libnlopt-dev) for the design optimiser; without it the
+# gw_design_* optimisers return GW_EUNSUP (the scatter reader still works).
+option(GW_WITH_NLOPT "Optimise designs with NLopt (needs libnlopt-dev)" ON)
+if(GW_WITH_NLOPT)
+  pkg_check_modules(NLOPT IMPORTED_TARGET nlopt)
+  if(NOT NLOPT_FOUND)
+    message(STATUS "NLopt not found (apt-get install libnlopt-dev): gw_design_optimize returns GW_EUNSUP")
+  endif()
+endif()
+
 # ---- sources -------------------------------------------------------------
 set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control body)
-set(GW_HOST_MODULES hydro radfit sea analysis sweep bind)
+set(GW_HOST_MODULES hydro radfit sea analysis sweep bind design)
 set(GW_RUNTIME_SOURCES)
 foreach(m IN LISTS GW_RUNTIME_MODULES)
   file(GLOB _s CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lib/${m}/*.c")
@@ -139,6 +149,10 @@ if(GW_HDF5_BUILT) # bem work: BEMIO .h5
   target_compile_definitions(gyrowec_host PRIVATE GW_HAVE_HDF5=1)
   target_link_libraries(gyrowec_host PRIVATE PkgConfig::HDF5)
 endif()
+if(NLOPT_FOUND)
+  target_compile_definitions(gyrowec_host PRIVATE GW_HAVE_NLOPT=1)
+  target_link_libraries(gyrowec_host PRIVATE PkgConfig::NLOPT)
+endif()
 
 set(GW_PUBLIC_INCLUDE
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
@@ -153,6 +167,9 @@ endif()
 if(GW_HDF5_BUILT) # bem work: BEMIO .h5
   target_link_libraries(gyrowec PRIVATE PkgConfig::HDF5)
 endif()
+if(NLOPT_FOUND)
+  target_link_libraries(gyrowec PRIVATE PkgConfig::NLOPT)
+endif()
 set_target_properties(gyrowec PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME gyrowec)
@@ -164,7 +181,7 @@ set(GW_HDF5_STATIC_LIBS)
 if(GW_HDF5_BUILT) # bem work: BEMIO .h5
   set(GW_HDF5_STATIC_LIBS ${HDF5_LINK_LIBRARIES})
 endif()
-target_link_libraries(gyrowec_static INTERFACE ${LAPACKE_LINK_LIBRARIES} ${NETCDF_LINK_LIBRARIES} ${GW_HDF5_STATIC_LIBS} blas Threads::Threads m)
+target_link_libraries(gyrowec_static INTERFACE ${LAPACKE_LINK_LIBRARIES} ${NETCDF_LINK_LIBRARIES} ${GW_HDF5_STATIC_LIBS} ${NLOPT_LINK_LIBRARIES} blas Threads::Threads m)
 set_target_properties(gyrowec_static PROPERTIES OUTPUT_NAME gyrowec EXPORT_NAME gyrowec_static)
 
 add_library(gyrowec::gyrowec ALIAS gyrowec)
@@ -228,6 +245,9 @@ endif()
 set(GW_PC_REQUIRES_PRIVATE "lapacke")
 if(NETCDF_FOUND)
   string(APPEND GW_PC_REQUIRES_PRIVATE " netcdf")
+endif()
+if(NLOPT_FOUND)
+  string(APPEND GW_PC_REQUIRES_PRIVATE " nlopt")
 endif()
 configure_file(pkgconfig/gyrowec.pc.in "${CMAKE_CURRENT_BINARY_DIR}/gyrowec.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gyrowec.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

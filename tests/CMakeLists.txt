@@ -79,3 +79,11 @@ add_test(NAME abi_v010_old_caller
          COMMAND ${CMAKE_COMMAND} -DOLD=$<TARGET_FILE:abi_v010_caller_old>
                  -DNEW=$<TARGET_FILE:abi_v010_caller_new> -P "${CMAKE_CURRENT_SOURCE_DIR}/abi_v010/compare.cmake")
 set_tests_properties(abi_v010_old_caller PROPERTIES LABELS "common" TIMEOUT 120)
+
+# The design optimiser needs NLopt; without it its test exits 77 (skipped, visibly).
+if(TEST test_design_optimize)
+  set_tests_properties(test_design_optimize PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+if(TEST test_design_mpi)
+  set_tests_properties(test_design_mpi PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -29,6 +29,7 @@
 #include "analysis.h"
 #include "body_analysis.h"
 #include "sweep.h"
+#include "design.h"
 #endif
 
 #endif /* GYROWEC_GYROWEC_H */
