@@ -16,7 +16,7 @@ for t in abidw abidiff; do
 done
 status=0
 for lib in gyrowec gyrowec_f; do
-  so=$(ls "$build"/lib$lib.so.*.*.* 2>/dev/null | head -1 || true)
+  so=$(readlink -f "$build/lib$lib.so" 2>/dev/null || true); [ -f "$so" ] || so=""
   base="$here/abi/lib$lib.abi"
   if [ -z "$so" ]; then
     [ "$lib" = gyrowec_f ] && { echo "check-abi: no libgyrowec_f in $build (float build off): skipped"; continue; }

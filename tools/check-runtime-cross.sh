@@ -57,13 +57,20 @@ for prec in double float; do
     status=1
   fi
   text=$("$SIZE" -t "$dir/libgyrowec_rt.a" | tail -1 | awk '{print $1}')
-  # the six-DOF module (lib/body) is optional for a pitch-only firmware
-  # (gc-sections drops it): its flash has its own budget
+  # Budgets per part a firmware links (gc-sections drops the others): the
+  # pitch-only simulator path (common cummins gyro pto wave sim, sim_io
+  # included) 16 KiB; the PTO controller (lib/control) 4 KiB; the six-DOF
+  # body (lib/body) 12 KiB. docs/embedding.md lists the figures.
   btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
-  ptext=$((text - btext))
-  echo "  flash of the runtime tier ($prec, all functions, -Os): $text B text ($ptext B pitch-only tier + $btext B six-DOF body)"
+  ctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
+  ptext=$((text - btext - ctext))
+  echo "  flash of the runtime tier ($prec, all functions, -Os): $text B text ($ptext B pitch-only simulator + $ctext B controller + $btext B six-DOF body)"
   if [ "$prec" = float ] && [ "$ptext" -gt 16384 ]; then
-    echo "check-runtime-cross: the float pitch-only runtime tier is $ptext B of flash, over the 16 KiB budget" >&2
+    echo "check-runtime-cross: the float pitch-only simulator tier is $ptext B of flash, over the 16 KiB budget" >&2
+    status=1
+  fi
+  if [ "$prec" = float ] && [ "$ctext" -gt 4096 ]; then
+    echo "check-runtime-cross: the float controller is $ctext B of flash, over its 4 KiB budget" >&2
     status=1
   fi
   if [ "$prec" = float ] && [ "$btext" -gt 12288 ]; then

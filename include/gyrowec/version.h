@@ -12,7 +12,7 @@
 #define GYROWEC_VERSION_H
 
 #define GW_VERSION_MAJOR 0
-#define GW_VERSION_MINOR 1
+#define GW_VERSION_MINOR 2
 #define GW_VERSION_PATCH 0
 
 /** major*10000 + minor*100 + patch, e.g. 0.1.0 -> 100. */
