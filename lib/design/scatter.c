@@ -185,7 +185,11 @@ static int has_word_(const char *s, const char *w, int prefix)
     size_t i;
     for (i = 0; s[i] && i + 1 < sizeof low; ++i) low[i] = (char)tolower((unsigned char)s[i]);
     low[i] = '\0';
-    return prefix ? strncmp(low, w, strlen(w)) == 0 : strstr(low, w) != NULL;
+    if (prefix) {
+        const size_t n = strlen(w);
+        return i >= n && memcmp(low, w, n) == 0;
+    }
+    return strstr(low, w) != NULL;
 }
 static int has_word(const char *s, const char *w) { return has_word_(s, w, 0); }
 static int starts(const char *s, const char *w) { return has_word_(s, w, 1); }

@@ -334,9 +334,10 @@ static gw_status mimo_check(const gw_radfit_mimo *f, int scaled, double trel, ch
     gw_status st = GW_OK;
     double lmin = INFINITY, wmin = NAN;
     for (size_t g = 0; g < ng && st == GW_OK; ++g) {
-        double nrm;
+        double nrm = 0.0;
         st = lam_at(&le, gw[g], &gl[g], NULL, &nrm);
-        c->kmax = fmax(c->kmax, nrm);
+        if (st == GW_OK)
+            c->kmax = fmax(c->kmax, nrm);
     }
     for (size_t g = 0; g < ng && st == GW_OK; ++g) {
         int locmin = (g == 0 || gl[g] <= gl[g - 1]) && (g + 1 == ng || gl[g] <= gl[g + 1]);
