@@ -4,6 +4,7 @@
  * reader), bounded reading of regular files only, and gw_hydro_load as
  * gw_bem_load + gw_bem_pair.
  */
+#include "common/gw_internal.h"
 #include "readers.h"
 #include "scan.h"
 
@@ -30,10 +31,16 @@ gw_status gw_hydro_load_params_init(gw_hydro_load_params *p)
     return GW_OK;
 }
 
-/* The options every load uses (the DOF pair and body are checked by the pair). */
-static gw_status check_common(const gw_hydro_load_params *p)
+/* The caller's options (NULL: defaults; any accepted struct_size, v0.2 ABI
+ * rules) copied into d and checked; the DOF pair and body are checked by the
+ * pair. */
+static gw_status load_params_in(gw_hydro_load_params *d, const gw_hydro_load_params *src)
 {
-    if (p->struct_size != sizeof *p) return GW_EINVAL;
+    gw_hydro_load_params_init(d);
+    if (!src) return GW_OK;
+    gw_status st = gwi_struct_in(d, sizeof *d, src, GWI_LAYOUT_SAME(gw_hydro_load_params));
+    if (st != GW_OK) return st;
+    const gw_hydro_load_params *p = d;
     if (!isfinite(p->rho) || !isfinite(p->g)) return GW_ENONFINITE;
     if (p->rho < 0.0 || p->g < 0.0) return GW_EINVAL;
     if (isinf(p->heading)) return GW_ENONFINITE;
@@ -274,15 +281,12 @@ static gw_status load_bem(gwi_reader *r, gw_bem **out)
     return gwi_acc_finish(&a, out);
 }
 
-gw_status gw_bem_load(const char *path, const gw_hydro_load_params *p, gw_bem **out)
+gw_status gw_bem_load(const char *path, const gw_hydro_load_params *p_in, gw_bem **out)
 {
-    gw_hydro_load_params defaults;
+    gw_hydro_load_params pc;
+    const gw_hydro_load_params *p = &pc;
     if (!path || !out) return GW_EINVAL;
-    if (!p) {
-        gw_hydro_load_params_init(&defaults);
-        p = &defaults;
-    }
-    gw_status st = check_common(p);
+    gw_status st = load_params_in(&pc, p_in);
     if (st != GW_OK) return st;
     gwi_reader r;
     gwi_reader_init(&r, path, p);
@@ -291,15 +295,12 @@ gw_status gw_bem_load(const char *path, const gw_hydro_load_params *p, gw_bem **
     return st;
 }
 
-gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p, gw_hydro **out)
+gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p_in, gw_hydro **out)
 {
-    gw_hydro_load_params defaults;
+    gw_hydro_load_params pc;
+    const gw_hydro_load_params *p = &pc;
     if (!path || !out) return GW_EINVAL;
-    if (!p) {
-        gw_hydro_load_params_init(&defaults);
-        p = &defaults;
-    }
-    gw_status st = check_common(p);
+    gw_status st = load_params_in(&pc, p_in);
     if (st != GW_OK) return st;
     gwi_reader r;
     gwi_reader_init(&r, path, p);
