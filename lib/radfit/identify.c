@@ -71,12 +71,7 @@ typedef struct rf_work {
     const gw_radfit_params *p;
 } rf_work;
 
-static void rf_log(const gw_radfit_params *p, gw_status s, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
-static void rf_log(const gw_radfit_params *p, gw_status s, const char *fmt, ...)
+void gwi_radfit_log(const gw_radfit_params *p, gw_status s, const char *fmt, ...)
 {
     if (!p || !p->log)
         return;
@@ -685,7 +680,7 @@ static size_t detect_bad(const gw_radfit_params *p, int offdiag, size_t n, const
         if (keep[i] && B[i] < 0.0) {
             keep[i] = 0;
             dropped++;
-            rf_log(p, GW_OK, "radfit: dropped w = %.6g rad/s: negative damping B = %.4g (%.2g %% of max B)",
+            gwi_radfit_log(p, GW_OK, "radfit: dropped w = %.6g rad/s: negative damping B = %.4g (%.2g %% of max B)",
                    w[i], B[i], 100.0 * B[i] / bmax);
         }
     }
@@ -711,7 +706,7 @@ static size_t detect_bad(const gw_radfit_params *p, int offdiag, size_t n, const
             if (keep[i] && d > 50.0 * med && d > 0.05 * range) {
                 keep[i] = 0;
                 dropped++;
-                rf_log(p, GW_OK,
+                gwi_radfit_log(p, GW_OK,
                        "radfit: dropped w = %.6g rad/s: %s spike (%.3g off its neighbours, %.2g %% of range)",
                        w[i], which ? "added-mass" : "damping", d, 100.0 * d / range);
             }
@@ -823,7 +818,7 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
     switch (p->ainf_mode) {
     case GW_AINF_KNOWN:
         if (!data->has_ainf) {
-            rf_log(p, GW_ESTATE, "radfit: GW_AINF_KNOWN but the data has no A_inf");
+            gwi_radfit_log(p, GW_ESTATE, "radfit: GW_AINF_KNOWN but the data has no A_inf");
             return GW_ESTATE;
         }
         known = 1;
@@ -858,7 +853,7 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
         inband += keep[i];
     }
     if (inband == 0) {
-        rf_log(p, GW_ESIZE, "radfit: no data points in the band [%g, %g] rad/s", wlo, whi);
+        gwi_radfit_log(p, GW_ESIZE, "radfit: no data points in the band [%g, %g] rad/s", wlo, whi);
         free(keep);
         free(pts);
         return GW_ESIZE;
@@ -900,7 +895,7 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
     size_t need = known ? 2 * nmin - 1 : 2 * nmin;
     /* 2m real rows; ask for at least one more point than unknowns */
     if (m < need + 1) {
-        rf_log(p, GW_ESIZE,
+        gwi_radfit_log(p, GW_ESIZE,
                "radfit: %zu usable points in the band (%zu dropped) are too few for order %zu "
                "(need %zu)",
                m, dropped, nmin, need + 1);
@@ -942,7 +937,7 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
         ks = fmax(ks, sqrt(kr * kr + ki * ki));
     }
     if (!(ks > 0.0) || !(wk.ws > 0.0)) {
-        rf_log(p, GW_ESING, "radfit: the data has no radiation (K = 0 on the band)");
+        gwi_radfit_log(p, GW_ESING, "radfit: the data has no radiation (K = 0 on the band)");
         free(pts);
         return GW_ESING;
     }
@@ -963,7 +958,7 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
         sb += (wk.b[i] - mb) * (wk.b[i] - mb);
     }
     if (!(sa > 0.0) || !(sb > 0.0)) {
-        rf_log(p, GW_ESING, "radfit: A or B is constant on the band; R^2 is undefined");
+        gwi_radfit_log(p, GW_ESING, "radfit: A or B is constant on the band; R^2 is undefined");
         free(pts);
         return GW_ESING;
     }
@@ -1006,7 +1001,7 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
     wk.jpvt = jp;
     wk.rcond_min = INFINITY;
 
-    rf_log(p, GW_OK,
+    gwi_radfit_log(p, GW_OK,
            "radfit: %zu points on [%.4g, %.4g] rad/s (%zu dropped), A_inf %s, scales w = %.4g rad/s, |K| = %.4g",
            m, wk.w[0], wk.w[m - 1], dropped, known ? "known" : "estimated", wk.ws, ks);
 
@@ -1018,7 +1013,7 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
     for (size_t n = nmin; n <= (size_t)p->order_max; ++n) {
         size_t unk = known ? 2 * n - 1 : 2 * n;
         if (m < unk + 1) {
-            rf_log(p, GW_OK, "radfit: order %zu needs %zu points, only %zu: search stops", n,
+            gwi_radfit_log(p, GW_OK, "radfit: order %zu needs %zu points, only %zu: search stops", n,
                    unk + 1, m);
             break;
         }
@@ -1026,7 +1021,7 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
         wk.rcond_min = INFINITY;
         gw_status s2 = fit_order(&wk, n, &cur);
         if (s2 != GW_OK) {
-            rf_log(p, s2, "radfit: order %zu: least-squares failure (%s)", n, gw_strerror(s2));
+            gwi_radfit_log(p, s2, "radfit: order %zu: least-squares failure (%s)", n, gw_strerror(s2));
             if (s2 == GW_ENOMEM) {
                 st = s2;
                 break;
@@ -1036,7 +1031,7 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
         int ok = cur.r2a >= p->r2_min && cur.r2b >= p->r2_min &&
                  (!p->enforce_stability || cur.stable) &&
                  (!p->enforce_passivity || cur.passive);
-        rf_log(p, GW_OK,
+        gwi_radfit_log(p, GW_OK,
                "radfit: order %zu: R2_A = %.5f, R2_B = %.5f, max Re(pole) = %.3g rad/s%s, "
                "%s (margin %.2g%s), %d SK iterations, min rcond %.2g%s, A_inf %s %.6g",
                n, cur.r2a, cur.r2b, cur.maxre,
@@ -1060,19 +1055,19 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
         }
     }
     if (st == GW_OK && !accepted && keep_best && isfinite(bestscore)) {
-        rf_log(p, GW_ENOCONV,
+        gwi_radfit_log(p, GW_ENOCONV,
                "radfit: no order in %d..%d reaches R^2 >= %g for A and B; keeping the best "
                "stable%s fit, order %zu (R2_A = %.5f, R2_B = %.5f)",
                p->order_min, p->order_max, p->r2_min, p->enforce_passivity ? ", passive" : "",
                best.n, best.r2a, best.r2b);
     } else if (st == GW_OK && !accepted) {
         if (isfinite(bestscore))
-            rf_log(p, GW_ENOCONV,
+            gwi_radfit_log(p, GW_ENOCONV,
                    "radfit: no order in %d..%d reaches R^2 >= %g for A and B; best order %zu "
                    "(R2_A = %.5f, R2_B = %.5f)",
                    p->order_min, p->order_max, p->r2_min, best.n, best.r2a, best.r2b);
         else
-            rf_log(p, GW_ENOCONV, "radfit: no stable passive fit at orders %d..%d",
+            gwi_radfit_log(p, GW_ENOCONV, "radfit: no stable passive fit at orders %d..%d",
                    p->order_min, p->order_max);
         st = GW_ENOCONV;
     }

@@ -42,22 +42,6 @@ void gwi_mimo_opts_init(gwi_mimo_opts *o)
     o->off_rel = GWI_MIMO_OFF_REL;
 }
 
-static void mlog(const gw_radfit_params *p, gw_status s, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
-static void mlog(const gw_radfit_params *p, gw_status s, const char *fmt, ...)
-{
-    if (!p || !p->log)
-        return;
-    char buf[512];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof(buf), fmt, ap);
-    va_end(ap);
-    p->log(p->log_user, s, buf);
-}
 
 /* per-pair log prefix for the SISO identification's messages */
 typedef struct pair_log {
@@ -68,7 +52,7 @@ typedef struct pair_log {
 static void pair_log_fn(void *user, gw_status s, const char *msg)
 {
     const pair_log *pl = user;
-    mlog(pl->p, s, "mimo pair (%d,%d): %s", pl->i + 1, pl->j + 1, msg);
+    gwi_radfit_log(pl->p, s, "mimo pair (%d,%d): %s", pl->i + 1, pl->j + 1, msg);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -922,13 +906,13 @@ static gw_status mimo_repair(gw_radfit_mimo *f, const gw_radfit_params *p, size_
         st = repair_solve(&rc);
         round++;
         if (st == GW_ENOCONV) {
-            mlog(p, GW_OK, "mimo: passivity repair round %d: constraints infeasible", round);
+            gwi_radfit_log(p, GW_OK, "mimo: passivity repair round %d: constraints infeasible", round);
             st = GW_OK;
             break;
         }
         if (st == GW_OK)
             st = mimo_check(f, 1, MIMO_DELTA, c);
-        mlog(p, GW_OK, "mimo: passivity repair round %d: %zu constraints, scaled margin %.3g%s",
+        gwi_radfit_log(p, GW_OK, "mimo: passivity repair round %d: %zu constraints, scaled margin %.3g%s",
              round, rc.ncon, c->margin, c->passive ? " (passive)" : "");
     }
     if (st == GW_OK && !c->passive) {
@@ -943,7 +927,7 @@ static gw_status mimo_repair(gw_radfit_mimo *f, const gw_radfit_params *p, size_
             load_res(f, best, 0.0);
             st = mimo_check(f, 1, -INFINITY, c);
             if (st == GW_OK && !c->passive) {
-                mlog(p, GW_ENOCONV, "mimo: the diagonal terms alone are not passive: no repair");
+                gwi_radfit_log(p, GW_ENOCONV, "mimo: the diagonal terms alone are not passive: no repair");
                 st = GW_ENOCONV;
             }
         }
@@ -961,7 +945,7 @@ static gw_status mimo_repair(gw_radfit_mimo *f, const gw_radfit_params *p, size_
             load_res(f, best, lo);
             st = mimo_check(f, 1, -INFINITY, c);
             f->coupling_scale = lo;
-            mlog(p, GW_ENOCONV,
+            gwi_radfit_log(p, GW_ENOCONV,
                  "mimo: WARNING the residue repair did not reach passivity in %d rounds; every "
                  "coupling term scaled by %.6f", round, lo);
         }
@@ -1164,7 +1148,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
     if (n < GW_HYDRO_MIN_POINTS)
         return GW_ESIZE;
     if (p->ainf_mode == GW_AINF_KNOWN && !a_inf) {
-        mlog(p, GW_ESTATE, "mimo: GW_AINF_KNOWN but no A_inf matrix was given");
+        gwi_radfit_log(p, GW_ESTATE, "mimo: GW_AINF_KNOWN but no A_inf matrix was given");
         return GW_ESTATE;
     }
     int act[6];
@@ -1199,7 +1183,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
             m++;
         }
     if (m < GW_HYDRO_MIN_POINTS) {
-        mlog(p, GW_ESIZE, "mimo: %zu frequencies in the band [%g, %g] rad/s", m, wlo, whi);
+        gwi_radfit_log(p, GW_ESIZE, "mimo: %zu frequencies in the band [%g, %g] rad/s", m, wlo, whi);
         return GW_ESIZE;
     }
     gw_radfit_mimo *f = calloc(1, sizeof(*f));
@@ -1257,7 +1241,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
             }
         }
     if (k > 1)
-        mlog(p, GW_OK,
+        gwi_radfit_log(p, GW_OK,
              "mimo: largest asymmetry max|K_ij - K_ji| / 2 sqrt(max|K_ii| max|K_jj|) = %.3g at "
              "(%d,%d) (the two triangles are averaged)", asym, ai + 1, aj + 1);
     /* negligible pairs */
@@ -1269,7 +1253,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
         gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, i)];
         if (!(pp->scale > od.diag_rel * dmax[i >= 3]) || pp->scale == 0.0) {
             pp->state = GWI_PAIR_DROPPED;
-            mlog(p, GW_OK, "mimo: pair (%d,%d) dropped: max|K| = %.3g is %.2g of the largest %s diagonal",
+            gwi_radfit_log(p, GW_OK, "mimo: pair (%d,%d) dropped: max|K| = %.3g is %.2g of the largest %s diagonal",
                  i + 1, i + 1, pp->scale, dmax[i >= 3] > 0.0 ? pp->scale / dmax[i >= 3] : 0.0,
                  i >= 3 ? "rotation" : "translation");
         }
@@ -1283,11 +1267,11 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
             if (di->state == GWI_PAIR_DROPPED || dj->state == GWI_PAIR_DROPPED ||
                 !(pp->scale > od.off_rel * ref)) {
                 pp->state = GWI_PAIR_DROPPED;
-                mlog(p, GW_OK, "mimo: pair (%d,%d) dropped: max|K| = %.3g is %.2g of sqrt(max|K_ii| max|K_jj|)%s",
+                gwi_radfit_log(p, GW_OK, "mimo: pair (%d,%d) dropped: max|K| = %.3g is %.2g of sqrt(max|K_ii| max|K_jj|)%s",
                      i + 1, j + 1, pp->scale, ref > 0.0 ? pp->scale / ref : 0.0,
                      (di->state == GWI_PAIR_DROPPED || dj->state == GWI_PAIR_DROPPED) ? " (a diagonal is dropped)" : "");
             } else {
-                mlog(p, GW_OK, "mimo: pair (%d,%d) kept: max|K| = %.3g is %.2g of sqrt(max|K_ii| max|K_jj|)",
+                gwi_radfit_log(p, GW_OK, "mimo: pair (%d,%d) kept: max|K| = %.3g is %.2g of sqrt(max|K_ii| max|K_jj|)",
                      i + 1, j + 1, pp->scale, pp->scale / ref);
             }
         }
@@ -1357,13 +1341,13 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
             }
             if (s2 != GW_OK) {
                 if (i == j) {
-                    mlog(p, s2, "mimo: diagonal pair (%d,%d) could not be fitted (%s)", i + 1,
+                    gwi_radfit_log(p, s2, "mimo: diagonal pair (%d,%d) could not be fitted (%s)", i + 1,
                          j + 1, gw_strerror(s2));
                     st = s2;
                     break;
                 }
                 pp->state = GWI_PAIR_DROPPED;
-                mlog(p, s2, "mimo: WARNING coupling pair (%d,%d) could not be fitted (%s): dropped",
+                gwi_radfit_log(p, s2, "mimo: WARNING coupling pair (%d,%d) could not be fitted (%s): dropped",
                      i + 1, j + 1, gw_strerror(s2));
                 continue;
             }
@@ -1374,13 +1358,13 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
             acc = pp->q.r2_added_mass >= p->r2_min && pp->q.r2_damping >= p->r2_min;
             pp->accepted = acc;
             if (!acc)
-                mlog(p, GW_ENOCONV,
+                gwi_radfit_log(p, GW_ENOCONV,
                      "mimo: WARNING pair (%d,%d) does not reach R^2 >= %g: best stable%s fit kept, "
                      "order %zu, R2_A = %.4f, R2_B = %.4f",
                      i + 1, j + 1, p->r2_min, i == j && p->enforce_passivity ? ", passive" : "",
                      pp->n, pp->q.r2_added_mass, pp->q.r2_damping);
             else
-                mlog(p, GW_OK, "mimo: pair (%d,%d): order %zu, R2_A = %.5f, R2_B = %.5f", i + 1,
+                gwi_radfit_log(p, GW_OK, "mimo: pair (%d,%d): order %zu, R2_A = %.5f, R2_B = %.5f", i + 1,
                      j + 1, pp->n, pp->q.r2_added_mass, pp->q.r2_damping);
         }
 
@@ -1392,19 +1376,19 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
             f->fitmask |= 1u << act[a];
     check c;
     if (st == GW_OK && f->fitmask == 0) {
-        mlog(p, GW_ESING, "mimo: no diagonal pair has radiation: nothing to fit");
+        gwi_radfit_log(p, GW_ESING, "mimo: no diagonal pair has radiation: nothing to fit");
         st = GW_ESING;
     }
     if (st == GW_OK)
         st = mimo_check(f, 1, MIMO_DELTA, &c);
     if (st == GW_OK) {
-        mlog(p, GW_OK, "mimo: MIMO passivity %s, scaled margin %.3g at w = %.4g rad/s",
+        gwi_radfit_log(p, GW_OK, "mimo: MIMO passivity %s, scaled margin %.3g at w = %.4g rad/s",
              c.passive ? "holds" : "VIOLATED", c.margin, c.wmin);
         if (!c.passive && p->enforce_passivity) {
             st = mimo_repair(f, p, n, omega, keepbuf, &c);
             f->repaired = 1;
             if (st == GW_ENOCONV)
-                mlog(p, GW_ENOCONV, "mimo: the passivity repair did not converge (margin %.3g)",
+                gwi_radfit_log(p, GW_ENOCONV, "mimo: the passivity repair did not converge (margin %.3g)",
                      c.margin);
             /* qualities after the repair, on the band points */
             for (int a = 0; a < k && st == GW_OK; ++a)
@@ -1431,7 +1415,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
                     gwi_mimo_pair p0 = *pp;
                     memcpy(p0.res, pp->res0, sizeof(p0.res));
                     pair_r2(&p0, f->a_inf[i * 6 + j], n, omega, kp, As, Bs, &r2a0, &r2b0);
-                    mlog(p, GW_OK,
+                    gwi_radfit_log(p, GW_OK,
                          "mimo: pair (%d,%d) repaired: residues moved %.2g relative; R2_A %.5f -> %.5f, "
                          "R2_B %.5f -> %.5f",
                          i + 1, j + 1, r0 > 0.0 ? dr / r0 : 0.0, r2a0, r2a, r2b0, r2b);
@@ -1467,7 +1451,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
         nfit += f->pair[pi].state == GWI_PAIR_FITTED;
         ndrop += f->pair[pi].state == GWI_PAIR_DROPPED;
     }
-    mlog(p, GW_OK, "mimo: %zu pairs fitted, %zu dropped, %zu states, margin %.3g", nfit, ndrop,
+    gwi_radfit_log(p, GW_OK, "mimo: %zu pairs fitted, %zu dropped, %zu states, margin %.3g", nfit, ndrop,
          f->order, f->margin);
     *out = f;
     return GW_OK;

@@ -78,4 +78,11 @@ gw_status gwi_radfit_identify(const gw_hydro *data, const gw_radfit_params *p,
  * defaults, validated (identify.c). */
 gw_status gwi_radfit_params_in(gw_radfit_params *dst, const gw_radfit_params *src);
 
+/* Log a formatted message through p->log (nothing when p or p->log is NULL). */
+void gwi_radfit_log(const gw_radfit_params *p, gw_status s, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
 #endif /* GW_RADFIT_INTERNAL_H */
