@@ -31,3 +31,13 @@ if(TARGET design_site)
   target_compile_definitions(design_site PRIVATE
     GW_EXAMPLE_OUT_DEFAULT="${CMAKE_CURRENT_BINARY_DIR}/design_site_out")
 endif()
+
+# hydro_info --whole-body on a shared raw BEM file (the MIMO radiation fit);
+# exits 77 (skipped) without the shared data.
+if(TARGET hydro_info)
+  add_test(NAME example_hydro_info_whole_body
+           COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/tests/hydro_info_whole_body.sh"
+                   $<TARGET_FILE:hydro_info> "${GW_DATA_DIR}")
+  set_tests_properties(example_hydro_info_whole_body PROPERTIES LABELS "examples;radfit"
+    ENVIRONMENT "OPENBLAS_NUM_THREADS=1" TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

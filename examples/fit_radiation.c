@@ -5,13 +5,21 @@
  * quality, Ogilvie cross-check), and optionally write a CSV of data vs fit
  * and a PNG plot (through gnuplot, when it is on PATH).
  *
- * Usage: fit_radiation FILE [--body N] [--dof I J] [--heading DEG] [--whole-body]
+ * With --whole-body, the MIMO fit of the whole body (gw_radfit_identify_body):
+ * the pair table, the MIMO passivity margin, and a CSV + PNG of the diagonal
+ * terms (data vs fit, dropped points marked) in the --out folder.
+ *
+ * Usage: fit_radiation FILE [--body N] [--dof I J] [--heading DEG]
+ *                           [--whole-body [--dofs LIST] [--out DIR]]
  *                           [--order-min N] [--order-max N] [--band WMIN WMAX]
  *                           [--ainf auto|known|estimate] [--r2 X] [--iterations N]
  *                           [--no-stability] [--no-passivity] [--verbose]
  *                           [--csv OUT.csv] [--png OUT.png]   (see --help)
  */
 #include <gyrowec/gyrowec.h>
+
+#include "gw_example.h"
+#include "gw_example_mimo.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -35,7 +43,20 @@ static void usage(FILE *o, const char *prog)
             "  --body N           body index, 0-BASED: 0 is the first body (default 0)\n"
             "  --dof I J          DOF pair, 1..6 = surge sway heave roll pitch yaw (default 5 5)\n"
             "  --heading DEG      wave heading [deg] of the excitation read (default: file's first)\n"
-            "  --whole-body       fit all 36 pairs of the body (gw_radfit_identify_body)\n"
+            "  --whole-body       MIMO fit of the whole body (gw_radfit_identify_body): every\n"
+            "                     significant pair i <= j of the --dofs (K_ij = K_ji), negligible\n"
+            "                     pairs (max|K| < 1e-3 of the diagonals) dropped; prints per pair\n"
+            "                     order, R2 of A and B, stability, SISO margin; total states,\n"
+            "                     MIMO passivity margin (>= 0 = passive), A_inf used; writes\n"
+            "                     DIR/whole_body_diag.csv (omega [rad/s]; per diagonal DOF A data\n"
+            "                     and fit [kg or kg m^2], B data and fit [N s/m or N m s/rad],\n"
+            "                     used flag: 1 fitted, 0 outside the band, -1 dropped by the fit)\n"
+            "                     and DIR/whole_body_diag.png (gnuplot, when on PATH).\n"
+            "                     --dof, --heading, --csv, --png are not used\n"
+            "  --dofs LIST        active DOFs of --whole-body: digits 1..6, e.g. 135 or 1,3,5,\n"
+            "                     or all (default all)\n"
+            "  --out DIR          output folder of --whole-body (default fit_radiation_out/\n"
+            "                     under the build tree's examples folder)\n"
             "  --order-min N      lowest order tried (default 2)\n"
             "  --order-max N      highest order tried (default 12)\n"
             "  --band WMIN WMAX   fitting band [rad/s] (default 0 0 = all frequencies)\n"
@@ -82,6 +103,143 @@ static int have_gnuplot(void)
     return ok;
 }
 
+/* CSV and PNG of the diagonal terms of a whole-body fit. */
+static void write_diag(const char *file, const gw_bem *b, size_t body, unsigned dofs,
+                       const gw_radfit_mimo *f, const gwx_mimo_log *lg, const char *dir)
+{
+    size_t n = gw_bem_frequencies(b);
+    double *w = malloc(n * sizeof *w), *A = malloc(36 * n * sizeof *A), *B = malloc(36 * n * sizeof *B);
+    if (!w || !A || !B || gw_bem_get_omega(b, w) != GW_OK ||
+        gw_bem_get_radiation(b, body, body, A, B) != GW_OK) {
+        fprintf(stderr, "cannot read the radiation data for the plot\n");
+        free(w), free(A), free(B);
+        return;
+    }
+    int diag[6], nd = 0;
+    double wlo[6], whi[6];
+    for (int d = 0; d < 6; ++d) {
+        gw_radfit_quality q = {.struct_size = sizeof q};
+        if ((dofs & (1u << d)) && gw_radfit_mimo_pair_quality(f, d + 1, d + 1, &q) == GW_OK) {
+            wlo[nd] = q.omega_min;
+            whi[nd] = q.omega_max;
+            diag[nd++] = d;
+        }
+    }
+    double ai[36];
+    (void)gw_radfit_mimo_ainf(f, ai);
+    char csv[4200], png[4200];
+    snprintf(csv, sizeof csv, "%s/whole_body_diag.csv", dir);
+    snprintf(png, sizeof png, "%s/whole_body_diag.png", dir);
+    FILE *o = fopen(csv, "w");
+    if (!o) {
+        fprintf(stderr, "cannot write %s\n", csv);
+        free(w), free(A), free(B);
+        return;
+    }
+    fprintf(o, "# fit_radiation --whole-body %s, body %zu (0-based): diagonal terms, SI; "
+               "used: 1 fitted, 0 outside the band, -1 dropped by the fit\n", file, body);
+    fprintf(o, "omega_rad_s");
+    for (int k = 0; k < nd; ++k) {
+        int d = diag[k] + 1;
+        fprintf(o, ",A%d%d_data,A%d%d_fit,B%d%d_data,B%d%d_fit,used%d%d", d, d, d, d, d, d, d, d,
+                d, d);
+    }
+    fprintf(o, "\n");
+    for (size_t i = 0; i < n; ++i) {
+        double re[36], im[36];
+        int ok = gw_radfit_mimo_eval(f, w[i], re, im) == GW_OK;
+        fprintf(o, "%.9g", w[i]);
+        for (int k = 0; k < nd; ++k) {
+            size_t e = (size_t)(7 * diag[k]);
+            int used = w[i] < wlo[k] || w[i] > whi[k] ? 0 : gwx_mimo_dropped(lg, diag[k], w[i]) ? -1 : 1;
+            fprintf(o, ",%.9g,%.9g,%.9g,%.9g,%d", A[36 * i + e], ok ? ai[e] + im[e] / w[i] : NAN,
+                    B[36 * i + e], ok ? re[e] : NAN, used);
+        }
+        fprintf(o, "\n");
+    }
+    fclose(o);
+    printf("\n  wrote %s\n", csv);
+    free(w), free(A), free(B);
+    if (nd == 0 || !have_gnuplot()) {
+        if (nd) printf("  gnuplot not on PATH: no PNG\n");
+        return;
+    }
+    FILE *g = popen("gnuplot", "w");
+    if (!g) return;
+    fprintf(g, "set terminal pngcairo size 1200,%d noenhanced\n", 60 + 300 * nd);
+    fprintf(g, "set output '%s'\nset datafile separator ','\n", png);
+    const char *base = strrchr(file, '/');
+    base = base ? base + 1 : file;
+    fprintf(g, "set multiplot layout %d,2 title 'MIMO fit, %s body %zu: diagonal terms (dots: "
+               "data used, open: outside the band, x: dropped by the fit)'\n",
+            nd, base, body);
+    fprintf(g, "set logscale x\nset grid\nset key right top opaque box\nset xlabel 'omega [rad/s]'\n");
+    for (int k = 0; k < nd; ++k) {
+        int d = diag[k] + 1, c = 2 + 5 * k; /* columns A_data, A_fit, B_data, B_fit, used */
+        for (int ab = 0; ab < 2; ++ab) {
+            int cd = c + 2 * ab, cf = cd + 1, cu = c + 4;
+            fprintf(g, "set ylabel '%s%d%d (%s) [%s]'\n", ab ? "B" : "A", d, d, gwx_dof_name[d - 1],
+                    ab ? gwx_unit_b(d, d) : gwx_unit_a(d, d));
+            fprintf(g, "plot '%s' skip 2 using 1:($%d==1?$%d:1/0) with points pt 7 ps 0.6 lc rgb "
+                       "'#1f77b4' title 'data', '' skip 2 using 1:($%d==0?$%d:1/0) with points pt 6 "
+                       "ps 0.6 lc rgb '#7f7f7f' title 'outside band', '' skip 2 using "
+                       "1:($%d==-1?$%d:1/0) with points pt 2 ps 1.2 lc rgb '#d62728' title "
+                       "'dropped', '' skip 2 using 1:%d with lines lw 2 lc rgb '#ff7f0e' title 'fit'\n",
+                    csv, cu, cd, cu, cd, cu, cd, cf);
+        }
+    }
+    fprintf(g, "unset multiplot\n");
+    if (pclose(g) == 0) printf("  wrote %s\n", png);
+    else fprintf(stderr, "gnuplot failed\n");
+}
+
+/* --whole-body: the MIMO fit of one body, its table, CSV and PNG. */
+static int whole_body(const char *file, int body, unsigned dofs, const gw_radfit_params *p0,
+                      const char *outdir)
+{
+    char dir[4096];
+    if (gwx_out_dir("fit_radiation", outdir, dir, sizeof dir) != 0) return 1;
+    gw_hydro_load_params lp;
+    gw_hydro_load_params_init(&lp);
+    lp.log = print_log;
+    gw_bem *b = NULL;
+    gw_status st = gw_bem_load(file, &lp, &b);
+    if (st != GW_OK) {
+        fprintf(stderr, "%s: %s (%s)\n", file, gw_strerror(st), gw_status_name(st));
+        return 1;
+    }
+    if ((size_t)body >= gw_bem_bodies(b)) {
+        fprintf(stderr, "--body %d: body indices are 0-based; this file has %zu bod%s (0..%zu)\n",
+                body, gw_bem_bodies(b), gw_bem_bodies(b) == 1 ? "y" : "ies", gw_bem_bodies(b) - 1);
+        gw_bem_free(b);
+        return 2;
+    }
+    gwx_mimo_log lg;
+    memset(&lg, 0, sizeof lg);
+    lg.verbose = verbose;
+    gw_radfit_params p = *p0;
+    p.log = gwx_mimo_log_fn;
+    p.log_user = &lg;
+    printf("gyrowec %s whole-body radiation fit: %s, body %d (0-based), DOFs", gw_version_string(),
+           file, body);
+    for (int d = 0; d < 6; ++d)
+        if (dofs & (1u << d)) printf(" %d", d + 1);
+    printf(", r2_min %g, orders %d..%d\n", p.r2_min, p.order_min, p.order_max);
+    gw_radfit_mimo *f = NULL;
+    st = gw_radfit_identify_body(b, (size_t)body, dofs, &p, &f);
+    if (st != GW_OK) {
+        fprintf(stderr, "whole-body identification failed: %s (%s)%s\n", gw_strerror(st),
+                gw_status_name(st), verbose ? "" : "; rerun with --verbose for the log");
+        gw_bem_free(b);
+        return 1;
+    }
+    int ok = gwx_mimo_report(stdout, f, dofs);
+    write_diag(file, b, (size_t)body, dofs, f, &lg, dir);
+    gw_radfit_mimo_free(f);
+    gw_bem_free(b);
+    return ok ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
@@ -89,6 +247,8 @@ int main(int argc, char **argv)
         return argc < 2 ? 2 : 0;
     }
     const char *file = argv[1], *csv = NULL, *png = NULL;
+    const char *outdir = NULL;
+    unsigned dofs = GW_DOF_ALL;
     int body = 0, di = 5, dj = 5, whole = 0;
     double heading = NAN;
     gw_radfit_params p;
@@ -106,6 +266,14 @@ int main(int argc, char **argv)
             heading = atof(argv[++i]) * 3.14159265358979323846 / 180.0;
         } else if (strcmp(a, "--whole-body") == 0) {
             whole = 1;
+        } else if (strcmp(a, "--dofs") == 0 && more >= 1) {
+            if (gwx_parse_dofs(argv[++i], &dofs) != 0) {
+                fprintf(stderr, "--dofs wants DOF digits 1..6 (e.g. 135) or all, not '%s'\n",
+                        argv[i]);
+                return 2;
+            }
+        } else if (strcmp(a, "--out") == 0 && more >= 1) {
+            outdir = argv[++i];
         } else if (strcmp(a, "--order-min") == 0 && more >= 1) {
             p.order_min = atoi(argv[++i]);
         } else if (strcmp(a, "--order-max") == 0 && more >= 1) {
@@ -146,15 +314,12 @@ int main(int argc, char **argv)
         }
     }
 
-    if (whole) {
-        fprintf(stderr, "--whole-body: the whole-body (MIMO) fit gw_radfit_identify_body is not "
-                        "part of this build yet (GW_EUNSUP); fit one pair with --dof I J\n");
-        return 2;
-    }
     if (body < 0) {
         fprintf(stderr, "--body %d: body indices are 0-based (0 = the first body)\n", body);
         return 2;
     }
+    if (whole)
+        return whole_body(file, body, dofs, &p, outdir);
     gw_hydro_load_params lp;
     gw_hydro_load_params_init(&lp);
     lp.log = print_log;

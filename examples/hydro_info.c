@@ -8,6 +8,8 @@
 #include <gyrowec/gyrowec.h>
 #include <gyrowec/bem.h>
 
+#include "gw_example_mimo.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,7 +39,17 @@ static void usage(const char *prog)
            "  --fit             fit a radiation kernel K(s) to the pair\n"
            "  --band WMIN WMAX  fitting band [rad/s] (default: all frequencies)\n"
            "  --ainf MODE       auto|known|estimate: A_inf for the fit (default auto)\n"
-           "  --whole-body      fit every DOF pair of the body (gw_radfit_identify_body)\n"
+           "  --whole-body      MIMO fit of the whole body (gw_radfit_identify_body): every\n"
+           "                    significant pair i <= j of the --dofs, reciprocity K_ij = K_ji;\n"
+           "                    prints per pair: fitted or dropped (negligible: max|K| < 1e-3 of\n"
+           "                    the diagonals), order, R2 of A and B, stability, SISO margin;\n"
+           "                    then total states, the MIMO passivity margin (>= 0 = passive)\n"
+           "                    and the A_inf matrix used [kg, kg m, kg m^2]. Uses --band,\n"
+           "                    --ainf, --r2; --verbose prints the fit log\n"
+           "  --dofs LIST       active DOFs of --whole-body: digits 1..6, e.g. 135 or 1,3,5,\n"
+           "                    or all (default all)\n"
+           "  --r2 X            R^2 of A and B to accept an order (default 0.99)\n"
+           "  --verbose         print the fit log (stderr)\n"
            "  --help            this text\n",
            prog);
 }
@@ -61,7 +73,8 @@ static const char *unit_c(int i, int j)
 }
 
 typedef struct opts {
-    int body, di, dj, fit, whole;
+    int body, di, dj, fit, whole, verbose;
+    unsigned dofs;
     double heading_deg;
     size_t rows;
     gw_radfit_params fp;
@@ -73,6 +86,7 @@ static int parse(int argc, char **argv, opts *o)
     o->di = o->dj = 5;
     o->heading_deg = NAN;
     o->rows = 0;
+    o->dofs = GW_DOF_ALL;
     gw_radfit_params_init(&o->fp);
     o->fp.log = print_log;
     for (int i = 2; i < argc; ++i) {
@@ -92,6 +106,16 @@ static int parse(int argc, char **argv, opts *o)
             o->fit = 1;
         } else if (strcmp(a, "--whole-body") == 0) {
             o->whole = 1;
+        } else if (strcmp(a, "--dofs") == 0 && more >= 1) {
+            if (gwx_parse_dofs(argv[++i], &o->dofs) != 0) {
+                fprintf(stderr, "--dofs wants DOF digits 1..6 (e.g. 135) or all, not '%s'\n",
+                        argv[i]);
+                return 0;
+            }
+        } else if (strcmp(a, "--r2") == 0 && more >= 1) {
+            o->fp.r2_min = atof(argv[++i]);
+        } else if (strcmp(a, "--verbose") == 0) {
+            o->verbose = 1;
         } else if (strcmp(a, "--band") == 0 && more >= 2) {
             o->fp.omega_min = atof(argv[++i]);
             o->fp.omega_max = atof(argv[++i]);
@@ -242,6 +266,31 @@ static void fit(const gw_hydro *h, const opts *o)
     gw_radfit_free(rf);
 }
 
+/* --whole-body: the MIMO fit of the body and its pair table. */
+static int whole_body(const gw_bem *b, const opts *o)
+{
+    gwx_mimo_log lg;
+    memset(&lg, 0, sizeof lg);
+    lg.verbose = o->verbose;
+    gw_radfit_params p = o->fp;
+    p.log = gwx_mimo_log_fn;
+    p.log_user = &lg;
+    printf("\n  whole-body fit  body %d (0-based), DOFs", o->body);
+    for (int d = 0; d < 6; ++d)
+        if (o->dofs & (1u << d)) printf(" %d", d + 1);
+    printf(" (gw_radfit_identify_body, r2_min %g)\n", p.r2_min);
+    gw_radfit_mimo *f = NULL;
+    gw_status st = gw_radfit_identify_body(b, (size_t)o->body, o->dofs, &p, &f);
+    if (st != GW_OK) {
+        printf("  whole-body fit  failed: %s (%s)%s\n", gw_strerror(st), gw_status_name(st),
+               o->verbose ? "" : "; rerun with --verbose for the log");
+        return 1;
+    }
+    int ok = gwx_mimo_report(stdout, f, o->dofs);
+    gw_radfit_mimo_free(f);
+    return ok ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
@@ -286,10 +335,9 @@ int main(int argc, char **argv)
     pair_summary(h, &o);
     table(h, &o);
     if (o.fit) fit(h, &o);
-    if (o.whole)
-        printf("\n  whole-body fit  not available in this build: gw_radfit_identify_body (MIMO "
-               "radiation fit) is not part of it yet (GW_EUNSUP)\n");
+    int rc = 0;
+    if (o.whole) rc = whole_body(b, &o);
     gw_hydro_free(h);
     gw_bem_free(b);
-    return 0;
+    return rc;
 }
