@@ -7,16 +7,19 @@
  * an oblique irregular (JONSWAP) sea: motions of every DOF, the yaw moment
  * the units put on the hull (single vs twin), PTO power.
  *
- * Hull data: each diagonal DOF pair (1,1)..(6,6) is read with gw_hydro_load
- * and its radiation kernel identified with gw_radfit_identify (A_inf
- * estimated); the pairs' state spaces are stacked into one block-diagonal
- * MIMO model (no off-diagonal radiation coupling: the ellipsoid's couplings
- * surge-pitch and sway-roll are left out), the excitation of every DOF at
- * heading 0 is read from the same file. The file has one heading; the
- * oblique sea rotates the head-sea excitation, which is exact for this
- * axisymmetric body (F1 = X1 cos b, F2 = X1 sin b, M4 = -X5 sin b,
- * M5 = X5 cos b). See the marked spot "gw_bem" below for the six-DOF path
- * (gw_bem_load + gw_radfit_identify_body) that replaces all of this.
+ * Hull data (all from the file): gw_bem_load reads the whole 6x6 BEM data
+ * set; gw_radfit_identify_body fits the MIMO radiation of the body (every
+ * significant pair, here the diagonals and the surge-pitch and sway-roll
+ * couplings; yaw has no radiation on a body of revolution and is dropped),
+ * a passive state space of ~40 states; A_inf is the one the fit used
+ * (gw_radfit_mimo_ainf: the file's when it has one, else estimated),
+ * restoring the file's 6x6 KH (gw_bem_get_restoring) plus moorings, the
+ * excitation of every DOF gw_bem_get_excitation at the file's heading
+ * nearest to the one asked for. When the file lacks the heading of the
+ * oblique sea and the hull is a body of revolution about z (checked on the
+ * radiation data), the head-sea excitation is rotated, which is exact for
+ * such a body (F1 = X1 cos b, F2 = X1 sin b, M4 = -X5 sin b, M5 = X5 cos b,
+ * M6 = 0); otherwise the nearest heading of the file is used and said so.
  * Assumed mass properties (not in the file): m = rho V = 76.3 t, CG at the
  * waterplane origin (consistent with the file's KH), radii of gyration
  * 1.8 m (roll, pitch) and 2.5 m (yaw); soft moorings in surge, sway, yaw
@@ -43,9 +46,15 @@
 
 #include <gyrowec/gyrowec.h>
 
+#include <gyrowec/bem.h>
+
+#include "gw_example.h"
+
+#ifndef GW_EXAMPLES_DATA_DIR
+#  define GW_EXAMPLES_DATA_DIR "../shared/data"
+#endif
+
 #define PI 3.14159265358979323846
-#define MAXN 1024  /* frequencies */
-#define MAXR 96    /* radiation states */
 #define NCOMP 200
 
 typedef struct opts {
@@ -55,33 +64,83 @@ typedef struct opts {
 
 typedef struct hull {
     gw_body_params b;
-    gw_real ra[MAXR * MAXR], rb[MAXR * 6], rc[6 * MAXR];
+    gw_radfit_mimo *mimo;       /* owns the radiation arrays of rad */
     gw_radiation_mimo rad;
     size_t nf;
-    double omega[MAXN], xre[MAXN * 6], xim[MAXN * 6]; /* excitation per m, heading 0 */
+    double *omega;              /* nf [rad/s] */
+    double *xre0, *xim0;        /* nf x 6: excitation per m at the head-sea heading */
+    double *xre, *xim;          /* nf x 6: excitation per m at the oblique sea's heading */
+    double head_deg, obl_deg;   /* headings of the file used [deg] */
+    int rotated;                /* oblique excitation rotated from the head sea */
 } hull;
 
 static void usage(const char *prog, FILE *f)
 {
     fprintf(f,
             "usage: %s [options]\n"
-            "  --data FILE     Capytaine NetCDF of the hull (default: $GW_DATA_DIR or ../shared/data,\n"
-            "                  hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc)\n"
-            "  --out DIR       output folder (default: buoy_6dof_out next to the program)\n"
+            "  --data FILE     BEM file of the hull, any format gw_bem_load reads, body 0 used\n"
+            "                  (default: $GW_DATA_DIR, else " GW_EXAMPLES_DATA_DIR ",\n"
+            "                  + /hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc)\n"
+            "  --out DIR       output folder (default: buoy_6dof_out/ under the build tree's\n"
+            "                  examples folder)\n"
             "  --seconds S     simulated time per run [s] (default 300; statistics over the last half)\n"
             "  --amplitude A   regular wave amplitude [m] (default 0.25)\n"
             "  --omega W       regular wave frequency [rad/s] (default 2.2)\n"
             "  --hs HS         irregular sea significant height [m] (default 1.0)\n"
             "  --tp TP         irregular sea peak period [s] (default 3.5)\n"
-            "  --heading DEG   irregular sea heading from the bow [deg] (default 30)\n"
+            "  --heading DEG   irregular sea heading [deg], 0 = waves travelling along +x (head\n"
+            "                  sea, the regular case) (default 30)\n"
             "  --help          this text\n",
             prog);
 }
 
-static int load_hull(const char *path, hull *H)
+static void fit_log(void *user, gw_status st, const char *msg)
+{
+    (void)user;
+    if (st != GW_OK) fprintf(stderr, "  ! %s\n", msg);
+}
+
+/* body of revolution about z: A11 = A22, A44 = A55, B likewise, to 2 % of
+ * the largest diagonal (the Capytaine ellipsoid mesh: 0.9 %) */
+static int axisymmetric(const gw_bem *bem)
+{
+    size_t n = gw_bem_frequencies(bem);
+    double *A = malloc(36 * n * sizeof *A), *B = malloc(36 * n * sizeof *B);
+    int ok = A && B && gw_bem_get_radiation(bem, 0, 0, A, B) == GW_OK;
+    double d = 0, ma = 0, mb = 0;
+    for (size_t i = 0; ok && i < n; ++i)
+        for (int k = 0; k < 36; k += 7) {
+            ma = fmax(ma, fabs(A[36 * i + (size_t)k]));
+            mb = fmax(mb, fabs(B[36 * i + (size_t)k]));
+        }
+    for (size_t i = 0; ok && i < n; ++i) {
+        const double *a = A + 36 * i, *b = B + 36 * i;
+        d = fmax(d, fmax(fabs(a[0] - a[7]), fabs(a[21] - a[28])) / ma);
+        d = fmax(d, fmax(fabs(b[0] - b[7]), fabs(b[21] - b[28])) / mb);
+    }
+    fprintf(stderr, "  body of revolution about z? max |A11 - A22|, |A44 - A55| (and B) / max diagonal = %.2g\n", d);
+    free(A);
+    free(B);
+    return ok && d < 2e-2; /* panel meshes are not exactly symmetric: ~1 % */
+}
+
+/* the file's heading nearest to beta [rad] (modulo 2 pi) */
+static size_t nearest_heading(const gw_bem *bem, double beta, double *got)
+{
+    size_t best = 0;
+    double dbest = INFINITY;
+    for (size_t k = 0; k < gw_bem_headings(bem); ++k) {
+        double h = 0;
+        if (gw_bem_get_heading(bem, k, &h) != GW_OK) continue;
+        double d = fabs(remainder(h - beta, 2 * PI));
+        if (d < dbest) dbest = d, best = k, *got = h;
+    }
+    return best;
+}
+
+static int load_hull(const char *path, double obl_deg, hull *H)
 {
     gw_body_params *b = &H->b;
-    size_t nr = 0;
     /* assumed mass properties (see the header comment) */
     const double rho = 1000.0, V = 2.0 / 3.0 * PI * 4.5 * 4.5 * 1.8, m = rho * V;
     const double kxx = 1.8, kzz = 2.5;
@@ -92,150 +151,136 @@ static int load_hull(const char *path, hull *H)
     b->mass[0] = b->mass[7] = b->mass[14] = (gw_real)m;
     b->mass[21] = b->mass[28] = (gw_real)(m * kxx * kxx);
     b->mass[35] = (gw_real)(m * kzz * kzz);
-    /* ===================================================================
-     * gw_bem: with the six-DOF BEM reader and the MIMO fit (v0.2), this
-     * whole loop becomes
-     *   gw_bem_load(path, &lp, &bem);
-     *   gw_bem_get_restoring(bem, 0, c36);  gw_bem_get_excitation(bem, 0, k, re, im);
-     *   gw_radfit_identify_body(bem, 0, GW_DOF_ALL, &rp, &mimo);
-     *   gw_radfit_mimo_radiation(mimo, &b->radiation view); gw_radfit_mimo_ainf(mimo, a_inf);
-     * with every significant off-diagonal pair and every heading included.
-     * =================================================================== */
-    double bmax[6] = {0, 0, 0, 0, 0, 0};
+
+    gw_hydro_load_params lp;
+    gw_hydro_load_params_init(&lp);
+    gw_bem *bem = NULL;
+    gw_status st = gw_bem_load(path, &lp, &bem);
+    if (st != GW_OK) {
+        fprintf(stderr, "buoy_6dof: cannot read %s: %s (%s)\n", path, gw_strerror(st), gw_status_name(st));
+        return -1;
+    }
+    size_t n = gw_bem_frequencies(bem);
+    double c[36];
+    H->nf = n;
+    H->omega = malloc(n * sizeof *H->omega);
+    H->xre0 = malloc(6 * n * sizeof(double));
+    H->xim0 = malloc(6 * n * sizeof(double));
+    H->xre = malloc(6 * n * sizeof(double));
+    H->xim = malloc(6 * n * sizeof(double));
+    if (!H->omega || !H->xre0 || !H->xim0 || !H->xre || !H->xim) goto fail;
+    st = gw_bem_get_omega(bem, H->omega);
+    if (st == GW_OK) st = gw_bem_get_restoring(bem, 0, c);
+    if (st != GW_OK) {
+        fprintf(stderr, "buoy_6dof: %s: no restoring for body 0 (%s)\n", path, gw_strerror(st));
+        goto fail;
+    }
+    for (int k = 0; k < 36; ++k) b->restoring[k] = (gw_real)c[k];
     for (int d = 0; d < 6; ++d) {
-        gw_hydro_load_params lp;
-        gw_hydro_load_params_init(&lp);
-        lp.dof_i = lp.dof_j = d + 1;
-        lp.heading = 0.0;
-        gw_hydro *h = NULL;
-        gw_status st = gw_hydro_load(path, &lp, &h);
-        if (st != GW_OK) {
-            fprintf(stderr, "buoy_6dof: cannot read DOF %d of %s: %s\n", d + 1, path, gw_strerror(st));
-            return -1;
-        }
-        size_t n = gw_hydro_size(h);
-        if (n > MAXN) n = MAXN;
-        if (d == 0) H->nf = n;
-        for (size_t i = 0; i < H->nf && i < n; ++i) {
-            double w, a, bb, re = 0, im = 0;
-            gw_hydro_get(h, i, &w, &a, &bb);
-            if (gw_hydro_get_excitation(h, i, &re, &im) != GW_OK) re = im = 0;
-            H->omega[i] = w;
-            H->xre[6 * i + d] = re;
-            H->xim[6 * i + d] = im;
-        }
-        double c = 0;
-        if (gw_hydro_restoring(h, &c)) b->restoring[7 * d] = (gw_real)c;
         b->restoring[7 * d] += (gw_real)moor[d];
         b->damping[7 * d] = (gw_real)moor_damp[d];
-        for (size_t i = 0; i < n; ++i) {
-            double w, a, bb;
-            gw_hydro_get(h, i, &w, &a, &bb);
-            bmax[d] = fmax(bmax[d], fabs(bb));
-        }
-        /* a negligible diagonal pair (physics.md section 9: below 1e-6 of the
-         * largest of its kind, translation or rotation): the yaw of this
-         * axisymmetric body is numerical noise */
-        {
-            const int k0 = d < 3 ? 0 : 3;
-            double ref = 0;
-            for (int k = k0; k < k0 + 3; ++k) {
-                double w, a, bb;
-                if (k == d) continue;
-                if (k < d) ref = fmax(ref, bmax[k]);
-                else {
-                    gw_hydro_load_params lq = lp;
-                    gw_hydro *hk = NULL;
-                    lq.dof_i = lq.dof_j = k + 1;
-                    if (gw_hydro_load(path, &lq, &hk) != GW_OK) continue;
-                    for (size_t i = 0; i < gw_hydro_size(hk); ++i) {
-                        gw_hydro_get(hk, i, &w, &a, &bb);
-                        ref = fmax(ref, fabs(bb));
-                    }
-                    gw_hydro_free(hk);
-                }
-            }
-            if (bmax[d] < 1e-6 * ref) {
-                fprintf(stderr, "  DOF %d: radiation negligible (max B %.3g vs %.3g): dropped\n", d + 1, bmax[d], ref);
-                gw_hydro_free(h);
-                continue;
-            }
-        }
-        /* radiation of the pair */
-        gw_radfit_params rp;
-        gw_radfit_params_init(&rp);
-        rp.order_max = 8;
-        rp.r2_min = 0.98;
-        gw_radfit *f = NULL;
-        st = gw_radfit_identify(h, &rp, &f);
-        if (st != GW_OK) {
-            /* yaw of an axisymmetric body: no radiation (numerical noise) */
-            fprintf(stderr, "  DOF %d: no radiation model (%s): dropped\n", d + 1, gw_strerror(st));
-            gw_hydro_free(h);
-            continue;
-        }
-        gw_radiation r;
-        gw_radfit_quality q;
-        memset(&q, 0, sizeof q);
-        gw_radfit_get_quality(f, &q);
-        gw_radfit_state_space(f, &r);
-        b->a_inf[7 * d] = (gw_real)gw_radfit_ainf(f);
-        fprintf(stderr, "  DOF %d: radiation order %zu, R2 A %.4f B %.4f, A_inf %.4g\n", d + 1, r.order,
-                q.r2_added_mass, q.r2_damping, gw_radfit_ainf(f));
-        if (nr + r.order <= MAXR) {
-            /* stack the pair's state space: block (nr..nr+order), input and output DOF d */
-            for (size_t i = 0; i < r.order; ++i) {
-                for (size_t j = 0; j < r.order; ++j) H->ra[(nr + i) * MAXR + nr + j] = r.a[i * r.order + j];
-                H->rb[(nr + i) * 6 + (size_t)d] = r.b[i];
-                H->rc[(size_t)d * MAXR + nr + i] = r.c[i];
-            }
-            nr += r.order;
-        }
-        gw_radfit_free(f);
-        gw_hydro_free(h);
     }
-    /* pack the stacked arrays to the model's order */
-    static gw_real a[MAXR * MAXR], bm[MAXR * 6], cm[6 * MAXR];
-    for (size_t i = 0; i < nr; ++i)
-        for (size_t j = 0; j < nr; ++j) a[i * nr + j] = H->ra[i * MAXR + j];
-    memcpy(bm, H->rb, nr * 6 * sizeof *bm);
-    for (size_t d = 0; d < 6; ++d)
-        for (size_t k = 0; k < nr; ++k) cm[d * nr + k] = H->rc[d * MAXR + k];
-    memcpy(H->ra, a, sizeof a);
-    memcpy(H->rb, bm, sizeof bm);
-    memcpy(H->rc, cm, sizeof cm);
+    /* excitation: head sea, and the oblique sea's heading */
+    if (gw_bem_headings(bem) == 0) {
+        fprintf(stderr, "buoy_6dof: %s has no excitation\n", path);
+        goto fail;
+    }
+    double h0 = 0, h1 = 0, beta = obl_deg * PI / 180;
+    size_t k0 = nearest_heading(bem, 0.0, &h0), k1 = nearest_heading(bem, beta, &h1);
+    st = gw_bem_get_excitation(bem, 0, k0, H->xre0, H->xim0);
+    if (st == GW_OK) st = gw_bem_get_excitation(bem, 0, k1, H->xre, H->xim);
+    if (st != GW_OK) {
+        fprintf(stderr, "buoy_6dof: %s: excitation of body 0: %s\n", path, gw_strerror(st));
+        goto fail;
+    }
+    H->head_deg = h0 * 180 / PI;
+    H->obl_deg = h1 * 180 / PI;
+    H->rotated = 0;
+    if (fabs(remainder(h1 - beta, 2 * PI)) > 1e-4) {
+        if (axisymmetric(bem) && fabs(h0) < 1e-9) {
+            const double cb = cos(beta), sb = sin(beta);
+            for (size_t i = 0; i < n; ++i) {
+                double *r = H->xre + 6 * i, *q = H->xim + 6 * i;
+                const double *r0 = H->xre0 + 6 * i, *q0 = H->xim0 + 6 * i;
+                const double rr[6] = {r0[0] * cb, r0[0] * sb, r0[2], -r0[4] * sb, r0[4] * cb, 0};
+                const double qq[6] = {q0[0] * cb, q0[0] * sb, q0[2], -q0[4] * sb, q0[4] * cb, 0};
+                memcpy(r, rr, sizeof rr);
+                memcpy(q, qq, sizeof qq);
+            }
+            H->rotated = 1;
+            H->obl_deg = obl_deg;
+        } else {
+            fprintf(stderr, "  the file has no heading %g deg: using its nearest, %g deg\n", obl_deg, H->obl_deg);
+        }
+    }
+    /* MIMO radiation of the body: every significant pair */
+    gw_radfit_params rp;
+    gw_radfit_params_init(&rp);
+    rp.log = fit_log;
+    st = gw_radfit_identify_body(bem, 0, GW_DOF_ALL, &rp, &H->mimo);
+    if (st != GW_OK) {
+        fprintf(stderr, "buoy_6dof: gw_radfit_identify_body: %s (%s)\n", gw_strerror(st), gw_status_name(st));
+        goto fail;
+    }
+    double ai[36], margin = NAN;
     H->rad.struct_size = sizeof H->rad;
-    H->rad.order = nr;
-    H->rad.a = H->ra;
-    H->rad.b = H->rb;
-    H->rad.c = H->rc;
-    b->radiation = nr ? &H->rad : NULL;
+    (void)gw_radfit_mimo_radiation(H->mimo, &H->rad);
+    (void)gw_radfit_mimo_ainf(H->mimo, ai);
+    (void)gw_radfit_mimo_margin(H->mimo, &margin);
+    for (int k = 0; k < 36; ++k) b->a_inf[k] = (gw_real)ai[k];
+    b->radiation = &H->rad;
+    fprintf(stderr, "  MIMO radiation: %zu states, passivity margin %.3g; pairs:", H->rad.order, margin);
+    for (int i = 1; i <= 6; ++i)
+        for (int j = i; j <= 6; ++j) {
+            gw_radfit_quality q = {.struct_size = sizeof q};
+            if (gw_radfit_mimo_pair_quality(H->mimo, i, j, &q) == GW_OK)
+                fprintf(stderr, " %d%d (R2 A %.4f B %.4f)", i, j, q.r2_added_mass, q.r2_damping);
+        }
+    fprintf(stderr, "\n  A_inf diagonal [kg, kg m^2]: %.4g %.4g %.4g %.4g %.4g %.4g; A15 %.4g kg m, A24 %.4g kg m\n",
+            ai[0], ai[7], ai[14], ai[21], ai[28], ai[35], ai[4], ai[9]);
+    fprintf(stderr, "  restoring diagonal (file + moorings) [N/m, N m/rad]: %.4g %.4g %.4g %.4g %.4g %.4g\n",
+            (double)b->restoring[0], (double)b->restoring[7], (double)b->restoring[14], (double)b->restoring[21],
+            (double)b->restoring[28], (double)b->restoring[35]);
+    fprintf(stderr, "  excitation: head sea from the file's heading %g deg; oblique sea %g deg %s\n", H->head_deg,
+            H->obl_deg, H->rotated ? "(head sea rotated: body of revolution)" : "(from the file)");
+    gw_bem_free(bem);
     return 0;
+fail:
+    gw_bem_free(bem);
+    return -1;
 }
 
-/* excitation per metre at omega (linear interpolation) and heading beta
- * (rotation of the head-sea RAO: exact for an axisymmetric hull) */
-static void excitation_at(const hull *H, double w, double beta, double re[6], double im[6])
+static void free_hull(hull *H)
+{
+    gw_radfit_mimo_free(H->mimo);
+    free(H->omega);
+    free(H->xre0);
+    free(H->xim0);
+    free(H->xre);
+    free(H->xim);
+}
+
+/* head-sea excitation per metre at omega: magnitude and unwrapped phase
+ * interpolated linearly (as gw_body_sea_wave does) */
+static void excitation_at(const hull *H, double w, double amp[6], double ph[6])
 {
     size_t j = 0;
     while (j + 2 < H->nf && H->omega[j + 1] < w) j++;
     double t = (w - H->omega[j]) / (H->omega[j + 1] - H->omega[j]);
     if (t < 0) t = 0;
     if (t > 1) t = 1;
-    double r0[6], i0[6];
     for (int d = 0; d < 6; ++d) {
-        r0[d] = H->xre[6 * j + d] + t * (H->xre[6 * (j + 1) + d] - H->xre[6 * j + d]);
-        i0[d] = H->xim[6 * j + d] + t * (H->xim[6 * (j + 1) + d] - H->xim[6 * j + d]);
+        const double r0 = H->xre0[6 * j + d], i0 = H->xim0[6 * j + d];
+        const double r1 = H->xre0[6 * (j + 1) + d], i1 = H->xim0[6 * (j + 1) + d];
+        const double p0 = atan2(i0, r0), p1 = p0 + remainder(atan2(i1, r1) - p0, 2 * PI);
+        amp[d] = hypot(r0, i0) + t * (hypot(r1, i1) - hypot(r0, i0));
+        ph[d] = p0 + t * (p1 - p0);
     }
-    const double cb = cos(beta), sb = sin(beta);
-    const double rr[6] = {r0[0] * cb, r0[0] * sb, r0[2], -r0[4] * sb, r0[4] * cb, 0};
-    const double ii[6] = {i0[0] * cb, i0[0] * sb, i0[2], -i0[4] * sb, i0[4] * cb, 0};
-    memcpy(re, rr, sizeof rr);
-    memcpy(im, ii, sizeof ii);
 }
 
 typedef struct result {
     double std[6], max_eps, yaw_rms_unit, yaw_rms_total, power;
+    double e_exc, e_pto, e_rad, e_damp, e_mech, e_resid; /* energy flows over the run [J] */
 } result;
 
 static int run(const opts *o, const hull *H, int twin, int irregular, const char *tag, result *res)
@@ -263,12 +308,12 @@ static int run(const opts *o, const hull *H, int twin, int irregular, const char
     gw_body_wave bw;
     memset(&bw, 0, sizeof bw);
     if (!irregular) {
-        double re[6], im[6];
-        excitation_at(H, o->omega, 0.0, re, im);
+        double xa[6], xp[6];
+        excitation_at(H, o->omega, xa, xp);
         om[0] = (gw_real)o->omega;
         for (int d = 0; d < 6; ++d) {
-            amp[d] = (gw_real)(o->amp * hypot(re[d], im[d]));
-            ph[d] = (gw_real)atan2(im[d], re[d]);
+            amp[d] = (gw_real)(o->amp * xa[d]);
+            ph[d] = (gw_real)xp[d];
         }
         bw.struct_size = sizeof bw;
         bw.n = 1;
@@ -276,10 +321,8 @@ static int run(const opts *o, const hull *H, int twin, int irregular, const char
         bw.amplitude = amp;
         bw.phase = ph;
     } else {
-        /* the RAO at the heading on the file's grid, then the sea (body_analysis.h) */
-        static double re[MAXN * 6], im[MAXN * 6];
-        const double beta = o->heading_deg * PI / 180;
-        for (size_t i = 0; i < H->nf; ++i) excitation_at(H, H->omega[i], beta, re + 6 * i, im + 6 * i);
+        /* the excitation RAO of every DOF at the oblique heading, then the
+         * sea's components for all DOFs (body_analysis.h) */
         gw_sea_params sea;
         gw_sea_params_init(&sea);
         sea.hs = o->hs;
@@ -288,7 +331,7 @@ static int run(const opts *o, const hull *H, int twin, int irregular, const char
         double lo, hi;
         gw_sea_band(&sea, &lo, &hi);
         if (hi > H->omega[H->nf - 1]) sea.omega_max = H->omega[H->nf - 1], sea.omega_min = lo;
-        gw_status st = gw_body_sea_wave(&sea, H->nf, H->omega, re, im, om, amp, ph, NCOMP, &bw);
+        gw_status st = gw_body_sea_wave(&sea, H->nf, H->omega, H->xre, H->xim, om, amp, ph, NCOMP, &bw);
         if (st != GW_OK) {
             fprintf(stderr, "buoy_6dof: gw_body_sea_wave: %s\n", gw_strerror(st));
             return -1;
@@ -318,6 +361,10 @@ static int run(const opts *o, const hull *H, int twin, int irregular, const char
     memset(&e1, 0, sizeof e1);
     e0.struct_size = e1.struct_size = sizeof e0;
     memset(res, 0, sizeof *res);
+    gw_body_energy ei;
+    memset(&ei, 0, sizeof ei);
+    ei.struct_size = sizeof ei;
+    gw_body_sim_get_energy(s, &ei); /* at rest; the spinning rotors hold 1/2 J Omega^2 each */
     for (size_t i = 0; i < n; ++i) {
         if (gw_body_sim_step(s, 1) != GW_OK) break;
         if (i + 1 == n0) gw_body_sim_get_energy(s, &e0);
@@ -347,6 +394,21 @@ static int run(const opts *o, const hull *H, int twin, int irregular, const char
     }
     gw_body_sim_get_energy(s, &e1);
     fclose(f);
+    /* energy identity (body.h gw_body_energy; the run starts at rest) */
+    {
+        const double in = (double)e1.excitation_work + (double)e1.external_work + (double)e1.motor_work;
+        const double out = ((double)e1.mechanical_energy - (double)ei.mechanical_energy) + (double)e1.pto_energy + (double)e1.radiated_energy +
+                           (double)e1.damping_loss + (double)e1.restoring_work + (double)e1.endstop_loss +
+                           (double)e1.friction_loss;
+        const double scale = fmax(fabs((double)e1.excitation_work),
+                                  fmax(fabs((double)e1.motor_work), fabs((double)e1.pto_energy)));
+        res->e_exc = (double)e1.excitation_work;
+        res->e_pto = (double)e1.pto_energy;
+        res->e_rad = (double)e1.radiated_energy;
+        res->e_damp = (double)e1.damping_loss;
+        res->e_mech = (double)e1.mechanical_energy - (double)ei.mechanical_energy;
+        res->e_resid = (in - out) / fmax(scale, 1e-300);
+    }
     const double m = (double)((n - n0 + 4) / 5);
     for (int d = 0; d < 6; ++d) res->std[d] = sqrt(fmax(0, s2[d] / m - (s1[d] / m) * (s1[d] / m)));
     res->yaw_rms_unit = sqrt(y1 / m);
@@ -356,7 +418,7 @@ static int run(const opts *o, const hull *H, int twin, int irregular, const char
     return 0;
 }
 
-static void plots(const opts *o)
+static void plots(const opts *o, double obl_deg)
 {
     if (system("command -v gnuplot >/dev/null 2>&1") != 0) {
         printf("gnuplot not on PATH: no plots\n");
@@ -368,7 +430,7 @@ static void plots(const opts *o)
     if (!f) return;
     fprintf(f, "set datafile separator ','\nset terminal pngcairo size 1400,900 font ',10'\n");
     fprintf(f, "set output '%s/buoy_6dof_motions.png'\nset multiplot layout 3,2 title "
-               "'Capytaine ellipsoid, oblique irregular sea: single unit vs twin pair'\n", o->out);
+               "'six-DOF hull, irregular sea at %g deg: single unit vs twin pair'\n", o->out, obl_deg);
     const char *name[6] = {"surge [m]", "sway [m]", "heave [m]", "roll [rad]", "pitch [rad]", "yaw [rad]"};
     for (int d = 0; d < 6; ++d)
         fprintf(f, "set title '%s'\nset xlabel 't [s]'\nplot '%s/buoy_6dof_irregular_single.csv' u 1:%d w l "
@@ -376,12 +438,13 @@ static void plots(const opts *o)
                 name[d], o->out, d + 2, o->out, d + 2);
     fprintf(f, "unset multiplot\n");
     fprintf(f, "set output '%s/buoy_6dof_yaw.png'\nset multiplot layout 2,1 title 'yaw moment of the units on the hull'\n", o->out);
-    fprintf(f, "set title 'regular head sea'\nset ylabel 'N m'\nplot '%s/buoy_6dof_regular_single.csv' u 1:12 w l t 'single unit', "
+    fprintf(f, "set key opaque box\nset xrange [%g:%g]\n", fmax(0, o->seconds - 20), o->seconds);
+    fprintf(f, "set title 'regular head sea (last 20 s)'\nset ylabel 'N m'\nplot '%s/buoy_6dof_regular_single.csv' u 1:12 w l t 'single unit', "
                "'%s/buoy_6dof_regular_twin.csv' u 1:12 w l lw 2 t 'twin pair (sum)', '%s/buoy_6dof_regular_twin.csv' u 1:10 w l t 'twin: unit 1'\n",
             o->out, o->out, o->out);
-    fprintf(f, "set title 'oblique irregular sea'\nplot '%s/buoy_6dof_irregular_single.csv' u 1:12 w l t 'single unit', "
+    fprintf(f, "set autoscale x\nset title 'irregular sea at %g deg'\nplot '%s/buoy_6dof_irregular_single.csv' u 1:12 w l t 'single unit', "
                "'%s/buoy_6dof_irregular_twin.csv' u 1:12 w l lw 2 t 'twin pair (sum)'\nunset multiplot\n",
-            o->out, o->out);
+            obl_deg, o->out, o->out);
     fclose(f);
     snprintf(cmd, sizeof cmd, "gnuplot '%s' 2>&1", gp);
     if (system(cmd) != 0) printf("gnuplot failed: no plots\n");
@@ -419,28 +482,26 @@ int main(int argc, char **argv)
     if (!o.data) {
         const char *env = getenv("GW_DATA_DIR");
         snprintf(defdata, sizeof defdata, "%s/hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc",
-                 env && *env ? env : "../shared/data");
+                 env && *env ? env : GW_EXAMPLES_DATA_DIR);
         o.data = defdata;
     }
-    if (!o.out) {
-        const char *sl = strrchr(argv[0], '/');
-        if (sl) snprintf(defout, sizeof defout, "%.*s/buoy_6dof_out", (int)(sl - argv[0]), argv[0]);
-        else snprintf(defout, sizeof defout, "buoy_6dof_out");
-        o.out = defout;
-    }
-    if (mkdir(o.out, 0777) != 0 && errno != EEXIST) {
-        fprintf(stderr, "buoy_6dof: cannot create %s: %s\n", o.out, strerror(errno));
-        return 1;
-    }
+    if (gwx_out_dir("buoy_6dof", o.out, defout, sizeof defout) != 0) return 1;
+    o.out = defout;
     static hull H;
     fprintf(stderr, "buoy_6dof: reading %s\n", o.data);
-    if (load_hull(o.data, &H) != 0) return 1;
+    if (load_hull(o.data, o.heading_deg, &H) != 0) {
+        free_hull(&H);
+        return 1;
+    }
 
     const char *tags[4] = {"regular_single", "regular_twin", "irregular_single", "irregular_twin"};
     result r[4];
     for (int k = 0; k < 4; ++k) {
         fprintf(stderr, "  run %d/4: %s (%g s)\n", k + 1, tags[k], o.seconds);
-        if (run(&o, &H, k % 2, k / 2, tags[k], &r[k]) != 0) return 1;
+        if (run(&o, &H, k % 2, k / 2, tags[k], &r[k]) != 0) {
+            free_hull(&H);
+            return 1;
+        }
     }
     char path[8192];
     snprintf(path, sizeof path, "%s/buoy_6dof_summary.csv", o.out);
@@ -463,7 +524,18 @@ int main(int argc, char **argv)
     }
     fclose(f);
     printf("(std: standard deviations; Myaw: RMS of the units' yaw moment on the hull [N m])\n");
+    printf("\nenergy over each run [J]: excitation + motor = mechanical (change from t = 0) + PTO + "
+           "radiated + damping + restoring + end stops; residual relative to the largest flow\n");
+    printf("%-17s %12s %12s %12s %12s %12s %10s\n", "case", "excitation", "mechanical", "PTO", "radiated",
+           "damping", "residual");
+    for (int k = 0; k < 4; ++k)
+        printf("%-17s %12.5g %12.5g %12.5g %12.5g %12.5g %10.2e\n", tags[k], r[k].e_exc, r[k].e_mech,
+               r[k].e_pto, r[k].e_rad, r[k].e_damp, r[k].e_resid);
+    printf("twin yaw cancellation: regular head sea %.3g, oblique irregular sea %.3g (RMS total / RMS unit 1)\n",
+           r[1].yaw_rms_total / fmax(r[1].yaw_rms_unit, 1e-300),
+           r[3].yaw_rms_total / fmax(r[3].yaw_rms_unit, 1e-300));
     printf("CSV: %s/buoy_6dof_*.csv\n", o.out);
-    plots(&o);
+    plots(&o, H.obl_deg);
+    free_hull(&H);
     return 0;
 }
