@@ -25,7 +25,7 @@ from ._lib import check as _check
 from ._lib import lib as _c
 from ._lib import out_struct as _out
 
-__all__ = ["Error", "Hydro", "Radiation", "Simulator", "SeaState", "load_hydro", "fit_radiation",
+__all__ = ["Error", "Bem", "Hydro", "Radiation", "Simulator", "SeaState", "load_bem", "load_hydro", "fit_radiation",
            "radiation_from_tf", "paper_case", "resonant_stiffness", "CHANNELS", "CHANNEL_UNITS",
            "MAX_RAD_ORDER", "STATUS_NAMES", "version", "LIBRARY_PATH"]
 
@@ -54,17 +54,23 @@ class Hydro:
     [kg m^2], damping [N m s/rad]; a_inf and restoring (float or None);
     excitation (complex per metre of wave amplitude, or None); format."""
 
-    def __init__(self, handle):
+    def __init__(self, handle, bulk=None):
         self._h = C.c_void_p(handle)
         n = _c.gw_hydro_size(self._h)
+        if bulk is not None:
+            # arrays already read in bulk (load_hydro: gw_bem getters), checked against the handle's size
+            w, a, b, x = bulk
+            if w.shape != (n,) or a.shape != (n,) or b.shape != (n,) or (x is not None and x.shape != (n,)):
+                raise ValueError("Hydro: bulk arrays do not match the handle's %d frequencies" % n)
+            self.omega, self.added_mass, self.damping, self.excitation = w, a, b, x
+            self._scalars()
+            return
         self.omega, self.added_mass, self.damping = np.empty(n), np.empty(n), np.empty(n)
         w, a, b = C.c_double(), C.c_double(), C.c_double()
         for i in range(n):
             _check("gw_hydro_get", _c.gw_hydro_get(self._h, i, C.byref(w), C.byref(a), C.byref(b)))
             self.omega[i], self.added_mass[i], self.damping[i] = w.value, a.value, b.value
-        v = C.c_double()
-        self.a_inf = v.value if _c.gw_hydro_ainf(self._h, C.byref(v)) else None
-        self.restoring = v.value if _c.gw_hydro_restoring(self._h, C.byref(v)) else None
+        self._scalars()
         self.excitation = None
         if _c.gw_hydro_has_excitation(self._h):
             x = np.empty(n, dtype=complex)
@@ -73,6 +79,11 @@ class Hydro:
                 _check("gw_hydro_get_excitation", _c.gw_hydro_get_excitation(self._h, i, C.byref(re), C.byref(im)))
                 x[i] = complex(re.value, im.value)
             self.excitation = x
+
+    def _scalars(self):
+        v = C.c_double()
+        self.a_inf = v.value if _c.gw_hydro_ainf(self._h, C.byref(v)) else None
+        self.restoring = v.value if _c.gw_hydro_restoring(self._h, C.byref(v)) else None
         fmt = _c.gw_hydro_source_format(self._h)
         self.format = fmt.decode() if fmt else "unknown"
 
@@ -111,24 +122,173 @@ class Hydro:
             len(self), self.omega[0], self.omega[-1], self.format)
 
 
-def load_hydro(path, dof=(5, 5), body=0, rho=0.0, g=0.0, heading=None):
-    """Reads a BEM data file (WAMIT, NEMOH, AQWA, Capytaine, CSV, ...: the
-    format is detected from the content) and returns a Hydro.
-    dof: (i, j), 1..6 (surge..yaw); body: 0-based; rho, g: for
-    nondimensional formats (0 = the file's or 1025, 9.81); heading [rad] for
-    the excitation (None = the file's first)."""
+def _load_params(dof, body, rho, g, heading, log):
     p = _S["gw_hydro_load_params"]()
     _check("gw_hydro_load_params_init", _c.gw_hydro_load_params_init(C.byref(p)))
     p.dof_i, p.dof_j = int(dof[0]), int(dof[1])
     p.body = int(body)
     p.rho, p.g = float(rho), float(g)
     p.heading = math.nan if heading is None else float(heading)
-    log = _Log()
     p.log = log.fn
+    return p
+
+
+class Bem:
+    """Everything a BEM file holds (load_bem), as numpy arrays, SI, e^{+iwt}:
+
+    omega (n,) [rad/s]; headings (nh,) [rad] (0 = waves along +x);
+    bodies Nb; added_mass, damping (n, 6Nb, 6Nb): row = force DOF
+    6 body + (i-1), column = motion DOF (DOFs 1..6 surge..yaw; [kg, kg m,
+    kg m^2] and [N s/m, N s, N m s/rad]); a_inf (6Nb, 6Nb) with NaN in the
+    blocks the file does not give, or None when it gives none; restoring
+    (Nb, 6, 6) [N/m, N/rad, N m/rad], NaN for a body without, or None;
+    excitation (nh, n, 6Nb) complex per metre of wave amplitude [N/m, N m/m],
+    NaN for a body without, or None when the file has none; rho [kg/m^3],
+    g [m/s^2], depth [m] (inf = deep, nan = not stated; all None when the
+    file states neither rho nor g); log: the reader's messages.
+    block(bi, bj) gives the (n, 6, 6) radiation block of two bodies;
+    pair(body, i, j, heading) a Hydro of one pair (for fit_radiation)."""
+
+    def __init__(self, handle, log=None):
+        self._b = C.c_void_p(handle)
+        b = self._b
+        self.log = list(log or [])
+        nb, n, nh = _c.gw_bem_bodies(b), _c.gw_bem_frequencies(b), _c.gw_bem_headings(b)
+        m = 6 * nb
+        self.bodies = nb
+        self.omega = np.empty(n)
+        _check("gw_bem_get_omega", _c.gw_bem_get_omega(b, _ptr(self.omega)))
+        self.headings = np.empty(nh)
+        h = C.c_double()
+        for k in range(nh):
+            _check("gw_bem_get_heading", _c.gw_bem_get_heading(b, k, C.byref(h)))
+            self.headings[k] = h.value
+        self.added_mass, self.damping = np.empty((n, m, m)), np.empty((n, m, m))
+        blk_a, blk_b = np.empty((n, 6, 6)), np.empty((n, 6, 6))
+        ainf, any_ainf = np.full((m, m), np.nan), False
+        blk = np.empty((6, 6))
+        for bi in range(nb):
+            for bj in range(nb):
+                _check("gw_bem_get_radiation", _c.gw_bem_get_radiation(b, bi, bj, _ptr(blk_a), _ptr(blk_b)))
+                self.added_mass[:, 6 * bi:6 * bi + 6, 6 * bj:6 * bj + 6] = blk_a
+                self.damping[:, 6 * bi:6 * bi + 6, 6 * bj:6 * bj + 6] = blk_b
+                st = _c.gw_bem_get_ainf(b, bi, bj, _ptr(blk))
+                if st == 0:
+                    ainf[6 * bi:6 * bi + 6, 6 * bj:6 * bj + 6] = blk
+                    any_ainf = True
+                elif STATUS_NAMES.get(st) != "GW_ESTATE":
+                    _check("gw_bem_get_ainf", st)
+        self.a_inf = ainf if any_ainf else None
+        rest, any_rest = np.full((nb, 6, 6), np.nan), False
+        for bi in range(nb):
+            st = _c.gw_bem_get_restoring(b, bi, _ptr(blk))
+            if st == 0:
+                rest[bi] = blk
+                any_rest = True
+            elif STATUS_NAMES.get(st) != "GW_ESTATE":
+                _check("gw_bem_get_restoring", st)
+        self.restoring = rest if any_rest else None
+        self.excitation = None
+        if nh:
+            x = np.full((nh, n, m), np.nan + 0j)
+            re, im = np.empty((n, 6)), np.empty((n, 6))
+            got = False
+            for k in range(nh):
+                for bi in range(nb):
+                    st = _c.gw_bem_get_excitation(b, bi, k, _ptr(re), _ptr(im))
+                    if st == 0:
+                        x[k, :, 6 * bi:6 * bi + 6] = re + 1j * im
+                        got = True
+                    elif STATUS_NAMES.get(st) != "GW_ESTATE":
+                        _check("gw_bem_get_excitation", st)
+            self.excitation = x if got else None
+        rho, g, depth = C.c_double(), C.c_double(), C.c_double()
+        if _c.gw_bem_get_fluid(b, C.byref(rho), C.byref(g), C.byref(depth)) == 0:
+            self.rho, self.g, self.depth = rho.value, g.value, depth.value
+        else:
+            self.rho = self.g = self.depth = None
+
+    def block(self, body_i, body_j):
+        """(added_mass, damping) of the radiation block of two bodies (0-based): (n, 6, 6) views."""
+        if not (0 <= body_i < self.bodies and 0 <= body_j < self.bodies):
+            raise ValueError("body indices are 0-based: this file has %d bod%s" %
+                             (self.bodies, "y" if self.bodies == 1 else "ies"))
+        s_i, s_j = slice(6 * body_i, 6 * body_i + 6), slice(6 * body_j, 6 * body_j + 6)
+        return self.added_mass[:, s_i, s_j], self.damping[:, s_i, s_j]
+
+    def pair(self, body=0, dof=(5, 5), heading=None):
+        """One DOF pair of one body as a Hydro (gw_bem_pair): dof 1..6, body 0-based,
+        heading [rad] of the excitation (None = the file's first)."""
+        i, j = int(dof[0]), int(dof[1])
+        if not (1 <= i <= 6 and 1 <= j <= 6):
+            raise ValueError("DOFs are 1..6 (surge, sway, heave, roll, pitch, yaw), not %r" % (dof,))
+        if not 0 <= int(body) < self.bodies:
+            raise ValueError("body %d: body indices are 0-based; this file has %d bod%s" %
+                             (body, self.bodies, "y" if self.bodies == 1 else "ies"))
+        h = C.c_void_p()
+        hd = math.nan if heading is None else float(heading)
+        _check("gw_bem_pair", _c.gw_bem_pair(self._b, int(body), i, j, hd, C.byref(h)))
+        return Hydro(h.value, self._pair_bulk(h, int(body), i, j))
+
+    def _pair_bulk(self, h, body, i, j):
+        I, J = 6 * body + i - 1, 6 * body + j - 1
+        x = None
+        if _c.gw_hydro_has_excitation(h) and self.excitation is not None:
+            k, beta = 0, C.c_double()
+            if _c.gw_hydro_excitation_heading(h, C.byref(beta)):
+                d = np.abs(np.remainder(self.headings - beta.value + np.pi, 2 * np.pi) - np.pi)
+                k = int(np.argmin(d))
+            x = np.ascontiguousarray(self.excitation[k, :, I])
+        return (self.omega.copy(), np.ascontiguousarray(self.added_mass[:, I, J]),
+                np.ascontiguousarray(self.damping[:, I, J]), x)
+
+    def __del__(self):
+        if getattr(self, "_b", None) and _c is not None:
+            _c.gw_bem_free(self._b)
+            self._b = None
+
+    def __repr__(self):
+        return "Bem(%d bod%s, %d frequencies %.3g..%.3g rad/s, %d headings)" % (
+            self.bodies, "y" if self.bodies == 1 else "ies", self.omega.size, self.omega[0], self.omega[-1],
+            self.headings.size)
+
+
+def load_bem(path, rho=0.0, g=0.0, dof=(5, 5)):
+    """Reads a whole BEM file (gw_bem_load: every body, DOF pair, heading)
+    and returns a Bem of numpy arrays (see Bem). rho, g: for nondimensional
+    WAMIT data (0 = the file's or 1025, 9.81); dof: the pair of a CSV file
+    whose header does not name one."""
+    log = _Log()
+    p = _load_params(dof, 0, rho, g, None, log)
+    b = C.c_void_p()
+    _check("gw_bem_load", _c.gw_bem_load(str(path).encode(), C.byref(p), C.byref(b)), log, str(path))
+    return Bem(b.value, log.messages)
+
+
+def load_hydro(path, dof=(5, 5), body=0, rho=0.0, g=0.0, heading=None):
+    """Reads a BEM data file (WAMIT, NEMOH, AQWA, Capytaine, CSV, ...: the
+    format is detected from the content) and returns a Hydro of one pair.
+    dof: (i, j), 1..6 (surge..yaw); body: 0-based; rho, g: for
+    nondimensional formats (0 = the file's or 1025, 9.81); heading [rad] for
+    the excitation (None = the file's first). The arrays come from the
+    gw_bem bulk getters (one call per block, not one per row); a pair the
+    file cannot give is refused by gw_hydro_load, whose log says why."""
+    log = _Log()
+    p = _load_params(dof, body, rho, g, heading, log)
+    b = C.c_void_p()
+    st = _c.gw_bem_load(str(path).encode(), C.byref(p), C.byref(b))
+    if st == 0:
+        bem = Bem(b.value, log.messages)
+        try:
+            return bem.pair(body, dof, heading)
+        except (Error, ValueError):
+            pass  # refused: gw_hydro_load below logs the reason
+    log = _Log()
+    p = _load_params(dof, body, rho, g, heading, log)
     h = C.c_void_p()
     st = _c.gw_hydro_load(str(path).encode(), C.byref(p), C.byref(h))
     _check("gw_hydro_load", st, log, str(path))
-    return Hydro(h.value)
+    return Hydro(h.value)  # (not reached for a file gw_bem_load reads: kept for safety)
 
 
 # ---- radiation models -------------------------------------------------------------------
