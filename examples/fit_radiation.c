@@ -233,7 +233,7 @@ static int whole_body(const char *file, int body, unsigned dofs, const gw_radfit
         gw_bem_free(b);
         return 1;
     }
-    int ok = gwx_mimo_report(stdout, f, dofs);
+    int ok = gwx_mimo_report(stdout, f, dofs, &lg);
     write_diag(file, b, (size_t)body, dofs, f, &lg, dir);
     gw_radfit_mimo_free(f);
     gw_bem_free(b);

@@ -26,6 +26,8 @@ typedef struct gwx_mimo_log {
     int verbose;
     size_t ndrop[6];
     double wdrop[6][GWX_MAX_DROPPED];
+    double neg_ratio[6][6]; /* dropped as negligible: max|K| relative to its reference; 0 = not */
+    int unfit[6][6];        /* coupling dropped because it could not be fitted */
 } gwx_mimo_log;
 
 static inline void gwx_mimo_log_fn(void *user, gw_status s, const char *msg)
@@ -33,9 +35,16 @@ static inline void gwx_mimo_log_fn(void *user, gw_status s, const char *msg)
     gwx_mimo_log *l = (gwx_mimo_log *)user;
     int i = 0, j = 0;
     double w = 0.0;
+    double mk = 0.0;
     if (l && sscanf(msg, "mimo pair (%d,%d): radfit: dropped w = %lf", &i, &j, &w) == 3 &&
         i == j && i >= 1 && i <= 6 && l->ndrop[i - 1] < GWX_MAX_DROPPED)
         l->wdrop[i - 1][l->ndrop[i - 1]++] = w;
+    else if (l && sscanf(msg, "mimo: pair (%d,%d) dropped: max|K| = %lf is %lf", &i, &j, &mk, &w) == 4 &&
+             i >= 1 && i <= 6 && j >= 1 && j <= 6)
+        l->neg_ratio[i - 1][j - 1] = l->neg_ratio[j - 1][i - 1] = w > 0 ? w : 1e-300;
+    else if (l && sscanf(msg, "mimo: WARNING coupling pair (%d,%d)", &i, &j) == 2 && i >= 1 &&
+             i <= 6 && j >= 1 && j <= 6)
+        l->unfit[i - 1][j - 1] = l->unfit[j - 1][i - 1] = 1;
     if ((l && l->verbose) || s != GW_OK)
         fprintf(stderr, "  %s %s\n", s == GW_OK ? "." : "!", msg);
 }
@@ -106,8 +115,10 @@ static inline const char *gwx_unit_b(int i, int j)
 }
 
 /* The pair table, total states, MIMO margin and A_inf of a whole-body fit.
- * Returns 1 when every fitted pair is stable and the margin is >= 0. */
-static inline int gwx_mimo_report(FILE *o, const gw_radfit_mimo *f, unsigned mask)
+ * lg: the log of the fit (drop reasons), or NULL. Returns 1 when every
+ * fitted pair is stable and the margin is >= 0. */
+static inline int gwx_mimo_report(FILE *o, const gw_radfit_mimo *f, unsigned mask,
+                                  const gwx_mimo_log *lg)
 {
     size_t ord[6][6];
     gwx_mimo_pair_orders(f, ord);
@@ -122,8 +133,15 @@ static inline int gwx_mimo_report(FILE *o, const gw_radfit_mimo *f, unsigned mas
             char dn[32];
             snprintf(dn, sizeof dn, "%s-%s", gwx_dof_name[i - 1], gwx_dof_name[j - 1]);
             if (gw_radfit_mimo_pair_quality(f, i, j, &q) != GW_OK) {
-                fprintf(o, "  %d%d    %-14s dropped (negligible or not fittable: see the log)\n",
-                        i, j, dn);
+                double r = lg ? lg->neg_ratio[i - 1][j - 1] : 0.0;
+                if (r > 0)
+                    fprintf(o, "  %d%d    %-14s dropped    negligible: max|K| %.2g of its reference (< 1e-3)\n",
+                            i, j, dn, r);
+                else if (lg && lg->unfit[i - 1][j - 1])
+                    fprintf(o, "  %d%d    %-14s dropped    could not be fitted (warning logged)\n", i,
+                            j, dn);
+                else
+                    fprintf(o, "  %d%d    %-14s dropped    (see the log: --verbose)\n", i, j, dn);
                 ++ndrop;
                 continue;
             }

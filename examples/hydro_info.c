@@ -286,7 +286,7 @@ static int whole_body(const gw_bem *b, const opts *o)
                o->verbose ? "" : "; rerun with --verbose for the log");
         return 1;
     }
-    int ok = gwx_mimo_report(stdout, f, o->dofs);
+    int ok = gwx_mimo_report(stdout, f, o->dofs, &lg);
     gw_radfit_mimo_free(f);
     return ok ? 0 : 1;
 }
@@ -329,12 +329,15 @@ int main(int argc, char **argv)
     if (st != GW_OK) {
         fprintf(stderr, "body %d (0-based), DOF pair (%d,%d)%s: not in the file (%s)\n", o.body,
                 o.di, o.dj, isnan(hd) ? "" : " at that heading", gw_strerror(st));
-        gw_bem_free(b);
-        return 1;
+        if (!o.whole) {
+            gw_bem_free(b);
+            return 1;
+        }
+    } else {
+        pair_summary(h, &o);
+        table(h, &o);
+        if (o.fit) fit(h, &o);
     }
-    pair_summary(h, &o);
-    table(h, &o);
-    if (o.fit) fit(h, &o);
     int rc = 0;
     if (o.whole) rc = whole_body(b, &o);
     gw_hydro_free(h);
