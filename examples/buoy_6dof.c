@@ -42,7 +42,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include <gyrowec/gyrowec.h>
 
@@ -281,6 +280,7 @@ static void excitation_at(const hull *H, double w, double amp[6], double ph[6])
 typedef struct result {
     double std[6], max_eps, yaw_rms_unit, yaw_rms_total, power;
     double e_exc, e_pto, e_rad, e_damp, e_mech, e_resid; /* energy flows over the run [J] */
+    double lin_std[6], lin_power; /* linear frequency-domain prediction (LINEAR units); NAN: none */
 } result;
 
 static int run(const opts *o, const hull *H, int twin, int irregular, const char *tag, result *res)
@@ -337,6 +337,26 @@ static int run(const opts *o, const hull *H, int twin, int irregular, const char
             return -1;
         }
     }
+    /* the linear frequency-domain prediction of the same hull and units
+     * (body_analysis.h: LINEAR equations about rest), for comparison */
+    memset(res, 0, sizeof *res);
+    for (int d = 0; d < 6; ++d) res->lin_std[d] = NAN;
+    res->lin_power = NAN;
+    if (!irregular) {
+        double fr[6], fi[6];
+        for (int d = 0; d < 6; ++d) {
+            fr[d] = (double)amp[d] * cos((double)ph[d]);
+            fi[d] = (double)amp[d] * sin((double)ph[d]);
+        }
+        gw_body_linear_result lr = {.struct_size = sizeof lr};
+        if (gw_body_linear_response(&H->b, u, twin ? 2 : 1, o->omega, fr, fi, &lr) == GW_OK) {
+            for (int d = 0; d < 6; ++d) res->lin_std[d] = hypot(lr.x_re[d], lr.x_im[d]) / sqrt(2.0);
+            res->lin_power = lr.mean_power;
+        }
+    } else {
+        double pw = NAN;
+        if (gw_body_linear_sea_power(&H->b, u, twin ? 2 : 1, &bw, NULL, &pw) == GW_OK) res->lin_power = pw;
+    }
     gw_sim_params sp;
     gw_sim_params_init(&sp);
     gw_body_sim *s = NULL;
@@ -360,7 +380,6 @@ static int run(const opts *o, const hull *H, int twin, int irregular, const char
     memset(&e0, 0, sizeof e0);
     memset(&e1, 0, sizeof e1);
     e0.struct_size = e1.struct_size = sizeof e0;
-    memset(res, 0, sizeof *res);
     gw_body_energy ei;
     memset(&ei, 0, sizeof ei);
     ei.struct_size = sizeof ei;
@@ -531,6 +550,18 @@ int main(int argc, char **argv)
     for (int k = 0; k < 4; ++k)
         printf("%-17s %12.5g %12.5g %12.5g %12.5g %12.5g %10.2e\n", tags[k], r[k].e_exc, r[k].e_mech,
                r[k].e_pto, r[k].e_rad, r[k].e_damp, r[k].e_resid);
+    printf("\nlinear frequency-domain check (gw_body_linear_response / _sea_power, LINEAR units about rest; "
+           "the runs use FULL units):\n");
+    printf("%-17s %9s %9s %9s %9s %9s %9s %10s\n", "case", "surge m", "sway m", "heave m", "roll", "pitch", "yaw",
+           "power W");
+    for (int k = 0; k < 4; ++k) {
+        printf("%-17s", tags[k]);
+        for (int d = 0; d < 6; ++d) {
+            if (isnan(r[k].lin_std[d])) printf(" %9s", "-");
+            else printf(" %9.3g", r[k].lin_std[d]);
+        }
+        printf(" %10.4g\n", r[k].lin_power);
+    }
     printf("twin yaw cancellation: regular head sea %.3g, oblique irregular sea %.3g (RMS total / RMS unit 1)\n",
            r[1].yaw_rms_total / fmax(r[1].yaw_rms_unit, 1e-300),
            r[3].yaw_rms_total / fmax(r[3].yaw_rms_unit, 1e-300));
