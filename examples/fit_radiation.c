@@ -173,11 +173,12 @@ static void write_diag(const char *file, const gw_bem *b, size_t body, unsigned 
     fprintf(g, "set multiplot layout %d,2 title 'MIMO fit, %s body %zu: diagonal terms (dots: "
                "data used, open: outside the band, x: dropped by the fit)'\n",
             nd, base, body);
-    fprintf(g, "set logscale x\nset grid\nset key right top opaque box\nset xlabel 'omega [rad/s]'\n");
+    fprintf(g, "set logscale x\nset grid\nset key bottom left opaque box font ',9'\nset xlabel 'omega [rad/s]'\n");
     for (int k = 0; k < nd; ++k) {
         int d = diag[k] + 1, c = 2 + 5 * k; /* columns A_data, A_fit, B_data, B_fit, used */
         for (int ab = 0; ab < 2; ++ab) {
             int cd = c + 2 * ab, cf = cd + 1, cu = c + 4;
+            if (k + ab > 0) fprintf(g, "unset key\n"); /* the markers are in the title and the first key */
             fprintf(g, "set ylabel '%s%d%d (%s) [%s]'\n", ab ? "B" : "A", d, d, gwx_dof_name[d - 1],
                     ab ? gwx_unit_b(d, d) : gwx_unit_a(d, d));
             fprintf(g, "plot '%s' skip 2 using 1:($%d==1?$%d:1/0) with points pt 7 ps 0.6 lc rgb "
