@@ -403,8 +403,7 @@ int main(int argc, char **argv)
     {
         char dat[4096];
         FILE *f;
-        snprintf(dat, sizeof dat, "%s/irregular_control.dat", dir);
-        f = fopen(dat, "w");
+        f = snprintf(dat, sizeof dat, "%s/irregular_control.dat", dir) < (int)sizeof dat ? fopen(dat, "w") : NULL;
         if (f) {
             /* one block per Hs (gnuplot index b), each with its header line */
             for (b = 0; b < NHS; ++b) {
