@@ -197,9 +197,10 @@ static gw_status range(const gw_design_params *p, double lo, double hi, double b
 static gw_status problem_setup(const gw_design_params *p, problem *pb)
 {
     gw_status st = check_params(p);
-    const gw_gyro_params *g = p->gyro;
+    const gw_gyro_params *g;
     double te_over_tp = 1.0;
     if (st != GW_OK) return st;
+    g = p->gyro;
     memset(pb, 0, sizeof *pb);
     pb->p = p;
     pb->ns = p->scatter->n;
