@@ -20,7 +20,8 @@ typedef struct cfg {
     gw_gyro_model model;
     gw_spin_mode spin;
     int rad;          /* 0 none, 1 modal, 2 dense */
-    int pto;          /* 0 none, 1 PD, 2 PD with saturation */
+    int pto;          /* 0 none, 1 PD, 2 PD with saturation, 3 unit 0 sine spring and unit 1
+                         reactive (c < 0) with a power rating (gw_body_sim_set_pto_law) */
     double limit;     /* end stop [rad] (INFINITY: none) */
     double seconds;
     double dt;        /* 0: default 0.01 s */
@@ -57,6 +58,7 @@ static double run(const cfg *c, long *allocs, double *max_eps, double *stop_loss
         p[k].stiffness = (gw_real)(k == 0 ? 20.0 : 35.0);
         p[k].damping = (gw_real)(k == 0 ? 30.0 : 45.0);
         if (c->pto == 2) p[k].torque_max = (gw_real)25.0;
+        if (c->pto == 3 && k == 0) p[k].spring = GW_PTO_SPRING_SINE;
         gw_unit_params_init(&u[k]);
         u[k].gyro = &g[k];
         u[k].pto = c->pto ? &p[k] : NULL;
@@ -71,7 +73,17 @@ static double run(const cfg *c, long *allocs, double *max_eps, double *stop_loss
     const gw_real x0[6] = {0.01, -0.02, 0.03, 0.02, -0.01, 0.015};
     const gw_real v0[6] = {0.02, 0.01, -0.03, 0.05, 0.04, -0.03};
     gw_assert_ok(gw_body_sim_set_state(s, x0, v0));
-    gw_assert_ok(gw_body_sim_set_unit_state(s, 0, (gw_real)0.2, (gw_real)-0.5));
+    gw_assert_ok(gw_body_sim_set_unit_state(s, 0, (gw_real)(c->pto == 3 ? 1.4 : 0.2), (gw_real)-0.5));
+    if (c->pto == 3) {
+        gw_pto_law l;
+        gw_assert_ok(gw_pto_law_init(&l));
+        l.stiffness = (gw_real)35.0;
+        l.damping = (gw_real)-3.0;
+        gw_assert_status(gw_body_sim_set_pto_law(s, 1, &l), GW_EINVAL); /* not asked for */
+        l.reactive = 1;
+        l.power_max = (gw_real)60.0;
+        gw_assert_ok(gw_body_sim_set_pto_law(s, 1, &l));
+    }
     const gw_real fx[6] = {100, -50, 200, 30, -80, 20};
     gw_assert_ok(gw_body_sim_set_force(s, fx));
     GWT_OUT(gw_body_energy, e0);
@@ -152,6 +164,24 @@ static void test_balance_reduced_linear(void **st)
     check_cfg(&d);
     cfg e = {GW_GYRO_LINEAR, GW_SPIN_HELD, 0, 1, INFINITY, 60, 0};
     check_cfg(&e);
+}
+
+/* the PTO law of pto.h: a sine spring (potential k (1 - cos eps), inside
+ * pto_energy as in gw_sim) from a large precession, and a reactive unit
+ * (negative damping under a power rating: it feeds power into its gimbal) */
+static void test_balance_sine_reactive(void **st)
+{
+    (void)st;
+    const gw_gyro_model m[3] = {GW_GYRO_FULL, GW_GYRO_REDUCED, GW_GYRO_LINEAR};
+    for (int k = 0; k < 3; ++k) {
+        /* dt 0.005: the tumbling reactive gimbal (|eps| > 2 pi) makes the
+         * truncation error 1.6e-6 at 0.01 s (FULL), 8.6e-8 at 0.005 s (ratio
+         * 19: fourth order, measured) */
+        cfg c = {m[k], GW_SPIN_HELD, 1, 3, INFINITY, 60, 0.005};
+        check_cfg(&c);
+    }
+    cfg f = {GW_GYRO_FULL, GW_SPIN_FREE, 2, 3, 1.2, 60, 0};
+    check_cfg(&f);
 }
 
 static void test_balance_saturation_endstop(void **st)
@@ -243,6 +273,7 @@ int main(void)
         cmocka_unit_test(test_balance_full_held),
         cmocka_unit_test(test_balance_full_free),
         cmocka_unit_test(test_balance_reduced_linear),
+        cmocka_unit_test(test_balance_sine_reactive),
         cmocka_unit_test(test_balance_saturation_endstop),
         cmocka_unit_test(test_conservation_order),
     };

@@ -4,7 +4,9 @@
  * identity is the pitch-only model of section 2, so the body simulator must
  * reproduce gw_sim (same RK4, same dt, same substep rules) to rounding for
  * FULL, REDUCED, LINEAR, HELD and FREE spin, with the paper's radiation,
- * PTO saturation and the end stop; and with no unit, the hull alone.
+ * PTO saturation and the end stop, the PTO law of pto.h (sine spring,
+ * reactive damping, power rating, limiting damping); and with no unit, the
+ * hull alone.
  */
 #include "gw_test.h"
 #include "gw_paper.h"
@@ -21,6 +23,7 @@ typedef struct rcase {
     gw_spin_mode spin;
     double tmax, limit, c;
     int dense, nogyro;
+    int spring, reactive; /* the PTO law: GW_PTO_SPRING_*, reactive (c < 0) */
 } rcase;
 
 static void compare(const rcase *rc)
@@ -37,8 +40,12 @@ static void compare(const rcase *rc)
     p.stiffness = (gw_real)28.42;
     p.damping = (gw_real)rc->c;
     p.torque_max = (gw_real)rc->tmax;
-    gw_wave_component wc[2] = {{(gw_real)GW_PAPER_MOMENT, (gw_real)GW_PAPER_OMEGA, (gw_real)-1.5707963267948966},
-                               {(gw_real)2000, (gw_real)3.1, (gw_real)0.7}};
+    p.spring = (gw_pto_spring)rc->spring;
+    p.reactive = rc->reactive;
+    /* reactive cases: a tenth of the paper's wave (the gimbal would go over the top) */
+    const double ws = rc->reactive ? 0.1 : 1.0;
+    gw_wave_component wc[2] = {{(gw_real)(ws * GW_PAPER_MOMENT), (gw_real)GW_PAPER_OMEGA, (gw_real)-1.5707963267948966},
+                               {(gw_real)(ws * 2000), (gw_real)3.1, (gw_real)0.7}};
     gw_wave w = {2, wc};
     gw_sim_params sp;
     gw_sim_params_init(&sp);
@@ -95,8 +102,25 @@ static void compare(const rcase *rc)
         if (i == 3000 && !rc->nogyro && isinf(rc->tmax) && isinf(rc->limit)) {
             /* new PTO gains from the next step, in both (not in the cases with
              * kinks: the second half would tumble the gimbal, a chaotic motion) */
-            gw_assert_ok(gw_sim_set_pto(ref, &p2));
-            gw_assert_ok(gw_body_sim_set_pto(s, 0, &p2));
+            if (rc->spring == GW_PTO_SPRING_LINEAR && !rc->reactive) {
+                gw_assert_ok(gw_sim_set_pto(ref, &p2));
+                gw_assert_ok(gw_body_sim_set_pto(s, 0, &p2));
+            } else {
+                /* the law as a value, with a power rating and limiting damping */
+                gw_pto_law l, back;
+                gw_assert_ok(gw_pto_law_init(&l));
+                gw_assert_ok(gw_pto_law_from_params(&p2, &l));
+                l.power_max = (gw_real)400;
+                l.limit_onset = (gw_real)0.4;
+                l.limit_inv_span = (gw_real)2;
+                l.limit_gain = (gw_real)3;
+                gw_assert_ok(gw_sim_set_pto_law(ref, &l));
+                gw_assert_ok(gw_body_sim_set_pto_law(s, 0, &l));
+                memset(&back, 0, sizeof back);
+                back.struct_size = sizeof back;
+                gw_assert_ok(gw_body_sim_get_pto_law(s, 0, &back));
+                assert_memory_equal(&back, &l, sizeof l);
+            }
         }
         gw_assert_ok(gw_sim_step(ref, 1));
         gw_assert_ok(gw_body_sim_step(s, 1));
@@ -116,7 +140,7 @@ static void compare(const rcase *rc)
             erre = fmax(erre, fabs((double)us.precession - (double)a.precession));
             maxm = fmax(maxm, fabs(a.gyro_moment));
             errm = fmax(errm, fabs((double)us.moment_on_hull[1] - (double)a.gyro_moment));
-            gw_assert_near(us.pto_torque, a.pto_torque, GW_TOL(1e-7, 2e-2), GW_TOL(1e-9, 1e-2) * p.damping);
+            gw_assert_near(us.pto_torque, a.pto_torque, GW_TOL(1e-7, 2e-2), GW_TOL(1e-9, 1e-2) * fabs((double)p.damping));
             gw_assert_near(us.spin_rate, a.spin_speed, GW_TOL(1e-12, 1e-5), 0);
             gw_assert_near(us.motor_torque, a.motor_torque, GW_TOL(1e-6, 2e-2), GW_TOL(1e-6, 2e-2) * maxm);
         }
@@ -153,41 +177,57 @@ static void compare(const rcase *rc)
 static void test_reduce_full(void **st)
 {
     (void)st;
-    const rcase a = {GW_GYRO_FULL, GW_SPIN_HELD, INFINITY, INFINITY, 40, 0, 0};
+    const rcase a = {GW_GYRO_FULL, GW_SPIN_HELD, INFINITY, INFINITY, 40, 0, 0, 0, 0};
     compare(&a);
-    const rcase b = {GW_GYRO_FULL, GW_SPIN_FREE, INFINITY, INFINITY, 40, 1, 0};
+    const rcase b = {GW_GYRO_FULL, GW_SPIN_FREE, INFINITY, INFINITY, 40, 1, 0, 0, 0};
     compare(&b);
 }
 
 static void test_reduce_reduced_linear(void **st)
 {
     (void)st;
-    const rcase a = {GW_GYRO_REDUCED, GW_SPIN_HELD, INFINITY, INFINITY, 40, 0, 0};
+    const rcase a = {GW_GYRO_REDUCED, GW_SPIN_HELD, INFINITY, INFINITY, 40, 0, 0, 0, 0};
     compare(&a);
-    const rcase b = {GW_GYRO_LINEAR, GW_SPIN_HELD, INFINITY, INFINITY, 40, 1, 0};
+    const rcase b = {GW_GYRO_LINEAR, GW_SPIN_HELD, INFINITY, INFINITY, 40, 1, 0, 0, 0};
     compare(&b);
-    const rcase c = {GW_GYRO_REDUCED, GW_SPIN_FREE, INFINITY, INFINITY, 40, 0, 0};
+    const rcase c = {GW_GYRO_REDUCED, GW_SPIN_FREE, INFINITY, INFINITY, 40, 0, 0, 0, 0};
     compare(&c);
 }
 
 static void test_reduce_saturation_stop_stiff(void **st)
 {
     (void)st;
-    const rcase a = {GW_GYRO_FULL, GW_SPIN_HELD, 250, INFINITY, 40, 0, 0};
+    const rcase a = {GW_GYRO_FULL, GW_SPIN_HELD, 250, INFINITY, 40, 0, 0, 0, 0};
     compare(&a);
-    const rcase b = {GW_GYRO_FULL, GW_SPIN_HELD, INFINITY, 0.6, 5, 0, 0};
+    const rcase b = {GW_GYRO_FULL, GW_SPIN_HELD, INFINITY, 0.6, 5, 0, 0, 0, 0};
     compare(&b);
-    const rcase c = {GW_GYRO_FULL, GW_SPIN_FREE, 20, 0.6, 5, 0, 0};
+    const rcase c = {GW_GYRO_FULL, GW_SPIN_FREE, 20, 0.6, 5, 0, 0, 0, 0};
     compare(&c);
     /* stiff PTO damping: c dt / I_eps > 0.5 (damping substeps) */
-    const rcase d = {GW_GYRO_REDUCED, GW_SPIN_HELD, INFINITY, INFINITY, 400, 0, 0};
+    const rcase d = {GW_GYRO_REDUCED, GW_SPIN_HELD, INFINITY, INFINITY, 400, 0, 0, 0, 0};
     compare(&d);
+}
+
+/* the PTO law of pto.h through both simulators: sine spring, reactive
+ * (negative) damping, then (from step 3000) power rating and limiting
+ * damping. The reactive PTO feeds the gimbal (W_pto < 0) until it turns
+ * over and over (|eps| ~ 1e3 rad): a smooth, non-chaotic motion, so the two
+ * simulators still agree to rounding. */
+static void test_reduce_pto_law(void **st)
+{
+    (void)st;
+    const rcase a = {GW_GYRO_FULL, GW_SPIN_HELD, INFINITY, INFINITY, 40, 0, 0, GW_PTO_SPRING_SINE, 0};
+    compare(&a);
+    const rcase b = {GW_GYRO_FULL, GW_SPIN_HELD, INFINITY, INFINITY, -1, 0, 0, GW_PTO_SPRING_LINEAR, 1};
+    compare(&b);
+    const rcase c = {GW_GYRO_REDUCED, GW_SPIN_HELD, INFINITY, INFINITY, -1, 0, 0, GW_PTO_SPRING_SINE, 1};
+    compare(&c);
 }
 
 static void test_reduce_hull_only(void **st)
 {
     (void)st;
-    const rcase a = {GW_GYRO_FULL, GW_SPIN_HELD, INFINITY, INFINITY, 40, 0, 1};
+    const rcase a = {GW_GYRO_FULL, GW_SPIN_HELD, INFINITY, INFINITY, 40, 0, 1, 0, 0};
     compare(&a);
 }
 
@@ -197,6 +237,7 @@ int main(void)
         cmocka_unit_test(test_reduce_full),
         cmocka_unit_test(test_reduce_reduced_linear),
         cmocka_unit_test(test_reduce_saturation_stop_stiff),
+        cmocka_unit_test(test_reduce_pto_law),
         cmocka_unit_test(test_reduce_hull_only),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -22,6 +22,12 @@
  * GW_BODY_WORKSPACE_BYTES() bounds the size at compile time.
  * Thread safety: a simulator is used by one thread at a time; distinct
  * simulators are independent (no global state).
+ *
+ * Live handles: every call taking a gw_body_sim checks, cheaply, that it is
+ * a live simulator at its own address (a magic number and a self-pointer):
+ * NULL gives GW_EINVAL; a zeroed, freed or memcpy'd block gives GW_ESTATE
+ * (and is not touched). Move a simulator with gw_body_sim_save_state() /
+ * gw_body_sim_restore_state() (body_io.h), never with memcpy.
  */
 #ifndef GYROWEC_BODY_H
 #define GYROWEC_BODY_H
@@ -202,27 +208,51 @@ GW_API gw_status gw_body_sim_create(const gw_sim_params *p, const gw_body_params
  * @brief Set the hull displacements x [m, rad] and velocities v [m/s, rad/s]
  *        (entries of inactive DOFs are ignored: they stay 0). Before the first
  *        step this is also the state gw_body_sim_reset() returns to.
- * @return GW_OK; GW_EINVAL (NULL); GW_ENONFINITE (state unchanged).
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESTATE (s not live); GW_ENONFINITE (state unchanged).
  */
 GW_API gw_status gw_body_sim_set_state(gw_body_sim *s, const gw_real x[6], const gw_real v[6]);
 
 /**
  * @brief Set unit u's precession [rad] and precession rate [rad/s]; before the
  *        first step also the reset state.
- * @return GW_OK; GW_EINVAL (s invalid); GW_ESIZE (u >= nunits); GW_ENONFINITE.
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ESTATE (s not a live simulator); GW_ESIZE (u >= nunits); GW_ENONFINITE.
  */
 GW_API gw_status gw_body_sim_set_unit_state(gw_body_sim *s, size_t u, gw_real precession,
                                             gw_real precession_rate);
 
 /**
- * @brief New PTO law for unit u from the next step (NULL: free gimbal).
- * @return GW_OK; GW_EINVAL (s invalid, bad PTO); GW_ENONFINITE; GW_ESIZE (u).
+ * @brief New PTO law for unit u from the next step: the law of a parameter
+ *        set (gw_pto_law_from_params: k, c, torque_max, spring, reactive),
+ *        as gw_sim_set_pto().
+ * @param pto NULL: free gimbal (the zero law).
+ * @return GW_OK; GW_EINVAL (s NULL, bad PTO); GW_ENONFINITE; GW_ESIZE (u >=
+ *         nunits); GW_ESTATE (s not a live simulator). Unchanged on failure.
  */
 GW_API gw_status gw_body_sim_set_pto(gw_body_sim *s, size_t u, const gw_pto_params *pto);
 
 /**
+ * @brief Tell unit u its PTO law (pto.h: linear or sine spring, damping,
+ *        negative damping with reactive = 1, torque and power ratings,
+ *        limiting damping) from the next step; evaluated at every RK4 stage
+ *        by the one evaluator of lib/pto, as gw_sim_set_pto_law().
+ * @param law NULL: free gimbal (the zero law).
+ * @return GW_OK; GW_EINVAL (s NULL, law invalid: gw_pto_law_check);
+ *         GW_ENONFINITE; GW_ESIZE (u >= nunits); GW_ESTATE (s not live).
+ *         Unchanged on failure.
+ */
+GW_API gw_status gw_body_sim_set_pto_law(gw_body_sim *s, size_t u, const gw_pto_law *law);
+
+/**
+ * @brief The PTO law in effect for unit u.
+ * @param law output: the caller sets law->struct_size; only what fits is written.
+ * @return GW_OK; GW_EINVAL (NULL, struct_size < sizeof(size_t)); GW_ESIZE (u);
+ *         GW_ESTATE (s not live).
+ */
+GW_API gw_status gw_body_sim_get_pto_law(const gw_body_sim *s, size_t u, gw_pto_law *law);
+
+/**
  * @brief Advance nsteps fixed RK4 steps of dt. Never allocates.
- * @return GW_OK; GW_EINVAL (s invalid); GW_ENONFINITE (the state became
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ESTATE (s not a live simulator); GW_ENONFINITE (the state became
  *         non-finite: the last finite state is kept and the simulator stays
  *         stopped until gw_body_sim_reset or gw_body_sim_set_state).
  */
@@ -231,13 +261,13 @@ GW_API gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps);
 /**
  * @brief External force/moment on the six DOFs [N, N m] (co-simulation), held
  *        constant until the next call; added to the wave excitation.
- * @return GW_OK; GW_EINVAL (NULL); GW_ENONFINITE (unchanged).
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESTATE (s not live); GW_ENONFINITE (unchanged).
  */
 GW_API gw_status gw_body_sim_set_force(gw_body_sim *s, const gw_real f[6]);
 
 /**
  * @brief Back to t = 0, the initial state and zero energy integrals.
- * @return GW_OK; GW_EINVAL (s invalid).
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ESTATE (s not a live simulator).
  */
 GW_API gw_status gw_body_sim_reset(gw_body_sim *s);
 
@@ -256,7 +286,7 @@ typedef struct gw_unit_state {
     gw_real precession_rate;     /**< eps' [rad/s] */
     gw_real spin_rate;           /**< phi' relative to the gimbal [rad/s] */
     gw_real pto_torque;          /**< T on the precession axis [N m] */
-    gw_real pto_power;           /**< -T eps' [W] */
+    gw_real pto_power;           /**< -T eps' [W] (< 0 while the PTO drives the gimbal: reactive power) */
     gw_real motor_torque;        /**< spin motor torque (FULL, HELD) [N m] */
     gw_real moment_on_hull[3];   /**< -R_u (dl/dt + w x l), hull axes (roll, pitch, yaw) [N m] */
 } gw_unit_state;
@@ -265,8 +295,10 @@ typedef struct gw_unit_state {
  *  excitation_work + external_work + motor_work =
  *  (mechanical_energy - initial) + pto_energy + radiated_energy + damping_loss
  *  + restoring_work + endstop_loss + friction_loss, to truncation error.
- *  pto_energy is the shaft energy int -T eps' dt (it includes the PTO
- *  spring's stored energy, as in gw_sim); restoring_work is the work of the
+ *  pto_energy is the shaft energy int -T eps' dt of every stage's law (it
+ *  includes the PTO spring's stored energy, k eps^2/2 for the linear and
+ *  k (1 - cos eps) for the sine spring, and it decreases while a reactive
+ *  law feeds power into the gimbal: exactly as gw_sim); restoring_work is the work of the
  *  antisymmetric part of C; mechanical_energy is the kinetic energy of hull
  *  and units (REDUCED/LINEAR: without the velocity-linear H terms) plus
  *  1/2 x' C_s x and the end-stop springs; friction_loss is 0 (no bearing
@@ -288,7 +320,7 @@ typedef struct gw_body_energy {
 /**
  * @brief Current hull state (inactive DOFs read 0).
  * @param out caller sets out->struct_size; only the fields that fit are written.
- * @return GW_OK; GW_EINVAL (s invalid, out NULL, struct_size < sizeof(size_t)).
+ * @return GW_OK; GW_EINVAL (s or out NULL, struct_size < sizeof(size_t)); GW_ESTATE (s not live).
  */
 GW_API gw_status gw_body_sim_get_state(const gw_body_sim *s, gw_body_state *out);
 
@@ -307,7 +339,7 @@ GW_API gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_st
  */
 GW_API gw_status gw_body_sim_get_energy(const gw_body_sim *s, gw_body_energy *out);
 
-/** @brief Free a gw_body_sim_create() simulator; NULL or a static one: no-op. */
+/** @brief Free a gw_body_sim_create() simulator; NULL, a static one or a block that is not a live simulator: no-op. */
 GW_API void gw_body_sim_free(gw_body_sim *s);
 
 #ifdef __cplusplus

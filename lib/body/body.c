@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "pto/pto_internal.h"
 #include <gyrowec/body.h>
 
 #define GWI_BODY_MAGIC 0x67774231u /* "gwB1" */
@@ -45,15 +46,17 @@
 /* Energy integrals (offset from s->ow). */
 enum { W_EXC = 0, W_EXT, W_PTO, W_RAD, W_DAMP, W_REST, W_MOT, W_STOP, W_COUNT };
 
+/* A unit: the creation constants first (up to `law`, no padding: the
+ * state fingerprint hashes them as bytes), then the PTO law in effect. */
 typedef struct gwi_unit {
+    size_t nsub;
+    size_t ir;          /* index of its spin state among the FREE ones */
     gw_real R[9];       /* mount, row-major (columns p, q, r in hull axes) */
     gw_real ie, iy, igz, J, izs;  /* I_eps, I + I_gy, I_gz, J, I_gz + J (HELD) or I_gz (FREE) */
     gw_real omega0, H, limit, stop_k, stop_beta;
-    gw_real cinv_ie;    /* damping c / I_eps (substep rule) */
-    gw_pto_params pto;
-    int has_pto, model, spin, free_spin; /* free_spin: FULL with FREE spin (carries a state) */
-    size_t nsub;
-    size_t ir;          /* index of its spin state among the FREE ones */
+    gw_real inv_ie;     /* 1 / I_eps (damping substep rule) */
+    int model, spin, free_spin, pad_; /* free_spin: FULL with FREE spin (carries a state) */
+    gw_pto_law law;     /* the PTO law (pto.h), evaluated at every RK4 stage; free gimbal: zero law */
 } gwi_unit;
 
 typedef struct gwi_wcomp {
@@ -62,11 +65,12 @@ typedef struct gwi_wcomp {
 
 /* Per-unit quantities a right-hand side evaluation can report. */
 typedef struct gwi_uaux {
-    gw_real T, ts, diss, tm, moment[3];
+    gw_real T, ts, diss, tm, ceff, moment[3];
 } gwi_uaux;
 
 struct gw_body_sim {
     unsigned magic;
+    const struct gw_body_sim *self; /* == this object: a zeroed, freed or memcpy'd block is detected */
     int heap, stopped, modal;
     unsigned mask;
     size_t na, nu, nfree, nrad, npairs, nwave, ny, nhead;
@@ -470,10 +474,14 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
         w1 = R[0] * wh[0] + R[3] * wh[1] + R[6] * wh[2];
         w2 = R[1] * wh[0] + R[4] * wh[1] + R[7] * wh[2];
         w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
-        /* PTO law (pto.h) and end stop (the Hunt-Crossley contact of lib/sim) */
-        if (un->has_pto) {
-            if (gw_pto_torque(&un->pto, e, ed, &T) != GW_OK) T = (gw_real)NAN;
-            if (gw_fabs(T) >= un->pto.torque_max) *sat |= 1u << u;
+        /* PTO law (pto.h: the one evaluator, as lib/sim) and end stop (the
+         * Hunt-Crossley contact of lib/sim) */
+        {
+            gw_real ceff;
+            int clip = 0;
+            T = gwi_pto_law_eval(&un->law, e, ed, &ceff, &clip);
+            if (clip) *sat |= 1u << u;
+            if (ua) ua[u].ceff = ceff;
         }
         pen = gw_fabs(e) - un->limit;
         if (pen > GW_R(0.0)) {
@@ -789,6 +797,15 @@ static size_t stop_substeps(const gwi_unit *un, gw_real dt)
     return n < 1 ? 1 : n;
 }
 
+/* The law of a PTO set (gw_sim_set_pto's rule), the zero law for NULL or an
+ * invalid set (the callers checked it). */
+static void set_unit_law(gwi_unit *un, const gw_pto_params *pto)
+{
+    gw_pto_params pc;
+    if (pto && gwi_pto_params_in(&pc, pto) == GW_OK) gwi_pto_law_of(&pc, &un->law);
+    else (void)gw_pto_law_init(&un->law);
+}
+
 static void setup_unit(gwi_unit *un, const gw_unit_params *up, gw_real dt)
 {
     const gw_gyro_params *g = up->gyro;
@@ -808,12 +825,8 @@ static void setup_unit(gwi_unit *un, const gw_unit_params *up, gw_real dt)
     un->stop_k = un->ie * GWI_STOP_W * GWI_STOP_W;
     un->stop_beta = GWI_STOP_BETA;
     un->nsub = stop_substeps(un, dt);
-    if (up->pto && gwi_pto_params_in(&un->pto, up->pto) == GW_OK) { /* checked at creation */
-        un->has_pto = 1;
-        un->cinv_ie = un->pto.damping / un->ie;
-    } else {
-        gw_pto_params_init(&un->pto);
-    }
+    un->inv_ie = GW_R(1.0) / un->ie;
+    set_unit_law(un, up->pto); /* checked at creation */
 }
 
 static void setup_g0(gw_body_sim *s)
@@ -963,6 +976,7 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
     memset(s->y0, 0, s->nhead * sizeof(gw_real));
     wave_sync(s);
     s->magic = GWI_BODY_MAGIC;
+    s->self = s;
     *out = s;
     return GW_OK;
 }
@@ -991,14 +1005,22 @@ gw_status gw_body_sim_create(const gw_sim_params *p, const gw_body_params *body,
     return GW_OK;
 }
 
-void gw_body_sim_free(gw_body_sim *s)
+/* The live-handle check of every call on a simulator (gw_sim's rule):
+ * GW_EINVAL for NULL, GW_ESTATE for a block that is not a live simulator
+ * at this address (zeroed, freed, copied with memcpy). */
+static gw_status live(const gw_body_sim *s)
 {
-    if (!s || s->magic != GWI_BODY_MAGIC || !s->heap) return;
-    s->magic = 0;
-    gwi_free(s);
+    if (!s) return GW_EINVAL;
+    return (s->magic == GWI_BODY_MAGIC && s->self == s) ? GW_OK : GW_ESTATE;
 }
 
-static int valid(const gw_body_sim *s) { return s && s->magic == GWI_BODY_MAGIC; }
+void gw_body_sim_free(gw_body_sim *s)
+{
+    if (live(s) != GW_OK || !s->heap) return;
+    s->magic = 0;
+    s->self = NULL;
+    gwi_free(s);
+}
 
 /* ------------------------------------------------------------------ */
 /* stepping                                                              */
@@ -1053,12 +1075,21 @@ static int rk4(gw_body_sim *restrict s, const gw_real *restrict y, gw_real h, co
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? 2 : 0;
 }
 
-static size_t damping_substeps(const gw_body_sim *s, gw_real h)
+/* lib/sim's rule per unit: c(eps) h / I_eps <= GWI_DAMP_H with c(eps) of the
+ * law at |eps| + h |eps'| (limiting damping included). */
+static size_t damping_substeps(const gw_body_sim *s, const gw_real *y, gw_real h)
 {
     size_t u, best = 1;
     for (u = 0; u < s->nu; ++u) {
-        gw_real lam = s->unit[u].cinv_ie * h / GWI_DAMP_H;
+        const gw_pto_law *l = &s->unit[u].law;
+        const gw_real ae = gw_fabs(y[s->oe + 2 * u]) + h * gw_fabs(y[s->oe + 2 * u + 1]);
+        gw_real c = l->damping, lam;
         size_t n;
+        if (ae > l->limit_onset) {
+            const gw_real q = (ae - l->limit_onset) * l->limit_inv_span;
+            c = c * (GW_R(1.0) + l->limit_gain * q * q * q);
+        }
+        lam = c * h * s->unit[u].inv_ie / GWI_DAMP_H;
         if (!(lam > GW_R(1.0))) continue;
         if (!(lam < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
         n = (size_t)lam;
@@ -1080,7 +1111,8 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 {
     size_t st, i, k;
     gw_real h;
-    if (!valid(s)) return GW_EINVAL;
+    gw_status lv = live(s);
+    if (lv != GW_OK) return lv;
     if (s->stopped) return GW_ENONFINITE;
     h = s->dt;
     for (st = 0; st < nsteps; ++st) {
@@ -1103,7 +1135,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
                 f2[i] += ac[i] * c2 - as[i] * s2;
             }
         }
-        mdamp = damping_substeps(s, h);
+        mdamp = damping_substeps(s, s->y, h);
         if (mdamp > 1) ev = near_stop(s, s->y, h) && nsub > mdamp ? 3 : 4;
         else ev = rk4(s, s->y, h, f0, f1, f2, yn);
         if ((ev == 1 && nsub > 1) || ev >= 2) {
@@ -1143,7 +1175,9 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 gw_status gw_body_sim_set_state(gw_body_sim *s, const gw_real x[6], const gw_real v[6])
 {
     size_t i;
-    if (!valid(s) || !x || !v) return GW_EINVAL;
+    gw_status lv = live(s);
+    if (lv != GW_OK) return lv;
+    if (!x || !v) return GW_EINVAL;
     if (!all_finite(x, 6) || !all_finite(v, 6)) return GW_ENONFINITE;
     for (i = 0; i < s->na; ++i) {
         s->y[s->ox + i] = x[s->act[i]];
@@ -1157,7 +1191,8 @@ gw_status gw_body_sim_set_state(gw_body_sim *s, const gw_real x[6], const gw_rea
 gw_status gw_body_sim_set_unit_state(gw_body_sim *s, size_t u, gw_real precession,
                                      gw_real precession_rate)
 {
-    if (!valid(s)) return GW_EINVAL;
+    gw_status lv = live(s);
+    if (lv != GW_OK) return lv;
     if (u >= s->nu) return GW_ESIZE;
     if (!GW_FINITE(precession) || !GW_FINITE(precession_rate)) return GW_ENONFINITE;
     s->y[s->oe + 2 * u] = precession;
@@ -1171,31 +1206,48 @@ gw_status gw_body_sim_set_unit_state(gw_body_sim *s, size_t u, gw_real precessio
 
 gw_status gw_body_sim_set_pto(gw_body_sim *s, size_t u, const gw_pto_params *pto)
 {
-    gw_status st;
-    gwi_unit *un;
-    if (!valid(s)) return GW_EINVAL;
-    if (u >= s->nu) return GW_ESIZE;
     gw_pto_params pc;
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (u >= s->nu) return GW_ESIZE;
     if (pto) {
         st = gwi_pto_params_in(&pc, pto);
         if (st != GW_OK) return st;
     }
-    un = &s->unit[u];
-    if (pto) {
-        un->pto = pc;
-        un->has_pto = 1;
-        un->cinv_ie = pc.damping / un->ie;
-    } else {
-        gw_pto_params_init(&un->pto);
-        un->has_pto = 0;
-        un->cinv_ie = GW_R(0.0);
-    }
+    set_unit_law(&s->unit[u], pto ? &pc : NULL);
     return GW_OK;
+}
+
+gw_status gw_body_sim_set_pto_law(gw_body_sim *s, size_t u, const gw_pto_law *law)
+{
+    gw_pto_law l;
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (u >= s->nu) return GW_ESIZE;
+    if (law) {
+        st = gwi_pto_law_in(&l, law);
+        if (st != GW_OK) return st;
+    } else {
+        (void)gw_pto_law_init(&l);
+    }
+    s->unit[u].law = l;
+    return GW_OK;
+}
+
+gw_status gw_body_sim_get_pto_law(const gw_body_sim *s, size_t u, gw_pto_law *law)
+{
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (u >= s->nu) return GW_ESIZE;
+    if (gwi_struct_out_check(law) != GW_OK) return GW_EINVAL;
+    return gwi_struct_out(law, &s->unit[u].law, sizeof s->unit[u].law);
 }
 
 gw_status gw_body_sim_set_force(gw_body_sim *s, const gw_real f[6])
 {
-    if (!valid(s) || !f) return GW_EINVAL;
+    gw_status lv = live(s);
+    if (lv != GW_OK) return lv;
+    if (!f) return GW_EINVAL;
     if (!all_finite(f, 6)) return GW_ENONFINITE;
     memcpy(s->fext, f, sizeof s->fext);
     return GW_OK;
@@ -1203,7 +1255,8 @@ gw_status gw_body_sim_set_force(gw_body_sim *s, const gw_real f[6])
 
 gw_status gw_body_sim_reset(gw_body_sim *s)
 {
-    if (!valid(s)) return GW_EINVAL;
+    gw_status lv = live(s);
+    if (lv != GW_OK) return lv;
     memset(s->y, 0, s->ny * sizeof(gw_real));
     memcpy(s->y, s->y0, s->nhead * sizeof(gw_real));
     s->step_count = 0;
@@ -1227,7 +1280,9 @@ gw_status gw_body_sim_get_state(const gw_body_sim *s, gw_body_state *out)
 {
     gw_body_state o;
     size_t i;
-    if (!valid(s) || !GWI_OUT_OK(out, gw_body_state)) return GW_EINVAL;
+    gw_status lv = live(s);
+    if (lv != GW_OK) return lv;
+    if (!GWI_OUT_OK(out, gw_body_state)) return GW_EINVAL;
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
     o.t = (gw_real)s->step_count * s->dt;
@@ -1246,7 +1301,9 @@ gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_state *ou
     gw_unit_state o;
     unsigned sat = 0u;
     const gwi_unit *un;
-    if (!valid(s) || !GWI_OUT_OK(out, gw_unit_state)) return GW_EINVAL;
+    gw_status lv = live(s);
+    if (lv != GW_OK) return lv;
+    if (!GWI_OUT_OK(out, gw_unit_state)) return GW_EINVAL;
     if (u >= s->nu) return GW_ESIZE;
     un = &s->unit[u];
     force_at(s, (gw_real)s->step_count * s->dt, f);
@@ -1272,7 +1329,9 @@ gw_status gw_body_sim_get_energy(const gw_body_sim *s, gw_body_energy *out)
 {
     const gw_real *w;
     gw_body_energy o;
-    if (!valid(s) || !GWI_OUT_OK(out, gw_body_energy)) return GW_EINVAL;
+    gw_status lv = live(s);
+    if (lv != GW_OK) return lv;
+    if (!GWI_OUT_OK(out, gw_body_energy)) return GW_EINVAL;
     w = s->y + s->ow;
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
