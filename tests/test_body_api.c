@@ -6,7 +6,8 @@
  * clear status, builds nothing and leaves outputs untouched; caller memory
  * (workspace_size <= GW_BODY_WORKSPACE_BYTES, a static buffer, too small,
  * misaligned); output structs written only as far as struct_size; reset;
- * the 8 KiB target for 6 DOF, 2 units, 32 radiation states.
+ * the 8 KiB target for 6 DOF, 2 units, 32 radiation states; live handles
+ * (a memcpy'd or zeroed simulator gives GW_ESTATE on every call).
  */
 #include "gw_test.h"
 #include "gw_body_fixture.h"
@@ -416,6 +417,63 @@ static void test_outputs(void **st)
     gw_body_sim_free(o);
 }
 
+/* every call on a block that is not a live simulator at its address: a
+ * memcpy'd copy (the original freed), a zeroed static block; NULL stays
+ * GW_EINVAL (issue 13 item 13) */
+static void expect_dead(gw_body_sim *d)
+{
+    const gw_real z6[6] = {0, 0, 0, 0, 0, 0};
+    gw_pto_params p;
+    gw_pto_law l;
+    gw_pto_params_init(&p);
+    gw_pto_law_init(&l);
+    GWT_OUT(gw_body_state, x);
+    GWT_OUT(gw_unit_state, us);
+    GWT_OUT(gw_body_energy, e);
+    gw_assert_status(gw_body_sim_step(d, 1), GW_ESTATE);
+    gw_assert_status(gw_body_sim_set_state(d, z6, z6), GW_ESTATE);
+    gw_assert_status(gw_body_sim_set_unit_state(d, 0, 0, 0), GW_ESTATE);
+    gw_assert_status(gw_body_sim_set_pto(d, 0, &p), GW_ESTATE);
+    gw_assert_status(gw_body_sim_set_pto_law(d, 0, &l), GW_ESTATE);
+    gw_assert_status(gw_body_sim_get_pto_law(d, 0, &l), GW_ESTATE);
+    gw_assert_status(gw_body_sim_set_force(d, z6), GW_ESTATE);
+    gw_assert_status(gw_body_sim_reset(d), GW_ESTATE);
+    gw_assert_status(gw_body_sim_get_state(d, &x), GW_ESTATE);
+    gw_assert_status(gw_body_sim_get_unit(d, 0, &us), GW_ESTATE);
+    gw_assert_status(gw_body_sim_get_energy(d, &e), GW_ESTATE);
+    assert_true(x.t == 0 && us.precession == 0 && e.pto_energy == 0); /* untouched */
+    gw_body_sim_free(d); /* a no-op: not a live heap simulator */
+}
+
+static void test_live_handle(void **st)
+{
+    (void)st;
+    setup S;
+    mk(&S);
+    gw_body_sim *s = NULL;
+    gw_assert_ok(gw_body_sim_create(&S.sp, &S.b, S.u, 2, &S.w, &s));
+    gw_assert_ok(gw_body_sim_step(s, 3));
+    size_t bytes = 0;
+    gw_assert_ok(gw_body_sim_workspace_size(&S.sp, &S.b, S.u, 2, &S.w, &bytes));
+    /* a memcpy'd block (then the original freed): refused, not stepped */
+    static _Alignas(GW_BODY_ALIGN) unsigned char copy[16384];
+    assert_true(bytes <= sizeof copy);
+    memcpy(copy, s, bytes);
+    gw_body_sim_free(s);
+    expect_dead((gw_body_sim *)(void *)copy);
+    /* a zeroed static block (a simulator whose memory was cleared) */
+    static _Alignas(GW_BODY_ALIGN) unsigned char buf[16384];
+    gw_body_sim *z = NULL;
+    gw_assert_ok(gw_body_sim_init_static(&S.sp, &S.b, S.u, 2, &S.w, buf, sizeof buf, &z));
+    gw_assert_ok(gw_body_sim_step(z, 2));
+    memset(buf, 0, sizeof buf);
+    expect_dead(z);
+    /* NULL: GW_EINVAL */
+    gw_assert_status(gw_body_sim_step(NULL, 1), GW_EINVAL);
+    gw_assert_status(gw_body_sim_reset(NULL), GW_EINVAL);
+    gw_assert_status(gw_body_sim_set_pto_law(NULL, 0, NULL), GW_EINVAL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -426,6 +484,7 @@ int main(void)
         cmocka_unit_test(test_memory),
         cmocka_unit_test(test_workspace_target),
         cmocka_unit_test(test_outputs),
+        cmocka_unit_test(test_live_handle),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
