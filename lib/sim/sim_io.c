@@ -4,20 +4,16 @@
  * the pitch-only simulator, on the public stepping API and the snapshot
  * hooks of sim_snapshot.h. Runtime tier: no heap, no I/O.
  *
- * Saved-state layout (native byte order; offsets in bytes):
- *   0  u32 magic "gwSS" (0x53537767 read as little-endian bytes g w S S)
- *   4  u16 format version (GW_SIM_STATE_VERSION)
- *   6  u16 sizeof(gw_real)
- *   8  u64 total length (header + payload)
- *  16  u64 fingerprint of the creation parameters
- *  24  u64 FNV-1a checksum of the payload
- *  32  u64 reserved (0)
- *  40  payload (sim_snapshot.inc)
+ * Saved-state layout: the container of common/state_io.h (40-byte header:
+ * magic "gwSS" (0x53537767 read as little-endian bytes g w S S),
+ * GW_SIM_STATE_VERSION, sizeof(gw_real), length, fingerprint, checksum),
+ * then the payload of sim_snapshot.inc.
  */
 #include <stdint.h>
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "common/state_io.h"
 #include "sim/sim_internal.h"
 #include "sim/sim_snapshot.h"
 #include <gyrowec/sim_io.h>
@@ -27,7 +23,6 @@
 #define GWI_OUT_INIT(x) (memset(&(x), 0, sizeof(x)), (x).struct_size = sizeof(x))
 
 #define GWI_STATE_MAGIC 0x53537767u
-#define GWI_STATE_HEADER 40u
 
 static int mask_ok(unsigned long mask) { return mask != 0 && (mask & ~(unsigned long)GW_SIM_MASK_ALL) == 0; }
 
@@ -123,31 +118,7 @@ gw_status gw_sim_run(gw_sim *s, size_t nsteps, size_t every, unsigned long mask,
 }
 
 /* ------------------------------------------------------------------ */
-/* save / restore                                                        */
-
-static void put_u16(unsigned char *p, uint16_t v) { memcpy(p, &v, sizeof v); }
-static void put_u32(unsigned char *p, uint32_t v) { memcpy(p, &v, sizeof v); }
-static void put_u64(unsigned char *p, uint64_t v) { memcpy(p, &v, sizeof v); }
-static uint16_t get_u16(const unsigned char *p)
-{
-    uint16_t v;
-    memcpy(&v, p, sizeof v);
-    return v;
-}
-static uint32_t get_u32(const unsigned char *p)
-{
-    uint32_t v;
-    memcpy(&v, p, sizeof v);
-    return v;
-}
-static uint64_t get_u64(const unsigned char *p)
-{
-    uint64_t v;
-    memcpy(&v, p, sizeof v);
-    return v;
-}
-
-static uint64_t checksum(const unsigned char *p, size_t n) { return gwi_sim_hash(GWI_SIM_HASH_INIT, p, n); }
+/* save / restore (the container of common/state_io.h)                   */
 
 gw_status gw_sim_state_size(const gw_sim *s, size_t *bytes)
 {
@@ -160,39 +131,26 @@ gw_status gw_sim_state_size(const gw_sim *s, size_t *bytes)
 gw_status gw_sim_save_state(const gw_sim *s, void *buf, size_t bytes)
 {
     unsigned char *b = (unsigned char *)buf;
-    size_t need, np;
+    size_t need;
     if (gwi_sim_live(s) != GW_OK) return gwi_sim_live(s);
     if (!buf) return GW_EINVAL;
     if (gwi_sim_has_controller(s)) return GW_EUNSUP;
-    np = gwi_sim_payload_size(s);
-    need = GWI_STATE_HEADER + np;
+    need = GWI_STATE_HEADER + gwi_sim_payload_size(s);
     if (bytes < need) return GW_ENOMEM;
     gwi_sim_payload_write(s, b + GWI_STATE_HEADER);
-    put_u32(b + 0, GWI_STATE_MAGIC);
-    put_u16(b + 4, (uint16_t)GW_SIM_STATE_VERSION);
-    put_u16(b + 6, (uint16_t)sizeof(gw_real));
-    put_u64(b + 8, (uint64_t)need);
-    put_u64(b + 16, gwi_sim_fingerprint(s));
-    put_u64(b + 24, checksum(b + GWI_STATE_HEADER, np));
-    put_u64(b + 32, 0u);
+    gwi_state_header_put(b, GWI_STATE_MAGIC, GW_SIM_STATE_VERSION, need, gwi_sim_fingerprint(s));
     return GW_OK;
 }
 
 gw_status gw_sim_restore_state(gw_sim *s, const void *buf, size_t bytes)
 {
     const unsigned char *b = (const unsigned char *)buf;
-    size_t need;
+    gw_status st;
     if (gwi_sim_live(s) != GW_OK) return gwi_sim_live(s);
     if (!buf) return GW_EINVAL;
     if (gwi_sim_has_controller(s)) return GW_EUNSUP;
-    need = GWI_STATE_HEADER + gwi_sim_payload_size(s);
-    if (bytes < GWI_STATE_HEADER) return GW_ESIZE;
-    if (get_u32(b + 0) != GWI_STATE_MAGIC || get_u64(b + 32) != 0u) return GW_EPARSE;
-    if (get_u16(b + 4) != GW_SIM_STATE_VERSION || get_u16(b + 6) != sizeof(gw_real)) return GW_EUNSUP;
-    if (get_u64(b + 8) > (uint64_t)bytes) return GW_ESIZE;  /* truncated */
-    if (get_u64(b + 8) != (uint64_t)bytes) return GW_EPARSE; /* header and length disagree */
-    if (bytes != need) return GW_ESIZE;                      /* another configuration */
-    if (get_u64(b + 16) != gwi_sim_fingerprint(s)) return GW_EINVAL;
-    if (get_u64(b + 24) != checksum(b + GWI_STATE_HEADER, need - GWI_STATE_HEADER)) return GW_EPARSE;
+    st = gwi_state_header_check(b, bytes, GWI_STATE_MAGIC, GW_SIM_STATE_VERSION,
+                                GWI_STATE_HEADER + gwi_sim_payload_size(s), gwi_sim_fingerprint(s));
+    if (st != GW_OK) return st;
     return gwi_sim_payload_read(s, b + GWI_STATE_HEADER);
 }

@@ -11,10 +11,6 @@
 #include <stdint.h>
 #include <gyrowec/sim.h>
 
-/** FNV-1a 64 initial value and step: h = gwi_sim_hash(h, bytes, n). */
-#define GWI_SIM_HASH_INIT 0xcbf29ce484222325ull
-uint64_t gwi_sim_hash(uint64_t h, const void *p, size_t n);
-
 /** 1 if a law source (the controller glue) is attached (its state is not part of a snapshot). */
 int gwi_sim_has_controller(const gw_sim *s);
 

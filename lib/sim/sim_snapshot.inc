@@ -11,23 +11,8 @@
  */
 #include <stddef.h>
 
+#include "common/state_io.h"
 #include "sim/sim_snapshot.h"
-
-#define GWI_FNV_PRIME 0x100000001b3ull
-
-#if defined(__GNUC__)
-__attribute__((noinline)) /* one copy: small code on firmware */
-#endif
-uint64_t gwi_sim_hash(uint64_t h, const void *p, size_t n)
-{
-    const unsigned char *b = (const unsigned char *)p;
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        h ^= b[i];
-        h *= GWI_FNV_PRIME;
-    }
-    return h;
-}
 
 /* The creation constants of a simulator, as (offset, size) in struct gw_sim:
  * a table keeps the code small on firmware. */
@@ -48,23 +33,23 @@ static const struct {
  * s->wave otherwise. */
 static uint64_t fingerprint_of(const gw_sim *s, const unsigned char *wave_bytes)
 {
-    uint64_t h = GWI_SIM_HASH_INIT;
+    uint64_t h = GWI_HASH_INIT;
     const size_t layout[2] = {sizeof(gw_sim), sizeof(gw_real)};
     size_t i, n = s->nrad > GW_MAX_RAD_ORDER ? GW_MAX_RAD_ORDER : s->nrad;
     size_t na = s->modal ? 4 * s->npairs + (n - 2 * s->npairs) : n * n;
     if (na > GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER) na = 0;
-    h = gwi_sim_hash(h, layout, sizeof layout);
+    h = gwi_hash(h, layout, sizeof layout);
     for (i = 0; i < sizeof gwi_fp_fields / sizeof gwi_fp_fields[0]; ++i)
-        h = gwi_sim_hash(h, (const unsigned char *)s + gwi_fp_fields[i].off, gwi_fp_fields[i].len);
-    h = gwi_sim_hash(h, s->ra, na * sizeof(gw_real));
-    h = gwi_sim_hash(h, s->rb, n * sizeof(gw_real));
-    h = gwi_sim_hash(h, s->rc, n * sizeof(gw_real));
+        h = gwi_hash(h, (const unsigned char *)s + gwi_fp_fields[i].off, gwi_fp_fields[i].len);
+    h = gwi_hash(h, s->ra, na * sizeof(gw_real));
+    h = gwi_hash(h, s->rb, n * sizeof(gw_real));
+    h = gwi_hash(h, s->rc, n * sizeof(gw_real));
     for (i = 0; i < s->nwave; ++i) {
         gwi_wave_comp w;
         if (wave_bytes) memcpy(&w, wave_bytes + i * sizeof w, sizeof w);
         else w = s->wave[i];
         /* amp, omega, phase: the first three members, no padding between */
-        h = gwi_sim_hash(h, &w.amp, 3 * sizeof(gw_real));
+        h = gwi_hash(h, &w.amp, 3 * sizeof(gw_real));
     }
     return h;
 }
