@@ -4,7 +4,8 @@
  * @brief Umbrella header: everything public in gyrowec.
  *
  * Runtime-tier programs (firmware) may include only the runtime headers
- * (common.h, cummins.h, gyro.h, pto.h, wave.h, sim.h, control.h). With
+ * (common.h, cummins.h, gyro.h, pto.h, wave.h, sim.h, sim_io.h, control.h,
+ * body.h, body_io.h). With
  * GW_USE_FLOAT (the float runtime, libgyrowec_f) this header includes only
  * those: the host tier is double only.
  */
@@ -21,6 +22,7 @@
 #include "sim_io.h"
 #include "control.h"
 #include "body.h"
+#include "body_io.h"
 #if !defined(GW_BUILDING_RUNTIME) && !defined(GW_USE_FLOAT)
 #include "hydro.h"
 #include "bem.h"

@@ -1294,22 +1294,29 @@ gw_status gw_body_sim_get_state(const gw_body_sim *s, gw_body_state *out)
     return GW_OK;
 }
 
+/* Per-unit torques and moments at the current state and time (the
+ * right-hand side evaluated in the scratch s->yk). */
+static void unit_aux(const gw_body_sim *s, gwi_uaux *ua)
+{
+    gw_real f[6], trig[2 * GW_MAX_UNITS];
+    unsigned sat = 0u;
+    force_at(s, (gw_real)s->step_count * s->dt, f);
+    memset(ua, 0, GW_MAX_UNITS * sizeof *ua);
+    trig_exact(s, s->y, trig);
+    rhs(s, s->y, f, trig, s->yk, ua, &sat);
+}
+
 gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_state *out)
 {
     gwi_uaux ua[GW_MAX_UNITS];
-    gw_real f[6], trig[2 * GW_MAX_UNITS];
     gw_unit_state o;
-    unsigned sat = 0u;
     const gwi_unit *un;
     gw_status lv = live(s);
     if (lv != GW_OK) return lv;
     if (!GWI_OUT_OK(out, gw_unit_state)) return GW_EINVAL;
     if (u >= s->nu) return GW_ESIZE;
     un = &s->unit[u];
-    force_at(s, (gw_real)s->step_count * s->dt, f);
-    memset(ua, 0, sizeof ua);
-    trig_exact(s, s->y, trig);
-    rhs(s, s->y, f, trig, s->yk, ua, &sat);
+    unit_aux(s, ua);
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
     o.precession = s->y[s->oe + 2 * u];
@@ -1348,3 +1355,6 @@ gw_status gw_body_sim_get_energy(const gw_body_sim *s, gw_body_energy *out)
     write_out(out, &o, out->struct_size, sizeof o);
     return GW_OK;
 }
+
+/* bulk trajectories and state save/restore (body_io.h) */
+#include "body/body_io.inc"

@@ -1,0 +1,245 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Bulk trajectories and state save/restore of the six-DOF body (body_io.h),
+ * included at the end of body.c so that they see struct gw_body_sim. The
+ * saved state is the container of common/state_io.h; its payload is the
+ * struct with its pointers and identity fields cleared, followed by the
+ * block's persistent arrays (units, radiation, wave, state and reset
+ * state; not the RK4 scratch): relocatable. Restoring recomputes the
+ * fingerprint from the payload's own contents and checks the units' laws.
+ */
+#include "common/state_io.h"
+#include <gyrowec/body_io.h>
+
+#define GWI_BODY_STATE_MAGIC 0x53427767u /* "gwBS" */
+
+/* ---- trajectories ------------------------------------------------------ */
+
+static int body_mask_ok(unsigned long mask)
+{
+    return mask != 0 && (mask & ~(unsigned long)GW_BODY_MASK_ALL) == 0;
+}
+
+/* columns of channel c */
+static size_t body_ch_width(const gw_body_sim *s, int c)
+{
+    if (c == GW_BODY_CH_X || c == GW_BODY_CH_V) return 6;
+    if (c == GW_BODY_CH_MOMENT_ON_HULL) return 3 * s->nu;
+    if (c >= GW_BODY_CH_PRECESSION && c < GW_BODY_CH_MOMENT_ON_HULL) return s->nu;
+    return 1;
+}
+
+#define GWI_BODY_AUX_MASK                                                                   \
+    (GW_BODY_MASK(GW_BODY_CH_PTO_TORQUE) | GW_BODY_MASK(GW_BODY_CH_PTO_POWER) |              \
+     GW_BODY_MASK(GW_BODY_CH_MOTOR_TORQUE) | GW_BODY_MASK(GW_BODY_CH_MOMENT_ON_HULL))
+
+static void body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
+{
+    gwi_uaux ua[GW_MAX_UNITS];
+    const gw_real *w = s->y + s->ow;
+    size_t k = 0, i, u;
+    int c;
+    if (mask & GWI_BODY_AUX_MASK) unit_aux(s, ua);
+    for (c = 0; c < (int)GW_BODY_CHANNEL_COUNT; ++c) {
+        if (!(mask & GW_BODY_MASK(c))) continue;
+        if (c == GW_BODY_CH_T) {
+            row[k++] = (gw_real)s->step_count * s->dt;
+        } else if (c == GW_BODY_CH_X || c == GW_BODY_CH_V) {
+            const size_t o = c == GW_BODY_CH_X ? s->ox : s->ov;
+            for (i = 0; i < 6; ++i) row[k + i] = GW_R(0.0);
+            for (i = 0; i < s->na; ++i) row[k + s->act[i]] = s->y[o + i];
+            k += 6;
+        } else if (c < GW_BODY_CH_EXCITATION_WORK) {
+            for (u = 0; u < s->nu; ++u) {
+                const gwi_unit *un = &s->unit[u];
+                const gw_real ed = s->y[s->oe + 2 * u + 1];
+                switch (c) {
+                case GW_BODY_CH_PRECESSION: row[k++] = s->y[s->oe + 2 * u]; break;
+                case GW_BODY_CH_PRECESSION_RATE: row[k++] = ed; break;
+                case GW_BODY_CH_SPIN_RATE:
+                    row[k++] = un->free_spin ? un->omega0 + s->y[s->orr + un->ir] : un->omega0;
+                    break;
+                case GW_BODY_CH_PTO_TORQUE: row[k++] = ua[u].T; break;
+                case GW_BODY_CH_PTO_POWER: row[k++] = -ua[u].T * ed; break;
+                case GW_BODY_CH_MOTOR_TORQUE: row[k++] = ua[u].tm; break;
+                default:
+                    for (i = 0; i < 3; ++i) row[k++] = ua[u].moment[i];
+                    break;
+                }
+            }
+        } else if (c == GW_BODY_CH_FRICTION_LOSS) {
+            row[k++] = GW_R(0.0);
+        } else if (c == GW_BODY_CH_MECHANICAL_ENERGY) {
+            row[k++] = mech_energy(s, s->y);
+        } else {
+            /* the integrals in the order of the channels (W_EXC .. W_STOP) */
+            row[k++] = w[c - GW_BODY_CH_EXCITATION_WORK];
+        }
+    }
+}
+
+gw_status gw_body_sim_row_width(const gw_body_sim *s, unsigned long mask, size_t *ncol)
+{
+    size_t n = 0;
+    int c;
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (!ncol || !body_mask_ok(mask)) return GW_EINVAL;
+    for (c = 0; c < (int)GW_BODY_CHANNEL_COUNT; ++c)
+        if (mask & GW_BODY_MASK(c)) n += body_ch_width(s, c);
+    *ncol = n;
+    return GW_OK;
+}
+
+gw_status gw_body_sim_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
+{
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (!row || !body_mask_ok(mask)) return GW_EINVAL;
+    body_sample(s, mask, row);
+    return GW_OK;
+}
+
+gw_status gw_body_sim_run(gw_body_sim *s, size_t nsteps, size_t every, unsigned long mask,
+                          gw_real *data, size_t capacity, size_t *rows)
+{
+    size_t nrow, ncol = 0, j, done = 0;
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (!rows || every == 0) return GW_EINVAL;
+    st = gw_body_sim_row_width(s, mask, &ncol);
+    if (st != GW_OK) return st;
+    nrow = nsteps / every;
+    if (nrow > 0 && !data) return GW_EINVAL;
+    if (capacity < nrow) return GW_ENOMEM;
+    for (j = 0; j < nrow; ++j) {
+        st = gw_body_sim_step(s, every);
+        if (st != GW_OK) break;
+        body_sample(s, mask, data + j * ncol);
+        ++done;
+    }
+    if (st == GW_OK && nsteps > nrow * every) st = gw_body_sim_step(s, nsteps - nrow * every);
+    *rows = done;
+    return st;
+}
+
+/* ---- save / restore ------------------------------------------------------ */
+
+/* bytes of the persistent arrays: from the units to the RK4 scratch */
+static size_t body_blk_bytes(const gw_body_sim *s)
+{
+    return (size_t)((const unsigned char *)s->yt - (const unsigned char *)s->unit);
+}
+
+static size_t body_payload_bytes(const gw_body_sim *s) { return sizeof(gw_body_sim) + body_blk_bytes(s); }
+
+/* The creation constants of struct gw_body_sim, as (offset, size). */
+#define GWI_BFP(f) {(unsigned short)offsetof(gw_body_sim, f), (unsigned short)sizeof(((gw_body_sim *)0)->f)}
+static const struct {
+    unsigned short off, len;
+} gwi_body_fp[] = {GWI_BFP(mask), GWI_BFP(na), GWI_BFP(nu), GWI_BFP(nfree), GWI_BFP(nrad),
+                   GWI_BFP(npairs), GWI_BFP(nwave), GWI_BFP(ny), GWI_BFP(nhead), GWI_BFP(modal),
+                   GWI_BFP(act), GWI_BFP(dt), GWI_BFP(g0), GWI_BFP(bv), GWI_BFP(cr), GWI_BFP(ca)};
+#undef GWI_BFP
+
+/* Fingerprint of the creation constants of c (scalars, any alignment of
+ * the struct copy) and of the arrays in blk (bytes laid out as the block
+ * of the target t, from its units on): the units' constants (up to their
+ * law), the radiation matrices, the wave's constants and amplitudes. */
+static uint64_t body_fingerprint(const gw_body_sim *c, const unsigned char *blk, const gw_body_sim *t)
+{
+    const unsigned char *b0 = (const unsigned char *)t->unit;
+    const size_t layout[3] = {sizeof(gw_body_sim), sizeof(gwi_unit), sizeof(gw_real)};
+    uint64_t h = gwi_hash(GWI_HASH_INIT, layout, sizeof layout);
+    size_t i;
+    for (i = 0; i < sizeof gwi_body_fp / sizeof gwi_body_fp[0]; ++i)
+        h = gwi_hash(h, (const unsigned char *)c + gwi_body_fp[i].off, gwi_body_fp[i].len);
+    for (i = 0; i < t->nu; ++i) h = gwi_hash(h, blk + i * sizeof(gwi_unit), offsetof(gwi_unit, law));
+    /* ra .. rc are contiguous up to the wave records (padding zeroed at creation) */
+    h = gwi_hash(h, blk + ((const unsigned char *)t->ra - b0), (size_t)((const unsigned char *)t->wave - (const unsigned char *)t->ra));
+    for (i = 0; i < t->nwave; ++i)
+        h = gwi_hash(h, blk + ((const unsigned char *)&t->wave[i] - b0), 5 * sizeof(gw_real));
+    h = gwi_hash(h, blk + ((const unsigned char *)t->wac - b0), (size_t)((const unsigned char *)t->y - (const unsigned char *)t->wac));
+    return h;
+}
+
+gw_status gw_body_sim_state_size(const gw_body_sim *s, size_t *bytes)
+{
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (!bytes) return GW_EINVAL;
+    *bytes = GWI_STATE_HEADER + body_payload_bytes(s);
+    return GW_OK;
+}
+
+gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes)
+{
+    unsigned char *b = (unsigned char *)buf;
+    gw_body_sim c;
+    size_t need;
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (!buf) return GW_EINVAL;
+    need = GWI_STATE_HEADER + body_payload_bytes(s);
+    if (bytes < need) return GW_ENOMEM;
+    memcpy(&c, s, sizeof c);
+    c.magic = 0;
+    c.self = NULL;
+    c.heap = 0;
+    c.unit = NULL;
+    c.ra = c.rb = c.rc = NULL;
+    c.wave = NULL;
+    c.wac = c.was = NULL;
+    c.y = c.y0 = c.yt = c.yk = c.yo = c.ys = NULL;
+    memcpy(b + GWI_STATE_HEADER, &c, sizeof c);
+    memcpy(b + GWI_STATE_HEADER + sizeof c, s->unit, body_blk_bytes(s));
+    gwi_state_header_put(b, GWI_BODY_STATE_MAGIC, GW_BODY_STATE_VERSION, need,
+                         body_fingerprint(s, (const unsigned char *)s->unit, s));
+    return GW_OK;
+}
+
+gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t bytes)
+{
+    const unsigned char *b = (const unsigned char *)buf, *blk;
+    gw_body_sim c;
+    size_t u;
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (!buf) return GW_EINVAL;
+    st = gwi_state_header_check(b, bytes, GWI_BODY_STATE_MAGIC, GW_BODY_STATE_VERSION,
+                                GWI_STATE_HEADER + body_payload_bytes(s),
+                                body_fingerprint(s, (const unsigned char *)s->unit, s));
+    if (st != GW_OK) return st;
+    blk = b + GWI_STATE_HEADER + sizeof c;
+    memcpy(&c, b + GWI_STATE_HEADER, sizeof c);
+    if (c.magic != 0 || c.heap != 0 || c.self != NULL || (c.stopped != 0 && c.stopped != 1))
+        return GW_EPARSE;
+    /* the payload's own constants must be the target's (not only the header's word) */
+    if (body_fingerprint(&c, blk, s) != body_fingerprint(s, (const unsigned char *)s->unit, s))
+        return GW_EINVAL;
+    for (u = 0; u < s->nu; ++u) {
+        gwi_unit un;
+        gw_pto_law l;
+        memcpy(&un, blk + u * sizeof un, sizeof un);
+        if (un.law.struct_size != sizeof un.law || gwi_pto_law_in(&l, &un.law) != GW_OK) return GW_EPARSE;
+    }
+    c.magic = s->magic;
+    c.self = s->self;
+    c.heap = s->heap;
+    c.unit = s->unit;
+    c.ra = s->ra;
+    c.rb = s->rb;
+    c.rc = s->rc;
+    c.wave = s->wave;
+    c.wac = s->wac;
+    c.was = s->was;
+    c.y = s->y;
+    c.y0 = s->y0;
+    c.yt = s->yt;
+    c.yk = s->yk;
+    c.yo = s->yo;
+    c.ys = s->ys;
+    memcpy(s, &c, sizeof c);
+    memcpy(s->unit, blk, body_blk_bytes(s));
+    return GW_OK;
+}
