@@ -21,6 +21,7 @@
 #include "common/gw_internal.h"
 #include "pto/pto_internal.h"
 #include <gyrowec/body.h>
+#include <gyrowec/body_io.h>
 
 #define GWI_BODY_MAGIC 0x67774231u /* "gwB1" */
 #define GWI_NG_MAX (6 + GW_MAX_UNITS)
@@ -797,15 +798,6 @@ static size_t stop_substeps(const gwi_unit *un, gw_real dt)
     return n < 1 ? 1 : n;
 }
 
-/* The law of a PTO set (gw_sim_set_pto's rule), the zero law for NULL or an
- * invalid set (the callers checked it). */
-static void set_unit_law(gwi_unit *un, const gw_pto_params *pto)
-{
-    gw_pto_params pc;
-    if (pto && gwi_pto_params_in(&pc, pto) == GW_OK) gwi_pto_law_of(&pc, &un->law);
-    else (void)gw_pto_law_init(&un->law);
-}
-
 static void setup_unit(gwi_unit *un, const gw_unit_params *up, gw_real dt)
 {
     const gw_gyro_params *g = up->gyro;
@@ -826,7 +818,9 @@ static void setup_unit(gwi_unit *un, const gw_unit_params *up, gw_real dt)
     un->stop_beta = GWI_STOP_BETA;
     un->nsub = stop_substeps(un, dt);
     un->inv_ie = GW_R(1.0) / un->ie;
-    set_unit_law(un, up->pto); /* checked at creation */
+    /* the law of the unit's PTO set (checked at creation), the zero law without one */
+    (void)gw_pto_law_init(&un->law);
+    if (up->pto) (void)gw_pto_law_from_params(up->pto, &un->law);
 }
 
 static void setup_g0(gw_body_sim *s)
@@ -1206,15 +1200,16 @@ gw_status gw_body_sim_set_unit_state(gw_body_sim *s, size_t u, gw_real precessio
 
 gw_status gw_body_sim_set_pto(gw_body_sim *s, size_t u, const gw_pto_params *pto)
 {
-    gw_pto_params pc;
+    gw_pto_law l;
     gw_status st = live(s);
     if (st != GW_OK) return st;
     if (u >= s->nu) return GW_ESIZE;
+    (void)gw_pto_law_init(&l);
     if (pto) {
-        st = gwi_pto_params_in(&pc, pto);
+        st = gw_pto_law_from_params(pto, &l);
         if (st != GW_OK) return st;
     }
-    set_unit_law(&s->unit[u], pto ? &pc : NULL);
+    s->unit[u].law = l;
     return GW_OK;
 }
 
@@ -1265,6 +1260,17 @@ gw_status gw_body_sim_reset(gw_body_sim *s)
     return GW_OK;
 }
 
+/* One row of body_io.h channels (body_io.inc); the getters use it too. */
+static void body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row);
+
+/* the getters' structs hold the channels' values in channel order */
+_Static_assert(offsetof(gw_body_state, x) == offsetof(gw_body_state, t) + sizeof(gw_real) &&
+                   offsetof(gw_body_state, v) == offsetof(gw_body_state, x) + 6 * sizeof(gw_real),
+               "gw_body_state in channel order");
+_Static_assert(offsetof(gw_body_energy, mechanical_energy) ==
+                   offsetof(gw_body_energy, excitation_work) + 9 * sizeof(gw_real),
+               "gw_body_energy in channel order");
+
 /* Output structs: the caller sets struct_size; only the fields that fit are written. */
 #define GWI_OUT_OK(o, type) ((o) && (o)->struct_size >= sizeof(size_t) && (o)->struct_size <= ((size_t)1 << 20))
 
@@ -1279,17 +1285,13 @@ static void write_out(void *dst, const void *src, size_t caller_size, size_t ful
 gw_status gw_body_sim_get_state(const gw_body_sim *s, gw_body_state *out)
 {
     gw_body_state o;
-    size_t i;
     gw_status lv = live(s);
     if (lv != GW_OK) return lv;
     if (!GWI_OUT_OK(out, gw_body_state)) return GW_EINVAL;
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
-    o.t = (gw_real)s->step_count * s->dt;
-    for (i = 0; i < s->na; ++i) {
-        o.x[s->act[i]] = s->y[s->ox + i];
-        o.v[s->act[i]] = s->y[s->ov + i];
-    }
+    /* t, x, v: the channels of body_io.h in the struct's order */
+    body_sample(s, GW_BODY_MASK(GW_BODY_CH_T) | GW_BODY_MASK(GW_BODY_CH_X) | GW_BODY_MASK(GW_BODY_CH_V), &o.t);
     write_out(out, &o, out->struct_size, sizeof o);
     return GW_OK;
 }
@@ -1334,24 +1336,14 @@ gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_state *ou
 
 gw_status gw_body_sim_get_energy(const gw_body_sim *s, gw_body_energy *out)
 {
-    const gw_real *w;
     gw_body_energy o;
     gw_status lv = live(s);
     if (lv != GW_OK) return lv;
     if (!GWI_OUT_OK(out, gw_body_energy)) return GW_EINVAL;
-    w = s->y + s->ow;
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
-    o.excitation_work = w[W_EXC];
-    o.external_work = w[W_EXT];
-    o.pto_energy = w[W_PTO];
-    o.radiated_energy = w[W_RAD];
-    o.damping_loss = w[W_DAMP];
-    o.restoring_work = w[W_REST];
-    o.motor_work = w[W_MOT];
-    o.endstop_loss = w[W_STOP];
-    o.friction_loss = GW_R(0.0);
-    o.mechanical_energy = mech_energy(s, s->y);
+    /* the energy channels of body_io.h, in the struct's order */
+    body_sample(s, GW_BODY_MASK_ALL & ~(GW_BODY_MASK(GW_BODY_CH_EXCITATION_WORK) - 1ul), &o.excitation_work);
     write_out(out, &o, out->struct_size, sizeof o);
     return GW_OK;
 }

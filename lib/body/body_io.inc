@@ -3,10 +3,11 @@
  * Bulk trajectories and state save/restore of the six-DOF body (body_io.h),
  * included at the end of body.c so that they see struct gw_body_sim. The
  * saved state is the container of common/state_io.h; its payload is the
- * struct with its pointers and identity fields cleared, followed by the
- * block's persistent arrays (units, radiation, wave, state and reset
- * state; not the RK4 scratch): relocatable. Restoring recomputes the
- * fingerprint from the payload's own contents and checks the units' laws.
+ * object's dynamic fields (step count, stop flag, external force) followed
+ * by the block's persistent arrays (units, radiation, wave, state and reset
+ * state; not the RK4 scratch): no pointers, relocatable. Restoring
+ * recomputes the fingerprint from the payload's own arrays and checks the
+ * units' laws.
  */
 #include "common/state_io.h"
 #include <gyrowec/body_io.h>
@@ -131,7 +132,16 @@ static size_t body_blk_bytes(const gw_body_sim *s)
     return (size_t)((const unsigned char *)s->yt - (const unsigned char *)s->unit);
 }
 
-static size_t body_payload_bytes(const gw_body_sim *s) { return sizeof(gw_body_sim) + body_blk_bytes(s); }
+/* The dynamic fields of the object (everything else in it is a creation
+ * constant, covered by the fingerprint); the payload is this record
+ * followed by the block's persistent arrays. */
+typedef struct gwi_body_dyn {
+    size_t step_count;
+    int stopped;
+    gw_real fext[6];
+} gwi_body_dyn;
+
+static size_t body_payload_bytes(const gw_body_sim *s) { return sizeof(gwi_body_dyn) + body_blk_bytes(s); }
 
 /* The creation constants of struct gw_body_sim, as (offset, size). */
 #define GWI_BFP(f) {(unsigned short)offsetof(gw_body_sim, f), (unsigned short)sizeof(((gw_body_sim *)0)->f)}
@@ -142,24 +152,24 @@ static const struct {
                    GWI_BFP(act), GWI_BFP(dt), GWI_BFP(g0), GWI_BFP(bv), GWI_BFP(cr), GWI_BFP(ca)};
 #undef GWI_BFP
 
-/* Fingerprint of the creation constants of c (scalars, any alignment of
- * the struct copy) and of the arrays in blk (bytes laid out as the block
- * of the target t, from its units on): the units' constants (up to their
- * law), the radiation matrices, the wave's constants and amplitudes. */
-static uint64_t body_fingerprint(const gw_body_sim *c, const unsigned char *blk, const gw_body_sim *t)
+/* Fingerprint of the creation constants: the object's (the table above)
+ * and those in the arrays blk (bytes laid out as the block of s, from its
+ * units on: s's own block, or a payload's): the units' constants (up to
+ * their law), the radiation matrices, the wave's constants and amplitudes. */
+static uint64_t body_fingerprint(const gw_body_sim *s, const unsigned char *blk)
 {
-    const unsigned char *b0 = (const unsigned char *)t->unit;
+    const unsigned char *b0 = (const unsigned char *)s->unit;
     const size_t layout[3] = {sizeof(gw_body_sim), sizeof(gwi_unit), sizeof(gw_real)};
     uint64_t h = gwi_hash(GWI_HASH_INIT, layout, sizeof layout);
     size_t i;
     for (i = 0; i < sizeof gwi_body_fp / sizeof gwi_body_fp[0]; ++i)
-        h = gwi_hash(h, (const unsigned char *)c + gwi_body_fp[i].off, gwi_body_fp[i].len);
-    for (i = 0; i < t->nu; ++i) h = gwi_hash(h, blk + i * sizeof(gwi_unit), offsetof(gwi_unit, law));
-    /* ra .. rc are contiguous up to the wave records (padding zeroed at creation) */
-    h = gwi_hash(h, blk + ((const unsigned char *)t->ra - b0), (size_t)((const unsigned char *)t->wave - (const unsigned char *)t->ra));
-    for (i = 0; i < t->nwave; ++i)
-        h = gwi_hash(h, blk + ((const unsigned char *)&t->wave[i] - b0), 5 * sizeof(gw_real));
-    h = gwi_hash(h, blk + ((const unsigned char *)t->wac - b0), (size_t)((const unsigned char *)t->y - (const unsigned char *)t->wac));
+        h = gwi_hash(h, (const unsigned char *)s + gwi_body_fp[i].off, gwi_body_fp[i].len);
+    for (i = 0; i < s->nu; ++i) h = gwi_hash(h, blk + i * sizeof(gwi_unit), offsetof(gwi_unit, law));
+    /* ra, rb, rc are contiguous up to the wave records (padding zeroed at creation) */
+    h = gwi_hash(h, blk + ((const unsigned char *)s->ra - b0), (size_t)((const unsigned char *)s->wave - (const unsigned char *)s->ra));
+    for (i = 0; i < s->nwave; ++i)
+        h = gwi_hash(h, blk + ((const unsigned char *)&s->wave[i] - b0), 5 * sizeof(gw_real));
+    h = gwi_hash(h, blk + ((const unsigned char *)s->wac - b0), (size_t)((const unsigned char *)s->y - (const unsigned char *)s->wac));
     return h;
 }
 
@@ -175,71 +185,51 @@ gw_status gw_body_sim_state_size(const gw_body_sim *s, size_t *bytes)
 gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes)
 {
     unsigned char *b = (unsigned char *)buf;
-    gw_body_sim c;
+    gwi_body_dyn d;
     size_t need;
     gw_status st = live(s);
     if (st != GW_OK) return st;
     if (!buf) return GW_EINVAL;
     need = GWI_STATE_HEADER + body_payload_bytes(s);
     if (bytes < need) return GW_ENOMEM;
-    memcpy(&c, s, sizeof c);
-    c.magic = 0;
-    c.self = NULL;
-    c.heap = 0;
-    c.unit = NULL;
-    c.ra = c.rb = c.rc = NULL;
-    c.wave = NULL;
-    c.wac = c.was = NULL;
-    c.y = c.y0 = c.yt = c.yk = c.yo = c.ys = NULL;
-    memcpy(b + GWI_STATE_HEADER, &c, sizeof c);
-    memcpy(b + GWI_STATE_HEADER + sizeof c, s->unit, body_blk_bytes(s));
+    memset(&d, 0, sizeof d);
+    d.step_count = s->step_count;
+    d.stopped = s->stopped;
+    memcpy(d.fext, s->fext, sizeof d.fext);
+    memcpy(b + GWI_STATE_HEADER, &d, sizeof d);
+    memcpy(b + GWI_STATE_HEADER + sizeof d, s->unit, body_blk_bytes(s));
     gwi_state_header_put(b, GWI_BODY_STATE_MAGIC, GW_BODY_STATE_VERSION, need,
-                         body_fingerprint(s, (const unsigned char *)s->unit, s));
+                         body_fingerprint(s, (const unsigned char *)s->unit));
     return GW_OK;
 }
 
 gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t bytes)
 {
     const unsigned char *b = (const unsigned char *)buf, *blk;
-    gw_body_sim c;
+    gwi_body_dyn d;
     size_t u;
+    uint64_t fp;
     gw_status st = live(s);
     if (st != GW_OK) return st;
     if (!buf) return GW_EINVAL;
+    fp = body_fingerprint(s, (const unsigned char *)s->unit);
     st = gwi_state_header_check(b, bytes, GWI_BODY_STATE_MAGIC, GW_BODY_STATE_VERSION,
-                                GWI_STATE_HEADER + body_payload_bytes(s),
-                                body_fingerprint(s, (const unsigned char *)s->unit, s));
+                                GWI_STATE_HEADER + body_payload_bytes(s), fp);
     if (st != GW_OK) return st;
-    blk = b + GWI_STATE_HEADER + sizeof c;
-    memcpy(&c, b + GWI_STATE_HEADER, sizeof c);
-    if (c.magic != 0 || c.heap != 0 || c.self != NULL || (c.stopped != 0 && c.stopped != 1))
-        return GW_EPARSE;
+    blk = b + GWI_STATE_HEADER + sizeof d;
+    memcpy(&d, b + GWI_STATE_HEADER, sizeof d);
+    if (d.stopped != 0 && d.stopped != 1) return GW_EPARSE;
     /* the payload's own constants must be the target's (not only the header's word) */
-    if (body_fingerprint(&c, blk, s) != body_fingerprint(s, (const unsigned char *)s->unit, s))
-        return GW_EINVAL;
+    if (body_fingerprint(s, blk) != fp) return GW_EINVAL;
     for (u = 0; u < s->nu; ++u) {
         gwi_unit un;
         gw_pto_law l;
         memcpy(&un, blk + u * sizeof un, sizeof un);
         if (un.law.struct_size != sizeof un.law || gwi_pto_law_in(&l, &un.law) != GW_OK) return GW_EPARSE;
     }
-    c.magic = s->magic;
-    c.self = s->self;
-    c.heap = s->heap;
-    c.unit = s->unit;
-    c.ra = s->ra;
-    c.rb = s->rb;
-    c.rc = s->rc;
-    c.wave = s->wave;
-    c.wac = s->wac;
-    c.was = s->was;
-    c.y = s->y;
-    c.y0 = s->y0;
-    c.yt = s->yt;
-    c.yk = s->yk;
-    c.yo = s->yo;
-    c.ys = s->ys;
-    memcpy(s, &c, sizeof c);
+    s->step_count = d.step_count;
+    s->stopped = d.stopped;
+    memcpy(s->fext, d.fext, sizeof d.fext);
     memcpy(s->unit, blk, body_blk_bytes(s));
     return GW_OK;
 }
