@@ -263,6 +263,8 @@ static void test_refused_buffers(void **st)
     gw_assert_ok(gw_body_sim_state_size(one, &n1));
     assert_int_equal(n, n2);
     assert_true(n1 < n);
+    print_message("saved state: %zu B (6 DOF, 2 units, %d radiation states, 2 wave components), %zu B with 1 unit\n",
+                  n, GWT_NRAD, n1);
     unsigned char *buf = malloc(n), *ref = malloc(n), *bad = malloc(n + 8), *b2 = malloc(n);
     assert_true(buf && ref && bad && b2);
     gw_assert_ok(gw_body_sim_save_state(a, buf, n));
