@@ -1262,6 +1262,7 @@ gw_status gw_body_sim_reset(gw_body_sim *s)
 
 /* One row of body_io.h channels (body_io.inc); the getters use it too. */
 static void body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row);
+static size_t body_sample_txv(const gw_body_sim *s, unsigned long mask, gw_real *row);
 
 /* the getters' structs hold the channels' values in channel order */
 _Static_assert(offsetof(gw_body_state, x) == offsetof(gw_body_state, t) + sizeof(gw_real) &&
@@ -1291,7 +1292,7 @@ gw_status gw_body_sim_get_state(const gw_body_sim *s, gw_body_state *out)
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
     /* t, x, v: the channels of body_io.h in the struct's order */
-    body_sample(s, GW_BODY_MASK(GW_BODY_CH_T) | GW_BODY_MASK(GW_BODY_CH_X) | GW_BODY_MASK(GW_BODY_CH_V), &o.t);
+    (void)body_sample_txv(s, GW_BODY_MASK(GW_BODY_CH_T) | GW_BODY_MASK(GW_BODY_CH_X) | GW_BODY_MASK(GW_BODY_CH_V), &o.t);
     write_out(out, &o, out->struct_size, sizeof o);
     return GW_OK;
 }

@@ -34,23 +34,34 @@ static size_t body_ch_width(const gw_body_sim *s, int c)
     (GW_BODY_MASK(GW_BODY_CH_PTO_TORQUE) | GW_BODY_MASK(GW_BODY_CH_PTO_POWER) |              \
      GW_BODY_MASK(GW_BODY_CH_MOTOR_TORQUE) | GW_BODY_MASK(GW_BODY_CH_MOMENT_ON_HULL))
 
+/* The channels t, x, v of mask into row; returns the columns written (a
+ * function of its own: gw_body_sim_get_state links only this). */
+static size_t body_sample_txv(const gw_body_sim *s, unsigned long mask, gw_real *row)
+{
+    size_t k = 0, i;
+    int c;
+    if (mask & GW_BODY_MASK(GW_BODY_CH_T)) row[k++] = (gw_real)s->step_count * s->dt;
+    for (c = GW_BODY_CH_X; c <= GW_BODY_CH_V; ++c) {
+        const size_t o = c == GW_BODY_CH_X ? s->ox : s->ov;
+        if (!(mask & GW_BODY_MASK(c))) continue;
+        for (i = 0; i < 6; ++i) row[k + i] = GW_R(0.0);
+        for (i = 0; i < s->na; ++i) row[k + s->act[i]] = s->y[o + i];
+        k += 6;
+    }
+    return k;
+}
+
 static void body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
 {
     gwi_uaux ua[GW_MAX_UNITS];
     const gw_real *w = s->y + s->ow;
-    size_t k = 0, i, u;
+    size_t k, i, u;
     int c;
     if (mask & GWI_BODY_AUX_MASK) unit_aux(s, ua);
-    for (c = 0; c < (int)GW_BODY_CHANNEL_COUNT; ++c) {
+    k = body_sample_txv(s, mask, row);
+    for (c = GW_BODY_CH_PRECESSION; c < (int)GW_BODY_CHANNEL_COUNT; ++c) {
         if (!(mask & GW_BODY_MASK(c))) continue;
-        if (c == GW_BODY_CH_T) {
-            row[k++] = (gw_real)s->step_count * s->dt;
-        } else if (c == GW_BODY_CH_X || c == GW_BODY_CH_V) {
-            const size_t o = c == GW_BODY_CH_X ? s->ox : s->ov;
-            for (i = 0; i < 6; ++i) row[k + i] = GW_R(0.0);
-            for (i = 0; i < s->na; ++i) row[k + s->act[i]] = s->y[o + i];
-            k += 6;
-        } else if (c < GW_BODY_CH_EXCITATION_WORK) {
+        if (c < GW_BODY_CH_EXCITATION_WORK) {
             for (u = 0; u < s->nu; ++u) {
                 const gwi_unit *un = &s->unit[u];
                 const gw_real ed = s->y[s->oe + 2 * u + 1];
