@@ -58,7 +58,6 @@ static double run(const cfg *c, long *allocs, double *max_eps, double *stop_loss
         p[k].stiffness = (gw_real)(k == 0 ? 20.0 : 35.0);
         p[k].damping = (gw_real)(k == 0 ? 30.0 : 45.0);
         if (c->pto == 2) p[k].torque_max = (gw_real)25.0;
-        if (c->pto == 3 && k == 0) p[k].spring = GW_PTO_SPRING_SINE;
         gw_unit_params_init(&u[k]);
         u[k].gyro = &g[k];
         u[k].pto = c->pto ? &p[k] : NULL;
@@ -75,6 +74,10 @@ static double run(const cfg *c, long *allocs, double *max_eps, double *stop_loss
     gw_assert_ok(gw_body_sim_set_state(s, x0, v0));
     gw_assert_ok(gw_body_sim_set_unit_state(s, 0, (gw_real)(c->pto == 3 ? 1.4 : 0.2), (gw_real)-0.5));
     if (c->pto == 3) {
+        gw_pto_law l0; /* unit 0: the sine spring, told as a law */
+        gw_assert_ok(gw_pto_law_from_params(&p[0], &l0));
+        l0.spring = GW_PTO_SPRING_SINE;
+        gw_assert_ok(gw_body_sim_set_pto_law(s, 0, &l0));
         gw_pto_law l;
         gw_assert_ok(gw_pto_law_init(&l));
         l.stiffness = (gw_real)35.0;

@@ -46,7 +46,6 @@ static void mk(setup *s, double amp_scale)
         gw_pto_params_init(&s->p[k]);
         s->p[k].stiffness = (gw_real)(20 + 10 * k);
         s->p[k].damping = (gw_real)(30 + 5 * k);
-        s->p[k].spring = k == 0 ? GW_PTO_SPRING_SINE : GW_PTO_SPRING_LINEAR;
         gw_unit_params_init(&s->u[k]);
         s->u[k].gyro = &s->g[k];
         s->u[k].pto = &s->p[k];
@@ -80,8 +79,11 @@ static gw_body_sim *make(setup *S, size_t nunits)
 static void perturb(gw_body_sim *s)
 {
     const gw_real f[6] = {100, -50, 200, 30, -80, 20};
-    gw_pto_law l;
+    gw_pto_law l = {.struct_size = sizeof l};
     gw_assert_ok(gw_body_sim_set_force(s, f));
+    gw_assert_ok(gw_body_sim_get_pto_law(s, 0, &l)); /* unit 0: the sine spring */
+    l.spring = GW_PTO_SPRING_SINE;
+    gw_assert_ok(gw_body_sim_set_pto_law(s, 0, &l));
     gw_assert_ok(gw_pto_law_init(&l));
     l.stiffness = (gw_real)25;
     l.damping = (gw_real)-2;

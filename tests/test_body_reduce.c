@@ -38,10 +38,15 @@ static void compare(const rcase *rc)
     gw_pto_params p;
     gw_pto_params_init(&p);
     p.stiffness = (gw_real)28.42;
-    p.damping = (gw_real)rc->c;
+    p.damping = (gw_real)(rc->reactive ? 0.0 : rc->c); /* a parameter set is never reactive */
     p.torque_max = (gw_real)rc->tmax;
-    p.spring = (gw_pto_spring)rc->spring;
-    p.reactive = rc->reactive;
+    /* the sine spring and reactive damping are told as a law after creation */
+    gw_pto_law l0;
+    gw_assert_ok(gw_pto_law_from_params(&p, &l0));
+    l0.damping = (gw_real)rc->c;
+    l0.spring = (gw_pto_spring)rc->spring;
+    l0.reactive = rc->reactive;
+    const int told = rc->spring != GW_PTO_SPRING_LINEAR || rc->reactive;
     /* reactive cases: a tenth of the paper's wave (the gimbal would go over the top) */
     const double ws = rc->reactive ? 0.1 : 1.0;
     gw_wave_component wc[2] = {{(gw_real)(ws * GW_PAPER_MOMENT), (gw_real)GW_PAPER_OMEGA, (gw_real)-1.5707963267948966},
@@ -93,11 +98,15 @@ static void compare(const rcase *rc)
     gw_body_wave bw = {sizeof bw, 2, om, amp, ph};
     gw_body_sim *s = NULL;
     gw_assert_ok(gw_body_sim_create(&sp, &b, rc->nogyro ? NULL : &u, rc->nogyro ? 0 : 1, &bw, &s));
+    if (told && !rc->nogyro) {
+        gw_assert_ok(gw_sim_set_pto_law(ref, &l0));
+        gw_assert_ok(gw_body_sim_set_pto_law(s, 0, &l0));
+    }
 
     double maxd = 0, maxe = 0, errd = 0, erre = 0, errm = 0, maxm = 0;
     gw_pto_params p2 = p;
     p2.stiffness = (gw_real)10;
-    p2.damping = (gw_real)(rc->c * 1.5);
+    p2.damping = (gw_real)(rc->reactive ? 0.0 : rc->c * 1.5);
     for (int i = 0; i < 6000; ++i) {
         if (i == 3000 && !rc->nogyro && isinf(rc->tmax) && isinf(rc->limit)) {
             /* new PTO gains from the next step, in both (not in the cases with
@@ -110,6 +119,9 @@ static void compare(const rcase *rc)
                 gw_pto_law l, back;
                 gw_assert_ok(gw_pto_law_init(&l));
                 gw_assert_ok(gw_pto_law_from_params(&p2, &l));
+                l.damping = (gw_real)(rc->c * 1.5);
+                l.spring = l0.spring;
+                l.reactive = l0.reactive;
                 l.power_max = (gw_real)400;
                 l.limit_onset = (gw_real)0.4;
                 l.limit_inv_span = (gw_real)2;

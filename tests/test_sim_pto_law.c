@@ -36,6 +36,16 @@ static gw_sim *gimbal_alone(const gw_pto_params *pto, double eps0, double dt)
     return s;
 }
 
+/* the same gimbal told a law (sine spring, reactive damping: gw_pto_law only) */
+static gw_sim *gimbal_law(const gw_pto_law *law, double eps0, double dt)
+{
+    gw_pto_params p;
+    gw_pto_params_init(&p);
+    gw_sim *s = gimbal_alone(&p, eps0, dt);
+    gw_assert_ok(gw_sim_set_pto_law(s, law));
+    return s;
+}
+
 /* complete elliptic integral K(m), m = k^2, by the arithmetic-geometric mean */
 static double ellip_k(double m)
 {
@@ -52,11 +62,11 @@ static void test_sine_spring_is_a_pendulum(void **state)
 {
     (void)state;
     const double k = 30.0, ieps = 1.53, eps0 = 2.0, dt = 0.002;
-    gw_pto_params p;
-    gw_pto_params_init(&p);
-    p.stiffness = (gw_real)k;
-    p.spring = GW_PTO_SPRING_SINE;
-    gw_sim *s = gimbal_alone(&p, eps0, dt);
+    gw_pto_law l;
+    gw_pto_law_init(&l);
+    l.stiffness = (gw_real)k;
+    l.spring = GW_PTO_SPRING_SINE;
+    gw_sim *s = gimbal_law(&l, eps0, dt);
     gw_sim_state x = {.struct_size = sizeof x};
     gw_sim_energy e = {.struct_size = sizeof e}, e0 = {.struct_size = sizeof e0};
     gw_assert_ok(gw_sim_get_energy(s, &e0));
@@ -97,12 +107,13 @@ static void test_sine_spring_small_amplitude_is_linear(void **state)
 {
     (void)state;
     const double eps0 = 1e-3;
-    gw_pto_params lin, sine;
+    gw_pto_params lin;
+    gw_pto_law sine;
     gw_pto_params_init(&lin);
     lin.stiffness = 30;
-    sine = lin;
+    gw_assert_ok(gw_pto_law_from_params(&lin, &sine));
     sine.spring = GW_PTO_SPRING_SINE;
-    gw_sim *a = gimbal_alone(&lin, eps0, 0.01), *b = gimbal_alone(&sine, eps0, 0.01);
+    gw_sim *a = gimbal_alone(&lin, eps0, 0.01), *b = gimbal_law(&sine, eps0, 0.01);
     double worst = 0;
     for (int i = 0; i < 500; ++i) {
         gw_sim_state xa = {.struct_size = sizeof xa}, xb = {.struct_size = sizeof xb};
@@ -128,13 +139,18 @@ static void test_reactive_damping(void **state)
     gw_pto_params_init(&p);
     p.stiffness = 30;
     p.damping = -2;
-    gw_assert_status(gw_pto_params_check(&p), GW_EINVAL); /* not asked for */
-    p.reactive = 2;
-    gw_assert_status(gw_pto_params_check(&p), GW_EINVAL);
-    p.reactive = 1;
-    gw_assert_ok(gw_pto_params_check(&p));
+    gw_assert_status(gw_pto_params_check(&p), GW_EINVAL); /* a parameter set is never reactive */
+    gw_pto_law l;
+    gw_pto_law_init(&l);
+    l.stiffness = 30;
+    l.damping = -2;
+    gw_assert_status(gw_pto_law_check(&l), GW_EINVAL); /* not asked for */
+    l.reactive = 2;
+    gw_assert_status(gw_pto_law_check(&l), GW_EINVAL);
+    l.reactive = 1;
+    gw_assert_ok(gw_pto_law_check(&l));
     /* free gimbal: power flows into it, the energy grows, the balance closes */
-    gw_sim *s = gimbal_alone(&p, 0.1, 0.005);
+    gw_sim *s = gimbal_law(&l, 0.1, 0.005);
     gw_sim_energy e0 = {.struct_size = sizeof e0}, e = {.struct_size = sizeof e};
     gw_sim_state x = {.struct_size = sizeof x};
     gw_assert_ok(gw_sim_get_energy(s, &e0));
@@ -159,10 +175,7 @@ static void test_reactive_damping(void **state)
     double w_damp = e.pto_energy - 0.5 * 30 * (x.precession * x.precession - 0.1 * 0.1);
     gw_assert_near(w_damp, -(egimbal - egimbal0), GW_TOL(1e-6, 1e-3), 1e-9);
     assert_true(w_damp < 0);
-    /* the same law through gw_pto_law */
-    gw_pto_law l;
-    gw_assert_ok(gw_pto_law_init(&l));
-    gw_assert_ok(gw_pto_law_from_params(&p, &l));
+    /* the law evaluated alone */
     gw_real T = 0;
     gw_assert_ok(gw_pto_law_torque(&l, (gw_real)0.1, (gw_real)0.5, &T, NULL));
     gw_assert_near(T, -30 * 0.1 + 2 * 0.5, GW_TOL(1e-15, 1e-6), 0.0);
@@ -172,7 +185,8 @@ static void test_reactive_damping(void **state)
     gw_sim_free(s);
 }
 
-/* gw_pto_params as a v0.1.0 caller laid it out (no spring, no reactive) */
+/* gw_pto_params as a v0.1.0 caller laid it out: the current layout (it must
+ * never grow: a v0.1 binary's gw_pto_params_init fills exactly this) */
 typedef struct pto_v010 {
     size_t struct_size;
     gw_real stiffness, damping, torque_max;
@@ -185,7 +199,8 @@ static void test_v010_layout_accepted(void **state)
         pto_v010 old;
         unsigned char bytes[sizeof(gw_pto_params) + 16];
     } u;
-    memset(u.bytes, 0x7f, sizeof u.bytes); /* garbage where the newer fields would be */
+    assert_int_equal(sizeof(pto_v010), sizeof(gw_pto_params));
+    memset(u.bytes, 0x7f, sizeof u.bytes); /* garbage past the struct */
     u.old.struct_size = sizeof(pto_v010);
     u.old.stiffness = 28;
     u.old.damping = 40;

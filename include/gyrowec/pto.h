@@ -11,7 +11,7 @@
  *            unless set), sat_T: |T| <= torque_max, sat_P: |T eps'| <= power_max.
  * Shaft power absorbed: -T eps' (< 0 while the PTO drives the gimbal: reactive power).
  * c < 0 (power fed into the gimbal on average) is refused unless the caller
- * asks for reactive control (gw_pto_params.reactive = 1).
+ * asks for reactive control (gw_pto_law.reactive = 1).
  */
 #ifndef GYROWEC_PTO_H
 #define GYROWEC_PTO_H
@@ -29,30 +29,27 @@ typedef enum gw_pto_spring {
     GW_PTO_SPRING_SINE = 1      /**< -k sin(eps): potential k (1 - cos eps); = linear for small eps */
 } gw_pto_spring;
 
-/** PTO parameters; fill with gw_pto_params_init(). The v0.1.0 layout (up to
- *  torque_max) is still accepted: the later fields then take their defaults. */
+/** PTO parameters; fill with gw_pto_params_init(). The layout is v0.1.0's and
+ *  stays so: a v0.1 binary's gw_pto_params_init() fills exactly these fields.
+ *  The sine spring and reactive (negative) damping are properties of the law
+ *  (gw_pto_law, gw_sim_set_pto_law), not of this set. */
 typedef struct gw_pto_params {
     size_t struct_size;     /**< sizeof(gw_pto_params), set by init */
-    gw_real stiffness;      /**< k [N m/rad], finite (may be negative) */
-    gw_real damping;        /**< c [N m s/rad], >= 0 (any finite value when reactive = 1) */
+    gw_real stiffness;      /**< k [N m/rad], finite (may be negative): linear spring -k eps */
+    gw_real damping;        /**< c [N m s/rad], >= 0 */
     gw_real torque_max;     /**< |T| limit [N m], > 0; default INFINITY */
-    /* v0.2 */
-    gw_pto_spring spring;   /**< spring term; default GW_PTO_SPRING_LINEAR */
-    int reactive;           /**< 1: negative damping allowed (reactive control: the PTO then
-                                 feeds power into the gimbal); 0 (default): c >= 0 */
 } gw_pto_params;
 
 /**
- * @brief Fill p with defaults: k = c = 0, no torque limit, linear spring, not reactive.
+ * @brief Fill p with defaults: k = c = 0, no torque limit.
  * @return GW_OK; GW_EINVAL (p NULL).
  */
 GW_API gw_status gw_pto_params_init(gw_pto_params *p);
 
 /**
  * @brief Check a PTO parameter set in full.
- * @return GW_OK; GW_EINVAL (NULL; struct_size neither sizeof(gw_pto_params) nor the
- *         v0.1.0 size (0 = unset, smaller, larger); c < 0 without reactive; reactive
- *         not 0/1; unknown spring; torque_max <= 0);
+ * @return GW_OK; GW_EINVAL (NULL; struct_size not sizeof(gw_pto_params) (0 = unset,
+ *         smaller, larger); c < 0; torque_max <= 0);
  *         GW_ENONFINITE (k or c not finite; torque_max NaN).
  */
 GW_API gw_status gw_pto_params_check(const gw_pto_params *p);
@@ -101,8 +98,8 @@ GW_API gw_status gw_pto_law_init(gw_pto_law *law);
 GW_API gw_status gw_pto_law_check(const gw_pto_law *law);
 
 /**
- * @brief The law of a gw_pto_params set (k, c, torque_max, spring, reactive;
- *        no power rating, no limiting damping).
+ * @brief The law of a gw_pto_params set (linear spring k, damping c, torque_max;
+ *        not reactive, no power rating, no limiting damping).
  * @return GW_OK; the statuses of gw_pto_params_check. *law untouched on failure.
  */
 GW_API gw_status gw_pto_law_from_params(const gw_pto_params *p, gw_pto_law *law);

@@ -10,20 +10,12 @@
 
 #include "pto/pto_internal.h"
 
-/* The v0.1.0 layout of gw_pto_params (accepted by gwi_struct_in). */
-typedef struct gwi_pto_params_v010 {
-    size_t struct_size;
-    gw_real stiffness, damping, torque_max;
-} gwi_pto_params_v010;
-
 gw_status gw_pto_params_init(gw_pto_params *p)
 {
     if (!p) return GW_EINVAL;
     memset(p, 0, sizeof *p);
     p->struct_size = sizeof *p;
     p->torque_max = (gw_real)INFINITY;
-    p->spring = GW_PTO_SPRING_LINEAR;
-    p->reactive = 0;
     return GW_OK;
 }
 
@@ -37,7 +29,7 @@ gw_status gwi_pto_params_in(gw_pto_params *dst, const gw_pto_params *src)
     gw_status st;
     if (!dst || !src) return GW_EINVAL;
     (void)gw_pto_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_V010(gwi_pto_params_v010, torque_max));
+    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_pto_params));
     if (st != GW_OK) return st;
     gwi_pto_law_of(dst, &l); /* the set is valid iff its law is */
     return law_validate(&l);
@@ -99,8 +91,8 @@ gw_status gw_pto_law_check(const gw_pto_law *law)
 void gwi_pto_law_of(const gw_pto_params *p, gw_pto_law *law)
 {
     (void)gw_pto_law_init(law);
-    law->spring = p->spring;
-    law->reactive = p->reactive;
+    law->spring = GW_PTO_SPRING_LINEAR;
+    law->reactive = 0;
     law->stiffness = p->stiffness;
     law->damping = p->damping;
     law->torque_max = p->torque_max;

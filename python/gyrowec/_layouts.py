@@ -63,8 +63,7 @@ def build(max_rad_order, real=C.c_double):
         ("struct_size", z), ("spin_inertia", R), ("transverse_inertia", R), ("gimbal_inertia", R * 3),
         ("spin_speed", R), ("spin_mode", C.c_int), ("model", C.c_int), ("precession_limit", R)])
     L["gw_pto_params"] = make("gw_pto_params", [
-        ("struct_size", z), ("stiffness", R), ("damping", R), ("torque_max", R),
-        ("spring", C.c_int), ("reactive", C.c_int)])
+        ("struct_size", z), ("stiffness", R), ("damping", R), ("torque_max", R)])
     L["gw_wave_component"] = make("gw_wave_component", [("amplitude", R), ("omega", R), ("phase", R)])
     L["gw_wave"] = make("gw_wave", [("n", z), ("components", C.POINTER(L["gw_wave_component"]))])
     L["gw_sim_params"] = make("gw_sim_params", [
