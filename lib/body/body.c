@@ -1038,7 +1038,7 @@ static int rk4(gw_body_sim *restrict s, const gw_real *restrict y, gw_real h, co
     const gw_real hh = GW_R(0.5) * h, h6 = h / GW_R(6.0), h3 = h / GW_R(3.0);
     unsigned sat[4] = {0u, 0u, 0u, 0u};
     int near = near_stop(s, y, h);
-    gw_real t0[2 * GW_MAX_UNITS], t[2 * GW_MAX_UNITS] = {GW_R(0.0)};
+    gw_real t0[2 * GW_MAX_UNITS] = {GW_R(0.0)}, t[2 * GW_MAX_UNITS] = {GW_R(0.0)};
     size_t i;
     trig_exact(s, y, t0);
     rhs(s, y, f0, t0, k, NULL, &sat[0]);
