@@ -27,7 +27,7 @@ set(GW_FMU_FILE "${CMAKE_BINARY_DIR}/gyrowec_gyro_wec.fmu")
 set(GW_FMU_STAGE "${GW_FMU_STAGE}" PARENT_SCOPE)
 set(GW_FMU_FILE "${GW_FMU_FILE}" PARENT_SCOPE)
 
-add_library(gyrowec_gyro_wec MODULE gyrowec_fmu.c $<TARGET_OBJECTS:gyrowec_runtime>)
+add_library(gyrowec_gyro_wec MODULE gyrowec_fmu.c fmu_common.c $<TARGET_OBJECTS:gyrowec_runtime>)
 target_include_directories(gyrowec_gyro_wec PRIVATE "${CMAKE_SOURCE_DIR}/include")
 target_compile_definitions(gyrowec_gyro_wec PRIVATE GW_FMU_GUID="${GW_FMU_GUID}" _POSIX_C_SOURCE=200809L)
 target_compile_options(gyrowec_gyro_wec PRIVATE ${GW_WARNINGS})

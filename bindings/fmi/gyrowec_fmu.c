@@ -30,23 +30,16 @@
 
 #define GW_FMI2_FUNCTIONS
 #include "fmi2_api.h"
+#include "fmu_common.h"
 #include "fmu_vars.h"
-
-#if defined(__GNUC__)
-#  define FMI2_EXPORT __attribute__((visibility("default")))
-#else
-#  define FMI2_EXPORT
-#endif
 
 #define GUID_STR GW_FMU_GUID
 #define FMU_MAGIC 0x67774d55u   /* "gwMU" */
-#define STATE_MAGIC 0x53554d46u /* FMU state block */
 #define NREAL 100               /* scalar Real references 0..99 */
-#define STATE_HEADER 48
+#define STATE_HEADER GWI_STATE_HEADER
 
-enum { ST_INSTANTIATED, ST_INIT, ST_STEP, ST_TERMINATED, ST_ERROR };
-static const char *const state_names[] = {"instantiated", "initialization mode", "step mode", "terminated",
-                                          "error"};
+enum { ST_INSTANTIATED = GWI_ST_INSTANTIATED, ST_INIT = GWI_ST_INIT, ST_STEP = GWI_ST_STEP,
+       ST_TERMINATED = GWI_ST_TERMINATED, ST_ERROR = GWI_ST_ERROR };
 
 enum { VR_DT = 0, VR_HULL_I, VR_HULL_AINF, VR_HULL_G, VR_HULL_BV, VR_J, VR_I, VR_IGX, VR_IGY, VR_IGZ, VR_SPIN,
        VR_LIMIT, VR_STOP_K, VR_STOP_B, VR_PTO_K, VR_PTO_C, VR_PTO_TMAX, VR_ETA_G, VR_ETA_M, VR_BEAR_V,
@@ -61,26 +54,12 @@ typedef struct params {
 } params;
 
 typedef struct fmu {
-    unsigned magic;
-    fmi2CallbackFunctions cb;
-    char name[128];
-    char resources[1024]; /* resources directory (decoded file path) or "" */
-    int logging;
-    int state;
-    double start_time;
+    gwi_fmu_core core; /* magic, callbacks, name, resources, logging, state, start time */
     params p;
     gw_sim *sim;
     void *sim_mem; /* raw block from allocateMemory */
     const char *str_out[1];
 } fmu;
-
-/* FMU state: one block, the serialised form itself. */
-typedef struct fmu_state {
-    unsigned magic;
-    size_t size;           /* bytes used in data */
-    size_t capacity;
-    unsigned char data[];  /* STATE_HEADER bytes + gw_sim_save_state bytes */
-} fmu_state;
 
 /* ---- defaults and kinds ----------------------------------------------------- */
 
@@ -123,32 +102,15 @@ static void defaults(params *p)
 #undef SSTART_
 }
 
-/* ---- logging ------------------------------------------------------------------ */
+/* ---- logging (fmu_common.c) ------------------------------------------------------ */
 
-static void logf_(const fmu *m, fmi2Status st, const char *cat, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
-#endif
-    ;
-static void logf_(const fmu *m, fmi2Status st, const char *cat, const char *fmt, ...)
-{
-    char msg[1024];
-    va_list ap;
-    if (!m->cb.logger) return;
-    if (st == fmi2OK && !m->logging) return; /* errors are always reported */
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    /* the message as an argument: a '%' in it is never a format */
-    m->cb.logger(m->cb.componentEnvironment, m->name, st, cat, "%s", msg);
-}
-
-#define FAIL(m, ...) (logf_((m), fmi2Error, "logError", __VA_ARGS__), fmi2Error)
+#define logf_(m, ...) gwi_fmu_log(&(m)->core, __VA_ARGS__)
+#define FAIL(m, ...) GWI_FAIL(&(m)->core, __VA_ARGS__)
 
 static fmu *get(fmi2Component c)
 {
     fmu *m = (fmu *)c;
-    return (m && m->magic == FMU_MAGIC) ? m : NULL;
+    return (m && m->core.magic == FMU_MAGIC) ? m : NULL;
 }
 
 /* ---- version ------------------------------------------------------------------ */
@@ -158,52 +120,6 @@ FMI2_EXPORT const char *fmi2GetVersion(void) { return "2.0"; }
 
 /* ---- resources and the radiation CSV ------------------------------------------------ */
 
-static int hexval(int ch)
-{
-    if (ch >= '0' && ch <= '9') return ch - '0';
-    ch = tolower(ch);
-    if (ch >= 'a' && ch <= 'f') return ch - 'a' + 10;
-    return -1;
-}
-
-/* file:///a/b, file:/a/b, file://localhost/a/b (percent-decoded) or a plain path */
-static int decode_location(const char *uri, char *out, size_t cap)
-{
-    const char *p = uri;
-    size_t n = 0;
-    if (!uri) {
-        out[0] = 0;
-        return 1;
-    }
-    if (strncmp(p, "file://localhost/", 17) == 0) p += 16;
-    else if (strncmp(p, "file:///", 8) == 0) p += 7;
-    else if (strncmp(p, "file:/", 6) == 0) p += 5;
-    for (; *p; ++p) {
-        int ch = (unsigned char)*p;
-        if (ch == '%' && hexval(p[1]) >= 0 && hexval(p[2]) >= 0) {
-            ch = hexval(p[1]) * 16 + hexval(p[2]);
-            p += 2;
-        }
-        if (n + 1 >= cap) return 0;
-        out[n++] = (char)ch;
-    }
-    while (n > 1 && out[n - 1] == '/') --n;
-    out[n] = 0;
-    return 1;
-}
-
-/* Reads the next number of a CSV line into *v; 0 when the line ends. */
-static int next_number(char **pp, double *v)
-{
-    char *p = *pp, *end;
-    while (*p == ' ' || *p == '\t' || *p == ',') ++p;
-    if (*p == 0 || *p == '\n' || *p == '\r' || *p == '#') return 0;
-    *v = strtod(p, &end);
-    if (end == p) return -1;
-    *pp = end;
-    return 1;
-}
-
 /* Radiation CSV: '#' comments and blank lines ignored; then a line with the
  * order n, n lines of A (n values each), one line of B, one line of C. */
 static fmi2Status read_radiation_csv(fmu *m, gw_radiation *r)
@@ -212,10 +128,10 @@ static fmi2Status read_radiation_csv(fmu *m, gw_radiation *r)
     FILE *f;
     int row = -1, lineno = 0;
     size_t n = 0;
-    if (!m->resources[0]) return FAIL(m, "radiation_file \"%s\": the FMU has no resource location", m->p.radiation_file);
+    if (!m->core.resources[0]) return FAIL(m, "radiation_file \"%s\": the FMU has no resource location", m->p.radiation_file);
     if (strchr(m->p.radiation_file, '/') || strstr(m->p.radiation_file, ".."))
         return FAIL(m, "radiation_file \"%s\": give a file name inside resources/", m->p.radiation_file);
-    snprintf(path, sizeof path, "%s/%s", m->resources, m->p.radiation_file);
+    snprintf(path, sizeof path, "%s/%s", m->core.resources, m->p.radiation_file);
     f = fopen(path, "r");
     if (!f) return FAIL(m, "radiation_file: cannot open %s", path);
     memset(r, 0, sizeof *r);
@@ -229,8 +145,8 @@ static fmi2Status read_radiation_csv(fmu *m, gw_radiation *r)
         if (*p == '#' || *p == '\n' || *p == '\r' || *p == 0) continue;
         if (row == -1) {
             double extra;
-            got = next_number(&p, &v);
-            if (got != 1 || !(v >= 0) || v > GW_MAX_RAD_ORDER || v != floor(v) || next_number(&p, &extra) != 0) {
+            got = gwi_fmu_next_number(&p, &v);
+            if (got != 1 || !(v >= 0) || v > GW_MAX_RAD_ORDER || v != floor(v) || gwi_fmu_next_number(&p, &extra) != 0) {
                 fclose(f);
                 return FAIL(m, "%s:%d: expected the order (an integer 0..%d)", path, lineno, GW_MAX_RAD_ORDER);
             }
@@ -243,7 +159,7 @@ static fmi2Status read_radiation_csv(fmu *m, gw_radiation *r)
             fclose(f);
             return FAIL(m, "%s:%d: more rows than order %zu needs (A, B, C)", path, lineno, n);
         }
-        while ((got = next_number(&p, &v)) == 1) {
+        while ((got = gwi_fmu_next_number(&p, &v)) == 1) {
             if (k >= n || !isfinite(v)) {
                 fclose(f);
                 return FAIL(m, "%s:%d: expected %zu finite values", path, lineno, n);
@@ -269,7 +185,7 @@ static fmi2Status read_radiation_csv(fmu *m, gw_radiation *r)
 
 static void free_sim(fmu *m)
 {
-    if (m->sim_mem) m->cb.freeMemory(m->sim_mem);
+    if (m->sim_mem) m->core.cb.freeMemory(m->sim_mem);
     m->sim_mem = NULL;
     m->sim = NULL;
 }
@@ -346,14 +262,14 @@ static fmi2Status build_sim(fmu *m)
         wc.amplitude = r[VR_WAVE_A];
         wc.omega = r[VR_WAVE_W];
         /* FMU time t = start + simulator time */
-        wc.phase = r[VR_WAVE_P] + r[VR_WAVE_W] * m->start_time;
+        wc.phase = r[VR_WAVE_P] + r[VR_WAVE_W] * m->core.start_time;
         wave.n = 1;
         CHECK_GW(gw_wave_check(&wave), "internal excitation (wave_*)");
     }
     CHECK_GW(gw_sim_workspace_size(&sp, &hull, m->p.with_gyro ? &gyro : NULL, m->p.with_gyro ? &pto : NULL,
                                    &wave, &bytes),
              "simulation parameters (dt, *_start)");
-    raw = (unsigned char *)m->cb.allocateMemory(bytes + GW_SIM_ALIGN, 1);
+    raw = (unsigned char *)m->core.cb.allocateMemory(bytes + GW_SIM_ALIGN, 1);
     if (!raw) return FAIL(m, "out of memory (%zu bytes)", bytes + GW_SIM_ALIGN);
     m->sim_mem = raw;
     {
@@ -390,48 +306,22 @@ FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuT
                                           fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
                                           fmi2Boolean visible, fmi2Boolean loggingOn)
 {
-    fmu tmp, *m;
+    gwi_fmu_core core;
+    fmu *m;
     (void)visible;
     if (!functions) return NULL;
-    memset(&tmp, 0, sizeof tmp);
-    tmp.cb = *functions;
-    snprintf(tmp.name, sizeof tmp.name, "%s", instanceName ? instanceName : "?");
-    if (!instanceName || !instanceName[0]) {
-        logf_(&tmp, fmi2Error, "logError", "fmi2Instantiate: empty instance name");
+    if (!gwi_fmu_instantiate_core(&core, FMU_MAGIC, GUID_STR, instanceName, fmuType, fmuGUID, fmuResourceLocation,
+                                  functions, loggingOn))
         return NULL;
-    }
-    if (!functions->allocateMemory || !functions->freeMemory) {
-        logf_(&tmp, fmi2Error, "logError", "fmi2Instantiate: allocateMemory and freeMemory are required");
-        return NULL;
-    }
-    if (fmuType != fmi2CoSimulation) {
-        logf_(&tmp, fmi2Error, "logError", "fmi2Instantiate: this FMU supports co-simulation only");
-        return NULL;
-    }
-    if (!fmuGUID || strcmp(fmuGUID, GUID_STR) != 0) {
-        logf_(&tmp, fmi2Error, "logError", "fmi2Instantiate: GUID \"%s\" is not this FMU's (%s)",
-              fmuGUID ? fmuGUID : "(null)", GUID_STR);
-        return NULL;
-    }
-    if (!decode_location(fmuResourceLocation, tmp.resources, sizeof tmp.resources)) {
-        logf_(&tmp, fmi2Error, "logError", "fmi2Instantiate: resource location too long");
-        return NULL;
-    }
-    if (gw_version_number() != GW_VERSION_NUMBER) {
-        logf_(&tmp, fmi2Error, "logError", "fmi2Instantiate: gyrowec library version mismatch");
-        return NULL;
-    }
     m = (fmu *)functions->allocateMemory(1, sizeof *m);
     if (!m) {
-        logf_(&tmp, fmi2Error, "logError", "fmi2Instantiate: out of memory");
+        gwi_fmu_log(&core, fmi2Error, "logError", "fmi2Instantiate: out of memory");
         return NULL;
     }
-    *m = tmp;
-    m->logging = loggingOn ? 1 : 0;
-    m->magic = FMU_MAGIC;
-    m->state = ST_INSTANTIATED;
+    memset(m, 0, sizeof *m);
+    m->core = core;
     defaults(&m->p);
-    logf_(m, fmi2OK, "logInfo", "instantiated (gyrowec %s, resources \"%s\")", gw_version_string(), m->resources);
+    logf_(m, fmi2OK, "logInfo", "instantiated (gyrowec %s, resources \"%s\")", gw_version_string(), m->core.resources);
     return m;
 }
 
@@ -440,29 +330,23 @@ FMI2_EXPORT void fmi2FreeInstance(fmi2Component c)
     fmu *m = get(c);
     if (!m) return;
     free_sim(m);
-    m->magic = 0;
-    m->cb.freeMemory(m);
+    m->core.magic = 0;
+    m->core.cb.freeMemory(m);
 }
 
 FMI2_EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
                                            const fmi2String categories[])
 {
     fmu *m = get(c);
-    size_t i;
     if (!m) return fmi2Error;
-    if (nCategories > 0 && !categories) return FAIL(m, "fmi2SetDebugLogging: categories NULL");
-    for (i = 0; i < nCategories; ++i)
-        if (!categories[i] || (strcmp(categories[i], "logError") && strcmp(categories[i], "logInfo")))
-            return FAIL(m, "fmi2SetDebugLogging: unknown category \"%s\"", categories[i] ? categories[i] : "(null)");
-    m->logging = loggingOn ? 1 : 0;
-    return fmi2OK;
+    return gwi_fmu_set_debug_logging(&m->core, loggingOn, nCategories, categories);
 }
 
 /* ---- initialisation and termination ------------------------------------------------------- */
 
 static fmi2Status wrong_state(fmu *m, const char *fn)
 {
-    return FAIL(m, "%s: not allowed in %s", fn, state_names[m->state]);
+    return gwi_fmu_wrong_state(&m->core, fn);
 }
 
 FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
@@ -472,20 +356,15 @@ FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranc
     (void)toleranceDefined;
     (void)tolerance;
     if (!m) return fmi2Error;
-    if (m->state != ST_INSTANTIATED) return wrong_state(m, "fmi2SetupExperiment");
-    if (!isfinite(startTime)) return FAIL(m, "fmi2SetupExperiment: startTime not finite");
-    if (stopTimeDefined && !(stopTime >= startTime))
-        return FAIL(m, "fmi2SetupExperiment: stopTime %g before startTime %g", stopTime, startTime);
-    m->start_time = startTime;
-    return fmi2OK;
+    return gwi_fmu_setup_experiment(&m->core, startTime, stopTimeDefined, stopTime);
 }
 
 FMI2_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c)
 {
     fmu *m = get(c);
     if (!m) return fmi2Error;
-    if (m->state != ST_INSTANTIATED) return wrong_state(m, "fmi2EnterInitializationMode");
-    m->state = ST_INIT;
+    if (m->core.state != ST_INSTANTIATED) return wrong_state(m, "fmi2EnterInitializationMode");
+    m->core.state = ST_INIT;
     return fmi2OK;
 }
 
@@ -493,9 +372,9 @@ FMI2_EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c)
 {
     fmu *m = get(c);
     if (!m) return fmi2Error;
-    if (m->state != ST_INIT) return wrong_state(m, "fmi2ExitInitializationMode");
+    if (m->core.state != ST_INIT) return wrong_state(m, "fmi2ExitInitializationMode");
     if (!m->sim && build_sim(m) != fmi2OK) return fmi2Error;
-    m->state = ST_STEP;
+    m->core.state = ST_STEP;
     return fmi2OK;
 }
 
@@ -503,8 +382,8 @@ FMI2_EXPORT fmi2Status fmi2Terminate(fmi2Component c)
 {
     fmu *m = get(c);
     if (!m) return fmi2Error;
-    if (m->state != ST_STEP && m->state != ST_INIT && m->state != ST_ERROR) return wrong_state(m, "fmi2Terminate");
-    m->state = ST_TERMINATED;
+    if (m->core.state != ST_STEP && m->core.state != ST_INIT && m->core.state != ST_ERROR) return wrong_state(m, "fmi2Terminate");
+    m->core.state = ST_TERMINATED;
     return fmi2OK;
 }
 
@@ -514,8 +393,8 @@ FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c)
     if (!m) return fmi2Error;
     free_sim(m);
     defaults(&m->p);
-    m->start_time = 0;
-    m->state = ST_INSTANTIATED;
+    m->core.start_time = 0;
+    m->core.state = ST_INSTANTIATED;
     return fmi2OK;
 }
 
@@ -549,7 +428,7 @@ static const char *vr_name(fmi2ValueReference vr)
 }
 
 /* parameters may change until the simulator is built */
-static int params_writable(const fmu *m) { return m->state == ST_INSTANTIATED || m->state == ST_INIT; }
+static int params_writable(const fmu *m) { return m->core.state == ST_INSTANTIATED || m->core.state == ST_INIT; }
 
 static fmi2Status outputs(fmu *m, double out[VR_OUT_LAST - VR_OUT_FIRST + 1])
 {
@@ -591,7 +470,7 @@ FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[
     for (i = 0; i < nvr; ++i) {
         char k = kind_of(vr[i], NULL, &m->p);
         if (!k) return FAIL(m, "fmi2GetReal: unknown value reference %u", vr[i]);
-        if (k == 'O' && m->state == ST_INSTANTIATED)
+        if (k == 'O' && m->core.state == ST_INSTANTIATED)
             return FAIL(m, "fmi2GetReal: output %s not available before fmi2EnterInitializationMode", vr_name(vr[i]));
     }
     for (i = 0; i < nvr; ++i) {
@@ -617,7 +496,7 @@ FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[
     size_t i;
     if (!m) return fmi2Error;
     if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2SetReal: NULL arrays");
-    if (m->state == ST_TERMINATED || m->state == ST_ERROR) return wrong_state(m, "fmi2SetReal");
+    if (m->core.state == ST_TERMINATED || m->core.state == ST_ERROR) return wrong_state(m, "fmi2SetReal");
     for (i = 0; i < nvr; ++i) {
         char k = kind_of(vr[i], NULL, &m->p);
         if (!k) return FAIL(m, "fmi2SetReal: unknown value reference %u", vr[i]);
@@ -743,38 +622,25 @@ static double fmu_time(const fmu *m)
 {
     gw_real t = 0;
     if (m->sim) (void)gw_sim_sample(m->sim, GW_SIM_MASK(GW_SIM_CH_T), &t);
-    return m->start_time + (double)t;
+    return m->core.start_time + (double)t;
 }
 
 FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
                                   fmi2Real communicationStepSize, fmi2Boolean noSetFMUStatePriorToCurrentPoint)
 {
     fmu *m = get(c);
-    double now, dt, ratio, nr;
-    size_t n;
+    size_t n = 0;
     gw_status st;
     (void)noSetFMUStatePriorToCurrentPoint;
     if (!m) return fmi2Error;
-    if (m->state != ST_STEP) return wrong_state(m, "fmi2DoStep");
-    if (!isfinite(currentCommunicationPoint) || !isfinite(communicationStepSize) || !(communicationStepSize > 0))
-        return FAIL(m, "fmi2DoStep: step size %g at t = %g: must be finite and > 0", communicationStepSize,
-                    currentCommunicationPoint);
-    now = fmu_time(m);
-    dt = m->p.real[VR_DT];
-    if (fabs(currentCommunicationPoint - now) > 1e-9 * fmax(1.0, fabs(now)))
-        return FAIL(m, "fmi2DoStep: communication point %.17g is not the FMU time %.17g", currentCommunicationPoint,
-                    now);
-    ratio = communicationStepSize / dt;
-    nr = floor(ratio + 0.5);
-    if (nr < 1 || fabs(ratio - nr) > 1e-9 * fmax(1.0, ratio) || nr > 1e12)
-        return FAIL(m, "fmi2DoStep: communication step %.17g s is not an integer multiple of dt = %.17g s",
-                    communicationStepSize, dt);
-    n = (size_t)nr;
+    if (gwi_fmu_step_count(&m->core, fmu_time(m), m->p.real[VR_DT], currentCommunicationPoint,
+                           communicationStepSize, &n) != fmi2OK)
+        return fmi2Error;
     st = gw_sim_set_moment(m->sim, m->p.real[VR_IN_MOMENT]);
     if (st == GW_OK && m->p.with_gyro) st = gw_sim_set_pto_torque(m->sim, m->p.real[VR_IN_TORQUE]);
     if (st == GW_OK) st = gw_sim_step(m->sim, n);
     if (st != GW_OK) {
-        m->state = ST_ERROR;
+        m->core.state = ST_ERROR;
         return FAIL(m, "fmi2DoStep: gw_sim_step failed at t = %g: %s (%s); restore a saved FMU state or reset",
                     fmu_time(m), gw_status_name(st), gw_strerror(st));
     }
@@ -861,8 +727,6 @@ FMI2_EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind
  * u64 reserved, then gw_sim_save_state() bytes (which carry their own
  * header: fingerprint of the parameters and a checksum). */
 
-static void put(unsigned char *p, const void *v, size_t n) { memcpy(p, v, n); }
-
 static fmi2Status state_bytes(fmu *m, size_t *total)
 {
     size_t n = 0;
@@ -877,38 +741,25 @@ static fmi2Status state_bytes(fmu *m, size_t *total)
 FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
 {
     fmu *m = get(c);
-    fmu_state *s;
+    gwi_fmu_state *s;
     size_t total = 0;
     gw_status st;
-    uint32_t magic = STATE_MAGIC, version = 1;
-    uint64_t tot64, zero = 0;
+    double words[3];
     if (!m) return fmi2Error;
     if (!FMUstate) return FAIL(m, "fmi2GetFMUstate: NULL");
-    if (m->state == ST_INSTANTIATED) return wrong_state(m, "fmi2GetFMUstate");
+    if (m->core.state == ST_INSTANTIATED) return wrong_state(m, "fmi2GetFMUstate");
     if (state_bytes(m, &total) != fmi2OK) return fmi2Error;
-    s = (fmu_state *)*FMUstate;
-    if (s && (s->magic != STATE_MAGIC || s->capacity < total))
-        return FAIL(m, "fmi2GetFMUstate: *FMUstate is not a reusable state of this FMU (pass NULL)");
-    if (!s) {
-        s = (fmu_state *)m->cb.allocateMemory(1, sizeof *s + total);
-        if (!s) return FAIL(m, "fmi2GetFMUstate: out of memory");
-        s->magic = STATE_MAGIC;
-        s->capacity = total;
-    }
+    s = gwi_fmu_state_get(&m->core, FMUstate, total, "fmi2GetFMUstate");
+    if (!s) return fmi2Error;
     st = gw_sim_save_state(m->sim, s->data + STATE_HEADER, total - STATE_HEADER);
     if (st != GW_OK) {
-        if (!*FMUstate) m->cb.freeMemory(s);
+        gwi_fmu_state_drop(&m->core, FMUstate, s);
         return FAIL(m, "gw_sim_save_state: %s (%s)", gw_status_name(st), gw_strerror(st));
     }
-    tot64 = total;
-    put(s->data + 0, &magic, 4);
-    put(s->data + 4, &version, 4);
-    put(s->data + 8, &tot64, 8);
-    put(s->data + 16, &m->start_time, 8);
-    put(s->data + 24, &m->p.real[VR_IN_MOMENT], 8);
-    put(s->data + 32, &m->p.real[VR_IN_TORQUE], 8);
-    put(s->data + 40, &zero, 8);
-    s->size = total;
+    words[0] = m->p.real[VR_IN_MOMENT];
+    words[1] = m->p.real[VR_IN_TORQUE];
+    words[2] = 0;
+    gwi_fmu_state_header(s, total, m->core.start_time, words);
     *FMUstate = s;
     return fmi2OK;
 }
@@ -916,93 +767,52 @@ FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
 FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
 {
     fmu *m = get(c);
-    const fmu_state *s = (const fmu_state *)FMUstate;
+    const gwi_fmu_state *s = (const gwi_fmu_state *)FMUstate;
     size_t total = 0;
-    double t0, in_m, in_t;
+    double words[3];
     gw_status st;
     if (!m) return fmi2Error;
-    if (!s || s->magic != STATE_MAGIC) return FAIL(m, "fmi2SetFMUstate: not an FMU state of gyrowec_gyro_wec");
-    if (m->state == ST_INSTANTIATED) return wrong_state(m, "fmi2SetFMUstate");
+    if (!s || s->magic != GWI_STATE_MAGIC) return FAIL(m, "fmi2SetFMUstate: not an FMU state of gyrowec_gyro_wec");
+    if (m->core.state == ST_INSTANTIATED) return wrong_state(m, "fmi2SetFMUstate");
     if (state_bytes(m, &total) != fmi2OK) return fmi2Error;
-    if (s->size != total) return FAIL(m, "fmi2SetFMUstate: state of %zu bytes, this FMU's are %zu (other parameters)",
-                                      s->size, total);
-    memcpy(&t0, s->data + 16, 8);
-    memcpy(&in_m, s->data + 24, 8);
-    memcpy(&in_t, s->data + 32, 8);
-    if (t0 != m->start_time) return FAIL(m, "fmi2SetFMUstate: state of an experiment with another start time");
-    if (!isfinite(in_m) || !isfinite(in_t)) return FAIL(m, "fmi2SetFMUstate: corrupt state (inputs)");
+    if (gwi_fmu_state_check(&m->core, FMUstate, total, words, "gyrowec_gyro_wec") != fmi2OK) return fmi2Error;
+    if (!isfinite(words[0]) || !isfinite(words[1])) return FAIL(m, "fmi2SetFMUstate: corrupt state (inputs)");
     st = gw_sim_restore_state(m->sim, s->data + STATE_HEADER, total - STATE_HEADER);
     if (st != GW_OK)
         return FAIL(m, "fmi2SetFMUstate: gw_sim_restore_state: %s (%s)%s", gw_status_name(st), gw_strerror(st),
                     st == GW_EINVAL ? ": the state was saved by an FMU with other parameters" : "");
-    m->p.real[VR_IN_MOMENT] = in_m;
-    m->p.real[VR_IN_TORQUE] = in_t;
-    if (m->state == ST_ERROR) m->state = ST_STEP;
+    m->p.real[VR_IN_MOMENT] = words[0];
+    m->p.real[VR_IN_TORQUE] = words[1];
+    if (m->core.state == ST_ERROR) m->core.state = ST_STEP;
     return fmi2OK;
 }
 
 FMI2_EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
 {
     fmu *m = get(c);
-    fmu_state *s;
     if (!m) return fmi2Error;
-    if (!FMUstate || !*FMUstate) return fmi2OK;
-    s = (fmu_state *)*FMUstate;
-    if (s->magic != STATE_MAGIC) return FAIL(m, "fmi2FreeFMUstate: not an FMU state of gyrowec_gyro_wec");
-    s->magic = 0;
-    m->cb.freeMemory(s);
-    *FMUstate = NULL;
-    return fmi2OK;
+    return gwi_fmu_free_state(&m->core, FMUstate, "gyrowec_gyro_wec");
 }
 
 FMI2_EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size)
 {
     fmu *m = get(c);
-    const fmu_state *s = (const fmu_state *)FMUstate;
     if (!m) return fmi2Error;
-    if (!s || s->magic != STATE_MAGIC || !size) return FAIL(m, "fmi2SerializedFMUstateSize: invalid arguments");
-    *size = s->size;
-    return fmi2OK;
+    return gwi_fmu_serialized_size(&m->core, FMUstate, size);
 }
 
 FMI2_EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[],
                                              size_t size)
 {
     fmu *m = get(c);
-    const fmu_state *s = (const fmu_state *)FMUstate;
     if (!m) return fmi2Error;
-    if (!s || s->magic != STATE_MAGIC || !serializedState) return FAIL(m, "fmi2SerializeFMUstate: invalid arguments");
-    if (size < s->size) return FAIL(m, "fmi2SerializeFMUstate: buffer of %zu bytes, %zu needed", size, s->size);
-    memcpy(serializedState, s->data, s->size);
-    return fmi2OK;
+    return gwi_fmu_serialize(&m->core, FMUstate, serializedState, size);
 }
 
 FMI2_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
                                                fmi2FMUstate *FMUstate)
 {
     fmu *m = get(c);
-    fmu_state *s;
-    uint32_t magic, version;
-    uint64_t tot;
     if (!m) return fmi2Error;
-    if (!serializedState || !FMUstate) return FAIL(m, "fmi2DeSerializeFMUstate: NULL");
-    if (size < STATE_HEADER) return FAIL(m, "fmi2DeSerializeFMUstate: %zu bytes: too short", size);
-    memcpy(&magic, serializedState, 4);
-    memcpy(&version, serializedState + 4, 4);
-    memcpy(&tot, serializedState + 8, 8);
-    if (magic != STATE_MAGIC || version != 1 || tot != (uint64_t)size)
-        return FAIL(m, "fmi2DeSerializeFMUstate: not a serialised state of gyrowec_gyro_wec (or truncated)");
-    s = (fmu_state *)*FMUstate;
-    if (s && (s->magic != STATE_MAGIC || s->capacity < size))
-        return FAIL(m, "fmi2DeSerializeFMUstate: *FMUstate is not a reusable state of this FMU (pass NULL)");
-    if (!s) {
-        s = (fmu_state *)m->cb.allocateMemory(1, sizeof *s + size);
-        if (!s) return FAIL(m, "fmi2DeSerializeFMUstate: out of memory");
-        s->magic = STATE_MAGIC;
-        s->capacity = size;
-    }
-    s->size = size;
-    memcpy(s->data, serializedState, size);
-    *FMUstate = s;
-    return fmi2OK;
+    return gwi_fmu_deserialize(&m->core, serializedState, size, FMUstate, "gyrowec_gyro_wec");
 }
