@@ -31,3 +31,32 @@ if(GW_XMLLINT AND GW_SYSTEM_PYTHON3)
 else()
   message(STATUS "xmllint or /usr/bin/python3 not found: fmi_model_description test skipped")
 endif()
+
+# gyrowec_body.fmu: unpack, the importer against gw_body_sim, symbols, modelDescription.xml
+set(_bdir "${CMAKE_CURRENT_BINARY_DIR}/unpacked_body")
+add_test(NAME fmi_body_unpack
+  COMMAND ${CMAKE_COMMAND} -DFMU=${GW_BODY_FMU_FILE} -DDIR=${_bdir} -DMODEL=gyrowec_body
+          -DRESOURCE=radiation_body_test.csv -P "${CMAKE_CURRENT_SOURCE_DIR}/unpack.cmake")
+set_tests_properties(fmi_body_unpack PROPERTIES FIXTURES_SETUP gw_body_fmu LABELS fmi)
+
+add_executable(test_fmi_body_import test_fmi_body_import.c)
+target_compile_options(test_fmi_body_import PRIVATE ${GW_WARNINGS})
+target_include_directories(test_fmi_body_import PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(test_fmi_body_import PRIVATE gw_test_support gyrowec_static ${CMAKE_DL_LIBS} m)
+target_link_options(test_fmi_body_import PRIVATE
+  "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")
+add_dependencies(test_fmi_body_import gyrowec_body_fmu)
+add_test(NAME test_fmi_body_import COMMAND test_fmi_body_import)
+set_tests_properties(test_fmi_body_import PROPERTIES FIXTURES_REQUIRED gw_body_fmu LABELS fmi
+  ENVIRONMENT "GW_FMU_DIR=${_bdir}" TIMEOUT 300)
+
+add_test(NAME fmi_body_symbols
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.sh" "${_bdir}/binaries/linux64/gyrowec_body.so")
+set_tests_properties(fmi_body_symbols PROPERTIES FIXTURES_REQUIRED gw_body_fmu LABELS fmi)
+
+if(GW_XMLLINT AND GW_SYSTEM_PYTHON3)
+  add_test(NAME fmi_body_model_description
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/check_model_description.sh" "${GW_XMLLINT}" "${GW_SYSTEM_PYTHON3}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/check_model_description.py" "${_bdir}/modelDescription.xml")
+  set_tests_properties(fmi_body_model_description PROPERTIES FIXTURES_REQUIRED gw_body_fmu LABELS fmi)
+endif()

@@ -1,7 +1,13 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# Unpacks the FMU (a zip) into DIR: cmake -DFMU=x.fmu -DDIR=dir -P unpack.cmake
+# Unpacks the FMU (a zip) into DIR: cmake -DFMU=x.fmu -DDIR=dir [-DMODEL=id -DRESOURCE=file] -P unpack.cmake
+if(NOT DEFINED MODEL)
+  set(MODEL gyrowec_gyro_wec)
+endif()
+if(NOT DEFINED RESOURCE)
+  set(RESOURCE radiation_paper.csv)
+endif()
 if(NOT EXISTS "${FMU}")
-  message(FATAL_ERROR "no FMU at ${FMU} (build the gyrowec_gyro_wec_fmu target)")
+  message(FATAL_ERROR "no FMU at ${FMU} (build the ${MODEL}_fmu target)")
 endif()
 file(REMOVE_RECURSE "${DIR}")
 file(MAKE_DIRECTORY "${DIR}")
@@ -9,7 +15,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E tar xf "${FMU}" WORKING_DIRECTORY "$
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cannot unpack ${FMU}")
 endif()
-foreach(f modelDescription.xml binaries/linux64/gyrowec_gyro_wec.so resources/radiation_paper.csv)
+foreach(f modelDescription.xml binaries/linux64/${MODEL}.so resources/${RESOURCE})
   if(NOT EXISTS "${DIR}/${f}")
     message(FATAL_ERROR "${FMU} lacks ${f}")
   endif()

@@ -1,0 +1,398 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * fmi: gyrowec_body.fmu through the minimal importer of fmi_importer.h,
+ * against gw_body_sim driven directly with the test hull of
+ * tests/support/gw_body_fixture.h: the defaults (six DOFs, one unit,
+ * internal wave) and a two-unit case with MIMO radiation from the CSV
+ * resource, a partial DOF mask and time-varying force inputs held over
+ * communication steps of several dt equal gw_body_sim bit for bit (x, v,
+ * every unit output, every energy term, read back from gw_body_sim's own
+ * state/unit/energy structs); a restored FMU state replays bit for bit (also
+ * serialised into another instance); wrong call order, unknown references and
+ * bad values give fmi2Error with a logged message, never a crash. The
+ * unpacked FMU directory comes from GW_FMU_DIR.
+ */
+#include "gw_test.h"
+#include "gw_body_fixture.h"
+
+#include <math.h>
+
+#include <gyrowec/body.h>
+#include <gyrowec/body_io.h>
+
+#include "fmi_importer.h"
+#include "body_vars.h"
+
+#define NOUT (12 + GWB_NENERGY + 2 * 9)
+static fmi2ValueReference OUT_VR[NOUT];
+
+static void out_refs(void)
+{
+    int k = 0;
+    for (unsigned i = 0; i < 6; ++i) OUT_VR[k++] = GWB_VR_X + i;
+    for (unsigned i = 0; i < 6; ++i) OUT_VR[k++] = GWB_VR_V + i;
+    for (unsigned i = 0; i < GWB_NENERGY; ++i) OUT_VR[k++] = GWB_VR_ENERGY + i;
+    for (unsigned u = 0; u < 2; ++u)
+        for (unsigned o = GWB_UO_PREC; o < GWB_UO_END; ++o) OUT_VR[k++] = GWB_VR_UNIT(u) + o;
+}
+
+/* the same outputs from gw_body_sim's structs (order of OUT_VR) */
+static void ref_outputs(const gw_body_sim *s, size_t nu, double out[NOUT])
+{
+    GWT_OUT(gw_body_state, bs);
+    GWT_OUT(gw_body_energy, e);
+    int k = 0;
+    gw_assert_ok(gw_body_sim_get_state(s, &bs));
+    gw_assert_ok(gw_body_sim_get_energy(s, &e));
+    for (int i = 0; i < 6; ++i) out[k++] = bs.x[i];
+    for (int i = 0; i < 6; ++i) out[k++] = bs.v[i];
+    out[k++] = e.excitation_work;
+    out[k++] = e.external_work;
+    out[k++] = e.pto_energy;
+    out[k++] = e.radiated_energy;
+    out[k++] = e.damping_loss;
+    out[k++] = e.restoring_work;
+    out[k++] = e.motor_work;
+    out[k++] = e.endstop_loss;
+    out[k++] = e.friction_loss;
+    out[k++] = e.mechanical_energy;
+    for (size_t u = 0; u < 2; ++u) {
+        GWT_OUT(gw_unit_state, us);
+        if (u < nu) gw_assert_ok(gw_body_sim_get_unit(s, u, &us));
+        out[k++] = us.precession;
+        out[k++] = us.precession_rate;
+        out[k++] = us.pto_power;
+        out[k++] = us.pto_torque;
+        out[k++] = us.motor_torque;
+        out[k++] = us.moment_on_hull[0];
+        out[k++] = us.moment_on_hull[1];
+        out[k++] = us.moment_on_hull[2];
+        out[k++] = us.spin_rate;
+    }
+}
+
+static void assert_same(const double *a, const double *b, int n, double t)
+{
+    for (int i = 0; i < n; ++i)
+        if (memcmp(&a[i], &b[i], sizeof(double)) != 0)
+            fail_msg("t = %g: output %d (vr %u) differs: %.17g vs %.17g", t, i, OUT_VR[i], a[i], b[i]);
+}
+
+static fmi2Component make(const char *name)
+{
+    fmi2Component c = A.Instantiate(name, fmi2CoSimulation, A.guid, A.resources, &CB, fmi2False, fmi2False);
+    assert_non_null(c);
+    return c;
+}
+
+static void start(fmi2Component c)
+{
+    assert_int_equal(A.SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+    assert_int_equal(A.EnterInitializationMode(c), fmi2OK);
+    assert_int_equal(A.ExitInitializationMode(c), fmi2OK);
+}
+
+/* the reference: fixture hull, paper-like units, the FMU's documented defaults */
+typedef struct refcase {
+    unsigned mask;
+    size_t nu;
+    int radiation;
+    double mount2[3]; /* roll, pitch, yaw of unit 2 */
+} refcase;
+
+static gw_body_sim *ref_sim(const refcase *rc)
+{
+    gw_sim_params sp;
+    gw_body_params body;
+    gwt_rad R;
+    gw_gyro_params gyro[2];
+    gw_pto_params pto[2];
+    gw_unit_params units[2];
+    const gw_real omega = (gw_real)1.2;
+    const gw_real amp[6] = {0, 0, 5000, 0, 2000, 0}, ph[6] = {0, 0, 0, 0, 0, 0};
+    gw_body_wave wave;
+    gw_body_sim *s = NULL;
+    gw_sim_params_init(&sp);
+    gwt_hull(&body, rc->mask);
+    if (rc->radiation) {
+        gwt_radiation(&R, 0);
+        body.radiation = &R.r;
+    }
+    for (size_t u = 0; u < 2; ++u) {
+        gwt_gyro(&gyro[u], GW_GYRO_FULL, GW_SPIN_HELD);
+        gw_pto_params_init(&pto[u]);
+        pto[u].stiffness = (gw_real)57.02;
+        pto[u].damping = (gw_real)40.0;
+        gw_unit_params_init(&units[u]);
+        units[u].gyro = &gyro[u];
+        units[u].pto = &pto[u];
+    }
+    gwt_mount(units[1].mount, rc->mount2[0], rc->mount2[1], rc->mount2[2]);
+    memset(&wave, 0, sizeof wave);
+    wave.struct_size = sizeof wave;
+    wave.n = 1;
+    wave.omega = &omega;
+    wave.amplitude = amp;
+    wave.phase = ph;
+    gw_assert_ok(gw_body_sim_create(&sp, &body, rc->nu ? units : NULL, rc->nu, &wave, &s));
+    return s;
+}
+
+/* the FMU of the same case (defaults + what refcase changes) */
+static fmi2Component fmu_case(const char *name, const refcase *rc)
+{
+    fmi2Component c = make(name);
+    const fmi2ValueReference vi[2] = {0, 1};
+    const fmi2Integer iv[2] = {(fmi2Integer)rc->mask, (fmi2Integer)rc->nu};
+    assert_int_equal(A.SetInteger(c, vi, 2, iv), fmi2OK);
+    if (rc->radiation) {
+        const fmi2ValueReference vs = 0;
+        const fmi2String file = "radiation_body_test.csv";
+        assert_int_equal(A.SetString(c, &vs, 1, &file), fmi2OK);
+    }
+    {
+        gw_real R[9];
+        fmi2ValueReference vr[9];
+        double v[9];
+        gwt_mount(R, rc->mount2[0], rc->mount2[1], rc->mount2[2]);
+        for (unsigned i = 0; i < 9; ++i) {
+            vr[i] = GWB_VR_UNIT(1) + GWB_U_MOUNT + i;
+            v[i] = R[i];
+        }
+        assert_int_equal(A.SetReal(c, vr, 9, v), fmi2OK);
+    }
+    start(c);
+    return c;
+}
+
+static void force_at(int step, gw_real f[6], double fd[6])
+{
+    for (int i = 0; i < 6; ++i) {
+        fd[i] = 300.0 * sin(0.05 * step + i) * (i < 3 ? 1.0 : 0.5);
+        f[i] = (gw_real)fd[i];
+    }
+}
+
+static void run_and_compare(const refcase *rc, int every)
+{
+    fmi2Component c = fmu_case("case", rc);
+    gw_body_sim *s = ref_sim(rc);
+    fmi2ValueReference fv[6];
+    double fo[NOUT], ro[NOUT], t = 0, h = 0.01 * every;
+    for (unsigned i = 0; i < 6; ++i) fv[i] = GWB_VR_FORCE + i;
+    assert_int_equal(A.GetReal(c, OUT_VR, NOUT, fo), fmi2OK);
+    ref_outputs(s, rc->nu, ro);
+    assert_same(fo, ro, NOUT, 0);
+    for (int k = 0; k < 400 / every; ++k) {
+        gw_real f[6];
+        double fd[6];
+        force_at(k, f, fd);
+        assert_int_equal(A.SetReal(c, fv, 6, fd), fmi2OK);
+        assert_int_equal(A.DoStep(c, t, h, fmi2True), fmi2OK);
+        t = (k + 1) * h;
+        gw_assert_ok(gw_body_sim_set_force(s, f));
+        gw_assert_ok(gw_body_sim_step(s, (size_t)every));
+        assert_int_equal(A.GetReal(c, OUT_VR, NOUT, fo), fmi2OK);
+        ref_outputs(s, rc->nu, ro);
+        assert_same(fo, ro, NOUT, t);
+    }
+    /* the case moved: every DOF of the mask and the units respond */
+    for (int i = 0; i < 6; ++i)
+        if (rc->mask & (1u << i)) assert_true(fabs(fo[6 + i]) > 1e-6);
+        else assert_true(fo[6 + i] == 0.0);
+    if (rc->nu) assert_true(fo[14] > 0); /* pto_energy */
+    {
+        double tl = 0;
+        assert_int_equal(A.GetRealStatus(c, fmi2LastSuccessfulTime, &tl), fmi2OK);
+        assert_true(fabs(tl - 4.0) < 1e-9);
+    }
+    gw_body_sim_free(s);
+    assert_int_equal(A.Terminate(c), fmi2OK);
+    A.FreeInstance(c);
+}
+
+static void defaults_equal_gw_body_sim(void **state)
+{
+    (void)state;
+    const refcase rc = {GW_DOF_ALL, 1, 0, {0, 0, 0}};
+    run_and_compare(&rc, 1);
+}
+
+static void two_units_csv_radiation_mask_equal_gw_body_sim(void **state)
+{
+    (void)state;
+    const refcase rc = {GW_DOF_SURGE | GW_DOF_HEAVE | GW_DOF_ROLL | GW_DOF_PITCH | GW_DOF_YAW, 2, 1,
+                        {0.3, -0.2, 1.1}};
+    run_and_compare(&rc, 4);
+}
+
+static void hull_alone_equals_gw_body_sim(void **state)
+{
+    (void)state;
+    const refcase rc = {GW_DOF_HEAVE | GW_DOF_PITCH, 0, 1, {0, 0, 0}};
+    run_and_compare(&rc, 2);
+}
+
+static void run_outputs(fmi2Component c, double *t, int n, double *out)
+{
+    for (int i = 0; i < n; ++i) {
+        assert_int_equal(A.DoStep(c, *t, 0.02, fmi2False), fmi2OK);
+        *t += 0.02;
+        assert_int_equal(A.GetReal(c, OUT_VR, NOUT, out + NOUT * i), fmi2OK);
+    }
+}
+
+static void state_restore_replays_bit_for_bit(void **state)
+{
+    (void)state;
+    enum { N = 150 };
+    static double first[NOUT * N], again[NOUT * N], other[NOUT * N];
+    const refcase rc = {GW_DOF_ALL, 2, 1, {0.1, 0.2, 0.3}};
+    fmi2Component c = fmu_case("a", &rc), d = fmu_case("b", &rc), e = make("other");
+    fmi2FMUstate st = NULL, st2 = NULL, st3 = NULL;
+    const fmi2ValueReference vf = GWB_VR_FORCE + 2;
+    const double f = 800.0;
+    double t = 0, t_saved;
+    size_t n = 0;
+    run_outputs(c, &t, 50, first);
+    assert_int_equal(A.SetReal(c, &vf, 1, &f), fmi2OK); /* the held input is part of the state */
+    assert_int_equal(A.GetFMUstate(c, &st), fmi2OK);
+    t_saved = t;
+    run_outputs(c, &t, N, first);
+    /* restore into the same instance */
+    assert_int_equal(A.SetFMUstate(c, st), fmi2OK);
+    t = t_saved;
+    run_outputs(c, &t, N, again);
+    assert_memory_equal(first, again, sizeof first);
+    /* serialise, deserialise into another instance of the same parameters */
+    assert_int_equal(A.SerializedFMUstateSize(c, st, &n), fmi2OK);
+    fmi2Byte *buf = malloc(n);
+    assert_non_null(buf);
+    assert_int_equal(A.SerializeFMUstate(c, st, buf, n), fmi2OK);
+    EXPECT_ERROR(A.SerializeFMUstate(c, st, buf, n - 1));
+    assert_int_equal(A.DeSerializeFMUstate(d, buf, n, &st2), fmi2OK);
+    assert_int_equal(A.SetFMUstate(d, st2), fmi2OK);
+    t = t_saved;
+    run_outputs(d, &t, N, other);
+    assert_memory_equal(first, other, sizeof first);
+    /* reuse of a state block */
+    assert_int_equal(A.GetFMUstate(c, &st), fmi2OK);
+    /* another layout (defaults: one unit, no radiation) refuses it */
+    start(e);
+    EXPECT_ERROR(A.SetFMUstate(e, st2));
+    EXPECT_ERROR(A.DeSerializeFMUstate(e, buf, n - 1, &st3));
+    buf[0] ^= 0xff;
+    EXPECT_ERROR(A.DeSerializeFMUstate(e, buf, n, &st3));
+    free(buf);
+    assert_int_equal(A.FreeFMUstate(c, &st), fmi2OK);
+    assert_null(st);
+    assert_int_equal(A.FreeFMUstate(d, &st2), fmi2OK);
+    A.FreeInstance(c);
+    A.FreeInstance(d);
+    A.FreeInstance(e);
+    assert_int_equal(log_bad_format, 0);
+}
+
+static void wrong_order_and_bad_values_are_errors(void **state)
+{
+    (void)state;
+    const fmi2ValueReference vdt = GWB_VR_DT, vmass = GWB_VR_MASS, vf = GWB_VR_FORCE, vx = GWB_VR_X, bad = 777,
+                             bad2 = GWB_VR_UNIT(0) + 30, vmask = 0, vnu = 1, vs = 0, vb = 0;
+    const double one = 1.0, neg = -1.0, nan_ = NAN, inf_ = INFINITY;
+    double y;
+    fmi2Boolean b = fmi2True;
+    assert_null(A.Instantiate("x", fmi2CoSimulation, "{not-the-guid}", A.resources, &CB, 0, 0));
+    assert_null(A.Instantiate("x", fmi2ModelExchange, A.guid, A.resources, &CB, 0, 0));
+    assert_null(A.Instantiate("", fmi2CoSimulation, A.guid, A.resources, &CB, 0, 0));
+    fmi2Component c = make("order");
+    EXPECT_ERROR(A.DoStep(c, 0, 0.01, 0));
+    EXPECT_ERROR(A.ExitInitializationMode(c));
+    EXPECT_ERROR(A.GetReal(c, &vx, 1, &y));
+    {
+        fmi2FMUstate s = NULL;
+        EXPECT_ERROR(A.GetFMUstate(c, &s));
+    }
+    EXPECT_ERROR(A.SetReal(c, &bad, 1, &one));
+    EXPECT_ERROR(A.SetReal(c, &bad2, 1, &one));
+    EXPECT_ERROR(A.GetReal(c, &bad, 1, &y));
+    EXPECT_ERROR(A.SetReal(c, &vx, 1, &one)); /* output */
+    EXPECT_ERROR(A.SetReal(c, &vmass, 1, &nan_));
+    EXPECT_ERROR(A.SetReal(c, &vf, 1, &inf_));
+    EXPECT_ERROR(A.SetInteger(c, &vmask, 1, &(fmi2Integer){0}));
+    EXPECT_ERROR(A.SetInteger(c, &vmask, 1, &(fmi2Integer){64}));
+    EXPECT_ERROR(A.SetInteger(c, &vnu, 1, &(fmi2Integer){GW_MAX_UNITS + 1}));
+    EXPECT_ERROR(A.SetBoolean(c, &vb, 1, &b));
+    EXPECT_ERROR(A.SetString(c, &vs, 1, (const fmi2String[]){NULL}));
+    /* a bad mass matrix (M + A_inf not positive definite) is reported when
+     * the simulator is built */
+    assert_int_equal(A.SetReal(c, &vmass, 1, &(double){-5000.0}), fmi2OK);
+    assert_int_equal(A.SetupExperiment(c, 0, 0, 0.0, 0, 0), fmi2OK);
+    assert_int_equal(A.EnterInitializationMode(c), fmi2OK);
+    EXPECT_ERROR(A.ExitInitializationMode(c));
+    assert_non_null(strstr(log_last, "GW_E"));
+    /* a negative spin inertia of a fitted unit */
+    {
+        const fmi2ValueReference vj = GWB_VR_UNIT(0) + GWB_U_J;
+        const double m11 = 2000.0;
+        assert_int_equal(A.SetReal(c, &vmass, 1, &m11), fmi2OK);
+        assert_int_equal(A.SetReal(c, &vj, 1, &neg), fmi2OK);
+        EXPECT_ERROR(A.ExitInitializationMode(c));
+        assert_non_null(strstr(log_last, "unit[1]"));
+        assert_int_equal(A.SetReal(c, &vj, 1, &(double){3.07}), fmi2OK);
+    }
+    {
+        const double m11 = 2000.0;
+        assert_int_equal(A.SetReal(c, &vmass, 1, &m11), fmi2OK);
+    }
+    /* a radiation file outside resources/ or missing */
+    assert_int_equal(A.SetString(c, &vs, 1, (const fmi2String[]){"../etc/passwd"}), fmi2OK);
+    EXPECT_ERROR(A.ExitInitializationMode(c));
+    assert_int_equal(A.SetString(c, &vs, 1, (const fmi2String[]){"no_such.csv"}), fmi2OK);
+    EXPECT_ERROR(A.ExitInitializationMode(c));
+    assert_int_equal(A.SetString(c, &vs, 1, (const fmi2String[]){""}), fmi2OK);
+    assert_int_equal(A.ExitInitializationMode(c), fmi2OK);
+    EXPECT_ERROR(A.ExitInitializationMode(c));
+    /* parameters fixed in step mode, inputs not */
+    EXPECT_ERROR(A.SetReal(c, &vdt, 1, &one));
+    EXPECT_ERROR(A.SetInteger(c, &vnu, 1, &(fmi2Integer){2}));
+    assert_int_equal(A.SetReal(c, &vf, 1, &one), fmi2OK);
+    EXPECT_ERROR(A.DoStep(c, 0, 0.015, 0));
+    EXPECT_ERROR(A.DoStep(c, 0, 0.0, 0));
+    EXPECT_ERROR(A.DoStep(c, 0, NAN, 0));
+    EXPECT_ERROR(A.DoStep(c, 0.5, 0.01, 0));
+    assert_int_equal(A.DoStep(c, 0, 0.03, 0), fmi2OK);
+    /* unit outputs of units not fitted read 0 */
+    {
+        const fmi2ValueReference vu = GWB_VR_UNIT(3) + GWB_UO_PREC;
+        y = 1;
+        assert_int_equal(A.GetReal(c, &vu, 1, &y), fmi2OK);
+        assert_true(y == 0.0);
+    }
+    assert_int_equal(A.Terminate(c), fmi2OK);
+    EXPECT_ERROR(A.DoStep(c, 0.03, 0.01, 0));
+    assert_int_equal(A.Reset(c), fmi2OK);
+    assert_int_equal(A.GetReal(c, &vmass, 1, &y), fmi2OK);
+    assert_true(y == 2000.0);
+    start(c);
+    assert_int_equal(A.DoStep(c, 0, 0.01, 0), fmi2OK);
+    A.FreeInstance(c);
+    assert_int_equal(A.DoStep(NULL, 0, 0.01, 0), fmi2Error);
+    A.FreeInstance(NULL);
+    assert_int_equal(log_bad_format, 0);
+}
+
+int main(void)
+{
+    out_refs();
+    if (load_fmu("gyrowec_body") != 0) return 1;
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(defaults_equal_gw_body_sim),
+        cmocka_unit_test(two_units_csv_radiation_mask_equal_gw_body_sim),
+        cmocka_unit_test(hull_alone_equals_gw_body_sim),
+        cmocka_unit_test(state_restore_replays_bit_for_bit),
+        cmocka_unit_test(wrong_order_and_bad_values_are_errors),
+    };
+    int rc = cmocka_run_group_tests(tests, NULL, NULL);
+    dlclose(A.dl);
+    return rc;
+}
