@@ -183,6 +183,7 @@ static void run_and_compare(const refcase *rc, int every)
     assert_int_equal(A.GetReal(c, OUT_VR, NOUT, fo), fmi2OK);
     ref_outputs(s, rc->nu, ro);
     assert_same(fo, ro, NOUT, 0);
+    const double e_mech0 = fo[21];
     for (int k = 0; k < 400 / every; ++k) {
         gw_real f[6];
         double fd[6];
@@ -201,6 +202,24 @@ static void run_and_compare(const refcase *rc, int every)
         if (rc->mask & (1u << i)) assert_true(fabs(fo[6 + i]) > 1e-6);
         else assert_true(fo[6 + i] == 0.0);
     if (rc->nu) assert_true(fo[14] > 0); /* pto_energy */
+    {
+        /* the energy terms read through the FMU close the balance (RK4 at dt = 0.01 s) */
+        GWT_OUT(gw_body_energy, e);
+        double sc = 0;
+        e.excitation_work = (gw_real)fo[12];
+        e.external_work = (gw_real)fo[13];
+        e.pto_energy = (gw_real)fo[14];
+        e.radiated_energy = (gw_real)fo[15];
+        e.damping_loss = (gw_real)fo[16];
+        e.restoring_work = (gw_real)fo[17];
+        e.motor_work = (gw_real)fo[18];
+        e.endstop_loss = (gw_real)fo[19];
+        e.friction_loss = (gw_real)fo[20];
+        e.mechanical_energy = (gw_real)fo[21];
+        const double res = gwt_balance(&e, e_mech0, &sc);
+        if (!(res < 1e-6)) fail_msg("energy balance residual %.3g of %.3g J", res, sc);
+        assert_true(fo[12] > 100.0); /* the wave did work */
+    }
     {
         double tl = 0;
         assert_int_equal(A.GetRealStatus(c, fmi2LastSuccessfulTime, &tl), fmi2OK);
