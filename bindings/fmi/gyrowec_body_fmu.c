@@ -7,7 +7,8 @@
  * blocks) is fmu_common.c. Only fmi2* is exported (fmu.map).
  *
  * Life cycle as gyrowec_gyro_wec.fmu: the simulator is built at
- * fmi2ExitInitializationMode (its layout depends on the parameters);
+ * fmi2ExitInitializationMode (its layout depends on the parameters; an
+ * output read in initialisation mode uses a provisional one, rebuilt there);
  * parameters are fixed afterwards; inputs force[1..6] are held over a
  * communication step, which must be an integer multiple of dt. Wrong call
  * order, unknown references, non-finite or invalid values give fmi2Error.
@@ -418,8 +419,11 @@ FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[
     for (i = 0; i < nvr; ++i) {
         char k = kind_of(m, vr[i]);
         if (!k) return FAIL(m, "fmi2GetReal: unknown value reference %u", vr[i]);
-        if (k == 'O' && !m->sim)
-            return FAIL(m, "fmi2GetReal: output %u not available before fmi2ExitInitializationMode", vr[i]);
+        if (k == 'O' && m->core.state == GWI_ST_INSTANTIATED)
+            return FAIL(m, "fmi2GetReal: output %u not available before fmi2EnterInitializationMode", vr[i]);
+        /* initialisation mode: the initial outputs of a provisional simulator,
+         * rebuilt by fmi2ExitInitializationMode */
+        if (k == 'O' && !m->sim && build_sim(m) != fmi2OK) return fmi2Error;
     }
     for (i = 0; i < nvr; ++i) {
         if (kind_of(m, vr[i]) == 'O') {
@@ -463,7 +467,10 @@ FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[
             return FAIL(m, "fmi2SetReal: parameter %u is fixed after fmi2ExitInitializationMode", vr[i]);
         if (!isfinite(value[i])) return FAIL(m, "fmi2SetReal: reference %u = %g is not finite", vr[i], value[i]);
     }
-    for (i = 0; i < nvr; ++i) m->p.real[vr[i]] = value[i];
+    for (i = 0; i < nvr; ++i) {
+        m->p.real[vr[i]] = value[i];
+        if (kind_of(m, vr[i]) == 'P') free_sim(m); /* a provisional simulator of initialisation mode */
+    }
     return m->sim ? push_force(m) : fmi2OK;
 }
 
@@ -498,6 +505,7 @@ FMI2_EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference 
         if (vr[i] == 0) m->p.dof_mask = value[i];
         else m->p.n_units = value[i];
     }
+    free_sim(m);
     return fmi2OK;
 }
 
@@ -548,6 +556,7 @@ FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference v
             return FAIL(m, "fmi2SetString: radiation_file NULL or too long");
     }
     for (i = 0; i < nvr; ++i) snprintf(m->p.radiation_file, sizeof m->p.radiation_file, "%s", value[i]);
+    free_sim(m);
     return fmi2OK;
 }
 

@@ -369,6 +369,22 @@ static void wrong_order_and_bad_values_are_errors(void **state)
     assert_int_equal(A.SetString(c, &vs, 1, (const fmi2String[]){"no_such.csv"}), fmi2OK);
     EXPECT_ERROR(A.ExitInitializationMode(c));
     assert_int_equal(A.SetString(c, &vs, 1, (const fmi2String[]){""}), fmi2OK);
+    /* initial outputs in initialisation mode (a provisional simulator), then
+     * a parameter change there still counts */
+    {
+        const fmi2ValueReference vx5 = GWB_VR_X + 4, vxs[2] = {GWB_VR_ENERGY + 9, GWB_VR_UNIT(0) + GWB_UO_SPIN_RATE};
+        double e[2];
+        assert_int_equal(A.GetReal(c, &vx5, 1, &y), fmi2OK);
+        assert_true(y == 0.0);
+        assert_int_equal(A.GetReal(c, vxs, 2, e), fmi2OK);
+        assert_true(e[1] == (double)(gw_real)251.32741228718345);
+        assert_true(e[0] > 9.6e4); /* spin energy J w^2 / 2 = 96960 J */
+        const fmi2ValueReference vw = GWB_VR_UNIT(0) + GWB_U_SPIN;
+        assert_int_equal(A.SetReal(c, &vw, 1, &(double){100.0}), fmi2OK);
+        assert_int_equal(A.GetReal(c, vxs, 2, e), fmi2OK);
+        assert_true(e[1] == 100.0);
+        assert_int_equal(A.SetReal(c, &vw, 1, &(double){251.32741228718345}), fmi2OK);
+    }
     assert_int_equal(A.ExitInitializationMode(c), fmi2OK);
     EXPECT_ERROR(A.ExitInitializationMode(c));
     /* parameters fixed in step mode, inputs not */
