@@ -15,7 +15,8 @@
  *   50+k force[k+1] (inputs), 60+k x[k+1], 66+k v[k+1], 72..81 energies,
  *   100/200/300/400 + 6i + j mass/a_inf/restoring/damping[i+1,j+1],
  *   1000 + 100u + o: unit u's parameters (o 0..18) and outputs (o 50..58).
- * Integer: 0 dof_mask, 1 n_units. String: 0 radiation_file.
+ * Integer: 0 dof_mask, 1 n_units, 10+u unit[u+1].gyro_model,
+ * 20+u unit[u+1].gyro_spin_mode. String: 0 radiation_file.
  */
 #ifndef GW_BODY_VARS_H
 #define GW_BODY_VARS_H
@@ -219,6 +220,11 @@ static inline int gwb_real_var(int index, gwb_var *v)
 #define GWB_INTEGER_TABLE(X)                                                                     \
     X(0, dof_mask, 63, "active DOFs: bit 0 surge .. bit 5 yaw (1..63)")                         \
     X(1, n_units, 1, "gyro units 0..4 (unit[1..n_units] parameters are used)")
+
+/* Per-unit Integer parameters unit[k].gyro_model (0 FULL, 1 REDUCED, 2
+ * LINEAR; default 0) and unit[k].gyro_spin_mode (0 HELD, 1 FREE; default 0). */
+#define GWB_VR_INT_MODEL 10u
+#define GWB_VR_INT_SPIN 20u
 
 /* String parameters */
 #define GWB_STRING_TABLE(X) \

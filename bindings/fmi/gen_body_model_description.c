@@ -94,6 +94,15 @@ int main(int argc, char **argv)
             #name, vr, desc, start);
     GWB_INTEGER_TABLE(GW_XML_INT_)
 #undef GW_XML_INT_
+    for (i = 0; i < 2 * GWB_NUNITS; ++i) {
+        const int spin = i >= GWB_NUNITS, u = i % GWB_NUNITS;
+        ++index;
+        fprintf(f,
+                "    <ScalarVariable name=\"unit[%d].%s\" valueReference=\"%u\" description=\"%s\" "
+                "causality=\"parameter\" variability=\"fixed\" initial=\"exact\"><Integer start=\"0\"/></ScalarVariable>\n",
+                u + 1, spin ? "gyro_spin_mode" : "gyro_model", (spin ? GWB_VR_INT_SPIN : GWB_VR_INT_MODEL) + (unsigned)u,
+                spin ? "0 HELD (motor), 1 FREE (FULL model only)" : "0 FULL, 1 REDUCED, 2 LINEAR");
+    }
 #define GW_XML_STR_(vr, name, start, desc)                                                                   \
     ++index;                                                                                                   \
     fprintf(f,                                                                                                 \

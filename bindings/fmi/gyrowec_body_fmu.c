@@ -41,7 +41,7 @@
 
 typedef struct params {
     double real[GWB_NREAL];
-    int dof_mask, n_units;
+    int dof_mask, n_units, model[GW_MAX_UNITS], spin_mode[GW_MAX_UNITS];
     char radiation_file[256];
 } params;
 
@@ -68,6 +68,8 @@ static void defaults(fmu *m)
     memcpy(m->p.real, m->defaults, sizeof m->p.real);
     m->p.dof_mask = 63;
     m->p.n_units = 1;
+    memset(m->p.model, 0, sizeof m->p.model);
+    memset(m->p.spin_mode, 0, sizeof m->p.spin_mode);
     m->p.radiation_file[0] = 0;
 }
 
@@ -236,6 +238,8 @@ static fmi2Status build_sim(fmu *m)
         gyro[u].gimbal_inertia[2] = (gw_real)q[GWB_U_IGZ];
         gyro[u].spin_speed = (gw_real)q[GWB_U_SPIN];
         gyro[u].precession_limit = q[GWB_U_LIMIT] == 0.0 ? (gw_real)INFINITY : (gw_real)q[GWB_U_LIMIT];
+        gyro[u].model = (gw_gyro_model)m->p.model[u];
+        gyro[u].spin_mode = (gw_spin_mode)m->p.spin_mode[u];
         gw_pto_params_init(&pto[u]);
         pto[u].stiffness = (gw_real)q[GWB_U_PTO_K];
         pto[u].damping = (gw_real)q[GWB_U_PTO_C];
@@ -474,16 +478,29 @@ FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[
     return m->sim ? push_force(m) : fmi2OK;
 }
 
+/* Integer references: 0 dof_mask, 1 n_units, 10+u gyro_model, 20+u gyro_spin_mode; NULL if unknown. */
+static int *int_slot(fmu *m, fmi2ValueReference vr, int *lo, int *hi)
+{
+    if (vr == 0) return *lo = 1, *hi = 63, &m->p.dof_mask;
+    if (vr == 1) return *lo = 0, *hi = GW_MAX_UNITS, &m->p.n_units;
+    if (vr >= GWB_VR_INT_MODEL && vr < GWB_VR_INT_MODEL + GW_MAX_UNITS)
+        return *lo = 0, *hi = 2, &m->p.model[vr - GWB_VR_INT_MODEL];
+    if (vr >= GWB_VR_INT_SPIN && vr < GWB_VR_INT_SPIN + GW_MAX_UNITS)
+        return *lo = 0, *hi = 1, &m->p.spin_mode[vr - GWB_VR_INT_SPIN];
+    return NULL;
+}
+
 FMI2_EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                       fmi2Integer value[])
 {
     fmu *m = get(c);
     size_t i;
+    int lo, hi;
     if (!m) return fmi2Error;
     if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2GetInteger: NULL arrays");
     for (i = 0; i < nvr; ++i)
-        if (vr[i] > 1) return FAIL(m, "fmi2GetInteger: unknown value reference %u", vr[i]);
-    for (i = 0; i < nvr; ++i) value[i] = vr[i] == 0 ? m->p.dof_mask : m->p.n_units;
+        if (!int_slot(m, vr[i], &lo, &hi)) return FAIL(m, "fmi2GetInteger: unknown value reference %u", vr[i]);
+    for (i = 0; i < nvr; ++i) value[i] = *int_slot(m, vr[i], &lo, &hi);
     return fmi2OK;
 }
 
@@ -492,19 +509,16 @@ FMI2_EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference 
 {
     fmu *m = get(c);
     size_t i;
+    int lo, hi;
     if (!m) return fmi2Error;
     if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2SetInteger: NULL arrays");
     if (!params_writable(m)) return wrong_state(m, "fmi2SetInteger (parameters)");
     for (i = 0; i < nvr; ++i) {
-        if (vr[i] > 1) return FAIL(m, "fmi2SetInteger: unknown value reference %u", vr[i]);
-        if ((vr[i] == 0 && (value[i] < 1 || value[i] > 63)) || (vr[i] == 1 && (value[i] < 0 || value[i] > GW_MAX_UNITS)))
-            return FAIL(m, "fmi2SetInteger: value %d out of range for reference %u (dof_mask 1..63, n_units 0..%d)",
-                        value[i], vr[i], GW_MAX_UNITS);
+        if (!int_slot(m, vr[i], &lo, &hi)) return FAIL(m, "fmi2SetInteger: unknown value reference %u", vr[i]);
+        if (value[i] < lo || value[i] > hi)
+            return FAIL(m, "fmi2SetInteger: value %d of reference %u out of %d..%d", value[i], vr[i], lo, hi);
     }
-    for (i = 0; i < nvr; ++i) {
-        if (vr[i] == 0) m->p.dof_mask = value[i];
-        else m->p.n_units = value[i];
-    }
+    for (i = 0; i < nvr; ++i) *int_slot(m, vr[i], &lo, &hi) = value[i];
     free_sim(m);
     return fmi2OK;
 }

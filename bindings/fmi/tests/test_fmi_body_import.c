@@ -98,6 +98,7 @@ typedef struct refcase {
     size_t nu;
     int radiation;
     double mount2[3]; /* roll, pitch, yaw of unit 2 */
+    gw_gyro_model model2; /* model of unit 2 */
 } refcase;
 
 static gw_body_sim *ref_sim(const refcase *rc)
@@ -119,7 +120,7 @@ static gw_body_sim *ref_sim(const refcase *rc)
         body.radiation = &R.r;
     }
     for (size_t u = 0; u < 2; ++u) {
-        gwt_gyro(&gyro[u], GW_GYRO_FULL, GW_SPIN_HELD);
+        gwt_gyro(&gyro[u], u == 1 ? rc->model2 : GW_GYRO_FULL, GW_SPIN_HELD);
         gw_pto_params_init(&pto[u]);
         pto[u].stiffness = (gw_real)57.02;
         pto[u].damping = (gw_real)40.0;
@@ -145,6 +146,11 @@ static fmi2Component fmu_case(const char *name, const refcase *rc)
     const fmi2ValueReference vi[2] = {0, 1};
     const fmi2Integer iv[2] = {(fmi2Integer)rc->mask, (fmi2Integer)rc->nu};
     assert_int_equal(A.SetInteger(c, vi, 2, iv), fmi2OK);
+    {
+        const fmi2ValueReference vm = GWB_VR_INT_MODEL + 1;
+        const fmi2Integer model = (fmi2Integer)rc->model2;
+        assert_int_equal(A.SetInteger(c, &vm, 1, &model), fmi2OK);
+    }
     if (rc->radiation) {
         const fmi2ValueReference vs = 0;
         const fmi2String file = "radiation_body_test.csv";
@@ -233,7 +239,7 @@ static void run_and_compare(const refcase *rc, int every)
 static void defaults_equal_gw_body_sim(void **state)
 {
     (void)state;
-    const refcase rc = {GW_DOF_ALL, 1, 0, {0, 0, 0}};
+    const refcase rc = {GW_DOF_ALL, 1, 0, {0, 0, 0}, GW_GYRO_FULL};
     run_and_compare(&rc, 1);
 }
 
@@ -241,14 +247,14 @@ static void two_units_csv_radiation_mask_equal_gw_body_sim(void **state)
 {
     (void)state;
     const refcase rc = {GW_DOF_SURGE | GW_DOF_HEAVE | GW_DOF_ROLL | GW_DOF_PITCH | GW_DOF_YAW, 2, 1,
-                        {0.3, -0.2, 1.1}};
+                        {0.3, -0.2, 1.1}, GW_GYRO_REDUCED};
     run_and_compare(&rc, 4);
 }
 
 static void hull_alone_equals_gw_body_sim(void **state)
 {
     (void)state;
-    const refcase rc = {GW_DOF_HEAVE | GW_DOF_PITCH, 0, 1, {0, 0, 0}};
+    const refcase rc = {GW_DOF_HEAVE | GW_DOF_PITCH, 0, 1, {0, 0, 0}, GW_GYRO_FULL};
     run_and_compare(&rc, 2);
 }
 
@@ -266,7 +272,7 @@ static void state_restore_replays_bit_for_bit(void **state)
     (void)state;
     enum { N = 150 };
     static double first[NOUT * N], again[NOUT * N], other[NOUT * N];
-    const refcase rc = {GW_DOF_ALL, 2, 1, {0.1, 0.2, 0.3}};
+    const refcase rc = {GW_DOF_ALL, 2, 1, {0.1, 0.2, 0.3}, GW_GYRO_LINEAR};
     fmi2Component c = fmu_case("a", &rc), d = fmu_case("b", &rc), e = make("other");
     fmi2FMUstate st = NULL, st2 = NULL, st3 = NULL;
     const fmi2ValueReference vf = GWB_VR_FORCE + 2;
@@ -340,6 +346,16 @@ static void wrong_order_and_bad_values_are_errors(void **state)
     EXPECT_ERROR(A.SetInteger(c, &vmask, 1, &(fmi2Integer){0}));
     EXPECT_ERROR(A.SetInteger(c, &vmask, 1, &(fmi2Integer){64}));
     EXPECT_ERROR(A.SetInteger(c, &vnu, 1, &(fmi2Integer){GW_MAX_UNITS + 1}));
+    {
+        const fmi2ValueReference vmod = GWB_VR_INT_MODEL + 3, vspin = GWB_VR_INT_SPIN, vbad = GWB_VR_INT_MODEL + 4;
+        fmi2Integer iv = -5;
+        EXPECT_ERROR(A.SetInteger(c, &vmod, 1, &(fmi2Integer){3}));
+        EXPECT_ERROR(A.SetInteger(c, &vspin, 1, &(fmi2Integer){2}));
+        EXPECT_ERROR(A.SetInteger(c, &vbad, 1, &(fmi2Integer){0}));
+        EXPECT_ERROR(A.GetInteger(c, &vbad, 1, &iv));
+        assert_int_equal(A.GetInteger(c, &vmod, 1, &iv), fmi2OK);
+        assert_int_equal(iv, 0);
+    }
     EXPECT_ERROR(A.SetBoolean(c, &vb, 1, &b));
     EXPECT_ERROR(A.SetString(c, &vs, 1, (const fmi2String[]){NULL}));
     /* a bad mass matrix (M + A_inf not positive definite) is reported when
