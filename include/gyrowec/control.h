@@ -51,6 +51,7 @@
 #include "gyro.h"
 #include "pto.h"
 #include "sim.h"
+#include "body.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -247,6 +248,31 @@ GW_API gw_status gw_control_get_status(const gw_control *c, gw_control_status *o
  *         elsewhere with a later time, or is no longer a live controller.
  */
 GW_API gw_status gw_sim_set_controller(gw_sim *s, gw_control *ctrl);
+
+/**
+ * @brief Drive the PTO law of one gyro unit of a six-DOF body by a controller
+ *        (NULL detaches: the unit is back to its told law, gw_body_sim_set_pto_law).
+ *
+ * As gw_sim_set_controller(): at the start of each gw_body_sim_step() step
+ * the controller adapts once from the state at the step start (t, the unit's
+ * precession eps and rate eps', and the hull angular velocity on the unit's
+ * q axis, the mount's second column: the pitch rate for an identity mount)
+ * and its law (k, c(eps), ratings) is the unit's law for that step, evaluated
+ * at every RK4 stage. After gw_body_sim_reset() the controller is reset at
+ * the next step. gw_body_sim_get_pto_law() reports the law in effect. While
+ * any unit is driven, gw_body_sim_save_state() and _restore_state() return
+ * GW_EUNSUP (the controller's state is not saved). Each unit needs its own
+ * controller.
+ * @param s    a live body simulator.
+ * @param unit the unit, 0..nunits-1.
+ * @param ctrl a live controller (not owned: it must outlive its use here, and
+ *             nothing else may update it meanwhile), or NULL.
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ESTATE (s or ctrl not live);
+ *         GW_ESIZE (unit out of range). gw_body_sim_step() returns GW_ESTATE
+ *         if the controller was updated elsewhere with a later time, or is no
+ *         longer a live controller.
+ */
+GW_API gw_status gw_body_sim_set_controller(gw_body_sim *s, size_t unit, gw_control *ctrl);
 
 #ifdef __cplusplus
 }

@@ -22,6 +22,7 @@
 #include "pto/pto_internal.h"
 #include <gyrowec/body.h>
 #include <gyrowec/body_io.h>
+#include "body/body_internal.h"
 
 #define GWI_BODY_MAGIC 0x67774231u /* "gwB1" */
 #define GWI_NG_MAX (6 + GW_MAX_UNITS)
@@ -57,8 +58,16 @@ typedef struct gwi_unit {
     gw_real omega0, H, limit, stop_k, stop_beta;
     gw_real inv_ie;     /* 1 / I_eps (damping substep rule) */
     int model, spin, free_spin, pad_; /* free_spin: FULL with FREE spin (carries a state) */
-    gw_pto_law law;     /* the PTO law (pto.h), evaluated at every RK4 stage; free gimbal: zero law */
+    gw_pto_law law;     /* the told PTO law (pto.h); free gimbal: zero law */
+    /* law source (controller glue): when attached, *eff is the law in effect
+     * (evaluated at every RK4 stage) instead of `law`; never saved */
+    gwi_body_law_fn law_fn;
+    void *law_user;
+    const gw_pto_law *eff;
+    int restart;
 } gwi_unit;
+
+#define GWI_LAW(un) ((un)->eff ? (un)->eff : &(un)->law)
 
 typedef struct gwi_wcomp {
     gw_real omega, ch, sh, c1, s1, cn, sn;
@@ -480,7 +489,7 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
         {
             gw_real ceff;
             int clip = 0;
-            T = gwi_pto_law_eval(&un->law, e, ed, &ceff, &clip);
+            T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &ceff, &clip);
             if (clip) *sat |= 1u << u;
             if (ua) ua[u].ceff = ceff;
         }
@@ -1075,7 +1084,7 @@ static size_t damping_substeps(const gw_body_sim *s, const gw_real *y, gw_real h
 {
     size_t u, best = 1;
     for (u = 0; u < s->nu; ++u) {
-        const gw_pto_law *l = &s->unit[u].law;
+        const gw_pto_law *l = GWI_LAW(&s->unit[u]);
         const gw_real ae = gw_fabs(y[s->oe + 2 * u]) + h * gw_fabs(y[s->oe + 2 * u + 1]);
         gw_real c = l->damping, lam;
         size_t n;
@@ -1114,8 +1123,27 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
         const gw_real t = (gw_real)s->step_count * h;
         gw_real f0[6], f1[6], f2[6], bad = GW_R(0.0);
         gw_real *yn = s->yo;
-        size_t mdamp, nsub = max_nsub(s);
+        size_t mdamp, nsub;
         int ev;
+        for (k = 0; k < s->nu; ++k) {
+            /* a law source sets the unit's law once per step from the state at its start */
+            gwi_unit *un = &s->unit[k];
+            gw_real w = GW_R(0.0);
+            gwi_body_sample x;
+            gw_status cst;
+            if (!un->law_fn) continue;
+            for (i = 0; i < na; ++i)
+                if (s->rot[i] >= 0) w += un->R[3 * s->rot[i] + 1] * s->y[s->ov + i];
+            x.t = t;
+            x.pitch_rate = w;
+            x.precession = s->y[s->oe + 2 * k];
+            x.precession_rate = s->y[s->oe + 2 * k + 1];
+            x.restart = un->restart;
+            cst = un->law_fn(un->law_user, &x, &un->eff);
+            if (cst != GW_OK) return cst;
+            un->restart = 0;
+        }
+        nsub = max_nsub(s);
         for (i = 0; i < na; ++i) f0[i] = f1[i] = f2[i] = GW_R(0.0);
         for (k = 0; k < s->nwave; ++k) {
             const gwi_wcomp *w = &s->wave[k];
@@ -1235,7 +1263,7 @@ gw_status gw_body_sim_get_pto_law(const gw_body_sim *s, size_t u, gw_pto_law *la
     if (st != GW_OK) return st;
     if (u >= s->nu) return GW_ESIZE;
     if (gwi_struct_out_check(law) != GW_OK) return GW_EINVAL;
-    return gwi_struct_out(law, &s->unit[u].law, sizeof s->unit[u].law);
+    return gwi_struct_out(law, GWI_LAW(&s->unit[u]), sizeof s->unit[u].law);
 }
 
 gw_status gw_body_sim_set_force(gw_body_sim *s, const gw_real f[6])
@@ -1250,13 +1278,31 @@ gw_status gw_body_sim_set_force(gw_body_sim *s, const gw_real f[6])
 
 gw_status gw_body_sim_reset(gw_body_sim *s)
 {
+    size_t u;
     gw_status lv = live(s);
     if (lv != GW_OK) return lv;
     memset(s->y, 0, s->ny * sizeof(gw_real));
     memcpy(s->y, s->y0, s->nhead * sizeof(gw_real));
     s->step_count = 0;
     s->stopped = 0;
+    for (u = 0; u < s->nu; ++u) s->unit[u].restart = s->unit[u].law_fn != NULL; /* told at the next step */
     wave_sync(s);
+    return GW_OK;
+}
+
+gw_status gwi_body_set_law_source(gw_body_sim *s, size_t u, gwi_body_law_fn fn, void *user,
+                                  const gw_pto_law *initial)
+{
+    gw_status lv = live(s);
+    gwi_unit *un;
+    if (lv != GW_OK) return lv;
+    if (u >= s->nu) return GW_ESIZE;
+    if (fn && !initial) return GW_EINVAL;
+    un = &s->unit[u];
+    un->law_fn = fn;
+    un->law_user = fn ? user : NULL;
+    un->eff = fn ? initial : NULL;
+    un->restart = 0;
     return GW_OK;
 }
 

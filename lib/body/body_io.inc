@@ -184,6 +184,16 @@ static uint64_t body_fingerprint(const gw_body_sim *s, const unsigned char *blk)
     return h;
 }
 
+/* 1 if a unit's law comes from a law source (a controller): its state is
+ * not saved (gw_sim's rule), so save and restore refuse. */
+static int body_has_source(const gw_body_sim *s)
+{
+    size_t u;
+    for (u = 0; u < s->nu; ++u)
+        if (s->unit[u].law_fn) return 1;
+    return 0;
+}
+
 gw_status gw_body_sim_state_size(const gw_body_sim *s, size_t *bytes)
 {
     gw_status st = live(s);
@@ -201,6 +211,7 @@ gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes)
     gw_status st = live(s);
     if (st != GW_OK) return st;
     if (!buf) return GW_EINVAL;
+    if (body_has_source(s)) return GW_EUNSUP;
     need = GWI_STATE_HEADER + body_payload_bytes(s);
     if (bytes < need) return GW_ENOMEM;
     memset(&d, 0, sizeof d);
@@ -223,6 +234,7 @@ gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t byte
     gw_status st = live(s);
     if (st != GW_OK) return st;
     if (!buf) return GW_EINVAL;
+    if (body_has_source(s)) return GW_EUNSUP;
     fp = body_fingerprint(s, (const unsigned char *)s->unit);
     st = gwi_state_header_check(b, bytes, GWI_BODY_STATE_MAGIC, GW_BODY_STATE_VERSION,
                                 GWI_STATE_HEADER + body_payload_bytes(s), fp);
@@ -242,5 +254,11 @@ gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t byte
     s->stopped = d.stopped;
     memcpy(s->fext, d.fext, sizeof d.fext);
     memcpy(s->unit, blk, body_blk_bytes(s));
+    for (u = 0; u < s->nu; ++u) { /* no law source here (checked above): none from the buffer */
+        s->unit[u].law_fn = NULL;
+        s->unit[u].law_user = NULL;
+        s->unit[u].eff = NULL;
+        s->unit[u].restart = 0;
+    }
     return GW_OK;
 }
