@@ -280,6 +280,49 @@ static void test_copied_and_zeroed_handles(void **state)
     gw_sim_free(s);
 }
 
+/* a law told to the simulator is the law in effect; a controller's replaces it */
+static void test_told_law(void **state)
+{
+    (void)state;
+    gw_pto_params p;
+    gw_pto_params_init(&p);
+    gw_sim *s = gimbal_alone(&p, 0.4, 0.01);
+    gw_pto_law l, got;
+    gw_assert_ok(gw_pto_law_init(&l));
+    l.spring = GW_PTO_SPRING_SINE, l.stiffness = 25, l.damping = 3, l.torque_max = 4;
+    l.power_max = 7, l.limit_onset = (gw_real)0.3, l.limit_inv_span = 5, l.limit_gain = 2;
+    gw_assert_ok(gw_sim_set_pto_law(s, &l));
+    gw_assert_ok(gw_pto_law_init(&got));
+    gw_assert_ok(gw_sim_get_pto_law(s, &got));
+    assert_memory_equal(&got, &l, sizeof l);
+    /* the torque the simulator reports is the law's at the state */
+    gw_sim_state x = {.struct_size = sizeof x};
+    gw_assert_ok(gw_sim_get_state(s, &x));
+    gw_real T = 0, c = 0;
+    gw_assert_ok(gw_pto_law_torque(&l, x.precession, x.precession_rate, &T, &c));
+    assert_true(x.pto_torque == T);
+    gw_assert_near(T, -4.0, 0.0, 1e-6); /* -25 sin(0.4) = -9.7: clipped at torque_max */
+    /* a controller's law replaces it while attached, and it returns after */
+    gw_gyro_params g;
+    gw_paper_gyro(&g);
+    gw_control_params cp;
+    gw_control_params_init(&cp);
+    cp.stiffness = 11, cp.damping = 2;
+    gw_control *c0 = NULL;
+    gw_assert_ok(gw_control_create(&cp, NULL, &g, &c0));
+    gw_assert_ok(gw_sim_set_controller(s, c0));
+    gw_assert_ok(gw_sim_step(s, 3));
+    gw_assert_ok(gw_sim_get_pto_law(s, &got));
+    assert_true(got.stiffness == 11 && got.damping == 2 && got.spring == GW_PTO_SPRING_LINEAR);
+    gw_assert_ok(gw_sim_set_controller(s, NULL));
+    gw_assert_ok(gw_sim_get_pto_law(s, &got));
+    assert_memory_equal(&got, &l, sizeof l);
+    got.struct_size = 0;
+    gw_assert_status(gw_sim_get_pto_law(s, &got), GW_EINVAL);
+    gw_control_free(c0);
+    gw_sim_free(s);
+}
+
 /* the compile-time bounds hold for the largest radiation order and any wave length */
 static void test_workspace_bounds(void **state)
 {
@@ -326,6 +369,7 @@ int main(void)
         cmocka_unit_test(test_v010_layout_accepted),
         cmocka_unit_test(test_copied_and_zeroed_handles),
         cmocka_unit_test(test_workspace_bounds),
+        cmocka_unit_test(test_told_law),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -136,8 +136,9 @@ GW_API gw_status gw_sim_step(gw_sim *s, size_t nsteps);
 GW_API gw_status gw_sim_set_moment(gw_sim *s, gw_real m);
 
 /**
- * @brief Replace the PTO gains (k, c, torque_max) from the next step on;
- *        the state is not touched.
+ * @brief Tell the simulator the law of a PTO set (k, c, torque_max, spring,
+ *        reactive; gw_pto_law_from_params) from the next step on; the state
+ *        is not touched. gw_sim_set_pto_law() tells any law.
  * @return GW_OK; GW_EINVAL / GW_ENONFINITE (pto invalid: s unchanged);
  *         GW_ESTATE (the simulator has no gyro).
  */
