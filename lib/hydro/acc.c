@@ -180,9 +180,8 @@ static gw_status collect_omega(gwi_acc *a, gw_bem *b)
         if (e->kind == GWI_E_AINF) ++ninf;
         if (e->kind != GWI_E_RAD) continue;
         if (!isfinite(e->w) || !(e->w > 0.0)) {
-            gwi_reader_error(r, GW_EPARSE, e->line, 0, "frequency %.8g rad/s: expected > 0",
+            return gwi_fail(r, GW_EPARSE, e->line, 0, "frequency %.8g rad/s: expected > 0",
                              e->w);
-            return GW_EPARSE;
         }
         ++nr;
     }
@@ -193,8 +192,7 @@ static gw_status collect_omega(gwi_acc *a, gw_bem *b)
                              "only %s rows",
                              ninf ? "zero- and infinite-frequency" : "excitation or restoring");
         else
-            gwi_reader_error(r, GW_EPARSE, 0, 0, "no added mass or damping found");
-        return GW_EPARSE;
+            return gwi_fail(r, GW_EPARSE, 0, 0, "no added mass or damping found");
     }
     double *w = malloc(nr * sizeof *w);
     if (!w) return GW_ENOMEM;
@@ -236,11 +234,10 @@ static gw_status alloc_bem(gwi_acc *a, gw_bem *b)
     size_t n = b->n, nm = b->nm, nh = a->nh, nb = b->nb;
     if (nm > 100000 || n * nm * nm / nm / nm != n || n * nm * nm > GWI_BEM_MAX_VALUES ||
         (nh && nh * n * nm > GWI_BEM_MAX_VALUES)) {
-        gwi_reader_error(a->r, GW_EPARSE, 0, 0,
+        return gwi_fail(a->r, GW_EPARSE, 0, 0,
                          "%zu bodies x %zu frequencies x %zu headings: more data than gyrowec "
                          "accepts (%zu values per array)",
                          nb, n, nh, GWI_BEM_MAX_VALUES);
-        return GW_EPARSE;
     }
     size_t nd = 2 * n * nm * nm + 2 * nm * nm + 36 * nb + 2 * nh * n * nm + 2 * nh;
     size_t nf = 3 * nm * nm + nb + nh * nm;
@@ -286,10 +283,9 @@ static gw_status fill_radiation(gwi_acc *a, gw_bem *b, unsigned char *seen)
         size_t f = find_w(b->omega, b->n, e->w, 0.0);
         size_t idx = f * mm + (size_t)e->i * nm + (size_t)e->j;
         if (seen[idx] & e->part) {
-            gwi_reader_error(r, GW_EPARSE, e->line, 0,
+            return gwi_fail(r, GW_EPARSE, e->line, 0,
                              "omega = %.8g rad/s: %s of modes (%d,%d) given twice", e->w,
                              e->part == 2 ? "damping" : "added mass", e->i + 1, e->j + 1);
-            return GW_EPARSE;
         }
         seen[idx] |= (unsigned char)e->part;
         if (e->part & 1) b->A[idx] = e->v1;
@@ -300,14 +296,13 @@ static gw_status fill_radiation(gwi_acc *a, gw_bem *b, unsigned char *seen)
         if (!b->has_rad[p]) continue;
         for (size_t f = 0; f < b->n; ++f)
             if (seen[f * mm + p] != 3) {
-                gwi_reader_error(r, GW_EPARSE, 0, 0,
+                return gwi_fail(r, GW_EPARSE, 0, 0,
                                  "omega = %.8g rad/s: no %s for modes (%zu,%zu) (body %zu, "
                                  "0-based), which other frequencies have",
                                  b->omega[f], seen[f * mm + p] == 1 ? "damping"
                                               : seen[f * mm + p] == 2 ? "added mass"
                                                                       : "added mass/damping",
                                  p / nm + 1, p % nm + 1, p / nm / 6);
-                return GW_EPARSE;
             }
     }
     return GW_OK;
@@ -328,11 +323,10 @@ static gw_status fill_excitation(gwi_acc *a, gw_bem *b, unsigned char *seen)
         }
         size_t h = (size_t)e->j, idx = (h * n + f) * nm + (size_t)e->i;
         if (seen[idx]) {
-            gwi_reader_error(r, GW_EPARSE, e->line, 0,
+            return gwi_fail(r, GW_EPARSE, e->line, 0,
                              "omega = %.8g rad/s, heading %g deg: excitation of mode %d given "
                              "twice",
                              e->w, a->heads[h], e->i + 1);
-            return GW_EPARSE;
         }
         seen[idx] = 1;
         b->xr[idx] = e->v1;
@@ -348,11 +342,10 @@ static gw_status fill_excitation(gwi_acc *a, gw_bem *b, unsigned char *seen)
                 else if (miss == n) miss = f;
             }
             if (got != n) {
-                gwi_reader_error(r, GW_EPARSE, 0, 0,
+                return gwi_fail(r, GW_EPARSE, 0, 0,
                                  "omega = %.8g rad/s: no excitation of mode %zu at heading %g "
                                  "deg in %s (it has %zu of %zu frequencies)",
                                  b->omega[miss], i + 1, b->head_deg[h], a->what_x, got, n);
-                return GW_EPARSE;
             }
         }
     if (a->skipped_exc)
@@ -395,10 +388,9 @@ static gw_status check_finite(gwi_acc *a)
 {
     for (size_t k = 0; k < a->n; ++k)
         if (!finite_entry(&a->e[k])) {
-            gwi_reader_error(a->r, GW_EPARSE, a->e[k].line, 0,
+            return gwi_fail(a->r, GW_EPARSE, a->e[k].line, 0,
                              "a value overflows after scaling to SI (modes %d,%d)", a->e[k].i + 1,
                              a->e[k].j + 1);
-            return GW_EPARSE;
         }
     return GW_OK;
 }

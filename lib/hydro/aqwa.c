@@ -161,9 +161,8 @@ static gw_status ah1_general(ah1 *h, const gwi_tok *t, size_t n, size_t line)
             if (k >= 2) h->a->depth = v[k - 2] > 0.0 ? v[k - 2] : NAN;
             return GW_OK;
         }
-    gwi_reader_error(h->r, GW_EPARSE, line, 0,
+    return gwi_fail(h->r, GW_EPARSE, line, 0,
                      "GENERAL: expected '[n] depth rho g' (rho ~ 1000 kg/m^3, g ~ 9.8 m/s^2)");
-    return GW_EPARSE;
 }
 
 /* The 6 (or 2) rows of a matrix record; the first row's values follow nint indices. */
@@ -176,15 +175,13 @@ static gw_status ah1_matrix(ah1 *h, gwi_lines *L, const gwi_tok *t0, size_t nint
         const gwi_tok *tt = t0 + nint;
         if (row > 0) {
             if (!gwi_lines_next(L, &s, &e)) {
-                gwi_reader_error(h->r, GW_EPARSE, L->line, 0, "%s: file ends inside a matrix",
+                return gwi_fail(h->r, GW_EPARSE, L->line, 0, "%s: file ends inside a matrix",
                                  kw);
-                return GW_EPARSE;
             }
             size_t n = gwi_tokens(s, s, e, t, 12);
             if (n != 6) {
-                gwi_reader_error(h->r, GW_EPARSE, L->line, 0,
+                return gwi_fail(h->r, GW_EPARSE, L->line, 0,
                                  "%s: %zu fields: expected 6 values (row %zu)", kw, n, row + 1);
-                return GW_EPARSE;
             }
             tt = t;
         }
@@ -246,9 +243,8 @@ static gw_status ah1_record(ah1 *h, gwi_lines *L, int kind, const char *kw, cons
     if (kind == AH_GENERAL) return ah1_general(h, t, n, L->line);
     size_t nint = kind == AH_STIFF ? 1 : kind == AH_HF ? 2 : 3;
     if (n != nint + 6) {
-        gwi_reader_error(h->r, GW_EPARSE, L->line, 0,
+        return gwi_fail(h->r, GW_EPARSE, L->line, 0,
                          "%s: %zu fields: expected %zu indices and 6 values", kw, n, nint);
-        return GW_EPARSE;
     }
     long idx[3] = {1, 1, 1};
     static const char *const iname[3] = {"body", "index", "frequency index"};
@@ -350,28 +346,24 @@ static gw_status lis_matrix(gwi_reader *r, gwi_lines *L, const char *what, doubl
     unsigned seen = 0;
     while (rows < 6) {
         if (!gwi_lines_next(L, &s, &e)) {
-            gwi_reader_error(r, GW_EPARSE, L->line, 0, "%s: file ends inside the matrix", what);
-            return GW_EPARSE;
+            return gwi_fail(r, GW_EPARSE, L->line, 0, "%s: file ends inside the matrix", what);
         }
         if (gwi_blank(s, e)) continue;
         size_t n = gwi_tokens(s, s, e, t, 8);
         int d = lis_dof_label(&t[0]);
         if (!d) {
             if (t[0].s[0] == '-') continue; /* underline */
-            gwi_reader_error(r, GW_EPARSE, L->line, t[0].col,
+            return gwi_fail(r, GW_EPARSE, L->line, t[0].col,
                              "%s: expected a row 'X|Y|Z|RX|RY|RZ' and 6 numbers", what);
-            return GW_EPARSE;
         }
         if (n >= 2 && lis_dof_label(&t[1])) continue; /* column header */
         if (n != 7) {
-            gwi_reader_error(r, GW_EPARSE, L->line, 0, "%s: %zu fields: expected a label and 6 "
+            return gwi_fail(r, GW_EPARSE, L->line, 0, "%s: %zu fields: expected a label and 6 "
                                                        "numbers", what, n);
-            return GW_EPARSE;
         }
         if (seen & (1u << d)) {
-            gwi_reader_error(r, GW_EPARSE, L->line, t[0].col, "%s: row %.*s given twice", what,
+            return gwi_fail(r, GW_EPARSE, L->line, t[0].col, "%s: row %.*s given twice", what,
                              (int)t[0].len, t[0].s);
-            return GW_EPARSE;
         }
         seen |= 1u << d;
         for (int k = 0; k < 6; ++k)
@@ -530,10 +522,9 @@ static gw_status lis_force_row(lis *L, const gwi_tok *t, size_t n, size_t line, 
         (n == 15 && !gwi_tok_double(L->r, &t[2], line, "direction", dir)))
         return GW_EPARSE;
     if (isnan(*dir)) {
-        gwi_reader_error(L->r, GW_EPARSE, line, 0,
+        return gwi_fail(L->r, GW_EPARSE, line, 0,
                          "expected 'PERIOD FREQ DIRECTION' and 6 amplitude/phase pairs in the "
                          "first row");
-        return GW_EPARSE;
     }
     if (n == 15) {
         gw_status st = gwi_acc_heading(L->a, *dir, hk);
@@ -545,11 +536,10 @@ static gw_status lis_force_row(lis *L, const gwi_tok *t, size_t n, size_t line, 
     double wt = lis_table_w(L, L->cur, w, 6e-4 + 1e-3 * fabs(w), k, L->nt > 0);
     if (L->nt == 0) wt = w;
     if (isnan(wt)) {
-        gwi_reader_error(L->r, GW_EPARSE, line, t[1].col,
+        return gwi_fail(L->r, GW_EPARSE, line, t[1].col,
                          "frequency %g rad/s: row %zu of the force table does not match the "
                          "frequency table",
                          w, k + 1);
-        return GW_EPARSE;
     }
     int base = 6 * (int)(L->cur - 1);
     for (int d = 0; d < 6; ++d) {
@@ -605,9 +595,8 @@ static gw_status lis_matrix_section(lis *L, gwi_lines *lines, int is_damp, int t
     if (L->cur < 1 || L->cur_w <= 0 || (!is_damp && !two_space)) return GW_OK;
     double w = L->nt ? lis_table_w(L, L->cur, L->cur_w, 6e-5 + 1e-6 * L->cur_w, 0, 0) : L->cur_w;
     if (isnan(w)) {
-        gwi_reader_error(L->r, GW_EPARSE, L->cur_w_line, 0,
+        return gwi_fail(L->r, GW_EPARSE, L->cur_w_line, 0,
                          "wave frequency %g rad/s is not in the frequency table", L->cur_w);
-        return GW_EPARSE;
     }
     int b = 6 * (int)(L->cur - 1);
     for (int i = 0; i < 6 && st == GW_OK; ++i)
@@ -634,9 +623,8 @@ static gw_status lis_stiffness(lis *L, gwi_lines *lines)
         if (ri < 0 || !eq) continue;
         size_t nv = gwi_tokens(s, eq + 1, e, t, 8);
         if (nv != 4) {
-            gwi_reader_error(L->r, GW_EPARSE, lines->line, 0,
+            return gwi_fail(L->r, GW_EPARSE, lines->line, 0,
                              "hydrostatic stiffness: %zu values, expected 4 (Z RX RY RZ)", nv);
-            return GW_EPARSE;
         }
         for (int k = 0; k < 4; ++k)
             if (!gwi_tok_double(L->r, &t[k], lines->line, "stiffness", &cm[ri][2 + k]))
@@ -644,9 +632,8 @@ static gw_status lis_stiffness(lis *L, gwi_lines *lines)
         ++rows;
     }
     if (rows != 3) {
-        gwi_reader_error(L->r, GW_EPARSE, lines->line, 0,
+        return gwi_fail(L->r, GW_EPARSE, lines->line, 0,
                          "hydrostatic stiffness: expected HEAVE, ROLL and PITCH rows");
-        return GW_EPARSE;
     }
     if (L->have_c[body]) return GW_OK; /* the first table of a structure is the total */
     L->have_c[body] = 1;

@@ -176,15 +176,13 @@ static gw_status bemio_bodies(bemio *b)
         if (nb >= BEMIO_MAX_BODIES || !h5_exists(b->f, path)) break;
         double dof = prop(b, nb + 1, "dof", 6.0);
         if (!(dof >= 1.0 && dof <= 1000.0)) {
-            gwi_reader_error(b->r, GW_EPARSE, 0, 0, "/body%d/properties/dof = %g", nb + 1, dof);
-            return GW_EPARSE;
+            return gwi_fail(b->r, GW_EPARSE, 0, 0, "/body%d/properties/dof = %g", nb + 1, dof);
         }
         ntot += (size_t)dof;
         ++nb;
     }
     if (nb == 0) {
-        gwi_reader_error(b->r, GW_EPARSE, 0, 0, "no /body1 group: not a BEMIO file");
-        return GW_EPARSE;
+        return gwi_fail(b->r, GW_EPARSE, 0, 0, "no /body1 group: not a BEMIO file");
     }
     b->nb = nb;
     b->ntot = ntot;
@@ -371,10 +369,9 @@ gw_status gwi_read_bemio(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
     (void)buf;
     (void)len;
     (void)a;
-    gwi_reader_error(r, GW_EUNSUP, 0, 0,
+    return gwi_fail(r, GW_EUNSUP, 0, 0,
                      "WEC-Sim BEMIO .h5 file: this gyrowec was built without libhdf5 (install "
                      "libhdf5-dev and rebuild)");
-    return GW_EUNSUP;
 }
 
 #endif

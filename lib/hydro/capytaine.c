@@ -64,20 +64,17 @@ static gw_status get_var(gwi_reader *r, int nc, const char *name, int required, 
     nc_type t;
     if (nc_inq_vartype(nc, v->id, &t) != NC_NOERR || nc_inq_varndims(nc, v->id, &v->ndims) != NC_NOERR ||
         v->ndims > CAPY_MAX_DIMS || nc_inq_vardimid(nc, v->id, v->dims) != NC_NOERR) {
-        gwi_reader_error(r, GW_EPARSE, 0, 0, "variable '%s': cannot read its shape", name);
-        return GW_EPARSE;
+        return gwi_fail(r, GW_EPARSE, 0, 0, "variable '%s': cannot read its shape", name);
     }
     if (t != NC_DOUBLE && t != NC_FLOAT) {
-        gwi_reader_error(r, GW_EPARSE, 0, 0, "variable '%s': expected float or double values",
+        return gwi_fail(r, GW_EPARSE, 0, 0, "variable '%s': expected float or double values",
                          name);
-        return GW_EPARSE;
     }
     v->total = 1;
     for (int k = 0; k < v->ndims; ++k) {
         if (nc_inq_dimlen(nc, v->dims[k], &v->len[k]) != NC_NOERR) return GW_EPARSE;
         if (v->len[k] == 0 || v->total > ((size_t)1 << 28) / v->len[k]) {
-            gwi_reader_error(r, GW_EPARSE, 0, 0, "variable '%s': empty or too large", name);
-            return GW_EPARSE;
+            return gwi_fail(r, GW_EPARSE, 0, 0, "variable '%s': empty or too large", name);
         }
         v->total *= v->len[k];
     }
@@ -127,25 +124,21 @@ static gw_status dof_names(gwi_reader *r, int nc, const char *var, size_t nd, in
     int np = 0;
     if (nc_inq_varid(nc, var, &id) != NC_NOERR || nc_inq_vartype(nc, id, &t) != NC_NOERR ||
         nc_inq_varndims(nc, id, &ndims) != NC_NOERR) {
-        gwi_reader_error(r, GW_EPARSE, 0, 0, "no variable '%s' (DOF names)", var);
-        return GW_EPARSE;
+        return gwi_fail(r, GW_EPARSE, 0, 0, "no variable '%s' (DOF names)", var);
     }
     if (t != NC_CHAR || ndims != 2 || nc_inq_vardimid(nc, id, dims) != NC_NOERR) {
-        gwi_reader_error(r, GW_EPARSE, 0, 0, "'%s': expected a char array of DOF names", var);
-        return GW_EPARSE;
+        return gwi_fail(r, GW_EPARSE, 0, 0, "'%s': expected a char array of DOF names", var);
     }
     size_t n0, sl;
     if (nc_inq_dimlen(nc, dims[0], &n0) != NC_NOERR || nc_inq_dimlen(nc, dims[1], &sl) != NC_NOERR ||
         n0 != nd || sl == 0 || sl > 4096) {
-        gwi_reader_error(r, GW_EPARSE, 0, 0, "'%s': unexpected shape", var);
-        return GW_EPARSE;
+        return gwi_fail(r, GW_EPARSE, 0, 0, "'%s': unexpected shape", var);
     }
     char *txt = malloc(nd * sl + 1);
     if (!txt) return GW_ENOMEM;
     if (nc_get_var_text(nc, id, txt) != NC_NOERR) {
         free(txt);
-        gwi_reader_error(r, GW_EPARSE, 0, 0, "'%s': cannot read", var);
-        return GW_EPARSE;
+        return gwi_fail(r, GW_EPARSE, 0, 0, "'%s': cannot read", var);
     }
     for (size_t k = 0; k < nd; ++k) {
         const char *s = txt + k * sl;
@@ -170,8 +163,7 @@ static gw_status dof_names(gwi_reader *r, int nc, const char *var, size_t nd, in
         if (b == np) {
             if (np == 8) {
                 free(txt);
-                gwi_reader_error(r, GW_EUNSUP, 0, 0, "more than 8 bodies are not supported");
-                return GW_EUNSUP;
+                return gwi_fail(r, GW_EUNSUP, 0, 0, "more than 8 bodies are not supported");
             }
             memcpy(prefixes[np], s, pl);
             prefixes[np][pl] = '\0';
@@ -321,8 +313,7 @@ static gw_status capy_excitation_row(capy *c, size_t f, double w)
             if (!at(c->nc, xv, 4, xn, i0, &re) || !at(c->nc, xv, 4, xn, i1, &im) ||
                 (c->xsum && (!at(c->nc, &c->fk, 4, xn, i0, &re2) ||
                              !at(c->nc, &c->fk, 4, xn, i1, &im2)))) {
-                gwi_reader_error(c->r, GW_EPARSE, 0, 0, "excitation: unexpected shape");
-                return GW_EPARSE;
+                return gwi_fail(c->r, GW_EPARSE, 0, 0, "excitation: unexpected shape");
             }
             if (I < 0) continue;
             /* e^{-iwt} -> e^{+iwt}: conjugate */
@@ -336,8 +327,7 @@ static gw_status capy_frequency(capy *c, size_t f)
 {
     double w = c->om.v[f];
     if (isnan(w) || w < 0) {
-        gwi_reader_error(c->r, GW_EPARSE, 0, 0, "omega[%zu] = %g: expected >= 0", f, w);
-        return GW_EPARSE;
+        return gwi_fail(c->r, GW_EPARSE, 0, 0, "omega[%zu] = %g: expected >= 0", f, w);
     }
     if (w == 0.0) return GW_OK;
     if (!isinf(w) && !capy_row_finite(c, f)) {
@@ -352,9 +342,8 @@ static gw_status capy_frequency(capy *c, size_t f)
             double a, b;
             int I = mode_of(c->ibody[i], c->idof[i]), J = mode_of(c->rbody[j], c->rdof[j]);
             if (!at(c->nc, &c->am, 3, an, idx, &a) || !at(c->nc, &c->bd, 3, an, idx, &b)) {
-                gwi_reader_error(c->r, GW_EPARSE, 0, 0,
+                return gwi_fail(c->r, GW_EPARSE, 0, 0,
                                  "radiation_damping: shape differs from added_mass");
-                return GW_EPARSE;
             }
             if (I < 0 || J < 0) continue;
             gw_status st = isinf(w) ? (isfinite(a) ? gwi_acc_ainf(c->a, 0, I, J, a) : GW_OK)
@@ -378,8 +367,7 @@ static gw_status capy_open(gwi_reader *r, const char *buf, size_t len, char **co
         /* libnetcdf trusts header counts: check them before it allocates */
         char why[256];
         if (!gwi_netcdf_classic_check(buf, len, why, sizeof why)) {
-            gwi_reader_error(r, GW_EPARSE, 0, 0, "malformed NetCDF file: %s", why);
-            return GW_EPARSE;
+            return gwi_fail(r, GW_EPARSE, 0, 0, "malformed NetCDF file: %s", why);
         }
     }
     *copy = malloc(len ? len : 1);
@@ -435,10 +423,9 @@ gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gwi_acc
     (void)buf;
     (void)len;
     (void)a;
-    gwi_reader_error(r, GW_EUNSUP, 0, 0,
+    return gwi_fail(r, GW_EUNSUP, 0, 0,
                      "NetCDF (Capytaine) file: this gyrowec was built without libnetcdf "
                      "(install libnetcdf-dev and rebuild)");
-    return GW_EUNSUP;
 }
 
 #endif

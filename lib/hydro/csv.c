@@ -113,9 +113,8 @@ static gw_status csv_binary(csv_state *c, const char *s, const char *e, size_t l
     for (const char *t = s; t < e; ++t) {
         unsigned char ch = (unsigned char)*t;
         if (ch == 0 || (ch < 32 && ch != '\t' && ch != '\r' && ch != '\f')) {
-            gwi_reader_error(c->r, GW_EPARSE, line, (size_t)(t - s) + 1,
+            return gwi_fail(c->r, GW_EPARSE, line, (size_t)(t - s) + 1,
                              "binary data (byte 0x%02x): not a text CSV file", ch);
-            return GW_EPARSE;
         }
     }
     return GW_OK;
@@ -127,9 +126,8 @@ static gw_status csv_header(csv_state *c, const field *f, size_t nf, size_t line
     double dummy;
     c->header_seen = 1;
     if (nf >= 1 && gwi_parse_double(r, f[0].s, f[0].len, &dummy) == GWI_NUM_OK) {
-        gwi_reader_error(r, GW_EPARSE, line, 1,
+        return gwi_fail(r, GW_EPARSE, line, 1,
                          "expected a header row (omega,A,B[,Fexc_re,Fexc_im]) before the data");
-        return GW_EPARSE;
     }
     if (nf != 3 && nf != 5) {
         gwi_reader_error(r, GW_EPARSE, line, 1,
@@ -160,10 +158,9 @@ static gw_status csv_row(csv_state *c, const field *f, size_t nf, size_t linelen
     gwi_reader *r = c->r;
     size_t ncols = c->ncols;
     if (nf != ncols) {
-        gwi_reader_error(r, GW_EPARSE, line, nf < ncols ? linelen + 1 : f[ncols].col,
+        return gwi_fail(r, GW_EPARSE, line, nf < ncols ? linelen + 1 : f[ncols].col,
                          "%s row: %zu fields, the header has %zu", nf < ncols ? "short" : "long",
                          nf, ncols);
-        return GW_EPARSE;
     }
     if (c->rows == c->cap) {
         size_t ncap = c->cap ? c->cap * 2 : 256;
@@ -189,15 +186,13 @@ static gw_status csv_row(csv_state *c, const field *f, size_t nf, size_t linelen
     if (!row_ok) return GW_EPARSE;
     if (ncols == 3) row[3] = row[4] = 0.0;
     if (!(row[0] > 0.0)) {
-        gwi_reader_error(r, GW_EPARSE, line, f[0].col, "omega = %g: must be > 0", row[0]);
-        return GW_EPARSE;
+        return gwi_fail(r, GW_EPARSE, line, f[0].col, "omega = %g: must be > 0", row[0]);
     }
     if (c->rows > 0 && !(row[0] > c->data[(c->rows - 1) * 5])) {
-        gwi_reader_error(r, GW_EPARSE, line, f[0].col,
+        return gwi_fail(r, GW_EPARSE, line, f[0].col,
                          "omega = %.10g is not greater than %.10g on line %zu (rows must be "
                          "strictly increasing in omega)",
                          row[0], c->data[(c->rows - 1) * 5], c->prev_line);
-        return GW_EPARSE;
     }
     c->prev_line = line;
     ++c->rows;

@@ -63,6 +63,12 @@ void gwi_reader_error(gwi_reader *r, gw_status s, size_t line, size_t col, const
     __attribute__((format(printf, 5, 6)))
 #endif
     ;
+/* Fail-and-log: gwi_reader_error(r, s, line, col, ...), then returns s. */
+gw_status gwi_fail(gwi_reader *r, gw_status s, size_t line, size_t col, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 5, 6)))
+#endif
+    ;
 /* Informational/warning message (not counted as an error). */
 void gwi_reader_note(gwi_reader *r, const char *fmt, ...)
 #if defined(__GNUC__)

@@ -227,14 +227,12 @@ const gwi_format_desc *gwi_detect(const char *buf, size_t len)
 static gw_status read_regular(gwi_reader *r, const struct stat *sb, gwi_acc *a)
 {
     if (!S_ISREG(sb->st_mode)) {
-        gwi_reader_error(r, GW_EIO, 0, 0,
+        return gwi_fail(r, GW_EIO, 0, 0,
                          "not a regular file or folder (a device, pipe or socket): not read");
-        return GW_EIO;
     }
     if ((unsigned long long)sb->st_size > (unsigned long long)GWI_MAX_FILE_BYTES) {
-        gwi_reader_error(r, GW_EIO, 0, 0, "file is %llu bytes: larger than the %zu-byte limit",
+        return gwi_fail(r, GW_EIO, 0, 0, "file is %llu bytes: larger than the %zu-byte limit",
                          (unsigned long long)sb->st_size, GWI_MAX_FILE_BYTES);
-        return GW_EIO;
     }
     char *buf = NULL;
     size_t len = 0;
@@ -262,8 +260,7 @@ static gw_status load_bem(gwi_reader *r, gw_bem **out)
     struct stat sb;
     gwi_acc a;
     if (stat(r->path, &sb) != 0) {
-        gwi_reader_error(r, GW_EIO, 0, 0, "cannot open: no such file or directory");
-        return GW_EIO;
+        return gwi_fail(r, GW_EIO, 0, 0, "cannot open: no such file or directory");
     }
     gwi_acc_init(&a, r, "unknown");
     gw_status st = S_ISDIR(sb.st_mode) ? gwi_read_nemoh_dir(r, &a) : read_regular(r, &sb, &a);

@@ -120,15 +120,13 @@ static gw_status parse_cal(gwi_reader *r, const char *buf, size_t len, nemoh_cal
         !cal_first_int(r, &L, "number of bodies", 1, NEMOH_MAX_BODIES, &nb))
         return GW_EPARSE;
     if (!(c->rho > 0.0) || !(c->g > 0.0)) {
-        gwi_reader_error(r, GW_EPARSE, 1, 0, "RHO = %g, G = %g: expected > 0", c->rho, c->g);
-        return GW_EPARSE;
+        return gwi_fail(r, GW_EPARSE, 1, 0, "RHO = %g, G = %g: expected > 0", c->rho, c->g);
     }
     c->nbodies = (int)nb;
     for (int b = 0; b < c->nbodies; ++b) {
         const char *s, *e;
         if (!cal_next(&L, &s, &e)) { /* mesh file name */
-            gwi_reader_error(r, GW_EPARSE, L.line, 0, "file ends in body %d", b + 1);
-            return GW_EPARSE;
+            return gwi_fail(r, GW_EPARSE, L.line, 0, "file ends in body %d", b + 1);
         }
         if (!cal_first_double(r, &L, "number of points", &x) ||
             !cal_first_int(r, &L, "number of degrees of freedom", 0, NEMOH_MAX_DOF, &v))
@@ -151,8 +149,7 @@ static gw_status parse_cal(gwi_reader *r, const char *buf, size_t len, nemoh_cal
             return GW_EPARSE;
         for (long k = 0; k < v; ++k)
             if (!cal_next(&L, &s, &e)) {
-                gwi_reader_error(r, GW_EPARSE, L.line, 0, "file ends in additional information");
-                return GW_EPARSE;
+                return gwi_fail(r, GW_EPARSE, L.line, 0, "file ends in additional information");
             }
     }
     c->v3 = gwi_find_ci(buf, buf + len, "Freq type") != NULL;
@@ -199,16 +196,14 @@ static gw_status tec_header_line(tec_file *tf, const char *s, const char *e, siz
                                  size_t *quotes)
 {
     if (line == 1 && !gwi_find_ci(s, e, "VARIABLES")) {
-        gwi_reader_error(&tf->sub, GW_EPARSE, 1, 1, "expected a Tecplot 'VARIABLES=' line");
-        return GW_EPARSE;
+        return gwi_fail(&tf->sub, GW_EPARSE, 1, 1, "expected a Tecplot 'VARIABLES=' line");
     }
     for (const char *q = s; q < e; ++q) {
         if (*q != '"') continue;
         const char *q2 = memchr(q + 1, '"', (size_t)(e - q - 1));
         if (!q2) {
-            gwi_reader_error(&tf->sub, GW_EPARSE, line, (size_t)(q - s) + 1,
+            return gwi_fail(&tf->sub, GW_EPARSE, line, (size_t)(q - s) + 1,
                              "unterminated quoted variable name");
-            return GW_EPARSE;
         }
         if (*quotes == 0) {
             if (gwi_find_ci(q, q2, "(hz)")) tf->freq_unit = 1;
@@ -241,8 +236,7 @@ static gw_status tec_zone_line(tec_file *tf, int excitation, const char *s, cons
     if (tf->nz == tf->cap) {
         size_t ncap = tf->cap ? tf->cap * 2 : 16;
         if (ncap > 100000) {
-            gwi_reader_error(r, GW_EPARSE, L->line, 1, "too many zones");
-            return GW_EPARSE;
+            return gwi_fail(r, GW_EPARSE, L->line, 1, "too many zones");
         }
         tec_zone *nzp = realloc(tf->z, ncap * sizeof *nzp);
         if (!nzp) return GW_ENOMEM;
@@ -256,26 +250,22 @@ static gw_status tec_zone_line(tec_file *tf, int excitation, const char *s, cons
     long ni, a, b;
     const char *ip = gwi_find_ci(s, e, ",I=");
     if (!ip || !parse_int_after(ip + 1, e, "I", &ni) || ni < 1) {
-        gwi_reader_error(r, GW_EPARSE, L->line, 0, "zone header: expected ',I= <rows>'");
-        return GW_EPARSE;
+        return gwi_fail(r, GW_EPARSE, L->line, 0, "zone header: expected ',I= <rows>'");
     }
     if ((size_t)ni > tf->len / 4 + 1) {
-        gwi_reader_error(r, GW_EPARSE, L->line, 0, "I = %ld rows cannot fit in the file", ni);
-        return GW_EPARSE;
+        return gwi_fail(r, GW_EPARSE, L->line, 0, "I = %ld rows cannot fit in the file", ni);
     }
     z->nrows = (size_t)ni;
     if (excitation) {
         int deg = 1;
         if (!zone_beta(r, s, e, &z->beta, &deg)) {
-            gwi_reader_error(r, GW_EPARSE, L->line, 0, "zone header: expected 'beta = <deg>'");
-            return GW_EPARSE;
+            return gwi_fail(r, GW_EPARSE, L->line, 0, "zone header: expected 'beta = <deg>'");
         }
         if (!deg) tf->no_deg = 1;
     } else {
         if (!parse_int_after(s, e, "body", &a) || !parse_int_after(s, e, "DoF", &b)) {
-            gwi_reader_error(r, GW_EPARSE, L->line, 0,
+            return gwi_fail(r, GW_EPARSE, L->line, 0,
                              "zone header: expected 'Motion of body <n> in DoF <k>'");
-            return GW_EPARSE;
         }
         z->body = (int)a;
         z->dof = (int)b;
@@ -332,10 +322,9 @@ static gw_status tec_read_zone(tec_file *tf, const tec_zone *z, double *v)
     size_t row = 0, col = 0;
     while (row < z->nrows) {
         if (!gwi_lines_next(&L, &s, &e)) {
-            gwi_reader_error(r, GW_EPARSE, L.line, 0,
+            return gwi_fail(r, GW_EPARSE, L.line, 0,
                              "file ends in the zone of line %zu: %zu of %zu rows read", z->line,
                              row, z->nrows);
-            return GW_EPARSE;
         }
         const char *p = s;
         while (p < e && row < z->nrows) {

@@ -49,7 +49,8 @@ static void emit(const gwi_reader *r, gw_status s, const char *text)
     if (r->params && r->params->log) r->params->log(r->params->log_user, s, text);
 }
 
-void gwi_reader_error(gwi_reader *r, gw_status s, size_t line, size_t col, const char *fmt, ...)
+static void verror(gwi_reader *r, gw_status s, size_t line, size_t col, const char *fmt,
+                   va_list ap)
 {
     r->errors++;
     if (r->errors > r->max_messages) {
@@ -67,12 +68,26 @@ void gwi_reader_error(gwi_reader *r, gw_status s, size_t line, size_t col, const
         snprintf(head, sizeof head, "%s:%zu", r->path, line);
     else
         snprintf(head, sizeof head, "%s", r->path);
-    va_list ap;
-    va_start(ap, fmt);
     vsnprintf(body, sizeof body, fmt, ap);
-    va_end(ap);
     snprintf(msg, sizeof msg, "%s: %s", head, body);
     emit(r, s, msg);
+}
+
+void gwi_reader_error(gwi_reader *r, gw_status s, size_t line, size_t col, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    verror(r, s, line, col, fmt, ap);
+    va_end(ap);
+}
+
+gw_status gwi_fail(gwi_reader *r, gw_status s, size_t line, size_t col, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    verror(r, s, line, col, fmt, ap);
+    va_end(ap);
+    return s;
 }
 
 void gwi_reader_note(gwi_reader *r, const char *fmt, ...)
@@ -90,8 +105,7 @@ gw_status gwi_read_file(gwi_reader *r, char **buf, size_t *len, size_t max_bytes
 {
     FILE *f = fopen(r->path, "rb");
     if (!f) {
-        gwi_reader_error(r, GW_EIO, 0, 0, "cannot open: %s", strerror(errno));
-        return GW_EIO;
+        return gwi_fail(r, GW_EIO, 0, 0, "cannot open: %s", strerror(errno));
     }
     size_t cap = 65536, n = 0;
     char *b = malloc(cap + 1);

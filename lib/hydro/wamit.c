@@ -133,9 +133,8 @@ static gw_status dot1_row(gwi_reader *r, const gwi_tok *t, size_t n, size_t line
     if (per < 0.0) return GW_OK; /* omega = 0 */
     if (per == 0.0) return gwi_acc_ainf(a, line, i0, j0, fa(sc, i0, j0) * am);
     if (n != 5) {
-        gwi_reader_error(r, GW_EPARSE, line, t[3].col + t[3].len,
+        return gwi_fail(r, GW_EPARSE, line, t[3].col + t[3].len,
                          "PER = %g: expected 'PER I J A B' (5 numbers), found 4", per);
-        return GW_EPARSE;
     }
     double w = 2.0 * M_PI / per;
     return gwi_acc_rad(a, line, w, i0, j0, fa(sc, i0, j0) * am, fa(sc, i0, j0) * w * b);
@@ -369,8 +368,7 @@ static gw_status out_period(out_state *o, const char *s, const char *e, size_t l
         !gwi_tok_double(o->r, &pt[0], line, "wave period", &per))
         return GW_EPARSE;
     if (!(per > 0.0)) {
-        gwi_reader_error(o->r, GW_EPARSE, line, pt[0].col, "wave period %g: expected > 0", per);
-        return GW_EPARSE;
+        return gwi_fail(o->r, GW_EPARSE, line, pt[0].col, "wave period %g: expected > 0", per);
     }
     o->blk = BLK_FREQ;
     o->per = per;
@@ -424,15 +422,13 @@ static gw_status out_hst_line(out_state *o, const char *s, const char *e, size_t
     while ((q = gwi_find(q, colon, "C(")) != NULL) {
         if (!(q + 6 <= colon && q[2] >= '1' && q[2] <= '6' && q[3] == ',' && q[4] >= '1' &&
               q[4] <= '6' && q[5] == ')')) {
-            gwi_reader_error(o->r, GW_EPARSE, line, (size_t)(q - s) + 1,
+            return gwi_fail(o->r, GW_EPARSE, line, (size_t)(q - s) + 1,
                              "expected a label C(i,j) with i, j in 1..6");
-            return GW_EPARSE;
         }
         int ci = base + q[2] - '1', cj = base + q[4] - '1';
         if (idx >= nv || idx >= 8) {
-            gwi_reader_error(o->r, GW_EPARSE, line, (size_t)(e - s) + 1,
+            return gwi_fail(o->r, GW_EPARSE, line, (size_t)(e - s) + 1,
                              "%zu labels but %zu values", idx + 1, nv);
-            return GW_EPARSE;
         }
         double v;
         if (!gwi_tok_double(o->r, &vt[idx], line, "restoring coefficient", &v)) return GW_EPARSE;
@@ -451,10 +447,9 @@ static gw_status out_ab_row(out_state *o, const gwi_tok *t, size_t n, const char
     gwi_reader *r = o->r;
     size_t want = o->sec == SEC_AB ? 4 : 3;
     if (n != want || o->blk == BLK_NONE) {
-        gwi_reader_error(r, GW_EPARSE, line, n > want ? t[want].col : (size_t)(e - s) + 1,
+        return gwi_fail(r, GW_EPARSE, line, n > want ? t[want].col : (size_t)(e - s) + 1,
                          "%zu fields: expected '%s'", n,
                          o->sec == SEC_AB ? "I J A(I,J) B(I,J)" : "I J A(I,J)");
-        return GW_EPARSE;
     }
     long i, j;
     double am, b = 0;
@@ -478,9 +473,8 @@ static gw_status out_x_row(out_state *o, const gwi_tok *t, size_t n, const char 
 {
     gwi_reader *r = o->r;
     if (n != 3) {
-        gwi_reader_error(r, GW_EPARSE, line, n > 3 ? t[3].col : (size_t)(e - s) + 1,
+        return gwi_fail(r, GW_EPARSE, line, n > 3 ? t[3].col : (size_t)(e - s) + 1,
                          "%zu fields: expected 'I Mod[X] Pha[X]'", n);
-        return GW_EPARSE;
     }
     long i;
     double mod, pha;
