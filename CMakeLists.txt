@@ -80,7 +80,7 @@ if(GW_WITH_NETCDF)
 else()
   message(STATUS "NetCDF: GW_WITH_NETCDF=OFF: Capytaine NetCDF reader OFF")
 endif()
-# ---- HDF5: WEC-Sim BEMIO .h5 files (bem work, optional) -------------------
+# ---- HDF5: WEC-Sim BEMIO .h5 files (issue 11, optional) -------------------
 # Off with a message when libhdf5-dev is absent or half-installed (a .pc
 # without a usable hdf5.h); GW_HDF5_BUILT records the outcome for CI.
 option(GW_WITH_HDF5 "Read WEC-Sim BEMIO .h5 files (needs libhdf5-dev)" ON)
@@ -145,7 +145,7 @@ if(NETCDF_FOUND)
   target_compile_definitions(gyrowec_host PRIVATE GW_HAVE_NETCDF=1)
   target_link_libraries(gyrowec_host PRIVATE PkgConfig::NETCDF)
 endif()
-if(GW_HDF5_BUILT) # bem work: BEMIO .h5
+if(GW_HDF5_BUILT) # BEMIO .h5
   target_compile_definitions(gyrowec_host PRIVATE GW_HAVE_HDF5=1)
   target_link_libraries(gyrowec_host PRIVATE PkgConfig::HDF5)
 endif()
@@ -164,7 +164,7 @@ target_link_libraries(gyrowec PRIVATE PkgConfig::LAPACKE ${GW_BLAS_LIBRARY} Thre
 if(NETCDF_FOUND)
   target_link_libraries(gyrowec PRIVATE PkgConfig::NETCDF)
 endif()
-if(GW_HDF5_BUILT) # bem work: BEMIO .h5
+if(GW_HDF5_BUILT) # BEMIO .h5
   target_link_libraries(gyrowec PRIVATE PkgConfig::HDF5)
 endif()
 if(NLOPT_FOUND)
@@ -178,7 +178,7 @@ target_link_options(gyrowec PRIVATE "LINKER:--no-undefined")
 add_library(gyrowec_static STATIC $<TARGET_OBJECTS:gyrowec_runtime> $<TARGET_OBJECTS:gyrowec_host>)
 target_include_directories(gyrowec_static PUBLIC ${GW_PUBLIC_INCLUDE})
 set(GW_HDF5_STATIC_LIBS)
-if(GW_HDF5_BUILT) # bem work: BEMIO .h5
+if(GW_HDF5_BUILT) # BEMIO .h5
   set(GW_HDF5_STATIC_LIBS ${HDF5_LINK_LIBRARIES})
 endif()
 target_link_libraries(gyrowec_static INTERFACE ${LAPACKE_LINK_LIBRARIES} ${NETCDF_LINK_LIBRARIES} ${GW_HDF5_STATIC_LIBS} ${NLOPT_LINK_LIBRARIES} blas Threads::Threads m)
@@ -261,17 +261,17 @@ install(FILES README.md CHANGELOG.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR}
 enable_testing()
 if(GW_BUILD_TESTS)
   add_subdirectory(tests)
-  # bem work: the BEMIO test writes its fixture .h5 with the HDF5 API
+  # the BEMIO test writes its fixture .h5 with the HDF5 API
   if(GW_HDF5_BUILT AND TARGET test_hydro_bemio)
     target_link_libraries(test_hydro_bemio PRIVATE PkgConfig::HDF5)
     target_compile_definitions(test_hydro_bemio PRIVATE GW_TEST_HAVE_HDF5=1)
   endif()
-  # bem work: the broken-file corpus also corrupts the layouts of fuzz/seeds
+  # the broken-file corpus also corrupts the layouts of fuzz/seeds
   if(TARGET test_hydro_readers_corpus)
     target_compile_definitions(test_hydro_readers_corpus PRIVATE
       GW_FUZZ_SEEDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds")
   endif()
-  # bem work: the Capytaine layout test writes its fixtures with libnetcdf
+  # the Capytaine layout test writes its fixtures with libnetcdf
   if(NETCDF_FOUND AND TARGET test_hydro_capytaine)
     target_link_libraries(test_hydro_capytaine PRIVATE PkgConfig::NETCDF)
     target_compile_definitions(test_hydro_capytaine PRIVATE GW_TEST_HAVE_NETCDF=1)
