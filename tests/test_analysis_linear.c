@@ -439,9 +439,10 @@ static void overflowing_results_are_refused(void **state)
     gw_hull_params h = paper_hull();
     gw_gyro_params g = paper_gyro();
     gw_pto_params p = pto(28.0, 40.0);
-    gw_linear_optimum o1, o, keep;
+    gw_linear_optimum o1 = {.struct_size = sizeof o1}, o, keep;
     gw_assert_ok(gw_linear_optimize(&h, &g, 4.31, 1.0, 1.0, &o1));
     memset(&o, 0x5A, sizeof o);
+    o.struct_size = sizeof o;
     keep = o;
     /* F = 1e300: F^2 overflows */
     gw_assert_status(gw_linear_optimize(&h, &g, 4.31, 1e300, 1.0, &o), GW_ENONFINITE);
@@ -460,6 +461,7 @@ static void overflowing_results_are_refused(void **state)
 
     gw_linear_result r, kr;
     memset(&r, 0x5A, sizeof r);
+    r.struct_size = sizeof r;
     kr = r;
     gw_assert_status(gw_linear_response(&h, &g, &p, 4.31, 1e300, &r), GW_ENONFINITE);
     gw_assert_status(gw_linear_response_df(&h, &g, &p, 4.31, 1e300, &r), GW_ENONFINITE);
@@ -467,6 +469,7 @@ static void overflowing_results_are_refused(void **state)
 
     gw_linear_sea_result sr, ks;
     memset(&sr, 0x5A, sizeof sr);
+    sr.struct_size = sizeof sr;
     ks = sr;
     gw_wave_component c[2] = {{1e300, 4.0, 0.0}, {1e300, 5.0, 0.0}};
     gw_wave w = {2, c};

@@ -166,7 +166,7 @@ static double sim_growth(const gw_hull_params *h, const gw_gyro_params *g0, cons
     gw_sim *sim = NULL;
     gw_assert_ok(gw_sim_create(&sp, h, &g, p, NULL, &sim));
     gw_assert_ok(gw_sim_set_moment(sim, 0.0));
-    gw_sim_state x;
+    gw_sim_state x = {.struct_size = sizeof x};
     double e1 = 0, e2 = 0;
     /* envelope (max |eps|, |delta|) over [4, 5] s and [9, 10] s */
     for (int k = 0; k < 10000; ++k) {
