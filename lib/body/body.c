@@ -755,15 +755,47 @@ static gw_real mech_energy(const gw_body_sim *s, const gw_real *y)
     return E;
 }
 
-/* Excitation of the active DOFs at time t, exact cosines. */
-static void force_at(const gw_body_sim *s, gw_real t, gw_real *f)
+/* Excitation of the active DOFs at the current step time (the phasors are
+ * at s->step_count). */
+static void force_now(const gw_body_sim *s, gw_real *f)
 {
     size_t i, k;
     for (i = 0; i < s->na; ++i) f[i] = GW_R(0.0);
     for (k = 0; k < s->nwave; ++k) {
-        const gw_real th = s->wave[k].omega * t;
-        const gw_real c = gw_cos(th), sn = gw_sin(th);
+        const gw_real c = s->wave[k].cn, sn = s->wave[k].sn;
         for (i = 0; i < s->na; ++i) f[i] += s->wac[k * s->na + i] * c - s->was[k * s->na + i] * sn;
+    }
+}
+
+/* Substeps of a step that starts at t: the excitation at the half-substep
+ * points t + (j0 + q/2) hs, q = 0..2 nsub (nsub <= GWI_SUB_CHUNK), into
+ * fq[6 q + i]. Each component's phasor is rotated by omega hs/2 from its
+ * value at the chunk's first point (the step's phasor when j0 = 0): two
+ * sines and cosines per component and chunk instead of six per substep. */
+#define GWI_SUB_CHUNK 4u
+static void force_sub(const gw_body_sim *s, gw_real t, gw_real hs, size_t j0, size_t nsub, gw_real *fq)
+{
+    const size_t nq = 2 * nsub + 1, na = s->na;
+    const gw_real hh = GW_R(0.5) * hs, t0 = t + (gw_real)j0 * hs;
+    size_t i, k, q;
+    for (q = 0; q < nq; ++q)
+        for (i = 0; i < na; ++i) fq[6 * q + i] = GW_R(0.0);
+    for (k = 0; k < s->nwave; ++k) {
+        const gwi_wcomp *w = &s->wave[k];
+        const gw_real rc = gw_cos(w->omega * hh), rs = gw_sin(w->omega * hh);
+        const gw_real *ac = &s->wac[k * na], *as = &s->was[k * na];
+        gw_real c, sn;
+        if (j0 == 0) {
+            c = w->cn, sn = w->sn;
+        } else {
+            c = gw_cos(w->omega * t0), sn = gw_sin(w->omega * t0);
+        }
+        for (q = 0; q < nq; ++q) {
+            const gw_real c0 = c;
+            for (i = 0; i < na; ++i) fq[6 * q + i] += ac[i] * c - as[i] * sn;
+            c = c0 * rc - sn * rs;
+            sn = sn * rc + c0 * rs;
+        }
     }
 }
 
@@ -1121,7 +1153,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
     for (st = 0; st < nsteps; ++st) {
         const size_t na = s->na, ny = s->ny;
         const gw_real t = (gw_real)s->step_count * h;
-        gw_real f0[6], f1[6], f2[6], bad = GW_R(0.0);
+        gw_real f0[6], f1[6], f2[6], fq[6 * (2 * GWI_SUB_CHUNK + 1)], bad = GW_R(0.0);
         gw_real *yn = s->yo;
         size_t mdamp, nsub;
         int ev;
@@ -1167,12 +1199,10 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             gw_real *cur = s->ys, *nxt = s->yo;
             memcpy(cur, s->y, ny * sizeof(gw_real));
             for (j = 0; j < m; ++j) {
-                const gw_real ts = t + (gw_real)j * hs;
+                const size_t q = 2 * (j % GWI_SUB_CHUNK);
                 gw_real *tmp;
-                force_at(s, ts, f0);
-                force_at(s, ts + GW_R(0.5) * hs, f1);
-                force_at(s, ts + hs, f2);
-                (void)rk4(s, cur, hs, f0, f1, f2, nxt);
+                if (q == 0) force_sub(s, t, hs, j, m - j < GWI_SUB_CHUNK ? m - j : GWI_SUB_CHUNK, fq);
+                (void)rk4(s, cur, hs, &fq[6 * q], &fq[6 * (q + 1)], &fq[6 * (q + 2)], nxt);
                 tmp = cur;
                 cur = nxt;
                 nxt = tmp;
@@ -1349,7 +1379,7 @@ static void unit_aux(const gw_body_sim *s, gwi_uaux *ua)
 {
     gw_real f[6], trig[2 * GW_MAX_UNITS];
     unsigned sat = 0u;
-    force_at(s, (gw_real)s->step_count * s->dt, f);
+    force_now(s, f);
     memset(ua, 0, GW_MAX_UNITS * sizeof *ua);
     trig_exact(s, s->y, trig);
     rhs(s, s->y, f, trig, s->yk, ua, &sat);

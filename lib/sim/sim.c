@@ -320,14 +320,45 @@ static gw_real mech_energy(const gw_sim *s, const gw_real *y)
     return E;
 }
 
-/* Excitation at time t: prescribed wave (exact cosines) + external moment. */
-static gw_real moment_at(const gw_sim *s, gw_real t)
+/* Excitation at the current step time: the phasors are at s->step_count. */
+static gw_real moment_now(const gw_sim *s)
 {
     gw_real m = s->ext_moment;
     size_t i;
-    for (i = 0; i < s->nwave; ++i)
-        m += s->wave[i].amp * gw_cos(s->wave[i].omega * t + s->wave[i].phase);
+    for (i = 0; i < s->nwave; ++i) m += s->wave[i].amp * s->wave[i].cn;
     return m;
+}
+
+/* Substeps of a step that starts at t: the moments at the half-substep
+ * points t + (j0 + q/2) hs, q = 0..2 nsub (nsub <= GWI_SUB_CHUNK), into tq.
+ * Each component's phasor is rotated by omega hs/2 from its value at the
+ * chunk's first point (the step's phasor when j0 = 0): two sines and cosines
+ * per component and chunk instead of three cosines per substep (rounding
+ * drift < 2 GWI_SUB_CHUNK ulp). */
+#define GWI_SUB_CHUNK 16u
+static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_t nsub, gw_real *tq)
+{
+    const size_t nq = 2 * nsub + 1;
+    const gw_real hh = GW_R(0.5) * hs, t0 = t + (gw_real)j0 * hs;
+    size_t i, q;
+    for (q = 0; q < nq; ++q) tq[q] = s->ext_moment;
+    for (i = 0; i < s->nwave; ++i) {
+        const gwi_wave_comp *w = &s->wave[i];
+        const gw_real rc = gw_cos(w->omega * hh), rs = gw_sin(w->omega * hh);
+        gw_real c, sn;
+        if (j0 == 0) {
+            c = w->cn, sn = w->sn;
+        } else {
+            const gw_real th = w->omega * t0 + w->phase;
+            c = gw_cos(th), sn = gw_sin(th);
+        }
+        for (q = 0; q < nq; ++q) {
+            const gw_real c0 = c;
+            tq[q] += w->amp * c;
+            c = c0 * rc - sn * rs;
+            sn = sn * rc + c0 * rs;
+        }
+    }
 }
 
 /* Wave phasors at step s->step_count (exact). */
@@ -760,13 +791,14 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
                              : ev == GWI_STEP_SAT_SWITCH                             ? GWI_SAT_SUB
                                                                                      : mdamp;
             const gw_real hs = h / (gw_real)m;
+            gw_real tq[2 * GWI_SUB_CHUNK + 1];
             size_t j;
             memcpy(yn, s->y, ny * sizeof(gw_real));
             for (j = 0; j < m; ++j) {
-                gw_real ts = t + (gw_real)j * hs;
+                const size_t q = 2 * (j % GWI_SUB_CHUNK);
                 gw_real ys[GWI_NY_MAX];
-                (void)rk4(s, yn, hs, moment_at(s, ts), moment_at(s, ts + GW_R(0.5) * hs),
-                          moment_at(s, ts + hs), ys);
+                if (q == 0) moments_sub(s, t, hs, j, m - j < GWI_SUB_CHUNK ? m - j : GWI_SUB_CHUNK, tq);
+                (void)rk4(s, yn, hs, tq[q], tq[q + 1], tq[q + 2], ys);
                 memcpy(yn, ys, ny * sizeof(gw_real));
             }
         }
@@ -845,7 +877,7 @@ gw_status gw_sim_get_endstop(const gw_sim *s, gw_real *stiffness, gw_real *dampi
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
     memset(&aux, 0, sizeof aux);
-    if (s->has_gyro) rhs(s, s->y, moment_at(s, (gw_real)s->step_count * s->dt), gw_sin(s->y[Y_E]),
+    if (s->has_gyro) rhs(s, s->y, moment_now(s), gw_sin(s->y[Y_E]),
                         gw_cos(s->y[Y_E]), dy, &aux, &sat);
     if (stiffness) *stiffness = s->stop_k;
     if (damping) *damping = s->stop_beta;
@@ -865,7 +897,7 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     if (live_ != GW_OK) return live_;
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     t = (gw_real)s->step_count * s->dt;
-    tau = moment_at(s, t);
+    tau = moment_now(s);
     rhs(s, s->y, tau, gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]), dy, &aux, &sat);
     memset(&o, 0, sizeof o);
     o.t = t;
@@ -1029,7 +1061,7 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     memset(&aux, 0, sizeof aux);
     memset(dy, 0, sizeof dy);
-    rhs(s, s->y, moment_at(s, (gw_real)s->step_count * s->dt), gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]),
+    rhs(s, s->y, moment_now(s), gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]),
         dy, &aux, &sat);
     w = s->y + Y_EN;
     memset(&o, 0, sizeof o);
