@@ -6,6 +6,11 @@
  * peak-to-peak amplitudes), results bitwise identical (memcmp) for 1, 2 and
  * 3 threads and for any sharding, failures reported per point, progress
  * reported, and bad inputs rejected with the outputs untouched.
+ * gw_sweep_run_law: the law of the base PTO gives gw_sweep_run's results bit
+ * for bit; a power rating holds at every sampled step (points it never
+ * clips are unchanged, the energy balance converges across its kinks),
+ * limiting damping lowers the largest precession; a bad law is
+ * refused with nothing written.
  */
 #include "gw_test.h"
 #include "gw_paper.h"
@@ -325,6 +330,80 @@ static void bad_inputs_leave_results_untouched(void **state)
     assert_memory_equal(r, keep, sizeof r);
 }
 
+static void a_law_runs_every_point(void **state)
+{
+    (void)state;
+    gw_sweep_params p = paper_sweep();
+    const double cs[2] = {20.0, 40.0};
+    p.damping = cs, p.n_damping = 2;
+    p.threads = 2;
+    static gw_sweep_result a[6] = {{.struct_size = sizeof(gw_sweep_result)}};
+    static gw_sweep_result b[6] = {{.struct_size = sizeof(gw_sweep_result)}};
+    gw_pto_law law;
+    gw_pto_law_init(&law);
+    gw_assert_ok(gw_pto_law_from_params(&g_pto, &law));
+    gw_assert_ok(gw_sweep_run(&p, a, 6));
+    gw_assert_ok(gw_sweep_run_law(&p, &law, b, 6));
+    assert_memory_equal(a, b, sizeof a);
+
+    /* a power rating at half the largest unrated peak: held at every sampled
+       step, the mean power falls; the energy balance closes at RK4's rate
+       away from the rating's kinks, and at second order or better across
+       them (halving dt divides the residual by > 4; measured 7-15) */
+    double pk = 0;
+    for (int i = 0; i < 6; ++i) pk = fmax(pk, a[i].peak_power);
+    law.power_max = 0.5 * pk;
+    static gw_sweep_result h[6] = {{.struct_size = sizeof(gw_sweep_result)}};
+    gw_assert_ok(gw_sweep_run_law(&p, &law, b, 6));
+    g_sim.dt *= 0.5;
+    gw_assert_ok(gw_sweep_run_law(&p, &law, h, 6));
+    g_sim.dt *= 2.0;
+    int clipped = 0;
+    for (int i = 0; i < 6; ++i) {
+        gw_assert_ok(b[i].status);
+        assert_true(b[i].peak_power <= law.power_max * (1 + 1e-12));
+        if (a[i].peak_power > law.power_max) {
+            /* clipping changes the motion: the mean may fall or, above the
+               optimal damping, rise */
+            ++clipped;
+            assert_true(fabs(b[i].mean_power - a[i].mean_power) > 1e-3 * a[i].mean_power);
+            assert_true(b[i].energy_residual < 1e-4);
+            assert_true(h[i].energy_residual < 0.25 * b[i].energy_residual);
+        } else {
+            assert_true(b[i].mean_power == a[i].mean_power); /* never clipped: the same run */
+            assert_true(b[i].energy_residual < 1e-6);
+        }
+    }
+    assert_true(clipped >= 2);
+
+    /* limiting damping from 0.5 of the largest unlimited precession up to it */
+    double em = 0;
+    for (int i = 0; i < 6; ++i) em = fmax(em, a[i].precession_max);
+    gw_pto_law_init(&law);
+    gw_assert_ok(gw_pto_law_from_params(&g_pto, &law));
+    law.limit_onset = 0.5 * em, law.limit_inv_span = 1.0 / (0.5 * em), law.limit_gain = 50.0;
+    gw_assert_ok(gw_sweep_run_law(&p, &law, b, 6));
+    for (int i = 0; i < 6; ++i) {
+        gw_assert_ok(b[i].status);
+        if (a[i].precession_max < law.limit_onset) {
+            assert_true(b[i].precession_max == a[i].precession_max); /* never past the onset */
+        } else {
+            assert_true(b[i].precession_max < a[i].precession_max);
+            if (a[i].precession_max == em) assert_true(b[i].precession_max < 0.8 * em); /* measured 0.74 */
+        }
+        assert_true(b[i].energy_residual < 1e-6);
+    }
+
+    /* refused: NULL or invalid law, nothing written */
+    memcpy(b, a, sizeof b);
+    gw_assert_status(gw_sweep_run_law(&p, NULL, b, 6), GW_EINVAL);
+    law.damping = -1.0; /* not reactive */
+    gw_assert_status(gw_sweep_run_law(&p, &law, b, 6), GW_EINVAL);
+    law.damping = NAN;
+    gw_assert_status(gw_sweep_run_law(&p, &law, b, 6), GW_ENONFINITE);
+    assert_memory_equal(a, b, sizeof a);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -333,6 +412,7 @@ int main(void)
         cmocka_unit_test(bitwise_identical_for_any_threads_and_shards),
         cmocka_unit_test(a_failing_point_is_reported_and_the_others_run),
         cmocka_unit_test(bad_inputs_leave_results_untouched),
+        cmocka_unit_test(a_law_runs_every_point),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

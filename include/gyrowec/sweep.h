@@ -185,6 +185,25 @@ GW_API gw_status gw_sweep_point(const gw_sweep_params *p, size_t index, gw_sweep
  */
 GW_API gw_status gw_sweep_run(const gw_sweep_params *p, gw_sweep_result *results, size_t cap);
 
+/**
+ * @brief gw_sweep_run with a full PTO law (pto.h): every point runs with
+ *        *law (spring, reactive damping, torque and power ratings, limiting
+ *        damping), its stiffness and damping replaced by the point's k and c
+ *        (the axes and k rule as in gw_sweep_run; an empty axis takes
+ *        p->pto's value, not the law's). p->pto's torque_max is superseded
+ *        by law->torque_max. With a law equal to gw_pto_law_from_params of
+ *        p->pto the results are bit-identical to gw_sweep_run's.
+ *        damping_peak_power is c eps'^2 with the point's base c (not the
+ *        limiting c(eps)); peak_power is at most law->power_max (the law
+ *        holds |T eps'| to it at every instant, and the parabolic refinement
+ *        of the sampled peak would overshoot the clipped flat top).
+ * @param law  the base law (copied and checked, gw_pto_law_check).
+ * @return the statuses of gw_sweep_run; GW_EINVAL / GW_ENONFINITE (law NULL
+ *         or invalid: nothing written).
+ */
+GW_API gw_status gw_sweep_run_law(const gw_sweep_params *p, const gw_pto_law *law,
+                                  gw_sweep_result *results, size_t cap);
+
 #ifdef __cplusplus
 }
 #endif

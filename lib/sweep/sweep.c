@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "common/gw_internal.h"
+#include "pto/pto_internal.h"
 #include <gyrowec/sweep.h>
 
 #define GWI_TWO_PI 6.28318530717958647692
@@ -29,6 +30,8 @@ typedef struct sweep_in {
     gw_hull_params hull;
     gw_gyro_params gyro;
     gw_pto_params pto;
+    gw_pto_law law;    /* gw_sweep_run_law: the base law (checked copy) */
+    const gw_pto_law *plaw; /* &law, or NULL: the law of pto */
     gw_sweep_params q; /* the caller's scalars, arrays and callback */
 } sweep_in;
 
@@ -86,6 +89,7 @@ static gw_status load(const gw_sweep_params *src, sweep_in *in)
 {
     gw_status st;
     if (!src) return GW_EINVAL;
+    in->plaw = NULL;
     (void)gw_sweep_params_init(&in->q);
     st = gwi_struct_in(&in->q, sizeof in->q, src, GWI_LAYOUT_SAME(gw_sweep_params));
     if (st != GW_OK) return st;
@@ -219,7 +223,8 @@ static void set_nan(gw_sweep_result *r)
 }
 
 /* Computes point `index` of a checked sweep into *r (padding zeroed). */
-static void compute_point(const gw_sweep_params *p, const grid *g, size_t index, gw_sweep_result *r)
+static void compute_point(const gw_sweep_params *p, const gw_pto_law *law, const grid *g, size_t index,
+                          gw_sweep_result *r)
 {
     gw_gyro_params gyro = *p->gyro;
     gw_pto_params pto = *p->pto;
@@ -268,6 +273,12 @@ static void compute_point(const gw_sweep_params *p, const grid *g, size_t index,
     r->window = (double)nwin * p->sim->dt;
 
     st = gw_sim_create(p->sim, p->hull, &gyro, &pto, &p->waves[r->i_wave], &sim);
+    if (st == GW_OK && law) {
+        /* the point's gains in the caller's law (ratings, limiting, spring) */
+        gw_pto_law l = *law;
+        l.stiffness = pto.stiffness, l.damping = pto.damping;
+        st = gw_sim_set_pto_law(sim, &l);
+    }
     if (st == GW_OK) st = gw_sim_get_energy(sim, &ebeg);
     if (st == GW_OK) st = gw_sim_step(sim, ntot - nwin);
     if (st == GW_OK) st = gw_sim_get_energy(sim, &e0);
@@ -288,6 +299,9 @@ static void compute_point(const gw_sweep_params *p, const grid *g, size_t index,
     r->mean_power = (e1.pto_energy - e0.pto_energy) / r->window;
     r->rms_power = sqrt(s.sum_p2 / (double)s.n);
     r->peak_power = s.pow_hi.best;
+    /* a rated law holds |T eps'| <= power_max at every instant; the parabolic
+       refinement of the sampled peak would overshoot its flat top */
+    if (law && r->peak_power > law->power_max) r->peak_power = law->power_max;
     r->damping_peak_power = s.dpow_hi.best;
     r->pitch_amp = 0.5 * (s.pitch_hi.best + s.pitch_lo.best);
     r->precession_amp = 0.5 * (s.eps_hi.best + s.eps_lo.best);
@@ -313,7 +327,7 @@ gw_status gw_sweep_point(const gw_sweep_params *p, size_t index, gw_sweep_result
     st = check_all(p, &in, &g);
     if (st != GW_OK) return st;
     if (index >= g.count) return GW_ESIZE;
-    compute_point(&in.q, &g, index, &r);
+    compute_point(&in.q, NULL, &g, index, &r);
     if (r.status == GW_ENOMEM) return GW_ENOMEM;
     return gwi_struct_out(out, &r, sizeof r);
 }
@@ -321,6 +335,7 @@ gw_status gw_sweep_point(const gw_sweep_params *p, size_t index, gw_sweep_result
 /* ---- thread pool -------------------------------------------------------------------- */
 typedef struct pool {
     const gw_sweep_params *p;
+    const gw_pto_law *law;
     const grid *g;
     unsigned char *res; /* the caller's array */
     size_t stride;      /* its entries' size: results[0].struct_size */
@@ -340,7 +355,7 @@ static void *worker(void *arg)
         pthread_mutex_unlock(&w->mu);
         if (k >= w->nshard) break;
         idx = w->p->shard_index + k * w->p->shard_count;
-        compute_point(w->p, w->g, idx, &r);
+        compute_point(w->p, w->law, w->g, idx, &r);
         {
             unsigned char *e = w->res + idx * w->stride;
             memcpy(e, &w->stride, sizeof w->stride);
@@ -364,7 +379,7 @@ static unsigned online_cpus(void)
     return 1;
 }
 
-gw_status gw_sweep_run(const gw_sweep_params *p, gw_sweep_result *results, size_t cap)
+static gw_status run(const gw_sweep_params *p, const gw_pto_law *law, gw_sweep_result *results, size_t cap)
 {
     grid g;
     gw_status st;
@@ -376,12 +391,15 @@ gw_status gw_sweep_run(const gw_sweep_params *p, gw_sweep_result *results, size_
     if ((st = gwi_struct_out_check(results)) != GW_OK) return st;
     stride = results[0].struct_size;
     st = check_all(p, &in, &g);
+    if (st == GW_OK && law) st = gwi_pto_law_in(&in.law, law);
     if (st != GW_OK) return st;
+    if (law) in.plaw = &in.law;
     if (cap < g.count) return GW_ENOMEM;
     if (g.count > 0 && g.count - 1 > SIZE_MAX / stride) return GW_ESIZE;
     p = &in.q;
     memset(&w, 0, sizeof w);
     w.p = p;
+    w.law = in.plaw;
     w.g = &g;
     w.res = (unsigned char *)results;
     w.stride = stride;
@@ -405,4 +423,16 @@ gw_status gw_sweep_run(const gw_sweep_params *p, gw_sweep_result *results, size_
     free(tid);
     pthread_mutex_destroy(&w.mu);
     return w.nomem ? GW_ENOMEM : GW_OK;
+}
+
+gw_status gw_sweep_run(const gw_sweep_params *p, gw_sweep_result *results, size_t cap)
+{
+    return run(p, NULL, results, cap);
+}
+
+gw_status gw_sweep_run_law(const gw_sweep_params *p, const gw_pto_law *law, gw_sweep_result *results,
+                           size_t cap)
+{
+    if (!law) return GW_EINVAL;
+    return run(p, law, results, cap);
 }
