@@ -11,6 +11,14 @@
  * - small irregular scatter: the optimum is at least as good as the best
  *   feasible point of a dense grid over the same variables; after the
  *   time-domain refinement every constraint holds in the time domain;
+ * - a schedule refined in the time domain: each sea state's gains at least
+ *   as good as the stage-1 schedule's in the time domain, constraints held,
+ *   gw_design_evaluate agrees, the same on 1 and 2 threads;
+ * - the precession limit setting as a decision variable (limiting damping)
+ *   and a PTO that holds its power rating: constraints hold in the time
+ *   domain, the setting acts, gw_design_evaluate agrees;
+ * - the first v0.2.0 gw_design_params layout is accepted (defaults for the
+ *   new fields);
  * - same inputs, same optimum, bit for bit;
  * - infeasible constraints and inverted bounds: GW_EINVAL, nothing written.
  */
@@ -359,6 +367,172 @@ static void test_reproducible(void **state)
     gw_design_scatter_free(s);
 }
 
+static void test_schedule_refined_in_the_time_domain(void **state)
+{
+    (void)state;
+    gw_design_scatter *s = small_scatter();
+    gw_design_params p;
+    site_params(&p, s);
+    p.pto_mode = GW_DESIGN_PTO_SCHEDULE;
+    p.power_max = 1500.0;
+    p.duration = 80.0, p.window = 60.0;
+    p.threads = 2;
+    p.refine_evals = 10;
+    gw_design_result r0 = {.struct_size = sizeof r0}, r = {.struct_size = sizeof r}, e = {.struct_size = sizeof e};
+    gw_design_sea s0[4], sr[4], es[4];
+    for (int i = 0; i < 4; ++i)
+        s0[i].struct_size = sr[i].struct_size = es[i].struct_size = sizeof(gw_design_sea);
+    gw_assert_ok(gw_design_optimize(&p, &r0, s0, 4)); /* stage 1 only */
+    double k0[4], c0[4], k[4], c[4];
+    for (int i = 0; i < 4; ++i) k0[i] = s0[i].stiffness, c0[i] = s0[i].damping;
+    /* the stage-1 schedule in the time domain: the refinement's start */
+    gw_assert_ok(gw_design_evaluate(&p, r0.spin_inertia, r0.spin_speed, 4, k0, c0, GW_DESIGN_STAGE_TIME_DOMAIN,
+                                    &e, es, 4));
+    p.refine = 1;
+    gw_assert_ok(gw_design_optimize(&p, &r, sr, 4));
+    assert_int_equal(r.refined, 1);
+    assert_true(r.spin_inertia == r0.spin_inertia && r.spin_speed == r0.spin_speed);
+    assert_true(r.evaluations_time >= 4 && r.evaluations_time <= 4 * p.refine_evals);
+    print_message("schedule: stage 1 %.6g W (time domain %.6g W), refined %.6g W in %zu runs\n",
+                  r0.mean_net_power, e.mean_net_power, r.mean_net_power, r.evaluations_time);
+    for (int i = 0; i < 4; ++i) {
+        print_message("  sea %d: k %.4g -> %.4g, c %.4g -> %.4g, net %.5g -> %.5g W, eps %.1f deg\n", i, k0[i],
+                      sr[i].stiffness, c0[i], sr[i].damping, es[i].net_power, sr[i].net_power,
+                      sr[i].precession * 180 / PI);
+        assert_true(isnan(sr[i].setting));
+        assert_int_equal(sr[i].status, GW_OK);
+        /* the start is evaluated and only a strictly better feasible point replaces it */
+        if (es[i].precession <= p.precession_limit && es[i].peak_power <= p.power_max)
+            assert_true(sr[i].net_power >= es[i].net_power);
+        assert_true(sr[i].precession <= p.precession_limit);
+        assert_true(sr[i].peak_power <= p.power_max);
+        k[i] = sr[i].stiffness, c[i] = sr[i].damping;
+    }
+    assert_true(r.mean_net_power > e.mean_net_power);
+    /* the refined schedule evaluated independently */
+    gw_assert_ok(gw_design_evaluate(&p, r.spin_inertia, r.spin_speed, 4, k, c, GW_DESIGN_STAGE_TIME_DOMAIN, &e,
+                                    es, 4));
+    gw_assert_near(e.mean_net_power, r.mean_net_power, 1e-12, 0);
+    for (int i = 0; i < 4; ++i) gw_assert_near(es[i].net_power, sr[i].net_power, 1e-12, 0);
+    /* one thread: the same optimum bit for bit */
+    gw_design_result r1 = {.struct_size = sizeof r1};
+    p.threads = 1;
+    gw_assert_ok(gw_design_optimize(&p, &r1, NULL, 0));
+    assert_memory_equal(&r1, &r, sizeof r);
+    gw_design_scatter_free(s);
+}
+
+static void test_limit_setting_and_power_saturation(void **state)
+{
+    (void)state;
+    gw_design_scatter *s = small_scatter();
+    gw_design_params p;
+    site_params(&p, s);
+    p.power_max = 1500.0;
+    p.refine = 1;
+    p.refine_evals = 12;
+    p.duration = 80.0, p.window = 60.0;
+    p.threads = 2;
+    gw_design_result a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b}, e = {.struct_size = sizeof e};
+    gw_assert_ok(gw_design_optimize(&p, &a, NULL, 0)); /* no setting, power rating as a constraint */
+    assert_true(isnan(a.setting));
+    /* the setting free in [30, 60] deg */
+    p.setting_min = 30.0 * PI / 180.0, p.setting_max = p.precession_limit;
+    gw_design_sea sb[4];
+    for (int i = 0; i < 4; ++i) sb[i].struct_size = sizeof sb[i];
+    gw_assert_ok(gw_design_optimize(&p, &b, sb, 4));
+    print_message("setting: none %.6g W (k %.4g c %.4g); free %.6g W (k %.4g c %.4g, L %.2f deg, max eps %.2f "
+                  "deg, active 0x%x)\n",
+                  a.mean_net_power, a.stiffness, a.damping, b.mean_net_power, b.stiffness, b.damping,
+                  b.setting * 180 / PI, b.max_precession * 180 / PI, b.active);
+    assert_true(b.setting >= p.setting_min && b.setting <= p.setting_max);
+    assert_true(b.max_precession <= p.precession_limit);
+    for (int i = 0; i < 4; ++i) {
+        assert_true(sb[i].setting == b.setting);
+        assert_true(sb[i].peak_power <= p.power_max);
+    }
+    /* evaluated at that setting: the same; without it: the limiting damping acted */
+    gw_design_params q = p;
+    q.setting_min = q.setting_max = b.setting;
+    gw_assert_ok(gw_design_evaluate(&q, b.spin_inertia, b.spin_speed, 1, &b.stiffness, &b.damping,
+                                    GW_DESIGN_STAGE_TIME_DOMAIN, &e, NULL, 0));
+    gw_assert_near(e.mean_net_power, b.mean_net_power, 1e-12, 0);
+    assert_true(e.setting == b.setting);
+    q.setting_min = q.setting_max = NAN;
+    gw_assert_ok(gw_design_evaluate(&q, b.spin_inertia, b.spin_speed, 1, &b.stiffness, &b.damping,
+                                    GW_DESIGN_STAGE_TIME_DOMAIN, &e, NULL, 0));
+    print_message("  at the same gains without limiting damping: %.6g W, max eps %.2f deg\n", e.mean_net_power,
+                  e.max_precession * 180 / PI);
+    if (b.max_precession > p.limit_onset * b.setting) assert_true(e.max_precession > b.max_precession);
+    else assert_true(e.max_precession == b.max_precession);
+
+    /* a PTO that holds its power rating (clips |T eps'|): where it clips, the
+       gimbal is braked less and runs past the precession limit (measured:
+       122 deg in Hs 1 m, Tp 1.5 s at a rating 9 % below the unrated peak),
+       so the site is infeasible in the time domain: a clear status, nothing
+       written. A rating it never reaches changes nothing. */
+    gw_design_params r = p;
+    r.setting_min = r.setting_max = NAN;
+    gw_test_log log;
+    memset(&log, 0, sizeof log);
+    r.log = gw_test_log_fn, r.log_user = &log;
+    gw_design_result c = {.struct_size = sizeof c}, d = {.struct_size = sizeof d};
+    gw_design_sea sc[4];
+    for (int i = 0; i < 4; ++i) sc[i].struct_size = sizeof sc[i];
+    r.refine = 0;
+    r.power_max = INFINITY;
+    gw_assert_ok(gw_design_optimize(&r, &d, sc, 4));
+    double pk = 0;
+    for (int i = 0; i < 4; ++i) pk = fmax(pk, sc[i].peak_power);
+    r.power_max = 0.91 * pk, r.power_saturates = 1;
+    gw_assert_ok(gw_design_optimize(&r, &c, NULL, 0));
+    assert_memory_equal(&c, &d, offsetof(gw_design_result, active)); /* the linear stage ignores it */
+    gw_assert_ok(gw_design_evaluate(&r, c.spin_inertia, c.spin_speed, 1, &c.stiffness, &c.damping,
+                                    GW_DESIGN_STAGE_TIME_DOMAIN, &e, sc, 4));
+    print_message("power rating %.4g W held by the PTO: max eps %.1f deg at the linear optimum\n", r.power_max,
+                  e.max_precession * 180 / PI);
+    assert_true(e.max_precession > r.precession_limit);
+    assert_true(e.active & GW_DESIGN_ACTIVE_POWER);
+    for (int i = 0; i < 4; ++i) assert_true(sc[i].peak_power <= r.power_max);
+    r.refine = 1;
+    memset(&c, 0x77, sizeof c);
+    c.struct_size = sizeof c;
+    gw_design_result keep = c;
+    gw_assert_status(gw_design_optimize(&r, &c, NULL, 0), GW_EINVAL);
+    assert_true(gw_test_log_contains(&log, "infeasible in the time domain"));
+    assert_memory_equal(&c, &keep, sizeof c);
+    /* a rating above every peak: the same refined design as without one */
+    r.power_max = 10.0 * pk;
+    gw_assert_ok(gw_design_optimize(&r, &c, NULL, 0));
+    r.power_max = INFINITY, r.power_saturates = 0;
+    gw_assert_ok(gw_design_optimize(&r, &d, NULL, 0));
+    assert_true(c.mean_net_power == d.mean_net_power && c.damping == d.damping);
+    gw_design_scatter_free(s);
+}
+
+static void test_first_v020_layout_accepted(void **state)
+{
+    (void)state;
+    gw_design_scatter *s = small_scatter();
+    gw_design_params p;
+    site_params(&p, s);
+    p.global_evals = 60, p.local_evals = 40;
+    gw_design_result a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
+    gw_assert_ok(gw_design_optimize(&p, &a, NULL, 0));
+    gw_design_params old = p;
+    old.struct_size = offsetof(gw_design_params, setting_min);
+    old.setting_min = old.setting_max = 1.0, old.power_saturates = 7; /* beyond the old size: not read */
+    gw_assert_ok(gw_design_optimize(&old, &b, NULL, 0));
+    assert_memory_equal(&a, &b, sizeof a);
+    old.struct_size = offsetof(gw_design_params, setting_min) - sizeof(double);
+    memset(&b, 0x5a, sizeof b);
+    b.struct_size = sizeof b;
+    gw_design_result keep = b;
+    gw_assert_status(gw_design_optimize(&old, &b, NULL, 0), GW_EINVAL);
+    assert_memory_equal(&b, &keep, sizeof b);
+    gw_design_scatter_free(s);
+}
+
 static void test_infeasible_and_bad_input(void **state)
 {
     (void)state;
@@ -403,6 +577,26 @@ static void test_infeasible_and_bad_input(void **state)
     p.excitation_flat = 0.0;
     gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
     p.excitation_flat = GW_PAPER_MOMENT;
+    /* the precession limit setting and the time-domain PTO */
+    p.setting_min = 1.0, p.setting_max = 0.5; /* inverted */
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    assert_true(gw_test_log_contains(&log, "setting"));
+    p.setting_min = -0.1, p.setting_max = 0.5;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    p.setting_min = 0.1, p.setting_max = INFINITY;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_ENONFINITE);
+    p.setting_min = p.setting_max = NAN;
+    p.limit_onset = 1.0;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    p.limit_onset = NAN;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_ENONFINITE);
+    p.limit_onset = 0.7;
+    p.limit_gain = -1.0;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    p.limit_gain = 50.0;
+    p.power_saturates = 2;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    p.power_saturates = 0;
     gw_assert_status(gw_design_optimize(&p, &r, seas, 3), GW_EINVAL);  /* cap too small */
     gw_assert_status(gw_design_optimize(NULL, &r, seas, 4), GW_EINVAL);
     gw_assert_status(gw_design_optimize(&p, NULL, seas, 4), GW_EINVAL);
@@ -475,6 +669,9 @@ int main(void)
         cmocka_unit_test_setup(test_unstable_case_refused_and_avoided, setup),
         cmocka_unit_test_setup(test_scatter_beats_dense_grid, setup),
         cmocka_unit_test_setup(test_time_domain_refinement_constraints_hold, setup),
+        cmocka_unit_test_setup(test_schedule_refined_in_the_time_domain, setup),
+        cmocka_unit_test_setup(test_limit_setting_and_power_saturation, setup),
+        cmocka_unit_test_setup(test_first_v020_layout_accepted, setup),
         cmocka_unit_test_setup(test_reproducible, setup),
         cmocka_unit_test_setup(test_infeasible_and_bad_input, setup),
         cmocka_unit_test_setup(test_allocation_failures, setup),

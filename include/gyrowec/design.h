@@ -13,8 +13,12 @@
  * LN_COBYLA with them) on the linear frequency-domain model integrated over
  * the spectrum of each sea state (the wave components of gw_sea_wave, fixed
  * seed); stage 2 (optional), a local refinement (LN_COBYLA) on the
- * time-domain model chosen by gyro->model through gw_sweep_run (one sweep of
- * all sea states per evaluation, on threads). Every step is deterministic:
+ * time-domain model chosen by gyro->model through gw_sweep_run_law: in ONE
+ * mode one sweep of all sea states per evaluation (on threads), in SCHEDULE
+ * mode one COBYLA per sea state at the stage-1 device (the sea states on
+ * threads); the PTO law there has the torque rating, optionally the power
+ * rating and the limiting damping of a precession limit setting (a decision
+ * variable when its range is open). Every step is deterministic:
  * the same inputs give the same optimum bit for bit (NLopt's DIRECT, BOBYQA
  * and COBYLA use no random numbers; the sweep is thread-count independent).
  *
@@ -135,6 +139,7 @@ typedef enum gw_design_pto_mode {
 #define GW_DESIGN_ACTIVE_SPEED 0x10u      /**< spin speed at its upper bound (max speed or rim speed) */
 #define GW_DESIGN_ACTIVE_INERTIA 0x20u    /**< spin inertia at a bound of its range */
 #define GW_DESIGN_ACTIVE_GAINS 0x40u      /**< a PTO gain at a bound of its range */
+#define GW_DESIGN_ACTIVE_SETTING 0x80u    /**< the precession limit setting at a bound of its range */
 
 /** Progress callback: stage 1 (linear) or 2 (time domain), evaluations done, budget. */
 typedef void (*gw_design_progress_fn)(void *user, int stage, size_t done, size_t budget);
@@ -209,6 +214,23 @@ typedef struct gw_design_params {
     void *log_user;
     gw_design_progress_fn progress; /**< optional */
     void *progress_user;
+
+    /* the time-domain PTO (fields added after the first v0.2.0 layout, which
+       is still accepted: its struct_size gives these their defaults) */
+    double setting_min, setting_max; /**< precession limit setting L [rad] of the PTO's limiting
+                                        damping (control.h's precession_limit): c(eps) = c (1 +
+                                        limit_gain u^3), u = (|eps| - x0)/(L - x0), x0 = limit_onset L.
+                                        Default NAN, NAN: no limiting damping. min = max (or one NAN):
+                                        a fixed setting; min < max: a decision variable of the
+                                        time-domain stage (one per sea state in SCHEDULE mode). The
+                                        linear stage does not model it; precession_limit stays the
+                                        hard limit on max |eps|. 0 < min <= max, finite. */
+    double limit_onset;            /**< x0 / L, in (0, 1); default 0.7 (control.h's default) */
+    double limit_gain;             /**< g_L >= 0, finite; default 50 (control.h's default) */
+    int power_saturates;           /**< 1 = the time-domain PTO holds its power rating (the law clips
+                                        |T eps'| at power_max, as gw_control does) and the power rating
+                                        is not a constraint in either stage (the linear stage ignores
+                                        it); 0 (default) = the peak shaft power is a constraint */
 } gw_design_params;
 
 /** The optimum (output struct: the caller sets struct_size). */
@@ -230,7 +252,10 @@ typedef struct gw_design_result {
     int refined;                   /**< 1 when stage 2 ran and its figures are reported */
     double max_real_eig;           /**< largest Re(lambda) over the design's gains [1/s] (< 0) */
     size_t evaluations_linear;     /**< stage 1 objective evaluations */
-    size_t evaluations_time;       /**< stage 2 evaluations (each = one sweep of all sea states) */
+    size_t evaluations_time;       /**< stage 2 evaluations: ONE mode, sweeps of all sea states; SCHEDULE
+                                        mode, single sea-state runs summed over the sea states */
+    double setting;                /**< precession limit setting L [rad] (ONE mode; SCHEDULE: the
+                                        probability-weighted mean), NAN when there is none */
 } gw_design_result;
 
 /** One sea state of a design (output struct: each element's struct_size is
@@ -249,6 +274,7 @@ typedef struct gw_design_sea {
     double peak_power;             /**< peak shaft power [W] */
     double motor_peak_power;       /**< peak spin-motor electrical power [W] */
     int status;                    /**< gw_status of the time-domain run (GW_OK when not refined) */
+    double setting;                /**< precession limit setting L in this sea state [rad], NAN if none */
 } gw_design_sea;
 
 /**
@@ -269,7 +295,8 @@ typedef enum gw_design_stage {
  * @param spin_inertia J [kg m^2], > 0; spin_speed [rad/s], finite.
  * @param n_gains     1 (one set) or the scatter's size (a schedule).
  * @param stiffness,damping n_gains gains [N m/rad], [N m s/rad] (c >= 0).
- * @param stage       a gw_design_stage.
+ * @param stage       a gw_design_stage; the time domain runs with the precession limit
+ *                    setting L = setting_max (set setting_min = setting_max to evaluate one).
  * @param out         receives the figures (max_real_eig, active); untouched on failure.
  * @param seas        caller array of cap sea-state records (stride seas[0].struct_size), or NULL.
  * @param cap         entries in seas (>= the scatter size when seas is not NULL).
@@ -283,7 +310,11 @@ GW_API gw_status gw_design_evaluate(const gw_design_params *p, double spin_inert
                                     int stage, gw_design_result *out, gw_design_sea *seas, size_t cap);
 
 /**
- * @brief Optimise the design (stage 1, then stage 2 when p->refine).
+ * @brief Optimise the design (stage 1, then stage 2 when p->refine). In SCHEDULE
+ *        mode stage 2 tunes each sea state's (k, c[, L]) at the stage-1 device
+ *        (J, speed), starting from the stage-1 schedule, p->refine_evals runs per
+ *        sea state; with shard_count > 1 each process tunes its sea states and
+ *        combine is called once, at the end.
  * @param out  receives the optimum; untouched on failure.
  * @param seas caller array of cap records (stride seas[0].struct_size) for the
  *             power matrix and the gains per sea state, or NULL.

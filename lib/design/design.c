@@ -5,13 +5,18 @@
  * within the ratings, by a deterministic global search (NLopt GN_DIRECT_L)
  * and a local polish (LN_BOBYQA / LN_COBYLA) on the linear frequency-domain
  * model, then an optional local refinement (LN_COBYLA) on the time-domain
- * model through gw_sweep_run. Only asymptotically stable gains
+ * model through gw_sweep_run_law (one sweep of every sea state per
+ * evaluation for one PTO set; one COBYLA per sea state, on threads, for a
+ * schedule). Only asymptotically stable gains
  * (gw_linear_stability) are accepted. docs/design.md gives every formula:
  * the Gaussian-product estimate of the generator's reactive losses, the
  * peak estimates of the linear stage and the automatic bounds.
  */
 #include <complex.h>
 #include <math.h>
+#include <pthread.h>
+#include <stddef.h>
+#include <unistd.h>
 #include <stdlib.h>
 #include <string.h>
 #include <stdio.h>
@@ -22,6 +27,7 @@
 
 #include "common/gw_internal.h"
 #include "design/design_internal.h"
+#include "pto/pto_internal.h"
 #include <gyrowec/analysis.h>
 #include <gyrowec/sweep.h>
 
@@ -84,8 +90,21 @@ gw_status gw_design_params_init(gw_design_params *p)
     p->threads = 0;
     p->shard_index = 0;
     p->shard_count = 1;
+    p->setting_min = p->setting_max = NAN;
+    p->limit_onset = 0.7;
+    p->limit_gain = 50.0;
+    p->power_saturates = 0;
     return GW_OK;
 }
+
+/* The first v0.2.0 layout ended with progress_user; setting_min (a double)
+   starts where its sizeof ended. */
+#define GWI_DESIGN_OLD_END (offsetof(gw_design_params, progress_user) + sizeof(void *))
+#define GWI_DESIGN_OLD_SIZE offsetof(gw_design_params, setting_min)
+_Static_assert(GWI_DESIGN_OLD_SIZE ==
+                   (GWI_DESIGN_OLD_END + _Alignof(gw_design_params) - 1) / _Alignof(gw_design_params) *
+                       _Alignof(gw_design_params),
+               "the first v0.2.0 gw_design_params layout is a prefix of this one");
 
 /* ---- the problem, precomputed -------------------------------------------------- */
 typedef struct sea_data {
@@ -98,7 +117,8 @@ typedef struct sea_data {
 } sea_data;
 
 typedef struct problem {
-    const gw_design_params *p;
+    const gw_design_params *p;    /* &pc */
+    gw_design_params pc;          /* the caller's params (any accepted layout) */
     size_t ns;
     sea_data *sea;
     double ratio, igx, igy;
@@ -106,6 +126,8 @@ typedef struct problem {
     double k_lo, k_hi, c_lo, c_hi; /* c bounds; when c_scaled, bounds of c / H^2 */
     int c_scaled;
     int regular;
+    double l_lo, l_hi;            /* precession limit setting range (NAN: none) */
+    int free_l;                   /* the setting is a time-domain decision variable */
     double bound;                 /* sum p_s (absorption bound of sea s) [W] */
     double flux;                  /* sum p_s flux_s */
     /* optimiser state */
@@ -117,7 +139,7 @@ typedef struct problem {
     gw_status fail;               /* first hard failure inside a callback */
     /* best feasible point seen (deterministic: strict improvement only) */
     double best_f;
-    double best_x[4];
+    double best_x[5];
     int have_best;
     gw_sweep_result *td;          /* time-domain results, ns */
 } problem;
@@ -144,7 +166,6 @@ static int limit_ok(double x) { return !isnan(x) && x > 0.0; }
 static gw_status check_params(const gw_design_params *p)
 {
     gw_status st;
-    if (!p || p->struct_size != sizeof(gw_design_params)) return GW_EINVAL;
     if (!p->hull || !p->gyro || !p->scatter) return GW_EINVAL;
     st = gw_hull_params_check(p->hull);
     if (st == GW_OK) st = gw_gyro_params_check(p->gyro);
@@ -176,6 +197,16 @@ static gw_status check_params(const gw_design_params *p)
         return GW_EINVAL;
     if (p->rim_radius < 0.0 || isnan(p->rim_radius) || (p->rim_radius > 0.0 && !finite_pos(p->rim_speed_max)))
         return GW_EINVAL;
+    if ((!isnan(p->setting_min) && !finite_pos(p->setting_min)) ||
+        (!isnan(p->setting_max) && !finite_pos(p->setting_max)) ||
+        (!isnan(p->setting_min) && !isnan(p->setting_max) && p->setting_min > p->setting_max)) {
+        dlog(p, GW_EINVAL, "design: precession limit setting range [%g, %g] is empty or not positive",
+             p->setting_min, p->setting_max);
+        return isinf(p->setting_min) || isinf(p->setting_max) ? GW_ENONFINITE : GW_EINVAL;
+    }
+    if (!(p->limit_onset > 0.0 && p->limit_onset < 1.0) || !isfinite(p->limit_gain) || p->limit_gain < 0.0 ||
+        (p->power_saturates != 0 && p->power_saturates != 1))
+        return isnan(p->limit_onset) || isnan(p->limit_gain) ? GW_ENONFINITE : GW_EINVAL;
     return GW_OK;
 }
 
@@ -194,15 +225,24 @@ static gw_status range(const gw_design_params *p, double lo, double hi, double b
     return GW_OK;
 }
 
-static gw_status problem_setup(const gw_design_params *p, problem *pb)
+static gw_status problem_setup(const gw_design_params *src, problem *pb)
 {
-    gw_status st = check_params(p);
+    gw_status st;
     const gw_gyro_params *g;
+    const gw_design_params *p;
     double te_over_tp = 1.0;
+    if (!src) return GW_EINVAL;
+    memset(pb, 0, sizeof *pb);
+    (void)gw_design_params_init(&pb->pc);
+    st = gwi_struct_in(&pb->pc, sizeof pb->pc, src, GWI_DESIGN_OLD_SIZE, GWI_DESIGN_OLD_END);
+    if (st != GW_OK) return st;
+    p = pb->p = &pb->pc;
+    st = check_params(p);
     if (st != GW_OK) return st;
     g = p->gyro;
-    memset(pb, 0, sizeof *pb);
-    pb->p = p;
+    pb->l_lo = isnan(p->setting_min) ? p->setting_max : p->setting_min;
+    pb->l_hi = isnan(p->setting_max) ? p->setting_min : p->setting_max;
+    pb->free_l = !isnan(pb->l_lo) && pb->l_hi > pb->l_lo;
     pb->ns = p->scatter->n;
     pb->regular = p->sea_kind == GW_DESIGN_SEA_REGULAR;
     pb->ratio = isnan(p->transverse_ratio) ? (double)g->transverse_inertia / (double)g->spin_inertia
@@ -481,28 +521,100 @@ static void eval_linear(const problem *pb, size_t s, double j, double w, double 
     eval_linear_h(pb, s, j, w, h * df(hi), k, c, o);
 }
 
-/* ---- time-domain model: one sweep of the given sea states ---------------------------- */
-static gw_status eval_td(problem *pb, double j, double w, const double *k, const double *c, size_t ngain,
-                         sea_eval *o)
+/* ---- time-domain model ------------------------------------------------------------------ */
+/* The time-domain PTO law without its gains: the torque rating, the power
+   rating when it saturates, the limiting damping of setting L (NAN: none). */
+static void td_law(const problem *pb, double L, gw_pto_law *law)
 {
     const gw_design_params *p = pb->p;
+    (void)gw_pto_law_init(law);
+    law->torque_max = p->torque_max;
+    if (p->power_saturates) law->power_max = p->power_max;
+    if (!isnan(L)) {
+        law->limit_onset = p->limit_onset * L;
+        law->limit_inv_span = 1.0 / (L - law->limit_onset);
+        law->limit_gain = p->limit_gain;
+    }
+}
+
+typedef struct td_setup {
     gw_sweep_params sp;
     gw_sim_params sim;
-    gw_gyro_params gyro = *p->gyro;
-    gw_pto_params pto;
+    gw_gyro_params gyro;
+    gw_pto_law law;
+} td_setup;
+
+static void td_prepare(const problem *pb, double j, double w, double L, td_setup *t)
+{
+    const gw_design_params *p = pb->p;
+    gw_sweep_params_init(&t->sp);
+    gw_sim_params_init(&t->sim);
+    t->sim.dt = p->dt;
+    t->gyro = *p->gyro;
+    t->gyro.spin_inertia = j;
+    t->gyro.transverse_inertia = pb->ratio * j;
+    t->gyro.spin_speed = w;
+    td_law(pb, L, &t->law);
+    t->sp.sim = &t->sim, t->sp.hull = p->hull, t->sp.gyro = &t->gyro, t->sp.pto = NULL;
+    t->sp.duration = p->duration;
+    t->sp.window = p->window;
+    t->sp.threads = p->threads;
+}
+
+/* sea state s of a time-domain result r into *o */
+static void td_convert(const problem *pb, size_t s, const gw_sweep_result *r, double j, double w, double k,
+                       double c, sea_eval *o)
+{
+    const gw_design_params *p = pb->p;
+    sea_eval lin;
+    (void)j;
+    eval_linear(pb, s, j, w, k, c, &lin);
+    o->status = r->status;
+    if (r->status != GW_OK) {
+        o->mean = o->net = o->prec = o->ppeak = o->motor = NAN;
+        o->torque = lin.torque;
+        return;
+    }
+    o->mean = r->mean_power;
+    if (pb->regular) {
+        double b2 = 2.0 * (r->rms_power * r->rms_power - r->mean_power * r->mean_power);
+        o->net = net_sine(r->mean_power, sqrt(fmax(b2, 0.0)), p->generator_efficiency);
+    } else {
+        double s2 = r->rms_power * r->rms_power - 2.0 * r->mean_power * r->mean_power;
+        o->net = net_gauss(r->mean_power, sqrt(fmax(s2, 0.0)), p->generator_efficiency);
+    }
+    o->prec = r->precession_max;
+    o->ppeak = r->peak_power;
+    o->torque = fmin(lin.torque, p->torque_max); /* the simulator saturates it */
+    o->motor = r->motor_torque_peak * fabs(w) / p->motor_efficiency;
+}
+
+/* One sea state in the time domain on the calling thread (reentrant). */
+static gw_status td_one(const problem *pb, size_t s, double j, double w, double k, double c, double L,
+                        sea_eval *o)
+{
+    td_setup t;
+    gw_sweep_result r = {.struct_size = sizeof r};
     gw_status st;
-    gw_sweep_params_init(&sp);
-    gw_sim_params_init(&sim);
-    gw_pto_params_init(&pto);
-    sim.dt = p->dt;
-    gyro.spin_inertia = j;
-    gyro.transverse_inertia = pb->ratio * j;
-    gyro.spin_speed = w;
-    pto.torque_max = p->torque_max;
-    sp.sim = &sim, sp.hull = p->hull, sp.gyro = &gyro, sp.pto = &pto;
-    sp.duration = p->duration;
-    sp.window = p->window;
-    sp.threads = p->threads;
+    td_prepare(pb, j, w, L, &t);
+    t.sp.threads = 1;
+    t.sp.n_waves = 1, t.sp.waves = &pb->sea[s].wave, t.sp.wave_omega = &pb->sea[s].wp;
+    t.sp.n_stiffness = 1, t.sp.stiffness = &k, t.sp.n_damping = 1, t.sp.damping = &c;
+    st = gw_sweep_run_law(&t.sp, &t.law, &r, 1);
+    if (st != GW_OK) return st;
+    td_convert(pb, s, &r, j, w, k, c, o);
+    return GW_OK;
+}
+
+/* All sea states in the time domain: one sweep (one PTO set) or one run per
+   sea state (a schedule), this process's shard, then the combine. */
+static gw_status eval_td(problem *pb, double j, double w, const double *k, const double *c, double L,
+                         size_t ngain, sea_eval *o)
+{
+    const gw_design_params *p = pb->p;
+    td_setup t;
+    gw_status st;
+    td_prepare(pb, j, w, L, &t);
     double *wd = malloc(pb->ns * sizeof *wd);
     gw_wave *waves = malloc(pb->ns * sizeof *waves);
     if (!wd || !waves) {
@@ -515,16 +627,16 @@ static gw_status eval_td(problem *pb, double j, double w, const double *k, const
     memset(pb->td, 0, pb->ns * sizeof *pb->td);
     for (size_t s = 0; s < pb->ns; ++s) pb->td[s].struct_size = sizeof pb->td[s]; /* the stride */
     if (ngain == 1) {
-        sp.n_waves = pb->ns, sp.waves = waves, sp.wave_omega = wd;
-        sp.n_stiffness = 1, sp.stiffness = k, sp.n_damping = 1, sp.damping = c;
-        sp.shard_index = p->shard_index, sp.shard_count = p->shard_count;
-        st = gw_sweep_run(&sp, pb->td, pb->ns);
+        t.sp.n_waves = pb->ns, t.sp.waves = waves, t.sp.wave_omega = wd;
+        t.sp.n_stiffness = 1, t.sp.stiffness = k, t.sp.n_damping = 1, t.sp.damping = c;
+        t.sp.shard_index = p->shard_index, t.sp.shard_count = p->shard_count;
+        st = gw_sweep_run_law(&t.sp, &t.law, pb->td, pb->ns);
     } else {
         for (size_t s = 0; s < pb->ns && st == GW_OK; ++s) {
             if (s % p->shard_count != p->shard_index) continue;
-            sp.n_waves = 1, sp.waves = &waves[s], sp.wave_omega = &wd[s];
-            sp.n_stiffness = 1, sp.stiffness = &k[s], sp.n_damping = 1, sp.damping = &c[s];
-            st = gw_sweep_run(&sp, &pb->td[s], 1);
+            t.sp.n_waves = 1, t.sp.waves = &waves[s], t.sp.wave_omega = &wd[s];
+            t.sp.n_stiffness = 1, t.sp.stiffness = &k[s], t.sp.n_damping = 1, t.sp.damping = &c[s];
+            st = gw_sweep_run_law(&t.sp, &t.law, &pb->td[s], 1);
         }
     }
     free(wd), free(waves);
@@ -540,29 +652,8 @@ static gw_status eval_td(problem *pb, double j, double w, const double *k, const
             if (pb->td[s].status == GW_ENOMEM) st = GW_ENOMEM;
     }
     if (st != GW_OK) return st;
-    for (size_t s = 0; s < pb->ns; ++s) {
-        const gw_sweep_result *r = &pb->td[s];
-        sea_eval lin;
-        eval_linear(pb, s, j, w, k[ngain == 1 ? 0 : s], c[ngain == 1 ? 0 : s], &lin);
-        o[s].status = r->status;
-        if (r->status != GW_OK) {
-            o[s].mean = o[s].net = o[s].prec = o[s].ppeak = o[s].motor = NAN;
-            o[s].torque = lin.torque;
-            continue;
-        }
-        o[s].mean = r->mean_power;
-        if (pb->regular) {
-            double b2 = 2.0 * (r->rms_power * r->rms_power - r->mean_power * r->mean_power);
-            o[s].net = net_sine(r->mean_power, sqrt(fmax(b2, 0.0)), p->generator_efficiency);
-        } else {
-            double s2 = r->rms_power * r->rms_power - 2.0 * r->mean_power * r->mean_power;
-            o[s].net = net_gauss(r->mean_power, sqrt(fmax(s2, 0.0)), p->generator_efficiency);
-        }
-        o[s].prec = r->precession_max;
-        o[s].ppeak = r->peak_power;
-        o[s].torque = fmin(lin.torque, p->torque_max); /* the simulator saturates it */
-        o[s].motor = r->motor_torque_peak * fabs(w) / p->motor_efficiency;
-    }
+    for (size_t s = 0; s < pb->ns; ++s)
+        td_convert(pb, s, &pb->td[s], j, w, k[ngain == 1 ? 0 : s], c[ngain == 1 ? 0 : s], &o[s]);
     return GW_OK;
 }
 
@@ -583,7 +674,8 @@ static void constraints(const problem *pb, const sea_eval *o, size_t n, double g
     g[0] = isinf(p->precession_limit) ? -1.0 : mp / p->precession_limit - 1.0;
     /* the time domain saturates the torque at the rating: not a constraint there */
     g[1] = isinf(p->torque_max) || pb->stage == 2 ? -1.0 : mt / p->torque_max - 1.0;
-    g[2] = isinf(p->power_max) ? -1.0 : mw / p->power_max - 1.0;
+    /* a saturating PTO holds its power rating: not a constraint then */
+    g[2] = isinf(p->power_max) || p->power_saturates ? -1.0 : mw / p->power_max - 1.0;
     g[3] = isinf(p->motor_power_max) ? -1.0 : mm / p->motor_power_max - 1.0;
     for (int i = 0; i < NCON; ++i)
         if (isnan(g[i])) g[i] = INFINITY;
@@ -611,7 +703,7 @@ static double stability_margin(const problem *pb, double j, double w, double k, 
 #ifdef GW_HAVE_NLOPT
 /* ---- the map from the unit box to the physical variables ------------------------------- */
 typedef struct point {
-    double j, w, k, c;
+    double j, w, k, c, L;
 } point;
 
 static point decode(const problem *pb, const double *x)
@@ -630,6 +722,9 @@ static point decode(const problem *pb, const double *x)
     } else {
         q.k = q.c = NAN;
     }
+    q.L = pb->l_hi;
+    if (pb->free_l && pb->stage == 2 && pb->p->pto_mode == GW_DESIGN_PTO_ONE)
+        q.L = pb->l_lo + (pb->l_hi - pb->l_lo) * x[i++];
     return q;
 }
 
@@ -691,9 +786,9 @@ static void inner_best(problem *pb, size_t s, double j, double w, double *k, dou
 
 /* evaluate a full design (linear or time domain) into per-sea records */
 static gw_status eval_design(problem *pb, int stage, double j, double w, const double *k, const double *c,
-                             size_t ngain, sea_eval *o)
+                             double L, size_t ngain, sea_eval *o)
 {
-    if (stage == 2) return eval_td(pb, j, w, k, c, ngain, o);
+    if (stage == 2) return eval_td(pb, j, w, k, c, L, ngain, o);
     for (size_t s = 0; s < pb->ns; ++s) eval_linear(pb, s, j, w, k[ngain == 1 ? 0 : s], c[ngain == 1 ? 0 : s], &o[s]);
     return GW_OK;
 }
@@ -707,12 +802,12 @@ static double total_net(const problem *pb, const sea_eval *o)
 
 /* ---- write the outputs -------------------------------------------------------------- */
 static void write_outputs(problem *pb, int stage, double j, double w, const double *k, const double *c,
-                          size_t ngain, const sea_eval *o, const sea_eval *lin, double lin_opt,
-                          gw_design_result *out, gw_design_sea *seas, size_t evl, size_t evt)
+                          const double *ls, size_t ngain, const sea_eval *o, const sea_eval *lin,
+                          double lin_opt, gw_design_result *out, gw_design_sea *seas, size_t evl, size_t evt)
 {
     const gw_design_params *p = pb->p;
     gw_design_result r;
-    double absorbed = 0, maxp = 0, maxre = -INFINITY, kk = 0, cc = 0, g[NCON];
+    double absorbed = 0, maxp = 0, maxre = -INFINITY, kk = 0, cc = 0, ll = 0, g[NCON];
     memset(&r, 0, sizeof r);
     for (size_t s = 0; s < pb->ns; ++s) {
         double mre;
@@ -721,11 +816,12 @@ static void write_outputs(problem *pb, int stage, double j, double w, const doub
         maxre = fmax(maxre, mre);
         absorbed += pb->sea[s].p * o[s].mean;
         maxp = fmax(maxp, o[s].prec);
-        kk += pb->sea[s].p * k[gi], cc += pb->sea[s].p * c[gi];
+        kk += pb->sea[s].p * k[gi], cc += pb->sea[s].p * c[gi], ll += pb->sea[s].p * ls[gi];
     }
     r.struct_size = out->struct_size;
     r.spin_inertia = j, r.spin_speed = w, r.transverse_inertia = pb->ratio * j;
     r.stiffness = kk, r.damping = cc;
+    r.setting = ngain == 1 ? ls[0] : ll;
     r.mean_net_power = total_net(pb, o);
     r.aep_kwh = r.mean_net_power * GWI_HOURS_PER_YEAR / 1000.0;
     r.mean_absorbed_power = absorbed;
@@ -746,8 +842,19 @@ static void write_outputs(problem *pb, int stage, double j, double w, const doub
             g[1] = mt / p->torque_max - 1.0;
         }
     }
+    if (p->power_saturates && !isinf(p->power_max)) {
+        /* a saturating rating is active when some sea state reaches it */
+        double mw = 0;
+        for (size_t s = 0; s < pb->ns; ++s) mw = fmax(mw, o[s].ppeak);
+        g[2] = mw / p->power_max - 1.0;
+    }
     for (int i = 0; i < NCON; ++i)
         if (g[i] > -GWI_ACTIVE_TOL) r.active |= 1u << i;
+    if (pb->free_l && stage == 2)
+        for (size_t i = 0; i < ngain; ++i)
+            if (ls[i] - pb->l_lo < GWI_ACTIVE_TOL * (pb->l_hi - pb->l_lo) ||
+                pb->l_hi - ls[i] < GWI_ACTIVE_TOL * (pb->l_hi - pb->l_lo))
+                r.active |= GW_DESIGN_ACTIVE_SETTING;
     if (pb->w_hi > pb->w_lo && w >= pb->w_hi * (1 - GWI_ACTIVE_TOL)) r.active |= GW_DESIGN_ACTIVE_SPEED;
     if (pb->j_hi > pb->j_lo && (j >= pb->j_hi * (1 - GWI_ACTIVE_TOL) || j <= pb->j_lo * (1 + GWI_ACTIVE_TOL)))
         r.active |= GW_DESIGN_ACTIVE_INERTIA;
@@ -783,6 +890,7 @@ static void write_outputs(problem *pb, int stage, double j, double w, const doub
             e.peak_power = o[s].ppeak;
             e.motor_peak_power = o[s].motor;
             e.status = o[s].status;
+            e.setting = ls[gi];
             memcpy(dst, &e, stride < sizeof e ? stride : sizeof e);
         }
     }
@@ -810,12 +918,14 @@ gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, dou
     problem pb;
     gw_status st;
     sea_eval *o = NULL, *lin = NULL;
+    double *ls = NULL;
     if (!stiffness || !damping || (stage != GW_DESIGN_STAGE_LINEAR && stage != GW_DESIGN_STAGE_TIME_DOMAIN))
         return GW_EINVAL;
     if (!isfinite(spin_inertia) || !isfinite(spin_speed)) return GW_ENONFINITE;
     if (!(spin_inertia > 0.0)) return GW_EINVAL;
     st = problem_setup(p, &pb);
     if (st != GW_OK) return st;
+    p = pb.p; /* the copy (any accepted layout) */
     st = check_outputs(&pb, out, seas, cap);
     if (st == GW_OK && n_gains != 1 && n_gains != pb.ns) st = GW_EINVAL;
     for (size_t i = 0; st == GW_OK && i < n_gains; ++i) {
@@ -831,19 +941,22 @@ gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, dou
     if (st == GW_OK) {
         o = calloc(pb.ns, sizeof *o);
         lin = calloc(pb.ns, sizeof *lin);
-        if (!o || !lin) st = GW_ENOMEM;
+        ls = malloc(n_gains * sizeof *ls);
+        if (!o || !lin || !ls) st = GW_ENOMEM;
+        else
+            for (size_t i = 0; i < n_gains; ++i) ls[i] = pb.l_hi;
     }
-    if (st == GW_OK) st = eval_design(&pb, 1, spin_inertia, spin_speed, stiffness, damping, n_gains, lin);
+    if (st == GW_OK) st = eval_design(&pb, 1, spin_inertia, spin_speed, stiffness, damping, pb.l_hi, n_gains, lin);
     if (st == GW_OK && stage == 2) {
         pb.stage = 2;
-        st = eval_design(&pb, 2, spin_inertia, spin_speed, stiffness, damping, n_gains, o);
+        st = eval_design(&pb, 2, spin_inertia, spin_speed, stiffness, damping, pb.l_hi, n_gains, o);
     } else if (st == GW_OK) {
         memcpy(o, lin, pb.ns * sizeof *o);
     }
     if (st == GW_OK)
-        write_outputs(&pb, stage, spin_inertia, spin_speed, stiffness, damping, n_gains, o, lin,
+        write_outputs(&pb, stage, spin_inertia, spin_speed, stiffness, damping, ls, n_gains, o, lin,
                       total_net(&pb, lin), out, seas, 0, stage == 2 ? 1 : 0);
-    free(o), free(lin);
+    free(o), free(lin), free(ls);
     problem_free(&pb);
     return st;
 }
@@ -864,7 +977,8 @@ typedef struct outer_ctx {
     double *ks, *cs;   /* schedule gains of the current evaluation */
     double *best_ks, *best_cs;
     double cons[NCON + 1];
-    double last_x[4];
+    double last_x[5];
+    sea_eval *best_o;  /* the sea states of the best feasible point */
     int last_valid;
 } outer_ctx;
 
@@ -891,7 +1005,7 @@ static double outer_eval(outer_ctx *cx, const double *x)
         cx->ks[0] = q.k, cx->cs[0] = q.c;
         cx->cons[NCON] = stability_margin(pb, q.j, q.w, q.k, q.c, &mre);
     }
-    st = eval_design(pb, pb->stage, q.j, q.w, cx->ks, cx->cs, ngain, cx->o);
+    st = eval_design(pb, pb->stage, q.j, q.w, cx->ks, cx->cs, q.L, ngain, cx->o);
     if (st != GW_OK) {
         if (pb->fail == GW_OK) pb->fail = st;
         for (int i = 0; i <= NCON; ++i) cx->cons[i] = INFINITY;
@@ -921,6 +1035,7 @@ static double outer_eval(outer_ctx *cx, const double *x)
             memcpy(pb->best_x, x, (size_t)d * sizeof *x);
             memcpy(cx->best_ks, cx->ks, ngain * sizeof *cx->ks);
             memcpy(cx->best_cs, cx->cs, ngain * sizeof *cx->cs);
+            memcpy(cx->best_o, cx->o, pb->ns * sizeof *cx->o);
         }
     }
     return net;
@@ -968,7 +1083,7 @@ static gw_status local_stage(outer_ctx *cx, double *x, unsigned budget, double s
 {
     problem *pb = cx->pb;
     const unsigned d = (unsigned)pb->dim;
-    double lb[4] = {0, 0, 0, 0}, ub[4] = {1, 1, 1, 1}, f = 0, dx[4];
+    double lb[5] = {0, 0, 0, 0, 0}, ub[5] = {1, 1, 1, 1, 1}, f = 0, dx[5];
     con_ctx cc[NCON + 1];
     int constrained = any_constraint(pb) || pb->stage == 2;
     nlopt_opt o = nlopt_create(constrained || !plain_ok ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, d);
@@ -1000,17 +1115,237 @@ static gw_status local_stage(outer_ctx *cx, double *x, unsigned budget, double s
     return GW_OK;
 }
 
+/* ---- schedule: each sea state's (k, c[, L]) in the time domain ------------------------ */
+/* One sea state's result, written by the process that owns it (zero
+   elsewhere: the shards combine by OR). */
+typedef struct sched_rec {
+    double k, c, L;
+    sea_eval o;
+    size_t evals;
+    int feasible;
+    gw_status fail;
+} sched_rec;
+
+typedef struct sched_pool {
+    const problem *pb;
+    double j, w;
+    const double *k0, *c0; /* the stage-1 schedule */
+    sched_rec *rec;
+    size_t next, done, mine;
+    pthread_mutex_t mu;
+} sched_pool;
+
+typedef struct sea_ctx {
+    const problem *pb;
+    size_t s;
+    double j, w, h2;
+    unsigned dim;
+    double cons[NCON + 1];
+    sea_eval o;
+    double last_x[3];
+    int last_valid;
+    sched_rec best;
+    double best_f;
+    size_t evals;
+    gw_status fail;
+} sea_ctx;
+
+static point sea_decode(const sea_ctx *sc, const double *x)
+{
+    const problem *pb = sc->pb;
+    point q;
+    q.j = sc->j, q.w = sc->w;
+    q.k = pb->k_lo + (pb->k_hi - pb->k_lo) * x[0];
+    q.c = pb->c_lo + (pb->c_hi - pb->c_lo) * x[1];
+    if (pb->c_scaled) q.c *= sc->h2;
+    q.L = sc->dim == 3 ? pb->l_lo + (pb->l_hi - pb->l_lo) * x[2] : pb->l_hi;
+    return q;
+}
+
+static double sea_eval_x(sea_ctx *sc, const double *x)
+{
+    const problem *pb = sc->pb;
+    point q = sea_decode(sc, x);
+    double mre;
+    gw_status st;
+    if (sc->last_valid && memcmp(sc->last_x, x, sc->dim * sizeof *x) == 0) return sc->o.net;
+    st = td_one(pb, sc->s, q.j, q.w, q.k, q.c, q.L, &sc->o);
+    ++sc->evals;
+    memcpy(sc->last_x, x, sc->dim * sizeof *x);
+    sc->last_valid = 1;
+    if (st != GW_OK) {
+        if (sc->fail == GW_OK) sc->fail = st;
+        for (int i = 0; i <= NCON; ++i) sc->cons[i] = INFINITY;
+        sc->o.net = -INFINITY;
+        return -INFINITY;
+    }
+    constraints(pb, &sc->o, 1, sc->cons);
+    sc->cons[NCON] = stability_margin(pb, q.j, q.w, q.k, q.c, &mre);
+    if (!isfinite(sc->o.net)) {
+        for (int i = 0; i <= NCON; ++i) sc->cons[i] = INFINITY;
+        sc->o.net = -INFINITY;
+    }
+    {
+        int feas = 1;
+        for (int i = 0; i <= NCON; ++i)
+            if (!(sc->cons[i] <= 0.0)) feas = 0;
+        if (feas && (!sc->best.feasible || sc->o.net > sc->best_f)) {
+            sc->best_f = sc->o.net;
+            sc->best.feasible = 1;
+            sc->best.k = q.k, sc->best.c = q.c, sc->best.L = q.L;
+            sc->best.o = sc->o;
+        }
+    }
+    return sc->o.net;
+}
+
+static double sea_obj(unsigned n, const double *x, double *grad, void *data)
+{
+    sea_ctx *sc = data;
+    double net = sea_eval_x(sc, x);
+    (void)n, (void)grad;
+    return isfinite(net) ? -net / fmax(sc->pb->sea[sc->s].bound, 1e-300) : 1e3;
+}
+
+typedef struct sea_con {
+    sea_ctx *sc;
+    int i;
+} sea_con;
+
+static double sea_con_fn(unsigned n, const double *x, double *grad, void *data)
+{
+    sea_con *cc = data;
+    (void)n, (void)grad;
+    (void)sea_eval_x(cc->sc, x);
+    return fmin(cc->sc->cons[cc->i], 1e3);
+}
+
+/* COBYLA on one sea state from the stage-1 gains (the setting at its top) */
+static void sched_refine_one(sched_pool *sp, size_t s, sched_rec *rec)
+{
+    const problem *pb = sp->pb;
+    sea_ctx sc;
+    sea_con cc[NCON + 1];
+    double x[3], lb[3] = {0, 0, 0}, ub[3] = {1, 1, 1}, dx[3] = {0.02, 0.02, 0.02}, f = 0;
+    memset(&sc, 0, sizeof sc);
+    sc.pb = pb, sc.s = s, sc.j = sp->j, sc.w = sp->w;
+    sc.h2 = (sp->j * sp->w) * (sp->j * sp->w);
+    sc.dim = pb->free_l ? 3u : 2u;
+    x[0] = pb->k_hi > pb->k_lo ? (sp->k0[s] - pb->k_lo) / (pb->k_hi - pb->k_lo) : 0.0;
+    x[1] = pb->c_hi > pb->c_lo
+               ? ((pb->c_scaled ? sp->c0[s] / sc.h2 : sp->c0[s]) - pb->c_lo) / (pb->c_hi - pb->c_lo)
+               : 0.0;
+    x[2] = 1.0;
+    for (int i = 0; i < 3; ++i) x[i] = fmin(fmax(x[i], 0.0), 1.0);
+    (void)sea_eval_x(&sc, x); /* the start point */
+    if (sc.fail == GW_OK && pb->p->refine_evals > 1) {
+        nlopt_opt o = nlopt_create(NLOPT_LN_COBYLA, sc.dim);
+        if (!o) {
+            sc.fail = GW_ENOMEM;
+        } else {
+            nlopt_set_lower_bounds(o, lb);
+            nlopt_set_upper_bounds(o, ub);
+            nlopt_set_min_objective(o, sea_obj, &sc);
+            for (int i = 0; i <= NCON; ++i) {
+                cc[i].sc = &sc, cc[i].i = i;
+                nlopt_add_inequality_constraint(o, sea_con_fn, &cc[i], 1e-9);
+            }
+            nlopt_set_maxeval(o, (int)pb->p->refine_evals - 1);
+            nlopt_set_xtol_rel(o, pb->p->xtol_rel);
+            nlopt_set_xtol_abs1(o, pb->p->xtol_rel);
+            nlopt_set_initial_step(o, dx);
+            nlopt_result res = nlopt_optimize(o, x, &f);
+            nlopt_destroy(o);
+            if (sc.fail == GW_OK && res < 0 && res != NLOPT_ROUNDOFF_LIMITED && res != NLOPT_FORCED_STOP)
+                sc.fail = GW_ENOCONV;
+        }
+    }
+    *rec = sc.best;
+    rec->evals = sc.evals;
+    rec->fail = sc.fail;
+}
+
+static void *sched_worker(void *arg)
+{
+    sched_pool *sp = arg;
+    const gw_design_params *p = sp->pb->p;
+    for (;;) {
+        size_t k, s;
+        pthread_mutex_lock(&sp->mu);
+        k = sp->next < sp->mine ? sp->next++ : sp->mine;
+        pthread_mutex_unlock(&sp->mu);
+        if (k >= sp->mine) break;
+        s = p->shard_index + k * p->shard_count;
+        sched_refine_one(sp, s, &sp->rec[s]);
+        pthread_mutex_lock(&sp->mu);
+        sp->done++;
+        if (p->progress) p->progress(p->progress_user, 2, sp->done, sp->mine);
+        pthread_mutex_unlock(&sp->mu);
+    }
+    return NULL;
+}
+
+static unsigned online_cpus(void)
+{
+#ifdef _SC_NPROCESSORS_ONLN
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    if (n >= 1 && n <= 4096) return (unsigned)n;
+#endif
+    return 1;
+}
+
+/* Stage 2 of a schedule: rec[s] for every sea state (this process computes
+   its shard on p->threads threads; the combine gives every process all). */
+static gw_status sched_refine(problem *pb, double j, double w, const double *k0, const double *c0,
+                              sched_rec *rec)
+{
+    const gw_design_params *p = pb->p;
+    sched_pool sp;
+    pthread_t *tid = NULL;
+    size_t nthreads, started = 0, i;
+    gw_status st = GW_OK;
+    memset(rec, 0, pb->ns * sizeof *rec);
+    memset(&sp, 0, sizeof sp);
+    sp.pb = pb, sp.j = j, sp.w = w, sp.k0 = k0, sp.c0 = c0, sp.rec = rec;
+    sp.mine = pb->ns > p->shard_index ? (pb->ns - p->shard_index + p->shard_count - 1) / p->shard_count : 0;
+    nthreads = p->threads ? p->threads : online_cpus();
+    if (nthreads > sp.mine) nthreads = sp.mine;
+    if (nthreads < 1) nthreads = 1;
+    if (pthread_mutex_init(&sp.mu, NULL) != 0) return GW_ENOMEM;
+    if (nthreads > 1) {
+        tid = malloc((nthreads - 1) * sizeof *tid);
+        if (tid)
+            for (i = 0; i + 1 < nthreads; ++i) {
+                if (pthread_create(&tid[i], NULL, sched_worker, &sp) != 0) break;
+                started++;
+            }
+    }
+    (void)sched_worker(&sp);
+    for (i = 0; i < started; ++i) pthread_join(tid[i], NULL);
+    free(tid);
+    pthread_mutex_destroy(&sp.mu);
+    if (p->shard_count > 1) {
+        gw_status cs = p->combine(p->combine_user, rec, pb->ns * sizeof *rec);
+        if (cs != GW_OK) return cs;
+    }
+    for (size_t s = 0; s < pb->ns; ++s)
+        if (rec[s].fail != GW_OK && st == GW_OK) st = rec[s].fail;
+    return st;
+}
+
 gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, gw_design_sea *seas,
                              size_t cap)
 {
     problem pb;
     outer_ctx cx;
     gw_status st;
-    double x[4] = {0.5, 0.5, 0.5, 0.5}, lin_opt, lin_x[4];
+    double x[5] = {0.5, 0.5, 0.5, 0.5, 0.5}, lin_opt = 0, lin_x[5];
     size_t ngain;
     sea_eval *lin = NULL;
+    double *ls = NULL;
     st = problem_setup(p, &pb);
     if (st != GW_OK) return st;
+    p = pb.p; /* the copy (any accepted layout) */
     st = check_outputs(&pb, out, seas, cap);
     if (st != GW_OK) {
         problem_free(&pb);
@@ -1020,10 +1355,14 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
     memset(&cx, 0, sizeof cx);
     cx.pb = &pb;
     cx.o = calloc(pb.ns, sizeof *cx.o);
+    cx.best_o = calloc(pb.ns, sizeof *cx.best_o);
     lin = calloc(pb.ns, sizeof *lin);
+    ls = malloc(ngain * sizeof *ls);
     cx.ks = calloc(ngain, sizeof *cx.ks), cx.cs = calloc(ngain, sizeof *cx.cs);
     cx.best_ks = calloc(ngain, sizeof *cx.ks), cx.best_cs = calloc(ngain, sizeof *cx.cs);
-    if (!cx.o || !lin || !cx.ks || !cx.cs || !cx.best_ks || !cx.best_cs) st = GW_ENOMEM;
+    if (!cx.o || !cx.best_o || !lin || !ls || !cx.ks || !cx.cs || !cx.best_ks || !cx.best_cs) st = GW_ENOMEM;
+    else
+        for (size_t i = 0; i < ngain; ++i) ls[i] = pb.l_hi;
     pb.free_j = pb.j_hi > pb.j_lo;
     pb.free_w = pb.w_hi > pb.w_lo;
     pb.dim = pb.free_j + pb.free_w + (p->pto_mode == GW_DESIGN_PTO_ONE ? 2 : 0);
@@ -1036,7 +1375,7 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
         st = pb.fail;
     } else if (st == GW_OK) {
         if (p->global_evals > 0) {
-            double lb[4] = {0, 0, 0, 0}, ub[4] = {1, 1, 1, 1}, f = 0;
+            double lb[5] = {0, 0, 0, 0, 0}, ub[5] = {1, 1, 1, 1, 1}, f = 0;
             nlopt_opt o = nlopt_create(NLOPT_GN_DIRECT_L, (unsigned)pb.dim);
             if (!o) st = GW_ENOMEM;
             else {
@@ -1057,26 +1396,29 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
              "(%zu linear evaluations)", pb.nevals_total_lin);
         st = GW_EINVAL;
     }
-    point q = {0, 0, 0, 0};
+    point q = {0, 0, 0, 0, NAN};
     if (st == GW_OK) {
         memcpy(lin_x, pb.best_x, sizeof lin_x);
         q = decode(&pb, lin_x);
         if (ngain == 1) cx.best_ks[0] = q.k, cx.best_cs[0] = q.c;
         memcpy(cx.ks, cx.best_ks, ngain * sizeof *cx.ks);
         memcpy(cx.cs, cx.best_cs, ngain * sizeof *cx.cs);
-        st = eval_design(&pb, 1, q.j, q.w, cx.ks, cx.cs, ngain, lin);
+        st = eval_design(&pb, 1, q.j, q.w, cx.ks, cx.cs, q.L, ngain, lin);
         lin_opt = total_net(&pb, lin);
         dlog(p, GW_OK, "design: linear optimum %.6g W (J %g kg m^2, speed %g rad/s) after %zu evaluations",
              lin_opt, q.j, q.w, pb.nevals_total_lin);
     }
-    if (st == GW_OK && p->refine && ngain == 1 && pb.dim > 0) {
-        /* stage 2: time-domain refinement from the linear optimum */
+    if (st == GW_OK && p->refine && ngain == 1) {
+        /* stage 2: time-domain refinement from the linear optimum (the
+           setting, when free, starts at the top of its range) */
         pb.stage = 2;
         pb.have_best = 0;
         pb.nevals = 0;
         pb.budget = p->refine_evals;
+        pb.dim += pb.free_l;
         cx.last_valid = 0;
         memcpy(x, lin_x, sizeof x);
+        if (pb.free_l) x[pb.dim - 1] = 1.0;
         (void)outer_eval(&cx, x); /* the start point */
         st = pb.fail;
         if (st == GW_OK && p->refine_evals > 1) st = local_stage(&cx, x, p->refine_evals - 1, 0.02, 0);
@@ -1086,28 +1428,52 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
             st = GW_EINVAL;
         }
         if (st == GW_OK) {
-            q = decode(&pb, pb.best_x);
-            cx.best_ks[0] = q.k, cx.best_cs[0] = q.c;
-            st = eval_design(&pb, 2, q.j, q.w, cx.best_ks, cx.best_cs, 1, cx.o);
-        }
-        if (st == GW_OK) {
             sea_eval *lin2 = calloc(pb.ns, sizeof *lin2);
+            q = decode(&pb, pb.best_x);
+            cx.best_ks[0] = q.k, cx.best_cs[0] = q.c, ls[0] = q.L;
             if (!lin2) st = GW_ENOMEM;
             else {
-                (void)eval_design(&pb, 1, q.j, q.w, cx.best_ks, cx.best_cs, 1, lin2);
-                write_outputs(&pb, 2, q.j, q.w, cx.best_ks, cx.best_cs, 1, cx.o, lin2, lin_opt, out, seas,
-                              pb.nevals_total_lin, pb.nevals_td);
+                /* the best point's sea states were kept: no re-run */
+                (void)eval_design(&pb, 1, q.j, q.w, cx.best_ks, cx.best_cs, q.L, 1, lin2);
+                write_outputs(&pb, 2, q.j, q.w, cx.best_ks, cx.best_cs, ls, 1, cx.best_o, lin2, lin_opt, out,
+                              seas, pb.nevals_total_lin, pb.nevals_td);
                 free(lin2);
             }
         }
+    } else if (st == GW_OK && p->refine) {
+        /* stage 2 of a schedule: each sea state's gains at the stage-1 device */
+        sched_rec *rec = calloc(pb.ns, sizeof *rec);
+        sea_eval *lin2 = calloc(pb.ns, sizeof *lin2);
+        size_t evt = 0, bad = pb.ns;
+        pb.stage = 2;
+        if (!rec || !lin2) st = GW_ENOMEM;
+        else st = sched_refine(&pb, q.j, q.w, cx.best_ks, cx.best_cs, rec);
+        if (st == GW_OK) {
+            for (size_t s = 0; s < pb.ns; ++s) {
+                evt += rec[s].evals;
+                if (!rec[s].feasible && bad == pb.ns) bad = s;
+                cx.best_ks[s] = rec[s].k, cx.best_cs[s] = rec[s].c, ls[s] = rec[s].L;
+                cx.o[s] = rec[s].o;
+            }
+            if (bad < pb.ns) {
+                dlog(p, GW_EINVAL, "design: infeasible in the time domain: no evaluated gains of sea state "
+                     "%zu (Hs %g m, Tp %g s) met every constraint (%zu runs)", bad, pb.sea[bad].hs,
+                     pb.sea[bad].tp, rec[bad].evals);
+                st = GW_EINVAL;
+            }
+        }
+        if (st == GW_OK) {
+            (void)eval_design(&pb, 1, q.j, q.w, cx.best_ks, cx.best_cs, pb.l_hi, ngain, lin2);
+            write_outputs(&pb, 2, q.j, q.w, cx.best_ks, cx.best_cs, ls, ngain, cx.o, lin2, lin_opt, out, seas,
+                          pb.nevals_total_lin, evt);
+        }
+        free(rec), free(lin2);
     } else if (st == GW_OK) {
-        if (p->refine && ngain != 1)
-            dlog(p, GW_OK, "design: the time-domain refinement tunes one PTO set only; the schedule "
-                 "is the linear one (use gw_design_evaluate to check it in the time domain)");
-        write_outputs(&pb, 1, q.j, q.w, cx.best_ks, cx.best_cs, ngain, lin, lin, lin_opt, out, seas,
+        write_outputs(&pb, 1, q.j, q.w, cx.best_ks, cx.best_cs, ls, ngain, lin, lin, lin_opt, out, seas,
                       pb.nevals_total_lin, 0);
     }
-    free(cx.o), free(lin), free(cx.ks), free(cx.cs), free(cx.best_ks), free(cx.best_cs);
+    free(cx.o), free(cx.best_o), free(lin), free(ls), free(cx.ks), free(cx.cs), free(cx.best_ks),
+        free(cx.best_cs);
     problem_free(&pb);
     return st;
 }
