@@ -72,10 +72,15 @@ static void usage(FILE *f, const char *argv0)
             "  --torque-max T        PTO torque rating [N m]; default none\n"
             "  --motor-power-max W   spin-motor rating (peak electrical) [W]; default 5000\n"
             "  --eta-g X, --eta-m X  generator, motor efficiency (0, 1]; default 0.9, 0.85\n"
-            "  --schedule            PTO gains per sea state (linear stage only)\n"
+            "  --schedule            PTO gains per sea state (a controller schedule; refined per sea state)\n"
+            "  --setting-min D, --setting-max D  precession limit setting range of the PTO's limiting\n"
+            "                        damping [deg] (time domain; free when min < max); default none\n"
+            "  --power-saturates     the PTO clips its power at --power-max (time domain) instead of\n"
+            "                        the rating being a constraint; default off\n"
             "  --df                  linear stage with the describing-function rule (analysis.h)\n"
             "  --no-refine           skip the time-domain refinement\n"
-            "  --refine-evals N      time-domain refinement budget [runs of all sea states]; default 25\n"
+            "  --refine-evals N      time-domain refinement budget [runs of all sea states; with\n"
+            "                        --schedule: runs per sea state]; default 25\n"
             "  --duration S          time-domain run length [s] (statistics over the last 3/4); default 160\n"
             "  --model M             time-domain model full|reduced|linear; default full\n"
             "  --threads N           threads for the time domain; default 0 = all processors\n"
@@ -87,7 +92,8 @@ static void usage(FILE *f, const char *argv0)
 int main(int argc, char **argv)
 {
     const char *scatter_path = NULL, *out = GW_EXAMPLE_OUT_DEFAULT;
-    int csv = 0, schedule = 0, refine = 1, dfrule = 0;
+    int csv = 0, schedule = 0, refine = 1, dfrule = 0, psat = 0;
+    double set_min = NAN, set_max = NAN;
     double jmin = 1.5, jmax = 6.0, rpm_min = 1000, rpm_max = 3000, rim_r = 0, rim_v = 0;
     double prec_deg = 60, pmax = 3000, tmax = INFINITY, mmax = 5000, eta_g = 0.9, eta_m = 0.85, dur = 160;
     unsigned refine_evals = 25, threads = 0;
@@ -114,6 +120,9 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--eta-g") && more) eta_g = atof(argv[++i]);
         else if (!strcmp(a, "--eta-m") && more) eta_m = atof(argv[++i]);
         else if (!strcmp(a, "--schedule")) schedule = 1;
+        else if (!strcmp(a, "--setting-min") && more) set_min = atof(argv[++i]) * PI / 180;
+        else if (!strcmp(a, "--setting-max") && more) set_max = atof(argv[++i]) * PI / 180;
+        else if (!strcmp(a, "--power-saturates")) psat = 1;
         else if (!strcmp(a, "--df")) dfrule = 1;
         else if (!strcmp(a, "--no-refine")) refine = 0;
         else if (!strcmp(a, "--refine-evals") && more) refine_evals = (unsigned)atoi(argv[++i]);
@@ -182,7 +191,9 @@ int main(int argc, char **argv)
     p.power_max = pmax, p.torque_max = tmax, p.motor_power_max = mmax;
     p.generator_efficiency = eta_g, p.motor_efficiency = eta_m;
     p.pto_mode = schedule ? GW_DESIGN_PTO_SCHEDULE : GW_DESIGN_PTO_ONE;
-    p.refine = refine && !schedule;
+    p.refine = refine;
+    p.setting_min = set_min, p.setting_max = set_max;
+    p.power_saturates = psat;
     p.describing_function = dfrule;
     p.refine_evals = refine_evals;
     p.duration = dur, p.window = 0.75 * dur;
@@ -205,10 +216,14 @@ int main(int argc, char **argv)
     if (p.refine) {
         gw_design_params pl = p;
         pl.refine = 0, pl.progress = NULL;
-        if (gw_design_optimize(&pl, &rl, seas_lin, ns) == GW_OK &&
-            gw_design_evaluate(&p, rl.spin_inertia, rl.spin_speed, 1, &rl.stiffness, &rl.damping,
-                               GW_DESIGN_STAGE_TIME_DOMAIN, &rtd, NULL, 0) == GW_OK)
-            have_td_of_lin = 1;
+        double *kl = calloc(ns, sizeof *kl), *cl = calloc(ns, sizeof *cl);
+        if (kl && cl && gw_design_optimize(&pl, &rl, seas_lin, ns) == GW_OK) {
+            for (size_t i = 0; i < ns; ++i) kl[i] = seas_lin[i].stiffness, cl[i] = seas_lin[i].damping;
+            if (gw_design_evaluate(&p, rl.spin_inertia, rl.spin_speed, schedule ? ns : 1, kl, cl,
+                                   GW_DESIGN_STAGE_TIME_DOMAIN, &rtd, NULL, 0) == GW_OK)
+                have_td_of_lin = 1;
+        }
+        free(kl), free(cl);
     }
 
     const double deg = 180 / PI;
@@ -216,10 +231,10 @@ int main(int argc, char **argv)
         printf("aep_kwh,%.6g\nmean_net_power_w,%.6g\nmean_absorbed_power_w,%.6g\nspin_inertia,%.6g\n"
                "spin_speed,%.6g\nspin_speed_rpm,%.6g\nstiffness,%.6g\ndamping,%.6g\nmax_precession_deg,%.6g\n"
                "capture_width_m,%.6g\nmean_flux_w_m,%.6g\nactive,0x%x\nrefined,%d\nmax_real_eig,%.6g\n"
-               "linear_optimum_power_w,%.6g\n",
+               "linear_optimum_power_w,%.6g\nsetting_deg,%.6g\n",
                r.aep_kwh, r.mean_net_power, r.mean_absorbed_power, r.spin_inertia, r.spin_speed,
                r.spin_speed / RPM, r.stiffness, r.damping, r.max_precession * deg, r.capture_width, r.mean_flux,
-               r.active, r.refined, r.max_real_eig, r.linear_optimum_power);
+               r.active, r.refined, r.max_real_eig, r.linear_optimum_power, r.setting * deg);
         if (have_td_of_lin) printf("linear_optimum_time_domain_power_w,%.6g\n", rtd.mean_net_power);
     } else {
         printf("design for the site: %zu sea states (%s), paper hull, flat RAO 9434 N m/m, JONSWAP 3.3\n", ns,
@@ -239,6 +254,9 @@ int main(int argc, char **argv)
         printf("%-44s %12.4g %12.4g\n", "max peak precession [deg]", a->max_precession * deg,
                r.max_precession * deg);
         printf("%-44s %12.4g %12.4g\n", "capture width (absorbed / flux) [m]", a->capture_width, r.capture_width);
+        if (!isnan(r.setting))
+            printf("%-44s %12.4g %12.4g\n", "precession limit setting [deg] (mean if schedule)",
+                   a->setting * deg, r.setting * deg);
         printf("%-44s %12.3g %12.3g\n", "slowest decay max Re(lambda) [1/s]", a->max_real_eig, r.max_real_eig);
         printf("active constraints: 0x%x%s%s%s%s%s%s%s\n", r.active,
                r.active & GW_DESIGN_ACTIVE_PRECESSION ? " precession" : "",
@@ -246,8 +264,13 @@ int main(int argc, char **argv)
                r.active & GW_DESIGN_ACTIVE_MOTOR ? " motor" : "", r.active & GW_DESIGN_ACTIVE_SPEED ? " max-speed" : "",
                r.active & GW_DESIGN_ACTIVE_INERTIA ? " inertia-bound" : "",
                r.active & GW_DESIGN_ACTIVE_GAINS ? " gain-bound" : "");
-        printf("evaluations: %zu linear, %zu time-domain (each all %zu sea states)\n", r.evaluations_linear,
-               r.evaluations_time, ns);
+        if (r.active & GW_DESIGN_ACTIVE_SETTING) printf("  (and the precession limit setting at a bound)\n");
+        if (schedule)
+            printf("evaluations: %zu linear, %zu time-domain (single sea-state runs)\n", r.evaluations_linear,
+                   r.evaluations_time);
+        else
+            printf("evaluations: %zu linear, %zu time-domain (each all %zu sea states)\n", r.evaluations_linear,
+                   r.evaluations_time, ns);
     }
 
     /* per sea state: the power matrix */

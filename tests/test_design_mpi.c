@@ -5,7 +5,9 @@
  * shard_index = rank, shard_count = size and a combine callback doing
  * MPI_Allreduce(MPI_BOR) over the zero-filled sweep results; every rank must
  * return the same optimum, bit for bit, as the unsharded optimisation run on
- * one process. libgyrowec does not link MPI: this file is the glue.
+ * one process; the same for a schedule refined per sea state (each rank
+ * tunes its sea states, one combine at the end) with a free precession
+ * limit setting. libgyrowec does not link MPI: this file is the glue.
  */
 #include "gw_test.h"
 #include "gw_paper.h"
@@ -79,6 +81,52 @@ static void test_sharded_equals_unsharded(void **state)
     gw_design_scatter_free(s);
 }
 
+static void test_sharded_schedule_equals_unsharded(void **state)
+{
+    (void)state;
+    gw_hull_params hull;
+    gw_gyro_params gyro;
+    gw_paper_hull(&hull);
+    gw_paper_gyro(&gyro);
+    const double hs[3] = {0.5, 1.0, 1.0}, tp[3] = {1.5, 1.5, 2.0}, pr[3] = {0.5, 0.3, 0.2};
+    gw_design_scatter *s = NULL;
+    gw_assert_ok(gw_design_scatter_create(3, hs, tp, pr, GW_DESIGN_PERIOD_TP, NULL, NULL, &s));
+    gw_design_params p;
+    gw_assert_ok(gw_design_params_init(&p));
+    p.hull = &hull, p.gyro = &gyro, p.scatter = s;
+    p.excitation_flat = GW_PAPER_MOMENT;
+    p.components = 24;
+    p.pto_mode = GW_DESIGN_PTO_SCHEDULE;
+    p.global_evals = 60, p.local_evals = 40;
+    p.speed_min = 150.0, p.speed_max = 300.0;
+    p.precession_limit = 60.0 * PI / 180.0;
+    p.setting_min = 40.0 * PI / 180.0, p.setting_max = p.precession_limit;
+    p.refine = 1, p.refine_evals = 6;
+    p.duration = 40.0, p.window = 30.0;
+    p.threads = 2;
+    gw_design_result one, shard;
+    gw_design_sea s1[3], s2[3];
+    memset(&one, 0, sizeof one), memset(&shard, 0, sizeof shard);
+    one.struct_size = shard.struct_size = sizeof one;
+    for (int i = 0; i < 3; ++i) s1[i].struct_size = s2[i].struct_size = sizeof s1[i];
+    gw_assert_ok(gw_design_optimize(&p, &one, s1, 3));
+    p.shard_index = (size_t)g_rank, p.shard_count = (size_t)g_size;
+    p.combine = combine;
+    gw_assert_ok(gw_design_optimize(&p, &shard, s2, 3));
+    assert_int_equal(shard.refined, 1);
+    assert_memory_equal(&one, &shard, sizeof one);
+    for (int i = 0; i < 3; ++i) {
+        assert_memory_equal(&s1[i].stiffness, &s2[i].stiffness, sizeof(double));
+        assert_memory_equal(&s1[i].damping, &s2[i].damping, sizeof(double));
+        assert_memory_equal(&s1[i].setting, &s2[i].setting, sizeof(double));
+        assert_memory_equal(&s1[i].net_power, &s2[i].net_power, sizeof(double));
+        assert_true(s2[i].setting >= p.setting_min && s2[i].setting <= p.setting_max);
+    }
+    print_message("rank %d/%d: schedule %.6g W, %zu single-sea runs, identical\n", g_rank, g_size,
+                  shard.mean_net_power, shard.evaluations_time);
+    gw_design_scatter_free(s);
+}
+
 int main(int argc, char **argv)
 {
     MPI_Init(&argc, &argv);
@@ -92,6 +140,7 @@ int main(int argc, char **argv)
     }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sharded_equals_unsharded),
+        cmocka_unit_test(test_sharded_schedule_equals_unsharded),
     };
     rc = cmocka_run_group_tests(tests, NULL, NULL);
     MPI_Finalize();

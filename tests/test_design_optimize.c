@@ -374,6 +374,7 @@ static void test_schedule_refined_in_the_time_domain(void **state)
     gw_design_params p;
     site_params(&p, s);
     p.pto_mode = GW_DESIGN_PTO_SCHEDULE;
+    p.global_evals = 60, p.local_evals = 40; /* the outer (J, speed) search: each evaluation solves 4 seas */
     p.power_max = 1500.0;
     p.duration = 80.0, p.window = 60.0;
     p.threads = 2;

@@ -222,7 +222,8 @@ typedef struct gw_design_params {
                                         limit_gain u^3), u = (|eps| - x0)/(L - x0), x0 = limit_onset L.
                                         Default NAN, NAN: no limiting damping. min = max (or one NAN):
                                         a fixed setting; min < max: a decision variable of the
-                                        time-domain stage (one per sea state in SCHEDULE mode). The
+                                        time-domain stage (one per sea state in SCHEDULE mode),
+                                        started at precession_limit clamped to the range. The
                                         linear stage does not model it; precession_limit stays the
                                         hard limit on max |eps|. 0 < min <= max, finite. */
     double limit_onset;            /**< x0 / L, in (0, 1); default 0.7 (control.h's default) */
@@ -296,7 +297,8 @@ typedef enum gw_design_stage {
  * @param n_gains     1 (one set) or the scatter's size (a schedule).
  * @param stiffness,damping n_gains gains [N m/rad], [N m s/rad] (c >= 0).
  * @param stage       a gw_design_stage; the time domain runs with the precession limit
- *                    setting L = setting_max (set setting_min = setting_max to evaluate one).
+ *                    setting L = precession_limit clamped to [setting_min, setting_max]
+ *                    (set setting_min = setting_max to evaluate a given one).
  * @param out         receives the figures (max_real_eig, active); untouched on failure.
  * @param seas        caller array of cap sea-state records (stride seas[0].struct_size), or NULL.
  * @param cap         entries in seas (>= the scatter size when seas is not NULL).

@@ -127,6 +127,7 @@ typedef struct problem {
     int c_scaled;
     int regular;
     double l_lo, l_hi;            /* precession limit setting range (NAN: none) */
+    double l0;                    /* its start / evaluation value: precession_limit clamped to it */
     int free_l;                   /* the setting is a time-domain decision variable */
     double bound;                 /* sum p_s (absorption bound of sea s) [W] */
     double flux;                  /* sum p_s flux_s */
@@ -243,6 +244,7 @@ static gw_status problem_setup(const gw_design_params *src, problem *pb)
     pb->l_lo = isnan(p->setting_min) ? p->setting_max : p->setting_min;
     pb->l_hi = isnan(p->setting_max) ? p->setting_min : p->setting_max;
     pb->free_l = !isnan(pb->l_lo) && pb->l_hi > pb->l_lo;
+    pb->l0 = isnan(pb->l_lo) ? NAN : fmin(fmax(p->precession_limit, pb->l_lo), pb->l_hi);
     pb->ns = p->scatter->n;
     pb->regular = p->sea_kind == GW_DESIGN_SEA_REGULAR;
     pb->ratio = isnan(p->transverse_ratio) ? (double)g->transverse_inertia / (double)g->spin_inertia
@@ -722,7 +724,7 @@ static point decode(const problem *pb, const double *x)
     } else {
         q.k = q.c = NAN;
     }
-    q.L = pb->l_hi;
+    q.L = pb->l0;
     if (pb->free_l && pb->stage == 2 && pb->p->pto_mode == GW_DESIGN_PTO_ONE)
         q.L = pb->l_lo + (pb->l_hi - pb->l_lo) * x[i++];
     return q;
@@ -944,12 +946,12 @@ gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, dou
         ls = malloc(n_gains * sizeof *ls);
         if (!o || !lin || !ls) st = GW_ENOMEM;
         else
-            for (size_t i = 0; i < n_gains; ++i) ls[i] = pb.l_hi;
+            for (size_t i = 0; i < n_gains; ++i) ls[i] = pb.l0;
     }
-    if (st == GW_OK) st = eval_design(&pb, 1, spin_inertia, spin_speed, stiffness, damping, pb.l_hi, n_gains, lin);
+    if (st == GW_OK) st = eval_design(&pb, 1, spin_inertia, spin_speed, stiffness, damping, pb.l0, n_gains, lin);
     if (st == GW_OK && stage == 2) {
         pb.stage = 2;
-        st = eval_design(&pb, 2, spin_inertia, spin_speed, stiffness, damping, pb.l_hi, n_gains, o);
+        st = eval_design(&pb, 2, spin_inertia, spin_speed, stiffness, damping, pb.l0, n_gains, o);
     } else if (st == GW_OK) {
         memcpy(o, lin, pb.ns * sizeof *o);
     }
@@ -1158,7 +1160,7 @@ static point sea_decode(const sea_ctx *sc, const double *x)
     q.k = pb->k_lo + (pb->k_hi - pb->k_lo) * x[0];
     q.c = pb->c_lo + (pb->c_hi - pb->c_lo) * x[1];
     if (pb->c_scaled) q.c *= sc->h2;
-    q.L = sc->dim == 3 ? pb->l_lo + (pb->l_hi - pb->l_lo) * x[2] : pb->l_hi;
+    q.L = sc->dim == 3 ? pb->l_lo + (pb->l_hi - pb->l_lo) * x[2] : pb->l0;
     return q;
 }
 
@@ -1235,7 +1237,7 @@ static void sched_refine_one(sched_pool *sp, size_t s, sched_rec *rec)
     x[1] = pb->c_hi > pb->c_lo
                ? ((pb->c_scaled ? sp->c0[s] / sc.h2 : sp->c0[s]) - pb->c_lo) / (pb->c_hi - pb->c_lo)
                : 0.0;
-    x[2] = 1.0;
+    x[2] = pb->free_l ? (pb->l0 - pb->l_lo) / (pb->l_hi - pb->l_lo) : 0.0;
     for (int i = 0; i < 3; ++i) x[i] = fmin(fmax(x[i], 0.0), 1.0);
     (void)sea_eval_x(&sc, x); /* the start point */
     if (sc.fail == GW_OK && pb->p->refine_evals > 1) {
@@ -1362,7 +1364,7 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
     cx.best_ks = calloc(ngain, sizeof *cx.ks), cx.best_cs = calloc(ngain, sizeof *cx.cs);
     if (!cx.o || !cx.best_o || !lin || !ls || !cx.ks || !cx.cs || !cx.best_ks || !cx.best_cs) st = GW_ENOMEM;
     else
-        for (size_t i = 0; i < ngain; ++i) ls[i] = pb.l_hi;
+        for (size_t i = 0; i < ngain; ++i) ls[i] = pb.l0;
     pb.free_j = pb.j_hi > pb.j_lo;
     pb.free_w = pb.w_hi > pb.w_lo;
     pb.dim = pb.free_j + pb.free_w + (p->pto_mode == GW_DESIGN_PTO_ONE ? 2 : 0);
@@ -1410,7 +1412,7 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
     }
     if (st == GW_OK && p->refine && ngain == 1) {
         /* stage 2: time-domain refinement from the linear optimum (the
-           setting, when free, starts at the top of its range) */
+           setting, when free, starts at l0) */
         pb.stage = 2;
         pb.have_best = 0;
         pb.nevals = 0;
@@ -1418,7 +1420,7 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
         pb.dim += pb.free_l;
         cx.last_valid = 0;
         memcpy(x, lin_x, sizeof x);
-        if (pb.free_l) x[pb.dim - 1] = 1.0;
+        if (pb.free_l) x[pb.dim - 1] = (pb.l0 - pb.l_lo) / (pb.l_hi - pb.l_lo);
         (void)outer_eval(&cx, x); /* the start point */
         st = pb.fail;
         if (st == GW_OK && p->refine_evals > 1) st = local_stage(&cx, x, p->refine_evals - 1, 0.02, 0);
@@ -1463,7 +1465,7 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
             }
         }
         if (st == GW_OK) {
-            (void)eval_design(&pb, 1, q.j, q.w, cx.best_ks, cx.best_cs, pb.l_hi, ngain, lin2);
+            (void)eval_design(&pb, 1, q.j, q.w, cx.best_ks, cx.best_cs, pb.l0, ngain, lin2);
             write_outputs(&pb, 2, q.j, q.w, cx.best_ks, cx.best_cs, ls, ngain, cx.o, lin2, lin_opt, out, seas,
                           pb.nevals_total_lin, evt);
         }
