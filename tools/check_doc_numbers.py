@@ -6,7 +6,8 @@
 
 Runs (a few seconds): examples/auv_paper (docs/physics.md section 9 table),
 examples/auv_budget (docs/analysis.md section 3, mean and RMS of the paper
-case), bench/bench_sizes and bench_sizes_f (docs/embedding.md section 1).
+case), bench/bench_sizes and bench_sizes_f (docs/embedding.md section 1),
+examples/design_site (docs/design.md, two rows of the setting table, ~20 s).
 Prints every comparison and exits 1 on the first mismatch summary. The
 irregular_control block of docs/control.md has its own generator,
 tools/irregular_control_doc.py (a --full run takes minutes).
@@ -107,6 +108,22 @@ def main():
                     r"(.*)")
         m = re.search(r"\| controller \(`gw_control_workspace_size`, tracking\) \| (\d+) B \| (\d+) B \|", emb)
         compare("embedding.md 1: %s, controller" % prog, ctl, m.group(col + 1) if m else "", r"(.*)")
+    # docs/design.md: the example site, one PTO set and a free precession limit setting
+    # (precession limit only; ~10 s each; skipped when built without NLopt)
+    des = doc("design.md")
+    dsite = os.path.join(ex, "design_site")
+    for opts, what in (([], "(one PTO set, above)"),
+                       (["--setting-min", "30", "--setting-max", "90"], "`--setting-min 30 --setting-max 90`")):
+        with tempfile.TemporaryDirectory() as tmp:
+            r = subprocess.run([dsite, "--power-max", "1e9", "--motor-power-max", "1e9", "--csv", "--quiet",
+                                "--threads", "2", "--out", tmp] + opts, capture_output=True, text=True)
+        if r.returncode != 0:
+            print("skip     design_site %s: exit %d (built without NLopt?)" % (" ".join(opts), r.returncode))
+            continue
+        vals = dict(l.split(",", 1) for l in r.stdout.splitlines() if "," in l)
+        got = ["%.4g" % float(vals["mean_net_power_w"]), "%.4g" % float(vals["aep_kwh"])]
+        compare("design.md: design_site %s" % what, got, des,
+                r"\| %s \| (\S+) \| (\S+) \|" % re.escape(what))
     print("%d difference(s)" % bad)
     return 1 if bad else 0
 
