@@ -282,12 +282,13 @@ int main(int argc, char **argv)
         return 1;
     }
     fprintf(f, "hs_m,tp_s,probability,stiffness_Nm_rad,damping_Nms_rad,absorbed_W,net_W,net_linear_W,flux_W_m,"
-               "capture_width_m,precession_deg,peak_power_W,motor_peak_W,status\n");
+               "capture_width_m,precession_deg,peak_power_W,motor_peak_W,status,setting_deg\n");
     for (size_t i = 0; i < ns; ++i)
-        fprintf(f, "%.4g,%.4g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g,%.6g,%s\n", seas[i].hs, seas[i].tp,
-                seas[i].probability, seas[i].stiffness, seas[i].damping, seas[i].absorbed_power, seas[i].net_power,
-                seas[i].net_power_linear, seas[i].flux, seas[i].capture_width, seas[i].precession * deg,
-                seas[i].peak_power, seas[i].motor_peak_power, gw_status_name((gw_status)seas[i].status));
+        fprintf(f, "%.4g,%.4g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g,%.6g,%s,%.6g\n", seas[i].hs,
+                seas[i].tp, seas[i].probability, seas[i].stiffness, seas[i].damping, seas[i].absorbed_power,
+                seas[i].net_power, seas[i].net_power_linear, seas[i].flux, seas[i].capture_width,
+                seas[i].precession * deg, seas[i].peak_power, seas[i].motor_peak_power,
+                gw_status_name((gw_status)seas[i].status), seas[i].setting * deg);
     fclose(f);
 
     /* the objective around the optimum (linear model): k and c scaled 0.2..2 x */
