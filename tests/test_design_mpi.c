@@ -38,37 +38,51 @@ static gw_status combine(void *user, void *buf, size_t bytes)
                : GW_EIO;
 }
 
+static gw_hull_params g_hull;
+static gw_gyro_params g_gyro;
+
+/* three sea states, the paper's hull and flywheel, 24 components */
+static void problem(gw_design_scatter **s, gw_design_params *p)
+{
+    const double hs[3] = {0.5, 1.0, 1.0}, tp[3] = {1.5, 1.5, 2.0}, pr[3] = {0.5, 0.3, 0.2};
+    gw_paper_hull(&g_hull);
+    gw_paper_gyro(&g_gyro);
+    gw_assert_ok(gw_design_scatter_create(3, hs, tp, pr, GW_DESIGN_PERIOD_TP, NULL, NULL, s));
+    gw_assert_ok(gw_design_params_init(p));
+    p->hull = &g_hull, p->gyro = &g_gyro, p->scatter = *s;
+    p->excitation_flat = GW_PAPER_MOMENT;
+    p->components = 24;
+    p->speed_min = 150.0, p->speed_max = 300.0;
+    p->precession_limit = 60.0 * PI / 180.0;
+    p->refine = 1, p->refine_evals = 6;
+    p->duration = 40.0, p->window = 30.0;
+}
+
+/* one run unsharded into one/s1, then this rank's shard into shard/s2 */
+static void run_both(gw_design_params *p, gw_design_result *one, gw_design_sea *s1, gw_design_result *shard,
+                     gw_design_sea *s2, int check_refusal)
+{
+    memset(one, 0, sizeof *one), memset(shard, 0, sizeof *shard);
+    one->struct_size = shard->struct_size = sizeof *one;
+    for (int i = 0; i < 3; ++i) s1[i].struct_size = s2[i].struct_size = sizeof s1[i];
+    gw_assert_ok(gw_design_optimize(p, one, s1, 3));
+    p->shard_index = (size_t)g_rank, p->shard_count = (size_t)g_size;
+    /* a shard without a combine callback is refused */
+    if (check_refusal && g_size > 1) gw_assert_status(gw_design_optimize(p, shard, s2, 3), GW_EINVAL);
+    p->combine = combine;
+    gw_assert_ok(gw_design_optimize(p, shard, s2, 3));
+}
+
 static void test_sharded_equals_unsharded(void **state)
 {
     (void)state;
-    gw_hull_params hull;
-    gw_gyro_params gyro;
-    gw_paper_hull(&hull);
-    gw_paper_gyro(&gyro);
-    const double hs[3] = {0.5, 1.0, 1.0}, tp[3] = {1.5, 1.5, 2.0}, pr[3] = {0.5, 0.3, 0.2};
     gw_design_scatter *s = NULL;
-    gw_assert_ok(gw_design_scatter_create(3, hs, tp, pr, GW_DESIGN_PERIOD_TP, NULL, NULL, &s));
     gw_design_params p;
-    gw_assert_ok(gw_design_params_init(&p));
-    p.hull = &hull, p.gyro = &gyro, p.scatter = s;
-    p.excitation_flat = GW_PAPER_MOMENT;
-    p.components = 24;
-    p.speed_min = 150.0, p.speed_max = 300.0;
-    p.precession_limit = 60.0 * PI / 180.0;
-    p.refine = 1, p.refine_evals = 6;
-    p.duration = 40.0, p.window = 30.0;
+    problem(&s, &p);
     p.threads = 1;
     gw_design_result one, shard;
     gw_design_sea s1[3], s2[3];
-    memset(&one, 0, sizeof one), memset(&shard, 0, sizeof shard);
-    one.struct_size = shard.struct_size = sizeof one;
-    for (int i = 0; i < 3; ++i) s1[i].struct_size = s2[i].struct_size = sizeof s1[i];
-    gw_assert_ok(gw_design_optimize(&p, &one, s1, 3));
-    p.shard_index = (size_t)g_rank, p.shard_count = (size_t)g_size;
-    /* a shard without a combine callback is refused */
-    if (g_size > 1) gw_assert_status(gw_design_optimize(&p, &shard, s2, 3), GW_EINVAL);
-    p.combine = combine;
-    gw_assert_ok(gw_design_optimize(&p, &shard, s2, 3));
+    run_both(&p, &one, s1, &shard, s2, 1);
     assert_int_equal(shard.refined, 1);
     assert_memory_equal(&one, &shard, sizeof one);
     for (int i = 0; i < 3; ++i) {
@@ -84,35 +98,16 @@ static void test_sharded_equals_unsharded(void **state)
 static void test_sharded_schedule_equals_unsharded(void **state)
 {
     (void)state;
-    gw_hull_params hull;
-    gw_gyro_params gyro;
-    gw_paper_hull(&hull);
-    gw_paper_gyro(&gyro);
-    const double hs[3] = {0.5, 1.0, 1.0}, tp[3] = {1.5, 1.5, 2.0}, pr[3] = {0.5, 0.3, 0.2};
     gw_design_scatter *s = NULL;
-    gw_assert_ok(gw_design_scatter_create(3, hs, tp, pr, GW_DESIGN_PERIOD_TP, NULL, NULL, &s));
     gw_design_params p;
-    gw_assert_ok(gw_design_params_init(&p));
-    p.hull = &hull, p.gyro = &gyro, p.scatter = s;
-    p.excitation_flat = GW_PAPER_MOMENT;
-    p.components = 24;
+    problem(&s, &p);
     p.pto_mode = GW_DESIGN_PTO_SCHEDULE;
     p.global_evals = 60, p.local_evals = 40;
-    p.speed_min = 150.0, p.speed_max = 300.0;
-    p.precession_limit = 60.0 * PI / 180.0;
     p.setting_min = 40.0 * PI / 180.0, p.setting_max = p.precession_limit;
-    p.refine = 1, p.refine_evals = 6;
-    p.duration = 40.0, p.window = 30.0;
     p.threads = 2;
     gw_design_result one, shard;
     gw_design_sea s1[3], s2[3];
-    memset(&one, 0, sizeof one), memset(&shard, 0, sizeof shard);
-    one.struct_size = shard.struct_size = sizeof one;
-    for (int i = 0; i < 3; ++i) s1[i].struct_size = s2[i].struct_size = sizeof s1[i];
-    gw_assert_ok(gw_design_optimize(&p, &one, s1, 3));
-    p.shard_index = (size_t)g_rank, p.shard_count = (size_t)g_size;
-    p.combine = combine;
-    gw_assert_ok(gw_design_optimize(&p, &shard, s2, 3));
+    run_both(&p, &one, s1, &shard, s2, 0);
     assert_int_equal(shard.refined, 1);
     assert_memory_equal(&one, &shard, sizeof one);
     for (int i = 0; i < 3; ++i) {

@@ -249,6 +249,26 @@ static void site_params(gw_design_params *p, const gw_design_scatter *s)
     p->generator_efficiency = 0.9;
 }
 
+/* gw_design_optimize of p on one thread gives *r bit for bit */
+static void same_on_one_thread(gw_design_params *p, const gw_design_result *r)
+{
+    gw_design_result r1 = {.struct_size = sizeof r1};
+    p->threads = 1;
+    gw_assert_ok(gw_design_optimize(p, &r1, NULL, 0));
+    assert_memory_equal(&r1, r, sizeof *r);
+}
+
+/* site_params with a 1500 W power rating and a short time-domain refinement on 2 threads */
+static void refine_params(gw_design_params *p, const gw_design_scatter *s)
+{
+    site_params(p, s);
+    p->power_max = 1500.0;
+    p->refine = 1;
+    p->refine_evals = 12;
+    p->duration = 80.0, p->window = 60.0;
+    p->threads = 2;
+}
+
 static void test_scatter_beats_dense_grid(void **state)
 {
     (void)state;
@@ -292,12 +312,7 @@ static void test_time_domain_refinement_constraints_hold(void **state)
     (void)state;
     gw_design_scatter *s = small_scatter();
     gw_design_params p;
-    site_params(&p, s);
-    p.power_max = 1500.0;
-    p.refine = 1;
-    p.refine_evals = 12;
-    p.duration = 80.0, p.window = 60.0;
-    p.threads = 2;
+    refine_params(&p, s);
     gw_design_result r;
     gw_design_sea seas[4];
     r.struct_size = sizeof r;
@@ -325,12 +340,7 @@ static void test_time_domain_refinement_constraints_hold(void **state)
         assert_true(es[i].net_power <= es[i].absorbed_power); /* eta_g < 1 */
     }
     assert_true(r.max_real_eig < 0);
-    /* the same optimum bit for bit on one thread instead of two */
-    gw_design_result r1;
-    r1.struct_size = sizeof r1;
-    p.threads = 1;
-    gw_assert_ok(gw_design_optimize(&p, &r1, NULL, 0));
-    assert_memory_equal(&r1, &r, sizeof r);
+    same_on_one_thread(&p, &r); /* bit for bit on one thread instead of two */
     gw_design_scatter_free(s);
 }
 
@@ -415,11 +425,7 @@ static void test_schedule_refined_in_the_time_domain(void **state)
                                     es, 4));
     gw_assert_near(e.mean_net_power, r.mean_net_power, 1e-12, 0);
     for (int i = 0; i < 4; ++i) gw_assert_near(es[i].net_power, sr[i].net_power, 1e-12, 0);
-    /* one thread: the same optimum bit for bit */
-    gw_design_result r1 = {.struct_size = sizeof r1};
-    p.threads = 1;
-    gw_assert_ok(gw_design_optimize(&p, &r1, NULL, 0));
-    assert_memory_equal(&r1, &r, sizeof r);
+    same_on_one_thread(&p, &r);
     gw_design_scatter_free(s);
 }
 
@@ -428,12 +434,7 @@ static void test_limit_setting_and_power_saturation(void **state)
     (void)state;
     gw_design_scatter *s = small_scatter();
     gw_design_params p;
-    site_params(&p, s);
-    p.power_max = 1500.0;
-    p.refine = 1;
-    p.refine_evals = 12;
-    p.duration = 80.0, p.window = 60.0;
-    p.threads = 2;
+    refine_params(&p, s);
     gw_design_result a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b}, e = {.struct_size = sizeof e};
     gw_assert_ok(gw_design_optimize(&p, &a, NULL, 0)); /* no setting, power rating as a constraint */
     assert_true(isnan(a.setting));

@@ -16,7 +16,6 @@
 #include <math.h>
 #include <pthread.h>
 #include <stddef.h>
-#include <unistd.h>
 #include <stdlib.h>
 #include <string.h>
 #include <stdio.h>
@@ -28,6 +27,7 @@
 #include "common/gw_internal.h"
 #include "design/design_internal.h"
 #include "pto/pto_internal.h"
+#include "sweep/pool.h"
 #include <gyrowec/analysis.h>
 #include <gyrowec/sweep.h>
 
@@ -1287,15 +1287,6 @@ static void *sched_worker(void *arg)
     return NULL;
 }
 
-static unsigned online_cpus(void)
-{
-#ifdef _SC_NPROCESSORS_ONLN
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    if (n >= 1 && n <= 4096) return (unsigned)n;
-#endif
-    return 1;
-}
-
 /* Stage 2 of a schedule: rec[s] for every sea state (this process computes
    its shard on p->threads threads; the combine gives every process all). */
 static gw_status sched_refine(problem *pb, double j, double w, const double *k0, const double *c0,
@@ -1303,28 +1294,13 @@ static gw_status sched_refine(problem *pb, double j, double w, const double *k0,
 {
     const gw_design_params *p = pb->p;
     sched_pool sp;
-    pthread_t *tid = NULL;
-    size_t nthreads, started = 0, i;
     gw_status st = GW_OK;
     memset(rec, 0, pb->ns * sizeof *rec);
     memset(&sp, 0, sizeof sp);
     sp.pb = pb, sp.j = j, sp.w = w, sp.k0 = k0, sp.c0 = c0, sp.rec = rec;
     sp.mine = pb->ns > p->shard_index ? (pb->ns - p->shard_index + p->shard_count - 1) / p->shard_count : 0;
-    nthreads = p->threads ? p->threads : online_cpus();
-    if (nthreads > sp.mine) nthreads = sp.mine;
-    if (nthreads < 1) nthreads = 1;
     if (pthread_mutex_init(&sp.mu, NULL) != 0) return GW_ENOMEM;
-    if (nthreads > 1) {
-        tid = malloc((nthreads - 1) * sizeof *tid);
-        if (tid)
-            for (i = 0; i + 1 < nthreads; ++i) {
-                if (pthread_create(&tid[i], NULL, sched_worker, &sp) != 0) break;
-                started++;
-            }
-    }
-    (void)sched_worker(&sp);
-    for (i = 0; i < started; ++i) pthread_join(tid[i], NULL);
-    free(tid);
+    gwi_pool_run(p->threads, sp.mine, sched_worker, &sp);
     pthread_mutex_destroy(&sp.mu);
     if (p->shard_count > 1) {
         gw_status cs = p->combine(p->combine_user, rec, pb->ns * sizeof *rec);

@@ -14,10 +14,10 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "common/gw_internal.h"
 #include "pto/pto_internal.h"
+#include "sweep/pool.h"
 #include <gyrowec/sweep.h>
 
 #define GWI_TWO_PI 6.28318530717958647692
@@ -370,22 +370,12 @@ static void *worker(void *arg)
     return NULL;
 }
 
-static unsigned online_cpus(void)
-{
-#ifdef _SC_NPROCESSORS_ONLN
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    if (n >= 1 && n <= 4096) return (unsigned)n;
-#endif
-    return 1;
-}
-
 static gw_status run(const gw_sweep_params *p, const gw_pto_law *law, gw_sweep_result *results, size_t cap)
 {
     grid g;
     gw_status st;
     pool w;
-    pthread_t *tid = NULL;
-    size_t nthreads, started = 0, i, stride;
+    size_t stride;
     sweep_in in;
     if (!p || !results) return GW_EINVAL;
     if ((st = gwi_struct_out_check(results)) != GW_OK) return st;
@@ -406,21 +396,8 @@ static gw_status run(const gw_sweep_params *p, const gw_pto_law *law, gw_sweep_r
     w.nshard = g.count > p->shard_index
                    ? (g.count - p->shard_index + p->shard_count - 1) / p->shard_count
                    : 0;
-    nthreads = p->threads ? p->threads : online_cpus();
-    if (nthreads > w.nshard) nthreads = w.nshard;
-    if (nthreads < 1) nthreads = 1;
     if (pthread_mutex_init(&w.mu, NULL) != 0) return GW_ENOMEM;
-    if (nthreads > 1) {
-        tid = malloc((nthreads - 1) * sizeof *tid);
-        if (tid)
-            for (i = 0; i + 1 < nthreads; ++i) {
-                if (pthread_create(&tid[i], NULL, worker, &w) != 0) break;
-                started++;
-            }
-    }
-    (void)worker(&w); /* the calling thread works too */
-    for (i = 0; i < started; ++i) pthread_join(tid[i], NULL);
-    free(tid);
+    gwi_pool_run(p->threads, w.nshard, worker, &w);
     pthread_mutex_destroy(&w.mu);
     return w.nomem ? GW_ENOMEM : GW_OK;
 }
