@@ -134,8 +134,6 @@ typedef struct problem {
     /* optimiser state */
     int stage;                    /* 1 linear, 2 time domain */
     int free_j, free_w, dim;      /* which variables are free */
-    size_t sea_index;             /* schedule inner problem: the sea */
-    double fix_j, fix_w;          /* schedule inner problem: the device */
     size_t nevals, budget, nevals_total_lin, nevals_td;
     gw_status fail;               /* first hard failure inside a callback */
     /* best feasible point seen (deterministic: strict improvement only) */
@@ -708,19 +706,24 @@ typedef struct point {
     double j, w, k, c, L;
 } point;
 
+/* (k, c) from their unit-box coordinates x[0], x[1] for the device (j, w) */
+static void gains_of(const problem *pb, double j, double w, const double *x, double *k, double *c)
+{
+    double cc = pb->c_lo + (pb->c_hi - pb->c_lo) * x[1];
+    *k = pb->k_lo + (pb->k_hi - pb->k_lo) * x[0];
+    *c = pb->c_scaled ? cc * (j * w) * (j * w) : cc;
+}
+
+/* the outer problem's point: [J?, speed?, k, c (one set), L? (stage 2, one set)] */
 static point decode(const problem *pb, const double *x)
 {
     point q;
     int i = 0;
-    q.j = pb->fix_j, q.w = pb->fix_w;
-    if (pb->stage != 3) { /* not the schedule's inner problem */
-        q.j = pb->free_j ? pb->j_lo * pow(pb->j_hi / pb->j_lo, x[i++]) : pb->j_lo;
-        q.w = pb->free_w ? pb->w_lo + (pb->w_hi - pb->w_lo) * x[i++] : pb->w_lo;
-    }
-    if (pb->p->pto_mode == GW_DESIGN_PTO_ONE || pb->stage == 3) {
-        q.k = pb->k_lo + (pb->k_hi - pb->k_lo) * x[i++];
-        double cc = pb->c_lo + (pb->c_hi - pb->c_lo) * x[i++];
-        q.c = pb->c_scaled ? cc * (q.j * q.w) * (q.j * q.w) : cc;
+    q.j = pb->free_j ? pb->j_lo * pow(pb->j_hi / pb->j_lo, x[i++]) : pb->j_lo;
+    q.w = pb->free_w ? pb->w_lo + (pb->w_hi - pb->w_lo) * x[i++] : pb->w_lo;
+    if (pb->p->pto_mode == GW_DESIGN_PTO_ONE) {
+        gains_of(pb, q.j, q.w, &x[i], &q.k, &q.c);
+        i += 2;
     } else {
         q.k = q.c = NAN;
     }
@@ -732,33 +735,31 @@ static point decode(const problem *pb, const double *x)
 
 /* ---- schedule: best (k, c) of one sea state for a given device (linear) ----------------- */
 typedef struct inner_ctx {
-    problem *pb;
+    const problem *pb;
     size_t s;
+    double j, w;
 } inner_ctx;
 
 static double inner_obj(unsigned n, const double *x, double *grad, void *data)
 {
-    inner_ctx *ic = data;
-    problem *pb = ic->pb;
-    point q;
+    const inner_ctx *ic = data;
+    const problem *pb = ic->pb;
     sea_eval o;
-    double g[NCON], pen = 0, mre;
+    double g[NCON], pen = 0, mre, k, c;
     (void)n, (void)grad;
-    q = decode(pb, x);
-    eval_linear(pb, ic->s, pb->fix_j, pb->fix_w, q.k, q.c, &o);
+    gains_of(pb, ic->j, ic->w, x, &k, &c);
+    eval_linear(pb, ic->s, ic->j, ic->w, k, c, &o);
     constraints(pb, &o, 1, g);
     for (int i = 0; i < NCON; ++i) pen += fmax(g[i], 0.0);
-    pen += fmax(stability_margin(pb, pb->fix_j, pb->fix_w, q.k, q.c, &mre), 0.0);
+    pen += fmax(stability_margin(pb, ic->j, ic->w, k, c, &mre), 0.0);
     return -o.net / pb->sea[ic->s].bound + 10.0 * pen;
 }
 
-static void inner_best(problem *pb, size_t s, double j, double w, double *k, double *c, double *fval)
+/* reentrant: reads pb only (the sea states run on threads) */
+static void inner_best(const problem *pb, size_t s, double j, double w, double *k, double *c)
 {
-    inner_ctx ic = {pb, s};
+    inner_ctx ic = {pb, s, j, w};
     double x[2] = {0.5, 0.5}, f = 0, xg[2];
-    int saved = pb->stage;
-    pb->stage = 3;
-    pb->fix_j = j, pb->fix_w = w;
     double lb[2] = {0, 0}, ub[2] = {1, 1};
     nlopt_opt o = nlopt_create(NLOPT_GN_DIRECT_L, 2);
     if (o) {
@@ -780,9 +781,42 @@ static void inner_best(problem *pb, size_t s, double j, double w, double *k, dou
         else f = f2;
         nlopt_destroy(o);
     }
-    point q = decode(pb, x);
-    *k = q.k, *c = q.c, *fval = f;
-    pb->stage = saved;
+    gains_of(pb, j, w, x, k, c);
+}
+
+/* every sea state's inner problem for the device (j, w), on threads */
+typedef struct inner_pool {
+    const problem *pb;
+    double j, w, *ks, *cs;
+    size_t next;
+    pthread_mutex_t mu;
+} inner_pool;
+
+static void *inner_worker(void *arg)
+{
+    inner_pool *ip = arg;
+    for (;;) {
+        size_t s;
+        pthread_mutex_lock(&ip->mu);
+        s = ip->next++;
+        pthread_mutex_unlock(&ip->mu);
+        if (s >= ip->pb->ns) break;
+        inner_best(ip->pb, s, ip->j, ip->w, &ip->ks[s], &ip->cs[s]);
+    }
+    return NULL;
+}
+
+static void inner_all(const problem *pb, double j, double w, double *ks, double *cs)
+{
+    inner_pool ip;
+    memset(&ip, 0, sizeof ip);
+    ip.pb = pb, ip.j = j, ip.w = w, ip.ks = ks, ip.cs = cs;
+    if (pb->p->threads == 1 || pthread_mutex_init(&ip.mu, NULL) != 0) {
+        for (size_t s = 0; s < pb->ns; ++s) inner_best(pb, s, j, w, &ks[s], &cs[s]);
+        return;
+    }
+    gwi_pool_run(pb->p->threads, pb->ns, inner_worker, &ip);
+    pthread_mutex_destroy(&ip.mu);
 }
 #endif
 
@@ -996,10 +1030,7 @@ static double outer_eval(outer_ctx *cx, const double *x)
     if (cx->last_valid && memcmp(cx->last_x, x, (size_t)d * sizeof *x) == 0) return total_net(pb, cx->o);
     if (pb->p->pto_mode == GW_DESIGN_PTO_SCHEDULE) {
         ngain = pb->ns;
-        for (size_t s = 0; s < pb->ns; ++s) {
-            double f;
-            inner_best(pb, s, q.j, q.w, &cx->ks[s], &cx->cs[s], &f);
-        }
+        inner_all(pb, q.j, q.w, cx->ks, cx->cs);
         cx->cons[NCON] = -1.0;
         for (size_t s = 0; s < pb->ns; ++s)
             cx->cons[NCON] = fmax(cx->cons[NCON], stability_margin(pb, q.j, q.w, cx->ks[s], cx->cs[s], &mre));
@@ -1157,9 +1188,7 @@ static point sea_decode(const sea_ctx *sc, const double *x)
     const problem *pb = sc->pb;
     point q;
     q.j = sc->j, q.w = sc->w;
-    q.k = pb->k_lo + (pb->k_hi - pb->k_lo) * x[0];
-    q.c = pb->c_lo + (pb->c_hi - pb->c_lo) * x[1];
-    if (pb->c_scaled) q.c *= sc->h2;
+    gains_of(pb, q.j, q.w, x, &q.k, &q.c);
     q.L = sc->dim == 3 ? pb->l_lo + (pb->l_hi - pb->l_lo) * x[2] : pb->l0;
     return q;
 }
