@@ -113,6 +113,14 @@ static void test_bad_matrices(void **st)
     mk(&s);
     s.b.mass[1 * 6 + 3] = s.b.mass[3 * 6 + 1] = 5000; /* symmetric, indefinite coupling */
     expect_fail(&s, 2, GW_EINVAL);
+    /* a negative rigid-body mass that a large added mass would hide: refused */
+    mk(&s);
+    s.b.a_inf[2 * 7] += 3.0 * s.b.mass[2 * 7];
+    gw_assert_ok(gw_body_params_check(&s.b));
+    s.b.mass[2 * 7] = -s.b.mass[2 * 7]; /* M + A_inf still positive definite */
+    expect_fail(&s, 2, GW_EINVAL);
+    s.b.dof_mask = GW_DOF_ALL & ~GW_DOF_HEAVE; /* ... but heave inactive: fine */
+    gw_assert_ok(gw_body_params_check(&s.b));
     /* restoring and damping may be non-symmetric */
     mk(&s);
     s.b.restoring[0 * 6 + 5] = 77;

@@ -118,8 +118,9 @@ GW_API gw_status gw_body_params_init(gw_body_params *p);
  * @brief Check a hull parameter set in full (what gw_body_sim_create checks).
  * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, dof_mask 0 or with bits
  *         beyond GW_DOF_ALL, mass or a_inf not symmetric to 1e-9 (float:
- *         1e-5) of its largest entry, M + A_inf not positive definite on the
- *         active DOFs, radiation struct_size wrong); GW_ENONFINITE (NaN/Inf in
+ *         1e-5) of its largest entry, a negative diagonal of mass on an active
+ *         DOF, M + A_inf not positive definite on the active DOFs, radiation
+ *         struct_size wrong); GW_ENONFINITE (NaN/Inf in
  *         any matrix or radiation array); GW_ESIZE (radiation order >
  *         GW_BODY_MAX_RAD_ORDER, arrays NULL with order > 0 or non-NULL with
  *         order 0). restoring and damping may be non-symmetric.

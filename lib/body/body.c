@@ -222,6 +222,10 @@ gw_status gw_body_params_check(const gw_body_params *p_in)
     for (i = 0; i < 36; ++i) m[i] = p->mass[i] + p->a_inf[i];
     for (i = 0; i < 6; ++i)
         if (p->dof_mask & (1u << i)) act[na++] = i;
+    /* a body's own mass and inertias are not negative (a negative diagonal
+     * hidden by a large added mass is a sign or unit error) */
+    for (i = 0; i < na; ++i)
+        if (p->mass[7 * act[i]] < GW_R(0.0)) return GW_EINVAL;
     /* M + A_inf on the active DOFs must be positive definite (the units'
      * inertias only add a positive semidefinite part) */
     for (i = 0; i < na; ++i)
