@@ -231,10 +231,11 @@ int main(int argc, char **argv)
         printf("aep_kwh,%.6g\nmean_net_power_w,%.6g\nmean_absorbed_power_w,%.6g\nspin_inertia,%.6g\n"
                "spin_speed,%.6g\nspin_speed_rpm,%.6g\nstiffness,%.6g\ndamping,%.6g\nmax_precession_deg,%.6g\n"
                "capture_width_m,%.6g\nmean_flux_w_m,%.6g\nactive,0x%x\nrefined,%d\nmax_real_eig,%.6g\n"
-               "linear_optimum_power_w,%.6g\nsetting_deg,%.6g\n",
+               "linear_optimum_power_w,%.6g\nsetting_deg,%.6g\nmax_energy_residual,%.3g\n",
                r.aep_kwh, r.mean_net_power, r.mean_absorbed_power, r.spin_inertia, r.spin_speed,
                r.spin_speed / RPM, r.stiffness, r.damping, r.max_precession * deg, r.capture_width, r.mean_flux,
-               r.active, r.refined, r.max_real_eig, r.linear_optimum_power, r.setting * deg);
+               r.active, r.refined, r.max_real_eig, r.linear_optimum_power, r.setting * deg,
+               r.max_energy_residual);
         if (have_td_of_lin) printf("linear_optimum_time_domain_power_w,%.6g\n", rtd.mean_net_power);
     } else {
         printf("design for the site: %zu sea states (%s), paper hull, flat RAO 9434 N m/m, JONSWAP 3.3\n", ns,
@@ -265,6 +266,9 @@ int main(int argc, char **argv)
                r.active & GW_DESIGN_ACTIVE_INERTIA ? " inertia-bound" : "",
                r.active & GW_DESIGN_ACTIVE_GAINS ? " gain-bound" : "");
         if (r.active & GW_DESIGN_ACTIVE_SETTING) printf("  (and the precession limit setting at a bound)\n");
+        if (r.refined)
+            printf("time-domain accuracy: energy balance closes to %.2g (relative, worst sea state)\n",
+                   r.max_energy_residual);
         if (schedule)
             printf("evaluations: %zu linear, %zu time-domain (single sea-state runs)\n", r.evaluations_linear,
                    r.evaluations_time);

@@ -331,8 +331,13 @@ static void test_time_domain_refinement_constraints_hold(void **state)
     for (int i = 0; i < 4; ++i) es[i].struct_size = sizeof es[i];
     gw_assert_ok(gw_design_evaluate(&p, r.spin_inertia, r.spin_speed, 1, &r.stiffness, &r.damping,
                                     GW_DESIGN_STAGE_TIME_DOMAIN, &e, es, 4));
-    gw_assert_near(e.mean_net_power, r.mean_net_power, 1e-12, 0);
+    assert_true(e.mean_net_power == r.mean_net_power); /* the same runs, bit for bit */
+    /* the runs' own accuracy check: the energy balance closes (FULL model, dt 0.01 s) */
+    print_message("max energy residual %.3g\n", r.max_energy_residual);
+    assert_true(r.max_energy_residual > 0.0 && r.max_energy_residual < 1e-6);
+    assert_true(e.max_energy_residual == r.max_energy_residual);
     for (int i = 0; i < 4; ++i) {
+        assert_true(es[i].energy_residual <= r.max_energy_residual);
         assert_int_equal(es[i].status, GW_OK);
         assert_true(es[i].precession <= p.precession_limit);
         assert_true(es[i].peak_power <= p.power_max);

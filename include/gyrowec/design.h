@@ -257,6 +257,9 @@ typedef struct gw_design_result {
                                         mode, single sea-state runs summed over the sea states */
     double setting;                /**< precession limit setting L [rad] (ONE mode; SCHEDULE: the
                                         probability-weighted mean), NAN when there is none */
+    double max_energy_residual;    /**< largest energy-balance residual of the time-domain runs
+                                        reported (gw_sweep_result.energy_residual; 0 when not
+                                        refined): the integration's own accuracy check */
 } gw_design_result;
 
 /** One sea state of a design (output struct: each element's struct_size is
@@ -276,6 +279,7 @@ typedef struct gw_design_sea {
     double motor_peak_power;       /**< peak spin-motor electrical power [W] */
     int status;                    /**< gw_status of the time-domain run (GW_OK when not refined) */
     double setting;                /**< precession limit setting L in this sea state [rad], NAN if none */
+    double energy_residual;        /**< energy-balance residual of its time-domain run (0: linear) */
 } gw_design_sea;
 
 /**

@@ -36,6 +36,7 @@
 #define GWI_G 9.81
 #define GWI_HOURS_PER_YEAR 8766.0
 #define GWI_ACTIVE_TOL 1e-3
+#define GWI_RESID_NOTE 1e-4 /* energy residual above which the log says the runs are inexact */
 
 static void dlog(const gw_design_params *p, gw_status st, const char *fmt, ...)
 #if defined(__GNUC__)
@@ -145,6 +146,7 @@ typedef struct problem {
 
 typedef struct sea_eval {
     double mean, net, prec, torque, ppeak, motor; /* [W] [W] [rad] [N m] [W] [W] */
+    double resid;                                 /* energy residual of the run (0: linear) */
     int status;
 } sea_eval;
 
@@ -451,6 +453,7 @@ static void eval_linear_h(const problem *pb, size_t s, double j, double w, doubl
         reg_u = sqrt(u2), reg_v = sqrt(v2), reg_x = sqrt(zt2 * u2), reg_b = 0.5 * sqrt(zt2) * u2;
     }
     o->mean = m;
+    o->resid = 0.0;
     o->status = GW_OK;
     if (pb->regular) {
         const double wi = d->w[0];
@@ -571,7 +574,7 @@ static void td_convert(const problem *pb, size_t s, const gw_sweep_result *r, do
     eval_linear(pb, s, j, w, k, c, &lin);
     o->status = r->status;
     if (r->status != GW_OK) {
-        o->mean = o->net = o->prec = o->ppeak = o->motor = NAN;
+        o->mean = o->net = o->prec = o->ppeak = o->motor = o->resid = NAN;
         o->torque = lin.torque;
         return;
     }
@@ -585,6 +588,7 @@ static void td_convert(const problem *pb, size_t s, const gw_sweep_result *r, do
     }
     o->prec = r->precession_max;
     o->ppeak = r->peak_power;
+    o->resid = r->energy_residual;
     o->torque = fmin(lin.torque, p->torque_max); /* the simulator saturates it */
     o->motor = r->motor_torque_peak * fabs(w) / p->motor_efficiency;
 }
@@ -843,7 +847,7 @@ static void write_outputs(problem *pb, int stage, double j, double w, const doub
 {
     const gw_design_params *p = pb->p;
     gw_design_result r;
-    double absorbed = 0, maxp = 0, maxre = -INFINITY, kk = 0, cc = 0, ll = 0, g[NCON];
+    double absorbed = 0, maxp = 0, maxre = -INFINITY, kk = 0, cc = 0, ll = 0, res = 0, g[NCON];
     memset(&r, 0, sizeof r);
     for (size_t s = 0; s < pb->ns; ++s) {
         double mre;
@@ -852,12 +856,18 @@ static void write_outputs(problem *pb, int stage, double j, double w, const doub
         maxre = fmax(maxre, mre);
         absorbed += pb->sea[s].p * o[s].mean;
         maxp = fmax(maxp, o[s].prec);
+        res = fmax(res, o[s].resid);
         kk += pb->sea[s].p * k[gi], cc += pb->sea[s].p * c[gi], ll += pb->sea[s].p * ls[gi];
     }
     r.struct_size = out->struct_size;
     r.spin_inertia = j, r.spin_speed = w, r.transverse_inertia = pb->ratio * j;
-    r.stiffness = kk, r.damping = cc;
+    /* one set: the gains themselves (a weighted mean of equal values is not exact) */
+    r.stiffness = ngain == 1 ? k[0] : kk, r.damping = ngain == 1 ? c[0] : cc;
     r.setting = ngain == 1 ? ls[0] : ll;
+    r.max_energy_residual = res;
+    if (stage == 2 && res > GWI_RESID_NOTE)
+        dlog(p, GW_OK, "design: a time-domain run closes its energy balance only to %.3g (relative): its "
+             "figures are that uncertain; a smaller dt helps (stiff damping, saturation kinks, end stops)", res);
     r.mean_net_power = total_net(pb, o);
     r.aep_kwh = r.mean_net_power * GWI_HOURS_PER_YEAR / 1000.0;
     r.mean_absorbed_power = absorbed;
@@ -927,6 +937,7 @@ static void write_outputs(problem *pb, int stage, double j, double w, const doub
             e.motor_peak_power = o[s].motor;
             e.status = o[s].status;
             e.setting = ls[gi];
+            e.energy_residual = o[s].resid;
             memcpy(dst, &e, stride < sizeof e ? stride : sizeof e);
         }
     }

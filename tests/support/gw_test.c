@@ -7,6 +7,7 @@
 #include "gw_test.h"
 
 #include <math.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,8 +37,9 @@ void gw_test_assert_status_(int got, int expected, const char *expr, const char 
 }
 
 /* ---- wrapped heap ------------------------------------------------------- */
-static long alloc_calls, free_calls, fail_nth;
-static int fail_all;
+/* atomic: the library's sweeps and the site optimiser allocate on threads */
+static atomic_long alloc_calls, free_calls, fail_nth;
+static atomic_int fail_all;
 
 void *__real_malloc(size_t n);
 void *__real_calloc(size_t m, size_t n);
@@ -50,9 +52,9 @@ void __wrap_free(void *p);
 
 static int should_fail(void)
 {
-    ++alloc_calls;
-    if (fail_all) return 1;
-    if (fail_nth > 0 && --fail_nth == 0) return 1;
+    atomic_fetch_add(&alloc_calls, 1);
+    if (atomic_load(&fail_all)) return 1;
+    if (atomic_load(&fail_nth) > 0 && atomic_fetch_sub(&fail_nth, 1) == 1) return 1;
     return 0;
 }
 void *__wrap_malloc(size_t n) { return should_fail() ? NULL : __real_malloc(n); }
