@@ -3,7 +3,9 @@
  * design_site: size the flywheel and tune the PTO of the seed paper's AUV
  * for a site (gw_design_optimize): the largest annual mean net electrical
  * power over a scatter diagram within the precession limit, the spin-speed
- * range, the PTO power rating and the spin-motor rating.
+ * range, the PTO power rating and the spin-motor rating; one PTO set or a
+ * schedule per sea state (--schedule), optionally with the precession limit
+ * setting of the PTO's limiting damping (--setting-min/--setting-max).
  *
  * Hull: the paper's (I55 = 5418 kg m^2, A_inf = 4453.64 kg m^2,
  * G = 176604 N m/rad, radiation kernel of its Eq. 19). Flywheel: J free in
@@ -83,7 +85,8 @@ static void usage(FILE *f, const char *argv0)
             "                        --schedule: runs per sea state]; default 25\n"
             "  --duration S          time-domain run length [s] (statistics over the last 3/4); default 160\n"
             "  --model M             time-domain model full|reduced|linear; default full\n"
-            "  --threads N           threads for the time domain; default 0 = all processors\n"
+            "  --threads N           threads for the time domain and the schedule's sea states;\n"
+            "                        default 0 = all processors\n"
             "  --quiet               no progress\n"
             "  --help                this text\n",
             argv0, GW_EXAMPLE_OUT_DEFAULT);
