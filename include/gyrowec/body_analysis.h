@@ -33,6 +33,7 @@
 #  error "body_analysis.h is host tier (double): it is not part of the float runtime libgyrowec_f"
 #endif
 
+#include "analysis.h"
 #include "body.h"
 #include "sea.h"
 
@@ -84,6 +85,41 @@ GW_API gw_status gw_body_linear_response(const gw_body_params *body, const gw_un
 GW_API gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_params *units,
                                           size_t nunits, const gw_body_wave *wave, double *unit_power,
                                           double *power);
+
+/**
+ * @brief Eigenvalues of the state matrix of the coupled LINEAR body model
+ *        (the equations of this file's header, with the MIMO radiation state
+ *        space and each unit's PTO spring-damper k, c): states (q, q', x_rad),
+ *        q = (active DOFs, unit precessions), M2 q'' = -K0 q - D1 q' - C_r x_rad,
+ *        x_rad' = A x_rad + B_r q'_hull, where Z(s) = s^2 M2 + s D1 + K0 is
+ *        gw_body_linear_response's matrix without the radiation. LAPACK dgeev
+ *        (balanced, no eigenvectors). The units' models, spin modes, end stops
+ *        and torque limits are ignored (linear theory).
+ * @param re,im  receive the n eigenvalues [1/s] (LAPACK order: conjugate pairs
+ *               adjacent, positive imaginary part first).
+ * @param cap    entries in re and im; 2 (6 + nunits) + radiation order suffices.
+ * @param n      receives the number of eigenvalues, 2 (active DOFs + nunits) + order.
+ * @return GW_OK; the statuses of gw_body_params_check / gw_unit_params_check;
+ *         GW_EINVAL (NULL); GW_ESIZE (nunits > GW_MAX_UNITS); GW_ENOMEM (cap
+ *         too small, or no memory); GW_ESING (the generalised mass matrix is
+ *         singular); GW_ENONFINITE; GW_ENOCONV (dgeev failed). Outputs
+ *         untouched on failure.
+ */
+GW_API gw_status gw_body_linear_eigenvalues(const gw_body_params *body, const gw_unit_params *units,
+                                            size_t nunits, double *re, double *im, size_t cap, size_t *n);
+
+/**
+ * @brief Stability verdict of the coupled LINEAR body model (the eigenvalues
+ *        of gw_body_linear_eigenvalues, classified as gw_linear_stability
+ *        does: MARGINAL within 1e-9 max|lambda| of the imaginary axis).
+ *        order is the number of states. Reduces to gw_linear_stability for a
+ *        pitch mask and one unit mounted with the identity.
+ * @param out  output struct: the caller sets struct_size; only the fields that fit are written.
+ * @return as gw_body_linear_eigenvalues; GW_EINVAL (out NULL or struct_size < sizeof(size_t)).
+ *         *out untouched on failure.
+ */
+GW_API gw_status gw_body_linear_stability(const gw_body_params *body, const gw_unit_params *units,
+                                          size_t nunits, gw_linear_stability_result *out);
 
 /**
  * @brief Irregular six-DOF excitation from a sea spectrum and per-DOF

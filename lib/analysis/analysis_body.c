@@ -13,6 +13,7 @@
 #include <lapacke.h>
 
 #include <stdint.h>
+#include "analysis/stability_internal.h"
 #include <gyrowec/body_analysis.h>
 
 #define GWI_PI 3.14159265358979323846
@@ -64,19 +65,20 @@ static gw_status radiation_kernel(const gw_radiation_mimo *r, double w, double c
     return info == 0 ? GW_OK : GW_ESING;
 }
 
-gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_params *units,
-                                  size_t nunits, double omega, const double exc_re[6],
-                                  const double exc_im[6], gw_body_linear_result *out)
+/* The checked model's active DOFs and its real coefficient matrices without
+ * the radiation: Z(s) = s^2 M2 + s D1 + K0 on q = (X_active, E_units),
+ * ng = na + nunits, row-major with stride NG_MAX (docs/body.md, the header
+ * of body_analysis.h). */
+typedef struct body_lin {
+    size_t act[6], na, ng;
+    double M2[NG_MAX * NG_MAX], D1[NG_MAX * NG_MAX], K0[NG_MAX * NG_MAX];
+} body_lin;
+
+static gw_status body_lin_setup(const gw_body_params *body, const gw_unit_params *units, size_t nunits,
+                                body_lin *L)
 {
-    gw_status st;
-    double complex K[36], Z[NG_MAX * NG_MAX], F[NG_MAX];
-    const double complex s = I * omega;
-    size_t act[6], na = 0, ng, i, j, u;
-    lapack_int ipiv[NG_MAX], info;
-    gw_body_linear_result o;
-    double big = 0.0;
-    if (!out || !exc_re || !exc_im || out->struct_size < sizeof(size_t)) return GW_EINVAL;
-    st = gw_body_params_check(body);
+    gw_status st = gw_body_params_check(body);
+    size_t i, j, u, na = 0;
     if (st != GW_OK) return st;
     if (nunits > GW_MAX_UNITS) return GW_ESIZE;
     if (nunits > 0 && !units) return GW_EINVAL;
@@ -84,29 +86,20 @@ gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_para
         st = gw_unit_params_check(&units[u]);
         if (st != GW_OK) return st;
     }
-    if (!isfinite(omega) || !finite_arr(exc_re, 6) || !finite_arr(exc_im, 6)) return GW_ENONFINITE;
-    if (!(omega > 0.0)) return GW_EINVAL;
+    memset(L, 0, sizeof *L);
     for (i = 0; i < 6; ++i)
-        if (body->dof_mask & (1u << i)) act[na++] = i;
-    ng = na + nunits;
-    if (body->radiation) {
-        st = radiation_kernel(body->radiation, omega, K);
-        if (st != GW_OK) return st;
-    } else {
-        memset(K, 0, sizeof K);
-    }
-    memset(Z, 0, sizeof Z);
-    /* hull: s^2 (M + A_inf) + s (K + B_v) + C on the active DOFs */
-    for (i = 0; i < na; ++i) {
+        if (body->dof_mask & (1u << i)) L->act[na++] = i;
+    L->na = na;
+    L->ng = na + nunits;
+    /* hull: M + A_inf (symmetrised), B_v, C on the active DOFs */
+    for (i = 0; i < na; ++i)
         for (j = 0; j < na; ++j) {
-            const size_t a = act[i], b = act[j];
-            const double m = 0.5 * ((double)body->mass[6 * a + b] + (double)body->mass[6 * b + a] +
-                                    (double)body->a_inf[6 * a + b] + (double)body->a_inf[6 * b + a]);
-            Z[i * NG_MAX + j] = s * s * m + s * (K[6 * a + b] + (double)body->damping[6 * a + b]) +
-                                (double)body->restoring[6 * a + b];
+            const size_t a = L->act[i], b = L->act[j];
+            L->M2[i * NG_MAX + j] = 0.5 * ((double)body->mass[6 * a + b] + (double)body->mass[6 * b + a] +
+                                           (double)body->a_inf[6 * a + b] + (double)body->a_inf[6 * b + a]);
+            L->D1[i * NG_MAX + j] = (double)body->damping[6 * a + b];
+            L->K0[i * NG_MAX + j] = (double)body->restoring[6 * a + b];
         }
-        F[i] = exc_re[act[i]] + I * exc_im[act[i]];
-    }
     for (u = 0; u < nunits; ++u) {
         const gw_gyro_params *g = units[u].gyro;
         const gw_real *R = units[u].mount;
@@ -114,34 +107,68 @@ gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_para
         const double d[3] = {ie, (double)g->transverse_inertia + (double)g->gimbal_inertia[1],
                              (double)g->gimbal_inertia[2] + (double)g->spin_inertia};
         const double H = (double)g->spin_inertia * (double)g->spin_speed;
-        double k = 0.0, c = 0.0;
         const size_t iu = na + u;
-        if (units[u].pto) {
-            k = (double)units[u].pto->stiffness;
-            c = (double)units[u].pto->damping;
-        }
         for (i = 0; i < na; ++i) {
-            int di = (int)act[i] - 3;
+            int di = (int)L->act[i] - 3;
             if (di < 0) continue;
             const double pi = (double)R[3 * di], qi = (double)R[3 * di + 1];
             for (j = 0; j < na; ++j) {
-                int dj = (int)act[j] - 3;
+                int dj = (int)L->act[j] - 3;
                 if (dj < 0) continue;
                 const double pj = (double)R[3 * dj], qj = (double)R[3 * dj + 1];
                 double rr = 0.0;
                 int m;
                 for (m = 0; m < 3; ++m) rr += (double)R[3 * di + m] * d[m] * (double)R[3 * dj + m];
                 /* rotor inertia and the gyroscopic matrix H (p q^T - q p^T) */
-                Z[i * NG_MAX + j] += s * s * rr + s * H * (pi * qj - qi * pj);
+                L->M2[i * NG_MAX + j] += rr;
+                L->D1[i * NG_MAX + j] += H * (pi * qj - qi * pj);
             }
-            /* coupling to the precession: s^2 I_eps p (hull row), -s H q */
-            Z[i * NG_MAX + iu] = s * s * ie * pi - s * H * qi;
-            /* gimbal row: s^2 I_eps p^T + s H q^T */
-            Z[iu * NG_MAX + i] = s * s * ie * pi + s * H * qi;
+            /* coupling to the precession: s^2 I_eps p - s H q (hull row),
+               s^2 I_eps p^T + s H q^T (gimbal row) */
+            L->M2[i * NG_MAX + iu] = ie * pi, L->D1[i * NG_MAX + iu] = -H * qi;
+            L->M2[iu * NG_MAX + i] = ie * pi, L->D1[iu * NG_MAX + i] = H * qi;
         }
-        Z[iu * NG_MAX + iu] = s * s * ie + s * c + k;
-        F[iu] = 0.0;
+        L->M2[iu * NG_MAX + iu] = ie;
+        if (units[u].pto) {
+            L->D1[iu * NG_MAX + iu] = (double)units[u].pto->damping;
+            L->K0[iu * NG_MAX + iu] = (double)units[u].pto->stiffness;
+        }
     }
+    return GW_OK;
+}
+
+gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_params *units,
+                                  size_t nunits, double omega, const double exc_re[6],
+                                  const double exc_im[6], gw_body_linear_result *out)
+{
+    gw_status st;
+    double complex K[36], Z[NG_MAX * NG_MAX], F[NG_MAX];
+    const double complex s = I * omega;
+    size_t na, ng, i, j, u;
+    lapack_int ipiv[NG_MAX], info;
+    gw_body_linear_result o;
+    body_lin L;
+    double big = 0.0;
+    if (!out || !exc_re || !exc_im || out->struct_size < sizeof(size_t)) return GW_EINVAL;
+    st = body_lin_setup(body, units, nunits, &L);
+    if (st != GW_OK) return st;
+    if (!isfinite(omega) || !finite_arr(exc_re, 6) || !finite_arr(exc_im, 6)) return GW_ENONFINITE;
+    if (!(omega > 0.0)) return GW_EINVAL;
+    na = L.na, ng = L.ng;
+    if (body->radiation) {
+        st = radiation_kernel(body->radiation, omega, K);
+        if (st != GW_OK) return st;
+    } else {
+        memset(K, 0, sizeof K);
+    }
+    memset(Z, 0, sizeof Z);
+    for (i = 0; i < ng; ++i)
+        for (j = 0; j < ng; ++j) {
+            const size_t e = i * NG_MAX + j;
+            double complex kr = i < na && j < na ? K[6 * L.act[i] + L.act[j]] : 0.0;
+            Z[e] = s * s * L.M2[e] + s * (kr + L.D1[e]) + L.K0[e];
+        }
+    for (i = 0; i < ng; ++i) F[i] = i < na ? exc_re[L.act[i]] + I * exc_im[L.act[i]] : 0.0;
     for (i = 0; i < ng; ++i)
         for (j = 0; j < ng; ++j) big = fmax(big, cabs(Z[i * NG_MAX + j]));
     if (!(big > 0.0) || !isfinite(big)) return GW_ESING;
@@ -153,8 +180,8 @@ gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_para
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
     for (i = 0; i < na; ++i) {
-        o.x_re[act[i]] = creal(F[i]);
-        o.x_im[act[i]] = cimag(F[i]);
+        o.x_re[L.act[i]] = creal(F[i]);
+        o.x_im[L.act[i]] = cimag(F[i]);
     }
     for (u = 0; u < nunits; ++u) {
         const double complex e = F[na + u];
@@ -170,6 +197,120 @@ gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_para
                n - sizeof(size_t));
     }
     return GW_OK;
+}
+
+/* ---- stability of the coupled linear body (dgeev on the state matrix) ------------------- */
+/* State z = (q, q', x_rad): q' = v, M2 v' = -K0 q - D1 v - C_r x (hull rows),
+   x' = A x + B_r v (active DOFs). Eigenvalues into wr, wi (n = 2 ng + order). */
+static gw_status body_eig(const gw_body_params *body, const gw_unit_params *units, size_t nunits,
+                          double **wr_out, double **wi_out, size_t *n_out)
+{
+    body_lin L;
+    const gw_radiation_mimo *r;
+    size_t nr, ng, n, w, i, j, k;
+    double *a = NULL, *rhs = NULL, *wr = NULL, *wi = NULL, *work = NULL, dummy = 0.0;
+    double m2[NG_MAX * NG_MAX];
+    lapack_int ipiv[NG_MAX], info;
+    gw_status st = body_lin_setup(body, units, nunits, &L);
+    if (st != GW_OK) return st;
+    r = body->radiation;
+    nr = r ? r->order : 0;
+    ng = L.ng;
+    n = 2 * ng + nr;
+    w = 2 * ng + nr;
+    /* M2^{-1} [K0 | D1 | C_r]: ng x w, row-major */
+    a = calloc(n * n, sizeof *a);
+    rhs = calloc(ng * (2 * ng + nr), sizeof *rhs);
+    wr = malloc(n * sizeof *wr);
+    wi = malloc(n * sizeof *wi);
+    work = malloc(64 * n * sizeof *work);
+    if (!a || !rhs || !wr || !wi || !work) {
+        st = GW_ENOMEM;
+        goto done;
+    }
+    for (i = 0; i < ng; ++i) {
+        for (j = 0; j < ng; ++j) {
+            m2[i * ng + j] = L.M2[i * NG_MAX + j];
+            rhs[i * w + j] = L.K0[i * NG_MAX + j];
+            rhs[i * w + ng + j] = L.D1[i * NG_MAX + j];
+        }
+        if (i < L.na)
+            for (k = 0; k < nr; ++k) rhs[i * w + 2 * ng + k] = (double)r->c[L.act[i] * nr + k];
+    }
+    info = LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)ng, (lapack_int)w, m2, (lapack_int)ng, ipiv, rhs,
+                         (lapack_int)w);
+    if (info != 0) {
+        st = GW_ESING;
+        goto done;
+    }
+#define AT(i, j) a[(j) * n + (i)] /* column-major for dgeev */
+    for (i = 0; i < ng; ++i) {
+        AT(i, ng + i) = 1.0;
+        for (j = 0; j < w; ++j) AT(ng + i, j) = -rhs[i * w + j];
+    }
+    for (i = 0; i < nr; ++i) {
+        for (j = 0; j < nr; ++j) AT(2 * ng + i, 2 * ng + j) = (double)r->a[i * nr + j];
+        for (j = 0; j < L.na; ++j) AT(2 * ng + i, ng + j) = (double)r->b[i * 6 + L.act[j]];
+    }
+#undef AT
+    for (i = 0; i < n * n; ++i)
+        if (!isfinite(a[i])) {
+            st = GW_ENONFINITE;
+            goto done;
+        }
+    info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', (lapack_int)n, a, (lapack_int)n, wr, wi, &dummy, 1,
+                              &dummy, 1, work, (lapack_int)(64 * n));
+    if (info != 0) {
+        st = GW_ENOCONV;
+        goto done;
+    }
+    for (i = 0; i < n; ++i)
+        if (!isfinite(wr[i]) || !isfinite(wi[i])) {
+            st = GW_ENONFINITE;
+            goto done;
+        }
+    *wr_out = wr, *wi_out = wi, *n_out = n;
+    wr = wi = NULL;
+done:
+    free(a), free(rhs), free(wr), free(wi), free(work);
+    return st;
+}
+
+gw_status gw_body_linear_eigenvalues(const gw_body_params *body, const gw_unit_params *units, size_t nunits,
+                                     double *re, double *im, size_t cap, size_t *n)
+{
+    double *wr = NULL, *wi = NULL;
+    size_t m = 0;
+    gw_status st;
+    if (!re || !im || !n) return GW_EINVAL;
+    st = body_eig(body, units, nunits, &wr, &wi, &m);
+    if (st == GW_OK && cap < m) st = GW_ENOMEM;
+    if (st == GW_OK) {
+        memcpy(re, wr, m * sizeof *re);
+        memcpy(im, wi, m * sizeof *im);
+        *n = m;
+    }
+    free(wr), free(wi);
+    return st;
+}
+
+gw_status gw_body_linear_stability(const gw_body_params *body, const gw_unit_params *units, size_t nunits,
+                                   gw_linear_stability_result *out)
+{
+    double *wr = NULL, *wi = NULL;
+    size_t m = 0;
+    gw_status st;
+    gw_linear_stability_result r;
+    if (!out || out->struct_size < sizeof(size_t)) return GW_EINVAL;
+    st = body_eig(body, units, nunits, &wr, &wi, &m);
+    if (st == GW_OK) {
+        memset(&r, 0, sizeof r);
+        gwi_stability_classify(wr, wi, m, &r);
+        size_t nb = out->struct_size < sizeof r ? out->struct_size : sizeof r;
+        memcpy((unsigned char *)out + sizeof(size_t), (unsigned char *)&r + sizeof(size_t), nb - sizeof(size_t));
+    }
+    free(wr), free(wi);
+    return st;
 }
 
 gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_params *units,

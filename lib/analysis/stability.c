@@ -16,6 +16,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "analysis/stability_internal.h"
 #include "common/gw_internal.h"
 #include <gyrowec/analysis.h>
 
@@ -100,16 +101,10 @@ gw_status gw_linear_eigenvalues(const gw_hull_params *hull, const gw_gyro_params
     return GW_OK;
 }
 
-gw_status gw_linear_stability(const gw_hull_params *hull, const gw_gyro_params *gyro,
-                              const gw_pto_params *pto, gw_linear_stability_result *out)
+void gwi_stability_classify(const double *wr, const double *wi, size_t n, gw_linear_stability_result *r)
 {
-    double wr[GWI_STAB_MAXN], wi[GWI_STAB_MAXN], scale = 0.0, tol;
-    size_t n = 0, imax = 0, nun = 0;
-    gw_linear_stability_result r;
-    gw_status st;
-    if (gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    st = eig(hull, gyro, pto, wr, wi, &n);
-    if (st != GW_OK) return st;
+    double scale = 0.0, tol;
+    size_t imax = 0, nun = 0;
     for (size_t i = 0; i < n; ++i) {
         scale = fmax(scale, hypot(wr[i], wi[i]));
         if (wr[i] > wr[imax]) imax = i;
@@ -119,14 +114,27 @@ gw_status gw_linear_stability(const gw_hull_params *hull, const gw_gyro_params *
     tol = 1e-9 * (scale > 0.0 ? scale : 1.0);
     for (size_t i = 0; i < n; ++i)
         if (wr[i] > tol) ++nun;
+    r->verdict = wr[imax] > tol ? GW_STABILITY_UNSTABLE
+                 : wr[imax] >= -tol ? GW_STABILITY_MARGINAL : GW_STABILITY_STABLE;
+    r->max_real = wr[imax];
+    r->max_real_imag = fabs(wi[imax]);
+    r->order = n;
+    r->n_unstable = nun;
+    r->tolerance = tol;
+}
+
+gw_status gw_linear_stability(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                              const gw_pto_params *pto, gw_linear_stability_result *out)
+{
+    double wr[GWI_STAB_MAXN], wi[GWI_STAB_MAXN];
+    size_t n = 0;
+    gw_linear_stability_result r;
+    gw_status st;
+    if (gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+    st = eig(hull, gyro, pto, wr, wi, &n);
+    if (st != GW_OK) return st;
     memset(&r, 0, sizeof r);
-    r.verdict = wr[imax] > tol ? GW_STABILITY_UNSTABLE
-                : wr[imax] >= -tol ? GW_STABILITY_MARGINAL : GW_STABILITY_STABLE;
-    r.max_real = wr[imax];
-    r.max_real_imag = fabs(wi[imax]);
-    r.order = n;
-    r.n_unstable = nun;
-    r.tolerance = tol;
+    gwi_stability_classify(wr, wi, n, &r);
     return gwi_struct_out(out, &r, sizeof r);
 }
 
