@@ -13,11 +13,12 @@
 #include <lapacke.h>
 
 #include <stdint.h>
+#include "analysis/body_lin.h"
 #include "analysis/stability_internal.h"
 #include <gyrowec/body_analysis.h>
 
 #define GWI_PI 3.14159265358979323846
-#define NG_MAX (6 + GW_MAX_UNITS)
+#define NG_MAX GWI_NG_MAX
 
 static int finite_arr(const double *a, size_t n)
 {
@@ -28,7 +29,7 @@ static int finite_arr(const double *a, size_t n)
 }
 
 /* K(jw) (6 x 6, row-major) of the MIMO radiation: C (jwI - A)^{-1} B. */
-static gw_status radiation_kernel(const gw_radiation_mimo *r, double w, double complex K[36])
+gw_status gwi_body_radiation_kernel(const gw_radiation_mimo *r, double w, double complex K[36])
 {
     const size_t n = r->order;
     lapack_complex_double *m, *y;
@@ -69,20 +70,17 @@ static gw_status radiation_kernel(const gw_radiation_mimo *r, double w, double c
  * the radiation: Z(s) = s^2 M2 + s D1 + K0 on q = (X_active, E_units),
  * ng = na + nunits, row-major with stride NG_MAX (docs/body.md, the header
  * of body_analysis.h). */
-typedef struct body_lin {
-    size_t act[6], na, ng;
-    double M2[NG_MAX * NG_MAX], D1[NG_MAX * NG_MAX], K0[NG_MAX * NG_MAX];
-} body_lin;
+typedef gwi_body_lin body_lin;
 
-static gw_status body_lin_setup(const gw_body_params *body, const gw_unit_params *units, size_t nunits,
-                                body_lin *L)
+gw_status gwi_body_lin_build(const gw_body_params *body, const gw_unit_params *units, size_t nunits,
+                             gwi_body_lin *L, int check)
 {
-    gw_status st = gw_body_params_check(body);
+    gw_status st = check ? gw_body_params_check(body) : GW_OK;
     size_t i, j, u, na = 0;
     if (st != GW_OK) return st;
     if (nunits > GW_MAX_UNITS) return GW_ESIZE;
     if (nunits > 0 && !units) return GW_EINVAL;
-    for (u = 0; u < nunits; ++u) {
+    for (u = 0; check && u < nunits; ++u) {
         st = gw_unit_params_check(&units[u]);
         if (st != GW_OK) return st;
     }
@@ -137,46 +135,60 @@ static gw_status body_lin_setup(const gw_body_params *body, const gw_unit_params
     return GW_OK;
 }
 
+gw_status gwi_body_lin_solve(const gwi_body_lin *L, const double complex K[36], double omega,
+                             const double complex F[6], double complex *q)
+{
+    double complex Z[NG_MAX * NG_MAX], b[NG_MAX];
+    const double complex s = I * omega;
+    const size_t na = L->na, ng = L->ng;
+    lapack_int ipiv[NG_MAX], info;
+    double big = 0.0;
+    size_t i, j;
+    for (i = 0; i < ng; ++i)
+        for (j = 0; j < ng; ++j) {
+            const size_t e = i * NG_MAX + j;
+            double complex kr = i < na && j < na ? K[6 * L->act[i] + L->act[j]] : 0.0;
+            Z[e] = s * s * L->M2[e] + s * (kr + L->D1[e]) + L->K0[e];
+            big = fmax(big, cabs(Z[e]));
+        }
+    for (i = 0; i < ng; ++i) b[i] = i < na ? F[L->act[i]] : 0.0;
+    if (!(big > 0.0) || !isfinite(big)) return GW_ESING;
+    info = LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)ng, 1, (lapack_complex_double *)Z, NG_MAX, ipiv,
+                         (lapack_complex_double *)b, 1);
+    if (info != 0) return GW_ESING;
+    for (i = 0; i < ng; ++i)
+        if (!isfinite(creal(b[i])) || !isfinite(cimag(b[i]))) return GW_ESING;
+    memcpy(q, b, ng * sizeof *q);
+    return GW_OK;
+}
+
 gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_params *units,
                                   size_t nunits, double omega, const double exc_re[6],
                                   const double exc_im[6], gw_body_linear_result *out)
 {
     gw_status st;
-    double complex K[36], Z[NG_MAX * NG_MAX], F[NG_MAX];
-    const double complex s = I * omega;
-    size_t na, ng, i, j, u;
-    lapack_int ipiv[NG_MAX], info;
+    double complex K[36], F[NG_MAX];
+    size_t na, i, u;
     gw_body_linear_result o;
     body_lin L;
-    double big = 0.0;
     if (!out || !exc_re || !exc_im || out->struct_size < sizeof(size_t)) return GW_EINVAL;
-    st = body_lin_setup(body, units, nunits, &L);
+    st = gwi_body_lin_build(body, units, nunits, &L, 1);
     if (st != GW_OK) return st;
     if (!isfinite(omega) || !finite_arr(exc_re, 6) || !finite_arr(exc_im, 6)) return GW_ENONFINITE;
     if (!(omega > 0.0)) return GW_EINVAL;
-    na = L.na, ng = L.ng;
+    na = L.na;
     if (body->radiation) {
-        st = radiation_kernel(body->radiation, omega, K);
+        st = gwi_body_radiation_kernel(body->radiation, omega, K);
         if (st != GW_OK) return st;
     } else {
         memset(K, 0, sizeof K);
     }
-    memset(Z, 0, sizeof Z);
-    for (i = 0; i < ng; ++i)
-        for (j = 0; j < ng; ++j) {
-            const size_t e = i * NG_MAX + j;
-            double complex kr = i < na && j < na ? K[6 * L.act[i] + L.act[j]] : 0.0;
-            Z[e] = s * s * L.M2[e] + s * (kr + L.D1[e]) + L.K0[e];
-        }
-    for (i = 0; i < ng; ++i) F[i] = i < na ? exc_re[L.act[i]] + I * exc_im[L.act[i]] : 0.0;
-    for (i = 0; i < ng; ++i)
-        for (j = 0; j < ng; ++j) big = fmax(big, cabs(Z[i * NG_MAX + j]));
-    if (!(big > 0.0) || !isfinite(big)) return GW_ESING;
-    info = LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)ng, 1, (lapack_complex_double *)Z, NG_MAX, ipiv,
-                         (lapack_complex_double *)F, 1);
-    if (info != 0) return GW_ESING;
-    for (i = 0; i < ng; ++i)
-        if (!isfinite(creal(F[i])) || !isfinite(cimag(F[i]))) return GW_ESING;
+    {
+        double complex F6[6];
+        for (i = 0; i < 6; ++i) F6[i] = exc_re[i] + I * exc_im[i];
+        st = gwi_body_lin_solve(&L, K, omega, F6, F);
+        if (st != GW_OK) return st;
+    }
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
     for (i = 0; i < na; ++i) {
@@ -211,7 +223,7 @@ static gw_status body_eig(const gw_body_params *body, const gw_unit_params *unit
     double *a = NULL, *rhs = NULL, *wr = NULL, *wi = NULL, *work = NULL, dummy = 0.0;
     double m2[NG_MAX * NG_MAX];
     lapack_int ipiv[NG_MAX], info;
-    gw_status st = body_lin_setup(body, units, nunits, &L);
+    gw_status st = gwi_body_lin_build(body, units, nunits, &L, 1);
     if (st != GW_OK) return st;
     r = body->radiation;
     nr = r ? r->order : 0;
