@@ -31,8 +31,18 @@
  * N m s/rad; identity mount (precession about the hull's x, spin vertical);
  * twin: R2 = diag(1, -1, -1).
  *
+ * --design: instead of the four runs, size the twin units' flywheel and tune
+ * their PTO for a small synthetic site on this six-DOF hull
+ * (gw_design_optimize with gw_design_params.body, docs/design.md): 3 x 3
+ * head-sea bins (Hs 0.5, 1, 1.5 m; Tp 3, 4, 5 s; probabilities of a
+ * Rayleigh-like law), J in [100, 400] kg m^2 (I = J/2), speed in
+ * [100, 200] rad/s, precession limit 60 deg, linear stage then a short
+ * FULL time-domain refinement (--refine-evals, default 8; runs of
+ * --seconds, statistics over the last half).
+ *
  * Usage: buoy_6dof [--data FILE] [--out DIR] [--seconds S] [--amplitude A]
- *                  [--omega W] [--hs HS] [--tp TP] [--heading DEG] [--help]
+ *                  [--omega W] [--hs HS] [--tp TP] [--heading DEG]
+ *                  [--design [--refine-evals N]] [--help]
  * Writes DIR/buoy_6dof_<case>.csv (time series), DIR/buoy_6dof_summary.csv
  * and, when gnuplot is on PATH, DIR/buoy_6dof_motions.png and
  * DIR/buoy_6dof_yaw.png.
@@ -46,6 +56,7 @@
 #include <gyrowec/gyrowec.h>
 
 #include <gyrowec/bem.h>
+#include <gyrowec/design.h>
 
 #include "gw_example.h"
 
@@ -59,6 +70,8 @@
 typedef struct opts {
     const char *data, *out;
     double seconds, amp, omega, hs, tp, heading_deg;
+    int design;
+    unsigned refine_evals;
 } opts;
 
 typedef struct hull {
@@ -89,6 +102,10 @@ static void usage(const char *prog, FILE *f)
             "  --tp TP         irregular sea peak period [s] (default 3.5)\n"
             "  --heading DEG   irregular sea heading [deg], 0 = waves travelling along +x (head\n"
             "                  sea, the regular case) (default 30)\n"
+            "  --design        site design of the twin units on this hull instead of the runs\n"
+            "                  (3 x 3 head-sea scatter; see the file comment); --seconds is then\n"
+            "                  the time-domain run length (default 300 -> use e.g. 120)\n"
+            "  --refine-evals N  with --design: time-domain refinement budget (default 8; 0: none)\n"
             "  --help          this text\n",
             prog);
 }
@@ -470,10 +487,86 @@ static void plots(const opts *o, double obl_deg)
     else printf("plots: %s/buoy_6dof_motions.png, %s/buoy_6dof_yaw.png\n", o->out, o->out);
 }
 
+static void design_log(void *user, gw_status st, const char *msg)
+{
+    (void)user;
+    fprintf(stderr, "  %s: %s\n", st == GW_OK ? "note" : gw_status_name(st), msg);
+}
+
+static void design_progress(void *user, int stage, size_t done, size_t budget)
+{
+    (void)user;
+    if (stage == 2 || done % 100 == 0)
+        fprintf(stderr, "\r  design: %s stage, %zu/%zu   ", stage == 1 ? "linear" : "time-domain", done, budget);
+}
+
+/* --design: the twin units' flywheel and PTO for a 3 x 3 head-sea site */
+static int design(const opts *o, const hull *H)
+{
+    const double hs[3] = {0.5, 1.0, 1.5}, tp[3] = {3.0, 4.0, 5.0};
+    double bh[9], bt[9], bp[9];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const double t = log(tp[j] / (3.2 + 0.8 * hs[i]));
+            bh[3 * i + j] = hs[i], bt[3 * i + j] = tp[j];
+            bp[3 * i + j] = hs[i] * exp(-hs[i] * hs[i] / 1.0) * exp(-t * t / (2 * 0.2 * 0.2));
+        }
+    gw_design_scatter *sc = NULL;
+    if (gw_design_scatter_create(9, bh, bt, bp, GW_DESIGN_PERIOD_TP, NULL, NULL, &sc) != GW_OK) return 1;
+    gw_gyro_params g;
+    gw_gyro_params_init(&g);
+    g.spin_inertia = 200, g.transverse_inertia = 100, g.gimbal_inertia[0] = 50, g.spin_speed = 150;
+    gw_real mounts[18] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 0, 0, -1, 0, 0, 0, -1}; /* identity + twin */
+    gw_design_params p;
+    gw_design_params_init(&p);
+    p.gyro = &g, p.scatter = sc;
+    p.body = &H->b, p.n_units = 2, p.mounts = mounts;
+    p.rao_n = H->nf, p.rao_omega = H->omega, p.rao_re = H->xre0, p.rao_im = H->xim0;
+    p.inertia_min = 100, p.inertia_max = 400, p.transverse_ratio = 0.5;
+    p.speed_min = 100, p.speed_max = 200;
+    p.precession_limit = 60 * PI / 180;
+    p.refine = o->refine_evals > 0, p.refine_evals = o->refine_evals;
+    p.duration = o->seconds, p.window = 0.5 * o->seconds;
+    p.log = design_log, p.progress = design_progress;
+    gw_design_result r = {.struct_size = sizeof r};
+    gw_design_sea se[9];
+    for (int i = 0; i < 9; ++i) se[i].struct_size = sizeof se[i];
+    fprintf(stderr, "  design: 9 sea states, twin units, %s\n", p.refine ? "linear + time domain" : "linear");
+    gw_status st = gw_design_optimize(&p, &r, se, 9);
+    fprintf(stderr, "\n");
+    gw_design_scatter_free(sc);
+    if (st != GW_OK) {
+        fprintf(stderr, "buoy_6dof: design failed: %s\n", gw_strerror(st));
+        return 1;
+    }
+    printf("site design, twin units on the six-DOF buoy (head seas, 9 bins):\n");
+    printf("  J %.4g kg m^2, speed %.4g rad/s, k %.5g N m/rad, c %.5g N m s/rad\n", r.spin_inertia, r.spin_speed,
+           r.stiffness, r.damping);
+    printf("  mean net power %.4g W (%s; linear optimum %.4g W), %.4g kWh per year\n", r.mean_net_power,
+           r.refined ? "FULL time domain" : "linear", r.linear_optimum_power, r.aep_kwh);
+    printf("  max precession %.1f deg (limit 60), slowest decay %.3g 1/s, active 0x%x, energy residual %.2g\n",
+           r.max_precession * 180 / PI, r.max_real_eig, r.active, r.max_energy_residual);
+    printf("%6s %6s %8s %10s %10s %8s\n", "Hs m", "Tp s", "p", "net W", "linear W", "eps deg");
+    for (int i = 0; i < 9; ++i)
+        printf("%6.2f %6.2f %8.4f %10.4g %10.4g %8.1f\n", se[i].hs, se[i].tp, se[i].probability, se[i].net_power,
+               se[i].net_power_linear, se[i].precession * 180 / PI);
+    char path[8192];
+    snprintf(path, sizeof path, "%s/buoy_6dof_design.csv", o->out);
+    FILE *f = fopen(path, "w");
+    if (!f) return 1;
+    fprintf(f, "hs_m,tp_s,probability,net_W,net_linear_W,precession_deg\n");
+    for (int i = 0; i < 9; ++i)
+        fprintf(f, "%g,%g,%.6g,%.6g,%.6g,%.6g\n", se[i].hs, se[i].tp, se[i].probability, se[i].net_power,
+                se[i].net_power_linear, se[i].precession * 180 / PI);
+    fclose(f);
+    printf("CSV: %s\n", path);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     static char defdata[4096], defout[4096];
-    opts o = {NULL, NULL, 300, 0.25, 2.2, 1.0, 3.5, 30};
+    opts o = {NULL, NULL, 300, 0.25, 2.2, 1.0, 3.5, 30, 0, 8};
     for (int i = 1; i < argc; ++i) {
         const char *a = argv[i];
         int more = i + 1 < argc;
@@ -488,6 +581,8 @@ int main(int argc, char **argv)
         else if (strcmp(a, "--hs") == 0 && more) o.hs = atof(argv[++i]);
         else if (strcmp(a, "--tp") == 0 && more) o.tp = atof(argv[++i]);
         else if (strcmp(a, "--heading") == 0 && more) o.heading_deg = atof(argv[++i]);
+        else if (strcmp(a, "--design") == 0) o.design = 1;
+        else if (strcmp(a, "--refine-evals") == 0 && more) o.refine_evals = (unsigned)atoi(argv[++i]);
         else {
             usage(argv[0], stderr);
             return 2;
@@ -513,6 +608,11 @@ int main(int argc, char **argv)
         return 1;
     }
 
+    if (o.design) {
+        int rc = design(&o, &H);
+        free_hull(&H);
+        return rc;
+    }
     const char *tags[4] = {"regular_single", "regular_twin", "irregular_single", "irregular_twin"};
     result r[4];
     for (int k = 0; k < 4; ++k) {

@@ -31,32 +31,6 @@ static int cmp_eig(const void *a, const void *b)
     return (x[1] > y[1]) - (x[1] < y[1]);
 }
 
-/* the pitch-only hull h as a pitch-mask body (its radiation on pitch) */
-typedef struct pitch_body {
-    gw_body_params b;
-    gw_real ra[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER], rb[GW_MAX_RAD_ORDER * 6], rc[6 * GW_MAX_RAD_ORDER];
-    gw_radiation_mimo rm;
-} pitch_body;
-
-static void as_body(const gw_hull_params *h, pitch_body *pb)
-{
-    const size_t n = h->radiation.order;
-    memset(pb, 0, sizeof *pb);
-    gw_body_params_init(&pb->b);
-    pb->b.dof_mask = GW_DOF_PITCH;
-    pb->b.mass[4 * 7] = h->inertia;
-    pb->b.a_inf[4 * 7] = h->a_inf;
-    pb->b.restoring[4 * 7] = h->restoring;
-    pb->b.damping[4 * 7] = h->linear_damping;
-    for (size_t i = 0; i < n * n; ++i) pb->ra[i] = h->radiation.a[i];
-    for (size_t k = 0; k < n; ++k) {
-        pb->rb[k * 6 + 4] = h->radiation.b[k];
-        pb->rc[4 * n + k] = h->radiation.c[k];
-    }
-    pb->rm = (gw_radiation_mimo){sizeof pb->rm, n, pb->ra, pb->rb, pb->rc};
-    pb->b.radiation = &pb->rm;
-}
-
 static void compare_pitch(double speed, double k, double c, int want_verdict)
 {
     gw_hull_params h;
@@ -68,8 +42,8 @@ static void compare_pitch(double speed, double k, double c, int want_verdict)
     g.spin_speed = (gw_real)speed;
     gw_pto_params_init(&p);
     p.stiffness = (gw_real)k, p.damping = (gw_real)c;
-    static pitch_body pb;
-    as_body(&h, &pb);
+    static gwt_pitch_body pb;
+    gwt_pitch_body_of(&h, &pb);
     gw_unit_params u;
     gw_unit_params_init(&u);
     u.gyro = &g, u.pto = &p;

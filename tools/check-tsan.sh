@@ -9,7 +9,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-build/tsan}
-tests=(test_sweep_grid test_design_optimize test_analysis_struct_size)
+tests=(test_sweep_grid test_design_optimize test_design_body test_analysis_struct_size)
 flags="-fsanitize=thread -O1 -g"
 mkdir -p "$(dirname "$build")"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DGW_BUILD_BENCH=OFF \

@@ -30,8 +30,13 @@
  * that sum to 1, with a log note when they did not; negative weights, a
  * negative Hs, a non-positive period or an empty diagram are refused.
  *
- * Hull: pitch-only (gw_hull_params); a six-DOF body hull will be a new field
- * of gw_design_params (the struct grows at its tail).
+ * Hull: pitch-only (gw_hull_params, with rao or excitation_flat), or the
+ * six-DOF body (body.h: p->body with n_units units on mounts and a per-DOF
+ * excitation RAO at one heading): the linear stage then solves the coupled
+ * LINEAR body at every wave component (body_analysis.h's model), the
+ * stability verdict is gw_body_linear_stability's, the time domain runs
+ * gw_body_sim with every unit's law. The describing-function rule is
+ * pitch-only (GW_EINVAL with a body).
  *
  * @note Threads: every function is reentrant; gw_design_optimize and
  *       gw_design_evaluate run the time-domain stage on p->threads threads.
@@ -50,6 +55,7 @@
 #  error "design.h is host tier (double): it is not part of the float runtime libgyrowec_f"
 #endif
 
+#include "body.h"
 #include "common.h"
 #include "cummins.h"
 #include "gyro.h"
@@ -232,6 +238,18 @@ typedef struct gw_design_params {
                                         |T eps'| at power_max, as gw_control does) and the power rating
                                         is not a constraint in either stage (the linear stage ignores
                                         it); 0 (default) = the peak shaft power is a constraint */
+
+    /* the six-DOF hull (body.h): when body is set, hull, rao and excitation_flat are not used */
+    const gw_body_params *body;    /**< six-DOF hull (gw_body_params_check), or NULL (default): the
+                                        pitch-only hull */
+    size_t n_units;                /**< units the body carries, 1..GW_MAX_UNITS; each is p->gyro with the
+                                        candidate J, I and speed and the same PTO gains; default 1 */
+    const gw_real *mounts;         /**< n_units x 9 row-major mounts R_u (gw_unit_params.mount), or NULL
+                                        (default): identity */
+    size_t rao_n;                  /**< frequencies of the body's excitation RAO, >= 2 */
+    const double *rao_omega;       /**< rao_n [rad/s], strictly increasing, > 0 */
+    const double *rao_re, *rao_im; /**< rao_n x 6 row-major, per metre of wave amplitude [N/m, N m/m]
+                                        (gw_bem_get_excitation at one heading) */
 } gw_design_params;
 
 /** The optimum (output struct: the caller sets struct_size). */

@@ -26,8 +26,11 @@
 
 #include "common/gw_internal.h"
 #include "design/design_internal.h"
+#include "analysis/body_lin.h"
 #include "pto/pto_internal.h"
 #include "sweep/pool.h"
+#include <gyrowec/body_analysis.h>
+#include <lapacke.h>
 #include <gyrowec/analysis.h>
 #include <gyrowec/sweep.h>
 
@@ -95,6 +98,11 @@ gw_status gw_design_params_init(gw_design_params *p)
     p->limit_onset = 0.7;
     p->limit_gain = 50.0;
     p->power_saturates = 0;
+    p->body = NULL;
+    p->n_units = 1;
+    p->mounts = NULL;
+    p->rao_n = 0;
+    p->rao_omega = p->rao_re = p->rao_im = NULL;
     return GW_OK;
 }
 
@@ -115,6 +123,11 @@ typedef struct sea_data {
     double complex *zh0;          /* hull impedance without the gyro's inertia */
     gw_wave_component *comp;      /* time-domain wave */
     gw_wave wave;
+    /* six-DOF hull: per component the excitation phasors (6) and K(jw) (6 x 6),
+       and the time-domain wave */
+    double complex *f6, *k36;
+    gw_real *bom, *bamp, *bph;
+    gw_body_wave bwave;
 } sea_data;
 
 typedef struct problem {
@@ -130,6 +143,8 @@ typedef struct problem {
     double l_lo, l_hi;            /* precession limit setting range (NAN: none) */
     double l0;                    /* its start / evaluation value: precession_limit clamped to it */
     int free_l;                   /* the setting is a time-domain decision variable */
+    size_t body_nmarg;            /* six-DOF: marginal eigenvalues of the bare hull */
+    double body_dreq;             /* six-DOF: the decay rate the design must keep [1/s] */
     double bound;                 /* sum p_s (absorption bound of sea s) [W] */
     double flux;                  /* sum p_s flux_s */
     /* optimiser state */
@@ -154,7 +169,9 @@ static void problem_free(problem *pb)
 {
     if (pb->sea)
         for (size_t s = 0; s < pb->ns; ++s)
-            free(pb->sea[s].w), free(pb->sea[s].f), free(pb->sea[s].zh0), free(pb->sea[s].comp);
+            free(pb->sea[s].w), free(pb->sea[s].f), free(pb->sea[s].zh0), free(pb->sea[s].comp),
+                free(pb->sea[s].f6), free(pb->sea[s].k36), free(pb->sea[s].bom), free(pb->sea[s].bamp),
+                free(pb->sea[s].bph);
     free(pb->sea);
     free(pb->td);
     pb->sea = NULL;
@@ -164,16 +181,53 @@ static void problem_free(problem *pb)
 static int finite_pos(double x) { return isfinite(x) && x > 0.0; }
 static int limit_ok(double x) { return !isnan(x) && x > 0.0; }
 
+/* the units of a six-DOF design: p->gyro (or g) on each mount with the PTO pto */
+static void body_units(const gw_design_params *p, const gw_gyro_params *g, const gw_pto_params *pto,
+                       gw_unit_params *us)
+{
+    for (size_t u = 0; u < p->n_units; ++u) {
+        (void)gw_unit_params_init(&us[u]);
+        us[u].gyro = g, us[u].pto = pto;
+        if (p->mounts) memcpy(us[u].mount, p->mounts + 9 * u, sizeof us[u].mount);
+    }
+}
+
+static gw_status check_body(const gw_design_params *p)
+{
+    gw_unit_params us[GW_MAX_UNITS];
+    gw_status st = gw_body_params_check(p->body);
+    if (st != GW_OK) return st;
+    if (p->n_units < 1 || p->n_units > GW_MAX_UNITS) return GW_ESIZE;
+    if (p->describing_function) {
+        dlog(p, GW_EINVAL, "design: the describing-function rule is pitch-only (not with a body)");
+        return GW_EINVAL;
+    }
+    body_units(p, p->gyro, NULL, us);
+    for (size_t u = 0; u < p->n_units; ++u)
+        if ((st = gw_unit_params_check(&us[u])) != GW_OK) return st;
+    if (p->rao_n < 2 || !p->rao_omega || !p->rao_re || !p->rao_im) {
+        dlog(p, GW_EINVAL, "design: a body needs its excitation RAO (rao_n >= 2, rao_omega, rao_re, rao_im)");
+        return GW_EINVAL;
+    }
+    for (size_t i = 0; i < p->rao_n; ++i) {
+        if (!isfinite(p->rao_omega[i])) return GW_ENONFINITE;
+        if (!(p->rao_omega[i] > 0.0) || (i > 0 && !(p->rao_omega[i] > p->rao_omega[i - 1]))) return GW_EINVAL;
+        for (int d = 0; d < 6; ++d)
+            if (!isfinite(p->rao_re[6 * i + d]) || !isfinite(p->rao_im[6 * i + d])) return GW_ENONFINITE;
+    }
+    return GW_OK;
+}
+
 static gw_status check_params(const gw_design_params *p)
 {
     gw_status st;
-    if (!p->hull || !p->gyro || !p->scatter) return GW_EINVAL;
-    st = gw_hull_params_check(p->hull);
+    if ((!p->hull && !p->body) || !p->gyro || !p->scatter) return GW_EINVAL;
+    st = p->body ? check_body(p) : gw_hull_params_check(p->hull);
     if (st == GW_OK) st = gw_gyro_params_check(p->gyro);
     if (st != GW_OK) return st;
     if (p->sea_kind != GW_DESIGN_SEA_SPECTRUM && p->sea_kind != GW_DESIGN_SEA_REGULAR) return GW_EINVAL;
     if (p->pto_mode != GW_DESIGN_PTO_ONE && p->pto_mode != GW_DESIGN_PTO_SCHEDULE) return GW_EINVAL;
-    if (!p->rao && !finite_pos(p->excitation_flat)) {
+    if (!p->body && !p->rao && !finite_pos(p->excitation_flat)) {
         dlog(p, GW_EINVAL, "design: no excitation: set rao or excitation_flat > 0");
         return GW_EINVAL;
     }
@@ -223,6 +277,127 @@ static gw_status range(const gw_design_params *p, double lo, double hi, double b
         return GW_EINVAL;
     }
     *rlo = lo, *rhi = hi;
+    return GW_OK;
+}
+
+/* RAO of DOF dof at w: magnitude and unwrapped phase interpolated linearly
+   (as gw_body_sea_wave); GW_ESIZE outside the RAO's range */
+static gw_status body_rao_at(const gw_design_params *p, int dof, double w, double complex *x)
+{
+    for (size_t i = 0; i + 1 < p->rao_n; ++i)
+        if (w >= p->rao_omega[i] && w <= p->rao_omega[i + 1]) {
+            const double t = (w - p->rao_omega[i]) / (p->rao_omega[i + 1] - p->rao_omega[i]);
+            const double complex a = p->rao_re[6 * i + dof] + I * p->rao_im[6 * i + dof];
+            const double complex b = p->rao_re[6 * (i + 1) + dof] + I * p->rao_im[6 * (i + 1) + dof];
+            double pa = carg(a), pd = carg(b) - pa;
+            while (pd > GWI_PI) pd -= 2.0 * GWI_PI;
+            while (pd <= -GWI_PI) pd += 2.0 * GWI_PI;
+            *x = ((1 - t) * cabs(a) + t * cabs(b)) * cexp(I * (pa + t * pd));
+            return GW_OK;
+        }
+    return GW_ESIZE;
+}
+
+/* sea state s of a six-DOF design: the wave components (gw_body_sea_wave, or
+   one regular component), their phasors and K(jw), the flux and a reference
+   power sum_i sum_d |F_d|^2 / (8 R_dd) (R = Re K + B_v on the active DOFs:
+   the absorption bound of each DOF alone) for the scaling */
+static gw_status body_sea_setup(const problem *pb, size_t s, sea_data *d)
+{
+    const gw_design_params *p = pb->p;
+    const gw_body_params *b = p->body;
+    gw_status st = GW_OK;
+    d->f6 = malloc(6 * d->n * sizeof *d->f6);
+    d->k36 = malloc(36 * d->n * sizeof *d->k36);
+    d->bom = malloc(d->n * sizeof *d->bom);
+    d->bamp = malloc(6 * d->n * sizeof *d->bamp);
+    d->bph = malloc(6 * d->n * sizeof *d->bph);
+    if (!d->f6 || !d->k36 || !d->bom || !d->bamp || !d->bph) return GW_ENOMEM;
+    if (pb->regular) {
+        d->bom[0] = (gw_real)d->wp;
+        for (int k = 0; k < 6 && st == GW_OK; ++k) {
+            double complex x = 0;
+            st = body_rao_at(p, k, d->wp, &x);
+            d->bamp[k] = (gw_real)(0.5 * d->hs * cabs(x));
+            d->bph[k] = (gw_real)carg(x);
+        }
+        if (st != GW_OK) return st;
+        d->bwave = (gw_body_wave){sizeof d->bwave, 1, d->bom, d->bamp, d->bph};
+        d->flux = GWI_RHO * GWI_G * GWI_G * d->hs * d->hs * d->tp / (32.0 * GWI_PI);
+    } else {
+        gw_sea_params sp;
+        gw_sea_params_init(&sp);
+        sp.spectrum = p->spectrum, sp.gamma = p->gamma;
+        sp.hs = d->hs, sp.tp = d->tp, sp.components = d->n;
+        sp.omega_min = p->band_low * d->wp, sp.omega_max = p->band_high * d->wp;
+        sp.seed = p->seed + s;
+        st = gw_body_sea_wave(&sp, p->rao_n, p->rao_omega, p->rao_re, p->rao_im, d->bom, d->bamp, d->bph, d->n,
+                              &d->bwave);
+        if (st != GW_OK) return st;
+        st = gw_sea_energy_flux(&sp, GWI_RHO, GWI_G, &d->flux);
+        if (st != GW_OK) d->flux = 0.0, st = GW_OK; /* Hs = 0 */
+    }
+    d->bound = 0.0;
+    for (size_t i = 0; i < d->n; ++i) {
+        double complex *K = &d->k36[36 * i];
+        d->w[i] = (double)d->bom[i];
+        d->f[i] = 0.0;
+        for (int k = 0; k < 6; ++k) {
+            d->f6[6 * i + k] = (double)d->bamp[6 * i + k] * cexp(I * (double)d->bph[6 * i + k]);
+            d->f[i] = fmax(d->f[i], cabs(d->f6[6 * i + k]));
+        }
+        if (b->radiation) st = gwi_body_radiation_kernel(b->radiation, d->w[i], K);
+        else memset(K, 0, 36 * sizeof *K);
+        if (st != GW_OK) return st;
+        for (int k = 0; k < 6; ++k) {
+            const double r = creal(K[7 * k]) + (double)b->damping[7 * k];
+            if ((b->dof_mask & (1u << k)) && r > 0.0) d->bound += creal(d->f6[6 * i + k] * conj(d->f6[6 * i + k])) / (8.0 * r);
+        }
+    }
+    return GW_OK;
+}
+
+/* The impedance the first unit sees, Z_eff = 1 / (jw q^T Z_hh(jw)^-1 q) [N m s/rad]
+   (Z_hh: the hull block of the coupled matrix with the units' rotor inertia
+   and gyroscopic terms, q: the unit's input axis on the active rotations):
+   the body's equivalent of gw_linear_hull_impedance, equal to it for the
+   pitch mask and an identity mount. */
+static gw_status body_zeff(const problem *pb, const gw_gyro_params *g, double w, double *re, double *im)
+{
+    const gw_design_params *p = pb->p;
+    gw_unit_params us[GW_MAX_UNITS];
+    gwi_body_lin L;
+    double complex K[36], Z[36], y[6], Y = 0.0;
+    const double complex sw = I * w;
+    lapack_int ipiv[6];
+    int coupled = 0;
+    body_units(p, g, NULL, us);
+    gw_status st = gwi_body_lin_build(p->body, us, p->n_units, &L, 0);
+    if (st == GW_OK && p->body->radiation) st = gwi_body_radiation_kernel(p->body->radiation, w, K);
+    else memset(K, 0, sizeof K);
+    if (st != GW_OK) return st;
+    const size_t na = L.na;
+    for (size_t i = 0; i < na; ++i) {
+        for (size_t j = 0; j < na; ++j) {
+            const size_t e = i * GWI_NG_MAX + j;
+            Z[i * na + j] = sw * sw * L.M2[e] + sw * (K[6 * L.act[i] + L.act[j]] + L.D1[e]) + L.K0[e];
+        }
+        y[i] = L.act[i] >= 3 ? (double)us[0].mount[3 * (L.act[i] - 3) + 1] : 0.0;
+        if (y[i] != 0.0) coupled = 1;
+    }
+    if (!coupled) {
+        dlog(p, GW_EINVAL, "design: the first unit's input axis has no active rotation of the body");
+        return GW_EINVAL;
+    }
+    double complex q[6];
+    memcpy(q, y, sizeof q);
+    if (LAPACKE_zgesv(LAPACK_ROW_MAJOR, (lapack_int)na, 1, (lapack_complex_double *)Z, (lapack_int)na, ipiv,
+                      (lapack_complex_double *)y, 1) != 0)
+        return GW_ESING;
+    for (size_t i = 0; i < na; ++i) Y += q[i] * y[i];
+    Y *= sw;
+    if (!(cabs(Y) > 0.0) || !isfinite(creal(Y)) || !isfinite(cimag(Y))) return GW_ESING;
+    *re = creal(1.0 / Y), *im = cimag(1.0 / Y);
     return GW_OK;
 }
 
@@ -294,7 +469,9 @@ static gw_status problem_setup(const gw_design_params *src, problem *pb)
             st = GW_ENOMEM;
             break;
         }
-        if (pb->regular) {
+        if (p->body) {
+            st = body_sea_setup(pb, s, d);
+        } else if (pb->regular) {
             double xre = p->excitation_flat, xim = 0.0;
             if (p->rao) {
                 /* |X| at w_p from the RAO columns (linear interpolation) */
@@ -341,8 +518,8 @@ static gw_status problem_setup(const gw_design_params *src, problem *pb)
             st = gw_sea_energy_flux(&sp, GWI_RHO, GWI_G, &d->flux);
             if (st != GW_OK) d->flux = 0.0, st = GW_OK; /* Hs = 0 */
         }
-        d->bound = 0.0;
-        for (size_t i = 0; i < d->n && st == GW_OK; ++i) {
+        if (!p->body) d->bound = 0.0;
+        for (size_t i = 0; i < d->n && st == GW_OK && !p->body; ++i) {
             double re, im;
             st = gw_linear_hull_impedance(p->hull, NULL, d->w[i], &re, &im);
             if (st != GW_OK) break;
@@ -365,6 +542,32 @@ static gw_status problem_setup(const gw_design_params *src, problem *pb)
         problem_free(pb);
         return st;
     }
+    if (p->body) {
+        /* the bare hull's eigenvalues: how many are marginal, its slowest decay */
+        double re[2 * GWI_NG_MAX + GW_BODY_MAX_RAD_ORDER], im[2 * GWI_NG_MAX + GW_BODY_MAX_RAD_ORDER];
+        double scale = 0.0, slow = -INFINITY, tol;
+        size_t n = 0;
+        st = gw_body_linear_eigenvalues(p->body, NULL, 0, re, im, sizeof re / sizeof re[0], &n);
+        if (st != GW_OK) {
+            problem_free(pb);
+            return st;
+        }
+        for (size_t i = 0; i < n; ++i) scale = fmax(scale, hypot(re[i], im[i]));
+        tol = 1e-9 * (scale > 0.0 ? scale : 1.0);
+        for (size_t i = 0; i < n; ++i) {
+            if (re[i] > tol) {
+                dlog(p, GW_EUNSTABLE, "design: the body alone is unstable (Re lambda %g 1/s)", re[i]);
+                problem_free(pb);
+                return GW_EUNSTABLE;
+            }
+            if (re[i] >= -tol) ++pb->body_nmarg;
+            else slow = fmax(slow, re[i]);
+        }
+        pb->body_dreq = fmin(p->min_decay_rate, slow > -INFINITY ? -0.5 * slow : p->min_decay_rate);
+        if (pb->body_dreq < p->min_decay_rate)
+            dlog(p, GW_OK, "design: the body alone decays at %.4g 1/s: the designs must keep %.4g 1/s "
+                 "(half of it) instead of min_decay_rate %.4g", -slow, pb->body_dreq, p->min_decay_rate);
+    }
     /* gain bounds: automatic ones from the linear optima at each w_p (docs/design.md) */
     {
         double hhi = pb->j_hi * pb->w_hi, hlo = pb->j_lo * pb->w_lo, ieps_hi = pb->ratio * pb->j_hi + pb->igx;
@@ -373,7 +576,12 @@ static gw_status problem_setup(const gw_design_params *src, problem *pb)
             double w = pb->sea[s].wp, re, im, az2;
             gw_gyro_params gg = *g;
             gg.spin_inertia = pb->j_hi, gg.transverse_inertia = pb->ratio * pb->j_hi;
-            st = gw_linear_hull_impedance(p->hull, &gg, w, &re, &im);
+            if (p->body) {
+                gg.spin_speed = pb->w_hi;
+                st = body_zeff(pb, &gg, w, &re, &im);
+            } else {
+                st = gw_linear_hull_impedance(p->hull, &gg, w, &re, &im);
+            }
             if (st != GW_OK) break;
             az2 = re * re + im * im;
             kmax = fmax(kmax, ieps_hi * w * w);
@@ -428,9 +636,81 @@ static double net_gauss(double m, double s, double eta)
 }
 
 /* ---- linear model of one sea state -------------------------------------------------- */
+/* The linear model of one sea state on the six-DOF body: the coupled solve at
+   every component; each unit's statistics as the pitch-only model's (below),
+   summed (mean, net) or the worst unit (peaks). */
+static void eval_linear_body(const problem *pb, size_t s, double j, double w, double k, double c, sea_eval *o)
+{
+    const sea_data *d = &pb->sea[s];
+    const gw_design_params *p = pb->p;
+    const size_t nu = p->n_units;
+    gw_gyro_params g = *p->gyro;
+    gw_pto_params pto;
+    gw_unit_params us[GW_MAX_UNITS];
+    gwi_body_lin L;
+    double m[GW_MAX_UNITS] = {0}, se[GW_MAX_UNITS] = {0}, su[GW_MAX_UNITS] = {0}, sx[GW_MAX_UNITS] = {0};
+    double sv[GW_MAX_UNITS] = {0}, sa[GW_MAX_UNITS] = {0}, rb[GW_MAX_UNITS] = {0}, ru[GW_MAX_UNITS] = {0};
+    double rv[GW_MAX_UNITS] = {0}, rx[GW_MAX_UNITS] = {0};
+    g.spin_inertia = j, g.transverse_inertia = pb->ratio * j, g.spin_speed = w;
+    (void)gw_pto_params_init(&pto);
+    pto.stiffness = k, pto.damping = c;
+    body_units(p, &g, &pto, us);
+    memset(o, 0, sizeof *o);
+    if (gwi_body_lin_build(p->body, us, nu, &L, 0) != GW_OK) goto bad;
+    for (size_t i = 0; i < d->n; ++i) {
+        const double wi = d->w[i];
+        double complex q[GWI_NG_MAX];
+        if (gwi_body_lin_solve(&L, &d->k36[36 * i], wi, &d->f6[6 * i], q) != GW_OK) goto bad;
+        for (size_t u = 0; u < nu; ++u) {
+            const double complex uu = I * wi * q[L.na + u]; /* precession rate */
+            double complex vv = 0.0;                        /* hull rate about the input axis */
+            for (size_t a = 0; a < L.na; ++a)
+                if (L.act[a] >= 3) vv += (double)us[u].mount[3 * (L.act[a] - 3) + 1] * q[a];
+            vv *= I * wi;
+            const double u2 = creal(uu * conj(uu)), v2 = creal(vv * conj(vv)), zz = c * c + k * k / (wi * wi);
+            m[u] += 0.5 * c * u2;
+            su[u] += 0.5 * u2;
+            se[u] += 0.5 * u2 / (wi * wi);
+            sx[u] += 0.5 * zz * u2;
+            sv[u] += 0.5 * v2;
+            sa[u] += 0.5 * v2 * wi * wi;
+            ru[u] = sqrt(u2), rv[u] = sqrt(v2), rx[u] = sqrt(zz * u2), rb[u] = 0.5 * sqrt(zz) * u2;
+        }
+    }
+    o->status = GW_OK;
+    for (size_t u = 0; u < nu; ++u) {
+        double net, prec, torque, ppeak, motor;
+        if (pb->regular) {
+            const double wi = d->w[0];
+            net = net_sine(m[u], rb[u], p->generator_efficiency);
+            prec = ru[u] / wi, torque = rx[u], ppeak = m[u] + rb[u];
+            motor = j * w * rv[u] * ru[u] / p->motor_efficiency;
+        } else {
+            const double pf = p->peak_factor, s_tu = sqrt(sx[u] * su[u]);
+            const double rho = s_tu > 0.0 ? m[u] / s_tu : 1.0;
+            net = net_gauss(m[u], s_tu, p->generator_efficiency);
+            prec = pf * sqrt(se[u]), torque = pf * sqrt(sx[u]);
+            ppeak = pf * pf * s_tu * 0.5 * (1.0 + rho);
+            motor = j * w * 0.5 * pf * pf * (sqrt(sa[u] * se[u]) + sqrt(sv[u] * su[u])) / p->motor_efficiency;
+        }
+        o->mean += m[u], o->net += net;
+        o->prec = fmax(o->prec, prec), o->torque = fmax(o->torque, torque);
+        o->ppeak = fmax(o->ppeak, ppeak), o->motor = fmax(o->motor, motor);
+    }
+    return;
+bad:
+    o->mean = o->net = o->prec = o->torque = o->ppeak = o->motor = NAN;
+    o->status = GW_ESING;
+}
+
 static void eval_linear_h(const problem *pb, size_t s, double j, double w, double h, double k, double c,
                           sea_eval *o)
 {
+    if (pb->p->body) {
+        (void)h; /* no describing function with a body */
+        eval_linear_body(pb, s, j, w, k, c, o);
+        return;
+    }
     const sea_data *d = &pb->sea[s];
     const gw_design_params *p = pb->p;
     const double ii = pb->ratio * j, ieps = ii + pb->igx, extra = ii + pb->igy;
@@ -593,10 +873,169 @@ static void td_convert(const problem *pb, size_t s, const gw_sweep_result *r, do
     o->motor = r->motor_torque_peak * fabs(w) / p->motor_efficiency;
 }
 
+/* One sea state of a six-DOF design in the time domain (reentrant):
+   gw_body_sim with every unit's law, the sweep's statistics (a window of
+   whole periods of w_p, the peak estimator), the net power per unit. A
+   failed run is reported in o->status (GW_ENOMEM is returned). */
+static gw_status td_one_body(const problem *pb, size_t s, double j, double w, double k, double c, double L,
+                             sea_eval *o)
+{
+    const gw_design_params *p = pb->p;
+    const sea_data *d = &pb->sea[s];
+    const size_t nu = p->n_units;
+    gw_gyro_params g = *p->gyro;
+    gw_pto_params pto;
+    gw_pto_law law;
+    gw_unit_params us[GW_MAX_UNITS];
+    gw_sim_params sp;
+    gw_body_sim *sim = NULL;
+    gw_body_energy eb = {.struct_size = sizeof eb}, e0 = eb, e1 = eb;
+    gwi_peak pk_p[GW_MAX_UNITS], pk_e[GW_MAX_UNITS], pk_m[GW_MAX_UNITS];
+    double sum[GW_MAX_UNITS] = {0}, sum2[GW_MAX_UNITS] = {0};
+    size_t ntot, nwin, n = 0;
+    double win;
+    sea_eval lin;
+    gw_status st;
+    memset(pk_p, 0, sizeof pk_p), memset(pk_e, 0, sizeof pk_e), memset(pk_m, 0, sizeof pk_m);
+    g.spin_inertia = j, g.transverse_inertia = pb->ratio * j, g.spin_speed = w;
+    (void)gw_pto_params_init(&pto);
+    pto.stiffness = k, pto.damping = c, pto.torque_max = p->torque_max;
+    body_units(p, &g, &pto, us);
+    td_law(pb, L, &law);
+    law.stiffness = k, law.damping = c;
+    gw_sim_params_init(&sp);
+    sp.dt = p->dt;
+    eval_linear(pb, s, j, w, k, c, &lin);
+    ntot = (size_t)llround(p->duration / p->dt);
+    win = p->window;
+    {
+        const double per = 2.0 * GWI_PI / d->wp, np = floor(win / per + 1e-9);
+        if (np >= 1.0) win = np * per;
+    }
+    nwin = (size_t)llround(win / p->dt);
+    if (nwin < 1) nwin = 1;
+    if (nwin > ntot) nwin = ntot;
+    win = (double)nwin * p->dt;
+    st = gw_body_sim_create(&sp, p->body, us, nu, &d->bwave, &sim);
+    for (size_t u = 0; u < nu && st == GW_OK; ++u) st = gw_body_sim_set_pto_law(sim, u, &law);
+    if (st == GW_OK) st = gw_body_sim_get_energy(sim, &eb);
+    if (st == GW_OK) st = gw_body_sim_step(sim, ntot - nwin);
+    if (st == GW_OK) st = gw_body_sim_get_energy(sim, &e0);
+    for (size_t i = 0; i <= nwin && st == GW_OK; ++i) {
+        if (i > 0) st = gw_body_sim_step(sim, 1);
+        for (size_t u = 0; u < nu && st == GW_OK; ++u) {
+            gw_unit_state x = {.struct_size = sizeof x};
+            st = gw_body_sim_get_unit(sim, u, &x);
+            const double pw = (double)x.pto_power;
+            sum[u] += pw, sum2[u] += pw * pw;
+            gwi_peak_push(&pk_p[u], pw);
+            gwi_peak_push(&pk_e[u], fabs((double)x.precession));
+            gwi_peak_push(&pk_m[u], fabs((double)x.motor_torque));
+        }
+        ++n;
+    }
+    if (st == GW_OK) st = gw_body_sim_get_energy(sim, &e1);
+    gw_body_sim_free(sim);
+    memset(o, 0, sizeof *o);
+    o->torque = fmin(lin.torque, p->torque_max); /* the law saturates it */
+    o->status = st;
+    if (st != GW_OK) {
+        o->mean = o->net = o->prec = o->ppeak = o->motor = o->resid = NAN;
+        return st == GW_ENOMEM ? GW_ENOMEM : GW_OK;
+    }
+    {
+        double ms = 0.0, f;
+        o->mean = ((double)e1.pto_energy - (double)e0.pto_energy) / win;
+        for (size_t u = 0; u < nu; ++u) ms += sum[u] / (double)n;
+        f = ms != 0.0 ? o->mean / ms : 1.0; /* the sampled split of the exact mean */
+        for (size_t u = 0; u < nu; ++u) {
+            const double mu = f * sum[u] / (double)n, r2 = sum2[u] / (double)n;
+            if (pb->regular) {
+                const double b2 = 2.0 * (r2 - mu * mu);
+                o->net += net_sine(mu, sqrt(fmax(b2, 0.0)), p->generator_efficiency);
+            } else {
+                const double s2 = r2 - 2.0 * mu * mu;
+                o->net += net_gauss(mu, sqrt(fmax(s2, 0.0)), p->generator_efficiency);
+            }
+            o->prec = fmax(o->prec, pk_e[u].best);
+            o->ppeak = fmax(o->ppeak, p->power_saturates ? fmin(pk_p[u].best, p->power_max) : pk_p[u].best);
+            o->motor = fmax(o->motor, pk_m[u].best * fabs(w) / p->motor_efficiency);
+        }
+    }
+    {
+        const double in = (double)e1.excitation_work + (double)e1.external_work + (double)e1.motor_work;
+        const double out = (double)e1.mechanical_energy - (double)eb.mechanical_energy + (double)e1.pto_energy +
+                           (double)e1.radiated_energy + (double)e1.damping_loss + (double)e1.restoring_work +
+                           (double)e1.endstop_loss + (double)e1.friction_loss;
+        const double den = fmax(fabs((double)e1.excitation_work), fabs((double)e1.pto_energy));
+        o->resid = den > 0.0 ? fabs(in - out) / den : 0.0;
+    }
+    return GW_OK;
+}
+
+/* all sea states of a six-DOF design in the time domain: this process's
+   shard on the threads, then the combine */
+typedef struct body_pool {
+    const problem *pb;
+    double j, w, L;
+    const double *k, *c;
+    size_t ngain, next, mine;
+    sea_eval *o;
+    gw_status fail;
+    pthread_mutex_t mu;
+} body_pool;
+
+static void *body_worker(void *arg)
+{
+    body_pool *bp = arg;
+    const gw_design_params *p = bp->pb->p;
+    for (;;) {
+        size_t i, s;
+        pthread_mutex_lock(&bp->mu);
+        i = bp->next < bp->mine ? bp->next++ : bp->mine;
+        pthread_mutex_unlock(&bp->mu);
+        if (i >= bp->mine) break;
+        s = p->shard_index + i * p->shard_count;
+        const size_t gi = bp->ngain == 1 ? 0 : s;
+        gw_status st = td_one_body(bp->pb, s, bp->j, bp->w, bp->k[gi], bp->c[gi], bp->L, &bp->o[s]);
+        if (st != GW_OK) {
+            pthread_mutex_lock(&bp->mu);
+            if (bp->fail == GW_OK) bp->fail = st;
+            pthread_mutex_unlock(&bp->mu);
+        }
+    }
+    return NULL;
+}
+
+static gw_status eval_td_body(problem *pb, double j, double w, const double *k, const double *c, double L,
+                              size_t ngain, sea_eval *o)
+{
+    const gw_design_params *p = pb->p;
+    body_pool bp;
+    memset(&bp, 0, sizeof bp);
+    memset(o, 0, pb->ns * sizeof *o); /* zero outside this shard: the shards combine by OR */
+    bp.pb = pb, bp.j = j, bp.w = w, bp.L = L, bp.k = k, bp.c = c, bp.ngain = ngain, bp.o = o;
+    bp.mine = pb->ns > p->shard_index ? (pb->ns - p->shard_index + p->shard_count - 1) / p->shard_count : 0;
+    if (pthread_mutex_init(&bp.mu, NULL) != 0) return GW_ENOMEM;
+    gwi_pool_run(p->threads, bp.mine, body_worker, &bp);
+    pthread_mutex_destroy(&bp.mu);
+    if (p->shard_count > 1) {
+        if (bp.fail != GW_OK)
+            for (size_t s = p->shard_index; s < pb->ns; s += p->shard_count) o[s].status = bp.fail;
+        gw_status cs = p->combine(p->combine_user, o, pb->ns * sizeof *o);
+        if (cs != GW_OK) return cs;
+        for (size_t s = 0; s < pb->ns; ++s)
+            if (o[s].status == GW_ENOMEM) return GW_ENOMEM;
+        return GW_OK;
+    }
+    return bp.fail;
+}
+
 /* One sea state in the time domain on the calling thread (reentrant). */
 static gw_status td_one(const problem *pb, size_t s, double j, double w, double k, double c, double L,
                         sea_eval *o)
 {
+    if (pb->p->body) return td_one_body(pb, s, j, w, k, c, L, o);
     td_setup t;
     gw_sweep_result r = {.struct_size = sizeof r};
     gw_status st;
@@ -618,6 +1057,7 @@ static gw_status eval_td(problem *pb, double j, double w, const double *k, const
     const gw_design_params *p = pb->p;
     td_setup t;
     gw_status st;
+    if (p->body) return eval_td_body(pb, j, w, k, c, L, ngain, o);
     td_prepare(pb, j, w, L, &t);
     double *wd = malloc(pb->ns * sizeof *wd);
     gw_wave *waves = malloc(pb->ns * sizeof *waves);
@@ -685,6 +1125,38 @@ static void constraints(const problem *pb, const sea_eval *o, size_t n, double g
         if (isnan(g[i])) g[i] = INFINITY;
 }
 
+/* The body's margin: no eigenvalue right of the marginal band, no more
+   eigenvalues in the band than the bare hull has (free surge, sway or yaw
+   stay marginal; a gimbal that never re-centres is refused), and every other
+   one with Re <= -d_req, d_req = min(min_decay_rate, half the bare hull's
+   slowest decay): the units may not make the body drift back slower than
+   that (docs/design.md). */
+static double body_margin(const problem *pb, const gw_gyro_params *g, const gw_pto_params *pt, double *max_re)
+{
+    gw_unit_params us[GW_MAX_UNITS];
+    double re[2 * GWI_NG_MAX + GW_BODY_MAX_RAD_ORDER], im[2 * GWI_NG_MAX + GW_BODY_MAX_RAD_ORDER];
+    double scale = 0.0, top = -INFINITY, slow = -INFINITY, tol;
+    size_t n = 0, nm = 0;
+    body_units(pb->p, g, pt, us);
+    if (gw_body_linear_eigenvalues(pb->p->body, us, pb->p->n_units, re, im, sizeof re / sizeof re[0], &n) !=
+        GW_OK) {
+        *max_re = NAN;
+        return 1.0;
+    }
+    for (size_t i = 0; i < n; ++i) scale = fmax(scale, hypot(re[i], im[i]));
+    tol = 1e-9 * (scale > 0.0 ? scale : 1.0);
+    for (size_t i = 0; i < n; ++i) {
+        top = fmax(top, re[i]);
+        if (fabs(re[i]) <= tol) ++nm;
+        else slow = fmax(slow, re[i]);
+    }
+    *max_re = top;
+    if (top > tol) return 1.0 + top;
+    if (nm > pb->body_nmarg) return 1.0;
+    if (!(slow > -INFINITY)) return -1.0;
+    return (slow + pb->body_dreq) / fmax(pb->body_dreq, 1.0);
+}
+
 static double stability_margin(const problem *pb, double j, double w, double k, double c, double *max_re)
 {
     gw_gyro_params g = *pb->p->gyro;
@@ -694,7 +1166,10 @@ static double stability_margin(const problem *pb, double j, double w, double k, 
     gw_pto_params_init(&pt);
     pt.stiffness = k, pt.damping = c;
     r.struct_size = sizeof r;
-    if (gw_linear_stability(pb->p->hull, &g, &pt, &r) != GW_OK) {
+    gw_status st;
+    if (pb->p->body) return body_margin(pb, &g, &pt, max_re);
+    st = gw_linear_stability(pb->p->hull, &g, &pt, &r);
+    if (st != GW_OK) {
         *max_re = NAN;
         return 1.0;
     }

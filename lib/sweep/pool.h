@@ -1,14 +1,38 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Host-tier thread pool shared by the sweep and the site optimiser: run one
- * worker function on several POSIX threads (the calling thread is one of
- * them). The workers hand out their own work items; results never depend
- * on how many threads ran.
+ * Host-tier helpers shared by the sweep and the site optimiser: the peak
+ * estimator of the statistics, and a thread pool that runs one worker
+ * function on several POSIX threads (the calling thread is one of them; the
+ * workers hand out their own work items, so results never depend on how
+ * many threads ran).
  */
 #ifndef GW_SWEEP_POOL_H
 #define GW_SWEEP_POOL_H
 
 #include <stddef.h>
+
+/* Running maximum of samples, refined by the vertex of the parabola through
+ * the three samples around each discrete local maximum (the sweep's and the
+ * site optimiser's peak statistics). Zero-initialise, then push every sample. */
+typedef struct gwi_peak {
+    double a, b, best;
+    size_t n;
+} gwi_peak;
+
+static inline void gwi_peak_push(gwi_peak *t, double y)
+{
+    if (t->n == 0 || y > t->best) t->best = y;
+    if (t->n >= 2 && t->b >= t->a && t->b >= y) {
+        double den = 2.0 * t->b - t->a - y;
+        if (den > 0.0) {
+            double v = t->b + (y - t->a) * (y - t->a) / (8.0 * den);
+            if (v > t->best) t->best = v;
+        }
+    }
+    t->a = t->b;
+    t->b = y;
+    t->n++;
+}
 
 /* Online processors (1 when unknown). */
 unsigned gwi_online_cpus(void);

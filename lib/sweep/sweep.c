@@ -157,30 +157,8 @@ gw_status gw_sweep_check(const gw_sweep_params *p, size_t *count)
 }
 
 /* ---- statistics ------------------------------------------------------------------ */
-/* Running maximum of samples, refined by the vertex of the parabola through the
- * three samples around each discrete local maximum. */
-typedef struct peak {
-    double a, b, best;
-    size_t n;
-} peak;
-
-static void peak_push(peak *t, double y)
-{
-    if (t->n == 0 || y > t->best) t->best = y;
-    if (t->n >= 2 && t->b >= t->a && t->b >= y) {
-        double den = 2.0 * t->b - t->a - y;
-        if (den > 0.0) {
-            double v = t->b + (y - t->a) * (y - t->a) / (8.0 * den);
-            if (v > t->best) t->best = v;
-        }
-    }
-    t->a = t->b;
-    t->b = y;
-    t->n++;
-}
-
 typedef struct stats {
-    peak pitch_hi, pitch_lo, eps_hi, eps_lo, eps_abs, pow_hi, dpow_hi, mot;
+    gwi_peak pitch_hi, pitch_lo, eps_hi, eps_lo, eps_abs, pow_hi, dpow_hi, mot;
     double sum_p2;
     size_t n;
 } stats;
@@ -188,14 +166,14 @@ typedef struct stats {
 static void stats_push(stats *s, const gw_sim_state *x, double c)
 {
     double p = x->pto_power;
-    peak_push(&s->pitch_hi, x->pitch);
-    peak_push(&s->pitch_lo, -x->pitch);
-    peak_push(&s->eps_hi, x->precession);
-    peak_push(&s->eps_lo, -x->precession);
-    peak_push(&s->eps_abs, fabs(x->precession));
-    peak_push(&s->pow_hi, p);
-    peak_push(&s->dpow_hi, c * x->precession_rate * x->precession_rate);
-    peak_push(&s->mot, fabs(x->motor_torque));
+    gwi_peak_push(&s->pitch_hi, x->pitch);
+    gwi_peak_push(&s->pitch_lo, -x->pitch);
+    gwi_peak_push(&s->eps_hi, x->precession);
+    gwi_peak_push(&s->eps_lo, -x->precession);
+    gwi_peak_push(&s->eps_abs, fabs(x->precession));
+    gwi_peak_push(&s->pow_hi, p);
+    gwi_peak_push(&s->dpow_hi, c * x->precession_rate * x->precession_rate);
+    gwi_peak_push(&s->mot, fabs(x->motor_torque));
     s->sum_p2 += p * p;
     s->n++;
 }

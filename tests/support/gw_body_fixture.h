@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include <gyrowec/body.h>
+#include <gyrowec/cummins.h>
 
 #define GWT_NRAD 8
 
@@ -121,6 +122,35 @@ static inline void gwt_radiation(gwt_rad *R, int dense)
     R->r.a = R->a;
     R->r.b = R->b;
     R->r.c = R->c;
+}
+
+/* A pitch-only hull as a pitch-mask body (its radiation on pitch): with one
+ * unit mounted with the identity it is the pitch-only model. */
+typedef struct gwt_pitch_body {
+    gw_body_params b;
+    gw_real ra[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER], rb[GW_MAX_RAD_ORDER * 6], rc[6 * GW_MAX_RAD_ORDER];
+    gw_radiation_mimo rm;
+} gwt_pitch_body;
+
+static inline void gwt_pitch_body_of(const gw_hull_params *h, gwt_pitch_body *pb)
+{
+    const size_t n = h->radiation.order;
+    memset(pb, 0, sizeof *pb);
+    gw_body_params_init(&pb->b);
+    pb->b.dof_mask = GW_DOF_PITCH;
+    pb->b.mass[4 * 7] = h->inertia;
+    pb->b.a_inf[4 * 7] = h->a_inf;
+    pb->b.restoring[4 * 7] = h->restoring;
+    pb->b.damping[4 * 7] = h->linear_damping;
+    for (size_t i = 0; i < n * n; ++i) pb->ra[i] = h->radiation.a[i];
+    for (size_t k = 0; k < n; ++k) {
+        pb->rb[k * 6 + 4] = h->radiation.b[k];
+        pb->rc[4 * n + k] = h->radiation.c[k];
+    }
+    pb->rm.struct_size = sizeof pb->rm;
+    pb->rm.order = n;
+    pb->rm.a = pb->ra, pb->rm.b = pb->rb, pb->rm.c = pb->rc;
+    pb->b.radiation = &pb->rm;
 }
 
 /* The paper's flywheel with gimbal inertias (every FULL term acts). */
