@@ -58,7 +58,12 @@ static void fit_file(const expect *e)
     char path[1024];
     assert_non_null(gw_test_data_path(path, sizeof(path), e->rel));
     gw_bem *b = NULL;
-    assert_int_equal(gw_bem_load(path, NULL, &b), GW_OK);
+    gw_status lst = gw_bem_load(path, NULL, &b);
+    if (lst == GW_EUNSUP) { /* a NetCDF file in a build without libnetcdf */
+        print_message("SKIPPED: %s needs a reader this build lacks\n", e->rel);
+        skip();
+    }
+    assert_int_equal(lst, GW_OK);
     gw_radfit_params p;
     gw_radfit_params_init(&p);
     p.r2_min = 0.98;

@@ -43,6 +43,11 @@ static int load_body(const char *rel, body_data *d)
             lp.dof_j = j;
             gw_hydro *h = NULL;
             gw_status st = gw_hydro_load(path, &lp, &h);
+            if (st == GW_EUNSUP) { /* a NetCDF file in a build without libnetcdf: as absent data */
+                free(d->omega), free(d->A), free(d->B);
+                memset(d, 0, sizeof(*d));
+                return 0;
+            }
             if (st != GW_OK) {
                 /* pair absent from the file: zero by symmetry */
                 assert_int_equal(st, GW_EINVAL);

@@ -18,6 +18,10 @@ fi
 out=$("$exe" "$file" --whole-body --rows 1 2>&1)
 rc=$?
 printf '%s\n' "$out"
+if [ $rc -ne 0 ] && printf '%s\n' "$out" | grep -q "GW_EUNSUP"; then
+    echo "SKIPPED: this build cannot read $file (built without libnetcdf)"
+    exit 77
+fi
 [ $rc -eq 0 ] || { echo "FAIL: hydro_info exited $rc"; exit 1; }
 printf '%s\n' "$out" | awk '
     $1 ~ /^[1-6][1-6]$/ && $3 == "fitted" {

@@ -16,6 +16,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <stdio.h>
@@ -985,17 +986,23 @@ typedef struct body_pool {
     pthread_mutex_t mu;
 } body_pool;
 
+/* A worker's next sea state of this process's shard (the mine items are
+   handed out through the counter next under mu), SIZE_MAX when none is left. */
+static size_t next_sea(pthread_mutex_t *mu, size_t *next, size_t mine, const gw_design_params *p)
+{
+    size_t k;
+    pthread_mutex_lock(mu);
+    k = *next < mine ? (*next)++ : mine;
+    pthread_mutex_unlock(mu);
+    return k < mine ? p->shard_index + k * p->shard_count : SIZE_MAX;
+}
+
 static void *body_worker(void *arg)
 {
     body_pool *bp = arg;
-    const gw_design_params *p = bp->pb->p;
     for (;;) {
-        size_t i, s;
-        pthread_mutex_lock(&bp->mu);
-        i = bp->next < bp->mine ? bp->next++ : bp->mine;
-        pthread_mutex_unlock(&bp->mu);
-        if (i >= bp->mine) break;
-        s = p->shard_index + i * p->shard_count;
+        const size_t s = next_sea(&bp->mu, &bp->next, bp->mine, bp->pb->p);
+        if (s == SIZE_MAX) break;
         const size_t gi = bp->ngain == 1 ? 0 : s;
         gw_status st = td_one_body(bp->pb, s, bp->j, bp->w, bp->k[gi], bp->c[gi], bp->L, &bp->o[s]);
         if (st != GW_OK) {
@@ -1031,7 +1038,9 @@ static gw_status eval_td_body(problem *pb, double j, double w, const double *k, 
     return bp.fail;
 }
 
-/* One sea state in the time domain on the calling thread (reentrant). */
+#ifdef GW_HAVE_NLOPT
+/* One sea state in the time domain on the calling thread (reentrant; the
+   schedule's refinement). */
 static gw_status td_one(const problem *pb, size_t s, double j, double w, double k, double c, double L,
                         sea_eval *o)
 {
@@ -1048,6 +1057,7 @@ static gw_status td_one(const problem *pb, size_t s, double j, double w, double 
     td_convert(pb, s, &r, j, w, k, c, o);
     return GW_OK;
 }
+#endif
 
 /* All sea states in the time domain: one sweep (one PTO set) or one run per
    sea state (a schedule), this process's shard, then the combine. */
@@ -1787,12 +1797,8 @@ static void *sched_worker(void *arg)
     sched_pool *sp = arg;
     const gw_design_params *p = sp->pb->p;
     for (;;) {
-        size_t k, s;
-        pthread_mutex_lock(&sp->mu);
-        k = sp->next < sp->mine ? sp->next++ : sp->mine;
-        pthread_mutex_unlock(&sp->mu);
-        if (k >= sp->mine) break;
-        s = p->shard_index + k * p->shard_count;
+        const size_t s = next_sea(&sp->mu, &sp->next, sp->mine, p);
+        if (s == SIZE_MAX) break;
         sched_refine_one(sp, s, &sp->rec[s]);
         pthread_mutex_lock(&sp->mu);
         sp->done++;

@@ -60,6 +60,16 @@ def need(path):
         raise unittest.SkipTest("shared raw BEM file %s not found (GW_DATA_DIR)" % path)
 
 
+def need_reader(path):
+    """need(path), and a library built with the reader of its format (NetCDF, HDF5)."""
+    need(path)
+    try:
+        gyrowec.load_bem(path)
+    except gyrowec.Error as e:
+        if e.status == "GW_EUNSUP":
+            raise unittest.SkipTest("this gyrowec was built without the reader of %s" % path)
+
+
 # ---- a generated two-body WAMIT .out with known arrays (as tests/test_hydro_bem.c) ----
 NB, NF, NH = 2, 12, 2
 
@@ -203,7 +213,7 @@ class LoadBem(unittest.TestCase):
         return bem
 
     def test_ellipsoid_capytaine(self):
-        need(ELLIPSOID)
+        need_reader(ELLIPSOID)
         bem = self.check_against_pairs(ELLIPSOID, 36)
         self.assertEqual(bem.bodies, 1)
         self.assertEqual(bem.omega.size, 308)
@@ -257,7 +267,7 @@ class LoadBem(unittest.TestCase):
         with self.assertRaises(gyrowec.Error) as e:
             gyrowec.load_bem(os.path.join(RAW, "no_such_file.nc"))
         self.assertIn(e.exception.status, ("GW_EIO", "GW_EPARSE"))
-        need(ELLIPSOID)
+        need_reader(ELLIPSOID)
         with self.assertRaises(gyrowec.Error) as e:  # the pair path's refusal, with its log
             gyrowec.load_hydro(ELLIPSOID, body=1)
         self.assertEqual(e.exception.status, "GW_EINVAL")
