@@ -12,7 +12,9 @@
  *   gw_body_linear_sea_power (an independent superposition), the returned
  *   design is stable by gw_body_linear_stability with the required margin
  *   (the bare hull decays slower than min_decay_rate: half its rate),
- *   and after the time-domain refinement every constraint holds there;
+ *   and after the time-domain refinement every constraint holds there; a
+ *   schedule at a fixed device is stable per sea state and at least as good
+ *   as the best single set;
  * - bad input: a body without RAO, the describing function, a unit axis
  *   with no active rotation: GW_EINVAL, nothing written.
  */
@@ -243,6 +245,52 @@ static void test_coupled_body(void **state)
     gw_design_scatter_free(s);
 }
 
+/* a schedule on the coupled body at a fixed device: each sea state's gains
+   stable, and the schedule at least as good as the best single set */
+static void test_coupled_body_schedule(void **state)
+{
+    (void)state;
+    coupled_setup();
+    const double hs[3] = {0.5, 1.0, 1.0}, tp[3] = {2.0, 2.5, 3.0}, pr[3] = {0.5, 0.3, 0.2};
+    gw_design_scatter *s = NULL;
+    gw_assert_ok(gw_design_scatter_create(3, hs, tp, pr, GW_DESIGN_PERIOD_TP, NULL, NULL, &s));
+    gw_gyro_params g;
+    gwt_gyro(&g, GW_GYRO_FULL, GW_SPIN_HELD);
+    gw_design_params p;
+    gw_assert_ok(gw_design_params_init(&p));
+    p.gyro = &g, p.scatter = s;
+    p.body = &cbody, p.n_units = 2, p.mounts = mounts;
+    p.rao_n = NRAO, p.rao_omega = rao_w, p.rao_re = rao_re, p.rao_im = rao_im;
+    p.components = 24;
+    p.precession_limit = 60.0 * PI / 180.0;
+    p.threads = 2;
+    gw_design_result one = {.struct_size = sizeof one}, sch = {.struct_size = sizeof sch};
+    gw_assert_ok(gw_design_optimize(&p, &one, NULL, 0)); /* J and speed fixed: (k, c) only */
+    p.pto_mode = GW_DESIGN_PTO_SCHEDULE;
+    gw_design_sea se[3];
+    for (int i = 0; i < 3; ++i) se[i].struct_size = sizeof se[i];
+    gw_assert_ok(gw_design_optimize(&p, &sch, se, 3));
+    print_message("coupled body at a fixed device: one set %.6g W (k %.5g, c %.5g), schedule %.6g W\n",
+                  one.mean_net_power, one.stiffness, one.damping, sch.mean_net_power);
+    assert_true(sch.mean_net_power >= one.mean_net_power * (1 - 1e-9));
+    for (int i = 0; i < 3; ++i) {
+        gw_pto_params pt;
+        gw_pto_params_init(&pt);
+        pt.stiffness = se[i].stiffness, pt.damping = se[i].damping;
+        gw_unit_params us[2];
+        for (int u = 0; u < 2; ++u) {
+            gw_unit_params_init(&us[u]);
+            us[u].gyro = &g, us[u].pto = &pt;
+            memcpy(us[u].mount, mounts + 9 * u, sizeof us[u].mount);
+        }
+        GWT_OUT(gw_linear_stability_result, st);
+        gw_assert_ok(gw_body_linear_stability(&cbody, us, 2, &st));
+        assert_int_equal(st.verdict, GW_STABILITY_STABLE);
+        assert_true(se[i].precession <= p.precession_limit * (1 + 1e-9));
+    }
+    gw_design_scatter_free(s);
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -292,6 +340,7 @@ int main(void)
         cmocka_unit_test_setup(test_pitch_mask_regular_conjugate, setup_pitch),
         cmocka_unit_test_setup(test_pitch_mask_scatter_equals_pitch_design, setup_pitch),
         cmocka_unit_test(test_coupled_body),
+        cmocka_unit_test(test_coupled_body_schedule),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
