@@ -153,25 +153,32 @@ static void coupled_setup(void)
     }
 }
 
+static const double c_hs[3] = {0.5, 1.0, 1.0}, c_tp[3] = {2.0, 2.5, 3.0}, c_pr[3] = {0.5, 0.3, 0.2};
+
+/* the coupled body's site (3 bins), FULL twin units, 24 components, 60 deg, 2 threads */
+static void coupled_problem(gw_design_scatter **s, gw_gyro_params *g, gw_design_params *p)
+{
+    coupled_setup();
+    gw_assert_ok(gw_design_scatter_create(3, c_hs, c_tp, c_pr, GW_DESIGN_PERIOD_TP, NULL, NULL, s));
+    gwt_gyro(g, GW_GYRO_FULL, GW_SPIN_HELD);
+    gw_assert_ok(gw_design_params_init(p));
+    p->gyro = g, p->scatter = *s;
+    p->body = &cbody, p->n_units = 2, p->mounts = mounts;
+    p->rao_n = NRAO, p->rao_omega = rao_w, p->rao_re = rao_re, p->rao_im = rao_im;
+    p->components = 24;
+    p->precession_limit = 60.0 * PI / 180.0;
+    p->threads = 2;
+}
+
 static void test_coupled_body(void **state)
 {
     (void)state;
-    coupled_setup();
-    const double hs[3] = {0.5, 1.0, 1.0}, tp[3] = {2.0, 2.5, 3.0}, pr[3] = {0.5, 0.3, 0.2};
     gw_design_scatter *s = NULL;
-    gw_assert_ok(gw_design_scatter_create(3, hs, tp, pr, GW_DESIGN_PERIOD_TP, NULL, NULL, &s));
     gw_gyro_params g;
-    gwt_gyro(&g, GW_GYRO_FULL, GW_SPIN_HELD);
     gw_design_params p;
-    gw_assert_ok(gw_design_params_init(&p));
-    p.gyro = &g, p.scatter = s;
-    p.body = &cbody, p.n_units = 2, p.mounts = mounts;
-    p.rao_n = NRAO, p.rao_omega = rao_w, p.rao_re = rao_re, p.rao_im = rao_im;
-    p.components = 24;
+    coupled_problem(&s, &g, &p);
     p.inertia_min = 1.5, p.inertia_max = 4.0;
     p.speed_min = 150.0, p.speed_max = 300.0;
-    p.precession_limit = 60.0 * PI / 180.0;
-    p.threads = 2;
     gw_test_log log;
     memset(&log, 0, sizeof log);
     p.log = gw_test_log_fn, p.log_user = &log;
@@ -196,15 +203,15 @@ static void test_coupled_body(void **state)
     for (size_t i = 0; i < 3; ++i) {
         gw_sea_params sp;
         gw_sea_params_init(&sp);
-        sp.spectrum = p.spectrum, sp.gamma = p.gamma, sp.hs = hs[i], sp.tp = tp[i], sp.components = p.components;
-        sp.omega_min = p.band_low * 2 * PI / tp[i], sp.omega_max = p.band_high * 2 * PI / tp[i];
+        sp.spectrum = p.spectrum, sp.gamma = p.gamma, sp.hs = c_hs[i], sp.tp = c_tp[i], sp.components = p.components;
+        sp.omega_min = p.band_low * 2 * PI / c_tp[i], sp.omega_max = p.band_high * 2 * PI / c_tp[i];
         sp.seed = p.seed + i;
         gw_real om[24], am[6 * 24], ph[6 * 24];
         gw_body_wave bw;
         gw_assert_ok(gw_body_sea_wave(&sp, NRAO, rao_w, rao_re, rao_im, om, am, ph, 24, &bw));
         double pw = 0;
         gw_assert_ok(gw_body_linear_sea_power(&cbody, us, 2, &bw, NULL, &pw));
-        total += pr[i] * pw;
+        total += c_pr[i] * pw;
     }
     GWT_OUT(gw_linear_stability_result, st);
     gw_assert_ok(gw_body_linear_stability(&cbody, us, 2, &st));
@@ -250,20 +257,10 @@ static void test_coupled_body(void **state)
 static void test_coupled_body_schedule(void **state)
 {
     (void)state;
-    coupled_setup();
-    const double hs[3] = {0.5, 1.0, 1.0}, tp[3] = {2.0, 2.5, 3.0}, pr[3] = {0.5, 0.3, 0.2};
     gw_design_scatter *s = NULL;
-    gw_assert_ok(gw_design_scatter_create(3, hs, tp, pr, GW_DESIGN_PERIOD_TP, NULL, NULL, &s));
     gw_gyro_params g;
-    gwt_gyro(&g, GW_GYRO_FULL, GW_SPIN_HELD);
     gw_design_params p;
-    gw_assert_ok(gw_design_params_init(&p));
-    p.gyro = &g, p.scatter = s;
-    p.body = &cbody, p.n_units = 2, p.mounts = mounts;
-    p.rao_n = NRAO, p.rao_omega = rao_w, p.rao_re = rao_re, p.rao_im = rao_im;
-    p.components = 24;
-    p.precession_limit = 60.0 * PI / 180.0;
-    p.threads = 2;
+    coupled_problem(&s, &g, &p);
     gw_design_result one = {.struct_size = sizeof one}, sch = {.struct_size = sizeof sch};
     gw_assert_ok(gw_design_optimize(&p, &one, NULL, 0)); /* J and speed fixed: (k, c) only */
     p.pto_mode = GW_DESIGN_PTO_SCHEDULE;
