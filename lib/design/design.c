@@ -464,9 +464,11 @@ static gw_status problem_setup(const gw_design_params *src, problem *pb)
         d->n = pb->regular ? 1 : p->components;
         d->w = malloc(d->n * sizeof *d->w);
         d->f = malloc(d->n * sizeof *d->f);
-        d->zh0 = malloc(d->n * sizeof *d->zh0);
-        d->comp = malloc(d->n * sizeof *d->comp);
-        if (!d->w || !d->f || !d->zh0 || !d->comp) {
+        if (!p->body) { /* the pitch-only hull's impedance and wave */
+            d->zh0 = malloc(d->n * sizeof *d->zh0);
+            d->comp = malloc(d->n * sizeof *d->comp);
+        }
+        if (!d->w || !d->f || (!p->body && (!d->zh0 || !d->comp))) {
             st = GW_ENOMEM;
             break;
         }
@@ -851,7 +853,6 @@ static void td_convert(const problem *pb, size_t s, const gw_sweep_result *r, do
 {
     const gw_design_params *p = pb->p;
     sea_eval lin;
-    (void)j;
     eval_linear(pb, s, j, w, k, c, &lin);
     o->status = r->status;
     if (r->status != GW_OK) {
@@ -907,15 +908,7 @@ static gw_status td_one_body(const problem *pb, size_t s, double j, double w, do
     gw_sim_params_init(&sp);
     sp.dt = p->dt;
     eval_linear(pb, s, j, w, k, c, &lin);
-    ntot = (size_t)llround(p->duration / p->dt);
-    win = p->window;
-    {
-        const double per = 2.0 * GWI_PI / d->wp, np = floor(win / per + 1e-9);
-        if (np >= 1.0) win = np * per;
-    }
-    nwin = (size_t)llround(win / p->dt);
-    if (nwin < 1) nwin = 1;
-    if (nwin > ntot) nwin = ntot;
+    gwi_run_steps(p->duration, p->window, p->dt, d->wp, &ntot, &nwin);
     win = (double)nwin * p->dt;
     st = gw_body_sim_create(&sp, p->body, us, nu, &d->bwave, &sim);
     for (size_t u = 0; u < nu && st == GW_OK; ++u) st = gw_body_sim_set_pto_law(sim, u, &law);
@@ -1667,7 +1660,7 @@ typedef struct sched_pool {
 typedef struct sea_ctx {
     const problem *pb;
     size_t s;
-    double j, w, h2;
+    double j, w;
     unsigned dim;
     double cons[NCON + 1];
     sea_eval o;
@@ -1756,11 +1749,11 @@ static void sched_refine_one(sched_pool *sp, size_t s, sched_rec *rec)
     double x[3], lb[3] = {0, 0, 0}, ub[3] = {1, 1, 1}, dx[3] = {0.02, 0.02, 0.02}, f = 0;
     memset(&sc, 0, sizeof sc);
     sc.pb = pb, sc.s = s, sc.j = sp->j, sc.w = sp->w;
-    sc.h2 = (sp->j * sp->w) * (sp->j * sp->w);
+    const double h2 = (sp->j * sp->w) * (sp->j * sp->w);
     sc.dim = pb->free_l ? 3u : 2u;
     x[0] = pb->k_hi > pb->k_lo ? (sp->k0[s] - pb->k_lo) / (pb->k_hi - pb->k_lo) : 0.0;
     x[1] = pb->c_hi > pb->c_lo
-               ? ((pb->c_scaled ? sp->c0[s] / sc.h2 : sp->c0[s]) - pb->c_lo) / (pb->c_hi - pb->c_lo)
+               ? ((pb->c_scaled ? sp->c0[s] / h2 : sp->c0[s]) - pb->c_lo) / (pb->c_hi - pb->c_lo)
                : 0.0;
     x[2] = pb->free_l ? (pb->l0 - pb->l_lo) / (pb->l_hi - pb->l_lo) : 0.0;
     for (int i = 0; i < 3; ++i) x[i] = fmin(fmax(x[i], 0.0), 1.0);

@@ -9,6 +9,7 @@
 #ifndef GW_SWEEP_POOL_H
 #define GW_SWEEP_POOL_H
 
+#include <math.h>
 #include <stddef.h>
 
 /* Running maximum of samples, refined by the vertex of the parabola through
@@ -32,6 +33,23 @@ static inline void gwi_peak_push(gwi_peak *t, double y)
     t->a = t->b;
     t->b = y;
     t->n++;
+}
+
+/* Steps of a statistics run: ntot for the duration, nwin (1..ntot) for the
+ * window at its end, the window made whole periods of wd when wd > 0 and it
+ * holds one (the sweep's rule, docs/physics.md section 8). */
+static inline void gwi_run_steps(double duration, double window, double dt, double wd, size_t *ntot,
+                                 size_t *nwin)
+{
+    double win = window;
+    *ntot = (size_t)llround(duration / dt);
+    if (wd > 0.0) {
+        const double per = 6.28318530717958647692 / wd, np = floor(win / per + 1e-9);
+        if (np >= 1.0) win = np * per;
+    }
+    *nwin = (size_t)llround(win / dt);
+    if (*nwin < 1) *nwin = 1;
+    if (*nwin > *ntot) *nwin = *ntot;
 }
 
 /* Online processors (1 when unknown). */

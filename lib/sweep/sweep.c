@@ -20,7 +20,6 @@
 #include "sweep/pool.h"
 #include <gyrowec/sweep.h>
 
-#define GWI_TWO_PI 6.28318530717958647692
 
 /* A checked sweep: the caller's gw_sweep_params (any accepted struct_size)
  * with copies of the sets it points to (internal; the code below reads
@@ -211,7 +210,7 @@ static void compute_point(const gw_sweep_params *p, const gw_pto_law *law, const
     gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
     stats s;
     size_t rem = index, ntot, nwin, k;
-    double wd, win, ieps, denom;
+    double wd, ieps, denom;
     gw_status st;
 
     memset(r, 0, sizeof *r);
@@ -239,15 +238,7 @@ static void compute_point(const gw_sweep_params *p, const gw_pto_law *law, const
     r->damping = pto.damping;
 
     /* steps: total, and a window of whole periods of w_d when there is one */
-    ntot = (size_t)llround(p->duration / p->sim->dt);
-    win = p->window;
-    if (wd > 0.0) {
-        double per = GWI_TWO_PI / wd, np = floor(win / per + 1e-9);
-        if (np >= 1.0) win = np * per;
-    }
-    nwin = (size_t)llround(win / p->sim->dt);
-    if (nwin < 1) nwin = 1;
-    if (nwin > ntot) nwin = ntot;
+    gwi_run_steps(p->duration, p->window, p->sim->dt, wd, &ntot, &nwin);
     r->window = (double)nwin * p->sim->dt;
 
     st = gw_sim_create(p->sim, p->hull, &gyro, &pto, &p->waves[r->i_wave], &sim);
