@@ -325,8 +325,11 @@ typedef enum gw_design_stage {
  * @param seas        caller array of cap sea-state records (stride seas[0].struct_size), or NULL.
  * @param cap         entries in seas (>= the scatter size when seas is not NULL).
  * @return GW_OK; GW_EINVAL (NULL, invalid params or values, bad struct_size);
- *         GW_ENONFINITE; GW_ENOMEM; GW_ESIZE (band outside the RAO data);
- *         GW_EUNSTABLE (the gains are not asymptotically stable: nothing written);
+ *         GW_ENONFINITE; GW_ENOMEM; GW_ESIZE (band outside the RAO data; with a
+ *         body also n_units outside 1..GW_MAX_UNITS); GW_ESING (with a body: a
+ *         singular coupled matrix); GW_EUNSTABLE (the gains are not asymptotically
+ *         stable, or the bare body already is not: nothing written); with a body
+ *         also the statuses of gw_body_params_check / gw_unit_params_check (mounts);
  *         the status of p->combine (time domain with shard_count > 1: collective).
  */
 GW_API gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, double spin_speed,
