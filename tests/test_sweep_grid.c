@@ -358,10 +358,33 @@ static void a_law_runs_every_point(void **state)
     g_sim.dt *= 0.5;
     gw_assert_ok(gw_sweep_run_law(&p, &law, h, 6));
     g_sim.dt *= 2.0;
+    /* the rating itself, independently of the sweep's statistics (whose peak
+       is capped at it): the simulator of point 0 with the same law, sampled at
+       every step, reaches the rating and never exceeds it */
+    {
+        gw_pto_params p0 = g_pto;
+        p0.damping = cs[0];
+        gw_pto_law l0 = law;
+        l0.damping = cs[0];
+        gw_sim *sim = NULL;
+        gw_assert_ok(gw_sim_create(&g_sim, &g_hull, &g_gyro, &p0, &waves[0], &sim));
+        gw_assert_ok(gw_sim_set_pto_law(sim, &l0));
+        double top = 0.0;
+        for (size_t i = 0; i < (size_t)(p.duration / g_sim.dt + 0.5); ++i) {
+            gw_sim_state x = {.struct_size = sizeof x};
+            gw_assert_ok(gw_sim_step(sim, 1));
+            gw_assert_ok(gw_sim_get_state(sim, &x));
+            top = fmax(top, fabs((double)x.pto_power));
+        }
+        gw_sim_free(sim);
+        assert_true(top <= law.power_max * (1 + 1e-12));
+        assert_true(top >= 0.999 * law.power_max);
+        assert_true(a[0].peak_power > law.power_max); /* point 0 is clipped */
+    }
     int clipped = 0;
     for (int i = 0; i < 6; ++i) {
         gw_assert_ok(b[i].status);
-        assert_true(b[i].peak_power <= law.power_max * (1 + 1e-12));
+        assert_true(b[i].peak_power <= law.power_max * (1 + 1e-12)); /* the cap (sweep.h) */
         if (a[i].peak_power > law.power_max) {
             /* clipping changes the motion: the mean may fall or, above the
                optimal damping, rise */
