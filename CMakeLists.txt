@@ -115,7 +115,7 @@ endif()
 
 # ---- sources -------------------------------------------------------------
 set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control body)
-set(GW_HOST_MODULES hydro radfit sea analysis sweep bind design)
+set(GW_HOST_MODULES io hydro radfit sea analysis sweep bind design)
 set(GW_RUNTIME_SOURCES)
 foreach(m IN LISTS GW_RUNTIME_MODULES)
   file(GLOB _s CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lib/${m}/*.c")

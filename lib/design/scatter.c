@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/file_io.h"
 #include "common/gw_internal.h"
 #include "design/design_internal.h"
 
@@ -40,7 +41,7 @@ gw_status gw_design_scatter_create(size_t n, const double *hs, const double *per
                                    const double *weight, int kind, gw_log_fn log, void *log_user,
                                    gw_design_scatter **out)
 {
-    double sum = 0.0;
+    double sum = 0.0, wmax = 0.0;
     size_t m = 0;
     gw_design_scatter *s;
     if (!out || !hs || !period || !weight) return GW_EINVAL;
@@ -60,9 +61,12 @@ gw_status gw_design_scatter_create(size_t n, const double *hs, const double *per
                   weight[i] < 0.0 ? "negative probability" : hs[i] < 0.0 ? "negative Hs" : "period <= 0");
             return GW_EINVAL;
         }
-        sum += weight[i];
+        if (weight[i] > wmax) wmax = weight[i];
         if (weight[i] > 0.0) ++m;
     }
+    /* Sum of weight / wmax (each <= 1, the sum <= n): weights near DBL_MAX
+       cannot overflow it, and tiny (subnormal) ones keep their ratios. */
+    for (size_t i = 0; m > 0 && i < n; ++i) sum += weight[i] / wmax;
     if (!(sum > 0.0) || m == 0) {
         logf_(log, log_user, GW_EINVAL, "scatter: every weight is 0 (empty diagram)");
         return GW_EINVAL;
@@ -80,9 +84,10 @@ gw_status gw_design_scatter_create(size_t n, const double *hs, const double *per
         if (!(weight[i] > 0.0)) continue;
         s->bins[s->n].hs = hs[i];
         s->bins[s->n].period = period[i];
-        s->bins[s->n].p = weight[i] / sum;
+        s->bins[s->n].p = (weight[i] / wmax) / sum;
         ++s->n;
     }
+    sum *= wmax; /* the weights' own sum (may be +Inf for weights near DBL_MAX; only logged) */
     if (fabs(sum - 1.0) > 1e-9)
         logf_(log, log_user, GW_OK,
               "scatter: weights sum to %.10g, normalised to probabilities (%zu bins%s)", sum, s->n,
@@ -197,8 +202,8 @@ static int starts(const char *s, const char *w) { return has_word_(s, w, 1); }
 gw_status gw_design_scatter_load(const char *path, gw_log_fn log, void *log_user,
                                  gw_design_scatter **out)
 {
-    FILE *fp;
-    char line[GWI_SC_LINE], *f[GWI_SC_MAXCOLS];
+    char line[GWI_SC_LINE], *f[GWI_SC_MAXCOLS], why[256], *text = NULL;
+    size_t text_len = 0, pos = 0;
     double periods[GWI_SC_MAXCOLS];
     size_t np = 0, lineno = 0;
     int layout = 0; /* 0 unknown, 1 long, 2 matrix */
@@ -206,19 +211,30 @@ gw_status gw_design_scatter_load(const char *path, gw_log_fn log, void *log_user
     rows r = {0};
     gw_status st = GW_OK;
     if (!path || !out) return GW_EINVAL;
-    fp = fopen(path, "r");
-    if (!fp) {
-        logf_(log, log_user, GW_EIO, "%s: cannot open: %s", path, strerror(errno));
-        return GW_EIO;
+    /* regular files only, size-capped (a device or FIFO would never end) */
+    st = gwi_read_regular(path, GWI_TEXT_MAX_BYTES, &text, &text_len, why, sizeof why);
+    if (st != GW_OK) {
+        if (st != GW_ENOMEM) logf_(log, log_user, st, "%s: %s", path, why);
+        return st;
     }
-    while (st == GW_OK && fgets(line, sizeof line, fp)) {
-        size_t len = strlen(line), n;
+    while (st == GW_OK && pos < text_len) {
+        const char *ls = text + pos, *nl = memchr(ls, '\n', text_len - pos);
+        size_t len = nl ? (size_t)(nl - ls) : text_len - pos, n;
+        pos += len + (nl ? 1 : 0);
         ++lineno;
-        if (len == sizeof line - 1 && line[len - 1] != '\n') {
-            logf_(log, log_user, GW_EPARSE, "%s:%zu: line too long", path, lineno);
+        if (len >= sizeof line) {
+            logf_(log, log_user, GW_EPARSE, "%s:%zu: line too long (over %zu bytes)", path, lineno,
+                  sizeof line - 1);
             st = GW_EPARSE;
             break;
         }
+        if (memchr(ls, '\0', len)) {
+            logf_(log, log_user, GW_EPARSE, "%s:%zu: NUL byte: not a text file", path, lineno);
+            st = GW_EPARSE;
+            break;
+        }
+        memcpy(line, ls, len);
+        line[len] = '\0';
         char *p = line;
         while (isspace((unsigned char)*p)) ++p;
         if (*p == '\0' || *p == '#' || *p == '%') continue;
@@ -287,11 +303,7 @@ gw_status gw_design_scatter_load(const char *path, gw_log_fn log, void *log_user
                 if (!rows_push(&r, v[0], periods[i], v[i + 1])) st = GW_ENOMEM;
         }
     }
-    if (st == GW_OK && ferror(fp)) {
-        logf_(log, log_user, GW_EIO, "%s: read error", path);
-        st = GW_EIO;
-    }
-    fclose(fp);
+    free(text);
     if (st == GW_OK && r.n == 0) {
         logf_(log, log_user, GW_EINVAL, "%s: no sea states (empty scatter diagram)", path);
         st = GW_EINVAL;

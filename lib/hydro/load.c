@@ -231,16 +231,10 @@ const gwi_format_desc *gwi_detect(const char *buf, size_t len)
 
 /* ---- loading ---------------------------------------------------------------- */
 
-static gw_status read_regular(gwi_reader *r, const struct stat *sb, gwi_acc *a)
+static gw_status read_regular(gwi_reader *r, gwi_acc *a)
 {
-    if (!S_ISREG(sb->st_mode)) {
-        return gwi_fail(r, GW_EIO, 0, 0,
-                         "not a regular file or folder (a device, pipe or socket): not read");
-    }
-    if ((unsigned long long)sb->st_size > (unsigned long long)GWI_MAX_FILE_BYTES) {
-        return gwi_fail(r, GW_EIO, 0, 0, "file is %llu bytes: larger than the %zu-byte limit",
-                         (unsigned long long)sb->st_size, GWI_MAX_FILE_BYTES);
-    }
+    /* gwi_read_file refuses a device, pipe, socket or a file over the cap
+       on the opened descriptor (common/file_io.h): no stat/open race. */
     char *buf = NULL;
     size_t len = 0;
     gw_status st = gwi_read_file(r, &buf, &len, GWI_MAX_FILE_BYTES);
@@ -270,7 +264,7 @@ static gw_status load_bem(gwi_reader *r, gw_bem **out)
         return gwi_fail(r, GW_EIO, 0, 0, "cannot open: no such file or directory");
     }
     gwi_acc_init(&a, r, "unknown");
-    gw_status st = S_ISDIR(sb.st_mode) ? gwi_read_nemoh_dir(r, &a) : read_regular(r, &sb, &a);
+    gw_status st = S_ISDIR(sb.st_mode) ? gwi_read_nemoh_dir(r, &a) : read_regular(r, &a);
     if (st != GW_OK) {
         gwi_acc_free(&a);
         return st;

@@ -7,6 +7,7 @@
  */
 #define _GNU_SOURCE 1
 #include "hydro_internal.h"
+#include "common/file_io.h"
 
 #include <errno.h>
 #include <locale.h>
@@ -103,49 +104,10 @@ void gwi_reader_note(gwi_reader *r, const char *fmt, ...)
 
 gw_status gwi_read_file(gwi_reader *r, char **buf, size_t *len, size_t max_bytes)
 {
-    FILE *f = fopen(r->path, "rb");
-    if (!f) {
-        return gwi_fail(r, GW_EIO, 0, 0, "cannot open: %s", strerror(errno));
-    }
-    size_t cap = 65536, n = 0;
-    char *b = malloc(cap + 1);
-    if (!b) {
-        fclose(f);
-        return GW_ENOMEM;
-    }
-    for (;;) {
-        if (n == cap) {
-            if (cap >= max_bytes) {
-                gwi_reader_error(r, GW_EIO, 0, 0, "file larger than %zu bytes", max_bytes);
-                free(b);
-                fclose(f);
-                return GW_EIO;
-            }
-            size_t ncap = cap * 2 > max_bytes ? max_bytes : cap * 2;
-            char *nb = realloc(b, ncap + 1);
-            if (!nb) {
-                free(b);
-                fclose(f);
-                return GW_ENOMEM;
-            }
-            b = nb;
-            cap = ncap;
-        }
-        size_t got = fread(b + n, 1, cap - n, f);
-        n += got;
-        if (got == 0) break;
-    }
-    int err = ferror(f);
-    fclose(f);
-    if (err) {
-        gwi_reader_error(r, GW_EIO, 0, 0, "read error");
-        free(b);
-        return GW_EIO;
-    }
-    b[n] = '\0';
-    *buf = b;
-    *len = n;
-    return GW_OK;
+    char why[256];
+    gw_status st = gwi_read_regular(r->path, max_bytes, buf, len, why, sizeof why);
+    if (st == GW_EIO || st == GW_EINVAL) gwi_reader_error(r, st, 0, 0, "%s", why);
+    return st;
 }
 
 /* Strict syntax: [+-]? (d+ [. d*] | . d+) ([eEdD] [+-]? d+)?  (Fortran 'D' exponents allowed). */
