@@ -41,3 +41,11 @@ if(TARGET hydro_info)
   set_tests_properties(example_hydro_info_whole_body PROPERTIES LABELS "examples;radfit"
     ENVIRONMENT "OPENBLAS_NUM_THREADS=1" TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
+
+# auv_budget reads CSV tables: through the library's regular-file-only,
+# size-capped open (lib/common/file_io.h), compiled into the program since
+# the gwi_ functions are hidden in libgyrowec.
+if(TARGET auv_budget)
+  target_sources(auv_budget PRIVATE "${PROJECT_SOURCE_DIR}/lib/io/file_io.c")
+  target_include_directories(auv_budget PRIVATE "${PROJECT_SOURCE_DIR}/lib")
+endif()

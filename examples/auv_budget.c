@@ -31,6 +31,7 @@
 #include <string.h>
 
 #include "gw_example.h"
+#include "common/file_io.h" /* the library's own guard, compiled in (lib/io/file_io.c) */
 
 #ifndef GW_EXAMPLES_DATA_DIR
 #  define GW_EXAMPLES_DATA_DIR "../shared/data"
@@ -69,7 +70,9 @@ static int split(char *line, char **f, int max)
 
 static int read_rows(const char *path, int want, char rows[][256], int max)
 {
-    FILE *f = fopen(path, "r");
+    /* a regular file only, size-capped (common/file_io.h): a FIFO or
+       /dev/zero given as the table would block or never end */
+    FILE *f = gwi_fopen_regular(path, GWI_TEXT_MAX_BYTES, NULL, NULL, NULL, 0);
     char line[512];
     int n = 0, header = 0;
     if (!f) return -1;
