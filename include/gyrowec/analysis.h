@@ -266,7 +266,7 @@ GW_API gw_status gw_linear_stability(const gw_hull_params *hull, const gw_gyro_p
  * @param gyro  gyro parameters (I_eps = I + I_gx; J and spin speed not used).
  * @param omega [rad/s], finite, > 0.
  * @param h_max receives H_max; untouched on failure.
- * @return GW_OK; the statuses of gw_linear_hull_impedance; GW_EINVAL (NULL).
+ * @return GW_OK; the statuses of gw_linear_hull_impedance; GW_EINVAL (NULL); GW_ENONFINITE (the bound overflows a double, e.g. a transverse inertia of 1e300).
  */
 GW_API gw_status gw_linear_momentum_max(const gw_hull_params *hull, const gw_gyro_params *gyro,
                                         double omega, double *h_max);

@@ -40,10 +40,14 @@ typedef struct gw_bem gw_bem;
  * thread-safe: do not load .h5 files from several threads at once.
  * @param path file or NEMOH run folder, not NULL.
  * @param p    options (rho, g for nondimensional WAMIT data, log); dof_i,
- *             dof_j, body and heading are not used. NULL = defaults.
+ *             dof_j (1..6) name the pair of a header-less CSV; body (>= 0)
+ *             and heading are not used but checked as gw_hydro_load checks
+ *             them. NULL = defaults.
  * @param out  receives the new object; untouched on failure.
- * @return GW_OK; GW_EINVAL (NULL path/out, bad params); GW_ENONFINITE (rho,
- *         g or heading not finite); GW_EIO (cannot open or read, not a
+ * @return GW_OK; GW_EINVAL (NULL path/out, bad params, e.g. dof_i 0 or 7,
+ *         body < 0: logged naming the field); GW_ENONFINITE (rho, g or
+ *         heading not finite; a value that overflows once scaled to SI, e.g.
+ *         a WAMIT .1 with rho = 1e300); GW_EIO (cannot open or read, not a
  *         regular file, too large); GW_EPARSE (malformed content, every
  *         problem logged with file:line:column); GW_EUNSUP (a format or
  *         layout this build cannot read, e.g. NetCDF without libnetcdf);

@@ -203,6 +203,15 @@ gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_para
         o.unit_power[u] = 0.5 * c * omega * omega * (creal(e) * creal(e) + cimag(e) * cimag(e));
         o.mean_power += o.unit_power[u];
     }
+    /* Results are checked, not only inputs: an excitation of 1e300 is finite
+       but its squared response overflows the power (as gw_linear_response). */
+    for (i = 0; i < 6; ++i)
+        if (!isfinite(o.x_re[i]) || !isfinite(o.x_im[i])) return GW_ENONFINITE;
+    for (u = 0; u < nunits; ++u)
+        if (!isfinite(o.precession_re[u]) || !isfinite(o.precession_im[u]) ||
+            !isfinite(o.unit_power[u]))
+            return GW_ENONFINITE;
+    if (!isfinite(o.mean_power)) return GW_ENONFINITE;
     {
         size_t n = out->struct_size < sizeof o ? out->struct_size : sizeof o;
         memcpy((unsigned char *)out + sizeof(size_t), (unsigned char *)&o + sizeof(size_t),
@@ -350,6 +359,10 @@ gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_par
         for (u = 0; u < nunits; ++u) up[u] += r.unit_power[u];
         tot += r.mean_power;
     }
+    /* each component is finite (checked above); their sum may still overflow */
+    for (u = 0; u < nunits; ++u)
+        if (!isfinite(up[u])) return GW_ENONFINITE;
+    if (!isfinite(tot)) return GW_ENONFINITE;
     if (wave->n == 0) {
         /* still validate the model */
         gw_status st = gw_body_params_check(body);
@@ -399,7 +412,12 @@ gw_status gw_body_sea_wave(const gw_sea_params *sea, size_t nfreq, const double 
         free(buf);
         return st;
     }
-    /* per-DOF magnitude and unwrapped phase of the RAO, interpolated linearly */
+    /* per-DOF magnitude and unwrapped phase of the RAO, interpolated linearly.
+       Pass 0 only checks that every amplitude is finite (an RAO of 1e300
+       times a spectrum amplitude may overflow); pass 1 writes: a failing
+       call leaves the caller's arrays untouched. */
+    for (int pass = 0; pass < 2; ++pass) {
+    j = 0;
     for (i = 0; i < 6; ++i) {
         mg_prev[i] = hypot(exc_re[i], exc_im[i]);
         ph_prev[i] = atan2(exc_im[i], exc_re[i]);
@@ -422,13 +440,22 @@ gw_status gw_body_sea_wave(const gw_sea_params *sea, size_t nfreq, const double 
         t = (wk - omega[j]) / (omega[j + 1] - omega[j]);
         if (t < 0.0) t = 0.0;
         if (t > 1.0) t = 1.0;
-        omega_out[k] = buf[k].omega;
+        if (pass == 1) omega_out[k] = buf[k].omega;
         for (i = 0; i < 6; ++i) {
             const double mg = mg_prev[i] + t * (mg_next[i] - mg_prev[i]);
             const double ph = ph_prev[i] + t * (ph_next[i] - ph_prev[i]);
-            amp_out[6 * k + i] = (gw_real)(mg * (double)buf[k].amplitude);
+            const gw_real a = (gw_real)(mg * (double)buf[k].amplitude);
+            if (pass == 0) {
+                if (!isfinite(a) || !isfinite(ph)) {
+                    free(buf);
+                    return GW_ENONFINITE;
+                }
+                continue;
+            }
+            amp_out[6 * k + i] = a;
             phase_out[6 * k + i] = (gw_real)wrap_pi(ph + (double)buf[k].phase);
         }
+    }
     }
     free(buf);
     out->struct_size = sizeof *out;

@@ -152,7 +152,13 @@ gw_status gw_linear_momentum_max(const gw_hull_params *hull, const gw_gyro_param
         *h_max = INFINITY;
         return GW_OK;
     }
-    *h_max = sqrt(ieps * omega * (re * re + im * im) / im);
-    if (!isfinite(*h_max)) return GW_ENONFINITE;
+    {
+        /* |Z_h| by hypot and the root split so that only a bound that is
+           itself beyond DBL_MAX overflows; then GW_ENONFINITE, *h_max untouched */
+        const double z = hypot(re, im);
+        const double h = sqrt(ieps * omega / im) * z;
+        if (!isfinite(h)) return GW_ENONFINITE;
+        *h_max = h;
+    }
     return GW_OK;
 }

@@ -166,6 +166,24 @@ typedef struct sea_eval {
     int status;
 } sea_eval;
 
+/* A combine callback returns the records of every shard: what it returns is
+   input, checked like any other (a NaN or an Inf in a record that says
+   GW_OK is GW_ENONFINITE, never passed on as a result). */
+static int sea_eval_finite(const sea_eval *o)
+{
+    return o->status != GW_OK ||
+           (isfinite(o->mean) && isfinite(o->net) && isfinite(o->prec) && isfinite(o->torque) &&
+            isfinite(o->ppeak) && isfinite(o->motor) && isfinite(o->resid));
+}
+
+static int sweep_result_finite(const gw_sweep_result *r)
+{
+    return r->status != GW_OK ||
+           (isfinite(r->mean_power) && isfinite(r->rms_power) && isfinite(r->peak_power) &&
+            isfinite(r->precession_max) && isfinite(r->motor_torque_peak) &&
+            isfinite(r->energy_residual));
+}
+
 static void problem_free(problem *pb)
 {
     if (pb->sea)
@@ -1025,6 +1043,12 @@ static gw_status eval_td_body(problem *pb, double j, double w, const double *k, 
         gw_status cs = p->combine(p->combine_user, o, pb->ns * sizeof *o);
         if (cs != GW_OK) return cs;
         for (size_t s = 0; s < pb->ns; ++s)
+            if (!sea_eval_finite(&o[s])) {
+                dlog(p, GW_ENONFINITE, "design: combine: sea state %zu comes back with status GW_OK and "
+                     "a non-finite value", s);
+                return GW_ENONFINITE;
+            }
+        for (size_t s = 0; s < pb->ns; ++s)
             if (o[s].status == GW_ENOMEM) return GW_ENOMEM;
         return GW_OK;
     }
@@ -1094,6 +1118,12 @@ static gw_status eval_td(problem *pb, double j, double w, const double *k, const
             for (size_t s = p->shard_index; s < pb->ns; s += p->shard_count) pb->td[s].status = st;
         gw_status cs = p->combine(p->combine_user, pb->td, pb->ns * sizeof *pb->td);
         if (cs != GW_OK) return cs;
+        for (size_t s = 0; s < pb->ns; ++s)
+            if (!sweep_result_finite(&pb->td[s])) {
+                dlog(p, GW_ENONFINITE, "design: combine: sea state %zu comes back with status GW_OK and "
+                     "a non-finite value", s);
+                return GW_ENONFINITE;
+            }
         st = GW_OK;
         for (size_t s = 0; s < pb->ns; ++s)
             if (pb->td[s].status == GW_ENOMEM) st = GW_ENOMEM;
@@ -1819,6 +1849,13 @@ static gw_status sched_refine(problem *pb, double j, double w, const double *k0,
     if (p->shard_count > 1) {
         gw_status cs = p->combine(p->combine_user, rec, pb->ns * sizeof *rec);
         if (cs != GW_OK) return cs;
+        for (size_t s = 0; s < pb->ns; ++s)
+            if (rec[s].fail == GW_OK && rec[s].feasible && (!isfinite(rec[s].k) || !isfinite(rec[s].c) || !isfinite(rec[s].L) ||
+                                         !sea_eval_finite(&rec[s].o))) {
+                dlog(p, GW_ENONFINITE, "design: combine: sea state %zu comes back with a non-finite "
+                     "schedule or result", s);
+                return GW_ENONFINITE;
+            }
     }
     for (size_t s = 0; s < pb->ns; ++s)
         if (rec[s].fail != GW_OK && st == GW_OK) st = rec[s].fail;

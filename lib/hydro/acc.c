@@ -388,9 +388,11 @@ static gw_status check_finite(gwi_acc *a)
 {
     for (size_t k = 0; k < a->n; ++k)
         if (!finite_entry(&a->e[k])) {
-            return gwi_fail(a->r, GW_EPARSE, a->e[k].line, 0,
-                             "a value overflows after scaling to SI (modes %d,%d)", a->e[k].i + 1,
-                             a->e[k].j + 1);
+            /* every number parsed as a finite double: the overflow comes from
+               the scaling (rho, g, ULEN), not from a malformed file */
+            return gwi_fail(a->r, GW_ENONFINITE, a->e[k].line, 0,
+                             "a value overflows after scaling to SI (modes %d,%d): rho = %g, "
+                             "g = %g", a->e[k].i + 1, a->e[k].j + 1, a->rho, a->g);
         }
     return GW_OK;
 }

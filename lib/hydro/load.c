@@ -34,16 +34,29 @@ gw_status gw_hydro_load_params_init(gw_hydro_load_params *p)
 /* The caller's options (NULL: defaults; any accepted struct_size, v0.2 ABI
  * rules) copied into d and checked; the DOF pair and body are checked by the
  * pair. */
-static gw_status load_params_in(gw_hydro_load_params *d, const gw_hydro_load_params *src)
+static gw_status load_params_in(gw_hydro_load_params *d, const gw_hydro_load_params *src,
+                                const char *path)
 {
     gw_hydro_load_params_init(d);
     if (!src) return GW_OK;
     gw_status st = gwi_struct_in(d, sizeof *d, src, GWI_LAYOUT_SAME(gw_hydro_load_params));
     if (st != GW_OK) return st;
     const gw_hydro_load_params *p = d;
-    if (!isfinite(p->rho) || !isfinite(p->g)) return GW_ENONFINITE;
-    if (p->rho < 0.0 || p->g < 0.0) return GW_EINVAL;
-    if (isinf(p->heading)) return GW_ENONFINITE;
+    if (!isfinite(p->rho) || !isfinite(p->g) || isinf(p->heading) || p->rho < 0.0 || p->g < 0.0) {
+        /* name the field in the caller's log (the reader's prefix is the path) */
+        gwi_reader r;
+        const char *what = !isfinite(p->rho) ? "rho is not finite"
+                           : !isfinite(p->g) ? "g is not finite"
+                           : isinf(p->heading) ? "heading is infinite (NAN = the file's first)"
+                           : p->rho < 0.0 ? "rho < 0 (0 = the file's value)"
+                                          : "g < 0 (0 = the file's value)";
+        gw_status st2 = (!isfinite(p->rho) || !isfinite(p->g) || isinf(p->heading)) ? GW_ENONFINITE
+                                                                                     : GW_EINVAL;
+        gwi_reader_init(&r, path, p);
+        gwi_reader_error(&r, st2, 0, 0, "load params: %s", what);
+        gwi_reader_close(&r);
+        return st2;
+    }
     return GW_OK;
 }
 
@@ -272,16 +285,33 @@ static gw_status load_bem(gwi_reader *r, gw_bem **out)
     return gwi_acc_finish(&a, out);
 }
 
+/* body and the DOF pair, checked alike by both loaders (gw_bem_load uses
+   the pair for a header-less CSV; an impossible pair is never replaced by
+   pitch-pitch in silence): GW_EINVAL, logged naming the field. */
+static gw_status check_pair_fields(gwi_reader *r, const gw_hydro_load_params *p)
+{
+    if (p->body < 0)
+        return gwi_fail(r, GW_EINVAL, 0, 0,
+                        "body %d: body indices are 0-based (0 = the first body)", p->body);
+    if (p->dof_i < 1 || p->dof_i > 6 || p->dof_j < 1 || p->dof_j > 6)
+        return gwi_fail(r, GW_EINVAL, 0, 0,
+                        "DOF pair (%d,%d) is impossible: DOFs are 1..6 (dof_i, dof_j: surge, "
+                        "sway, heave, roll, pitch, yaw)",
+                        p->dof_i, p->dof_j);
+    return GW_OK;
+}
+
 gw_status gw_bem_load(const char *path, const gw_hydro_load_params *p_in, gw_bem **out)
 {
     gw_hydro_load_params pc;
     const gw_hydro_load_params *p = &pc;
     if (!path || !out) return GW_EINVAL;
-    gw_status st = load_params_in(&pc, p_in);
+    gw_status st = load_params_in(&pc, p_in, path);
     if (st != GW_OK) return st;
     gwi_reader r;
     gwi_reader_init(&r, path, p);
-    st = load_bem(&r, out);
+    st = check_pair_fields(&r, p);
+    if (st == GW_OK) st = load_bem(&r, out);
     gwi_reader_close(&r);
     return st;
 }
@@ -291,21 +321,13 @@ gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p_in, gw_h
     gw_hydro_load_params pc;
     const gw_hydro_load_params *p = &pc;
     if (!path || !out) return GW_EINVAL;
-    gw_status st = load_params_in(&pc, p_in);
+    gw_status st = load_params_in(&pc, p_in, path);
     if (st != GW_OK) return st;
     gwi_reader r;
     gwi_reader_init(&r, path, p);
-    if (p->body < 0 || p->dof_i < 1 || p->dof_i > 6 || p->dof_j < 1 || p->dof_j > 6) {
-        if (p->body < 0)
-            gwi_reader_error(&r, GW_EINVAL, 0, 0,
-                             "body %d: body indices are 0-based (0 = the first body)", p->body);
-        else
-            gwi_reader_error(&r, GW_EINVAL, 0, 0,
-                             "DOF pair (%d,%d) is impossible: DOFs are 1..6 (surge, sway, "
-                             "heave, roll, pitch, yaw)",
-                             p->dof_i, p->dof_j);
+    if ((st = check_pair_fields(&r, p)) != GW_OK) {
         gwi_reader_close(&r);
-        return GW_EINVAL;
+        return st;
     }
     gw_bem *b = NULL;
     r.pair_requested = 1;

@@ -147,6 +147,12 @@ gw_status gw_pto_resonant_stiffness(const gw_gyro_params *g, gw_real omega, gw_r
     g = &lg;
     if (!GW_FINITE(omega)) return GW_ENONFINITE;
     if (omega < GW_R(0.0)) return GW_EINVAL;
-    *k = (g->transverse_inertia + g->gimbal_inertia[0]) * omega * omega;
+    {
+        /* a finite omega and inertia can still overflow (omega 1e300):
+           GW_ENONFINITE and *k untouched, never an Inf with GW_OK */
+        const gw_real kk = (g->transverse_inertia + g->gimbal_inertia[0]) * omega * omega;
+        if (!GW_FINITE(kk)) return GW_ENONFINITE;
+        *k = kk;
+    }
     return GW_OK;
 }
