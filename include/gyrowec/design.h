@@ -201,11 +201,12 @@ typedef struct gw_design_params {
     int describing_function;       /**< 1 = linear stage with the describing-function rule
                                         H_eff = H 2 J1(eps_a)/eps_a (analysis.h), eps_a = the precession
                                         amplitude (regular) or sqrt(2) x RMS (irregular), solved per sea
-                                        state (smallest root); default 0 (plain linear) */
+                                        state (smallest root); 0 = plain linear (default); other values GW_EINVAL */
     unsigned global_evals;         /**< DIRECT budget (0 = skip the global stage); default 600 */
     unsigned local_evals;          /**< linear local polish budget; default 400 */
     double xtol_rel;               /**< relative tolerance on the variables; default 1e-10 */
-    int refine;                    /**< 1 = time-domain refinement (stage 2); default 0 */
+    int refine;                    /**< 1 = time-domain refinement (stage 2), 0 (default) = none;
+                                        other values GW_EINVAL */
     unsigned refine_evals;         /**< stage 2 budget; default 40 */
     double dt;                     /**< time step [s]; default 0.01 */
     double duration, window;       /**< per run and statistics window [s]; default 200, 150 */

@@ -58,8 +58,8 @@ typedef struct gw_radfit_params {
     double omega_min, omega_max; /**< fitting band [rad/s], >= 0; 0 = no lower / upper
                                       bound (whole data range); max > min when both set */
     gw_ainf_mode ainf_mode;    /**< default GW_AINF_AUTO */
-    int enforce_stability;     /**< default 1 */
-    int enforce_passivity;     /**< default 1 */
+    int enforce_stability;     /**< 0 or 1 (else GW_EINVAL); default 1 */
+    int enforce_passivity;     /**< 0 or 1 (else GW_EINVAL); default 1 */
     gw_log_fn log;             /**< optional progress and bad-point reports */
     void *log_user;
 } gw_radfit_params;

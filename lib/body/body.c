@@ -1353,7 +1353,10 @@ _Static_assert(offsetof(gw_body_energy, mechanical_energy) ==
                "gw_body_energy in channel order");
 
 /* Output structs: the caller sets struct_size; only the fields that fit are written. */
-#define GWI_OUT_OK(o, type) ((o) && (o)->struct_size >= sizeof(size_t) && (o)->struct_size <= ((size_t)1 << 20))
+/* The documented rule (gwi_struct_out_check, as gw_sim_get_state): any
+   struct_size >= sizeof(size_t) is accepted, SIZE_MAX included; only the
+   fields that fit are written (write_out copies min(struct_size, sizeof)). */
+#define GWI_OUT_OK(o, type) ((o) && (o)->struct_size >= sizeof(size_t))
 
 static void write_out(void *dst, const void *src, size_t caller_size, size_t full)
 {

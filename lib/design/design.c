@@ -198,7 +198,6 @@ static void problem_free(problem *pb)
 }
 
 static int finite_pos(double x) { return isfinite(x) && x > 0.0; }
-static int limit_ok(double x) { return !isnan(x) && x > 0.0; }
 
 /* the units of a six-DOF design: p->gyro (or g) on each mount with the PTO pto */
 static void body_units(const gw_design_params *p, const gw_gyro_params *g, const gw_pto_params *pto,
@@ -237,40 +236,72 @@ static gw_status check_body(const gw_design_params *p)
     return GW_OK;
 }
 
+/* Every refusal names the field and why in the log (issues 20, 22). */
+#define BAD(st_, ...)                                                                              \
+    do {                                                                                           \
+        dlog(p, (st_), "design params: " __VA_ARGS__);                                             \
+        return (st_);                                                                              \
+    } while (0)
+
 static gw_status check_params(const gw_design_params *p)
 {
     gw_status st;
-    if ((!p->hull && !p->body) || !p->gyro || !p->scatter) return GW_EINVAL;
+    if (!p->hull && !p->body) BAD(GW_EINVAL, "hull and body are both NULL: set one");
+    if (!p->gyro) BAD(GW_EINVAL, "gyro is NULL");
+    if (!p->scatter) BAD(GW_EINVAL, "scatter is NULL");
     st = p->body ? check_body(p) : gw_hull_params_check(p->hull);
-    if (st == GW_OK) st = gw_gyro_params_check(p->gyro);
-    if (st != GW_OK) return st;
-    if (p->sea_kind != GW_DESIGN_SEA_SPECTRUM && p->sea_kind != GW_DESIGN_SEA_REGULAR) return GW_EINVAL;
-    if (p->pto_mode != GW_DESIGN_PTO_ONE && p->pto_mode != GW_DESIGN_PTO_SCHEDULE) return GW_EINVAL;
+    if (st != GW_OK) BAD(st, "%s is refused by its check (%s)", p->body ? "body" : "hull", gw_status_name(st));
+    st = gw_gyro_params_check(p->gyro);
+    if (st != GW_OK) BAD(st, "gyro is refused by gw_gyro_params_check (%s)", gw_status_name(st));
+    if (p->sea_kind != GW_DESIGN_SEA_SPECTRUM && p->sea_kind != GW_DESIGN_SEA_REGULAR)
+        BAD(GW_EINVAL, "sea_kind %d is not a gw_design_sea_kind", p->sea_kind);
+    if (p->pto_mode != GW_DESIGN_PTO_ONE && p->pto_mode != GW_DESIGN_PTO_SCHEDULE)
+        BAD(GW_EINVAL, "pto_mode %d is not a gw_design_pto_mode", p->pto_mode);
     if (!p->body && !p->rao && !finite_pos(p->excitation_flat)) {
         dlog(p, GW_EINVAL, "design: no excitation: set rao or excitation_flat > 0");
         return GW_EINVAL;
     }
-    if (p->sea_kind == GW_DESIGN_SEA_SPECTRUM &&
-        (p->components < 1 || p->components > 4096 || !finite_pos(p->band_low) ||
-         !isfinite(p->band_high) || !(p->band_high > p->band_low)))
-        return GW_EINVAL;
-    if (!limit_ok(p->precession_limit) || !limit_ok(p->torque_max) || !limit_ok(p->power_max) ||
-        !limit_ok(p->motor_power_max))
-        return isnan(p->precession_limit) || isnan(p->torque_max) || isnan(p->power_max) ||
-                       isnan(p->motor_power_max)
-                   ? GW_ENONFINITE
-                   : GW_EINVAL;
-    if (!(p->generator_efficiency > 0.0 && p->generator_efficiency <= 1.0) ||
-        !(p->motor_efficiency > 0.0 && p->motor_efficiency <= 1.0) || !finite_pos(p->peak_factor) ||
-        !isfinite(p->min_decay_rate) || p->min_decay_rate < 0.0)
-        return GW_EINVAL;
-    if (!finite_pos(p->xtol_rel) || !finite_pos(p->dt) || !finite_pos(p->duration) ||
-        !finite_pos(p->window) || p->window > p->duration || p->dt > p->window)
-        return GW_EINVAL;
-    if (p->shard_count < 1 || p->shard_index >= p->shard_count || (p->shard_count > 1 && !p->combine))
-        return GW_EINVAL;
-    if (p->rim_radius < 0.0 || isnan(p->rim_radius) || (p->rim_radius > 0.0 && !finite_pos(p->rim_speed_max)))
-        return GW_EINVAL;
+    if (p->sea_kind == GW_DESIGN_SEA_SPECTRUM) {
+        if (p->components < 1 || p->components > 4096)
+            BAD(GW_EINVAL, "components %zu: 1..4096", (size_t)p->components);
+        if (!isfinite(p->band_low) || !isfinite(p->band_high))
+            BAD(GW_ENONFINITE, "band_low %g, band_high %g: not finite", p->band_low, p->band_high);
+        if (!(p->band_low > 0.0) || !(p->band_high > p->band_low))
+            BAD(GW_EINVAL, "band [%g, %g]: needs 0 < band_low < band_high", p->band_low, p->band_high);
+    }
+    {
+        static const char *const nm[4] = {"precession_limit", "torque_max", "power_max", "motor_power_max"};
+        const double v[4] = {p->precession_limit, p->torque_max, p->power_max, p->motor_power_max};
+        for (int i = 0; i < 4; ++i) {
+            if (isnan(v[i])) BAD(GW_ENONFINITE, "%s is NaN (INFINITY = no limit)", nm[i]);
+            if (!(v[i] > 0.0)) BAD(GW_EINVAL, "%s %g: must be > 0 (INFINITY = no limit)", nm[i], v[i]);
+        }
+    }
+    if (isnan(p->generator_efficiency) || isnan(p->motor_efficiency) || !isfinite(p->peak_factor) ||
+        !isfinite(p->min_decay_rate))
+        BAD(GW_EINVAL, "generator_efficiency %g, motor_efficiency %g, peak_factor %g, min_decay_rate %g: "
+            "a value is not finite", p->generator_efficiency, p->motor_efficiency, p->peak_factor,
+            p->min_decay_rate);
+    if (!(p->generator_efficiency > 0.0 && p->generator_efficiency <= 1.0))
+        BAD(GW_EINVAL, "generator_efficiency %g: (0, 1]", p->generator_efficiency);
+    if (!(p->motor_efficiency > 0.0 && p->motor_efficiency <= 1.0))
+        BAD(GW_EINVAL, "motor_efficiency %g: (0, 1]", p->motor_efficiency);
+    if (!finite_pos(p->peak_factor)) BAD(GW_EINVAL, "peak_factor %g: must be > 0", p->peak_factor);
+    if (p->min_decay_rate < 0.0) BAD(GW_EINVAL, "min_decay_rate %g: must be >= 0", p->min_decay_rate);
+    if (!finite_pos(p->xtol_rel)) BAD(GW_EINVAL, "xtol_rel %g: finite, > 0", p->xtol_rel);
+    if (!finite_pos(p->dt)) BAD(GW_EINVAL, "dt %g s: finite, > 0", p->dt);
+    if (!finite_pos(p->duration)) BAD(GW_EINVAL, "duration %g s: finite, > 0", p->duration);
+    if (!finite_pos(p->window)) BAD(GW_EINVAL, "window %g s: finite, > 0", p->window);
+    if (p->window > p->duration) BAD(GW_EINVAL, "window %g s > duration %g s", p->window, p->duration);
+    if (p->dt > p->window) BAD(GW_EINVAL, "dt %g s > window %g s", p->dt, p->window);
+    if (p->shard_count < 1) BAD(GW_EINVAL, "shard_count %zu: must be >= 1", (size_t)p->shard_count);
+    if (p->shard_index >= p->shard_count)
+        BAD(GW_EINVAL, "shard_index %zu >= shard_count %zu", (size_t)p->shard_index, (size_t)p->shard_count);
+    if (p->shard_count > 1 && !p->combine) BAD(GW_EINVAL, "shard_count > 1 needs a combine callback");
+    if (p->rim_radius < 0.0 || isnan(p->rim_radius))
+        BAD(GW_EINVAL, "rim_radius %g m: >= 0 (0 = no rim-speed limit)", p->rim_radius);
+    if (p->rim_radius > 0.0 && !finite_pos(p->rim_speed_max))
+        BAD(GW_EINVAL, "rim_speed_max %g m/s: finite, > 0 when rim_radius > 0", p->rim_speed_max);
     if ((!isnan(p->setting_min) && !finite_pos(p->setting_min)) ||
         (!isnan(p->setting_max) && !finite_pos(p->setting_max)) ||
         (!isnan(p->setting_min) && !isnan(p->setting_max) && p->setting_min > p->setting_max)) {
@@ -278,11 +309,21 @@ static gw_status check_params(const gw_design_params *p)
              p->setting_min, p->setting_max);
         return isinf(p->setting_min) || isinf(p->setting_max) ? GW_ENONFINITE : GW_EINVAL;
     }
-    if (!(p->limit_onset > 0.0 && p->limit_onset < 1.0) || !isfinite(p->limit_gain) || p->limit_gain < 0.0 ||
-        (p->power_saturates != 0 && p->power_saturates != 1))
-        return isnan(p->limit_onset) || isnan(p->limit_gain) ? GW_ENONFINITE : GW_EINVAL;
+    if (isnan(p->limit_onset) || isnan(p->limit_gain))
+        BAD(GW_ENONFINITE, "limit_onset %g, limit_gain %g: NaN", p->limit_onset, p->limit_gain);
+    if (!(p->limit_onset > 0.0 && p->limit_onset < 1.0))
+        BAD(GW_EINVAL, "limit_onset %g: (0, 1)", p->limit_onset);
+    if (!isfinite(p->limit_gain) || p->limit_gain < 0.0)
+        BAD(GW_EINVAL, "limit_gain %g: finite, >= 0", p->limit_gain);
+    /* the 0/1 flags, all checked alike */
+    if (p->describing_function != 0 && p->describing_function != 1)
+        BAD(GW_EINVAL, "describing_function %d: a 0/1 flag", p->describing_function);
+    if (p->refine != 0 && p->refine != 1) BAD(GW_EINVAL, "refine %d: a 0/1 flag", p->refine);
+    if (p->power_saturates != 0 && p->power_saturates != 1)
+        BAD(GW_EINVAL, "power_saturates %d: a 0/1 flag", p->power_saturates);
     return GW_OK;
 }
+#undef BAD
 
 static gw_status range(const gw_design_params *p, double lo, double hi, double base, double *rlo,
                        double *rhi, const char *what)

@@ -717,25 +717,43 @@ static size_t detect_bad(const gw_radfit_params *p, int offdiag, size_t n, const
 
 /* ------------------------------------------------------------------------ */
 
+/* Every refusal names the field in the caller's log (issues 20, 22). */
+static gw_status rf_bad(const gw_radfit_params *p, gw_status st, const char *what)
+{
+    if (p->log) {
+        char msg[256];
+        snprintf(msg, sizeof msg, "radfit params: %s", what);
+        p->log(p->log_user, st, msg);
+    }
+    return st;
+}
+
 static gw_status radfit_validate(const gw_radfit_params *p)
 {
-    if (!isfinite(p->r2_min) || !isfinite(p->omega_min) || !isfinite(p->omega_max))
-        return GW_ENONFINITE;
+    if (!isfinite(p->r2_min)) return rf_bad(p, GW_ENONFINITE, "r2_min is not finite");
+    if (!isfinite(p->omega_min) || !isfinite(p->omega_max))
+        return rf_bad(p, GW_ENONFINITE, "omega_min or omega_max is not finite (0 = no bound)");
     if (p->order_min < 1 || p->order_max < p->order_min || p->order_max > GWI_RF_MAX)
-        return GW_EINVAL;
+        return rf_bad(p, GW_EINVAL, "order_min, order_max: need 1 <= order_min <= order_max <= "
+                                    "GW_MAX_RAD_ORDER");
     if (p->order_max < 2)
-        return GW_EINVAL; /* order 1 cannot have both K(0) = 0 and relative degree 1 */
-    if (!(p->r2_min > 0.0 && p->r2_min <= 1.0))
-        return GW_EINVAL;
+        return rf_bad(p, GW_EINVAL, "order_max < 2: order 1 cannot have both K(0) = 0 and "
+                                    "relative degree 1");
+    if (!(p->r2_min > 0.0 && p->r2_min <= 1.0)) return rf_bad(p, GW_EINVAL, "r2_min: (0, 1]");
     if (p->iterations < 1 || p->iterations > 10000)
-        return GW_EINVAL;
+        return rf_bad(p, GW_EINVAL, "iterations: 1..10000");
     if (p->omega_min < 0.0 || p->omega_max < 0.0)
-        return GW_EINVAL;
+        return rf_bad(p, GW_EINVAL, "omega_min, omega_max: >= 0 (0 = no bound)");
     if (p->omega_max > 0.0 && p->omega_max <= p->omega_min)
-        return GW_EINVAL;
+        return rf_bad(p, GW_EINVAL, "omega_max <= omega_min: the band is empty");
     if (p->ainf_mode != GW_AINF_AUTO && p->ainf_mode != GW_AINF_KNOWN &&
         p->ainf_mode != GW_AINF_ESTIMATE)
-        return GW_EINVAL;
+        return rf_bad(p, GW_EINVAL, "ainf_mode is not a gw_ainf_mode");
+    /* the 0/1 flags, checked alike (as gw_pto_law.reactive, gw_design_params') */
+    if (p->enforce_stability != 0 && p->enforce_stability != 1)
+        return rf_bad(p, GW_EINVAL, "enforce_stability: a 0/1 flag");
+    if (p->enforce_passivity != 0 && p->enforce_passivity != 1)
+        return rf_bad(p, GW_EINVAL, "enforce_passivity: a 0/1 flag");
     return GW_OK;
 }
 
