@@ -242,13 +242,24 @@ else()
   string(REGEX REPLACE "/$" "" _gw_rel "${_gw_rel}")
   set(GW_PC_PREFIX "\${pcfiledir}/${_gw_rel}")
 endif()
-set(GW_PC_REQUIRES_PRIVATE "lapacke")
+# The private dependencies go to Libs.private as the linker flags their own
+# .pc files give for static linking, not to Requires.private: pkg-config
+# --cflags adds the Cflags of Requires.private, which handed HDF5's include
+# folders (from netcdf.pc) to every consumer (issue 22). gyrowec's headers
+# include none of these libraries' headers.
+set(_gw_pc_priv ${LAPACKE_STATIC_LDFLAGS})
 if(NETCDF_FOUND)
-  string(APPEND GW_PC_REQUIRES_PRIVATE " netcdf")
+  list(APPEND _gw_pc_priv ${NETCDF_STATIC_LDFLAGS})
+endif()
+if(GW_HDF5_BUILT)
+  list(APPEND _gw_pc_priv ${HDF5_STATIC_LDFLAGS})
 endif()
 if(NLOPT_FOUND)
-  string(APPEND GW_PC_REQUIRES_PRIVATE " nlopt")
+  list(APPEND _gw_pc_priv ${NLOPT_STATIC_LDFLAGS})
 endif()
+list(APPEND _gw_pc_priv -lblas -lpthread -lm)
+list(REMOVE_DUPLICATES _gw_pc_priv)
+string(JOIN " " GW_PC_LIBS_PRIVATE ${_gw_pc_priv})
 configure_file(pkgconfig/gyrowec.pc.in "${CMAKE_CURRENT_BINARY_DIR}/gyrowec.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gyrowec.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 if(GW_BUILD_FLOAT)
