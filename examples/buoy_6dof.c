@@ -38,7 +38,7 @@
  * Rayleigh-like law), J in [100, 400] kg m^2 (I = J/2), speed in
  * [100, 200] rad/s, precession limit 60 deg, linear stage then a short
  * FULL time-domain refinement (--refine-evals, default 8; runs of
- * --seconds, statistics over the last half).
+ * --seconds, default 120 s with --design, statistics over the last half).
  *
  * Usage: buoy_6dof [--data FILE] [--out DIR] [--seconds S] [--amplitude A]
  *                  [--omega W] [--hs HS] [--tp TP] [--heading DEG]
@@ -95,7 +95,8 @@ static void usage(const char *prog, FILE *f)
             "                  + /hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc)\n"
             "  --out DIR       output folder (default: buoy_6dof_out/ under the build tree's\n"
             "                  examples folder)\n"
-            "  --seconds S     simulated time per run [s] (default 300; statistics over the last half)\n"
+            "  --seconds S     simulated time per run [s], 10..1e5 (default 300, 120 with --design;\n"
+            "                  statistics over the last half)\n"
             "  --amplitude A   regular wave amplitude [m] (default 0.25)\n"
             "  --omega W       regular wave frequency [rad/s] (default 2.2)\n"
             "  --hs HS         irregular sea significant height [m] (default 1.0)\n"
@@ -104,7 +105,8 @@ static void usage(const char *prog, FILE *f)
             "                  sea, the regular case) (default 30)\n"
             "  --design        site design of the twin units on this hull instead of the runs\n"
             "                  (3 x 3 head-sea scatter; see the file comment); --seconds is then\n"
-            "                  the time-domain run length (default 300 -> use e.g. 120)\n"
+            "                  the time-domain run length (default 120 s: the figures of\n"
+            "                  docs/design.md)\n"
             "  --refine-evals N  with --design: time-domain refinement budget (default 8; 0: none)\n"
             "  --help          this text\n",
             prog);
@@ -566,7 +568,7 @@ static int design(const opts *o, const hull *H)
 int main(int argc, char **argv)
 {
     static char defdata[4096], defout[4096];
-    opts o = {NULL, NULL, 300, 0.25, 2.2, 1.0, 3.5, 30, 0, 8};
+    opts o = {NULL, NULL, NAN, 0.25, 2.2, 1.0, 3.5, 30, 0, 8}; /* seconds: NAN = the default of the mode */
     for (int i = 1; i < argc; ++i) {
         const char *a = argv[i];
         int more = i + 1 < argc;
@@ -588,6 +590,7 @@ int main(int argc, char **argv)
             return 2;
         }
     }
+    if (isnan(o.seconds)) o.seconds = o.design ? 120.0 : 300.0; /* the documented defaults */
     if (!(o.seconds >= 10 && o.seconds <= 1e5) || !(o.amp > 0) || !(o.omega > 0) || !(o.hs > 0) || !(o.tp > 0) ||
         !isfinite(o.heading_deg)) {
         fprintf(stderr, "buoy_6dof: out-of-range option (see --help)\n");
@@ -631,8 +634,8 @@ int main(int argc, char **argv)
     printf("regular head sea: a = %g m, w = %g rad/s; irregular: JONSWAP Hs %g m, Tp %g s, heading %g deg; "
            "statistics over the last %g s\n",
            o.amp, o.omega, o.hs, o.tp, o.heading_deg, o.seconds / 2);
-    printf("%-17s %9s %9s %9s %9s %9s %9s %8s %12s %12s %10s\n", "case", "surge m", "sway m", "heave m", "roll",
-           "pitch", "yaw", "eps1", "Myaw unit", "Myaw total", "power W");
+    printf("%-17s %9s %9s %9s %9s %9s %9s %8s %12s %12s %10s\n", "case", "surge m", "sway m", "heave m",
+           "roll rad", "pitch rad", "yaw rad", "eps1 rad", "Myaw unit Nm", "Myaw tot Nm", "power W");
     for (int k = 0; k < 4; ++k) {
         fprintf(f, "%s,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", tags[k], r[k].std[0], r[k].std[1],
                 r[k].std[2], r[k].std[3], r[k].std[4], r[k].std[5], r[k].max_eps, r[k].yaw_rms_unit,
@@ -642,7 +645,8 @@ int main(int argc, char **argv)
                r[k].yaw_rms_total, r[k].power);
     }
     fclose(f);
-    printf("(std: standard deviations; Myaw: RMS of the units' yaw moment on the hull [N m])\n");
+    printf("(std: standard deviations of surge, sway, heave [m] and roll, pitch, yaw [rad]; eps1: largest\n"
+           " |precession| of unit 1 [rad]; Myaw: RMS of the units' yaw moment on the hull [N m])\n");
     printf("\nenergy over each run [J]: excitation + motor = mechanical (change from t = 0) + PTO + "
            "radiated + damping + restoring + end stops; residual relative to the largest flow\n");
     printf("%-17s %12s %12s %12s %12s %12s %10s\n", "case", "excitation", "mechanical", "PTO", "radiated",
@@ -652,7 +656,7 @@ int main(int argc, char **argv)
                r[k].e_pto, r[k].e_rad, r[k].e_damp, r[k].e_resid);
     printf("\nlinear frequency-domain check (gw_body_linear_response / _sea_power, LINEAR units about rest; "
            "the runs use FULL units):\n");
-    printf("%-17s %9s %9s %9s %9s %9s %9s %10s\n", "case", "surge m", "sway m", "heave m", "roll", "pitch", "yaw",
+    printf("%-17s %9s %9s %9s %9s %9s %9s %10s\n", "case", "surge m", "sway m", "heave m", "roll rad", "pitch rad", "yaw rad",
            "power W");
     for (int k = 0; k < 4; ++k) {
         printf("%-17s", tags[k]);

@@ -203,9 +203,11 @@ int main(int argc, char **argv)
     p.threads = threads;
     p.log = log_fn, p.progress = progress;
 
-    gw_design_sea *seas = calloc(ns, sizeof *seas), *seas_lin = calloc(ns, sizeof *seas);
-    if (!seas || !seas_lin) return 1;
-    for (size_t i = 0; i < ns; ++i) seas[i].struct_size = seas_lin[i].struct_size = sizeof *seas;
+    gw_design_sea *seas = calloc(ns, sizeof *seas), *seas_lin = calloc(ns, sizeof *seas),
+                  *seas_tdl = calloc(ns, sizeof *seas);
+    if (!seas || !seas_lin || !seas_tdl) return 1;
+    for (size_t i = 0; i < ns; ++i)
+        seas[i].struct_size = seas_lin[i].struct_size = seas_tdl[i].struct_size = sizeof *seas;
     gw_design_result r, rl, rtd;
     r.struct_size = rl.struct_size = rtd.struct_size = sizeof r;
     st = gw_design_optimize(&p, &r, seas, ns);
@@ -223,7 +225,7 @@ int main(int argc, char **argv)
         if (kl && cl && gw_design_optimize(&pl, &rl, seas_lin, ns) == GW_OK) {
             for (size_t i = 0; i < ns; ++i) kl[i] = seas_lin[i].stiffness, cl[i] = seas_lin[i].damping;
             if (gw_design_evaluate(&p, rl.spin_inertia, rl.spin_speed, schedule ? ns : 1, kl, cl,
-                                   GW_DESIGN_STAGE_TIME_DOMAIN, &rtd, NULL, 0) == GW_OK)
+                                   GW_DESIGN_STAGE_TIME_DOMAIN, &rtd, seas_tdl, ns) == GW_OK)
                 have_td_of_lin = 1;
         }
         free(kl), free(cl);
@@ -254,6 +256,42 @@ int main(int argc, char **argv)
         if (p.refine)
             printf("%-44s %12.4g %12.4g\n", "mean net electrical power, time domain [W]",
                    have_td_of_lin ? rtd.mean_net_power : NAN, r.mean_net_power);
+        if (p.refine && have_td_of_lin) {
+            /* say why the refined number is lower where it is printed: the
+               linear optimum, run in the time domain, breaks a rating */
+            double pk = 0, pr = 0, pm = 0;
+            size_t ipk = 0, ipr = 0, ipm = 0;
+            for (size_t i = 0; i < ns; ++i) {
+                if (seas_tdl[i].peak_power > pk) pk = seas_tdl[i].peak_power, ipk = i;
+                if (seas_tdl[i].precession > pr) pr = seas_tdl[i].precession, ipr = i;
+                if (seas_tdl[i].motor_peak_power > pm) pm = seas_tdl[i].motor_peak_power, ipm = i;
+            }
+            const int over_p = !p.power_saturates && pk > p.power_max * (1 + 1e-9);
+            const int over_e = pr > p.precession_limit * (1 + 1e-9);
+            const int over_m = pm > p.motor_power_max * (1 + 1e-9);
+            if (over_p || over_e || over_m) {
+                const char *sep = "";
+                printf("why the refined power is lower: in the time domain the linear optimum breaks");
+                if (over_p)
+                    printf(" the %.0f W PTO power rating (peak shaft power %.4g W, sea state %zu)", p.power_max, pk,
+                           ipk), sep = ",";
+                if (over_m)
+                    printf("%s the %.0f W motor rating (peak %.4g W, sea state %zu)", sep, p.motor_power_max, pm,
+                           ipm), sep = ",";
+                if (over_e)
+                    printf("%s the %.0f deg precession limit (peak %.1f deg, sea state %zu)", sep,
+                           p.precession_limit * deg, pr * deg, ipr);
+                printf(": it is not a feasible design; the refined one is the best that keeps every rating "
+                       "in the time domain\n");
+            } else if (r.mean_net_power < rtd.mean_net_power) {
+                printf("note: the linear optimum keeps the ratings in the time domain here and makes more "
+                       "power there (%.4g W > %.4g W): the refinement's budget (--refine-evals) was too small\n",
+                       rtd.mean_net_power, r.mean_net_power);
+            } else if (r.mean_net_power < a->mean_net_power_linear) {
+                printf("why the time-domain power is lower than the linear model's: the nonlinear gyro and the "
+                       "limits acting on the time series (describing-function effect), not a broken rating\n");
+            }
+        }
         printf("%-44s %12.4g %12.4g\n", "energy per year [kWh]", a->aep_kwh, r.aep_kwh);
         printf("%-44s %12.4g %12.4g\n", "max peak precession [deg]", a->max_precession * deg,
                r.max_precession * deg);
@@ -346,7 +384,7 @@ int main(int argc, char **argv)
             if (pclose(gp) == 0 && !csv) printf("plots: %s/design_site_power_matrix.png, %s/design_site_objective.png\n", out, out);
         }
     }
-    free(seas), free(seas_lin);
+    free(seas), free(seas_lin), free(seas_tdl);
     gw_design_scatter_free(sc);
     return 0;
 }

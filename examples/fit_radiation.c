@@ -21,6 +21,7 @@
 #include "gw_example.h"
 #include "gw_example_mimo.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -48,10 +49,12 @@ static void usage(FILE *o, const char *prog)
             "                     pairs (max|K| < 1e-3 of the diagonals) dropped; prints per pair\n"
             "                     order, R2 of A and B, stability, SISO margin; total states,\n"
             "                     MIMO passivity margin (>= 0 = passive), A_inf used; writes\n"
-            "                     DIR/whole_body_diag.csv (omega [rad/s]; per diagonal DOF A data\n"
+            "                     DIR/whole_body_<file>_b<body>_d<dofs>_diag.csv (one per input\n"
+            "                     file, body and DOF set: runs on other cases are kept; omega\n"
+            "                     [rad/s]; per diagonal DOF A data\n"
             "                     and fit [kg or kg m^2], B data and fit [N s/m or N m s/rad],\n"
             "                     used flag: 1 fitted, 0 outside the band, -1 dropped by the fit)\n"
-            "                     and DIR/whole_body_diag.png (gnuplot, when on PATH).\n"
+            "                     and the same name .png (gnuplot, when on PATH).\n"
             "                     --dof, --heading, --csv, --png are not used\n"
             "  --dofs LIST        active DOFs of --whole-body: digits 1..6, e.g. 135 or 1,3,5,\n"
             "                     or all (default all)\n"
@@ -127,9 +130,24 @@ static void write_diag(const char *file, const gw_bem *b, size_t body, unsigned 
     }
     double ai[36];
     (void)gw_radfit_mimo_ainf(f, ai);
-    char csv[4200], png[4200];
-    snprintf(csv, sizeof csv, "%s/whole_body_diag.csv", dir);
-    snprintf(png, sizeof png, "%s/whole_body_diag.png", dir);
+    /* outputs named after the input, the body and the DOFs: a run on
+       another file or DOF set never overwrites an earlier one; a rerun of
+       the same case replaces its own files and says so */
+    char csv[4600], png[4600], stem[512], dl[8] = {0};
+    const char *bn = strrchr(file, '/');
+    bn = bn ? bn + 1 : file;
+    for (int d = 0, m = 0; d < 6; ++d)
+        if (dofs & (1u << d)) dl[m++] = (char)('1' + d);
+    snprintf(stem, sizeof stem, "whole_body_%s_b%zu_d%s", bn, body, dl);
+    for (char *c = stem; *c; ++c)
+        if (!isalnum((unsigned char)*c) && *c != '_' && *c != '-') *c = '_';
+    snprintf(csv, sizeof csv, "%s/%s_diag.csv", dir, stem);
+    snprintf(png, sizeof png, "%s/%s_diag.png", dir, stem);
+    FILE *prev = fopen(csv, "r");
+    if (prev) {
+        fclose(prev);
+        printf("\n  (replacing the files of an earlier run of the same case: %s)\n", csv);
+    }
     FILE *o = fopen(csv, "w");
     if (!o) {
         fprintf(stderr, "cannot write %s\n", csv);

@@ -2,15 +2,21 @@
 # Octave MEX gateway (gyrowec_mex.mex), built with mkoctfile --mex when
 # Octave's development files are present (Debian: octave-dev), tested with
 # octave-cli (Debian: octave, or octave-cli...). MATLAB: see docs/embedding.md
-# (mex -I<prefix>/include gyrowec_mex.c -L<prefix>/lib -lgyrowec).
+# (mex with the include and library folders pkg-config gives).
+# The gateway's source and the .m example are installed whether or not
+# Octave is here: MATLAB users build them with their own mex
+# (docs/embedding.md section 9).
+install(FILES gyrowec_mex.c gyrowec_paper_case.m DESTINATION "${CMAKE_INSTALL_DATADIR}/gyrowec/matlab")
 find_program(GW_MKOCTFILE mkoctfile)
 find_program(GW_OCTAVE_CLI NAMES octave-cli octave)
 if(GW_SANITIZE)
-  message(STATUS "GW_SANITIZE: Octave MEX gateway not built (Octave cannot load an ASan library)")
+  message(STATUS "Octave MEX: GW_SANITIZE: gateway not built (Octave cannot load an ASan library); "
+                 "source installed to share/gyrowec/matlab")
   return()
 endif()
 if(NOT GW_MKOCTFILE)
-  message(STATUS "mkoctfile not found (Debian: apt-get install octave-dev): Octave MEX gateway not built")
+  message(STATUS "Octave MEX: mkoctfile not found (Debian: apt-get install octave-dev): gateway not built; "
+                 "source installed to share/gyrowec/matlab")
   return()
 endif()
 set(_mex "${CMAKE_CURRENT_BINARY_DIR}/gyrowec_mex.mex")
@@ -23,7 +29,11 @@ add_custom_command(OUTPUT "${_mex}"
   COMMENT "mkoctfile --mex gyrowec_mex.c")
 add_custom_target(gyrowec_mex ALL DEPENDS "${_mex}")
 set(GW_OCTAVE_MEX_BUILT TRUE CACHE INTERNAL "the Octave MEX gateway is built")
-install(FILES gyrowec_mex.c gyrowec_paper_case.m DESTINATION "${CMAKE_INSTALL_DATADIR}/gyrowec/matlab")
+if(GW_OCTAVE_CLI)
+  message(STATUS "Octave MEX: ${GW_MKOCTFILE}: gateway gyrowec_mex.mex ON, test matlab_octave with ${GW_OCTAVE_CLI}")
+else()
+  message(STATUS "Octave MEX: ${GW_MKOCTFILE}: gateway gyrowec_mex.mex ON (octave-cli not found: no test)")
+endif()
 
 if(GW_BUILD_TESTS AND GW_OCTAVE_CLI)
   set(_env "OPENBLAS_NUM_THREADS=1")

@@ -13,7 +13,16 @@ function test_gyrowec()
   amp = 0.5 * (max(out.pitch(w)) - min(out.pitch(w))) * 180 / pi;
   exe = getenv('GW_AUV_PAPER');
   if ~isempty(exe)
-    [rc, text] = system(sprintf('"%s" --out "%s"', exe, fullfile(tempdir(), 'gw_octave_auv_out')));
+    % a folder of its own, removed again: nothing is left in the system's temporary directory
+    d = tempname();
+    [rc, text] = system(sprintf('"%s" --out "%s"', exe, d));
+    if exist(d, 'dir')
+      if exist('confirm_recursive_rmdir')
+        confirm_recursive_rmdir(false);
+      end
+      rmdir(d, 's');
+    end
+    assert(~exist(d, 'dir'));
     assert(rc == 0);
     line = regexp(text, 'pitch amplitude, with gyro +deg +6\.65 +([0-9.]+)', 'tokens', 'once');
     assert(~isempty(line), 'C example table not found');

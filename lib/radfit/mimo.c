@@ -49,10 +49,20 @@ typedef struct pair_log {
     int i, j;
 } pair_log;
 
+/* The pair fits aim at the internal target 1 - 0.1 (1 - r2_min) (see the
+   call): a pair fit that misses it is not a miss of the caller's r2_min,
+   which the caller's own check below reports (WARNING) when it is. The
+   inner messages say which target they mean and are informational. */
 static void pair_log_fn(void *user, gw_status s, const char *msg)
 {
     const pair_log *pl = user;
-    gwi_radfit_log(pl->p, s, "mimo pair (%d,%d): %s", pl->i + 1, pl->j + 1, msg);
+    if (s == GW_ENOCONV)
+        gwi_radfit_log(pl->p, GW_OK,
+                       "mimo pair (%d,%d), internal target R^2 >= %g (10x closer than r2_min %g, "
+                       "a margin for the MIMO passivity repair; not a miss of r2_min): %s",
+                       pl->i + 1, pl->j + 1, 1.0 - 0.1 * (1.0 - pl->p->r2_min), pl->p->r2_min, msg);
+    else
+        gwi_radfit_log(pl->p, s, "mimo pair (%d,%d): %s", pl->i + 1, pl->j + 1, msg);
 }
 
 /* ------------------------------------------------------------------------ */
