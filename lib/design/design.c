@@ -214,24 +214,42 @@ static gw_status check_body(const gw_design_params *p)
 {
     gw_unit_params us[GW_MAX_UNITS];
     gw_status st = gw_body_params_check(p->body);
-    if (st != GW_OK) return st;
-    if (p->n_units < 1 || p->n_units > GW_MAX_UNITS) return GW_ESIZE;
+    if (st != GW_OK) return st; /* logged by check_params, naming body */
+    if (p->n_units < 1 || p->n_units > GW_MAX_UNITS) {
+        dlog(p, GW_ESIZE, "design params: n_units %zu: 1..GW_MAX_UNITS (%d)", (size_t)p->n_units, GW_MAX_UNITS);
+        return GW_ESIZE;
+    }
     if (p->describing_function) {
         dlog(p, GW_EINVAL, "design: the describing-function rule is pitch-only (not with a body)");
         return GW_EINVAL;
     }
     body_units(p, p->gyro, NULL, us);
     for (size_t u = 0; u < p->n_units; ++u)
-        if ((st = gw_unit_params_check(&us[u])) != GW_OK) return st;
+        if ((st = gw_unit_params_check(&us[u])) != GW_OK) {
+            dlog(p, st, "design params: unit %zu (gyro with mounts[%zu]) is refused by gw_unit_params_check (%s)",
+                 u, u, gw_status_name(st));
+            return st;
+        }
     if (p->rao_n < 2 || !p->rao_omega || !p->rao_re || !p->rao_im) {
         dlog(p, GW_EINVAL, "design: a body needs its excitation RAO (rao_n >= 2, rao_omega, rao_re, rao_im)");
         return GW_EINVAL;
     }
     for (size_t i = 0; i < p->rao_n; ++i) {
-        if (!isfinite(p->rao_omega[i])) return GW_ENONFINITE;
-        if (!(p->rao_omega[i] > 0.0) || (i > 0 && !(p->rao_omega[i] > p->rao_omega[i - 1]))) return GW_EINVAL;
+        if (!isfinite(p->rao_omega[i])) {
+            dlog(p, GW_ENONFINITE, "design params: rao_omega[%zu] is not finite", i);
+            return GW_ENONFINITE;
+        }
+        if (!(p->rao_omega[i] > 0.0) || (i > 0 && !(p->rao_omega[i] > p->rao_omega[i - 1]))) {
+            dlog(p, GW_EINVAL, "design params: rao_omega[%zu] = %g: > 0 and strictly increasing", i,
+                 p->rao_omega[i]);
+            return GW_EINVAL;
+        }
         for (int d = 0; d < 6; ++d)
-            if (!isfinite(p->rao_re[6 * i + d]) || !isfinite(p->rao_im[6 * i + d])) return GW_ENONFINITE;
+            if (!isfinite(p->rao_re[6 * i + d]) || !isfinite(p->rao_im[6 * i + d])) {
+                dlog(p, GW_ENONFINITE, "design params: rao_re/rao_im[%zu] (omega %g, DOF %d) is not finite",
+                     6 * i + (size_t)d, p->rao_omega[i], d + 1);
+                return GW_ENONFINITE;
+            }
     }
     return GW_OK;
 }
@@ -1523,12 +1541,20 @@ gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, dou
     if (st != GW_OK) return st;
     p = pb.p; /* the copy (any accepted layout) */
     st = check_outputs(&pb, out, seas, cap);
-    if (st == GW_OK && n_gains != 1 && n_gains != pb.ns) st = GW_EINVAL;
+    if (st == GW_OK && n_gains != 1 && n_gains != pb.ns) {
+        dlog(p, GW_EINVAL, "design evaluate: n_gains %zu: 1 or the scatter's %zu sea states", n_gains, pb.ns);
+        st = GW_EINVAL;
+    }
     for (size_t i = 0; st == GW_OK && i < n_gains; ++i) {
         double mre;
-        if (!isfinite(stiffness[i]) || !isfinite(damping[i])) st = GW_ENONFINITE;
-        else if (damping[i] < 0.0) st = GW_EINVAL;
-        else if (stability_margin(&pb, spin_inertia, spin_speed, stiffness[i], damping[i], &mre) >= 1.0) {
+        if (!isfinite(stiffness[i]) || !isfinite(damping[i])) {
+            dlog(p, GW_ENONFINITE, "design evaluate: stiffness[%zu] %g or damping[%zu] %g is not finite", i,
+                 stiffness[i], i, damping[i]);
+            st = GW_ENONFINITE;
+        } else if (damping[i] < 0.0) {
+            dlog(p, GW_EINVAL, "design evaluate: damping[%zu] %g < 0", i, damping[i]);
+            st = GW_EINVAL;
+        } else if (stability_margin(&pb, spin_inertia, spin_speed, stiffness[i], damping[i], &mre) >= 1.0) {
             dlog(p, GW_EUNSTABLE, "design: gains k %g, c %g are not stable (max Re lambda %g 1/s)",
                  stiffness[i], damping[i], mre);
             st = GW_EUNSTABLE;

@@ -49,7 +49,10 @@ gw_status gw_design_scatter_create(size_t n, const double *hs, const double *per
         logf_(log, log_user, GW_EINVAL, "scatter: no sea states");
         return GW_EINVAL;
     }
-    if (kind != GW_DESIGN_PERIOD_TP && kind != GW_DESIGN_PERIOD_TE) return GW_EINVAL;
+    if (kind != GW_DESIGN_PERIOD_TP && kind != GW_DESIGN_PERIOD_TE) {
+        logf_(log, log_user, GW_EINVAL, "scatter: kind %d is not GW_DESIGN_PERIOD_TP or _TE", kind);
+        return GW_EINVAL;
+    }
     for (size_t i = 0; i < n; ++i) {
         if (!isfinite(hs[i]) || !isfinite(period[i]) || !isfinite(weight[i])) {
             logf_(log, log_user, GW_ENONFINITE, "scatter: bin %zu is not finite", i);
