@@ -63,7 +63,8 @@ typedef struct gw_body_linear_result {
  * @param exc_im  6 values.
  * @param out     receives the result (only the fields that fit struct_size).
  * @return GW_OK; GW_EINVAL (NULL, bad parameters, omega <= 0, struct_size
- *         < sizeof(size_t)); GW_ENONFINITE; GW_ESIZE; GW_ENOMEM; GW_ESING
+ *         < sizeof(size_t)); GW_ENONFINITE (NaN/Inf input, or a response or
+ *         power that overflows, e.g. excitation 1e300); GW_ESIZE; GW_ENOMEM; GW_ESING
  *         (the dynamic matrix is singular at omega, e.g. an undamped
  *         resonance). *out untouched on failure.
  */
@@ -80,7 +81,8 @@ GW_API gw_status gw_body_linear_response(const gw_body_params *body, const gw_un
  * @param unit_power NULL or nunits values: each unit's mean power [W].
  * @param power receives the total mean power [W].
  * @return as gw_body_linear_response; GW_EINVAL (wave NULL, wrong
- *         struct_size, arrays NULL with n > 0). Outputs untouched on failure.
+ *         struct_size, arrays NULL with n > 0); GW_ENONFINITE also when the sum
+ *         over the components overflows. Outputs untouched on failure.
  */
 GW_API gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_params *units,
                                           size_t nunits, const gw_body_wave *wave, double *unit_power,
@@ -140,7 +142,8 @@ GW_API gw_status gw_body_linear_stability(const gw_body_params *body, const gw_u
  * @param cap       capacity in components (>= sea->components).
  * @param out       receives struct_size, n and the three pointers.
  * @return GW_OK; GW_EINVAL (NULL, invalid sea, omega not increasing);
- *         GW_ENONFINITE (NaN/Inf in the RAO); GW_ESIZE (nfreq < 2, band
+ *         GW_ENONFINITE (NaN/Inf in the RAO, or an amplitude that overflows);
+ *         GW_ESIZE (nfreq < 2, band
  *         outside the RAO's range); GW_ENOMEM (cap too small or no memory).
  *         Outputs untouched on failure.
  */

@@ -85,7 +85,8 @@ typedef struct gw_design_scatter gw_design_scatter;
  * @param hs     significant wave heights [m], >= 0 (for GW_DESIGN_SEA_REGULAR:
  *               the wave height H, twice the amplitude).
  * @param period Tp or Te [s], > 0.
- * @param weight probability, hours per year or counts, >= 0, not all 0.
+ * @param weight probability, hours per year or counts, >= 0, not all 0 (any
+ *               finite size: scaled by the largest before summing).
  * @param kind   a gw_design_period.
  * @param log, log_user optional log callback.
  * @param out    receives the new scatter; untouched on failure.
@@ -98,8 +99,11 @@ GW_API gw_status gw_design_scatter_create(size_t n, const double *hs, const doub
 
 /**
  * @brief Read a scatter diagram CSV (long or matrix layout, see the file comment).
- * @return GW_OK; GW_EIO (cannot open/read); GW_EPARSE (malformed: the log
- *         names the line); the statuses of gw_design_scatter_create
+ * Only a regular file is read (a device such as /dev/zero, a FIFO, a socket
+ * or a folder is refused without blocking), at most 64 MiB.
+ * @return GW_OK; GW_EIO (cannot open/read, not a regular file, larger than
+ *         64 MiB); GW_EPARSE (malformed, a NUL byte: the log names the
+ *         line); the statuses of gw_design_scatter_create
  *         (GW_EINVAL for a negative weight or an empty diagram). *out
  *         untouched on failure.
  */

@@ -64,7 +64,8 @@ GW_API gw_status gw_pto_torque(const gw_pto_params *p, gw_real angle, gw_real ra
  * @brief Stiffness that tunes the gimbal to omega: k = I_eps omega^2 with
  *        I_eps = transverse_inertia + gimbal_inertia[0] (physics.md section 4;
  *        not J omega^2 as in the seed paper).
- * @return GW_OK; GW_EINVAL; GW_ENONFINITE.
+ * @return GW_OK; GW_EINVAL; GW_ENONFINITE (NaN/Inf input, or k overflows:
+ *         omega or I of 1e300). *k untouched on failure.
  */
 GW_API gw_status gw_pto_resonant_stiffness(const gw_gyro_params *g, gw_real omega, gw_real *k);
 
