@@ -16,6 +16,7 @@
 #include <gyrowec/body_analysis.h>
 #include <gyrowec/design.h>
 #include <gyrowec/pto.h>
+#include <gyrowec/sea.h>
 
 #include <float.h>
 #include <math.h>
@@ -140,6 +141,41 @@ static void test_body_linear_overflow(void **st)
     }
 }
 
+/* gw_body_sea_wave: an RAO of 1.7e308 times a spectrum amplitude > 1
+   overflows; the caller's arrays stay as they were (two passes) */
+static void test_body_sea_wave_overflow(void **st)
+{
+    (void)st;
+    enum { NF = 8, NC = 16 };
+    double om[NF], re[NF * 6], im[NF * 6];
+    for (int i = 0; i < NF; ++i) {
+        om[i] = 0.2 + 0.5 * i;
+        for (int d = 0; d < 6; ++d) re[6 * i + d] = 1000.0, im[6 * i + d] = 0.0;
+    }
+    gw_sea_params sea;
+    gw_sea_params_init(&sea);
+    sea.hs = 30.0, sea.tp = 8.0, sea.components = NC;
+    sea.omega_min = 0.4, sea.omega_max = 3.5;
+    gw_real wo[NC], ao[NC * 6], po[NC * 6];
+    gw_body_wave bw, keep;
+    memset(&bw, 0, sizeof bw);
+    gw_assert_ok(gw_body_sea_wave(&sea, NF, om, re, im, wo, ao, po, NC, &bw));
+    double amax = 0.0;
+    for (int k = 0; k < NC; ++k) amax = fmax(amax, (double)ao[6 * k] / 1000.0);
+    assert_true(amax > 1.0); /* some spectrum amplitude above 1 m: 1.7e308 x it overflows */
+    for (int i = 0; i < NF * 6; ++i) re[i] = 1.7e308;
+    memset(wo, 0x41, sizeof wo), memset(ao, 0x41, sizeof ao), memset(po, 0x41, sizeof po);
+    memset(&bw, 0x41, sizeof bw);
+    keep = bw;
+    gw_real wk[NC], ak[NC * 6], pk[NC * 6];
+    memcpy(wk, wo, sizeof wo), memcpy(ak, ao, sizeof ao), memcpy(pk, po, sizeof po);
+    gw_assert_status(gw_body_sea_wave(&sea, NF, om, re, im, wo, ao, po, NC, &bw), GW_ENONFINITE);
+    assert_memory_equal(wo, wk, sizeof wo);
+    assert_memory_equal(ao, ak, sizeof ao);
+    assert_memory_equal(po, pk, sizeof po);
+    assert_memory_equal(&bw, &keep, sizeof bw);
+}
+
 /* weights near DBL_MAX: the sum overflowed and every probability was 0 */
 static void test_scatter_weights_overflow(void **st)
 {
@@ -239,6 +275,7 @@ int main(void)
         cmocka_unit_test(test_resonant_stiffness_overflow),
         cmocka_unit_test(test_momentum_max_untouched),
         cmocka_unit_test(test_body_linear_overflow),
+        cmocka_unit_test(test_body_sea_wave_overflow),
         cmocka_unit_test(test_scatter_weights_overflow),
         cmocka_unit_test(test_design_combine_nan),
     };

@@ -417,45 +417,45 @@ gw_status gw_body_sea_wave(const gw_sea_params *sea, size_t nfreq, const double 
        times a spectrum amplitude may overflow); pass 1 writes: a failing
        call leaves the caller's arrays untouched. */
     for (int pass = 0; pass < 2; ++pass) {
-    j = 0;
-    for (i = 0; i < 6; ++i) {
-        mg_prev[i] = hypot(exc_re[i], exc_im[i]);
-        ph_prev[i] = atan2(exc_im[i], exc_re[i]);
-        mg_next[i] = hypot(exc_re[6 + i], exc_im[6 + i]);
-        ph_next[i] = ph_prev[i] + wrap_pi(atan2(exc_im[6 + i], exc_re[6 + i]) - ph_prev[i]);
-    }
-    for (k = 0; k < n; ++k) {
-        const double wk = (double)buf[k].omega;
-        double t;
-        while (wk > omega[j + 1] && j + 2 < nfreq) {
-            j++;
-            for (i = 0; i < 6; ++i) {
-                const size_t r = 6 * (j + 1) + i;
-                mg_prev[i] = mg_next[i];
-                ph_prev[i] = ph_next[i];
-                mg_next[i] = hypot(exc_re[r], exc_im[r]);
-                ph_next[i] = ph_prev[i] + wrap_pi(atan2(exc_im[r], exc_re[r]) - ph_prev[i]);
-            }
-        }
-        t = (wk - omega[j]) / (omega[j + 1] - omega[j]);
-        if (t < 0.0) t = 0.0;
-        if (t > 1.0) t = 1.0;
-        if (pass == 1) omega_out[k] = buf[k].omega;
+        j = 0;
         for (i = 0; i < 6; ++i) {
-            const double mg = mg_prev[i] + t * (mg_next[i] - mg_prev[i]);
-            const double ph = ph_prev[i] + t * (ph_next[i] - ph_prev[i]);
-            const gw_real a = (gw_real)(mg * (double)buf[k].amplitude);
-            if (pass == 0) {
-                if (!isfinite(a) || !isfinite(ph)) {
-                    free(buf);
-                    return GW_ENONFINITE;
-                }
-                continue;
-            }
-            amp_out[6 * k + i] = a;
-            phase_out[6 * k + i] = (gw_real)wrap_pi(ph + (double)buf[k].phase);
+            mg_prev[i] = hypot(exc_re[i], exc_im[i]);
+            ph_prev[i] = atan2(exc_im[i], exc_re[i]);
+            mg_next[i] = hypot(exc_re[6 + i], exc_im[6 + i]);
+            ph_next[i] = ph_prev[i] + wrap_pi(atan2(exc_im[6 + i], exc_re[6 + i]) - ph_prev[i]);
         }
-    }
+        for (k = 0; k < n; ++k) {
+            const double wk = (double)buf[k].omega;
+            double t;
+            while (wk > omega[j + 1] && j + 2 < nfreq) {
+                j++;
+                for (i = 0; i < 6; ++i) {
+                    const size_t r = 6 * (j + 1) + i;
+                    mg_prev[i] = mg_next[i];
+                    ph_prev[i] = ph_next[i];
+                    mg_next[i] = hypot(exc_re[r], exc_im[r]);
+                    ph_next[i] = ph_prev[i] + wrap_pi(atan2(exc_im[r], exc_re[r]) - ph_prev[i]);
+                }
+            }
+            t = (wk - omega[j]) / (omega[j + 1] - omega[j]);
+            if (t < 0.0) t = 0.0;
+            if (t > 1.0) t = 1.0;
+            if (pass == 1) omega_out[k] = buf[k].omega;
+            for (i = 0; i < 6; ++i) {
+                const double mg = mg_prev[i] + t * (mg_next[i] - mg_prev[i]);
+                const double ph = ph_prev[i] + t * (ph_next[i] - ph_prev[i]);
+                const gw_real a = (gw_real)(mg * (double)buf[k].amplitude);
+                if (pass == 0) {
+                    if (!isfinite(a) || !isfinite(ph)) {
+                        free(buf);
+                        return GW_ENONFINITE;
+                    }
+                    continue;
+                }
+                amp_out[6 * k + i] = a;
+                phase_out[6 * k + i] = (gw_real)wrap_pi(ph + (double)buf[k].phase);
+            }
+        }
     }
     free(buf);
     out->struct_size = sizeof *out;
