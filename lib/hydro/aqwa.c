@@ -3,8 +3,13 @@
  * AQWA readers: the .AH1 hydrodynamic database (header with bodies,
  * headings and frequencies, then keyword sections GENERAL, HYDSTIFFNESS,
  * ADDEDMASS, DAMPING, ADDEDMASS_HF, FORCERAO, ...) and the .LIS listing
- * (wave frequency table, per-frequency ADDED  MASS / DAMPING matrices,
- * FROUDE KRYLOV + DIFFRACTION force tables, total hydrostatic stiffness).
+ * (wave frequency and direction tables of every structure, per-frequency
+ * ADDED  MASS / DAMPING matrices, FROUDE KRYLOV + DIFFRACTION force tables
+ * with one or several headings (a heading per table, or several in one
+ * table separated by blank lines as AQWA 2023 R1 prints them), and the
+ * hydrostatic stiffness: "TOTAL HYDROSTATIC STIFFNESS" (Z RX RY RZ columns,
+ * 2020 R1 and later) or "STIFFNESS MATRIX AT THE CENTRE OF GRAVITY" (Z RX RY
+ * columns, 19.1)).
  * AQWA is dimensional SI about the CoG. Its phase (degrees) is negated to
  * get e^{+iwt}: X = amp * exp(-i phase). AQWA has no A_inf; the added mass
  * at 100 rad/s (LHFR option) is reported separately, never as A_inf.
@@ -384,6 +389,8 @@ typedef struct lis {
     gwi_acc *a;
     lis_table *tab;
     size_t nt, capt;
+    lis_table *dirs, *xseen; /* (structure, direction [deg]): listed / with a force table */
+    size_t nd, capd, nx, capx;
     long cur, max_struct;
     int lh_mode, lh_struct;
     double lh_freq, cur_w;
@@ -393,27 +400,45 @@ typedef struct lis {
     double rho, g;
 } lis;
 
-static gw_status lis_add_table(lis *L, long st, double w)
+static gw_status lis_push(lis_table **tab, size_t *n, size_t *cap, long st, double w)
 {
-    if (L->nt == L->capt) {
-        size_t ncap = L->capt ? L->capt * 2 : 64;
+    if (*n == *cap) {
+        size_t ncap = *cap ? *cap * 2 : 64;
         if (ncap > (size_t)AQWA_MAX_FREQ) return GW_EPARSE;
-        lis_table *nt = realloc(L->tab, ncap * sizeof *nt);
+        lis_table *nt = realloc(*tab, ncap * sizeof *nt);
         if (!nt) return GW_ENOMEM;
-        L->tab = nt;
-        L->capt = ncap;
+        *tab = nt;
+        *cap = ncap;
     }
-    L->tab[L->nt].st = st;
-    L->tab[L->nt].w = w;
-    L->nt++;
+    (*tab)[*n].st = st;
+    (*tab)[*n].w = w;
+    (*n)++;
     return GW_OK;
 }
 
-/* The table frequency of structure st nearest w (within tol); NAN if none. */
+static gw_status lis_add_table(lis *L, long st, double w)
+{
+    return lis_push(&L->tab, &L->nt, &L->capt, st, w);
+}
+
+/* 1 if (st, deg) is in tab (within 0.01 deg). */
+static int lis_has(const lis_table *tab, size_t n, long st, double deg)
+{
+    for (size_t k = 0; k < n; ++k)
+        if (tab[k].st == st && fabs(tab[k].w - deg) <= 0.01) return 1;
+    return 0;
+}
+
+/* The table frequency of structure st nearest w (within tol), or the by_row-th
+   one; NAN if none. A structure the table does not list uses the first
+   structure's frequencies (they are the same for all structures). */
 static double lis_table_w(const lis *L, long st, double w, double tol, size_t row, int by_row)
 {
     size_t k = 0;
     double best = INFINITY, bw = NAN;
+    int listed = 0;
+    for (size_t q = 0; q < L->nt && !listed; ++q) listed = L->tab[q].st == st;
+    if (!listed && L->nt > 0) st = L->tab[0].st;
     for (size_t q = 0; q < L->nt; ++q) {
         if (L->tab[q].st != st) continue;
         if (by_row) {
@@ -425,32 +450,79 @@ static double lis_table_w(const lis *L, long st, double w, double tol, size_t ro
     return best <= tol ? bw : NAN;
 }
 
-/* Frequency table: "-----" then rows [struct] idx freq ... */
+/* 1 if the token has a decimal point or an exponent (a real, not an index). */
+static int tok_is_real(const gwi_reader *r, const gwi_tok *t)
+{
+    long v;
+    return !gwi_tok_is_int(t, &v) && gwi_tok_is_double(r, t, NULL);
+}
+
+/* The wave frequency / direction section, from its "(RAD/SEC)  (HERTZ)"
+   header to the next section: frequency rows "[struct] idx freq ...", the
+   "STRUCTURE  DIRECTIONS" table ("struct deg deg ...", continued by lines of
+   degrees), page marks, repeated headings and underlines. Multi-structure
+   listings (AQWA 2023 R1) print a structure's directions before the next
+   structure's frequencies. The line that ends the section is left unread. */
 static gw_status lis_freq_table(lis *L, gwi_lines *lines)
 {
     const char *s, *e;
     gwi_tok t[20];
-    long tab_struct = 0;
-    while (gwi_lines_next(lines, &s, &e)) {
+    long tab_struct = 0, dir_struct = 0;
+    int in_dirs = 0;
+    for (;;) {
+        gwi_lines save = *lines;
+        if (!gwi_lines_next(lines, &s, &e)) break;
         size_t n = gwi_tokens(s, s, e, t, 20);
-        if (n == 0) break;
-        if (t[0].s[0] == '-') continue;
         long a, b2;
-        size_t fi;
-        if (n >= 3 && gwi_tok_is_int(&t[0], &a) && gwi_tok_is_int(&t[1], &b2)) {
-            tab_struct = a;
-            fi = 2;
-        } else if (n >= 2 && gwi_tok_is_int(&t[0], &a)) {
-            fi = 1;
-        } else {
+        if (n == 0 || t[0].s[0] == '-') continue; /* blank, underline */
+        if (n == 1 && t[0].len == 1 && t[0].s[0] == '1') continue; /* page mark */
+        if (gwi_find(s, e, "* * * *")) {
+            if (gwi_find(s, e, "W A V E   F R E Q U E N C I E S")) continue;
+            *lines = save;
             break;
         }
-        double w;
-        if (!gwi_tok_double(L->r, &t[fi], lines->line, "frequency", &w)) return GW_EPARSE;
-        gw_status st = lis_add_table(L, tab_struct ? tab_struct : 1, w);
-        if (st == GW_EPARSE)
-            gwi_reader_error(L->r, GW_EPARSE, lines->line, 0, "too many frequencies");
-        if (st != GW_OK) return st;
+        if (gwi_find(s, e, "DIRECTIONS")) {
+            in_dirs = 1;
+            continue;
+        }
+        if (gwi_find(s, e, "STRUCTURE") || gwi_find(s, e, "(RAD/SEC)")) continue; /* headings */
+        if (in_dirs && n >= 2 && gwi_tok_is_int(&t[0], &a) && tok_is_real(L->r, &t[1])) {
+            dir_struct = a; /* "struct deg deg ..." */
+        } else if (in_dirs && dir_struct > 0 && tok_is_real(L->r, &t[0])) {
+            /* continuation: degrees only */
+        } else if (n >= 3 && gwi_tok_is_int(&t[0], &a) && gwi_tok_is_int(&t[1], &b2)) {
+            in_dirs = 0;
+            tab_struct = a;
+            double w;
+            if (!gwi_tok_double(L->r, &t[2], lines->line, "frequency", &w)) return GW_EPARSE;
+            gw_status st = lis_add_table(L, tab_struct, w);
+            if (st == GW_EPARSE)
+                gwi_reader_error(L->r, GW_EPARSE, lines->line, 0, "too many frequencies");
+            if (st != GW_OK) return st;
+            continue;
+        } else if (!in_dirs && n >= 2 && gwi_tok_is_int(&t[0], &a)) {
+            double w;
+            if (!gwi_tok_double(L->r, &t[1], lines->line, "frequency", &w)) return GW_EPARSE;
+            gw_status st = lis_add_table(L, tab_struct ? tab_struct : 1, w);
+            if (st == GW_EPARSE)
+                gwi_reader_error(L->r, GW_EPARSE, lines->line, 0, "too many frequencies");
+            if (st != GW_OK) return st;
+            continue;
+        } else {
+            *lines = save; /* not part of the section */
+            break;
+        }
+        /* a direction row: every real after the structure number */
+        for (size_t k = tok_is_real(L->r, &t[0]) ? 0 : 1; k < n && k < 20; ++k) {
+            double deg;
+            if (!gwi_tok_double(L->r, &t[k], lines->line, "wave direction", &deg))
+                return GW_EPARSE;
+            if (lis_has(L->dirs, L->nd, dir_struct, deg)) continue;
+            gw_status st = lis_push(&L->dirs, &L->nd, &L->capd, dir_struct, deg);
+            if (st == GW_EPARSE)
+                gwi_reader_error(L->r, GW_EPARSE, lines->line, 0, "too many directions");
+            if (st != GW_OK) return st;
+        }
     }
     return GW_OK;
 }
@@ -512,44 +584,67 @@ done:
     return st;
 }
 
-/* One row "PERIOD FREQ [DIRECTION] amp pha x 6" of a force table. */
-static gw_status lis_force_row(lis *L, const gwi_tok *t, size_t n, size_t line, size_t k,
+/* 1 if the n tokens are the first row of a heading: "PERIOD FREQ DIRECTION" and
+   6 amplitude/phase pairs, all numbers. */
+static int lis_heading_row(const lis *L, const gwi_tok *t, size_t n)
+{
+    if (n != 15) return 0;
+    for (size_t k = 0; k < 15; ++k)
+        if (!gwi_tok_is_double(L->r, &t[k], NULL)) return 0;
+    return 1;
+}
+
+/* One row "PERIOD FREQ [DIRECTION] amp pha x 6" of a force table; k is the
+   row within the current heading (reset when a row states another direction). */
+static gw_status lis_force_row(lis *L, const gwi_tok *t, size_t n, size_t line, size_t *k,
                                double *dir, size_t *hk)
 {
     size_t off = n == 15 ? 3 : 2;
-    double w, v[12];
+    double w, v[12], d = *dir;
     if (!gwi_tok_double(L->r, &t[1], line, "frequency", &w) ||
-        (n == 15 && !gwi_tok_double(L->r, &t[2], line, "direction", dir)))
+        (n == 15 && !gwi_tok_double(L->r, &t[2], line, "direction", &d)))
         return GW_EPARSE;
-    if (isnan(*dir)) {
+    if (isnan(d)) {
         return gwi_fail(L->r, GW_EPARSE, line, 0,
                          "expected 'PERIOD FREQ DIRECTION' and 6 amplitude/phase pairs in the "
                          "first row");
     }
-    if (n == 15) {
-        gw_status st = gwi_acc_heading(L->a, *dir, hk);
+    if (n == 15 && (isnan(*dir) || d != *dir)) {
+        gw_status st = gwi_acc_heading(L->a, d, hk);
         if (st != GW_OK) return st;
+        if (!isnan(*dir)) *k = 0; /* another heading in the same table */
+        *dir = d;
+        if (!lis_has(L->xseen, L->nx, L->cur, d)) {
+            st = lis_push(&L->xseen, &L->nx, &L->capx, L->cur, d);
+            if (st == GW_EPARSE)
+                gwi_reader_error(L->r, GW_EPARSE, line, 0, "too many force tables");
+            if (st != GW_OK) return st;
+        }
     }
     for (size_t q = 0; q < 12; ++q)
         if (!gwi_tok_double(L->r, &t[off + q], line, q % 2 ? "phase" : "amplitude", &v[q]))
             return GW_EPARSE;
-    double wt = lis_table_w(L, L->cur, w, 6e-4 + 1e-3 * fabs(w), k, L->nt > 0);
+    double wt = lis_table_w(L, L->cur, w, 6e-4 + 1e-3 * fabs(w), *k, L->nt > 0);
     if (L->nt == 0) wt = w;
     if (isnan(wt)) {
         return gwi_fail(L->r, GW_EPARSE, line, t[1].col,
-                         "frequency %g rad/s: row %zu of the force table does not match the "
-                         "frequency table",
-                         w, k + 1);
+                         "frequency %g rad/s: row %zu of the force table (direction %g deg) "
+                         "does not match the frequency table",
+                         w, *k + 1, *dir);
     }
     int base = 6 * (int)(L->cur - 1);
-    for (int d = 0; d < 6; ++d) {
-        double amp = v[2 * d], ph = v[2 * d + 1] * M_PI / 180.0;
-        gw_status st = gwi_acc_exc(L->a, line, wt, *hk, base + d, amp * cos(ph), -amp * sin(ph));
+    for (int q = 0; q < 6; ++q) {
+        double amp = v[2 * q], ph = v[2 * q + 1] * M_PI / 180.0;
+        gw_status st = gwi_acc_exc(L->a, line, wt, *hk, base + q, amp * cos(ph), -amp * sin(ph));
         if (st != GW_OK) return st;
     }
+    ++*k;
     return GW_OK;
 }
 
+/* A force table: after its "(SECS)" heading line, the rows of one heading or
+   of several, each heading's block starting with a row that states its
+   direction; blocks may be separated by blank lines (AQWA 2023 R1). */
 static gw_status lis_forces(lis *L, gwi_lines *lines)
 {
     const char *s, *e;
@@ -565,14 +660,25 @@ static gw_status lis_forces(lis *L, gwi_lines *lines)
             continue;
         }
         if (n == 0) {
-            if (k > 0) break;
-            continue;
+            if (k == 0) continue;
+            /* blank line after rows: the table goes on if a heading's first row follows */
+            gwi_lines save = *lines;
+            size_t m = 0;
+            while (gwi_lines_next(lines, &s, &e)) {
+                m = gwi_tokens(s, s, e, t, 20);
+                if (m != 0 && t[0].s[0] != '-') break;
+                m = 0;
+            }
+            if (m == 0 || !lis_heading_row(L, t, m)) {
+                *lines = save;
+                break;
+            }
+            n = m;
         }
         if (t[0].s[0] == '-') continue;
         if (n != 14 && n != 15) break;
-        gw_status st = lis_force_row(L, t, n, lines->line, k, &dir, &hk);
+        gw_status st = lis_force_row(L, t, n, lines->line, &k, &dir, &hk);
         if (st != GW_OK) return st;
-        ++k;
     }
     return GW_OK;
 }
@@ -607,33 +713,44 @@ static gw_status lis_matrix_section(lis *L, gwi_lines *lines, int is_damp, int t
     return st;
 }
 
-/* Rows HEAVE( Z) / ROLL (RX) / PITCH(RY) = v v v v (columns Z RX RY RZ). */
+/* Rows HEAVE( Z) / ROLL (RX) / PITCH(RY) = v v v v (columns Z RX RY RZ, the
+   TOTAL HYDROSTATIC STIFFNESS of 2020 R1 and later) or = v v v (columns Z RX
+   RY, the STIFFNESS MATRIX AT THE CENTRE OF GRAVITY of 19.1), within a few
+   lines of the title. */
 static gw_status lis_stiffness(lis *L, gwi_lines *lines)
 {
     const char *s, *e;
     gwi_tok t[8];
     long body = L->cur > 0 ? L->cur : 1; /* a listing may print it before any heading */
-    int rows = 0;
+    int rows = 0, cols = 0, skipped = 0;
+    size_t title = lines->line;
     double cm[6][6];
     memset(cm, 0, sizeof cm);
-    while (rows < 3 && gwi_lines_next(lines, &s, &e)) {
+    while (rows < 3 && skipped < 12 && gwi_lines_next(lines, &s, &e)) {
         const char *eq = memchr(s, '=', (size_t)(e - s));
         int ri = gwi_find(s, e, "HEAVE") ? 2 : gwi_find(s, e, "ROLL") ? 3
                : gwi_find(s, e, "PITCH")                           ? 4 : -1;
-        if (ri < 0 || !eq) continue;
-        size_t nv = gwi_tokens(s, eq + 1, e, t, 8);
-        if (nv != 4) {
-            return gwi_fail(L->r, GW_EPARSE, lines->line, 0,
-                             "hydrostatic stiffness: %zu values, expected 4 (Z RX RY RZ)", nv);
+        if (ri < 0 || !eq) {
+            ++skipped;
+            continue;
         }
-        for (int k = 0; k < 4; ++k)
+        size_t nv = gwi_tokens(s, eq + 1, e, t, 8);
+        if ((nv != 4 && nv != 3) || (cols && nv != (size_t)cols)) {
+            return gwi_fail(L->r, GW_EPARSE, lines->line, 0,
+                             "hydrostatic stiffness: %zu values, expected 4 (Z RX RY RZ) or 3 "
+                             "(Z RX RY) on every row",
+                             nv);
+        }
+        cols = (int)nv;
+        for (size_t k = 0; k < nv; ++k)
             if (!gwi_tok_double(L->r, &t[k], lines->line, "stiffness", &cm[ri][2 + k]))
                 return GW_EPARSE;
         ++rows;
     }
     if (rows != 3) {
-        return gwi_fail(L->r, GW_EPARSE, lines->line, 0,
-                         "hydrostatic stiffness: expected HEAVE, ROLL and PITCH rows");
+        return gwi_fail(L->r, GW_EPARSE, title, 0,
+                         "hydrostatic stiffness: expected HEAVE, ROLL and PITCH rows after the "
+                         "title");
     }
     if (L->have_c[body]) return GW_OK; /* the first table of a structure is the total */
     L->have_c[body] = 1;
@@ -666,7 +783,9 @@ static gw_status lis_line1(lis *L, gwi_lines *lines, const char *s, const char *
     if (gwi_find(s, e, "WAVE FREQUENCY =") &&
         (L->lh_mode || gwi_find(s, e, "WAVE PERIOD =")))
         return lis_wave_frequency(L, s, e, lines->line);
-    if (gwi_find(s, e, "TOTAL HYDROSTATIC STIFFNESS")) return lis_stiffness(L, lines);
+    if (gwi_find(s, e, "TOTAL HYDROSTATIC STIFFNESS") ||
+        gwi_find(s, e, "STIFFNESS MATRIX AT THE CENTRE OF GRAVITY"))
+        return lis_stiffness(L, lines);
     gwi_tok t[4];
     size_t n = gwi_tokens(s, s, e, t, 4);
     int is_am2 = n == 2 && t[0].len == 5 && memcmp(t[0].s, "ADDED", 5) == 0 && t[1].len == 4 &&
@@ -674,6 +793,27 @@ static gw_status lis_line1(lis *L, gwi_lines *lines, const char *s, const char *
     int is_damp = n == 1 && t[0].len == 7 && memcmp(t[0].s, "DAMPING", 7) == 0;
     if (!is_am2 && !is_damp) return GW_OK;
     return lis_matrix_section(L, lines, is_damp, gwi_find(s, e, "ADDED  MASS") != NULL);
+}
+
+/* Directions the listing announces for a structure but gives no force table for. */
+static void lis_note_directions(lis *L)
+{
+    for (size_t k = 0; k < L->nd; ++k) {
+        long st = L->dirs[k].st;
+        size_t first = 0;
+        while (L->dirs[first].st != st) ++first;
+        if (first != k) continue; /* one message per structure */
+        size_t listed = 0, found = 0;
+        for (size_t q = k; q < L->nd; ++q) {
+            if (L->dirs[q].st != st) continue;
+            ++listed;
+            found += (size_t)lis_has(L->xseen, L->nx, st, L->dirs[q].w);
+        }
+        if (found < listed && L->nx > 0)
+            gwi_reader_note(L->r, "structure %ld: force tables for %zu of the %zu wave directions "
+                                  "the listing announces (the others have no excitation)",
+                            st, found, listed);
+    }
 }
 
 gw_status gwi_read_aqwa_lis(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
@@ -709,8 +849,13 @@ gw_status gwi_read_aqwa_lis(gwi_reader *r, const char *buf, size_t len, gwi_acc 
                         L.lh_freq);
     int anyc = 0;
     for (int k = 0; k < 1000; ++k) anyc |= L.have_c[k];
-    if (!anyc) gwi_reader_note(r, "no TOTAL HYDROSTATIC STIFFNESS: no restoring");
+    if (!anyc)
+        gwi_reader_note(r, "no TOTAL HYDROSTATIC STIFFNESS or STIFFNESS MATRIX AT THE CENTRE OF "
+                           "GRAVITY table: no restoring");
+    lis_note_directions(&L);
 done:
     free(L.tab);
+    free(L.dirs);
+    free(L.xseen);
     return st;
 }
