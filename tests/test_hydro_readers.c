@@ -7,6 +7,7 @@
  */
 #include "gw_test.h"
 
+#include <gyrowec/bem.h>
 #include <gyrowec/hydro.h>
 
 #include <math.h>
@@ -178,6 +179,36 @@ static void cylinder_aqwa_lis(void **state)
     gw_assert_near(g, 9.807, 0, 0);
     assert_string_equal(gw_hydro_source_format(h), "AQWA .LIS");
     gw_hydro_free(h);
+    /* #21: every heading of the listing (-180, 0, 180 deg, one table each), no
+       message about missing force tables, and the TOTAL HYDROSTATIC STIFFNESS
+       table as printed (HEAVE/ROLL/PITCH rows, Z RX RY RZ columns) */
+    char path[1024];
+    assert_non_null(gw_test_data_path(path, sizeof path, "hydro/raw/aqwa_cylinder/cylinder.LIS"));
+    gw_hydro_load_params p;
+    gw_hydro_load_params_init(&p);
+    memset(&lg, 0, sizeof lg);
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_bem *b = NULL;
+    gw_assert_ok(gw_bem_load(path, &p, &b));
+    assert_int_equal(gw_bem_headings(b), 3);
+    static const double deg[3] = {-180.0, 0.0, 180.0};
+    for (size_t k = 0; k < 3; ++k) {
+        double beta;
+        gw_assert_ok(gw_bem_get_heading(b, k, &beta));
+        gw_assert_near(beta, deg[k] * M_PI / 180.0, 1e-12, 1e-15);
+    }
+    assert_false(gw_test_log_contains(&lg, "force tables for"));
+    double C[36];
+    gw_assert_ok(gw_bem_get_restoring(b, 0, C));
+    gw_assert_near(C[6 * 2 + 2], 3.85687e3, 1e-12, 0);
+    gw_assert_near(C[6 * 2 + 3], 3.60563e-5, 1e-12, 0);
+    gw_assert_near(C[6 * 3 + 3], -6.47657e2, 1e-12, 0);
+    gw_assert_near(C[6 * 3 + 4], 1.37017e-3, 1e-12, 0);
+    gw_assert_near(C[6 * 4 + 4], -6.47605e2, 1e-12, 0);
+    gw_assert_near(C[6 * 4 + 5], -3.39171e-6, 1e-12, 0);
+    gw_assert_near(C[0], 0.0, 0, 0);
+    gw_bem_free(b);
 }
 
 static void cylinder_nemoh(void **state)
