@@ -3,7 +3,7 @@
 # Build the hydro-reader fuzz targets (libFuzzer, ASan, UBSan) and run each
 # for a bounded time, seeded from shared/data/hydro/raw.
 #   fuzz/run.sh SECONDS [BUILD_DIR]
-# SECONDS is per target (10 targets: 30 s each keeps a CI run under ~6 min).
+# SECONDS is per target (13 targets: 30 s each keeps a CI run under ~7 min).
 # BUILD_DIR defaults to ./build-fuzz. GW_FUZZ_ONLY="wamit1 nemoh" runs only those targets. GW_DATA_DIR overrides the data location
 # (default: ../shared/data beside the repository, as the tests use).
 # Exits non-zero when a target fails to build or finds a crash, leak or
@@ -51,15 +51,19 @@ aqwaah1:cylinder.AH1:$raw/aqwa_cylinder/cylinder.AH1:
 aqwah1multi:two.AH1:$seeds/two_body_headers.AH1:
 aqwah1old:old.AH1:$seeds/two_body_old_general.AH1:
 aqwalis:cylinder.LIS:$raw/aqwa_cylinder/cylinder.LIS:
+aqwalis2023:two.LIS:$seeds/two_structure_2023.LIS:
 nemoh:RadiationCoefficients.tec:$raw/nemoh_v3_cylinder/RadiationCoefficients.tec:$raw/nemoh_v3_cylinder
 nemoh2013:RadiationCoefficients.tec:$seeds/nemoh_2013/RadiationCoefficients.tec:$seeds/nemoh_2013
-capytaine:x.nc:$raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc:"
+capytaine:x.nc:$raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc:
+capy12sep:x.nc:$seeds/capytaine12_separate.nc:
+capy21str:x.nc:$seeds/capytaine21_strings.nc:"
 
 status=0
 echo "$targets" | while IFS=: read -r t name seed comp; do
   [ -n "$t" ] || continue
   case " ${GW_FUZZ_ONLY:-$t} " in *" $t "*) ;; *) continue ;; esac
-  if [ "$t" = capytaine ] && [ -z "$nc_libs" ]; then
+  case $t in capytaine|capy12sep|capy21str) is_nc=1 ;; *) is_nc= ;; esac
+  if [ -n "$is_nc" ] && [ -z "$nc_libs" ]; then
     echo "fuzz/run.sh: $t skipped (no libnetcdf)"; continue
   fi
   d="$out/$t"; mkdir -p "$d/corpus" "$d/work"
@@ -73,7 +77,7 @@ echo "$targets" | while IFS=: read -r t name seed comp; do
   fi
   echo "fuzz/run.sh: $t for ${secs}s"
   # Capytaine's NetCDF/HDF5 are not instrumented; their leaks on junk are not ours
-  extra=; [ "$t" = capytaine ] && extra="-detect_leaks=0"
+  extra=; [ -n "$is_nc" ] && extra="-detect_leaks=0"
   ( cd "$d" && GW_FUZZ_DIR="$d/work" GW_FUZZ_COMPANIONS="$comp" ASAN_OPTIONS=abort_on_error=0 \
       UBSAN_OPTIONS=print_stacktrace=1 \
       "./fuzz_$t" -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -max_len=1300000 \

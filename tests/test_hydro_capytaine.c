@@ -184,6 +184,7 @@ typedef struct sep_opts {
     int labels;     /* hydrostatic_S coordinate with labels (in a permuted order) */
     double depth;   /* water_depth */
     int no_depth;   /* no water_depth variable */
+    int classic;    /* NetCDF classic (CDF-1) instead of NetCDF-4 (needs strings = 0) */
 } sep_opts;
 
 /* Label order of the labelled variant: a permutation of the six, to prove labels are used. */
@@ -194,7 +195,7 @@ static void write_sep(const char *path, const sep_opts *o)
 {
     int nc, d_bn, d_om, d_rd, d_id, d_wd, d_cx, d_sl, d_hs;
     const int nb = o->nb;
-    NC(nc_create(path, NC_CLOBBER | NC_NETCDF4, &nc));
+    NC(nc_create(path, NC_CLOBBER | (o->classic ? 0 : NC_NETCDF4), &nc));
     NC(nc_def_dim(nc, "body_name", (size_t)nb, &d_bn));
     NC(nc_def_dim(nc, "omega", SF, &d_om));
     NC(nc_def_dim(nc, "radiating_dof", 6, &d_rd));
@@ -299,16 +300,25 @@ static gw_bem *load_sep(const sep_opts *o, const char *name, gw_test_log *lg)
 static void separate_bodies(void **state)
 {
     (void)state;
-    for (int strings = 0; strings < 2; ++strings) {
-        sep_opts o = {2, strings, 0, 40.0, 0};
+    for (int v = 0; v < 3; ++v) {
+        /* 0: NetCDF-4, char names; 1: NetCDF-4 strings; 2: classic, labelled S, deep */
+        sep_opts o = {2, v == 1, v == 2, v == 2 ? INFINITY : 40.0, 0, v == 2};
+        static const char *const fn[3] = {"capy12_sep.nc", "capy12_sep_str.nc", "capy12_sep_classic.nc"};
         gw_test_log lg;
-        gw_bem *b = load_sep(&o, strings ? "capy12_sep_str.nc" : "capy12_sep.nc", &lg);
+        gw_bem *b = load_sep(&o, fn[v], &lg);
         assert_int_equal(gw_bem_bodies(b), 2);
         assert_int_equal(gw_bem_frequencies(b), SF);
         assert_int_equal(gw_bem_headings(b), SH);
         assert_true(gw_test_log_contains(&lg, "solved separately"));
         assert_true(gw_test_log_contains(&lg, "without coupling blocks"));
         assert_true(gw_test_log_contains(&lg, "'spar'"));
+        if (v == 2) {
+            double depth, C[36];
+            gw_assert_ok(gw_bem_get_fluid(b, NULL, NULL, &depth));
+            assert_true(isinf(depth) && depth > 0);
+            gw_assert_ok(gw_bem_get_restoring(b, 1, C));
+            gw_assert_near(C[6 * 4 + 2], sS(1, 3, 5), 1e-15, 0); /* S35 of body 2, mirrored */
+        }
         double w[SF], A[36 * SF], B[36 * SF], xr[6 * SF], xi[6 * SF];
         gw_assert_ok(gw_bem_get_omega(b, w));
         for (int bi = 0; bi < 2; ++bi) {
@@ -347,7 +357,7 @@ static void hydrostatic_s(void **state)
     (void)state;
     for (int variant = 0; variant < 3; ++variant) {
         /* 0: two bodies, no labels; 1: one body, char labels; 2: one body, string labels */
-        sep_opts o = {variant == 0 ? 2 : 1, variant == 2, variant > 0, 40.0, 0};
+        sep_opts o = {variant == 0 ? 2 : 1, variant == 2, variant > 0, 40.0, 0, 0};
         gw_test_log lg;
         char name[64];
         snprintf(name, sizeof name, "capy12_hs_%d.nc", variant);
@@ -375,7 +385,7 @@ static void deep_water(void **state)
     (void)state;
     const double depths[3] = {INFINITY, 40.0, NAN};
     for (int k = 0; k < 4; ++k) {
-        sep_opts o = {1, 0, 1, k < 3 ? depths[k] : 0.0, k == 3};
+        sep_opts o = {1, 0, 1, k < 3 ? depths[k] : 0.0, k == 3, k == 0};
         gw_test_log lg;
         char name[64];
         snprintf(name, sizeof name, "capy_depth_%d.nc", k);

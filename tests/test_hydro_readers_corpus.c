@@ -9,9 +9,12 @@
  * file. Run under ASan/UBSan this also proves bounded reads. Allocation
  * failures are injected on a small file to check the cleanup paths. The
  * multi-body layouts of fuzz/seeds (two-body WAMIT .out, AQWA .AH1 with a
- * header block per structure and the old GENERAL line, a NEMOH 2013 folder)
- * are corrupted the same way, and every successful load is also read whole
- * with gw_bem_load.
+ * header block per structure and the old GENERAL line, a NEMOH 2013 folder,
+ * an AQWA 2023 R1 .LIS of two structures with several headings per force
+ * table, Capytaine 1.2 bodies solved separately (classic NetCDF, labelled
+ * hydrostatic_S, deep water) and Capytaine 2.1 NetCDF-4 string names) are
+ * corrupted the same way, and every successful load is also read whole with
+ * gw_bem_load.
  */
 #include "gw_test.h"
 
@@ -45,7 +48,8 @@ static const set sets[] = {
      "ellipsoid_hydrodynamics.nc", 0.0},
 };
 
-/* The layouts of fuzz/seeds (written by tests/test_hydro_layouts.c and test_hydro_bem.c). */
+/* The layouts of fuzz/seeds (written by tests/test_hydro_layouts.c, test_hydro_bem.c and
+   test_hydro_capytaine.c). */
 static const set seed_sets[] = {
     {"", {"two_body.out"}, {"two_body.out"}, "two_body.out", 0.0},
     {"", {"two_body_headers.AH1"}, {"two_body_headers.AH1"}, "two_body_headers.AH1", 0.0},
@@ -53,6 +57,9 @@ static const set seed_sets[] = {
     {"nemoh_2013",
      {"RadiationCoefficients.tec", "ExcitationForce.tec", "Nemoh.cal"},
      {"RadiationCoefficients.tec", "ExcitationForce.tec", "Nemoh.cal"}, "", 0.0},
+    {"", {"two_structure_2023.LIS"}, {"two_structure_2023.LIS"}, "two_structure_2023.LIS", 0.0},
+    {"", {"capytaine12_separate.nc"}, {"capytaine12_separate.nc"}, "capytaine12_separate.nc", 0.0},
+    {"", {"capytaine21_strings.nc"}, {"capytaine21_strings.nc"}, "capytaine21_strings.nc", 0.0},
 };
 
 static char *slurp(const char *path, size_t *len)
