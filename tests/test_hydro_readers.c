@@ -260,6 +260,16 @@ static void ellipsoid_capytaine(void **state)
     tol t = {0, 1e-8, 1e-7, 1e-7, 1e-9, -1, 1e-7};
     compare("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", NAN,
             "hydro/ellipsoid_capytaine.csv", &t, 1);
+    /* #21.5: the file says water_depth = inf (deep water, as its README says) */
+    char path[1024];
+    assert_non_null(gw_test_data_path(path, sizeof path,
+                                      "hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc"));
+    gw_bem *b = NULL;
+    gw_assert_ok(gw_bem_load(path, NULL, &b));
+    double depth;
+    gw_assert_ok(gw_bem_get_fluid(b, NULL, NULL, &depth));
+    assert_true(isinf(depth) && depth > 0);
+    gw_bem_free(b);
 }
 
 /* Wrong DOF pair / body / heading: GW_EINVAL with a message naming the file. */

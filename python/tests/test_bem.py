@@ -219,7 +219,7 @@ class LoadBem(unittest.TestCase):
         self.assertEqual(bem.omega.size, 308)
         np.testing.assert_array_equal(bem.headings, [0.0])
         self.assertEqual((bem.rho, bem.g), (1000.0, 9.81))
-        self.assertTrue(math.isnan(bem.depth))
+        self.assertTrue(math.isinf(bem.depth))  # water_depth = inf: deep water (issue 21)
         self.assertIsNone(bem.a_inf)  # Capytaine file without A_inf
         self.assertEqual(bem.excitation.shape, (1, 308, 6))
         # restoring equals the folder's own KH.dat (text written by Capytaine)
