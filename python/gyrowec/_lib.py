@@ -2,23 +2,31 @@
 """Loading libgyrowec, the function prototypes, layout checks and errors.
 
 Library discovery, first match wins:
-  1. the environment variable GYROWEC_LIBRARY (path of libgyrowec.so);
-  2. the installed layout: _install.py written by ``cmake --install`` next
+  1. the environment variable GYROWEC_LIBRARY (or GYROWEC_LIB): path of libgyrowec.so;
+  2. a library bundled into the package (libgyrowec.so next to this file:
+     a wheel built with GYROWEC_BUNDLE_LIBRARY, see setup.py);
+  3. the installed layout: _install.py written by ``cmake --install`` next
      to this file names the library relative to the package;
-  3. a build tree: GYROWEC_BUILD_DIR/libgyrowec.so;
-  4. ctypes.util.find_library("gyrowec") (the system's search path).
+  4. a build tree: GYROWEC_BUILD_DIR/libgyrowec.so;
+  5. pkg-config's libdir of gyrowec (an installed prefix, PKG_CONFIG_PATH honoured);
+  6. ctypes.util.find_library("gyrowec") (the system's search path).
 """
 import ctypes as C
 import ctypes.util
+import operator
 import os
+import subprocess
 
 from . import _layouts
 
 
-class Error(Exception):
-    """A gyrowec call failed: .status is the gw_status name ("GW_EINVAL"),
-    .code its value, .function the C function, .log the messages the
-    library logged during the call (list of str)."""
+class Error(ValueError):
+    """A gyrowec call failed, or the package refused an argument before
+    calling: .status is the gw_status name ("GW_EINVAL"), .code its value,
+    .function the C function (or the Python call), .log the messages the
+    library logged during the call (list of str); the message carries the
+    reason and the log lines. A subclass of ValueError (bad arguments are
+    the common cause); wrong argument types raise TypeError instead."""
 
     def __init__(self, function, code, log=None, detail=None):
         self.function = function
@@ -36,12 +44,25 @@ class Error(Exception):
 _dll = None
 
 
+def _pkg_config_libdir():
+    try:
+        r = subprocess.run(["pkg-config", "--variable=libdir", "gyrowec"], capture_output=True, text=True,
+                           timeout=20)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    d = r.stdout.strip() if r.returncode == 0 else ""
+    return d or None
+
+
 def _candidates():
-    env = os.environ.get("GYROWEC_LIBRARY")
+    env = os.environ.get("GYROWEC_LIBRARY") or os.environ.get("GYROWEC_LIB")
     if env:
         yield env
         return
     here = os.path.dirname(os.path.abspath(__file__))
+    bundled = os.path.join(here, "libgyrowec.so")
+    if os.path.exists(bundled):
+        yield bundled
     try:
         from . import _install  # written by cmake --install
         yield os.path.normpath(os.path.join(here, _install.LIBRARY))
@@ -50,6 +71,12 @@ def _candidates():
     bdir = os.environ.get("GYROWEC_BUILD_DIR")
     if bdir:
         yield os.path.join(bdir, "libgyrowec.so")
+    libdir = _pkg_config_libdir()
+    if libdir:
+        for name in ("libgyrowec.so", "libgyrowec.so.0"):
+            if os.path.exists(os.path.join(libdir, name)):
+                yield os.path.join(libdir, name)
+                break
     found = ctypes.util.find_library("gyrowec")
     if found:
         yield found
@@ -121,7 +148,25 @@ def check_layouts():
                               "update its fields there" % (name, n.value, LIBRARY_PATH, C.sizeof(S[name])))
 
 
+
+def check_init_layouts():
+    """Input structs without a gw_struct_id: their init sets struct_size = sizeof (C)."""
+    for name in _layouts.INIT_CHECKED:
+        buf = (C.c_char * 65536)()
+        st = getattr(_dll, name + "_init")(buf)
+        if st != 0:
+            raise ImportError("gyrowec: %s_init failed: %s" % (name, status_name(st)))
+        n = C.c_size_t.from_buffer(buf).value
+        if n != C.sizeof(S[name]):
+            raise ImportError("gyrowec: struct %s is %d bytes in %s but %d in python/gyrowec/_layouts.py: "
+                              "update its fields there" % (name, n, LIBRARY_PATH, C.sizeof(S[name])))
+
+
+for _name in _layouts.INIT_CHECKED:
+    getattr(_dll, _name + "_init").restype = C.c_int
+    getattr(_dll, _name + "_init").argtypes = [C.c_void_p]
 check_layouts()
+check_init_layouts()
 
 CHANNELS = []
 CHANNEL_UNITS = {}
@@ -210,7 +255,91 @@ _proto = {
     "gw_sim_state_size": (_i, [_vp, P(_z)]),
     "gw_sim_save_state": (_i, [_vp, _vp, _z]),
     "gw_sim_restore_state": (_i, [_vp, _vp, _z]),
+    "gw_sim_set_pto_law": (_i, [_vp, P(S["gw_pto_law"])]),
+    "gw_sim_get_pto_law": (_i, [_vp, P(S["gw_pto_law"])]),
+    "gw_sim_get_power": (_i, [_vp, P(S["gw_sim_power"])]),
+    "gw_sim_set_endstop": (_i, [_vp, _d, _d]),
+    "gw_sim_get_endstop": (_i, [_vp, _pd, _pd, _pd, _pd]),
+    "gw_sim_set_controller": (_i, [_vp, _vp]),
+    "gw_sim_loss_params_check": (_i, [P(S["gw_sim_loss_params"])]),
+    # pto law
+    "gw_pto_law_check": (_i, [P(S["gw_pto_law"])]),
+    "gw_pto_law_torque": (_i, [P(S["gw_pto_law"]), _d, _d, _pd, _pd]),
+    "gw_pto_params_check": (_i, [P(S["gw_pto_params"])]),
+    "gw_gyro_params_check": (_i, [P(S["gw_gyro_params"])]),
+    # controller
+    "gw_control_params_check": (_i, [P(S["gw_control_params"])]),
+    "gw_control_create": (_i, [P(S["gw_control_params"]), P(S["gw_hull_params"]), P(S["gw_gyro_params"]),
+                               P(_vp)]),
+    "gw_control_free": (None, [_vp]),
+    "gw_body_sim_set_controller": (_i, [_vp, _z, _vp]),
+    # six-DOF body
+    "gw_body_params_check": (_i, [P(S["gw_body_params"])]),
+    "gw_unit_params_check": (_i, [P(S["gw_unit_params"])]),
+    "gw_body_sim_create": (_i, [P(S["gw_sim_params"]), P(S["gw_body_params"]), P(S["gw_unit_params"]), _z,
+                                P(S["gw_body_wave"]), P(_vp)]),
+    "gw_body_sim_free": (None, [_vp]),
+    "gw_body_sim_set_state": (_i, [_vp, _pd, _pd]),
+    "gw_body_sim_set_unit_state": (_i, [_vp, _z, _d, _d]),
+    "gw_body_sim_set_pto_law": (_i, [_vp, _z, P(S["gw_pto_law"])]),
+    "gw_body_sim_get_pto_law": (_i, [_vp, _z, P(S["gw_pto_law"])]),
+    "gw_body_sim_step": (_i, [_vp, _z]),
+    "gw_body_sim_set_force": (_i, [_vp, _pd]),
+    "gw_body_sim_reset": (_i, [_vp]),
+    "gw_body_sim_get_state": (_i, [_vp, P(S["gw_body_state"])]),
+    "gw_body_sim_get_unit": (_i, [_vp, _z, P(S["gw_unit_state"])]),
+    "gw_body_sim_get_energy": (_i, [_vp, P(S["gw_body_energy"])]),
+    "gw_body_sim_row_width": (_i, [_vp, C.c_ulong, P(_z)]),
+    "gw_body_sim_sample": (_i, [_vp, C.c_ulong, _pd]),
+    "gw_body_sim_run": (_i, [_vp, _z, _z, C.c_ulong, _pd, _z, P(_z)]),
+    "gw_body_sim_state_size": (_i, [_vp, P(_z)]),
+    "gw_body_sim_save_state": (_i, [_vp, _vp, _z]),
+    "gw_body_sim_restore_state": (_i, [_vp, _vp, _z]),
+    # six-DOF analyses
+    "gw_body_linear_response": (_i, [P(S["gw_body_params"]), P(S["gw_unit_params"]), _z, _d, _pd, _pd,
+                                     P(S["gw_body_linear_result"])]),
+    "gw_body_linear_sea_power": (_i, [P(S["gw_body_params"]), P(S["gw_unit_params"]), _z, P(S["gw_body_wave"]),
+                                      _pd, _pd]),
+    "gw_body_linear_eigenvalues": (_i, [P(S["gw_body_params"]), P(S["gw_unit_params"]), _z, _pd, _pd, _z,
+                                        P(_z)]),
+    "gw_body_linear_stability": (_i, [P(S["gw_body_params"]), P(S["gw_unit_params"]), _z,
+                                      P(S["gw_linear_stability_result"])]),
+    "gw_body_sea_wave": (_i, [P(S["gw_sea_params"]), _z, _pd, _pd, _pd, _pd, _pd, _pd, _z,
+                              P(S["gw_body_wave"])]),
+    # MIMO radiation
+    "gw_radfit_identify_body": (_i, [_vp, _z, C.c_uint, P(S["gw_radfit_params"]), P(_vp)]),
+    "gw_radfit_mimo_radiation": (_i, [_vp, P(S["gw_radiation_mimo"])]),
+    "gw_radfit_mimo_eval": (_i, [_vp, _d, _pd, _pd]),
+    "gw_radfit_mimo_pair_quality": (_i, [_vp, _i, _i, P(S["gw_radfit_quality"])]),
+    "gw_radfit_mimo_margin": (_i, [_vp, _pd]),
+    "gw_radfit_mimo_ainf": (_i, [_vp, _pd]),
+    "gw_radfit_mimo_free": (None, [_vp]),
+    # site design
+    "gw_design_scatter_create": (_i, [_z, _pd, _pd, _pd, _i, _layouts.LOG_FN, _vp, P(_vp)]),
+    "gw_design_scatter_load": (_i, [C.c_char_p, _layouts.LOG_FN, _vp, P(_vp)]),
+    "gw_design_scatter_size": (_z, [_vp]),
+    "gw_design_scatter_get": (_i, [_vp, _z, _pd, _pd, _pd]),
+    "gw_design_scatter_period": (_i, [_vp]),
+    "gw_design_scatter_free": (None, [_vp]),
+    "gw_design_evaluate": (_i, [P(S["gw_design_params"]), _d, _d, _z, _pd, _pd, _i, P(S["gw_design_result"]),
+                                P(S["gw_design_sea"]), _z]),
+    "gw_design_optimize": (_i, [P(S["gw_design_params"]), P(S["gw_design_result"]), P(S["gw_design_sea"]), _z]),
 }
+# v0.3 body feature parity (helper "engine"): used when the loaded library has them
+_optional = {
+    "gw_body_sim_set_losses": (_i, [_vp, _z, P(S["gw_sim_loss_params"])]),
+    "gw_body_sim_get_power": (_i, [_vp, _z, P(S["gw_sim_power"])]),
+    "gw_body_sim_set_pto_torque": (_i, [_vp, _z, _d]),
+    "gw_body_sim_set_endstop": (_i, [_vp, _z, _d, _d]),
+    "gw_body_sim_get_endstop": (_i, [_vp, _z, _pd, _pd, _pd, _pd]),
+}
+HAVE = {}
+for _name, (_res, _args) in _optional.items():
+    _f = getattr(_dll, _name, None)
+    HAVE[_name] = _f is not None
+    if _f is not None:
+        _f.restype = _res
+        _f.argtypes = _args
 for _name, (_res, _args) in _proto.items():
     _f = getattr(_dll, _name)
     _f.restype = _res
@@ -243,3 +372,58 @@ class LogCollector:
 def check(function, code, log=None, detail=None):
     if code != 0:
         raise Error(function, code, log.messages if isinstance(log, LogCollector) else log, detail)
+
+
+# ---- argument checks (before anything reaches ctypes, which wraps integers silently) ----
+EINVAL, ENONFINITE, ESIZE = -1, -2, -3
+SIZE_MAX = 2 ** (8 * C.sizeof(C.c_size_t)) - 1
+INT_MIN, INT_MAX = -2 ** 31, 2 ** 31 - 1
+
+
+class ArgTypeError(Error, TypeError):
+    """A wrong argument type: both a gyrowec.Error and a TypeError."""
+
+
+def bad(where, detail, code=EINVAL):
+    """Raise the package's own refusal of an argument (a gyrowec.Error, ValueError)."""
+    raise Error(where, code, None, detail)
+
+
+def integer(v, name, where, lo=0, hi=SIZE_MAX, code=EINVAL):
+    """v as a Python int in [lo, hi]: TypeError for a non-integer (float, str, None),
+    Error (ValueError) out of range; never wrapped or truncated."""
+    if isinstance(v, bool):
+        v = int(v)
+    try:
+        i = operator.index(v)
+    except TypeError:
+        raise ArgTypeError(where, EINVAL, None, "%s must be an integer, not %s" % (name, type(v).__name__))
+    if not lo <= i <= hi:
+        raise Error(where, code, None, "%s = %d is outside %d..%d" % (name, i, lo, hi))
+    return i
+
+
+def real(v, name, where, finite=True):
+    """v as a float: TypeError for a non-number, Error for NaN/Inf when finite."""
+    if isinstance(v, (str, bytes)) or v is None:
+        raise ArgTypeError(where, EINVAL, None, "%s must be a number, not %s" % (name, type(v).__name__))
+    try:
+        x = float(v)
+    except (TypeError, ValueError):
+        raise ArgTypeError(where, EINVAL, None, "%s must be a number, not %s" % (name, type(v).__name__))
+    if finite and x != x or finite and x in (float("inf"), float("-inf")):
+        raise Error(where, ENONFINITE, None, "%s = %r is not finite" % (name, x))
+    return x
+
+
+def path(p, where):
+    """A file path as bytes for the C API: str, bytes or os.PathLike; an embedded NUL is refused
+    (C would read the truncated path)."""
+    try:
+        b = os.fsencode(p)
+    except TypeError:
+        raise ArgTypeError(where, EINVAL, None, "path must be str, bytes or os.PathLike, not %s" %
+                           type(p).__name__)
+    if b"\0" in b:
+        raise Error(where, EINVAL, None, "path %r contains a NUL character" % (p,))
+    return b
