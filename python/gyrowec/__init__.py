@@ -1634,3 +1634,177 @@ class Body:
             "+".join(DOFS[i] for i in range(6) if self.dof_mask >> i & 1), self.nunits,
             "" if self.nunits == 1 else "s", "none" if self._rad is None else "%d states" % self._rad.order,
             self.dt)
+
+
+# ---- site design (design.h) ---------------------------------------------------------------------
+class Scatter:
+    """A scatter diagram (gw_design_scatter): Scatter(hs, period, weight, kind='tp'|'te')
+    from arrays (weights normalised to probabilities), or Scatter.load(path) (CSV, long or
+    matrix layout, docs/design.md). hs, period, probability: numpy arrays; log: notes."""
+
+    def __init__(self, hs=None, period=None, weight=None, kind="tp", _handle=None, _log=()):
+        w = "Scatter"
+        self._h = None
+        if _handle is None:
+            h_, p_, w_ = _f64(hs, "hs"), None, None
+            p_ = _f64(period, "period", h_.size)
+            w_ = _f64(weight, "weight", h_.size)
+            k = _enum({"tp": _layouts.GW_DESIGN_PERIOD_TP, "te": _layouts.GW_DESIGN_PERIOD_TE}, kind, "kind", w)
+            log = _Log()
+            h = C.c_void_p()
+            _check("gw_design_scatter_create", _c.gw_design_scatter_create(h_.size, _ptr(h_), _ptr(p_), _ptr(w_), k,
+                                                                         log.fn, None, C.byref(h)), log)
+            _handle, _log = h.value, log.messages
+        self._h = C.c_void_p(_handle)
+        self.log = list(_log)
+        n = _c.gw_design_scatter_size(self._h)
+        self.hs, self.period, self.probability = np.empty(n), np.empty(n), np.empty(n)
+        a, b, c = C.c_double(), C.c_double(), C.c_double()
+        for i in range(n):
+            _check("gw_design_scatter_get", _c.gw_design_scatter_get(self._h, i, C.byref(a), C.byref(b), C.byref(c)))
+            self.hs[i], self.period[i], self.probability[i] = a.value, b.value, c.value
+        self.kind = "te" if _c.gw_design_scatter_period(self._h) == _layouts.GW_DESIGN_PERIOD_TE else "tp"
+
+    @classmethod
+    def load(cls, path):
+        fpath = _path(path, "Scatter.load")
+        log = _Log()
+        h = C.c_void_p()
+        _check("gw_design_scatter_load", _c.gw_design_scatter_load(fpath, log.fn, None, C.byref(h)), log,
+               fpath.decode(errors="replace"))
+        return cls(_handle=h.value, _log=log.messages)
+
+    def __len__(self):
+        return self.hs.size
+
+    def __del__(self):
+        if getattr(self, "_h", None) and _c is not None:
+            _c.gw_design_scatter_free(self._h)
+            self._h = None
+
+
+class DesignResult(dict):
+    """gw_design_result fields (spin_inertia [kg m^2], spin_speed [rad/s], stiffness,
+    damping, mean_net_power [W], aep_kwh, ...; active: names of the active constraints)
+    plus 'seas': one dict per sea state (gw_design_sea fields) and 'log'."""
+
+
+_ACTIVE = ("precession", "torque", "power", "motor", "speed", "inertia", "gains", "setting")
+_DESIGN_ENUMS = {"sea_kind": {"spectrum": _layouts.GW_DESIGN_SEA_SPECTRUM, "regular": _layouts.GW_DESIGN_SEA_REGULAR},
+                 "pto_mode": {"one": _layouts.GW_DESIGN_PTO_ONE, "schedule": _layouts.GW_DESIGN_PTO_SCHEDULE},
+                 "spectrum": {"pm": _layouts.GW_SPECTRUM_PM, "jonswap": _layouts.GW_SPECTRUM_JONSWAP}}
+
+
+def _design_params(where, scatter, gyro, body=None, excitation=None, omega=None, hull=None, rao=None, **fields):
+    if not isinstance(scatter, Scatter):
+        raise _lib.ArgTypeError(where, _lib.EINVAL, None, "scatter must be a Scatter, not %s" % type(scatter).__name__)
+    p = _S["gw_design_params"]()
+    _check("gw_design_params_init", _c.gw_design_params_init(C.byref(p)))
+    keep = [scatter]
+    p.scatter = scatter._h
+    g = _gyro_struct(gyro, where + ".gyro")
+    keep.append(g)
+    p.gyro = C.pointer(g)
+    for k, table in _DESIGN_ENUMS.items():
+        if k in fields:
+            fields[k] = _enum(table, fields[k], k, where)
+    for k in ("log", "log_user", "progress", "progress_user", "combine", "combine_user", "body", "hull", "gyro",
+              "scatter", "rao", "mounts", "rao_n", "rao_omega", "rao_re", "rao_im", "n_units"):
+        if k in fields:
+            _bad(where, "%s is set by the wrapper, not a keyword" % k)
+    _fill(p, fields, where)
+    if body is not None:
+        if not isinstance(body, Body):
+            raise _lib.ArgTypeError(where, _lib.EINVAL, None, "body must be a Body, not %s" % type(body).__name__)
+        if not body.nunits:
+            _bad(where, "the body carries no unit", _lib.ESIZE)
+        p.body = C.pointer(body._b)
+        p.n_units = body.nunits
+        mounts = np.ascontiguousarray([u.mount.ravel() for u in body.units], dtype=float)
+        om = _f64(omega, "omega")
+        x = np.asarray(excitation, dtype=complex)
+        if x.shape != (om.size, 6):
+            _bad(where, "excitation must be (%d, 6) complex per metre, not %s" % (om.size, x.shape), _lib.ESIZE)
+        re, im = np.ascontiguousarray(x.real), np.ascontiguousarray(x.imag)
+        keep += [body, mounts, om, re, im]
+        p.mounts = mounts.ctypes.data_as(C.POINTER(C.c_double))
+        p.rao_n, p.rao_omega, p.rao_re, p.rao_im = om.size, _ptr(om), _ptr(re), _ptr(im)
+        h = _S["gw_hull_params"]()  # not used with a body, but required non-NULL by the check
+        _c.gw_hull_params_init(C.byref(h))
+        h.inertia, h.restoring = 1.0, 1.0
+        keep.append(h)
+        p.hull = C.pointer(h)
+    else:
+        if hull is None:
+            _bad(where, "give body (a Body, with excitation and omega) or hull (a pitch-only hull dict)")
+        h = _S["gw_hull_params"]()
+        _c.gw_hull_params_init(C.byref(h))
+        _fill(h, hull, where + ".hull", special=("radiation",))
+        h.radiation = _radiation_struct(hull.get("radiation"))
+        keep.append(h)
+        p.hull = C.pointer(h)
+        if rao is not None:
+            if not isinstance(rao, Hydro):
+                raise _lib.ArgTypeError(where, _lib.EINVAL, None, "rao must be a Hydro with excitation")
+            keep.append(rao)
+            p.rao = rao._h
+    log = _Log()
+    p.log = log.fn
+    return p, keep, log
+
+
+def _design_out(r, seas, n, log):
+    d = DesignResult({k: getattr(r, k) for k, _ in r._fields_ if k != "struct_size"})
+    d["active"] = [name for b, name in enumerate(_ACTIVE) if r.active >> b & 1]
+    d["seas"] = [{k: getattr(seas[i], k) for k, _ in seas[i]._fields_ if k != "struct_size"} for i in range(n)]
+    d["log"] = log.messages
+    return d
+
+
+def design_optimize(scatter, gyro, body=None, excitation=None, omega=None, hull=None, rao=None, **fields):
+    """Site design (gw_design_optimize): size the flywheel and tune the PTO for the
+    largest annual mean net electrical power over scatter, within the ratings.
+    Six DOF: body (a Body carrying n units on their mounts; each unit is gyro with the
+    candidate J, I, speed and the same gains), excitation (nfreq, 6) complex per metre
+    at omega (nfreq,) [rad/s], one heading. Pitch-only: hull (dict) and rao (Hydro) or
+    excitation_flat. fields: gw_design_params fields (inertia_min, inertia_max,
+    speed_min, speed_max, precession_limit [rad], torque_max [N m], power_max [W],
+    pto_mode 'one'/'schedule', refine, refine_evals, duration, window, components, ...).
+    Returns a DesignResult."""
+    w = "design_optimize"
+    p, keep, log = _design_params(w, scatter, gyro, body, excitation, omega, hull, rao, **fields)
+    n = len(scatter)
+    r = _out("gw_design_result")
+    seas = (_S["gw_design_sea"] * n)()
+    for s_ in seas:
+        s_.struct_size = C.sizeof(s_)
+    _check("gw_design_optimize", _c.gw_design_optimize(C.byref(p), C.byref(r), seas, n), log)
+    del keep
+    return _design_out(r, seas, n, log)
+
+
+def design_evaluate(scatter, gyro, spin_inertia, spin_speed, stiffness, damping, stage="linear", body=None,
+                    excitation=None, omega=None, hull=None, rao=None, **fields):
+    """Evaluate one design (gw_design_evaluate): J [kg m^2], speed [rad/s], gains (one
+    value each, or one per sea state); stage 'linear' or 'time'. Returns a DesignResult."""
+    w = "design_evaluate"
+    p, keep, log = _design_params(w, scatter, gyro, body, excitation, omega, hull, rao, **fields)
+    n = len(scatter)
+    k = np.atleast_1d(np.asarray(stiffness, dtype=float)).copy()
+    c = np.atleast_1d(np.asarray(damping, dtype=float)).copy()
+    if k.size != c.size or k.size not in (1, n):
+        _bad(w, "stiffness and damping: one value each or one per sea state (%d)" % n, _lib.ESIZE)
+    st = _enum({"linear": _layouts.GW_DESIGN_STAGE_LINEAR, "time": _layouts.GW_DESIGN_STAGE_TIME_DOMAIN}, stage,
+               "stage", w)
+    r = _out("gw_design_result")
+    seas = (_S["gw_design_sea"] * n)()
+    for s_ in seas:
+        s_.struct_size = C.sizeof(s_)
+    _check("gw_design_evaluate", _c.gw_design_evaluate(C.byref(p), _real(spin_inertia, "spin_inertia", w),
+                                                       _real(spin_speed, "spin_speed", w), k.size, _ptr(k), _ptr(c),
+                                                       st, C.byref(r), seas, n), log)
+    del keep
+    return _design_out(r, seas, n, log)
+
+
+from ._env import GyroWecEnv  # noqa: E402  (uses the classes above)
