@@ -61,6 +61,10 @@ set(_env
 if(TARGET auv_paper)
   list(APPEND _env "GW_AUV_PAPER=$<TARGET_FILE:auv_paper>")
 endif()
+# the C side of the bit-for-bit tests (tests/test_bitwise.py)
+add_executable(gw_py_driver tests/gw_py_driver.c)
+target_link_libraries(gw_py_driver PRIVATE gyrowec m)
+list(APPEND _env "GW_TEST_C_DRIVER=$<TARGET_FILE:gw_py_driver>")
 add_test(NAME python_unittest
   COMMAND "${GW_PYTHON}" -m unittest discover -s "${CMAKE_CURRENT_SOURCE_DIR}/tests" -v)
 set_tests_properties(python_unittest PROPERTIES LABELS python ENVIRONMENT "${_env}" TIMEOUT 600)
@@ -71,3 +75,12 @@ add_test(NAME python_install
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/tests/install_check.sh" "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}"
           "${_gw_pyinst}" "${GW_PYTHON_INSTALL_DIR}" "${GW_PYTHON}")
 set_tests_properties(python_install PROPERTIES LABELS python TIMEOUT 600)
+
+# pip: a wheel with the built library bundled, installed into a fresh venv
+# (system site packages for numpy), the package's tests run there; and
+# `pip install --no-build-isolation` of the source tree (offline).
+add_test(NAME python_wheel
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/tests/wheel_check.sh" "${GW_PYTHON}" "${CMAKE_SOURCE_DIR}"
+          "$<TARGET_FILE:gyrowec>" "${CMAKE_CURRENT_BINARY_DIR}/wheel_check")
+set_tests_properties(python_wheel PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+  "GW_DATA_DIR=${GW_DATA_DIR};GW_TMP_DIR=${CMAKE_CURRENT_BINARY_DIR};GYROWEC_INCLUDE_DIR=${CMAKE_SOURCE_DIR}/include;OPENBLAS_NUM_THREADS=1;GW_TEST_C_DRIVER=$<TARGET_FILE:gw_py_driver>")

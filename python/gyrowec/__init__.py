@@ -1729,11 +1729,6 @@ def _design_params(where, scatter, gyro, body=None, excitation=None, omega=None,
         keep += [body, mounts, om, re, im]
         p.mounts = mounts.ctypes.data_as(C.POINTER(C.c_double))
         p.rao_n, p.rao_omega, p.rao_re, p.rao_im = om.size, _ptr(om), _ptr(re), _ptr(im)
-        h = _S["gw_hull_params"]()  # not used with a body, but required non-NULL by the check
-        _c.gw_hull_params_init(C.byref(h))
-        h.inertia, h.restoring = 1.0, 1.0
-        keep.append(h)
-        p.hull = C.pointer(h)
     else:
         if hull is None:
             _bad(where, "give body (a Body, with excitation and omega) or hull (a pitch-only hull dict)")
