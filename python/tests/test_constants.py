@@ -48,6 +48,29 @@ class Constants(unittest.TestCase):
         self.assertEqual(ainf, {"GW_AINF_AUTO": _layouts.GW_AINF_AUTO, "GW_AINF_KNOWN": _layouts.GW_AINF_KNOWN,
                                 "GW_AINF_ESTIMATE": _layouts.GW_AINF_ESTIMATE})
 
+    def test_v03_enums_equal_the_headers(self):
+        self.assertEqual(enum_values(header("pto.h"), "gw_pto_spring"),
+                         {"GW_PTO_SPRING_LINEAR": _layouts.GW_PTO_SPRING_LINEAR,
+                          "GW_PTO_SPRING_SINE": _layouts.GW_PTO_SPRING_SINE})
+        self.assertEqual(enum_values(header("control.h"), "gw_control_mode"),
+                         {"GW_CONTROL_FIXED": _layouts.GW_CONTROL_FIXED,
+                          "GW_CONTROL_TRACKING": _layouts.GW_CONTROL_TRACKING})
+        d = header("design.h")
+        self.assertEqual(enum_values(d, "gw_design_period"), {"GW_DESIGN_PERIOD_TP": _layouts.GW_DESIGN_PERIOD_TP,
+                                                              "GW_DESIGN_PERIOD_TE": _layouts.GW_DESIGN_PERIOD_TE})
+        self.assertEqual(enum_values(d, "gw_design_pto_mode"),
+                         {"GW_DESIGN_PTO_ONE": _layouts.GW_DESIGN_PTO_ONE,
+                          "GW_DESIGN_PTO_SCHEDULE": _layouts.GW_DESIGN_PTO_SCHEDULE})
+        self.assertEqual(enum_values(d, "gw_design_stage"),
+                         {"GW_DESIGN_STAGE_LINEAR": _layouts.GW_DESIGN_STAGE_LINEAR,
+                          "GW_DESIGN_STAGE_TIME_DOMAIN": _layouts.GW_DESIGN_STAGE_TIME_DOMAIN})
+        b = header("body.h")
+        self.assertEqual(int(re.search(r"#define GW_MAX_UNITS (\d+)", b).group(1)), _layouts.MAX_UNITS)
+        ch = enum_values(header("body_io.h"), "gw_body_channel")
+        self.assertEqual(ch.pop("GW_BODY_CHANNEL_COUNT"), len(gyrowec.BODY_CHANNELS))
+        self.assertEqual([k[len("GW_BODY_CH_"):].lower() for k, v in sorted(ch.items(), key=lambda kv: kv[1])],
+                         list(gyrowec.BODY_CHANNELS))
+
     def test_struct_ids_equal_the_header(self):
         ids = enum_values(header("sim_io.h"), "gw_struct_id")
         ids.pop("GW_STRUCT_COUNT")
