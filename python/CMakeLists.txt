@@ -69,6 +69,13 @@ add_test(NAME python_unittest
   COMMAND "${GW_PYTHON}" -m unittest discover -s "${CMAKE_CURRENT_SOURCE_DIR}/tests" -v)
 set_tests_properties(python_unittest PROPERTIES LABELS python ENVIRONMENT "${_env}" TIMEOUT 600)
 
+# every python block of the Python guide runs as written, in order (77: shared data absent)
+add_test(NAME python_doc_blocks
+  COMMAND "${GW_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/tests/run_doc_blocks.py" "${CMAKE_SOURCE_DIR}/docs/python.md"
+          "${CMAKE_SOURCE_DIR}")
+set_tests_properties(python_doc_blocks PROPERTIES LABELS "python;docs" ENVIRONMENT "${_env}" TIMEOUT 600
+                     SKIP_RETURN_CODE 77)
+
 # The installed package finds the installed library by itself.
 set(_gw_pyinst "${CMAKE_CURRENT_BINARY_DIR}/install_check")
 add_test(NAME python_install
