@@ -174,6 +174,30 @@ class SixDof(unittest.TestCase):
         fresh.step(50)
         np.testing.assert_array_equal(b.state()["x"], fresh.state()["x"])  # the force was cleared
 
+    def test_fixed_controller_equals_the_same_law(self):
+        a, _ = self.body("full", 0.25)
+        b, _ = self.body("full", 0.25)
+        law = a.pto_law(0)
+        for u in (0, 1):
+            b.set_controller(u, dict(mode="fixed", stiffness=law.stiffness, damping=law.damping))
+        ra, rb = a.run(steps=500, every=5), b.run(steps=500, every=5)
+        np.testing.assert_array_equal(ra["x"], rb["x"])
+        np.testing.assert_array_equal(ra["pto_torque"], rb["pto_torque"])
+        with self.assertRaises(gyrowec.Error):  # the controller's state is not saved: refused
+            b.save_state()
+
+    def test_mimo_kernel_reproduces_the_data(self):
+        w = self.bem.omega
+        band = (w > 0.5) & (w < 4.0)
+        K = self.mimo.kernel(w[band])
+        A, B = self.bem.added_mass[band], self.bem.damping[band]
+        for i in (0, 2, 4):  # surge, heave, pitch: B = Re K, A - A_inf = Im K / w
+            err = np.abs(K[:, i, i].real - B[:, i, i]).max() / np.abs(B[:, i, i]).max()
+            self.assertLess(err, 0.05, i)
+            am = K[:, i, i].imag / w[band] + self.mimo.a_inf[i, i]
+            err = np.abs(am - A[:, i, i]).max() / np.abs(A[:, i, i]).max()
+            self.assertLess(err, 0.05, i)
+
     def test_body_sea_wave_and_linear_sea_power(self):
         b, _ = self.body("linear", 0.25)
         sea = gyrowec.SeaState("jonswap", hs=1.0, tp=3.5, components=64, seed=3)
