@@ -89,5 +89,5 @@ set_tests_properties(python_install PROPERTIES LABELS python TIMEOUT 600)
 add_test(NAME python_wheel
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/tests/wheel_check.sh" "${GW_PYTHON}" "${CMAKE_SOURCE_DIR}"
           "$<TARGET_FILE:gyrowec>" "${CMAKE_CURRENT_BINARY_DIR}/wheel_check")
-set_tests_properties(python_wheel PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
-  "GW_DATA_DIR=${GW_DATA_DIR};GW_TMP_DIR=${CMAKE_CURRENT_BINARY_DIR};GYROWEC_INCLUDE_DIR=${CMAKE_SOURCE_DIR}/include;OPENBLAS_NUM_THREADS=1;GW_TEST_C_DRIVER=$<TARGET_FILE:gw_py_driver>")
+# (the same environment as python_unittest: the script unsets PYTHONPATH and GYROWEC_LIBRARY)
+set_tests_properties(python_wheel PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT "${_env}")

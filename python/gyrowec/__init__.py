@@ -51,7 +51,7 @@ def _ptr(a):
 def _f64(x, name, n=None):
     a = np.ascontiguousarray(x, dtype=np.float64)
     if a.ndim != 1 or (n is not None and a.size != n):
-        raise ValueError("%s: expected a 1-D array%s" % (name, "" if n is None else " of %d values" % n))
+        _bad("arrays", "%s: expected a 1-D array%s" % (name, "" if n is None else " of %d values" % n), _lib.ESIZE)
     return a
 
 
@@ -477,6 +477,9 @@ class SeaState:
         """The excitation components as an (n, 3) array of [amplitude, omega,
         phase] (amplitude in N m with a Hydro rao carrying excitation; the
         wave elevation in m with rao None), for Simulator(wave=...)."""
+        if rao is not None and not isinstance(rao, Hydro):
+            raise _lib.ArgTypeError("SeaState.wave", _lib.EINVAL, None, "rao must be a Hydro with excitation or "
+                                    "None, not %s" % type(rao).__name__)
         n = int(self._p.components)
         buf = (_S["gw_wave_component"] * n)()
         w = _S["gw_wave"]()
@@ -586,10 +589,15 @@ def _radiation_struct(r):
         return s
     if isinstance(r, Radiation):
         return r._ss
+    if not isinstance(r, dict):
+        raise _lib.ArgTypeError("radiation", _lib.EINVAL, None, "radiation: a Radiation, a dict of A, B, C or None, "
+                                "not %s" % type(r).__name__)
+    if not all(k in r for k in ("A", "B", "C")):
+        _bad("radiation", "the dict needs A, B and C (it has %s)" % ", ".join(map(str, r)))
     A, B, Cv = np.asarray(r["A"], float), np.asarray(r["B"], float).ravel(), np.asarray(r["C"], float).ravel()
     n = B.size
     if A.shape != (n, n) or Cv.size != n or n > MAX_RAD_ORDER:
-        raise ValueError("radiation: A (n, n), B (n), C (n) with n <= %d" % MAX_RAD_ORDER)
+        _bad("radiation", "radiation: A (n, n), B (n), C (n) with n <= %d" % MAX_RAD_ORDER)
     s.order = n
     s.a[: n * n] = A.ravel().tolist()
     s.b[:n] = B.tolist()
@@ -1273,6 +1281,8 @@ class Body:
                                                 radiation._view.a, radiation._view.b, radiation._view.c)
             self._radref = radiation
         elif isinstance(radiation, dict):
+            if not all(k in radiation for k in ("A", "B", "C")):
+                _bad(W, "radiation: the dict needs A, B and C (it has %s)" % ", ".join(map(str, radiation)))
             A = np.ascontiguousarray(radiation["A"], dtype=float)
             n = A.shape[0] if A.ndim == 2 else -1
             Bm = np.ascontiguousarray(radiation["B"], dtype=float)

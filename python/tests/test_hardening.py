@@ -138,6 +138,14 @@ class Types(unittest.TestCase):
             gyrowec.SeaState(spectrum="bretschneider")
         with self.assertRaises(gyrowec.Error):
             gyrowec.dof_mask(["pitch", "wobble"])
+        with self.assertRaises(TypeError):
+            gyrowec.SeaState().wave(rao="cylinder")
+        with self.assertRaises(gyrowec.Error):
+            gyrowec.Simulator(**dict(case, hull=dict(case["hull"], radiation={"A": [[1.0]]})))
+        with self.assertRaises(TypeError):
+            gyrowec.Simulator(**dict(case, hull=dict(case["hull"], radiation=[1, 2])))
+        with self.assertRaises(TypeError):
+            gyrowec.Body(np.eye(6), units=["gyro"])
 
 
 class Reasons(unittest.TestCase):

@@ -18,6 +18,8 @@ cp -R "$src/python" "$scratch/src/python"
 rm -rf "$scratch/src/python/build" "$scratch/src/python"/*.egg-info
 cp "$src/include/gyrowec/version.h" "$scratch/src/include/gyrowec/"
 export PIP_NO_INDEX=1 PIP_DISABLE_PIP_VERSION_CHECK=1 PYTHONDONTWRITEBYTECODE=1
+# scratch files of the tests go here, not where python_unittest (maybe running in parallel) writes
+export GW_TMP_DIR="$scratch"
 "$py" -m venv --system-site-packages "$scratch/venv" > "$scratch/venv.log" 2>&1 || { cat "$scratch/venv.log"; exit 1; }
 vpy=$scratch/venv/bin/python
 GYROWEC_BUNDLE_LIBRARY=$lib "$vpy" -m pip wheel --no-build-isolation --no-deps -w "$scratch/wheels" \
