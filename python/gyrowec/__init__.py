@@ -18,6 +18,7 @@ import math
 import numpy as np
 
 from . import _layouts
+from . import _lib
 from ._lib import CHANNELS, CHANNEL_UNITS, LIBRARY_PATH, MAX_RAD_ORDER, STATUS_NAMES, Error
 from ._lib import S as _S
 from ._lib import LogCollector as _Log
