@@ -60,7 +60,32 @@ static void put_string(hid_t f, const char *path, const char *text)
     H5Pclose(lcpl);
 }
 
-static void write_fixture(const char *path, int deep)
+/* How the fixture states its scaling. */
+typedef struct fixture_opts {
+    int scaled;      /* -1: no /simulation_parameters/scaled; 0, 1: a double; 2: h5py's bool True */
+    int dimensional; /* the values written are SI (else normalised by rho, rho w, rho g) */
+    double disp_vol; /* /body<k>/properties/disp_vol when > 0 */
+} fixture_opts;
+
+static void put_bool_enum(hid_t f, const char *path, signed char v)
+{
+    hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+    H5Pset_create_intermediate_group(lcpl, 1);
+    hid_t ty = H5Tenum_create(H5T_NATIVE_SCHAR);
+    signed char f0 = 0, t1 = 1;
+    H5Tenum_insert(ty, "FALSE", &f0);
+    H5Tenum_insert(ty, "TRUE", &t1);
+    hid_t sp = H5Screate(H5S_SCALAR);
+    hid_t d = H5Dcreate2(f, path, ty, sp, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    assert_true(d >= 0);
+    assert_true(H5Dwrite(d, ty, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) >= 0);
+    H5Dclose(d);
+    H5Sclose(sp);
+    H5Tclose(ty);
+    H5Pclose(lcpl);
+}
+
+static void write_fixture_opts(const char *path, int deep, const fixture_opts *o)
 {
     hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     assert_true(f >= 0);
@@ -78,6 +103,14 @@ static void write_fixture(const char *path, int deep)
         double h = 40.0;
         put(f, "/simulation_parameters/water_depth", 0, NULL, &h);
     }
+    if (o->scaled == 0 || o->scaled == 1) {
+        double sc = o->scaled;
+        hsize_t one[2] = {1, 1};
+        put(f, "/simulation_parameters/scaled", 2, one, &sc);
+    } else if (o->scaled == 2) {
+        put_bool_enum(f, "/simulation_parameters/scaled", 1);
+    }
+    double sA = o->dimensional ? RHO : 1.0, sX = o->dimensional ? RHO * G : 1.0;
     static double A[6 * NT * NF], B[6 * NT * NF], AI[6 * NT], XR[6 * NH * NF], XI[6 * NH * NF], C[36];
     for (int b = 0; b < NB; ++b) {
         char p[128];
@@ -88,22 +121,26 @@ static void write_fixture(const char *path, int deep)
         put(f, p, 0, NULL, &six);
         snprintf(p, sizeof p, "/body%d/properties/dof_start", b + 1);
         put(f, p, 0, NULL, &start);
+        if (o->disp_vol > 0) {
+            snprintf(p, sizeof p, "/body%d/properties/disp_vol", b + 1);
+            put(f, p, 0, NULL, &o->disp_vol);
+        }
         for (int i = 0; i < 6; ++i)
             for (int j = 0; j < NT; ++j) {
-                AI[i * NT + j] = 0.5 * an(6 * b + i, j, 0);
+                AI[i * NT + j] = sA * 0.5 * an(6 * b + i, j, 0);
                 for (int k = 0; k < NF; ++k) {
-                    A[(i * NT + j) * NF + k] = an(6 * b + i, j, k);
-                    B[(i * NT + j) * NF + k] = bn(6 * b + i, j, k);
+                    A[(i * NT + j) * NF + k] = sA * an(6 * b + i, j, k);
+                    B[(i * NT + j) * NF + k] = sA * (o->dimensional ? wf(k) : 1.0) * bn(6 * b + i, j, k);
                 }
             }
         for (int i = 0; i < 6; ++i)
             for (int h = 0; h < NH; ++h)
                 for (int k = 0; k < NF; ++k) {
-                    XR[(i * NH + h) * NF + k] = xre(6 * b + i, h, k);
-                    XI[(i * NH + h) * NF + k] = xim(6 * b + i, h, k);
+                    XR[(i * NH + h) * NF + k] = sX * xre(6 * b + i, h, k);
+                    XI[(i * NH + h) * NF + k] = sX * xim(6 * b + i, h, k);
                 }
         for (int i = 0; i < 6; ++i)
-            for (int j = 0; j < 6; ++j) C[6 * i + j] = cn(b, i, j);
+            for (int j = 0; j < 6; ++j) C[6 * i + j] = sX * cn(b, i, j);
         hsize_t dr[3] = {6, NT, NF}, di[2] = {6, NT}, dx[3] = {6, NH, NF}, dc[2] = {6, 6};
         snprintf(p, sizeof p, "/body%d/hydro_coeffs/added_mass/all", b + 1);
         put(f, p, 3, dr, A);
@@ -119,6 +156,85 @@ static void write_fixture(const char *path, int deep)
         put(f, p, 2, dc, C);
     }
     H5Fclose(f);
+}
+
+static void write_fixture(const char *path, int deep)
+{
+    fixture_opts o = {-1, 0, 0.0};
+    write_fixture_opts(path, deep, &o);
+}
+
+/* Every value of the file at path against the SI arrays the fixture was built from. */
+static void check_si(const char *path, gw_test_log *lg)
+{
+    gw_hydro_load_params p;
+    gw_hydro_load_params_init(&p);
+    p.log = gw_test_log_fn;
+    p.log_user = lg;
+    gw_bem *b = NULL;
+    gw_status st = gw_bem_load(path, &p, &b);
+    if (st != GW_OK) print_message("%s\n", lg->text);
+    gw_assert_ok(st);
+    double A[36 * NF], B[36 * NF], ai[36], xr[6 * NF], xi[6 * NF], C[36];
+    for (int bi = 0; bi < NB; ++bi)
+        for (int bj = 0; bj < NB; ++bj) {
+            gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
+            gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
+            for (int r = 0; r < 6; ++r)
+                for (int c = 0; c < 6; ++c) {
+                    int I = 6 * bi + r, J = 6 * bj + c;
+                    gw_assert_near(ai[6 * r + c], RHO * 0.5 * an(I, J, 0), 1e-14, 0);
+                    for (int k = 0; k < NF; ++k) {
+                        gw_assert_near(A[36 * k + 6 * r + c], RHO * an(I, J, k), 1e-14, 0);
+                        gw_assert_near(B[36 * k + 6 * r + c], RHO * wf(k) * bn(I, J, k), 1e-14, 0);
+                    }
+                }
+        }
+    for (int bb = 0; bb < NB; ++bb) {
+        gw_assert_ok(gw_bem_get_restoring(b, (size_t)bb, C));
+        for (int i = 0; i < 36; ++i) gw_assert_near(C[i], RHO * G * cn(bb, i / 6, i % 6), 1e-14, 0);
+        for (int h = 0; h < NH; ++h) {
+            gw_assert_ok(gw_bem_get_excitation(b, (size_t)bb, (size_t)h, xr, xi));
+            for (int k = 0; k < NF; ++k)
+                for (int d = 0; d < 6; ++d) {
+                    gw_assert_near(xr[6 * k + d], RHO * G * xre(6 * bb + d, h, k), 1e-14, 0);
+                    gw_assert_near(xi[6 * k + d], RHO * G * xim(6 * bb + d, h, k), 1e-14, 1e-12);
+                }
+        }
+    }
+    gw_bem_free(b);
+}
+
+/* Issue 21 class 1: the scaled flag when present (a double or h5py's bool),
+   the order of magnitude when absent (A33 / C33^1.5, A33 / disp_vol), and
+   the decision logged. A33 of the fixture is 1.2 normalised (1254 kg SI),
+   C33 = 3 (30166 N/m SI): the SI numbers must come out the same every way. */
+static void scaled_flag(void **state)
+{
+    (void)state;
+    static const struct {
+        fixture_opts o;
+        const char *log;
+    } cases[] = {
+        {{0, 0, 0.0}, "scaled = 0"},
+        {{1, 1, 0.0}, "scaled = 1"},
+        {{2, 1, 0.0}, "scaled = 1"},
+        {{-1, 1, 0.0}, "A33 / C33^1.5"},
+        {{-1, 0, 0.0}, "A33 / C33^1.5"},
+        {{-1, 1, 2.0}, "A33 / disp_vol"},
+        {{-1, 0, 2.0}, "A33 / disp_vol"},
+    };
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; ++c) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/bemio_scaled_%zu.h5", gw_test_tmp_dir(), c);
+        write_fixture_opts(path, 0, &cases[c].o);
+        gw_test_log lg;
+        memset(&lg, 0, sizeof lg);
+        check_si(path, &lg);
+        assert_true(gw_test_log_contains(&lg, cases[c].log));
+        assert_true(gw_test_log_contains(&lg, cases[c].o.dimensional ? "dimensional SI"
+                                                                     : "normalised"));
+    }
 }
 
 static void round_trip(void **state)
@@ -218,7 +334,8 @@ static void wrong_shape(void **state)
 
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(round_trip), cmocka_unit_test(wrong_shape)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(round_trip), cmocka_unit_test(wrong_shape),
+                                       cmocka_unit_test(scaled_flag)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
 

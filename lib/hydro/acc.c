@@ -34,6 +34,10 @@ struct gw_bem {
     double omega_hf;
     int has_fluid;
     double rho, g, depth;
+    int rescaled;
+    const char *scaling;            /* static */
+    char writer[96], version[64], solver[64];
+    char **names;                   /* nb entries or NULL */
 };
 
 /* ---- accumulator ---------------------------------------------------------- */
@@ -47,13 +51,56 @@ void gwi_acc_init(gwi_acc *a, gwi_reader *r, const char *format)
     a->depth = NAN;
 }
 
+static void free_names(char **names, size_t n)
+{
+    if (!names) return;
+    for (size_t k = 0; k < n; ++k) free(names[k]);
+    free(names);
+}
+
 void gwi_acc_free(gwi_acc *a)
 {
     free(a->e);
     free(a->heads);
+    free_names(a->names, a->nnames);
     a->e = NULL;
     a->heads = NULL;
-    a->n = a->cap = a->nh = a->caph = 0;
+    a->names = NULL;
+    a->n = a->cap = a->nh = a->caph = a->nnames = 0;
+}
+
+void gwi_acc_text(char *dst, size_t cap, const char *s)
+{
+    size_t k = 0;
+    if (cap == 0) return;
+    while (s && *s == ' ') ++s;
+    for (; s && s[k] && k + 1 < cap; ++k) {
+        unsigned char c = (unsigned char)s[k];
+        dst[k] = (c < 32 || c == 127) ? ' ' : (char)c;
+    }
+    while (k > 0 && dst[k - 1] == ' ') --k;
+    dst[k] = '\0';
+}
+
+gw_status gwi_acc_body_name(gwi_acc *a, size_t body, const char *name)
+{
+    if (body >= 100000) return GW_OK; /* beyond any body count gw_bem accepts */
+    if (body >= a->nnames) {
+        char **nn = realloc(a->names, (body + 1) * sizeof *nn);
+        if (!nn) return GW_ENOMEM;
+        for (size_t k = a->nnames; k <= body; ++k) nn[k] = NULL;
+        a->names = nn;
+        a->nnames = body + 1;
+    }
+    char buf[256];
+    gwi_acc_text(buf, sizeof buf, name);
+    size_t l = strlen(buf);
+    char *c = malloc(l + 1);
+    if (!c) return GW_ENOMEM;
+    memcpy(c, buf, l + 1);
+    free(a->names[body]);
+    a->names[body] = c;
+    return GW_OK;
 }
 
 static gw_status push(gwi_acc *a, int kind, size_t line, double w, int i, int j, double v1,
@@ -167,6 +214,7 @@ void gw_bem_free(gw_bem *b)
     free(b->omega);
     free(b->A);
     free(b->has_rad);
+    free_names(b->names, b->nb);
     free(b);
 }
 
@@ -430,6 +478,26 @@ gw_status gwi_acc_finish(gwi_acc *a, gw_bem **out)
     b->rho = a->rho;
     b->g = a->g;
     b->depth = a->depth;
+    b->rescaled = a->rescaled;
+    b->scaling = a->scaling ? a->scaling
+                 : a->rescaled ? "normalised in the format (scaled to SI)"
+                               : "dimensional SI in the format";
+    memcpy(b->writer, a->writer, sizeof b->writer);
+    memcpy(b->version, a->version, sizeof b->version);
+    memcpy(b->solver, a->solver, sizeof b->solver);
+    b->writer[sizeof b->writer - 1] = b->version[sizeof b->version - 1] =
+        b->solver[sizeof b->solver - 1] = '\0';
+    if (a->nnames > 0) {
+        b->names = calloc(b->nb, sizeof *b->names);
+        if (!b->names) {
+            st = GW_ENOMEM;
+            goto done;
+        }
+        for (size_t k = 0; k < a->nnames && k < b->nb; ++k) {
+            b->names[k] = a->names[k];
+            a->names[k] = NULL;
+        }
+    }
 done:
     free(seen);
     gwi_acc_free(a);

@@ -40,6 +40,12 @@ typedef struct gwi_acc {
     double rho, g, depth; /* depth: INFINITY = deep, NAN = not stated */
     int no_heading;      /* excitation of an unstated heading (CSV) */
     int skipped_exc;     /* excitation rows at frequencies without radiation */
+    /* provenance (gw_bem_get_body_name, _get_writer, _get_solver, _get_rescaled) */
+    int rescaled;        /* 1: the file's values were normalised and are scaled to SI here */
+    const char *scaling; /* static: what decided it (NULL: the format's rule) */
+    char writer[96], version[64], solver[64]; /* "" = not stated */
+    char **names;        /* nnames body names (heap, "" = none) */
+    size_t nnames;
 } gwi_acc;
 
 void gwi_acc_init(gwi_acc *a, gwi_reader *r, const char *format);
@@ -57,6 +63,10 @@ gw_status gwi_acc_hf(gwi_acc *a, double w, int i, int j, double am);
 /* Index of heading deg (exact match) or a new one; GW_ENOMEM. */
 gw_status gwi_acc_heading(gwi_acc *a, double deg, size_t *k);
 void gwi_acc_fluid(gwi_acc *a, double rho, double g);
+/* Name of body (0-based) as the file states it (copied, at most 255 bytes kept). */
+gw_status gwi_acc_body_name(gwi_acc *a, size_t body, const char *name);
+/* Copy s into a provenance field (truncated, trailing blanks dropped). */
+void gwi_acc_text(char *dst, size_t cap, const char *s);
 /* Check and build (the accumulator is freed either way). Logs every problem. */
 gw_status gwi_acc_finish(gwi_acc *a, gw_bem **out);
 

@@ -39,6 +39,7 @@ typedef struct bemio {
     int nb;
     double rho, g;
     int *gmode; /* global DOF index -> 0-based mode, -1 for generalised modes */
+    int dimensional; /* 1: values are SI as stored; 0: normalised (A/rho, B/(rho w), X and C/(rho g)) */
 } bemio;
 
 /* Does every component of path exist? */
@@ -147,13 +148,165 @@ static gw_status bemio_parameters(bemio *b)
     }
     gwi_acc_fluid(b->a, b->rho, b->g);
     b->a->depth = depth;
-    const gw_hydro_load_params *p = b->r->params;
-    if ((p->rho > 0 && p->rho != b->rho) || (p->g > 0 && p->g != b->g))
-        gwi_reader_note(b->r, "BEMIO stores rho = %g, g = %g with its normalised coefficients: "
-                              "those are used (the requested rho/g are not applied)",
-                        b->rho, b->g);
 done:
     return st;
+}
+
+static double prop(bemio *b, int k, const char *name, double dflt);
+
+/* A scalar flag of any HDF5 class a writer uses for it: float, integer, h5py's
+   bool (an enum of int8) or a string ("True"/"False", "1"/"0"). 1 = read. */
+static int h5_flag(hid_t f, const char *path, int *flag)
+{
+    int ok = 0;
+    if (!h5_exists(f, path)) return 0;
+    hid_t d = H5Dopen2(f, path, H5P_DEFAULT);
+    hid_t sp = d >= 0 ? H5Dget_space(d) : -1;
+    hid_t ty = d >= 0 ? H5Dget_type(d) : -1;
+    if (d < 0 || sp < 0 || ty < 0 || H5Sget_simple_extent_npoints(sp) != 1) goto done;
+    H5T_class_t cl = H5Tget_class(ty);
+    if (cl == H5T_FLOAT || cl == H5T_INTEGER) {
+        double v = 0.0;
+        if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) >= 0 && isfinite(v)) {
+            *flag = v != 0.0;
+            ok = 1;
+        }
+    } else if (cl == H5T_ENUM) {
+        /* read the raw enum value through its own (native) type */
+        hid_t nt = H5Tget_native_type(ty, H5T_DIR_ASCEND);
+        size_t sz = nt >= 0 ? H5Tget_size(nt) : 0;
+        unsigned char raw[16] = {0};
+        if (sz > 0 && sz <= sizeof raw && H5Dread(d, nt, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw) >= 0) {
+            int any = 0;
+            for (size_t k = 0; k < sz; ++k) any |= raw[k] != 0;
+            *flag = any;
+            ok = 1;
+        }
+        if (nt >= 0) H5Tclose(nt);
+    } else if (cl == H5T_STRING && !H5Tis_variable_str(ty)) {
+        char s[64] = {0};
+        size_t sz = H5Tget_size(ty);
+        hid_t mt = H5Tcopy(H5T_C_S1);
+        if (sz > 0 && sz < sizeof s && mt >= 0 && H5Tset_size(mt, sz) >= 0 &&
+            H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, s) >= 0) {
+            char c = (char)(s[0] | 0x20);
+            if (c == 't' || c == '1' || c == 'y') *flag = 1, ok = 1;
+            else if (c == 'f' || c == '0' || c == 'n') *flag = 0, ok = 1;
+        }
+        if (mt >= 0) H5Tclose(mt);
+    }
+done:
+    if (ty >= 0) H5Tclose(ty);
+    if (sp >= 0) H5Sclose(sp);
+    if (d >= 0) H5Dclose(d);
+    return ok;
+}
+
+/* One value v[i] of a dataset read whole (0 when absent or unreadable). */
+static double h5_value(bemio *b, const char *path, size_t i)
+{
+    double *v = NULL, out = 0.0;
+    size_t n = 0;
+    int save = b->r->max_messages;
+    b->r->max_messages = -1; /* silent: this is evidence, not data */
+    int errs = b->r->errors;
+    if (h5_exists(b->f, path) && h5_read(b, path, 0, &v, &n, NULL, NULL) == GW_OK && i < n)
+        out = v[i];
+    b->r->errors = errs;
+    b->r->max_messages = save;
+    free(v);
+    return out;
+}
+
+/* Are the coefficients normalised (WEC-Sim's writeBEMIOH5: scaled = 0) or
+   dimensional SI (the Python bemio with scaling on, scaled = 1, or v1.0-era
+   files without the flag)? The flag decides when present; without it the
+   order of magnitude does, from body 1's heave (DOF 3):
+     A33 / disp_vol    about 0.1..3 normalised, rho times that dimensional;
+     A33 / C33^(3/2)   about 0.3 normalised, 0.3 / (sqrt(rho) g^(3/2)) dimensional;
+     C33 / disp_vol^(2/3)  about 1 normalised, rho g times that dimensional;
+   each split at the geometric mean of the two expectations. The decision
+   and its basis are logged. */
+static void bemio_scaling(bemio *b)
+{
+    int flag = 0, have = h5_flag(b->f, "/simulation_parameters/scaled", &flag);
+    double V = h5_value(b, "/body1/properties/disp_vol", 0);
+    double dof = prop(b, 1, "dof", 6.0), start = prop(b, 1, "dof_start", 1.0);
+    size_t ntot = b->ntot, n = b->n;
+    double a33 = 0.0;
+    if (dof >= 3 && start >= 1 && start - 1 + 2 < (double)ntot) {
+        double *A = NULL;
+        size_t na = 0;
+        hsize_t da[4] = {0, 0, 0, 0};
+        int ra = 0, save = b->r->max_messages, errs = b->r->errors;
+        b->r->max_messages = -1;
+        if (h5_read(b, "/body1/hydro_coeffs/added_mass/all", 0, &A, &na, da, &ra) == GW_OK &&
+            ra == 3 && da[1] == ntot && da[2] == n && da[0] >= 3) {
+            size_t J = (size_t)start - 1 + 2;
+            for (size_t f = 0; f < n; ++f) {
+                double v = fabs(A[(2 * ntot + J) * n + f]);
+                if (v > a33) a33 = v;
+            }
+        }
+        b->r->errors = errs;
+        b->r->max_messages = save;
+        free(A);
+    }
+    double c33 = fabs(h5_value(b, "/body1/hydro_coeffs/linear_restoring_stiffness", 14));
+    double rho = b->rho, g = b->g;
+    int mag = -1; /* -1 no evidence, 0 normalised, 1 dimensional */
+    char why[200] = "";
+    if (V > 0 && a33 > 0) {
+        double r = a33 / V;
+        mag = r > sqrt(rho);
+        snprintf(why, sizeof why, "A33 / disp_vol = %.4g (normalised about 1, dimensional about %g)",
+                 r, rho);
+        b->a->scaling = mag ? "dimensional by A33 / disp_vol" : "normalised by A33 / disp_vol";
+    } else if (a33 > 0 && c33 > 0) {
+        double q = a33 / pow(c33, 1.5), split = 0.3 / (pow(rho, 0.25) * pow(g, 0.75));
+        mag = q < split;
+        snprintf(why, sizeof why,
+                 "A33 / C33^1.5 = %.4g (normalised about 0.3, dimensional about %.3g)", q,
+                 0.3 / (sqrt(rho) * pow(g, 1.5)));
+        b->a->scaling = mag ? "dimensional by A33 / C33^1.5" : "normalised by A33 / C33^1.5";
+    } else if (V > 0 && c33 > 0) {
+        double r = c33 / pow(V, 2.0 / 3.0);
+        mag = r > sqrt(rho * g);
+        snprintf(why, sizeof why,
+                 "C33 / disp_vol^(2/3) = %.4g (normalised about 1, dimensional about %g)", r,
+                 rho * g);
+        b->a->scaling = mag ? "dimensional by C33 / disp_vol^(2/3)" : "normalised by C33 / disp_vol^(2/3)";
+    }
+    if (have) {
+        b->dimensional = flag;
+        b->a->scaling = flag ? "/simulation_parameters/scaled = 1" : "/simulation_parameters/scaled = 0";
+        gwi_reader_note(b->r, "/simulation_parameters/scaled = %d: the coefficients are %s", flag,
+                        flag ? "dimensional SI (read as they are)"
+                             : "normalised (multiplied by rho, rho*omega, rho*g)");
+        if (mag >= 0 && mag != flag)
+            gwi_reader_note(b->r, "warning: the flag says %s but %s: the flag is followed",
+                            flag ? "dimensional" : "normalised", why);
+    } else if (mag >= 0) {
+        b->dimensional = mag;
+        gwi_reader_note(b->r, "no /simulation_parameters/scaled: the coefficients are taken as %s "
+                              "from their order of magnitude, %s",
+                        mag ? "dimensional SI (read as they are)"
+                            : "normalised (multiplied by rho, rho*omega, rho*g)",
+                        why);
+    } else {
+        b->dimensional = 0;
+        b->a->scaling = "normalised (no flag, no evidence: WEC-Sim's convention)";
+        gwi_reader_note(b->r, "no /simulation_parameters/scaled and no heave added mass, restoring "
+                              "or displaced volume to judge by: the coefficients are taken as "
+                              "normalised (WEC-Sim's convention) and multiplied by rho, rho*omega, "
+                              "rho*g");
+    }
+    b->a->rescaled = !b->dimensional;
+    const gw_hydro_load_params *p = b->r->params;
+    if ((p->rho > 0 && p->rho != b->rho) || (p->g > 0 && p->g != b->g))
+        gwi_reader_note(b->r, "BEMIO states rho = %g, g = %g: those are used (the requested rho/g "
+                              "are not applied)",
+                        b->rho, b->g);
 }
 
 static double prop(bemio *b, int k, const char *name, double dflt)
@@ -227,6 +380,7 @@ static gw_status bemio_radiation(bemio *b, int k, size_t m, size_t start)
     snprintf(pa, sizeof pa, "/body%d/hydro_coeffs/added_mass/all", k);
     snprintf(pb, sizeof pb, "/body%d/hydro_coeffs/radiation_damping/all", k);
     snprintf(pi, sizeof pi, "/body%d/hydro_coeffs/added_mass/inf_freq", k);
+    double sa = b->dimensional ? 1.0 : b->rho;
     GWI_TRY(st, h5_read(b, pa, 1, &A, &na, da, &ra));
     GWI_TRY(st, h5_read(b, pb, 1, &B, &nbv, db, &rb));
     if (!shape_ok(b, "added_mass/all", k, ra, da, 3, m, b->ntot, b->n) ||
@@ -238,8 +392,8 @@ static gw_status bemio_radiation(bemio *b, int k, size_t m, size_t start)
             int J = b->gmode[j];
             for (size_t f = 0; f < b->n && J >= 0; ++f) {
                 size_t o = (i * b->ntot + j) * b->n + f;
-                GWI_TRY(st, gwi_acc_rad(b->a, 0, b->w[f], I, J, b->rho * A[o],
-                                        b->rho * b->w[f] * B[o]));
+                GWI_TRY(st, gwi_acc_rad(b->a, 0, b->w[f], I, J, sa * A[o],
+                                        sa * (b->dimensional ? 1.0 : b->w[f]) * B[o]));
             }
         }
     }
@@ -254,7 +408,7 @@ static gw_status bemio_radiation(bemio *b, int k, size_t m, size_t start)
         for (size_t j = 0; j < b->ntot; ++j)
             if (b->gmode[start + i] >= 0 && b->gmode[j] >= 0)
                 GWI_TRY(st, gwi_acc_ainf(b->a, 0, b->gmode[start + i], b->gmode[j],
-                                         b->rho * Ai[i * b->ntot + j]));
+                                         sa * Ai[i * b->ntot + j]));
 done:
     free(A);
     free(B);
@@ -274,7 +428,7 @@ static gw_status bemio_excitation(bemio *b, int k, size_t m, size_t start)
     snprintf(pr, sizeof pr, "/body%d/hydro_coeffs/excitation/re", k);
     snprintf(pm, sizeof pm, "/body%d/hydro_coeffs/excitation/im", k);
     snprintf(pc, sizeof pc, "/body%d/hydro_coeffs/linear_restoring_stiffness", k);
-    double rg = b->rho * b->g;
+    double rg = b->dimensional ? 1.0 : b->rho * b->g;
     if (b->nh > 0 && h5_exists(b->f, pr) && h5_exists(b->f, pm)) {
         GWI_TRY(st, h5_read(b, pr, 1, &re, &nr, dr, &rr));
         GWI_TRY(st, h5_read(b, pm, 1, &im, &ni, dm, &ri));
@@ -316,6 +470,7 @@ static gw_status bemio_read(bemio *b)
     gw_status st = GW_OK;
     GWI_TRY(st, bemio_parameters(b));
     GWI_TRY(st, bemio_bodies(b));
+    bemio_scaling(b);
     b->a->nbodies = b->nb;
     size_t start = 0;
     for (int k = 1; k <= b->nb; ++k) {
