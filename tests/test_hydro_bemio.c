@@ -65,7 +65,10 @@ typedef struct fixture_opts {
     int scaled;      /* -1: no /simulation_parameters/scaled; 0, 1: a double; 2: h5py's bool True */
     int dimensional; /* the values written are SI (else normalised by rho, rho w, rho g) */
     double disp_vol; /* /body<k>/properties/disp_vol when > 0 */
+    const char *code; /* /bem_data/code, NULL = none */
 } fixture_opts;
+
+static const char *const NAMES[NB] = {"float", "spar"};
 
 static void put_bool_enum(hid_t f, const char *path, signed char v)
 {
@@ -110,6 +113,7 @@ static void write_fixture_opts(const char *path, int deep, const fixture_opts *o
     } else if (o->scaled == 2) {
         put_bool_enum(f, "/simulation_parameters/scaled", 1);
     }
+    if (o->code) put_string(f, "/bem_data/code", o->code);
     double sA = o->dimensional ? RHO : 1.0, sX = o->dimensional ? RHO * G : 1.0;
     static double A[6 * NT * NF], B[6 * NT * NF], AI[6 * NT], XR[6 * NH * NF], XI[6 * NH * NF], C[36];
     for (int b = 0; b < NB; ++b) {
@@ -121,6 +125,8 @@ static void write_fixture_opts(const char *path, int deep, const fixture_opts *o
         put(f, p, 0, NULL, &six);
         snprintf(p, sizeof p, "/body%d/properties/dof_start", b + 1);
         put(f, p, 0, NULL, &start);
+        snprintf(p, sizeof p, "/body%d/properties/name", b + 1);
+        put_string(f, p, NAMES[b]);
         if (o->disp_vol > 0) {
             snprintf(p, sizeof p, "/body%d/properties/disp_vol", b + 1);
             put(f, p, 0, NULL, &o->disp_vol);
@@ -160,7 +166,7 @@ static void write_fixture_opts(const char *path, int deep, const fixture_opts *o
 
 static void write_fixture(const char *path, int deep)
 {
-    fixture_opts o = {-1, 0, 0.0};
+    fixture_opts o = {-1, 0, 0.0, NULL};
     write_fixture_opts(path, deep, &o);
 }
 
@@ -216,13 +222,13 @@ static void scaled_flag(void **state)
         fixture_opts o;
         const char *log;
     } cases[] = {
-        {{0, 0, 0.0}, "scaled = 0"},
-        {{1, 1, 0.0}, "scaled = 1"},
-        {{2, 1, 0.0}, "scaled = 1"},
-        {{-1, 1, 0.0}, "A33 / C33^1.5"},
-        {{-1, 0, 0.0}, "A33 / C33^1.5"},
-        {{-1, 1, 2.0}, "A33 / disp_vol"},
-        {{-1, 0, 2.0}, "A33 / disp_vol"},
+        {{0, 0, 0.0, NULL}, "scaled = 0"},
+        {{1, 1, 0.0, NULL}, "scaled = 1"},
+        {{2, 1, 0.0, NULL}, "scaled = 1"},
+        {{-1, 1, 0.0, NULL}, "A33 / C33^1.5"},
+        {{-1, 0, 0.0, NULL}, "A33 / C33^1.5"},
+        {{-1, 1, 2.0, NULL}, "A33 / disp_vol"},
+        {{-1, 0, 2.0, NULL}, "A33 / disp_vol"},
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; ++c) {
         char path[1024];
@@ -235,6 +241,101 @@ static void scaled_flag(void **state)
         assert_true(gw_test_log_contains(&lg, cases[c].o.dimensional ? "dimensional SI"
                                                                      : "normalised"));
     }
+}
+
+/* Issue 21 class 8: /bem_data/code = NEMOH. BEMIO's readNEMOH stores A and B
+   as (motion, force), so the fixture's non-symmetric an(i, j) written at
+   (i, j) is A of force j due to motion i: gw_bem must hold A[J][I] = an(I, J),
+   off-diagonal terms and the cross-body blocks included. The provenance
+   getters report what the file states. */
+static void nemoh_transposed(void **state)
+{
+    (void)state;
+    char path[1024];
+    snprintf(path, sizeof path, "%s/bemio_nemoh.h5", gw_test_tmp_dir());
+    fixture_opts o = {0, 0, 0.0, "NEMOH"};
+    write_fixture_opts(path, 1, &o);
+    gw_hydro_load_params p;
+    gw_hydro_load_params_init(&p);
+    gw_test_log lg;
+    memset(&lg, 0, sizeof lg);
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_bem *b = NULL;
+    gw_assert_ok(gw_bem_load(path, &p, &b));
+    assert_true(gw_test_log_contains(&lg, "read transposed"));
+    double A[36 * NF], B[36 * NF], ai[36];
+    for (int bi = 0; bi < NB; ++bi)
+        for (int bj = 0; bj < NB; ++bj) {
+            gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
+            gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
+            for (int r = 0; r < 6; ++r)
+                for (int c = 0; c < 6; ++c) {
+                    int I = 6 * bi + r, J = 6 * bj + c; /* force I, motion J */
+                    gw_assert_near(ai[6 * r + c], RHO * 0.5 * an(J, I, 0), 1e-14, 0);
+                    for (int k = 0; k < NF; ++k) {
+                        gw_assert_near(A[36 * k + 6 * r + c], RHO * an(J, I, k), 1e-14, 0);
+                        gw_assert_near(B[36 * k + 6 * r + c], RHO * wf(k) * bn(J, I, k), 1e-14, 0);
+                    }
+                }
+        }
+    /* the transposition is real: A12 (force 1, motion 2) differs from A21 */
+    gw_assert_ok(gw_bem_get_radiation(b, 0, 0, A, NULL));
+    assert_true(fabs(A[1] - A[6]) > 1.0);
+    const char *s = NULL, *v = NULL;
+    int rs = -1;
+    gw_assert_ok(gw_bem_get_solver(b, &s));
+    assert_string_equal(s, "NEMOH");
+    gw_assert_ok(gw_bem_get_writer(b, &s, &v));
+    assert_string_equal(s, "WEC-Sim BEMIO (writeBEMIOH5)");
+    assert_string_equal(v, "");
+    for (size_t k = 0; k < NB; ++k) {
+        gw_assert_ok(gw_bem_get_body_name(b, k, &s));
+        assert_string_equal(s, NAMES[k]);
+    }
+    gw_assert_status(gw_bem_get_body_name(b, NB, &s), GW_ESIZE);
+    gw_assert_ok(gw_bem_get_rescaled(b, &rs, &s));
+    assert_int_equal(rs, 1);
+    assert_string_equal(s, "/simulation_parameters/scaled = 0");
+    gw_assert_ok(gw_bem_get_format(b, &s));
+    assert_string_equal(s, "WEC-Sim BEMIO .h5");
+    gw_bem_free(b);
+    /* without the code the same file reads untransposed (as WAMIT data) */
+    hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Ldelete(f, "/bem_data/code", H5P_DEFAULT);
+    H5Fclose(f);
+    gw_assert_ok(gw_bem_load(path, NULL, &b));
+    gw_assert_ok(gw_bem_get_radiation(b, 0, 1, A, NULL));
+    gw_assert_near(A[6 * 0 + 1], RHO * an(0, 7, 0), 1e-14, 0);
+    gw_assert_status(gw_bem_get_solver(b, &s), GW_ESTATE);
+    gw_bem_free(b);
+}
+
+/* Issue 21 class 9: the pre-1.0 bemio layout (/body0/hydro/am) is named, not
+   reported as a broken Capytaine dataset. */
+static void pre10_layout(void **state)
+{
+    (void)state;
+    char path[1024];
+    snprintf(path, sizeof path, "%s/bemio_pre10.h5", gw_test_tmp_dir());
+    hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    double v[6 * 6 * 4] = {1.0};
+    hsize_t d[3] = {6, 6, 4};
+    put(f, "/body0/hydro/am/all", 3, d, v);
+    put(f, "/body0/hydro/rd/all", 3, d, v);
+    H5Fclose(f);
+    gw_hydro_load_params p;
+    gw_hydro_load_params_init(&p);
+    gw_test_log lg;
+    memset(&lg, 0, sizeof lg);
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_bem *b = NULL;
+    gw_assert_status(gw_bem_load(path, &p, &b), GW_EUNSUP);
+    assert_null(b);
+    assert_true(gw_test_log_contains(&lg, "pre-1.0 bemio"));
+    assert_true(gw_test_log_contains(&lg, "/body0/hydro/am found"));
+    assert_false(gw_test_log_contains(&lg, "Capytaine"));
 }
 
 static void round_trip(void **state)
@@ -335,7 +436,8 @@ static void wrong_shape(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(round_trip), cmocka_unit_test(wrong_shape),
-                                       cmocka_unit_test(scaled_flag)};
+                                       cmocka_unit_test(scaled_flag), cmocka_unit_test(nemoh_transposed),
+                                       cmocka_unit_test(pre10_layout)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
 

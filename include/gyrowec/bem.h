@@ -123,6 +123,62 @@ GW_API gw_status gw_bem_get_excitation(const gw_bem *b, size_t body, size_t head
 GW_API gw_status gw_bem_get_fluid(const gw_bem *b, double *rho, double *g, double *depth);
 
 /**
+ * @name What a conversion is checked with (v0.3)
+ * Borrowed strings stay valid until gw_bem_free; all may be called from
+ * several threads at once.
+ * @{
+ */
+
+/**
+ * @brief Name of a body as the file states it (BEMIO /body<k>/properties/name,
+ *        WAMIT's geometry file names, Capytaine's body_name, gw_bem_create's).
+ * @param body 0-based.
+ * @param name receives a NUL-terminated string owned by b.
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (body >= Nb); GW_ESTATE (the file
+ *         names no body). *name untouched on failure.
+ */
+GW_API gw_status gw_bem_get_body_name(const gw_bem *b, size_t body, const char **name);
+
+/**
+ * @brief The format read, as gw_hydro_source_format names it ("WAMIT .out",
+ *        "WEC-Sim BEMIO .h5", ...; "arrays" for gw_bem_create).
+ * @return GW_OK; GW_EINVAL (NULL).
+ */
+GW_API gw_status gw_bem_get_format(const gw_bem *b, const char **format);
+
+/**
+ * @brief The program that wrote the file and its version, as the file states
+ *        them: "WAMIT" and "7.2(x64)" from a .out banner; "bemio (Python)" and
+ *        /bemio_information/version; "WEC-Sim BEMIO (writeBEMIOH5)" (no
+ *        version: recognised by its layout); "gyrowec" and its version for
+ *        files gw_bem_write_h5 wrote. "" where one of the two is not stated.
+ * @param writer, version each may be NULL.
+ * @return GW_OK; GW_EINVAL (b NULL); GW_ESTATE (the file states neither).
+ */
+GW_API gw_status gw_bem_get_writer(const gw_bem *b, const char **writer, const char **version);
+
+/**
+ * @brief The BEM solver that computed the data: "WAMIT", "NEMOH", "AQWA",
+ *        "Capytaine" for native files, /bem_data/code for BEMIO files.
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESTATE (not known: a CSV, a BEMIO file
+ *         without /bem_data/code, gw_bem_create).
+ */
+GW_API gw_status gw_bem_get_solver(const gw_bem *b, const char **solver);
+
+/**
+ * @brief Whether the file's values were normalised and scaled to SI on
+ *        reading (WAMIT: rho, g, ULEN; BEMIO with scaled = 0: rho, rho*omega,
+ *        rho*g), and what decided it (for BEMIO files without the scaled
+ *        flag: the order of magnitude, e.g. "dimensional by A33 / C33^1.5").
+ * @param rescaled receives 1 (scaled here) or 0 (SI in the file); may be NULL.
+ * @param basis    receives a static string; may be NULL.
+ * @return GW_OK; GW_EINVAL (b NULL).
+ */
+GW_API gw_status gw_bem_get_rescaled(const gw_bem *b, int *rescaled, const char **basis);
+
+/** @} */
+
+/**
  * @brief One DOF pair of one body as a gw_hydro (what gw_hydro_load returns).
  * @param body    0-based body index.
  * @param dof_i, dof_j 1..6 (surge, sway, heave, roll, pitch, yaw).

@@ -482,6 +482,12 @@ gw_status gwi_acc_finish(gwi_acc *a, gw_bem **out)
     b->scaling = a->scaling ? a->scaling
                  : a->rescaled ? "normalised in the format (scaled to SI)"
                                : "dimensional SI in the format";
+    if (!a->solver[0] && a->format) { /* the solver a native format implies */
+        static const char *const fam[] = {"NEMOH", "AQWA", "Capytaine", "WAMIT"};
+        for (size_t k = 0; k < sizeof fam / sizeof fam[0]; ++k)
+            if (strncmp(a->format, fam[k], strlen(fam[k])) == 0)
+                gwi_acc_text(a->solver, sizeof a->solver, fam[k]);
+    }
     memcpy(b->writer, a->writer, sizeof b->writer);
     memcpy(b->version, a->version, sizeof b->version);
     memcpy(b->solver, a->solver, sizeof b->solver);
@@ -621,6 +627,47 @@ gw_status gw_bem_get_fluid(const gw_bem *b, double *rho, double *g, double *dept
     if (rho) *rho = b->rho;
     if (g) *g = b->g;
     if (depth) *depth = b->depth;
+    return GW_OK;
+}
+
+gw_status gw_bem_get_body_name(const gw_bem *b, size_t body, const char **name)
+{
+    if (!b || !name) return GW_EINVAL;
+    if (body >= b->nb) return GW_ESIZE;
+    if (!b->names || !b->names[body] || !b->names[body][0]) return GW_ESTATE;
+    *name = b->names[body];
+    return GW_OK;
+}
+
+gw_status gw_bem_get_format(const gw_bem *b, const char **format)
+{
+    if (!b || !format) return GW_EINVAL;
+    *format = b->format ? b->format : "arrays";
+    return GW_OK;
+}
+
+gw_status gw_bem_get_writer(const gw_bem *b, const char **writer, const char **version)
+{
+    if (!b) return GW_EINVAL;
+    if (!b->writer[0] && !b->version[0]) return GW_ESTATE;
+    if (writer) *writer = b->writer;
+    if (version) *version = b->version;
+    return GW_OK;
+}
+
+gw_status gw_bem_get_solver(const gw_bem *b, const char **solver)
+{
+    if (!b || !solver) return GW_EINVAL;
+    if (!b->solver[0]) return GW_ESTATE;
+    *solver = b->solver;
+    return GW_OK;
+}
+
+gw_status gw_bem_get_rescaled(const gw_bem *b, int *rescaled, const char **basis)
+{
+    if (!b) return GW_EINVAL;
+    if (rescaled) *rescaled = b->rescaled;
+    if (basis) *basis = b->scaling ? b->scaling : "dimensional SI in the format";
     return GW_OK;
 }
 

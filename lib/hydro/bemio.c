@@ -39,8 +39,12 @@ typedef struct bemio {
     int nb;
     double rho, g;
     int *gmode; /* global DOF index -> 0-based mode, -1 for generalised modes */
+    int transposed;  /* NEMOH through BEMIO: A, B rows are the motion, columns the force */
     int dimensional; /* 1: values are SI as stored; 0: normalised (A/rho, B/(rho w), X and C/(rho g)) */
 } bemio;
+
+static double prop(bemio *b, int k, const char *name, double dflt);
+static double h5_value(bemio *b, const char *path, size_t i);
 
 /* Does every component of path exist? */
 static int h5_exists(hid_t f, const char *path)
@@ -128,6 +132,117 @@ static gw_status h5_scalar(bemio *b, const char *path, double *out)
     return st;
 }
 
+/* The text of a string dataset (fixed length or variable length, scalar or
+   one element) or, with attr, of that attribute of the object at path.
+   1 = read into out (NUL-terminated, truncated to cap). */
+static int h5_text(hid_t f, const char *path, const char *attr, char *out, size_t cap)
+{
+    int ok = 0;
+    hid_t o = -1, ty = -1, sp = -1, mt = -1;
+    out[0] = '\0';
+    if (cap < 2 || !h5_exists(f, path)) return 0;
+    if (attr) {
+        if (H5Aexists_by_name(f, path, attr, H5P_DEFAULT) <= 0) return 0;
+        o = H5Aopen_by_name(f, path, attr, H5P_DEFAULT, H5P_DEFAULT);
+        ty = o >= 0 ? H5Aget_type(o) : -1;
+        sp = o >= 0 ? H5Aget_space(o) : -1;
+    } else {
+        hid_t ob = H5Oopen(f, path, H5P_DEFAULT);
+        int isd = ob >= 0 && H5Iget_type(ob) == H5I_DATASET;
+        if (ob >= 0) H5Oclose(ob);
+        if (!isd) return 0;
+        o = H5Dopen2(f, path, H5P_DEFAULT);
+        ty = o >= 0 ? H5Dget_type(o) : -1;
+        sp = o >= 0 ? H5Dget_space(o) : -1;
+    }
+    if (o < 0 || ty < 0 || sp < 0 || H5Tget_class(ty) != H5T_STRING ||
+        H5Sget_simple_extent_npoints(sp) != 1)
+        goto done;
+    mt = H5Tcopy(H5T_C_S1);
+    if (mt < 0) goto done;
+    if (H5Tis_variable_str(ty) > 0) {
+        char *v = NULL;
+        if (H5Tset_size(mt, H5T_VARIABLE) < 0) goto done;
+        herr_t e = attr ? H5Aread(o, mt, &v) : H5Dread(o, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v);
+        if (e >= 0 && v) {
+            size_t l = strlen(v);
+            if (l >= cap) l = cap - 1;
+            memcpy(out, v, l);
+            out[l] = '\0';
+            ok = 1;
+        }
+        if (e >= 0) H5Dvlen_reclaim(mt, sp, H5P_DEFAULT, &v);
+    } else {
+        size_t sz = H5Tget_size(ty);
+        char *v = sz > 0 && sz < 65536 ? calloc(sz + 1, 1) : NULL;
+        if (!v || H5Tset_size(mt, sz + 1) < 0) {
+            free(v);
+            goto done;
+        }
+        herr_t e = attr ? H5Aread(o, mt, v) : H5Dread(o, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
+        if (e >= 0) {
+            v[sz] = '\0';
+            size_t l = strlen(v);
+            if (l >= cap) l = cap - 1;
+            memcpy(out, v, l);
+            out[l] = '\0';
+            ok = 1;
+        }
+        free(v);
+    }
+done:
+    if (mt >= 0) H5Tclose(mt);
+    if (sp >= 0) H5Sclose(sp);
+    if (ty >= 0) H5Tclose(ty);
+    if (o >= 0) (attr ? H5Aclose(o) : H5Dclose(o));
+    return ok;
+}
+
+/* Who wrote the file, from what: /bem_data/code (the BEM solver), the
+   Python bemio's /bemio_information/version, gyrowec's root attributes;
+   MATLAB's writeBEMIOH5 states no version (its layout is recognised). NEMOH
+   data went through BEMIO's readNEMOH, which stores A and B as (motion,
+   force): read transposed. */
+static void bemio_origin(bemio *b)
+{
+    char t[256];
+    gwi_acc *a = b->a;
+    if (h5_text(b->f, "/bem_data/code", NULL, t, sizeof t)) {
+        gwi_acc_text(a->solver, sizeof a->solver, t);
+        if (strncmp(a->solver, "NEMOH", 5) == 0 || strncmp(a->solver, "Nemoh", 5) == 0 ||
+            strncmp(a->solver, "nemoh", 5) == 0) {
+            b->transposed = 1;
+            gwi_reader_note(b->r, "/bem_data/code = %s: BEMIO's NEMOH reader stores added mass "
+                                  "and damping as (motion, force); read transposed to (force, "
+                                  "motion)",
+                            a->solver);
+        }
+    }
+    if (h5_text(b->f, "/", "writer", t, sizeof t)) {
+        gwi_acc_text(a->writer, sizeof a->writer, t);
+        if (h5_text(b->f, "/", "writer_version", t, sizeof t))
+            gwi_acc_text(a->version, sizeof a->version, t);
+    } else if (h5_exists(b->f, "/bemio_information/version")) {
+        gwi_acc_text(a->writer, sizeof a->writer, "bemio (Python)");
+        if (h5_text(b->f, "/bemio_information/version", NULL, t, sizeof t))
+            gwi_acc_text(a->version, sizeof a->version, t);
+        else {
+            double v = h5_value(b, "/bemio_information/version", 0);
+            snprintf(t, sizeof t, "%g", v);
+            gwi_acc_text(a->version, sizeof a->version, t);
+        }
+    } else if (h5_exists(b->f, "/simulation_parameters/scaled") &&
+               h5_exists(b->f, "/body1/properties/dof_start")) {
+        gwi_acc_text(a->writer, sizeof a->writer, "WEC-Sim BEMIO (writeBEMIOH5)");
+    }
+    for (int k = 1; k <= b->nb; ++k) {
+        char path[96];
+        snprintf(path, sizeof path, "/body%d/properties/name", k);
+        if (h5_text(b->f, path, NULL, t, sizeof t) && t[0])
+            if (gwi_acc_body_name(a, (size_t)k - 1, t) != GW_OK) break;
+    }
+}
+
 /* Simulation parameters: frequencies, headings, rho, g, depth. */
 static gw_status bemio_parameters(bemio *b)
 {
@@ -152,7 +267,6 @@ done:
     return st;
 }
 
-static double prop(bemio *b, int k, const char *name, double dflt);
 
 /* A scalar flag of any HDF5 class a writer uses for it: float, integer, h5py's
    bool (an enum of int8) or a string ("True"/"False", "1"/"0"). 1 = read. */
@@ -392,7 +506,8 @@ static gw_status bemio_radiation(bemio *b, int k, size_t m, size_t start)
             int J = b->gmode[j];
             for (size_t f = 0; f < b->n && J >= 0; ++f) {
                 size_t o = (i * b->ntot + j) * b->n + f;
-                GWI_TRY(st, gwi_acc_rad(b->a, 0, b->w[f], I, J, sa * A[o],
+                GWI_TRY(st, gwi_acc_rad(b->a, 0, b->w[f], b->transposed ? J : I,
+                                        b->transposed ? I : J, sa * A[o],
                                         sa * (b->dimensional ? 1.0 : b->w[f]) * B[o]));
             }
         }
@@ -407,7 +522,8 @@ static gw_status bemio_radiation(bemio *b, int k, size_t m, size_t start)
     for (size_t i = 0; i < m && i < 6; ++i)
         for (size_t j = 0; j < b->ntot; ++j)
             if (b->gmode[start + i] >= 0 && b->gmode[j] >= 0)
-                GWI_TRY(st, gwi_acc_ainf(b->a, 0, b->gmode[start + i], b->gmode[j],
+                GWI_TRY(st, gwi_acc_ainf(b->a, 0, b->transposed ? b->gmode[j] : b->gmode[start + i],
+                                         b->transposed ? b->gmode[start + i] : b->gmode[j],
                                          sa * Ai[i * b->ntot + j]));
 done:
     free(A);
@@ -471,6 +587,7 @@ static gw_status bemio_read(bemio *b)
     GWI_TRY(st, bemio_parameters(b));
     GWI_TRY(st, bemio_bodies(b));
     bemio_scaling(b);
+    bemio_origin(b);
     b->a->nbodies = b->nb;
     size_t start = 0;
     for (int k = 1; k <= b->nb; ++k) {
@@ -507,7 +624,18 @@ gw_status gwi_read_bemio(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
         gwi_reader_error(r, GW_EPARSE, 0, 0, "not a readable HDF5 file");
         st = GW_EPARSE;
     } else {
-        st = bemio_read(&b);
+        if (!h5_exists(b.f, "/simulation_parameters") && h5_exists(b.f, "/body0")) {
+            a->format = "bemio .h5 (pre-1.0 layout)";
+            gwi_reader_error(r, GW_EUNSUP, 0, 0,
+                             "a pre-1.0 bemio .h5 (groups /body0/hydro/..., the Python bemio's "
+                             "layout before v1.0%s): not read; gyrowec reads the WEC-Sim BEMIO "
+                             "layout (/simulation_parameters, /body1/hydro_coeffs/...): "
+                             "re-export the BEM output with WEC-Sim's BEMIO (writeBEMIOH5)",
+                             h5_exists(b.f, "/body0/hydro/am") ? ", /body0/hydro/am found" : "");
+            st = GW_EUNSUP;
+        } else {
+            st = bemio_read(&b);
+        }
         H5Fclose(b.f);
     }
     free(b.w);

@@ -68,15 +68,24 @@ static size_t head_len(size_t len) { return len < 8192 ? len : 8192; }
 
 static int det_empty(const char *buf, size_t len) { (void)buf; return len == 0; }
 
-/* An HDF5 file naming the BEMIO group /simulation_parameters (NetCDF-4
-   files are HDF5 too: they go to the Capytaine reader). */
+static int contains_bytes(const char *buf, size_t len, const char *key)
+{
+    size_t m = strlen(key);
+    for (size_t i = 0; i + m <= len; ++i)
+        if (buf[i] == key[0] && memcmp(buf + i, key, m) == 0) return 1;
+    return 0;
+}
+
+/* An HDF5 file naming the BEMIO group /simulation_parameters, or one of the
+   pre-1.0 bemio layout (/body0/hydro/..., refused with its name by the BEMIO
+   reader) that is no NetCDF dataset of Capytaine (NetCDF-4 files are HDF5
+   too: they go to the Capytaine reader). */
 static int det_bemio(const char *buf, size_t len)
 {
-    static const char key[] = "simulation_parameters";
     if (len < 8 || memcmp(buf, "\x89HDF\r\n\x1a\n", 8) != 0) return 0;
-    for (size_t i = 0; i + sizeof key - 1 <= len; ++i)
-        if (buf[i] == 's' && memcmp(buf + i, key, sizeof key - 1) == 0) return 1;
-    return 0;
+    if (contains_bytes(buf, len, "simulation_parameters")) return 1;
+    return contains_bytes(buf, len, "body0") && contains_bytes(buf, len, "hydro") &&
+           !contains_bytes(buf, len, "radiating_dof") && !contains_bytes(buf, len, "_NCProperties");
 }
 
 static int det_netcdf(const char *buf, size_t len)

@@ -285,6 +285,9 @@ gw_status gwi_read_wamit_numeric(gwi_reader *r, const char *buf, size_t len, gwi
     sc.depth = NAN;
     gw_status st = GW_OK;
     a->format = "WAMIT numeric (.1/.3/.hst)";
+    a->rescaled = 1;
+    a->scaling = "WAMIT nondimensional (scaled by rho, g, ULEN)";
+    gwi_acc_text(a->solver, sizeof a->solver, "WAMIT");
     char *pout = gwi_path_with_ext(r->path, ".out");
     char *p3 = gwi_path_with_ext(r->path, ".3");
     char *phst = gwi_path_with_ext(r->path, ".hst");
@@ -508,6 +511,64 @@ static gw_status out_line(out_state *o, const char *s, const char *e, size_t lin
     return GW_OK; /* period table, RAOs, drift forces are not read */
 }
 
+/* Last blank-separated token of [s, e) into out. */
+static void last_token(const char *s, const char *e, char *out, size_t cap)
+{
+    while (e > s && (e[-1] == ' ' || e[-1] == '\r' || e[-1] == '\t')) --e;
+    const char *t = e;
+    while (t > s && t[-1] != ' ' && t[-1] != '\t') --t;
+    char buf[256];
+    size_t l = (size_t)(e - t) < sizeof buf - 1 ? (size_t)(e - t) : sizeof buf - 1;
+    memcpy(buf, t, l);
+    buf[l] = '\0';
+    gwi_acc_text(out, cap, buf);
+}
+
+/* Provenance of a .out: the "WAMIT  Version x.y" banner and the body names
+   of "Input from Geometric Data File(s):" (gw_bem_get_writer, _body_name). */
+static void out_origin(const char *buf, size_t len, gwi_acc *a)
+{
+    const char *end = buf + len, *head = buf + (len < 8192 ? len : 8192);
+    gwi_acc_text(a->solver, sizeof a->solver, "WAMIT");
+    gwi_acc_text(a->writer, sizeof a->writer, "WAMIT");
+    const char *v = gwi_find(buf, head, "Version");
+    if (v) {
+        const char *s = v + 7, *e = s;
+        while (s < head && *s == ' ') ++s;
+        e = s;
+        while (e < head && *e != ' ' && *e != '\n' && *e != '\r') ++e;
+        char t[64];
+        size_t l = (size_t)(e - s) < sizeof t - 1 ? (size_t)(e - s) : sizeof t - 1;
+        memcpy(t, s, l);
+        t[l] = '\0';
+        gwi_acc_text(a->version, sizeof a->version, t);
+    }
+    const char *g = gwi_find(buf, end, "Input from Geometric Data File");
+    if (!g || g + 32 > end) return;
+    const char *eol = memchr(g, '\n', (size_t)(end - g));
+    if (!eol) eol = end;
+    if (g[30] == ':') { /* one body: the name on this line */
+        char nm[256];
+        last_token(g + 31, eol, nm, sizeof nm);
+        if (nm[0]) gwi_acc_body_name(a, 0, nm);
+        return;
+    }
+    /* several: "N=  k  name" lines follow */
+    const char *s = eol + 1;
+    for (int k = 0, lines = 0; s < end && lines < 40; ++lines) {
+        const char *e = memchr(s, '\n', (size_t)(end - s));
+        if (!e) e = end;
+        const char *n = gwi_find(s, e, "N=");
+        if (n) {
+            char nm[256];
+            last_token(n, e, nm, sizeof nm);
+            if (nm[0] && gwi_acc_body_name(a, (size_t)k, nm) != GW_OK) return;
+            ++k;
+        }
+        s = e + 1;
+    }
+}
+
 gw_status gwi_read_wamit_out(gwi_reader *r, const char *buf, size_t len, gwi_acc *a)
 {
     wamit_scale sc;
@@ -515,6 +576,9 @@ gw_status gwi_read_wamit_out(gwi_reader *r, const char *buf, size_t len, gwi_acc
     sc.depth = NAN;
     a->format = "WAMIT .out";
     a->what_x = "the .out";
+    a->rescaled = 1;
+    a->scaling = "WAMIT nondimensional (scaled by rho, g, ULEN)";
+    out_origin(buf, len, a);
     scan_out_header(r, buf, len, &sc);
     finish_scale(r, &sc, a);
     if (!sc.have_file_g) gwi_reader_note(r, "no 'Gravity:' in the header: g = %g", sc.g);
