@@ -51,6 +51,52 @@ typedef struct gw_bem gw_bem;
  */
 GW_API gw_status gw_bem_load(const char *path, const gw_hydro_load_params *p, gw_bem **out);
 
+/**
+ * Caller arrays for gw_bem_create (v0.3): SI, e^{+iwt}, per metre of wave
+ * amplitude, the layout the getters use across all bodies. Modes are
+ * m = 6 * body + dof - 1 (0-based), Nm = 6 Nb. Fill with gw_bem_arrays_init.
+ */
+typedef struct gw_bem_arrays {
+    size_t struct_size;        /**< sizeof(gw_bem_arrays), set by init */
+    size_t n_bodies;           /**< Nb, 1..1000 */
+    size_t n_frequencies;      /**< n >= GW_HYDRO_MIN_POINTS */
+    const double *omega;       /**< n [rad/s]: finite, > 0, strictly increasing */
+    const double *added_mass;  /**< n x Nm x Nm, [f*Nm*Nm + i*Nm + j]: force mode i, motion mode j */
+    const double *damping;     /**< same layout, [N s/m], [N s], [N m s/rad] */
+    const double *a_inf;       /**< Nm x Nm [i*Nm + j], or NULL (none) */
+    const double *restoring;   /**< Nb x 36 [body*36 + 6*(i-1) + (j-1)], or NULL (none) */
+    size_t n_headings;         /**< nh; 0 = no excitation */
+    const double *headings;    /**< nh [rad], distinct; NULL when nh = 0 */
+    const double *exc_re;      /**< nh x n x Nm [(k*n + f)*Nm + i], or NULL when nh = 0 */
+    const double *exc_im;      /**< same layout */
+    double rho, g;             /**< [kg/m^3], [m/s^2]: both > 0, or both 0 (not stated; default) */
+    double depth;              /**< [m] > 0, INFINITY (deep) or NAN (not stated; default) */
+    const char *const *body_names; /**< Nb strings (copied, at most 255 bytes), or NULL */
+} gw_bem_arrays;
+
+/**
+ * @brief Defaults: every pointer NULL, counts 0, rho = g = 0, depth NAN.
+ * @return GW_OK; GW_EINVAL (NULL).
+ */
+GW_API gw_status gw_bem_arrays_init(gw_bem_arrays *a);
+
+/**
+ * @brief Build a gw_bem from arrays a program holds in memory (copied), so
+ *        the getters, gw_bem_pair, gw_radfit_identify_body and
+ *        gw_bem_write_h5 work on them as on a loaded file. Every pair is
+ *        present (zeros where the caller has none); gw_bem_get_format says
+ *        "arrays", gw_bem_get_rescaled 0. (One DOF pair: gw_hydro_create.)
+ * @param arrays see gw_bem_arrays; struct_size as set by gw_bem_arrays_init.
+ * @param out receives the new object; untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL, bad struct_size, a required array NULL,
+ *         omega not > 0 increasing, repeated heading, excitation given with
+ *         n_headings = 0 or the reverse, rho/g negative or only one of them,
+ *         depth <= 0, a NULL body name); GW_ESIZE (Nb, n or nh out of range,
+ *         more than 2^25 values per array); GW_ENONFINITE (NaN/Inf in an
+ *         array, rho or g); GW_ENOMEM.
+ */
+GW_API gw_status gw_bem_create(const gw_bem_arrays *arrays, gw_bem **out);
+
 /** @brief Number of bodies Nb (0 for NULL). Cannot fail. */
 GW_API size_t gw_bem_bodies(const gw_bem *b);
 

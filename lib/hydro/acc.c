@@ -5,6 +5,7 @@
  * restoring per body, excitation per mode and heading, fluid properties.
  */
 #include "acc.h"
+#include "common/gw_internal.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -534,6 +535,138 @@ gw_status gwi_acc_push_hydro(gwi_acc *a, const gw_hydro *h, int di, int dj)
     if (h->has_restoring) GWI_TRY(st, gwi_acc_rest(a, 0, di - 1, dj - 1, h->restoring));
 done:
     return st;
+}
+
+/* ---- from caller arrays ---------------------------------------------------- */
+
+gw_status gw_bem_arrays_init(gw_bem_arrays *a)
+{
+    if (!a) return GW_EINVAL;
+    memset(a, 0, sizeof *a);
+    a->struct_size = sizeof *a;
+    a->rho = 0.0;
+    a->g = 0.0;
+    a->depth = NAN;
+    return GW_OK;
+}
+
+static int finite_all(size_t n, const double *x)
+{
+    for (size_t i = 0; i < n; ++i)
+        if (!isfinite(x[i])) return 0;
+    return 1;
+}
+
+/* Everything gw_bem_create checks, before anything is allocated. */
+static gw_status arrays_check(const gw_bem_arrays *p)
+{
+    size_t nb = p->n_bodies, n = p->n_frequencies, nh = p->n_headings;
+    if (nb == 0 || nb > 1000) return GW_ESIZE;
+    size_t nm = 6 * nb;
+    if (n < GW_HYDRO_MIN_POINTS || n > GWI_BEM_MAX_VALUES / (nm * nm)) return GW_ESIZE;
+    if (nh > GWI_MAX_HEADINGS * 64 || (nh && nh > GWI_BEM_MAX_VALUES / (n * nm))) return GW_ESIZE;
+    if (!p->omega || !p->added_mass || !p->damping) return GW_EINVAL;
+    if ((p->exc_re == NULL) != (p->exc_im == NULL)) return GW_EINVAL;
+    if (nh > 0 && (!p->headings || !p->exc_re)) return GW_EINVAL;
+    if (nh == 0 && (p->headings || p->exc_re)) return GW_EINVAL; /* n_headings forgotten */
+    if (!finite_all(n, p->omega) || !finite_all(n * nm * nm, p->added_mass) ||
+        !finite_all(n * nm * nm, p->damping))
+        return GW_ENONFINITE;
+    if (p->a_inf && !finite_all(nm * nm, p->a_inf)) return GW_ENONFINITE;
+    if (p->restoring && !finite_all(36 * nb, p->restoring)) return GW_ENONFINITE;
+    if (nh > 0 && (!finite_all(nh, p->headings) || !finite_all(nh * n * nm, p->exc_re) ||
+                   !finite_all(nh * n * nm, p->exc_im)))
+        return GW_ENONFINITE;
+    if (!(p->omega[0] > 0.0)) return GW_EINVAL;
+    for (size_t k = 1; k < n; ++k)
+        if (!(p->omega[k] > p->omega[k - 1])) return GW_EINVAL;
+    for (size_t k = 0; k < nh; ++k)
+        for (size_t q = 0; q < k; ++q)
+            if (p->headings[q] == p->headings[k]) return GW_EINVAL;
+    if (!isfinite(p->rho) || !isfinite(p->g)) return GW_ENONFINITE;
+    if (p->rho < 0.0 || p->g < 0.0 || ((p->rho > 0.0) != (p->g > 0.0))) return GW_EINVAL;
+    if (!isnan(p->depth) && !(p->depth > 0.0)) return GW_EINVAL;
+    if (p->body_names)
+        for (size_t k = 0; k < nb; ++k)
+            if (!p->body_names[k]) return GW_EINVAL;
+    return GW_OK;
+}
+
+gw_status gw_bem_create(const gw_bem_arrays *arrays, gw_bem **out)
+{
+    gw_bem_arrays pc;
+    if (!arrays || !out) return GW_EINVAL;
+    gw_bem_arrays_init(&pc);
+    gw_status st = gwi_struct_in(&pc, sizeof pc, arrays, GWI_LAYOUT_SAME(gw_bem_arrays));
+    if (st != GW_OK) return st;
+    const gw_bem_arrays *p = &pc;
+    st = arrays_check(p);
+    if (st != GW_OK) return st;
+    size_t nb = p->n_bodies, nm = 6 * nb, n = p->n_frequencies, nh = p->n_headings;
+    gwi_acc a;
+    gwi_acc_init(&a, NULL, "arrays");
+    gw_bem *b = calloc(1, sizeof *b);
+    double *heads = nh ? malloc(nh * sizeof *heads) : NULL;
+    if (!b || (nh && !heads)) {
+        free(b);
+        free(heads);
+        return GW_ENOMEM;
+    }
+    for (size_t k = 0; k < nh; ++k) heads[k] = p->headings[k] * 180.0 / M_PI;
+    a.heads = heads;
+    a.nh = a.caph = nh;
+    b->format = "arrays";
+    b->headings_known = 1;
+    b->nb = nb;
+    b->nm = nm;
+    b->n = n;
+    b->omega = malloc(n * sizeof *b->omega);
+    if (!b->omega) GWI_TRY(st, GW_ENOMEM);
+    memcpy(b->omega, p->omega, n * sizeof *b->omega);
+    GWI_TRY(st, alloc_bem(&a, b)); /* sizes checked above: only GW_ENOMEM */
+    memcpy(b->A, p->added_mass, n * nm * nm * sizeof *b->A);
+    memcpy(b->B, p->damping, n * nm * nm * sizeof *b->B);
+    memset(b->has_rad, 1, nm * nm);
+    if (p->a_inf) {
+        memcpy(b->ainf, p->a_inf, nm * nm * sizeof *b->ainf);
+        memset(b->has_ainf, 1, nm * nm);
+    }
+    if (p->restoring) {
+        memcpy(b->C, p->restoring, 36 * nb * sizeof *b->C);
+        memset(b->has_c, 1, nb);
+    }
+    if (nh) {
+        memcpy(b->xr, p->exc_re, nh * n * nm * sizeof *b->xr);
+        memcpy(b->xi, p->exc_im, nh * n * nm * sizeof *b->xi);
+        memset(b->has_x, 1, nh * nm);
+        for (size_t k = 0; k < nh; ++k) b->head_rad[k] = p->headings[k];
+    }
+    b->has_fluid = p->rho > 0.0;
+    b->rho = p->rho;
+    b->g = p->g;
+    b->depth = p->depth;
+    b->rescaled = 0;
+    b->scaling = "SI arrays (gw_bem_create)";
+    if (p->body_names) {
+        b->names = calloc(nb, sizeof *b->names);
+        if (!b->names) GWI_TRY(st, GW_ENOMEM);
+        for (size_t k = 0; k < nb; ++k) {
+            char t[256];
+            gwi_acc_text(t, sizeof t, p->body_names[k]);
+            size_t l = strlen(t);
+            b->names[k] = malloc(l + 1);
+            if (!b->names[k]) GWI_TRY(st, GW_ENOMEM);
+            memcpy(b->names[k], t, l + 1);
+        }
+    }
+done:
+    gwi_acc_free(&a);
+    if (st != GW_OK) {
+        gw_bem_free(b);
+        return st;
+    }
+    *out = b;
+    return GW_OK;
 }
 
 /* ---- getters -------------------------------------------------------------- */
