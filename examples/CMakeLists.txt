@@ -40,4 +40,10 @@ if(TARGET hydro_info)
                    $<TARGET_FILE:hydro_info> "${GW_DATA_DIR}")
   set_tests_properties(example_hydro_info_whole_body PROPERTIES LABELS "examples;radfit"
     ENVIRONMENT "OPENBLAS_NUM_THREADS=1" TIMEOUT 120 SKIP_RETURN_CODE 77)
+  # --export-h5, then the export read back: the same pair table (issue 21)
+  add_test(NAME example_hydro_info_export
+           COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/tests/hydro_info_export.sh"
+                   $<TARGET_FILE:hydro_info> "${GW_DATA_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(example_hydro_info_export PROPERTIES LABELS "examples;hydro"
+    TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()

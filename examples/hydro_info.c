@@ -8,6 +8,7 @@
 #include <gyrowec/gyrowec.h>
 #include <gyrowec/bem.h>
 
+#include "gw_example.h"
 #include "gw_example_mimo.h"
 
 #include <math.h>
@@ -50,6 +51,10 @@ static void usage(const char *prog)
            "                    or all (default all)\n"
            "  --r2 X            R^2 of A and B to accept an order (default 0.99)\n"
            "  --verbose         print the fit log (stderr)\n"
+           "  --export-h5 FILE  write the whole file as a WEC-Sim BEMIO .h5 (scaled = 0,\n"
+           "                    A/rho, B/(rho w), X and C/(rho g), the radiation IRF K/rho\n"
+           "                    over 0..100 s) at FILE, its folder created if missing\n"
+           "                    (default: no export; needs a build with libhdf5)\n"
            "  --help            this text\n",
            prog);
 }
@@ -74,6 +79,7 @@ static const char *unit_c(int i, int j)
 
 typedef struct opts {
     int body, di, dj, fit, whole, verbose;
+    const char *export_h5;
     unsigned dofs;
     double heading_deg;
     size_t rows;
@@ -114,6 +120,8 @@ static int parse(int argc, char **argv, opts *o)
             }
         } else if (strcmp(a, "--r2") == 0 && more >= 1) {
             o->fp.r2_min = atof(argv[++i]);
+        } else if (strcmp(a, "--export-h5") == 0 && more >= 1) {
+            o->export_h5 = argv[++i];
         } else if (strcmp(a, "--verbose") == 0) {
             o->verbose = 1;
         } else if (strcmp(a, "--band") == 0 && more >= 2) {
@@ -147,6 +155,19 @@ static void overview(const char *file, const gw_bem *b)
     gw_bem_get_omega(b, w);
     printf("gyrowec %s: %s\n", gw_version_string(), file);
     printf("  bodies          %zu (indices 0..%zu; --body is 0-based)\n", nb, nb - 1);
+    const char *fmt = NULL, *wr = NULL, *ver = NULL, *sol = NULL, *basis = NULL, *nm = NULL;
+    int rs = 0;
+    gw_bem_get_format(b, &fmt);
+    printf("  format          %s\n", fmt);
+    if (gw_bem_get_writer(b, &wr, &ver) == GW_OK)
+        printf("  written by      %s%s%s\n", wr[0] ? wr : "(not stated)", ver[0] ? " version " : "",
+               ver);
+    if (gw_bem_get_solver(b, &sol) == GW_OK) printf("  BEM solver      %s\n", sol);
+    gw_bem_get_rescaled(b, &rs, &basis);
+    printf("  values          %s (%s)\n", rs ? "normalised in the file, scaled to SI" : "SI as stored",
+           basis);
+    for (size_t k = 0; k < nb; ++k)
+        if (gw_bem_get_body_name(b, k, &nm) == GW_OK) printf("  body %zu name     %s\n", k, nm);
     printf("  frequencies     %zu, %.6g .. %.6g rad/s\n", n, w[0], w[n - 1]);
     if (nh > 0) {
         printf("  headings        %zu:", nh);
@@ -310,6 +331,24 @@ int main(int argc, char **argv)
         return 1;
     }
     overview(argv[1], b);
+    if (o.export_h5) {
+        char dir[1024];
+        snprintf(dir, sizeof dir, "%s", o.export_h5);
+        char *slash = strrchr(dir, '/');
+        if (slash && slash != dir) {
+            *slash = '\0';
+            if (gwx_mkdirs(dir) != 0) fprintf(stderr, "--export-h5: cannot create %s\n", dir);
+        }
+        st = gw_bem_write_h5(b, o.export_h5);
+        if (st != GW_OK) {
+            fprintf(stderr, "--export-h5 %s: %s (%s)%s\n", o.export_h5, gw_strerror(st),
+                    gw_status_name(st),
+                    st == GW_EUNSUP ? ": this gyrowec was built without libhdf5" : "");
+            gw_bem_free(b);
+            return 1;
+        }
+        printf("  exported        %s (WEC-Sim BEMIO .h5, scaled = 0)\n", o.export_h5);
+    }
     if (o.body < 0 || (size_t)o.body >= gw_bem_bodies(b)) {
         fprintf(stderr, "--body %d: body indices are 0-based; this file has %zu bod%s (0..%zu)\n",
                 o.body, gw_bem_bodies(b), gw_bem_bodies(b) == 1 ? "y" : "ies",

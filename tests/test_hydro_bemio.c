@@ -338,6 +338,79 @@ static void pre10_layout(void **state)
     assert_false(gw_test_log_contains(&lg, "Capytaine"));
 }
 
+/* gw_bem_write_h5 writes what WEC-Sim's readBEMIOH5 reads outside a `try`
+   (source/functions/BEMIO/readBEMIOH5.m), normalised as writeBEMIOH5 does
+   (scaled = 0: A / rho, B / (rho w), X and C / (rho g)). */
+static void export_layout(void **state)
+{
+    (void)state;
+    char src[1024], out[1024];
+    snprintf(src, sizeof src, "%s/bemio_export_src.h5", gw_test_tmp_dir());
+    snprintf(out, sizeof out, "%s/bemio_export_out.h5", gw_test_tmp_dir());
+    write_fixture(src, 0);
+    gw_bem *b = NULL;
+    gw_assert_ok(gw_bem_load(src, NULL, &b));
+    gw_assert_ok(gw_bem_write_h5(b, out));
+    gw_bem_free(b);
+    static const char *const req[] = {
+        "/simulation_parameters/scaled", "/simulation_parameters/wave_dir",
+        "/simulation_parameters/water_depth", "/simulation_parameters/w",
+        "/simulation_parameters/T", "/simulation_parameters/rho", "/simulation_parameters/g",
+        "/body2/properties/name", "/body2/properties/body_number", "/body2/properties/cg",
+        "/body2/properties/cb", "/body2/properties/disp_vol", "/body2/properties/dof",
+        "/body2/properties/dof_start", "/body2/properties/dof_end",
+        "/body2/hydro_coeffs/linear_restoring_stiffness", "/body2/hydro_coeffs/excitation/re",
+        "/body2/hydro_coeffs/excitation/im", "/body2/hydro_coeffs/added_mass/all",
+        "/body2/hydro_coeffs/added_mass/inf_freq", "/body2/hydro_coeffs/radiation_damping/all",
+        "/body2/hydro_coeffs/radiation_damping/impulse_response_fun/K",
+        "/body2/hydro_coeffs/radiation_damping/impulse_response_fun/t", "/bem_data/code"};
+    hid_t f = H5Fopen(out, H5F_ACC_RDONLY, H5P_DEFAULT);
+    assert_true(f >= 0);
+    for (size_t k = 0; k < sizeof req / sizeof req[0]; ++k) {
+        hid_t d = H5Dopen2(f, req[k], H5P_DEFAULT);
+        if (d < 0) print_message("missing %s\n", req[k]);
+        assert_true(d >= 0);
+        H5Dclose(d);
+    }
+    double sc = -1, A[6 * NT * NF], X[6 * NH * NF], C[36], K0[6 * NT * 1001];
+    hid_t d = H5Dopen2(f, "/simulation_parameters/scaled", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &sc);
+    H5Dclose(d);
+    assert_true(sc == 0.0);
+    d = H5Dopen2(f, "/body2/hydro_coeffs/added_mass/all", H5P_DEFAULT);
+    hid_t sp = H5Dget_space(d);
+    hsize_t dims[3];
+    assert_int_equal(H5Sget_simple_extent_dims(sp, dims, NULL), 3);
+    assert_true(dims[0] == 6 && dims[1] == NT && dims[2] == NF);
+    H5Sclose(sp);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, A);
+    H5Dclose(d);
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < NT; ++j)
+            for (int k = 0; k < NF; ++k)
+                gw_assert_near(A[(i * NT + j) * NF + k], an(6 + i, j, k), 1e-14, 0);
+    d = H5Dopen2(f, "/body2/hydro_coeffs/excitation/re", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, X);
+    H5Dclose(d);
+    for (int i = 0; i < 6; ++i)
+        for (int h = 0; h < NH; ++h)
+            for (int k = 0; k < NF; ++k)
+                gw_assert_near(X[(i * NH + h) * NF + k], xre(6 + i, h, k), 1e-14, 0);
+    d = H5Dopen2(f, "/body1/hydro_coeffs/linear_restoring_stiffness", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, C);
+    H5Dclose(d);
+    for (int i = 0; i < 36; ++i) gw_assert_near(C[i], cn(0, i / 6, i % 6), 1e-14, 0);
+    /* K(0)/rho = (2/pi) int B/rho dw: the trapezoid of the (linear) B/rho */
+    d = H5Dopen2(f, "/body1/hydro_coeffs/radiation_damping/impulse_response_fun/K", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, K0);
+    H5Dclose(d);
+    double trap = 0.0;
+    for (int k = 0; k + 1 < NF; ++k)
+        trap += 0.5 * (wf(k) * bn(2, 2, k) + wf(k + 1) * bn(2, 2, k + 1)) * (wf(k + 1) - wf(k));
+    gw_assert_near(K0[(2 * NT + 2) * 1001], 2.0 / 3.14159265358979323846 * trap, 1e-13, 0);
+    H5Fclose(f);
+}
+
 static void round_trip(void **state)
 {
     (void)state;
@@ -437,7 +510,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(round_trip), cmocka_unit_test(wrong_shape),
                                        cmocka_unit_test(scaled_flag), cmocka_unit_test(nemoh_transposed),
-                                       cmocka_unit_test(pre10_layout)};
+                                       cmocka_unit_test(pre10_layout), cmocka_unit_test(export_layout)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
 

@@ -238,6 +238,25 @@ GW_API gw_status gw_bem_get_rescaled(const gw_bem *b, int *rescaled, const char 
 GW_API gw_status gw_bem_pair(const gw_bem *b, size_t body, int dof_i, int dof_j,
                              double heading, gw_hydro **out);
 
+/**
+ * @brief Write b as a WEC-Sim BEMIO .h5 (v0.3): the layout of WEC-Sim's
+ *        writeBEMIOH5 with /simulation_parameters/scaled = 0 (A/rho,
+ *        B/(rho w), excitation and restoring /(rho g), as WEC-Sim expects),
+ *        every dataset WEC-Sim's readBEMIOH5 reads outside a `try`, and the
+ *        radiation impulse response K(t)/rho over 0..100 s. Data b lacks
+ *        (A_inf, restoring, excitation, cg, cb, disp_vol) is written as zeros
+ *        marked with the attribute gyrowec_placeholder, which gw_bem_load
+ *        skips, so gw_bem_load of the file gives back b's numbers (to
+ *        rounding). Without rho/g in b, 1025 and 9.81 are used and stated.
+ *        docs/formats.md lists every dataset. libhdf5 is not thread-safe as
+ *        Debian builds it: no other .h5 load or write at the same time.
+ * @param path the file to create (replaced if it exists); removed again
+ *        when writing fails.
+ * @return GW_OK; GW_EINVAL (NULL or empty path); GW_EIO (cannot create or
+ *         write); GW_ENOMEM; GW_EUNSUP (built without libhdf5).
+ */
+GW_API gw_status gw_bem_write_h5(const gw_bem *b, const char *path);
+
 /** @brief Free; NULL is a no-op. */
 GW_API void gw_bem_free(gw_bem *b);
 

@@ -43,6 +43,12 @@ typedef struct bemio {
     int dimensional; /* 1: values are SI as stored; 0: normalised (A/rho, B/(rho w), X and C/(rho g)) */
 } bemio;
 
+/* A dataset gw_bem_write_h5 filled with zeros for data the source lacked. */
+static int placeholder(bemio *b, const char *path)
+{
+    return H5Aexists_by_name(b->f, path, "gyrowec_placeholder", H5P_DEFAULT) > 0;
+}
+
 static double prop(bemio *b, int k, const char *name, double dflt);
 static double h5_value(bemio *b, const char *path, size_t i);
 
@@ -251,6 +257,7 @@ static gw_status bemio_parameters(bemio *b)
     GWI_TRY(st, h5_read(b, "/simulation_parameters/w", 1, &b->w, &b->n, NULL, NULL));
     st = h5_read(b, "/simulation_parameters/wave_dir", 0, &b->dir, &b->nh, NULL, NULL);
     if (st == GW_EINVAL) b->nh = 0, st = GW_OK;
+    if (st == GW_OK && b->nh > 0 && placeholder(b, "/simulation_parameters/wave_dir")) b->nh = 0;
     GWI_TRY(st, st);
     GWI_TRY(st, h5_scalar(b, "/simulation_parameters/rho", &b->rho));
     GWI_TRY(st, h5_scalar(b, "/simulation_parameters/g", &b->g));
@@ -258,7 +265,17 @@ static gw_status bemio_parameters(bemio *b)
         GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "rho = %g, g = %g: expected > 0", b->rho, b->g);
     if (h5_exists(b->f, "/simulation_parameters/water_depth")) {
         st = h5_scalar(b, "/simulation_parameters/water_depth", &depth);
-        if (st == GW_EUNSUP) depth = INFINITY, st = GW_OK; /* the string "infinite" */
+        if (st == GW_EUNSUP) { /* a string: "infinite" (WEC-Sim), else not stated */
+            char t[64];
+            st = GW_OK;
+            if (h5_text(b->f, "/simulation_parameters/water_depth", NULL, t, sizeof t) &&
+                (t[0] | 0x20) == 'i' && (t[1] | 0x20) == 'n' && (t[2] | 0x20) == 'f') {
+                depth = INFINITY;
+            } else {
+                depth = NAN;
+                gwi_reader_note(b->r, "/simulation_parameters/water_depth = '%s': depth not stated", t);
+            }
+        }
         GWI_TRY(st, st);
     }
     gwi_acc_fluid(b->a, b->rho, b->g);
@@ -512,7 +529,7 @@ static gw_status bemio_radiation(bemio *b, int k, size_t m, size_t start)
             }
         }
     }
-    st = h5_read(b, pi, 0, &Ai, &ni, di, &ri);
+    st = placeholder(b, pi) ? GW_EINVAL : h5_read(b, pi, 0, &Ai, &ni, di, &ri);
     if (st == GW_EINVAL) {
         st = GW_OK;
         goto done;
@@ -545,7 +562,7 @@ static gw_status bemio_excitation(bemio *b, int k, size_t m, size_t start)
     snprintf(pm, sizeof pm, "/body%d/hydro_coeffs/excitation/im", k);
     snprintf(pc, sizeof pc, "/body%d/hydro_coeffs/linear_restoring_stiffness", k);
     double rg = b->dimensional ? 1.0 : b->rho * b->g;
-    if (b->nh > 0 && h5_exists(b->f, pr) && h5_exists(b->f, pm)) {
+    if (b->nh > 0 && h5_exists(b->f, pr) && h5_exists(b->f, pm) && !placeholder(b, pr)) {
         GWI_TRY(st, h5_read(b, pr, 1, &re, &nr, dr, &rr));
         GWI_TRY(st, h5_read(b, pm, 1, &im, &ni, dm, &ri));
         if (!shape_ok(b, "excitation/re", k, rr, dr, 3, m, b->nh, b->n) ||
@@ -562,7 +579,7 @@ static gw_status bemio_excitation(bemio *b, int k, size_t m, size_t start)
                 }
         }
     }
-    st = h5_read(b, pc, 0, &C, &nc, dc, &rc);
+    st = placeholder(b, pc) ? GW_EINVAL : h5_read(b, pc, 0, &C, &nc, dc, &rc);
     if (st == GW_EINVAL) {
         st = GW_OK;
         goto done;
