@@ -3,7 +3,7 @@
 # Build the hydro-reader fuzz targets (libFuzzer, ASan, UBSan) and run each
 # for a bounded time, seeded from shared/data/hydro/raw.
 #   fuzz/run.sh SECONDS [BUILD_DIR]
-# SECONDS is per target (10 targets: 30 s each keeps a CI run under ~6 min).
+# SECONDS is per target (15 targets: 20 s each keeps a CI run under ~6 min).
 # BUILD_DIR defaults to ./build-fuzz. GW_FUZZ_ONLY="wamit1 nemoh" runs only those targets. GW_DATA_DIR overrides the data location
 # (default: ../shared/data beside the repository, as the tests use).
 # Exits non-zero when a target fails to build or finds a crash, leak or
@@ -53,7 +53,12 @@ aqwah1old:old.AH1:$seeds/two_body_old_general.AH1:
 aqwalis:cylinder.LIS:$raw/aqwa_cylinder/cylinder.LIS:
 nemoh:RadiationCoefficients.tec:$raw/nemoh_v3_cylinder/RadiationCoefficients.tec:$raw/nemoh_v3_cylinder
 nemoh2013:RadiationCoefficients.tec:$seeds/nemoh_2013/RadiationCoefficients.tec:$seeds/nemoh_2013
-capytaine:x.nc:$raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc:"
+capytaine:x.nc:$raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc:
+bemio:x.h5:$seeds/bemio_dimensional_noflag.h5:
+bemiobool:x.h5:$seeds/bemio_h5py_bool.h5:
+bemionemoh:x.h5:$seeds/bemio_nemoh.h5:
+bemiopre10:x.h5:$seeds/bemio_pre10.h5:
+bemioexport:x.h5:$seeds/bemio_gyrowec_export.h5:"
 
 status=0
 echo "$targets" | while IFS=: read -r t name seed comp; do
@@ -62,9 +67,14 @@ echo "$targets" | while IFS=: read -r t name seed comp; do
   if [ "$t" = capytaine ] && [ -z "$nc_libs" ]; then
     echo "fuzz/run.sh: $t skipped (no libnetcdf)"; continue
   fi
+  write=
+  case $t in bemio*)
+    if [ -z "$h5_libs" ]; then echo "fuzz/run.sh: $t skipped (no libhdf5)"; continue; fi
+    write=-DGW_FUZZ_WRITE=1 ;; # what was read is also written with gw_bem_write_h5 and re-read
+  esac
   d="$out/$t"; mkdir -p "$d/corpus" "$d/work"
   # shellcheck disable=SC2086
-  $CC $flags -DGW_FUZZ_NAME="\"$name\"" "$here/fuzz/fuzz_hydro.c" $srcs -o "$d/fuzz_$t" \
+  $CC $flags $write -DGW_FUZZ_NAME="\"$name\"" "$here/fuzz/fuzz_hydro.c" $srcs -o "$d/fuzz_$t" \
       $nc_libs $h5_libs -lm
   if [ -f "$seed" ]; then
     cp "$seed" "$d/corpus/seed_full"
@@ -72,8 +82,8 @@ echo "$targets" | while IFS=: read -r t name seed comp; do
     head -c 6000 "$seed" > "$d/corpus/seed_head"
   fi
   echo "fuzz/run.sh: $t for ${secs}s"
-  # Capytaine's NetCDF/HDF5 are not instrumented; their leaks on junk are not ours
-  extra=; [ "$t" = capytaine ] && extra="-detect_leaks=0"
+  # libnetcdf/libhdf5 are not instrumented; their leaks on junk are not ours
+  extra=; case $t in capytaine|bemio*) extra="-detect_leaks=0" ;; esac
   ( cd "$d" && GW_FUZZ_DIR="$d/work" GW_FUZZ_COMPANIONS="$comp" ASAN_OPTIONS=abort_on_error=0 \
       UBSAN_OPTIONS=print_stacktrace=1 \
       "./fuzz_$t" -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 -max_len=1300000 \

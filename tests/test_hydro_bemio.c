@@ -301,6 +301,8 @@ static void nemoh_transposed(void **state)
     assert_string_equal(s, "WEC-Sim BEMIO .h5");
     gw_bem_free(b);
     /* without the code the same file reads untransposed (as WAMIT data) */
+    snprintf(path, sizeof path, "%s/bemio_nemoh_nocode.h5", gw_test_tmp_dir());
+    write_fixture_opts(path, 1, &o);
     hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
     H5Ldelete(f, "/bem_data/code", H5P_DEFAULT);
     H5Fclose(f);

@@ -383,7 +383,21 @@ static void bemio_scaling(bemio *b)
         b->r->max_messages = save;
         free(A);
     }
-    double c33 = fabs(h5_value(b, "/body1/hydro_coeffs/linear_restoring_stiffness", 14));
+    double c33 = 0.0;
+    {
+        double *C = NULL;
+        size_t nc = 0;
+        hsize_t dc[4] = {0, 0, 0, 0};
+        int rc = 0, save = b->r->max_messages, errs = b->r->errors;
+        b->r->max_messages = -1;
+        if (h5_read(b, "/body1/hydro_coeffs/linear_restoring_stiffness", 0, &C, &nc, dc, &rc) ==
+                GW_OK &&
+            rc == 2 && dc[0] >= 3 && dc[1] >= 3)
+            c33 = fabs(C[2 * dc[1] + 2]);
+        b->r->errors = errs;
+        b->r->max_messages = save;
+        free(C);
+    }
     double rho = b->rho, g = b->g;
     int mag = -1; /* -1 no evidence, 0 normalised, 1 dimensional */
     char why[200] = "";
