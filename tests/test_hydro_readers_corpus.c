@@ -9,8 +9,9 @@
  * file. Run under ASan/UBSan this also proves bounded reads. Allocation
  * failures are injected on a small file to check the cleanup paths. The
  * multi-body layouts of fuzz/seeds (two-body WAMIT .out, AQWA .AH1 with a
- * header block per structure and the old GENERAL line, a NEMOH 2013 folder)
- * are corrupted the same way, and every successful load is also read whole
+ * header block per structure and the old GENERAL line, a NEMOH 2013 folder,
+ * BEMIO .h5 files: dimensional without the scaled flag, NEMOH-derived, the
+ * pre-1.0 layout) are corrupted the same way, and every successful load is also read whole
  * with gw_bem_load.
  */
 #include "gw_test.h"
@@ -53,6 +54,12 @@ static const set seed_sets[] = {
     {"nemoh_2013",
      {"RadiationCoefficients.tec", "ExcitationForce.tec", "Nemoh.cal"},
      {"RadiationCoefficients.tec", "ExcitationForce.tec", "Nemoh.cal"}, "", 0.0},
+    /* BEMIO .h5 (issue 21; written by tests/test_hydro_bemio.c): GW_EUNSUP
+       without libhdf5 is an accepted refusal */
+    {"", {"bemio_dimensional_noflag.h5"}, {"bemio_dimensional_noflag.h5"},
+     "bemio_dimensional_noflag.h5", 0.0},
+    {"", {"bemio_nemoh.h5"}, {"bemio_nemoh.h5"}, "bemio_nemoh.h5", 0.0},
+    {"", {"bemio_pre10.h5"}, {"bemio_pre10.h5"}, "bemio_pre10.h5", 0.0},
 };
 
 static char *slurp(const char *path, size_t *len)
