@@ -55,6 +55,11 @@ static void usage(const char *prog)
            "                    A/rho, B/(rho w), X and C/(rho g), the radiation IRF K/rho\n"
            "                    over 0..100 s) at FILE, its folder created if missing\n"
            "                    (default: no export; needs a build with libhdf5)\n"
+           "  --geometry N GX GY GZ BX BY BZ V\n"
+           "                    for --export-h5: body N (0-based) has its centre of gravity\n"
+           "                    at (GX,GY,GZ) [m], of buoyancy at (BX,BY,BZ) [m] and displaced\n"
+           "                    volume V [m^3] (WEC-Sim's buoyancy rho g V); repeat per body.\n"
+           "                    Default: zeros, marked as placeholders (set them in WEC-Sim)\n"
            "  --help            this text\n",
            prog);
 }
@@ -80,6 +85,9 @@ static const char *unit_c(int i, int j)
 typedef struct opts {
     int body, di, dj, fit, whole, verbose;
     const char *export_h5;
+    int ngeo;               /* --geometry given for bodies 0..ngeo-1 (some) */
+    int geo_body[64];
+    double geo[64][7];
     unsigned dofs;
     double heading_deg;
     size_t rows;
@@ -120,6 +128,14 @@ static int parse(int argc, char **argv, opts *o)
             }
         } else if (strcmp(a, "--r2") == 0 && more >= 1) {
             o->fp.r2_min = atof(argv[++i]);
+        } else if (strcmp(a, "--geometry") == 0 && more >= 8) {
+            if (o->ngeo >= 64) {
+                fprintf(stderr, "--geometry: at most 64 bodies\n");
+                return 0;
+            }
+            o->geo_body[o->ngeo] = atoi(argv[++i]);
+            for (int q = 0; q < 7; ++q) o->geo[o->ngeo][q] = atof(argv[++i]);
+            o->ngeo++;
         } else if (strcmp(a, "--export-h5") == 0 && more >= 1) {
             o->export_h5 = argv[++i];
         } else if (strcmp(a, "--verbose") == 0) {
@@ -339,7 +355,26 @@ int main(int argc, char **argv)
             *slash = '\0';
             if (gwx_mkdirs(dir) != 0) fprintf(stderr, "--export-h5: cannot create %s\n", dir);
         }
-        st = gw_bem_write_h5(b, o.export_h5);
+        size_t nbb = gw_bem_bodies(b);
+        double *cg = calloc(3 * nbb, sizeof *cg), *cb = calloc(3 * nbb, sizeof *cb),
+               *vol = calloc(nbb, sizeof *vol);
+        if (!cg || !cb || !vol) exit(1);
+        for (int q = 0; q < o.ngeo; ++q) {
+            int k = o.geo_body[q];
+            if (k < 0 || (size_t)k >= nbb) {
+                fprintf(stderr, "--geometry %d: body indices are 0-based; this file has %zu\n", k,
+                        nbb);
+                gw_bem_free(b);
+                return 2;
+            }
+            for (int c = 0; c < 3; ++c) cg[3 * k + c] = o.geo[q][c], cb[3 * k + c] = o.geo[q][3 + c];
+            vol[k] = o.geo[q][6];
+        }
+        st = o.ngeo ? gw_bem_write_h5_bodies(b, o.export_h5, cg, cb, vol)
+                    : gw_bem_write_h5(b, o.export_h5);
+        free(cg);
+        free(cb);
+        free(vol);
         if (st != GW_OK) {
             fprintf(stderr, "--export-h5 %s: %s (%s)%s\n", o.export_h5, gw_strerror(st),
                     gw_status_name(st),

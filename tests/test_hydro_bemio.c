@@ -352,7 +352,11 @@ static void export_layout(void **state)
     write_fixture(src, 0);
     gw_bem *b = NULL;
     gw_assert_ok(gw_bem_load(src, NULL, &b));
-    gw_assert_ok(gw_bem_write_h5(b, out));
+    const double cg[6] = {0.1, 0.2, -0.3, 5.0, 0.0, -1.0}, cb[6] = {0.0, 0.0, -0.6, 5.0, 0.0, -2.0};
+    const double vol[2] = {12.5, 3.25}, badv[2] = {1.0, -1.0}, nanv[2] = {1.0, NAN};
+    gw_assert_status(gw_bem_write_h5_bodies(b, out, cg, cb, badv), GW_EINVAL);
+    gw_assert_status(gw_bem_write_h5_bodies(b, out, cg, cb, nanv), GW_ENONFINITE);
+    gw_assert_ok(gw_bem_write_h5_bodies(b, out, cg, cb, vol));
     gw_bem_free(b);
     static const char *const req[] = {
         "/simulation_parameters/scaled", "/simulation_parameters/wave_dir",
@@ -410,7 +414,28 @@ static void export_layout(void **state)
     for (int k = 0; k + 1 < NF; ++k)
         trap += 0.5 * (wf(k) * bn(2, 2, k) + wf(k + 1) * bn(2, 2, k + 1)) * (wf(k + 1) - wf(k));
     gw_assert_near(K0[(2 * NT + 2) * 1001], 2.0 / 3.14159265358979323846 * trap, 1e-13, 0);
+    double g3[3], v1 = 0;
+    d = H5Dopen2(f, "/body2/properties/cg", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, g3);
+    H5Dclose(d);
+    assert_true(g3[0] == 5.0 && g3[1] == 0.0 && g3[2] == -1.0);
+    d = H5Dopen2(f, "/body2/properties/disp_vol", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v1);
+    H5Dclose(d);
+    assert_true(v1 == 3.25);
+    assert_true(H5Aexists_by_name(f, "/body2/properties/disp_vol", "gyrowec_placeholder",
+                                  H5P_DEFAULT) == 0);
     H5Fclose(f);
+    /* with the volume stated the magnitude rule agrees with the flag: no warning */
+    gw_hydro_load_params p;
+    gw_hydro_load_params_init(&p);
+    gw_test_log lg;
+    memset(&lg, 0, sizeof lg);
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_assert_ok(gw_bem_load(out, &p, &b));
+    assert_false(gw_test_log_contains(&lg, "warning"));
+    gw_bem_free(b);
 }
 
 static void round_trip(void **state)

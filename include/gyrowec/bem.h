@@ -244,7 +244,8 @@ GW_API gw_status gw_bem_pair(const gw_bem *b, size_t body, int dof_i, int dof_j,
  *        B/(rho w), excitation and restoring /(rho g), as WEC-Sim expects),
  *        every dataset WEC-Sim's readBEMIOH5 reads outside a `try`, and the
  *        radiation impulse response K(t)/rho over 0..100 s. Data b lacks
- *        (A_inf, restoring, excitation, cg, cb, disp_vol) is written as zeros
+ *        (A_inf, restoring, excitation; cg, cb, disp_vol, which only
+ *        gw_bem_write_h5_bodies writes) is written as zeros
  *        marked with the attribute gyrowec_placeholder, which gw_bem_load
  *        skips, so gw_bem_load of the file gives back b's numbers (to
  *        rounding). Without rho/g in b, 1025 and 9.81 are used and stated.
@@ -256,6 +257,21 @@ GW_API gw_status gw_bem_pair(const gw_bem *b, size_t body, int dof_i, int dof_j,
  *         write); GW_ENOMEM; GW_EUNSUP (built without libhdf5).
  */
 GW_API gw_status gw_bem_write_h5(const gw_bem *b, const char *path);
+
+/**
+ * @brief gw_bem_write_h5 with each body's geometry, which a gw_bem does not
+ *        hold and WEC-Sim takes from the file: its centre of gravity and of
+ *        buoyancy [m] and displaced volume [m^3] (WEC-Sim's buoyancy rho g V
+ *        and 'equilibrium' mass rho V use disp_vol). Read them from the BEM
+ *        run (WAMIT .out "Volumes", "Center of Buoyancy"; NEMOH
+ *        Hydrostatics.dat; Capytaine's mesh).
+ * @param cg, cb    3 Nb values [x y z per body], or NULL (zeros, marked placeholders).
+ * @param disp_vol  Nb values >= 0, or NULL (zeros, marked placeholders).
+ * @return as gw_bem_write_h5; also GW_ENONFINITE (NaN/Inf in cg, cb or
+ *         disp_vol), GW_EINVAL (a negative volume). No file is written then.
+ */
+GW_API gw_status gw_bem_write_h5_bodies(const gw_bem *b, const char *path, const double *cg,
+                                        const double *cb, const double *disp_vol);
 
 /** @brief Free; NULL is a no-op. */
 GW_API void gw_bem_free(gw_bem *b);

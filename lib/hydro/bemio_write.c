@@ -17,7 +17,9 @@
  *   /body<k>/hydro_coeffs/radiation_damping/impulse_response_fun/K
  *     (m,Ntot,nt) = K(t)/rho, t (nt,1): K(t) = (2/pi) int B(w) cos(wt) dw,
  *     exact for B piecewise linear between the file's frequencies, 0..100 s.
- * What the gw_bem lacks (A_inf, restoring, excitation, cg, cb, disp_vol) is
+ * cg, cb, disp_vol come from gw_bem_write_h5_bodies (a gw_bem holds no
+ * geometry). What the gw_bem lacks (A_inf, restoring, excitation) and
+ * geometry not given is
  * written as zeros, so WEC-Sim's reader finds every dataset; those datasets
  * carry the attribute gyrowec_placeholder, and gyrowec's reader skips them
  * (read(write(x)) == x). Root attributes: writer = "gyrowec",
@@ -213,7 +215,8 @@ done:
     return st;
 }
 
-static gw_status write_all(wr *w, const gw_bem *b, const all *a)
+static gw_status write_all(wr *w, const gw_bem *b, const all *a, const double *cg,
+                           const double *cb, const double *vol)
 {
     size_t nb = a->nb, nm = a->nm, n = a->n, nh = a->nh, nhw = nh ? nh : 1;
     double rho = a->rho, g = a->g, rg = rho * g;
@@ -257,7 +260,13 @@ static gw_status write_all(wr *w, const gw_bem *b, const all *a)
         put1(w, p, (val), desc, units);                                                       \
     } while (0)
         PROP("body_number", (double)K, "Number of rigid body from the BEM simulation", "");
-        PROP("disp_vol", 0.0, "Displaced volume (not in the source: 0)", "m^3");
+        snprintf(p, sizeof p, "/body%d/properties/disp_vol", K);
+        {
+            double vk = vol ? vol[k] : 0.0;
+            hsize_t d11[2] = {1, 1};
+            put(w, p, 2, d11, &vk, vol ? "Displaced volume" : "Displaced volume (not given: 0)",
+                "m^3", !vol);
+        }
         PROP("dof", 6.0, "Degrees of freedom", "");
         PROP("dof_start", 6.0 * (double)k + 1.0, "Degrees of freedom", "");
         PROP("dof_end", 6.0 * (double)k + 6.0, "Degrees of freedom", "");
@@ -265,9 +274,11 @@ static gw_status write_all(wr *w, const gw_bem *b, const all *a)
         double z3[3] = {0, 0, 0};
         hsize_t d3[2] = {3, 1};
         snprintf(p, sizeof p, "/body%d/properties/cg", K);
-        put(w, p, 2, d3, z3, "Center of gravity (not in the source: 0)", "m", 1);
+        put(w, p, 2, d3, cg ? cg + 3 * k : z3,
+            cg ? "Center of gravity" : "Center of gravity (not given: 0)", "m", !cg);
         snprintf(p, sizeof p, "/body%d/properties/cb", K);
-        put(w, p, 2, d3, z3, "Center of buoyancy (not in the source: 0)", "m", 1);
+        put(w, p, 2, d3, cb ? cb + 3 * k : z3,
+            cb ? "Center of buoyancy" : "Center of buoyancy (not given: 0)", "m", !cb);
         /* restoring */
         for (size_t q = 0; q < 36; ++q) v[q] = a->C[36 * k + q] / rg;
         hsize_t d66[2] = {6, 6};
@@ -337,10 +348,31 @@ static gw_status write_all(wr *w, const gw_bem *b, const all *a)
     return w->bad ? GW_EIO : GW_OK;
 }
 
+static gw_status check_geometry(const gw_bem *b, const double *cg, const double *cb,
+                                const double *vol)
+{
+    size_t nb = gw_bem_bodies(b);
+    for (size_t k = 0; k < 3 * nb; ++k)
+        if ((cg && !isfinite(cg[k])) || (cb && !isfinite(cb[k]))) return GW_ENONFINITE;
+    for (size_t k = 0; vol && k < nb; ++k) {
+        if (!isfinite(vol[k])) return GW_ENONFINITE;
+        if (vol[k] < 0.0) return GW_EINVAL;
+    }
+    return GW_OK;
+}
+
 gw_status gw_bem_write_h5(const gw_bem *b, const char *path)
+{
+    return gw_bem_write_h5_bodies(b, path, NULL, NULL, NULL);
+}
+
+gw_status gw_bem_write_h5_bodies(const gw_bem *b, const char *path, const double *cg,
+                                 const double *cb, const double *disp_vol)
 {
     if (!b || !path || !path[0]) return GW_EINVAL;
     if (gw_bem_bodies(b) == 0 || gw_bem_frequencies(b) == 0) return GW_EINVAL;
+    gw_status cs = check_geometry(b, cg, cb, disp_vol);
+    if (cs != GW_OK) return cs;
     all a;
     memset(&a, 0, sizeof a);
     gw_status st = gather(b, &a);
@@ -357,7 +389,7 @@ gw_status gw_bem_write_h5(const gw_bem *b, const char *path)
     if (w.f < 0) {
         st = GW_EIO;
     } else {
-        st = write_all(&w, b, &a);
+        st = write_all(&w, b, &a, cg, cb, disp_vol);
         if (H5Fclose(w.f) < 0 && st == GW_OK) st = GW_EIO;
         if (st != GW_OK) remove(path); /* no half-written file left behind */
     }
@@ -370,6 +402,15 @@ gw_status gw_bem_write_h5(const gw_bem *b, const char *path)
 
 gw_status gw_bem_write_h5(const gw_bem *b, const char *path)
 {
+    return gw_bem_write_h5_bodies(b, path, NULL, NULL, NULL);
+}
+
+gw_status gw_bem_write_h5_bodies(const gw_bem *b, const char *path, const double *cg,
+                                 const double *cb, const double *disp_vol)
+{
+    (void)cg;
+    (void)cb;
+    (void)disp_vol;
     if (!b || !path || !path[0]) return GW_EINVAL;
     return GW_EUNSUP;
 }
