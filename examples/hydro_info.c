@@ -8,6 +8,7 @@
 #include <gyrowec/gyrowec.h>
 #include <gyrowec/bem.h>
 
+#include "gw_example.h"
 #include "gw_example_mimo.h"
 
 #include <math.h>
@@ -50,6 +51,15 @@ static void usage(const char *prog)
            "                    or all (default all)\n"
            "  --r2 X            R^2 of A and B to accept an order (default 0.99)\n"
            "  --verbose         print the fit log (stderr)\n"
+           "  --export-h5 FILE  write the whole file as a WEC-Sim BEMIO .h5 (scaled = 0,\n"
+           "                    A/rho, B/(rho w), X and C/(rho g), the radiation IRF K/rho\n"
+           "                    over 0..100 s) at FILE, its folder created if missing\n"
+           "                    (default: no export; needs a build with libhdf5)\n"
+           "  --geometry N GX GY GZ BX BY BZ V\n"
+           "                    for --export-h5: body N (0-based) has its centre of gravity\n"
+           "                    at (GX,GY,GZ) [m], of buoyancy at (BX,BY,BZ) [m] and displaced\n"
+           "                    volume V [m^3] (WEC-Sim's buoyancy rho g V); repeat per body.\n"
+           "                    Default: zeros, marked as placeholders (set them in WEC-Sim)\n"
            "  --help            this text\n",
            prog);
 }
@@ -74,6 +84,10 @@ static const char *unit_c(int i, int j)
 
 typedef struct opts {
     int body, di, dj, fit, whole, verbose;
+    const char *export_h5;
+    int ngeo;               /* --geometry given for bodies 0..ngeo-1 (some) */
+    int geo_body[64];
+    double geo[64][7];
     unsigned dofs;
     double heading_deg;
     size_t rows;
@@ -114,6 +128,16 @@ static int parse(int argc, char **argv, opts *o)
             }
         } else if (strcmp(a, "--r2") == 0 && more >= 1) {
             o->fp.r2_min = atof(argv[++i]);
+        } else if (strcmp(a, "--geometry") == 0 && more >= 8) {
+            if (o->ngeo >= 64) {
+                fprintf(stderr, "--geometry: at most 64 bodies\n");
+                return 0;
+            }
+            o->geo_body[o->ngeo] = atoi(argv[++i]);
+            for (int q = 0; q < 7; ++q) o->geo[o->ngeo][q] = atof(argv[++i]);
+            o->ngeo++;
+        } else if (strcmp(a, "--export-h5") == 0 && more >= 1) {
+            o->export_h5 = argv[++i];
         } else if (strcmp(a, "--verbose") == 0) {
             o->verbose = 1;
         } else if (strcmp(a, "--band") == 0 && more >= 2) {
@@ -147,6 +171,19 @@ static void overview(const char *file, const gw_bem *b)
     gw_bem_get_omega(b, w);
     printf("gyrowec %s: %s\n", gw_version_string(), file);
     printf("  bodies          %zu (indices 0..%zu; --body is 0-based)\n", nb, nb - 1);
+    const char *fmt = NULL, *wr = NULL, *ver = NULL, *sol = NULL, *basis = NULL, *nm = NULL;
+    int rs = 0;
+    gw_bem_get_format(b, &fmt);
+    printf("  format          %s\n", fmt);
+    if (gw_bem_get_writer(b, &wr, &ver) == GW_OK)
+        printf("  written by      %s%s%s\n", wr[0] ? wr : "(not stated)", ver[0] ? " version " : "",
+               ver);
+    if (gw_bem_get_solver(b, &sol) == GW_OK) printf("  BEM solver      %s\n", sol);
+    gw_bem_get_rescaled(b, &rs, &basis);
+    printf("  values          %s (%s)\n", rs ? "normalised in the file, scaled to SI" : "SI as stored",
+           basis);
+    for (size_t k = 0; k < nb; ++k)
+        if (gw_bem_get_body_name(b, k, &nm) == GW_OK) printf("  body %zu name     %s\n", k, nm);
     printf("  frequencies     %zu, %.6g .. %.6g rad/s\n", n, w[0], w[n - 1]);
     if (nh > 0) {
         printf("  headings        %zu:", nh);
@@ -310,6 +347,43 @@ int main(int argc, char **argv)
         return 1;
     }
     overview(argv[1], b);
+    if (o.export_h5) {
+        char dir[1024];
+        snprintf(dir, sizeof dir, "%s", o.export_h5);
+        char *slash = strrchr(dir, '/');
+        if (slash && slash != dir) {
+            *slash = '\0';
+            if (gwx_mkdirs(dir) != 0) fprintf(stderr, "--export-h5: cannot create %s\n", dir);
+        }
+        size_t nbb = gw_bem_bodies(b);
+        double *cg = calloc(3 * nbb, sizeof *cg), *cb = calloc(3 * nbb, sizeof *cb),
+               *vol = calloc(nbb, sizeof *vol);
+        if (!cg || !cb || !vol) exit(1);
+        for (int q = 0; q < o.ngeo; ++q) {
+            int k = o.geo_body[q];
+            if (k < 0 || (size_t)k >= nbb) {
+                fprintf(stderr, "--geometry %d: body indices are 0-based; this file has %zu\n", k,
+                        nbb);
+                gw_bem_free(b);
+                return 2;
+            }
+            for (int c = 0; c < 3; ++c) cg[3 * k + c] = o.geo[q][c], cb[3 * k + c] = o.geo[q][3 + c];
+            vol[k] = o.geo[q][6];
+        }
+        st = o.ngeo ? gw_bem_write_h5_bodies(b, o.export_h5, cg, cb, vol)
+                    : gw_bem_write_h5(b, o.export_h5);
+        free(cg);
+        free(cb);
+        free(vol);
+        if (st != GW_OK) {
+            fprintf(stderr, "--export-h5 %s: %s (%s)%s\n", o.export_h5, gw_strerror(st),
+                    gw_status_name(st),
+                    st == GW_EUNSUP ? ": this gyrowec was built without libhdf5" : "");
+            gw_bem_free(b);
+            return 1;
+        }
+        printf("  exported        %s (WEC-Sim BEMIO .h5, scaled = 0)\n", o.export_h5);
+    }
     if (o.body < 0 || (size_t)o.body >= gw_bem_bodies(b)) {
         fprintf(stderr, "--body %d: body indices are 0-based; this file has %zu bod%s (0..%zu)\n",
                 o.body, gw_bem_bodies(b), gw_bem_bodies(b) == 1 ? "y" : "ies",

@@ -60,7 +60,35 @@ static void put_string(hid_t f, const char *path, const char *text)
     H5Pclose(lcpl);
 }
 
-static void write_fixture(const char *path, int deep)
+/* How the fixture states its scaling. */
+typedef struct fixture_opts {
+    int scaled;      /* -1: no /simulation_parameters/scaled; 0, 1: a double; 2: h5py's bool True */
+    int dimensional; /* the values written are SI (else normalised by rho, rho w, rho g) */
+    double disp_vol; /* /body<k>/properties/disp_vol when > 0 */
+    const char *code; /* /bem_data/code, NULL = none */
+} fixture_opts;
+
+static const char *const NAMES[NB] = {"float", "spar"};
+
+static void put_bool_enum(hid_t f, const char *path, signed char v)
+{
+    hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+    H5Pset_create_intermediate_group(lcpl, 1);
+    hid_t ty = H5Tenum_create(H5T_NATIVE_SCHAR);
+    signed char f0 = 0, t1 = 1;
+    H5Tenum_insert(ty, "FALSE", &f0);
+    H5Tenum_insert(ty, "TRUE", &t1);
+    hid_t sp = H5Screate(H5S_SCALAR);
+    hid_t d = H5Dcreate2(f, path, ty, sp, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    assert_true(d >= 0);
+    assert_true(H5Dwrite(d, ty, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) >= 0);
+    H5Dclose(d);
+    H5Sclose(sp);
+    H5Tclose(ty);
+    H5Pclose(lcpl);
+}
+
+static void write_fixture_opts(const char *path, int deep, const fixture_opts *o)
 {
     hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     assert_true(f >= 0);
@@ -78,6 +106,15 @@ static void write_fixture(const char *path, int deep)
         double h = 40.0;
         put(f, "/simulation_parameters/water_depth", 0, NULL, &h);
     }
+    if (o->scaled == 0 || o->scaled == 1) {
+        double sc = o->scaled;
+        hsize_t one[2] = {1, 1};
+        put(f, "/simulation_parameters/scaled", 2, one, &sc);
+    } else if (o->scaled == 2) {
+        put_bool_enum(f, "/simulation_parameters/scaled", 1);
+    }
+    if (o->code) put_string(f, "/bem_data/code", o->code);
+    double sA = o->dimensional ? RHO : 1.0, sX = o->dimensional ? RHO * G : 1.0;
     static double A[6 * NT * NF], B[6 * NT * NF], AI[6 * NT], XR[6 * NH * NF], XI[6 * NH * NF], C[36];
     for (int b = 0; b < NB; ++b) {
         char p[128];
@@ -88,22 +125,28 @@ static void write_fixture(const char *path, int deep)
         put(f, p, 0, NULL, &six);
         snprintf(p, sizeof p, "/body%d/properties/dof_start", b + 1);
         put(f, p, 0, NULL, &start);
+        snprintf(p, sizeof p, "/body%d/properties/name", b + 1);
+        put_string(f, p, NAMES[b]);
+        if (o->disp_vol > 0) {
+            snprintf(p, sizeof p, "/body%d/properties/disp_vol", b + 1);
+            put(f, p, 0, NULL, &o->disp_vol);
+        }
         for (int i = 0; i < 6; ++i)
             for (int j = 0; j < NT; ++j) {
-                AI[i * NT + j] = 0.5 * an(6 * b + i, j, 0);
+                AI[i * NT + j] = sA * 0.5 * an(6 * b + i, j, 0);
                 for (int k = 0; k < NF; ++k) {
-                    A[(i * NT + j) * NF + k] = an(6 * b + i, j, k);
-                    B[(i * NT + j) * NF + k] = bn(6 * b + i, j, k);
+                    A[(i * NT + j) * NF + k] = sA * an(6 * b + i, j, k);
+                    B[(i * NT + j) * NF + k] = sA * (o->dimensional ? wf(k) : 1.0) * bn(6 * b + i, j, k);
                 }
             }
         for (int i = 0; i < 6; ++i)
             for (int h = 0; h < NH; ++h)
                 for (int k = 0; k < NF; ++k) {
-                    XR[(i * NH + h) * NF + k] = xre(6 * b + i, h, k);
-                    XI[(i * NH + h) * NF + k] = xim(6 * b + i, h, k);
+                    XR[(i * NH + h) * NF + k] = sX * xre(6 * b + i, h, k);
+                    XI[(i * NH + h) * NF + k] = sX * xim(6 * b + i, h, k);
                 }
         for (int i = 0; i < 6; ++i)
-            for (int j = 0; j < 6; ++j) C[6 * i + j] = cn(b, i, j);
+            for (int j = 0; j < 6; ++j) C[6 * i + j] = sX * cn(b, i, j);
         hsize_t dr[3] = {6, NT, NF}, di[2] = {6, NT}, dx[3] = {6, NH, NF}, dc[2] = {6, 6};
         snprintf(p, sizeof p, "/body%d/hydro_coeffs/added_mass/all", b + 1);
         put(f, p, 3, dr, A);
@@ -119,6 +162,280 @@ static void write_fixture(const char *path, int deep)
         put(f, p, 2, dc, C);
     }
     H5Fclose(f);
+}
+
+static void write_fixture(const char *path, int deep)
+{
+    fixture_opts o = {-1, 0, 0.0, NULL};
+    write_fixture_opts(path, deep, &o);
+}
+
+/* Every value of the file at path against the SI arrays the fixture was built from. */
+static void check_si(const char *path, gw_test_log *lg)
+{
+    gw_hydro_load_params p;
+    gw_hydro_load_params_init(&p);
+    p.log = gw_test_log_fn;
+    p.log_user = lg;
+    gw_bem *b = NULL;
+    gw_status st = gw_bem_load(path, &p, &b);
+    if (st != GW_OK) print_message("%s\n", lg->text);
+    gw_assert_ok(st);
+    double A[36 * NF], B[36 * NF], ai[36], xr[6 * NF], xi[6 * NF], C[36];
+    for (int bi = 0; bi < NB; ++bi)
+        for (int bj = 0; bj < NB; ++bj) {
+            gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
+            gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
+            for (int r = 0; r < 6; ++r)
+                for (int c = 0; c < 6; ++c) {
+                    int I = 6 * bi + r, J = 6 * bj + c;
+                    gw_assert_near(ai[6 * r + c], RHO * 0.5 * an(I, J, 0), 1e-14, 0);
+                    for (int k = 0; k < NF; ++k) {
+                        gw_assert_near(A[36 * k + 6 * r + c], RHO * an(I, J, k), 1e-14, 0);
+                        gw_assert_near(B[36 * k + 6 * r + c], RHO * wf(k) * bn(I, J, k), 1e-14, 0);
+                    }
+                }
+        }
+    for (int bb = 0; bb < NB; ++bb) {
+        gw_assert_ok(gw_bem_get_restoring(b, (size_t)bb, C));
+        for (int i = 0; i < 36; ++i) gw_assert_near(C[i], RHO * G * cn(bb, i / 6, i % 6), 1e-14, 0);
+        for (int h = 0; h < NH; ++h) {
+            gw_assert_ok(gw_bem_get_excitation(b, (size_t)bb, (size_t)h, xr, xi));
+            for (int k = 0; k < NF; ++k)
+                for (int d = 0; d < 6; ++d) {
+                    gw_assert_near(xr[6 * k + d], RHO * G * xre(6 * bb + d, h, k), 1e-14, 0);
+                    gw_assert_near(xi[6 * k + d], RHO * G * xim(6 * bb + d, h, k), 1e-14, 1e-12);
+                }
+        }
+    }
+    gw_bem_free(b);
+}
+
+/* Issue 21 class 1: the scaled flag when present (a double or h5py's bool),
+   the order of magnitude when absent (A33 / C33^1.5, A33 / disp_vol), and
+   the decision logged. A33 of the fixture is 1.2 normalised (1254 kg SI),
+   C33 = 3 (30166 N/m SI): the SI numbers must come out the same every way. */
+static void scaled_flag(void **state)
+{
+    (void)state;
+    static const struct {
+        fixture_opts o;
+        const char *log;
+    } cases[] = {
+        {{0, 0, 0.0, NULL}, "scaled = 0"},
+        {{1, 1, 0.0, NULL}, "scaled = 1"},
+        {{2, 1, 0.0, NULL}, "scaled = 1"},
+        {{-1, 1, 0.0, NULL}, "A33 / C33^1.5"},
+        {{-1, 0, 0.0, NULL}, "A33 / C33^1.5"},
+        {{-1, 1, 2.0, NULL}, "A33 / disp_vol"},
+        {{-1, 0, 2.0, NULL}, "A33 / disp_vol"},
+    };
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; ++c) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/bemio_scaled_%zu.h5", gw_test_tmp_dir(), c);
+        write_fixture_opts(path, 0, &cases[c].o);
+        gw_test_log lg;
+        memset(&lg, 0, sizeof lg);
+        check_si(path, &lg);
+        assert_true(gw_test_log_contains(&lg, cases[c].log));
+        assert_true(gw_test_log_contains(&lg, cases[c].o.dimensional ? "dimensional SI"
+                                                                     : "normalised"));
+    }
+}
+
+/* Issue 21 class 8: /bem_data/code = NEMOH. BEMIO's readNEMOH stores A and B
+   as (motion, force), so the fixture's non-symmetric an(i, j) written at
+   (i, j) is A of force j due to motion i: gw_bem must hold A[J][I] = an(I, J),
+   off-diagonal terms and the cross-body blocks included. The provenance
+   getters report what the file states. */
+static void nemoh_transposed(void **state)
+{
+    (void)state;
+    char path[1024];
+    snprintf(path, sizeof path, "%s/bemio_nemoh.h5", gw_test_tmp_dir());
+    fixture_opts o = {0, 0, 0.0, "NEMOH"};
+    write_fixture_opts(path, 1, &o);
+    gw_hydro_load_params p;
+    gw_hydro_load_params_init(&p);
+    gw_test_log lg;
+    memset(&lg, 0, sizeof lg);
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_bem *b = NULL;
+    gw_assert_ok(gw_bem_load(path, &p, &b));
+    assert_true(gw_test_log_contains(&lg, "read transposed"));
+    double A[36 * NF], B[36 * NF], ai[36];
+    for (int bi = 0; bi < NB; ++bi)
+        for (int bj = 0; bj < NB; ++bj) {
+            gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
+            gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
+            for (int r = 0; r < 6; ++r)
+                for (int c = 0; c < 6; ++c) {
+                    int I = 6 * bi + r, J = 6 * bj + c; /* force I, motion J */
+                    gw_assert_near(ai[6 * r + c], RHO * 0.5 * an(J, I, 0), 1e-14, 0);
+                    for (int k = 0; k < NF; ++k) {
+                        gw_assert_near(A[36 * k + 6 * r + c], RHO * an(J, I, k), 1e-14, 0);
+                        gw_assert_near(B[36 * k + 6 * r + c], RHO * wf(k) * bn(J, I, k), 1e-14, 0);
+                    }
+                }
+        }
+    /* the transposition is real: A12 (force 1, motion 2) differs from A21 */
+    gw_assert_ok(gw_bem_get_radiation(b, 0, 0, A, NULL));
+    assert_true(fabs(A[1] - A[6]) > 1.0);
+    const char *s = NULL, *v = NULL;
+    int rs = -1;
+    gw_assert_ok(gw_bem_get_solver(b, &s));
+    assert_string_equal(s, "NEMOH");
+    gw_assert_ok(gw_bem_get_writer(b, &s, &v));
+    assert_string_equal(s, "WEC-Sim BEMIO (writeBEMIOH5)");
+    assert_string_equal(v, "");
+    for (size_t k = 0; k < NB; ++k) {
+        gw_assert_ok(gw_bem_get_body_name(b, k, &s));
+        assert_string_equal(s, NAMES[k]);
+    }
+    gw_assert_status(gw_bem_get_body_name(b, NB, &s), GW_ESIZE);
+    gw_assert_ok(gw_bem_get_rescaled(b, &rs, &s));
+    assert_int_equal(rs, 1);
+    assert_string_equal(s, "/simulation_parameters/scaled = 0");
+    gw_assert_ok(gw_bem_get_format(b, &s));
+    assert_string_equal(s, "WEC-Sim BEMIO .h5");
+    gw_bem_free(b);
+    /* without the code the same file reads untransposed (as WAMIT data) */
+    snprintf(path, sizeof path, "%s/bemio_nemoh_nocode.h5", gw_test_tmp_dir());
+    write_fixture_opts(path, 1, &o);
+    hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Ldelete(f, "/bem_data/code", H5P_DEFAULT);
+    H5Fclose(f);
+    gw_assert_ok(gw_bem_load(path, NULL, &b));
+    gw_assert_ok(gw_bem_get_radiation(b, 0, 1, A, NULL));
+    gw_assert_near(A[6 * 0 + 1], RHO * an(0, 7, 0), 1e-14, 0);
+    gw_assert_status(gw_bem_get_solver(b, &s), GW_ESTATE);
+    gw_bem_free(b);
+}
+
+/* Issue 21 class 9: the pre-1.0 bemio layout (/body0/hydro/am) is named, not
+   reported as a broken Capytaine dataset. */
+static void pre10_layout(void **state)
+{
+    (void)state;
+    char path[1024];
+    snprintf(path, sizeof path, "%s/bemio_pre10.h5", gw_test_tmp_dir());
+    hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    double v[6 * 6 * 4] = {1.0};
+    hsize_t d[3] = {6, 6, 4};
+    put(f, "/body0/hydro/am/all", 3, d, v);
+    put(f, "/body0/hydro/rd/all", 3, d, v);
+    H5Fclose(f);
+    gw_hydro_load_params p;
+    gw_hydro_load_params_init(&p);
+    gw_test_log lg;
+    memset(&lg, 0, sizeof lg);
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_bem *b = NULL;
+    gw_assert_status(gw_bem_load(path, &p, &b), GW_EUNSUP);
+    assert_null(b);
+    assert_true(gw_test_log_contains(&lg, "pre-1.0 bemio"));
+    assert_true(gw_test_log_contains(&lg, "/body0/hydro/am found"));
+    assert_false(gw_test_log_contains(&lg, "Capytaine"));
+}
+
+/* gw_bem_write_h5 writes what WEC-Sim's readBEMIOH5 reads outside a `try`
+   (source/functions/BEMIO/readBEMIOH5.m), normalised as writeBEMIOH5 does
+   (scaled = 0: A / rho, B / (rho w), X and C / (rho g)). */
+static void export_layout(void **state)
+{
+    (void)state;
+    char src[1024], out[1024];
+    snprintf(src, sizeof src, "%s/bemio_export_src.h5", gw_test_tmp_dir());
+    snprintf(out, sizeof out, "%s/bemio_export_out.h5", gw_test_tmp_dir());
+    write_fixture(src, 0);
+    gw_bem *b = NULL;
+    gw_assert_ok(gw_bem_load(src, NULL, &b));
+    const double cg[6] = {0.1, 0.2, -0.3, 5.0, 0.0, -1.0}, cb[6] = {0.0, 0.0, -0.6, 5.0, 0.0, -2.0};
+    const double vol[2] = {12.5, 3.25}, badv[2] = {1.0, -1.0}, nanv[2] = {1.0, NAN};
+    gw_assert_status(gw_bem_write_h5_bodies(b, out, cg, cb, badv), GW_EINVAL);
+    gw_assert_status(gw_bem_write_h5_bodies(b, out, cg, cb, nanv), GW_ENONFINITE);
+    gw_assert_ok(gw_bem_write_h5_bodies(b, out, cg, cb, vol));
+    gw_bem_free(b);
+    static const char *const req[] = {
+        "/simulation_parameters/scaled", "/simulation_parameters/wave_dir",
+        "/simulation_parameters/water_depth", "/simulation_parameters/w",
+        "/simulation_parameters/T", "/simulation_parameters/rho", "/simulation_parameters/g",
+        "/body2/properties/name", "/body2/properties/body_number", "/body2/properties/cg",
+        "/body2/properties/cb", "/body2/properties/disp_vol", "/body2/properties/dof",
+        "/body2/properties/dof_start", "/body2/properties/dof_end",
+        "/body2/hydro_coeffs/linear_restoring_stiffness", "/body2/hydro_coeffs/excitation/re",
+        "/body2/hydro_coeffs/excitation/im", "/body2/hydro_coeffs/added_mass/all",
+        "/body2/hydro_coeffs/added_mass/inf_freq", "/body2/hydro_coeffs/radiation_damping/all",
+        "/body2/hydro_coeffs/radiation_damping/impulse_response_fun/K",
+        "/body2/hydro_coeffs/radiation_damping/impulse_response_fun/t", "/bem_data/code"};
+    hid_t f = H5Fopen(out, H5F_ACC_RDONLY, H5P_DEFAULT);
+    assert_true(f >= 0);
+    for (size_t k = 0; k < sizeof req / sizeof req[0]; ++k) {
+        hid_t d = H5Dopen2(f, req[k], H5P_DEFAULT);
+        if (d < 0) print_message("missing %s\n", req[k]);
+        assert_true(d >= 0);
+        H5Dclose(d);
+    }
+    double sc = -1, A[6 * NT * NF], X[6 * NH * NF], C[36], K0[6 * NT * 1001];
+    hid_t d = H5Dopen2(f, "/simulation_parameters/scaled", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &sc);
+    H5Dclose(d);
+    assert_true(sc == 0.0);
+    d = H5Dopen2(f, "/body2/hydro_coeffs/added_mass/all", H5P_DEFAULT);
+    hid_t sp = H5Dget_space(d);
+    hsize_t dims[3];
+    assert_int_equal(H5Sget_simple_extent_dims(sp, dims, NULL), 3);
+    assert_true(dims[0] == 6 && dims[1] == NT && dims[2] == NF);
+    H5Sclose(sp);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, A);
+    H5Dclose(d);
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < NT; ++j)
+            for (int k = 0; k < NF; ++k)
+                gw_assert_near(A[(i * NT + j) * NF + k], an(6 + i, j, k), 1e-14, 0);
+    d = H5Dopen2(f, "/body2/hydro_coeffs/excitation/re", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, X);
+    H5Dclose(d);
+    for (int i = 0; i < 6; ++i)
+        for (int h = 0; h < NH; ++h)
+            for (int k = 0; k < NF; ++k)
+                gw_assert_near(X[(i * NH + h) * NF + k], xre(6 + i, h, k), 1e-14, 0);
+    d = H5Dopen2(f, "/body1/hydro_coeffs/linear_restoring_stiffness", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, C);
+    H5Dclose(d);
+    for (int i = 0; i < 36; ++i) gw_assert_near(C[i], cn(0, i / 6, i % 6), 1e-14, 0);
+    /* K(0)/rho = (2/pi) int B/rho dw: the trapezoid of the (linear) B/rho */
+    d = H5Dopen2(f, "/body1/hydro_coeffs/radiation_damping/impulse_response_fun/K", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, K0);
+    H5Dclose(d);
+    double trap = 0.0;
+    for (int k = 0; k + 1 < NF; ++k)
+        trap += 0.5 * (wf(k) * bn(2, 2, k) + wf(k + 1) * bn(2, 2, k + 1)) * (wf(k + 1) - wf(k));
+    gw_assert_near(K0[(2 * NT + 2) * 1001], 2.0 / 3.14159265358979323846 * trap, 1e-13, 0);
+    double g3[3], v1 = 0;
+    d = H5Dopen2(f, "/body2/properties/cg", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, g3);
+    H5Dclose(d);
+    assert_true(g3[0] == 5.0 && g3[1] == 0.0 && g3[2] == -1.0);
+    d = H5Dopen2(f, "/body2/properties/disp_vol", H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v1);
+    H5Dclose(d);
+    assert_true(v1 == 3.25);
+    assert_true(H5Aexists_by_name(f, "/body2/properties/disp_vol", "gyrowec_placeholder",
+                                  H5P_DEFAULT) == 0);
+    H5Fclose(f);
+    /* with the volume stated the magnitude rule agrees with the flag: no warning */
+    gw_hydro_load_params p;
+    gw_hydro_load_params_init(&p);
+    gw_test_log lg;
+    memset(&lg, 0, sizeof lg);
+    p.log = gw_test_log_fn;
+    p.log_user = &lg;
+    gw_assert_ok(gw_bem_load(out, &p, &b));
+    assert_false(gw_test_log_contains(&lg, "warning"));
+    gw_bem_free(b);
 }
 
 static void round_trip(void **state)
@@ -218,7 +535,9 @@ static void wrong_shape(void **state)
 
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(round_trip), cmocka_unit_test(wrong_shape)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(round_trip), cmocka_unit_test(wrong_shape),
+                                       cmocka_unit_test(scaled_flag), cmocka_unit_test(nemoh_transposed),
+                                       cmocka_unit_test(pre10_layout), cmocka_unit_test(export_layout)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
 

@@ -55,6 +55,52 @@ typedef struct gw_bem gw_bem;
  */
 GW_API gw_status gw_bem_load(const char *path, const gw_hydro_load_params *p, gw_bem **out);
 
+/**
+ * Caller arrays for gw_bem_create (v0.3): SI, e^{+iwt}, per metre of wave
+ * amplitude, the layout the getters use across all bodies. Modes are
+ * m = 6 * body + dof - 1 (0-based), Nm = 6 Nb. Fill with gw_bem_arrays_init.
+ */
+typedef struct gw_bem_arrays {
+    size_t struct_size;        /**< sizeof(gw_bem_arrays), set by init */
+    size_t n_bodies;           /**< Nb, 1..1000 */
+    size_t n_frequencies;      /**< n >= GW_HYDRO_MIN_POINTS */
+    const double *omega;       /**< n [rad/s]: finite, > 0, strictly increasing */
+    const double *added_mass;  /**< n x Nm x Nm, [f*Nm*Nm + i*Nm + j]: force mode i, motion mode j */
+    const double *damping;     /**< same layout, [N s/m], [N s], [N m s/rad] */
+    const double *a_inf;       /**< Nm x Nm [i*Nm + j], or NULL (none) */
+    const double *restoring;   /**< Nb x 36 [body*36 + 6*(i-1) + (j-1)], or NULL (none) */
+    size_t n_headings;         /**< nh; 0 = no excitation */
+    const double *headings;    /**< nh [rad], distinct; NULL when nh = 0 */
+    const double *exc_re;      /**< nh x n x Nm [(k*n + f)*Nm + i], or NULL when nh = 0 */
+    const double *exc_im;      /**< same layout */
+    double rho, g;             /**< [kg/m^3], [m/s^2]: both > 0, or both 0 (not stated; default) */
+    double depth;              /**< [m] > 0, INFINITY (deep) or NAN (not stated; default) */
+    const char *const *body_names; /**< Nb strings (copied, at most 255 bytes), or NULL */
+} gw_bem_arrays;
+
+/**
+ * @brief Defaults: every pointer NULL, counts 0, rho = g = 0, depth NAN.
+ * @return GW_OK; GW_EINVAL (NULL).
+ */
+GW_API gw_status gw_bem_arrays_init(gw_bem_arrays *a);
+
+/**
+ * @brief Build a gw_bem from arrays a program holds in memory (copied), so
+ *        the getters, gw_bem_pair, gw_radfit_identify_body and
+ *        gw_bem_write_h5 work on them as on a loaded file. Every pair is
+ *        present (zeros where the caller has none); gw_bem_get_format says
+ *        "arrays", gw_bem_get_rescaled 0. (One DOF pair: gw_hydro_create.)
+ * @param arrays see gw_bem_arrays; struct_size as set by gw_bem_arrays_init.
+ * @param out receives the new object; untouched on failure.
+ * @return GW_OK; GW_EINVAL (NULL, bad struct_size, a required array NULL,
+ *         omega not > 0 increasing, repeated heading, excitation given with
+ *         n_headings = 0 or the reverse, rho/g negative or only one of them,
+ *         depth <= 0, a NULL body name); GW_ESIZE (Nb, n or nh out of range,
+ *         more than 2^25 values per array); GW_ENONFINITE (NaN/Inf in an
+ *         array, rho or g); GW_ENOMEM.
+ */
+GW_API gw_status gw_bem_create(const gw_bem_arrays *arrays, gw_bem **out);
+
 /** @brief Number of bodies Nb (0 for NULL). Cannot fail. */
 GW_API size_t gw_bem_bodies(const gw_bem *b);
 
@@ -127,6 +173,62 @@ GW_API gw_status gw_bem_get_excitation(const gw_bem *b, size_t body, size_t head
 GW_API gw_status gw_bem_get_fluid(const gw_bem *b, double *rho, double *g, double *depth);
 
 /**
+ * @name What a conversion is checked with (v0.3)
+ * Borrowed strings stay valid until gw_bem_free; all may be called from
+ * several threads at once.
+ * @{
+ */
+
+/**
+ * @brief Name of a body as the file states it (BEMIO /body<k>/properties/name,
+ *        WAMIT's geometry file names, Capytaine's body_name, gw_bem_create's).
+ * @param body 0-based.
+ * @param name receives a NUL-terminated string owned by b.
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (body >= Nb); GW_ESTATE (the file
+ *         names no body). *name untouched on failure.
+ */
+GW_API gw_status gw_bem_get_body_name(const gw_bem *b, size_t body, const char **name);
+
+/**
+ * @brief The format read, as gw_hydro_source_format names it ("WAMIT .out",
+ *        "WEC-Sim BEMIO .h5", ...; "arrays" for gw_bem_create).
+ * @return GW_OK; GW_EINVAL (NULL).
+ */
+GW_API gw_status gw_bem_get_format(const gw_bem *b, const char **format);
+
+/**
+ * @brief The program that wrote the file and its version, as the file states
+ *        them: "WAMIT" and "7.2(x64)" from a .out banner; "bemio (Python)" and
+ *        /bemio_information/version; "WEC-Sim BEMIO (writeBEMIOH5)" (no
+ *        version: recognised by its layout); "gyrowec" and its version for
+ *        files gw_bem_write_h5 wrote. "" where one of the two is not stated.
+ * @param writer, version each may be NULL.
+ * @return GW_OK; GW_EINVAL (b NULL); GW_ESTATE (the file states neither).
+ */
+GW_API gw_status gw_bem_get_writer(const gw_bem *b, const char **writer, const char **version);
+
+/**
+ * @brief The BEM solver that computed the data: "WAMIT", "NEMOH", "AQWA",
+ *        "Capytaine" for native files, /bem_data/code for BEMIO files.
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESTATE (not known: a CSV, a BEMIO file
+ *         without /bem_data/code, gw_bem_create).
+ */
+GW_API gw_status gw_bem_get_solver(const gw_bem *b, const char **solver);
+
+/**
+ * @brief Whether the file's values were normalised and scaled to SI on
+ *        reading (WAMIT: rho, g, ULEN; BEMIO with scaled = 0: rho, rho*omega,
+ *        rho*g), and what decided it (for BEMIO files without the scaled
+ *        flag: the order of magnitude, e.g. "dimensional by A33 / C33^1.5").
+ * @param rescaled receives 1 (scaled here) or 0 (SI in the file); may be NULL.
+ * @param basis    receives a static string; may be NULL.
+ * @return GW_OK; GW_EINVAL (b NULL).
+ */
+GW_API gw_status gw_bem_get_rescaled(const gw_bem *b, int *rescaled, const char **basis);
+
+/** @} */
+
+/**
  * @brief One DOF pair of one body as a gw_hydro (what gw_hydro_load returns).
  * @param body    0-based body index.
  * @param dof_i, dof_j 1..6 (surge, sway, heave, roll, pitch, yaw).
@@ -139,6 +241,41 @@ GW_API gw_status gw_bem_get_fluid(const gw_bem *b, double *rho, double *g, doubl
  */
 GW_API gw_status gw_bem_pair(const gw_bem *b, size_t body, int dof_i, int dof_j,
                              double heading, gw_hydro **out);
+
+/**
+ * @brief Write b as a WEC-Sim BEMIO .h5 (v0.3): the layout of WEC-Sim's
+ *        writeBEMIOH5 with /simulation_parameters/scaled = 0 (A/rho,
+ *        B/(rho w), excitation and restoring /(rho g), as WEC-Sim expects),
+ *        every dataset WEC-Sim's readBEMIOH5 reads outside a `try`, and the
+ *        radiation impulse response K(t)/rho over 0..100 s. Data b lacks
+ *        (A_inf, restoring, excitation; cg, cb, disp_vol, which only
+ *        gw_bem_write_h5_bodies writes) is written as zeros
+ *        marked with the attribute gyrowec_placeholder, which gw_bem_load
+ *        skips, so gw_bem_load of the file gives back b's numbers (to
+ *        rounding). Without rho/g in b, 1025 and 9.81 are used and stated.
+ *        docs/formats.md lists every dataset. libhdf5 is not thread-safe as
+ *        Debian builds it: no other .h5 load or write at the same time.
+ * @param path the file to create (replaced if it exists); removed again
+ *        when writing fails.
+ * @return GW_OK; GW_EINVAL (NULL or empty path); GW_EIO (cannot create or
+ *         write); GW_ENOMEM; GW_EUNSUP (built without libhdf5).
+ */
+GW_API gw_status gw_bem_write_h5(const gw_bem *b, const char *path);
+
+/**
+ * @brief gw_bem_write_h5 with each body's geometry, which a gw_bem does not
+ *        hold and WEC-Sim takes from the file: its centre of gravity and of
+ *        buoyancy [m] and displaced volume [m^3] (WEC-Sim's buoyancy rho g V
+ *        and 'equilibrium' mass rho V use disp_vol). Read them from the BEM
+ *        run (WAMIT .out "Volumes", "Center of Buoyancy"; NEMOH
+ *        Hydrostatics.dat; Capytaine's mesh).
+ * @param cg, cb    3 Nb values [x y z per body], or NULL (zeros, marked placeholders).
+ * @param disp_vol  Nb values >= 0, or NULL (zeros, marked placeholders).
+ * @return as gw_bem_write_h5; also GW_ENONFINITE (NaN/Inf in cg, cb or
+ *         disp_vol), GW_EINVAL (a negative volume). No file is written then.
+ */
+GW_API gw_status gw_bem_write_h5_bodies(const gw_bem *b, const char *path, const double *cg,
+                                        const double *cb, const double *disp_vol);
 
 /** @brief Free; NULL is a no-op. */
 GW_API void gw_bem_free(gw_bem *b);
