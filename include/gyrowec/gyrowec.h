@@ -27,6 +27,7 @@
 #include "hydro.h"
 #include "bem.h"
 #include "radfit.h"
+#include "decay.h"
 #include "sea.h"
 #include "analysis.h"
 #include "body_analysis.h"
