@@ -141,9 +141,13 @@ static void test_noise_free(void **state)
     assert_true(r.half_cycles >= 10);
 }
 
-/* 1 % and 5 % noise: within 4 standard errors and within stated relative
-   bounds (the standard errors themselves must be small: 1 %: b1, b2 se < 5 %;
-   5 %: < 25 %); several seeds */
+/* 1 % and 5 % noise (Gaussian, of the initial amplitude): within 4 standard
+   errors and within the stated relative bounds, with standard errors below
+   half of those bounds. Bounds from a 200-seed Monte Carlo of this very
+   set-up (seeds 1000..1199): the standard errors are calibrated (RMS of
+   (estimate - truth) / se = 1.02..1.03, mean 0.06 +- 0.07: no bias), the
+   worst relative errors were b1 1.5 %, b2 3.9 % at 1 % noise and b1 7.5 %,
+   b2 20 % at 5 % noise; the bounds are 5 % and 25 %. */
 static void noisy(double noise, double rel_b, double rel_w)
 {
     static double t[N60], x[N60];
@@ -159,8 +163,8 @@ static void noisy(double noise, double rel_b, double rel_w)
         gw_assert_near(r.natural_frequency, wn, rel_w, 0.0);
         gw_assert_near(r.linear_damping, HULL.b1, rel_b, 0.0);
         gw_assert_near(r.quadratic_damping, HULL.b2, rel_b, 0.0);
-        assert_true(r.linear_damping_se < 0.25 * rel_b * HULL.b1 * 4.0);
-        assert_true(r.quadratic_damping_se < 0.25 * rel_b * HULL.b2 * 4.0);
+        assert_true(r.linear_damping_se < 0.5 * rel_b * HULL.b1);
+        assert_true(r.quadratic_damping_se < 0.5 * rel_b * HULL.b2);
         /* r2 of a fit to noise sigma: about 1 - sigma^2 / var(x) */
         assert_true(r.r2 > 0.9);
     }
@@ -176,7 +180,8 @@ static void test_noise_5pct(void **state)
     noisy(0.05, 0.25, 5e-3);
 }
 
-/* pure linear decay: b2 ~ 0 with its standard error covering 0 (2 se), and
+/* pure linear decay: b2 ~ 0 with its standard error covering 0 (2 se; the
+   Monte Carlo above with b2 = 0: RMS of b2 / se 1.07 over 200 seeds), and
    noise-free b2 below 1e-4 of the scale b1 / (omega x0) */
 static void test_linear_decay(void **state)
 {

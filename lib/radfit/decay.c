@@ -24,6 +24,7 @@
 
 typedef struct dk_ext {
     double t, a; /* time of the extremum, signed value of x - m */
+    double tc;   /* the zero crossing that starts its lobe */
     size_t i;    /* sample index of the largest |x - m| of its lobe */
 } dk_ext;
 
@@ -55,17 +56,16 @@ static double noise_sigma(const double *t, const double *x, size_t n, double *wo
     return median(work, k) / 0.6744897501960817;
 }
 
-/* Extrema of y = x - m between the switches of a Schmitt trigger of band h;
-   zero-crossing times (linear interpolation of the last sign change before
-   each switch). Lobe 0 (from the start of the series to the first switch
-   after a crossing) and the last, open lobe are not returned.
-   Returns the number of extrema in e (cap), crossings in tc (cap). */
-static void lobes(const double *t, const double *x, size_t n, double m, double h, dk_ext *e,
-                  size_t *ne, double *tc, size_t *nc, size_t cap)
+/* Extrema of y = x - m between the switches of a Schmitt trigger of band h,
+   each with the zero crossing that starts its lobe (linear interpolation of
+   the last sign change before the lobe's switch). Lobe 0 (from the start of
+   the series to the first switch after a crossing: the release) and the
+   last, open lobe are not returned. Returns the number of extrema in e (cap). */
+static size_t lobes(const double *t, const double *x, size_t n, double m, double h, dk_ext *e, size_t cap)
 {
     int state = 0;
-    size_t i, nsw = 0, last_sw = 0;
-    *ne = *nc = 0;
+    size_t i, ne = 0, last_sw = 0;
+    double tc_cur = NAN;
     for (i = 0; i < n; ++i) {
         const double y = x[i] - m;
         int ns = state;
@@ -75,31 +75,49 @@ static void lobes(const double *t, const double *x, size_t n, double m, double h
         if (state != 0) {
             /* the lobe [last_sw, i) of sign state is complete */
             size_t j, jm = last_sw;
-            double best = -INFINITY;
+            double best = -INFINITY, tc_new = NAN;
             for (j = last_sw; j < i; ++j) {
                 const double v = state * (x[j] - m);
                 if (v > best) best = v, jm = j;
             }
-            if (nsw >= 2 && *ne < cap) { /* lobe 0 is the release */
-                e[*ne].t = t[jm];
-                e[*ne].a = x[jm] - m;
-                e[*ne].i = jm;
-                ++*ne;
+            if (!isnan(tc_cur) && ne < cap) {
+                e[ne].t = t[jm];
+                e[ne].a = x[jm] - m;
+                e[ne].tc = tc_cur;
+                e[ne].i = jm;
+                ++ne;
             }
-            /* the crossing before this switch */
+            /* the crossing that starts the next lobe */
             for (j = i; j > last_sw; --j) {
                 const double y0 = x[j - 1] - m, y1 = x[j] - m;
                 if ((y0 > 0.0) != (y1 > 0.0) || y0 == 0.0) {
-                    const double tt = y0 == y1 ? t[j - 1] : t[j - 1] + (t[j] - t[j - 1]) * y0 / (y0 - y1);
-                    if (*nc < cap) tc[(*nc)++] = tt;
+                    tc_new = y0 == y1 ? t[j - 1] : t[j - 1] + (t[j] - t[j - 1]) * y0 / (y0 - y1);
                     break;
                 }
             }
+            tc_cur = tc_new;
         }
         state = ns;
         last_sw = i;
-        ++nsw;
     }
+    return ne;
+}
+
+/* The extrema to use: from the first on, while each stands clear of the noise
+   (|a| >= 2 h) and its lobe is no longer than 1.5 times the median half
+   period (a longer one has a lobe lost in the noise). Returns the count. */
+static size_t usable(const dk_ext *e, size_t ne, double h, double *work)
+{
+    size_t k, nu;
+    double med;
+    for (nu = 0; nu < ne && fabs(e[nu].a) >= 2.0 * h; ++nu) {
+    }
+    if (nu < 3) return nu;
+    for (k = 0; k + 1 < nu; ++k) work[k] = e[k + 1].tc - e[k].tc;
+    med = median(work, nu - 1);
+    for (k = 0; k + 1 < nu; ++k)
+        if (!(e[k + 1].tc - e[k].tc <= 1.5 * med && e[k + 1].tc - e[k].tc >= med / 1.5)) return k + 1;
+    return nu;
 }
 
 /* Refine an extremum by a least-squares parabola over |t - t_j| <= half_w
@@ -308,9 +326,9 @@ gw_status gw_decay_identify(const double *t, const double *x, size_t n, double r
                             gw_decay_result *out)
 {
     gw_status st = GW_OK;
-    double *work = NULL, *tc = NULL;
+    double *work = NULL;
     dk_ext *ex = NULL;
-    size_t i, ne = 0, nc = 0, cap;
+    size_t i, ne = 0, cap;
     double sigma, m, h, amax = 0.0, half_period, wd, zeta, wn, inertia, alpha, beta;
     double p[DK_NP], A[DK_NP * DK_NP], ssr = 0.0;
     int clipped = 0, pass;
@@ -327,9 +345,8 @@ gw_status gw_decay_identify(const double *t, const double *x, size_t n, double r
 
     cap = n / 2 + 2;
     work = malloc(n * sizeof *work);
-    tc = malloc(cap * sizeof *tc);
     ex = malloc(cap * sizeof *ex);
-    if (!work || !tc || !ex) {
+    if (!work || !ex) {
         st = GW_ENOMEM;
         goto done;
     }
@@ -341,29 +358,20 @@ gw_status gw_decay_identify(const double *t, const double *x, size_t n, double r
     for (pass = 0; pass < 2; ++pass) {
         amax = 0.0;
         for (i = 0; i < n; ++i) amax = fmax(amax, fabs(x[i] - m));
-        h = fmin(fmax(4.0 * sigma, 1e-3 * amax), 0.25 * amax);
-        lobes(t, x, n, m, h, ex, &ne, tc, &nc, cap);
+        h = fmin(fmax(3.0 * sigma, 1e-3 * amax), 0.25 * amax);
+        ne = lobes(t, x, n, m, h, ex, cap);
+        ne = usable(ex, ne, h, work);
         if (pass == 0 && ne >= 3) {
             size_t k;
             for (k = 0; k + 2 < ne; ++k) work[k] = m + 0.25 * (ex[k].a + 2.0 * ex[k + 1].a + ex[k + 2].a);
             m = median(work, ne - 2);
         }
     }
-    if (ne < 4 || nc < 3) {
+    if (ne < 4) {
         st = GW_ENOCONV; /* fewer than three half cycles above the noise */
         goto done;
     }
-    /* crossings from the first used extremum on: the half period */
-    {
-        size_t c0 = 0;
-        while (c0 < nc && tc[c0] < ex[0].t) ++c0;
-        if (c0 > 0) --c0; /* the crossing just before the first extremum */
-        if (nc - c0 < 3) {
-            st = GW_ENOCONV;
-            goto done;
-        }
-        half_period = (tc[nc - 1] - tc[c0]) / (double)(nc - 1 - c0);
-    }
+    half_period = (ex[ne - 1].tc - ex[0].tc) / (double)(ne - 1);
     if (!(half_period > 0.0)) {
         st = GW_ENOCONV;
         goto done;
@@ -381,7 +389,7 @@ gw_status gw_decay_identify(const double *t, const double *x, size_t n, double r
     /* decrements: delta_k = ln(|x_k| / |x_k+1|) = alpha + beta a_k, weights a_k^2 */
     {
         const size_t nd = ne - 1;
-        double sw = 0, swa = 0, swaa = 0, swd = 0, swad = 0, det, dtot, ssr_d = 0.0, dmean;
+        double sw = 0, swa = 0, swaa = 0, swd = 0, swad = 0, det, dtot, dmean;
         size_t k;
         for (k = 0; k < nd; ++k) {
             const double p0 = fabs(ex[k].a), p1 = fabs(ex[k + 1].a);
@@ -397,16 +405,11 @@ gw_status gw_decay_identify(const double *t, const double *x, size_t n, double r
             beta = 0.0;
         }
         dmean = swd / sw;
-        for (k = 0; k < nd; ++k) {
-            const double p0 = fabs(ex[k].a), p1 = fabs(ex[k + 1].a), a = 0.5 * (p0 + p1);
-            const double rr = log(p0 / p1) - alpha - beta * a;
-            ssr_d += a * a * rr * rr;
-        }
         dtot = log(fabs(ex[0].a) / fabs(ex[nd].a));
-        /* no decay: the total decrement is nil or negative, or the mean
-           decrement is not three standard errors above 0 */
+        /* no decay: the total decrement over the extrema used is nil or
+           negative, or not three times what the noise of its two ends gives */
         if (!(dtot > 1e-4 * (double)nd) ||
-            (nd > 2 && !(dmean > 3.0 * sqrt(ssr_d / (double)(nd - 2) / sw)))) {
+            !(dtot > 3.0 * sigma * sqrt(1.0 / (ex[0].a * ex[0].a) + 1.0 / (ex[nd].a * ex[nd].a)))) {
             st = GW_ENOCONV;
             goto done;
         }
@@ -503,7 +506,6 @@ gw_status gw_decay_identify(const double *t, const double *x, size_t n, double r
     st = gwi_struct_out(out, &r, sizeof r);
 done:
     free(work);
-    free(tc);
     free(ex);
     return st;
 }
