@@ -28,17 +28,41 @@ typedef struct dk_ext {
     size_t i;    /* sample index of the largest |x - m| of its lobe */
 } dk_ext;
 
-static int cmp_double(const void *pa, const void *pb)
+/* median of a (n >= 1), which is reordered (quickselect, O(n)) */
+static double select_k(double *a, size_t n, size_t k)
 {
-    const double a = *(const double *)pa, b = *(const double *)pb;
-    return (a > b) - (a < b);
+    size_t lo = 0, hi = n - 1;
+    while (lo < hi) {
+        const double piv = a[lo + (hi - lo) / 2];
+        size_t i = lo, j = hi;
+        while (i <= j) {
+            while (a[i] < piv) ++i;
+            while (a[j] > piv) --j;
+            if (i <= j) {
+                const double tmp = a[i];
+                a[i] = a[j], a[j] = tmp;
+                ++i;
+                if (j == 0) break;
+                --j;
+            }
+        }
+        if (k <= j) hi = j;
+        else if (k >= i) lo = i;
+        else return a[k];
+    }
+    return a[k];
 }
 
-/* median of a (n >= 1), which is reordered */
 static double median(double *a, size_t n)
 {
-    qsort(a, n, sizeof *a, cmp_double);
-    return n % 2 ? a[n / 2] : 0.5 * (a[n / 2 - 1] + a[n / 2]);
+    const double hi = select_k(a, n, n / 2);
+    double lo;
+    size_t i;
+    if (n % 2) return hi;
+    /* the largest of the lower half */
+    lo = a[0];
+    for (i = 1; i < n / 2; ++i) lo = a[i] > lo ? a[i] : lo;
+    return 0.5 * (lo + hi);
 }
 
 /* Noise sigma from each interior sample's deviation from the linear
@@ -309,7 +333,7 @@ static gw_status levmar(dk_fit *f, double *p, double *A, double *ssr)
             memcpy(g, gt, sizeof gt);
             cost = cost_t;
             lambda = fmax(lambda / 3.0, 1e-12);
-            if (drop <= 1e-13 * cost || dn <= 1e-24 * pn) converged = 1;
+            if (drop <= 1e-10 * cost || dn <= 1e-20 * pn) converged = 1;
         } else {
             lambda *= 4.0;
             /* no descent left at any step length: a minimum to round-off */
