@@ -194,6 +194,52 @@ GW_API gw_status gw_linear_sea_power(const gw_hull_params *hull, const gw_gyro_p
                                      const gw_pto_params *pto, const gw_wave *wave,
                                      double *mean_power);
 
+/* ---- quadratic (viscous) damping by equivalent linearisation (v0.3) ------------- */
+/*
+ * The hull's quadratic damping b_q |delta'| delta' [N m s^2/rad^2] (physics.md
+ * section 10; what gw_sim_set_quadratic_damping adds in the time domain) is
+ * replaced by the linear damping b_eq delta' with
+ *   regular wave:   b_eq = b_v + (8 / (3 pi)) b_q omega |X|   (equal dissipation per cycle)
+ *   irregular sea:  b_eq = b_v + sqrt(8 / pi) b_q sigma_v     (equal mean dissipation, Gaussian)
+ * (|X| = pitch_amp, sigma_v the pitch-rate standard deviation). The response
+ * depends on b_eq, so b_eq is the fixed point of b -> b_v + k V(b); V falls as b
+ * grows, so the fixed point is unique. Convergence rule: a damped fixed-point
+ * iteration b <- b + w (g(b) - b), w = 1 / (1 - g') from the last two iterates
+ * (the secant method on b - g(b)), safeguarded by bisection in the bracket
+ * [b_v, g(b_v)]; converged when |g(b) - b| <= 1e-12 (b - b_v); GW_ENOCONV after
+ * 200 evaluations (not reached for a passive hull: the bracket halves at least
+ * every other step). b_q = 0 gives the plain function's result bit for bit.
+ * Error against the time-domain steady state: a few per cent of the drag
+ * force's third harmonic, less in the motion (docs/drag.md gives the measured
+ * figures).
+ */
+
+/**
+ * @brief gw_linear_response with the hull's quadratic damping linearised
+ *        (regular-wave rule, above).
+ * @param quadratic_damping b_q [N m s^2/rad^2], finite, >= 0.
+ * @param b_eq  NULL or receives b_eq [N m s/rad] (b_v when b_q = 0).
+ * @return as gw_linear_response; GW_EINVAL (b_q < 0); GW_ENONFINITE (b_q not
+ *         finite); GW_ENOCONV (the fixed point was not reached). Outputs
+ *         untouched on failure.
+ */
+GW_API gw_status gw_linear_response_drag(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                         const gw_pto_params *pto, double omega, double moment_amp,
+                                         double quadratic_damping, gw_linear_result *out, double *b_eq);
+
+/**
+ * @brief gw_linear_sea_response with the hull's quadratic damping linearised
+ *        (irregular-sea rule, above: sigma_v^2 = sum_i omega_i^2 delta_i^2 / 2).
+ * @param quadratic_damping b_q [N m s^2/rad^2], finite, >= 0.
+ * @param b_eq  NULL or receives b_eq [N m s/rad].
+ * @return as gw_linear_sea_response; GW_EINVAL (b_q < 0); GW_ENONFINITE;
+ *         GW_ENOCONV. Outputs untouched on failure.
+ */
+GW_API gw_status gw_linear_sea_response_drag(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                             const gw_pto_params *pto, const gw_wave *wave,
+                                             double quadratic_damping, gw_linear_sea_result *out,
+                                             double *b_eq);
+
 /* ---- stability of the coupled linear system (v0.2) ------------------------------ */
 
 /** Verdict of gw_linear_stability(). */

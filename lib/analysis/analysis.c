@@ -11,10 +11,12 @@
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "common/gw_internal.h"
 #include "cummins/cummins_internal.h"
 #include "gyro/gyro_internal.h"
+#include "analysis/eqlin.h"
 #include <gyrowec/analysis.h>
 
 /* first maximum of J1: J1'(x) = 0 at x = 1.84118...; 2 J1 there */
@@ -335,7 +337,7 @@ static int phasor_cmp(const void *pa, const void *pb)
 
 static gw_status add_component(const gw_hull_params *hull, const gw_gyro_params *gyro,
                                const gw_pto_params *pto, double w, double f, double *p,
-                               double *d2, double *e2)
+                               double *d2, double *e2, double *v2)
 {
     gw_linear_result r = {.struct_size = sizeof r};
     gw_status st;
@@ -345,18 +347,16 @@ static gw_status add_component(const gw_hull_params *hull, const gw_gyro_params 
     *p += r.mean_power;
     *d2 += 0.5 * r.pitch_amp * r.pitch_amp;
     *e2 += 0.5 * r.precession_amp * r.precession_amp;
+    *v2 += 0.5 * w * w * r.pitch_amp * r.pitch_amp;
     return GW_OK;
 }
 
-gw_status gw_linear_sea_response(const gw_hull_params *hull, const gw_gyro_params *gyro,
-                                 const gw_pto_params *pto, const gw_wave *wave,
-                                 gw_linear_sea_result *out)
+/* the statistics of a wave and the pitch-rate variance sv2 [rad^2/s^2] */
+static gw_status sea_core(const gw_hull_params *hull, const gw_gyro_params *gyro, const gw_pto_params *pto,
+                          const gw_wave *wave, gw_linear_sea_result *out, double *sv2)
 {
-    an_in in_;
-    gw_status in_st_ = copy_in(&in_, &hull, &gyro, &pto);
-    if (in_st_ != GW_OK) return in_st_;
     gw_status st;
-    double p = 0.0, d2 = 0.0, e2 = 0.0;
+    double p = 0.0, d2 = 0.0, e2 = 0.0, v2 = 0.0;
     size_t i, n, sorted = 1;
     if (!out || !pto || !wave || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     st = check_common(gyro, pto, 0.0);
@@ -370,7 +370,7 @@ gw_status gw_linear_sea_response(const gw_hull_params *hull, const gw_gyro_param
     if (sorted) {
         for (i = 0; i < n; ++i) {
             const gw_wave_component *c = &wave->components[i];
-            st = add_component(hull, gyro, pto, c->omega, fabs(c->amplitude), &p, &d2, &e2);
+            st = add_component(hull, gyro, pto, c->omega, fabs(c->amplitude), &p, &d2, &e2, &v2);
             if (st != GW_OK) return st;
         }
     } else {
@@ -387,22 +387,133 @@ gw_status gw_linear_sea_response(const gw_hull_params *hull, const gw_gyro_param
             size_t j = i + 1;
             double complex a = ph[i].a;
             while (j < n && ph[j].w == ph[i].w) a += ph[j++].a;
-            st = add_component(hull, gyro, pto, ph[i].w, cabs(a), &p, &d2, &e2);
+            st = add_component(hull, gyro, pto, ph[i].w, cabs(a), &p, &d2, &e2, &v2);
             i = j;
         }
         free(ph);
         if (st != GW_OK) return st;
     }
-    if (!isfinite(p) || !isfinite(d2) || !isfinite(e2)) return GW_ENONFINITE; /* sums overflowed */
+    if (!isfinite(p) || !isfinite(d2) || !isfinite(e2) || !isfinite(v2)) return GW_ENONFINITE; /* sums overflowed */
     {
         gw_linear_sea_result r = {.struct_size = sizeof r};
         r.mean_power = p;
         r.pitch_rms = sqrt(d2);
         r.precession_rms = sqrt(e2);
+        if (sv2) *sv2 = v2;
         return gwi_struct_out(out, &r, sizeof r);
     }
 }
 
+gw_status gw_linear_sea_response(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                 const gw_pto_params *pto, const gw_wave *wave,
+                                 gw_linear_sea_result *out)
+{
+    an_in in_;
+    gw_status in_st_ = copy_in(&in_, &hull, &gyro, &pto);
+    if (in_st_ != GW_OK) return in_st_;
+    return sea_core(hull, gyro, pto, wave, out, NULL);
+}
+
+/* ---- quadratic damping by equivalent linearisation (v0.3) ---------------------------- */
+typedef struct drag_ctx {
+    const gw_gyro_params *gyro;
+    const gw_pto_params *pto;
+    const gw_wave *wave;
+    double omega, f, b_lin;
+    gw_hull_params h;        /* the hull with b_v = b_lin + b */
+    gw_linear_result r;
+    gw_linear_sea_result sr;
+} drag_ctx;
+
+/* regular wave: V = omega |X| */
+static gw_status drag_v_regular(void *user, double b, double *v)
+{
+    drag_ctx *c = user;
+    gw_status st;
+    c->h.linear_damping = (gw_real)(c->b_lin + b);
+    c->r.struct_size = sizeof c->r;
+    st = gw_linear_response(&c->h, c->gyro, c->pto, c->omega, c->f, &c->r);
+    if (st != GW_OK) return st;
+    *v = c->omega * c->r.pitch_amp;
+    return GW_OK;
+}
+
+/* irregular sea: V = sigma_v */
+static gw_status drag_v_sea(void *user, double b, double *v)
+{
+    drag_ctx *c = user;
+    gw_status st;
+    double sv2 = 0.0;
+    c->h.linear_damping = (gw_real)(c->b_lin + b);
+    c->sr.struct_size = sizeof c->sr;
+    st = sea_core(&c->h, c->gyro, c->pto, c->wave, &c->sr, &sv2);
+    if (st != GW_OK) return st;
+    *v = sqrt(sv2);
+    return GW_OK;
+}
+
+static gw_status drag_check(double bq)
+{
+    if (!isfinite(bq)) return GW_ENONFINITE;
+    if (bq < 0.0) return GW_EINVAL;
+    return GW_OK;
+}
+
+gw_status gw_linear_response_drag(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                  const gw_pto_params *pto, double omega, double moment_amp,
+                                  double quadratic_damping, gw_linear_result *out, double *b_eq)
+{
+    an_in in_;
+    gw_status st = copy_in(&in_, &hull, &gyro, &pto);
+    drag_ctx c;
+    double b = 0.0, v;
+    if (st != GW_OK) return st;
+    if (!hull || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+    st = drag_check(quadratic_damping);
+    if (st != GW_OK) return st;
+    if (quadratic_damping == 0.0) { /* exactly the linear response */
+        st = gw_linear_response(hull, gyro, pto, omega, moment_amp, out);
+        if (st == GW_OK && b_eq) *b_eq = (double)hull->linear_damping;
+        return st;
+    }
+    memset(&c, 0, sizeof c);
+    c.h = *hull, c.gyro = gyro, c.pto = pto, c.omega = omega, c.f = moment_amp;
+    c.b_lin = (double)hull->linear_damping;
+    st = gwi_eqlin_solve(drag_v_regular, &c, GWI_EQLIN_REGULAR * quadratic_damping, &b, NULL);
+    if (st == GW_OK) st = drag_v_regular(&c, b, &v); /* the response at the fixed point */
+    if (st != GW_OK) return st;
+    st = gwi_struct_out(out, &c.r, sizeof c.r);
+    if (st == GW_OK && b_eq) *b_eq = c.b_lin + b;
+    return st;
+}
+
+gw_status gw_linear_sea_response_drag(const gw_hull_params *hull, const gw_gyro_params *gyro,
+                                      const gw_pto_params *pto, const gw_wave *wave,
+                                      double quadratic_damping, gw_linear_sea_result *out, double *b_eq)
+{
+    an_in in_;
+    gw_status st = copy_in(&in_, &hull, &gyro, &pto);
+    drag_ctx c;
+    double b = 0.0, v;
+    if (st != GW_OK) return st;
+    if (!hull || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+    st = drag_check(quadratic_damping);
+    if (st != GW_OK) return st;
+    if (quadratic_damping == 0.0) {
+        st = sea_core(hull, gyro, pto, wave, out, NULL);
+        if (st == GW_OK && b_eq) *b_eq = (double)hull->linear_damping;
+        return st;
+    }
+    memset(&c, 0, sizeof c);
+    c.h = *hull, c.gyro = gyro, c.pto = pto, c.wave = wave;
+    c.b_lin = (double)hull->linear_damping;
+    st = gwi_eqlin_solve(drag_v_sea, &c, GWI_EQLIN_GAUSS * quadratic_damping, &b, NULL);
+    if (st == GW_OK) st = drag_v_sea(&c, b, &v);
+    if (st != GW_OK) return st;
+    st = gwi_struct_out(out, &c.sr, sizeof c.sr);
+    if (st == GW_OK && b_eq) *b_eq = c.b_lin + b;
+    return st;
+}
 gw_status gw_linear_sea_power(const gw_hull_params *hull, const gw_gyro_params *gyro,
                               const gw_pto_params *pto, const gw_wave *wave, double *mean_power)
 {
