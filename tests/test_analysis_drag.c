@@ -304,6 +304,153 @@ static void test_arguments(void **state)
     gw_assert_ok(gw_linear_response_drag(&h, &g, &pto, 4.0, 1.0, 1.0, &r, NULL));
 }
 
+/* ---- six DOF ---------------------------------------------------------------------------- */
+/* the paper's hull as a pitch-mask body with its radiation on DOF 5 */
+typedef struct body_case {
+    gw_body_params b;
+    gw_real ra[16], rb[24], rc[24];
+    gw_radiation_mimo rm;
+} body_case;
+
+static void body_of(const gw_hull_params *h, body_case *bc)
+{
+    memset(bc, 0, sizeof *bc);
+    gw_body_params_init(&bc->b);
+    bc->b.mass[28] = h->inertia;
+    bc->b.a_inf[28] = h->a_inf;
+    bc->b.restoring[28] = h->restoring;
+    bc->b.damping[28] = h->linear_damping;
+    for (int i = 0; i < 16; ++i) bc->ra[i] = h->radiation.a[i];
+    for (int k = 0; k < 4; ++k) {
+        bc->rb[k * 6 + 4] = h->radiation.b[k];
+        bc->rc[4 * 4 + k] = h->radiation.c[k];
+    }
+    bc->rm = (gw_radiation_mimo){sizeof bc->rm, 4, bc->ra, bc->rb, bc->rc};
+    bc->b.radiation = &bc->rm;
+}
+
+/* the pitch-mask body with one unit on the identity mount is the pitch-only model:
+   the same fixed point (regular and irregular) */
+static void test_body_pitch_equals_pitch_only(void **state)
+{
+    (void)state;
+    gw_hull_params h;
+    gw_gyro_params g;
+    gw_pto_params pto;
+    gw_unit_params u;
+    body_case bc;
+    const double bq6[6] = {0, 0, 0, 0, BQ, 0};
+    paper_case(&h, &g, &pto);
+    h.linear_damping = 150.0;
+    body_of(&h, &bc);
+    gw_unit_params_init(&u);
+    u.gyro = &g, u.pto = &pto;
+    for (double w = 3.0; w < 6.0; w += 0.61) {
+        gw_linear_result lr = {.struct_size = sizeof lr};
+        gw_body_linear_result br;
+        const double fre[6] = {0, 0, 0, 0, GW_PAPER_MOMENT, 0}, fim[6] = {0, 0, 0, 0, 0, 0};
+        double beq = 0.0, beq6[6];
+        memset(&br, 0, sizeof br);
+        br.struct_size = sizeof br;
+        gw_assert_ok(gw_linear_response_drag(&h, &g, &pto, w, GW_PAPER_MOMENT, BQ, &lr, &beq));
+        gw_assert_ok(gw_body_linear_response_drag(&bc.b, &u, 1, w, fre, fim, bq6, &br, beq6));
+        gw_assert_near(hypot(br.x_re[4], br.x_im[4]), lr.pitch_amp, 1e-9, 0);
+        gw_assert_near(br.mean_power, lr.mean_power, 1e-9, 0);
+        gw_assert_near(beq6[4], beq, 1e-9, 0);
+        assert_true(beq6[0] == 0.0);
+    }
+    {
+        gw_sea_params sp;
+        gw_wave_component comp[48];
+        gw_wave wave;
+        gw_real om[48], amp[6 * 48] = {0}, ph[6 * 48] = {0};
+        gw_body_wave bw;
+        gw_linear_sea_result sr = {.struct_size = sizeof sr};
+        double beq = 0.0, beq6[6], power = 0.0, up[1] = {0.0};
+        gw_sea_params_init(&sp);
+        sp.hs = 1.0, sp.tp = 1.5, sp.components = 48;
+        gw_assert_ok(gw_sea_wave(&sp, NULL, comp, 48, &wave));
+        for (int i = 0; i < 48; ++i) {
+            comp[i].amplitude *= (gw_real)(2.0 * GW_PAPER_MOMENT);
+            om[i] = comp[i].omega;
+            amp[6 * i + 4] = (gw_real)fabs((double)comp[i].amplitude);
+            ph[6 * i + 4] = comp[i].phase;
+        }
+        bw = (gw_body_wave){sizeof bw, 48, om, amp, ph};
+        gw_assert_ok(gw_linear_sea_response_drag(&h, &g, &pto, &wave, BQ, &sr, &beq));
+        gw_assert_ok(gw_body_linear_sea_power_drag(&bc.b, &u, 1, &bw, bq6, up, &power, beq6));
+        gw_assert_near(power, sr.mean_power, 1e-9, 0);
+        gw_assert_near(up[0], power, 1e-15, 0);
+        gw_assert_near(beq6[4], beq, 1e-9, 0);
+    }
+}
+
+/* heave and pitch coupled (off-diagonal mass and restoring), drag on both: the
+   fixed point holds per DOF, b_q = 0 is the plain response bit for bit, bad input */
+static void test_body_coupled(void **state)
+{
+    (void)state;
+    gw_body_params b;
+    gw_body_linear_result r, r0, fill;
+    const double fre[6] = {0, 0, 3e4, 0, 2e4, 0}, fim[6] = {0, 0, 0, 0, 5e3, 0};
+    const double bq[6] = {0, 0, 8e4, 0, 3e4, 0}, zero[6] = {0, 0, 0, 0, 0, 0}, bad[6] = {0, 0, -1, 0, 0, 0};
+    const double nanq[6] = {0, NAN, 0, 0, 0, 0};
+    double beq[6], w = 1.3;
+    gw_body_params_init(&b);
+    b.dof_mask = GW_DOF_HEAVE | GW_DOF_PITCH;
+    b.mass[14] = 2e4, b.mass[28] = 5e4, b.mass[16] = b.mass[26] = 3e3;
+    b.a_inf[14] = 1e4, b.a_inf[28] = 2e4;
+    b.restoring[14] = 6e4, b.restoring[28] = 1.2e5, b.restoring[16] = b.restoring[26] = 5e3;
+    b.damping[14] = 2e3, b.damping[28] = 4e3;
+    memset(&r, 0, sizeof r);
+    r.struct_size = sizeof r;
+    r0 = r;
+    gw_assert_ok(gw_body_linear_response_drag(&b, NULL, 0, w, fre, fim, bq, &r, beq));
+    gw_assert_near(beq[2], 2e3 + 8.0 / (3.0 * PI) * bq[2] * w * hypot(r.x_re[2], r.x_im[2]), 1e-10, 0);
+    gw_assert_near(beq[4], 4e3 + 8.0 / (3.0 * PI) * bq[4] * w * hypot(r.x_re[4], r.x_im[4]), 1e-10, 0);
+    {
+        gw_body_params b2 = b;
+        gw_body_linear_result r2;
+        memset(&r2, 0, sizeof r2);
+        r2.struct_size = sizeof r2;
+        b2.damping[14] = (gw_real)beq[2], b2.damping[28] = (gw_real)beq[4];
+        gw_assert_ok(gw_body_linear_response(&b2, NULL, 0, w, fre, fim, &r2));
+        gw_assert_near(r2.x_re[4], r.x_re[4], 1e-12, 1e-15);
+        gw_assert_near(r2.x_im[2], r.x_im[2], 1e-12, 1e-15);
+    }
+    memset(&r, 0, sizeof r);
+    r.struct_size = sizeof r;
+    gw_assert_ok(gw_body_linear_response_drag(&b, NULL, 0, w, fre, fim, zero, &r, beq));
+    gw_assert_ok(gw_body_linear_response(&b, NULL, 0, w, fre, fim, &r0));
+    assert_memory_equal(&r, &r0, sizeof r);
+    assert_true(beq[2] == 2e3 && beq[4] == 4e3);
+    /* drag on an inactive DOF is ignored */
+    {
+        const double off[6] = {5e4, 0, 0, 0, 0, 0};
+        memset(&r, 0, sizeof r);
+        r.struct_size = sizeof r;
+        gw_assert_ok(gw_body_linear_response_drag(&b, NULL, 0, w, fre, fim, off, &r, NULL));
+        assert_memory_equal(&r, &r0, sizeof r);
+    }
+    memset(&fill, 0x3C, sizeof fill);
+    fill.struct_size = sizeof fill;
+    r = fill;
+    gw_assert_status(gw_body_linear_response_drag(&b, NULL, 0, w, fre, fim, bad, &r, beq), GW_EINVAL);
+    gw_assert_status(gw_body_linear_response_drag(&b, NULL, 0, w, fre, fim, nanq, &r, beq), GW_ENONFINITE);
+    gw_assert_status(gw_body_linear_response_drag(&b, NULL, 0, w, fre, fim, NULL, &r, beq), GW_EINVAL);
+    gw_assert_status(gw_body_linear_response_drag(NULL, NULL, 0, w, fre, fim, bq, &r, beq), GW_EINVAL);
+    assert_memory_equal(&r, &fill, sizeof r);
+    {
+        double p = 5.0;
+        gw_body_wave bw = {sizeof bw, 0, NULL, NULL, NULL};
+        gw_assert_status(gw_body_linear_sea_power_drag(&b, NULL, 0, &bw, bad, NULL, &p, NULL), GW_EINVAL);
+        gw_assert_status(gw_body_linear_sea_power_drag(&b, NULL, 0, NULL, bq, NULL, &p, NULL), GW_EINVAL);
+        assert_true(p == 5.0);
+        gw_assert_ok(gw_body_linear_sea_power_drag(&b, NULL, 0, &bw, bq, NULL, &p, NULL));
+        assert_true(p == 0.0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -312,6 +459,8 @@ int main(void)
         cmocka_unit_test(test_zero_is_bit_identical),
         cmocka_unit_test(test_sea_vs_time_domain),
         cmocka_unit_test(test_arguments),
+        cmocka_unit_test(test_body_pitch_equals_pitch_only),
+        cmocka_unit_test(test_body_coupled),
     };
     return gw_run_tests(tests);
 }

@@ -87,6 +87,41 @@ GW_API gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_u
                                           double *power);
 
 /**
+ * @brief gw_body_linear_response with a diagonal quadratic damping
+ *        f_i = -b_q,i |v_i| v_i per active DOF (physics.md section 10; what
+ *        gw_body_sim_set_quadratic_damping adds in the time domain) replaced by
+ *        B_v,ii + (8 / (3 pi)) b_q,i omega |X_i| (the regular-wave rule of
+ *        analysis.h), iterated to the fixed point of the coupled DOFs: b <- b +
+ *        w (g(b) - b), w = 1/2, halved (to 1/64 at least) whenever the residual
+ *        max_i |g_i - b_i| grows; converged when it is <= 1e-12 max_i b_i;
+ *        GW_ENOCONV after 800 evaluations. No drag on any active DOF gives
+ *        gw_body_linear_response's result bit for bit.
+ * @param quadratic_damping 6 values b_q,i [N s^2/m^2, N m s^2/rad^2], finite,
+ *                  >= 0 (inactive DOFs ignored).
+ * @param b_eq      NULL or receives 6 values: the equivalent diagonal damping
+ *                  B_v,ii + b_i (B_v,ii for inactive DOFs).
+ * @return as gw_body_linear_response; GW_EINVAL (quadratic_damping NULL or a
+ *         value < 0); GW_ENONFINITE; GW_ENOCONV. Outputs untouched on failure.
+ */
+GW_API gw_status gw_body_linear_response_drag(const gw_body_params *body, const gw_unit_params *units,
+                                              size_t nunits, double omega, const double exc_re[6],
+                                              const double exc_im[6], const double quadratic_damping[6],
+                                              gw_body_linear_result *out, double b_eq[6]);
+
+/**
+ * @brief gw_body_linear_sea_power with the diagonal quadratic damping
+ *        linearised by the irregular-sea rule B_v,ii + sqrt(8 / pi) b_q,i
+ *        sigma_v,i, sigma_v,i^2 = sum_k omega_k^2 |X_i(omega_k)|^2 / 2, iterated
+ *        as gw_body_linear_response_drag.
+ * @return as gw_body_linear_sea_power; GW_EINVAL (quadratic_damping NULL or a
+ *         value < 0); GW_ENONFINITE; GW_ENOCONV. Outputs untouched on failure.
+ */
+GW_API gw_status gw_body_linear_sea_power_drag(const gw_body_params *body, const gw_unit_params *units,
+                                               size_t nunits, const gw_body_wave *wave,
+                                               const double quadratic_damping[6], double *unit_power,
+                                               double *power, double b_eq[6]);
+
+/**
  * @brief Eigenvalues of the state matrix of the coupled LINEAR body model
  *        (the equations of this file's header, with the MIMO radiation state
  *        space and each unit's PTO spring-damper k, c): states (q, q', x_rad),

@@ -15,6 +15,7 @@
 #include <stdint.h>
 #include "analysis/body_lin.h"
 #include "analysis/stability_internal.h"
+#include "analysis/eqlin.h"
 #include <gyrowec/body_analysis.h>
 
 #define GWI_PI 3.14159265358979323846
@@ -436,5 +437,170 @@ gw_status gw_body_sea_wave(const gw_sea_params *sea, size_t nfreq, const double 
     out->omega = omega_out;
     out->amplitude = amp_out;
     out->phase = phase_out;
+    return GW_OK;
+}
+
+/* ---- quadratic damping by equivalent linearisation (v0.3) ------------------------------ */
+typedef struct body_drag_ctx {
+    const gw_body_params *body0;
+    gw_body_params b;          /* the body with B_v,ii + b_i on the active diagonal */
+    const gw_unit_params *units;
+    size_t nunits, na, act[6];
+    double omega;
+    const double *exc_re, *exc_im;
+    const gw_body_wave *wave;
+    gw_body_linear_result r;   /* regular: the last response */
+    double up[GW_MAX_UNITS], tot;
+} body_drag_ctx;
+
+static void body_drag_set(body_drag_ctx *c, const double *b)
+{
+    size_t i;
+    for (i = 0; i < c->na; ++i) {
+        const size_t d = c->act[i];
+        c->b.damping[7 * d] = (gw_real)((double)c->body0->damping[7 * d] + b[i]);
+    }
+}
+
+/* regular: V_i = omega |X_i| */
+static gw_status body_drag_v_regular(void *user, const double *b, double *v)
+{
+    body_drag_ctx *c = user;
+    gw_status st;
+    size_t i;
+    body_drag_set(c, b);
+    memset(&c->r, 0, sizeof c->r);
+    c->r.struct_size = sizeof c->r;
+    st = gw_body_linear_response(&c->b, c->units, c->nunits, c->omega, c->exc_re, c->exc_im, &c->r);
+    if (st != GW_OK) return st;
+    for (i = 0; i < c->na; ++i) v[i] = c->omega * hypot(c->r.x_re[c->act[i]], c->r.x_im[c->act[i]]);
+    return GW_OK;
+}
+
+/* irregular: V_i = sigma_v,i, sigma^2 = sum_k omega_k^2 |X_i,k|^2 / 2; the powers summed */
+static gw_status body_drag_v_sea(void *user, const double *b, double *v)
+{
+    body_drag_ctx *c = user;
+    const gw_body_wave *wave = c->wave;
+    double v2[6] = {0, 0, 0, 0, 0, 0};
+    size_t k, i, u;
+    body_drag_set(c, b);
+    memset(c->up, 0, sizeof c->up);
+    c->tot = 0.0;
+    for (k = 0; k < wave->n; ++k) {
+        double re[6], im[6];
+        const double w = (double)wave->omega[k];
+        gw_body_linear_result r;
+        gw_status st;
+        for (i = 0; i < 6; ++i) {
+            const double a = (double)wave->amplitude[6 * k + i], ph = (double)wave->phase[6 * k + i];
+            re[i] = a * cos(ph);
+            im[i] = a * sin(ph);
+        }
+        memset(&r, 0, sizeof r);
+        r.struct_size = sizeof r;
+        st = gw_body_linear_response(&c->b, c->units, c->nunits, w, re, im, &r);
+        if (st != GW_OK) return st;
+        for (u = 0; u < c->nunits; ++u) c->up[u] += r.unit_power[u];
+        c->tot += r.mean_power;
+        for (i = 0; i < c->na; ++i) {
+            const size_t d = c->act[i];
+            v2[i] += 0.5 * w * w * (r.x_re[d] * r.x_re[d] + r.x_im[d] * r.x_im[d]);
+        }
+    }
+    for (i = 0; i < c->na; ++i) v[i] = sqrt(v2[i]);
+    return GW_OK;
+}
+
+/* checks and the context; *any = 0 when no active DOF has drag */
+static gw_status body_drag_setup(body_drag_ctx *c, const gw_body_params *body, const gw_unit_params *units,
+                                 size_t nunits, const double b_q[6], double *k, int *any, double kappa)
+{
+    gw_status st;
+    size_t i;
+    if (!b_q) return GW_EINVAL;
+    for (i = 0; i < 6; ++i)
+        if (!isfinite(b_q[i])) return GW_ENONFINITE;
+    for (i = 0; i < 6; ++i)
+        if (b_q[i] < 0.0) return GW_EINVAL;
+    st = gw_body_params_check(body);
+    if (st != GW_OK) return st;
+    memset(c, 0, sizeof *c);
+    c->body0 = body, c->b = *body, c->units = units, c->nunits = nunits;
+    *any = 0;
+    for (i = 0; i < 6; ++i)
+        if (body->dof_mask & (1u << i)) {
+            k[c->na] = kappa * b_q[i];
+            if (b_q[i] > 0.0) *any = 1;
+            c->act[c->na++] = i;
+        }
+    return GW_OK;
+}
+
+static void body_drag_beq(const gw_body_params *body, const body_drag_ctx *c, const double *b, double *b_eq)
+{
+    size_t i;
+    if (!b_eq) return;
+    for (i = 0; i < 6; ++i) b_eq[i] = (double)body->damping[7 * i];
+    for (i = 0; c && i < c->na; ++i) b_eq[c->act[i]] += b[i];
+}
+
+gw_status gw_body_linear_response_drag(const gw_body_params *body, const gw_unit_params *units,
+                                       size_t nunits, double omega, const double exc_re[6],
+                                       const double exc_im[6], const double quadratic_damping[6],
+                                       gw_body_linear_result *out, double b_eq[6])
+{
+    body_drag_ctx c;
+    double k[6], b[6] = {0, 0, 0, 0, 0, 0}, v[6];
+    int any = 0;
+    gw_status st;
+    if (!out || !exc_re || !exc_im || out->struct_size < sizeof(size_t)) return GW_EINVAL;
+    st = body_drag_setup(&c, body, units, nunits, quadratic_damping, k, &any, GWI_EQLIN_REGULAR);
+    if (st != GW_OK) return st;
+    if (!any) { /* exactly the linear response */
+        st = gw_body_linear_response(body, units, nunits, omega, exc_re, exc_im, out);
+        if (st == GW_OK) body_drag_beq(body, NULL, b, b_eq);
+        return st;
+    }
+    c.omega = omega, c.exc_re = exc_re, c.exc_im = exc_im;
+    st = gwi_eqlin_solve_vec(body_drag_v_regular, &c, c.na, k, b, NULL);
+    if (st == GW_OK) st = body_drag_v_regular(&c, b, v);
+    if (st != GW_OK) return st;
+    {
+        size_t n = out->struct_size < sizeof c.r ? out->struct_size : sizeof c.r;
+        memcpy((unsigned char *)out + sizeof(size_t), (unsigned char *)&c.r + sizeof(size_t), n - sizeof(size_t));
+    }
+    body_drag_beq(body, &c, b, b_eq);
+    return GW_OK;
+}
+
+gw_status gw_body_linear_sea_power_drag(const gw_body_params *body, const gw_unit_params *units,
+                                        size_t nunits, const gw_body_wave *wave,
+                                        const double quadratic_damping[6], double *unit_power,
+                                        double *power, double b_eq[6])
+{
+    body_drag_ctx c;
+    double k[6], b[6] = {0, 0, 0, 0, 0, 0}, v[6];
+    int any = 0;
+    gw_status st;
+    size_t u;
+    if (!power || !wave || wave->struct_size != sizeof(gw_body_wave)) return GW_EINVAL;
+    if (wave->n > 0 && (!wave->omega || !wave->amplitude || !wave->phase)) return GW_EINVAL;
+    if (nunits > GW_MAX_UNITS) return GW_ESIZE;
+    st = body_drag_setup(&c, body, units, nunits, quadratic_damping, k, &any, GWI_EQLIN_GAUSS);
+    if (st != GW_OK) return st;
+    if (!any) {
+        st = gw_body_linear_sea_power(body, units, nunits, wave, unit_power, power);
+        if (st == GW_OK) body_drag_beq(body, NULL, b, b_eq);
+        return st;
+    }
+    c.wave = wave;
+    st = gwi_eqlin_solve_vec(body_drag_v_sea, &c, c.na, k, b, NULL);
+    if (st == GW_OK) st = body_drag_v_sea(&c, b, v);
+    if (st != GW_OK) return st;
+    if (unit_power)
+        for (u = 0; u < nunits; ++u) unit_power[u] = c.up[u];
+    *power = c.tot;
+    body_drag_beq(body, &c, b, b_eq);
     return GW_OK;
 }
