@@ -250,6 +250,22 @@ typedef struct gw_design_params {
     const double *rao_omega;       /**< rao_n [rad/s], strictly increasing, > 0 */
     const double *rao_re, *rao_im; /**< rao_n x 6 row-major, per metre of wave amplitude [N/m, N m/m]
                                         (gw_bem_get_excitation at one heading) */
+
+    /* viscous drag (v0.3; fields added after the v0.2 layout, which is still accepted, as
+       is the first v0.2.0 layout: their struct_size gives these their defaults) */
+    double quadratic_damping;      /**< pitch-only hull: b_q [N m s^2/rad^2] of b_q |delta'| delta',
+                                        finite, >= 0; default 0. The linear stage replaces it by the
+                                        equivalent linear damping of each sea state (analysis.h:
+                                        regular b_v + (8/(3 pi)) b_q omega |X|, irregular b_v +
+                                        sqrt(8/pi) b_q sigma_v), solved to its fixed point at every
+                                        evaluation, so that the optimum is that of the hull with drag.
+                                        The stability verdict uses the hull without it (drag only adds
+                                        damping). The time-domain stage does not model it yet:
+                                        refine = 1 or GW_DESIGN_STAGE_TIME_DOMAIN with drag is GW_EUNSUP */
+    double body_quadratic_damping[6]; /**< six-DOF body: b_q,i per DOF [N s^2/m^2, N m s^2/rad^2], finite,
+                                        >= 0 (inactive DOFs ignored); default 0; linearised per DOF as
+                                        body_analysis.h's gw_body_linear_response_drag, with the same
+                                        time-domain restriction */
 } gw_design_params;
 
 /** The optimum (output struct: the caller sets struct_size). */
@@ -330,7 +346,9 @@ typedef enum gw_design_stage {
  *         singular coupled matrix); GW_EUNSTABLE (the gains are not asymptotically
  *         stable, or the bare body already is not: nothing written); with a body
  *         also the statuses of gw_body_params_check / gw_unit_params_check (mounts);
- *         the status of p->combine (time domain with shard_count > 1: collective).
+ *         the status of p->combine (time domain with shard_count > 1: collective);
+ *         GW_EUNSUP (stage TIME_DOMAIN with quadratic damping: not modelled there yet);
+ *         GW_ENOCONV (an equivalent-linearisation fixed point not reached).
  */
 GW_API gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, double spin_speed,
                                     size_t n_gains, const double *stiffness, const double *damping,
@@ -348,7 +366,8 @@ GW_API gw_status gw_design_evaluate(const gw_design_params *p, double spin_inert
  * @return GW_OK; the statuses of gw_design_evaluate; GW_EINVAL with a log
  *         message when no feasible stable design exists within the bounds
  *         (infeasible constraints) or a bound is inverted; GW_ENOCONV (NLopt
- *         failed); GW_EUNSUP (built without NLopt); the status of p->combine.
+ *         failed); GW_EUNSUP (built without NLopt, or refine = 1 with quadratic
+ *         damping); the status of p->combine.
  *         Nothing is written on failure.
  * @note With shard_count > 1 every process must call it with the same
  *       parameters (except shard_index): the combine callback is collective.

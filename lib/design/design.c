@@ -28,6 +28,7 @@
 #include "common/gw_internal.h"
 #include "design/design_internal.h"
 #include "analysis/body_lin.h"
+#include "analysis/eqlin.h"
 #include "pto/pto_internal.h"
 #include "sweep/pool.h"
 #include <gyrowec/body_analysis.h>
@@ -104,6 +105,8 @@ gw_status gw_design_params_init(gw_design_params *p)
     p->mounts = NULL;
     p->rao_n = 0;
     p->rao_omega = p->rao_re = p->rao_im = NULL;
+    p->quadratic_damping = 0.0;
+    for (int i = 0; i < 6; ++i) p->body_quadratic_damping[i] = 0.0;
     return GW_OK;
 }
 
@@ -115,6 +118,43 @@ _Static_assert(GWI_DESIGN_OLD_SIZE ==
                    (GWI_DESIGN_OLD_END + _Alignof(gw_design_params) - 1) / _Alignof(gw_design_params) *
                        _Alignof(gw_design_params),
                "the first v0.2.0 gw_design_params layout is a prefix of this one");
+
+/* The v0.2 layout ended with rao_im; quadratic_damping starts where its sizeof ended. */
+#define GWI_DESIGN_V02_END (offsetof(gw_design_params, rao_im) + sizeof(const double *))
+#define GWI_DESIGN_V02_SIZE offsetof(gw_design_params, quadratic_damping)
+_Static_assert(GWI_DESIGN_V02_SIZE ==
+                   (GWI_DESIGN_V02_END + _Alignof(gw_design_params) - 1) / _Alignof(gw_design_params) *
+                       _Alignof(gw_design_params),
+               "the v0.2 gw_design_params layout is a prefix of this one");
+
+/* the caller's params of any accepted layout over the defaults in dst */
+static gw_status design_params_in(gw_design_params *dst, const gw_design_params *src)
+{
+    size_t n;
+    memcpy(&n, src, sizeof n);
+    if (n == GWI_DESIGN_V02_SIZE) {
+        memcpy((unsigned char *)dst + sizeof(size_t), (const unsigned char *)src + sizeof(size_t),
+               GWI_DESIGN_V02_END - sizeof(size_t));
+        return GW_OK;
+    }
+    return gwi_struct_in(dst, sizeof *dst, src, GWI_DESIGN_OLD_SIZE, GWI_DESIGN_OLD_END);
+}
+
+/* quadratic damping anywhere (pitch-only b_q, or the body's on an active DOF) */
+static int has_drag(const gw_design_params *p)
+{
+    if (!p->body) return p->quadratic_damping > 0.0;
+    for (int i = 0; i < 6; ++i)
+        if ((p->body->dof_mask & (1u << i)) && p->body_quadratic_damping[i] > 0.0) return 1;
+    return 0;
+}
+
+static gw_status no_td_drag(const gw_design_params *p)
+{
+    dlog(p, GW_EUNSUP, "design: the time-domain stage does not model the quadratic damping yet; "
+         "use the linear stage (refine = 0) or set the quadratic damping to 0");
+    return GW_EUNSUP;
+}
 
 /* ---- the problem, precomputed -------------------------------------------------- */
 typedef struct sea_data {
@@ -263,6 +303,12 @@ static gw_status check_params(const gw_design_params *p)
     if (!(p->limit_onset > 0.0 && p->limit_onset < 1.0) || !isfinite(p->limit_gain) || p->limit_gain < 0.0 ||
         (p->power_saturates != 0 && p->power_saturates != 1))
         return isnan(p->limit_onset) || isnan(p->limit_gain) ? GW_ENONFINITE : GW_EINVAL;
+    if (!isfinite(p->quadratic_damping)) return GW_ENONFINITE;
+    if (p->quadratic_damping < 0.0) return GW_EINVAL;
+    for (int i = 0; i < 6; ++i) {
+        if (!isfinite(p->body_quadratic_damping[i])) return GW_ENONFINITE;
+        if (p->body_quadratic_damping[i] < 0.0) return GW_EINVAL;
+    }
     return GW_OK;
 }
 
@@ -411,7 +457,7 @@ static gw_status problem_setup(const gw_design_params *src, problem *pb)
     if (!src) return GW_EINVAL;
     memset(pb, 0, sizeof *pb);
     (void)gw_design_params_init(&pb->pc);
-    st = gwi_struct_in(&pb->pc, sizeof pb->pc, src, GWI_DESIGN_OLD_SIZE, GWI_DESIGN_OLD_END);
+    st = design_params_in(&pb->pc, src);
     if (st != GW_OK) return st;
     p = pb->p = &pb->pc;
     st = check_params(p);
@@ -642,7 +688,8 @@ static double net_gauss(double m, double s, double eta)
 /* The linear model of one sea state on the six-DOF body: the coupled solve at
    every component; each unit's statistics as the pitch-only model's (below),
    summed (mean, net) or the worst unit (peaks). */
-static void eval_linear_body(const problem *pb, size_t s, double j, double w, double k, double c, sea_eval *o)
+static void eval_linear_body0(const problem *pb, size_t s, double j, double w, double k, double c,
+                              const double *b_add, sea_eval *o, double *vmeas)
 {
     const sea_data *d = &pb->sea[s];
     const gw_design_params *p = pb->p;
@@ -659,11 +706,20 @@ static void eval_linear_body(const problem *pb, size_t s, double j, double w, do
     pto.stiffness = k, pto.damping = c;
     body_units(p, &g, &pto, us);
     memset(o, 0, sizeof *o);
+    double sv2[6] = {0, 0, 0, 0, 0, 0};
     if (gwi_body_lin_build(p->body, us, nu, &L, 0) != GW_OK) goto bad;
+    if (b_add) /* equivalent linear drag on the active diagonal */
+        for (size_t a = 0; a < L.na; ++a) L.D1[a * GWI_NG_MAX + a] += b_add[a];
     for (size_t i = 0; i < d->n; ++i) {
         const double wi = d->w[i];
         double complex q[GWI_NG_MAX];
         if (gwi_body_lin_solve(&L, &d->k36[36 * i], wi, &d->f6[6 * i], q) != GW_OK) goto bad;
+        if (vmeas)
+            for (size_t a = 0; a < L.na; ++a) {
+                const double v2 = wi * wi * creal(q[a] * conj(q[a]));
+                if (pb->regular) sv2[a] = v2;          /* amplitude^2 of the one component */
+                else sv2[a] += 0.5 * v2;               /* variance */
+            }
         for (size_t u = 0; u < nu; ++u) {
             const double complex uu = I * wi * q[L.na + u]; /* precession rate */
             double complex vv = 0.0;                        /* hull rate about the input axis */
@@ -700,20 +756,17 @@ static void eval_linear_body(const problem *pb, size_t s, double j, double w, do
         o->prec = fmax(o->prec, prec), o->torque = fmax(o->torque, torque);
         o->ppeak = fmax(o->ppeak, ppeak), o->motor = fmax(o->motor, motor);
     }
+    if (vmeas)
+        for (size_t a = 0; a < L.na; ++a) vmeas[a] = sqrt(sv2[a]);
     return;
 bad:
     o->mean = o->net = o->prec = o->torque = o->ppeak = o->motor = NAN;
     o->status = GW_ESING;
 }
 
-static void eval_linear_h(const problem *pb, size_t s, double j, double w, double h, double k, double c,
-                          sea_eval *o)
+static void eval_linear_h0(const problem *pb, size_t s, double j, double w, double h, double k, double c,
+                           double b_add, sea_eval *o, double *vmeas)
 {
-    if (pb->p->body) {
-        (void)h; /* no describing function with a body */
-        eval_linear_body(pb, s, j, w, k, c, o);
-        return;
-    }
     const sea_data *d = &pb->sea[s];
     const gw_design_params *p = pb->p;
     const double ii = pb->ratio * j, ieps = ii + pb->igx, extra = ii + pb->igy;
@@ -723,6 +776,7 @@ static void eval_linear_h(const problem *pb, size_t s, double j, double w, doubl
         const double wi = d->w[i];
         double complex zh = d->zh0[i] + I * wi * extra;
         double complex zp = c + I * (wi * ieps - k / wi);
+        if (b_add != 0.0) zh += b_add; /* equivalent linear drag */
         double complex den = zh * zp + h * h;
         double complex u = -h * d->f[i] / den, v = d->f[i] * zp / den;
         double u2 = creal(u * conj(u)), v2 = creal(v * conj(v));
@@ -754,6 +808,79 @@ static void eval_linear_h(const problem *pb, size_t s, double j, double w, doubl
         o->torque = pf * sqrt(sx);
         o->ppeak = pf * pf * s_tu * 0.5 * (1.0 + rho);
         o->motor = j * w * 0.5 * pf * pf * (sqrt(sa * se) + sqrt(sv * su)) / p->motor_efficiency;
+    }
+    if (vmeas) *vmeas = pb->regular ? reg_v : sqrt(sv);
+}
+
+/* ---- the linear stage with quadratic damping: equivalent linearisation ----------------- */
+typedef struct drag_eval {
+    const problem *pb;
+    size_t s;
+    double j, w, h, k, c;
+    sea_eval *o;
+} drag_eval;
+
+static gw_status drag_v_pitch(void *user, double b, double *v)
+{
+    drag_eval *e = user;
+    eval_linear_h0(e->pb, e->s, e->j, e->w, e->h, e->k, e->c, b, e->o, v);
+    if (e->o->status != GW_OK) return (gw_status)e->o->status;
+    return isfinite(*v) ? GW_OK : GW_ENONFINITE;
+}
+
+static gw_status drag_v_body(void *user, const double *b, double *v)
+{
+    drag_eval *e = user;
+    eval_linear_body0(e->pb, e->s, e->j, e->w, e->k, e->c, b, e->o, v);
+    return (gw_status)e->o->status;
+}
+
+static void eval_bad(sea_eval *o, gw_status st)
+{
+    o->mean = o->net = o->prec = o->torque = o->ppeak = o->motor = NAN;
+    o->status = st;
+}
+
+static void eval_linear_body(const problem *pb, size_t s, double j, double w, double k, double c, sea_eval *o)
+{
+    const gw_design_params *p = pb->p;
+    if (!has_drag(p)) {
+        eval_linear_body0(pb, s, j, w, k, c, NULL, o, NULL);
+        return;
+    }
+    {
+        drag_eval e = {pb, s, j, w, 0.0, k, c, o};
+        double kq[6], b[6] = {0, 0, 0, 0, 0, 0}, v[6];
+        size_t na = 0;
+        gw_status st;
+        for (int i = 0; i < 6; ++i)
+            if (p->body->dof_mask & (1u << i))
+                kq[na++] = (pb->regular ? GWI_EQLIN_REGULAR : GWI_EQLIN_GAUSS) * p->body_quadratic_damping[i];
+        st = gwi_eqlin_solve_vec(drag_v_body, &e, na, kq, b, NULL);
+        if (st == GW_OK) st = drag_v_body(&e, b, v);
+        if (st != GW_OK) eval_bad(o, st);
+    }
+}
+
+static void eval_linear_h(const problem *pb, size_t s, double j, double w, double h, double k, double c,
+                          sea_eval *o)
+{
+    if (pb->p->body) {
+        (void)h; /* no describing function with a body */
+        eval_linear_body(pb, s, j, w, k, c, o);
+        return;
+    }
+    if (!(pb->p->quadratic_damping > 0.0)) {
+        eval_linear_h0(pb, s, j, w, h, k, c, 0.0, o, NULL);
+        return;
+    }
+    {
+        drag_eval e = {pb, s, j, w, h, k, c, o};
+        double b = 0.0, v;
+        const double kq = (pb->regular ? GWI_EQLIN_REGULAR : GWI_EQLIN_GAUSS) * pb->p->quadratic_damping;
+        gw_status st = gwi_eqlin_solve(drag_v_pitch, &e, kq, &b, NULL);
+        if (st == GW_OK) st = drag_v_pitch(&e, b, &v); /* the evaluation at the fixed point */
+        if (st != GW_OK) eval_bad(o, st);
     }
 }
 
@@ -1452,6 +1579,7 @@ gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, dou
     if (st != GW_OK) return st;
     p = pb.p; /* the copy (any accepted layout) */
     st = check_outputs(&pb, out, seas, cap);
+    if (st == GW_OK && stage == GW_DESIGN_STAGE_TIME_DOMAIN && has_drag(p)) st = no_td_drag(p);
     if (st == GW_OK && n_gains != 1 && n_gains != pb.ns) st = GW_EINVAL;
     for (size_t i = 0; st == GW_OK && i < n_gains; ++i) {
         double mre;
@@ -1838,6 +1966,10 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
     st = problem_setup(p, &pb);
     if (st != GW_OK) return st;
     p = pb.p; /* the copy (any accepted layout) */
+    if (p->refine && has_drag(p)) {
+        problem_free(&pb);
+        return no_td_drag(p);
+    }
     st = check_outputs(&pb, out, seas, cap);
     if (st != GW_OK) {
         problem_free(&pb);
