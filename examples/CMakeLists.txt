@@ -41,3 +41,11 @@ if(TARGET hydro_info)
   set_tests_properties(example_hydro_info_whole_body PROPERTIES LABELS "examples;radfit"
     ENVIRONMENT "OPENBLAS_NUM_THREADS=1" TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
+
+# decay_test: the synthetic decay identified and used in the paper's case (no gnuplot in the test)
+if(TARGET decay_test)
+  add_test(NAME example_decay_test
+           COMMAND decay_test --no-png --out "${CMAKE_CURRENT_BINARY_DIR}/decay_test_out")
+  set_tests_properties(example_decay_test PROPERTIES LABELS "examples;radfit"
+    ENVIRONMENT "OPENBLAS_NUM_THREADS=1" TIMEOUT 120)
+endif()
