@@ -94,7 +94,19 @@ static int parse(int argc, char **argv, opts *o)
         } else if (!strcmp(a, "--no-png")) {
             o->png = 0;
             continue;
-        } else if (!v) {
+        }
+        {
+            static const char *known[] = {"--out", "--in", "--restoring", "--inertia", "--b1-extra", "--b2", "--x0",
+                                          "--noise", "--offset", "--duration", "--rate", "--seed"};
+            size_t q;
+            for (q = 0; q < sizeof known / sizeof known[0] && strcmp(a, known[q]); ++q) {
+            }
+            if (q == sizeof known / sizeof known[0]) {
+                fprintf(stderr, "%s: unknown option %s (see --help)\n", argv[0], a);
+                return 1;
+            }
+        }
+        if (!v) {
             bad = 1;
         } else if (!strcmp(a, "--out")) {
             o->out = v;
@@ -257,15 +269,27 @@ int main(int argc, char **argv)
     r.struct_size = sizeof r;
     st = gw_decay_identify(t, x, n, op.restoring, &r);
     if (st != GW_OK) {
-        fprintf(stderr, "decay_test: identification failed: %s\n", gw_strerror(st));
+        fprintf(stderr, "decay_test: identification failed: %s%s\n", gw_strerror(st),
+                st == GW_ENOCONV ? " (fewer than three half cycles above the noise, a series that does not "
+                                   "decay, clipped peaks, or the least-squares fit failed)"
+                                 : "");
         return 1;
     }
-    printf("\n%-28s %14s %14s %12s\n", "", "true", "identified", "std. error");
-    printf("%-28s %14.6f %14.6f %12.2e\n", "omega_n [rad/s]", wn_true, r.natural_frequency, r.natural_frequency_se);
-    printf("%-28s %14.6g %14.6g\n", "I_tot [kg m^2]", op.in ? 0.0 : op.inertia, r.inertia);
-    printf("%-28s %14.6g %14.6g %12.2e\n", "b_1 [N m s/rad]", b1_true, r.linear_damping, r.linear_damping_se);
-    printf("%-28s %14.6g %14.6g %12.2e\n", "b_2 [N m s^2/rad^2]", op.in ? 0.0 : op.b2, r.quadratic_damping,
-           r.quadratic_damping_se);
+    if (op.in) { /* no truth to compare with */
+        printf("\n%-28s %14s %12s\n", "", "identified", "std. error");
+        printf("%-28s %14.6f %12.2e\n", "omega_n [rad/s]", r.natural_frequency, r.natural_frequency_se);
+        printf("%-28s %14.6g\n", "I_tot [kg m^2]", r.inertia);
+        printf("%-28s %14.6g %12.2e\n", "b_1 [N m s/rad]", r.linear_damping, r.linear_damping_se);
+        printf("%-28s %14.6g %12.2e\n", "b_2 [N m s^2/rad^2]", r.quadratic_damping, r.quadratic_damping_se);
+    } else {
+        printf("\n%-28s %14s %14s %12s\n", "", "true", "identified", "std. error");
+        printf("%-28s %14.6f %14.6f %12.2e\n", "omega_n [rad/s]", wn_true, r.natural_frequency,
+               r.natural_frequency_se);
+        printf("%-28s %14.6g %14.6g\n", "I_tot [kg m^2]", op.inertia, r.inertia);
+        printf("%-28s %14.6g %14.6g %12.2e\n", "b_1 [N m s/rad]", b1_true, r.linear_damping, r.linear_damping_se);
+        printf("%-28s %14.6g %14.6g %12.2e\n", "b_2 [N m s^2/rad^2]", op.b2, r.quadratic_damping,
+               r.quadratic_damping_se);
+    }
     printf("r2 of the fit %.6f over %zu half cycles of the decrement stage\n", r.r2, r.half_cycles);
 
     snprintf(path, sizeof path, "%s/decay.csv", dir);
@@ -279,7 +303,7 @@ int main(int argc, char **argv)
     snprintf(path, sizeof path, "%s/identified.csv", dir);
     if (!(f = fopen(path, "w"))) return 1;
     fprintf(f, "quantity,true,identified,standard error\n");
-    fprintf(f, "omega_n [rad/s],%.9g,%.9g,%.3g\n", wn_true, r.natural_frequency, r.natural_frequency_se);
+    fprintf(f, "omega_n [rad/s],%.9g,%.9g,%.3g\n", op.in ? NAN : wn_true, r.natural_frequency, r.natural_frequency_se);
     fprintf(f, "I_tot [kg m^2],%.9g,%.9g,\n", op.in ? NAN : op.inertia, r.inertia);
     fprintf(f, "b_1 [N m s/rad],%.9g,%.9g,%.3g\n", op.in ? NAN : b1_true, r.linear_damping, r.linear_damping_se);
     fprintf(f, "b_2 [N m s^2/rad^2],%.9g,%.9g,%.3g\n", op.in ? NAN : op.b2, r.quadratic_damping,
