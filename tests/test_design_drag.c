@@ -254,6 +254,34 @@ static void test_layouts_and_bad_input(void **state)
     gw_design_scatter_free(s);
 }
 
+/* the v0.2 symbol writes the v0.2 layout only; the macro (sized) the whole struct */
+static void test_init_sized(void **state)
+{
+    (void)state;
+    gw_design_params p;
+    unsigned char ee[sizeof p];
+    const size_t v02 = offsetof(gw_design_params, quadratic_damping);
+    memset(&p, 0xEE, sizeof p);
+    memset(ee, 0xEE, sizeof ee);
+    gw_assert_ok((gw_design_params_init)(&p));
+    assert_int_equal(p.struct_size, v02);
+    assert_memory_equal((unsigned char *)&p + v02, ee + v02, sizeof p - v02);
+    gw_assert_near(p.gamma, 3.3, 0, 0);
+    assert_int_equal(p.n_units, 1);
+    memset(&p, 0xEE, sizeof p);
+    gw_assert_ok(gw_design_params_init(&p));
+    assert_int_equal(p.struct_size, sizeof p);
+    assert_true(p.quadratic_damping == 0.0 && p.body_quadratic_damping[5] == 0.0);
+    memset(&p, 0xEE, sizeof p);
+    gw_assert_ok(gw_design_params_init_sized(&p, offsetof(gw_design_params, setting_min)));
+    assert_int_equal(p.struct_size, offsetof(gw_design_params, setting_min));
+    assert_memory_equal((unsigned char *)&p + offsetof(gw_design_params, setting_min),
+                        ee + offsetof(gw_design_params, setting_min),
+                        sizeof p - offsetof(gw_design_params, setting_min));
+    gw_assert_status(gw_design_params_init_sized(&p, sizeof p - 8), GW_EINVAL);
+    gw_assert_status(gw_design_params_init_sized(NULL, sizeof p), GW_EINVAL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -261,6 +289,7 @@ int main(void)
         cmocka_unit_test_setup(test_optimum_with_drag, setup),
         cmocka_unit_test_setup(test_body_pitch_mask_equals_pitch, setup),
         cmocka_unit_test_setup(test_layouts_and_bad_input, setup),
+        cmocka_unit_test(test_init_sized),
     };
     return gw_run_tests(tests);
 }

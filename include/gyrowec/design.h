@@ -318,9 +318,25 @@ typedef struct gw_design_sea {
 
 /**
  * @brief Defaults (see each field); pointers NULL.
+ * @note Called through the macro below, which passes sizeof *p to
+ *       gw_design_params_init_sized. The function itself (the symbol a
+ *       program built against v0.2 headers calls) writes only the v0.2 layout
+ *       and sets struct_size to its size, so an older, smaller struct is never
+ *       overrun; the library accepts that layout (the v0.3 fields default).
  * @return GW_OK; GW_EINVAL (p NULL).
  */
 GW_API gw_status gw_design_params_init(gw_design_params *p);
+
+/**
+ * @brief Defaults for a struct of `size` bytes: sizeof(gw_design_params), or
+ *        an earlier layout's size (v0.2: offsetof(gw_design_params,
+ *        quadratic_damping); the first v0.2.0: offsetof(gw_design_params,
+ *        setting_min)). Writes exactly the fields of that layout and sets
+ *        struct_size = size.
+ * @return GW_OK; GW_EINVAL (p NULL, size not one of those).
+ */
+GW_API gw_status gw_design_params_init_sized(gw_design_params *p, size_t size);
+#define gw_design_params_init(p) gw_design_params_init_sized((p), sizeof *(p))
 
 /** Which model gw_design_evaluate uses. */
 typedef enum gw_design_stage {

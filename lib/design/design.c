@@ -59,7 +59,7 @@ static void dlog(const gw_design_params *p, gw_status st, const char *fmt, ...)
     p->log(p->log_user, st, buf);
 }
 
-gw_status gw_design_params_init(gw_design_params *p)
+static gw_status params_defaults(gw_design_params *p)
 {
     if (!p) return GW_EINVAL;
     memset(p, 0, sizeof *p);
@@ -120,6 +120,30 @@ _Static_assert(GWI_DESIGN_OLD_SIZE ==
                "the first v0.2.0 gw_design_params layout is a prefix of this one");
 
 /* The v0.2 layout ended with rao_im; quadratic_damping starts where its sizeof ended. */
+#define GWI_DESIGN_V02_END_ (offsetof(gw_design_params, rao_im) + sizeof(const double *))
+
+gw_status gw_design_params_init_sized(gw_design_params *p, size_t size)
+{
+    gw_design_params d;
+    size_t end;
+    if (!p) return GW_EINVAL;
+    if (size == sizeof d) end = sizeof d;
+    else if (size == offsetof(gw_design_params, quadratic_damping)) end = GWI_DESIGN_V02_END_;
+    else if (size == offsetof(gw_design_params, setting_min))
+        end = offsetof(gw_design_params, progress_user) + sizeof(void *);
+    else return GW_EINVAL;
+    (void)params_defaults(&d);
+    d.struct_size = size;
+    memcpy(p, &d, end); /* the fields of that layout only (not its tail padding) */
+    return GW_OK;
+}
+
+/* the v0.2 symbol: a program built against v0.2 headers calls it with a v0.2-sized struct */
+gw_status(gw_design_params_init)(gw_design_params *p)
+{
+    return gw_design_params_init_sized(p, offsetof(gw_design_params, quadratic_damping));
+}
+
 #define GWI_DESIGN_V02_END (offsetof(gw_design_params, rao_im) + sizeof(const double *))
 #define GWI_DESIGN_V02_SIZE offsetof(gw_design_params, quadratic_damping)
 _Static_assert(GWI_DESIGN_V02_SIZE ==
