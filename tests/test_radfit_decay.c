@@ -355,12 +355,58 @@ static void test_failures(void **state)
     for (i = 0; i < N60; ++i) xc[i] = fmax(x[i], -0.5 * X0);
     gw_assert_status(gw_decay_identify(t, xc, N60, HULL.C, &r), GW_ENOCONV);
     UNTOUCHED();
+    /* any units of x: the identifier works on the series' own scale, so x in
+       units 1e300 or 1e-300 times smaller gives b2 scaled by 1e-300 / 1e300
+       (b2 has units of 1/x; b1 and omega_n do not change) */
+    {
+        gw_decay_result big = fill, tiny = fill, one = fill;
+        gw_assert_ok(gw_decay_identify(t, x, N60, HULL.C, &one));
+        for (i = 0; i < N60; ++i) xc[i] = 1e300 * x[i];
+        gw_assert_ok(gw_decay_identify(t, xc, N60, HULL.C, &big));
+        for (i = 0; i < N60; ++i) xc[i] = 1e-300 * x[i];
+        gw_assert_ok(gw_decay_identify(t, xc, N60, HULL.C, &tiny));
+        gw_assert_near(big.linear_damping, one.linear_damping, 1e-9, 0);
+        gw_assert_near(tiny.natural_frequency, one.natural_frequency, 1e-12, 0);
+        gw_assert_near(big.quadratic_damping * 1e300, one.quadratic_damping, 1e-9, 0);
+        gw_assert_near(tiny.quadratic_damping * 1e-300, one.quadratic_damping, 1e-9, 0);
+        /* a constant series, and a range beyond double */
+        for (i = 0; i < N60; ++i) xc[i] = 0.25;
+        gw_assert_status(gw_decay_identify(t, xc, N60, HULL.C, &r), GW_ENOCONV);
+        for (i = 0; i < N60; ++i) xc[i] = i < 3500 ? -1.7e308 : 1.7e308; /* x - median overflows */
+        gw_assert_status(gw_decay_identify(t, xc, N60, HULL.C, &r), GW_ENONFINITE);
+        UNTOUCHED();
+    }
     /* but a quantised (16-bit) record is not clipped */
     for (i = 0; i < N60; ++i) xc[i] = round(x[i] / (X0 / 32768.0)) * (X0 / 32768.0);
     r.struct_size = sizeof r;
     gw_assert_ok(gw_decay_identify(t, xc, N60, HULL.C, &r));
     gw_assert_near(r.quadratic_damping, HULL.b2, 0.01, 0.0);
 #undef UNTOUCHED
+}
+
+/* each allocation failing in turn: GW_ENOMEM, nothing leaked, *out untouched */
+static void test_no_memory(void **state)
+{
+    (void)state;
+    static double t[N60], x[N60];
+    gw_decay_result r, fill;
+    long k;
+    make_decay(&HULL, X0, 0.0, N60, 0.01, 0.0, 0.0, 0.0, 1, t, x);
+    memset(&fill, 0x77, sizeof fill);
+    fill.struct_size = sizeof fill;
+    for (k = 1; k <= 3; ++k) {
+        r = fill;
+        gw_alloc_reset();
+        gw_alloc_fail_nth(k);
+        gw_assert_status(gw_decay_identify(t, x, N60, HULL.C, &r), GW_ENOMEM);
+        gw_alloc_fail_nth(0);
+        assert_int_equal(gw_alloc_count() - 1, gw_free_count());
+        assert_memory_equal(&r, &fill, sizeof r);
+    }
+    gw_alloc_reset();
+    gw_assert_ok(gw_decay_identify(t, x, N60, HULL.C, &r));
+    assert_int_equal(gw_alloc_count(), 3);
+    assert_int_equal(gw_free_count(), 3);
 }
 
 /* an older (shorter) output layout receives only the fields that fit */
@@ -492,6 +538,7 @@ int main(void)
         cmocka_unit_test(test_krylov_bogoliubov),
         cmocka_unit_test(test_failures),
         cmocka_unit_test(test_struct_size),
+        cmocka_unit_test(test_no_memory),
         cmocka_unit_test(test_csv),
         cmocka_unit_test(test_csv_identify),
     };

@@ -77,7 +77,8 @@ typedef struct gw_decay_result {
  * @param out        receives the result; untouched on failure.
  * @return GW_OK; GW_EINVAL (NULL, n < 16, restoring <= 0, t not strictly
  *         increasing, out->struct_size < sizeof(size_t)); GW_ENONFINITE (NaN
- *         or Inf in t, x or restoring); GW_ENOCONV (fewer than three half
+ *         or Inf in t, x or restoring, or a range of x beyond double);
+ *         GW_ENOCONV (a constant x, fewer than three half
  *         cycles above the noise, a series that does not decay, clipped
  *         (flat-topped) peaks, or the least-squares fit failed: singular
  *         Jacobian or no convergence in 200 iterations); GW_ENOMEM.

@@ -206,6 +206,7 @@ typedef struct dk_fit {
     const double *t, *x;
     size_t i0, n;  /* samples i0..n-1 are fitted */
     double h_max;  /* RK4 substep [s] */
+    double span;   /* t[n-1] - t[i0] [s] */
 } dk_fit;
 
 /* z = (y, v, then (s_y, s_v) for w, beta_1, beta_2, y0, v0) */
@@ -294,7 +295,7 @@ static int evaluate(const dk_fit *f, const double *p, double *ssr, double *A, do
 static gw_status levmar(dk_fit *f, double *p, double *A, double *ssr)
 {
     double g[DK_NP], At[DK_NP * DK_NP], gt[DK_NP], pt[DK_NP], M[DK_NP * DK_NP], d[DK_NP], D[DK_NP];
-    double lambda = 1e-3, cost, cost_t;
+    double lambda = 1e-3, cost, cost_t, h_save;
     const double w_ref = p[0];
     int it, a, b, converged = 0;
     if (!evaluate(f, p, &cost, A, g)) return GW_ENOCONV;
@@ -324,8 +325,16 @@ static gw_status levmar(dk_fit *f, double *p, double *A, double *ssr)
             continue;
         }
         /* a much higher frequency needs finer substeps (fixed otherwise, so
-           that the model does not change between iterations) */
+           that the model does not change between iterations); a trial whose
+           substeps would exceed the work cap is refused */
+        h_save = f->h_max;
         if (pt[0] > 1.25 * w_ref) f->h_max = fmin(f->h_max, DK_STEP / pt[0]);
+        if (f->span / f->h_max > DK_MAX_STEPS) {
+            f->h_max = h_save;
+            lambda *= 4.0;
+            if (lambda > 1e12) return GW_ENOCONV;
+            continue;
+        }
         if (evaluate(f, pt, &cost_t, At, gt) && cost_t < cost) {
             const double drop = cost - cost_t;
             memcpy(p, pt, sizeof pt);
@@ -335,6 +344,7 @@ static gw_status levmar(dk_fit *f, double *p, double *A, double *ssr)
             lambda = fmax(lambda / 3.0, 1e-12);
             if (drop <= 1e-10 * cost || dn <= 1e-20 * pn) converged = 1;
         } else {
+            f->h_max = h_save;
             lambda *= 4.0;
             /* no descent left at any step length: a minimum to round-off */
             if (lambda > 1e8) converged = 1;
@@ -346,9 +356,11 @@ static gw_status levmar(dk_fit *f, double *p, double *A, double *ssr)
 }
 
 /* ---- the public call ---------------------------------------------------------------- */
-gw_status gw_decay_identify(const double *t, const double *x, size_t n, double restoring,
+gw_status gw_decay_identify(const double *t, const double *x_in, size_t n, double restoring,
                             gw_decay_result *out)
 {
+    double *xs = NULL, x_mid, x_scale = 0.0;
+    const double *x;
     gw_status st = GW_OK;
     double *work = NULL;
     dk_ext *ex = NULL;
@@ -358,22 +370,38 @@ gw_status gw_decay_identify(const double *t, const double *x, size_t n, double r
     int clipped = 0, pass;
     gw_decay_result r;
 
-    if (!t || !x || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+    if (!t || !x_in || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     if (n < DK_MIN_SAMPLES) return GW_EINVAL;
     if (!isfinite(restoring)) return GW_ENONFINITE;
     if (!(restoring > 0.0)) return GW_EINVAL;
     for (i = 0; i < n; ++i)
-        if (!isfinite(t[i]) || !isfinite(x[i])) return GW_ENONFINITE;
+        if (!isfinite(t[i]) || !isfinite(x_in[i])) return GW_ENONFINITE;
     for (i = 1; i < n; ++i)
         if (!(t[i] > t[i - 1])) return GW_EINVAL;
 
     cap = n / 2 + 2;
     work = malloc(n * sizeof *work);
+    xs = malloc(n * sizeof *xs);
     ex = malloc(cap * sizeof *ex);
-    if (!work || !ex) {
+    if (!work || !xs || !ex) {
         st = GW_ENOMEM;
         goto done;
     }
+    /* work in units of the series' own range about its median (scale-free:
+       the fit neither overflows nor underflows for any units of x) */
+    memcpy(work, x_in, n * sizeof *work);
+    x_mid = median(work, n);
+    for (i = 0; i < n; ++i) x_scale = fmax(x_scale, fabs(x_in[i] - x_mid));
+    if (!isfinite(x_scale)) {
+        st = GW_ENONFINITE; /* a range beyond double */
+        goto done;
+    }
+    if (!(x_scale > 0.0)) {
+        st = GW_ENOCONV; /* no motion */
+        goto done;
+    }
+    for (i = 0; i < n; ++i) xs[i] = (x_in[i] - x_mid) / x_scale;
+    x = xs;
     sigma = noise_sigma(t, x, n, work);
     memcpy(work, x, n * sizeof *work);
     m = median(work, n);
@@ -461,7 +489,7 @@ gw_status gw_decay_identify(const double *t, const double *x, size_t n, double r
             goto done;
         }
         span = t[n - 1] - t[i0];
-        f.t = t, f.x = x, f.i0 = i0, f.n = n, f.h_max = DK_STEP / wn;
+        f.t = t, f.x = x, f.i0 = i0, f.n = n, f.h_max = DK_STEP / wn, f.span = span;
         if (span / f.h_max + (double)(n - i0) > DK_MAX_STEPS) {
             st = GW_ENOCONV; /* an absurd span for the frequency */
             goto done;
@@ -515,10 +543,11 @@ gw_status gw_decay_identify(const double *t, const double *x, size_t n, double r
         r.natural_frequency = p[0];
         r.inertia = inertia;
         r.linear_damping = p[1] * inertia;
-        r.quadratic_damping = p[2] * inertia;
+        /* beta_2 is per unit of the scaled x: back to the caller's units */
+        r.quadratic_damping = p[2] * inertia / x_scale;
         r.natural_frequency_se = sqrt(s2 * cov[0]);
         r.linear_damping_se = sqrt(s2 * fmax(v1, 0.0));
-        r.quadratic_damping_se = sqrt(s2 * fmax(v2, 0.0));
+        r.quadratic_damping_se = sqrt(s2 * fmax(v2, 0.0)) / x_scale;
         r.r2 = sst > 0.0 ? 1.0 - ssr / sst : 0.0;
         if (!isfinite(r.inertia) || !isfinite(r.linear_damping) || !isfinite(r.quadratic_damping) ||
             !isfinite(r.natural_frequency_se) || !isfinite(r.linear_damping_se) ||
@@ -530,6 +559,7 @@ gw_status gw_decay_identify(const double *t, const double *x, size_t n, double r
     st = gwi_struct_out(out, &r, sizeof r);
 done:
     free(work);
+    free(xs);
     free(ex);
     return st;
 }
