@@ -503,6 +503,58 @@ static void test_csv(void **state)
     assert_int_equal(gw_alloc_count() - 1, gw_free_count());
 }
 
+/* hostile files: random bytes, random printable CSV-ish text, a header of 100
+   columns, a line of 100000 digits: a status, never a crash or a leak */
+static void test_csv_hostile(void **state)
+{
+    (void)state;
+    static char buf[200001];
+    char path[1024];
+    int k;
+    rng_state = 4242;
+    snprintf(path, sizeof path, "%s/decay_hostile.csv", gw_test_tmp_dir());
+    for (k = 0; k < 300; ++k) {
+        const size_t len = (size_t)(urand() * 2000.0);
+        static const char alpha[] = "0123456789.,-+eE \t#\nnaif,t,x,\r";
+        size_t i;
+        FILE *f;
+        gw_timeseries ts = {sizeof ts, 0, NULL, NULL};
+        gw_status st;
+        if (k < 40) {
+            for (i = 0; i < len; ++i) buf[i] = (char)(urand() * 256.0);
+        } else {
+            memcpy(buf, "t,x\n", 4);
+            for (i = 4; i < len; ++i) buf[i] = alpha[(size_t)(urand() * (sizeof alpha - 1))];
+        }
+        f = fopen(path, "wb");
+        assert_non_null(f);
+        fwrite(buf, 1, len, f);
+        fclose(f);
+        gw_alloc_reset();
+        st = gw_timeseries_load(path, NULL, NULL, &ts);
+        assert_true(st == GW_OK || st == GW_EPARSE);
+        if (st == GW_OK) {
+            assert_true(ts.n >= 2);
+            for (i = 1; i < ts.n; ++i) assert_true(ts.t[i] > ts.t[i - 1]);
+            gw_timeseries_free(&ts);
+        }
+        assert_int_equal(gw_alloc_count(), gw_free_count());
+    }
+    {
+        FILE *f = fopen(path, "wb");
+        gw_timeseries ts = {sizeof ts, 0, NULL, NULL};
+        int c;
+        assert_non_null(f);
+        for (c = 0; c < 100; ++c) fprintf(f, "%sc%d", c ? "," : "", c);
+        fputs("\n", f);
+        for (c = 0; c < 100000; ++c) fputc('1', f);
+        fputs(",2\n", f);
+        fclose(f);
+        gw_assert_status(gw_timeseries_load(path, NULL, NULL, &ts), GW_EPARSE);
+    }
+    (void)buf;
+}
+
 /* a file round trip into the identifier */
 static void test_csv_identify(void **state)
 {
@@ -540,6 +592,7 @@ int main(void)
         cmocka_unit_test(test_struct_size),
         cmocka_unit_test(test_no_memory),
         cmocka_unit_test(test_csv),
+        cmocka_unit_test(test_csv_hostile),
         cmocka_unit_test(test_csv_identify),
     };
     return gw_run_tests(tests);
