@@ -30,9 +30,11 @@
  * samples >= 16. The part before the first extremum that follows a zero
  * crossing (the release and its first transient half cycle) is not used:
  * the fit starts at that extremum t_s and runs to the end of the series.
- * Peaks are used while they stand clear of the noise (hysteresis band of
- * max(4 sigma, 1e-3 max|x - m|), sigma estimated from the deviations of
- * each sample from its neighbours' interpolant).
+ * Peaks are used while they stand clear of the noise (|x_k - m| >= 2 h, h =
+ * max(3 sigma, 1e-3 max|x - m|) the band of the zero-crossing trigger, sigma
+ * estimated from the deviations of each sample from its neighbours'
+ * interpolant) and no lobe is lost in it. The series is worked on in units
+ * of its own range, so any unit of x may be used (b_2 scales as 1/x).
  *
  * @note Threads: reentrant, reads only its arguments. Memory: allocates
  *       work arrays (O(n)) and frees them before returning.
