@@ -55,3 +55,11 @@ if(TARGET auv_budget)
   target_sources(auv_budget PRIVATE "${PROJECT_SOURCE_DIR}/lib/io/file_io.c")
   target_include_directories(auv_budget PRIVATE "${PROJECT_SOURCE_DIR}/lib")
 endif()
+
+# decay_test: the synthetic decay identified and used in the paper's case (no gnuplot in the test)
+if(TARGET decay_test)
+  add_test(NAME example_decay_test
+           COMMAND decay_test --no-png --out "${CMAKE_CURRENT_BINARY_DIR}/decay_test_out")
+  set_tests_properties(example_decay_test PROPERTIES LABELS "examples;radfit"
+    ENVIRONMENT "OPENBLAS_NUM_THREADS=1" TIMEOUT 120)
+endif()
