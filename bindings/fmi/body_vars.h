@@ -14,9 +14,11 @@
  *   0 dt, 1 wave_omega, 10+k wave_amplitude[k+1], 20+k wave_phase[k+1],
  *   50+k force[k+1] (inputs), 60+k x[k+1], 66+k v[k+1], 72..81 energies,
  *   100/200/300/400 + 6i + j mass/a_inf/restoring/damping[i+1,j+1],
- *   1000 + 100u + o: unit u's parameters (o 0..18) and outputs (o 50..58).
+ *   1000 + 100u + o: unit u's parameters (o 0..22: o 19..22 the PTO law's
+ *   power rating and limiting damping) and outputs (o 50..58).
  * Integer: 0 dof_mask, 1 n_units, 10+u unit[u+1].gyro_model,
- * 20+u unit[u+1].gyro_spin_mode. String: 0 radiation_file.
+ * 20+u unit[u+1].gyro_spin_mode, 30+u unit[u+1].pto_spring.
+ * Boolean: 10+u unit[u+1].pto_reactive. String: 0 radiation_file.
  */
 #ifndef GW_BODY_VARS_H
 #define GW_BODY_VARS_H
@@ -41,7 +43,8 @@
 #define GWB_VR_DAMPING 400u
 #define GWB_VR_UNIT(u) (1000u + 100u * (unsigned)(u))
 enum { GWB_U_J, GWB_U_I, GWB_U_IGX, GWB_U_IGY, GWB_U_IGZ, GWB_U_SPIN, GWB_U_LIMIT, GWB_U_PTO_K, GWB_U_PTO_C,
-       GWB_U_PTO_TMAX, GWB_U_MOUNT, GWB_U_NPARAM = GWB_U_MOUNT + 9 };
+       GWB_U_PTO_TMAX, GWB_U_MOUNT, GWB_U_PTO_PMAX = GWB_U_MOUNT + 9, GWB_U_PTO_X0, GWB_U_PTO_INV_SPAN,
+       GWB_U_PTO_GAIN, GWB_U_NPARAM };
 enum { GWB_UO_PREC = 50, GWB_UO_PREC_RATE, GWB_UO_PTO_POWER, GWB_UO_PTO_TORQUE, GWB_UO_MOTOR, GWB_UO_MOMENT,
        GWB_UO_SPIN_RATE = GWB_UO_MOMENT + 3, GWB_UO_END };
 
@@ -124,7 +127,14 @@ static inline int gwb_real_var(int index, gwb_var *v)
         "flywheel inertia J about the spin axis (> 0)", "flywheel inertia I about a diameter (>= 0)",
         "gimbal inertia about the precession axis", "gimbal inertia about the second axis",
         "gimbal inertia about the spin axis", "spin speed (held)", "end stop |eps|; 0 = none",
-        "PTO spring k", "PTO damping c (>= 0)", "PTO torque limit; 0 = unlimited"};
+        "PTO spring k", "PTO damping c (>= 0; negative with unit[k].pto_reactive)", "PTO torque limit; 0 = unlimited"};
+    static const char *const ul_name[GWB_U_NPARAM - GWB_U_PTO_PMAX] = {"pto_power_max", "pto_limit_onset",
+                                                                     "pto_limit_inv_span", "pto_limit_gain"};
+    static const char *const ul_unit[GWB_U_NPARAM - GWB_U_PTO_PMAX] = {"W", "rad", "1/rad", "1"};
+    static const char *const ul_desc[GWB_U_NPARAM - GWB_U_PTO_PMAX] = {
+        "PTO power rating |T eps'|; 0 = unlimited", "limiting damping onset x0 (> 0); 0 = no limiting damping",
+        "limiting damping 1/(L - x0), L the allowed |eps| (>= 0)",
+        "limiting damping gain g_L: c(eps) = c (1 + g_L u^3) (>= 0)"};
     static const char *const uo_name[GWB_UO_END - GWB_UO_PREC] = {
         "precession", "precession_rate", "pto_power", "pto_torque", "motor_torque",
         "moment_on_hull[1]", "moment_on_hull[2]", "moment_on_hull[3]", "spin_rate"};
@@ -174,6 +184,10 @@ static inline int gwb_real_var(int index, gwb_var *v)
         if (o < GWB_U_MOUNT) {
             snprintf(v->name, sizeof v->name, "unit[%d].%s", u + 1, up_name[o]);
             gwb_set(v, GWB_VR_UNIT(u) + (unsigned)o, 'P', up_start[o], up_unit[o], up_desc[o]);
+        } else if (o >= GWB_U_PTO_PMAX) {
+            int e = o - GWB_U_PTO_PMAX;
+            snprintf(v->name, sizeof v->name, "unit[%d].%s", u + 1, ul_name[e]);
+            gwb_set(v, GWB_VR_UNIT(u) + (unsigned)o, 'P', 0.0, ul_unit[e], ul_desc[e]);
         } else {
             int e = o - GWB_U_MOUNT;
             snprintf(v->name, sizeof v->name, "unit[%d].mount[%d]", u + 1, e + 1);
@@ -225,6 +239,10 @@ static inline int gwb_real_var(int index, gwb_var *v)
  * LINEAR; default 0) and unit[k].gyro_spin_mode (0 HELD, 1 FREE; default 0). */
 #define GWB_VR_INT_MODEL 10u
 #define GWB_VR_INT_SPIN 20u
+/* unit[k].pto_spring (0 linear, 1 sine; default 0) */
+#define GWB_VR_INT_SPRING 30u
+/* Boolean unit[k].pto_reactive (negative PTO damping allowed; default false) */
+#define GWB_VR_BOOL_REACTIVE 10u
 
 /* String parameters */
 #define GWB_STRING_TABLE(X) \

@@ -1,16 +1,23 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Glue shared by gyrowec's FMUs (gyrowec_gyro_wec.fmu, gyrowec_body.fmu):
- * logging through the FMI logger (the message always as a "%s" argument),
- * the resource location, CSV numbers, the instantiation checks and the FMU
- * state block (get/free/serialise/deserialise). Internal (gwi_), linked into
- * each FMU binary; nothing here is exported (fmu.map).
+ * The FMU core shared by gyrowec's FMUs (gyrowec_gyro_wec.fmu,
+ * gyrowec_body.fmu): every fmi2* entry point except the variable accessors
+ * (fmi2Get/Set Real/Integer/Boolean/String, which each model implements
+ * over its own variable table), on the operations a model supplies
+ * (gwi_fmu_ops): life cycle, stepping, status queries, FMU state (saved and
+ * restored in every FMI state, checksummed), logging through the FMI logger
+ * (the message always as a "%s" argument), the resource location and its
+ * files. Internal (gwi_), compiled into each FMU binary; only fmi2* is
+ * exported (fmu.map).
  */
 #ifndef GW_FMU_COMMON_H
 #define GW_FMU_COMMON_H
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
+
+#include <gyrowec/common.h>
 
 #include "fmi2_api.h"
 
@@ -22,18 +29,59 @@
 #  define GWI_PRINTF(a, b)
 #endif
 
-enum { GWI_ST_INSTANTIATED, GWI_ST_INIT, GWI_ST_STEP, GWI_ST_TERMINATED, GWI_ST_ERROR };
+enum { GWI_ST_INSTANTIATED, GWI_ST_INIT, GWI_ST_STEP, GWI_ST_TERMINATED, GWI_ST_ERROR, GWI_ST_COUNT };
+
+typedef struct gwi_fmu_core gwi_fmu_core;
+
+/* What a model (one FMU binary) supplies to the core: its instance size,
+ * its parameter block (plain data inside the instance: every parameter and
+ * input value, no pointers), the simulator built from it and that
+ * simulator's stepping and state bytes. The core (fmu_common.c) implements
+ * every fmi2* entry point that is not a variable accessor from these. */
+typedef struct gwi_fmu_ops {
+    const char *model;      /* model identifier, e.g. "gyrowec_gyro_wec" */
+    const char *guid;
+    unsigned magic;         /* instance tag */
+    size_t instance_size;   /* sizeof the model's instance struct (gwi_fmu_core first) */
+    size_t params_offset;   /* offsetof the parameter block in the instance */
+    size_t params_size;     /* sizeof the parameter block */
+    /* start values into the parameter block (also once at instantiation) */
+    void (*defaults)(gwi_fmu_core *m);
+    /* the simulator from the parameter block into m->sim / m->sim_mem (logged on failure) */
+    fmi2Status (*build)(gwi_fmu_core *m);
+    /* the held inputs of the parameter block into the live simulator */
+    fmi2Status (*push_inputs)(gwi_fmu_core *m);
+    /* internal step dt [s] of the parameter block */
+    double (*dt)(const gwi_fmu_core *m);
+    /* simulator time [s] (0 without a simulator) */
+    double (*sim_time)(const gwi_fmu_core *m);
+    gw_status (*step)(gwi_fmu_core *m, size_t nsteps);
+    gw_status (*state_size)(const gwi_fmu_core *m, size_t *bytes);
+    gw_status (*save)(const gwi_fmu_core *m, void *buf, size_t bytes);
+    gw_status (*restore)(gwi_fmu_core *m, const void *buf, size_t bytes);
+    /* 1 when parameter block b differs from m's in a parameter (inputs are
+     * not compared), its name and both values in what[cap] */
+    int (*params_differ)(const gwi_fmu_core *m, const void *b, char *what, size_t cap);
+    /* 1 when parameter block p holds a value m's setters would refuse, the reason in why[cap] */
+    int (*params_invalid)(const gwi_fmu_core *m, const void *p, char *why, size_t cap);
+} gwi_fmu_ops;
 
 /* The model-independent part of an FMU instance (first member of each FMU's struct). */
-typedef struct gwi_fmu_core {
+struct gwi_fmu_core {
     unsigned magic;
+    const gwi_fmu_ops *ops;
     fmi2CallbackFunctions cb;
     char name[128];
     char resources[1024]; /* resources directory (decoded file path) or "" */
     int logging;
     int state;
     double start_time;
-} gwi_fmu_core;
+    void *sim;     /* gw_sim / gw_body_sim, or NULL (built at fmi2ExitInitializationMode) */
+    void *sim_mem; /* its raw block from allocateMemory */
+};
+
+/* The model's operations (each FMU source defines it). */
+extern const gwi_fmu_ops gwi_fmu_model;
 
 /* Logs to the FMI logger (errors always, the rest when logging is on). */
 void gwi_fmu_log(const gwi_fmu_core *m, fmi2Status st, const char *cat, const char *fmt, ...) GWI_PRINTF(4, 5);
@@ -42,27 +90,42 @@ void gwi_fmu_log(const gwi_fmu_core *m, fmi2Status st, const char *cat, const ch
 /* "fn: not allowed in <state>" as fmi2Error */
 fmi2Status gwi_fmu_wrong_state(const gwi_fmu_core *m, const char *fn);
 
+/* The instance of c when it is one of this FMU's, else NULL. */
+gwi_fmu_core *gwi_fmu_get(fmi2Component c);
+
+/* parameters may change until the simulator is built (instantiated, initialisation mode) */
+int gwi_fmu_params_writable(const gwi_fmu_core *m);
+
+/* The parameter block of an instance. */
+void *gwi_fmu_params(gwi_fmu_core *m);
+
+/* Frees the simulator (parameter changes, reset, free). */
+void gwi_fmu_free_sim(gwi_fmu_core *m);
+/* A block of bytes aligned to align for the simulator (m->sim_mem); NULL (logged) when out of memory. */
+void *gwi_fmu_alloc_sim(gwi_fmu_core *m, size_t bytes, size_t align);
+
 /* Reads the next number of a CSV line into *v; 1 read, 0 line ends, -1 not a number. */
 int gwi_fmu_next_number(char **pp, double *v);
 
-/* The checks of fmi2Instantiate and the filled core (magic set, state
- * instantiated); 0 (logged) when the arguments are invalid. */
-int gwi_fmu_instantiate_core(gwi_fmu_core *core, unsigned magic, const char *guid, fmi2String instanceName,
-                             fmi2Type fmuType, fmi2String fmuGUID, fmi2String fmuResourceLocation,
-                             const fmi2CallbackFunctions *functions, fmi2Boolean loggingOn);
+/* Largest resource file the FMUs read (radiation CSV). */
+#define GWI_FMU_FILE_MAX ((size_t)64 * 1024 * 1024)
 
-fmi2Status gwi_fmu_set_debug_logging(gwi_fmu_core *m, fmi2Boolean loggingOn, size_t nCategories,
-                                     const fmi2String categories[]);
-fmi2Status gwi_fmu_setup_experiment(gwi_fmu_core *m, fmi2Real startTime, fmi2Boolean stopTimeDefined,
-                                    fmi2Real stopTime);
-/* step count of a communication step (integer multiple of dt), or fmi2Error */
-fmi2Status gwi_fmu_step_count(const gwi_fmu_core *m, double now, double dt, fmi2Real point, fmi2Real h,
-                              size_t *n);
+/* Opens resources/<name> for reading when it is a regular file (a symlink is
+ * followed) of at most GWI_FMU_FILE_MAX bytes: a device (/dev/zero), a FIFO,
+ * a socket or a folder is refused without blocking. name must be a plain file
+ * name (no '/', no ".."). NULL (logged, "what" first) on failure; *path
+ * receives the full path. */
+FILE *gwi_fmu_open_resource(gwi_fmu_core *m, const char *what, const char *name, char *path, size_t path_cap);
 
-/* FMU state: one block, the serialised form itself: GWI_STATE_HEADER bytes
- * (u32 magic, u32 version 1, u64 total bytes, f64 start time, 3 f64 model
- * words) and then the simulator's saved state. */
+/* FMU state: one block that is its own serialised form (native byte order):
+ *   0 u32 magic "FMUS", 4 u32 version (2), 8 u64 total bytes, 16 f64 start
+ *   time, 24 u32 FMI state (GWI_ST_*), 28 u32 1 when simulator bytes follow,
+ *   32 u64 parameter block bytes P, 40 u64 checksum (FNV-1a of every other
+ *   byte), 48 the parameter block (P bytes: parameters and held inputs),
+ *   48 + P the simulator's saved state (gw_sim_save_state /
+ *   gw_body_sim_save_state, with its own header and checksum), if any. */
 #define GWI_STATE_MAGIC 0x53554d46u
+#define GWI_STATE_VERSION 2u
 #define GWI_STATE_HEADER 48
 typedef struct gwi_fmu_state {
     unsigned magic;
@@ -70,20 +133,5 @@ typedef struct gwi_fmu_state {
     size_t capacity;
     unsigned char data[];
 } gwi_fmu_state;
-
-/* A state block of total bytes: *FMUstate reused when it fits, else a new one; NULL (logged) on failure. */
-gwi_fmu_state *gwi_fmu_state_get(gwi_fmu_core *m, fmi2FMUstate *FMUstate, size_t total, const char *fn);
-/* Releases a block that gwi_fmu_state_get made for a failed save (not the caller's). */
-void gwi_fmu_state_drop(gwi_fmu_core *m, fmi2FMUstate *FMUstate, gwi_fmu_state *s);
-/* Writes the header: start time and three model words. */
-void gwi_fmu_state_header(gwi_fmu_state *s, size_t total, double t0, const double words[3]);
-/* Checks a block for fmi2SetFMUstate (size, start time), reads the model words. */
-fmi2Status gwi_fmu_state_check(gwi_fmu_core *m, fmi2FMUstate FMUstate, size_t total, double words[3],
-                               const char *model);
-fmi2Status gwi_fmu_free_state(gwi_fmu_core *m, fmi2FMUstate *FMUstate, const char *model);
-fmi2Status gwi_fmu_serialized_size(gwi_fmu_core *m, fmi2FMUstate FMUstate, size_t *size);
-fmi2Status gwi_fmu_serialize(gwi_fmu_core *m, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size);
-fmi2Status gwi_fmu_deserialize(gwi_fmu_core *m, const fmi2Byte serializedState[], size_t size,
-                               fmi2FMUstate *FMUstate, const char *model);
 
 #endif /* GW_FMU_COMMON_H */

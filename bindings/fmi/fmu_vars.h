@@ -30,7 +30,7 @@
     X(12, endstop_stiffness, P, 0.0, "N.m/rad", "end-stop stiffness; 0 = default I_eps (100 rad/s)^2") \
     X(13, endstop_damping, P, 0.3, "s/rad", "end-stop Hunt-Crossley damping factor (>= 0)")           \
     X(14, pto_stiffness, P, 57.02, "N.m/rad", "PTO spring k")                                          \
-    X(15, pto_damping, P, 40.0, "N.m.s/rad", "PTO damping c (>= 0)")                                   \
+    X(15, pto_damping, P, 40.0, "N.m.s/rad", "PTO damping c (>= 0; negative with pto_reactive)")     \
     X(16, pto_torque_max, P, 0.0, "N.m", "PTO torque limit; 0 = unlimited")                            \
     X(17, generator_efficiency, P, 1.0, "1", "generator efficiency in (0, 1]")                         \
     X(18, motor_efficiency, P, 1.0, "1", "spin-motor efficiency in (0, 1]")                            \
@@ -44,6 +44,10 @@
     X(26, pitch_rate_start, P, 0.0, "rad/s", "initial pitch rate")                                     \
     X(27, precession_start, P, 0.0, "rad", "initial precession")                                       \
     X(28, precession_rate_start, P, 0.0, "rad/s", "initial precession rate")                           \
+    X(29, pto_power_max, P, 0.0, "W", "PTO power rating |T eps'|; 0 = unlimited")                      \
+    X(30, pto_limit_onset, P, 0.0, "rad", "limiting damping onset x0 (> 0); 0 = no limiting damping")  \
+    X(31, pto_limit_inv_span, P, 0.0, "1/rad", "limiting damping 1/(L - x0), L the allowed |eps| (>= 0)") \
+    X(32, pto_limit_gain, P, 0.0, "1", "limiting damping gain g_L: c(eps) = c (1 + g_L u^3) (>= 0)")   \
     X(50, excitation_moment, I, 0.0, "N.m", "external excitation moment on the hull (held over a step)") \
     X(51, pto_torque_command, I, 0.0, "N.m", "commanded PTO torque, added to the PTO law")             \
     X(60, pitch, O, 0.0, "rad", "hull pitch delta")                                                    \
@@ -61,10 +65,13 @@
 #define GW_FMU_INTEGER_TABLE(X)                                                                        \
     X(0, radiation_order, 4, "radiation state-space order 0..16 (radiation_A/B/C; ignored with radiation_file)") \
     X(1, gyro_model, 0, "0 FULL, 1 REDUCED, 2 LINEAR")                                                 \
-    X(2, gyro_spin_mode, 0, "0 HELD (motor), 1 FREE")
+    X(2, gyro_spin_mode, 0, "0 HELD (motor), 1 FREE")                                                  \
+    X(3, pto_spring, 0, "PTO spring term: 0 linear -k eps, 1 sine -k sin(eps)")
 
 /* Boolean parameters: X(vr, name, start, description) */
-#define GW_FMU_BOOLEAN_TABLE(X) X(0, with_gyro, 1, "fit the gyro (false: the hull alone)")
+#define GW_FMU_BOOLEAN_TABLE(X)                                                                        \
+    X(0, with_gyro, 1, "fit the gyro (false: the hull alone)")                                         \
+    X(1, pto_reactive, 0, "allow negative PTO damping (reactive control: power fed into the gimbal)")
 
 /* String parameters: X(vr, name, start, description) */
 #define GW_FMU_STRING_TABLE(X) \

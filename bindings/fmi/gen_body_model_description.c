@@ -16,6 +16,7 @@ static const char *const units[][2] = {
     {"m/s", "m=\"1\" s=\"-1\""},
     {"rad", "rad=\"1\""},
     {"rad/s", "rad=\"1\" s=\"-1\""},
+    {"1/rad", "rad=\"-1\""},
     {"N", "kg=\"1\" m=\"1\" s=\"-2\""},
     {"N.m", "kg=\"1\" m=\"2\" s=\"-2\""},
     {"kg.m2", "kg=\"1\" m=\"2\""},
@@ -102,6 +103,22 @@ int main(int argc, char **argv)
                 "causality=\"parameter\" variability=\"fixed\" initial=\"exact\"><Integer start=\"0\"/></ScalarVariable>\n",
                 u + 1, spin ? "gyro_spin_mode" : "gyro_model", (spin ? GWB_VR_INT_SPIN : GWB_VR_INT_MODEL) + (unsigned)u,
                 spin ? "0 HELD (motor), 1 FREE (FULL model only)" : "0 FULL, 1 REDUCED, 2 LINEAR");
+    }
+    for (i = 0; i < GWB_NUNITS; ++i) {
+        ++index;
+        fprintf(f,
+                "    <ScalarVariable name=\"unit[%d].pto_spring\" valueReference=\"%u\" description=\"PTO spring term: "
+                "0 linear -k eps, 1 sine -k sin(eps)\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\">"
+                "<Integer start=\"0\"/></ScalarVariable>\n",
+                i + 1, GWB_VR_INT_SPRING + (unsigned)i);
+    }
+    for (i = 0; i < GWB_NUNITS; ++i) {
+        ++index;
+        fprintf(f,
+                "    <ScalarVariable name=\"unit[%d].pto_reactive\" valueReference=\"%u\" description=\"allow negative "
+                "PTO damping (reactive control: power fed into the gimbal)\" causality=\"parameter\" variability=\"fixed\" "
+                "initial=\"exact\"><Boolean start=\"false\"/></ScalarVariable>\n",
+                i + 1, GWB_VR_BOOL_REACTIVE + (unsigned)i);
     }
 #define GW_XML_STR_(vr, name, start, desc)                                                                   \
     ++index;                                                                                                   \

@@ -2,9 +2,10 @@
 /*
  * gyrowec_body.fmu: an FMI 2.0 co-simulation FMU of the six-DOF body with up
  * to GW_MAX_UNITS gyro units (gw_body_sim), on the public gyrowec API and the
- * state save/restore of body_io.h. Variables: body_vars.h. The FMI glue
- * shared with gyrowec_gyro_wec.fmu (logging, instantiation, FMU state
- * blocks) is fmu_common.c. Only fmi2* is exported (fmu.map).
+ * state save/restore of body_io.h. Variables: body_vars.h. The fmi2* entry
+ * points other than the variable accessors are the FMU core's, shared with
+ * gyrowec_gyro_wec.fmu (fmu_common.c, over the operations at the end of
+ * this file). Only fmi2* is exported (fmu.map).
  *
  * Life cycle as gyrowec_gyro_wec.fmu: the simulator is built at
  * fmi2ExitInitializationMode (its layout depends on the parameters; an
@@ -16,6 +17,7 @@
  * with the FMU time t (startTime included).
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -34,14 +36,14 @@
 #  error "body_vars.h: GWB_NUNITS must equal GW_MAX_UNITS"
 #endif
 
-#define GUID_STR GW_FMU_GUID
 #define MODEL "gyrowec_body"
 #define FMU_MAGIC 0x67774d42u /* "gwMB" */
 #define MAX_ROW (23 + 9 * GW_MAX_UNITS)
 
 typedef struct params {
     double real[GWB_NREAL];
-    int dof_mask, n_units, model[GW_MAX_UNITS], spin_mode[GW_MAX_UNITS];
+    int dof_mask, n_units, model[GW_MAX_UNITS], spin_mode[GW_MAX_UNITS], spring[GW_MAX_UNITS];
+    int reactive[GW_MAX_UNITS];
     char radiation_file[256];
 } params;
 
@@ -50,37 +52,38 @@ typedef struct fmu {
     params p;
     char kind[GWB_NREAL]; /* 'P', 'I', 'O' or 0 (no variable) */
     double defaults[GWB_NREAL];
-    gw_body_sim *sim;
-    void *sim_mem;
 } fmu;
+
+#define SIM(m) ((gw_body_sim *)(m)->core.sim)
 
 #define logf_(m, ...) gwi_fmu_log(&(m)->core, __VA_ARGS__)
 #define FAIL(m, ...) GWI_FAIL(&(m)->core, __VA_ARGS__)
 
-static fmu *get(fmi2Component c)
-{
-    fmu *m = (fmu *)c;
-    return (m && m->core.magic == FMU_MAGIC) ? m : NULL;
-}
+static fmu *get(fmi2Component c) { return (fmu *)gwi_fmu_get(c); }
 
 static void defaults(fmu *m)
 {
+    if (m->kind[GWB_VR_DT] == 0) { /* once per instance: the kinds and start values of the enumeration */
+        gwb_var v;
+        int i;
+        for (i = 0; gwb_real_var(i, &v); ++i) {
+            m->kind[v.vr] = v.causality;
+            m->defaults[v.vr] = v.start;
+        }
+    }
+    memset(&m->p, 0, sizeof m->p);
     memcpy(m->p.real, m->defaults, sizeof m->p.real);
     m->p.dof_mask = 63;
     m->p.n_units = 1;
     memset(m->p.model, 0, sizeof m->p.model);
     memset(m->p.spin_mode, 0, sizeof m->p.spin_mode);
+    memset(m->p.spring, 0, sizeof m->p.spring);
+    memset(m->p.reactive, 0, sizeof m->p.reactive);
     m->p.radiation_file[0] = 0;
 }
 
 static fmi2Status wrong_state(fmu *m, const char *fn) { return gwi_fmu_wrong_state(&m->core, fn); }
-static int params_writable(const fmu *m)
-{
-    return m->core.state == GWI_ST_INSTANTIATED || m->core.state == GWI_ST_INIT;
-}
-
-FMI2_EXPORT const char *fmi2GetTypesPlatform(void) { return "default"; }
-FMI2_EXPORT const char *fmi2GetVersion(void) { return "2.0"; }
+static int params_writable(const fmu *m) { return gwi_fmu_params_writable(&m->core); }
 
 /* ---- radiation CSV ------------------------------------------------------------------------
  * '#' comments and blank lines ignored; a line with the order n; n lines of A
@@ -104,13 +107,8 @@ static fmi2Status read_radiation_csv(fmu *m, radbuf *r)
     size_t row = 0, n = 0, lineno = 0;
     int have_order = 0;
     memset(r, 0, sizeof *r);
-    if (!m->core.resources[0])
-        return FAIL(m, "radiation_file \"%s\": the FMU has no resource location", m->p.radiation_file);
-    if (strchr(m->p.radiation_file, '/') || strstr(m->p.radiation_file, ".."))
-        return FAIL(m, "radiation_file \"%s\": give a file name inside resources/", m->p.radiation_file);
-    snprintf(path, sizeof path, "%s/%s", m->core.resources, m->p.radiation_file);
-    f = fopen(path, "r");
-    if (!f) return FAIL(m, "radiation_file: cannot open %s", path);
+    f = gwi_fmu_open_resource(&m->core, "radiation_file", m->p.radiation_file, path, sizeof path);
+    if (!f) return fmi2Error;
     while (fgets(line, sizeof line, f)) {
         char *p = line;
         double v;
@@ -173,11 +171,39 @@ static fmi2Status read_radiation_csv(fmu *m, radbuf *r)
 
 /* ---- building the simulator ------------------------------------------------------------------ */
 
-static void free_sim(fmu *m)
+static void free_sim(fmu *m) { gwi_fmu_free_sim(&m->core); }
+
+/* Unit u's PTO law from its parameters (unit[k].pto_*), each field checked with its variable's name. */
+static fmi2Status unit_law(fmu *m, int u, gw_pto_law *law)
 {
-    if (m->sim_mem) m->core.cb.freeMemory(m->sim_mem);
-    m->sim_mem = NULL;
-    m->sim = NULL;
+    const double *q = &m->p.real[GWB_VR_UNIT(u)];
+    gw_status st;
+    gw_pto_law_init(law);
+    if (m->p.spring[u] < 0 || m->p.spring[u] > 1)
+        return FAIL(m, "unit[%d].pto_spring %d: must be 0 (linear) or 1 (sine)", u + 1, m->p.spring[u]);
+    if (q[GWB_U_PTO_C] < 0 && !m->p.reactive[u])
+        return FAIL(m, "unit[%d].pto_damping %g < 0: negative (reactive) damping needs unit[%d].pto_reactive = true",
+                    u + 1, q[GWB_U_PTO_C], u + 1);
+    if (q[GWB_U_PTO_TMAX] < 0) return FAIL(m, "unit[%d].pto_torque_max %g: must be > 0 (0 = unlimited)", u + 1, q[GWB_U_PTO_TMAX]);
+    if (q[GWB_U_PTO_PMAX] < 0) return FAIL(m, "unit[%d].pto_power_max %g: must be > 0 (0 = unlimited)", u + 1, q[GWB_U_PTO_PMAX]);
+    if (q[GWB_U_PTO_X0] < 0)
+        return FAIL(m, "unit[%d].pto_limit_onset %g: must be > 0 (0 = no limiting damping)", u + 1, q[GWB_U_PTO_X0]);
+    if (q[GWB_U_PTO_INV_SPAN] < 0) return FAIL(m, "unit[%d].pto_limit_inv_span %g: must be >= 0", u + 1, q[GWB_U_PTO_INV_SPAN]);
+    if (q[GWB_U_PTO_GAIN] < 0) return FAIL(m, "unit[%d].pto_limit_gain %g: must be >= 0", u + 1, q[GWB_U_PTO_GAIN]);
+    law->spring = m->p.spring[u] ? GW_PTO_SPRING_SINE : GW_PTO_SPRING_LINEAR;
+    law->reactive = m->p.reactive[u];
+    law->stiffness = (gw_real)q[GWB_U_PTO_K];
+    law->damping = (gw_real)q[GWB_U_PTO_C];
+    law->torque_max = q[GWB_U_PTO_TMAX] == 0.0 ? (gw_real)INFINITY : (gw_real)q[GWB_U_PTO_TMAX];
+    law->power_max = q[GWB_U_PTO_PMAX] == 0.0 ? (gw_real)INFINITY : (gw_real)q[GWB_U_PTO_PMAX];
+    law->limit_onset = q[GWB_U_PTO_X0] == 0.0 ? (gw_real)INFINITY : (gw_real)q[GWB_U_PTO_X0];
+    law->limit_inv_span = (gw_real)q[GWB_U_PTO_INV_SPAN];
+    law->limit_gain = (gw_real)q[GWB_U_PTO_GAIN];
+    st = gw_pto_law_check(law);
+    if (st != GW_OK)
+        return FAIL(m, "unit[%d] PTO law (pto_stiffness, pto_damping, pto_torque_max, pto_power_max, pto_limit_*): %s (%s)",
+                    u + 1, gw_status_name(st), gw_strerror(st));
+    return fmi2OK;
 }
 
 #define CHECK_GW(call, what)                                                                         \
@@ -198,13 +224,14 @@ static fmi2Status build_sim(fmu *m)
     gw_radiation_mimo mimo;
     gw_gyro_params gyro[GW_MAX_UNITS];
     gw_pto_params pto[GW_MAX_UNITS];
+    gw_pto_law law[GW_MAX_UNITS];
     gw_unit_params units[GW_MAX_UNITS];
     gw_real wamp[6], wph[6], womega;
     gw_body_wave wave;
     radbuf rad = {0, NULL, NULL, NULL};
     size_t bytes = 0, nu = (size_t)m->p.n_units;
     int i, u, any = 0;
-    unsigned char *raw;
+    void *al;
     free_sim(m);
     memset(&mimo, 0, sizeof mimo);
     gw_sim_params_init(&sp);
@@ -240,9 +267,15 @@ static fmi2Status build_sim(fmu *m)
         gyro[u].precession_limit = q[GWB_U_LIMIT] == 0.0 ? (gw_real)INFINITY : (gw_real)q[GWB_U_LIMIT];
         gyro[u].model = (gw_gyro_model)m->p.model[u];
         gyro[u].spin_mode = (gw_spin_mode)m->p.spin_mode[u];
+        if (unit_law(m, u, &law[u]) != fmi2OK) {
+            rad_free(m, &rad);
+            return fmi2Error;
+        }
+        /* created with the law's k and torque limit; the law itself (spring,
+         * reactive damping, ratings, limiting) is told after */
         gw_pto_params_init(&pto[u]);
         pto[u].stiffness = (gw_real)q[GWB_U_PTO_K];
-        pto[u].damping = (gw_real)q[GWB_U_PTO_C];
+        pto[u].damping = q[GWB_U_PTO_C] < 0 ? (gw_real)0 : (gw_real)q[GWB_U_PTO_C];
         pto[u].torque_max = q[GWB_U_PTO_TMAX] == 0.0 ? (gw_real)INFINITY : (gw_real)q[GWB_U_PTO_TMAX];
         gw_unit_params_init(&units[u]);
         units[u].gyro = &gyro[u];
@@ -266,123 +299,30 @@ static fmi2Status build_sim(fmu *m)
     wave.phase = wph;
     CHECK_GW(gw_body_sim_workspace_size(&sp, &body, nu ? units : NULL, nu, &wave, &bytes),
              "simulation parameters (dt, wave_*)");
-    raw = (unsigned char *)m->core.cb.allocateMemory(bytes + GW_BODY_ALIGN, 1);
-    if (!raw) {
+    al = gwi_fmu_alloc_sim(&m->core, bytes, GW_BODY_ALIGN);
+    if (!al) {
         rad_free(m, &rad);
-        return FAIL(m, "out of memory (%zu bytes)", bytes + GW_BODY_ALIGN);
+        return fmi2Error;
     }
-    m->sim_mem = raw;
     {
-        unsigned char *al = raw + ((GW_BODY_ALIGN - ((uintptr_t)raw % GW_BODY_ALIGN)) % GW_BODY_ALIGN);
-        CHECK_GW(gw_body_sim_init_static(&sp, &body, nu ? units : NULL, nu, &wave, al, bytes, &m->sim),
+        gw_body_sim *sim = NULL;
+        CHECK_GW(gw_body_sim_init_static(&sp, &body, nu ? units : NULL, nu, &wave, al, bytes, &sim),
                  "gw_body_sim_init_static");
+        m->core.sim = sim;
     }
     rad_free(m, &rad); /* copied at creation */
+    for (u = 0; u < (int)nu; ++u) {
+        char what[64];
+        snprintf(what, sizeof what, "unit[%d] PTO law", u + 1);
+        CHECK_GW(gw_body_sim_set_pto_law(SIM(m), (size_t)u, &law[u]), what);
+    }
     {
         gw_real f[6];
         for (i = 0; i < 6; ++i) f[i] = (gw_real)r[GWB_VR_FORCE + (unsigned)i];
-        CHECK_GW(gw_body_sim_set_force(m->sim, f), "force");
+        CHECK_GW(gw_body_sim_set_force(SIM(m), f), "force");
     }
     logf_(m, fmi2OK, "logInfo", "simulator built: dt %g s, dof_mask %d, %zu unit(s), radiation order %zu, %zu bytes",
           r[GWB_VR_DT], m->p.dof_mask, nu, (size_t)mimo.order * (m->p.radiation_file[0] != 0), bytes);
-    return fmi2OK;
-}
-
-/* ---- instantiation and life cycle ------------------------------------------------------------- */
-
-FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
-                                          fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
-                                          fmi2Boolean visible, fmi2Boolean loggingOn)
-{
-    gwi_fmu_core core;
-    fmu *m;
-    gwb_var v;
-    int i;
-    (void)visible;
-    if (!functions) return NULL;
-    if (!gwi_fmu_instantiate_core(&core, FMU_MAGIC, GUID_STR, instanceName, fmuType, fmuGUID, fmuResourceLocation,
-                                  functions, loggingOn))
-        return NULL;
-    m = (fmu *)functions->allocateMemory(1, sizeof *m);
-    if (!m) {
-        gwi_fmu_log(&core, fmi2Error, "logError", "fmi2Instantiate: out of memory");
-        return NULL;
-    }
-    memset(m, 0, sizeof *m);
-    m->core = core;
-    for (i = 0; gwb_real_var(i, &v); ++i) {
-        m->kind[v.vr] = v.causality;
-        m->defaults[v.vr] = v.start;
-    }
-    defaults(m);
-    logf_(m, fmi2OK, "logInfo", "instantiated (gyrowec %s, resources \"%s\")", gw_version_string(), m->core.resources);
-    return m;
-}
-
-FMI2_EXPORT void fmi2FreeInstance(fmi2Component c)
-{
-    fmu *m = get(c);
-    if (!m) return;
-    free_sim(m);
-    m->core.magic = 0;
-    m->core.cb.freeMemory(m);
-}
-
-FMI2_EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
-                                           const fmi2String categories[])
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return gwi_fmu_set_debug_logging(&m->core, loggingOn, nCategories, categories);
-}
-
-FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
-                                           fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
-{
-    fmu *m = get(c);
-    (void)toleranceDefined;
-    (void)tolerance;
-    if (!m) return fmi2Error;
-    return gwi_fmu_setup_experiment(&m->core, startTime, stopTimeDefined, stopTime);
-}
-
-FMI2_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    if (m->core.state != GWI_ST_INSTANTIATED) return wrong_state(m, "fmi2EnterInitializationMode");
-    m->core.state = GWI_ST_INIT;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    if (m->core.state != GWI_ST_INIT) return wrong_state(m, "fmi2ExitInitializationMode");
-    if (build_sim(m) != fmi2OK) return fmi2Error;
-    m->core.state = GWI_ST_STEP;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2Terminate(fmi2Component c)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    if (m->core.state != GWI_ST_STEP && m->core.state != GWI_ST_INIT && m->core.state != GWI_ST_ERROR)
-        return wrong_state(m, "fmi2Terminate");
-    m->core.state = GWI_ST_TERMINATED;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    free_sim(m);
-    defaults(m);
-    m->core.start_time = 0;
-    m->core.state = GWI_ST_INSTANTIATED;
     return fmi2OK;
 }
 
@@ -427,12 +367,12 @@ FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[
             return FAIL(m, "fmi2GetReal: output %u not available before fmi2EnterInitializationMode", vr[i]);
         /* initialisation mode: the initial outputs of a provisional simulator,
          * rebuilt by fmi2ExitInitializationMode */
-        if (k == 'O' && !m->sim && build_sim(m) != fmi2OK) return fmi2Error;
+        if (k == 'O' && !m->core.sim && build_sim(m) != fmi2OK) return fmi2Error;
     }
     for (i = 0; i < nvr; ++i) {
         if (kind_of(m, vr[i]) == 'O') {
             if (!have_row) {
-                gw_status st = gw_body_sim_sample(m->sim, GW_BODY_MASK_ALL, row);
+                gw_status st = gw_body_sim_sample(SIM(m), GW_BODY_MASK_ALL, row);
                 if (st != GW_OK) return FAIL(m, "outputs: %s", gw_status_name(st));
                 have_row = 1;
             }
@@ -450,7 +390,7 @@ static fmi2Status push_force(fmu *m)
     int i;
     gw_status st;
     for (i = 0; i < 6; ++i) f[i] = (gw_real)m->p.real[GWB_VR_FORCE + (unsigned)i];
-    st = gw_body_sim_set_force(m->sim, f);
+    st = gw_body_sim_set_force(SIM(m), f);
     if (st != GW_OK) return FAIL(m, "force: %s (%s)", gw_status_name(st), gw_strerror(st));
     return fmi2OK;
 }
@@ -475,10 +415,11 @@ FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[
         m->p.real[vr[i]] = value[i];
         if (kind_of(m, vr[i]) == 'P') free_sim(m); /* a provisional simulator of initialisation mode */
     }
-    return m->sim ? push_force(m) : fmi2OK;
+    return m->core.sim ? push_force(m) : fmi2OK;
 }
 
-/* Integer references: 0 dof_mask, 1 n_units, 10+u gyro_model, 20+u gyro_spin_mode; NULL if unknown. */
+/* Integer references: 0 dof_mask, 1 n_units, 10+u gyro_model, 20+u gyro_spin_mode, 30+u pto_spring;
+ * NULL if unknown. */
 static int *int_slot(fmu *m, fmi2ValueReference vr, int *lo, int *hi)
 {
     if (vr == 0) return *lo = 1, *hi = 63, &m->p.dof_mask;
@@ -487,6 +428,8 @@ static int *int_slot(fmu *m, fmi2ValueReference vr, int *lo, int *hi)
         return *lo = 0, *hi = 2, &m->p.model[vr - GWB_VR_INT_MODEL];
     if (vr >= GWB_VR_INT_SPIN && vr < GWB_VR_INT_SPIN + GW_MAX_UNITS)
         return *lo = 0, *hi = 1, &m->p.spin_mode[vr - GWB_VR_INT_SPIN];
+    if (vr >= GWB_VR_INT_SPRING && vr < GWB_VR_INT_SPRING + GW_MAX_UNITS)
+        return *lo = 0, *hi = 1, &m->p.spring[vr - GWB_VR_INT_SPRING];
     return NULL;
 }
 
@@ -523,13 +466,24 @@ FMI2_EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference 
     return fmi2OK;
 }
 
+/* Boolean references: 10+u unit[u+1].pto_reactive; NULL if unknown. */
+static int *bool_slot(fmu *m, fmi2ValueReference vr)
+{
+    if (vr >= GWB_VR_BOOL_REACTIVE && vr < GWB_VR_BOOL_REACTIVE + GW_MAX_UNITS)
+        return &m->p.reactive[vr - GWB_VR_BOOL_REACTIVE];
+    return NULL;
+}
+
 FMI2_EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                       fmi2Boolean value[])
 {
     fmu *m = get(c);
-    (void)value;
+    size_t i;
     if (!m) return fmi2Error;
-    if (nvr > 0) return FAIL(m, "fmi2GetBoolean: %s has no Boolean variables (reference %u)", MODEL, vr ? vr[0] : 0u);
+    if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2GetBoolean: NULL arrays");
+    for (i = 0; i < nvr; ++i)
+        if (!bool_slot(m, vr[i])) return FAIL(m, "fmi2GetBoolean: unknown value reference %u", vr[i]);
+    for (i = 0; i < nvr; ++i) value[i] = *bool_slot(m, vr[i]) ? fmi2True : fmi2False;
     return fmi2OK;
 }
 
@@ -537,9 +491,14 @@ FMI2_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference 
                                       const fmi2Boolean value[])
 {
     fmu *m = get(c);
-    (void)value;
+    size_t i;
     if (!m) return fmi2Error;
-    if (nvr > 0) return FAIL(m, "fmi2SetBoolean: %s has no Boolean variables (reference %u)", MODEL, vr ? vr[0] : 0u);
+    if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2SetBoolean: NULL arrays");
+    if (!params_writable(m)) return wrong_state(m, "fmi2SetBoolean (parameters)");
+    for (i = 0; i < nvr; ++i)
+        if (!bool_slot(m, vr[i])) return FAIL(m, "fmi2SetBoolean: unknown value reference %u", vr[i]);
+    for (i = 0; i < nvr; ++i) *bool_slot(m, vr[i]) = value[i] ? 1 : 0;
+    free_sim(m);
     return fmi2OK;
 }
 
@@ -574,203 +533,95 @@ FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference v
     return fmi2OK;
 }
 
-/* ---- stepping ------------------------------------------------------------------------------------- */
+/* ---- the model's operations for the FMU core (fmu_common.h) ------------------------------- */
 
-static double fmu_time(const fmu *m)
+static void op_defaults(gwi_fmu_core *c) { defaults((fmu *)c); }
+static fmi2Status op_build(gwi_fmu_core *c) { return build_sim((fmu *)c); }
+static fmi2Status op_push_inputs(gwi_fmu_core *c) { return push_force((fmu *)c); }
+static double op_dt(const gwi_fmu_core *c) { return ((const fmu *)c)->p.real[GWB_VR_DT]; }
+
+static double op_sim_time(const gwi_fmu_core *c)
 {
     gw_real t = 0;
-    if (m->sim) (void)gw_body_sim_sample(m->sim, GW_BODY_MASK(GW_BODY_CH_T), &t);
-    return m->core.start_time + (double)t;
+    (void)gw_body_sim_sample((const gw_body_sim *)c->sim, GW_BODY_MASK(GW_BODY_CH_T), &t);
+    return (double)t;
 }
 
-FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
-                                  fmi2Real communicationStepSize, fmi2Boolean noSetFMUStatePriorToCurrentPoint)
+static gw_status op_step(gwi_fmu_core *c, size_t n) { return gw_body_sim_step((gw_body_sim *)c->sim, n); }
+static gw_status op_state_size(const gwi_fmu_core *c, size_t *n)
 {
-    fmu *m = get(c);
-    size_t n = 0;
-    gw_status st;
-    (void)noSetFMUStatePriorToCurrentPoint;
-    if (!m) return fmi2Error;
-    if (gwi_fmu_step_count(&m->core, fmu_time(m), m->p.real[GWB_VR_DT], currentCommunicationPoint,
-                           communicationStepSize, &n) != fmi2OK)
-        return fmi2Error;
-    if (push_force(m) != fmi2OK) return fmi2Error;
-    st = gw_body_sim_step(m->sim, n);
-    if (st != GW_OK) {
-        m->core.state = GWI_ST_ERROR;
-        return FAIL(m, "fmi2DoStep: gw_body_sim_step failed at t = %g: %s (%s); restore a saved FMU state or reset",
-                    fmu_time(m), gw_status_name(st), gw_strerror(st));
-    }
-    return fmi2OK;
+    return gw_body_sim_state_size((const gw_body_sim *)c->sim, n);
+}
+static gw_status op_save(const gwi_fmu_core *c, void *buf, size_t n)
+{
+    return gw_body_sim_save_state((const gw_body_sim *)c->sim, buf, n);
+}
+static gw_status op_restore(gwi_fmu_core *c, const void *buf, size_t n)
+{
+    return gw_body_sim_restore_state((gw_body_sim *)c->sim, buf, n);
 }
 
-FMI2_EXPORT fmi2Status fmi2CancelStep(fmi2Component c)
+/* the variable name of Real reference vr (enumeration order) */
+static void real_name(unsigned vr, char *out, size_t cap)
 {
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return FAIL(m, "fmi2CancelStep: steps are synchronous (canRunAsynchronuously = false)");
-}
-
-FMI2_EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
-                                                   const fmi2Integer order[], const fmi2Real value[])
-{
-    fmu *m = get(c);
-    (void)vr, (void)nvr, (void)order, (void)value;
-    if (!m) return fmi2Error;
-    return FAIL(m, "fmi2SetRealInputDerivatives: not supported (canInterpolateInputs = false)");
-}
-
-FMI2_EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
-                                                    const fmi2Integer order[], fmi2Real value[])
-{
-    fmu *m = get(c);
-    (void)vr, (void)nvr, (void)order, (void)value;
-    if (!m) return fmi2Error;
-    return FAIL(m, "fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder = 0)");
-}
-
-FMI2_EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown_ref[],
-                                                    size_t nUnknown, const fmi2ValueReference vKnown_ref[],
-                                                    size_t nKnown, const fmi2Real dvKnown[], fmi2Real dvUnknown[])
-{
-    fmu *m = get(c);
-    (void)vUnknown_ref, (void)nUnknown, (void)vKnown_ref, (void)nKnown, (void)dvKnown, (void)dvUnknown;
-    if (!m) return fmi2Error;
-    return FAIL(m, "fmi2GetDirectionalDerivative: not provided");
-}
-
-FMI2_EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
-{
-    (void)s;
-    if (!get(c) || !value) return fmi2Error;
-    return fmi2Discard;
-}
-
-FMI2_EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
-{
-    fmu *m = get(c);
-    if (!m || !value) return fmi2Error;
-    if (s != fmi2LastSuccessfulTime) return fmi2Discard;
-    *value = fmu_time(m);
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
-{
-    (void)s;
-    if (!get(c) || !value) return fmi2Error;
-    return fmi2Discard;
-}
-
-FMI2_EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
-{
-    if (!get(c) || !value) return fmi2Error;
-    if (s != fmi2Terminated) return fmi2Discard;
-    *value = fmi2False;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
-{
-    (void)s;
-    if (!get(c) || !value) return fmi2Error;
-    return fmi2Discard;
-}
-
-/* ---- FMU state: header (fmu_common.h) + gw_body_sim_save_state bytes; the
- * forces are not in the header words (6 of them): they follow the header. */
-
-#define FORCE_BYTES (6 * sizeof(double))
-
-static fmi2Status state_bytes(fmu *m, size_t *total)
-{
-    size_t n = 0;
-    gw_status st;
-    if (!m->sim) return FAIL(m, "FMU state: no simulator yet (call fmi2ExitInitializationMode first)");
-    st = gw_body_sim_state_size(m->sim, &n);
-    if (st != GW_OK) return FAIL(m, "gw_body_sim_state_size: %s", gw_status_name(st));
-    *total = GWI_STATE_HEADER + FORCE_BYTES + n;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
-{
-    fmu *m = get(c);
-    gwi_fmu_state *s;
-    size_t total = 0;
-    gw_status st;
-    const double words[3] = {0, 0, 0};
-    if (!m) return fmi2Error;
-    if (!FMUstate) return FAIL(m, "fmi2GetFMUstate: NULL");
-    if (m->core.state == GWI_ST_INSTANTIATED) return wrong_state(m, "fmi2GetFMUstate");
-    if (state_bytes(m, &total) != fmi2OK) return fmi2Error;
-    s = gwi_fmu_state_get(&m->core, FMUstate, total, "fmi2GetFMUstate");
-    if (!s) return fmi2Error;
-    st = gw_body_sim_save_state(m->sim, s->data + GWI_STATE_HEADER + FORCE_BYTES,
-                                total - GWI_STATE_HEADER - FORCE_BYTES);
-    if (st != GW_OK) {
-        gwi_fmu_state_drop(&m->core, FMUstate, s);
-        return FAIL(m, "gw_body_sim_save_state: %s (%s)", gw_status_name(st), gw_strerror(st));
-    }
-    gwi_fmu_state_header(s, total, m->core.start_time, words);
-    memcpy(s->data + GWI_STATE_HEADER, &m->p.real[GWB_VR_FORCE], FORCE_BYTES);
-    *FMUstate = s;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
-{
-    fmu *m = get(c);
-    const gwi_fmu_state *s = (const gwi_fmu_state *)FMUstate;
-    size_t total = 0;
-    double words[3], f[6];
-    gw_status st;
+    gwb_var v;
     int i;
-    if (!m) return fmi2Error;
-    if (!s || s->magic != GWI_STATE_MAGIC) return FAIL(m, "fmi2SetFMUstate: not an FMU state of %s", MODEL);
-    if (m->core.state == GWI_ST_INSTANTIATED) return wrong_state(m, "fmi2SetFMUstate");
-    if (state_bytes(m, &total) != fmi2OK) return fmi2Error;
-    if (gwi_fmu_state_check(&m->core, FMUstate, total, words, MODEL) != fmi2OK) return fmi2Error;
-    memcpy(f, s->data + GWI_STATE_HEADER, FORCE_BYTES);
-    for (i = 0; i < 6; ++i)
-        if (!isfinite(f[i])) return FAIL(m, "fmi2SetFMUstate: corrupt state (inputs)");
-    st = gw_body_sim_restore_state(m->sim, s->data + GWI_STATE_HEADER + FORCE_BYTES,
-                                   total - GWI_STATE_HEADER - FORCE_BYTES);
-    if (st != GW_OK)
-        return FAIL(m, "fmi2SetFMUstate: gw_body_sim_restore_state: %s (%s)%s", gw_status_name(st), gw_strerror(st),
-                    st == GW_EINVAL ? ": the state was saved by an FMU with other parameters" : "");
-    memcpy(&m->p.real[GWB_VR_FORCE], f, FORCE_BYTES);
-    (void)push_force(m);
-    if (m->core.state == GWI_ST_ERROR) m->core.state = GWI_ST_STEP;
-    return fmi2OK;
+    for (i = 0; gwb_real_var(i, &v); ++i)
+        if (v.vr == vr) {
+            snprintf(out, cap, "%s", v.name);
+            return;
+        }
+    snprintf(out, cap, "Real %u", vr);
 }
 
-FMI2_EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
+static int op_params_differ(const gwi_fmu_core *c, const void *pb, char *what, size_t cap)
 {
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return gwi_fmu_free_state(&m->core, FMUstate, MODEL);
+    const fmu *m = (const fmu *)c;
+    const params *a = &m->p, *b = (const params *)pb;
+    unsigned vr;
+    int u;
+    for (vr = 0; vr < GWB_NREAL; ++vr)
+        if (m->kind[vr] == 'P' && memcmp(&a->real[vr], &b->real[vr], sizeof(double)) != 0) {
+            char name[64];
+            real_name(vr, name, sizeof name);
+            return snprintf(what, cap, "%s %.17g, here %.17g", name, b->real[vr], a->real[vr]), 1;
+        }
+    if (a->dof_mask != b->dof_mask) return snprintf(what, cap, "dof_mask %d, here %d", b->dof_mask, a->dof_mask), 1;
+    if (a->n_units != b->n_units) return snprintf(what, cap, "n_units %d, here %d", b->n_units, a->n_units), 1;
+    for (u = 0; u < GW_MAX_UNITS; ++u) {
+        if (a->model[u] != b->model[u]) return snprintf(what, cap, "unit[%d].gyro_model", u + 1), 1;
+        if (a->spin_mode[u] != b->spin_mode[u]) return snprintf(what, cap, "unit[%d].gyro_spin_mode", u + 1), 1;
+        if (a->spring[u] != b->spring[u]) return snprintf(what, cap, "unit[%d].pto_spring", u + 1), 1;
+        if (a->reactive[u] != b->reactive[u]) return snprintf(what, cap, "unit[%d].pto_reactive", u + 1), 1;
+    }
+    if (strcmp(a->radiation_file, b->radiation_file) != 0) return snprintf(what, cap, "radiation_file"), 1;
+    return 0;
 }
 
-FMI2_EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size)
+static int op_params_invalid(const gwi_fmu_core *c, const void *pp, char *why, size_t cap)
 {
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return gwi_fmu_serialized_size(&m->core, FMUstate, size);
+    const fmu *m = (const fmu *)c;
+    const params *p = (const params *)pp;
+    unsigned vr;
+    int u;
+    for (vr = 0; vr < GWB_NREAL; ++vr)
+        if ((m->kind[vr] == 'P' || m->kind[vr] == 'I') && !isfinite(p->real[vr])) {
+            char name[64];
+            real_name(vr, name, sizeof name);
+            return snprintf(why, cap, "%s not finite", name), 1;
+        }
+    if (p->dof_mask < 1 || p->dof_mask > 63 || p->n_units < 0 || p->n_units > GW_MAX_UNITS)
+        return snprintf(why, cap, "dof_mask or n_units out of range"), 1;
+    for (u = 0; u < GW_MAX_UNITS; ++u)
+        if (p->model[u] < 0 || p->model[u] > 2 || p->spin_mode[u] < 0 || p->spin_mode[u] > 1 || p->spring[u] < 0 ||
+            p->spring[u] > 1 || (p->reactive[u] != 0 && p->reactive[u] != 1))
+            return snprintf(why, cap, "unit[%d]: an Integer or Boolean parameter out of range", u + 1), 1;
+    if (!memchr(p->radiation_file, 0, sizeof p->radiation_file)) return snprintf(why, cap, "radiation_file"), 1;
+    return 0;
 }
 
-FMI2_EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[],
-                                             size_t size)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return gwi_fmu_serialize(&m->core, FMUstate, serializedState, size);
-}
-
-FMI2_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
-                                               fmi2FMUstate *FMUstate)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return gwi_fmu_deserialize(&m->core, serializedState, size, FMUstate, MODEL);
-}
+const gwi_fmu_ops gwi_fmu_model = {
+    MODEL, GW_FMU_GUID, FMU_MAGIC, sizeof(fmu), offsetof(fmu, p), sizeof(params),
+    op_defaults, op_build, op_push_inputs, op_dt, op_sim_time, op_step,
+    op_state_size, op_save, op_restore, op_params_differ, op_params_invalid,
+};

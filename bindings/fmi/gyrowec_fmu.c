@@ -2,8 +2,10 @@
 /*
  * gyrowec_gyro_wec.fmu: an FMI 2.0 co-simulation FMU of the pitch-only
  * vehicle (hull + gyro + PTO, gw_sim), built on the public gyrowec API and
- * the state save/restore of sim_io.h. Variables: fmu_vars.h. Only the fmi2*
- * functions are exported (fmu.map); gyrowec's runtime tier is linked in.
+ * the state save/restore of sim_io.h. Variables: fmu_vars.h. The fmi2*
+ * entry points other than the variable accessors are the FMU core's
+ * (fmu_common.c, over the operations at the end of this file). Only the
+ * fmi2* functions are exported (fmu.map); gyrowec's runtime tier is linked in.
  *
  * Life cycle: instantiated -> (fmi2SetupExperiment) -> initialisation mode
  * -> (fmi2ExitInitializationMode builds the simulator) -> step mode ->
@@ -11,7 +13,9 @@
  * Calls in the wrong state, unknown value references, non-finite or invalid
  * values return fmi2Error with a message to the logger and change nothing.
  * A step that makes the state non-finite puts the FMU in the error state,
- * left by fmi2SetFMUstate (a saved good state) or fmi2Reset.
+ * left by fmi2SetFMUstate (a saved good state) or fmi2Reset. FMU states:
+ * fmu_common.c (every FMI state; other parameters adopted while they are
+ * writable, refused once fixed).
  *
  * The internal step is the parameter dt; a communication step must be an
  * integer multiple of it (relative tolerance 1e-9), and the inputs are held
@@ -21,6 +25,7 @@
 #include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,10 +38,9 @@
 #include "fmu_common.h"
 #include "fmu_vars.h"
 
-#define GUID_STR GW_FMU_GUID
+#define MODEL "gyrowec_gyro_wec"
 #define FMU_MAGIC 0x67774d55u   /* "gwMU" */
 #define NREAL 100               /* scalar Real references 0..99 */
-#define STATE_HEADER GWI_STATE_HEADER
 
 enum { ST_INSTANTIATED = GWI_ST_INSTANTIATED, ST_INIT = GWI_ST_INIT, ST_STEP = GWI_ST_STEP,
        ST_TERMINATED = GWI_ST_TERMINATED, ST_ERROR = GWI_ST_ERROR };
@@ -44,22 +48,24 @@ enum { ST_INSTANTIATED = GWI_ST_INSTANTIATED, ST_INIT = GWI_ST_INIT, ST_STEP = G
 enum { VR_DT = 0, VR_HULL_I, VR_HULL_AINF, VR_HULL_G, VR_HULL_BV, VR_J, VR_I, VR_IGX, VR_IGY, VR_IGZ, VR_SPIN,
        VR_LIMIT, VR_STOP_K, VR_STOP_B, VR_PTO_K, VR_PTO_C, VR_PTO_TMAX, VR_ETA_G, VR_ETA_M, VR_BEAR_V,
        VR_BEAR_C, VR_COUL_W, VR_WAVE_A, VR_WAVE_W, VR_WAVE_P, VR_PITCH0, VR_PITCH_RATE0, VR_PREC0,
-       VR_PREC_RATE0, VR_IN_MOMENT = 50, VR_IN_TORQUE = 51, VR_OUT_FIRST = 60, VR_OUT_LAST = 69 };
+       VR_PREC_RATE0, VR_PTO_PMAX, VR_PTO_X0, VR_PTO_INV_SPAN, VR_PTO_GAIN, VR_IN_MOMENT = 50, VR_IN_TORQUE = 51,
+       VR_OUT_FIRST = 60, VR_OUT_LAST = 69 };
+enum { NINT = 4, NBOOL = 2 };
 
 typedef struct params {
     double real[NREAL];
     double rad_a[GW_FMU_RAD_MAX * GW_FMU_RAD_MAX], rad_b[GW_FMU_RAD_MAX], rad_c[GW_FMU_RAD_MAX];
-    int order, model, spin_mode, with_gyro;
+    int order, model, spin_mode, spring; /* Integer references 0..3 */
+    int with_gyro, reactive;             /* Boolean references 0..1 */
     char radiation_file[256];
 } params;
 
 typedef struct fmu {
-    gwi_fmu_core core; /* magic, callbacks, name, resources, logging, state, start time */
+    gwi_fmu_core core; /* magic, callbacks, name, resources, logging, state, start time, simulator */
     params p;
-    gw_sim *sim;
-    void *sim_mem; /* raw block from allocateMemory */
-    const char *str_out[1];
 } fmu;
+
+#define SIM(m) ((gw_sim *)(m)->core.sim)
 
 /* ---- defaults and kinds ----------------------------------------------------- */
 
@@ -87,16 +93,19 @@ static void defaults(params *p)
     }
 #define ISTART_(vr, name, start, desc) ints[vr] = (start);
     {
-        int ints[3];
+        int ints[NINT], bools[NBOOL];
         GW_FMU_INTEGER_TABLE(ISTART_)
         p->order = ints[0];
         p->model = ints[1];
         p->spin_mode = ints[2];
+        p->spring = ints[3];
+#define BSTART_(vr, name, start, desc) bools[vr] = (start);
+        GW_FMU_BOOLEAN_TABLE(BSTART_)
+#undef BSTART_
+        p->with_gyro = bools[0];
+        p->reactive = bools[1];
     }
 #undef ISTART_
-#define BSTART_(vr, name, start, desc) p->with_gyro = (start);
-    GW_FMU_BOOLEAN_TABLE(BSTART_)
-#undef BSTART_
 #define SSTART_(vr, name, start, desc) snprintf(p->radiation_file, sizeof p->radiation_file, "%s", start);
     GW_FMU_STRING_TABLE(SSTART_)
 #undef SSTART_
@@ -107,16 +116,7 @@ static void defaults(params *p)
 #define logf_(m, ...) gwi_fmu_log(&(m)->core, __VA_ARGS__)
 #define FAIL(m, ...) GWI_FAIL(&(m)->core, __VA_ARGS__)
 
-static fmu *get(fmi2Component c)
-{
-    fmu *m = (fmu *)c;
-    return (m && m->core.magic == FMU_MAGIC) ? m : NULL;
-}
-
-/* ---- version ------------------------------------------------------------------ */
-
-FMI2_EXPORT const char *fmi2GetTypesPlatform(void) { return "default"; }
-FMI2_EXPORT const char *fmi2GetVersion(void) { return "2.0"; }
+static fmu *get(fmi2Component c) { return (fmu *)gwi_fmu_get(c); }
 
 /* ---- resources and the radiation CSV ------------------------------------------------ */
 
@@ -128,12 +128,8 @@ static fmi2Status read_radiation_csv(fmu *m, gw_radiation *r)
     FILE *f;
     int row = -1, lineno = 0;
     size_t n = 0;
-    if (!m->core.resources[0]) return FAIL(m, "radiation_file \"%s\": the FMU has no resource location", m->p.radiation_file);
-    if (strchr(m->p.radiation_file, '/') || strstr(m->p.radiation_file, ".."))
-        return FAIL(m, "radiation_file \"%s\": give a file name inside resources/", m->p.radiation_file);
-    snprintf(path, sizeof path, "%s/%s", m->core.resources, m->p.radiation_file);
-    f = fopen(path, "r");
-    if (!f) return FAIL(m, "radiation_file: cannot open %s", path);
+    f = gwi_fmu_open_resource(&m->core, "radiation_file", m->p.radiation_file, path, sizeof path);
+    if (!f) return fmi2Error;
     memset(r, 0, sizeof *r);
     while (fgets(line, sizeof line, f)) {
         char *p = line;
@@ -183,12 +179,7 @@ static fmi2Status read_radiation_csv(fmu *m, gw_radiation *r)
 
 /* ---- building the simulator ------------------------------------------------------------ */
 
-static void free_sim(fmu *m)
-{
-    if (m->sim_mem) m->core.cb.freeMemory(m->sim_mem);
-    m->sim_mem = NULL;
-    m->sim = NULL;
-}
+static void free_sim(fmu *m) { gwi_fmu_free_sim(&m->core); }
 
 #define CHECK_GW(call, what)                                                                         \
     do {                                                                                             \
@@ -199,6 +190,36 @@ static void free_sim(fmu *m)
         }                                                                                            \
     } while (0)
 
+/* The PTO law of the parameters (pto_*), each field checked with its variable's name. */
+static fmi2Status pto_law(fmu *m, gw_pto_law *law)
+{
+    const double *r = m->p.real;
+    gw_status st;
+    gw_pto_law_init(law);
+    if (m->p.spring < 0 || m->p.spring > 1) return FAIL(m, "pto_spring %d: must be 0 (linear) or 1 (sine)", m->p.spring);
+    if (r[VR_PTO_C] < 0 && !m->p.reactive)
+        return FAIL(m, "pto_damping %g < 0: negative (reactive) damping needs pto_reactive = true", r[VR_PTO_C]);
+    if (r[VR_PTO_TMAX] < 0) return FAIL(m, "pto_torque_max %g: must be > 0 (0 = unlimited)", r[VR_PTO_TMAX]);
+    if (r[VR_PTO_PMAX] < 0) return FAIL(m, "pto_power_max %g: must be > 0 (0 = unlimited)", r[VR_PTO_PMAX]);
+    if (r[VR_PTO_X0] < 0) return FAIL(m, "pto_limit_onset %g: must be > 0 (0 = no limiting damping)", r[VR_PTO_X0]);
+    if (r[VR_PTO_INV_SPAN] < 0) return FAIL(m, "pto_limit_inv_span %g: must be >= 0", r[VR_PTO_INV_SPAN]);
+    if (r[VR_PTO_GAIN] < 0) return FAIL(m, "pto_limit_gain %g: must be >= 0", r[VR_PTO_GAIN]);
+    law->spring = m->p.spring ? GW_PTO_SPRING_SINE : GW_PTO_SPRING_LINEAR;
+    law->reactive = m->p.reactive;
+    law->stiffness = r[VR_PTO_K];
+    law->damping = r[VR_PTO_C];
+    law->torque_max = r[VR_PTO_TMAX] == 0.0 ? (gw_real)INFINITY : r[VR_PTO_TMAX];
+    law->power_max = r[VR_PTO_PMAX] == 0.0 ? (gw_real)INFINITY : r[VR_PTO_PMAX];
+    law->limit_onset = r[VR_PTO_X0] == 0.0 ? (gw_real)INFINITY : r[VR_PTO_X0];
+    law->limit_inv_span = r[VR_PTO_INV_SPAN];
+    law->limit_gain = r[VR_PTO_GAIN];
+    st = gw_pto_law_check(law);
+    if (st != GW_OK)
+        return FAIL(m, "PTO law (pto_stiffness, pto_damping, pto_torque_max, pto_power_max, pto_limit_*): %s (%s)",
+                    gw_status_name(st), gw_strerror(st));
+    return fmi2OK;
+}
+
 static fmi2Status build_sim(fmu *m)
 {
     const double *r = m->p.real;
@@ -206,11 +227,13 @@ static fmi2Status build_sim(fmu *m)
     gw_hull_params hull;
     gw_gyro_params gyro;
     gw_pto_params pto;
+    gw_pto_law law;
     gw_wave_component wc;
     gw_wave wave = {0, &wc};
     size_t bytes = 0, i, j;
-    unsigned char *raw;
+    void *al;
     free_sim(m);
+    gw_pto_law_init(&law);
     gw_sim_params_init(&sp);
     sp.dt = r[VR_DT];
     sp.pitch0 = r[VR_PITCH0];
@@ -252,10 +275,13 @@ static fmi2Status build_sim(fmu *m)
     gyro.spin_mode = (gw_spin_mode)m->p.spin_mode;
     gw_pto_params_init(&pto);
     pto.stiffness = r[VR_PTO_K];
-    pto.damping = r[VR_PTO_C];
+    /* the simulator is created with the law's k and torque limit; the law
+     * itself (spring, reactive damping, ratings, limiting) is told after */
+    pto.damping = r[VR_PTO_C] < 0 ? 0.0 : r[VR_PTO_C];
     pto.torque_max = r[VR_PTO_TMAX] == 0.0 ? (gw_real)INFINITY : r[VR_PTO_TMAX];
     if (m->p.with_gyro) {
         CHECK_GW(gw_gyro_params_check(&gyro), "gyro parameters (gyro_*)");
+        if (pto_law(m, &law) != fmi2OK) return fmi2Error;
         CHECK_GW(gw_pto_params_check(&pto), "PTO parameters (pto_*)");
     }
     if (r[VR_WAVE_A] != 0.0) {
@@ -269,14 +295,14 @@ static fmi2Status build_sim(fmu *m)
     CHECK_GW(gw_sim_workspace_size(&sp, &hull, m->p.with_gyro ? &gyro : NULL, m->p.with_gyro ? &pto : NULL,
                                    &wave, &bytes),
              "simulation parameters (dt, *_start)");
-    raw = (unsigned char *)m->core.cb.allocateMemory(bytes + GW_SIM_ALIGN, 1);
-    if (!raw) return FAIL(m, "out of memory (%zu bytes)", bytes + GW_SIM_ALIGN);
-    m->sim_mem = raw;
+    al = gwi_fmu_alloc_sim(&m->core, bytes, GW_SIM_ALIGN);
+    if (!al) return fmi2Error;
     {
-        unsigned char *al = raw + ((GW_SIM_ALIGN - ((uintptr_t)raw % GW_SIM_ALIGN)) % GW_SIM_ALIGN);
+        gw_sim *sim = NULL;
         CHECK_GW(gw_sim_init_static(&sp, &hull, m->p.with_gyro ? &gyro : NULL, m->p.with_gyro ? &pto : NULL,
-                                    &wave, al, bytes, &m->sim),
+                                    &wave, al, bytes, &sim),
                  "gw_sim_init_static");
+        m->core.sim = sim;
     }
     if (m->p.with_gyro) {
         gw_sim_loss_params loss;
@@ -287,116 +313,21 @@ static fmi2Status build_sim(fmu *m)
         loss.bearing_viscous = r[VR_BEAR_V];
         loss.bearing_coulomb = r[VR_BEAR_C];
         loss.coulomb_smoothing = r[VR_COUL_W];
-        CHECK_GW(gw_sim_set_losses(m->sim, &loss), "losses (generator_efficiency, motor_efficiency, bearing_*)");
-        CHECK_GW(gw_sim_get_endstop(m->sim, &k0, NULL, NULL, NULL), "gw_sim_get_endstop");
-        CHECK_GW(gw_sim_set_endstop(m->sim, r[VR_STOP_K] != 0.0 ? r[VR_STOP_K] : k0, r[VR_STOP_B]),
+        CHECK_GW(gw_sim_set_pto_law(SIM(m), &law), "PTO law (pto_*)");
+        CHECK_GW(gw_sim_set_losses(SIM(m), &loss), "losses (generator_efficiency, motor_efficiency, bearing_*)");
+        CHECK_GW(gw_sim_get_endstop(SIM(m), &k0, NULL, NULL, NULL), "gw_sim_get_endstop");
+        CHECK_GW(gw_sim_set_endstop(SIM(m), r[VR_STOP_K] != 0.0 ? r[VR_STOP_K] : k0, r[VR_STOP_B]),
                  "end stop (endstop_stiffness, endstop_damping)");
-        CHECK_GW(gw_sim_set_pto_torque(m->sim, r[VR_IN_TORQUE]), "pto_torque_command");
+        CHECK_GW(gw_sim_set_pto_torque(SIM(m), r[VR_IN_TORQUE]), "pto_torque_command");
     }
-    CHECK_GW(gw_sim_set_moment(m->sim, r[VR_IN_MOMENT]), "excitation_moment");
+    CHECK_GW(gw_sim_set_moment(SIM(m), r[VR_IN_MOMENT]), "excitation_moment");
     logf_(m, fmi2OK, "logInfo", "simulator built: dt %g s, radiation order %zu, %s, wave %g N m at %g rad/s",
           r[VR_DT], (size_t)hull.radiation.order, m->p.with_gyro ? "with gyro" : "hull alone", r[VR_WAVE_A],
           r[VR_WAVE_W]);
     return fmi2OK;
 }
 
-/* ---- instantiation ---------------------------------------------------------------------- */
-
-FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
-                                          fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
-                                          fmi2Boolean visible, fmi2Boolean loggingOn)
-{
-    gwi_fmu_core core;
-    fmu *m;
-    (void)visible;
-    if (!functions) return NULL;
-    if (!gwi_fmu_instantiate_core(&core, FMU_MAGIC, GUID_STR, instanceName, fmuType, fmuGUID, fmuResourceLocation,
-                                  functions, loggingOn))
-        return NULL;
-    m = (fmu *)functions->allocateMemory(1, sizeof *m);
-    if (!m) {
-        gwi_fmu_log(&core, fmi2Error, "logError", "fmi2Instantiate: out of memory");
-        return NULL;
-    }
-    memset(m, 0, sizeof *m);
-    m->core = core;
-    defaults(&m->p);
-    logf_(m, fmi2OK, "logInfo", "instantiated (gyrowec %s, resources \"%s\")", gw_version_string(), m->core.resources);
-    return m;
-}
-
-FMI2_EXPORT void fmi2FreeInstance(fmi2Component c)
-{
-    fmu *m = get(c);
-    if (!m) return;
-    free_sim(m);
-    m->core.magic = 0;
-    m->core.cb.freeMemory(m);
-}
-
-FMI2_EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
-                                           const fmi2String categories[])
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return gwi_fmu_set_debug_logging(&m->core, loggingOn, nCategories, categories);
-}
-
-/* ---- initialisation and termination ------------------------------------------------------- */
-
-static fmi2Status wrong_state(fmu *m, const char *fn)
-{
-    return gwi_fmu_wrong_state(&m->core, fn);
-}
-
-FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
-                                           fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
-{
-    fmu *m = get(c);
-    (void)toleranceDefined;
-    (void)tolerance;
-    if (!m) return fmi2Error;
-    return gwi_fmu_setup_experiment(&m->core, startTime, stopTimeDefined, stopTime);
-}
-
-FMI2_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    if (m->core.state != ST_INSTANTIATED) return wrong_state(m, "fmi2EnterInitializationMode");
-    m->core.state = ST_INIT;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    if (m->core.state != ST_INIT) return wrong_state(m, "fmi2ExitInitializationMode");
-    if (!m->sim && build_sim(m) != fmi2OK) return fmi2Error;
-    m->core.state = ST_STEP;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2Terminate(fmi2Component c)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    if (m->core.state != ST_STEP && m->core.state != ST_INIT && m->core.state != ST_ERROR) return wrong_state(m, "fmi2Terminate");
-    m->core.state = ST_TERMINATED;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    free_sim(m);
-    defaults(&m->p);
-    m->core.start_time = 0;
-    m->core.state = ST_INSTANTIATED;
-    return fmi2OK;
-}
+static fmi2Status wrong_state(fmu *m, const char *fn) { return gwi_fmu_wrong_state(&m->core, fn); }
 
 /* ---- getters and setters ------------------------------------------------------------------- */
 
@@ -428,7 +359,7 @@ static const char *vr_name(fmi2ValueReference vr)
 }
 
 /* parameters may change until the simulator is built */
-static int params_writable(const fmu *m) { return m->core.state == ST_INSTANTIATED || m->core.state == ST_INIT; }
+static int params_writable(const fmu *m) { return gwi_fmu_params_writable(&m->core); }
 
 static fmi2Status outputs(fmu *m, double out[VR_OUT_LAST - VR_OUT_FIRST + 1])
 {
@@ -441,8 +372,8 @@ static fmi2Status outputs(fmu *m, double out[VR_OUT_LAST - VR_OUT_FIRST + 1])
                                GW_SIM_MASK(GW_SIM_CH_PTO_POWER) | GW_SIM_MASK(GW_SIM_CH_MOTOR_TORQUE) |
                                GW_SIM_MASK(GW_SIM_CH_PTO_ENERGY);
     gw_status st;
-    if (!m->sim && build_sim(m) != fmi2OK) return fmi2Error;
-    st = gw_sim_sample(m->sim, mask, v);
+    if (!m->core.sim && build_sim(m) != fmi2OK) return fmi2Error;
+    st = gw_sim_sample(SIM(m), mask, v);
     if (st != GW_OK) return FAIL(m, "outputs: %s", gw_status_name(st));
     /* v: t, pitch, pitch_rate, precession, precession_rate, spin, excitation, pto_torque, pto_power,
      * motor_torque, pto_energy (ascending channel order) */
@@ -512,14 +443,14 @@ FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[
         if (k == 'P' || k == 'R') free_sim(m); /* rebuilt with the new value when needed */
     }
     /* inputs reach a live simulator at the next fmi2DoStep (or output query) */
-    if (m->sim) {
-        (void)gw_sim_set_moment(m->sim, m->p.real[VR_IN_MOMENT]);
-        if (m->p.with_gyro) (void)gw_sim_set_pto_torque(m->sim, m->p.real[VR_IN_TORQUE]);
+    if (m->core.sim) {
+        (void)gw_sim_set_moment(SIM(m), m->p.real[VR_IN_MOMENT]);
+        if (m->p.with_gyro) (void)gw_sim_set_pto_torque(SIM(m), m->p.real[VR_IN_TORQUE]);
     }
     return fmi2OK;
 }
 
-static int int_vr_ok(fmi2ValueReference vr) { return vr <= 2; }
+static int int_vr_ok(fmi2ValueReference vr) { return vr < NINT; }
 
 FMI2_EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                       fmi2Integer value[])
@@ -530,7 +461,8 @@ FMI2_EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference 
     if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2GetInteger: NULL arrays");
     for (i = 0; i < nvr; ++i)
         if (!int_vr_ok(vr[i])) return FAIL(m, "fmi2GetInteger: unknown value reference %u", vr[i]);
-    for (i = 0; i < nvr; ++i) value[i] = vr[i] == 0 ? m->p.order : vr[i] == 1 ? m->p.model : m->p.spin_mode;
+    for (i = 0; i < nvr; ++i)
+        value[i] = vr[i] == 0 ? m->p.order : vr[i] == 1 ? m->p.model : vr[i] == 2 ? m->p.spin_mode : m->p.spring;
     return fmi2OK;
 }
 
@@ -545,13 +477,14 @@ FMI2_EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference 
     for (i = 0; i < nvr; ++i) {
         if (!int_vr_ok(vr[i])) return FAIL(m, "fmi2SetInteger: unknown value reference %u", vr[i]);
         if ((vr[i] == 0 && (value[i] < 0 || value[i] > GW_FMU_RAD_MAX)) ||
-            (vr[i] == 1 && (value[i] < 0 || value[i] > 2)) || (vr[i] == 2 && (value[i] < 0 || value[i] > 1)))
+            (vr[i] == 1 && (value[i] < 0 || value[i] > 2)) || (vr[i] >= 2 && (value[i] < 0 || value[i] > 1)))
             return FAIL(m, "fmi2SetInteger: value %d out of range for reference %u", value[i], vr[i]);
     }
     for (i = 0; i < nvr; ++i) {
         if (vr[i] == 0) m->p.order = value[i];
         else if (vr[i] == 1) m->p.model = value[i];
-        else m->p.spin_mode = value[i];
+        else if (vr[i] == 2) m->p.spin_mode = value[i];
+        else m->p.spring = value[i];
     }
     free_sim(m);
     return fmi2OK;
@@ -565,8 +498,8 @@ FMI2_EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference 
     if (!m) return fmi2Error;
     if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2GetBoolean: NULL arrays");
     for (i = 0; i < nvr; ++i)
-        if (vr[i] != 0) return FAIL(m, "fmi2GetBoolean: unknown value reference %u", vr[i]);
-    for (i = 0; i < nvr; ++i) value[i] = m->p.with_gyro ? fmi2True : fmi2False;
+        if (vr[i] >= NBOOL) return FAIL(m, "fmi2GetBoolean: unknown value reference %u", vr[i]);
+    for (i = 0; i < nvr; ++i) value[i] = (vr[i] == 0 ? m->p.with_gyro : m->p.reactive) ? fmi2True : fmi2False;
     return fmi2OK;
 }
 
@@ -579,8 +512,8 @@ FMI2_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference 
     if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2SetBoolean: NULL arrays");
     if (!params_writable(m)) return wrong_state(m, "fmi2SetBoolean (parameters)");
     for (i = 0; i < nvr; ++i)
-        if (vr[i] != 0) return FAIL(m, "fmi2SetBoolean: unknown value reference %u", vr[i]);
-    for (i = 0; i < nvr; ++i) m->p.with_gyro = value[i] ? 1 : 0;
+        if (vr[i] >= NBOOL) return FAIL(m, "fmi2SetBoolean: unknown value reference %u", vr[i]);
+    for (i = 0; i < nvr; ++i) *(vr[i] == 0 ? &m->p.with_gyro : &m->p.reactive) = value[i] ? 1 : 0;
     free_sim(m);
     return fmi2OK;
 }
@@ -616,203 +549,87 @@ FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference v
     return fmi2OK;
 }
 
-/* ---- stepping ------------------------------------------------------------------------------ */
+/* ---- the model's operations for the FMU core (fmu_common.h) ------------------------------- */
 
-static double fmu_time(const fmu *m)
+static void op_defaults(gwi_fmu_core *c) { defaults(&((fmu *)c)->p); }
+static fmi2Status op_build(gwi_fmu_core *c) { return build_sim((fmu *)c); }
+static double op_dt(const gwi_fmu_core *c) { return ((const fmu *)c)->p.real[VR_DT]; }
+
+static fmi2Status op_push_inputs(gwi_fmu_core *c)
+{
+    fmu *m = (fmu *)c;
+    gw_status st = gw_sim_set_moment(SIM(m), m->p.real[VR_IN_MOMENT]);
+    if (st == GW_OK && m->p.with_gyro) st = gw_sim_set_pto_torque(SIM(m), m->p.real[VR_IN_TORQUE]);
+    if (st != GW_OK) return FAIL(m, "inputs (excitation_moment, pto_torque_command): %s", gw_status_name(st));
+    return fmi2OK;
+}
+
+static double op_sim_time(const gwi_fmu_core *c)
 {
     gw_real t = 0;
-    if (m->sim) (void)gw_sim_sample(m->sim, GW_SIM_MASK(GW_SIM_CH_T), &t);
-    return m->core.start_time + (double)t;
+    (void)gw_sim_sample((const gw_sim *)c->sim, GW_SIM_MASK(GW_SIM_CH_T), &t);
+    return (double)t;
 }
 
-FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
-                                  fmi2Real communicationStepSize, fmi2Boolean noSetFMUStatePriorToCurrentPoint)
+static gw_status op_step(gwi_fmu_core *c, size_t n) { return gw_sim_step((gw_sim *)c->sim, n); }
+static gw_status op_state_size(const gwi_fmu_core *c, size_t *n) { return gw_sim_state_size((const gw_sim *)c->sim, n); }
+static gw_status op_save(const gwi_fmu_core *c, void *buf, size_t n)
 {
-    fmu *m = get(c);
-    size_t n = 0;
-    gw_status st;
-    (void)noSetFMUStatePriorToCurrentPoint;
-    if (!m) return fmi2Error;
-    if (gwi_fmu_step_count(&m->core, fmu_time(m), m->p.real[VR_DT], currentCommunicationPoint,
-                           communicationStepSize, &n) != fmi2OK)
-        return fmi2Error;
-    st = gw_sim_set_moment(m->sim, m->p.real[VR_IN_MOMENT]);
-    if (st == GW_OK && m->p.with_gyro) st = gw_sim_set_pto_torque(m->sim, m->p.real[VR_IN_TORQUE]);
-    if (st == GW_OK) st = gw_sim_step(m->sim, n);
-    if (st != GW_OK) {
-        m->core.state = ST_ERROR;
-        return FAIL(m, "fmi2DoStep: gw_sim_step failed at t = %g: %s (%s); restore a saved FMU state or reset",
-                    fmu_time(m), gw_status_name(st), gw_strerror(st));
-    }
-    return fmi2OK;
+    return gw_sim_save_state((const gw_sim *)c->sim, buf, n);
 }
-
-FMI2_EXPORT fmi2Status fmi2CancelStep(fmi2Component c)
+static gw_status op_restore(gwi_fmu_core *c, const void *buf, size_t n)
 {
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return FAIL(m, "fmi2CancelStep: steps are synchronous (canRunAsynchronuously = false)");
+    return gw_sim_restore_state((gw_sim *)c->sim, buf, n);
 }
 
-FMI2_EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
-                                                   const fmi2Integer order[], const fmi2Real value[])
+static int same_bits(const double *a, const double *b) { return memcmp(a, b, sizeof *a) == 0; }
+
+static int op_params_differ(const gwi_fmu_core *c, const void *pb, char *what, size_t cap)
 {
-    fmu *m = get(c);
-    (void)vr, (void)nvr, (void)order, (void)value;
-    if (!m) return fmi2Error;
-    return FAIL(m, "fmi2SetRealInputDerivatives: not supported (canInterpolateInputs = false)");
+    const params *a = &((const fmu *)c)->p, *b = (const params *)pb;
+    unsigned vr;
+    size_t i;
+    for (vr = 0; vr < NREAL; ++vr)
+        if (real_kind[vr] == 'P' && !same_bits(&a->real[vr], &b->real[vr]))
+            return snprintf(what, cap, "%s %.17g, here %.17g", real_name[vr], b->real[vr], a->real[vr]), 1;
+    for (i = 0; i < GW_FMU_RAD_MAX * GW_FMU_RAD_MAX; ++i)
+        if (!same_bits(&a->rad_a[i], &b->rad_a[i])) return snprintf(what, cap, "radiation_A"), 1;
+    for (i = 0; i < GW_FMU_RAD_MAX; ++i)
+        if (!same_bits(&a->rad_b[i], &b->rad_b[i]) || !same_bits(&a->rad_c[i], &b->rad_c[i]))
+            return snprintf(what, cap, "radiation_B/C"), 1;
+    if (a->order != b->order) return snprintf(what, cap, "radiation_order"), 1;
+    if (a->model != b->model) return snprintf(what, cap, "gyro_model"), 1;
+    if (a->spin_mode != b->spin_mode) return snprintf(what, cap, "gyro_spin_mode"), 1;
+    if (a->spring != b->spring) return snprintf(what, cap, "pto_spring"), 1;
+    if (a->with_gyro != b->with_gyro) return snprintf(what, cap, "with_gyro"), 1;
+    if (a->reactive != b->reactive) return snprintf(what, cap, "pto_reactive"), 1;
+    if (strcmp(a->radiation_file, b->radiation_file) != 0) return snprintf(what, cap, "radiation_file"), 1;
+    return 0;
 }
 
-FMI2_EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
-                                                    const fmi2Integer order[], fmi2Real value[])
+static int op_params_invalid(const gwi_fmu_core *c, const void *pp, char *why, size_t cap)
 {
-    fmu *m = get(c);
-    (void)vr, (void)nvr, (void)order, (void)value;
-    if (!m) return fmi2Error;
-    return FAIL(m, "fmi2GetRealOutputDerivatives: not supported (maxOutputDerivativeOrder = 0)");
+    const params *p = (const params *)pp;
+    (void)c;
+    unsigned vr;
+    size_t i;
+    for (vr = 0; vr < NREAL; ++vr)
+        if (real_kind[vr] && real_kind[vr] != 'O' && !isfinite(p->real[vr]))
+            return snprintf(why, cap, "%s not finite", real_name[vr]), 1;
+    for (i = 0; i < GW_FMU_RAD_MAX * GW_FMU_RAD_MAX; ++i)
+        if (!isfinite(p->rad_a[i])) return snprintf(why, cap, "radiation_A not finite"), 1;
+    for (i = 0; i < GW_FMU_RAD_MAX; ++i)
+        if (!isfinite(p->rad_b[i]) || !isfinite(p->rad_c[i])) return snprintf(why, cap, "radiation_B/C not finite"), 1;
+    if (p->order < 0 || p->order > GW_FMU_RAD_MAX || p->model < 0 || p->model > 2 || p->spin_mode < 0 ||
+        p->spin_mode > 1 || p->spring < 0 || p->spring > 1 || (p->with_gyro != 0 && p->with_gyro != 1) ||
+        (p->reactive != 0 && p->reactive != 1))
+        return snprintf(why, cap, "an Integer or Boolean parameter out of range"), 1;
+    if (!memchr(p->radiation_file, 0, sizeof p->radiation_file)) return snprintf(why, cap, "radiation_file"), 1;
+    return 0;
 }
 
-FMI2_EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown_ref[],
-                                                    size_t nUnknown, const fmi2ValueReference vKnown_ref[],
-                                                    size_t nKnown, const fmi2Real dvKnown[], fmi2Real dvUnknown[])
-{
-    fmu *m = get(c);
-    (void)vUnknown_ref, (void)nUnknown, (void)vKnown_ref, (void)nKnown, (void)dvKnown, (void)dvUnknown;
-    if (!m) return fmi2Error;
-    return FAIL(m, "fmi2GetDirectionalDerivative: not provided");
-}
-
-FMI2_EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
-{
-    fmu *m = get(c);
-    (void)s;
-    if (!m || !value) return fmi2Error;
-    return fmi2Discard; /* no asynchronous steps: no status to report */
-}
-
-FMI2_EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
-{
-    fmu *m = get(c);
-    if (!m || !value) return fmi2Error;
-    if (s != fmi2LastSuccessfulTime) return fmi2Discard;
-    *value = fmu_time(m);
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
-{
-    (void)s;
-    if (!get(c) || !value) return fmi2Error;
-    return fmi2Discard;
-}
-
-FMI2_EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
-{
-    if (!get(c) || !value) return fmi2Error;
-    if (s != fmi2Terminated) return fmi2Discard;
-    *value = fmi2False;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
-{
-    (void)s;
-    if (!get(c) || !value) return fmi2Error;
-    return fmi2Discard;
-}
-
-/* ---- FMU state ------------------------------------------------------------------------------
- * Serialised form (native byte order): u32 magic, u32 version (1), u64 total
- * bytes, f64 start time, f64 excitation_moment, f64 pto_torque_command,
- * u64 reserved, then gw_sim_save_state() bytes (which carry their own
- * header: fingerprint of the parameters and a checksum). */
-
-static fmi2Status state_bytes(fmu *m, size_t *total)
-{
-    size_t n = 0;
-    gw_status st;
-    if (!m->sim) return FAIL(m, "FMU state: no simulator yet (call fmi2ExitInitializationMode first)");
-    st = gw_sim_state_size(m->sim, &n);
-    if (st != GW_OK) return FAIL(m, "gw_sim_state_size: %s", gw_status_name(st));
-    *total = STATE_HEADER + n;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
-{
-    fmu *m = get(c);
-    gwi_fmu_state *s;
-    size_t total = 0;
-    gw_status st;
-    double words[3];
-    if (!m) return fmi2Error;
-    if (!FMUstate) return FAIL(m, "fmi2GetFMUstate: NULL");
-    if (m->core.state == ST_INSTANTIATED) return wrong_state(m, "fmi2GetFMUstate");
-    if (state_bytes(m, &total) != fmi2OK) return fmi2Error;
-    s = gwi_fmu_state_get(&m->core, FMUstate, total, "fmi2GetFMUstate");
-    if (!s) return fmi2Error;
-    st = gw_sim_save_state(m->sim, s->data + STATE_HEADER, total - STATE_HEADER);
-    if (st != GW_OK) {
-        gwi_fmu_state_drop(&m->core, FMUstate, s);
-        return FAIL(m, "gw_sim_save_state: %s (%s)", gw_status_name(st), gw_strerror(st));
-    }
-    words[0] = m->p.real[VR_IN_MOMENT];
-    words[1] = m->p.real[VR_IN_TORQUE];
-    words[2] = 0;
-    gwi_fmu_state_header(s, total, m->core.start_time, words);
-    *FMUstate = s;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
-{
-    fmu *m = get(c);
-    const gwi_fmu_state *s = (const gwi_fmu_state *)FMUstate;
-    size_t total = 0;
-    double words[3];
-    gw_status st;
-    if (!m) return fmi2Error;
-    if (!s || s->magic != GWI_STATE_MAGIC) return FAIL(m, "fmi2SetFMUstate: not an FMU state of gyrowec_gyro_wec");
-    if (m->core.state == ST_INSTANTIATED) return wrong_state(m, "fmi2SetFMUstate");
-    if (state_bytes(m, &total) != fmi2OK) return fmi2Error;
-    if (gwi_fmu_state_check(&m->core, FMUstate, total, words, "gyrowec_gyro_wec") != fmi2OK) return fmi2Error;
-    if (!isfinite(words[0]) || !isfinite(words[1])) return FAIL(m, "fmi2SetFMUstate: corrupt state (inputs)");
-    st = gw_sim_restore_state(m->sim, s->data + STATE_HEADER, total - STATE_HEADER);
-    if (st != GW_OK)
-        return FAIL(m, "fmi2SetFMUstate: gw_sim_restore_state: %s (%s)%s", gw_status_name(st), gw_strerror(st),
-                    st == GW_EINVAL ? ": the state was saved by an FMU with other parameters" : "");
-    m->p.real[VR_IN_MOMENT] = words[0];
-    m->p.real[VR_IN_TORQUE] = words[1];
-    if (m->core.state == ST_ERROR) m->core.state = ST_STEP;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return gwi_fmu_free_state(&m->core, FMUstate, "gyrowec_gyro_wec");
-}
-
-FMI2_EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return gwi_fmu_serialized_size(&m->core, FMUstate, size);
-}
-
-FMI2_EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[],
-                                             size_t size)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return gwi_fmu_serialize(&m->core, FMUstate, serializedState, size);
-}
-
-FMI2_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
-                                               fmi2FMUstate *FMUstate)
-{
-    fmu *m = get(c);
-    if (!m) return fmi2Error;
-    return gwi_fmu_deserialize(&m->core, serializedState, size, FMUstate, "gyrowec_gyro_wec");
-}
+const gwi_fmu_ops gwi_fmu_model = {
+    MODEL, GW_FMU_GUID, FMU_MAGIC, sizeof(fmu), offsetof(fmu, p), sizeof(params),
+    op_defaults, op_build, op_push_inputs, op_dt, op_sim_time, op_step,
+    op_state_size, op_save, op_restore, op_params_differ, op_params_invalid,
+};

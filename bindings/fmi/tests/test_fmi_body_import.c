@@ -334,8 +334,10 @@ static void wrong_order_and_bad_values_are_errors(void **state)
     EXPECT_ERROR(A.ExitInitializationMode(c));
     EXPECT_ERROR(A.GetReal(c, &vx, 1, &y));
     {
+        /* FMI 2.0 allows FMU states in every state, instantiated included */
         fmi2FMUstate s = NULL;
-        EXPECT_ERROR(A.GetFMUstate(c, &s));
+        assert_int_equal(A.GetFMUstate(c, &s), fmi2OK);
+        assert_int_equal(A.FreeFMUstate(c, &s), fmi2OK);
     }
     EXPECT_ERROR(A.SetReal(c, &bad, 1, &one));
     EXPECT_ERROR(A.SetReal(c, &bad2, 1, &one));

@@ -271,8 +271,11 @@ static void wrong_order_and_bad_values_are_errors(void **state)
     EXPECT_ERROR(A.GetReal(c, &vp, 1, &y));
     EXPECT_ERROR(A.Terminate(c));
     {
+        /* FMI 2.0 allows FMU states in every state, instantiated included
+         * (issue 20: fmusim restores one right after fmi2Instantiate) */
         fmi2FMUstate s = NULL;
-        EXPECT_ERROR(A.GetFMUstate(c, &s));
+        assert_int_equal(A.GetFMUstate(c, &s), fmi2OK);
+        assert_int_equal(A.FreeFMUstate(c, &s), fmi2OK);
     }
     /* bad references and values */
     EXPECT_ERROR(A.SetReal(c, &bad, 1, &one));
