@@ -34,6 +34,7 @@ typedef struct api {
     fmi2GetIntegerTYPE *GetInteger;
     fmi2SetIntegerTYPE *SetInteger;
     fmi2SetBooleanTYPE *SetBoolean;
+    fmi2GetBooleanTYPE *GetBoolean;
     fmi2SetStringTYPE *SetString;
     fmi2GetStringTYPE *GetString;
     fmi2DoStepTYPE *DoStep;
@@ -125,6 +126,7 @@ static int load_fmu(const char *model)
     LOAD(GetInteger);
     LOAD(SetInteger);
     LOAD(SetBoolean);
+    LOAD(GetBoolean);
     LOAD(SetString);
     LOAD(GetString);
     LOAD(DoStep);

@@ -17,6 +17,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <gyrowec/sim_io.h>
 
@@ -25,7 +27,10 @@
 static int load(void) { return load_fmu("gyrowec_gyro_wec"); }
 
 /* value references (fmu_vars.h) */
-enum { VR_DT = 0, VR_HULL_I = 1, VR_HULL_G = 3, VR_WAVE_A = 22, VR_MOMENT = 50, VR_TORQUE = 51, VR_PITCH = 60 };
+enum { VR_DT = 0, VR_HULL_I = 1, VR_HULL_G = 3, VR_STOP_K = 12, VR_PTO_K = 14, VR_PTO_C = 15, VR_PTO_TMAX = 16,
+       VR_ETA_G = 17, VR_WAVE_A = 22, VR_PTO_PMAX = 29, VR_PTO_X0 = 30, VR_PTO_INV_SPAN = 31, VR_PTO_GAIN = 32,
+       VR_MOMENT = 50, VR_TORQUE = 51, VR_PITCH = 60 };
+enum { VI_SPRING = 3, VB_REACTIVE = 1 };
 static const fmi2ValueReference OUT_VR[7] = {60, 61, 62, 63, 64, 65, 66};
 
 static fmi2Component make(const char *name)
@@ -350,6 +355,314 @@ static void wrong_order_and_bad_values_are_errors(void **state)
     assert_int_equal(log_bad_format, 0);
 }
 
+/* ---- the PTO law through the FMU ---------------------------------------------------------- */
+
+/* sine spring, reactive (negative) damping, torque and power ratings and
+ * limiting damping through the FMU variables equal gw_sim told the same law
+ * through the C API (gw_sim_set_pto_law), bit for bit */
+static void sine_spring_reactive_law_equals_gw_sim(void **state)
+{
+    (void)state;
+    const fmi2ValueReference vr[6] = {VR_PTO_C, VR_PTO_TMAX, VR_PTO_PMAX, VR_PTO_X0, VR_PTO_INV_SPAN, VR_PTO_GAIN};
+    const double val[6] = {-3.0, 900.0, 2500.0, 0.6, 1.0 / 0.5, 4.0};
+    const fmi2ValueReference vspring = VI_SPRING, vreact = VB_REACTIVE;
+    fmi2Component c = make("law"), lin = make("linear");
+    gw_sim *s = ref_sim(1);
+    gw_pto_law law;
+    double y[7], r[7], yl[7], t = 0, pmin = 0, diff = 0;
+    assert_int_equal(A.SetReal(c, vr, 6, val), fmi2OK);
+    assert_int_equal(A.SetInteger(c, &vspring, 1, &(fmi2Integer){1}), fmi2OK);
+    /* negative damping is refused unless reactive control is asked for, with the variable named */
+    assert_int_equal(A.SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+    assert_int_equal(A.EnterInitializationMode(c), fmi2OK);
+    EXPECT_ERROR(A.ExitInitializationMode(c));
+    assert_non_null(strstr(log_last, "pto_damping"));
+    assert_non_null(strstr(log_last, "pto_reactive"));
+    assert_int_equal(A.SetBoolean(c, &vreact, 1, &(fmi2Boolean){fmi2True}), fmi2OK);
+    assert_int_equal(A.ExitInitializationMode(c), fmi2OK);
+    /* the same law through the C API */
+    gw_assert_ok(gw_pto_law_init(&law));
+    law.spring = GW_PTO_SPRING_SINE;
+    law.reactive = 1;
+    law.stiffness = 57.02;
+    law.damping = -3.0;
+    law.torque_max = 900.0;
+    law.power_max = 2500.0;
+    law.limit_onset = 0.6;
+    law.limit_inv_span = 1.0 / 0.5;
+    law.limit_gain = 4.0;
+    gw_assert_ok(gw_sim_set_pto_law(s, &law));
+    /* the same FMU with the linear spring and passive damping of the defaults */
+    start(lin);
+    for (int i = 0; i < 3000; ++i) {
+        assert_int_equal(A.DoStep(c, t, 0.01, fmi2True), fmi2OK);
+        assert_int_equal(A.DoStep(lin, t, 0.01, fmi2True), fmi2OK);
+        t += 0.01;
+        gw_assert_ok(gw_sim_step(s, 1));
+        assert_int_equal(A.GetReal(c, OUT_VR, 7, y), fmi2OK);
+        assert_int_equal(A.GetReal(lin, OUT_VR, 7, yl), fmi2OK);
+        ref_outputs(s, r);
+        assert_same(y, r, 7, t);
+        if (y[4] < pmin) pmin = y[4];
+        if (fabs(y[2] - yl[2]) > diff) diff = fabs(y[2] - yl[2]);
+    }
+    /* reactive damping feeds power into the gimbal at times; the law changes the motion */
+    assert_true(pmin < 0);
+    assert_true(diff > 1e-3);
+    A.FreeInstance(c);
+    A.FreeInstance(lin);
+    gw_sim_free(s);
+    assert_int_equal(log_bad_format, 0);
+}
+
+/* ---- FMU state in every FMI state, other parameters, integrity -------------------------------- */
+
+static void step_n(fmi2Component c, double *t, int n)
+{
+    for (int i = 0; i < n; ++i) {
+        assert_int_equal(A.DoStep(c, *t, 0.01, fmi2False), fmi2OK);
+        *t += 0.01;
+    }
+}
+
+static void state_calls_in_every_fmi_state(void **state)
+{
+    (void)state;
+    enum { N = 200 };
+    static double first[7 * N], again[7 * N];
+    fmi2Component c = make("modes"), d = make("resume"), e = make("init");
+    fmi2FMUstate s_inst = NULL, s_init = NULL, s_step = NULL, s_term = NULL, tmp = NULL;
+    const fmi2ValueReference vm = VR_MOMENT, vi = VR_HULL_I;
+    double t = 0, t_saved, y;
+    size_t n = 0;
+    /* instantiated: parameters are the state */
+    assert_int_equal(A.SetReal(c, &vi, 1, &(double){5300.0}), fmi2OK);
+    assert_int_equal(A.GetFMUstate(c, &s_inst), fmi2OK);
+    /* initialisation mode (an input set there is part of it) */
+    assert_int_equal(A.SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+    assert_int_equal(A.EnterInitializationMode(c), fmi2OK);
+    assert_int_equal(A.SetReal(c, &vm, 1, &(double){120.0}), fmi2OK);
+    assert_int_equal(A.GetFMUstate(c, &s_init), fmi2OK);
+    assert_int_equal(A.SetFMUstate(c, s_init), fmi2OK);
+    assert_int_equal(A.ExitInitializationMode(c), fmi2OK);
+    /* step mode */
+    step_n(c, &t, 77);
+    assert_int_equal(A.GetFMUstate(c, &s_step), fmi2OK);
+    t_saved = t;
+    run_outputs(c, &t, N, first);
+    /* terminated */
+    assert_int_equal(A.Terminate(c), fmi2OK);
+    assert_int_equal(A.GetFMUstate(c, &s_term), fmi2OK);
+    assert_int_equal(A.SetFMUstate(c, s_term), fmi2OK);
+    EXPECT_ERROR(A.DoStep(c, t, 0.01, fmi2False)); /* still terminated */
+    /* a step-mode state brings a terminated FMU back to step mode, at its time */
+    assert_int_equal(A.SetFMUstate(c, s_step), fmi2OK);
+    t = t_saved;
+    run_outputs(c, &t, N, again);
+    assert_same(first, again, 7 * N, t);
+    /* back to the instantiated state: the parameters of then, setup allowed again */
+    assert_int_equal(A.SetFMUstate(c, s_inst), fmi2OK);
+    assert_int_equal(A.GetReal(c, &vi, 1, &y), fmi2OK);
+    assert_true(y == 5300.0);
+    assert_int_equal(A.GetReal(c, &vm, 1, &y), fmi2OK);
+    assert_true(y == 0.0);
+    start(c);
+    /* fmusim's resume: a fresh instance, the step-mode state right after
+     * fmi2Instantiate, then steps from the saved time (serialised in between) */
+    assert_int_equal(A.SerializedFMUstateSize(c, s_step, &n), fmi2OK);
+    fmi2Byte *buf = malloc(n);
+    assert_non_null(buf);
+    assert_int_equal(A.SerializeFMUstate(c, s_step, buf, n), fmi2OK);
+    assert_int_equal(A.DeSerializeFMUstate(d, buf, n, &tmp), fmi2OK);
+    assert_int_equal(A.SetFMUstate(d, tmp), fmi2OK);
+    t = t_saved;
+    run_outputs(d, &t, N, again);
+    assert_same(first, again, 7 * N, t);
+    assert_int_equal(A.GetReal(d, &vi, 1, &y), fmi2OK);
+    assert_true(y == 5300.0); /* the adopted parameters are the ones reported */
+    /* into an instance in initialisation mode (other parameters: adopted too) */
+    assert_int_equal(A.SetupExperiment(e, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+    assert_int_equal(A.EnterInitializationMode(e), fmi2OK);
+    assert_int_equal(A.SetFMUstate(e, tmp), fmi2OK);
+    t = t_saved;
+    run_outputs(e, &t, N, again);
+    assert_same(first, again, 7 * N, t);
+    /* the initialisation-mode state: initialisation mode again, the input of then */
+    assert_int_equal(A.SetFMUstate(e, s_init), fmi2OK);
+    assert_int_equal(A.GetReal(e, &vm, 1, &y), fmi2OK);
+    assert_true(y == 120.0);
+    assert_int_equal(A.ExitInitializationMode(e), fmi2OK);
+    t = 0;
+    step_n(e, &t, 77);
+    run_outputs(e, &t, N, again);
+    assert_same(first, again, 7 * N, t);
+    free(buf);
+    A.FreeFMUstate(c, &s_inst);
+    A.FreeFMUstate(c, &s_init);
+    A.FreeFMUstate(c, &s_step);
+    A.FreeFMUstate(c, &s_term);
+    A.FreeFMUstate(d, &tmp);
+    A.FreeInstance(c);
+    A.FreeInstance(d);
+    A.FreeInstance(e);
+    assert_int_equal(log_bad_format, 0);
+}
+
+/* a state saved under other PTO, loss or end-stop parameters is refused once
+ * the parameters are fixed (the FMU unchanged), adopted with them before */
+static void state_of_other_parameters_refused_or_adopted(void **state)
+{
+    (void)state;
+    enum { N = 100 };
+    static double want[7 * N], got[7 * N];
+    const fmi2ValueReference vr[5] = {VR_PTO_C, VR_PTO_K, VR_ETA_G, VR_STOP_K, VR_PTO_PMAX};
+    const double other[5] = {35.0, 50.0, 0.9, 2.0e6, 800.0};
+    const char *const name[5] = {"pto_damping", "pto_stiffness", "generator_efficiency", "endstop_stiffness",
+                                 "pto_power_max"};
+    fmi2Component c = make("saver");
+    fmi2FMUstate st = NULL;
+    double t = 0;
+    start(c);
+    step_n(c, &t, 50);
+    assert_int_equal(A.GetFMUstate(c, &st), fmi2OK);
+    run_outputs(c, &t, N, want);
+    for (int k = 0; k < 7; ++k) {
+        fmi2Component d = make("other");
+        double td = 0, before[7], after[7];
+        if (k < 5) {
+            assert_int_equal(A.SetReal(d, &vr[k], 1, &other[k]), fmi2OK);
+        } else if (k == 5) {
+            const fmi2ValueReference v = VI_SPRING;
+            assert_int_equal(A.SetInteger(d, &v, 1, &(fmi2Integer){1}), fmi2OK);
+        } else {
+            const fmi2ValueReference v = VB_REACTIVE;
+            assert_int_equal(A.SetBoolean(d, &v, 1, &(fmi2Boolean){fmi2True}), fmi2OK);
+        }
+        start(d);
+        step_n(d, &td, 10);
+        assert_int_equal(A.GetReal(d, OUT_VR, 7, before), fmi2OK);
+        EXPECT_ERROR(A.SetFMUstate(d, st));
+        assert_non_null(strstr(log_last, "other parameters"));
+        assert_non_null(strstr(log_last, k < 5 ? name[k] : k == 5 ? "pto_spring" : "pto_reactive"));
+        /* unchanged: the same outputs, the same time, still stepping */
+        assert_int_equal(A.GetReal(d, OUT_VR, 7, after), fmi2OK);
+        assert_same(before, after, 7, td);
+        step_n(d, &td, 1);
+        A.FreeInstance(d);
+        /* before fmi2ExitInitializationMode the state's parameters are adopted, all of them */
+        d = make("adopter");
+        if (k < 5) assert_int_equal(A.SetReal(d, &vr[k], 1, &other[k]), fmi2OK);
+        assert_int_equal(A.SetFMUstate(d, st), fmi2OK);
+        if (k < 5) {
+            double v;
+            assert_int_equal(A.GetReal(d, &vr[k], 1, &v), fmi2OK);
+            assert_true(v != other[k]);
+        }
+        td = 0.5;
+        run_outputs(d, &td, N, got);
+        assert_same(want, got, 7 * N, td);
+        A.FreeInstance(d);
+    }
+    A.FreeFMUstate(c, &st);
+    A.FreeInstance(c);
+    assert_int_equal(log_bad_format, 0);
+}
+
+/* every byte of a serialised state is covered: a flipped bit anywhere is
+ * refused by fmi2DeSerializeFMUstate or fmi2SetFMUstate, and the FMU is unchanged */
+static void flipped_bytes_anywhere_are_refused(void **state)
+{
+    (void)state;
+    enum { N = 50 };
+    static double want[7 * N], got[7 * N];
+    fmi2Component c = make("flip");
+    fmi2FMUstate st = NULL, st2 = NULL;
+    const fmi2ValueReference vm = VR_MOMENT, vt = VR_TORQUE;
+    double t = 0, t_saved;
+    size_t n = 0, refused = 0;
+    start(c);
+    step_n(c, &t, 30);
+    assert_int_equal(A.SetReal(c, &vm, 1, &(double){100.0}), fmi2OK);
+    assert_int_equal(A.SetReal(c, &vt, 1, &(double){-7.0}), fmi2OK);
+    assert_int_equal(A.GetFMUstate(c, &st), fmi2OK);
+    t_saved = t;
+    run_outputs(c, &t, N, want);
+    assert_int_equal(A.SerializedFMUstateSize(c, st, &n), fmi2OK);
+    fmi2Byte *buf = malloc(n);
+    assert_non_null(buf);
+    assert_int_equal(A.SerializeFMUstate(c, st, buf, n), fmi2OK);
+    for (size_t i = 0; i < n; ++i) {
+        for (int bit = 0; bit < 8; bit += 3) {
+            buf[i] = (fmi2Byte)(buf[i] ^ (1 << bit));
+            if (A.DeSerializeFMUstate(c, buf, n, &st2) != fmi2OK || A.SetFMUstate(c, st2) != fmi2OK) ++refused;
+            else fail_msg("a state with bit %d of byte %zu flipped was restored", bit, i);
+            buf[i] = (fmi2Byte)(buf[i] ^ (1 << bit));
+        }
+    }
+    assert_int_equal(refused, 3 * n);
+    /* the FMU is unchanged by all of that: its own state still replays */
+    assert_int_equal(A.DeSerializeFMUstate(c, buf, n, &st2), fmi2OK);
+    assert_int_equal(A.SetFMUstate(c, st2), fmi2OK);
+    t = t_saved;
+    run_outputs(c, &t, N, got);
+    assert_same(want, got, 7 * N, t);
+    free(buf);
+    A.FreeFMUstate(c, &st);
+    A.FreeFMUstate(c, &st2);
+    A.FreeInstance(c);
+}
+
+/* radiation_file naming a device (symlink to /dev/zero) or a FIFO is refused
+ * at once (no endless read, no blocking open); a regular file still loads */
+static void radiation_file_must_be_regular(void **state)
+{
+    (void)state;
+    const char *dir = getenv("GW_FMU_DIR");
+    char res[2048], uri[2100], path[2100], src[2100];
+    const fmi2ValueReference vs = 0;
+    const char *const names[3] = {"zero.csv", "fifo.csv", "folder.csv"};
+    snprintf(res, sizeof res, "%s/hostile_resources", dir);
+    snprintf(uri, sizeof uri, "file://%s", res);
+    (void)mkdir(res, 0700);
+    snprintf(path, sizeof path, "%s/zero.csv", res);
+    (void)unlink(path);
+    assert_int_equal(symlink("/dev/zero", path), 0);
+    snprintf(path, sizeof path, "%s/fifo.csv", res);
+    (void)unlink(path);
+    assert_int_equal(mkfifo(path, 0600), 0);
+    snprintf(path, sizeof path, "%s/folder.csv", res);
+    (void)mkdir(path, 0700);
+    snprintf(path, sizeof path, "%s/good.csv", res);
+    snprintf(src, sizeof src, "%s/resources/radiation_paper.csv", dir);
+    (void)unlink(path);
+    assert_int_equal(symlink(src, path), 0); /* a symlink to a regular file is followed */
+    for (int k = 0; k < 4; ++k) {
+        fmi2Component c = A.Instantiate("hostile", fmi2CoSimulation, A.guid, uri, &CB, fmi2False, fmi2False);
+        const fmi2String file = k < 3 ? names[k] : "good.csv";
+        assert_non_null(c);
+        assert_int_equal(A.SetString(c, &vs, 1, &file), fmi2OK);
+        assert_int_equal(A.SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+        assert_int_equal(A.EnterInitializationMode(c), fmi2OK);
+        if (k < 3) {
+            EXPECT_ERROR(A.ExitInitializationMode(c));
+            assert_non_null(strstr(log_last, "not a regular file"));
+        } else {
+            assert_int_equal(A.ExitInitializationMode(c), fmi2OK);
+        }
+        A.FreeInstance(c);
+    }
+    for (int k = 0; k < 2; ++k) {
+        snprintf(path, sizeof path, "%s/%s", res, names[k]);
+        assert_int_equal(unlink(path), 0);
+    }
+    snprintf(path, sizeof path, "%s/folder.csv", res);
+    assert_int_equal(rmdir(path), 0);
+    snprintf(path, sizeof path, "%s/good.csv", res);
+    assert_int_equal(unlink(path), 0);
+    assert_int_equal(rmdir(res), 0);
+    assert_int_equal(log_bad_format, 0);
+}
+
 int main(void)
 {
     if (load() != 0) return 1;
@@ -359,6 +672,11 @@ int main(void)
         cmocka_unit_test(inputs_and_csv_radiation_equal_gw_sim),
         cmocka_unit_test(state_restore_replays_bit_for_bit),
         cmocka_unit_test(wrong_order_and_bad_values_are_errors),
+        cmocka_unit_test(sine_spring_reactive_law_equals_gw_sim),
+        cmocka_unit_test(state_calls_in_every_fmi_state),
+        cmocka_unit_test(state_of_other_parameters_refused_or_adopted),
+        cmocka_unit_test(flipped_bytes_anywhere_are_refused),
+        cmocka_unit_test(radiation_file_must_be_regular),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     dlclose(A.dl);
