@@ -425,11 +425,14 @@ FMI2_EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind
  * and fmi2SetFMUstate wherever fmi2FreeInstance is). A state holds the FMI
  * state, the start time, the parameter block (parameters and held inputs)
  * and, from step mode on, the simulator's saved state. fmi2SetFMUstate
- * adopts all of it, never a part: while the parameters are writable
- * (instantiated, initialisation mode) a state saved under other parameters
- * is adopted with its parameters (the simulator is rebuilt from them); once
- * they are fixed (step mode, terminated, error) such a state is refused
- * (fmi2Error, the first differing parameter logged). */
+ * adopts all of it, never a part. A state saved before step mode (no
+ * simulator in it) is adopted whatever its parameters: the FMU goes back to
+ * that mode with those parameters. A state of step mode or later saved
+ * under other parameters is adopted with its parameters (the simulator
+ * rebuilt from them) while this FMU's parameters are writable
+ * (instantiated, initialisation mode), and refused once they are fixed
+ * (step mode, terminated, error: fmi2Error, the first differing parameter
+ * logged, the FMU unchanged). */
 
 static uint64_t fnv1a(uint64_t h, const unsigned char *p, size_t n)
 {
@@ -591,7 +594,9 @@ FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
         return GWI_FAIL(m, "fmi2SetFMUstate: corrupt state: %s", why);
     params = gwi_fmu_params(m);
     same = !ops->params_differ(m, saved_params, why, sizeof why) && t0 == m->start_time;
-    if (!same && !gwi_fmu_params_writable(m)) {
+    /* a state of step mode or later carries a simulator of its parameters:
+     * into an FMU whose parameters are fixed it only fits when they agree */
+    if (!same && with_sim && !gwi_fmu_params_writable(m)) {
         if (t0 != m->start_time)
             return GWI_FAIL(m, "fmi2SetFMUstate: the state was saved by an FMU with other parameters "
                                "(start time %.17g, here %.17g); parameters are fixed in %s",

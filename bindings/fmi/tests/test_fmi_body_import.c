@@ -16,6 +16,8 @@
 #include "gw_body_fixture.h"
 
 #include <math.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <gyrowec/body.h>
 #include <gyrowec/body_io.h>
@@ -434,6 +436,201 @@ static void wrong_order_and_bad_values_are_errors(void **state)
     assert_int_equal(log_bad_format, 0);
 }
 
+/* ---- the PTO law per unit, FMU state across FMI states and parameters, integrity ------------ */
+
+/* unit 2 with a sine spring, reactive damping, torque and power ratings and
+ * limiting damping (unit 1 keeps the defaults) equals gw_body_sim told the
+ * same laws through the C API (gw_body_sim_set_pto_law), bit for bit */
+static void unit_pto_law_equals_gw_body_sim(void **state)
+{
+    (void)state;
+    const refcase rc = {GW_DOF_ALL, 2, 1, {0.1, 0.2, 0.3}, GW_GYRO_FULL};
+    const unsigned u1 = GWB_VR_UNIT(1);
+    const fmi2ValueReference vr[6] = {u1 + GWB_U_PTO_C, u1 + GWB_U_PTO_TMAX, u1 + GWB_U_PTO_PMAX, u1 + GWB_U_PTO_X0,
+                                      u1 + GWB_U_PTO_INV_SPAN, u1 + GWB_U_PTO_GAIN};
+    const double val[6] = {-2.5, 700.0, 1500.0, 0.5, 1.0 / 0.4, 3.0};
+    const fmi2ValueReference vspring = GWB_VR_INT_SPRING + 1, vreact = GWB_VR_BOOL_REACTIVE + 1;
+    fmi2Component c = make("law");
+    gw_body_sim *s = ref_sim(&rc);
+    gw_pto_law law;
+    double fo[NOUT], ro[NOUT], t = 0, pmin = 0;
+    {
+        const fmi2ValueReference vi[3] = {0, 1, GWB_VR_INT_MODEL + 1};
+        const fmi2Integer iv[3] = {(fmi2Integer)rc.mask, (fmi2Integer)rc.nu, (fmi2Integer)rc.model2};
+        const fmi2ValueReference vs = 0;
+        const fmi2String file = "radiation_body_test.csv";
+        gw_real R[9];
+        fmi2ValueReference vm[9];
+        double v[9];
+        assert_int_equal(A.SetInteger(c, vi, 3, iv), fmi2OK);
+        assert_int_equal(A.SetString(c, &vs, 1, &file), fmi2OK);
+        gwt_mount(R, rc.mount2[0], rc.mount2[1], rc.mount2[2]);
+        for (unsigned i = 0; i < 9; ++i) {
+            vm[i] = u1 + GWB_U_MOUNT + i;
+            v[i] = R[i];
+        }
+        assert_int_equal(A.SetReal(c, vm, 9, v), fmi2OK);
+    }
+    assert_int_equal(A.SetReal(c, vr, 6, val), fmi2OK);
+    assert_int_equal(A.SetInteger(c, &vspring, 1, &(fmi2Integer){1}), fmi2OK);
+    assert_int_equal(A.SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+    assert_int_equal(A.EnterInitializationMode(c), fmi2OK);
+    EXPECT_ERROR(A.ExitInitializationMode(c)); /* negative damping without pto_reactive, named */
+    assert_non_null(strstr(log_last, "unit[2].pto_damping"));
+    assert_int_equal(A.SetBoolean(c, &vreact, 1, &(fmi2Boolean){fmi2True}), fmi2OK);
+    {
+        fmi2Boolean b = fmi2False;
+        assert_int_equal(A.GetBoolean(c, &vreact, 1, &b), fmi2OK);
+        assert_true(b == fmi2True);
+    }
+    assert_int_equal(A.ExitInitializationMode(c), fmi2OK);
+    gw_assert_ok(gw_pto_law_init(&law));
+    law.spring = GW_PTO_SPRING_SINE;
+    law.reactive = 1;
+    law.stiffness = (gw_real)57.02;
+    law.damping = (gw_real)-2.5;
+    law.torque_max = (gw_real)700.0;
+    law.power_max = (gw_real)1500.0;
+    law.limit_onset = (gw_real)0.5;
+    law.limit_inv_span = (gw_real)(1.0 / 0.4);
+    law.limit_gain = (gw_real)3.0;
+    gw_assert_ok(gw_body_sim_set_pto_law(s, 1, &law));
+    for (int k = 0; k < 300; ++k) {
+        assert_int_equal(A.DoStep(c, t, 0.01, fmi2True), fmi2OK);
+        t += 0.01;
+        gw_assert_ok(gw_body_sim_step(s, 1));
+        assert_int_equal(A.GetReal(c, OUT_VR, NOUT, fo), fmi2OK);
+        ref_outputs(s, rc.nu, ro);
+        assert_same(fo, ro, NOUT, t);
+        if (fo[22 + 9 + 2] < pmin) pmin = fo[22 + 9 + 2]; /* unit[2].pto_power */
+    }
+    assert_true(pmin < 0); /* reactive: power fed into the gimbal at times */
+    gw_body_sim_free(s);
+    A.FreeInstance(c);
+    assert_int_equal(log_bad_format, 0);
+}
+
+static void body_state_modes_parameters_and_integrity(void **state)
+{
+    (void)state;
+    enum { N = 60 };
+    static double want[NOUT * N], got[NOUT * N];
+    const refcase rc = {GW_DOF_ALL, 2, 1, {0.1, 0.2, 0.3}, GW_GYRO_LINEAR};
+    fmi2Component c = fmu_case("saver", &rc);
+    fmi2FMUstate st = NULL, st2 = NULL, s_inst = NULL;
+    const fmi2ValueReference vf = GWB_VR_FORCE + 4, vc = GWB_VR_UNIT(1) + GWB_U_PTO_C,
+                             vspring = GWB_VR_INT_SPRING, vreact = GWB_VR_BOOL_REACTIVE + 1;
+    double t = 0, t_saved;
+    size_t n = 0;
+    run_outputs(c, &t, 20, got);
+    assert_int_equal(A.SetReal(c, &vf, 1, &(double){100.0}), fmi2OK);
+    assert_int_equal(A.GetFMUstate(c, &st), fmi2OK);
+    t_saved = t;
+    run_outputs(c, &t, N, want);
+    /* fmusim's resume: restored right after fmi2Instantiate (defaults: one
+     * unit, no radiation), the state's parameters adopted and reported */
+    {
+        fmi2Component d = make("resume");
+        fmi2Integer nu = 0;
+        const fmi2ValueReference vnu = 1;
+        assert_int_equal(A.GetFMUstate(d, &s_inst), fmi2OK);
+        assert_int_equal(A.SetFMUstate(d, st), fmi2OK);
+        assert_int_equal(A.GetInteger(d, &vnu, 1, &nu), fmi2OK);
+        assert_int_equal(nu, 2);
+        t = t_saved;
+        run_outputs(d, &t, N, got);
+        assert_memory_equal(want, got, sizeof want);
+        /* and back to its own instantiated state */
+        assert_int_equal(A.SetFMUstate(d, s_inst), fmi2OK);
+        assert_int_equal(A.GetInteger(d, &vnu, 1, &nu), fmi2OK);
+        assert_int_equal(nu, 1);
+        start(d);
+        A.FreeInstance(d);
+    }
+    /* other PTO parameters in step mode: refused, named, the FMU unchanged */
+    for (int k = 0; k < 3; ++k) {
+        fmi2Component d = make("other");
+        double before[3 * NOUT], after[NOUT], td = 0;
+        const fmi2ValueReference vi[3] = {0, 1, GWB_VR_INT_MODEL + 1};
+        const fmi2Integer iv[3] = {(fmi2Integer)rc.mask, (fmi2Integer)rc.nu, (fmi2Integer)rc.model2};
+        const fmi2ValueReference vs = 0;
+        const fmi2String file = "radiation_body_test.csv";
+        gw_real R[9];
+        fmi2ValueReference vm[9];
+        double v[9];
+        assert_int_equal(A.SetInteger(d, vi, 3, iv), fmi2OK);
+        assert_int_equal(A.SetString(d, &vs, 1, &file), fmi2OK);
+        gwt_mount(R, rc.mount2[0], rc.mount2[1], rc.mount2[2]);
+        for (unsigned i = 0; i < 9; ++i) {
+            vm[i] = GWB_VR_UNIT(1) + GWB_U_MOUNT + i;
+            v[i] = R[i];
+        }
+        assert_int_equal(A.SetReal(d, vm, 9, v), fmi2OK);
+        if (k == 0) assert_int_equal(A.SetReal(d, &vc, 1, &(double){39.0}), fmi2OK);
+        if (k == 1) assert_int_equal(A.SetInteger(d, &vspring, 1, &(fmi2Integer){1}), fmi2OK);
+        if (k == 2) assert_int_equal(A.SetBoolean(d, &vreact, 1, &(fmi2Boolean){fmi2True}), fmi2OK);
+        start(d);
+        run_outputs(d, &td, 3, before);
+        EXPECT_ERROR(A.SetFMUstate(d, st));
+        assert_non_null(strstr(log_last, "other parameters"));
+        assert_non_null(strstr(log_last, k == 0 ? "unit[2].pto_damping" : k == 1 ? "unit[1].pto_spring" : "unit[2].pto_reactive"));
+        assert_int_equal(A.GetReal(d, OUT_VR, NOUT, after), fmi2OK);
+        assert_memory_equal(before + 2 * NOUT, after, sizeof after);
+        A.FreeInstance(d);
+    }
+    /* every byte covered: a flipped bit anywhere is refused (force block included) */
+    assert_int_equal(A.SerializedFMUstateSize(c, st, &n), fmi2OK);
+    fmi2Byte *buf = malloc(n);
+    assert_non_null(buf);
+    assert_int_equal(A.SerializeFMUstate(c, st, buf, n), fmi2OK);
+    for (size_t i = 0; i < n; ++i) {
+        buf[i] = (fmi2Byte)(buf[i] ^ 0x10);
+        if (A.DeSerializeFMUstate(c, buf, n, &st2) == fmi2OK && A.SetFMUstate(c, st2) == fmi2OK)
+            fail_msg("a state with byte %zu flipped was restored", i);
+        buf[i] = (fmi2Byte)(buf[i] ^ 0x10);
+    }
+    assert_int_equal(A.DeSerializeFMUstate(c, buf, n, &st2), fmi2OK);
+    assert_int_equal(A.SetFMUstate(c, st2), fmi2OK);
+    t = t_saved;
+    run_outputs(c, &t, N, got);
+    assert_memory_equal(want, got, sizeof want);
+    free(buf);
+    A.FreeFMUstate(c, &st);
+    A.FreeFMUstate(c, &st2);
+    A.FreeFMUstate(c, &s_inst);
+    A.FreeInstance(c);
+    assert_int_equal(log_bad_format, 0);
+}
+
+/* radiation_file naming a device or a FIFO is refused at once */
+static void body_radiation_file_must_be_regular(void **state)
+{
+    (void)state;
+    const char *dir = getenv("GW_FMU_DIR");
+    char res[2048], uri[2100], path[2100];
+    const fmi2ValueReference vs = 0;
+    snprintf(res, sizeof res, "%s/hostile_resources", dir);
+    snprintf(uri, sizeof uri, "file://%s", res);
+    (void)mkdir(res, 0700);
+    for (int k = 0; k < 2; ++k) {
+        fmi2Component c = A.Instantiate("hostile", fmi2CoSimulation, A.guid, uri, &CB, fmi2False, fmi2False);
+        const fmi2String file = k == 0 ? "zero.csv" : "fifo.csv";
+        snprintf(path, sizeof path, "%s/%s", res, file);
+        (void)unlink(path);
+        if (k == 0) assert_int_equal(symlink("/dev/zero", path), 0);
+        else assert_int_equal(mkfifo(path, 0600), 0);
+        assert_non_null(c);
+        assert_int_equal(A.SetString(c, &vs, 1, &file), fmi2OK);
+        assert_int_equal(A.SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+        assert_int_equal(A.EnterInitializationMode(c), fmi2OK);
+        EXPECT_ERROR(A.ExitInitializationMode(c));
+        assert_non_null(strstr(log_last, "not a regular file"));
+        A.FreeInstance(c);
+        assert_int_equal(unlink(path), 0);
+    }
+    assert_int_equal(rmdir(res), 0);
+}
+
 int main(void)
 {
     out_refs();
@@ -444,6 +641,9 @@ int main(void)
         cmocka_unit_test(hull_alone_equals_gw_body_sim),
         cmocka_unit_test(state_restore_replays_bit_for_bit),
         cmocka_unit_test(wrong_order_and_bad_values_are_errors),
+        cmocka_unit_test(unit_pto_law_equals_gw_body_sim),
+        cmocka_unit_test(body_state_modes_parameters_and_integrity),
+        cmocka_unit_test(body_radiation_file_must_be_regular),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     dlclose(A.dl);
