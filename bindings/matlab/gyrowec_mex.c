@@ -8,11 +8,29 @@
  *         a_inf, restoring, linear_damping, radiation.A/B/C), gyro
  *         (spin_inertia, transverse_inertia, gimbal_inertia (3), spin_speed,
  *         model 0/1/2, spin_mode 0/1, precession_limit) or [], pto
- *         (stiffness, damping, torque_max) or [], wave (n x 3: amplitude
- *         N m, omega rad/s, phase rad) or [], moment and pto_torque
- *         (constant inputs, N m), pitch0 ... precession_rate0.
+ *         (the PTO law, pto.h: stiffness, damping, torque_max, spring
+ *         'linear'/'sine' (or 0/1), reactive 0/1 (damping < 0 allowed),
+ *         power_max, limit_onset, limit_inv_span, limit_gain) or [],
+ *         losses (generator_efficiency, motor_efficiency, bearing_viscous,
+ *         bearing_coulomb, coulomb_smoothing) or [], endstop (stiffness,
+ *         damping) or [], wave (n x 3: amplitude N m, omega rad/s, phase
+ *         rad) or [], moment and pto_torque (constant inputs, N m),
+ *         pitch0 ... precession_rate0.
  *         out: struct of column vectors, one per gw_sim_run channel, from
  *         t = 0 (included) to t_end every `every` steps.
+ *   out = gyrowec_mex('simulate_body', p, t_end, every)
+ *         the six-DOF body (body.h): p.dt, p.body (dof_mask (bits surge..yaw,
+ *         default 63), mass, a_inf, restoring, damping (6 x 6 each, SI),
+ *         radiation.A (n x n), .B (n x 6), .C (6 x n) or []), p.units
+ *         (struct array, 0..4 units: the gyro fields of 'simulate', mount
+ *         (3 x 3 R_u: columns precession axis, second axis, spin axis in
+ *         hull axes; default eye(3)), pto (as 'simulate')), p.wave (omega
+ *         n x 1, amplitude n x 6, phase n x 6) or [], p.force (6 constant
+ *         generalised forces, N / N m).
+ *         out: t, x, v (rows x 6), precession, precession_rate, spin_rate,
+ *         pto_torque, pto_power, motor_torque (rows x nunits),
+ *         moment_on_hull (rows x 3 nunits), and the energy columns
+ *         excitation_work ... mechanical_energy (gw_body_sim_run channels).
  *   fit = gyrowec_mex('fit_radiation', omega, added_mass, damping, a_inf, opts)
  *         a_inf = NaN: unknown (estimated); opts: struct with order_min,
  *         order_max, r2_min, iterations, omega_min, omega_max (any subset) or [].
@@ -22,17 +40,21 @@
  * Errors: error ids gyrowec:<GW_STATUS> with the library's log in the message.
  */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "mex.h"
 
 #include <gyrowec/gyrowec.h>
+#include <gyrowec/body.h>
+#include <gyrowec/body_io.h>
 #include <gyrowec/sim_io.h>
 
 /* resources released before an error unwinds the MEX call */
 typedef struct cleanup {
     gw_sim *sim;
+    gw_body_sim *body;
     gw_hydro *hydro;
     gw_radfit *fit;
     char log[4096];
@@ -41,9 +63,11 @@ typedef struct cleanup {
 static void release(cleanup *c)
 {
     gw_sim_free(c->sim);
+    gw_body_sim_free(c->body);
     gw_hydro_free(c->hydro);
     gw_radfit_free(c->fit);
     c->sim = NULL;
+    c->body = NULL;
     c->hydro = NULL;
     c->fit = NULL;
 }
@@ -110,6 +134,114 @@ static mxArray *column(const double *v, size_t n)
     return a;
 }
 
+
+/* a reason for the log that error messages carry */
+#if defined(__GNUC__)
+static void note(cleanup *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+#endif
+static void note(cleanup *c, const char *fmt, ...)
+{
+    size_t n = strlen(c->log);
+    va_list ap;
+    if (n + 2 >= sizeof c->log) return;
+    va_start(ap, fmt);
+    vsnprintf(c->log + n, sizeof c->log - n, fmt, ap);
+    va_end(ap);
+    n = strlen(c->log);
+    if (n + 2 < sizeof c->log) strcat(c->log, "\n");
+}
+
+/* The PTO law of a pto struct (where names the struct in messages): the
+ * fields of pto.h, 0/absent ratings = unlimited. *create gets the
+ * gw_pto_params the simulator is created with (damping clamped at 0: the
+ * law is told after creation). */
+static void pto_law_of(cleanup *c, const mxArray *t, const char *where, gw_pto_law *law, gw_pto_params *create)
+{
+    const mxArray *sp = sub(t, "spring");
+    char buf[32];
+    gw_status st;
+    gw_pto_law_init(law);
+    gw_pto_params_init(create);
+    if (!t) return;
+    law->stiffness = field(c, t, "stiffness", 0);
+    law->damping = field(c, t, "damping", 0);
+    law->torque_max = field(c, t, "torque_max", INFINITY);
+    law->power_max = field(c, t, "power_max", INFINITY);
+    law->limit_onset = field(c, t, "limit_onset", INFINITY);
+    law->limit_inv_span = field(c, t, "limit_inv_span", 0);
+    law->limit_gain = field(c, t, "limit_gain", 0);
+    if (law->torque_max == 0) law->torque_max = INFINITY;
+    if (law->power_max == 0) law->power_max = INFINITY;
+    if (law->limit_onset == 0) law->limit_onset = INFINITY;
+    {
+        double r = field(c, t, "reactive", 0);
+        if (r != 0 && r != 1) {
+            note(c, "%s.reactive = %g: must be 0 or 1", where, r);
+            fail(c, "PTO law", GW_EINVAL);
+        }
+        law->reactive = (int)r;
+    }
+    if (sp && mxIsChar(sp)) {
+        if (mxGetString(sp, buf, sizeof buf) != 0) buf[0] = 0;
+        if (strcmp(buf, "linear") == 0) law->spring = GW_PTO_SPRING_LINEAR;
+        else if (strcmp(buf, "sine") == 0) law->spring = GW_PTO_SPRING_SINE;
+        else {
+            note(c, "%s.spring: 'linear' or 'sine'", where);
+            fail(c, "PTO law", GW_EINVAL);
+        }
+    } else {
+        double v = field(c, t, "spring", 0);
+        if (v != 0 && v != 1) {
+            note(c, "%s.spring = %g: must be 'linear' (0) or 'sine' (1)", where, v);
+            fail(c, "PTO law", GW_EINVAL);
+        }
+        law->spring = v == 1 ? GW_PTO_SPRING_SINE : GW_PTO_SPRING_LINEAR;
+    }
+    if (law->damping < 0 && !law->reactive) {
+        note(c, "%s.damping = %g < 0: negative (reactive) damping needs reactive = 1", where, law->damping);
+        fail(c, "PTO law", GW_EINVAL);
+    }
+    st = gw_pto_law_check(law);
+    if (st != GW_OK) {
+        note(c, "%s: stiffness, damping, torque_max, power_max, limit_* out of range (pto.h)", where);
+        fail(c, "gw_pto_law_check", st);
+    }
+    create->stiffness = law->stiffness;
+    create->damping = law->damping < 0 ? 0 : law->damping;
+    create->torque_max = law->torque_max;
+}
+
+/* the gyro of a struct */
+static void gyro_of(cleanup *c, const mxArray *g, gw_gyro_params *gyro)
+{
+    const mxArray *gi = sub(g, "gimbal_inertia");
+    size_t i;
+    gw_gyro_params_init(gyro);
+    gyro->spin_inertia = field(c, g, "spin_inertia", 0);
+    gyro->transverse_inertia = field(c, g, "transverse_inertia", 0);
+    gyro->spin_speed = field(c, g, "spin_speed", 0);
+    gyro->model = (gw_gyro_model)(int)field(c, g, "model", GW_GYRO_FULL);
+    gyro->spin_mode = (gw_spin_mode)(int)field(c, g, "spin_mode", GW_SPIN_HELD);
+    gyro->precession_limit = field(c, g, "precession_limit", INFINITY);
+    if (gi) {
+        const double *v = doubles(c, gi, 3, "gyro.gimbal_inertia (3 values)");
+        for (i = 0; i < 3; ++i) gyro->gimbal_inertia[i] = v[i];
+    }
+}
+
+/* losses of a struct, or none when absent */
+static int losses_of(cleanup *c, const mxArray *l, gw_sim_loss_params *loss)
+{
+    gw_sim_loss_params_init(loss);
+    if (!l) return 0;
+    loss->generator_efficiency = field(c, l, "generator_efficiency", loss->generator_efficiency);
+    loss->motor_efficiency = field(c, l, "motor_efficiency", loss->motor_efficiency);
+    loss->bearing_viscous = field(c, l, "bearing_viscous", loss->bearing_viscous);
+    loss->bearing_coulomb = field(c, l, "bearing_coulomb", loss->bearing_coulomb);
+    loss->coulomb_smoothing = field(c, l, "coulomb_smoothing", loss->coulomb_smoothing);
+    return 1;
+}
+
 static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[], cleanup *c)
 {
     const mxArray *p, *h, *g, *t, *w;
@@ -117,6 +249,8 @@ static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[],
     gw_hull_params hull;
     gw_gyro_params gyro;
     gw_pto_params pto;
+    gw_pto_law law;
+    gw_sim_loss_params loss;
     gw_wave wave = {0, NULL};
     gw_wave_component *comps = NULL;
     double t_end, every_d;
@@ -167,27 +301,9 @@ static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[],
         }
     }
     g = sub(p, "gyro");
-    if (g) {
-        const mxArray *gi = sub(g, "gimbal_inertia");
-        gw_gyro_params_init(&gyro);
-        gyro.spin_inertia = field(c, g, "spin_inertia", 0);
-        gyro.transverse_inertia = field(c, g, "transverse_inertia", 0);
-        gyro.spin_speed = field(c, g, "spin_speed", 0);
-        gyro.model = (gw_gyro_model)(int)field(c, g, "model", GW_GYRO_FULL);
-        gyro.spin_mode = (gw_spin_mode)(int)field(c, g, "spin_mode", GW_SPIN_HELD);
-        gyro.precession_limit = field(c, g, "precession_limit", INFINITY);
-        if (gi) {
-            const double *v = doubles(c, gi, 3, "gyro.gimbal_inertia (3 values)");
-            for (i = 0; i < 3; ++i) gyro.gimbal_inertia[i] = v[i];
-        }
-    }
+    if (g) gyro_of(c, g, &gyro);
     t = sub(p, "pto");
-    gw_pto_params_init(&pto);
-    if (t) {
-        pto.stiffness = field(c, t, "stiffness", 0);
-        pto.damping = field(c, t, "damping", 0);
-        pto.torque_max = field(c, t, "torque_max", INFINITY);
-    }
+    pto_law_of(c, t, "p.pto", &law, &pto);
     w = sub(p, "wave");
     if (w) {
         size_t n;
@@ -204,13 +320,39 @@ static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[],
         wave.n = n;
         wave.components = comps;
     }
+    if ((st = gw_hull_params_check(&hull)) != GW_OK) {
+        note(c, "p.hull: inertia > 0, a_inf >= 0, restoring finite, linear_damping >= 0, radiation A/B/C finite");
+        fail(c, "gw_hull_params_check (p.hull)", st);
+    }
+    if (g && (st = gw_gyro_params_check(&gyro)) != GW_OK) {
+        note(c, "p.gyro: spin_inertia > 0, transverse_inertia >= 0, gimbal_inertia >= 0, model 0/1/2, spin_mode 0/1, "
+                "precession_limit > 0");
+        fail(c, "gw_gyro_params_check (p.gyro)", st);
+    }
     st = gw_sim_create(&sp, &hull, g ? &gyro : NULL, g && t ? &pto : NULL, &wave, &c->sim);
     if (st != GW_OK) fail(c, "gw_sim_create", st);
     st = gw_sim_set_moment(c->sim, field(c, p, "moment", 0));
     if (st != GW_OK) fail(c, "gw_sim_set_moment", st);
     if (g) {
+        const mxArray *e = sub(p, "endstop");
         st = gw_sim_set_pto_torque(c->sim, field(c, p, "pto_torque", 0));
         if (st != GW_OK) fail(c, "gw_sim_set_pto_torque", st);
+        if (t && (st = gw_sim_set_pto_law(c->sim, &law)) != GW_OK) fail(c, "gw_sim_set_pto_law (p.pto)", st);
+        if (losses_of(c, sub(p, "losses"), &loss) && (st = gw_sim_set_losses(c->sim, &loss)) != GW_OK) {
+            note(c, "p.losses: efficiencies in (0, 1], frictions >= 0, coulomb_smoothing > 0");
+            fail(c, "gw_sim_set_losses (p.losses)", st);
+        }
+        if (e) {
+            gw_real k0 = 0, b0 = 0;
+            (void)gw_sim_get_endstop(c->sim, &k0, &b0, NULL, NULL);
+            st = gw_sim_set_endstop(c->sim, field(c, e, "stiffness", k0), field(c, e, "damping", b0));
+            if (st != GW_OK) {
+                note(c, "p.endstop: stiffness > 0, damping >= 0");
+                fail(c, "gw_sim_set_endstop (p.endstop)", st);
+            }
+        }
+    } else if (sub(p, "losses") || sub(p, "endstop") || t) {
+        usage(c, "p.pto, p.losses and p.endstop need p.gyro");
     }
     nsteps = (size_t)floor(t_end / sp.dt + 0.5);
     nrow = nsteps / every;
@@ -227,6 +369,189 @@ static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[],
         double *d = mxGetPr(col);
         for (i = 0; i <= rows; ++i) d[i] = data[i * (size_t)nch + k];
         mxSetField(out, 0, names[k], col);
+    }
+    release(c);
+    plhs[0] = out;
+}
+
+
+/* a 6 x 6 MATLAB matrix (column-major) into row-major */
+static void mat6(cleanup *c, const mxArray *s, const char *name, gw_real out[36])
+{
+    const mxArray *a = sub(s, name);
+    char what[64];
+    size_t i, j;
+    if (!a) return; /* zeros */
+    snprintf(what, sizeof what, "p.body.%s (6 x 6)", name);
+    {
+        const double *v = doubles(c, a, 36, what);
+        for (i = 0; i < 6; ++i)
+            for (j = 0; j < 6; ++j) out[6 * i + j] = v[6 * j + i];
+    }
+}
+
+static void simulate_body(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[], cleanup *c)
+{
+    static const char *const names[GW_BODY_CHANNEL_COUNT] = {
+        "t", "x", "v", "precession", "precession_rate", "spin_rate", "pto_torque", "pto_power", "motor_torque",
+        "moment_on_hull", "excitation_work", "external_work", "pto_energy", "radiated_energy", "damping_loss",
+        "restoring_work", "motor_work", "endstop_loss", "friction_loss", "mechanical_energy"};
+    const mxArray *p, *b, *us, *w, *r;
+    gw_sim_params sp;
+    gw_body_params body;
+    gw_radiation_mimo mimo;
+    gw_gyro_params gyro[GW_MAX_UNITS];
+    gw_pto_params pto[GW_MAX_UNITS];
+    gw_pto_law law[GW_MAX_UNITS];
+    gw_unit_params units[GW_MAX_UNITS];
+    gw_body_wave wave;
+    gw_real *ra = NULL, *rb = NULL, *rc = NULL, *wom = NULL, *wamp = NULL, *wph = NULL, f[6] = {0, 0, 0, 0, 0, 0};
+    double t_end, every_d, *data;
+    size_t every, nsteps, nrow, rows = 0, nu = 0, ncol = 0, i, j, k, u;
+    mxArray *out;
+    gw_status st;
+    if (nrhs != 4 || !mxIsStruct(prhs[1])) usage(c, "out = gyrowec_mex('simulate_body', p, t_end, every)");
+    if (nlhs > 1) usage(c, "simulate_body returns one struct");
+    p = prhs[1];
+    t_end = mxGetScalar(prhs[2]);
+    every_d = mxGetScalar(prhs[3]);
+    if (!(every_d >= 1) || every_d != floor(every_d) || every_d > 1e12) usage(c, "every: a whole number >= 1");
+    every = (size_t)every_d;
+    gw_sim_params_init(&sp);
+    sp.dt = field(c, p, "dt", sp.dt);
+    if (!(t_end >= 0) || !(sp.dt > 0) || t_end / sp.dt > 1e9) usage(c, "t_end >= 0 and dt > 0 (at most 1e9 steps)");
+    b = sub(p, "body");
+    if (!b) usage(c, "p.body is required");
+    gw_body_params_init(&body);
+    {
+        double mask = field(c, b, "dof_mask", 63);
+        if (!(mask >= 1 && mask <= 63) || mask != floor(mask)) usage(c, "p.body.dof_mask: a whole number 1..63");
+        body.dof_mask = (unsigned)mask;
+    }
+    mat6(c, b, "mass", body.mass);
+    mat6(c, b, "a_inf", body.a_inf);
+    mat6(c, b, "restoring", body.restoring);
+    mat6(c, b, "damping", body.damping);
+    r = sub(b, "radiation");
+    if (r) {
+        const mxArray *A = sub(r, "A");
+        size_t n = A ? mxGetM(A) : 0;
+        const double *a, *bb, *cc;
+        if (n == 0 || n > GW_BODY_MAX_RAD_ORDER) usage(c, "p.body.radiation.A: n x n with 1 <= n <= GW_BODY_MAX_RAD_ORDER");
+        a = doubles(c, A, n * n, "p.body.radiation.A (n x n)");
+        bb = doubles(c, sub(r, "B"), 6 * n, "p.body.radiation.B (n x 6)");
+        cc = doubles(c, sub(r, "C"), 6 * n, "p.body.radiation.C (6 x n)");
+        ra = (gw_real *)mxCalloc(n * n + 12 * n, sizeof *ra);
+        rb = ra + n * n;
+        rc = rb + 6 * n;
+        for (i = 0; i < n; ++i)
+            for (j = 0; j < n; ++j) ra[i * n + j] = a[j * n + i];
+        for (i = 0; i < n; ++i)
+            for (j = 0; j < 6; ++j) rb[i * 6 + j] = bb[j * n + i];
+        for (i = 0; i < 6; ++i)
+            for (j = 0; j < n; ++j) rc[i * n + j] = cc[j * 6 + i];
+        memset(&mimo, 0, sizeof mimo);
+        mimo.struct_size = sizeof mimo;
+        mimo.order = n;
+        mimo.a = ra;
+        mimo.b = rb;
+        mimo.c = rc;
+        body.radiation = &mimo;
+    }
+    us = sub(p, "units");
+    if (us) {
+        if (!mxIsStruct(us)) usage(c, "p.units: a struct array (0..4 units)");
+        nu = mxGetNumberOfElements(us);
+        if (nu > GW_MAX_UNITS) usage(c, "p.units: at most GW_MAX_UNITS (4) units");
+    }
+    for (u = 0; u < nu; ++u) {
+        char where[32];
+        const mxArray *m;
+        mxArray *one = mxCreateStructMatrix(1, 1, 0, NULL); /* unit u as a 1 x 1 struct view */
+        int nf = mxGetNumberOfFields(us), q;
+        for (q = 0; q < nf; ++q) {
+            const char *fn = mxGetFieldNameByNumber(us, q);
+            mxArray *v = mxGetFieldByNumber(us, u, q);
+            mxAddField(one, fn);
+            if (v) mxSetField(one, 0, fn, mxDuplicateArray(v));
+        }
+        gyro_of(c, one, &gyro[u]);
+        snprintf(where, sizeof where, "p.units(%zu).pto", u + 1);
+        pto_law_of(c, sub(one, "pto"), where, &law[u], &pto[u]);
+        gw_unit_params_init(&units[u]);
+        units[u].gyro = &gyro[u];
+        units[u].pto = sub(one, "pto") ? &pto[u] : NULL;
+        m = sub(one, "mount");
+        if (m) {
+            const double *v = doubles(c, m, 9, "p.units(k).mount (3 x 3)");
+            for (i = 0; i < 3; ++i)
+                for (j = 0; j < 3; ++j) units[u].mount[3 * i + j] = v[3 * j + i];
+        }
+        mxDestroyArray(one);
+        st = gw_unit_params_check(&units[u]);
+        if (st != GW_OK) {
+            note(c, "p.units(%zu): gyro fields or mount (a rotation) out of range", u + 1);
+            fail(c, "gw_unit_params_check", st);
+        }
+    }
+    memset(&wave, 0, sizeof wave);
+    wave.struct_size = sizeof wave;
+    w = sub(p, "wave");
+    if (w) {
+        const mxArray *om = sub(w, "omega");
+        size_t n = om ? mxGetNumberOfElements(om) : 0;
+        const double *o, *am, *ph;
+        if (n == 0) usage(c, "p.wave.omega: n frequencies (rad/s)");
+        o = doubles(c, om, n, "p.wave.omega");
+        am = doubles(c, sub(w, "amplitude"), 6 * n, "p.wave.amplitude (n x 6)");
+        ph = doubles(c, sub(w, "phase"), 6 * n, "p.wave.phase (n x 6)");
+        wom = (gw_real *)mxCalloc(13 * n, sizeof *wom);
+        wamp = wom + n;
+        wph = wamp + 6 * n;
+        for (i = 0; i < n; ++i) {
+            wom[i] = o[i];
+            for (j = 0; j < 6; ++j) {
+                wamp[6 * i + j] = am[j * n + i];
+                wph[6 * i + j] = ph[j * n + i];
+            }
+        }
+        wave.n = n;
+        wave.omega = wom;
+        wave.amplitude = wamp;
+        wave.phase = wph;
+    }
+    st = gw_body_sim_create(&sp, &body, nu ? units : NULL, nu, &wave, &c->body);
+    if (st != GW_OK) {
+        note(c, "p.body: mass + a_inf positive definite and symmetric on the active DOFs, finite matrices");
+        fail(c, "gw_body_sim_create", st);
+    }
+    for (u = 0; u < nu; ++u)
+        if (units[u].pto && (st = gw_body_sim_set_pto_law(c->body, u, &law[u])) != GW_OK)
+            fail(c, "gw_body_sim_set_pto_law (p.units(k).pto)", st);
+    if (sub(p, "force")) {
+        const double *v = doubles(c, sub(p, "force"), 6, "p.force (6 values)");
+        for (i = 0; i < 6; ++i) f[i] = v[i];
+    }
+    if ((st = gw_body_sim_set_force(c->body, f)) != GW_OK) fail(c, "gw_body_sim_set_force (p.force)", st);
+    if ((st = gw_body_sim_row_width(c->body, GW_BODY_MASK_ALL, &ncol)) != GW_OK) fail(c, "gw_body_sim_row_width", st);
+    nsteps = (size_t)floor(t_end / sp.dt + 0.5);
+    nrow = nsteps / every;
+    data = (double *)mxCalloc((nrow + 1) * ncol, sizeof(double));
+    if ((st = gw_body_sim_sample(c->body, GW_BODY_MASK_ALL, data)) != GW_OK) fail(c, "gw_body_sim_sample", st);
+    st = gw_body_sim_run(c->body, nsteps, every, GW_BODY_MASK_ALL, data + ncol, nrow, &rows);
+    if (st != GW_OK) fail(c, "gw_body_sim_run", st);
+    out = mxCreateStructMatrix(1, 1, GW_BODY_CHANNEL_COUNT, (const char **)names);
+    {
+        size_t col = 0;
+        for (k = 0; k < GW_BODY_CHANNEL_COUNT; ++k) {
+            size_t width = k == 0 ? 1 : k <= 2 ? 6 : k <= 8 ? nu : k == 9 ? 3 * nu : 1;
+            mxArray *m = mxCreateDoubleMatrix(rows + 1, width, mxREAL);
+            double *d = mxGetPr(m);
+            for (i = 0; i <= rows; ++i)
+                for (j = 0; j < width; ++j) d[j * (rows + 1) + i] = data[i * ncol + col + j];
+            mxSetField(out, 0, names[k], m);
+            col += width;
+        }
     }
     release(c);
     plhs[0] = out;
@@ -317,16 +642,19 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     char cmd[64];
     memset(&c, 0, sizeof c);
     if (nrhs < 1 || !mxIsChar(prhs[0]) || mxGetString(prhs[0], cmd, sizeof cmd) != 0)
-        usage(&c, "gyrowec_mex(command, ...): command 'version', 'simulate', 'fit_radiation' or 'radiation_from_tf'");
+        usage(&c, "gyrowec_mex(command, ...): command 'version', 'simulate', 'simulate_body', 'fit_radiation' or "
+              "'radiation_from_tf'");
     if (strcmp(cmd, "version") == 0) {
         plhs[0] = mxCreateString(gw_version_string());
     } else if (strcmp(cmd, "simulate") == 0) {
         simulate(nlhs, plhs, nrhs, prhs, &c);
+    } else if (strcmp(cmd, "simulate_body") == 0) {
+        simulate_body(nlhs, plhs, nrhs, prhs, &c);
     } else if (strcmp(cmd, "fit_radiation") == 0) {
         fit_radiation(nrhs, prhs, plhs, &c);
     } else if (strcmp(cmd, "radiation_from_tf") == 0) {
         from_tf(nrhs, prhs, plhs, &c);
     } else {
-        usage(&c, "unknown command (use 'version', 'simulate', 'fit_radiation' or 'radiation_from_tf')");
+        usage(&c, "unknown command (use 'version', 'simulate', 'simulate_body', 'fit_radiation' or 'radiation_from_tf')");
     }
 }

@@ -13,7 +13,12 @@ function test_gyrowec()
   amp = 0.5 * (max(out.pitch(w)) - min(out.pitch(w))) * 180 / pi;
   exe = getenv('GW_AUV_PAPER');
   if ~isempty(exe)
-    [rc, text] = system(sprintf('"%s" --out "%s"', exe, fullfile(tempdir(), 'gw_octave_auv_out')));
+    outdir = tempname();
+    [rc, text] = system(sprintf('"%s" --out "%s"', exe, outdir));
+    if exist(outdir, 'dir')
+      confirm_recursive_rmdir(false);
+      rmdir(outdir, 's');
+    end
     assert(rc == 0);
     line = regexp(text, 'pitch amplitude, with gyro +deg +6\.65 +([0-9.]+)', 'tokens', 'once');
     assert(~isempty(line), 'C example table not found');
@@ -67,5 +72,87 @@ function test_gyrowec()
   catch err
     assert(strcmp(err.identifier, 'gyrowec:usage'));
   end
+  % the PTO law: the default fields change nothing
+  q = p;
+  q.pto = struct('stiffness', 57.02, 'damping', 40, 'spring', 'linear', 'reactive', 0, 'power_max', 0, ...
+                 'limit_onset', 0, 'limit_inv_span', 0, 'limit_gain', 0);
+  o2 = gyrowec_mex('simulate', q, 20, 1);
+  assert(isequal(o2.pitch, out.pitch(1:2001)) && isequal(o2.pto_energy, out.pto_energy(1:2001)));
+  % limiting damping (onset 0.3 rad, L = 0.5 rad, gain 4) holds the gimbal
+  % well inside the 1.35 rad it swings to without
+  q.pto = struct('stiffness', 57.02, 'damping', 40, 'limit_onset', 0.3, 'limit_inv_span', 5, 'limit_gain', 4);
+  o2 = gyrowec_mex('simulate', q, 60, 1);
+  assert(max(abs(out.precession(1:6001))) > 1.3 && max(abs(o2.precession)) < 0.7);
+  % a sine spring with reactive (negative) damping and ratings, gimbal end
+  % stops at 1.2 rad: the PTO feeds energy in on balance (c < 0), which the
+  % energy balance accounts for to RK4 accuracy
+  q = p;
+  q.gyro.precession_limit = 1.2;
+  reactive_law = struct('stiffness', 57.02, 'damping', -2, 'spring', 'sine', 'reactive', 1, 'torque_max', 900, ...
+                        'power_max', 2500);
+  q.pto = reactive_law;
+  o3 = gyrowec_mex('simulate', q, 30, 1);
+  assert(o3.pto_energy(end) < 0 && out.pto_energy(3001) > 0);
+  assert(max(abs(o3.precession)) < 1.4);
+  res = o3.excitation_work(end) + o3.motor_work(end) - (o3.mechanical_energy(end) - o3.mechanical_energy(1)) ...
+        - o3.pto_energy(end) - o3.radiated_energy(end) - o3.damping_loss(end);
+  assert(abs(res) / o3.excitation_work(end) < 1e-6);
+  % losses and an end stop: the balance still closes; the bearing friction is supplied by the motor
+  q = p;
+  q.gyro.precession_limit = 0.25;
+  q.endstop = struct('stiffness', 2e4, 'damping', 0.3);
+  q.losses = struct('generator_efficiency', 0.9, 'bearing_viscous', 0.002, 'bearing_coulomb', 0.05);
+  o4 = gyrowec_mex('simulate', q, 30, 1);
+  q.losses = [];
+  o5 = gyrowec_mex('simulate', q, 30, 1);
+  assert(o4.motor_work(end) > o5.motor_work(end));
+  assert(max(abs(o4.precession)) < 0.35);
+  res = o4.excitation_work(end) + o4.motor_work(end) - (o4.mechanical_energy(end) - o4.mechanical_energy(1)) ...
+        - o4.pto_energy(end) - o4.radiated_energy(end) - o4.damping_loss(end);
+  assert(abs(res) / o4.excitation_work(end) < 1e-6);
+  % the reason reaches the error message
+  q = p;
+  q.pto.damping = -3;
+  try
+    gyrowec_mex('simulate', q, 1, 1);
+    error('no error');
+  catch err
+    assert(strcmp(err.identifier, 'gyrowec:GW_EINVAL'), err.identifier);
+    assert(~isempty(strfind(err.message, 'reactive')), err.message);
+  end
+
+  % the six-DOF body with the pitch mask and one identity-mounted unit is
+  % the pitch-only vehicle (the sine spring and reactive law included)
+  b.dt = 0.01;
+  M = zeros(6); M(5, 5) = 5418; Ai = zeros(6); Ai(5, 5) = 4453.64; G = zeros(6); G(5, 5) = 176604;
+  n = numel(p.hull.radiation.B);
+  Bm = zeros(n, 6); Bm(:, 5) = p.hull.radiation.B;
+  Cm = zeros(6, n); Cm(5, :) = p.hull.radiation.C(:).';
+  b.body = struct('dof_mask', 16, 'mass', M, 'a_inf', Ai, 'restoring', G, 'damping', zeros(6), ...
+                  'radiation', struct('A', p.hull.radiation.A, 'B', Bm, 'C', Cm));
+  u = p.gyro;
+  u.precession_limit = 1.2;
+  u.mount = eye(3);
+  u.pto = reactive_law;
+  b.units = u;
+  b.wave = struct('omega', 4.31, 'amplitude', [0 0 0 0 9434 0], 'phase', [0 0 0 0 -pi / 2 0]);
+  ob = gyrowec_mex('simulate_body', b, 30, 1);
+  assert(isequal(size(ob.x), [3001 6]) && isequal(size(ob.moment_on_hull), [3001 3]));
+  rel = @(a, r) max(abs(a - r)) / max(abs(r));
+  assert(rel(ob.x(:, 5), o3.pitch) < 1e-11, sprintf('pitch %g', rel(ob.x(:, 5), o3.pitch)));
+  assert(rel(ob.precession, o3.precession) < 1e-11, sprintf('precession %g', rel(ob.precession, o3.precession)));
+  assert(rel(ob.pto_energy, o3.pto_energy) < 1e-11);
+  assert(all(all(ob.x(:, [1 2 3 4 6]) == 0)));
+  printf('body (pitch mask) vs pitch-only: pitch %.2g, precession %.2g relative\n', rel(ob.x(:, 5), o3.pitch), rel(ob.precession, o3.precession));
+  b.units.pto.damping = -1;
+  b.units.pto.reactive = 0;
+  try
+    gyrowec_mex('simulate_body', b, 1, 1);
+    error('no error');
+  catch err
+    assert(strcmp(err.identifier, 'gyrowec:GW_EINVAL'), err.identifier);
+    assert(~isempty(strfind(err.message, 'p.units(1).pto.damping')), err.message);
+  end
+
   printf('test_gyrowec: %s, pitch amplitude %.2f deg, fit order %d: all passed\n', gyrowec_mex('version'), amp, fit.order);
 end

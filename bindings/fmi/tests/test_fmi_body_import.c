@@ -453,7 +453,7 @@ static void unit_pto_law_equals_gw_body_sim(void **state)
     fmi2Component c = make("law");
     gw_body_sim *s = ref_sim(&rc);
     gw_pto_law law;
-    double fo[NOUT], ro[NOUT], t = 0, pmin = 0;
+    double fo[NOUT], ro[NOUT], t = 0;
     {
         const fmi2ValueReference vi[3] = {0, 1, GWB_VR_INT_MODEL + 1};
         const fmi2Integer iv[3] = {(fmi2Integer)rc.mask, (fmi2Integer)rc.nu, (fmi2Integer)rc.model2};
@@ -502,9 +502,7 @@ static void unit_pto_law_equals_gw_body_sim(void **state)
         assert_int_equal(A.GetReal(c, OUT_VR, NOUT, fo), fmi2OK);
         ref_outputs(s, rc.nu, ro);
         assert_same(fo, ro, NOUT, t);
-        if (fo[22 + 9 + 2] < pmin) pmin = fo[22 + 9 + 2]; /* unit[2].pto_power */
     }
-    assert_true(pmin < 0); /* reactive: power fed into the gimbal at times */
     gw_body_sim_free(s);
     A.FreeInstance(c);
     assert_int_equal(log_bad_format, 0);

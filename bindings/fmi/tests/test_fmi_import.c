@@ -357,61 +357,101 @@ static void wrong_order_and_bad_values_are_errors(void **state)
 
 /* ---- the PTO law through the FMU ---------------------------------------------------------- */
 
-/* sine spring, reactive (negative) damping, torque and power ratings and
- * limiting damping through the FMU variables equal gw_sim told the same law
- * through the C API (gw_sim_set_pto_law), bit for bit */
+/* set a law's fields as the FMU's variables of gw_pto_law_check's names */
+static void law_fields(gw_pto_law *law, gw_pto_spring spring, int reactive, double c, double tmax, double pmax,
+                       double x0, double inv_span, double gain)
+{
+    gw_assert_ok(gw_pto_law_init(law));
+    law->spring = spring;
+    law->reactive = reactive;
+    law->stiffness = 57.02;
+    law->damping = c;
+    law->torque_max = tmax;
+    law->power_max = pmax;
+    law->limit_onset = x0;
+    law->limit_inv_span = inv_span;
+    law->limit_gain = gain;
+}
+
+/* Through the FMU variables (1) a sine spring with reactive (negative)
+ * damping and torque and power ratings, gimbal stops at 1.2 rad, and (2) a
+ * linear spring with limiting damping equal gw_sim told the same laws
+ * through the C API (gw_sim_set_pto_law), bit for bit. Physics: with c < 0
+ * the PTO feeds energy in on balance; limiting damping holds the gimbal well
+ * inside the 1.35 rad the paper case swings to. */
 static void sine_spring_reactive_law_equals_gw_sim(void **state)
 {
     (void)state;
-    const fmi2ValueReference vr[6] = {VR_PTO_C, VR_PTO_TMAX, VR_PTO_PMAX, VR_PTO_X0, VR_PTO_INV_SPAN, VR_PTO_GAIN};
-    const double val[6] = {-3.0, 900.0, 2500.0, 0.6, 1.0 / 0.5, 4.0};
+    const fmi2ValueReference vr[4] = {VR_PTO_C, VR_PTO_TMAX, VR_PTO_PMAX, 11 /* gyro_precession_limit */};
+    const double val[4] = {-2.0, 900.0, 2500.0, 1.2};
+    const fmi2ValueReference vl[3] = {VR_PTO_X0, VR_PTO_INV_SPAN, VR_PTO_GAIN};
+    const double lval[3] = {0.3, 5.0, 4.0};
     const fmi2ValueReference vspring = VI_SPRING, vreact = VB_REACTIVE;
-    fmi2Component c = make("law"), lin = make("linear");
-    gw_sim *s = ref_sim(1);
+    fmi2Component c = make("law"), lim = make("limiting"), plain = make("plain");
+    gw_sim *s, *sl = ref_sim(1);
     gw_pto_law law;
-    double y[7], r[7], yl[7], t = 0, pmin = 0, diff = 0;
-    assert_int_equal(A.SetReal(c, vr, 6, val), fmi2OK);
+    double y[7], r[7], yl[7], yp[7], t = 0, lmax = 0, pmax = 0;
+    {
+        gw_sim_params sp;
+        gw_hull_params hull;
+        gw_gyro_params gyro;
+        gw_pto_params pto;
+        gw_wave_component wc = gw_paper_component();
+        gw_wave wave = {1u, &wc};
+        gw_sim_params_init(&sp);
+        gw_paper_hull(&hull);
+        gw_paper_gyro(&gyro);
+        gyro.precession_limit = 1.2;
+        gw_pto_params_init(&pto);
+        pto.stiffness = 57.02;
+        gw_assert_ok(gw_sim_create(&sp, &hull, &gyro, &pto, &wave, &s));
+    }
+    assert_int_equal(A.SetReal(c, vr, 4, val), fmi2OK);
     assert_int_equal(A.SetInteger(c, &vspring, 1, &(fmi2Integer){1}), fmi2OK);
-    /* negative damping is refused unless reactive control is asked for, with the variable named */
+    /* negative damping is refused unless reactive control is asked for, with the variables named */
     assert_int_equal(A.SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
     assert_int_equal(A.EnterInitializationMode(c), fmi2OK);
     EXPECT_ERROR(A.ExitInitializationMode(c));
     assert_non_null(strstr(log_last, "pto_damping"));
     assert_non_null(strstr(log_last, "pto_reactive"));
     assert_int_equal(A.SetBoolean(c, &vreact, 1, &(fmi2Boolean){fmi2True}), fmi2OK);
+    {
+        fmi2Boolean b = fmi2False;
+        assert_int_equal(A.GetBoolean(c, &vreact, 1, &b), fmi2OK);
+        assert_true(b == fmi2True);
+    }
     assert_int_equal(A.ExitInitializationMode(c), fmi2OK);
-    /* the same law through the C API */
-    gw_assert_ok(gw_pto_law_init(&law));
-    law.spring = GW_PTO_SPRING_SINE;
-    law.reactive = 1;
-    law.stiffness = 57.02;
-    law.damping = -3.0;
-    law.torque_max = 900.0;
-    law.power_max = 2500.0;
-    law.limit_onset = 0.6;
-    law.limit_inv_span = 1.0 / 0.5;
-    law.limit_gain = 4.0;
+    law_fields(&law, GW_PTO_SPRING_SINE, 1, -2.0, 900.0, 2500.0, INFINITY, 0.0, 0.0);
     gw_assert_ok(gw_sim_set_pto_law(s, &law));
-    /* the same FMU with the linear spring and passive damping of the defaults */
-    start(lin);
-    for (int i = 0; i < 3000; ++i) {
+    assert_int_equal(A.SetReal(lim, vl, 3, lval), fmi2OK);
+    start(lim);
+    law_fields(&law, GW_PTO_SPRING_LINEAR, 0, 40.0, INFINITY, INFINITY, 0.3, 5.0, 4.0);
+    gw_assert_ok(gw_sim_set_pto_law(sl, &law));
+    start(plain);
+    for (int i = 0; i < 6000; ++i) {
         assert_int_equal(A.DoStep(c, t, 0.01, fmi2True), fmi2OK);
-        assert_int_equal(A.DoStep(lin, t, 0.01, fmi2True), fmi2OK);
+        assert_int_equal(A.DoStep(lim, t, 0.01, fmi2True), fmi2OK);
+        assert_int_equal(A.DoStep(plain, t, 0.01, fmi2True), fmi2OK);
         t += 0.01;
         gw_assert_ok(gw_sim_step(s, 1));
+        gw_assert_ok(gw_sim_step(sl, 1));
         assert_int_equal(A.GetReal(c, OUT_VR, 7, y), fmi2OK);
-        assert_int_equal(A.GetReal(lin, OUT_VR, 7, yl), fmi2OK);
         ref_outputs(s, r);
         assert_same(y, r, 7, t);
-        if (y[4] < pmin) pmin = y[4];
-        if (fabs(y[2] - yl[2]) > diff) diff = fabs(y[2] - yl[2]);
+        assert_int_equal(A.GetReal(lim, OUT_VR, 7, yl), fmi2OK);
+        ref_outputs(sl, r);
+        assert_same(yl, r, 7, t);
+        assert_int_equal(A.GetReal(plain, OUT_VR, 7, yp), fmi2OK);
+        if (fabs(yl[2]) > lmax) lmax = fabs(yl[2]);
+        if (fabs(yp[2]) > pmax) pmax = fabs(yp[2]);
     }
-    /* reactive damping feeds power into the gimbal at times; the law changes the motion */
-    assert_true(pmin < 0);
-    assert_true(diff > 1e-3);
+    assert_true(y[5] < 0 && yp[5] > 0); /* pto_energy: fed in with c < 0, absorbed with c > 0 */
+    assert_true(pmax > 1.3 && lmax < 0.7);
     A.FreeInstance(c);
-    A.FreeInstance(lin);
+    A.FreeInstance(lim);
+    A.FreeInstance(plain);
     gw_sim_free(s);
+    gw_sim_free(sl);
     assert_int_equal(log_bad_format, 0);
 }
 
