@@ -64,7 +64,20 @@ install(FILES "${GW_FMU_FILE}" DESTINATION "${CMAKE_INSTALL_DATADIR}/gyrowec/fmu
 # gyrowec_body.fmu: the six-DOF body with up to GW_MAX_UNITS gyro units
 # (docs/embedding.md section 7.1); the same glue (fmu_common.c), its own
 # variable enumeration (body_vars.h) and modelDescription.xml writer.
+# v0.3 body feature parity (API.md "v0.3 additions": per-unit losses, end
+# stops, commanded torque, electrical power): the body FMU's variables for
+# them exist when the library's body.h declares the functions.
+file(STRINGS "${CMAKE_SOURCE_DIR}/include/gyrowec/body.h" _gw_body_parity REGEX "gw_body_sim_set_losses")
+if(_gw_body_parity)
+  set(GW_BODY_FMU_DEFS GWB_BODY_PARITY=1)
+  set(_parity "-parity")
+else()
+  set(GW_BODY_FMU_DEFS)
+  set(_parity "")
+endif()
+set(GW_BODY_FMU_DEFS "${GW_BODY_FMU_DEFS}" PARENT_SCOPE)
 file(MD5 "${CMAKE_CURRENT_SOURCE_DIR}/body_vars.h" _md5)
+string(MD5 _md5 "${_md5}${_parity}")
 string(SUBSTRING "${_md5}" 0 8 _g1)
 string(SUBSTRING "${_md5}" 8 4 _g2)
 string(SUBSTRING "${_md5}" 12 4 _g3)
@@ -78,7 +91,8 @@ set(GW_BODY_FMU_FILE "${GW_BODY_FMU_FILE}" PARENT_SCOPE)
 
 add_library(gyrowec_body MODULE gyrowec_body_fmu.c fmu_common.c $<TARGET_OBJECTS:gyrowec_runtime>)
 target_include_directories(gyrowec_body PRIVATE "${CMAKE_SOURCE_DIR}/include")
-target_compile_definitions(gyrowec_body PRIVATE GW_FMU_GUID="${GW_BODY_FMU_GUID}" _POSIX_C_SOURCE=200809L)
+target_compile_definitions(gyrowec_body PRIVATE GW_FMU_GUID="${GW_BODY_FMU_GUID}" _POSIX_C_SOURCE=200809L
+  ${GW_BODY_FMU_DEFS})
 target_compile_options(gyrowec_body PRIVATE ${GW_WARNINGS})
 target_link_libraries(gyrowec_body PRIVATE m)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE AND NOT WIN32)
@@ -91,6 +105,7 @@ set_target_properties(gyrowec_body PROPERTIES PREFIX "" OUTPUT_NAME gyrowec_body
 
 add_executable(gw_fmu_gen_body_model_description gen_body_model_description.c)
 target_compile_options(gw_fmu_gen_body_model_description PRIVATE ${GW_WARNINGS})
+target_compile_definitions(gw_fmu_gen_body_model_description PRIVATE ${GW_BODY_FMU_DEFS})
 
 add_custom_command(OUTPUT "${GW_BODY_FMU_STAGE}/modelDescription.xml"
   COMMAND gw_fmu_gen_body_model_description "${GW_BODY_FMU_STAGE}/modelDescription.xml" "${GW_BODY_FMU_GUID}" "${PROJECT_VERSION}"

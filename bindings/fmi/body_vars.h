@@ -45,6 +45,19 @@
 enum { GWB_U_J, GWB_U_I, GWB_U_IGX, GWB_U_IGY, GWB_U_IGZ, GWB_U_SPIN, GWB_U_LIMIT, GWB_U_PTO_K, GWB_U_PTO_C,
        GWB_U_PTO_TMAX, GWB_U_MOUNT, GWB_U_PTO_PMAX = GWB_U_MOUNT + 9, GWB_U_PTO_X0, GWB_U_PTO_INV_SPAN,
        GWB_U_PTO_GAIN, GWB_U_NPARAM };
+/* v0.3 feature parity of the six-DOF body (API.md "v0.3 additions":
+ * gw_body_sim_set_losses, _set_endstop, _set_pto_torque, _get_power). The
+ * build defines GWB_BODY_PARITY when include/gyrowec/body.h declares them
+ * (bindings/fmi/CMakeLists.txt); without, these variables do not exist. */
+#ifdef GWB_BODY_PARITY
+enum { GWB_U_ETA_G = GWB_U_NPARAM, GWB_U_ETA_M, GWB_U_BEAR_V, GWB_U_BEAR_C, GWB_U_COUL_W, GWB_U_STOP_K,
+       GWB_U_STOP_B, GWB_U_NPARAM_ALL };
+#define GWB_U_TORQUE_CMD 31u      /* input unit[k].pto_torque_command [N m] */
+#define GWB_UO_ELEC 59u           /* output unit[k].net_electrical_power [W] */
+#define GWB_VR_NET_ELEC 82u       /* output net_electrical_power of the vehicle [W] */
+#else
+#define GWB_U_NPARAM_ALL GWB_U_NPARAM
+#endif
 enum { GWB_UO_PREC = 50, GWB_UO_PREC_RATE, GWB_UO_PTO_POWER, GWB_UO_PTO_TORQUE, GWB_UO_MOTOR, GWB_UO_MOMENT,
        GWB_UO_SPIN_RATE = GWB_UO_MOMENT + 3, GWB_UO_END };
 
@@ -135,6 +148,18 @@ static inline int gwb_real_var(int index, gwb_var *v)
         "PTO power rating |T eps'|; 0 = unlimited", "limiting damping onset x0 (> 0); 0 = no limiting damping",
         "limiting damping 1/(L - x0), L the allowed |eps| (>= 0)",
         "limiting damping gain g_L: c(eps) = c (1 + g_L u^3) (>= 0)"};
+#ifdef GWB_BODY_PARITY
+    static const char *const up2_name[GWB_U_NPARAM_ALL - GWB_U_NPARAM] = {
+        "generator_efficiency", "motor_efficiency", "bearing_viscous", "bearing_coulomb", "coulomb_smoothing",
+        "endstop_stiffness", "endstop_damping"};
+    static const char *const up2_unit[GWB_U_NPARAM_ALL - GWB_U_NPARAM] = {"1", "1", "N.m.s/rad", "N.m", "rad/s",
+                                                                         "N.m/rad", "s/rad"};
+    static const double up2_start[GWB_U_NPARAM_ALL - GWB_U_NPARAM] = {1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.3};
+    static const char *const up2_desc[GWB_U_NPARAM_ALL - GWB_U_NPARAM] = {
+        "generator efficiency in (0, 1]", "spin-motor efficiency in (0, 1]", "spin-bearing viscous friction (>= 0)",
+        "spin-bearing Coulomb friction (>= 0)", "Coulomb friction smoothing rate (> 0)",
+        "end-stop stiffness; 0 = default I_eps (100 rad/s)^2", "end-stop Hunt-Crossley damping factor (>= 0)"};
+#endif
     static const char *const uo_name[GWB_UO_END - GWB_UO_PREC] = {
         "precession", "precession_rate", "pto_power", "pto_torque", "motor_torque",
         "moment_on_hull[1]", "moment_on_hull[2]", "moment_on_hull[3]", "spin_rate"};
@@ -197,6 +222,22 @@ static inline int gwb_real_var(int index, gwb_var *v)
         return 1;
     }
     index -= GWB_NUNITS * GWB_U_NPARAM;
+#ifdef GWB_BODY_PARITY
+    if (index < GWB_NUNITS * (GWB_U_NPARAM_ALL - GWB_U_NPARAM)) {
+        int u = index / (GWB_U_NPARAM_ALL - GWB_U_NPARAM), o = index % (GWB_U_NPARAM_ALL - GWB_U_NPARAM);
+        snprintf(v->name, sizeof v->name, "unit[%d].%s", u + 1, up2_name[o]);
+        gwb_set(v, GWB_VR_UNIT(u) + (unsigned)(GWB_U_NPARAM + o), 'P', up2_start[o], up2_unit[o], up2_desc[o]);
+        return 1;
+    }
+    index -= GWB_NUNITS * (GWB_U_NPARAM_ALL - GWB_U_NPARAM);
+    if (index < GWB_NUNITS) {
+        snprintf(v->name, sizeof v->name, "unit[%d].pto_torque_command", index + 1);
+        gwb_set(v, GWB_VR_UNIT(index) + GWB_U_TORQUE_CMD, 'I', 0.0, "N.m",
+                "commanded PTO torque, added to the unit's PTO law (held over a step)");
+        return 1;
+    }
+    index -= GWB_NUNITS;
+#endif
     if (index < 6) {
         char d[160];
         snprintf(v->name, sizeof v->name, "force[%d]", index + 1);
@@ -227,6 +268,21 @@ static inline int gwb_real_var(int index, gwb_var *v)
         gwb_set(v, GWB_VR_UNIT(u) + GWB_UO_PREC + (unsigned)o, 'O', 0.0, uo_unit[o], uo_desc[o]);
         return 1;
     }
+    index -= GWB_NUNITS * (GWB_UO_END - GWB_UO_PREC);
+#ifdef GWB_BODY_PARITY
+    if (index < GWB_NUNITS) {
+        snprintf(v->name, sizeof v->name, "unit[%d].net_electrical_power", index + 1);
+        gwb_set(v, GWB_VR_UNIT(index) + GWB_UO_ELEC, 'O', 0.0, "W",
+                "generator output - spin-motor input (gw_body_sim_get_power; 0 for units >= n_units)");
+        return 1;
+    }
+    index -= GWB_NUNITS;
+    if (index == 0) {
+        snprintf(v->name, sizeof v->name, "net_electrical_power");
+        gwb_set(v, GWB_VR_NET_ELEC, 'O', 0.0, "W", "net electrical power of the vehicle, all units");
+        return 1;
+    }
+#endif
     return 0;
 }
 

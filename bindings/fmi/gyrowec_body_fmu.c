@@ -316,6 +316,30 @@ static fmi2Status build_sim(fmu *m)
         snprintf(what, sizeof what, "unit[%d] PTO law", u + 1);
         CHECK_GW(gw_body_sim_set_pto_law(SIM(m), (size_t)u, &law[u]), what);
     }
+#ifdef GWB_BODY_PARITY
+    /* v0.3 body parity: per-unit losses, end stop and commanded torque */
+    for (u = 0; u < (int)nu; ++u) {
+        const double *q = &r[GWB_VR_UNIT(u)];
+        gw_sim_loss_params loss;
+        gw_real k0 = 0;
+        char what[96];
+        gw_sim_loss_params_init(&loss);
+        loss.generator_efficiency = (gw_real)q[GWB_U_ETA_G];
+        loss.motor_efficiency = (gw_real)q[GWB_U_ETA_M];
+        loss.bearing_viscous = (gw_real)q[GWB_U_BEAR_V];
+        loss.bearing_coulomb = (gw_real)q[GWB_U_BEAR_C];
+        loss.coulomb_smoothing = (gw_real)q[GWB_U_COUL_W];
+        snprintf(what, sizeof what, "unit[%d] losses (generator_efficiency, motor_efficiency, bearing_*)", u + 1);
+        CHECK_GW(gw_body_sim_set_losses(SIM(m), (size_t)u, &loss), what);
+        CHECK_GW(gw_body_sim_get_endstop(SIM(m), (size_t)u, &k0, NULL, NULL, NULL), "gw_body_sim_get_endstop");
+        snprintf(what, sizeof what, "unit[%d] end stop (endstop_stiffness, endstop_damping)", u + 1);
+        CHECK_GW(gw_body_sim_set_endstop(SIM(m), (size_t)u, q[GWB_U_STOP_K] != 0.0 ? (gw_real)q[GWB_U_STOP_K] : k0,
+                                         (gw_real)q[GWB_U_STOP_B]),
+                 what);
+        snprintf(what, sizeof what, "unit[%d].pto_torque_command", u + 1);
+        CHECK_GW(gw_body_sim_set_pto_torque(SIM(m), (size_t)u, (gw_real)q[GWB_U_TORQUE_CMD]), what);
+    }
+#endif
     {
         gw_real f[6];
         for (i = 0; i < 6; ++i) f[i] = (gw_real)r[GWB_VR_FORCE + (unsigned)i];
@@ -372,10 +396,31 @@ FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[
     for (i = 0; i < nvr; ++i) {
         if (kind_of(m, vr[i]) == 'O') {
             if (!have_row) {
-                gw_status st = gw_body_sim_sample(SIM(m), GW_BODY_MASK_ALL, row);
+                size_t ncol = 0;
+                gw_status st = gw_body_sim_row_width(SIM(m), GW_BODY_MASK_ALL, &ncol);
+                if (st != GW_OK || ncol > MAX_ROW) return FAIL(m, "outputs: row of %zu channels", ncol);
+                st = gw_body_sim_sample(SIM(m), GW_BODY_MASK_ALL, row);
                 if (st != GW_OK) return FAIL(m, "outputs: %s", gw_status_name(st));
                 have_row = 1;
             }
+#ifdef GWB_BODY_PARITY
+            if (vr[i] == GWB_VR_NET_ELEC || (vr[i] >= 1000u && (vr[i] - 1000u) % 100u == GWB_UO_ELEC)) {
+                const int total = vr[i] == GWB_VR_NET_ELEC;
+                size_t u = total ? (size_t)m->p.n_units : (vr[i] - 1000u) / 100u;
+                gw_sim_power pw;
+                gw_status st;
+                memset(&pw, 0, sizeof pw);
+                pw.struct_size = sizeof pw;
+                if (!total && u >= (size_t)m->p.n_units) { /* unit not fitted */
+                    value[i] = 0.0;
+                    continue;
+                }
+                st = gw_body_sim_get_power(SIM(m), u, &pw);
+                if (st != GW_OK) return FAIL(m, "outputs: gw_body_sim_get_power: %s", gw_status_name(st));
+                value[i] = pw.net_electrical_power;
+                continue;
+            }
+#endif
             value[i] = output_of(m, row, vr[i]);
         } else {
             value[i] = m->p.real[vr[i]];
@@ -392,6 +437,16 @@ static fmi2Status push_force(fmu *m)
     for (i = 0; i < 6; ++i) f[i] = (gw_real)m->p.real[GWB_VR_FORCE + (unsigned)i];
     st = gw_body_sim_set_force(SIM(m), f);
     if (st != GW_OK) return FAIL(m, "force: %s (%s)", gw_status_name(st), gw_strerror(st));
+#ifdef GWB_BODY_PARITY
+    {
+        size_t u;
+        for (u = 0; u < (size_t)m->p.n_units; ++u) {
+            st = gw_body_sim_set_pto_torque(SIM(m), u, (gw_real)m->p.real[GWB_VR_UNIT(u) + GWB_U_TORQUE_CMD]);
+            if (st != GW_OK)
+                return FAIL(m, "unit[%zu].pto_torque_command: %s (%s)", u + 1, gw_status_name(st), gw_strerror(st));
+        }
+    }
+#endif
     return fmi2OK;
 }
 

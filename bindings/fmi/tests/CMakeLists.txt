@@ -42,6 +42,7 @@ set_tests_properties(fmi_body_unpack PROPERTIES FIXTURES_SETUP gw_body_fmu LABEL
 add_executable(test_fmi_body_import test_fmi_body_import.c)
 target_compile_options(test_fmi_body_import PRIVATE ${GW_WARNINGS})
 target_include_directories(test_fmi_body_import PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_compile_definitions(test_fmi_body_import PRIVATE ${GW_BODY_FMU_DEFS})
 target_link_libraries(test_fmi_body_import PRIVATE gw_test_support gyrowec_static ${CMAKE_DL_LIBS} m)
 target_link_options(test_fmi_body_import PRIVATE
   "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")

@@ -103,7 +103,8 @@ typedef struct refcase {
     gw_gyro_model model2; /* model of unit 2 */
 } refcase;
 
-static gw_body_sim *ref_sim(const refcase *rc)
+/* limit2: precession limit of unit 2 [rad] (0: none) */
+static gw_body_sim *ref_sim_limit(const refcase *rc, double limit2)
 {
     gw_sim_params sp;
     gw_body_params body;
@@ -123,6 +124,7 @@ static gw_body_sim *ref_sim(const refcase *rc)
     }
     for (size_t u = 0; u < 2; ++u) {
         gwt_gyro(&gyro[u], u == 1 ? rc->model2 : GW_GYRO_FULL, GW_SPIN_HELD);
+        if (u == 1 && limit2 > 0) gyro[u].precession_limit = (gw_real)limit2;
         gw_pto_params_init(&pto[u]);
         pto[u].stiffness = (gw_real)57.02;
         pto[u].damping = (gw_real)40.0;
@@ -142,6 +144,8 @@ static gw_body_sim *ref_sim(const refcase *rc)
 }
 
 /* the FMU of the same case (defaults + what refcase changes) */
+static gw_body_sim *ref_sim(const refcase *rc) { return ref_sim_limit(rc, 0.0); }
+
 static fmi2Component fmu_case(const char *name, const refcase *rc)
 {
     fmi2Component c = make(name);
@@ -629,6 +633,72 @@ static void body_radiation_file_must_be_regular(void **state)
     assert_int_equal(rmdir(res), 0);
 }
 
+#ifdef GWB_BODY_PARITY
+/* v0.3 body parity through the FMU (API.md "v0.3 additions"): unit 1 with
+ * losses, unit 2 with an end stop at 0.3 rad of other constants and a
+ * commanded PTO torque equal gw_body_sim told the same through the C API,
+ * bit for bit, including the electrical power per unit and of the vehicle */
+static void unit_losses_endstop_torque_equal_gw_body_sim(void **state)
+{
+    (void)state;
+    const refcase rc = {GW_DOF_ALL, 2, 1, {0.1, 0.2, 0.3}, GW_GYRO_FULL};
+    fmi2Component c = make("parity");
+    gw_body_sim *s = ref_sim_limit(&rc, 0.3);
+    const unsigned u0 = GWB_VR_UNIT(0), u1 = GWB_VR_UNIT(1);
+    const fmi2ValueReference vr[7] = {u0 + GWB_U_ETA_G, u0 + GWB_U_BEAR_V, u0 + GWB_U_BEAR_C, u1 + GWB_U_LIMIT,
+                                      u1 + GWB_U_STOP_K, u1 + GWB_U_STOP_B, u1 + GWB_U_TORQUE_CMD};
+    const double val[7] = {0.9, 0.002, 0.05, 0.3, 5.0e4, 0.5, 3.0};
+    const fmi2ValueReference ve[3] = {u0 + GWB_UO_ELEC, u1 + GWB_UO_ELEC, GWB_VR_NET_ELEC};
+    gw_sim_loss_params loss;
+    double fo[NOUT], ro[NOUT], e[3], t = 0;
+    {
+        const fmi2ValueReference vi[3] = {0, 1, GWB_VR_INT_MODEL + 1};
+        const fmi2Integer iv[3] = {(fmi2Integer)rc.mask, (fmi2Integer)rc.nu, (fmi2Integer)rc.model2};
+        const fmi2ValueReference vs = 0;
+        const fmi2String file = "radiation_body_test.csv";
+        gw_real R[9];
+        fmi2ValueReference vm[9];
+        double v[9];
+        assert_int_equal(A.SetInteger(c, vi, 3, iv), fmi2OK);
+        assert_int_equal(A.SetString(c, &vs, 1, &file), fmi2OK);
+        gwt_mount(R, rc.mount2[0], rc.mount2[1], rc.mount2[2]);
+        for (unsigned i = 0; i < 9; ++i) {
+            vm[i] = u1 + GWB_U_MOUNT + i;
+            v[i] = R[i];
+        }
+        assert_int_equal(A.SetReal(c, vm, 9, v), fmi2OK);
+    }
+    assert_int_equal(A.SetReal(c, vr, 7, val), fmi2OK);
+    start(c);
+    gw_assert_ok(gw_sim_loss_params_init(&loss));
+    loss.generator_efficiency = (gw_real)0.9;
+    loss.bearing_viscous = (gw_real)0.002;
+    loss.bearing_coulomb = (gw_real)0.05;
+    gw_assert_ok(gw_body_sim_set_losses(s, 0, &loss));
+    gw_assert_ok(gw_body_sim_set_endstop(s, 1, (gw_real)5.0e4, (gw_real)0.5));
+    gw_assert_ok(gw_body_sim_set_pto_torque(s, 1, (gw_real)3.0));
+    for (int k = 0; k < 400; ++k) {
+        GWT_OUT(gw_sim_power, pw);
+        assert_int_equal(A.DoStep(c, t, 0.01, fmi2True), fmi2OK);
+        t += 0.01;
+        gw_assert_ok(gw_body_sim_step(s, 1));
+        assert_int_equal(A.GetReal(c, OUT_VR, NOUT, fo), fmi2OK);
+        ref_outputs(s, rc.nu, ro);
+        assert_same(fo, ro, NOUT, t);
+        assert_int_equal(A.GetReal(c, ve, 3, e), fmi2OK);
+        for (size_t u = 0; u <= 2; ++u) {
+            gw_assert_ok(gw_body_sim_get_power(s, u, &pw));
+            assert_memory_equal(&e[u], &(double){pw.net_electrical_power}, sizeof(double));
+        }
+    }
+    assert_true(fo[19] > 0); /* endstop_loss: unit 2 hit its stop */
+    assert_true(fo[20] > 0); /* friction_loss of unit 1's bearings */
+    gw_body_sim_free(s);
+    A.FreeInstance(c);
+    assert_int_equal(log_bad_format, 0);
+}
+#endif
+
 int main(void)
 {
     out_refs();
@@ -642,6 +712,9 @@ int main(void)
         cmocka_unit_test(unit_pto_law_equals_gw_body_sim),
         cmocka_unit_test(body_state_modes_parameters_and_integrity),
         cmocka_unit_test(body_radiation_file_must_be_regular),
+#ifdef GWB_BODY_PARITY
+        cmocka_unit_test(unit_losses_endstop_torque_equal_gw_body_sim),
+#endif
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     dlclose(A.dl);
