@@ -24,7 +24,9 @@
  *         radiation.A (n x n), .B (n x 6), .C (6 x n) or []), p.units
  *         (struct array, 0..4 units: the gyro fields of 'simulate', mount
  *         (3 x 3 R_u: columns precession axis, second axis, spin axis in
- *         hull axes; default eye(3)), pto (as 'simulate')), p.wave (omega
+ *         hull axes; default eye(3)), pto (as 'simulate'); with a library
+ *         of the v0.3 body parity (built with GWB_BODY_PARITY) also losses,
+ *         endstop (as 'simulate') and pto_torque [N m]), p.wave (omega
  *         n x 1, amplitude n x 6, phase n x 6) or [], p.force (6 constant
  *         generalised forces, N / N m).
  *         out: t, x, v (rows x 6), precession, precession_rate, spin_rate,
@@ -525,9 +527,42 @@ static void simulate_body(int nlhs, mxArray *plhs[], int nrhs, const mxArray *pr
         note(c, "p.body: mass + a_inf positive definite and symmetric on the active DOFs, finite matrices");
         fail(c, "gw_body_sim_create", st);
     }
-    for (u = 0; u < nu; ++u)
+    for (u = 0; u < nu; ++u) {
+        const mxArray *ls = mxGetField(us, u, "losses"), *es = mxGetField(us, u, "endstop"),
+                      *tq = mxGetField(us, u, "pto_torque");
+        if (ls && mxIsEmpty(ls)) ls = NULL;
+        if (es && mxIsEmpty(es)) es = NULL;
+        if (tq && mxIsEmpty(tq)) tq = NULL;
         if (units[u].pto && (st = gw_body_sim_set_pto_law(c->body, u, &law[u])) != GW_OK)
             fail(c, "gw_body_sim_set_pto_law (p.units(k).pto)", st);
+#ifdef GWB_BODY_PARITY
+        /* v0.3 body parity (API.md): per-unit losses, end stop, commanded torque */
+        {
+            gw_sim_loss_params loss;
+            if (losses_of(c, ls, &loss) && (st = gw_body_sim_set_losses(c->body, u, &loss)) != GW_OK) {
+                note(c, "p.units(%zu).losses: efficiencies in (0, 1], frictions >= 0, coulomb_smoothing > 0", u + 1);
+                fail(c, "gw_body_sim_set_losses", st);
+            }
+            if (es) {
+                gw_real k0 = 0, b0 = 0;
+                (void)gw_body_sim_get_endstop(c->body, u, &k0, &b0, NULL, NULL);
+                st = gw_body_sim_set_endstop(c->body, u, field(c, es, "stiffness", k0), field(c, es, "damping", b0));
+                if (st != GW_OK) {
+                    note(c, "p.units(%zu).endstop: stiffness > 0, damping >= 0", u + 1);
+                    fail(c, "gw_body_sim_set_endstop", st);
+                }
+            }
+            if (tq) {
+                double v = *doubles(c, tq, 1, "p.units(k).pto_torque (a scalar)");
+                if ((st = gw_body_sim_set_pto_torque(c->body, u, v)) != GW_OK) fail(c, "gw_body_sim_set_pto_torque", st);
+            }
+        }
+#else
+        if (ls || es || tq)
+            usage(c, "p.units(k).losses, .endstop and .pto_torque need a gyrowec with the v0.3 body parity "
+                     "(gw_body_sim_set_losses); this one has none");
+#endif
+    }
     if (sub(p, "force")) {
         const double *v = doubles(c, sub(p, "force"), 6, "p.force (6 values)");
         for (i = 0; i < 6; ++i) f[i] = v[i];

@@ -144,6 +144,16 @@ function test_gyrowec()
   assert(rel(ob.pto_energy, o3.pto_energy) < 1e-11);
   assert(all(all(ob.x(:, [1 2 3 4 6]) == 0)));
   printf('body (pitch mask) vs pitch-only: pitch %.2g, precession %.2g relative\n', rel(ob.x(:, 5), o3.pitch), rel(ob.precession, o3.precession));
+  % per-unit bearing losses (a library with the v0.3 body parity; else a clear usage error)
+  bl = b;
+  bl.units.losses = struct('bearing_viscous', 0.002, 'bearing_coulomb', 0.05);
+  try
+    ol = gyrowec_mex('simulate_body', bl, 10, 1);
+    assert(ol.friction_loss(end) > 0 && ob.friction_loss(1001) == 0);
+    assert(ol.motor_work(end) > ob.motor_work(1001));
+  catch err
+    assert(strcmp(err.identifier, 'gyrowec:usage') && ~isempty(strfind(err.message, 'v0.3 body parity')), err.message);
+  end
   b.units.pto.damping = -1;
   b.units.pto.reactive = 0;
   try
