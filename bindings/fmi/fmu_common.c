@@ -175,6 +175,60 @@ FILE *gwi_fmu_open_resource(gwi_fmu_core *m, const char *what, const char *name,
     return f;
 }
 
+fmi2Status gwi_fmu_read_table(gwi_fmu_core *m, const char *name, const gwi_fmu_table *t)
+{
+    char path[1400], line[16384];
+    FILE *f = gwi_fmu_open_resource(m, t->what, name, path, sizeof path);
+    size_t row = 0, n = 0, lineno = 0, total = 0;
+    int have_order = 0;
+    fmi2Status st = fmi2OK;
+    if (!f) return fmi2Error;
+    while (st == fmi2OK && fgets(line, sizeof line, f)) {
+        char *p = line;
+        double v;
+        size_t k = 0, want;
+        int got;
+        ++lineno;
+        while (*p == ' ' || *p == '\t') ++p;
+        if (*p == '#' || *p == '\n' || *p == '\r' || *p == 0) continue;
+        if (!have_order) {
+            double extra;
+            got = gwi_fmu_next_number(&p, &v);
+            if (got != 1 || !(v >= (double)t->order_min) || v > (double)t->order_max || v != floor(v) ||
+                gwi_fmu_next_number(&p, &extra) != 0) {
+                st = GWI_FAIL(m, "%s:%zu: expected the order (an integer %zu..%zu)", path, lineno, t->order_min,
+                              t->order_max);
+                break;
+            }
+            n = (size_t)v;
+            total = t->nrows(n);
+            if (!t->begin(t->ctx, n)) {
+                st = GWI_FAIL(m, "%s: out of memory (order %zu)", t->what, n);
+                break;
+            }
+            have_order = 1;
+            continue;
+        }
+        if (row >= total) {
+            st = GWI_FAIL(m, "%s:%zu: more rows than order %zu needs (%s)", path, lineno, n, t->layout);
+            break;
+        }
+        want = t->cols(row, n);
+        while ((got = gwi_fmu_next_number(&p, &v)) == 1) {
+            if (k >= want || !isfinite(v)) break;
+            t->put(t->ctx, row, k, v);
+            ++k;
+        }
+        if (got == 1) st = GWI_FAIL(m, "%s:%zu: expected %zu finite values", path, lineno, want);
+        else if (got < 0 || k != want) st = GWI_FAIL(m, "%s:%zu: expected %zu values", path, lineno, want);
+        ++row;
+    }
+    fclose(f);
+    if (st == fmi2OK && (!have_order || row != total))
+        st = GWI_FAIL(m, "%s: incomplete (the order, then %s)", path, t->layout);
+    return st;
+}
+
 /* ---- life cycle ------------------------------------------------------------------------- */
 
 FMI2_EXPORT const char *fmi2GetTypesPlatform(void) { return "default"; }
@@ -310,6 +364,40 @@ FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c)
     m->ops->defaults(m);
     m->start_time = 0;
     m->state = GWI_ST_INSTANTIATED;
+    return fmi2OK;
+}
+
+/* ---- String variables (the models' buffers) ---------------------------------------------- */
+
+FMI2_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                                     fmi2String value[])
+{
+    gwi_fmu_core *m = gwi_fmu_get(c);
+    size_t i;
+    if (!m) return fmi2Error;
+    if (nvr > 0 && (!vr || !value)) return GWI_FAIL(m, "fmi2GetString: NULL arrays");
+    for (i = 0; i < nvr; ++i)
+        if (!m->ops->string_slot(m, vr[i])) return GWI_FAIL(m, "fmi2GetString: unknown value reference %u", vr[i]);
+    for (i = 0; i < nvr; ++i) value[i] = m->ops->string_slot(m, vr[i]);
+    return fmi2OK;
+}
+
+FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                                     const fmi2String value[])
+{
+    gwi_fmu_core *m = gwi_fmu_get(c);
+    size_t i;
+    if (!m) return fmi2Error;
+    if (nvr > 0 && (!vr || !value)) return GWI_FAIL(m, "fmi2SetString: NULL arrays");
+    if (!gwi_fmu_params_writable(m)) return gwi_fmu_wrong_state(m, "fmi2SetString (parameters)");
+    for (i = 0; i < nvr; ++i) {
+        if (!m->ops->string_slot(m, vr[i])) return GWI_FAIL(m, "fmi2SetString: unknown value reference %u", vr[i]);
+        if (!value[i] || strlen(value[i]) >= GWI_FMU_STRING_MAX)
+            return GWI_FAIL(m, "fmi2SetString: value of reference %u NULL or longer than %d bytes", vr[i],
+                            GWI_FMU_STRING_MAX - 1);
+    }
+    for (i = 0; i < nvr; ++i) snprintf(m->ops->string_slot(m, vr[i]), GWI_FMU_STRING_MAX, "%s", value[i]);
+    gwi_fmu_free_sim(m); /* a provisional simulator of initialisation mode */
     return fmi2OK;
 }
 

@@ -64,7 +64,12 @@ typedef struct gwi_fmu_ops {
     int (*params_differ)(const gwi_fmu_core *m, const void *b, char *what, size_t cap);
     /* 1 when parameter block p holds a value m's setters would refuse, the reason in why[cap] */
     int (*params_invalid)(const gwi_fmu_core *m, const void *p, char *why, size_t cap);
+    /* the GWI_FMU_STRING_MAX-byte buffer of String reference vr, NULL if unknown */
+    char *(*string_slot)(gwi_fmu_core *m, fmi2ValueReference vr);
 } gwi_fmu_ops;
+
+/* bytes of a String parameter's buffer (terminating NUL included) */
+#define GWI_FMU_STRING_MAX 256
 
 /* The model-independent part of an FMU instance (first member of each FMU's struct). */
 struct gwi_fmu_core {
@@ -116,6 +121,25 @@ int gwi_fmu_next_number(char **pp, double *v);
  * name (no '/', no ".."). NULL (logged, "what" first) on failure; *path
  * receives the full path. */
 FILE *gwi_fmu_open_resource(gwi_fmu_core *m, const char *what, const char *name, char *path, size_t path_cap);
+
+/* A numeric table in resources/<name> (the radiation CSVs): '#' comments
+ * and blank lines ignored; a line with the order n (an integer
+ * order_min..order_max), then nrows(n) rows of cols(row, n) finite values
+ * each (commas, blanks or tabs between). begin(ctx, n) is called once the
+ * order is read (0: out of memory, logged by the core), put(ctx, row, k, v)
+ * for every value. On failure (logged with the file and line) the model
+ * releases what begin made. */
+typedef struct gwi_fmu_table {
+    const char *what;      /* variable name for messages, e.g. "radiation_file" */
+    const char *layout;    /* the rows for messages, e.g. "n rows of A, B, C" */
+    size_t order_min, order_max;
+    size_t (*nrows)(size_t n);
+    size_t (*cols)(size_t row, size_t n);
+    int (*begin)(void *ctx, size_t n);
+    void (*put)(void *ctx, size_t row, size_t k, double v);
+    void *ctx;
+} gwi_fmu_table;
+fmi2Status gwi_fmu_read_table(gwi_fmu_core *m, const char *name, const gwi_fmu_table *t);
 
 /* FMU state: one block that is its own serialised form (native byte order):
  *   0 u32 magic "FMUS", 4 u32 version (2), 8 u64 total bytes, 16 f64 start

@@ -44,7 +44,7 @@ typedef struct params {
     double real[GWB_NREAL];
     int dof_mask, n_units, model[GW_MAX_UNITS], spin_mode[GW_MAX_UNITS], spring[GW_MAX_UNITS];
     int reactive[GW_MAX_UNITS];
-    char radiation_file[256];
+    char radiation_file[GWI_FMU_STRING_MAX];
 } params;
 
 typedef struct fmu {
@@ -100,71 +100,41 @@ static void rad_free(fmu *m, radbuf *r)
     r->a = r->b = r->c = NULL;
 }
 
+static size_t rad_rows(size_t n) { return 2 * n + 6; }
+static size_t rad_cols(size_t row, size_t n) { return row < n ? n : row < 2 * n ? 6 : n; }
+typedef struct radctx {
+    fmu *m;
+    radbuf *r;
+} radctx;
+static int rad_begin(void *ctx, size_t n)
+{
+    radctx *x = (radctx *)ctx;
+    radbuf *r = x->r;
+    r->a = (gw_real *)x->m->core.cb.allocateMemory(n * n + 12 * n, sizeof(gw_real));
+    if (!r->a) return 0;
+    r->b = r->a + n * n;
+    r->c = r->b + 6 * n;
+    r->order = n;
+    return 1;
+}
+static void rad_put(void *ctx, size_t row, size_t k, double v)
+{
+    radbuf *r = ((radctx *)ctx)->r;
+    size_t n = r->order;
+    if (row < n) r->a[row * n + k] = (gw_real)v;
+    else if (row < 2 * n) r->b[(row - n) * 6 + k] = (gw_real)v;
+    else r->c[(row - 2 * n) * n + k] = (gw_real)v;
+}
+
 static fmi2Status read_radiation_csv(fmu *m, radbuf *r)
 {
-    char path[1400], line[16384];
-    FILE *f;
-    size_t row = 0, n = 0, lineno = 0;
-    int have_order = 0;
+    radctx x = {m, r};
+    const gwi_fmu_table t = {"radiation_file", "n rows of A, n rows of B (6 values), 6 rows of C",
+                             1, GW_BODY_MAX_RAD_ORDER, rad_rows, rad_cols, rad_begin, rad_put, &x};
     memset(r, 0, sizeof *r);
-    f = gwi_fmu_open_resource(&m->core, "radiation_file", m->p.radiation_file, path, sizeof path);
-    if (!f) return fmi2Error;
-    while (fgets(line, sizeof line, f)) {
-        char *p = line;
-        double v;
-        size_t k = 0, want;
-        int got;
-        ++lineno;
-        while (*p == ' ' || *p == '\t') ++p;
-        if (*p == '#' || *p == '\n' || *p == '\r' || *p == 0) continue;
-        if (!have_order) {
-            double extra;
-            got = gwi_fmu_next_number(&p, &v);
-            if (got != 1 || !(v >= 1) || v > GW_BODY_MAX_RAD_ORDER || v != floor(v) ||
-                gwi_fmu_next_number(&p, &extra) != 0) {
-                fclose(f);
-                return FAIL(m, "%s:%zu: expected the order (an integer 1..%d)", path, lineno, GW_BODY_MAX_RAD_ORDER);
-            }
-            n = (size_t)v;
-            r->a = (gw_real *)m->core.cb.allocateMemory(n * n + 12 * n, sizeof(gw_real));
-            if (!r->a) {
-                fclose(f);
-                return FAIL(m, "radiation_file: out of memory (order %zu)", n);
-            }
-            r->b = r->a + n * n;
-            r->c = r->b + 6 * n;
-            r->order = n;
-            have_order = 1;
-            continue;
-        }
-        if (row >= 2 * n + 6) {
-            fclose(f);
-            rad_free(m, r);
-            return FAIL(m, "%s:%zu: more rows than order %zu needs (A, B, C)", path, lineno, n);
-        }
-        want = (row < n) ? n : (row < 2 * n) ? 6 : n;
-        while ((got = gwi_fmu_next_number(&p, &v)) == 1) {
-            if (k >= want || !isfinite(v)) {
-                fclose(f);
-                rad_free(m, r);
-                return FAIL(m, "%s:%zu: expected %zu finite values", path, lineno, want);
-            }
-            if (row < n) r->a[row * n + k] = (gw_real)v;
-            else if (row < 2 * n) r->b[(row - n) * 6 + k] = (gw_real)v;
-            else r->c[(row - 2 * n) * n + k] = (gw_real)v;
-            ++k;
-        }
-        if (got < 0 || k != want) {
-            fclose(f);
-            rad_free(m, r);
-            return FAIL(m, "%s:%zu: expected %zu values", path, lineno, want);
-        }
-        ++row;
-    }
-    fclose(f);
-    if (!have_order || row != 2 * n + 6) {
+    if (gwi_fmu_read_table(&m->core, m->p.radiation_file, &t) != fmi2OK) {
         rad_free(m, r);
-        return FAIL(m, "%s: incomplete (order, then %zu rows of A, %zu of B, 6 of C)", path, n, n);
+        return fmi2Error;
     }
     return fmi2OK;
 }
@@ -557,37 +527,6 @@ FMI2_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference 
     return fmi2OK;
 }
 
-FMI2_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
-                                     fmi2String value[])
-{
-    fmu *m = get(c);
-    size_t i;
-    if (!m) return fmi2Error;
-    if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2GetString: NULL arrays");
-    for (i = 0; i < nvr; ++i)
-        if (vr[i] != 0) return FAIL(m, "fmi2GetString: unknown value reference %u", vr[i]);
-    for (i = 0; i < nvr; ++i) value[i] = m->p.radiation_file;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
-                                     const fmi2String value[])
-{
-    fmu *m = get(c);
-    size_t i;
-    if (!m) return fmi2Error;
-    if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2SetString: NULL arrays");
-    if (!params_writable(m)) return wrong_state(m, "fmi2SetString (parameters)");
-    for (i = 0; i < nvr; ++i) {
-        if (vr[i] != 0) return FAIL(m, "fmi2SetString: unknown value reference %u", vr[i]);
-        if (!value[i] || strlen(value[i]) >= sizeof m->p.radiation_file)
-            return FAIL(m, "fmi2SetString: radiation_file NULL or too long");
-    }
-    for (i = 0; i < nvr; ++i) snprintf(m->p.radiation_file, sizeof m->p.radiation_file, "%s", value[i]);
-    free_sim(m);
-    return fmi2OK;
-}
-
 /* ---- the model's operations for the FMU core (fmu_common.h) ------------------------------- */
 
 static void op_defaults(gwi_fmu_core *c) { defaults((fmu *)c); }
@@ -675,8 +614,13 @@ static int op_params_invalid(const gwi_fmu_core *c, const void *pp, char *why, s
     return 0;
 }
 
+static char *op_string_slot(gwi_fmu_core *c, fmi2ValueReference vr)
+{
+    return vr == 0 ? ((fmu *)c)->p.radiation_file : NULL;
+}
+
 const gwi_fmu_ops gwi_fmu_model = {
     MODEL, GW_FMU_GUID, FMU_MAGIC, sizeof(fmu), offsetof(fmu, p), sizeof(params),
     op_defaults, op_build, op_push_inputs, op_dt, op_sim_time, op_step,
-    op_state_size, op_save, op_restore, op_params_differ, op_params_invalid,
+    op_state_size, op_save, op_restore, op_params_differ, op_params_invalid, op_string_slot,
 };

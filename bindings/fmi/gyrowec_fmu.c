@@ -57,7 +57,7 @@ typedef struct params {
     double rad_a[GW_FMU_RAD_MAX * GW_FMU_RAD_MAX], rad_b[GW_FMU_RAD_MAX], rad_c[GW_FMU_RAD_MAX];
     int order, model, spin_mode, spring; /* Integer references 0..3 */
     int with_gyro, reactive;             /* Boolean references 0..1 */
-    char radiation_file[256];
+    char radiation_file[GWI_FMU_STRING_MAX];
 } params;
 
 typedef struct fmu {
@@ -120,61 +120,31 @@ static fmu *get(fmi2Component c) { return (fmu *)gwi_fmu_get(c); }
 
 /* ---- resources and the radiation CSV ------------------------------------------------ */
 
-/* Radiation CSV: '#' comments and blank lines ignored; then a line with the
- * order n, n lines of A (n values each), one line of B, one line of C. */
+/* Radiation CSV (fmu_common.h table): the order n (0..16), n rows of A (n
+ * values each), one row of B, one row of C. */
+static size_t rad_rows(size_t n) { return n + 2; }
+static size_t rad_cols(size_t row, size_t n) { (void)row; return n; }
+static int rad_begin(void *ctx, size_t n)
+{
+    gw_radiation *r = (gw_radiation *)ctx;
+    memset(r, 0, sizeof *r);
+    r->order = n;
+    return 1;
+}
+static void rad_put(void *ctx, size_t row, size_t k, double v)
+{
+    gw_radiation *r = (gw_radiation *)ctx;
+    size_t n = r->order;
+    if (row < n) r->a[row * n + k] = (gw_real)v;
+    else if (row == n) r->b[k] = (gw_real)v;
+    else r->c[k] = (gw_real)v;
+}
+
 static fmi2Status read_radiation_csv(fmu *m, gw_radiation *r)
 {
-    char path[1400], line[4096];
-    FILE *f;
-    int row = -1, lineno = 0;
-    size_t n = 0;
-    f = gwi_fmu_open_resource(&m->core, "radiation_file", m->p.radiation_file, path, sizeof path);
-    if (!f) return fmi2Error;
-    memset(r, 0, sizeof *r);
-    while (fgets(line, sizeof line, f)) {
-        char *p = line;
-        double v;
-        size_t k = 0;
-        int got;
-        ++lineno;
-        while (*p == ' ' || *p == '\t') ++p;
-        if (*p == '#' || *p == '\n' || *p == '\r' || *p == 0) continue;
-        if (row == -1) {
-            double extra;
-            got = gwi_fmu_next_number(&p, &v);
-            if (got != 1 || !(v >= 0) || v > GW_MAX_RAD_ORDER || v != floor(v) || gwi_fmu_next_number(&p, &extra) != 0) {
-                fclose(f);
-                return FAIL(m, "%s:%d: expected the order (an integer 0..%d)", path, lineno, GW_MAX_RAD_ORDER);
-            }
-            n = (size_t)v;
-            r->order = n;
-            row = 0;
-            continue;
-        }
-        if ((size_t)row >= n + 2) {
-            fclose(f);
-            return FAIL(m, "%s:%d: more rows than order %zu needs (A, B, C)", path, lineno, n);
-        }
-        while ((got = gwi_fmu_next_number(&p, &v)) == 1) {
-            if (k >= n || !isfinite(v)) {
-                fclose(f);
-                return FAIL(m, "%s:%d: expected %zu finite values", path, lineno, n);
-            }
-            if ((size_t)row < n) r->a[(size_t)row * n + k] = (gw_real)v;
-            else if ((size_t)row == n) r->b[k] = (gw_real)v;
-            else r->c[k] = (gw_real)v;
-            ++k;
-        }
-        if (got < 0 || k != n) {
-            fclose(f);
-            return FAIL(m, "%s:%d: expected %zu values", path, lineno, n);
-        }
-        ++row;
-    }
-    fclose(f);
-    if (row == -1 || (size_t)row != n + 2)
-        return FAIL(m, "%s: incomplete (order, then %zu rows of A, B and C)", path, n);
-    return fmi2OK;
+    const gwi_fmu_table t = {"radiation_file", "n rows of A, a row of B, a row of C", 0, GW_MAX_RAD_ORDER,
+                             rad_rows, rad_cols, rad_begin, rad_put, r};
+    return gwi_fmu_read_table(&m->core, m->p.radiation_file, &t);
 }
 
 /* ---- building the simulator ------------------------------------------------------------ */
@@ -518,37 +488,6 @@ FMI2_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference 
     return fmi2OK;
 }
 
-FMI2_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
-                                     fmi2String value[])
-{
-    fmu *m = get(c);
-    size_t i;
-    if (!m) return fmi2Error;
-    if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2GetString: NULL arrays");
-    for (i = 0; i < nvr; ++i)
-        if (vr[i] != 0) return FAIL(m, "fmi2GetString: unknown value reference %u", vr[i]);
-    for (i = 0; i < nvr; ++i) value[i] = m->p.radiation_file;
-    return fmi2OK;
-}
-
-FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
-                                     const fmi2String value[])
-{
-    fmu *m = get(c);
-    size_t i;
-    if (!m) return fmi2Error;
-    if (nvr > 0 && (!vr || !value)) return FAIL(m, "fmi2SetString: NULL arrays");
-    if (!params_writable(m)) return wrong_state(m, "fmi2SetString (parameters)");
-    for (i = 0; i < nvr; ++i) {
-        if (vr[i] != 0) return FAIL(m, "fmi2SetString: unknown value reference %u", vr[i]);
-        if (!value[i] || strlen(value[i]) >= sizeof m->p.radiation_file)
-            return FAIL(m, "fmi2SetString: radiation_file NULL or too long");
-    }
-    for (i = 0; i < nvr; ++i) snprintf(m->p.radiation_file, sizeof m->p.radiation_file, "%s", value[i]);
-    free_sim(m);
-    return fmi2OK;
-}
-
 /* ---- the model's operations for the FMU core (fmu_common.h) ------------------------------- */
 
 static void op_defaults(gwi_fmu_core *c) { defaults(&((fmu *)c)->p); }
@@ -628,8 +567,13 @@ static int op_params_invalid(const gwi_fmu_core *c, const void *pp, char *why, s
     return 0;
 }
 
+static char *op_string_slot(gwi_fmu_core *c, fmi2ValueReference vr)
+{
+    return vr == 0 ? ((fmu *)c)->p.radiation_file : NULL;
+}
+
 const gwi_fmu_ops gwi_fmu_model = {
     MODEL, GW_FMU_GUID, FMU_MAGIC, sizeof(fmu), offsetof(fmu, p), sizeof(params),
     op_defaults, op_build, op_push_inputs, op_dt, op_sim_time, op_step,
-    op_state_size, op_save, op_restore, op_params_differ, op_params_invalid,
+    op_state_size, op_save, op_restore, op_params_differ, op_params_invalid, op_string_slot,
 };
