@@ -146,7 +146,8 @@ static gw_body_sim *ref_sim_limit(const refcase *rc, double limit2)
 /* the FMU of the same case (defaults + what refcase changes) */
 static gw_body_sim *ref_sim(const refcase *rc) { return ref_sim_limit(rc, 0.0); }
 
-static fmi2Component fmu_case(const char *name, const refcase *rc)
+/* an FMU instance with the parameters of rc, not yet initialised */
+static fmi2Component fmu_case_setup(const char *name, const refcase *rc)
 {
     fmi2Component c = make(name);
     const fmi2ValueReference vi[2] = {0, 1};
@@ -173,6 +174,12 @@ static fmi2Component fmu_case(const char *name, const refcase *rc)
         }
         assert_int_equal(A.SetReal(c, vr, 9, v), fmi2OK);
     }
+    return c;
+}
+
+static fmi2Component fmu_case(const char *name, const refcase *rc)
+{
+    fmi2Component c = fmu_case_setup(name, rc);
     start(c);
     return c;
 }
@@ -454,27 +461,10 @@ static void unit_pto_law_equals_gw_body_sim(void **state)
                                       u1 + GWB_U_PTO_INV_SPAN, u1 + GWB_U_PTO_GAIN};
     const double val[6] = {-2.5, 700.0, 1500.0, 0.5, 1.0 / 0.4, 3.0};
     const fmi2ValueReference vspring = GWB_VR_INT_SPRING + 1, vreact = GWB_VR_BOOL_REACTIVE + 1;
-    fmi2Component c = make("law");
+    fmi2Component c = fmu_case_setup("law", &rc);
     gw_body_sim *s = ref_sim(&rc);
     gw_pto_law law;
     double fo[NOUT], ro[NOUT], t = 0;
-    {
-        const fmi2ValueReference vi[3] = {0, 1, GWB_VR_INT_MODEL + 1};
-        const fmi2Integer iv[3] = {(fmi2Integer)rc.mask, (fmi2Integer)rc.nu, (fmi2Integer)rc.model2};
-        const fmi2ValueReference vs = 0;
-        const fmi2String file = "radiation_body_test.csv";
-        gw_real R[9];
-        fmi2ValueReference vm[9];
-        double v[9];
-        assert_int_equal(A.SetInteger(c, vi, 3, iv), fmi2OK);
-        assert_int_equal(A.SetString(c, &vs, 1, &file), fmi2OK);
-        gwt_mount(R, rc.mount2[0], rc.mount2[1], rc.mount2[2]);
-        for (unsigned i = 0; i < 9; ++i) {
-            vm[i] = u1 + GWB_U_MOUNT + i;
-            v[i] = R[i];
-        }
-        assert_int_equal(A.SetReal(c, vm, 9, v), fmi2OK);
-    }
     assert_int_equal(A.SetReal(c, vr, 6, val), fmi2OK);
     assert_int_equal(A.SetInteger(c, &vspring, 1, &(fmi2Integer){1}), fmi2OK);
     assert_int_equal(A.SetupExperiment(c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
@@ -551,23 +541,8 @@ static void body_state_modes_parameters_and_integrity(void **state)
     }
     /* other PTO parameters in step mode: refused, named, the FMU unchanged */
     for (int k = 0; k < 3; ++k) {
-        fmi2Component d = make("other");
+        fmi2Component d = fmu_case_setup("other", &rc);
         double before[3 * NOUT], after[NOUT], td = 0;
-        const fmi2ValueReference vi[3] = {0, 1, GWB_VR_INT_MODEL + 1};
-        const fmi2Integer iv[3] = {(fmi2Integer)rc.mask, (fmi2Integer)rc.nu, (fmi2Integer)rc.model2};
-        const fmi2ValueReference vs = 0;
-        const fmi2String file = "radiation_body_test.csv";
-        gw_real R[9];
-        fmi2ValueReference vm[9];
-        double v[9];
-        assert_int_equal(A.SetInteger(d, vi, 3, iv), fmi2OK);
-        assert_int_equal(A.SetString(d, &vs, 1, &file), fmi2OK);
-        gwt_mount(R, rc.mount2[0], rc.mount2[1], rc.mount2[2]);
-        for (unsigned i = 0; i < 9; ++i) {
-            vm[i] = GWB_VR_UNIT(1) + GWB_U_MOUNT + i;
-            v[i] = R[i];
-        }
-        assert_int_equal(A.SetReal(d, vm, 9, v), fmi2OK);
         if (k == 0) assert_int_equal(A.SetReal(d, &vc, 1, &(double){39.0}), fmi2OK);
         if (k == 1) assert_int_equal(A.SetInteger(d, &vspring, 1, &(fmi2Integer){1}), fmi2OK);
         if (k == 2) assert_int_equal(A.SetBoolean(d, &vreact, 1, &(fmi2Boolean){fmi2True}), fmi2OK);
@@ -642,7 +617,7 @@ static void unit_losses_endstop_torque_equal_gw_body_sim(void **state)
 {
     (void)state;
     const refcase rc = {GW_DOF_ALL, 2, 1, {0.1, 0.2, 0.3}, GW_GYRO_FULL};
-    fmi2Component c = make("parity");
+    fmi2Component c = fmu_case_setup("parity", &rc);
     gw_body_sim *s = ref_sim_limit(&rc, 0.3);
     const unsigned u0 = GWB_VR_UNIT(0), u1 = GWB_VR_UNIT(1);
     const fmi2ValueReference vr[7] = {u0 + GWB_U_ETA_G, u0 + GWB_U_BEAR_V, u0 + GWB_U_BEAR_C, u1 + GWB_U_LIMIT,
@@ -651,23 +626,6 @@ static void unit_losses_endstop_torque_equal_gw_body_sim(void **state)
     const fmi2ValueReference ve[3] = {u0 + GWB_UO_ELEC, u1 + GWB_UO_ELEC, GWB_VR_NET_ELEC};
     gw_sim_loss_params loss;
     double fo[NOUT], ro[NOUT], e[3], t = 0;
-    {
-        const fmi2ValueReference vi[3] = {0, 1, GWB_VR_INT_MODEL + 1};
-        const fmi2Integer iv[3] = {(fmi2Integer)rc.mask, (fmi2Integer)rc.nu, (fmi2Integer)rc.model2};
-        const fmi2ValueReference vs = 0;
-        const fmi2String file = "radiation_body_test.csv";
-        gw_real R[9];
-        fmi2ValueReference vm[9];
-        double v[9];
-        assert_int_equal(A.SetInteger(c, vi, 3, iv), fmi2OK);
-        assert_int_equal(A.SetString(c, &vs, 1, &file), fmi2OK);
-        gwt_mount(R, rc.mount2[0], rc.mount2[1], rc.mount2[2]);
-        for (unsigned i = 0; i < 9; ++i) {
-            vm[i] = u1 + GWB_U_MOUNT + i;
-            v[i] = R[i];
-        }
-        assert_int_equal(A.SetReal(c, vm, 9, v), fmi2OK);
-    }
     assert_int_equal(A.SetReal(c, vr, 7, val), fmi2OK);
     start(c);
     gw_assert_ok(gw_sim_loss_params_init(&loss));
