@@ -244,6 +244,27 @@ static int losses_of(cleanup *c, const mxArray *l, gw_sim_loss_params *loss)
     return 1;
 }
 
+/* The common arguments of the simulate commands: (cmd, p, t_end, every);
+ * sp gets defaults and p.dt; *nsteps and *every the run. */
+static const mxArray *run_args(cleanup *c, int nlhs, int nrhs, const mxArray *prhs[], const char *cmd,
+                               gw_sim_params *sp, size_t *nsteps, size_t *every)
+{
+    char m[160];
+    double t_end, every_d;
+    snprintf(m, sizeof m, "out = gyrowec_mex('%s', p, t_end, every)", cmd);
+    if (nrhs != 4 || !mxIsStruct(prhs[1])) usage(c, m);
+    if (nlhs > 1) usage(c, "the simulate commands return one struct");
+    t_end = mxGetScalar(prhs[2]);
+    every_d = mxGetScalar(prhs[3]);
+    if (!(every_d >= 1) || every_d != floor(every_d) || every_d > 1e12) usage(c, "every: a whole number >= 1");
+    *every = (size_t)every_d;
+    gw_sim_params_init(sp);
+    sp->dt = field(c, prhs[1], "dt", sp->dt);
+    if (!(t_end >= 0) || !(sp->dt > 0) || t_end / sp->dt > 1e9) usage(c, "t_end >= 0 and dt > 0 (at most 1e9 steps)");
+    *nsteps = (size_t)floor(t_end / sp->dt + 0.5);
+    return prhs[1];
+}
+
 static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[], cleanup *c)
 {
     const mxArray *p, *h, *g, *t, *w;
@@ -255,27 +276,17 @@ static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[],
     gw_sim_loss_params loss;
     gw_wave wave = {0, NULL};
     gw_wave_component *comps = NULL;
-    double t_end, every_d;
     size_t every, nsteps, nrow, rows = 0, i, k;
     const int nch = gw_sim_channel_count();
     double *data;
     mxArray *out;
     const char **names;
     gw_status st;
-    if (nrhs != 4 || !mxIsStruct(prhs[1])) usage(c, "out = gyrowec_mex('simulate', p, t_end, every)");
-    if (nlhs > 1) usage(c, "simulate returns one struct");
-    p = prhs[1];
-    t_end = mxGetScalar(prhs[2]);
-    every_d = mxGetScalar(prhs[3]);
-    if (!(every_d >= 1) || every_d != floor(every_d) || every_d > 1e12) usage(c, "every: a whole number >= 1");
-    every = (size_t)every_d;
-    gw_sim_params_init(&sp);
-    sp.dt = field(c, p, "dt", sp.dt);
+    p = run_args(c, nlhs, nrhs, prhs, "simulate", &sp, &nsteps, &every);
     sp.pitch0 = field(c, p, "pitch0", 0);
     sp.pitch_rate0 = field(c, p, "pitch_rate0", 0);
     sp.precession0 = field(c, p, "precession0", 0);
     sp.precession_rate0 = field(c, p, "precession_rate0", 0);
-    if (!(t_end >= 0) || !(sp.dt > 0) || t_end / sp.dt > 1e9) usage(c, "t_end >= 0 and dt > 0 (at most 1e9 steps)");
     h = sub(p, "hull");
     if (!h) usage(c, "p.hull is required");
     gw_hull_params_init(&hull);
@@ -356,7 +367,6 @@ static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[],
     } else if (sub(p, "losses") || sub(p, "endstop") || t) {
         usage(c, "p.pto, p.losses and p.endstop need p.gyro");
     }
-    nsteps = (size_t)floor(t_end / sp.dt + 0.5);
     nrow = nsteps / every;
     data = (double *)mxCalloc((nrow + 1) * (size_t)nch, sizeof(double));
     st = gw_sim_sample(c->sim, GW_SIM_MASK_ALL, data);
@@ -408,20 +418,11 @@ static void simulate_body(int nlhs, mxArray *plhs[], int nrhs, const mxArray *pr
     gw_unit_params units[GW_MAX_UNITS];
     gw_body_wave wave;
     gw_real *ra = NULL, *rb = NULL, *rc = NULL, *wom = NULL, *wamp = NULL, *wph = NULL, f[6] = {0, 0, 0, 0, 0, 0};
-    double t_end, every_d, *data;
+    double *data;
     size_t every, nsteps, nrow, rows = 0, nu = 0, ncol = 0, i, j, k, u;
     mxArray *out;
     gw_status st;
-    if (nrhs != 4 || !mxIsStruct(prhs[1])) usage(c, "out = gyrowec_mex('simulate_body', p, t_end, every)");
-    if (nlhs > 1) usage(c, "simulate_body returns one struct");
-    p = prhs[1];
-    t_end = mxGetScalar(prhs[2]);
-    every_d = mxGetScalar(prhs[3]);
-    if (!(every_d >= 1) || every_d != floor(every_d) || every_d > 1e12) usage(c, "every: a whole number >= 1");
-    every = (size_t)every_d;
-    gw_sim_params_init(&sp);
-    sp.dt = field(c, p, "dt", sp.dt);
-    if (!(t_end >= 0) || !(sp.dt > 0) || t_end / sp.dt > 1e9) usage(c, "t_end >= 0 and dt > 0 (at most 1e9 steps)");
+    p = run_args(c, nlhs, nrhs, prhs, "simulate_body", &sp, &nsteps, &every);
     b = sub(p, "body");
     if (!b) usage(c, "p.body is required");
     gw_body_params_init(&body);
@@ -569,7 +570,6 @@ static void simulate_body(int nlhs, mxArray *plhs[], int nrhs, const mxArray *pr
     }
     if ((st = gw_body_sim_set_force(c->body, f)) != GW_OK) fail(c, "gw_body_sim_set_force (p.force)", st);
     if ((st = gw_body_sim_row_width(c->body, GW_BODY_MASK_ALL, &ncol)) != GW_OK) fail(c, "gw_body_sim_row_width", st);
-    nsteps = (size_t)floor(t_end / sp.dt + 0.5);
     nrow = nsteps / every;
     data = (double *)mxCalloc((nrow + 1) * ncol, sizeof(double));
     if ((st = gw_body_sim_sample(c->body, GW_BODY_MASK_ALL, data)) != GW_OK) fail(c, "gw_body_sim_sample", st);

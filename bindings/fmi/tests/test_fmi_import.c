@@ -47,8 +47,8 @@ static void start(fmi2Component c)
     assert_int_equal(A.ExitInitializationMode(c), fmi2OK);
 }
 
-/* the reference gw_sim of the paper case */
-static gw_sim *ref_sim(int wave_on)
+/* the reference gw_sim of the paper case; limit: gimbal end stops [rad] (0: none) */
+static gw_sim *ref_sim_limit(int wave_on, double limit)
 {
     gw_sim_params sp;
     gw_hull_params hull;
@@ -60,12 +60,15 @@ static gw_sim *ref_sim(int wave_on)
     gw_sim_params_init(&sp);
     gw_paper_hull(&hull);
     gw_paper_gyro(&gyro);
+    if (limit > 0) gyro.precession_limit = limit;
     gw_pto_params_init(&pto);
     pto.stiffness = 57.02;
     pto.damping = 40.0;
     gw_assert_ok(gw_sim_create(&sp, &hull, &gyro, &pto, &wave, &s));
     return s;
 }
+
+static gw_sim *ref_sim(int wave_on) { return ref_sim_limit(wave_on, 0.0); }
 
 static void ref_outputs(gw_sim *s, double out[7])
 {
@@ -388,24 +391,9 @@ static void sine_spring_reactive_law_equals_gw_sim(void **state)
     const double lval[3] = {0.3, 5.0, 4.0};
     const fmi2ValueReference vspring = VI_SPRING, vreact = VB_REACTIVE;
     fmi2Component c = make("law"), lim = make("limiting"), plain = make("plain");
-    gw_sim *s, *sl = ref_sim(1);
+    gw_sim *s = ref_sim_limit(1, 1.2), *sl = ref_sim(1);
     gw_pto_law law;
     double y[7], r[7], yl[7], yp[7], t = 0, lmax = 0, pmax = 0;
-    {
-        gw_sim_params sp;
-        gw_hull_params hull;
-        gw_gyro_params gyro;
-        gw_pto_params pto;
-        gw_wave_component wc = gw_paper_component();
-        gw_wave wave = {1u, &wc};
-        gw_sim_params_init(&sp);
-        gw_paper_hull(&hull);
-        gw_paper_gyro(&gyro);
-        gyro.precession_limit = 1.2;
-        gw_pto_params_init(&pto);
-        pto.stiffness = 57.02;
-        gw_assert_ok(gw_sim_create(&sp, &hull, &gyro, &pto, &wave, &s));
-    }
     assert_int_equal(A.SetReal(c, vr, 4, val), fmi2OK);
     assert_int_equal(A.SetInteger(c, &vspring, 1, &(fmi2Integer){1}), fmi2OK);
     /* negative damping is refused unless reactive control is asked for, with the variables named */
