@@ -691,6 +691,38 @@ static void radiation_file_must_be_regular(void **state)
     assert_int_equal(log_bad_format, 0);
 }
 
+/* the error state: a state saved there brings the error state back; a good one leaves it */
+static void state_calls_in_the_error_state(void **state)
+{
+    (void)state;
+    fmi2Component d = make("diverge2");
+    const fmi2ValueReference vg = VR_HULL_G;
+    const double g = -1e9;
+    fmi2FMUstate good = NULL, bad = NULL;
+    double t = 0, y0[7], y1[7];
+    int failed = 0;
+    assert_int_equal(A.SetReal(d, &vg, 1, &g), fmi2OK);
+    start(d);
+    assert_int_equal(A.GetFMUstate(d, &good), fmi2OK);
+    for (int i = 0; i < 100000 && !failed; ++i) {
+        if (A.DoStep(d, t, 0.01, 0) == fmi2Error) failed = 1;
+        else t += 0.01;
+    }
+    assert_true(failed);
+    assert_int_equal(A.GetFMUstate(d, &bad), fmi2OK);
+    assert_int_equal(A.SetFMUstate(d, good), fmi2OK);
+    assert_int_equal(A.GetReal(d, OUT_VR, 7, y0), fmi2OK);
+    assert_int_equal(A.SetFMUstate(d, bad), fmi2OK);
+    EXPECT_ERROR(A.DoStep(d, t, 0.01, 0)); /* the error state again */
+    assert_int_equal(A.SetFMUstate(d, good), fmi2OK);
+    assert_int_equal(A.GetReal(d, OUT_VR, 7, y1), fmi2OK);
+    assert_same(y0, y1, 7, 0);
+    assert_int_equal(A.DoStep(d, 0, 0.01, 0), fmi2OK);
+    A.FreeFMUstate(d, &good);
+    A.FreeFMUstate(d, &bad);
+    A.FreeInstance(d);
+}
+
 int main(void)
 {
     if (load() != 0) return 1;
@@ -702,6 +734,7 @@ int main(void)
         cmocka_unit_test(wrong_order_and_bad_values_are_errors),
         cmocka_unit_test(sine_spring_reactive_law_equals_gw_sim),
         cmocka_unit_test(state_calls_in_every_fmi_state),
+        cmocka_unit_test(state_calls_in_the_error_state),
         cmocka_unit_test(state_of_other_parameters_refused_or_adopted),
         cmocka_unit_test(flipped_bytes_anywhere_are_refused),
         cmocka_unit_test(radiation_file_must_be_regular),
