@@ -14,9 +14,11 @@
  *   0 dt, 1 wave_omega, 10+k wave_amplitude[k+1], 20+k wave_phase[k+1],
  *   50+k force[k+1] (inputs), 60+k x[k+1], 66+k v[k+1], 72..81 energies,
  *   100/200/300/400 + 6i + j mass/a_inf/restoring/damping[i+1,j+1],
- *   1000 + 100u + o: unit u's parameters (o 0..18) and outputs (o 50..58).
+ *   1000 + 100u + o: unit u's parameters (o 0..22: o 19..22 the PTO law's
+ *   power rating and limiting damping) and outputs (o 50..58).
  * Integer: 0 dof_mask, 1 n_units, 10+u unit[u+1].gyro_model,
- * 20+u unit[u+1].gyro_spin_mode. String: 0 radiation_file.
+ * 20+u unit[u+1].gyro_spin_mode, 30+u unit[u+1].pto_spring.
+ * Boolean: 10+u unit[u+1].pto_reactive. String: 0 radiation_file.
  */
 #ifndef GW_BODY_VARS_H
 #define GW_BODY_VARS_H
@@ -41,7 +43,21 @@
 #define GWB_VR_DAMPING 400u
 #define GWB_VR_UNIT(u) (1000u + 100u * (unsigned)(u))
 enum { GWB_U_J, GWB_U_I, GWB_U_IGX, GWB_U_IGY, GWB_U_IGZ, GWB_U_SPIN, GWB_U_LIMIT, GWB_U_PTO_K, GWB_U_PTO_C,
-       GWB_U_PTO_TMAX, GWB_U_MOUNT, GWB_U_NPARAM = GWB_U_MOUNT + 9 };
+       GWB_U_PTO_TMAX, GWB_U_MOUNT, GWB_U_PTO_PMAX = GWB_U_MOUNT + 9, GWB_U_PTO_X0, GWB_U_PTO_INV_SPAN,
+       GWB_U_PTO_GAIN, GWB_U_NPARAM };
+/* v0.3 feature parity of the six-DOF body (API.md "v0.3 additions":
+ * gw_body_sim_set_losses, _set_endstop, _set_pto_torque, _get_power). The
+ * build defines GWB_BODY_PARITY when include/gyrowec/body.h declares them
+ * (bindings/fmi/CMakeLists.txt); without, these variables do not exist. */
+#ifdef GWB_BODY_PARITY
+enum { GWB_U_ETA_G = GWB_U_NPARAM, GWB_U_ETA_M, GWB_U_BEAR_V, GWB_U_BEAR_C, GWB_U_COUL_W, GWB_U_STOP_K,
+       GWB_U_STOP_B, GWB_U_NPARAM_ALL };
+#define GWB_U_TORQUE_CMD 31u      /* input unit[k].pto_torque_command [N m] */
+#define GWB_UO_ELEC 59u           /* output unit[k].net_electrical_power [W] */
+#define GWB_VR_NET_ELEC 82u       /* output net_electrical_power of the vehicle [W] */
+#else
+#define GWB_U_NPARAM_ALL GWB_U_NPARAM
+#endif
 enum { GWB_UO_PREC = 50, GWB_UO_PREC_RATE, GWB_UO_PTO_POWER, GWB_UO_PTO_TORQUE, GWB_UO_MOTOR, GWB_UO_MOMENT,
        GWB_UO_SPIN_RATE = GWB_UO_MOMENT + 3, GWB_UO_END };
 
@@ -124,7 +140,26 @@ static inline int gwb_real_var(int index, gwb_var *v)
         "flywheel inertia J about the spin axis (> 0)", "flywheel inertia I about a diameter (>= 0)",
         "gimbal inertia about the precession axis", "gimbal inertia about the second axis",
         "gimbal inertia about the spin axis", "spin speed (held)", "end stop |eps|; 0 = none",
-        "PTO spring k", "PTO damping c (>= 0)", "PTO torque limit; 0 = unlimited"};
+        "PTO spring k", "PTO damping c (>= 0; negative with unit[k].pto_reactive)", "PTO torque limit; 0 = unlimited"};
+    static const char *const ul_name[GWB_U_NPARAM - GWB_U_PTO_PMAX] = {"pto_power_max", "pto_limit_onset",
+                                                                     "pto_limit_inv_span", "pto_limit_gain"};
+    static const char *const ul_unit[GWB_U_NPARAM - GWB_U_PTO_PMAX] = {"W", "rad", "1/rad", "1"};
+    static const char *const ul_desc[GWB_U_NPARAM - GWB_U_PTO_PMAX] = {
+        "PTO power rating |T eps'|; 0 = unlimited", "limiting damping onset x0 (> 0); 0 = no limiting damping",
+        "limiting damping 1/(L - x0), L the allowed |eps| (>= 0)",
+        "limiting damping gain g_L: c(eps) = c (1 + g_L u^3) (>= 0)"};
+#ifdef GWB_BODY_PARITY
+    static const char *const up2_name[GWB_U_NPARAM_ALL - GWB_U_NPARAM] = {
+        "generator_efficiency", "motor_efficiency", "bearing_viscous", "bearing_coulomb", "coulomb_smoothing",
+        "endstop_stiffness", "endstop_damping"};
+    static const char *const up2_unit[GWB_U_NPARAM_ALL - GWB_U_NPARAM] = {"1", "1", "N.m.s/rad", "N.m", "rad/s",
+                                                                         "N.m/rad", "s/rad"};
+    static const double up2_start[GWB_U_NPARAM_ALL - GWB_U_NPARAM] = {1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.3};
+    static const char *const up2_desc[GWB_U_NPARAM_ALL - GWB_U_NPARAM] = {
+        "generator efficiency in (0, 1]", "spin-motor efficiency in (0, 1]", "spin-bearing viscous friction (>= 0)",
+        "spin-bearing Coulomb friction (>= 0)", "Coulomb friction smoothing rate (> 0)",
+        "end-stop stiffness; 0 = default I_eps (100 rad/s)^2", "end-stop Hunt-Crossley damping factor (>= 0)"};
+#endif
     static const char *const uo_name[GWB_UO_END - GWB_UO_PREC] = {
         "precession", "precession_rate", "pto_power", "pto_torque", "motor_torque",
         "moment_on_hull[1]", "moment_on_hull[2]", "moment_on_hull[3]", "spin_rate"};
@@ -174,6 +209,10 @@ static inline int gwb_real_var(int index, gwb_var *v)
         if (o < GWB_U_MOUNT) {
             snprintf(v->name, sizeof v->name, "unit[%d].%s", u + 1, up_name[o]);
             gwb_set(v, GWB_VR_UNIT(u) + (unsigned)o, 'P', up_start[o], up_unit[o], up_desc[o]);
+        } else if (o >= GWB_U_PTO_PMAX) {
+            int e = o - GWB_U_PTO_PMAX;
+            snprintf(v->name, sizeof v->name, "unit[%d].%s", u + 1, ul_name[e]);
+            gwb_set(v, GWB_VR_UNIT(u) + (unsigned)o, 'P', 0.0, ul_unit[e], ul_desc[e]);
         } else {
             int e = o - GWB_U_MOUNT;
             snprintf(v->name, sizeof v->name, "unit[%d].mount[%d]", u + 1, e + 1);
@@ -183,6 +222,22 @@ static inline int gwb_real_var(int index, gwb_var *v)
         return 1;
     }
     index -= GWB_NUNITS * GWB_U_NPARAM;
+#ifdef GWB_BODY_PARITY
+    if (index < GWB_NUNITS * (GWB_U_NPARAM_ALL - GWB_U_NPARAM)) {
+        int u = index / (GWB_U_NPARAM_ALL - GWB_U_NPARAM), o = index % (GWB_U_NPARAM_ALL - GWB_U_NPARAM);
+        snprintf(v->name, sizeof v->name, "unit[%d].%s", u + 1, up2_name[o]);
+        gwb_set(v, GWB_VR_UNIT(u) + (unsigned)(GWB_U_NPARAM + o), 'P', up2_start[o], up2_unit[o], up2_desc[o]);
+        return 1;
+    }
+    index -= GWB_NUNITS * (GWB_U_NPARAM_ALL - GWB_U_NPARAM);
+    if (index < GWB_NUNITS) {
+        snprintf(v->name, sizeof v->name, "unit[%d].pto_torque_command", index + 1);
+        gwb_set(v, GWB_VR_UNIT(index) + GWB_U_TORQUE_CMD, 'I', 0.0, "N.m",
+                "commanded PTO torque, added to the unit's PTO law (held over a step)");
+        return 1;
+    }
+    index -= GWB_NUNITS;
+#endif
     if (index < 6) {
         char d[160];
         snprintf(v->name, sizeof v->name, "force[%d]", index + 1);
@@ -213,6 +268,21 @@ static inline int gwb_real_var(int index, gwb_var *v)
         gwb_set(v, GWB_VR_UNIT(u) + GWB_UO_PREC + (unsigned)o, 'O', 0.0, uo_unit[o], uo_desc[o]);
         return 1;
     }
+    index -= GWB_NUNITS * (GWB_UO_END - GWB_UO_PREC);
+#ifdef GWB_BODY_PARITY
+    if (index < GWB_NUNITS) {
+        snprintf(v->name, sizeof v->name, "unit[%d].net_electrical_power", index + 1);
+        gwb_set(v, GWB_VR_UNIT(index) + GWB_UO_ELEC, 'O', 0.0, "W",
+                "generator output - spin-motor input (gw_body_sim_get_power; 0 for units >= n_units)");
+        return 1;
+    }
+    index -= GWB_NUNITS;
+    if (index == 0) {
+        snprintf(v->name, sizeof v->name, "net_electrical_power");
+        gwb_set(v, GWB_VR_NET_ELEC, 'O', 0.0, "W", "net electrical power of the vehicle, all units");
+        return 1;
+    }
+#endif
     return 0;
 }
 
@@ -225,6 +295,10 @@ static inline int gwb_real_var(int index, gwb_var *v)
  * LINEAR; default 0) and unit[k].gyro_spin_mode (0 HELD, 1 FREE; default 0). */
 #define GWB_VR_INT_MODEL 10u
 #define GWB_VR_INT_SPIN 20u
+/* unit[k].pto_spring (0 linear, 1 sine; default 0) */
+#define GWB_VR_INT_SPRING 30u
+/* Boolean unit[k].pto_reactive (negative PTO damping allowed; default false) */
+#define GWB_VR_BOOL_REACTIVE 10u
 
 /* String parameters */
 #define GWB_STRING_TABLE(X) \
