@@ -1710,7 +1710,7 @@ def _design_params(where, scatter, gyro, body=None, excitation=None, omega=None,
     if not isinstance(scatter, Scatter):
         raise _lib.ArgTypeError(where, _lib.EINVAL, None, "scatter must be a Scatter, not %s" % type(scatter).__name__)
     p = _S["gw_design_params"]()
-    _check("gw_design_params_init", _c.gw_design_params_init(C.byref(p)))
+    _check("gw_design_params_init_sized", _c.gw_design_params_init_sized(C.cast(C.byref(p), C.c_void_p), C.sizeof(p)))
     keep = [scatter]
     p.scatter = scatter._h
     g = _gyro_struct(gyro, where + ".gyro")

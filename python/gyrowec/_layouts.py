@@ -142,7 +142,8 @@ def build(max_rad_order, real=C.c_double):
         ("progress", P), ("progress_user", P),
         ("setting_min", d), ("setting_max", d), ("limit_onset", d), ("limit_gain", d), ("power_saturates", i),
         ("body", C.POINTER(L["gw_body_params"])), ("n_units", z), ("mounts", C.POINTER(R)), ("rao_n", z),
-        ("rao_omega", dp), ("rao_re", dp), ("rao_im", dp)])
+        ("rao_omega", dp), ("rao_re", dp), ("rao_im", dp),
+        ("quadratic_damping", d), ("body_quadratic_damping", d * 6)])
     L["gw_design_result"] = make("gw_design_result", [("struct_size", z)] + [(n, d) for n in (
         "spin_inertia", "spin_speed", "transverse_inertia", "stiffness", "damping", "mean_net_power", "aep_kwh",
         "mean_absorbed_power", "mean_net_power_linear", "linear_optimum_power", "capture_width", "mean_flux",

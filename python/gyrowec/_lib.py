@@ -153,7 +153,10 @@ def check_init_layouts():
     """Input structs without a gw_struct_id: their init sets struct_size = sizeof (C)."""
     for name in _layouts.INIT_CHECKED:
         buf = (C.c_char * 65536)()
-        st = getattr(_dll, name + "_init")(buf)
+        if name == "gw_design_params":  # grown in v0.3: the sized init (refuses a size it does not know)
+            st = _dll.gw_design_params_init_sized(buf, C.c_size_t(C.sizeof(S[name])))
+        else:
+            st = getattr(_dll, name + "_init")(buf)
         if st != 0:
             raise ImportError("gyrowec: %s_init failed: %s" % (name, status_name(st)))
         n = C.c_size_t.from_buffer(buf).value
@@ -165,6 +168,8 @@ def check_init_layouts():
 for _name in _layouts.INIT_CHECKED:
     getattr(_dll, _name + "_init").restype = C.c_int
     getattr(_dll, _name + "_init").argtypes = [C.c_void_p]
+_dll.gw_design_params_init_sized.restype = C.c_int
+_dll.gw_design_params_init_sized.argtypes = [C.c_void_p, C.c_size_t]
 check_layouts()
 check_init_layouts()
 
