@@ -1,13 +1,18 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * bench_radfit_mimo: seconds per MIMO radiation fit of a six-DOF body (all
- * significant pairs, passivity check and repair), target < 1 s. The shared
- * raw files (FPSO WAMIT .1/.3/.hst, cylinder WAMIT .out, ellipsoid Capytaine
- * .nc) are loaded pair by pair with gw_hydro_load into n x 36 arrays (not
- * timed) and fitted by the array core of gw_radfit_identify_body with
- * r2_min = 0.98, order_max = 10. Median of 5 repeats on one core.
- * Usage: bench_radfit_mimo [DATA_DIR] (default: $GW_DATA_DIR, else
- * ../shared/data beside the source tree).
+ * bench_radfit_mimo: the two whole-body radiation methods (GW_RADFIT_VECFIT,
+ * shared poles; GW_RADFIT_PER_PAIR, v0.2) on the shared raw files (FPSO WAMIT
+ * .1/.3/.hst, cylinder WAMIT .out, ellipsoid Capytaine .nc), six DOFs, the
+ * default gw_radfit_params (as buoy_6dof): states, the largest error of a
+ * diagonal and of a coupling pair against the data (max_w |K - K_data| /
+ * max |K_data| of the pair), the largest change of the passivity repair
+ * (same measure), the smallest R^2 before/after the repair, the MIMO margin
+ * and the seconds per fit (median of 5 repeats on one core; the files are
+ * loaded pair by pair with gw_hydro_load into n x 36 arrays, not timed).
+ * Targets (issue 24): fit < 0.5 s per body; ellipsoid <= 24 states, diagonal
+ * error <= 2 %, repair change <= 1 %; FPSO <= 60 states.
+ * Usage: bench_radfit_mimo [-v] [DATA_DIR] (default: $GW_DATA_DIR, else
+ * ../shared/data beside the source tree); -v: the per-pair table.
  */
 #include <gyrowec/gyrowec.h>
 #include "radfit/mimo_internal.h"
@@ -77,9 +82,25 @@ static int load(const char *path, body *d)
     return d->omega != NULL;
 }
 
+static void logfn(void *u, gw_status s, const char *m)
+{
+    (void)u;
+    (void)s;
+    fprintf(stderr, "    %s\n", m);
+}
+
 int main(int argc, char **argv)
 {
-    const char *dir = argc > 1 ? argv[1] : getenv("GW_DATA_DIR");
+    int verbose = 0, vlog = 0;
+    int ai = 1;
+    while (ai < argc && argv[ai][0] == '-') {
+        if (strcmp(argv[ai], "-v") == 0)
+            verbose = 1;
+        else if (strcmp(argv[ai], "-vv") == 0)
+            verbose = vlog = 1;
+        ai++;
+    }
+    const char *dir = ai < argc ? argv[ai] : getenv("GW_DATA_DIR");
     char def[2048];
     if (!dir) {
         snprintf(def, sizeof(def), "%s", __FILE__);
@@ -92,60 +113,104 @@ int main(int argc, char **argv)
     const char *files[3] = {"hydro/raw/wamit_numeric_fpso/fpso.1",
                             "hydro/raw/wamit_out_cylinder/cyl.out",
                             "hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc"};
-    printf("| body | points | pairs fitted / dropped | states | repaired | margin | min diagonal R2 | s per fit |\n");
-    printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    printf("| body | method | pole sets | states | max diag error | max coupling error | max repair change | "
+           "min R2 fit -> repaired | margin | s per fit |\n");
+    printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     int worst = 0;
     for (int fi = 0; fi < 3; ++fi) {
         char path[4096];
         snprintf(path, sizeof(path), "%s/%s", dir, files[fi]);
         body d;
         if (!load(path, &d)) {
-            fprintf(stderr, "cannot load %s\n", path);
-            return 1;
+            fprintf(stderr, "cannot load %s (skipped)\n", path);
+            continue;
         }
-        gw_radfit_params p;
-        gw_radfit_params_init(&p);
-        p.r2_min = 0.98;
-        p.order_max = 10;
-        double t[5];
-        gw_radfit_mimo *keep = NULL;
-        for (int r = 0; r < 5; ++r) {
-            gw_radfit_mimo *f = NULL;
-            double t0 = now_s();
-            gw_status st = gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
-                                               GW_DOF_ALL, &p, NULL, &f);
-            t[r] = now_s() - t0;
-            if (st != GW_OK) {
-                fprintf(stderr, "%s: %s\n", files[fi], gw_strerror(st));
-                return 1;
+        for (int me = 0; me < 2; ++me) {
+            gw_radfit_params p;
+            gw_radfit_params_init(&p);
+            if (vlog)
+                p.log = logfn;
+            gwi_mimo_opts mo;
+            gwi_mimo_opts_init(&mo);
+            mo.method = me == 0 ? GW_RADFIT_VECFIT : GW_RADFIT_PER_PAIR;
+            double t[5];
+            gw_radfit_mimo *keep = NULL;
+            int nrep = vlog ? 1 : 5;
+            for (int r = 0; r < nrep; ++r) {
+                gw_radfit_mimo *f = NULL;
+                double t0 = now_s();
+                gw_status st = gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
+                                                   GW_DOF_ALL, &p, &mo, &f);
+                t[r] = now_s() - t0;
+                if (st != GW_OK) {
+                    fprintf(stderr, "%s: %s\n", files[fi], gw_strerror(st));
+                    return 1;
+                }
+                if (r == 0)
+                    keep = f;
+                else
+                    gw_radfit_mimo_free(f);
             }
-            if (r == 0)
-                keep = f;
-            else
-                gw_radfit_mimo_free(f);
+            qsort(t, (size_t)nrep, sizeof(double), cmp);
+            gw_radfit_mimo_quality mq = {.struct_size = sizeof mq};
+            gw_radfit_mimo_get_quality(keep, &mq);
+            double ec = 0.0, r2f = 1.0, r2r = 1.0;
+            for (int i = 1; i <= 6; ++i)
+                for (int j = i; j <= 6; ++j) {
+                    gw_radfit_mimo_pair_report pr = {.struct_size = sizeof pr};
+                    if (gw_radfit_mimo_get_pair_report(keep, i, j, &pr) != GW_OK)
+                        continue;
+                    if (i != j)
+                        ec = fmax(ec, pr.error);
+                    r2f = fmin(r2f, fmin(pr.r2_added_mass_fit, pr.r2_damping_fit));
+                    r2r = fmin(r2r, fmin(pr.r2_added_mass, pr.r2_damping));
+                    if (verbose)
+                        fprintf(stderr, "  %s %s (%d,%d): order %zu set %zu, R2 A %.5f -> %.5f, B %.5f -> %.5f, "
+                                "error %.4f, repair change %.4f, scale %.4g\n",
+                                files[fi], me == 0 ? "vecfit" : "per-pair", i, j, pr.order, pr.pole_set,
+                                pr.r2_added_mass_fit, pr.r2_added_mass, pr.r2_damping_fit, pr.r2_damping,
+                                pr.error, pr.repair_change, pr.scale);
+                }
+            if (verbose) {
+                double ai6[36];
+                gw_radfit_mimo_ainf(keep, ai6);
+                for (int i = 0; i < 6; ++i) {
+                    gw_radfit_mimo_pair_report pr = {.struct_size = sizeof pr};
+                    if (gw_radfit_mimo_get_pair_report(keep, i + 1, i + 1, &pr) != GW_OK)
+                        continue;
+                    double emax = 0.0, wmax = 0.0, e2 = 0.0, info[4] = {0};
+                    for (size_t q = 0; q < d.n; ++q) {
+                        double re[36], im[36];
+                        gw_radfit_mimo_eval(keep, d.omega[q], re, im);
+                        double kr = d.B[q * 36 + (size_t)(7 * i)], ki = d.omega[q] * (d.A[q * 36 + (size_t)(7 * i)] - ai6[7 * i]);
+                        double e = hypot(re[7 * i] - kr, im[7 * i] - ki) / pr.scale;
+                        e2 += e * e;
+                        if (e > emax) {
+                            emax = e;
+                            wmax = d.omega[q];
+                            info[0] = d.A[q * 36 + (size_t)(7 * i)];
+                            info[1] = ai6[7 * i] + im[7 * i] / d.omega[q];
+                            info[2] = kr;
+                            info[3] = re[7 * i];
+                        }
+                    }
+                    fprintf(stderr, "    DOF %d: max error %.4f at w = %.4g (band %.4g..%.4g), rms %.4f; there A %.5g model %.5g "
+                            "(A_inf %.5g), B %.5g model %.5g\n", i + 1, emax, wmax,
+                            d.omega[0], d.omega[d.n - 1], sqrt(e2 / (double)d.n), info[0], info[1], ai6[7 * i], info[2], info[3]);
+                }
+            }
+            printf("| %s | %s | %zu | %zu | %.2f %% | %.2f %% | %.2f %% | %.4f -> %.4f | %.2g | %.3f |\n",
+                   files[fi], me == 0 ? "vecfit" : "per-pair", mq.pole_sets, mq.states,
+                   100.0 * mq.error_max_diagonal, 100.0 * ec, 100.0 * mq.repair_change_max, r2f, r2r,
+                   mq.margin, t[nrep / 2]);
+            if (me == 0 && t[nrep / 2] >= 0.5)
+                worst = 1;
+            gw_radfit_mimo_free(keep);
         }
-        qsort(t, 5, sizeof(double), cmp);
-        size_t nf = 0, nd = 0;
-        double r2 = 1.0, margin = 0.0;
-        for (size_t pi = 0; pi < 21; ++pi) {
-            nf += keep->pair[pi].state == GWI_PAIR_FITTED;
-            nd += keep->pair[pi].state == GWI_PAIR_DROPPED;
-        }
-        for (int i = 1; i <= 6; ++i) {
-            gw_radfit_quality q = {.struct_size = sizeof q};
-            if (gw_radfit_mimo_pair_quality(keep, i, i, &q) == GW_OK)
-                r2 = fmin(r2, fmin(q.r2_added_mass, q.r2_damping));
-        }
-        gw_radfit_mimo_margin(keep, &margin);
-        printf("| %s | %zu | %zu / %zu | %zu | %s | %.2g | %.4f | %.3f |\n", files[fi], d.n, nf, nd,
-               keep->order, keep->repaired ? "yes" : "no", margin, r2, t[2]);
-        if (t[2] >= 1.0)
-            worst = 1;
-        gw_radfit_mimo_free(keep);
         free(d.omega);
         free(d.A);
         free(d.B);
     }
-    printf(worst ? "target < 1 s: MISSED\n" : "target < 1 s: met\n");
+    printf(worst ? "target < 0.5 s per body (vecfit): MISSED\n" : "target < 0.5 s per body (vecfit): met\n");
     return 0;
 }

@@ -253,12 +253,39 @@ GW_API gw_status gw_radfit_ogilvie_ainf(const gw_hydro *data, double omega_min, 
  */
 typedef struct gw_radfit_mimo gw_radfit_mimo;
 
+/** Method of the whole-body (MIMO) radiation fit (v0.3). */
+typedef enum gw_radfit_method {
+    GW_RADFIT_PER_PAIR = 1, /**< every pair its own SISO fit (gw_radfit_identify), v0.2; default */
+    GW_RADFIT_VECFIT = 2    /**< shared poles per coupled DOF group, vector fitting with
+                                 relaxation, symmetric residues (docs/radfit.md) */
+} gw_radfit_method;
+
+/** Whole-body fit options beyond gw_radfit_params (v0.3); fill with
+ *  gw_radfit_body_params_init(). A separate struct because gw_radfit_params
+ *  cannot grow (its _init would write past a v0.2 caller's struct). */
+typedef struct gw_radfit_body_params {
+    size_t struct_size;        /**< sizeof(gw_radfit_body_params), set by init */
+    gw_radfit_method method;   /**< default GW_RADFIT_PER_PAIR (v0.3: the shared-pole fit
+                                    does not yet reach the accuracy targets of issue 24 on
+                                    the shared files after its passivity repair; see
+                                    docs/radfit.md) */
+} gw_radfit_body_params;
+
+/**
+ * @brief Fill bp with the defaults documented on each field.
+ * @return GW_OK; GW_EINVAL (bp NULL).
+ */
+GW_API gw_status gw_radfit_body_params_init(gw_radfit_body_params *bp);
+
 /**
  * @brief Fit the radiation of one body: every significant pair i <= j of
  *        the active DOFs (reciprocity K_ij = K_ji, the two triangles of the
  *        data averaged), with a passive MIMO result.
  *
- * Each pair is fitted by the SISO identification of gw_radfit_identify
+ * Since v0.3 this is gw_radfit_body_identify with the default method,
+ * GW_RADFIT_PER_PAIR (the v0.2 behaviour, described here; the shared-pole
+ * GW_RADFIT_VECFIT is described there): each pair is
+ * fitted by the SISO identification of gw_radfit_identify
  * (band, bad points, Levy + SK, stability, order search; SISO passivity only
  * for the diagonal pairs). Negligible pairs are dropped and reported (log,
  * and GW_ESTATE from gw_radfit_mimo_pair_quality): a diagonal pair when
@@ -295,15 +322,45 @@ GW_API gw_status gw_radfit_identify_body(const gw_bem *b, size_t body, unsigned 
                                          const gw_radfit_params *p, gw_radfit_mimo **out);
 
 /**
+ * @brief gw_radfit_identify_body with a choice of method (v0.3).
+ *
+ * GW_RADFIT_PER_PAIR is the v0.2 fit described above. GW_RADFIT_VECFIT
+ * (the default, also of gw_radfit_identify_body) groups the active DOFs by
+ * their kept couplings (connected components; the negligible-pair rules
+ * and band are those above) and fits each group with ONE set of poles:
+ * vector fitting with relaxation of every pair i <= j of the group at once
+ * (one residue vector per upper-triangle pair: K_ij = K_ji by construction),
+ * rows weighted so that the misfit is (1 - R^2_A) + (1 - R^2_B) per pair,
+ * aiming at R^2 >= 1 - 0.3 (1 - r2_min) so that the repair has room,
+ * unstable poles reflected, residues refitted for fixed poles by
+ * equality-constrained least squares with K_ij(0) = 0, A_inf known or
+ * estimated per pair (p->ainf_mode). Orders max(2, order_min)..order_max
+ * are tried per group until every pair of the group reaches that aim; else
+ * the best order is kept with a warning. Bad points are removed per pair as
+ * in gw_radfit_identify (negative damping on diagonals, spikes). The MIMO
+ * passivity check and the smallest R^2-weighted residue repair are those
+ * described above. The realisation has sum over groups of (DOFs x order)
+ * states (gw_radfit_mimo_radiation).
+ * @param bp options (NULL: defaults); struct_size rules of input structs.
+ * @return as gw_radfit_identify_body; GW_EINVAL also for a bad bp.
+ */
+GW_API gw_status gw_radfit_body_identify(const gw_bem *b, size_t body, unsigned dof_mask,
+                                         const gw_radfit_params *p,
+                                         const gw_radfit_body_params *bp, gw_radfit_mimo **out);
+
+/**
  * @brief State-space view z' = A z + B v, mu = C z (D = 0) with
  *        C (sI - A)^{-1} B = K(s), for gw_body_params.radiation.
  *
  * A is block diagonal with 1x1 blocks [p] (real poles) and 2x2 blocks
  * [s w; -w s] (pairs s +- jw); every state is driven by one DOF velocity.
- * Each diagonal pair contributes its order n_ii of states; each coupling
- * pair i != j contributes two copies of its modal realisation (2 n_ij
- * states): one driven by v_j feeding mu_i, one driven by v_i feeding mu_j.
- * Total order = sum n_ii + 2 sum n_ij.
+ * GW_RADFIT_VECFIT: per coupled group of DOFs with n shared poles and per
+ * DOF j of the group, n states driven by v_j feeding every DOF i of the
+ * group (C holds the residues of K_ij); total order = sum over groups of
+ * (DOFs x n). GW_RADFIT_PER_PAIR: each diagonal pair contributes its
+ * order n_ii of states; each coupling pair i != j two copies of its modal
+ * realisation (2 n_ij states): one driven by v_j feeding mu_i, one driven by
+ * v_i feeding mu_j; total order = sum n_ii + 2 sum n_ij.
  * @param view out: caller sets view->struct_size = sizeof(gw_radiation_mimo);
  *             order, a (order x order), b (order x 6), c (6 x order), all
  *             row-major, point into f and are valid until gw_radfit_mimo_free.
@@ -351,6 +408,53 @@ GW_API gw_status gw_radfit_mimo_margin(const gw_radfit_mimo *f, double *margin);
  * @return GW_OK; GW_EINVAL (NULL).
  */
 GW_API gw_status gw_radfit_mimo_ainf(const gw_radfit_mimo *f, double a_inf[36]);
+
+/** Whole-model quality of a MIMO fit (v0.3; output: set struct_size before the call). */
+typedef struct gw_radfit_mimo_quality {
+    size_t struct_size;          /**< set by the caller; the library writes only the fields that fit */
+    gw_radfit_method method;     /**< method used */
+    size_t states;               /**< total states of gw_radfit_mimo_radiation */
+    size_t pole_sets;            /**< VECFIT: coupled DOF groups; PER_PAIR: fitted pairs */
+    int ainf_estimated;          /**< 1: A_inf estimated with the fit (no A_inf in the data,
+                                      or GW_AINF_ESTIMATE); 0: the data's */
+    int repaired;                /**< 1: the passivity repair changed residues */
+    double margin_before;        /**< MIMO passivity margin (gw_radfit_mimo_margin's
+                                      definition) of the fit before the repair */
+    double margin;               /**< the same after the repair (= gw_radfit_mimo_margin) */
+    double repair_change_max;    /**< max over pairs of the pair's repair_change */
+    double error_max_diagonal;   /**< max over fitted diagonal pairs of the pair's error */
+} gw_radfit_mimo_quality;
+
+/**
+ * @brief Quality of the whole MIMO model.
+ * @return GW_OK; GW_EINVAL (NULL, q->struct_size < sizeof(size_t)). *q untouched on failure.
+ */
+GW_API gw_status gw_radfit_mimo_get_quality(const gw_radfit_mimo *f, gw_radfit_mimo_quality *q);
+
+/** One pair of a MIMO fit (v0.3; output: set struct_size before the call). All
+ *  values on the points the pair's fit used (band, bad points removed). */
+typedef struct gw_radfit_mimo_pair_report {
+    size_t struct_size;          /**< set by the caller; the library writes only the fields that fit */
+    size_t order;                /**< poles of K_ij */
+    size_t pole_set;             /**< index of its pole set (0-based; pairs of one VECFIT
+                                      group share it) */
+    double r2_added_mass_fit, r2_damping_fit; /**< R^2 of A and B before the repair */
+    double r2_added_mass, r2_damping;         /**< after the repair (as gw_radfit_mimo_pair_quality) */
+    double repair_change;        /**< max |K_ij after - K_ij before the repair| / scale */
+    double error;                /**< max |K_ij model - K_ij data| / scale, after the repair,
+                                      K_data = B + jw (A - A_inf used) */
+    double scale;                /**< max |K_ij data| on the band [SI: N s/m, N s, N m s/rad] */
+    int ainf_estimated;          /**< 1: this pair's A_inf was estimated */
+} gw_radfit_mimo_pair_report;
+
+/**
+ * @brief Report of one pair (either order of dof_i, dof_j).
+ * @param dof_i, dof_j 1..6 (surge..yaw).
+ * @return GW_OK; GW_EINVAL (NULL, dof out of range, r->struct_size < sizeof(size_t));
+ *         GW_ESTATE (the pair is inactive or was dropped). *r untouched on failure.
+ */
+GW_API gw_status gw_radfit_mimo_get_pair_report(const gw_radfit_mimo *f, int dof_i, int dof_j,
+                                                gw_radfit_mimo_pair_report *r);
 
 /** @brief Release f; NULL is a no-op. */
 GW_API void gw_radfit_mimo_free(gw_radfit_mimo *f);

@@ -715,6 +715,12 @@ static size_t detect_bad(const gw_radfit_params *p, int offdiag, size_t n, const
     return dropped;
 }
 
+size_t gwi_radfit_bad_points(const gw_radfit_params *p, int offdiag, size_t n, const double *w,
+                             const double *A, const double *B, unsigned char *keep, double *tmp)
+{
+    return detect_bad(p, offdiag, n, w, A, B, keep, tmp);
+}
+
 /* ------------------------------------------------------------------------ */
 
 static gw_status radfit_validate(const gw_radfit_params *p)

@@ -35,11 +35,13 @@
 #define MIMO_CON_MAX 400       /* constraints in the repair */
 #define MIMO_PER_DECADE 60     /* margin grid density outside the band [points/decade] */
 #define MIMO_BAND_PER_DECADE 400 /* ... on the band */
+#define VF_R2_ROOM 0.3         /* GW_RADFIT_VECFIT groups aim R^2 >= 1 - VF_R2_ROOM (1 - r2_min) */
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o)
 {
     o->diag_rel = GWI_MIMO_DIAG_REL;
     o->off_rel = GWI_MIMO_OFF_REL;
+    o->method = GW_RADFIT_PER_PAIR;
 }
 
 
@@ -501,7 +503,7 @@ static void pair_dofs(size_t pi, int *i, int *j)
    (Re dK)^2 / SST_B + (Im dK / w)^2 / SST_A, i.e. to first order the loss of
    R^2_B + R^2_A (+ a 1e-7 ridge for columns the band does not see) */
 static gw_status pair_metric(const gwi_mimo_pair *pp, size_t nall, const double *wall,
-                             const unsigned char *keep, double *R)
+                             const unsigned char *keep, int kweight, double *R)
 {
     size_t nw = 0;
     for (size_t q = 0; q < nall; ++q)
@@ -530,6 +532,10 @@ static gw_status pair_metric(const gwi_mimo_pair *pp, size_t nall, const double 
         basis_k(pp, w[i], phi);
         for (size_t c = 0; c < n; ++c) {
             double vr = sb * creal(phi[c]), vi = sa * cimag(phi[c]) / w[i];
+            if (kweight) {
+                vr = creal(phi[c]) / pp->scale;
+                vi = cimag(phi[c]) / pp->scale;
+            }
             M[i + c * rows] = vr;
             M[nw + i + c * rows] = vi;
             cn[c] += vr * vr + vi * vi;
@@ -890,7 +896,7 @@ static gw_status mimo_repair(gw_radfit_mimo *f, const gw_radfit_params *p, size_
         if (pp->state != GWI_PAIR_FITTED)
             continue;
         theta_get(pp, pp->res, rc.th0 + rc.off[pi]);
-        st = pair_metric(pp, nall, wall, keep + pi * nall,
+        st = pair_metric(pp, nall, wall, keep + pi * nall, 0,
                          rc.R + pi * GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER);
     }
     /* stage 1: K(0) = 0 per pair (equalities), then in each round the
@@ -1123,6 +1129,238 @@ static void pair_r2(const gwi_mimo_pair *pp, double ainf, size_t nall, const dou
 }
 
 /* ------------------------------------------------------------------------ */
+/* GW_RADFIT_VECFIT: one pole set per coupled group of DOFs (the connected
+   components of the kept couplings), fitted by vecfit.c                     */
+
+static int uf_find(int *par, int i)
+{
+    while (par[i] != i)
+        i = par[i] = par[par[i]];
+    return i;
+}
+
+static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                           const double *omega, const double *added_mass, const double *damping,
+                           const double *a_inf, size_t q0, size_t m, unsigned char *keepbuf,
+                           const int *act, int k)
+{
+    int known = a_inf && p->ainf_mode != GW_AINF_ESTIMATE;
+    double *sym = malloc(sizeof(double) * 2 * n * 21);
+    double *tmp = malloc(sizeof(double) * (2 * m + 16));
+    gwi_vf_in *in = malloc(sizeof(*in));
+    gwi_vf_out *vo = malloc(sizeof(*vo));
+    gw_status st = GW_OK;
+    if (!sym || !tmp || !in || !vo)
+        st = GW_ENOMEM;
+    /* symmetrised data, points used (band minus bad points), sums of squares */
+    for (int a = 0; a < k && st == GW_OK; ++a)
+        for (int b = a; b < k && st == GW_OK; ++b) {
+            int i = act[a], j = act[b];
+            size_t pi = gwi_pair_index(i, j);
+            gwi_mimo_pair *pp = &f->pair[pi];
+            if (pp->state != GWI_PAIR_FITTED)
+                continue;
+            double *As = sym + pi * 2 * n, *Bs = As + n;
+            unsigned char *kp = keepbuf + pi * n;
+            for (size_t q = 0; q < n; ++q) {
+                As[q] = 0.5 * (added_mass[q * 36 + (size_t)(i * 6 + j)] + added_mass[q * 36 + (size_t)(j * 6 + i)]);
+                Bs[q] = 0.5 * (damping[q * 36 + (size_t)(i * 6 + j)] + damping[q * 36 + (size_t)(j * 6 + i)]);
+                kp[q] = q >= q0 && q < q0 + m;
+            }
+            pair_log pl = {p, i, j};
+            gw_radfit_params pq = *p;
+            if (p->log) {
+                pq.log = pair_log_fn;
+                pq.log_user = &pl;
+            }
+            (void)gwi_radfit_bad_points(&pq, i != j, m, omega + q0, As + q0, Bs + q0, kp + q0, tmp);
+            double ma = 0.0, mb = 0.0;
+            size_t cnt = 0;
+            for (size_t q = q0; q < q0 + m; ++q)
+                if (kp[q]) {
+                    ma += As[q];
+                    mb += Bs[q];
+                    cnt++;
+                }
+            pp->sst_a = pp->sst_b = 0.0;
+            if (cnt > 0) {
+                ma /= (double)cnt;
+                mb /= (double)cnt;
+                for (size_t q = q0; q < q0 + m; ++q)
+                    if (kp[q]) {
+                        pp->sst_a += (As[q] - ma) * (As[q] - ma);
+                        pp->sst_b += (Bs[q] - mb) * (Bs[q] - mb);
+                    }
+            }
+            pp->q.points_used = cnt;
+            if (!(pp->sst_a > 0.0) || !(pp->sst_b > 0.0) || cnt < GW_HYDRO_MIN_POINTS) {
+                if (i == j) {
+                    gwi_radfit_log(p, GW_ESING, "mimo: diagonal pair (%d,%d): A or B constant on the band (or too few points)",
+                                   i + 1, j + 1);
+                    st = GW_ESING;
+                } else {
+                    pp->state = GWI_PAIR_DROPPED;
+                    gwi_radfit_log(p, GW_ESING, "mimo: WARNING coupling pair (%d,%d) could not be fitted (A or B constant on the band): dropped",
+                                   i + 1, j + 1);
+                }
+            }
+        }
+    /* groups */
+    int par[6];
+    for (int i = 0; i < 6; ++i)
+        par[i] = i;
+    for (int a = 0; a < k; ++a)
+        for (int b = a + 1; b < k; ++b)
+            if (f->pair[gwi_pair_index(act[a], act[b])].state == GWI_PAIR_FITTED)
+                par[uf_find(par, act[b])] = uf_find(par, act[a]);
+    /* the groups aim 1 - 0.3 (1 - r2_min): room for the passivity repair
+       (the per-pair fits aim 1 - 0.1 (1 - r2_min); with shared poles that
+       costs states and, measured on the shared files, a larger repair) */
+    double r2t = 1.0 - VF_R2_ROOM * (1.0 - p->r2_min);
+    f->ngroups = 0;
+    for (int a = 0; a < k && st == GW_OK; ++a) {
+        int root = act[a];
+        if (uf_find(par, root) != root || f->pair[gwi_pair_index(root, root)].state != GWI_PAIR_FITTED)
+            continue;
+        memset(in, 0, sizeof(*in));
+        in->nw = n;
+        in->omega = omega;
+        in->known = known;
+        size_t pis[21];
+        char names[64] = "";
+        for (int x = 0; x < k; ++x)
+            for (int y = x; y < k; ++y) {
+                int i = act[x], j = act[y];
+                size_t pi = gwi_pair_index(i, j);
+                if (uf_find(par, i) != root || uf_find(par, j) != root ||
+                    f->pair[pi].state != GWI_PAIR_FITTED)
+                    continue;
+                size_t e = in->ne++;
+                pis[e] = pi;
+                in->A[e] = sym + pi * 2 * n;
+                in->B[e] = sym + pi * 2 * n + n;
+                in->keep[e] = keepbuf + pi * n;
+                in->sst_a[e] = f->pair[pi].sst_a;
+                in->sst_b[e] = f->pair[pi].sst_b;
+                in->ainf[e] = f->a_inf[i * 6 + j];
+                in->scale[e] = 0.0; /* R^2 weights */
+                if (i == j) {
+                    size_t l = strlen(names);
+                    snprintf(names + l, sizeof(names) - l, "%s%d", l ? "," : "", i + 1);
+                }
+            }
+        gwi_radfit_log(p, GW_OK, "mimo vecfit: group of DOFs {%s}: %zu pairs, one pole set", names, in->ne);
+        st = gwi_vf_fit(in, p, r2t, vo);
+        if (st != GW_OK) {
+            gwi_radfit_log(p, st, "mimo vecfit: group {%s} could not be fitted (%s)", names, gw_strerror(st));
+            break;
+        }
+        for (size_t e = 0; e < in->ne; ++e) {
+            gwi_mimo_pair *pp = &f->pair[pis[e]];
+            int i = 0, j = 0;
+            pair_dofs(pis[e], &i, &j);
+            pp->n = vo->n;
+            memcpy(pp->pole, vo->pole, sizeof(pp->pole));
+            memcpy(pp->res, vo->res[e], sizeof(pp->res));
+            memcpy(pp->res0, vo->res[e], sizeof(pp->res0));
+            pp->group = f->ngroups;
+            f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = vo->ainf[e];
+            pp->q.r2_added_mass = vo->r2a[e];
+            pp->q.r2_damping = vo->r2b[e];
+            pp->q.iterations = vo->iterations;
+            pp->q.passivity_margin = NAN;
+            double wl = INFINITY, wh = 0.0;
+            for (size_t q = 0; q < n; ++q)
+                if (in->keep[e][q]) {
+                    wl = fmin(wl, omega[q]);
+                    wh = fmax(wh, omega[q]);
+                }
+            pp->q.omega_min = wl;
+            pp->q.omega_max = wh;
+            pp->accepted = vo->r2a[e] >= p->r2_min && vo->r2b[e] >= p->r2_min;
+            gwi_radfit_log(p, pp->accepted ? GW_OK : GW_ENOCONV,
+                           "mimo: pair (%d,%d): order %zu (shared), R2_A = %.5f, R2_B = %.5f%s", i + 1,
+                           j + 1, pp->n, vo->r2a[e], vo->r2b[e],
+                           pp->accepted ? "" : " (WARNING below r2_min: best order kept)");
+        }
+        f->ngroups++;
+    }
+    free(sym);
+    free(tmp);
+    free(in);
+    free(vo);
+    return st;
+}
+
+/* Realisation of the grouped model: per group and per DOF column j of it,
+   one modal block per pole (1x1 [p] or 2x2 [s w; -w s]) driven by v_j
+   alone (B = [g, 0]), with C rows for every DOF i of the group holding the
+   residues of K_ij (C = [2 Re r, 2 Im r] / g for a pair, r / g for a real
+   pole); g = sqrt(2 max_i |r_ij|) (sqrt(max_i |r_ij|) for a real pole)
+   balances B and C. Order = sum over groups of (DOFs x poles). */
+static gw_status stack_groups(gw_radfit_mimo *f)
+{
+    size_t order = 0;
+    for (int j = 0; j < 6; ++j) {
+        const gwi_mimo_pair *pd = &f->pair[gwi_pair_index(j, j)];
+        if (pd->state == GWI_PAIR_FITTED)
+            order += pd->n;
+    }
+    size_t tot = order * order + 12 * order;
+    gw_real *blk = tot ? calloc(tot, sizeof(gw_real)) : NULL;
+    if (tot && !blk)
+        return GW_ENOMEM;
+    gw_real *A = blk, *B = blk ? blk + order * order : NULL, *C = blk ? B + 6 * order : NULL;
+    size_t s = 0;
+    for (int j = 0; j < 6; ++j) {
+        const gwi_mimo_pair *pd = &f->pair[gwi_pair_index(j, j)];
+        if (pd->state != GWI_PAIR_FITTED)
+            continue;
+        size_t mm = 0;
+        while (mm < pd->n) {
+            double complex pl = pd->pole[mm];
+            int cplx = cimag(pl) != 0.0;
+            double rmax = 0.0;
+            for (int i = 0; i < 6; ++i) {
+                const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, j)];
+                if (pp->state == GWI_PAIR_FITTED && pp->group == pd->group)
+                    rmax = fmax(rmax, cabs(pp->res[mm]));
+            }
+            double g = sqrt((cplx ? 2.0 : 1.0) * rmax);
+            if (!(g > 0.0))
+                g = 1.0;
+            A[s * order + s] = (gw_real)creal(pl);
+            B[s * 6 + (size_t)j] = (gw_real)g;
+            if (cplx) {
+                A[s * order + s + 1] = (gw_real)cimag(pl);
+                A[(s + 1) * order + s] = (gw_real)(-cimag(pl));
+                A[(s + 1) * order + s + 1] = (gw_real)creal(pl);
+            }
+            for (int i = 0; i < 6; ++i) {
+                const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, j)];
+                if (pp->state != GWI_PAIR_FITTED || pp->group != pd->group)
+                    continue;
+                double complex r = pp->res[mm];
+                if (cplx) {
+                    C[(size_t)i * order + s] = (gw_real)(2.0 * creal(r) / g);
+                    C[(size_t)i * order + s + 1] = (gw_real)(2.0 * cimag(r) / g);
+                } else {
+                    C[(size_t)i * order + s] = (gw_real)(creal(r) / g);
+                }
+            }
+            s += cplx ? 2 : 1;
+            mm += cplx ? 2 : 1;
+        }
+    }
+    free(f->a);
+    f->a = A;
+    f->b = B;
+    f->c = C;
+    f->order = order;
+    return GW_OK;
+}
+
+/* ------------------------------------------------------------------------ */
 
 gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added_mass,
                               const double *damping, const double *a_inf, unsigned dof_mask,
@@ -1143,7 +1381,8 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
     if (o)
         od = *o;
     if (!(od.diag_rel >= 0.0) || !(od.off_rel >= 0.0) || !isfinite(od.diag_rel) ||
-        !isfinite(od.off_rel))
+        !isfinite(od.off_rel) ||
+        (od.method != GW_RADFIT_PER_PAIR && od.method != GW_RADFIT_VECFIT))
         return GW_EINVAL;
     if (n < GW_HYDRO_MIN_POINTS)
         return GW_ESIZE;
@@ -1276,97 +1515,111 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
             }
         }
 
-    /* per-pair SISO fits */
-    for (int a = 0; a < k && st == GW_OK; ++a)
-        for (int b = a; b < k && st == GW_OK; ++b) {
-            int i = act[a], j = act[b];
-            gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, j)];
-            if (pp->state != GWI_PAIR_FITTED)
-                continue;
-            for (size_t q = 0; q < n; ++q) {
-                As[q] = 0.5 * (added_mass[q * 36 + (size_t)(i * 6 + j)] + added_mass[q * 36 + (size_t)(j * 6 + i)]);
-                Bs[q] = 0.5 * (damping[q * 36 + (size_t)(i * 6 + j)] + damping[q * 36 + (size_t)(j * 6 + i)]);
-            }
-            {
-                double ma = 0.0, mb = 0.0;
-                for (size_t q = q0; q < q0 + m; ++q) {
-                    ma += As[q];
-                    mb += Bs[q];
+    /* per-pair SISO fits (GW_RADFIT_PER_PAIR), or the shared-pole fit of
+       each coupled group (GW_RADFIT_VECFIT, vecfit.c) */
+    f->method = od.method;
+    if (st == GW_OK && od.method == GW_RADFIT_VECFIT)
+        st = vf_groups(f, p, n, omega, added_mass, damping, a_inf, q0, m, keepbuf, act, k);
+    else
+    {
+        for (int a = 0; a < k && st == GW_OK; ++a)
+            for (int b = a; b < k && st == GW_OK; ++b) {
+                int i = act[a], j = act[b];
+                gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, j)];
+                if (pp->state != GWI_PAIR_FITTED)
+                    continue;
+                for (size_t q = 0; q < n; ++q) {
+                    As[q] = 0.5 * (added_mass[q * 36 + (size_t)(i * 6 + j)] + added_mass[q * 36 + (size_t)(j * 6 + i)]);
+                    Bs[q] = 0.5 * (damping[q * 36 + (size_t)(i * 6 + j)] + damping[q * 36 + (size_t)(j * 6 + i)]);
                 }
-                ma /= (double)m;
-                mb /= (double)m;
-                pp->sst_a = pp->sst_b = 0.0;
-                for (size_t q = q0; q < q0 + m; ++q) {
-                    pp->sst_a += (As[q] - ma) * (As[q] - ma);
-                    pp->sst_b += (Bs[q] - mb) * (Bs[q] - mb);
+                {
+                    double ma = 0.0, mb = 0.0;
+                    for (size_t q = q0; q < q0 + m; ++q) {
+                        ma += As[q];
+                        mb += Bs[q];
+                    }
+                    ma /= (double)m;
+                    mb /= (double)m;
+                    pp->sst_a = pp->sst_b = 0.0;
+                    for (size_t q = q0; q < q0 + m; ++q) {
+                        pp->sst_a += (As[q] - ma) * (As[q] - ma);
+                        pp->sst_b += (Bs[q] - mb) * (Bs[q] - mb);
+                    }
                 }
-            }
-            gw_hydro *h = NULL;
-            st = gw_hydro_create(n, omega, As, Bs, &h);
-            if (st == GW_OK && a_inf)
-                st = gw_hydro_set_ainf(h, f->a_inf[i * 6 + j]);
-            if (st != GW_OK) {
-                gw_hydro_free(h);
-                break;
-            }
-            gw_radfit_params pq = *p;
-            /* the pair fits aim 10x closer to the data than r2_min: the MIMO
-               repair spends part of the misfit budget (coupled blocks such as
-               surge-pitch are nearly singular, so independent 1 % errors make
-               them indefinite) */
-            pq.r2_min = 1.0 - 0.1 * (1.0 - p->r2_min);
-            pair_log pl = {p, i, j};
-            if (p->log) {
-                pq.log = pair_log_fn;
-                pq.log_user = &pl;
-            }
-            if (i != j)
-                pq.enforce_passivity = 0; /* Re K_ij < 0 is physical; MIMO check below */
-            gwi_rf_opts ro = {i != j, 1, keepbuf + gwi_pair_index(i, j) * n};
-            gw_radfit *g = NULL;
-            int acc = 0;
-            gw_status s2 = gwi_radfit_identify(h, &pq, &ro, &g, &acc);
-            gw_hydro_free(h);
-            if (s2 == GW_OK) {
-                s2 = gwi_mimo_pair_from_radfit(g, m, wb, pp);
-                pp->q = g->quality;
-                pp->accepted = acc;
-                f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = g->a_inf;
-            }
-            gw_radfit_free(g);
-            if (s2 == GW_ENOMEM || (s2 != GW_OK && s2 != GW_ENOCONV && s2 != GW_ESING &&
-                                    s2 != GW_ESIZE)) {
-                st = s2; /* bad parameters or memory: the whole fit fails */
-                break;
-            }
-            if (s2 != GW_OK) {
-                if (i == j) {
-                    gwi_radfit_log(p, s2, "mimo: diagonal pair (%d,%d) could not be fitted (%s)", i + 1,
-                         j + 1, gw_strerror(s2));
-                    st = s2;
+                gw_hydro *h = NULL;
+                st = gw_hydro_create(n, omega, As, Bs, &h);
+                if (st == GW_OK && a_inf)
+                    st = gw_hydro_set_ainf(h, f->a_inf[i * 6 + j]);
+                if (st != GW_OK) {
+                    gw_hydro_free(h);
                     break;
                 }
-                pp->state = GWI_PAIR_DROPPED;
-                gwi_radfit_log(p, s2, "mimo: WARNING coupling pair (%d,%d) could not be fitted (%s): dropped",
-                     i + 1, j + 1, gw_strerror(s2));
-                continue;
+                gw_radfit_params pq = *p;
+                /* the pair fits aim 10x closer to the data than r2_min: the MIMO
+                   repair spends part of the misfit budget (coupled blocks such as
+                   surge-pitch are nearly singular, so independent 1 % errors make
+                   them indefinite) */
+                pq.r2_min = 1.0 - 0.1 * (1.0 - p->r2_min);
+                pair_log pl = {p, i, j};
+                if (p->log) {
+                    pq.log = pair_log_fn;
+                    pq.log_user = &pl;
+                }
+                if (i != j)
+                    pq.enforce_passivity = 0; /* Re K_ij < 0 is physical; MIMO check below */
+                gwi_rf_opts ro = {i != j, 1, keepbuf + gwi_pair_index(i, j) * n};
+                gw_radfit *g = NULL;
+                int acc = 0;
+                gw_status s2 = gwi_radfit_identify(h, &pq, &ro, &g, &acc);
+                gw_hydro_free(h);
+                if (s2 == GW_OK) {
+                    s2 = gwi_mimo_pair_from_radfit(g, m, wb, pp);
+                    pp->q = g->quality;
+                    pp->accepted = acc;
+                    f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = g->a_inf;
+                }
+                gw_radfit_free(g);
+                if (s2 == GW_ENOMEM || (s2 != GW_OK && s2 != GW_ENOCONV && s2 != GW_ESING &&
+                                        s2 != GW_ESIZE)) {
+                    st = s2; /* bad parameters or memory: the whole fit fails */
+                    break;
+                }
+                if (s2 != GW_OK) {
+                    if (i == j) {
+                        gwi_radfit_log(p, s2, "mimo: diagonal pair (%d,%d) could not be fitted (%s)", i + 1,
+                             j + 1, gw_strerror(s2));
+                        st = s2;
+                        break;
+                    }
+                    pp->state = GWI_PAIR_DROPPED;
+                    gwi_radfit_log(p, s2, "mimo: WARNING coupling pair (%d,%d) could not be fitted (%s): dropped",
+                         i + 1, j + 1, gw_strerror(s2));
+                    continue;
+                }
+                for (size_t c = 0; c < pp->n; ++c)
+                    pp->res0[c] = pp->res[c];
+                if (i != j)
+                    pp->q.passivity_margin = NAN; /* not a criterion for a coupling term */
+                acc = pp->q.r2_added_mass >= p->r2_min && pp->q.r2_damping >= p->r2_min;
+                pp->accepted = acc;
+                if (!acc)
+                    gwi_radfit_log(p, GW_ENOCONV,
+                         "mimo: WARNING pair (%d,%d) does not reach R^2 >= %g: best stable%s fit kept, "
+                         "order %zu, R2_A = %.4f, R2_B = %.4f",
+                         i + 1, j + 1, p->r2_min, i == j && p->enforce_passivity ? ", passive" : "",
+                         pp->n, pp->q.r2_added_mass, pp->q.r2_damping);
+                else
+                    gwi_radfit_log(p, GW_OK, "mimo: pair (%d,%d): order %zu, R2_A = %.5f, R2_B = %.5f", i + 1,
+                         j + 1, pp->n, pp->q.r2_added_mass, pp->q.r2_damping);
             }
-            for (size_t c = 0; c < pp->n; ++c)
-                pp->res0[c] = pp->res[c];
-            if (i != j)
-                pp->q.passivity_margin = NAN; /* not a criterion for a coupling term */
-            acc = pp->q.r2_added_mass >= p->r2_min && pp->q.r2_damping >= p->r2_min;
-            pp->accepted = acc;
-            if (!acc)
-                gwi_radfit_log(p, GW_ENOCONV,
-                     "mimo: WARNING pair (%d,%d) does not reach R^2 >= %g: best stable%s fit kept, "
-                     "order %zu, R2_A = %.4f, R2_B = %.4f",
-                     i + 1, j + 1, p->r2_min, i == j && p->enforce_passivity ? ", passive" : "",
-                     pp->n, pp->q.r2_added_mass, pp->q.r2_damping);
-            else
-                gwi_radfit_log(p, GW_OK, "mimo: pair (%d,%d): order %zu, R2_A = %.5f, R2_B = %.5f", i + 1,
-                     j + 1, pp->n, pp->q.r2_added_mass, pp->q.r2_damping);
-        }
+
+    }
+    if (st == GW_OK && od.method == GW_RADFIT_PER_PAIR) {
+        f->ngroups = 0;
+        for (size_t pi = 0; pi < 21; ++pi)
+            if (f->pair[pi].state == GWI_PAIR_FITTED)
+                f->pair[pi].group = f->ngroups++;
+    }
 
     /* MIMO passivity: check, repair (on the DOFs with a fitted diagonal:
        the others have zero rows) */
@@ -1380,6 +1633,8 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
         st = GW_ESING;
     }
     if (st == GW_OK)
+        st = gwi_mimo_margin(f, &f->margin_before, NULL);
+    if (st == GW_OK)
         st = mimo_check(f, 1, MIMO_DELTA, &c);
     if (st == GW_OK) {
         gwi_radfit_log(p, GW_OK, "mimo: MIMO passivity %s, scaled margin %.3g at w = %.4g rad/s",
@@ -1390,56 +1645,68 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
             if (st == GW_ENOCONV)
                 gwi_radfit_log(p, GW_ENOCONV, "mimo: the passivity repair did not converge (margin %.3g)",
                      c.margin);
-            /* qualities after the repair, on the band points */
-            for (int a = 0; a < k && st == GW_OK; ++a)
-                for (int b = a; b < k; ++b) {
-                    int i = act[a], j = act[b];
-                    gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, j)];
-                    if (pp->state != GWI_PAIR_FITTED)
-                        continue;
-                    double dr = 0.0, r0 = 0.0;
-                    for (size_t cc = 0; cc < pp->n; ++cc) {
-                        dr = fmax(dr, cabs(pp->res[cc] - pp->res0[cc]));
-                        r0 = fmax(r0, cabs(pp->res0[cc]));
-                    }
-                    pp->repaired = dr > 0.0;
-                    if (!pp->repaired)
-                        continue;
-                    for (size_t q = 0; q < n; ++q) {
-                        As[q] = 0.5 * (added_mass[q * 36 + (size_t)(i * 6 + j)] + added_mass[q * 36 + (size_t)(j * 6 + i)]);
-                        Bs[q] = 0.5 * (damping[q * 36 + (size_t)(i * 6 + j)] + damping[q * 36 + (size_t)(j * 6 + i)]);
-                    }
-                    const unsigned char *kp = keepbuf + gwi_pair_index(i, j) * n;
-                    double r2a, r2b, r2a0, r2b0;
-                    pair_r2(pp, f->a_inf[i * 6 + j], n, omega, kp, As, Bs, &r2a, &r2b);
-                    gwi_mimo_pair p0 = *pp;
-                    memcpy(p0.res, pp->res0, sizeof(p0.res));
-                    pair_r2(&p0, f->a_inf[i * 6 + j], n, omega, kp, As, Bs, &r2a0, &r2b0);
-                    gwi_radfit_log(p, GW_OK,
-                         "mimo: pair (%d,%d) repaired: residues moved %.2g relative; R2_A %.5f -> %.5f, "
-                         "R2_B %.5f -> %.5f",
-                         i + 1, j + 1, r0 > 0.0 ? dr / r0 : 0.0, r2a0, r2a, r2b0, r2b);
-                    pp->q.r2_added_mass = r2a;
-                    pp->q.r2_damping = r2b;
-                    if (i == j) {
-                        /* SISO margin of the repaired diagonal term */
-                        double mn = INFINITY, mk = 0.0;
-                        double wa = 0.01 * f->wlo, wbb = 100.0 * f->whi;
-                        for (int g = 0; g <= 600; ++g) {
-                            double ww = wa * pow(wbb / wa, g / 600.0);
-                            double complex kv = pair_eval(pp, I * ww);
-                            mn = fmin(mn, creal(kv));
-                            mk = fmax(mk, cabs(kv));
-                        }
-                        pp->q.passivity_margin = mk > 0.0 ? mn / mk : 0.0;
-                    }
-                }
         }
-        if (st == GW_OK)
-            st = gwi_mimo_margin(f, &f->margin, NULL);
     }
+    /* qualities before and after the repair, on the points each pair used */
+    for (int a = 0; a < k && st == GW_OK; ++a)
+        for (int b = a; b < k; ++b) {
+            int i = act[a], j = act[b];
+            gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, j)];
+            if (pp->state != GWI_PAIR_FITTED)
+                continue;
+            pp->ainf_est = !(a_inf && p->ainf_mode != GW_AINF_ESTIMATE);
+            double dr = 0.0, r0 = 0.0;
+            for (size_t cc = 0; cc < pp->n; ++cc) {
+                dr = fmax(dr, cabs(pp->res[cc] - pp->res0[cc]));
+                r0 = fmax(r0, cabs(pp->res0[cc]));
+            }
+            pp->repaired = dr > 0.0;
+            for (size_t q = 0; q < n; ++q) {
+                As[q] = 0.5 * (added_mass[q * 36 + (size_t)(i * 6 + j)] + added_mass[q * 36 + (size_t)(j * 6 + i)]);
+                Bs[q] = 0.5 * (damping[q * 36 + (size_t)(i * 6 + j)] + damping[q * 36 + (size_t)(j * 6 + i)]);
+            }
+            const unsigned char *kp = keepbuf + gwi_pair_index(i, j) * n;
+            double r2a, r2b, r2a0, r2b0;
+            pair_r2(pp, f->a_inf[i * 6 + j], n, omega, kp, As, Bs, &r2a, &r2b);
+            gwi_mimo_pair p0 = *pp;
+            memcpy(p0.res, pp->res0, sizeof(p0.res));
+            pair_r2(&p0, f->a_inf[i * 6 + j], n, omega, kp, As, Bs, &r2a0, &r2b0);
+            pp->r2a0 = r2a0;
+            pp->r2b0 = r2b0;
+            pp->change = 0.0;
+            pp->error = 0.0;
+            for (size_t q = 0; q < n; ++q) {
+                if (!kp[q])
+                    continue;
+                double complex kv = pair_eval(pp, I * omega[q]), k0 = pair_eval(&p0, I * omega[q]);
+                double complex kd = Bs[q] + I * omega[q] * (As[q] - f->a_inf[i * 6 + j]);
+                pp->change = fmax(pp->change, cabs(kv - k0) / pp->scale);
+                pp->error = fmax(pp->error, cabs(kv - kd) / pp->scale);
+            }
+            pp->q.r2_added_mass = r2a;
+            pp->q.r2_damping = r2b;
+            if (pp->repaired)
+                gwi_radfit_log(p, GW_OK,
+                     "mimo: pair (%d,%d) repaired: residues moved %.2g relative, K moved %.2g of max|K|; "
+                     "R2_A %.5f -> %.5f, R2_B %.5f -> %.5f",
+                     i + 1, j + 1, r0 > 0.0 ? dr / r0 : 0.0, pp->change, r2a0, r2a, r2b0, r2b);
+            if (i == j && (pp->repaired || f->method == GW_RADFIT_VECFIT)) {
+                /* SISO margin of the (repaired) diagonal term */
+                double mn = INFINITY, mk = 0.0;
+                double wa = 0.01 * f->wlo, wbb = 100.0 * f->whi;
+                for (int g = 0; g <= 600; ++g) {
+                    double ww = wa * pow(wbb / wa, g / 600.0);
+                    double complex kv = pair_eval(pp, I * ww);
+                    mn = fmin(mn, creal(kv));
+                    mk = fmax(mk, cabs(kv));
+                }
+                pp->q.passivity_margin = mk > 0.0 ? mn / mk : 0.0;
+            }
+        }
     if (st == GW_OK)
-        st = stack(f);
+        st = gwi_mimo_margin(f, &f->margin, NULL);
+    if (st == GW_OK)
+        st = od.method == GW_RADFIT_VECFIT ? stack_groups(f) : stack(f);
     free(buf);
     free(keepbuf);
     if (st != GW_OK) {
@@ -1535,6 +1802,58 @@ gw_status gw_radfit_mimo_ainf(const gw_radfit_mimo *f, double a_inf[36])
         return GW_EINVAL;
     memcpy(a_inf, f->a_inf, sizeof(f->a_inf));
     return GW_OK;
+}
+
+gw_status gw_radfit_mimo_get_quality(const gw_radfit_mimo *f, gw_radfit_mimo_quality *q)
+{
+    if (!f || !q || gwi_struct_out_check(q) != GW_OK)
+        return GW_EINVAL;
+    gw_radfit_mimo_quality o;
+    memset(&o, 0, sizeof o);
+    o.struct_size = sizeof o;
+    o.method = f->method;
+    o.states = f->order;
+    o.pole_sets = f->ngroups;
+    o.repaired = 0;
+    o.margin_before = f->margin_before;
+    o.margin = f->margin;
+    for (size_t pi = 0; pi < 21; ++pi) {
+        const gwi_mimo_pair *pp = &f->pair[pi];
+        if (pp->state != GWI_PAIR_FITTED)
+            continue;
+        int i = 0, j = 0;
+        pair_dofs(pi, &i, &j);
+        o.ainf_estimated |= pp->ainf_est;
+        o.repaired |= pp->repaired;
+        o.repair_change_max = fmax(o.repair_change_max, pp->change);
+        if (i == j)
+            o.error_max_diagonal = fmax(o.error_max_diagonal, pp->error);
+    }
+    return gwi_struct_out(q, &o, sizeof o);
+}
+
+gw_status gw_radfit_mimo_get_pair_report(const gw_radfit_mimo *f, int dof_i, int dof_j,
+                                         gw_radfit_mimo_pair_report *r)
+{
+    if (!f || !r || dof_i < 1 || dof_i > 6 || dof_j < 1 || dof_j > 6 || gwi_struct_out_check(r) != GW_OK)
+        return GW_EINVAL;
+    const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dof_i - 1, dof_j - 1)];
+    if (pp->state != GWI_PAIR_FITTED)
+        return GW_ESTATE;
+    gw_radfit_mimo_pair_report o;
+    memset(&o, 0, sizeof o);
+    o.struct_size = sizeof o;
+    o.order = pp->n;
+    o.pole_set = pp->group;
+    o.r2_added_mass_fit = pp->r2a0;
+    o.r2_damping_fit = pp->r2b0;
+    o.r2_added_mass = pp->q.r2_added_mass;
+    o.r2_damping = pp->q.r2_damping;
+    o.repair_change = pp->change;
+    o.error = pp->error;
+    o.scale = pp->scale;
+    o.ainf_estimated = pp->ainf_est;
+    return gwi_struct_out(r, &o, sizeof o);
 }
 
 void gw_radfit_mimo_free(gw_radfit_mimo *f)

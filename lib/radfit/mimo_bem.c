@@ -12,12 +12,42 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
+
+gw_status gw_radfit_body_params_init(gw_radfit_body_params *bp)
+{
+    if (!bp)
+        return GW_EINVAL;
+    memset(bp, 0, sizeof(*bp));
+    bp->struct_size = sizeof(*bp);
+    bp->method = GW_RADFIT_PER_PAIR;
+    return GW_OK;
+}
 
 gw_status gw_radfit_identify_body(const gw_bem *b, size_t body, unsigned dof_mask,
                                   const gw_radfit_params *p, gw_radfit_mimo **out)
 {
+    return gw_radfit_body_identify(b, body, dof_mask, p, NULL, out);
+}
+
+gw_status gw_radfit_body_identify(const gw_bem *b, size_t body, unsigned dof_mask,
+                                  const gw_radfit_params *p, const gw_radfit_body_params *bp,
+                                  gw_radfit_mimo **out)
+{
     if (!b || !p || !out)
         return GW_EINVAL;
+    gw_radfit_body_params bpi;
+    (void)gw_radfit_body_params_init(&bpi);
+    if (bp) {
+        gw_status sb = gwi_struct_in(&bpi, sizeof bpi, bp, GWI_LAYOUT_SAME(gw_radfit_body_params));
+        if (sb != GW_OK)
+            return sb;
+    }
+    if (bpi.method != GW_RADFIT_PER_PAIR && bpi.method != GW_RADFIT_VECFIT)
+        return GW_EINVAL;
+    gwi_mimo_opts mo;
+    gwi_mimo_opts_init(&mo);
+    mo.method = bpi.method;
     if (body >= gw_bem_bodies(b))
         return GW_EINVAL;
     size_t n = gw_bem_frequencies(b);
@@ -47,7 +77,7 @@ gw_status gw_radfit_identify_body(const gw_bem *b, size_t body, unsigned dof_mas
             st = sa;
     }
     if (st == GW_OK)
-        st = gwi_radfit_mimo_fit(n, omega, am, dm, has_ainf ? ainf : NULL, dof_mask, p, NULL, out);
+        st = gwi_radfit_mimo_fit(n, omega, am, dm, has_ainf ? ainf : NULL, dof_mask, p, &mo, out);
     free(omega);
     free(am);
     free(dm);

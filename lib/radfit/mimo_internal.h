@@ -20,6 +20,7 @@ enum { GWI_PAIR_INACTIVE = 0, GWI_PAIR_DROPPED = 1, GWI_PAIR_FITTED = 2 };
 
 typedef struct gwi_mimo_opts {
     double diag_rel, off_rel; /* thresholds above; >= 0 */
+    gw_radfit_method method;  /* default GW_RADFIT_VECFIT */
 } gwi_mimo_opts;
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o);
@@ -36,6 +37,11 @@ typedef struct gwi_mimo_pair {
     double scale;                      /* max |K_ij| of the data on the band */
     double sst_a, sst_b;               /* sum of squares about the mean of A and B on the band */
     gw_radfit_quality q;
+    size_t group;                      /* pole set (VECFIT: coupled group; PER_PAIR: own) */
+    double r2a0, r2b0;                 /* R^2 of A and B before the repair */
+    double change;                     /* max_w |K - K_before| / scale on the band points */
+    double error;                      /* max_w |K - K_data| / scale on the points used */
+    int ainf_est;                      /* A_inf of the pair estimated */
 } gwi_mimo_pair;
 
 struct gw_radfit_mimo {
@@ -49,6 +55,9 @@ struct gw_radfit_mimo {
                                           last-resort repair (1: not applied) */
     double margin;                     /* MIMO passivity margin */
     int repaired;                      /* the MIMO repair ran */
+    gw_radfit_method method;           /* GW_RADFIT_PER_PAIR or GW_RADFIT_VECFIT */
+    size_t ngroups;                    /* pole sets */
+    double margin_before;              /* public MIMO margin before the repair */
     size_t order;                      /* total states */
     gw_real *a, *b, *c;                /* order^2, order x 6, 6 x order (one block) */
 };
@@ -85,5 +94,41 @@ gw_status gwi_mimo_pair_from_radfit(const gw_radfit *g, size_t m, const double *
 /* MIMO passivity margin (the public definition) of f; when wmin is not NULL
    the frequency of the minimum of lambda_min is stored. */
 gw_status gwi_mimo_margin(const gw_radfit_mimo *f, double *margin, double *wmin);
+
+/* ---- shared-pole fit of one group of pairs (vecfit.c) ---------------- */
+
+/* ne elements (pairs) on the nw frequencies omega; each with its symmetrised
+   A, B (nw values), the points it uses (keep), its sums of squares about the
+   mean on those points (> 0), and its A_inf when known. */
+typedef struct gwi_vf_in {
+    size_t nw;
+    const double *omega;
+    size_t ne;
+    const double *A[21], *B[21];
+    const unsigned char *keep[21];
+    double sst_a[21], sst_b[21];
+    double ainf[21];
+    double scale[21]; /* > 0: rows weighted 1/scale (uniform in K); 0: R^2 weights */
+    int known; /* 1: A_inf known (fit K); 0: estimated with the residues */
+} gwi_vf_in;
+
+typedef struct gwi_vf_out {
+    size_t n;                                  /* order (common poles) */
+    double complex pole[GW_MAX_RAD_ORDER];     /* pairs +imag first, real ones first */
+    double complex res[21][GW_MAX_RAD_ORDER];  /* residues per element */
+    double ainf[21];                           /* A_inf per element (known or estimated) */
+    double r2a[21], r2b[21];
+    double r2_min;                             /* min over elements of R2_A, R2_B */
+    double rcond_min;                          /* smallest rcond of the residue LS */
+    int iterations;                            /* pole relocations at the chosen order */
+    int accepted;                              /* r2_min >= the target */
+} gwi_vf_out;
+
+/* Orders max(2, p->order_min)..p->order_max (capped by the points) in turn
+   until every element reaches R2_A, R2_B >= r2_target; else the order with
+   the best minimum R^2 (accepted = 0). Log through p. GW_ESING (no order
+   could be fitted), GW_ESIZE (too few points), GW_ENOMEM, GW_EINVAL. */
+gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_target,
+                     gwi_vf_out *out);
 
 #endif /* GW_RADFIT_MIMO_INTERNAL_H */

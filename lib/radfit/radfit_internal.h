@@ -74,6 +74,12 @@ typedef struct gwi_rf_opts {
 gw_status gwi_radfit_identify(const gw_hydro *data, const gw_radfit_params *p,
                               const gwi_rf_opts *o, gw_radfit **out, int *accepted);
 
+/* Bad points of one pair's band data (n points, w increasing): keep[i] = 0
+   for negative damping (diagonal pairs only, offdiag = 0) and isolated
+   spikes, each logged; tmp: 2 n doubles. Returns the number dropped. */
+size_t gwi_radfit_bad_points(const gw_radfit_params *p, int offdiag, size_t n, const double *w,
+                             const double *A, const double *B, unsigned char *keep, double *tmp);
+
 /* Copy of the caller's fit parameters (any accepted struct_size) over the
  * defaults, validated (identify.c). */
 gw_status gwi_radfit_params_in(gw_radfit_params *dst, const gw_radfit_params *src);

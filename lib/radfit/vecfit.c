@@ -1,0 +1,538 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Shared-pole fit of a group of radiation pairs (method GW_RADFIT_VECFIT of
+ * gw_radfit_identify_body): vector fitting with relaxation (Gustavsen and
+ * Semlyen 1999; relaxed VF, Gustavsen 2006) in the "fast" form that
+ * eliminates each element's residues by its own QR (Deschrijver et al.
+ * 2008), so that the common weighting function sigma(s) is fitted from the
+ * stacked R22 blocks of all the elements at once.
+ *
+ * Every element e (one DOF pair i <= j of the group) is
+ *   K_e(s) = sum_m r_em / (s - p_m)      (poles p_m common to the group),
+ * fitted to K_e(jw) = B(w) + jw (A(w) - A_inf) when A_inf is known, or to
+ * B + jw A = K_e(jw) + jw A_inf,e with A_inf,e an extra real unknown when it
+ * is estimated. Rows are weighted so that the squared misfit is, to first
+ * order, (1 - R^2_B) + (1 - R^2_A) of the element: real rows by 1/sqrt(SST_B),
+ * imaginary rows by 1/(w sqrt(SST_A)) (Im K / w = A - A_inf). After the
+ * poles are identified (unstable ones reflected into the left half plane),
+ * the residues of each element are refitted for fixed poles by
+ * equality-constrained least squares (LAPACK dgglse, columns equilibrated,
+ * condition number by dtrcon) with K_e(0) = 0 (B(0) = 0).
+ */
+#include "radfit/mimo_internal.h"
+#include "common/gw_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <lapacke.h>
+
+#define VF_ITER_MAX 12      /* pole relocations per order */
+#define VF_ITER_TOL 1e-9    /* relative pole change that ends the relocation */
+#define VF_DTOL 1e-8        /* |d~| below this: non-relaxed step (d~ = 1) */
+
+/* real basis of element functions for the pole set: a real pole gives
+   1/(s - p); a pair (p, conj p), +imag first, gives 1/(s-p) + 1/(s-p*) and
+   j/(s-p) - j/(s-p*), with residue r = c1 + j c2 */
+static void vf_basis(size_t n, const double complex *pole, double w, double complex *phi)
+{
+    size_t m = 0;
+    while (m < n) {
+        double complex g0 = 1.0 / (I * w - pole[m]);
+        if (cimag(pole[m]) == 0.0) {
+            phi[m] = g0;
+            m += 1;
+        } else {
+            double complex g1 = 1.0 / (I * w - pole[m + 1]);
+            phi[m] = g0 + g1;
+            phi[m + 1] = I * g0 - I * g1;
+            m += 2;
+        }
+    }
+}
+
+static void vf_theta_to_res(size_t n, const double complex *pole, const double *th,
+                            double complex *res)
+{
+    size_t m = 0;
+    while (m < n) {
+        if (cimag(pole[m]) == 0.0) {
+            res[m] = th[m];
+            m += 1;
+        } else {
+            res[m] = th[m] + I * th[m + 1];
+            res[m + 1] = th[m] - I * th[m + 1];
+            m += 2;
+        }
+    }
+}
+
+/* starting poles: pairs -b/10 +- j b, b log-spaced over the band; a real pole
+   at the geometric mean of the band when n is odd */
+static void vf_start(size_t n, double wlo, double whi, double complex *pole)
+{
+    size_t np = n / 2, m = 0;
+    for (size_t k = 0; k < np; ++k) {
+        double b = np > 1 ? wlo * pow(whi / wlo, (double)k / (double)(np - 1)) : sqrt(wlo * whi);
+        pole[m++] = -0.1 * b + I * b;
+        pole[m++] = -0.1 * b - I * b;
+    }
+    if (n % 2)
+        pole[m++] = -sqrt(wlo * whi);
+}
+
+/* eigenvalues of the real n x n col-major matrix Z as a pole set: stable
+   (Re > 0 reflected, Re = 0 moved to -1e-6 |p|), pairs exact conjugates
+   +imag first, real poles first */
+static gw_status vf_eig_poles(size_t n, double *Z, double complex *pole)
+{
+    double wr[GW_MAX_RAD_ORDER], wi[GW_MAX_RAD_ORDER];
+    lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (lapack_int)n, Z, (lapack_int)n, wr,
+                                    wi, NULL, 1, NULL, 1);
+    if (info != 0)
+        return GW_ESING;
+    size_t m = 0;
+    for (size_t k = 0; k < n; ++k)
+        if (wi[k] == 0.0)
+            pole[m++] = wr[k];
+    for (size_t k = 0; k < n; ++k)
+        if (wi[k] > 0.0) {
+            pole[m++] = wr[k] + I * wi[k];
+            pole[m++] = wr[k] - I * wi[k];
+        }
+    if (m != n)
+        return GW_ESING; /* unpaired complex eigenvalue: cannot happen for a real matrix */
+    for (size_t k = 0; k < n; ++k) {
+        double re = creal(pole[k]), im = cimag(pole[k]);
+        if (!isfinite(re) || !isfinite(im))
+            return GW_ESING;
+        if (re > 0.0)
+            re = -re;
+        if (re == 0.0)
+            re = -1e-6 * fmax(fabs(im), 1e-300);
+        pole[k] = re + I * im;
+    }
+    return GW_OK;
+}
+
+/* weights of element e at point w */
+static inline void vf_weights(const gwi_vf_in *in, size_t e, double w, double *wr, double *wi)
+{
+    if (in->scale[e] > 0.0) {
+        *wr = *wi = 1.0 / in->scale[e];
+        return;
+    }
+    *wr = 1.0 / sqrt(in->sst_b[e]);
+    *wi = 1.0 / (w * sqrt(in->sst_a[e]));
+}
+
+/* data value fitted for element e at point q: K (known A_inf) or B + jwA */
+static inline double complex vf_data(const gwi_vf_in *in, size_t e, size_t q)
+{
+    double w = in->omega[q];
+    double a = in->A[e][q] - (in->known ? in->ainf[e] : 0.0);
+    return in->B[e][q] + I * w * a;
+}
+
+/* One pole relocation: new poles from the zeros of sigma. */
+static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole, double *work,
+                             size_t lwork)
+{
+    size_t ne = in->known ? 0 : 1;
+    size_t ns = n + 1;
+    size_t big_rows = in->ne * ns + 1;
+    double *S = work;                     /* big_rows x ns */
+    double *rhs = S + big_rows * ns;      /* big_rows */
+    double *S2 = rhs + big_rows;          /* copy of S for the non-relaxed retry */
+    double *M = S2 + big_rows * ns;       /* rows x ncol of one element */
+    double complex phi[GW_MAX_RAD_ORDER];
+    double relax[GW_MAX_RAD_ORDER + 1] = {0};
+    double hnorm2 = 0.0;
+    size_t npts = 0;
+    memset(S, 0, sizeof(double) * big_rows * ns);
+    memset(rhs, 0, sizeof(double) * big_rows);
+    for (size_t e = 0; e < in->ne; ++e) {
+        size_t mpts = 0;
+        for (size_t q = 0; q < in->nw; ++q)
+            mpts += in->keep[e][q] != 0;
+        size_t rows = 2 * mpts, n1 = n + ne, ncol = n1 + ns;
+        if (rows < ncol || (size_t)(M - work) + rows * ncol > lwork)
+            return GW_ESIZE;
+        size_t t = 0;
+        for (size_t q = 0; q < in->nw; ++q) {
+            if (!in->keep[e][q])
+                continue;
+            double w = in->omega[q], wr, wi;
+            vf_weights(in, e, w, &wr, &wi);
+            double complex h = vf_data(in, e, q);
+            vf_basis(n, pole, w, phi);
+            for (size_t c = 0; c < n; ++c) {
+                M[t + c * rows] = wr * creal(phi[c]);
+                M[mpts + t + c * rows] = wi * cimag(phi[c]);
+                double complex hp = h * phi[c];
+                M[t + (n1 + c) * rows] = -wr * creal(hp);
+                M[mpts + t + (n1 + c) * rows] = -wi * cimag(hp);
+                relax[c] += creal(phi[c]);
+            }
+            if (ne) {
+                M[t + n * rows] = 0.0;
+                M[mpts + t + n * rows] = wi * w;
+            }
+            M[t + (n1 + n) * rows] = -wr * creal(h);
+            M[mpts + t + (n1 + n) * rows] = -wi * cimag(h);
+            hnorm2 += wr * wr * creal(h) * creal(h) + wi * wi * cimag(h) * cimag(h);
+            relax[n] += 1.0;
+            npts++;
+            t++;
+        }
+        double tau[2 * GW_MAX_RAD_ORDER + 2];
+        /* columns of the element's residues equilibrated (does not change
+           the projection that R22 represents) */
+        for (size_t c = 0; c < ncol; ++c) {
+            double s = 0.0;
+            for (size_t r = 0; r < rows; ++r)
+                s += M[r + c * rows] * M[r + c * rows];
+            s = sqrt(s);
+            if (c < n1 && s > 0.0)
+                for (size_t r = 0; r < rows; ++r)
+                    M[r + c * rows] /= s;
+        }
+        lapack_int info = LAPACKE_dgeqrf(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncol, M,
+                                         (lapack_int)rows, tau);
+        if (info != 0)
+            return GW_ESING;
+        for (size_t c = 0; c < ns; ++c)
+            for (size_t r = 0; r <= c; ++r)
+                S[e * ns + r + c * big_rows] = M[(n1 + r) + (n1 + c) * rows];
+    }
+    if (npts == 0)
+        return GW_ESIZE;
+    /* relaxation: Re sum_q sigma(jw_q) = npts, weighted like the data */
+    double sc = sqrt(hnorm2) / (double)npts;
+    size_t rr = in->ne * ns;
+    for (size_t c = 0; c < ns; ++c)
+        S[rr + c * big_rows] = sc * relax[c];
+    rhs[rr] = sc * (double)npts;
+    /* equilibrate and solve (QR, dgels) */
+    double cs[GW_MAX_RAD_ORDER + 1], x[GW_MAX_RAD_ORDER + 1];
+    memcpy(S2, S, sizeof(double) * big_rows * ns);
+    for (size_t c = 0; c < ns; ++c) {
+        double s = 0.0;
+        for (size_t r = 0; r < big_rows; ++r)
+            s += S[r + c * big_rows] * S[r + c * big_rows];
+        s = sqrt(s);
+        cs[c] = s > 0.0 ? 1.0 / s : 1.0;
+        for (size_t r = 0; r < big_rows; ++r)
+            S[r + c * big_rows] *= cs[c];
+    }
+    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)big_rows, (lapack_int)ns, 1,
+                                    S, (lapack_int)big_rows, rhs, (lapack_int)big_rows);
+    if (info != 0)
+        return GW_ESING;
+    for (size_t c = 0; c < ns; ++c)
+        x[c] = rhs[c] * cs[c];
+    if (!(fabs(x[n]) > VF_DTOL)) {
+        /* non-relaxed: d~ = 1, R22 [c~] = -R22 [col n] */
+        size_t rows = in->ne * ns;
+        double *T = S;
+        for (size_t c = 0; c < n; ++c)
+            for (size_t r = 0; r < rows; ++r)
+                T[r + c * rows] = S2[r + c * big_rows];
+        for (size_t r = 0; r < rows; ++r)
+            rhs[r] = -S2[r + n * big_rows];
+        for (size_t c = 0; c < n; ++c) {
+            double s = 0.0;
+            for (size_t r = 0; r < rows; ++r)
+                s += T[r + c * rows] * T[r + c * rows];
+            s = sqrt(s);
+            cs[c] = s > 0.0 ? 1.0 / s : 1.0;
+            for (size_t r = 0; r < rows; ++r)
+                T[r + c * rows] *= cs[c];
+        }
+        info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)rows, (lapack_int)n, 1, T,
+                             (lapack_int)rows, rhs, (lapack_int)rows);
+        if (info != 0)
+            return GW_ESING;
+        for (size_t c = 0; c < n; ++c)
+            x[c] = rhs[c] * cs[c];
+        x[n] = 1.0;
+    }
+    for (size_t c = 0; c <= n; ++c)
+        if (!isfinite(x[c]))
+            return GW_ESING;
+    /* zeros of sigma: eig(Lambda - b c~^T / d~) */
+    double Z[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
+    double bv[GW_MAX_RAD_ORDER];
+    memset(Z, 0, sizeof(double) * n * n);
+    size_t m = 0;
+    while (m < n) {
+        if (cimag(pole[m]) == 0.0) {
+            Z[m + m * n] = creal(pole[m]);
+            bv[m] = 1.0;
+            m += 1;
+        } else {
+            double a = creal(pole[m]), b = cimag(pole[m]);
+            Z[m + m * n] = a;
+            Z[m + (m + 1) * n] = b;
+            Z[(m + 1) + m * n] = -b;
+            Z[(m + 1) + (m + 1) * n] = a;
+            bv[m] = 2.0;
+            bv[m + 1] = 0.0;
+            m += 2;
+        }
+    }
+    for (size_t r = 0; r < n; ++r)
+        for (size_t c = 0; c < n; ++c)
+            Z[r + c * n] -= bv[r] * x[c] / x[n];
+    return vf_eig_poles(n, Z, pole);
+}
+
+/* Residues (and A_inf when estimated) of element e for fixed poles:
+   weighted LS with K_e(0) = 0 (dgglse), columns equilibrated; rcond of the
+   equilibrated LS matrix into *rcond. */
+static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const double complex *pole,
+                             double complex *res, double *ainf, double *rcond, double *work,
+                             size_t lwork)
+{
+    size_t ne = in->known ? 0 : 1, ncol = n + ne;
+    size_t mpts = 0;
+    for (size_t q = 0; q < in->nw; ++q)
+        mpts += in->keep[e][q] != 0;
+    size_t rows = 2 * mpts;
+    if (rows < ncol || 2 * rows * ncol + rows > lwork)
+        return GW_ESIZE;
+    double *M = work, *Mc = M + rows * ncol, *r = Mc + rows * ncol;
+    double complex phi[GW_MAX_RAD_ORDER];
+    size_t t = 0;
+    for (size_t q = 0; q < in->nw; ++q) {
+        if (!in->keep[e][q])
+            continue;
+        double w = in->omega[q], wr, wi;
+        vf_weights(in, e, w, &wr, &wi);
+        double complex h = vf_data(in, e, q);
+        vf_basis(n, pole, w, phi);
+        for (size_t c = 0; c < n; ++c) {
+            M[t + c * rows] = wr * creal(phi[c]);
+            M[mpts + t + c * rows] = wi * cimag(phi[c]);
+        }
+        if (ne) {
+            M[t + n * rows] = 0.0;
+            M[mpts + t + n * rows] = wi * w;
+        }
+        r[t] = wr * creal(h);
+        r[mpts + t] = wi * cimag(h);
+        t++;
+    }
+    /* K(0) = -sum r/p = 0: the real row Re sum_m r_m / p_m over the basis */
+    double C[2 * GW_MAX_RAD_ORDER + 1] = {0}, d = 0.0;
+    {
+        size_t m = 0;
+        while (m < n) {
+            double complex h0 = 1.0 / pole[m];
+            if (cimag(pole[m]) == 0.0) {
+                C[m] = creal(h0);
+                m += 1;
+            } else {
+                double complex h1 = 1.0 / pole[m + 1];
+                C[m] = creal(h0) + creal(h1);
+                C[m + 1] = -cimag(h0) + cimag(h1);
+                m += 2;
+            }
+        }
+    }
+    double cs[GW_MAX_RAD_ORDER + 1], y[GW_MAX_RAD_ORDER + 1];
+    for (size_t c = 0; c < ncol; ++c) {
+        double s = 0.0;
+        for (size_t q = 0; q < rows; ++q)
+            s += M[q + c * rows] * M[q + c * rows];
+        s = sqrt(s);
+        cs[c] = s > 0.0 ? 1.0 / s : 1.0;
+        for (size_t q = 0; q < rows; ++q)
+            M[q + c * rows] *= cs[c];
+        C[c] *= cs[c];
+    }
+    {
+        double s = 0.0;
+        for (size_t c = 0; c < ncol; ++c)
+            s += C[c] * C[c];
+        s = sqrt(s);
+        if (s > 0.0)
+            for (size_t c = 0; c < ncol; ++c)
+                C[c] /= s;
+    }
+    /* condition of the equilibrated LS matrix (QR + dtrcon on a copy) */
+    memcpy(Mc, M, sizeof(double) * rows * ncol);
+    double tau[GW_MAX_RAD_ORDER + 1];
+    lapack_int info = LAPACKE_dgeqrf(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncol, Mc,
+                                     (lapack_int)rows, tau);
+    double rc = 0.0;
+    if (info == 0 &&
+        LAPACKE_dtrcon(LAPACK_COL_MAJOR, '1', 'U', 'N', (lapack_int)ncol, Mc, (lapack_int)rows, &rc) != 0)
+        rc = 0.0;
+    if (info != 0)
+        return GW_ESING;
+    *rcond = rc;
+    info = LAPACKE_dgglse(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncol, 1, M,
+                          (lapack_int)rows, C, 1, r, &d, y);
+    if (info != 0)
+        return GW_ESING;
+    double th[GW_MAX_RAD_ORDER + 1];
+    for (size_t c = 0; c < ncol; ++c) {
+        th[c] = y[c] * cs[c];
+        if (!isfinite(th[c]))
+            return GW_ESING;
+    }
+    vf_theta_to_res(n, pole, th, res);
+    *ainf = ne ? th[n] : in->ainf[e];
+    return GW_OK;
+}
+
+/* R^2 of A and B of element e */
+static void vf_r2(const gwi_vf_in *in, size_t e, size_t n, const double complex *pole,
+                  const double complex *res, double ainf, double *r2a, double *r2b)
+{
+    double ma = 0.0, mb = 0.0, ea = 0.0, eb = 0.0, sa = 0.0, sb = 0.0;
+    size_t m = 0;
+    for (size_t q = 0; q < in->nw; ++q)
+        if (in->keep[e][q]) {
+            ma += in->A[e][q];
+            mb += in->B[e][q];
+            m++;
+        }
+    ma /= (double)m;
+    mb /= (double)m;
+    for (size_t q = 0; q < in->nw; ++q) {
+        if (!in->keep[e][q])
+            continue;
+        double w = in->omega[q];
+        double complex k = 0.0;
+        for (size_t c = 0; c < n; ++c)
+            k += res[c] / (I * w - pole[c]);
+        double am = ainf + cimag(k) / w, bm = creal(k);
+        ea += (in->A[e][q] - am) * (in->A[e][q] - am);
+        eb += (in->B[e][q] - bm) * (in->B[e][q] - bm);
+        sa += (in->A[e][q] - ma) * (in->A[e][q] - ma);
+        sb += (in->B[e][q] - mb) * (in->B[e][q] - mb);
+    }
+    *r2a = sa > 0.0 ? 1.0 - ea / sa : NAN;
+    *r2b = sb > 0.0 ? 1.0 - eb / sb : NAN;
+}
+
+/* fit of one order n from the starting poles; result into o */
+static gw_status vf_order(const gwi_vf_in *in, size_t n, double wlo, double whi, gwi_vf_out *o,
+                          double *work, size_t lwork)
+{
+    double complex pole[GW_MAX_RAD_ORDER], prev[GW_MAX_RAD_ORDER];
+    vf_start(n, wlo, whi, pole);
+    gw_status st = GW_OK;
+    int it = 0;
+    for (it = 0; it < VF_ITER_MAX && st == GW_OK; ++it) {
+        memcpy(prev, pole, sizeof(double complex) * n);
+        st = vf_relocate(in, n, pole, work, lwork);
+        if (st != GW_OK)
+            break;
+        /* convergence: every pole moved less than the tolerance (pole sets
+           in the same order: real first, then pairs, as eig returns them) */
+        double dmax = 0.0;
+        for (size_t k = 0; k < n; ++k) {
+            double best = INFINITY;
+            for (size_t l = 0; l < n; ++l)
+                best = fmin(best, cabs(pole[k] - prev[l]) / cabs(pole[k]));
+            dmax = fmax(dmax, best);
+        }
+        if (dmax < VF_ITER_TOL) {
+            it++;
+            break;
+        }
+    }
+    if (st != GW_OK)
+        return st;
+    o->n = n;
+    o->iterations = it;
+    memcpy(o->pole, pole, sizeof(double complex) * n);
+    o->rcond_min = INFINITY;
+    o->r2_min = INFINITY;
+    for (size_t e = 0; e < in->ne && st == GW_OK; ++e) {
+        double rc = 0.0;
+        st = vf_residues(in, e, n, pole, o->res[e], &o->ainf[e], &rc, work, lwork);
+        if (st != GW_OK)
+            break;
+        o->rcond_min = fmin(o->rcond_min, rc);
+        vf_r2(in, e, n, pole, o->res[e], o->ainf[e], &o->r2a[e], &o->r2b[e]);
+        double r2 = fmin(o->r2a[e], o->r2b[e]);
+        o->r2_min = fmin(o->r2_min, isnan(r2) ? -INFINITY : r2);
+    }
+    return st;
+}
+
+gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_target,
+                     gwi_vf_out *out)
+{
+    if (!in || !p || !out || in->ne < 1 || in->ne > 21 || in->nw < 1)
+        return GW_EINVAL;
+    double wlo = INFINITY, whi = 0.0;
+    size_t mmin = (size_t)-1;
+    for (size_t e = 0; e < in->ne; ++e) {
+        size_t m = 0;
+        if (!(in->sst_a[e] > 0.0) || !(in->sst_b[e] > 0.0))
+            return GW_ESING;
+        for (size_t q = 0; q < in->nw; ++q)
+            if (in->keep[e][q]) {
+                wlo = fmin(wlo, in->omega[q]);
+                whi = fmax(whi, in->omega[q]);
+                m++;
+            }
+        mmin = m < mmin ? m : mmin;
+    }
+    if (mmin == 0 || !(whi > wlo))
+        return GW_ESIZE;
+    size_t nmin = (size_t)(p->order_min < 2 ? 2 : p->order_min), nmax = (size_t)p->order_max;
+    /* 2 m rows >= 2 n + 2 (+1) columns in the relocation */
+    while (nmax >= nmin && 2 * mmin < 2 * nmax + 3)
+        nmax--;
+    if (nmax < nmin)
+        return GW_ESIZE;
+    size_t ns = nmax + 1;
+    size_t lwork = 2 * (in->ne * ns + 1) * ns + (in->ne * ns + 1) + 2 * in->nw * (2 * nmax + 2) +
+                   2 * (2 * in->nw) * (nmax + 1) + 2 * in->nw + 64;
+    double *work = malloc(sizeof(double) * lwork);
+    gwi_vf_out *cur = malloc(sizeof(*cur));
+    if (!work || !cur) {
+        free(work);
+        free(cur);
+        return GW_ENOMEM;
+    }
+    gw_status st = GW_OK;
+    int have = 0;
+    for (size_t n = nmin; n <= nmax; ++n) {
+        st = vf_order(in, n, wlo, whi, cur, work, lwork);
+        if (st == GW_ESING || st == GW_ESIZE) {
+            gwi_radfit_log(p, st, "mimo vecfit: order %zu failed (%s)", n, gw_strerror(st));
+            st = GW_OK;
+            continue;
+        }
+        if (st != GW_OK)
+            break;
+        cur->accepted = cur->r2_min >= r2_target;
+        gwi_radfit_log(p, GW_OK,
+                       "mimo vecfit: order %zu, %d relocations, min R2 over the group %.6f, "
+                       "rcond of the residue LS %.2g",
+                       n, cur->iterations, cur->r2_min, cur->rcond_min);
+        if (!have || cur->r2_min > out->r2_min || cur->accepted) {
+            *out = *cur;
+            have = 1;
+        }
+        if (cur->accepted)
+            break;
+    }
+    free(work);
+    free(cur);
+    if (st != GW_OK)
+        return st;
+    if (!have)
+        return GW_ESING;
+    if (out->rcond_min < 1e-13)
+        gwi_radfit_log(p, GW_OK, "mimo vecfit: WARNING residue LS ill-conditioned (rcond %.2g)",
+                       out->rcond_min);
+    return GW_OK;
+}
