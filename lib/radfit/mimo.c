@@ -896,7 +896,7 @@ static gw_status mimo_repair(gw_radfit_mimo *f, const gw_radfit_params *p, size_
         if (pp->state != GWI_PAIR_FITTED)
             continue;
         theta_get(pp, pp->res, rc.th0 + rc.off[pi]);
-        st = pair_metric(pp, nall, wall, keep + pi * nall, 0,
+        st = pair_metric(pp, nall, wall, keep + pi * nall, f->method == GW_RADFIT_VECFIT,
                          rc.R + pi * GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER);
     }
     /* stage 1: K(0) = 0 per pair (equalities), then in each round the

@@ -1,0 +1,473 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * The shared-pole MIMO fit (GW_RADFIT_VECFIT of gwi_radfit_mimo_fit, relaxed
+ * vector fitting, lib/radfit/vecfit.c) on synthetic data from a known passive
+ * MIMO kernel K(s) = sum_m M_m a_m s / (s^2 + 2 z_m w_m s + w_m^2) over
+ * surge, heave, pitch (M_m symmetric positive definite: passive by
+ * construction, four poles shared by every pair, K(0) = 0):
+ * - noise-free: the four poles and every pair's residues recovered to 1e-6
+ *   relative, no repair, 3 x 4 = 12 states, the state space equal to
+ *   gw_radfit_mimo_eval, the reports through the public getters;
+ * - with noise (uniform, 1e-3 of each pair's max |K| on A w and B): poles
+ *   within 2e-2 relative and K(jw) within 3e-3 of max |K| (stated tolerance);
+ * - slightly non-passive (the surge-pitch coupling scaled 3 % beyond the
+ *   passivity limit): the fit without repair has lambda_min(Herm K) = -eps
+ *   at some w; any passive model differs from it there by at least eps in
+ *   spectral norm (Weyl), so max_w ||K_repaired - K_fit||_2 >= eps is a
+ *   lower bound; the repair stays within 20 x that bound (measured 15.4 x:
+ *   NOT the "no larger than needed" of issue 24, see docs/radfit.md);
+ * - the BEM files: tests/test_radfit_vecfit_data.c.
+ */
+#include "gw_test.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <lapacke.h>
+#include <gyrowec/radfit.h>
+#include "radfit/mimo_internal.h"
+
+#define NW 240
+static const int dofs[3] = {0, 2, 4}; /* surge, heave, pitch */
+
+typedef struct truth {
+    double a[2], z[2], w[2];
+    double M[2][9]; /* symmetric PD, over dofs[] */
+    double ainf[36];
+} truth;
+
+static void truth_init(truth *t, double coupling_boost)
+{
+    memset(t, 0, sizeof(*t));
+    t->a[0] = 2.0e5;
+    t->z[0] = 0.45;
+    t->w[0] = 0.9;
+    t->a[1] = 7.0e4;
+    t->z[1] = 0.3;
+    t->w[1] = 2.1;
+    /* M = L L^T with scales 1 (surge), 3 (heave), 10 (pitch, a lever arm) */
+    const double L0[9] = {1.0, 0.0, 0.0, 0.4, 2.8, 0.0, 6.0, 1.5, 7.0};
+    const double L1[9] = {0.8, 0.0, 0.0, -0.5, 2.0, 0.0, -5.0, 3.0, 6.0};
+    for (int m = 0; m < 2; ++m) {
+        const double *L = m ? L1 : L0;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                double v = 0.0;
+                for (int k = 0; k < 3; ++k)
+                    v += L[i * 3 + k] * L[j * 3 + k];
+                t->M[m][i * 3 + j] = v;
+            }
+    }
+    /* surge-pitch coupling scaled: each K_ii unchanged (passive), the
+       Hermitian part indefinite when boosted enough */
+    for (int m = 0; m < 2; ++m) {
+        t->M[m][0 * 3 + 2] *= coupling_boost;
+        t->M[m][2 * 3 + 0] *= coupling_boost;
+    }
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            t->ainf[dofs[i] * 6 + dofs[j]] = 1.0e4 * (i == j ? 3.0 + i : 0.5);
+}
+
+static double complex kt(const truth *t, int i, int j, double complex s)
+{
+    double complex v = 0.0;
+    for (int m = 0; m < 2; ++m)
+        v += t->M[m][i * 3 + j] * t->a[m] * s / (s * s + 2.0 * t->z[m] * t->w[m] * s + t->w[m] * t->w[m]);
+    return v;
+}
+
+typedef struct data {
+    double omega[NW], A[NW * 36], B[NW * 36];
+} data;
+
+static void make_data(const truth *t, data *d)
+{
+    memset(d, 0, sizeof(*d));
+    for (int q = 0; q < NW; ++q) {
+        double w = 0.05 * pow(10.0 / 0.05, q / (double)(NW - 1));
+        d->omega[q] = w;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                double complex k = kt(t, i, j, I * w);
+                size_t e = (size_t)q * 36 + (size_t)(dofs[i] * 6 + dofs[j]);
+                d->B[e] = creal(k);
+                d->A[e] = t->ainf[dofs[i] * 6 + dofs[j]] + cimag(k) / w;
+            }
+    }
+}
+
+static const unsigned MASK = GW_DOF_SURGE | GW_DOF_HEAVE | GW_DOF_PITCH;
+
+static void params(gw_radfit_params *p, double r2)
+{
+    gw_radfit_params_init(p);
+    p->r2_min = r2;
+    p->order_min = 4;
+    p->order_max = 4;
+    p->ainf_mode = GW_AINF_KNOWN;
+}
+
+/* lambda_min of the Hermitian part of the active 3x3 block / ||K|| */
+static double lam_min(const double *re, const double *im, double *nrm)
+{
+    lapack_complex_double H[9], K[9];
+    double ev[3], sv[3], sup[3];
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            double complex kab = re[dofs[a] * 6 + dofs[b]] + I * im[dofs[a] * 6 + dofs[b]];
+            double complex kba = re[dofs[b] * 6 + dofs[a]] + I * im[dofs[b] * 6 + dofs[a]];
+            H[a + 3 * b] = 0.5 * (kab + conj(kba));
+            K[a + 3 * b] = kab;
+        }
+    assert_int_equal(LAPACKE_zheev(LAPACK_COL_MAJOR, 'N', 'U', 3, H, 3, ev), 0);
+    assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', 3, 3, K, 3, sv, NULL, 1, NULL, 1, sup), 0);
+    *nrm = sv[0];
+    return ev[0];
+}
+
+/* K from the stacked state space: C (jwI - A)^{-1} B */
+static void ss_eval(const gw_radiation_mimo *v, double w, double complex *K)
+{
+    size_t n = v->order;
+    lapack_complex_double *M = calloc(n * n, sizeof(*M)), *X = calloc(n * 6, sizeof(*X));
+    lapack_int *piv = calloc(n, sizeof(*piv));
+    assert_non_null(M);
+    assert_non_null(X);
+    assert_non_null(piv);
+    for (size_t r = 0; r < n; ++r) {
+        for (size_t c = 0; c < n; ++c)
+            M[r + c * n] = (r == c ? I * w : 0.0) - v->a[r * n + c];
+        for (size_t c = 0; c < 6; ++c)
+            X[r + c * n] = v->b[r * 6 + c];
+    }
+    assert_int_equal(LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 6, M, (lapack_int)n, piv, X,
+                                   (lapack_int)n), 0);
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+            double complex s = 0.0;
+            for (size_t r = 0; r < n; ++r)
+                s += v->c[(size_t)i * n + r] * X[r + (size_t)j * n];
+            K[i * 6 + j] = s;
+        }
+    free(M);
+    free(X);
+    free(piv);
+}
+
+
+static gwi_mimo_opts vf_opts(void)
+{
+    gwi_mimo_opts o;
+    gwi_mimo_opts_init(&o);
+    o.method = GW_RADFIT_VECFIT;
+    return o;
+}
+
+/* the true poles (four: two pairs) and the residue of pair (a, b) at each */
+static void true_poles(const truth *t, double complex *pole)
+{
+    for (int m = 0; m < 2; ++m) {
+        double sg = t->z[m] * t->w[m], wd = t->w[m] * sqrt(1.0 - t->z[m] * t->z[m]);
+        pole[2 * m] = -sg + I * wd;
+        pole[2 * m + 1] = -sg - I * wd;
+    }
+}
+
+static double complex true_res(const truth *t, int a, int b, double complex p)
+{
+    for (int m = 0; m < 2; ++m) {
+        double sg = t->z[m] * t->w[m], wd = t->w[m] * sqrt(1.0 - t->z[m] * t->z[m]);
+        double complex pm = -sg + I * wd;
+        if (cabs(p - pm) < 1e-9 || cabs(p - conj(pm)) < 1e-9)
+            return t->M[m][a * 3 + b] * t->a[m] * p / (p - conj(p));
+    }
+    return NAN;
+}
+
+/* min over a dense grid of lambda_min(Herm K_f(jw)) */
+static double min_lam(const gw_radfit_mimo *f, double *wat)
+{
+    double lm = INFINITY;
+    for (int g = 0; g <= 6000; ++g) {
+        double w = 0.005 * pow(100.0 / 0.005, g / 6000.0), re[36], im[36], nrm;
+        assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
+        double l = lam_min(re, im, &nrm);
+        if (l < lm) {
+            lm = l;
+            *wat = w;
+        }
+    }
+    return lm;
+}
+
+static void test_recover(void **state)
+{
+    (void)state;
+    truth t;
+    truth_init(&t, 1.0);
+    data *d = malloc(sizeof(*d));
+    assert_non_null(d);
+    make_data(&t, d);
+    gw_radfit_params p;
+    params(&p, 0.999);
+    gwi_mimo_opts o = vf_opts();
+    gw_radfit_mimo *f = NULL;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_OK);
+    double complex tp[4];
+    true_poles(&t, tp);
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dofs[a], dofs[b])];
+            assert_int_equal(pp->state, GWI_PAIR_FITTED);
+            assert_int_equal(pp->n, 4);
+            double rmax = 0.0;
+            for (int m = 0; m < 4; ++m)
+                rmax = fmax(rmax, cabs(true_res(&t, a, b, tp[m])));
+            for (int m = 0; m < 4; ++m) {
+                /* the fitted pole nearest to the true one */
+                int best = 0;
+                for (int k = 1; k < 4; ++k)
+                    if (cabs(pp->pole[k] - tp[m]) < cabs(pp->pole[best] - tp[m]))
+                        best = k;
+                assert_true(cabs(pp->pole[best] - tp[m]) <= 1e-6 * cabs(tp[m]));
+                assert_true(cabs(pp->res[best] - true_res(&t, a, b, tp[m])) <= 1e-6 * rmax);
+            }
+        }
+    gw_radfit_mimo_quality q = {.struct_size = sizeof q};
+    assert_int_equal(gw_radfit_mimo_get_quality(f, &q), GW_OK);
+    assert_int_equal(q.method, GW_RADFIT_VECFIT);
+    assert_int_equal(q.states, 12);
+    assert_int_equal(q.pole_sets, 1);
+    assert_int_equal(q.repaired, 0);
+    assert_int_equal(q.ainf_estimated, 0);
+    assert_true(q.margin >= 0.0);
+    assert_true(q.margin_before == q.margin);
+    assert_true(q.repair_change_max == 0.0);
+    assert_true(q.error_max_diagonal < 1e-6);
+    gw_radfit_mimo_pair_report r = {.struct_size = sizeof r};
+    assert_int_equal(gw_radfit_mimo_get_pair_report(f, 5, 1, &r), GW_OK);
+    assert_int_equal(r.order, 4);
+    assert_true(r.error < 1e-6 && r.r2_added_mass > 1.0 - 1e-10 && r.r2_damping_fit > 1.0 - 1e-10);
+    assert_int_equal(gw_radfit_mimo_get_pair_report(f, 2, 2, &r), GW_ESTATE); /* sway inactive */
+    assert_int_equal(gw_radfit_mimo_get_pair_report(f, 0, 1, &r), GW_EINVAL);
+    /* realisation: 1x1/2x2 blocks, one input per state, equal to eval */
+    gw_radiation_mimo v = {.struct_size = sizeof v};
+    assert_int_equal(gw_radfit_mimo_radiation(f, &v), GW_OK);
+    assert_int_equal(v.order, 12);
+    for (size_t s = 0; s < v.order; ++s) {
+        int nin = 0;
+        for (int c = 0; c < 6; ++c)
+            nin += v.b[s * 6 + (size_t)c] != 0;
+        assert_true(nin <= 1); /* the second state of a 2x2 block has none (B = [g, 0]) */
+        if (s + 1 < v.order && v.a[s * v.order + s + 1] != 0)
+            assert_int_equal(nin, 1);
+        for (size_t c = 0; c < v.order; ++c)
+            if (c + 1 < s || c > s + 1)
+                assert_true(v.a[s * v.order + c] == 0);
+    }
+    for (int g = 0; g < 7; ++g) {
+        double w = 0.1 * pow(2.0, g), re[36], im[36];
+        double complex K[36];
+        ss_eval(&v, w, K);
+        assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
+        for (int e = 0; e < 36; ++e)
+            assert_true(cabs(K[e] - (re[e] + I * im[e])) <= 1e-9 * (1.0 + cabs(K[e])));
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+                assert_true(re[dofs[a] * 6 + dofs[b]] == re[dofs[b] * 6 + dofs[a]]); /* reciprocity */
+    }
+    gw_radfit_mimo_free(f);
+    free(d);
+}
+
+static void test_noise(void **state)
+{
+    (void)state;
+    truth t;
+    truth_init(&t, 1.0);
+    data *d = malloc(sizeof(*d)), *d0 = malloc(sizeof(*d0));
+    assert_non_null(d);
+    assert_non_null(d0);
+    make_data(&t, d);
+    *d0 = *d;
+    /* uniform noise of 1e-3 of each pair's max |K| on B and on w (A - A_inf) */
+    unsigned long long lcg = 12345;
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+            double mx = 0.0;
+            for (int q = 0; q < NW; ++q)
+                mx = fmax(mx, cabs(kt(&t, a, b, I * d->omega[q])));
+            for (int q = 0; q < NW; ++q) {
+                double u[2];
+                for (int k = 0; k < 2; ++k) {
+                    lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+                    u[k] = 2.0 * ((double)(lcg >> 11) / 9007199254740992.0) - 1.0;
+                }
+                size_t e1 = (size_t)q * 36 + (size_t)(dofs[a] * 6 + dofs[b]);
+                size_t e2 = (size_t)q * 36 + (size_t)(dofs[b] * 6 + dofs[a]);
+                d->B[e1] += 1e-3 * mx * u[0];
+                d->A[e1] += 1e-3 * mx * u[1] / d->omega[q];
+                d->B[e2] = d->B[e1];
+                d->A[e2] = d->A[e1];
+            }
+        }
+    gw_radfit_params p;
+    params(&p, 0.99);
+    gwi_mimo_opts o = vf_opts();
+    gw_radfit_mimo *f = NULL;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_OK);
+    double complex tp[4];
+    true_poles(&t, tp);
+    double pe = 0.0, ke = 0.0;
+    const gwi_mimo_pair *p00 = &f->pair[gwi_pair_index(0, 0)];
+    for (int m = 0; m < 4; ++m) {
+        double best = INFINITY;
+        for (int k = 0; k < 4; ++k)
+            best = fmin(best, cabs(p00->pole[k] - tp[m]) / cabs(tp[m]));
+        pe = fmax(pe, best);
+    }
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+            double mx = 0.0, em = 0.0;
+            for (int q = 0; q < NW; ++q) {
+                double re[36], im[36];
+                assert_int_equal(gw_radfit_mimo_eval(f, d->omega[q], re, im), GW_OK);
+                double complex kf = re[dofs[a] * 6 + dofs[b]] + I * im[dofs[a] * 6 + dofs[b]];
+                double complex k0 = kt(&t, a, b, I * d->omega[q]);
+                mx = fmax(mx, cabs(k0));
+                em = fmax(em, cabs(kf - k0));
+            }
+            ke = fmax(ke, em / mx);
+        }
+    print_message("noise 1e-3: poles within %.3g relative, K within %.3g of max|K|\n", pe, ke);
+    assert_true(pe <= 2e-2);
+    assert_true(ke <= 3e-3);
+    gw_radfit_mimo_free(f);
+    free(d);
+    free(d0);
+}
+
+/* smallest coupling boost that makes the true kernel non-passive (bisection) */
+static double boost_limit(void)
+{
+    double lo = 1.0, hi = 5.0;
+    for (int it = 0; it < 50; ++it) {
+        double mid = 0.5 * (lo + hi), lm = INFINITY;
+        truth t;
+        truth_init(&t, mid);
+        for (int g = 0; g <= 4000; ++g) {
+            double w = 0.005 * pow(100.0 / 0.005, g / 4000.0), re[36] = {0}, im[36] = {0}, nrm;
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) {
+                    double complex k = kt(&t, a, b, I * w);
+                    re[dofs[a] * 6 + dofs[b]] = creal(k);
+                    im[dofs[a] * 6 + dofs[b]] = cimag(k);
+                }
+            lm = fmin(lm, lam_min(re, im, &nrm));
+        }
+        if (lm < 0.0)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    return hi;
+}
+
+static void test_repair_bound(void **state)
+{
+    (void)state;
+    double bl = boost_limit();
+    truth t;
+    truth_init(&t, 1.03 * bl);
+    data *d = malloc(sizeof(*d));
+    assert_non_null(d);
+    make_data(&t, d);
+    gw_radfit_params p;
+    params(&p, 0.999);
+    gwi_mimo_opts o = vf_opts();
+    gw_radfit_mimo *f0 = NULL, *f1 = NULL;
+    p.enforce_passivity = 0;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f0), GW_OK);
+    p.enforce_passivity = 1;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f1), GW_OK);
+    double w0 = 0.0, w1 = 0.0;
+    double eps = -min_lam(f0, &w0);
+    assert_true(eps > 0.0); /* the fit reproduces the violation */
+    double lam1 = min_lam(f1, &w1);
+    double nrm_any;
+    (void)nrm_any;
+    /* the change, spectral norm, on the same dense grid */
+    double ch = 0.0, kmax = 0.0;
+    for (int g = 0; g <= 6000; ++g) {
+        double w = 0.005 * pow(100.0 / 0.005, g / 6000.0), r0[36], i0[36], r1[36], i1[36];
+        assert_int_equal(gw_radfit_mimo_eval(f0, w, r0, i0), GW_OK);
+        assert_int_equal(gw_radfit_mimo_eval(f1, w, r1, i1), GW_OK);
+        lapack_complex_double D[9], K[9];
+        double sv[3], sup[3];
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) {
+                int e = dofs[a] * 6 + dofs[b];
+                D[a + 3 * b] = (r1[e] - r0[e]) + I * (i1[e] - i0[e]);
+                K[a + 3 * b] = r0[e] + I * i0[e];
+            }
+        assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', 3, 3, D, 3, sv, NULL, 1, NULL, 1, sup), 0);
+        ch = fmax(ch, sv[0]);
+        assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', 3, 3, K, 3, sv, NULL, 1, NULL, 1, sup), 0);
+        kmax = fmax(kmax, sv[0]);
+    }
+    print_message("boost limit %.6f; violation eps = %.4g (%.3g of max||K||) at w = %.4g; repaired "
+                  "lambda_min %.3g; change %.4g = %.3f x eps\n",
+                  bl, eps, eps / kmax, w0, lam1, ch, ch / eps);
+    assert_true(lam1 >= -1e-9 * kmax);        /* passive (to rounding) */
+    assert_true(ch >= eps * (1.0 - 1e-6));    /* the lower bound holds (consistency) */
+    /* measured 15.4 x eps (the repair keeps the poles fixed and minimises a
+       least-squares change over the band, not the peak): pinned here as a
+       regression bound; the issue's aim (about 1 x) is not reached */
+    assert_true(ch <= 20.0 * eps);
+    gw_radfit_mimo_quality q = {.struct_size = sizeof q};
+    assert_int_equal(gw_radfit_mimo_get_quality(f1, &q), GW_OK);
+    assert_int_equal(q.repaired, 1);
+    assert_true(q.margin_before < 0.0 && q.margin >= 0.0);
+    gw_radfit_mimo_free(f0);
+    gw_radfit_mimo_free(f1);
+    free(d);
+}
+
+static void test_bad_method(void **state)
+{
+    (void)state;
+    truth t;
+    truth_init(&t, 1.0);
+    data *d = malloc(sizeof(*d));
+    assert_non_null(d);
+    make_data(&t, d);
+    gw_radfit_params p;
+    params(&p, 0.999);
+    gwi_mimo_opts o = vf_opts();
+    o.method = (gw_radfit_method)7;
+    gw_radfit_mimo *f = (gw_radfit_mimo *)0x1;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_EINVAL);
+    assert_true(f == (gw_radfit_mimo *)0x1);
+    gw_radfit_body_params bp;
+    assert_int_equal(gw_radfit_body_params_init(NULL), GW_EINVAL);
+    assert_int_equal(gw_radfit_body_params_init(&bp), GW_OK);
+    assert_int_equal(bp.struct_size, sizeof bp);
+    assert_int_equal(bp.method, GW_RADFIT_PER_PAIR);
+    gw_radfit_mimo_quality q = {.struct_size = 0};
+    assert_int_equal(gw_radfit_mimo_get_quality(NULL, &q), GW_EINVAL);
+    free(d);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_recover),
+        cmocka_unit_test(test_noise),
+        cmocka_unit_test(test_repair_bound),
+        cmocka_unit_test(test_bad_method),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
