@@ -246,6 +246,15 @@ static int load_hull(const char *path, double obl_deg, hull *H)
     for (int k = 0; k < 36; ++k) b->a_inf[k] = (gw_real)ai[k];
     b->radiation = &H->rad;
     fprintf(stderr, "  MIMO radiation: %zu states, passivity margin %.3g; pairs:", H->rad.order, margin);
+    {
+        gw_radfit_mimo_quality mq = {.struct_size = sizeof mq};
+        if (gw_radfit_mimo_get_quality(H->mimo, &mq) == GW_OK)
+            fprintf(stderr, " [per-pair fit (the v0.3 default; the shared-pole vecfit does not yet reach "
+                            "issue 24's accuracy); largest diagonal error %.2f %%, repair change %.2f %%, "
+                            "A_inf %s]",
+                    100.0 * mq.error_max_diagonal, 100.0 * mq.repair_change_max,
+                    mq.ainf_estimated ? "estimated" : "from the file");
+    }
     for (int i = 1; i <= 6; ++i)
         for (int j = i; j <= 6; ++j) {
             gw_radfit_quality q = {.struct_size = sizeof q};

@@ -53,6 +53,9 @@ static void usage(FILE *o, const char *prog)
             "                     used flag: 1 fitted, 0 outside the band, -1 dropped by the fit)\n"
             "                     and DIR/whole_body_diag.png (gnuplot, when on PATH).\n"
             "                     --dof, --heading, --csv, --png are not used\n"
+            "  --method M         method of --whole-body: per-pair (each pair its own SISO fit,\n"
+            "                     default) or vecfit (one pole set per coupled DOF group,\n"
+            "                     relaxed vector fitting; fewer states, see docs/radfit.md)\n"
             "  --dofs LIST        active DOFs of --whole-body: digits 1..6, e.g. 135 or 1,3,5,\n"
             "                     or all (default all)\n"
             "  --out DIR          output folder of --whole-body (default fit_radiation_out/\n"
@@ -196,7 +199,7 @@ static void write_diag(const char *file, const gw_bem *b, size_t body, unsigned 
 
 /* --whole-body: the MIMO fit of one body, its table, CSV and PNG. */
 static int whole_body(const char *file, int body, unsigned dofs, const gw_radfit_params *p0,
-                      const char *outdir)
+                      gw_radfit_method method, const char *outdir)
 {
     char dir[4096];
     if (gwx_out_dir("fit_radiation", outdir, dir, sizeof dir) != 0) return 1;
@@ -225,9 +228,13 @@ static int whole_body(const char *file, int body, unsigned dofs, const gw_radfit
            file, body);
     for (int d = 0; d < 6; ++d)
         if (dofs & (1u << d)) printf(" %d", d + 1);
-    printf(", r2_min %g, orders %d..%d\n", p.r2_min, p.order_min, p.order_max);
+    printf(", r2_min %g, orders %d..%d, method %s\n", p.r2_min, p.order_min, p.order_max,
+           method == GW_RADFIT_VECFIT ? "vecfit (shared poles)" : "per-pair");
+    gw_radfit_body_params bp;
+    gw_radfit_body_params_init(&bp);
+    bp.method = method;
     gw_radfit_mimo *f = NULL;
-    st = gw_radfit_identify_body(b, (size_t)body, dofs, &p, &f);
+    st = gw_radfit_body_identify(b, (size_t)body, dofs, &p, &bp, &f);
     if (st != GW_OK) {
         fprintf(stderr, "whole-body identification failed: %s (%s)%s\n", gw_strerror(st),
                 gw_status_name(st), verbose ? "" : "; rerun with --verbose for the log");
@@ -251,6 +258,7 @@ int main(int argc, char **argv)
     const char *outdir = NULL;
     unsigned dofs = GW_DOF_ALL;
     int body = 0, di = 5, dj = 5, whole = 0;
+    gw_radfit_method method = GW_RADFIT_PER_PAIR;
     double heading = NAN;
     gw_radfit_params p;
     gw_radfit_params_init(&p);
@@ -267,6 +275,16 @@ int main(int argc, char **argv)
             heading = atof(argv[++i]) * 3.14159265358979323846 / 180.0;
         } else if (strcmp(a, "--whole-body") == 0) {
             whole = 1;
+        } else if (strcmp(a, "--method") == 0 && more >= 1) {
+            const char *m = argv[++i];
+            if (strcmp(m, "vecfit") == 0)
+                method = GW_RADFIT_VECFIT;
+            else if (strcmp(m, "per-pair") == 0)
+                method = GW_RADFIT_PER_PAIR;
+            else {
+                fprintf(stderr, "--method wants per-pair or vecfit, not '%s'\n", m);
+                return 2;
+            }
         } else if (strcmp(a, "--dofs") == 0 && more >= 1) {
             if (gwx_parse_dofs(argv[++i], &dofs) != 0) {
                 fprintf(stderr, "--dofs wants DOF digits 1..6 (e.g. 135) or all, not '%s'\n",
@@ -320,7 +338,7 @@ int main(int argc, char **argv)
         return 2;
     }
     if (whole)
-        return whole_body(file, body, dofs, &p, outdir);
+        return whole_body(file, body, dofs, &p, method, outdir);
     gw_hydro_load_params lp;
     gw_hydro_load_params_init(&lp);
     lp.log = print_log;

@@ -125,7 +125,7 @@ static inline int gwx_mimo_report(FILE *o, const gw_radfit_mimo *f, unsigned mas
     int all_stable = 1;
     size_t nfit = 0, ndrop = 0;
     fprintf(o, "\n  pair  DOFs           status     order  R2(A)    R2(B)    max Re(p) [rad/s]  "
-               "stable  SISO margin\n");
+               "stable  SISO margin  error    repair\n");
     for (int i = 1; i <= 6; ++i)
         for (int j = i; j <= 6; ++j) {
             if (!(mask & (1u << (i - 1))) || !(mask & (1u << (j - 1)))) continue;
@@ -151,16 +151,38 @@ static inline int gwx_mimo_report(FILE *o, const gw_radfit_mimo *f, unsigned mas
             char sm[24];
             if (isnan(q.passivity_margin)) snprintf(sm, sizeof sm, "- (coupling)");
             else snprintf(sm, sizeof sm, "%.3g", q.passivity_margin);
-            fprintf(o, "  %d%d    %-14s fitted     %5zu  %.5f  %.5f  %17.4g  %-6s  %s\n", i, j, dn,
-                    ord[i - 1][j - 1], q.r2_added_mass, q.r2_damping, q.max_pole_real,
-                    stable ? "yes" : "NO", sm);
+            gw_radfit_mimo_pair_report pr = {.struct_size = sizeof pr};
+            size_t po = ord[i - 1][j - 1];
+            double er = NAN, rc = NAN;
+            if (gw_radfit_mimo_get_pair_report(f, i, j, &pr) == GW_OK) {
+                po = pr.order;
+                er = pr.error;
+                rc = pr.repair_change;
+            }
+            fprintf(o, "  %d%d    %-14s fitted     %5zu  %.5f  %.5f  %17.4g  %-6s  %-11s  %6.2f%%  %6.2f%%\n",
+                    i, j, dn, po, q.r2_added_mass, q.r2_damping, q.max_pole_real,
+                    stable ? "yes" : "NO", sm, 100.0 * er, 100.0 * rc);
         }
     gw_radiation_mimo v = {.struct_size = sizeof v};
     (void)gw_radfit_mimo_radiation(f, &v);
     double margin = NAN, ai[36];
     (void)gw_radfit_mimo_margin(f, &margin);
     fprintf(o, "\n  pairs           %zu fitted, %zu dropped\n", nfit, ndrop);
-    fprintf(o, "  total states    %zu (diagonal pairs once, couplings twice)\n", v.order);
+    gw_radfit_mimo_quality mq = {.struct_size = sizeof mq};
+    if (gw_radfit_mimo_get_quality(f, &mq) == GW_OK) {
+        fprintf(o, "  total states    %zu (%s, %zu pole sets)\n", v.order,
+                mq.method == GW_RADFIT_VECFIT ? "vecfit: DOFs x order per coupled group"
+                                              : "per-pair: diagonal pairs once, couplings twice",
+                mq.pole_sets);
+        fprintf(o, "  error           max_w |K - K_data| / max|K_data| per pair (column 'error'); "
+                   "largest diagonal %.2f %%\n", 100.0 * mq.error_max_diagonal);
+        fprintf(o, "  repair          %s; largest change %.2f %% of a pair's max|K|; margin before %.3g\n",
+                mq.repaired ? "passivity repaired" : "no repair needed", 100.0 * mq.repair_change_max,
+                mq.margin_before);
+        fprintf(o, "  A_inf           %s\n", mq.ainf_estimated ? "estimated with the fit" : "from the data");
+    } else {
+        fprintf(o, "  total states    %zu\n", v.order);
+    }
     fprintf(o, "  stable          %s\n", all_stable ? "yes (every pair)" : "NO");
     fprintf(o, "  MIMO margin     %.4g (min lambda_min(Herm K) / max ||K||; >= 0 passive: %s)\n",
             margin, margin >= 0 ? "passive" : "NOT passive");
