@@ -288,11 +288,9 @@ static void test_noise(void **state)
     (void)state;
     truth t;
     truth_init(&t, 1.0);
-    data *d = malloc(sizeof(*d)), *d0 = malloc(sizeof(*d0));
+    data *d = malloc(sizeof(*d));
     assert_non_null(d);
-    assert_non_null(d0);
     make_data(&t, d);
-    *d0 = *d;
     /* uniform noise of 1e-3 of each pair's max |K| on B and on w (A - A_inf) */
     unsigned long long lcg = 12345;
     for (int a = 0; a < 3; ++a)
@@ -347,7 +345,6 @@ static void test_noise(void **state)
     assert_true(ke <= 3e-3);
     gw_radfit_mimo_free(f);
     free(d);
-    free(d0);
 }
 
 /* smallest coupling boost that makes the true kernel non-passive (bisection) */
@@ -397,8 +394,6 @@ static void test_repair_bound(void **state)
     double eps = -min_lam(f0, &w0);
     assert_true(eps > 0.0); /* the fit reproduces the violation */
     double lam1 = min_lam(f1, &w1);
-    double nrm_any;
-    (void)nrm_any;
     /* the change, spectral norm, on the same dense grid */
     double ch = 0.0, kmax = 0.0;
     for (int g = 0; g <= 6000; ++g) {
