@@ -12,7 +12,9 @@
  * Targets (issue 24): fit < 0.5 s per body; ellipsoid <= 24 states, diagonal
  * error <= 2 %, repair change <= 1 %; FPSO <= 60 states.
  * Usage: bench_radfit_mimo [-v] [DATA_DIR] (default: $GW_DATA_DIR, else
- * ../shared/data beside the source tree); -v: the per-pair table.
+ * ../shared/data beside the source tree); -v: the per-pair table (stderr),
+ * -vv: also the fit's log; -np: without the passivity repair; -kw K: vecfit
+ * misfit (1 - R2_B) + (1 - R2_A) + K mean|dK|^2 / max|K|^2; -room X: vecfit groups aim R^2 >= 1 - X (1 - r2_min).
  */
 #include <gyrowec/gyrowec.h>
 #include "radfit/mimo_internal.h"
@@ -91,13 +93,21 @@ static void logfn(void *u, gw_status s, const char *m)
 
 int main(int argc, char **argv)
 {
-    int verbose = 0, vlog = 0;
+    int verbose = 0, vlog = 0, nopass = 0;
+    double kw = 0.0;
+    double room = 0.3;
     int ai = 1;
     while (ai < argc && argv[ai][0] == '-') {
         if (strcmp(argv[ai], "-v") == 0)
             verbose = 1;
         else if (strcmp(argv[ai], "-vv") == 0)
             verbose = vlog = 1;
+        else if (strcmp(argv[ai], "-np") == 0)
+            nopass = 1;
+        else if (strcmp(argv[ai], "-kw") == 0 && ai + 1 < argc)
+            kw = atof(argv[++ai]);
+        else if (strcmp(argv[ai], "-room") == 0 && ai + 1 < argc)
+            room = atof(argv[++ai]);
         ai++;
     }
     const char *dir = ai < argc ? argv[ai] : getenv("GW_DATA_DIR");
@@ -130,9 +140,13 @@ int main(int argc, char **argv)
             gw_radfit_params_init(&p);
             if (vlog)
                 p.log = logfn;
+            if (nopass)
+                p.enforce_passivity = 0;
             gwi_mimo_opts mo;
             gwi_mimo_opts_init(&mo);
             mo.method = me == 0 ? GW_RADFIT_VECFIT : GW_RADFIT_PER_PAIR;
+            mo.vf_kappa = kw;
+            mo.vf_room = room;
             double t[5];
             gw_radfit_mimo *keep = NULL;
             int nrep = vlog ? 1 : 5;

@@ -9,13 +9,17 @@
  *   relative, no repair, 3 x 4 = 12 states, the state space equal to
  *   gw_radfit_mimo_eval, the reports through the public getters;
  * - with noise (uniform, 1e-3 of each pair's max |K| on A w and B): poles
- *   within 2e-2 relative and K(jw) within 3e-3 of max |K| (stated tolerance);
- * - slightly non-passive (the surge-pitch coupling scaled 3 % beyond the
- *   passivity limit): the fit without repair has lambda_min(Herm K) = -eps
- *   at some w; any passive model differs from it there by at least eps in
- *   spectral norm (Weyl), so max_w ||K_repaired - K_fit||_2 >= eps is a
- *   lower bound; the repair stays within 20 x that bound (measured 15.4 x:
- *   NOT the "no larger than needed" of issue 24, see docs/radfit.md);
+ *   within 5e-3 relative and K(jw) within 1.5e-3 of max |K| (stated tolerance;
+ *   measured 1.1e-3 and 5.8e-4);
+ * - slightly non-passive at one resonance (term 1 lightly damped, its M_1
+ *   moved along its smallest eigenvector to a negative eigenvalue, both
+ *   asymptotes still positive definite): in the congruence-scaled
+ *   coordinates D K D (D = diag(1/sqrt(max|K_ii|)), where entry (i, j) is the
+ *   change relative to sqrt(max|K_ii| max|K_jj|)) the fit without repair has
+ *   lambda_min(Herm D K D) = -eps at some w; any passive model differs from
+ *   it there by at least eps in spectral norm (Weyl's inequality), so
+ *   max_w ||D (K_repaired - K_fit) D||_2 >= eps is a lower bound; the repair
+ *   must stay within 1.1 x that bound (measured 1.014 x);
  * - the BEM files: tests/test_radfit_vecfit_data.c.
  */
 #include "gw_test.h"
@@ -187,13 +191,18 @@ static double complex true_res(const truth *t, int a, int b, double complex p)
     return NAN;
 }
 
-/* min over a dense grid of lambda_min(Herm K_f(jw)) */
-static double min_lam(const gw_radfit_mimo *f, double *wat)
+/* min over a dense grid of lambda_min(Herm D K_f(jw) D), D = diag(ds) */
+static double min_lam(const gw_radfit_mimo *f, const double *ds, double *wat)
 {
     double lm = INFINITY;
     for (int g = 0; g <= 6000; ++g) {
         double w = 0.005 * pow(100.0 / 0.005, g / 6000.0), re[36], im[36], nrm;
         assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
+        for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j) {
+                re[i * 6 + j] *= ds[i] * ds[j];
+                im[i * 6 + j] *= ds[i] * ds[j];
+            }
         double l = lam_min(re, im, &nrm);
         if (l < lm) {
             lm = l;
@@ -341,44 +350,82 @@ static void test_noise(void **state)
             ke = fmax(ke, em / mx);
         }
     print_message("noise 1e-3: poles within %.3g relative, K within %.3g of max|K|\n", pe, ke);
-    assert_true(pe <= 2e-2);
-    assert_true(ke <= 3e-3);
+    assert_true(pe <= 5e-3);
+    assert_true(ke <= 1.5e-3);
     gw_radfit_mimo_free(f);
     free(d);
 }
 
-/* smallest coupling boost that makes the true kernel non-passive (bisection) */
-static double boost_limit(void)
+/* A kernel made slightly non-passive at one resonance only: term 1 made
+   lightly damped (z = 0.05, so it dominates Re K near 2.1 rad/s and is
+   dominated by term 0 at both asymptotes), and its matrix M_1 moved along
+   its smallest eigenvector v to the eigenvalue -frac x lambda_min(M_1). */
+static void truth_local(truth *t, double frac)
 {
-    double lo = 1.0, hi = 5.0;
-    for (int it = 0; it < 50; ++it) {
-        double mid = 0.5 * (lo + hi), lm = INFINITY;
-        truth t;
-        truth_init(&t, mid);
-        for (int g = 0; g <= 4000; ++g) {
-            double w = 0.005 * pow(100.0 / 0.005, g / 4000.0), re[36] = {0}, im[36] = {0}, nrm;
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b) {
-                    double complex k = kt(&t, a, b, I * w);
-                    re[dofs[a] * 6 + dofs[b]] = creal(k);
-                    im[dofs[a] * 6 + dofs[b]] = cimag(k);
-                }
-            lm = fmin(lm, lam_min(re, im, &nrm));
+    truth_init(t, 1.0);
+    t->z[1] = 0.05;
+    double Mv[9], ev[3];
+    memcpy(Mv, t->M[1], sizeof Mv);
+    assert_int_equal(LAPACKE_dsyev(LAPACK_COL_MAJOR, 'V', 'U', 3, Mv, 3, ev), 0);
+    double d = ev[0] * (1.0 + frac);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            t->M[1][i * 3 + j] -= d * Mv[i] * Mv[j];
+}
+
+/* lambda_min of the two asymptotic coefficient matrices of the truth:
+   Re K ~ w^2 sum M_m a_m 2 z_m / w_m^3 (w -> 0), sum M_m a_m 2 z_m w_m / w^2 (w -> inf) */
+static double truth_asym_min(const truth *t)
+{
+    double lm = INFINITY;
+    for (int which = 0; which < 2; ++which) {
+        double C[9] = {0}, ev[3];
+        for (int m = 0; m < 2; ++m) {
+            double c = which ? t->a[m] * 2.0 * t->z[m] * t->w[m]
+                             : t->a[m] * 2.0 * t->z[m] / (t->w[m] * t->w[m] * t->w[m]);
+            for (int e = 0; e < 9; ++e)
+                C[e] += c * t->M[m][e];
         }
-        if (lm < 0.0)
-            hi = mid;
-        else
-            lo = mid;
+        assert_int_equal(LAPACKE_dsyev(LAPACK_COL_MAJOR, 'N', 'U', 3, C, 3, ev), 0);
+        double mx = fmax(fabs(ev[0]), fabs(ev[2]));
+        lm = fmin(lm, ev[0] / mx);
     }
-    return hi;
+    return lm;
+}
+
+/* min over a dense grid of lambda_min(Herm K_truth(jw)) / max ||K|| */
+static double truth_min_lam(const truth *t)
+{
+    double lm = INFINITY, km = 0.0;
+    for (int g = 0; g <= 4000; ++g) {
+        double w = 0.005 * pow(100.0 / 0.005, g / 4000.0), re[36] = {0}, im[36] = {0}, nrm;
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) {
+                double complex k = kt(t, a, b, I * w);
+                re[dofs[a] * 6 + dofs[b]] = creal(k);
+                im[dofs[a] * 6 + dofs[b]] = cimag(k);
+            }
+        lm = fmin(lm, lam_min(re, im, &nrm));
+        km = fmax(km, nrm);
+    }
+    return lm / km;
 }
 
 static void test_repair_bound(void **state)
 {
     (void)state;
-    double bl = boost_limit();
     truth t;
-    truth_init(&t, 1.03 * bl);
+    double frac = 0.05;
+    for (int it = 0; it < 40; ++it) {
+        truth_local(&t, frac);
+        if (truth_min_lam(&t) < -2e-4)
+            break;
+        frac *= 1.25;
+    }
+    print_message("M_1 moved to -%.3g lambda_min(M_1): truth lambda_min / max||K|| = %.3g\n", frac,
+                  truth_min_lam(&t));
+    print_message("asymptotes: smallest relative eigenvalue %.3g\n", truth_asym_min(&t));
+    assert_true(truth_asym_min(&t) > 0.0); /* both asymptotes passive: the violation is local */
     data *d = malloc(sizeof(*d));
     assert_non_null(d);
     make_data(&t, d);
@@ -390,10 +437,20 @@ static void test_repair_bound(void **state)
     assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f0), GW_OK);
     p.enforce_passivity = 1;
     assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f1), GW_OK);
+    /* congruence scaling D = diag(1 / sqrt(max |K_ii|)) of the data: the
+       change of pair (i, j) relative to sqrt(max|K_ii| max|K_jj|) is the
+       (i, j) entry of D dK D */
+    double ds[6] = {0};
+    for (int a = 0; a < 3; ++a) {
+        double mx = 0.0;
+        for (int q = 0; q < NW; ++q)
+            mx = fmax(mx, cabs(kt(&t, a, a, I * d->omega[q])));
+        ds[dofs[a]] = 1.0 / sqrt(mx);
+    }
     double w0 = 0.0, w1 = 0.0;
-    double eps = -min_lam(f0, &w0);
+    double eps = -min_lam(f0, ds, &w0);
     assert_true(eps > 0.0); /* the fit reproduces the violation */
-    double lam1 = min_lam(f1, &w1);
+    double lam1 = min_lam(f1, ds, &w1);
     /* the change, spectral norm, on the same dense grid */
     double ch = 0.0, kmax = 0.0;
     for (int g = 0; g <= 6000; ++g) {
@@ -405,23 +462,26 @@ static void test_repair_bound(void **state)
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b) {
                 int e = dofs[a] * 6 + dofs[b];
-                D[a + 3 * b] = (r1[e] - r0[e]) + I * (i1[e] - i0[e]);
-                K[a + 3 * b] = r0[e] + I * i0[e];
+                double sc = ds[dofs[a]] * ds[dofs[b]];
+                D[a + 3 * b] = sc * ((r1[e] - r0[e]) + I * (i1[e] - i0[e]));
+                K[a + 3 * b] = sc * (r0[e] + I * i0[e]);
             }
         assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', 3, 3, D, 3, sv, NULL, 1, NULL, 1, sup), 0);
         ch = fmax(ch, sv[0]);
         assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', 3, 3, K, 3, sv, NULL, 1, NULL, 1, sup), 0);
         kmax = fmax(kmax, sv[0]);
     }
-    print_message("boost limit %.6f; violation eps = %.4g (%.3g of max||K||) at w = %.4g; repaired "
+    print_message("violation eps = %.4g (%.3g of max||K||) at w = %.4g; repaired "
                   "lambda_min %.3g; change %.4g = %.3f x eps\n",
-                  bl, eps, eps / kmax, w0, lam1, ch, ch / eps);
+                  eps, eps / kmax, w0, lam1, ch, ch / eps);
     assert_true(lam1 >= -1e-9 * kmax);        /* passive (to rounding) */
+    print_message("scaled: violation %.4g of max||D K D|| %.4g\n", eps, kmax);
     assert_true(ch >= eps * (1.0 - 1e-6));    /* the lower bound holds (consistency) */
-    /* measured 15.4 x eps (the repair keeps the poles fixed and minimises a
-       least-squares change over the band, not the peak): pinned here as a
-       regression bound; the issue's aim (about 1 x) is not reached */
-    assert_true(ch <= 20.0 * eps);
+    /* measured 1.014 x eps: the repair changes the fit by no more than 10 %
+       beyond what any passive model must (its target lambda_min is 1e-5 of
+       the local spectral radius, and the least-squares change spreads a
+       little around w*) */
+    assert_true(ch <= 1.1 * eps);
     gw_radfit_mimo_quality q = {.struct_size = sizeof q};
     assert_int_equal(gw_radfit_mimo_get_quality(f1, &q), GW_OK);
     assert_int_equal(q.repaired, 1);

@@ -35,6 +35,7 @@
 #define MIMO_CON_MAX 400       /* constraints in the repair */
 #define MIMO_PER_DECADE 60     /* margin grid density outside the band [points/decade] */
 #define MIMO_BAND_PER_DECADE 400 /* ... on the band */
+#define VF_KAPPA 0.0           /* GW_RADFIT_VECFIT: weight of the uniform-K misfit */
 #define VF_R2_ROOM 0.3         /* GW_RADFIT_VECFIT groups aim R^2 >= 1 - VF_R2_ROOM (1 - r2_min) */
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o)
@@ -42,6 +43,8 @@ void gwi_mimo_opts_init(gwi_mimo_opts *o)
     o->diag_rel = GWI_MIMO_DIAG_REL;
     o->off_rel = GWI_MIMO_OFF_REL;
     o->method = GW_RADFIT_PER_PAIR;
+    o->vf_kappa = VF_KAPPA;
+    o->vf_room = VF_R2_ROOM;
 }
 
 
@@ -1142,7 +1145,7 @@ static int uf_find(int *par, int i)
 static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                            const double *omega, const double *added_mass, const double *damping,
                            const double *a_inf, size_t q0, size_t m, unsigned char *keepbuf,
-                           const int *act, int k)
+                           const int *act, int k, const gwi_mimo_opts *od)
 {
     int known = a_inf && p->ainf_mode != GW_AINF_ESTIMATE;
     double *sym = malloc(sizeof(double) * 2 * n * 21);
@@ -1216,7 +1219,7 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
     /* the groups aim 1 - 0.3 (1 - r2_min): room for the passivity repair
        (the per-pair fits aim 1 - 0.1 (1 - r2_min); with shared poles that
        costs states and, measured on the shared files, a larger repair) */
-    double r2t = 1.0 - VF_R2_ROOM * (1.0 - p->r2_min);
+    double r2t = 1.0 - od->vf_room * (1.0 - p->r2_min);
     f->ngroups = 0;
     for (int a = 0; a < k && st == GW_OK; ++a) {
         int root = act[a];
@@ -1226,6 +1229,7 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
         in->nw = n;
         in->omega = omega;
         in->known = known;
+        in->kappa = od->vf_kappa;
         size_t pis[21];
         char names[64] = "";
         for (int x = 0; x < k; ++x)
@@ -1243,7 +1247,8 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
                 in->sst_a[e] = f->pair[pi].sst_a;
                 in->sst_b[e] = f->pair[pi].sst_b;
                 in->ainf[e] = f->a_inf[i * 6 + j];
-                in->scale[e] = 0.0; /* R^2 weights */
+                in->scale[e] = f->pair[pi].scale;
+                in->npts[e] = (double)f->pair[pi].q.points_used;
                 if (i == j) {
                     size_t l = strlen(names);
                     snprintf(names + l, sizeof(names) - l, "%s%d", l ? "," : "", i + 1);
@@ -1382,7 +1387,9 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
         od = *o;
     if (!(od.diag_rel >= 0.0) || !(od.off_rel >= 0.0) || !isfinite(od.diag_rel) ||
         !isfinite(od.off_rel) ||
-        (od.method != GW_RADFIT_PER_PAIR && od.method != GW_RADFIT_VECFIT))
+        (od.method != GW_RADFIT_PER_PAIR && od.method != GW_RADFIT_VECFIT) ||
+        !(od.vf_kappa >= 0.0) || !isfinite(od.vf_kappa) ||
+        !(od.vf_room > 0.0 && od.vf_room <= 1.0))
         return GW_EINVAL;
     if (n < GW_HYDRO_MIN_POINTS)
         return GW_ESIZE;
@@ -1519,7 +1526,7 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
        each coupled group (GW_RADFIT_VECFIT, vecfit.c) */
     f->method = od.method;
     if (st == GW_OK && od.method == GW_RADFIT_VECFIT)
-        st = vf_groups(f, p, n, omega, added_mass, damping, a_inf, q0, m, keepbuf, act, k);
+        st = vf_groups(f, p, n, omega, added_mass, damping, a_inf, q0, m, keepbuf, act, k, &od);
     else
     {
         for (int a = 0; a < k && st == GW_OK; ++a)
@@ -1639,6 +1646,10 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
     if (st == GW_OK) {
         gwi_radfit_log(p, GW_OK, "mimo: MIMO passivity %s, scaled margin %.3g at w = %.4g rad/s",
              c.passive ? "holds" : "VIOLATED", c.margin, c.wmin);
+        for (size_t v = 0; v < c.nv; ++v)
+            if (c.v[v].lam < 0.0)
+                gwi_radfit_log(p, GW_OK, "mimo: violation at w = %.4g rad/s: scaled lambda_min %.3g",
+                               c.v[v].w, c.v[v].lam);
         if (!c.passive && p->enforce_passivity) {
             st = mimo_repair(f, p, n, omega, keepbuf, &c);
             f->repaired = 1;

@@ -20,7 +20,10 @@ enum { GWI_PAIR_INACTIVE = 0, GWI_PAIR_DROPPED = 1, GWI_PAIR_FITTED = 2 };
 
 typedef struct gwi_mimo_opts {
     double diag_rel, off_rel; /* thresholds above; >= 0 */
-    gw_radfit_method method;  /* default GW_RADFIT_VECFIT */
+    gw_radfit_method method;  /* default GW_RADFIT_PER_PAIR */
+    double vf_kappa;          /* VECFIT: weight of the uniform-K misfit added to the R^2
+                                 misfit (gwi_vf_in.kappa); default VF_KAPPA */
+    double vf_room;           /* VECFIT groups aim R^2 >= 1 - vf_room (1 - r2_min); default 0.3 */
 } gwi_mimo_opts;
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o);
@@ -108,7 +111,10 @@ typedef struct gwi_vf_in {
     const unsigned char *keep[21];
     double sst_a[21], sst_b[21];
     double ainf[21];
-    double scale[21]; /* > 0: rows weighted 1/scale (uniform in K); 0: R^2 weights */
+    double scale[21]; /* max |K| of each element (> 0) */
+    double npts[21];  /* points each element uses */
+    double kappa;     /* weight of the uniform-K term: squared misfit per element
+                         (1 - R2_B) + (1 - R2_A) + kappa mean|dK|^2 / scale^2 */
     int known; /* 1: A_inf known (fit K); 0: estimated with the residues */
 } gwi_vf_in;
 

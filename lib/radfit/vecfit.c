@@ -118,12 +118,9 @@ static gw_status vf_eig_poles(size_t n, double *Z, double complex *pole)
 /* weights of element e at point w */
 static inline void vf_weights(const gwi_vf_in *in, size_t e, double w, double *wr, double *wi)
 {
-    if (in->scale[e] > 0.0) {
-        *wr = *wi = 1.0 / in->scale[e];
-        return;
-    }
-    *wr = 1.0 / sqrt(in->sst_b[e]);
-    *wi = 1.0 / (w * sqrt(in->sst_a[e]));
+    double u = in->scale[e] > 0.0 ? in->kappa / (in->npts[e] * in->scale[e] * in->scale[e]) : 0.0;
+    *wr = sqrt(1.0 / in->sst_b[e] + u);
+    *wi = sqrt(1.0 / (w * w * in->sst_a[e]) + u);
 }
 
 /* data value fitted for element e at point q: K (known A_inf) or B + jwA */
