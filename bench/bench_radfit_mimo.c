@@ -96,6 +96,7 @@ int main(int argc, char **argv)
     int verbose = 0, vlog = 0, nopass = 0;
     double kw = 0.0;
     double room = 0.3;
+    unsigned tail = 0;
     int ai = 1;
     while (ai < argc && argv[ai][0] == '-') {
         if (strcmp(argv[ai], "-v") == 0)
@@ -106,6 +107,8 @@ int main(int argc, char **argv)
             nopass = 1;
         else if (strcmp(argv[ai], "-kw") == 0 && ai + 1 < argc)
             kw = atof(argv[++ai]);
+        else if (strcmp(argv[ai], "-tail") == 0 && ai + 1 < argc)
+            tail = (unsigned)atoi(argv[++ai]);
         else if (strcmp(argv[ai], "-room") == 0 && ai + 1 < argc)
             room = atof(argv[++ai]);
         ai++;
@@ -147,6 +150,7 @@ int main(int argc, char **argv)
             mo.method = me == 0 ? GW_RADFIT_VECFIT : GW_RADFIT_PER_PAIR;
             mo.vf_kappa = kw;
             mo.vf_room = room;
+            mo.vf_tail = tail;
             double t[5];
             gw_radfit_mimo *keep = NULL;
             int nrep = vlog ? 1 : 5;

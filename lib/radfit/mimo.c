@@ -35,6 +35,7 @@
 #define MIMO_CON_MAX 400       /* constraints in the repair */
 #define MIMO_PER_DECADE 60     /* margin grid density outside the band [points/decade] */
 #define MIMO_BAND_PER_DECADE 400 /* ... on the band */
+#define VF_TAIL 0u             /* GW_RADFIT_VECFIT: asymptote matching (gwi_vf_in.tail) */
 #define VF_KAPPA 0.0           /* GW_RADFIT_VECFIT: weight of the uniform-K misfit */
 #define VF_R2_ROOM 0.3         /* GW_RADFIT_VECFIT groups aim R^2 >= 1 - VF_R2_ROOM (1 - r2_min) */
 
@@ -44,6 +45,7 @@ void gwi_mimo_opts_init(gwi_mimo_opts *o)
     o->off_rel = GWI_MIMO_OFF_REL;
     o->method = GW_RADFIT_PER_PAIR;
     o->vf_kappa = VF_KAPPA;
+    o->vf_tail = VF_TAIL;
     o->vf_room = VF_R2_ROOM;
 }
 
@@ -923,6 +925,10 @@ static gw_status mimo_repair(gw_radfit_mimo *f, const gw_radfit_params *p, size_
             st = mimo_check(f, 1, MIMO_DELTA, c);
         gwi_radfit_log(p, GW_OK, "mimo: passivity repair round %d: %zu constraints, scaled margin %.3g%s",
              round, rc.ncon, c->margin, c->passive ? " (passive)" : "");
+        for (size_t v = 0; v < c->nv; ++v)
+            if (c->v[v].lam < 0.0)
+                gwi_radfit_log(p, GW_OK, "mimo: violation at w = %.4g rad/s: scaled lambda_min %.3g",
+                               c->v[v].w, c->v[v].lam);
     }
     if (st == GW_OK && !c->passive) {
         /* stage 2 from the stage-1 residues when their diagonal part is
@@ -1230,6 +1236,7 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
         in->omega = omega;
         in->known = known;
         in->kappa = od->vf_kappa;
+        in->tail = 0;
         size_t pis[21];
         char names[64] = "";
         for (int x = 0; x < k; ++x)
@@ -1254,6 +1261,50 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
                     snprintf(names + l, sizeof(names) - l, "%s%d", l ? "," : "", i + 1);
                 }
             }
+        /* asymptote matching where the data's own tail matrices (B w^2 over
+           the top 3 points, B / w^2 over the bottom 3) are positive
+           semidefinite over the group: then the model's asymptotes are */
+        for (int kind = 0; kind < 2 && od->vf_tail; ++kind) {
+            if (!(od->vf_tail & (1u << kind)))
+                continue;
+            int gd[6], ng = 0;
+            for (int x = 0; x < k; ++x)
+                if (uf_find(par, act[x]) == root)
+                    gd[ng++] = act[x];
+            double T[36] = {0}, ev[6];
+            for (int x = 0; x < ng; ++x)
+                for (int y = x; y < ng; ++y) {
+                    size_t pi = gwi_pair_index(gd[x], gd[y]);
+                    if (f->pair[pi].state != GWI_PAIR_FITTED)
+                        continue;
+                    const double *Bp = sym + pi * 2 * n + n;
+                    const unsigned char *kp = keepbuf + pi * n;
+                    double t = 0.0;
+                    size_t cnt = 0;
+                    if (kind == 0) {
+                        for (size_t q = n; q-- > 0 && cnt < 3;)
+                            if (kp[q]) {
+                                t += Bp[q] * omega[q] * omega[q];
+                                cnt++;
+                            }
+                    } else {
+                        for (size_t q = 0; q < n && cnt < 3; ++q)
+                            if (kp[q]) {
+                                t += Bp[q] / (omega[q] * omega[q]);
+                                cnt++;
+                            }
+                    }
+                    t /= (double)(cnt ? cnt : 1);
+                    double sc = f->ds[gd[x]] * f->ds[gd[y]];
+                    T[x + y * ng] = T[y + x * ng] = t * sc;
+                }
+            if (LAPACKE_dsyev(LAPACK_COL_MAJOR, 'N', 'U', ng, T, ng, ev) == 0 &&
+                ev[0] >= 1e-6 * fabs(ev[ng - 1])) {
+                in->tail |= 1u << kind;
+                gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}: the data's %s tail is positive definite: matched",
+                               names, kind ? "low-frequency (B / w^2)" : "high-frequency (B w^2)");
+            }
+        }
         gwi_radfit_log(p, GW_OK, "mimo vecfit: group of DOFs {%s}: %zu pairs, one pole set", names, in->ne);
         st = gwi_vf_fit(in, p, r2t, vo);
         if (st != GW_OK) {

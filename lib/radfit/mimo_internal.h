@@ -23,6 +23,7 @@ typedef struct gwi_mimo_opts {
     gw_radfit_method method;  /* default GW_RADFIT_PER_PAIR */
     double vf_kappa;          /* VECFIT: weight of the uniform-K misfit added to the R^2
                                  misfit (gwi_vf_in.kappa); default VF_KAPPA */
+    unsigned vf_tail;         /* VECFIT: gwi_vf_in.tail; default VF_TAIL */
     double vf_room;           /* VECFIT groups aim R^2 >= 1 - vf_room (1 - r2_min); default 0.3 */
 } gwi_mimo_opts;
 
@@ -116,6 +117,7 @@ typedef struct gwi_vf_in {
     double kappa;     /* weight of the uniform-K term: squared misfit per element
                          (1 - R2_B) + (1 - R2_A) + kappa mean|dK|^2 / scale^2 */
     int known; /* 1: A_inf known (fit K); 0: estimated with the residues */
+    unsigned tail; /* 1: match B w^2 at the top of the band; 2: B / w^2 at the bottom */
 } gwi_vf_in;
 
 typedef struct gwi_vf_out {

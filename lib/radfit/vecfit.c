@@ -320,21 +320,52 @@ static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const doub
         r[mpts + t] = wi * cimag(h);
         t++;
     }
-    /* K(0) = -sum r/p = 0: the real row Re sum_m r_m / p_m over the basis */
-    double C[2 * GW_MAX_RAD_ORDER + 1] = {0}, d = 0.0;
+    /* equality rows over the real basis (column-major, ncon x ncol):
+       K(0) = -sum r/p = 0; with in->tail & 1, Re K w^2 -> the data's B w^2
+       at the top of the band (-sum Re(r p) = mean of B w^2 over the last 3
+       points); with in->tail & 2, Re K / w^2 -> the data's B / w^2 at the
+       bottom (sum Re(r / p^3) = mean over the first 3 points) */
+    size_t ncon = 1 + ((in->tail & 1) ? 1 : 0) + ((in->tail & 2) ? 1 : 0);
+    if (ncol < ncon || ncol > rows + ncon)
+        return GW_ESIZE;
+    double C[3 * (GW_MAX_RAD_ORDER + 1)] = {0}, dv[3] = {0};
     {
-        size_t m = 0;
-        while (m < n) {
-            double complex h0 = 1.0 / pole[m];
-            if (cimag(pole[m]) == 0.0) {
-                C[m] = creal(h0);
-                m += 1;
-            } else {
-                double complex h1 = 1.0 / pole[m + 1];
-                C[m] = creal(h0) + creal(h1);
-                C[m + 1] = -cimag(h0) + cimag(h1);
-                m += 2;
+        double t_inf = 0.0, t_0 = 0.0;
+        size_t c1 = 0, c0 = 0;
+        for (size_t q = in->nw; q-- > 0 && c1 < 3;)
+            if (in->keep[e][q]) {
+                t_inf += in->B[e][q] * in->omega[q] * in->omega[q];
+                c1++;
             }
+        for (size_t q = 0; q < in->nw && c0 < 3; ++q)
+            if (in->keep[e][q]) {
+                t_0 += in->B[e][q] / (in->omega[q] * in->omega[q]);
+                c0++;
+            }
+        t_inf /= (double)(c1 ? c1 : 1);
+        t_0 /= (double)(c0 ? c0 : 1);
+        size_t kr = 0;
+        for (int kind = 0; kind < 3; ++kind) {
+            if ((kind == 1 && !(in->tail & 1)) || (kind == 2 && !(in->tail & 2)))
+                continue;
+            size_t m = 0;
+            while (m < n) {
+                double complex h0, h1 = 0.0;
+                double complex p0 = pole[m];
+                h0 = kind == 0 ? 1.0 / p0 : kind == 1 ? p0 : 1.0 / (p0 * p0 * p0);
+                if (cimag(p0) == 0.0) {
+                    C[kr + m * ncon] = creal(h0);
+                    m += 1;
+                } else {
+                    double complex p1 = pole[m + 1];
+                    h1 = kind == 0 ? 1.0 / p1 : kind == 1 ? p1 : 1.0 / (p1 * p1 * p1);
+                    C[kr + m * ncon] = creal(h0) + creal(h1);
+                    C[kr + (m + 1) * ncon] = -cimag(h0) + cimag(h1);
+                    m += 2;
+                }
+            }
+            dv[kr] = kind == 0 ? 0.0 : kind == 1 ? -t_inf : t_0;
+            kr++;
         }
     }
     double cs[GW_MAX_RAD_ORDER + 1], y[GW_MAX_RAD_ORDER + 1];
@@ -346,16 +377,19 @@ static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const doub
         cs[c] = s > 0.0 ? 1.0 / s : 1.0;
         for (size_t q = 0; q < rows; ++q)
             M[q + c * rows] *= cs[c];
-        C[c] *= cs[c];
+        for (size_t k2 = 0; k2 < ncon; ++k2)
+            C[k2 + c * ncon] *= cs[c];
     }
-    {
+    for (size_t k2 = 0; k2 < ncon; ++k2) {
         double s = 0.0;
         for (size_t c = 0; c < ncol; ++c)
-            s += C[c] * C[c];
+            s += C[k2 + c * ncon] * C[k2 + c * ncon];
         s = sqrt(s);
-        if (s > 0.0)
+        if (s > 0.0) {
             for (size_t c = 0; c < ncol; ++c)
-                C[c] /= s;
+                C[k2 + c * ncon] /= s;
+            dv[k2] /= s;
+        }
     }
     /* condition of the equilibrated LS matrix (QR + dtrcon on a copy) */
     memcpy(Mc, M, sizeof(double) * rows * ncol);
@@ -369,8 +403,8 @@ static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const doub
     if (info != 0)
         return GW_ESING;
     *rcond = rc;
-    info = LAPACKE_dgglse(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncol, 1, M,
-                          (lapack_int)rows, C, 1, r, &d, y);
+    info = LAPACKE_dgglse(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncol, (lapack_int)ncon, M,
+                          (lapack_int)rows, C, (lapack_int)ncon, r, dv, y);
     if (info != 0)
         return GW_ESING;
     double th[GW_MAX_RAD_ORDER + 1];
