@@ -340,7 +340,10 @@ GW_API gw_status gw_radfit_identify_body(const gw_bem *b, size_t body, unsigned 
  * in gw_radfit_identify (negative damping on diagonals, spikes). The MIMO
  * passivity check and the smallest R^2-weighted residue repair are those
  * described above. The realisation has sum over groups of (DOFs x order)
- * states (gw_radfit_mimo_radiation).
+ * states (gw_radfit_mimo_radiation). Of p, VECFIT uses order_min,
+ * order_max, r2_min, the band, ainf_mode, enforce_passivity and the log; it
+ * ignores iterations (at most 12 pole relocations per order) and
+ * enforce_stability (its poles are always stable).
  * @param bp options (NULL: defaults); struct_size rules of input structs.
  * @return as gw_radfit_identify_body; GW_EINVAL also for a bad bp.
  */
