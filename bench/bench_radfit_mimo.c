@@ -96,7 +96,7 @@ int main(int argc, char **argv)
     int verbose = 0, vlog = 0, nopass = 0;
     double kw = 0.0;
     double room = 0.3;
-    unsigned tail = 0;
+    unsigned tail = 7;
     int ai = 1;
     while (ai < argc && argv[ai][0] == '-') {
         if (strcmp(argv[ai], "-v") == 0)

@@ -6,11 +6,13 @@
  * default gw_radfit_params as buoy_6dof uses them. Required of VECFIT:
  * passive (public margin >= 0, and lambda_min(Herm K) >= -1e-9 ||K|| on an
  * independent grid), every pair stable, at most the states stated per file
- * (measured: ellipsoid 27, FPSO 72, cylinder 20; per-pair 42, 150, 38), and
- * for the ellipsoid and the FPSO a largest diagonal error (max_w |K - K_data|
+ * (measured: ellipsoid 31, FPSO 72, cylinder 20; per-pair 42, 150, 38), for
+ * the ellipsoid and the FPSO a largest diagonal error (max_w |K - K_data|
  * / max |K_data|, gw_radfit_mimo_pair_report.error) no larger than the
- * per-pair fit's. Not reached (issue 24, docs/radfit.md): ellipsoid <= 24
- * states with 2 % diagonal error and a repair change <= 1 %.
+ * per-pair fit's, and for the ellipsoid a passivity repair that moves no
+ * pair by more than 1 % of its max |K| (issue 24; measured 0.53 %). Not
+ * reached (issue 24, docs/radfit.md): ellipsoid <= 24 states with 2 %
+ * diagonal error; FPSO <= 60 states.
  */
 #include "gw_test.h"
 
@@ -113,7 +115,7 @@ static double lam_min6(const double *re, const double *im, unsigned mask, double
     return ev[0];
 }
 
-static void run(const char *rel, size_t max_states, int compare_error)
+static void run(const char *rel, size_t max_states, int compare_error, double max_change)
 {
     GW_REQUIRE_DATA();
     body_data d;
@@ -146,6 +148,8 @@ static void run(const char *rel, size_t max_states, int compare_error)
     assert_true(qv.states < qp.states);
     if (compare_error)
         assert_true(qv.error_max_diagonal <= qp.error_max_diagonal);
+    if (max_change > 0.0)
+        assert_true(qv.repair_change_max <= max_change);
     for (int i = 1; i <= 6; ++i)
         for (int j = i; j <= 6; ++j) {
             gw_radfit_quality q = {.struct_size = sizeof q};
@@ -170,19 +174,19 @@ static void run(const char *rel, size_t max_states, int compare_error)
 static void test_ellipsoid(void **state)
 {
     (void)state;
-    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 27, 1);
+    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 31, 1, 0.01); /* issue 24: repair <= 1 % */
 }
 
 static void test_fpso(void **state)
 {
     (void)state;
-    run("hydro/raw/wamit_numeric_fpso/fpso.1", 72, 1);
+    run("hydro/raw/wamit_numeric_fpso/fpso.1", 72, 1, 0.0);
 }
 
 static void test_cylinder(void **state)
 {
     (void)state;
-    run("hydro/raw/wamit_out_cylinder/cyl.out", 20, 0);
+    run("hydro/raw/wamit_out_cylinder/cyl.out", 20, 0, 0.0);
 }
 
 int main(void)

@@ -266,9 +266,8 @@ typedef enum gw_radfit_method {
 typedef struct gw_radfit_body_params {
     size_t struct_size;        /**< sizeof(gw_radfit_body_params), set by init */
     gw_radfit_method method;   /**< default GW_RADFIT_PER_PAIR (v0.3: the shared-pole fit
-                                    does not yet reach the accuracy targets of issue 24 on
-                                    the shared files after its passivity repair; see
-                                    docs/radfit.md) */
+                                    does not yet reach the state and accuracy targets of
+                                    issue 24 on the shared files; see docs/radfit.md) */
 } gw_radfit_body_params;
 
 /**
@@ -334,7 +333,11 @@ GW_API gw_status gw_radfit_identify_body(const gw_bem *b, size_t body, unsigned 
  * aiming at R^2 >= 1 - 0.3 (1 - r2_min) so that the repair has room,
  * unstable poles reflected, residues refitted for fixed poles by
  * equality-constrained least squares with K_ij(0) = 0, A_inf known or
- * estimated per pair (p->ainf_mode). Orders max(2, order_min)..order_max
+ * estimated per pair (p->ainf_mode); where the data's tail matrices are
+ * positive definite a second fit also matches the asymptotes of Re K
+ * (B w^2 at the top of the band, B / w^2 at the bottom), and of the two the
+ * one with the smaller error after its own passivity repair is kept.
+ * Orders max(2, order_min)..order_max
  * are tried per group until every pair of the group reaches that aim; else
  * the best order is kept with a warning. Bad points are removed per pair as
  * in gw_radfit_identify (negative damping on diagonals, spikes). The MIMO

@@ -35,7 +35,7 @@
 #define MIMO_CON_MAX 400       /* constraints in the repair */
 #define MIMO_PER_DECADE 60     /* margin grid density outside the band [points/decade] */
 #define MIMO_BAND_PER_DECADE 400 /* ... on the band */
-#define VF_TAIL 0u             /* GW_RADFIT_VECFIT: asymptote matching (gwi_vf_in.tail) */
+#define VF_TAIL 7u             /* GW_RADFIT_VECFIT: asymptote matching, both ends, chosen per group (gwi_mimo_opts.vf_tail) */
 #define VF_KAPPA 0.0           /* GW_RADFIT_VECFIT: weight of the uniform-K misfit */
 #define VF_R2_ROOM 0.3         /* GW_RADFIT_VECFIT groups aim R^2 >= 1 - VF_R2_ROOM (1 - r2_min) */
 
@@ -1148,6 +1148,116 @@ static int uf_find(int *par, int i)
     return i;
 }
 
+/* pairs of one group from a vecfit result */
+static void vf_fill(gw_radfit_mimo *f, const gw_radfit_params *p, const gwi_vf_in *in,
+                    const gwi_vf_out *vo, const size_t *pis, size_t n, const double *omega,
+                    size_t group)
+{
+    for (size_t e = 0; e < in->ne; ++e) {
+        gwi_mimo_pair *pp = &f->pair[pis[e]];
+        int i = 0, j = 0;
+        pair_dofs(pis[e], &i, &j);
+        pp->n = vo->n;
+        memcpy(pp->pole, vo->pole, sizeof(pp->pole));
+        memcpy(pp->res, vo->res[e], sizeof(pp->res));
+        memcpy(pp->res0, vo->res[e], sizeof(pp->res0));
+        pp->group = group;
+        pp->ainf_fit = vo->ainf[e];
+        f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = vo->ainf[e];
+        pp->q.r2_added_mass = vo->r2a[e];
+        pp->q.r2_damping = vo->r2b[e];
+        pp->q.iterations = vo->iterations;
+        pp->q.passivity_margin = NAN;
+        double wl = INFINITY, wh = 0.0;
+        for (size_t q = 0; q < n; ++q)
+            if (in->keep[e][q]) {
+                wl = fmin(wl, omega[q]);
+                wh = fmax(wh, omega[q]);
+            }
+        pp->q.omega_min = wl;
+        pp->q.omega_max = wh;
+        pp->accepted = vo->r2a[e] >= p->r2_min && vo->r2b[e] >= p->r2_min;
+        gwi_radfit_log(p, pp->accepted ? GW_OK : GW_ENOCONV,
+                       "mimo: pair (%d,%d): order %zu (shared), R2_A = %.5f, R2_B = %.5f%s", i + 1,
+                       j + 1, pp->n, vo->r2a[e], vo->r2b[e],
+                       pp->accepted ? "" : " (WARNING below r2_min: best order kept)");
+    }
+}
+
+static double best_ainf(const gwi_mimo_pair *best, size_t pi, double dflt)
+{
+    return isfinite(best[pi].ainf_fit) ? best[pi].ainf_fit : dflt;
+}
+
+/* Check and repair of one group alone (the other pairs hidden), then the
+   largest error of its pairs against the data (sym: symmetrised A, B per
+   pair) on their points; the residues before the repair stay in res0. */
+static gw_status vf_group_trial(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                                const double *omega, const double *sym,
+                                const unsigned char *keepbuf, const size_t *pis, size_t ne,
+                                double *err)
+{
+    int states[21];
+    unsigned fm = f->fitmask;
+    unsigned gm = 0;
+    double cs0 = f->coupling_scale;
+    /* the repair's last resort rescales every coupling: keep the other
+       groups' residues out of its reach */
+    gwi_mimo_pair *save = malloc(sizeof(f->pair));
+    if (!save)
+        return GW_ENOMEM;
+    memcpy(save, f->pair, sizeof(f->pair));
+    for (size_t pi = 0; pi < 21; ++pi)
+        states[pi] = f->pair[pi].state;
+    for (size_t pi = 0; pi < 21; ++pi) {
+        int in = 0;
+        for (size_t e = 0; e < ne; ++e)
+            in |= pis[e] == pi;
+        if (!in && f->pair[pi].state == GWI_PAIR_FITTED)
+            f->pair[pi].state = GWI_PAIR_DROPPED;
+        if (in) {
+            int i = 0, j = 0;
+            pair_dofs(pi, &i, &j);
+            gm |= (1u << i) | (1u << j);
+        }
+    }
+    f->fitmask = gm;
+    check c;
+    gw_status st = mimo_check(f, 1, MIMO_DELTA, &c);
+    if (st == GW_OK && !c.passive && p->enforce_passivity) {
+        gw_radfit_params pq = *p;
+        pq.log = NULL; /* the trial rounds are not the result */
+        st = mimo_repair(f, &pq, n, omega, keepbuf, &c);
+    }
+    double e = 0.0;
+    for (size_t k = 0; k < ne && (st == GW_OK || st == GW_ENOCONV); ++k) {
+        const gwi_mimo_pair *pp = &f->pair[pis[k]];
+        const double *As = sym + pis[k] * 2 * n, *Bs = As + n;
+        const unsigned char *kp = keepbuf + pis[k] * n;
+        for (size_t q = 0; q < n; ++q)
+            if (kp[q]) {
+                double complex kv = pair_eval(pp, I * omega[q]);
+                double complex kd = Bs[q] + I * omega[q] * (As[q] - pp->ainf_fit);
+                e = fmax(e, cabs(kv - kd) / pp->scale);
+            }
+    }
+    *err = st == GW_OK ? e : INFINITY;
+    if (st == GW_ENOCONV)
+        st = GW_OK;
+    for (size_t pi = 0; pi < 21; ++pi) {
+        int in = 0;
+        for (size_t k = 0; k < ne; ++k)
+            in |= pis[k] == pi;
+        if (!in || !isfinite(*err))
+            f->pair[pi] = save[pi]; /* not repairable alone: left to the global repair */
+        f->pair[pi].state = states[pi];
+    }
+    f->fitmask = fm;
+    f->coupling_scale = cs0;
+    free(save);
+    return st;
+}
+
 static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                            const double *omega, const double *added_mass, const double *damping,
                            const double *a_inf, size_t q0, size_t m, unsigned char *keepbuf,
@@ -1158,8 +1268,9 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
     double *tmp = malloc(sizeof(double) * (2 * m + 16));
     gwi_vf_in *in = malloc(sizeof(*in));
     gwi_vf_out *vo = malloc(sizeof(*vo));
+    gwi_mimo_pair *best = malloc(sizeof(f->pair));
     gw_status st = GW_OK;
-    if (!sym || !tmp || !in || !vo)
+    if (!sym || !tmp || !in || !vo || !best)
         st = GW_ENOMEM;
     /* symmetrised data, points used (band minus bad points), sums of squares */
     for (int a = 0; a < k && st == GW_OK; ++a)
@@ -1306,45 +1417,72 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
             }
         }
         gwi_radfit_log(p, GW_OK, "mimo vecfit: group of DOFs {%s}: %zu pairs, one pole set", names, in->ne);
-        st = gwi_vf_fit(in, p, r2t, vo);
-        if (st != GW_OK) {
-            gwi_radfit_log(p, st, "mimo vecfit: group {%s} could not be fitted (%s)", names, gw_strerror(st));
+        /* variants: without the asymptote matching, and (od->vf_tail & 4:
+           choose) with it where the data's tails allow; each is checked and
+           repaired on its own (the model is block diagonal over the groups,
+           so the groups' passivity is independent) and the variant with the
+           smaller largest error against the data after its repair is kept */
+        unsigned tails[2] = {in->tail, 0u};
+        int nvar = 1;
+        if ((od->vf_tail & 4u) && in->tail) {
+            tails[0] = 0u;
+            tails[1] = in->tail;
+            nvar = 2;
+        }
+        double best_err = INFINITY;
+        int have = 0;
+        for (int var = 0; var < nvar && st == GW_OK; ++var) {
+            in->tail = tails[var];
+            gw_status sv = gwi_vf_fit(in, p, r2t, vo);
+            if (sv == GW_ENOMEM || sv == GW_EINVAL) {
+                st = sv;
+                break;
+            }
+            if (sv != GW_OK) {
+                gwi_radfit_log(p, sv, "mimo vecfit: group {%s}%s could not be fitted (%s)", names,
+                               tails[var] ? " with tail matching" : "", gw_strerror(sv));
+                continue;
+            }
+            vf_fill(f, p, in, vo, pis, n, omega, f->ngroups);
+            if (nvar == 1) {
+                have = 1;
+                break;
+            }
+            double err = INFINITY;
+            sv = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, in->ne, &err);
+            if (sv == GW_ENOMEM) {
+                st = sv;
+                break;
+            }
+            gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s: largest error after its repair %.4g",
+                           names, tails[var] ? " with tail matching" : " without tail matching", err);
+            if (!have || err < best_err) {
+                best_err = err;
+                have = 1;
+                memcpy(best, f->pair, sizeof(f->pair));
+            }
+        }
+        if (st == GW_OK && !have) {
+            st = GW_ESING;
+            gwi_radfit_log(p, st, "mimo vecfit: group {%s} could not be fitted", names);
+        }
+        if (st != GW_OK)
             break;
-        }
-        for (size_t e = 0; e < in->ne; ++e) {
-            gwi_mimo_pair *pp = &f->pair[pis[e]];
-            int i = 0, j = 0;
-            pair_dofs(pis[e], &i, &j);
-            pp->n = vo->n;
-            memcpy(pp->pole, vo->pole, sizeof(pp->pole));
-            memcpy(pp->res, vo->res[e], sizeof(pp->res));
-            memcpy(pp->res0, vo->res[e], sizeof(pp->res0));
-            pp->group = f->ngroups;
-            f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = vo->ainf[e];
-            pp->q.r2_added_mass = vo->r2a[e];
-            pp->q.r2_damping = vo->r2b[e];
-            pp->q.iterations = vo->iterations;
-            pp->q.passivity_margin = NAN;
-            double wl = INFINITY, wh = 0.0;
-            for (size_t q = 0; q < n; ++q)
-                if (in->keep[e][q]) {
-                    wl = fmin(wl, omega[q]);
-                    wh = fmax(wh, omega[q]);
-                }
-            pp->q.omega_min = wl;
-            pp->q.omega_max = wh;
-            pp->accepted = vo->r2a[e] >= p->r2_min && vo->r2b[e] >= p->r2_min;
-            gwi_radfit_log(p, pp->accepted ? GW_OK : GW_ENOCONV,
-                           "mimo: pair (%d,%d): order %zu (shared), R2_A = %.5f, R2_B = %.5f%s", i + 1,
-                           j + 1, pp->n, vo->r2a[e], vo->r2b[e],
-                           pp->accepted ? "" : " (WARNING below r2_min: best order kept)");
-        }
+        if (nvar == 2)
+            for (size_t e = 0; e < in->ne; ++e) {
+                f->pair[pis[e]] = best[pis[e]];
+                int i = 0, j = 0;
+                pair_dofs(pis[e], &i, &j);
+                /* the chosen fit's A_inf */
+                f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = best_ainf(best, pis[e], f->a_inf[i * 6 + j]);
+            }
         f->ngroups++;
     }
     free(sym);
     free(tmp);
     free(in);
     free(vo);
+    free(best);
     return st;
 }
 
@@ -1690,8 +1828,23 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
         gwi_radfit_log(p, GW_ESING, "mimo: no diagonal pair has radiation: nothing to fit");
         st = GW_ESING;
     }
-    if (st == GW_OK)
+    if (st == GW_OK) {
+        /* before any repair (the vecfit group trials may have repaired
+           already: their fits are in res0) */
+        for (size_t pi = 0; pi < 21; ++pi)
+            for (size_t m2 = 0; m2 < GW_MAX_RAD_ORDER; ++m2) {
+                double complex t2 = f->pair[pi].res[m2];
+                f->pair[pi].res[m2] = f->pair[pi].res0[m2];
+                f->pair[pi].res0[m2] = t2;
+            }
         st = gwi_mimo_margin(f, &f->margin_before, NULL);
+        for (size_t pi = 0; pi < 21; ++pi)
+            for (size_t m2 = 0; m2 < GW_MAX_RAD_ORDER; ++m2) {
+                double complex t2 = f->pair[pi].res[m2];
+                f->pair[pi].res[m2] = f->pair[pi].res0[m2];
+                f->pair[pi].res0[m2] = t2;
+            }
+    }
     if (st == GW_OK)
         st = mimo_check(f, 1, MIMO_DELTA, &c);
     if (st == GW_OK) {

@@ -46,6 +46,7 @@ typedef struct gwi_mimo_pair {
     double change;                     /* max_w |K - K_before| / scale on the band points */
     double error;                      /* max_w |K - K_data| / scale on the points used */
     int ainf_est;                      /* A_inf of the pair estimated */
+    double ainf_fit;                   /* A_inf of the pair's vecfit result (NaN: none) */
 } gwi_mimo_pair;
 
 struct gw_radfit_mimo {
