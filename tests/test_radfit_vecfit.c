@@ -20,6 +20,8 @@
  *   it there by at least eps in spectral norm (Weyl's inequality), so
  *   max_w ||D (K_repaired - K_fit) D||_2 >= eps is a lower bound; the repair
  *   must stay within 1.1 x that bound (measured 1.014 x);
+ * - forced asymptote matching: the leading coefficients of Re K at both
+ *   ends equal the data's tail values to 1e-8, K(0) = 0 kept;
  * - the BEM files: tests/test_radfit_vecfit_data.c.
  */
 #include "gw_test.h"
@@ -491,6 +493,50 @@ static void test_repair_bound(void **state)
     free(d);
 }
 
+/* forced asymptote matching (vf_tail = 3): every pair's leading
+   coefficients of Re K equal the data's tail values, as constrained */
+static void test_tail(void **state)
+{
+    (void)state;
+    truth t;
+    truth_init(&t, 1.0);
+    data *d = malloc(sizeof(*d));
+    assert_non_null(d);
+    make_data(&t, d);
+    gw_radfit_params p;
+    params(&p, 0.999);
+    p.order_min = 6;
+    p.order_max = 6;
+    p.enforce_passivity = 0;
+    gwi_mimo_opts o = vf_opts();
+    o.vf_tail = 3;
+    gw_radfit_mimo *f = NULL;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_OK);
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dofs[a], dofs[b])];
+            size_t e = (size_t)(dofs[a] * 6 + dofs[b]);
+            double top = 0.0, bot = 0.0, cinf = 0.0, c0 = 0.0, k0 = 0.0;
+            for (int q = NW - 3; q < NW; ++q)
+                top += d->B[(size_t)q * 36 + e] * d->omega[q] * d->omega[q] / 3.0;
+            for (int q = 0; q < 3; ++q)
+                bot += d->B[(size_t)q * 36 + e] / (d->omega[q] * d->omega[q]) / 3.0;
+            for (size_t m = 0; m < pp->n; ++m) {
+                cinf -= creal(pp->res[m] * pp->pole[m]);
+                c0 += creal(pp->res[m] / (pp->pole[m] * pp->pole[m] * pp->pole[m]));
+                k0 -= creal(pp->res[m] / pp->pole[m]);
+            }
+            assert_true(fabs(cinf - top) <= 1e-8 * fabs(top));
+            assert_true(fabs(c0 - bot) <= 1e-8 * fabs(bot));
+            double rmax = 0.0;
+            for (size_t m = 0; m < pp->n; ++m)
+                rmax = fmax(rmax, cabs(pp->res[m] / pp->pole[m]));
+            assert_true(fabs(k0) <= 1e-10 * rmax); /* K(0) = 0 still */
+        }
+    gw_radfit_mimo_free(f);
+    free(d);
+}
+
 static void test_bad_method(void **state)
 {
     (void)state;
@@ -522,6 +568,7 @@ int main(void)
         cmocka_unit_test(test_recover),
         cmocka_unit_test(test_noise),
         cmocka_unit_test(test_repair_bound),
+        cmocka_unit_test(test_tail),
         cmocka_unit_test(test_bad_method),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
