@@ -10,6 +10,7 @@
  * first order with exact discretisation (alpha = 1 - exp(-dt/tau)), so any
  * sample rate works. Fixed-size object, no heap after creation, no I/O.
  */
+#include <stddef.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -30,11 +31,21 @@ typedef struct gwi_control_dyn {
     gw_real t_last, s_prev, t_prev;
     gw_real t_up, t_dn, t_cross;
     gw_real rms2, amp2;
-    gw_real ring[GW_CONTROL_MAX_HALF_PERIODS];
     size_t ring_n, ring_pos;
     gw_real w_est, w_f, df, zmag;
     unsigned long crossings, rejected;
+    /* last: gw_control_update saves everything above and the one ring slot
+     * an update can write (ring[ring_pos]), not the whole ring */
+    gw_real ring[GW_CONTROL_MAX_HALF_PERIODS];
 } gwi_control_dyn;
+
+/* Pure functions of their inputs, cached so a steady tick skips them (the
+ * same bits as recomputing): the filter factors 1 - exp(-dt/tau) of the last
+ * dt, and the rule impedance at the last frequency it was evaluated at. */
+typedef struct gwi_control_cache {
+    gw_real dt, a_amp, a_rms, a_freq; /* dt < 0: empty */
+    gw_real w, z, react;              /* w < 0: empty */
+} gwi_control_cache;
 
 struct gw_control {
     unsigned magic;
@@ -47,6 +58,7 @@ struct gw_control {
     gwi_rad_blocks bl;                /* block structure of rad (found once) */
     int has_hull;
     gw_real k0, c0;                   /* gains after creation */
+    gwi_control_cache cache;
     gwi_control_dyn d;
 };
 
@@ -232,7 +244,15 @@ static gw_real df_of(const gw_control *c, gw_real a)
 static void retune(gw_control *c)
 {
     gw_real z, r;
-    if (rule_impedance(c, c->d.w_f, &z, &r) != GW_OK) return;
+    if (c->cache.w == c->d.w_f) {
+        z = c->cache.z;
+        r = c->cache.react;
+    } else {
+        if (rule_impedance(c, c->d.w_f, &z, &r) != GW_OK) return;
+        c->cache.w = c->d.w_f;
+        c->cache.z = z;
+        c->cache.react = r;
+    }
     c->d.zmag = z;
     tuned_gains(c, c->d.w_f, c->H * c->d.df, z, r, &c->d.law.stiffness, &c->d.law.damping);
 }
@@ -284,6 +304,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     c = (gw_control *)mem;
     memset(c, 0, sizeof *c);
     c->p = *p;
+    c->cache.dt = c->cache.w = GW_R(-1.0);
     c->ieps = ieps;
     c->H = H;
     if (hull) {
@@ -407,14 +428,22 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
     if (track && !GW_FINITE(s)) return GW_ENONFINITE;
     if (c->d.started && !(t > c->d.t_last)) return GW_EINVAL;
     dt = c->d.started ? t - c->d.t_last : GW_R(0.0);
+    if (dt != c->cache.dt) {
+        c->cache.dt = dt;
+        c->cache.a_amp = lp_alpha(dt, c->p.amplitude_time);
+        c->cache.a_rms = lp_alpha(dt, c->p.rms_time);
+        c->cache.a_freq = lp_alpha(dt, c->p.frequency_time);
+    }
 
     /* precession amplitude eps0 = sqrt(2) RMS(eps) */
-    a = lp_alpha(dt, c->p.amplitude_time);
+    a = c->cache.a_amp;
     c->d.amp2 += a * (eps * eps - c->d.amp2);
 
     if (track) {
         gw_real h;
-        a = lp_alpha(dt, c->p.rms_time);
+        unsigned long ring_before = c->d.crossings - c->d.rejected;
+        int ring_changed;
+        a = c->cache.a_rms;
         c->d.rms2 += a * (s * s - c->d.rms2);
         if (c->d.started) {
             /* candidate zero crossings, linearly interpolated */
@@ -431,13 +460,14 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
                 c->d.side = -1;
             }
         }
-        if (c->d.ring_n >= 2) {
+        ring_changed = c->d.crossings - c->d.rejected != ring_before;
+        if (c->d.ring_n >= 2 && ring_changed) {
             gw_real sum = GW_R(0.0);
             size_t i;
             for (i = 0; i < c->d.ring_n; ++i) sum += c->d.ring[i];
             c->d.w_est = GWI_PI * (gw_real)c->d.ring_n / sum;
         }
-        a = lp_alpha(dt, c->p.frequency_time);
+        a = c->cache.a_freq;
         c->d.w_f += a * (c->d.w_est - c->d.w_f);
         c->d.df = df_of(c, gw_sqrt(GW_R(2.0) * c->d.amp2));
         retune(c);
@@ -452,22 +482,25 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
 gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot,
                             gw_real pitch_rate, gw_real *torque)
 {
-    gwi_control_dyn save;
-    gw_real ceff, T;
+    gwi_control_dyn save; /* all but the ring, and the one slot an update can write */
+    gw_real ceff, T, slot;
+    size_t pos;
     int sat = 0;
     gw_status st = gwi_control_live(c);
     if (st != GW_OK) return st;
     if (!torque) return GW_EINVAL;
-    memcpy(&save, &c->d, sizeof save);
+    memcpy(&save, &c->d, offsetof(gwi_control_dyn, ring));
+    pos = c->d.ring_pos;
+    slot = c->d.ring[pos];
     st = gwi_control_adapt(c, t, eps, eps_dot, pitch_rate);
-    if (st != GW_OK) {
-        memcpy(&c->d, &save, sizeof save);
-        return st;
+    if (st == GW_OK) {
+        T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
+        if (!GW_FINITE(T)) st = GW_ENONFINITE;
     }
-    T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
-    if (!GW_FINITE(T)) {
-        memcpy(&c->d, &save, sizeof save);
-        return GW_ENONFINITE;
+    if (st != GW_OK) {
+        memcpy(&c->d, &save, offsetof(gwi_control_dyn, ring));
+        c->d.ring[pos] = slot;
+        return st;
     }
     *torque = T;
     return GW_OK;

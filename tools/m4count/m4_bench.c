@@ -8,7 +8,8 @@
  *   2  gw_sim_step driven into the end stop (limit 30 deg, no PTO damping)
  *   3  gw_body_sim_step, tools/firmware/fw_body.c's case (heave, roll,
  *      pitch; twin units; 8 radiation states)
- *   4  gw_control_update, frequency tracking on the paper's plant
+ *   4  gw_control_update, frequency tracking on the paper's plant, after a
+ *      60 s warm-up (steady ticks; the ticks with a zero crossing included)
  *   0  an empty region: the markers' own cost, subtracted by the script
  * main() returns 0 on success; any other value names the failing call.
  */
@@ -28,6 +29,7 @@ void gw_m4_end(unsigned region);
 #define STOP_STEPS 400
 #define BODY_STEPS 100
 #define CTRL_TICKS 600
+#define CTRL_WARMUP 6000 /* 60 s: the frequency estimate has settled (steady ticks) */
 #define NRAD 8
 
 static _Alignas(GW_SIM_ALIGN) unsigned char sim_mem[GW_SIM_WORKSPACE_BYTES(1)];
@@ -172,12 +174,13 @@ static int bench_control(void)
     cp.torque_max = R_(400.0);
     cp.precession_limit = R_(1.3089969); /* 75 deg */
     if (gw_control_init_static(&cp, &hull, &gyro, ctrl_mem, sizeof ctrl_mem, &ctrl) != GW_OK) return 41;
-    for (int tick = 0; tick < CTRL_TICKS; ++tick) {
+    for (int tick = 0; tick < CTRL_WARMUP + CTRL_TICKS; ++tick) {
         gw_real torque = 0;
+        const int measured = tick >= CTRL_WARMUP;
         if (gw_sim_get_state(plant, &x) != GW_OK) return 42;
-        gw_m4_begin(4);
+        if (measured) gw_m4_begin(4);
         gw_status st = gw_control_update(ctrl, x.t, x.precession, x.precession_rate, x.pitch_rate, &torque);
-        gw_m4_end(4);
+        if (measured) gw_m4_end(4);
         if (st != GW_OK) return 43;
         if (gw_sim_set_pto_torque(plant, torque) != GW_OK || gw_sim_step(plant, 1) != GW_OK) return 44;
     }
