@@ -17,3 +17,12 @@ if(GW_BUILD_FLOAT AND TARGET gyrowec_f_static)
   target_compile_options(bench_sizes_f PRIVATE ${GW_WARNINGS})
   target_link_libraries(bench_sizes_f PRIVATE gyrowec_f_static m)
 endif()
+
+# bench_long_run against the float runtime: days of simulated time in float
+# (docs/embedding.md, "Long runs in float").
+if(GW_BUILD_FLOAT AND TARGET gyrowec_f_static)
+  add_executable(bench_long_run_f bench_long_run.c)
+  target_compile_definitions(bench_long_run_f PRIVATE _POSIX_C_SOURCE=200809L)
+  target_compile_options(bench_long_run_f PRIVATE ${GW_WARNINGS})
+  target_link_libraries(bench_long_run_f PRIVATE gyrowec_f_static m)
+endif()

@@ -1,0 +1,106 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * bench_long_run: the paper's case (order 4, regular wave, dt 0.01 s, PTO
+ * k = I_eps w^2, c = 40) run for days of simulated time in caller memory, as
+ * a vehicle that charges for days would run it; built against the double
+ * library (bench_long_run) and the float runtime (bench_long_run_f). At each
+ * checkpoint it prints the energy-balance residual (relative to the largest
+ * energy term), the pitch amplitude over the last 20 s and the mean PTO power
+ * from the energy counters over the whole run. Comparing the two builds'
+ * rows shows how long a float simulator runs before anything degrades
+ * (docs/embedding.md).
+ * Usage: bench_long_run [--days D] (default 30; 0 < D <= 400).
+ */
+#include <gyrowec/gyrowec.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../tests/support/gw_paper.h"
+
+static _Alignas(GW_SIM_ALIGN) unsigned char mem[GW_SIM_WORKSPACE_BYTES(1)];
+
+static double residual(const gw_sim_energy *e, const gw_sim_energy *e0)
+{
+    double dE = (double)e->mechanical_energy - (double)e0->mechanical_energy;
+    double res = (double)e->excitation_work + (double)e->motor_work - dE - (double)e->pto_energy -
+                 (double)e->radiated_energy - (double)e->damping_loss;
+    double scale = fmax(fmax(fabs((double)e->excitation_work), fabs(dE)),
+                        fmax(fabs((double)e->pto_energy), fabs((double)e->radiated_energy)));
+    return scale > 0 ? res / scale : 0;
+}
+
+int main(int argc, char **argv)
+{
+    double days = 30;
+    for (int i = 1; i < argc; ++i) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            printf("usage: %s [--days D]\n"
+                   "The paper's case for D days of simulated time at dt 0.01 s (default 30; 0 < D <= 400);\n"
+                   "prints the energy-balance residual, the pitch amplitude [deg] over the last 20 s and the\n"
+                   "mean PTO power [W] from the energy counters at 200 s, 2.4 h, 1, 3, 10, 30, 100, 400 days.\n"
+                   "Built as bench_long_run (double) and bench_long_run_f (float runtime). Writes no files.\n",
+                   argv[0]);
+            return 0;
+        } else if (!strcmp(argv[i], "--days") && i + 1 < argc) {
+            days = atof(argv[++i]);
+        } else {
+            fprintf(stderr, "bench_long_run: unknown option %s (see --help)\n", argv[i]);
+            return 2;
+        }
+    }
+    if (!(days > 0 && days <= 400)) {
+        fprintf(stderr, "bench_long_run: --days must be in (0, 400]\n");
+        return 2;
+    }
+    gw_sim_params sp;
+    gw_hull_params hull;
+    gw_gyro_params gyro;
+    gw_pto_params pto;
+    gw_wave_component comp = gw_paper_component();
+    gw_wave wave = {1, &comp};
+    gw_sim *sim = NULL;
+    gw_sim_params_init(&sp);
+    gw_paper_hull(&hull);
+    gw_paper_gyro(&gyro);
+    gw_pto_params_init(&pto);
+    if (gw_pto_resonant_stiffness(&gyro, comp.omega, &pto.stiffness) != GW_OK) return 1;
+    pto.damping = 40;
+    if (gw_sim_init_static(&sp, &hull, &gyro, &pto, &wave, mem, sizeof mem, &sim) != GW_OK) {
+        fprintf(stderr, "bench_long_run: init failed\n");
+        return 1;
+    }
+    const double dt = (double)sp.dt;
+    const double checkpoints[] = {200, 8640, 86400, 3 * 86400, 10 * 86400, 30 * 86400, 100 * 86400, 400 * 86400};
+    gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, e = e0;
+    gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
+    gw_sim_get_energy(sim, &e0);
+    printf("gyrowec %s, %s build, dt %g s\n", gw_version_string(), sizeof(gw_real) == 4 ? "float" : "double", dt);
+    printf("%14s %14s %16s %14s\n", "t [s]", "residual", "pitch amp [deg]", "mean P [W]");
+    unsigned long long step = 0;
+    for (size_t c = 0; c < sizeof checkpoints / sizeof checkpoints[0] && checkpoints[c] <= days * 86400 + 1; ++c) {
+        const unsigned long long end = (unsigned long long)(checkpoints[c] / dt + 0.5);
+        const unsigned long long win = (unsigned long long)(20.0 / dt + 0.5);
+        double amp = 0;
+        while (step < end) {
+            unsigned long long chunk = end - win > step ? end - win - step : 1;
+            if (chunk > 100000) chunk = 100000;
+            if (gw_sim_step(sim, (size_t)chunk) != GW_OK) {
+                fprintf(stderr, "bench_long_run: step failed at step %llu\n", step);
+                return 1;
+            }
+            step += chunk;
+            if (step + win > end) {
+                gw_sim_get_state(sim, &x);
+                amp = fmax(amp, fabs((double)x.pitch));
+            }
+        }
+        gw_sim_get_energy(sim, &e);
+        printf("%14.0f %14.3e %16.6f %14.3f\n", checkpoints[c], residual(&e, &e0), amp * 180 / 3.14159265358979323846,
+               (double)e.pto_energy / checkpoints[c]);
+        fflush(stdout);
+    }
+    return 0;
+}
