@@ -5,6 +5,8 @@
  *   section 4 (conjugate c*, k* and the bound F^2/(8 R_h); tuned c = H^2/|Z_h|
  *   at k = I_eps w^2 and F^2/(4(|Z_h| + R_h))) to 1e-4; a schedule recovers
  *   the conjugate gains of each sea state;
+ * - SCHEDULE mode's inner solve on a precession-limited ridge: at least the
+ *   best feasible point of a dense grid, and relaxing a rating never lowers it;
  * - the unstable conjugate case (paper flywheel at 5 rad/s, H ~ 2 H_max) is
  *   refused by gw_design_evaluate and the optimiser returns a stable design
  *   (eigenvalues checked here);
@@ -183,6 +185,81 @@ static void test_regular_schedule(void **state)
     }
     print_message("schedule with a precession limit %.4f rad: sea 0 at %.6f rad, %.6g W of %.6g W\n",
                   p.precession_limit, seas[0].precession, seas[0].net_power, o0.power_bound);
+    gw_design_scatter_free(s);
+}
+
+/* SCHEDULE mode's per-sea inner solve against an independent dense grid, on
+   the precession-limited ridge of issue 27 (Hs 1.25 m, Tp 3 s, design_site's
+   ratings, its stage-1 device J 5.999 kg m^2 at 2998.6 rpm): the penalised
+   BOBYQA alone stopped partway along the ridge (73.0 W where 74.2 W is
+   feasible); the result must be at least the best feasible grid point, and
+   relaxing the power and motor ratings (a larger feasible set) must never
+   lower it. */
+static void schedule_one_sea(gw_design_params *p, const gw_design_scatter *s, gw_gyro_params *g)
+{
+    gw_assert_ok(gw_design_params_init(p));
+    *g = gyro;
+    g->spin_inertia = 5.999;
+    g->transverse_inertia = 5.999 * gyro.transverse_inertia / gyro.spin_inertia;
+    g->spin_speed = 2998.6 * 2 * PI / 60;
+    p->hull = &hull, p->gyro = g, p->scatter = s;
+    p->excitation_flat = GW_PAPER_MOMENT; /* 9434 N m per m of amplitude, as design_site */
+    p->pto_mode = GW_DESIGN_PTO_SCHEDULE;
+    p->stiffness_min = 0, p->stiffness_max = 400;
+    p->damping_min = 0, p->damping_max = 400;
+    p->precession_limit = 60 * PI / 180;
+    p->power_max = 3000, p->motor_power_max = 5000;
+    p->generator_efficiency = 0.9, p->motor_efficiency = 0.85;
+    p->threads = 1;
+}
+
+static void test_schedule_inner_solve_on_the_ridge(void **state)
+{
+    (void)state;
+    gw_design_scatter *s = one_bin(1.25, 3.0);
+    gw_design_params p;
+    gw_gyro_params g;
+    schedule_one_sea(&p, s, &g);
+    gw_design_result r = {.struct_size = sizeof r}, e = {.struct_size = sizeof e};
+    gw_design_sea sea = {.struct_size = sizeof sea}, es = {.struct_size = sizeof es};
+    gw_assert_ok(gw_design_optimize(&p, &r, &sea, 1));
+    /* the grid: every feasible (k, c) of a 41 x 41 lattice over the box, then
+       two finer 41 x 41 lattices over +-2 cells around the best point so far */
+    double best = -INFINITY, bk = 200, bc = 200, h = 400.0 / 40, k0 = 0, c0 = 0;
+    for (int level = 0; level < 3; ++level) {
+        if (level > 0) h /= 10, k0 = bk - 20 * h, c0 = bc - 20 * h;
+        for (int i = 0; i <= 40; ++i)
+            for (int j = 0; j <= 40; ++j) {
+                double k = k0 + h * i, c = c0 + h * j;
+                if (k < 0 || c < 0 || k > 400 || c > 400) continue;
+                if (gw_design_evaluate(&p, g.spin_inertia, g.spin_speed, 1, &k, &c, GW_DESIGN_STAGE_LINEAR, &e,
+                                       &es, 1) != GW_OK)
+                    continue;
+                if (es.precession > p.precession_limit || es.peak_power > p.power_max ||
+                    es.motor_peak_power > p.motor_power_max || e.max_real_eig > -p.min_decay_rate)
+                    continue;
+                if (es.net_power > best) best = es.net_power, bk = k, bc = c;
+            }
+    }
+    print_message("inner solve %.6f W (k %.4g, c %.4g); best feasible grid point %.6f W (k %.4g, c %.4g)\n",
+                  sea.net_power, sea.stiffness, sea.damping, best, bk, bc);
+    assert_true(best > 0);
+    /* the penalised BOBYQA alone stopped at 73.170 W here, 4e-4 below */
+    assert_true(sea.net_power >= best * (1 - 2e-5));
+    assert_true(sea.precession <= p.precession_limit * (1 + 1e-6));
+    /* a larger feasible set never gives less */
+    gw_design_result r2 = {.struct_size = sizeof r2};
+    gw_design_sea sea2 = {.struct_size = sizeof sea2};
+    p.power_max = p.motor_power_max = INFINITY;
+    gw_assert_ok(gw_design_optimize(&p, &r2, &sea2, 1));
+    print_message("without the power and motor ratings: %.6f W\n", sea2.net_power);
+    assert_true(sea2.net_power >= sea.net_power * (1 - 1e-12));
+    p.precession_limit = INFINITY;
+    gw_design_result r3 = {.struct_size = sizeof r3};
+    gw_design_sea sea3 = {.struct_size = sizeof sea3};
+    gw_assert_ok(gw_design_optimize(&p, &r3, &sea3, 1));
+    print_message("without any rating: %.6f W\n", sea3.net_power);
+    assert_true(sea3.net_power >= sea2.net_power * (1 - 1e-12));
     gw_design_scatter_free(s);
 }
 
@@ -673,6 +750,7 @@ int main(void)
         cmocka_unit_test_setup(test_regular_conjugate, setup),
         cmocka_unit_test_setup(test_regular_describing_function, setup),
         cmocka_unit_test_setup(test_regular_schedule, setup),
+        cmocka_unit_test_setup(test_schedule_inner_solve_on_the_ridge, setup),
         cmocka_unit_test_setup(test_unstable_case_refused_and_avoided, setup),
         cmocka_unit_test_setup(test_scatter_beats_dense_grid, setup),
         cmocka_unit_test_setup(test_time_domain_refinement_constraints_hold, setup),

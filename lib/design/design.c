@@ -1237,6 +1237,89 @@ static double inner_obj(unsigned n, const double *x, double *grad, void *data)
     return -o.net / pb->sea[ic->s].bound + 10.0 * pen;
 }
 
+/* the inner problem with its constraints kept apart (for COBYLA): the
+   objective alone, and one constraint function per rating and the stability
+   margin, each <= 0 when met */
+typedef struct inner_pctx {
+    const inner_ctx *ic;
+    double x[2], v, g[NCON + 1]; /* the last point evaluated (COBYLA asks objective and */
+    int have;                    /* each constraint at the same point in turn) */
+} inner_pctx;
+
+typedef struct inner_con {
+    inner_pctx *pc;
+    int i; /* 0..NCON-1: a rating; NCON: the stability margin */
+} inner_con;
+
+static void inner_at(inner_pctx *pc, const double *x)
+{
+    const inner_ctx *ic = pc->ic;
+    const problem *pb = ic->pb;
+    sea_eval o;
+    double k, c, mre;
+    if (pc->have && pc->x[0] == x[0] && pc->x[1] == x[1]) return;
+    gains_of(pb, ic->j, ic->w, x, &k, &c);
+    eval_linear(pb, ic->s, ic->j, ic->w, k, c, &o);
+    constraints(pb, &o, 1, pc->g);
+    pc->g[NCON] = stability_margin(pb, ic->j, ic->w, k, c, &mre);
+    pc->v = o.net / pb->sea[ic->s].bound;
+    pc->x[0] = x[0], pc->x[1] = x[1], pc->have = 1;
+}
+
+static double inner_plain_obj(unsigned n, const double *x, double *grad, void *data)
+{
+    inner_pctx *pc = data;
+    (void)n, (void)grad;
+    inner_at(pc, x);
+    return -pc->v;
+}
+
+static double inner_con_fn(unsigned n, const double *x, double *grad, void *data)
+{
+    const inner_con *cc = data;
+    (void)n, (void)grad;
+    inner_at(cc->pc, x);
+    return isfinite(cc->pc->g[cc->i]) ? cc->pc->g[cc->i] : 1e30;
+}
+
+/* net of x when every constraint holds, else -INFINITY */
+static double inner_feasible_net(inner_pctx *pc, const double *x)
+{
+    inner_at(pc, x);
+    for (int i = 0; i <= NCON; ++i)
+        if (!(pc->g[i] <= 0.0)) return -INFINITY;
+    return isfinite(pc->v) ? pc->v : -INFINITY;
+}
+
+/* Polish on the constraint boundary: the penalised BOBYQA stops partway along
+   a flat ridge where a rating is active (issue 27: Hs 1.25 m, Tp 3 s gave
+   73.0 W of 74.2 W); COBYLA with the constraints themselves walks it. x is
+   replaced only by a feasible point with a larger net. */
+static void inner_polish(const inner_ctx *ic, double *x)
+{
+    double lb[2] = {0, 0}, ub[2] = {1, 1}, y[2] = {x[0], x[1]}, f = 0, best;
+    inner_pctx pc = {ic, {0, 0}, 0, {0}, 0};
+    inner_con cc[NCON + 1];
+    nlopt_opt o;
+    best = inner_feasible_net(&pc, x);
+    o = nlopt_create(NLOPT_LN_COBYLA, 2);
+    if (!o) return;
+    nlopt_set_lower_bounds(o, lb), nlopt_set_upper_bounds(o, ub);
+    nlopt_set_min_objective(o, inner_plain_obj, &pc);
+    for (int i = 0; i <= NCON; ++i) {
+        cc[i].pc = &pc, cc[i].i = i;
+        nlopt_add_inequality_constraint(o, inner_con_fn, &cc[i], 0.0);
+    }
+    nlopt_set_maxeval(o, 200);
+    nlopt_set_xtol_rel(o, ic->pb->p->xtol_rel);
+    nlopt_set_initial_step1(o, 0.05);
+    if (nlopt_optimize(o, y, &f) > 0) {
+        double v = inner_feasible_net(&pc, y);
+        if (v > best) x[0] = y[0], x[1] = y[1];
+    }
+    nlopt_destroy(o);
+}
+
 /* reentrant: reads pb only (the sea states run on threads) */
 static void inner_best(const problem *pb, size_t s, double j, double w, double *k, double *c)
 {
@@ -1263,6 +1346,7 @@ static void inner_best(const problem *pb, size_t s, double j, double w, double *
         else f = f2;
         nlopt_destroy(o);
     }
+    inner_polish(&ic, x);
     gains_of(pb, j, w, x, k, c);
 }
 
@@ -1892,7 +1976,7 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
     if (st == GW_OK) {
         memcpy(lin_x, pb.best_x, sizeof lin_x);
         q = decode(&pb, lin_x);
-        if (ngain == 1) cx.best_ks[0] = q.k, cx.best_cs[0] = q.c;
+        if (p->pto_mode == GW_DESIGN_PTO_ONE) cx.best_ks[0] = q.k, cx.best_cs[0] = q.c;
         memcpy(cx.ks, cx.best_ks, ngain * sizeof *cx.ks);
         memcpy(cx.cs, cx.best_cs, ngain * sizeof *cx.cs);
         st = eval_design(&pb, 1, q.j, q.w, cx.ks, cx.cs, q.L, ngain, lin);
@@ -1900,7 +1984,7 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
         dlog(p, GW_OK, "design: linear optimum %.6g W (J %g kg m^2, speed %g rad/s) after %zu evaluations",
              lin_opt, q.j, q.w, pb.nevals_total_lin);
     }
-    if (st == GW_OK && p->refine && ngain == 1) {
+    if (st == GW_OK && p->refine && p->pto_mode == GW_DESIGN_PTO_ONE) {
         /* stage 2: time-domain refinement from the linear optimum (the
            setting, when free, starts at l0) */
         pb.stage = 2;
