@@ -114,7 +114,7 @@ if(GW_WITH_NLOPT)
 endif()
 
 # ---- sources -------------------------------------------------------------
-set(GW_RUNTIME_MODULES common cummins gyro pto wave sim control body)
+set(GW_RUNTIME_MODULES common cummins gyro pto wave engine sim control body)
 set(GW_HOST_MODULES hydro radfit sea analysis sweep bind design)
 set(GW_RUNTIME_SOURCES)
 foreach(m IN LISTS GW_RUNTIME_MODULES)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# Cross-compile the runtime tier (common cummins gyro pto wave sim control body)
+# Cross-compile the runtime tier (common cummins gyro pto wave engine sim control body)
 # for a Cortex-M4F with arm-none-eabi-gcc, in double and in float
 # (GW_USE_FLOAT), as firmware would build it (GW_NO_HEAP: no allocator), and
 #  - check with arm-none-eabi-nm -u on the whole tier (one relocatable
@@ -26,7 +26,7 @@ FLAGS=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c11
        -I"$here/include" -I"$here/lib" -DGW_BUILDING_RUNTIME -DGW_NO_HEAP)
 shopt -s nullglob
 srcs=()
-for m in common cummins gyro pto wave sim control body; do
+for m in common cummins gyro pto wave engine sim control body; do
   srcs+=("$here"/lib/$m/*.c)
 done
 libm='sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|expm1|log|log1p|log10|pow|sqrt|hypot|fabs|fmod|floor|ceil|round|lround|trunc|fmax|fmin|copysign|sincos|ldexp|frexp|cbrt|remainder'

@@ -63,10 +63,10 @@ extern "C" {
 
 /** Bytes of the fixed part of the simulator object (an upper bound, checked at
  *  compile time inside the library). */
-#define GW_BODY_FIXED_BYTES 1536
+#define GW_BODY_FIXED_BYTES 1792
 
 /** Bytes per gyro unit inside the simulator (an upper bound, checked at compile time). */
-#define GW_BODY_UNIT_BYTES 320
+#define GW_BODY_UNIT_BYTES 448
 
 /**
  * Upper bound of gw_body_sim_workspace_size() at compile time, for a static
@@ -74,8 +74,9 @@ extern "C" {
  * @p nunits gyro units, @p ncomponents wave components, any DOF mask.
  * Terms: the object, per-unit records, radiation A (order^2 dense or
  * 2 order modal), B and C (6 order each), per-component wave records
- * (7 + 2 x 6 reals), five state-length arrays (state and RK4 scratch), the
- * initial head, and one alignment pad per block.
+ * (7 + 2 x 6 reals), five state-length arrays (state and RK4 scratch: the
+ * head, 12 energy integrals, 6 per unit, the radiation), the initial head,
+ * and one alignment pad per block.
  * Example: `static unsigned char buf[GW_BODY_WORKSPACE_BYTES(16, 2, 0)]`
  * (align it to GW_BODY_ALIGN).
  */
@@ -84,7 +85,7 @@ extern "C" {
      (size_t)(nunits) * (size_t)GW_BODY_UNIT_BYTES +                                        \
      sizeof(gw_real) * ((size_t)(order) * (size_t)(order) + (size_t)14 * (size_t)(order) +     \
                         (size_t)19 * (size_t)(ncomponents) +                                 \
-                        (size_t)5 * ((size_t)20 + (size_t)3 * (size_t)(nunits) + (size_t)(order)) + \
+                        (size_t)5 * ((size_t)24 + (size_t)9 * (size_t)(nunits) + (size_t)(order)) + \
                         (size_t)12 + (size_t)3 * (size_t)(nunits)))
 
 /** MIMO radiation state space z' = A z + B v, mu = C z (v: the 6 DOF velocities). */
@@ -295,15 +296,16 @@ typedef struct gw_unit_state {
 /** Energy flows [J] integrated from t = 0 as RK4 states:
  *  excitation_work + external_work + motor_work =
  *  (mechanical_energy - initial) + pto_energy + radiated_energy + damping_loss
- *  + restoring_work + endstop_loss + friction_loss, to truncation error.
+ *  + restoring_work + endstop_loss + friction_loss + drag_loss, to truncation error.
  *  pto_energy is the shaft energy int -T eps' dt of every stage's law (it
  *  includes the PTO spring's stored energy, k eps^2/2 for the linear and
  *  k (1 - cos eps) for the sine spring, and it decreases while a reactive
  *  law feeds power into the gimbal: exactly as gw_sim); restoring_work is the work of the
  *  antisymmetric part of C; mechanical_energy is the kinetic energy of hull
  *  and units (REDUCED/LINEAR: without the velocity-linear H terms) plus
- *  1/2 x' C_s x and the end-stop springs; friction_loss is 0 (no bearing
- *  friction in this model yet). */
+ *  1/2 x' C_s x and the end-stop springs (and J r (W0 + r/2) of a FREE
+ *  spin's deviation r in REDUCED/LINEAR, as gw_sim); friction_loss is the
+ *  bearing friction of gw_body_sim_set_losses (0 without). */
 typedef struct gw_body_energy {
     size_t struct_size;      /**< caller sets sizeof(gw_body_energy) */
     gw_real excitation_work;   /**< int f_exc . v dt (wave) */
@@ -314,8 +316,9 @@ typedef struct gw_body_energy {
     gw_real restoring_work;    /**< int v^T C_a x dt, C_a = (C - C^T)/2 */
     gw_real motor_work;        /**< sum of int T_m phi' dt (HELD spins, FULL) */
     gw_real endstop_loss;      /**< end-stop dissipation */
-    gw_real friction_loss;     /**< 0 (no bearing friction yet) */
+    gw_real friction_loss;     /**< bearing friction loss of all units, int -T_f phi' dt (gw_body_sim_set_losses) */
     gw_real mechanical_energy; /**< current kinetic + potential energy */
+    gw_real drag_loss;         /**< (v0.3) int sum_i b_q,i |v_i|^3 dt (gw_body_sim_set_quadratic_damping) */
 } gw_body_energy;
 
 /**
@@ -339,6 +342,83 @@ GW_API gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_st
  * @return GW_OK; GW_EINVAL (as get_state).
  */
 GW_API gw_status gw_body_sim_get_energy(const gw_body_sim *s, gw_body_energy *out);
+
+/* ---- v0.3: feature parity with gw_sim, statistics, drag ---------------- */
+
+/**
+ * @brief Set unit u's losses (generator and spin-motor efficiencies, spin
+ *        bearing friction) from the next step on, as gw_sim_set_losses():
+ *        the bearing friction torque T_f acts between gimbal and flywheel
+ *        (HELD: the motor supplies it; FREE: it decelerates the flywheel,
+ *        in REDUCED/LINEAR through H = J phi' as gw_sim). Its loss is
+ *        gw_body_energy.friction_loss; the efficiencies change only the
+ *        electrical integrals (gw_body_sim_get_power). Default lossless.
+ * @return GW_OK; GW_EINVAL / GW_ENONFINITE (loss invalid, s NULL);
+ *         GW_ESIZE (u >= nunits); GW_ESTATE (s not live). Unchanged on failure.
+ */
+GW_API gw_status gw_body_sim_set_losses(gw_body_sim *s, size_t u, const gw_sim_loss_params *loss);
+
+/**
+ * @brief Mechanical and electrical power of unit u, instantaneous [W] (at
+ *        the current state, with the law in effect) and integrated since
+ *        t = 0 [J], as gw_sim_get_power(); u = nunits gives the sum over the
+ *        units (net_electrical_power: of the vehicle).
+ * @param out caller sets out->struct_size; only the fields that fit are written.
+ * @return GW_OK; GW_EINVAL (NULL, struct_size < sizeof(size_t)); GW_ESIZE
+ *         (u > nunits); GW_ESTATE (s not live). *out untouched on failure.
+ */
+GW_API gw_status gw_body_sim_get_power(const gw_body_sim *s, size_t u, gw_sim_power *out);
+
+/**
+ * @brief Command a PTO torque [N m] on unit u's precession axis, held over
+ *        the following steps (zero-order hold) and added to the unit's law,
+ *        as gw_sim_set_pto_torque(): counted in pto_torque, pto_power,
+ *        pto_energy and the losses; kept by gw_body_sim_reset(). Default 0.
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ENONFINITE; GW_ESIZE (u >= nunits);
+ *         GW_ESTATE (s not live).
+ */
+GW_API gw_status gw_body_sim_set_pto_torque(gw_body_sim *s, size_t u, gw_real torque);
+
+/**
+ * @brief Replace unit u's end-stop constants (Hunt-Crossley contact beyond
+ *        |eps| = precession_limit), as gw_sim_set_endstop(): defaults
+ *        k = I_eps (100 rad/s)^2, beta = 0.3 s/rad; steps at or near the
+ *        stop take n substeps with sqrt(k / I_eps) dt / n <= 0.03 (n <= 256).
+ * @param stiffness k [N m/rad], finite, > 0.
+ * @param damping   beta [s/rad], finite, >= 0.
+ * @return GW_OK; GW_EINVAL (s NULL, out of range); GW_ENONFINITE; GW_ESIZE
+ *         (u >= nunits); GW_ESTATE (s not live). Takes effect from the next step.
+ */
+GW_API gw_status gw_body_sim_set_endstop(gw_body_sim *s, size_t u, gw_real stiffness, gw_real damping);
+
+/**
+ * @brief Unit u's end-stop constants, current stop torque [N m] and the
+ *        energy its stop dissipated since t = 0 [J] (part of
+ *        gw_body_energy.endstop_loss), as gw_sim_get_endstop(). Any output
+ *        pointer may be NULL.
+ * @return GW_OK; GW_EINVAL (s NULL); GW_ESIZE (u >= nunits); GW_ESTATE (s not live).
+ */
+GW_API gw_status gw_body_sim_get_endstop(const gw_body_sim *s, size_t u, gw_real *stiffness,
+                                         gw_real *damping, gw_real *torque, gw_real *energy);
+
+/**
+ * @brief Integrator statistics since creation or gw_body_sim_reset() (sim.h
+ *        gw_step_stats: the same rules as gw_sim's, over all units).
+ * @return GW_OK; GW_EINVAL (NULL, struct_size < sizeof(size_t)); GW_ESTATE.
+ */
+GW_API gw_status gw_body_sim_get_stats(const gw_body_sim *s, gw_step_stats *out);
+
+/**
+ * @brief Quadratic damping per DOF, f_drag,i = -b_q[i] |v_i| v_i
+ *        [N s^2/m^2, N m s^2/rad^2] (physics.md section 10), from the next
+ *        step on; entries of inactive DOFs are ignored. Its dissipation is
+ *        gw_body_energy.drag_loss. Kept across gw_body_sim_reset(); 0 by
+ *        default. Steps with 2 b_q,i |v_i| dt / (M + A_inf)_ii > 0.5 on some
+ *        DOF are substepped (gw_step_stats.resubstepped_damping).
+ * @return GW_OK; GW_EINVAL (NULL, a negative active entry); GW_ENONFINITE
+ *         (NaN/Inf in an active entry); GW_ESTATE (s not live). Unchanged on failure.
+ */
+GW_API gw_status gw_body_sim_set_quadratic_damping(gw_body_sim *s, const gw_real b_q[6]);
 
 /** @brief Free a gw_body_sim_create() simulator; NULL, a static one or a block that is not a live simulator: no-op. */
 GW_API void gw_body_sim_free(gw_body_sim *s);

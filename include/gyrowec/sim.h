@@ -34,6 +34,8 @@
 #ifndef GYROWEC_SIM_H
 #define GYROWEC_SIM_H
 
+#include <stdint.h>
+
 #include "common.h"
 #include "cummins.h"
 #include "gyro.h"
@@ -206,6 +208,11 @@ typedef struct gw_sim_energy {
     gw_real mechanical_energy; /**< current kinetic (incl. A_inf and the spin) + potential
                                     (G delta^2 / 2 + end-stop spring); the PTO spring is not
                                     included: its energy is part of pto_energy */
+    gw_real drag_loss;         /**< (v0.3) int b_q |delta'|^3 dt, the quadratic damping's
+                                    dissipation (gw_sim_set_quadratic_damping), a term of its own:
+                                    not in damping_loss; the balance with drag is
+                                    excitation_work + motor_work = (mechanical_energy - initial)
+                                    + pto_energy + radiated_energy + damping_loss + drag_loss */
 } gw_sim_energy;
 
 /** @brief Energy integrals. @return GW_OK; GW_EINVAL (NULL, out->struct_size < sizeof(size_t));
@@ -350,6 +357,57 @@ typedef struct gw_sim_power {
  * @return GW_OK; GW_EINVAL (NULL, struct_size < sizeof(size_t)). *out untouched on failure.
  */
 GW_API gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out);
+
+/* ---- v0.3: integrator statistics, quadratic drag ---------------------- */
+
+/**
+ * Integrator statistics of a simulator (gw_sim_get_stats,
+ * gw_body_sim_get_stats), cumulative since creation or the last reset;
+ * output struct: set struct_size (sizeof(gw_step_stats), or an older
+ * layout's size) before the call, only the fields that fit are written.
+ *
+ * A step is one dt of gw_sim_step / gw_body_sim_step. It is taken as one
+ * RK4 step, or as m RK4 substeps of dt / m when one rule asks for it; the
+ * rule that set m is counted (exactly one per substepped step):
+ * - damping: stiff PTO damping c(eps) dt / I_eps > 0.5, or stiff quadratic
+ *   drag 2 b_q |v| dt / (M + A_inf) > 0.5 (m = the smallest count that
+ *   brings it to 0.5, at most 256);
+ * - stop: a gimbal in contact with its end stop or able to reach it within
+ *   the step (m = the stop's substeps, gw_sim_set_endstop);
+ * - saturation: a PTO saturation switching on or off inside the step (m = 8).
+ * Worst-case timing of a step is about max_substeps_in_step + 1 RK4 steps
+ * (a step resubstepped for the stop or a saturation also ran one trial RK4
+ * step, which rk4_steps counts).
+ */
+typedef struct gw_step_stats {
+    size_t struct_size;               /**< set by the caller */
+    uint64_t steps;                   /**< accepted steps */
+    uint64_t substeps;                /**< RK4 (sub)steps making up the accepted steps (1 for a plain step) */
+    uint64_t max_substeps_in_step;    /**< largest substep count of one step (0 before the first step) */
+    uint64_t resubstepped_damping;    /**< steps substepped for stiff damping or drag */
+    uint64_t resubstepped_stop;       /**< steps substepped at or near an end stop */
+    uint64_t resubstepped_saturation; /**< steps substepped for a saturation switch */
+    uint64_t rk4_steps;               /**< RK4 (sub)steps executed, discarded trial steps included */
+} gw_step_stats;
+
+/**
+ * @brief Integrator statistics since creation or gw_sim_reset().
+ * @return GW_OK; GW_EINVAL (NULL, out->struct_size < sizeof(size_t));
+ *         GW_ESTATE (s not a live simulator). *out untouched on failure.
+ */
+GW_API gw_status gw_sim_get_stats(const gw_sim *s, gw_step_stats *out);
+
+/**
+ * @brief Quadratic hull damping b_q [N m s^2/rad^2]: a moment
+ *        -b_q |delta'| delta' on the hull (physics.md section 10), from the
+ *        next step on. Its dissipation is gw_sim_energy.drag_loss. Kept
+ *        across gw_sim_reset(); 0 by default. Steps with
+ *        2 b_q |delta'| dt / (I_h + A_inf) > 0.5 are substepped
+ *        (gw_step_stats.resubstepped_damping).
+ * @return GW_OK; GW_EINVAL (s NULL, b_q < 0); GW_ENONFINITE (NaN/Inf);
+ *         GW_ESTATE (not a live simulator). s unchanged on failure.
+ */
+GW_API gw_status gw_sim_set_quadratic_damping(gw_sim *s, gw_real b_q);
 
 #ifdef __cplusplus
 }

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "engine/engine.h"
 #include "pto/pto_internal.h"
 #include <gyrowec/body.h>
 #include <gyrowec/body_io.h>
@@ -27,14 +28,7 @@
 #define GWI_BODY_MAGIC 0x67774231u /* "gwB1" */
 #define GWI_NG_MAX (6 + GW_MAX_UNITS)
 
-/* End stop, damping and saturation substeps: the constants of lib/sim. */
-#define GWI_STOP_W GW_R(100.0)
-#define GWI_STOP_BETA GW_R(0.3)
-#define GWI_STOP_WH GW_R(0.03)
-#define GWI_STOP_MAXSUB 256
-#define GWI_DAMP_H GW_R(0.5)
-#define GWI_SAT_SUB 8
-#define GWI_WAVE_RESYNC 256u
+/* End stop, damping and saturation substeps: the engine's (engine/engine.h). */
 
 /* Tolerances of the input checks (relative). */
 #ifdef GW_USE_FLOAT
@@ -45,20 +39,30 @@
 #  define GWI_ORTH_TOL GW_R(1e-9)
 #endif
 
-/* Energy integrals (offset from s->ow). */
-enum { W_EXC = 0, W_EXT, W_PTO, W_RAD, W_DAMP, W_REST, W_MOT, W_STOP, W_COUNT };
+/* Energy integrals (s->w, integrated by the RK4 with the state but kept
+ * apart from it: the stages never read them, so the stage scratch does not
+ * hold them): the hull's, then per unit (at least one unit's slots; the
+ * totals of the unit terms are sums over the units). */
+enum { W_EXC = 0, W_EXT, W_RAD, W_DAMP, W_REST, W_DRAG, W_HULL };
+enum { U_PTO = 0, U_MOT, U_STOP, U_FRIC, U_GEN, U_MEL, GWI_UW };
+#define GWI_NW_MAX (W_HULL + GWI_UW * GW_MAX_UNITS)
 
-/* A unit: the creation constants first (up to `law`, no padding: the
- * state fingerprint hashes them as bytes), then the PTO law in effect. */
+/* A unit: the creation constants first (up to `law`, padding zeroed: the
+ * state fingerprint hashes them as bytes), then the PTO law in effect and
+ * the inputs set after creation (end stop, losses, commanded torque). */
 typedef struct gwi_unit {
-    size_t nsub;
     size_t ir;          /* index of its spin state among the FREE ones */
     gw_real R[9];       /* mount, row-major (columns p, q, r in hull axes) */
     gw_real ie, iy, igz, J, izs;  /* I_eps, I + I_gy, I_gz, J, I_gz + J (HELD) or I_gz (FREE) */
-    gw_real omega0, H, limit, stop_k, stop_beta;
+    gw_real omega0, H, limit;
     gw_real inv_ie;     /* 1 / I_eps (damping substep rule) */
-    int model, spin, free_spin, pad_; /* free_spin: FULL with FREE spin (carries a state) */
+    int model, spin;
+    int free_spin;      /* FULL with FREE spin: its spin state is the absolute rate's deviation */
+    int spin_state;     /* FREE spin (any model): carries a spin state */
     gw_pto_law law;     /* the told PTO law (pto.h); free gimbal: zero law */
+    size_t nsub;        /* end-stop substeps */
+    gw_real stop_k, stop_beta, ext_torque;
+    gwi_loss loss;
     /* law source (controller glue): when attached, *eff is the law in effect
      * (evaluated at every RK4 stage) instead of `law`; never saved */
     gwi_body_law_fn law_fn;
@@ -75,7 +79,8 @@ typedef struct gwi_wcomp {
 
 /* Per-unit quantities a right-hand side evaluation can report. */
 typedef struct gwi_uaux {
-    gw_real T, ts, diss, tm, ceff, moment[3];
+    gw_real T, ts, tm, ceff, moment[3];
+    gw_real tf, pfric, pmot, pel, mel;
 } gwi_uaux;
 
 struct gw_body_sim {
@@ -83,8 +88,8 @@ struct gw_body_sim {
     const struct gw_body_sim *self; /* == this object: a zeroed, freed or memcpy'd block is detected */
     int heap, stopped, modal;
     unsigned mask;
-    size_t na, nu, nfree, nrad, npairs, nwave, ny, nhead;
-    size_t ox, ov, oe, orr, ow, oz;
+    size_t na, nu, nfree, nrad, npairs, nwave, ny, nhead, nw;
+    size_t ox, ov, oe, orr, oz;
     size_t step_count;
     unsigned char act[6];   /* active DOF indices */
     int rot[6];             /* act[i] - 3 for rotational active DOFs, -1 otherwise */
@@ -93,11 +98,14 @@ struct gw_body_sim {
                                (REDUCED/LINEAR units), na x na */
     gw_real bv[36], cr[36], ca[36];   /* na x na: B_v, C, antisym(C) */
     gw_real fext[6];
+    gw_real bq[6];          /* quadratic drag of the active DOFs */
+    gw_real inv_md[6];      /* 1 / (M + A_inf)_ii of the active DOFs (drag substep rule) */
+    gwi_stats stats;
     gwi_unit *unit;
     gw_real *ra, *rb, *rc;  /* radiation: A (modal blocks or dense), B (nrad x na), C (na x nrad) */
     gwi_wcomp *wave;
     gw_real *wac, *was;     /* nwave x na: amplitude cos(phase), amplitude sin(phase) */
-    gw_real *y, *y0, *yt, *yk, *yo, *ys;
+    gw_real *y, *y0, *w, *yt, *yk, *yo, *ys; /* w: the nw energy integrals */
 };
 
 #define GWI_UP(x) (((x) + (size_t)(GW_BODY_ALIGN - 1)) & ~(size_t)(GW_BODY_ALIGN - 1))
@@ -105,11 +113,6 @@ struct gw_body_sim {
 _Static_assert(sizeof(struct gw_body_sim) <= GW_BODY_FIXED_BYTES, "raise GW_BODY_FIXED_BYTES");
 _Static_assert(sizeof(gwi_unit) <= GW_BODY_UNIT_BYTES, "raise GW_BODY_UNIT_BYTES");
 
-#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
-#  define GWI_INLINE static inline __attribute__((always_inline))
-#else
-#  define GWI_INLINE static inline
-#endif
 
 /* ------------------------------------------------------------------ */
 /* parameters                                                            */
@@ -312,7 +315,8 @@ static int rad_blocks(const gw_radiation_mimo *r, unsigned short *start, unsigne
 typedef struct gwi_layout {
     size_t na, nu, nfree, nrad, nwave, ny, nhead, ra_len;
     int modal;
-    size_t o_unit, o_ra, o_rb, o_rc, o_wave, o_wac, o_was, o_y, o_y0, o_yt, o_yk, o_yo, o_ys, bytes;
+    size_t nw;
+    size_t o_unit, o_ra, o_rb, o_rc, o_wave, o_wac, o_was, o_y, o_y0, o_w, o_yt, o_yk, o_yo, o_ys, bytes;
 } gwi_layout;
 
 static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
@@ -335,7 +339,7 @@ static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
     for (u = 0; u < nunits; ++u) {
         st = gw_unit_params_check(&units[u]);
         if (st != GW_OK) return st;
-        if (units[u].gyro->model == GW_GYRO_FULL && units[u].gyro->spin_mode == GW_SPIN_FREE) L->nfree++;
+        if (units[u].gyro->spin_mode == GW_SPIN_FREE) L->nfree++;
     }
     st = check_wave(wave);
     if (st != GW_OK) return st;
@@ -354,7 +358,8 @@ static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
         if (!L->modal) L->ra_len = L->nrad * L->nrad;
     }
     L->nhead = 2 * L->na + 2 * L->nu + L->nfree;
-    L->ny = L->nhead + W_COUNT + L->nrad;
+    L->ny = L->nhead + L->nrad;
+    L->nw = W_HULL + GWI_UW * (L->nu > 1 ? L->nu : 1);
     off = GWI_UP(sizeof(struct gw_body_sim));
     L->o_unit = off;
     off += GWI_UP(L->nu * sizeof(gwi_unit));
@@ -374,6 +379,8 @@ static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
     off += GWI_UP(L->ny * sizeof(gw_real));
     L->o_y0 = off;
     off += GWI_UP(L->nhead * sizeof(gw_real));
+    L->o_w = off;
+    off += GWI_UP(L->nw * sizeof(gw_real));
     L->o_yt = off;
     off += GWI_UP(L->ny * sizeof(gw_real));
     L->o_yk = off;
@@ -402,61 +409,292 @@ gw_status gw_body_sim_workspace_size(const gw_sim_params *p, const gw_body_param
 /* ------------------------------------------------------------------ */
 /* right-hand side                                                       */
 
+/* Radiation z' = A z + B v, mu = C z (active DOFs). */
+GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z, const gw_real *restrict v,
+                        gw_real *restrict dz, gw_real *restrict mu)
+{
+    const size_t na = s->na, nr = s->nrad;
+    size_t i, j, k;
+    if (nr == 0) {
+        for (i = 0; i < na; ++i) mu[i] = GW_R(0.0);
+        return;
+    }
+    if (s->modal) {
+        const size_t np = s->npairs;
+        for (k = 0; k < np; ++k) {
+            const gw_real *a = &s->ra[4 * k];
+            const gw_real z1 = z[2 * k], z2 = z[2 * k + 1];
+            dz[2 * k] = a[0] * z1 + a[1] * z2;
+            dz[2 * k + 1] = a[2] * z1 + a[3] * z2;
+        }
+        for (k = 2 * np; k < nr; ++k) dz[k] = s->ra[2 * np + k] * z[k];
+    } else {
+        for (k = 0; k < nr; ++k) {
+            gw_real acc = GW_R(0.0);
+            for (j = 0; j < nr; ++j) acc += s->ra[k * nr + j] * z[j];
+            dz[k] = acc;
+        }
+    }
+    for (k = 0; k < nr; ++k) {
+        const gw_real *b = &s->rb[k * na];
+        gw_real acc = dz[k];
+        for (i = 0; i < na; ++i) acc += b[i] * v[i];
+        dz[k] = acc;
+    }
+    for (i = 0; i < na; ++i) {
+        const gw_real *c = &s->rc[i * nr];
+        gw_real acc = GW_R(0.0);
+        for (k = 0; k < nr; ++k) acc += c[k] * z[k];
+        mu[i] = acc;
+    }
+}
+
+/* What one unit's stage evaluation passes from the mass matrix assembly to
+ * the spin and moment outputs. */
+typedef struct gwi_ustage {
+    gw_real c, sn, a, q[3], T, ts, diss, tf, w, ceff;
+} gwi_ustage;
+
+/* Unit u at a stage: its PTO law (the one evaluator of lib/pto, plus the
+ * commanded torque), end stop (the engine's contact), bearing friction,
+ * angular momentum l and q = beta + w x l; adds its rows to G (row na + u,
+ * and the FULL model's rotational inertia) and its moments to r. */
+GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
+                         const gw_real *restrict trig, const gw_real *restrict wh, gw_real *restrict G,
+                         gw_real *restrict r, gwi_ustage *restrict us, unsigned *restrict sat)
+{
+    const size_t na = s->na, iu = na + u;
+    const gwi_unit *un = &s->unit[u];
+    const gw_real *R = un->R;
+    const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
+    gw_real w1, w2, w3, l1, l2, l3, b1 = GW_R(0.0), b2, b3, gb, T, ts = GW_R(0.0), diss = GW_R(0.0);
+    gw_real q1, q2, q3, h1, h2, h3, tf = GW_R(0.0), ws = un->omega0;
+    size_t i, j;
+    int clip = 0;
+    /* w = R^T w_h */
+    w1 = R[0] * wh[0] + R[3] * wh[1] + R[6] * wh[2];
+    w2 = R[1] * wh[0] + R[4] * wh[1] + R[7] * wh[2];
+    w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
+    T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &us->ceff, &clip) + un->ext_torque;
+    if (clip) *sat |= 1u << u;
+    gwi_endstop(e, ed, un->limit, un->stop_k, un->stop_beta, &ts, &diss);
+    if (un->loss.has_fric) {
+        /* bearing friction on the spin axis (relative rate ws) */
+        ws = un->spin_state ? un->omega0 + y[s->orr + un->ir] : un->omega0;
+        tf = gwi_friction(&un->loss, ws);
+    }
+    l1 = un->ie * (w1 + ed);
+    if (un->model == GW_GYRO_FULL) {
+        const gw_real sn = trig[2 * u], c = trig[2 * u + 1];
+        const gw_real a = w2 * c + w3 * sn, b = -w2 * sn + w3 * c;
+        const gw_real of = un->free_spin ? un->omega0 + y[s->orr + un->ir] + b : un->omega0 + b;
+        const gw_real gy = un->iy * a, gz = un->igz * b + un->J * of;
+        const gw_real ka = ed * (un->iy * b - gz), kb = ed * (gy - un->izs * a);
+        /* hull-axis directions of the gimbal's y and z axes */
+        const gw_real al[3] = {c * R[1] + sn * R[2], c * R[4] + sn * R[5], c * R[7] + sn * R[8]};
+        const gw_real be[3] = {-sn * R[1] + c * R[2], -sn * R[4] + c * R[5], -sn * R[7] + c * R[8]};
+        l2 = c * gy - sn * gz;
+        l3 = sn * gy + c * gz;
+        b2 = ka * c - kb * sn;
+        b3 = ka * sn + kb * c;
+        if (un->free_spin && un->loss.has_fric) {
+            /* J Of' = T_f along the gimbal's z axis */
+            b2 -= sn * tf;
+            b3 += c * tf;
+        }
+        gb = (un->iy - un->igz) * a * b - un->J * of * a;
+        us->c = c;
+        us->sn = sn;
+        us->a = a;
+        /* R I~ R^T = I_eps p p^T + I_y' al al^T + I_z* be be^T (rotational rows) */
+        for (i = 0; i < na; ++i) {
+            const int di = s->rot[i];
+            if (di < 0) continue;
+            for (j = 0; j <= i; ++j) {
+                const int dj = s->rot[j];
+                if (dj < 0) continue;
+                G[i * GWI_NG_MAX + j] += un->ie * R[3 * di] * R[3 * dj] + un->iy * al[di] * al[dj] +
+                                         un->izs * be[di] * be[dj];
+            }
+        }
+    } else {
+        /* REDUCED / LINEAR: H = J spin_speed, except a FREE spin that bearing
+         * friction decelerates (H = J phi', as gw_sim) */
+        const gw_real Hn = (un->spin_state && un->loss.has_fric) ? un->J * ws : un->H;
+        if (un->model == GW_GYRO_REDUCED) {
+            const gw_real sn = trig[2 * u], c = trig[2 * u + 1];
+            l2 = un->iy * w2 - Hn * sn;
+            l3 = un->izs * w3 + Hn * c;
+            b2 = -Hn * c * ed;
+            b3 = -Hn * sn * ed;
+            gb = -Hn * (w2 * c + w3 * sn);
+            us->c = c;
+            us->sn = sn;
+        } else {
+            l2 = un->iy * w2 - Hn * e;
+            l3 = un->izs * w3 + Hn;
+            b2 = -Hn * ed;
+            b3 = GW_R(0.0);
+            gb = -Hn * w2;
+            us->c = GW_R(1.0);
+            us->sn = GW_R(0.0);
+        }
+        us->a = GW_R(0.0);
+    }
+    /* q = beta + w x l (unit axes); the hull gets -R (I~ w' + I_eps e1 eps'' + q) */
+    q1 = b1 + w2 * l3 - w3 * l2;
+    q2 = b2 + w3 * l1 - w1 * l3;
+    q3 = b3 + w1 * l2 - w2 * l1;
+    h1 = R[0] * q1 + R[1] * q2 + R[2] * q3;
+    h2 = R[3] * q1 + R[4] * q2 + R[5] * q3;
+    h3 = R[6] * q1 + R[7] * q2 + R[8] * q3;
+    for (i = 0; i < na; ++i) {
+        const int di = s->rot[i];
+        if (di < 0) {
+            G[iu * GWI_NG_MAX + i] = GW_R(0.0);
+            continue;
+        }
+        r[i] -= di == 0 ? h1 : di == 1 ? h2 : h3;
+        G[iu * GWI_NG_MAX + i] = un->ie * R[3 * di];
+    }
+    for (j = na; j < iu; ++j) G[iu * GWI_NG_MAX + j] = GW_R(0.0);
+    G[iu * GWI_NG_MAX + iu] = un->ie;
+    r[iu] = T + ts + gb;
+    us->q[0] = q1;
+    us->q[1] = q2;
+    us->q[2] = q3;
+    us->T = T;
+    us->ts = ts;
+    us->diss = diss;
+    us->tf = tf;
+    us->w = ws;
+}
+
+/* Solve G a = r in place (G = L L^T in its lower triangle, the reciprocals
+ * of L's diagonal kept: one division per column); NaN when G is not
+ * positive definite (the NaN guard then stops the step). */
+GWI_INLINE void solve_g(gw_real *restrict G, gw_real *restrict r, size_t ng)
+{
+    gw_real dinv[GWI_NG_MAX];
+    size_t i, j, k;
+    for (j = 0; j < ng; ++j) {
+        gw_real d = G[j * GWI_NG_MAX + j];
+        for (k = 0; k < j; ++k) d -= G[j * GWI_NG_MAX + k] * G[j * GWI_NG_MAX + k];
+        if (!(d > GW_R(0.0))) {
+            for (i = 0; i < ng; ++i) r[i] = (gw_real)NAN;
+            return;
+        }
+        dinv[j] = GW_R(1.0) / gw_sqrt(d);
+        for (i = j + 1; i < ng; ++i) {
+            gw_real t = G[i * GWI_NG_MAX + j];
+            for (k = 0; k < j; ++k) t -= G[i * GWI_NG_MAX + k] * G[j * GWI_NG_MAX + k];
+            G[i * GWI_NG_MAX + j] = t * dinv[j];
+        }
+    }
+    for (i = 0; i < ng; ++i) {
+        gw_real t = r[i];
+        for (k = 0; k < i; ++k) t -= G[i * GWI_NG_MAX + k] * r[k];
+        r[i] = t * dinv[i];
+    }
+    for (i = ng; i-- > 0;) {
+        gw_real t = r[i];
+        for (k = i + 1; k < ng; ++k) t -= G[k * GWI_NG_MAX + i] * r[k];
+        r[i] = t * dinv[i];
+    }
+}
+
+/* Unit u after the solve: precession derivatives, the spin (FREE: phi'' =
+ * -b' + T_f / J; HELD: motor T_m = J b' - T_f, b' = be . w' - eps' a), the
+ * unit's powers (into du, its GWI_UW integrands) and, when ua is given,
+ * its moment on the hull -R (l' + w x l). */
+GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
+                         const gw_real *restrict awh, const gw_real *restrict r,
+                         const gwi_ustage *restrict us, gw_real *restrict dy, gw_real *restrict du,
+                         gwi_uaux *restrict ua)
+{
+    const gwi_unit *un = &s->unit[u];
+    const gw_real *R = un->R;
+    const gw_real ed = y[s->oe + 2 * u + 1], eacc = r[s->na + u];
+    gw_real wd1, wd2, wd3, tm = GW_R(0.0), pmot = GW_R(0.0);
+    dy[s->oe + 2 * u] = ed;
+    dy[s->oe + 2 * u + 1] = eacc;
+    wd1 = R[0] * awh[0] + R[3] * awh[1] + R[6] * awh[2];
+    wd2 = R[1] * awh[0] + R[4] * awh[1] + R[7] * awh[2];
+    wd3 = R[2] * awh[0] + R[5] * awh[1] + R[8] * awh[2];
+    if (un->model == GW_GYRO_FULL) {
+        const gw_real bd = -wd2 * us->sn + wd3 * us->c - ed * us->a;
+        if (un->free_spin) {
+            dy[s->orr + un->ir] = -bd;
+            if (un->loss.has_fric) dy[s->orr + un->ir] += us->tf / un->J;
+        } else {
+            tm = un->J * bd;
+            if (un->loss.has_fric) tm -= us->tf;
+            pmot = tm * un->omega0;
+        }
+    } else if (un->spin_state) {
+        dy[s->orr + un->ir] = un->loss.has_fric ? us->tf / un->J : GW_R(0.0);
+    } else if (un->loss.has_fric) {
+        tm = -us->tf;
+        pmot = tm * un->omega0;
+    }
+    du[U_PTO] = -us->T * ed;
+    du[U_MOT] = pmot;
+    du[U_STOP] = us->diss;
+    du[U_FRIC] = -us->tf * us->w;
+    gwi_electrical(&un->loss, du[U_PTO], pmot, &du[U_GEN], &du[U_MEL]);
+    if (ua) {
+        /* l' = I~ w' + I_eps e1 eps'' + beta; moment = -R (l' + w x l) */
+        gw_real m1, m2, m3;
+        m1 = un->ie * (wd1 + eacc);
+        if (un->model == GW_GYRO_FULL) {
+            const gw_real c = us->c, sn = us->sn;
+            const gw_real pa = un->iy * (wd2 * c + wd3 * sn);
+            const gw_real pb = un->izs * (-wd2 * sn + wd3 * c);
+            m2 = c * pa - sn * pb;
+            m3 = sn * pa + c * pb;
+        } else {
+            m2 = un->iy * wd2;
+            m3 = un->izs * wd3;
+        }
+        m1 += us->q[0];
+        m2 += us->q[1];
+        m3 += us->q[2];
+        ua[u].moment[0] = -(R[0] * m1 + R[1] * m2 + R[2] * m3);
+        ua[u].moment[1] = -(R[3] * m1 + R[4] * m2 + R[5] * m3);
+        ua[u].moment[2] = -(R[6] * m1 + R[7] * m2 + R[8] * m3);
+        ua[u].tm = tm;
+        ua[u].T = us->T;
+        ua[u].ts = us->ts;
+        ua[u].ceff = us->ceff;
+        ua[u].tf = us->tf;
+        ua[u].pfric = du[U_FRIC];
+        ua[u].pmot = pmot;
+        ua[u].pel = du[U_GEN];
+        ua[u].mel = du[U_MEL];
+    }
+}
+
 /* Right-hand side at y with the active-DOF excitation f; trig holds
  * sin, cos of each unit's precession (2 per unit); ua (NULL or nu entries)
- * receives per-unit torques and the moment on the hull; *sat gets bit u set
- * when unit u's PTO saturates. */
+ * receives per-unit torques, powers and the moment on the hull; *sat gets
+ * bit u set when unit u's PTO saturates. */
 static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
-                const gw_real *restrict trig, gw_real *restrict dy, gwi_uaux *restrict ua,
-                unsigned *restrict sat)
+                const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
+                gwi_uaux *restrict ua, unsigned *restrict sat)
 {
-    const size_t na = s->na, nu = s->nu, nr = s->nrad, ng = na + nu;
-    const gw_real *x = y + s->ox, *v = y + s->ov, *z = y + s->oz;
-    gw_real *dz = dy + s->oz, *dw = dy + s->ow;
+    const size_t na = s->na, nu = s->nu, ng = na + nu;
+    const gw_real *x = y + s->ox, *v = y + s->ov;
     gw_real G[GWI_NG_MAX * GWI_NG_MAX], r[GWI_NG_MAX];
     gw_real wh[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)};
     gw_real mu[6], F;
-    gw_real cc[GW_MAX_UNITS], ss[GW_MAX_UNITS], aa[GW_MAX_UNITS], qq[GW_MAX_UNITS][3];
+    gwi_ustage us[GW_MAX_UNITS];
     gw_real p_exc = GW_R(0.0), p_ext = GW_R(0.0), p_rad = GW_R(0.0), p_damp = GW_R(0.0);
-    gw_real p_rest = GW_R(0.0), p_pto = GW_R(0.0), p_mot = GW_R(0.0), p_stop = GW_R(0.0);
-    size_t i, j, k, u;
+    gw_real p_rest = GW_R(0.0), p_drag = GW_R(0.0);
+    size_t i, j, u;
 
     for (i = 0; i < na; ++i)
         if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
-
-    /* radiation z' = A z + B v, mu = C z */
-    if (nr > 0) {
-        if (s->modal) {
-            const size_t np = s->npairs;
-            for (k = 0; k < np; ++k) {
-                const gw_real *a = &s->ra[4 * k];
-                const gw_real z1 = z[2 * k], z2 = z[2 * k + 1];
-                dz[2 * k] = a[0] * z1 + a[1] * z2;
-                dz[2 * k + 1] = a[2] * z1 + a[3] * z2;
-            }
-            for (k = 2 * np; k < nr; ++k) dz[k] = s->ra[2 * np + k] * z[k];
-        } else {
-            for (k = 0; k < nr; ++k) {
-                gw_real acc = GW_R(0.0);
-                for (j = 0; j < nr; ++j) acc += s->ra[k * nr + j] * z[j];
-                dz[k] = acc;
-            }
-        }
-        for (k = 0; k < nr; ++k) {
-            const gw_real *b = &s->rb[k * na];
-            gw_real acc = dz[k];
-            for (i = 0; i < na; ++i) acc += b[i] * v[i];
-            dz[k] = acc;
-        }
-        for (i = 0; i < na; ++i) {
-            const gw_real *c = &s->rc[i * nr];
-            gw_real acc = GW_R(0.0);
-            for (k = 0; k < nr; ++k) acc += c[k] * z[k];
-            mu[i] = acc;
-        }
-    } else {
-        for (i = 0; i < na; ++i) mu[i] = GW_R(0.0);
-    }
+    rad_rhs(s, y + s->oz, v, dy + s->oz, mu);
 
     /* hull: generalised mass (lower triangle) and forces */
     for (i = 0; i < na; ++i) {
@@ -468,6 +706,12 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
             cax += s->ca[i * na + j] * x[j];
         }
         F = f[i] + s->fext[s->act[i]] - mu[i] - bvv - cx;
+        if (s->bq[i] != GW_R(0.0)) {
+            /* quadratic drag -b_q |v| v (physics.md section 10) */
+            const gw_real fq = s->bq[i] * gw_fabs(v[i]) * v[i];
+            F -= fq;
+            p_drag += fq * v[i];
+        }
         r[i] = F;
         p_exc += f[i] * v[i];
         p_ext += s->fext[s->act[i]] * v[i];
@@ -476,208 +720,29 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
         p_rest += cax * v[i];
     }
 
-    /* units */
-    for (u = 0; u < nu; ++u) {
-        const gwi_unit *un = &s->unit[u];
-        const gw_real *R = un->R;
-        const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
-        gw_real w1, w2, w3, l1, l2, l3, b1 = GW_R(0.0), b2, b3, gb, T = GW_R(0.0), ts = GW_R(0.0);
-        gw_real q1, q2, q3, pen, h1, h2, h3;
-        const size_t iu = na + u;
-        /* w = R^T w_h */
-        w1 = R[0] * wh[0] + R[3] * wh[1] + R[6] * wh[2];
-        w2 = R[1] * wh[0] + R[4] * wh[1] + R[7] * wh[2];
-        w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
-        /* PTO law (pto.h: the one evaluator, as lib/sim) and end stop (the
-         * Hunt-Crossley contact of lib/sim) */
-        {
-            gw_real ceff;
-            int clip = 0;
-            T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &ceff, &clip);
-            if (clip) *sat |= 1u << u;
-            if (ua) ua[u].ceff = ceff;
-        }
-        pen = gw_fabs(e) - un->limit;
-        if (pen > GW_R(0.0)) {
-            gw_real sg = e > GW_R(0.0) ? GW_R(1.0) : GW_R(-1.0);
-            gw_real vout = sg * ed;
-            gw_real fs = un->stop_k * pen * (GW_R(1.0) + un->stop_beta * vout);
-            if (fs < GW_R(0.0)) fs = GW_R(0.0);
-            ts = -sg * fs;
-            p_stop += fs * vout - un->stop_k * pen * vout;
-        }
-        p_pto += -T * ed;
-        l1 = un->ie * (w1 + ed);
-        if (un->model == GW_GYRO_FULL) {
-            const gw_real sn = trig[2 * u], c = trig[2 * u + 1];
-            const gw_real a = w2 * c + w3 * sn, b = -w2 * sn + w3 * c;
-            const gw_real of = un->free_spin ? un->omega0 + y[s->orr + un->ir] + b : un->omega0 + b;
-            const gw_real gy = un->iy * a, gz = un->igz * b + un->J * of;
-            const gw_real ka = ed * (un->iy * b - gz), kb = ed * (gy - un->izs * a);
-            /* hull-axis directions of the gimbal's y and z axes */
-            const gw_real al[3] = {c * R[1] + sn * R[2], c * R[4] + sn * R[5], c * R[7] + sn * R[8]};
-            const gw_real be[3] = {-sn * R[1] + c * R[2], -sn * R[4] + c * R[5], -sn * R[7] + c * R[8]};
-            l2 = c * gy - sn * gz;
-            l3 = sn * gy + c * gz;
-            b2 = ka * c - kb * sn;
-            b3 = ka * sn + kb * c;
-            gb = (un->iy - un->igz) * a * b - un->J * of * a;
-            cc[u] = c;
-            ss[u] = sn;
-            aa[u] = a;
-            /* R I~ R^T = I_eps p p^T + I_y' al al^T + I_z* be be^T (rotational rows) */
-            for (i = 0; i < na; ++i) {
-                const int di = s->rot[i];
-                if (di < 0) continue;
-                for (j = 0; j <= i; ++j) {
-                    const int dj = s->rot[j];
-                    if (dj < 0) continue;
-                    G[i * GWI_NG_MAX + j] += un->ie * R[3 * di] * R[3 * dj] + un->iy * al[di] * al[dj] +
-                                             un->izs * be[di] * be[dj];
-                }
-            }
-        } else if (un->model == GW_GYRO_REDUCED) {
-            const gw_real sn = trig[2 * u], c = trig[2 * u + 1];
-            l2 = un->iy * w2 - un->H * sn;
-            l3 = un->izs * w3 + un->H * c;
-            b2 = -un->H * c * ed;
-            b3 = -un->H * sn * ed;
-            gb = -un->H * (w2 * c + w3 * sn);
-            cc[u] = c;
-            ss[u] = sn;
-            aa[u] = GW_R(0.0);
-        } else {
-            l2 = un->iy * w2 - un->H * e;
-            l3 = un->izs * w3 + un->H;
-            b2 = -un->H * ed;
-            b3 = GW_R(0.0);
-            gb = -un->H * w2;
-            cc[u] = GW_R(1.0);
-            ss[u] = GW_R(0.0);
-            aa[u] = GW_R(0.0);
-        }
-        /* q = beta + w x l (unit axes); the hull gets -R (I~ w' + I_eps e1 eps'' + q) */
-        q1 = b1 + w2 * l3 - w3 * l2;
-        q2 = b2 + w3 * l1 - w1 * l3;
-        q3 = b3 + w1 * l2 - w2 * l1;
-        h1 = R[0] * q1 + R[1] * q2 + R[2] * q3;
-        h2 = R[3] * q1 + R[4] * q2 + R[5] * q3;
-        h3 = R[6] * q1 + R[7] * q2 + R[8] * q3;
-        for (i = 0; i < na; ++i) {
-            const int di = s->rot[i];
-            if (di < 0) {
-                G[iu * GWI_NG_MAX + i] = GW_R(0.0);
-                continue;
-            }
-            r[i] -= di == 0 ? h1 : di == 1 ? h2 : h3;
-            G[iu * GWI_NG_MAX + i] = un->ie * R[3 * di];
-        }
-        for (j = na; j < iu; ++j) G[iu * GWI_NG_MAX + j] = GW_R(0.0);
-        G[iu * GWI_NG_MAX + iu] = un->ie;
-        r[iu] = T + ts + gb;
-        qq[u][0] = q1;
-        qq[u][1] = q2;
-        qq[u][2] = q3;
-        if (ua) {
-            ua[u].T = T;
-            ua[u].ts = ts;
-        }
-    }
+    for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, wh, G, r, &us[u], sat);
 
-    /* one Cholesky solve of the generalised mass matrix (G = L L^T, the
-     * reciprocals of L's diagonal kept: one division per column) */
-    {
-        gw_real dinv[GWI_NG_MAX];
-        int ok = 1;
-        for (j = 0; j < ng && ok; ++j) {
-            gw_real d = G[j * GWI_NG_MAX + j];
-            for (k = 0; k < j; ++k) d -= G[j * GWI_NG_MAX + k] * G[j * GWI_NG_MAX + k];
-            if (!(d > GW_R(0.0))) {
-                ok = 0;
-                break;
-            }
-            dinv[j] = GW_R(1.0) / gw_sqrt(d);
-            for (i = j + 1; i < ng; ++i) {
-                gw_real t = G[i * GWI_NG_MAX + j];
-                for (k = 0; k < j; ++k) t -= G[i * GWI_NG_MAX + k] * G[j * GWI_NG_MAX + k];
-                G[i * GWI_NG_MAX + j] = t * dinv[j];
-            }
-        }
-        if (!ok) {
-            for (i = 0; i < ng; ++i) r[i] = (gw_real)NAN;
-        } else {
-            for (i = 0; i < ng; ++i) {
-                gw_real t = r[i];
-                for (k = 0; k < i; ++k) t -= G[i * GWI_NG_MAX + k] * r[k];
-                r[i] = t * dinv[i];
-            }
-            for (i = ng; i-- > 0;) {
-                gw_real t = r[i];
-                for (k = i + 1; k < ng; ++k) t -= G[k * GWI_NG_MAX + i] * r[k];
-                r[i] = t * dinv[i];
-            }
-        }
-    }
+    /* one Cholesky solve of the generalised mass matrix */
+    solve_g(G, r, ng);
 
     for (i = 0; i < na; ++i) {
         dy[s->ox + i] = v[i];
         dy[s->ov + i] = r[i];
     }
-    /* spin: FREE spin phi'' = -b', HELD motor T_m = J b' (b' = be . w' - eps' a) */
     if (nu > 0) {
         gw_real awh[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)};
         for (i = 0; i < na; ++i)
             if (s->rot[i] >= 0) awh[s->rot[i]] = r[i];
-        for (u = 0; u < nu; ++u) {
-            const gwi_unit *un = &s->unit[u];
-            const gw_real *R = un->R;
-            const gw_real ed = y[s->oe + 2 * u + 1], eacc = r[na + u];
-            gw_real wd1, wd2, wd3, tm = GW_R(0.0);
-            dy[s->oe + 2 * u] = ed;
-            dy[s->oe + 2 * u + 1] = eacc;
-            wd1 = R[0] * awh[0] + R[3] * awh[1] + R[6] * awh[2];
-            wd2 = R[1] * awh[0] + R[4] * awh[1] + R[7] * awh[2];
-            wd3 = R[2] * awh[0] + R[5] * awh[1] + R[8] * awh[2];
-            if (un->model == GW_GYRO_FULL) {
-                const gw_real bd = -wd2 * ss[u] + wd3 * cc[u] - ed * aa[u];
-                if (un->free_spin) dy[s->orr + un->ir] = -bd;
-                else {
-                    tm = un->J * bd;
-                    p_mot += tm * un->omega0;
-                }
-            }
-            if (ua) {
-                /* l' = I~ w' + I_eps e1 eps'' + beta; moment = -R (l' + w x l) */
-                gw_real m1, m2, m3;
-                m1 = un->ie * (wd1 + eacc);
-                if (un->model == GW_GYRO_FULL) {
-                    const gw_real c = cc[u], sn = ss[u];
-                    const gw_real pa = un->iy * (wd2 * c + wd3 * sn);
-                    const gw_real pb = un->izs * (-wd2 * sn + wd3 * c);
-                    m2 = c * pa - sn * pb;
-                    m3 = sn * pa + c * pb;
-                } else {
-                    m2 = un->iy * wd2;
-                    m3 = un->izs * wd3;
-                }
-                m1 += qq[u][0];
-                m2 += qq[u][1];
-                m3 += qq[u][2];
-                ua[u].moment[0] = -(R[0] * m1 + R[1] * m2 + R[2] * m3);
-                ua[u].moment[1] = -(R[3] * m1 + R[4] * m2 + R[5] * m3);
-                ua[u].moment[2] = -(R[6] * m1 + R[7] * m2 + R[8] * m3);
-                ua[u].tm = tm;
-            }
-        }
+        for (u = 0; u < nu; ++u) unit_out(s, u, y, awh, r, &us[u], dy, dw + W_HULL + GWI_UW * u, ua);
+    } else {
+        for (i = 0; i < GWI_UW; ++i) dw[W_HULL + i] = GW_R(0.0);
     }
     dw[W_EXC] = p_exc;
     dw[W_EXT] = p_ext;
-    dw[W_PTO] = p_pto;
     dw[W_RAD] = p_rad;
     dw[W_DAMP] = p_damp;
     dw[W_REST] = p_rest;
-    dw[W_MOT] = p_mot;
-    dw[W_STOP] = p_stop;
+    dw[W_DRAG] = p_drag;
 }
 
 /* sin and cos of each unit's precession by libm. */
@@ -754,6 +819,11 @@ static gw_real mech_energy(const gw_body_sim *s, const gw_real *y)
         } else {
             /* the quadratic form in w is in g0 (1/2 v' g0 v above) */
             E += un->ie * ed * (w1 + GW_R(0.5) * ed);
+            if (un->spin_state) {
+                /* a FREE spin's deviation r (bearing friction): J r (W0 + r/2), as gw_sim */
+                const gw_real rs = y[s->orr + un->ir];
+                E += un->J * rs * (un->omega0 + GW_R(0.5) * rs);
+            }
         }
     }
     return E;
@@ -795,10 +865,8 @@ static void force_sub(const gw_body_sim *s, gw_real t, gw_real hs, size_t j0, si
             c = gw_cos(w->omega * t0), sn = gw_sin(w->omega * t0);
         }
         for (q = 0; q < nq; ++q) {
-            const gw_real c0 = c;
             for (i = 0; i < na; ++i) fq[6 * q + i] += ac[i] * c - as[i] * sn;
-            c = c0 * rc - sn * rs;
-            sn = sn * rc + c0 * rs;
+            gwi_rotate(&c, &sn, rc, rs);
         }
     }
 }
@@ -823,25 +891,14 @@ static void wave_advance(gw_body_sim *s)
     }
     for (k = 0; k < s->nwave; ++k) {
         gwi_wcomp *w = &s->wave[k];
-        const gw_real c0 = w->cn, s0 = w->sn;
-        w->cn = c0 * w->c1 - s0 * w->s1;
-        w->sn = s0 * w->c1 + c0 * w->s1;
+        gwi_rotate(&w->cn, &w->sn, w->c1, w->s1);
     }
 }
 
 /* ------------------------------------------------------------------ */
 /* creation                                                              */
 
-static size_t stop_substeps(const gwi_unit *un, gw_real dt)
-{
-    gw_real ws = gw_sqrt(un->stop_k / un->ie);
-    gw_real m = ws * dt / GWI_STOP_WH;
-    size_t n;
-    if (!(m < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
-    n = (size_t)m;
-    if ((gw_real)n < m) n++;
-    return n < 1 ? 1 : n;
-}
+static size_t stop_substeps(const gwi_unit *un, gw_real dt) { return gwi_stop_substeps(un->stop_k / un->ie, dt); }
 
 static void setup_unit(gwi_unit *un, const gw_unit_params *up, gw_real dt)
 {
@@ -851,6 +908,8 @@ static void setup_unit(gwi_unit *un, const gw_unit_params *up, gw_real dt)
     un->model = (int)g->model;
     un->spin = (int)g->spin_mode;
     un->free_spin = g->model == GW_GYRO_FULL && g->spin_mode == GW_SPIN_FREE;
+    un->spin_state = g->spin_mode == GW_SPIN_FREE;
+    gwi_loss_default(&un->loss);
     un->J = g->spin_inertia;
     un->ie = g->transverse_inertia + g->gimbal_inertia[0];
     un->iy = g->transverse_inertia + g->gimbal_inertia[1];
@@ -965,6 +1024,8 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
     s->was = (gw_real *)(void *)(base + L.o_was);
     s->y = (gw_real *)(void *)(base + L.o_y);
     s->y0 = (gw_real *)(void *)(base + L.o_y0);
+    s->w = (gw_real *)(void *)(base + L.o_w);
+    s->nw = L.nw;
     s->yt = (gw_real *)(void *)(base + L.o_yt);
     s->yk = (gw_real *)(void *)(base + L.o_yk);
     s->yo = (gw_real *)(void *)(base + L.o_yo);
@@ -973,8 +1034,7 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
     s->ov = na;
     s->oe = 2 * na;
     s->orr = s->oe + 2 * s->nu;
-    s->ow = s->orr + s->nfree;
-    s->oz = s->ow + W_COUNT;
+    s->oz = s->orr + s->nfree;
     k = 0;
     for (i = 0; i < 6; ++i)
         if (body->dof_mask & (1u << i)) s->act[k++] = (unsigned char)i;
@@ -990,10 +1050,11 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
             s->cr[i * na + j] = cij;
             s->ca[i * na + j] = GW_R(0.5) * (cij - cji);
         }
+        s->inv_md[i] = GW_R(1.0) / (body->mass[7 * s->act[i]] + body->a_inf[7 * s->act[i]]);
     }
     for (u = 0; u < s->nu; ++u) {
         setup_unit(&s->unit[u], &units[u], p->dt);
-        if (s->unit[u].free_spin) s->unit[u].ir = nfree++;
+        if (s->unit[u].spin_state) s->unit[u].ir = nfree++;
     }
     setup_g0(s);
     setup_radiation(s, body->radiation);
@@ -1075,64 +1136,64 @@ GWI_INLINE int near_stop(const gw_body_sim *restrict s, const gw_real *restrict 
 /* One RK4 step of size h from y into out (out != y) with the excitation at
  * t, t + h/2, t + h. Returns 1 near an end stop, 2 when a PTO saturation
  * switched between stages, 0 otherwise (lib/sim's rule). */
-static int rk4(gw_body_sim *restrict s, const gw_real *restrict y, gw_real h, const gw_real *f0,
-               const gw_real *f1, const gw_real *f2, gw_real *restrict out)
+static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict w,
+                         gw_real h, const gw_real *f0, const gw_real *f1, const gw_real *f2,
+                         gw_real *restrict out, gw_real *restrict wout)
 {
-    gw_real *yt = s->yt, *k = s->yk;
-    const size_t ny = s->ny;
+    gw_real *yt = s->yt, *k = s->yk, kw[GWI_NW_MAX];
+    const size_t ny = s->ny, nw = s->nw;
     const gw_real hh = GW_R(0.5) * h, h6 = h / GW_R(6.0), h3 = h / GW_R(3.0);
     unsigned sat[4] = {0u, 0u, 0u, 0u};
     int near = near_stop(s, y, h);
     gw_real t0[2 * GW_MAX_UNITS] = {GW_R(0.0)}, t[2 * GW_MAX_UNITS] = {GW_R(0.0)};
     size_t i;
     trig_exact(s, y, t0);
-    rhs(s, y, f0, t0, k, NULL, &sat[0]);
+    rhs(s, y, f0, t0, k, kw, NULL, &sat[0]);
     for (i = 0; i < ny; ++i) {
         out[i] = y[i] + h6 * k[i];
         yt[i] = y[i] + hh * k[i];
     }
+    for (i = 0; i < nw; ++i) wout[i] = w[i] + h6 * kw[i];
     near |= near_stop(s, yt, h);
     trig_near(s, y, yt, t0, t);
-    rhs(s, yt, f1, t, k, NULL, &sat[1]);
+    rhs(s, yt, f1, t, k, kw, NULL, &sat[1]);
     for (i = 0; i < ny; ++i) {
         out[i] += h3 * k[i];
         yt[i] = y[i] + hh * k[i];
     }
+    for (i = 0; i < nw; ++i) wout[i] += h3 * kw[i];
     near |= near_stop(s, yt, h);
     trig_near(s, y, yt, t0, t);
-    rhs(s, yt, f1, t, k, NULL, &sat[2]);
+    rhs(s, yt, f1, t, k, kw, NULL, &sat[2]);
     for (i = 0; i < ny; ++i) {
         out[i] += h3 * k[i];
         yt[i] = y[i] + h * k[i];
     }
+    for (i = 0; i < nw; ++i) wout[i] += h3 * kw[i];
     near |= near_stop(s, yt, h);
     trig_near(s, y, yt, t0, t);
-    rhs(s, yt, f2, t, k, NULL, &sat[3]);
+    rhs(s, yt, f2, t, k, kw, NULL, &sat[3]);
     for (i = 0; i < ny; ++i) out[i] += h6 * k[i];
+    for (i = 0; i < nw; ++i) wout[i] += h6 * kw[i];
     near |= near_stop(s, out, h);
-    if (near) return 1;
-    return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? 2 : 0;
+    if (near) return GWI_STEP_NEAR_STOP;
+    return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
+                                                                                      : GWI_STEP_SMOOTH;
 }
 
-/* lib/sim's rule per unit: c(eps) h / I_eps <= GWI_DAMP_H with c(eps) of the
- * law at |eps| + h |eps'| (limiting damping included). */
+/* The engine's rules: per unit c(eps) h / I_eps <= GWI_DAMP_H with c(eps)
+ * of the law at |eps| + h |eps'| (limiting damping included), per DOF
+ * 2 b_q |v| h / (M + A_inf)_ii <= GWI_DAMP_H. */
 static size_t damping_substeps(const gw_body_sim *s, const gw_real *y, gw_real h)
 {
-    size_t u, best = 1;
+    size_t u, i, best = 1;
     for (u = 0; u < s->nu; ++u) {
-        const gw_pto_law *l = GWI_LAW(&s->unit[u]);
-        const gw_real ae = gw_fabs(y[s->oe + 2 * u]) + h * gw_fabs(y[s->oe + 2 * u + 1]);
-        gw_real c = l->damping, lam;
-        size_t n;
-        if (ae > l->limit_onset) {
-            const gw_real q = (ae - l->limit_onset) * l->limit_inv_span;
-            c = c * (GW_R(1.0) + l->limit_gain * q * q * q);
-        }
-        lam = c * h * s->unit[u].inv_ie / GWI_DAMP_H;
-        if (!(lam > GW_R(1.0))) continue;
-        if (!(lam < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
-        n = (size_t)lam;
-        if ((gw_real)n < lam) n++;
+        const size_t n = gwi_damping_substeps(GWI_LAW(&s->unit[u]), y[s->oe + 2 * u], y[s->oe + 2 * u + 1], h,
+                                              s->unit[u].inv_ie);
+        if (n > best) best = n;
+    }
+    for (i = 0; i < s->na; ++i) {
+        const size_t n = gwi_drag_substeps(s->bq[i], y[s->ov + i], h, s->inv_md[i]);
         if (n > best) best = n;
     }
     return best;
@@ -1157,10 +1218,11 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
     for (st = 0; st < nsteps; ++st) {
         const size_t na = s->na, ny = s->ny;
         const gw_real t = (gw_real)s->step_count * h;
-        gw_real f0[6], f1[6], f2[6], fq[6 * (2 * GWI_SUB_CHUNK + 1)], bad = GW_R(0.0);
-        gw_real *yn = s->yo;
-        size_t mdamp, nsub;
-        int ev;
+        gw_real f0[6], f1[6], f2[6], fq[6 * (2 * GWI_SUB_CHUNK + 1)];
+        gw_real *yn = s->yo, wa[GWI_NW_MAX], wb[GWI_NW_MAX], *wn = wa;
+        size_t mdamp, nsub, m, nrk = 1;
+        int why;
+        gwi_step_kind ev;
         for (k = 0; k < s->nu; ++k) {
             /* a law source sets the unit's law once per step from the state at its start */
             gwi_unit *un = &s->unit[k];
@@ -1194,33 +1256,43 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             }
         }
         mdamp = damping_substeps(s, s->y, h);
-        if (mdamp > 1) ev = near_stop(s, s->y, h) && nsub > mdamp ? 3 : 4;
-        else ev = rk4(s, s->y, h, f0, f1, f2, yn);
-        if ((ev == 1 && nsub > 1) || ev >= 2) {
-            const size_t m = (ev == 1 || ev == 3) ? nsub : ev == 2 ? GWI_SAT_SUB : mdamp;
+        if (mdamp > 1) {
+            ev = near_stop(s, s->y, h) && nsub > mdamp ? GWI_STEP_STIFF_AT_STOP : GWI_STEP_STIFF_DAMPING;
+            nrk = 0;
+        } else {
+            ev = rk4(s, s->y, s->w, h, f0, f1, f2, yn, wn);
+        }
+        m = gwi_step_substeps(ev, nsub, mdamp, &why);
+        if (why != GWI_WHY_NONE) {
             const gw_real hs = h / (gw_real)m;
             size_t j;
-            gw_real *cur = s->ys, *nxt = s->yo;
+            gw_real *cur = s->ys, *nxt = s->yo, *wc = wa, *wx = wb;
             memcpy(cur, s->y, ny * sizeof(gw_real));
+            memcpy(wc, s->w, s->nw * sizeof(gw_real));
             for (j = 0; j < m; ++j) {
                 const size_t q = 2 * (j % GWI_SUB_CHUNK);
                 gw_real *tmp;
                 if (q == 0) force_sub(s, t, hs, j, m - j < GWI_SUB_CHUNK ? m - j : GWI_SUB_CHUNK, fq);
-                (void)rk4(s, cur, hs, &fq[6 * q], &fq[6 * (q + 1)], &fq[6 * (q + 2)], nxt);
+                (void)rk4(s, cur, wc, hs, &fq[6 * q], &fq[6 * (q + 1)], &fq[6 * (q + 2)], nxt, wx);
                 tmp = cur;
                 cur = nxt;
                 nxt = tmp;
+                tmp = wc;
+                wc = wx;
+                wx = tmp;
             }
             yn = cur;
+            wn = wc;
         }
-        for (i = 0; i < ny; ++i) bad += yn[i] * GW_R(0.0);
-        if (bad != GW_R(0.0) || !GW_FINITE(bad)) {
+        if (gwi_nonfinite(yn, ny) || gwi_nonfinite(wn, s->nw)) {
             s->stopped = 1;
             return GW_ENONFINITE;
         }
         memcpy(s->y, yn, ny * sizeof(gw_real));
+        memcpy(s->w, wn, s->nw * sizeof(gw_real));
         s->step_count++;
         wave_advance(s);
+        gwi_stats_step(&s->stats, m, why, why != GWI_WHY_NONE ? nrk + m : 1);
     }
     return GW_OK;
 }
@@ -1316,9 +1388,11 @@ gw_status gw_body_sim_reset(gw_body_sim *s)
     gw_status lv = live(s);
     if (lv != GW_OK) return lv;
     memset(s->y, 0, s->ny * sizeof(gw_real));
+    memset(s->w, 0, s->nw * sizeof(gw_real));
     memcpy(s->y, s->y0, s->nhead * sizeof(gw_real));
     s->step_count = 0;
     s->stopped = 0;
+    memset(&s->stats, 0, sizeof s->stats);
     for (u = 0; u < s->nu; ++u) s->unit[u].restart = s->unit[u].law_fn != NULL; /* told at the next step */
     wave_sync(s);
     return GW_OK;
@@ -1351,6 +1425,7 @@ _Static_assert(offsetof(gw_body_state, x) == offsetof(gw_body_state, t) + sizeof
 _Static_assert(offsetof(gw_body_energy, mechanical_energy) ==
                    offsetof(gw_body_energy, excitation_work) + 9 * sizeof(gw_real),
                "gw_body_energy in channel order");
+
 
 /* Output structs: the caller sets struct_size; only the fields that fit are written. */
 #define GWI_OUT_OK(o, type) ((o) && (o)->struct_size >= sizeof(size_t) && (o)->struct_size <= ((size_t)1 << 20))
@@ -1386,7 +1461,8 @@ static void unit_aux(const gw_body_sim *s, gwi_uaux *ua)
     force_now(s, f);
     memset(ua, 0, GW_MAX_UNITS * sizeof *ua);
     trig_exact(s, s->y, trig);
-    rhs(s, s->y, f, trig, s->yk, ua, &sat);
+    gw_real kw[GWI_NW_MAX];
+    rhs(s, s->y, f, trig, s->yk, kw, ua, &sat);
 }
 
 gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_state *out)
@@ -1404,7 +1480,7 @@ gw_status gw_body_sim_get_unit(const gw_body_sim *s, size_t u, gw_unit_state *ou
     o.struct_size = sizeof o;
     o.precession = s->y[s->oe + 2 * u];
     o.precession_rate = s->y[s->oe + 2 * u + 1];
-    o.spin_rate = un->free_spin ? un->omega0 + s->y[s->orr + un->ir] : un->omega0;
+    o.spin_rate = un->spin_state ? un->omega0 + s->y[s->orr + un->ir] : un->omega0;
     o.pto_torque = ua[u].T;
     o.pto_power = -ua[u].T * o.precession_rate;
     o.motor_torque = ua[u].tm;
@@ -1425,7 +1501,129 @@ gw_status gw_body_sim_get_energy(const gw_body_sim *s, gw_body_energy *out)
     o.struct_size = sizeof o;
     /* the energy channels of body_io.h, in the struct's order */
     body_sample(s, GW_BODY_MASK_ALL & ~(GW_BODY_MASK(GW_BODY_CH_EXCITATION_WORK) - 1ul), &o.excitation_work);
+    o.drag_loss = s->w[W_DRAG];
     write_out(out, &o, out->struct_size, sizeof o);
+    return GW_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* feature parity with gw_sim (v0.3): losses, power, commanded torque,   */
+/* end stop, statistics, quadratic drag                                  */
+
+gw_status gw_body_sim_set_losses(gw_body_sim *s, size_t u, const gw_sim_loss_params *loss)
+{
+    gw_sim_loss_params ll;
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    st = gwi_loss_params_in(&ll, loss);
+    if (st != GW_OK) return st;
+    if (u >= s->nu) return GW_ESIZE;
+    gwi_loss_set(&s->unit[u].loss, &ll);
+    return GW_OK;
+}
+
+/* Unit u's integral k (U_*); u = nu: the sum over the units. */
+static gw_real unit_w(const gw_body_sim *s, size_t u, int k)
+{
+    gw_real t = GW_R(0.0);
+    size_t i;
+    if (u < s->nu) return s->w[W_HULL + GWI_UW * u + (size_t)k];
+    for (i = 0; i < s->nu; ++i) t += s->w[W_HULL + GWI_UW * i + (size_t)k];
+    return t;
+}
+
+gw_status gw_body_sim_get_power(const gw_body_sim *s, size_t u, gw_sim_power *out)
+{
+    gwi_uaux ua[GW_MAX_UNITS];
+    gw_sim_power o;
+    size_t k, u0, u1;
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+    if (u > s->nu) return GW_ESIZE;
+    if (s->nu > 0) unit_aux(s, ua);
+    memset(&o, 0, sizeof o);
+    o.struct_size = sizeof o;
+    u0 = u == s->nu ? 0 : u;
+    u1 = u == s->nu ? s->nu : u + 1;
+    for (k = u0; k < u1; ++k) {
+        o.pto_power += -ua[k].T * s->y[s->oe + 2 * k + 1];
+        o.generator_power += ua[k].pel;
+        o.motor_power += ua[k].pmot;
+        o.motor_electrical_power += ua[k].mel;
+        o.friction_torque += ua[k].tf;
+        o.friction_power += ua[k].pfric;
+    }
+    o.net_electrical_power = o.generator_power - o.motor_electrical_power;
+    o.pto_energy = unit_w(s, u, U_PTO);
+    o.generator_energy = unit_w(s, u, U_GEN);
+    o.motor_work = unit_w(s, u, U_MOT);
+    o.motor_electrical_energy = unit_w(s, u, U_MEL);
+    o.friction_loss = unit_w(s, u, U_FRIC);
+    o.net_electrical_energy = o.generator_energy - o.motor_electrical_energy;
+    return gwi_struct_out(out, &o, sizeof o);
+}
+
+gw_status gw_body_sim_set_pto_torque(gw_body_sim *s, size_t u, gw_real torque)
+{
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (!GW_FINITE(torque)) return GW_ENONFINITE;
+    if (u >= s->nu) return GW_ESIZE;
+    s->unit[u].ext_torque = torque;
+    return GW_OK;
+}
+
+gw_status gw_body_sim_set_endstop(gw_body_sim *s, size_t u, gw_real stiffness, gw_real damping)
+{
+    gwi_unit *un;
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (!GW_FINITE(stiffness) || !GW_FINITE(damping)) return GW_ENONFINITE;
+    if (!(stiffness > GW_R(0.0)) || damping < GW_R(0.0)) return GW_EINVAL;
+    if (u >= s->nu) return GW_ESIZE;
+    un = &s->unit[u];
+    un->stop_k = stiffness;
+    un->stop_beta = damping;
+    un->nsub = stop_substeps(un, s->dt);
+    return GW_OK;
+}
+
+gw_status gw_body_sim_get_endstop(const gw_body_sim *s, size_t u, gw_real *stiffness, gw_real *damping,
+                                  gw_real *torque, gw_real *energy)
+{
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (u >= s->nu) return GW_ESIZE;
+    if (torque) {
+        gwi_uaux ua[GW_MAX_UNITS];
+        unit_aux(s, ua);
+        *torque = ua[u].ts;
+    }
+    if (stiffness) *stiffness = s->unit[u].stop_k;
+    if (damping) *damping = s->unit[u].stop_beta;
+    if (energy) *energy = unit_w(s, u, U_STOP);
+    return GW_OK;
+}
+
+gw_status gw_body_sim_get_stats(const gw_body_sim *s, gw_step_stats *out)
+{
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    return gwi_stats_out(&s->stats, out);
+}
+
+gw_status gw_body_sim_set_quadratic_damping(gw_body_sim *s, const gw_real b_q[6])
+{
+    size_t i;
+    gw_status st = live(s);
+    if (st != GW_OK) return st;
+    if (!b_q) return GW_EINVAL;
+    for (i = 0; i < s->na; ++i)
+        if (!GW_FINITE(b_q[s->act[i]])) return GW_ENONFINITE;
+    for (i = 0; i < s->na; ++i)
+        if (b_q[s->act[i]] < GW_R(0.0)) return GW_EINVAL;
+    for (i = 0; i < s->na; ++i) s->bq[i] = b_q[s->act[i]];
     return GW_OK;
 }
 

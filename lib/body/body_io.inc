@@ -54,7 +54,7 @@ static size_t body_sample_txv(const gw_body_sim *s, unsigned long mask, gw_real 
 static void body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
 {
     gwi_uaux ua[GW_MAX_UNITS];
-    const gw_real *w = s->y + s->ow;
+    const gw_real *w = s->w;
     size_t k, i, u;
     int c;
     if (mask & GWI_BODY_AUX_MASK) unit_aux(s, ua);
@@ -69,7 +69,7 @@ static void body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
                 case GW_BODY_CH_PRECESSION: row[k++] = s->y[s->oe + 2 * u]; break;
                 case GW_BODY_CH_PRECESSION_RATE: row[k++] = ed; break;
                 case GW_BODY_CH_SPIN_RATE:
-                    row[k++] = un->free_spin ? un->omega0 + s->y[s->orr + un->ir] : un->omega0;
+                    row[k++] = un->spin_state ? un->omega0 + s->y[s->orr + un->ir] : un->omega0;
                     break;
                 case GW_BODY_CH_PTO_TORQUE: row[k++] = ua[u].T; break;
                 case GW_BODY_CH_PTO_POWER: row[k++] = -ua[u].T * ed; break;
@@ -79,13 +79,19 @@ static void body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
                     break;
                 }
             }
-        } else if (c == GW_BODY_CH_FRICTION_LOSS) {
-            row[k++] = GW_R(0.0);
-        } else if (c == GW_BODY_CH_MECHANICAL_ENERGY) {
-            row[k++] = mech_energy(s, s->y);
         } else {
-            /* the integrals in the order of the channels (W_EXC .. W_STOP) */
-            row[k++] = w[c - GW_BODY_CH_EXCITATION_WORK];
+            switch (c) {
+            case GW_BODY_CH_EXCITATION_WORK: row[k++] = w[W_EXC]; break;
+            case GW_BODY_CH_EXTERNAL_WORK: row[k++] = w[W_EXT]; break;
+            case GW_BODY_CH_PTO_ENERGY: row[k++] = unit_w(s, s->nu, U_PTO); break;
+            case GW_BODY_CH_RADIATED_ENERGY: row[k++] = w[W_RAD]; break;
+            case GW_BODY_CH_DAMPING_LOSS: row[k++] = w[W_DAMP]; break;
+            case GW_BODY_CH_RESTORING_WORK: row[k++] = w[W_REST]; break;
+            case GW_BODY_CH_MOTOR_WORK: row[k++] = unit_w(s, s->nu, U_MOT); break;
+            case GW_BODY_CH_ENDSTOP_LOSS: row[k++] = unit_w(s, s->nu, U_STOP); break;
+            case GW_BODY_CH_FRICTION_LOSS: row[k++] = unit_w(s, s->nu, U_FRIC); break;
+            default: row[k++] = mech_energy(s, s->y); break;
+            }
         }
     }
 }
@@ -150,6 +156,8 @@ typedef struct gwi_body_dyn {
     size_t step_count;
     int stopped;
     gw_real fext[6];
+    gw_real bq[6];
+    gwi_stats stats;
 } gwi_body_dyn;
 
 static size_t body_payload_bytes(const gw_body_sim *s) { return sizeof(gwi_body_dyn) + body_blk_bytes(s); }
@@ -218,6 +226,8 @@ gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes)
     d.step_count = s->step_count;
     d.stopped = s->stopped;
     memcpy(d.fext, s->fext, sizeof d.fext);
+    memcpy(d.bq, s->bq, sizeof d.bq);
+    d.stats = s->stats;
     memcpy(b + GWI_STATE_HEADER, &d, sizeof d);
     memcpy(b + GWI_STATE_HEADER + sizeof d, s->unit, body_blk_bytes(s));
     gwi_state_header_put(b, GWI_BODY_STATE_MAGIC, GW_BODY_STATE_VERSION, need,
@@ -249,10 +259,18 @@ gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t byte
         gw_pto_law l;
         memcpy(&un, blk + u * sizeof un, sizeof un);
         if (un.law.struct_size != sizeof un.law || gwi_pto_law_in(&l, &un.law) != GW_OK) return GW_EPARSE;
+        if (un.nsub < 1 || un.nsub > GWI_STOP_MAXSUB || !(un.stop_k > GW_R(0.0)) || !GW_FINITE(un.stop_k) ||
+            !(un.stop_beta >= GW_R(0.0)) || !GW_FINITE(un.stop_beta) || !GW_FINITE(un.ext_torque) ||
+            (un.loss.has_fric != 0 && un.loss.has_fric != 1))
+            return GW_EPARSE;
     }
     s->step_count = d.step_count;
     s->stopped = d.stopped;
+    for (u = 0; u < 6; ++u)
+        if (!(d.bq[u] >= GW_R(0.0)) || !GW_FINITE(d.bq[u])) return GW_EPARSE;
     memcpy(s->fext, d.fext, sizeof d.fext);
+    memcpy(s->bq, d.bq, sizeof d.bq);
+    s->stats = d.stats;
     memcpy(s->unit, blk, body_blk_bytes(s));
     for (u = 0; u < s->nu; ++u) { /* no law source here (checked above): none from the buffer */
         s->unit[u].law_fn = NULL;

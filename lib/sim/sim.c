@@ -15,6 +15,7 @@
 
 #include "common/gw_internal.h"
 #include "cummins/cummins_internal.h"
+#include "engine/engine.h"
 #include "pto/pto_internal.h"
 #include "sim/sim_internal.h"
 
@@ -29,28 +30,18 @@ enum {
     Y_W = 4,   /* spin rate phi' relative to the gimbal, as the deviation from its initial
                   value (omega_held) [rad/s]: a small state rounds finely in float */
     Y_EN = 5,  /* the energy integrals (W_COUNT of them) */
-    Y_X = 14   /* radiation states (order of them) */
+    Y_X = 15   /* radiation states (order of them) */
 };
 /* Energy integrals, offset from Y_EN. The fixed head y[0 .. Y_X) has a
  * compile-time length, so the RK4 loops over it are unrolled. */
-enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_FRIC, W_GEN, W_MEL, W_COUNT };
+enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_FRIC, W_GEN, W_MEL, W_DRAG, W_COUNT };
 /* W_FRIC: bearing friction loss (also inside W_LOSS); W_GEN: generator
- * electrical energy; W_MEL: spin-motor electrical energy. */
+ * electrical energy; W_MEL: spin-motor electrical energy; W_DRAG: the
+ * quadratic drag's loss (a term of its own). */
+_Static_assert(Y_EN + W_COUNT == Y_X, "state layout");
 #define GWI_NY_MAX (Y_X + GW_MAX_RAD_ORDER)
 
-/* End-stop defaults (docs/physics.md section 4): contact frequency
- * sqrt(k / I_eps) = GWI_STOP_W [rad/s] and Hunt-Crossley damping factor.
- * Steps during which the gimbal is at or near the stop are integrated with
- * substeps so that (contact frequency) x (substep) <= GWI_STOP_WH. */
-#define GWI_STOP_W GW_R(100.0)
-#define GWI_STOP_BETA GW_R(0.3)
-#define GWI_STOP_WH GW_R(0.03)
-#define GWI_STOP_MAXSUB 256
-/* Largest c(eps) h / I_eps of one RK4 (sub)step: the gimbal's damping
- * eigenvalue times the step (RK4's stability limit is 2.78). */
-#define GWI_DAMP_H GW_R(0.5)
-/* Substeps of a step in which the PTO saturation switches on or off. */
-#define GWI_SAT_SUB 8
+/* The substep constants (GWI_STOP_*, GWI_DAMP_H, GWI_SAT_SUB) are the engine's (engine/engine.h). */
 
 typedef struct gwi_wave_comp {
     gw_real amp, omega, phase;
@@ -59,9 +50,6 @@ typedef struct gwi_wave_comp {
     gw_real cn, sn; /* cos, sin of omega t_k + phase at the current step k */
 } gwi_wave_comp;
 
-/* The wave phasor is advanced by exact rotation each step and recomputed
- * with libm every GWI_WAVE_RESYNC steps (rounding drift < 1e-14). */
-#define GWI_WAVE_RESYNC 256u
 
 /* Quantities derived in the right-hand side besides the derivatives. */
 typedef struct gwi_aux {
@@ -93,15 +81,16 @@ struct gw_sim {
     gwi_sim_law_fn law_fn;
     void *law_user;
     int restart; /* reset since the law source last ran */
-    /* losses */
-    int has_fric;
-    gw_real eta_g, eta_m, inv_eta_g, inv_eta_m, fric_b, fric_c, fric_w;
+    /* losses (the engine's loss model), quadratic hull drag */
+    gwi_loss loss;
+    gw_real bq;
     gw_real ext_moment;
     gw_real ext_torque; /* commanded PTO torque added to the law (gw_sim_set_pto_torque) */
     /* radiation: modal form (pairs first, then 1x1) or dense A */
     gw_real ra[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
     gw_real rb[GW_MAX_RAD_ORDER], rc[GW_MAX_RAD_ORDER];
     gw_real y[GWI_NY_MAX], y0[GWI_NY_MAX];
+    gwi_stats stats;
     gwi_wave_comp *wave;
 };
 
@@ -113,15 +102,6 @@ _Static_assert(GWI_ALIGN_UP(sizeof(gw_sim)) <= GW_SIM_WORKSPACE_BYTES(0), "GW_SI
 
 /* ------------------------------------------------------------------ */
 /* right-hand side                                                       */
-
-/* Forced inlining of the right-hand side into the four RK4 stages is what
- * makes a step fast on a host; firmware built for size (-Os defines
- * __OPTIMIZE_SIZE__) keeps one copy instead (docs/embedding.md). */
-#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
-#  define GWI_INLINE static inline __attribute__((always_inline))
-#else
-#  define GWI_INLINE static inline
-#endif
 
 /* sin and cos of e = e0 + d from those of e0: angle addition with Taylor
  * polynomials of d (truncation < 1e-16 for |d| <= 0.3); libm otherwise. */
@@ -163,6 +143,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     gw_real mu = GW_R(0.0), hull_f, vdot, eacc = GW_R(0.0), wdot = GW_R(0.0);
     gw_real T = GW_R(0.0), ts = GW_R(0.0), diss = GW_R(0.0), tm = GW_R(0.0), pmot = GW_R(0.0);
     gw_real ceff = GW_R(0.0), tf = GW_R(0.0), pfric = GW_R(0.0), w = s->omega_held, pel, mel;
+    gw_real pdrag = GW_R(0.0);
     size_t k;
 
     /* radiation x' = A x + B v, mu = C x */
@@ -186,29 +167,26 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     for (k = 0; k < n; ++k) mu += s->rc[k] * x[k];
 
     hull_f = tau - mu - s->bv * v - s->g * d;
+    if (s->bq != GW_R(0.0)) {
+        /* quadratic drag -b_q |v| v (physics.md section 10) */
+        const gw_real fq = s->bq * gw_fabs(v) * v;
+        hull_f -= fq;
+        pdrag = fq * v;
+    }
 
     if (!s->has_gyro) {
         vdot = hull_f * s->inv_m0;
     } else {
-        gw_real pen;
         /* PTO law (spring-damper, limiting damping, torque/power ratings) */
         T = gwi_pto_law_eval(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
         /* bearing friction on the spin axis (relative rate w) */
-        if (s->has_fric) {
+        if (s->loss.has_fric) {
             w = (s->spin_mode == GW_SPIN_FREE) ? s->omega_held + y[Y_W] : s->omega_held;
-            tf = -(s->fric_b * w + s->fric_c * w / gw_sqrt(w * w + s->fric_w * s->fric_w));
+            tf = gwi_friction(&s->loss, w);
             pfric = -tf * w;
         }
         /* end stop: Hunt-Crossley contact beyond |eps| = limit */
-        pen = gw_fabs(e) - s->limit;
-        if (pen > GW_R(0.0)) {
-            gw_real sg = e > GW_R(0.0) ? GW_R(1.0) : GW_R(-1.0);
-            gw_real vout = sg * ed;
-            gw_real f = s->stop_k * pen * (GW_R(1.0) + s->stop_beta * vout);
-            if (f < GW_R(0.0)) f = GW_R(0.0);
-            ts = -sg * f;
-            diss = f * vout - s->stop_k * pen * vout;
-        }
+        gwi_endstop(e, ed, s->limit, s->stop_k, s->stop_beta, &ts, &diss);
         if (s->model == GW_GYRO_FULL) {
             gw_real Jw;
             w = s->spin_mode == GW_SPIN_FREE ? s->omega_held + y[Y_W] : s->omega_held;
@@ -219,15 +197,15 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
             if (s->spin_mode == GW_SPIN_FREE) {
                 gw_real meff = s->m0 + s->ia * cs * cs + s->iz * sn * sn;
                 num += s->J * sc * v * ed;
-                if (s->has_fric) num += tf * sn;
+                if (s->loss.has_fric) num += tf * sn;
                 vdot = num / meff;
                 wdot = vdot * sn + v * ed * cs;
-                if (s->has_fric) wdot += tf / s->J;
+                if (s->loss.has_fric) wdot += tf / s->J;
             } else {
                 gw_real meff = s->m0 + s->ia * cs * cs + (s->J + s->iz) * sn * sn;
                 vdot = num / meff;
                 tm = -s->J * (vdot * sn + v * ed * cs);
-                if (s->has_fric) tm -= tf;
+                if (s->loss.has_fric) tm -= tf;
                 pmot = tm * w;
             }
         } else {
@@ -235,7 +213,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
              * bearing friction decelerates (J w' = T_f); a HELD spin's
              * motor supplies the friction torque */
             gw_real Hn = s->H;
-            if (s->has_fric) {
+            if (s->loss.has_fric) {
                 if (s->spin_mode == GW_SPIN_FREE) {
                     Hn = s->J * w;
                     wdot = tf / s->J;
@@ -270,15 +248,10 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dw[W_MOT] = pmot;
     dw[W_FRIC] = pfric;
     /* electrical: eta P while generating, P / eta while supplying power */
-    /* branch-free (the signs alternate every half wave: branches would mispredict) */
-    {
-        gw_real pp = -T * ed, ppos = pp > GW_R(0.0) ? pp : GW_R(0.0);
-        gw_real mpos = pmot > GW_R(0.0) ? pmot : GW_R(0.0);
-        pel = s->eta_g * ppos + s->inv_eta_g * (pp - ppos);
-        mel = s->inv_eta_m * mpos + s->eta_m * (pmot - mpos);
-    }
+    gwi_electrical(&s->loss, -T * ed, pmot, &pel, &mel);
     dw[W_GEN] = pel;
     dw[W_MEL] = mel;
+    dw[W_DRAG] = pdrag;
     if (aux) {
         aux->mu = mu;
         aux->hull_force = hull_f;
@@ -353,10 +326,8 @@ static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_
             c = gw_cos(th), sn = gw_sin(th);
         }
         for (q = 0; q < nq; ++q) {
-            const gw_real c0 = c;
             tq[q] += w->amp * c;
-            c = c0 * rc - sn * rs;
-            sn = sn * rc + c0 * rs;
+            gwi_rotate(&c, &sn, rc, rs);
         }
     }
 }
@@ -384,9 +355,7 @@ static void wave_advance(gw_sim *s)
     }
     for (i = 0; i < s->nwave; ++i) {
         gwi_wave_comp *w = &s->wave[i];
-        const gw_real c0 = w->cn, s0 = w->sn;
-        w->cn = c0 * w->c1 - s0 * w->s1;
-        w->sn = s0 * w->c1 + c0 * w->s1;
+        gwi_rotate(&w->cn, &w->sn, w->c1, w->s1);
     }
 }
 
@@ -519,16 +488,7 @@ static void setup_radiation(gw_sim *s, const gw_radiation *r)
 }
 
 /* Substeps that resolve the contact: w_s (dt / nsub) <= GWI_STOP_WH. */
-static size_t stop_substeps(const gw_sim *s)
-{
-    gw_real ws = gw_sqrt(s->stop_k * s->inv_ieps);
-    gw_real m = ws * s->dt / GWI_STOP_WH;
-    size_t n;
-    if (!(m < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
-    n = (size_t)m;
-    if ((gw_real)n < m) n++;
-    return n < 1 ? 1 : n;
-}
+static size_t stop_substeps(const gw_sim *s) { return gwi_stop_substeps(s->stop_k * s->inv_ieps, s->dt); }
 
 /* The law of a (validated) PTO set, or the free gimbal's (NULL). */
 static void set_pto_gains(gw_sim *s, const gw_pto_params *pto)
@@ -568,8 +528,7 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
     s->limit = (gw_real)INFINITY;
     (void)gw_pto_law_init(&s->told);
     s->law = s->told;
-    s->eta_g = s->eta_m = s->inv_eta_g = s->inv_eta_m = GW_R(1.0);
-    s->fric_w = GW_R(1.0);
+    gwi_loss_default(&s->loss);
     if (gyro) {
         s->has_gyro = 1;
         s->model = (int)gyro->model;
@@ -667,16 +626,6 @@ GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw
     return gw_fabs(y[Y_E]) + h * gw_fabs(y[Y_ED]) > s->limit;
 }
 
-/* What a step needs: one plain RK4, or substeps that resolve a contact, a
- * kink or stiff damping. */
-typedef enum gwi_step_kind {
-    GWI_STEP_SMOOTH = 0,      /* one RK4 step was enough */
-    GWI_STEP_NEAR_STOP,       /* some stage was at or near the end stop */
-    GWI_STEP_SAT_SWITCH,      /* the PTO saturation switched between stages (a kink) */
-    GWI_STEP_STIFF_AT_STOP,   /* stiff damping and near the stop: the contact's substeps */
-    GWI_STEP_STIFF_DAMPING    /* stiff damping: the damping's substeps */
-} gwi_step_kind;
-
 /* One classical RK4 step of size h from y into out, with the excitation
  * tau0, tau1, tau2 at t, t + h/2 and t + h. Returns GWI_STEP_NEAR_STOP,
  * GWI_STEP_SAT_SWITCH or GWI_STEP_SMOOTH. */
@@ -723,27 +672,16 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
                                                                                       : GWI_STEP_SMOOTH;
 }
 
-/* Substeps a step needs so that the PTO damping is resolved:
- * c(eps) h / I_eps <= GWI_DAMP_H with eps bounded by |eps| + h |eps'|
- * (1 when it already is, at most GWI_STOP_MAXSUB). Plain RK4 is unstable
- * for c h / I_eps > 2.78 and inaccurate well before. */
+/* Substeps a step needs so that the PTO damping and the quadratic drag are
+ * resolved (the engine's rules; 1 when they already are, at most
+ * GWI_STOP_MAXSUB). Plain RK4 is unstable for c h / I_eps > 2.78 and
+ * inaccurate well before. */
 static size_t damping_substeps(const gw_sim *s, const gw_real *y, gw_real h)
 {
-    gw_real ae, c, lam;
-    size_t n;
-    if (!s->has_gyro) return 1;
-    ae = gw_fabs(y[Y_E]) + h * gw_fabs(y[Y_ED]);
-    c = s->law.damping;
-    if (ae > s->law.limit_onset) {
-        gw_real u = (ae - s->law.limit_onset) * s->law.limit_inv_span;
-        c = c * (GW_R(1.0) + s->law.limit_gain * u * u * u);
-    }
-    lam = c * h * s->inv_ieps / GWI_DAMP_H;
-    if (!(lam > GW_R(1.0))) return 1;
-    if (!(lam < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
-    n = (size_t)lam;
-    if ((gw_real)n < lam) n++;
-    return n;
+    size_t n = 1, nd;
+    if (s->has_gyro) n = gwi_damping_substeps(&s->law, y[Y_E], y[Y_ED], h, s->inv_ieps);
+    nd = gwi_drag_substeps(s->bq, y[Y_DD], h, s->inv_m0);
+    return nd > n ? nd : n;
 }
 
 gw_status gw_sim_step(gw_sim *s, size_t nsteps)
@@ -760,7 +698,8 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         gw_real t = (gw_real)s->step_count * h;
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
         gw_real bad = GW_R(0.0);
-        size_t mdamp;
+        size_t mdamp, m, nrk = 1;
+        int why;
         gwi_step_kind ev;
         if (s->law_fn) {
             /* the law source sets the law once per step from the state at its start */
@@ -780,16 +719,15 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         if (mdamp > 1) {
             /* stiff PTO damping (c(eps) dt / I_eps > GWI_DAMP_H): substeps */
             ev = near_stop(s, s->y, h) && s->nsub > mdamp ? GWI_STEP_STIFF_AT_STOP : GWI_STEP_STIFF_DAMPING;
+            nrk = 0;
         } else {
             ev = rk4(s, s->y, h, tau0, tau1, tau2, yn);
         }
-        if ((ev == GWI_STEP_NEAR_STOP && s->nsub > 1) || ev >= GWI_STEP_SAT_SWITCH) {
+        m = gwi_step_substeps(ev, s->nsub, mdamp, &why);
+        if (why != GWI_WHY_NONE) {
             /* stiff contact, a saturation switch or stiff damping: redo the
              * step with substeps that resolve it (the contact's period, the
              * kink, or the damping's time constant) */
-            const size_t m = (ev == GWI_STEP_NEAR_STOP || ev == GWI_STEP_STIFF_AT_STOP) ? s->nsub
-                             : ev == GWI_STEP_SAT_SWITCH                             ? GWI_SAT_SUB
-                                                                                     : mdamp;
             const gw_real hs = h / (gw_real)m;
             gw_real tq[2 * GWI_SUB_CHUNK + 1];
             size_t j;
@@ -819,6 +757,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         memcpy(s->y, yn, ny * sizeof(gw_real));
         s->step_count++;
         wave_advance(s);
+        gwi_stats_step(&s->stats, m, why, why != GWI_WHY_NONE ? nrk + m : 1);
     }
     return GW_OK;
 }
@@ -933,6 +872,7 @@ gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out)
     o.damping_loss = w[W_LOSS];
     o.motor_work = w[W_MOT];
     o.mechanical_energy = mech_energy(s, s->y);
+    o.drag_loss = w[W_DRAG];
     return gwi_struct_out(out, &o, sizeof o);
 }
 
@@ -943,6 +883,7 @@ gw_status gw_sim_reset(gw_sim *s)
     memcpy(s->y, s->y0, sizeof s->y);
     s->step_count = 0;
     s->stopped = 0;
+    memset(&s->stats, 0, sizeof s->stats);
     wave_sync(s);
     if (s->law_fn) s->restart = 1; /* the law source is told at the next step */
     else s->law = s->told;
@@ -985,67 +926,33 @@ gw_status gw_sim_get_pto_law(const gw_sim *s, gw_pto_law *law)
     return gwi_struct_out(law, &s->law, sizeof s->law);
 }
 
-gw_status gw_sim_loss_params_init(gw_sim_loss_params *p)
-{
-    if (!p) return GW_EINVAL;
-    memset(p, 0, sizeof *p);
-    p->struct_size = sizeof *p;
-    p->generator_efficiency = GW_R(1.0);
-    p->motor_efficiency = GW_R(1.0);
-    p->coulomb_smoothing = GW_R(1.0);
-    return GW_OK;
-}
-
-static gw_status loss_validate(const gw_sim_loss_params *p)
-{
-    if (!GW_FINITE(p->generator_efficiency) || !GW_FINITE(p->motor_efficiency) ||
-        !GW_FINITE(p->bearing_viscous) || !GW_FINITE(p->bearing_coulomb) ||
-        !GW_FINITE(p->coulomb_smoothing))
-        return GW_ENONFINITE;
-    if (!(p->generator_efficiency > GW_R(0.0)) || p->generator_efficiency > GW_R(1.0) ||
-        !(p->motor_efficiency > GW_R(0.0)) || p->motor_efficiency > GW_R(1.0))
-        return GW_EINVAL;
-    if (p->bearing_viscous < GW_R(0.0) || p->bearing_coulomb < GW_R(0.0) ||
-        !(p->coulomb_smoothing > GW_R(0.0)))
-        return GW_EINVAL;
-    return GW_OK;
-}
-
-/* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
-static gw_status gwi_sim_loss_params_in(gw_sim_loss_params *dst, const gw_sim_loss_params *src)
-{
-    gw_status st;
-    if (!dst || !src) return GW_EINVAL;
-    (void)gw_sim_loss_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sim_loss_params));
-    if (st != GW_OK) return st;
-    return loss_validate(dst);
-}
-
-gw_status gw_sim_loss_params_check(const gw_sim_loss_params *p)
-{
-    gw_sim_loss_params tmp;
-    return gwi_sim_loss_params_in(&tmp, p);
-}
-
 gw_status gw_sim_set_losses(gw_sim *s, const gw_sim_loss_params *loss)
 {
     gw_status st;
     gw_sim_loss_params ll;
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
-    st = gwi_sim_loss_params_in(&ll, loss);
+    st = gwi_loss_params_in(&ll, loss);
     if (st != GW_OK) return st;
     if (!s->has_gyro) return GW_ESTATE;
-    loss = &ll;
-    s->eta_g = loss->generator_efficiency;
-    s->eta_m = loss->motor_efficiency;
-    s->inv_eta_g = GW_R(1.0) / s->eta_g;
-    s->inv_eta_m = GW_R(1.0) / s->eta_m;
-    s->fric_b = loss->bearing_viscous;
-    s->fric_c = loss->bearing_coulomb;
-    s->fric_w = loss->coulomb_smoothing;
-    s->has_fric = loss->bearing_viscous > GW_R(0.0) || loss->bearing_coulomb > GW_R(0.0);
+    gwi_loss_set(&s->loss, &ll);
+    return GW_OK;
+}
+
+gw_status gw_sim_get_stats(const gw_sim *s, gw_step_stats *out)
+{
+    gw_status st = gwi_sim_live(s);
+    if (st != GW_OK) return st;
+    return gwi_stats_out(&s->stats, out);
+}
+
+gw_status gw_sim_set_quadratic_damping(gw_sim *s, gw_real b_q)
+{
+    gw_status st = gwi_sim_live(s);
+    if (st != GW_OK) return st;
+    if (!GW_FINITE(b_q)) return GW_ENONFINITE;
+    if (b_q < GW_R(0.0)) return GW_EINVAL;
+    s->bq = b_q;
     return GW_OK;
 }
 

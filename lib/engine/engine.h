@@ -1,0 +1,237 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * The stepping engine shared by the pitch-only simulator (lib/sim) and the
+ * six-DOF body (lib/body) (internal, runtime tier: libm only, no heap).
+ *
+ * What both simulators step with lives here once: the substep policy
+ * (stiff PTO damping, stiff quadratic drag, end-stop approach, saturation
+ * kinks) and its constants, the end-stop contact law, the loss model
+ * (bearing friction, generator and motor efficiencies), the NaN guard,
+ * the wave phasor rotation and the integrator statistics. A model (the
+ * closed-form pitch model, the general six-DOF body) supplies its
+ * right-hand side, its state layout and its energy terms, and calls these.
+ *
+ * Everything numeric is static inline with the exact operation order the
+ * simulators had, so that both give the same bits as before the engine.
+ */
+#ifndef GW_ENGINE_H
+#define GW_ENGINE_H
+
+#include <stdint.h>
+
+#include "common/gw_internal.h"
+#include <gyrowec/pto.h>
+#include <gyrowec/sim.h>
+
+/* Forced inlining of the right-hand side into the RK4 stages is what makes
+ * a step fast on a host; firmware built for size (-Os defines
+ * __OPTIMIZE_SIZE__) keeps one copy instead (docs/embedding.md). */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+#  define GWI_INLINE static inline __attribute__((always_inline))
+#else
+#  define GWI_INLINE static inline
+#endif
+
+/* ---- substep policy (docs/physics.md sections 2, 4 and 10) ------------- */
+
+/* End-stop defaults: contact frequency sqrt(k / I_eps) = GWI_STOP_W [rad/s]
+ * and Hunt-Crossley damping factor. Steps during which a gimbal is at or
+ * near its stop are integrated with substeps so that (contact frequency) x
+ * (substep) <= GWI_STOP_WH. */
+#define GWI_STOP_W GW_R(100.0)
+#define GWI_STOP_BETA GW_R(0.3)
+#define GWI_STOP_WH GW_R(0.03)
+/* Most substeps of one step (any rule). */
+#define GWI_STOP_MAXSUB 256
+/* Largest c(eps) h / I_eps of one RK4 (sub)step: the gimbal's damping
+ * eigenvalue times the step (RK4's stability limit is 2.78); the same bound
+ * for the quadratic drag's 2 b_q |v| h / (M + A_inf). */
+#define GWI_DAMP_H GW_R(0.5)
+/* Substeps of a step in which a PTO saturation switches on or off. */
+#define GWI_SAT_SUB 8
+/* The wave phasors are advanced by exact rotation each step and recomputed
+ * with libm every GWI_WAVE_RESYNC steps (rounding drift < 1e-14). */
+#define GWI_WAVE_RESYNC 256u
+
+/* What a step needs: one plain RK4, or substeps that resolve a contact, a
+ * kink or stiff damping (the values are the simulators' historical ones). */
+typedef enum gwi_step_kind {
+    GWI_STEP_SMOOTH = 0,      /* one RK4 step was enough */
+    GWI_STEP_NEAR_STOP,       /* some stage was at or near an end stop */
+    GWI_STEP_SAT_SWITCH,      /* a PTO saturation switched between stages (a kink) */
+    GWI_STEP_STIFF_AT_STOP,   /* stiff damping and near a stop: the contact's substeps */
+    GWI_STEP_STIFF_DAMPING    /* stiff damping or drag: the damping's substeps */
+} gwi_step_kind;
+
+/* n = ceil(lam) for lam > 1, clamped to [1, GWI_STOP_MAXSUB] (NaN: the cap). */
+GWI_INLINE size_t gwi_ceil_sub(gw_real lam)
+{
+    size_t n;
+    if (!(lam > GW_R(1.0))) return 1;
+    if (!(lam < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
+    n = (size_t)lam;
+    if ((gw_real)n < lam) n++;
+    return n;
+}
+
+/* Substeps that resolve an end-stop contact whose squared frequency is
+ * ws2 = k / I_eps: w_s (dt / nsub) <= GWI_STOP_WH. */
+static inline size_t gwi_stop_substeps(gw_real ws2, gw_real dt)
+{
+    gw_real ws = gw_sqrt(ws2);
+    gw_real m = ws * dt / GWI_STOP_WH;
+    size_t n;
+    if (!(m < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
+    n = (size_t)m;
+    if ((gw_real)n < m) n++;
+    return n < 1 ? 1 : n;
+}
+
+/* Substeps one gimbal's PTO damping needs: c(eps) h / I_eps <= GWI_DAMP_H
+ * with eps bounded by |eps| + h |eps'| (limiting damping included). */
+GWI_INLINE size_t gwi_damping_substeps(const gw_pto_law *l, gw_real e, gw_real ed, gw_real h,
+                                       gw_real inv_ie)
+{
+    const gw_real ae = gw_fabs(e) + h * gw_fabs(ed);
+    gw_real c = l->damping;
+    if (ae > l->limit_onset) {
+        gw_real u = (ae - l->limit_onset) * l->limit_inv_span;
+        c = c * (GW_R(1.0) + l->limit_gain * u * u * u);
+    }
+    return gwi_ceil_sub(c * h * inv_ie / GWI_DAMP_H);
+}
+
+/* Substeps a quadratic drag b_q |v| v on a DOF of mass m = 1 / inv_m needs:
+ * its linearised rate 2 b_q |v| / m times the substep <= GWI_DAMP_H
+ * (physics.md section 10). 1 without drag. */
+GWI_INLINE size_t gwi_drag_substeps(gw_real bq, gw_real v, gw_real h, gw_real inv_m)
+{
+    if (!(bq > GW_R(0.0))) return 1;
+    return gwi_ceil_sub(GW_R(2.0) * bq * gw_fabs(v) * h * inv_m / GWI_DAMP_H);
+}
+
+/* ---- end stop, losses --------------------------------------------------- */
+
+/* Hunt-Crossley stop beyond |e| = limit: torque *ts on the precession axis
+ * and dissipated power *diss; no-op (outputs untouched) out of contact. */
+GWI_INLINE void gwi_endstop(gw_real e, gw_real ed, gw_real limit, gw_real k, gw_real beta,
+                            gw_real *ts, gw_real *diss)
+{
+    const gw_real pen = gw_fabs(e) - limit;
+    if (pen > GW_R(0.0)) {
+        gw_real sg = e > GW_R(0.0) ? GW_R(1.0) : GW_R(-1.0);
+        gw_real vout = sg * ed;
+        gw_real f = k * pen * (GW_R(1.0) + beta * vout);
+        if (f < GW_R(0.0)) f = GW_R(0.0);
+        *ts = -sg * f;
+        *diss = f * vout - k * pen * vout;
+    }
+}
+
+/* The loss model of one gyro unit (gw_sim_loss_params, validated). */
+typedef struct gwi_loss {
+    gw_real eta_g, eta_m, inv_eta_g, inv_eta_m, fric_b, fric_c, fric_w;
+    int has_fric, pad_;
+} gwi_loss;
+
+/* Lossless defaults. */
+static inline void gwi_loss_default(gwi_loss *l)
+{
+    l->eta_g = l->eta_m = l->inv_eta_g = l->inv_eta_m = GW_R(1.0);
+    l->fric_b = l->fric_c = GW_R(0.0);
+    l->fric_w = GW_R(1.0);
+    l->has_fric = 0;
+    l->pad_ = 0;
+}
+
+/* Copy of the caller's set over the defaults, validated (gw_sim_loss_params_check). */
+gw_status gwi_loss_params_in(gw_sim_loss_params *dst, const gw_sim_loss_params *src);
+
+/* The model's constants of a validated set. */
+void gwi_loss_set(gwi_loss *l, const gw_sim_loss_params *p);
+
+/* Bearing friction torque on the flywheel at relative spin rate w. */
+GWI_INLINE gw_real gwi_friction(const gwi_loss *l, gw_real w)
+{
+    return -(l->fric_b * w + l->fric_c * w / gw_sqrt(w * w + l->fric_w * l->fric_w));
+}
+
+/* Electrical powers: generator output *pel of the PTO's shaft power pp
+ * (eta P while generating, P / eta while supplying power) and spin-motor
+ * input *mel of its mechanical power pm; branch-free (the signs alternate
+ * every half wave: branches would mispredict). */
+GWI_INLINE void gwi_electrical(const gwi_loss *l, gw_real pp, gw_real pm, gw_real *pel, gw_real *mel)
+{
+    gw_real ppos = pp > GW_R(0.0) ? pp : GW_R(0.0);
+    gw_real mpos = pm > GW_R(0.0) ? pm : GW_R(0.0);
+    *pel = l->eta_g * ppos + l->inv_eta_g * (pp - ppos);
+    *mel = l->inv_eta_m * mpos + l->eta_m * (pm - mpos);
+}
+
+/* ---- NaN guard ----------------------------------------------------------- */
+
+/* 1 if some y[i], i < n, is not finite (one sum of y[i] * 0: 0 iff all finite). */
+GWI_INLINE int gwi_nonfinite(const gw_real *y, size_t n)
+{
+    gw_real bad = GW_R(0.0);
+    size_t i;
+    for (i = 0; i < n; ++i) bad += y[i] * GW_R(0.0);
+    return bad != GW_R(0.0) || !GW_FINITE(bad);
+}
+
+/* ---- wave phasors ------------------------------------------------------- */
+
+/* Rotate the phasor (c, s) by the angle whose cosine and sine are rc, rs. */
+GWI_INLINE void gwi_rotate(gw_real *c, gw_real *s, gw_real rc, gw_real rs)
+{
+    const gw_real c0 = *c, s0 = *s;
+    *c = c0 * rc - s0 * rs;
+    *s = s0 * rc + c0 * rs;
+}
+
+/* ---- statistics ----------------------------------------------------------- */
+
+/* Why a step was substepped (the rule that set its substep count). */
+enum { GWI_WHY_NONE = 0, GWI_WHY_DAMPING, GWI_WHY_STOP, GWI_WHY_SATURATION };
+
+typedef struct gwi_stats {
+    uint64_t steps, substeps, max_sub, damping, stop, saturation, rk4;
+} gwi_stats;
+
+/* Count one accepted step of m (sub)steps, substepped for reason why, with
+ * rk4 RK4 (sub)steps executed (a discarded trial step included). */
+GWI_INLINE void gwi_stats_step(gwi_stats *st, size_t m, int why, size_t rk4)
+{
+    st->steps++;
+    st->substeps += m;
+    if (m > st->max_sub) st->max_sub = m;
+    st->damping += why == GWI_WHY_DAMPING;
+    st->stop += why == GWI_WHY_STOP;
+    st->saturation += why == GWI_WHY_SATURATION;
+    st->rk4 += rk4;
+}
+
+/* The substep count and reason of a step whose kind is ev (stop substeps
+ * nsub, damping substeps mdamp); m = 1 and GWI_WHY_NONE for a plain step. */
+GWI_INLINE size_t gwi_step_substeps(gwi_step_kind ev, size_t nsub, size_t mdamp, int *why)
+{
+    if ((ev == GWI_STEP_NEAR_STOP && nsub > 1) || ev == GWI_STEP_STIFF_AT_STOP) {
+        *why = GWI_WHY_STOP;
+        return nsub;
+    }
+    if (ev == GWI_STEP_SAT_SWITCH) {
+        *why = GWI_WHY_SATURATION;
+        return GWI_SAT_SUB;
+    }
+    if (ev == GWI_STEP_STIFF_DAMPING) {
+        *why = GWI_WHY_DAMPING;
+        return mdamp;
+    }
+    *why = GWI_WHY_NONE;
+    return 1;
+}
+
+/* The public record of st (struct_size rules: only what fits is written). */
+gw_status gwi_stats_out(const gwi_stats *st, gw_step_stats *out);
+
+#endif /* GW_ENGINE_H */
