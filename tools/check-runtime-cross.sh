@@ -60,8 +60,10 @@ for prec in double float; do
   # Budgets per part a firmware links (gc-sections drops the others): the
   # pitch-only simulator path (common cummins gyro pto wave sim, sim_io
   # included) 16 KiB; the PTO controller (lib/control) 4 KiB; the six-DOF
-  # body (lib/body) 13 KiB (12 KiB before its units got the controller hook
-  # of issue 12: +0.4 KiB). docs/embedding.md lists the figures.
+  # body (lib/body) 16 KiB (12 KiB before its units got the controller hook
+  # of issue 12: +0.4 KiB; 13 KiB before issue 26 gave each unit losses,
+  # power, a commanded torque, an end-stop setter, statistics and drag:
+  # +2.5 KiB). docs/embedding.md lists the figures.
   btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
   ctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
   ptext=$((text - btext - ctext))
@@ -74,8 +76,8 @@ for prec in double float; do
     echo "check-runtime-cross: the float controller is $ctext B of flash, over its 4 KiB budget" >&2
     status=1
   fi
-  if [ "$prec" = float ] && [ "$btext" -gt 13312 ]; then
-    echo "check-runtime-cross: the float six-DOF body module is $btext B of flash, over its 13 KiB budget" >&2
+  if [ "$prec" = float ] && [ "$btext" -gt 16384 ]; then
+    echo "check-runtime-cross: the float six-DOF body module is $btext B of flash, over its 16 KiB budget" >&2
     status=1
   fi
   "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_main.c" \
