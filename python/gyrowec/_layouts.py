@@ -73,7 +73,8 @@ def build(max_rad_order, real=C.c_double):
         "t", "pitch", "pitch_rate", "precession", "precession_rate", "spin_speed", "excitation_moment",
         "radiation_moment", "gyro_moment", "pto_torque", "pto_power", "pto_damping_power", "motor_torque")])
     L["gw_sim_energy"] = make("gw_sim_energy", [("struct_size", z)] + [(n, R) for n in (
-        "excitation_work", "pto_energy", "radiated_energy", "damping_loss", "motor_work", "mechanical_energy")])
+        "excitation_work", "pto_energy", "radiated_energy", "damping_loss", "motor_work", "mechanical_energy",
+        "drag_loss")])
     L["gw_sim_loss_params"] = make("gw_sim_loss_params", [("struct_size", z)] + [(n, R) for n in (
         "generator_efficiency", "motor_efficiency", "bearing_viscous", "bearing_coulomb", "coulomb_smoothing")])
     L["gw_hydro_load_params"] = make("gw_hydro_load_params", [
