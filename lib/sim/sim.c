@@ -130,23 +130,12 @@ GWI_INLINE void sincos_near(gw_real s0, gw_real c0, gw_real e, gw_real d, gw_rea
     }
 }
 
-/* Right-hand side at state y with excitation tau; sn, cs = sin, cos of
- * y[Y_E] (used by the FULL and REDUCED models). */
-GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real tau, gw_real sn,
-                    gw_real cs, gw_real *restrict dy, gwi_aux *restrict aux, int *restrict saturated)
+/* Radiation x' = A x + B v (modal blocks or dense); returns mu = C x. */
+GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, gw_real v, gw_real *restrict dx)
 {
     const size_t n = s->nrad;
-    const gw_real *x = y + Y_X;
-    gw_real *dx = dy + Y_X;
-    gw_real *dw = dy + Y_EN;
-    const gw_real d = y[Y_D], v = y[Y_DD], e = y[Y_E], ed = y[Y_ED];
-    gw_real mu = GW_R(0.0), hull_f, vdot, eacc = GW_R(0.0), wdot = GW_R(0.0);
-    gw_real T = GW_R(0.0), ts = GW_R(0.0), diss = GW_R(0.0), tm = GW_R(0.0), pmot = GW_R(0.0);
-    gw_real ceff = GW_R(0.0), tf = GW_R(0.0), pfric = GW_R(0.0), w = s->omega_held, pel, mel;
-    gw_real pdrag = GW_R(0.0);
+    gw_real mu = GW_R(0.0);
     size_t k;
-
-    /* radiation x' = A x + B v, mu = C x */
     if (s->modal) {
         const size_t np = s->npairs;
         for (k = 0; k < np; ++k) {
@@ -165,6 +154,24 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
         }
     }
     for (k = 0; k < n; ++k) mu += s->rc[k] * x[k];
+    return mu;
+}
+
+/* Right-hand side at state y with excitation tau; sn, cs = sin, cos of
+ * y[Y_E] (used by the FULL and REDUCED models). */
+GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real tau, gw_real sn,
+                    gw_real cs, gw_real *restrict dy, gwi_aux *restrict aux, int *restrict saturated)
+{
+    const gw_real *x = y + Y_X;
+    gw_real *dx = dy + Y_X;
+    gw_real *dw = dy + Y_EN;
+    const gw_real d = y[Y_D], v = y[Y_DD], e = y[Y_E], ed = y[Y_ED];
+    gw_real mu, hull_f, vdot, eacc = GW_R(0.0), wdot = GW_R(0.0);
+    gw_real T = GW_R(0.0), ts = GW_R(0.0), diss = GW_R(0.0), tm = GW_R(0.0), pmot = GW_R(0.0);
+    gw_real ceff = GW_R(0.0), tf = GW_R(0.0), pfric = GW_R(0.0), w = s->omega_held, pel, mel;
+    gw_real pdrag = GW_R(0.0);
+
+    mu = rad_rhs(s, x, v, dx);
 
     hull_f = tau - mu - s->bv * v - s->g * d;
     if (s->bq != GW_R(0.0)) {
