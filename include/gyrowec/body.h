@@ -14,8 +14,9 @@
  * angular momentum l of the FULL, REDUCED or LINEAR kinetic energy; the
  * precession by Lagrange with the PTO law of pto.h and the end stop of
  * sim.h. One classical RK4 step (with lib/sim's substeps at end stops,
- * saturation switches and stiff damping), one Cholesky solve of the
- * generalised mass matrix per stage, no heap after creation.
+ * saturation switches and stiff damping: the stepping engine shared with
+ * gw_sim), one solve of the generalised mass matrix per stage (gimbal rows
+ * directly, at most a 3 x 3 rotational system), no heap after creation.
  *
  * Memory: gw_body_sim_workspace_size() / gw_body_sim_init_static() place the
  * simulator in caller memory (GW_BODY_ALIGN aligned);

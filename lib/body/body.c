@@ -6,8 +6,10 @@
  * precessions, the FREE spins, the energy integrals and the MIMO radiation
  * states. At each stage the accelerations solve one symmetric positive
  * definite system (the generalised mass matrix, at most 6 + GW_MAX_UNITS
- * unknowns: a FREE spin's absolute rate is conserved and eliminated), by a
- * Cholesky factorisation on the stack. Everything lives in one caller- or
+ * unknowns: a FREE spin's absolute rate is conserved and eliminated): the
+ * gimbal rows directly, the constant translational block folded in at
+ * creation, the remaining rotational system (at most 3 x 3) by its
+ * adjugate with one division (solve_acc). Everything lives in one caller- or
  * malloc-provided block; stepping never allocates.
  *
  * The stepping logic (substeps at the end stop, at a saturation switch and
@@ -96,7 +98,13 @@ struct gw_body_sim {
     gw_real dt;
     gw_real g0[36];         /* symmetrised M + A_inf + the constant unit inertias
                                (REDUCED/LINEAR units), na x na */
-    gw_real bv[36], cr[36], ca[36];   /* na x na: B_v, C, antisym(C) */
+    gw_real bv[36], cr[36];  /* na x na: B_v, C */
+    /* the solve (solve_acc): nt translational then nrot rotational active
+     * DOFs; the constant translational block folded in at creation:
+     * tinv = M_tt^-1 (nt x nt), kk = M_tt^-1 M_tr (nt x nrot), srr0 = the
+     * rotational block without the units' I_eps p p^T, minus M_rt kk */
+    size_t nt, nrot;
+    gw_real tinv[9], kk[9], srr0[9];
     gw_real fext[6];
     gw_real bq[6];          /* quadratic drag of the active DOFs */
     gw_real inv_md[6];      /* 1 / (M + A_inf)_ii of the active DOFs (drag substep rule) */
@@ -460,10 +468,10 @@ typedef struct gwi_ustage {
  * angular momentum l and q = beta + w x l; adds its rows to G (row na + u,
  * and the FULL model's rotational inertia) and its moments to r. */
 GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
-                         const gw_real *restrict trig, const gw_real *restrict wh, gw_real *restrict G,
+                         const gw_real *restrict trig, const gw_real *restrict wh, gw_real *restrict S,
                          gw_real *restrict r, gwi_ustage *restrict us, unsigned *restrict sat)
 {
-    const size_t na = s->na, iu = na + u;
+    const size_t na = s->na, iu = na + u, nt = s->nt;
     const gwi_unit *un = &s->unit[u];
     const gw_real *R = un->R;
     const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
@@ -506,15 +514,13 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
         us->c = c;
         us->sn = sn;
         us->a = a;
-        /* R I~ R^T = I_eps p p^T + I_y' al al^T + I_z* be be^T (rotational rows) */
-        for (i = 0; i < na; ++i) {
+        /* R I~ R^T = I_eps p p^T + I_y' al al^T + I_z* be be^T on the
+         * rotational rows; I_eps p p^T cancels in the solve (solve_acc) */
+        for (i = nt; i < na; ++i) {
             const int di = s->rot[i];
-            if (di < 0) continue;
-            for (j = 0; j <= i; ++j) {
+            for (j = nt; j <= i; ++j) {
                 const int dj = s->rot[j];
-                if (dj < 0) continue;
-                G[i * GWI_NG_MAX + j] += un->ie * R[3 * di] * R[3 * dj] + un->iy * al[di] * al[dj] +
-                                         un->izs * be[di] * be[dj];
+                S[3 * (i - nt) + (j - nt)] += un->iy * al[di] * al[dj] + un->izs * be[di] * be[dj];
             }
         }
     } else {
@@ -548,17 +554,10 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     h1 = R[0] * q1 + R[1] * q2 + R[2] * q3;
     h2 = R[3] * q1 + R[4] * q2 + R[5] * q3;
     h3 = R[6] * q1 + R[7] * q2 + R[8] * q3;
-    for (i = 0; i < na; ++i) {
+    for (i = nt; i < na; ++i) {
         const int di = s->rot[i];
-        if (di < 0) {
-            G[iu * GWI_NG_MAX + i] = GW_R(0.0);
-            continue;
-        }
         r[i] -= di == 0 ? h1 : di == 1 ? h2 : h3;
-        G[iu * GWI_NG_MAX + i] = un->ie * R[3 * di];
     }
-    for (j = na; j < iu; ++j) G[iu * GWI_NG_MAX + j] = GW_R(0.0);
-    G[iu * GWI_NG_MAX + iu] = un->ie;
     r[iu] = T + ts + gb;
     us->q[0] = q1;
     us->q[1] = q2;
@@ -570,36 +569,78 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     us->w = ws;
 }
 
-/* Solve G a = r in place (G = L L^T in its lower triangle, the reciprocals
- * of L's diagonal kept: one division per column); NaN when G is not
+/* Solve the symmetric positive definite n x n (n <= 3) system S x = z by
+ * its adjugate: one division. S full (row stride 3). NaN when S is not
  * positive definite (the NaN guard then stops the step). */
-GWI_INLINE void solve_g(gw_real *restrict G, gw_real *restrict r, size_t ng)
+GWI_INLINE void solve_sym3(const gw_real *restrict S, const gw_real *restrict z, gw_real *restrict x, size_t n)
 {
-    gw_real dinv[GWI_NG_MAX];
-    size_t i, j, k;
-    for (j = 0; j < ng; ++j) {
-        gw_real d = G[j * GWI_NG_MAX + j];
-        for (k = 0; k < j; ++k) d -= G[j * GWI_NG_MAX + k] * G[j * GWI_NG_MAX + k];
-        if (!(d > GW_R(0.0))) {
-            for (i = 0; i < ng; ++i) r[i] = (gw_real)NAN;
+    if (n == 3) {
+        const gw_real s00 = S[0], s01 = S[3], s02 = S[6], s11 = S[4], s12 = S[7], s22 = S[8];
+        const gw_real c00 = s11 * s22 - s12 * s12, c01 = s12 * s02 - s01 * s22, c02 = s01 * s12 - s11 * s02;
+        const gw_real c11 = s00 * s22 - s02 * s02, c12 = s01 * s02 - s00 * s12, c22 = s00 * s11 - s01 * s01;
+        const gw_real det = s00 * c00 + s01 * c01 + s02 * c02;
+        gw_real inv;
+        if (!(s00 > GW_R(0.0)) || !(c22 > GW_R(0.0)) || !(det > GW_R(0.0))) {
+            x[0] = x[1] = x[2] = (gw_real)NAN;
             return;
         }
-        dinv[j] = GW_R(1.0) / gw_sqrt(d);
-        for (i = j + 1; i < ng; ++i) {
-            gw_real t = G[i * GWI_NG_MAX + j];
-            for (k = 0; k < j; ++k) t -= G[i * GWI_NG_MAX + k] * G[j * GWI_NG_MAX + k];
-            G[i * GWI_NG_MAX + j] = t * dinv[j];
+        inv = GW_R(1.0) / det;
+        x[0] = (c00 * z[0] + c01 * z[1] + c02 * z[2]) * inv;
+        x[1] = (c01 * z[0] + c11 * z[1] + c12 * z[2]) * inv;
+        x[2] = (c02 * z[0] + c12 * z[1] + c22 * z[2]) * inv;
+    } else if (n == 2) {
+        const gw_real s00 = S[0], s01 = S[3], s11 = S[4];
+        const gw_real det = s00 * s11 - s01 * s01;
+        gw_real inv;
+        if (!(s00 > GW_R(0.0)) || !(det > GW_R(0.0))) {
+            x[0] = x[1] = (gw_real)NAN;
+            return;
         }
+        inv = GW_R(1.0) / det;
+        x[0] = (s11 * z[0] - s01 * z[1]) * inv;
+        x[1] = (s00 * z[1] - s01 * z[0]) * inv;
+    } else if (n == 1) {
+        x[0] = S[0] > GW_R(0.0) ? z[0] / S[0] : (gw_real)NAN;
     }
-    for (i = 0; i < ng; ++i) {
-        gw_real t = r[i];
-        for (k = 0; k < i; ++k) t -= G[i * GWI_NG_MAX + k] * r[k];
-        r[i] = t * dinv[i];
+}
+
+/* The accelerations (physics.md section 9) from the hull rows r[0..na)
+ * and the unit rows r[na + u] = I_eps (p_u . w_h' + eps_u''), in place.
+ * Each gimbal row is solved directly, eps'' = r_u / I_eps - p_u . a_rot,
+ * so the units' I_eps p p^T cancels from the hull's rotational block S
+ * (srr0 + the FULL units' terms); the constant translational block is
+ * folded in at creation: S a_rot = r_rot - sum_u p_u r_u - kk^T r_t, then
+ * a_t = tinv r_t - kk a_rot. */
+GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw_real *restrict r)
+{
+    const size_t nt = s->nt, nr = s->nrot, na = s->na, nu = s->nu;
+    gw_real z[3], ar[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)}, rt[3];
+    size_t i, j, u;
+    for (i = 0; i < nr; ++i)
+        for (j = 0; j < i; ++j) S[3 * j + i] = S[3 * i + j];
+    for (u = 0; u < nu; ++u) {
+        const gw_real *R = s->unit[u].R, ru = r[na + u];
+        for (i = 0; i < nr; ++i) r[nt + i] -= R[3 * s->rot[nt + i]] * ru;
     }
-    for (i = ng; i-- > 0;) {
-        gw_real t = r[i];
-        for (k = i + 1; k < ng; ++k) t -= G[k * GWI_NG_MAX + i] * r[k];
-        r[i] = t * dinv[i];
+    for (i = 0; i < nr; ++i) {
+        gw_real acc = r[nt + i];
+        for (j = 0; j < nt; ++j) acc -= s->kk[3 * j + i] * r[j];
+        z[i] = acc;
+    }
+    solve_sym3(S, z, ar, nr);
+    for (j = 0; j < nt; ++j) rt[j] = r[j];
+    for (j = 0; j < nt; ++j) {
+        gw_real acc = GW_R(0.0);
+        for (i = 0; i < nt; ++i) acc += s->tinv[3 * j + i] * rt[i];
+        for (i = 0; i < nr; ++i) acc -= s->kk[3 * j + i] * ar[i];
+        r[j] = acc;
+    }
+    for (i = 0; i < nr; ++i) r[nt + i] = ar[i];
+    for (u = 0; u < nu; ++u) {
+        const gwi_unit *un = &s->unit[u];
+        gw_real acc = r[na + u] * un->inv_ie;
+        for (i = 0; i < nr; ++i) acc -= un->R[3 * s->rot[nt + i]] * ar[i];
+        r[na + u] = acc;
     }
 }
 
@@ -682,9 +723,9 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
                 const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
                 gwi_uaux *restrict ua, unsigned *restrict sat)
 {
-    const size_t na = s->na, nu = s->nu, ng = na + nu;
+    const size_t na = s->na, nu = s->nu, nt = s->nt;
     const gw_real *x = y + s->ox, *v = y + s->ov;
-    gw_real G[GWI_NG_MAX * GWI_NG_MAX], r[GWI_NG_MAX];
+    gw_real S[9], r[GWI_NG_MAX];
     gw_real wh[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)};
     gw_real mu[6], F;
     gwi_ustage us[GW_MAX_UNITS];
@@ -696,14 +737,14 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
         if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
     rad_rhs(s, y + s->oz, v, dy + s->oz, mu);
 
-    /* hull: generalised mass (lower triangle) and forces */
+    /* hull: the rotational block of the mass matrix (lower triangle) and forces */
+    for (i = 0; i < 9; ++i) S[i] = s->srr0[i];
     for (i = 0; i < na; ++i) {
         gw_real bvv = GW_R(0.0), cx = GW_R(0.0), cax = GW_R(0.0);
-        for (j = 0; j <= i; ++j) G[i * GWI_NG_MAX + j] = s->g0[i * na + j];
         for (j = 0; j < na; ++j) {
             bvv += s->bv[i * na + j] * v[j];
             cx += s->cr[i * na + j] * x[j];
-            cax += s->ca[i * na + j] * x[j];
+            cax += GW_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i]) * x[j];
         }
         F = f[i] + s->fext[s->act[i]] - mu[i] - bvv - cx;
         if (s->bq[i] != GW_R(0.0)) {
@@ -720,10 +761,11 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
         p_rest += cax * v[i];
     }
 
-    for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, wh, G, r, &us[u], sat);
+    for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, wh, S, r, &us[u], sat);
+    (void)nt;
 
-    /* one Cholesky solve of the generalised mass matrix */
-    solve_g(G, r, ng);
+    /* the accelerations: gimbal rows direct, one division for the hull */
+    solve_acc(s, S, r);
 
     for (i = 0; i < na; ++i) {
         dy[s->ox + i] = v[i];
@@ -756,29 +798,15 @@ static void trig_exact(const gw_body_sim *s, const gw_real *y, gw_real *trig)
     }
 }
 
-/* sin, cos of e0 + d from those of e0 (angle addition; sin d and cos d by
- * their Taylor series to d^11 / d^12, truncation below 1e-16 for |d| <= 0.3);
- * libm beyond. One libm pair per unit and step instead of four. */
+/* sin, cos of each unit's precession at a stage from those at the step
+ * start (the engine's angle addition, as gw_sim). */
 GWI_INLINE void trig_near(const gw_body_sim *restrict s, const gw_real *restrict y0,
                           const gw_real *restrict y, const gw_real *restrict t0, gw_real *restrict t)
 {
     size_t u;
     for (u = 0; u < s->nu; ++u) {
-        const gw_real e = y[s->oe + 2 * u], d = e - y0[s->oe + 2 * u];
-        if (gw_fabs(d) <= GW_R(0.3)) {
-            const gw_real q = d * d;
-            const gw_real sd = d * (GW_R(1.0) - q / GW_R(6.0) * (GW_R(1.0) - q / GW_R(20.0) *
-                               (GW_R(1.0) - q / GW_R(42.0) * (GW_R(1.0) - q / GW_R(72.0) *
-                               (GW_R(1.0) - q / GW_R(110.0))))));
-            const gw_real cd = GW_R(1.0) - q / GW_R(2.0) * (GW_R(1.0) - q / GW_R(12.0) *
-                               (GW_R(1.0) - q / GW_R(30.0) * (GW_R(1.0) - q / GW_R(56.0) *
-                               (GW_R(1.0) - q / GW_R(90.0) * (GW_R(1.0) - q / GW_R(132.0))))));
-            t[2 * u] = t0[2 * u] * cd + t0[2 * u + 1] * sd;
-            t[2 * u + 1] = t0[2 * u + 1] * cd - t0[2 * u] * sd;
-        } else {
-            t[2 * u] = gw_sin(e);
-            t[2 * u + 1] = gw_cos(e);
-        }
+        const gw_real e = y[s->oe + 2 * u];
+        gwi_sincos_near(t0[2 * u], t0[2 * u + 1], e, e - y0[s->oe + 2 * u], &t[2 * u], &t[2 * u + 1]);
     }
 }
 
@@ -794,7 +822,7 @@ static gw_real mech_energy(const gw_body_sim *s, const gw_real *y)
         gw_real mv = GW_R(0.0), cx = GW_R(0.0);
         for (j = 0; j < na; ++j) {
             mv += s->g0[i * na + j] * v[j];
-            cx += (s->cr[i * na + j] - s->ca[i * na + j]) * x[j];
+            cx += (s->cr[i * na + j] - GW_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i])) * x[j];
         }
         E += GW_R(0.5) * (v[i] * mv + x[i] * cx);
         if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
@@ -947,6 +975,66 @@ static void setup_g0(gw_body_sim *s)
     }
 }
 
+/* The solve's constants (solve_acc): with g0 minus the REDUCED/LINEAR
+ * units' I_eps p p^T (FULL units add their inertia at each stage, without
+ * it), tinv = M_tt^-1 (Gauss-Jordan of an SPD block of at most 3 x 3),
+ * kk = tinv M_tr, srr0 = M_rr - M_rt kk. */
+static void setup_solve(gw_body_sim *s)
+{
+    const size_t na = s->na;
+    gw_real m[36], a[9], inv[9];
+    size_t i, j, k, u, nt = 0;
+    for (i = 0; i < na; ++i)
+        if (s->rot[i] < 0) nt++;
+    s->nt = nt;
+    s->nrot = na - nt;
+    memcpy(m, s->g0, na * na * sizeof(gw_real));
+    for (u = 0; u < s->nu; ++u) {
+        const gwi_unit *un = &s->unit[u];
+        if (un->model == GW_GYRO_FULL) continue;
+        for (i = nt; i < na; ++i)
+            for (j = nt; j < na; ++j)
+                m[i * na + j] -= un->ie * un->R[3 * s->rot[i]] * un->R[3 * s->rot[j]];
+    }
+    for (i = 0; i < nt; ++i)
+        for (j = 0; j < nt; ++j) {
+            a[3 * i + j] = m[i * na + j];
+            inv[3 * i + j] = i == j ? GW_R(1.0) : GW_R(0.0);
+        }
+    for (k = 0; k < nt; ++k) { /* no pivoting: M_tt is positive definite */
+        const gw_real d = GW_R(1.0) / a[3 * k + k];
+        for (j = 0; j < nt; ++j) {
+            a[3 * k + j] *= d;
+            inv[3 * k + j] *= d;
+        }
+        for (i = 0; i < nt; ++i) {
+            const gw_real f = a[3 * i + k];
+            if (i == k) continue;
+            for (j = 0; j < nt; ++j) {
+                a[3 * i + j] -= f * a[3 * k + j];
+                inv[3 * i + j] -= f * inv[3 * k + j];
+            }
+        }
+    }
+    memset(s->tinv, 0, sizeof s->tinv);
+    memset(s->kk, 0, sizeof s->kk);
+    memset(s->srr0, 0, sizeof s->srr0);
+    for (i = 0; i < nt; ++i)
+        for (j = 0; j < nt; ++j) s->tinv[3 * i + j] = inv[3 * i + j];
+    for (i = 0; i < nt; ++i)
+        for (j = 0; j < s->nrot; ++j) {
+            gw_real acc = GW_R(0.0);
+            for (k = 0; k < nt; ++k) acc += inv[3 * i + k] * m[k * na + nt + j];
+            s->kk[3 * i + j] = acc;
+        }
+    for (i = 0; i < s->nrot; ++i)
+        for (j = 0; j < s->nrot; ++j) {
+            gw_real acc = m[(nt + i) * na + nt + j];
+            for (k = 0; k < nt; ++k) acc -= m[(nt + i) * na + k] * s->kk[3 * k + j];
+            s->srr0[3 * i + j] = acc;
+        }
+}
+
 static void setup_radiation(gw_body_sim *s, const gw_radiation_mimo *r)
 {
     const size_t n = s->nrad, na = s->na;
@@ -1048,7 +1136,7 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
             s->g0[i * na + j] = GW_R(0.5) * (mij + mji);
             s->bv[i * na + j] = body->damping[6 * a + b];
             s->cr[i * na + j] = cij;
-            s->ca[i * na + j] = GW_R(0.5) * (cij - cji);
+            (void)cji;
         }
         s->inv_md[i] = GW_R(1.0) / (body->mass[7 * s->act[i]] + body->a_inf[7 * s->act[i]]);
     }
@@ -1057,6 +1145,7 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
         if (s->unit[u].spin_state) s->unit[u].ir = nfree++;
     }
     setup_g0(s);
+    setup_solve(s);
     setup_radiation(s, body->radiation);
     for (k = 0; k < s->nwave; ++k) {
         gwi_wcomp *w = &s->wave[k];

@@ -168,7 +168,7 @@ static const struct {
     unsigned short off, len;
 } gwi_body_fp[] = {GWI_BFP(mask), GWI_BFP(na), GWI_BFP(nu), GWI_BFP(nfree), GWI_BFP(nrad),
                    GWI_BFP(npairs), GWI_BFP(nwave), GWI_BFP(ny), GWI_BFP(nhead), GWI_BFP(modal),
-                   GWI_BFP(act), GWI_BFP(dt), GWI_BFP(g0), GWI_BFP(bv), GWI_BFP(cr), GWI_BFP(ca)};
+                   GWI_BFP(act), GWI_BFP(dt), GWI_BFP(g0), GWI_BFP(bv), GWI_BFP(cr)};
 #undef GWI_BFP
 
 /* Fingerprint of the creation constants: the object's (the table above)

@@ -110,6 +110,37 @@ GWI_INLINE size_t gwi_drag_substeps(gw_real bq, gw_real v, gw_real h, gw_real in
     return gwi_ceil_sub(GW_R(2.0) * bq * gw_fabs(v) * h * inv_m / GWI_DAMP_H);
 }
 
+/* ---- stage trigonometry ---------------------------------------------------- */
+
+/* sin and cos of e = e0 + d from those of e0 (s0, c0): angle addition with
+ * Taylor polynomials of d to d^11 / d^12 (constant coefficients: no
+ * division; truncation < 1e-16 for |d| <= 0.3); libm otherwise. One libm
+ * pair per gimbal and step instead of four. */
+GWI_INLINE void gwi_sincos_near(gw_real s0, gw_real c0, gw_real e, gw_real d, gw_real *sn, gw_real *cs)
+{
+    if (gw_fabs(d) <= GW_R(0.3)) {
+        const gw_real d2 = d * d;
+        const gw_real sd =
+            d * (GW_R(1.0) +
+                 d2 * (GW_R(-1.0) / GW_R(6.0) +
+                       d2 * (GW_R(1.0) / GW_R(120.0) +
+                             d2 * (GW_R(-1.0) / GW_R(5040.0) +
+                                   d2 * (GW_R(1.0) / GW_R(362880.0) + d2 * (GW_R(-1.0) / GW_R(39916800.0)))))));
+        const gw_real cd =
+            GW_R(1.0) +
+            d2 * (GW_R(-0.5) +
+                  d2 * (GW_R(1.0) / GW_R(24.0) +
+                        d2 * (GW_R(-1.0) / GW_R(720.0) +
+                              d2 * (GW_R(1.0) / GW_R(40320.0) +
+                                    d2 * (GW_R(-1.0) / GW_R(3628800.0) + d2 * (GW_R(1.0) / GW_R(479001600.0)))))));
+        *sn = s0 * cd + c0 * sd;
+        *cs = c0 * cd - s0 * sd;
+    } else {
+        *sn = gw_sin(e);
+        *cs = gw_cos(e);
+    }
+}
+
 /* ---- end stop, losses --------------------------------------------------- */
 
 /* Hunt-Crossley stop beyond |e| = limit: torque *ts on the precession axis

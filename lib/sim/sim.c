@@ -103,33 +103,6 @@ _Static_assert(GWI_ALIGN_UP(sizeof(gw_sim)) <= GW_SIM_WORKSPACE_BYTES(0), "GW_SI
 /* ------------------------------------------------------------------ */
 /* right-hand side                                                       */
 
-/* sin and cos of e = e0 + d from those of e0: angle addition with Taylor
- * polynomials of d (truncation < 1e-16 for |d| <= 0.3); libm otherwise. */
-GWI_INLINE void sincos_near(gw_real s0, gw_real c0, gw_real e, gw_real d, gw_real *sn, gw_real *cs)
-{
-    if (gw_fabs(d) <= GW_R(0.3)) {
-        const gw_real d2 = d * d;
-        const gw_real sd =
-            d * (GW_R(1.0) +
-                 d2 * (GW_R(-1.0) / GW_R(6.0) +
-                       d2 * (GW_R(1.0) / GW_R(120.0) +
-                             d2 * (GW_R(-1.0) / GW_R(5040.0) +
-                                   d2 * (GW_R(1.0) / GW_R(362880.0) + d2 * (GW_R(-1.0) / GW_R(39916800.0)))))));
-        const gw_real cd =
-            GW_R(1.0) +
-            d2 * (GW_R(-0.5) +
-                  d2 * (GW_R(1.0) / GW_R(24.0) +
-                        d2 * (GW_R(-1.0) / GW_R(720.0) +
-                              d2 * (GW_R(1.0) / GW_R(40320.0) +
-                                    d2 * (GW_R(-1.0) / GW_R(3628800.0) + d2 * (GW_R(1.0) / GW_R(479001600.0)))))));
-        *sn = s0 * cd + c0 * sd;
-        *cs = c0 * cd - s0 * sd;
-    } else {
-        *sn = gw_sin(e);
-        *cs = gw_cos(e);
-    }
-}
-
 /* Radiation x' = A x + B v (modal blocks or dense); returns mu = C x. */
 GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, gw_real v, gw_real *restrict dx)
 {
@@ -660,15 +633,15 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
     rhs(s, y, tau0, s0, c0, k1, NULL, &sat[0]);
     GWI_AXPY(yt, hh, k1);
     near |= near_stop(s, yt, h);
-    if (trig) sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
+    if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau1, sn, cs, k2, NULL, &sat[1]);
     GWI_AXPY(yt, hh, k2);
     near |= near_stop(s, yt, h);
-    if (trig) sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
+    if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau1, sn, cs, k3, NULL, &sat[2]);
     GWI_AXPY(yt, h, k3);
     near |= near_stop(s, yt, h);
-    if (trig) sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
+    if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau2, sn, cs, k4, NULL, &sat[3]);
 #undef GWI_AXPY
     for (i = 0; i < Y_X; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
