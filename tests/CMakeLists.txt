@@ -87,3 +87,15 @@ endif()
 if(TEST test_design_mpi)
   set_tests_properties(test_design_mpi PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# The firmware option GW_NO_ENERGY_AUDIT (docs/embedding.md): the runtime
+# sources compiled without the pitch-only simulator's energy integrals.
+add_executable(test_sim_noaudit noaudit/test_sim_noaudit.c ${GW_RUNTIME_SOURCES})
+target_compile_definitions(test_sim_noaudit PRIVATE GW_NO_ENERGY_AUDIT GW_BUILDING_LIBRARY GW_BUILDING_RUNTIME)
+target_include_directories(test_sim_noaudit PRIVATE "${CMAKE_SOURCE_DIR}/include" "${CMAKE_SOURCE_DIR}/lib")
+target_compile_options(test_sim_noaudit PRIVATE ${GW_WARNINGS})
+target_link_libraries(test_sim_noaudit PRIVATE gw_test_support PkgConfig::CMOCKA m)
+target_link_options(test_sim_noaudit PRIVATE
+  "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")
+add_test(NAME test_sim_noaudit COMMAND test_sim_noaudit)
+set_tests_properties(test_sim_noaudit PROPERTIES LABELS "sim" TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -60,10 +60,10 @@ for prec in double float; do
   # Budgets per part a firmware links (gc-sections drops the others): the
   # pitch-only simulator path (common cummins gyro pto wave sim, sim_io
   # included) 16 KiB; the PTO controller (lib/control) 4 KiB; the six-DOF
-  # body (lib/body) 16 KiB (12 KiB before its units got the controller hook
+  # body (lib/body) 17 KiB (12 KiB before its units got the controller hook
   # of issue 12: +0.4 KiB; 13 KiB before issue 26 gave each unit losses,
-  # power, a commanded torque, an end-stop setter, statistics and drag:
-  # +2.5 KiB). docs/embedding.md lists the figures.
+  # power, a commanded torque, an end-stop setter, statistics and drag,
+  # +2.5 KiB, and the gimbal-row solve, +1 KiB). docs/embedding.md lists the figures.
   btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
   ctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
   ptext=$((text - btext - ctext))
@@ -76,8 +76,8 @@ for prec in double float; do
     echo "check-runtime-cross: the float controller is $ctext B of flash, over its 4 KiB budget" >&2
     status=1
   fi
-  if [ "$prec" = float ] && [ "$btext" -gt 16384 ]; then
-    echo "check-runtime-cross: the float six-DOF body module is $btext B of flash, over its 16 KiB budget" >&2
+  if [ "$prec" = float ] && [ "$btext" -gt 17408 ]; then
+    echo "check-runtime-cross: the float six-DOF body module is $btext B of flash, over its 17 KiB budget" >&2
     status=1
   fi
   "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_main.c" \
@@ -89,4 +89,19 @@ for prec in double float; do
   "$SIZE" "$dir/fw_body.elf" | tail -1 | awk -v p="$prec" \
       '{print "  six-DOF firmware (" p ", 3 DOF, twin units, 8 states; newlib nano, gc-sections): text " $1 " B, data " $2 " B, bss " $3 " B"}'
 done
+# The firmware option GW_NO_ENERGY_AUDIT (docs/embedding.md): the float
+# pitch-only simulator path and the controller without the energy integrals.
+dir="$out/float-noaudit"
+rm -rf "$dir"; mkdir -p "$dir"
+nobjs=()
+for m in common cummins gyro pto wave engine sim control; do
+  for s in "$here"/lib/$m/*.c; do
+    o="$dir/${m}_$(basename "${s%.c}").o"
+    "$CC" "${FLAGS[@]}" -DGW_USE_FLOAT -DGW_NO_ENERGY_AUDIT -c "$s" -o "$o"
+    nobjs+=("$o")
+  done
+done
+ntext=$("$SIZE" -t "${nobjs[@]}" | tail -1 | awk '{print $1}')
+nctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
+echo "  flash without the energy audit (float, -Os, GW_NO_ENERGY_AUDIT): $((ntext - nctext)) B pitch-only simulator + $nctext B controller = $ntext B"
 exit $status

@@ -21,6 +21,20 @@
 
 #define GWI_SIM_MAGIC 0x67775331u /* "gwS1" */
 
+/* Energy integrals, offset from Y_EN. The fixed head y[0 .. Y_X) has a
+ * compile-time length, so the RK4 loops over it are unrolled. */
+enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_FRIC, W_GEN, W_MEL, W_DRAG, W_COUNT };
+/* W_FRIC: bearing friction loss (also inside W_LOSS); W_GEN: generator
+ * electrical energy; W_MEL: spin-motor electrical energy; W_DRAG: the
+ * quadratic drag's loss (a term of its own). Firmware built with
+ * GW_NO_ENERGY_AUDIT carries none of them (docs/embedding.md): the state is
+ * the mechanics and the radiation only. */
+#ifdef GW_NO_ENERGY_AUDIT
+#  define GWI_NW 0
+#else
+#  define GWI_NW W_COUNT
+#endif
+
 /* State vector layout. */
 enum {
     Y_D = 0,   /* pitch delta [rad] */
@@ -29,16 +43,10 @@ enum {
     Y_ED = 3,  /* precession rate [rad/s] */
     Y_W = 4,   /* spin rate phi' relative to the gimbal, as the deviation from its initial
                   value (omega_held) [rad/s]: a small state rounds finely in float */
-    Y_EN = 5,  /* the energy integrals (W_COUNT of them) */
-    Y_X = 15   /* radiation states (order of them) */
+    Y_EN = 5,  /* the energy integrals (GWI_NW of them) */
+    Y_X = 5 + GWI_NW /* radiation states (order of them) */
 };
-/* Energy integrals, offset from Y_EN. The fixed head y[0 .. Y_X) has a
- * compile-time length, so the RK4 loops over it are unrolled. */
-enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_FRIC, W_GEN, W_MEL, W_DRAG, W_COUNT };
-/* W_FRIC: bearing friction loss (also inside W_LOSS); W_GEN: generator
- * electrical energy; W_MEL: spin-motor electrical energy; W_DRAG: the
- * quadratic drag's loss (a term of its own). */
-_Static_assert(Y_EN + W_COUNT == Y_X, "state layout");
+_Static_assert(Y_EN + GWI_NW == Y_X, "state layout");
 #define GWI_NY_MAX (Y_X + GW_MAX_RAD_ORDER)
 
 /* The substep constants (GWI_STOP_*, GWI_DAMP_H, GWI_SAT_SUB) are the engine's (engine/engine.h). */
@@ -137,7 +145,9 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
 {
     const gw_real *x = y + Y_X;
     gw_real *dx = dy + Y_X;
+#ifndef GW_NO_ENERGY_AUDIT
     gw_real *dw = dy + Y_EN;
+#endif
     const gw_real d = y[Y_D], v = y[Y_DD], e = y[Y_E], ed = y[Y_ED];
     gw_real mu, hull_f, vdot, eacc = GW_R(0.0), wdot = GW_R(0.0);
     gw_real T = GW_R(0.0), ts = GW_R(0.0), diss = GW_R(0.0), tm = GW_R(0.0), pmot = GW_R(0.0);
@@ -220,6 +230,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dy[Y_E] = ed;
     dy[Y_ED] = eacc;
     dy[Y_W] = wdot;
+#ifndef GW_NO_ENERGY_AUDIT
     dw[W_EXC] = tau * v;
     dw[W_PTO] = -T * ed;
     dw[W_RAD] = mu * v;
@@ -232,6 +243,14 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dw[W_GEN] = pel;
     dw[W_MEL] = mel;
     dw[W_DRAG] = pdrag;
+#else
+    (void)pel;
+    (void)mel;
+    (void)pfric;
+    (void)pdrag;
+    (void)pmot;
+    (void)diss;
+#endif
     if (aux) {
         aux->mu = mu;
         aux->hull_force = hull_f;
@@ -248,6 +267,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
 
 /* Kinetic + potential energy of the state (PTO spring excluded: its energy
  * is in the PTO's shaft energy; end-stop spring included). */
+#ifndef GW_NO_ENERGY_AUDIT
 static gw_real mech_energy(const gw_sim *s, const gw_real *y)
 {
     const gw_real d = y[Y_D], v = y[Y_DD], e = y[Y_E], ed = y[Y_ED];
@@ -272,6 +292,7 @@ static gw_real mech_energy(const gw_sim *s, const gw_real *y)
     }
     return E;
 }
+#endif /* GW_NO_ENERGY_AUDIT */
 
 /* Excitation at the current step time: the phasors are at s->step_count. */
 static gw_real moment_now(const gw_sim *s)
@@ -801,7 +822,11 @@ gw_status gw_sim_get_endstop(const gw_sim *s, gw_real *stiffness, gw_real *dampi
     if (stiffness) *stiffness = s->stop_k;
     if (damping) *damping = s->stop_beta;
     if (torque) *torque = aux.stop_torque;
+#ifndef GW_NO_ENERGY_AUDIT
     if (loss) *loss = s->y[Y_EN + W_STOP];
+#else
+    if (loss) *loss = GW_R(0.0); /* no energy audit in this build */
+#endif
     return GW_OK;
 }
 
@@ -844,6 +869,11 @@ gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out)
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+#ifdef GW_NO_ENERGY_AUDIT
+    (void)w;
+    (void)o;
+    return GW_EUNSUP; /* firmware build without the energy audit */
+#else
     w = s->y + Y_EN;
     memset(&o, 0, sizeof o);
     o.excitation_work = w[W_EXC];
@@ -854,6 +884,7 @@ gw_status gw_sim_get_energy(const gw_sim *s, gw_sim_energy *out)
     o.mechanical_energy = mech_energy(s, s->y);
     o.drag_loss = w[W_DRAG];
     return gwi_struct_out(out, &o, sizeof o);
+#endif
 }
 
 gw_status gw_sim_reset(gw_sim *s)
@@ -946,6 +977,14 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
+#ifdef GW_NO_ENERGY_AUDIT
+    (void)aux;
+    (void)dy;
+    (void)w;
+    (void)o;
+    (void)sat;
+    return GW_EUNSUP; /* firmware build without the energy audit */
+#else
     memset(&aux, 0, sizeof aux);
     memset(dy, 0, sizeof dy);
     rhs(s, s->y, moment_now(s), gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]),
@@ -967,6 +1006,7 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
     o.friction_loss = w[W_FRIC];
     o.net_electrical_energy = w[W_GEN] - w[W_MEL];
     return gwi_struct_out(out, &o, sizeof o);
+#endif
 }
 
 /* ------------------------------------------------------------------ */
