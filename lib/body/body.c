@@ -67,7 +67,7 @@ typedef struct gwi_unit {
     gwi_loss loss;
     /* law source (controller glue): when attached, *eff is the law in effect
      * (evaluated at every RK4 stage) instead of `law`; never saved */
-    gwi_body_law_fn law_fn;
+    gwi_law_fn law_fn;
     void *law_user;
     const gw_pto_law *eff;
     int restart;
@@ -723,7 +723,7 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
                 const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
                 gwi_uaux *restrict ua, unsigned *restrict sat)
 {
-    const size_t na = s->na, nu = s->nu, nt = s->nt;
+    const size_t na = s->na, nu = s->nu;
     const gw_real *x = y + s->ox, *v = y + s->ov;
     gw_real S[9], r[GWI_NG_MAX];
     gw_real wh[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)};
@@ -762,7 +762,6 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
     }
 
     for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, wh, S, r, &us[u], sat);
-    (void)nt;
 
     /* the accelerations: gimbal rows direct, one division for the hull */
     solve_acc(s, S, r);
@@ -1316,7 +1315,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             /* a law source sets the unit's law once per step from the state at its start */
             gwi_unit *un = &s->unit[k];
             gw_real w = GW_R(0.0);
-            gwi_body_sample x;
+            gwi_law_sample x;
             gw_status cst;
             if (!un->law_fn) continue;
             for (i = 0; i < na; ++i)
@@ -1487,7 +1486,7 @@ gw_status gw_body_sim_reset(gw_body_sim *s)
     return GW_OK;
 }
 
-gw_status gwi_body_set_law_source(gw_body_sim *s, size_t u, gwi_body_law_fn fn, void *user,
+gw_status gwi_body_set_law_source(gw_body_sim *s, size_t u, gwi_law_fn fn, void *user,
                                   const gw_pto_law *initial)
 {
     gw_status lv = live(s);

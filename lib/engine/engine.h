@@ -220,6 +220,22 @@ GWI_INLINE void gwi_rotate(gw_real *c, gw_real *s, gw_real rc, gw_real rs)
     *s = s0 * rc + c0 * rs;
 }
 
+/* ---- PTO law sources (the controller glue) --------------------------------- */
+
+/* What a law source sees at the start of each step, in both simulators:
+ * time, the gimbal's precession and rate, and the hull angular velocity on
+ * the gimbal's q axis (the pitch rate for the pitch model or an identity
+ * mount). */
+typedef struct gwi_law_sample {
+    gw_real t, pitch_rate, precession, precession_rate;
+    int restart; /* 1 on the first step after a reset */
+} gwi_law_sample;
+
+/* A law source (lib/control/control_glue.c): sets *law to the law for the
+ * step about to be taken (the pointed law stays unchanged until the next
+ * call); a status other than GW_OK stops the step with that status. */
+typedef gw_status (*gwi_law_fn)(void *user, const gwi_law_sample *x, const gw_pto_law **law);
+
 /* ---- statistics ----------------------------------------------------------- */
 
 /* Why a step was substepped (the rule that set its substep count). */

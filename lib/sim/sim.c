@@ -86,7 +86,7 @@ struct gw_sim {
      * (gw_sim_set_pto / gw_sim_set_pto_law); a law source (the controller
      * glue, lib/control/control_sim.c) may replace the law at each step */
     gw_pto_law law, told;
-    gwi_sim_law_fn law_fn;
+    gwi_law_fn law_fn;
     void *law_user;
     int restart; /* reset since the law source last ran */
     /* losses (the engine's loss model), quadratic hull drag */
@@ -243,13 +243,8 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dw[W_GEN] = pel;
     dw[W_MEL] = mel;
     dw[W_DRAG] = pdrag;
-#else
-    (void)pel;
-    (void)mel;
-    (void)pfric;
-    (void)pdrag;
-    (void)pmot;
-    (void)diss;
+#else /* the audit's terms are not needed */
+    (void)pel, (void)mel, (void)pfric, (void)pdrag, (void)pmot, (void)diss;
 #endif
     if (aux) {
         aux->mu = mu;
@@ -704,9 +699,11 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         gwi_step_kind ev;
         if (s->law_fn) {
             /* the law source sets the law once per step from the state at its start */
-            const gwi_sim_sample x = {t, s->y[Y_DD], s->y[Y_E], s->y[Y_ED], s->restart};
-            gw_status cst = s->law_fn(s->law_user, &x, &s->law);
+            const gwi_law_sample x = {t, s->y[Y_DD], s->y[Y_E], s->y[Y_ED], s->restart};
+            const gw_pto_law *lp = &s->law;
+            gw_status cst = s->law_fn(s->law_user, &x, &lp);
             if (cst != GW_OK) return cst;
+            s->law = *lp;
             s->restart = 0;
         }
         for (i = 0; i < s->nwave; ++i) {
@@ -904,7 +901,7 @@ gw_status gw_sim_reset(gw_sim *s)
 /* ------------------------------------------------------------------ */
 /* controller, losses and electrical power                               */
 
-gw_status gwi_sim_set_law_source(gw_sim *s, gwi_sim_law_fn fn, void *user, const gw_pto_law *initial)
+gw_status gwi_sim_set_law_source(gw_sim *s, gwi_law_fn fn, void *user, const gw_pto_law *initial)
 {
     gw_status st = gwi_sim_live(s);
     if (st != GW_OK) return st;

@@ -10,6 +10,8 @@
 
 #include <gyrowec/sim.h>
 
+#include "engine/engine.h"
+
 /** Test flag: REDUCED model with cos(eps) on the hull side only (the gimbal
  *  gets -H delta' without cos eps, as with the paper's Eq. 21 on one side).
  *  Not power conserving: it creates H eps' delta' (cos eps - 1) > 0. */
@@ -23,20 +25,10 @@
  *  simulator: zeroed, freed, or a block copied with memcpy). */
 gw_status gwi_sim_live(const gw_sim *s);
 
-/** What a law source sees at the start of each step. */
-typedef struct gwi_sim_sample {
-    gw_real t, pitch_rate, precession, precession_rate;
-    int restart; /* 1 on the first step after gw_sim_reset() */
-} gwi_sim_sample;
-
-/** A law source (the controller glue): sets *law for the step about to be
- *  taken; a status other than GW_OK stops gw_sim_step with that status. */
-typedef gw_status (*gwi_sim_law_fn)(void *user, const gwi_sim_sample *x, gw_pto_law *law);
-
 /** Attach (fn non-NULL, law in effect = *initial until the next step) or
  *  detach (fn NULL: back to the told law) a law source. GW_EINVAL,
  *  GW_ESTATE (not live, or no gyro). The simulator knows nothing else of it. */
-gw_status gwi_sim_set_law_source(gw_sim *s, gwi_sim_law_fn fn, void *user, const gw_pto_law *initial);
+gw_status gwi_sim_set_law_source(gw_sim *s, gwi_law_fn fn, void *user, const gw_pto_law *initial);
 
 /** Sets test flags (0 = normal physics) on a REDUCED simulator (no effect
  *  on the others). Returns GW_EINVAL for s NULL, GW_ESTATE if not live. */
