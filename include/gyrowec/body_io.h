@@ -103,8 +103,9 @@ GW_API gw_status gw_body_sim_sample(const gw_body_sim *s, unsigned long mask, gw
 GW_API gw_status gw_body_sim_run(gw_body_sim *s, size_t nsteps, size_t every, unsigned long mask,
                                  gw_real *data, size_t capacity, size_t *rows);
 
-/** Version of the gw_body_sim_save_state() format (in its header). */
-#define GW_BODY_STATE_VERSION 1u
+/** Version of the gw_body_sim_save_state() format (in its header); 2 since
+ *  v0.3 (statistics, drag, per-unit inputs and integrals in the payload). */
+#define GW_BODY_STATE_VERSION 2u
 
 /**
  * @brief Bytes gw_body_sim_save_state() writes for this simulator (the same

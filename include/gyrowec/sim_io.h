@@ -108,8 +108,9 @@ GW_API gw_status gw_sim_run(gw_sim *s, size_t nsteps, size_t every, unsigned lon
 
 /* ---- state save / restore ---------------------------------------------- */
 
-/** Version of the gw_sim_save_state() format (in its header). */
-#define GW_SIM_STATE_VERSION 1u
+/** Version of the gw_sim_save_state() format (in its header); 2 since v0.3
+ *  (statistics, drag, the loss model and the drag integral in the payload). */
+#define GW_SIM_STATE_VERSION 2u
 
 /**
  * @brief Bytes gw_sim_save_state() writes for this simulator (the same for
