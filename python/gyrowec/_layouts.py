@@ -158,7 +158,7 @@ def build(max_rad_order, real=C.c_double):
 
 
 BODY_ENERGY_FIELDS = ("excitation_work", "external_work", "pto_energy", "radiated_energy", "damping_loss",
-                      "restoring_work", "motor_work", "endstop_loss", "friction_loss", "mechanical_energy")
+                      "restoring_work", "motor_work", "endstop_loss", "friction_loss", "mechanical_energy", "drag_loss")
 SIM_POWER_FIELDS = ("pto_power", "generator_power", "motor_power", "motor_electrical_power", "friction_torque",
                     "friction_power", "net_electrical_power", "pto_energy", "generator_energy", "motor_work",
                     "motor_electrical_energy", "friction_loss", "net_electrical_energy")
