@@ -985,6 +985,7 @@ static void setup_solve(gw_body_sim *s)
     size_t i, j, k, u, nt = 0;
     for (i = 0; i < na; ++i)
         if (s->rot[i] < 0) nt++;
+    if (nt > 3) nt = 3; /* no-op: surge, sway and heave are the only translations (tells -O3 the bound) */
     s->nt = nt;
     s->nrot = na - nt;
     memcpy(m, s->g0, na * na * sizeof(gw_real));

@@ -211,7 +211,7 @@ static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole
         S[rr + c * big_rows] = sc * relax[c];
     rhs[rr] = sc * (double)npts;
     /* equilibrate and solve (QR, dgels) */
-    double cs[GW_MAX_RAD_ORDER + 1], x[GW_MAX_RAD_ORDER + 1];
+    double cs[GW_MAX_RAD_ORDER + 1], x[GW_MAX_RAD_ORDER + 1] = {0};
     memcpy(S2, S, sizeof(double) * big_rows * ns);
     for (size_t c = 0; c < ns; ++c) {
         double s = 0.0;
