@@ -763,7 +763,8 @@ class Simulator:
     [(amplitude N m, omega rad/s, phase rad), ...] (M = sum a cos(w t + p))
     or None (then only set_moment() drives the hull); dt [s]; the initial
     state pitch0, pitch_rate0, precession0, precession_rate0; losses: dict
-    of gw_sim_loss_params fields or None.
+    of gw_sim_loss_params fields or None; quadratic_damping: the hull's
+    drag coefficient b_q [N m s^2/rad^2] (set_quadratic_damping).
 
     For learning controllers: step() advances and returns the channels,
     set_moment()/set_pto_torque() are the actions (held over the steps),
@@ -771,7 +772,7 @@ class Simulator:
     """
 
     def __init__(self, hull, gyro=None, pto=None, wave=None, dt=0.01, pitch0=0.0, pitch_rate0=0.0,
-                 precession0=0.0, precession_rate0=0.0, losses=None):
+                 precession0=0.0, precession_rate0=0.0, losses=None, quadratic_damping=0.0):
         W = "Simulator"
         sp = _S["gw_sim_params"]()
         _c.gw_sim_params_init(C.byref(sp))
@@ -807,8 +808,11 @@ class Simulator:
         self.dt = float(dt)
         self._all = (1 << len(CHANNELS)) - 1
         self._row = np.empty(len(CHANNELS))
+        self._bq = 0.0
         if losses is not None:
             self.set_losses(**losses)
+        if quadratic_damping:
+            self.set_quadratic_damping(quadratic_damping)
 
     def __del__(self):
         if getattr(self, "_s", None) and _c is not None:
@@ -904,16 +908,50 @@ class Simulator:
         _check("gw_sim_set_endstop", _c.gw_sim_set_endstop(self._s, _real(stiffness, "stiffness", w, False),
                                                              _real(damping, "damping", w, False)))
 
+    def endstop(self):
+        """The end stop (gw_sim_get_endstop): {'stiffness' [N m/rad], 'damping' [s/rad],
+        'torque' (now) [N m], 'energy' (dissipated since t = 0) [J]}."""
+        v = [C.c_double() for _ in range(4)]
+        _check("gw_sim_get_endstop", _c.gw_sim_get_endstop(self._s, *[C.byref(x) for x in v]))
+        return dict(zip(("stiffness", "damping", "torque", "energy"), (x.value for x in v)))
+
     def set_losses(self, **fields):
+        """Losses from the next step (gw_sim_set_losses): gw_sim_loss_params fields
+        generator_efficiency, motor_efficiency, bearing_viscous [N m s/rad],
+        bearing_coulomb [N m], coulomb_smoothing [rad/s]."""
         p = _S["gw_sim_loss_params"]()
         _c.gw_sim_loss_params_init(C.byref(p))
         _fill(p, fields, "losses")
         _check("gw_sim_set_losses", _c.gw_sim_set_losses(self._s, C.byref(p)))
 
+    def set_quadratic_damping(self, b_q):
+        """Quadratic hull damping b_q [N m s^2/rad^2] >= 0: a moment -b_q |delta'| delta'
+        (viscous drag, physics.md section 10) from the next step
+        (gw_sim_set_quadratic_damping). Its dissipation is energy()['drag_loss'].
+        Kept across reset(); 0 by default."""
+        w = "Simulator.set_quadratic_damping"
+        v = _real(b_q, "b_q", w)
+        _check("gw_sim_set_quadratic_damping", _c.gw_sim_set_quadratic_damping(self._s, v), None,
+               None if v >= 0 else "b_q = %g must be >= 0 [N m s^2/rad^2]" % v)
+        self._bq = v
+
+    @property
+    def quadratic_damping(self):
+        """The quadratic hull damping last set [N m s^2/rad^2] (0 by default)."""
+        return self._bq
+
+    def stats(self):
+        """Integrator statistics since creation or reset() (gw_sim_get_stats): steps,
+        substeps, max_substeps_in_step, resubstepped_damping (stiff PTO damping or drag),
+        resubstepped_stop, resubstepped_saturation, rk4_steps (ints)."""
+        e = _out("gw_step_stats")
+        _check("gw_sim_get_stats", _c.gw_sim_get_stats(self._s, C.byref(e)))
+        return {n: int(getattr(e, n)) for n in _layouts.STEP_STATS_FIELDS}
+
     def reset(self):
         """Back to t = 0, the initial state and zero energy integrals; clears every held
-        input (external moment and commanded PTO torque back to 0). The PTO law, the losses
-        and the end stop (parameters, not inputs) stay as set."""
+        input (external moment and commanded PTO torque back to 0). The PTO law, the losses,
+        the end stop and the quadratic damping (parameters, not inputs) stay as set."""
         _check("gw_sim_reset", _c.gw_sim_reset(self._s))
         _check("gw_sim_set_moment", _c.gw_sim_set_moment(self._s, 0.0))
         _check("gw_sim_set_pto_torque", _c.gw_sim_set_pto_torque(self._s, 0.0))
@@ -1251,15 +1289,17 @@ class Body:
 
     step(n), run(t_end, every, channels) (one gw_body_sim_run call: dict of numpy
     arrays; per-unit channels (rows, nunits)), state(), unit(u), energy(),
-    power(u) (net electrical, when the library has gw_body_sim_get_power),
-    save_state()/restore_state(), reset() (clears every held input),
-    set_force(f), set_pto_law(u, law), pto_law(u), set_pto_torque(u, T) and
-    set_losses/set_endstop (v0.3 engine, when the library has them); the linear
+    power(u) (u None: the sums over the units, the vehicle's net electrical power),
+    stats() (integrator statistics), save_state()/restore_state(), reset()
+    (clears every held input), set_force(f), set_pto_law(u, law), pto_law(u),
+    set_pto_torque(u, T), set_losses(u, ...), set_endstop(u, k, beta),
+    endstop(u), set_quadratic_damping(b_q) (6 per-DOF drag coefficients,
+    also the quadratic_damping argument); the linear
     analyses linear_response(omega, excitation), linear_sea_power(wave),
     eigenvalues(), stability() (units with LINEAR equations)."""
 
     def __init__(self, mass, a_inf=None, restoring=None, damping=None, radiation=None, dofs="all", units=(),
-                 wave=None, dt=0.01, x0=None, v0=None):
+                 wave=None, dt=0.01, x0=None, v0=None, quadratic_damping=None):
         W = "Body"
         self._s = None
         self._ctrl = []
@@ -1331,6 +1371,9 @@ class Body:
                                                            C.byref(wave._s) if wave is not None else None,
                                                            C.byref(s)))
         self._s = s
+        self._bq = np.zeros(6)
+        if quadratic_damping is not None:
+            self.set_quadratic_damping(quadratic_damping)
         if x0 is not None or v0 is not None:
             self.set_state(np.zeros(6) if x0 is None else x0, np.zeros(6) if v0 is None else v0)
         for k, u in enumerate(units):
@@ -1351,7 +1394,6 @@ class Body:
         self._width = col
         self._fst = _out("gw_body_state")
         self._f6 = np.zeros(6)
-        self._set_torque = getattr(_c, "gw_body_sim_set_pto_torque", None)
 
     def _body_reason(self):
         m = self.dof_mask
@@ -1406,42 +1448,84 @@ class Body:
         _check("gw_body_sim_get_pto_law", _c.gw_body_sim_get_pto_law(self._s, u, C.byref(law)))
         return PtoLaw._from_struct(law)
 
-    def _need(self, name):
-        if not _lib.HAVE.get(name):
-            raise Error(name, -11, None, "this libgyrowec (%s) has no %s (v0.3 body feature parity, not built "
-                        "yet)" % (version(), name))
-        return getattr(_c, name)
-
     def set_pto_torque(self, u, torque):
         """Commanded PTO torque of unit u [N m], held (zero-order) and added to its law
-        (gw_body_sim_set_pto_torque; v0.3)."""
+        (gw_body_sim_set_pto_torque): counted in pto_torque, pto_power, pto_energy and
+        the losses. reset() sets it back to 0."""
         w = "Body.set_pto_torque"
-        f = self._need("gw_body_sim_set_pto_torque")
-        _check("gw_body_sim_set_pto_torque", f(self._s, self._unit_index(u, w), _real(torque, "torque", w, False)))
+        _check("gw_body_sim_set_pto_torque", _c.gw_body_sim_set_pto_torque(
+            self._s, self._unit_index(u, w), _real(torque, "torque", w, False)))
 
     def set_losses(self, u, **fields):
-        """Losses of unit u (gw_sim_loss_params fields; gw_body_sim_set_losses, v0.3)."""
-        f = self._need("gw_body_sim_set_losses")
+        """Losses of unit u from the next step (gw_body_sim_set_losses): gw_sim_loss_params
+        fields generator_efficiency, motor_efficiency (0 < eta <= 1), bearing_viscous
+        [N m s/rad], bearing_coulomb [N m], coulomb_smoothing [rad/s]; the others keep
+        their lossless defaults. The friction loss is energy()['friction_loss']; the
+        efficiencies change the electrical figures of power()."""
         p = _S["gw_sim_loss_params"]()
         _c.gw_sim_loss_params_init(C.byref(p))
         _fill(p, fields, "losses")
-        _check("gw_body_sim_set_losses", f(self._s, self._unit_index(u, "Body.set_losses"), C.byref(p)))
+        _check("gw_body_sim_set_losses", _c.gw_body_sim_set_losses(self._s, self._unit_index(u, "Body.set_losses"),
+                                                                   C.byref(p)))
 
     def set_endstop(self, u, stiffness, damping):
-        """End stop of unit u (gw_body_sim_set_endstop, v0.3): k [N m/rad] > 0, beta [s/rad] >= 0."""
+        """End stop of unit u (gw_body_sim_set_endstop): k [N m/rad] > 0, beta [s/rad] >= 0."""
         w = "Body.set_endstop"
-        f = self._need("gw_body_sim_set_endstop")
-        _check("gw_body_sim_set_endstop", f(self._s, self._unit_index(u, w), _real(stiffness, "stiffness", w, False),
-                                            _real(damping, "damping", w, False)))
+        _check("gw_body_sim_set_endstop", _c.gw_body_sim_set_endstop(
+            self._s, self._unit_index(u, w), _real(stiffness, "stiffness", w, False),
+            _real(damping, "damping", w, False)))
+
+    def endstop(self, u=0):
+        """Unit u's end stop (gw_body_sim_get_endstop): {'stiffness' [N m/rad], 'damping'
+        [s/rad], 'torque' (now) [N m], 'energy' (dissipated since t = 0) [J]}."""
+        v = [C.c_double() for _ in range(4)]
+        _check("gw_body_sim_get_endstop", _c.gw_body_sim_get_endstop(self._s, self._unit_index(u, "Body.endstop"),
+                                                                     *[C.byref(x) for x in v]))
+        return dict(zip(("stiffness", "damping", "torque", "energy"), (x.value for x in v)))
 
     def power(self, u=None):
-        """Power and energy of unit u, or of all units (u None: the vehicle's net electrical
-        power), as gw_sim_power fields (gw_body_sim_get_power, v0.3)."""
-        f = self._need("gw_body_sim_get_power")
+        """Power [W] and energy [J] of unit u, or of all units (u None: the sums, with
+        net_electrical_power the vehicle's), as gw_sim_power fields (gw_body_sim_get_power)."""
         k = self.nunits if u is None else self._unit_index(u, "Body.power")
         e = _out("gw_sim_power")
-        _check("gw_body_sim_get_power", f(self._s, k, C.byref(e)))
+        _check("gw_body_sim_get_power", _c.gw_body_sim_get_power(self._s, k, C.byref(e)))
         return {n: getattr(e, n) for n, _ in e._fields_ if n != "struct_size"}
+
+    def set_quadratic_damping(self, b_q):
+        """Quadratic (viscous drag) damping per DOF, f_i = -b_q[i] |v_i| v_i (6 values
+        [N s^2/m^2, N m s^2/rad^2], >= 0; inactive DOFs ignored; a scalar applies to
+        all six), from the next step (gw_body_sim_set_quadratic_damping). Its
+        dissipation is energy()['drag_loss']. Kept across reset(); 0 by default."""
+        w = "Body.set_quadratic_damping"
+        try:
+            a = np.asarray(b_q, dtype=float)
+        except (TypeError, ValueError):
+            raise _lib.ArgTypeError(w, _lib.EINVAL, None, "b_q: 6 numbers or one, not %r" % (b_q,))
+        a = np.full(6, float(a)) if a.ndim == 0 else np.ascontiguousarray(a.ravel())
+        if a.size != 6:
+            _bad(w, "b_q: 6 values (surge..yaw) or one scalar, not %d" % a.size, _lib.ESIZE)
+        act = [i for i in range(6) if self.dof_mask >> i & 1]
+        log_detail = None
+        if any(not math.isfinite(a[i]) for i in act):
+            log_detail = "b_q %s: NaN/Inf on an active DOF" % a.tolist()
+        elif any(a[i] < 0 for i in act):
+            log_detail = "b_q %s must be >= 0 on the active DOFs" % a.tolist()
+        _check("gw_body_sim_set_quadratic_damping", _c.gw_body_sim_set_quadratic_damping(self._s, _ptr(a)), None,
+               log_detail)
+        self._bq = a.copy()
+
+    @property
+    def quadratic_damping(self):
+        """The quadratic damping per DOF last set (6 values; zeros by default)."""
+        return self._bq.copy()
+
+    def stats(self):
+        """Integrator statistics since creation or reset() (gw_body_sim_get_stats): steps,
+        substeps, max_substeps_in_step, resubstepped_damping (stiff PTO damping or drag),
+        resubstepped_stop, resubstepped_saturation, rk4_steps (ints)."""
+        e = _out("gw_step_stats")
+        _check("gw_body_sim_get_stats", _c.gw_body_sim_get_stats(self._s, C.byref(e)))
+        return {n: int(getattr(e, n)) for n in _layouts.STEP_STATS_FIELDS}
 
     def set_controller(self, u, params):
         """Let a gw_control controller drive unit u's law (dict of gw_control_params fields,
@@ -1486,14 +1570,13 @@ class Body:
         _check("gw_body_sim_step", _c.gw_body_sim_step(self._s, _int(n, "n", "Body.step", 0, _lib.SIZE_MAX)))
 
     def reset(self):
-        """Back to t = 0, the initial state and zero energy; clears every held input (the
-        external force and, with v0.3's engine, every unit's commanded torque). Laws,
-        losses and end stops stay."""
+        """Back to t = 0, the initial state, zero energy and statistics; clears every held
+        input (the external force and every unit's commanded torque). Laws, losses, end
+        stops and the quadratic damping (parameters) stay."""
         _check("gw_body_sim_reset", _c.gw_body_sim_reset(self._s))
         _check("gw_body_sim_set_force", _c.gw_body_sim_set_force(self._s, _ptr(np.zeros(6))))
-        if self._set_torque is not None:
-            for u in range(self.nunits):
-                _check("gw_body_sim_set_pto_torque", self._set_torque(self._s, u, 0.0))
+        for u in range(self.nunits):
+            _check("gw_body_sim_set_pto_torque", _c.gw_body_sim_set_pto_torque(self._s, u, 0.0))
 
     @property
     def t(self):

@@ -75,8 +75,8 @@ class GyroWecEnv(_Base):
 
     Each episode draws one sea state (hs, tp) from `seas` (a list of (hs [m], tp [s])
     or a Scatter: drawn with its probabilities) and a wave seed, and builds the model
-    with make(hs, tp, seed) -> Simulator (pitch-only) or Body (six DOF; its commanded
-    torque needs gw_body_sim_set_pto_torque, v0.3). Default make: paper_env_factory.
+    with make(hs, tp, seed) -> Simulator (pitch-only) or Body (six DOF, any number of
+    units). Default make: paper_env_factory.
 
     action: the commanded PTO torque of each unit in units of torque_scale [N m]
     (shape (nunits,); added to each unit's PTO law, held over the step, clipped to
@@ -165,34 +165,30 @@ class GyroWecEnv(_Base):
             for n in ("x", "v", "precession", "precession_rate"):
                 bm |= 1 << gw.BODY_CHANNELS.index(n)
             obs_p = self._obs.ctypes.data_as(C.POINTER(C.c_double))
-            step, sample = c.gw_body_sim_step, c.gw_body_sim_sample
-            settq = getattr(c, "gw_body_sim_set_pto_torque", None) if _lib.HAVE.get("gw_body_sim_set_pto_torque") \
-                else None
-            k = self.steps_per_action
+            step, sample, settq, power = (c.gw_body_sim_step, c.gw_body_sim_sample, c.gw_body_sim_set_pto_torque,
+                                          c.gw_body_sim_get_power)
+            kz, mz, uall = C.c_size_t(self.steps_per_action), C.c_ulong(bm), C.c_size_t(nu)
+            pw = _lib.out_struct("gw_sim_power")
+            pref = C.byref(pw)
+            uz = [C.c_size_t(u) for u in range(nu)]
 
             def apply(a):
-                if settq is None:
-                    if any(v != 0 for v in a):
-                        raise _lib.Error("GyroWecEnv.step", -11, None, "a Body's commanded torque needs "
-                                         "gw_body_sim_set_pto_torque (v0.3), not in this libgyrowec")
-                    return
                 for u in range(nu):
-                    st = settq(h, u, a[u])
+                    st = settq(h, uz[u], a[u])
                     if st:
                         _lib.check("gw_body_sim_set_pto_torque", st)
 
             def advance():
-                return step(h, k)
+                return step(h, kz)
 
             def observe():
-                sample(h, bm, obs_p)
+                sample(h, mz, obs_p)
 
-            if _lib.HAVE.get("gw_body_sim_get_power"):
-                def energy():
-                    return sim.power()["net_electrical_energy"]
-            else:
-                def energy():
-                    return sim.energy()["pto_energy"]
+            def energy():  # the vehicle's net electrical energy: the sum over the units (u = nunits)
+                st = power(h, uall, pref)
+                if st:
+                    _lib.check("gw_body_sim_get_power", st)
+                return pw.net_electrical_energy
         else:
             raise _lib.ArgTypeError("GyroWecEnv", _lib.EINVAL, None, "make must return a Simulator or a Body")
         self._apply, self._advance, self._observe, self._energy = apply, advance, observe, energy

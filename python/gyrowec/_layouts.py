@@ -154,6 +154,7 @@ def build(max_rad_order, real=C.c_double):
         "hs", "tp", "probability", "stiffness", "damping", "absorbed_power", "net_power", "net_power_linear",
         "flux", "capture_width", "precession", "peak_torque", "peak_power", "motor_peak_power")] + [
         ("status", i), ("setting", d), ("energy_residual", d)])
+    L["gw_step_stats"] = make("gw_step_stats", [("struct_size", z)] + [(n, C.c_uint64) for n in STEP_STATS_FIELDS])
     return L
 
 
@@ -162,6 +163,8 @@ BODY_ENERGY_FIELDS = ("excitation_work", "external_work", "pto_energy", "radiate
 SIM_POWER_FIELDS = ("pto_power", "generator_power", "motor_power", "motor_electrical_power", "friction_torque",
                     "friction_power", "net_electrical_power", "pto_energy", "generator_energy", "motor_work",
                     "motor_electrical_energy", "friction_loss", "net_electrical_energy")
+STEP_STATS_FIELDS = ("steps", "substeps", "max_substeps_in_step", "resubstepped_damping", "resubstepped_stop",
+                     "resubstepped_saturation", "rk4_steps")
 MAX_UNITS = 4  # GW_MAX_UNITS (checked against body.h by tests/test_constants.py)
 GW_PTO_SPRING_LINEAR, GW_PTO_SPRING_SINE = 0, 1
 GW_CONTROL_FIXED, GW_CONTROL_TRACKING = 0, 1
@@ -176,7 +179,8 @@ INIT_CHECKED = ("gw_pto_law", "gw_body_params", "gw_unit_params", "gw_design_par
 # output structs that cannot be checked at import (no init, no gw_struct_id): checked
 # against sizeof() printed by tests/layouts.c (python_unittest)
 OUTPUT_ONLY = ("gw_radiation_mimo", "gw_body_wave", "gw_body_state", "gw_unit_state", "gw_body_energy",
-               "gw_body_linear_result", "gw_linear_stability_result", "gw_design_result", "gw_design_sea")
+               "gw_body_linear_result", "gw_linear_stability_result", "gw_design_result", "gw_design_sea",
+               "gw_step_stats")
 
 
 # Structs whose layout is checked at import (the ones this package passes to

@@ -329,26 +329,26 @@ _proto = {
     "gw_design_evaluate": (_i, [P(S["gw_design_params"]), _d, _d, _z, _pd, _pd, _i, P(S["gw_design_result"]),
                                 P(S["gw_design_sea"]), _z]),
     "gw_design_optimize": (_i, [P(S["gw_design_params"]), P(S["gw_design_result"]), P(S["gw_design_sea"]), _z]),
-}
-# v0.3 body feature parity (helper "engine"): used when the loaded library has them
-_optional = {
+    # v0.3: the six-DOF body's feature parity, integrator statistics, quadratic drag
     "gw_body_sim_set_losses": (_i, [_vp, _z, P(S["gw_sim_loss_params"])]),
     "gw_body_sim_get_power": (_i, [_vp, _z, P(S["gw_sim_power"])]),
     "gw_body_sim_set_pto_torque": (_i, [_vp, _z, _d]),
     "gw_body_sim_set_endstop": (_i, [_vp, _z, _d, _d]),
     "gw_body_sim_get_endstop": (_i, [_vp, _z, _pd, _pd, _pd, _pd]),
+    "gw_sim_get_stats": (_i, [_vp, P(S["gw_step_stats"])]),
+    "gw_body_sim_get_stats": (_i, [_vp, P(S["gw_step_stats"])]),
+    "gw_sim_set_quadratic_damping": (_i, [_vp, _d]),
+    "gw_body_sim_set_quadratic_damping": (_i, [_vp, _pd]),
 }
-HAVE = {}
-for _name, (_res, _args) in _optional.items():
-    _f = getattr(_dll, _name, None)
-    HAVE[_name] = _f is not None
-    if _f is not None:
-        _f.restype = _res
-        _f.argtypes = _args
 for _name, (_res, _args) in _proto.items():
-    _f = getattr(_dll, _name)
+    _f = getattr(_dll, _name, None)
+    if _f is None:
+        raise ImportError("gyrowec: %s has no %s: the package needs libgyrowec %s or later built from the same "
+                          "source tree" % (LIBRARY_PATH, _name, "0.3"))
     _f.restype = _res
     _f.argtypes = _args
+# (kept for callers of v0.3 prereleases: every v0.3 function is required now)
+HAVE = {_name: True for _name in _proto}
 
 lib = _dll
 

@@ -5,7 +5,7 @@
  * the Python test builds through the package, from the same literal inputs,
  * and prints every result as a C99 hex float (%a), which Python reads back
  * with float.fromhex: equality is then equality of the IEEE doubles.
- * Usage: gw_py_driver sizes | pitch | body FILE | design FILE
+ * Usage: gw_py_driver sizes | pitch | pitchdrag | bodyparity | body FILE | design FILE
  */
 #include <math.h>
 #include <stdio.h>
@@ -39,7 +39,7 @@ static int sizes(void)
     SZ(gw_pto_law); SZ(gw_body_params); SZ(gw_radiation_mimo); SZ(gw_unit_params); SZ(gw_body_wave);
     SZ(gw_body_state); SZ(gw_unit_state); SZ(gw_body_energy); SZ(gw_sim_power); SZ(gw_body_linear_result);
     SZ(gw_linear_stability_result); SZ(gw_control_params); SZ(gw_design_params); SZ(gw_design_result);
-    SZ(gw_design_sea);
+    SZ(gw_design_sea); SZ(gw_step_stats);
 #undef SZ
     return 0;
 }
@@ -88,6 +88,150 @@ static int pitch(void)
     put("energy", &e.excitation_work, 6);
     put("power", &p.pto_power, 13);
     gw_sim_free(s);
+    return 0;
+}
+
+static void put_stats(const char *key, const gw_step_stats *st)
+{
+    printf("%s %llu %llu %llu %llu %llu %llu %llu\n", key, (unsigned long long)st->steps,
+           (unsigned long long)st->substeps, (unsigned long long)st->max_substeps_in_step,
+           (unsigned long long)st->resubstepped_damping, (unsigned long long)st->resubstepped_stop,
+           (unsigned long long)st->resubstepped_saturation, (unsigned long long)st->rk4_steps);
+}
+
+/* the paper's AUV with quadratic hull drag, losses and a commanded torque
+ * (test_bitwise.PitchDrag) */
+static int pitchdrag(void)
+{
+    const double num[4] = {6.3731e04, 1.4265e05, 9.8207e04, 0.0};
+    const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
+    gw_radfit *f = NULL;
+    gw_status st = gw_radfit_from_tf(4, num, den, 4453.64, &f);
+    if (st) return fail("gw_radfit_from_tf", st);
+    gw_hull_params h;
+    gw_hull_params_init(&h);
+    h.inertia = 5418.0, h.a_inf = 4453.64, h.restoring = 176604.0;
+    st = gw_radfit_state_space(f, &h.radiation);
+    gw_radfit_free(f);
+    if (st) return fail("gw_radfit_state_space", st);
+    gw_gyro_params g;
+    gw_gyro_params_init(&g);
+    g.spin_inertia = 3.07, g.transverse_inertia = 1.53, g.spin_speed = 2400.0 * 2 * PI / 60;
+    g.model = GW_GYRO_FULL, g.spin_mode = GW_SPIN_HELD;
+    gw_wave_component c = {9434.0, 4.31, -PI / 2};
+    gw_wave w = {1, &c};
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    sp.dt = 0.01;
+    gw_sim *s = NULL;
+    if ((st = gw_sim_create(&sp, &h, &g, NULL, &w, &s))) return fail("gw_sim_create", st);
+    gw_pto_law law;
+    gw_pto_law_init(&law);
+    law.stiffness = 57.02, law.damping = 40.0;
+    if ((st = gw_sim_set_pto_law(s, &law))) return fail("gw_sim_set_pto_law", st);
+    gw_sim_loss_params lp;
+    gw_sim_loss_params_init(&lp);
+    lp.generator_efficiency = 0.92, lp.motor_efficiency = 0.88, lp.bearing_viscous = 0.002;
+    if ((st = gw_sim_set_losses(s, &lp))) return fail("gw_sim_set_losses", st);
+    if ((st = gw_sim_set_quadratic_damping(s, 2.0e4))) return fail("gw_sim_set_quadratic_damping", st);
+    if ((st = gw_sim_step(s, 200))) return fail("gw_sim_step", st);
+    if ((st = gw_sim_set_pto_torque(s, -12.5))) return fail("gw_sim_set_pto_torque", st);
+    if ((st = gw_sim_step(s, 300))) return fail("gw_sim_step", st);
+    gw_sim_state x = {.struct_size = sizeof x};
+    gw_sim_energy e = {.struct_size = sizeof e};
+    gw_sim_power p = {.struct_size = sizeof p};
+    gw_step_stats ss = {.struct_size = sizeof ss};
+    gw_sim_get_state(s, &x);
+    gw_sim_get_energy(s, &e);
+    gw_sim_get_power(s, &p);
+    gw_sim_get_stats(s, &ss);
+    put("state", &x.t, 13);
+    put("energy", &e.excitation_work, 7);
+    put("power", &p.pto_power, 13);
+    put_stats("stats", &ss);
+    gw_sim_free(s);
+    return 0;
+}
+
+/* a six-DOF body without radiation, two units: losses on unit 0, a close end
+ * stop on unit 1, commanded torques on both, quadratic drag per DOF
+ * (test_bitwise.BodyParity) */
+static int bodyparity(void)
+{
+    gw_body_params b;
+    gw_body_params_init(&b);
+    b.dof_mask = GW_DOF_ALL;
+    const double mass[6] = {1.0e4, 1.0e4, 1.0e4, 2.0e4, 2.0e4, 2.0e4};
+    const double rest[6] = {1.0e4, 1.0e4, 1.0e5, 1.0e5, 1.0e5, 1.0e4};
+    for (int d = 0; d < 6; ++d) {
+        b.mass[7 * d] = mass[d];
+        b.a_inf[7 * d] = 1.0e3;
+        b.restoring[7 * d] = rest[d];
+        b.damping[7 * d] = 1.0e3;
+    }
+    gw_gyro_params g;
+    gw_gyro_params_init(&g);
+    g.spin_inertia = 200.0, g.transverse_inertia = 100.0, g.gimbal_inertia[0] = 50.0;
+    g.spin_speed = 150.0, g.precession_limit = 0.2;
+    const gw_real m[18] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 0, 0, -1, 0, 0, 0, -1};
+    gw_unit_params u[2];
+    for (int i = 0; i < 2; ++i) {
+        gw_unit_params_init(&u[i]);
+        u[i].gyro = &g;
+        memcpy(u[i].mount, m + 9 * i, 9 * sizeof(gw_real));
+    }
+    double om = 1.5;
+    const double amp[6] = {2.0e3, 0.0, 1.0e4, 0.0, 3.0e4, 0.0}, ph[6] = {0.0, 0.0, 0.3, 0.0, -0.5, 0.0};
+    gw_body_wave w = {sizeof w, 1, &om, amp, ph};
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    sp.dt = 0.01;
+    gw_body_sim *s = NULL;
+    gw_status st = gw_body_sim_create(&sp, &b, u, 2, &w, &s);
+    if (st) return fail("gw_body_sim_create", st);
+    double k = 0;
+    gw_pto_resonant_stiffness(&g, 1.5, &k);
+    gw_pto_law law;
+    gw_pto_law_init(&law);
+    law.stiffness = k, law.damping = 3000.0;
+    gw_body_sim_set_pto_law(s, 0, &law);
+    gw_body_sim_set_pto_law(s, 1, &law);
+    gw_sim_loss_params lp;
+    gw_sim_loss_params_init(&lp);
+    lp.generator_efficiency = 0.9, lp.motor_efficiency = 0.85, lp.bearing_viscous = 0.02, lp.bearing_coulomb = 1.0;
+    if ((st = gw_body_sim_set_losses(s, 0, &lp))) return fail("gw_body_sim_set_losses", st);
+    if ((st = gw_body_sim_set_endstop(s, 1, 2.0e5, 0.2))) return fail("gw_body_sim_set_endstop", st);
+    const gw_real bq[6] = {50.0, 0.0, 2.0e3, 0.0, 5.0e4, 0.0};
+    if ((st = gw_body_sim_set_quadratic_damping(s, bq))) return fail("gw_body_sim_set_quadratic_damping", st);
+    if ((st = gw_body_sim_step(s, 300))) return fail("gw_body_sim_step", st);
+    gw_body_sim_set_pto_torque(s, 0, 150.0);
+    gw_body_sim_set_pto_torque(s, 1, -80.0);
+    if ((st = gw_body_sim_step(s, 300))) return fail("gw_body_sim_step", st);
+    gw_body_state x = {.struct_size = sizeof x};
+    gw_body_energy e = {.struct_size = sizeof e};
+    gw_step_stats ss = {.struct_size = sizeof ss};
+    gw_body_sim_get_state(s, &x);
+    gw_body_sim_get_energy(s, &e);
+    gw_body_sim_get_stats(s, &ss);
+    put("state", &x.t, 13);
+    put("energy", &e.excitation_work, 11);
+    for (size_t i = 0; i <= 2; ++i) {
+        gw_sim_power p = {.struct_size = sizeof p};
+        if ((st = gw_body_sim_get_power(s, i, &p))) return fail("gw_body_sim_get_power", st);
+        const char *key[3] = {"power0", "power1", "power_sum"};
+        put(key[i], &p.pto_power, 13);
+    }
+    for (size_t i = 0; i < 2; ++i) {
+        double es[4];
+        if ((st = gw_body_sim_get_endstop(s, i, &es[0], &es[1], &es[2], &es[3])))
+            return fail("gw_body_sim_get_endstop", st);
+        put(i ? "endstop1" : "endstop0", es, 4);
+        gw_unit_state us = {.struct_size = sizeof us};
+        gw_body_sim_get_unit(s, i, &us);
+        put(i ? "unit1" : "unit0", &us.precession, 9);
+    }
+    put_stats("stats", &ss);
+    gw_body_sim_free(s);
     return 0;
 }
 
@@ -265,8 +409,10 @@ int main(int argc, char **argv)
 {
     if (argc >= 2 && !strcmp(argv[1], "sizes")) return sizes();
     if (argc >= 2 && !strcmp(argv[1], "pitch")) return pitch();
+    if (argc >= 2 && !strcmp(argv[1], "pitchdrag")) return pitchdrag();
+    if (argc >= 2 && !strcmp(argv[1], "bodyparity")) return bodyparity();
     if (argc >= 3 && !strcmp(argv[1], "body")) return body(argv[2]);
     if (argc >= 3 && !strcmp(argv[1], "design")) return design(argv[2]);
-    fprintf(stderr, "usage: gw_py_driver sizes | pitch | body FILE | design FILE\n");
+    fprintf(stderr, "usage: gw_py_driver sizes | pitch | pitchdrag | bodyparity | body FILE | design FILE\n");
     return 2;
 }

@@ -9,7 +9,11 @@ the same numbers into the same C functions (no lossy conversion, no
 reordering, no different default) and reads the results back unchanged; it
 does not check the C library against physics (the C tests do that).
 Cases: pitch (the paper's AUV with a sine-spring reactive PtoLaw and a
-commanded torque), six DOF with twin units (Capytaine ellipsoid: MIMO fit,
+commanded torque), the paper's AUV with quadratic hull drag, losses and a
+commanded torque (energy with drag_loss, power, statistics), a six-DOF body
+with the v0.3 parity (losses, end stops in contact, commanded torques,
+per-DOF drag: energy, per-unit and summed power, end stops, statistics),
+six DOF with twin units (Capytaine ellipsoid: MIMO fit,
 Body run, a unit switched to a sine-spring reactive law, the linear
 response), the site design (design_evaluate and design_optimize on that body).
 """
@@ -80,6 +84,70 @@ class Pitch(unittest.TestCase):
         self.assertEqual(hexes(list(p.values())), c_hex(c["power"][0]))
         self.assertEqual(s.pto_law.spring, "sine")
         self.assertEqual(s.pto_law.damping, -0.5)
+
+
+STATS = ("steps", "substeps", "max_substeps_in_step", "resubstepped_damping", "resubstepped_stop",
+         "resubstepped_saturation", "rk4_steps")
+
+
+class PitchDrag(unittest.TestCase):
+    def test_drag_losses_and_commanded_torque(self):
+        c = run_driver("pitchdrag")
+        case = gyrowec.paper_case()
+        s = gyrowec.Simulator(**case, losses=dict(generator_efficiency=0.92, motor_efficiency=0.88,
+                                                  bearing_viscous=0.002), quadratic_damping=2.0e4)
+        self.assertEqual(s.quadratic_damping, 2.0e4)
+        s.step(200)
+        s.set_pto_torque(-12.5)
+        s.step(300)
+        st = s.state()
+        names = ("t", "pitch", "pitch_rate", "precession", "precession_rate", "spin_speed", "excitation_moment",
+                 "radiation_moment", "gyro_moment", "pto_torque", "pto_power", "pto_damping_power", "motor_torque")
+        self.assertEqual(hexes([st[n] for n in names]), c_hex(c["state"][0]))
+        e = s.energy()
+        self.assertEqual(list(e)[-1], "drag_loss")
+        self.assertEqual(hexes(list(e.values())), c_hex(c["energy"][0]))
+        self.assertGreater(e["drag_loss"], 0.0)
+        self.assertEqual(hexes(list(s.power().values())), c_hex(c["power"][0]))
+        self.assertEqual([s.stats()[k] for k in STATS], [int(v) for v in c["stats"][0]])
+
+
+class BodyParity(unittest.TestCase):
+    def test_losses_endstops_commanded_torque_drag_power_stats(self):
+        c = run_driver("bodyparity")
+        gyro = dict(spin_inertia=200.0, transverse_inertia=100.0, gimbal_inertia=[50.0, 0, 0], spin_speed=150.0,
+                    precession_limit=0.2)
+        law = gyrowec.PtoLaw(stiffness=gyrowec.resonant_stiffness(gyro, 1.5), damping=3000.0)
+        units = [gyrowec.Unit(gyro, law, m) for m in gyrowec.twin_mounts()]
+        wave = gyrowec.BodyWave([1.5], [[2.0e3, 0.0, 1.0e4, 0.0, 3.0e4, 0.0]], [[0.0, 0.0, 0.3, 0.0, -0.5, 0.0]])
+        b = gyrowec.Body([1.0e4, 1.0e4, 1.0e4, 2.0e4, 2.0e4, 2.0e4], a_inf=[1.0e3] * 6,
+                         restoring=[1.0e4, 1.0e4, 1.0e5, 1.0e5, 1.0e5, 1.0e4], damping=[1.0e3] * 6, units=units,
+                         wave=wave, dt=0.01)
+        b.set_losses(0, generator_efficiency=0.9, motor_efficiency=0.85, bearing_viscous=0.02, bearing_coulomb=1.0)
+        b.set_endstop(1, 2.0e5, 0.2)
+        b.set_quadratic_damping([50.0, 0.0, 2.0e3, 0.0, 5.0e4, 0.0])
+        b.step(300)
+        b.set_pto_torque(0, 150.0)
+        b.set_pto_torque(1, -80.0)
+        b.step(300)
+        st = b.state()
+        self.assertEqual(hexes([st["t"]] + list(st["x"]) + list(st["v"])), c_hex(c["state"][0]))
+        e = b.energy()
+        self.assertEqual(hexes(list(e.values())), c_hex(c["energy"][0]))
+        self.assertEqual(hexes(list(b.power(0).values())), c_hex(c["power0"][0]))
+        self.assertEqual(hexes(list(b.power(1).values())), c_hex(c["power1"][0]))
+        self.assertEqual(hexes(list(b.power().values())), c_hex(c["power_sum"][0]))
+        for u in (0, 1):
+            es = b.endstop(u)
+            self.assertEqual(hexes([es[k] for k in ("stiffness", "damping", "torque", "energy")]),
+                             c_hex(c["endstop%d" % u][0]))
+            self.assertGreater(es["energy"], 0.0)  # the case reaches both stops
+            d = b.unit(u)
+            vals = [d[k] for k in ("precession", "precession_rate", "spin_rate", "pto_torque", "pto_power",
+                                   "motor_torque")] + list(d["moment_on_hull"])
+            self.assertEqual(hexes(vals), c_hex(c["unit%d" % u][0]))
+        self.assertEqual([b.stats()[k] for k in STATS], [int(v) for v in c["stats"][0]])
+        self.assertGreater(e["drag_loss"], 0.0)
 
 
 def body_case():
