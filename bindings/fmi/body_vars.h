@@ -13,7 +13,9 @@
  * Real value references (unique per base type):
  *   0 dt, 1 wave_omega, 10+k wave_amplitude[k+1], 20+k wave_phase[k+1],
  *   50+k force[k+1] (inputs), 60+k x[k+1], 66+k v[k+1], 72..81 energies,
+ *   82 net_electrical_power, 83 drag_loss (outputs),
  *   100/200/300/400 + 6i + j mass/a_inf/restoring/damping[i+1,j+1],
+ *   500+k quadratic_damping[k+1] (v0.3 drag, per DOF),
  *   1000 + 100u + o: unit u's parameters (o 0..22: o 19..22 the PTO law's
  *   power rating and limiting damping) and outputs (o 50..58).
  * Integer: 0 dof_mask, 1 n_units, 10+u unit[u+1].gyro_model,
@@ -46,7 +48,8 @@ enum { GWB_U_J, GWB_U_I, GWB_U_IGX, GWB_U_IGY, GWB_U_IGZ, GWB_U_SPIN, GWB_U_LIMI
        GWB_U_PTO_TMAX, GWB_U_MOUNT, GWB_U_PTO_PMAX = GWB_U_MOUNT + 9, GWB_U_PTO_X0, GWB_U_PTO_INV_SPAN,
        GWB_U_PTO_GAIN, GWB_U_NPARAM };
 /* v0.3 feature parity of the six-DOF body (API.md "v0.3 additions":
- * gw_body_sim_set_losses, _set_endstop, _set_pto_torque, _get_power). The
+ * gw_body_sim_set_losses, _set_endstop, _set_pto_torque, _get_power,
+ * _set_quadratic_damping with gw_body_energy.drag_loss). The
  * build defines GWB_BODY_PARITY when include/gyrowec/body.h declares them
  * (bindings/fmi/CMakeLists.txt); without, these variables do not exist. */
 #ifdef GWB_BODY_PARITY
@@ -55,6 +58,8 @@ enum { GWB_U_ETA_G = GWB_U_NPARAM, GWB_U_ETA_M, GWB_U_BEAR_V, GWB_U_BEAR_C, GWB_
 #define GWB_U_TORQUE_CMD 31u      /* input unit[k].pto_torque_command [N m] */
 #define GWB_UO_ELEC 59u           /* output unit[k].net_electrical_power [W] */
 #define GWB_VR_NET_ELEC 82u       /* output net_electrical_power of the vehicle [W] */
+#define GWB_VR_DRAG_LOSS 83u      /* output drag_loss [J] (gw_body_energy.drag_loss) */
+#define GWB_VR_QDAMP 500u         /* + k: parameter quadratic_damping[k+1] (gw_body_sim_set_quadratic_damping) */
 #else
 #define GWB_U_NPARAM_ALL GWB_U_NPARAM
 #endif
@@ -76,7 +81,7 @@ static const char *const gwb_energy_name[GWB_NENERGY] = {
 static const char *const gwb_energy_desc[GWB_NENERGY] = {
     "int f_exc . v dt (internal wave)", "int force . v dt (inputs)", "PTO energy absorbed, all units",
     "int mu . v dt (radiation)", "int v^T B_v v dt", "int v^T C_a x dt (non-symmetric restoring)",
-    "spin-motor work (held spins)", "end-stop dissipation", "bearing friction (0)",
+    "spin-motor work (held spins)", "end-stop dissipation", "spin-bearing friction loss, all units",
     "current kinetic + potential energy"};
 static const char *const gwb_dof_unit_x[6] = {"m", "m", "m", "rad", "rad", "rad"};
 static const char *const gwb_dof_unit_v[6] = {"m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"};
@@ -204,6 +209,17 @@ static inline int gwb_real_var(int index, gwb_var *v)
         return 1;
     }
     index -= 4 * 36;
+#ifdef GWB_BODY_PARITY
+    if (index < 6) {
+        char d[160];
+        snprintf(v->name, sizeof v->name, "quadratic_damping[%d]", index + 1);
+        snprintf(d, sizeof d, "quadratic (drag) damping of %s: f = -b_q |v| v (>= 0; ignored on inactive DOFs)",
+                 gwb_dof_name[index]);
+        gwb_set(v, GWB_VR_QDAMP + (unsigned)index, 'P', 0.0, index < 3 ? "N.s2/m2" : "N.m.s2/rad2", d);
+        return 1;
+    }
+    index -= 6;
+#endif
     if (index < GWB_NUNITS * GWB_U_NPARAM) {
         int u = index / GWB_U_NPARAM, o = index % GWB_U_NPARAM;
         if (o < GWB_U_MOUNT) {
@@ -280,6 +296,11 @@ static inline int gwb_real_var(int index, gwb_var *v)
     if (index == 0) {
         snprintf(v->name, sizeof v->name, "net_electrical_power");
         gwb_set(v, GWB_VR_NET_ELEC, 'O', 0.0, "W", "net electrical power of the vehicle, all units");
+        return 1;
+    }
+    if (index == 1) {
+        snprintf(v->name, sizeof v->name, "drag_loss");
+        gwb_set(v, GWB_VR_DRAG_LOSS, 'O', 0.0, "J", "quadratic-damping dissipation int sum_k b_q,k |v_k|^3 dt");
         return 1;
     }
 #endif

@@ -48,6 +48,7 @@
     X(30, pto_limit_onset, P, 0.0, "rad", "limiting damping onset x0 (> 0); 0 = no limiting damping")  \
     X(31, pto_limit_inv_span, P, 0.0, "1/rad", "limiting damping 1/(L - x0), L the allowed |eps| (>= 0)") \
     X(32, pto_limit_gain, P, 0.0, "1", "limiting damping gain g_L: c(eps) = c (1 + g_L u^3) (>= 0)")   \
+    X(33, hull_quadratic_damping, P, 0.0, "N.m.s2/rad2", "quadratic (drag) pitch damping b_q: moment -b_q |delta'| delta' (>= 0)") \
     X(50, excitation_moment, I, 0.0, "N.m", "external excitation moment on the hull (held over a step)") \
     X(51, pto_torque_command, I, 0.0, "N.m", "commanded PTO torque, added to the PTO law")             \
     X(60, pitch, O, 0.0, "rad", "hull pitch delta")                                                    \
@@ -59,7 +60,8 @@
     X(66, motor_torque, O, 0.0, "N.m", "spin-motor torque (held spin)")                                \
     X(67, pto_torque, O, 0.0, "N.m", "PTO torque on the precession axis (law + command)")              \
     X(68, total_excitation_moment, O, 0.0, "N.m", "internal wave + external excitation moment")        \
-    X(69, spin_speed, O, 0.0, "rad/s", "flywheel spin speed relative to the gimbal")
+    X(69, spin_speed, O, 0.0, "rad/s", "flywheel spin speed relative to the gimbal")                   \
+    X(70, drag_loss, O, 0.0, "J", "energy dissipated by the quadratic damping since the start, int b_q |delta'|^3 dt")
 
 /* Integer parameters: X(vr, name, start, description) */
 #define GW_FMU_INTEGER_TABLE(X)                                                                        \

@@ -15,6 +15,7 @@ static const char *const units[][2] = {
     {"kg.m2", "kg=\"1\" m=\"2\""},
     {"N.m/rad", "kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\""},
     {"N.m.s/rad", "kg=\"1\" m=\"2\" s=\"-1\" rad=\"-1\""},
+    {"N.m.s2/rad2", "kg=\"1\" m=\"2\" rad=\"-2\""},
     {"s/rad", "s=\"1\" rad=\"-1\""},
     {"rad", "rad=\"1\""},
     {"rad/s", "rad=\"1\" s=\"-1\""},

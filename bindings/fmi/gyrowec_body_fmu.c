@@ -309,6 +309,17 @@ static fmi2Status build_sim(fmu *m)
         snprintf(what, sizeof what, "unit[%d].pto_torque_command", u + 1);
         CHECK_GW(gw_body_sim_set_pto_torque(SIM(m), (size_t)u, (gw_real)q[GWB_U_TORQUE_CMD]), what);
     }
+    {
+        gw_real bq[6];
+        for (i = 0; i < 6; ++i) {
+            bq[i] = (gw_real)r[GWB_VR_QDAMP + (unsigned)i];
+            if (bq[i] < 0 && ((unsigned)m->p.dof_mask >> i & 1u)) {
+                free_sim(m);
+                return FAIL(m, "quadratic_damping[%d] %g: must be >= 0", i + 1, (double)bq[i]);
+            }
+        }
+        CHECK_GW(gw_body_sim_set_quadratic_damping(SIM(m), bq), "quadratic_damping[1..6]");
+    }
 #endif
     {
         gw_real f[6];
@@ -388,6 +399,16 @@ FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[
                 st = gw_body_sim_get_power(SIM(m), u, &pw);
                 if (st != GW_OK) return FAIL(m, "outputs: gw_body_sim_get_power: %s", gw_status_name(st));
                 value[i] = pw.net_electrical_power;
+                continue;
+            }
+            if (vr[i] == GWB_VR_DRAG_LOSS) {
+                gw_body_energy e;
+                gw_status st;
+                memset(&e, 0, sizeof e);
+                e.struct_size = sizeof e;
+                st = gw_body_sim_get_energy(SIM(m), &e);
+                if (st != GW_OK) return FAIL(m, "outputs: gw_body_sim_get_energy: %s", gw_status_name(st));
+                value[i] = e.drag_loss;
                 continue;
             }
 #endif

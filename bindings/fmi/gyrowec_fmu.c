@@ -48,8 +48,8 @@ enum { ST_INSTANTIATED = GWI_ST_INSTANTIATED, ST_INIT = GWI_ST_INIT, ST_STEP = G
 enum { VR_DT = 0, VR_HULL_I, VR_HULL_AINF, VR_HULL_G, VR_HULL_BV, VR_J, VR_I, VR_IGX, VR_IGY, VR_IGZ, VR_SPIN,
        VR_LIMIT, VR_STOP_K, VR_STOP_B, VR_PTO_K, VR_PTO_C, VR_PTO_TMAX, VR_ETA_G, VR_ETA_M, VR_BEAR_V,
        VR_BEAR_C, VR_COUL_W, VR_WAVE_A, VR_WAVE_W, VR_WAVE_P, VR_PITCH0, VR_PITCH_RATE0, VR_PREC0,
-       VR_PREC_RATE0, VR_PTO_PMAX, VR_PTO_X0, VR_PTO_INV_SPAN, VR_PTO_GAIN, VR_IN_MOMENT = 50, VR_IN_TORQUE = 51,
-       VR_OUT_FIRST = 60, VR_OUT_LAST = 69 };
+       VR_PREC_RATE0, VR_PTO_PMAX, VR_PTO_X0, VR_PTO_INV_SPAN, VR_PTO_GAIN, VR_HULL_BQ, VR_IN_MOMENT = 50, VR_IN_TORQUE = 51,
+       VR_OUT_FIRST = 60, VR_OUT_DRAG_LOSS = 70, VR_OUT_LAST = 70 };
 enum { NINT = 4, NBOOL = 2 };
 
 typedef struct params {
@@ -290,10 +290,15 @@ static fmi2Status build_sim(fmu *m)
                  "end stop (endstop_stiffness, endstop_damping)");
         CHECK_GW(gw_sim_set_pto_torque(SIM(m), r[VR_IN_TORQUE]), "pto_torque_command");
     }
+    if (r[VR_HULL_BQ] < 0) {
+        free_sim(m);
+        return FAIL(m, "hull_quadratic_damping %g: must be >= 0 [N m s^2/rad^2]", r[VR_HULL_BQ]);
+    }
+    CHECK_GW(gw_sim_set_quadratic_damping(SIM(m), r[VR_HULL_BQ]), "hull_quadratic_damping");
     CHECK_GW(gw_sim_set_moment(SIM(m), r[VR_IN_MOMENT]), "excitation_moment");
-    logf_(m, fmi2OK, "logInfo", "simulator built: dt %g s, radiation order %zu, %s, wave %g N m at %g rad/s",
-          r[VR_DT], (size_t)hull.radiation.order, m->p.with_gyro ? "with gyro" : "hull alone", r[VR_WAVE_A],
-          r[VR_WAVE_W]);
+    logf_(m, fmi2OK, "logInfo", "simulator built: dt %g s, radiation order %zu, %s, wave %g N m at %g rad/s, "
+          "quadratic damping %g N m s^2/rad^2", r[VR_DT], (size_t)hull.radiation.order,
+          m->p.with_gyro ? "with gyro" : "hull alone", r[VR_WAVE_A], r[VR_WAVE_W], r[VR_HULL_BQ]);
     return fmi2OK;
 }
 
@@ -357,6 +362,14 @@ static fmi2Status outputs(fmu *m, double out[VR_OUT_LAST - VR_OUT_FIRST + 1])
     out[7] = v[7];
     out[8] = v[6];
     out[9] = v[5];
+    {
+        gw_sim_energy e;
+        memset(&e, 0, sizeof e);
+        e.struct_size = sizeof e;
+        st = gw_sim_get_energy(SIM(m), &e);
+        if (st != GW_OK) return FAIL(m, "outputs: gw_sim_get_energy: %s", gw_status_name(st));
+        out[VR_OUT_DRAG_LOSS - VR_OUT_FIRST] = e.drag_loss;
+    }
     return fmi2OK;
 }
 

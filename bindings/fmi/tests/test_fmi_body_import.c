@@ -9,8 +9,11 @@
  * every unit output, every energy term, read back from gw_body_sim's own
  * state/unit/energy structs); a restored FMU state replays bit for bit (also
  * serialised into another instance); wrong call order, unknown references and
- * bad values give fmi2Error with a logged message, never a crash. The
- * unpacked FMU directory comes from GW_FMU_DIR.
+ * bad values give fmi2Error with a logged message, never a crash; the v0.3
+ * parity (losses, end stops, commanded torque, electrical power) and the
+ * per-DOF quadratic drag (quadratic_damping[k], drag_loss) equal gw_body_sim
+ * bit for bit and the energy balance of the FMU's own outputs closes with
+ * drag_loss. The unpacked FMU directory comes from GW_FMU_DIR.
  */
 #include "gw_test.h"
 #include "gw_body_fixture.h"
@@ -539,18 +542,28 @@ static void body_state_modes_parameters_and_integrity(void **state)
         start(d);
         A.FreeInstance(d);
     }
-    /* other PTO parameters in step mode: refused, named, the FMU unchanged */
-    for (int k = 0; k < 3; ++k) {
+    /* other PTO (or drag) parameters in step mode: refused, named, the FMU unchanged */
+#ifdef GWB_BODY_PARITY
+    const int nother = 4;
+    const fmi2ValueReference vq = GWB_VR_QDAMP + 4;
+#else
+    const int nother = 3;
+#endif
+    for (int k = 0; k < nother; ++k) {
         fmi2Component d = fmu_case_setup("other", &rc);
         double before[3 * NOUT], after[NOUT], td = 0;
         if (k == 0) assert_int_equal(A.SetReal(d, &vc, 1, &(double){39.0}), fmi2OK);
         if (k == 1) assert_int_equal(A.SetInteger(d, &vspring, 1, &(fmi2Integer){1}), fmi2OK);
         if (k == 2) assert_int_equal(A.SetBoolean(d, &vreact, 1, &(fmi2Boolean){fmi2True}), fmi2OK);
+#ifdef GWB_BODY_PARITY
+        if (k == 3) assert_int_equal(A.SetReal(d, &vq, 1, &(double){500.0}), fmi2OK);
+#endif
         start(d);
         run_outputs(d, &td, 3, before);
         EXPECT_ERROR(A.SetFMUstate(d, st));
         assert_non_null(strstr(log_last, "other parameters"));
-        assert_non_null(strstr(log_last, k == 0 ? "unit[2].pto_damping" : k == 1 ? "unit[1].pto_spring" : "unit[2].pto_reactive"));
+        assert_non_null(strstr(log_last, k == 0 ? "unit[2].pto_damping" : k == 1 ? "unit[1].pto_spring" :
+                                         k == 2 ? "unit[2].pto_reactive" : "quadratic_damping[5]"));
         assert_int_equal(A.GetReal(d, OUT_VR, NOUT, after), fmi2OK);
         assert_memory_equal(before + 2 * NOUT, after, sizeof after);
         A.FreeInstance(d);
@@ -655,6 +668,73 @@ static void unit_losses_endstop_torque_equal_gw_body_sim(void **state)
     A.FreeInstance(c);
     assert_int_equal(log_bad_format, 0);
 }
+
+/* quadratic_damping[1..6] through the FMU equal gw_body_sim_set_quadratic_damping
+ * bit for bit (every output and drag_loss); the energy balance of the FMU's
+ * own outputs closes with drag_loss (body.h: to truncation, here 1e-6 of the
+ * excitation work) and not without it; the FMU's state of another drag is
+ * refused (body_state_modes_parameters_and_integrity); a negative coefficient
+ * of an active DOF is refused at fmi2ExitInitializationMode, named, and one
+ * of an inactive DOF is ignored as by the C API */
+static void quadratic_damping_equals_gw_body_sim(void **state)
+{
+    (void)state;
+    const refcase rc = {GW_DOF_ALL, 2, 1, {0.1, 0.2, 0.3}, GW_GYRO_FULL};
+    fmi2Component c = fmu_case_setup("drag", &rc);
+    gw_body_sim *s = ref_sim_limit(&rc, 0.0);
+    fmi2ValueReference vq[6];
+    const double bq[6] = {800.0, 300.0, 6000.0, 40.0, 900.0, 25.0};
+    const gw_real bqr[6] = {800.0, 300.0, 6000.0, 40.0, 900.0, 25.0};
+    const fmi2ValueReference vd = GWB_VR_DRAG_LOSS;
+    double fo[NOUT], ro[NOUT], dl = 0, e0 = 0, t = 0;
+    for (unsigned i = 0; i < 6; ++i) vq[i] = GWB_VR_QDAMP + i;
+    assert_int_equal(A.SetReal(c, vq, 6, bq), fmi2OK);
+    start(c);
+    gw_assert_ok(gw_body_sim_set_quadratic_damping(s, bqr));
+    assert_int_equal(A.GetReal(c, OUT_VR, NOUT, fo), fmi2OK);
+    e0 = fo[12 + 9]; /* initial mechanical energy */
+    for (int k = 0; k < 1500; ++k) {
+        GWT_OUT(gw_body_energy, e);
+        assert_int_equal(A.DoStep(c, t, 0.01, fmi2True), fmi2OK);
+        t += 0.01;
+        gw_assert_ok(gw_body_sim_step(s, 1));
+        assert_int_equal(A.GetReal(c, OUT_VR, NOUT, fo), fmi2OK);
+        ref_outputs(s, rc.nu, ro);
+        assert_same(fo, ro, NOUT, t);
+        gw_assert_ok(gw_body_sim_get_energy(s, &e));
+        assert_int_equal(A.GetReal(c, &vd, 1, &dl), fmi2OK);
+        assert_memory_equal(&dl, &(double){e.drag_loss}, sizeof(double));
+    }
+    {
+        const double *en = fo + 12; /* excitation, external, pto, radiated, damping, restoring, motor, endstop,
+                                       friction, mechanical */
+        double supplied = en[0] + en[1] + en[6];
+        double spent = en[9] - e0 + en[2] + en[3] + en[4] + en[5] + en[7] + en[8] + dl;
+        assert_true(dl > 0.05 * en[0]); /* the drag takes a good part of the wave's work */
+        gw_assert_near(supplied, spent, 1e-6, 0);
+        assert_true(fabs(supplied - (spent - dl)) > 1e3 * fabs(supplied - spent));
+    }
+    A.FreeInstance(c);
+    gw_body_sim_free(s);
+    /* a negative coefficient: refused on an active DOF (named), ignored on an inactive one */
+    for (int k = 0; k < 2; ++k) {
+        const refcase rm = {k ? (unsigned)(GW_DOF_ALL & ~GW_DOF_HEAVE) : GW_DOF_ALL, 1, 0, {0, 0, 0}, GW_GYRO_FULL};
+        fmi2Component d = fmu_case_setup(k ? "inactive" : "negative", &rm);
+        const fmi2ValueReference v3 = GWB_VR_QDAMP + 2;
+        assert_int_equal(A.SetReal(d, &v3, 1, &(double){-2.0}), fmi2OK);
+        assert_int_equal(A.SetupExperiment(d, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+        assert_int_equal(A.EnterInitializationMode(d), fmi2OK);
+        if (k == 0) {
+            EXPECT_ERROR(A.ExitInitializationMode(d));
+            assert_non_null(strstr(log_last, "quadratic_damping[3]"));
+        } else {
+            assert_int_equal(A.ExitInitializationMode(d), fmi2OK);
+            assert_int_equal(A.DoStep(d, 0.0, 0.01, fmi2True), fmi2OK);
+        }
+        A.FreeInstance(d);
+    }
+    assert_int_equal(log_bad_format, 0);
+}
 #endif
 
 int main(void)
@@ -672,6 +752,7 @@ int main(void)
         cmocka_unit_test(body_radiation_file_must_be_regular),
 #ifdef GWB_BODY_PARITY
         cmocka_unit_test(unit_losses_endstop_torque_equal_gw_body_sim),
+        cmocka_unit_test(quadratic_damping_equals_gw_body_sim),
 #endif
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);

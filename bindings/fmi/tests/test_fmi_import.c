@@ -7,7 +7,10 @@
  * restored FMU state replays bit for bit (also serialised into another
  * instance); calls in the wrong order, unknown references and bad values
  * give fmi2Error with a logged message (passed as a "%s" argument), never a
- * crash. The unpacked FMU directory comes from GW_FMU_DIR.
+ * crash; the quadratic hull drag (hull_quadratic_damping, drag_loss) equals
+ * gw_sim_set_quadratic_damping bit for bit and drag_loss is the integral of
+ * b_q |pitch_rate|^3 of the FMU's own outputs. The unpacked FMU directory
+ * comes from GW_FMU_DIR.
  */
 #include "gw_test.h"
 #include "gw_paper.h"
@@ -29,7 +32,7 @@ static int load(void) { return load_fmu("gyrowec_gyro_wec"); }
 /* value references (fmu_vars.h) */
 enum { VR_DT = 0, VR_HULL_I = 1, VR_HULL_G = 3, VR_STOP_K = 12, VR_PTO_K = 14, VR_PTO_C = 15, VR_PTO_TMAX = 16,
        VR_ETA_G = 17, VR_WAVE_A = 22, VR_PTO_PMAX = 29, VR_PTO_X0 = 30, VR_PTO_INV_SPAN = 31, VR_PTO_GAIN = 32,
-       VR_MOMENT = 50, VR_TORQUE = 51, VR_PITCH = 60 };
+       VR_HULL_BQ = 33, VR_MOMENT = 50, VR_TORQUE = 51, VR_PITCH = 60, VR_DRAG_LOSS = 70 };
 enum { VI_SPRING = 3, VB_REACTIVE = 1 };
 static const fmi2ValueReference OUT_VR[7] = {60, 61, 62, 63, 64, 65, 66};
 
@@ -453,6 +456,57 @@ static void step_n(fmi2Component c, double *t, int n)
     }
 }
 
+/* hull_quadratic_damping: the FMU equals gw_sim with gw_sim_set_quadratic_damping
+ * bit for bit (outputs and drag_loss); drag_loss is the integral of
+ * b_q |delta'|^3 over the FMU's own pitch-rate outputs (composite Simpson of
+ * the samples every dt: 1e-4); a negative b_q is refused with the variable named */
+static void quadratic_damping_equals_gw_sim(void **state)
+{
+    (void)state;
+    enum { N = 3000 };
+    const double bq = 2.0e4;
+    const fmi2ValueReference vq = VR_HULL_BQ, vd = VR_DRAG_LOSS, vrate = 61;
+    fmi2Component c = make("drag"), bad = make("negative drag");
+    gw_sim *s = ref_sim(1);
+    double y[7], r[7], t = 0, dl = 0, simpson = 0;
+    assert_int_equal(A.SetReal(c, &vq, 1, &bq), fmi2OK);
+    start(c);
+    gw_assert_ok(gw_sim_set_quadratic_damping(s, bq));
+    assert_int_equal(A.GetReal(c, &vd, 1, &dl), fmi2OK);
+    assert_true(dl == 0.0);
+    for (int i = 0; i <= N; ++i) {
+        double rate;
+        gw_sim_energy e;
+        assert_int_equal(A.GetReal(c, &vrate, 1, &rate), fmi2OK);
+        simpson += (i == 0 || i == N ? 1.0 : i % 2 ? 4.0 : 2.0) * bq * fabs(rate) * rate * rate;
+        if (i == N) break;
+        assert_int_equal(A.DoStep(c, t, 0.01, fmi2True), fmi2OK);
+        t += 0.01;
+        gw_assert_ok(gw_sim_step(s, 1));
+        assert_int_equal(A.GetReal(c, OUT_VR, 7, y), fmi2OK);
+        ref_outputs(s, r);
+        assert_same(y, r, 7, t);
+        memset(&e, 0, sizeof e);
+        e.struct_size = sizeof e;
+        gw_assert_ok(gw_sim_get_energy(s, &e));
+        assert_int_equal(A.GetReal(c, &vd, 1, &dl), fmi2OK);
+        assert_memory_equal(&dl, &(double){e.drag_loss}, sizeof(double));
+    }
+    simpson *= 0.01 / 3.0;
+    assert_true(dl > 1e3);
+    gw_assert_near(dl, simpson, 1e-4, 0);
+    /* a negative coefficient: refused at fmi2ExitInitializationMode, named */
+    assert_int_equal(A.SetReal(bad, &vq, 1, &(double){-1.0}), fmi2OK);
+    assert_int_equal(A.SetupExperiment(bad, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+    assert_int_equal(A.EnterInitializationMode(bad), fmi2OK);
+    EXPECT_ERROR(A.ExitInitializationMode(bad));
+    assert_non_null(strstr(log_last, "hull_quadratic_damping"));
+    A.FreeInstance(bad);
+    A.FreeInstance(c);
+    gw_sim_free(s);
+    assert_int_equal(log_bad_format, 0);
+}
+
 static void state_calls_in_every_fmi_state(void **state)
 {
     (void)state;
@@ -543,10 +597,11 @@ static void state_of_other_parameters_refused_or_adopted(void **state)
     (void)state;
     enum { N = 100 };
     static double want[7 * N], got[7 * N];
-    const fmi2ValueReference vr[5] = {VR_PTO_C, VR_PTO_K, VR_ETA_G, VR_STOP_K, VR_PTO_PMAX};
-    const double other[5] = {35.0, 50.0, 0.9, 2.0e6, 800.0};
-    const char *const name[5] = {"pto_damping", "pto_stiffness", "generator_efficiency", "endstop_stiffness",
-                                 "pto_power_max"};
+    enum { NR = 6 }; /* Real parameters, then pto_spring, then pto_reactive */
+    const fmi2ValueReference vr[NR] = {VR_PTO_C, VR_PTO_K, VR_ETA_G, VR_STOP_K, VR_PTO_PMAX, VR_HULL_BQ};
+    const double other[NR] = {35.0, 50.0, 0.9, 2.0e6, 800.0, 1.0e4};
+    const char *const name[NR] = {"pto_damping", "pto_stiffness", "generator_efficiency", "endstop_stiffness",
+                                  "pto_power_max", "hull_quadratic_damping"};
     fmi2Component c = make("saver");
     fmi2FMUstate st = NULL;
     double t = 0;
@@ -554,12 +609,12 @@ static void state_of_other_parameters_refused_or_adopted(void **state)
     step_n(c, &t, 50);
     assert_int_equal(A.GetFMUstate(c, &st), fmi2OK);
     run_outputs(c, &t, N, want);
-    for (int k = 0; k < 7; ++k) {
+    for (int k = 0; k < NR + 2; ++k) {
         fmi2Component d = make("other");
         double td = 0, before[7], after[7];
-        if (k < 5) {
+        if (k < NR) {
             assert_int_equal(A.SetReal(d, &vr[k], 1, &other[k]), fmi2OK);
-        } else if (k == 5) {
+        } else if (k == NR) {
             const fmi2ValueReference v = VI_SPRING;
             assert_int_equal(A.SetInteger(d, &v, 1, &(fmi2Integer){1}), fmi2OK);
         } else {
@@ -571,7 +626,7 @@ static void state_of_other_parameters_refused_or_adopted(void **state)
         assert_int_equal(A.GetReal(d, OUT_VR, 7, before), fmi2OK);
         EXPECT_ERROR(A.SetFMUstate(d, st));
         assert_non_null(strstr(log_last, "other parameters"));
-        assert_non_null(strstr(log_last, k < 5 ? name[k] : k == 5 ? "pto_spring" : "pto_reactive"));
+        assert_non_null(strstr(log_last, k < NR ? name[k] : k == NR ? "pto_spring" : "pto_reactive"));
         /* unchanged: the same outputs, the same time, still stepping */
         assert_int_equal(A.GetReal(d, OUT_VR, 7, after), fmi2OK);
         assert_same(before, after, 7, td);
@@ -579,9 +634,9 @@ static void state_of_other_parameters_refused_or_adopted(void **state)
         A.FreeInstance(d);
         /* before fmi2ExitInitializationMode the state's parameters are adopted, all of them */
         d = make("adopter");
-        if (k < 5) assert_int_equal(A.SetReal(d, &vr[k], 1, &other[k]), fmi2OK);
+        if (k < NR) assert_int_equal(A.SetReal(d, &vr[k], 1, &other[k]), fmi2OK);
         assert_int_equal(A.SetFMUstate(d, st), fmi2OK);
-        if (k < 5) {
+        if (k < NR) {
             double v;
             assert_int_equal(A.GetReal(d, &vr[k], 1, &v), fmi2OK);
             assert_true(v != other[k]);
@@ -733,6 +788,7 @@ int main(void)
         cmocka_unit_test(state_restore_replays_bit_for_bit),
         cmocka_unit_test(wrong_order_and_bad_values_are_errors),
         cmocka_unit_test(sine_spring_reactive_law_equals_gw_sim),
+        cmocka_unit_test(quadratic_damping_equals_gw_sim),
         cmocka_unit_test(state_calls_in_every_fmi_state),
         cmocka_unit_test(state_calls_in_the_error_state),
         cmocka_unit_test(state_of_other_parameters_refused_or_adopted),
