@@ -15,9 +15,12 @@
  *         bearing_coulomb, coulomb_smoothing) or [], endstop (stiffness,
  *         damping) or [], wave (n x 3: amplitude N m, omega rad/s, phase
  *         rad) or [], moment and pto_torque (constant inputs, N m),
- *         pitch0 ... precession_rate0.
+ *         pitch0 ... precession_rate0, quadratic_damping (the hull's drag
+ *         b_q [N m s^2/rad^2] >= 0, moment -b_q |pitch'| pitch'; default 0).
  *         out: struct of column vectors, one per gw_sim_run channel, from
- *         t = 0 (included) to t_end every `every` steps.
+ *         t = 0 (included) to t_end every `every` steps, and drag_loss [J]
+ *         (gw_sim_energy.drag_loss: the drag's dissipation, a term of the
+ *         energy balance next to damping_loss).
  *   out = gyrowec_mex('simulate_body', p, t_end, every)
  *         the six-DOF body (body.h): p.dt, p.body (dof_mask (bits surge..yaw,
  *         default 63), mass, a_inf, restoring, damping (6 x 6 each, SI),
@@ -28,11 +31,14 @@
  *         of the v0.3 body parity (built with GWB_BODY_PARITY) also losses,
  *         endstop (as 'simulate') and pto_torque [N m]), p.wave (omega
  *         n x 1, amplitude n x 6, phase n x 6) or [], p.force (6 constant
- *         generalised forces, N / N m).
+ *         generalised forces, N / N m), p.quadratic_damping (6 drag
+ *         coefficients b_q surge..yaw [N s^2/m^2, N m s^2/rad^2] >= 0,
+ *         f_k = -b_q,k |v_k| v_k; default zeros; v0.3 parity build).
  *         out: t, x, v (rows x 6), precession, precession_rate, spin_rate,
  *         pto_torque, pto_power, motor_torque (rows x nunits),
- *         moment_on_hull (rows x 3 nunits), and the energy columns
- *         excitation_work ... mechanical_energy (gw_body_sim_run channels).
+ *         moment_on_hull (rows x 3 nunits), the energy columns
+ *         excitation_work ... mechanical_energy (gw_body_sim_run channels)
+ *         and drag_loss [J] (gw_body_energy.drag_loss).
  *   fit = gyrowec_mex('fit_radiation', omega, added_mass, damping, a_inf, opts)
  *         a_inf = NaN: unknown (estimated); opts: struct with order_min,
  *         order_max, r2_min, iterations, omega_min, omega_max (any subset) or [].
@@ -278,7 +284,7 @@ static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[],
     gw_wave_component *comps = NULL;
     size_t every, nsteps, nrow, rows = 0, i, k;
     const int nch = gw_sim_channel_count();
-    double *data;
+    double *data, *drag;
     mxArray *out;
     const char **names;
     gw_status st;
@@ -367,21 +373,40 @@ static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[],
     } else if (sub(p, "losses") || sub(p, "endstop") || t) {
         usage(c, "p.pto, p.losses and p.endstop need p.gyro");
     }
+    {
+        double bq = field(c, p, "quadratic_damping", 0);
+        if ((st = gw_sim_set_quadratic_damping(c->sim, bq)) != GW_OK) {
+            note(c, "p.quadratic_damping = %g: the hull's drag b_q [N m s^2/rad^2] must be finite and >= 0", bq);
+            fail(c, "gw_sim_set_quadratic_damping (p.quadratic_damping)", st);
+        }
+    }
     nrow = nsteps / every;
     data = (double *)mxCalloc((nrow + 1) * (size_t)nch, sizeof(double));
+    drag = (double *)mxCalloc(nrow + 1, sizeof(double));
     st = gw_sim_sample(c->sim, GW_SIM_MASK_ALL, data);
     if (st != GW_OK) fail(c, "gw_sim_sample", st);
-    st = gw_sim_run(c->sim, nsteps, every, GW_SIM_MASK_ALL, data + nch, nrow, &rows);
-    if (st != GW_OK) fail(c, "gw_sim_run", st);
-    names = (const char **)mxCalloc((size_t)nch, sizeof *names);
+    /* one gw_sim_run row at a time, to read drag_loss (no channel) after each */
+    for (rows = 0; rows < nrow; ++rows) {
+        size_t got = 0;
+        gw_sim_energy e;
+        st = gw_sim_run(c->sim, every, every, GW_SIM_MASK_ALL, data + (rows + 1) * (size_t)nch, 1, &got);
+        if (st != GW_OK) fail(c, "gw_sim_run", st);
+        memset(&e, 0, sizeof e);
+        e.struct_size = sizeof e;
+        if ((st = gw_sim_get_energy(c->sim, &e)) != GW_OK) fail(c, "gw_sim_get_energy", st);
+        drag[rows + 1] = e.drag_loss;
+    }
+    names = (const char **)mxCalloc((size_t)nch + 1, sizeof *names);
     for (k = 0; k < (size_t)nch; ++k) names[k] = gw_sim_channel_name((int)k, NULL);
-    out = mxCreateStructMatrix(1, 1, nch, names);
+    names[nch] = "drag_loss";
+    out = mxCreateStructMatrix(1, 1, nch + 1, names);
     for (k = 0; k < (size_t)nch; ++k) {
         mxArray *col = mxCreateDoubleMatrix(rows + 1, 1, mxREAL);
         double *d = mxGetPr(col);
         for (i = 0; i <= rows; ++i) d[i] = data[i * (size_t)nch + k];
         mxSetField(out, 0, names[k], col);
     }
+    mxSetField(out, 0, "drag_loss", column(drag, rows + 1));
     release(c);
     plhs[0] = out;
 }
@@ -404,10 +429,10 @@ static void mat6(cleanup *c, const mxArray *s, const char *name, gw_real out[36]
 
 static void simulate_body(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[], cleanup *c)
 {
-    static const char *const names[GW_BODY_CHANNEL_COUNT] = {
+    static const char *const names[GW_BODY_CHANNEL_COUNT + 1] = {
         "t", "x", "v", "precession", "precession_rate", "spin_rate", "pto_torque", "pto_power", "motor_torque",
         "moment_on_hull", "excitation_work", "external_work", "pto_energy", "radiated_energy", "damping_loss",
-        "restoring_work", "motor_work", "endstop_loss", "friction_loss", "mechanical_energy"};
+        "restoring_work", "motor_work", "endstop_loss", "friction_loss", "mechanical_energy", "drag_loss"};
     const mxArray *p, *b, *us, *w, *r;
     gw_sim_params sp;
     gw_body_params body;
@@ -418,7 +443,7 @@ static void simulate_body(int nlhs, mxArray *plhs[], int nrhs, const mxArray *pr
     gw_unit_params units[GW_MAX_UNITS];
     gw_body_wave wave;
     gw_real *ra = NULL, *rb = NULL, *rc = NULL, *wom = NULL, *wamp = NULL, *wph = NULL, f[6] = {0, 0, 0, 0, 0, 0};
-    double *data;
+    double *data, *drag;
     size_t every, nsteps, nrow, rows = 0, nu = 0, ncol = 0, i, j, k, u;
     mxArray *out;
     gw_status st;
@@ -569,13 +594,39 @@ static void simulate_body(int nlhs, mxArray *plhs[], int nrhs, const mxArray *pr
         for (i = 0; i < 6; ++i) f[i] = v[i];
     }
     if ((st = gw_body_sim_set_force(c->body, f)) != GW_OK) fail(c, "gw_body_sim_set_force (p.force)", st);
+    if (sub(p, "quadratic_damping")) {
+        const double *v = doubles(c, sub(p, "quadratic_damping"), 6, "p.quadratic_damping (6 values, surge..yaw)");
+#ifdef GWB_BODY_PARITY
+        gw_real bq[6];
+        for (i = 0; i < 6; ++i) bq[i] = v[i];
+        if ((st = gw_body_sim_set_quadratic_damping(c->body, bq)) != GW_OK) {
+            note(c, "p.quadratic_damping: drag coefficients b_q [N s^2/m^2, N m s^2/rad^2] finite and >= 0 on the "
+                    "active DOFs");
+            fail(c, "gw_body_sim_set_quadratic_damping (p.quadratic_damping)", st);
+        }
+#else
+        (void)v;
+        usage(c, "p.quadratic_damping needs a gyrowec with the v0.3 body parity (gw_body_sim_set_quadratic_damping)");
+#endif
+    }
     if ((st = gw_body_sim_row_width(c->body, GW_BODY_MASK_ALL, &ncol)) != GW_OK) fail(c, "gw_body_sim_row_width", st);
     nrow = nsteps / every;
     data = (double *)mxCalloc((nrow + 1) * ncol, sizeof(double));
+    drag = (double *)mxCalloc(nrow + 1, sizeof(double));
     if ((st = gw_body_sim_sample(c->body, GW_BODY_MASK_ALL, data)) != GW_OK) fail(c, "gw_body_sim_sample", st);
-    st = gw_body_sim_run(c->body, nsteps, every, GW_BODY_MASK_ALL, data + ncol, nrow, &rows);
-    if (st != GW_OK) fail(c, "gw_body_sim_run", st);
-    out = mxCreateStructMatrix(1, 1, GW_BODY_CHANNEL_COUNT, (const char **)names);
+    /* one gw_body_sim_run row at a time, to read drag_loss (no channel) after each */
+    for (rows = 0; rows < nrow; ++rows) {
+        size_t got = 0;
+        gw_body_energy e;
+        st = gw_body_sim_run(c->body, every, every, GW_BODY_MASK_ALL, data + (rows + 1) * ncol, 1, &got);
+        if (st != GW_OK) fail(c, "gw_body_sim_run", st);
+        memset(&e, 0, sizeof e);
+        e.struct_size = sizeof e;
+        if ((st = gw_body_sim_get_energy(c->body, &e)) != GW_OK) fail(c, "gw_body_sim_get_energy", st);
+        drag[rows + 1] = e.drag_loss;
+    }
+    out = mxCreateStructMatrix(1, 1, GW_BODY_CHANNEL_COUNT + 1, (const char **)names);
+    mxSetField(out, 0, "drag_loss", column(drag, rows + 1));
     {
         size_t col = 0;
         for (k = 0; k < GW_BODY_CHANNEL_COUNT; ++k) {

@@ -2,7 +2,10 @@
 % Octave test of the gyrowec MEX gateway (ctest: matlab_octave). Truths: the
 % C example examples/auv_paper's printed pitch amplitude (its path in the
 % environment variable GW_AUV_PAPER), the paper kernel's poles (roots of its
-% denominator), and error ids carrying the gw_status name.
+% denominator), energy balances, the drag's dissipation against the integral
+% of b_q |pitch'|^3 of the returned samples, the six-DOF body with a pitch
+% mask against the pitch-only vehicle (drag included), and error ids
+% carrying the gw_status name.
 function test_gyrowec()
   p = gyrowec_paper_case();
   out = gyrowec_mex('simulate', p, 200, 1);
@@ -157,6 +160,61 @@ function test_gyrowec()
     assert(ol.motor_work(end) > ob.motor_work(1001));
   catch err
     assert(strcmp(err.identifier, 'gyrowec:usage') && ~isempty(strfind(err.message, 'v0.3 body parity')), err.message);
+  end
+  % quadratic drag (p.quadratic_damping): the balance closes with drag_loss and
+  % not without; drag_loss is the integral of b_q |pitch'|^3 of the samples
+  % (composite Simpson over every step: 1e-4); drag lowers the pitch
+  assert(all(out.drag_loss == 0));
+  q = p;
+  q.gyro.precession_limit = 1.2;
+  q.pto = reactive_law;
+  q.quadratic_damping = 2e4;
+  o6 = gyrowec_mex('simulate', q, 30, 1);
+  res = o6.excitation_work(end) + o6.motor_work(end) - (o6.mechanical_energy(end) - o6.mechanical_energy(1)) ...
+        - o6.pto_energy(end) - o6.radiated_energy(end) - o6.damping_loss(end) - o6.drag_loss(end);
+  assert(abs(res) / o6.excitation_work(end) < 1e-6);
+  assert(abs(res + o6.drag_loss(end)) > 1e3 * abs(res));
+  wts = 2 * ones(3001, 1); wts(2:2:end) = 4; wts([1 end]) = 1;
+  simpson = 0.01 / 3 * sum(wts .* 2e4 .* abs(o6.pitch_rate) .^ 3);
+  assert(abs(o6.drag_loss(end) / simpson - 1) < 1e-4, sprintf('drag_loss %g vs %g', o6.drag_loss(end), simpson));
+  assert(max(abs(o6.pitch)) < max(abs(o3.pitch)));
+  % the body with the pitch mask and the same drag (a negative entry of an
+  % inactive DOF is ignored, as the C API does) is the pitch-only vehicle
+  bd = b;
+  bd.quadratic_damping = [-1 0 0 0 2e4 0];
+  obd = gyrowec_mex('simulate_body', bd, 30, 1);
+  assert(rel(obd.x(:, 5), o6.pitch) < 1e-11, sprintf('pitch with drag %g', rel(obd.x(:, 5), o6.pitch)));
+  assert(rel(obd.drag_loss, o6.drag_loss) < 1e-11, sprintf('drag_loss %g', rel(obd.drag_loss, o6.drag_loss)));
+  res = obd.excitation_work(end) + obd.external_work(end) + obd.motor_work(end) ...
+        - (obd.mechanical_energy(end) - obd.mechanical_energy(1)) - obd.pto_energy(end) - obd.radiated_energy(end) ...
+        - obd.damping_loss(end) - obd.restoring_work(end) - obd.endstop_loss(end) - obd.friction_loss(end) ...
+        - obd.drag_loss(end);
+  assert(abs(res) / obd.excitation_work(end) < 1e-6);
+  printf('drag: drag_loss %.6g J (Simpson %.6g), body vs pitch-only %.2g relative\n', o6.drag_loss(end), simpson, ...
+         rel(obd.drag_loss, o6.drag_loss));
+  % refused: a negative drag (the reason in the message)
+  q.quadratic_damping = -1;
+  try
+    gyrowec_mex('simulate', q, 1, 1);
+    error('no error');
+  catch err
+    assert(strcmp(err.identifier, 'gyrowec:GW_EINVAL'), err.identifier);
+    assert(~isempty(strfind(err.message, 'p.quadratic_damping')), err.message);
+  end
+  bd.quadratic_damping = [0 0 0 0 -1 0];
+  try
+    gyrowec_mex('simulate_body', bd, 1, 1);
+    error('no error');
+  catch err
+    assert(strcmp(err.identifier, 'gyrowec:GW_EINVAL'), err.identifier);
+    assert(~isempty(strfind(err.message, 'p.quadratic_damping')), err.message);
+  end
+  bd.quadratic_damping = [1 2 3];
+  try
+    gyrowec_mex('simulate_body', bd, 1, 1);
+    error('no error');
+  catch err
+    assert(strcmp(err.identifier, 'gyrowec:usage'), err.identifier);
   end
   b.units.pto.damping = -1;
   b.units.pto.reactive = 0;
