@@ -10,12 +10,15 @@
  * for bit; a power rating holds at every sampled step (points it never
  * clips are unchanged, the energy balance converges across its kinks),
  * limiting damping lowers the largest precession; a bad law is
- * refused with nothing written.
+ * refused with nothing written. Drag (quadratic_damping): a point equals
+ * a direct gw_sim run with the same drag bit for bit; drag 0 and the v0.2
+ * layout give the drag-free results bit for bit.
  */
 #include "gw_test.h"
 #include "gw_paper.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 #include <gyrowec/analysis.h>
 #include <gyrowec/sweep.h>
@@ -247,7 +250,7 @@ static void bad_inputs_leave_results_untouched(void **state)
     memcpy(keep, r, sizeof r);
     size_t n = 99;
     const double bad_c[1] = {-1.0}, nan_v[1] = {NAN};
-    gw_assert_status(gw_sweep_params_init(NULL), GW_EINVAL);
+    gw_assert_status((gw_sweep_params_init)(NULL), GW_EINVAL);
     gw_assert_status(gw_sweep_run(NULL, r, 3), GW_EINVAL);
     gw_assert_status(gw_sweep_run(&p, NULL, 3), GW_EINVAL);
     gw_assert_status(gw_sweep_run(&p, r, 2), GW_ENOMEM); /* cap < count */
@@ -427,6 +430,110 @@ static void a_law_runs_every_point(void **state)
     assert_memory_equal(a, b, sizeof a);
 }
 
+/* drag (gw_sweep_params.quadratic_damping, v0.3): a point equals a direct gw_sim run
+   with gw_sim_set_quadratic_damping and the same steps bit for bit; drag lowers the
+   power and the balance with drag_loss closes; drag 0 and the v0.2 layout (which
+   ends before the field, whatever lies past it) give the drag-free sweep bit for bit;
+   a bad drag is refused with nothing written */
+static void drag_points_equal_direct_runs(void **state)
+{
+    (void)state;
+    const double bq = 20000.0; /* N m s^2/rad^2: b_eq of the order of the radiation damping */
+    gw_sweep_params p = paper_sweep();
+    const double cs[2] = {20.0, 40.0};
+    p.damping = cs, p.n_damping = 2;
+    p.threads = 2;
+    static gw_sweep_result a[6] = {{.struct_size = sizeof(gw_sweep_result)}};
+    static gw_sweep_result d[6] = {{.struct_size = sizeof(gw_sweep_result)}};
+    gw_assert_ok(gw_sweep_run(&p, a, 6));
+    p.quadratic_damping = bq;
+    gw_assert_ok(gw_sweep_run(&p, d, 6));
+    for (size_t i = 0; i < 6; ++i) {
+        gw_assert_ok(d[i].status);
+        /* the direct run of point i: same sets, same steps */
+        gw_pto_params pto = g_pto;
+        pto.damping = cs[d[i].i_damping];
+        gw_sim *sim = NULL;
+        gw_sim_energy e0 = {.struct_size = sizeof e0}, e1 = e0;
+        gw_sim_state x = {.struct_size = sizeof x};
+        gw_assert_ok(gw_sim_create(&g_sim, &g_hull, &g_gyro, &pto, &waves[d[i].i_wave], &sim));
+        gw_assert_ok(gw_sim_set_quadratic_damping(sim, bq));
+        const size_t ntot = (size_t)llround(p.duration / g_sim.dt);
+        const size_t nwin = (size_t)llround(d[i].window / g_sim.dt);
+        double emax = 0.0;
+        gw_assert_ok(gw_sim_step(sim, ntot - nwin));
+        gw_assert_ok(gw_sim_get_energy(sim, &e0));
+        gw_assert_ok(gw_sim_get_state(sim, &x));
+        emax = fabs((double)x.precession);
+        for (size_t k = 0; k < nwin; ++k) {
+            gw_assert_ok(gw_sim_step(sim, 1));
+            gw_assert_ok(gw_sim_get_state(sim, &x));
+            emax = fmax(emax, fabs((double)x.precession));
+        }
+        gw_assert_ok(gw_sim_get_energy(sim, &e1));
+        gw_sim_free(sim);
+        const double mean = (e1.pto_energy - e0.pto_energy) / d[i].window;
+        assert_true(d[i].mean_power == mean); /* bit for bit */
+            {
+            /* the parabolic refinement lies between the sampled maximum and the sampling
+               error bound of a sinusoid, (w dt)^2 / 8 (measured 4e-7..2e-6) */
+            const double wdt = d[i].omega * g_sim.dt;
+            assert_true(d[i].precession_max >= emax);
+            assert_true(d[i].precession_max <= emax * (1 + wdt * wdt / 8));
+        }
+        assert_true(e1.drag_loss > 0.0);
+        /* drag dissipates: less power and less pitch than without it, balance closed */
+        assert_true(d[i].mean_power < a[i].mean_power);
+        assert_true(d[i].pitch_amp < a[i].pitch_amp);
+        assert_true(d[i].energy_residual < 1e-6);
+    }
+    /* at the resonant wave (4.31 rad/s) the drag costs a good share of the power */
+    assert_true(d[2].mean_power < 0.9 * a[2].mean_power);
+
+    /* drag 0, and the v0.2 layout with a value past its end: the drag-free sweep */
+    static gw_sweep_result z[6] = {{.struct_size = sizeof(gw_sweep_result)}};
+    p.quadratic_damping = 0.0;
+    gw_assert_ok(gw_sweep_run(&p, z, 6));
+    assert_memory_equal(a, z, sizeof a);
+    gw_sweep_params old;
+    memset(&old, 0xA5, sizeof old);
+    gw_assert_ok(gw_sweep_params_init_sized(&old, offsetof(gw_sweep_params, quadratic_damping)));
+    assert_true(old.struct_size == offsetof(gw_sweep_params, quadratic_damping));
+    {
+        unsigned char tail[sizeof old - offsetof(gw_sweep_params, quadratic_damping)];
+        memset(tail, 0xA5, sizeof tail);
+        /* the sized init wrote nothing past the old layout */
+        assert_memory_equal((unsigned char *)&old + offsetof(gw_sweep_params, quadratic_damping), tail,
+                            sizeof tail);
+    }
+    {
+        const size_t n = offsetof(gw_sweep_params, quadratic_damping);
+        gw_sweep_params q = p;
+        q.struct_size = n;
+        q.quadratic_damping = bq; /* past the v0.2 layout: not read */
+        memset(z, 0, sizeof z);
+        z[0].struct_size = sizeof(gw_sweep_result);
+        gw_assert_ok(gw_sweep_run(&q, z, 6));
+        assert_memory_equal(a, z, sizeof a);
+        /* the exported v0.2 symbol writes that layout only */
+        memset(&old, 0xA5, sizeof old);
+        gw_assert_ok((gw_sweep_params_init)(&old));
+        assert_true(old.struct_size == n);
+        gw_assert_status(gw_sweep_params_init_sized(&old, n + 1), GW_EINVAL);
+        gw_assert_status(gw_sweep_params_init_sized(NULL, sizeof old), GW_EINVAL);
+    }
+
+    /* refused, nothing written */
+    memcpy(z, d, sizeof z);
+    p.quadratic_damping = -1.0;
+    gw_assert_status(gw_sweep_run(&p, z, 6), GW_EINVAL);
+    p.quadratic_damping = NAN;
+    gw_assert_status(gw_sweep_run(&p, z, 6), GW_ENONFINITE);
+    p.quadratic_damping = INFINITY;
+    gw_assert_status(gw_sweep_check(&p, NULL), GW_ENONFINITE);
+    assert_memory_equal(z, d, sizeof z);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -436,6 +543,7 @@ int main(void)
         cmocka_unit_test(a_failing_point_is_reported_and_the_others_run),
         cmocka_unit_test(bad_inputs_leave_results_untouched),
         cmocka_unit_test(a_law_runs_every_point),
+        cmocka_unit_test(drag_points_equal_direct_runs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -13,7 +13,8 @@
  * where an axis given with n = 0 has one value: the base parameter's.
  *
  * Each point is one gw_sim run from the base initial state over `duration`
- * seconds; the statistics come from the last `window` seconds (shortened to
+ * seconds (with the hull's quadratic_damping, when set, through
+ * gw_sim_set_quadratic_damping); the statistics come from the last `window` seconds (shortened to
  * a whole number of periods of the wave's design frequency when it has one):
  * - mean_power: PTO shaft energy over the window / window length (from the
  *   simulator's energy integral, so exact to the RK4 truncation error);
@@ -113,6 +114,12 @@ typedef struct gw_sweep_params {
     size_t shard_count;          /**< >= 1, shard_index < shard_count; default 1 */
     gw_sweep_progress_fn progress; /**< optional */
     void *progress_user;         /**< passed to progress */
+    /* ---- v0.3 (read only when struct_size covers it; the v0.2 layout ends above) ---- */
+    double quadratic_damping;    /**< the hull's quadratic (viscous) pitch damping b_q
+                                      [N m s^2/rad^2] (physics.md section 10), finite, >= 0,
+                                      set in every point's simulator with
+                                      gw_sim_set_quadratic_damping; default 0 (none: the
+                                      results are bit-identical to a v0.2 sweep) */
 } gw_sweep_params;
 
 /** Statistics of one grid point (docs/physics.md section 8); output: set struct_size
@@ -136,16 +143,30 @@ typedef struct gw_sweep_result {
     double precession_amp;       /**< half peak-to-peak precession [rad] */
     double precession_max;       /**< max |eps| [rad] (end stop / tumbling check) */
     double motor_torque_peak;    /**< max |T_m| of the spin motor [N m] (0 for FREE spin) */
-    double energy_residual;      /**< |W_exc + W_m - dE - W_pto - W_rad - W_loss| / max(|W_exc|, |W_pto|)
+    double energy_residual;      /**< |W_exc + W_m - dE - W_pto - W_rad - W_loss - W_drag| / max(|W_exc|, |W_pto|)
                                       over the whole run: the energy balance check */
 } gw_sweep_result;
 
 /**
  * @brief Defaults: sim/hull/gyro/pto NULL (set hull and gyro), no axes, K_LIST,
- *        duration 60 s, window 20 s, threads 0, one shard.
+ *        duration 60 s, window 20 s, threads 0, one shard, no drag.
+ * @note Called through the macro below, which passes sizeof *p to
+ *       gw_sweep_params_init_sized. The function itself (the symbol a program
+ *       built against v0.2 headers calls) writes only the v0.2 layout (up to
+ *       progress_user) and sets struct_size to its size, so an older, smaller
+ *       struct is never overrun; the library accepts that layout (drag 0).
  * @return GW_OK; GW_EINVAL (p NULL).
  */
 GW_API gw_status gw_sweep_params_init(gw_sweep_params *p);
+
+/**
+ * @brief Defaults for a struct of `size` bytes: sizeof(gw_sweep_params), or the
+ *        v0.2 layout's size offsetof(gw_sweep_params, quadratic_damping).
+ *        Writes exactly the fields of that layout and sets struct_size = size.
+ * @return GW_OK; GW_EINVAL (p NULL, size not one of those).
+ */
+GW_API gw_status gw_sweep_params_init_sized(gw_sweep_params *p, size_t size);
+#define gw_sweep_params_init(p) gw_sweep_params_init_sized((p), sizeof *(p))
 
 /**
  * @brief Check a sweep in full (every base set, every axis value, every wave)
@@ -154,7 +175,8 @@ GW_API gw_status gw_sweep_params_init(gw_sweep_params *p);
  * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, hull or gyro NULL, no waves, NULL array
  *         with n > 0, negative damping, bad window/duration/shard, more
  *         than 1e15 steps per point (duration / sim.dt > 1e15), invalid
- *         base parameter sets); GW_ENONFINITE; GW_ESIZE (the grid overflows
+ *         base parameter sets, quadratic_damping < 0); GW_ENONFINITE (also a
+ *         non-finite quadratic_damping); GW_ESIZE (the grid overflows
  *         size_t). *count untouched on failure.
  */
 GW_API gw_status gw_sweep_check(const gw_sweep_params *p, size_t *count);

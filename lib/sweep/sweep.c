@@ -10,6 +10,7 @@
  * linking MPI.
  */
 #include <math.h>
+#include <stddef.h>
 #include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -34,9 +35,8 @@ typedef struct sweep_in {
     gw_sweep_params q; /* the caller's scalars, arrays and callback */
 } sweep_in;
 
-gw_status gw_sweep_params_init(gw_sweep_params *p)
+static void params_defaults(gw_sweep_params *p)
 {
-    if (!p) return GW_EINVAL;
     memset(p, 0, sizeof *p);
     p->struct_size = sizeof *p;
     p->sim = NULL;
@@ -49,7 +49,36 @@ gw_status gw_sweep_params_init(gw_sweep_params *p)
     p->threads = 0;
     p->shard_index = 0;
     p->shard_count = 1;
+    p->quadratic_damping = 0.0;
+}
+
+/* The v0.2 layout (unchanged since v0.1.0) ended with progress_user; quadratic_damping
+   starts where its sizeof ended. */
+#define GWI_SWEEP_V02_END (offsetof(gw_sweep_params, progress_user) + sizeof(void *))
+#define GWI_SWEEP_V02_SIZE offsetof(gw_sweep_params, quadratic_damping)
+_Static_assert(GWI_SWEEP_V02_SIZE ==
+                   (GWI_SWEEP_V02_END + _Alignof(gw_sweep_params) - 1) / _Alignof(gw_sweep_params) *
+                       _Alignof(gw_sweep_params),
+               "the v0.2 gw_sweep_params layout is a prefix of this one");
+
+gw_status gw_sweep_params_init_sized(gw_sweep_params *p, size_t size)
+{
+    gw_sweep_params d;
+    size_t end;
+    if (!p) return GW_EINVAL;
+    if (size == sizeof d) end = sizeof d;
+    else if (size == GWI_SWEEP_V02_SIZE) end = GWI_SWEEP_V02_END;
+    else return GW_EINVAL;
+    params_defaults(&d);
+    d.struct_size = size;
+    memcpy(p, &d, end); /* the fields of that layout only (not its tail padding) */
     return GW_OK;
+}
+
+/* the v0.2 symbol: a program built against v0.2 headers calls it with a v0.2-sized struct */
+gw_status(gw_sweep_params_init)(gw_sweep_params *p)
+{
+    return gw_sweep_params_init_sized(p, GWI_SWEEP_V02_SIZE);
 }
 
 /* ---- grid ------------------------------------------------------------------------ */
@@ -89,8 +118,8 @@ static gw_status load(const gw_sweep_params *src, sweep_in *in)
     gw_status st;
     if (!src) return GW_EINVAL;
     in->plaw = NULL;
-    (void)gw_sweep_params_init(&in->q);
-    st = gwi_struct_in(&in->q, sizeof in->q, src, GWI_LAYOUT_SAME(gw_sweep_params));
+    params_defaults(&in->q);
+    st = gwi_struct_in(&in->q, sizeof in->q, src, GWI_SWEEP_V02_SIZE, GWI_SWEEP_V02_END);
     if (st != GW_OK) return st;
     if (!in->q.hull || !in->q.gyro) return GW_EINVAL;
     (void)gw_sim_params_init(&in->sim);
@@ -123,6 +152,8 @@ static gw_status check_all(const gw_sweep_params *src, sweep_in *in, grid *g)
     if ((st = check_list(p->n_damping, p->damping, 1)) != GW_OK) return st;
     if (p->wave_omega && (st = check_list(p->n_waves, p->wave_omega, 1)) != GW_OK) return st;
     if (!isfinite(p->duration) || !isfinite(p->window)) return GW_ENONFINITE;
+    if (!isfinite(p->quadratic_damping)) return GW_ENONFINITE;
+    if (p->quadratic_damping < 0.0) return GW_EINVAL;
     if (p->shard_count < 1 || p->shard_index >= p->shard_count) return GW_EINVAL;
     /* base sets and every wave, as the simulator checks them (a permissive PTO stands
        in for the swept gains, which were checked above) */
@@ -248,6 +279,8 @@ static void compute_point(const gw_sweep_params *p, const gw_pto_law *law, const
         l.stiffness = pto.stiffness, l.damping = pto.damping;
         st = gw_sim_set_pto_law(sim, &l);
     }
+    if (st == GW_OK && p->quadratic_damping > 0.0)
+        st = gw_sim_set_quadratic_damping(sim, (gw_real)p->quadratic_damping);
     if (st == GW_OK) st = gw_sim_get_energy(sim, &ebeg);
     if (st == GW_OK) st = gw_sim_step(sim, ntot - nwin);
     if (st == GW_OK) st = gw_sim_get_energy(sim, &e0);
@@ -280,7 +313,7 @@ static void compute_point(const gw_sweep_params *p, const gw_pto_law *law, const
     r->energy_residual =
         denom > 0.0 ? fabs(e1.excitation_work + e1.motor_work -
                            (e1.mechanical_energy - ebeg.mechanical_energy) - e1.pto_energy -
-                           e1.radiated_energy - e1.damping_loss) /
+                           e1.radiated_energy - e1.damping_loss - e1.drag_loss) /
                           denom
                     : 0.0;
 }
