@@ -7,8 +7,12 @@
  * wave); the optimum with drag is the optimum of the hull with drag (better,
  * evaluated with drag, than the drag-free optimum and than a grid); the
  * pitch-mask body with drag equals the pitch-only design; the v0.2 and first
- * v0.2.0 layouts are accepted; bad values and the time-domain stage with drag
- * are refused.
+ * v0.2.0 layouts are accepted; bad values are refused. The time-domain stage
+ * with drag: gw_design_evaluate agrees with a direct gw_sim run with
+ * gw_sim_set_quadratic_damping; the refined optimum keeps its constraints in
+ * the time domain and beats the drag-free optimum's gains under drag; drag 0
+ * is the v0.2 layout's result bit for bit; the pitch-mask body's time domain
+ * with drag equals the pitch-only one.
  */
 #include "gw_test.h"
 #include "gw_paper.h"
@@ -236,20 +240,6 @@ static void test_layouts_and_bad_input(void **state)
     p.quadratic_damping = 0.0, p.body_quadratic_damping[2] = -1.0;
     gw_assert_status(gw_design_optimize(&p, &b, NULL, 0), GW_EINVAL);
     p.body_quadratic_damping[2] = 0.0;
-    /* the time-domain stage does not model drag (yet): refused with a message */
-    {
-        gw_test_log log;
-        memset(&log, 0, sizeof log);
-        p.log = gw_test_log_fn, p.log_user = &log;
-        p.quadratic_damping = BQ;
-        p.refine = 1;
-        gw_assert_status(gw_design_optimize(&p, &b, NULL, 0), GW_EUNSUP);
-        assert_true(gw_test_log_contains(&log, "quadratic damping"));
-        p.refine = 0;
-        gw_assert_status(gw_design_evaluate(&p, (double)gyro.spin_inertia, (double)gyro.spin_speed, 1, &k, &c,
-                                            GW_DESIGN_STAGE_TIME_DOMAIN, &b, NULL, 0),
-                         GW_EUNSUP);
-    }
     assert_memory_equal(&b, &keep, sizeof b);
     gw_design_scatter_free(s);
 }
@@ -282,6 +272,174 @@ static void test_init_sized(void **state)
     gw_assert_status(gw_design_params_init_sized(NULL, sizeof p), GW_EINVAL);
 }
 
+/* the pitch-only time-domain run of one regular sea state at (k, c), written here with
+   gw_sim (the sweep's steps: the window of whole periods, the energy integral): the mean
+   shaft power and the largest |eps| sampled at every step */
+static void direct_run(const gw_design_params *p, double H, double T, double k, double c, double bq,
+                       double *mean, double *emax)
+{
+    const double wp = 2.0 * PI / T;
+    gw_sim_params sp;
+    gw_gyro_params g = gyro;
+    gw_pto_params pto;
+    gw_pto_law law;
+    gw_wave_component comp = {(gw_real)(p->excitation_flat * 0.5 * H), (gw_real)wp, 0.0};
+    gw_wave wave = {.n = 1, .components = &comp};
+    gw_sim *sim = NULL;
+    gw_sim_energy e0 = {.struct_size = sizeof e0}, e1 = e0;
+    gw_sim_state x = {.struct_size = sizeof x};
+    gw_sim_params_init(&sp);
+    sp.dt = p->dt;
+    g.transverse_inertia = (gw_real)((double)gyro.transverse_inertia / (double)gyro.spin_inertia *
+                                     (double)gyro.spin_inertia);
+    gw_pto_params_init(&pto);
+    pto.stiffness = (gw_real)k, pto.damping = (gw_real)c;
+    gw_pto_law_init(&law);
+    law.torque_max = p->torque_max, law.stiffness = k, law.damping = c;
+    gw_assert_ok(gw_sim_create(&sp, &hull, &g, &pto, &wave, &sim));
+    gw_assert_ok(gw_sim_set_pto_law(sim, &law));
+    if (bq > 0.0) gw_assert_ok(gw_sim_set_quadratic_damping(sim, (gw_real)bq));
+    const size_t ntot = (size_t)llround(p->duration / p->dt);
+    const size_t nwin = (size_t)llround(floor(p->window / T + 1e-9) * T / p->dt);
+    gw_assert_ok(gw_sim_step(sim, ntot - nwin));
+    gw_assert_ok(gw_sim_get_energy(sim, &e0));
+    gw_assert_ok(gw_sim_get_state(sim, &x));
+    *emax = fabs((double)x.precession);
+    for (size_t i = 0; i < nwin; ++i) {
+        gw_assert_ok(gw_sim_step(sim, 1));
+        gw_assert_ok(gw_sim_get_state(sim, &x));
+        *emax = fmax(*emax, fabs((double)x.precession));
+    }
+    gw_assert_ok(gw_sim_get_energy(sim, &e1));
+    assert_true(bq > 0.0 ? e1.drag_loss > 0.0 : e1.drag_loss == 0.0);
+    gw_sim_free(sim);
+    *mean = ((double)e1.pto_energy - (double)e0.pto_energy) / ((double)nwin * p->dt);
+}
+
+/* The time-domain stage with drag: gw_design_evaluate (time domain) agrees with a direct
+   gw_sim run with the same drag; the refined optimum with drag keeps its constraints in
+   the time domain and, evaluated with drag, beats the drag-free refined optimum's gains;
+   drag 0 gives the v0.2 layout's results bit for bit. */
+static void test_time_domain_with_drag(void **state)
+{
+    (void)state;
+    const double w = GW_PAPER_OMEGA, T = 2.0 * PI / w, H = 2.0;
+    const double J = (double)gyro.spin_inertia, W = (double)gyro.spin_speed;
+    gw_design_scatter *s = one_bin(H, T);
+    gw_design_params p;
+    base_params(&p, s, GW_DESIGN_SEA_REGULAR);
+    p.duration = 80.0, p.window = 60.0;
+    p.threads = 1;
+
+    /* evaluate against the direct run, with and without drag */
+    double k = 60.0, c = 120.0, mean, emax, mean0, emax0;
+    gw_design_result e = {.struct_size = sizeof e}, e0 = e;
+    gw_design_sea es = {.struct_size = sizeof es};
+    gw_assert_ok(gw_design_evaluate(&p, J, W, 1, &k, &c, GW_DESIGN_STAGE_TIME_DOMAIN, &e, &es, 1));
+    direct_run(&p, H, T, k, c, BQ, &mean, &emax);
+    p.quadratic_damping = 0.0;
+    gw_assert_ok(gw_design_evaluate(&p, J, W, 1, &k, &c, GW_DESIGN_STAGE_TIME_DOMAIN, &e0, NULL, 0));
+    direct_run(&p, H, T, k, c, 0.0, &mean0, &emax0);
+    p.quadratic_damping = BQ;
+    print_message("  time domain at k %g c %g: %.6g W with drag (direct gw_sim %.6g W), %.6g W without "
+                  "(direct %.6g W); max precession %.4f rad (direct sampled %.4f)\n",
+                  k, c, e.mean_absorbed_power, mean, e0.mean_absorbed_power, mean0, es.precession, emax);
+    gw_assert_near(e.mean_absorbed_power, mean, 1e-12, 0);
+    gw_assert_near(e0.mean_absorbed_power, mean0, 1e-12, 0);
+    gw_assert_near(es.absorbed_power, mean, 1e-12, 0);
+    /* the parabolic peak refinement: between the sampled maximum and its sinusoid bound */
+    assert_true(es.precession >= emax && es.precession <= emax * (1 + w * w * p.dt * p.dt / 8));
+    assert_true(e.max_energy_residual > 0.0 && e.max_energy_residual < 1e-6); /* with drag_loss */
+    assert_true(mean < 0.9 * mean0);
+
+    /* drag 0: the v0.2 layout's time-domain results bit for bit */
+    {
+        gw_design_params old = p;
+        gw_design_result z = {.struct_size = sizeof z};
+        old.quadratic_damping = 0.0;
+        gw_assert_ok(gw_design_evaluate(&old, J, W, 1, &k, &c, GW_DESIGN_STAGE_TIME_DOMAIN, &z, NULL, 0));
+        assert_memory_equal(&z, &e0, sizeof z);
+        old.struct_size = offsetof(gw_design_params, quadratic_damping);
+        old.quadratic_damping = BQ; /* past the layout: not read */
+        memset(&z, 0, sizeof z);
+        z.struct_size = sizeof z;
+        gw_assert_ok(gw_design_evaluate(&old, J, W, 1, &k, &c, GW_DESIGN_STAGE_TIME_DOMAIN, &z, NULL, 0));
+        assert_memory_equal(&z, &e0, sizeof z);
+    }
+
+    /* the refined optimum with drag, a precession limit below the unconstrained motion */
+    gw_design_result rd = {.struct_size = sizeof rd}, r0 = rd, x = rd;
+    gw_design_sea sd = {.struct_size = sizeof sd}, sx = sd;
+    p.precession_limit = 1.0;
+    p.refine = 1, p.refine_evals = 16;
+    gw_assert_ok(gw_design_optimize(&p, &rd, &sd, 1));
+    assert_int_equal(rd.refined, 1);
+    p.quadratic_damping = 0.0;
+    gw_assert_ok(gw_design_optimize(&p, &r0, NULL, 0));
+    assert_int_equal(r0.refined, 1);
+    p.quadratic_damping = BQ;
+    /* both checked again in the time domain with drag */
+    gw_assert_ok(gw_design_evaluate(&p, J, W, 1, &rd.stiffness, &rd.damping, GW_DESIGN_STAGE_TIME_DOMAIN, &x,
+                                    &sx, 1));
+    assert_true(x.mean_net_power == rd.mean_net_power); /* the same run, bit for bit */
+    assert_true(sx.precession <= p.precession_limit);
+    assert_true(sx.precession == sd.precession);
+    {
+        gw_design_result y = {.struct_size = sizeof y};
+        gw_design_sea sy = {.struct_size = sizeof sy};
+        double dmean, demax;
+        gw_assert_ok(gw_design_evaluate(&p, J, W, 1, &r0.stiffness, &r0.damping, GW_DESIGN_STAGE_TIME_DOMAIN,
+                                        &y, &sy, 1));
+        direct_run(&p, H, T, rd.stiffness, rd.damping, BQ, &dmean, &demax);
+        print_message("  refined with drag: k %.5g c %.5g, %.6g W (linear optimum %.6g W), precession %.4f rad "
+                      "(limit %.2f), direct gw_sim %.6g W, max |eps| %.4f rad; drag-free refined: k %.5g c %.5g "
+                      "%.6g W without drag, %.6g W with drag (precession %.4f rad)\n",
+                      rd.stiffness, rd.damping, rd.mean_absorbed_power, rd.linear_optimum_power, sd.precession,
+                      p.precession_limit, dmean, demax, r0.stiffness, r0.damping, r0.mean_absorbed_power,
+                      y.mean_absorbed_power, sy.precession);
+        gw_assert_near(rd.mean_absorbed_power, dmean, 1e-12, 0);
+        assert_true(demax <= p.precession_limit);
+        /* the drag-free gains under drag: worse, or infeasible */
+        assert_true(sy.precession > p.precession_limit || y.mean_net_power < rd.mean_net_power);
+        assert_true(r0.mean_absorbed_power > 1.1 * rd.mean_absorbed_power); /* drag costs power */
+    }
+    gw_design_scatter_free(s);
+}
+
+/* the six-DOF body's time domain with drag (gw_body_sim_set_quadratic_damping): the pitch
+   mask with b_q on pitch equals the pitch-only time domain with the same drag (the
+   simulators agree to rounding, docs/api-changes.md), and the drag acts */
+static void test_body_time_domain_with_drag(void **state)
+{
+    (void)state;
+    const double w = GW_PAPER_OMEGA, T = 2.0 * PI / w, H = 2.0;
+    const double J = (double)gyro.spin_inertia, W = (double)gyro.spin_speed;
+    gw_design_scatter *s = one_bin(H, T);
+    gw_design_params p;
+    gw_design_result a = {.struct_size = sizeof a}, b = a, z = a;
+    gw_design_sea sa = {.struct_size = sizeof sa}, sb = sa;
+    double k = 60.0, c = 120.0;
+    base_params(&p, s, GW_DESIGN_SEA_REGULAR);
+    p.duration = 60.0, p.window = 40.0;
+    p.threads = 1;
+    gw_assert_ok(gw_design_evaluate(&p, J, W, 1, &k, &c, GW_DESIGN_STAGE_TIME_DOMAIN, &a, &sa, 1));
+    p.hull = NULL, p.body = &pbody.b, p.n_units = 1;
+    p.rao_n = NRAO, p.rao_omega = rao_w, p.rao_re = rao_re, p.rao_im = rao_im;
+    p.quadratic_damping = 0.0; /* not used with a body */
+    p.body_quadratic_damping[4] = BQ;
+    p.body_quadratic_damping[2] = 1e9; /* an inactive DOF: ignored */
+    gw_assert_ok(gw_design_evaluate(&p, J, W, 1, &k, &c, GW_DESIGN_STAGE_TIME_DOMAIN, &b, &sb, 1));
+    p.body_quadratic_damping[4] = 0.0;
+    gw_assert_ok(gw_design_evaluate(&p, J, W, 1, &k, &c, GW_DESIGN_STAGE_TIME_DOMAIN, &z, NULL, 0));
+    print_message("  body time domain: %.9g W with drag (pitch-only %.9g W), %.6g W without; residual %.3g\n",
+                  b.mean_absorbed_power, a.mean_absorbed_power, z.mean_absorbed_power, b.max_energy_residual);
+    gw_assert_near(b.mean_absorbed_power, a.mean_absorbed_power, 1e-9, 0);
+    gw_assert_near(sb.precession, sa.precession, 1e-9, 0);
+    assert_true(b.max_energy_residual > 0.0 && b.max_energy_residual < 1e-6); /* with drag_loss */
+    assert_true(z.mean_absorbed_power > 1.1 * b.mean_absorbed_power);
+    gw_design_scatter_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -290,6 +448,8 @@ int main(void)
         cmocka_unit_test_setup(test_body_pitch_mask_equals_pitch, setup),
         cmocka_unit_test_setup(test_layouts_and_bad_input, setup),
         cmocka_unit_test(test_init_sized),
+        cmocka_unit_test_setup(test_time_domain_with_drag, setup),
+        cmocka_unit_test_setup(test_body_time_domain_with_drag, setup),
     };
     return gw_run_tests(tests);
 }

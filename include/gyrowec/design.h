@@ -265,12 +265,16 @@ typedef struct gw_design_params {
                                         sqrt(8/pi) b_q sigma_v), solved to its fixed point at every
                                         evaluation, so that the optimum is that of the hull with drag.
                                         The stability verdict uses the hull without it (drag only adds
-                                        damping). The time-domain stage does not model it yet:
-                                        refine = 1 or GW_DESIGN_STAGE_TIME_DOMAIN with drag is GW_EUNSUP */
+                                        damping). The time-domain stage (refine = 1,
+                                        GW_DESIGN_STAGE_TIME_DOMAIN) runs it as it is: every run's
+                                        simulator gets it through gw_sweep_params.quadratic_damping
+                                        (gw_sim_set_quadratic_damping); 0 gives the drag-free runs bit
+                                        for bit */
     double body_quadratic_damping[6]; /**< six-DOF body: b_q,i per DOF [N s^2/m^2, N m s^2/rad^2], finite,
                                         >= 0 (inactive DOFs ignored); default 0; linearised per DOF as
-                                        body_analysis.h's gw_body_linear_response_drag, with the same
-                                        time-domain restriction */
+                                        body_analysis.h's gw_body_linear_response_drag; in the time
+                                        domain set with gw_body_sim_set_quadratic_damping (active
+                                        DOFs only) */
 } gw_design_params;
 
 /** The optimum (output struct: the caller sets struct_size). */
@@ -368,8 +372,7 @@ typedef enum gw_design_stage {
  *         stable, or the bare body already is not: nothing written); with a body
  *         also the statuses of gw_body_params_check / gw_unit_params_check (mounts);
  *         the status of p->combine (time domain with shard_count > 1: collective);
- *         GW_EUNSUP (stage TIME_DOMAIN with quadratic damping: not modelled there yet);
- *         GW_ENOCONV (an equivalent-linearisation fixed point not reached).
+ * *         GW_ENOCONV (an equivalent-linearisation fixed point not reached).
  */
 GW_API gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, double spin_speed,
                                     size_t n_gains, const double *stiffness, const double *damping,
@@ -387,8 +390,7 @@ GW_API gw_status gw_design_evaluate(const gw_design_params *p, double spin_inert
  * @return GW_OK; the statuses of gw_design_evaluate; GW_EINVAL with a log
  *         message when no feasible stable design exists within the bounds
  *         (infeasible constraints) or a bound is inverted; GW_ENOCONV (NLopt
- *         failed); GW_EUNSUP (built without NLopt, or refine = 1 with quadratic
- *         damping); the status of p->combine.
+ *         failed); GW_EUNSUP (built without NLopt); the status of p->combine.
  *         Nothing is written on failure.
  * @note With shard_count > 1 every process must call it with the same
  *       parameters (except shard_index): the combine callback is collective.

@@ -173,13 +173,6 @@ static int has_drag(const gw_design_params *p)
     return 0;
 }
 
-static gw_status no_td_drag(const gw_design_params *p)
-{
-    dlog(p, GW_EUNSUP, "design: the time-domain stage does not model the quadratic damping yet; "
-         "use the linear stage (refine = 0) or set the quadratic damping to 0");
-    return GW_EUNSUP;
-}
-
 /* ---- the problem, precomputed -------------------------------------------------- */
 typedef struct sea_data {
     double hs, tp, p, wp, flux, bound;
@@ -1076,6 +1069,7 @@ static void td_prepare(const problem *pb, double j, double w, double L, td_setup
     t->sp.duration = p->duration;
     t->sp.window = p->window;
     t->sp.threads = p->threads;
+    t->sp.quadratic_damping = p->quadratic_damping; /* 0: the drag-free runs bit for bit */
 }
 
 /* sea state s of a time-domain result r into *o */
@@ -1143,6 +1137,14 @@ static gw_status td_one_body(const problem *pb, size_t s, double j, double w, do
     win = (double)nwin * p->dt;
     st = gw_body_sim_create(&sp, p->body, us, nu, &d->bwave, &sim);
     for (size_t u = 0; u < nu && st == GW_OK; ++u) st = gw_body_sim_set_pto_law(sim, u, &law);
+    if (st == GW_OK && has_drag(p)) {
+        /* the hull's quadratic damping on its active DOFs (inactive ones ignored, as in
+           the linear stage); none set without drag: the drag-free runs bit for bit */
+        gw_real bq[6];
+        for (int i = 0; i < 6; ++i)
+            bq[i] = (p->body->dof_mask & (1u << i)) ? (gw_real)p->body_quadratic_damping[i] : (gw_real)0;
+        st = gw_body_sim_set_quadratic_damping(sim, bq);
+    }
     if (st == GW_OK) st = gw_body_sim_get_energy(sim, &eb);
     if (st == GW_OK) st = gw_body_sim_step(sim, ntot - nwin);
     if (st == GW_OK) st = gw_body_sim_get_energy(sim, &e0);
@@ -1191,7 +1193,7 @@ static gw_status td_one_body(const problem *pb, size_t s, double j, double w, do
         const double in = (double)e1.excitation_work + (double)e1.external_work + (double)e1.motor_work;
         const double out = (double)e1.mechanical_energy - (double)eb.mechanical_energy + (double)e1.pto_energy +
                            (double)e1.radiated_energy + (double)e1.damping_loss + (double)e1.restoring_work +
-                           (double)e1.endstop_loss + (double)e1.friction_loss;
+                           (double)e1.endstop_loss + (double)e1.friction_loss + (double)e1.drag_loss;
         const double den = fmax(fabs((double)e1.excitation_work), fabs((double)e1.pto_energy));
         o->resid = den > 0.0 ? fabs(in - out) / den : 0.0;
     }
@@ -1779,7 +1781,6 @@ gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, dou
     if (st != GW_OK) return st;
     p = pb.p; /* the copy (any accepted layout) */
     st = check_outputs(&pb, out, seas, cap);
-    if (st == GW_OK && stage == GW_DESIGN_STAGE_TIME_DOMAIN && has_drag(p)) st = no_td_drag(p);
     if (st == GW_OK && n_gains != 1 && n_gains != pb.ns) {
         dlog(p, GW_EINVAL, "design evaluate: n_gains %zu: 1 or the scatter's %zu sea states", n_gains, pb.ns);
         st = GW_EINVAL;
@@ -2181,10 +2182,6 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
     st = problem_setup(p, &pb);
     if (st != GW_OK) return st;
     p = pb.p; /* the copy (any accepted layout) */
-    if (p->refine && has_drag(p)) {
-        problem_free(&pb);
-        return no_td_drag(p);
-    }
     st = check_outputs(&pb, out, seas, cap);
     if (st != GW_OK) {
         problem_free(&pb);
