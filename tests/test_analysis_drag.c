@@ -7,7 +7,9 @@
  * gimbal; not gw_sim, which gets its drag from another branch), in a regular
  * wave (steady first harmonic) and an irregular sea (long-run statistics);
  * the fixed point property; b_q = 0 bit-identical to the plain functions;
- * argument checks. The six-DOF counterpart at the end.
+ * argument checks. The six-DOF counterpart. Last, the regular-wave rule
+ * against gw_sim itself with drag (gw_sim_set_quadratic_damping) and the
+ * pitch-mask gw_body_sim with the same drag, which equals gw_sim (1e-12).
  */
 #include "gw_test.h"
 #include "gw_paper.h"
@@ -18,7 +20,9 @@
 
 #include <gyrowec/analysis.h>
 #include <gyrowec/body_analysis.h>
+#include <gyrowec/body.h>
 #include <gyrowec/sea.h>
+#include <gyrowec/sim.h>
 
 #define PI 3.14159265358979323846
 
@@ -451,6 +455,195 @@ static void test_body_coupled(void **state)
     }
 }
 
+/* ---- against the library's simulators ----------------------------------------------- */
+/* steady first harmonic of pitch and precession (last 60 of 400 periods, dt = T / 400)
+   and the mean PTO power from the simulator's energy integral over those periods */
+typedef struct td_steady {
+    double pitch, prec, power, h3;
+    double psamp;             /* mean of the sampled P_shaft over the window */
+    double e_pto, e_drag;     /* the energy integrals at the end */
+} td_steady;
+
+static void steady_of(gw_sine_fit *fd, gw_sine_fit *fe, gw_sine_fit *f3, double w_pto, td_steady *o)
+{
+    double a, b;
+    gw_sine_fit_solve(fd, &a, &b, NULL);
+    o->pitch = hypot(a, b);
+    gw_sine_fit_solve(fe, &a, &b, NULL);
+    o->prec = hypot(a, b);
+    gw_sine_fit_solve(f3, &a, &b, NULL);
+    o->h3 = hypot(a, b);
+    o->power = w_pto;
+}
+
+static void sim_regular(const gw_hull_params *h, const gw_gyro_params *g, const gw_pto_params *pto, double bq,
+                        double w, td_steady *o)
+{
+    const double T = 2.0 * PI / w;
+    const long nper = 400, nlast = 60, spp = 400;
+    gw_wave_component wc = gw_paper_component();
+    gw_wave wave = {1, &wc};
+    gw_sim_params sp;
+    gw_sim *sim = NULL;
+    gw_sim_energy e0 = {.struct_size = sizeof e0}, e1 = e0;
+    gw_sine_fit fd, fe, f3;
+    double ps = 0.0;
+    gw_sine_fit_init(&fd), gw_sine_fit_init(&fe), gw_sine_fit_init(&f3);
+    gw_sim_params_init(&sp);
+    sp.dt = (gw_real)(T / (double)spp);
+    gw_assert_ok(gw_sim_create(&sp, h, g, pto, &wave, &sim));
+    gw_assert_ok(gw_sim_set_quadratic_damping(sim, (gw_real)bq));
+    gw_assert_ok(gw_sim_step(sim, (size_t)((nper - nlast) * spp)));
+    gw_assert_ok(gw_sim_get_energy(sim, &e0));
+    for (long i = 0; i < nlast * spp; ++i) {
+        gw_sim_state x = {.struct_size = sizeof x};
+        gw_assert_ok(gw_sim_step(sim, 1));
+        gw_assert_ok(gw_sim_get_state(sim, &x));
+        gw_sine_fit_add(&fd, w, (double)x.t, (double)x.pitch);
+        gw_sine_fit_add(&fe, w, (double)x.t, (double)x.precession);
+        gw_sine_fit_add(&f3, 3.0 * w, (double)x.t, (double)x.pitch);
+        ps += (double)x.pto_power;
+    }
+    gw_assert_ok(gw_sim_get_energy(sim, &e1));
+    gw_sim_free(sim);
+    steady_of(&fd, &fe, &f3, ((double)e1.pto_energy - (double)e0.pto_energy) / ((double)nlast * T), o);
+    o->psamp = ps / (double)(nlast * spp);
+    o->e_pto = (double)e1.pto_energy, o->e_drag = (double)e1.drag_loss;
+}
+
+/* the same plant as a pitch-mask gw_body_sim (radiation on DOF 5, one unit on the
+   identity mount), b_q on pitch only (and a value on an inactive DOF, ignored) */
+static void body_regular(const gw_hull_params *h, const gw_gyro_params *g, const gw_pto_params *pto, double bq,
+                         double w, td_steady *o)
+{
+    const double T = 2.0 * PI / w;
+    const long nper = 400, nlast = 60, spp = 400;
+    gw_wave_component wc = gw_paper_component();
+    gw_real om[1] = {wc.omega}, amp[6] = {0, 0, 0, 0, wc.amplitude, 0}, ph[6] = {0, 0, 0, 0, wc.phase, 0};
+    gw_body_wave bw = {sizeof bw, 1, om, amp, ph};
+    gw_real bq6[6] = {0, 0, (gw_real)1e9, 0, (gw_real)bq, 0};
+    body_case bc;
+    gw_unit_params u;
+    gw_sim_params sp;
+    gw_body_sim *sim = NULL;
+    gw_body_energy e0 = {.struct_size = sizeof e0}, e1 = e0;
+    gw_sine_fit fd, fe, f3;
+    double ps = 0.0;
+    gw_sine_fit_init(&fd), gw_sine_fit_init(&fe), gw_sine_fit_init(&f3);
+    body_of(h, &bc);
+    bc.b.dof_mask = GW_DOF_PITCH;
+    gw_unit_params_init(&u);
+    u.gyro = g, u.pto = pto;
+    gw_sim_params_init(&sp);
+    sp.dt = (gw_real)(T / (double)spp);
+    gw_assert_ok(gw_body_sim_create(&sp, &bc.b, &u, 1, &bw, &sim));
+    gw_assert_ok(gw_body_sim_set_quadratic_damping(sim, bq6));
+    gw_assert_ok(gw_body_sim_step(sim, (size_t)((nper - nlast) * spp)));
+    gw_assert_ok(gw_body_sim_get_energy(sim, &e0));
+    for (long i = 0; i < nlast * spp; ++i) {
+        gw_body_state x = {.struct_size = sizeof x};
+        gw_unit_state us = {.struct_size = sizeof us};
+        gw_assert_ok(gw_body_sim_step(sim, 1));
+        gw_assert_ok(gw_body_sim_get_state(sim, &x));
+        gw_assert_ok(gw_body_sim_get_unit(sim, 0, &us));
+        gw_sine_fit_add(&fd, w, (double)x.t, (double)x.x[4]);
+        gw_sine_fit_add(&fe, w, (double)x.t, (double)us.precession);
+        gw_sine_fit_add(&f3, 3.0 * w, (double)x.t, (double)x.x[4]);
+        ps += (double)us.pto_power;
+    }
+    gw_assert_ok(gw_body_sim_get_energy(sim, &e1));
+    assert_true(e1.drag_loss > 0.0);
+    gw_body_sim_free(sim);
+    steady_of(&fd, &fe, &f3, ((double)e1.pto_energy - (double)e0.pto_energy) / ((double)nlast * T), o);
+    o->psamp = ps / (double)(nlast * spp);
+    o->e_pto = (double)e1.pto_energy, o->e_drag = (double)e1.drag_loss;
+}
+
+/* Equivalent linearisation against gw_sim itself with drag (regular wave): the
+   paper's case with the LINEAR gyro model (cos eps -> 1, so that the simulator
+   integrates exactly the model the analysis linearises; the precession reaches
+   1.15 rad), b_q = 20000. The steady first harmonic and the mean power of gw_sim
+   against gw_linear_response_drag's b_eq response, within the method's known
+   error: the describing function drops the third harmonic of the drag force, which
+   drives a pitch third harmonic h3 (0.34 % of the fundamental here) and feeds back
+   on the fundamental at second order, so the error is bounded by h3 / pitch, and
+   the bounds (2e-3, 2e-3, 4e-3) are those of the independent RK4 reference above,
+   which gw_sim must also match (same equations, same step; to 1e-6). The
+   pitch-mask gw_body_sim with the same drag equals gw_sim (a reduction, 1e-12). */
+static void test_regular_gw_sim_vs_linear(void **state)
+{
+    (void)state;
+    gw_hull_params h;
+    gw_gyro_params g;
+    gw_pto_params pto;
+    gw_linear_result r = {.struct_size = sizeof r}, r0 = r;
+    gw_wave_component wc = gw_paper_component();
+    double b_eq = 0.0, pitch, prec, power, h3;
+    td_steady ts, tb, t0;
+    paper_case(&h, &g, &pto);
+    g.model = GW_GYRO_LINEAR;
+    gw_assert_ok(gw_linear_response_drag(&h, &g, &pto, GW_PAPER_OMEGA, GW_PAPER_MOMENT, BQ, &r, &b_eq));
+    gw_assert_ok(gw_linear_response(&h, &g, &pto, GW_PAPER_OMEGA, GW_PAPER_MOMENT, &r0));
+    sim_regular(&h, &g, &pto, BQ, GW_PAPER_OMEGA, &ts);
+    sim_regular(&h, &g, &pto, 0.0, GW_PAPER_OMEGA, &t0);
+    body_regular(&h, &g, &pto, BQ, GW_PAPER_OMEGA, &tb);
+    {
+        const pitch_model p = model_of(&h, &g, &pto, BQ, &wc, 1);
+        td_regular(&p, GW_PAPER_OMEGA, &pitch, &prec, &power, &h3);
+    }
+    print_message("  gw_sim with drag: pitch %.6f prec %.6f P %.3f W (h3 %.2e rad); linear b_eq %.1f: pitch %.6f "
+                  "prec %.6f P %.3f W; reference RK4: pitch %.6f P %.3f W\n"
+                  "  body (pitch mask): pitch %.9f prec %.9f P %.6f W (gw_sim %.9f %.9f %.6f)\n"
+                  "  gw_sim without drag P %.3f W (linear %.3f W)\n",
+                  ts.pitch, ts.prec, ts.power, ts.h3, b_eq, r.pitch_amp, r.precession_amp, r.mean_power, pitch,
+                  power, tb.pitch, tb.prec, tb.power, ts.pitch, ts.prec, ts.power, t0.power, r0.mean_power);
+    /* gw_sim integrates the reference's equations (RK4, same step) */
+    gw_assert_near(ts.pitch, pitch, 1e-6, 0.0);
+    gw_assert_near(ts.prec, prec, 1e-6, 0.0);
+    gw_assert_near(ts.power, power, 1e-6, 0.0);
+    /* without drag gw_sim is the linear response (its own integration error) */
+    gw_assert_near(t0.power, r0.mean_power, 1e-4, 0.0);
+    /* the method's known error, with drag */
+    assert_true(ts.h3 < 0.01 * ts.pitch);
+    gw_assert_near(r.pitch_amp, ts.pitch, 2e-3, 0.0);
+    gw_assert_near(r.precession_amp, ts.prec, 2e-3, 0.0);
+    gw_assert_near(r.mean_power, ts.power, 4e-3, 0.0);
+    assert_true(t0.power > 1.3 * ts.power);
+    /* the pitch-mask body is the pitch-only simulator with the same drag: the
+       sampled motion and power, and the energy integrals over the whole run
+       (the window's mean power, a difference of two integrals 7x larger than it,
+       agrees to 2e-12: the integrals' rounding, amplified by that cancellation) */
+    print_message("  body - gw_sim: pitch %.1e prec %.1e sampled P %.1e, W_pto %.1e, W_drag %.1e, windowed P %.1e "
+                  "(relative)\n",
+                  tb.pitch / ts.pitch - 1, tb.prec / ts.prec - 1, tb.psamp / ts.psamp - 1, tb.e_pto / ts.e_pto - 1,
+                  tb.e_drag / ts.e_drag - 1, tb.power / ts.power - 1);
+    gw_assert_near(tb.pitch, ts.pitch, 1e-12, 0.0);
+    gw_assert_near(tb.prec, ts.prec, 1e-12, 0.0);
+    gw_assert_near(tb.psamp, ts.psamp, 1e-12, 0.0);
+    gw_assert_near(tb.e_pto, ts.e_pto, 1e-12, 0.0);
+    gw_assert_near(tb.e_drag, ts.e_drag, 1e-12, 0.0);
+    gw_assert_near(tb.h3, ts.h3, 1e-9, 0.0);
+    gw_assert_near(ts.psamp, ts.power, 1e-6, 0.0); /* sampled mean = the integral's (whole periods) */
+    /* and the six-DOF analysis's rule against the body's own time domain */
+    {
+        body_case bc;
+        gw_unit_params u;
+        gw_body_linear_result br;
+        const double fre[6] = {0, 0, 0, 0, GW_PAPER_MOMENT, 0}, fim[6] = {0}, bq6[6] = {0, 0, 0, 0, BQ, 0};
+        double beq6[6];
+        body_of(&h, &bc);
+        bc.b.dof_mask = GW_DOF_PITCH;
+        gw_unit_params_init(&u);
+        u.gyro = &g, u.pto = &pto;
+        memset(&br, 0, sizeof br);
+        br.struct_size = sizeof br;
+        gw_assert_ok(gw_body_linear_response_drag(&bc.b, &u, 1, GW_PAPER_OMEGA, fre, fim, bq6, &br, beq6));
+        gw_assert_near(beq6[4], b_eq, 1e-9, 0.0);
+        gw_assert_near(hypot(br.x_re[4], br.x_im[4]), tb.pitch, 2e-3, 0.0);
+        gw_assert_near(br.mean_power, tb.power, 4e-3, 0.0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -461,6 +654,7 @@ int main(void)
         cmocka_unit_test(test_arguments),
         cmocka_unit_test(test_body_pitch_equals_pitch_only),
         cmocka_unit_test(test_body_coupled),
+        cmocka_unit_test(test_regular_gw_sim_vs_linear),
     };
     return gw_run_tests(tests);
 }
