@@ -14,12 +14,17 @@
  *    identified drag: b_v = b1 - B(omega_n) (the radiation damping is already
  *    in the hull model) and b_q = b2, by the equivalent linearisation
  *    (gw_linear_response_drag), against the same hull without drag, over a
- *    frequency sweep. The time-domain run with drag needs the simulators'
- *    gw_sim_set_quadratic_damping (v0.3, another branch): not here yet.
+ *    frequency sweep;
+ * 4. the same sweep in the time domain: gw_sim (the full gyro model) at
+ *    every frequency through gw_sweep_run, with the identified drag
+ *    (gw_sweep_params.quadratic_damping, i.e. gw_sim_set_quadratic_damping)
+ *    and without it; the mean shaft power over whole periods of a steady
+ *    window (the simulator's energy integral).
  *
  * Outputs in the output folder: decay.csv (t, x measured, x without noise),
- * identified.csv, power.csv (omega, power without / with drag, b_eq), and
- * decay.png, power.png when gnuplot is on PATH. See --help.
+ * identified.csv, power.csv (omega, power without / with drag, linear and
+ * time domain, b_eq), and decay.png, power.png when gnuplot is on PATH. See
+ * --help.
  */
 #include <gyrowec/gyrowec.h>
 
@@ -51,8 +56,9 @@ static void paper_hull(gw_hull_params *h)
 typedef struct opts {
     const char *out, *in;
     double inertia, restoring, b1_extra, b2, x0, noise, offset, duration, rate;
+    double td_duration, td_window, td_dt;
     long seed;
-    int png;
+    int png, td;
 } opts;
 
 static void usage(FILE *o, const char *prog)
@@ -75,6 +81,11 @@ static void usage(FILE *o, const char *prog)
             "  --duration T       synthetic decay: record length [s] (default 60)\n"
             "  --rate R           synthetic decay: sampling rate [Hz] (default 100)\n"
             "  --seed N           synthetic decay: noise seed (default 1)\n"
+            "  --td-duration T    time domain: simulated time per frequency [s] (default 120)\n"
+            "  --td-window T      time domain: mean power over the last T [s], whole wave\n"
+            "                     periods (default 60)\n"
+            "  --td-dt H          time domain: gw_sim time step [s] (default 0.01)\n"
+            "  --no-td            skip the time-domain sweep (power.csv then has no such columns)\n"
             "  --no-png           do not call gnuplot\n"
             "  --help             this text\n",
             prog);
@@ -85,6 +96,7 @@ static int parse(int argc, char **argv, opts *o)
     o->out = NULL, o->in = NULL;
     o->inertia = 9871.64, o->restoring = 176604.0, o->b1_extra = 200.0, o->b2 = 20000.0;
     o->x0 = 0.2, o->noise = 0.01, o->offset = 0.005, o->duration = 60.0, o->rate = 100.0, o->seed = 1, o->png = 1;
+    o->td_duration = 120.0, o->td_window = 60.0, o->td_dt = 0.01, o->td = 1;
     for (int i = 1; i < argc; ++i) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         int bad = 0;
@@ -94,10 +106,14 @@ static int parse(int argc, char **argv, opts *o)
         } else if (!strcmp(a, "--no-png")) {
             o->png = 0;
             continue;
+        } else if (!strcmp(a, "--no-td")) {
+            o->td = 0;
+            continue;
         }
         {
             static const char *known[] = {"--out", "--in", "--restoring", "--inertia", "--b1-extra", "--b2", "--x0",
-                                          "--noise", "--offset", "--duration", "--rate", "--seed"};
+                                          "--noise", "--offset", "--duration", "--rate", "--seed",
+                                          "--td-duration", "--td-window", "--td-dt"};
             size_t q;
             for (q = 0; q < sizeof known / sizeof known[0] && strcmp(a, known[q]); ++q) {
             }
@@ -132,6 +148,12 @@ static int parse(int argc, char **argv, opts *o)
             bad = gwx_parse_double(v, 1.0, 1e5, &o->rate);
         } else if (!strcmp(a, "--seed")) {
             bad = gwx_parse_long(v, 0, 1000000000L, &o->seed);
+        } else if (!strcmp(a, "--td-duration")) {
+            bad = gwx_parse_double(v, 1e-3, 1e6, &o->td_duration);
+        } else if (!strcmp(a, "--td-window")) {
+            bad = gwx_parse_double(v, 1e-3, 1e6, &o->td_window);
+        } else if (!strcmp(a, "--td-dt")) {
+            bad = gwx_parse_double(v, 1e-5, 0.1, &o->td_dt);
         } else {
             fprintf(stderr, "%s: unknown option %s (see --help)\n", argv[0], a);
             return 1;
@@ -141,6 +163,10 @@ static int parse(int argc, char **argv, opts *o)
             return 1;
         }
         ++i;
+    }
+    if (o->td && !(o->td_window >= o->td_dt && o->td_window <= o->td_duration)) {
+        fprintf(stderr, "%s: need --td-dt <= --td-window <= --td-duration (see --help)\n", argv[0]);
+        return 1;
     }
     return 0;
 }
@@ -201,7 +227,7 @@ static void print_log(void *user, gw_status s, const char *m)
     fprintf(stderr, "  %s\n", m);
 }
 
-static void plot(const char *dir, int have_true)
+static void plot(const char *dir, int have_true, int td)
 {
     char cmd[8192];
     FILE *g;
@@ -216,12 +242,60 @@ static void plot(const char *dir, int have_true)
              "set output '%s/decay.png'\nset xlabel 't [s]'\nset ylabel 'pitch [rad]'\nset grid\n"
              "plot '%s/decay.csv' skip 1 u 1:2 w l lw 1 t 'measured'%s\n"
              "set output '%s/power.png'\nset xlabel 'omega [rad/s]'\nset ylabel 'mean power [W]'\n"
-             "plot '%s/power.csv' skip 1 u 1:2 w l lw 2 t 'without drag', '' skip 1 u 1:3 w l lw 2 t "
-             "'with the identified drag (equivalent linearisation)'\n",
-             dir, dir, have_true ? ", '' skip 1 u 1:3 w l lw 2 t 'without noise'" : "", dir, dir);
+             "plot '%s/power.csv' skip 1 u 1:2 w l lw 2 t 'without drag (linear)', '' skip 1 u 1:3 w l lw 2 t "
+             "'with the identified drag (equivalent linearisation)'%s\n",
+             dir, dir, have_true ? ", '' skip 1 u 1:3 w l lw 2 t 'without noise'" : "", dir, dir,
+             td ? ", '' skip 1 u 1:5 w p pt 6 t 'without drag (gw\\_sim)', '' skip 1 u 1:6 w p pt 7 t "
+                  "'with the identified drag (gw\\_sim)'"
+                : "");
     fputs(cmd, g);
     if (pclose(g) == 0) printf("wrote %s/decay.png, %s/power.png\n", dir, dir);
     else fprintf(stderr, "gnuplot failed\n");
+}
+
+/* The mean shaft power of gw_sim at each frequency ws[i] (9434 N m, the paper's
+   excitation moment, flat), with the hull's quadratic damping bq, through one
+   gw_sweep_run (a wave axis; the window holds whole periods). */
+static int td_sweep(const opts *op, const gw_hull_params *hull, const gw_gyro_params *gyro,
+                    const gw_pto_params *pto, double bq, const double *ws, size_t n, double *power)
+{
+    gw_wave_component *c = malloc(n * sizeof *c);
+    gw_wave *w = malloc(n * sizeof *w);
+    gw_sweep_result *r = calloc(n, sizeof *r);
+    gw_sim_params sp;
+    gw_sweep_params p;
+    gw_status st;
+    int bad = 0;
+    if (!c || !w || !r) {
+        free(c), free(w), free(r);
+        return 1;
+    }
+    for (size_t i = 0; i < n; ++i) {
+        c[i].amplitude = 9434.0, c[i].omega = ws[i], c[i].phase = -PI / 2;
+        w[i].n = 1, w[i].components = &c[i];
+    }
+    gw_sim_params_init(&sp);
+    sp.dt = op->td_dt;
+    gw_sweep_params_init(&p);
+    p.sim = &sp, p.hull = hull, p.gyro = gyro, p.pto = pto;
+    p.n_waves = n, p.waves = w, p.wave_omega = ws;
+    p.duration = op->td_duration, p.window = op->td_window;
+    p.quadratic_damping = bq;
+    r[0].struct_size = sizeof *r;
+    st = gw_sweep_run(&p, r, n);
+    if (st != GW_OK) {
+        fprintf(stderr, "decay_test: time-domain sweep: %s\n", gw_strerror(st));
+        bad = 1;
+    }
+    for (size_t i = 0; i < n && !bad; ++i) {
+        if (r[i].status != GW_OK) {
+            fprintf(stderr, "decay_test: time domain at %.4g rad/s: %s\n", ws[i], gw_strerror(r[i].status));
+            bad = 1;
+        }
+        power[i] = r[i].mean_power;
+    }
+    free(c), free(w), free(r);
+    return bad;
 }
 
 int main(int argc, char **argv)
@@ -333,24 +407,46 @@ int main(int argc, char **argv)
                l0.pitch_amp, l0.precession_amp);
         printf("  with drag:     mean power %8.2f W, pitch %.4f rad, precession %.4f rad (b_eq %.5g N m s/rad)\n",
                l1.mean_power, l1.pitch_amp, l1.precession_amp, b_eq);
-        printf("  (equivalent linearisation; the time-domain run with drag comes with "
-               "gw_sim_set_quadratic_damping)\n");
-        snprintf(path, sizeof path, "%s/power.csv", dir);
-        if (!(f = fopen(path, "w"))) return 1;
-        fprintf(f, "omega [rad/s],power without drag [W],power with drag [W],b_eq [N m s/rad]\n");
-        for (int i = 0; i <= 100; ++i) {
-            const double w = 2.0 + 5.0 * i / 100.0;
-            gw_hull_params h0 = hull;
-            h0.linear_damping = 0.0;
-            if (gw_linear_response(&h0, &gyro, &pto, w, 9434.0, &l0) != GW_OK ||
-                gw_linear_response_drag(&hull, &gyro, &pto, w, 9434.0, bq, &l1, &b_eq) != GW_OK)
-                return 1;
-            fprintf(f, "%.6g,%.9g,%.9g,%.9g\n", w, l0.mean_power, l1.mean_power, b_eq);
+        printf("  (equivalent linearisation)\n");
+        {
+            enum { NW = 101 };
+            double ws[NW], td0[NW], td1[NW];
+            for (int i = 0; i < NW; ++i) ws[i] = 2.0 + 5.0 * i / (NW - 1.0), td0[i] = td1[i] = NAN;
+            if (op.td) {
+                gw_hull_params h0 = hull;
+                h0.linear_damping = 0.0;
+                const double wp = 4.31;
+                double p0, p1;
+                if (td_sweep(&op, &h0, &gyro, &pto, 0.0, &wp, 1, &p0) ||
+                    td_sweep(&op, &hull, &gyro, &pto, bq, &wp, 1, &p1) ||
+                    td_sweep(&op, &h0, &gyro, &pto, 0.0, ws, NW, td0) ||
+                    td_sweep(&op, &hull, &gyro, &pto, bq, ws, NW, td1))
+                    return 1;
+                printf("  time domain (gw_sim, full gyro model, %.4g s per run, mean over the last %.4g s):\n"
+                       "  without drag:  mean power %8.2f W\n"
+                       "  with drag:     mean power %8.2f W (%.1f %% less)\n",
+                       op.td_duration, op.td_window, p0, p1, 100.0 * (1.0 - p1 / p0));
+            }
+            snprintf(path, sizeof path, "%s/power.csv", dir);
+            if (!(f = fopen(path, "w"))) return 1;
+            fprintf(f, "omega [rad/s],power without drag [W],power with drag [W],b_eq [N m s/rad]%s\n",
+                    op.td ? ",time domain without drag [W],time domain with drag [W]" : "");
+            for (int i = 0; i < NW; ++i) {
+                const double w = ws[i];
+                gw_hull_params h0 = hull;
+                h0.linear_damping = 0.0;
+                if (gw_linear_response(&h0, &gyro, &pto, w, 9434.0, &l0) != GW_OK ||
+                    gw_linear_response_drag(&hull, &gyro, &pto, w, 9434.0, bq, &l1, &b_eq) != GW_OK)
+                    return 1;
+                fprintf(f, "%.6g,%.9g,%.9g,%.9g", w, l0.mean_power, l1.mean_power, b_eq);
+                if (op.td) fprintf(f, ",%.9g,%.9g", td0[i], td1[i]);
+                fprintf(f, "\n");
+            }
+            fclose(f);
         }
-        fclose(f);
     }
     printf("\nwrote %s/decay.csv, identified.csv, power.csv\n", dir);
-    if (op.png) plot(dir, !op.in);
+    if (op.png) plot(dir, !op.in, op.td);
     if (op.in) gw_timeseries_free(&ts);
     else free(t), free(x), free(xt);
     return 0;
