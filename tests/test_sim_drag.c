@@ -10,7 +10,9 @@
  *   5(4), adaptive, 1e-13 per step) of the paper's hull WITH its radiation
  *   state space, linear and quadratic damping, released from 0.2 rad: gw_sim's
  *   RK4 error and its convergence order (4 without drag, about 3 with it: the
- *   right-hand side |v| v is C1 only), and the energy balance with
+ *   right-hand side |v| v is C1 only: gw_sim equals a plain RK4 written here to
+ *   rounding, so that is RK4's order, not the simulator's), and the energy
+ *   balance with
  *   drag_loss (the decay's energy goes to radiation, linear and quadratic
  *   damping).
  * The tests run in double and in float (GW_TOL).
@@ -178,6 +180,47 @@ static double decay_error(const gw_hull_params *h, double bq, double x0, double 
     return err;
 }
 
+/* gw_sim is the classic RK4 on a hull without memory: a plain RK4 of the same
+   equation, written here, agrees to rounding (so the order-3 convergence with drag
+   measured below is RK4's with a C1 right-hand side, not the simulator's) */
+static void test_plain_rk4(void **state)
+{
+    (void)state;
+    const decay_model p = {9871.64, 12000.0, 2e4, 176604.0, NULL};
+    const gw_radiation none = {0};
+    decay_model q = p;
+    gw_hull_params h;
+    gw_sim_params sp;
+    gw_sim *s = NULL;
+    double z[2] = {0.2, 0.0}, dmax = 0.0;
+    const double dt = 0.01;
+    q.rad = &none;
+    gw_hull_params_init(&h);
+    h.inertia = (gw_real)p.m, h.restoring = (gw_real)p.g, h.linear_damping = (gw_real)p.bv;
+    gw_sim_params_init(&sp);
+    sp.dt = (gw_real)dt, sp.pitch0 = (gw_real)0.2;
+    gw_assert_ok(gw_sim_create(&sp, &h, NULL, NULL, NULL, &s));
+    gw_assert_ok(gw_sim_set_quadratic_damping(s, (gw_real)p.bq));
+    for (int i = 0; i < 2000; ++i) {
+        double k1[2], k2[2], k3[2], k4[2], y[2];
+        gw_sim_state x = {.struct_size = sizeof x};
+        rhs(&q, z, k1);
+        for (int j = 0; j < 2; ++j) y[j] = z[j] + 0.5 * dt * k1[j];
+        rhs(&q, y, k2);
+        for (int j = 0; j < 2; ++j) y[j] = z[j] + 0.5 * dt * k2[j];
+        rhs(&q, y, k3);
+        for (int j = 0; j < 2; ++j) y[j] = z[j] + dt * k3[j];
+        rhs(&q, y, k4);
+        for (int j = 0; j < 2; ++j) z[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        gw_assert_ok(gw_sim_step(s, 1));
+        gw_assert_ok(gw_sim_get_state(s, &x));
+        dmax = fmax(dmax, fabs((double)x.pitch - z[0]));
+    }
+    gw_sim_free(s);
+    print_message("  max |gw_sim - plain RK4| over 20 s: %.1e rad\n", dmax);
+    assert_true(dmax < GW_TOL(1e-15, 1e-6)); /* measured 3e-17 (double), 3.5e-8 (float) */
+}
+
 /* least-squares slope of log(err) against log(dt) */
 static double order_of(const double *dt, const double *err, int n)
 {
@@ -235,6 +278,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_krylov_bogoliubov),
+        cmocka_unit_test(test_plain_rk4),
         cmocka_unit_test(test_reference_integration),
     };
     return gw_run_tests(tests);
