@@ -130,6 +130,7 @@ static void test_linear_stage_is_the_drag_analysis(void **state)
 static void test_optimum_with_drag(void **state)
 {
     (void)state;
+    if (gw_design_optimize(NULL, NULL, NULL, 0) == GW_EUNSUP) skip(); /* built without NLopt */
     const double w = GW_PAPER_OMEGA;
     gw_design_scatter *s = one_bin(2.0, 2.0 * PI / w);
     gw_design_params p;
@@ -200,6 +201,7 @@ static void test_body_pitch_mask_equals_pitch(void **state)
 static void test_layouts_and_bad_input(void **state)
 {
     (void)state;
+    if (gw_design_optimize(NULL, NULL, NULL, 0) == GW_EUNSUP) skip(); /* built without NLopt */
     const double w = GW_PAPER_OMEGA;
     gw_design_scatter *s = one_bin(2.0, 2.0 * PI / w);
     gw_design_params p, old;
@@ -323,6 +325,7 @@ static void direct_run(const gw_design_params *p, double H, double T, double k, 
 static void test_time_domain_with_drag(void **state)
 {
     (void)state;
+    if (gw_design_optimize(NULL, NULL, NULL, 0) == GW_EUNSUP) skip(); /* built without NLopt */
     const double w = GW_PAPER_OMEGA, T = 2.0 * PI / w, H = 2.0;
     const double J = (double)gyro.spin_inertia, W = (double)gyro.spin_speed;
     gw_design_scatter *s = one_bin(H, T);

@@ -31,7 +31,10 @@ def main():
         print("---- block %d (%s:%d)" % (i, os.path.basename(md), line), flush=True)
         try:
             exec(compile(code, "%s:block%d" % (md, i), "exec"), ns)
-        except Exception:
+        except Exception as e:
+            if getattr(e, "status", None) == "GW_EUNSUP":  # gyrowec.Error: an optional part is off
+                print("block %d needs an optional part this build lacks (%s): skipped" % (i, e))
+                return 77
             traceback.print_exc()
             print("FAILED: block %d at %s:%d" % (i, md, line))
             return 1

@@ -32,6 +32,22 @@ NC = os.path.join(os.environ.get("GW_DATA_DIR", ""), "hydro", "raw", "capytaine_
                   "ellipsoid_hydrodynamics.nc")
 
 
+def _nc_readable(path):
+    """The shared Capytaine file exists and this build reads NetCDF (GW_EUNSUP: built without it)."""
+    if not os.path.exists(path):
+        return False
+    try:
+        gyrowec.load_bem(path)
+    except gyrowec.Error as e:
+        if e.status == "GW_EUNSUP":
+            return False
+        raise
+    return True
+
+
+NC_READABLE = _nc_readable(NC)
+
+
 def run_driver(*args):
     if not DRIVER or not os.path.exists(DRIVER):
         raise unittest.SkipTest("GW_TEST_C_DRIVER (python/tests/gw_py_driver.c) not given")
@@ -163,7 +179,7 @@ def body_case():
     return bem, mimo, mass, moor, gyro, law, kk
 
 
-@unittest.skipUnless(os.path.exists(NC), "shared data not found (GW_DATA_DIR)")
+@unittest.skipUnless(NC_READABLE, "shared data not found (GW_DATA_DIR) or built without NetCDF")
 class SixDof(unittest.TestCase):
     def test_mimo_fit_body_run_and_linear_response(self):
         c = run_driver("body", NC)

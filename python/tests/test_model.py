@@ -16,6 +16,22 @@ NC = os.path.join(os.environ.get("GW_DATA_DIR", ""), "hydro", "raw", "capytaine_
                   "ellipsoid_hydrodynamics.nc")
 
 
+def _nc_readable(path):
+    """The shared Capytaine file exists and this build reads NetCDF (GW_EUNSUP: built without it)."""
+    if not os.path.exists(path):
+        return False
+    try:
+        gyrowec.load_bem(path)
+    except gyrowec.Error as e:
+        if e.status == "GW_EUNSUP":
+            return False
+        raise
+    return True
+
+
+NC_READABLE = _nc_readable(NC)
+
+
 class PtoLawFormula(unittest.TestCase):
     def test_sine_spring_reactive_damping_and_ratings(self):
         law = gyrowec.PtoLaw("sine", stiffness=120.0, damping=-7.0, reactive=True)
@@ -102,7 +118,7 @@ class Env(unittest.TestCase):
         self.assertEqual(runs[0], runs[1])
 
 
-@unittest.skipUnless(os.path.exists(NC), "shared data not found (GW_DATA_DIR)")
+@unittest.skipUnless(NC_READABLE, "shared data not found (GW_DATA_DIR) or built without NetCDF")
 class SixDof(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
