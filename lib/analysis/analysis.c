@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "common/error_private.h"
 #include "cummins/cummins_internal.h"
 #include "gyro/gyro_internal.h"
 #include "analysis/eqlin.h"
@@ -36,20 +37,16 @@ typedef struct an_in {
 static gw_status copy_in(an_in *in, const gw_hull_params **hull, const gw_gyro_params **gyro,
                          const gw_pto_params **pto)
 {
-    gw_status st;
     if (hull && *hull) {
-        st = gwi_hull_params_in(&in->hull, *hull);
-        if (st != GW_OK) return st;
+        GWI_TRY(gwi_hull_params_in(&in->hull, *hull));
         *hull = &in->hull;
     }
     if (gyro && *gyro) {
-        st = gwi_gyro_params_in(&in->gyro, *gyro);
-        if (st != GW_OK) return st;
+        GWI_TRY(gwi_gyro_params_in(&in->gyro, *gyro));
         *gyro = &in->gyro;
     }
     if (pto && *pto) {
-        st = gwi_pto_params_in(&in->pto, *pto);
-        if (st != GW_OK) return st;
+        GWI_TRY(gwi_pto_params_in(&in->pto, *pto));
         *pto = &in->pto;
     }
     return GW_OK;
@@ -59,7 +56,6 @@ static gw_status copy_in(an_in *in, const gw_hull_params **hull, const gw_gyro_p
 static gw_status hull_z(const gw_hull_params *hull, const gw_gyro_params *gyro, double w,
                         double complex *zh)
 {
-    gw_status st;
     gwi_rad_blocks bl;
     gw_real re = 0.0, im = 0.0;
     double m;
@@ -70,8 +66,7 @@ static gw_status hull_z(const gw_hull_params *hull, const gw_gyro_params *gyro, 
     m = hull->inertia + hull->a_inf;
     if (gyro) m += gyro->transverse_inertia + gyro->gimbal_inertia[1];
     /* Z_h = jw (I_h + A_inf + I + I_gy) + K(jw) + b_v + G/(jw) */
-    st = gwi_hull_impedance(&hull->radiation, &bl, m, hull->linear_damping, hull->restoring, w, &re, &im);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_hull_impedance(&hull->radiation, &bl, m, hull->linear_damping, hull->restoring, w, &re, &im));
     *zh = re + I * im;
     return GW_OK;
 }
@@ -83,10 +78,8 @@ gw_status gw_linear_hull_impedance(const gw_hull_params *hull, const gw_gyro_par
     gw_status in_st_ = copy_in(&in_, &hull, &gyro, NULL);
     if (in_st_ != GW_OK) return in_st_;
     double complex z;
-    gw_status st;
     if (!re || !im) return GW_EINVAL;
-    st = hull_z(hull, gyro, omega, &z);
-    if (st != GW_OK) return st;
+    GWI_TRY(hull_z(hull, gyro, omega, &z));
     *re = creal(z);
     *im = cimag(z);
     return GW_OK;
@@ -134,16 +127,12 @@ gw_status gw_linear_response(const gw_hull_params *hull, const gw_gyro_params *g
     an_in in_;
     gw_status in_st_ = copy_in(&in_, &hull, &gyro, &pto);
     if (in_st_ != GW_OK) return in_st_;
-    gw_status st;
     double complex zh;
     gw_linear_result r;
     if (!out || !pto || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    st = check_common(gyro, pto, moment_amp);
-    if (st != GW_OK) return st;
-    st = hull_z(hull, gyro, omega, &zh);
-    if (st != GW_OK) return st;
-    st = core(zh, momentum(gyro), i_eps(gyro), pto->stiffness, pto->damping, omega, moment_amp, &r);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_common(gyro, pto, moment_amp));
+    GWI_TRY(hull_z(hull, gyro, omega, &zh));
+    GWI_TRY(core(zh, momentum(gyro), i_eps(gyro), pto->stiffness, pto->damping, omega, moment_amp, &r));
     return gwi_struct_out(out, &r, sizeof r);
 }
 
@@ -167,13 +156,11 @@ static gw_status optimum_finite(const gw_linear_optimum *o, int nan_ok)
 static gw_status optimum_setup(const gw_hull_params *hull, const gw_gyro_params *gyro,
                                double omega, double f, double lim, double complex *zh)
 {
-    gw_status st = check_common(gyro, NULL, f);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_common(gyro, NULL, f));
     if (isnan(lim)) return GW_ENONFINITE;
     if (!(lim > 0.0)) return GW_EINVAL;
     if (!(momentum(gyro) != 0.0)) return GW_EINVAL;
-    st = hull_z(hull, gyro, omega, zh);
-    if (st != GW_OK) return st;
+    GWI_TRY(hull_z(hull, gyro, omega, zh));
     if (!(creal(*zh) > 0.0)) return GW_ESING;
     return GW_OK;
 }
@@ -184,13 +171,11 @@ gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_params *g
     an_in in_;
     gw_status in_st_ = copy_in(&in_, &hull, &gyro, NULL);
     if (in_st_ != GW_OK) return in_st_;
-    gw_status st;
     double complex zh;
     double r, x, az, h, f = moment_amp, w = omega;
     gw_linear_optimum o = {.struct_size = sizeof o};
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    st = optimum_setup(hull, gyro, omega, moment_amp, precession_limit, &zh);
-    if (st != GW_OK) return st;
+    GWI_TRY(optimum_setup(hull, gyro, omega, moment_amp, precession_limit, &zh));
     r = creal(zh), x = cimag(zh), az = cabs(zh), h = momentum(gyro);
     o.k_resonant = i_eps(gyro) * w * w;
     o.c_tuned = h * h / az;
@@ -199,8 +184,7 @@ gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_params *g
     o.k_conjugate = o.k_resonant - w * h * h * x / (az * az);
     o.power_bound = f * f / (8.0 * r);
     o.min_momentum = isinf(precession_limit) ? 0.0 : f * az / (2.0 * r * w * precession_limit);
-    st = optimum_finite(&o, 0);
-    if (st != GW_OK) return st;
+    GWI_TRY(optimum_finite(&o, 0));
     return gwi_struct_out(out, &o, sizeof o);
 }
 
@@ -231,21 +215,17 @@ gw_status gw_linear_response_df(const gw_hull_params *hull, const gw_gyro_params
     an_in in_;
     gw_status in_st_ = copy_in(&in_, &hull, &gyro, &pto);
     if (in_st_ != GW_OK) return in_st_;
-    gw_status st;
     double complex zh;
     double h, ie, lo, hi;
     gw_linear_result r;
     const int scan = 400;
     int i;
     if (!out || !pto || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    st = check_common(gyro, pto, moment_amp);
-    if (st != GW_OK) return st;
-    st = hull_z(hull, gyro, omega, &zh);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_common(gyro, pto, moment_amp));
+    GWI_TRY(hull_z(hull, gyro, omega, &zh));
     h = momentum(gyro), ie = i_eps(gyro);
     /* g(e) = eps_lin(H ratio(e)) - e: g(0) >= 0, g(XZERO) = -XZERO < 0 */
-    st = core(zh, h, ie, pto->stiffness, pto->damping, omega, moment_amp, &r);
-    if (st != GW_OK) return st;
+    GWI_TRY(core(zh, h, ie, pto->stiffness, pto->damping, omega, moment_amp, &r));
     if (r.precession_amp == 0.0) {
         return gwi_struct_out(out, &r, sizeof r);
     }
@@ -253,8 +233,7 @@ gw_status gw_linear_response_df(const gw_hull_params *hull, const gw_gyro_params
     for (i = 1; i <= scan; ++i) {
         double e = GWI_DF_XZERO * i / scan;
         gw_linear_result t;
-        st = core(zh, h * gwi_df_ratio(e), ie, pto->stiffness, pto->damping, omega, moment_amp, &t);
-        if (st != GW_OK) return st;
+        GWI_TRY(core(zh, h * gwi_df_ratio(e), ie, pto->stiffness, pto->damping, omega, moment_amp, &t));
         if (t.precession_amp - e <= 0.0) {
             hi = e;
             break;
@@ -264,16 +243,14 @@ gw_status gw_linear_response_df(const gw_hull_params *hull, const gw_gyro_params
     for (i = 0; i < 200 && hi - lo > 1e-14 * hi; ++i) {
         double mid = 0.5 * (lo + hi);
         gw_linear_result t;
-        st = core(zh, h * gwi_df_ratio(mid), ie, pto->stiffness, pto->damping, omega, moment_amp, &t);
-        if (st != GW_OK) return st;
+        GWI_TRY(core(zh, h * gwi_df_ratio(mid), ie, pto->stiffness, pto->damping, omega, moment_amp, &t));
         if (t.precession_amp - mid > 0.0)
             lo = mid;
         else
             hi = mid;
     }
-    st = core(zh, h * gwi_df_ratio(0.5 * (lo + hi)), ie, pto->stiffness, pto->damping, omega,
-              moment_amp, &r);
-    if (st != GW_OK) return st;
+    GWI_TRY(core(zh, h * gwi_df_ratio(0.5 * (lo + hi)), ie, pto->stiffness, pto->damping, omega,
+              moment_amp, &r));
     return gwi_struct_out(out, &r, sizeof r);
 }
 
@@ -284,13 +261,11 @@ gw_status gw_linear_optimize_df(const gw_hull_params *hull, const gw_gyro_params
     an_in in_;
     gw_status in_st_ = copy_in(&in_, &hull, &gyro, NULL);
     if (in_st_ != GW_OK) return in_st_;
-    gw_status st;
     double complex zh;
     double r, x, az, h, f = moment_amp, w = omega, qc, qt, ec, et, lim;
     gw_linear_optimum o = {.struct_size = sizeof o};
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    st = optimum_setup(hull, gyro, omega, moment_amp, precession_limit, &zh);
-    if (st != GW_OK) return st;
+    GWI_TRY(optimum_setup(hull, gyro, omega, moment_amp, precession_limit, &zh));
     r = creal(zh), x = cimag(zh), az = cabs(zh), h = fabs(momentum(gyro));
     o.k_resonant = i_eps(gyro) * w * w;
     o.power_bound = f * f / (8.0 * r);
@@ -315,8 +290,7 @@ gw_status gw_linear_optimize_df(const gw_hull_params *hull, const gw_gyro_params
     }
     lim = precession_limit < GWI_DF_XMAX ? precession_limit : GWI_DF_XMAX;
     o.min_momentum = f * az / (2.0 * r * w * lim * gwi_df_ratio(lim));
-    st = optimum_finite(&o, 1);
-    if (st != GW_OK) return st;
+    GWI_TRY(optimum_finite(&o, 1));
     return gwi_struct_out(out, &o, sizeof o);
 }
 
@@ -340,10 +314,8 @@ static gw_status add_component(const gw_hull_params *hull, const gw_gyro_params 
                                double *d2, double *e2, double *v2)
 {
     gw_linear_result r = {.struct_size = sizeof r};
-    gw_status st;
     if (w == 0.0 || f == 0.0) return GW_OK;
-    st = gw_linear_response(hull, gyro, pto, w, f, &r);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_linear_response(hull, gyro, pto, w, f, &r));
     *p += r.mean_power;
     *d2 += 0.5 * r.pitch_amp * r.pitch_amp;
     *e2 += 0.5 * r.precession_amp * r.precession_amp;
@@ -355,23 +327,20 @@ static gw_status add_component(const gw_hull_params *hull, const gw_gyro_params 
 static gw_status sea_core(const gw_hull_params *hull, const gw_gyro_params *gyro, const gw_pto_params *pto,
                           const gw_wave *wave, gw_linear_sea_result *out, double *sv2)
 {
-    gw_status st;
+    gw_status st = GW_OK;
     double p = 0.0, d2 = 0.0, e2 = 0.0, v2 = 0.0;
     size_t i, n, sorted = 1;
     if (!out || !pto || !wave || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    st = check_common(gyro, pto, 0.0);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_common(gyro, pto, 0.0));
     if (!hull) return GW_EINVAL;
-    st = gw_wave_check(wave);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_wave_check(wave));
     n = wave->n;
     for (i = 1; i < n; ++i)
         if (!(wave->components[i].omega > wave->components[i - 1].omega)) sorted = 0;
     if (sorted) {
         for (i = 0; i < n; ++i) {
             const gw_wave_component *c = &wave->components[i];
-            st = add_component(hull, gyro, pto, c->omega, fabs(c->amplitude), &p, &d2, &e2, &v2);
-            if (st != GW_OK) return st;
+            GWI_TRY(add_component(hull, gyro, pto, c->omega, fabs(c->amplitude), &p, &d2, &e2, &v2));
         }
     } else {
         phasor *ph = malloc(n * sizeof *ph);
@@ -429,11 +398,9 @@ typedef struct drag_ctx {
 static gw_status drag_v_regular(void *user, double b, double *v)
 {
     drag_ctx *c = user;
-    gw_status st;
     c->h.linear_damping = (gw_real)(c->b_lin + b);
     c->r.struct_size = sizeof c->r;
-    st = gw_linear_response(&c->h, c->gyro, c->pto, c->omega, c->f, &c->r);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_linear_response(&c->h, c->gyro, c->pto, c->omega, c->f, &c->r));
     *v = c->omega * c->r.pitch_amp;
     return GW_OK;
 }
@@ -442,12 +409,10 @@ static gw_status drag_v_regular(void *user, double b, double *v)
 static gw_status drag_v_sea(void *user, double b, double *v)
 {
     drag_ctx *c = user;
-    gw_status st;
     double sv2 = 0.0;
     c->h.linear_damping = (gw_real)(c->b_lin + b);
     c->sr.struct_size = sizeof c->sr;
-    st = sea_core(&c->h, c->gyro, c->pto, c->wave, &c->sr, &sv2);
-    if (st != GW_OK) return st;
+    GWI_TRY(sea_core(&c->h, c->gyro, c->pto, c->wave, &c->sr, &sv2));
     *v = sqrt(sv2);
     return GW_OK;
 }
@@ -469,8 +434,7 @@ gw_status gw_linear_response_drag(const gw_hull_params *hull, const gw_gyro_para
     double b = 0.0, v;
     if (st != GW_OK) return st;
     if (!hull || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    st = drag_check(quadratic_damping);
-    if (st != GW_OK) return st;
+    GWI_TRY(drag_check(quadratic_damping));
     if (quadratic_damping == 0.0) { /* exactly the linear response */
         st = gw_linear_response(hull, gyro, pto, omega, moment_amp, out);
         if (st == GW_OK && b_eq) *b_eq = (double)hull->linear_damping;
@@ -497,8 +461,7 @@ gw_status gw_linear_sea_response_drag(const gw_hull_params *hull, const gw_gyro_
     double b = 0.0, v;
     if (st != GW_OK) return st;
     if (!hull || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    st = drag_check(quadratic_damping);
-    if (st != GW_OK) return st;
+    GWI_TRY(drag_check(quadratic_damping));
     if (quadratic_damping == 0.0) {
         st = sea_core(hull, gyro, pto, wave, out, NULL);
         if (st == GW_OK && b_eq) *b_eq = (double)hull->linear_damping;
@@ -518,10 +481,8 @@ gw_status gw_linear_sea_power(const gw_hull_params *hull, const gw_gyro_params *
                               const gw_pto_params *pto, const gw_wave *wave, double *mean_power)
 {
     gw_linear_sea_result r = {.struct_size = sizeof r};
-    gw_status st;
     if (!mean_power) return GW_EINVAL;
-    st = gw_linear_sea_response(hull, gyro, pto, wave, &r);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_linear_sea_response(hull, gyro, pto, wave, &r));
     *mean_power = r.mean_power;
     return GW_OK;
 }

@@ -14,6 +14,7 @@
 
 #include <stdint.h>
 #include "analysis/body_lin.h"
+#include "common/error_private.h"
 #include "analysis/stability_internal.h"
 #include "analysis/eqlin.h"
 #include <gyrowec/body_analysis.h>
@@ -82,8 +83,7 @@ gw_status gwi_body_lin_build(const gw_body_params *body, const gw_unit_params *u
     if (nunits > GW_MAX_UNITS) return GW_ESIZE;
     if (nunits > 0 && !units) return GW_EINVAL;
     for (u = 0; check && u < nunits; ++u) {
-        st = gw_unit_params_check(&units[u]);
-        if (st != GW_OK) return st;
+        GWI_TRY(gw_unit_params_check(&units[u]));
     }
     memset(L, 0, sizeof *L);
     for (i = 0; i < 6; ++i)
@@ -167,28 +167,24 @@ gw_status gw_body_linear_response(const gw_body_params *body, const gw_unit_para
                                   size_t nunits, double omega, const double exc_re[6],
                                   const double exc_im[6], gw_body_linear_result *out)
 {
-    gw_status st;
     double complex K[36], F[NG_MAX];
     size_t na, i, u;
     gw_body_linear_result o;
     body_lin L;
     if (!out || !exc_re || !exc_im || out->struct_size < sizeof(size_t)) return GW_EINVAL;
-    st = gwi_body_lin_build(body, units, nunits, &L, 1);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_lin_build(body, units, nunits, &L, 1));
     if (!isfinite(omega) || !finite_arr(exc_re, 6) || !finite_arr(exc_im, 6)) return GW_ENONFINITE;
     if (!(omega > 0.0)) return GW_EINVAL;
     na = L.na;
     if (body->radiation) {
-        st = gwi_body_radiation_kernel(body->radiation, omega, K);
-        if (st != GW_OK) return st;
+        GWI_TRY(gwi_body_radiation_kernel(body->radiation, omega, K));
     } else {
         memset(K, 0, sizeof K);
     }
     {
         double complex F6[6];
         for (i = 0; i < 6; ++i) F6[i] = exc_re[i] + I * exc_im[i];
-        st = gwi_body_lin_solve(&L, K, omega, F6, F);
-        if (st != GW_OK) return st;
+        GWI_TRY(gwi_body_lin_solve(&L, K, omega, F6, F));
     }
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
@@ -347,7 +343,6 @@ gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_par
     for (k = 0; k < wave->n; ++k) {
         double re[6], im[6];
         gw_body_linear_result r;
-        gw_status st;
         for (i = 0; i < 6; ++i) {
             const double a = (double)wave->amplitude[6 * k + i], ph = (double)wave->phase[6 * k + i];
             re[i] = a * cos(ph);
@@ -355,8 +350,7 @@ gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_par
         }
         memset(&r, 0, sizeof r);
         r.struct_size = sizeof r;
-        st = gw_body_linear_response(body, units, nunits, (double)wave->omega[k], re, im, &r);
-        if (st != GW_OK) return st;
+        GWI_TRY(gw_body_linear_response(body, units, nunits, (double)wave->omega[k], re, im, &r));
         for (u = 0; u < nunits; ++u) up[u] += r.unit_power[u];
         tot += r.mean_power;
     }
@@ -366,8 +360,7 @@ gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_par
     if (!isfinite(tot)) return GW_ENONFINITE;
     if (wave->n == 0) {
         /* still validate the model */
-        gw_status st = gw_body_params_check(body);
-        if (st != GW_OK) return st;
+        GWI_TRY(gw_body_params_check(body));
     }
     if (unit_power)
         for (u = 0; u < nunits; ++u) unit_power[u] = up[u];
@@ -393,8 +386,7 @@ gw_status gw_body_sea_wave(const gw_sea_params *sea, size_t nfreq, const double 
     double ph_prev[6], ph_next[6], mg_prev[6], mg_next[6];
     size_t i, k, j = 0, n;
     if (!omega || !exc_re || !exc_im || !omega_out || !amp_out || !phase_out || !out) return GW_EINVAL;
-    st = gw_sea_params_check(sea);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_sea_params_check(sea));
     if (nfreq < 2) return GW_ESIZE;
     if (!finite_arr(omega, nfreq) || !finite_arr(exc_re, 6 * nfreq) || !finite_arr(exc_im, 6 * nfreq))
         return GW_ENONFINITE;
@@ -402,8 +394,7 @@ gw_status gw_body_sea_wave(const gw_sea_params *sea, size_t nfreq, const double 
         if (!(omega[i] > 0.0) || (i > 0 && !(omega[i] > omega[i - 1]))) return GW_EINVAL;
     n = sea->components;
     if (cap < n) return GW_ENOMEM;
-    st = gw_sea_band(sea, &lo, &hi);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_sea_band(sea, &lo, &hi));
     if (lo < omega[0] || hi > omega[nfreq - 1]) return GW_ESIZE;
     buf = malloc(n * sizeof *buf);
     if (!buf) return GW_ENOMEM;
@@ -493,13 +484,11 @@ static void body_drag_set(body_drag_ctx *c, const double *b)
 static gw_status body_drag_v_regular(void *user, const double *b, double *v)
 {
     body_drag_ctx *c = user;
-    gw_status st;
     size_t i;
     body_drag_set(c, b);
     memset(&c->r, 0, sizeof c->r);
     c->r.struct_size = sizeof c->r;
-    st = gw_body_linear_response(&c->b, c->units, c->nunits, c->omega, c->exc_re, c->exc_im, &c->r);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_body_linear_response(&c->b, c->units, c->nunits, c->omega, c->exc_re, c->exc_im, &c->r));
     for (i = 0; i < c->na; ++i) v[i] = c->omega * hypot(c->r.x_re[c->act[i]], c->r.x_im[c->act[i]]);
     return GW_OK;
 }
@@ -518,7 +507,6 @@ static gw_status body_drag_v_sea(void *user, const double *b, double *v)
         double re[6], im[6];
         const double w = (double)wave->omega[k];
         gw_body_linear_result r;
-        gw_status st;
         for (i = 0; i < 6; ++i) {
             const double a = (double)wave->amplitude[6 * k + i], ph = (double)wave->phase[6 * k + i];
             re[i] = a * cos(ph);
@@ -526,8 +514,7 @@ static gw_status body_drag_v_sea(void *user, const double *b, double *v)
         }
         memset(&r, 0, sizeof r);
         r.struct_size = sizeof r;
-        st = gw_body_linear_response(&c->b, c->units, c->nunits, w, re, im, &r);
-        if (st != GW_OK) return st;
+        GWI_TRY(gw_body_linear_response(&c->b, c->units, c->nunits, w, re, im, &r));
         for (u = 0; u < c->nunits; ++u) c->up[u] += r.unit_power[u];
         c->tot += r.mean_power;
         for (i = 0; i < c->na; ++i) {
@@ -543,15 +530,13 @@ static gw_status body_drag_v_sea(void *user, const double *b, double *v)
 static gw_status body_drag_setup(body_drag_ctx *c, const gw_body_params *body, const gw_unit_params *units,
                                  size_t nunits, const double b_q[6], double *k, int *any, double kappa)
 {
-    gw_status st;
     size_t i;
     if (!b_q) return GW_EINVAL;
     for (i = 0; i < 6; ++i)
         if (!isfinite(b_q[i])) return GW_ENONFINITE;
     for (i = 0; i < 6; ++i)
         if (b_q[i] < 0.0) return GW_EINVAL;
-    st = gw_body_params_check(body);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_body_params_check(body));
     memset(c, 0, sizeof *c);
     c->body0 = body, c->b = *body, c->units = units, c->nunits = nunits;
     *any = 0;
@@ -582,8 +567,7 @@ gw_status gw_body_linear_response_drag(const gw_body_params *body, const gw_unit
     int any = 0;
     gw_status st;
     if (!out || !exc_re || !exc_im || out->struct_size < sizeof(size_t)) return GW_EINVAL;
-    st = body_drag_setup(&c, body, units, nunits, quadratic_damping, k, &any, GWI_EQLIN_REGULAR);
-    if (st != GW_OK) return st;
+    GWI_TRY(body_drag_setup(&c, body, units, nunits, quadratic_damping, k, &any, GWI_EQLIN_REGULAR));
     if (!any) { /* exactly the linear response */
         st = gw_body_linear_response(body, units, nunits, omega, exc_re, exc_im, out);
         if (st == GW_OK) body_drag_beq(body, NULL, b, b_eq);
@@ -614,8 +598,7 @@ gw_status gw_body_linear_sea_power_drag(const gw_body_params *body, const gw_uni
     if (!power || !wave || wave->struct_size != sizeof(gw_body_wave)) return GW_EINVAL;
     if (wave->n > 0 && (!wave->omega || !wave->amplitude || !wave->phase)) return GW_EINVAL;
     if (nunits > GW_MAX_UNITS) return GW_ESIZE;
-    st = body_drag_setup(&c, body, units, nunits, quadratic_damping, k, &any, GWI_EQLIN_GAUSS);
-    if (st != GW_OK) return st;
+    GWI_TRY(body_drag_setup(&c, body, units, nunits, quadratic_damping, k, &any, GWI_EQLIN_GAUSS));
     if (!any) {
         st = gw_body_linear_sea_power(body, units, nunits, wave, unit_power, power);
         if (st == GW_OK) body_drag_beq(body, NULL, b, b_eq);

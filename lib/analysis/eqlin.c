@@ -7,15 +7,14 @@
 #include <string.h>
 
 #include "analysis/eqlin.h"
+#include "common/error_private.h"
 
 gw_status gwi_eqlin_solve(gwi_eqlin_fn f, void *user, double k, double *b_out, unsigned *iters)
 {
     double v, lo = 0.0, hi, b, bp = NAN, gp = NAN;
     unsigned it;
-    gw_status st;
     if (iters) *iters = 0;
-    st = f(user, 0.0, &v);
-    if (st != GW_OK) return st;
+    GWI_TRY(f(user, 0.0, &v));
     hi = k * v;
     if (!isfinite(hi)) return GW_ENONFINITE;
     if (!(hi > 0.0)) { /* no drag or no motion */
@@ -26,8 +25,7 @@ gw_status gwi_eqlin_solve(gwi_eqlin_fn f, void *user, double k, double *b_out, u
     b = hi;
     for (it = 1; it < GWI_EQLIN_MAX_IT; ++it) {
         double g, phi, w = 0.5, bn;
-        st = f(user, b, &v);
-        if (st != GW_OK) return st;
+        GWI_TRY(f(user, b, &v));
         g = k * v;
         if (!isfinite(g)) return GW_ENONFINITE;
         phi = b - g;
@@ -61,13 +59,11 @@ gw_status gwi_eqlin_solve_vec(gwi_eqlin_vec_fn f, void *user, size_t n, const do
     double b[6] = {0, 0, 0, 0, 0, 0}, v[6], g[6], res_prev = INFINITY, w = 0.5;
     unsigned it;
     size_t i;
-    gw_status st;
     if (n > 6) return GW_EINVAL;
     if (iters) *iters = 0;
     for (it = 0; it < 4 * GWI_EQLIN_MAX_IT; ++it) {
         double res = 0.0, bmax = 0.0;
-        st = f(user, b, v);
-        if (st != GW_OK) return st;
+        GWI_TRY(f(user, b, v));
         for (i = 0; i < n; ++i) {
             g[i] = k[i] * v[i];
             if (!isfinite(g[i])) return GW_ENONFINITE;

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "analysis/stability_internal.h"
+#include "common/error_private.h"
 #include "common/gw_internal.h"
 #include <gyrowec/analysis.h>
 
@@ -68,8 +69,7 @@ static gw_status eig(const gw_hull_params *hull, const gw_gyro_params *gyro, con
     double a[GWI_STAB_MAXN * GWI_STAB_MAXN], work[64 * GWI_STAB_MAXN], dummy = 0.0;
     size_t n;
     lapack_int info;
-    gw_status st = check_set(hull, gyro, pto);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_set(hull, gyro, pto));
     if (hull->radiation.order > GW_MAX_RAD_ORDER) return GW_EINVAL;
     n = state_matrix(hull, gyro, pto, a);
     for (size_t i = 0; i < n * n; ++i)
@@ -90,10 +90,8 @@ gw_status gw_linear_eigenvalues(const gw_hull_params *hull, const gw_gyro_params
 {
     double wr[GWI_STAB_MAXN], wi[GWI_STAB_MAXN];
     size_t m = 0;
-    gw_status st;
     if (!re || !im || !n) return GW_EINVAL;
-    st = eig(hull, gyro, pto, wr, wi, &m);
-    if (st != GW_OK) return st;
+    GWI_TRY(eig(hull, gyro, pto, wr, wi, &m));
     if (cap < m) return GW_ENOMEM;
     memcpy(re, wr, m * sizeof *re);
     memcpy(im, wi, m * sizeof *im);
@@ -129,10 +127,8 @@ gw_status gw_linear_stability(const gw_hull_params *hull, const gw_gyro_params *
     double wr[GWI_STAB_MAXN], wi[GWI_STAB_MAXN];
     size_t n = 0;
     gw_linear_stability_result r;
-    gw_status st;
     if (gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    st = eig(hull, gyro, pto, wr, wi, &n);
-    if (st != GW_OK) return st;
+    GWI_TRY(eig(hull, gyro, pto, wr, wi, &n));
     memset(&r, 0, sizeof r);
     gwi_stability_classify(wr, wi, n, &r);
     return gwi_struct_out(out, &r, sizeof r);
@@ -142,10 +138,8 @@ gw_status gw_linear_momentum_max(const gw_hull_params *hull, const gw_gyro_param
                                  double omega, double *h_max)
 {
     double re = 0.0, im = 0.0, ieps;
-    gw_status st;
     if (!h_max || !gyro) return GW_EINVAL;
-    st = gw_linear_hull_impedance(hull, gyro, omega, &re, &im);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_linear_hull_impedance(hull, gyro, omega, &re, &im));
     ieps = (double)gyro->transverse_inertia + (double)gyro->gimbal_inertia[0];
     /* k* = I_eps w^2 - w H^2 X_h / |Z_h|^2 > 0  <=>  H^2 < I_eps w |Z_h|^2 / X_h */
     if (!(im > 0.0)) {

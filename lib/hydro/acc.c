@@ -457,11 +457,11 @@ gw_status gwi_acc_finish(gwi_acc *a, gw_bem **out)
     }
     b->format = a->format;
     b->headings_known = !a->no_heading;
-    GWI_TRY(st, check_finite(a));
-    GWI_TRY(st, collect_omega(a, b));
+    GWI_CHECK(st, check_finite(a));
+    GWI_CHECK(st, collect_omega(a, b));
     b->nb = count_modes(a);
     b->nm = 6 * b->nb;
-    GWI_TRY(st, alloc_bem(a, b));
+    GWI_CHECK(st, alloc_bem(a, b));
     size_t ns = b->n * b->nm * b->nm;
     if (b->nh * b->n * b->nm > ns) ns = b->nh * b->n * b->nm;
     seen = calloc(ns ? ns : 1, 1);
@@ -469,8 +469,8 @@ gw_status gwi_acc_finish(gwi_acc *a, gw_bem **out)
         st = GW_ENOMEM;
         goto done;
     }
-    GWI_TRY(st, fill_radiation(a, b, seen));
-    GWI_TRY(st, fill_excitation(a, b, seen));
+    GWI_CHECK(st, fill_radiation(a, b, seen));
+    GWI_CHECK(st, fill_excitation(a, b, seen));
     {
         int any = 0;
         for (size_t k = 0; k < b->nh * b->nm; ++k) any |= b->has_x[k];
@@ -526,15 +526,15 @@ gw_status gwi_acc_push_hydro(gwi_acc *a, const gw_hydro *h, int di, int dj)
     int xi = h->has_excitation;
     a->format = "gyrowec CSV";
     a->no_heading = 1;
-    if (xi) GWI_TRY(st, gwi_acc_heading(a, 0.0, &k0));
+    if (xi) GWI_CHECK(st, gwi_acc_heading(a, 0.0, &k0));
     for (size_t f = 0; f < h->n; ++f) {
-        GWI_TRY(st, gwi_acc_rad(a, 0, h->omega[f], di - 1, dj - 1, h->added_mass[f],
+        GWI_CHECK(st, gwi_acc_rad(a, 0, h->omega[f], di - 1, dj - 1, h->added_mass[f],
                                 h->damping[f]));
         if (xi)
-            GWI_TRY(st, gwi_acc_exc(a, 0, h->omega[f], k0, di - 1, h->exc_re[f], h->exc_im[f]));
+            GWI_CHECK(st, gwi_acc_exc(a, 0, h->omega[f], k0, di - 1, h->exc_re[f], h->exc_im[f]));
     }
-    if (h->has_ainf) GWI_TRY(st, gwi_acc_ainf(a, 0, di - 1, dj - 1, h->a_inf));
-    if (h->has_restoring) GWI_TRY(st, gwi_acc_rest(a, 0, di - 1, dj - 1, h->restoring));
+    if (h->has_ainf) GWI_CHECK(st, gwi_acc_ainf(a, 0, di - 1, dj - 1, h->a_inf));
+    if (h->has_restoring) GWI_CHECK(st, gwi_acc_rest(a, 0, di - 1, dj - 1, h->restoring));
 done:
     return st;
 }
@@ -602,8 +602,7 @@ gw_status gw_bem_create(const gw_bem_arrays *arrays, gw_bem **out)
     gw_status st = gwi_struct_in(&pc, sizeof pc, arrays, GWI_LAYOUT_SAME(gw_bem_arrays));
     if (st != GW_OK) return st;
     const gw_bem_arrays *p = &pc;
-    st = arrays_check(p);
-    if (st != GW_OK) return st;
+    GWI_TRY(arrays_check(p));
     size_t nb = p->n_bodies, nm = 6 * nb, n = p->n_frequencies, nh = p->n_headings;
     gwi_acc a;
     gwi_acc_init(&a, NULL, "arrays");
@@ -623,9 +622,9 @@ gw_status gw_bem_create(const gw_bem_arrays *arrays, gw_bem **out)
     b->nm = nm;
     b->n = n;
     b->omega = malloc(n * sizeof *b->omega);
-    if (!b->omega) GWI_TRY(st, GW_ENOMEM);
+    if (!b->omega) GWI_CHECK(st, GW_ENOMEM);
     memcpy(b->omega, p->omega, n * sizeof *b->omega);
-    GWI_TRY(st, alloc_bem(&a, b)); /* sizes checked above: only GW_ENOMEM */
+    GWI_CHECK(st, alloc_bem(&a, b)); /* sizes checked above: only GW_ENOMEM */
     memcpy(b->A, p->added_mass, n * nm * nm * sizeof *b->A);
     memcpy(b->B, p->damping, n * nm * nm * sizeof *b->B);
     memset(b->has_rad, 1, nm * nm);
@@ -651,13 +650,13 @@ gw_status gw_bem_create(const gw_bem_arrays *arrays, gw_bem **out)
     b->scaling = "SI arrays (gw_bem_create)";
     if (p->body_names) {
         b->names = calloc(nb, sizeof *b->names);
-        if (!b->names) GWI_TRY(st, GW_ENOMEM);
+        if (!b->names) GWI_CHECK(st, GW_ENOMEM);
         for (size_t k = 0; k < nb; ++k) {
             char t[256];
             gwi_acc_text(t, sizeof t, p->body_names[k]);
             size_t l = strlen(t);
             b->names[k] = malloc(l + 1);
-            if (!b->names[k]) GWI_TRY(st, GW_ENOMEM);
+            if (!b->names[k]) GWI_CHECK(st, GW_ENOMEM);
             memcpy(b->names[k], t, l + 1);
         }
     }

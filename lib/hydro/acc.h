@@ -83,10 +83,7 @@ gw_status gwi_acc_push_hydro(gwi_acc *a, const gw_hydro *h, int di, int dj);
         (st) = (s);                                                                           \
         goto done;                                                                            \
     } while (0)
-/* Propagate a failed status (already logged) to done. */
-#define GWI_TRY(st, call)                                                                     \
-    do {                                                                                      \
-        if (((st) = (call)) != GW_OK) goto done;                                              \
-    } while (0)
+/* Propagate a failed status (already logged) to done: GWI_CHECK
+   (common/error_private.h). */
 
 #endif /* GW_HYDRO_ACC_H */

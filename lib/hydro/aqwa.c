@@ -70,12 +70,12 @@ static gw_status ah1_header_block(ah1 *h, gwi_lines *L, const char **s, const ch
                 static const char *const what[3] = {"structure/bodies", "number of headings",
                                                     "number of frequencies"};
                 if (!gwi_tok_int(r, &t[k], L->line, what[nv], 1, AQWA_MAX_FREQ, &v[nv]))
-                    GWI_TRY(st, GW_EPARSE);
+                    GWI_CHECK(st, GW_EPARSE);
                 if (++nv == 3) {
                     want = (size_t)(v[1] + v[2]);
                     hd = malloc((size_t)v[1] * sizeof *hd);
                     fq = malloc((size_t)v[2] * sizeof *fq);
-                    if (!hd || !fq) GWI_TRY(st, GW_ENOMEM);
+                    if (!hd || !fq) GWI_CHECK(st, GW_ENOMEM);
                 }
                 continue;
             }
@@ -86,7 +86,7 @@ static gw_status ah1_header_block(ah1 *h, gwi_lines *L, const char **s, const ch
             double x;
             if (!gwi_tok_double(r, &t[k], L->line, got < (size_t)v[1] ? "heading" : "frequency",
                                 &x))
-                GWI_TRY(st, GW_EPARSE);
+                GWI_CHECK(st, GW_EPARSE);
             if (got < (size_t)v[1]) hd[got] = x;
             else fq[got - (size_t)v[1]] = x;
             ++got;
@@ -134,7 +134,7 @@ static gw_status ah1_header(ah1 *h, gwi_lines *L, const char **s, const char **e
             *more = 1;
             break;
         }
-        GWI_TRY(st, ah1_header_block(h, L, s, e));
+        GWI_CHECK(st, ah1_header_block(h, L, s, e));
         if (*s < *e && is_keyword_line(*s, *e)) {
             *more = 1;
             break;
@@ -145,8 +145,8 @@ static gw_status ah1_header(ah1 *h, gwi_lines *L, const char **s, const char **e
                  "incomplete header: expected 'bodies headings frequencies', the headings [deg] "
                  "and the frequencies [rad/s]");
     h->hk = malloc((size_t)h->nh * sizeof *h->hk);
-    if (!h->hk) GWI_TRY(st, GW_ENOMEM);
-    for (long k = 0; k < h->nh; ++k) GWI_TRY(st, gwi_acc_heading(h->a, h->heads[k], &h->hk[k]));
+    if (!h->hk) GWI_CHECK(st, GW_ENOMEM);
+    for (long k = 0; k < h->nh; ++k) GWI_CHECK(st, gwi_acc_heading(h->a, h->heads[k], &h->hk[k]));
 done:
     return st;
 }
@@ -273,7 +273,7 @@ static gw_status ah1_sections(ah1 *h, gwi_lines *L, const char *s, const char *e
         while ((more = gwi_lines_next(L, &s, &e)) != 0) {
             if (gwi_blank(s, e)) continue;
             if (is_keyword_line(s, e)) break;
-            if (kind != AH_OTHER) GWI_TRY(st, ah1_record(h, L, kind, kw, s, e));
+            if (kind != AH_OTHER) GWI_CHECK(st, ah1_record(h, L, kind, kw, s, e));
         }
         if (!more) break;
     }
@@ -573,7 +573,7 @@ static gw_status lis_pass0(lis *L, const char *buf, size_t len)
         else if (gwi_find(s, e, "WATER  DEPTH"))
             lis_value_after_eq(L, s, e, lines.line, "water depth", &L->a->depth);
         else if (gwi_find(s, e, "(RAD/SEC)  (HERTZ)"))
-            GWI_TRY(st, lis_freq_table(L, &lines));
+            GWI_CHECK(st, lis_freq_table(L, &lines));
     }
     if (L->max_struct < 1)
         GWI_FAIL(L->r, st, GW_EPARSE, 0, 0,
@@ -635,8 +635,7 @@ static gw_status lis_force_row(lis *L, const gwi_tok *t, size_t n, size_t line, 
     int base = 6 * (int)(L->cur - 1);
     for (int q = 0; q < 6; ++q) {
         double amp = v[2 * q], ph = v[2 * q + 1] * M_PI / 180.0;
-        gw_status st = gwi_acc_exc(L->a, line, wt, *hk, base + q, amp * cos(ph), -amp * sin(ph));
-        if (st != GW_OK) return st;
+        GWI_TRY(gwi_acc_exc(L->a, line, wt, *hk, base + q, amp * cos(ph), -amp * sin(ph)));
     }
     ++*k;
     return GW_OK;
@@ -677,8 +676,7 @@ static gw_status lis_forces(lis *L, gwi_lines *lines)
         }
         if (t[0].s[0] == '-') continue;
         if (n != 14 && n != 15) break;
-        gw_status st = lis_force_row(L, t, n, lines->line, &k, &dir, &hk);
-        if (st != GW_OK) return st;
+        GWI_TRY(lis_force_row(L, t, n, lines->line, &k, &dir, &hk));
     }
     return GW_OK;
 }
@@ -834,7 +832,7 @@ gw_status gwi_read_aqwa_lis(gwi_reader *r, const char *buf, size_t len, gwi_acc 
     gwi_lines_init(&lines, buf, len);
     while (gwi_lines_next(&lines, &s, &e)) {
         if (gwi_blank(s, e) || lis_marks(&L, s, e)) continue;
-        GWI_TRY(st, lis_line1(&L, &lines, s, e));
+        GWI_CHECK(st, lis_line1(&L, &lines, s, e));
     }
     if (!L.any_rad)
         GWI_FAIL(r, st, GW_EPARSE, 0, 0, "no HYDRODYNAMIC PARAMETERS (ADDED  MASS / DAMPING)");

@@ -103,7 +103,7 @@ static gw_status h5_read(bemio *b, const char *path, int required, double **v, s
         if (dims) dims[k] = dd[k];
     }
     *v = malloc(tot * sizeof **v);
-    if (!*v) GWI_TRY(st, GW_ENOMEM);
+    if (!*v) GWI_CHECK(st, GW_ENOMEM);
     if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, *v) < 0) {
         free(*v);
         *v = NULL;
@@ -254,13 +254,13 @@ static gw_status bemio_parameters(bemio *b)
 {
     gw_status st = GW_OK;
     double depth = NAN;
-    GWI_TRY(st, h5_read(b, "/simulation_parameters/w", 1, &b->w, &b->n, NULL, NULL));
+    GWI_CHECK(st, h5_read(b, "/simulation_parameters/w", 1, &b->w, &b->n, NULL, NULL));
     st = h5_read(b, "/simulation_parameters/wave_dir", 0, &b->dir, &b->nh, NULL, NULL);
     if (st == GW_EINVAL) b->nh = 0, st = GW_OK;
     if (st == GW_OK && b->nh > 0 && placeholder(b, "/simulation_parameters/wave_dir")) b->nh = 0;
-    GWI_TRY(st, st);
-    GWI_TRY(st, h5_scalar(b, "/simulation_parameters/rho", &b->rho));
-    GWI_TRY(st, h5_scalar(b, "/simulation_parameters/g", &b->g));
+    GWI_CHECK(st, st);
+    GWI_CHECK(st, h5_scalar(b, "/simulation_parameters/rho", &b->rho));
+    GWI_CHECK(st, h5_scalar(b, "/simulation_parameters/g", &b->g));
     if (!(b->rho > 0.0) || !(b->g > 0.0))
         GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "rho = %g, g = %g: expected > 0", b->rho, b->g);
     if (h5_exists(b->f, "/simulation_parameters/water_depth")) {
@@ -276,7 +276,7 @@ static gw_status bemio_parameters(bemio *b)
                 gwi_reader_note(b->r, "/simulation_parameters/water_depth = '%s': depth not stated", t);
             }
         }
-        GWI_TRY(st, st);
+        GWI_CHECK(st, st);
     }
     gwi_acc_fluid(b->a, b->rho, b->g);
     b->a->depth = depth;
@@ -526,18 +526,18 @@ static gw_status bemio_radiation(bemio *b, int k, size_t m, size_t start)
     snprintf(pb, sizeof pb, "/body%d/hydro_coeffs/radiation_damping/all", k);
     snprintf(pi, sizeof pi, "/body%d/hydro_coeffs/added_mass/inf_freq", k);
     double sa = b->dimensional ? 1.0 : b->rho;
-    GWI_TRY(st, h5_read(b, pa, 1, &A, &na, da, &ra));
-    GWI_TRY(st, h5_read(b, pb, 1, &B, &nbv, db, &rb));
+    GWI_CHECK(st, h5_read(b, pa, 1, &A, &na, da, &ra));
+    GWI_CHECK(st, h5_read(b, pb, 1, &B, &nbv, db, &rb));
     if (!shape_ok(b, "added_mass/all", k, ra, da, 3, m, b->ntot, b->n) ||
         !shape_ok(b, "radiation_damping/all", k, rb, db, 3, m, b->ntot, b->n))
-        GWI_TRY(st, GW_EPARSE);
+        GWI_CHECK(st, GW_EPARSE);
     for (size_t i = 0; i < m && i < 6; ++i) {
         int I = b->gmode[start + i];
         for (size_t j = 0; j < b->ntot && I >= 0; ++j) {
             int J = b->gmode[j];
             for (size_t f = 0; f < b->n && J >= 0; ++f) {
                 size_t o = (i * b->ntot + j) * b->n + f;
-                GWI_TRY(st, gwi_acc_rad(b->a, 0, b->w[f], b->transposed ? J : I,
+                GWI_CHECK(st, gwi_acc_rad(b->a, 0, b->w[f], b->transposed ? J : I,
                                         b->transposed ? I : J, sa * A[o],
                                         sa * (b->dimensional ? 1.0 : b->w[f]) * B[o]));
             }
@@ -548,12 +548,12 @@ static gw_status bemio_radiation(bemio *b, int k, size_t m, size_t start)
         st = GW_OK;
         goto done;
     }
-    GWI_TRY(st, st);
-    if (!shape_ok(b, "added_mass/inf_freq", k, ri, di, 2, m, b->ntot, 0)) GWI_TRY(st, GW_EPARSE);
+    GWI_CHECK(st, st);
+    if (!shape_ok(b, "added_mass/inf_freq", k, ri, di, 2, m, b->ntot, 0)) GWI_CHECK(st, GW_EPARSE);
     for (size_t i = 0; i < m && i < 6; ++i)
         for (size_t j = 0; j < b->ntot; ++j)
             if (b->gmode[start + i] >= 0 && b->gmode[j] >= 0)
-                GWI_TRY(st, gwi_acc_ainf(b->a, 0, b->transposed ? b->gmode[j] : b->gmode[start + i],
+                GWI_CHECK(st, gwi_acc_ainf(b->a, 0, b->transposed ? b->gmode[j] : b->gmode[start + i],
                                          b->transposed ? b->gmode[start + i] : b->gmode[j],
                                          sa * Ai[i * b->ntot + j]));
 done:
@@ -577,18 +577,18 @@ static gw_status bemio_excitation(bemio *b, int k, size_t m, size_t start)
     snprintf(pc, sizeof pc, "/body%d/hydro_coeffs/linear_restoring_stiffness", k);
     double rg = b->dimensional ? 1.0 : b->rho * b->g;
     if (b->nh > 0 && h5_exists(b->f, pr) && h5_exists(b->f, pm) && !placeholder(b, pr)) {
-        GWI_TRY(st, h5_read(b, pr, 1, &re, &nr, dr, &rr));
-        GWI_TRY(st, h5_read(b, pm, 1, &im, &ni, dm, &ri));
+        GWI_CHECK(st, h5_read(b, pr, 1, &re, &nr, dr, &rr));
+        GWI_CHECK(st, h5_read(b, pm, 1, &im, &ni, dm, &ri));
         if (!shape_ok(b, "excitation/re", k, rr, dr, 3, m, b->nh, b->n) ||
             !shape_ok(b, "excitation/im", k, ri, dm, 3, m, b->nh, b->n))
-            GWI_TRY(st, GW_EPARSE);
+            GWI_CHECK(st, GW_EPARSE);
         for (size_t h = 0; h < b->nh; ++h) {
             size_t hk;
-            GWI_TRY(st, gwi_acc_heading(b->a, b->dir[h], &hk));
+            GWI_CHECK(st, gwi_acc_heading(b->a, b->dir[h], &hk));
             for (size_t i = 0; i < m && i < 6; ++i)
                 for (size_t f = 0; f < b->n && b->gmode[start + i] >= 0; ++f) {
                     size_t o = (i * b->nh + h) * b->n + f;
-                    GWI_TRY(st, gwi_acc_exc(b->a, 0, b->w[f], hk, b->gmode[start + i],
+                    GWI_CHECK(st, gwi_acc_exc(b->a, 0, b->w[f], hk, b->gmode[start + i],
                                             rg * re[o], rg * im[o]));
                 }
         }
@@ -598,12 +598,12 @@ static gw_status bemio_excitation(bemio *b, int k, size_t m, size_t start)
         st = GW_OK;
         goto done;
     }
-    GWI_TRY(st, st);
+    GWI_CHECK(st, st);
     if (rc != 2 || dc[0] < 6 || dc[1] < 6)
         GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "%s: expected a 6x6 matrix", pc);
     for (size_t i = 0; i < 6; ++i)
         for (size_t j = 0; j < 6; ++j)
-            GWI_TRY(st, gwi_acc_rest(b->a, 0, 6 * (k - 1) + (int)i, 6 * (k - 1) + (int)j,
+            GWI_CHECK(st, gwi_acc_rest(b->a, 0, 6 * (k - 1) + (int)i, 6 * (k - 1) + (int)j,
                                      rg * C[i * dc[1] + j]));
 done:
     free(re);
@@ -615,8 +615,8 @@ done:
 static gw_status bemio_read(bemio *b)
 {
     gw_status st = GW_OK;
-    GWI_TRY(st, bemio_parameters(b));
-    GWI_TRY(st, bemio_bodies(b));
+    GWI_CHECK(st, bemio_parameters(b));
+    GWI_CHECK(st, bemio_bodies(b));
     bemio_scaling(b);
     bemio_origin(b);
     b->a->nbodies = b->nb;
@@ -627,8 +627,8 @@ static gw_status bemio_read(bemio *b)
         if (start + m > b->ntot)
             GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "/body%d: DOFs %zu..%zu beyond the %zu in all", k,
                      start + 1, start + m, b->ntot);
-        GWI_TRY(st, bemio_radiation(b, k, m, start));
-        GWI_TRY(st, bemio_excitation(b, k, m, start));
+        GWI_CHECK(st, bemio_radiation(b, k, m, start));
+        GWI_CHECK(st, bemio_excitation(b, k, m, start));
         start += m;
     }
 done:

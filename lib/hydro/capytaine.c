@@ -355,9 +355,9 @@ static gw_status capy_shapes(capy *c)
 {
     gwi_reader *r = c->r;
     gw_status st = GW_OK;
-    GWI_TRY(st, get_var(r, c->nc, "omega", 1, &c->om));
-    GWI_TRY(st, get_var(r, c->nc, "added_mass", 1, &c->am));
-    GWI_TRY(st, get_var(r, c->nc, "radiation_damping", 1, &c->bd));
+    GWI_CHECK(st, get_var(r, c->nc, "omega", 1, &c->om));
+    GWI_CHECK(st, get_var(r, c->nc, "added_mass", 1, &c->am));
+    GWI_CHECK(st, get_var(r, c->nc, "radiation_damping", 1, &c->bd));
     if (c->om.ndims != 1 || dim_index(c->nc, &c->om, "omega") != 0)
         GWI_FAIL(r, st, GW_EUNSUP, 0, 0,
                  "'omega' is not the frequency dimension (datasets indexed by period or "
@@ -374,8 +374,8 @@ static gw_status capy_shapes(capy *c)
     if (c->nrd > CAPY_MAX_DOFS || c->nid > CAPY_MAX_DOFS)
         GWI_FAIL(r, st, GW_EUNSUP, 0, 0, "more than %d DOFs", CAPY_MAX_DOFS);
     int nbi = 0;
-    GWI_TRY(st, dof_names(r, c->nc, "radiating_dof", c->nrd, c->rdof, c->rbody, &c->nb));
-    GWI_TRY(st, dof_names(r, c->nc, "influenced_dof", c->nid, c->idof, c->ibody, &nbi));
+    GWI_CHECK(st, dof_names(r, c->nc, "radiating_dof", c->nrd, c->rdof, c->rbody, &c->nb));
+    GWI_CHECK(st, dof_names(r, c->nc, "influenced_dof", c->nid, c->idof, c->ibody, &nbi));
     if (nbi > c->nb) c->nb = nbi;
     if (c->nsep > 1) {
         if (c->nb > 1)
@@ -416,11 +416,11 @@ static gw_status capy_excitation_vars(capy *c)
         c->have_x = 0;
         return GW_OK;
     }
-    GWI_TRY(st, get_var(c->r, c->nc, "wave_direction", 1, &c->wd));
+    GWI_CHECK(st, get_var(c->r, c->nc, "wave_direction", 1, &c->wd));
     c->hk = malloc(c->wd.total * sizeof *c->hk);
-    if (!c->hk) GWI_TRY(st, GW_ENOMEM);
+    if (!c->hk) GWI_CHECK(st, GW_ENOMEM);
     for (size_t k = 0; k < c->wd.total; ++k)
-        GWI_TRY(st, gwi_acc_heading(c->a, c->wd.v[k] * 180.0 / M_PI, &c->hk[k]));
+        GWI_CHECK(st, gwi_acc_heading(c->a, c->wd.v[k] * 180.0 / M_PI, &c->hk[k]));
 done:
     return st;
 }
@@ -524,8 +524,7 @@ static gw_status capy_restoring(capy *c)
                 int I = mode_k(c, 1, i, b), J = mode_k(c, 0, j, b);
                 if (I < 0 || J < 0 || !atb(c, &c->hs, 2, hn, idx, b, &v) || !isfinite(v))
                     continue;
-                gw_status st = gwi_acc_rest(c->a, 0, I, J, v);
-                if (st != GW_OK) return st;
+                GWI_TRY(gwi_acc_rest(c->a, 0, I, J, v));
                 any = 1;
             }
     if (!any)
@@ -566,8 +565,7 @@ static gw_status capy_excitation_row(capy *c, size_t f, double w)
                 }
                 if (I < 0) continue;
                 /* e^{-iwt} -> e^{+iwt}: conjugate */
-                gw_status st = gwi_acc_exc(c->a, f + 1, w, c->hk[h], I, re + re2, -(im + im2));
-                if (st != GW_OK) return st;
+                GWI_TRY(gwi_acc_exc(c->a, f + 1, w, c->hk[h], I, re + re2, -(im + im2)));
             }
     return GW_OK;
 }
@@ -596,9 +594,8 @@ static gw_status capy_frequency(capy *c, size_t f)
                                      "radiation_damping: shape differs from added_mass");
                 }
                 if (I < 0 || J < 0) continue;
-                gw_status st = isinf(w) ? (isfinite(a) ? gwi_acc_ainf(c->a, 0, I, J, a) : GW_OK)
-                                        : gwi_acc_rad(c->a, f + 1, w, I, J, a, bb);
-                if (st != GW_OK) return st;
+                GWI_TRY(isinf(w) ? (isfinite(a) ? gwi_acc_ainf(c->a, 0, I, J, a) : GW_OK)
+                                        : gwi_acc_rad(c->a, f + 1, w, I, J, a, bb));
             }
     return (c->have_x && !isinf(w)) ? capy_excitation_row(c, f, w) : GW_OK;
 }
@@ -644,7 +641,7 @@ gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gwi_acc
     a->what_x = "excitation_force";
     gw_status st = capy_open(r, buf, len, &copy, &c.nc);
     if (st != GW_OK) goto done;
-    GWI_TRY(st, capy_shapes(&c));
+    GWI_CHECK(st, capy_shapes(&c));
     a->nbodies = c.nb;
     double rho = NAN, g = NAN;
     if (scalar(c.nc, "rho", &rho) && scalar(c.nc, "g", &g)) {
@@ -658,9 +655,9 @@ gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gwi_acc
     double depth;
     if (one_value(c.nc, "water_depth", &depth) && !isnan(depth))
         a->depth = depth > 0 ? depth : INFINITY; /* inf (deep water) stays +inf */
-    GWI_TRY(st, capy_excitation_vars(&c));
-    GWI_TRY(st, capy_restoring(&c));
-    for (size_t f = 0; f < c.om.total; ++f) GWI_TRY(st, capy_frequency(&c, f));
+    GWI_CHECK(st, capy_excitation_vars(&c));
+    GWI_CHECK(st, capy_restoring(&c));
+    for (size_t f = 0; f < c.om.total; ++f) GWI_CHECK(st, capy_frequency(&c, f));
 done:
     capy_free(&c);
     free(copy);

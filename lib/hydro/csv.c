@@ -241,7 +241,7 @@ gw_status gwi_read_csv(gwi_reader *r, const char *buf, size_t len, int *pair_i, 
         ++line;
         const char *s = p;
         p = e + 1;
-        if ((s1 = csv_binary(&c, s, e, line)) != GW_OK) GWI_TRY(st, s1);
+        if ((s1 = csv_binary(&c, s, e, line)) != GW_OK) GWI_CHECK(st, s1);
         const char *t = s;
         while (t < e && is_space(*t)) ++t;
         if (t == e) continue; /* blank */
@@ -251,11 +251,11 @@ gw_status gwi_read_csv(gwi_reader *r, const char *buf, size_t len, int *pair_i, 
         }
         size_t nf = split(s, e, f, CSV_MAX_FIELDS + 1);
         if (!c.header_seen) {
-            if ((s1 = csv_header(&c, f, nf, line)) != GW_OK) GWI_TRY(st, s1);
+            if ((s1 = csv_header(&c, f, nf, line)) != GW_OK) GWI_CHECK(st, s1);
             continue;
         }
         s1 = csv_row(&c, f, nf, (size_t)(e - s), line);
-        if (s1 == GW_ENOMEM) GWI_TRY(st, s1);
+        if (s1 == GW_ENOMEM) GWI_CHECK(st, s1);
         if (s1 != GW_OK) st = s1; /* keep reporting the other rows */
     }
     if (!c.header_seen) GWI_FAIL(r, st, GW_EPARSE, line, 0, "no header row and no data");

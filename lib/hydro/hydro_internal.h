@@ -11,6 +11,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <gyrowec/hydro.h>
+#include "common/error_private.h"
 
 /* Largest number of wave headings remembered per data set (more are counted). */
 #define GWI_MAX_HEADINGS 128

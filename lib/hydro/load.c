@@ -39,8 +39,7 @@ static gw_status load_params_in(gw_hydro_load_params *d, const gw_hydro_load_par
 {
     gw_hydro_load_params_init(d);
     if (!src) return GW_OK;
-    gw_status st = gwi_struct_in(d, sizeof *d, src, GWI_LAYOUT_SAME(gw_hydro_load_params));
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_struct_in(d, sizeof *d, src, GWI_LAYOUT_SAME(gw_hydro_load_params)));
     const gw_hydro_load_params *p = d;
     if (!isfinite(p->rho) || !isfinite(p->g) || isinf(p->heading) || p->rho < 0.0 || p->g < 0.0) {
         /* name the field in the caller's log (the reader's prefix is the path) */

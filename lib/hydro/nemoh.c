@@ -288,10 +288,10 @@ static gw_status tec_scan(tec_file *tf, int excitation)
         while (t < e && (*t == ' ' || *t == '\t')) ++t;
         if (t == e) continue;
         int is_zone = (e - t >= 4 && gwi_find_ci(t, t + 4, "zone") == t);
-        if (in_header && !is_zone) GWI_TRY(st, tec_header_line(tf, s, e, L.line, &quotes));
+        if (in_header && !is_zone) GWI_CHECK(st, tec_header_line(tf, s, e, L.line, &quotes));
         if (!is_zone) continue; /* data lines */
         in_header = 0;
-        GWI_TRY(st, tec_zone_line(tf, excitation, s, e, &L));
+        GWI_CHECK(st, tec_zone_line(tf, excitation, s, e, &L));
     }
     if (quotes < 3 || quotes % 2 == 0)
         GWI_FAIL(&tf->sub, st, GW_EPARSE, 1, 0,
@@ -472,8 +472,8 @@ static gw_status read_kh(gwi_reader *r, const char *path, int body, gwi_acc *a)
             GWI_FAIL(&sub, st, GW_EPARSE, L.line, 1, "more than 6 rows: expected a 6x6 matrix");
         for (size_t k = 0; k < 6; ++k) {
             double v;
-            if (!gwi_tok_double(&sub, &t[k], L.line, "KH value", &v)) GWI_TRY(st, GW_EPARSE);
-            GWI_TRY(st, gwi_acc_rest(a, L.line, 6 * body + (int)rows, 6 * body + (int)k, v));
+            if (!gwi_tok_double(&sub, &t[k], L.line, "KH value", &v)) GWI_CHECK(st, GW_EPARSE);
+            GWI_CHECK(st, gwi_acc_rest(a, L.line, 6 * body + (int)rows, 6 * body + (int)k, v));
         }
         ++rows;
     }
@@ -598,7 +598,7 @@ gw_status gwi_read_nemoh_dir(gwi_reader *r, gwi_acc *a)
     static const char *const cal_rel[] = {"Nemoh.cal", "../Nemoh.cal"};
     f.cal = first_existing(dir, cal_rel, 2, &oom);
     nemoh_cal *cal = calloc(1, sizeof *cal);
-    if (oom || !cal) GWI_TRY(st, GW_ENOMEM);
+    if (oom || !cal) GWI_CHECK(st, GW_ENOMEM);
     a->format = "NEMOH results";
     if (!f.rad && !f.cal)
         GWI_FAIL(r, st, GW_EIO, 0, 0,
@@ -608,18 +608,18 @@ gw_status gwi_read_nemoh_dir(gwi_reader *r, gwi_acc *a)
         GWI_FAIL(r, st, GW_EIO, 0, 0,
                  "NEMOH run folder (Nemoh.cal found): no RadiationCoefficients.tec in it or in "
                  "results/ or Results/ (has NEMOH been run?)");
-    if (f.cal) GWI_TRY(st, read_cal(r, f.cal, cal, a));
+    if (f.cal) GWI_CHECK(st, read_cal(r, f.cal, cal, a));
     else gwi_reader_note(r, "no Nemoh.cal found: assuming 6 DOFs and 6 forces per body in "
                             "surge..yaw order");
     nemoh_map m = {cal->ok ? cal : NULL, cal->ok ? cal->nbodies : 0};
-    GWI_TRY(st, read_tec(r, f.rad, 0, &m, a, NULL));
+    GWI_CHECK(st, read_tec(r, f.rad, 0, &m, a, NULL));
     a->what_x = "ExcitationForce.tec";
-    if (f.exc) GWI_TRY(st, read_tec(r, f.exc, 1, &m, a, &no_deg));
+    if (f.exc) GWI_CHECK(st, read_tec(r, f.exc, 1, &m, a, &no_deg));
     else gwi_reader_note(r, "no ExcitationForce.tec found: no excitation");
     int nb = a->nbodies;
     for (size_t k = 0; k < a->n; ++k)
         if (a->e[k].i / 6 + 1 > nb) nb = a->e[k].i / 6 + 1;
-    GWI_TRY(st, read_restoring(r, dir, nb, a));
+    GWI_CHECK(st, read_restoring(r, dir, nb, a));
     a->format = version_name(cal, no_deg);
 done:
     free(f.rad);

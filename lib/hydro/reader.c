@@ -8,6 +8,7 @@
 #define _GNU_SOURCE 1
 #include "hydro_internal.h"
 #include "common/file_io.h"
+#include "common/error_private.h"
 
 #include <errno.h>
 #include <locale.h>
@@ -47,7 +48,7 @@ void gwi_reader_close(gwi_reader *r)
 
 static void emit(const gwi_reader *r, gw_status s, const char *text)
 {
-    if (r->params && r->params->log) r->params->log(r->params->log_user, s, text);
+    if (r->params) gwi_logf(r->params->log, r->params->log_user, s, "%s", text);
 }
 
 static void verror(gwi_reader *r, gw_status s, size_t line, size_t col, const char *fmt,

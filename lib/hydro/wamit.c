@@ -157,7 +157,7 @@ static gw_status read_dot1(gwi_reader *r, const char *buf, size_t len, const wam
         if (n != 4 && n != 5)
             GWI_FAIL(r, st, GW_EPARSE, L.line, n > 5 ? t[5].col : (size_t)(e - s) + 1,
                      "%zu fields: expected 'PER I J A [B]' (4 or 5 numbers)", n);
-        GWI_TRY(st, dot1_row(r, t, n, L.line, sc, a, &max_mode));
+        GWI_CHECK(st, dot1_row(r, t, n, L.line, sc, a, &max_mode));
     }
     if (max_mode == 0)
         GWI_FAIL(r, st, GW_EPARSE, L.line, 0, "no data rows: expected 'PER I J A [B]'");
@@ -204,7 +204,7 @@ static gw_status read_dot3(gwi_reader *r, const char *buf, size_t len, const wam
         if (n != 7)
             GWI_FAIL(r, st, GW_EPARSE, L.line, n > 7 ? t[7].col : (size_t)(e - s) + 1,
                      "%zu fields: expected 'PER BETA I Mod Pha Re Im' (7 numbers)", n);
-        GWI_TRY(st, dot3_row(r, t, L.line, sc, a));
+        GWI_CHECK(st, dot3_row(r, t, L.line, sc, a));
         ++rows;
     }
     if (rows == 0)
@@ -236,9 +236,9 @@ static gw_status read_hst(gwi_reader *r, const char *buf, size_t len, const wami
         if (!gwi_tok_int(r, &t[0], L.line, "mode I", 1, WAMIT_MAX_MODE, &i) ||
             !gwi_tok_int(r, &t[1], L.line, "mode J", 1, WAMIT_MAX_MODE, &j) ||
             !gwi_tok_double(r, &t[2], L.line, "C", &c))
-            GWI_TRY(st, GW_EPARSE);
+            GWI_CHECK(st, GW_EPARSE);
         int i0 = (int)i - 1, j0 = (int)j - 1;
-        GWI_TRY(st, gwi_acc_rest(a, L.line, i0, j0, fc(sc, i0, j0) * c));
+        GWI_CHECK(st, gwi_acc_rest(a, L.line, i0, j0, fc(sc, i0, j0) * c));
     }
 done:
     return st;
@@ -295,14 +295,14 @@ gw_status gwi_read_wamit_numeric(gwi_reader *r, const char *buf, size_t len, gwi
         st = GW_ENOMEM;
         goto done;
     }
-    GWI_TRY(st, scale_from_out(r, pout, &sc));
+    GWI_CHECK(st, scale_from_out(r, pout, &sc));
     finish_scale(r, &sc, a);
     if (!sc.have_ulen)
         gwi_reader_note(r, "no .out beside it: ULEN = 1, g = %g, rho = %g", sc.g, sc.rho);
-    GWI_TRY(st, read_dot1(r, buf, len, &sc, a));
+    GWI_CHECK(st, read_dot1(r, buf, len, &sc, a));
     a->what_x = "the .3 file";
-    GWI_TRY(st, read_part(r, p3, read_dot3, &sc, a, "no .3 beside it: no excitation"));
-    GWI_TRY(st, read_part(r, phst, read_hst, &sc, a,
+    GWI_CHECK(st, read_part(r, p3, read_dot3, &sc, a, "no .3 beside it: no excitation"));
+    GWI_CHECK(st, read_part(r, phst, read_hst, &sc, a,
                           "no .hst beside it: no restoring coefficients"));
 done:
     free(pout);
@@ -593,7 +593,7 @@ gw_status gwi_read_wamit_out(gwi_reader *r, const char *buf, size_t len, gwi_acc
     gw_status st = GW_OK;
     gwi_lines_init(&L, buf, len);
     while (gwi_lines_next(&L, &s, &e))
-        if (!gwi_blank(s, e)) GWI_TRY(st, out_line(&o, s, e, L.line));
+        if (!gwi_blank(s, e)) GWI_CHECK(st, out_line(&o, s, e, L.line));
     if (o.max_mode == 0)
         GWI_FAIL(r, st, GW_EPARSE, 0, 0,
                  "no ADDED-MASS AND DAMPING COEFFICIENTS tables: not a WAMIT FORCE output");

@@ -75,12 +75,10 @@ void gwi_radfit_log(const gw_radfit_params *p, gw_status s, const char *fmt, ...
 {
     if (!p || !p->log)
         return;
-    char buf[512];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(buf, sizeof(buf), fmt, ap);
+    gwi_vlogf(p->log, p->log_user, s, fmt, ap);
     va_end(ap);
-    p->log(p->log_user, s, buf);
 }
 
 /* min || M x - r || for col-major M (rows x cols, ld = rows); M and r are
@@ -269,9 +267,7 @@ static gw_status sk_step(rf_work *wk, size_t n, const double *qp, double ahat_pr
         r[m + i] = wim * cimag(rh);
     }
     double sol[NCOL_MAX];
-    gw_status st = ls_solve(wk, rows, cols, M, r, sol);
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(ls_solve(wk, rows, cols, M, r, sol));
     for (size_t k = 0; k < n; ++k)
         q[k] = sol[k];
     return GW_OK;
@@ -359,9 +355,7 @@ static gw_status refit_num(rf_work *wk, size_t n, const double *q, double *pp, d
 {
     size_t cols = num_rows(wk, n, q, wk->mat, wk->rhs);
     double sol[NCOL_MAX];
-    gw_status st = ls_solve(wk, 2 * wk->m, cols, wk->mat, wk->rhs, sol);
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(ls_solve(wk, 2 * wk->m, cols, wk->mat, wk->rhs, sol));
     for (size_t k = 0; k + 1 < n; ++k)
         pp[k] = sol[k];
     *ahat = wk->known ? wk->ainf : sol[n - 1];
@@ -574,18 +568,14 @@ static gw_status fit_order(rf_work *wk, size_t n, order_fit *of)
     double jprev = INFINITY;
     int it, reflected = 0;
     for (it = 0; it <= p->iterations; ++it) {
-        gw_status st = sk_step(wk, n, qp, ahat_prev, q);
-        if (st != GW_OK)
-            return st;
+        GWI_TRY(sk_step(wk, n, qp, ahat_prev, q));
         if (p->enforce_stability) {
             int c = stabilise(n, q);
             if (c < 0)
                 return GW_ESING;
             reflected += c;
         }
-        st = refit_num(wk, n, q, pp, &ahat);
-        if (st != GW_OK)
-            return st;
+        GWI_TRY(refit_num(wk, n, q, pp, &ahat));
         double j = objective(wk, n, q, pp, ahat, NULL, NULL);
         if (j < bj) {
             bj = j;
@@ -766,11 +756,9 @@ static gw_status radfit_validate(const gw_radfit_params *p)
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
 gw_status gwi_radfit_params_in(gw_radfit_params *dst, const gw_radfit_params *src)
 {
-    gw_status st;
     if (!dst || !src) return GW_EINVAL;
     (void)gw_radfit_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_radfit_params));
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_radfit_params)));
     return radfit_validate(dst);
 }
 
@@ -788,9 +776,7 @@ static gw_status build_model(const rf_work *wk, const order_fit *of, gw_radfit *
     den[n] = 1.0;
     gw_radfit *f = NULL;
     double ainf = wk->known ? wk->ainf_exact : of->ahat * wk->ks / wk->ws;
-    gw_status st = gwi_radfit_make(n, num, den, ainf, &f);
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(gwi_radfit_make(n, num, den, ainf, &f));
     f->has_quality = 1;
     f->quality.r2_added_mass = of->r2a;
     f->quality.r2_damping = of->r2b;

@@ -290,9 +290,7 @@ static gw_status candidate(const lam_eval *le, check *c, double w, double l, dou
     double complex K[36], V[36];
     double lu, ev[6];
     kmat_active(le->f, le->act, le->k, w, le->scaled, K);
-    gw_status st = herm_eig(le->k, K, &lu, ev, V, NULL);
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(herm_eig(le->k, K, &lu, ev, V, NULL));
     /* target relative to the spectral radius of the Hermitian part there */
     double t = trel * fmax(fabs(ev[0]), fabs(ev[le->k - 1]));
     for (int e = 0; e < le->k && ev[e] < t; ++e) {
@@ -402,9 +400,7 @@ static gw_status mimo_check(const gw_radfit_mimo *f, int scaled, double trel, ch
 gw_status gwi_mimo_margin(const gw_radfit_mimo *f, double *margin, double *wmin)
 {
     check c;
-    gw_status st = mimo_check(f, 0, -INFINITY, &c);
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(mimo_check(f, 0, -INFINITY, &c));
     *margin = c.margin;
     if (wmin)
         *wmin = c.wmin;

@@ -170,9 +170,7 @@ gw_status gw_radfit_from_tf(size_t order, const double *num, const double *den, 
         if (!isfinite(da[k]) || (k < order && !isfinite(na[k])))
             return GW_ENONFINITE;
     gw_radfit *f = NULL;
-    gw_status st = gwi_radfit_make(order, na, da, a_inf, &f);
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(gwi_radfit_make(order, na, da, a_inf, &f));
     *out = f;
     return GW_OK;
 }
@@ -237,9 +235,7 @@ gw_status gw_radfit_eval(const gw_radfit *f, double omega, double *added_mass, d
     if (!(omega > 0.0))
         return GW_EINVAL;
     double kr, ki;
-    gw_status st = gw_radfit_kernel(f, omega, &kr, &ki);
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(gw_radfit_kernel(f, omega, &kr, &ki));
     double a = f->a_inf + ki / omega;
     if (!isfinite(a))
         return GW_ENONFINITE;

@@ -13,6 +13,7 @@
 #include <complex.h>
 #include <stddef.h>
 #include <gyrowec/radfit.h>
+#include "common/error_private.h"
 
 #define GWI_RF_MAX GW_MAX_RAD_ORDER
 

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "common/error_private.h"
 #include <gyrowec/sea.h>
 
 #define GWI_PI 3.14159265358979323846
@@ -71,11 +72,9 @@ static gw_status sea_validate(const gw_sea_params *p)
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
 static gw_status gwi_sea_params_in(gw_sea_params *dst, const gw_sea_params *src)
 {
-    gw_status st;
     if (!dst || !src) return GW_EINVAL;
     (void)gw_sea_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sea_params));
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sea_params)));
     return sea_validate(dst);
 }
 
@@ -241,8 +240,7 @@ gw_status gw_sea_energy_flux(const gw_sea_params *p, double rho, double g, doubl
     if (st != GW_OK) return st;
     if (!isfinite(rho) || !isfinite(g)) return GW_ENONFINITE;
     if (!(rho > 0.0) || !(g > 0.0)) return GW_EINVAL;
-    st = gw_sea_moment(p, -1, &mm1);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_sea_moment(p, -1, &mm1));
     v = 0.5 * rho * g * g * mm1;
     if (!isfinite(v)) return GW_ENONFINITE;
     *flux = v;
