@@ -55,6 +55,15 @@
 #  define gwi_free(p) free(p)
 #endif
 
+/*
+ * The library's one copy of pi (double; the runtime tier scales it with
+ * GW_R) and of the default fluid, used when neither the caller nor a BEM
+ * file states one: sea water rho = 1025 kg/m^3, g = 9.81 m/s^2.
+ */
+#define GWI_M_PI 3.14159265358979323846
+#define GWI_RHO_DEFAULT 1025.0
+#define GWI_G_DEFAULT 9.81
+
 /** 1 if x is finite (not NaN, not +-Inf). */
 #define GW_FINITE(x) (isfinite(x))
 

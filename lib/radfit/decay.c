@@ -1,7 +1,6 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Free-decay identification (include/gyrowec/decay.h, physics.md section 10,
- * docs/drag.md): the peak-decrement method (Krylov-Bogoliubov averaging)
+ * Free-decay identification (include/gyrowec/decay.h, docs/drag.md): the peak-decrement method (Krylov-Bogoliubov averaging)
  * gives a start for a Levenberg-Marquardt fit of the ODE solution
  *   y'' + beta_1 y' + beta_2 |y'| y' + w^2 y = 0,   x = y + m,
  * (beta = b / I_tot, I_tot = C / w^2) to the series itself. Host tier:
@@ -13,9 +12,9 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "common/error_private.h"
 #include <gyrowec/decay.h>
 
-#define DK_PI 3.14159265358979323846
 #define DK_MIN_SAMPLES 16
 #define DK_NP 6             /* w, beta_1, beta_2, y0, v0, m */
 #define DK_STEP 0.04        /* RK4 substep <= DK_STEP / w */
@@ -355,6 +354,128 @@ static gw_status levmar(dk_fit *f, double *p, double *A, double *ssr)
     return GW_OK;
 }
 
+/* the decrements delta_k = ln(|x_k| / |x_k+1|) = alpha + beta a_k of the ne
+   extrema (weights a_k^2) and the damped and natural frequencies; GW_ENOCONV
+   when the series does not decay above its noise sigma */
+static gw_status dk_decrements(const dk_ext *ex, size_t ne, double sigma, double half_period,
+                               double *alpha, double *beta, double *wd, double *wn)
+{
+    const size_t nd = ne - 1;
+    double sw = 0, swa = 0, swaa = 0, swd = 0, swad = 0, det, dtot, dmean;
+    size_t k;
+    for (k = 0; k < nd; ++k) {
+        const double p0 = fabs(ex[k].a), p1 = fabs(ex[k + 1].a);
+        const double dl = log(p0 / p1), a = 0.5 * (p0 + p1), w = a * a;
+        sw += w, swa += w * a, swaa += w * a * a, swd += w * dl, swad += w * a * dl;
+    }
+    det = sw * swaa - swa * swa;
+    if (det > 1e-12 * sw * swaa) {
+        *alpha = (swaa * swd - swa * swad) / det;
+        *beta = (sw * swad - swa * swd) / det;
+    } else {
+        *alpha = swd / sw;
+        *beta = 0.0;
+    }
+    dmean = swd / sw;
+    dtot = log(fabs(ex[0].a) / fabs(ex[nd].a));
+    /* no decay: the total decrement over the extrema used is nil or
+       negative, or not three times what the noise of its two ends gives */
+    if (!(dtot > 1e-4 * (double)nd) ||
+        !(dtot > 3.0 * sigma * sqrt(1.0 / (ex[0].a * ex[0].a) + 1.0 / (ex[nd].a * ex[nd].a)))) {
+        return GW_ENOCONV;
+    }
+    *wd = GWI_M_PI / half_period;
+    double zeta = dmean / sqrt(GWI_M_PI * GWI_M_PI + dmean * dmean);
+    if (!(zeta < 0.95)) {
+        return GW_ENOCONV;
+    }
+    *wn = *wd / sqrt(1.0 - zeta * zeta);
+    return GW_OK;
+}
+
+/* the least-squares fit of the decay ODE from the first used extremum's
+   sample (levmar), its covariance and the result in the caller's units */
+static gw_status dk_fit_series(const double *t, const double *x, size_t n, const dk_ext *ex,
+                               double m, double wn, double wd, double alpha, double beta,
+                               double restoring, double x_scale, gw_decay_result *r)
+{
+    double p[DK_NP], A[DK_NP * DK_NP], ssr = 0.0, inertia;
+    size_t i;
+    dk_fit f;
+    const size_t i0 = ex[0].i;
+    const double tau = t[i0] - ex[0].t;
+    double cov[DK_NP * DK_NP], Ms[DK_NP * DK_NP], Dg[DK_NP], anorm = 0.0, rcond = 0.0, mean = 0.0, sst = 0.0;
+    double s2, gb1[DK_NP] = {0}, gb2[DK_NP] = {0}, v1 = 0.0, v2 = 0.0;
+    double span;
+    int a, b;
+    if (n - i0 < DK_NP + 2) {
+        return GW_ENOCONV;
+    }
+    span = t[n - 1] - t[i0];
+    f.t = t, f.x = x, f.i0 = i0, f.n = n, f.h_max = DK_STEP / wn, f.span = span;
+    if (span / f.h_max + (double)(n - i0) > DK_MAX_STEPS) {
+        return GW_ENOCONV; /* an absurd span for the frequency */
+    }
+    p[0] = wn;
+    p[1] = alpha * 2.0 * wn / GWI_M_PI;  /* b_1 / I */
+    p[2] = 0.75 * beta;               /* b_2 / I */
+    p[3] = ex[0].a * cos(wd * tau);
+    p[4] = -ex[0].a * wd * sin(wd * tau);
+    p[5] = m;
+    GWI_TRY(levmar(&f, p, A, &ssr));
+    if (!(p[0] > 0.0) || !isfinite(p[0])) {
+        return GW_ENOCONV;
+    }
+    /* covariance s^2 (J^T J)^-1 through the scaled matrix and its condition */
+    for (a = 0; a < DK_NP; ++a) Dg[a] = sqrt(A[a * DK_NP + a]);
+    for (a = 0; a < DK_NP; ++a)
+        for (b = 0; b < DK_NP; ++b) Ms[a * DK_NP + b] = A[a * DK_NP + b] / (Dg[a] * Dg[b]);
+    for (a = 0; a < DK_NP; ++a) {
+        double rs = 0.0;
+        for (b = 0; b < DK_NP; ++b) rs += fabs(Ms[a * DK_NP + b]);
+        anorm = fmax(anorm, rs);
+    }
+    if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', DK_NP, Ms, DK_NP) != 0 ||
+        LAPACKE_dpocon(LAPACK_ROW_MAJOR, 'L', DK_NP, Ms, DK_NP, anorm, &rcond) != 0 ||
+        !(rcond > 1e-15) || LAPACKE_dpotri(LAPACK_ROW_MAJOR, 'L', DK_NP, Ms, DK_NP) != 0) {
+        return GW_ENOCONV; /* singular: the series does not determine the parameters */
+    }
+    for (a = 0; a < DK_NP; ++a)
+        for (b = 0; b <= a; ++b) {
+            const double c = Ms[a * DK_NP + b] / (Dg[a] * Dg[b]);
+            cov[a * DK_NP + b] = cov[b * DK_NP + a] = c;
+        }
+    s2 = ssr / (double)(n - i0 - DK_NP);
+    inertia = restoring / (p[0] * p[0]);
+    /* b_i = beta_i C / w^2 */
+    gb1[0] = -2.0 * p[1] * inertia / p[0], gb1[1] = inertia;
+    gb2[0] = -2.0 * p[2] * inertia / p[0], gb2[2] = inertia;
+    for (a = 0; a < DK_NP; ++a)
+        for (b = 0; b < DK_NP; ++b) {
+            v1 += gb1[a] * cov[a * DK_NP + b] * gb1[b];
+            v2 += gb2[a] * cov[a * DK_NP + b] * gb2[b];
+        }
+    for (i = i0; i < n; ++i) mean += x[i];
+    mean /= (double)(n - i0);
+    for (i = i0; i < n; ++i) sst += (x[i] - mean) * (x[i] - mean);
+    r->struct_size = sizeof *r;
+    r->natural_frequency = p[0];
+    r->inertia = inertia;
+    r->linear_damping = p[1] * inertia;
+    /* beta_2 is per unit of the scaled x: back to the caller's units */
+    r->quadratic_damping = p[2] * inertia / x_scale;
+    r->natural_frequency_se = sqrt(s2 * cov[0]);
+    r->linear_damping_se = sqrt(s2 * fmax(v1, 0.0));
+    r->quadratic_damping_se = sqrt(s2 * fmax(v2, 0.0)) / x_scale;
+    r->r2 = sst > 0.0 ? 1.0 - ssr / sst : 0.0;
+    if (!isfinite(r->inertia) || !isfinite(r->linear_damping) || !isfinite(r->quadratic_damping) ||
+        !isfinite(r->natural_frequency_se) || !isfinite(r->linear_damping_se) ||
+        !isfinite(r->quadratic_damping_se) || !isfinite(r->r2)) {
+        return GW_ENOCONV;
+    }
+    return GW_OK;
+}
+
 /* ---- the public call ---------------------------------------------------------------- */
 gw_status gw_decay_identify(const double *t, const double *x_in, size_t n, double restoring,
                             gw_decay_result *out)
@@ -365,8 +486,7 @@ gw_status gw_decay_identify(const double *t, const double *x_in, size_t n, doubl
     double *work = NULL;
     dk_ext *ex = NULL;
     size_t i, ne = 0, cap;
-    double sigma, m, h, amax = 0.0, half_period, wd, zeta, wn, inertia, alpha, beta;
-    double p[DK_NP], A[DK_NP * DK_NP], ssr = 0.0;
+    double sigma, m, h, amax = 0.0, half_period, wd, wn, alpha, beta;
     int clipped = 0, pass;
     gw_decay_result r;
 
@@ -438,124 +558,9 @@ gw_status gw_decay_identify(const double *t, const double *x_in, size_t n, doubl
         st = GW_ENOCONV;
         goto done;
     }
-    /* decrements: delta_k = ln(|x_k| / |x_k+1|) = alpha + beta a_k, weights a_k^2 */
-    {
-        const size_t nd = ne - 1;
-        double sw = 0, swa = 0, swaa = 0, swd = 0, swad = 0, det, dtot, dmean;
-        size_t k;
-        for (k = 0; k < nd; ++k) {
-            const double p0 = fabs(ex[k].a), p1 = fabs(ex[k + 1].a);
-            const double dl = log(p0 / p1), a = 0.5 * (p0 + p1), w = a * a;
-            sw += w, swa += w * a, swaa += w * a * a, swd += w * dl, swad += w * a * dl;
-        }
-        det = sw * swaa - swa * swa;
-        if (det > 1e-12 * sw * swaa) {
-            alpha = (swaa * swd - swa * swad) / det;
-            beta = (sw * swad - swa * swd) / det;
-        } else {
-            alpha = swd / sw;
-            beta = 0.0;
-        }
-        dmean = swd / sw;
-        dtot = log(fabs(ex[0].a) / fabs(ex[nd].a));
-        /* no decay: the total decrement over the extrema used is nil or
-           negative, or not three times what the noise of its two ends gives */
-        if (!(dtot > 1e-4 * (double)nd) ||
-            !(dtot > 3.0 * sigma * sqrt(1.0 / (ex[0].a * ex[0].a) + 1.0 / (ex[nd].a * ex[nd].a)))) {
-            st = GW_ENOCONV;
-            goto done;
-        }
-        wd = DK_PI / half_period;
-        zeta = dmean / sqrt(DK_PI * DK_PI + dmean * dmean);
-        if (!(zeta < 0.95)) {
-            st = GW_ENOCONV;
-            goto done;
-        }
-        wn = wd / sqrt(1.0 - zeta * zeta);
-        inertia = restoring / (wn * wn);
-        r.half_cycles = nd;
-    }
-    /* start of the least-squares fit: the first used extremum's sample */
-    {
-        dk_fit f;
-        const size_t i0 = ex[0].i;
-        const double tau = t[i0] - ex[0].t;
-        double cov[DK_NP * DK_NP], Ms[DK_NP * DK_NP], Dg[DK_NP], anorm = 0.0, rcond = 0.0, mean = 0.0, sst = 0.0;
-        double s2, gb1[DK_NP] = {0}, gb2[DK_NP] = {0}, v1 = 0.0, v2 = 0.0;
-        double span;
-        int a, b;
-        if (n - i0 < DK_NP + 2) {
-            st = GW_ENOCONV;
-            goto done;
-        }
-        span = t[n - 1] - t[i0];
-        f.t = t, f.x = x, f.i0 = i0, f.n = n, f.h_max = DK_STEP / wn, f.span = span;
-        if (span / f.h_max + (double)(n - i0) > DK_MAX_STEPS) {
-            st = GW_ENOCONV; /* an absurd span for the frequency */
-            goto done;
-        }
-        p[0] = wn;
-        p[1] = alpha * 2.0 * wn / DK_PI;  /* b_1 / I */
-        p[2] = 0.75 * beta;               /* b_2 / I */
-        p[3] = ex[0].a * cos(wd * tau);
-        p[4] = -ex[0].a * wd * sin(wd * tau);
-        p[5] = m;
-        st = levmar(&f, p, A, &ssr);
-        if (st != GW_OK) goto done;
-        if (!(p[0] > 0.0) || !isfinite(p[0])) {
-            st = GW_ENOCONV;
-            goto done;
-        }
-        /* covariance s^2 (J^T J)^-1 through the scaled matrix and its condition */
-        for (a = 0; a < DK_NP; ++a) Dg[a] = sqrt(A[a * DK_NP + a]);
-        for (a = 0; a < DK_NP; ++a)
-            for (b = 0; b < DK_NP; ++b) Ms[a * DK_NP + b] = A[a * DK_NP + b] / (Dg[a] * Dg[b]);
-        for (a = 0; a < DK_NP; ++a) {
-            double rs = 0.0;
-            for (b = 0; b < DK_NP; ++b) rs += fabs(Ms[a * DK_NP + b]);
-            anorm = fmax(anorm, rs);
-        }
-        if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', DK_NP, Ms, DK_NP) != 0 ||
-            LAPACKE_dpocon(LAPACK_ROW_MAJOR, 'L', DK_NP, Ms, DK_NP, anorm, &rcond) != 0 ||
-            !(rcond > 1e-15) || LAPACKE_dpotri(LAPACK_ROW_MAJOR, 'L', DK_NP, Ms, DK_NP) != 0) {
-            st = GW_ENOCONV; /* singular: the series does not determine the parameters */
-            goto done;
-        }
-        for (a = 0; a < DK_NP; ++a)
-            for (b = 0; b <= a; ++b) {
-                const double c = Ms[a * DK_NP + b] / (Dg[a] * Dg[b]);
-                cov[a * DK_NP + b] = cov[b * DK_NP + a] = c;
-            }
-        s2 = ssr / (double)(n - i0 - DK_NP);
-        inertia = restoring / (p[0] * p[0]);
-        /* b_i = beta_i C / w^2 */
-        gb1[0] = -2.0 * p[1] * inertia / p[0], gb1[1] = inertia;
-        gb2[0] = -2.0 * p[2] * inertia / p[0], gb2[2] = inertia;
-        for (a = 0; a < DK_NP; ++a)
-            for (b = 0; b < DK_NP; ++b) {
-                v1 += gb1[a] * cov[a * DK_NP + b] * gb1[b];
-                v2 += gb2[a] * cov[a * DK_NP + b] * gb2[b];
-            }
-        for (i = i0; i < n; ++i) mean += x[i];
-        mean /= (double)(n - i0);
-        for (i = i0; i < n; ++i) sst += (x[i] - mean) * (x[i] - mean);
-        r.struct_size = sizeof r;
-        r.natural_frequency = p[0];
-        r.inertia = inertia;
-        r.linear_damping = p[1] * inertia;
-        /* beta_2 is per unit of the scaled x: back to the caller's units */
-        r.quadratic_damping = p[2] * inertia / x_scale;
-        r.natural_frequency_se = sqrt(s2 * cov[0]);
-        r.linear_damping_se = sqrt(s2 * fmax(v1, 0.0));
-        r.quadratic_damping_se = sqrt(s2 * fmax(v2, 0.0)) / x_scale;
-        r.r2 = sst > 0.0 ? 1.0 - ssr / sst : 0.0;
-        if (!isfinite(r.inertia) || !isfinite(r.linear_damping) || !isfinite(r.quadratic_damping) ||
-            !isfinite(r.natural_frequency_se) || !isfinite(r.linear_damping_se) ||
-            !isfinite(r.quadratic_damping_se) || !isfinite(r.r2)) {
-            st = GW_ENOCONV;
-            goto done;
-        }
-    }
+    GWI_CHECK(st, dk_decrements(ex, ne, sigma, half_period, &alpha, &beta, &wd, &wn));
+    r.half_cycles = ne - 1;
+    GWI_CHECK(st, dk_fit_series(t, x, n, ex, m, wn, wd, alpha, beta, restoring, x_scale, &r));
     st = gwi_struct_out(out, &r, sizeof r);
 done:
     free(work);

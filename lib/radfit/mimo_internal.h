@@ -11,7 +11,7 @@
 #include <complex.h>
 #include "radfit/radfit_internal.h"
 
-/* Relative thresholds for dropping negligible pairs (physics.md section 9). */
+/* Relative thresholds for dropping negligible pairs (docs/radfit.md). */
 #define GWI_MIMO_DIAG_REL 1e-3 /* max|K_ii| < this x largest diagonal of the same kind */
 #define GWI_MIMO_OFF_REL  1e-3 /* max|K_ij| < this x sqrt(max|K_ii| max|K_jj|) */
 

@@ -15,7 +15,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define GWI_PI 3.14159265358979323846
 
 /* nodes: (0, 0), then the data */
 static void node(const gwi_hydro_view *h, size_t j, double *w, double *b)
@@ -57,7 +56,7 @@ static double impulse_np(const gwi_hydro_view *h, double t)
                    s * (cos(w1 * t) - cos(w0 * t)) / (t * t);
         }
     }
-    return 2.0 / GWI_PI * acc;
+    return 2.0 / GWI_M_PI * acc;
 }
 
 gw_status gw_radfit_impulse_from_data(const gw_hydro *hdata, size_t nt, const double *t, double *k)
@@ -100,7 +99,7 @@ static double kk_term(const gwi_hydro_view *h, double w)
         double ip = (a - s * w) * (log(w + v1) - log(w + v0)) + s * (v1 - v0);
         acc += (im + ip) / (2.0 * w);
     }
-    return 2.0 / GWI_PI * acc;
+    return 2.0 / GWI_M_PI * acc;
 }
 
 static int cmp_d(const void *a, const void *b)

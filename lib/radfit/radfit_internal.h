@@ -14,6 +14,7 @@
 #include <stddef.h>
 #include <gyrowec/radfit.h>
 #include "common/error_private.h"
+#include "common/gw_internal.h"
 
 #define GWI_RF_MAX GW_MAX_RAD_ORDER
 

@@ -1,0 +1,465 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * GW_RADFIT_VECFIT for a MIMO model (split from mimo.c): one pole set per
+ * coupled group of DOFs (the connected components of the kept couplings),
+ * fitted by vecfit.c, and the grouped realisation.
+ */
+#include "radfit/mimo_impl.h"
+#include "common/gw_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <lapacke.h>
+
+/* ------------------------------------------------------------------------ */
+/* GW_RADFIT_VECFIT: one pole set per coupled group of DOFs (the connected
+   components of the kept couplings), fitted by vecfit.c                     */
+
+static int uf_find(int *par, int i)
+{
+    while (par[i] != i)
+        i = par[i] = par[par[i]];
+    return i;
+}
+
+/* pairs of one group from a vecfit result */
+static void vf_fill(gw_radfit_mimo *f, const gw_radfit_params *p, const gwi_vf_in *in,
+                    const gwi_vf_out *vo, const size_t *pis, size_t n, const double *omega,
+                    size_t group)
+{
+    for (size_t e = 0; e < in->ne; ++e) {
+        gwi_mimo_pair *pp = &f->pair[pis[e]];
+        int i = 0, j = 0;
+        gwi_mimo_pair_dofs(pis[e], &i, &j);
+        pp->n = vo->n;
+        memcpy(pp->pole, vo->pole, sizeof(pp->pole));
+        memcpy(pp->res, vo->res[e], sizeof(pp->res));
+        memcpy(pp->res0, vo->res[e], sizeof(pp->res0));
+        pp->group = group;
+        pp->ainf_fit = vo->ainf[e];
+        f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = vo->ainf[e];
+        pp->q.r2_added_mass = vo->r2a[e];
+        pp->q.r2_damping = vo->r2b[e];
+        pp->q.iterations = vo->iterations;
+        pp->q.passivity_margin = NAN;
+        double wl = INFINITY, wh = 0.0;
+        for (size_t q = 0; q < n; ++q)
+            if (in->keep[e][q]) {
+                wl = fmin(wl, omega[q]);
+                wh = fmax(wh, omega[q]);
+            }
+        pp->q.omega_min = wl;
+        pp->q.omega_max = wh;
+        pp->accepted = vo->r2a[e] >= p->r2_min && vo->r2b[e] >= p->r2_min;
+        gwi_radfit_log(p, pp->accepted ? GW_OK : GW_ENOCONV,
+                       "mimo: pair (%d,%d): order %zu (shared), R2_A = %.5f, R2_B = %.5f%s", i + 1,
+                       j + 1, pp->n, vo->r2a[e], vo->r2b[e],
+                       pp->accepted ? "" : " (WARNING below r2_min: best order kept)");
+    }
+}
+
+static double best_ainf(const gwi_mimo_pair *best, size_t pi, double dflt)
+{
+    return isfinite(best[pi].ainf_fit) ? best[pi].ainf_fit : dflt;
+}
+
+/* Check and repair of one group alone (the other pairs hidden), then the
+   largest error of its pairs against the data (sym: symmetrised A, B per
+   pair) on their points; the residues before the repair stay in res0. */
+static gw_status vf_group_trial(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                                const double *omega, const double *sym,
+                                const unsigned char *keepbuf, const size_t *pis, size_t ne,
+                                double *err)
+{
+    int states[21];
+    unsigned fm = f->fitmask;
+    unsigned gm = 0;
+    double cs0 = f->coupling_scale;
+    /* the repair's last resort rescales every coupling: keep the other
+       groups' residues out of its reach */
+    gwi_mimo_pair *save = malloc(sizeof(f->pair));
+    if (!save)
+        return GW_ENOMEM;
+    memcpy(save, f->pair, sizeof(f->pair));
+    for (size_t pi = 0; pi < 21; ++pi)
+        states[pi] = f->pair[pi].state;
+    for (size_t pi = 0; pi < 21; ++pi) {
+        int in = 0;
+        for (size_t e = 0; e < ne; ++e)
+            in |= pis[e] == pi;
+        if (!in && f->pair[pi].state == GWI_PAIR_FITTED)
+            f->pair[pi].state = GWI_PAIR_DROPPED;
+        if (in) {
+            int i = 0, j = 0;
+            gwi_mimo_pair_dofs(pi, &i, &j);
+            gm |= (1u << i) | (1u << j);
+        }
+    }
+    f->fitmask = gm;
+    gwi_mimo_chk c;
+    gw_status st = gwi_mimo_check(f, 1, MIMO_DELTA, &c);
+    if (st == GW_OK && !c.passive && p->enforce_passivity) {
+        gw_radfit_params pq = *p;
+        pq.log = NULL; /* the trial rounds are not the result */
+        st = gwi_mimo_repair(f, &pq, n, omega, keepbuf, &c);
+    }
+    double e = 0.0;
+    for (size_t k = 0; k < ne && (st == GW_OK || st == GW_ENOCONV); ++k) {
+        const gwi_mimo_pair *pp = &f->pair[pis[k]];
+        const double *As = sym + pis[k] * 2 * n, *Bs = As + n;
+        const unsigned char *kp = keepbuf + pis[k] * n;
+        for (size_t q = 0; q < n; ++q)
+            if (kp[q]) {
+                double complex kv = gwi_mimo_pair_eval(pp, I * omega[q]);
+                double complex kd = Bs[q] + I * omega[q] * (As[q] - pp->ainf_fit);
+                e = fmax(e, cabs(kv - kd) / pp->scale);
+            }
+    }
+    *err = st == GW_OK ? e : INFINITY;
+    if (st == GW_ENOCONV)
+        st = GW_OK;
+    for (size_t pi = 0; pi < 21; ++pi) {
+        int in = 0;
+        for (size_t k = 0; k < ne; ++k)
+            in |= pis[k] == pi;
+        if (!in || !isfinite(*err))
+            f->pair[pi] = save[pi]; /* not repairable alone: left to the global repair */
+        f->pair[pi].state = states[pi];
+    }
+    f->fitmask = fm;
+    f->coupling_scale = cs0;
+    free(save);
+    return st;
+}
+
+/* GW_RADFIT_VECFIT: each fitted pair's symmetrised data (sym: A, B per pair),
+   points used (the band minus bad points) and sums of squares; a pair
+   without variation is dropped (a diagonal one fails the fit) */
+static gw_status vf_sym(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                        const double *omega, const double *added_mass, const double *damping,
+                        size_t q0, size_t m, unsigned char *keepbuf, const int *act, int k,
+                        double *sym, double *tmp)
+{
+    gw_status st = GW_OK;
+    for (int a = 0; a < k && st == GW_OK; ++a)
+        for (int b = a; b < k && st == GW_OK; ++b) {
+            int i = act[a], j = act[b];
+            size_t pi = gwi_pair_index(i, j);
+            gwi_mimo_pair *pp = &f->pair[pi];
+            if (pp->state != GWI_PAIR_FITTED)
+                continue;
+            double *As = sym + pi * 2 * n, *Bs = As + n;
+            unsigned char *kp = keepbuf + pi * n;
+            for (size_t q = 0; q < n; ++q) {
+                As[q] = 0.5 * (added_mass[q * 36 + (size_t)(i * 6 + j)] + added_mass[q * 36 + (size_t)(j * 6 + i)]);
+                Bs[q] = 0.5 * (damping[q * 36 + (size_t)(i * 6 + j)] + damping[q * 36 + (size_t)(j * 6 + i)]);
+                kp[q] = q >= q0 && q < q0 + m;
+            }
+            gwi_mimo_pair_log pl = {p, i, j};
+            gw_radfit_params pq = *p;
+            if (p->log) {
+                pq.log = gwi_mimo_pair_log_fn;
+                pq.log_user = &pl;
+            }
+            (void)gwi_radfit_bad_points(&pq, i != j, m, omega + q0, As + q0, Bs + q0, kp + q0, tmp);
+            double ma = 0.0, mb = 0.0;
+            size_t cnt = 0;
+            for (size_t q = q0; q < q0 + m; ++q)
+                if (kp[q]) {
+                    ma += As[q];
+                    mb += Bs[q];
+                    cnt++;
+                }
+            pp->sst_a = pp->sst_b = 0.0;
+            if (cnt > 0) {
+                ma /= (double)cnt;
+                mb /= (double)cnt;
+                for (size_t q = q0; q < q0 + m; ++q)
+                    if (kp[q]) {
+                        pp->sst_a += (As[q] - ma) * (As[q] - ma);
+                        pp->sst_b += (Bs[q] - mb) * (Bs[q] - mb);
+                    }
+            }
+            pp->q.points_used = cnt;
+            if (!(pp->sst_a > 0.0) || !(pp->sst_b > 0.0) || cnt < GW_HYDRO_MIN_POINTS) {
+                if (i == j) {
+                    gwi_radfit_log(p, GW_ESING, "mimo: diagonal pair (%d,%d): A or B constant on the band (or too few points)",
+                                   i + 1, j + 1);
+                    st = GW_ESING;
+                } else {
+                    pp->state = GWI_PAIR_DROPPED;
+                    gwi_radfit_log(p, GW_ESING, "mimo: WARNING coupling pair (%d,%d) could not be fitted (A or B constant on the band): dropped",
+                                   i + 1, j + 1);
+                }
+            }
+        }
+    return st;
+}
+
+/* asymptote matching of the group rooted at root: in->tail gains bit kind
+   where the data's own tail matrices (B w^2 over the top 3 points, B / w^2
+   over the bottom 3) are positive semidefinite over the group: then the
+   model's asymptotes are */
+static void vf_tails(const gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                     const double *omega, const double *sym, const unsigned char *keepbuf,
+                     int *par, const int *act, int k, int root, unsigned vf_tail,
+                     const char *names, gwi_vf_in *in)
+{
+    for (int kind = 0; kind < 2 && vf_tail; ++kind) {
+        if (!(vf_tail & (1u << kind)))
+            continue;
+        int gd[6], ng = 0;
+        for (int x = 0; x < k; ++x)
+            if (uf_find(par, act[x]) == root)
+                gd[ng++] = act[x];
+        double T[36] = {0}, ev[6];
+        for (int x = 0; x < ng; ++x)
+            for (int y = x; y < ng; ++y) {
+                size_t pi = gwi_pair_index(gd[x], gd[y]);
+                if (f->pair[pi].state != GWI_PAIR_FITTED)
+                    continue;
+                const double *Bp = sym + pi * 2 * n + n;
+                const unsigned char *kp = keepbuf + pi * n;
+                double t = 0.0;
+                size_t cnt = 0;
+                if (kind == 0) {
+                    for (size_t q = n; q-- > 0 && cnt < 3;)
+                        if (kp[q]) {
+                            t += Bp[q] * omega[q] * omega[q];
+                            cnt++;
+                        }
+                } else {
+                    for (size_t q = 0; q < n && cnt < 3; ++q)
+                        if (kp[q]) {
+                            t += Bp[q] / (omega[q] * omega[q]);
+                            cnt++;
+                        }
+                }
+                t /= (double)(cnt ? cnt : 1);
+                double sc = f->ds[gd[x]] * f->ds[gd[y]];
+                T[x + y * ng] = T[y + x * ng] = t * sc;
+            }
+        if (LAPACKE_dsyev(LAPACK_COL_MAJOR, 'N', 'U', ng, T, ng, ev) == 0 &&
+            ev[0] >= 1e-6 * fabs(ev[ng - 1])) {
+            in->tail |= 1u << kind;
+            gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}: the data's %s tail is positive definite: matched",
+                           names, kind ? "low-frequency (B / w^2)" : "high-frequency (B w^2)");
+        }
+    }
+}
+
+/* the group's fit: variants without the asymptote matching and (vf_tail & 4:
+   choose) with it where the data's tails allow; each is checked and repaired
+   on its own (the model is block diagonal over the groups, so the groups'
+   passivity is independent) and the variant with the smaller largest error
+   against the data after its repair is kept */
+static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                             const double *omega, const double *sym, unsigned char *keepbuf,
+                             gwi_vf_in *in, gwi_vf_out *vo, gwi_mimo_pair *best,
+                             const size_t *pis, const char *names, double r2t, unsigned vf_tail)
+{
+    gw_status st = GW_OK;
+    unsigned tails[2] = {in->tail, 0u};
+    int nvar = 1;
+    if ((vf_tail & 4u) && in->tail) {
+        tails[0] = 0u;
+        tails[1] = in->tail;
+        nvar = 2;
+    }
+    double best_err = INFINITY;
+    int have = 0;
+    for (int var = 0; var < nvar && st == GW_OK; ++var) {
+        in->tail = tails[var];
+        gw_status sv = gwi_vf_fit(in, p, r2t, vo);
+        if (sv == GW_ENOMEM || sv == GW_EINVAL) {
+            st = sv;
+            break;
+        }
+        if (sv != GW_OK) {
+            gwi_radfit_log(p, sv, "mimo vecfit: group {%s}%s could not be fitted (%s)", names,
+                           tails[var] ? " with tail matching" : "", gw_strerror(sv));
+            continue;
+        }
+        vf_fill(f, p, in, vo, pis, n, omega, f->ngroups);
+        if (nvar == 1) {
+            have = 1;
+            break;
+        }
+        double err = INFINITY;
+        sv = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, in->ne, &err);
+        if (sv == GW_ENOMEM) {
+            st = sv;
+            break;
+        }
+        gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s: largest error after its repair %.4g",
+                       names, tails[var] ? " with tail matching" : " without tail matching", err);
+        if (!have || err < best_err) {
+            best_err = err;
+            have = 1;
+            memcpy(best, f->pair, sizeof(f->pair));
+        }
+    }
+    if (st == GW_OK && !have) {
+        st = GW_ESING;
+        gwi_radfit_log(p, st, "mimo vecfit: group {%s} could not be fitted", names);
+    }
+    if (st != GW_OK)
+        return st;
+    if (nvar == 2)
+        for (size_t e = 0; e < in->ne; ++e) {
+            f->pair[pis[e]] = best[pis[e]];
+            int i = 0, j = 0;
+            gwi_mimo_pair_dofs(pis[e], &i, &j);
+            /* the chosen fit's A_inf */
+            f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = best_ainf(best, pis[e], f->a_inf[i * 6 + j]);
+        }
+    return st;
+}
+
+gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                           const double *omega, const double *added_mass, const double *damping,
+                           const double *a_inf, size_t q0, size_t m, unsigned char *keepbuf,
+                           const int *act, int k, const gwi_mimo_opts *od)
+{
+    int known = a_inf && p->ainf_mode != GW_AINF_ESTIMATE;
+    double *sym = malloc(sizeof(double) * 2 * n * 21);
+    double *tmp = malloc(sizeof(double) * (2 * m + 16));
+    gwi_vf_in *in = malloc(sizeof(*in));
+    gwi_vf_out *vo = malloc(sizeof(*vo));
+    gwi_mimo_pair *best = malloc(sizeof(f->pair));
+    gw_status st = GW_OK;
+    if (!sym || !tmp || !in || !vo || !best)
+        st = GW_ENOMEM;
+    if (st == GW_OK)
+        st = vf_sym(f, p, n, omega, added_mass, damping, q0, m, keepbuf, act, k, sym, tmp);
+    /* groups */
+    int par[6];
+    for (int i = 0; i < 6; ++i)
+        par[i] = i;
+    for (int a = 0; a < k; ++a)
+        for (int b = a + 1; b < k; ++b)
+            if (f->pair[gwi_pair_index(act[a], act[b])].state == GWI_PAIR_FITTED)
+                par[uf_find(par, act[b])] = uf_find(par, act[a]);
+    /* the groups aim 1 - 0.3 (1 - r2_min): room for the passivity repair
+       (the per-pair fits aim 1 - 0.1 (1 - r2_min); with shared poles that
+       costs states and, measured on the shared files, a larger repair) */
+    double r2t = 1.0 - od->vf_room * (1.0 - p->r2_min);
+    f->ngroups = 0;
+    for (int a = 0; a < k && st == GW_OK; ++a) {
+        int root = act[a];
+        if (uf_find(par, root) != root || f->pair[gwi_pair_index(root, root)].state != GWI_PAIR_FITTED)
+            continue;
+        memset(in, 0, sizeof(*in));
+        in->nw = n;
+        in->omega = omega;
+        in->known = known;
+        in->kappa = od->vf_kappa;
+        in->tail = 0;
+        size_t pis[21];
+        char names[64] = "";
+        for (int x = 0; x < k; ++x)
+            for (int y = x; y < k; ++y) {
+                int i = act[x], j = act[y];
+                size_t pi = gwi_pair_index(i, j);
+                if (uf_find(par, i) != root || uf_find(par, j) != root ||
+                    f->pair[pi].state != GWI_PAIR_FITTED)
+                    continue;
+                size_t e = in->ne++;
+                pis[e] = pi;
+                in->A[e] = sym + pi * 2 * n;
+                in->B[e] = sym + pi * 2 * n + n;
+                in->keep[e] = keepbuf + pi * n;
+                in->sst_a[e] = f->pair[pi].sst_a;
+                in->sst_b[e] = f->pair[pi].sst_b;
+                in->ainf[e] = f->a_inf[i * 6 + j];
+                in->scale[e] = f->pair[pi].scale;
+                in->npts[e] = (double)f->pair[pi].q.points_used;
+                if (i == j) {
+                    size_t l = strlen(names);
+                    snprintf(names + l, sizeof(names) - l, "%s%d", l ? "," : "", i + 1);
+                }
+            }
+        vf_tails(f, p, n, omega, sym, keepbuf, par, act, k, root, od->vf_tail, names, in);
+        gwi_radfit_log(p, GW_OK, "mimo vecfit: group of DOFs {%s}: %zu pairs, one pole set", names, in->ne);
+        st = vf_variants(f, p, n, omega, sym, keepbuf, in, vo, best, pis, names, r2t, od->vf_tail);
+        if (st != GW_OK)
+            break;
+        f->ngroups++;
+    }
+    free(sym);
+    free(tmp);
+    free(in);
+    free(vo);
+    free(best);
+    return st;
+}
+
+/* Realisation of the grouped model: per group and per DOF column j of it,
+   one modal block per pole (1x1 [p] or 2x2 [s w; -w s]) driven by v_j
+   alone (B = [g, 0]), with C rows for every DOF i of the group holding the
+   residues of K_ij (C = [2 Re r, 2 Im r] / g for a pair, r / g for a real
+   pole); g = sqrt(2 max_i |r_ij|) (sqrt(max_i |r_ij|) for a real pole)
+   balances B and C. Order = sum over groups of (DOFs x poles). */
+gw_status gwi_mimo_stack_groups(gw_radfit_mimo *f)
+{
+    size_t order = 0;
+    for (int j = 0; j < 6; ++j) {
+        const gwi_mimo_pair *pd = &f->pair[gwi_pair_index(j, j)];
+        if (pd->state == GWI_PAIR_FITTED)
+            order += pd->n;
+    }
+    size_t tot = order * order + 12 * order;
+    gw_real *blk = tot ? calloc(tot, sizeof(gw_real)) : NULL;
+    if (tot && !blk)
+        return GW_ENOMEM;
+    gw_real *A = blk, *B = blk ? blk + order * order : NULL, *C = blk ? B + 6 * order : NULL;
+    size_t s = 0;
+    for (int j = 0; j < 6; ++j) {
+        const gwi_mimo_pair *pd = &f->pair[gwi_pair_index(j, j)];
+        if (pd->state != GWI_PAIR_FITTED)
+            continue;
+        size_t mm = 0;
+        while (mm < pd->n) {
+            double complex pl = pd->pole[mm];
+            int cplx = cimag(pl) != 0.0;
+            double rmax = 0.0;
+            for (int i = 0; i < 6; ++i) {
+                const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, j)];
+                if (pp->state == GWI_PAIR_FITTED && pp->group == pd->group)
+                    rmax = fmax(rmax, cabs(pp->res[mm]));
+            }
+            double g = sqrt((cplx ? 2.0 : 1.0) * rmax);
+            if (!(g > 0.0))
+                g = 1.0;
+            A[s * order + s] = (gw_real)creal(pl);
+            B[s * 6 + (size_t)j] = (gw_real)g;
+            if (cplx) {
+                A[s * order + s + 1] = (gw_real)cimag(pl);
+                A[(s + 1) * order + s] = (gw_real)(-cimag(pl));
+                A[(s + 1) * order + s + 1] = (gw_real)creal(pl);
+            }
+            for (int i = 0; i < 6; ++i) {
+                const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(i, j)];
+                if (pp->state != GWI_PAIR_FITTED || pp->group != pd->group)
+                    continue;
+                double complex r = pp->res[mm];
+                if (cplx) {
+                    C[(size_t)i * order + s] = (gw_real)(2.0 * creal(r) / g);
+                    C[(size_t)i * order + s + 1] = (gw_real)(2.0 * cimag(r) / g);
+                } else {
+                    C[(size_t)i * order + s] = (gw_real)(creal(r) / g);
+                }
+            }
+            s += cplx ? 2 : 1;
+            mm += cplx ? 2 : 1;
+        }
+    }
+    free(f->a);
+    f->a = A;
+    f->b = B;
+    f->c = C;
+    f->order = order;
+    return GW_OK;
+}
