@@ -5,7 +5,8 @@
  *        radiation pairs per frequency, A_inf, restoring, excitation per
  *        body and heading, fluid properties (host tier).
  *
- * Contract: design/API.md "v0.2 additions". Matrices are row-major 6x6 per
+ * Added in v0.2 (docs/api-changes.md; readers and datasets in docs/bem.md
+ * and docs/formats.md). Matrices are row-major 6x6 per
  * frequency; DOF order surge, sway, heave, roll, pitch, yaw; body indices are
  * 0-based; excitation uses e^{+iwt} and is per metre of wave amplitude.
  * A gw_bem is immutable after gw_bem_load and may be shared read-only

@@ -4,8 +4,8 @@
  * @brief Six-DOF hull with 1..GW_MAX_UNITS gyro units and MIMO radiation,
  *        fixed-step RK4 (runtime tier).
  *
- * Contract: design/API.md "v0.2 additions"; equations: docs/physics.md
- * (six DOF section). DOF order surge, sway, heave, roll, pitch, yaw; 6x6
+ * Added in v0.2 (docs/api-changes.md); model, equations and energy:
+ * docs/body.md. DOF order surge, sway, heave, roll, pitch, yaw; 6x6
  * matrices row-major, SI, about the BEM reference point.
  *
  * Model (docs/body.md): (M + A_inf) v' + mu + B_v v + C x = f_exc + f_ext +
@@ -411,7 +411,7 @@ GW_API gw_status gw_body_sim_get_stats(const gw_body_sim *s, gw_step_stats *out)
 
 /**
  * @brief Quadratic damping per DOF, f_drag,i = -b_q[i] |v_i| v_i
- *        [N s^2/m^2, N m s^2/rad^2] (physics.md section 10), from the next
+ *        [N s^2/m^2, N m s^2/rad^2] (docs/drag.md), from the next
  *        step on; entries of inactive DOFs are ignored. Its dissipation is
  *        gw_body_energy.drag_loss. Kept across gw_body_sim_reset(); 0 by
  *        default. Steps with 2 b_q,i |v_i| dt / (M + A_inf)_ii > 0.5 on some

@@ -5,7 +5,7 @@
  *        total inertia, linear and quadratic damping of one DOF from a
  *        measured free-decay time series, and a CSV reader for time series.
  *
- * Model (physics.md section 10; docs/drag.md), one DOF released with no wave:
+ * Model (docs/drag.md), one DOF released with no wave:
  *
  *   I_tot x'' + b_1 x' + b_2 |x'| x' + C (x - m) = 0,   I_tot = C / omega_n^2,
  *

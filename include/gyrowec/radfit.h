@@ -242,7 +242,7 @@ GW_API gw_status gw_radfit_ogilvie_ainf(const gw_hydro *data, double omega_min, 
                                         double *ainf, double *median);
 
 
-/* ---- MIMO radiation of one body (v0.2 contract, design/API.md) ---------- */
+/* ---- MIMO radiation of one body (added in v0.2, docs/api-changes.md) ---- */
 
 /**
  * MIMO radiation model of one body: K_ij(s) for every significant DOF pair

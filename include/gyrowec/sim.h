@@ -235,7 +235,7 @@ GW_API gw_status gw_sim_reset(gw_sim *s);
  */
 GW_API void gw_sim_free(gw_sim *s);
 
-/* ---- extensions (not in API.md v0.1; no struct changes) --------------- */
+/* ---- extensions (added after v0.1, docs/api-changes.md; no struct changes) */
 
 /**
  * @brief Replace the end-stop constants of the precession axis.
@@ -324,7 +324,7 @@ GW_API gw_status gw_sim_loss_params_check(const gw_sim_loss_params *p);
  * REDUCED/LINEAR). FREE spin: it decelerates the flywheel
  * (J (phi'' - delta'' sin eps - delta' eps' cos eps) = T_f in FULL;
  * J phi'' = T_f with H = J phi' in REDUCED/LINEAR). Its loss -T_f phi' >= 0
- * is integrated into gw_sim_energy.damping_loss, so the API.md balance
+ * is integrated into gw_sim_energy.damping_loss, so the energy balance
  * still closes. Efficiencies change only the electrical integrals.
  * @return GW_OK; GW_EINVAL / GW_ENONFINITE (loss invalid: s unchanged);
  *         GW_ESTATE (no gyro).
@@ -399,7 +399,7 @@ GW_API gw_status gw_sim_get_stats(const gw_sim *s, gw_step_stats *out);
 
 /**
  * @brief Quadratic hull damping b_q [N m s^2/rad^2]: a moment
- *        -b_q |delta'| delta' on the hull (physics.md section 10), from the
+ *        -b_q |delta'| delta' on the hull (docs/drag.md), from the
  *        next step on. Its dissipation is gw_sim_energy.drag_loss. Kept
  *        across gw_sim_reset(); 0 by default. Steps with
  *        2 b_q |delta'| dt / (I_h + A_inf) > 0.5 are substepped

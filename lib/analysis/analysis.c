@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Linear frequency-domain analysis of the gyroscopic WEC (physics.md
- * section 4): the hull impedance from the radiation state space, the
+ * Linear frequency-domain analysis of the gyroscopic WEC (docs/physics.md
+ * section 7, docs/analysis.md): the hull impedance from the radiation state space, the
  * gyrator response to a regular moment, the tuned and conjugate PTO optima,
  * the absorption bound, the momentum needed for a precession limit, the
  * describing-function rule H_eff = H 2 J1(eps0)/eps0 for large precession,

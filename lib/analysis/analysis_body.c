@@ -15,11 +15,11 @@
 #include <stdint.h>
 #include "analysis/body_lin.h"
 #include "common/error_private.h"
+#include "common/gw_internal.h"
 #include "analysis/stability_internal.h"
 #include "analysis/eqlin.h"
 #include <gyrowec/body_analysis.h>
 
-#define GWI_PI 3.14159265358979323846
 #define NG_MAX GWI_NG_MAX
 
 static int finite_arr(const double *a, size_t n)
@@ -370,8 +370,8 @@ gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_par
 
 static double wrap_pi(double a)
 {
-    while (a > GWI_PI) a -= 2.0 * GWI_PI;
-    while (a <= -GWI_PI) a += 2.0 * GWI_PI;
+    while (a > GWI_M_PI) a -= 2.0 * GWI_M_PI;
+    while (a <= -GWI_M_PI) a += 2.0 * GWI_M_PI;
     return a;
 }
 

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fixed points of the equivalent linearisation of quadratic damping
- * (lib/analysis/eqlin.h; physics.md section 10).
+ * (lib/analysis/eqlin.h; docs/drag.md section 2).
  */
 #include <math.h>
 #include <string.h>

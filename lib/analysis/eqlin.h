@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Equivalent linearisation of quadratic damping (physics.md section 10,
- * docs/drag.md): the fixed point of b = k V(b), where V(b) is the velocity
+ * Equivalent linearisation of quadratic damping (docs/drag.md
+ * section 2): the fixed point of b = k V(b), where V(b) is the velocity
  * measure (regular: amplitude; irregular: standard deviation) of the linear
  * response with the extra damping b and k = (8 / (3 pi)) b_q (regular) or
  * sqrt(8 / pi) b_q (irregular). Shared by the analyses and the design.

@@ -12,9 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 /* Largest radiation array (n x 6Nb x 6Nb values) a file may ask for. */
 #define GWI_BEM_MAX_VALUES ((size_t)1 << 25)
@@ -314,7 +311,7 @@ static gw_status alloc_bem(gwi_acc *a, gw_bem *b)
     b->nh = nh;
     for (size_t k = 0; k < nh; ++k) {
         b->head_deg[k] = a->heads[k];
-        b->head_rad[k] = a->heads[k] * M_PI / 180.0;
+        b->head_rad[k] = a->heads[k] * GWI_M_PI / 180.0;
     }
     return GW_OK;
 }
@@ -613,7 +610,7 @@ gw_status gw_bem_create(const gw_bem_arrays *arrays, gw_bem **out)
         free(heads);
         return GW_ENOMEM;
     }
-    for (size_t k = 0; k < nh; ++k) heads[k] = p->headings[k] * 180.0 / M_PI;
+    for (size_t k = 0; k < nh; ++k) heads[k] = p->headings[k] * 180.0 / GWI_M_PI;
     a.heads = heads;
     a.nh = a.caph = nh;
     b->format = "arrays";
@@ -811,7 +808,7 @@ gw_status gw_bem_get_rescaled(const gw_bem *b, int *rescaled, const char **basis
 static size_t pick_heading(const gw_bem *b, double want)
 {
     if (isnan(want)) return 0;
-    double wd = want * 180.0 / M_PI;
+    double wd = want * 180.0 / GWI_M_PI;
     for (size_t k = 0; k < b->nh; ++k)
         if (fabs(b->head_deg[k] - wd) <= 0.01) return k;
     for (size_t k = 0; k < b->nh; ++k) {
@@ -919,7 +916,7 @@ gw_status gwi_bem_pair(const gw_bem *b, gwi_reader *r, int body, int di, int dj,
             heading_list(b, list, sizeof list);
             snprintf(msg, sizeof msg, "heading %g deg (%g rad) requested: the file has headings "
                                       "[%s] deg",
-                     heading * 180.0 / M_PI, heading, list);
+                     heading * 180.0 / GWI_M_PI, heading, list);
             log_err(r, GW_EINVAL, "%s", msg);
             return GW_EINVAL;
         }

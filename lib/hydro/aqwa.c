@@ -21,9 +21,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 #define AQWA_MAX_FREQ 100000L
 #define AQWA_OMEGA_HF 100.0
@@ -218,8 +215,8 @@ static gw_status ah1_store(ah1 *h, int kind, const long *idx, double m[6][6], si
         double w = h->freqs[idx[2] - 1];
         size_t k = h->hk[idx[1] - 1];
         for (int i = 0; i < 6 && st == GW_OK; ++i)
-            st = gwi_acc_exc(h->a, line, w, k, bi + i, m[0][i] * cos(m[1][i] * M_PI / 180.0),
-                             -m[0][i] * sin(m[1][i] * M_PI / 180.0));
+            st = gwi_acc_exc(h->a, line, w, k, bi + i, m[0][i] * cos(m[1][i] * GWI_M_PI / 180.0),
+                             -m[0][i] * sin(m[1][i] * GWI_M_PI / 180.0));
     }
     return st;
 }
@@ -634,7 +631,7 @@ static gw_status lis_force_row(lis *L, const gwi_tok *t, size_t n, size_t line, 
     }
     int base = 6 * (int)(L->cur - 1);
     for (int q = 0; q < 6; ++q) {
-        double amp = v[2 * q], ph = v[2 * q + 1] * M_PI / 180.0;
+        double amp = v[2 * q], ph = v[2 * q + 1] * GWI_M_PI / 180.0;
         GWI_TRY(gwi_acc_exc(L->a, line, wt, *hk, base + q, amp * cos(ph), -amp * sin(ph)));
     }
     ++*k;

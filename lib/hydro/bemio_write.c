@@ -28,15 +28,13 @@
  */
 #include <gyrowec/bem.h>
 #include <gyrowec/version.h>
+#include "common/gw_internal.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 #if defined(GW_HAVE_HDF5)
 #include <hdf5.h>
@@ -124,7 +122,7 @@ static double irf(const double *w, const double *B, size_t n, size_t stride, dou
                  sl * (cos(w1 * t) - cos(w0 * t)) / (t * t);
         }
     }
-    return 2.0 / M_PI * s;
+    return 2.0 / GWI_M_PI * s;
 }
 
 typedef struct all {
@@ -156,8 +154,8 @@ static gw_status gather(const gw_bem *b, all *a)
     a->n = gw_bem_frequencies(b);
     a->nh = gw_bem_headings(b);
     size_t nm = a->nm, n = a->n, nh = a->nh, nn = a->n * a->nm * a->nm;
-    a->rho = 1025.0, a->g = 9.81, a->depth = NAN;
-    if (gw_bem_get_fluid(b, &a->rho, &a->g, &a->depth) != GW_OK) a->rho = 1025.0, a->g = 9.81;
+    a->rho = GWI_RHO_DEFAULT, a->g = GWI_G_DEFAULT, a->depth = NAN;
+    if (gw_bem_get_fluid(b, &a->rho, &a->g, &a->depth) != GW_OK) a->rho = GWI_RHO_DEFAULT, a->g = GWI_G_DEFAULT;
     a->w = malloc(n * sizeof *a->w);
     a->A = malloc(nn * sizeof *a->A);
     a->B = malloc(nn * sizeof *a->B);
@@ -244,9 +242,9 @@ static gw_status write_all(wr *w, const gw_bem *b, const all *a, const double *c
     }
     hsize_t dn[2] = {n, 1}, dh[2] = {nhw, 1};
     put(w, "/simulation_parameters/w", 2, dn, a->w, "Wave frequencies", "rad/s", 0);
-    for (size_t f = 0; f < n; ++f) v[f] = 2.0 * M_PI / a->w[f];
+    for (size_t f = 0; f < n; ++f) v[f] = 2.0 * GWI_M_PI / a->w[f];
     put(w, "/simulation_parameters/T", 2, dn, v, "Wave periods", "s", 0);
-    for (size_t h = 0; h < nhw; ++h) v[h] = nh ? a->heads[h] * 180.0 / M_PI : 0.0;
+    for (size_t h = 0; h < nhw; ++h) v[h] = nh ? a->heads[h] * 180.0 / GWI_M_PI : 0.0;
     put(w, "/simulation_parameters/wave_dir", 2, dh, v, "Wave direction", "deg", !nh);
     for (size_t k = 0; k < nb; ++k) {
         char p[160], def[32];

@@ -33,9 +33,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 #if defined(GW_HAVE_NETCDF)
 #include <netcdf.h>
@@ -420,7 +417,7 @@ static gw_status capy_excitation_vars(capy *c)
     c->hk = malloc(c->wd.total * sizeof *c->hk);
     if (!c->hk) GWI_CHECK(st, GW_ENOMEM);
     for (size_t k = 0; k < c->wd.total; ++k)
-        GWI_CHECK(st, gwi_acc_heading(c->a, c->wd.v[k] * 180.0 / M_PI, &c->hk[k]));
+        GWI_CHECK(st, gwi_acc_heading(c->a, c->wd.v[k] * 180.0 / GWI_M_PI, &c->hk[k]));
 done:
     return st;
 }

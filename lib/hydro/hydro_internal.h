@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Private interface of the hydro module, shared by gw_hydro itself and the
- * file readers (CSV now; WAMIT, NEMOH, AQWA, Capytaine as they land): the
+ * file readers (CSV, WAMIT, NEMOH, AQWA, Capytaine, BEMIO HDF5; the format
+ * table is in readers.h, the formats in docs/formats.md): the
  * object layout, a builder that validates and copies, whole-file reading,
  * locale-independent number parsing and the file:line:column logger.
  */
@@ -12,6 +13,7 @@
 #include <stddef.h>
 #include <gyrowec/hydro.h>
 #include "common/error_private.h"
+#include "common/gw_internal.h"
 
 /* Largest number of wave headings remembered per data set (more are counted). */
 #define GWI_MAX_HEADINGS 128

@@ -21,9 +21,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 #define NEMOH_MAX_BODIES 100
 #define NEMOH_MAX_DOF 64
@@ -304,8 +301,8 @@ done:
 
 static double tec_omega(const tec_file *tf, double v)
 {
-    if (tf->freq_unit == 1) return 2.0 * M_PI * v;
-    if (tf->freq_unit == 2) return v > 0.0 ? 2.0 * M_PI / v : -1.0;
+    if (tf->freq_unit == 1) return 2.0 * GWI_M_PI * v;
+    if (tf->freq_unit == 2) return v > 0.0 ? 2.0 * GWI_M_PI / v : -1.0;
     return v;
 }
 

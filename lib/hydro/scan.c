@@ -151,14 +151,14 @@ double gwi_pick_rho(const gwi_reader *r, double file_rho)
 {
     if (r->params->rho > 0.0) return r->params->rho;
     if (isfinite(file_rho) && file_rho > 0.0) return file_rho;
-    return 1025.0;
+    return GWI_RHO_DEFAULT;
 }
 
 double gwi_pick_g(const gwi_reader *r, double file_g)
 {
     if (r->params->g > 0.0) return r->params->g;
     if (isfinite(file_g) && file_g > 0.0) return file_g;
-    return 9.81;
+    return GWI_G_DEFAULT;
 }
 
 /* ---- paths ------------------------------------------------------------------ */

@@ -18,9 +18,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 #define WAMIT_MAX_MODE 6000L /* 1000 bodies */
 
@@ -136,7 +133,7 @@ static gw_status dot1_row(gwi_reader *r, const gwi_tok *t, size_t n, size_t line
         return gwi_fail(r, GW_EPARSE, line, t[3].col + t[3].len,
                          "PER = %g: expected 'PER I J A B' (5 numbers), found 4", per);
     }
-    double w = 2.0 * M_PI / per;
+    double w = 2.0 * GWI_M_PI / per;
     return gwi_acc_rad(a, line, w, i0, j0, fa(sc, i0, j0) * am, fa(sc, i0, j0) * w * b);
 }
 
@@ -184,7 +181,7 @@ static gw_status dot3_row(gwi_reader *r, const gwi_tok *t, size_t line, const wa
     gw_status st = gwi_acc_heading(a, v[1], &k);
     if (st != GW_OK || !(v[0] > 0.0)) return st;
     int i0 = (int)mode - 1;
-    return gwi_acc_exc(a, line, 2.0 * M_PI / v[0], k, i0, fx(sc, i0) * v[5], fx(sc, i0) * v[6]);
+    return gwi_acc_exc(a, line, 2.0 * GWI_M_PI / v[0], k, i0, fx(sc, i0) * v[5], fx(sc, i0) * v[6]);
 }
 
 static gw_status read_dot3(gwi_reader *r, const char *buf, size_t len, const wamit_scale *sc,
@@ -375,7 +372,7 @@ static gw_status out_period(out_state *o, const char *s, const char *e, size_t l
     }
     o->blk = BLK_FREQ;
     o->per = per;
-    o->w = 2.0 * M_PI / per;
+    o->w = 2.0 * GWI_M_PI / per;
     return GW_OK;
 }
 
@@ -488,8 +485,8 @@ static gw_status out_x_row(out_state *o, const gwi_tok *t, size_t n, const char 
     if (o->sec != SEC_X || !o->have_k || o->blk != BLK_FREQ) return GW_OK;
     int i0 = (int)i - 1;
     double f = fx(o->sc, i0);
-    return gwi_acc_exc(o->a, line, o->w, o->k, i0, f * mod * cos(pha * M_PI / 180.0),
-                       f * mod * sin(pha * M_PI / 180.0));
+    return gwi_acc_exc(o->a, line, o->w, o->k, i0, f * mod * cos(pha * GWI_M_PI / 180.0),
+                       f * mod * sin(pha * GWI_M_PI / 180.0));
 }
 
 static gw_status out_line(out_state *o, const char *s, const char *e, size_t line)

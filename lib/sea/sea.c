@@ -15,7 +15,6 @@
 #include "common/error_private.h"
 #include <gyrowec/sea.h>
 
-#define GWI_PI 3.14159265358979323846
 #define GWI_TP_MIN 1e-300 /* smallest peak period [s] (sea.h) */
 
 /* ---- random numbers: splitmix64 (Steele, Lea, Flood 2014) ----------------- */
@@ -169,7 +168,7 @@ static double normalisation(const gw_sea_params *p)
 
 static double spectrum_value(const gw_sea_params *p, double alpha, double omega)
 {
-    double wp = 2.0 * GWI_PI / p->tp;
+    double wp = 2.0 * GWI_M_PI / p->tp;
     double x;
     if (omega <= 0.0) return 0.0;
     x = wp / omega;
@@ -203,7 +202,7 @@ gw_status gw_sea_moment(const gw_sea_params *p, int k, double *m)
     p = &p_in;
     if (st != GW_OK) return st;
     if (k < -4 || k > 3) return GW_EINVAL;
-    wp = 2.0 * GWI_PI / p->tp;
+    wp = 2.0 * GWI_M_PI / p->tp;
     v = normalisation(p) * p->hs * p->hs * pow(wp, (double)k) * shape_integral(p, k);
     if (!isfinite(v)) return GW_ENONFINITE;
     *m = v;
@@ -222,8 +221,8 @@ gw_status gw_sea_energy_period(const gw_sea_params *p, double *te)
     if (!(p->hs > 0.0)) return GW_EINVAL;
     /* the ratio does not depend on Hs or alpha: use the shape integrals */
     m0 = shape_integral(p, 0);
-    mm1 = shape_integral(p, -1) / (2.0 * GWI_PI / p->tp);
-    v = 2.0 * GWI_PI * mm1 / m0;
+    mm1 = shape_integral(p, -1) / (2.0 * GWI_M_PI / p->tp);
+    v = 2.0 * GWI_M_PI * mm1 / m0;
     if (!isfinite(v)) return GW_ENONFINITE;
     *te = v;
     return GW_OK;
@@ -250,7 +249,7 @@ gw_status gw_sea_energy_flux(const gw_sea_params *p, double rho, double g, doubl
 static void resolve_band(const gw_sea_params *p, double *lo, double *hi)
 {
     if (p->omega_min == 0.0 && p->omega_max == 0.0) {
-        double wp = 2.0 * GWI_PI / p->tp;
+        double wp = 2.0 * GWI_M_PI / p->tp;
         *lo = 0.5 * wp;
         *hi = 4.0 * wp;
     } else {
@@ -285,8 +284,8 @@ typedef struct rao_cursor {
 
 static double wrap_pi(double a)
 {
-    while (a > GWI_PI) a -= 2.0 * GWI_PI;
-    while (a <= -GWI_PI) a += 2.0 * GWI_PI;
+    while (a > GWI_M_PI) a -= 2.0 * GWI_M_PI;
+    while (a <= -GWI_M_PI) a += 2.0 * GWI_M_PI;
     return a;
 }
 
@@ -368,7 +367,7 @@ gw_status gw_sea_wave(const gw_sea_params *p, const gw_hydro *rao, gw_wave_compo
         if (rao) rao_start(&cur, rao);
         for (i = 0; i < n; ++i) {
             double u = uniform01(&state);
-            double theta = 2.0 * GWI_PI * uniform01(&state);
+            double theta = 2.0 * GWI_M_PI * uniform01(&state);
             double w = lo + ((double)i + u) * dw;
             double a, mag = 1.0, ph = 0.0;
             if (w > hi) w = hi; /* rounding guard */
