@@ -360,7 +360,7 @@ static gw_status sea_core(const gw_hull_params *hull, const gw_gyro_params *gyro
             i = j;
         }
         free(ph);
-        if (st != GW_OK) return st;
+        GWI_TRY(st);
     }
     if (!isfinite(p) || !isfinite(d2) || !isfinite(e2) || !isfinite(v2)) return GW_ENONFINITE; /* sums overflowed */
     {
@@ -432,7 +432,7 @@ gw_status gw_linear_response_drag(const gw_hull_params *hull, const gw_gyro_para
     gw_status st = copy_in(&in_, &hull, &gyro, &pto);
     drag_ctx c;
     double b = 0.0, v;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (!hull || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     GWI_TRY(drag_check(quadratic_damping));
     if (quadratic_damping == 0.0) { /* exactly the linear response */
@@ -445,7 +445,7 @@ gw_status gw_linear_response_drag(const gw_hull_params *hull, const gw_gyro_para
     c.b_lin = (double)hull->linear_damping;
     st = gwi_eqlin_solve(drag_v_regular, &c, GWI_EQLIN_REGULAR * quadratic_damping, &b, NULL);
     if (st == GW_OK) st = drag_v_regular(&c, b, &v); /* the response at the fixed point */
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     st = gwi_struct_out(out, &c.r, sizeof c.r);
     if (st == GW_OK && b_eq) *b_eq = c.b_lin + b;
     return st;
@@ -459,7 +459,7 @@ gw_status gw_linear_sea_response_drag(const gw_hull_params *hull, const gw_gyro_
     gw_status st = copy_in(&in_, &hull, &gyro, &pto);
     drag_ctx c;
     double b = 0.0, v;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (!hull || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     GWI_TRY(drag_check(quadratic_damping));
     if (quadratic_damping == 0.0) {
@@ -472,7 +472,7 @@ gw_status gw_linear_sea_response_drag(const gw_hull_params *hull, const gw_gyro_
     c.b_lin = (double)hull->linear_damping;
     st = gwi_eqlin_solve(drag_v_sea, &c, GWI_EQLIN_GAUSS * quadratic_damping, &b, NULL);
     if (st == GW_OK) st = drag_v_sea(&c, b, &v);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     st = gwi_struct_out(out, &c.sr, sizeof c.sr);
     if (st == GW_OK && b_eq) *b_eq = c.b_lin + b;
     return st;

@@ -79,7 +79,7 @@ gw_status gwi_body_lin_build(const gw_body_params *body, const gw_unit_params *u
 {
     gw_status st = check ? gw_body_params_check(body) : GW_OK;
     size_t i, j, u, na = 0;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (nunits > GW_MAX_UNITS) return GW_ESIZE;
     if (nunits > 0 && !units) return GW_EINVAL;
     for (u = 0; check && u < nunits; ++u) {
@@ -230,7 +230,7 @@ static gw_status body_eig(const gw_body_params *body, const gw_unit_params *unit
     double m2[NG_MAX * NG_MAX];
     lapack_int ipiv[NG_MAX], info;
     gw_status st = gwi_body_lin_build(body, units, nunits, &L, 1);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     r = body->radiation;
     nr = r ? r->order : 0;
     ng = L.ng;
@@ -576,7 +576,7 @@ gw_status gw_body_linear_response_drag(const gw_body_params *body, const gw_unit
     c.omega = omega, c.exc_re = exc_re, c.exc_im = exc_im;
     st = gwi_eqlin_solve_vec(body_drag_v_regular, &c, c.na, k, b, NULL);
     if (st == GW_OK) st = body_drag_v_regular(&c, b, v);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     {
         size_t n = out->struct_size < sizeof c.r ? out->struct_size : sizeof c.r;
         memcpy((unsigned char *)out + sizeof(size_t), (unsigned char *)&c.r + sizeof(size_t), n - sizeof(size_t));
@@ -607,7 +607,7 @@ gw_status gw_body_linear_sea_power_drag(const gw_body_params *body, const gw_uni
     c.wave = wave;
     st = gwi_eqlin_solve_vec(body_drag_v_sea, &c, c.na, k, b, NULL);
     if (st == GW_OK) st = body_drag_v_sea(&c, b, v);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (unit_power)
         for (u = 0; u < nunits; ++u) unit_power[u] = c.up[u];
     *power = c.tot;

@@ -597,7 +597,7 @@ gw_status gw_bem_create(const gw_bem_arrays *arrays, gw_bem **out)
     if (!arrays || !out) return GW_EINVAL;
     gw_bem_arrays_init(&pc);
     gw_status st = gwi_struct_in(&pc, sizeof pc, arrays, GWI_LAYOUT_SAME(gw_bem_arrays));
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     const gw_bem_arrays *p = &pc;
     GWI_TRY(arrays_check(p));
     size_t nb = p->n_bodies, nm = 6 * nb, n = p->n_frequencies, nh = p->n_headings;
@@ -906,7 +906,7 @@ gw_status gwi_bem_pair(const gw_bem *b, gwi_reader *r, int body, int di, int dj,
 {
     if (!b || !out || isinf(heading)) return GW_EINVAL;
     gw_status st = check_pair(b, r, body, di, dj);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     size_t hi = 0, n = b->n, nm = b->nm;
     size_t I = 6 * (size_t)body + (size_t)di - 1, J = 6 * (size_t)body + (size_t)dj - 1;
     if (b->nh > 0 && b->headings_known) {
@@ -935,7 +935,7 @@ gw_status gwi_bem_pair(const gw_bem *b, gwi_reader *r, int body, int di, int dj,
     st = gwi_hydro_build(n, cols, cols + n, cols + 2 * n, hx ? cols + 3 * n : NULL,
                          hx ? cols + 4 * n : NULL, &h);
     free(cols);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     fill_source(b, h, body, di, dj);
     if (hx && b->headings_known) {
         h->src.has_heading = 1;

@@ -495,7 +495,7 @@ static gw_status lis_freq_table(lis *L, gwi_lines *lines)
             gw_status st = lis_add_table(L, tab_struct, w);
             if (st == GW_EPARSE)
                 gwi_reader_error(L->r, GW_EPARSE, lines->line, 0, "too many frequencies");
-            if (st != GW_OK) return st;
+            GWI_TRY(st);
             continue;
         } else if (!in_dirs && n >= 2 && gwi_tok_is_int(&t[0], &a)) {
             double w;
@@ -503,7 +503,7 @@ static gw_status lis_freq_table(lis *L, gwi_lines *lines)
             gw_status st = lis_add_table(L, tab_struct ? tab_struct : 1, w);
             if (st == GW_EPARSE)
                 gwi_reader_error(L->r, GW_EPARSE, lines->line, 0, "too many frequencies");
-            if (st != GW_OK) return st;
+            GWI_TRY(st);
             continue;
         } else {
             *lines = save; /* not part of the section */
@@ -518,7 +518,7 @@ static gw_status lis_freq_table(lis *L, gwi_lines *lines)
             gw_status st = lis_push(&L->dirs, &L->nd, &L->capd, dir_struct, deg);
             if (st == GW_EPARSE)
                 gwi_reader_error(L->r, GW_EPARSE, lines->line, 0, "too many directions");
-            if (st != GW_OK) return st;
+            GWI_TRY(st);
         }
     }
     return GW_OK;
@@ -608,14 +608,14 @@ static gw_status lis_force_row(lis *L, const gwi_tok *t, size_t n, size_t line, 
     }
     if (n == 15 && (isnan(*dir) || d != *dir)) {
         gw_status st = gwi_acc_heading(L->a, d, hk);
-        if (st != GW_OK) return st;
+        GWI_TRY(st);
         if (!isnan(*dir)) *k = 0; /* another heading in the same table */
         *dir = d;
         if (!lis_has(L->xseen, L->nx, L->cur, d)) {
             st = lis_push(&L->xseen, &L->nx, &L->capx, L->cur, d);
             if (st == GW_EPARSE)
                 gwi_reader_error(L->r, GW_EPARSE, line, 0, "too many force tables");
-            if (st != GW_OK) return st;
+            GWI_TRY(st);
         }
     }
     for (size_t q = 0; q < 12; ++q)
@@ -682,7 +682,7 @@ static gw_status lis_matrix_section(lis *L, gwi_lines *lines, int is_damp, int t
 {
     double m[6][6];
     gw_status st = lis_matrix(L->r, lines, is_damp ? "DAMPING" : "ADDED MASS", m);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (L->lh_mode) {
         if (!is_damp && L->lh_struct > 0 && L->lh_freq > 10.0) {
             int b = 6 * (L->lh_struct - 1);

@@ -492,7 +492,7 @@ static gw_status capy_restoring_s(capy *c)
             int bi = 6 * (int)b, i = pair[k][0] - 1, j = pair[k][1] - 1;
             gw_status st = gwi_acc_rest(c->a, 0, bi + i, bi + j, v);
             if (st == GW_OK && i != j) st = gwi_acc_rest(c->a, 0, bi + j, bi + i, v);
-            if (st != GW_OK) return st;
+            GWI_TRY(st);
         }
     return GW_OK;
 }

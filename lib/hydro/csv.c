@@ -277,7 +277,7 @@ gw_status gwi_read_csv_acc(gwi_reader *r, const char *buf, size_t len, gwi_acc *
     gw_hydro *h = NULL;
     int di = 5, dj = 5;
     gw_status st = gwi_read_csv(r, buf, len, &di, &dj, &h);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     st = gwi_acc_push_hydro(a, h, di, dj);
     gw_hydro_free(h);
     return st;

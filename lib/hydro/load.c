@@ -259,7 +259,7 @@ static gw_status read_regular(gwi_reader *r, gwi_acc *a)
     char *buf = NULL;
     size_t len = 0;
     gw_status st = gwi_read_file(r, &buf, &len, GWI_MAX_FILE_BYTES);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     const gwi_format_desc *f = gwi_detect(buf, len);
     if (f->read) {
         st = f->read(r, buf, len, a);
@@ -315,7 +315,7 @@ gw_status gw_bem_load(const char *path, const gw_hydro_load_params *p_in, gw_bem
     const gw_hydro_load_params *p = &pc;
     if (!path || !out) return GW_EINVAL;
     gw_status st = load_params_in(&pc, p_in, path);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     gwi_reader r;
     gwi_reader_init(&r, path, p);
     st = check_pair_fields(&r, p);
@@ -330,7 +330,7 @@ gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p_in, gw_h
     const gw_hydro_load_params *p = &pc;
     if (!path || !out) return GW_EINVAL;
     gw_status st = load_params_in(&pc, p_in, path);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     gwi_reader r;
     gwi_reader_init(&r, path, p);
     if ((st = check_pair_fields(&r, p)) != GW_OK) {

@@ -377,7 +377,7 @@ static gw_status rad_zone(tec_file *tf, const tec_zone *z, const nemoh_map *m, g
                           double *v)
 {
     gw_status st = tec_read_zone(tf, z, v);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     int J = motion_mode(m, z->body, z->dof);
     if (J < 0) {
         gwi_reader_note(&tf->sub, "line %zu: zone of body %d DoF %d is not a rigid-body mode: "
@@ -547,7 +547,7 @@ static gw_status read_cal(gwi_reader *r, const char *path, nemoh_cal *cal, gwi_a
     if (st == GW_OK) st = parse_cal(&sub, b, blen, cal);
     gwi_neighbour_done(r, &sub);
     free(b);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     gwi_acc_fluid(a, cal->rho, cal->g);
     a->depth = cal->depth > 0.0 ? cal->depth : INFINITY;
     a->nbodies = cal->nbodies;
@@ -568,7 +568,7 @@ static gw_status read_restoring(gwi_reader *r, const char *dir, int nb, gwi_acc 
         if (!pkh) continue;
         gw_status st = read_kh(r, pkh, b, a);
         free(pkh);
-        if (st != GW_OK) return st;
+        GWI_TRY(st);
         ++found;
     }
     if (found < nb)

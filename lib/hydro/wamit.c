@@ -434,7 +434,7 @@ static gw_status out_hst_line(out_state *o, const char *s, const char *e, size_t
         if (!gwi_tok_double(o->r, &vt[idx], line, "restoring coefficient", &v)) return GW_EPARSE;
         gw_status st = gwi_acc_rest(o->a, line, ci, cj, fc(o->sc, ci, cj) * v);
         if (st == GW_OK && ci != cj) st = gwi_acc_rest(o->a, line, cj, ci, fc(o->sc, ci, cj) * v);
-        if (st != GW_OK) return st;
+        GWI_TRY(st);
         ++idx;
         q += 6;
     }

@@ -526,8 +526,7 @@ gw_status gwi_radfit_identify(const gw_hydro *hdata, const gw_radfit_params *p,
     gw_radfit_params p_in;
     gw_status st = gwi_radfit_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(st);
     gwi_hydro_view_of(hdata, &dv);
     int known = 0;
     double ainf = 0.0;

@@ -552,8 +552,7 @@ gw_status gwi_rf_fit_order(rf_work *wk, size_t n, order_fit *of)
         gw_status st = repair_passivity(wk, n, of->q, of->pp, &of->ahat, &of->passive, &of->ncon);
         wk->known = known;
         wk->ainf = ainf;
-        if (st != GW_OK)
-            return st;
+        GWI_TRY(st);
     }
     /* the flag and the margin logged come from the same check */
     of->passive = scaled_passive(wk, n, of->q, of->pp, &of->margin, NULL, 0, NULL);

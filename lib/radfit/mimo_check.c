@@ -158,8 +158,7 @@ static gw_status golden(const lam_eval *le, double w0, double w1, double *wbest,
             st = lam_at(le, exp(x2), &f2, NULL, NULL);
         }
     }
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(st);
     *wbest = f1 < f2 ? exp(x1) : exp(x2);
     *lbest = fmin(f1, f2);
     return GW_OK;
@@ -260,8 +259,7 @@ gw_status gwi_mimo_check(const gw_radfit_mimo *f, int scaled, double trel, gwi_m
         }
     }
     free(gw);
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(st);
     /* asymptotes (exact): the leading coefficient matrices must be PSD */
     for (int which = 0; which < 2 && st == GW_OK; ++which) {
         double complex Cm[36], V[36];

@@ -305,8 +305,7 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
         st = GW_ESING;
         gwi_radfit_log(p, st, "mimo vecfit: group {%s} could not be fitted", names);
     }
-    if (st != GW_OK)
-        return st;
+    GWI_TRY(st);
     if (nvar == 2)
         for (size_t e = 0; e < in->ne; ++e) {
             f->pair[pis[e]] = best[pis[e]];

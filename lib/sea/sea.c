@@ -183,7 +183,7 @@ gw_status gw_sea_spectrum(const gw_sea_params *p, double omega, double *s)
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (!isfinite(omega)) return GW_ENONFINITE;
     if (omega < 0.0) return GW_EINVAL;
     v = spectrum_value(p, normalisation(p), omega);
@@ -200,7 +200,7 @@ gw_status gw_sea_moment(const gw_sea_params *p, int k, double *m)
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (k < -4 || k > 3) return GW_EINVAL;
     wp = 2.0 * GWI_M_PI / p->tp;
     v = normalisation(p) * p->hs * p->hs * pow(wp, (double)k) * shape_integral(p, k);
@@ -217,7 +217,7 @@ gw_status gw_sea_energy_period(const gw_sea_params *p, double *te)
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (!(p->hs > 0.0)) return GW_EINVAL;
     /* the ratio does not depend on Hs or alpha: use the shape integrals */
     m0 = shape_integral(p, 0);
@@ -236,7 +236,7 @@ gw_status gw_sea_energy_flux(const gw_sea_params *p, double rho, double g, doubl
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (!isfinite(rho) || !isfinite(g)) return GW_ENONFINITE;
     if (!(rho > 0.0) || !(g > 0.0)) return GW_EINVAL;
     GWI_TRY(gw_sea_moment(p, -1, &mm1));
@@ -266,7 +266,7 @@ gw_status gw_sea_band(const gw_sea_params *p, double *omega_min, double *omega_m
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     resolve_band(p, &lo, &hi);
     *omega_min = lo;
     *omega_max = hi;
@@ -342,7 +342,7 @@ gw_status gw_sea_wave(const gw_sea_params *p, const gw_hydro *rao, gw_wave_compo
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     n = p->components;
     if (cap < n) return GW_ENOMEM;
     resolve_band(p, &lo, &hi);
