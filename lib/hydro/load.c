@@ -39,8 +39,7 @@ static gw_status load_params_in(gw_hydro_load_params *d, const gw_hydro_load_par
 {
     gw_hydro_load_params_init(d);
     if (!src) return GW_OK;
-    gw_status st = gwi_struct_in(d, sizeof *d, src, GWI_LAYOUT_SAME(gw_hydro_load_params));
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_struct_in(d, sizeof *d, src, GWI_LAYOUT_SAME(gw_hydro_load_params)));
     const gw_hydro_load_params *p = d;
     if (!isfinite(p->rho) || !isfinite(p->g) || isinf(p->heading) || p->rho < 0.0 || p->g < 0.0) {
         /* name the field in the caller's log (the reader's prefix is the path) */
@@ -260,7 +259,7 @@ static gw_status read_regular(gwi_reader *r, gwi_acc *a)
     char *buf = NULL;
     size_t len = 0;
     gw_status st = gwi_read_file(r, &buf, &len, GWI_MAX_FILE_BYTES);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     const gwi_format_desc *f = gwi_detect(buf, len);
     if (f->read) {
         st = f->read(r, buf, len, a);
@@ -316,7 +315,7 @@ gw_status gw_bem_load(const char *path, const gw_hydro_load_params *p_in, gw_bem
     const gw_hydro_load_params *p = &pc;
     if (!path || !out) return GW_EINVAL;
     gw_status st = load_params_in(&pc, p_in, path);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     gwi_reader r;
     gwi_reader_init(&r, path, p);
     st = check_pair_fields(&r, p);
@@ -331,7 +330,7 @@ gw_status gw_hydro_load(const char *path, const gw_hydro_load_params *p_in, gw_h
     const gw_hydro_load_params *p = &pc;
     if (!path || !out) return GW_EINVAL;
     gw_status st = load_params_in(&pc, p_in, path);
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     gwi_reader r;
     gwi_reader_init(&r, path, p);
     if ((st = check_pair_fields(&r, p)) != GW_OK) {

@@ -18,9 +18,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 #define WAMIT_MAX_MODE 6000L /* 1000 bodies */
 
@@ -136,7 +133,7 @@ static gw_status dot1_row(gwi_reader *r, const gwi_tok *t, size_t n, size_t line
         return gwi_fail(r, GW_EPARSE, line, t[3].col + t[3].len,
                          "PER = %g: expected 'PER I J A B' (5 numbers), found 4", per);
     }
-    double w = 2.0 * M_PI / per;
+    double w = 2.0 * GWI_M_PI / per;
     return gwi_acc_rad(a, line, w, i0, j0, fa(sc, i0, j0) * am, fa(sc, i0, j0) * w * b);
 }
 
@@ -157,7 +154,7 @@ static gw_status read_dot1(gwi_reader *r, const char *buf, size_t len, const wam
         if (n != 4 && n != 5)
             GWI_FAIL(r, st, GW_EPARSE, L.line, n > 5 ? t[5].col : (size_t)(e - s) + 1,
                      "%zu fields: expected 'PER I J A [B]' (4 or 5 numbers)", n);
-        GWI_TRY(st, dot1_row(r, t, n, L.line, sc, a, &max_mode));
+        GWI_CHECK(st, dot1_row(r, t, n, L.line, sc, a, &max_mode));
     }
     if (max_mode == 0)
         GWI_FAIL(r, st, GW_EPARSE, L.line, 0, "no data rows: expected 'PER I J A [B]'");
@@ -184,7 +181,7 @@ static gw_status dot3_row(gwi_reader *r, const gwi_tok *t, size_t line, const wa
     gw_status st = gwi_acc_heading(a, v[1], &k);
     if (st != GW_OK || !(v[0] > 0.0)) return st;
     int i0 = (int)mode - 1;
-    return gwi_acc_exc(a, line, 2.0 * M_PI / v[0], k, i0, fx(sc, i0) * v[5], fx(sc, i0) * v[6]);
+    return gwi_acc_exc(a, line, 2.0 * GWI_M_PI / v[0], k, i0, fx(sc, i0) * v[5], fx(sc, i0) * v[6]);
 }
 
 static gw_status read_dot3(gwi_reader *r, const char *buf, size_t len, const wamit_scale *sc,
@@ -204,7 +201,7 @@ static gw_status read_dot3(gwi_reader *r, const char *buf, size_t len, const wam
         if (n != 7)
             GWI_FAIL(r, st, GW_EPARSE, L.line, n > 7 ? t[7].col : (size_t)(e - s) + 1,
                      "%zu fields: expected 'PER BETA I Mod Pha Re Im' (7 numbers)", n);
-        GWI_TRY(st, dot3_row(r, t, L.line, sc, a));
+        GWI_CHECK(st, dot3_row(r, t, L.line, sc, a));
         ++rows;
     }
     if (rows == 0)
@@ -236,9 +233,9 @@ static gw_status read_hst(gwi_reader *r, const char *buf, size_t len, const wami
         if (!gwi_tok_int(r, &t[0], L.line, "mode I", 1, WAMIT_MAX_MODE, &i) ||
             !gwi_tok_int(r, &t[1], L.line, "mode J", 1, WAMIT_MAX_MODE, &j) ||
             !gwi_tok_double(r, &t[2], L.line, "C", &c))
-            GWI_TRY(st, GW_EPARSE);
+            GWI_CHECK(st, GW_EPARSE);
         int i0 = (int)i - 1, j0 = (int)j - 1;
-        GWI_TRY(st, gwi_acc_rest(a, L.line, i0, j0, fc(sc, i0, j0) * c));
+        GWI_CHECK(st, gwi_acc_rest(a, L.line, i0, j0, fc(sc, i0, j0) * c));
     }
 done:
     return st;
@@ -295,14 +292,14 @@ gw_status gwi_read_wamit_numeric(gwi_reader *r, const char *buf, size_t len, gwi
         st = GW_ENOMEM;
         goto done;
     }
-    GWI_TRY(st, scale_from_out(r, pout, &sc));
+    GWI_CHECK(st, scale_from_out(r, pout, &sc));
     finish_scale(r, &sc, a);
     if (!sc.have_ulen)
         gwi_reader_note(r, "no .out beside it: ULEN = 1, g = %g, rho = %g", sc.g, sc.rho);
-    GWI_TRY(st, read_dot1(r, buf, len, &sc, a));
+    GWI_CHECK(st, read_dot1(r, buf, len, &sc, a));
     a->what_x = "the .3 file";
-    GWI_TRY(st, read_part(r, p3, read_dot3, &sc, a, "no .3 beside it: no excitation"));
-    GWI_TRY(st, read_part(r, phst, read_hst, &sc, a,
+    GWI_CHECK(st, read_part(r, p3, read_dot3, &sc, a, "no .3 beside it: no excitation"));
+    GWI_CHECK(st, read_part(r, phst, read_hst, &sc, a,
                           "no .hst beside it: no restoring coefficients"));
 done:
     free(pout);
@@ -375,7 +372,7 @@ static gw_status out_period(out_state *o, const char *s, const char *e, size_t l
     }
     o->blk = BLK_FREQ;
     o->per = per;
-    o->w = 2.0 * M_PI / per;
+    o->w = 2.0 * GWI_M_PI / per;
     return GW_OK;
 }
 
@@ -437,7 +434,7 @@ static gw_status out_hst_line(out_state *o, const char *s, const char *e, size_t
         if (!gwi_tok_double(o->r, &vt[idx], line, "restoring coefficient", &v)) return GW_EPARSE;
         gw_status st = gwi_acc_rest(o->a, line, ci, cj, fc(o->sc, ci, cj) * v);
         if (st == GW_OK && ci != cj) st = gwi_acc_rest(o->a, line, cj, ci, fc(o->sc, ci, cj) * v);
-        if (st != GW_OK) return st;
+        GWI_TRY(st);
         ++idx;
         q += 6;
     }
@@ -488,8 +485,8 @@ static gw_status out_x_row(out_state *o, const gwi_tok *t, size_t n, const char 
     if (o->sec != SEC_X || !o->have_k || o->blk != BLK_FREQ) return GW_OK;
     int i0 = (int)i - 1;
     double f = fx(o->sc, i0);
-    return gwi_acc_exc(o->a, line, o->w, o->k, i0, f * mod * cos(pha * M_PI / 180.0),
-                       f * mod * sin(pha * M_PI / 180.0));
+    return gwi_acc_exc(o->a, line, o->w, o->k, i0, f * mod * cos(pha * GWI_M_PI / 180.0),
+                       f * mod * sin(pha * GWI_M_PI / 180.0));
 }
 
 static gw_status out_line(out_state *o, const char *s, const char *e, size_t line)
@@ -593,7 +590,7 @@ gw_status gwi_read_wamit_out(gwi_reader *r, const char *buf, size_t len, gwi_acc
     gw_status st = GW_OK;
     gwi_lines_init(&L, buf, len);
     while (gwi_lines_next(&L, &s, &e))
-        if (!gwi_blank(s, e)) GWI_TRY(st, out_line(&o, s, e, L.line));
+        if (!gwi_blank(s, e)) GWI_CHECK(st, out_line(&o, s, e, L.line));
     if (o.max_mode == 0)
         GWI_FAIL(r, st, GW_EPARSE, 0, 0,
                  "no ADDED-MASS AND DAMPING COEFFICIENTS tables: not a WAMIT FORCE output");
