@@ -19,7 +19,6 @@
 #include "gyro/gyro_internal.h"
 
 #define GWI_CONTROL_MAGIC 0x67774331u /* "gwC1" */
-#define GWI_PI GW_R(3.14159265358979323846)
 /* first zero of J1: 2 J1(x)/x >= 0 below it */
 #define GWI_J1_ZERO GW_R(3.8317059702075123)
 
@@ -407,7 +406,7 @@ static void crossing(gw_control *c, gw_real tc)
     c->d.crossings++;
     if (c->d.have_last) {
         gw_real hp = tc - c->d.t_cross;
-        if (hp >= GWI_PI / c->p.omega_max && hp <= GWI_PI / c->p.omega_min) {
+        if (hp >= ((gw_real)GWI_M_PI) / c->p.omega_max && hp <= ((gw_real)GWI_M_PI) / c->p.omega_min) {
             c->d.ring[c->d.ring_pos] = hp;
             c->d.ring_pos = (c->d.ring_pos + 1) % c->p.half_periods;
             if (c->d.ring_n < c->p.half_periods) c->d.ring_n++;
@@ -465,7 +464,7 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
             gw_real sum = GW_R(0.0);
             size_t i;
             for (i = 0; i < c->d.ring_n; ++i) sum += c->d.ring[i];
-            c->d.w_est = GWI_PI * (gw_real)c->d.ring_n / sum;
+            c->d.w_est = ((gw_real)GWI_M_PI) * (gw_real)c->d.ring_n / sum;
         }
         a = c->cache.a_freq;
         c->d.w_f += a * (c->d.w_est - c->d.w_f);

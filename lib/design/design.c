@@ -36,9 +36,6 @@
 #include <gyrowec/analysis.h>
 #include <gyrowec/sweep.h>
 
-#define GWI_PI 3.14159265358979323846
-#define GWI_RHO 1025.0
-#define GWI_G 9.81
 #define GWI_HOURS_PER_YEAR 8766.0
 #define GWI_ACTIVE_TOL 1e-3
 #define GWI_RESID_NOTE 1e-4 /* energy residual above which the log says the runs are inexact */
@@ -434,8 +431,8 @@ static gw_status body_rao_at(const gw_design_params *p, int dof, double w, doubl
             const double complex a = p->rao_re[6 * i + dof] + I * p->rao_im[6 * i + dof];
             const double complex b = p->rao_re[6 * (i + 1) + dof] + I * p->rao_im[6 * (i + 1) + dof];
             double pa = carg(a), pd = carg(b) - pa;
-            while (pd > GWI_PI) pd -= 2.0 * GWI_PI;
-            while (pd <= -GWI_PI) pd += 2.0 * GWI_PI;
+            while (pd > GWI_M_PI) pd -= 2.0 * GWI_M_PI;
+            while (pd <= -GWI_M_PI) pd += 2.0 * GWI_M_PI;
             *x = ((1 - t) * cabs(a) + t * cabs(b)) * cexp(I * (pa + t * pd));
             return GW_OK;
         }
@@ -467,7 +464,7 @@ static gw_status body_sea_setup(const problem *pb, size_t s, sea_data *d)
         }
         if (st != GW_OK) return st;
         d->bwave = (gw_body_wave){sizeof d->bwave, 1, d->bom, d->bamp, d->bph};
-        d->flux = GWI_RHO * GWI_G * GWI_G * d->hs * d->hs * d->tp / (32.0 * GWI_PI);
+        d->flux = GWI_RHO_DEFAULT * GWI_G_DEFAULT * GWI_G_DEFAULT * d->hs * d->hs * d->tp / (32.0 * GWI_M_PI);
     } else {
         gw_sea_params sp;
         gw_sea_params_init(&sp);
@@ -478,7 +475,7 @@ static gw_status body_sea_setup(const problem *pb, size_t s, sea_data *d)
         st = gw_body_sea_wave(&sp, p->rao_n, p->rao_omega, p->rao_re, p->rao_im, d->bom, d->bamp, d->bph, d->n,
                               &d->bwave);
         if (st != GW_OK) return st;
-        st = gw_sea_energy_flux(&sp, GWI_RHO, GWI_G, &d->flux);
+        st = gw_sea_energy_flux(&sp, GWI_RHO_DEFAULT, GWI_G_DEFAULT, &d->flux);
         if (st != GW_OK) d->flux = 0.0, st = GW_OK; /* Hs = 0 */
     }
     d->bound = 0.0;
@@ -603,7 +600,7 @@ static gw_status problem_setup(const gw_design_params *src, problem *pb)
         const gwi_scatter_bin *b = &p->scatter->bins[s];
         d->hs = b->hs, d->p = b->p;
         d->tp = b->period / te_over_tp;
-        d->wp = 2.0 * GWI_PI / d->tp;
+        d->wp = 2.0 * GWI_M_PI / d->tp;
         d->n = pb->regular ? 1 : p->components;
         d->w = malloc(d->n * sizeof *d->w);
         d->f = malloc(d->n * sizeof *d->f);
@@ -645,7 +642,7 @@ static gw_status problem_setup(const gw_design_params *src, problem *pb)
             d->comp[0].amplitude = d->f[0], d->comp[0].omega = d->wp, d->comp[0].phase = 0.0;
             d->wave.n = 1, d->wave.components = d->comp;
             /* deep-water regular wave: J = rho g^2 H^2 T / (32 pi) */
-            d->flux = GWI_RHO * GWI_G * GWI_G * d->hs * d->hs * d->tp / (32.0 * GWI_PI);
+            d->flux = GWI_RHO_DEFAULT * GWI_G_DEFAULT * GWI_G_DEFAULT * d->hs * d->hs * d->tp / (32.0 * GWI_M_PI);
         } else {
             gw_sea_params sp;
             gw_sea_params_init(&sp);
@@ -661,7 +658,7 @@ static gw_status problem_setup(const gw_design_params *src, problem *pb)
                 d->w[i] = d->comp[i].omega;
                 d->f[i] = fabs((double)d->comp[i].amplitude);
             }
-            st = gw_sea_energy_flux(&sp, GWI_RHO, GWI_G, &d->flux);
+            st = gw_sea_energy_flux(&sp, GWI_RHO_DEFAULT, GWI_G_DEFAULT, &d->flux);
             if (st != GW_OK) d->flux = 0.0, st = GW_OK; /* Hs = 0 */
         }
         if (!p->body) d->bound = 0.0;
@@ -768,7 +765,7 @@ static double net_sine(double a, double b, double eta)
     double pp;
     if (b <= fabs(a)) return a >= 0.0 ? eta * a : a / eta;
     double x0 = acos(-a / b);
-    pp = (a * x0 + b * sin(x0)) / GWI_PI;
+    pp = (a * x0 + b * sin(x0)) / GWI_M_PI;
     return eta * pp + (a - pp) / eta;
 }
 /* Product of zero-mean jointly Gaussian T, u with sigma_T sigma_u = s and
@@ -776,7 +773,7 @@ static double net_sine(double a, double b, double eta)
 static double net_gauss(double m, double s, double eta)
 {
     if (!(s > fabs(m))) return m >= 0.0 ? eta * m : m / eta;
-    double rho = m / s, eabs = 2.0 * s / GWI_PI * (sqrt(1.0 - rho * rho) + rho * asin(rho));
+    double rho = m / s, eabs = 2.0 * s / GWI_M_PI * (sqrt(1.0 - rho * rho) + rho * asin(rho));
     double pp = 0.5 * (m + eabs), pn = 0.5 * (m - eabs);
     return eta * pp + pn / eta;
 }
