@@ -14,7 +14,14 @@
  * Usage: bench_radfit_mimo [-v] [DATA_DIR] (default: $GW_DATA_DIR, else
  * ../shared/data beside the source tree); -v: the per-pair table (stderr),
  * -vv: also the fit's log; -np: without the passivity repair; -kw K: vecfit
- * misfit (1 - R2_B) + (1 - R2_A) + K mean|dK|^2 / max|K|^2; -room X: vecfit groups aim R^2 >= 1 - X (1 - r2_min).
+ * misfit (1 - R2_B) + (1 - R2_A) + K mean|dK|^2 / max|K|^2; -room X: vecfit groups aim R^2 >= 1 - X (1 - r2_min);
+ * -body K: only file K (0 FPSO, 1 cylinder, 2 ellipsoid); -orders LO HI:
+ * the order range of p; -mask M: active DOFs (GW_DOF_* bits, default all);
+ * -est: A_inf estimated even when the file has it; -kmode 1: vecfit rows
+ * weighted uniformly in K / max|K| per pair instead of by R^2;
+ * -dump DIR: per pair the residual against the data, one file per body,
+ * method and pair (DIR/<body>_<method>_<ij>.txt: w, A, B data, A, B model,
+ * |K - K_data| / max|K_data|).
  */
 #include <gyrowec/gyrowec.h>
 #include "radfit/mimo_internal.h"
@@ -94,6 +101,10 @@ static void logfn(void *u, gw_status s, const char *m)
 int main(int argc, char **argv)
 {
     int verbose = 0, vlog = 0, nopass = 0;
+    const char *dump = NULL;
+    int only = -1, omin = 0, omax = 0;
+    unsigned mask = GW_DOF_ALL;
+    int kmode = 2, est = 0, lin = 0, itmax = 0, bestit = 0, esc = 0;
     double kw = 0.0;
     double room = 0.3;
     unsigned tail = 7;
@@ -103,6 +114,27 @@ int main(int argc, char **argv)
             verbose = 1;
         else if (strcmp(argv[ai], "-vv") == 0)
             verbose = vlog = 1;
+        else if (strcmp(argv[ai], "-dump") == 0 && ai + 1 < argc)
+            dump = argv[++ai];
+        else if (strcmp(argv[ai], "-body") == 0 && ai + 1 < argc)
+            only = atoi(argv[++ai]);
+        else if (strcmp(argv[ai], "-orders") == 0 && ai + 2 < argc) {
+            omin = atoi(argv[++ai]);
+            omax = atoi(argv[++ai]);
+        } else if (strcmp(argv[ai], "-mask") == 0 && ai + 1 < argc)
+            mask = (unsigned)strtoul(argv[++ai], NULL, 0);
+        else if (strcmp(argv[ai], "-kmode") == 0 && ai + 1 < argc)
+            kmode = atoi(argv[++ai]);
+        else if (strcmp(argv[ai], "-est") == 0)
+            est = 1;
+        else if (strcmp(argv[ai], "-lin") == 0)
+            lin = 1;
+        else if (strcmp(argv[ai], "-iter") == 0 && ai + 1 < argc)
+            itmax = atoi(argv[++ai]);
+        else if (strcmp(argv[ai], "-best") == 0)
+            bestit = 1;
+        else if (strcmp(argv[ai], "-esc") == 0 && ai + 1 < argc)
+            esc = atoi(argv[++ai]);
         else if (strcmp(argv[ai], "-np") == 0)
             nopass = 1;
         else if (strcmp(argv[ai], "-kw") == 0 && ai + 1 < argc)
@@ -131,6 +163,8 @@ int main(int argc, char **argv)
     printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     int worst = 0;
     for (int fi = 0; fi < 3; ++fi) {
+        if (only >= 0 && fi != only)
+            continue;
         char path[4096];
         snprintf(path, sizeof(path), "%s/%s", dir, files[fi]);
         body d;
@@ -145,12 +179,23 @@ int main(int argc, char **argv)
                 p.log = logfn;
             if (nopass)
                 p.enforce_passivity = 0;
+            if (est)
+                p.ainf_mode = GW_AINF_ESTIMATE;
+            if (omin > 0) {
+                p.order_min = omin;
+                p.order_max = omax;
+            }
             gwi_mimo_opts mo;
             gwi_mimo_opts_init(&mo);
             mo.method = me == 0 ? GW_RADFIT_VECFIT : GW_RADFIT_PER_PAIR;
             mo.vf_kappa = kw;
             mo.vf_room = room;
             mo.vf_tail = tail;
+            mo.vf_kmode = kmode;
+            mo.vf_start_lin = lin;
+            mo.vf_iter_max = itmax;
+            mo.vf_best_iter = bestit;
+            mo.vf_escalate = esc;
             double t[5];
             gw_radfit_mimo *keep = NULL;
             int nrep = vlog ? 1 : 5;
@@ -158,7 +203,7 @@ int main(int argc, char **argv)
                 gw_radfit_mimo *f = NULL;
                 double t0 = now_s();
                 gw_status st = gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
-                                                   GW_DOF_ALL, &p, &mo, &f);
+                                                   mask, &p, &mo, &f);
                 t[r] = now_s() - t0;
                 if (st != GW_OK) {
                     fprintf(stderr, "%s: %s\n", files[fi], gw_strerror(st));
@@ -189,6 +234,36 @@ int main(int argc, char **argv)
                                 pr.r2_added_mass_fit, pr.r2_added_mass, pr.r2_damping_fit, pr.r2_damping,
                                 pr.error, pr.repair_change, pr.scale);
                 }
+            if (dump) {
+                /* residual per pair and frequency: w, A, B data, A, B model,
+                   |K - K_data| / scale (K_data with the A_inf used) */
+                double ai6[36];
+                gw_radfit_mimo_ainf(keep, ai6);
+                for (int i = 1; i <= 6; ++i)
+                    for (int j = i; j <= 6; ++j) {
+                        gw_radfit_mimo_pair_report pr = {.struct_size = sizeof pr};
+                        if (gw_radfit_mimo_get_pair_report(keep, i, j, &pr) != GW_OK)
+                            continue;
+                        char fn[4096];
+                        snprintf(fn, sizeof(fn), "%s/%d_%s_%d%d.txt", dump, fi,
+                                 me == 0 ? "vecfit" : "perpair", i, j);
+                        FILE *fo = fopen(fn, "w");
+                        if (!fo)
+                            continue;
+                        size_t e = (size_t)((i - 1) * 6 + j - 1), e2 = (size_t)((j - 1) * 6 + i - 1);
+                        for (size_t q = 0; q < d.n; ++q) {
+                            double re[36], im[36];
+                            gw_radfit_mimo_eval(keep, d.omega[q], re, im);
+                            double w = d.omega[q];
+                            double A = 0.5 * (d.A[q * 36 + e] + d.A[q * 36 + e2]);
+                            double B = 0.5 * (d.B[q * 36 + e] + d.B[q * 36 + e2]);
+                            double am = ai6[e] + im[e] / w;
+                            fprintf(fo, "%.6g %.8g %.8g %.8g %.8g %.6g\n", w, A, B, am, re[e],
+                                    hypot(re[e] - B, w * (am - A)) / pr.scale);
+                        }
+                        fclose(fo);
+                    }
+            }
             if (verbose) {
                 double ai6[36];
                 gw_radfit_mimo_ainf(keep, ai6);

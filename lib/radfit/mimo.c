@@ -37,6 +37,8 @@
 #define MIMO_BAND_PER_DECADE 400 /* ... on the band */
 #define VF_TAIL 7u             /* GW_RADFIT_VECFIT: asymptote matching, both ends, chosen per group (gwi_mimo_opts.vf_tail) */
 #define VF_KAPPA 0.0           /* GW_RADFIT_VECFIT: weight of the uniform-K misfit */
+#define VF_CHANGE_OK 0.01      /* GW_RADFIT_VECFIT: a variant whose repair moves no pair by more than this (of max|K|) is preferred (issue 24) */
+#define VF_KMODE 2             /* GW_RADFIT_VECFIT: both weightings per group, the better after repair (gwi_mimo_opts.vf_kmode) */
 #define VF_R2_ROOM 0.3         /* GW_RADFIT_VECFIT groups aim R^2 >= 1 - VF_R2_ROOM (1 - r2_min) */
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o)
@@ -47,6 +49,11 @@ void gwi_mimo_opts_init(gwi_mimo_opts *o)
     o->vf_kappa = VF_KAPPA;
     o->vf_tail = VF_TAIL;
     o->vf_room = VF_R2_ROOM;
+    o->vf_kmode = VF_KMODE;
+    o->vf_start_lin = 0;
+    o->vf_iter_max = 0;
+    o->vf_best_iter = 0;
+    o->vf_escalate = 0;
 }
 
 
@@ -1205,7 +1212,7 @@ static double best_ainf(const gwi_mimo_pair *best, size_t pi, double dflt)
 static gw_status vf_group_trial(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                                 const double *omega, const double *sym,
                                 const unsigned char *keepbuf, const size_t *pis, size_t ne,
-                                double *err)
+                                double *err, double *chg)
 {
     int states[21];
     unsigned fm = f->fitmask;
@@ -1239,9 +1246,11 @@ static gw_status vf_group_trial(gw_radfit_mimo *f, const gw_radfit_params *p, si
         pq.log = NULL; /* the trial rounds are not the result */
         st = mimo_repair(f, &pq, n, omega, keepbuf, &c);
     }
-    double e = 0.0;
+    double e = 0.0, ch = 0.0;
     for (size_t k = 0; k < ne && (st == GW_OK || st == GW_ENOCONV); ++k) {
         const gwi_mimo_pair *pp = &f->pair[pis[k]];
+        gwi_mimo_pair p0 = *pp;
+        memcpy(p0.res, pp->res0, sizeof(p0.res));
         const double *As = sym + pis[k] * 2 * n, *Bs = As + n;
         const unsigned char *kp = keepbuf + pis[k] * n;
         for (size_t q = 0; q < n; ++q)
@@ -1249,9 +1258,11 @@ static gw_status vf_group_trial(gw_radfit_mimo *f, const gw_radfit_params *p, si
                 double complex kv = pair_eval(pp, I * omega[q]);
                 double complex kd = Bs[q] + I * omega[q] * (As[q] - pp->ainf_fit);
                 e = fmax(e, cabs(kv - kd) / pp->scale);
+                ch = fmax(ch, cabs(kv - pair_eval(&p0, I * omega[q])) / pp->scale);
             }
     }
     *err = st == GW_OK ? e : INFINITY;
+    *chg = st == GW_OK ? ch : INFINITY;
     if (st == GW_ENOCONV)
         st = GW_OK;
     for (size_t pi = 0; pi < 21; ++pi) {
@@ -1357,6 +1368,10 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
         in->omega = omega;
         in->known = known;
         in->kappa = od->vf_kappa;
+        in->kmode = od->vf_kmode;
+        in->start_lin = od->vf_start_lin;
+        in->iter_max = od->vf_iter_max;
+        in->best_iter = od->vf_best_iter;
         in->tail = 0;
         size_t pis[21];
         char names[64] = "";
@@ -1432,18 +1447,37 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
            repaired on its own (the model is block diagonal over the groups,
            so the groups' passivity is independent) and the variant with the
            smaller largest error against the data after its repair is kept */
-        unsigned tails[2] = {in->tail, 0u};
+        unsigned tails[4] = {in->tail, 0u, 0u, 0u};
+        int kmodes[4] = {od->vf_kmode, od->vf_kmode, od->vf_kmode, od->vf_kmode};
         int nvar = 1;
         if ((od->vf_tail & 4u) && in->tail) {
             tails[0] = 0u;
             tails[1] = in->tail;
             nvar = 2;
         }
+        if (od->vf_kmode == 2) {
+            /* both weightings (R^2 and uniform K) for every tail variant */
+            for (int v = 0; v < nvar; ++v) {
+                tails[nvar + v] = tails[v];
+                kmodes[v] = 0;
+                kmodes[nvar + v] = 1;
+            }
+            nvar *= 2;
+        }
         double best_err = INFINITY;
-        int have = 0;
+        int have = 0, best_ok = 0, best_var = 0;
+        /* when no variant's repair stays within VF_CHANGE_OK, the variants
+           are fitted again from the next order up (a closer fit leaves the
+           repair less to do), at most od->vf_escalate times, the best variant only */
+        gw_radfit_params pv = *p;
+        for (int esc = 0; esc <= od->vf_escalate && st == GW_OK; ++esc) {
+        size_t nlow = (size_t)-1;
         for (int var = 0; var < nvar && st == GW_OK; ++var) {
+            if (esc > 0 && var != best_var)
+                continue; /* escalation: the best variant only */
             in->tail = tails[var];
-            gw_status sv = gwi_vf_fit(in, p, r2t, vo);
+            in->kmode = kmodes[var];
+            gw_status sv = gwi_vf_fit(in, &pv, r2t, vo);
             if (sv == GW_ENOMEM || sv == GW_EINVAL) {
                 st = sv;
                 break;
@@ -1454,23 +1488,44 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
                 continue;
             }
             vf_fill(f, p, in, vo, pis, n, omega, f->ngroups);
+            nlow = vo->n < nlow ? vo->n : nlow;
             if (nvar == 1) {
                 have = 1;
                 break;
             }
-            double err = INFINITY;
-            sv = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, in->ne, &err);
+            double err = INFINITY, chg = INFINITY;
+            sv = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, in->ne, &err, &chg);
             if (sv == GW_ENOMEM) {
                 st = sv;
                 break;
             }
-            gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s: largest error after its repair %.4g",
-                           names, tails[var] ? " with tail matching" : " without tail matching", err);
-            if (!have || err < best_err) {
+            size_t nst = 0; /* states of the variant: DOFs of the group x order */
+            for (size_t e = 0; e < in->ne; ++e) {
+                int i = 0, j = 0;
+                pair_dofs(pis[e], &i, &j);
+                nst += i == j ? vo->n : 0;
+            }
+            gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting: %zu states, largest "
+                           "error after its repair %.4g, repair change %.4g",
+                           names, tails[var] ? " with tail matching" : " without tail matching",
+                           kmodes[var] ? "uniform-K" : "R^2", nst, err, chg);
+            /* the variant whose repair stays within VF_CHANGE_OK if any
+               does, then the smaller error */
+            int ok = chg <= VF_CHANGE_OK;
+            if (!have || (ok && !best_ok) || (ok == best_ok && err < best_err)) {
+                best_ok = ok;
+                best_var = var;
                 best_err = err;
                 have = 1;
                 memcpy(best, f->pair, sizeof(f->pair));
             }
+        }
+        if (best_ok || !have || nvar == 1 || nlow == (size_t)-1 || (int)nlow + 1 > p->order_max)
+            break;
+        pv.order_min = (int)nlow + 1;
+        gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}: every variant's repair moves a pair by "
+                       "more than %g of its max|K|: refitted from order %d", names, VF_CHANGE_OK,
+                       pv.order_min);
         }
         if (st == GW_OK && !have) {
             st = GW_ESING;
@@ -1478,7 +1533,7 @@ static gw_status vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
         }
         if (st != GW_OK)
             break;
-        if (nvar == 2)
+        if (nvar >= 2)
             for (size_t e = 0; e < in->ne; ++e) {
                 f->pair[pis[e]] = best[pis[e]];
                 int i = 0, j = 0;
@@ -1588,7 +1643,8 @@ gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added
         !isfinite(od.off_rel) ||
         (od.method != GW_RADFIT_PER_PAIR && od.method != GW_RADFIT_VECFIT) ||
         !(od.vf_kappa >= 0.0) || !isfinite(od.vf_kappa) ||
-        !(od.vf_room > 0.0 && od.vf_room <= 1.0))
+        !(od.vf_room > 0.0 && od.vf_room <= 1.0) || od.vf_kmode < 0 || od.vf_kmode > 2 ||
+        od.vf_iter_max < 0 || od.vf_iter_max > 200 || od.vf_escalate < 0 || od.vf_escalate > 10)
         return GW_EINVAL;
     if (n < GW_HYDRO_MIN_POINTS)
         return GW_ESIZE;

@@ -25,6 +25,14 @@ typedef struct gwi_mimo_opts {
                                  misfit (gwi_vf_in.kappa); default VF_KAPPA */
     unsigned vf_tail;         /* VECFIT: gwi_vf_in.tail; default VF_TAIL */
     double vf_room;           /* VECFIT groups aim R^2 >= 1 - vf_room (1 - r2_min); default 0.3 */
+    int vf_kmode;             /* VECFIT: gwi_vf_in.kmode; 2 (default): both, per group the
+                                 one with the smaller error after its repair */
+    int vf_start_lin;         /* VECFIT: gwi_vf_in.start_lin */
+    int vf_iter_max;          /* VECFIT: gwi_vf_in.iter_max */
+    int vf_best_iter;         /* VECFIT: gwi_vf_in.best_iter; default 0 */
+    int vf_escalate;          /* VECFIT: refits from higher orders (at most this many) while
+                                 every variant's repair moves a pair by more than 1 % of its
+                                 max|K|; default 0 */
 } gwi_mimo_opts;
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o);
@@ -119,6 +127,10 @@ typedef struct gwi_vf_in {
                          (1 - R2_B) + (1 - R2_A) + kappa mean|dK|^2 / scale^2 */
     int known; /* 1: A_inf known (fit K); 0: estimated with the residues */
     unsigned tail; /* 1: match B w^2 at the top of the band; 2: B / w^2 at the bottom */
+    int kmode;     /* 1: rows weighted uniformly in K / max|K| of the element (kappa ignored) */
+    int start_lin; /* 1: starting pole pairs spread linearly over the band (else log) */
+    int iter_max;  /* pole relocations per order (0: VF_ITER_MAX) */
+    int best_iter; /* 1: keep the pole set of the best iteration, not the last */
 } gwi_vf_in;
 
 typedef struct gwi_vf_out {
@@ -129,6 +141,8 @@ typedef struct gwi_vf_out {
     double r2a[21], r2b[21];
     double r2_min;                             /* min over elements of R2_A, R2_B */
     double rcond_min;                          /* smallest rcond of the residue LS */
+    double err_max;                            /* max over elements and points of
+                                                  |K - K_data| / scale (before any repair) */
     int iterations;                            /* pole relocations at the chosen order */
     int accepted;                              /* r2_min >= the target */
 } gwi_vf_out;

@@ -69,11 +69,13 @@ static void vf_theta_to_res(size_t n, const double complex *pole, const double *
 
 /* starting poles: pairs -b/10 +- j b, b log-spaced over the band; a real pole
    at the geometric mean of the band when n is odd */
-static void vf_start(size_t n, double wlo, double whi, double complex *pole)
+static void vf_start(size_t n, double wlo, double whi, int lin, double complex *pole)
 {
     size_t np = n / 2, m = 0;
     for (size_t k = 0; k < np; ++k) {
         double b = np > 1 ? wlo * pow(whi / wlo, (double)k / (double)(np - 1)) : sqrt(wlo * whi);
+        if (lin)
+            b = wlo + (whi - wlo) * ((double)k + 0.5) / (double)np;
         pole[m++] = -0.1 * b + I * b;
         pole[m++] = -0.1 * b - I * b;
     }
@@ -119,6 +121,12 @@ static gw_status vf_eig_poles(size_t n, double *Z, double complex *pole)
 static inline void vf_weights(const gwi_vf_in *in, size_t e, double w, double *wr, double *wi)
 {
     double u = in->scale[e] > 0.0 ? in->kappa / (in->npts[e] * in->scale[e] * in->scale[e]) : 0.0;
+    if (in->kmode) {
+        /* uniform in K relative to the pair's max |K| (the error measure);
+           times the Lawson weight of the point when present */
+        *wr = *wi = sqrt(u > 0.0 ? u : 1.0 / (in->npts[e] * in->scale[e] * in->scale[e]));
+        return;
+    }
     *wr = sqrt(1.0 / in->sst_b[e] + u);
     *wi = sqrt(1.0 / (w * w * in->sst_a[e]) + u);
 }
@@ -403,10 +411,30 @@ static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const doub
     if (info != 0)
         return GW_ESING;
     *rcond = rc;
+    double Cs[3 * (GW_MAX_RAD_ORDER + 1)], ds[3];
+    memcpy(Cs, C, sizeof(double) * ncon * ncol);
+    memcpy(ds, dv, sizeof(double) * ncon);
     info = LAPACKE_dgglse(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncol, (lapack_int)ncon, M,
                           (lapack_int)rows, C, (lapack_int)ncon, r, dv, y);
     if (info != 0)
         return GW_ESING;
+    /* one refinement of the equality rows (minimum-norm correction): with
+       poorly scaled weights dgglse meets them only to ~1e-9 relative */
+    {
+        double Cw[3 * (GW_MAX_RAD_ORDER + 1)], bz[GW_MAX_RAD_ORDER + 1] = {0};
+        memcpy(Cw, Cs, sizeof(double) * ncon * ncol);
+        for (size_t k2 = 0; k2 < ncon; ++k2) {
+            double v = ds[k2];
+            for (size_t c = 0; c < ncol; ++c)
+                v -= Cs[k2 + c * ncon] * y[c];
+            bz[k2] = v;
+        }
+        if (LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)ncon, (lapack_int)ncol, 1, Cw,
+                          (lapack_int)ncon, bz, (lapack_int)ncol) == 0)
+            for (size_t c = 0; c < ncol; ++c)
+                if (isfinite(bz[c]))
+                    y[c] += bz[c];
+    }
     double th[GW_MAX_RAD_ORDER + 1];
     for (size_t c = 0; c < ncol; ++c) {
         th[c] = y[c] * cs[c];
@@ -449,37 +477,12 @@ static void vf_r2(const gwi_vf_in *in, size_t e, size_t n, const double complex 
     *r2b = sb > 0.0 ? 1.0 - eb / sb : NAN;
 }
 
-/* fit of one order n from the starting poles; result into o */
-static gw_status vf_order(const gwi_vf_in *in, size_t n, double wlo, double whi, gwi_vf_out *o,
-                          double *work, size_t lwork)
+/* residues, A_inf and R^2 of every element for the poles into o */
+static gw_status vf_eval_poles(const gwi_vf_in *in, size_t n, const double complex *pole,
+                               gwi_vf_out *o, double *work, size_t lwork)
 {
-    double complex pole[GW_MAX_RAD_ORDER], prev[GW_MAX_RAD_ORDER];
-    vf_start(n, wlo, whi, pole);
     gw_status st = GW_OK;
-    int it = 0;
-    for (it = 0; it < VF_ITER_MAX && st == GW_OK; ++it) {
-        memcpy(prev, pole, sizeof(double complex) * n);
-        st = vf_relocate(in, n, pole, work, lwork);
-        if (st != GW_OK)
-            break;
-        /* convergence: every pole moved less than the tolerance (pole sets
-           in the same order: real first, then pairs, as eig returns them) */
-        double dmax = 0.0;
-        for (size_t k = 0; k < n; ++k) {
-            double best = INFINITY;
-            for (size_t l = 0; l < n; ++l)
-                best = fmin(best, cabs(pole[k] - prev[l]) / cabs(pole[k]));
-            dmax = fmax(dmax, best);
-        }
-        if (dmax < VF_ITER_TOL) {
-            it++;
-            break;
-        }
-    }
-    if (st != GW_OK)
-        return st;
     o->n = n;
-    o->iterations = it;
     memcpy(o->pole, pole, sizeof(double complex) * n);
     o->rcond_min = INFINITY;
     o->r2_min = INFINITY;
@@ -493,7 +496,81 @@ static gw_status vf_order(const gwi_vf_in *in, size_t n, double wlo, double whi,
         double r2 = fmin(o->r2a[e], o->r2b[e]);
         o->r2_min = fmin(o->r2_min, isnan(r2) ? -INFINITY : r2);
     }
+    o->err_max = 0.0;
+    for (size_t e = 0; e < in->ne && st == GW_OK; ++e)
+        for (size_t q = 0; q < in->nw; ++q) {
+            if (!in->keep[e][q])
+                continue;
+            double w = in->omega[q];
+            double complex k = 0.0;
+            for (size_t c = 0; c < n; ++c)
+                k += o->res[e][c] / (I * w - pole[c]);
+            double complex kd = in->B[e][q] + I * w * (in->A[e][q] - o->ainf[e]);
+            o->err_max = fmax(o->err_max, cabs(k - kd) / in->scale[e]);
+        }
     return st;
+}
+
+/* better pole set of an order: R^2 weighting by the minimum R^2, uniform-K
+   weighting by the largest |K - K_data| / max|K| (the measure it fits) */
+static int vf_better(const gwi_vf_in *in, const gwi_vf_out *a, const gwi_vf_out *b)
+{
+    return in->kmode ? a->err_max < b->err_max : a->r2_min > b->r2_min;
+}
+
+/* Fit of one order n from the starting poles; result into o: the poles of
+   the last relocation (converged, or after the iteration limit), or with
+   in->best_iter those of the iteration with the best fit (vf_better): on
+   noisy data the relocation does not settle (the poles wander between
+   nearby sets from one iteration to the next). */
+static gw_status vf_order(const gwi_vf_in *in, size_t n, double wlo, double whi, gwi_vf_out *o,
+                          gwi_vf_out *tmp, double *work, size_t lwork)
+{
+    double complex pole[GW_MAX_RAD_ORDER], prev[GW_MAX_RAD_ORDER];
+    vf_start(n, wlo, whi, in->start_lin, pole);
+    gw_status st = GW_OK;
+    int it = 0, have = 0;
+    int itmax = in->iter_max > 0 ? in->iter_max : VF_ITER_MAX;
+    for (it = 0; it < itmax; ++it) {
+        memcpy(prev, pole, sizeof(double complex) * n);
+        st = vf_relocate(in, n, pole, work, lwork);
+        if (st != GW_OK)
+            break;
+        gw_status se = GW_OK;
+        if (in->best_iter || it + 1 == itmax)
+            se = vf_eval_poles(in, n, pole, tmp, work, lwork);
+        if ((in->best_iter || it + 1 == itmax) && se == GW_OK && (!have || vf_better(in, tmp, o))) {
+            *o = *tmp;
+            o->iterations = it + 1;
+            have = 1;
+        }
+        /* convergence: every pole moved less than the tolerance (pole sets
+           in the same order: real first, then pairs, as eig returns them) */
+        double dmax = 0.0;
+        for (size_t k = 0; k < n; ++k) {
+            double best = INFINITY;
+            for (size_t l = 0; l < n; ++l)
+                best = fmin(best, cabs(pole[k] - prev[l]) / cabs(pole[k]));
+            dmax = fmax(dmax, best);
+        }
+        if (dmax < VF_ITER_TOL) {
+            if (!in->best_iter && vf_eval_poles(in, n, pole, o, work, lwork) == GW_OK) {
+                o->iterations = it + 1;
+                have = 1;
+            }
+            break;
+        }
+    }
+    if (!have && !in->best_iter && st != GW_OK && it > 0) {
+        /* the last relocation failed: the poles of the one before */
+        if (vf_eval_poles(in, n, prev, o, work, lwork) == GW_OK) {
+            o->iterations = it;
+            have = 1;
+        }
+    }
+    if (have)
+        return GW_OK;
+    return st != GW_OK ? st : GW_ESING;
 }
 
 gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_target,
@@ -528,15 +605,17 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
                    2 * (2 * in->nw) * (nmax + 1) + 2 * in->nw + 64;
     double *work = malloc(sizeof(double) * lwork);
     gwi_vf_out *cur = malloc(sizeof(*cur));
-    if (!work || !cur) {
+    gwi_vf_out *tmp = malloc(sizeof(*tmp));
+    if (!work || !cur || !tmp) {
         free(work);
         free(cur);
+        free(tmp);
         return GW_ENOMEM;
     }
     gw_status st = GW_OK;
     int have = 0;
     for (size_t n = nmin; n <= nmax; ++n) {
-        st = vf_order(in, n, wlo, whi, cur, work, lwork);
+        st = vf_order(in, n, wlo, whi, cur, tmp, work, lwork);
         if (st == GW_ESING || st == GW_ESIZE) {
             gwi_radfit_log(p, st, "mimo vecfit: order %zu failed (%s)", n, gw_strerror(st));
             st = GW_OK;
@@ -558,6 +637,7 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
     }
     free(work);
     free(cur);
+    free(tmp);
     if (st != GW_OK)
         return st;
     if (!have)
