@@ -537,6 +537,66 @@ static void test_tail(void **state)
     free(d);
 }
 
+/* the other weightings and pole-set choices recover the same model
+   noise-free: uniform-K rows alone (vf_kmode 1), R^2 rows alone (0), the
+   best-iteration pole set, poles started linearly over the band; each
+   to 1e-6 of the true poles and residues like test_recover; bad option
+   values are refused */
+static void test_recover_modes(void **state)
+{
+    (void)state;
+    truth t;
+    truth_init(&t, 1.0);
+    data *d = malloc(sizeof(*d));
+    assert_non_null(d);
+    make_data(&t, d);
+    gw_radfit_params p;
+    params(&p, 0.999);
+    double complex tp[4];
+    true_poles(&t, tp);
+    for (int mode = 0; mode < 4; ++mode) {
+        gwi_mimo_opts o = vf_opts();
+        o.vf_kmode = mode == 0 ? 1 : mode == 1 ? 0 : 2;
+        o.vf_best_iter = mode == 2;
+        o.vf_start_lin = mode == 3;
+        gw_radfit_mimo *f = NULL;
+        assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_OK);
+        for (int a = 0; a < 3; ++a)
+            for (int b = a; b < 3; ++b) {
+                const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dofs[a], dofs[b])];
+                assert_int_equal(pp->n, 4);
+                double rmax = 0.0;
+                for (int m = 0; m < 4; ++m)
+                    rmax = fmax(rmax, cabs(true_res(&t, a, b, tp[m])));
+                for (int m = 0; m < 4; ++m) {
+                    int best = 0;
+                    for (int k = 1; k < 4; ++k)
+                        if (cabs(pp->pole[k] - tp[m]) < cabs(pp->pole[best] - tp[m]))
+                            best = k;
+                    assert_true(cabs(pp->pole[best] - tp[m]) <= 1e-6 * cabs(tp[m]));
+                    assert_true(cabs(pp->res[best] - true_res(&t, a, b, tp[m])) <= 1e-6 * rmax);
+                }
+            }
+        gw_radfit_mimo_quality q = {.struct_size = sizeof q};
+        assert_int_equal(gw_radfit_mimo_get_quality(f, &q), GW_OK);
+        assert_int_equal(q.states, 12);
+        assert_true(q.error_max_diagonal < 1e-6);
+        gw_radfit_mimo_free(f);
+    }
+    gwi_mimo_opts o = vf_opts();
+    gw_radfit_mimo *f = NULL;
+    o.vf_kmode = 3;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_EINVAL);
+    o = vf_opts();
+    o.vf_iter_max = -1;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_EINVAL);
+    o = vf_opts();
+    o.vf_escalate = 11;
+    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_EINVAL);
+    assert_null(f);
+    free(d);
+}
+
 static void test_bad_method(void **state)
 {
     (void)state;
@@ -569,6 +629,7 @@ int main(void)
         cmocka_unit_test(test_noise),
         cmocka_unit_test(test_repair_bound),
         cmocka_unit_test(test_tail),
+        cmocka_unit_test(test_recover_modes),
         cmocka_unit_test(test_bad_method),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

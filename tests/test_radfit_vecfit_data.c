@@ -115,7 +115,27 @@ static double lam_min6(const double *re, const double *im, unsigned mask, double
     return ev[0];
 }
 
-static void run(const char *rel, size_t max_states, int compare_error, double max_change)
+/* worst coupling error and repair change over the pairs of f */
+static void coupling_worst(const gw_radfit_mimo *f, double *err, double *chg)
+{
+    *err = 0.0;
+    *chg = 0.0;
+    for (int i = 1; i <= 6; ++i)
+        for (int j = i; j <= 6; ++j) {
+            gw_radfit_mimo_pair_report r = {.struct_size = sizeof r};
+            if (gw_radfit_mimo_get_pair_report(f, i, j, &r) != GW_OK)
+                continue;
+            if (i != j)
+                *err = fmax(*err, r.error);
+            *chg = fmax(*chg, r.repair_change);
+        }
+}
+
+/* compare_coupling: also the worst coupling error and the largest repair
+   change no larger than the per-pair fit's (issue 24: "same or better
+   error per pair") */
+static void run(const char *rel, size_t max_states, int compare_error, double max_change,
+                int compare_coupling)
 {
     GW_REQUIRE_DATA();
     body_data d;
@@ -150,6 +170,14 @@ static void run(const char *rel, size_t max_states, int compare_error, double ma
         assert_true(qv.error_max_diagonal <= qp.error_max_diagonal);
     if (max_change > 0.0)
         assert_true(qv.repair_change_max <= max_change);
+    if (compare_coupling) {
+        double ev, cv, ep, cp;
+        coupling_worst(fv, &ev, &cv);
+        coupling_worst(fp, &ep, &cp);
+        print_message("%s: worst coupling error vecfit %.4f, per-pair %.4f\n", rel, ev, ep);
+        assert_true(ev <= ep);
+        assert_true(cv <= cp);
+    }
     for (int i = 1; i <= 6; ++i)
         for (int j = i; j <= 6; ++j) {
             gw_radfit_quality q = {.struct_size = sizeof q};
@@ -174,19 +202,22 @@ static void run(const char *rel, size_t max_states, int compare_error, double ma
 static void test_ellipsoid(void **state)
 {
     (void)state;
-    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 31, 1, 0.01); /* issue 24: repair <= 1 % */
+    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 31, 1, 0.01, 0); /* issue 24: repair <= 1 % */
 }
 
 static void test_fpso(void **state)
 {
     (void)state;
-    run("hydro/raw/wamit_numeric_fpso/fpso.1", 72, 1, 0.0);
+    /* issue 24: <= 60 states at the same or better error per pair; measured
+       54 states, diagonal 20.9 % (per-pair 22.7 %), coupling 16.0 % (20.7 %),
+       repair 7.6 % (20.0 %); bound 0.085 on the repair: measured + 0.9 points */
+    run("hydro/raw/wamit_numeric_fpso/fpso.1", 60, 1, 0.085, 1);
 }
 
 static void test_cylinder(void **state)
 {
     (void)state;
-    run("hydro/raw/wamit_out_cylinder/cyl.out", 20, 0, 0.0);
+    run("hydro/raw/wamit_out_cylinder/cyl.out", 20, 0, 0.0, 0);
 }
 
 int main(void)
