@@ -7,7 +7,7 @@
  * diagonal and of a coupling pair against the data (max_w |K - K_data| /
  * max |K_data| of the pair), the largest change of the passivity repair
  * (same measure), the smallest R^2 before/after the repair, the MIMO margin
- * and the seconds per fit (median of 5 repeats on one core; the files are
+ * and the CPU seconds per fit (process CPU time, median of 5 repeats; the files are
  * loaded pair by pair with gw_hydro_load into n x 36 arrays, not timed).
  * Targets (issue 24): fit < 0.5 s per body; ellipsoid <= 24 states, diagonal
  * error <= 2 %, repair change <= 1 %; FPSO <= 60 states.
@@ -35,7 +35,7 @@
 static double now_s(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts); /* CPU time: the VM is shared */
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
