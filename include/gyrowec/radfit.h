@@ -323,13 +323,16 @@ GW_API gw_status gw_radfit_identify_body(const gw_bem *b, size_t body, unsigned 
 /**
  * @brief gw_radfit_identify_body with a choice of method (v0.3).
  *
- * GW_RADFIT_PER_PAIR is the v0.2 fit described above. GW_RADFIT_VECFIT
- * (the default, also of gw_radfit_identify_body) groups the active DOFs by
+ * GW_RADFIT_PER_PAIR is the v0.2 fit described above and the default (of
+ * gw_radfit_body_params_init and gw_radfit_identify_body). GW_RADFIT_VECFIT groups the active DOFs by
  * their kept couplings (connected components; the negligible-pair rules
  * and band are those above) and fits each group with ONE set of poles:
  * vector fitting with relaxation of every pair i <= j of the group at once
  * (one residue vector per upper-triangle pair: K_ij = K_ji by construction),
  * rows weighted so that the misfit is (1 - R^2_A) + (1 - R^2_B) per pair,
+ * and again with rows weighted uniformly in K / max|K| per pair (the
+ * error measure of gw_radfit_mimo_pair_report), keeping per group the
+ * fit with the smaller error after its own passivity repair,
  * aiming at R^2 >= 1 - 0.3 (1 - r2_min) so that the repair has room,
  * unstable poles reflected, residues refitted for fixed poles by
  * equality-constrained least squares with K_ij(0) = 0, A_inf known or
