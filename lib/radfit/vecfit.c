@@ -13,7 +13,11 @@
  * B + jw A = K_e(jw) + jw A_inf,e with A_inf,e an extra real unknown when it
  * is estimated. Rows are weighted so that the squared misfit is, to first
  * order, (1 - R^2_B) + (1 - R^2_A) of the element: real rows by 1/sqrt(SST_B),
- * imaginary rows by 1/(w sqrt(SST_A)) (Im K / w = A - A_inf). After the
+ * imaginary rows by 1/(w sqrt(SST_A)) (Im K / w = A - A_inf); or, with
+ * in->kmode, uniformly in K / max|K| of the element (the measure the error
+ * against the data is reported in: the R^2 weights spend the fit on A at
+ * low frequency, where |K| does not see it, and miss A at the top, where
+ * an error in A costs w times as much in K). After the
  * poles are identified (unstable ones reflected into the left half plane),
  * the residues of each element are refitted for fixed poles by
  * equality-constrained least squares (LAPACK dgglse, columns equilibrated,
