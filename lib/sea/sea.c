@@ -12,9 +12,9 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "common/error_private.h"
 #include <gyrowec/sea.h>
 
-#define GWI_PI 3.14159265358979323846
 #define GWI_TP_MIN 1e-300 /* smallest peak period [s] (sea.h) */
 
 /* ---- random numbers: splitmix64 (Steele, Lea, Flood 2014) ----------------- */
@@ -71,11 +71,9 @@ static gw_status sea_validate(const gw_sea_params *p)
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
 static gw_status gwi_sea_params_in(gw_sea_params *dst, const gw_sea_params *src)
 {
-    gw_status st;
     if (!dst || !src) return GW_EINVAL;
     (void)gw_sea_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sea_params));
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sea_params)));
     return sea_validate(dst);
 }
 
@@ -170,7 +168,7 @@ static double normalisation(const gw_sea_params *p)
 
 static double spectrum_value(const gw_sea_params *p, double alpha, double omega)
 {
-    double wp = 2.0 * GWI_PI / p->tp;
+    double wp = 2.0 * GWI_M_PI / p->tp;
     double x;
     if (omega <= 0.0) return 0.0;
     x = wp / omega;
@@ -185,7 +183,7 @@ gw_status gw_sea_spectrum(const gw_sea_params *p, double omega, double *s)
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (!isfinite(omega)) return GW_ENONFINITE;
     if (omega < 0.0) return GW_EINVAL;
     v = spectrum_value(p, normalisation(p), omega);
@@ -202,9 +200,9 @@ gw_status gw_sea_moment(const gw_sea_params *p, int k, double *m)
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (k < -4 || k > 3) return GW_EINVAL;
-    wp = 2.0 * GWI_PI / p->tp;
+    wp = 2.0 * GWI_M_PI / p->tp;
     v = normalisation(p) * p->hs * p->hs * pow(wp, (double)k) * shape_integral(p, k);
     if (!isfinite(v)) return GW_ENONFINITE;
     *m = v;
@@ -219,12 +217,12 @@ gw_status gw_sea_energy_period(const gw_sea_params *p, double *te)
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (!(p->hs > 0.0)) return GW_EINVAL;
     /* the ratio does not depend on Hs or alpha: use the shape integrals */
     m0 = shape_integral(p, 0);
-    mm1 = shape_integral(p, -1) / (2.0 * GWI_PI / p->tp);
-    v = 2.0 * GWI_PI * mm1 / m0;
+    mm1 = shape_integral(p, -1) / (2.0 * GWI_M_PI / p->tp);
+    v = 2.0 * GWI_M_PI * mm1 / m0;
     if (!isfinite(v)) return GW_ENONFINITE;
     *te = v;
     return GW_OK;
@@ -238,11 +236,10 @@ gw_status gw_sea_energy_flux(const gw_sea_params *p, double rho, double g, doubl
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     if (!isfinite(rho) || !isfinite(g)) return GW_ENONFINITE;
     if (!(rho > 0.0) || !(g > 0.0)) return GW_EINVAL;
-    st = gw_sea_moment(p, -1, &mm1);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_sea_moment(p, -1, &mm1));
     v = 0.5 * rho * g * g * mm1;
     if (!isfinite(v)) return GW_ENONFINITE;
     *flux = v;
@@ -252,7 +249,7 @@ gw_status gw_sea_energy_flux(const gw_sea_params *p, double rho, double g, doubl
 static void resolve_band(const gw_sea_params *p, double *lo, double *hi)
 {
     if (p->omega_min == 0.0 && p->omega_max == 0.0) {
-        double wp = 2.0 * GWI_PI / p->tp;
+        double wp = 2.0 * GWI_M_PI / p->tp;
         *lo = 0.5 * wp;
         *hi = 4.0 * wp;
     } else {
@@ -269,7 +266,7 @@ gw_status gw_sea_band(const gw_sea_params *p, double *omega_min, double *omega_m
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     resolve_band(p, &lo, &hi);
     *omega_min = lo;
     *omega_max = hi;
@@ -287,8 +284,8 @@ typedef struct rao_cursor {
 
 static double wrap_pi(double a)
 {
-    while (a > GWI_PI) a -= 2.0 * GWI_PI;
-    while (a <= -GWI_PI) a += 2.0 * GWI_PI;
+    while (a > GWI_M_PI) a -= 2.0 * GWI_M_PI;
+    while (a <= -GWI_M_PI) a += 2.0 * GWI_M_PI;
     return a;
 }
 
@@ -345,7 +342,7 @@ gw_status gw_sea_wave(const gw_sea_params *p, const gw_hydro *rao, gw_wave_compo
     gw_sea_params p_in;
     st = gwi_sea_params_in(&p_in, p);
     p = &p_in;
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     n = p->components;
     if (cap < n) return GW_ENOMEM;
     resolve_band(p, &lo, &hi);
@@ -370,7 +367,7 @@ gw_status gw_sea_wave(const gw_sea_params *p, const gw_hydro *rao, gw_wave_compo
         if (rao) rao_start(&cur, rao);
         for (i = 0; i < n; ++i) {
             double u = uniform01(&state);
-            double theta = 2.0 * GWI_PI * uniform01(&state);
+            double theta = 2.0 * GWI_M_PI * uniform01(&state);
             double w = lo + ((double)i + u) * dw;
             double a, mag = 1.0, ph = 0.0;
             if (w > hi) w = hi; /* rounding guard */
