@@ -38,6 +38,7 @@
 
 #define VF_TAIL 7u             /* GW_RADFIT_VECFIT: asymptote matching, both ends, chosen per group (gwi_mimo_opts.vf_tail) */
 #define VF_KAPPA 0.0           /* GW_RADFIT_VECFIT: weight of the uniform-K misfit */
+#define VF_KMODE 2             /* GW_RADFIT_VECFIT: both weightings per group, the better after repair (gwi_mimo_opts.vf_kmode) */
 #define VF_R2_ROOM 0.3         /* GW_RADFIT_VECFIT groups aim R^2 >= 1 - VF_R2_ROOM (1 - r2_min) */
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o)
@@ -48,6 +49,11 @@ void gwi_mimo_opts_init(gwi_mimo_opts *o)
     o->vf_kappa = VF_KAPPA;
     o->vf_tail = VF_TAIL;
     o->vf_room = VF_R2_ROOM;
+    o->vf_kmode = VF_KMODE;
+    o->vf_start_lin = 0;
+    o->vf_iter_max = 0;
+    o->vf_best_iter = 0;
+    o->vf_escalate = 0;
 }
 
 
@@ -269,7 +275,8 @@ static gw_status mimo_band(mimo_job *J, unsigned dof_mask)
         !isfinite(od->off_rel) ||
         (od->method != GW_RADFIT_PER_PAIR && od->method != GW_RADFIT_VECFIT) ||
         !(od->vf_kappa >= 0.0) || !isfinite(od->vf_kappa) ||
-        !(od->vf_room > 0.0 && od->vf_room <= 1.0))
+        !(od->vf_room > 0.0 && od->vf_room <= 1.0) || od->vf_kmode < 0 || od->vf_kmode > 2 ||
+        od->vf_iter_max < 0 || od->vf_iter_max > 200 || od->vf_escalate < 0 || od->vf_escalate > 10)
         return GW_EINVAL;
     if (n < GW_HYDRO_MIN_POINTS)
         return GW_ESIZE;

@@ -13,6 +13,8 @@
 #include <string.h>
 #include <lapacke.h>
 
+#define VF_CHANGE_OK 0.01 /* a variant whose repair moves no pair by more than this (of its max|K|) is preferred (issue 24) */
+
 /* ------------------------------------------------------------------------ */
 /* GW_RADFIT_VECFIT: one pole set per coupled group of DOFs (the connected
    components of the kept couplings), fitted by vecfit.c                     */
@@ -71,7 +73,7 @@ static double best_ainf(const gwi_mimo_pair *best, size_t pi, double dflt)
 static gw_status vf_group_trial(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                                 const double *omega, const double *sym,
                                 const unsigned char *keepbuf, const size_t *pis, size_t ne,
-                                double *err)
+                                double *err, double *chg)
 {
     int states[21];
     unsigned fm = f->fitmask;
@@ -105,9 +107,11 @@ static gw_status vf_group_trial(gw_radfit_mimo *f, const gw_radfit_params *p, si
         pq.log = NULL; /* the trial rounds are not the result */
         st = gwi_mimo_repair(f, &pq, n, omega, keepbuf, &c);
     }
-    double e = 0.0;
+    double e = 0.0, ch = 0.0;
     for (size_t k = 0; k < ne && (st == GW_OK || st == GW_ENOCONV); ++k) {
         const gwi_mimo_pair *pp = &f->pair[pis[k]];
+        gwi_mimo_pair p0 = *pp;
+        memcpy(p0.res, pp->res0, sizeof(p0.res));
         const double *As = sym + pis[k] * 2 * n, *Bs = As + n;
         const unsigned char *kp = keepbuf + pis[k] * n;
         for (size_t q = 0; q < n; ++q)
@@ -115,9 +119,11 @@ static gw_status vf_group_trial(gw_radfit_mimo *f, const gw_radfit_params *p, si
                 double complex kv = gwi_mimo_pair_eval(pp, I * omega[q]);
                 double complex kd = Bs[q] + I * omega[q] * (As[q] - pp->ainf_fit);
                 e = fmax(e, cabs(kv - kd) / pp->scale);
+                ch = fmax(ch, cabs(kv - gwi_mimo_pair_eval(&p0, I * omega[q])) / pp->scale);
             }
     }
     *err = st == GW_OK ? e : INFINITY;
+    *chg = st == GW_OK ? ch : INFINITY;
     if (st == GW_ENOCONV)
         st = GW_OK;
     for (size_t pi = 0; pi < 21; ++pi) {
@@ -251,54 +257,96 @@ static void vf_tails(const gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
 }
 
 /* the group's fit: variants without the asymptote matching and (vf_tail & 4:
-   choose) with it where the data's tails allow; each is checked and repaired
-   on its own (the model is block diagonal over the groups, so the groups'
-   passivity is independent) and the variant with the smaller largest error
-   against the data after its repair is kept */
+   choose) with it where the data's tails allow, each (vf_kmode 2) with the
+   R^2 and the uniform-K row weights; each is checked and repaired on its
+   own (the model is block diagonal over the groups, so the groups'
+   passivity is independent) and the variant whose repair moves no pair by
+   more than VF_CHANGE_OK of its max|K| (if any does), then the one with the
+   smaller largest error against the data after its repair, is kept. With
+   od->vf_escalate, while no variant's repair stays within VF_CHANGE_OK, the
+   best variant is fitted again from the next order up (a closer fit
+   leaves the repair less to do), at most vf_escalate times. */
 static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                              const double *omega, const double *sym, unsigned char *keepbuf,
                              gwi_vf_in *in, gwi_vf_out *vo, gwi_mimo_pair *best,
-                             const size_t *pis, const char *names, double r2t, unsigned vf_tail)
+                             const size_t *pis, const char *names, double r2t,
+                             const gwi_mimo_opts *od)
 {
     gw_status st = GW_OK;
-    unsigned tails[2] = {in->tail, 0u};
+    unsigned tails[4] = {in->tail, 0u, 0u, 0u};
+    int kmodes[4] = {od->vf_kmode, od->vf_kmode, od->vf_kmode, od->vf_kmode};
     int nvar = 1;
-    if ((vf_tail & 4u) && in->tail) {
+    if ((od->vf_tail & 4u) && in->tail) {
         tails[0] = 0u;
         tails[1] = in->tail;
         nvar = 2;
     }
+    if (od->vf_kmode == 2) {
+        for (int v = 0; v < nvar; ++v) {
+            tails[nvar + v] = tails[v];
+            kmodes[v] = 0;
+            kmodes[nvar + v] = 1;
+        }
+        nvar *= 2;
+    }
     double best_err = INFINITY;
-    int have = 0;
-    for (int var = 0; var < nvar && st == GW_OK; ++var) {
-        in->tail = tails[var];
-        gw_status sv = gwi_vf_fit(in, p, r2t, vo);
-        if (sv == GW_ENOMEM || sv == GW_EINVAL) {
-            st = sv;
+    int have = 0, best_ok = 0, best_var = 0;
+    gw_radfit_params pv = *p;
+    for (int esc = 0; esc <= od->vf_escalate && st == GW_OK; ++esc) {
+        size_t nlow = (size_t)-1;
+        for (int var = 0; var < nvar && st == GW_OK; ++var) {
+            if (esc > 0 && var != best_var)
+                continue; /* escalation: the best variant only */
+            in->tail = tails[var];
+            in->kmode = kmodes[var];
+            gw_status sv = gwi_vf_fit(in, &pv, r2t, vo);
+            if (sv == GW_ENOMEM || sv == GW_EINVAL) {
+                st = sv;
+                break;
+            }
+            if (sv != GW_OK) {
+                gwi_radfit_log(p, sv, "mimo vecfit: group {%s}%s could not be fitted (%s)", names,
+                               tails[var] ? " with tail matching" : "", gw_strerror(sv));
+                continue;
+            }
+            vf_fill(f, p, in, vo, pis, n, omega, f->ngroups);
+            nlow = vo->n < nlow ? vo->n : nlow;
+            if (nvar == 1) {
+                have = 1;
+                break;
+            }
+            double err = INFINITY, chg = INFINITY;
+            sv = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, in->ne, &err, &chg);
+            if (sv == GW_ENOMEM) {
+                st = sv;
+                break;
+            }
+            size_t nst = 0; /* states of the variant: DOFs of the group x order */
+            for (size_t e = 0; e < in->ne; ++e) {
+                int i = 0, j = 0;
+                gwi_mimo_pair_dofs(pis[e], &i, &j);
+                nst += i == j ? vo->n : 0;
+            }
+            gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting: %zu states, largest "
+                           "error after its repair %.4g, repair change %.4g",
+                           names, tails[var] ? " with tail matching" : " without tail matching",
+                           kmodes[var] ? "uniform-K" : "R^2", nst, err, chg);
+            int ok = chg <= VF_CHANGE_OK;
+            if (!have || (ok && !best_ok) || (ok == best_ok && err < best_err)) {
+                best_ok = ok;
+                best_var = var;
+                best_err = err;
+                have = 1;
+                memcpy(best, f->pair, sizeof(f->pair));
+            }
+        }
+        if (best_ok || !have || nvar == 1 || nlow == (size_t)-1 || (int)nlow + 1 > p->order_max)
             break;
-        }
-        if (sv != GW_OK) {
-            gwi_radfit_log(p, sv, "mimo vecfit: group {%s}%s could not be fitted (%s)", names,
-                           tails[var] ? " with tail matching" : "", gw_strerror(sv));
-            continue;
-        }
-        vf_fill(f, p, in, vo, pis, n, omega, f->ngroups);
-        if (nvar == 1) {
-            have = 1;
-            break;
-        }
-        double err = INFINITY;
-        sv = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, in->ne, &err);
-        if (sv == GW_ENOMEM) {
-            st = sv;
-            break;
-        }
-        gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s: largest error after its repair %.4g",
-                       names, tails[var] ? " with tail matching" : " without tail matching", err);
-        if (!have || err < best_err) {
-            best_err = err;
-            have = 1;
-            memcpy(best, f->pair, sizeof(f->pair));
+        if (esc < od->vf_escalate) {
+            pv.order_min = (int)nlow + 1;
+            gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}: every variant's repair moves a pair "
+                           "by more than %g of its max|K|: refitted from order %d", names,
+                           VF_CHANGE_OK, pv.order_min);
         }
     }
     if (st == GW_OK && !have) {
@@ -306,7 +354,7 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
         gwi_radfit_log(p, st, "mimo vecfit: group {%s} could not be fitted", names);
     }
     GWI_TRY(st);
-    if (nvar == 2)
+    if (nvar >= 2)
         for (size_t e = 0; e < in->ne; ++e) {
             f->pair[pis[e]] = best[pis[e]];
             int i = 0, j = 0;
@@ -355,6 +403,10 @@ gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_
         in->omega = omega;
         in->known = known;
         in->kappa = od->vf_kappa;
+        in->kmode = od->vf_kmode;
+        in->start_lin = od->vf_start_lin;
+        in->iter_max = od->vf_iter_max;
+        in->best_iter = od->vf_best_iter;
         in->tail = 0;
         size_t pis[21];
         char names[64] = "";
@@ -382,7 +434,7 @@ gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_
             }
         vf_tails(f, p, n, omega, sym, keepbuf, par, act, k, root, od->vf_tail, names, in);
         gwi_radfit_log(p, GW_OK, "mimo vecfit: group of DOFs {%s}: %zu pairs, one pole set", names, in->ne);
-        st = vf_variants(f, p, n, omega, sym, keepbuf, in, vo, best, pis, names, r2t, od->vf_tail);
+        st = vf_variants(f, p, n, omega, sym, keepbuf, in, vo, best, pis, names, r2t, od);
         if (st != GW_OK)
             break;
         f->ngroups++;
