@@ -312,6 +312,11 @@ static void separate_bodies(void **state)
         assert_true(gw_test_log_contains(&lg, "solved separately"));
         assert_true(gw_test_log_contains(&lg, "without coupling blocks"));
         assert_true(gw_test_log_contains(&lg, "'spar'"));
+        const char *bn = NULL;
+        gw_assert_ok(gw_bem_get_body_name(b, 0, &bn));
+        assert_string_equal(bn, "float");
+        gw_assert_ok(gw_bem_get_body_name(b, 1, &bn));
+        assert_string_equal(bn, "spar");
         if (v == 2) {
             double depth, C[36];
             gw_assert_ok(gw_bem_get_fluid(b, NULL, NULL, &depth));

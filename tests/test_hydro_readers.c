@@ -269,6 +269,11 @@ static void ellipsoid_capytaine(void **state)
     double depth;
     gw_assert_ok(gw_bem_get_fluid(b, NULL, NULL, &depth));
     assert_true(isinf(depth) && depth > 0);
+    /* the writer and version the file states (shared/data/hydro/README.md: Capytaine 2.3.1) */
+    const char *writer = NULL, *version = NULL;
+    gw_assert_ok(gw_bem_get_writer(b, &writer, &version));
+    assert_string_equal(writer, "Capytaine");
+    assert_string_equal(version, "2.3.1");
     gw_bem_free(b);
 }
 

@@ -321,6 +321,22 @@ static int is_name_list(int nc, const char *var, size_t n)
     return l0 == n && ((t == NC_CHAR && nd == 2) || (t == NC_STRING && nd == 1));
 }
 
+/* Provenance for gw_bem_get_writer/_get_body_name: Capytaine writes its
+   version as the global attribute capytaine_version (when it does); the
+   writer is Capytaine by the dataset's layout. */
+static void capy_provenance(capy *c)
+{
+    nc_type t;
+    size_t len = 0;
+    char v[64];
+    gwi_acc_text(c->a->writer, sizeof c->a->writer, "Capytaine");
+    if (nc_inq_att(c->nc, NC_GLOBAL, "capytaine_version", &t, &len) == NC_NOERR && t == NC_CHAR &&
+        len > 0 && len < sizeof v && nc_get_att_text(c->nc, NC_GLOBAL, "capytaine_version", v) == NC_NOERR) {
+        v[len] = '\0';
+        gwi_acc_text(c->a->version, sizeof c->a->version, v);
+    }
+}
+
 /* Say that the bodies were solved separately (with their names when the file has them). */
 static void note_separate(capy *c)
 {
@@ -330,6 +346,7 @@ static void note_separate(capy *c)
     if (nm && is_name_list(c->nc, "body_name", c->nsep) &&
         str_list(c->r, c->nc, "body_name", c->nsep, nm, "body names") == GW_OK) {
         size_t cap = sizeof msg - 2; /* room for ")" */
+        for (size_t b = 0; b < c->nsep; ++b) (void)gwi_acc_body_name(c->a, b, nm[b]);
         for (size_t b = 0; b < c->nsep && used < cap; ++b) {
             int w = snprintf(msg + used, cap - used, "%s'%s'", b ? ", " : " (", nm[b]);
             if (w < 0 || (size_t)w >= cap - used) {
@@ -640,6 +657,7 @@ gw_status gwi_read_capytaine(gwi_reader *r, const char *buf, size_t len, gwi_acc
     if (st != GW_OK) goto done;
     GWI_CHECK(st, capy_shapes(&c));
     a->nbodies = c.nb;
+    capy_provenance(&c);
     double rho = NAN, g = NAN;
     if (scalar(c.nc, "rho", &rho) && scalar(c.nc, "g", &g)) {
         gwi_acc_fluid(a, rho, g);
