@@ -25,4 +25,18 @@ if(GW_BUILD_FLOAT AND TARGET gyrowec_f_static)
   target_compile_definitions(bench_long_run_f PRIVATE _POSIX_C_SOURCE=200809L)
   target_compile_options(bench_long_run_f PRIVATE ${GW_WARNINGS})
   target_link_libraries(bench_long_run_f PRIVATE gyrowec_f_static m)
+  # 30 simulated days in float against the double build (issue 25): label
+  # "long", outside the default run (the test and asan presets exclude it);
+  # .ci/run runs it explicitly (ctest -L long, ~1-2 min).
+  if(GW_BUILD_TESTS)
+    set(_lr "${CMAKE_CURRENT_BINARY_DIR}/long_run")
+    add_test(NAME long_run_double COMMAND bench_long_run --days 30 --out "${_lr}/double.txt")
+    add_test(NAME long_run_float COMMAND bench_long_run_f --days 30 --compare "${_lr}/double.txt"
+             --max-residual 1e-5 --motion-tol 1e-4)
+    add_test(NAME long_run_dir COMMAND ${CMAKE_COMMAND} -E make_directory "${_lr}")
+    set_tests_properties(long_run_dir PROPERTIES LABELS long FIXTURES_SETUP long_run_dir)
+    set_tests_properties(long_run_double PROPERTIES LABELS long TIMEOUT 900
+                         FIXTURES_REQUIRED long_run_dir FIXTURES_SETUP long_run_ref)
+    set_tests_properties(long_run_float PROPERTIES LABELS long TIMEOUT 900 FIXTURES_REQUIRED long_run_ref)
+  endif()
 endif()

@@ -9,7 +9,14 @@
  * from the energy counters over the whole run. Comparing the two builds'
  * rows shows how long a float simulator runs before anything degrades
  * (docs/embedding.md).
- * Usage: bench_long_run [--days D] (default 30; 0 < D <= 400).
+ * Usage: bench_long_run [--days D] [--out FILE] [--compare FILE]
+ *        [--max-residual R] [--motion-tol M]
+ * --out writes the last checkpoint's residual, pitch amplitude and mean power
+ * to FILE; --compare reads such a file (the double build's) and fails (exit
+ * 1) unless |residual| <= R (default 1e-5) and the amplitude and the mean
+ * power are within M (relative, default 1e-4) of the file's: the ctest
+ * long_run_float (label long) runs the double build with --out, then the
+ * float build with --compare.
  */
 #include <gyrowec/gyrowec.h>
 
@@ -34,18 +41,35 @@ static double residual(const gw_sim_energy *e, const gw_sim_energy *e0)
 
 int main(int argc, char **argv)
 {
-    double days = 30;
+    double days = 30, max_res = 1e-5, motion_tol = 1e-4;
+    const char *out_path = NULL, *cmp_path = NULL;
     for (int i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            printf("usage: %s [--days D]\n"
+            printf("usage: %s [--days D] [--out FILE] [--compare FILE] [--max-residual R] [--motion-tol M]\n"
                    "The paper's case for D days of simulated time at dt 0.01 s (default 30; 0 < D <= 400);\n"
                    "prints the energy-balance residual, the pitch amplitude [deg] over the last 20 s and the\n"
-                   "mean PTO power [W] from the energy counters at 200 s, 2.4 h, 1, 3, 10, 30, 100, 400 days.\n"
-                   "Built as bench_long_run (double) and bench_long_run_f (float runtime). Writes no files.\n",
+                   "mean PTO power [W] from the energy counters at 200 s, 2.4 h, 1, 3, 10, 30, 100, 400 days\n"
+                   "(checkpoints up to D days).\n"
+                   "  --out FILE       write the last checkpoint's residual, amplitude [deg], mean power [W]\n"
+                   "                   to FILE (give a path in a build or output folder); default: no file\n"
+                   "  --compare FILE   compare the last checkpoint with FILE (another build's --out): exit 1\n"
+                   "                   unless |residual| <= R and amplitude and mean power are within M\n"
+                   "  --max-residual R energy-balance residual bound [-] (default 1e-5)\n"
+                   "  --motion-tol M   relative bound on the amplitude and mean power differences [-]\n"
+                   "                   (default 1e-4)\n"
+                   "Built as bench_long_run (double) and bench_long_run_f (float runtime).\n",
                    argv[0]);
             return 0;
         } else if (!strcmp(argv[i], "--days") && i + 1 < argc) {
             days = atof(argv[++i]);
+        } else if (!strcmp(argv[i], "--out") && i + 1 < argc) {
+            out_path = argv[++i];
+        } else if (!strcmp(argv[i], "--compare") && i + 1 < argc) {
+            cmp_path = argv[++i];
+        } else if (!strcmp(argv[i], "--max-residual") && i + 1 < argc) {
+            max_res = atof(argv[++i]);
+        } else if (!strcmp(argv[i], "--motion-tol") && i + 1 < argc) {
+            motion_tol = atof(argv[++i]);
         } else {
             fprintf(stderr, "bench_long_run: unknown option %s (see --help)\n", argv[i]);
             return 2;
@@ -80,6 +104,7 @@ int main(int argc, char **argv)
     printf("gyrowec %s, %s build, dt %g s\n", gw_version_string(), sizeof(gw_real) == 4 ? "float" : "double", dt);
     printf("%14s %14s %16s %14s\n", "t [s]", "residual", "pitch amp [deg]", "mean P [W]");
     unsigned long long step = 0;
+    double last_res = 0, last_amp = 0, last_p = 0;
     for (size_t c = 0; c < sizeof checkpoints / sizeof checkpoints[0] && checkpoints[c] <= days * 86400 + 1; ++c) {
         const unsigned long long end = (unsigned long long)(checkpoints[c] / dt + 0.5);
         const unsigned long long win = (unsigned long long)(20.0 / dt + 0.5);
@@ -98,9 +123,35 @@ int main(int argc, char **argv)
             }
         }
         gw_sim_get_energy(sim, &e);
-        printf("%14.0f %14.3e %16.6f %14.3f\n", checkpoints[c], residual(&e, &e0), amp * 180 / 3.14159265358979323846,
-               (double)e.pto_energy / checkpoints[c]);
+        last_res = residual(&e, &e0);
+        last_amp = amp * 180 / 3.14159265358979323846;
+        last_p = (double)e.pto_energy / checkpoints[c];
+        printf("%14.0f %14.3e %16.6f %14.3f\n", checkpoints[c], last_res, last_amp, last_p);
         fflush(stdout);
+    }
+    if (out_path) {
+        FILE *f = fopen(out_path, "w");
+        if (!f || fprintf(f, "%.9e %.9e %.9e\n", last_res, last_amp, last_p) < 0 || fclose(f) != 0) {
+            fprintf(stderr, "bench_long_run: cannot write %s\n", out_path);
+            return 1;
+        }
+    }
+    if (cmp_path) {
+        double r0, a0, p0;
+        FILE *f = fopen(cmp_path, "r");
+        if (!f || fscanf(f, "%lf %lf %lf", &r0, &a0, &p0) != 3) {
+            fprintf(stderr, "bench_long_run: cannot read %s\n", cmp_path);
+            if (f) fclose(f);
+            return 1;
+        }
+        fclose(f);
+        const double da = fabs(last_amp - a0) / fabs(a0), dp = fabs(last_p - p0) / fabs(p0);
+        printf("against %s: residual %.3e (bound %.1e), amplitude %.3e, mean power %.3e relative (bound %.1e)\n",
+               cmp_path, last_res, max_res, da, dp, motion_tol);
+        if (!(fabs(last_res) <= max_res) || !(da <= motion_tol) || !(dp <= motion_tol)) {
+            fprintf(stderr, "bench_long_run: FAILED against %s\n", cmp_path);
+            return 1;
+        }
     }
     return 0;
 }

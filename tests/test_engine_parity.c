@@ -472,14 +472,16 @@ static void test_two_units(void **st)
         gw_assert_ok(gw_body_sim_get_power(s, k, &pw[k]));
     }
     const double es = fabs(e.excitation_work);
-    CLOSE(pw[0].pto_energy + pw[1].pto_energy, pw[2].pto_energy, 1e-14, es);
-    CLOSE(pw[0].generator_energy + pw[1].generator_energy, pw[2].generator_energy, 1e-14, es);
-    CLOSE(pw[0].friction_loss + pw[1].friction_loss, pw[2].friction_loss, 1e-14, es);
-    CLOSE(pw[0].net_electrical_power + pw[1].net_electrical_power, pw[2].net_electrical_power, 1e-14,
+    /* sums of two rounded figures against the total: a few ulp (float: 1e-6,
+     * 1e-14 is below float's epsilon) */
+    CLOSE(pw[0].pto_energy + pw[1].pto_energy, pw[2].pto_energy, GW_TOL(1e-14, 1e-6), es);
+    CLOSE(pw[0].generator_energy + pw[1].generator_energy, pw[2].generator_energy, GW_TOL(1e-14, 1e-6), es);
+    CLOSE(pw[0].friction_loss + pw[1].friction_loss, pw[2].friction_loss, GW_TOL(1e-14, 1e-6), es);
+    CLOSE(pw[0].net_electrical_power + pw[1].net_electrical_power, pw[2].net_electrical_power, GW_TOL(1e-14, 1e-6),
           fabs(pw[2].generator_power) + fabs(pw[2].motor_electrical_power) + 1);
-    CLOSE(pw[2].pto_energy, e.pto_energy, 1e-15, es);
-    CLOSE(pw[2].friction_loss, e.friction_loss, 1e-15, es);
-    CLOSE(pw[2].motor_work, e.motor_work, 1e-15, es);
+    CLOSE(pw[2].pto_energy, e.pto_energy, GW_TOL(1e-15, 1e-6), es);
+    CLOSE(pw[2].friction_loss, e.friction_loss, GW_TOL(1e-15, 1e-6), es);
+    CLOSE(pw[2].motor_work, e.motor_work, GW_TOL(1e-15, 1e-6), es);
     assert_true(pw[0].friction_loss > 0 && pw[1].friction_loss > 0 && e.drag_loss > 0);
     /* efficiency < 1: less electrical energy than shaft energy on the generating side */
     assert_true(pw[2].generator_energy < pw[2].pto_energy);

@@ -114,6 +114,9 @@ struct gw_body_sim {
     gwi_wcomp *wave;
     gw_real *wac, *was;     /* nwave x na: amplitude cos(phase), amplitude sin(phase) */
     gw_real *y, *y0, *w, *yt, *yk, *yo, *ys; /* w: the nw energy integrals */
+#if GWI_LONG_RUN
+    gw_real wlo[GWI_NW_MAX]; /* the compensations of w (engine.h gwi_acc_add) */
+#endif
 };
 
 #define GWI_UP(x) (((x) + (size_t)(GW_BODY_ALIGN - 1)) & ~(size_t)(GW_BODY_ALIGN - 1))
@@ -889,7 +892,15 @@ static void force_sub(const gw_body_sim *s, gw_real t, gw_real hs, size_t j0, si
         if (j0 == 0) {
             c = w->cn, sn = w->sn;
         } else {
+#if GWI_LONG_RUN
+            /* the exact phase of the step (engine.h), plus the part within it */
+            const gw_real th = gwi_wave_phase(w->omega, s->dt, GW_R(0.0), s->step_count) +
+                               w->omega * ((gw_real)j0 * hs);
+            (void)t0;
+            c = gw_cos(th), sn = gw_sin(th);
+#else
             c = gw_cos(w->omega * t0), sn = gw_sin(w->omega * t0);
+#endif
         }
         for (q = 0; q < nq; ++q) {
             for (i = 0; i < na; ++i) fq[6 * q + i] += ac[i] * c - as[i] * sn;
@@ -900,12 +911,16 @@ static void force_sub(const gw_body_sim *s, gw_real t, gw_real hs, size_t j0, si
 
 static void wave_sync(gw_body_sim *s)
 {
-    const gw_real t = (gw_real)s->step_count * s->dt;
     size_t k;
     for (k = 0; k < s->nwave; ++k) {
         gwi_wcomp *w = &s->wave[k];
-        w->cn = gw_cos(w->omega * t);
-        w->sn = gw_sin(w->omega * t);
+#if GWI_LONG_RUN
+        const gw_real th = gwi_wave_phase(w->omega, s->dt, GW_R(0.0), s->step_count);
+#else
+        const gw_real th = w->omega * ((gw_real)s->step_count * s->dt);
+#endif
+        w->cn = gw_cos(th);
+        w->sn = gw_sin(th);
     }
 }
 
@@ -1241,7 +1256,13 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
         out[i] = y[i] + h6 * k[i];
         yt[i] = y[i] + hh * k[i];
     }
+#if GWI_LONG_RUN
+    /* wout gets the increments (the caller adds them, compensated) */
+    (void)w;
+    for (i = 0; i < nw; ++i) wout[i] = h6 * kw[i];
+#else
     for (i = 0; i < nw; ++i) wout[i] = w[i] + h6 * kw[i];
+#endif
     near |= near_stop(s, yt, h);
     trig_near(s, y, yt, t0, t);
     rhs(s, yt, f1, t, k, kw, NULL, &sat[1]);
@@ -1309,8 +1330,11 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
         gw_real f0[6], f1[6], f2[6], fq[6 * (2 * GWI_SUB_CHUNK + 1)];
         gw_real *yn = s->yo, wa[GWI_NW_MAX], wb[GWI_NW_MAX], *wn = wa;
         size_t mdamp, nsub, m, nrk = 1;
-        int why;
+        int why, sub = 0;
         gwi_step_kind ev;
+#if GWI_LONG_RUN
+        gw_real lo[GWI_NW_MAX];
+#endif
         for (k = 0; k < s->nu; ++k) {
             /* a law source sets the unit's law once per step from the state at its start */
             gwi_unit *un = &s->unit[k];
@@ -1357,6 +1381,9 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             gw_real *cur = s->ys, *nxt = s->yo, *wc = wa, *wx = wb;
             memcpy(cur, s->y, ny * sizeof(gw_real));
             memcpy(wc, s->w, s->nw * sizeof(gw_real));
+#if GWI_LONG_RUN
+            memcpy(lo, s->wlo, sizeof lo);
+#endif
             for (j = 0; j < m; ++j) {
                 const size_t q = 2 * (j % GWI_SUB_CHUNK);
                 gw_real *tmp;
@@ -1365,19 +1392,34 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
                 tmp = cur;
                 cur = nxt;
                 nxt = tmp;
+#if GWI_LONG_RUN
+                for (i = 0; i < s->nw; ++i) gwi_acc_add(&wc[i], &lo[i], wx[i]);
+#else
                 tmp = wc;
                 wc = wx;
                 wx = tmp;
+#endif
             }
             yn = cur;
             wn = wc;
+            sub = 1;
         }
         if (gwi_nonfinite(yn, ny) || gwi_nonfinite(wn, s->nw)) {
             s->stopped = 1;
             return GW_ENONFINITE;
         }
         memcpy(s->y, yn, ny * sizeof(gw_real));
+#if GWI_LONG_RUN
+        if (sub) {
+            memcpy(s->w, wn, s->nw * sizeof(gw_real));
+            memcpy(s->wlo, lo, sizeof lo);
+        } else {
+            for (i = 0; i < s->nw; ++i) gwi_acc_add(&s->w[i], &s->wlo[i], wn[i]);
+        }
+#else
+        (void)sub;
         memcpy(s->w, wn, s->nw * sizeof(gw_real));
+#endif
         s->step_count++;
         wave_advance(s);
         gwi_stats_step(&s->stats, m, why, why != GWI_WHY_NONE ? nrk + m : 1);
@@ -1477,6 +1519,9 @@ gw_status gw_body_sim_reset(gw_body_sim *s)
     if (lv != GW_OK) return lv;
     memset(s->y, 0, s->ny * sizeof(gw_real));
     memset(s->w, 0, s->nw * sizeof(gw_real));
+#if GWI_LONG_RUN
+    memset(s->wlo, 0, sizeof s->wlo);
+#endif
     memcpy(s->y, s->y0, s->nhead * sizeof(gw_real));
     s->step_count = 0;
     s->stopped = 0;

@@ -158,6 +158,9 @@ typedef struct gwi_body_dyn {
     gw_real fext[6];
     gw_real bq[6];
     gwi_stats stats;
+#if GWI_LONG_RUN
+    gw_real wlo[GWI_NW_MAX]; /* the energy integrals' compensations */
+#endif
 } gwi_body_dyn;
 
 static size_t body_payload_bytes(const gw_body_sim *s) { return sizeof(gwi_body_dyn) + body_blk_bytes(s); }
@@ -228,6 +231,9 @@ gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes)
     memcpy(d.fext, s->fext, sizeof d.fext);
     memcpy(d.bq, s->bq, sizeof d.bq);
     d.stats = s->stats;
+#if GWI_LONG_RUN
+    memcpy(d.wlo, s->wlo, sizeof d.wlo);
+#endif
     memcpy(b + GWI_STATE_HEADER, &d, sizeof d);
     memcpy(b + GWI_STATE_HEADER + sizeof d, s->unit, body_blk_bytes(s));
     gwi_state_header_put(b, GWI_BODY_STATE_MAGIC, GW_BODY_STATE_VERSION, need,
@@ -271,6 +277,9 @@ gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t byte
     memcpy(s->fext, d.fext, sizeof d.fext);
     memcpy(s->bq, d.bq, sizeof d.bq);
     s->stats = d.stats;
+#if GWI_LONG_RUN
+    memcpy(s->wlo, d.wlo, sizeof s->wlo);
+#endif
     memcpy(s->unit, blk, body_blk_bytes(s));
     for (u = 0; u < s->nu; ++u) { /* no law source here (checked above): none from the buffer */
         s->unit[u].law_fn = NULL;

@@ -17,6 +17,7 @@
 #ifndef GW_ENGINE_H
 #define GW_ENGINE_H
 
+#include <math.h>
 #include <stdint.h>
 
 #include "common/gw_internal.h"
@@ -218,6 +219,87 @@ GWI_INLINE void gwi_rotate(gw_real *c, gw_real *s, gw_real rc, gw_real rs)
     const gw_real c0 = *c, s0 = *s;
     *c = c0 * rc - s0 * rs;
     *s = s0 * rc + c0 * rs;
+}
+
+/* ---- long runs in float (docs/embedding.md "Long runs in float") ---------- */
+
+/* The float build keeps its energy integrals as compensated (Kahan) sums and
+ * forms the wave phase of step k from k exactly (below); the double build
+ * keeps its historical plain sums and omega (k dt) + phase, bit for bit.
+ * Define GWI_LONG_RUN to 0 or 1 to override. */
+#ifndef GWI_LONG_RUN
+#  ifdef GW_USE_FLOAT
+#    define GWI_LONG_RUN 1
+#  else
+#    define GWI_LONG_RUN 0
+#  endif
+#endif
+
+/* *sum += x, with the rounding error of the sum carried in *comp (Kahan's
+ * compensated summation: the error of a sum of N increments stays at a few
+ * ulp of the sum instead of growing as N ulp; an increment smaller than
+ * the sum's ulp is not lost). Plain *sum += x when GWI_LONG_RUN is 0. */
+GWI_INLINE void gwi_acc_add(gw_real *sum, gw_real *comp, gw_real x)
+{
+#if GWI_LONG_RUN
+    const gw_real y = x - *comp;
+    const gw_real t = *sum + y;
+    *comp = (t - *sum) - y;
+    *sum = t;
+#else
+    (void)comp;
+    *sum += x;
+#endif
+}
+
+#if GWI_LONG_RUN
+/* x / (2 pi) as a 64-bit two's-complement binary fraction of a turn
+ * (2^64 = one turn), exact to 2^-62 of a turn for |x| < 2^24: x = m 2^e with
+ * a 24-bit integer m times a 128-bit 2^128 / (2 pi), integer arithmetic. */
+static inline uint64_t gwi_turns(float x)
+{
+    static const uint32_t k[4] = {0x7d4d3770u, 0x7f09d5f4u, 0x9391054au, 0x28be60dbu};
+    uint32_t p[6] = {0, 0, 0, 0, 0, 0}, m;
+    uint64_t c = 0, r;
+    int ex = 0, sh, q, b, i;
+    const float f = frexpf(x, &ex);
+    const int neg = f < 0.0f;
+    m = (uint32_t)ldexpf(neg ? -f : f, 24); /* |x| = m 2^(ex - 24), m < 2^24 */
+    if (m == 0) return 0;
+    for (i = 0; i < 4; ++i) {
+        c += (uint64_t)m * k[i];
+        p[i] = (uint32_t)c;
+        c >>= 32;
+    }
+    p[4] = (uint32_t)c;
+    /* x 2^64 / (2 pi) = m K 2^(ex - 24 - 64): bits sh .. sh + 63 of m K */
+    sh = 88 - ex;
+    if (sh >= 160) return 0;
+    if (sh < 0) return 0; /* |x| >= 2^88: no phase information left */
+    q = sh / 32;
+    b = sh % 32;
+    r = (uint64_t)p[q] | ((uint64_t)(q + 1 < 6 ? p[q + 1] : 0) << 32);
+    r >>= b;
+    if (b && q + 2 < 6) r |= (uint64_t)p[q + 2] << (64 - b);
+    return neg ? (uint64_t)0 - r : r;
+}
+#endif
+
+/* The wave phase omega k dt + phase of step k, in [-pi, pi) + phase in the
+ * float build: omega dt = hi + lo exactly (fmaf), each turned into a 64-bit
+ * fraction of a turn, times k modulo one turn in integer arithmetic, so the
+ * phase of step 2^32 is as good as that of step 1 (2e-7 rad); no drift, no
+ * state. The double build: omega (k dt) + phase (its historical form). */
+static inline gw_real gwi_wave_phase(gw_real omega, gw_real dt, gw_real phase, uint64_t k)
+{
+#if GWI_LONG_RUN
+    const float hi = omega * dt, lo = fmaf(omega, dt, -hi);
+    const uint64_t t = k * (gwi_turns(hi) + gwi_turns(lo));
+    /* the top 32 bits as a signed fraction of a turn: [-1/2, 1/2) */
+    return (float)(int32_t)(uint32_t)(t >> 32) * (6.28318530717958647692f / 4294967296.0f) + phase;
+#else
+    return omega * ((gw_real)k * dt) + phase;
+#endif
 }
 
 /* ---- PTO law sources (the controller glue) --------------------------------- */

@@ -74,7 +74,7 @@ struct gw_sim {
     int model, spin_mode;
     int modal;
     size_t nrad, npairs, ny, nwave;
-    size_t step_count;
+    uint64_t step_count; /* 64-bit: no wrap on a 32-bit target (497 days at dt 0.01) */
     gw_real dt;
     /* hull */
     gw_real m0, inv_m0, g, bv;
@@ -98,6 +98,9 @@ struct gw_sim {
     gw_real ra[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
     gw_real rb[GW_MAX_RAD_ORDER], rc[GW_MAX_RAD_ORDER];
     gw_real y[GWI_NY_MAX], y0[GWI_NY_MAX];
+    /* compensations of the energy integrals y[Y_EN ..] (engine.h
+     * gwi_acc_add; 0 in the double build) */
+    gw_real wlo[GWI_NW > 0 ? GWI_NW : 1];
     gwi_stats stats;
     gwi_wave_comp *wave;
 };
@@ -318,7 +321,14 @@ static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_
         if (j0 == 0) {
             c = w->cn, sn = w->sn;
         } else {
+#if GWI_LONG_RUN
+            /* the exact phase of the step, plus the part within it */
+            const gw_real th = gwi_wave_phase(w->omega, s->dt, w->phase, s->step_count) +
+                               w->omega * ((gw_real)j0 * hs);
+            (void)t0;
+#else
             const gw_real th = w->omega * t0 + w->phase;
+#endif
             c = gw_cos(th), sn = gw_sin(th);
         }
         for (q = 0; q < nq; ++q) {
@@ -331,11 +341,10 @@ static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_
 /* Wave phasors at step s->step_count (exact). */
 static void wave_sync(gw_sim *s)
 {
-    const gw_real t = (gw_real)s->step_count * s->dt;
     size_t i;
     for (i = 0; i < s->nwave; ++i) {
         gwi_wave_comp *w = &s->wave[i];
-        gw_real th = w->omega * t + w->phase;
+        gw_real th = gwi_wave_phase(w->omega, s->dt, w->phase, s->step_count);
         w->cn = gw_cos(th);
         w->sn = gw_sin(th);
     }
@@ -623,7 +632,8 @@ GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw
 }
 
 /* One classical RK4 step of size h from y into out, with the excitation
- * tau0, tau1, tau2 at t, t + h/2 and t + h. Returns GWI_STEP_NEAR_STOP,
+ * tau0, tau1, tau2 at t, t + h/2 and t + h; out[Y_EN .. Y_X) gets the
+ * increments of the energy integrals (y's are not read). Returns GWI_STEP_NEAR_STOP,
  * GWI_STEP_SAT_SWITCH or GWI_STEP_SMOOTH. */
 static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, gw_real tau0,
                gw_real tau1, gw_real tau2, gw_real *restrict out)
@@ -636,10 +646,11 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
     const int trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
     gw_real s0 = GW_R(0.0), c0 = GW_R(1.0), sn = GW_R(0.0), cs = GW_R(1.0);
     size_t i;
-    /* the mechanical head (fixed size) and the radiation/energy tail */
+    /* the mechanical head (fixed size) and the radiation tail: the stages
+     * do not read the energy integrals, so they are not formed */
 #define GWI_AXPY(dst, a, k)                                        \
     do {                                                           \
-        for (i = 0; i < Y_X; ++i) dst[i] = y[i] + (a) * (k)[i];   \
+        for (i = 0; i < Y_EN; ++i) dst[i] = y[i] + (a) * (k)[i];  \
         for (i = Y_X; i < ny; ++i) dst[i] = y[i] + (a) * (k)[i];  \
     } while (0)
     if (trig) {
@@ -660,7 +671,9 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau2, sn, cs, k4, NULL, &sat[3]);
 #undef GWI_AXPY
-    for (i = 0; i < Y_X; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    for (i = 0; i < Y_EN; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    /* the energy integrals: out holds their increments (the caller adds them) */
+    for (i = Y_EN; i < Y_X; ++i) out[i] = h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     near |= near_stop(s, out, h);
     if (near) return GWI_STEP_NEAR_STOP;
@@ -683,6 +696,7 @@ static size_t damping_substeps(const gw_sim *s, const gw_real *y, gw_real h)
 gw_status gw_sim_step(gw_sim *s, size_t nsteps)
 {
     gw_real yn[GWI_NY_MAX];
+    gw_real lo[GWI_NW > 0 ? GWI_NW : 1];
     size_t ny, i, st;
     gw_real h;
     gw_status live = gwi_sim_live(s);
@@ -691,7 +705,8 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
     ny = s->ny;
     h = s->dt;
     for (st = 0; st < nsteps; ++st) {
-        gw_real t = (gw_real)s->step_count * h;
+        const gw_real t = (gw_real)s->step_count * h;
+        int sub = 0;
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
         gw_real bad = GW_R(0.0);
         size_t mdamp, m, nrk = 1;
@@ -730,13 +745,19 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             gw_real tq[2 * GWI_SUB_CHUNK + 1];
             size_t j;
             memcpy(yn, s->y, ny * sizeof(gw_real));
+            memcpy(lo, s->wlo, sizeof lo);
             for (j = 0; j < m; ++j) {
                 const size_t q = 2 * (j % GWI_SUB_CHUNK);
                 gw_real ys[GWI_NY_MAX];
                 if (q == 0) moments_sub(s, t, hs, j, m - j < GWI_SUB_CHUNK ? m - j : GWI_SUB_CHUNK, tq);
                 (void)rk4(s, yn, hs, tq[q], tq[q + 1], tq[q + 2], ys);
+                for (i = Y_EN; i < Y_X; ++i) {
+                    gwi_acc_add(&yn[i], &lo[i - Y_EN], ys[i]);
+                    ys[i] = yn[i];
+                }
                 memcpy(yn, ys, ny * sizeof(gw_real));
             }
+            sub = 1;
         }
         {
             /* NaN iff some yn[i] is not finite (independent partial sums) */
@@ -752,7 +773,16 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             s->stopped = 1; /* keep the last finite state */
             return GW_ENONFINITE;
         }
-        memcpy(s->y, yn, ny * sizeof(gw_real));
+        if (sub) {
+            /* yn holds the integrals themselves, lo their compensations */
+            memcpy(s->y, yn, ny * sizeof(gw_real));
+            memcpy(s->wlo, lo, sizeof lo);
+        } else {
+            /* yn holds the integrals' increments */
+            memcpy(s->y, yn, Y_EN * sizeof(gw_real));
+            for (i = Y_EN; i < Y_X; ++i) gwi_acc_add(&s->y[i], &s->wlo[i - Y_EN], yn[i]);
+            memcpy(s->y + Y_X, yn + Y_X, (ny - Y_X) * sizeof(gw_real));
+        }
         s->step_count++;
         wave_advance(s);
         gwi_stats_step(&s->stats, m, why, why != GWI_WHY_NONE ? nrk + m : 1);
@@ -889,6 +919,7 @@ gw_status gw_sim_reset(gw_sim *s)
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
     memcpy(s->y, s->y0, sizeof s->y);
+    memset(s->wlo, 0, sizeof s->wlo);
     s->step_count = 0;
     s->stopped = 0;
     memset(&s->stats, 0, sizeof s->stats);
