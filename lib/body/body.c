@@ -92,7 +92,7 @@ struct gw_body_sim {
     unsigned mask;
     size_t na, nu, nfree, nrad, npairs, nwave, ny, nhead, nw;
     size_t ox, ov, oe, orr, oz;
-    size_t step_count;
+    uint64_t step_count; /* 64-bit: no wrap on a 32-bit target */
     unsigned char act[6];   /* active DOF indices */
     int rot[6];             /* act[i] - 3 for rotational active DOFs, -1 otherwise */
     gw_real dt;

@@ -153,7 +153,7 @@ static size_t body_blk_bytes(const gw_body_sim *s)
  * constant, covered by the fingerprint); the payload is this record
  * followed by the block's persistent arrays. */
 typedef struct gwi_body_dyn {
-    size_t step_count;
+    uint64_t step_count;
     int stopped;
     gw_real fext[6];
     gw_real bq[6];
