@@ -1422,7 +1422,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 #endif
         s->step_count++;
         wave_advance(s);
-        gwi_stats_step(&s->stats, m, why, why != GWI_WHY_NONE ? nrk + m : 1);
+        if (why != GWI_WHY_NONE) gwi_stats_step(&s->stats, m, why, nrk + m);
     }
     return GW_OK;
 }
@@ -1746,7 +1746,7 @@ gw_status gw_body_sim_get_stats(const gw_body_sim *s, gw_step_stats *out)
 {
     gw_status st = live(s);
     if (st != GW_OK) return st;
-    return gwi_stats_out(&s->stats, out);
+    return gwi_stats_out(&s->stats, s->step_count, out);
 }
 
 gw_status gw_body_sim_set_quadratic_damping(gw_body_sim *s, const gw_real b_q[6])

@@ -61,18 +61,19 @@ void gwi_loss_set(gwi_loss *l, const gw_sim_loss_params *p)
     l->has_fric = p->bearing_viscous > GW_R(0.0) || p->bearing_coulomb > GW_R(0.0);
 }
 
-gw_status gwi_stats_out(const gwi_stats *st, gw_step_stats *out)
+gw_status gwi_stats_out(const gwi_stats *st, uint64_t nsteps, gw_step_stats *out)
 {
     gw_step_stats o;
+    const uint64_t plain = nsteps > st->steps ? nsteps - st->steps : 0;
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;
-    o.steps = st->steps;
-    o.substeps = st->substeps;
-    o.max_substeps_in_step = st->max_sub;
+    o.steps = plain + st->steps;
+    o.substeps = plain + st->substeps;
+    o.max_substeps_in_step = st->max_sub > 0 ? st->max_sub : (plain > 0 ? 1 : 0);
     o.resubstepped_damping = st->damping;
     o.resubstepped_stop = st->stop;
     o.resubstepped_saturation = st->saturation;
-    o.rk4_steps = st->rk4;
+    o.rk4_steps = plain + st->rk4;
     return gwi_struct_out(out, &o, sizeof o);
 }

@@ -119,6 +119,25 @@ GWI_INLINE size_t gwi_drag_substeps(gw_real bq, gw_real v, gw_real h, gw_real in
  * pair per gimbal and step instead of four. */
 GWI_INLINE void gwi_sincos_near(gw_real s0, gw_real c0, gw_real e, gw_real d, gw_real *sn, gw_real *cs)
 {
+#ifdef GW_USE_FLOAT
+    /* float: to d^7 / d^8 (truncation |d|^9 / 9! < 6e-11 and |d|^10 / 10! < 2e-12
+     * for |d| <= 0.3, far below float's 6e-8): four terms fewer */
+    if (gw_fabs(d) <= GW_R(0.3)) {
+        const gw_real d2 = d * d;
+        const gw_real sd =
+            d * (GW_R(1.0) + d2 * (GW_R(-1.0) / GW_R(6.0) +
+                                   d2 * (GW_R(1.0) / GW_R(120.0) + d2 * (GW_R(-1.0) / GW_R(5040.0)))));
+        const gw_real cd =
+            GW_R(1.0) +
+            d2 * (GW_R(-0.5) +
+                  d2 * (GW_R(1.0) / GW_R(24.0) + d2 * (GW_R(-1.0) / GW_R(720.0) + d2 * (GW_R(1.0) / GW_R(40320.0)))));
+        *sn = s0 * cd + c0 * sd;
+        *cs = c0 * cd - s0 * sd;
+        return;
+    }
+    *sn = gw_sin(e);
+    *cs = gw_cos(e);
+#else
     if (gw_fabs(d) <= GW_R(0.3)) {
         const gw_real d2 = d * d;
         const gw_real sd =
@@ -140,6 +159,7 @@ GWI_INLINE void gwi_sincos_near(gw_real s0, gw_real c0, gw_real e, gw_real d, gw
         *sn = gw_sin(e);
         *cs = gw_cos(e);
     }
+#endif
 }
 
 /* ---- end stop, losses --------------------------------------------------- */
@@ -323,12 +343,16 @@ typedef gw_status (*gwi_law_fn)(void *user, const gwi_law_sample *x, const gw_pt
 /* Why a step was substepped (the rule that set its substep count). */
 enum { GWI_WHY_NONE = 0, GWI_WHY_DAMPING, GWI_WHY_STOP, GWI_WHY_SATURATION };
 
+/* Only the substepped steps are recorded (a plain step costs nothing
+ * here): steps, substeps and rk4 count those steps, their substeps and
+ * their RK4 (sub)steps; gwi_stats_out adds the plain ones from the
+ * simulator's step count (each: one substep, one RK4 step). */
 typedef struct gwi_stats {
     uint64_t steps, substeps, max_sub, damping, stop, saturation, rk4;
 } gwi_stats;
 
-/* Count one accepted step of m (sub)steps, substepped for reason why, with
- * rk4 RK4 (sub)steps executed (a discarded trial step included). */
+/* Count one accepted substepped step (why != GWI_WHY_NONE) of m substeps,
+ * with rk4 RK4 (sub)steps executed (a discarded trial step included). */
 GWI_INLINE void gwi_stats_step(gwi_stats *st, size_t m, int why, size_t rk4)
 {
     st->steps++;
@@ -360,7 +384,8 @@ GWI_INLINE size_t gwi_step_substeps(gwi_step_kind ev, size_t nsub, size_t mdamp,
     return 1;
 }
 
-/* The public record of st (struct_size rules: only what fits is written). */
-gw_status gwi_stats_out(const gwi_stats *st, gw_step_stats *out);
+/* The public record of st after nsteps accepted steps since the last
+ * reset (struct_size rules: only what fits is written). */
+gw_status gwi_stats_out(const gwi_stats *st, uint64_t nsteps, gw_step_stats *out);
 
 #endif /* GW_ENGINE_H */

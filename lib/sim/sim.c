@@ -120,6 +120,27 @@ GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, 
     const size_t n = s->nrad;
     gw_real mu = GW_R(0.0);
     size_t k;
+    if (s->modal && n == 4 && (s->npairs == 1 || s->npairs == 2)) {
+        /* order 4 with one or two pairs (the paper's case: one pair, two
+         * real poles): unrolled, the same operations in the same order as
+         * the loops below (same bits) */
+        const gw_real *a = s->ra, *rb = s->rb, *rc = s->rc;
+        const gw_real x0 = x[0], x1 = x[1], x2 = x[2], x3 = x[3];
+        dx[0] = a[0] * x0 + a[1] * x1 + rb[0] * v;
+        dx[1] = a[2] * x0 + a[3] * x1 + rb[1] * v;
+        if (s->npairs == 2) {
+            dx[2] = a[4] * x2 + a[5] * x3 + rb[2] * v;
+            dx[3] = a[6] * x2 + a[7] * x3 + rb[3] * v;
+        } else {
+            dx[2] = a[4] * x2 + rb[2] * v;
+            dx[3] = a[5] * x3 + rb[3] * v;
+        }
+        mu += rc[0] * x0;
+        mu += rc[1] * x1;
+        mu += rc[2] * x2;
+        mu += rc[3] * x3;
+        return mu;
+    }
     if (s->modal) {
         const size_t np = s->npairs;
         for (k = 0; k < np; ++k) {
@@ -785,7 +806,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         }
         s->step_count++;
         wave_advance(s);
-        gwi_stats_step(&s->stats, m, why, why != GWI_WHY_NONE ? nrk + m : 1);
+        if (why != GWI_WHY_NONE) gwi_stats_step(&s->stats, m, why, nrk + m);
     }
     return GW_OK;
 }
@@ -982,7 +1003,7 @@ gw_status gw_sim_get_stats(const gw_sim *s, gw_step_stats *out)
 {
     gw_status st = gwi_sim_live(s);
     if (st != GW_OK) return st;
-    return gwi_stats_out(&s->stats, out);
+    return gwi_stats_out(&s->stats, s->step_count, out);
 }
 
 gw_status gw_sim_set_quadratic_damping(gw_sim *s, gw_real b_q)

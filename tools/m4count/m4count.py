@@ -122,6 +122,7 @@ class Counter:
         self.region = None
         self.samples = {r: [] for r in REGIONS}
         self.prof = {r: {} for r in REGIONS}
+        self.bprof = {}  # region 1: instructions per basic block (--blocks)
         self.last = None
         self.exit_code = None
         self.top = top
@@ -165,6 +166,8 @@ class Counter:
         self.acc[1] += cyc
         self.acc[2] += cyc + WS * lit
         self.fn[fn] = self.fn.get(fn, 0) + n
+        if self.region == 1:
+            self.bprof[addr] = self.bprof.get(addr, 0) + n
         self.last = (n, cyc, lit, br, end)
 
     def on_marker(self, uc, addr, size, _):
@@ -228,6 +231,8 @@ def main():
     ap.add_argument("--budgets", help="file of 'key value' lines: R.mean, R.max (instructions), stop_ratio")
     ap.add_argument("--top", type=int, default=6, help="functions listed per region (default 6)")
     ap.add_argument("--json", help="write the figures to this file")
+    ap.add_argument("--blocks", type=int, default=0,
+                    help="also list the N hottest basic blocks of region 1 with their source lines (default 0)")
     a = ap.parse_args()
     c = Counter(a.elf, a.top)
     c.run()
@@ -247,6 +252,19 @@ def main():
         tot = sum(c.prof[r].values())
         tops = sorted(c.prof[r].items(), key=lambda kv: -kv[1])[:a.top]
         print(f"  {REGIONS[r]}: " + ", ".join(f"{k} {100 * v / tot:.0f} %" for k, v in tops))
+    if a.blocks and c.bprof:
+        n1 = max(len(c.samples.get(1, [])), 1)
+        hot = sorted(c.bprof.items(), key=lambda kv: -kv[1])[:a.blocks]
+        lines = {}
+        try:
+            out = subprocess.run([tool("addr2line"), "-e", a.elf] + [hex(k) for k, _ in hot],
+                                 capture_output=True, text=True, check=True).stdout.splitlines()
+            lines = {k: os.path.basename(l.split()[0]) if l.split() else "" for (k, _), l in zip(hot, out)}
+        except (OSError, subprocess.CalledProcessError):
+            pass
+        print(f"  hottest blocks of {REGIONS[1]} (instructions per call):")
+        for k, v in hot:
+            print(f"    {k:#010x} {v / n1:7.1f}  {c.blocks[k][5]:24s} {lines.get(k, '')}")
     ratio = None
     if 1 in res and 2 in res:
         ratio = res[2]["max"] / res[1]["mean"]
