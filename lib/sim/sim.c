@@ -23,7 +23,12 @@
 
 /* Energy integrals, offset from Y_EN. The fixed head y[0 .. Y_X) has a
  * compile-time length, so the RK4 loops over it are unrolled. */
-enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_FRIC, W_GEN, W_MEL, W_DRAG, W_COUNT };
+enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_MOT, W_STOP, W_FRIC, W_DRAG, W_GEN, W_MEL, W_COUNT };
+/* Only the first s->nwa integrals are stepped (audit_span): the others are
+ * identically zero in the simulator's configuration (no stop, no friction,
+ * no drag), or, with lossless electrics, W_GEN and W_MEL equal W_PTO and
+ * W_MOT bit for bit (eta = 1: eta P+ + (P - P+) / eta = P) and are read
+ * from them. */
 /* W_FRIC: bearing friction loss (also inside W_LOSS); W_GEN: generator
  * electrical energy; W_MEL: spin-motor electrical energy; W_DRAG: the
  * quadratic drag's loss (a term of its own). Firmware built with
@@ -31,8 +36,10 @@ enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_FRIC, W_GEN, W_MEL, W_D
  * the mechanics and the radiation only. */
 #ifdef GW_NO_ENERGY_AUDIT
 #  define GWI_NW 0
+#  define GWI_NWA(s) ((void)(s), (size_t)0)
 #else
 #  define GWI_NW W_COUNT
+#  define GWI_NWA(s) ((s)->nwa) /* the integrals stepped (audit_span) */
 #endif
 
 /* State vector layout. */
@@ -101,6 +108,7 @@ struct gw_sim {
     /* compensations of the energy integrals y[Y_EN ..] (engine.h
      * gwi_acc_add; 0 in the double build) */
     gw_real wlo[GWI_NW > 0 ? GWI_NW : 1];
+    size_t nwa; /* energy integrals stepped (audit_span) */
     gwi_stats stats;
     gwi_wave_comp *wave;
 };
@@ -259,14 +267,20 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dw[W_PTO] = -T * ed;
     dw[W_RAD] = mu * v;
     dw[W_LOSS] = s->bv * v * v + diss + pfric;
-    dw[W_STOP] = diss;
     dw[W_MOT] = pmot;
-    dw[W_FRIC] = pfric;
-    /* electrical: eta P while generating, P / eta while supplying power */
-    gwi_electrical(&s->loss, -T * ed, pmot, &pel, &mel);
-    dw[W_GEN] = pel;
-    dw[W_MEL] = mel;
-    dw[W_DRAG] = pdrag;
+    /* the integrands of the integrals not stepped are not needed, except
+     * by the getters (aux given) */
+    if (aux || s->nwa > W_MOT + 1) {
+        dw[W_STOP] = diss;
+        dw[W_FRIC] = pfric;
+        dw[W_DRAG] = pdrag;
+        /* electrical: eta P while generating, P / eta while supplying power */
+        gwi_electrical(&s->loss, -T * ed, pmot, &pel, &mel);
+        dw[W_GEN] = pel;
+        dw[W_MEL] = mel;
+    } else {
+        (void)pel, (void)mel;
+    }
 #else /* the audit's terms are not needed */
     (void)pel, (void)mel, (void)pfric, (void)pdrag, (void)pmot, (void)diss;
 #endif
@@ -384,6 +398,39 @@ static void wave_advance(gw_sim *s)
         gwi_rotate(&w->cn, &w->sn, w->c1, w->s1);
     }
 }
+
+/* The energy integrals the configuration needs stepped (see W_COUNT);
+ * grow: never fewer than now (a running audit keeps what it has). When
+ * W_GEN and W_MEL start to be stepped they start from W_PTO and W_MOT,
+ * whose values they had. */
+static void audit_span(gw_sim *s, int grow)
+{
+#ifndef GW_NO_ENERGY_AUDIT
+    size_t n;
+    if (!(s->loss.eta_g == GW_R(1.0) && s->loss.eta_m == GW_R(1.0))) n = W_COUNT;
+    else if (s->bq > GW_R(0.0)) n = W_DRAG + 1;
+    else if (s->loss.has_fric) n = W_FRIC + 1;
+    else if (s->limit < (gw_real)INFINITY) n = W_STOP + 1;
+    else n = W_MOT + 1;
+    if (grow && n < s->nwa) n = s->nwa;
+    if (s->nwa <= W_GEN && n > W_GEN) {
+        s->y[Y_EN + W_GEN] = s->y[Y_EN + W_PTO];
+        s->wlo[W_GEN] = s->wlo[W_PTO];
+        s->y[Y_EN + W_MEL] = s->y[Y_EN + W_MOT];
+        s->wlo[W_MEL] = s->wlo[W_MOT];
+    }
+    s->nwa = n;
+#else
+    (void)grow;
+    s->nwa = 0;
+#endif
+}
+
+/* W_GEN and W_MEL as stepped or as their lossless equals. */
+#ifndef GW_NO_ENERGY_AUDIT
+static gw_real w_gen(const gw_sim *s) { return s->y[Y_EN + (s->nwa > W_GEN ? W_GEN : W_PTO)]; }
+static gw_real w_mel(const gw_sim *s) { return s->y[Y_EN + (s->nwa > W_MEL ? W_MEL : W_MOT)]; }
+#endif
 
 /* ------------------------------------------------------------------ */
 /* creation                                                              */
@@ -596,6 +643,7 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
         s->y0[Y_W] = GW_R(0.0); /* deviation from omega_held = spin_speed */
     }
     memcpy(s->y, s->y0, sizeof s->y);
+    audit_span(s, 0);
     wave_sync(s);
     s->magic = GWI_SIM_MAGIC;
     s->self = s;
@@ -662,7 +710,9 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
     gw_real k1[GWI_NY_MAX], k2[GWI_NY_MAX], k3[GWI_NY_MAX], k4[GWI_NY_MAX], yt[GWI_NY_MAX];
     const size_t ny = s->ny;
     const gw_real hh = GW_R(0.5) * h, h6 = h / GW_R(6.0);
-    int near = near_stop(s, y, h);
+    /* no stop (limit infinite): no stage can be near one */
+    const int stop = s->limit < (gw_real)INFINITY;
+    int near = stop && near_stop(s, y, h);
     int sat[4] = {0, 0, 0, 0};
     const int trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
     gw_real s0 = GW_R(0.0), c0 = GW_R(1.0), sn = GW_R(0.0), cs = GW_R(1.0);
@@ -680,23 +730,23 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
     }
     rhs(s, y, tau0, s0, c0, k1, NULL, &sat[0]);
     GWI_AXPY(yt, hh, k1);
-    near |= near_stop(s, yt, h);
+    near |= stop && near_stop(s, yt, h);
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau1, sn, cs, k2, NULL, &sat[1]);
     GWI_AXPY(yt, hh, k2);
-    near |= near_stop(s, yt, h);
+    near |= stop && near_stop(s, yt, h);
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau1, sn, cs, k3, NULL, &sat[2]);
     GWI_AXPY(yt, h, k3);
-    near |= near_stop(s, yt, h);
+    near |= stop && near_stop(s, yt, h);
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau2, sn, cs, k4, NULL, &sat[3]);
 #undef GWI_AXPY
     for (i = 0; i < Y_EN; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     /* the energy integrals: out holds their increments (the caller adds them) */
-    for (i = Y_EN; i < Y_X; ++i) out[i] = h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) out[i] = h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
-    near |= near_stop(s, out, h);
+    near |= stop && near_stop(s, out, h);
     if (near) return GWI_STEP_NEAR_STOP;
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
                                                                                       : GWI_STEP_SMOOTH;
@@ -772,10 +822,11 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
                 gw_real ys[GWI_NY_MAX];
                 if (q == 0) moments_sub(s, t, hs, j, m - j < GWI_SUB_CHUNK ? m - j : GWI_SUB_CHUNK, tq);
                 (void)rk4(s, yn, hs, tq[q], tq[q + 1], tq[q + 2], ys);
-                for (i = Y_EN; i < Y_X; ++i) {
+                for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) {
                     gwi_acc_add(&yn[i], &lo[i - Y_EN], ys[i]);
                     ys[i] = yn[i];
                 }
+                for (; i < Y_X; ++i) ys[i] = yn[i];
                 memcpy(yn, ys, ny * sizeof(gw_real));
             }
             sub = 1;
@@ -783,10 +834,11 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         {
             /* NaN iff some yn[i] is not finite (independent partial sums) */
             gw_real b1 = GW_R(0.0), b2 = GW_R(0.0);
-            for (i = 0; i < Y_X; i += 2) {
+            for (i = 0; i < Y_EN; i += 2) {
                 bad += yn[i] * GW_R(0.0);
-                if (i + 1 < Y_X) b1 += yn[i + 1] * GW_R(0.0);
+                if (i + 1 < Y_EN) b1 += yn[i + 1] * GW_R(0.0);
             }
+            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) b1 += yn[i] * GW_R(0.0);
             for (i = Y_X; i < ny; ++i) b2 += yn[i] * GW_R(0.0);
             bad += b1 + b2;
         }
@@ -801,7 +853,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         } else {
             /* yn holds the integrals' increments */
             memcpy(s->y, yn, Y_EN * sizeof(gw_real));
-            for (i = Y_EN; i < Y_X; ++i) gwi_acc_add(&s->y[i], &s->wlo[i - Y_EN], yn[i]);
+            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) gwi_acc_add(&s->y[i], &s->wlo[i - Y_EN], yn[i]);
             memcpy(s->y + Y_X, yn + Y_X, (ny - Y_X) * sizeof(gw_real));
         }
         s->step_count++;
@@ -941,6 +993,8 @@ gw_status gw_sim_reset(gw_sim *s)
     if (live_ != GW_OK) return live_;
     memcpy(s->y, s->y0, sizeof s->y);
     memset(s->wlo, 0, sizeof s->wlo);
+    s->nwa = 0;
+    audit_span(s, 0);
     s->step_count = 0;
     s->stopped = 0;
     memset(&s->stats, 0, sizeof s->stats);
@@ -996,6 +1050,7 @@ gw_status gw_sim_set_losses(gw_sim *s, const gw_sim_loss_params *loss)
     if (st != GW_OK) return st;
     if (!s->has_gyro) return GW_ESTATE;
     gwi_loss_set(&s->loss, &ll);
+    audit_span(s, 1);
     return GW_OK;
 }
 
@@ -1013,6 +1068,7 @@ gw_status gw_sim_set_quadratic_damping(gw_sim *s, gw_real b_q)
     if (!GW_FINITE(b_q)) return GW_ENONFINITE;
     if (b_q < GW_R(0.0)) return GW_EINVAL;
     s->bq = b_q;
+    audit_span(s, 1);
     return GW_OK;
 }
 
@@ -1049,11 +1105,11 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
     o.friction_power = dy[Y_EN + W_FRIC];
     o.net_electrical_power = o.generator_power - o.motor_electrical_power;
     o.pto_energy = w[W_PTO];
-    o.generator_energy = w[W_GEN];
+    o.generator_energy = w_gen(s);
     o.motor_work = w[W_MOT];
-    o.motor_electrical_energy = w[W_MEL];
+    o.motor_electrical_energy = w_mel(s);
     o.friction_loss = w[W_FRIC];
-    o.net_electrical_energy = w[W_GEN] - w[W_MEL];
+    o.net_electrical_energy = o.generator_energy - o.motor_electrical_energy;
     return gwi_struct_out(out, &o, sizeof o);
 #endif
 }

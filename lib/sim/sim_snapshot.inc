@@ -86,7 +86,7 @@ gw_status gwi_sim_payload_read(gw_sim *s, const unsigned char *src)
         c.nrad > GW_MAX_RAD_ORDER || 2 * c.npairs > c.nrad)
         return c.magic != 0 || c.heap != 0 ? GW_EPARSE : GW_EINVAL;
     if (fingerprint_of(&c, wb) != fingerprint_of(s, NULL)) return GW_EINVAL;
-    if (c.ny != Y_X + c.nrad || c.nsub > GWI_STOP_MAXSUB || (c.stopped != 0 && c.stopped != 1) ||
+    if (c.ny != Y_X + c.nrad || c.nsub > GWI_STOP_MAXSUB || c.nwa > GWI_NW || (c.stopped != 0 && c.stopped != 1) ||
         (c.loss.has_fric != 0 && c.loss.has_fric != 1) || !(c.bq >= GW_R(0.0)))
         return GW_EPARSE;
     c.magic = s->magic;
@@ -97,5 +97,6 @@ gw_status gwi_sim_payload_read(gw_sim *s, const unsigned char *src)
     c.law_user = s->law_user;
     memcpy(s, &c, sizeof c);
     if (s->nwave) memcpy(s->wave, wb, s->nwave * sizeof(gwi_wave_comp));
+    audit_span(s, 1); /* at least what the restored configuration needs */
     return GW_OK;
 }
