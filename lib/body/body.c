@@ -917,7 +917,7 @@ static void wave_sync(gw_body_sim *s)
 #if GWI_LONG_RUN
         const gw_real th = gwi_wave_phase(w->omega, s->dt, GW_R(0.0), s->step_count);
 #else
-        const gw_real th = w->omega * ((gw_real)s->step_count * s->dt);
+        const gw_real th = w->omega * (gwi_count_real(s->step_count) * s->dt);
 #endif
         w->cn = gw_cos(th);
         w->sn = gw_sin(th);
@@ -1326,7 +1326,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
     h = s->dt;
     for (st = 0; st < nsteps; ++st) {
         const size_t na = s->na, ny = s->ny;
-        const gw_real t = (gw_real)s->step_count * h;
+        const gw_real t = gwi_count_real(s->step_count) * h;
         gw_real f0[6], f1[6], f2[6], fq[6 * (2 * GWI_SUB_CHUNK + 1)];
         gw_real *yn = s->yo, wa[GWI_NW_MAX], wb[GWI_NW_MAX], *wn = wa;
         size_t mdamp, nsub, m, nrk = 1;

@@ -40,7 +40,7 @@ static size_t body_sample_txv(const gw_body_sim *s, unsigned long mask, gw_real 
 {
     size_t k = 0, i;
     int c;
-    if (mask & GW_BODY_MASK(GW_BODY_CH_T)) row[k++] = (gw_real)s->step_count * s->dt;
+    if (mask & GW_BODY_MASK(GW_BODY_CH_T)) row[k++] = gwi_count_real(s->step_count) * s->dt;
     for (c = GW_BODY_CH_X; c <= GW_BODY_CH_V; ++c) {
         const size_t o = c == GW_BODY_CH_X ? s->ox : s->ov;
         if (!(mask & GW_BODY_MASK(c))) continue;

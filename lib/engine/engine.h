@@ -305,6 +305,18 @@ static inline uint64_t gwi_turns(float x)
 }
 #endif
 
+/* A step count as a real: (gw_real)k, without the soft-float helper a
+ * 64-bit conversion to float needs on a 32-bit FPU (two hardware
+ * conversions; exact below 2^24 steps, one more rounding above). */
+GWI_INLINE gw_real gwi_count_real(uint64_t k)
+{
+#ifdef GW_USE_FLOAT
+    return (float)(uint32_t)(k >> 32) * 4294967296.0f + (float)(uint32_t)k;
+#else
+    return (gw_real)k;
+#endif
+}
+
 /* The wave phase omega k dt + phase of step k, in [-pi, pi) + phase in the
  * float build: omega dt = hi + lo exactly (fmaf), each turned into a 64-bit
  * fraction of a turn, times k modulo one turn in integer arithmetic, so the

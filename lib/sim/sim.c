@@ -128,6 +128,7 @@ GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, 
     const size_t n = s->nrad;
     gw_real mu = GW_R(0.0);
     size_t k;
+#ifndef __OPTIMIZE_SIZE__ /* a size build keeps the loops only */
     if (s->modal && n == 4 && (s->npairs == 1 || s->npairs == 2)) {
         /* order 4 with one or two pairs (the paper's case: one pair, two
          * real poles): unrolled, the same operations in the same order as
@@ -149,6 +150,7 @@ GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, 
         mu += rc[3] * x3;
         return mu;
     }
+#endif
     if (s->modal) {
         const size_t np = s->npairs;
         for (k = 0; k < np; ++k) {
@@ -776,7 +778,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
     ny = s->ny;
     h = s->dt;
     for (st = 0; st < nsteps; ++st) {
-        const gw_real t = (gw_real)s->step_count * h;
+        const gw_real t = gwi_count_real(s->step_count) * h;
         int sub = 0;
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
         gw_real bad = GW_R(0.0);
@@ -940,7 +942,7 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    t = (gw_real)s->step_count * s->dt;
+    t = gwi_count_real(s->step_count) * s->dt;
     tau = moment_now(s);
     rhs(s, s->y, tau, gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]), dy, &aux, &sat);
     memset(&o, 0, sizeof o);

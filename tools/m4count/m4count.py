@@ -122,7 +122,8 @@ class Counter:
         self.region = None
         self.samples = {r: [] for r in REGIONS}
         self.prof = {r: {} for r in REGIONS}
-        self.bprof = {}  # region 1: instructions per basic block (--blocks)
+        self.bprof = {}  # instructions per basic block of one region (--blocks)
+        self.block_region = 1
         self.last = None
         self.exit_code = None
         self.top = top
@@ -166,7 +167,7 @@ class Counter:
         self.acc[1] += cyc
         self.acc[2] += cyc + WS * lit
         self.fn[fn] = self.fn.get(fn, 0) + n
-        if self.region == 1:
+        if self.region == self.block_region:
             self.bprof[addr] = self.bprof.get(addr, 0) + n
         self.last = (n, cyc, lit, br, end)
 
@@ -232,9 +233,11 @@ def main():
     ap.add_argument("--top", type=int, default=6, help="functions listed per region (default 6)")
     ap.add_argument("--json", help="write the figures to this file")
     ap.add_argument("--blocks", type=int, default=0,
-                    help="also list the N hottest basic blocks of region 1 with their source lines (default 0)")
+                    help="also list the N hottest basic blocks of a region with their source lines (default 0)")
+    ap.add_argument("--blocks-region", type=int, default=1, help="the region --blocks lists (default 1)")
     a = ap.parse_args()
     c = Counter(a.elf, a.top)
+    c.block_region = a.blocks_region
     c.run()
     z = c.samples[0]
     overhead = tuple(min(s[i] for s in z) for i in range(3))
@@ -253,7 +256,7 @@ def main():
         tops = sorted(c.prof[r].items(), key=lambda kv: -kv[1])[:a.top]
         print(f"  {REGIONS[r]}: " + ", ".join(f"{k} {100 * v / tot:.0f} %" for k, v in tops))
     if a.blocks and c.bprof:
-        n1 = max(len(c.samples.get(1, [])), 1)
+        n1 = max(len(c.samples.get(a.blocks_region, [])), 1)
         hot = sorted(c.bprof.items(), key=lambda kv: -kv[1])[:a.blocks]
         lines = {}
         try:
@@ -262,7 +265,7 @@ def main():
             lines = {k: os.path.basename(l.split()[0]) if l.split() else "" for (k, _), l in zip(hot, out)}
         except (OSError, subprocess.CalledProcessError):
             pass
-        print(f"  hottest blocks of {REGIONS[1]} (instructions per call):")
+        print(f"  hottest blocks of {REGIONS[a.blocks_region]} (instructions per call):")
         for k, v in hot:
             print(f"    {k:#010x} {v / n1:7.1f}  {c.blocks[k][5]:24s} {lines.get(k, '')}")
     ratio = None
