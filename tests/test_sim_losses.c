@@ -245,6 +245,38 @@ static void test_electrical_rule(void **state)
     gw_assert_ok(gw_sim_get_power(s, &b));
     assert_true(b.generator_energy == b.pto_energy);
     assert_true(b.motor_electrical_energy == b.motor_work);
+
+    /* losses switched on mid-run: the electrical integrals, read from the
+     * mechanical ones while lossless, start stepping from their values and
+     * then follow the rule (the same quadrature as above, from the switch) */
+    gw_assert_ok(gw_sim_set_losses(s, &l));
+    gw_assert_ok(gw_sim_get_power(s, &a));
+    assert_true(a.generator_energy == b.pto_energy && a.motor_electrical_energy == b.motor_work);
+    const double g0 = a.generator_energy, m0 = a.motor_electrical_energy;
+    qg = qm = 0;
+    for (int i = 0; i < 4000; ++i) {
+        gw_assert_ok(gw_sim_step(s, 1));
+        gw_assert_ok(gw_sim_get_power(s, &b));
+        double ga = a.pto_power >= 0 ? (double)ETA_G * a.pto_power : a.pto_power / (double)ETA_G;
+        double gb = b.pto_power >= 0 ? (double)ETA_G * b.pto_power : b.pto_power / (double)ETA_G;
+        double ma = a.motor_power >= 0 ? a.motor_power / (double)ETA_M : (double)ETA_M * a.motor_power;
+        double mb = b.motor_power >= 0 ? b.motor_power / (double)ETA_M : (double)ETA_M * b.motor_power;
+        qg += 0.5 * sp.dt * (ga + gb);
+        qm += 0.5 * sp.dt * (ma + mb);
+        a = b;
+    }
+    gw_assert_near(b.generator_energy - g0, qg, GW_TOL(1e-4, 2e-3), 0);
+    gw_assert_near(b.motor_electrical_energy - m0, qm, GW_TOL(1e-3, 5e-3), 1e-3 * fabs(qm));
+    assert_true(b.generator_energy < b.pto_energy); /* eta < 1 since the switch */
+
+    /* and off again without a reset: still stepped, now with the
+     * mechanical increments (the lossy history is kept) */
+    const double gs = b.generator_energy, ps = b.pto_energy;
+    gw_assert_ok(gw_sim_set_losses(s, &l1));
+    gw_assert_ok(gw_sim_step(s, 2000));
+    gw_assert_ok(gw_sim_get_power(s, &b));
+    gw_assert_near(b.generator_energy - gs, b.pto_energy - ps, GW_TOL(1e-9, 1e-4), 0);
+    assert_true(b.generator_energy < b.pto_energy);
     gw_sim_free(s);
 }
 
