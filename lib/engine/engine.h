@@ -17,6 +17,7 @@
 #ifndef GW_ENGINE_H
 #define GW_ENGINE_H
 
+#include <math.h>
 #include <stdint.h>
 
 #include "common/gw_internal.h"
@@ -118,6 +119,25 @@ GWI_INLINE size_t gwi_drag_substeps(gw_real bq, gw_real v, gw_real h, gw_real in
  * pair per gimbal and step instead of four. */
 GWI_INLINE void gwi_sincos_near(gw_real s0, gw_real c0, gw_real e, gw_real d, gw_real *sn, gw_real *cs)
 {
+#ifdef GW_USE_FLOAT
+    /* float: to d^7 / d^8 (truncation |d|^9 / 9! < 6e-11 and |d|^10 / 10! < 2e-12
+     * for |d| <= 0.3, far below float's 6e-8): four terms fewer */
+    if (gw_fabs(d) <= GW_R(0.3)) {
+        const gw_real d2 = d * d;
+        const gw_real sd =
+            d * (GW_R(1.0) + d2 * (GW_R(-1.0) / GW_R(6.0) +
+                                   d2 * (GW_R(1.0) / GW_R(120.0) + d2 * (GW_R(-1.0) / GW_R(5040.0)))));
+        const gw_real cd =
+            GW_R(1.0) +
+            d2 * (GW_R(-0.5) +
+                  d2 * (GW_R(1.0) / GW_R(24.0) + d2 * (GW_R(-1.0) / GW_R(720.0) + d2 * (GW_R(1.0) / GW_R(40320.0)))));
+        *sn = s0 * cd + c0 * sd;
+        *cs = c0 * cd - s0 * sd;
+        return;
+    }
+    *sn = gw_sin(e);
+    *cs = gw_cos(e);
+#else
     if (gw_fabs(d) <= GW_R(0.3)) {
         const gw_real d2 = d * d;
         const gw_real sd =
@@ -139,6 +159,7 @@ GWI_INLINE void gwi_sincos_near(gw_real s0, gw_real c0, gw_real e, gw_real d, gw
         *sn = gw_sin(e);
         *cs = gw_cos(e);
     }
+#endif
 }
 
 /* ---- end stop, losses --------------------------------------------------- */
@@ -220,6 +241,99 @@ GWI_INLINE void gwi_rotate(gw_real *c, gw_real *s, gw_real rc, gw_real rs)
     *s = s0 * rc + c0 * rs;
 }
 
+/* ---- long runs in float (docs/embedding.md "Long runs in float") ---------- */
+
+/* The float build keeps its energy integrals as compensated (Kahan) sums and
+ * forms the wave phase of step k from k exactly (below); the double build
+ * keeps its historical plain sums and omega (k dt) + phase, bit for bit.
+ * Define GWI_LONG_RUN to 0 or 1 to override. */
+#ifndef GWI_LONG_RUN
+#  ifdef GW_USE_FLOAT
+#    define GWI_LONG_RUN 1
+#  else
+#    define GWI_LONG_RUN 0
+#  endif
+#endif
+
+/* *sum += x, with the rounding error of the sum carried in *comp (Kahan's
+ * compensated summation: the error of a sum of N increments stays at a few
+ * ulp of the sum instead of growing as N ulp; an increment smaller than
+ * the sum's ulp is not lost). Plain *sum += x when GWI_LONG_RUN is 0. */
+GWI_INLINE void gwi_acc_add(gw_real *sum, gw_real *comp, gw_real x)
+{
+#if GWI_LONG_RUN
+    const gw_real y = x - *comp;
+    const gw_real t = *sum + y;
+    *comp = (t - *sum) - y;
+    *sum = t;
+#else
+    (void)comp;
+    *sum += x;
+#endif
+}
+
+#if GWI_LONG_RUN
+/* x / (2 pi) as a 64-bit two's-complement binary fraction of a turn
+ * (2^64 = one turn), exact to 2^-62 of a turn for |x| < 2^24: x = m 2^e with
+ * a 24-bit integer m times a 128-bit 2^128 / (2 pi), integer arithmetic. */
+static inline uint64_t gwi_turns(float x)
+{
+    static const uint32_t k[4] = {0x7d4d3770u, 0x7f09d5f4u, 0x9391054au, 0x28be60dbu};
+    uint32_t p[6] = {0, 0, 0, 0, 0, 0}, m;
+    uint64_t c = 0, r;
+    int ex = 0, sh, q, b, i;
+    const float f = frexpf(x, &ex);
+    const int neg = f < 0.0f;
+    m = (uint32_t)ldexpf(neg ? -f : f, 24); /* |x| = m 2^(ex - 24), m < 2^24 */
+    if (m == 0) return 0;
+    for (i = 0; i < 4; ++i) {
+        c += (uint64_t)m * k[i];
+        p[i] = (uint32_t)c;
+        c >>= 32;
+    }
+    p[4] = (uint32_t)c;
+    /* x 2^64 / (2 pi) = m K 2^(ex - 24 - 64): bits sh .. sh + 63 of m K */
+    sh = 88 - ex;
+    if (sh >= 160) return 0;
+    if (sh < 0) return 0; /* |x| >= 2^88: no phase information left */
+    q = sh / 32;
+    b = sh % 32;
+    r = (uint64_t)p[q] | ((uint64_t)(q + 1 < 6 ? p[q + 1] : 0) << 32);
+    r >>= b;
+    if (b && q + 2 < 6) r |= (uint64_t)p[q + 2] << (64 - b);
+    return neg ? (uint64_t)0 - r : r;
+}
+#endif
+
+/* A step count as a real: (gw_real)k, without the soft-float helper a
+ * 64-bit conversion to float needs on a 32-bit FPU (two hardware
+ * conversions; exact below 2^24 steps, one more rounding above). */
+GWI_INLINE gw_real gwi_count_real(uint64_t k)
+{
+#ifdef GW_USE_FLOAT
+    return (float)(uint32_t)(k >> 32) * 4294967296.0f + (float)(uint32_t)k;
+#else
+    return (gw_real)k;
+#endif
+}
+
+/* The wave phase omega k dt + phase of step k, in [-pi, pi) + phase in the
+ * float build: omega dt = hi + lo exactly (fmaf), each turned into a 64-bit
+ * fraction of a turn, times k modulo one turn in integer arithmetic, so the
+ * phase of step 2^32 is as good as that of step 1 (2e-7 rad); no drift, no
+ * state. The double build: omega (k dt) + phase (its historical form). */
+static inline gw_real gwi_wave_phase(gw_real omega, gw_real dt, gw_real phase, uint64_t k)
+{
+#if GWI_LONG_RUN
+    const float hi = omega * dt, lo = fmaf(omega, dt, -hi);
+    const uint64_t t = k * (gwi_turns(hi) + gwi_turns(lo));
+    /* the top 32 bits as a signed fraction of a turn: [-1/2, 1/2) */
+    return (float)(int32_t)(uint32_t)(t >> 32) * (6.28318530717958647692f / 4294967296.0f) + phase;
+#else
+    return omega * ((gw_real)k * dt) + phase;
+#endif
+}
+
 /* ---- PTO law sources (the controller glue) --------------------------------- */
 
 /* What a law source sees at the start of each step, in both simulators:
@@ -241,12 +355,16 @@ typedef gw_status (*gwi_law_fn)(void *user, const gwi_law_sample *x, const gw_pt
 /* Why a step was substepped (the rule that set its substep count). */
 enum { GWI_WHY_NONE = 0, GWI_WHY_DAMPING, GWI_WHY_STOP, GWI_WHY_SATURATION };
 
+/* Only the substepped steps are recorded (a plain step costs nothing
+ * here): steps, substeps and rk4 count those steps, their substeps and
+ * their RK4 (sub)steps; gwi_stats_out adds the plain ones from the
+ * simulator's step count (each: one substep, one RK4 step). */
 typedef struct gwi_stats {
     uint64_t steps, substeps, max_sub, damping, stop, saturation, rk4;
 } gwi_stats;
 
-/* Count one accepted step of m (sub)steps, substepped for reason why, with
- * rk4 RK4 (sub)steps executed (a discarded trial step included). */
+/* Count one accepted substepped step (why != GWI_WHY_NONE) of m substeps,
+ * with rk4 RK4 (sub)steps executed (a discarded trial step included). */
 GWI_INLINE void gwi_stats_step(gwi_stats *st, size_t m, int why, size_t rk4)
 {
     st->steps++;
@@ -278,7 +396,8 @@ GWI_INLINE size_t gwi_step_substeps(gwi_step_kind ev, size_t nsub, size_t mdamp,
     return 1;
 }
 
-/* The public record of st (struct_size rules: only what fits is written). */
-gw_status gwi_stats_out(const gwi_stats *st, gw_step_stats *out);
+/* The public record of st after nsteps accepted steps since the last
+ * reset (struct_size rules: only what fits is written). */
+gw_status gwi_stats_out(const gwi_stats *st, uint64_t nsteps, gw_step_stats *out);
 
 #endif /* GW_ENGINE_H */

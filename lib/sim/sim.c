@@ -23,7 +23,12 @@
 
 /* Energy integrals, offset from Y_EN. The fixed head y[0 .. Y_X) has a
  * compile-time length, so the RK4 loops over it are unrolled. */
-enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_FRIC, W_GEN, W_MEL, W_DRAG, W_COUNT };
+enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_MOT, W_STOP, W_FRIC, W_DRAG, W_GEN, W_MEL, W_COUNT };
+/* Only the first s->nwa integrals are stepped (audit_span): the others are
+ * identically zero in the simulator's configuration (no stop, no friction,
+ * no drag), or, with lossless electrics, W_GEN and W_MEL equal W_PTO and
+ * W_MOT bit for bit (eta = 1: eta P+ + (P - P+) / eta = P) and are read
+ * from them. */
 /* W_FRIC: bearing friction loss (also inside W_LOSS); W_GEN: generator
  * electrical energy; W_MEL: spin-motor electrical energy; W_DRAG: the
  * quadratic drag's loss (a term of its own). Firmware built with
@@ -31,8 +36,10 @@ enum { W_EXC = 0, W_PTO, W_RAD, W_LOSS, W_STOP, W_MOT, W_FRIC, W_GEN, W_MEL, W_D
  * the mechanics and the radiation only. */
 #ifdef GW_NO_ENERGY_AUDIT
 #  define GWI_NW 0
+#  define GWI_NWA(s) ((void)(s), (size_t)0)
 #else
 #  define GWI_NW W_COUNT
+#  define GWI_NWA(s) ((s)->nwa) /* the integrals stepped (audit_span) */
 #endif
 
 /* State vector layout. */
@@ -74,7 +81,7 @@ struct gw_sim {
     int model, spin_mode;
     int modal;
     size_t nrad, npairs, ny, nwave;
-    size_t step_count;
+    uint64_t step_count; /* 64-bit: no wrap on a 32-bit target (497 days at dt 0.01) */
     gw_real dt;
     /* hull */
     gw_real m0, inv_m0, g, bv;
@@ -98,6 +105,10 @@ struct gw_sim {
     gw_real ra[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
     gw_real rb[GW_MAX_RAD_ORDER], rc[GW_MAX_RAD_ORDER];
     gw_real y[GWI_NY_MAX], y0[GWI_NY_MAX];
+    /* compensations of the energy integrals y[Y_EN ..] (engine.h
+     * gwi_acc_add; 0 in the double build) */
+    gw_real wlo[GWI_NW > 0 ? GWI_NW : 1];
+    size_t nwa; /* energy integrals stepped (audit_span) */
     gwi_stats stats;
     gwi_wave_comp *wave;
 };
@@ -117,6 +128,29 @@ GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, 
     const size_t n = s->nrad;
     gw_real mu = GW_R(0.0);
     size_t k;
+#ifndef __OPTIMIZE_SIZE__ /* a size build keeps the loops only */
+    if (s->modal && n == 4 && (s->npairs == 1 || s->npairs == 2)) {
+        /* order 4 with one or two pairs (the paper's case: one pair, two
+         * real poles): unrolled, the same operations in the same order as
+         * the loops below (same bits) */
+        const gw_real *a = s->ra, *rb = s->rb, *rc = s->rc;
+        const gw_real x0 = x[0], x1 = x[1], x2 = x[2], x3 = x[3];
+        dx[0] = a[0] * x0 + a[1] * x1 + rb[0] * v;
+        dx[1] = a[2] * x0 + a[3] * x1 + rb[1] * v;
+        if (s->npairs == 2) {
+            dx[2] = a[4] * x2 + a[5] * x3 + rb[2] * v;
+            dx[3] = a[6] * x2 + a[7] * x3 + rb[3] * v;
+        } else {
+            dx[2] = a[4] * x2 + rb[2] * v;
+            dx[3] = a[5] * x3 + rb[3] * v;
+        }
+        mu += rc[0] * x0;
+        mu += rc[1] * x1;
+        mu += rc[2] * x2;
+        mu += rc[3] * x3;
+        return mu;
+    }
+#endif
     if (s->modal) {
         const size_t np = s->npairs;
         for (k = 0; k < np; ++k) {
@@ -235,14 +269,20 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dw[W_PTO] = -T * ed;
     dw[W_RAD] = mu * v;
     dw[W_LOSS] = s->bv * v * v + diss + pfric;
-    dw[W_STOP] = diss;
     dw[W_MOT] = pmot;
-    dw[W_FRIC] = pfric;
-    /* electrical: eta P while generating, P / eta while supplying power */
-    gwi_electrical(&s->loss, -T * ed, pmot, &pel, &mel);
-    dw[W_GEN] = pel;
-    dw[W_MEL] = mel;
-    dw[W_DRAG] = pdrag;
+    /* the integrands of the integrals not stepped are not needed, except
+     * by the getters (aux given) */
+    if (aux || s->nwa > W_MOT + 1) {
+        dw[W_STOP] = diss;
+        dw[W_FRIC] = pfric;
+        dw[W_DRAG] = pdrag;
+        /* electrical: eta P while generating, P / eta while supplying power */
+        gwi_electrical(&s->loss, -T * ed, pmot, &pel, &mel);
+        dw[W_GEN] = pel;
+        dw[W_MEL] = mel;
+    } else {
+        (void)pel, (void)mel;
+    }
 #else /* the audit's terms are not needed */
     (void)pel, (void)mel, (void)pfric, (void)pdrag, (void)pmot, (void)diss;
 #endif
@@ -318,7 +358,14 @@ static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_
         if (j0 == 0) {
             c = w->cn, sn = w->sn;
         } else {
+#if GWI_LONG_RUN
+            /* the exact phase of the step, plus the part within it */
+            const gw_real th = gwi_wave_phase(w->omega, s->dt, w->phase, s->step_count) +
+                               w->omega * ((gw_real)j0 * hs);
+            (void)t0;
+#else
             const gw_real th = w->omega * t0 + w->phase;
+#endif
             c = gw_cos(th), sn = gw_sin(th);
         }
         for (q = 0; q < nq; ++q) {
@@ -331,11 +378,10 @@ static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_
 /* Wave phasors at step s->step_count (exact). */
 static void wave_sync(gw_sim *s)
 {
-    const gw_real t = (gw_real)s->step_count * s->dt;
     size_t i;
     for (i = 0; i < s->nwave; ++i) {
         gwi_wave_comp *w = &s->wave[i];
-        gw_real th = w->omega * t + w->phase;
+        gw_real th = gwi_wave_phase(w->omega, s->dt, w->phase, s->step_count);
         w->cn = gw_cos(th);
         w->sn = gw_sin(th);
     }
@@ -354,6 +400,39 @@ static void wave_advance(gw_sim *s)
         gwi_rotate(&w->cn, &w->sn, w->c1, w->s1);
     }
 }
+
+/* The energy integrals the configuration needs stepped (see W_COUNT);
+ * grow: never fewer than now (a running audit keeps what it has). When
+ * W_GEN and W_MEL start to be stepped they start from W_PTO and W_MOT,
+ * whose values they had. */
+static void audit_span(gw_sim *s, int grow)
+{
+#ifndef GW_NO_ENERGY_AUDIT
+    size_t n;
+    if (!(s->loss.eta_g == GW_R(1.0) && s->loss.eta_m == GW_R(1.0))) n = W_COUNT;
+    else if (s->bq > GW_R(0.0)) n = W_DRAG + 1;
+    else if (s->loss.has_fric) n = W_FRIC + 1;
+    else if (s->limit < (gw_real)INFINITY) n = W_STOP + 1;
+    else n = W_MOT + 1;
+    if (grow && n < s->nwa) n = s->nwa;
+    if (s->nwa <= W_GEN && n > W_GEN) {
+        s->y[Y_EN + W_GEN] = s->y[Y_EN + W_PTO];
+        s->wlo[W_GEN] = s->wlo[W_PTO];
+        s->y[Y_EN + W_MEL] = s->y[Y_EN + W_MOT];
+        s->wlo[W_MEL] = s->wlo[W_MOT];
+    }
+    s->nwa = n;
+#else
+    (void)grow;
+    s->nwa = 0;
+#endif
+}
+
+/* W_GEN and W_MEL as stepped or as their lossless equals. */
+#ifndef GW_NO_ENERGY_AUDIT
+static gw_real w_gen(const gw_sim *s) { return s->y[Y_EN + (s->nwa > W_GEN ? W_GEN : W_PTO)]; }
+static gw_real w_mel(const gw_sim *s) { return s->y[Y_EN + (s->nwa > W_MEL ? W_MEL : W_MOT)]; }
+#endif
 
 /* ------------------------------------------------------------------ */
 /* creation                                                              */
@@ -566,6 +645,7 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
         s->y0[Y_W] = GW_R(0.0); /* deviation from omega_held = spin_speed */
     }
     memcpy(s->y, s->y0, sizeof s->y);
+    audit_span(s, 0);
     wave_sync(s);
     s->magic = GWI_SIM_MAGIC;
     s->self = s;
@@ -623,7 +703,8 @@ GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw
 }
 
 /* One classical RK4 step of size h from y into out, with the excitation
- * tau0, tau1, tau2 at t, t + h/2 and t + h. Returns GWI_STEP_NEAR_STOP,
+ * tau0, tau1, tau2 at t, t + h/2 and t + h; out[Y_EN .. Y_X) gets the
+ * increments of the energy integrals (y's are not read). Returns GWI_STEP_NEAR_STOP,
  * GWI_STEP_SAT_SWITCH or GWI_STEP_SMOOTH. */
 static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, gw_real tau0,
                gw_real tau1, gw_real tau2, gw_real *restrict out)
@@ -631,15 +712,18 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
     gw_real k1[GWI_NY_MAX], k2[GWI_NY_MAX], k3[GWI_NY_MAX], k4[GWI_NY_MAX], yt[GWI_NY_MAX];
     const size_t ny = s->ny;
     const gw_real hh = GW_R(0.5) * h, h6 = h / GW_R(6.0);
-    int near = near_stop(s, y, h);
+    /* no stop (limit infinite): no stage can be near one */
+    const int stop = s->limit < (gw_real)INFINITY;
+    int near = stop && near_stop(s, y, h);
     int sat[4] = {0, 0, 0, 0};
     const int trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
     gw_real s0 = GW_R(0.0), c0 = GW_R(1.0), sn = GW_R(0.0), cs = GW_R(1.0);
     size_t i;
-    /* the mechanical head (fixed size) and the radiation/energy tail */
+    /* the mechanical head (fixed size) and the radiation tail: the stages
+     * do not read the energy integrals, so they are not formed */
 #define GWI_AXPY(dst, a, k)                                        \
     do {                                                           \
-        for (i = 0; i < Y_X; ++i) dst[i] = y[i] + (a) * (k)[i];   \
+        for (i = 0; i < Y_EN; ++i) dst[i] = y[i] + (a) * (k)[i];  \
         for (i = Y_X; i < ny; ++i) dst[i] = y[i] + (a) * (k)[i];  \
     } while (0)
     if (trig) {
@@ -648,21 +732,23 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
     }
     rhs(s, y, tau0, s0, c0, k1, NULL, &sat[0]);
     GWI_AXPY(yt, hh, k1);
-    near |= near_stop(s, yt, h);
+    near |= stop && near_stop(s, yt, h);
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau1, sn, cs, k2, NULL, &sat[1]);
     GWI_AXPY(yt, hh, k2);
-    near |= near_stop(s, yt, h);
+    near |= stop && near_stop(s, yt, h);
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau1, sn, cs, k3, NULL, &sat[2]);
     GWI_AXPY(yt, h, k3);
-    near |= near_stop(s, yt, h);
+    near |= stop && near_stop(s, yt, h);
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau2, sn, cs, k4, NULL, &sat[3]);
 #undef GWI_AXPY
-    for (i = 0; i < Y_X; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    for (i = 0; i < Y_EN; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    /* the energy integrals: out holds their increments (the caller adds them) */
+    for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) out[i] = h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
-    near |= near_stop(s, out, h);
+    near |= stop && near_stop(s, out, h);
     if (near) return GWI_STEP_NEAR_STOP;
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
                                                                                       : GWI_STEP_SMOOTH;
@@ -683,6 +769,7 @@ static size_t damping_substeps(const gw_sim *s, const gw_real *y, gw_real h)
 gw_status gw_sim_step(gw_sim *s, size_t nsteps)
 {
     gw_real yn[GWI_NY_MAX];
+    gw_real lo[GWI_NW > 0 ? GWI_NW : 1];
     size_t ny, i, st;
     gw_real h;
     gw_status live = gwi_sim_live(s);
@@ -691,7 +778,8 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
     ny = s->ny;
     h = s->dt;
     for (st = 0; st < nsteps; ++st) {
-        gw_real t = (gw_real)s->step_count * h;
+        const gw_real t = gwi_count_real(s->step_count) * h;
+        int sub = 0;
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
         gw_real bad = GW_R(0.0);
         size_t mdamp, m, nrk = 1;
@@ -730,21 +818,29 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             gw_real tq[2 * GWI_SUB_CHUNK + 1];
             size_t j;
             memcpy(yn, s->y, ny * sizeof(gw_real));
+            memcpy(lo, s->wlo, sizeof lo);
             for (j = 0; j < m; ++j) {
                 const size_t q = 2 * (j % GWI_SUB_CHUNK);
                 gw_real ys[GWI_NY_MAX];
                 if (q == 0) moments_sub(s, t, hs, j, m - j < GWI_SUB_CHUNK ? m - j : GWI_SUB_CHUNK, tq);
                 (void)rk4(s, yn, hs, tq[q], tq[q + 1], tq[q + 2], ys);
+                for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) {
+                    gwi_acc_add(&yn[i], &lo[i - Y_EN], ys[i]);
+                    ys[i] = yn[i];
+                }
+                for (; i < Y_X; ++i) ys[i] = yn[i];
                 memcpy(yn, ys, ny * sizeof(gw_real));
             }
+            sub = 1;
         }
         {
             /* NaN iff some yn[i] is not finite (independent partial sums) */
             gw_real b1 = GW_R(0.0), b2 = GW_R(0.0);
-            for (i = 0; i < Y_X; i += 2) {
+            for (i = 0; i < Y_EN; i += 2) {
                 bad += yn[i] * GW_R(0.0);
-                if (i + 1 < Y_X) b1 += yn[i + 1] * GW_R(0.0);
+                if (i + 1 < Y_EN) b1 += yn[i + 1] * GW_R(0.0);
             }
+            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) b1 += yn[i] * GW_R(0.0);
             for (i = Y_X; i < ny; ++i) b2 += yn[i] * GW_R(0.0);
             bad += b1 + b2;
         }
@@ -752,10 +848,19 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             s->stopped = 1; /* keep the last finite state */
             return GW_ENONFINITE;
         }
-        memcpy(s->y, yn, ny * sizeof(gw_real));
+        if (sub) {
+            /* yn holds the integrals themselves, lo their compensations */
+            memcpy(s->y, yn, ny * sizeof(gw_real));
+            memcpy(s->wlo, lo, sizeof lo);
+        } else {
+            /* yn holds the integrals' increments */
+            memcpy(s->y, yn, Y_EN * sizeof(gw_real));
+            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) gwi_acc_add(&s->y[i], &s->wlo[i - Y_EN], yn[i]);
+            memcpy(s->y + Y_X, yn + Y_X, (ny - Y_X) * sizeof(gw_real));
+        }
         s->step_count++;
         wave_advance(s);
-        gwi_stats_step(&s->stats, m, why, why != GWI_WHY_NONE ? nrk + m : 1);
+        if (why != GWI_WHY_NONE) gwi_stats_step(&s->stats, m, why, nrk + m);
     }
     return GW_OK;
 }
@@ -837,7 +942,7 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    t = (gw_real)s->step_count * s->dt;
+    t = gwi_count_real(s->step_count) * s->dt;
     tau = moment_now(s);
     rhs(s, s->y, tau, gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]), dy, &aux, &sat);
     memset(&o, 0, sizeof o);
@@ -889,6 +994,9 @@ gw_status gw_sim_reset(gw_sim *s)
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
     memcpy(s->y, s->y0, sizeof s->y);
+    memset(s->wlo, 0, sizeof s->wlo);
+    s->nwa = 0;
+    audit_span(s, 0);
     s->step_count = 0;
     s->stopped = 0;
     memset(&s->stats, 0, sizeof s->stats);
@@ -944,6 +1052,7 @@ gw_status gw_sim_set_losses(gw_sim *s, const gw_sim_loss_params *loss)
     if (st != GW_OK) return st;
     if (!s->has_gyro) return GW_ESTATE;
     gwi_loss_set(&s->loss, &ll);
+    audit_span(s, 1);
     return GW_OK;
 }
 
@@ -951,7 +1060,7 @@ gw_status gw_sim_get_stats(const gw_sim *s, gw_step_stats *out)
 {
     gw_status st = gwi_sim_live(s);
     if (st != GW_OK) return st;
-    return gwi_stats_out(&s->stats, out);
+    return gwi_stats_out(&s->stats, s->step_count, out);
 }
 
 gw_status gw_sim_set_quadratic_damping(gw_sim *s, gw_real b_q)
@@ -961,6 +1070,7 @@ gw_status gw_sim_set_quadratic_damping(gw_sim *s, gw_real b_q)
     if (!GW_FINITE(b_q)) return GW_ENONFINITE;
     if (b_q < GW_R(0.0)) return GW_EINVAL;
     s->bq = b_q;
+    audit_span(s, 1);
     return GW_OK;
 }
 
@@ -997,11 +1107,11 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
     o.friction_power = dy[Y_EN + W_FRIC];
     o.net_electrical_power = o.generator_power - o.motor_electrical_power;
     o.pto_energy = w[W_PTO];
-    o.generator_energy = w[W_GEN];
+    o.generator_energy = w_gen(s);
     o.motor_work = w[W_MOT];
-    o.motor_electrical_energy = w[W_MEL];
+    o.motor_electrical_energy = w_mel(s);
     o.friction_loss = w[W_FRIC];
-    o.net_electrical_energy = w[W_GEN] - w[W_MEL];
+    o.net_electrical_energy = o.generator_energy - o.motor_electrical_energy;
     return gwi_struct_out(out, &o, sizeof o);
 #endif
 }
