@@ -20,6 +20,7 @@
 #include <math.h>
 
 #include "../../tests/support/gw_paper.h"
+#include "../firmware/fw_body_case.h"
 
 void gw_m4_begin(unsigned region);
 void gw_m4_end(unsigned region);
@@ -30,12 +31,9 @@ void gw_m4_end(unsigned region);
 #define BODY_STEPS 100
 #define CTRL_TICKS 600
 #define CTRL_WARMUP 6000 /* 60 s: the frequency estimate has settled (steady ticks) */
-#define NRAD 8
 
 static _Alignas(GW_SIM_ALIGN) unsigned char sim_mem[GW_SIM_WORKSPACE_BYTES(1)];
 static _Alignas(GW_CONTROL_ALIGN) unsigned char ctrl_mem[GW_CONTROL_WORKSPACE_BYTES];
-static unsigned char body_mem[GW_BODY_WORKSPACE_BYTES(NRAD, 2, 1)] __attribute__((aligned(GW_BODY_ALIGN)));
-static gw_real rad_a[NRAD * NRAD], rad_b[NRAD * 6], rad_c[6 * NRAD];
 volatile gw_real m4_result[4];
 
 static int paper_sim(gw_sim **sim, gw_real damping, gw_real limit, gw_real amp_scale)
@@ -98,52 +96,8 @@ static int bench_stop(void)
 
 static int bench_body(void)
 {
-    gw_sim_params sp;
-    gw_body_params b;
-    gw_gyro_params g;
-    gw_pto_params p;
-    gw_unit_params u[2];
     gw_body_sim *s = 0;
-    static gw_real om[1] = {R_(4.31)};
-    static gw_real amp[6] = {0, 0, R_(5000.0), 0, R_(9434.0), 0};
-    static gw_real ph[6] = {0, 0, 0, 0, R_(-1.5707963), 0};
-    gw_body_wave w = {sizeof w, 1, om, amp, ph};
-    int i;
-
-    gw_sim_params_init(&sp);
-    gw_body_params_init(&b);
-    b.dof_mask = GW_DOF_HEAVE | GW_DOF_ROLL | GW_DOF_PITCH;
-    b.mass[14] = R_(2000.0);
-    b.mass[21] = R_(900.0);
-    b.mass[28] = R_(5418.0);
-    b.a_inf[14] = R_(1500.0);
-    b.a_inf[28] = R_(4453.64);
-    b.restoring[14] = R_(30000.0);
-    b.restoring[21] = R_(9000.0);
-    b.restoring[28] = R_(176604.0);
-    for (i = 0; i < NRAD / 2; ++i) {
-        rad_a[(2 * i) * NRAD + 2 * i] = rad_a[(2 * i + 1) * NRAD + 2 * i + 1] = R_(-1.0);
-        rad_a[(2 * i) * NRAD + 2 * i + 1] = (gw_real)(1 + i);
-        rad_a[(2 * i + 1) * NRAD + 2 * i] = (gw_real)(-1 - i);
-        rad_b[(2 * i) * 6 + 4] = rad_c[4 * NRAD + 2 * i] = R_(100.0);
-        rad_b[(2 * i + 1) * 6 + 2] = rad_c[2 * NRAD + 2 * i + 1] = R_(50.0);
-    }
-    gw_radiation_mimo r = {sizeof r, NRAD, rad_a, rad_b, rad_c};
-    b.radiation = &r;
-    gw_gyro_params_init(&g);
-    g.spin_inertia = R_(3.07);
-    g.transverse_inertia = R_(1.53);
-    g.spin_speed = R_(251.327);
-    gw_pto_params_init(&p);
-    p.stiffness = R_(28.42);
-    p.damping = R_(40.0);
-    for (i = 0; i < 2; ++i) {
-        gw_unit_params_init(&u[i]);
-        u[i].gyro = &g;
-        u[i].pto = &p;
-    }
-    u[1].mount[4] = u[1].mount[8] = R_(-1.0); /* twin */
-    if (gw_body_sim_init_static(&sp, &b, u, 2, &w, body_mem, sizeof body_mem, &s) != GW_OK) return 30;
+    if (fw_body_case(&s) != GW_OK) return 30;
     for (int tick = 0; tick < BODY_STEPS; ++tick) {
         gw_m4_begin(3);
         gw_status st = gw_body_sim_step(s, 1);
