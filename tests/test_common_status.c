@@ -24,13 +24,14 @@ static void codes_are_the_contract(void **state)
     assert_int_equal(GW_EIO, -9);
     assert_int_equal(GW_EPARSE, -10);
     assert_int_equal(GW_EUNSUP, -11);
+    assert_int_equal(GW_ENOFEASIBLE, -12);
 }
 
 static void every_code_has_a_distinct_message_and_name(void **state)
 {
     (void)state;
-    const char *seen[12];
-    for (int c = 0; c >= -11; --c) {
+    const char *seen[13];
+    for (int c = 0; c >= -12; --c) {
         const char *m = gw_strerror((gw_status)c);
         const char *n = gw_status_name((gw_status)c);
         assert_non_null(m);
@@ -42,6 +43,7 @@ static void every_code_has_a_distinct_message_and_name(void **state)
         seen[-c] = m;
     }
     assert_string_equal(gw_status_name(GW_EPARSE), "GW_EPARSE");
+    assert_string_equal(gw_status_name(GW_ENOFEASIBLE), "GW_ENOFEASIBLE");
     assert_string_equal(gw_status_name(GW_OK), "GW_OK");
 }
 
@@ -50,7 +52,7 @@ static void unknown_codes_are_safe(void **state)
     (void)state;
     assert_string_equal(gw_strerror((gw_status)-999), "unknown status");
     assert_string_equal(gw_strerror((gw_status)42), "unknown status");
-    assert_string_equal(gw_status_name((gw_status)-12), "GW_UNKNOWN");
+    assert_string_equal(gw_status_name((gw_status)-13), "GW_UNKNOWN"); /* the first code not yet appended */
 }
 
 static void version_of_loaded_library_matches_headers(void **state)

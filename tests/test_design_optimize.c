@@ -22,7 +22,8 @@
  * - the first v0.2.0 gw_design_params layout is accepted (defaults for the
  *   new fields);
  * - same inputs, same optimum, bit for bit;
- * - infeasible constraints and inverted bounds: GW_EINVAL, nothing written.
+ * - infeasible constraints: GW_ENOFEASIBLE (linear stage, time domain),
+ *   inverted bounds and bad values: GW_EINVAL / GW_ENONFINITE; nothing written.
  */
 #include "gw_test.h"
 #include "gw_paper.h"
@@ -582,7 +583,7 @@ static void test_limit_setting_and_power_saturation(void **state)
     memset(&c, 0x77, sizeof c);
     c.struct_size = sizeof c;
     gw_design_result keep = c;
-    gw_assert_status(gw_design_optimize(&r, &c, NULL, 0), GW_EINVAL);
+    gw_assert_status(gw_design_optimize(&r, &c, NULL, 0), GW_ENOFEASIBLE);
     assert_true(gw_test_log_contains(&log, "infeasible in the time domain"));
     assert_memory_equal(&c, &keep, sizeof c);
     /* a rating above every peak: the same refined design as without one */
@@ -636,10 +637,18 @@ static void test_infeasible_and_bad_input(void **state)
     memcpy(seas_keep, seas, sizeof seas);
     /* a motor rating no spinning flywheel can meet */
     p.motor_power_max = 1e-9;
-    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_EINVAL);
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_ENOFEASIBLE);
     assert_true(gw_test_log_contains(&log, "infeasible"));
     assert_memory_equal(&r, &keep, sizeof r);
     assert_memory_equal(seas, seas_keep, sizeof seas);
+    /* the same in a schedule (its outer search over the device) */
+    p.pto_mode = GW_DESIGN_PTO_SCHEDULE;
+    p.global_evals = 20, p.local_evals = 10;
+    gw_assert_status(gw_design_optimize(&p, &r, seas, 4), GW_ENOFEASIBLE);
+    assert_memory_equal(&r, &keep, sizeof r);
+    assert_memory_equal(seas, seas_keep, sizeof seas);
+    site_params(&p, s);
+    p.log = gw_test_log_fn, p.log_user = &log;
     p.motor_power_max = INFINITY;
     /* rim speed below the minimum speed */
     p.rim_radius = 0.2, p.rim_speed_max = 10.0;

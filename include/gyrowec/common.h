@@ -76,7 +76,8 @@ typedef double gw_real;    /**< runtime-tier real: double (default) */
     X(GW_EUNSTABLE, -8, "unstable model")                                         \
     X(GW_EIO, -9, "input/output error")                                           \
     X(GW_EPARSE, -10, "malformed input file")                                     \
-    X(GW_EUNSUP, -11, "unsupported format or feature in this build")
+    X(GW_EUNSUP, -11, "unsupported format or feature in this build")             \
+    X(GW_ENOFEASIBLE, -12, "no feasible design: nothing within the bounds meets the constraints")
 
 /** Status returned by every gyrowec call that can fail; GW_OK = 0, errors < 0. */
 typedef enum gw_status {

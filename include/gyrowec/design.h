@@ -387,11 +387,16 @@ GW_API gw_status gw_design_evaluate(const gw_design_params *p, double spin_inert
  * @param out  receives the optimum; untouched on failure.
  * @param seas caller array of cap records (stride seas[0].struct_size) for the
  *             power matrix and the gains per sea state, or NULL.
- * @return GW_OK; the statuses of gw_design_evaluate; GW_EINVAL with a log
- *         message when no feasible stable design exists within the bounds
- *         (infeasible constraints) or a bound is inverted; GW_ENOCONV (NLopt
- *         failed); GW_EUNSUP (built without NLopt); the status of p->combine.
- *         Nothing is written on failure.
+ * @return GW_OK; the statuses of gw_design_evaluate; GW_ENOFEASIBLE (v0.3;
+ *         GW_EINVAL before) with an "infeasible" log message when the search
+ *         found no stable design within the bounds that meets the constraints
+ *         (linear stage; in the time domain: no evaluated design, or for a
+ *         schedule no evaluated gains of some sea state); GW_EINVAL for a bad
+ *         argument, an inverted bound or a rim speed that allows no speed in
+ *         the speed range; GW_ENOCONV (an NLopt call failed: logged with the
+ *         stage and NLopt's result; GW_ENOMEM when NLopt ran out of memory);
+ *         GW_EUNSUP (built without NLopt); the status of p->combine. Nothing
+ *         is written on failure.
  * @note With shard_count > 1 every process must call it with the same
  *       parameters (except shard_index): the combine callback is collective.
  */

@@ -72,6 +72,7 @@ typedef struct problem {
     int free_j, free_w, dim;      /* which variables are free */
     size_t nevals, budget, nevals_total_lin, nevals_td;
     gw_status fail;               /* first hard failure inside a callback */
+    int nlopt_noted;              /* a recovered NLopt failure has been logged */
     /* best feasible point seen (deterministic: strict improvement only) */
     double best_f;
     double best_x[5];

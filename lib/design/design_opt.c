@@ -56,6 +56,24 @@ static point decode(const problem *pb, const double *x)
     return q;
 }
 
+/* a negative NLopt result other than a forced stop or the roundoff limit */
+static int nlopt_failed(nlopt_result r)
+{
+    return r < 0 && r != NLOPT_ROUNDOFF_LIMITED && r != NLOPT_FORCED_STOP;
+}
+
+/* log a failed NLopt call of the named stage (on the caller's thread); GW_ENOMEM or GW_ENOCONV */
+static gw_status nlopt_fail(const gw_design_params *p, const char *stage, size_t s, nlopt_result r)
+{
+    const gw_status st = r == NLOPT_OUT_OF_MEMORY ? GW_ENOMEM : GW_ENOCONV;
+    if (s == SIZE_MAX)
+        GWI_DLOG(p, st, "design: NLopt %s failed (%d, %s)", stage, (int)r, nlopt_result_to_string(r));
+    else
+        GWI_DLOG(p, st, "design: NLopt %s of sea state %zu failed (%d, %s)", stage, s, (int)r,
+                 nlopt_result_to_string(r));
+    return st;
+}
+
 /* ---- schedule: best (k, c) of one sea state for a given device (linear) ----------------- */
 typedef struct inner_ctx {
     const problem *pb;
@@ -136,15 +154,16 @@ static double inner_feasible_net(inner_pctx *pc, const double *x)
    a flat ridge where a rating is active (issue 27: Hs 1.25 m, Tp 3 s gave
    73.0 W of 74.2 W); COBYLA with the constraints themselves walks it. x is
    replaced only by a feasible point with a larger net. */
-static void inner_polish(const inner_ctx *ic, double *x)
+static nlopt_result inner_polish(const inner_ctx *ic, double *x)
 {
     double lb[2] = {0, 0}, ub[2] = {1, 1}, y[2] = {x[0], x[1]}, f = 0, best;
     inner_pctx pc = {ic, {0, 0}, 0, {0}, 0};
     inner_con cc[NCON + 1];
     nlopt_opt o;
     best = inner_feasible_net(&pc, x);
+    nlopt_result res;
     o = nlopt_create(NLOPT_LN_COBYLA, 2);
-    if (!o) return;
+    if (!o) return NLOPT_OUT_OF_MEMORY;
     nlopt_set_lower_bounds(o, lb), nlopt_set_upper_bounds(o, ub);
     nlopt_set_min_objective(o, inner_plain_obj, &pc);
     for (int i = 0; i <= NCON; ++i) {
@@ -154,15 +173,34 @@ static void inner_polish(const inner_ctx *ic, double *x)
     nlopt_set_maxeval(o, 200);
     nlopt_set_xtol_rel(o, ic->pb->p->xtol_rel);
     nlopt_set_initial_step1(o, 0.05);
-    if (nlopt_optimize(o, y, &f) > 0) {
+    res = nlopt_optimize(o, y, &f);
+    if (res > 0) {
         double v = inner_feasible_net(&pc, y);
         if (v > best) x[0] = y[0], x[1] = y[1];
     }
     nlopt_destroy(o);
+    return nlopt_failed(res) ? res : NLOPT_SUCCESS;
 }
 
-/* reentrant: reads pb only (the sea states run on threads) */
-static void inner_best(const problem *pb, size_t s, double j, double w, double *k, double *c)
+/* A failed NLopt call of the inner solve (the first sea state's that failed):
+   kept by the workers, logged by the caller's thread (gw_log_fn's rule).
+   hard: the DIRECT search failed (no start for the local steps). */
+typedef struct inner_fail {
+    size_t s; /* SIZE_MAX: none */
+    nlopt_result res;
+    const char *what;
+    int hard;
+} inner_fail;
+
+static void inner_note(inner_fail *f, size_t s, nlopt_result res, const char *what, int hard)
+{
+    if (nlopt_failed(res) && s < f->s) f->s = s, f->res = res, f->what = what, f->hard = hard;
+}
+
+/* reentrant: reads pb only (the sea states run on threads); a failed NLopt
+   call goes into *fl (the BOBYQA step and the polish fall back to the point
+   before them, a failed DIRECT search is a failure of the design) */
+static void inner_best(const problem *pb, size_t s, double j, double w, double *k, double *c, inner_fail *fl)
 {
     inner_ctx ic = {pb, s, j, w};
     double x[2] = {0.5, 0.5}, f = 0, xg[2];
@@ -172,8 +210,10 @@ static void inner_best(const problem *pb, size_t s, double j, double w, double *
         nlopt_set_lower_bounds(o, lb), nlopt_set_upper_bounds(o, ub);
         nlopt_set_min_objective(o, inner_obj, &ic);
         nlopt_set_maxeval(o, 150);
-        (void)nlopt_optimize(o, x, &f);
+        inner_note(fl, s, nlopt_optimize(o, x, &f), "schedule inner search (GN_DIRECT_L)", 1);
         nlopt_destroy(o);
+    } else {
+        inner_note(fl, s, NLOPT_OUT_OF_MEMORY, "schedule inner search (GN_DIRECT_L)", 1);
     }
     xg[0] = x[0], xg[1] = x[1];
     o = nlopt_create(NLOPT_LN_BOBYQA, 2);
@@ -183,11 +223,13 @@ static void inner_best(const problem *pb, size_t s, double j, double w, double *
         nlopt_set_maxeval(o, 200);
         nlopt_set_xtol_rel(o, pb->p->xtol_rel);
         double f2 = f;
-        if (nlopt_optimize(o, x, &f2) < 0 || !(f2 <= f)) x[0] = xg[0], x[1] = xg[1];
+        nlopt_result res = nlopt_optimize(o, x, &f2);
+        if (res < 0 || !(f2 <= f)) x[0] = xg[0], x[1] = xg[1];
         else f = f2;
         nlopt_destroy(o);
+        inner_note(fl, s, res, "schedule inner step (LN_BOBYQA; its start kept)", 0);
     }
-    inner_polish(&ic, x);
+    inner_note(fl, s, inner_polish(&ic, x), "schedule inner polish (LN_COBYLA; its start kept)", 0);
     gains_of(pb, j, w, x, k, c);
 }
 
@@ -196,6 +238,7 @@ typedef struct inner_pool {
     const problem *pb;
     double j, w, *ks, *cs;
     size_t next;
+    inner_fail fail;
     pthread_mutex_t mu;
 } inner_pool;
 
@@ -208,22 +251,32 @@ static void *inner_worker(void *arg)
         s = ip->next++;
         pthread_mutex_unlock(&ip->mu);
         if (s >= ip->pb->ns) break;
-        inner_best(ip->pb, s, ip->j, ip->w, &ip->ks[s], &ip->cs[s]);
+        inner_fail f = {SIZE_MAX, NLOPT_SUCCESS, NULL, 0};
+        inner_best(ip->pb, s, ip->j, ip->w, &ip->ks[s], &ip->cs[s], &f);
+        if (f.s != SIZE_MAX) {
+            pthread_mutex_lock(&ip->mu);
+            inner_note(&ip->fail, f.s, f.res, f.what, f.hard);
+            pthread_mutex_unlock(&ip->mu);
+        }
     }
     return NULL;
 }
 
-static void inner_all(const problem *pb, double j, double w, double *ks, double *cs)
+/* every sea state's inner problem; the first (lowest) sea state's failed NLopt call in *fl */
+static void inner_all(const problem *pb, double j, double w, double *ks, double *cs, inner_fail *fl)
 {
     inner_pool ip;
     memset(&ip, 0, sizeof ip);
     ip.pb = pb, ip.j = j, ip.w = w, ip.ks = ks, ip.cs = cs;
+    ip.fail = (inner_fail){SIZE_MAX, NLOPT_SUCCESS, NULL, 0};
     if (pb->p->threads == 1 || pthread_mutex_init(&ip.mu, NULL) != 0) {
-        for (size_t s = 0; s < pb->ns; ++s) inner_best(pb, s, j, w, &ks[s], &cs[s]);
+        for (size_t s = 0; s < pb->ns; ++s) inner_best(pb, s, j, w, &ks[s], &cs[s], &ip.fail);
+        *fl = ip.fail;
         return;
     }
     gwi_pool_run(pb->p->threads, pb->ns, inner_worker, &ip);
     pthread_mutex_destroy(&ip.mu);
+    *fl = ip.fail;
 }
 #endif
 
@@ -259,8 +312,19 @@ static double outer_eval(outer_ctx *cx, const double *x)
     int d = pb->dim;
     if (cx->last_valid && memcmp(cx->last_x, x, (size_t)d * sizeof *x) == 0) return gwi_design_total_net(pb, cx->o);
     if (pb->p->pto_mode == GW_DESIGN_PTO_SCHEDULE) {
+        inner_fail fl;
         ngain = pb->ns;
-        inner_all(pb, q.j, q.w, cx->ks, cx->cs);
+        inner_all(pb, q.j, q.w, cx->ks, cx->cs, &fl);
+        if (fl.s != SIZE_MAX && (fl.hard || fl.res == NLOPT_OUT_OF_MEMORY)) {
+            if (pb->fail == GW_OK) pb->fail = nlopt_fail(pb->p, fl.what, fl.s, fl.res);
+            for (int i = 0; i <= NCON; ++i) cx->cons[i] = INFINITY;
+            cx->last_valid = 0;
+            return -INFINITY;
+        }
+        if (fl.s != SIZE_MAX && !pb->nlopt_noted) { /* logged once per optimisation */
+            pb->nlopt_noted = 1;
+            (void)nlopt_fail(pb->p, fl.what, fl.s, fl.res);
+        }
         cx->cons[NCON] = -1.0;
         for (size_t s = 0; s < pb->ns; ++s)
             cx->cons[NCON] = fmax(cx->cons[NCON], gwi_design_stability_margin(pb, q.j, q.w, cx->ks[s], cx->cs[s], &mre));
@@ -387,6 +451,7 @@ typedef struct sched_rec {
     size_t evals;
     int feasible;
     gw_status fail;
+    int nlopt_res; /* a failed NLopt result of its refinement (0: none) */
 } sched_rec;
 
 typedef struct sched_pool {
@@ -411,6 +476,7 @@ typedef struct sea_ctx {
     double best_f;
     size_t evals;
     gw_status fail;
+    int nlopt_res;
 } sea_ctx;
 
 static point sea_decode(const sea_ctx *sc, const double *x)
@@ -517,13 +583,16 @@ static void sched_refine_one(sched_pool *sp, size_t s, sched_rec *rec)
             nlopt_set_initial_step(o, dx);
             nlopt_result res = nlopt_optimize(o, x, &f);
             nlopt_destroy(o);
-            if (sc.fail == GW_OK && res < 0 && res != NLOPT_ROUNDOFF_LIMITED && res != NLOPT_FORCED_STOP)
-                sc.fail = GW_ENOCONV;
+            if (sc.fail == GW_OK && nlopt_failed(res)) {
+                sc.fail = res == NLOPT_OUT_OF_MEMORY ? GW_ENOMEM : GW_ENOCONV;
+                sc.nlopt_res = (int)res;
+            }
         }
     }
     *rec = sc.best;
     rec->evals = sc.evals;
     rec->fail = sc.fail;
+    rec->nlopt_res = sc.nlopt_res;
 }
 
 static void *sched_worker(void *arg)
@@ -569,7 +638,11 @@ static gw_status sched_refine(problem *pb, double j, double w, const double *k0,
             }
     }
     for (size_t s = 0; s < pb->ns; ++s)
-        if (rec[s].fail != GW_OK && st == GW_OK) st = rec[s].fail;
+        if (rec[s].fail != GW_OK && st == GW_OK) {
+            st = rec[s].fail;
+            if (rec[s].nlopt_res < 0)
+                (void)nlopt_fail(p, "time-domain refinement (LN_COBYLA)", s, (nlopt_result)rec[s].nlopt_res);
+        }
     return st;
 }
 
@@ -590,7 +663,7 @@ static gw_status opt_alloc(const problem *pb, outer_ctx *cx, size_t ngain, sea_e
 }
 
 /* stage 1 on the linear model: the global search (GN_DIRECT_L) from x, then
-   the local polish; GW_EINVAL when no feasible point was seen */
+   the local polish; GW_ENOFEASIBLE when no feasible point was seen */
 static gw_status opt_linear(problem *pb, outer_ctx *cx, double *x)
 {
     const gw_design_params *p = pb->p;
@@ -609,18 +682,19 @@ static gw_status opt_linear(problem *pb, outer_ctx *cx, double *x)
                 nlopt_set_upper_bounds(o, ub);
                 nlopt_set_min_objective(o, obj_penalised, cx);
                 nlopt_set_maxeval(o, (int)p->global_evals);
-                (void)nlopt_optimize(o, x, &f);
+                nlopt_result res = nlopt_optimize(o, x, &f);
                 nlopt_destroy(o);
                 st = pb->fail;
+                if (st == GW_OK && nlopt_failed(res)) st = nlopt_fail(p, "global search (GN_DIRECT_L)", SIZE_MAX, res);
             }
             if (st == GW_OK && pb->have_best) memcpy(x, pb->best_x, 5 * sizeof *x);
         }
         if (st == GW_OK && p->local_evals > 0) st = local_stage(cx, x, p->local_evals, 0.05, 1);
     }
     if (st == GW_OK && !pb->have_best) {
-        GWI_DLOG(p, GW_EINVAL, "design: infeasible: no stable design within the bounds meets the constraints "
+        GWI_DLOG(p, GW_ENOFEASIBLE, "design: infeasible: no stable design within the bounds meets the constraints "
                  "(%zu linear evaluations)", pb->nevals_total_lin);
-        st = GW_EINVAL;
+        st = GW_ENOFEASIBLE;
     }
     return st;
 }
@@ -664,9 +738,9 @@ static gw_status opt_refine_one(problem *pb, outer_ctx *cx, const double *lin_x,
     st = pb->fail;
     if (st == GW_OK && p->refine_evals > 1) st = local_stage(cx, x, p->refine_evals - 1, 0.02, 0);
     if (st == GW_OK && !pb->have_best) {
-        GWI_DLOG(p, GW_EINVAL, "design: infeasible in the time domain: no evaluated design met every "
+        GWI_DLOG(p, GW_ENOFEASIBLE, "design: infeasible in the time domain: no evaluated design met every "
                  "constraint (%zu runs of all sea states)", pb->nevals_td);
-        st = GW_EINVAL;
+        st = GW_ENOFEASIBLE;
     }
     if (st == GW_OK) {
         sea_eval *lin2 = calloc(pb->ns, sizeof *lin2);
@@ -704,10 +778,10 @@ static gw_status opt_refine_schedule(problem *pb, outer_ctx *cx, point q, size_t
             cx->o[s] = rec[s].o;
         }
         if (bad < pb->ns) {
-            GWI_DLOG(p, GW_EINVAL, "design: infeasible in the time domain: no evaluated gains of sea state "
+            GWI_DLOG(p, GW_ENOFEASIBLE, "design: infeasible in the time domain: no evaluated gains of sea state "
                      "%zu (Hs %g m, Tp %g s) met every constraint (%zu runs)", bad, pb->sea[bad].hs,
                      pb->sea[bad].tp, rec[bad].evals);
-            st = GW_EINVAL;
+            st = GW_ENOFEASIBLE;
         }
     }
     if (st == GW_OK) {
@@ -730,8 +804,7 @@ gw_status gw_design_optimize(const gw_design_params *p, gw_design_result *out, g
     sea_eval *lin = NULL;
     double *ls = NULL;
     point q = {0, 0, 0, 0, NAN};
-    st = gwi_design_problem_setup(p, &pb);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_design_problem_setup(p, &pb));
     p = pb.p; /* the copy (any accepted layout) */
     st = gwi_design_check_outputs(&pb, out, seas, cap);
     if (st != GW_OK) {

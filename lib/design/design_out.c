@@ -168,8 +168,7 @@ gw_status gw_design_evaluate(const gw_design_params *p, double spin_inertia, dou
         return GW_EINVAL;
     if (!isfinite(spin_inertia) || !isfinite(spin_speed)) return GW_ENONFINITE;
     if (!(spin_inertia > 0.0)) return GW_EINVAL;
-    st = gwi_design_problem_setup(p, &pb);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_design_problem_setup(p, &pb));
     p = pb.p; /* the copy (any accepted layout) */
     st = gwi_design_check_outputs(&pb, out, seas, cap);
     if (st == GW_OK && n_gains != 1 && n_gains != pb.ns) {

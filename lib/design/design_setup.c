@@ -377,9 +377,8 @@ static gw_status body_sea_setup(const problem *pb, size_t s, sea_data *d)
         sp.hs = d->hs, sp.tp = d->tp, sp.components = d->n;
         sp.omega_min = p->band_low * d->wp, sp.omega_max = p->band_high * d->wp;
         sp.seed = p->seed + s;
-        st = gw_body_sea_wave(&sp, p->rao_n, p->rao_omega, p->rao_re, p->rao_im, d->bom, d->bamp, d->bph, d->n,
-                              &d->bwave);
-        if (st != GW_OK) return st;
+        GWI_TRY(gw_body_sea_wave(&sp, p->rao_n, p->rao_omega, p->rao_re, p->rao_im, d->bom, d->bamp, d->bph,
+                                 d->n, &d->bwave));
         st = gw_sea_energy_flux(&sp, GWI_RHO_DEFAULT, GWI_G_DEFAULT, &d->flux);
         if (st != GW_OK) d->flux = 0.0, st = GW_OK; /* Hs = 0 */
     }
@@ -456,11 +455,9 @@ static gw_status setup_ranges(const gw_design_params *src, problem *pb)
     const gw_design_params *p;
     memset(pb, 0, sizeof *pb);
     (void)gw_design_params_init(&pb->pc);
-    st = design_params_in(&pb->pc, src);
-    if (st != GW_OK) return st;
+    GWI_TRY(design_params_in(&pb->pc, src));
     p = pb->p = &pb->pc;
-    st = check_params(p);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_params(p));
     g = p->gyro;
     pb->l_lo = isnan(p->setting_min) ? p->setting_max : p->setting_min;
     pb->l_hi = isnan(p->setting_max) ? p->setting_min : p->setting_max;

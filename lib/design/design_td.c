@@ -276,13 +276,11 @@ gw_status gwi_design_td_one(const problem *pb, size_t s, double j, double w, dou
     if (pb->p->body) return td_one_body(pb, s, j, w, k, c, L, o);
     td_setup t;
     gw_sweep_result r = {.struct_size = sizeof r};
-    gw_status st;
     td_prepare(pb, j, w, L, &t);
     t.sp.threads = 1;
     t.sp.n_waves = 1, t.sp.waves = &pb->sea[s].wave, t.sp.wave_omega = &pb->sea[s].wp;
     t.sp.n_stiffness = 1, t.sp.stiffness = &k, t.sp.n_damping = 1, t.sp.damping = &c;
-    st = gw_sweep_run_law(&t.sp, &t.law, &r, 1);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_sweep_run_law(&t.sp, &t.law, &r, 1));
     td_convert(pb, s, &r, j, w, k, c, o);
     return GW_OK;
 }
