@@ -685,7 +685,8 @@ static gw_status opt_linear(problem *pb, outer_ctx *cx, double *x)
                 nlopt_result res = nlopt_optimize(o, x, &f);
                 nlopt_destroy(o);
                 st = pb->fail;
-                if (st == GW_OK && nlopt_failed(res)) st = nlopt_fail(p, "global search (GN_DIRECT_L)", SIZE_MAX, res);
+                if (st == GW_OK && nlopt_failed(res))
+                    st = nlopt_fail(p, "global search (GN_DIRECT_L)", SIZE_MAX, res);
             }
             if (st == GW_OK && pb->have_best) memcpy(x, pb->best_x, 5 * sizeof *x);
         }
