@@ -39,7 +39,7 @@ if pkg-config --exists hdf5 2>/dev/null; then
 fi
 seeds=$here/fuzz/seeds
 
-srcs="$here/lib/hydro/*.c $here/lib/common/*.c"
+srcs="$here/lib/hydro/*.c $here/lib/io/*.c $here/lib/common/*.c"
 flags="-std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -D_POSIX_C_SOURCE=200809L -DGW_BUILDING_LIBRARY -I$here/include -I$here/lib $nc_cflags $h5_cflags"
 
