@@ -622,8 +622,13 @@ static gw_status bemio_read(bemio *b)
     b->a->nbodies = b->nb;
     size_t start = 0;
     for (int k = 1; k <= b->nb; ++k) {
-        size_t m = (size_t)prop(b, k, "dof", 6.0);
-        start = (size_t)(prop(b, k, "dof_start", (double)start + 1.0) - 1.0);
+        /* whole numbers in range before the conversion (a float outside size_t is undefined) */
+        const double dm = prop(b, k, "dof", 6.0), ds = prop(b, k, "dof_start", (double)start + 1.0);
+        if (!(dm >= 0.0 && dm <= 1e6 && dm == floor(dm)) || !(ds >= 1.0 && ds <= 1e6 && ds == floor(ds)))
+            GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "/body%d: dof %g, dof_start %g: not whole numbers in range",
+                     k, dm, ds);
+        size_t m = (size_t)dm;
+        start = (size_t)(ds - 1.0);
         if (start + m > b->ntot)
             GWI_FAIL(b->r, st, GW_EPARSE, 0, 0, "/body%d: DOFs %zu..%zu beyond the %zu in all", k,
                      start + 1, start + m, b->ntot);
