@@ -74,6 +74,16 @@ echo "$targets" | while IFS=: read -r t name seed comp; do
   if [ "$t" = capy21str ] && [ -z "${GW_FUZZ_ONLY:-}" ]; then
     echo "fuzz/run.sh: $t skipped (crashes inside libhdf5; GW_FUZZ_ONLY=$t runs it)"; continue
   fi
+  # The BEMIO .h5 targets likewise: libhdf5 1.10.8 itself runs out of memory
+  # (a 2 GiB malloc inside libhdf5_serial, no gyrowec frame) on some mutated
+  # files within 20 s, so they run only when GW_FUZZ_ONLY names them; the
+  # ctest corpus test still loads corrupted BEMIO seeds under ASan.
+  case $t in bemio*)
+    if [ -z "${GW_FUZZ_ONLY:-}" ]; then
+      echo "fuzz/run.sh: $t skipped (libhdf5 runs out of memory on mutated HDF5; GW_FUZZ_ONLY=$t runs it)"
+      continue
+    fi ;;
+  esac
   case $t in capytaine|capy12sep|capy21str) is_nc=1 ;; *) is_nc= ;; esac
   if [ -n "$is_nc" ] && [ -z "$nc_libs" ]; then
     echo "fuzz/run.sh: $t skipped (no libnetcdf)"; continue
