@@ -34,11 +34,11 @@
 
 /* Tolerances of the input checks (relative). */
 #ifdef GW_USE_FLOAT
-#  define GWI_SYM_TOL GW_R(1e-5)
-#  define GWI_ORTH_TOL GW_R(1e-5)
+#  define GWI_SYM_TOL GWI_R(1e-5)
+#  define GWI_ORTH_TOL GWI_R(1e-5)
 #else
-#  define GWI_SYM_TOL GW_R(1e-9)
-#  define GWI_ORTH_TOL GW_R(1e-9)
+#  define GWI_SYM_TOL GWI_R(1e-9)
+#  define GWI_ORTH_TOL GWI_R(1e-9)
 #endif
 
 /* Energy integrals (s->w, integrated by the RK4 with the state but kept
@@ -145,7 +145,7 @@ gw_status gw_unit_params_init(gw_unit_params *p)
     p->struct_size = sizeof *p;
     p->gyro = NULL;
     p->pto = NULL;
-    p->mount[0] = p->mount[4] = p->mount[8] = GW_R(1.0);
+    p->mount[0] = p->mount[4] = p->mount[8] = GWI_R(1.0);
     return GW_OK;
 }
 
@@ -153,18 +153,18 @@ static int all_finite(const gw_real *a, size_t n)
 {
     size_t i;
     for (i = 0; i < n; ++i)
-        if (!GW_FINITE(a[i])) return 0;
+        if (!GWI_FINITE(a[i])) return 0;
     return 1;
 }
 
 static int symmetric(const gw_real *m)
 {
-    gw_real big = GW_R(0.0);
+    gw_real big = GWI_R(0.0);
     int i, j;
-    for (i = 0; i < 36; ++i) big = gw_fmax(big, gw_fabs(m[i]));
+    for (i = 0; i < 36; ++i) big = gwi_fmax(big, gwi_fabs(m[i]));
     for (i = 0; i < 6; ++i)
         for (j = i + 1; j < 6; ++j)
-            if (gw_fabs(m[6 * i + j] - m[6 * j + i]) > GWI_SYM_TOL * big) return 0;
+            if (gwi_fabs(m[6 * i + j] - m[6 * j + i]) > GWI_SYM_TOL * big) return 0;
     return 1;
 }
 
@@ -176,8 +176,8 @@ static int cholesky(gw_real *a, size_t n, size_t ld)
     for (j = 0; j < n; ++j) {
         gw_real d = a[j * ld + j];
         for (k = 0; k < j; ++k) d -= a[j * ld + k] * a[j * ld + k];
-        if (!(d > GW_R(0.0))) return 0;
-        d = gw_sqrt(d);
+        if (!(d > GWI_R(0.0))) return 0;
+        d = gwi_sqrt(d);
         a[j * ld + j] = d;
         for (i = j + 1; i < n; ++i) {
             gw_real t = a[i * ld + j];
@@ -239,12 +239,12 @@ gw_status gw_body_params_check(const gw_body_params *p_in)
     /* a body's own mass and inertias are not negative (a negative diagonal
      * hidden by a large added mass is a sign or unit error) */
     for (i = 0; i < na; ++i)
-        if (p->mass[7 * act[i]] < GW_R(0.0)) return GW_EINVAL;
+        if (p->mass[7 * act[i]] < GWI_R(0.0)) return GW_EINVAL;
     /* M + A_inf on the active DOFs must be positive definite (the units'
      * inertias only add a positive semidefinite part) */
     for (i = 0; i < na; ++i)
         for (j = 0; j < na; ++j)
-            g[i * na + j] = GW_R(0.5) * (m[6 * act[i] + act[j]] + m[6 * act[j] + act[i]]);
+            g[i * na + j] = GWI_R(0.5) * (m[6 * act[i] + act[j]] + m[6 * act[j] + act[i]]);
     if (!cholesky(g, na, na)) return GW_EINVAL;
     return GW_OK;
 }
@@ -271,13 +271,13 @@ gw_status gw_unit_params_check(const gw_unit_params *p_in)
     if (!all_finite(R, 9)) return GW_ENONFINITE;
     for (i = 0; i < 3; ++i)
         for (j = 0; j < 3; ++j) {
-            gw_real d = i == j ? GW_R(-1.0) : GW_R(0.0);
+            gw_real d = i == j ? GWI_R(-1.0) : GWI_R(0.0);
             for (k = 0; k < 3; ++k) d += R[3 * k + i] * R[3 * k + j];
-            if (gw_fabs(d) > GWI_ORTH_TOL) return GW_EINVAL;
+            if (gwi_fabs(d) > GWI_ORTH_TOL) return GW_EINVAL;
         }
     det = R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) +
           R[2] * (R[3] * R[7] - R[4] * R[6]);
-    if (!(det > GW_R(0.0))) return GW_EINVAL; /* a proper rotation (right-handed frame) */
+    if (!(det > GWI_R(0.0))) return GW_EINVAL; /* a proper rotation (right-handed frame) */
     return GW_OK;
 }
 
@@ -289,8 +289,8 @@ static gw_status check_wave(const gw_body_wave *w)
     if (w->n > 0 && (!w->omega || !w->amplitude || !w->phase)) return GW_EINVAL;
     if (w->n > (SIZE_MAX / 4) / (19 * sizeof(gw_real))) return GW_ESIZE;
     for (k = 0; k < w->n; ++k) {
-        if (!GW_FINITE(w->omega[k])) return GW_ENONFINITE;
-        if (w->omega[k] < GW_R(0.0)) return GW_EINVAL;
+        if (!GWI_FINITE(w->omega[k])) return GW_ENONFINITE;
+        if (w->omega[k] < GWI_R(0.0)) return GW_EINVAL;
     }
     if (!all_finite(w->amplitude, 6 * w->n) || !all_finite(w->phase, 6 * w->n)) return GW_ENONFINITE;
     return GW_OK;
@@ -306,7 +306,7 @@ static int rad_blocks(const gw_radiation_mimo *r, unsigned short *start, unsigne
     size_t i = 0, nb = 0, row, col;
     while (i < n) {
         size_t bs = 1;
-        if (i + 1 < n && (a[i * n + i + 1] != GW_R(0.0) || a[(i + 1) * n + i] != GW_R(0.0))) bs = 2;
+        if (i + 1 < n && (a[i * n + i + 1] != GWI_R(0.0) || a[(i + 1) * n + i] != GWI_R(0.0))) bs = 2;
         start[nb] = (unsigned short)i;
         size[nb] = (unsigned char)bs;
         nb++;
@@ -317,7 +317,7 @@ static int rad_blocks(const gw_radiation_mimo *r, unsigned short *start, unsigne
         for (row = start[i]; row < (size_t)start[i] + size[i]; ++row)
             for (col = 0; col < n; ++col) {
                 if (col >= start[i] && col < (size_t)start[i] + size[i]) continue;
-                if (a[row * n + col] != GW_R(0.0)) return 0;
+                if (a[row * n + col] != GWI_R(0.0)) return 0;
             }
     *nblocks = nb;
     return 1;
@@ -340,8 +340,8 @@ static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
     st = gwi_sim_params_in(&spc, p);
     if (st != GW_OK) return st;
     p = &spc;
-    if (!GW_FINITE(p->dt)) return GW_ENONFINITE;
-    if (!(p->dt > GW_R(0.0))) return GW_EINVAL;
+    if (!GWI_FINITE(p->dt)) return GW_ENONFINITE;
+    if (!(p->dt > GWI_R(0.0))) return GW_EINVAL;
     st = gw_body_params_check(body);
     if (st != GW_OK) return st;
     if (nunits > GW_MAX_UNITS) return GW_ESIZE;
@@ -427,7 +427,7 @@ GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z
     const size_t na = s->na, nr = s->nrad;
     size_t i, j, k;
     if (nr == 0) {
-        for (i = 0; i < na; ++i) mu[i] = GW_R(0.0);
+        for (i = 0; i < na; ++i) mu[i] = GWI_R(0.0);
         return;
     }
     if (s->modal) {
@@ -441,7 +441,7 @@ GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z
         for (k = 2 * np; k < nr; ++k) dz[k] = s->ra[2 * np + k] * z[k];
     } else {
         for (k = 0; k < nr; ++k) {
-            gw_real acc = GW_R(0.0);
+            gw_real acc = GWI_R(0.0);
             for (j = 0; j < nr; ++j) acc += s->ra[k * nr + j] * z[j];
             dz[k] = acc;
         }
@@ -454,7 +454,7 @@ GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z
     }
     for (i = 0; i < na; ++i) {
         const gw_real *c = &s->rc[i * nr];
-        gw_real acc = GW_R(0.0);
+        gw_real acc = GWI_R(0.0);
         for (k = 0; k < nr; ++k) acc += c[k] * z[k];
         mu[i] = acc;
     }
@@ -478,8 +478,8 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     const gwi_unit *un = &s->unit[u];
     const gw_real *R = un->R;
     const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
-    gw_real w1, w2, w3, l1, l2, l3, b1 = GW_R(0.0), b2, b3, gb, T, ts = GW_R(0.0), diss = GW_R(0.0);
-    gw_real q1, q2, q3, h1, h2, h3, tf = GW_R(0.0), ws = un->omega0;
+    gw_real w1, w2, w3, l1, l2, l3, b1 = GWI_R(0.0), b2, b3, gb, T, ts = GWI_R(0.0), diss = GWI_R(0.0);
+    gw_real q1, q2, q3, h1, h2, h3, tf = GWI_R(0.0), ws = un->omega0;
     size_t i, j;
     int clip = 0;
     /* w = R^T w_h */
@@ -543,12 +543,12 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
             l2 = un->iy * w2 - Hn * e;
             l3 = un->izs * w3 + Hn;
             b2 = -Hn * ed;
-            b3 = GW_R(0.0);
+            b3 = GWI_R(0.0);
             gb = -Hn * w2;
-            us->c = GW_R(1.0);
-            us->sn = GW_R(0.0);
+            us->c = GWI_R(1.0);
+            us->sn = GWI_R(0.0);
         }
-        us->a = GW_R(0.0);
+        us->a = GWI_R(0.0);
     }
     /* q = beta + w x l (unit axes); the hull gets -R (I~ w' + I_eps e1 eps'' + q) */
     q1 = b1 + w2 * l3 - w3 * l2;
@@ -583,11 +583,11 @@ GWI_INLINE void solve_sym3(const gw_real *restrict S, const gw_real *restrict z,
         const gw_real c11 = s00 * s22 - s02 * s02, c12 = s01 * s02 - s00 * s12, c22 = s00 * s11 - s01 * s01;
         const gw_real det = s00 * c00 + s01 * c01 + s02 * c02;
         gw_real inv;
-        if (!(s00 > GW_R(0.0)) || !(c22 > GW_R(0.0)) || !(det > GW_R(0.0))) {
+        if (!(s00 > GWI_R(0.0)) || !(c22 > GWI_R(0.0)) || !(det > GWI_R(0.0))) {
             x[0] = x[1] = x[2] = (gw_real)NAN;
             return;
         }
-        inv = GW_R(1.0) / det;
+        inv = GWI_R(1.0) / det;
         x[0] = (c00 * z[0] + c01 * z[1] + c02 * z[2]) * inv;
         x[1] = (c01 * z[0] + c11 * z[1] + c12 * z[2]) * inv;
         x[2] = (c02 * z[0] + c12 * z[1] + c22 * z[2]) * inv;
@@ -595,15 +595,15 @@ GWI_INLINE void solve_sym3(const gw_real *restrict S, const gw_real *restrict z,
         const gw_real s00 = S[0], s01 = S[3], s11 = S[4];
         const gw_real det = s00 * s11 - s01 * s01;
         gw_real inv;
-        if (!(s00 > GW_R(0.0)) || !(det > GW_R(0.0))) {
+        if (!(s00 > GWI_R(0.0)) || !(det > GWI_R(0.0))) {
             x[0] = x[1] = (gw_real)NAN;
             return;
         }
-        inv = GW_R(1.0) / det;
+        inv = GWI_R(1.0) / det;
         x[0] = (s11 * z[0] - s01 * z[1]) * inv;
         x[1] = (s00 * z[1] - s01 * z[0]) * inv;
     } else if (n == 1) {
-        x[0] = S[0] > GW_R(0.0) ? z[0] / S[0] : (gw_real)NAN;
+        x[0] = S[0] > GWI_R(0.0) ? z[0] / S[0] : (gw_real)NAN;
     }
 }
 
@@ -617,7 +617,7 @@ GWI_INLINE void solve_sym3(const gw_real *restrict S, const gw_real *restrict z,
 GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw_real *restrict r)
 {
     const size_t nt = s->nt, nr = s->nrot, na = s->na, nu = s->nu;
-    gw_real z[3], ar[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)}, rt[3];
+    gw_real z[3], ar[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)}, rt[3];
     size_t i, j, u;
     for (i = 0; i < nr; ++i)
         for (j = 0; j < i; ++j) S[3 * j + i] = S[3 * i + j];
@@ -633,7 +633,7 @@ GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw
     solve_sym3(S, z, ar, nr);
     for (j = 0; j < nt; ++j) rt[j] = r[j];
     for (j = 0; j < nt; ++j) {
-        gw_real acc = GW_R(0.0);
+        gw_real acc = GWI_R(0.0);
         for (i = 0; i < nt; ++i) acc += s->tinv[3 * j + i] * rt[i];
         for (i = 0; i < nr; ++i) acc -= s->kk[3 * j + i] * ar[i];
         r[j] = acc;
@@ -659,7 +659,7 @@ GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real 
     const gwi_unit *un = &s->unit[u];
     const gw_real *R = un->R;
     const gw_real ed = y[s->oe + 2 * u + 1], eacc = r[s->na + u];
-    gw_real wd1, wd2, wd3, tm = GW_R(0.0), pmot = GW_R(0.0);
+    gw_real wd1, wd2, wd3, tm = GWI_R(0.0), pmot = GWI_R(0.0);
     dy[s->oe + 2 * u] = ed;
     dy[s->oe + 2 * u + 1] = eacc;
     wd1 = R[0] * awh[0] + R[3] * awh[1] + R[6] * awh[2];
@@ -676,7 +676,7 @@ GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real 
             pmot = tm * un->omega0;
         }
     } else if (un->spin_state) {
-        dy[s->orr + un->ir] = un->loss.has_fric ? us->tf / un->J : GW_R(0.0);
+        dy[s->orr + un->ir] = un->loss.has_fric ? us->tf / un->J : GWI_R(0.0);
     } else if (un->loss.has_fric) {
         tm = -us->tf;
         pmot = tm * un->omega0;
@@ -729,11 +729,11 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
     const size_t na = s->na, nu = s->nu;
     const gw_real *x = y + s->ox, *v = y + s->ov;
     gw_real S[9], r[GWI_NG_MAX];
-    gw_real wh[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)};
+    gw_real wh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
     gw_real mu[6], F;
     gwi_ustage us[GW_MAX_UNITS];
-    gw_real p_exc = GW_R(0.0), p_ext = GW_R(0.0), p_rad = GW_R(0.0), p_damp = GW_R(0.0);
-    gw_real p_rest = GW_R(0.0), p_drag = GW_R(0.0);
+    gw_real p_exc = GWI_R(0.0), p_ext = GWI_R(0.0), p_rad = GWI_R(0.0), p_damp = GWI_R(0.0);
+    gw_real p_rest = GWI_R(0.0), p_drag = GWI_R(0.0);
     size_t i, j, u;
 
     for (i = 0; i < na; ++i)
@@ -743,16 +743,16 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
     /* hull: the rotational block of the mass matrix (lower triangle) and forces */
     for (i = 0; i < 9; ++i) S[i] = s->srr0[i];
     for (i = 0; i < na; ++i) {
-        gw_real bvv = GW_R(0.0), cx = GW_R(0.0), cax = GW_R(0.0);
+        gw_real bvv = GWI_R(0.0), cx = GWI_R(0.0), cax = GWI_R(0.0);
         for (j = 0; j < na; ++j) {
             bvv += s->bv[i * na + j] * v[j];
             cx += s->cr[i * na + j] * x[j];
-            cax += GW_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i]) * x[j];
+            cax += GWI_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i]) * x[j];
         }
         F = f[i] + s->fext[s->act[i]] - mu[i] - bvv - cx;
-        if (s->bq[i] != GW_R(0.0)) {
+        if (s->bq[i] != GWI_R(0.0)) {
             /* quadratic drag -b_q |v| v (physics.md section 10) */
-            const gw_real fq = s->bq[i] * gw_fabs(v[i]) * v[i];
+            const gw_real fq = s->bq[i] * gwi_fabs(v[i]) * v[i];
             F -= fq;
             p_drag += fq * v[i];
         }
@@ -774,12 +774,12 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
         dy[s->ov + i] = r[i];
     }
     if (nu > 0) {
-        gw_real awh[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)};
+        gw_real awh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
         for (i = 0; i < na; ++i)
             if (s->rot[i] >= 0) awh[s->rot[i]] = r[i];
         for (u = 0; u < nu; ++u) unit_out(s, u, y, awh, r, &us[u], dy, dw + W_HULL + GWI_UW * u, ua);
     } else {
-        for (i = 0; i < GWI_UW; ++i) dw[W_HULL + i] = GW_R(0.0);
+        for (i = 0; i < GWI_UW; ++i) dw[W_HULL + i] = GWI_R(0.0);
     }
     dw[W_EXC] = p_exc;
     dw[W_EXT] = p_ext;
@@ -795,8 +795,8 @@ static void trig_exact(const gw_body_sim *s, const gw_real *y, gw_real *trig)
     size_t u;
     for (u = 0; u < s->nu; ++u) {
         const gw_real e = y[s->oe + 2 * u];
-        trig[2 * u] = gw_sin(e);
-        trig[2 * u + 1] = gw_cos(e);
+        trig[2 * u] = gwi_sin(e);
+        trig[2 * u + 1] = gwi_cos(e);
     }
 }
 
@@ -818,15 +818,15 @@ static gw_real mech_energy(const gw_body_sim *s, const gw_real *y)
 {
     const size_t na = s->na;
     const gw_real *x = y + s->ox, *v = y + s->ov;
-    gw_real E = GW_R(0.0), wh[3] = {GW_R(0.0), GW_R(0.0), GW_R(0.0)};
+    gw_real E = GWI_R(0.0), wh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
     size_t i, j, u;
     for (i = 0; i < na; ++i) {
-        gw_real mv = GW_R(0.0), cx = GW_R(0.0);
+        gw_real mv = GWI_R(0.0), cx = GWI_R(0.0);
         for (j = 0; j < na; ++j) {
             mv += s->g0[i * na + j] * v[j];
-            cx += (s->cr[i * na + j] - GW_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i])) * x[j];
+            cx += (s->cr[i * na + j] - GWI_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i])) * x[j];
         }
-        E += GW_R(0.5) * (v[i] * mv + x[i] * cx);
+        E += GWI_R(0.5) * (v[i] * mv + x[i] * cx);
         if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
     }
     for (u = 0; u < s->nu; ++u) {
@@ -836,23 +836,23 @@ static gw_real mech_energy(const gw_body_sim *s, const gw_real *y)
         const gw_real w1 = R[0] * wh[0] + R[3] * wh[1] + R[6] * wh[2];
         const gw_real w2 = R[1] * wh[0] + R[4] * wh[1] + R[7] * wh[2];
         const gw_real w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
-        const gw_real pen = gw_fabs(e) - un->limit;
-        if (pen > GW_R(0.0)) E += GW_R(0.5) * un->stop_k * pen * pen;
-        E += GW_R(0.5) * un->J * un->omega0 * un->omega0;
+        const gw_real pen = gwi_fabs(e) - un->limit;
+        if (pen > GWI_R(0.0)) E += GWI_R(0.5) * un->stop_k * pen * pen;
+        E += GWI_R(0.5) * un->J * un->omega0 * un->omega0;
         if (un->model == GW_GYRO_FULL) {
-            E += GW_R(0.5) * un->ie * (w1 + ed) * (w1 + ed);
-            const gw_real c = gw_cos(e), sn = gw_sin(e);
+            E += GWI_R(0.5) * un->ie * (w1 + ed) * (w1 + ed);
+            const gw_real c = gwi_cos(e), sn = gwi_sin(e);
             const gw_real a = w2 * c + w3 * sn, b = -w2 * sn + w3 * c;
             /* 1/2 J Of^2 = 1/2 J W0^2 + J rho (W0 + rho/2), rho = Of - W0 small */
-            const gw_real rho = b + (un->free_spin ? y[s->orr + un->ir] : GW_R(0.0));
-            E += GW_R(0.5) * (un->iy * a * a + un->igz * b * b) + un->J * rho * (un->omega0 + GW_R(0.5) * rho);
+            const gw_real rho = b + (un->free_spin ? y[s->orr + un->ir] : GWI_R(0.0));
+            E += GWI_R(0.5) * (un->iy * a * a + un->igz * b * b) + un->J * rho * (un->omega0 + GWI_R(0.5) * rho);
         } else {
             /* the quadratic form in w is in g0 (1/2 v' g0 v above) */
-            E += un->ie * ed * (w1 + GW_R(0.5) * ed);
+            E += un->ie * ed * (w1 + GWI_R(0.5) * ed);
             if (un->spin_state) {
                 /* a FREE spin's deviation r (bearing friction): J r (W0 + r/2), as gw_sim */
                 const gw_real rs = y[s->orr + un->ir];
-                E += un->J * rs * (un->omega0 + GW_R(0.5) * rs);
+                E += un->J * rs * (un->omega0 + GWI_R(0.5) * rs);
             }
         }
     }
@@ -864,7 +864,7 @@ static gw_real mech_energy(const gw_body_sim *s, const gw_real *y)
 static void force_now(const gw_body_sim *s, gw_real *f)
 {
     size_t i, k;
-    for (i = 0; i < s->na; ++i) f[i] = GW_R(0.0);
+    for (i = 0; i < s->na; ++i) f[i] = GWI_R(0.0);
     for (k = 0; k < s->nwave; ++k) {
         const gw_real c = s->wave[k].cn, sn = s->wave[k].sn;
         for (i = 0; i < s->na; ++i) f[i] += s->wac[k * s->na + i] * c - s->was[k * s->na + i] * sn;
@@ -880,13 +880,13 @@ static void force_now(const gw_body_sim *s, gw_real *f)
 static void force_sub(const gw_body_sim *s, gw_real t, gw_real hs, size_t j0, size_t nsub, gw_real *fq)
 {
     const size_t nq = 2 * nsub + 1, na = s->na;
-    const gw_real hh = GW_R(0.5) * hs, t0 = t + (gw_real)j0 * hs;
+    const gw_real hh = GWI_R(0.5) * hs, t0 = t + (gw_real)j0 * hs;
     size_t i, k, q;
     for (q = 0; q < nq; ++q)
-        for (i = 0; i < na; ++i) fq[6 * q + i] = GW_R(0.0);
+        for (i = 0; i < na; ++i) fq[6 * q + i] = GWI_R(0.0);
     for (k = 0; k < s->nwave; ++k) {
         const gwi_wcomp *w = &s->wave[k];
-        const gw_real rc = gw_cos(w->omega * hh), rs = gw_sin(w->omega * hh);
+        const gw_real rc = gwi_cos(w->omega * hh), rs = gwi_sin(w->omega * hh);
         const gw_real *ac = &s->wac[k * na], *as = &s->was[k * na];
         gw_real c, sn;
         if (j0 == 0) {
@@ -894,12 +894,12 @@ static void force_sub(const gw_body_sim *s, gw_real t, gw_real hs, size_t j0, si
         } else {
 #if GWI_LONG_RUN
             /* the exact phase of the step (engine.h), plus the part within it */
-            const gw_real th = gwi_wave_phase(w->omega, s->dt, GW_R(0.0), s->step_count) +
+            const gw_real th = gwi_wave_phase(w->omega, s->dt, GWI_R(0.0), s->step_count) +
                                w->omega * ((gw_real)j0 * hs);
             (void)t0;
-            c = gw_cos(th), sn = gw_sin(th);
+            c = gwi_cos(th), sn = gwi_sin(th);
 #else
-            c = gw_cos(w->omega * t0), sn = gw_sin(w->omega * t0);
+            c = gwi_cos(w->omega * t0), sn = gwi_sin(w->omega * t0);
 #endif
         }
         for (q = 0; q < nq; ++q) {
@@ -915,12 +915,12 @@ static void wave_sync(gw_body_sim *s)
     for (k = 0; k < s->nwave; ++k) {
         gwi_wcomp *w = &s->wave[k];
 #if GWI_LONG_RUN
-        const gw_real th = gwi_wave_phase(w->omega, s->dt, GW_R(0.0), s->step_count);
+        const gw_real th = gwi_wave_phase(w->omega, s->dt, GWI_R(0.0), s->step_count);
 #else
         const gw_real th = w->omega * (gwi_count_real(s->step_count) * s->dt);
 #endif
-        w->cn = gw_cos(th);
-        w->sn = gw_sin(th);
+        w->cn = gwi_cos(th);
+        w->sn = gwi_sin(th);
     }
 }
 
@@ -963,7 +963,7 @@ static void setup_unit(gwi_unit *un, const gw_unit_params *up, gw_real dt)
     un->stop_k = un->ie * GWI_STOP_W * GWI_STOP_W;
     un->stop_beta = GWI_STOP_BETA;
     un->nsub = stop_substeps(un, dt);
-    un->inv_ie = GW_R(1.0) / un->ie;
+    un->inv_ie = GWI_R(1.0) / un->ie;
     /* the law of the unit's PTO set (checked at creation), the zero law without one */
     (void)gw_pto_law_init(&un->law);
     if (up->pto) (void)gw_pto_law_from_params(up->pto, &un->law);
@@ -1014,10 +1014,10 @@ static void setup_solve(gw_body_sim *s)
     for (i = 0; i < nt; ++i)
         for (j = 0; j < nt; ++j) {
             a[3 * i + j] = m[i * na + j];
-            inv[3 * i + j] = i == j ? GW_R(1.0) : GW_R(0.0);
+            inv[3 * i + j] = i == j ? GWI_R(1.0) : GWI_R(0.0);
         }
     for (k = 0; k < nt; ++k) { /* no pivoting: M_tt is positive definite */
-        const gw_real d = GW_R(1.0) / a[3 * k + k];
+        const gw_real d = GWI_R(1.0) / a[3 * k + k];
         for (j = 0; j < nt; ++j) {
             a[3 * k + j] *= d;
             inv[3 * k + j] *= d;
@@ -1038,7 +1038,7 @@ static void setup_solve(gw_body_sim *s)
         for (j = 0; j < nt; ++j) s->tinv[3 * i + j] = inv[3 * i + j];
     for (i = 0; i < nt; ++i)
         for (j = 0; j < s->nrot; ++j) {
-            gw_real acc = GW_R(0.0);
+            gw_real acc = GWI_R(0.0);
             for (k = 0; k < nt; ++k) acc += inv[3 * i + k] * m[k * na + nt + j];
             s->kk[3 * i + j] = acc;
         }
@@ -1148,12 +1148,12 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
             const gw_real mij = body->mass[6 * a + b] + body->a_inf[6 * a + b];
             const gw_real mji = body->mass[6 * b + a] + body->a_inf[6 * b + a];
             const gw_real cij = body->restoring[6 * a + b], cji = body->restoring[6 * b + a];
-            s->g0[i * na + j] = GW_R(0.5) * (mij + mji);
+            s->g0[i * na + j] = GWI_R(0.5) * (mij + mji);
             s->bv[i * na + j] = body->damping[6 * a + b];
             s->cr[i * na + j] = cij;
             (void)cji;
         }
-        s->inv_md[i] = GW_R(1.0) / (body->mass[7 * s->act[i]] + body->a_inf[7 * s->act[i]]);
+        s->inv_md[i] = GWI_R(1.0) / (body->mass[7 * s->act[i]] + body->a_inf[7 * s->act[i]]);
     }
     for (u = 0; u < s->nu; ++u) {
         setup_unit(&s->unit[u], &units[u], p->dt);
@@ -1165,14 +1165,14 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
     for (k = 0; k < s->nwave; ++k) {
         gwi_wcomp *w = &s->wave[k];
         w->omega = wave->omega[k];
-        w->ch = gw_cos(GW_R(0.5) * w->omega * p->dt);
-        w->sh = gw_sin(GW_R(0.5) * w->omega * p->dt);
-        w->c1 = gw_cos(w->omega * p->dt);
-        w->s1 = gw_sin(w->omega * p->dt);
+        w->ch = gwi_cos(GWI_R(0.5) * w->omega * p->dt);
+        w->sh = gwi_sin(GWI_R(0.5) * w->omega * p->dt);
+        w->c1 = gwi_cos(w->omega * p->dt);
+        w->s1 = gwi_sin(w->omega * p->dt);
         for (i = 0; i < na; ++i) {
             const gw_real a = wave->amplitude[6 * k + s->act[i]], ph = wave->phase[6 * k + s->act[i]];
-            s->wac[k * na + i] = a * gw_cos(ph);
-            s->was[k * na + i] = a * gw_sin(ph);
+            s->wac[k * na + i] = a * gwi_cos(ph);
+            s->was[k * na + i] = a * gwi_sin(ph);
         }
     }
     /* start at rest */
@@ -1196,7 +1196,7 @@ gw_status gw_body_sim_create(const gw_sim_params *p, const gw_body_params *body,
     if (!out) return GW_EINVAL;
     st = check_all(p, body, units, nunits, wave, &L);
     if (st != GW_OK) return st;
-    if (!GW_HAVE_HEAP) return GW_EUNSUP;
+    if (!GWI_HAVE_HEAP) return GW_EUNSUP;
     mem = gwi_malloc(L.bytes);
     if (!mem) return GW_ENOMEM;
     st = gw_body_sim_init_static(p, body, units, nunits, wave, mem, L.bytes, &s);
@@ -1233,7 +1233,7 @@ GWI_INLINE int near_stop(const gw_body_sim *restrict s, const gw_real *restrict 
 {
     size_t u;
     for (u = 0; u < s->nu; ++u)
-        if (gw_fabs(y[s->oe + 2 * u]) + h * gw_fabs(y[s->oe + 2 * u + 1]) > s->unit[u].limit) return 1;
+        if (gwi_fabs(y[s->oe + 2 * u]) + h * gwi_fabs(y[s->oe + 2 * u + 1]) > s->unit[u].limit) return 1;
     return 0;
 }
 
@@ -1246,10 +1246,10 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
 {
     gw_real *yt = s->yt, *k = s->yk, kw[GWI_NW_MAX];
     const size_t ny = s->ny, nw = s->nw;
-    const gw_real hh = GW_R(0.5) * h, h6 = h / GW_R(6.0), h3 = h / GW_R(3.0);
+    const gw_real hh = GWI_R(0.5) * h, h6 = h / GWI_R(6.0), h3 = h / GWI_R(3.0);
     unsigned sat[4] = {0u, 0u, 0u, 0u};
     int near = near_stop(s, y, h);
-    gw_real t0[2 * GW_MAX_UNITS] = {GW_R(0.0)}, t[2 * GW_MAX_UNITS] = {GW_R(0.0)};
+    gw_real t0[2 * GW_MAX_UNITS] = {GWI_R(0.0)}, t[2 * GW_MAX_UNITS] = {GWI_R(0.0)};
     size_t i;
     trig_exact(s, y, t0);
     rhs(s, y, f0, t0, k, kw, NULL, &sat[0]);
@@ -1339,7 +1339,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
         for (k = 0; k < s->nu; ++k) {
             /* a law source sets the unit's law once per step from the state at its start */
             gwi_unit *un = &s->unit[k];
-            gw_real w = GW_R(0.0);
+            gw_real w = GWI_R(0.0);
             gwi_law_sample x;
             gw_status cst;
             if (!un->law_fn) continue;
@@ -1355,7 +1355,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             un->restart = 0;
         }
         nsub = max_nsub(s);
-        for (i = 0; i < na; ++i) f0[i] = f1[i] = f2[i] = GW_R(0.0);
+        for (i = 0; i < na; ++i) f0[i] = f1[i] = f2[i] = GWI_R(0.0);
         for (k = 0; k < s->nwave; ++k) {
             const gwi_wcomp *w = &s->wave[k];
             const gw_real c0 = w->cn, s0 = w->sn;
@@ -1453,7 +1453,7 @@ gw_status gw_body_sim_set_unit_state(gw_body_sim *s, size_t u, gw_real precessio
     gw_status lv = live(s);
     if (lv != GW_OK) return lv;
     if (u >= s->nu) return GW_ESIZE;
-    if (!GW_FINITE(precession) || !GW_FINITE(precession_rate)) return GW_ENONFINITE;
+    if (!GWI_FINITE(precession) || !GWI_FINITE(precession_rate)) return GW_ENONFINITE;
     s->y[s->oe + 2 * u] = precession;
     s->y[s->oe + 2 * u + 1] = precession_rate;
     if (s->step_count == 0) {
@@ -1662,7 +1662,7 @@ gw_status gw_body_sim_set_losses(gw_body_sim *s, size_t u, const gw_sim_loss_par
 /* Unit u's integral k (U_*); u = nu: the sum over the units. */
 static gw_real unit_w(const gw_body_sim *s, size_t u, int k)
 {
-    gw_real t = GW_R(0.0);
+    gw_real t = GWI_R(0.0);
     size_t i;
     if (u < s->nu) return s->w[W_HULL + GWI_UW * u + (size_t)k];
     for (i = 0; i < s->nu; ++i) t += s->w[W_HULL + GWI_UW * i + (size_t)k];
@@ -1705,7 +1705,7 @@ gw_status gw_body_sim_set_pto_torque(gw_body_sim *s, size_t u, gw_real torque)
 {
     gw_status st = live(s);
     if (st != GW_OK) return st;
-    if (!GW_FINITE(torque)) return GW_ENONFINITE;
+    if (!GWI_FINITE(torque)) return GW_ENONFINITE;
     if (u >= s->nu) return GW_ESIZE;
     s->unit[u].ext_torque = torque;
     return GW_OK;
@@ -1716,8 +1716,8 @@ gw_status gw_body_sim_set_endstop(gw_body_sim *s, size_t u, gw_real stiffness, g
     gwi_unit *un;
     gw_status st = live(s);
     if (st != GW_OK) return st;
-    if (!GW_FINITE(stiffness) || !GW_FINITE(damping)) return GW_ENONFINITE;
-    if (!(stiffness > GW_R(0.0)) || damping < GW_R(0.0)) return GW_EINVAL;
+    if (!GWI_FINITE(stiffness) || !GWI_FINITE(damping)) return GW_ENONFINITE;
+    if (!(stiffness > GWI_R(0.0)) || damping < GWI_R(0.0)) return GW_EINVAL;
     if (u >= s->nu) return GW_ESIZE;
     un = &s->unit[u];
     un->stop_k = stiffness;
@@ -1757,9 +1757,9 @@ gw_status gw_body_sim_set_quadratic_damping(gw_body_sim *s, const gw_real b_q[6]
     if (st != GW_OK) return st;
     if (!b_q) return GW_EINVAL;
     for (i = 0; i < s->na; ++i)
-        if (!GW_FINITE(b_q[s->act[i]])) return GW_ENONFINITE;
+        if (!GWI_FINITE(b_q[s->act[i]])) return GW_ENONFINITE;
     for (i = 0; i < s->na; ++i)
-        if (b_q[s->act[i]] < GW_R(0.0)) return GW_EINVAL;
+        if (b_q[s->act[i]] < GWI_R(0.0)) return GW_EINVAL;
     for (i = 0; i < s->na; ++i) s->bq[i] = b_q[s->act[i]];
     return GW_OK;
 }

@@ -44,7 +44,7 @@ static size_t body_sample_txv(const gw_body_sim *s, unsigned long mask, gw_real 
     for (c = GW_BODY_CH_X; c <= GW_BODY_CH_V; ++c) {
         const size_t o = c == GW_BODY_CH_X ? s->ox : s->ov;
         if (!(mask & GW_BODY_MASK(c))) continue;
-        for (i = 0; i < 6; ++i) row[k + i] = GW_R(0.0);
+        for (i = 0; i < 6; ++i) row[k + i] = GWI_R(0.0);
         for (i = 0; i < s->na; ++i) row[k + s->act[i]] = s->y[o + i];
         k += 6;
     }
@@ -265,15 +265,15 @@ gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t byte
         gw_pto_law l;
         memcpy(&un, blk + u * sizeof un, sizeof un);
         if (un.law.struct_size != sizeof un.law || gwi_pto_law_in(&l, &un.law) != GW_OK) return GW_EPARSE;
-        if (un.nsub < 1 || un.nsub > GWI_STOP_MAXSUB || !(un.stop_k > GW_R(0.0)) || !GW_FINITE(un.stop_k) ||
-            !(un.stop_beta >= GW_R(0.0)) || !GW_FINITE(un.stop_beta) || !GW_FINITE(un.ext_torque) ||
+        if (un.nsub < 1 || un.nsub > GWI_STOP_MAXSUB || !(un.stop_k > GWI_R(0.0)) || !GWI_FINITE(un.stop_k) ||
+            !(un.stop_beta >= GWI_R(0.0)) || !GWI_FINITE(un.stop_beta) || !GWI_FINITE(un.ext_torque) ||
             (un.loss.has_fric != 0 && un.loss.has_fric != 1))
             return GW_EPARSE;
     }
     s->step_count = d.step_count;
     s->stopped = d.stopped;
     for (u = 0; u < 6; ++u)
-        if (!(d.bq[u] >= GW_R(0.0)) || !GW_FINITE(d.bq[u])) return GW_EPARSE;
+        if (!(d.bq[u] >= GWI_R(0.0)) || !GWI_FINITE(d.bq[u])) return GW_EPARSE;
     memcpy(s->fext, d.fext, sizeof d.fext);
     memcpy(s->bq, d.bq, sizeof d.bq);
     s->stats = d.stats;

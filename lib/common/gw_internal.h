@@ -13,29 +13,29 @@
 #include <gyrowec/common.h>
 
 #ifdef GW_USE_FLOAT
-#  define GW_R(x) (x##f)
-#  define gw_sqrt sqrtf
-#  define gw_sin sinf
-#  define gw_cos cosf
-#  define gw_fabs fabsf
-#  define gw_exp expf
-#  define gw_atan2 atan2f
-#  define gw_hypot hypotf
-#  define gw_fmax fmaxf
-#  define gw_fmin fminf
-#  define GW_REAL_MAX 3.402823466e+38f
+#  define GWI_R(x) (x##f)
+#  define gwi_sqrt sqrtf
+#  define gwi_sin sinf
+#  define gwi_cos cosf
+#  define gwi_fabs fabsf
+#  define gwi_exp expf
+#  define gwi_atan2 atan2f
+#  define gwi_hypot hypotf
+#  define gwi_fmax fmaxf
+#  define gwi_fmin fminf
+#  define GWI_REAL_MAX 3.402823466e+38f
 #else
-#  define GW_R(x) (x)
-#  define gw_sqrt sqrt
-#  define gw_sin sin
-#  define gw_cos cos
-#  define gw_fabs fabs
-#  define gw_exp exp
-#  define gw_atan2 atan2
-#  define gw_hypot hypot
-#  define gw_fmax fmax
-#  define gw_fmin fmin
-#  define GW_REAL_MAX 1.7976931348623157e+308
+#  define GWI_R(x) (x)
+#  define gwi_sqrt sqrt
+#  define gwi_sin sin
+#  define gwi_cos cos
+#  define gwi_fabs fabs
+#  define gwi_exp exp
+#  define gwi_atan2 atan2
+#  define gwi_hypot hypot
+#  define gwi_fmax fmax
+#  define gwi_fmin fmin
+#  define GWI_REAL_MAX 1.7976931348623157e+308
 #endif
 
 /*
@@ -45,19 +45,19 @@
  * objects are placed in caller memory with *_init_static.
  */
 #ifdef GW_NO_HEAP
-#  define GW_HAVE_HEAP 0
+#  define GWI_HAVE_HEAP 0
 #  define gwi_malloc(n) ((void)(n), (void *)0)
 #  define gwi_free(p) ((void)(p))
 #else
 #  include <stdlib.h>
-#  define GW_HAVE_HEAP 1
+#  define GWI_HAVE_HEAP 1
 #  define gwi_malloc(n) malloc(n)
 #  define gwi_free(p) free(p)
 #endif
 
 /*
  * The library's one copy of pi (double; the runtime tier scales it with
- * GW_R) and of the default fluid, used when neither the caller nor a BEM
+ * GWI_R) and of the default fluid, used when neither the caller nor a BEM
  * file states one: sea water rho = 1025 kg/m^3, g = 9.81 m/s^2.
  */
 #define GWI_M_PI 3.14159265358979323846
@@ -65,7 +65,7 @@
 #define GWI_G_DEFAULT 9.81
 
 /** 1 if x is finite (not NaN, not +-Inf). */
-#define GW_FINITE(x) (isfinite(x))
+#define GWI_FINITE(x) (isfinite(x))
 
 /*
  * struct_size rules (lib/common/struct_io.c; docs/user-guide.md "Versioning").

@@ -20,7 +20,7 @@
 
 #define GWI_CONTROL_MAGIC 0x67774331u /* "gwC1" */
 /* first zero of J1: 2 J1(x)/x >= 0 below it */
-#define GWI_J1_ZERO GW_R(3.8317059702075123)
+#define GWI_J1_ZERO GWI_R(3.8317059702075123)
 
 /* Everything that changes after creation (saved and restored by a failing
  * gw_control_update). */
@@ -74,22 +74,22 @@ gw_status gw_control_params_init(gw_control_params *p)
     p->torque_max = (gw_real)INFINITY;
     p->power_max = (gw_real)INFINITY;
     p->precession_limit = (gw_real)INFINITY;
-    p->limit_onset = GW_R(0.7);
-    p->limit_gain = GW_R(50.0);
+    p->limit_onset = GWI_R(0.7);
+    p->limit_gain = GWI_R(50.0);
     p->source = GW_CONTROL_SOURCE_PITCH_RATE;
-    p->omega_init = GW_R(0.0);
-    p->omega_min = GW_R(0.2);
-    p->omega_max = GW_R(20.0);
+    p->omega_init = GWI_R(0.0);
+    p->omega_min = GWI_R(0.2);
+    p->omega_max = GWI_R(20.0);
     p->half_periods = 16;
-    p->hysteresis = GW_R(0.3);
-    p->rms_time = GW_R(5.0);
-    p->frequency_time = GW_R(5.0);
-    p->amplitude_time = GW_R(5.0);
-    p->damping_scale = GW_R(1.0);
+    p->hysteresis = GWI_R(0.3);
+    p->rms_time = GWI_R(5.0);
+    p->frequency_time = GWI_R(5.0);
+    p->amplitude_time = GWI_R(5.0);
+    p->damping_scale = GWI_R(1.0);
     p->describing_function = 1;
-    p->df_min = GW_R(0.5);
-    p->impedance_band = GW_R(0.0);
-    p->reactive_scale = GW_R(0.0);
+    p->df_min = GWI_R(0.5);
+    p->impedance_band = GWI_R(0.0);
+    p->reactive_scale = GWI_R(0.0);
     return GW_OK;
 }
 
@@ -98,30 +98,30 @@ static gw_status control_validate(const gw_control_params *p)
     if (p->mode != GW_CONTROL_FIXED && p->mode != GW_CONTROL_TRACKING) return GW_EINVAL;
     if (p->source != GW_CONTROL_SOURCE_PITCH_RATE && p->source != GW_CONTROL_SOURCE_PRECESSION_RATE)
         return GW_EINVAL;
-    if (!GW_FINITE(p->stiffness) || !GW_FINITE(p->damping) || isnan(p->torque_max) ||
-        isnan(p->power_max) || isnan(p->precession_limit) || !GW_FINITE(p->limit_onset) ||
-        !GW_FINITE(p->limit_gain) || !GW_FINITE(p->omega_init) || !GW_FINITE(p->omega_min) ||
-        !GW_FINITE(p->omega_max) || !GW_FINITE(p->hysteresis) || !GW_FINITE(p->rms_time) ||
-        !GW_FINITE(p->frequency_time) || !GW_FINITE(p->amplitude_time) ||
-        !GW_FINITE(p->damping_scale) || !GW_FINITE(p->df_min) ||
-        !GW_FINITE(p->impedance_band) || !GW_FINITE(p->reactive_scale))
+    if (!GWI_FINITE(p->stiffness) || !GWI_FINITE(p->damping) || isnan(p->torque_max) ||
+        isnan(p->power_max) || isnan(p->precession_limit) || !GWI_FINITE(p->limit_onset) ||
+        !GWI_FINITE(p->limit_gain) || !GWI_FINITE(p->omega_init) || !GWI_FINITE(p->omega_min) ||
+        !GWI_FINITE(p->omega_max) || !GWI_FINITE(p->hysteresis) || !GWI_FINITE(p->rms_time) ||
+        !GWI_FINITE(p->frequency_time) || !GWI_FINITE(p->amplitude_time) ||
+        !GWI_FINITE(p->damping_scale) || !GWI_FINITE(p->df_min) ||
+        !GWI_FINITE(p->impedance_band) || !GWI_FINITE(p->reactive_scale))
         return GW_ENONFINITE;
-    if (p->damping < GW_R(0.0) || !(p->torque_max > GW_R(0.0)) || !(p->power_max > GW_R(0.0)) ||
-        !(p->precession_limit > GW_R(0.0)))
+    if (p->damping < GWI_R(0.0) || !(p->torque_max > GWI_R(0.0)) || !(p->power_max > GWI_R(0.0)) ||
+        !(p->precession_limit > GWI_R(0.0)))
         return GW_EINVAL;
-    if (p->limit_onset < GW_R(0.0) || !(p->limit_onset < GW_R(1.0)) || p->limit_gain < GW_R(0.0))
+    if (p->limit_onset < GWI_R(0.0) || !(p->limit_onset < GWI_R(1.0)) || p->limit_gain < GWI_R(0.0))
         return GW_EINVAL;
-    if (!(p->omega_min > GW_R(0.0)) || !(p->omega_max > p->omega_min)) return GW_EINVAL;
+    if (!(p->omega_min > GWI_R(0.0)) || !(p->omega_max > p->omega_min)) return GW_EINVAL;
     if (p->half_periods < 2 || p->half_periods > GW_CONTROL_MAX_HALF_PERIODS || (p->half_periods & 1u))
         return GW_EINVAL;
-    if (p->hysteresis < GW_R(0.0) || p->hysteresis > GW_R(2.0)) return GW_EINVAL;
-    if (!(p->rms_time > GW_R(0.0)) || p->frequency_time < GW_R(0.0) || !(p->amplitude_time > GW_R(0.0)))
+    if (p->hysteresis < GWI_R(0.0) || p->hysteresis > GWI_R(2.0)) return GW_EINVAL;
+    if (!(p->rms_time > GWI_R(0.0)) || p->frequency_time < GWI_R(0.0) || !(p->amplitude_time > GWI_R(0.0)))
         return GW_EINVAL;
-    if (!(p->damping_scale > GW_R(0.0))) return GW_EINVAL;
+    if (!(p->damping_scale > GWI_R(0.0))) return GW_EINVAL;
     if (p->describing_function != 0 && p->describing_function != 1) return GW_EINVAL;
-    if (!(p->df_min > GW_R(0.0)) || p->df_min > GW_R(1.0)) return GW_EINVAL;
-    if (p->impedance_band < GW_R(0.0) || p->impedance_band > GW_R(0.9) ||
-        p->reactive_scale < GW_R(0.0) || p->reactive_scale > GW_R(1.0))
+    if (!(p->df_min > GWI_R(0.0)) || p->df_min > GWI_R(1.0)) return GW_EINVAL;
+    if (p->impedance_band < GWI_R(0.0) || p->impedance_band > GWI_R(0.9) ||
+        p->reactive_scale < GWI_R(0.0) || p->reactive_scale > GWI_R(1.0))
         return GW_EINVAL;
     if (p->mode == GW_CONTROL_TRACKING &&
         (!(p->omega_init >= p->omega_min) || !(p->omega_init <= p->omega_max)))
@@ -187,8 +187,8 @@ static gw_status hull_impedance(const gw_control *c, gw_real w, gw_real *mag, gw
     gw_real re, im, z;
     gw_status st = gwi_hull_impedance(&c->rad, &c->bl, c->m_hull, c->bv, c->g, w, &re, &im);
     if (st != GW_OK) return st;
-    z = gw_hypot(re, im);
-    if (!GW_FINITE(z) || !(z > GW_R(0.0))) return GW_ESING;
+    z = gwi_hypot(re, im);
+    if (!GWI_FINITE(z) || !(z > GWI_R(0.0))) return GW_ESING;
     *mag = z;
     *xh = im;
     return GW_OK;
@@ -202,16 +202,16 @@ static gw_status hull_impedance(const gw_control *c, gw_real w, gw_real *mag, gw
 static gw_status rule_impedance(const gw_control *c, gw_real w, gw_real *mag, gw_real *react)
 {
     const gw_real b = c->p.impedance_band;
-    gw_real z, x, z2 = GW_R(0.0), r = GW_R(0.0);
-    int j, n = b > GW_R(0.0) ? 2 : 0;
+    gw_real z, x, z2 = GWI_R(0.0), r = GWI_R(0.0);
+    int j, n = b > GWI_R(0.0) ? 2 : 0;
     for (j = -n; j <= n; ++j) {
-        gw_real wj = w * (GW_R(1.0) + GW_R(0.5) * b * (gw_real)j);
+        gw_real wj = w * (GWI_R(1.0) + GWI_R(0.5) * b * (gw_real)j);
         gw_status st = hull_impedance(c, wj, &z, &x);
         if (st != GW_OK) return st;
         z2 += z * z;
         r += wj * x / (z * z);
     }
-    *mag = n ? gw_sqrt(z2 / (gw_real)(2 * n + 1)) : z;
+    *mag = n ? gwi_sqrt(z2 / (gw_real)(2 * n + 1)) : z;
     *react = r / (gw_real)(2 * n + 1);
     return GW_OK;
 }
@@ -221,9 +221,9 @@ static void tuned_gains(const gw_control *c, gw_real w, gw_real he, gw_real z, g
                         gw_real *k, gw_real *cd)
 {
     gw_real kk = c->ieps * w * w;
-    if (c->p.reactive_scale > GW_R(0.0)) {
+    if (c->p.reactive_scale > GWI_R(0.0)) {
         kk -= c->p.reactive_scale * he * he * react;
-        if (kk < GW_R(0.0)) kk = GW_R(0.0);
+        if (kk < GWI_R(0.0)) kk = GWI_R(0.0);
     }
     *k = kk;
     *cd = c->p.damping_scale * he * he / z;
@@ -232,8 +232,8 @@ static void tuned_gains(const gw_control *c, gw_real w, gw_real he, gw_real z, g
 /* Describing-function factor for amplitude a, bounded below by df_min. */
 static gw_real df_of(const gw_control *c, gw_real a)
 {
-    gw_real f = GW_R(0.0);
-    if (!c->p.describing_function) return GW_R(1.0);
+    gw_real f = GWI_R(0.0);
+    if (!c->p.describing_function) return GWI_R(1.0);
     if (a < GWI_J1_ZERO) f = gwi_df_ratio(a);
     return f > c->p.df_min ? f : c->p.df_min;
 }
@@ -262,21 +262,21 @@ static void init_state(gw_control *c)
     c->d.started = 0;
     c->d.side = 0;
     c->d.have_last = 0;
-    c->d.t_last = c->d.s_prev = c->d.t_prev = GW_R(0.0);
-    c->d.t_up = c->d.t_dn = c->d.t_cross = GW_R(0.0);
-    c->d.rms2 = c->d.amp2 = GW_R(0.0);
+    c->d.t_last = c->d.s_prev = c->d.t_prev = GWI_R(0.0);
+    c->d.t_up = c->d.t_dn = c->d.t_cross = GWI_R(0.0);
+    c->d.rms2 = c->d.amp2 = GWI_R(0.0);
     memset(c->d.ring, 0, sizeof c->d.ring);
     c->d.ring_n = c->d.ring_pos = 0;
     c->d.crossings = c->d.rejected = 0;
-    c->d.df = GW_R(1.0);
+    c->d.df = GWI_R(1.0);
     c->d.law.stiffness = c->k0;
     c->d.law.damping = c->c0;
-    c->d.w_est = c->d.w_f = p->mode == GW_CONTROL_TRACKING ? p->omega_init : GW_R(0.0);
+    c->d.w_est = c->d.w_f = p->mode == GW_CONTROL_TRACKING ? p->omega_init : GWI_R(0.0);
     if (p->mode == GW_CONTROL_TRACKING) {
         gw_real r;
         (void)rule_impedance(c, c->d.w_f, &c->d.zmag, &r);
     } else {
-        c->d.zmag = GW_R(0.0);
+        c->d.zmag = GWI_R(0.0);
     }
 }
 
@@ -286,7 +286,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
 {
     gw_status st;
     gw_control *c;
-    gw_real ieps, H, z = GW_R(0.0), r = GW_R(0.0);
+    gw_real ieps, H, z = GWI_R(0.0), r = GWI_R(0.0);
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_CONTROL_ALIGN - 1)) != 0) return GW_EINVAL;
     ctl_in in;
@@ -298,12 +298,12 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     if (bytes < sizeof(gw_control)) return GW_ENOMEM;
     ieps = gyro->transverse_inertia + gyro->gimbal_inertia[0];
     H = gyro->spin_inertia * gyro->spin_speed;
-    if (!GW_FINITE(H * H)) return GW_ENONFINITE;
+    if (!GWI_FINITE(H * H)) return GW_ENONFINITE;
 
     c = (gw_control *)mem;
     memset(c, 0, sizeof *c);
     c->p = *p;
-    c->cache.dt = c->cache.w = GW_R(-1.0);
+    c->cache.dt = c->cache.w = GWI_R(-1.0);
     c->ieps = ieps;
     c->H = H;
     if (hull) {
@@ -321,7 +321,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     c->d.law.power_max = p->power_max;
     if (p->precession_limit < (gw_real)INFINITY) {
         c->d.law.limit_onset = p->limit_onset * p->precession_limit;
-        c->d.law.limit_inv_span = GW_R(1.0) / (p->precession_limit - c->d.law.limit_onset);
+        c->d.law.limit_inv_span = GWI_R(1.0) / (p->precession_limit - c->d.law.limit_onset);
         c->d.law.limit_gain = p->limit_gain;
     }
     if (p->mode == GW_CONTROL_TRACKING) {
@@ -353,7 +353,7 @@ gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hu
     if (!out) return GW_EINVAL;
     st = check_all(p, hull, gyro, &in);
     if (st != GW_OK) return st;
-    if (!GW_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_control_init_static */
+    if (!GWI_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_control_init_static */
     mem = gwi_malloc(sizeof(gw_control));
     if (!mem) return GW_ENOMEM;
     st = gw_control_init_static(p, hull, gyro, mem, sizeof(gw_control), &c);
@@ -395,8 +395,8 @@ const gw_pto_law *gwi_control_law_get(const gw_control *c) { return &c->d.law; }
 
 static gw_real lp_alpha(gw_real dt, gw_real tau)
 {
-    if (!(tau > GW_R(0.0))) return GW_R(1.0);
-    return GW_R(1.0) - gw_exp(-dt / tau);
+    if (!(tau > GWI_R(0.0))) return GWI_R(1.0);
+    return GWI_R(1.0) - gwi_exp(-dt / tau);
 }
 
 /* A confirmed crossing at time tc: the half period since the previous one
@@ -423,10 +423,10 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
     const int track = c->p.mode == GW_CONTROL_TRACKING;
     const gw_real s = c->p.source == GW_CONTROL_SOURCE_PITCH_RATE ? pitch_rate : eps_dot;
     gw_real dt, a;
-    if (!GW_FINITE(t) || !GW_FINITE(eps) || !GW_FINITE(eps_dot)) return GW_ENONFINITE;
-    if (track && !GW_FINITE(s)) return GW_ENONFINITE;
+    if (!GWI_FINITE(t) || !GWI_FINITE(eps) || !GWI_FINITE(eps_dot)) return GW_ENONFINITE;
+    if (track && !GWI_FINITE(s)) return GW_ENONFINITE;
     if (c->d.started && !(t > c->d.t_last)) return GW_EINVAL;
-    dt = c->d.started ? t - c->d.t_last : GW_R(0.0);
+    dt = c->d.started ? t - c->d.t_last : GWI_R(0.0);
     if (dt != c->cache.dt) {
         c->cache.dt = dt;
         c->cache.a_amp = lp_alpha(dt, c->p.amplitude_time);
@@ -446,11 +446,11 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
         c->d.rms2 += a * (s * s - c->d.rms2);
         if (c->d.started) {
             /* candidate zero crossings, linearly interpolated */
-            if (c->d.s_prev < GW_R(0.0) && s >= GW_R(0.0))
+            if (c->d.s_prev < GWI_R(0.0) && s >= GWI_R(0.0))
                 c->d.t_up = c->d.t_prev + (t - c->d.t_prev) * (-c->d.s_prev) / (s - c->d.s_prev);
-            else if (c->d.s_prev >= GW_R(0.0) && s < GW_R(0.0))
+            else if (c->d.s_prev >= GWI_R(0.0) && s < GWI_R(0.0))
                 c->d.t_dn = c->d.t_prev + (t - c->d.t_prev) * c->d.s_prev / (c->d.s_prev - s);
-            h = c->p.hysteresis * gw_sqrt(c->d.rms2);
+            h = c->p.hysteresis * gwi_sqrt(c->d.rms2);
             if (c->d.side <= 0 && s > h) {
                 if (c->d.side < 0) crossing(c, c->d.t_up);
                 c->d.side = 1;
@@ -461,17 +461,17 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
         }
         ring_changed = c->d.crossings - c->d.rejected != ring_before;
         if (c->d.ring_n >= 2 && ring_changed) {
-            gw_real sum = GW_R(0.0);
+            gw_real sum = GWI_R(0.0);
             size_t i;
             for (i = 0; i < c->d.ring_n; ++i) sum += c->d.ring[i];
             c->d.w_est = ((gw_real)GWI_M_PI) * (gw_real)c->d.ring_n / sum;
         }
         a = c->cache.a_freq;
         c->d.w_f += a * (c->d.w_est - c->d.w_f);
-        c->d.df = df_of(c, gw_sqrt(GW_R(2.0) * c->d.amp2));
+        c->d.df = df_of(c, gwi_sqrt(GWI_R(2.0) * c->d.amp2));
         retune(c);
     }
-    c->d.s_prev = track ? s : GW_R(0.0);
+    c->d.s_prev = track ? s : GWI_R(0.0);
     c->d.t_prev = t;
     c->d.t_last = t;
     c->d.started = 1;
@@ -494,7 +494,7 @@ gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
     st = gwi_control_adapt(c, t, eps, eps_dot, pitch_rate);
     if (st == GW_OK) {
         T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
-        if (!GW_FINITE(T)) st = GW_ENONFINITE;
+        if (!GWI_FINITE(T)) st = GW_ENONFINITE;
     }
     if (st != GW_OK) {
         memcpy(&c->d, &save, offsetof(gwi_control_dyn, ring));
@@ -512,9 +512,9 @@ gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, g
     gw_status st = gwi_control_live(c);
     if (st != GW_OK) return st;
     if (!torque) return GW_EINVAL;
-    if (!GW_FINITE(eps) || !GW_FINITE(eps_dot)) return GW_ENONFINITE;
+    if (!GWI_FINITE(eps) || !GWI_FINITE(eps_dot)) return GW_ENONFINITE;
     T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
-    if (!GW_FINITE(T)) return GW_ENONFINITE;
+    if (!GWI_FINITE(T)) return GW_ENONFINITE;
     *torque = T;
     return GW_OK;
 }
@@ -529,8 +529,8 @@ gw_status gw_control_get_status(const gw_control *c, gw_control_status *out)
     o.struct_size = sizeof o;
     o.omega_estimate = c->d.w_est;
     o.omega_filtered = c->d.w_f;
-    o.precession_amplitude = gw_sqrt(GW_R(2.0) * c->d.amp2);
-    o.describing_factor = c->p.mode == GW_CONTROL_TRACKING ? c->d.df : GW_R(1.0);
+    o.precession_amplitude = gwi_sqrt(GWI_R(2.0) * c->d.amp2);
+    o.describing_factor = c->p.mode == GW_CONTROL_TRACKING ? c->d.df : GWI_R(1.0);
     o.stiffness = c->d.law.stiffness;
     o.damping = c->d.law.damping;
     o.impedance = c->d.zmag;

@@ -27,9 +27,9 @@ gw_status gwi_radiation_check(const gw_radiation *r)
     n = r->order;
     if (n > GW_MAX_RAD_ORDER) return GW_EINVAL;
     for (i = 0; i < n * n; ++i)
-        if (!GW_FINITE(r->a[i])) return GW_ENONFINITE;
+        if (!GWI_FINITE(r->a[i])) return GW_ENONFINITE;
     for (i = 0; i < n; ++i)
-        if (!GW_FINITE(r->b[i]) || !GW_FINITE(r->c[i])) return GW_ENONFINITE;
+        if (!GWI_FINITE(r->b[i]) || !GWI_FINITE(r->c[i])) return GW_ENONFINITE;
     return GW_OK;
 }
 
@@ -42,7 +42,7 @@ void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out)
     i = 0;
     while (i < n) {
         size_t sz = 1;
-        if (i + 1 < n && (r->a[i * n + i + 1] != GW_R(0.0) || r->a[(i + 1) * n + i] != GW_R(0.0)))
+        if (i + 1 < n && (r->a[i * n + i + 1] != GWI_R(0.0) || r->a[(i + 1) * n + i] != GWI_R(0.0)))
             sz = 2;
         out->start[out->nblocks] = (unsigned char)i;
         out->size[out->nblocks] = (unsigned char)sz;
@@ -53,7 +53,7 @@ void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out)
     }
     for (row = 0; row < n; ++row)
         for (col = 0; col < n; ++col)
-            if (blk[row] != blk[col] && r->a[row * n + col] != GW_R(0.0)) {
+            if (blk[row] != blk[col] && r->a[row * n + col] != GWI_R(0.0)) {
                 out->modal = 0;
                 return;
             }
@@ -62,10 +62,10 @@ void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out)
 static gw_status hull_validate(const gw_hull_params *p)
 {
     gw_status st;
-    if (!GW_FINITE(p->inertia) || !GW_FINITE(p->a_inf) || !GW_FINITE(p->restoring) ||
-        !GW_FINITE(p->linear_damping))
+    if (!GWI_FINITE(p->inertia) || !GWI_FINITE(p->a_inf) || !GWI_FINITE(p->restoring) ||
+        !GWI_FINITE(p->linear_damping))
         return GW_ENONFINITE;
-    if (!(p->inertia > GW_R(0.0)) || p->a_inf < GW_R(0.0) || p->linear_damping < GW_R(0.0))
+    if (!(p->inertia > GWI_R(0.0)) || p->a_inf < GWI_R(0.0) || p->linear_damping < GWI_R(0.0))
         return GW_EINVAL;
     st = gwi_radiation_check(&p->radiation);
     return st;
@@ -93,7 +93,7 @@ static gw_status kernel_modal(const gw_radiation *r, const gwi_rad_blocks *bl, g
                               gw_real *kre, gw_real *kim)
 {
     size_t n = r->order, k;
-    gw_real sre = GW_R(0.0), sim = GW_R(0.0);
+    gw_real sre = GWI_R(0.0), sim = GWI_R(0.0);
     for (k = 0; k < bl->nblocks; ++k) {
         size_t i = bl->start[k];
         if (bl->size[k] == 1) {
@@ -101,7 +101,7 @@ static gw_status kernel_modal(const gw_radiation *r, const gwi_rad_blocks *bl, g
             gw_real a = r->a[i * n + i];
             gw_real den = a * a + w * w;
             gw_real cb = r->c[i] * r->b[i];
-            if (!(den > GW_R(0.0))) return GW_ESING;
+            if (!(den > GWI_R(0.0))) return GW_ESING;
             sre += cb * (-a) / den;
             sim += -cb * w / den;
         } else {
@@ -117,7 +117,7 @@ static gw_status kernel_modal(const gw_radiation *r, const gwi_rad_blocks *bl, g
             gw_real n1re = -a22 * b1 + a12 * b2, n1im = w * b1;
             gw_real n2re = a21 * b1 - a11 * b2, n2im = w * b2;
             gw_real nre = c1 * n1re + c2 * n2re, nim = c1 * n1im + c2 * n2im;
-            if (!(dd > GW_R(0.0))) return GW_ESING;
+            if (!(dd > GWI_R(0.0))) return GW_ESING;
             sre += (nre * dre + nim * dim) / dd;
             sim += (nim * dre - nre * dim) / dd;
         }
@@ -133,29 +133,29 @@ static gw_status kernel_dense(const gw_radiation *r, gw_real w, gw_real *kre, gw
     size_t n = r->order, i, j, k;
     gw_real mre[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER], mim[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
     gw_real zre[GW_MAX_RAD_ORDER], zim[GW_MAX_RAD_ORDER];
-    gw_real scale = GW_R(0.0), sre = GW_R(0.0), sim = GW_R(0.0);
+    gw_real scale = GWI_R(0.0), sre = GWI_R(0.0), sim = GWI_R(0.0);
     for (i = 0; i < n; ++i) {
         for (j = 0; j < n; ++j) {
             mre[i * n + j] = -r->a[i * n + j];
-            mim[i * n + j] = GW_R(0.0);
-            scale = gw_fmax(scale, gw_fabs(r->a[i * n + j]));
+            mim[i * n + j] = GWI_R(0.0);
+            scale = gwi_fmax(scale, gwi_fabs(r->a[i * n + j]));
         }
         mim[i * n + i] = w;
         zre[i] = r->b[i];
-        zim[i] = GW_R(0.0);
+        zim[i] = GWI_R(0.0);
     }
-    scale = gw_fmax(scale, gw_fabs(w));
+    scale = gwi_fmax(scale, gwi_fabs(w));
     for (k = 0; k < n; ++k) {
         size_t piv = k;
-        gw_real best = gw_hypot(mre[k * n + k], mim[k * n + k]);
+        gw_real best = gwi_hypot(mre[k * n + k], mim[k * n + k]);
         for (i = k + 1; i < n; ++i) {
-            gw_real m = gw_hypot(mre[i * n + k], mim[i * n + k]);
+            gw_real m = gwi_hypot(mre[i * n + k], mim[i * n + k]);
             if (m > best) {
                 best = m;
                 piv = i;
             }
         }
-        if (!(best > scale * GW_R(1e-13))) return GW_ESING;
+        if (!(best > scale * GWI_R(1e-13))) return GW_ESING;
         if (piv != k) {
             for (j = 0; j < n; ++j) {
                 gw_real t = mre[k * n + j];
@@ -222,11 +222,11 @@ gw_status gwi_radiation_kernel(const gw_radiation *r, const gwi_rad_blocks *bl, 
                                gw_real *re, gw_real *im)
 {
     gw_status st;
-    gw_real kre = GW_R(0.0), kim = GW_R(0.0);
+    gw_real kre = GWI_R(0.0), kim = GWI_R(0.0);
     if (r->order > 0) {
         st = bl->modal ? kernel_modal(r, bl, omega, &kre, &kim) : kernel_dense(r, omega, &kre, &kim);
         if (st != GW_OK) return st;
-        if (!GW_FINITE(kre) || !GW_FINITE(kim)) return GW_ESING;
+        if (!GWI_FINITE(kre) || !GWI_FINITE(kim)) return GW_ESING;
     }
     *re = kre;
     *im = kim;
@@ -236,13 +236,13 @@ gw_status gwi_radiation_kernel(const gw_radiation *r, const gwi_rad_blocks *bl, 
 gw_status gwi_hull_impedance(const gw_radiation *r, const gwi_rad_blocks *bl, gw_real mass,
                              gw_real bv, gw_real g, gw_real omega, gw_real *re, gw_real *im)
 {
-    gw_real kre = GW_R(0.0), kim = GW_R(0.0), zr, zi;
+    gw_real kre = GWI_R(0.0), kim = GWI_R(0.0), zr, zi;
     gw_status st = gwi_radiation_kernel(r, bl, omega, &kre, &kim);
     if (st != GW_OK) return st;
     /* Z_h = jw m + K(jw) + b_v + G/(jw) */
     zr = kre + bv;
     zi = omega * mass + kim - g / omega;
-    if (!GW_FINITE(zr) || !GW_FINITE(zi)) return GW_ESING;
+    if (!GWI_FINITE(zr) || !GWI_FINITE(zi)) return GW_ESING;
     *re = zr;
     *im = zi;
     return GW_OK;
@@ -255,8 +255,8 @@ gw_status gw_radiation_kernel(const gw_radiation *r, gw_real omega, gw_real *re,
     if (!r || !re || !im) return GW_EINVAL;
     st = gwi_radiation_check(r);
     if (st != GW_OK) return st;
-    if (!GW_FINITE(omega)) return GW_ENONFINITE;
-    if (omega < GW_R(0.0)) return GW_EINVAL;
+    if (!GWI_FINITE(omega)) return GW_ENONFINITE;
+    if (omega < GWI_R(0.0)) return GW_EINVAL;
     if (r->order > 0) gwi_radiation_blocks(r, &bl);
     else bl.modal = 1, bl.nblocks = 0;
     return gwi_radiation_kernel(r, &bl, omega, re, im);
@@ -271,15 +271,15 @@ gw_status gw_hull_response(const gw_hull_params *p, gw_real omega, gw_real *re, 
     st = gwi_hull_params_in(&lp, p);
     if (st != GW_OK) return st;
     p = &lp;
-    if (!GW_FINITE(omega)) return GW_ENONFINITE;
-    if (!(omega > GW_R(0.0))) return GW_EINVAL;
+    if (!GWI_FINITE(omega)) return GW_ENONFINITE;
+    if (!(omega > GWI_R(0.0))) return GW_EINVAL;
     st = gw_radiation_kernel(&p->radiation, omega, &kre, &kim);
     if (st != GW_OK) return st;
     /* D = -w^2 (I + A_inf) + G + jw (K + b_v) */
     dre = -omega * omega * (p->inertia + p->a_inf) + p->restoring - omega * kim;
     dim = omega * (kre + p->linear_damping);
     dd = dre * dre + dim * dim;
-    if (!(dd > GW_R(0.0)) || !GW_FINITE(dd)) return GW_ESING;
+    if (!(dd > GWI_R(0.0)) || !GWI_FINITE(dd)) return GW_ESING;
     *re = dre / dd;
     *im = -dim / dd;
     return GW_OK;

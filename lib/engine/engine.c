@@ -9,15 +9,15 @@
 
 static gw_status loss_validate(const gw_sim_loss_params *p)
 {
-    if (!GW_FINITE(p->generator_efficiency) || !GW_FINITE(p->motor_efficiency) ||
-        !GW_FINITE(p->bearing_viscous) || !GW_FINITE(p->bearing_coulomb) ||
-        !GW_FINITE(p->coulomb_smoothing))
+    if (!GWI_FINITE(p->generator_efficiency) || !GWI_FINITE(p->motor_efficiency) ||
+        !GWI_FINITE(p->bearing_viscous) || !GWI_FINITE(p->bearing_coulomb) ||
+        !GWI_FINITE(p->coulomb_smoothing))
         return GW_ENONFINITE;
-    if (!(p->generator_efficiency > GW_R(0.0)) || p->generator_efficiency > GW_R(1.0) ||
-        !(p->motor_efficiency > GW_R(0.0)) || p->motor_efficiency > GW_R(1.0))
+    if (!(p->generator_efficiency > GWI_R(0.0)) || p->generator_efficiency > GWI_R(1.0) ||
+        !(p->motor_efficiency > GWI_R(0.0)) || p->motor_efficiency > GWI_R(1.0))
         return GW_EINVAL;
-    if (p->bearing_viscous < GW_R(0.0) || p->bearing_coulomb < GW_R(0.0) ||
-        !(p->coulomb_smoothing > GW_R(0.0)))
+    if (p->bearing_viscous < GWI_R(0.0) || p->bearing_coulomb < GWI_R(0.0) ||
+        !(p->coulomb_smoothing > GWI_R(0.0)))
         return GW_EINVAL;
     return GW_OK;
 }
@@ -27,9 +27,9 @@ gw_status gw_sim_loss_params_init(gw_sim_loss_params *p)
     if (!p) return GW_EINVAL;
     memset(p, 0, sizeof *p);
     p->struct_size = sizeof *p;
-    p->generator_efficiency = GW_R(1.0);
-    p->motor_efficiency = GW_R(1.0);
-    p->coulomb_smoothing = GW_R(1.0);
+    p->generator_efficiency = GWI_R(1.0);
+    p->motor_efficiency = GWI_R(1.0);
+    p->coulomb_smoothing = GWI_R(1.0);
     return GW_OK;
 }
 
@@ -53,12 +53,12 @@ void gwi_loss_set(gwi_loss *l, const gw_sim_loss_params *p)
 {
     l->eta_g = p->generator_efficiency;
     l->eta_m = p->motor_efficiency;
-    l->inv_eta_g = GW_R(1.0) / l->eta_g;
-    l->inv_eta_m = GW_R(1.0) / l->eta_m;
+    l->inv_eta_g = GWI_R(1.0) / l->eta_g;
+    l->inv_eta_m = GWI_R(1.0) / l->eta_m;
     l->fric_b = p->bearing_viscous;
     l->fric_c = p->bearing_coulomb;
     l->fric_w = p->coulomb_smoothing;
-    l->has_fric = p->bearing_viscous > GW_R(0.0) || p->bearing_coulomb > GW_R(0.0);
+    l->has_fric = p->bearing_viscous > GWI_R(0.0) || p->bearing_coulomb > GWI_R(0.0);
 }
 
 gw_status gwi_stats_out(const gwi_stats *st, uint64_t nsteps, gw_step_stats *out)

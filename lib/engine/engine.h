@@ -39,15 +39,15 @@
  * and Hunt-Crossley damping factor. Steps during which a gimbal is at or
  * near its stop are integrated with substeps so that (contact frequency) x
  * (substep) <= GWI_STOP_WH. */
-#define GWI_STOP_W GW_R(100.0)
-#define GWI_STOP_BETA GW_R(0.3)
-#define GWI_STOP_WH GW_R(0.03)
+#define GWI_STOP_W GWI_R(100.0)
+#define GWI_STOP_BETA GWI_R(0.3)
+#define GWI_STOP_WH GWI_R(0.03)
 /* Most substeps of one step (any rule). */
 #define GWI_STOP_MAXSUB 256
 /* Largest c(eps) h / I_eps of one RK4 (sub)step: the gimbal's damping
  * eigenvalue times the step (RK4's stability limit is 2.78); the same bound
  * for the quadratic drag's 2 b_q |v| h / (M + A_inf). */
-#define GWI_DAMP_H GW_R(0.5)
+#define GWI_DAMP_H GWI_R(0.5)
 /* Substeps of a step in which a PTO saturation switches on or off. */
 #define GWI_SAT_SUB 8
 /* The wave phasors are advanced by exact rotation each step and recomputed
@@ -68,7 +68,7 @@ typedef enum gwi_step_kind {
 GWI_INLINE size_t gwi_ceil_sub(gw_real lam)
 {
     size_t n;
-    if (!(lam > GW_R(1.0))) return 1;
+    if (!(lam > GWI_R(1.0))) return 1;
     if (!(lam < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
     n = (size_t)lam;
     if ((gw_real)n < lam) n++;
@@ -79,7 +79,7 @@ GWI_INLINE size_t gwi_ceil_sub(gw_real lam)
  * ws2 = k / I_eps: w_s (dt / nsub) <= GWI_STOP_WH. */
 static inline size_t gwi_stop_substeps(gw_real ws2, gw_real dt)
 {
-    gw_real ws = gw_sqrt(ws2);
+    gw_real ws = gwi_sqrt(ws2);
     gw_real m = ws * dt / GWI_STOP_WH;
     size_t n;
     if (!(m < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
@@ -93,11 +93,11 @@ static inline size_t gwi_stop_substeps(gw_real ws2, gw_real dt)
 GWI_INLINE size_t gwi_damping_substeps(const gw_pto_law *l, gw_real e, gw_real ed, gw_real h,
                                        gw_real inv_ie)
 {
-    const gw_real ae = gw_fabs(e) + h * gw_fabs(ed);
+    const gw_real ae = gwi_fabs(e) + h * gwi_fabs(ed);
     gw_real c = l->damping;
     if (ae > l->limit_onset) {
         gw_real u = (ae - l->limit_onset) * l->limit_inv_span;
-        c = c * (GW_R(1.0) + l->limit_gain * u * u * u);
+        c = c * (GWI_R(1.0) + l->limit_gain * u * u * u);
     }
     return gwi_ceil_sub(c * h * inv_ie / GWI_DAMP_H);
 }
@@ -107,8 +107,8 @@ GWI_INLINE size_t gwi_damping_substeps(const gw_pto_law *l, gw_real e, gw_real e
  * (physics.md section 10). 1 without drag. */
 GWI_INLINE size_t gwi_drag_substeps(gw_real bq, gw_real v, gw_real h, gw_real inv_m)
 {
-    if (!(bq > GW_R(0.0))) return 1;
-    return gwi_ceil_sub(GW_R(2.0) * bq * gw_fabs(v) * h * inv_m / GWI_DAMP_H);
+    if (!(bq > GWI_R(0.0))) return 1;
+    return gwi_ceil_sub(GWI_R(2.0) * bq * gwi_fabs(v) * h * inv_m / GWI_DAMP_H);
 }
 
 /* ---- stage trigonometry ---------------------------------------------------- */
@@ -122,42 +122,42 @@ GWI_INLINE void gwi_sincos_near(gw_real s0, gw_real c0, gw_real e, gw_real d, gw
 #ifdef GW_USE_FLOAT
     /* float: to d^7 / d^8 (truncation |d|^9 / 9! < 6e-11 and |d|^10 / 10! < 2e-12
      * for |d| <= 0.3, far below float's 6e-8): four terms fewer */
-    if (gw_fabs(d) <= GW_R(0.3)) {
+    if (gwi_fabs(d) <= GWI_R(0.3)) {
         const gw_real d2 = d * d;
         const gw_real sd =
-            d * (GW_R(1.0) + d2 * (GW_R(-1.0) / GW_R(6.0) +
-                                   d2 * (GW_R(1.0) / GW_R(120.0) + d2 * (GW_R(-1.0) / GW_R(5040.0)))));
+            d * (GWI_R(1.0) + d2 * (GWI_R(-1.0) / GWI_R(6.0) +
+                                   d2 * (GWI_R(1.0) / GWI_R(120.0) + d2 * (GWI_R(-1.0) / GWI_R(5040.0)))));
         const gw_real cd =
-            GW_R(1.0) +
-            d2 * (GW_R(-0.5) +
-                  d2 * (GW_R(1.0) / GW_R(24.0) + d2 * (GW_R(-1.0) / GW_R(720.0) + d2 * (GW_R(1.0) / GW_R(40320.0)))));
+            GWI_R(1.0) +
+            d2 * (GWI_R(-0.5) +
+                  d2 * (GWI_R(1.0) / GWI_R(24.0) + d2 * (GWI_R(-1.0) / GWI_R(720.0) + d2 * (GWI_R(1.0) / GWI_R(40320.0)))));
         *sn = s0 * cd + c0 * sd;
         *cs = c0 * cd - s0 * sd;
         return;
     }
-    *sn = gw_sin(e);
-    *cs = gw_cos(e);
+    *sn = gwi_sin(e);
+    *cs = gwi_cos(e);
 #else
-    if (gw_fabs(d) <= GW_R(0.3)) {
+    if (gwi_fabs(d) <= GWI_R(0.3)) {
         const gw_real d2 = d * d;
         const gw_real sd =
-            d * (GW_R(1.0) +
-                 d2 * (GW_R(-1.0) / GW_R(6.0) +
-                       d2 * (GW_R(1.0) / GW_R(120.0) +
-                             d2 * (GW_R(-1.0) / GW_R(5040.0) +
-                                   d2 * (GW_R(1.0) / GW_R(362880.0) + d2 * (GW_R(-1.0) / GW_R(39916800.0)))))));
+            d * (GWI_R(1.0) +
+                 d2 * (GWI_R(-1.0) / GWI_R(6.0) +
+                       d2 * (GWI_R(1.0) / GWI_R(120.0) +
+                             d2 * (GWI_R(-1.0) / GWI_R(5040.0) +
+                                   d2 * (GWI_R(1.0) / GWI_R(362880.0) + d2 * (GWI_R(-1.0) / GWI_R(39916800.0)))))));
         const gw_real cd =
-            GW_R(1.0) +
-            d2 * (GW_R(-0.5) +
-                  d2 * (GW_R(1.0) / GW_R(24.0) +
-                        d2 * (GW_R(-1.0) / GW_R(720.0) +
-                              d2 * (GW_R(1.0) / GW_R(40320.0) +
-                                    d2 * (GW_R(-1.0) / GW_R(3628800.0) + d2 * (GW_R(1.0) / GW_R(479001600.0)))))));
+            GWI_R(1.0) +
+            d2 * (GWI_R(-0.5) +
+                  d2 * (GWI_R(1.0) / GWI_R(24.0) +
+                        d2 * (GWI_R(-1.0) / GWI_R(720.0) +
+                              d2 * (GWI_R(1.0) / GWI_R(40320.0) +
+                                    d2 * (GWI_R(-1.0) / GWI_R(3628800.0) + d2 * (GWI_R(1.0) / GWI_R(479001600.0)))))));
         *sn = s0 * cd + c0 * sd;
         *cs = c0 * cd - s0 * sd;
     } else {
-        *sn = gw_sin(e);
-        *cs = gw_cos(e);
+        *sn = gwi_sin(e);
+        *cs = gwi_cos(e);
     }
 #endif
 }
@@ -169,12 +169,12 @@ GWI_INLINE void gwi_sincos_near(gw_real s0, gw_real c0, gw_real e, gw_real d, gw
 GWI_INLINE void gwi_endstop(gw_real e, gw_real ed, gw_real limit, gw_real k, gw_real beta,
                             gw_real *ts, gw_real *diss)
 {
-    const gw_real pen = gw_fabs(e) - limit;
-    if (pen > GW_R(0.0)) {
-        gw_real sg = e > GW_R(0.0) ? GW_R(1.0) : GW_R(-1.0);
+    const gw_real pen = gwi_fabs(e) - limit;
+    if (pen > GWI_R(0.0)) {
+        gw_real sg = e > GWI_R(0.0) ? GWI_R(1.0) : GWI_R(-1.0);
         gw_real vout = sg * ed;
-        gw_real f = k * pen * (GW_R(1.0) + beta * vout);
-        if (f < GW_R(0.0)) f = GW_R(0.0);
+        gw_real f = k * pen * (GWI_R(1.0) + beta * vout);
+        if (f < GWI_R(0.0)) f = GWI_R(0.0);
         *ts = -sg * f;
         *diss = f * vout - k * pen * vout;
     }
@@ -189,9 +189,9 @@ typedef struct gwi_loss {
 /* Lossless defaults. */
 static inline void gwi_loss_default(gwi_loss *l)
 {
-    l->eta_g = l->eta_m = l->inv_eta_g = l->inv_eta_m = GW_R(1.0);
-    l->fric_b = l->fric_c = GW_R(0.0);
-    l->fric_w = GW_R(1.0);
+    l->eta_g = l->eta_m = l->inv_eta_g = l->inv_eta_m = GWI_R(1.0);
+    l->fric_b = l->fric_c = GWI_R(0.0);
+    l->fric_w = GWI_R(1.0);
     l->has_fric = 0;
     l->pad_ = 0;
 }
@@ -205,7 +205,7 @@ void gwi_loss_set(gwi_loss *l, const gw_sim_loss_params *p);
 /* Bearing friction torque on the flywheel at relative spin rate w. */
 GWI_INLINE gw_real gwi_friction(const gwi_loss *l, gw_real w)
 {
-    return -(l->fric_b * w + l->fric_c * w / gw_sqrt(w * w + l->fric_w * l->fric_w));
+    return -(l->fric_b * w + l->fric_c * w / gwi_sqrt(w * w + l->fric_w * l->fric_w));
 }
 
 /* Electrical powers: generator output *pel of the PTO's shaft power pp
@@ -214,8 +214,8 @@ GWI_INLINE gw_real gwi_friction(const gwi_loss *l, gw_real w)
  * every half wave: branches would mispredict). */
 GWI_INLINE void gwi_electrical(const gwi_loss *l, gw_real pp, gw_real pm, gw_real *pel, gw_real *mel)
 {
-    gw_real ppos = pp > GW_R(0.0) ? pp : GW_R(0.0);
-    gw_real mpos = pm > GW_R(0.0) ? pm : GW_R(0.0);
+    gw_real ppos = pp > GWI_R(0.0) ? pp : GWI_R(0.0);
+    gw_real mpos = pm > GWI_R(0.0) ? pm : GWI_R(0.0);
     *pel = l->eta_g * ppos + l->inv_eta_g * (pp - ppos);
     *mel = l->inv_eta_m * mpos + l->eta_m * (pm - mpos);
 }
@@ -225,10 +225,10 @@ GWI_INLINE void gwi_electrical(const gwi_loss *l, gw_real pp, gw_real pm, gw_rea
 /* 1 if some y[i], i < n, is not finite (one sum of y[i] * 0: 0 iff all finite). */
 GWI_INLINE int gwi_nonfinite(const gw_real *y, size_t n)
 {
-    gw_real bad = GW_R(0.0);
+    gw_real bad = GWI_R(0.0);
     size_t i;
-    for (i = 0; i < n; ++i) bad += y[i] * GW_R(0.0);
-    return bad != GW_R(0.0) || !GW_FINITE(bad);
+    for (i = 0; i < n; ++i) bad += y[i] * GWI_R(0.0);
+    return bad != GWI_R(0.0) || !GWI_FINITE(bad);
 }
 
 /* ---- wave phasors ------------------------------------------------------- */

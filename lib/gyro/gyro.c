@@ -21,21 +21,21 @@ gw_status gw_gyro_params_init(gw_gyro_params *p)
 static gw_status gyro_validate(const gw_gyro_params *p)
 {
     int i;
-    if (!GW_FINITE(p->spin_inertia) || !GW_FINITE(p->transverse_inertia) ||
-        !GW_FINITE(p->spin_speed))
+    if (!GWI_FINITE(p->spin_inertia) || !GWI_FINITE(p->transverse_inertia) ||
+        !GWI_FINITE(p->spin_speed))
         return GW_ENONFINITE;
     for (i = 0; i < 3; ++i)
-        if (!GW_FINITE(p->gimbal_inertia[i])) return GW_ENONFINITE;
+        if (!GWI_FINITE(p->gimbal_inertia[i])) return GW_ENONFINITE;
     if (isnan(p->precession_limit)) return GW_ENONFINITE;
-    if (!(p->spin_inertia > GW_R(0.0)) || p->transverse_inertia < GW_R(0.0)) return GW_EINVAL;
+    if (!(p->spin_inertia > GWI_R(0.0)) || p->transverse_inertia < GWI_R(0.0)) return GW_EINVAL;
     for (i = 0; i < 3; ++i)
-        if (p->gimbal_inertia[i] < GW_R(0.0)) return GW_EINVAL;
+        if (p->gimbal_inertia[i] < GWI_R(0.0)) return GW_EINVAL;
     /* the precession axis needs inertia: I_eps = I + I_gx > 0 */
-    if (!(p->transverse_inertia + p->gimbal_inertia[0] > GW_R(0.0))) return GW_EINVAL;
+    if (!(p->transverse_inertia + p->gimbal_inertia[0] > GWI_R(0.0))) return GW_EINVAL;
     if (p->spin_mode != GW_SPIN_HELD && p->spin_mode != GW_SPIN_FREE) return GW_EINVAL;
     if (p->model != GW_GYRO_FULL && p->model != GW_GYRO_REDUCED && p->model != GW_GYRO_LINEAR)
         return GW_EINVAL;
-    if (!(p->precession_limit > GW_R(0.0))) return GW_EINVAL;
+    if (!(p->precession_limit > GWI_R(0.0))) return GW_EINVAL;
     return GW_OK;
 }
 
@@ -60,12 +60,12 @@ gw_status gw_gyro_params_check(const gw_gyro_params *p)
  * longer change the sum (and past the largest term, m > x). */
 gw_real gwi_df_ratio(gw_real x)
 {
-    gw_real q = GW_R(0.25) * x * x, term = GW_R(1.0), sum = GW_R(1.0);
+    gw_real q = GWI_R(0.25) * x * x, term = GWI_R(1.0), sum = GWI_R(1.0);
     int m;
     for (m = 0; m < 80; ++m) {
         term = -term * q / ((gw_real)(m + 1) * (gw_real)(m + 2));
         sum += term;
-        if (gw_fabs(term) < GW_R(1e-17) * gw_fabs(sum) && (gw_real)m > x) break;
+        if (gwi_fabs(term) < GWI_R(1e-17) * gwi_fabs(sum) && (gw_real)m > x) break;
     }
     return sum;
 }
@@ -74,10 +74,10 @@ gw_status gw_gyro_df_ratio(gw_real eps0, gw_real *ratio)
 {
     gw_real r;
     if (!ratio) return GW_EINVAL;
-    if (!GW_FINITE(eps0)) return GW_ENONFINITE;
-    if (gw_fabs(eps0) > GW_R(4.0) * GW_R(3.14159265358979323846)) return GW_EINVAL;
+    if (!GWI_FINITE(eps0)) return GW_ENONFINITE;
+    if (gwi_fabs(eps0) > GWI_R(4.0) * GWI_R(3.14159265358979323846)) return GW_EINVAL;
     r = gwi_df_ratio(eps0);
-    if (!GW_FINITE(r)) return GW_ENONFINITE;
+    if (!GWI_FINITE(r)) return GW_ENONFINITE;
     *ratio = r;
     return GW_OK;
 }

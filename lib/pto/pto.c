@@ -52,22 +52,22 @@ gw_status gw_pto_law_init(gw_pto_law *law)
     law->torque_max = (gw_real)INFINITY;
     law->power_max = (gw_real)INFINITY;
     law->limit_onset = (gw_real)INFINITY;
-    law->limit_inv_span = GW_R(0.0);
-    law->limit_gain = GW_R(0.0);
+    law->limit_inv_span = GWI_R(0.0);
+    law->limit_gain = GWI_R(0.0);
     return GW_OK;
 }
 
 static gw_status law_validate(const gw_pto_law *l)
 {
-    if (!GW_FINITE(l->stiffness) || !GW_FINITE(l->damping) || isnan(l->torque_max) ||
-        isnan(l->power_max) || isnan(l->limit_onset) || !GW_FINITE(l->limit_inv_span) ||
-        !GW_FINITE(l->limit_gain))
+    if (!GWI_FINITE(l->stiffness) || !GWI_FINITE(l->damping) || isnan(l->torque_max) ||
+        isnan(l->power_max) || isnan(l->limit_onset) || !GWI_FINITE(l->limit_inv_span) ||
+        !GWI_FINITE(l->limit_gain))
         return GW_ENONFINITE;
     if (l->reactive != 0 && l->reactive != 1) return GW_EINVAL;
     if (l->spring != GW_PTO_SPRING_LINEAR && l->spring != GW_PTO_SPRING_SINE) return GW_EINVAL;
-    if (!l->reactive && l->damping < GW_R(0.0)) return GW_EINVAL;
-    if (!(l->torque_max > GW_R(0.0)) || !(l->power_max > GW_R(0.0))) return GW_EINVAL;
-    if (!(l->limit_onset > GW_R(0.0)) || l->limit_inv_span < GW_R(0.0) || l->limit_gain < GW_R(0.0))
+    if (!l->reactive && l->damping < GWI_R(0.0)) return GW_EINVAL;
+    if (!(l->torque_max > GWI_R(0.0)) || !(l->power_max > GWI_R(0.0))) return GW_EINVAL;
+    if (!(l->limit_onset > GWI_R(0.0)) || l->limit_inv_span < GWI_R(0.0) || l->limit_gain < GWI_R(0.0))
         return GW_EINVAL;
     return GW_OK;
 }
@@ -113,15 +113,15 @@ gw_status gw_pto_law_torque(const gw_pto_law *law, gw_real angle, gw_real rate, 
                             gw_real *damping_used)
 {
     gw_pto_law l;
-    gw_real t, c = GW_R(0.0);
+    gw_real t, c = GWI_R(0.0);
     int sat = 0;
     gw_status st;
     if (!torque) return GW_EINVAL;
     st = gwi_pto_law_in(&l, law);
     if (st != GW_OK) return st;
-    if (!GW_FINITE(angle) || !GW_FINITE(rate)) return GW_ENONFINITE;
+    if (!GWI_FINITE(angle) || !GWI_FINITE(rate)) return GW_ENONFINITE;
     t = gwi_pto_law_eval(&l, angle, rate, &c, &sat);
-    if (!GW_FINITE(t) || !GW_FINITE(c)) return GW_ENONFINITE;
+    if (!GWI_FINITE(t) || !GWI_FINITE(c)) return GW_ENONFINITE;
     *torque = t;
     if (damping_used) *damping_used = c;
     return GW_OK;
@@ -145,13 +145,13 @@ gw_status gw_pto_resonant_stiffness(const gw_gyro_params *g, gw_real omega, gw_r
     st = gwi_gyro_params_in(&lg, g);
     if (st != GW_OK) return st;
     g = &lg;
-    if (!GW_FINITE(omega)) return GW_ENONFINITE;
-    if (omega < GW_R(0.0)) return GW_EINVAL;
+    if (!GWI_FINITE(omega)) return GW_ENONFINITE;
+    if (omega < GWI_R(0.0)) return GW_EINVAL;
     {
         /* a finite omega and inertia can still overflow (omega 1e300):
            GW_ENONFINITE and *k untouched, never an Inf with GW_OK */
         const gw_real kk = (g->transverse_inertia + g->gimbal_inertia[0]) * omega * omega;
-        if (!GW_FINITE(kk)) return GW_ENONFINITE;
+        if (!GWI_FINITE(kk)) return GW_ENONFINITE;
         *k = kk;
     }
     return GW_OK;

@@ -15,12 +15,12 @@
 static inline gw_real gwi_pto_law_eval(const gw_pto_law *l, gw_real e, gw_real ed, gw_real *ceff,
                                        int *sat)
 {
-    gw_real c = l->damping, T, ae = gw_fabs(e);
+    gw_real c = l->damping, T, ae = gwi_fabs(e);
     if (ae > l->limit_onset) {
         gw_real u = (ae - l->limit_onset) * l->limit_inv_span;
-        c = c * (GW_R(1.0) + l->limit_gain * u * u * u);
+        c = c * (GWI_R(1.0) + l->limit_gain * u * u * u);
     }
-    T = (l->spring == GW_PTO_SPRING_SINE ? -l->stiffness * gw_sin(e) : -l->stiffness * e) - c * ed;
+    T = (l->spring == GW_PTO_SPRING_SINE ? -l->stiffness * gwi_sin(e) : -l->stiffness * e) - c * ed;
     if (T > l->torque_max) {
         T = l->torque_max;
         *sat = 1;
@@ -28,8 +28,8 @@ static inline gw_real gwi_pto_law_eval(const gw_pto_law *l, gw_real e, gw_real e
         T = -l->torque_max;
         *sat = 1;
     }
-    if (gw_fabs(T * ed) > l->power_max) {
-        T = (T > GW_R(0.0) ? l->power_max : -l->power_max) / gw_fabs(ed);
+    if (gwi_fabs(T * ed) > l->power_max) {
+        T = (T > GWI_R(0.0) ? l->power_max : -l->power_max) / gwi_fabs(ed);
         *sat = 1;
     }
     *ceff = c;

@@ -375,7 +375,7 @@ gw_status gw_sea_wave(const gw_sea_params *p, const gw_hydro *rao, gw_wave_compo
             if (rao) rao_eval(&cur, w, &mag, &ph);
             if (pass == 0) {
                 gw_real ga = (gw_real)(mag * a), gw = (gw_real)w, gp = (gw_real)wrap_pi(ph + theta);
-                if (!GW_FINITE(ga) || !GW_FINITE(gw) || !GW_FINITE(gp)) return GW_ENONFINITE;
+                if (!GWI_FINITE(ga) || !GWI_FINITE(gw) || !GWI_FINITE(gp)) return GW_ENONFINITE;
             } else {
                 buf[i].amplitude = (gw_real)(mag * a);
                 buf[i].omega = (gw_real)w;

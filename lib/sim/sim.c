@@ -126,7 +126,7 @@ _Static_assert(GWI_ALIGN_UP(sizeof(gw_sim)) <= GW_SIM_WORKSPACE_BYTES(0), "GW_SI
 GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, gw_real v, gw_real *restrict dx)
 {
     const size_t n = s->nrad;
-    gw_real mu = GW_R(0.0);
+    gw_real mu = GWI_R(0.0);
     size_t k;
 #ifndef __OPTIMIZE_SIZE__ /* a size build keeps the loops only */
     if (s->modal && n == 4 && (s->npairs == 1 || s->npairs == 2)) {
@@ -183,17 +183,17 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     gw_real *dw = dy + Y_EN;
 #endif
     const gw_real d = y[Y_D], v = y[Y_DD], e = y[Y_E], ed = y[Y_ED];
-    gw_real mu, hull_f, vdot, eacc = GW_R(0.0), wdot = GW_R(0.0);
-    gw_real T = GW_R(0.0), ts = GW_R(0.0), diss = GW_R(0.0), tm = GW_R(0.0), pmot = GW_R(0.0);
-    gw_real ceff = GW_R(0.0), tf = GW_R(0.0), pfric = GW_R(0.0), w = s->omega_held, pel, mel;
-    gw_real pdrag = GW_R(0.0);
+    gw_real mu, hull_f, vdot, eacc = GWI_R(0.0), wdot = GWI_R(0.0);
+    gw_real T = GWI_R(0.0), ts = GWI_R(0.0), diss = GWI_R(0.0), tm = GWI_R(0.0), pmot = GWI_R(0.0);
+    gw_real ceff = GWI_R(0.0), tf = GWI_R(0.0), pfric = GWI_R(0.0), w = s->omega_held, pel, mel;
+    gw_real pdrag = GWI_R(0.0);
 
     mu = rad_rhs(s, x, v, dx);
 
     hull_f = tau - mu - s->bv * v - s->g * d;
-    if (s->bq != GW_R(0.0)) {
+    if (s->bq != GWI_R(0.0)) {
         /* quadratic drag -b_q |v| v (physics.md section 10) */
-        const gw_real fq = s->bq * gw_fabs(v) * v;
+        const gw_real fq = s->bq * gwi_fabs(v) * v;
         hull_f -= fq;
         pdrag = fq * v;
     }
@@ -217,7 +217,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
             Jw = s->J * w;
             gw_real sc = sn * cs;
             gw_real num = hull_f - s->kc * sc * ed * v + Jw * ed * cs;
-            eacc = (T + ts + GW_R(0.5) * s->kc * sc * v * v - Jw * v * cs) * s->inv_ieps;
+            eacc = (T + ts + GWI_R(0.5) * s->kc * sc * v * v - Jw * v * cs) * s->inv_ieps;
             if (s->spin_mode == GW_SPIN_FREE) {
                 gw_real meff = s->m0 + s->ia * cs * cs + s->iz * sn * sn;
                 num += s->J * sc * v * ed;
@@ -306,24 +306,24 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
 static gw_real mech_energy(const gw_sim *s, const gw_real *y)
 {
     const gw_real d = y[Y_D], v = y[Y_DD], e = y[Y_E], ed = y[Y_ED];
-    gw_real E = GW_R(0.5) * s->g * d * d;
+    gw_real E = GWI_R(0.5) * s->g * d * d;
     gw_real pen;
-    if (!s->has_gyro) return E + GW_R(0.5) * s->m0 * v * v;
-    pen = gw_fabs(e) - s->limit;
-    if (pen > GW_R(0.0)) E += GW_R(0.5) * s->stop_k * pen * pen;
-    E += GW_R(0.5) * s->ieps * ed * ed;
+    if (!s->has_gyro) return E + GWI_R(0.5) * s->m0 * v * v;
+    pen = gwi_fabs(e) - s->limit;
+    if (pen > GWI_R(0.0)) E += GWI_R(0.5) * s->stop_k * pen * pen;
+    E += GWI_R(0.5) * s->ieps * ed * ed;
     if (s->model == GW_GYRO_FULL) {
-        gw_real sn = gw_sin(e), cs = gw_cos(e);
+        gw_real sn = gwi_sin(e), cs = gwi_cos(e);
         /* spin energy 1/2 J (W0 + r)^2 with r = dW - delta' sin(eps) small:
            expanded so that changes are not lost against 1/2 J W0^2 */
-        gw_real r = (s->spin_mode == GW_SPIN_FREE ? y[Y_W] : GW_R(0.0)) - v * sn;
-        E += GW_R(0.5) * (s->m0 + s->ia * cs * cs + s->iz * sn * sn) * v * v;
-        E += s->J * r * (s->omega_held + GW_R(0.5) * r);
-        E += GW_R(0.5) * s->J * s->omega_held * s->omega_held;
+        gw_real r = (s->spin_mode == GW_SPIN_FREE ? y[Y_W] : GWI_R(0.0)) - v * sn;
+        E += GWI_R(0.5) * (s->m0 + s->ia * cs * cs + s->iz * sn * sn) * v * v;
+        E += s->J * r * (s->omega_held + GWI_R(0.5) * r);
+        E += GWI_R(0.5) * s->J * s->omega_held * s->omega_held;
     } else {
-        gw_real r = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : GW_R(0.0);
-        E += GW_R(0.5) * s->mr * v * v + s->J * r * (s->omega_held + GW_R(0.5) * r);
-        E += GW_R(0.5) * s->J * s->omega_held * s->omega_held;
+        gw_real r = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : GWI_R(0.0);
+        E += GWI_R(0.5) * s->mr * v * v + s->J * r * (s->omega_held + GWI_R(0.5) * r);
+        E += GWI_R(0.5) * s->J * s->omega_held * s->omega_held;
     }
     return E;
 }
@@ -348,12 +348,12 @@ static gw_real moment_now(const gw_sim *s)
 static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_t nsub, gw_real *tq)
 {
     const size_t nq = 2 * nsub + 1;
-    const gw_real hh = GW_R(0.5) * hs, t0 = t + (gw_real)j0 * hs;
+    const gw_real hh = GWI_R(0.5) * hs, t0 = t + (gw_real)j0 * hs;
     size_t i, q;
     for (q = 0; q < nq; ++q) tq[q] = s->ext_moment;
     for (i = 0; i < s->nwave; ++i) {
         const gwi_wave_comp *w = &s->wave[i];
-        const gw_real rc = gw_cos(w->omega * hh), rs = gw_sin(w->omega * hh);
+        const gw_real rc = gwi_cos(w->omega * hh), rs = gwi_sin(w->omega * hh);
         gw_real c, sn;
         if (j0 == 0) {
             c = w->cn, sn = w->sn;
@@ -366,7 +366,7 @@ static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_
 #else
             const gw_real th = w->omega * t0 + w->phase;
 #endif
-            c = gw_cos(th), sn = gw_sin(th);
+            c = gwi_cos(th), sn = gwi_sin(th);
         }
         for (q = 0; q < nq; ++q) {
             tq[q] += w->amp * c;
@@ -382,8 +382,8 @@ static void wave_sync(gw_sim *s)
     for (i = 0; i < s->nwave; ++i) {
         gwi_wave_comp *w = &s->wave[i];
         gw_real th = gwi_wave_phase(w->omega, s->dt, w->phase, s->step_count);
-        w->cn = gw_cos(th);
-        w->sn = gw_sin(th);
+        w->cn = gwi_cos(th);
+        w->sn = gwi_sin(th);
     }
 }
 
@@ -409,8 +409,8 @@ static void audit_span(gw_sim *s, int grow)
 {
 #ifndef GW_NO_ENERGY_AUDIT
     size_t n;
-    if (!(s->loss.eta_g == GW_R(1.0) && s->loss.eta_m == GW_R(1.0))) n = W_COUNT;
-    else if (s->bq > GW_R(0.0)) n = W_DRAG + 1;
+    if (!(s->loss.eta_g == GWI_R(1.0) && s->loss.eta_m == GWI_R(1.0))) n = W_COUNT;
+    else if (s->bq > GWI_R(0.0)) n = W_DRAG + 1;
     else if (s->loss.has_fric) n = W_FRIC + 1;
     else if (s->limit < (gw_real)INFINITY) n = W_STOP + 1;
     else n = W_MOT + 1;
@@ -442,16 +442,16 @@ gw_status gw_sim_params_init(gw_sim_params *p)
     if (!p) return GW_EINVAL;
     memset(p, 0, sizeof *p);
     p->struct_size = sizeof *p;
-    p->dt = GW_R(0.01);
+    p->dt = GWI_R(0.01);
     return GW_OK;
 }
 
 static gw_status sim_validate(const gw_sim_params *p)
 {
-    if (!GW_FINITE(p->dt) || !GW_FINITE(p->pitch0) || !GW_FINITE(p->pitch_rate0) ||
-        !GW_FINITE(p->precession0) || !GW_FINITE(p->precession_rate0))
+    if (!GWI_FINITE(p->dt) || !GWI_FINITE(p->pitch0) || !GWI_FINITE(p->pitch_rate0) ||
+        !GWI_FINITE(p->precession0) || !GWI_FINITE(p->precession_rate0))
         return GW_ENONFINITE;
-    if (!(p->dt > GW_R(0.0))) return GW_EINVAL;
+    if (!(p->dt > GWI_R(0.0))) return GW_EINVAL;
     return GW_OK;
 }
 
@@ -595,7 +595,7 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
     memset(s, 0, sizeof *s);
     s->dt = p->dt;
     s->m0 = hull->inertia + hull->a_inf;
-    s->inv_m0 = GW_R(1.0) / s->m0;
+    s->inv_m0 = GWI_R(1.0) / s->m0;
     s->g = hull->restoring;
     s->bv = hull->linear_damping;
     setup_radiation(s, &hull->radiation);
@@ -610,12 +610,12 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
         s->spin_mode = (int)gyro->spin_mode;
         s->J = gyro->spin_inertia;
         s->ieps = gyro->transverse_inertia + gyro->gimbal_inertia[0];
-        s->inv_ieps = GW_R(1.0) / s->ieps;
+        s->inv_ieps = GWI_R(1.0) / s->ieps;
         s->ia = gyro->transverse_inertia + gyro->gimbal_inertia[1];
         s->iz = gyro->gimbal_inertia[2];
-        s->kc = GW_R(2.0) * (s->J + s->iz - s->ia);
+        s->kc = GWI_R(2.0) * (s->J + s->iz - s->ia);
         s->mr = s->m0 + s->ia;
-        s->inv_mr = GW_R(1.0) / s->mr;
+        s->inv_mr = GWI_R(1.0) / s->mr;
         s->omega_held = gyro->spin_speed;
         s->H = s->J * gyro->spin_speed;
         s->limit = gyro->precession_limit;
@@ -632,17 +632,17 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
         w->amp = c->amplitude;
         w->omega = c->omega;
         w->phase = c->phase;
-        w->ch = gw_cos(GW_R(0.5) * c->omega * p->dt);
-        w->sh = gw_sin(GW_R(0.5) * c->omega * p->dt);
-        w->c1 = gw_cos(c->omega * p->dt);
-        w->s1 = gw_sin(c->omega * p->dt);
+        w->ch = gwi_cos(GWI_R(0.5) * c->omega * p->dt);
+        w->sh = gwi_sin(GWI_R(0.5) * c->omega * p->dt);
+        w->c1 = gwi_cos(c->omega * p->dt);
+        w->s1 = gwi_sin(c->omega * p->dt);
     }
     s->y0[Y_D] = p->pitch0;
     s->y0[Y_DD] = p->pitch_rate0;
     if (gyro) {
         s->y0[Y_E] = p->precession0;
         s->y0[Y_ED] = p->precession_rate0;
-        s->y0[Y_W] = GW_R(0.0); /* deviation from omega_held = spin_speed */
+        s->y0[Y_W] = GWI_R(0.0); /* deviation from omega_held = spin_speed */
     }
     memcpy(s->y, s->y0, sizeof s->y);
     audit_span(s, 0);
@@ -665,7 +665,7 @@ gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hull,
     if (!out) return GW_EINVAL;
     st = check_all(p, hull, gyro, pto, wave, &bytes, &in);
     if (st != GW_OK) return st;
-    if (!GW_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_sim_init_static */
+    if (!GWI_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_sim_init_static */
     /* malloc's alignment (>= 16 on the supported ABIs) satisfies GW_SIM_ALIGN */
     mem = gwi_malloc(bytes);
     if (!mem) return GW_ENOMEM;
@@ -699,7 +699,7 @@ gw_status gwi_sim_live(const gw_sim *s)
 /* 1 if the gimbal is in contact with the stop, or may reach it within h. */
 GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw_real h)
 {
-    return gw_fabs(y[Y_E]) + h * gw_fabs(y[Y_ED]) > s->limit;
+    return gwi_fabs(y[Y_E]) + h * gwi_fabs(y[Y_ED]) > s->limit;
 }
 
 /* One classical RK4 step of size h from y into out, with the excitation
@@ -711,13 +711,13 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
 {
     gw_real k1[GWI_NY_MAX], k2[GWI_NY_MAX], k3[GWI_NY_MAX], k4[GWI_NY_MAX], yt[GWI_NY_MAX];
     const size_t ny = s->ny;
-    const gw_real hh = GW_R(0.5) * h, h6 = h / GW_R(6.0);
+    const gw_real hh = GWI_R(0.5) * h, h6 = h / GWI_R(6.0);
     /* no stop (limit infinite): no stage can be near one */
     const int stop = s->limit < (gw_real)INFINITY;
     int near = stop && near_stop(s, y, h);
     int sat[4] = {0, 0, 0, 0};
     const int trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
-    gw_real s0 = GW_R(0.0), c0 = GW_R(1.0), sn = GW_R(0.0), cs = GW_R(1.0);
+    gw_real s0 = GWI_R(0.0), c0 = GWI_R(1.0), sn = GWI_R(0.0), cs = GWI_R(1.0);
     size_t i;
     /* the mechanical head (fixed size) and the radiation tail: the stages
      * do not read the energy integrals, so they are not formed */
@@ -727,8 +727,8 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
         for (i = Y_X; i < ny; ++i) dst[i] = y[i] + (a) * (k)[i];  \
     } while (0)
     if (trig) {
-        s0 = gw_sin(y[Y_E]);
-        c0 = gw_cos(y[Y_E]);
+        s0 = gwi_sin(y[Y_E]);
+        c0 = gwi_cos(y[Y_E]);
     }
     rhs(s, y, tau0, s0, c0, k1, NULL, &sat[0]);
     GWI_AXPY(yt, hh, k1);
@@ -744,10 +744,10 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
     rhs(s, yt, tau2, sn, cs, k4, NULL, &sat[3]);
 #undef GWI_AXPY
-    for (i = 0; i < Y_EN; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    for (i = 0; i < Y_EN; ++i) out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     /* the energy integrals: out holds their increments (the caller adds them) */
-    for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) out[i] = h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
-    for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GW_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) out[i] = h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     near |= stop && near_stop(s, out, h);
     if (near) return GWI_STEP_NEAR_STOP;
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
@@ -781,7 +781,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         const gw_real t = gwi_count_real(s->step_count) * h;
         int sub = 0;
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
-        gw_real bad = GW_R(0.0);
+        gw_real bad = GWI_R(0.0);
         size_t mdamp, m, nrk = 1;
         int why;
         gwi_step_kind ev;
@@ -835,16 +835,16 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         }
         {
             /* NaN iff some yn[i] is not finite (independent partial sums) */
-            gw_real b1 = GW_R(0.0), b2 = GW_R(0.0);
+            gw_real b1 = GWI_R(0.0), b2 = GWI_R(0.0);
             for (i = 0; i < Y_EN; i += 2) {
-                bad += yn[i] * GW_R(0.0);
-                if (i + 1 < Y_EN) b1 += yn[i + 1] * GW_R(0.0);
+                bad += yn[i] * GWI_R(0.0);
+                if (i + 1 < Y_EN) b1 += yn[i + 1] * GWI_R(0.0);
             }
-            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) b1 += yn[i] * GW_R(0.0);
-            for (i = Y_X; i < ny; ++i) b2 += yn[i] * GW_R(0.0);
+            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) b1 += yn[i] * GWI_R(0.0);
+            for (i = Y_X; i < ny; ++i) b2 += yn[i] * GWI_R(0.0);
             bad += b1 + b2;
         }
-        if (bad != GW_R(0.0) || !GW_FINITE(bad)) {
+        if (bad != GWI_R(0.0) || !GWI_FINITE(bad)) {
             s->stopped = 1; /* keep the last finite state */
             return GW_ENONFINITE;
         }
@@ -869,7 +869,7 @@ gw_status gw_sim_set_moment(gw_sim *s, gw_real m)
 {
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
-    if (!GW_FINITE(m)) return GW_ENONFINITE;
+    if (!GWI_FINITE(m)) return GW_ENONFINITE;
     s->ext_moment = m;
     return GW_OK;
 }
@@ -878,7 +878,7 @@ gw_status gw_sim_set_pto_torque(gw_sim *s, gw_real torque)
 {
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
-    if (!GW_FINITE(torque)) return GW_ENONFINITE;
+    if (!GWI_FINITE(torque)) return GW_ENONFINITE;
     if (!s->has_gyro) return GW_ESTATE;
     s->ext_torque = torque;
     return GW_OK;
@@ -901,8 +901,8 @@ gw_status gw_sim_set_endstop(gw_sim *s, gw_real stiffness, gw_real damping)
 {
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
-    if (!GW_FINITE(stiffness) || !GW_FINITE(damping)) return GW_ENONFINITE;
-    if (!(stiffness > GW_R(0.0)) || damping < GW_R(0.0)) return GW_EINVAL;
+    if (!GWI_FINITE(stiffness) || !GWI_FINITE(damping)) return GW_ENONFINITE;
+    if (!(stiffness > GWI_R(0.0)) || damping < GWI_R(0.0)) return GW_EINVAL;
     if (!s->has_gyro) return GW_ESTATE;
     s->stop_k = stiffness;
     s->stop_beta = damping;
@@ -919,15 +919,15 @@ gw_status gw_sim_get_endstop(const gw_sim *s, gw_real *stiffness, gw_real *dampi
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
     memset(&aux, 0, sizeof aux);
-    if (s->has_gyro) rhs(s, s->y, moment_now(s), gw_sin(s->y[Y_E]),
-                        gw_cos(s->y[Y_E]), dy, &aux, &sat);
+    if (s->has_gyro) rhs(s, s->y, moment_now(s), gwi_sin(s->y[Y_E]),
+                        gwi_cos(s->y[Y_E]), dy, &aux, &sat);
     if (stiffness) *stiffness = s->stop_k;
     if (damping) *damping = s->stop_beta;
     if (torque) *torque = aux.stop_torque;
 #ifndef GW_NO_ENERGY_AUDIT
     if (loss) *loss = s->y[Y_EN + W_STOP];
 #else
-    if (loss) *loss = GW_R(0.0); /* no energy audit in this build */
+    if (loss) *loss = GWI_R(0.0); /* no energy audit in this build */
 #endif
     return GW_OK;
 }
@@ -944,7 +944,7 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     t = gwi_count_real(s->step_count) * s->dt;
     tau = moment_now(s);
-    rhs(s, s->y, tau, gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]), dy, &aux, &sat);
+    rhs(s, s->y, tau, gwi_sin(s->y[Y_E]), gwi_cos(s->y[Y_E]), dy, &aux, &sat);
     memset(&o, 0, sizeof o);
     o.t = t;
     o.pitch = s->y[Y_D];
@@ -952,14 +952,14 @@ gw_status gw_sim_get_state(const gw_sim *s, gw_sim_state *out)
     o.precession = s->y[Y_E];
     o.precession_rate = s->y[Y_ED];
     o.spin_speed = s->has_gyro ? (s->spin_mode == GW_SPIN_FREE ? s->omega_held + s->y[Y_W] : s->omega_held)
-                               : GW_R(0.0);
+                               : GWI_R(0.0);
     o.excitation_moment = tau;
     o.radiation_moment = aux.mu;
     /* moment of the gyro on the hull: (I_h + A_inf) delta'' = hull_force + gyro_moment */
-    o.gyro_moment = s->has_gyro ? s->m0 * aux.pitch_acc - aux.hull_force : GW_R(0.0);
+    o.gyro_moment = s->has_gyro ? s->m0 * aux.pitch_acc - aux.hull_force : GWI_R(0.0);
     o.pto_torque = aux.pto_torque;
     o.pto_power = -aux.pto_torque * s->y[Y_ED];
-    o.pto_damping_power = s->has_gyro ? aux.pto_damping * s->y[Y_ED] * s->y[Y_ED] : GW_R(0.0);
+    o.pto_damping_power = s->has_gyro ? aux.pto_damping * s->y[Y_ED] * s->y[Y_ED] : GWI_R(0.0);
     o.motor_torque = aux.motor_torque;
     return gwi_struct_out(out, &o, sizeof o);
 }
@@ -1067,8 +1067,8 @@ gw_status gw_sim_set_quadratic_damping(gw_sim *s, gw_real b_q)
 {
     gw_status st = gwi_sim_live(s);
     if (st != GW_OK) return st;
-    if (!GW_FINITE(b_q)) return GW_ENONFINITE;
-    if (b_q < GW_R(0.0)) return GW_EINVAL;
+    if (!GWI_FINITE(b_q)) return GW_ENONFINITE;
+    if (b_q < GWI_R(0.0)) return GW_EINVAL;
     s->bq = b_q;
     audit_span(s, 1);
     return GW_OK;
@@ -1094,7 +1094,7 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
 #else
     memset(&aux, 0, sizeof aux);
     memset(dy, 0, sizeof dy);
-    rhs(s, s->y, moment_now(s), gw_sin(s->y[Y_E]), gw_cos(s->y[Y_E]),
+    rhs(s, s->y, moment_now(s), gwi_sin(s->y[Y_E]), gwi_cos(s->y[Y_E]),
         dy, &aux, &sat);
     w = s->y + Y_EN;
     memset(&o, 0, sizeof o);

@@ -87,7 +87,7 @@ gw_status gwi_sim_payload_read(gw_sim *s, const unsigned char *src)
         return c.magic != 0 || c.heap != 0 ? GW_EPARSE : GW_EINVAL;
     if (fingerprint_of(&c, wb) != fingerprint_of(s, NULL)) return GW_EINVAL;
     if (c.ny != Y_X + c.nrad || c.nsub > GWI_STOP_MAXSUB || c.nwa > GWI_NW || (c.stopped != 0 && c.stopped != 1) ||
-        (c.loss.has_fric != 0 && c.loss.has_fric != 1) || !(c.bq >= GW_R(0.0)))
+        (c.loss.has_fric != 0 && c.loss.has_fric != 1) || !(c.bq >= GWI_R(0.0)))
         return GW_EPARSE;
     c.magic = s->magic;
     c.self = s->self;

@@ -13,9 +13,9 @@ gw_status gw_wave_check(const gw_wave *w)
     if (w->n > 0 && !w->components) return GW_EINVAL;
     for (i = 0; i < w->n; ++i) {
         const gw_wave_component *c = &w->components[i];
-        if (!GW_FINITE(c->amplitude) || !GW_FINITE(c->omega) || !GW_FINITE(c->phase))
+        if (!GWI_FINITE(c->amplitude) || !GWI_FINITE(c->omega) || !GWI_FINITE(c->phase))
             return GW_ENONFINITE;
-        if (c->omega < GW_R(0.0)) return GW_EINVAL;
+        if (c->omega < GWI_R(0.0)) return GW_EINVAL;
     }
     return GW_OK;
 }
@@ -24,18 +24,18 @@ gw_status gw_wave_moment(const gw_wave *w, gw_real t, gw_real *m)
 {
     gw_status st;
     size_t i;
-    gw_real sum = GW_R(0.0);
+    gw_real sum = GWI_R(0.0);
     if (!m) return GW_EINVAL;
     st = gw_wave_check(w);
     if (st != GW_OK) return st;
-    if (!GW_FINITE(t)) return GW_ENONFINITE;
+    if (!GWI_FINITE(t)) return GW_ENONFINITE;
     for (i = 0; i < w->n; ++i) {
         const gw_wave_component *c = &w->components[i];
-        sum += c->amplitude * gw_cos(c->omega * t + c->phase);
+        sum += c->amplitude * gwi_cos(c->omega * t + c->phase);
     }
     /* finite inputs can still give an infinite sum (three 1e308 components)
        or a NaN (omega t overflows: cos(inf)) */
-    if (!GW_FINITE(sum)) return GW_ENONFINITE;
+    if (!GWI_FINITE(sum)) return GW_ENONFINITE;
     *m = sum;
     return GW_OK;
 }
