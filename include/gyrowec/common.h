@@ -111,6 +111,29 @@ GW_API const char *gw_status_name(gw_status s);
 typedef void (*gw_log_fn)(void *user, gw_status s, const char *message);
 
 /**
+ * @brief Why a runtime-tier check refused its input (v0.3).
+ *
+ * The runtime tier (cummins, gyro, pto, sim, body, control, wave) has no
+ * log channel: it runs on firmware without stdio. Its checks report the
+ * first offending field through this pair instead, filled by the
+ * `..._check_reason` functions (gw_pto_params_check_reason,
+ * gw_sim_check_reason, ...), which return the same status as the check or
+ * create call they mirror.
+ *
+ * field:  the offending field as a C expression relative to the arguments,
+ *         e.g. "pto.damping", "hull.radiation.A[2]", "units[1].mount";
+ * reason: what is wrong with it, e.g. "must be finite and >= 0".
+ * Both point to static strings (never freed, valid for the life of the
+ * library). On GW_OK both are "". A library built with GW_NO_REASONS
+ * (firmware, to save flash) sets both to "" on failure too.
+ * Fixed layout: this struct will not grow (it has no struct_size).
+ */
+typedef struct gw_reason {
+    const char *field;
+    const char *reason;
+} gw_reason;
+
+/**
  * @brief Version of the loaded library as GW_VERSION_NUMBER (major*10000+minor*100+patch).
  * @note Cannot fail. Compare with GW_VERSION_NUMBER to detect header/library skew.
  */

@@ -1,0 +1,51 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Reasons for refused input in the runtime tier (gw_reason, common.h).
+ *
+ * A check written once serves both the plain check and its _reason variant:
+ *
+ *     static gw_status pto_check(const gw_pto_params *p, gw_reason *why)
+ *     {
+ *         gwi_why_clear(why);
+ *         if (!(p->damping >= 0))
+ *             return GWI_WHY(why, GW_EINVAL, "pto.damping", "must be finite and >= 0");
+ *         return GW_OK;
+ *     }
+ *     gw_status gw_pto_params_check(const gw_pto_params *p) { return pto_check(p, NULL); }
+ *
+ * why may be NULL. Under GW_NO_REASONS (firmware builds that want the flash)
+ * the strings are not compiled in and both fields read "".
+ * Field names are C expressions relative to the public call's arguments
+ * ("pto.damping", "hull.radiation.B[3]", "units[1].gyro.J"); reasons say what
+ * the value must be ("must be finite and > 0", "must be 0 or 1").
+ */
+#ifndef GW_REASON_PRIVATE_H
+#define GW_REASON_PRIVATE_H
+
+#include <gyrowec/common.h>
+
+#ifdef GW_NO_REASONS
+#  define GWI_REASON_STR(s) ""
+#else
+#  define GWI_REASON_STR(s) (s)
+#endif
+
+/* Both fields "" (why may be NULL). */
+static inline void gwi_why_clear(gw_reason *why)
+{
+    if (why) why->field = why->reason = "";
+}
+
+/* Record (field, reason) in why (may be NULL) and return st. */
+static inline gw_status gwi_why_set(gw_reason *why, gw_status st, const char *field, const char *reason)
+{
+    if (why) {
+        why->field = field;
+        why->reason = reason;
+    }
+    return st;
+}
+
+#define GWI_WHY(why, st, field, reason) gwi_why_set((why), (st), GWI_REASON_STR(field), GWI_REASON_STR(reason))
+
+#endif /* GW_REASON_PRIVATE_H */
