@@ -6,7 +6,7 @@ foreach(src IN LISTS GW_BENCH_SOURCES)
   add_executable(${name} "${src}")
   target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L)
   target_compile_options(${name} PRIVATE ${GW_WARNINGS})
-  target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/lib")
+  target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/lib" "${CMAKE_SOURCE_DIR}/examples")
   target_link_libraries(${name} PRIVATE gyrowec_static m)
 endforeach()
 

@@ -206,25 +206,12 @@ int main(int argc, char **argv)
 
     /* ---- harvest: the paper's AUV ---- */
     gw_sweep_params p;
-    gw_sweep_params_init(&p);
     static gw_sim_params sw_sim;
     static gw_hull_params sw_hull;
     static gw_gyro_params sw_gyro;
     static gw_pto_params sw_pto;
-    gw_sim_params_init(&sw_sim);
-    gw_hull_params_init(&sw_hull);
-    gw_gyro_params_init(&sw_gyro);
-    gw_pto_params_init(&sw_pto);
-    p.sim = &sw_sim, p.hull = &sw_hull, p.gyro = &sw_gyro, p.pto = &sw_pto;
-    const double num[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
-    const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
-    gw_radfit *fit = NULL;
-    sw_hull.inertia = 5418.0, sw_hull.a_inf = 4453.64, sw_hull.restoring = 176604.0;
-    if (gw_radfit_from_tf(4, num, den, sw_hull.a_inf, &fit) != GW_OK ||
-        gw_radfit_state_space(fit, &sw_hull.radiation) != GW_OK)
+    if (gwx_paper_sweep(&p, &sw_sim, &sw_hull, &sw_gyro, &sw_pto) != 0)
         return 1;
-    gw_radfit_free(fit);
-    sw_gyro.spin_inertia = 3.07, sw_gyro.transverse_inertia = 1.53;
     sw_gyro.spin_speed = rpm * 2 * PI / 60;
     p.duration = 300.0, p.window = 240.0;
     p.threads = 1;

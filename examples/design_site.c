@@ -28,6 +28,8 @@
  */
 #include <gyrowec/gyrowec.h>
 
+#include "gw_example.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -146,17 +148,9 @@ int main(int argc, char **argv)
     }
 
     /* the paper's hull */
-    const double num[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
-    const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
     gw_hull_params hull;
     gw_gyro_params gyro;
-    gw_radfit *fit = NULL;
-    gw_hull_params_init(&hull);
-    hull.inertia = 5418.0, hull.a_inf = 4453.64, hull.restoring = 176604.0;
-    if (gw_radfit_from_tf(4, num, den, hull.a_inf, &fit) != GW_OK ||
-        gw_radfit_state_space(fit, &hull.radiation) != GW_OK)
-        return 1;
-    gw_radfit_free(fit);
+    if (gwx_paper_hull(&hull) != 0) return 1;
     gw_gyro_params_init(&gyro);
     gyro.spin_inertia = 3.07, gyro.transverse_inertia = 1.535; /* I = J/2 */
     gyro.spin_speed = 2400 * RPM;

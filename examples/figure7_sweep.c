@@ -36,20 +36,6 @@
 
 static const double OMEGAS[NW] = {1.5, 3.0, 4.31, 6.0};
 
-static int paper_hull(gw_hull_params *h)
-{
-    const double num[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
-    const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
-    gw_radfit *f = NULL;
-    gw_hull_params_init(h);
-    h->inertia = 5418.0;    /* I55 [kg m^2] */
-    h->a_inf = 4453.64;     /* reproduces the paper's 10.63 deg without gyro */
-    h->restoring = 176604.0; /* G [N m/rad] */
-    if (gw_radfit_from_tf(4, num, den, h->a_inf, &f) != GW_OK) return -1;
-    gw_status st = gw_radfit_state_space(f, &h->radiation);
-    gw_radfit_free(f);
-    return st == GW_OK ? 0 : -1;
-}
 
 static int quiet;
 static const char *label;
@@ -133,7 +119,7 @@ int main(int argc, char **argv)
     gw_gyro_params_init(&sw_gyro);
     gw_pto_params_init(&sw_pto);
     p.sim = &sw_sim, p.hull = &sw_hull, p.gyro = &sw_gyro, p.pto = &sw_pto;
-    if (paper_hull(&sw_hull) != 0) {
+    if (gwx_paper_hull(&sw_hull) != 0) {
         fprintf(stderr, "cannot build the paper's radiation model\n");
         return 1;
     }

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Helpers shared by the example programs (not part of the library):
- * the output folder, number parsing for options, and gnuplot detection.
+ * the output folder, number parsing for options, gnuplot detection, and
+ * the paper's AUV (hull and sweep set-up) that several programs start from.
  *
  * Output folder: `--out DIR` when given, else `<name>_out/` under the build
  * tree's examples folder (GW_EXAMPLES_OUT_BASE, set by examples/CMakeLists.txt),
@@ -17,6 +18,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+
+#include <gyrowec/gyrowec.h>
 
 #ifndef GW_EXAMPLES_OUT_BASE
 #  define GW_EXAMPLES_OUT_BASE "."
@@ -88,6 +91,49 @@ static inline int gwx_parse_long(const char *s, long lo, long hi, long *v)
 static inline int gwx_have_gnuplot(void)
 {
     return system("command -v gnuplot >/dev/null 2>&1") == 0;
+}
+
+
+/*
+ * The paper's AUV hull in pitch (data/paper, physics.md section 3): I55 =
+ * 5418 kg m^2, A_inf = 4453.64 kg m^2 (reproduces the paper's 10.63 deg
+ * without gyro), G = 176604 N m/rad and the radiation kernel
+ * K(s) = (6.3731e4 s^3 + 1.4265e5 s^2 + 9.8207e4 s) /
+ *        (s^4 + 8.1557 s^3 + 26.2967 s^2 + 51.6648 s + 34.5994).
+ * h is initialised first. 0 on success, -1 if the kernel cannot be realised.
+ */
+static inline int gwx_paper_hull(gw_hull_params *h)
+{
+    const double num[4] = {6.3731e4, 1.4265e5, 9.8207e4, 0.0};
+    const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
+    gw_radfit *fit = NULL;
+    gw_status st;
+    gw_hull_params_init(h);
+    h->inertia = 5418.0, h->a_inf = 4453.64, h->restoring = 176604.0;
+    if (gw_radfit_from_tf(4, num, den, h->a_inf, &fit) != GW_OK) return -1;
+    st = gw_radfit_state_space(fit, &h->radiation);
+    gw_radfit_free(fit);
+    return st == GW_OK ? 0 : -1;
+}
+
+/*
+ * A sweep over the paper's AUV: p initialised and pointed at the caller's
+ * sim, hull, gyro and pto (all initialised; they must outlive p), the hull
+ * as gwx_paper_hull, the gyro's J = 3.07 kg m^2 and I = 1.53 kg m^2 (spin
+ * speed, model and the sweep's own fields are left to the caller).
+ * 0 on success.
+ */
+static inline int gwx_paper_sweep(gw_sweep_params *p, gw_sim_params *sim, gw_hull_params *hull,
+                                  gw_gyro_params *gyro, gw_pto_params *pto)
+{
+    gw_sweep_params_init(p);
+    gw_sim_params_init(sim);
+    gw_gyro_params_init(gyro);
+    gw_pto_params_init(pto);
+    p->sim = sim, p->hull = hull, p->gyro = gyro, p->pto = pto;
+    if (gwx_paper_hull(hull) != 0) return -1;
+    gyro->spin_inertia = 3.07, gyro->transverse_inertia = 1.53;
+    return 0;
 }
 
 #endif /* GW_EXAMPLE_H */
