@@ -19,6 +19,9 @@
  * the order range of p; -mask M: active DOFs (GW_DOF_* bits, default all);
  * -est: A_inf estimated even when the file has it; -kmode 1: vecfit rows
  * weighted uniformly in K / max|K| per pair instead of by R^2;
+ * -law N: vecfit Lawson steps of the minimax residue candidates (default 20, 0: none);
+ * -laworder: the Lawson candidates choose their own order by the R^2 rule; -wcut W: also
+ * the largest diagonal error on w <= W only;
  * -dump DIR: per pair the residual against the data, one file per body,
  * method and pair (DIR/<body>_<method>_<ij>.txt: w, A, B data, A, B model,
  * |K - K_data| / max|K_data|).
@@ -104,7 +107,8 @@ int main(int argc, char **argv)
     const char *dump = NULL;
     int only = -1, omin = 0, omax = 0;
     unsigned mask = GW_DOF_ALL;
-    int kmode = 2, est = 0, lin = 0, itmax = 0, bestit = 0, esc = 0;
+    int kmode = 2, est = 0, lin = 0, itmax = 0, bestit = 0, esc = 0, law = -1, laword = 0;
+    double wcut = 0.0;
     double kw = 0.0;
     double room = 0.3;
     unsigned tail = 7;
@@ -135,6 +139,12 @@ int main(int argc, char **argv)
             bestit = 1;
         else if (strcmp(argv[ai], "-esc") == 0 && ai + 1 < argc)
             esc = atoi(argv[++ai]);
+        else if (strcmp(argv[ai], "-law") == 0 && ai + 1 < argc)
+            law = atoi(argv[++ai]);
+        else if (strcmp(argv[ai], "-laworder") == 0)
+            laword = 1;
+        else if (strcmp(argv[ai], "-wcut") == 0 && ai + 1 < argc)
+            wcut = atof(argv[++ai]);
         else if (strcmp(argv[ai], "-np") == 0)
             nopass = 1;
         else if (strcmp(argv[ai], "-kw") == 0 && ai + 1 < argc)
@@ -196,6 +206,9 @@ int main(int argc, char **argv)
             mo.vf_iter_max = itmax;
             mo.vf_best_iter = bestit;
             mo.vf_escalate = esc;
+            if (law >= 0)
+                mo.vf_lawson = law;
+            mo.vf_lawson_order = laword;
             double t[5];
             gw_radfit_mimo *keep = NULL;
             int nrep = vlog ? 1 : 5;
@@ -291,6 +304,31 @@ int main(int argc, char **argv)
                             "(A_inf %.5g), B %.5g model %.5g\n", i + 1, emax, wmax,
                             d.omega[0], d.omega[d.n - 1], sqrt(e2 / (double)d.n), info[0], info[1], ai6[7 * i], info[2], info[3]);
                 }
+            }
+            if (wcut > 0.0) {
+                /* the largest diagonal error on the points w <= wcut only
+                   (same scale: max|K_ii,data| over the whole band) */
+                double ai6[36], ecut = 0.0;
+                int icut = 0;
+                gw_radfit_mimo_ainf(keep, ai6);
+                for (int i = 0; i < 6; ++i) {
+                    gw_radfit_mimo_pair_report pr = {.struct_size = sizeof pr};
+                    if (gw_radfit_mimo_get_pair_report(keep, i + 1, i + 1, &pr) != GW_OK)
+                        continue;
+                    for (size_t q = 0; q < d.n && d.omega[q] <= wcut; ++q) {
+                        double re[36], im[36];
+                        gw_radfit_mimo_eval(keep, d.omega[q], re, im);
+                        double kr = d.B[q * 36 + (size_t)(7 * i)],
+                               ki = d.omega[q] * (d.A[q * 36 + (size_t)(7 * i)] - ai6[7 * i]);
+                        double e = hypot(re[7 * i] - kr, im[7 * i] - ki) / pr.scale;
+                        if (e > ecut) {
+                            ecut = e;
+                            icut = i + 1;
+                        }
+                    }
+                }
+                printf("  (%s: largest diagonal error on w <= %g rad/s: %.2f %% (DOF %d))\n",
+                       me == 0 ? "vecfit" : "per-pair", wcut, 100.0 * ecut, icut);
             }
             printf("| %s | %s | %zu | %zu | %.2f %% | %.2f %% | %.2f %% | %.4f -> %.4f | %.2g | %.3f |\n",
                    files[fi], me == 0 ? "vecfit" : "per-pair", mq.pole_sets, mq.states,

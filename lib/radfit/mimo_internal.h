@@ -30,6 +30,10 @@ typedef struct gwi_mimo_opts {
     int vf_start_lin;         /* VECFIT: gwi_vf_in.start_lin */
     int vf_iter_max;          /* VECFIT: gwi_vf_in.iter_max */
     int vf_best_iter;         /* VECFIT: gwi_vf_in.best_iter; default 0 */
+    int vf_lawson;            /* VECFIT: gwi_vf_in.lawson: each variant also with Lawson
+                                 residues, a candidate when every pair keeps R^2 >= r2_min;
+                                 default VF_LAWSON (20); 0: none */
+    int vf_lawson_order;      /* VECFIT: gwi_vf_in.lawson_order; default 0 */
     int vf_escalate;          /* VECFIT: refits from higher orders (at most this many) while
                                  every variant's repair moves a pair by more than 1 % of its
                                  max|K|; default 0 */
@@ -131,6 +135,10 @@ typedef struct gwi_vf_in {
     int start_lin; /* 1: starting pole pairs spread linearly over the band (else log) */
     int iter_max;  /* pole relocations per order (0: VF_ITER_MAX) */
     int best_iter; /* 1: keep the pole set of the best iteration, not the last */
+    int lawson;    /* Lawson reweighting steps of the residue fit towards the minimax
+                      (largest |K - K_data|) fit for fixed poles; 0: plain LS */
+    int lawson_order; /* gwi_vf_fit's out_law: 0: the LS fit's poles and order; 1: its
+                         own order by the R^2 rule over the LS fits' pole sets */
 } gwi_vf_in;
 
 typedef struct gwi_vf_out {
@@ -150,8 +158,14 @@ typedef struct gwi_vf_out {
 /* Orders max(2, p->order_min)..p->order_max (capped by the points) in turn
    until every element reaches R2_A, R2_B >= r2_target; else the order with
    the best minimum R^2 (accepted = 0). Log through p. GW_ESING (no order
-   could be fitted), GW_ESIZE (too few points), GW_ENOMEM, GW_EINVAL. */
+   could be fitted), GW_ESIZE (too few points), GW_ENOMEM, GW_EINVAL.
+   out_law (not NULL only with in->lawson >= 1): the Lawson (minimax)
+   residues for out's poles, or (in->lawson_order) for the pole set of the
+   order the same rule chooses from the Lawson fits' R^2 (orders where the LS
+   fit is below p->r2_min skipped); out_law->n = 0: none. The relocations
+   run once for both. */
 gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_target,
-                     gwi_vf_out *out);
+                     gwi_vf_out *out, gwi_vf_out *out_law);
+
 
 #endif /* GW_RADFIT_MIMO_INTERNAL_H */

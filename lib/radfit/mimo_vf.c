@@ -299,7 +299,11 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                 continue; /* escalation: the best variant only */
             in->tail = tails[var];
             in->kmode = kmodes[var];
-            gw_status sv = gwi_vf_fit(in, &pv, r2t, vo);
+            int law = od->vf_lawson > 0 && nvar > 1;
+            in->lawson = law ? od->vf_lawson : 0;
+            gw_status sv = gwi_vf_fit(in, &pv, r2t, vo, law ? vo + 1 : NULL);
+            in->lawson = 0;
+        in->lawson_order = od->vf_lawson_order;
             if (sv == GW_ENOMEM || sv == GW_EINVAL) {
                 st = sv;
                 break;
@@ -309,36 +313,52 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                                tails[var] ? " with tail matching" : "", gw_strerror(sv));
                 continue;
             }
-            vf_fill(f, p, in, vo, pis, n, omega, f->ngroups);
             nlow = vo->n < nlow ? vo->n : nlow;
-            if (nvar == 1) {
-                have = 1;
+            /* candidates: the LS residues, and (vf_lawson) the Lawson ones */
+            for (int lw = 0; lw <= law; ++lw) {
+                const gwi_vf_out *vc = vo + lw;
+                if (vc->n == 0)
+                    continue;
+                if (lw && !(vc->r2_min >= p->r2_min)) {
+                    gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting with Lawson residues: "
+                                   "min R2 %.5f below r2_min (not a candidate)", names,
+                                   tails[var] ? " with tail matching" : " without tail matching",
+                                   kmodes[var] ? "uniform-K" : "R^2", vc->r2_min);
+                    continue;
+                }
+                vf_fill(f, p, in, vc, pis, n, omega, f->ngroups);
+                if (nvar == 1) {
+                    have = 1;
+                    break;
+                }
+                double err = INFINITY, chg = INFINITY;
+                sv = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, in->ne, &err, &chg);
+                if (sv == GW_ENOMEM) {
+                    st = sv;
+                    break;
+                }
+                size_t nst = 0; /* states of the variant: DOFs of the group x order */
+                for (size_t e = 0; e < in->ne; ++e) {
+                    int i = 0, j = 0;
+                    gwi_mimo_pair_dofs(pis[e], &i, &j);
+                    nst += i == j ? vc->n : 0;
+                }
+                gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting%s: %zu states, largest "
+                               "error after its repair %.4g, repair change %.4g",
+                               names, tails[var] ? " with tail matching" : " without tail matching",
+                               kmodes[var] ? "uniform-K" : "R^2", lw ? " with Lawson residues" : "",
+                               nst, err, chg);
+                int ok = chg <= VF_CHANGE_OK;
+                if (!have || (ok && !best_ok) || (ok == best_ok && err < best_err)) {
+                    best_ok = ok;
+                    best_var = var;
+                    best_err = err;
+                    have = 1;
+                    memcpy(best, f->pair, sizeof(f->pair));
+                }
+            }
+            if (nvar == 1 && have)
                 break;
-            }
-            double err = INFINITY, chg = INFINITY;
-            sv = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, in->ne, &err, &chg);
-            if (sv == GW_ENOMEM) {
-                st = sv;
-                break;
-            }
-            size_t nst = 0; /* states of the variant: DOFs of the group x order */
-            for (size_t e = 0; e < in->ne; ++e) {
-                int i = 0, j = 0;
-                gwi_mimo_pair_dofs(pis[e], &i, &j);
-                nst += i == j ? vo->n : 0;
-            }
-            gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting: %zu states, largest "
-                           "error after its repair %.4g, repair change %.4g",
-                           names, tails[var] ? " with tail matching" : " without tail matching",
-                           kmodes[var] ? "uniform-K" : "R^2", nst, err, chg);
-            int ok = chg <= VF_CHANGE_OK;
-            if (!have || (ok && !best_ok) || (ok == best_ok && err < best_err)) {
-                best_ok = ok;
-                best_var = var;
-                best_err = err;
-                have = 1;
-                memcpy(best, f->pair, sizeof(f->pair));
-            }
         }
         if (best_ok || !have || nvar == 1 || nlow == (size_t)-1 || (int)nlow + 1 > p->order_max)
             break;
@@ -374,7 +394,7 @@ gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_
     double *sym = malloc(sizeof(double) * 2 * n * 21);
     double *tmp = malloc(sizeof(double) * (2 * m + 16));
     gwi_vf_in *in = malloc(sizeof(*in));
-    gwi_vf_out *vo = malloc(sizeof(*vo));
+    gwi_vf_out *vo = malloc(2 * sizeof(*vo)); /* LS and Lawson results */
     gwi_mimo_pair *best = malloc(sizeof(f->pair));
     gw_status st = GW_OK;
     if (!sym || !tmp || !in || !vo || !best)
@@ -407,6 +427,7 @@ gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_
         in->start_lin = od->vf_start_lin;
         in->iter_max = od->vf_iter_max;
         in->best_iter = od->vf_best_iter;
+        in->lawson = 0;
         in->tail = 0;
         size_t pis[21];
         char names[64] = "";

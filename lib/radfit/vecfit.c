@@ -299,9 +299,10 @@ static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole
 /* Residues (and A_inf when estimated) of element e for fixed poles:
    weighted LS with K_e(0) = 0 (dgglse), columns equilibrated; rcond of the
    equilibrated LS matrix into *rcond. */
-static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const double complex *pole,
-                             double complex *res, double *ainf, double *rcond, double *work,
-                             size_t lwork)
+static gw_status vf_residues_once(const gwi_vf_in *in, size_t e, size_t n,
+                                  const double complex *pole, const double *lw,
+                                  double complex *res, double *ainf, double *rcond, double *work,
+                                  size_t lwork)
 {
     size_t ne = in->known ? 0 : 1, ncol = n + ne;
     size_t mpts = 0;
@@ -318,6 +319,10 @@ static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const doub
             continue;
         double w = in->omega[q], wr, wi;
         vf_weights(in, e, w, &wr, &wi);
+        if (lw) {
+            wr *= sqrt(lw[t]);
+            wi *= sqrt(lw[t]);
+        }
         double complex h = vf_data(in, e, q);
         vf_basis(n, pole, w, phi);
         for (size_t c = 0; c < n; ++c) {
@@ -450,6 +455,54 @@ static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const doub
     return GW_OK;
 }
 
+/* Residues of element e for fixed poles (vf_residues_once); with
+   in->lawson, that many Lawson steps towards the minimax fit: each point's
+   weight times its error |K - K_data| (normalised to mean 1, floored at
+   1e-6), the LS refitted (Lawson 1961; for fixed poles the fit is linear,
+   so the weighted LS converges to the Chebyshev fit). lw: m points of work
+   after the LS's. */
+static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const double complex *pole,
+                             double complex *res, double *ainf, double *rcond, double *work,
+                             size_t lwork)
+{
+    int nlaw = in->lawson > 0 ? in->lawson : 0;
+    if (nlaw == 0)
+        return vf_residues_once(in, e, n, pole, NULL, res, ainf, rcond, work, lwork);
+    size_t mpts = 0;
+    for (size_t q = 0; q < in->nw; ++q)
+        mpts += in->keep[e][q] != 0;
+    if (mpts == 0 || mpts > lwork)
+        return GW_ESIZE;
+    double *lw = work + (lwork - mpts);
+    for (size_t q = 0; q < mpts; ++q)
+        lw[q] = 1.0;
+    gw_status st = GW_OK;
+    for (int law = 0; law <= nlaw; ++law) {
+        st = vf_residues_once(in, e, n, pole, lw, res, ainf, rcond, work, lwork - mpts);
+        if (st != GW_OK || law == nlaw)
+            break;
+        double sum = 0.0;
+        size_t t = 0;
+        for (size_t q = 0; q < in->nw; ++q) {
+            if (!in->keep[e][q])
+                continue;
+            double w = in->omega[q];
+            double complex k = 0.0;
+            for (size_t c = 0; c < n; ++c)
+                k += res[c] / (I * w - pole[c]);
+            double complex kd = in->B[e][q] + I * w * (in->A[e][q] - *ainf);
+            lw[t] *= cabs(k - kd);
+            sum += lw[t];
+            t++;
+        }
+        if (!(sum > 0.0) || !isfinite(sum))
+            break;
+        for (size_t q = 0; q < mpts; ++q)
+            lw[q] = fmax(lw[q] * (double)mpts / sum, 1e-6);
+    }
+    return st;
+}
+
 /* R^2 of A and B of element e */
 static void vf_r2(const gwi_vf_in *in, size_t e, size_t n, const double complex *pole,
                   const double complex *res, double ainf, double *r2a, double *r2b)
@@ -578,9 +631,9 @@ static gw_status vf_order(const gwi_vf_in *in, size_t n, double wlo, double whi,
 }
 
 gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_target,
-                     gwi_vf_out *out)
+                     gwi_vf_out *out, gwi_vf_out *out_law)
 {
-    if (!in || !p || !out || in->ne < 1 || in->ne > 21 || in->nw < 1)
+    if (!in || !p || !out || in->ne < 1 || in->ne > 21 || in->nw < 1 || (out_law && in->lawson < 1))
         return GW_EINVAL;
     double wlo = INFINITY, whi = 0.0;
     size_t mmin = (size_t)-1;
@@ -606,20 +659,24 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
         return GW_ESIZE;
     size_t ns = nmax + 1;
     size_t lwork = 2 * (in->ne * ns + 1) * ns + (in->ne * ns + 1) + 2 * in->nw * (2 * nmax + 2) +
-                   2 * (2 * in->nw) * (nmax + 1) + 2 * in->nw + 64;
+                   2 * (2 * in->nw) * (nmax + 1) + 3 * in->nw + 64;
     double *work = malloc(sizeof(double) * lwork);
     gwi_vf_out *cur = malloc(sizeof(*cur));
     gwi_vf_out *tmp = malloc(sizeof(*tmp));
-    if (!work || !cur || !tmp) {
+    gwi_vf_in *inp = malloc(sizeof(*inp)); /* the plain fit's options (no Lawson) */
+    if (!work || !cur || !tmp || !inp) {
         free(work);
         free(cur);
         free(tmp);
+        free(inp);
         return GW_ENOMEM;
     }
+    *inp = *in;
+    inp->lawson = 0;
     gw_status st = GW_OK;
-    int have = 0;
-    for (size_t n = nmin; n <= nmax; ++n) {
-        st = vf_order(in, n, wlo, whi, cur, tmp, work, lwork);
+    int have = 0, have_law = 0, done = 0, done_law = out_law == NULL || !in->lawson_order;
+    for (size_t n = nmin; n <= nmax && !(done && done_law); ++n) {
+        st = vf_order(inp, n, wlo, whi, cur, tmp, work, lwork);
         if (st == GW_ESING || st == GW_ESIZE) {
             gwi_radfit_log(p, st, "mimo vecfit: order %zu failed (%s)", n, gw_strerror(st));
             st = GW_OK;
@@ -632,20 +689,61 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
                        "mimo vecfit: order %zu, %d relocations, min R2 over the group %.6f, "
                        "rcond of the residue LS %.2g",
                        n, cur->iterations, cur->r2_min, cur->rcond_min);
-        if (!have || cur->r2_min > out->r2_min || cur->accepted) {
-            *out = *cur;
-            have = 1;
+        if (!done_law && in->lawson_order && cur->r2_min >= p->r2_min) {
+            /* the same poles, the residues refitted towards the minimax fit
+               (Lawson); its own order choice by the same R^2 rule. Skipped
+               where the LS fit is below r2_min: the Lawson residues lower
+               R^2, and a Lawson fit below r2_min is no candidate */
+            *tmp = *cur;
+            gw_status sl = vf_eval_poles(in, n, cur->pole, tmp, work, lwork);
+            if (sl == GW_ENOMEM) {
+                st = sl;
+                break;
+            }
+            if (sl == GW_OK) {
+                tmp->iterations = cur->iterations;
+                tmp->accepted = tmp->r2_min >= r2_target;
+                gwi_radfit_log(p, GW_OK, "mimo vecfit: order %zu with Lawson residues, min R2 %.6f, "
+                               "largest error %.4g", n, tmp->r2_min, tmp->err_max);
+                if (!have_law || tmp->r2_min > out_law->r2_min || tmp->accepted) {
+                    *out_law = *tmp;
+                    have_law = 1;
+                }
+                done_law = tmp->accepted;
+            }
         }
-        if (cur->accepted)
-            break;
+        if (!done) {
+            if (!have || cur->r2_min > out->r2_min || cur->accepted) {
+                *out = *cur;
+                have = 1;
+            }
+            done = cur->accepted;
+        }
+    }
+    if (st == GW_OK && have && out_law && !in->lawson_order) {
+        /* the Lawson residues for the LS fit's poles (same order) */
+        *out_law = *out;
+        gw_status sl = vf_eval_poles(in, out->n, out->pole, out_law, work, lwork);
+        if (sl == GW_ENOMEM)
+            st = sl;
+        else if (sl == GW_OK) {
+            out_law->iterations = out->iterations;
+            out_law->accepted = out_law->r2_min >= r2_target;
+            have_law = 1;
+            gwi_radfit_log(p, GW_OK, "mimo vecfit: order %zu with Lawson residues, min R2 %.6f, "
+                           "largest error %.4g", out->n, out_law->r2_min, out_law->err_max);
+        }
     }
     free(work);
     free(cur);
     free(tmp);
+    free(inp);
     if (st != GW_OK)
         return st;
     if (!have)
         return GW_ESING;
+    if (out_law && !have_law)
+        out_law->n = 0; /* no Lawson fit */
     if (out->rcond_min < 1e-13)
         gwi_radfit_log(p, GW_OK, "mimo vecfit: WARNING residue LS ill-conditioned (rcond %.2g)",
                        out->rcond_min);
