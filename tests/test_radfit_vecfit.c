@@ -622,6 +622,99 @@ static void test_bad_method(void **state)
     free(d);
 }
 
+/* Lawson residues (gwi_vf_fit's out_law) on one element, the heave term
+   of the truth (four poles) with noise 5e-3 of max|K|, fitted at order 3
+   (a model error larger than the noise), rows uniform in K (kmode 1, A_inf
+   known): for the same poles the LS residues minimise the RMS of
+   |K - K_data| and the Lawson ones approach the minimax. Checked: the same
+   poles and order; the Lawson RMS error >= the LS RMS error (LS
+   optimality, to 1e-12 relative); the LS RMS error <= the Lawson largest
+   error (RMS <= max for any residues, so the LS RMS is a lower bound of the
+   minimax error); the Lawson largest error <= 0.9 x the LS one (measured
+   0.0385 against 0.0481: 0.80 x). At order 2 (one pole pair, two real
+   residue parameters, one of them fixed by K(0) = 0) there is nothing to
+   trade and the two agree to 1e-3. */
+static void test_lawson(void **state)
+{
+    (void)state;
+    truth t;
+    truth_init(&t, 1.0);
+    static double A[NW], B[NW], om[NW];
+    static unsigned char keep[NW];
+    unsigned long long lcg = 777;
+    double mx = 0.0;
+    for (int q = 0; q < NW; ++q) {
+        om[q] = 0.05 * pow(8.0 / 0.05, q / (NW - 1.0));
+        mx = fmax(mx, cabs(kt(&t, 1, 1, I * om[q])));
+    }
+    double ma = 0.0, mb = 0.0;
+    for (int q = 0; q < NW; ++q) {
+        double u[2];
+        for (int k = 0; k < 2; ++k) {
+            lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+            u[k] = 2.0 * ((double)(lcg >> 11) / 9007199254740992.0) - 1.0;
+        }
+        double complex k0 = kt(&t, 1, 1, I * om[q]);
+        B[q] = creal(k0) + 5e-3 * mx * u[0];
+        A[q] = t.ainf[2 * 6 + 2] + (cimag(k0) + 5e-3 * mx * u[1]) / om[q];
+        keep[q] = 1;
+        ma += A[q] / NW;
+        mb += B[q] / NW;
+    }
+    gwi_vf_in *in = calloc(1, sizeof(*in));
+    gwi_vf_out *o = malloc(2 * sizeof(*o));
+    assert_non_null(in);
+    assert_non_null(o);
+    in->nw = NW;
+    in->omega = om;
+    in->ne = 1;
+    in->A[0] = A;
+    in->B[0] = B;
+    in->keep[0] = keep;
+    for (int q = 0; q < NW; ++q) {
+        in->sst_a[0] += (A[q] - ma) * (A[q] - ma);
+        in->sst_b[0] += (B[q] - mb) * (B[q] - mb);
+    }
+    in->ainf[0] = t.ainf[2 * 6 + 2];
+    in->scale[0] = mx;
+    in->npts[0] = NW;
+    in->known = 1;
+    in->kmode = 1;
+    in->lawson = 30;
+    gw_radfit_params p;
+    params(&p, 0.99);
+    p.order_min = 3;
+    p.order_max = 3;
+    assert_int_equal(gwi_vf_fit(in, &p, 0.9, &o[0], &o[1]), GW_OK);
+    assert_int_equal(o[1].n, o[0].n);
+    for (size_t m = 0; m < o[0].n; ++m)
+        assert_true(o[1].pole[m] == o[0].pole[m]);
+    double rms[2] = {0.0, 0.0}, emax[2] = {0.0, 0.0};
+    for (int v = 0; v < 2; ++v) {
+        for (int q = 0; q < NW; ++q) {
+            double complex k = 0.0;
+            for (size_t m = 0; m < o[v].n; ++m)
+                k += o[v].res[0][m] / (I * om[q] - o[v].pole[m]);
+            double complex kd = B[q] + I * om[q] * (A[q] - in->ainf[0]);
+            double e = cabs(k - kd) / mx;
+            rms[v] += e * e / NW;
+            emax[v] = fmax(emax[v], e);
+        }
+        rms[v] = sqrt(rms[v]);
+    }
+    print_message("Lawson: largest error %.4g (LS %.4g), RMS %.4g (LS %.4g), of max|K|\n", emax[1],
+                  emax[0], rms[1], rms[0]);
+    assert_true(fabs(emax[0] - o[0].err_max) <= 1e-9);
+    assert_true(rms[1] >= rms[0] * (1.0 - 1e-12));
+    assert_true(rms[0] <= emax[1]);
+    assert_true(emax[1] <= 0.9 * emax[0]);
+    /* out_law needs in->lawson >= 1 */
+    in->lawson = 0;
+    assert_int_equal(gwi_vf_fit(in, &p, 0.9, &o[0], &o[1]), GW_EINVAL);
+    free(in);
+    free(o);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -631,6 +724,7 @@ int main(void)
         cmocka_unit_test(test_tail),
         cmocka_unit_test(test_recover_modes),
         cmocka_unit_test(test_bad_method),
+        cmocka_unit_test(test_lawson),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

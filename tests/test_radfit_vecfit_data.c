@@ -135,7 +135,7 @@ static void coupling_worst(const gw_radfit_mimo *f, double *err, double *chg)
    change no larger than the per-pair fit's (issue 24: "same or better
    error per pair") */
 static void run(const char *rel, size_t max_states, int compare_error, double max_change,
-                int compare_coupling)
+                int compare_coupling, double max_diag)
 {
     GW_REQUIRE_DATA();
     body_data d;
@@ -170,6 +170,8 @@ static void run(const char *rel, size_t max_states, int compare_error, double ma
         assert_true(qv.error_max_diagonal <= qp.error_max_diagonal);
     if (max_change > 0.0)
         assert_true(qv.repair_change_max <= max_change);
+    if (max_diag > 0.0)
+        assert_true(qv.error_max_diagonal <= max_diag);
     if (compare_coupling) {
         double ev, cv, ep, cp;
         coupling_worst(fv, &ev, &cv);
@@ -202,7 +204,10 @@ static void run(const char *rel, size_t max_states, int compare_error, double ma
 static void test_ellipsoid(void **state)
 {
     (void)state;
-    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 31, 1, 0.01, 0); /* issue 24: repair <= 1 % */
+    /* issue 24: repair <= 1 %; with the Lawson residue candidates measured
+       31 states, diagonal error 4.17 % (per-pair 7.21 %; 6.84 % without
+       Lawson), coupling 2.30 % (2.44 %), repair 0.51 % (2.04 %) */
+    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 31, 1, 0.01, 1, 0.045);
 }
 
 static void test_fpso(void **state)
@@ -211,13 +216,14 @@ static void test_fpso(void **state)
     /* issue 24: <= 60 states at the same or better error per pair; measured
        54 states, diagonal 20.9 % (per-pair 22.7 %), coupling 16.0 % (20.7 %),
        repair 7.6 % (20.0 %); bound 0.085 on the repair: measured + 0.9 points */
-    run("hydro/raw/wamit_numeric_fpso/fpso.1", 60, 1, 0.085, 1);
+    run("hydro/raw/wamit_numeric_fpso/fpso.1", 60, 1, 0.085, 1, 0.215);
 }
 
 static void test_cylinder(void **state)
 {
     (void)state;
-    run("hydro/raw/wamit_out_cylinder/cyl.out", 20, 0, 0.0, 0);
+    /* measured 20 states, diagonal 8.63 % (per-pair 7.61 %: not compared) */
+    run("hydro/raw/wamit_out_cylinder/cyl.out", 20, 0, 0.0, 0, 0.09);
 }
 
 int main(void)
