@@ -258,7 +258,9 @@ static void vf_tails(const gw_radfit_mimo *f, const gw_radfit_params *p, size_t 
 
 /* the group's fit: variants without the asymptote matching and (vf_tail & 4:
    choose) with it where the data's tails allow, each (vf_kmode 2) with the
-   R^2 and the uniform-K row weights; each is checked and repaired on its
+   R^2 and the uniform-K row weights, and each of these (vf_lawson) also
+   with the Lawson (minimax) residues of the same poles when every pair
+   keeps R^2 >= r2_min; each is checked and repaired on its
    own (the model is block diagonal over the groups, so the groups'
    passivity is independent) and the variant whose repair moves no pair by
    more than VF_CHANGE_OK of its max|K| (if any does), then the one with the

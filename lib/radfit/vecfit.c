@@ -21,7 +21,10 @@
  * poles are identified (unstable ones reflected into the left half plane),
  * the residues of each element are refitted for fixed poles by
  * equality-constrained least squares (LAPACK dgglse, columns equilibrated,
- * condition number by dtrcon) with K_e(0) = 0 (B(0) = 0).
+ * condition number by dtrcon) with K_e(0) = 0 (B(0) = 0). With
+ * in->lawson, gwi_vf_fit also returns the residues of the same poles fitted
+ * towards the minimax (smallest largest |K - K_data|) by Lawson's
+ * reweighting (C. L. Lawson 1961), for the caller to choose between.
  */
 #include "radfit/mimo_internal.h"
 #include "common/gw_internal.h"
