@@ -40,7 +40,8 @@
 #define VF_KAPPA 0.0           /* GW_RADFIT_VECFIT: weight of the uniform-K misfit */
 #define VF_KMODE 2             /* GW_RADFIT_VECFIT: both weightings per group, the better after repair (gwi_mimo_opts.vf_kmode) */
 #define VF_R2_ROOM 0.3         /* GW_RADFIT_VECFIT groups aim R^2 >= 1 - VF_R2_ROOM (1 - r2_min) */
-#define VF_LAWSON 20           /* GW_RADFIT_VECFIT: Lawson steps of the minimax residue candidates (gwi_mimo_opts.vf_lawson; 0: none) */
+#define VF_LAWSON 20           /* GW_RADFIT_VECFIT: Lawson steps of the minimax residue
+                                  candidates (gwi_mimo_opts.vf_lawson; 0: none) */
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o)
 {
@@ -280,7 +281,8 @@ static gw_status mimo_band(mimo_job *J, unsigned dof_mask)
         !(od->vf_kappa >= 0.0) || !isfinite(od->vf_kappa) ||
         !(od->vf_room > 0.0 && od->vf_room <= 1.0) || od->vf_kmode < 0 || od->vf_kmode > 2 ||
         od->vf_iter_max < 0 || od->vf_iter_max > 200 || od->vf_escalate < 0 || od->vf_escalate > 10 ||
-        od->vf_lawson < 0 || od->vf_lawson > 100 || od->vf_lawson_order < 0 || od->vf_lawson_order > 1)
+        od->vf_lawson < 0 || od->vf_lawson > 100 || od->vf_lawson_order < 0 ||
+        od->vf_lawson_order > 1)
         return GW_EINVAL;
     if (n < GW_HYDRO_MIN_POINTS)
         return GW_ESIZE;

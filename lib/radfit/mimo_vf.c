@@ -322,8 +322,8 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                 if (vc->n == 0)
                     continue;
                 if (lw && !(vc->r2_min >= p->r2_min)) {
-                    gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting with Lawson residues: "
-                                   "min R2 %.5f below r2_min (not a candidate)", names,
+                    gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting with Lawson "
+                                   "residues: min R2 %.5f below r2_min (not a candidate)", names,
                                    tails[var] ? " with tail matching" : " without tail matching",
                                    kmodes[var] ? "uniform-K" : "R^2", vc->r2_min);
                     continue;
@@ -345,8 +345,8 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     gwi_mimo_pair_dofs(pis[e], &i, &j);
                     nst += i == j ? vc->n : 0;
                 }
-                gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting%s: %zu states, largest "
-                               "error after its repair %.4g, repair change %.4g",
+                gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting%s: %zu states, "
+                               "largest error after its repair %.4g, repair change %.4g",
                                names, tails[var] ? " with tail matching" : " without tail matching",
                                kmodes[var] ? "uniform-K" : "R^2", lw ? " with Lawson residues" : "",
                                nst, err, chg);

@@ -706,7 +706,8 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
             if (sl == GW_OK) {
                 tmp->iterations = cur->iterations;
                 tmp->accepted = tmp->r2_min >= r2_target;
-                gwi_radfit_log(p, GW_OK, "mimo vecfit: order %zu with Lawson residues, min R2 %.6f, "
+                gwi_radfit_log(p, GW_OK,
+                               "mimo vecfit: order %zu with Lawson residues, min R2 %.6f, "
                                "largest error %.4g", n, tmp->r2_min, tmp->err_max);
                 if (!have_law || tmp->r2_min > out_law->r2_min || tmp->accepted) {
                     *out_law = *tmp;
