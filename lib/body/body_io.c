@@ -1,16 +1,14 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Bulk trajectories and state save/restore of the six-DOF body (body_io.h),
- * included at the end of body.c so that they see struct gw_body_sim. The
- * saved state is the container of common/state_io.h; its payload is the
+ * Bulk trajectories and state save/restore of the six-DOF body (body_io.h). The saved state is the container of common/state_io.h; its payload is the
  * object's dynamic fields (step count, stop flag, external force) followed
  * by the block's persistent arrays (units, radiation, wave, state and reset
  * state; not the RK4 scratch): no pointers, relocatable. Restoring
  * recomputes the fingerprint from the payload's own arrays and checks the
  * units' laws.
  */
+#include "body/body_impl.h"
 #include "common/state_io.h"
-#include <gyrowec/body_io.h>
 
 #define GWI_BODY_STATE_MAGIC 0x53427767u /* "gwBS" */
 
@@ -36,7 +34,7 @@ static size_t body_ch_width(const gw_body_sim *s, int c)
 
 /* The channels t, x, v of mask into row; returns the columns written (a
  * function of its own: gw_body_sim_get_state links only this). */
-static size_t body_sample_txv(const gw_body_sim *s, unsigned long mask, gw_real *row)
+size_t gwi_body_sample_txv(const gw_body_sim *s, unsigned long mask, gw_real *row)
 {
     size_t k = 0, i;
     int c;
@@ -51,14 +49,14 @@ static size_t body_sample_txv(const gw_body_sim *s, unsigned long mask, gw_real 
     return k;
 }
 
-static void body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
+void gwi_body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
 {
     gwi_uaux ua[GW_MAX_UNITS];
     const gw_real *w = s->w;
     size_t k, i, u;
     int c;
-    if (mask & GWI_BODY_AUX_MASK) unit_aux(s, ua);
-    k = body_sample_txv(s, mask, row);
+    if (mask & GWI_BODY_AUX_MASK) gwi_body_unit_aux(s, ua);
+    k = gwi_body_sample_txv(s, mask, row);
     for (c = GW_BODY_CH_PRECESSION; c < (int)GW_BODY_CHANNEL_COUNT; ++c) {
         if (!(mask & GW_BODY_MASK(c))) continue;
         if (c < GW_BODY_CH_EXCITATION_WORK) {
@@ -83,14 +81,14 @@ static void body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
             switch (c) {
             case GW_BODY_CH_EXCITATION_WORK: row[k++] = w[W_EXC]; break;
             case GW_BODY_CH_EXTERNAL_WORK: row[k++] = w[W_EXT]; break;
-            case GW_BODY_CH_PTO_ENERGY: row[k++] = unit_w(s, s->nu, U_PTO); break;
+            case GW_BODY_CH_PTO_ENERGY: row[k++] = gwi_body_unit_w(s, s->nu, U_PTO); break;
             case GW_BODY_CH_RADIATED_ENERGY: row[k++] = w[W_RAD]; break;
             case GW_BODY_CH_DAMPING_LOSS: row[k++] = w[W_DAMP]; break;
             case GW_BODY_CH_RESTORING_WORK: row[k++] = w[W_REST]; break;
-            case GW_BODY_CH_MOTOR_WORK: row[k++] = unit_w(s, s->nu, U_MOT); break;
-            case GW_BODY_CH_ENDSTOP_LOSS: row[k++] = unit_w(s, s->nu, U_STOP); break;
-            case GW_BODY_CH_FRICTION_LOSS: row[k++] = unit_w(s, s->nu, U_FRIC); break;
-            default: row[k++] = mech_energy(s, s->y); break;
+            case GW_BODY_CH_MOTOR_WORK: row[k++] = gwi_body_unit_w(s, s->nu, U_MOT); break;
+            case GW_BODY_CH_ENDSTOP_LOSS: row[k++] = gwi_body_unit_w(s, s->nu, U_STOP); break;
+            case GW_BODY_CH_FRICTION_LOSS: row[k++] = gwi_body_unit_w(s, s->nu, U_FRIC); break;
+            default: row[k++] = gwi_body_mech_energy(s, s->y); break;
             }
         }
     }
@@ -100,7 +98,7 @@ gw_status gw_body_sim_row_width(const gw_body_sim *s, unsigned long mask, size_t
 {
     size_t n = 0;
     int c;
-    gw_status st = live(s);
+    gw_status st = gwi_body_live(s);
     if (st != GW_OK) return st;
     if (!ncol || !body_mask_ok(mask)) return GW_EINVAL;
     for (c = 0; c < (int)GW_BODY_CHANNEL_COUNT; ++c)
@@ -111,10 +109,10 @@ gw_status gw_body_sim_row_width(const gw_body_sim *s, unsigned long mask, size_t
 
 gw_status gw_body_sim_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
 {
-    gw_status st = live(s);
+    gw_status st = gwi_body_live(s);
     if (st != GW_OK) return st;
     if (!row || !body_mask_ok(mask)) return GW_EINVAL;
-    body_sample(s, mask, row);
+    gwi_body_sample(s, mask, row);
     return GW_OK;
 }
 
@@ -122,7 +120,7 @@ gw_status gw_body_sim_run(gw_body_sim *s, size_t nsteps, size_t every, unsigned 
                           gw_real *data, size_t capacity, size_t *rows)
 {
     size_t nrow, ncol = 0, j, done = 0;
-    gw_status st = live(s);
+    gw_status st = gwi_body_live(s);
     if (st != GW_OK) return st;
     if (!rows || every == 0) return GW_EINVAL;
     st = gw_body_sim_row_width(s, mask, &ncol);
@@ -133,7 +131,7 @@ gw_status gw_body_sim_run(gw_body_sim *s, size_t nsteps, size_t every, unsigned 
     for (j = 0; j < nrow; ++j) {
         st = gw_body_sim_step(s, every);
         if (st != GW_OK) break;
-        body_sample(s, mask, data + j * ncol);
+        gwi_body_sample(s, mask, data + j * ncol);
         ++done;
     }
     if (st == GW_OK && nsteps > nrow * every) st = gw_body_sim_step(s, nsteps - nrow * every);
@@ -207,7 +205,7 @@ static int body_has_source(const gw_body_sim *s)
 
 gw_status gw_body_sim_state_size(const gw_body_sim *s, size_t *bytes)
 {
-    gw_status st = live(s);
+    gw_status st = gwi_body_live(s);
     if (st != GW_OK) return st;
     if (!bytes) return GW_EINVAL;
     *bytes = GWI_STATE_HEADER + body_payload_bytes(s);
@@ -219,7 +217,7 @@ gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes)
     unsigned char *b = (unsigned char *)buf;
     gwi_body_dyn d;
     size_t need;
-    gw_status st = live(s);
+    gw_status st = gwi_body_live(s);
     if (st != GW_OK) return st;
     if (!buf) return GW_EINVAL;
     if (body_has_source(s)) return GW_EUNSUP;
@@ -247,7 +245,7 @@ gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t byte
     gwi_body_dyn d;
     size_t u;
     uint64_t fp;
-    gw_status st = live(s);
+    gw_status st = gwi_body_live(s);
     if (st != GW_OK) return st;
     if (!buf) return GW_EINVAL;
     if (body_has_source(s)) return GW_EUNSUP;

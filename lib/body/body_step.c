@@ -1,0 +1,743 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * The six-DOF body's right-hand side (physics.md section 9: the unit rows,
+ * the hull forces, the accelerations solve), the wave phasors, the RK4 and
+ * the step with its substeps (end stop, saturation switch, stiff damping;
+ * the pitch-only simulator's rules, engine/engine.h).
+ */
+#include "body/body_impl.h"
+
+/* ------------------------------------------------------------------ */
+/* right-hand side                                                       */
+
+/* Radiation z' = A z + B v, mu = C z (active DOFs). */
+GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z, const gw_real *restrict v,
+                        gw_real *restrict dz, gw_real *restrict mu)
+{
+    const size_t na = s->na, nr = s->nrad;
+    size_t i, j, k;
+    if (nr == 0) {
+        for (i = 0; i < na; ++i) mu[i] = GWI_R(0.0);
+        return;
+    }
+    if (s->modal) {
+        const size_t np = s->npairs;
+        for (k = 0; k < np; ++k) {
+            const gw_real *a = &s->ra[4 * k];
+            const gw_real z1 = z[2 * k], z2 = z[2 * k + 1];
+            dz[2 * k] = a[0] * z1 + a[1] * z2;
+            dz[2 * k + 1] = a[2] * z1 + a[3] * z2;
+        }
+        for (k = 2 * np; k < nr; ++k) dz[k] = s->ra[2 * np + k] * z[k];
+    } else {
+        for (k = 0; k < nr; ++k) {
+            gw_real acc = GWI_R(0.0);
+            for (j = 0; j < nr; ++j) acc += s->ra[k * nr + j] * z[j];
+            dz[k] = acc;
+        }
+    }
+    for (k = 0; k < nr; ++k) {
+        const gw_real *b = &s->rb[k * na];
+        gw_real acc = dz[k];
+        for (i = 0; i < na; ++i) acc += b[i] * v[i];
+        dz[k] = acc;
+    }
+    for (i = 0; i < na; ++i) {
+        const gw_real *c = &s->rc[i * nr];
+        gw_real acc = GWI_R(0.0);
+        for (k = 0; k < nr; ++k) acc += c[k] * z[k];
+        mu[i] = acc;
+    }
+}
+
+/* What one unit's stage evaluation passes from the mass matrix assembly to
+ * the spin and moment outputs. */
+typedef struct gwi_ustage {
+    gw_real c, sn, a, q[3], T, ts, diss, tf, w, ceff;
+} gwi_ustage;
+
+/* Unit u at a stage: its PTO law (the one evaluator of lib/pto, plus the
+ * commanded torque), end stop (the engine's contact), bearing friction,
+ * angular momentum l and q = beta + w x l; adds its rows to G (row na + u,
+ * and the FULL model's rotational inertia) and its moments to r. */
+GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
+                         const gw_real *restrict trig, const gw_real *restrict wh, gw_real *restrict S,
+                         gw_real *restrict r, gwi_ustage *restrict us, unsigned *restrict sat)
+{
+    const size_t na = s->na, iu = na + u, nt = s->nt;
+    const gwi_unit *un = &s->unit[u];
+    const gw_real *R = un->R;
+    const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
+    gw_real w1, w2, w3, l1, l2, l3, b1 = GWI_R(0.0), b2, b3, gb, T, ts = GWI_R(0.0), diss = GWI_R(0.0);
+    gw_real q1, q2, q3, h1, h2, h3, tf = GWI_R(0.0), ws = un->omega0;
+    size_t i, j;
+    int clip = 0;
+    /* w = R^T w_h */
+    w1 = R[0] * wh[0] + R[3] * wh[1] + R[6] * wh[2];
+    w2 = R[1] * wh[0] + R[4] * wh[1] + R[7] * wh[2];
+    w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
+    T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &us->ceff, &clip) + un->ext_torque;
+    if (clip) *sat |= 1u << u;
+    gwi_endstop(e, ed, un->limit, un->stop_k, un->stop_beta, &ts, &diss);
+    if (un->loss.has_fric) {
+        /* bearing friction on the spin axis (relative rate ws) */
+        ws = un->spin_state ? un->omega0 + y[s->orr + un->ir] : un->omega0;
+        tf = gwi_friction(&un->loss, ws);
+    }
+    l1 = un->ie * (w1 + ed);
+    if (un->model == GW_GYRO_FULL) {
+        const gw_real sn = trig[2 * u], c = trig[2 * u + 1];
+        const gw_real a = w2 * c + w3 * sn, b = -w2 * sn + w3 * c;
+        const gw_real of = un->free_spin ? un->omega0 + y[s->orr + un->ir] + b : un->omega0 + b;
+        const gw_real gy = un->iy * a, gz = un->igz * b + un->J * of;
+        const gw_real ka = ed * (un->iy * b - gz), kb = ed * (gy - un->izs * a);
+        /* hull-axis directions of the gimbal's y and z axes */
+        const gw_real al[3] = {c * R[1] + sn * R[2], c * R[4] + sn * R[5], c * R[7] + sn * R[8]};
+        const gw_real be[3] = {-sn * R[1] + c * R[2], -sn * R[4] + c * R[5], -sn * R[7] + c * R[8]};
+        l2 = c * gy - sn * gz;
+        l3 = sn * gy + c * gz;
+        b2 = ka * c - kb * sn;
+        b3 = ka * sn + kb * c;
+        if (un->free_spin && un->loss.has_fric) {
+            /* J Of' = T_f along the gimbal's z axis */
+            b2 -= sn * tf;
+            b3 += c * tf;
+        }
+        gb = (un->iy - un->igz) * a * b - un->J * of * a;
+        us->c = c;
+        us->sn = sn;
+        us->a = a;
+        /* R I~ R^T = I_eps p p^T + I_y' al al^T + I_z* be be^T on the
+         * rotational rows; I_eps p p^T cancels in the solve (solve_acc) */
+        for (i = nt; i < na; ++i) {
+            const int di = s->rot[i];
+            for (j = nt; j <= i; ++j) {
+                const int dj = s->rot[j];
+                S[3 * (i - nt) + (j - nt)] += un->iy * al[di] * al[dj] + un->izs * be[di] * be[dj];
+            }
+        }
+    } else {
+        /* REDUCED / LINEAR: H = J spin_speed, except a FREE spin that bearing
+         * friction decelerates (H = J phi', as gw_sim) */
+        const gw_real Hn = (un->spin_state && un->loss.has_fric) ? un->J * ws : un->H;
+        if (un->model == GW_GYRO_REDUCED) {
+            const gw_real sn = trig[2 * u], c = trig[2 * u + 1];
+            l2 = un->iy * w2 - Hn * sn;
+            l3 = un->izs * w3 + Hn * c;
+            b2 = -Hn * c * ed;
+            b3 = -Hn * sn * ed;
+            gb = -Hn * (w2 * c + w3 * sn);
+            us->c = c;
+            us->sn = sn;
+        } else {
+            l2 = un->iy * w2 - Hn * e;
+            l3 = un->izs * w3 + Hn;
+            b2 = -Hn * ed;
+            b3 = GWI_R(0.0);
+            gb = -Hn * w2;
+            us->c = GWI_R(1.0);
+            us->sn = GWI_R(0.0);
+        }
+        us->a = GWI_R(0.0);
+    }
+    /* q = beta + w x l (unit axes); the hull gets -R (I~ w' + I_eps e1 eps'' + q) */
+    q1 = b1 + w2 * l3 - w3 * l2;
+    q2 = b2 + w3 * l1 - w1 * l3;
+    q3 = b3 + w1 * l2 - w2 * l1;
+    h1 = R[0] * q1 + R[1] * q2 + R[2] * q3;
+    h2 = R[3] * q1 + R[4] * q2 + R[5] * q3;
+    h3 = R[6] * q1 + R[7] * q2 + R[8] * q3;
+    for (i = nt; i < na; ++i) {
+        const int di = s->rot[i];
+        r[i] -= di == 0 ? h1 : di == 1 ? h2 : h3;
+    }
+    r[iu] = T + ts + gb;
+    us->q[0] = q1;
+    us->q[1] = q2;
+    us->q[2] = q3;
+    us->T = T;
+    us->ts = ts;
+    us->diss = diss;
+    us->tf = tf;
+    us->w = ws;
+}
+
+/* Solve the symmetric positive definite n x n (n <= 3) system S x = z by
+ * its adjugate: one division. S full (row stride 3). NaN when S is not
+ * positive definite (the NaN guard then stops the step). */
+GWI_INLINE void solve_sym3(const gw_real *restrict S, const gw_real *restrict z, gw_real *restrict x, size_t n)
+{
+    if (n == 3) {
+        const gw_real s00 = S[0], s01 = S[3], s02 = S[6], s11 = S[4], s12 = S[7], s22 = S[8];
+        const gw_real c00 = s11 * s22 - s12 * s12, c01 = s12 * s02 - s01 * s22, c02 = s01 * s12 - s11 * s02;
+        const gw_real c11 = s00 * s22 - s02 * s02, c12 = s01 * s02 - s00 * s12, c22 = s00 * s11 - s01 * s01;
+        const gw_real det = s00 * c00 + s01 * c01 + s02 * c02;
+        gw_real inv;
+        if (!(s00 > GWI_R(0.0)) || !(c22 > GWI_R(0.0)) || !(det > GWI_R(0.0))) {
+            x[0] = x[1] = x[2] = (gw_real)NAN;
+            return;
+        }
+        inv = GWI_R(1.0) / det;
+        x[0] = (c00 * z[0] + c01 * z[1] + c02 * z[2]) * inv;
+        x[1] = (c01 * z[0] + c11 * z[1] + c12 * z[2]) * inv;
+        x[2] = (c02 * z[0] + c12 * z[1] + c22 * z[2]) * inv;
+    } else if (n == 2) {
+        const gw_real s00 = S[0], s01 = S[3], s11 = S[4];
+        const gw_real det = s00 * s11 - s01 * s01;
+        gw_real inv;
+        if (!(s00 > GWI_R(0.0)) || !(det > GWI_R(0.0))) {
+            x[0] = x[1] = (gw_real)NAN;
+            return;
+        }
+        inv = GWI_R(1.0) / det;
+        x[0] = (s11 * z[0] - s01 * z[1]) * inv;
+        x[1] = (s00 * z[1] - s01 * z[0]) * inv;
+    } else if (n == 1) {
+        x[0] = S[0] > GWI_R(0.0) ? z[0] / S[0] : (gw_real)NAN;
+    }
+}
+
+/* The accelerations (physics.md section 9) from the hull rows r[0..na)
+ * and the unit rows r[na + u] = I_eps (p_u . w_h' + eps_u''), in place.
+ * Each gimbal row is solved directly, eps'' = r_u / I_eps - p_u . a_rot,
+ * so the units' I_eps p p^T cancels from the hull's rotational block S
+ * (srr0 + the FULL units' terms); the constant translational block is
+ * folded in at creation: S a_rot = r_rot - sum_u p_u r_u - kk^T r_t, then
+ * a_t = tinv r_t - kk a_rot. */
+GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw_real *restrict r)
+{
+    const size_t nt = s->nt, nr = s->nrot, na = s->na, nu = s->nu;
+    gw_real z[3], ar[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)}, rt[3];
+    size_t i, j, u;
+    for (i = 0; i < nr; ++i)
+        for (j = 0; j < i; ++j) S[3 * j + i] = S[3 * i + j];
+    for (u = 0; u < nu; ++u) {
+        const gw_real *R = s->unit[u].R, ru = r[na + u];
+        for (i = 0; i < nr; ++i) r[nt + i] -= R[3 * s->rot[nt + i]] * ru;
+    }
+    for (i = 0; i < nr; ++i) {
+        gw_real acc = r[nt + i];
+        for (j = 0; j < nt; ++j) acc -= s->kk[3 * j + i] * r[j];
+        z[i] = acc;
+    }
+    solve_sym3(S, z, ar, nr);
+    for (j = 0; j < nt; ++j) rt[j] = r[j];
+    for (j = 0; j < nt; ++j) {
+        gw_real acc = GWI_R(0.0);
+        for (i = 0; i < nt; ++i) acc += s->tinv[3 * j + i] * rt[i];
+        for (i = 0; i < nr; ++i) acc -= s->kk[3 * j + i] * ar[i];
+        r[j] = acc;
+    }
+    for (i = 0; i < nr; ++i) r[nt + i] = ar[i];
+    for (u = 0; u < nu; ++u) {
+        const gwi_unit *un = &s->unit[u];
+        gw_real acc = r[na + u] * un->inv_ie;
+        for (i = 0; i < nr; ++i) acc -= un->R[3 * s->rot[nt + i]] * ar[i];
+        r[na + u] = acc;
+    }
+}
+
+/* Unit u after the solve: precession derivatives, the spin (FREE: phi'' =
+ * -b' + T_f / J; HELD: motor T_m = J b' - T_f, b' = be . w' - eps' a), the
+ * unit's powers (into du, its GWI_UW integrands) and, when ua is given,
+ * its moment on the hull -R (l' + w x l). */
+GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
+                         const gw_real *restrict awh, const gw_real *restrict r,
+                         const gwi_ustage *restrict us, gw_real *restrict dy, gw_real *restrict du,
+                         gwi_uaux *restrict ua)
+{
+    const gwi_unit *un = &s->unit[u];
+    const gw_real *R = un->R;
+    const gw_real ed = y[s->oe + 2 * u + 1], eacc = r[s->na + u];
+    gw_real wd1, wd2, wd3, tm = GWI_R(0.0), pmot = GWI_R(0.0);
+    dy[s->oe + 2 * u] = ed;
+    dy[s->oe + 2 * u + 1] = eacc;
+    wd1 = R[0] * awh[0] + R[3] * awh[1] + R[6] * awh[2];
+    wd2 = R[1] * awh[0] + R[4] * awh[1] + R[7] * awh[2];
+    wd3 = R[2] * awh[0] + R[5] * awh[1] + R[8] * awh[2];
+    if (un->model == GW_GYRO_FULL) {
+        const gw_real bd = -wd2 * us->sn + wd3 * us->c - ed * us->a;
+        if (un->free_spin) {
+            dy[s->orr + un->ir] = -bd;
+            if (un->loss.has_fric) dy[s->orr + un->ir] += us->tf / un->J;
+        } else {
+            tm = un->J * bd;
+            if (un->loss.has_fric) tm -= us->tf;
+            pmot = tm * un->omega0;
+        }
+    } else if (un->spin_state) {
+        dy[s->orr + un->ir] = un->loss.has_fric ? us->tf / un->J : GWI_R(0.0);
+    } else if (un->loss.has_fric) {
+        tm = -us->tf;
+        pmot = tm * un->omega0;
+    }
+    du[U_PTO] = -us->T * ed;
+    du[U_MOT] = pmot;
+    du[U_STOP] = us->diss;
+    du[U_FRIC] = -us->tf * us->w;
+    gwi_electrical(&un->loss, du[U_PTO], pmot, &du[U_GEN], &du[U_MEL]);
+    if (ua) {
+        /* l' = I~ w' + I_eps e1 eps'' + beta; moment = -R (l' + w x l) */
+        gw_real m1, m2, m3;
+        m1 = un->ie * (wd1 + eacc);
+        if (un->model == GW_GYRO_FULL) {
+            const gw_real c = us->c, sn = us->sn;
+            const gw_real pa = un->iy * (wd2 * c + wd3 * sn);
+            const gw_real pb = un->izs * (-wd2 * sn + wd3 * c);
+            m2 = c * pa - sn * pb;
+            m3 = sn * pa + c * pb;
+        } else {
+            m2 = un->iy * wd2;
+            m3 = un->izs * wd3;
+        }
+        m1 += us->q[0];
+        m2 += us->q[1];
+        m3 += us->q[2];
+        ua[u].moment[0] = -(R[0] * m1 + R[1] * m2 + R[2] * m3);
+        ua[u].moment[1] = -(R[3] * m1 + R[4] * m2 + R[5] * m3);
+        ua[u].moment[2] = -(R[6] * m1 + R[7] * m2 + R[8] * m3);
+        ua[u].tm = tm;
+        ua[u].T = us->T;
+        ua[u].ts = us->ts;
+        ua[u].ceff = us->ceff;
+        ua[u].tf = us->tf;
+        ua[u].pfric = du[U_FRIC];
+        ua[u].pmot = pmot;
+        ua[u].pel = du[U_GEN];
+        ua[u].mel = du[U_MEL];
+    }
+}
+
+/* Right-hand side at y with the active-DOF excitation f; trig holds
+ * sin, cos of each unit's precession (2 per unit); ua (NULL or nu entries)
+ * receives per-unit torques, powers and the moment on the hull; *sat gets
+ * bit u set when unit u's PTO saturates. */
+static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
+                const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
+                gwi_uaux *restrict ua, unsigned *restrict sat)
+{
+    const size_t na = s->na, nu = s->nu;
+    const gw_real *x = y + s->ox, *v = y + s->ov;
+    gw_real S[9], r[GWI_NG_MAX];
+    gw_real wh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
+    gw_real mu[6], F;
+    gwi_ustage us[GW_MAX_UNITS];
+    gw_real p_exc = GWI_R(0.0), p_ext = GWI_R(0.0), p_rad = GWI_R(0.0), p_damp = GWI_R(0.0);
+    gw_real p_rest = GWI_R(0.0), p_drag = GWI_R(0.0);
+    size_t i, j, u;
+
+    for (i = 0; i < na; ++i)
+        if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
+    rad_rhs(s, y + s->oz, v, dy + s->oz, mu);
+
+    /* hull: the rotational block of the mass matrix (lower triangle) and forces */
+    for (i = 0; i < 9; ++i) S[i] = s->srr0[i];
+    for (i = 0; i < na; ++i) {
+        gw_real bvv = GWI_R(0.0), cx = GWI_R(0.0), cax = GWI_R(0.0);
+        for (j = 0; j < na; ++j) {
+            bvv += s->bv[i * na + j] * v[j];
+            cx += s->cr[i * na + j] * x[j];
+            cax += GWI_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i]) * x[j];
+        }
+        F = f[i] + s->fext[s->act[i]] - mu[i] - bvv - cx;
+        if (s->bq[i] != GWI_R(0.0)) {
+            /* quadratic drag -b_q |v| v (physics.md section 10) */
+            const gw_real fq = s->bq[i] * gwi_fabs(v[i]) * v[i];
+            F -= fq;
+            p_drag += fq * v[i];
+        }
+        r[i] = F;
+        p_exc += f[i] * v[i];
+        p_ext += s->fext[s->act[i]] * v[i];
+        p_rad += mu[i] * v[i];
+        p_damp += bvv * v[i];
+        p_rest += cax * v[i];
+    }
+
+    for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, wh, S, r, &us[u], sat);
+
+    /* the accelerations: gimbal rows direct, one division for the hull */
+    solve_acc(s, S, r);
+
+    for (i = 0; i < na; ++i) {
+        dy[s->ox + i] = v[i];
+        dy[s->ov + i] = r[i];
+    }
+    if (nu > 0) {
+        gw_real awh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
+        for (i = 0; i < na; ++i)
+            if (s->rot[i] >= 0) awh[s->rot[i]] = r[i];
+        for (u = 0; u < nu; ++u) unit_out(s, u, y, awh, r, &us[u], dy, dw + W_HULL + GWI_UW * u, ua);
+    } else {
+        for (i = 0; i < GWI_UW; ++i) dw[W_HULL + i] = GWI_R(0.0);
+    }
+    dw[W_EXC] = p_exc;
+    dw[W_EXT] = p_ext;
+    dw[W_RAD] = p_rad;
+    dw[W_DAMP] = p_damp;
+    dw[W_REST] = p_rest;
+    dw[W_DRAG] = p_drag;
+}
+
+/* sin and cos of each unit's precession by libm. */
+static void trig_exact(const gw_body_sim *s, const gw_real *y, gw_real *trig)
+{
+    size_t u;
+    for (u = 0; u < s->nu; ++u) {
+        const gw_real e = y[s->oe + 2 * u];
+        trig[2 * u] = gwi_sin(e);
+        trig[2 * u + 1] = gwi_cos(e);
+    }
+}
+
+/* sin, cos of each unit's precession at a stage from those at the step
+ * start (the engine's angle addition, as gw_sim). */
+GWI_INLINE void trig_near(const gw_body_sim *restrict s, const gw_real *restrict y0,
+                          const gw_real *restrict y, const gw_real *restrict t0, gw_real *restrict t)
+{
+    size_t u;
+    for (u = 0; u < s->nu; ++u) {
+        const gw_real e = y[s->oe + 2 * u];
+        gwi_sincos_near(t0[2 * u], t0[2 * u + 1], e, e - y0[s->oe + 2 * u], &t[2 * u], &t[2 * u + 1]);
+    }
+}
+
+/* Kinetic + potential energy (PTO spring excluded: its energy is in the
+ * PTO's shaft energy, as in gw_sim; end-stop springs included). */
+gw_real gwi_body_mech_energy(const gw_body_sim *s, const gw_real *y)
+{
+    const size_t na = s->na;
+    const gw_real *x = y + s->ox, *v = y + s->ov;
+    gw_real E = GWI_R(0.0), wh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
+    size_t i, j, u;
+    for (i = 0; i < na; ++i) {
+        gw_real mv = GWI_R(0.0), cx = GWI_R(0.0);
+        for (j = 0; j < na; ++j) {
+            mv += s->g0[i * na + j] * v[j];
+            cx += (s->cr[i * na + j] - GWI_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i])) * x[j];
+        }
+        E += GWI_R(0.5) * (v[i] * mv + x[i] * cx);
+        if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
+    }
+    for (u = 0; u < s->nu; ++u) {
+        const gwi_unit *un = &s->unit[u];
+        const gw_real *R = un->R;
+        const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
+        const gw_real w1 = R[0] * wh[0] + R[3] * wh[1] + R[6] * wh[2];
+        const gw_real w2 = R[1] * wh[0] + R[4] * wh[1] + R[7] * wh[2];
+        const gw_real w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
+        const gw_real pen = gwi_fabs(e) - un->limit;
+        if (pen > GWI_R(0.0)) E += GWI_R(0.5) * un->stop_k * pen * pen;
+        E += GWI_R(0.5) * un->J * un->omega0 * un->omega0;
+        if (un->model == GW_GYRO_FULL) {
+            E += GWI_R(0.5) * un->ie * (w1 + ed) * (w1 + ed);
+            const gw_real c = gwi_cos(e), sn = gwi_sin(e);
+            const gw_real a = w2 * c + w3 * sn, b = -w2 * sn + w3 * c;
+            /* 1/2 J Of^2 = 1/2 J W0^2 + J rho (W0 + rho/2), rho = Of - W0 small */
+            const gw_real rho = b + (un->free_spin ? y[s->orr + un->ir] : GWI_R(0.0));
+            E += GWI_R(0.5) * (un->iy * a * a + un->igz * b * b) + un->J * rho * (un->omega0 + GWI_R(0.5) * rho);
+        } else {
+            /* the quadratic form in w is in g0 (1/2 v' g0 v above) */
+            E += un->ie * ed * (w1 + GWI_R(0.5) * ed);
+            if (un->spin_state) {
+                /* a FREE spin's deviation r (bearing friction): J r (W0 + r/2), as gw_sim */
+                const gw_real rs = y[s->orr + un->ir];
+                E += un->J * rs * (un->omega0 + GWI_R(0.5) * rs);
+            }
+        }
+    }
+    return E;
+}
+
+/* Excitation of the active DOFs at the current step time (the phasors are
+ * at s->step_count). */
+static void force_now(const gw_body_sim *s, gw_real *f)
+{
+    size_t i, k;
+    for (i = 0; i < s->na; ++i) f[i] = GWI_R(0.0);
+    for (k = 0; k < s->nwave; ++k) {
+        const gw_real c = s->wave[k].cn, sn = s->wave[k].sn;
+        for (i = 0; i < s->na; ++i) f[i] += s->wac[k * s->na + i] * c - s->was[k * s->na + i] * sn;
+    }
+}
+
+/* Substeps of a step that starts at t: the excitation at the half-substep
+ * points t + (j0 + q/2) hs, q = 0..2 nsub (nsub <= GWI_SUB_CHUNK), into
+ * fq[6 q + i]. Each component's phasor is rotated by omega hs/2 from its
+ * value at the chunk's first point (the step's phasor when j0 = 0): two
+ * sines and cosines per component and chunk instead of six per substep. */
+#define GWI_SUB_CHUNK 4u
+static void force_sub(const gw_body_sim *s, gw_real t, gw_real hs, size_t j0, size_t nsub, gw_real *fq)
+{
+    const size_t nq = 2 * nsub + 1, na = s->na;
+    const gw_real hh = GWI_R(0.5) * hs, t0 = t + (gw_real)j0 * hs;
+    size_t i, k, q;
+    for (q = 0; q < nq; ++q)
+        for (i = 0; i < na; ++i) fq[6 * q + i] = GWI_R(0.0);
+    for (k = 0; k < s->nwave; ++k) {
+        const gwi_wcomp *w = &s->wave[k];
+        const gw_real rc = gwi_cos(w->omega * hh), rs = gwi_sin(w->omega * hh);
+        const gw_real *ac = &s->wac[k * na], *as = &s->was[k * na];
+        gw_real c, sn;
+        if (j0 == 0) {
+            c = w->cn, sn = w->sn;
+        } else {
+#if GWI_LONG_RUN
+            /* the exact phase of the step (engine.h), plus the part within it */
+            const gw_real th = gwi_wave_phase(w->omega, s->dt, GWI_R(0.0), s->step_count) +
+                               w->omega * ((gw_real)j0 * hs);
+            (void)t0;
+            c = gwi_cos(th), sn = gwi_sin(th);
+#else
+            c = gwi_cos(w->omega * t0), sn = gwi_sin(w->omega * t0);
+#endif
+        }
+        for (q = 0; q < nq; ++q) {
+            for (i = 0; i < na; ++i) fq[6 * q + i] += ac[i] * c - as[i] * sn;
+            gwi_rotate(&c, &sn, rc, rs);
+        }
+    }
+}
+
+void gwi_body_wave_sync(gw_body_sim *s)
+{
+    size_t k;
+    for (k = 0; k < s->nwave; ++k) {
+        gwi_wcomp *w = &s->wave[k];
+#if GWI_LONG_RUN
+        const gw_real th = gwi_wave_phase(w->omega, s->dt, GWI_R(0.0), s->step_count);
+#else
+        const gw_real th = w->omega * (gwi_count_real(s->step_count) * s->dt);
+#endif
+        w->cn = gwi_cos(th);
+        w->sn = gwi_sin(th);
+    }
+}
+
+static void wave_advance(gw_body_sim *s)
+{
+    size_t k;
+    if (s->step_count % GWI_WAVE_RESYNC == 0) {
+        gwi_body_wave_sync(s);
+        return;
+    }
+    for (k = 0; k < s->nwave; ++k) {
+        gwi_wcomp *w = &s->wave[k];
+        gwi_rotate(&w->cn, &w->sn, w->c1, w->s1);
+    }
+}
+
+/* ------------------------------------------------------------------ */
+/* stepping                                                              */
+
+GWI_INLINE int near_stop(const gw_body_sim *restrict s, const gw_real *restrict y, gw_real h)
+{
+    size_t u;
+    for (u = 0; u < s->nu; ++u)
+        if (gwi_fabs(y[s->oe + 2 * u]) + h * gwi_fabs(y[s->oe + 2 * u + 1]) > s->unit[u].limit) return 1;
+    return 0;
+}
+
+/* One RK4 step of size h from y into out (out != y) with the excitation at
+ * t, t + h/2, t + h. Returns 1 near an end stop, 2 when a PTO saturation
+ * switched between stages, 0 otherwise (lib/sim's rule). */
+static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict w,
+                         gw_real h, const gw_real *f0, const gw_real *f1, const gw_real *f2,
+                         gw_real *restrict out, gw_real *restrict wout)
+{
+    gw_real *yt = s->yt, *k = s->yk, kw[GWI_NW_MAX];
+    const size_t ny = s->ny, nw = s->nw;
+    const gw_real hh = GWI_R(0.5) * h, h6 = h / GWI_R(6.0), h3 = h / GWI_R(3.0);
+    unsigned sat[4] = {0u, 0u, 0u, 0u};
+    int near = near_stop(s, y, h);
+    gw_real t0[2 * GW_MAX_UNITS] = {GWI_R(0.0)}, t[2 * GW_MAX_UNITS] = {GWI_R(0.0)};
+    size_t i;
+    trig_exact(s, y, t0);
+    rhs(s, y, f0, t0, k, kw, NULL, &sat[0]);
+    for (i = 0; i < ny; ++i) {
+        out[i] = y[i] + h6 * k[i];
+        yt[i] = y[i] + hh * k[i];
+    }
+#if GWI_LONG_RUN
+    /* wout gets the increments (the caller adds them, compensated) */
+    (void)w;
+    for (i = 0; i < nw; ++i) wout[i] = h6 * kw[i];
+#else
+    for (i = 0; i < nw; ++i) wout[i] = w[i] + h6 * kw[i];
+#endif
+    near |= near_stop(s, yt, h);
+    trig_near(s, y, yt, t0, t);
+    rhs(s, yt, f1, t, k, kw, NULL, &sat[1]);
+    for (i = 0; i < ny; ++i) {
+        out[i] += h3 * k[i];
+        yt[i] = y[i] + hh * k[i];
+    }
+    for (i = 0; i < nw; ++i) wout[i] += h3 * kw[i];
+    near |= near_stop(s, yt, h);
+    trig_near(s, y, yt, t0, t);
+    rhs(s, yt, f1, t, k, kw, NULL, &sat[2]);
+    for (i = 0; i < ny; ++i) {
+        out[i] += h3 * k[i];
+        yt[i] = y[i] + h * k[i];
+    }
+    for (i = 0; i < nw; ++i) wout[i] += h3 * kw[i];
+    near |= near_stop(s, yt, h);
+    trig_near(s, y, yt, t0, t);
+    rhs(s, yt, f2, t, k, kw, NULL, &sat[3]);
+    for (i = 0; i < ny; ++i) out[i] += h6 * k[i];
+    for (i = 0; i < nw; ++i) wout[i] += h6 * kw[i];
+    near |= near_stop(s, out, h);
+    if (near) return GWI_STEP_NEAR_STOP;
+    return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
+                                                                                      : GWI_STEP_SMOOTH;
+}
+
+/* The engine's rules: per unit c(eps) h / I_eps <= GWI_DAMP_H with c(eps)
+ * of the law at |eps| + h |eps'| (limiting damping included), per DOF
+ * 2 b_q |v| h / (M + A_inf)_ii <= GWI_DAMP_H. */
+static size_t damping_substeps(const gw_body_sim *s, const gw_real *y, gw_real h)
+{
+    size_t u, i, best = 1;
+    for (u = 0; u < s->nu; ++u) {
+        const size_t n = gwi_damping_substeps(GWI_LAW(&s->unit[u]), y[s->oe + 2 * u], y[s->oe + 2 * u + 1], h,
+                                              s->unit[u].inv_ie);
+        if (n > best) best = n;
+    }
+    for (i = 0; i < s->na; ++i) {
+        const size_t n = gwi_drag_substeps(s->bq[i], y[s->ov + i], h, s->inv_md[i]);
+        if (n > best) best = n;
+    }
+    return best;
+}
+
+static size_t max_nsub(const gw_body_sim *s)
+{
+    size_t u, n = 1;
+    for (u = 0; u < s->nu; ++u)
+        if (s->unit[u].nsub > n) n = s->unit[u].nsub;
+    return n;
+}
+
+gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
+{
+    size_t st, i, k;
+    gw_real h;
+    gw_status lv = gwi_body_live(s);
+    if (lv != GW_OK) return lv;
+    if (s->stopped) return GW_ENONFINITE;
+    h = s->dt;
+    for (st = 0; st < nsteps; ++st) {
+        const size_t na = s->na, ny = s->ny;
+        const gw_real t = gwi_count_real(s->step_count) * h;
+        gw_real f0[6], f1[6], f2[6], fq[6 * (2 * GWI_SUB_CHUNK + 1)];
+        gw_real *yn = s->yo, wa[GWI_NW_MAX], wb[GWI_NW_MAX], *wn = wa;
+        size_t mdamp, nsub, m, nrk = 1;
+        int why, sub = 0;
+        gwi_step_kind ev;
+#if GWI_LONG_RUN
+        gw_real lo[GWI_NW_MAX];
+#endif
+        for (k = 0; k < s->nu; ++k) {
+            /* a law source sets the unit's law once per step from the state at its start */
+            gwi_unit *un = &s->unit[k];
+            gw_real w = GWI_R(0.0);
+            gwi_law_sample x;
+            gw_status cst;
+            if (!un->law_fn) continue;
+            for (i = 0; i < na; ++i)
+                if (s->rot[i] >= 0) w += un->R[3 * s->rot[i] + 1] * s->y[s->ov + i];
+            x.t = t;
+            x.pitch_rate = w;
+            x.precession = s->y[s->oe + 2 * k];
+            x.precession_rate = s->y[s->oe + 2 * k + 1];
+            x.restart = un->restart;
+            cst = un->law_fn(un->law_user, &x, &un->eff);
+            if (cst != GW_OK) return cst;
+            un->restart = 0;
+        }
+        nsub = max_nsub(s);
+        for (i = 0; i < na; ++i) f0[i] = f1[i] = f2[i] = GWI_R(0.0);
+        for (k = 0; k < s->nwave; ++k) {
+            const gwi_wcomp *w = &s->wave[k];
+            const gw_real c0 = w->cn, s0 = w->sn;
+            const gw_real c1 = c0 * w->ch - s0 * w->sh, s1 = s0 * w->ch + c0 * w->sh;
+            const gw_real c2 = c0 * w->c1 - s0 * w->s1, s2 = s0 * w->c1 + c0 * w->s1;
+            const gw_real *ac = &s->wac[k * na], *as = &s->was[k * na];
+            for (i = 0; i < na; ++i) {
+                f0[i] += ac[i] * c0 - as[i] * s0;
+                f1[i] += ac[i] * c1 - as[i] * s1;
+                f2[i] += ac[i] * c2 - as[i] * s2;
+            }
+        }
+        mdamp = damping_substeps(s, s->y, h);
+        if (mdamp > 1) {
+            ev = near_stop(s, s->y, h) && nsub > mdamp ? GWI_STEP_STIFF_AT_STOP : GWI_STEP_STIFF_DAMPING;
+            nrk = 0;
+        } else {
+            ev = rk4(s, s->y, s->w, h, f0, f1, f2, yn, wn);
+        }
+        m = gwi_step_substeps(ev, nsub, mdamp, &why);
+        if (why != GWI_WHY_NONE) {
+            const gw_real hs = h / (gw_real)m;
+            size_t j;
+            gw_real *cur = s->ys, *nxt = s->yo, *wc = wa, *wx = wb;
+            memcpy(cur, s->y, ny * sizeof(gw_real));
+            memcpy(wc, s->w, s->nw * sizeof(gw_real));
+#if GWI_LONG_RUN
+            memcpy(lo, s->wlo, sizeof lo);
+#endif
+            for (j = 0; j < m; ++j) {
+                const size_t q = 2 * (j % GWI_SUB_CHUNK);
+                gw_real *tmp;
+                if (q == 0) force_sub(s, t, hs, j, m - j < GWI_SUB_CHUNK ? m - j : GWI_SUB_CHUNK, fq);
+                (void)rk4(s, cur, wc, hs, &fq[6 * q], &fq[6 * (q + 1)], &fq[6 * (q + 2)], nxt, wx);
+                tmp = cur;
+                cur = nxt;
+                nxt = tmp;
+#if GWI_LONG_RUN
+                for (i = 0; i < s->nw; ++i) gwi_acc_add(&wc[i], &lo[i], wx[i]);
+#else
+                tmp = wc;
+                wc = wx;
+                wx = tmp;
+#endif
+            }
+            yn = cur;
+            wn = wc;
+            sub = 1;
+        }
+        if (gwi_nonfinite(yn, ny) || gwi_nonfinite(wn, s->nw)) {
+            s->stopped = 1;
+            return GW_ENONFINITE;
+        }
+        memcpy(s->y, yn, ny * sizeof(gw_real));
+#if GWI_LONG_RUN
+        if (sub) {
+            memcpy(s->w, wn, s->nw * sizeof(gw_real));
+            memcpy(s->wlo, lo, sizeof lo);
+        } else {
+            for (i = 0; i < s->nw; ++i) gwi_acc_add(&s->w[i], &s->wlo[i], wn[i]);
+        }
+#else
+        (void)sub;
+        memcpy(s->w, wn, s->nw * sizeof(gw_real));
+#endif
+        s->step_count++;
+        wave_advance(s);
+        if (why != GWI_WHY_NONE) gwi_stats_step(&s->stats, m, why, nrk + m);
+    }
+    return GW_OK;
+}
+
+/* Per-unit torques and moments at the current state and time (the
+ * right-hand side evaluated in the scratch s->yk). */
+void gwi_body_unit_aux(const gw_body_sim *s, gwi_uaux *ua)
+{
+    gw_real f[6], trig[2 * GW_MAX_UNITS];
+    unsigned sat = 0u;
+    force_now(s, f);
+    memset(ua, 0, GW_MAX_UNITS * sizeof *ua);
+    trig_exact(s, s->y, trig);
+    gw_real kw[GWI_NW_MAX];
+    rhs(s, s->y, f, trig, s->yk, kw, ua, &sat);
+}
