@@ -37,6 +37,10 @@
 
 _Static_assert(sizeof(struct gw_body_sim) <= GW_BODY_FIXED_BYTES, "raise GW_BODY_FIXED_BYTES");
 _Static_assert(sizeof(gwi_unit) <= GW_BODY_UNIT_BYTES, "raise GW_BODY_UNIT_BYTES");
+/* the flags after act[6] use its padding: the saved-state fingerprint hashes sizeof(gw_body_sim) */
+_Static_assert(offsetof(gw_body_sim, act) % _Alignof(int) == 0 && _Alignof(int) == 4 &&
+                   offsetof(gw_body_sim, rot) == offsetof(gw_body_sim, act) + 8,
+               "the flags after act[6] must fill its padding");
 
 
 /* ------------------------------------------------------------------ */
@@ -536,7 +540,8 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
             s->g0[i * na + j] = GWI_R(0.5) * (mij + mji);
             s->bv[i * na + j] = body->damping[6 * a + b];
             s->cr[i * na + j] = cij;
-            (void)cji;
+            if (s->bv[i * na + j] != GWI_R(0.0)) s->has_bv = 1;
+            if (cij != cji) s->has_ca = 1;
         }
         s->inv_md[i] = GWI_R(1.0) / (body->mass[7 * s->act[i]] + body->a_inf[7 * s->act[i]]);
     }

@@ -76,6 +76,8 @@ struct gw_body_sim {
     size_t ox, ov, oe, orr, oz;
     uint64_t step_count; /* 64-bit: no wrap on a 32-bit target */
     unsigned char act[6];   /* active DOF indices */
+    unsigned char has_bv;   /* B_v (active DOFs) not all zero */
+    unsigned char has_ca;   /* C (active DOFs) not symmetric; these two sit in act's padding */
     int rot[6];             /* act[i] - 3 for rotational active DOFs, -1 otherwise */
     gw_real dt;
     gw_real g0[36];         /* symmetrised M + A_inf + the constant unit inertias

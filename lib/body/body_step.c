@@ -203,11 +203,13 @@ GWI_INLINE void solve_sym3(const gw_real *restrict S, const gw_real *restrict z,
  * so the units' I_eps p p^T cancels from the hull's rotational block S
  * (srr0 + the FULL units' terms); the constant translational block is
  * folded in at creation: S a_rot = r_rot - sum_u p_u r_u - kk^T r_t, then
- * a_t = tinv r_t - kk a_rot. */
-GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw_real *restrict r)
+ * a_t = tinv r_t - kk a_rot. The hull's accelerations go to acc[0..na),
+ * the gimbals' to r[na + u]. */
+GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw_real *restrict r,
+                          gw_real *restrict acc_out)
 {
     const size_t nt = s->nt, nr = s->nrot, na = s->na, nu = s->nu;
-    gw_real z[3], ar[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)}, rt[3];
+    gw_real z[3], ar[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
     size_t i, j, u;
     for (i = 0; i < nr; ++i)
         for (j = 0; j < i; ++j) S[3 * j + i] = S[3 * i + j];
@@ -221,14 +223,13 @@ GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw
         z[i] = acc;
     }
     solve_sym3(S, z, ar, nr);
-    for (j = 0; j < nt; ++j) rt[j] = r[j];
     for (j = 0; j < nt; ++j) {
         gw_real acc = GWI_R(0.0);
-        for (i = 0; i < nt; ++i) acc += s->tinv[3 * j + i] * rt[i];
+        for (i = 0; i < nt; ++i) acc += s->tinv[3 * j + i] * r[i];
         for (i = 0; i < nr; ++i) acc -= s->kk[3 * j + i] * ar[i];
-        r[j] = acc;
+        acc_out[j] = acc;
     }
-    for (i = 0; i < nr; ++i) r[nt + i] = ar[i];
+    for (i = 0; i < nr; ++i) acc_out[nt + i] = ar[i];
     for (u = 0; u < nu; ++u) {
         const gwi_unit *un = &s->unit[u];
         gw_real acc = r[na + u] * un->inv_ie;
@@ -326,19 +327,21 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
     gw_real p_rest = GWI_R(0.0), p_drag = GWI_R(0.0);
     size_t i, j, u;
 
-    for (i = 0; i < na; ++i)
-        if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
     rad_rhs(s, y + s->oz, v, dy + s->oz, mu);
 
-    /* hull: the rotational block of the mass matrix (lower triangle) and forces */
+    /* hull: the rotational block of the mass matrix (lower triangle) and
+     * forces; B_v and the non-symmetric part of C are skipped when zero
+     * (their terms are then +0 exactly) */
     for (i = 0; i < 9; ++i) S[i] = s->srr0[i];
     for (i = 0; i < na; ++i) {
         gw_real bvv = GWI_R(0.0), cx = GWI_R(0.0), cax = GWI_R(0.0);
-        for (j = 0; j < na; ++j) {
-            bvv += s->bv[i * na + j] * v[j];
-            cx += s->cr[i * na + j] * x[j];
-            cax += GWI_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i]) * x[j];
-        }
+        dy[s->ox + i] = v[i];
+        if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
+        for (j = 0; j < na; ++j) cx += s->cr[i * na + j] * x[j];
+        if (s->has_bv)
+            for (j = 0; j < na; ++j) bvv += s->bv[i * na + j] * v[j];
+        if (s->has_ca)
+            for (j = 0; j < na; ++j) cax += GWI_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i]) * x[j];
         F = f[i] + s->fext[s->act[i]] - mu[i] - bvv - cx;
         if (s->bq[i] != GWI_R(0.0)) {
             /* quadratic drag -b_q |v| v (physics.md section 10) */
@@ -357,16 +360,12 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
     for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, wh, S, r, &us[u], sat);
 
     /* the accelerations: gimbal rows direct, one division for the hull */
-    solve_acc(s, S, r);
+    solve_acc(s, S, r, dy + s->ov);
 
-    for (i = 0; i < na; ++i) {
-        dy[s->ox + i] = v[i];
-        dy[s->ov + i] = r[i];
-    }
     if (nu > 0) {
         gw_real awh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
         for (i = 0; i < na; ++i)
-            if (s->rot[i] >= 0) awh[s->rot[i]] = r[i];
+            if (s->rot[i] >= 0) awh[s->rot[i]] = dy[s->ov + i];
         for (u = 0; u < nu; ++u) unit_out(s, u, y, awh, r, &us[u], dy, dw + W_HULL + GWI_UW * u, ua);
     } else {
         for (i = 0; i < GWI_UW; ++i) dw[W_HULL + i] = GWI_R(0.0);
@@ -550,7 +549,7 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
     const gw_real hh = GWI_R(0.5) * h, h6 = h / GWI_R(6.0), h3 = h / GWI_R(3.0);
     unsigned sat[4] = {0u, 0u, 0u, 0u};
     int near = near_stop(s, y, h);
-    gw_real t0[2 * GW_MAX_UNITS] = {GWI_R(0.0)}, t[2 * GW_MAX_UNITS] = {GWI_R(0.0)};
+    gw_real t0[2 * GW_MAX_UNITS], t[2 * GW_MAX_UNITS]; /* filled for the nu units */
     size_t i;
     trig_exact(s, y, t0);
     rhs(s, y, f0, t0, k, kw, NULL, &sat[0]);
