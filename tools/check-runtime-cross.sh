@@ -63,7 +63,10 @@ for prec in double float; do
   # body (lib/body) 17 KiB (12 KiB before its units got the controller hook
   # of issue 12: +0.4 KiB; 13 KiB before issue 26 gave each unit losses,
   # power, a commanded torque, an end-stop setter, statistics and drag,
-  # +2.5 KiB, and the gimbal-row solve, +1 KiB). docs/embedding.md lists the figures.
+  # +2.5 KiB, and the gimbal-row solve, +1 KiB) -> 20 KiB: the reasons of its
+  # checks (issue 20: gw_*_check_reason) cost 2.6 KiB, 2.3 KiB of it the field
+  # and reason strings that GW_NO_REASONS leaves out (17.6 KiB then).
+  # docs/embedding.md lists the figures.
   btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
   ctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
   ptext=$((text - btext - ctext))
@@ -76,8 +79,8 @@ for prec in double float; do
     echo "check-runtime-cross: the float controller is $ctext B of flash, over its 4 KiB budget" >&2
     status=1
   fi
-  if [ "$prec" = float ] && [ "$btext" -gt 17408 ]; then
-    echo "check-runtime-cross: the float six-DOF body module is $btext B of flash, over its 17 KiB budget" >&2
+  if [ "$prec" = float ] && [ "$btext" -gt 20480 ]; then
+    echo "check-runtime-cross: the float six-DOF body module is $btext B of flash, over its 20 KiB budget" >&2
     status=1
   fi
   "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_main.c" \

@@ -129,6 +129,16 @@ GW_API gw_status gw_body_params_init(gw_body_params *p);
  */
 GW_API gw_status gw_body_params_check(const gw_body_params *p);
 
+/**
+ * @brief gw_body_params_check that also says which field it refused and why
+ *        (issue 20; gw_reason, common.h).
+ * @param why NULL, or receives on failure the field as a C expression
+ *        ("body.mass", "body.radiation.b", "body.dof_mask") and what it must
+ *        be; both "" on GW_OK (and on failure in a GW_NO_REASONS build).
+ * @return exactly gw_body_params_check(p)'s status.
+ */
+GW_API gw_status gw_body_params_check_reason(const gw_body_params *p, gw_reason *why);
+
 /** One gyro unit on the hull; fill with gw_unit_params_init(). */
 typedef struct gw_unit_params {
     size_t struct_size;            /**< sizeof(gw_unit_params), set by init */
@@ -154,6 +164,16 @@ GW_API gw_status gw_unit_params_init(gw_unit_params *p);
  *         LINEAR keep H = J spin_speed (as gw_sim).
  */
 GW_API gw_status gw_unit_params_check(const gw_unit_params *p);
+
+/**
+ * @brief gw_unit_params_check that also says which field it refused and why.
+ * @param why NULL, or receives on failure the field ("unit.mount",
+ *        "unit.gyro", "unit.pto", "unit.struct_size"; a refused gyro or PTO
+ *        set is named as a whole: its own _check_reason names its field) and
+ *        what it must be; both "" on GW_OK.
+ * @return exactly gw_unit_params_check(p)'s status.
+ */
+GW_API gw_status gw_unit_params_check_reason(const gw_unit_params *p, gw_reason *why);
 
 /** Per-DOF excitation f_i(t) = sum_k amplitude[6k+i] cos(omega[k] t + phase[6k+i]). */
 typedef struct gw_body_wave {
@@ -206,6 +226,21 @@ GW_API gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_p
  */
 GW_API gw_status gw_body_sim_create(const gw_sim_params *p, const gw_body_params *body,
     const gw_unit_params *units, size_t nunits, const gw_body_wave *wave, gw_body_sim **out);
+
+/**
+ * @brief What gw_body_sim_create would return for these inputs, and why
+ *        (no allocation, nothing created).
+ * @param why NULL, or receives on failure the field as a C expression
+ *        relative to the arguments ("p.dt", "body.a_inf", "nunits",
+ *        "units[1].mount", "wave.omega"; "p" for a gw_sim_params set that
+ *        gw_sim_params_check refuses; "" with GW_EUNSUP in a GW_NO_HEAP
+ *        build) and what it must be; both "" on GW_OK.
+ * @return the status of gw_body_sim_create(p, body, units, nunits, wave, &s)
+ *         with a valid out, short of GW_ENOMEM: GW_OK; GW_EINVAL;
+ *         GW_ENONFINITE; GW_ESIZE; GW_EUNSUP (GW_NO_HEAP build).
+ */
+GW_API gw_status gw_body_sim_check_reason(const gw_sim_params *p, const gw_body_params *body,
+    const gw_unit_params *units, size_t nunits, const gw_body_wave *wave, gw_reason *why);
 
 /**
  * @brief Set the hull displacements x [m, rad] and velocities v [m/s, rad/s]

@@ -98,17 +98,26 @@ static int cholesky(gw_real *a, size_t n, size_t ld)
     return 1;
 }
 
-static gw_status check_radiation(const gw_radiation_mimo *r)
+static gw_status check_radiation(const gw_radiation_mimo *r, gw_reason *why)
 {
     size_t n;
     if (!r) return GW_OK;
-    if (r->struct_size != sizeof(gw_radiation_mimo)) return GW_EINVAL;
+    if (r->struct_size != sizeof(gw_radiation_mimo))
+        return GWI_WHY(why, GW_EINVAL, "body.radiation.struct_size", "must be sizeof(gw_radiation_mimo)");
     n = r->order;
-    if (n > GW_BODY_MAX_RAD_ORDER) return GW_ESIZE;
-    if (n == 0) return (r->a || r->b || r->c) ? GW_ESIZE : GW_OK;
-    if (!r->a || !r->b || !r->c) return GW_ESIZE;
-    if (!gwi_body_finite(r->a, n * n) || !gwi_body_finite(r->b, 6 * n) || !gwi_body_finite(r->c, 6 * n))
-        return GW_ENONFINITE;
+    if (n > GW_BODY_MAX_RAD_ORDER)
+        return GWI_WHY(why, GW_ESIZE, "body.radiation.order", "must be <= GW_BODY_MAX_RAD_ORDER");
+    if (n == 0) {
+        if (r->a || r->b || r->c)
+            return GWI_WHY(why, GW_ESIZE, "body.radiation.order", "is 0 but a, b or c is given");
+        return GW_OK;
+    }
+    if (!r->a) return GWI_WHY(why, GW_ESIZE, "body.radiation.a", "must not be NULL when order > 0");
+    if (!r->b) return GWI_WHY(why, GW_ESIZE, "body.radiation.b", "must not be NULL when order > 0");
+    if (!r->c) return GWI_WHY(why, GW_ESIZE, "body.radiation.c", "must not be NULL when order > 0");
+    if (!gwi_body_finite(r->a, n * n)) return GWI_WHY(why, GW_ENONFINITE, "body.radiation.a", "must be finite");
+    if (!gwi_body_finite(r->b, 6 * n)) return GWI_WHY(why, GW_ENONFINITE, "body.radiation.b", "must be finite");
+    if (!gwi_body_finite(r->c, 6 * n)) return GWI_WHY(why, GW_ENONFINITE, "body.radiation.c", "must be finite");
     return GW_OK;
 }
 
@@ -128,38 +137,69 @@ static gw_status unit_params_in(gw_unit_params *d, const gw_unit_params *src)
     return gwi_struct_in(d, sizeof *d, src, GWI_LAYOUT_SAME(gw_unit_params));
 }
 
-gw_status gw_body_params_check(const gw_body_params *p_in)
+/* The hull check (gw_body_params_check), fields named "body.*". */
+static gw_status body_check(const gw_body_params *p_in, gw_reason *why)
 {
     gw_real m[36], g[36];
     size_t act[6], na = 0, i, j;
     gw_body_params pc;
     const gw_body_params *p = &pc;
-    gw_status st = body_params_in(&pc, p_in);
+    gw_status st;
+    gwi_why_clear(why);
+    if (!p_in) return GWI_WHY(why, GW_EINVAL, "body", "must not be NULL");
+    st = body_params_in(&pc, p_in);
+    if (st != GW_OK)
+        return GWI_WHY(why, st, "body.struct_size", "must be sizeof(gw_body_params) (gw_body_params_init)");
+    if (p->dof_mask == 0u || (p->dof_mask & ~GW_DOF_ALL) != 0u)
+        return GWI_WHY(why, GW_EINVAL, "body.dof_mask", "must be a nonzero combination of GW_DOF_* bits");
+    if (!gwi_body_finite(p->mass, 36)) return GWI_WHY(why, GW_ENONFINITE, "body.mass", "must be finite");
+    if (!gwi_body_finite(p->a_inf, 36)) return GWI_WHY(why, GW_ENONFINITE, "body.a_inf", "must be finite");
+    if (!gwi_body_finite(p->restoring, 36))
+        return GWI_WHY(why, GW_ENONFINITE, "body.restoring", "must be finite");
+    if (!gwi_body_finite(p->damping, 36)) return GWI_WHY(why, GW_ENONFINITE, "body.damping", "must be finite");
+    st = check_radiation(p->radiation, why);
     if (st != GW_OK) return st;
-    if (p->dof_mask == 0u || (p->dof_mask & ~GW_DOF_ALL) != 0u) return GW_EINVAL;
-    if (!gwi_body_finite(p->mass, 36) || !gwi_body_finite(p->a_inf, 36) || !gwi_body_finite(p->restoring, 36) ||
-        !gwi_body_finite(p->damping, 36))
-        return GW_ENONFINITE;
-    st = check_radiation(p->radiation);
-    if (st != GW_OK) return st;
-    if (!symmetric(p->mass) || !symmetric(p->a_inf)) return GW_EINVAL;
+    if (!symmetric(p->mass)) return GWI_WHY(why, GW_EINVAL, "body.mass", "must be symmetric");
+    if (!symmetric(p->a_inf)) return GWI_WHY(why, GW_EINVAL, "body.a_inf", "must be symmetric");
     for (i = 0; i < 36; ++i) m[i] = p->mass[i] + p->a_inf[i];
     for (i = 0; i < 6; ++i)
         if (p->dof_mask & (1u << i)) act[na++] = i;
     /* a body's own mass and inertias are not negative (a negative diagonal
      * hidden by a large added mass is a sign or unit error) */
     for (i = 0; i < na; ++i)
-        if (p->mass[7 * act[i]] < GWI_R(0.0)) return GW_EINVAL;
+        if (p->mass[7 * act[i]] < GWI_R(0.0))
+            return GWI_WHY(why, GW_EINVAL, "body.mass", "must have a diagonal >= 0 on the active DOFs");
     /* M + A_inf on the active DOFs must be positive definite (the units'
      * inertias only add a positive semidefinite part) */
     for (i = 0; i < na; ++i)
         for (j = 0; j < na; ++j)
             g[i * na + j] = GWI_R(0.5) * (m[6 * act[i] + act[j]] + m[6 * act[j] + act[i]]);
-    if (!cholesky(g, na, na)) return GW_EINVAL;
+    if (!cholesky(g, na, na))
+        return GWI_WHY(why, GW_EINVAL, "body.mass", "mass + a_inf must be positive definite on the active DOFs");
     return GW_OK;
 }
 
-gw_status gw_unit_params_check(const gw_unit_params *p_in)
+gw_status gw_body_params_check(const gw_body_params *p) { return body_check(p, NULL); }
+
+gw_status gw_body_params_check_reason(const gw_body_params *p, gw_reason *why) { return body_check(p, why); }
+
+/* Field names of a unit's check: "unit.*" alone (index -1), "units[i].*" in
+ * gw_body_sim_check_reason. */
+enum { UF_STRUCT = 0, UF_GYRO, UF_PTO, UF_MOUNT, UF_N };
+#ifndef GW_NO_REASONS
+#  define GWI_UNIT_FIELDS(f) {"unit." f, "units[0]." f, "units[1]." f, "units[2]." f, "units[3]." f}
+_Static_assert(GW_MAX_UNITS == 4, "one field name per unit index below");
+static const char *const unit_field[UF_N][GW_MAX_UNITS + 1] = {
+    GWI_UNIT_FIELDS("struct_size"), GWI_UNIT_FIELDS("gyro"), GWI_UNIT_FIELDS("pto"), GWI_UNIT_FIELDS("mount")};
+#  undef GWI_UNIT_FIELDS
+#  define GWI_UWHY(why, st, k, idx, reason) gwi_why_set((why), (st), unit_field[k][(idx) + 1], (reason))
+#else
+#  define GWI_UWHY(why, st, k, idx, reason) ((void)(idx), gwi_why_set((why), (st), "", ""))
+#endif
+
+/* The unit check (gw_unit_params_check); idx: the unit's index in a create
+ * call, -1 alone. */
+static gw_status unit_check(const gw_unit_params *p_in, int idx, gw_reason *why)
 {
     const gw_real *R;
     gw_real det;
@@ -168,41 +208,54 @@ gw_status gw_unit_params_check(const gw_unit_params *p_in)
     gw_gyro_params gc;
     gw_pto_params tc;
     const gw_unit_params *p = &pc;
-    gw_status st = unit_params_in(&pc, p_in);
-    if (st != GW_OK) return st;
-    if (!p->gyro) return GW_EINVAL;
+    gw_status st;
+    gwi_why_clear(why);
+    if (!p_in) return GWI_WHY(why, GW_EINVAL, "unit", "must not be NULL");
+    st = unit_params_in(&pc, p_in);
+    if (st != GW_OK) return GWI_UWHY(why, st, UF_STRUCT, idx, "must be sizeof(gw_unit_params) (gw_unit_params_init)");
+    if (!p->gyro) return GWI_UWHY(why, GW_EINVAL, UF_GYRO, idx, "must not be NULL");
     st = gwi_gyro_params_in(&gc, p->gyro);
-    if (st != GW_OK) return st;
+    if (st != GW_OK) return GWI_UWHY(why, st, UF_GYRO, idx, "is refused by gw_gyro_params_check");
     if (p->pto) {
         st = gwi_pto_params_in(&tc, p->pto);
-        if (st != GW_OK) return st;
+        if (st != GW_OK) return GWI_UWHY(why, st, UF_PTO, idx, "is refused by gw_pto_params_check");
     }
     R = p->mount;
-    if (!gwi_body_finite(R, 9)) return GW_ENONFINITE;
+    if (!gwi_body_finite(R, 9)) return GWI_UWHY(why, GW_ENONFINITE, UF_MOUNT, idx, "must be finite");
     for (i = 0; i < 3; ++i)
         for (j = 0; j < 3; ++j) {
             gw_real d = i == j ? GWI_R(-1.0) : GWI_R(0.0);
             for (k = 0; k < 3; ++k) d += R[3 * k + i] * R[3 * k + j];
-            if (gwi_fabs(d) > GWI_ORTH_TOL) return GW_EINVAL;
+            if (gwi_fabs(d) > GWI_ORTH_TOL) return GWI_UWHY(why, GW_EINVAL, UF_MOUNT, idx, "must be orthonormal");
         }
     det = R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) +
           R[2] * (R[3] * R[7] - R[4] * R[6]);
-    if (!(det > GWI_R(0.0))) return GW_EINVAL; /* a proper rotation (right-handed frame) */
+    if (!(det > GWI_R(0.0))) /* a proper rotation (right-handed frame) */
+        return GWI_UWHY(why, GW_EINVAL, UF_MOUNT, idx, "must be a rotation (determinant +1)");
     return GW_OK;
 }
 
-static gw_status check_wave(const gw_body_wave *w)
+gw_status gw_unit_params_check(const gw_unit_params *p) { return unit_check(p, -1, NULL); }
+
+gw_status gw_unit_params_check_reason(const gw_unit_params *p, gw_reason *why) { return unit_check(p, -1, why); }
+
+static gw_status check_wave(const gw_body_wave *w, gw_reason *why)
 {
     size_t k;
     if (!w) return GW_OK;
-    if (w->struct_size != sizeof(gw_body_wave)) return GW_EINVAL;
-    if (w->n > 0 && (!w->omega || !w->amplitude || !w->phase)) return GW_EINVAL;
-    if (w->n > (SIZE_MAX / 4) / (19 * sizeof(gw_real))) return GW_ESIZE;
+    if (w->struct_size != sizeof(gw_body_wave))
+        return GWI_WHY(why, GW_EINVAL, "wave.struct_size", "must be sizeof(gw_body_wave)");
+    if (w->n > 0 && !w->omega) return GWI_WHY(why, GW_EINVAL, "wave.omega", "must not be NULL when n > 0");
+    if (w->n > 0 && !w->amplitude) return GWI_WHY(why, GW_EINVAL, "wave.amplitude", "must not be NULL when n > 0");
+    if (w->n > 0 && !w->phase) return GWI_WHY(why, GW_EINVAL, "wave.phase", "must not be NULL when n > 0");
+    if (w->n > (SIZE_MAX / 4) / (19 * sizeof(gw_real))) return GWI_WHY(why, GW_ESIZE, "wave.n", "is too large");
     for (k = 0; k < w->n; ++k) {
-        if (!GWI_FINITE(w->omega[k])) return GW_ENONFINITE;
-        if (w->omega[k] < GWI_R(0.0)) return GW_EINVAL;
+        if (!GWI_FINITE(w->omega[k])) return GWI_WHY(why, GW_ENONFINITE, "wave.omega", "must be finite");
+        if (w->omega[k] < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "wave.omega", "must be >= 0");
     }
-    if (!gwi_body_finite(w->amplitude, 6 * w->n) || !gwi_body_finite(w->phase, 6 * w->n)) return GW_ENONFINITE;
+    if (!gwi_body_finite(w->amplitude, 6 * w->n))
+        return GWI_WHY(why, GW_ENONFINITE, "wave.amplitude", "must be finite");
+    if (!gwi_body_finite(w->phase, 6 * w->n)) return GWI_WHY(why, GW_ENONFINITE, "wave.phase", "must be finite");
     return GW_OK;
 }
 
@@ -240,29 +293,46 @@ typedef struct gwi_layout {
     size_t o_unit, o_ra, o_rb, o_rc, o_wave, o_wac, o_was, o_y, o_y0, o_w, o_yt, o_yk, o_yo, o_ys, bytes;
 } gwi_layout;
 
+/* The field of a gw_sim_params set that gwi_sim_params_in refused with st
+ * (its rule: every field finite, then dt > 0). */
+static gw_status sim_params_why(const gw_sim_params *p, gw_status st, gw_reason *why)
+{
+    if (p->struct_size != sizeof *p)
+        return GWI_WHY(why, st, "p.struct_size", "must be sizeof(gw_sim_params) (gw_sim_params_init)");
+    if (!GWI_FINITE(p->dt)) return GWI_WHY(why, st, "p.dt", "must be finite");
+    if (!GWI_FINITE(p->pitch0)) return GWI_WHY(why, st, "p.pitch0", "must be finite");
+    if (!GWI_FINITE(p->pitch_rate0)) return GWI_WHY(why, st, "p.pitch_rate0", "must be finite");
+    if (!GWI_FINITE(p->precession0)) return GWI_WHY(why, st, "p.precession0", "must be finite");
+    if (!GWI_FINITE(p->precession_rate0)) return GWI_WHY(why, st, "p.precession_rate0", "must be finite");
+    if (!(p->dt > GWI_R(0.0))) return GWI_WHY(why, st, "p.dt", "must be > 0");
+    return GWI_WHY(why, st, "p", "is refused");
+}
+
 static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
                            const gw_unit_params *units, size_t nunits, const gw_body_wave *wave,
-                           gwi_layout *L)
+                           gwi_layout *L, gw_reason *why)
 {
     gw_status st;
     size_t u, i, off;
     gw_sim_params spc;
+    gwi_why_clear(why);
+    if (!p) return GWI_WHY(why, GW_EINVAL, "p", "must not be NULL");
     st = gwi_sim_params_in(&spc, p);
-    if (st != GW_OK) return st;
+    if (st != GW_OK) return sim_params_why(p, st, why);
     p = &spc;
-    if (!GWI_FINITE(p->dt)) return GW_ENONFINITE;
-    if (!(p->dt > GWI_R(0.0))) return GW_EINVAL;
-    st = gw_body_params_check(body);
+    if (!GWI_FINITE(p->dt)) return GWI_WHY(why, GW_ENONFINITE, "p.dt", "must be finite");
+    if (!(p->dt > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "p.dt", "must be > 0");
+    st = body_check(body, why);
     if (st != GW_OK) return st;
-    if (nunits > GW_MAX_UNITS) return GW_ESIZE;
-    if (nunits > 0 && !units) return GW_EINVAL;
+    if (nunits > GW_MAX_UNITS) return GWI_WHY(why, GW_ESIZE, "nunits", "must be <= GW_MAX_UNITS");
+    if (nunits > 0 && !units) return GWI_WHY(why, GW_EINVAL, "units", "must not be NULL when nunits > 0");
     memset(L, 0, sizeof *L);
     for (u = 0; u < nunits; ++u) {
-        st = gw_unit_params_check(&units[u]);
+        st = unit_check(&units[u], (int)u, why);
         if (st != GW_OK) return st;
         if (units[u].gyro->spin_mode == GW_SPIN_FREE) L->nfree++;
     }
-    st = check_wave(wave);
+    st = check_wave(wave, why);
     if (st != GW_OK) return st;
     for (i = 0; i < 6; ++i)
         if (body->dof_mask & (1u << i)) L->na++;
@@ -321,7 +391,7 @@ gw_status gw_body_sim_workspace_size(const gw_sim_params *p, const gw_body_param
     gwi_layout L;
     gw_status st;
     if (!bytes) return GW_EINVAL;
-    st = check_all(p, body, units, nunits, wave, &L);
+    st = check_all(p, body, units, nunits, wave, &L, NULL);
     if (st != GW_OK) return st;
     *bytes = L.bytes;
     return GW_OK;
@@ -491,7 +561,7 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
     size_t i, j, u, k, na, nfree = 0;
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_BODY_ALIGN - 1)) != 0) return GW_EINVAL;
-    st = check_all(p, body, units, nunits, wave, &L);
+    st = check_all(p, body, units, nunits, wave, &L, NULL);
     if (st != GW_OK) return st;
     if (bytes < L.bytes) return GW_ENOMEM;
 
@@ -575,6 +645,17 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
     return GW_OK;
 }
 
+gw_status gw_body_sim_check_reason(const gw_sim_params *p, const gw_body_params *body,
+                                   const gw_unit_params *units, size_t nunits, const gw_body_wave *wave,
+                                   gw_reason *why)
+{
+    gwi_layout L;
+    gw_status st = check_all(p, body, units, nunits, wave, &L, why);
+    if (st != GW_OK) return st;
+    if (!GWI_HAVE_HEAP) return GWI_WHY(why, GW_EUNSUP, "", "no heap in this build (GW_NO_HEAP): use gw_body_sim_init_static");
+    return GW_OK;
+}
+
 gw_status gw_body_sim_create(const gw_sim_params *p, const gw_body_params *body,
                              const gw_unit_params *units, size_t nunits, const gw_body_wave *wave,
                              gw_body_sim **out)
@@ -584,9 +665,9 @@ gw_status gw_body_sim_create(const gw_sim_params *p, const gw_body_params *body,
     void *mem;
     gw_body_sim *s = NULL;
     if (!out) return GW_EINVAL;
-    st = check_all(p, body, units, nunits, wave, &L);
+    st = check_all(p, body, units, nunits, wave, &L, NULL);
     if (st != GW_OK) return st;
-    if (!GWI_HAVE_HEAP) return GW_EUNSUP;
+    if (!GWI_HAVE_HEAP) return GW_EUNSUP; /* as gw_body_sim_check_reason */
     mem = gwi_malloc(L.bytes);
     if (!mem) return GW_ENOMEM;
     st = gw_body_sim_init_static(p, body, units, nunits, wave, mem, L.bytes, &s);

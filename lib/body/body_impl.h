@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "common/reason_private.h"
 #include "engine/engine.h"
 #include "pto/pto_internal.h"
 #include <gyrowec/body.h>
