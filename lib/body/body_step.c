@@ -10,11 +10,18 @@
 /* ------------------------------------------------------------------ */
 /* right-hand side                                                       */
 
+/* The right-hand side's sizes: active DOFs, units, translational and
+ * rotational active DOFs (s->na, s->nu, s->nt, s->nrot), passed by value so
+ * that rhs can instantiate the inlined code for a fixed layout (rhs). */
+typedef struct gwi_dims {
+    size_t na, nu, nt, nr;
+} gwi_dims;
+
 /* Radiation z' = A z + B v, mu = C z (active DOFs). */
 GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z, const gw_real *restrict v,
-                        gw_real *restrict dz, gw_real *restrict mu)
+                        gw_real *restrict dz, gw_real *restrict mu, const size_t na)
 {
-    const size_t na = s->na, nr = s->nrad;
+    const size_t nr = s->nrad;
     size_t i, j, k;
     if (nr == 0) {
         for (i = 0; i < na; ++i) mu[i] = GWI_R(0.0);
@@ -62,9 +69,9 @@ typedef struct gwi_ustage {
  * and the FULL model's rotational inertia) and its moments to r. */
 GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
                          const gw_real *restrict trig, const gw_real *restrict wh, gw_real *restrict S,
-                         gw_real *restrict r, gwi_ustage *restrict us, unsigned *restrict sat)
+                         gw_real *restrict r, gwi_ustage *restrict us, unsigned *restrict sat, const gwi_dims d)
 {
-    const size_t na = s->na, iu = na + u, nt = s->nt;
+    const size_t na = d.na, iu = na + u, nt = d.nt;
     const gwi_unit *un = &s->unit[u];
     const gw_real *R = un->R;
     const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
@@ -206,9 +213,9 @@ GWI_INLINE void solve_sym3(const gw_real *restrict S, const gw_real *restrict z,
  * a_t = tinv r_t - kk a_rot. The hull's accelerations go to acc[0..na),
  * the gimbals' to r[na + u]. */
 GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw_real *restrict r,
-                          gw_real *restrict acc_out)
+                          gw_real *restrict acc_out, const gwi_dims d)
 {
-    const size_t nt = s->nt, nr = s->nrot, na = s->na, nu = s->nu;
+    const size_t nt = d.nt, nr = d.nr, na = d.na, nu = d.nu;
     gw_real z[3], ar[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
     size_t i, j, u;
     for (i = 0; i < nr; ++i)
@@ -245,11 +252,11 @@ GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw
 GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
                          const gw_real *restrict awh, const gw_real *restrict r,
                          const gwi_ustage *restrict us, gw_real *restrict dy, gw_real *restrict du,
-                         gwi_uaux *restrict ua)
+                         gwi_uaux *restrict ua, const size_t na)
 {
     const gwi_unit *un = &s->unit[u];
     const gw_real *R = un->R;
-    const gw_real ed = y[s->oe + 2 * u + 1], eacc = r[s->na + u];
+    const gw_real ed = y[s->oe + 2 * u + 1], eacc = r[na + u];
     gw_real wd1, wd2, wd3, tm = GWI_R(0.0), pmot = GWI_R(0.0);
     dy[s->oe + 2 * u] = ed;
     dy[s->oe + 2 * u + 1] = eacc;
@@ -313,11 +320,11 @@ GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real 
  * sin, cos of each unit's precession (2 per unit); ua (NULL or nu entries)
  * receives per-unit torques, powers and the moment on the hull; *sat gets
  * bit u set when unit u's PTO saturates. */
-static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
-                const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
-                gwi_uaux *restrict ua, unsigned *restrict sat)
+GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
+                       const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
+                       gwi_uaux *restrict ua, unsigned *restrict sat, const gwi_dims d)
 {
-    const size_t na = s->na, nu = s->nu;
+    const size_t na = d.na, nu = d.nu;
     const gw_real *x = y + s->ox, *v = y + s->ov;
     gw_real S[9], r[GWI_NG_MAX];
     gw_real wh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
@@ -327,7 +334,7 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
     gw_real p_rest = GWI_R(0.0), p_drag = GWI_R(0.0);
     size_t i, j, u;
 
-    rad_rhs(s, y + s->oz, v, dy + s->oz, mu);
+    rad_rhs(s, y + s->oz, v, dy + s->oz, mu, na);
 
     /* hull: the rotational block of the mass matrix (lower triangle) and
      * forces; B_v and the non-symmetric part of C are skipped when zero
@@ -357,16 +364,16 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
         p_rest += cax * v[i];
     }
 
-    for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, wh, S, r, &us[u], sat);
+    for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, wh, S, r, &us[u], sat, d);
 
     /* the accelerations: gimbal rows direct, one division for the hull */
-    solve_acc(s, S, r, dy + s->ov);
+    solve_acc(s, S, r, dy + s->ov, d);
 
     if (nu > 0) {
         gw_real awh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
         for (i = 0; i < na; ++i)
             if (s->rot[i] >= 0) awh[s->rot[i]] = dy[s->ov + i];
-        for (u = 0; u < nu; ++u) unit_out(s, u, y, awh, r, &us[u], dy, dw + W_HULL + GWI_UW * u, ua);
+        for (u = 0; u < nu; ++u) unit_out(s, u, y, awh, r, &us[u], dy, dw + W_HULL + GWI_UW * u, ua, na);
     } else {
         for (i = 0; i < GWI_UW; ++i) dw[W_HULL + i] = GWI_R(0.0);
     }
@@ -376,6 +383,27 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
     dw[W_DAMP] = p_damp;
     dw[W_REST] = p_rest;
     dw[W_DRAG] = p_drag;
+}
+
+/* The right-hand side at y (rhs_at). Hosts (not -Os) get a second copy of
+ * it instantiated for one rotational DOF and one unit, the layout of the
+ * parity case with gw_sim (pitch mask, one unit): its loops fold to straight
+ * code. The same operations in the same order: the same results. */
+static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
+                const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
+                gwi_uaux *restrict ua, unsigned *restrict sat)
+{
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+    if (s->na == 1 && s->nt == 0 && s->nu == 1) {
+        const gwi_dims d1 = {1, 1, 0, 1};
+        rhs_at(s, y, f, trig, dy, dw, ua, sat, d1);
+        return;
+    }
+#endif
+    {
+        const gwi_dims d = {s->na, s->nu, s->nt, s->nrot};
+        rhs_at(s, y, f, trig, dy, dw, ua, sat, d);
+    }
 }
 
 /* sin and cos of each unit's precession by libm. */
