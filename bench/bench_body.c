@@ -5,7 +5,8 @@
  *      case as a body),
  *   B. six DOF, two tilted FULL units, 16 MIMO radiation states,
  *   C. gw_sim_step on the pitch-only case A (the firmware path),
- * the ratios B/A (issue 12 target <= 8) and A/C, and the workspace of a
+ * the ratios B/A (issue 12 target <= 8), A/C (issue 26: <= 1.5) and B/C
+ * (issue 26: <= 6), and the workspace of a
  * six-DOF body with two units and 32 radiation states (target <= 8 KiB).
  * Each figure is the median of repeated timed runs. Never run by ctest;
  * results go to docs/benchmarks.md, section "body".
@@ -182,7 +183,8 @@ int main(int argc, char **argv)
     printf("  A  body, pitch only, 1 unit, 4 radiation states:      %8.1f ns\n", mA);
     printf("  B  body, 6 DOF, 2 tilted units, 16 radiation states:  %8.1f ns\n", mB);
     printf("  C  gw_sim, pitch only (case A):                       %8.1f ns\n", mC);
-    printf("  B / A = %.2f (target <= 8);  A / C = %.2f\n", mB / mA, mA / mC);
+    printf("  B / A = %.2f (target <= 8);  A / C = %.2f (issue 26: <= 1.5);  B / C = %.2f (issue 26: <= 6)\n",
+           mB / mA, mA / mC, mB / mC);
 
     /* workspace: 6 DOF, 2 units, 32 radiation states */
     static gw_real a32[32 * 32], b32[192], c32[192];

@@ -268,10 +268,10 @@ gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t byte
             (un.loss.has_fric != 0 && un.loss.has_fric != 1))
             return GW_EPARSE;
     }
+    for (u = 0; u < 6; ++u) /* before any field is written: a refused buffer leaves s untouched */
+        if (!(d.bq[u] >= GWI_R(0.0)) || !GWI_FINITE(d.bq[u])) return GW_EPARSE;
     s->step_count = d.step_count;
     s->stopped = d.stopped;
-    for (u = 0; u < 6; ++u)
-        if (!(d.bq[u] >= GWI_R(0.0)) || !GWI_FINITE(d.bq[u])) return GW_EPARSE;
     memcpy(s->fext, d.fext, sizeof d.fext);
     memcpy(s->bq, d.bq, sizeof d.bq);
     s->stats = d.stats;
