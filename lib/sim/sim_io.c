@@ -7,7 +7,7 @@
  * Saved-state layout: the container of common/state_io.h (40-byte header:
  * magic "gwSS" (0x53537767 read as little-endian bytes g w S S),
  * GW_SIM_STATE_VERSION, sizeof(gw_real), length, fingerprint, checksum),
- * then the payload of sim_snapshot.inc.
+ * then the payload of sim_snapshot.c.
  */
 #include <stdint.h>
 #include <string.h>

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Internal hooks of the simulator for state save/restore (sim_io.c). They
- * live in sim_snapshot.inc, which sim.c includes at its end so that they
+ * live in sim_snapshot.c, which includes sim_impl.h so that they
  * see struct gw_sim; sim_io.c adds the header, checksum and the public API.
  * Not exported from the shared library.
  */

@@ -1,10 +1,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * State snapshot hooks (declared in sim_snapshot.h), included at the end of
- * sim.c so that they see struct gw_sim. The payload is the struct itself
- * with its pointers and identity fields cleared (magic, self, heap, wave,
- * law source),
- * followed by the wave phasors: relocatable. Restoring checks the creation
+ * State snapshot hooks (declared in sim_snapshot.h) for sim_io.c. The
+ * payload is the struct itself with its pointers and identity fields
+ * cleared (magic, self, heap, wave, law source), followed by the wave phasors: relocatable. Restoring checks the creation
  * constants against the target (fingerprint recomputed from the payload's
  * own fields, not just the header's) and the dynamic fields that bound
  * loops (ny, nsub), then copies everything but the target's pointers.
@@ -12,6 +10,7 @@
 #include <stddef.h>
 
 #include "common/state_io.h"
+#include "sim/sim_impl.h"
 #include "sim/sim_snapshot.h"
 
 /* The creation constants of a simulator, as (offset, size) in struct gw_sim:
@@ -97,6 +96,6 @@ gw_status gwi_sim_payload_read(gw_sim *s, const unsigned char *src)
     c.law_user = s->law_user;
     memcpy(s, &c, sizeof c);
     if (s->nwave) memcpy(s->wave, wb, s->nwave * sizeof(gwi_wave_comp));
-    audit_span(s, 1); /* at least what the restored configuration needs */
+    gwi_sim_audit_span(s, 1); /* at least what the restored configuration needs */
     return GW_OK;
 }

@@ -1,0 +1,450 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * The pitch-only simulator's stepping (the firmware path): the right-hand
+ * side, the classical RK4 step, the substeps (stiff damping, the end stop,
+ * saturation kinks) and gw_sim_step. The right-hand side and the RK4 step
+ * stay in the translation unit of gw_sim_step so that they inline into it
+ * (its speed and its instruction count on a Cortex-M4F, tools/m4count).
+ * Layout: sim_impl.h; creation: sim.c; setters and getters: sim_api.c.
+ */
+#include "sim/sim_impl.h"
+
+/* ------------------------------------------------------------------ */
+/* right-hand side                                                       */
+
+/* Radiation x' = A x + B v (modal blocks or dense); returns mu = C x. */
+GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, gw_real v, gw_real *restrict dx)
+{
+    const size_t n = s->nrad;
+    gw_real mu = GWI_R(0.0);
+    size_t k;
+#ifndef __OPTIMIZE_SIZE__ /* a size build keeps the loops only */
+    if (s->modal && n == 4 && (s->npairs == 1 || s->npairs == 2)) {
+        /* order 4 with one or two pairs (the paper's case: one pair, two
+         * real poles): unrolled, the same operations in the same order as
+         * the loops below (same bits) */
+        const gw_real *a = s->ra, *rb = s->rb, *rc = s->rc;
+        const gw_real x0 = x[0], x1 = x[1], x2 = x[2], x3 = x[3];
+        dx[0] = a[0] * x0 + a[1] * x1 + rb[0] * v;
+        dx[1] = a[2] * x0 + a[3] * x1 + rb[1] * v;
+        if (s->npairs == 2) {
+            dx[2] = a[4] * x2 + a[5] * x3 + rb[2] * v;
+            dx[3] = a[6] * x2 + a[7] * x3 + rb[3] * v;
+        } else {
+            dx[2] = a[4] * x2 + rb[2] * v;
+            dx[3] = a[5] * x3 + rb[3] * v;
+        }
+        mu += rc[0] * x0;
+        mu += rc[1] * x1;
+        mu += rc[2] * x2;
+        mu += rc[3] * x3;
+        return mu;
+    }
+#endif
+    if (s->modal) {
+        const size_t np = s->npairs;
+        for (k = 0; k < np; ++k) {
+            const gw_real *a = &s->ra[4 * k];
+            gw_real x1 = x[2 * k], x2 = x[2 * k + 1];
+            dx[2 * k] = a[0] * x1 + a[1] * x2 + s->rb[2 * k] * v;
+            dx[2 * k + 1] = a[2] * x1 + a[3] * x2 + s->rb[2 * k + 1] * v;
+        }
+        for (k = 2 * np; k < n; ++k) dx[k] = s->ra[4 * np + k - 2 * np] * x[k] + s->rb[k] * v;
+    } else {
+        size_t j;
+        for (k = 0; k < n; ++k) {
+            gw_real acc = s->rb[k] * v;
+            for (j = 0; j < n; ++j) acc += s->ra[k * n + j] * x[j];
+            dx[k] = acc;
+        }
+    }
+    for (k = 0; k < n; ++k) mu += s->rc[k] * x[k];
+    return mu;
+}
+
+/* Right-hand side at state y with excitation tau; sn, cs = sin, cos of
+ * y[Y_E] (used by the FULL and REDUCED models). */
+GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real tau, gw_real sn,
+                    gw_real cs, gw_real *restrict dy, gwi_aux *restrict aux, int *restrict saturated)
+{
+    const gw_real *x = y + Y_X;
+    gw_real *dx = dy + Y_X;
+#ifndef GW_NO_ENERGY_AUDIT
+    gw_real *dw = dy + Y_EN;
+#endif
+    const gw_real d = y[Y_D], v = y[Y_DD], e = y[Y_E], ed = y[Y_ED];
+    gw_real mu, hull_f, vdot, eacc = GWI_R(0.0), wdot = GWI_R(0.0);
+    gw_real T = GWI_R(0.0), ts = GWI_R(0.0), diss = GWI_R(0.0), tm = GWI_R(0.0), pmot = GWI_R(0.0);
+    gw_real ceff = GWI_R(0.0), tf = GWI_R(0.0), pfric = GWI_R(0.0), w = s->omega_held, pel, mel;
+    gw_real pdrag = GWI_R(0.0);
+
+    mu = rad_rhs(s, x, v, dx);
+
+    hull_f = tau - mu - s->bv * v - s->g * d;
+    if (s->bq != GWI_R(0.0)) {
+        /* quadratic drag -b_q |v| v (physics.md section 10) */
+        const gw_real fq = s->bq * gwi_fabs(v) * v;
+        hull_f -= fq;
+        pdrag = fq * v;
+    }
+
+    if (!s->has_gyro) {
+        vdot = hull_f * s->inv_m0;
+    } else {
+        /* PTO law (spring-damper, limiting damping, torque/power ratings) */
+        T = gwi_pto_law_eval(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
+        /* bearing friction on the spin axis (relative rate w) */
+        if (s->loss.has_fric) {
+            w = (s->spin_mode == GW_SPIN_FREE) ? s->omega_held + y[Y_W] : s->omega_held;
+            tf = gwi_friction(&s->loss, w);
+            pfric = -tf * w;
+        }
+        /* end stop: Hunt-Crossley contact beyond |eps| = limit */
+        gwi_endstop(e, ed, s->limit, s->stop_k, s->stop_beta, &ts, &diss);
+        if (s->model == GW_GYRO_FULL) {
+            gw_real Jw;
+            w = s->spin_mode == GW_SPIN_FREE ? s->omega_held + y[Y_W] : s->omega_held;
+            Jw = s->J * w;
+            gw_real sc = sn * cs;
+            gw_real num = hull_f - s->kc * sc * ed * v + Jw * ed * cs;
+            eacc = (T + ts + GWI_R(0.5) * s->kc * sc * v * v - Jw * v * cs) * s->inv_ieps;
+            if (s->spin_mode == GW_SPIN_FREE) {
+                gw_real meff = s->m0 + s->ia * cs * cs + s->iz * sn * sn;
+                num += s->J * sc * v * ed;
+                if (s->loss.has_fric) num += tf * sn;
+                vdot = num / meff;
+                wdot = vdot * sn + v * ed * cs;
+                if (s->loss.has_fric) wdot += tf / s->J;
+            } else {
+                gw_real meff = s->m0 + s->ia * cs * cs + (s->J + s->iz) * sn * sn;
+                vdot = num / meff;
+                tm = -s->J * (vdot * sn + v * ed * cs);
+                if (s->loss.has_fric) tm -= tf;
+                pmot = tm * w;
+            }
+        } else {
+            /* REDUCED / LINEAR: H = J spin_speed, except a FREE spin that
+             * bearing friction decelerates (J w' = T_f); a HELD spin's
+             * motor supplies the friction torque */
+            gw_real Hn = s->H;
+            if (s->loss.has_fric) {
+                if (s->spin_mode == GW_SPIN_FREE) {
+                    Hn = s->J * w;
+                    wdot = tf / s->J;
+                } else {
+                    tm = -tf;
+                    pmot = tm * w;
+                }
+            }
+            if (s->model == GW_GYRO_REDUCED) {
+                vdot = (hull_f + Hn * ed * cs) * s->inv_mr;
+                eacc = (T + ts - Hn * v * cs) * s->inv_ieps;
+            } else if (s->model == GW_GYRO_LINEAR) {
+                vdot = (hull_f + Hn * ed) * s->inv_mr;
+                eacc = (T + ts - Hn * v) * s->inv_ieps;
+            } else { /* GWI_SIM_MODEL_ONE_SIDED_COS (tests only, sim_internal.h) */
+                vdot = (hull_f + Hn * ed * cs) * s->inv_mr;
+                eacc = (T + ts - Hn * v) * s->inv_ieps;
+            }
+        }
+    }
+
+    dy[Y_D] = v;
+    dy[Y_DD] = vdot;
+    dy[Y_E] = ed;
+    dy[Y_ED] = eacc;
+    dy[Y_W] = wdot;
+#ifndef GW_NO_ENERGY_AUDIT
+    dw[W_EXC] = tau * v;
+    dw[W_PTO] = -T * ed;
+    dw[W_RAD] = mu * v;
+    dw[W_LOSS] = s->bv * v * v + diss + pfric;
+    dw[W_MOT] = pmot;
+    /* the integrands of the integrals not stepped are not needed, except
+     * by the getters (aux given) */
+    if (aux || s->nwa > W_MOT + 1) {
+        dw[W_STOP] = diss;
+        dw[W_FRIC] = pfric;
+        dw[W_DRAG] = pdrag;
+        /* electrical: eta P while generating, P / eta while supplying power */
+        gwi_electrical(&s->loss, -T * ed, pmot, &pel, &mel);
+        dw[W_GEN] = pel;
+        dw[W_MEL] = mel;
+    } else {
+        (void)pel, (void)mel;
+    }
+#else /* the audit's terms are not needed */
+    (void)pel, (void)mel, (void)pfric, (void)pdrag, (void)pmot, (void)diss;
+#endif
+    if (aux) {
+        aux->mu = mu;
+        aux->hull_force = hull_f;
+        aux->pto_torque = T;
+        aux->stop_torque = ts;
+        aux->motor_torque = tm;
+        aux->pitch_acc = vdot;
+        aux->pto_damping = ceff;
+        aux->fric_torque = tf;
+        aux->spin = w;
+        aux->motor_power = pmot;
+    }
+}
+
+/* Excitation at the current step time: the phasors are at s->step_count. */
+static gw_real moment_now(const gw_sim *s)
+{
+    gw_real m = s->ext_moment;
+    size_t i;
+    for (i = 0; i < s->nwave; ++i) m += s->wave[i].amp * s->wave[i].cn;
+    return m;
+}
+
+/* Substeps of a step that starts at t: the moments at the half-substep
+ * points t + (j0 + q/2) hs, q = 0..2 nsub (nsub <= GWI_SUB_CHUNK), into tq.
+ * Each component's phasor is rotated by omega hs/2 from its value at the
+ * chunk's first point (the step's phasor when j0 = 0): two sines and cosines
+ * per component and chunk instead of three cosines per substep (rounding
+ * drift < 2 GWI_SUB_CHUNK ulp). */
+#define GWI_SUB_CHUNK 16u
+static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_t nsub, gw_real *tq)
+{
+    const size_t nq = 2 * nsub + 1;
+    const gw_real hh = GWI_R(0.5) * hs, t0 = t + (gw_real)j0 * hs;
+    size_t i, q;
+    for (q = 0; q < nq; ++q) tq[q] = s->ext_moment;
+    for (i = 0; i < s->nwave; ++i) {
+        const gwi_wave_comp *w = &s->wave[i];
+        const gw_real rc = gwi_cos(w->omega * hh), rs = gwi_sin(w->omega * hh);
+        gw_real c, sn;
+        if (j0 == 0) {
+            c = w->cn, sn = w->sn;
+        } else {
+#if GWI_LONG_RUN
+            /* the exact phase of the step, plus the part within it */
+            const gw_real th = gwi_wave_phase(w->omega, s->dt, w->phase, s->step_count) +
+                               w->omega * ((gw_real)j0 * hs);
+            (void)t0;
+#else
+            const gw_real th = w->omega * t0 + w->phase;
+#endif
+            c = gwi_cos(th), sn = gwi_sin(th);
+        }
+        for (q = 0; q < nq; ++q) {
+            tq[q] += w->amp * c;
+            gwi_rotate(&c, &sn, rc, rs);
+        }
+    }
+}
+
+/* Wave phasors at step s->step_count (exact). */
+void gwi_sim_wave_sync(gw_sim *s)
+{
+    size_t i;
+    for (i = 0; i < s->nwave; ++i) {
+        gwi_wave_comp *w = &s->wave[i];
+        gw_real th = gwi_wave_phase(w->omega, s->dt, w->phase, s->step_count);
+        w->cn = gwi_cos(th);
+        w->sn = gwi_sin(th);
+    }
+}
+
+/* Advance the wave phasors to the new s->step_count. */
+static void wave_advance(gw_sim *s)
+{
+    size_t i;
+    if (s->step_count % GWI_WAVE_RESYNC == 0) {
+        gwi_sim_wave_sync(s);
+        return;
+    }
+    for (i = 0; i < s->nwave; ++i) {
+        gwi_wave_comp *w = &s->wave[i];
+        gwi_rotate(&w->cn, &w->sn, w->c1, w->s1);
+    }
+}
+
+gw_real gwi_sim_rhs_now(const gw_sim *s, gw_real *dy, gwi_aux *aux)
+{
+    int sat = 0;
+    const gw_real tau = moment_now(s);
+    rhs(s, s->y, tau, gwi_sin(s->y[Y_E]), gwi_cos(s->y[Y_E]), dy, aux, &sat);
+    return tau;
+}
+
+
+/* ------------------------------------------------------------------ */
+/* stepping                                                              */
+
+gw_status gwi_sim_live(const gw_sim *s)
+{
+    if (!s) return GW_EINVAL;
+    return (s->magic == GWI_SIM_MAGIC && s->self == s) ? GW_OK : GW_ESTATE;
+}
+
+/* 1 if the gimbal is in contact with the stop, or may reach it within h. */
+GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw_real h)
+{
+    return gwi_fabs(y[Y_E]) + h * gwi_fabs(y[Y_ED]) > s->limit;
+}
+
+/* One classical RK4 step of size h from y into out, with the excitation
+ * tau0, tau1, tau2 at t, t + h/2 and t + h; out[Y_EN .. Y_X) gets the
+ * increments of the energy integrals (y's are not read). Returns GWI_STEP_NEAR_STOP,
+ * GWI_STEP_SAT_SWITCH or GWI_STEP_SMOOTH. */
+static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, gw_real tau0,
+               gw_real tau1, gw_real tau2, gw_real *restrict out)
+{
+    gw_real k1[GWI_NY_MAX], k2[GWI_NY_MAX], k3[GWI_NY_MAX], k4[GWI_NY_MAX], yt[GWI_NY_MAX];
+    const size_t ny = s->ny;
+    const gw_real hh = GWI_R(0.5) * h, h6 = h / GWI_R(6.0);
+    /* no stop (limit infinite): no stage can be near one */
+    const int stop = s->limit < (gw_real)INFINITY;
+    int near = stop && near_stop(s, y, h);
+    int sat[4] = {0, 0, 0, 0};
+    const int trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
+    gw_real s0 = GWI_R(0.0), c0 = GWI_R(1.0), sn = GWI_R(0.0), cs = GWI_R(1.0);
+    size_t i;
+    /* the mechanical head (fixed size) and the radiation tail: the stages
+     * do not read the energy integrals, so they are not formed */
+#define GWI_AXPY(dst, a, k)                                        \
+    do {                                                           \
+        for (i = 0; i < Y_EN; ++i) dst[i] = y[i] + (a) * (k)[i];  \
+        for (i = Y_X; i < ny; ++i) dst[i] = y[i] + (a) * (k)[i];  \
+    } while (0)
+    if (trig) {
+        s0 = gwi_sin(y[Y_E]);
+        c0 = gwi_cos(y[Y_E]);
+    }
+    rhs(s, y, tau0, s0, c0, k1, NULL, &sat[0]);
+    GWI_AXPY(yt, hh, k1);
+    near |= stop && near_stop(s, yt, h);
+    if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
+    rhs(s, yt, tau1, sn, cs, k2, NULL, &sat[1]);
+    GWI_AXPY(yt, hh, k2);
+    near |= stop && near_stop(s, yt, h);
+    if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
+    rhs(s, yt, tau1, sn, cs, k3, NULL, &sat[2]);
+    GWI_AXPY(yt, h, k3);
+    near |= stop && near_stop(s, yt, h);
+    if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
+    rhs(s, yt, tau2, sn, cs, k4, NULL, &sat[3]);
+#undef GWI_AXPY
+    for (i = 0; i < Y_EN; ++i) out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    /* the energy integrals: out holds their increments (the caller adds them) */
+    for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) out[i] = h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    near |= stop && near_stop(s, out, h);
+    if (near) return GWI_STEP_NEAR_STOP;
+    return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
+                                                                                      : GWI_STEP_SMOOTH;
+}
+
+/* Substeps a step needs so that the PTO damping and the quadratic drag are
+ * resolved (the engine's rules; 1 when they already are, at most
+ * GWI_STOP_MAXSUB). Plain RK4 is unstable for c h / I_eps > 2.78 and
+ * inaccurate well before. */
+static size_t damping_substeps(const gw_sim *s, const gw_real *y, gw_real h)
+{
+    size_t n = 1, nd;
+    if (s->has_gyro) n = gwi_damping_substeps(&s->law, y[Y_E], y[Y_ED], h, s->inv_ieps);
+    nd = gwi_drag_substeps(s->bq, y[Y_DD], h, s->inv_m0);
+    return nd > n ? nd : n;
+}
+
+gw_status gw_sim_step(gw_sim *s, size_t nsteps)
+{
+    gw_real yn[GWI_NY_MAX];
+    gw_real lo[GWI_NW > 0 ? GWI_NW : 1];
+    size_t ny, i, st;
+    gw_real h;
+    gw_status live = gwi_sim_live(s);
+    if (live != GW_OK) return live;
+    if (s->stopped) return GW_ENONFINITE;
+    ny = s->ny;
+    h = s->dt;
+    for (st = 0; st < nsteps; ++st) {
+        const gw_real t = gwi_count_real(s->step_count) * h;
+        int sub = 0;
+        gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
+        gw_real bad = GWI_R(0.0);
+        size_t mdamp, m, nrk = 1;
+        int why;
+        gwi_step_kind ev;
+        if (s->law_fn) {
+            /* the law source sets the law once per step from the state at its start */
+            const gwi_law_sample x = {t, s->y[Y_DD], s->y[Y_E], s->y[Y_ED], s->restart};
+            const gw_pto_law *lp = &s->law;
+            gw_status cst = s->law_fn(s->law_user, &x, &lp);
+            if (cst != GW_OK) return cst;
+            s->law = *lp;
+            s->restart = 0;
+        }
+        for (i = 0; i < s->nwave; ++i) {
+            const gwi_wave_comp *w = &s->wave[i];
+            const gw_real c0 = w->cn, s0 = w->sn;
+            tau0 += w->amp * c0;
+            tau1 += w->amp * (c0 * w->ch - s0 * w->sh);
+            tau2 += w->amp * (c0 * w->c1 - s0 * w->s1);
+        }
+        mdamp = damping_substeps(s, s->y, h);
+        if (mdamp > 1) {
+            /* stiff PTO damping (c(eps) dt / I_eps > GWI_DAMP_H): substeps */
+            ev = near_stop(s, s->y, h) && s->nsub > mdamp ? GWI_STEP_STIFF_AT_STOP : GWI_STEP_STIFF_DAMPING;
+            nrk = 0;
+        } else {
+            ev = rk4(s, s->y, h, tau0, tau1, tau2, yn);
+        }
+        m = gwi_step_substeps(ev, s->nsub, mdamp, &why);
+        if (why != GWI_WHY_NONE) {
+            /* stiff contact, a saturation switch or stiff damping: redo the
+             * step with substeps that resolve it (the contact's period, the
+             * kink, or the damping's time constant) */
+            const gw_real hs = h / (gw_real)m;
+            gw_real tq[2 * GWI_SUB_CHUNK + 1];
+            size_t j;
+            memcpy(yn, s->y, ny * sizeof(gw_real));
+            memcpy(lo, s->wlo, sizeof lo);
+            for (j = 0; j < m; ++j) {
+                const size_t q = 2 * (j % GWI_SUB_CHUNK);
+                gw_real ys[GWI_NY_MAX];
+                if (q == 0) moments_sub(s, t, hs, j, m - j < GWI_SUB_CHUNK ? m - j : GWI_SUB_CHUNK, tq);
+                (void)rk4(s, yn, hs, tq[q], tq[q + 1], tq[q + 2], ys);
+                for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) {
+                    gwi_acc_add(&yn[i], &lo[i - Y_EN], ys[i]);
+                    ys[i] = yn[i];
+                }
+                for (; i < Y_X; ++i) ys[i] = yn[i];
+                memcpy(yn, ys, ny * sizeof(gw_real));
+            }
+            sub = 1;
+        }
+        {
+            /* NaN iff some yn[i] is not finite (independent partial sums) */
+            gw_real b1 = GWI_R(0.0), b2 = GWI_R(0.0);
+            for (i = 0; i < Y_EN; i += 2) {
+                bad += yn[i] * GWI_R(0.0);
+                if (i + 1 < Y_EN) b1 += yn[i + 1] * GWI_R(0.0);
+            }
+            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) b1 += yn[i] * GWI_R(0.0);
+            for (i = Y_X; i < ny; ++i) b2 += yn[i] * GWI_R(0.0);
+            bad += b1 + b2;
+        }
+        if (bad != GWI_R(0.0) || !GWI_FINITE(bad)) {
+            s->stopped = 1; /* keep the last finite state */
+            return GW_ENONFINITE;
+        }
+        if (sub) {
+            /* yn holds the integrals themselves, lo their compensations */
+            memcpy(s->y, yn, ny * sizeof(gw_real));
+            memcpy(s->wlo, lo, sizeof lo);
+        } else {
+            /* yn holds the integrals' increments */
+            memcpy(s->y, yn, Y_EN * sizeof(gw_real));
+            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) gwi_acc_add(&s->y[i], &s->wlo[i - Y_EN], yn[i]);
+            memcpy(s->y + Y_X, yn + Y_X, (ny - Y_X) * sizeof(gw_real));
+        }
+        s->step_count++;
+        wave_advance(s);
+        if (why != GWI_WHY_NONE) gwi_stats_step(&s->stats, m, why, nrk + m);
+    }
+    return GW_OK;
+}
