@@ -170,6 +170,7 @@ static void setup_radiation(gw_sim *s, const gw_radiation *r)
         s->rc[pos] = r->c[i];
         pos++;
     }
+    s->rad4 = (n == 4 && (s->npairs == 1 || s->npairs == 2)) ? (int)s->npairs : 0;
 }
 
 /* Substeps that resolve the contact: w_s (dt / nsub) <= GWI_STOP_WH. */
@@ -222,6 +223,8 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
         s->ia = gyro->transverse_inertia + gyro->gimbal_inertia[1];
         s->iz = gyro->gimbal_inertia[2];
         s->kc = GWI_R(2.0) * (s->J + s->iz - s->ia);
+        s->hkc = GWI_R(0.5) * s->kc;
+        s->jiz = s->J + s->iz;
         s->mr = s->m0 + s->ia;
         s->inv_mr = GWI_R(1.0) / s->mr;
         s->omega_held = gyro->spin_speed;

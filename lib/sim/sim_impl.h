@@ -79,6 +79,7 @@ struct gw_sim {
     int has_gyro;
     int model, spin_mode;
     int modal;
+    int rad4; /* order 4, modal, with 1 or 2 pairs (rad_rhs unrolled); 0 otherwise (derived) */
     size_t nrad, npairs, ny, nwave;
     uint64_t step_count; /* 64-bit: no wrap on a 32-bit target (497 days at dt 0.01) */
     gw_real dt;
@@ -86,6 +87,7 @@ struct gw_sim {
     gw_real m0, inv_m0, g, bv;
     /* gyro */
     gw_real ieps, inv_ieps, J, ia, iz, kc, mr, inv_mr, omega_held, H, limit;
+    gw_real hkc, jiz; /* kc / 2, J + iz (derived, FULL model) */
     gw_real stop_k, stop_beta;
     size_t nsub; /* RK4 substeps per step while in (or near) contact */
     /* PTO: the law in effect, and the law the simulator was told

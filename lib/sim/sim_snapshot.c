@@ -94,6 +94,9 @@ gw_status gwi_sim_payload_read(gw_sim *s, const unsigned char *src)
     c.wave = s->wave;
     c.law_fn = s->law_fn;
     c.law_user = s->law_user;
+    c.rad4 = s->rad4; /* derived from the creation constants (fingerprinted) */
+    c.hkc = s->hkc;
+    c.jiz = s->jiz;
     memcpy(s, &c, sizeof c);
     if (s->nwave) memcpy(s->wave, wb, s->nwave * sizeof(gwi_wave_comp));
     gwi_sim_audit_span(s, 1); /* at least what the restored configuration needs */

@@ -12,14 +12,17 @@
 /* ------------------------------------------------------------------ */
 /* right-hand side                                                       */
 
-/* Radiation x' = A x + B v (modal blocks or dense); returns mu = C x. */
-GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, gw_real v, gw_real *restrict dx)
+/* Radiation x' = A x + B v (modal blocks or dense); returns mu = C x. rad4:
+ * s->rad4 as a constant, or -1 (read s->rad4). */
+GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, gw_real v, gw_real *restrict dx,
+                           const int rad4)
 {
     const size_t n = s->nrad;
     gw_real mu = GWI_R(0.0);
     size_t k;
 #ifndef __OPTIMIZE_SIZE__ /* a size build keeps the loops only */
-    if (s->modal && n == 4 && (s->npairs == 1 || s->npairs == 2)) {
+    const int r4 = rad4 < 0 ? s->rad4 : rad4;
+    if (r4) {
         /* order 4 with one or two pairs (the paper's case: one pair, two
          * real poles): unrolled, the same operations in the same order as
          * the loops below (same bits) */
@@ -27,7 +30,7 @@ GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, 
         const gw_real x0 = x[0], x1 = x[1], x2 = x[2], x3 = x[3];
         dx[0] = a[0] * x0 + a[1] * x1 + rb[0] * v;
         dx[1] = a[2] * x0 + a[3] * x1 + rb[1] * v;
-        if (s->npairs == 2) {
+        if (r4 == 2) {
             dx[2] = a[4] * x2 + a[5] * x3 + rb[2] * v;
             dx[3] = a[6] * x2 + a[7] * x3 + rb[3] * v;
         } else {
@@ -40,6 +43,8 @@ GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, 
         mu += rc[3] * x3;
         return mu;
     }
+#else
+    (void)rad4;
 #endif
     if (s->modal) {
         const size_t np = s->npairs;
@@ -62,10 +67,74 @@ GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, 
     return mu;
 }
 
+/* The FULL model's pitch and gimbal accelerations (physics.md section 2),
+ * with Tt = PTO + end-stop torque and tf the bearing friction: *vdot,
+ * *eacc, the FREE spin's *wdot or the HELD spin's motor torque *tm and
+ * power *pmot, and the spin rate *w. */
+GWI_INLINE void full_model(const gw_sim *restrict s, const gw_real *restrict y, gw_real hull_f, gw_real Tt,
+                           gw_real tf, gw_real sn, gw_real cs, gw_real *restrict vdot, gw_real *restrict eacc,
+                           gw_real *restrict wdot, gw_real *restrict tm, gw_real *restrict pmot,
+                           gw_real *restrict w)
+{
+    const gw_real v = y[Y_DD], ed = y[Y_ED], sc = sn * cs;
+    const int free_spin = s->spin_mode == GW_SPIN_FREE;
+    const gw_real wr = free_spin ? s->omega_held + y[Y_W] : s->omega_held;
+    const gw_real Jw = free_spin ? s->J * wr : s->H; /* H = J omega_held */
+    gw_real num = hull_f - s->kc * sc * ed * v + Jw * ed * cs;
+    *w = wr;
+    *eacc = (Tt + s->hkc * sc * v * v - Jw * v * cs) * s->inv_ieps;
+    if (free_spin) {
+        gw_real meff = s->m0 + s->ia * cs * cs + s->iz * sn * sn;
+        num += s->J * sc * v * ed;
+        if (s->loss.has_fric) num += tf * sn;
+        *vdot = num / meff;
+        *wdot = *vdot * sn + v * ed * cs;
+        if (s->loss.has_fric) *wdot += tf / s->J;
+    } else {
+        gw_real meff = s->m0 + s->ia * cs * cs + s->jiz * sn * sn;
+        *vdot = num / meff;
+        *tm = -s->J * (*vdot * sn + v * ed * cs);
+        if (s->loss.has_fric) *tm -= tf;
+        *pmot = *tm * wr;
+    }
+}
+
+/* REDUCED / LINEAR (and the tests' one-sided variant), arguments as
+ * full_model's: H = J spin_speed, except a FREE spin that bearing friction
+ * decelerates (J w' = T_f); a HELD spin's motor supplies the friction
+ * torque. */
+GWI_INLINE void reduced_model(const gw_sim *restrict s, gw_real v, gw_real ed, gw_real hull_f, gw_real Tt,
+                              gw_real tf, gw_real w, gw_real cs, gw_real *restrict vdot,
+                              gw_real *restrict eacc, gw_real *restrict wdot, gw_real *restrict tm,
+                              gw_real *restrict pmot)
+{
+    gw_real Hn = s->H;
+    if (s->loss.has_fric) {
+        if (s->spin_mode == GW_SPIN_FREE) {
+            Hn = s->J * w;
+            *wdot = tf / s->J;
+        } else {
+            *tm = -tf;
+            *pmot = *tm * w;
+        }
+    }
+    if (s->model == GW_GYRO_REDUCED) {
+        *vdot = (hull_f + Hn * ed * cs) * s->inv_mr;
+        *eacc = (Tt - Hn * v * cs) * s->inv_ieps;
+    } else if (s->model == GW_GYRO_LINEAR) {
+        *vdot = (hull_f + Hn * ed) * s->inv_mr;
+        *eacc = (Tt - Hn * v) * s->inv_ieps;
+    } else { /* GWI_SIM_MODEL_ONE_SIDED_COS (tests only, sim_internal.h) */
+        *vdot = (hull_f + Hn * ed * cs) * s->inv_mr;
+        *eacc = (Tt - Hn * v) * s->inv_ieps;
+    }
+}
+
 /* Right-hand side at state y with excitation tau; sn, cs = sin, cos of
  * y[Y_E] (used by the FULL and REDUCED models). */
 GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real tau, gw_real sn,
-                    gw_real cs, gw_real *restrict dy, gwi_aux *restrict aux, int *restrict saturated)
+                    gw_real cs, gw_real *restrict dy, gwi_aux *restrict aux, int *restrict saturated,
+                    const int rad4)
 {
     const gw_real *x = y + Y_X;
     gw_real *dx = dy + Y_X;
@@ -78,7 +147,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     gw_real ceff = GWI_R(0.0), tf = GWI_R(0.0), pfric = GWI_R(0.0), w = s->omega_held, pel, mel;
     gw_real pdrag = GWI_R(0.0);
 
-    mu = rad_rhs(s, x, v, dx);
+    mu = rad_rhs(s, x, v, dx, rad4);
 
     hull_f = tau - mu - s->bv * v - s->g * d;
     if (s->bq != GWI_R(0.0)) {
@@ -101,52 +170,10 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
         }
         /* end stop: Hunt-Crossley contact beyond |eps| = limit */
         gwi_endstop(e, ed, s->limit, s->stop_k, s->stop_beta, &ts, &diss);
-        if (s->model == GW_GYRO_FULL) {
-            gw_real Jw;
-            w = s->spin_mode == GW_SPIN_FREE ? s->omega_held + y[Y_W] : s->omega_held;
-            Jw = s->J * w;
-            gw_real sc = sn * cs;
-            gw_real num = hull_f - s->kc * sc * ed * v + Jw * ed * cs;
-            eacc = (T + ts + GWI_R(0.5) * s->kc * sc * v * v - Jw * v * cs) * s->inv_ieps;
-            if (s->spin_mode == GW_SPIN_FREE) {
-                gw_real meff = s->m0 + s->ia * cs * cs + s->iz * sn * sn;
-                num += s->J * sc * v * ed;
-                if (s->loss.has_fric) num += tf * sn;
-                vdot = num / meff;
-                wdot = vdot * sn + v * ed * cs;
-                if (s->loss.has_fric) wdot += tf / s->J;
-            } else {
-                gw_real meff = s->m0 + s->ia * cs * cs + (s->J + s->iz) * sn * sn;
-                vdot = num / meff;
-                tm = -s->J * (vdot * sn + v * ed * cs);
-                if (s->loss.has_fric) tm -= tf;
-                pmot = tm * w;
-            }
-        } else {
-            /* REDUCED / LINEAR: H = J spin_speed, except a FREE spin that
-             * bearing friction decelerates (J w' = T_f); a HELD spin's
-             * motor supplies the friction torque */
-            gw_real Hn = s->H;
-            if (s->loss.has_fric) {
-                if (s->spin_mode == GW_SPIN_FREE) {
-                    Hn = s->J * w;
-                    wdot = tf / s->J;
-                } else {
-                    tm = -tf;
-                    pmot = tm * w;
-                }
-            }
-            if (s->model == GW_GYRO_REDUCED) {
-                vdot = (hull_f + Hn * ed * cs) * s->inv_mr;
-                eacc = (T + ts - Hn * v * cs) * s->inv_ieps;
-            } else if (s->model == GW_GYRO_LINEAR) {
-                vdot = (hull_f + Hn * ed) * s->inv_mr;
-                eacc = (T + ts - Hn * v) * s->inv_ieps;
-            } else { /* GWI_SIM_MODEL_ONE_SIDED_COS (tests only, sim_internal.h) */
-                vdot = (hull_f + Hn * ed * cs) * s->inv_mr;
-                eacc = (T + ts - Hn * v) * s->inv_ieps;
-            }
-        }
+        if (s->model == GW_GYRO_FULL)
+            full_model(s, y, hull_f, T + ts, tf, sn, cs, &vdot, &eacc, &wdot, &tm, &pmot, &w);
+        else
+            reduced_model(s, v, ed, hull_f, T + ts, tf, w, cs, &vdot, &eacc, &wdot, &tm, &pmot);
     }
 
     dy[Y_D] = v;
@@ -266,7 +293,7 @@ gw_real gwi_sim_rhs_now(const gw_sim *s, gw_real *dy, gwi_aux *aux)
 {
     int sat = 0;
     const gw_real tau = moment_now(s);
-    rhs(s, s->y, tau, gwi_sin(s->y[Y_E]), gwi_cos(s->y[Y_E]), dy, aux, &sat);
+    rhs(s, s->y, tau, gwi_sin(s->y[Y_E]), gwi_cos(s->y[Y_E]), dy, aux, &sat, -1);
     return tau;
 }
 
@@ -280,6 +307,14 @@ gw_status gwi_sim_live(const gw_sim *s)
     return (s->magic == GWI_SIM_MAGIC && s->self == s) ? GW_OK : GW_ESTATE;
 }
 
+/* Full unrolling of the state loops of a speed build (GCC; other
+ * compilers and size builds keep the loops). */
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__OPTIMIZE_SIZE__)
+#  define GWI_UNROLL _Pragma("GCC unroll 16")
+#else
+#  define GWI_UNROLL
+#endif
+
 /* 1 if the gimbal is in contact with the stop, or may reach it within h. */
 GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw_real h)
 {
@@ -290,11 +325,11 @@ GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw
  * tau0, tau1, tau2 at t, t + h/2 and t + h; out[Y_EN .. Y_X) gets the
  * increments of the energy integrals (y's are not read). Returns GWI_STEP_NEAR_STOP,
  * GWI_STEP_SAT_SWITCH or GWI_STEP_SMOOTH. */
-static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, gw_real tau0,
-               gw_real tau1, gw_real tau2, gw_real *restrict out)
+GWI_INLINE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, gw_real tau0,
+                               gw_real tau1, gw_real tau2, gw_real *restrict out, const size_t ny,
+                               const int rad4)
 {
     gw_real k1[GWI_NY_MAX], k2[GWI_NY_MAX], k3[GWI_NY_MAX], k4[GWI_NY_MAX], yt[GWI_NY_MAX];
-    const size_t ny = s->ny;
     const gw_real hh = GWI_R(0.5) * h, h6 = h / GWI_R(6.0);
     /* no stop (limit infinite): no stage can be near one */
     const int stop = s->limit < (gw_real)INFINITY;
@@ -305,37 +340,50 @@ static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw
     size_t i;
     /* the mechanical head (fixed size) and the radiation tail: the stages
      * do not read the energy integrals, so they are not formed */
-#define GWI_AXPY(dst, a, k)                                        \
-    do {                                                           \
-        for (i = 0; i < Y_EN; ++i) dst[i] = y[i] + (a) * (k)[i];  \
-        for (i = Y_X; i < ny; ++i) dst[i] = y[i] + (a) * (k)[i];  \
+#define GWI_AXPY(dst, a, k)                                                   \
+    do {                                                                      \
+        GWI_UNROLL for (i = 0; i < Y_EN; ++i) dst[i] = y[i] + (a) * (k)[i];  \
+        GWI_UNROLL for (i = Y_X; i < ny; ++i) dst[i] = y[i] + (a) * (k)[i];  \
     } while (0)
     if (trig) {
         s0 = gwi_sin(y[Y_E]);
         c0 = gwi_cos(y[Y_E]);
     }
-    rhs(s, y, tau0, s0, c0, k1, NULL, &sat[0]);
+    rhs(s, y, tau0, s0, c0, k1, NULL, &sat[0], rad4);
     GWI_AXPY(yt, hh, k1);
     near |= stop && near_stop(s, yt, h);
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
-    rhs(s, yt, tau1, sn, cs, k2, NULL, &sat[1]);
+    rhs(s, yt, tau1, sn, cs, k2, NULL, &sat[1], rad4);
     GWI_AXPY(yt, hh, k2);
     near |= stop && near_stop(s, yt, h);
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
-    rhs(s, yt, tau1, sn, cs, k3, NULL, &sat[2]);
+    rhs(s, yt, tau1, sn, cs, k3, NULL, &sat[2], rad4);
     GWI_AXPY(yt, h, k3);
     near |= stop && near_stop(s, yt, h);
     if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
-    rhs(s, yt, tau2, sn, cs, k4, NULL, &sat[3]);
+    rhs(s, yt, tau2, sn, cs, k4, NULL, &sat[3], rad4);
 #undef GWI_AXPY
-    for (i = 0; i < Y_EN; ++i) out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    GWI_UNROLL for (i = 0; i < Y_EN; ++i) out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     /* the energy integrals: out holds their increments (the caller adds them) */
     for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) out[i] = h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
-    for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    GWI_UNROLL for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
     near |= stop && near_stop(s, out, h);
     if (near) return GWI_STEP_NEAR_STOP;
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
                                                                                       : GWI_STEP_SMOOTH;
+}
+
+/* rk4_n over the s->ny states. For radiation of order 4 with one pair (the
+ * paper's case) the state length and the radiation form are constants, so that the loops over it unroll fully
+ * (GWI_UNROLL: no loop overhead on a Cortex-M4F; the same operations in the
+ * same order, so the same bits). A size build keeps one copy, with loops. */
+static gwi_step_kind rk4(const gw_sim *restrict s, const gw_real *restrict y, gw_real h, gw_real tau0,
+                         gw_real tau1, gw_real tau2, gw_real *restrict out)
+{
+#ifndef __OPTIMIZE_SIZE__
+    if (s->rad4 == 1) return rk4_n(s, y, h, tau0, tau1, tau2, out, Y_X + 4, 1);
+#endif
+    return rk4_n(s, y, h, tau0, tau1, tau2, out, s->ny, -1);
 }
 
 /* Substeps a step needs so that the PTO damping and the quadratic drag are
