@@ -2,7 +2,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Cross-compile the runtime tier (common cummins gyro pto wave engine sim control body)
 # for a Cortex-M4F with arm-none-eabi-gcc, in double and in float
-# (GW_USE_FLOAT), as firmware would build it (GW_NO_HEAP: no allocator), and
+# (GW_USE_FLOAT), as firmware would build it (GW_NO_HEAP: no allocator;
+# GW_NO_REASONS: the check functions' field and reason strings left out,
+# firmware has no one to show them to; the size with them is printed too), and
 #  - check with arm-none-eabi-nm -u on the whole tier (one relocatable
 #    object) that it needs nothing beyond libm, memcpy and memset (plus, in
 #    the double build only, libgcc's soft-double helpers __aeabi_d*: the
@@ -23,7 +25,7 @@ SIZE=${SIZE_ARM:-arm-none-eabi-size}
 LD=${LD_ARM:-arm-none-eabi-ld}
 FLAGS=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c11
        -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -ffunction-sections -fdata-sections
-       -I"$here/include" -I"$here/lib" -DGW_BUILDING_RUNTIME -DGW_NO_HEAP)
+       -I"$here/include" -I"$here/lib" -DGW_BUILDING_RUNTIME -DGW_NO_HEAP -DGW_NO_REASONS)
 shopt -s nullglob
 srcs=()
 for m in common cummins gyro pto wave engine sim control body; do
@@ -104,4 +106,18 @@ done
 ntext=$("$SIZE" -t "${nobjs[@]}" | tail -1 | awk '{print $1}')
 nctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
 echo "  flash without the energy audit (float, -Os, GW_NO_ENERGY_AUDIT): $((ntext - nctext)) B pitch-only simulator + $nctext B controller = $ntext B"
+# The same pitch-only simulator path with the reason strings (the default
+# of a host build; gw_..._check_reason, issue 20): what GW_NO_REASONS saves.
+dir="$out/float-reasons"
+rm -rf "$dir"; mkdir -p "$dir"
+robjs=()
+for m in common cummins gyro pto wave engine sim; do
+  for s in "$here"/lib/$m/*.c; do
+    o="$dir/${m}_$(basename "${s%.c}").o"
+    "$CC" "${FLAGS[@]/-DGW_NO_REASONS/-UGW_NO_REASONS}" -DGW_USE_FLOAT -c "$s" -o "$o"
+    robjs+=("$o")
+  done
+done
+rtext=$("$SIZE" -t "${robjs[@]}" | tail -1 | awk '{print $1}')
+echo "  flash with the reason strings (float, -Os, without GW_NO_REASONS): $rtext B pitch-only simulator"
 exit $status

@@ -59,6 +59,18 @@ GW_API gw_status gw_hull_params_init(gw_hull_params *p);
 GW_API gw_status gw_hull_params_check(const gw_hull_params *p);
 
 /**
+ * @brief gw_hull_params_check() that also says which field it refused and
+ *        why (v0.3).
+ * @param hull the set to check.
+ * @param why  receives the first offending field relative to the argument
+ *             ("hull.inertia", "hull.radiation.order", "hull.radiation.a":
+ *             the entry is not named; "hull.struct_size"; "hull" when NULL)
+ *             and the reason; both "" on GW_OK. May be NULL.
+ * @return exactly the status of gw_hull_params_check(hull).
+ */
+GW_API gw_status gw_hull_params_check_reason(const gw_hull_params *hull, gw_reason *why);
+
+/**
  * @brief Linear frequency response of the hull alone: complex pitch
  *        amplitude per unit excitation moment amplitude [rad/(N m)],
  *        delta = Re{H(jw) F e^{jwt}}.

@@ -60,6 +60,18 @@ GW_API gw_status gw_gyro_params_init(gw_gyro_params *p);
 GW_API gw_status gw_gyro_params_check(const gw_gyro_params *p);
 
 /**
+ * @brief gw_gyro_params_check() that also says which field it refused and
+ *        why (v0.3).
+ * @param gyro the set to check.
+ * @param why  receives the first offending field relative to the argument
+ *             ("gyro.spin_inertia", "gyro.gimbal_inertia[2]", "gyro.model",
+ *             "gyro.struct_size"; "gyro" when NULL) and the reason; both ""
+ *             on GW_OK. May be NULL.
+ * @return exactly the status of gw_gyro_params_check(gyro).
+ */
+GW_API gw_status gw_gyro_params_check_reason(const gw_gyro_params *gyro, gw_reason *why);
+
+/**
  * @brief Describing-function ratio 2 J1(eps0)/eps0 of the gyroscopic coupling
  *        (1 at eps0 = 0): for eps = eps0 sin(wt) the fundamental of sin(eps)
  *        is 2 J1(eps0) sin(wt), so H eps' cos(eps) = H d/dt sin(eps) acts at

@@ -59,6 +59,20 @@ typedef struct gw_sim_params {
 /** @brief Fill p with defaults (dt 0.01 s, start at rest). @return GW_OK; GW_EINVAL. */
 GW_API gw_status gw_sim_params_init(gw_sim_params *p);
 
+/**
+ * @brief Check a simulation parameter set as gw_sim_create() does, saying
+ *        which field it refused and why (v0.3).
+ * @param p   the set to check.
+ * @param why receives the first offending field, a C expression relative to
+ *            gw_sim_create's argument ("p.dt", "p.pitch0", "p.struct_size";
+ *            "p" when NULL), and the reason; both "" on GW_OK (and on
+ *            failure too in a GW_NO_REASONS build). May be NULL.
+ * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, dt <= 0);
+ *         GW_ENONFINITE (dt or an initial value not finite): exactly the
+ *         status gw_sim_create gives for this p with valid other sets.
+ */
+GW_API gw_status gw_sim_params_check_reason(const gw_sim_params *p, gw_reason *why);
+
 /** Opaque simulator handle. */
 typedef struct gw_sim gw_sim;
 
@@ -86,6 +100,26 @@ GW_API gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hul
 GW_API gw_status gw_sim_workspace_size(const gw_sim_params *p, const gw_hull_params *hull,
                                        const gw_gyro_params *gyro, const gw_pto_params *pto,
                                        const gw_wave *wave, size_t *bytes);
+
+/**
+ * @brief The status gw_sim_create() returns for these inputs, and the field
+ *        it refuses (v0.3). Allocates nothing, builds nothing.
+ * @param p, hull, gyro, pto, wave as gw_sim_create (gyro, pto, wave may be NULL).
+ * @param why receives the first offending field relative to the arguments,
+ *            checked in gw_sim_create's order: p ("p.dt"), hull
+ *            ("hull.inertia", "hull.radiation.a"), gyro ("gyro.spin_inertia"),
+ *            pto ("pto": the set as a whole until the pto module's field
+ *            reasons are merged in, see docs/api-changes.md), wave
+ *            ("wave.components.omega", "wave.n" for GW_ESIZE),
+ *            "gw_sim_create" for GW_EUNSUP; and the reason. Both "" on GW_OK.
+ *            May be NULL.
+ * @return GW_OK; GW_EINVAL; GW_ENONFINITE; GW_ESIZE (wave too large);
+ *         GW_EUNSUP (GW_NO_HEAP build: gw_sim_create cannot allocate). Every
+ *         status of gw_sim_create but GW_ENOMEM and GW_EINVAL for out NULL.
+ */
+GW_API gw_status gw_sim_check_reason(const gw_sim_params *p, const gw_hull_params *hull,
+                                     const gw_gyro_params *gyro, const gw_pto_params *pto,
+                                     const gw_wave *wave, gw_reason *why);
 
 /**
  * @brief Place a simulator in caller memory (no heap at all).
@@ -314,6 +348,17 @@ GW_API gw_status gw_sim_loss_params_init(gw_sim_loss_params *p);
  *         negative friction, w_c <= 0); GW_ENONFINITE.
  */
 GW_API gw_status gw_sim_loss_params_check(const gw_sim_loss_params *p);
+
+/**
+ * @brief gw_sim_loss_params_check() that also says which field it refused
+ *        and why (v0.3).
+ * @param loss the set to check (gw_sim_set_losses' argument).
+ * @param why  receives the first offending field ("loss.motor_efficiency",
+ *             "loss.struct_size"; "loss" when NULL) and the reason; both ""
+ *             on GW_OK. May be NULL.
+ * @return exactly the status of gw_sim_loss_params_check(loss).
+ */
+GW_API gw_status gw_sim_loss_params_check_reason(const gw_sim_loss_params *loss, gw_reason *why);
 
 /**
  * @brief Set the losses from the next step on (default: lossless).

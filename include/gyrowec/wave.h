@@ -33,6 +33,17 @@ typedef struct gw_wave {
 GW_API gw_status gw_wave_check(const gw_wave *w);
 
 /**
+ * @brief gw_wave_check() that also says which field it refused and why (v0.3).
+ * @param wave the wave to check.
+ * @param why  receives the first offending field relative to the argument
+ *             ("wave.components", "wave.components.omega": the component's
+ *             index is not named; "wave" when NULL) and the reason; both ""
+ *             on GW_OK. May be NULL.
+ * @return exactly the status of gw_wave_check(wave).
+ */
+GW_API gw_status gw_wave_check_reason(const gw_wave *wave, gw_reason *why);
+
+/**
  * @brief Moment at time t [s].
  * @return GW_OK; GW_EINVAL (NULL, components NULL with n > 0);
  *         GW_ENONFINITE (t or a component not finite, or the moment is not:

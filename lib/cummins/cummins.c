@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "common/reason_private.h"
 #include "cummins/cummins_internal.h"
 
 gw_status gw_hull_params_init(gw_hull_params *p)
@@ -20,17 +21,25 @@ gw_status gw_hull_params_init(gw_hull_params *p)
     return GW_OK;
 }
 
-gw_status gwi_radiation_check(const gw_radiation *r)
+/* The radiation model's checks; fields relative to "hull" (the model is hull.radiation). */
+static gw_status radiation_check(const gw_radiation *r, gw_reason *why)
 {
     size_t n, i;
-    if (!r) return GW_EINVAL;
     n = r->order;
-    if (n > GW_MAX_RAD_ORDER) return GW_EINVAL;
+    if (n > GW_MAX_RAD_ORDER) return GWI_WHY(why, GW_EINVAL, "hull.radiation.order", "must be <= GW_MAX_RAD_ORDER");
     for (i = 0; i < n * n; ++i)
-        if (!GWI_FINITE(r->a[i])) return GW_ENONFINITE;
-    for (i = 0; i < n; ++i)
-        if (!GWI_FINITE(r->b[i]) || !GWI_FINITE(r->c[i])) return GW_ENONFINITE;
+        if (!GWI_FINITE(r->a[i])) return GWI_WHY(why, GW_ENONFINITE, "hull.radiation.a", "must be finite");
+    for (i = 0; i < n; ++i) {
+        if (!GWI_FINITE(r->b[i])) return GWI_WHY(why, GW_ENONFINITE, "hull.radiation.b", "must be finite");
+        if (!GWI_FINITE(r->c[i])) return GWI_WHY(why, GW_ENONFINITE, "hull.radiation.c", "must be finite");
+    }
     return GW_OK;
+}
+
+gw_status gwi_radiation_check(const gw_radiation *r)
+{
+    if (!r) return GW_EINVAL;
+    return radiation_check(r, NULL);
 }
 
 void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out)
@@ -59,33 +68,48 @@ void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out)
             }
 }
 
-static gw_status hull_validate(const gw_hull_params *p)
+/* Non-finite first, then ranges, then the radiation model (the plain
+ * check's statuses); fields relative to the argument "hull". */
+static gw_status hull_validate(const gw_hull_params *p, gw_reason *why)
 {
-    gw_status st;
-    if (!GWI_FINITE(p->inertia) || !GWI_FINITE(p->a_inf) || !GWI_FINITE(p->restoring) ||
-        !GWI_FINITE(p->linear_damping))
-        return GW_ENONFINITE;
-    if (!(p->inertia > GWI_R(0.0)) || p->a_inf < GWI_R(0.0) || p->linear_damping < GWI_R(0.0))
-        return GW_EINVAL;
-    st = gwi_radiation_check(&p->radiation);
-    return st;
+    if (!GWI_FINITE(p->inertia)) return GWI_WHY(why, GW_ENONFINITE, "hull.inertia", "must be finite");
+    if (!GWI_FINITE(p->a_inf)) return GWI_WHY(why, GW_ENONFINITE, "hull.a_inf", "must be finite");
+    if (!GWI_FINITE(p->restoring)) return GWI_WHY(why, GW_ENONFINITE, "hull.restoring", "must be finite");
+    if (!GWI_FINITE(p->linear_damping)) return GWI_WHY(why, GW_ENONFINITE, "hull.linear_damping", "must be finite");
+    if (!(p->inertia > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "hull.inertia", "must be > 0");
+    if (p->a_inf < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "hull.a_inf", "must be >= 0");
+    if (p->linear_damping < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "hull.linear_damping", "must be >= 0");
+    return radiation_check(&p->radiation, why);
+}
+
+gw_status gwi_hull_params_in_why(gw_hull_params *dst, const gw_hull_params *src, gw_reason *why)
+{
+    gwi_why_clear(why);
+    if (!dst) return GW_EINVAL;
+    if (!src) return GWI_WHY(why, GW_EINVAL, "hull", "must not be NULL");
+    (void)gw_hull_params_init(dst);
+    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_hull_params)) != GW_OK)
+        return GWI_WHY(why, GW_EINVAL, "hull.struct_size",
+                       "must be sizeof(gw_hull_params) (set by gw_hull_params_init)");
+    return hull_validate(dst, why);
 }
 
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
 gw_status gwi_hull_params_in(gw_hull_params *dst, const gw_hull_params *src)
 {
-    gw_status st;
-    if (!dst || !src) return GW_EINVAL;
-    (void)gw_hull_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_hull_params));
-    if (st != GW_OK) return st;
-    return hull_validate(dst);
+    return gwi_hull_params_in_why(dst, src, NULL);
 }
 
 gw_status gw_hull_params_check(const gw_hull_params *p)
 {
     gw_hull_params tmp;
     return gwi_hull_params_in(&tmp, p);
+}
+
+gw_status gw_hull_params_check_reason(const gw_hull_params *hull, gw_reason *why)
+{
+    gw_hull_params tmp;
+    return gwi_hull_params_in_why(&tmp, hull, why);
 }
 
 /* K(jw) of a modal state space, block by block. */

@@ -21,6 +21,10 @@ typedef struct gwi_rad_blocks {
 /** Validates order and finiteness of the used entries (GW_OK, GW_EINVAL, GW_ENONFINITE). */
 gw_status gwi_radiation_check(const gw_radiation *r);
 
+/** gwi_hull_params_in (gw_internal.h) naming a refused field in why (may be
+ *  NULL): "hull.inertia", "hull.radiation.a", "hull.struct_size", "hull". */
+gw_status gwi_hull_params_in_why(gw_hull_params *dst, const gw_hull_params *src, gw_reason *why);
+
 /** Detects the block-diagonal structure of r->a (r must be valid). */
 void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out);
 

@@ -5,20 +5,29 @@
  */
 #include <string.h>
 
+#include "common/reason_private.h"
 #include "engine/engine.h"
 
-static gw_status loss_validate(const gw_sim_loss_params *p)
+/* Non-finite first, then ranges (the plain check's statuses); fields
+ * relative to gw_sim_set_losses' argument "loss". */
+static gw_status loss_validate(const gw_sim_loss_params *p, gw_reason *why)
 {
-    if (!GWI_FINITE(p->generator_efficiency) || !GWI_FINITE(p->motor_efficiency) ||
-        !GWI_FINITE(p->bearing_viscous) || !GWI_FINITE(p->bearing_coulomb) ||
-        !GWI_FINITE(p->coulomb_smoothing))
-        return GW_ENONFINITE;
-    if (!(p->generator_efficiency > GWI_R(0.0)) || p->generator_efficiency > GWI_R(1.0) ||
-        !(p->motor_efficiency > GWI_R(0.0)) || p->motor_efficiency > GWI_R(1.0))
-        return GW_EINVAL;
-    if (p->bearing_viscous < GWI_R(0.0) || p->bearing_coulomb < GWI_R(0.0) ||
-        !(p->coulomb_smoothing > GWI_R(0.0)))
-        return GW_EINVAL;
+    if (!GWI_FINITE(p->generator_efficiency))
+        return GWI_WHY(why, GW_ENONFINITE, "loss.generator_efficiency", "must be finite");
+    if (!GWI_FINITE(p->motor_efficiency))
+        return GWI_WHY(why, GW_ENONFINITE, "loss.motor_efficiency", "must be finite");
+    if (!GWI_FINITE(p->bearing_viscous)) return GWI_WHY(why, GW_ENONFINITE, "loss.bearing_viscous", "must be finite");
+    if (!GWI_FINITE(p->bearing_coulomb)) return GWI_WHY(why, GW_ENONFINITE, "loss.bearing_coulomb", "must be finite");
+    if (!GWI_FINITE(p->coulomb_smoothing))
+        return GWI_WHY(why, GW_ENONFINITE, "loss.coulomb_smoothing", "must be finite");
+    if (!(p->generator_efficiency > GWI_R(0.0)) || p->generator_efficiency > GWI_R(1.0))
+        return GWI_WHY(why, GW_EINVAL, "loss.generator_efficiency", "must be in (0, 1]");
+    if (!(p->motor_efficiency > GWI_R(0.0)) || p->motor_efficiency > GWI_R(1.0))
+        return GWI_WHY(why, GW_EINVAL, "loss.motor_efficiency", "must be in (0, 1]");
+    if (p->bearing_viscous < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "loss.bearing_viscous", "must be >= 0");
+    if (p->bearing_coulomb < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "loss.bearing_coulomb", "must be >= 0");
+    if (!(p->coulomb_smoothing > GWI_R(0.0)))
+        return GWI_WHY(why, GW_EINVAL, "loss.coulomb_smoothing", "must be > 0");
     return GW_OK;
 }
 
@@ -33,20 +42,33 @@ gw_status gw_sim_loss_params_init(gw_sim_loss_params *p)
     return GW_OK;
 }
 
+gw_status gwi_loss_params_in_why(gw_sim_loss_params *dst, const gw_sim_loss_params *src, gw_reason *why)
+{
+    gwi_why_clear(why);
+    if (!dst) return GW_EINVAL;
+    if (!src) return GWI_WHY(why, GW_EINVAL, "loss", "must not be NULL");
+    (void)gw_sim_loss_params_init(dst);
+    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sim_loss_params)) != GW_OK)
+        return GWI_WHY(why, GW_EINVAL, "loss.struct_size",
+                       "must be sizeof(gw_sim_loss_params) (set by gw_sim_loss_params_init)");
+    return loss_validate(dst, why);
+}
+
 gw_status gwi_loss_params_in(gw_sim_loss_params *dst, const gw_sim_loss_params *src)
 {
-    gw_status st;
-    if (!dst || !src) return GW_EINVAL;
-    (void)gw_sim_loss_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sim_loss_params));
-    if (st != GW_OK) return st;
-    return loss_validate(dst);
+    return gwi_loss_params_in_why(dst, src, NULL);
 }
 
 gw_status gw_sim_loss_params_check(const gw_sim_loss_params *p)
 {
     gw_sim_loss_params tmp;
     return gwi_loss_params_in(&tmp, p);
+}
+
+gw_status gw_sim_loss_params_check_reason(const gw_sim_loss_params *loss, gw_reason *why)
+{
+    gw_sim_loss_params tmp;
+    return gwi_loss_params_in_why(&tmp, loss, why);
 }
 
 void gwi_loss_set(gwi_loss *l, const gw_sim_loss_params *p)

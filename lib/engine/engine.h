@@ -198,6 +198,8 @@ static inline void gwi_loss_default(gwi_loss *l)
 
 /* Copy of the caller's set over the defaults, validated (gw_sim_loss_params_check). */
 gw_status gwi_loss_params_in(gw_sim_loss_params *dst, const gw_sim_loss_params *src);
+/* The same, naming a refused field in why (may be NULL; gw_reason, common.h). */
+gw_status gwi_loss_params_in_why(gw_sim_loss_params *dst, const gw_sim_loss_params *src, gw_reason *why);
 
 /* The model's constants of a validated set. */
 void gwi_loss_set(gwi_loss *l, const gw_sim_loss_params *p);

@@ -5,6 +5,7 @@
  */
 #include <string.h>
 
+#include "common/reason_private.h"
 #include "gyro/gyro_internal.h"
 
 gw_status gw_gyro_params_init(gw_gyro_params *p)
@@ -18,42 +19,70 @@ gw_status gw_gyro_params_init(gw_gyro_params *p)
     return GW_OK;
 }
 
-static gw_status gyro_validate(const gw_gyro_params *p)
+/* Non-finite first, then ranges (the plain check's statuses); fields
+ * relative to the argument "gyro" (gw_sim_create's and gw_control_create's). */
+static gw_status gyro_validate(const gw_gyro_params *p, gw_reason *why)
 {
+    static const char *const gimbal[3] = {GWI_REASON_STR("gyro.gimbal_inertia[0]"),
+                                          GWI_REASON_STR("gyro.gimbal_inertia[1]"),
+                                          GWI_REASON_STR("gyro.gimbal_inertia[2]")};
     int i;
-    if (!GWI_FINITE(p->spin_inertia) || !GWI_FINITE(p->transverse_inertia) ||
-        !GWI_FINITE(p->spin_speed))
-        return GW_ENONFINITE;
+    if (!GWI_FINITE(p->spin_inertia)) return GWI_WHY(why, GW_ENONFINITE, "gyro.spin_inertia", "must be finite");
+    if (!GWI_FINITE(p->transverse_inertia))
+        return GWI_WHY(why, GW_ENONFINITE, "gyro.transverse_inertia", "must be finite");
+    if (!GWI_FINITE(p->spin_speed)) return GWI_WHY(why, GW_ENONFINITE, "gyro.spin_speed", "must be finite");
     for (i = 0; i < 3; ++i)
-        if (!GWI_FINITE(p->gimbal_inertia[i])) return GW_ENONFINITE;
-    if (isnan(p->precession_limit)) return GW_ENONFINITE;
-    if (!(p->spin_inertia > GWI_R(0.0)) || p->transverse_inertia < GWI_R(0.0)) return GW_EINVAL;
+        if (!GWI_FINITE(p->gimbal_inertia[i]))
+            return gwi_why_set(why, GW_ENONFINITE, gimbal[i], GWI_REASON_STR("must be finite"));
+    if (isnan(p->precession_limit))
+        return GWI_WHY(why, GW_ENONFINITE, "gyro.precession_limit", "must not be NaN (INFINITY: no end stop)");
+    if (!(p->spin_inertia > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "gyro.spin_inertia", "must be > 0");
+    if (p->transverse_inertia < GWI_R(0.0))
+        return GWI_WHY(why, GW_EINVAL, "gyro.transverse_inertia", "must be >= 0");
     for (i = 0; i < 3; ++i)
-        if (p->gimbal_inertia[i] < GWI_R(0.0)) return GW_EINVAL;
+        if (p->gimbal_inertia[i] < GWI_R(0.0))
+            return gwi_why_set(why, GW_EINVAL, gimbal[i], GWI_REASON_STR("must be >= 0"));
     /* the precession axis needs inertia: I_eps = I + I_gx > 0 */
-    if (!(p->transverse_inertia + p->gimbal_inertia[0] > GWI_R(0.0))) return GW_EINVAL;
-    if (p->spin_mode != GW_SPIN_HELD && p->spin_mode != GW_SPIN_FREE) return GW_EINVAL;
+    if (!(p->transverse_inertia + p->gimbal_inertia[0] > GWI_R(0.0)))
+        return GWI_WHY(why, GW_EINVAL, "gyro.transverse_inertia",
+                       "transverse_inertia + gimbal_inertia[0] (the precession inertia) must be > 0");
+    if (p->spin_mode != GW_SPIN_HELD && p->spin_mode != GW_SPIN_FREE)
+        return GWI_WHY(why, GW_EINVAL, "gyro.spin_mode", "must be GW_SPIN_HELD or GW_SPIN_FREE");
     if (p->model != GW_GYRO_FULL && p->model != GW_GYRO_REDUCED && p->model != GW_GYRO_LINEAR)
-        return GW_EINVAL;
-    if (!(p->precession_limit > GWI_R(0.0))) return GW_EINVAL;
+        return GWI_WHY(why, GW_EINVAL, "gyro.model", "must be GW_GYRO_FULL, GW_GYRO_REDUCED or GW_GYRO_LINEAR");
+    if (!(p->precession_limit > GWI_R(0.0)))
+        return GWI_WHY(why, GW_EINVAL, "gyro.precession_limit", "must be > 0 (INFINITY: no end stop)");
     return GW_OK;
+}
+
+gw_status gwi_gyro_params_in_why(gw_gyro_params *dst, const gw_gyro_params *src, gw_reason *why)
+{
+    gwi_why_clear(why);
+    if (!dst) return GW_EINVAL;
+    if (!src) return GWI_WHY(why, GW_EINVAL, "gyro", "must not be NULL");
+    (void)gw_gyro_params_init(dst);
+    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_gyro_params)) != GW_OK)
+        return GWI_WHY(why, GW_EINVAL, "gyro.struct_size",
+                       "must be sizeof(gw_gyro_params) (set by gw_gyro_params_init)");
+    return gyro_validate(dst, why);
 }
 
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
 gw_status gwi_gyro_params_in(gw_gyro_params *dst, const gw_gyro_params *src)
 {
-    gw_status st;
-    if (!dst || !src) return GW_EINVAL;
-    (void)gw_gyro_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_gyro_params));
-    if (st != GW_OK) return st;
-    return gyro_validate(dst);
+    return gwi_gyro_params_in_why(dst, src, NULL);
 }
 
 gw_status gw_gyro_params_check(const gw_gyro_params *p)
 {
     gw_gyro_params tmp;
     return gwi_gyro_params_in(&tmp, p);
+}
+
+gw_status gw_gyro_params_check_reason(const gw_gyro_params *gyro, gw_reason *why)
+{
+    gw_gyro_params tmp;
+    return gwi_gyro_params_in_why(&tmp, gyro, why);
 }
 
 /* 2 J1(x)/x = sum_m (-1)^m (x^2/4)^m / (m! (m+1)!), summed until the terms no

@@ -13,4 +13,8 @@
  *  < 1e-12 in double for |x| <= 6). */
 gw_real gwi_df_ratio(gw_real x);
 
+/** gwi_gyro_params_in (gw_internal.h) naming a refused field in why (may be
+ *  NULL): "gyro.spin_inertia", "gyro.struct_size", "gyro" for NULL. */
+gw_status gwi_gyro_params_in_why(gw_gyro_params *dst, const gw_gyro_params *src, gw_reason *why);
+
 #endif /* GW_GYRO_INTERNAL_H */

@@ -56,23 +56,56 @@ gw_status gw_sim_params_init(gw_sim_params *p)
     return GW_OK;
 }
 
-static gw_status sim_validate(const gw_sim_params *p)
+/* Non-finite first, then dt's range; fields relative to gw_sim_create's
+ * argument "p". */
+static gw_status sim_validate(const gw_sim_params *p, gw_reason *why)
 {
-    if (!GWI_FINITE(p->dt) || !GWI_FINITE(p->pitch0) || !GWI_FINITE(p->pitch_rate0) ||
-        !GWI_FINITE(p->precession0) || !GWI_FINITE(p->precession_rate0))
-        return GW_ENONFINITE;
-    if (!(p->dt > GWI_R(0.0))) return GW_EINVAL;
+    if (!GWI_FINITE(p->dt)) return GWI_WHY(why, GW_ENONFINITE, "p.dt", "must be finite");
+    if (!GWI_FINITE(p->pitch0)) return GWI_WHY(why, GW_ENONFINITE, "p.pitch0", "must be finite");
+    if (!GWI_FINITE(p->pitch_rate0)) return GWI_WHY(why, GW_ENONFINITE, "p.pitch_rate0", "must be finite");
+    if (!GWI_FINITE(p->precession0)) return GWI_WHY(why, GW_ENONFINITE, "p.precession0", "must be finite");
+    if (!GWI_FINITE(p->precession_rate0))
+        return GWI_WHY(why, GW_ENONFINITE, "p.precession_rate0", "must be finite");
+    if (!(p->dt > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "p.dt", "must be > 0");
     return GW_OK;
+}
+
+gw_status gwi_sim_params_in_why(gw_sim_params *dst, const gw_sim_params *src, gw_reason *why)
+{
+    gwi_why_clear(why);
+    if (!dst) return GW_EINVAL;
+    if (!src) return GWI_WHY(why, GW_EINVAL, "p", "must not be NULL");
+    (void)gw_sim_params_init(dst);
+    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sim_params)) != GW_OK)
+        return GWI_WHY(why, GW_EINVAL, "p.struct_size", "must be sizeof(gw_sim_params) (set by gw_sim_params_init)");
+    return sim_validate(dst, why);
 }
 
 gw_status gwi_sim_params_in(gw_sim_params *dst, const gw_sim_params *src)
 {
-    gw_status st;
-    if (!dst || !src) return GW_EINVAL;
-    (void)gw_sim_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sim_params));
-    if (st != GW_OK) return st;
-    return sim_validate(dst);
+    return gwi_sim_params_in_why(dst, src, NULL);
+}
+
+gw_status gw_sim_params_check_reason(const gw_sim_params *p, gw_reason *why)
+{
+    gw_sim_params tmp;
+    return gwi_sim_params_in_why(&tmp, p, why);
+}
+
+/* The PTO set's check. The pto module's reason function
+ * (gwi_pto_params_in_why, "front" branch of round 3) names the field; until
+ * GW_SIM_HAVE_PTO_REASONS is defined (the integrator defines it, or removes
+ * this #if, once it is merged) a refused set is named as a whole ("pto")
+ * with the plain check's status. */
+static gw_status pto_in(gw_pto_params *dst, const gw_pto_params *src, gw_reason *why)
+{
+#ifdef GW_SIM_HAVE_PTO_REASONS
+    return gwi_pto_params_in_why(dst, src, why);
+#else
+    gw_status st = gwi_pto_params_in(dst, src);
+    if (st != GW_OK) return GWI_WHY(why, st, "pto", "invalid (gw_pto_params_check_reason names the field)");
+    return GW_OK;
+#endif
 }
 
 /* The caller's sets copied (any accepted struct_size) and validated; gyro
@@ -86,34 +119,47 @@ typedef struct sim_in {
     const gw_pto_params *pto;
 } sim_in;
 
+/* Everything gw_sim_create checks, in its order (the status create gives);
+ * why (may be NULL) names the first refused field. */
 static gw_status check_all(const gw_sim_params *p, const gw_hull_params *hull,
                            const gw_gyro_params *gyro, const gw_pto_params *pto,
-                           const gw_wave *wave, size_t *bytes, sim_in *in)
+                           const gw_wave *wave, size_t *bytes, sim_in *in, gw_reason *why)
 {
     gw_status st;
-    st = gwi_sim_params_in(&in->p, p);
+    st = gwi_sim_params_in_why(&in->p, p, why);
     if (st != GW_OK) return st;
-    st = gwi_hull_params_in(&in->hull, hull);
+    st = gwi_hull_params_in_why(&in->hull, hull, why);
     if (st != GW_OK) return st;
     in->gyro = NULL;
     in->pto = NULL;
     if (gyro) {
-        st = gwi_gyro_params_in(&in->gyro_v, gyro);
+        st = gwi_gyro_params_in_why(&in->gyro_v, gyro, why);
         if (st != GW_OK) return st;
         in->gyro = &in->gyro_v;
     }
     if (pto) {
-        st = gwi_pto_params_in(&in->pto_v, pto);
+        st = pto_in(&in->pto_v, pto, why);
         if (st != GW_OK) return st;
         in->pto = &in->pto_v;
     }
     if (wave) {
-        st = gw_wave_check(wave);
+        st = gw_wave_check_reason(wave, why);
         if (st != GW_OK) return st;
         if (wave->n > (SIZE_MAX - 2 * GW_SIM_ALIGN - sizeof(gw_sim)) / sizeof(gwi_wave_comp))
-            return GW_ESIZE;
+            return GWI_WHY(why, GW_ESIZE, "wave.n", "is too large for the address space");
     }
     *bytes = GWI_ALIGN_UP(sizeof(gw_sim)) + (wave ? wave->n : 0) * sizeof(gwi_wave_comp);
+    return GW_OK;
+}
+
+gw_status gw_sim_check_reason(const gw_sim_params *p, const gw_hull_params *hull, const gw_gyro_params *gyro,
+                              const gw_pto_params *pto, const gw_wave *wave, gw_reason *why)
+{
+    size_t bytes = 0;
+    sim_in in;
+    gw_status st = check_all(p, hull, gyro, pto, wave, &bytes, &in, why);
+    if (st != GW_OK) return st;
+    if (!GWI_HAVE_HEAP) return GWI_WHY(why, GW_EUNSUP, "gw_sim_create", "GW_NO_HEAP build: use gw_sim_init_static");
     return GW_OK;
 }
 
@@ -125,7 +171,7 @@ gw_status gw_sim_workspace_size(const gw_sim_params *p, const gw_hull_params *hu
     gw_status st;
     sim_in in;
     if (!bytes) return GW_EINVAL;
-    st = check_all(p, hull, gyro, pto, wave, &b, &in);
+    st = check_all(p, hull, gyro, pto, wave, &b, &in, NULL);
     if (st != GW_OK) return st;
     *bytes = b;
     return GW_OK;
@@ -135,7 +181,7 @@ gw_status gw_sim_workspace_size(const gw_sim_params *p, const gw_hull_params *hu
 static void setup_radiation(gw_sim *s, const gw_radiation *r)
 {
     gwi_rad_blocks bl;
-    size_t n = r->order, k, pos = 0;
+    size_t n = r->order, k, pos = 0, ia = 0, sz;
     s->nrad = n;
     s->npairs = 0;
     s->modal = 1;
@@ -148,32 +194,26 @@ static void setup_radiation(gw_sim *s, const gw_radiation *r)
         memcpy(s->rc, r->c, n * sizeof(gw_real));
         return;
     }
-    for (k = 0; k < bl.nblocks; ++k) {
-        size_t i = bl.start[k];
-        if (bl.size[k] != 2) continue;
-        s->ra[4 * s->npairs + 0] = r->a[i * n + i];
-        s->ra[4 * s->npairs + 1] = r->a[i * n + i + 1];
-        s->ra[4 * s->npairs + 2] = r->a[(i + 1) * n + i];
-        s->ra[4 * s->npairs + 3] = r->a[(i + 1) * n + i + 1];
-        s->rb[pos] = r->b[i];
-        s->rc[pos] = r->c[i];
-        s->rb[pos + 1] = r->b[i + 1];
-        s->rc[pos + 1] = r->c[i + 1];
-        pos += 2;
-        s->npairs++;
-    }
-    for (k = 0; k < bl.nblocks; ++k) {
-        size_t i = bl.start[k];
-        if (bl.size[k] != 1) continue;
-        s->ra[4 * s->npairs + (pos - 2 * s->npairs)] = r->a[i * n + i];
-        s->rb[pos] = r->b[i];
-        s->rc[pos] = r->c[i];
-        pos++;
+    /* the 2x2 blocks first (row-major entries), then the 1x1 */
+    for (sz = 2; sz >= 1; --sz) {
+        for (k = 0; k < bl.nblocks; ++k) {
+            size_t i = bl.start[k], r0, c0;
+            if (bl.size[k] != sz) continue;
+            for (r0 = 0; r0 < sz; ++r0) {
+                for (c0 = 0; c0 < sz; ++c0) s->ra[ia++] = r->a[(i + r0) * n + i + c0];
+                s->rb[pos] = r->b[i + r0];
+                s->rc[pos] = r->c[i + r0];
+                pos++;
+            }
+            if (sz == 2) s->npairs++;
+        }
     }
     s->rad4 = (n == 4 && (s->npairs == 1 || s->npairs == 2)) ? (int)s->npairs : 0;
 }
 
 /* Substeps that resolve the contact: w_s (dt / nsub) <= GWI_STOP_WH. */
+size_t gwi_sim_stop_substeps(const gw_sim *s) { return gwi_stop_substeps(s->stop_k * s->inv_ieps, s->dt); }
+
 /* The law of a (validated) PTO set, or the free gimbal's (NULL). */
 void gwi_sim_set_pto_gains(gw_sim *s, const gw_pto_params *pto)
 {
@@ -192,7 +232,7 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_SIM_ALIGN - 1)) != 0) return GW_EINVAL;
     sim_in in;
-    st = check_all(p, hull, gyro, pto, wave, &need, &in);
+    st = check_all(p, hull, gyro, pto, wave, &need, &in, NULL);
     if (st != GW_OK) return st;
     if (bytes < need) return GW_ENOMEM;
     p = &in.p;
@@ -274,7 +314,7 @@ gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hull,
     gw_sim *s = NULL;
     sim_in in;
     if (!out) return GW_EINVAL;
-    st = check_all(p, hull, gyro, pto, wave, &bytes, &in);
+    st = check_all(p, hull, gyro, pto, wave, &bytes, &in, NULL);
     if (st != GW_OK) return st;
     if (!GWI_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_sim_init_static */
     /* malloc's alignment (>= 16 on the supported ABIs) satisfies GW_SIM_ALIGN */

@@ -18,17 +18,20 @@ static gw_real mech_energy(const gw_sim *s, const gw_real *y)
     pen = gwi_fabs(e) - s->limit;
     if (pen > GWI_R(0.0)) E += GWI_R(0.5) * s->stop_k * pen * pen;
     E += GWI_R(0.5) * s->ieps * ed * ed;
-    if (s->model == GW_GYRO_FULL) {
-        gw_real sn = gwi_sin(e), cs = gwi_cos(e);
-        /* spin energy 1/2 J (W0 + r)^2 with r = dW - delta' sin(eps) small:
-           expanded so that changes are not lost against 1/2 J W0^2 */
-        gw_real r = (s->spin_mode == GW_SPIN_FREE ? y[Y_W] : GWI_R(0.0)) - v * sn;
-        E += GWI_R(0.5) * (s->m0 + s->ia * cs * cs + s->iz * sn * sn) * v * v;
-        E += s->J * r * (s->omega_held + GWI_R(0.5) * r);
-        E += GWI_R(0.5) * s->J * s->omega_held * s->omega_held;
-    } else {
-        gw_real r = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : GWI_R(0.0);
-        E += GWI_R(0.5) * s->mr * v * v + s->J * r * (s->omega_held + GWI_R(0.5) * r);
+    {
+        /* spin energy 1/2 J (W0 + r)^2 with r = dW (FULL: dW - delta' sin(eps))
+           small: expanded so that changes are not lost against 1/2 J W0^2 */
+        const int full = s->model == GW_GYRO_FULL;
+        gw_real r = s->spin_mode == GW_SPIN_FREE ? y[Y_W] : GWI_R(0.0), meff = s->mr, kin, spin;
+        if (full) {
+            gw_real sn = gwi_sin(e), cs = gwi_cos(e);
+            r -= v * sn;
+            meff = s->m0 + s->ia * cs * cs + s->iz * sn * sn;
+        }
+        kin = GWI_R(0.5) * meff * v * v;
+        spin = s->J * r * (s->omega_held + GWI_R(0.5) * r);
+        /* (the FULL model's terms are added one by one, the others together) */
+        E = full ? (E + kin) + spin : E + (kin + spin);
         E += GWI_R(0.5) * s->J * s->omega_held * s->omega_held;
     }
     return E;

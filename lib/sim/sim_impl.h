@@ -13,7 +13,9 @@
 #include <string.h>
 
 #include "common/gw_internal.h"
+#include "common/reason_private.h"
 #include "cummins/cummins_internal.h"
+#include "gyro/gyro_internal.h"
 #include "engine/engine.h"
 #include "pto/pto_internal.h"
 #include "sim/sim_internal.h"
@@ -120,11 +122,12 @@ _Static_assert(sizeof(gwi_wave_comp) <= 9u * sizeof(gw_real), "GW_SIM_WORKSPACE_
 
 _Static_assert(GWI_ALIGN_UP(sizeof(gw_sim)) <= GW_SIM_WORKSPACE_BYTES(0), "GW_SIM_WORKSPACE_BYTES base");
 
-/* Substeps that resolve the contact: w_s (dt / nsub) <= GWI_STOP_WH. */
-static inline size_t gwi_sim_stop_substeps(const gw_sim *s)
-{
-    return gwi_stop_substeps(s->stop_k * s->inv_ieps, s->dt);
-}
+/* sim.c: substeps that resolve the contact: w_s (dt / nsub) <= GWI_STOP_WH. */
+size_t gwi_sim_stop_substeps(const gw_sim *s);
+
+/* sim.c: gwi_sim_params_in (gw_internal.h) naming a refused field in why
+ * (may be NULL): "p.dt", "p.struct_size", "p". */
+gw_status gwi_sim_params_in_why(gw_sim_params *dst, const gw_sim_params *src, gw_reason *why);
 
 /* sim.c: the energy integrals the configuration needs stepped (see
  * W_COUNT); grow: never fewer than now. */

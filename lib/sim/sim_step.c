@@ -329,7 +329,7 @@ GWI_INLINE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *restrict
                                gw_real tau1, gw_real tau2, gw_real *restrict out, const size_t ny,
                                const int rad4)
 {
-    gw_real k1[GWI_NY_MAX], k2[GWI_NY_MAX], k3[GWI_NY_MAX], k4[GWI_NY_MAX], yt[GWI_NY_MAX];
+    gw_real k[4][GWI_NY_MAX], yt[GWI_NY_MAX];
     const gw_real hh = GWI_R(0.5) * h, h6 = h / GWI_R(6.0);
     /* no stop (limit infinite): no stage can be near one */
     const int stop = s->limit < (gw_real)INFINITY;
@@ -337,36 +337,30 @@ GWI_INLINE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *restrict
     int sat[4] = {0, 0, 0, 0};
     const int trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
     gw_real s0 = GWI_R(0.0), c0 = GWI_R(1.0), sn = GWI_R(0.0), cs = GWI_R(1.0);
-    size_t i;
-    /* the mechanical head (fixed size) and the radiation tail: the stages
-     * do not read the energy integrals, so they are not formed */
-#define GWI_AXPY(dst, a, k)                                                   \
-    do {                                                                      \
-        GWI_UNROLL for (i = 0; i < Y_EN; ++i) dst[i] = y[i] + (a) * (k)[i];  \
-        GWI_UNROLL for (i = Y_X; i < ny; ++i) dst[i] = y[i] + (a) * (k)[i];  \
-    } while (0)
+    size_t i, j;
     if (trig) {
         s0 = gwi_sin(y[Y_E]);
         c0 = gwi_cos(y[Y_E]);
     }
-    rhs(s, y, tau0, s0, c0, k1, NULL, &sat[0], rad4);
-    GWI_AXPY(yt, hh, k1);
-    near |= stop && near_stop(s, yt, h);
-    if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
-    rhs(s, yt, tau1, sn, cs, k2, NULL, &sat[1], rad4);
-    GWI_AXPY(yt, hh, k2);
-    near |= stop && near_stop(s, yt, h);
-    if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
-    rhs(s, yt, tau1, sn, cs, k3, NULL, &sat[2], rad4);
-    GWI_AXPY(yt, h, k3);
-    near |= stop && near_stop(s, yt, h);
-    if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
-    rhs(s, yt, tau2, sn, cs, k4, NULL, &sat[3], rad4);
-#undef GWI_AXPY
-    GWI_UNROLL for (i = 0; i < Y_EN; ++i) out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    rhs(s, y, tau0, s0, c0, k[0], NULL, &sat[0], rad4);
+    /* stages 2 to 4 at y + (h/2, h/2, h) k_{j-1}, excitation tau1, tau1,
+     * tau2; the mechanical head (fixed size) and the radiation tail only:
+     * the stages do not read the energy integrals, so they are not formed */
+    GWI_UNROLL for (j = 1; j < 4; ++j) {
+        const gw_real a = j < 3 ? hh : h;
+        const gw_real *kp = k[j - 1];
+        GWI_UNROLL for (i = 0; i < Y_EN; ++i) yt[i] = y[i] + a * kp[i];
+        GWI_UNROLL for (i = Y_X; i < ny; ++i) yt[i] = y[i] + a * kp[i];
+        near |= stop && near_stop(s, yt, h);
+        if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
+        rhs(s, yt, j < 3 ? tau1 : tau2, sn, cs, k[j], NULL, &sat[j], rad4);
+    }
+    GWI_UNROLL for (i = 0; i < Y_EN; ++i)
+        out[i] = y[i] + h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
     /* the energy integrals: out holds their increments (the caller adds them) */
-    for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) out[i] = h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
-    GWI_UNROLL for (i = Y_X; i < ny; ++i) out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]);
+    for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) out[i] = h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
+    GWI_UNROLL for (i = Y_X; i < ny; ++i)
+        out[i] = y[i] + h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
     near |= stop && near_stop(s, out, h);
     if (near) return GWI_STEP_NEAR_STOP;
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH

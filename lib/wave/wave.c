@@ -4,21 +4,33 @@
  * M(t) = sum_i a_i cos(w_i t + p_i): validation and evaluation.
  */
 #include "common/gw_internal.h"
+#include "common/reason_private.h"
 #include <gyrowec/wave.h>
 
-gw_status gw_wave_check(const gw_wave *w)
+/* Per component: non-finite first, then omega's range (the plain check's
+ * statuses); fields relative to the argument "wave" (the component's index
+ * is not named). */
+static gw_status wave_check(const gw_wave *w, gw_reason *why)
 {
     size_t i;
-    if (!w) return GW_EINVAL;
-    if (w->n > 0 && !w->components) return GW_EINVAL;
+    gwi_why_clear(why);
+    if (!w) return GWI_WHY(why, GW_EINVAL, "wave", "must not be NULL");
+    if (w->n > 0 && !w->components)
+        return GWI_WHY(why, GW_EINVAL, "wave.components", "must not be NULL when n > 0");
     for (i = 0; i < w->n; ++i) {
         const gw_wave_component *c = &w->components[i];
-        if (!GWI_FINITE(c->amplitude) || !GWI_FINITE(c->omega) || !GWI_FINITE(c->phase))
-            return GW_ENONFINITE;
-        if (c->omega < GWI_R(0.0)) return GW_EINVAL;
+        if (!GWI_FINITE(c->amplitude))
+            return GWI_WHY(why, GW_ENONFINITE, "wave.components.amplitude", "must be finite");
+        if (!GWI_FINITE(c->omega)) return GWI_WHY(why, GW_ENONFINITE, "wave.components.omega", "must be finite");
+        if (!GWI_FINITE(c->phase)) return GWI_WHY(why, GW_ENONFINITE, "wave.components.phase", "must be finite");
+        if (c->omega < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "wave.components.omega", "must be >= 0");
     }
     return GW_OK;
 }
+
+gw_status gw_wave_check(const gw_wave *w) { return wave_check(w, NULL); }
+
+gw_status gw_wave_check_reason(const gw_wave *wave, gw_reason *why) { return wave_check(wave, why); }
 
 gw_status gw_wave_moment(const gw_wave *w, gw_real t, gw_real *m)
 {
