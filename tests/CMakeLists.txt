@@ -99,3 +99,15 @@ target_link_options(test_sim_noaudit PRIVATE
   "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")
 add_test(NAME test_sim_noaudit COMMAND test_sim_noaudit)
 set_tests_properties(test_sim_noaudit PROPERTIES LABELS "sim" TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# The firmware option GW_NO_REASONS (docs/embedding.md): the runtime sources
+# compiled without the reason strings of the _check_reason functions.
+add_executable(test_sim_noreasons noreasons/test_sim_noreasons.c ${GW_RUNTIME_SOURCES})
+target_compile_definitions(test_sim_noreasons PRIVATE GW_NO_REASONS GW_BUILDING_LIBRARY GW_BUILDING_RUNTIME)
+target_include_directories(test_sim_noreasons PRIVATE "${CMAKE_SOURCE_DIR}/include" "${CMAKE_SOURCE_DIR}/lib")
+target_compile_options(test_sim_noreasons PRIVATE ${GW_WARNINGS})
+target_link_libraries(test_sim_noreasons PRIVATE gw_test_support PkgConfig::CMOCKA m)
+target_link_options(test_sim_noreasons PRIVATE
+  "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")
+add_test(NAME test_sim_noreasons COMMAND test_sim_noreasons)
+set_tests_properties(test_sim_noreasons PROPERTIES LABELS "sim" TIMEOUT 600)
