@@ -371,8 +371,8 @@ static void getter_arguments(void **state)
     gw_assert_status(gw_bem_get_fluid(NULL, v, v, v), GW_EINVAL);
     assert_true(v[0] == sentinel); /* untouched on failure */
     gw_hydro *h = (gw_hydro *)&sentinel;
-    gw_assert_status(gw_bem_pair(b, NB, 5, 5, NAN, &h), GW_EINVAL);
-    gw_assert_status(gw_bem_pair(b, 0, 5, 7, NAN, &h), GW_EINVAL);
+    gw_assert_status(gw_bem_pair(b, NB, 5, 5, NAN, &h), GW_ESIZE); /* indices out of range: GW_ESIZE (issue 27) */
+    gw_assert_status(gw_bem_pair(b, 0, 5, 7, NAN, &h), GW_ESIZE);
     gw_assert_status(gw_bem_pair(b, 0, 5, 5, 1.0, &h), GW_EINVAL); /* heading not in the file */
     gw_assert_status(gw_bem_pair(b, 0, 5, 5, INFINITY, &h), GW_EINVAL);
     assert_ptr_equal(h, (gw_hydro *)&sentinel);

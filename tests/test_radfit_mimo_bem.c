@@ -129,7 +129,7 @@ static void fit_file(const expect *e)
     /* bad input */
     gw_radfit_mimo *sentinel = (gw_radfit_mimo *)&p, *h = sentinel;
     assert_int_equal(gw_radfit_identify_body(NULL, 0, GW_DOF_ALL, &p, &h), GW_EINVAL);
-    assert_int_equal(gw_radfit_identify_body(b, gw_bem_bodies(b), GW_DOF_ALL, &p, &h), GW_EINVAL);
+    assert_int_equal(gw_radfit_identify_body(b, gw_bem_bodies(b), GW_DOF_ALL, &p, &h), GW_ESIZE);
     assert_int_equal(gw_radfit_identify_body(b, 0, 0, &p, &h), GW_EINVAL);
     assert_int_equal(gw_radfit_identify_body(b, 0, GW_DOF_ALL, NULL, &h), GW_EINVAL);
     assert_ptr_equal(h, sentinel);

@@ -203,8 +203,8 @@ static void test_round_trip(void **state)
     gw_radfit_quality q = {.struct_size = sizeof q};
     assert_int_equal(gw_radfit_mimo_pair_quality(f, 2, 2, &q), GW_ESTATE);
     assert_int_equal(gw_radfit_mimo_pair_quality(f, 1, 2, &q), GW_ESTATE);
-    assert_int_equal(gw_radfit_mimo_pair_quality(f, 0, 2, &q), GW_EINVAL);
-    assert_int_equal(gw_radfit_mimo_pair_quality(f, 1, 7, &q), GW_EINVAL);
+    assert_int_equal(gw_radfit_mimo_pair_quality(f, 0, 2, &q), GW_ESIZE);
+    assert_int_equal(gw_radfit_mimo_pair_quality(f, 1, 7, &q), GW_ESIZE);
 
     /* K(jw) against the truth, and against the stacked state space */
     gw_radiation_mimo v;

@@ -263,7 +263,7 @@ static void test_recover(void **state)
     assert_int_equal(r.order, 4);
     assert_true(r.error < 1e-6 && r.r2_added_mass > 1.0 - 1e-10 && r.r2_damping_fit > 1.0 - 1e-10);
     assert_int_equal(gw_radfit_mimo_get_pair_report(f, 2, 2, &r), GW_ESTATE); /* sway inactive */
-    assert_int_equal(gw_radfit_mimo_get_pair_report(f, 0, 1, &r), GW_EINVAL);
+    assert_int_equal(gw_radfit_mimo_get_pair_report(f, 0, 1, &r), GW_ESIZE);
     /* realisation: 1x1/2x2 blocks, one input per state, equal to eval */
     gw_radiation_mimo v = {.struct_size = sizeof v};
     assert_int_equal(gw_radfit_mimo_radiation(f, &v), GW_OK);

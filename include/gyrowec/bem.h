@@ -102,7 +102,10 @@ GW_API gw_status gw_bem_arrays_init(gw_bem_arrays *a);
  */
 GW_API gw_status gw_bem_create(const gw_bem_arrays *arrays, gw_bem **out);
 
-/** @brief Number of bodies Nb (0 for NULL). Cannot fail. */
+/** @brief Number of bodies Nb (0 for NULL). Cannot fail.
+ *  @note API.md names, kept: gw_bem_bodies, gw_bem_frequencies and gw_bem_headings
+ *        are the aliases of gw_bem_body_count, gw_bem_frequency_count and
+ *        gw_bem_heading_count below (the getter grammar, docs/code.md). */
 GW_API size_t gw_bem_bodies(const gw_bem *b);
 
 /** @brief Number of frequencies n (0 for NULL); at least GW_HYDRO_MIN_POINTS. Cannot fail. */
@@ -110,6 +113,15 @@ GW_API size_t gw_bem_frequencies(const gw_bem *b);
 
 /** @brief Number of wave headings (0 for NULL or a file without excitation). Cannot fail. */
 GW_API size_t gw_bem_headings(const gw_bem *b);
+
+/**
+ * @brief The counts in the getter grammar (v0.3, issue 27): bodies Nb,
+ *        frequencies n, wave headings (0 for a file without excitation).
+ * @return GW_OK; GW_EINVAL (NULL). *n untouched on failure.
+ */
+GW_API gw_status gw_bem_body_count(const gw_bem *b, size_t *n);
+GW_API gw_status gw_bem_frequency_count(const gw_bem *b, size_t *n); /**< @copydoc gw_bem_body_count */
+GW_API gw_status gw_bem_heading_count(const gw_bem *b, size_t *n);   /**< @copydoc gw_bem_body_count */
 
 /**
  * @brief The n frequencies [rad/s], strictly increasing, finite, > 0.
@@ -236,8 +248,9 @@ GW_API gw_status gw_bem_get_rescaled(const gw_bem *b, int *rescaled, const char 
  * @param heading [rad] for the excitation (within 0.01 deg, modulo 360), or
  *        NAN for the file's first.
  * @param out receives the new object; untouched on failure.
- * @return GW_OK; GW_EINVAL (NULL, body or DOF out of range, the pair is not
- *         in the file, heading infinite or not in the file); GW_ENOMEM.
+ * @return GW_OK; GW_EINVAL (NULL, the pair is not in the file, heading
+ *         infinite or not in the file); GW_ESIZE (body >= Nb or a DOF outside
+ *         1..6: an index out of range, v0.3; was GW_EINVAL); GW_ENOMEM.
  *         gw_hydro_load reports the same refusals through its log.
  */
 GW_API gw_status gw_bem_pair(const gw_bem *b, size_t body, int dof_i, int dof_j,

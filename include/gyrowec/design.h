@@ -110,7 +110,8 @@ GW_API gw_status gw_design_scatter_create(size_t n, const double *hs, const doub
 GW_API gw_status gw_design_scatter_load(const char *path, gw_log_fn log, void *log_user,
                                         gw_design_scatter **out);
 
-/** @brief Number of bins (0 for NULL). @note Cannot fail. */
+/** @brief Number of bins (0 for NULL). @note Cannot fail. v0.2 name, kept as the
+ *  alias of gw_design_scatter_count (the getter grammar). */
 GW_API size_t gw_design_scatter_size(const gw_design_scatter *s);
 
 /**
@@ -121,8 +122,24 @@ GW_API size_t gw_design_scatter_size(const gw_design_scatter *s);
 GW_API gw_status gw_design_scatter_get(const gw_design_scatter *s, size_t i, double *hs,
                                        double *period, double *probability);
 
-/** @brief The period kind (gw_design_period) of s, -1 for NULL. @note Cannot fail. */
+/** @brief The period kind (gw_design_period) of s, -1 for NULL. @note Cannot fail.
+ *  v0.2 name, kept as the alias of gw_design_scatter_get_period. */
 GW_API int gw_design_scatter_period(const gw_design_scatter *s);
+
+/**
+ * @name The getter grammar (v0.3, issue 27)
+ * gw_design_scatter_size, gw_design_scatter_get and gw_design_scatter_period
+ * (v0.2) stay as aliases of these. Outputs are untouched on failure.
+ * @{
+ */
+/** @brief Number of bins. @return GW_OK; GW_EINVAL (NULL). */
+GW_API gw_status gw_design_scatter_count(const gw_design_scatter *s, size_t *n);
+/** @brief Bin i, as gw_design_scatter_get. @return GW_OK; GW_EINVAL (s NULL); GW_ESIZE (i out of range). */
+GW_API gw_status gw_design_scatter_get_bin(const gw_design_scatter *s, size_t i, double *hs, double *period,
+                                           double *probability);
+/** @brief The period kind (gw_design_period). @return GW_OK; GW_EINVAL (NULL). */
+GW_API gw_status gw_design_scatter_get_period(const gw_design_scatter *s, int *kind);
+/** @} */
 
 /** @brief Free a scatter; NULL is a no-op. */
 GW_API void gw_design_scatter_free(gw_design_scatter *s);

@@ -73,7 +73,9 @@ GW_API gw_status gw_hydro_set_excitation(gw_hydro *h, const double *re, const do
  */
 GW_API gw_status gw_hydro_set_restoring(gw_hydro *h, double c);
 
-/** @brief Number of frequencies; 0 when h is NULL. Cannot fail. */
+/** @brief Number of frequencies; 0 when h is NULL. Cannot fail.
+ *  @note API.md name, kept: gw_hydro_frequency_count is the same count in the
+ *        getter grammar (docs/code.md). */
 GW_API size_t gw_hydro_size(const gw_hydro *h);
 
 /**
@@ -86,14 +88,15 @@ GW_API gw_status gw_hydro_get(const gw_hydro *h, size_t i, double *omega, double
                               double *damping);
 
 /**
- * @brief Known A_inf.
+ * @brief Known A_inf (API.md name, kept; gw_hydro_get_ainf in the getter grammar).
  * @return 1 and writes *a_inf (when a_inf is not NULL) if A_inf is known;
  *         0 otherwise, or when h is NULL. Cannot fail.
  */
 GW_API int gw_hydro_ainf(const gw_hydro *h, double *a_inf);
 
 /**
- * @brief Known hydrostatic restoring coefficient.
+ * @brief Known hydrostatic restoring coefficient (API.md name, kept;
+ *        gw_hydro_get_restoring in the getter grammar).
  * @return 1 and writes *c (when c is not NULL) if known; 0 otherwise or h NULL.
  */
 GW_API int gw_hydro_restoring(const gw_hydro *h, double *c);
@@ -228,6 +231,86 @@ GW_API int gw_hydro_fluid(const gw_hydro *h, double *rho, double *g);
  * @return 1 if the file had one, 0 otherwise or h NULL.
  */
 GW_API int gw_hydro_ainf_high_frequency(const gw_hydro *h, double *omega, double *added_mass);
+
+/** @} */
+
+/**
+ * @name The getter grammar (v0.3, issue 27)
+ * Counts are gw_hydro_<thing>_count and getters gw_hydro_get_<thing>, both
+ * returning a gw_status with the value in an out-parameter; an index out of
+ * range is GW_ESIZE, a value the data does not have is GW_ESTATE. The
+ * functions above that return an int or a value are the API.md / v0.2 names
+ * of the same accessors and stay, as documented aliases:
+ *
+ * | alias (kept)                    | getter grammar                        |
+ * |---------------------------------|---------------------------------------|
+ * | gw_hydro_size                   | gw_hydro_frequency_count              |
+ * | gw_hydro_get                    | gw_hydro_get_radiation                |
+ * | gw_hydro_ainf                   | gw_hydro_get_ainf                     |
+ * | gw_hydro_restoring              | gw_hydro_get_restoring                |
+ * | gw_hydro_source_format          | gw_hydro_get_source_format            |
+ * | gw_hydro_dof_pair               | gw_hydro_get_dof_pair                 |
+ * | gw_hydro_body_count             | gw_hydro_source_body_count            |
+ * | gw_hydro_dof_count              | gw_hydro_source_dof_count             |
+ * | gw_hydro_heading_count          | gw_hydro_source_heading_count         |
+ * | gw_hydro_excitation_heading     | gw_hydro_get_excitation_heading       |
+ * | gw_hydro_fluid                  | gw_hydro_get_fluid                    |
+ * | gw_hydro_ainf_high_frequency    | gw_hydro_get_ainf_high_frequency      |
+ *
+ * (The three source counts could not take the plain _count names: the v0.2
+ * functions of those names return the count itself.) gw_hydro_has_excitation
+ * is a predicate, not a getter, and is unchanged. All are read-only and may
+ * be called from several threads at once; outputs are untouched on failure.
+ * @{
+ */
+
+/** @brief Number of frequencies n. @return GW_OK; GW_EINVAL (NULL). */
+GW_API gw_status gw_hydro_frequency_count(const gw_hydro *h, size_t *n);
+
+/**
+ * @brief Row i: omega [rad/s], A(omega) and B(omega) of the pair (as gw_hydro_get).
+ * @param i 0 <= i < the frequency count.
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (i out of range).
+ */
+GW_API gw_status gw_hydro_get_radiation(const gw_hydro *h, size_t i, double *omega, double *added_mass,
+                                        double *damping);
+
+/** @brief A_inf of the pair. @return GW_OK; GW_EINVAL (NULL); GW_ESTATE (not known). */
+GW_API gw_status gw_hydro_get_ainf(const gw_hydro *h, double *a_inf);
+
+/** @brief Hydrostatic restoring [N m/rad] (pitch pair; SI of the pair otherwise).
+ *  @return GW_OK; GW_EINVAL (NULL); GW_ESTATE (not known). */
+GW_API gw_status gw_hydro_get_restoring(const gw_hydro *h, double *c);
+
+/** @brief The format name of gw_hydro_source_format (a static string).
+ *  @return GW_OK; GW_EINVAL (NULL). */
+GW_API gw_status gw_hydro_get_source_format(const gw_hydro *h, const char **format);
+
+/** @brief The DOF pair (1..6) and 0-based body read; each output may be NULL.
+ *  @return GW_OK; GW_EINVAL (h NULL); GW_ESTATE (not loaded from a file). */
+GW_API gw_status gw_hydro_get_dof_pair(const gw_hydro *h, int *dof_i, int *dof_j, int *body);
+
+/** @brief Number of bodies in the source file (0: unknown). @return GW_OK; GW_EINVAL (NULL). */
+GW_API gw_status gw_hydro_source_body_count(const gw_hydro *h, size_t *n);
+
+/** @brief Number of DOFs per body in the source file (0: unknown). @return GW_OK; GW_EINVAL (NULL). */
+GW_API gw_status gw_hydro_source_dof_count(const gw_hydro *h, size_t *n);
+
+/** @brief Number of wave headings in the source file (0: none or unknown); gw_hydro_get_heading
+ *         reads the first 128. @return GW_OK; GW_EINVAL (NULL). */
+GW_API gw_status gw_hydro_source_heading_count(const gw_hydro *h, size_t *n);
+
+/** @brief Heading of the excitation held [rad].
+ *  @return GW_OK; GW_EINVAL (NULL); GW_ESTATE (no excitation, or its heading is not known). */
+GW_API gw_status gw_hydro_get_excitation_heading(const gw_hydro *h, double *heading);
+
+/** @brief rho [kg/m^3] and g [m/s^2] of the data (each output may be NULL).
+ *  @return GW_OK; GW_EINVAL (h NULL); GW_ESTATE (not known). */
+GW_API gw_status gw_hydro_get_fluid(const gw_hydro *h, double *rho, double *g);
+
+/** @brief The high-frequency added mass of gw_hydro_ainf_high_frequency (each output may be NULL).
+ *  @return GW_OK; GW_EINVAL (h NULL); GW_ESTATE (the file had none). */
+GW_API gw_status gw_hydro_get_ainf_high_frequency(const gw_hydro *h, double *omega, double *added_mass);
 
 /** @} */
 

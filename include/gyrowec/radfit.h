@@ -110,7 +110,8 @@ GW_API gw_status gw_radfit_identify(const gw_hydro *data, const gw_radfit_params
 GW_API gw_status gw_radfit_from_tf(size_t order, const double *num, const double *den, double a_inf,
                                    gw_radfit **out);
 
-/** @brief Order n of the model (1..GW_MAX_RAD_ORDER); 0 when f is NULL. */
+/** @brief Order n of the model (1..GW_MAX_RAD_ORDER); 0 when f is NULL.
+ *  @note API.md name, kept; gw_radfit_get_order in the getter grammar. */
 GW_API size_t gw_radfit_order(const gw_radfit *f);
 
 /**
@@ -121,8 +122,17 @@ GW_API size_t gw_radfit_order(const gw_radfit *f);
  */
 GW_API gw_status gw_radfit_tf(const gw_radfit *f, double *num, double *den);
 
-/** @brief A_inf, known or estimated [kg m^2]; NAN when f is NULL. */
+/** @brief A_inf, known or estimated [kg m^2]; NAN when f is NULL.
+ *  @note API.md name, kept; gw_radfit_get_ainf in the getter grammar. */
 GW_API double gw_radfit_ainf(const gw_radfit *f);
+
+/**
+ * @brief The getter grammar (v0.3, issue 27): the order n (1..GW_MAX_RAD_ORDER)
+ *        and A_inf [kg m^2] (known or estimated) of the model.
+ * @return GW_OK; GW_EINVAL (NULL). The output is untouched on failure.
+ */
+GW_API gw_status gw_radfit_get_order(const gw_radfit *f, size_t *order);
+GW_API gw_status gw_radfit_get_ainf(const gw_radfit *f, double *a_inf); /**< @copydoc gw_radfit_get_order */
 
 /**
  * @brief Poles of K(s) [rad/s]: eigenvalues (LAPACK dhseqr) of the
@@ -306,8 +316,8 @@ GW_API gw_status gw_radfit_body_params_init(gw_radfit_body_params *bp);
  * @param p        options as for gw_radfit_identify (order range per pair,
  *                 r2_min, band, A_inf mode, stability and passivity, log).
  * @param out      out: the model (free with gw_radfit_mimo_free); untouched on failure.
- * @return GW_OK; GW_EINVAL (NULL, body out of range, bad mask or params, omega
- *         not increasing); GW_ENONFINITE (NaN/Inf in an active entry);
+ * @return GW_OK; GW_EINVAL (NULL, bad mask or params, omega
+ *         not increasing); GW_ESIZE (body out of range; v0.3, was GW_EINVAL); GW_ENONFINITE (NaN/Inf in an active entry);
  *         GW_ESIZE (fewer than GW_HYDRO_MIN_POINTS frequencies in the band);
  *         GW_ESTATE (GW_AINF_KNOWN and the file has no A_inf); GW_ESING (no
  *         diagonal pair has radiation, LAPACK failure); GW_ESING, GW_ESIZE or
@@ -395,7 +405,8 @@ GW_API gw_status gw_radfit_mimo_eval(const gw_radfit_mimo *f, double omega, doub
  * passivity_margin: the SISO margin min Re K_ii / max |K_ii| for a diagonal
  * pair, NaN for a coupling (Re K_ij < 0 is physical; see gw_radfit_mimo_margin).
  * @param dof_i, dof_j 1..6 (surge..yaw).
- * @return GW_OK; GW_EINVAL (NULL, dof out of range); GW_ESTATE (the pair is
+ * @return GW_OK; GW_EINVAL (NULL); GW_ESIZE (dof out of range; v0.3, was
+ *         GW_EINVAL); GW_ESTATE (the pair is
  *         inactive or was dropped). *q untouched on failure.
  */
 GW_API gw_status gw_radfit_mimo_pair_quality(const gw_radfit_mimo *f, int dof_i, int dof_j,
@@ -459,7 +470,8 @@ typedef struct gw_radfit_mimo_pair_report {
 /**
  * @brief Report of one pair (either order of dof_i, dof_j).
  * @param dof_i, dof_j 1..6 (surge..yaw).
- * @return GW_OK; GW_EINVAL (NULL, dof out of range, r->struct_size < sizeof(size_t));
+ * @return GW_OK; GW_EINVAL (NULL, r->struct_size < sizeof(size_t)); GW_ESIZE (dof out
+ *         of range; v0.3, was GW_EINVAL);
  *         GW_ESTATE (the pair is inactive or was dropped). *r untouched on failure.
  */
 GW_API gw_status gw_radfit_mimo_get_pair_report(const gw_radfit_mimo *f, int dof_i, int dof_j,

@@ -104,6 +104,27 @@ size_t gw_design_scatter_size(const gw_design_scatter *s) { return s ? s->n : 0;
 
 int gw_design_scatter_period(const gw_design_scatter *s) { return s ? s->kind : -1; }
 
+/* the getter grammar (issue 27); the v0.2 names above and below stay as aliases */
+gw_status gw_design_scatter_count(const gw_design_scatter *s, size_t *n)
+{
+    if (!s || !n) return GW_EINVAL;
+    *n = s->n;
+    return GW_OK;
+}
+
+gw_status gw_design_scatter_get_period(const gw_design_scatter *s, int *kind)
+{
+    if (!s || !kind) return GW_EINVAL;
+    *kind = s->kind;
+    return GW_OK;
+}
+
+gw_status gw_design_scatter_get_bin(const gw_design_scatter *s, size_t i, double *hs, double *period,
+                                    double *probability)
+{
+    return gw_design_scatter_get(s, i, hs, period, probability);
+}
+
 gw_status gw_design_scatter_get(const gw_design_scatter *s, size_t i, double *hs, double *period,
                                 double *probability)
 {

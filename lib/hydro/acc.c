@@ -673,6 +673,28 @@ size_t gw_bem_bodies(const gw_bem *b) { return b ? b->nb : 0; }
 size_t gw_bem_frequencies(const gw_bem *b) { return b ? b->n : 0; }
 size_t gw_bem_headings(const gw_bem *b) { return b ? b->nh : 0; }
 
+/* the counts in the getter grammar (issue 27); the three above are their API.md aliases */
+gw_status gw_bem_body_count(const gw_bem *b, size_t *n)
+{
+    if (!b || !n) return GW_EINVAL;
+    *n = b->nb;
+    return GW_OK;
+}
+
+gw_status gw_bem_frequency_count(const gw_bem *b, size_t *n)
+{
+    if (!b || !n) return GW_EINVAL;
+    *n = b->n;
+    return GW_OK;
+}
+
+gw_status gw_bem_heading_count(const gw_bem *b, size_t *n)
+{
+    if (!b || !n) return GW_EINVAL;
+    *n = b->nh;
+    return GW_OK;
+}
+
 gw_status gw_bem_get_omega(const gw_bem *b, double *omega)
 {
     if (!b || !omega) return GW_EINVAL;
@@ -949,6 +971,8 @@ gw_status gw_bem_pair(const gw_bem *b, size_t body, int dof_i, int dof_j, double
                       gw_hydro **out)
 {
     if (!b || !out) return GW_EINVAL;
-    if (body >= b->nb) return GW_EINVAL;
+    /* an index out of range is GW_ESIZE (the getter grammar, issue 27); gw_hydro_load's
+       params fields keep GW_EINVAL, through gwi_bem_pair */
+    if (body >= b->nb || dof_i < 1 || dof_i > 6 || dof_j < 1 || dof_j > 6) return GW_ESIZE;
     return gwi_bem_pair(b, NULL, (int)body, dof_i, dof_j, heading, out);
 }

@@ -204,3 +204,92 @@ void gwi_hydro_view_of(const gw_hydro *h, gwi_hydro_view *v)
     v->has_ainf = h->has_ainf;
     v->a_inf = h->a_inf;
 }
+
+/* ---- the getter grammar (issue 27): counts gw_hydro_<thing>_count, getters
+   gw_hydro_get_<thing>, both returning a status; the names above stay as the
+   API.md / v0.2 aliases. "Not known" is GW_ESTATE, as gw_hydro_get_excitation. */
+gw_status gw_hydro_frequency_count(const gw_hydro *h, size_t *n)
+{
+    if (!h || !n) return GW_EINVAL;
+    *n = h->n;
+    return GW_OK;
+}
+
+gw_status gw_hydro_get_radiation(const gw_hydro *h, size_t i, double *omega, double *added_mass,
+                                 double *damping)
+{
+    return gw_hydro_get(h, i, omega, added_mass, damping);
+}
+
+gw_status gw_hydro_get_ainf(const gw_hydro *h, double *a_inf)
+{
+    if (!h || !a_inf) return GW_EINVAL;
+    if (!h->has_ainf) return GW_ESTATE;
+    *a_inf = h->a_inf;
+    return GW_OK;
+}
+
+gw_status gw_hydro_get_restoring(const gw_hydro *h, double *c)
+{
+    if (!h || !c) return GW_EINVAL;
+    if (!h->has_restoring) return GW_ESTATE;
+    *c = h->restoring;
+    return GW_OK;
+}
+
+gw_status gw_hydro_get_source_format(const gw_hydro *h, const char **format)
+{
+    if (!h || !format) return GW_EINVAL;
+    *format = gw_hydro_source_format(h);
+    return GW_OK;
+}
+
+gw_status gw_hydro_get_dof_pair(const gw_hydro *h, int *dof_i, int *dof_j, int *body)
+{
+    if (!h) return GW_EINVAL;
+    if (h->src.dof_i == 0) return GW_ESTATE;
+    (void)gw_hydro_dof_pair(h, dof_i, dof_j, body);
+    return GW_OK;
+}
+
+gw_status gw_hydro_source_body_count(const gw_hydro *h, size_t *n)
+{
+    if (!h || !n) return GW_EINVAL;
+    *n = h->src.n_bodies > 0 ? (size_t)h->src.n_bodies : 0;
+    return GW_OK;
+}
+
+gw_status gw_hydro_source_dof_count(const gw_hydro *h, size_t *n)
+{
+    if (!h || !n) return GW_EINVAL;
+    *n = h->src.n_dofs > 0 ? (size_t)h->src.n_dofs : 0;
+    return GW_OK;
+}
+
+gw_status gw_hydro_source_heading_count(const gw_hydro *h, size_t *n)
+{
+    if (!h || !n) return GW_EINVAL;
+    *n = h->src.n_headings;
+    return GW_OK;
+}
+
+gw_status gw_hydro_get_excitation_heading(const gw_hydro *h, double *heading)
+{
+    if (!h || !heading) return GW_EINVAL;
+    if (!gw_hydro_excitation_heading(h, heading)) return GW_ESTATE;
+    return GW_OK;
+}
+
+gw_status gw_hydro_get_fluid(const gw_hydro *h, double *rho, double *g)
+{
+    if (!h) return GW_EINVAL;
+    if (!gw_hydro_fluid(h, rho, g)) return GW_ESTATE;
+    return GW_OK;
+}
+
+gw_status gw_hydro_get_ainf_high_frequency(const gw_hydro *h, double *omega, double *added_mass)
+{
+    if (!h) return GW_EINVAL;
+    if (!gw_hydro_ainf_high_frequency(h, omega, added_mass)) return GW_ESTATE;
+    return GW_OK;
+}

@@ -758,8 +758,10 @@ gw_status gw_radfit_mimo_eval(const gw_radfit_mimo *f, double omega, double re[3
 gw_status gw_radfit_mimo_pair_quality(const gw_radfit_mimo *f, int dof_i, int dof_j,
                                       gw_radfit_quality *q)
 {
-    if (!f || !q || dof_i < 1 || dof_i > 6 || dof_j < 1 || dof_j > 6 || gwi_struct_out_check(q) != GW_OK)
+    if (!f || !q || gwi_struct_out_check(q) != GW_OK)
         return GW_EINVAL;
+    if (dof_i < 1 || dof_i > 6 || dof_j < 1 || dof_j > 6)
+        return GW_ESIZE; /* an index out of range (the getter grammar, issue 27) */
     const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dof_i - 1, dof_j - 1)];
     if (pp->state != GWI_PAIR_FITTED)
         return GW_ESTATE;
@@ -819,8 +821,10 @@ gw_status gw_radfit_mimo_get_quality(const gw_radfit_mimo *f, gw_radfit_mimo_qua
 gw_status gw_radfit_mimo_get_pair_report(const gw_radfit_mimo *f, int dof_i, int dof_j,
                                          gw_radfit_mimo_pair_report *r)
 {
-    if (!f || !r || dof_i < 1 || dof_i > 6 || dof_j < 1 || dof_j > 6 || gwi_struct_out_check(r) != GW_OK)
+    if (!f || !r || gwi_struct_out_check(r) != GW_OK)
         return GW_EINVAL;
+    if (dof_i < 1 || dof_i > 6 || dof_j < 1 || dof_j > 6)
+        return GW_ESIZE; /* an index out of range (the getter grammar, issue 27) */
     const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dof_i - 1, dof_j - 1)];
     if (pp->state != GWI_PAIR_FITTED)
         return GW_ESTATE;

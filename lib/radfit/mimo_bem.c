@@ -49,7 +49,7 @@ gw_status gw_radfit_body_identify(const gw_bem *b, size_t body, unsigned dof_mas
     gwi_mimo_opts_init(&mo);
     mo.method = bpi.method;
     if (body >= gw_bem_bodies(b))
-        return GW_EINVAL;
+        return GW_ESIZE; /* an index out of range (the getter grammar, issue 27) */
     size_t n = gw_bem_frequencies(b);
     if (n < GW_HYDRO_MIN_POINTS)
         return GW_ESIZE;

@@ -197,6 +197,21 @@ double gw_radfit_ainf(const gw_radfit *f)
     return f ? f->a_inf : NAN;
 }
 
+/* the getter grammar (issue 27); gw_radfit_order and gw_radfit_ainf are their API.md aliases */
+gw_status gw_radfit_get_order(const gw_radfit *f, size_t *order)
+{
+    if (!f || !order) return GW_EINVAL;
+    *order = f->n;
+    return GW_OK;
+}
+
+gw_status gw_radfit_get_ainf(const gw_radfit *f, double *a_inf)
+{
+    if (!f || !a_inf) return GW_EINVAL;
+    *a_inf = f->a_inf;
+    return GW_OK;
+}
+
 gw_status gw_radfit_poles(const gw_radfit *f, double *re, double *im)
 {
     if (!f || !re || !im)
