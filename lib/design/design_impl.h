@@ -2,6 +2,8 @@
 /*
  * Private header of the design optimiser, shared by its stages:
  *
+ *   design_hull.c    the hull behind one table of operations (pitch-only,
+ *                    six-DOF body), gwi_design_hull_of
  *   design_setup.c   the parameters (defaults, accepted layouts, checks) and
  *                    the problem precomputed from them (problem, sea_data)
  *   design_linear.c  the linear frequency-domain model of one sea state, the
@@ -19,7 +21,6 @@
 #define GW_DESIGN_IMPL_H
 
 #include <complex.h>
-#include <pthread.h>
 #include <stddef.h>
 
 #include "common/error_private.h"
@@ -50,8 +51,43 @@ typedef struct sea_data {
     gw_body_wave bwave;
 } sea_data;
 
+struct problem;
+struct sea_eval;
+
+/* The hull behind the design (after CVODE's linear-solver interface, cvode_ls.c):
+   the pitch-only hull (gw_hull_params, gw_sweep) and the six-DOF body
+   (gw_body_params, gw_body_sim) each fill this table once (design_hull.c),
+   and the stages call through pb->ops; p->body is tested in one place,
+   gwi_design_hull_of. */
+typedef struct gwi_design_hull_ops {
+    const char *name; /* "hull" / "body": the params field, for the log */
+    /* the hull or body struct itself (logged by the caller, naming the field) */
+    gw_status (*check)(const gw_design_params *p);
+    /* the inputs that go with it (excitation; units and RAO), logged here */
+    gw_status (*check_inputs)(const gw_design_params *p);
+    /* sea setup: sea state s's wave, per component |F| and what the model
+       needs, d->bound and d->flux (d->hs, tp, wp, n, w, f set/allocated) */
+    gw_status (*sea_setup)(const struct problem *pb, size_t s, struct sea_data *d);
+    /* after every sea state (the body's bare-hull decay) */
+    gw_status (*prepare)(struct problem *pb);
+    /* impedance the (first) unit sees at w [N m s/rad], with the gyro g */
+    gw_status (*impedance)(const struct problem *pb, const gw_gyro_params *g, double w, double *re, double *im);
+    /* linear evaluation of sea state s (h: the momentum the rule uses) */
+    void (*linear)(const struct problem *pb, size_t s, double j, double w, double h, double k, double c,
+                   struct sea_eval *o);
+    /* stability margin (<= 0: the design decays fast enough), max Re lambda */
+    double (*margin)(const struct problem *pb, const gw_gyro_params *g, const gw_pto_params *pt, double *max_re);
+    /* time-domain evaluation: one sea state on the calling thread, and every
+       sea state (this process's shard on the threads, then the combine) */
+    gw_status (*td_one)(const struct problem *pb, size_t s, double j, double w, double k, double c, double L,
+                        struct sea_eval *o);
+    gw_status (*eval_td)(struct problem *pb, double j, double w, const double *k, const double *c, double L,
+                         size_t ngain, struct sea_eval *o);
+} gwi_design_hull_ops;
+
 typedef struct problem {
     const gw_design_params *p;    /* &pc */
+    const gwi_design_hull_ops *ops; /* the hull's operations (gwi_design_hull_of(p)) */
     gw_design_params pc;          /* the caller's params (any accepted layout) */
     size_t ns;
     sea_data *sea;
@@ -86,8 +122,16 @@ typedef struct sea_eval {
     int status;
 } sea_eval;
 
+/* design_hull.c: the two tables */
+const gwi_design_hull_ops *gwi_design_hull_of(const gw_design_params *p);
 /* design_setup.c */
-int gwi_design_has_drag(const gw_design_params *p);
+int gwi_design_body_has_drag(const gw_design_params *p);
+gw_status gwi_design_pitch_check_inputs(const gw_design_params *p);
+gw_status gwi_design_body_check_inputs(const gw_design_params *p);
+gw_status gwi_design_pitch_sea(const problem *pb, size_t s, sea_data *d);
+gw_status gwi_design_body_sea(const problem *pb, size_t s, sea_data *d);
+gw_status gwi_design_body_zeff(const problem *pb, const gw_gyro_params *g, double w, double *re, double *im);
+gw_status gwi_design_body_decay(problem *pb);
 int gwi_design_sea_eval_finite(const sea_eval *o);
 void gwi_design_problem_free(problem *pb);
 void gwi_design_body_units(const gw_design_params *p, const gw_gyro_params *g, const gw_pto_params *pto,
@@ -99,12 +143,21 @@ double gwi_design_net_gauss(double m, double s, double eta);
 void gwi_design_eval_linear(const problem *pb, size_t s, double j, double w, double k, double c, sea_eval *o);
 void gwi_design_constraints(const problem *pb, const sea_eval *o, size_t n, double g[NCON]);
 double gwi_design_stability_margin(const problem *pb, double j, double w, double k, double c, double *max_re);
+void gwi_design_pitch_linear(const problem *pb, size_t s, double j, double w, double h, double k, double c,
+                             sea_eval *o);
+void gwi_design_body_linear(const problem *pb, size_t s, double j, double w, double h, double k, double c,
+                            sea_eval *o);
+double gwi_design_pitch_margin(const problem *pb, const gw_gyro_params *g, const gw_pto_params *pt, double *max_re);
+double gwi_design_body_margin(const problem *pb, const gw_gyro_params *g, const gw_pto_params *pt, double *max_re);
 /* design_td.c */
-size_t gwi_design_next_sea(pthread_mutex_t *mu, size_t *next, size_t mine, const gw_design_params *p);
-gw_status gwi_design_td_one(const problem *pb, size_t s, double j, double w, double k, double c, double L,
-                        sea_eval *o);
-gw_status gwi_design_eval_td(problem *pb, double j, double w, const double *k, const double *c, double L,
-                         size_t ngain, sea_eval *o);
+gw_status gwi_design_pitch_td_one(const problem *pb, size_t s, double j, double w, double k, double c, double L,
+                                  sea_eval *o);
+gw_status gwi_design_body_td_one(const problem *pb, size_t s, double j, double w, double k, double c, double L,
+                                 sea_eval *o);
+gw_status gwi_design_pitch_eval_td(problem *pb, double j, double w, const double *k, const double *c, double L,
+                                   size_t ngain, sea_eval *o);
+gw_status gwi_design_body_eval_td(problem *pb, double j, double w, const double *k, const double *c, double L,
+                                  size_t ngain, sea_eval *o);
 /* design_out.c */
 gw_status gwi_design_eval(problem *pb, int stage, double j, double w, const double *k, const double *c,
                              double L, size_t ngain, sea_eval *o);

@@ -6,7 +6,6 @@
  */
 #include <complex.h>
 #include <math.h>
-#include <pthread.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -197,10 +196,13 @@ static void eval_bad(sea_eval *o, gw_status st)
     o->status = st;
 }
 
-static void eval_linear_body(const problem *pb, size_t s, double j, double w, double k, double c, sea_eval *o)
+/* the linear-evaluation operation of the body (no describing function: h unused) */
+void gwi_design_body_linear(const problem *pb, size_t s, double j, double w, double h, double k, double c,
+                            sea_eval *o)
 {
+    (void)h;
     const gw_design_params *p = pb->p;
-    if (!gwi_design_has_drag(p)) {
+    if (!gwi_design_body_has_drag(p)) {
         eval_linear_body0(pb, s, j, w, k, c, NULL, o, NULL);
         return;
     }
@@ -218,14 +220,10 @@ static void eval_linear_body(const problem *pb, size_t s, double j, double w, do
     }
 }
 
-static void eval_linear_h(const problem *pb, size_t s, double j, double w, double h, double k, double c,
-                          sea_eval *o)
+/* the linear-evaluation operation of the pitch-only hull (momentum h, equivalent linear drag) */
+void gwi_design_pitch_linear(const problem *pb, size_t s, double j, double w, double h, double k, double c,
+                             sea_eval *o)
 {
-    if (pb->p->body) {
-        (void)h; /* no describing function with a body */
-        eval_linear_body(pb, s, j, w, k, c, o);
-        return;
-    }
     if (!(pb->p->quadratic_damping > 0.0)) {
         eval_linear_h0(pb, s, j, w, h, k, c, 0.0, o, NULL);
         return;
@@ -261,33 +259,33 @@ void gwi_design_eval_linear(const problem *pb, size_t s, double j, double w, dou
 {
     const double h = j * w, xz = 3.8317059702075123;
     if (!pb->p->describing_function) {
-        eval_linear_h(pb, s, j, w, h, k, c, o);
+        pb->ops->linear(pb, s, j, w, h, k, c, o);
         return;
     }
     sea_eval t;
     double lo = 0.0, glo, hi = 0.0, ghi = 0.0;
-    eval_linear_h(pb, s, j, w, h, k, c, &t);
+    pb->ops->linear(pb, s, j, w, h, k, c, &t);
     glo = 0.0 - eps_amp(pb, &t); /* g(0) = -eps_lin(H) <= 0 */
     int found = 0;
     for (int i = 1; i <= 24 && !found; ++i) {
         double x = xz * i / 25.0;
-        eval_linear_h(pb, s, j, w, h * df(x), k, c, &t);
+        pb->ops->linear(pb, s, j, w, h * df(x), k, c, &t);
         double g = x - eps_amp(pb, &t);
         if (g >= 0.0) hi = x, ghi = g, found = 1;
         else lo = x, glo = g;
     }
     if (!found || glo == 0.0) {
-        eval_linear_h(pb, s, j, w, h, k, c, o);
+        pb->ops->linear(pb, s, j, w, h, k, c, o);
         return;
     }
     (void)ghi;
     for (int it = 0; it < 40; ++it) {
         double x = 0.5 * (lo + hi);
-        eval_linear_h(pb, s, j, w, h * df(x), k, c, &t);
+        pb->ops->linear(pb, s, j, w, h * df(x), k, c, &t);
         if (x - eps_amp(pb, &t) >= 0.0) hi = x;
         else lo = x;
     }
-    eval_linear_h(pb, s, j, w, h * df(hi), k, c, o);
+    pb->ops->linear(pb, s, j, w, h * df(hi), k, c, o);
 }
 /* constraint values g <= 0 (relative), over the n sea-state records o[0..n) */
 void gwi_design_constraints(const problem *pb, const sea_eval *o, size_t n, double g[NCON])
@@ -318,7 +316,7 @@ void gwi_design_constraints(const problem *pb, const sea_eval *o, size_t n, doub
    one with Re <= -d_req, d_req = min(min_decay_rate, half the bare hull's
    slowest decay): the units may not make the body drift back slower than
    that (docs/design.md). */
-static double body_margin(const problem *pb, const gw_gyro_params *g, const gw_pto_params *pt, double *max_re)
+double gwi_design_body_margin(const problem *pb, const gw_gyro_params *g, const gw_pto_params *pt, double *max_re)
 {
     gw_unit_params us[GW_MAX_UNITS];
     double re[2 * GWI_NG_MAX + GW_BODY_MAX_RAD_ORDER], im[2 * GWI_NG_MAX + GW_BODY_MAX_RAD_ORDER];
@@ -344,18 +342,12 @@ static double body_margin(const problem *pb, const gw_gyro_params *g, const gw_p
     return (slow + pb->body_dreq) / fmax(pb->body_dreq, 1.0);
 }
 
-double gwi_design_stability_margin(const problem *pb, double j, double w, double k, double c, double *max_re)
+/* the margin operation of the pitch-only hull: gw_linear_stability's verdict and rate */
+double gwi_design_pitch_margin(const problem *pb, const gw_gyro_params *g, const gw_pto_params *pt, double *max_re)
 {
-    gw_gyro_params g = *pb->p->gyro;
-    gw_pto_params pt;
     gw_linear_stability_result r;
-    g.spin_inertia = j, g.transverse_inertia = pb->ratio * j, g.spin_speed = w;
-    gw_pto_params_init(&pt);
-    pt.stiffness = k, pt.damping = c;
     r.struct_size = sizeof r;
-    gw_status st;
-    if (pb->p->body) return body_margin(pb, &g, &pt, max_re);
-    st = gw_linear_stability(pb->p->hull, &g, &pt, &r);
+    const gw_status st = gw_linear_stability(pb->p->hull, g, pt, &r);
     if (st != GW_OK) {
         *max_re = NAN;
         return 1.0;
@@ -364,4 +356,14 @@ double gwi_design_stability_margin(const problem *pb, double j, double w, double
     if (r.verdict != GW_STABILITY_STABLE) return 1.0 + fmax(r.max_real, 0.0);
     /* <= 0 when Re(lambda) <= -min_decay_rate everywhere */
     return (r.max_real + pb->p->min_decay_rate) / fmax(pb->p->min_decay_rate, 1.0);
+}
+
+double gwi_design_stability_margin(const problem *pb, double j, double w, double k, double c, double *max_re)
+{
+    gw_gyro_params g = *pb->p->gyro;
+    gw_pto_params pt;
+    g.spin_inertia = j, g.transverse_inertia = pb->ratio * j, g.spin_speed = w;
+    gw_pto_params_init(&pt);
+    pt.stiffness = k, pt.damping = c;
+    return pb->ops->margin(pb, &g, &pt, max_re);
 }

@@ -6,7 +6,6 @@
  */
 #include <complex.h>
 #include <math.h>
-#include <pthread.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -233,50 +232,33 @@ static void inner_best(const problem *pb, size_t s, double j, double w, double *
     gains_of(pb, j, w, x, k, c);
 }
 
-/* every sea state's inner problem for the device (j, w), on threads */
-typedef struct inner_pool {
+/* every sea state's inner problem for the device (j, w), on the work queue */
+typedef struct inner_job {
     const problem *pb;
     double j, w, *ks, *cs;
-    size_t next;
-    inner_fail fail;
-    pthread_mutex_t mu;
-} inner_pool;
+    inner_fail *fail; /* per sea state */
+} inner_job;
 
-static void *inner_worker(void *arg)
+static gw_status inner_item(void *arg, size_t s)
 {
-    inner_pool *ip = arg;
-    for (;;) {
-        size_t s;
-        pthread_mutex_lock(&ip->mu);
-        s = ip->next++;
-        pthread_mutex_unlock(&ip->mu);
-        if (s >= ip->pb->ns) break;
-        inner_fail f = {SIZE_MAX, NLOPT_SUCCESS, NULL, 0};
-        inner_best(ip->pb, s, ip->j, ip->w, &ip->ks[s], &ip->cs[s], &f);
-        if (f.s != SIZE_MAX) {
-            pthread_mutex_lock(&ip->mu);
-            inner_note(&ip->fail, f.s, f.res, f.what, f.hard);
-            pthread_mutex_unlock(&ip->mu);
-        }
-    }
-    return NULL;
+    inner_job *ij = arg;
+    ij->fail[s] = (inner_fail){SIZE_MAX, NLOPT_SUCCESS, NULL, 0};
+    inner_best(ij->pb, s, ij->j, ij->w, &ij->ks[s], &ij->cs[s], &ij->fail[s]);
+    return GW_OK;
 }
 
 /* every sea state's inner problem; the first (lowest) sea state's failed NLopt call in *fl */
 static void inner_all(const problem *pb, double j, double w, double *ks, double *cs, inner_fail *fl)
 {
-    inner_pool ip;
-    memset(&ip, 0, sizeof ip);
-    ip.pb = pb, ip.j = j, ip.w = w, ip.ks = ks, ip.cs = cs;
-    ip.fail = (inner_fail){SIZE_MAX, NLOPT_SUCCESS, NULL, 0};
-    if (pb->p->threads == 1 || pthread_mutex_init(&ip.mu, NULL) != 0) {
-        for (size_t s = 0; s < pb->ns; ++s) inner_best(pb, s, j, w, &ks[s], &cs[s], &ip.fail);
-        *fl = ip.fail;
+    inner_job ij = {pb, j, w, ks, cs, malloc(pb->ns * sizeof(inner_fail))};
+    *fl = (inner_fail){SIZE_MAX, NLOPT_SUCCESS, NULL, 0};
+    if (!ij.fail) { /* no room for the records: in order on this thread */
+        for (size_t s = 0; s < pb->ns; ++s) inner_best(pb, s, j, w, &ks[s], &cs[s], fl);
         return;
     }
-    gwi_pool_run(pb->p->threads, pb->ns, inner_worker, &ip);
-    pthread_mutex_destroy(&ip.mu);
-    *fl = ip.fail;
+    (void)gwi_pool_for(pb->p->threads, pb->ns, inner_item, NULL, &ij);
+    for (size_t s = 0; s < pb->ns; ++s) inner_note(fl, ij.fail[s].s, ij.fail[s].res, ij.fail[s].what, ij.fail[s].hard);
+    free(ij.fail);
 }
 #endif
 
@@ -459,8 +441,7 @@ typedef struct sched_pool {
     double j, w;
     const double *k0, *c0; /* the stage-1 schedule */
     sched_rec *rec;
-    size_t next, done, mine;
-    pthread_mutex_t mu;
+    size_t mine;           /* this process's sea states */
 } sched_pool;
 
 typedef struct sea_ctx {
@@ -496,7 +477,7 @@ static double sea_eval_x(sea_ctx *sc, const double *x)
     double mre;
     gw_status st;
     if (sc->last_valid && memcmp(sc->last_x, x, sc->dim * sizeof *x) == 0) return sc->o.net;
-    st = gwi_design_td_one(pb, sc->s, q.j, q.w, q.k, q.c, q.L, &sc->o);
+    st = pb->ops->td_one(pb, sc->s, q.j, q.w, q.k, q.c, q.L, &sc->o);
     ++sc->evals;
     memcpy(sc->last_x, x, sc->dim * sizeof *x);
     sc->last_valid = 1;
@@ -595,20 +576,23 @@ static void sched_refine_one(sched_pool *sp, size_t s, sched_rec *rec)
     rec->nlopt_res = sc.nlopt_res;
 }
 
-static void *sched_worker(void *arg)
+/* item k of this process's shard: sea state shard_index + k shard_count (its
+   failure is in its record) */
+static gw_status sched_item(void *arg, size_t k)
 {
     sched_pool *sp = arg;
     const gw_design_params *p = sp->pb->p;
-    for (;;) {
-        const size_t s = gwi_design_next_sea(&sp->mu, &sp->next, sp->mine, p);
-        if (s == SIZE_MAX) break;
-        sched_refine_one(sp, s, &sp->rec[s]);
-        pthread_mutex_lock(&sp->mu);
-        sp->done++;
-        if (p->progress) p->progress(p->progress_user, 2, sp->done, sp->mine);
-        pthread_mutex_unlock(&sp->mu);
-    }
-    return NULL;
+    const size_t s = p->shard_index + k * p->shard_count;
+    sched_refine_one(sp, s, &sp->rec[s]);
+    return GW_OK;
+}
+
+static void sched_done(void *arg, size_t k, gw_status st, size_t ndone)
+{
+    const sched_pool *sp = arg;
+    const gw_design_params *p = sp->pb->p;
+    (void)k, (void)st;
+    if (p->progress) p->progress(p->progress_user, 2, ndone, sp->mine);
 }
 
 /* Stage 2 of a schedule: rec[s] for every sea state (this process computes
@@ -617,15 +601,10 @@ static gw_status sched_refine(problem *pb, double j, double w, const double *k0,
                               sched_rec *rec)
 {
     const gw_design_params *p = pb->p;
-    sched_pool sp;
     gw_status st = GW_OK;
     memset(rec, 0, pb->ns * sizeof *rec);
-    memset(&sp, 0, sizeof sp);
-    sp.pb = pb, sp.j = j, sp.w = w, sp.k0 = k0, sp.c0 = c0, sp.rec = rec;
-    sp.mine = pb->ns > p->shard_index ? (pb->ns - p->shard_index + p->shard_count - 1) / p->shard_count : 0;
-    if (pthread_mutex_init(&sp.mu, NULL) != 0) return GW_ENOMEM;
-    gwi_pool_run(p->threads, sp.mine, sched_worker, &sp);
-    pthread_mutex_destroy(&sp.mu);
+    sched_pool sp = {pb, j, w, k0, c0, rec, gwi_shard_items(pb->ns, p->shard_index, p->shard_count)};
+    (void)gwi_pool_for(p->threads, sp.mine, sched_item, sched_done, &sp);
     if (p->shard_count > 1) {
         gw_status cs = p->combine(p->combine_user, rec, pb->ns * sizeof *rec);
         if (cs != GW_OK) return cs;

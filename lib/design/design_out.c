@@ -5,7 +5,6 @@
  */
 #include <complex.h>
 #include <math.h>
-#include <pthread.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -26,7 +25,7 @@
 gw_status gwi_design_eval(problem *pb, int stage, double j, double w, const double *k, const double *c,
                              double L, size_t ngain, sea_eval *o)
 {
-    if (stage == 2) return gwi_design_eval_td(pb, j, w, k, c, L, ngain, o);
+    if (stage == 2) return pb->ops->eval_td(pb, j, w, k, c, L, ngain, o);
     for (size_t s = 0; s < pb->ns; ++s) gwi_design_eval_linear(pb, s, j, w, k[ngain == 1 ? 0 : s], c[ngain == 1 ? 0 : s], &o[s]);
     return GW_OK;
 }

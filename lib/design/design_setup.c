@@ -7,7 +7,6 @@
  */
 #include <complex.h>
 #include <math.h>
-#include <pthread.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -125,10 +124,9 @@ static gw_status design_params_in(gw_design_params *dst, const gw_design_params 
     return gwi_struct_in(dst, sizeof *dst, src, GWI_DESIGN_OLD_SIZE, GWI_DESIGN_OLD_END);
 }
 
-/* quadratic damping anywhere (pitch-only b_q, or the body's on an active DOF) */
-int gwi_design_has_drag(const gw_design_params *p)
+/* the body's quadratic damping on an active DOF */
+int gwi_design_body_has_drag(const gw_design_params *p)
 {
-    if (!p->body) return p->quadratic_damping > 0.0;
     for (int i = 0; i < 6; ++i)
         if ((p->body->dof_mask & (1u << i)) && p->body_quadratic_damping[i] > 0.0) return 1;
     return 0;
@@ -169,11 +167,11 @@ void gwi_design_body_units(const gw_design_params *p, const gw_gyro_params *g, c
     }
 }
 
-static gw_status check_body(const gw_design_params *p)
+/* a body's inputs besides the body itself: the units, the RAO (logged here) */
+gw_status gwi_design_body_check_inputs(const gw_design_params *p)
 {
     gw_unit_params us[GW_MAX_UNITS];
-    gw_status st = gw_body_params_check(p->body);
-    if (st != GW_OK) return st; /* logged by check_params, naming body */
+    gw_status st;
     if (p->n_units < 1 || p->n_units > GW_MAX_UNITS) {
         GWI_DLOG(p, GW_ESIZE, "design params: n_units %zu: 1..GW_MAX_UNITS (%d)", (size_t)p->n_units, GW_MAX_UNITS);
         return GW_ESIZE;
@@ -220,24 +218,32 @@ static gw_status check_body(const gw_design_params *p)
         return (st_);                                                                              \
     } while (0)
 
+/* a pitch-only hull's inputs besides the hull: an excitation (logged here) */
+gw_status gwi_design_pitch_check_inputs(const gw_design_params *p)
+{
+    if (!p->rao && !finite_pos(p->excitation_flat)) {
+        GWI_DLOG(p, GW_EINVAL, "design: no excitation: set rao or excitation_flat > 0");
+        return GW_EINVAL;
+    }
+    return GW_OK;
+}
+
 static gw_status check_params(const gw_design_params *p)
 {
     gw_status st;
     if (!p->hull && !p->body) BAD(GW_EINVAL, "hull and body are both NULL: set one");
     if (!p->gyro) BAD(GW_EINVAL, "gyro is NULL");
     if (!p->scatter) BAD(GW_EINVAL, "scatter is NULL");
-    st = p->body ? check_body(p) : gw_hull_params_check(p->hull);
-    if (st != GW_OK) BAD(st, "%s is refused by its check (%s)", p->body ? "body" : "hull", gw_status_name(st));
+    const gwi_design_hull_ops *ops = gwi_design_hull_of(p);
+    st = ops->check(p);
+    if (st != GW_OK) BAD(st, "%s is refused by its check (%s)", ops->name, gw_status_name(st));
+    GWI_TRY(ops->check_inputs(p));
     st = gw_gyro_params_check(p->gyro);
     if (st != GW_OK) BAD(st, "gyro is refused by gw_gyro_params_check (%s)", gw_status_name(st));
     if (p->sea_kind != GW_DESIGN_SEA_SPECTRUM && p->sea_kind != GW_DESIGN_SEA_REGULAR)
         BAD(GW_EINVAL, "sea_kind %d is not a gw_design_sea_kind", p->sea_kind);
     if (p->pto_mode != GW_DESIGN_PTO_ONE && p->pto_mode != GW_DESIGN_PTO_SCHEDULE)
         BAD(GW_EINVAL, "pto_mode %d is not a gw_design_pto_mode", p->pto_mode);
-    if (!p->body && !p->rao && !finite_pos(p->excitation_flat)) {
-        GWI_DLOG(p, GW_EINVAL, "design: no excitation: set rao or excitation_flat > 0");
-        return GW_EINVAL;
-    }
     if (p->sea_kind == GW_DESIGN_SEA_SPECTRUM) {
         if (p->components < 1 || p->components > 4096)
             BAD(GW_EINVAL, "components %zu: 1..4096", (size_t)p->components);
@@ -348,7 +354,7 @@ static gw_status body_rao_at(const gw_design_params *p, int dof, double w, doubl
    one regular component), their phasors and K(jw), the flux and a reference
    power sum_i sum_d |F_d|^2 / (8 R_dd) (R = Re K + B_v on the active DOFs:
    the absorption bound of each DOF alone) for the scaling */
-static gw_status body_sea_setup(const problem *pb, size_t s, sea_data *d)
+gw_status gwi_design_body_sea(const problem *pb, size_t s, sea_data *d)
 {
     const gw_design_params *p = pb->p;
     const gw_body_params *b = p->body;
@@ -361,13 +367,12 @@ static gw_status body_sea_setup(const problem *pb, size_t s, sea_data *d)
     if (!d->f6 || !d->k36 || !d->bom || !d->bamp || !d->bph) return GW_ENOMEM;
     if (pb->regular) {
         d->bom[0] = (gw_real)d->wp;
-        for (int k = 0; k < 6 && st == GW_OK; ++k) {
+        for (int k = 0; k < 6; ++k) {
             double complex x = 0;
-            st = body_rao_at(p, k, d->wp, &x);
+            GWI_TRY(body_rao_at(p, k, d->wp, &x));
             d->bamp[k] = (gw_real)(0.5 * d->hs * cabs(x));
             d->bph[k] = (gw_real)carg(x);
         }
-        if (st != GW_OK) return st;
         d->bwave = (gw_body_wave){sizeof d->bwave, 1, d->bom, d->bamp, d->bph};
         d->flux = GWI_RHO_DEFAULT * GWI_G_DEFAULT * GWI_G_DEFAULT * d->hs * d->hs * d->tp / (32.0 * GWI_M_PI);
     } else {
@@ -391,9 +396,8 @@ static gw_status body_sea_setup(const problem *pb, size_t s, sea_data *d)
             d->f6[6 * i + k] = (double)d->bamp[6 * i + k] * cexp(I * (double)d->bph[6 * i + k]);
             d->f[i] = fmax(d->f[i], cabs(d->f6[6 * i + k]));
         }
-        if (b->radiation) st = gwi_body_radiation_kernel(b->radiation, d->w[i], K);
+        if (b->radiation) GWI_TRY(gwi_body_radiation_kernel(b->radiation, d->w[i], K));
         else memset(K, 0, 36 * sizeof *K);
-        if (st != GW_OK) return st;
         for (int k = 0; k < 6; ++k) {
             const double r = creal(K[7 * k]) + (double)b->damping[7 * k];
             if ((b->dof_mask & (1u << k)) && r > 0.0) d->bound += creal(d->f6[6 * i + k] * conj(d->f6[6 * i + k])) / (8.0 * r);
@@ -407,7 +411,7 @@ static gw_status body_sea_setup(const problem *pb, size_t s, sea_data *d)
    and gyroscopic terms, q: the unit's input axis on the active rotations):
    the body's equivalent of gw_linear_hull_impedance, equal to it for the
    pitch mask and an identity mount. */
-static gw_status body_zeff(const problem *pb, const gw_gyro_params *g, double w, double *re, double *im)
+gw_status gwi_design_body_zeff(const problem *pb, const gw_gyro_params *g, double w, double *re, double *im)
 {
     const gw_design_params *p = pb->p;
     gw_unit_params us[GW_MAX_UNITS];
@@ -417,10 +421,9 @@ static gw_status body_zeff(const problem *pb, const gw_gyro_params *g, double w,
     lapack_int ipiv[6];
     int coupled = 0;
     gwi_design_body_units(p, g, NULL, us);
-    gw_status st = gwi_body_lin_build(p->body, us, p->n_units, &L, 0);
-    if (st == GW_OK && p->body->radiation) st = gwi_body_radiation_kernel(p->body->radiation, w, K);
+    GWI_TRY(gwi_body_lin_build(p->body, us, p->n_units, &L, 0));
+    if (p->body->radiation) GWI_TRY(gwi_body_radiation_kernel(p->body->radiation, w, K));
     else memset(K, 0, sizeof K);
-    if (st != GW_OK) return st;
     const size_t na = L.na;
     for (size_t i = 0; i < na; ++i) {
         for (size_t j = 0; j < na; ++j) {
@@ -450,7 +453,6 @@ static gw_status body_zeff(const problem *pb, const gw_gyro_params *g, double w,
    checked, the setting, inertia and speed ranges, the rim-speed cap */
 static gw_status setup_ranges(const gw_design_params *src, problem *pb)
 {
-    gw_status st;
     const gw_gyro_params *g;
     const gw_design_params *p;
     memset(pb, 0, sizeof *pb);
@@ -458,6 +460,7 @@ static gw_status setup_ranges(const gw_design_params *src, problem *pb)
     GWI_TRY(design_params_in(&pb->pc, src));
     p = pb->p = &pb->pc;
     GWI_TRY(check_params(p));
+    pb->ops = gwi_design_hull_of(p);
     g = p->gyro;
     pb->l_lo = isnan(p->setting_min) ? p->setting_max : p->setting_min;
     pb->l_hi = isnan(p->setting_max) ? p->setting_min : p->setting_max;
@@ -470,10 +473,8 @@ static gw_status setup_ranges(const gw_design_params *src, problem *pb)
     if (!isfinite(pb->ratio) || pb->ratio < 0.0) return GW_EINVAL;
     pb->igx = (double)g->gimbal_inertia[0];
     pb->igy = (double)g->gimbal_inertia[1];
-    st = range(p, p->inertia_min, p->inertia_max, (double)g->spin_inertia, &pb->j_lo, &pb->j_hi, "spin inertia");
-    if (st == GW_OK)
-        st = range(p, p->speed_min, p->speed_max, (double)g->spin_speed, &pb->w_lo, &pb->w_hi, "spin speed");
-    if (st != GW_OK) return st;
+    GWI_TRY(range(p, p->inertia_min, p->inertia_max, (double)g->spin_inertia, &pb->j_lo, &pb->j_hi, "spin inertia"));
+    GWI_TRY(range(p, p->speed_min, p->speed_max, (double)g->spin_speed, &pb->w_lo, &pb->w_hi, "spin speed"));
     if (p->rim_radius > 0.0) {
         double cap = p->rim_speed_max / p->rim_radius;
         if (cap < pb->w_lo) {
@@ -506,7 +507,6 @@ static gw_status setup_te_over_tp(const problem *pb, double *te_over_tp)
 static gw_status pitch_regular_sea(const problem *pb, sea_data *d)
 {
     const gw_design_params *p = pb->p;
-    gw_status st = GW_OK;
     double xre = p->excitation_flat, xim = 0.0;
     if (p->rao) {
         size_t n = gw_hydro_size(p->rao);
@@ -517,16 +517,14 @@ static gw_status pitch_regular_sea(const problem *pb, sea_data *d)
                 gw_hydro_get(p->rao, i + 1, &w1, &a, &bb) != GW_OK)
                 break;
             if (d->wp >= w0 && d->wp <= w1) {
-                st = gw_hydro_get_excitation(p->rao, i, &r0, &i0);
-                if (st == GW_OK) st = gw_hydro_get_excitation(p->rao, i + 1, &r1, &i1);
-                if (st != GW_OK) break;
+                GWI_TRY(gw_hydro_get_excitation(p->rao, i, &r0, &i0));
+                GWI_TRY(gw_hydro_get_excitation(p->rao, i + 1, &r1, &i1));
                 double t = (d->wp - w0) / (w1 - w0);
                 xre = (1 - t) * hypot(r0, i0) + t * hypot(r1, i1);
                 found = 1;
             }
         }
-        if (st == GW_OK && !found) st = GW_ESIZE;
-        if (st != GW_OK) return st;
+        if (!found) return GW_ESIZE; /* w_p outside the RAO's range */
     }
     d->w[0] = d->wp;
     d->f[0] = hypot(xre, xim) * 0.5 * d->hs;
@@ -576,6 +574,17 @@ static gw_status pitch_impedance(const problem *pb, sea_data *d)
     return GW_OK;
 }
 
+/* the sea-setup operation of the pitch-only hull: the wave, its impedance at every
+   component and the absorption bound */
+gw_status gwi_design_pitch_sea(const problem *pb, size_t s, sea_data *d)
+{
+    d->zh0 = malloc(d->n * sizeof *d->zh0);
+    d->comp = malloc(d->n * sizeof *d->comp);
+    if (!d->zh0 || !d->comp) return GW_ENOMEM;
+    GWI_TRY(pb->regular ? pitch_regular_sea(pb, d) : pitch_spectrum_sea(pb, s, d));
+    return pitch_impedance(pb, d);
+}
+
 /* problem setup, step 3: sea state s (wave, impedance, bound), added to the totals */
 static gw_status sea_setup(problem *pb, size_t s, double te_over_tp)
 {
@@ -588,25 +597,17 @@ static gw_status sea_setup(problem *pb, size_t s, double te_over_tp)
     d->n = pb->regular ? 1 : p->components;
     d->w = malloc(d->n * sizeof *d->w);
     d->f = malloc(d->n * sizeof *d->f);
-    if (!p->body) { /* the pitch-only hull's impedance and wave */
-        d->zh0 = malloc(d->n * sizeof *d->zh0);
-        d->comp = malloc(d->n * sizeof *d->comp);
-    }
-    if (!d->w || !d->f || (!p->body && (!d->zh0 || !d->comp))) return GW_ENOMEM;
-    if (p->body) {
-        GWI_TRY(body_sea_setup(pb, s, d));
-    } else {
-        GWI_TRY(pb->regular ? pitch_regular_sea(pb, d) : pitch_spectrum_sea(pb, s, d));
-        GWI_TRY(pitch_impedance(pb, d));
-    }
+    if (!d->w || !d->f) return GW_ENOMEM;
+    GWI_TRY(pb->ops->sea_setup(pb, s, d));
     pb->bound += d->p * d->bound;
     pb->flux += d->p * d->flux;
     return GW_OK;
 }
 
-/* problem setup, step 4 (six-DOF): the bare hull's eigenvalues: how many are
-   marginal, its slowest decay, the decay rate the designs must keep */
-static gw_status setup_body_decay(problem *pb)
+/* problem setup, step 4 (the body's prepare operation): the bare hull's
+   eigenvalues: how many are marginal, its slowest decay, the decay rate the
+   designs must keep */
+gw_status gwi_design_body_decay(problem *pb)
 {
     const gw_design_params *p = pb->p;
     double re[2 * GWI_NG_MAX + GW_BODY_MAX_RAD_ORDER], im[2 * GWI_NG_MAX + GW_BODY_MAX_RAD_ORDER];
@@ -641,13 +642,9 @@ static gw_status setup_gain_bounds(problem *pb)
     for (size_t s = 0; s < pb->ns; ++s) {
         double w = pb->sea[s].wp, re, im, az2;
         gw_gyro_params gg = *g;
-        gg.spin_inertia = pb->j_hi, gg.transverse_inertia = pb->ratio * pb->j_hi;
-        if (p->body) {
-            gg.spin_speed = pb->w_hi;
-            GWI_TRY(body_zeff(pb, &gg, w, &re, &im));
-        } else {
-            GWI_TRY(gw_linear_hull_impedance(p->hull, &gg, w, &re, &im));
-        }
+        /* (the pitch-only hull's impedance does not depend on the spin speed) */
+        gg.spin_inertia = pb->j_hi, gg.transverse_inertia = pb->ratio * pb->j_hi, gg.spin_speed = pb->w_hi;
+        GWI_TRY(pb->ops->impedance(pb, &gg, w, &re, &im));
         az2 = re * re + im * im;
         kmax = fmax(kmax, ieps_hi * w * w);
         kmax = fmax(kmax, ieps_hi * w * w - w * fmin(hhi * hhi, hlo * hlo) * im / az2);
@@ -693,7 +690,7 @@ gw_status gwi_design_problem_setup(const gw_design_params *src, problem *pb)
         GWI_DLOG(pb->p, GW_EINVAL, "design: every sea state has zero excitation (all Hs = 0)");
         st = GW_EINVAL;
     }
-    if (st == GW_OK && pb->p->body) st = setup_body_decay(pb);
+    if (st == GW_OK) st = pb->ops->prepare(pb);
     if (st == GW_OK) st = setup_gain_bounds(pb);
     if (st != GW_OK) gwi_design_problem_free(pb);
     return st;

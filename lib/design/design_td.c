@@ -6,7 +6,6 @@
  */
 #include <complex.h>
 #include <math.h>
-#include <pthread.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -92,8 +91,8 @@ static void td_convert(const problem *pb, size_t s, const gw_sweep_result *r, do
    gw_body_sim with every unit's law, the sweep's statistics (a window of
    whole periods of w_p, the peak estimator), the net power per unit. A
    failed run is reported in o->status (GW_ENOMEM is returned). */
-static gw_status td_one_body(const problem *pb, size_t s, double j, double w, double k, double c, double L,
-                             sea_eval *o)
+gw_status gwi_design_body_td_one(const problem *pb, size_t s, double j, double w, double k, double c, double L,
+                                 sea_eval *o)
 {
     const gw_design_params *p = pb->p;
     const sea_data *d = &pb->sea[s];
@@ -125,7 +124,7 @@ static gw_status td_one_body(const problem *pb, size_t s, double j, double w, do
     win = (double)nwin * p->dt;
     st = gw_body_sim_create(&sp, p->body, us, nu, &d->bwave, &sim);
     for (size_t u = 0; u < nu && st == GW_OK; ++u) st = gw_body_sim_set_pto_law(sim, u, &law);
-    if (st == GW_OK && gwi_design_has_drag(p)) {
+    if (st == GW_OK && gwi_design_body_has_drag(p)) {
         /* the hull's quadratic damping on its active DOFs (inactive ones ignored, as in
            the linear stage); none set without drag: the drag-free runs bit for bit */
         gw_real bq[6];
@@ -199,59 +198,34 @@ static int sweep_result_finite(const gw_sweep_result *r)
             isfinite(r->energy_residual));
 }
 
-typedef struct body_pool {
+typedef struct body_job {
     const problem *pb;
     double j, w, L;
     const double *k, *c;
-    size_t ngain, next, mine;
+    size_t ngain;
     sea_eval *o;
-    gw_status fail;
-    pthread_mutex_t mu;
-} body_pool;
+} body_job;
 
-/* A worker's next sea state of this process's shard (the mine items are
-   handed out through the counter next under mu), SIZE_MAX when none is left. */
-size_t gwi_design_next_sea(pthread_mutex_t *mu, size_t *next, size_t mine, const gw_design_params *p)
+/* item k of this process's shard: sea state shard_index + k shard_count */
+static gw_status body_item(void *arg, size_t k)
 {
-    size_t k;
-    pthread_mutex_lock(mu);
-    k = *next < mine ? (*next)++ : mine;
-    pthread_mutex_unlock(mu);
-    return k < mine ? p->shard_index + k * p->shard_count : SIZE_MAX;
+    const body_job *bj = arg;
+    const gw_design_params *p = bj->pb->p;
+    const size_t s = p->shard_index + k * p->shard_count, gi = bj->ngain == 1 ? 0 : s;
+    return gwi_design_body_td_one(bj->pb, s, bj->j, bj->w, bj->k[gi], bj->c[gi], bj->L, &bj->o[s]);
 }
 
-static void *body_worker(void *arg)
-{
-    body_pool *bp = arg;
-    for (;;) {
-        const size_t s = gwi_design_next_sea(&bp->mu, &bp->next, bp->mine, bp->pb->p);
-        if (s == SIZE_MAX) break;
-        const size_t gi = bp->ngain == 1 ? 0 : s;
-        gw_status st = td_one_body(bp->pb, s, bp->j, bp->w, bp->k[gi], bp->c[gi], bp->L, &bp->o[s]);
-        if (st != GW_OK) {
-            pthread_mutex_lock(&bp->mu);
-            if (bp->fail == GW_OK) bp->fail = st;
-            pthread_mutex_unlock(&bp->mu);
-        }
-    }
-    return NULL;
-}
-
-static gw_status eval_td_body(problem *pb, double j, double w, const double *k, const double *c, double L,
-                              size_t ngain, sea_eval *o)
+gw_status gwi_design_body_eval_td(problem *pb, double j, double w, const double *k, const double *c, double L,
+                                  size_t ngain, sea_eval *o)
 {
     const gw_design_params *p = pb->p;
-    body_pool bp;
-    memset(&bp, 0, sizeof bp);
     memset(o, 0, pb->ns * sizeof *o); /* zero outside this shard: the shards combine by OR */
-    bp.pb = pb, bp.j = j, bp.w = w, bp.L = L, bp.k = k, bp.c = c, bp.ngain = ngain, bp.o = o;
-    bp.mine = pb->ns > p->shard_index ? (pb->ns - p->shard_index + p->shard_count - 1) / p->shard_count : 0;
-    if (pthread_mutex_init(&bp.mu, NULL) != 0) return GW_ENOMEM;
-    gwi_pool_run(p->threads, bp.mine, body_worker, &bp);
-    pthread_mutex_destroy(&bp.mu);
+    body_job bj = {pb, j, w, L, k, c, ngain, o};
+    const gw_status fail = gwi_pool_for(p->threads, gwi_shard_items(pb->ns, p->shard_index, p->shard_count),
+                                        body_item, NULL, &bj);
     if (p->shard_count > 1) {
-        if (bp.fail != GW_OK)
-            for (size_t s = p->shard_index; s < pb->ns; s += p->shard_count) o[s].status = bp.fail;
+        if (fail != GW_OK)
+            for (size_t s = p->shard_index; s < pb->ns; s += p->shard_count) o[s].status = fail;
         gw_status cs = p->combine(p->combine_user, o, pb->ns * sizeof *o);
         if (cs != GW_OK) return cs;
         for (size_t s = 0; s < pb->ns; ++s)
@@ -264,16 +238,14 @@ static gw_status eval_td_body(problem *pb, double j, double w, const double *k, 
             if (o[s].status == GW_ENOMEM) return GW_ENOMEM;
         return GW_OK;
     }
-    return bp.fail;
+    return fail;
 }
 
-#ifdef GW_HAVE_NLOPT
-/* One sea state in the time domain on the calling thread (reentrant; the
-   schedule's refinement). */
-gw_status gwi_design_td_one(const problem *pb, size_t s, double j, double w, double k, double c, double L,
-                        sea_eval *o)
+/* The pitch-only hull's time-domain operation for one sea state, on the calling
+   thread (reentrant; the schedule's refinement). */
+gw_status gwi_design_pitch_td_one(const problem *pb, size_t s, double j, double w, double k, double c, double L,
+                                  sea_eval *o)
 {
-    if (pb->p->body) return td_one_body(pb, s, j, w, k, c, L, o);
     td_setup t;
     gw_sweep_result r = {.struct_size = sizeof r};
     td_prepare(pb, j, w, L, &t);
@@ -284,17 +256,16 @@ gw_status gwi_design_td_one(const problem *pb, size_t s, double j, double w, dou
     td_convert(pb, s, &r, j, w, k, c, o);
     return GW_OK;
 }
-#endif
 
-/* All sea states in the time domain: one sweep (one PTO set) or one run per
-   sea state (a schedule), this process's shard, then the combine. */
-gw_status gwi_design_eval_td(problem *pb, double j, double w, const double *k, const double *c, double L,
-                         size_t ngain, sea_eval *o)
+/* The pitch-only hull's time-domain operation for all sea states: one sweep
+   (one PTO set) or one run per sea state (a schedule), this process's shard,
+   then the combine. */
+gw_status gwi_design_pitch_eval_td(problem *pb, double j, double w, const double *k, const double *c, double L,
+                                   size_t ngain, sea_eval *o)
 {
     const gw_design_params *p = pb->p;
     td_setup t;
     gw_status st;
-    if (p->body) return eval_td_body(pb, j, w, k, c, L, ngain, o);
     td_prepare(pb, j, w, L, &t);
     double *wd = malloc(pb->ns * sizeof *wd);
     gw_wave *waves = malloc(pb->ns * sizeof *waves);

@@ -12,6 +12,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include <gyrowec/common.h>
+
 /* Running maximum of samples, refined by the vertex of the parabola through
  * the three samples around each discrete local maximum (the sweep's and the
  * site optimiser's peak statistics). Zero-initialise, then push every sample. */
@@ -59,5 +61,24 @@ unsigned gwi_online_cpus(void);
    (at least 1; fewer when some cannot be created) and returns when every one
    has returned. */
 void gwi_pool_run(unsigned threads, size_t items, void *(*fn)(void *), void *arg);
+
+/* The host tier's one work queue, over gwi_pool_run (the sweep's points, the
+   design's sea states): item(arg, k) runs once for every k in [0, n), on the
+   pool's threads, items handed out in order as threads come free; it may
+   write only what belongs to item k. After each item, done(arg, k, st,
+   ndone) runs under the queue's lock (NULL: none; progress callbacks and
+   shared bookkeeping go there), ndone counting the finished items. Every
+   item runs even after a failure. Returns the status of the lowest k whose
+   item failed, GW_OK when none did: the same for any thread count. When the
+   lock cannot be made, the items run in order on the calling thread. */
+typedef gw_status (*gwi_pool_item_fn)(void *arg, size_t k);
+typedef void (*gwi_pool_done_fn)(void *arg, size_t k, gw_status st, size_t ndone);
+gw_status gwi_pool_for(unsigned threads, size_t n, gwi_pool_item_fn item, gwi_pool_done_fn done, void *arg);
+
+/* The items of shard (index, count) among n: k -> index + k * count for k < gwi_shard_items(...) */
+static inline size_t gwi_shard_items(size_t n, size_t index, size_t count)
+{
+    return n > index ? (n - index + count - 1) / count : 0;
+}
 
 #endif /* GW_SWEEP_POOL_H */

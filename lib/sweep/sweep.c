@@ -2,8 +2,8 @@
 /*
  * Parameter sweeps: the grid (wave x spin speed x PTO stiffness x PTO
  * damping), one deterministic gw_sim run per point with the power
- * statistics of docs/physics.md section 8 over a steady window, and a pool of
- * POSIX threads that hands points out dynamically. Each point depends only
+ * statistics of docs/physics.md section 8 over a steady window, the points
+ * handed out to threads by the host tier's work queue (pool.h). Each point depends only
  * on its inputs, so results are bit-identical for any thread count, shard
  * layout or schedule. Shards (index % shard_count == shard_index) let a
  * launcher such as MPI split a sweep across processes without this library
@@ -11,11 +11,11 @@
  */
 #include <math.h>
 #include <stddef.h>
-#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/error_private.h"
 #include "common/gw_internal.h"
 #include "pto/pto_internal.h"
 #include "sweep/pool.h"
@@ -115,19 +115,17 @@ static gw_status check_list(size_t n, const double *v, int nonneg)
  * when NULL; hull and gyro are required). */
 static gw_status load(const gw_sweep_params *src, sweep_in *in)
 {
-    gw_status st;
     if (!src) return GW_EINVAL;
     in->plaw = NULL;
     params_defaults(&in->q);
-    st = gwi_struct_in(&in->q, sizeof in->q, src, GWI_SWEEP_V02_SIZE, GWI_SWEEP_V02_END);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_struct_in(&in->q, sizeof in->q, src, GWI_SWEEP_V02_SIZE, GWI_SWEEP_V02_END));
     if (!in->q.hull || !in->q.gyro) return GW_EINVAL;
     (void)gw_sim_params_init(&in->sim);
     (void)gw_pto_params_init(&in->pto);
-    if (in->q.sim && (st = gwi_sim_params_in(&in->sim, in->q.sim)) != GW_OK) return st;
-    if ((st = gwi_hull_params_in(&in->hull, in->q.hull)) != GW_OK) return st;
-    if ((st = gwi_gyro_params_in(&in->gyro, in->q.gyro)) != GW_OK) return st;
-    if (in->q.pto && (st = gwi_pto_params_in(&in->pto, in->q.pto)) != GW_OK) return st;
+    if (in->q.sim) GWI_TRY(gwi_sim_params_in(&in->sim, in->q.sim));
+    GWI_TRY(gwi_hull_params_in(&in->hull, in->q.hull));
+    GWI_TRY(gwi_gyro_params_in(&in->gyro, in->q.gyro));
+    if (in->q.pto) GWI_TRY(gwi_pto_params_in(&in->pto, in->q.pto));
     in->q.sim = &in->sim;
     in->q.hull = &in->hull;
     in->q.gyro = &in->gyro;
@@ -137,20 +135,18 @@ static gw_status load(const gw_sweep_params *src, sweep_in *in)
 
 static gw_status check_all(const gw_sweep_params *src, sweep_in *in, grid *g)
 {
-    gw_status st;
     size_t i, bytes, c;
     gw_pto_params pto;
     const gw_sweep_params *p = &in->q;
-    if ((st = load(src, in)) != GW_OK) return st;
+    GWI_TRY(load(src, in));
     if (p->n_waves < 1 || !p->waves) return GW_EINVAL;
     if (p->k_rule != GW_SWEEP_K_LIST && p->k_rule != GW_SWEEP_K_RESONANT &&
         p->k_rule != GW_SWEEP_K_SPIN_INERTIA)
         return GW_EINVAL;
-    if ((st = check_list(p->n_speeds, p->speeds, 0)) != GW_OK) return st;
-    if (p->k_rule == GW_SWEEP_K_LIST && (st = check_list(p->n_stiffness, p->stiffness, 0)) != GW_OK)
-        return st;
-    if ((st = check_list(p->n_damping, p->damping, 1)) != GW_OK) return st;
-    if (p->wave_omega && (st = check_list(p->n_waves, p->wave_omega, 1)) != GW_OK) return st;
+    GWI_TRY(check_list(p->n_speeds, p->speeds, 0));
+    if (p->k_rule == GW_SWEEP_K_LIST) GWI_TRY(check_list(p->n_stiffness, p->stiffness, 0));
+    GWI_TRY(check_list(p->n_damping, p->damping, 1));
+    if (p->wave_omega) GWI_TRY(check_list(p->n_waves, p->wave_omega, 1));
     if (!isfinite(p->duration) || !isfinite(p->window)) return GW_ENONFINITE;
     if (!isfinite(p->quadratic_damping)) return GW_ENONFINITE;
     if (p->quadratic_damping < 0.0) return GW_EINVAL;
@@ -159,10 +155,8 @@ static gw_status check_all(const gw_sweep_params *src, sweep_in *in, grid *g)
        in for the swept gains, which were checked above) */
     pto = in->pto;
     pto.stiffness = 0.0, pto.damping = 0.0;
-    for (i = 0; i < p->n_waves; ++i) {
-        st = gw_sim_workspace_size(&in->sim, &in->hull, &in->gyro, &pto, &p->waves[i], &bytes);
-        if (st != GW_OK) return st;
-    }
+    for (i = 0; i < p->n_waves; ++i)
+        GWI_TRY(gw_sim_workspace_size(&in->sim, &in->hull, &in->gyro, &pto, &p->waves[i], &bytes));
     if (!(in->sim.dt > 0.0)) return GW_EINVAL;
     if (!(p->duration >= in->sim.dt) || !(p->window >= in->sim.dt) || !(p->window <= p->duration))
         return GW_EINVAL;
@@ -177,11 +171,9 @@ static gw_status check_all(const gw_sweep_params *src, sweep_in *in, grid *g)
 gw_status gw_sweep_check(const gw_sweep_params *p, size_t *count)
 {
     grid g;
-    gw_status st;
     sweep_in in;
     if (!p) return GW_EINVAL;
-    st = check_all(p, &in, &g);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_all(p, &in, &g));
     if (count) *count = g.count;
     return GW_OK;
 }
@@ -242,7 +234,7 @@ static void compute_point(const gw_sweep_params *p, const gw_pto_law *law, const
     stats s;
     size_t rem = index, ntot, nwin, k;
     double wd, ieps, denom;
-    gw_status st;
+    gw_status st = GW_OK;
 
     memset(r, 0, sizeof *r);
     memset(&s, 0, sizeof s);
@@ -272,26 +264,26 @@ static void compute_point(const gw_sweep_params *p, const gw_pto_law *law, const
     gwi_run_steps(p->duration, p->window, p->sim->dt, wd, &ntot, &nwin);
     r->window = (double)nwin * p->sim->dt;
 
-    st = gw_sim_create(p->sim, p->hull, &gyro, &pto, &p->waves[r->i_wave], &sim);
-    if (st == GW_OK && law) {
+    GWI_CHECK(st, gw_sim_create(p->sim, p->hull, &gyro, &pto, &p->waves[r->i_wave], &sim));
+    if (law) {
         /* the point's gains in the caller's law (ratings, limiting, spring) */
         gw_pto_law l = *law;
         l.stiffness = pto.stiffness, l.damping = pto.damping;
-        st = gw_sim_set_pto_law(sim, &l);
+        GWI_CHECK(st, gw_sim_set_pto_law(sim, &l));
     }
-    if (st == GW_OK && p->quadratic_damping > 0.0)
-        st = gw_sim_set_quadratic_damping(sim, (gw_real)p->quadratic_damping);
-    if (st == GW_OK) st = gw_sim_get_energy(sim, &ebeg);
-    if (st == GW_OK) st = gw_sim_step(sim, ntot - nwin);
-    if (st == GW_OK) st = gw_sim_get_energy(sim, &e0);
-    if (st == GW_OK) st = gw_sim_get_state(sim, &x);
-    if (st == GW_OK) stats_push(&s, &x, pto.damping);
-    for (k = 0; k < nwin && st == GW_OK; ++k) {
-        st = gw_sim_step(sim, 1);
-        if (st == GW_OK) st = gw_sim_get_state(sim, &x);
-        if (st == GW_OK) stats_push(&s, &x, pto.damping);
+    if (p->quadratic_damping > 0.0) GWI_CHECK(st, gw_sim_set_quadratic_damping(sim, (gw_real)p->quadratic_damping));
+    GWI_CHECK(st, gw_sim_get_energy(sim, &ebeg));
+    GWI_CHECK(st, gw_sim_step(sim, ntot - nwin));
+    GWI_CHECK(st, gw_sim_get_energy(sim, &e0));
+    GWI_CHECK(st, gw_sim_get_state(sim, &x));
+    stats_push(&s, &x, pto.damping);
+    for (k = 0; k < nwin; ++k) {
+        GWI_CHECK(st, gw_sim_step(sim, 1));
+        GWI_CHECK(st, gw_sim_get_state(sim, &x));
+        stats_push(&s, &x, pto.damping);
     }
-    if (st == GW_OK) st = gw_sim_get_energy(sim, &e1);
+    GWI_CHECK(st, gw_sim_get_energy(sim, &e1));
+done:
     gw_sim_free(sim);
     r->status = st;
     if (st != GW_OK) {
@@ -321,87 +313,67 @@ static void compute_point(const gw_sweep_params *p, const gw_pto_law *law, const
 gw_status gw_sweep_point(const gw_sweep_params *p, size_t index, gw_sweep_result *out)
 {
     grid g;
-    gw_status st;
     gw_sweep_result r;
     sweep_in in;
     if (!p || !out) return GW_EINVAL;
-    if ((st = gwi_struct_out_check(out)) != GW_OK) return st;
-    st = check_all(p, &in, &g);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_struct_out_check(out));
+    GWI_TRY(check_all(p, &in, &g));
     if (index >= g.count) return GW_ESIZE;
     compute_point(&in.q, NULL, &g, index, &r);
     if (r.status == GW_ENOMEM) return GW_ENOMEM;
     return gwi_struct_out(out, &r, sizeof r);
 }
 
-/* ---- thread pool -------------------------------------------------------------------- */
-typedef struct pool {
+/* ---- the points on the host tier's work queue (pool.h) ---------------------------------- */
+typedef struct run_job {
     const gw_sweep_params *p;
     const gw_pto_law *law;
     const grid *g;
     unsigned char *res; /* the caller's array */
     size_t stride;      /* its entries' size: results[0].struct_size */
-    size_t nshard, next, done;
-    int nomem;
-    pthread_mutex_t mu;
-} pool;
+    size_t nshard;
+} run_job;
 
-static void *worker(void *arg)
+/* item k of this process's shard: point shard_index + k shard_count into its entry */
+static gw_status run_item(void *arg, size_t k)
 {
-    pool *w = arg;
-    for (;;) {
-        size_t k, idx;
-        gw_sweep_result r;
-        pthread_mutex_lock(&w->mu);
-        k = w->next < w->nshard ? w->next++ : w->nshard;
-        pthread_mutex_unlock(&w->mu);
-        if (k >= w->nshard) break;
-        idx = w->p->shard_index + k * w->p->shard_count;
-        compute_point(w->p, w->law, w->g, idx, &r);
-        {
-            unsigned char *e = w->res + idx * w->stride;
-            memcpy(e, &w->stride, sizeof w->stride);
-            (void)gwi_struct_out(e, &r, sizeof r);
-        }
-        pthread_mutex_lock(&w->mu);
-        w->done++;
-        if (r.status == GW_ENOMEM) w->nomem = 1;
-        if (w->p->progress) w->p->progress(w->p->progress_user, w->done, w->nshard);
-        pthread_mutex_unlock(&w->mu);
-    }
-    return NULL;
+    run_job *w = arg;
+    const size_t idx = w->p->shard_index + k * w->p->shard_count;
+    gw_sweep_result r;
+    unsigned char *e = w->res + idx * w->stride;
+    compute_point(w->p, w->law, w->g, idx, &r);
+    memcpy(e, &w->stride, sizeof w->stride);
+    (void)gwi_struct_out(e, &r, sizeof r);
+    /* a failed point is reported in its entry; only running out of memory fails the run */
+    return r.status == GW_ENOMEM ? GW_ENOMEM : GW_OK;
+}
+
+static void run_done(void *arg, size_t k, gw_status st, size_t ndone)
+{
+    const run_job *w = arg;
+    (void)k, (void)st;
+    if (w->p->progress) w->p->progress(w->p->progress_user, ndone, w->nshard);
 }
 
 static gw_status run(const gw_sweep_params *p, const gw_pto_law *law, gw_sweep_result *results, size_t cap)
 {
     grid g;
-    gw_status st;
-    pool w;
     size_t stride;
     sweep_in in;
     if (!p || !results) return GW_EINVAL;
-    if ((st = gwi_struct_out_check(results)) != GW_OK) return st;
+    GWI_TRY(gwi_struct_out_check(results));
     stride = results[0].struct_size;
-    st = check_all(p, &in, &g);
-    if (st == GW_OK && law) st = gwi_pto_law_in(&in.law, law);
-    if (st != GW_OK) return st;
-    if (law) in.plaw = &in.law;
+    GWI_TRY(check_all(p, &in, &g));
+    if (law) {
+        GWI_TRY(gwi_pto_law_in(&in.law, law));
+        in.plaw = &in.law;
+    }
     if (cap < g.count) return GW_ENOMEM;
     if (g.count > 0 && g.count - 1 > SIZE_MAX / stride) return GW_ESIZE;
     p = &in.q;
-    memset(&w, 0, sizeof w);
-    w.p = p;
-    w.law = in.plaw;
-    w.g = &g;
-    w.res = (unsigned char *)results;
-    w.stride = stride;
-    w.nshard = g.count > p->shard_index
-                   ? (g.count - p->shard_index + p->shard_count - 1) / p->shard_count
-                   : 0;
-    if (pthread_mutex_init(&w.mu, NULL) != 0) return GW_ENOMEM;
-    gwi_pool_run(p->threads, w.nshard, worker, &w);
-    pthread_mutex_destroy(&w.mu);
-    return w.nomem ? GW_ENOMEM : GW_OK;
+    run_job w = {p, in.plaw, &g, (unsigned char *)results, stride,
+                 gwi_shard_items(g.count, p->shard_index, p->shard_count)};
+    return gwi_pool_for(p->threads, w.nshard, run_item, run_done, &w);
 }
 
 gw_status gw_sweep_run(const gw_sweep_params *p, gw_sweep_result *results, size_t cap)
