@@ -182,13 +182,26 @@ typedef void (*gw_design_progress_fn)(void *user, int stage, size_t done, size_t
  */
 typedef gw_status (*gw_design_combine_fn)(void *user, void *buf, size_t bytes);
 
-/** A design problem; fill with gw_design_params_init(), then set the pointers. */
+/**
+ * A design problem; fill with gw_design_params_init(), then set the pointers.
+ *
+ * The fields come in groups (the comment lines below): the site and its
+ * seas, the decision variables, the ratings and the stability margin, the
+ * optimiser, the time domain and its parallelism, the callbacks, then three
+ * groups appended in later releases (the time-domain PTO, the six-DOF hull,
+ * drag). The groups are comments, not sub-structs: named sub-structs would
+ * rename every field (p->torque_max would become p->ratings.torque_max) and
+ * the appended groups cannot move next to their kin without breaking the
+ * accepted older layouts (docs/code.md, "gw_design_params").
+ */
 typedef struct gw_design_params {
     size_t struct_size;            /**< sizeof(gw_design_params), set by init */
+    /* -- the hull and the site -- */
     const gw_hull_params *hull;    /**< pitch-only hull (required) */
     const gw_gyro_params *gyro;    /**< base gyro (required): I/J ratio, gimbal inertias, the
                                         time-domain model and spin mode, start J and speed */
     const gw_design_scatter *scatter; /**< the site (required) */
+    /* -- the sea states -- */
     int sea_kind;                  /**< gw_design_sea_kind; default SPECTRUM */
     gw_spectrum spectrum;          /**< default GW_SPECTRUM_JONSWAP */
     double gamma;                  /**< JONSWAP gamma; default 3.3 */
@@ -198,6 +211,7 @@ typedef struct gw_design_params {
     double band_low, band_high;    /**< band [band_low, band_high] w_p; default 0.5, 3 */
     unsigned long long seed;       /**< wave phases and frequencies; sea state i uses seed + i; default 1 */
 
+    /* -- the decision variables: flywheel and PTO gains -- */
     double inertia_min, inertia_max; /**< J range [kg m^2], 0 < min <= max; default NAN = the base J (fixed) */
     double speed_min, speed_max;   /**< spin speed range [rad/s], 0 < min <= max; default NAN = base (fixed) */
     double rim_radius;             /**< flywheel rim radius [m], >= 0; 0 (default) = no rim-speed limit */
@@ -207,6 +221,7 @@ typedef struct gw_design_params {
     double stiffness_min, stiffness_max; /**< k range [N m/rad]; default NAN = automatic (docs/design.md) */
     double damping_min, damping_max;     /**< c range [N m s/rad], >= 0; default NAN = automatic */
 
+    /* -- ratings, efficiencies, stability margin -- */
     double precession_limit;       /**< peak |eps| [rad], > 0; default INFINITY */
     double torque_max;             /**< PTO torque rating [N m], > 0; default INFINITY (the time domain
                                         saturates the torque at it) */
@@ -219,6 +234,7 @@ typedef struct gw_design_params {
                                         coupled linear system has Re <= -min_decay_rate [1/s], >= 0;
                                         default 0.05 (a gimbal that drifts back within ~20 s) */
 
+    /* -- the optimiser (stage 1 linear, stage 2 time domain) -- */
     int describing_function;       /**< 1 = linear stage with the describing-function rule
                                         H_eff = H 2 J1(eps_a)/eps_a (analysis.h), eps_a = the precession
                                         amplitude (regular) or sqrt(2) x RMS (irregular), solved per sea
@@ -229,6 +245,7 @@ typedef struct gw_design_params {
     int refine;                    /**< 1 = time-domain refinement (stage 2), 0 (default) = none;
                                         other values GW_EINVAL */
     unsigned refine_evals;         /**< stage 2 budget; default 40 */
+    /* -- the time-domain runs and their parallelism -- */
     double dt;                     /**< time step [s]; default 0.01 */
     double duration, window;       /**< per run and statistics window [s]; default 200, 150 */
     unsigned threads;              /**< stage 2 threads; 0 = online processors */
@@ -238,6 +255,7 @@ typedef struct gw_design_params {
     gw_design_combine_fn combine;  /**< required when shard_count > 1 (see the type) */
     void *combine_user;            /**< passed to combine */
 
+    /* -- callbacks -- */
     gw_log_fn log;                 /**< optional notes (normalisation, infeasibility, stages) */
     void *log_user;
     gw_design_progress_fn progress; /**< optional */

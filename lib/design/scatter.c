@@ -15,27 +15,15 @@
 #include <string.h>
 
 #include "common/file_io.h"
+#include "common/error_private.h"
 #include "common/gw_internal.h"
 #include "design/design_internal.h"
 
 #define GWI_SC_MAXCOLS 256
 #define GWI_SC_LINE 8192
 
-static void logf_(gw_log_fn log, void *user, gw_status st, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
-#endif
-    ;
-static void logf_(gw_log_fn log, void *user, gw_status st, const char *fmt, ...)
-{
-    char buf[512];
-    va_list ap;
-    if (!log) return;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    log(user, st, buf);
-}
+/* the log lines through the host tier's one formatter (lib/io/log.c) */
+#define logf_(...) ((void)gwi_logf(__VA_ARGS__))
 
 gw_status gw_design_scatter_create(size_t n, const double *hs, const double *period,
                                    const double *weight, int kind, gw_log_fn log, void *log_user,
