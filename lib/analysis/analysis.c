@@ -75,8 +75,7 @@ gw_status gw_linear_hull_impedance(const gw_hull_params *hull, const gw_gyro_par
                                    double omega, double *re, double *im)
 {
     an_in in_;
-    gw_status in_st_ = copy_in(&in_, &hull, &gyro, NULL);
-    if (in_st_ != GW_OK) return in_st_;
+    GWI_TRY(copy_in(&in_, &hull, &gyro, NULL));
     double complex z;
     if (!re || !im) return GW_EINVAL;
     GWI_TRY(hull_z(hull, gyro, omega, &z));
@@ -125,8 +124,7 @@ gw_status gw_linear_response(const gw_hull_params *hull, const gw_gyro_params *g
                              gw_linear_result *out)
 {
     an_in in_;
-    gw_status in_st_ = copy_in(&in_, &hull, &gyro, &pto);
-    if (in_st_ != GW_OK) return in_st_;
+    GWI_TRY(copy_in(&in_, &hull, &gyro, &pto));
     double complex zh;
     gw_linear_result r;
     if (!out || !pto || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
@@ -169,8 +167,7 @@ gw_status gw_linear_optimize(const gw_hull_params *hull, const gw_gyro_params *g
                              double moment_amp, double precession_limit, gw_linear_optimum *out)
 {
     an_in in_;
-    gw_status in_st_ = copy_in(&in_, &hull, &gyro, NULL);
-    if (in_st_ != GW_OK) return in_st_;
+    GWI_TRY(copy_in(&in_, &hull, &gyro, NULL));
     double complex zh;
     double r, x, az, h, f = moment_amp, w = omega;
     gw_linear_optimum o = {.struct_size = sizeof o};
@@ -213,8 +210,7 @@ gw_status gw_linear_response_df(const gw_hull_params *hull, const gw_gyro_params
                                 gw_linear_result *out)
 {
     an_in in_;
-    gw_status in_st_ = copy_in(&in_, &hull, &gyro, &pto);
-    if (in_st_ != GW_OK) return in_st_;
+    GWI_TRY(copy_in(&in_, &hull, &gyro, &pto));
     double complex zh;
     double h, ie, lo, hi;
     gw_linear_result r;
@@ -259,8 +255,7 @@ gw_status gw_linear_optimize_df(const gw_hull_params *hull, const gw_gyro_params
                                 gw_linear_optimum *out)
 {
     an_in in_;
-    gw_status in_st_ = copy_in(&in_, &hull, &gyro, NULL);
-    if (in_st_ != GW_OK) return in_st_;
+    GWI_TRY(copy_in(&in_, &hull, &gyro, NULL));
     double complex zh;
     double r, x, az, h, f = moment_amp, w = omega, qc, qt, ec, et, lim;
     gw_linear_optimum o = {.struct_size = sizeof o};
@@ -378,8 +373,7 @@ gw_status gw_linear_sea_response(const gw_hull_params *hull, const gw_gyro_param
                                  gw_linear_sea_result *out)
 {
     an_in in_;
-    gw_status in_st_ = copy_in(&in_, &hull, &gyro, &pto);
-    if (in_st_ != GW_OK) return in_st_;
+    GWI_TRY(copy_in(&in_, &hull, &gyro, &pto));
     return sea_core(hull, gyro, pto, wave, out, NULL);
 }
 

@@ -606,8 +606,7 @@ static gw_status sched_refine(problem *pb, double j, double w, const double *k0,
     sched_pool sp = {pb, j, w, k0, c0, rec, gwi_shard_items(pb->ns, p->shard_index, p->shard_count)};
     (void)gwi_pool_for(p->threads, sp.mine, sched_item, sched_done, &sp);
     if (p->shard_count > 1) {
-        gw_status cs = p->combine(p->combine_user, rec, pb->ns * sizeof *rec);
-        if (cs != GW_OK) return cs;
+        GWI_TRY(p->combine(p->combine_user, rec, pb->ns * sizeof *rec));
         for (size_t s = 0; s < pb->ns; ++s)
             if (rec[s].fail == GW_OK && rec[s].feasible && (!isfinite(rec[s].k) || !isfinite(rec[s].c) || !isfinite(rec[s].L) ||
                                          !gwi_design_sea_eval_finite(&rec[s].o))) {

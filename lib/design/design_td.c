@@ -226,8 +226,7 @@ gw_status gwi_design_body_eval_td(problem *pb, double j, double w, const double 
     if (p->shard_count > 1) {
         if (fail != GW_OK)
             for (size_t s = p->shard_index; s < pb->ns; s += p->shard_count) o[s].status = fail;
-        gw_status cs = p->combine(p->combine_user, o, pb->ns * sizeof *o);
-        if (cs != GW_OK) return cs;
+        GWI_TRY(p->combine(p->combine_user, o, pb->ns * sizeof *o));
         for (size_t s = 0; s < pb->ns; ++s)
             if (!gwi_design_sea_eval_finite(&o[s])) {
                 GWI_DLOG(p, GW_ENONFINITE, "design: combine: sea state %zu comes back with status GW_OK and "
@@ -297,8 +296,7 @@ gw_status gwi_design_pitch_eval_td(problem *pb, double j, double w, const double
     if (p->shard_count > 1) {
         if (st != GW_OK)
             for (size_t s = p->shard_index; s < pb->ns; s += p->shard_count) pb->td[s].status = st;
-        gw_status cs = p->combine(p->combine_user, pb->td, pb->ns * sizeof *pb->td);
-        if (cs != GW_OK) return cs;
+        GWI_TRY(p->combine(p->combine_user, pb->td, pb->ns * sizeof *pb->td));
         for (size_t s = 0; s < pb->ns; ++s)
             if (!sweep_result_finite(&pb->td[s])) {
                 GWI_DLOG(p, GW_ENONFINITE, "design: combine: sea state %zu comes back with status GW_OK and "
@@ -309,7 +307,7 @@ gw_status gwi_design_pitch_eval_td(problem *pb, double j, double w, const double
         for (size_t s = 0; s < pb->ns; ++s)
             if (pb->td[s].status == GW_ENOMEM) st = GW_ENOMEM;
     }
-    if (st != GW_OK) return st;
+    GWI_TRY(st);
     for (size_t s = 0; s < pb->ns; ++s)
         td_convert(pb, s, &pb->td[s], j, w, k[ngain == 1 ? 0 : s], c[ngain == 1 ? 0 : s], &o[s]);
     return GW_OK;

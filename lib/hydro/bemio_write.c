@@ -28,6 +28,7 @@
  */
 #include <gyrowec/bem.h>
 #include <gyrowec/version.h>
+#include "common/error_private.h"
 #include "common/gw_internal.h"
 
 #include <math.h>
@@ -369,8 +370,7 @@ gw_status gw_bem_write_h5_bodies(const gw_bem *b, const char *path, const double
 {
     if (!b || !path || !path[0]) return GW_EINVAL;
     if (gw_bem_bodies(b) == 0 || gw_bem_frequencies(b) == 0) return GW_EINVAL;
-    gw_status cs = check_geometry(b, cg, cb, disp_vol);
-    if (cs != GW_OK) return cs;
+    GWI_TRY(check_geometry(b, cg, cb, disp_vol));
     all a;
     memset(&a, 0, sizeof a);
     gw_status st = gather(b, &a);
