@@ -15,27 +15,15 @@
 #include <string.h>
 
 #include "common/file_io.h"
+#include "common/error_private.h"
 #include "common/gw_internal.h"
 #include "design/design_internal.h"
 
 #define GWI_SC_MAXCOLS 256
 #define GWI_SC_LINE 8192
 
-static void logf_(gw_log_fn log, void *user, gw_status st, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
-#endif
-    ;
-static void logf_(gw_log_fn log, void *user, gw_status st, const char *fmt, ...)
-{
-    char buf[512];
-    va_list ap;
-    if (!log) return;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    log(user, st, buf);
-}
+/* the log lines through the host tier's one formatter (lib/io/log.c) */
+#define logf_(...) ((void)gwi_logf(__VA_ARGS__))
 
 gw_status gw_design_scatter_create(size_t n, const double *hs, const double *period,
                                    const double *weight, int kind, gw_log_fn log, void *log_user,
@@ -103,6 +91,27 @@ gw_status gw_design_scatter_create(size_t n, const double *hs, const double *per
 size_t gw_design_scatter_size(const gw_design_scatter *s) { return s ? s->n : 0; }
 
 int gw_design_scatter_period(const gw_design_scatter *s) { return s ? s->kind : -1; }
+
+/* the getter grammar (issue 27); the v0.2 names above and below stay as aliases */
+gw_status gw_design_scatter_count(const gw_design_scatter *s, size_t *n)
+{
+    if (!s || !n) return GW_EINVAL;
+    *n = s->n;
+    return GW_OK;
+}
+
+gw_status gw_design_scatter_get_period(const gw_design_scatter *s, int *kind)
+{
+    if (!s || !kind) return GW_EINVAL;
+    *kind = s->kind;
+    return GW_OK;
+}
+
+gw_status gw_design_scatter_get_bin(const gw_design_scatter *s, size_t i, double *hs, double *period,
+                                    double *probability)
+{
+    return gw_design_scatter_get(s, i, hs, period, probability);
+}
 
 gw_status gw_design_scatter_get(const gw_design_scatter *s, size_t i, double *hs, double *period,
                                 double *probability)
