@@ -27,8 +27,8 @@ static void struct_sizes_equal_sizeof(void **state)
         assert_int_equal(n, want[id]);
     }
     size_t n = 7;
-    gw_assert_status(gw_struct_size(GW_STRUCT_COUNT, &n), GW_EINVAL);
-    gw_assert_status(gw_struct_size(-1, &n), GW_EINVAL);
+    gw_assert_status(gw_struct_size(GW_STRUCT_COUNT, &n), GW_ESIZE);
+    gw_assert_status(gw_struct_size(-1, &n), GW_ESIZE);
     assert_int_equal(n, 7);
     gw_assert_status(gw_struct_size(0, NULL), GW_EINVAL);
 }
@@ -57,7 +57,21 @@ static void constants_equal_macros(void **state)
         const char *u = NULL;
         assert_non_null(gw_sim_channel_name(c, &u));
         assert_non_null(u);
+        const char *nm = NULL, *u2 = NULL;
+        gw_assert_ok(gw_sim_get_channel(c, &nm, &u2));
+        assert_ptr_equal(nm, gw_sim_channel_name(c, NULL));
+        assert_ptr_equal(u2, u);
     }
+    /* the getter grammar: out of range is GW_ESIZE and leaves the outputs alone */
+    const char *keep = "keep", *ukeep = "ukeep";
+    gw_assert_status(gw_sim_get_channel(GW_SIM_CHANNEL_COUNT, &keep, &ukeep), GW_ESIZE);
+    gw_assert_status(gw_sim_get_channel(-1, &keep, &ukeep), GW_ESIZE);
+    assert_string_equal(keep, "keep");
+    assert_string_equal(ukeep, "ukeep");
+    gw_assert_status(gw_sim_get_channel(0, NULL, &ukeep), GW_EINVAL);
+    assert_string_equal(ukeep, "ukeep");
+    gw_assert_ok(gw_sim_get_channel(GW_SIM_CH_PTO_POWER, &keep, NULL));
+    assert_string_equal(keep, "pto_power");
 }
 
 int main(void)

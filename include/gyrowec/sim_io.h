@@ -184,6 +184,17 @@ GW_API int gw_sim_channel_count(void);
 GW_API const char *gw_sim_channel_name(int c, const char **unit);
 
 /**
+ * @brief Name and SI unit of a channel, in the getter grammar (v0.3;
+ *        gw_sim_channel_name() is the older form and stays).
+ * @param c    channel number, 0 <= c < GW_SIM_CHANNEL_COUNT.
+ * @param name receives the name ("pitch_rate"), a static string.
+ * @param unit receives the unit ("rad/s"), a static string, or NULL.
+ * @return GW_OK; GW_EINVAL (name NULL); GW_ESIZE (c out of range). On
+ *         failure *name and *unit are untouched. Thread-safe.
+ */
+GW_API gw_status gw_sim_get_channel(int c, const char **name, const char **unit);
+
+/**
  * Struct identifiers for gw_struct_size() (double library only: the float
  * runtime has no binding helpers). Append only; never renumber.
  */
@@ -211,7 +222,8 @@ typedef enum gw_struct_id {
  * @brief sizeof the struct `id` names, as compiled into the loaded library.
  * @param id   a gw_struct_id.
  * @param size receives the size in bytes.
- * @return GW_OK; GW_EINVAL (size NULL, id out of range).
+ * @return GW_OK; GW_EINVAL (size NULL); GW_ESIZE (id out of range; GW_EINVAL
+ *         before v0.3). *size is untouched on failure.
  * @note In libgyrowec (double) only; libgyrowec_f does not export it.
  */
 GW_API gw_status gw_struct_size(int id, size_t *size);

@@ -26,3 +26,12 @@ const char *gw_sim_channel_name(int c, const char **unit)
     return channel_names[c];
 }
 
+
+gw_status gw_sim_get_channel(int c, const char **name, const char **unit)
+{
+    if (!name) return GW_EINVAL;
+    if (c < 0 || c >= (int)GW_SIM_CHANNEL_COUNT) return GW_ESIZE;
+    *name = channel_names[c];
+    if (unit) *unit = channel_units[c];
+    return GW_OK;
+}

@@ -28,7 +28,7 @@ gw_status gw_struct_size(int id, size_t *size)
     case GW_STRUCT_RADFIT_PARAMS: n = sizeof(gw_radfit_params); break;
     case GW_STRUCT_RADFIT_QUALITY: n = sizeof(gw_radfit_quality); break;
     case GW_STRUCT_SEA_PARAMS: n = sizeof(gw_sea_params); break;
-    default: return GW_EINVAL;
+    default: return GW_ESIZE;
     }
     *size = n;
     return GW_OK;
