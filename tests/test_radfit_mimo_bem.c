@@ -11,46 +11,21 @@
  * Built when lib/hydro provides gw_bem (see tests/CMakeLists.txt).
  */
 #include "gw_test.h"
+#include "gw_mimo.h"
 
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <lapacke.h>
 #include <gyrowec/bem.h>
 #include <gyrowec/radfit.h>
 #include "radfit/mimo_internal.h"
-
-static double herm_min(const double *re, const double *im, double *nrm)
-{
-    lapack_complex_double H[36], K[36];
-    double ev[6], sv[6], sup[6];
-    for (int a = 0; a < 6; ++a)
-        for (int b = 0; b < 6; ++b) {
-            double complex kab = re[a * 6 + b] + I * im[a * 6 + b];
-            double complex kba = re[b * 6 + a] + I * im[b * 6 + a];
-            H[a + b * 6] = 0.5 * (kab + conj(kba));
-            K[a + b * 6] = kab;
-        }
-    assert_int_equal(LAPACKE_zheev(LAPACK_COL_MAJOR, 'N', 'U', 6, H, 6, ev), 0);
-    assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', 6, 6, K, 6, sv, NULL, 1, NULL, 1, sup), 0);
-    *nrm = sv[0];
-    return ev[0];
-}
 
 typedef struct expect {
     const char *rel;
     int dropped_diag[6];
     const char *couplings; /* coupling pairs that must be fitted; all others dropped */
 } expect;
-
-static int coupling_expected(const expect *e, int i, int j)
-{
-    for (const char *c = e->couplings; c[0] && c[1]; c += (c[2] ? 3 : 2))
-        if (c[0] - '0' == i && c[1] - '0' == j)
-            return 1;
-    return 0;
-}
 
 static void fit_file(const expect *e)
 {
@@ -81,7 +56,7 @@ static void fit_file(const expect *e)
             if (i == j)
                 assert_int_equal(s, e->dropped_diag[i - 1] ? GW_ESTATE : GW_OK);
             else
-                assert_int_equal(s, coupling_expected(e, i, j) ? GW_OK : GW_ESTATE);
+                assert_int_equal(s, gwt_pair_listed(e->couplings, i, j) ? GW_OK : GW_ESTATE);
             if (s != GW_OK)
                 continue;
             assert_true(q.max_pole_real < 0.0);
@@ -97,7 +72,7 @@ static void fit_file(const expect *e)
         double w = 0.013 * omega[0] * pow(77.0 * omega[n - 1] / (0.013 * omega[0]), g / 4998.0);
         double re[36], im[36], nrm;
         assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
-        lmin = fmin(lmin, herm_min(re, im, &nrm));
+        lmin = fmin(lmin, gwt_herm_min(re, im, GW_DOF_ALL, &nrm));
         kmax = fmax(kmax, nrm);
     }
     assert_true(lmin >= -1e-12 * kmax);

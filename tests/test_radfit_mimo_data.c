@@ -12,107 +12,15 @@
  * the data.
  */
 #include "gw_test.h"
+#include "gw_mimo.h"
 
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <lapacke.h>
 #include <gyrowec/radfit.h>
 #include "radfit/mimo_internal.h"
-
-typedef struct body_data {
-    size_t n;
-    double *omega, *A, *B; /* n, n x 36, n x 36 */
-    double ainf[36];
-    int has_ainf;
-} body_data;
-
-static int load_body(const char *rel, body_data *d)
-{
-    char path[1024];
-    if (!gw_test_data_path(path, sizeof(path), rel))
-        return 0;
-    memset(d, 0, sizeof(*d));
-    for (int i = 1; i <= 6; ++i)
-        for (int j = 1; j <= 6; ++j) {
-            gw_hydro_load_params lp;
-            gw_hydro_load_params_init(&lp);
-            lp.dof_i = i;
-            lp.dof_j = j;
-            gw_hydro *h = NULL;
-            gw_status st = gw_hydro_load(path, &lp, &h);
-            if (st == GW_EUNSUP) { /* a NetCDF file in a build without libnetcdf: as absent data */
-                free(d->omega), free(d->A), free(d->B);
-                memset(d, 0, sizeof(*d));
-                return 0;
-            }
-            if (st != GW_OK) {
-                /* pair absent from the file: zero by symmetry */
-                assert_int_equal(st, GW_EINVAL);
-                continue;
-            }
-            size_t n = gw_hydro_size(h);
-            if (!d->omega) {
-                d->n = n;
-                d->omega = calloc(n, sizeof(double));
-                d->A = calloc(n * 36, sizeof(double));
-                d->B = calloc(n * 36, sizeof(double));
-                assert_non_null(d->omega);
-                assert_non_null(d->A);
-                assert_non_null(d->B);
-            }
-            assert_int_equal(n, d->n);
-            for (size_t q = 0; q < n; ++q) {
-                double w, a, b;
-                assert_int_equal(gw_hydro_get(h, q, &w, &a, &b), GW_OK);
-                if (d->omega[q] != 0.0)
-                    assert_true(d->omega[q] == w);
-                d->omega[q] = w;
-                d->A[q * 36 + (size_t)((i - 1) * 6 + j - 1)] = a;
-                d->B[q * 36 + (size_t)((i - 1) * 6 + j - 1)] = b;
-            }
-            double ai;
-            if (gw_hydro_ainf(h, &ai)) {
-                d->ainf[(i - 1) * 6 + j - 1] = ai;
-                d->has_ainf = 1;
-            }
-            gw_hydro_free(h);
-        }
-    assert_non_null(d->omega);
-    return 1;
-}
-
-static void free_body(body_data *d)
-{
-    free(d->omega);
-    free(d->A);
-    free(d->B);
-}
-
-/* lambda_min of the Hermitian part of the active block of K(jw), and ||K|| */
-static double herm_min(const double *re, const double *im, unsigned mask, double *nrm)
-{
-    int act[6], k = 0;
-    for (int i = 0; i < 6; ++i)
-        if (mask & (1u << i))
-            act[k++] = i;
-    lapack_complex_double H[36], K[36];
-    double ev[6];
-    for (int a = 0; a < k; ++a)
-        for (int b = 0; b < k; ++b) {
-            double complex kab = re[act[a] * 6 + act[b]] + I * im[act[a] * 6 + act[b]];
-            double complex kba = re[act[b] * 6 + act[a]] + I * im[act[b] * 6 + act[a]];
-            H[a + b * k] = 0.5 * (kab + conj(kba));
-            K[a + b * k] = kab;
-        }
-    assert_int_equal(LAPACKE_zheev(LAPACK_COL_MAJOR, 'N', 'U', k, H, k, ev), 0);
-    double sv[6], sup[6];
-    assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', k, k, K, k, sv, NULL, 1, NULL, 1, sup), 0);
-    *nrm = sv[0];
-    return ev[0];
-}
 
 typedef struct expect {
     const char *rel;
@@ -123,19 +31,11 @@ typedef struct expect {
                               others are zero by symmetry and must be dropped */
 } expect;
 
-static int coupling_expected(const expect *e, int i, int j)
-{
-    for (const char *c = e->couplings; c[0] && c[1]; c += (c[2] ? 3 : 2))
-        if (c[0] - '0' == i && c[1] - '0' == j)
-            return 1;
-    return 0;
-}
-
 static void fit_file(const expect *e)
 {
     GW_REQUIRE_DATA();
-    body_data d;
-    if (!load_body(e->rel, &d))
+    gwt_bem_data d;
+    if (!gwt_bem_data_load(e->rel, &d))
         skip();
     gw_radfit_params p;
     gw_radfit_params_init(&p);
@@ -143,9 +43,7 @@ static void fit_file(const expect *e)
     p.order_max = 10;
     p.omega_max = e->omega_max;
     gw_test_log lg;
-    memset(&lg, 0, sizeof(lg));
-    p.log = gw_test_log_fn;
-    p.log_user = &lg;
+    GW_TEST_LOG_INTO(p, lg);
     gw_radfit_mimo *f = NULL;
     unsigned mask = e->mask;
     gw_status st = gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL, mask,
@@ -175,7 +73,7 @@ static void fit_file(const expect *e)
             if (i == j)
                 assert_int_equal(s, GW_OK);
             else
-                assert_int_equal(s, coupling_expected(e, i, j) ? GW_OK : GW_ESTATE);
+                assert_int_equal(s, gwt_pair_listed(e->couplings, i, j) ? GW_OK : GW_ESTATE);
             if (s != GW_OK)
                 continue;
             print_message("  (%d,%d): order %zu R2_A %.4f R2_B %.4f max Re p %.3g\n", i, j,
@@ -195,7 +93,7 @@ static void fit_file(const expect *e)
         double w = 0.013 * d.omega[0] * pow(77.0 * d.omega[d.n - 1] / (0.013 * d.omega[0]), g / 4998.0);
         double re[36], im[36], nrm;
         assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
-        double l = herm_min(re, im, mask, &nrm);
+        double l = gwt_herm_min(re, im, mask, &nrm);
         if (l < lmin) {
             lmin = l;
             wl = w;
@@ -208,7 +106,7 @@ static void fit_file(const expect *e)
     assert_true(lmin / kmax >= margin - 1e-9);
 
     gw_radfit_mimo_free(f);
-    free_body(&d);
+    gwt_bem_data_free(&d);
 }
 
 static void test_fpso(void **state)

@@ -3,12 +3,13 @@
  * The MIMO radiation fit core (gwi_radfit_mimo_fit) on synthetic data from
  * a known passive MIMO kernel K(s) = sum_m M_m k_m(s), with k_m(s) =
  * a_m s / (s^2 + 2 z_m w_m s + w_m^2) passive SISO kernels and M_m
- * symmetric positive definite 3x3 matrices (surge, heave, pitch), so
+ * symmetric positive definite 3x3 matrices (surge, heave, pitch;
+ * tests/support/gw_mimo.h), so
  * Re K(jw) = sum_m Re k_m(jw) M_m is positive definite for every w > 0:
  * - round trip: every pair's poles within 1e-6 relative, K(jw) within 1e-6
  *   of the truth, margin >= 0, no repair;
  * - gw_radfit_mimo_eval equals C (jwI - A)^{-1} B of the stacked state space
- *   (LAPACK zgesv here), A is 1x1/2x2 block diagonal, B has one input per state;
+ *   (LAPACK zgesv, gwt_ss_eval), A is 1x1/2x2 block diagonal, B has one input per state;
  * - a model with each K_ii passive but the Hermitian part indefinite (one
  *   coupling scaled up): the check finds it (enforce_passivity = 0 reports a
  *   negative margin) and the repair fixes it (margin >= 0, lambda_min >= 0 on
@@ -18,86 +19,14 @@
  * - bad input: statuses, outputs untouched, allocation failures.
  */
 #include "gw_test.h"
+#include "gw_mimo.h"
 
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <lapacke.h>
 #include <gyrowec/radfit.h>
 #include "radfit/mimo_internal.h"
-
-#define NW 240
-static const int dofs[3] = {0, 2, 4}; /* surge, heave, pitch */
-
-typedef struct truth {
-    double a[2], z[2], w[2];
-    double M[2][9]; /* symmetric PD, over dofs[] */
-    double ainf[36];
-} truth;
-
-static void truth_init(truth *t, double coupling_boost)
-{
-    memset(t, 0, sizeof(*t));
-    t->a[0] = 2.0e5;
-    t->z[0] = 0.45;
-    t->w[0] = 0.9;
-    t->a[1] = 7.0e4;
-    t->z[1] = 0.3;
-    t->w[1] = 2.1;
-    /* M = L L^T with scales 1 (surge), 3 (heave), 10 (pitch, a lever arm) */
-    const double L0[9] = {1.0, 0.0, 0.0, 0.4, 2.8, 0.0, 6.0, 1.5, 7.0};
-    const double L1[9] = {0.8, 0.0, 0.0, -0.5, 2.0, 0.0, -5.0, 3.0, 6.0};
-    for (int m = 0; m < 2; ++m) {
-        const double *L = m ? L1 : L0;
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) {
-                double v = 0.0;
-                for (int k = 0; k < 3; ++k)
-                    v += L[i * 3 + k] * L[j * 3 + k];
-                t->M[m][i * 3 + j] = v;
-            }
-    }
-    /* surge-pitch coupling scaled: each K_ii unchanged (passive), the
-       Hermitian part indefinite when boosted enough */
-    for (int m = 0; m < 2; ++m) {
-        t->M[m][0 * 3 + 2] *= coupling_boost;
-        t->M[m][2 * 3 + 0] *= coupling_boost;
-    }
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            t->ainf[dofs[i] * 6 + dofs[j]] = 1.0e4 * (i == j ? 3.0 + i : 0.5);
-}
-
-static double complex kt(const truth *t, int i, int j, double complex s)
-{
-    double complex v = 0.0;
-    for (int m = 0; m < 2; ++m)
-        v += t->M[m][i * 3 + j] * t->a[m] * s / (s * s + 2.0 * t->z[m] * t->w[m] * s + t->w[m] * t->w[m]);
-    return v;
-}
-
-typedef struct data {
-    double omega[NW], A[NW * 36], B[NW * 36];
-} data;
-
-static void make_data(const truth *t, data *d)
-{
-    memset(d, 0, sizeof(*d));
-    for (int q = 0; q < NW; ++q) {
-        double w = 0.05 * pow(10.0 / 0.05, q / (double)(NW - 1));
-        d->omega[q] = w;
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) {
-                double complex k = kt(t, i, j, I * w);
-                size_t e = (size_t)q * 36 + (size_t)(dofs[i] * 6 + dofs[j]);
-                d->B[e] = creal(k);
-                d->A[e] = t->ainf[dofs[i] * 6 + dofs[j]] + cimag(k) / w;
-            }
-    }
-}
-
-static const unsigned MASK = GW_DOF_SURGE | GW_DOF_HEAVE | GW_DOF_PITCH;
 
 static void params(gw_radfit_params *p, double r2)
 {
@@ -107,69 +36,18 @@ static void params(gw_radfit_params *p, double r2)
     p->ainf_mode = GW_AINF_KNOWN;
 }
 
-/* lambda_min of the Hermitian part of the active 3x3 block / ||K|| */
-static double lam_min(const double *re, const double *im, double *nrm)
-{
-    lapack_complex_double H[9], K[9];
-    double ev[3], sv[3], sup[3];
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-            double complex kab = re[dofs[a] * 6 + dofs[b]] + I * im[dofs[a] * 6 + dofs[b]];
-            double complex kba = re[dofs[b] * 6 + dofs[a]] + I * im[dofs[b] * 6 + dofs[a]];
-            H[a + 3 * b] = 0.5 * (kab + conj(kba));
-            K[a + 3 * b] = kab;
-        }
-    assert_int_equal(LAPACKE_zheev(LAPACK_COL_MAJOR, 'N', 'U', 3, H, 3, ev), 0);
-    assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', 3, 3, K, 3, sv, NULL, 1, NULL, 1, sup), 0);
-    *nrm = sv[0];
-    return ev[0];
-}
-
-/* K from the stacked state space: C (jwI - A)^{-1} B */
-static void ss_eval(const gw_radiation_mimo *v, double w, double complex *K)
-{
-    size_t n = v->order;
-    lapack_complex_double *M = calloc(n * n, sizeof(*M)), *X = calloc(n * 6, sizeof(*X));
-    lapack_int *piv = calloc(n, sizeof(*piv));
-    assert_non_null(M);
-    assert_non_null(X);
-    assert_non_null(piv);
-    for (size_t r = 0; r < n; ++r) {
-        for (size_t c = 0; c < n; ++c)
-            M[r + c * n] = (r == c ? I * w : 0.0) - v->a[r * n + c];
-        for (size_t c = 0; c < 6; ++c)
-            X[r + c * n] = v->b[r * 6 + c];
-    }
-    assert_int_equal(LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 6, M, (lapack_int)n, piv, X,
-                                   (lapack_int)n), 0);
-    for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 6; ++j) {
-            double complex s = 0.0;
-            for (size_t r = 0; r < n; ++r)
-                s += v->c[(size_t)i * n + r] * X[r + (size_t)j * n];
-            K[i * 6 + j] = s;
-        }
-    free(M);
-    free(X);
-    free(piv);
-}
-
 static void test_round_trip(void **state)
 {
     (void)state;
-    truth t;
-    truth_init(&t, 1.0);
-    data *d = malloc(sizeof(*d));
-    assert_non_null(d);
-    make_data(&t, d);
+    gwt_truth t;
+    gwt_truth_init(&t, 1.0);
+    gwt_data *d = gwt_data_new(&t);
     gw_radfit_params p;
     params(&p, 0.999999);
     gw_test_log lg;
-    memset(&lg, 0, sizeof(lg));
-    p.log = gw_test_log_fn;
-    p.log_user = &lg;
+    GW_TEST_LOG_INTO(p, lg);
     gw_radfit_mimo *f = NULL;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_OK);
+    assert_int_equal(gwt_fit(d, &t, &p, NULL, &f), GW_OK);
     assert_true(gw_test_log_contains(&lg, "MIMO passivity holds"));
     assert_false(f->repaired);
     double margin;
@@ -178,14 +56,10 @@ static void test_round_trip(void **state)
 
     /* poles of every pair: the union of the two modes' poles */
     double complex tp[4];
-    for (int m = 0; m < 2; ++m) {
-        double wd = t.w[m] * sqrt(1.0 - t.z[m] * t.z[m]);
-        tp[2 * m] = -t.z[m] * t.w[m] + I * wd;
-        tp[2 * m + 1] = -t.z[m] * t.w[m] - I * wd;
-    }
+    gwt_true_poles(&t, tp);
     for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) {
-            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dofs[a], dofs[b])];
+            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(gwt_dofs[a], gwt_dofs[b])];
             assert_int_equal(pp->state, GWI_PAIR_FITTED);
             assert_int_equal(pp->n, 4);
             for (int k = 0; k < 4; ++k) {
@@ -195,7 +69,8 @@ static void test_round_trip(void **state)
                 assert_true(best < 1e-6);
             }
             gw_radfit_quality q = {.struct_size = sizeof q};
-            assert_int_equal(gw_radfit_mimo_pair_quality(f, dofs[a] + 1, dofs[b] + 1, &q), GW_OK);
+            assert_int_equal(
+                gw_radfit_mimo_pair_quality(f, gwt_dofs[a] + 1, gwt_dofs[b] + 1, &q), GW_OK);
             assert_true(q.r2_added_mass > 0.999999 && q.r2_damping > 0.999999);
             assert_true(q.max_pole_real < 0.0);
         }
@@ -228,24 +103,24 @@ static void test_round_trip(void **state)
         double re[36], im[36];
         assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
         double complex Kss[36];
-        ss_eval(&v, w, Kss);
+        gwt_ss_eval(&v, w, Kss);
         double kn = 0.0;
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b)
-                kn = fmax(kn, cabs(kt(&t, a, b, I * w)));
+                kn = fmax(kn, cabs(gwt_kt(&t, a, b, I * w)));
         for (int i = 0; i < 6; ++i)
             for (int j = 0; j < 6; ++j) {
                 double complex ke = re[i * 6 + j] + I * im[i * 6 + j];
                 double complex tr = 0.0;
                 int ai = -1, bj = -1;
                 for (int a = 0; a < 3; ++a) {
-                    if (dofs[a] == i)
+                    if (gwt_dofs[a] == i)
                         ai = a;
-                    if (dofs[a] == j)
+                    if (gwt_dofs[a] == j)
                         bj = a;
                 }
                 if (ai >= 0 && bj >= 0)
-                    tr = kt(&t, ai, bj, I * w);
+                    tr = gwt_kt(&t, ai, bj, I * w);
                 assert_true(cabs(ke - tr) <= 1e-6 * kn);
                 assert_true(cabs(ke - Kss[i * 6 + j]) <= 1e-10 * kn);
             }
@@ -261,11 +136,9 @@ static void test_round_trip(void **state)
 static void test_repair(void **state)
 {
     (void)state;
-    truth t;
-    truth_init(&t, 2.5);
-    data *d = malloc(sizeof(*d));
-    assert_non_null(d);
-    make_data(&t, d);
+    gwt_truth t;
+    gwt_truth_init(&t, 2.5);
+    gwt_data *d = gwt_data_new(&t);
     /* the truth is diagonally passive but not MIMO passive */
     double tmin = INFINITY;
     for (int g = 0; g < 400; ++g) {
@@ -273,13 +146,13 @@ static void test_repair(void **state)
         double re[36] = {0}, im[36] = {0}, nrm;
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b) {
-                double complex k = kt(&t, a, b, I * w);
-                re[dofs[a] * 6 + dofs[b]] = creal(k);
-                im[dofs[a] * 6 + dofs[b]] = cimag(k);
+                double complex k = gwt_kt(&t, a, b, I * w);
+                re[gwt_dofs[a] * 6 + gwt_dofs[b]] = creal(k);
+                im[gwt_dofs[a] * 6 + gwt_dofs[b]] = cimag(k);
                 if (a == b)
                     assert_true(creal(k) > 0.0);
             }
-        tmin = fmin(tmin, lam_min(re, im, &nrm) / nrm);
+        tmin = fmin(tmin, gwt_herm_min(re, im, GWT_MASK, &nrm) / nrm);
     }
     print_message("  truth: min lambda / ||K|| = %.3g\n", tmin);
     assert_true(tmin < -1e-3);
@@ -288,7 +161,7 @@ static void test_repair(void **state)
     params(&p, 0.999);
     p.enforce_passivity = 0;
     gw_radfit_mimo *f = NULL;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_OK);
+    assert_int_equal(gwt_fit(d, &t, &p, NULL, &f), GW_OK);
     double margin;
     assert_int_equal(gw_radfit_mimo_margin(f, &margin), GW_OK);
     print_message("  unrepaired fit: margin %.3g\n", margin);
@@ -297,11 +170,9 @@ static void test_repair(void **state)
 
     p.enforce_passivity = 1;
     gw_test_log lg;
-    memset(&lg, 0, sizeof(lg));
-    p.log = gw_test_log_fn;
-    p.log_user = &lg;
+    GW_TEST_LOG_INTO(p, lg);
     f = NULL;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_OK);
+    assert_int_equal(gwt_fit(d, &t, &p, NULL, &f), GW_OK);
     assert_true(gw_test_log_contains(&lg, "VIOLATED"));
     assert_true(f->repaired);
     assert_int_equal(gw_radfit_mimo_margin(f, &margin), GW_OK);
@@ -311,14 +182,15 @@ static void test_repair(void **state)
         double w = 0.0003 * pow(1000.0 / 0.0003, g / 3000.0);
         double re[36], im[36], nrm;
         assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
-        lmin = fmin(lmin, lam_min(re, im, &nrm));
+        lmin = fmin(lmin, gwt_herm_min(re, im, GWT_MASK, &nrm));
         kmax = fmax(kmax, nrm);
     }
     assert_true(lmin >= 0.0);
     for (int a = 0; a < 3; ++a) {
         gw_radfit_quality q = {.struct_size = sizeof q};
-        assert_int_equal(gw_radfit_mimo_pair_quality(f, dofs[a] + 1, dofs[a] + 1, &q), GW_OK);
-        print_message("  repaired (%d,%d): R2_A %.5f R2_B %.5f\n", dofs[a] + 1, dofs[a] + 1,
+        assert_int_equal(gw_radfit_mimo_pair_quality(f, gwt_dofs[a] + 1, gwt_dofs[a] + 1, &q),
+                         GW_OK);
+        print_message("  repaired (%d,%d): R2_A %.5f R2_B %.5f\n", gwt_dofs[a] + 1, gwt_dofs[a] + 1,
                       q.r2_added_mass, q.r2_damping);
         assert_true(q.r2_added_mass >= 0.98 && q.r2_damping >= 0.98); /* physics.md section 9 */
         assert_true(q.passivity_margin >= 0.0);
@@ -336,16 +208,14 @@ static void test_repair(void **state)
 static void test_noisy_coupling(void **state)
 {
     (void)state;
-    truth t;
-    truth_init(&t, 1.0);
-    data *d = malloc(sizeof(*d));
-    assert_non_null(d);
-    make_data(&t, d);
+    gwt_truth t;
+    gwt_truth_init(&t, 1.0);
+    gwt_data *d = gwt_data_new(&t);
     unsigned long long x = 12345u;
     double smax = 0.0;
-    for (int q = 0; q < NW; ++q)
-        smax = fmax(smax, cabs(kt(&t, 1, 2, I * d->omega[q])));
-    for (int q = 0; q < NW; ++q)
+    for (int q = 0; q < GWT_NW; ++q)
+        smax = fmax(smax, cabs(gwt_kt(&t, 1, 2, I * d->omega[q])));
+    for (int q = 0; q < GWT_NW; ++q)
         for (int c = 0; c < 2; ++c) {
             x = x * 6364136223846793005ull + 1442695040888963407ull;
             double u = (double)(x >> 11) / 9007199254740992.0 - 0.5;
@@ -362,11 +232,9 @@ static void test_noisy_coupling(void **state)
     gw_radfit_params p;
     params(&p, 0.999);
     gw_test_log lg;
-    memset(&lg, 0, sizeof(lg));
-    p.log = gw_test_log_fn;
-    p.log_user = &lg;
+    GW_TEST_LOG_INTO(p, lg);
     gw_radfit_mimo *f = NULL;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_OK);
+    assert_int_equal(gwt_fit(d, &t, &p, NULL, &f), GW_OK);
     assert_true(gw_test_log_contains(&lg, "WARNING pair (3,5)"));
     gw_radfit_quality q = {.struct_size = sizeof q};
     assert_int_equal(gw_radfit_mimo_pair_quality(f, 3, 5, &q), GW_OK);
@@ -374,7 +242,8 @@ static void test_noisy_coupling(void **state)
     assert_true(fmin(q.r2_added_mass, q.r2_damping) < 0.999);
     assert_true(q.max_pole_real < 0.0);
     for (int a = 0; a < 3; ++a) {
-        assert_int_equal(gw_radfit_mimo_pair_quality(f, dofs[a] + 1, dofs[a] + 1, &q), GW_OK);
+        assert_int_equal(gw_radfit_mimo_pair_quality(f, gwt_dofs[a] + 1, gwt_dofs[a] + 1, &q),
+                         GW_OK);
         assert_true(q.r2_added_mass >= 0.999 && q.r2_damping >= 0.999);
     }
     double margin;
@@ -418,34 +287,37 @@ static void test_repeated_pole(void **state)
 static void test_bad_input(void **state)
 {
     (void)state;
-    truth t;
-    truth_init(&t, 1.0);
-    data *d = malloc(sizeof(*d));
-    assert_non_null(d);
-    make_data(&t, d);
+    gwt_truth t;
+    gwt_truth_init(&t, 1.0);
+    gwt_data *d = gwt_data_new(&t);
     gw_radfit_params p;
     params(&p, 0.99);
     gw_radfit_mimo *sentinel = (gw_radfit_mimo *)&p, *f = sentinel;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, NULL, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_EINVAL);
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, NULL, NULL, &f), GW_EINVAL);
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, 0, &p, NULL, &f), GW_EINVAL);
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, 0x40, &p, NULL, &f), GW_EINVAL);
-    assert_int_equal(gwi_radfit_mimo_fit(3, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_ESIZE);
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, NULL, MASK, &p, NULL, &f), GW_ESTATE);
+    assert_int_equal(gwi_radfit_mimo_fit(GWT_NW, NULL, d->A, d->B, t.ainf, GWT_MASK, &p, NULL, &f),
+                     GW_EINVAL);
+    assert_int_equal(gwt_fit(d, &t, NULL, NULL, &f), GW_EINVAL);
+    assert_int_equal(gwi_radfit_mimo_fit(GWT_NW, d->omega, d->A, d->B, t.ainf, 0, &p, NULL, &f),
+                     GW_EINVAL);
+    assert_int_equal(gwi_radfit_mimo_fit(GWT_NW, d->omega, d->A, d->B, t.ainf, 0x40, &p, NULL, &f),
+                     GW_EINVAL);
+    assert_int_equal(gwi_radfit_mimo_fit(3, d->omega, d->A, d->B, t.ainf, GWT_MASK, &p, NULL, &f),
+                     GW_ESIZE);
+    assert_int_equal(
+        gwi_radfit_mimo_fit(GWT_NW, d->omega, d->A, d->B, NULL, GWT_MASK, &p, NULL, &f), GW_ESTATE);
     gw_radfit_params bad = p;
     bad.struct_size = 3;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &bad, NULL, &f), GW_EINVAL);
+    assert_int_equal(gwt_fit(d, &t, &bad, NULL, &f), GW_EINVAL);
     bad = p;
     bad.r2_min = 2.0;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &bad, NULL, &f), GW_EINVAL);
+    assert_int_equal(gwt_fit(d, &t, &bad, NULL, &f), GW_EINVAL);
     double keep = d->B[10 * 36 + 2 * 6 + 4];
     d->B[10 * 36 + 2 * 6 + 4] = NAN; /* heave-pitch, active */
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_ENONFINITE);
+    assert_int_equal(gwt_fit(d, &t, &p, NULL, &f), GW_ENONFINITE);
     d->B[10 * 36 + 2 * 6 + 4] = keep;
     d->B[10 * 36 + 1 * 6 + 1] = NAN; /* sway: not active, not read */
     keep = d->omega[7];
     d->omega[7] = d->omega[6];
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, NULL, &f), GW_EINVAL);
+    assert_int_equal(gwt_fit(d, &t, &p, NULL, &f), GW_EINVAL);
     d->omega[7] = keep;
     assert_ptr_equal(f, sentinel);
 
@@ -454,7 +326,7 @@ static void test_bad_input(void **state)
     for (long k = 1; st == GW_ENOMEM && k < 5000; k += 7) {
         f = sentinel;
         gw_alloc_fail_nth(k);
-        st = gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, GW_DOF_HEAVE | GW_DOF_PITCH,
+        st = gwi_radfit_mimo_fit(GWT_NW, d->omega, d->A, d->B, t.ainf, GW_DOF_HEAVE | GW_DOF_PITCH,
                                  &p, NULL, &f);
         gw_alloc_fail_nth(0);
         if (st == GW_ENOMEM)

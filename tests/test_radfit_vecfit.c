@@ -3,8 +3,9 @@
  * The shared-pole MIMO fit (GW_RADFIT_VECFIT of gwi_radfit_mimo_fit, relaxed
  * vector fitting, lib/radfit/vecfit.c) on synthetic data from a known passive
  * MIMO kernel K(s) = sum_m M_m a_m s / (s^2 + 2 z_m w_m s + w_m^2) over
- * surge, heave, pitch (M_m symmetric positive definite: passive by
- * construction, four poles shared by every pair, K(0) = 0):
+ * surge, heave, pitch (tests/support/gw_mimo.h; M_m symmetric positive
+ * definite: passive by construction, four poles shared by every pair,
+ * K(0) = 0):
  * - noise-free: the four poles and every pair's residues recovered to 1e-6
  *   relative, no repair, 3 x 4 = 12 states, the state space equal to
  *   gw_radfit_mimo_eval, the reports through the public getters;
@@ -25,6 +26,7 @@
  * - the BEM files: tests/test_radfit_vecfit_data.c.
  */
 #include "gw_test.h"
+#include "gw_mimo.h"
 
 #include <complex.h>
 #include <math.h>
@@ -35,78 +37,6 @@
 #include <gyrowec/radfit.h>
 #include "radfit/mimo_internal.h"
 
-#define NW 240
-static const int dofs[3] = {0, 2, 4}; /* surge, heave, pitch */
-
-typedef struct truth {
-    double a[2], z[2], w[2];
-    double M[2][9]; /* symmetric PD, over dofs[] */
-    double ainf[36];
-} truth;
-
-static void truth_init(truth *t, double coupling_boost)
-{
-    memset(t, 0, sizeof(*t));
-    t->a[0] = 2.0e5;
-    t->z[0] = 0.45;
-    t->w[0] = 0.9;
-    t->a[1] = 7.0e4;
-    t->z[1] = 0.3;
-    t->w[1] = 2.1;
-    /* M = L L^T with scales 1 (surge), 3 (heave), 10 (pitch, a lever arm) */
-    const double L0[9] = {1.0, 0.0, 0.0, 0.4, 2.8, 0.0, 6.0, 1.5, 7.0};
-    const double L1[9] = {0.8, 0.0, 0.0, -0.5, 2.0, 0.0, -5.0, 3.0, 6.0};
-    for (int m = 0; m < 2; ++m) {
-        const double *L = m ? L1 : L0;
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) {
-                double v = 0.0;
-                for (int k = 0; k < 3; ++k)
-                    v += L[i * 3 + k] * L[j * 3 + k];
-                t->M[m][i * 3 + j] = v;
-            }
-    }
-    /* surge-pitch coupling scaled: each K_ii unchanged (passive), the
-       Hermitian part indefinite when boosted enough */
-    for (int m = 0; m < 2; ++m) {
-        t->M[m][0 * 3 + 2] *= coupling_boost;
-        t->M[m][2 * 3 + 0] *= coupling_boost;
-    }
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            t->ainf[dofs[i] * 6 + dofs[j]] = 1.0e4 * (i == j ? 3.0 + i : 0.5);
-}
-
-static double complex kt(const truth *t, int i, int j, double complex s)
-{
-    double complex v = 0.0;
-    for (int m = 0; m < 2; ++m)
-        v += t->M[m][i * 3 + j] * t->a[m] * s / (s * s + 2.0 * t->z[m] * t->w[m] * s + t->w[m] * t->w[m]);
-    return v;
-}
-
-typedef struct data {
-    double omega[NW], A[NW * 36], B[NW * 36];
-} data;
-
-static void make_data(const truth *t, data *d)
-{
-    memset(d, 0, sizeof(*d));
-    for (int q = 0; q < NW; ++q) {
-        double w = 0.05 * pow(10.0 / 0.05, q / (double)(NW - 1));
-        d->omega[q] = w;
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) {
-                double complex k = kt(t, i, j, I * w);
-                size_t e = (size_t)q * 36 + (size_t)(dofs[i] * 6 + dofs[j]);
-                d->B[e] = creal(k);
-                d->A[e] = t->ainf[dofs[i] * 6 + dofs[j]] + cimag(k) / w;
-            }
-    }
-}
-
-static const unsigned MASK = GW_DOF_SURGE | GW_DOF_HEAVE | GW_DOF_PITCH;
-
 static void params(gw_radfit_params *p, double r2)
 {
     gw_radfit_params_init(p);
@@ -116,54 +46,6 @@ static void params(gw_radfit_params *p, double r2)
     p->ainf_mode = GW_AINF_KNOWN;
 }
 
-/* lambda_min of the Hermitian part of the active 3x3 block / ||K|| */
-static double lam_min(const double *re, const double *im, double *nrm)
-{
-    lapack_complex_double H[9], K[9];
-    double ev[3], sv[3], sup[3];
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-            double complex kab = re[dofs[a] * 6 + dofs[b]] + I * im[dofs[a] * 6 + dofs[b]];
-            double complex kba = re[dofs[b] * 6 + dofs[a]] + I * im[dofs[b] * 6 + dofs[a]];
-            H[a + 3 * b] = 0.5 * (kab + conj(kba));
-            K[a + 3 * b] = kab;
-        }
-    assert_int_equal(LAPACKE_zheev(LAPACK_COL_MAJOR, 'N', 'U', 3, H, 3, ev), 0);
-    assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', 3, 3, K, 3, sv, NULL, 1, NULL, 1, sup), 0);
-    *nrm = sv[0];
-    return ev[0];
-}
-
-/* K from the stacked state space: C (jwI - A)^{-1} B */
-static void ss_eval(const gw_radiation_mimo *v, double w, double complex *K)
-{
-    size_t n = v->order;
-    lapack_complex_double *M = calloc(n * n, sizeof(*M)), *X = calloc(n * 6, sizeof(*X));
-    lapack_int *piv = calloc(n, sizeof(*piv));
-    assert_non_null(M);
-    assert_non_null(X);
-    assert_non_null(piv);
-    for (size_t r = 0; r < n; ++r) {
-        for (size_t c = 0; c < n; ++c)
-            M[r + c * n] = (r == c ? I * w : 0.0) - v->a[r * n + c];
-        for (size_t c = 0; c < 6; ++c)
-            X[r + c * n] = v->b[r * 6 + c];
-    }
-    assert_int_equal(LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 6, M, (lapack_int)n, piv, X,
-                                   (lapack_int)n), 0);
-    for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 6; ++j) {
-            double complex s = 0.0;
-            for (size_t r = 0; r < n; ++r)
-                s += v->c[(size_t)i * n + r] * X[r + (size_t)j * n];
-            K[i * 6 + j] = s;
-        }
-    free(M);
-    free(X);
-    free(piv);
-}
-
-
 static gwi_mimo_opts vf_opts(void)
 {
     gwi_mimo_opts o;
@@ -172,17 +54,8 @@ static gwi_mimo_opts vf_opts(void)
     return o;
 }
 
-/* the true poles (four: two pairs) and the residue of pair (a, b) at each */
-static void true_poles(const truth *t, double complex *pole)
-{
-    for (int m = 0; m < 2; ++m) {
-        double sg = t->z[m] * t->w[m], wd = t->w[m] * sqrt(1.0 - t->z[m] * t->z[m]);
-        pole[2 * m] = -sg + I * wd;
-        pole[2 * m + 1] = -sg - I * wd;
-    }
-}
-
-static double complex true_res(const truth *t, int a, int b, double complex p)
+/* the residue of pair (a, b) at the true pole p (gwt_true_poles) */
+static double complex true_res(const gwt_truth *t, int a, int b, double complex p)
 {
     for (int m = 0; m < 2; ++m) {
         double sg = t->z[m] * t->w[m], wd = t->w[m] * sqrt(1.0 - t->z[m] * t->z[m]);
@@ -191,6 +64,33 @@ static double complex true_res(const truth *t, int a, int b, double complex p)
             return t->M[m][a * 3 + b] * t->a[m] * p / (p - conj(p));
     }
     return NAN;
+}
+
+/* every pair of f has four poles and residues within 1e-6 of the truth's
+   (poles relative to |p|, residues to the pair's largest), each true pole
+   matched to the nearest fitted one; fitted: also every pair is fitted */
+static void assert_recovered(const gw_radfit_mimo *f, const gwt_truth *t, int fitted)
+{
+    double complex tp[4];
+    gwt_true_poles(t, tp);
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(gwt_dofs[a], gwt_dofs[b])];
+            if (fitted)
+                assert_int_equal(pp->state, GWI_PAIR_FITTED);
+            assert_int_equal(pp->n, 4);
+            double rmax = 0.0;
+            for (int m = 0; m < 4; ++m)
+                rmax = fmax(rmax, cabs(true_res(t, a, b, tp[m])));
+            for (int m = 0; m < 4; ++m) {
+                int best = 0;
+                for (int k = 1; k < 4; ++k)
+                    if (cabs(pp->pole[k] - tp[m]) < cabs(pp->pole[best] - tp[m]))
+                        best = k;
+                assert_true(cabs(pp->pole[best] - tp[m]) <= 1e-6 * cabs(tp[m]));
+                assert_true(cabs(pp->res[best] - true_res(t, a, b, tp[m])) <= 1e-6 * rmax);
+            }
+        }
 }
 
 /* min over a dense grid of lambda_min(Herm D K_f(jw) D), D = diag(ds) */
@@ -205,7 +105,7 @@ static double min_lam(const gw_radfit_mimo *f, const double *ds, double *wat)
                 re[i * 6 + j] *= ds[i] * ds[j];
                 im[i * 6 + j] *= ds[i] * ds[j];
             }
-        double l = lam_min(re, im, &nrm);
+        double l = gwt_herm_min(re, im, GWT_MASK, &nrm);
         if (l < lm) {
             lm = l;
             *wat = w;
@@ -217,36 +117,15 @@ static double min_lam(const gw_radfit_mimo *f, const double *ds, double *wat)
 static void test_recover(void **state)
 {
     (void)state;
-    truth t;
-    truth_init(&t, 1.0);
-    data *d = malloc(sizeof(*d));
-    assert_non_null(d);
-    make_data(&t, d);
+    gwt_truth t;
+    gwt_truth_init(&t, 1.0);
+    gwt_data *d = gwt_data_new(&t);
     gw_radfit_params p;
     params(&p, 0.999);
     gwi_mimo_opts o = vf_opts();
     gw_radfit_mimo *f = NULL;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_OK);
-    double complex tp[4];
-    true_poles(&t, tp);
-    for (int a = 0; a < 3; ++a)
-        for (int b = a; b < 3; ++b) {
-            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dofs[a], dofs[b])];
-            assert_int_equal(pp->state, GWI_PAIR_FITTED);
-            assert_int_equal(pp->n, 4);
-            double rmax = 0.0;
-            for (int m = 0; m < 4; ++m)
-                rmax = fmax(rmax, cabs(true_res(&t, a, b, tp[m])));
-            for (int m = 0; m < 4; ++m) {
-                /* the fitted pole nearest to the true one */
-                int best = 0;
-                for (int k = 1; k < 4; ++k)
-                    if (cabs(pp->pole[k] - tp[m]) < cabs(pp->pole[best] - tp[m]))
-                        best = k;
-                assert_true(cabs(pp->pole[best] - tp[m]) <= 1e-6 * cabs(tp[m]));
-                assert_true(cabs(pp->res[best] - true_res(&t, a, b, tp[m])) <= 1e-6 * rmax);
-            }
-        }
+    assert_int_equal(gwt_fit(d, &t, &p, &o, &f), GW_OK);
+    assert_recovered(f, &t, 1);
     gw_radfit_mimo_quality q = {.struct_size = sizeof q};
     assert_int_equal(gw_radfit_mimo_get_quality(f, &q), GW_OK);
     assert_int_equal(q.method, GW_RADFIT_VECFIT);
@@ -282,13 +161,14 @@ static void test_recover(void **state)
     for (int g = 0; g < 7; ++g) {
         double w = 0.1 * pow(2.0, g), re[36], im[36];
         double complex K[36];
-        ss_eval(&v, w, K);
+        gwt_ss_eval(&v, w, K);
         assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
         for (int e = 0; e < 36; ++e)
             assert_true(cabs(K[e] - (re[e] + I * im[e])) <= 1e-9 * (1.0 + cabs(K[e])));
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b)
-                assert_true(re[dofs[a] * 6 + dofs[b]] == re[dofs[b] * 6 + dofs[a]]); /* reciprocity */
+                assert_true(re[gwt_dofs[a] * 6 + gwt_dofs[b]] ==
+                            re[gwt_dofs[b] * 6 + gwt_dofs[a]]); /* reciprocity */
     }
     gw_radfit_mimo_free(f);
     free(d);
@@ -297,26 +177,24 @@ static void test_recover(void **state)
 static void test_noise(void **state)
 {
     (void)state;
-    truth t;
-    truth_init(&t, 1.0);
-    data *d = malloc(sizeof(*d));
-    assert_non_null(d);
-    make_data(&t, d);
+    gwt_truth t;
+    gwt_truth_init(&t, 1.0);
+    gwt_data *d = gwt_data_new(&t);
     /* uniform noise of 1e-3 of each pair's max |K| on B and on w (A - A_inf) */
     unsigned long long lcg = 12345;
     for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) {
             double mx = 0.0;
-            for (int q = 0; q < NW; ++q)
-                mx = fmax(mx, cabs(kt(&t, a, b, I * d->omega[q])));
-            for (int q = 0; q < NW; ++q) {
+            for (int q = 0; q < GWT_NW; ++q)
+                mx = fmax(mx, cabs(gwt_kt(&t, a, b, I * d->omega[q])));
+            for (int q = 0; q < GWT_NW; ++q) {
                 double u[2];
                 for (int k = 0; k < 2; ++k) {
                     lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
                     u[k] = 2.0 * ((double)(lcg >> 11) / 9007199254740992.0) - 1.0;
                 }
-                size_t e1 = (size_t)q * 36 + (size_t)(dofs[a] * 6 + dofs[b]);
-                size_t e2 = (size_t)q * 36 + (size_t)(dofs[b] * 6 + dofs[a]);
+                size_t e1 = (size_t)q * 36 + (size_t)(gwt_dofs[a] * 6 + gwt_dofs[b]);
+                size_t e2 = (size_t)q * 36 + (size_t)(gwt_dofs[b] * 6 + gwt_dofs[a]);
                 d->B[e1] += 1e-3 * mx * u[0];
                 d->A[e1] += 1e-3 * mx * u[1] / d->omega[q];
                 d->B[e2] = d->B[e1];
@@ -327,9 +205,9 @@ static void test_noise(void **state)
     params(&p, 0.99);
     gwi_mimo_opts o = vf_opts();
     gw_radfit_mimo *f = NULL;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_OK);
+    assert_int_equal(gwt_fit(d, &t, &p, &o, &f), GW_OK);
     double complex tp[4];
-    true_poles(&t, tp);
+    gwt_true_poles(&t, tp);
     double pe = 0.0, ke = 0.0;
     const gwi_mimo_pair *p00 = &f->pair[gwi_pair_index(0, 0)];
     for (int m = 0; m < 4; ++m) {
@@ -341,11 +219,12 @@ static void test_noise(void **state)
     for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) {
             double mx = 0.0, em = 0.0;
-            for (int q = 0; q < NW; ++q) {
+            for (int q = 0; q < GWT_NW; ++q) {
                 double re[36], im[36];
                 assert_int_equal(gw_radfit_mimo_eval(f, d->omega[q], re, im), GW_OK);
-                double complex kf = re[dofs[a] * 6 + dofs[b]] + I * im[dofs[a] * 6 + dofs[b]];
-                double complex k0 = kt(&t, a, b, I * d->omega[q]);
+                int e = gwt_dofs[a] * 6 + gwt_dofs[b];
+                double complex kf = re[e] + I * im[e];
+                double complex k0 = gwt_kt(&t, a, b, I * d->omega[q]);
                 mx = fmax(mx, cabs(k0));
                 em = fmax(em, cabs(kf - k0));
             }
@@ -362,9 +241,9 @@ static void test_noise(void **state)
    lightly damped (z = 0.05, so it dominates Re K near 2.1 rad/s and is
    dominated by term 0 at both asymptotes), and its matrix M_1 moved along
    its smallest eigenvector v to the eigenvalue -frac x lambda_min(M_1). */
-static void truth_local(truth *t, double frac)
+static void truth_local(gwt_truth *t, double frac)
 {
-    truth_init(t, 1.0);
+    gwt_truth_init(t, 1.0);
     t->z[1] = 0.05;
     double Mv[9], ev[3];
     memcpy(Mv, t->M[1], sizeof Mv);
@@ -377,7 +256,7 @@ static void truth_local(truth *t, double frac)
 
 /* lambda_min of the two asymptotic coefficient matrices of the truth:
    Re K ~ w^2 sum M_m a_m 2 z_m / w_m^3 (w -> 0), sum M_m a_m 2 z_m w_m / w^2 (w -> inf) */
-static double truth_asym_min(const truth *t)
+static double truth_asym_min(const gwt_truth *t)
 {
     double lm = INFINITY;
     for (int which = 0; which < 2; ++which) {
@@ -396,18 +275,18 @@ static double truth_asym_min(const truth *t)
 }
 
 /* min over a dense grid of lambda_min(Herm K_truth(jw)) / max ||K|| */
-static double truth_min_lam(const truth *t)
+static double truth_min_lam(const gwt_truth *t)
 {
     double lm = INFINITY, km = 0.0;
     for (int g = 0; g <= 4000; ++g) {
         double w = 0.005 * pow(100.0 / 0.005, g / 4000.0), re[36] = {0}, im[36] = {0}, nrm;
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b) {
-                double complex k = kt(t, a, b, I * w);
-                re[dofs[a] * 6 + dofs[b]] = creal(k);
-                im[dofs[a] * 6 + dofs[b]] = cimag(k);
+                double complex k = gwt_kt(t, a, b, I * w);
+                re[gwt_dofs[a] * 6 + gwt_dofs[b]] = creal(k);
+                im[gwt_dofs[a] * 6 + gwt_dofs[b]] = cimag(k);
             }
-        lm = fmin(lm, lam_min(re, im, &nrm));
+        lm = fmin(lm, gwt_herm_min(re, im, GWT_MASK, &nrm));
         km = fmax(km, nrm);
     }
     return lm / km;
@@ -416,7 +295,7 @@ static double truth_min_lam(const truth *t)
 static void test_repair_bound(void **state)
 {
     (void)state;
-    truth t;
+    gwt_truth t;
     double frac = 0.05;
     for (int it = 0; it < 40; ++it) {
         truth_local(&t, frac);
@@ -428,26 +307,24 @@ static void test_repair_bound(void **state)
                   truth_min_lam(&t));
     print_message("asymptotes: smallest relative eigenvalue %.3g\n", truth_asym_min(&t));
     assert_true(truth_asym_min(&t) > 0.0); /* both asymptotes passive: the violation is local */
-    data *d = malloc(sizeof(*d));
-    assert_non_null(d);
-    make_data(&t, d);
+    gwt_data *d = gwt_data_new(&t);
     gw_radfit_params p;
     params(&p, 0.999);
     gwi_mimo_opts o = vf_opts();
     gw_radfit_mimo *f0 = NULL, *f1 = NULL;
     p.enforce_passivity = 0;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f0), GW_OK);
+    assert_int_equal(gwt_fit(d, &t, &p, &o, &f0), GW_OK);
     p.enforce_passivity = 1;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f1), GW_OK);
+    assert_int_equal(gwt_fit(d, &t, &p, &o, &f1), GW_OK);
     /* congruence scaling D = diag(1 / sqrt(max |K_ii|)) of the data: the
        change of pair (i, j) relative to sqrt(max|K_ii| max|K_jj|) is the
        (i, j) entry of D dK D */
     double ds[6] = {0};
     for (int a = 0; a < 3; ++a) {
         double mx = 0.0;
-        for (int q = 0; q < NW; ++q)
-            mx = fmax(mx, cabs(kt(&t, a, a, I * d->omega[q])));
-        ds[dofs[a]] = 1.0 / sqrt(mx);
+        for (int q = 0; q < GWT_NW; ++q)
+            mx = fmax(mx, cabs(gwt_kt(&t, a, a, I * d->omega[q])));
+        ds[gwt_dofs[a]] = 1.0 / sqrt(mx);
     }
     double w0 = 0.0, w1 = 0.0;
     double eps = -min_lam(f0, ds, &w0);
@@ -463,8 +340,8 @@ static void test_repair_bound(void **state)
         double sv[3], sup[3];
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b) {
-                int e = dofs[a] * 6 + dofs[b];
-                double sc = ds[dofs[a]] * ds[dofs[b]];
+                int e = gwt_dofs[a] * 6 + gwt_dofs[b];
+                double sc = ds[gwt_dofs[a]] * ds[gwt_dofs[b]];
                 D[a + 3 * b] = sc * ((r1[e] - r0[e]) + I * (i1[e] - i0[e]));
                 K[a + 3 * b] = sc * (r0[e] + I * i0[e]);
             }
@@ -498,11 +375,9 @@ static void test_repair_bound(void **state)
 static void test_tail(void **state)
 {
     (void)state;
-    truth t;
-    truth_init(&t, 1.0);
-    data *d = malloc(sizeof(*d));
-    assert_non_null(d);
-    make_data(&t, d);
+    gwt_truth t;
+    gwt_truth_init(&t, 1.0);
+    gwt_data *d = gwt_data_new(&t);
     gw_radfit_params p;
     params(&p, 0.999);
     p.order_min = 6;
@@ -511,13 +386,13 @@ static void test_tail(void **state)
     gwi_mimo_opts o = vf_opts();
     o.vf_tail = 3;
     gw_radfit_mimo *f = NULL;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_OK);
+    assert_int_equal(gwt_fit(d, &t, &p, &o, &f), GW_OK);
     for (int a = 0; a < 3; ++a)
         for (int b = a; b < 3; ++b) {
-            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dofs[a], dofs[b])];
-            size_t e = (size_t)(dofs[a] * 6 + dofs[b]);
+            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(gwt_dofs[a], gwt_dofs[b])];
+            size_t e = (size_t)(gwt_dofs[a] * 6 + gwt_dofs[b]);
             double top = 0.0, bot = 0.0, cinf = 0.0, c0 = 0.0, k0 = 0.0;
-            for (int q = NW - 3; q < NW; ++q)
+            for (int q = GWT_NW - 3; q < GWT_NW; ++q)
                 top += d->B[(size_t)q * 36 + e] * d->omega[q] * d->omega[q] / 3.0;
             for (int q = 0; q < 3; ++q)
                 bot += d->B[(size_t)q * 36 + e] / (d->omega[q] * d->omega[q]) / 3.0;
@@ -545,38 +420,19 @@ static void test_tail(void **state)
 static void test_recover_modes(void **state)
 {
     (void)state;
-    truth t;
-    truth_init(&t, 1.0);
-    data *d = malloc(sizeof(*d));
-    assert_non_null(d);
-    make_data(&t, d);
+    gwt_truth t;
+    gwt_truth_init(&t, 1.0);
+    gwt_data *d = gwt_data_new(&t);
     gw_radfit_params p;
     params(&p, 0.999);
-    double complex tp[4];
-    true_poles(&t, tp);
     for (int mode = 0; mode < 4; ++mode) {
         gwi_mimo_opts o = vf_opts();
         o.vf_kmode = mode == 0 ? 1 : mode == 1 ? 0 : 2;
         o.vf_best_iter = mode == 2;
         o.vf_start_lin = mode == 3;
         gw_radfit_mimo *f = NULL;
-        assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_OK);
-        for (int a = 0; a < 3; ++a)
-            for (int b = a; b < 3; ++b) {
-                const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(dofs[a], dofs[b])];
-                assert_int_equal(pp->n, 4);
-                double rmax = 0.0;
-                for (int m = 0; m < 4; ++m)
-                    rmax = fmax(rmax, cabs(true_res(&t, a, b, tp[m])));
-                for (int m = 0; m < 4; ++m) {
-                    int best = 0;
-                    for (int k = 1; k < 4; ++k)
-                        if (cabs(pp->pole[k] - tp[m]) < cabs(pp->pole[best] - tp[m]))
-                            best = k;
-                    assert_true(cabs(pp->pole[best] - tp[m]) <= 1e-6 * cabs(tp[m]));
-                    assert_true(cabs(pp->res[best] - true_res(&t, a, b, tp[m])) <= 1e-6 * rmax);
-                }
-            }
+        assert_int_equal(gwt_fit(d, &t, &p, &o, &f), GW_OK);
+        assert_recovered(f, &t, 0);
         gw_radfit_mimo_quality q = {.struct_size = sizeof q};
         assert_int_equal(gw_radfit_mimo_get_quality(f, &q), GW_OK);
         assert_int_equal(q.states, 12);
@@ -586,13 +442,13 @@ static void test_recover_modes(void **state)
     gwi_mimo_opts o = vf_opts();
     gw_radfit_mimo *f = NULL;
     o.vf_kmode = 3;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_EINVAL);
+    assert_int_equal(gwt_fit(d, &t, &p, &o, &f), GW_EINVAL);
     o = vf_opts();
     o.vf_iter_max = -1;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_EINVAL);
+    assert_int_equal(gwt_fit(d, &t, &p, &o, &f), GW_EINVAL);
     o = vf_opts();
     o.vf_escalate = 11;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_EINVAL);
+    assert_int_equal(gwt_fit(d, &t, &p, &o, &f), GW_EINVAL);
     assert_null(f);
     free(d);
 }
@@ -600,17 +456,15 @@ static void test_recover_modes(void **state)
 static void test_bad_method(void **state)
 {
     (void)state;
-    truth t;
-    truth_init(&t, 1.0);
-    data *d = malloc(sizeof(*d));
-    assert_non_null(d);
-    make_data(&t, d);
+    gwt_truth t;
+    gwt_truth_init(&t, 1.0);
+    gwt_data *d = gwt_data_new(&t);
     gw_radfit_params p;
     params(&p, 0.999);
     gwi_mimo_opts o = vf_opts();
     o.method = (gw_radfit_method)7;
     gw_radfit_mimo *f = (gw_radfit_mimo *)0x1;
-    assert_int_equal(gwi_radfit_mimo_fit(NW, d->omega, d->A, d->B, t.ainf, MASK, &p, &o, &f), GW_EINVAL);
+    assert_int_equal(gwt_fit(d, &t, &p, &o, &f), GW_EINVAL);
     assert_true(f == (gw_radfit_mimo *)0x1);
     gw_radfit_body_params bp;
     assert_int_equal(gw_radfit_body_params_init(NULL), GW_EINVAL);
@@ -637,47 +491,47 @@ static void test_bad_method(void **state)
 static void test_lawson(void **state)
 {
     (void)state;
-    truth t;
-    truth_init(&t, 1.0);
-    static double A[NW], B[NW], om[NW];
-    static unsigned char keep[NW];
+    gwt_truth t;
+    gwt_truth_init(&t, 1.0);
+    static double A[GWT_NW], B[GWT_NW], om[GWT_NW];
+    static unsigned char keep[GWT_NW];
     unsigned long long lcg = 777;
     double mx = 0.0;
-    for (int q = 0; q < NW; ++q) {
-        om[q] = 0.05 * pow(8.0 / 0.05, q / (NW - 1.0));
-        mx = fmax(mx, cabs(kt(&t, 1, 1, I * om[q])));
+    for (int q = 0; q < GWT_NW; ++q) {
+        om[q] = 0.05 * pow(8.0 / 0.05, q / (GWT_NW - 1.0));
+        mx = fmax(mx, cabs(gwt_kt(&t, 1, 1, I * om[q])));
     }
     double ma = 0.0, mb = 0.0;
-    for (int q = 0; q < NW; ++q) {
+    for (int q = 0; q < GWT_NW; ++q) {
         double u[2];
         for (int k = 0; k < 2; ++k) {
             lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
             u[k] = 2.0 * ((double)(lcg >> 11) / 9007199254740992.0) - 1.0;
         }
-        double complex k0 = kt(&t, 1, 1, I * om[q]);
+        double complex k0 = gwt_kt(&t, 1, 1, I * om[q]);
         B[q] = creal(k0) + 5e-3 * mx * u[0];
         A[q] = t.ainf[2 * 6 + 2] + (cimag(k0) + 5e-3 * mx * u[1]) / om[q];
         keep[q] = 1;
-        ma += A[q] / NW;
-        mb += B[q] / NW;
+        ma += A[q] / GWT_NW;
+        mb += B[q] / GWT_NW;
     }
     gwi_vf_in *in = calloc(1, sizeof(*in));
     gwi_vf_out *o = malloc(2 * sizeof(*o));
     assert_non_null(in);
     assert_non_null(o);
-    in->nw = NW;
+    in->nw = GWT_NW;
     in->omega = om;
     in->ne = 1;
     in->A[0] = A;
     in->B[0] = B;
     in->keep[0] = keep;
-    for (int q = 0; q < NW; ++q) {
+    for (int q = 0; q < GWT_NW; ++q) {
         in->sst_a[0] += (A[q] - ma) * (A[q] - ma);
         in->sst_b[0] += (B[q] - mb) * (B[q] - mb);
     }
     in->ainf[0] = t.ainf[2 * 6 + 2];
     in->scale[0] = mx;
-    in->npts[0] = NW;
+    in->npts[0] = GWT_NW;
     in->known = 1;
     in->kmode = 1;
     in->lawson = 30;
@@ -691,13 +545,13 @@ static void test_lawson(void **state)
         assert_true(o[1].pole[m] == o[0].pole[m]);
     double rms[2] = {0.0, 0.0}, emax[2] = {0.0, 0.0};
     for (int v = 0; v < 2; ++v) {
-        for (int q = 0; q < NW; ++q) {
+        for (int q = 0; q < GWT_NW; ++q) {
             double complex k = 0.0;
             for (size_t m = 0; m < o[v].n; ++m)
                 k += o[v].res[0][m] / (I * om[q] - o[v].pole[m]);
             double complex kd = B[q] + I * om[q] * (A[q] - in->ainf[0]);
             double e = cabs(k - kd) / mx;
-            rms[v] += e * e / NW;
+            rms[v] += e * e / GWT_NW;
             emax[v] = fmax(emax[v], e);
         }
         rms[v] = sqrt(rms[v]);

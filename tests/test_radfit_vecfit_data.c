@@ -15,105 +15,15 @@
  * diagonal error; FPSO <= 60 states.
  */
 #include "gw_test.h"
+#include "gw_mimo.h"
 
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <lapacke.h>
 #include <gyrowec/radfit.h>
 #include "radfit/mimo_internal.h"
-
-typedef struct body_data {
-    size_t n;
-    double *omega, *A, *B; /* n, n x 36, n x 36 */
-    double ainf[36];
-    int has_ainf;
-} body_data;
-
-static int load_body(const char *rel, body_data *d)
-{
-    char path[1024];
-    if (!gw_test_data_path(path, sizeof(path), rel))
-        return 0;
-    memset(d, 0, sizeof(*d));
-    for (int i = 1; i <= 6; ++i)
-        for (int j = 1; j <= 6; ++j) {
-            gw_hydro_load_params lp;
-            gw_hydro_load_params_init(&lp);
-            lp.dof_i = i;
-            lp.dof_j = j;
-            gw_hydro *h = NULL;
-            gw_status st = gw_hydro_load(path, &lp, &h);
-            if (st == GW_EUNSUP) { /* a NetCDF file in a build without libnetcdf: as absent data */
-                free(d->omega), free(d->A), free(d->B);
-                memset(d, 0, sizeof(*d));
-                return 0;
-            }
-            if (st != GW_OK) {
-                /* pair absent from the file: zero by symmetry */
-                assert_int_equal(st, GW_EINVAL);
-                continue;
-            }
-            size_t n = gw_hydro_size(h);
-            if (!d->omega) {
-                d->n = n;
-                d->omega = calloc(n, sizeof(double));
-                d->A = calloc(n * 36, sizeof(double));
-                d->B = calloc(n * 36, sizeof(double));
-                assert_non_null(d->omega);
-                assert_non_null(d->A);
-                assert_non_null(d->B);
-            }
-            assert_int_equal(n, d->n);
-            for (size_t q = 0; q < n; ++q) {
-                double w, a, b;
-                assert_int_equal(gw_hydro_get(h, q, &w, &a, &b), GW_OK);
-                if (d->omega[q] != 0.0)
-                    assert_true(d->omega[q] == w);
-                d->omega[q] = w;
-                d->A[q * 36 + (size_t)((i - 1) * 6 + j - 1)] = a;
-                d->B[q * 36 + (size_t)((i - 1) * 6 + j - 1)] = b;
-            }
-            double ai;
-            if (gw_hydro_ainf(h, &ai)) {
-                d->ainf[(i - 1) * 6 + j - 1] = ai;
-                d->has_ainf = 1;
-            }
-            gw_hydro_free(h);
-        }
-    assert_non_null(d->omega);
-    return 1;
-}
-
-static void free_body(body_data *d)
-{
-    free(d->omega);
-    free(d->A);
-    free(d->B);
-}
-
-
-static double lam_min6(const double *re, const double *im, unsigned mask, double *nrm)
-{
-    int act[6], k = 0;
-    for (int i = 0; i < 6; ++i)
-        if (mask & (1u << i))
-            act[k++] = i;
-    lapack_complex_double H[36], K[36];
-    double ev[6], sv[6], sup[6];
-    for (int a = 0; a < k; ++a)
-        for (int b = 0; b < k; ++b) {
-            double complex kab = re[act[a] * 6 + act[b]] + I * im[act[a] * 6 + act[b]];
-            H[a + b * k] = 0.5 * (kab + conj(re[act[b] * 6 + act[a]] + I * im[act[b] * 6 + act[a]]));
-            K[a + b * k] = kab;
-        }
-    assert_int_equal(LAPACKE_zheev(LAPACK_COL_MAJOR, 'N', 'U', k, H, k, ev), 0);
-    assert_int_equal(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', k, k, K, k, sv, NULL, 1, NULL, 1, sup), 0);
-    *nrm = sv[0];
-    return ev[0];
-}
 
 /* worst coupling error and repair change over the pairs of f */
 static void coupling_worst(const gw_radfit_mimo *f, double *err, double *chg)
@@ -138,8 +48,8 @@ static void run(const char *rel, size_t max_states, int compare_error, double ma
                 int compare_coupling, double max_diag)
 {
     GW_REQUIRE_DATA();
-    body_data d;
-    if (!load_body(rel, &d)) {
+    gwt_bem_data d;
+    if (!gwt_bem_data_load(rel, &d)) {
         print_message("SKIP: %s absent (or no NetCDF support)\n", rel);
         skip();
     }
@@ -192,13 +102,13 @@ static void run(const char *rel, size_t max_states, int compare_error, double ma
         double w = 0.011 * d.omega[0] * pow(90.0 * d.omega[d.n - 1] / (0.011 * d.omega[0]), g / 3000.0);
         double re[36], im[36], nrm;
         assert_int_equal(gw_radfit_mimo_eval(fv, w, re, im), GW_OK);
-        lmin = fmin(lmin, lam_min6(re, im, GW_DOF_ALL & ~0u, &nrm));
+        lmin = fmin(lmin, gwt_herm_min(re, im, GW_DOF_ALL & ~0u, &nrm));
         kmax = fmax(kmax, nrm);
     }
     assert_true(lmin >= -1e-9 * kmax);
     gw_radfit_mimo_free(fv);
     gw_radfit_mimo_free(fp);
-    free_body(&d);
+    gwt_bem_data_free(&d);
 }
 
 static void test_ellipsoid(void **state)

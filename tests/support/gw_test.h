@@ -14,6 +14,7 @@
 #include <setjmp.h>
 #include <stdint.h>
 #include <cmocka.h>
+#include <string.h>
 
 #include <gyrowec/common.h>
 
@@ -83,6 +84,15 @@ typedef struct gw_test_log {
 void gw_test_log_fn(void *user, gw_status s, const char *message);
 /** 1 if any captured message contains needle. */
 int gw_test_log_contains(const gw_test_log *log, const char *needle);
+/** Zero the gw_test_log lg and point the log of the params struct p (any
+ *  struct with log and log_user fields: gw_radfit_params,
+ *  gw_hydro_load_params, ...) at it. */
+#define GW_TEST_LOG_INTO(p, lg)       \
+    do {                              \
+        memset(&(lg), 0, sizeof(lg)); \
+        (p).log = gw_test_log_fn;     \
+        (p).log_user = &(lg);         \
+    } while (0)
 
 /* ---- steady sinusoid fit ----------------------------------------------------
  * Least squares x(t) ~ a cos(wt) + b sin(wt) + c0 over samples (normal
