@@ -45,6 +45,24 @@ static void put(hid_t f, const char *path, int rank, const hsize_t *dims, const 
     H5Pclose(lcpl);
 }
 
+/* put() at /body<b + 1>/<rel> */
+static void put_body(hid_t f, int b, const char *rel, int rank, const hsize_t *dims,
+                     const double *v)
+{
+    char p[128];
+    snprintf(p, sizeof p, "/body%d/%s", b + 1, rel);
+    put(f, p, rank, dims, v);
+}
+
+/* The whole double dataset at path into v. */
+static void get(hid_t f, const char *path, double *v)
+{
+    hid_t d = H5Dopen2(f, path, H5P_DEFAULT);
+    assert_true(d >= 0);
+    assert_true(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0);
+    H5Dclose(d);
+}
+
 static void put_string(hid_t f, const char *path, const char *text)
 {
     hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
@@ -119,18 +137,12 @@ static void write_fixture_opts(const char *path, int deep, const fixture_opts *o
     for (int b = 0; b < NB; ++b) {
         char p[128];
         double v = b + 1, six = 6, start = 6 * b + 1;
-        snprintf(p, sizeof p, "/body%d/properties/body_number", b + 1);
-        put(f, p, 0, NULL, &v);
-        snprintf(p, sizeof p, "/body%d/properties/dof", b + 1);
-        put(f, p, 0, NULL, &six);
-        snprintf(p, sizeof p, "/body%d/properties/dof_start", b + 1);
-        put(f, p, 0, NULL, &start);
+        put_body(f, b, "properties/body_number", 0, NULL, &v);
+        put_body(f, b, "properties/dof", 0, NULL, &six);
+        put_body(f, b, "properties/dof_start", 0, NULL, &start);
         snprintf(p, sizeof p, "/body%d/properties/name", b + 1);
         put_string(f, p, NAMES[b]);
-        if (o->disp_vol > 0) {
-            snprintf(p, sizeof p, "/body%d/properties/disp_vol", b + 1);
-            put(f, p, 0, NULL, &o->disp_vol);
-        }
+        if (o->disp_vol > 0) put_body(f, b, "properties/disp_vol", 0, NULL, &o->disp_vol);
         for (int i = 0; i < 6; ++i)
             for (int j = 0; j < NT; ++j) {
                 AI[i * NT + j] = sA * 0.5 * an(6 * b + i, j, 0);
@@ -148,18 +160,12 @@ static void write_fixture_opts(const char *path, int deep, const fixture_opts *o
         for (int i = 0; i < 6; ++i)
             for (int j = 0; j < 6; ++j) C[6 * i + j] = sX * cn(b, i, j);
         hsize_t dr[3] = {6, NT, NF}, di[2] = {6, NT}, dx[3] = {6, NH, NF}, dc[2] = {6, 6};
-        snprintf(p, sizeof p, "/body%d/hydro_coeffs/added_mass/all", b + 1);
-        put(f, p, 3, dr, A);
-        snprintf(p, sizeof p, "/body%d/hydro_coeffs/added_mass/inf_freq", b + 1);
-        put(f, p, 2, di, AI);
-        snprintf(p, sizeof p, "/body%d/hydro_coeffs/radiation_damping/all", b + 1);
-        put(f, p, 3, dr, B);
-        snprintf(p, sizeof p, "/body%d/hydro_coeffs/excitation/re", b + 1);
-        put(f, p, 3, dx, XR);
-        snprintf(p, sizeof p, "/body%d/hydro_coeffs/excitation/im", b + 1);
-        put(f, p, 3, dx, XI);
-        snprintf(p, sizeof p, "/body%d/hydro_coeffs/linear_restoring_stiffness", b + 1);
-        put(f, p, 2, dc, C);
+        put_body(f, b, "hydro_coeffs/added_mass/all", 3, dr, A);
+        put_body(f, b, "hydro_coeffs/added_mass/inf_freq", 2, di, AI);
+        put_body(f, b, "hydro_coeffs/radiation_damping/all", 3, dr, B);
+        put_body(f, b, "hydro_coeffs/excitation/re", 3, dx, XR);
+        put_body(f, b, "hydro_coeffs/excitation/im", 3, dx, XI);
+        put_body(f, b, "hydro_coeffs/linear_restoring_stiffness", 2, dc, C);
     }
     H5Fclose(f);
 }
@@ -170,25 +176,32 @@ static void write_fixture(const char *path, int deep)
     write_fixture_opts(path, deep, &o);
 }
 
-/* Every value of the file at path against the SI arrays the fixture was built from. */
-static void check_si(const char *path, gw_test_log *lg)
+/* Load params that log into lg. */
+static gw_hydro_load_params logged(gw_test_log *lg)
 {
     gw_hydro_load_params p;
     gw_hydro_load_params_init(&p);
-    p.log = gw_test_log_fn;
-    p.log_user = lg;
-    gw_bem *b = NULL;
-    gw_status st = gw_bem_load(path, &p, &b);
-    if (st != GW_OK) print_message("%s\n", lg->text);
-    gw_assert_ok(st);
-    double A[36 * NF], B[36 * NF], ai[36], xr[6 * NF], xi[6 * NF], C[36];
+    GW_TEST_LOG_INTO(p, *lg);
+    return p;
+}
+
+/* A, B and A_inf of every body pair of b against the fixture's arrays in SI;
+   transposed: held as BEMIO's readNEMOH stores them, A[I][J] = an(J, I). */
+static void check_radiation(const gw_bem *b, int transposed)
+{
+    double A[36 * NF], B[36 * NF], ai[36];
     for (int bi = 0; bi < NB; ++bi)
         for (int bj = 0; bj < NB; ++bj) {
             gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
             gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
             for (int r = 0; r < 6; ++r)
                 for (int c = 0; c < 6; ++c) {
-                    int I = 6 * bi + r, J = 6 * bj + c;
+                    int I = 6 * bi + r, J = 6 * bj + c; /* force I, motion J */
+                    if (transposed) {
+                        int t = I;
+                        I = J;
+                        J = t;
+                    }
                     gw_assert_near(ai[6 * r + c], RHO * 0.5 * an(I, J, 0), 1e-14, 0);
                     for (int k = 0; k < NF; ++k) {
                         gw_assert_near(A[36 * k + 6 * r + c], RHO * an(I, J, k), 1e-14, 0);
@@ -196,6 +209,24 @@ static void check_si(const char *path, gw_test_log *lg)
                     }
                 }
         }
+}
+
+/* Every value of the file at path against the SI arrays the fixture was
+   built from; returns the loaded gw_bem (gw_bem_free it). */
+static gw_bem *load_si(const char *path, gw_test_log *lg)
+{
+    gw_hydro_load_params p = logged(lg);
+    gw_bem *b = NULL;
+    gw_status st = gw_bem_load(path, &p, &b);
+    if (st != GW_OK) print_message("%s\n", lg->text);
+    gw_assert_ok(st);
+    assert_int_equal(gw_bem_bodies(b), NB);
+    assert_int_equal(gw_bem_frequencies(b), NF);
+    assert_int_equal(gw_bem_headings(b), NH);
+    double w[NF], xr[6 * NF], xi[6 * NF], C[36];
+    gw_assert_ok(gw_bem_get_omega(b, w));
+    for (int k = 0; k < NF; ++k) gw_assert_near(w[k], wf(k), 1e-15, 0);
+    check_radiation(b, 0);
     for (int bb = 0; bb < NB; ++bb) {
         gw_assert_ok(gw_bem_get_restoring(b, (size_t)bb, C));
         for (int i = 0; i < 36; ++i) gw_assert_near(C[i], RHO * G * cn(bb, i / 6, i % 6), 1e-14, 0);
@@ -208,7 +239,16 @@ static void check_si(const char *path, gw_test_log *lg)
                 }
         }
     }
-    gw_bem_free(b);
+    return b;
+}
+
+/* A file gw_bem_load refuses with status st, saying why: lg gets the log. */
+static void load_refused(const char *path, gw_status st, gw_test_log *lg)
+{
+    gw_hydro_load_params p = logged(lg);
+    gw_bem *b = NULL;
+    gw_assert_status(gw_bem_load(path, &p, &b), st);
+    assert_null(b);
 }
 
 /* Issue 21 class 1: the scaled flag when present (a double or h5py's bool),
@@ -235,8 +275,7 @@ static void scaled_flag(void **state)
         snprintf(path, sizeof path, "%s/bemio_scaled_%zu.h5", gw_test_tmp_dir(), c);
         write_fixture_opts(path, 0, &cases[c].o);
         gw_test_log lg;
-        memset(&lg, 0, sizeof lg);
-        check_si(path, &lg);
+        gw_bem_free(load_si(path, &lg));
         assert_true(gw_test_log_contains(&lg, cases[c].log));
         assert_true(gw_test_log_contains(&lg, cases[c].o.dimensional ? "dimensional SI"
                                                                      : "normalised"));
@@ -255,30 +294,13 @@ static void nemoh_transposed(void **state)
     snprintf(path, sizeof path, "%s/bemio_nemoh.h5", gw_test_tmp_dir());
     fixture_opts o = {0, 0, 0.0, "NEMOH"};
     write_fixture_opts(path, 1, &o);
-    gw_hydro_load_params p;
-    gw_hydro_load_params_init(&p);
     gw_test_log lg;
-    memset(&lg, 0, sizeof lg);
-    p.log = gw_test_log_fn;
-    p.log_user = &lg;
+    gw_hydro_load_params p = logged(&lg);
     gw_bem *b = NULL;
     gw_assert_ok(gw_bem_load(path, &p, &b));
     assert_true(gw_test_log_contains(&lg, "read transposed"));
-    double A[36 * NF], B[36 * NF], ai[36];
-    for (int bi = 0; bi < NB; ++bi)
-        for (int bj = 0; bj < NB; ++bj) {
-            gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
-            gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
-            for (int r = 0; r < 6; ++r)
-                for (int c = 0; c < 6; ++c) {
-                    int I = 6 * bi + r, J = 6 * bj + c; /* force I, motion J */
-                    gw_assert_near(ai[6 * r + c], RHO * 0.5 * an(J, I, 0), 1e-14, 0);
-                    for (int k = 0; k < NF; ++k) {
-                        gw_assert_near(A[36 * k + 6 * r + c], RHO * an(J, I, k), 1e-14, 0);
-                        gw_assert_near(B[36 * k + 6 * r + c], RHO * wf(k) * bn(J, I, k), 1e-14, 0);
-                    }
-                }
-        }
+    check_radiation(b, 1);
+    double A[36 * NF];
     /* the transposition is real: A12 (force 1, motion 2) differs from A21 */
     gw_assert_ok(gw_bem_get_radiation(b, 0, 0, A, NULL));
     assert_true(fabs(A[1] - A[6]) > 1.0);
@@ -326,15 +348,8 @@ static void pre10_layout(void **state)
     put(f, "/body0/hydro/am/all", 3, d, v);
     put(f, "/body0/hydro/rd/all", 3, d, v);
     H5Fclose(f);
-    gw_hydro_load_params p;
-    gw_hydro_load_params_init(&p);
     gw_test_log lg;
-    memset(&lg, 0, sizeof lg);
-    p.log = gw_test_log_fn;
-    p.log_user = &lg;
-    gw_bem *b = NULL;
-    gw_assert_status(gw_bem_load(path, &p, &b), GW_EUNSUP);
-    assert_null(b);
+    load_refused(path, GW_EUNSUP, &lg);
     assert_true(gw_test_log_contains(&lg, "pre-1.0 bemio"));
     assert_true(gw_test_log_contains(&lg, "/body0/hydro/am found"));
     assert_false(gw_test_log_contains(&lg, "Capytaine"));
@@ -379,60 +394,44 @@ static void export_layout(void **state)
         H5Dclose(d);
     }
     double sc = -1, A[6 * NT * NF], X[6 * NH * NF], C[36], K0[6 * NT * 1001];
-    hid_t d = H5Dopen2(f, "/simulation_parameters/scaled", H5P_DEFAULT);
-    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &sc);
-    H5Dclose(d);
+    get(f, "/simulation_parameters/scaled", &sc);
     assert_true(sc == 0.0);
-    d = H5Dopen2(f, "/body2/hydro_coeffs/added_mass/all", H5P_DEFAULT);
+    hid_t d = H5Dopen2(f, "/body2/hydro_coeffs/added_mass/all", H5P_DEFAULT);
     hid_t sp = H5Dget_space(d);
     hsize_t dims[3];
     assert_int_equal(H5Sget_simple_extent_dims(sp, dims, NULL), 3);
     assert_true(dims[0] == 6 && dims[1] == NT && dims[2] == NF);
     H5Sclose(sp);
-    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, A);
     H5Dclose(d);
+    get(f, "/body2/hydro_coeffs/added_mass/all", A);
     for (int i = 0; i < 6; ++i)
         for (int j = 0; j < NT; ++j)
             for (int k = 0; k < NF; ++k)
                 gw_assert_near(A[(i * NT + j) * NF + k], an(6 + i, j, k), 1e-14, 0);
-    d = H5Dopen2(f, "/body2/hydro_coeffs/excitation/re", H5P_DEFAULT);
-    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, X);
-    H5Dclose(d);
+    get(f, "/body2/hydro_coeffs/excitation/re", X);
     for (int i = 0; i < 6; ++i)
         for (int h = 0; h < NH; ++h)
             for (int k = 0; k < NF; ++k)
                 gw_assert_near(X[(i * NH + h) * NF + k], xre(6 + i, h, k), 1e-14, 0);
-    d = H5Dopen2(f, "/body1/hydro_coeffs/linear_restoring_stiffness", H5P_DEFAULT);
-    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, C);
-    H5Dclose(d);
+    get(f, "/body1/hydro_coeffs/linear_restoring_stiffness", C);
     for (int i = 0; i < 36; ++i) gw_assert_near(C[i], cn(0, i / 6, i % 6), 1e-14, 0);
     /* K(0)/rho = (2/pi) int B/rho dw: the trapezoid of the (linear) B/rho */
-    d = H5Dopen2(f, "/body1/hydro_coeffs/radiation_damping/impulse_response_fun/K", H5P_DEFAULT);
-    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, K0);
-    H5Dclose(d);
+    get(f, "/body1/hydro_coeffs/radiation_damping/impulse_response_fun/K", K0);
     double trap = 0.0;
     for (int k = 0; k + 1 < NF; ++k)
         trap += 0.5 * (wf(k) * bn(2, 2, k) + wf(k + 1) * bn(2, 2, k + 1)) * (wf(k + 1) - wf(k));
     gw_assert_near(K0[(2 * NT + 2) * 1001], 2.0 / 3.14159265358979323846 * trap, 1e-13, 0);
     double g3[3], v1 = 0;
-    d = H5Dopen2(f, "/body2/properties/cg", H5P_DEFAULT);
-    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, g3);
-    H5Dclose(d);
+    get(f, "/body2/properties/cg", g3);
     assert_true(g3[0] == 5.0 && g3[1] == 0.0 && g3[2] == -1.0);
-    d = H5Dopen2(f, "/body2/properties/disp_vol", H5P_DEFAULT);
-    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v1);
-    H5Dclose(d);
+    get(f, "/body2/properties/disp_vol", &v1);
     assert_true(v1 == 3.25);
     assert_true(H5Aexists_by_name(f, "/body2/properties/disp_vol", "gyrowec_placeholder",
                                   H5P_DEFAULT) == 0);
     H5Fclose(f);
     /* with the volume stated the magnitude rule agrees with the flag: no warning */
-    gw_hydro_load_params p;
-    gw_hydro_load_params_init(&p);
     gw_test_log lg;
-    memset(&lg, 0, sizeof lg);
-    p.log = gw_test_log_fn;
-    p.log_user = &lg;
+    gw_hydro_load_params p = logged(&lg);
     gw_assert_ok(gw_bem_load(out, &p, &b));
     assert_false(gw_test_log_contains(&lg, "warning"));
     gw_bem_free(b);
@@ -445,48 +444,8 @@ static void round_trip(void **state)
         char path[1024];
         snprintf(path, sizeof path, "%s/bemio_fixture_%d.h5", gw_test_tmp_dir(), deep);
         write_fixture(path, deep);
-        gw_hydro_load_params p;
-        gw_hydro_load_params_init(&p);
         gw_test_log lg;
-        memset(&lg, 0, sizeof lg);
-        p.log = gw_test_log_fn;
-        p.log_user = &lg;
-        gw_bem *b = NULL;
-        gw_status st = gw_bem_load(path, &p, &b);
-        if (st != GW_OK) print_message("%s\n", lg.text);
-        gw_assert_ok(st);
-        assert_int_equal(gw_bem_bodies(b), NB);
-        assert_int_equal(gw_bem_frequencies(b), NF);
-        assert_int_equal(gw_bem_headings(b), NH);
-        double w[NF], A[36 * NF], B[36 * NF], ai[36], xr[6 * NF], xi[6 * NF], C[36];
-        gw_assert_ok(gw_bem_get_omega(b, w));
-        for (int bi = 0; bi < NB; ++bi)
-            for (int bj = 0; bj < NB; ++bj) {
-                gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
-                gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
-                for (int r = 0; r < 6; ++r)
-                    for (int c = 0; c < 6; ++c) {
-                        int I = 6 * bi + r, J = 6 * bj + c;
-                        gw_assert_near(ai[6 * r + c], RHO * 0.5 * an(I, J, 0), 1e-14, 0);
-                        for (int k = 0; k < NF; ++k) {
-                            gw_assert_near(w[k], wf(k), 1e-15, 0);
-                            gw_assert_near(A[36 * k + 6 * r + c], RHO * an(I, J, k), 1e-14, 0);
-                            gw_assert_near(B[36 * k + 6 * r + c], RHO * wf(k) * bn(I, J, k), 1e-14, 0);
-                        }
-                    }
-            }
-        for (int bb = 0; bb < NB; ++bb) {
-            gw_assert_ok(gw_bem_get_restoring(b, (size_t)bb, C));
-            for (int i = 0; i < 36; ++i) gw_assert_near(C[i], RHO * G * cn(bb, i / 6, i % 6), 1e-14, 0);
-            for (int h = 0; h < NH; ++h) {
-                gw_assert_ok(gw_bem_get_excitation(b, (size_t)bb, (size_t)h, xr, xi));
-                for (int k = 0; k < NF; ++k)
-                    for (int d = 0; d < 6; ++d) {
-                        gw_assert_near(xr[6 * k + d], RHO * G * xre(6 * bb + d, h, k), 1e-14, 0);
-                        gw_assert_near(xi[6 * k + d], RHO * G * xim(6 * bb + d, h, k), 1e-14, 1e-12);
-                    }
-            }
-        }
+        gw_bem *b = load_si(path, &lg);
         double beta, rho, g, depth;
         gw_assert_ok(gw_bem_get_heading(b, 1, &beta));
         gw_assert_near(beta, 3.14159265358979323846 / 4, 1e-15, 0);
@@ -497,6 +456,7 @@ static void round_trip(void **state)
         else gw_assert_near(depth, 40.0, 0, 0);
         gw_bem_free(b);
         /* gw_hydro_load: body 1 (0-based), pitch-pitch */
+        gw_hydro_load_params p = logged(&lg);
         p.body = 1;
         gw_hydro *hy = NULL;
         gw_assert_ok(gw_hydro_load(path, &p, &hy));
@@ -521,15 +481,8 @@ static void wrong_shape(void **state)
     hsize_t d[3] = {NF, NT, 6};
     put(f, "/body2/hydro_coeffs/radiation_damping/all", 3, d, v);
     H5Fclose(f);
-    gw_hydro_load_params p;
-    gw_hydro_load_params_init(&p);
     gw_test_log lg;
-    memset(&lg, 0, sizeof lg);
-    p.log = gw_test_log_fn;
-    p.log_user = &lg;
-    gw_bem *b = NULL;
-    gw_assert_status(gw_bem_load(path, &p, &b), GW_EPARSE);
-    assert_null(b);
+    load_refused(path, GW_EPARSE, &lg);
     assert_true(gw_test_log_contains(&lg, "dimensions do not match"));
 }
 
