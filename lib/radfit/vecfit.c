@@ -146,6 +146,55 @@ static inline double complex vf_data(const gwi_vf_in *in, size_t e, size_t q)
     return in->B[e][q] + I * w * a;
 }
 
+/* points of element e that are fitted (in->keep) */
+static size_t vf_npts(const gwi_vf_in *in, size_t e)
+{
+    size_t m = 0;
+    for (size_t q = 0; q < in->nw; ++q)
+        m += in->keep[e][q] != 0;
+    return m;
+}
+
+/* the model sum_c res_c / (jw - p_c) of one element at w */
+static double complex vf_model(size_t n, const double complex *pole, const double complex *res,
+                               double w)
+{
+    double complex k = 0.0;
+    for (size_t c = 0; c < n; ++c)
+        k += res[c] / (I * w - pole[c]);
+    return k;
+}
+
+/* the columns of the rows x ncol col-major M scaled to unit 2-norm (a zero
+   column kept); cs[c]: the factor column c was multiplied by */
+static void vf_equilibrate(size_t rows, size_t ncol, double *M, double *cs)
+{
+    for (size_t c = 0; c < ncol; ++c) {
+        double s = 0.0;
+        for (size_t r = 0; r < rows; ++r)
+            s += M[r + c * rows] * M[r + c * rows];
+        s = sqrt(s);
+        cs[c] = s > 0.0 ? 1.0 / s : 1.0;
+        for (size_t r = 0; r < rows; ++r)
+            M[r + c * rows] *= cs[c];
+    }
+}
+
+/* x (ncol) minimising ||M x - rhs||_2 for the rows x ncol col-major M,
+   columns equilibrated, by QR (dgels); M and rhs are overwritten */
+static gw_status vf_lstsq(size_t rows, size_t ncol, double *M, double *rhs, double *x)
+{
+    double cs[GW_MAX_RAD_ORDER + 1];
+    vf_equilibrate(rows, ncol, M, cs);
+    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)rows, (lapack_int)ncol, 1,
+                                    M, (lapack_int)rows, rhs, (lapack_int)rows);
+    if (info != 0)
+        return GW_ESING;
+    for (size_t c = 0; c < ncol; ++c)
+        x[c] = rhs[c] * cs[c];
+    return GW_OK;
+}
+
 /* One pole relocation: new poles from the zeros of sigma. */
 static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole, double *work,
                              size_t lwork)
@@ -164,9 +213,7 @@ static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole
     memset(S, 0, sizeof(double) * big_rows * ns);
     memset(rhs, 0, sizeof(double) * big_rows);
     for (size_t e = 0; e < in->ne; ++e) {
-        size_t mpts = 0;
-        for (size_t q = 0; q < in->nw; ++q)
-            mpts += in->keep[e][q] != 0;
+        size_t mpts = vf_npts(in, e);
         size_t rows = 2 * mpts, n1 = n + ne, ncol = n1 + ns;
         if (rows < ncol || (size_t)(M - work) + rows * ncol > lwork)
             return GW_ESIZE;
@@ -226,23 +273,10 @@ static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole
         S[rr + c * big_rows] = sc * relax[c];
     rhs[rr] = sc * (double)npts;
     /* equilibrate and solve (QR, dgels) */
-    double cs[GW_MAX_RAD_ORDER + 1], x[GW_MAX_RAD_ORDER + 1] = {0};
+    double x[GW_MAX_RAD_ORDER + 1] = {0};
     memcpy(S2, S, sizeof(double) * big_rows * ns);
-    for (size_t c = 0; c < ns; ++c) {
-        double s = 0.0;
-        for (size_t r = 0; r < big_rows; ++r)
-            s += S[r + c * big_rows] * S[r + c * big_rows];
-        s = sqrt(s);
-        cs[c] = s > 0.0 ? 1.0 / s : 1.0;
-        for (size_t r = 0; r < big_rows; ++r)
-            S[r + c * big_rows] *= cs[c];
-    }
-    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)big_rows, (lapack_int)ns, 1,
-                                    S, (lapack_int)big_rows, rhs, (lapack_int)big_rows);
-    if (info != 0)
+    if (vf_lstsq(big_rows, ns, S, rhs, x) != GW_OK)
         return GW_ESING;
-    for (size_t c = 0; c < ns; ++c)
-        x[c] = rhs[c] * cs[c];
     if (!(fabs(x[n]) > VF_DTOL)) {
         /* non-relaxed: d~ = 1, R22 [c~] = -R22 [col n] */
         size_t rows = in->ne * ns;
@@ -252,21 +286,8 @@ static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole
                 T[r + c * rows] = S2[r + c * big_rows];
         for (size_t r = 0; r < rows; ++r)
             rhs[r] = -S2[r + n * big_rows];
-        for (size_t c = 0; c < n; ++c) {
-            double s = 0.0;
-            for (size_t r = 0; r < rows; ++r)
-                s += T[r + c * rows] * T[r + c * rows];
-            s = sqrt(s);
-            cs[c] = s > 0.0 ? 1.0 / s : 1.0;
-            for (size_t r = 0; r < rows; ++r)
-                T[r + c * rows] *= cs[c];
-        }
-        info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)rows, (lapack_int)n, 1, T,
-                             (lapack_int)rows, rhs, (lapack_int)rows);
-        if (info != 0)
+        if (vf_lstsq(rows, n, T, rhs, x) != GW_OK)
             return GW_ESING;
-        for (size_t c = 0; c < n; ++c)
-            x[c] = rhs[c] * cs[c];
         x[n] = 1.0;
     }
     for (size_t c = 0; c <= n; ++c)
@@ -308,9 +329,7 @@ static gw_status vf_residues_once(const gwi_vf_in *in, size_t e, size_t n,
                                   size_t lwork)
 {
     size_t ne = in->known ? 0 : 1, ncol = n + ne;
-    size_t mpts = 0;
-    for (size_t q = 0; q < in->nw; ++q)
-        mpts += in->keep[e][q] != 0;
+    size_t mpts = vf_npts(in, e);
     size_t rows = 2 * mpts;
     if (rows < ncol || 2 * rows * ncol + rows > lwork)
         return GW_ESIZE;
@@ -389,17 +408,10 @@ static gw_status vf_residues_once(const gwi_vf_in *in, size_t e, size_t n,
         }
     }
     double cs[GW_MAX_RAD_ORDER + 1], y[GW_MAX_RAD_ORDER + 1];
-    for (size_t c = 0; c < ncol; ++c) {
-        double s = 0.0;
-        for (size_t q = 0; q < rows; ++q)
-            s += M[q + c * rows] * M[q + c * rows];
-        s = sqrt(s);
-        cs[c] = s > 0.0 ? 1.0 / s : 1.0;
-        for (size_t q = 0; q < rows; ++q)
-            M[q + c * rows] *= cs[c];
+    vf_equilibrate(rows, ncol, M, cs);
+    for (size_t c = 0; c < ncol; ++c)
         for (size_t k2 = 0; k2 < ncon; ++k2)
             C[k2 + c * ncon] *= cs[c];
-    }
     for (size_t k2 = 0; k2 < ncon; ++k2) {
         double s = 0.0;
         for (size_t c = 0; c < ncol; ++c)
@@ -471,9 +483,7 @@ static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const doub
     int nlaw = in->lawson > 0 ? in->lawson : 0;
     if (nlaw == 0)
         return vf_residues_once(in, e, n, pole, NULL, res, ainf, rcond, work, lwork);
-    size_t mpts = 0;
-    for (size_t q = 0; q < in->nw; ++q)
-        mpts += in->keep[e][q] != 0;
+    size_t mpts = vf_npts(in, e);
     if (mpts == 0 || mpts > lwork)
         return GW_ESIZE;
     double *lw = work + (lwork - mpts);
@@ -490,9 +500,7 @@ static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const doub
             if (!in->keep[e][q])
                 continue;
             double w = in->omega[q];
-            double complex k = 0.0;
-            for (size_t c = 0; c < n; ++c)
-                k += res[c] / (I * w - pole[c]);
+            double complex k = vf_model(n, pole, res, w);
             double complex kd = in->B[e][q] + I * w * (in->A[e][q] - *ainf);
             lw[t] *= cabs(k - kd);
             sum += lw[t];
@@ -524,9 +532,7 @@ static void vf_r2(const gwi_vf_in *in, size_t e, size_t n, const double complex 
         if (!in->keep[e][q])
             continue;
         double w = in->omega[q];
-        double complex k = 0.0;
-        for (size_t c = 0; c < n; ++c)
-            k += res[c] / (I * w - pole[c]);
+        double complex k = vf_model(n, pole, res, w);
         double am = ainf + cimag(k) / w, bm = creal(k);
         ea += (in->A[e][q] - am) * (in->A[e][q] - am);
         eb += (in->B[e][q] - bm) * (in->B[e][q] - bm);
@@ -562,9 +568,7 @@ static gw_status vf_eval_poles(const gwi_vf_in *in, size_t n, const double compl
             if (!in->keep[e][q])
                 continue;
             double w = in->omega[q];
-            double complex k = 0.0;
-            for (size_t c = 0; c < n; ++c)
-                k += o->res[e][c] / (I * w - pole[c]);
+            double complex k = vf_model(n, pole, o->res[e], w);
             double complex kd = in->B[e][q] + I * w * (in->A[e][q] - o->ainf[e]);
             o->err_max = fmax(o->err_max, cabs(k - kd) / in->scale[e]);
         }
