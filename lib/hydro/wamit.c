@@ -111,10 +111,50 @@ static int skip_text_header(const gwi_reader *r, int *first, const gwi_tok *t, s
     return n >= 1 && !gwi_tok_is_double(r, &t[0], NULL) && !gwi_tok_is_int(&t[0], NULL);
 }
 
+/* ---- the numeric files: one row per line, a text header line allowed ---- */
+
+/* One data row t[0..n) (n within the file's field counts) into a. */
+typedef gw_status (*wamit_row_fn)(gwi_reader *r, const gwi_tok *t, size_t n, size_t line,
+                                  const wamit_scale *sc, gwi_acc *a);
+
+typedef struct wamit_numeric {
+    size_t nmin, nmax;   /* fields per row (nmax <= 7) */
+    const char *layout;  /* the row as the messages name it */
+    const char *count;   /* "7 numbers" */
+    wamit_row_fn row;
+    int need_rows;       /* a file without data rows is an error */
+} wamit_numeric;
+
+static gw_status read_numeric(gwi_reader *r, const char *buf, size_t len, const wamit_scale *sc,
+                              gwi_acc *a, const wamit_numeric *f)
+{
+    gwi_lines L;
+    const char *s, *e;
+    gwi_tok t[8];
+    int first = 1;
+    size_t rows = 0;
+    gw_status st = GW_OK;
+    gwi_lines_init(&L, buf, len);
+    while (gwi_lines_next(&L, &s, &e)) {
+        if (gwi_blank(s, e)) continue;
+        size_t n = gwi_tokens(s, s, e, t, f->nmax + 1);
+        if (skip_text_header(r, &first, t, n)) continue;
+        if (n < f->nmin || n > f->nmax)
+            GWI_FAIL(r, st, GW_EPARSE, L.line, n > f->nmax ? t[f->nmax].col : (size_t)(e - s) + 1,
+                     "%zu fields: expected '%s' (%s)", n, f->layout, f->count);
+        GWI_CHECK(st, f->row(r, t, n, L.line, sc, a));
+        ++rows;
+    }
+    if (f->need_rows && rows == 0)
+        GWI_FAIL(r, st, GW_EPARSE, L.line, 0, "no data rows: expected '%s'", f->layout);
+done:
+    return st;
+}
+
 /* ---- numeric .1 ------------------------------------------------------------ */
 
 static gw_status dot1_row(gwi_reader *r, const gwi_tok *t, size_t n, size_t line,
-                          const wamit_scale *sc, gwi_acc *a, long *max_mode)
+                          const wamit_scale *sc, gwi_acc *a)
 {
     double per, am, b = 0.0;
     long i, j;
@@ -124,8 +164,6 @@ static gw_status dot1_row(gwi_reader *r, const gwi_tok *t, size_t n, size_t line
         !gwi_tok_double(r, &t[3], line, "A", &am) ||
         (n == 5 && !gwi_tok_double(r, &t[4], line, "B", &b)))
         return GW_EPARSE;
-    if (i > *max_mode) *max_mode = i;
-    if (j > *max_mode) *max_mode = j;
     int i0 = (int)i - 1, j0 = (int)j - 1;
     if (per < 0.0) return GW_OK; /* omega = 0 */
     if (per == 0.0) return gwi_acc_ainf(a, line, i0, j0, fa(sc, i0, j0) * am);
@@ -137,39 +175,17 @@ static gw_status dot1_row(gwi_reader *r, const gwi_tok *t, size_t n, size_t line
     return gwi_acc_rad(a, line, w, i0, j0, fa(sc, i0, j0) * am, fa(sc, i0, j0) * w * b);
 }
 
-static gw_status read_dot1(gwi_reader *r, const char *buf, size_t len, const wamit_scale *sc,
-                           gwi_acc *a)
-{
-    gwi_lines L;
-    const char *s, *e;
-    gwi_tok t[6];
-    long max_mode = 0;
-    int first = 1;
-    gw_status st = GW_OK;
-    gwi_lines_init(&L, buf, len);
-    while (gwi_lines_next(&L, &s, &e)) {
-        if (gwi_blank(s, e)) continue;
-        size_t n = gwi_tokens(s, s, e, t, 6);
-        if (skip_text_header(r, &first, t, n)) continue;
-        if (n != 4 && n != 5)
-            GWI_FAIL(r, st, GW_EPARSE, L.line, n > 5 ? t[5].col : (size_t)(e - s) + 1,
-                     "%zu fields: expected 'PER I J A [B]' (4 or 5 numbers)", n);
-        GWI_CHECK(st, dot1_row(r, t, n, L.line, sc, a, &max_mode));
-    }
-    if (max_mode == 0)
-        GWI_FAIL(r, st, GW_EPARSE, L.line, 0, "no data rows: expected 'PER I J A [B]'");
-done:
-    return st;
-}
+static const wamit_numeric wamit_dot1 = {4, 5, "PER I J A [B]", "4 or 5 numbers", dot1_row, 1};
 
 /* ---- numeric .3 ------------------------------------------------------------ */
 
-static gw_status dot3_row(gwi_reader *r, const gwi_tok *t, size_t line, const wamit_scale *sc,
-                          gwi_acc *a)
+static gw_status dot3_row(gwi_reader *r, const gwi_tok *t, size_t n, size_t line,
+                          const wamit_scale *sc, gwi_acc *a)
 {
     static const char *const names[7] = {"PER", "BETA", "I", "Mod", "Pha", "Re", "Im"};
     double v[7];
     long mode;
+    (void)n;
     for (int q = 0; q < 7; ++q) {
         if (q == 2) {
             if (!gwi_tok_int(r, &t[2], line, "mode I", 1, WAMIT_MAX_MODE, &mode)) return GW_EPARSE;
@@ -184,68 +200,29 @@ static gw_status dot3_row(gwi_reader *r, const gwi_tok *t, size_t line, const wa
     return gwi_acc_exc(a, line, 2.0 * GWI_M_PI / v[0], k, i0, fx(sc, i0) * v[5], fx(sc, i0) * v[6]);
 }
 
-static gw_status read_dot3(gwi_reader *r, const char *buf, size_t len, const wamit_scale *sc,
-                           gwi_acc *a)
-{
-    gwi_lines L;
-    const char *s, *e;
-    gwi_tok t[8];
-    int first = 1;
-    size_t rows = 0;
-    gw_status st = GW_OK;
-    gwi_lines_init(&L, buf, len);
-    while (gwi_lines_next(&L, &s, &e)) {
-        if (gwi_blank(s, e)) continue;
-        size_t n = gwi_tokens(s, s, e, t, 8);
-        if (skip_text_header(r, &first, t, n)) continue;
-        if (n != 7)
-            GWI_FAIL(r, st, GW_EPARSE, L.line, n > 7 ? t[7].col : (size_t)(e - s) + 1,
-                     "%zu fields: expected 'PER BETA I Mod Pha Re Im' (7 numbers)", n);
-        GWI_CHECK(st, dot3_row(r, t, L.line, sc, a));
-        ++rows;
-    }
-    if (rows == 0)
-        GWI_FAIL(r, st, GW_EPARSE, L.line, 0, "no data rows: expected 'PER BETA I Mod Pha Re Im'");
-done:
-    return st;
-}
+static const wamit_numeric wamit_dot3 = {7, 7, "PER BETA I Mod Pha Re Im", "7 numbers", dot3_row,
+                                         1};
 
 /* ---- numeric .hst ---------------------------------------------------------- */
 
-static gw_status read_hst(gwi_reader *r, const char *buf, size_t len, const wamit_scale *sc,
-                          gwi_acc *a)
+static gw_status hst_row(gwi_reader *r, const gwi_tok *t, size_t n, size_t line,
+                         const wamit_scale *sc, gwi_acc *a)
 {
-    gwi_lines L;
-    const char *s, *e;
-    gwi_tok t[4];
-    int first = 1;
-    gw_status st = GW_OK;
-    gwi_lines_init(&L, buf, len);
-    while (gwi_lines_next(&L, &s, &e)) {
-        if (gwi_blank(s, e)) continue;
-        size_t n = gwi_tokens(s, s, e, t, 4);
-        if (skip_text_header(r, &first, t, n)) continue;
-        if (n != 3)
-            GWI_FAIL(r, st, GW_EPARSE, L.line, n > 3 ? t[3].col : (size_t)(e - s) + 1,
-                     "%zu fields: expected 'I J C' (3 numbers)", n);
-        long i, j;
-        double c;
-        if (!gwi_tok_int(r, &t[0], L.line, "mode I", 1, WAMIT_MAX_MODE, &i) ||
-            !gwi_tok_int(r, &t[1], L.line, "mode J", 1, WAMIT_MAX_MODE, &j) ||
-            !gwi_tok_double(r, &t[2], L.line, "C", &c))
-            GWI_CHECK(st, GW_EPARSE);
-        int i0 = (int)i - 1, j0 = (int)j - 1;
-        GWI_CHECK(st, gwi_acc_rest(a, L.line, i0, j0, fc(sc, i0, j0) * c));
-    }
-done:
-    return st;
+    long i, j;
+    double c;
+    (void)n;
+    if (!gwi_tok_int(r, &t[0], line, "mode I", 1, WAMIT_MAX_MODE, &i) ||
+        !gwi_tok_int(r, &t[1], line, "mode J", 1, WAMIT_MAX_MODE, &j) ||
+        !gwi_tok_double(r, &t[2], line, "C", &c))
+        return GW_EPARSE;
+    int i0 = (int)i - 1, j0 = (int)j - 1;
+    return gwi_acc_rest(a, line, i0, j0, fc(sc, i0, j0) * c);
 }
 
-typedef gw_status (*wamit_part_fn)(gwi_reader *, const char *, size_t, const wamit_scale *,
-                                   gwi_acc *);
+static const wamit_numeric wamit_hst = {3, 3, "I J C", "3 numbers", hst_row, 0};
 
-/* Read the neighbour path with fn, or note what is missing. */
-static gw_status read_part(gwi_reader *r, const char *path, wamit_part_fn fn,
+/* Read the neighbour numeric file path (layout f), or note what is missing. */
+static gw_status read_part(gwi_reader *r, const char *path, const wamit_numeric *f,
                            const wamit_scale *sc, gwi_acc *a, const char *missing)
 {
     if (!gwi_is_file(path)) {
@@ -256,7 +233,7 @@ static gw_status read_part(gwi_reader *r, const char *path, wamit_part_fn fn,
     char *nb = NULL;
     size_t nlen = 0;
     gw_status st = gwi_read_neighbour(r, path, &sub, &nb, &nlen);
-    if (st == GW_OK) st = fn(&sub, nb, nlen, sc, a);
+    if (st == GW_OK) st = read_numeric(&sub, nb, nlen, sc, a, f);
     gwi_neighbour_done(r, &sub);
     free(nb);
     return st;
@@ -296,10 +273,10 @@ gw_status gwi_read_wamit_numeric(gwi_reader *r, const char *buf, size_t len, gwi
     finish_scale(r, &sc, a);
     if (!sc.have_ulen)
         gwi_reader_note(r, "no .out beside it: ULEN = 1, g = %g, rho = %g", sc.g, sc.rho);
-    GWI_CHECK(st, read_dot1(r, buf, len, &sc, a));
+    GWI_CHECK(st, read_numeric(r, buf, len, &sc, a, &wamit_dot1));
     a->what_x = "the .3 file";
-    GWI_CHECK(st, read_part(r, p3, read_dot3, &sc, a, "no .3 beside it: no excitation"));
-    GWI_CHECK(st, read_part(r, phst, read_hst, &sc, a,
+    GWI_CHECK(st, read_part(r, p3, &wamit_dot3, &sc, a, "no .3 beside it: no excitation"));
+    GWI_CHECK(st, read_part(r, phst, &wamit_hst, &sc, a,
                           "no .hst beside it: no restoring coefficients"));
 done:
     free(pout);
