@@ -10,6 +10,7 @@
  * while running, saving or restoring.
  */
 #include "gw_test.h"
+#include "gw_state_io.h"
 #include "gw_body_fixture.h"
 
 #include <gyrowec/body_io.h>
@@ -240,15 +241,7 @@ static void test_save_restore_replay(void **st)
     gw_body_sim_free(a);
 }
 
-/* the target's state bytes stay what they were */
-static void assert_unchanged(const gw_body_sim *t, const unsigned char *ref, size_t n)
-{
-    unsigned char *now = malloc(n);
-    assert_non_null(now);
-    gw_assert_ok(gw_body_sim_save_state(t, now, n));
-    assert_memory_equal(now, ref, n);
-    free(now);
-}
+GWT_STATE_IO(io, gw_body_sim, gw_body_sim_save_state, gw_body_sim_restore_state);
 
 static void test_refused_buffers(void **st)
 {
@@ -300,30 +293,20 @@ static void test_refused_buffers(void **st)
     memcpy(bad, buf, n);
     gw_assert_status(gw_body_sim_restore_state(t, bad, n + 8), GW_EPARSE); /* longer than the header says */
     /* garbage, zeros */
-    srand(4321);
-    for (size_t i = 0; i < n; ++i) bad[i] = (unsigned char)(rand() & 0xff);
+    gwt_fill_random(bad, n, 4321);
     gw_assert_status(gw_body_sim_restore_state(t, bad, n), GW_EPARSE);
     memset(bad, 0, n);
     gw_assert_status(gw_body_sim_restore_state(t, bad, n), GW_EPARSE);
     /* one flipped bit in the payload: checksum */
-    for (size_t i = 40; i < n; i += 17) {
-        memcpy(bad, buf, n);
-        bad[i] ^= 0x08;
-        gw_assert_status(gw_body_sim_restore_state(t, bad, n), GW_EPARSE);
-    }
+    for (size_t i = 40; i < n; i += 17)
+        gw_assert_status(gwt_state_flipped(&io, t, buf, bad, n, i, 0x08), GW_EPARSE);
     /* header fields */
-    memcpy(bad, buf, n);
-    bad[4] ^= 1;
-    gw_assert_status(gw_body_sim_restore_state(t, bad, n), GW_EUNSUP);
-    memcpy(bad, buf, n);
-    bad[6] ^= 12;
-    gw_assert_status(gw_body_sim_restore_state(t, bad, n), GW_EUNSUP);
-    memcpy(bad, buf, n);
-    bad[20] ^= 1;
-    gw_assert_status(gw_body_sim_restore_state(t, bad, n), GW_EINVAL);
+    gw_assert_status(gwt_state_flipped(&io, t, buf, bad, n, 4, 1), GW_EUNSUP);
+    gw_assert_status(gwt_state_flipped(&io, t, buf, bad, n, 6, 12), GW_EUNSUP);
+    gw_assert_status(gwt_state_flipped(&io, t, buf, bad, n, 20, 1), GW_EINVAL);
     gw_assert_status(gw_body_sim_restore_state(t, NULL, n), GW_EINVAL);
     gw_assert_status(gw_body_sim_restore_state(NULL, buf, n), GW_EINVAL);
-    assert_unchanged(t, ref, n);
+    gwt_state_unchanged(&io, t, ref, n);
     /* saving needs the whole size; the buffer stays untouched otherwise */
     memset(bad, 0x5a, n);
     gw_assert_status(gw_body_sim_save_state(a, bad, n - 1), GW_ENOMEM);
@@ -345,7 +328,7 @@ static void test_refused_buffers(void **st)
     }
     /* the good buffer still restores */
     gw_assert_ok(gw_body_sim_restore_state(t, buf, n));
-    assert_unchanged(t, buf, n);
+    gwt_state_unchanged(&io, t, buf, n);
     free(buf);
     free(ref);
     free(bad);

@@ -9,6 +9,7 @@
  * target unchanged; nothing allocates while running, saving or restoring.
  */
 #include "gw_test.h"
+#include "gw_state_io.h"
 #include "gw_paper.h"
 
 #include <math.h>
@@ -230,15 +231,7 @@ static void save_run_restore_replays_bit_for_bit(void **state)
     gw_sim_free(b);
 }
 
-/* The target must be unchanged by a refused restore. */
-static void assert_unchanged(gw_sim *s, const unsigned char *ref, size_t n)
-{
-    unsigned char *now = malloc(n);
-    assert_non_null(now);
-    gw_assert_ok(gw_sim_save_state(s, now, n));
-    assert_memory_equal(now, ref, n);
-    free(now);
-}
+GWT_STATE_IO(io, gw_sim, gw_sim_save_state, gw_sim_restore_state);
 
 static void foreign_truncated_and_garbage_buffers_are_refused(void **state)
 {
@@ -285,36 +278,22 @@ static void foreign_truncated_and_garbage_buffers_are_refused(void **state)
         gw_assert_status(gw_sim_restore_state(t, bad, n - 8), GW_ESIZE);
     }
     /* garbage */
-    srand(1234);
-    for (size_t i = 0; i < n; ++i) bad[i] = (unsigned char)(rand() & 0xff);
+    gwt_fill_random(bad, n, 1234);
     gw_assert_status(gw_sim_restore_state(t, bad, n), GW_EPARSE);
     memset(bad, 0, n);
     gw_assert_status(gw_sim_restore_state(t, bad, n), GW_EPARSE);
     /* one flipped bit anywhere in the payload: checksum */
-    for (size_t i = 40; i < n; i += 13) {
-        memcpy(bad, buf, n);
-        bad[i] ^= 0x10;
-        gw_assert_status(gw_sim_restore_state(t, bad, n), GW_EPARSE);
-    }
+    for (size_t i = 40; i < n; i += 13)
+        gw_assert_status(gwt_state_flipped(&io, t, buf, bad, n, i, 0x10), GW_EPARSE);
     /* flipped bits in the header */
-    memcpy(bad, buf, n);
-    bad[0] ^= 1;
-    gw_assert_status(gw_sim_restore_state(t, bad, n), GW_EPARSE);
-    memcpy(bad, buf, n);
-    bad[4] ^= 1; /* version */
-    gw_assert_status(gw_sim_restore_state(t, bad, n), GW_EUNSUP);
-    memcpy(bad, buf, n);
-    bad[6] ^= 12; /* real size */
-    gw_assert_status(gw_sim_restore_state(t, bad, n), GW_EUNSUP);
-    memcpy(bad, buf, n);
-    bad[17] ^= 1; /* fingerprint */
-    gw_assert_status(gw_sim_restore_state(t, bad, n), GW_EINVAL);
-    memcpy(bad, buf, n);
-    bad[33] ^= 1; /* reserved */
-    gw_assert_status(gw_sim_restore_state(t, bad, n), GW_EPARSE);
+    gw_assert_status(gwt_state_flipped(&io, t, buf, bad, n, 0, 1), GW_EPARSE);
+    gw_assert_status(gwt_state_flipped(&io, t, buf, bad, n, 4, 1), GW_EUNSUP); /* version */
+    gw_assert_status(gwt_state_flipped(&io, t, buf, bad, n, 6, 12), GW_EUNSUP); /* real size */
+    gw_assert_status(gwt_state_flipped(&io, t, buf, bad, n, 17, 1), GW_EINVAL); /* fingerprint */
+    gw_assert_status(gwt_state_flipped(&io, t, buf, bad, n, 33, 1), GW_EPARSE); /* reserved */
     gw_assert_status(gw_sim_restore_state(t, NULL, n), GW_EINVAL);
     gw_assert_status(gw_sim_restore_state(NULL, buf, n), GW_EINVAL);
-    assert_unchanged(t, ref, n);
+    gwt_state_unchanged(&io, t, ref, n);
 
     /* saving needs the whole size; the buffer is untouched otherwise */
     memset(bad, 0x5a, n);
