@@ -129,6 +129,29 @@ GW_API gw_status gw_control_params_init(gw_control_params *p);
  */
 GW_API gw_status gw_control_params_check(const gw_control_params *p);
 
+/**
+ * @brief gw_control_params_check() that also says which field it refused and why (v0.3).
+ * @param why receives the first offending field, relative to the argument
+ *            ("p.damping", "p.omega_init", "p.struct_size"; "p" when NULL),
+ *            and the reason; both "" on GW_OK. May be NULL.
+ * @return exactly the status of gw_control_params_check(p).
+ */
+GW_API gw_status gw_control_params_check_reason(const gw_control_params *p, gw_reason *why);
+
+/**
+ * @brief Would gw_control_create(p, hull, gyro, &out) succeed? Its status
+ *        for these inputs (v0.3), with the first offending field and why;
+ *        allocates nothing.
+ * @param why receives the field ("p.damping", "hull" (NULL in TRACKING),
+ *            "gyro.spin_speed" (H^2 overflows), "p.omega_init" (|Z_h| singular
+ *            there), the gyro and hull fields as their checks name them) and the
+ *            reason; both "" on GW_OK. May be NULL.
+ * @return the status gw_control_create() returns for these inputs (GW_EUNSUP in a
+ *         GW_NO_HEAP build), except GW_ENOMEM (an allocation that fails).
+ */
+GW_API gw_status gw_control_check_reason(const gw_control_params *p, const gw_hull_params *hull,
+                                         const gw_gyro_params *gyro, gw_reason *why);
+
 /** Opaque controller handle. */
 typedef struct gw_control gw_control;
 

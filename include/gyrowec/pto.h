@@ -55,6 +55,16 @@ GW_API gw_status gw_pto_params_init(gw_pto_params *p);
 GW_API gw_status gw_pto_params_check(const gw_pto_params *p);
 
 /**
+ * @brief gw_pto_params_check() that also says which field it refused and why (v0.3).
+ * @param pto the set to check.
+ * @param why receives the first offending field, a C expression relative to
+ *            the argument ("pto.damping", "pto.struct_size"; "pto" when NULL),
+ *            and the reason; both "" on GW_OK. May be NULL.
+ * @return exactly the status of gw_pto_params_check(pto).
+ */
+GW_API gw_status gw_pto_params_check_reason(const gw_pto_params *pto, gw_reason *why);
+
+/**
  * @brief PTO torque on the precession axis T = sat(-k s(angle) - c rate) [N m].
  * @return GW_OK; GW_EINVAL; GW_ENONFINITE. *torque untouched on failure.
  */
@@ -74,6 +84,14 @@ GW_API gw_status gw_pto_resonant_stiffness(const gw_gyro_params *g, gw_real omeg
  * and evaluates at every RK4 stage, what the controller computes. Build it
  * with gw_pto_law_init() + gw_pto_law_from_params(), or edit the fields
  * (then gw_pto_law_check()). Input struct: struct_size first, set by init.
+ *
+ * Limiting damping: set limit_onset x0, limit_angle L and limit_gain;
+ * limit_inv_span = 1/(L - x0) is then derived by every call that accepts
+ * the law (gw_pto_law_check, gw_pto_law_torque, gw_sim_set_pto_law,
+ * gw_body_sim_set_pto_law, gw_sweep_run_law; the getters report the derived
+ * value), and a value set by hand is overwritten. With limit_angle 0 (the
+ * default: not set, and always so in the v0.2 layout of this struct, which
+ * is still accepted) limit_inv_span is taken as given, as in v0.2.
  */
 typedef struct gw_pto_law {
     size_t struct_size;      /**< sizeof(gw_pto_law), set by init */
@@ -84,8 +102,14 @@ typedef struct gw_pto_law {
     gw_real torque_max;      /**< |T| rating [N m], > 0; default INFINITY */
     gw_real power_max;       /**< |T eps'| rating [W], > 0; default INFINITY */
     gw_real limit_onset;     /**< x0 [rad], > 0 or INFINITY (default: no limiting damping) */
-    gw_real limit_inv_span;  /**< 1 / (L - x0) [1/rad], finite, >= 0 (L the allowed |eps|); default 0 */
+    gw_real limit_inv_span;  /**< 1 / (L - x0) [1/rad], finite, >= 0; derived from limit_angle
+                                  when that is set (a cache: do not compute it by hand);
+                                  otherwise as given (v0.2); default 0 */
     gw_real limit_gain;      /**< g_L >= 0: c(eps) = c (1 + g_L u^3); default 0 */
+    gw_real limit_angle;     /**< L [rad]: the allowed |eps|, finite and > limit_onset, or 0
+                                  (default: not set, limit_inv_span as given). v0.3, appended
+                                  (in the float build it fills the v0.2 layout's tail padding,
+                                  which v0.2's gw_pto_law_init zeroed) */
 } gw_pto_law;
 
 /** @brief Defaults: k = c = 0, linear, no ratings, no limiting. @return GW_OK; GW_EINVAL (NULL). */
@@ -94,9 +118,20 @@ GW_API gw_status gw_pto_law_init(gw_pto_law *law);
 /**
  * @brief Check a law in full.
  * @return GW_OK; GW_EINVAL (NULL, wrong struct_size, out of range as documented
- *         on each field); GW_ENONFINITE (NaN, or infinite where finite is required).
+ *         on each field); GW_ENONFINITE (NaN, or infinite where finite is required,
+ *         or 1/(limit_angle - limit_onset) not finite).
  */
 GW_API gw_status gw_pto_law_check(const gw_pto_law *law);
+
+/**
+ * @brief gw_pto_law_check() that also says which field it refused and why (v0.3).
+ * @param law the law to check.
+ * @param why receives the first offending field ("law.damping",
+ *            "law.limit_angle"; "law" when NULL) and the reason; both "" on
+ *            GW_OK. May be NULL.
+ * @return exactly the status of gw_pto_law_check(law).
+ */
+GW_API gw_status gw_pto_law_check_reason(const gw_pto_law *law, gw_reason *why);
 
 /**
  * @brief The law of a gw_pto_params set (linear spring k, damping c, torque_max;

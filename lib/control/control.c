@@ -14,6 +14,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "common/reason_private.h"
 #include "control/control_internal.h"
 #include "cummins/cummins_internal.h"
 #include "gyro/gyro_internal.h"
@@ -93,57 +94,97 @@ gw_status gw_control_params_init(gw_control_params *p)
     return GW_OK;
 }
 
-static gw_status control_validate(const gw_control_params *p)
+#define CTL_BAD(st, field, reason) GWI_WHY(why, (st), "p." field, (reason))
+#define CTL_FINITE(f) \
+    do { if (!GWI_FINITE(p->f)) return CTL_BAD(GW_ENONFINITE, #f, "must be finite"); } while (0)
+#define CTL_NOTNAN(f) \
+    do { if (isnan(p->f)) return CTL_BAD(GW_ENONFINITE, #f, "must not be NaN"); } while (0)
+
+/* Written once: gw_control_params_check passes why NULL, _check_reason the
+ * caller's. Fields are named relative to the argument p ("p.damping"). */
+static gw_status control_validate(const gw_control_params *p, gw_reason *why)
 {
-    if (p->mode != GW_CONTROL_FIXED && p->mode != GW_CONTROL_TRACKING) return GW_EINVAL;
+    if (p->mode != GW_CONTROL_FIXED && p->mode != GW_CONTROL_TRACKING)
+        return CTL_BAD(GW_EINVAL, "mode", "must be GW_CONTROL_FIXED or GW_CONTROL_TRACKING");
     if (p->source != GW_CONTROL_SOURCE_PITCH_RATE && p->source != GW_CONTROL_SOURCE_PRECESSION_RATE)
-        return GW_EINVAL;
-    if (!GWI_FINITE(p->stiffness) || !GWI_FINITE(p->damping) || isnan(p->torque_max) ||
-        isnan(p->power_max) || isnan(p->precession_limit) || !GWI_FINITE(p->limit_onset) ||
-        !GWI_FINITE(p->limit_gain) || !GWI_FINITE(p->omega_init) || !GWI_FINITE(p->omega_min) ||
-        !GWI_FINITE(p->omega_max) || !GWI_FINITE(p->hysteresis) || !GWI_FINITE(p->rms_time) ||
-        !GWI_FINITE(p->frequency_time) || !GWI_FINITE(p->amplitude_time) ||
-        !GWI_FINITE(p->damping_scale) || !GWI_FINITE(p->df_min) ||
-        !GWI_FINITE(p->impedance_band) || !GWI_FINITE(p->reactive_scale))
-        return GW_ENONFINITE;
-    if (p->damping < GWI_R(0.0) || !(p->torque_max > GWI_R(0.0)) || !(p->power_max > GWI_R(0.0)) ||
-        !(p->precession_limit > GWI_R(0.0)))
-        return GW_EINVAL;
-    if (p->limit_onset < GWI_R(0.0) || !(p->limit_onset < GWI_R(1.0)) || p->limit_gain < GWI_R(0.0))
-        return GW_EINVAL;
-    if (!(p->omega_min > GWI_R(0.0)) || !(p->omega_max > p->omega_min)) return GW_EINVAL;
+        return CTL_BAD(GW_EINVAL, "source",
+                       "must be GW_CONTROL_SOURCE_PITCH_RATE or GW_CONTROL_SOURCE_PRECESSION_RATE");
+    CTL_FINITE(stiffness);
+    CTL_FINITE(damping);
+    CTL_NOTNAN(torque_max);
+    CTL_NOTNAN(power_max);
+    CTL_NOTNAN(precession_limit);
+    CTL_FINITE(limit_onset);
+    CTL_FINITE(limit_gain);
+    CTL_FINITE(omega_init);
+    CTL_FINITE(omega_min);
+    CTL_FINITE(omega_max);
+    CTL_FINITE(hysteresis);
+    CTL_FINITE(rms_time);
+    CTL_FINITE(frequency_time);
+    CTL_FINITE(amplitude_time);
+    CTL_FINITE(damping_scale);
+    CTL_FINITE(df_min);
+    CTL_FINITE(impedance_band);
+    CTL_FINITE(reactive_scale);
+    if (p->damping < GWI_R(0.0)) return CTL_BAD(GW_EINVAL, "damping", "must be >= 0");
+    if (!(p->torque_max > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "torque_max", "must be > 0");
+    if (!(p->power_max > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "power_max", "must be > 0");
+    if (!(p->precession_limit > GWI_R(0.0)))
+        return CTL_BAD(GW_EINVAL, "precession_limit", "must be > 0 or INFINITY");
+    if (p->limit_onset < GWI_R(0.0) || !(p->limit_onset < GWI_R(1.0)))
+        return CTL_BAD(GW_EINVAL, "limit_onset", "must be in [0, 1)");
+    if (p->limit_gain < GWI_R(0.0)) return CTL_BAD(GW_EINVAL, "limit_gain", "must be >= 0");
+    if (!(p->omega_min > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "omega_min", "must be > 0");
+    if (!(p->omega_max > p->omega_min)) return CTL_BAD(GW_EINVAL, "omega_max", "must be > p.omega_min");
     if (p->half_periods < 2 || p->half_periods > GW_CONTROL_MAX_HALF_PERIODS || (p->half_periods & 1u))
-        return GW_EINVAL;
-    if (p->hysteresis < GWI_R(0.0) || p->hysteresis > GWI_R(2.0)) return GW_EINVAL;
-    if (!(p->rms_time > GWI_R(0.0)) || p->frequency_time < GWI_R(0.0) || !(p->amplitude_time > GWI_R(0.0)))
-        return GW_EINVAL;
-    if (!(p->damping_scale > GWI_R(0.0))) return GW_EINVAL;
-    if (p->describing_function != 0 && p->describing_function != 1) return GW_EINVAL;
-    if (!(p->df_min > GWI_R(0.0)) || p->df_min > GWI_R(1.0)) return GW_EINVAL;
-    if (p->impedance_band < GWI_R(0.0) || p->impedance_band > GWI_R(0.9) ||
-        p->reactive_scale < GWI_R(0.0) || p->reactive_scale > GWI_R(1.0))
-        return GW_EINVAL;
+        return CTL_BAD(GW_EINVAL, "half_periods", "must be even, 2..GW_CONTROL_MAX_HALF_PERIODS");
+    if (p->hysteresis < GWI_R(0.0) || p->hysteresis > GWI_R(2.0))
+        return CTL_BAD(GW_EINVAL, "hysteresis", "must be in [0, 2]");
+    if (!(p->rms_time > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "rms_time", "must be > 0");
+    if (p->frequency_time < GWI_R(0.0)) return CTL_BAD(GW_EINVAL, "frequency_time", "must be >= 0");
+    if (!(p->amplitude_time > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "amplitude_time", "must be > 0");
+    if (!(p->damping_scale > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "damping_scale", "must be > 0");
+    if (p->describing_function != 0 && p->describing_function != 1)
+        return CTL_BAD(GW_EINVAL, "describing_function", "must be 0 or 1");
+    if (!(p->df_min > GWI_R(0.0)) || p->df_min > GWI_R(1.0))
+        return CTL_BAD(GW_EINVAL, "df_min", "must be in (0, 1]");
+    if (p->impedance_band < GWI_R(0.0) || p->impedance_band > GWI_R(0.9))
+        return CTL_BAD(GW_EINVAL, "impedance_band", "must be in [0, 0.9]");
+    if (p->reactive_scale < GWI_R(0.0) || p->reactive_scale > GWI_R(1.0))
+        return CTL_BAD(GW_EINVAL, "reactive_scale", "must be in [0, 1]");
     if (p->mode == GW_CONTROL_TRACKING &&
         (!(p->omega_init >= p->omega_min) || !(p->omega_init <= p->omega_max)))
-        return GW_EINVAL;
+        return CTL_BAD(GW_EINVAL, "omega_init", "must be in [p.omega_min, p.omega_max] in GW_CONTROL_TRACKING");
     return GW_OK;
 }
 
+#undef CTL_FINITE
+#undef CTL_NOTNAN
+#undef CTL_BAD
+
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
-static gw_status gwi_control_params_in(gw_control_params *dst, const gw_control_params *src)
+static gw_status control_params_in(gw_control_params *dst, const gw_control_params *src, gw_reason *why)
 {
-    gw_status st;
-    if (!dst || !src) return GW_EINVAL;
+    gwi_why_clear(why);
+    if (!src) return GWI_WHY(why, GW_EINVAL, "p", "must not be NULL");
     (void)gw_control_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_control_params));
-    if (st != GW_OK) return st;
-    return control_validate(dst);
+    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_control_params)) != GW_OK)
+        return GWI_WHY(why, GW_EINVAL, "p.struct_size",
+                       "must be sizeof(gw_control_params) (set by gw_control_params_init)");
+    return control_validate(dst, why);
 }
 
 gw_status gw_control_params_check(const gw_control_params *p)
 {
     gw_control_params tmp;
-    return gwi_control_params_in(&tmp, p);
+    return control_params_in(&tmp, p, NULL);
+}
+
+gw_status gw_control_params_check_reason(const gw_control_params *p, gw_reason *why)
+{
+    gw_control_params tmp;
+    return control_params_in(&tmp, p, why);
 }
 
 /* The caller's sets copied (any accepted struct_size) and validated. */
@@ -153,18 +194,52 @@ typedef struct ctl_in {
     gw_gyro_params gyro;
 } ctl_in;
 
-static gw_status check_all(const gw_control_params *p, const gw_hull_params *hull,
-                           const gw_gyro_params *gyro, ctl_in *in)
+/*
+ * The gyro and hull sets are checked by their modules (lib/gyro, lib/cummins).
+ * Their reason functions (gw_gyro_params_check_reason,
+ * gw_hull_params_check_reason) come with the "sim" branch of round 3; until
+ * GW_FRONT_HAVE_SIM_REASONS is defined (the integrator defines it, or removes
+ * this #if, once they are merged) a refused set is named as a whole
+ * ("gyro", "hull") with the plain check's status.
+ */
+static gw_status gyro_in(gw_gyro_params *dst, const gw_gyro_params *src, gw_reason *why)
 {
-    gw_status st = gwi_control_params_in(&in->p, p);
+    gw_status st = gwi_gyro_params_in(dst, src);
+    if (st != GW_OK && why) {
+#ifdef GW_FRONT_HAVE_SIM_REASONS
+        (void)gw_gyro_params_check_reason(src, why);
+#else
+        (void)GWI_WHY(why, st, "gyro", src ? "invalid (gw_gyro_params_check)" : "must not be NULL");
+#endif
+    }
+    return st;
+}
+
+static gw_status hull_in(gw_hull_params *dst, const gw_hull_params *src, gw_reason *why)
+{
+    gw_status st = gwi_hull_params_in(dst, src);
+    if (st != GW_OK && why) {
+#ifdef GW_FRONT_HAVE_SIM_REASONS
+        (void)gw_hull_params_check_reason(src, why);
+#else
+        (void)GWI_WHY(why, st, "hull", "invalid (gw_hull_params_check)");
+#endif
+    }
+    return st;
+}
+
+static gw_status check_all(const gw_control_params *p, const gw_hull_params *hull,
+                           const gw_gyro_params *gyro, ctl_in *in, gw_reason *why)
+{
+    gw_status st = control_params_in(&in->p, p, why);
     if (st != GW_OK) return st;
-    st = gwi_gyro_params_in(&in->gyro, gyro);
+    st = gyro_in(&in->gyro, gyro, why);
     if (st != GW_OK) return st;
     if (hull) {
-        st = gwi_hull_params_in(&in->hull, hull);
+        st = hull_in(&in->hull, hull, why);
         if (st != GW_OK) return st;
     } else if (in->p.mode == GW_CONTROL_TRACKING) {
-        return GW_EINVAL;
+        return GWI_WHY(why, GW_EINVAL, "hull", "must not be NULL in GW_CONTROL_TRACKING");
     }
     return GW_OK;
 }
@@ -175,7 +250,7 @@ gw_status gw_control_workspace_size(const gw_control_params *p, const gw_hull_pa
     gw_status st;
     ctl_in in;
     if (!bytes) return GW_EINVAL;
-    st = check_all(p, hull, gyro, &in);
+    st = check_all(p, hull, gyro, &in, NULL);
     if (st != GW_OK) return st;
     *bytes = sizeof(gw_control);
     return GW_OK;
@@ -290,7 +365,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_CONTROL_ALIGN - 1)) != 0) return GW_EINVAL;
     ctl_in in;
-    st = check_all(p, hull, gyro, &in);
+    st = check_all(p, hull, gyro, &in, NULL);
     if (st != GW_OK) return st;
     p = &in.p;
     gyro = &in.gyro;
@@ -321,7 +396,8 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     c->d.law.power_max = p->power_max;
     if (p->precession_limit < (gw_real)INFINITY) {
         c->d.law.limit_onset = p->limit_onset * p->precession_limit;
-        c->d.law.limit_inv_span = GWI_R(1.0) / (p->precession_limit - c->d.law.limit_onset);
+        c->d.law.limit_angle = p->precession_limit;
+        gwi_pto_law_derive(&c->d.law); /* limit_inv_span = 1 / (L - x0) */
         c->d.law.limit_gain = p->limit_gain;
     }
     if (p->mode == GW_CONTROL_TRACKING) {
@@ -351,7 +427,7 @@ gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hu
     gw_control *c = NULL;
     ctl_in in;
     if (!out) return GW_EINVAL;
-    st = check_all(p, hull, gyro, &in);
+    st = check_all(p, hull, gyro, &in, NULL);
     if (st != GW_OK) return st;
     if (!GWI_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_control_init_static */
     mem = gwi_malloc(sizeof(gw_control));
@@ -363,6 +439,27 @@ gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hu
     }
     c->heap = 1;
     *out = c;
+    return GW_OK;
+}
+
+gw_status gw_control_check_reason(const gw_control_params *p, const gw_hull_params *hull,
+                                  const gw_gyro_params *gyro, gw_reason *why)
+{
+    _Alignas(GW_CONTROL_ALIGN) gw_control tmp;
+    gw_control *c = NULL;
+    gw_status st;
+    ctl_in in;
+    st = check_all(p, hull, gyro, &in, why);
+    if (st != GW_OK) return st;
+    /* what creation computes beyond the checks, in a scratch object on the stack */
+    st = gw_control_init_static(p, hull, gyro, &tmp, sizeof tmp, &c);
+    memset(&tmp, 0, sizeof tmp);
+    if (st == GW_ENONFINITE)
+        return GWI_WHY(why, st, "gyro.spin_speed", "H = spin_inertia spin_speed so large that H^2 overflows");
+    if (st != GW_OK)
+        return GWI_WHY(why, st, "p.omega_init", "|Z_h| of the hull is 0 or not finite there");
+    if (!GWI_HAVE_HEAP)
+        return GWI_WHY(why, GW_EUNSUP, "gw_control_create", "GW_NO_HEAP build: use gw_control_init_static");
     return GW_OK;
 }
 

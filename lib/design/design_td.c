@@ -30,7 +30,7 @@ static void td_law(const problem *pb, double L, gw_pto_law *law)
     if (p->power_saturates) law->power_max = p->power_max;
     if (!isnan(L)) {
         law->limit_onset = p->limit_onset * L;
-        law->limit_inv_span = 1.0 / (L - law->limit_onset);
+        law->limit_angle = L; /* limit_inv_span derived by the law's check */
         law->limit_gain = p->limit_gain;
     }
 }

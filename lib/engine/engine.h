@@ -22,6 +22,7 @@
 
 #include "common/gw_internal.h"
 #include <gyrowec/pto.h>
+#include "pto/pto_internal.h"
 #include <gyrowec/sim.h>
 
 /* Forced inlining of the right-hand side into the RK4 stages is what makes
@@ -93,12 +94,7 @@ static inline size_t gwi_stop_substeps(gw_real ws2, gw_real dt)
 GWI_INLINE size_t gwi_damping_substeps(const gw_pto_law *l, gw_real e, gw_real ed, gw_real h,
                                        gw_real inv_ie)
 {
-    const gw_real ae = gwi_fabs(e) + h * gwi_fabs(ed);
-    gw_real c = l->damping;
-    if (ae > l->limit_onset) {
-        gw_real u = (ae - l->limit_onset) * l->limit_inv_span;
-        c = c * (GWI_R(1.0) + l->limit_gain * u * u * u);
-    }
+    const gw_real c = gwi_pto_law_damping(l, gwi_fabs(e) + h * gwi_fabs(ed));
     return gwi_ceil_sub(c * h * inv_ie / GWI_DAMP_H);
 }
 

@@ -5,9 +5,12 @@
  * ratings; evaluated by gwi_pto_law_eval in pto_internal.h, the only
  * implementation) and the stiffness that tunes the gimbal to a wave
  * frequency, k = I_eps w^2 (I_eps = I + I_gx).
+ * Each check is written once, taking a gw_reason (may be NULL): the plain
+ * check passes NULL, its _reason variant the caller's.
  */
 #include <string.h>
 
+#include "common/reason_private.h"
 #include "pto/pto_internal.h"
 
 gw_status gw_pto_params_init(gw_pto_params *p)
@@ -19,26 +22,46 @@ gw_status gw_pto_params_init(gw_pto_params *p)
     return GW_OK;
 }
 
+/* The set's fields in the order the law's check visits them (non-finite
+ * first, then ranges), so the status is the one its law would get. */
+static gw_status pto_validate(const gw_pto_params *p, gw_reason *why)
+{
+    if (!GWI_FINITE(p->stiffness)) return GWI_WHY(why, GW_ENONFINITE, "pto.stiffness", "must be finite");
+    if (!GWI_FINITE(p->damping)) return GWI_WHY(why, GW_ENONFINITE, "pto.damping", "must be finite");
+    if (isnan(p->torque_max)) return GWI_WHY(why, GW_ENONFINITE, "pto.torque_max", "must not be NaN");
+    if (p->damping < GWI_R(0.0))
+        return GWI_WHY(why, GW_EINVAL, "pto.damping", "must be >= 0 (reactive damping: gw_pto_law.reactive)");
+    if (!(p->torque_max > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "pto.torque_max", "must be > 0");
+    return GW_OK;
+}
 
-/* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
-static gw_status law_validate(const gw_pto_law *l);
+gw_status gwi_pto_params_in_why(gw_pto_params *dst, const gw_pto_params *src, gw_reason *why)
+{
+    gwi_why_clear(why);
+    if (!dst) return GW_EINVAL;
+    if (!src) return GWI_WHY(why, GW_EINVAL, "pto", "must not be NULL");
+    (void)gw_pto_params_init(dst);
+    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_pto_params)) != GW_OK)
+        return GWI_WHY(why, GW_EINVAL, "pto.struct_size",
+                       "must be sizeof(gw_pto_params) (set by gw_pto_params_init)");
+    return pto_validate(dst, why);
+}
 
 gw_status gwi_pto_params_in(gw_pto_params *dst, const gw_pto_params *src)
 {
-    gw_pto_law l;
-    gw_status st;
-    if (!dst || !src) return GW_EINVAL;
-    (void)gw_pto_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_pto_params));
-    if (st != GW_OK) return st;
-    gwi_pto_law_of(dst, &l); /* the set is valid iff its law is */
-    return law_validate(&l);
+    return gwi_pto_params_in_why(dst, src, NULL);
 }
 
 gw_status gw_pto_params_check(const gw_pto_params *p)
 {
     gw_pto_params tmp;
     return gwi_pto_params_in(&tmp, p);
+}
+
+gw_status gw_pto_params_check_reason(const gw_pto_params *pto, gw_reason *why)
+{
+    gw_pto_params tmp;
+    return gwi_pto_params_in_why(&tmp, pto, why);
 }
 
 /* ---- the law ---------------------------------------------------------------- */
@@ -54,38 +77,87 @@ gw_status gw_pto_law_init(gw_pto_law *law)
     law->limit_onset = (gw_real)INFINITY;
     law->limit_inv_span = GWI_R(0.0);
     law->limit_gain = GWI_R(0.0);
+    law->limit_angle = GWI_R(0.0);
     return GW_OK;
 }
 
-static gw_status law_validate(const gw_pto_law *l)
+/* v0.2's layout of gw_pto_law (no limit_angle), still accepted: its callers
+ * set limit_inv_span by hand. In the float build it has the same sizeof as
+ * today's (limit_angle sits in its tail padding, which v0.2's
+ * gw_pto_law_init zeroed: 0 = unset, the v0.2 meaning). */
+typedef struct gwi_pto_law_v020 {
+    size_t struct_size;
+    gw_pto_spring spring;
+    int reactive;
+    gw_real stiffness, damping, torque_max, power_max, limit_onset, limit_inv_span, limit_gain;
+} gwi_pto_law_v020;
+
+void gwi_pto_law_derive(gw_pto_law *l)
 {
-    if (!GWI_FINITE(l->stiffness) || !GWI_FINITE(l->damping) || isnan(l->torque_max) ||
-        isnan(l->power_max) || isnan(l->limit_onset) || !GWI_FINITE(l->limit_inv_span) ||
-        !GWI_FINITE(l->limit_gain))
-        return GW_ENONFINITE;
-    if (l->reactive != 0 && l->reactive != 1) return GW_EINVAL;
-    if (l->spring != GW_PTO_SPRING_LINEAR && l->spring != GW_PTO_SPRING_SINE) return GW_EINVAL;
-    if (!l->reactive && l->damping < GWI_R(0.0)) return GW_EINVAL;
-    if (!(l->torque_max > GWI_R(0.0)) || !(l->power_max > GWI_R(0.0))) return GW_EINVAL;
-    if (!(l->limit_onset > GWI_R(0.0)) || l->limit_inv_span < GWI_R(0.0) || l->limit_gain < GWI_R(0.0))
-        return GW_EINVAL;
+    if (l->limit_angle != GWI_R(0.0)) l->limit_inv_span = GWI_R(1.0) / (l->limit_angle - l->limit_onset);
+}
+
+static gw_status law_validate(const gw_pto_law *l, gw_reason *why)
+{
+    if (!GWI_FINITE(l->stiffness)) return GWI_WHY(why, GW_ENONFINITE, "law.stiffness", "must be finite");
+    if (!GWI_FINITE(l->damping)) return GWI_WHY(why, GW_ENONFINITE, "law.damping", "must be finite");
+    if (isnan(l->torque_max)) return GWI_WHY(why, GW_ENONFINITE, "law.torque_max", "must not be NaN");
+    if (isnan(l->power_max)) return GWI_WHY(why, GW_ENONFINITE, "law.power_max", "must not be NaN");
+    if (isnan(l->limit_onset)) return GWI_WHY(why, GW_ENONFINITE, "law.limit_onset", "must not be NaN");
+    if (!GWI_FINITE(l->limit_inv_span))
+        return GWI_WHY(why, GW_ENONFINITE, "law.limit_inv_span", "must be finite");
+    if (!GWI_FINITE(l->limit_gain)) return GWI_WHY(why, GW_ENONFINITE, "law.limit_gain", "must be finite");
+    if (!GWI_FINITE(l->limit_angle))
+        return GWI_WHY(why, GW_ENONFINITE, "law.limit_angle", "must be finite (0: not set)");
+    if (l->reactive != 0 && l->reactive != 1) return GWI_WHY(why, GW_EINVAL, "law.reactive", "must be 0 or 1");
+    if (l->spring != GW_PTO_SPRING_LINEAR && l->spring != GW_PTO_SPRING_SINE)
+        return GWI_WHY(why, GW_EINVAL, "law.spring", "must be GW_PTO_SPRING_LINEAR or GW_PTO_SPRING_SINE");
+    if (!l->reactive && l->damping < GWI_R(0.0))
+        return GWI_WHY(why, GW_EINVAL, "law.damping", "must be >= 0 unless law.reactive = 1");
+    if (!(l->torque_max > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "law.torque_max", "must be > 0");
+    if (!(l->power_max > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "law.power_max", "must be > 0");
+    if (!(l->limit_onset > GWI_R(0.0)))
+        return GWI_WHY(why, GW_EINVAL, "law.limit_onset", "must be > 0 or INFINITY");
+    if (l->limit_inv_span < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "law.limit_inv_span", "must be >= 0");
+    if (l->limit_gain < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "law.limit_gain", "must be >= 0");
+    if (l->limit_angle != GWI_R(0.0) && !(l->limit_angle > l->limit_onset))
+        return GWI_WHY(why, GW_EINVAL, "law.limit_angle", "must be > law.limit_onset, or 0 (not set)");
+    return GW_OK;
+}
+
+gw_status gwi_pto_law_in_why(gw_pto_law *dst, const gw_pto_law *src, gw_reason *why)
+{
+    gw_status st;
+    gwi_why_clear(why);
+    if (!dst) return GW_EINVAL;
+    if (!src) return GWI_WHY(why, GW_EINVAL, "law", "must not be NULL");
+    (void)gw_pto_law_init(dst);
+    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_V010(gwi_pto_law_v020, limit_gain)) != GW_OK)
+        return GWI_WHY(why, GW_EINVAL, "law.struct_size", "must be sizeof(gw_pto_law) (set by gw_pto_law_init)");
+    st = law_validate(dst, why);
+    if (st != GW_OK) return st;
+    gwi_pto_law_derive(dst);
+    /* L - x0 so small that 1/(L - x0) overflows (float) */
+    if (!GWI_FINITE(dst->limit_inv_span))
+        return GWI_WHY(why, GW_ENONFINITE, "law.limit_angle", "too close to law.limit_onset: 1/(L - x0) overflows");
     return GW_OK;
 }
 
 gw_status gwi_pto_law_in(gw_pto_law *dst, const gw_pto_law *src)
 {
-    gw_status st;
-    if (!dst || !src) return GW_EINVAL;
-    (void)gw_pto_law_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_pto_law));
-    if (st != GW_OK) return st;
-    return law_validate(dst);
+    return gwi_pto_law_in_why(dst, src, NULL);
 }
 
 gw_status gw_pto_law_check(const gw_pto_law *law)
 {
     gw_pto_law tmp;
     return gwi_pto_law_in(&tmp, law);
+}
+
+gw_status gw_pto_law_check_reason(const gw_pto_law *law, gw_reason *why)
+{
+    gw_pto_law tmp;
+    return gwi_pto_law_in_why(&tmp, law, why);
 }
 
 void gwi_pto_law_of(const gw_pto_params *p, gw_pto_law *law)
@@ -97,7 +169,6 @@ void gwi_pto_law_of(const gw_pto_params *p, gw_pto_law *law)
     law->damping = p->damping;
     law->torque_max = p->torque_max;
 }
-
 gw_status gw_pto_law_from_params(const gw_pto_params *p, gw_pto_law *law)
 {
     gw_pto_params lp;
