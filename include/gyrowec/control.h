@@ -214,6 +214,9 @@ GW_API gw_status gw_control_reset(gw_control *c);
  *        then evaluate the torque law at (eps, eps_dot).
  * @param t          sample time [s], finite, strictly greater than the previous
  *                   call's (any value on the first call after create/reset).
+ *                   In float, a stamp t = k dt stops increasing once ulp(t)
+ *                   exceeds dt (from 2^17 s, 1.5 days, at dt 0.01 s): use
+ *                   gw_control_update_dt() for longer runs (docs/embedding.md).
  * @param eps        precession angle [rad], finite.
  * @param eps_dot    precession rate [rad/s], finite.
  * @param pitch_rate hull pitch rate [rad/s]: finite when source is PITCH_RATE
@@ -224,6 +227,25 @@ GW_API gw_status gw_control_reset(gw_control *c);
  */
 GW_API gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot,
                                    gw_real pitch_rate, gw_real *torque);
+
+/**
+ * @brief gw_control_update() told the interval since the previous sample
+ *        instead of a time stamp (v0.3): for a firmware that counts ticks.
+ *
+ * The controller uses only intervals and the times between zero crossings,
+ * which it keeps on its own clock (float build: whole seconds as an integer
+ * plus a float fraction), so this runs indefinitely in float; a float time
+ * stamp t stops increasing once its ulp exceeds the tick (2^17 s = 1.5 days
+ * at 0.01 s), and gw_control_update() then refuses it. Mixing the two is
+ * allowed: a later gw_control_update(t) needs t > the previous stamp plus the
+ * intervals given here.
+ * @param dt [s] since the previous sample, finite, > 0 (ignored on the first
+ *           call after create/reset).
+ * @return GW_OK; GW_EINVAL (NULL, dt <= 0); GW_ENONFINITE.
+ *         On failure the controller and *torque are unchanged.
+ */
+GW_API gw_status gw_control_update_dt(gw_control *c, gw_real dt, gw_real eps, gw_real eps_dot,
+                                      gw_real pitch_rate, gw_real *torque);
 
 /**
  * @brief Evaluate the torque law with the current gains, without adapting.

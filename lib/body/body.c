@@ -1350,6 +1350,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             x.precession = s->y[s->oe + 2 * k];
             x.precession_rate = s->y[s->oe + 2 * k + 1];
             x.restart = un->restart;
+            x.dt = s->dt;
             cst = un->law_fn(un->law_user, &x, &un->eff);
             if (cst != GW_OK) return cst;
             un->restart = 0;

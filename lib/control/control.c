@@ -23,13 +23,59 @@
 /* first zero of J1: 2 J1(x)/x >= 0 below it */
 #define GWI_J1_ZERO GWI_R(3.8317059702075123)
 
+/*
+ * The controller's clock. It never needs absolute time, only intervals (the
+ * filter factors) and the times between zero crossings (the half periods),
+ * so its stamps are kept where their differences stay exact: in the double
+ * build a gw_real (its historical arithmetic, bit for bit); in the float
+ * build an integer count of whole seconds plus a float fraction in [0, 1),
+ * the way the simulator keeps time (an integer step count; lib/engine), so a
+ * half period measured after 30 days is as good as one measured after 30 s
+ * (a float t has an ulp of 0.25 s at 30 days, above a 0.01 s tick after
+ * 1.5 days). docs/embedding.md, "Long runs in float".
+ */
+#ifdef GW_USE_FLOAT
+typedef struct gwi_stamp {
+    int64_t s; /* whole seconds */
+    gw_real f; /* fraction, [0, 1) */
+} gwi_stamp;
+static const gwi_stamp stamp_zero = {0, GWI_R(0.0)};
+/* a + d, d >= 0 finite */
+static gwi_stamp stamp_add(gwi_stamp a, gw_real d)
+{
+    const int64_t cap = (int64_t)1 << 62; /* whole seconds saturate (never reached: 1e11 years) */
+    gw_real f = a.f + d;
+    if (f >= GWI_R(1.0)) {
+        if (f < GWI_R(4.0e18)) {
+            const int64_t k = (int64_t)f; /* f > 0: truncation = floor */
+            a.s += k;
+            f -= (gw_real)k;
+            if (f >= GWI_R(1.0) || f < GWI_R(0.0)) f = GWI_R(0.0); /* k rounded (d >= 2^24 s) */
+        } else {
+            a.s = cap;
+            f = GWI_R(0.0);
+        }
+        if (a.s > cap) a.s = cap;
+    }
+    a.f = f;
+    return a;
+}
+/* a - b [s] (the difference is exact in its whole seconds) */
+static gw_real stamp_diff(gwi_stamp a, gwi_stamp b) { return (gw_real)(a.s - b.s) + (a.f - b.f); }
+#else
+typedef gw_real gwi_stamp;
+static const gwi_stamp stamp_zero = GWI_R(0.0);
+static gwi_stamp stamp_add(gwi_stamp a, gw_real d) { return a + d; }
+static gw_real stamp_diff(gwi_stamp a, gwi_stamp b) { return a - b; }
+#endif
+
 /* Everything that changes after creation (saved and restored by a failing
  * gw_control_update). */
 typedef struct gwi_control_dyn {
     gw_pto_law law;
     int started, side, have_last;
-    gw_real t_last, s_prev, t_prev;
-    gw_real t_up, t_dn, t_cross;
+    gw_real t_last, s_prev;              /* t_last: the caller's last time stamp */
+    gwi_stamp t_prev, t_up, t_dn, t_cross; /* the controller's clock (above) */
     gw_real rms2, amp2;
     size_t ring_n, ring_pos;
     gw_real w_est, w_f, df, zmag;
@@ -337,8 +383,8 @@ static void init_state(gw_control *c)
     c->d.started = 0;
     c->d.side = 0;
     c->d.have_last = 0;
-    c->d.t_last = c->d.s_prev = c->d.t_prev = GWI_R(0.0);
-    c->d.t_up = c->d.t_dn = c->d.t_cross = GWI_R(0.0);
+    c->d.t_last = c->d.s_prev = GWI_R(0.0);
+    c->d.t_prev = c->d.t_up = c->d.t_dn = c->d.t_cross = stamp_zero;
     c->d.rms2 = c->d.amp2 = GWI_R(0.0);
     memset(c->d.ring, 0, sizeof c->d.ring);
     c->d.ring_n = c->d.ring_pos = 0;
@@ -498,11 +544,11 @@ static gw_real lp_alpha(gw_real dt, gw_real tau)
 
 /* A confirmed crossing at time tc: the half period since the previous one
  * enters the ring when it is inside the accepted band. */
-static void crossing(gw_control *c, gw_real tc)
+static void crossing(gw_control *c, gwi_stamp tc)
 {
     c->d.crossings++;
     if (c->d.have_last) {
-        gw_real hp = tc - c->d.t_cross;
+        gw_real hp = stamp_diff(tc, c->d.t_cross);
         if (hp >= ((gw_real)GWI_M_PI) / c->p.omega_max && hp <= ((gw_real)GWI_M_PI) / c->p.omega_min) {
             c->d.ring[c->d.ring_pos] = hp;
             c->d.ring_pos = (c->d.ring_pos + 1) % c->p.half_periods;
@@ -515,15 +561,15 @@ static void crossing(gw_control *c, gw_real tc)
     c->d.have_last = 1;
 }
 
-gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
+/* One sample at clock stamp now, dt after the previous one (0 on the
+ * first); t is the caller's stamp, kept for its monotonicity check. The
+ * inputs are checked by the callers. */
+static void adapt(gw_control *c, gw_real t, gwi_stamp now, gw_real dt, gw_real eps, gw_real eps_dot,
+                  gw_real pitch_rate)
 {
     const int track = c->p.mode == GW_CONTROL_TRACKING;
     const gw_real s = c->p.source == GW_CONTROL_SOURCE_PITCH_RATE ? pitch_rate : eps_dot;
-    gw_real dt, a;
-    if (!GWI_FINITE(t) || !GWI_FINITE(eps) || !GWI_FINITE(eps_dot)) return GW_ENONFINITE;
-    if (track && !GWI_FINITE(s)) return GW_ENONFINITE;
-    if (c->d.started && !(t > c->d.t_last)) return GW_EINVAL;
-    dt = c->d.started ? t - c->d.t_last : GWI_R(0.0);
+    gw_real a;
     if (dt != c->cache.dt) {
         c->cache.dt = dt;
         c->cache.a_amp = lp_alpha(dt, c->p.amplitude_time);
@@ -544,9 +590,9 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
         if (c->d.started) {
             /* candidate zero crossings, linearly interpolated */
             if (c->d.s_prev < GWI_R(0.0) && s >= GWI_R(0.0))
-                c->d.t_up = c->d.t_prev + (t - c->d.t_prev) * (-c->d.s_prev) / (s - c->d.s_prev);
+                c->d.t_up = stamp_add(c->d.t_prev, dt * (-c->d.s_prev) / (s - c->d.s_prev));
             else if (c->d.s_prev >= GWI_R(0.0) && s < GWI_R(0.0))
-                c->d.t_dn = c->d.t_prev + (t - c->d.t_prev) * c->d.s_prev / (c->d.s_prev - s);
+                c->d.t_dn = stamp_add(c->d.t_prev, dt * c->d.s_prev / (c->d.s_prev - s));
             h = c->p.hysteresis * gwi_sqrt(c->d.rms2);
             if (c->d.side <= 0 && s > h) {
                 if (c->d.side < 0) crossing(c, c->d.t_up);
@@ -569,14 +615,54 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
         retune(c);
     }
     c->d.s_prev = track ? s : GWI_R(0.0);
-    c->d.t_prev = t;
+    c->d.t_prev = now;
     c->d.t_last = t;
     c->d.started = 1;
+}
+
+static gw_status adapt_check(const gw_control *c, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
+{
+    const int track = c->p.mode == GW_CONTROL_TRACKING;
+    const gw_real s = c->p.source == GW_CONTROL_SOURCE_PITCH_RATE ? pitch_rate : eps_dot;
+    if (!GWI_FINITE(eps) || !GWI_FINITE(eps_dot)) return GW_ENONFINITE;
+    if (track && !GWI_FINITE(s)) return GW_ENONFINITE;
     return GW_OK;
 }
 
-gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot,
-                            gw_real pitch_rate, gw_real *torque)
+gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
+{
+    gw_real dt;
+    gwi_stamp now;
+    gw_status st = adapt_check(c, eps, eps_dot, pitch_rate);
+    if (st != GW_OK) return st;
+    if (!GWI_FINITE(t)) return GW_ENONFINITE;
+    if (c->d.started && !(t > c->d.t_last)) return GW_EINVAL;
+    dt = c->d.started ? t - c->d.t_last : GWI_R(0.0);
+#ifdef GW_USE_FLOAT
+    now = c->d.started ? stamp_add(c->d.t_prev, dt) : stamp_zero;
+#else
+    now = t; /* the historical arithmetic: stamps are the caller's times */
+#endif
+    adapt(c, t, now, dt, eps, eps_dot, pitch_rate);
+    return GW_OK;
+}
+
+gw_status gwi_control_adapt_dt(gw_control *c, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
+                               gw_real pitch_rate)
+{
+    gw_status st = adapt_check(c, eps, eps_dot, pitch_rate);
+    if (st != GW_OK) return st;
+    if (!GWI_FINITE(t) || !GWI_FINITE(dt)) return GW_ENONFINITE;
+    if (c->d.started && (!(dt > GWI_R(0.0)) || t < c->d.t_last)) return GW_EINVAL;
+    if (!c->d.started) dt = GWI_R(0.0);
+    adapt(c, t, c->d.started ? stamp_add(c->d.t_prev, dt) : stamp_zero, dt, eps, eps_dot, pitch_rate);
+    return GW_OK;
+}
+
+/* gw_control_update and _update_dt: adapt (by t, or by dt when by_dt), then
+ * the law at (eps, eps_dot); on failure the controller is as before. */
+static gw_status update(gw_control *c, int by_dt, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
+                        gw_real pitch_rate, gw_real *torque)
 {
     gwi_control_dyn save; /* all but the ring, and the one slot an update can write */
     gw_real ceff, T, slot;
@@ -588,7 +674,14 @@ gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
     memcpy(&save, &c->d, offsetof(gwi_control_dyn, ring));
     pos = c->d.ring_pos;
     slot = c->d.ring[pos];
-    st = gwi_control_adapt(c, t, eps, eps_dot, pitch_rate);
+    if (by_dt) {
+        if (!GWI_FINITE(dt)) st = GW_ENONFINITE;
+        else if (c->d.started && !(dt > GWI_R(0.0))) st = GW_EINVAL;
+        else st = gwi_control_adapt_dt(c, c->d.started ? c->d.t_last + dt : GWI_R(0.0), dt, eps, eps_dot,
+                                       pitch_rate);
+    } else {
+        st = gwi_control_adapt(c, t, eps, eps_dot, pitch_rate);
+    }
     if (st == GW_OK) {
         T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
         if (!GWI_FINITE(T)) st = GW_ENONFINITE;
@@ -600,6 +693,18 @@ gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
     }
     *torque = T;
     return GW_OK;
+}
+
+gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot,
+                            gw_real pitch_rate, gw_real *torque)
+{
+    return update(c, 0, t, GWI_R(0.0), eps, eps_dot, pitch_rate, torque);
+}
+
+gw_status gw_control_update_dt(gw_control *c, gw_real dt, gw_real eps, gw_real eps_dot,
+                               gw_real pitch_rate, gw_real *torque)
+{
+    return update(c, 1, GWI_R(0.0), dt, eps, eps_dot, pitch_rate, torque);
 }
 
 gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, gw_real *torque)

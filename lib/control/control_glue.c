@@ -16,7 +16,13 @@ static gw_status control_law_source(void *user, const gwi_law_sample *x, const g
     gw_status st = gwi_control_live(c);
     if (st != GW_OK) return GW_ESTATE;
     if (x->restart) (void)gw_control_reset(c);
+#ifdef GW_USE_FLOAT
+    /* the simulator's exact step, not the difference of float stamps k dt,
+     * which stops increasing after 1.5 days at dt 0.01 (issue 25) */
+    st = gwi_control_adapt_dt(c, x->t, x->dt, x->precession, x->precession_rate, x->pitch_rate);
+#else
     st = gwi_control_adapt(c, x->t, x->precession, x->precession_rate, x->pitch_rate);
+#endif
     if (st != GW_OK) return st == GW_EINVAL ? GW_ESTATE : st; /* updated elsewhere later */
     *law = gwi_control_law_get(c);
     return GW_OK;

@@ -339,6 +339,7 @@ static inline gw_real gwi_wave_phase(gw_real omega, gw_real dt, gw_real phase, u
 typedef struct gwi_law_sample {
     gw_real t, pitch_rate, precession, precession_rate;
     int restart; /* 1 on the first step after a reset */
+    gw_real dt;  /* the step [s] (exact; t = k dt rounded loses it in float on long runs) */
 } gwi_law_sample;
 
 /* A law source (lib/control/control_glue.c): sets *law to the law for the

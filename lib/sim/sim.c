@@ -787,7 +787,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         gwi_step_kind ev;
         if (s->law_fn) {
             /* the law source sets the law once per step from the state at its start */
-            const gwi_law_sample x = {t, s->y[Y_DD], s->y[Y_E], s->y[Y_ED], s->restart};
+            const gwi_law_sample x = {t, s->y[Y_DD], s->y[Y_E], s->y[Y_ED], s->restart, h};
             const gw_pto_law *lp = &s->law;
             gw_status cst = s->law_fn(s->law_user, &x, &lp);
             if (cst != GW_OK) return cst;

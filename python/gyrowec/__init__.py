@@ -550,7 +550,7 @@ def _gyro_struct(gyro, where="gyro"):
     _fill(g, gy, where)
     st = _c.gw_gyro_params_check(C.byref(g))
     if st:
-        _check("gw_gyro_params_check", st, None, _gyro_reason(g))
+        _check("gw_gyro_params_check", st, why=("gw_gyro_params_check_reason", g), fallback=lambda: _gyro_reason(g))
     return g
 
 
@@ -619,18 +619,22 @@ class PtoLaw:
     spring: "linear" or "sine"; stiffness k [N m/rad] (finite, any sign);
     damping c [N m s/rad] (>= 0, or < 0 with reactive=True: reactive control);
     torque_max, power_max: ratings (> 0, inf = none); limiting damping:
-    limit_onset x0 [rad] (inf = none), limit_inv_span 1/(L - x0) [1/rad],
-    limit_gain g_L (>= 0), or give precession_limit=L [rad] with
-    limit_onset_ratio (x0/L, default 0.7) and limit_gain (default 50), as
-    control.h's limiting damping. Checked at construction (gw_pto_law_check)
-    with the field and the reason in the error."""
+    limit_onset x0 [rad] (inf = none), limit_angle L [rad] (> x0; the library
+    derives limit_inv_span = 1/(L - x0) wherever it takes the law, and the
+    laws it reports, e.g. Body.pto_law(), carry the derived value; the
+    attribute here stays as given) or, the v0.2 way,
+    limit_inv_span [1/rad] by hand (limit_angle 0), limit_gain g_L (>= 0); or
+    give precession_limit=L [rad] with limit_onset_ratio (x0/L, default 0.7)
+    and limit_gain (default 50), as control.h's limiting damping. Checked at
+    construction (gw_pto_law_check) with the field and the reason
+    (gw_pto_law_check_reason, "law.damping: ...") in the error."""
 
     FIELDS = ("spring", "reactive", "stiffness", "damping", "torque_max", "power_max", "limit_onset",
-              "limit_inv_span", "limit_gain")
+              "limit_inv_span", "limit_gain", "limit_angle")
 
     def __init__(self, spring="linear", stiffness=0.0, damping=0.0, reactive=False, torque_max=math.inf,
                  power_max=math.inf, limit_onset=math.inf, limit_inv_span=0.0, limit_gain=None,
-                 precession_limit=None, limit_onset_ratio=0.7):
+                 precession_limit=None, limit_onset_ratio=0.7, limit_angle=0.0):
         w = "PtoLaw"
         self.spring = spring if isinstance(spring, str) else {v: k for k, v in _SPRINGS.items()}.get(
             _enum(_SPRINGS, spring, "spring", w))
@@ -650,12 +654,14 @@ class PtoLaw:
             if not 0 <= r < 1:
                 _bad(w, "limit_onset_ratio = %g must be in [0, 1)" % r)
             self.limit_onset = r * L if r > 0 else 1e-300
-            self.limit_inv_span = 1.0 / (L - r * L)
+            self.limit_angle = L
             self.limit_gain = 50.0 if limit_gain is None else _real(limit_gain, "limit_gain", w, False)
+            self.limit_inv_span = 0.0  # derived by the library (below)
         else:
             self.limit_onset = _real(limit_onset, "limit_onset", w, False)
             self.limit_inv_span = _real(limit_inv_span, "limit_inv_span", w, False)
             self.limit_gain = 0.0 if limit_gain is None else _real(limit_gain, "limit_gain", w, False)
+            self.limit_angle = _real(limit_angle, "limit_angle", w, False)
         self._law = self._build()
 
     def _build(self):
@@ -667,7 +673,7 @@ class PtoLaw:
             setattr(law, k, getattr(self, k))
         st = _c.gw_pto_law_check(C.byref(law))
         if st:
-            _check("gw_pto_law_check", st, None, self._reason())
+            _check("gw_pto_law_check", st, why=("gw_pto_law_check_reason", law), fallback=self._reason)
         return law
 
     def _reason(self):
@@ -799,7 +805,7 @@ class Simulator:
         self._s = None
         _check("gw_sim_create", _c.gw_sim_create(C.byref(sp), C.byref(h), g, None, w, C.byref(s)), None,
                "hull %s, dt %g" % ({k: getattr(h, k) for k in ("inertia", "a_inf", "restoring", "linear_damping")},
-                                   sp.dt))
+                                   sp.dt), why=("gw_sim_check_reason", sp, h, g, None, w))
         self._s = s
         if law is not None:
             if g is None:
@@ -885,7 +891,8 @@ class Simulator:
         law = _as_law(law, "Simulator.set_pto_law")
         if law is None:
             law = PtoLaw()
-        _check("gw_sim_set_pto_law", _c.gw_sim_set_pto_law(self._s, C.byref(law._law)))
+        _check("gw_sim_set_pto_law", _c.gw_sim_set_pto_law(self._s, C.byref(law._law)),
+               why=("gw_pto_law_check_reason", law._law))
 
     @property
     def pto_law(self):
@@ -922,7 +929,8 @@ class Simulator:
         p = _S["gw_sim_loss_params"]()
         _c.gw_sim_loss_params_init(C.byref(p))
         _fill(p, fields, "losses")
-        _check("gw_sim_set_losses", _c.gw_sim_set_losses(self._s, C.byref(p)))
+        _check("gw_sim_set_losses", _c.gw_sim_set_losses(self._s, C.byref(p)),
+               why=("gw_sim_loss_params_check_reason", p))
 
     def set_quadratic_damping(self, b_q):
         """Quadratic hull damping b_q [N m s^2/rad^2] >= 0: a moment -b_q |delta'| delta'
@@ -1340,7 +1348,7 @@ class Body:
         self._b = b
         st = _c.gw_body_params_check(C.byref(b))
         if st:
-            _check("gw_body_params_check", st, None, self._body_reason())
+            _check("gw_body_params_check", st, why=("gw_body_params_check_reason", b), fallback=self._body_reason)
         units = list(units)
         if len(units) > _layouts.MAX_UNITS:
             _bad(W, "at most %d units, not %d" % (_layouts.MAX_UNITS, len(units)), _lib.ESIZE)
@@ -1355,8 +1363,9 @@ class Body:
             self._uarr[k] = u._params(False)
             st = _c.gw_unit_params_check(C.byref(self._uarr[k]))
             if st:
-                _check("gw_unit_params_check", st, None, "unit %d: mount must be a rotation (orthonormal, det +1) "
-                       "to 1e-9: %s" % (k, u.mount.tolist()))
+                _check("gw_unit_params_check", st, None, "unit %d" % k,
+                       why=("gw_unit_params_check_reason", self._uarr[k]),
+                       fallback="mount must be a rotation (orthonormal, det +1) to 1e-9: %s" % (u.mount.tolist(),))
         if wave is not None and not isinstance(wave, BodyWave):
             raise _lib.ArgTypeError(W, _lib.EINVAL, None, "wave: a BodyWave or None, not %s" % type(wave).__name__)
         self.wave = wave
@@ -1369,7 +1378,9 @@ class Body:
         s = C.c_void_p()
         _check("gw_body_sim_create", _c.gw_body_sim_create(C.byref(sp), C.byref(b), self._uarr if nu else None, nu,
                                                            C.byref(wave._s) if wave is not None else None,
-                                                           C.byref(s)))
+                                                           C.byref(s)),
+               why=("gw_body_sim_check_reason", sp, b, self._uarr if nu else None, nu,
+                    wave._s if wave is not None else None))
         self._s = s
         self._bq = np.zeros(6)
         if quadratic_damping is not None:
@@ -1438,7 +1449,8 @@ class Body:
         u = self._unit_index(u, w)
         law = _as_law(law, w)
         _check("gw_body_sim_set_pto_law", _c.gw_body_sim_set_pto_law(self._s, u, None if law is None else
-                                                                     C.byref(law._law)))
+                                                                     C.byref(law._law)),
+               why=None if law is None else ("gw_pto_law_check_reason", law._law))
 
     def pto_law(self, u=0):
         """Unit u's PTO law in effect (a PtoLaw)."""
@@ -1466,7 +1478,8 @@ class Body:
         _c.gw_sim_loss_params_init(C.byref(p))
         _fill(p, fields, "losses")
         _check("gw_body_sim_set_losses", _c.gw_body_sim_set_losses(self._s, self._unit_index(u, "Body.set_losses"),
-                                                                   C.byref(p)))
+                                                                   C.byref(p)),
+               why=("gw_sim_loss_params_check_reason", p))
 
     def set_endstop(self, u, stiffness, damping):
         """End stop of unit u (gw_body_sim_set_endstop): k [N m/rad] > 0, beta [s/rad] >= 0."""
@@ -1542,7 +1555,8 @@ class Body:
         if "source" in d:
             d["source"] = _enum(_CONTROL_SOURCES, d["source"], "source", w)
         _fill(p, d, "controller")
-        _check("gw_control_params_check", _c.gw_control_params_check(C.byref(p)))
+        _check("gw_control_params_check", _c.gw_control_params_check(C.byref(p)),
+               why=("gw_control_params_check_reason", p))
         h = None
         if hull is not None:
             h = _S["gw_hull_params"]()
@@ -1550,7 +1564,8 @@ class Body:
             _fill(h, hull, "controller.hull", special=("radiation",))
             h.radiation = _radiation_struct(hull.get("radiation"))
         ctrl = C.c_void_p()
-        _check("gw_control_create", _c.gw_control_create(C.byref(p), h, C.byref(self.units[u]._g), C.byref(ctrl)))
+        _check("gw_control_create", _c.gw_control_create(C.byref(p), h, C.byref(self.units[u]._g), C.byref(ctrl)),
+               why=("gw_control_check_reason", p, h, self.units[u]._g))
         st = _c.gw_body_sim_set_controller(self._s, u, ctrl)
         if st:
             _c.gw_control_free(ctrl)

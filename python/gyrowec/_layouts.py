@@ -97,7 +97,8 @@ def build(max_rad_order, real=C.c_double):
     dp = C.POINTER(C.c_double)
     L["gw_pto_law"] = make("gw_pto_law", [
         ("struct_size", z), ("spring", C.c_int), ("reactive", C.c_int)] + [(n, R) for n in (
-            "stiffness", "damping", "torque_max", "power_max", "limit_onset", "limit_inv_span", "limit_gain")])
+            "stiffness", "damping", "torque_max", "power_max", "limit_onset", "limit_inv_span", "limit_gain",
+            "limit_angle")])
     L["gw_radiation_mimo"] = make("gw_radiation_mimo", [
         ("struct_size", z), ("order", z), ("a", dp), ("b", dp), ("c", dp)])
     L["gw_body_params"] = make("gw_body_params", [

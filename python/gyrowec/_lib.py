@@ -374,9 +374,52 @@ class LogCollector:
         self.fn = _layouts.LOG_FN(cb)
 
 
-def check(function, code, log=None, detail=None):
+class _Reason(C.Structure):
+    """gw_reason (common.h): the field a runtime check refused and why."""
+    _fields_ = [("field", C.c_char_p), ("reason", C.c_char_p)]
+
+
+def reason(function, *args):
+    """"field: reason" from the library's function(*args, &why) (a
+    gw_*_check_reason of the runtime tier, which mirrors a check or create
+    call), or None when it returns GW_OK, names no field, or this libgyrowec
+    has no such function (an older library; looked up lazily). Structures
+    are passed by reference, ints as size_t."""
+    f = getattr(_dll, function, None) if _dll is not None else None
+    if f is None:
+        return None
+    f.restype = C.c_int
+    conv = []
+    for a in args:
+        if isinstance(a, C.Structure):
+            a = C.byref(a)
+        elif isinstance(a, bool) or isinstance(a, int):
+            a = C.c_size_t(a)
+        conv.append(a)
+    why = _Reason()
+    try:
+        st = f(*conv, C.byref(why))
+    except (C.ArgumentError, TypeError):
+        return None
+    if st == 0 or not why.field:
+        return None
+    field = why.field.decode(errors="replace")
+    text = why.reason.decode(errors="replace") if why.reason else ""
+    return "%s: %s" % (field, text) if text else field
+
+
+def check(function, code, log=None, detail=None, why=None, fallback=None):
+    """Raise Error when code is not GW_OK. why = (name, args...) of the
+    matching gw_*_check_reason: its "field: reason" leads the message (then
+    detail); fallback (a str or a callable) is the package's own reason,
+    used only when the library gives none (an older libgyrowec)."""
     if code != 0:
-        raise Error(function, code, log.messages if isinstance(log, LogCollector) else log, detail)
+        r = reason(*why) if why else None
+        if r is None and fallback is not None:
+            r = fallback() if callable(fallback) else fallback
+        if r and detail:
+            r = r + "; " + detail
+        raise Error(function, code, log.messages if isinstance(log, LogCollector) else log, r or detail)
 
 
 # ---- argument checks (before anything reaches ctypes, which wraps integers silently) ----
