@@ -38,5 +38,16 @@ if(GW_BUILD_FLOAT AND TARGET gyrowec_f_static)
     set_tests_properties(long_run_double PROPERTIES LABELS long TIMEOUT 900
                          FIXTURES_REQUIRED long_run_dir FIXTURES_SETUP long_run_ref)
     set_tests_properties(long_run_float PROPERTIES LABELS long TIMEOUT 900 FIXTURES_REQUIRED long_run_ref)
+    # the same 30 days with a frequency-tracking controller in the loop (before v0.3
+    # the float controller stopped after 1.5 days: its float time stamps stopped
+    # increasing); ~2 + 1.5 min
+    add_test(NAME long_run_control_double COMMAND bench_long_run --days 30 --controller
+             --out "${_lr}/control_double.txt")
+    add_test(NAME long_run_control_float COMMAND bench_long_run_f --days 30 --controller
+             --compare "${_lr}/control_double.txt" --max-residual 1e-5 --motion-tol 1e-4)
+    set_tests_properties(long_run_control_double PROPERTIES LABELS long TIMEOUT 900
+                         FIXTURES_REQUIRED long_run_dir FIXTURES_SETUP long_run_control_ref)
+    set_tests_properties(long_run_control_float PROPERTIES LABELS long TIMEOUT 900
+                         FIXTURES_REQUIRED long_run_control_ref)
   endif()
 endif()

@@ -769,3 +769,42 @@ FMI2_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte s
     state_install(m, FMUstate, s);
     return fmi2OK;
 }
+
+/* ---- reasons ---------------------------------------------------------------------------- */
+
+static size_t put(char *buf, size_t n, size_t k, const char *s, size_t len)
+{
+    while (len-- && k + 1 < n) buf[k++] = *s++;
+    buf[k < n ? k : n - 1] = '\0';
+    return k;
+}
+
+/* src with every `from` replaced by `to` appended at buf[k] */
+static size_t put_mapped(char *buf, size_t n, size_t k, const char *src, const char *from, const char *to)
+{
+    const size_t lf = strlen(from), lt = strlen(to);
+    while (*src) {
+        if (lf && strncmp(src, from, lf) == 0) {
+            k = put(buf, n, k, to, lt);
+            src += lf;
+        } else {
+            k = put(buf, n, k, src++, 1);
+        }
+    }
+    return k;
+}
+
+const char *gwi_fmu_why(char *buf, size_t n, const gw_reason *why, const char *from, const char *to)
+{
+    size_t k = 0;
+    if (!buf || n == 0) return "";
+    buf[0] = '\0';
+    if (!why || !why->field || !why->field[0]) return buf;
+    k = put(buf, n, k, ": ", 2);
+    k = put_mapped(buf, n, k, why->field, from, to);
+    if (why->reason && why->reason[0]) {
+        k = put(buf, n, k, ": ", 2);
+        k = put_mapped(buf, n, k, why->reason, from, to);
+    }
+    return buf;
+}

@@ -92,6 +92,32 @@ extern const gwi_fmu_ops gwi_fmu_model;
 void gwi_fmu_log(const gwi_fmu_core *m, fmi2Status st, const char *cat, const char *fmt, ...) GWI_PRINTF(4, 5);
 #define GWI_FAIL(m, ...) (gwi_fmu_log((m), fmi2Error, "logError", __VA_ARGS__), fmi2Error)
 
+/*
+ * The runtime tier's reason for a refused call (gw_reason, common.h, issue
+ * 20), as text for the logger: ": field: reason", with every occurrence of
+ * the prefix `from` ("law.") replaced by `to` ("pto_", "unit[2].pto_") so
+ * the library's field names become the FMU's variable names; "" when why
+ * names no field. Returns buf.
+ *
+ * GW_FRONT_HAVE_SIM_REASONS / GW_FRONT_HAVE_BODY_REASONS: the reason
+ * functions of the hull, gyro, wave, sim and loss sets (gw_*_check_reason,
+ * round 3's "sim" branch) and of the body (the "body" branch) are not on
+ * the "front" branch; until the integrator defines these macros (or removes
+ * the #if) after merging them, the FMUs log those refusals with the plain
+ * status and their own variable list, as before.
+ */
+const char *gwi_fmu_why(char *buf, size_t n, const gw_reason *why, const char *from, const char *to);
+#ifdef GW_FRONT_HAVE_SIM_REASONS
+#  define GWI_FMU_SIM_WHY(call) ((void)(call))
+#else
+#  define GWI_FMU_SIM_WHY(call) ((void)0)
+#endif
+#ifdef GW_FRONT_HAVE_BODY_REASONS
+#  define GWI_FMU_BODY_WHY(call) ((void)(call))
+#else
+#  define GWI_FMU_BODY_WHY(call) ((void)0)
+#endif
+
 /* "fn: not allowed in <state>" as fmi2Error */
 fmi2Status gwi_fmu_wrong_state(const gwi_fmu_core *m, const char *fn);
 

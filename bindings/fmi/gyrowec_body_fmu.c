@@ -151,9 +151,6 @@ static fmi2Status unit_law(fmu *m, int u, gw_pto_law *law)
     gw_pto_law_init(law);
     if (m->p.spring[u] < 0 || m->p.spring[u] > 1)
         return FAIL(m, "unit[%d].pto_spring %d: must be 0 (linear) or 1 (sine)", u + 1, m->p.spring[u]);
-    if (q[GWB_U_PTO_C] < 0 && !m->p.reactive[u])
-        return FAIL(m, "unit[%d].pto_damping %g < 0: negative (reactive) damping needs unit[%d].pto_reactive = true",
-                    u + 1, q[GWB_U_PTO_C], u + 1);
     if (q[GWB_U_PTO_TMAX] < 0) return FAIL(m, "unit[%d].pto_torque_max %g: must be > 0 (0 = unlimited)", u + 1, q[GWB_U_PTO_TMAX]);
     if (q[GWB_U_PTO_PMAX] < 0) return FAIL(m, "unit[%d].pto_power_max %g: must be > 0 (0 = unlimited)", u + 1, q[GWB_U_PTO_PMAX]);
     if (q[GWB_U_PTO_X0] < 0)
@@ -170,9 +167,15 @@ static fmi2Status unit_law(fmu *m, int u, gw_pto_law *law)
     law->limit_inv_span = (gw_real)q[GWB_U_PTO_INV_SPAN];
     law->limit_gain = (gw_real)q[GWB_U_PTO_GAIN];
     st = gw_pto_law_check(law);
-    if (st != GW_OK)
-        return FAIL(m, "unit[%d] PTO law (pto_stiffness, pto_damping, pto_torque_max, pto_power_max, pto_limit_*): %s (%s)",
-                    u + 1, gw_status_name(st), gw_strerror(st));
+    if (st != GW_OK) {
+        /* the library's reason, its "law." shown as this unit's variables ("unit[2].pto_damping") */
+        gw_reason why = {"", ""};
+        char buf[256], pre[32];
+        (void)gw_pto_law_check_reason(law, &why);
+        snprintf(pre, sizeof pre, "unit[%d].pto_", u + 1);
+        return FAIL(m, "unit[%d] PTO law (pto_stiffness, pto_damping, pto_torque_max, pto_power_max, pto_limit_*): %s (%s)%s",
+                    u + 1, gw_status_name(st), gw_strerror(st), gwi_fmu_why(buf, sizeof buf, &why, "law.", pre));
+    }
     return fmi2OK;
 }
 
@@ -183,6 +186,22 @@ static fmi2Status unit_law(fmu *m, int u, gw_pto_law *law)
             free_sim(m);                                                                             \
             rad_free(m, &rad);                                                                       \
             return FAIL(m, "%s: %s (%s)", what, gw_status_name(st_), gw_strerror(st_));               \
+        }                                                                                            \
+    } while (0)
+
+/* As CHECK_GW, with the runtime tier's reason for the same inputs (whycall
+ * fills why_; issue 20) in the logger's message. */
+#define CHECK_GW_WHY(call, what, whycall)                                                            \
+    do {                                                                                             \
+        gw_status st_ = (call);                                                                      \
+        if (st_ != GW_OK) {                                                                          \
+            gw_reason why_ = {"", ""};                                                               \
+            char wbuf_[256];                                                                         \
+            whycall;                                                                                 \
+            free_sim(m);                                                                             \
+            rad_free(m, &rad);                                                                       \
+            return FAIL(m, "%s: %s (%s)%s", what, gw_status_name(st_), gw_strerror(st_),             \
+                        gwi_fmu_why(wbuf_, sizeof wbuf_, &why_, "", ""));                            \
         }                                                                                            \
     } while (0)
 
@@ -223,7 +242,8 @@ static fmi2Status build_sim(fmu *m)
         mimo.c = rad.c;
         body.radiation = &mimo;
     }
-    CHECK_GW(gw_body_params_check(&body), "body parameters (dof_mask, mass, a_inf, restoring, damping, radiation)");
+    CHECK_GW_WHY(gw_body_params_check(&body), "body parameters (dof_mask, mass, a_inf, restoring, damping, radiation)",
+                 GWI_FMU_BODY_WHY(gw_body_params_check_reason(&body, &why_)));
     for (u = 0; u < (int)nu; ++u) {
         const double *q = &r[GWB_VR_UNIT(u)];
         char what[64];
@@ -276,8 +296,9 @@ static fmi2Status build_sim(fmu *m)
     }
     {
         gw_body_sim *sim = NULL;
-        CHECK_GW(gw_body_sim_init_static(&sp, &body, nu ? units : NULL, nu, &wave, al, bytes, &sim),
-                 "gw_body_sim_init_static");
+        CHECK_GW_WHY(gw_body_sim_init_static(&sp, &body, nu ? units : NULL, nu, &wave, al, bytes, &sim),
+                     "gw_body_sim_init_static",
+                     GWI_FMU_BODY_WHY(gw_body_sim_check_reason(&sp, &body, nu ? units : NULL, nu, &wave, &why_)));
         m->core.sim = sim;
     }
     rad_free(m, &rad); /* copied at creation */

@@ -160,15 +160,32 @@ static void free_sim(fmu *m) { gwi_fmu_free_sim(&m->core); }
         }                                                                                            \
     } while (0)
 
-/* The PTO law of the parameters (pto_*), each field checked with its variable's name. */
+/* As CHECK_GW, and the runtime tier's reason for the same inputs (whycall
+ * fills why_; issue 20) in the logger's message, the library's "from"
+ * prefix shown as the FMU's "to" ("law." as "pto_"). */
+#define CHECK_GW_WHY(call, what, whycall, from, to)                                                  \
+    do {                                                                                             \
+        gw_status st_ = (call);                                                                      \
+        if (st_ != GW_OK) {                                                                          \
+            gw_reason why_ = {"", ""};                                                               \
+            char wbuf_[256];                                                                         \
+            whycall;                                                                                 \
+            free_sim(m);                                                                             \
+            return FAIL(m, "%s: %s (%s)%s", what, gw_status_name(st_), gw_strerror(st_),             \
+                        gwi_fmu_why(wbuf_, sizeof wbuf_, &why_, from, to));                          \
+        }                                                                                            \
+    } while (0)
+
+/* The PTO law of the parameters (pto_*): the FMU's own conventions (0 =
+ * unlimited / none) checked here with the variables' names, the rest by the
+ * library's check, whose reason names the variable ("pto_damping: must be
+ * >= 0 unless pto_reactive = 1"). */
 static fmi2Status pto_law(fmu *m, gw_pto_law *law)
 {
     const double *r = m->p.real;
     gw_status st;
     gw_pto_law_init(law);
     if (m->p.spring < 0 || m->p.spring > 1) return FAIL(m, "pto_spring %d: must be 0 (linear) or 1 (sine)", m->p.spring);
-    if (r[VR_PTO_C] < 0 && !m->p.reactive)
-        return FAIL(m, "pto_damping %g < 0: negative (reactive) damping needs pto_reactive = true", r[VR_PTO_C]);
     if (r[VR_PTO_TMAX] < 0) return FAIL(m, "pto_torque_max %g: must be > 0 (0 = unlimited)", r[VR_PTO_TMAX]);
     if (r[VR_PTO_PMAX] < 0) return FAIL(m, "pto_power_max %g: must be > 0 (0 = unlimited)", r[VR_PTO_PMAX]);
     if (r[VR_PTO_X0] < 0) return FAIL(m, "pto_limit_onset %g: must be > 0 (0 = no limiting damping)", r[VR_PTO_X0]);
@@ -184,9 +201,13 @@ static fmi2Status pto_law(fmu *m, gw_pto_law *law)
     law->limit_inv_span = r[VR_PTO_INV_SPAN];
     law->limit_gain = r[VR_PTO_GAIN];
     st = gw_pto_law_check(law);
-    if (st != GW_OK)
-        return FAIL(m, "PTO law (pto_stiffness, pto_damping, pto_torque_max, pto_power_max, pto_limit_*): %s (%s)",
-                    gw_status_name(st), gw_strerror(st));
+    if (st != GW_OK) {
+        gw_reason why = {"", ""};
+        char buf[256];
+        (void)gw_pto_law_check_reason(law, &why);
+        return FAIL(m, "PTO law (pto_stiffness, pto_damping, pto_torque_max, pto_power_max, pto_limit_*): %s (%s)%s",
+                    gw_status_name(st), gw_strerror(st), gwi_fmu_why(buf, sizeof buf, &why, "law.", "pto_"));
+    }
     return fmi2OK;
 }
 
@@ -229,7 +250,8 @@ static fmi2Status build_sim(fmu *m)
             hull.radiation.c[i] = m->p.rad_c[i];
         }
     }
-    CHECK_GW(gw_hull_params_check(&hull), "hull parameters (hull_*, radiation_*)");
+    CHECK_GW_WHY(gw_hull_params_check(&hull), "hull parameters (hull_*, radiation_*)",
+                 GWI_FMU_SIM_WHY(gw_hull_params_check_reason(&hull, &why_)), "hull.", "hull.");
     gw_gyro_params_init(&gyro);
     gyro.spin_inertia = r[VR_J];
     gyro.transverse_inertia = r[VR_I];
@@ -250,9 +272,11 @@ static fmi2Status build_sim(fmu *m)
     pto.damping = r[VR_PTO_C] < 0 ? 0.0 : r[VR_PTO_C];
     pto.torque_max = r[VR_PTO_TMAX] == 0.0 ? (gw_real)INFINITY : r[VR_PTO_TMAX];
     if (m->p.with_gyro) {
-        CHECK_GW(gw_gyro_params_check(&gyro), "gyro parameters (gyro_*)");
+        CHECK_GW_WHY(gw_gyro_params_check(&gyro), "gyro parameters (gyro_*)",
+                     GWI_FMU_SIM_WHY(gw_gyro_params_check_reason(&gyro, &why_)), "gyro.", "gyro_");
         if (pto_law(m, &law) != fmi2OK) return fmi2Error;
-        CHECK_GW(gw_pto_params_check(&pto), "PTO parameters (pto_*)");
+        CHECK_GW_WHY(gw_pto_params_check(&pto), "PTO parameters (pto_*)",
+                     (void)gw_pto_params_check_reason(&pto, &why_), "pto.", "pto_");
     }
     if (r[VR_WAVE_A] != 0.0) {
         wc.amplitude = r[VR_WAVE_A];
@@ -260,7 +284,8 @@ static fmi2Status build_sim(fmu *m)
         /* FMU time t = start + simulator time */
         wc.phase = r[VR_WAVE_P] + r[VR_WAVE_W] * m->core.start_time;
         wave.n = 1;
-        CHECK_GW(gw_wave_check(&wave), "internal excitation (wave_*)");
+        CHECK_GW_WHY(gw_wave_check(&wave), "internal excitation (wave_*)",
+                     GWI_FMU_SIM_WHY(gw_wave_check_reason(&wave, &why_)), "wave.", "wave.");
     }
     CHECK_GW(gw_sim_workspace_size(&sp, &hull, m->p.with_gyro ? &gyro : NULL, m->p.with_gyro ? &pto : NULL,
                                    &wave, &bytes),
@@ -269,9 +294,12 @@ static fmi2Status build_sim(fmu *m)
     if (!al) return fmi2Error;
     {
         gw_sim *sim = NULL;
-        CHECK_GW(gw_sim_init_static(&sp, &hull, m->p.with_gyro ? &gyro : NULL, m->p.with_gyro ? &pto : NULL,
-                                    &wave, al, bytes, &sim),
-                 "gw_sim_init_static");
+        CHECK_GW_WHY(gw_sim_init_static(&sp, &hull, m->p.with_gyro ? &gyro : NULL, m->p.with_gyro ? &pto : NULL,
+                                        &wave, al, bytes, &sim),
+                     "gw_sim_init_static",
+                     GWI_FMU_SIM_WHY(gw_sim_check_reason(&sp, &hull, m->p.with_gyro ? &gyro : NULL,
+                                                         m->p.with_gyro ? &pto : NULL, &wave, &why_)),
+                     "pto.", "pto_");
         m->core.sim = sim;
     }
     if (m->p.with_gyro) {
@@ -283,8 +311,10 @@ static fmi2Status build_sim(fmu *m)
         loss.bearing_viscous = r[VR_BEAR_V];
         loss.bearing_coulomb = r[VR_BEAR_C];
         loss.coulomb_smoothing = r[VR_COUL_W];
-        CHECK_GW(gw_sim_set_pto_law(SIM(m), &law), "PTO law (pto_*)");
-        CHECK_GW(gw_sim_set_losses(SIM(m), &loss), "losses (generator_efficiency, motor_efficiency, bearing_*)");
+        CHECK_GW_WHY(gw_sim_set_pto_law(SIM(m), &law), "PTO law (pto_*)",
+                     (void)gw_pto_law_check_reason(&law, &why_), "law.", "pto_");
+        CHECK_GW_WHY(gw_sim_set_losses(SIM(m), &loss), "losses (generator_efficiency, motor_efficiency, bearing_*)",
+                     GWI_FMU_SIM_WHY(gw_sim_loss_params_check_reason(&loss, &why_)), "loss.", "");
         CHECK_GW(gw_sim_get_endstop(SIM(m), &k0, NULL, NULL, NULL), "gw_sim_get_endstop");
         CHECK_GW(gw_sim_set_endstop(SIM(m), r[VR_STOP_K] != 0.0 ? r[VR_STOP_K] : k0, r[VR_STOP_B]),
                  "end stop (endstop_stiffness, endstop_damping)");

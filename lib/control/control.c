@@ -20,6 +20,15 @@
 #include "gyro/gyro_internal.h"
 
 #define GWI_CONTROL_MAGIC 0x67774331u /* "gwC1" */
+
+/* Inlined into each caller (the per-tick path of gw_control_update is counted
+ * on the Cortex-M4F, tools/m4count): the hint alone leaves two-caller helpers
+ * out of line. */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+#  define CTL_INLINE static inline __attribute__((always_inline))
+#else
+#  define CTL_INLINE static inline
+#endif
 /* first zero of J1: 2 J1(x)/x >= 0 below it */
 #define GWI_J1_ZERO GWI_R(3.8317059702075123)
 
@@ -28,7 +37,7 @@
  * filter factors) and the times between zero crossings (the half periods),
  * so its stamps are kept where their differences stay exact: in the double
  * build a gw_real (its historical arithmetic, bit for bit); in the float
- * build an integer count of whole seconds plus a float fraction in [0, 1),
+ * build a 32-bit count of whole seconds plus a float fraction in [0, 1),
  * the way the simulator keeps time (an integer step count; lib/engine), so a
  * half period measured after 30 days is as good as one measured after 30 s
  * (a float t has an ulp of 0.25 s at 30 days, above a 0.01 s tick after
@@ -36,37 +45,40 @@
  */
 #ifdef GW_USE_FLOAT
 typedef struct gwi_stamp {
-    int64_t s; /* whole seconds */
-    gw_real f; /* fraction, [0, 1) */
+    uint32_t s; /* whole seconds, modulo 2^32 (136 years: differences stay exact) */
+    gw_real f;  /* fraction, [0, 1) */
 } gwi_stamp;
-static const gwi_stamp stamp_zero = {0, GWI_R(0.0)};
+static const gwi_stamp stamp_zero = {0u, GWI_R(0.0)};
 /* a + d, d >= 0 finite */
-static gwi_stamp stamp_add(gwi_stamp a, gw_real d)
+CTL_INLINE gwi_stamp stamp_add(gwi_stamp a, gw_real d)
 {
-    const int64_t cap = (int64_t)1 << 62; /* whole seconds saturate (never reached: 1e11 years) */
     gw_real f = a.f + d;
     if (f >= GWI_R(1.0)) {
-        if (f < GWI_R(4.0e18)) {
-            const int64_t k = (int64_t)f; /* f > 0: truncation = floor */
+        if (f < GWI_R(2.0)) { /* a tick crossing a whole second */
+            a.s += 1u;
+            f -= GWI_R(1.0);
+        } else if (f < GWI_R(2147483648.0)) { /* a longer interval */
+            const uint32_t k = (uint32_t)f;       /* f > 0: truncation = floor, exact */
             a.s += k;
             f -= (gw_real)k;
-            if (f >= GWI_R(1.0) || f < GWI_R(0.0)) f = GWI_R(0.0); /* k rounded (d >= 2^24 s) */
-        } else {
-            a.s = cap;
+        } else { /* 68 years or more in one interval: counted as 2^31 - 1 s */
+            a.s += 2147483647u;
             f = GWI_R(0.0);
         }
-        if (a.s > cap) a.s = cap;
     }
     a.f = f;
     return a;
 }
-/* a - b [s] (the difference is exact in its whole seconds) */
-static gw_real stamp_diff(gwi_stamp a, gwi_stamp b) { return (gw_real)(a.s - b.s) + (a.f - b.f); }
+/* a - b [s], |a - b| < 2^31 s (exact in its whole seconds) */
+static inline gw_real stamp_diff(gwi_stamp a, gwi_stamp b)
+{
+    return (gw_real)(int32_t)(a.s - b.s) + (a.f - b.f);
+}
 #else
 typedef gw_real gwi_stamp;
 static const gwi_stamp stamp_zero = GWI_R(0.0);
-static gwi_stamp stamp_add(gwi_stamp a, gw_real d) { return a + d; }
-static gw_real stamp_diff(gwi_stamp a, gwi_stamp b) { return a - b; }
+static inline gwi_stamp stamp_add(gwi_stamp a, gw_real d) { return a + d; }
+static inline gw_real stamp_diff(gwi_stamp a, gwi_stamp b) { return a - b; }
 #endif
 
 /* Everything that changes after creation (saved and restored by a failing
@@ -564,7 +576,7 @@ static void crossing(gw_control *c, gwi_stamp tc)
 /* One sample at clock stamp now, dt after the previous one (0 on the
  * first); t is the caller's stamp, kept for its monotonicity check. The
  * inputs are checked by the callers. */
-static void adapt(gw_control *c, gw_real t, gwi_stamp now, gw_real dt, gw_real eps, gw_real eps_dot,
+CTL_INLINE void adapt(gw_control *c, gw_real t, gwi_stamp now, gw_real dt, gw_real eps, gw_real eps_dot,
                   gw_real pitch_rate)
 {
     const int track = c->p.mode == GW_CONTROL_TRACKING;
@@ -620,7 +632,7 @@ static void adapt(gw_control *c, gw_real t, gwi_stamp now, gw_real dt, gw_real e
     c->d.started = 1;
 }
 
-static gw_status adapt_check(const gw_control *c, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
+CTL_INLINE gw_status adapt_check(const gw_control *c, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
 {
     const int track = c->p.mode == GW_CONTROL_TRACKING;
     const gw_real s = c->p.source == GW_CONTROL_SOURCE_PITCH_RATE ? pitch_rate : eps_dot;
@@ -629,7 +641,7 @@ static gw_status adapt_check(const gw_control *c, gw_real eps, gw_real eps_dot, 
     return GW_OK;
 }
 
-gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
+CTL_INLINE gw_status adapt_by_t(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
 {
     gw_real dt;
     gwi_stamp now;
@@ -647,8 +659,8 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
     return GW_OK;
 }
 
-gw_status gwi_control_adapt_dt(gw_control *c, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
-                               gw_real pitch_rate)
+CTL_INLINE gw_status adapt_by_dt(gw_control *c, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
+                                 gw_real pitch_rate)
 {
     gw_status st = adapt_check(c, eps, eps_dot, pitch_rate);
     if (st != GW_OK) return st;
@@ -659,9 +671,20 @@ gw_status gwi_control_adapt_dt(gw_control *c, gw_real t, gw_real dt, gw_real eps
     return GW_OK;
 }
 
+gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
+{
+    return adapt_by_t(c, t, eps, eps_dot, pitch_rate);
+}
+
+gw_status gwi_control_adapt_dt(gw_control *c, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
+                               gw_real pitch_rate)
+{
+    return adapt_by_dt(c, t, dt, eps, eps_dot, pitch_rate);
+}
+
 /* gw_control_update and _update_dt: adapt (by t, or by dt when by_dt), then
  * the law at (eps, eps_dot); on failure the controller is as before. */
-static gw_status update(gw_control *c, int by_dt, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
+CTL_INLINE gw_status update(gw_control *c, int by_dt, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
                         gw_real pitch_rate, gw_real *torque)
 {
     gwi_control_dyn save; /* all but the ring, and the one slot an update can write */
@@ -677,10 +700,9 @@ static gw_status update(gw_control *c, int by_dt, gw_real t, gw_real dt, gw_real
     if (by_dt) {
         if (!GWI_FINITE(dt)) st = GW_ENONFINITE;
         else if (c->d.started && !(dt > GWI_R(0.0))) st = GW_EINVAL;
-        else st = gwi_control_adapt_dt(c, c->d.started ? c->d.t_last + dt : GWI_R(0.0), dt, eps, eps_dot,
-                                       pitch_rate);
+        else st = adapt_by_dt(c, c->d.started ? c->d.t_last + dt : GWI_R(0.0), dt, eps, eps_dot, pitch_rate);
     } else {
-        st = gwi_control_adapt(c, t, eps, eps_dot, pitch_rate);
+        st = adapt_by_t(c, t, eps, eps_dot, pitch_rate);
     }
     if (st == GW_OK) {
         T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);

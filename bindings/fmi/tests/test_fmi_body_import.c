@@ -474,6 +474,8 @@ static void unit_pto_law_equals_gw_body_sim(void **state)
     assert_int_equal(A.EnterInitializationMode(c), fmi2OK);
     EXPECT_ERROR(A.ExitInitializationMode(c)); /* negative damping without pto_reactive, named */
     assert_non_null(strstr(log_last, "unit[2].pto_damping"));
+    /* the library's reason (gw_pto_law_check_reason), its field as the unit's variable */
+    assert_non_null(strstr(log_last, ": unit[2].pto_damping: must be >= 0 unless unit[2].pto_reactive = 1"));
     assert_int_equal(A.SetBoolean(c, &vreact, 1, &(fmi2Boolean){fmi2True}), fmi2OK);
     {
         fmi2Boolean b = fmi2False;

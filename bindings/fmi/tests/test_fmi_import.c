@@ -405,6 +405,8 @@ static void sine_spring_reactive_law_equals_gw_sim(void **state)
     EXPECT_ERROR(A.ExitInitializationMode(c));
     assert_non_null(strstr(log_last, "pto_damping"));
     assert_non_null(strstr(log_last, "pto_reactive"));
+    /* the library's reason (gw_pto_law_check_reason), "law." shown as the FMU's "pto_" */
+    assert_non_null(strstr(log_last, ": pto_damping: must be >= 0 unless pto_reactive = 1"));
     assert_int_equal(A.SetBoolean(c, &vreact, 1, &(fmi2Boolean){fmi2True}), fmi2OK);
     {
         fmi2Boolean b = fmi2False;
