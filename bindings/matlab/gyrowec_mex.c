@@ -10,7 +10,8 @@
  *         model 0/1/2, spin_mode 0/1, precession_limit) or [], pto
  *         (the PTO law, pto.h: stiffness, damping, torque_max, spring
  *         'linear'/'sine' (or 0/1), reactive 0/1 (damping < 0 allowed),
- *         power_max, limit_onset, limit_inv_span, limit_gain) or [],
+ *         power_max, limit_onset, limit_angle (L: limit_inv_span derived) or
+ *         limit_inv_span, limit_gain) or [],
  *         losses (generator_efficiency, motor_efficiency, bearing_viscous,
  *         bearing_coulomb, coulomb_smoothing) or [], endstop (stiffness,
  *         damping) or [], wave (n x 3: amplitude N m, omega rad/s, phase
@@ -89,6 +90,64 @@ static void fail(cleanup *c, const char *what, gw_status st)
              c->log[0] ? "\nlog:\n" : "", c->log);
     mexErrMsgIdAndTxt(id, "%s", msg);
 }
+
+/* src with every `from` (may be NULL: none) replaced by `to`, appended to buf (n bytes) */
+static void put_mapped(char *buf, size_t n, const char *src, const char *from, const char *to)
+{
+    size_t k = strlen(buf), lf = from ? strlen(from) : 0, lt = to ? strlen(to) : 0;
+    while (*src && k + 1 < n) {
+        if (lf && strncmp(src, from, lf) == 0) {
+            size_t q;
+            for (q = 0; q < lt && k + 1 < n; ++q) buf[k++] = to[q];
+            src += lf;
+        } else {
+            buf[k++] = *src++;
+        }
+    }
+    buf[k] = '\0';
+}
+
+/*
+ * fail() with the runtime tier's reason for the same inputs (gw_reason,
+ * common.h; issue 20): "what: GW_X (...): field: reason", the library's
+ * argument prefix `from` ("law.") shown as the MEX struct `to`
+ * ("p.units(1).pto."). GW_FRONT_HAVE_SIM_REASONS / GW_FRONT_HAVE_BODY_REASONS:
+ * the hull, gyro, sim, loss (round 3 "sim" branch) and body, unit, body-sim
+ * ("body" branch) reason functions are not on the "front" branch; until the
+ * integrator defines these (bindings/matlab/CMakeLists.txt) or removes the
+ * #if after merging, those refusals give the plain status and the note.
+ */
+static void fail_why(cleanup *c, const char *what, gw_status st, const gw_reason *why, const char *from,
+                     const char *to)
+{
+    char id[64], msg[6000];
+    release(c);
+    snprintf(id, sizeof id, "gyrowec:%s", gw_status_name(st));
+    snprintf(msg, sizeof msg, "%s: %s (%s)", what, gw_status_name(st), gw_strerror(st));
+    if (why && why->field && why->field[0]) {
+        put_mapped(msg, sizeof msg, ": ", NULL, NULL);
+        put_mapped(msg, sizeof msg, why->field, from, to);
+        if (why->reason && why->reason[0]) {
+            put_mapped(msg, sizeof msg, ": ", NULL, NULL);
+            put_mapped(msg, sizeof msg, why->reason, from, to);
+        }
+    }
+    if (c->log[0]) {
+        put_mapped(msg, sizeof msg, "\nlog:\n", NULL, NULL);
+        put_mapped(msg, sizeof msg, c->log, NULL, NULL);
+    }
+    mexErrMsgIdAndTxt(id, "%s", msg);
+}
+#ifdef GW_FRONT_HAVE_SIM_REASONS
+#  define SIM_WHY(call) ((void)(call))
+#else
+#  define SIM_WHY(call) ((void)0)
+#endif
+#ifdef GW_FRONT_HAVE_BODY_REASONS
+#  define BODY_WHY(call) ((void)(call))
+#else
+#  define BODY_WHY(call) ((void)0)
+#endif
 
 static void usage(cleanup *c, const char *msg)
 {
@@ -178,6 +237,7 @@ static void pto_law_of(cleanup *c, const mxArray *t, const char *where, gw_pto_l
     law->limit_onset = field(c, t, "limit_onset", INFINITY);
     law->limit_inv_span = field(c, t, "limit_inv_span", 0);
     law->limit_gain = field(c, t, "limit_gain", 0);
+    law->limit_angle = field(c, t, "limit_angle", 0);
     if (law->torque_max == 0) law->torque_max = INFINITY;
     if (law->power_max == 0) law->power_max = INFINITY;
     if (law->limit_onset == 0) law->limit_onset = INFINITY;
@@ -205,14 +265,13 @@ static void pto_law_of(cleanup *c, const mxArray *t, const char *where, gw_pto_l
         }
         law->spring = v == 1 ? GW_PTO_SPRING_SINE : GW_PTO_SPRING_LINEAR;
     }
-    if (law->damping < 0 && !law->reactive) {
-        note(c, "%s.damping = %g < 0: negative (reactive) damping needs reactive = 1", where, law->damping);
-        fail(c, "PTO law", GW_EINVAL);
-    }
     st = gw_pto_law_check(law);
     if (st != GW_OK) {
-        note(c, "%s: stiffness, damping, torque_max, power_max, limit_* out of range (pto.h)", where);
-        fail(c, "gw_pto_law_check", st);
+        gw_reason why = {"", ""};
+        char to[96];
+        (void)gw_pto_law_check_reason(law, &why);
+        snprintf(to, sizeof to, "%s.", where);
+        fail_why(c, "gw_pto_law_check", st, &why, "law.", to);
     }
     create->stiffness = law->stiffness;
     create->damping = law->damping < 0 ? 0 : law->damping;
@@ -340,26 +399,40 @@ static void simulate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[],
         wave.components = comps;
     }
     if ((st = gw_hull_params_check(&hull)) != GW_OK) {
+        gw_reason why = {"", ""};
+        SIM_WHY(gw_hull_params_check_reason(&hull, &why));
         note(c, "p.hull: inertia > 0, a_inf >= 0, restoring finite, linear_damping >= 0, radiation A/B/C finite");
-        fail(c, "gw_hull_params_check (p.hull)", st);
+        fail_why(c, "gw_hull_params_check (p.hull)", st, &why, "hull.", "p.hull.");
     }
     if (g && (st = gw_gyro_params_check(&gyro)) != GW_OK) {
+        gw_reason why = {"", ""};
+        SIM_WHY(gw_gyro_params_check_reason(&gyro, &why));
         note(c, "p.gyro: spin_inertia > 0, transverse_inertia >= 0, gimbal_inertia >= 0, model 0/1/2, spin_mode 0/1, "
                 "precession_limit > 0");
-        fail(c, "gw_gyro_params_check (p.gyro)", st);
+        fail_why(c, "gw_gyro_params_check (p.gyro)", st, &why, "gyro.", "p.gyro.");
     }
     st = gw_sim_create(&sp, &hull, g ? &gyro : NULL, g && t ? &pto : NULL, &wave, &c->sim);
-    if (st != GW_OK) fail(c, "gw_sim_create", st);
+    if (st != GW_OK) {
+        gw_reason why = {"", ""};
+        SIM_WHY(gw_sim_check_reason(&sp, &hull, g ? &gyro : NULL, g && t ? &pto : NULL, &wave, &why));
+        fail_why(c, "gw_sim_create", st, &why, "pto.", "p.pto.");
+    }
     st = gw_sim_set_moment(c->sim, field(c, p, "moment", 0));
     if (st != GW_OK) fail(c, "gw_sim_set_moment", st);
     if (g) {
         const mxArray *e = sub(p, "endstop");
         st = gw_sim_set_pto_torque(c->sim, field(c, p, "pto_torque", 0));
         if (st != GW_OK) fail(c, "gw_sim_set_pto_torque", st);
-        if (t && (st = gw_sim_set_pto_law(c->sim, &law)) != GW_OK) fail(c, "gw_sim_set_pto_law (p.pto)", st);
+        if (t && (st = gw_sim_set_pto_law(c->sim, &law)) != GW_OK) {
+            gw_reason why = {"", ""};
+            (void)gw_pto_law_check_reason(&law, &why);
+            fail_why(c, "gw_sim_set_pto_law (p.pto)", st, &why, "law.", "p.pto.");
+        }
         if (losses_of(c, sub(p, "losses"), &loss) && (st = gw_sim_set_losses(c->sim, &loss)) != GW_OK) {
+            gw_reason why = {"", ""};
+            SIM_WHY(gw_sim_loss_params_check_reason(&loss, &why));
             note(c, "p.losses: efficiencies in (0, 1], frictions >= 0, coulomb_smoothing > 0");
-            fail(c, "gw_sim_set_losses (p.losses)", st);
+            fail_why(c, "gw_sim_set_losses (p.losses)", st, &why, NULL, NULL);
         }
         if (e) {
             gw_real k0 = 0, b0 = 0;
@@ -518,8 +591,10 @@ static void simulate_body(int nlhs, mxArray *plhs[], int nrhs, const mxArray *pr
         mxDestroyArray(one);
         st = gw_unit_params_check(&units[u]);
         if (st != GW_OK) {
+            gw_reason why = {"", ""};
+            BODY_WHY(gw_unit_params_check_reason(&units[u], &why));
             note(c, "p.units(%zu): gyro fields or mount (a rotation) out of range", u + 1);
-            fail(c, "gw_unit_params_check", st);
+            fail_why(c, "gw_unit_params_check", st, &why, NULL, NULL);
         }
     }
     memset(&wave, 0, sizeof wave);
@@ -550,8 +625,10 @@ static void simulate_body(int nlhs, mxArray *plhs[], int nrhs, const mxArray *pr
     }
     st = gw_body_sim_create(&sp, &body, nu ? units : NULL, nu, &wave, &c->body);
     if (st != GW_OK) {
+        gw_reason why = {"", ""};
+        BODY_WHY(gw_body_sim_check_reason(&sp, &body, nu ? units : NULL, nu, &wave, &why));
         note(c, "p.body: mass + a_inf positive definite and symmetric on the active DOFs, finite matrices");
-        fail(c, "gw_body_sim_create", st);
+        fail_why(c, "gw_body_sim_create", st, &why, "body.", "p.body.");
     }
     for (u = 0; u < nu; ++u) {
         const mxArray *ls = mxGetField(us, u, "losses"), *es = mxGetField(us, u, "endstop"),

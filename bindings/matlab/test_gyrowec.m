@@ -126,6 +126,25 @@ function test_gyrowec()
   catch err
     assert(strcmp(err.identifier, 'gyrowec:GW_EINVAL'), err.identifier);
     assert(~isempty(strfind(err.message, 'reactive')), err.message);
+    % the library's field and reason (gw_pto_law_check_reason), its law. shown as p.pto.
+    assert(~isempty(strfind(err.message, 'p.pto.damping: must be >= 0 unless p.pto.reactive = 1')), err.message);
+  end
+  % the limiting damping told by its angle L (limit_inv_span derived) equals the span given by hand
+  q = p;
+  q.pto.limit_onset = 0.1;
+  q.pto.limit_gain = 20;
+  q.pto.limit_inv_span = 1 / (0.15 - 0.1);
+  oh = gyrowec_mex('simulate', q, 300, 1);
+  q.pto = rmfield(q.pto, 'limit_inv_span');
+  q.pto.limit_angle = 0.15;
+  ol = gyrowec_mex('simulate', q, 300, 1);
+  assert(isequal(oh.precession, ol.precession) && isequal(oh.pto_energy, ol.pto_energy));
+  q.pto.limit_angle = 0.05; % L <= x0: refused, named
+  try
+    gyrowec_mex('simulate', q, 1, 1);
+    error('no error');
+  catch err
+    assert(~isempty(strfind(err.message, 'p.pto.limit_angle: must be > p.pto.limit_onset')), err.message);
   end
 
   % the six-DOF body with the pitch mask and one identity-mounted unit is
