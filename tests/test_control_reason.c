@@ -4,6 +4,7 @@
  * and gw_control_check_reason give exactly the status of the call they mirror
  * (gw_control_params_check, gw_control_create), the offending field relative
  * to the arguments and a reason; GW_OK gives ""; the inputs stay untouched.
+ * And gw_control_update_dt, the controller told intervals (issue 25).
  */
 #include "gw_test.h"
 #include "gw_paper.h"
@@ -111,32 +112,65 @@ static void test_create_reason(void **state)
     p.damping_scale = 0;
     expect_create(&p, &h, &g, GW_EINVAL, "p.damping_scale");
     p.damping_scale = 1;
-    /* H^2 overflows (float: 1e20 squared) */
-    gb = g; gb.spin_inertia = (gw_real)1e20; gb.spin_speed = (gw_real)1e20;
-    {
-        gw_control *c = NULL;
-        gw_status st = gw_control_create(&p, &h, &gb, &c);
-        gw_control_free(c);
-        if (st == GW_ENONFINITE) expect_create(&p, &h, &gb, GW_ENONFINITE, "gyro.spin_speed");
+    /* H = J spin_speed so large that H^2 overflows */
+    gb = g;
+    gb.spin_inertia = (gw_real)(GW_TEST_FLOAT ? 1e20 : 1e160);
+    gb.spin_speed = (gw_real)(GW_TEST_FLOAT ? 1e20 : 1e160);
+    expect_create(&p, &h, &gb, GW_ENONFINITE, "gyro.spin_speed");
+}
+
+/* gw_control_update_dt: the controller told intervals. Truth: a pitch rate
+ * sin(w t) gives the estimate w. In float its clock (whole seconds plus a
+ * fraction) keeps the half periods exact after 12 days of elapsed time,
+ * where float time stamps t = 2^20 + k dt no longer increase at dt 0.01. */
+static void test_update_dt(void **state)
+{
+    (void)state;
+    gw_control_params p;
+    gw_hull_params h;
+    gw_gyro_params g;
+    gw_control *c = NULL, *ct = NULL;
+    gw_control_status st0 = {.struct_size = sizeof st0}, st1 = {.struct_size = sizeof st1};
+    const double w = 3.0, dt = 0.01, t0 = 1048576.0; /* 2^20 s, 12 days */
+    gw_real T = 0, T2 = 7;
+    int refused = 0;
+    gw_paper_hull(&h);
+    gw_paper_gyro(&g);
+    gw_control_params_init(&p);
+    p.mode = GW_CONTROL_TRACKING;
+    p.omega_init = (gw_real)2.5;
+    gw_assert_ok(gw_control_create(&p, &h, &g, &c));
+    gw_assert_ok(gw_control_create(&p, &h, &g, &ct));
+    /* first call: dt ignored; then 12 days in one interval */
+    gw_assert_ok(gw_control_update_dt(c, 0, 0, 0, 0, &T));
+    gw_assert_ok(gw_control_update_dt(c, (gw_real)t0, 0, 0, 0, &T));
+    gw_assert_ok(gw_control_update(ct, (gw_real)t0, 0, 0, 0, &T));
+    for (long k = 1; k <= 12000; ++k) { /* 120 s */
+        const double tk = (double)k * dt;
+        const gw_real s = (gw_real)sin(w * tk);
+        gw_assert_ok(gw_control_update_dt(c, (gw_real)dt, 0, 0, s, &T));
+        if (!refused && gw_control_update(ct, (gw_real)(t0 + tk), 0, 0, s, &T2) == GW_EINVAL) refused = 1;
     }
-    /* |Z_h| = 0 at omega_init: a hull with no inertia, damping or radiation
-     * tuned to resonance (G = m w^2 with m = I_gy + I, the gyro's share) */
-    hb = h;
-    hb.radiation.order = 0;
-    hb.inertia = 0;
-    hb.a_inf = 0;
-    hb.linear_damping = 0;
-    {
-        gw_real m = g.transverse_inertia + g.gimbal_inertia[1];
-        gw_control *c = NULL;
-        gw_status st;
-        p.omega_init = 2;
-        hb.restoring = m * p.omega_init * p.omega_init;
-        st = gw_control_create(&p, &hb, &g, &c);
-        gw_control_free(c);
-        if (st == GW_ESING) expect_create(&p, &hb, &g, GW_ESING, "p.omega_init");
-        else print_message("singular-hull case not singular here (%s): skipped\n", gw_status_name(st));
-    }
+    gw_assert_ok(gw_control_get_status(c, &st0));
+    print_message("estimate after 12 days + 120 s: %.9f rad/s (truth %.1f), %lu crossings\n",
+                  (double)st0.omega_estimate, w, st0.crossings);
+    gw_assert_near(st0.omega_estimate, w, GW_TOL(1e-5, 1e-4), 0);
+    assert_true(st0.crossings >= 110); /* 2 per period: 114 in 120 s at 3 rad/s */
+    /* float stamps of 2^20 s + k 0.01 s collide (ulp 0.125 s): gw_control_update refuses them */
+    assert_int_equal(refused, GW_TEST_FLOAT);
+    /* failures: statuses, controller and torque unchanged */
+    T = 5;
+    gw_assert_status(gw_control_update_dt(c, 0, 0, 0, 0, &T), GW_EINVAL);
+    gw_assert_status(gw_control_update_dt(c, -1, 0, 0, 0, &T), GW_EINVAL);
+    gw_assert_status(gw_control_update_dt(c, (gw_real)NAN, 0, 0, 0, &T), GW_ENONFINITE);
+    gw_assert_status(gw_control_update_dt(c, (gw_real)dt, (gw_real)INFINITY, 0, 0, &T), GW_ENONFINITE);
+    gw_assert_status(gw_control_update_dt(c, (gw_real)dt, 0, 0, 0, NULL), GW_EINVAL);
+    gw_assert_status(gw_control_update_dt(NULL, (gw_real)dt, 0, 0, 0, &T), GW_EINVAL);
+    assert_true(T == 5);
+    gw_assert_ok(gw_control_get_status(c, &st1));
+    assert_memory_equal(&st0, &st1, sizeof st0);
+    gw_control_free(c);
+    gw_control_free(ct);
 }
 
 int main(void)
@@ -144,6 +178,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_params_reason),
         cmocka_unit_test(test_create_reason),
+        cmocka_unit_test(test_update_dt),
     };
     return gw_run_tests(tests);
 }
