@@ -632,54 +632,43 @@ CTL_INLINE void adapt(gw_control *c, gw_real t, gwi_stamp now, gw_real dt, gw_re
     c->d.started = 1;
 }
 
-CTL_INLINE gw_status adapt_check(const gw_control *c, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
+/* One sample, checked: by the caller's stamp t (by_dt 0: dt = t - the
+ * previous t) or by the interval dt (by_dt 1; t recorded, must not
+ * decrease). Inlined into each caller on a host, one copy under -Os. */
+CTL_INLINE gw_status adapt_in(gw_control *c, int by_dt, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
+                              gw_real pitch_rate)
 {
     const int track = c->p.mode == GW_CONTROL_TRACKING;
     const gw_real s = c->p.source == GW_CONTROL_SOURCE_PITCH_RATE ? pitch_rate : eps_dot;
-    if (!GWI_FINITE(eps) || !GWI_FINITE(eps_dot)) return GW_ENONFINITE;
-    if (track && !GWI_FINITE(s)) return GW_ENONFINITE;
-    return GW_OK;
-}
-
-CTL_INLINE gw_status adapt_by_t(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
-{
-    gw_real dt;
     gwi_stamp now;
-    gw_status st = adapt_check(c, eps, eps_dot, pitch_rate);
-    if (st != GW_OK) return st;
-    if (!GWI_FINITE(t)) return GW_ENONFINITE;
-    if (c->d.started && !(t > c->d.t_last)) return GW_EINVAL;
-    dt = c->d.started ? t - c->d.t_last : GWI_R(0.0);
-#ifdef GW_USE_FLOAT
-    now = c->d.started ? stamp_add(c->d.t_prev, dt) : stamp_zero;
-#else
-    now = t; /* the historical arithmetic: stamps are the caller's times */
-#endif
-    adapt(c, t, now, dt, eps, eps_dot, pitch_rate);
-    return GW_OK;
-}
-
-CTL_INLINE gw_status adapt_by_dt(gw_control *c, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
-                                 gw_real pitch_rate)
-{
-    gw_status st = adapt_check(c, eps, eps_dot, pitch_rate);
-    if (st != GW_OK) return st;
-    if (!GWI_FINITE(t) || !GWI_FINITE(dt)) return GW_ENONFINITE;
-    if (c->d.started && (!(dt > GWI_R(0.0)) || t < c->d.t_last)) return GW_EINVAL;
+    if (!GWI_FINITE(eps) || !GWI_FINITE(eps_dot) || (track && !GWI_FINITE(s)) || !GWI_FINITE(t) ||
+        !GWI_FINITE(dt))
+        return GW_ENONFINITE;
+    if (by_dt) {
+        if (c->d.started && (!(dt > GWI_R(0.0)) || t < c->d.t_last)) return GW_EINVAL;
+    } else {
+        if (c->d.started && !(t > c->d.t_last)) return GW_EINVAL;
+        dt = t - c->d.t_last;
+    }
     if (!c->d.started) dt = GWI_R(0.0);
-    adapt(c, t, c->d.started ? stamp_add(c->d.t_prev, dt) : stamp_zero, dt, eps, eps_dot, pitch_rate);
+#ifndef GW_USE_FLOAT
+    if (!by_dt) now = t; /* the historical arithmetic: stamps are the caller's times */
+    else
+#endif
+        now = c->d.started ? stamp_add(c->d.t_prev, dt) : stamp_zero;
+    adapt(c, t, now, dt, eps, eps_dot, pitch_rate);
     return GW_OK;
 }
 
 gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
 {
-    return adapt_by_t(c, t, eps, eps_dot, pitch_rate);
+    return adapt_in(c, 0, t, GWI_R(0.0), eps, eps_dot, pitch_rate);
 }
 
 gw_status gwi_control_adapt_dt(gw_control *c, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
                                gw_real pitch_rate)
 {
-    return adapt_by_dt(c, t, dt, eps, eps_dot, pitch_rate);
+    return adapt_in(c, 1, t, dt, eps, eps_dot, pitch_rate);
 }
 
 /* gw_control_update and _update_dt: adapt (by t, or by dt when by_dt), then
@@ -697,13 +686,8 @@ CTL_INLINE gw_status update(gw_control *c, int by_dt, gw_real t, gw_real dt, gw_
     memcpy(&save, &c->d, offsetof(gwi_control_dyn, ring));
     pos = c->d.ring_pos;
     slot = c->d.ring[pos];
-    if (by_dt) {
-        if (!GWI_FINITE(dt)) st = GW_ENONFINITE;
-        else if (c->d.started && !(dt > GWI_R(0.0))) st = GW_EINVAL;
-        else st = adapt_by_dt(c, c->d.started ? c->d.t_last + dt : GWI_R(0.0), dt, eps, eps_dot, pitch_rate);
-    } else {
-        st = adapt_by_t(c, t, eps, eps_dot, pitch_rate);
-    }
+    st = adapt_in(c, by_dt, by_dt ? (c->d.started ? c->d.t_last + dt : GWI_R(0.0)) : t, dt, eps, eps_dot,
+                  pitch_rate);
     if (st == GW_OK) {
         T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
         if (!GWI_FINITE(T)) st = GW_ENONFINITE;
