@@ -129,6 +129,29 @@ GW_API gw_status gw_control_params_init(gw_control_params *p);
  */
 GW_API gw_status gw_control_params_check(const gw_control_params *p);
 
+/**
+ * @brief gw_control_params_check() that also says which field it refused and why (v0.3).
+ * @param why receives the first offending field, relative to the argument
+ *            ("p.damping", "p.omega_init", "p.struct_size"; "p" when NULL),
+ *            and the reason; both "" on GW_OK. May be NULL.
+ * @return exactly the status of gw_control_params_check(p).
+ */
+GW_API gw_status gw_control_params_check_reason(const gw_control_params *p, gw_reason *why);
+
+/**
+ * @brief Would gw_control_create(p, hull, gyro, &out) succeed? Its status
+ *        for these inputs (v0.3), with the first offending field and why;
+ *        allocates nothing.
+ * @param why receives the field ("p.damping", "hull" (NULL in TRACKING),
+ *            "gyro.spin_speed" (H^2 overflows), "p.omega_init" (|Z_h| singular
+ *            there), the gyro and hull fields as their checks name them) and the
+ *            reason; both "" on GW_OK. May be NULL.
+ * @return the status gw_control_create() returns for these inputs (GW_EUNSUP in a
+ *         GW_NO_HEAP build), except GW_ENOMEM (an allocation that fails).
+ */
+GW_API gw_status gw_control_check_reason(const gw_control_params *p, const gw_hull_params *hull,
+                                         const gw_gyro_params *gyro, gw_reason *why);
+
 /** Opaque controller handle. */
 typedef struct gw_control gw_control;
 
@@ -191,6 +214,9 @@ GW_API gw_status gw_control_reset(gw_control *c);
  *        then evaluate the torque law at (eps, eps_dot).
  * @param t          sample time [s], finite, strictly greater than the previous
  *                   call's (any value on the first call after create/reset).
+ *                   In float, a stamp t = k dt stops increasing once ulp(t)
+ *                   exceeds dt (from 2^17 s, 1.5 days, at dt 0.01 s): use
+ *                   gw_control_update_dt() for longer runs (docs/embedding.md).
  * @param eps        precession angle [rad], finite.
  * @param eps_dot    precession rate [rad/s], finite.
  * @param pitch_rate hull pitch rate [rad/s]: finite when source is PITCH_RATE
@@ -201,6 +227,25 @@ GW_API gw_status gw_control_reset(gw_control *c);
  */
 GW_API gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot,
                                    gw_real pitch_rate, gw_real *torque);
+
+/**
+ * @brief gw_control_update() told the interval since the previous sample
+ *        instead of a time stamp (v0.3): for a firmware that counts ticks.
+ *
+ * The controller uses only intervals and the times between zero crossings,
+ * which it keeps on its own clock (float build: whole seconds as an integer
+ * plus a float fraction), so this runs indefinitely in float; a float time
+ * stamp t stops increasing once its ulp exceeds the tick (2^17 s = 1.5 days
+ * at 0.01 s), and gw_control_update() then refuses it. Mixing the two is
+ * allowed: a later gw_control_update(t) needs t > the previous stamp plus the
+ * intervals given here.
+ * @param dt [s] since the previous sample, finite, > 0 (ignored on the first
+ *           call after create/reset).
+ * @return GW_OK; GW_EINVAL (NULL, dt <= 0); GW_ENONFINITE.
+ *         On failure the controller and *torque are unchanged.
+ */
+GW_API gw_status gw_control_update_dt(gw_control *c, gw_real dt, gw_real eps, gw_real eps_dot,
+                                      gw_real pitch_rate, gw_real *torque);
 
 /**
  * @brief Evaluate the torque law with the current gains, without adapting.

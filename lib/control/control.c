@@ -14,21 +14,80 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "common/reason_private.h"
 #include "control/control_internal.h"
 #include "cummins/cummins_internal.h"
 #include "gyro/gyro_internal.h"
 
 #define GWI_CONTROL_MAGIC 0x67774331u /* "gwC1" */
+
+/* Inlined into each caller (the per-tick path of gw_control_update is counted
+ * on the Cortex-M4F, tools/m4count): the hint alone leaves two-caller helpers
+ * out of line. */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+#  define CTL_INLINE static inline __attribute__((always_inline))
+#else
+#  define CTL_INLINE static inline
+#endif
 /* first zero of J1: 2 J1(x)/x >= 0 below it */
 #define GWI_J1_ZERO GWI_R(3.8317059702075123)
+
+/*
+ * The controller's clock. It never needs absolute time, only intervals (the
+ * filter factors) and the times between zero crossings (the half periods),
+ * so its stamps are kept where their differences stay exact: in the double
+ * build a gw_real (its historical arithmetic, bit for bit); in the float
+ * build a 32-bit count of whole seconds plus a float fraction in [0, 1),
+ * the way the simulator keeps time (an integer step count; lib/engine), so a
+ * half period measured after 30 days is as good as one measured after 30 s
+ * (a float t has an ulp of 0.25 s at 30 days, above a 0.01 s tick after
+ * 1.5 days). docs/embedding.md, "Long runs in float".
+ */
+#ifdef GW_USE_FLOAT
+typedef struct gwi_stamp {
+    uint32_t s; /* whole seconds, modulo 2^32 (136 years: differences stay exact) */
+    gw_real f;  /* fraction, [0, 1) */
+} gwi_stamp;
+static const gwi_stamp stamp_zero = {0u, GWI_R(0.0)};
+/* a + d, d >= 0 finite */
+CTL_INLINE gwi_stamp stamp_add(gwi_stamp a, gw_real d)
+{
+    gw_real f = a.f + d;
+    if (f >= GWI_R(1.0)) {
+        if (f < GWI_R(2.0)) { /* a tick crossing a whole second */
+            a.s += 1u;
+            f -= GWI_R(1.0);
+        } else if (f < GWI_R(2147483648.0)) { /* a longer interval */
+            const uint32_t k = (uint32_t)f;       /* f > 0: truncation = floor, exact */
+            a.s += k;
+            f -= (gw_real)k;
+        } else { /* 68 years or more in one interval: counted as 2^31 - 1 s */
+            a.s += 2147483647u;
+            f = GWI_R(0.0);
+        }
+    }
+    a.f = f;
+    return a;
+}
+/* a - b [s], |a - b| < 2^31 s (exact in its whole seconds) */
+static inline gw_real stamp_diff(gwi_stamp a, gwi_stamp b)
+{
+    return (gw_real)(int32_t)(a.s - b.s) + (a.f - b.f);
+}
+#else
+typedef gw_real gwi_stamp;
+static const gwi_stamp stamp_zero = GWI_R(0.0);
+static inline gwi_stamp stamp_add(gwi_stamp a, gw_real d) { return a + d; }
+static inline gw_real stamp_diff(gwi_stamp a, gwi_stamp b) { return a - b; }
+#endif
 
 /* Everything that changes after creation (saved and restored by a failing
  * gw_control_update). */
 typedef struct gwi_control_dyn {
     gw_pto_law law;
     int started, side, have_last;
-    gw_real t_last, s_prev, t_prev;
-    gw_real t_up, t_dn, t_cross;
+    gw_real t_last, s_prev;              /* t_last: the caller's last time stamp */
+    gwi_stamp t_prev, t_up, t_dn, t_cross; /* the controller's clock (above) */
     gw_real rms2, amp2;
     size_t ring_n, ring_pos;
     gw_real w_est, w_f, df, zmag;
@@ -93,57 +152,97 @@ gw_status gw_control_params_init(gw_control_params *p)
     return GW_OK;
 }
 
-static gw_status control_validate(const gw_control_params *p)
+#define CTL_BAD(st, field, reason) GWI_WHY(why, (st), "p." field, (reason))
+#define CTL_FINITE(f) \
+    do { if (!GWI_FINITE(p->f)) return CTL_BAD(GW_ENONFINITE, #f, "must be finite"); } while (0)
+#define CTL_NOTNAN(f) \
+    do { if (isnan(p->f)) return CTL_BAD(GW_ENONFINITE, #f, "must not be NaN"); } while (0)
+
+/* Written once: gw_control_params_check passes why NULL, _check_reason the
+ * caller's. Fields are named relative to the argument p ("p.damping"). */
+static gw_status control_validate(const gw_control_params *p, gw_reason *why)
 {
-    if (p->mode != GW_CONTROL_FIXED && p->mode != GW_CONTROL_TRACKING) return GW_EINVAL;
+    if (p->mode != GW_CONTROL_FIXED && p->mode != GW_CONTROL_TRACKING)
+        return CTL_BAD(GW_EINVAL, "mode", "must be GW_CONTROL_FIXED or GW_CONTROL_TRACKING");
     if (p->source != GW_CONTROL_SOURCE_PITCH_RATE && p->source != GW_CONTROL_SOURCE_PRECESSION_RATE)
-        return GW_EINVAL;
-    if (!GWI_FINITE(p->stiffness) || !GWI_FINITE(p->damping) || isnan(p->torque_max) ||
-        isnan(p->power_max) || isnan(p->precession_limit) || !GWI_FINITE(p->limit_onset) ||
-        !GWI_FINITE(p->limit_gain) || !GWI_FINITE(p->omega_init) || !GWI_FINITE(p->omega_min) ||
-        !GWI_FINITE(p->omega_max) || !GWI_FINITE(p->hysteresis) || !GWI_FINITE(p->rms_time) ||
-        !GWI_FINITE(p->frequency_time) || !GWI_FINITE(p->amplitude_time) ||
-        !GWI_FINITE(p->damping_scale) || !GWI_FINITE(p->df_min) ||
-        !GWI_FINITE(p->impedance_band) || !GWI_FINITE(p->reactive_scale))
-        return GW_ENONFINITE;
-    if (p->damping < GWI_R(0.0) || !(p->torque_max > GWI_R(0.0)) || !(p->power_max > GWI_R(0.0)) ||
-        !(p->precession_limit > GWI_R(0.0)))
-        return GW_EINVAL;
-    if (p->limit_onset < GWI_R(0.0) || !(p->limit_onset < GWI_R(1.0)) || p->limit_gain < GWI_R(0.0))
-        return GW_EINVAL;
-    if (!(p->omega_min > GWI_R(0.0)) || !(p->omega_max > p->omega_min)) return GW_EINVAL;
+        return CTL_BAD(GW_EINVAL, "source",
+                       "must be GW_CONTROL_SOURCE_PITCH_RATE or GW_CONTROL_SOURCE_PRECESSION_RATE");
+    CTL_FINITE(stiffness);
+    CTL_FINITE(damping);
+    CTL_NOTNAN(torque_max);
+    CTL_NOTNAN(power_max);
+    CTL_NOTNAN(precession_limit);
+    CTL_FINITE(limit_onset);
+    CTL_FINITE(limit_gain);
+    CTL_FINITE(omega_init);
+    CTL_FINITE(omega_min);
+    CTL_FINITE(omega_max);
+    CTL_FINITE(hysteresis);
+    CTL_FINITE(rms_time);
+    CTL_FINITE(frequency_time);
+    CTL_FINITE(amplitude_time);
+    CTL_FINITE(damping_scale);
+    CTL_FINITE(df_min);
+    CTL_FINITE(impedance_band);
+    CTL_FINITE(reactive_scale);
+    if (p->damping < GWI_R(0.0)) return CTL_BAD(GW_EINVAL, "damping", "must be >= 0");
+    if (!(p->torque_max > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "torque_max", "must be > 0");
+    if (!(p->power_max > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "power_max", "must be > 0");
+    if (!(p->precession_limit > GWI_R(0.0)))
+        return CTL_BAD(GW_EINVAL, "precession_limit", "must be > 0 or INFINITY");
+    if (p->limit_onset < GWI_R(0.0) || !(p->limit_onset < GWI_R(1.0)))
+        return CTL_BAD(GW_EINVAL, "limit_onset", "must be in [0, 1)");
+    if (p->limit_gain < GWI_R(0.0)) return CTL_BAD(GW_EINVAL, "limit_gain", "must be >= 0");
+    if (!(p->omega_min > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "omega_min", "must be > 0");
+    if (!(p->omega_max > p->omega_min)) return CTL_BAD(GW_EINVAL, "omega_max", "must be > p.omega_min");
     if (p->half_periods < 2 || p->half_periods > GW_CONTROL_MAX_HALF_PERIODS || (p->half_periods & 1u))
-        return GW_EINVAL;
-    if (p->hysteresis < GWI_R(0.0) || p->hysteresis > GWI_R(2.0)) return GW_EINVAL;
-    if (!(p->rms_time > GWI_R(0.0)) || p->frequency_time < GWI_R(0.0) || !(p->amplitude_time > GWI_R(0.0)))
-        return GW_EINVAL;
-    if (!(p->damping_scale > GWI_R(0.0))) return GW_EINVAL;
-    if (p->describing_function != 0 && p->describing_function != 1) return GW_EINVAL;
-    if (!(p->df_min > GWI_R(0.0)) || p->df_min > GWI_R(1.0)) return GW_EINVAL;
-    if (p->impedance_band < GWI_R(0.0) || p->impedance_band > GWI_R(0.9) ||
-        p->reactive_scale < GWI_R(0.0) || p->reactive_scale > GWI_R(1.0))
-        return GW_EINVAL;
+        return CTL_BAD(GW_EINVAL, "half_periods", "must be even, 2..GW_CONTROL_MAX_HALF_PERIODS");
+    if (p->hysteresis < GWI_R(0.0) || p->hysteresis > GWI_R(2.0))
+        return CTL_BAD(GW_EINVAL, "hysteresis", "must be in [0, 2]");
+    if (!(p->rms_time > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "rms_time", "must be > 0");
+    if (p->frequency_time < GWI_R(0.0)) return CTL_BAD(GW_EINVAL, "frequency_time", "must be >= 0");
+    if (!(p->amplitude_time > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "amplitude_time", "must be > 0");
+    if (!(p->damping_scale > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "damping_scale", "must be > 0");
+    if (p->describing_function != 0 && p->describing_function != 1)
+        return CTL_BAD(GW_EINVAL, "describing_function", "must be 0 or 1");
+    if (!(p->df_min > GWI_R(0.0)) || p->df_min > GWI_R(1.0))
+        return CTL_BAD(GW_EINVAL, "df_min", "must be in (0, 1]");
+    if (p->impedance_band < GWI_R(0.0) || p->impedance_band > GWI_R(0.9))
+        return CTL_BAD(GW_EINVAL, "impedance_band", "must be in [0, 0.9]");
+    if (p->reactive_scale < GWI_R(0.0) || p->reactive_scale > GWI_R(1.0))
+        return CTL_BAD(GW_EINVAL, "reactive_scale", "must be in [0, 1]");
     if (p->mode == GW_CONTROL_TRACKING &&
         (!(p->omega_init >= p->omega_min) || !(p->omega_init <= p->omega_max)))
-        return GW_EINVAL;
+        return CTL_BAD(GW_EINVAL, "omega_init", "must be in [p.omega_min, p.omega_max] in GW_CONTROL_TRACKING");
     return GW_OK;
 }
 
+#undef CTL_FINITE
+#undef CTL_NOTNAN
+#undef CTL_BAD
+
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
-static gw_status gwi_control_params_in(gw_control_params *dst, const gw_control_params *src)
+static gw_status control_params_in(gw_control_params *dst, const gw_control_params *src, gw_reason *why)
 {
-    gw_status st;
-    if (!dst || !src) return GW_EINVAL;
+    gwi_why_clear(why);
+    if (!src) return GWI_WHY(why, GW_EINVAL, "p", "must not be NULL");
     (void)gw_control_params_init(dst);
-    st = gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_control_params));
-    if (st != GW_OK) return st;
-    return control_validate(dst);
+    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_control_params)) != GW_OK)
+        return GWI_WHY(why, GW_EINVAL, "p.struct_size",
+                       "must be sizeof(gw_control_params) (set by gw_control_params_init)");
+    return control_validate(dst, why);
 }
 
 gw_status gw_control_params_check(const gw_control_params *p)
 {
     gw_control_params tmp;
-    return gwi_control_params_in(&tmp, p);
+    return control_params_in(&tmp, p, NULL);
+}
+
+gw_status gw_control_params_check_reason(const gw_control_params *p, gw_reason *why)
+{
+    gw_control_params tmp;
+    return control_params_in(&tmp, p, why);
 }
 
 /* The caller's sets copied (any accepted struct_size) and validated. */
@@ -153,18 +252,52 @@ typedef struct ctl_in {
     gw_gyro_params gyro;
 } ctl_in;
 
-static gw_status check_all(const gw_control_params *p, const gw_hull_params *hull,
-                           const gw_gyro_params *gyro, ctl_in *in)
+/*
+ * The gyro and hull sets are checked by their modules (lib/gyro, lib/cummins).
+ * Their reason functions (gw_gyro_params_check_reason,
+ * gw_hull_params_check_reason) come with the "sim" branch of round 3; until
+ * GW_FRONT_HAVE_SIM_REASONS is defined (the integrator defines it, or removes
+ * this #if, once they are merged) a refused set is named as a whole
+ * ("gyro", "hull") with the plain check's status.
+ */
+static gw_status gyro_in(gw_gyro_params *dst, const gw_gyro_params *src, gw_reason *why)
 {
-    gw_status st = gwi_control_params_in(&in->p, p);
+    gw_status st = gwi_gyro_params_in(dst, src);
+    if (st != GW_OK && why) {
+#ifdef GW_FRONT_HAVE_SIM_REASONS
+        (void)gw_gyro_params_check_reason(src, why);
+#else
+        (void)GWI_WHY(why, st, "gyro", src ? "invalid (gw_gyro_params_check)" : "must not be NULL");
+#endif
+    }
+    return st;
+}
+
+static gw_status hull_in(gw_hull_params *dst, const gw_hull_params *src, gw_reason *why)
+{
+    gw_status st = gwi_hull_params_in(dst, src);
+    if (st != GW_OK && why) {
+#ifdef GW_FRONT_HAVE_SIM_REASONS
+        (void)gw_hull_params_check_reason(src, why);
+#else
+        (void)GWI_WHY(why, st, "hull", "invalid (gw_hull_params_check)");
+#endif
+    }
+    return st;
+}
+
+static gw_status check_all(const gw_control_params *p, const gw_hull_params *hull,
+                           const gw_gyro_params *gyro, ctl_in *in, gw_reason *why)
+{
+    gw_status st = control_params_in(&in->p, p, why);
     if (st != GW_OK) return st;
-    st = gwi_gyro_params_in(&in->gyro, gyro);
+    st = gyro_in(&in->gyro, gyro, why);
     if (st != GW_OK) return st;
     if (hull) {
-        st = gwi_hull_params_in(&in->hull, hull);
+        st = hull_in(&in->hull, hull, why);
         if (st != GW_OK) return st;
     } else if (in->p.mode == GW_CONTROL_TRACKING) {
-        return GW_EINVAL;
+        return GWI_WHY(why, GW_EINVAL, "hull", "must not be NULL in GW_CONTROL_TRACKING");
     }
     return GW_OK;
 }
@@ -175,7 +308,7 @@ gw_status gw_control_workspace_size(const gw_control_params *p, const gw_hull_pa
     gw_status st;
     ctl_in in;
     if (!bytes) return GW_EINVAL;
-    st = check_all(p, hull, gyro, &in);
+    st = check_all(p, hull, gyro, &in, NULL);
     if (st != GW_OK) return st;
     *bytes = sizeof(gw_control);
     return GW_OK;
@@ -262,8 +395,8 @@ static void init_state(gw_control *c)
     c->d.started = 0;
     c->d.side = 0;
     c->d.have_last = 0;
-    c->d.t_last = c->d.s_prev = c->d.t_prev = GWI_R(0.0);
-    c->d.t_up = c->d.t_dn = c->d.t_cross = GWI_R(0.0);
+    c->d.t_last = c->d.s_prev = GWI_R(0.0);
+    c->d.t_prev = c->d.t_up = c->d.t_dn = c->d.t_cross = stamp_zero;
     c->d.rms2 = c->d.amp2 = GWI_R(0.0);
     memset(c->d.ring, 0, sizeof c->d.ring);
     c->d.ring_n = c->d.ring_pos = 0;
@@ -290,7 +423,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_CONTROL_ALIGN - 1)) != 0) return GW_EINVAL;
     ctl_in in;
-    st = check_all(p, hull, gyro, &in);
+    st = check_all(p, hull, gyro, &in, NULL);
     if (st != GW_OK) return st;
     p = &in.p;
     gyro = &in.gyro;
@@ -321,7 +454,8 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     c->d.law.power_max = p->power_max;
     if (p->precession_limit < (gw_real)INFINITY) {
         c->d.law.limit_onset = p->limit_onset * p->precession_limit;
-        c->d.law.limit_inv_span = GWI_R(1.0) / (p->precession_limit - c->d.law.limit_onset);
+        c->d.law.limit_angle = p->precession_limit;
+        gwi_pto_law_derive(&c->d.law); /* limit_inv_span = 1 / (L - x0) */
         c->d.law.limit_gain = p->limit_gain;
     }
     if (p->mode == GW_CONTROL_TRACKING) {
@@ -351,7 +485,7 @@ gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hu
     gw_control *c = NULL;
     ctl_in in;
     if (!out) return GW_EINVAL;
-    st = check_all(p, hull, gyro, &in);
+    st = check_all(p, hull, gyro, &in, NULL);
     if (st != GW_OK) return st;
     if (!GWI_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_control_init_static */
     mem = gwi_malloc(sizeof(gw_control));
@@ -363,6 +497,27 @@ gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hu
     }
     c->heap = 1;
     *out = c;
+    return GW_OK;
+}
+
+gw_status gw_control_check_reason(const gw_control_params *p, const gw_hull_params *hull,
+                                  const gw_gyro_params *gyro, gw_reason *why)
+{
+    _Alignas(GW_CONTROL_ALIGN) gw_control tmp;
+    gw_control *c = NULL;
+    gw_status st;
+    ctl_in in;
+    st = check_all(p, hull, gyro, &in, why);
+    if (st != GW_OK) return st;
+    /* what creation computes beyond the checks, in a scratch object on the stack */
+    st = gw_control_init_static(p, hull, gyro, &tmp, sizeof tmp, &c);
+    memset(&tmp, 0, sizeof tmp);
+    if (st == GW_ENONFINITE)
+        return GWI_WHY(why, st, "gyro.spin_speed", "H = spin_inertia spin_speed so large that H^2 overflows");
+    if (st != GW_OK)
+        return GWI_WHY(why, st, "p.omega_init", "|Z_h| of the hull is 0 or not finite there");
+    if (!GWI_HAVE_HEAP)
+        return GWI_WHY(why, GW_EUNSUP, "gw_control_create", "GW_NO_HEAP build: use gw_control_init_static");
     return GW_OK;
 }
 
@@ -401,11 +556,11 @@ static gw_real lp_alpha(gw_real dt, gw_real tau)
 
 /* A confirmed crossing at time tc: the half period since the previous one
  * enters the ring when it is inside the accepted band. */
-static void crossing(gw_control *c, gw_real tc)
+static void crossing(gw_control *c, gwi_stamp tc)
 {
     c->d.crossings++;
     if (c->d.have_last) {
-        gw_real hp = tc - c->d.t_cross;
+        gw_real hp = stamp_diff(tc, c->d.t_cross);
         if (hp >= ((gw_real)GWI_M_PI) / c->p.omega_max && hp <= ((gw_real)GWI_M_PI) / c->p.omega_min) {
             c->d.ring[c->d.ring_pos] = hp;
             c->d.ring_pos = (c->d.ring_pos + 1) % c->p.half_periods;
@@ -418,15 +573,15 @@ static void crossing(gw_control *c, gw_real tc)
     c->d.have_last = 1;
 }
 
-gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
+/* One sample at clock stamp now, dt after the previous one (0 on the
+ * first); t is the caller's stamp, kept for its monotonicity check. The
+ * inputs are checked by the callers. */
+CTL_INLINE void adapt(gw_control *c, gw_real t, gwi_stamp now, gw_real dt, gw_real eps, gw_real eps_dot,
+                  gw_real pitch_rate)
 {
     const int track = c->p.mode == GW_CONTROL_TRACKING;
     const gw_real s = c->p.source == GW_CONTROL_SOURCE_PITCH_RATE ? pitch_rate : eps_dot;
-    gw_real dt, a;
-    if (!GWI_FINITE(t) || !GWI_FINITE(eps) || !GWI_FINITE(eps_dot)) return GW_ENONFINITE;
-    if (track && !GWI_FINITE(s)) return GW_ENONFINITE;
-    if (c->d.started && !(t > c->d.t_last)) return GW_EINVAL;
-    dt = c->d.started ? t - c->d.t_last : GWI_R(0.0);
+    gw_real a;
     if (dt != c->cache.dt) {
         c->cache.dt = dt;
         c->cache.a_amp = lp_alpha(dt, c->p.amplitude_time);
@@ -447,9 +602,9 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
         if (c->d.started) {
             /* candidate zero crossings, linearly interpolated */
             if (c->d.s_prev < GWI_R(0.0) && s >= GWI_R(0.0))
-                c->d.t_up = c->d.t_prev + (t - c->d.t_prev) * (-c->d.s_prev) / (s - c->d.s_prev);
+                c->d.t_up = stamp_add(c->d.t_prev, dt * (-c->d.s_prev) / (s - c->d.s_prev));
             else if (c->d.s_prev >= GWI_R(0.0) && s < GWI_R(0.0))
-                c->d.t_dn = c->d.t_prev + (t - c->d.t_prev) * c->d.s_prev / (c->d.s_prev - s);
+                c->d.t_dn = stamp_add(c->d.t_prev, dt * c->d.s_prev / (c->d.s_prev - s));
             h = c->p.hysteresis * gwi_sqrt(c->d.rms2);
             if (c->d.side <= 0 && s > h) {
                 if (c->d.side < 0) crossing(c, c->d.t_up);
@@ -472,14 +627,54 @@ gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
         retune(c);
     }
     c->d.s_prev = track ? s : GWI_R(0.0);
-    c->d.t_prev = t;
+    c->d.t_prev = now;
     c->d.t_last = t;
     c->d.started = 1;
+}
+
+/* One sample, checked: by the caller's stamp t (by_dt 0: dt = t - the
+ * previous t) or by the interval dt (by_dt 1; t recorded, must not
+ * decrease). Inlined into each caller on a host, one copy under -Os. */
+CTL_INLINE gw_status adapt_in(gw_control *c, int by_dt, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
+                              gw_real pitch_rate)
+{
+    const int track = c->p.mode == GW_CONTROL_TRACKING;
+    const gw_real s = c->p.source == GW_CONTROL_SOURCE_PITCH_RATE ? pitch_rate : eps_dot;
+    gwi_stamp now;
+    if (!GWI_FINITE(eps) || !GWI_FINITE(eps_dot) || (track && !GWI_FINITE(s)) || !GWI_FINITE(t) ||
+        !GWI_FINITE(dt))
+        return GW_ENONFINITE;
+    if (by_dt) {
+        if (c->d.started && (!(dt > GWI_R(0.0)) || t < c->d.t_last)) return GW_EINVAL;
+    } else {
+        if (c->d.started && !(t > c->d.t_last)) return GW_EINVAL;
+        dt = t - c->d.t_last;
+    }
+    if (!c->d.started) dt = GWI_R(0.0);
+#ifndef GW_USE_FLOAT
+    if (!by_dt) now = t; /* the historical arithmetic: stamps are the caller's times */
+    else
+#endif
+        now = c->d.started ? stamp_add(c->d.t_prev, dt) : stamp_zero;
+    adapt(c, t, now, dt, eps, eps_dot, pitch_rate);
     return GW_OK;
 }
 
-gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot,
-                            gw_real pitch_rate, gw_real *torque)
+gw_status gwi_control_adapt(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot, gw_real pitch_rate)
+{
+    return adapt_in(c, 0, t, GWI_R(0.0), eps, eps_dot, pitch_rate);
+}
+
+gw_status gwi_control_adapt_dt(gw_control *c, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
+                               gw_real pitch_rate)
+{
+    return adapt_in(c, 1, t, dt, eps, eps_dot, pitch_rate);
+}
+
+/* gw_control_update and _update_dt: adapt (by t, or by dt when by_dt), then
+ * the law at (eps, eps_dot); on failure the controller is as before. */
+CTL_INLINE gw_status update(gw_control *c, int by_dt, gw_real t, gw_real dt, gw_real eps, gw_real eps_dot,
+                        gw_real pitch_rate, gw_real *torque)
 {
     gwi_control_dyn save; /* all but the ring, and the one slot an update can write */
     gw_real ceff, T, slot;
@@ -491,7 +686,8 @@ gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
     memcpy(&save, &c->d, offsetof(gwi_control_dyn, ring));
     pos = c->d.ring_pos;
     slot = c->d.ring[pos];
-    st = gwi_control_adapt(c, t, eps, eps_dot, pitch_rate);
+    st = adapt_in(c, by_dt, by_dt ? (c->d.started ? c->d.t_last + dt : GWI_R(0.0)) : t, dt, eps, eps_dot,
+                  pitch_rate);
     if (st == GW_OK) {
         T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
         if (!GWI_FINITE(T)) st = GW_ENONFINITE;
@@ -503,6 +699,18 @@ gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_d
     }
     *torque = T;
     return GW_OK;
+}
+
+gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot,
+                            gw_real pitch_rate, gw_real *torque)
+{
+    return update(c, 0, t, GWI_R(0.0), eps, eps_dot, pitch_rate, torque);
+}
+
+gw_status gw_control_update_dt(gw_control *c, gw_real dt, gw_real eps, gw_real eps_dot,
+                               gw_real pitch_rate, gw_real *torque)
+{
+    return update(c, 1, GWI_R(0.0), dt, eps, eps_dot, pitch_rate, torque);
 }
 
 gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, gw_real *torque)
