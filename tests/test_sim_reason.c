@@ -286,7 +286,7 @@ static void test_sim_check_reason(void **state)
     bg = g; bg.spin_inertia = -3;
     expect_sim(&p, &h, &bg, &pto, &w, GW_EINVAL, "gyro.spin_inertia");
     bpto = pto; bpto.damping = -1;
-    expect_sim(&p, &h, &g, &bpto, &w, GW_EINVAL, "pto");
+    expect_sim(&p, &h, &g, &bpto, &w, GW_EINVAL, "pto.damping");
     bc = c; bc.omega = -4.31f;
     bw.n = 1;
     bw.components = &bc;
@@ -300,9 +300,9 @@ static void test_sim_check_reason(void **state)
     bc.omega = -1;
     expect_sim(&p, &bh, &bg, &bpto, &bw, GW_ENONFINITE, "hull.radiation.c");
     expect_sim(&p, &h, &bg, &bpto, &bw, GW_EINVAL, "gyro.spin_inertia");
-    expect_sim(&p, &h, &g, &bpto, &bw, GW_EINVAL, "pto");
+    expect_sim(&p, &h, &g, &bpto, &bw, GW_EINVAL, "pto.damping");
     /* a PTO set is ignored without a gyro, but checked all the same */
-    expect_sim(&p, &h, NULL, &bpto, NULL, GW_EINVAL, "pto");
+    expect_sim(&p, &h, NULL, &bpto, NULL, GW_EINVAL, "pto.damping");
 }
 
 int main(void)

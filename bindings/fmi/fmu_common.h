@@ -98,25 +98,10 @@ void gwi_fmu_log(const gwi_fmu_core *m, fmi2Status st, const char *cat, const ch
  * the prefix `from` ("law.") replaced by `to` ("pto_", "unit[2].pto_") so
  * the library's field names become the FMU's variable names; "" when why
  * names no field. Returns buf.
- *
- * GW_FRONT_HAVE_SIM_REASONS / GW_FRONT_HAVE_BODY_REASONS: the reason
- * functions of the hull, gyro, wave, sim and loss sets (gw_*_check_reason,
- * round 3's "sim" branch) and of the body (the "body" branch) are not on
- * the "front" branch; until the integrator defines these macros (or removes
- * the #if) after merging them, the FMUs log those refusals with the plain
- * status and their own variable list, as before.
  */
 const char *gwi_fmu_why(char *buf, size_t n, const gw_reason *why, const char *from, const char *to);
-#ifdef GW_FRONT_HAVE_SIM_REASONS
-#  define GWI_FMU_SIM_WHY(call) ((void)(call))
-#else
-#  define GWI_FMU_SIM_WHY(call) ((void)0)
-#endif
-#ifdef GW_FRONT_HAVE_BODY_REASONS
-#  define GWI_FMU_BODY_WHY(call) ((void)(call))
-#else
-#  define GWI_FMU_BODY_WHY(call) ((void)0)
-#endif
+#define GWI_FMU_SIM_WHY(call) ((void)(call))
+#define GWI_FMU_BODY_WHY(call) ((void)(call))
 
 /* "fn: not allowed in <state>" as fmi2Error */
 fmi2Status gwi_fmu_wrong_state(const gwi_fmu_core *m, const char *fn);

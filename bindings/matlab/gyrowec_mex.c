@@ -111,11 +111,7 @@ static void put_mapped(char *buf, size_t n, const char *src, const char *from, c
  * fail() with the runtime tier's reason for the same inputs (gw_reason,
  * common.h; issue 20): "what: GW_X (...): field: reason", the library's
  * argument prefix `from` ("law.") shown as the MEX struct `to`
- * ("p.units(1).pto."). GW_FRONT_HAVE_SIM_REASONS / GW_FRONT_HAVE_BODY_REASONS:
- * the hull, gyro, sim, loss (round 3 "sim" branch) and body, unit, body-sim
- * ("body" branch) reason functions are not on the "front" branch; until the
- * integrator defines these (bindings/matlab/CMakeLists.txt) or removes the
- * #if after merging, those refusals give the plain status and the note.
+ * ("p.units(1).pto.").
  */
 static void fail_why(cleanup *c, const char *what, gw_status st, const gw_reason *why, const char *from,
                      const char *to)
@@ -138,16 +134,8 @@ static void fail_why(cleanup *c, const char *what, gw_status st, const gw_reason
     }
     mexErrMsgIdAndTxt(id, "%s", msg);
 }
-#ifdef GW_FRONT_HAVE_SIM_REASONS
-#  define SIM_WHY(call) ((void)(call))
-#else
-#  define SIM_WHY(call) ((void)0)
-#endif
-#ifdef GW_FRONT_HAVE_BODY_REASONS
-#  define BODY_WHY(call) ((void)(call))
-#else
-#  define BODY_WHY(call) ((void)0)
-#endif
+#define SIM_WHY(call) ((void)(call))
+#define BODY_WHY(call) ((void)(call))
 
 static void usage(cleanup *c, const char *msg)
 {

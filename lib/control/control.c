@@ -252,38 +252,16 @@ typedef struct ctl_in {
     gw_gyro_params gyro;
 } ctl_in;
 
-/*
- * The gyro and hull sets are checked by their modules (lib/gyro, lib/cummins).
- * Their reason functions (gw_gyro_params_check_reason,
- * gw_hull_params_check_reason) come with the "sim" branch of round 3; until
- * GW_FRONT_HAVE_SIM_REASONS is defined (the integrator defines it, or removes
- * this #if, once they are merged) a refused set is named as a whole
- * ("gyro", "hull") with the plain check's status.
- */
+/* The gyro and hull sets are checked by their modules (lib/gyro,
+ * lib/cummins), which name the field ("gyro.spin_speed", "hull.inertia"). */
 static gw_status gyro_in(gw_gyro_params *dst, const gw_gyro_params *src, gw_reason *why)
 {
-    gw_status st = gwi_gyro_params_in(dst, src);
-    if (st != GW_OK && why) {
-#ifdef GW_FRONT_HAVE_SIM_REASONS
-        (void)gw_gyro_params_check_reason(src, why);
-#else
-        (void)GWI_WHY(why, st, "gyro", src ? "invalid (gw_gyro_params_check)" : "must not be NULL");
-#endif
-    }
-    return st;
+    return gwi_gyro_params_in_why(dst, src, why);
 }
 
 static gw_status hull_in(gw_hull_params *dst, const gw_hull_params *src, gw_reason *why)
 {
-    gw_status st = gwi_hull_params_in(dst, src);
-    if (st != GW_OK && why) {
-#ifdef GW_FRONT_HAVE_SIM_REASONS
-        (void)gw_hull_params_check_reason(src, why);
-#else
-        (void)GWI_WHY(why, st, "hull", "invalid (gw_hull_params_check)");
-#endif
-    }
-    return st;
+    return gwi_hull_params_in_why(dst, src, why);
 }
 
 static gw_status check_all(const gw_control_params *p, const gw_hull_params *hull,

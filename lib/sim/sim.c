@@ -92,20 +92,10 @@ gw_status gw_sim_params_check_reason(const gw_sim_params *p, gw_reason *why)
     return gwi_sim_params_in_why(&tmp, p, why);
 }
 
-/* The PTO set's check. The pto module's reason function
- * (gwi_pto_params_in_why, "front" branch of round 3) names the field; until
- * GW_SIM_HAVE_PTO_REASONS is defined (the integrator defines it, or removes
- * this #if, once it is merged) a refused set is named as a whole ("pto")
- * with the plain check's status. */
+/* The PTO set's check, with its field named by the pto module ("pto.damping"). */
 static gw_status pto_in(gw_pto_params *dst, const gw_pto_params *src, gw_reason *why)
 {
-#ifdef GW_SIM_HAVE_PTO_REASONS
     return gwi_pto_params_in_why(dst, src, why);
-#else
-    gw_status st = gwi_pto_params_in(dst, src);
-    if (st != GW_OK) return GWI_WHY(why, st, "pto", "invalid (gw_pto_params_check_reason names the field)");
-    return GW_OK;
-#endif
 }
 
 /* The caller's sets copied (any accepted struct_size) and validated; gyro
