@@ -181,7 +181,7 @@ static gw_status body_check(const gw_body_params *p_in, gw_reason *why)
 
 gw_status gw_body_params_check(const gw_body_params *p) { return body_check(p, NULL); }
 
-gw_status gw_body_params_check_reason(const gw_body_params *p, gw_reason *why) { return body_check(p, why); }
+gw_status gw_body_params_check_reason(const gw_body_params *p, gw_reason *why) { gwi_why_clear(why); return body_check(p, why); }
 
 /* Field names of a unit's check: "unit.*" alone (index -1), "units[i].*" in
  * gw_body_sim_check_reason. */
@@ -237,7 +237,7 @@ static gw_status unit_check(const gw_unit_params *p_in, int idx, gw_reason *why)
 
 gw_status gw_unit_params_check(const gw_unit_params *p) { return unit_check(p, -1, NULL); }
 
-gw_status gw_unit_params_check_reason(const gw_unit_params *p, gw_reason *why) { return unit_check(p, -1, why); }
+gw_status gw_unit_params_check_reason(const gw_unit_params *p, gw_reason *why) { gwi_why_clear(why); return unit_check(p, -1, why); }
 
 static gw_status check_wave(const gw_body_wave *w, gw_reason *why)
 {
@@ -649,6 +649,7 @@ gw_status gw_body_sim_check_reason(const gw_sim_params *p, const gw_body_params 
                                    const gw_unit_params *units, size_t nunits, const gw_body_wave *wave,
                                    gw_reason *why)
 {
+    gwi_why_clear(why);
     gwi_layout L;
     gw_status st = check_all(p, body, units, nunits, wave, &L, why);
     if (st != GW_OK) return st;

@@ -14,7 +14,8 @@
  *     gw_status gw_pto_params_check(const gw_pto_params *p) { return pto_check(p, NULL); }
  *
  * why may be NULL. Under GW_NO_REASONS (firmware builds that want the flash)
- * the strings are not compiled in and both fields read "".
+ * the strings are not compiled in, nothing is recorded and both fields read
+ * "" (every public *_check_reason starts with gwi_why_clear(why)).
  * Field names are C expressions relative to the public call's arguments
  * ("pto.damping", "hull.radiation.B[3]", "units[1].gyro.J"); reasons say what
  * the value must be ("must be finite and > 0", "must be 0 or 1").
@@ -36,7 +37,11 @@ static inline void gwi_why_clear(gw_reason *why)
     if (why) why->field = why->reason = "";
 }
 
-/* Record (field, reason) in why (may be NULL) and return st. */
+/* Record (field, reason) in why (may be NULL) and return st. Under
+ * GW_NO_REASONS nothing is recorded (the public _check_reason functions
+ * clear why on entry, so it reads "" on failure too) and a failure site
+ * costs no code beyond its status. */
+#ifndef GW_NO_REASONS
 static inline gw_status gwi_why_set(gw_reason *why, gw_status st, const char *field, const char *reason)
 {
     if (why) {
@@ -45,6 +50,15 @@ static inline gw_status gwi_why_set(gw_reason *why, gw_status st, const char *fi
     }
     return st;
 }
+#else
+static inline gw_status gwi_why_set(gw_reason *why, gw_status st, const char *field, const char *reason)
+{
+    (void)why;
+    (void)field;
+    (void)reason;
+    return st;
+}
+#endif
 
 #define GWI_WHY(why, st, field, reason) gwi_why_set((why), (st), GWI_REASON_STR(field), GWI_REASON_STR(reason))
 

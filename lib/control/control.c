@@ -241,6 +241,7 @@ gw_status gw_control_params_check(const gw_control_params *p)
 
 gw_status gw_control_params_check_reason(const gw_control_params *p, gw_reason *why)
 {
+    gwi_why_clear(why);
     gw_control_params tmp;
     return control_params_in(&tmp, p, why);
 }
@@ -481,6 +482,7 @@ gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hu
 gw_status gw_control_check_reason(const gw_control_params *p, const gw_hull_params *hull,
                                   const gw_gyro_params *gyro, gw_reason *why)
 {
+    gwi_why_clear(why);
     _Alignas(GW_CONTROL_ALIGN) gw_control tmp;
     gw_control *c = NULL;
     gw_status st;

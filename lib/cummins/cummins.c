@@ -108,6 +108,7 @@ gw_status gw_hull_params_check(const gw_hull_params *p)
 
 gw_status gw_hull_params_check_reason(const gw_hull_params *hull, gw_reason *why)
 {
+    gwi_why_clear(why);
     gw_hull_params tmp;
     return gwi_hull_params_in_why(&tmp, hull, why);
 }

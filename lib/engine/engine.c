@@ -67,6 +67,7 @@ gw_status gw_sim_loss_params_check(const gw_sim_loss_params *p)
 
 gw_status gw_sim_loss_params_check_reason(const gw_sim_loss_params *loss, gw_reason *why)
 {
+    gwi_why_clear(why);
     gw_sim_loss_params tmp;
     return gwi_loss_params_in_why(&tmp, loss, why);
 }

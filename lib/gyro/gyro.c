@@ -81,6 +81,7 @@ gw_status gw_gyro_params_check(const gw_gyro_params *p)
 
 gw_status gw_gyro_params_check_reason(const gw_gyro_params *gyro, gw_reason *why)
 {
+    gwi_why_clear(why);
     gw_gyro_params tmp;
     return gwi_gyro_params_in_why(&tmp, gyro, why);
 }

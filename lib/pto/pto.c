@@ -60,6 +60,7 @@ gw_status gw_pto_params_check(const gw_pto_params *p)
 
 gw_status gw_pto_params_check_reason(const gw_pto_params *pto, gw_reason *why)
 {
+    gwi_why_clear(why);
     gw_pto_params tmp;
     return gwi_pto_params_in_why(&tmp, pto, why);
 }
@@ -156,6 +157,7 @@ gw_status gw_pto_law_check(const gw_pto_law *law)
 
 gw_status gw_pto_law_check_reason(const gw_pto_law *law, gw_reason *why)
 {
+    gwi_why_clear(why);
     gw_pto_law tmp;
     return gwi_pto_law_in_why(&tmp, law, why);
 }

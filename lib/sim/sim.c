@@ -88,6 +88,7 @@ gw_status gwi_sim_params_in(gw_sim_params *dst, const gw_sim_params *src)
 
 gw_status gw_sim_params_check_reason(const gw_sim_params *p, gw_reason *why)
 {
+    gwi_why_clear(why);
     gw_sim_params tmp;
     return gwi_sim_params_in_why(&tmp, p, why);
 }
@@ -145,6 +146,7 @@ static gw_status check_all(const gw_sim_params *p, const gw_hull_params *hull,
 gw_status gw_sim_check_reason(const gw_sim_params *p, const gw_hull_params *hull, const gw_gyro_params *gyro,
                               const gw_pto_params *pto, const gw_wave *wave, gw_reason *why)
 {
+    gwi_why_clear(why);
     size_t bytes = 0;
     sim_in in;
     gw_status st = check_all(p, hull, gyro, pto, wave, &bytes, &in, why);

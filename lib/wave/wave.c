@@ -30,7 +30,7 @@ static gw_status wave_check(const gw_wave *w, gw_reason *why)
 
 gw_status gw_wave_check(const gw_wave *w) { return wave_check(w, NULL); }
 
-gw_status gw_wave_check_reason(const gw_wave *wave, gw_reason *why) { return wave_check(wave, why); }
+gw_status gw_wave_check_reason(const gw_wave *wave, gw_reason *why) { gwi_why_clear(why); return wave_check(wave, why); }
 
 gw_status gw_wave_moment(const gw_wave *w, gw_real t, gw_real *m)
 {
