@@ -22,6 +22,7 @@
  * RK4, stepping), body_api.c (setters, getters), body_io.c (trajectories,
  * saved states).
  */
+#include "common/error_private.h"
 #include "body/body_impl.h"
 
 /* Tolerances of the input checks (relative). */
@@ -157,8 +158,7 @@ static gw_status body_check(const gw_body_params *p_in, gw_reason *why)
     if (!gwi_body_finite(p->restoring, 36))
         return GWI_WHY(why, GW_ENONFINITE, "body.restoring", "must be finite");
     if (!gwi_body_finite(p->damping, 36)) return GWI_WHY(why, GW_ENONFINITE, "body.damping", "must be finite");
-    st = check_radiation(p->radiation, why);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_radiation(p->radiation, why));
     if (!symmetric(p->mass)) return GWI_WHY(why, GW_EINVAL, "body.mass", "must be symmetric");
     if (!symmetric(p->a_inf)) return GWI_WHY(why, GW_EINVAL, "body.a_inf", "must be symmetric");
     for (i = 0; i < 36; ++i) m[i] = p->mass[i] + p->a_inf[i];
@@ -322,18 +322,15 @@ static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
     p = &spc;
     if (!GWI_FINITE(p->dt)) return GWI_WHY(why, GW_ENONFINITE, "p.dt", "must be finite");
     if (!(p->dt > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "p.dt", "must be > 0");
-    st = body_check(body, why);
-    if (st != GW_OK) return st;
+    GWI_TRY(st = body_check(body, why));
     if (nunits > GW_MAX_UNITS) return GWI_WHY(why, GW_ESIZE, "nunits", "must be <= GW_MAX_UNITS");
     if (nunits > 0 && !units) return GWI_WHY(why, GW_EINVAL, "units", "must not be NULL when nunits > 0");
     memset(L, 0, sizeof *L);
     for (u = 0; u < nunits; ++u) {
-        st = unit_check(&units[u], (int)u, why);
-        if (st != GW_OK) return st;
+        GWI_TRY(st = unit_check(&units[u], (int)u, why));
         if (units[u].gyro->spin_mode == GW_SPIN_FREE) L->nfree++;
     }
-    st = check_wave(wave, why);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_wave(wave, why));
     for (i = 0; i < 6; ++i)
         if (body->dof_mask & (1u << i)) L->na++;
     L->nu = nunits;
@@ -389,10 +386,8 @@ gw_status gw_body_sim_workspace_size(const gw_sim_params *p, const gw_body_param
                                      const gw_body_wave *wave, size_t *bytes)
 {
     gwi_layout L;
-    gw_status st;
     if (!bytes) return GW_EINVAL;
-    st = check_all(p, body, units, nunits, wave, &L, NULL);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_all(p, body, units, nunits, wave, &L, NULL));
     *bytes = L.bytes;
     return GW_OK;
 }
@@ -555,14 +550,12 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
                                   gw_body_sim **out)
 {
     gwi_layout L;
-    gw_status st;
     gw_body_sim *s;
     unsigned char *base = (unsigned char *)mem;
     size_t i, j, u, k, na, nfree = 0;
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_BODY_ALIGN - 1)) != 0) return GW_EINVAL;
-    st = check_all(p, body, units, nunits, wave, &L, NULL);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_all(p, body, units, nunits, wave, &L, NULL));
     if (bytes < L.bytes) return GW_ENOMEM;
 
     s = (gw_body_sim *)mem;
@@ -651,8 +644,7 @@ gw_status gw_body_sim_check_reason(const gw_sim_params *p, const gw_body_params 
 {
     gwi_why_clear(why);
     gwi_layout L;
-    gw_status st = check_all(p, body, units, nunits, wave, &L, why);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_all(p, body, units, nunits, wave, &L, why));
     if (!GWI_HAVE_HEAP) return GWI_WHY(why, GW_EUNSUP, "", "no heap in this build (GW_NO_HEAP): use gw_body_sim_init_static");
     return GW_OK;
 }
@@ -666,8 +658,7 @@ gw_status gw_body_sim_create(const gw_sim_params *p, const gw_body_params *body,
     void *mem;
     gw_body_sim *s = NULL;
     if (!out) return GW_EINVAL;
-    st = check_all(p, body, units, nunits, wave, &L, NULL);
-    if (st != GW_OK) return st;
+    GWI_TRY(st = check_all(p, body, units, nunits, wave, &L, NULL));
     if (!GWI_HAVE_HEAP) return GW_EUNSUP; /* as gw_body_sim_check_reason */
     mem = gwi_malloc(L.bytes);
     if (!mem) return GW_ENOMEM;

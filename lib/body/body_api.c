@@ -4,6 +4,7 @@
  * source, losses, power, commanded torque, end stop, statistics and
  * quadratic drag (body.h).
  */
+#include "common/error_private.h"
 #include "body/body_impl.h"
 
 /* ------------------------------------------------------------------ */
@@ -44,13 +45,11 @@ gw_status gw_body_sim_set_unit_state(gw_body_sim *s, size_t u, gw_real precessio
 gw_status gw_body_sim_set_pto(gw_body_sim *s, size_t u, const gw_pto_params *pto)
 {
     gw_pto_law l;
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (u >= s->nu) return GW_ESIZE;
     (void)gw_pto_law_init(&l);
     if (pto) {
-        st = gw_pto_law_from_params(pto, &l);
-        if (st != GW_OK) return st;
+        GWI_TRY(gw_pto_law_from_params(pto, &l));
     }
     s->unit[u].law = l;
     return GW_OK;
@@ -59,12 +58,10 @@ gw_status gw_body_sim_set_pto(gw_body_sim *s, size_t u, const gw_pto_params *pto
 gw_status gw_body_sim_set_pto_law(gw_body_sim *s, size_t u, const gw_pto_law *law)
 {
     gw_pto_law l;
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (u >= s->nu) return GW_ESIZE;
     if (law) {
-        st = gwi_pto_law_in(&l, law);
-        if (st != GW_OK) return st;
+        GWI_TRY(gwi_pto_law_in(&l, law));
     } else {
         (void)gw_pto_law_init(&l);
     }
@@ -74,8 +71,7 @@ gw_status gw_body_sim_set_pto_law(gw_body_sim *s, size_t u, const gw_pto_law *la
 
 gw_status gw_body_sim_get_pto_law(const gw_body_sim *s, size_t u, gw_pto_law *law)
 {
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (u >= s->nu) return GW_ESIZE;
     if (gwi_struct_out_check(law) != GW_OK) return GW_EINVAL;
     return gwi_struct_out(law, GWI_LAW(&s->unit[u]), sizeof s->unit[u].law);
@@ -211,10 +207,8 @@ gw_status gw_body_sim_get_energy(const gw_body_sim *s, gw_body_energy *out)
 gw_status gw_body_sim_set_losses(gw_body_sim *s, size_t u, const gw_sim_loss_params *loss)
 {
     gw_sim_loss_params ll;
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
-    st = gwi_loss_params_in(&ll, loss);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
+    GWI_TRY(gwi_loss_params_in(&ll, loss));
     if (u >= s->nu) return GW_ESIZE;
     gwi_loss_set(&s->unit[u].loss, &ll);
     return GW_OK;
@@ -225,8 +219,7 @@ gw_status gw_body_sim_get_power(const gw_body_sim *s, size_t u, gw_sim_power *ou
     gwi_uaux ua[GW_MAX_UNITS];
     gw_sim_power o;
     size_t k, u0, u1;
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     if (u > s->nu) return GW_ESIZE;
     if (s->nu > 0) gwi_body_unit_aux(s, ua);
@@ -254,8 +247,7 @@ gw_status gw_body_sim_get_power(const gw_body_sim *s, size_t u, gw_sim_power *ou
 
 gw_status gw_body_sim_set_pto_torque(gw_body_sim *s, size_t u, gw_real torque)
 {
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (!GWI_FINITE(torque)) return GW_ENONFINITE;
     if (u >= s->nu) return GW_ESIZE;
     s->unit[u].ext_torque = torque;
@@ -265,8 +257,7 @@ gw_status gw_body_sim_set_pto_torque(gw_body_sim *s, size_t u, gw_real torque)
 gw_status gw_body_sim_set_endstop(gw_body_sim *s, size_t u, gw_real stiffness, gw_real damping)
 {
     gwi_unit *un;
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (!GWI_FINITE(stiffness) || !GWI_FINITE(damping)) return GW_ENONFINITE;
     if (!(stiffness > GWI_R(0.0)) || damping < GWI_R(0.0)) return GW_EINVAL;
     if (u >= s->nu) return GW_ESIZE;
@@ -280,8 +271,7 @@ gw_status gw_body_sim_set_endstop(gw_body_sim *s, size_t u, gw_real stiffness, g
 gw_status gw_body_sim_get_endstop(const gw_body_sim *s, size_t u, gw_real *stiffness, gw_real *damping,
                                   gw_real *torque, gw_real *energy)
 {
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (u >= s->nu) return GW_ESIZE;
     if (torque) {
         gwi_uaux ua[GW_MAX_UNITS];
@@ -296,16 +286,14 @@ gw_status gw_body_sim_get_endstop(const gw_body_sim *s, size_t u, gw_real *stiff
 
 gw_status gw_body_sim_get_stats(const gw_body_sim *s, gw_step_stats *out)
 {
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     return gwi_stats_out(&s->stats, s->step_count, out);
 }
 
 gw_status gw_body_sim_set_quadratic_damping(gw_body_sim *s, const gw_real b_q[6])
 {
     size_t i;
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (!b_q) return GW_EINVAL;
     for (i = 0; i < s->na; ++i)
         if (!GWI_FINITE(b_q[s->act[i]])) return GW_ENONFINITE;

@@ -7,6 +7,7 @@
  * recomputes the fingerprint from the payload's own arrays and checks the
  * units' laws.
  */
+#include "common/error_private.h"
 #include "body/body_impl.h"
 #include "common/state_io.h"
 
@@ -98,8 +99,7 @@ gw_status gw_body_sim_row_width(const gw_body_sim *s, unsigned long mask, size_t
 {
     size_t n = 0;
     int c;
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (!ncol || !body_mask_ok(mask)) return GW_EINVAL;
     for (c = 0; c < (int)GW_BODY_CHANNEL_COUNT; ++c)
         if (mask & GW_BODY_MASK(c)) n += body_ch_width(s, c);
@@ -109,8 +109,7 @@ gw_status gw_body_sim_row_width(const gw_body_sim *s, unsigned long mask, size_t
 
 gw_status gw_body_sim_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
 {
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (!row || !body_mask_ok(mask)) return GW_EINVAL;
     gwi_body_sample(s, mask, row);
     return GW_OK;
@@ -120,11 +119,10 @@ gw_status gw_body_sim_run(gw_body_sim *s, size_t nsteps, size_t every, unsigned 
                           gw_real *data, size_t capacity, size_t *rows)
 {
     size_t nrow, ncol = 0, j, done = 0;
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    gw_status st;
+    GWI_TRY(st = gwi_body_live(s));
     if (!rows || every == 0) return GW_EINVAL;
-    st = gw_body_sim_row_width(s, mask, &ncol);
-    if (st != GW_OK) return st;
+    GWI_TRY(st = gw_body_sim_row_width(s, mask, &ncol));
     nrow = nsteps / every;
     if (nrow > 0 && !data) return GW_EINVAL;
     if (capacity < nrow) return GW_ENOMEM;
@@ -205,8 +203,7 @@ static int body_has_source(const gw_body_sim *s)
 
 gw_status gw_body_sim_state_size(const gw_body_sim *s, size_t *bytes)
 {
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (!bytes) return GW_EINVAL;
     *bytes = GWI_STATE_HEADER + body_payload_bytes(s);
     return GW_OK;
@@ -217,8 +214,7 @@ gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes)
     unsigned char *b = (unsigned char *)buf;
     gwi_body_dyn d;
     size_t need;
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_body_live(s));
     if (!buf) return GW_EINVAL;
     if (body_has_source(s)) return GW_EUNSUP;
     need = GWI_STATE_HEADER + body_payload_bytes(s);
@@ -245,8 +241,8 @@ gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t byte
     gwi_body_dyn d;
     size_t u;
     uint64_t fp;
-    gw_status st = gwi_body_live(s);
-    if (st != GW_OK) return st;
+    gw_status st;
+    GWI_TRY(st = gwi_body_live(s));
     if (!buf) return GW_EINVAL;
     if (body_has_source(s)) return GW_EUNSUP;
     fp = body_fingerprint(s, (const unsigned char *)s->unit);

@@ -7,6 +7,7 @@
  */
 #include <string.h>
 
+#include "common/error_private.h"
 #include "common/gw_internal.h"
 
 gw_status gwi_struct_in(void *dst, size_t dst_size, const void *src, size_t old_size, size_t old_end)
@@ -39,8 +40,7 @@ gw_status gwi_struct_out_check(const void *dst)
 gw_status gwi_struct_out(void *dst, const void *src, size_t src_size)
 {
     size_t n;
-    gw_status st = gwi_struct_out_check(dst);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_struct_out_check(dst));
     memcpy(&n, dst, sizeof n);
     if (n > src_size) n = src_size;
     if (n > sizeof(size_t))

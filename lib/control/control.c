@@ -14,6 +14,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "common/error_private.h"
 #include "common/reason_private.h"
 #include "control/control_internal.h"
 #include "cummins/cummins_internal.h"
@@ -268,13 +269,10 @@ static gw_status hull_in(gw_hull_params *dst, const gw_hull_params *src, gw_reas
 static gw_status check_all(const gw_control_params *p, const gw_hull_params *hull,
                            const gw_gyro_params *gyro, ctl_in *in, gw_reason *why)
 {
-    gw_status st = control_params_in(&in->p, p, why);
-    if (st != GW_OK) return st;
-    st = gyro_in(&in->gyro, gyro, why);
-    if (st != GW_OK) return st;
+    GWI_TRY(control_params_in(&in->p, p, why));
+    GWI_TRY(gyro_in(&in->gyro, gyro, why));
     if (hull) {
-        st = hull_in(&in->hull, hull, why);
-        if (st != GW_OK) return st;
+        GWI_TRY(hull_in(&in->hull, hull, why));
     } else if (in->p.mode == GW_CONTROL_TRACKING) {
         return GWI_WHY(why, GW_EINVAL, "hull", "must not be NULL in GW_CONTROL_TRACKING");
     }
@@ -284,11 +282,9 @@ static gw_status check_all(const gw_control_params *p, const gw_hull_params *hul
 gw_status gw_control_workspace_size(const gw_control_params *p, const gw_hull_params *hull,
                                     const gw_gyro_params *gyro, size_t *bytes)
 {
-    gw_status st;
     ctl_in in;
     if (!bytes) return GW_EINVAL;
-    st = check_all(p, hull, gyro, &in, NULL);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_all(p, hull, gyro, &in, NULL));
     *bytes = sizeof(gw_control);
     return GW_OK;
 }
@@ -297,8 +293,7 @@ gw_status gw_control_workspace_size(const gw_control_params *p, const gw_hull_pa
 static gw_status hull_impedance(const gw_control *c, gw_real w, gw_real *mag, gw_real *xh)
 {
     gw_real re, im, z;
-    gw_status st = gwi_hull_impedance(&c->rad, &c->bl, c->m_hull, c->bv, c->g, w, &re, &im);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_hull_impedance(&c->rad, &c->bl, c->m_hull, c->bv, c->g, w, &re, &im));
     z = gwi_hypot(re, im);
     if (!GWI_FINITE(z) || !(z > GWI_R(0.0))) return GW_ESING;
     *mag = z;
@@ -318,8 +313,7 @@ static gw_status rule_impedance(const gw_control *c, gw_real w, gw_real *mag, gw
     int j, n = b > GWI_R(0.0) ? 2 : 0;
     for (j = -n; j <= n; ++j) {
         gw_real wj = w * (GWI_R(1.0) + GWI_R(0.5) * b * (gw_real)j);
-        gw_status st = hull_impedance(c, wj, &z, &x);
-        if (st != GW_OK) return st;
+        GWI_TRY(hull_impedance(c, wj, &z, &x));
         z2 += z * z;
         r += wj * x / (z * z);
     }
@@ -402,8 +396,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_CONTROL_ALIGN - 1)) != 0) return GW_EINVAL;
     ctl_in in;
-    st = check_all(p, hull, gyro, &in, NULL);
-    if (st != GW_OK) return st;
+    GWI_TRY(st = check_all(p, hull, gyro, &in, NULL));
     p = &in.p;
     gyro = &in.gyro;
     if (hull) hull = &in.hull;
@@ -464,8 +457,7 @@ gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hu
     gw_control *c = NULL;
     ctl_in in;
     if (!out) return GW_EINVAL;
-    st = check_all(p, hull, gyro, &in, NULL);
-    if (st != GW_OK) return st;
+    GWI_TRY(st = check_all(p, hull, gyro, &in, NULL));
     if (!GWI_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_control_init_static */
     mem = gwi_malloc(sizeof(gw_control));
     if (!mem) return GW_ENOMEM;
@@ -487,8 +479,7 @@ gw_status gw_control_check_reason(const gw_control_params *p, const gw_hull_para
     gw_control *c = NULL;
     gw_status st;
     ctl_in in;
-    st = check_all(p, hull, gyro, &in, why);
-    if (st != GW_OK) return st;
+    GWI_TRY(st = check_all(p, hull, gyro, &in, why));
     /* what creation computes beyond the checks, in a scratch object on the stack */
     st = gw_control_init_static(p, hull, gyro, &tmp, sizeof tmp, &c);
     memset(&tmp, 0, sizeof tmp);
@@ -517,8 +508,7 @@ void gw_control_free(gw_control *c)
 
 gw_status gw_control_reset(gw_control *c)
 {
-    gw_status st = gwi_control_live(c);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_control_live(c));
     init_state(c);
     return GW_OK;
 }
@@ -660,8 +650,8 @@ CTL_INLINE gw_status update(gw_control *c, int by_dt, gw_real t, gw_real dt, gw_
     gw_real ceff, T, slot;
     size_t pos;
     int sat = 0;
-    gw_status st = gwi_control_live(c);
-    if (st != GW_OK) return st;
+    gw_status st;
+    GWI_TRY(st = gwi_control_live(c));
     if (!torque) return GW_EINVAL;
     memcpy(&save, &c->d, offsetof(gwi_control_dyn, ring));
     pos = c->d.ring_pos;
@@ -697,8 +687,7 @@ gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, g
 {
     gw_real ceff, T;
     int sat = 0;
-    gw_status st = gwi_control_live(c);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_control_live(c));
     if (!torque) return GW_EINVAL;
     if (!GWI_FINITE(eps) || !GWI_FINITE(eps_dot)) return GW_ENONFINITE;
     T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
@@ -710,8 +699,7 @@ gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, g
 gw_status gw_control_get_status(const gw_control *c, gw_control_status *out)
 {
     gw_control_status o;
-    gw_status st = gwi_control_live(c);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_control_live(c));
     if (!out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
     memset(&o, 0, sizeof o);
     o.struct_size = sizeof o;

@@ -6,6 +6,7 @@
  * (gwi_law_fn). gw_sim and each unit of a gw_body_sim only see a law
  * source (sim_internal.h, body_internal.h); neither depends on lib/control.
  */
+#include "common/error_private.h"
 #include "body/body_internal.h"
 #include "control/control_internal.h"
 #include "sim/sim_internal.h"
@@ -30,8 +31,8 @@ static gw_status control_law_source(void *user, const gwi_law_sample *x, const g
 
 gw_status gw_sim_set_controller(gw_sim *s, gw_control *ctrl)
 {
-    gw_status st = gwi_sim_live(s);
-    if (st != GW_OK) return st;
+    gw_status st;
+    GWI_TRY(st = gwi_sim_live(s));
     if (ctrl && (st = gwi_control_live(ctrl)) != GW_OK) return st;
     return gwi_sim_set_law_source(s, ctrl ? control_law_source : NULL, ctrl,
                                   ctrl ? gwi_control_law_get(ctrl) : NULL);

@@ -9,6 +9,7 @@
  */
 #include <string.h>
 
+#include "common/error_private.h"
 #include "common/gw_internal.h"
 #include "common/reason_private.h"
 #include "cummins/cummins_internal.h"
@@ -246,11 +247,9 @@ static gw_status kernel_dense(const gw_radiation *r, gw_real w, gw_real *kre, gw
 gw_status gwi_radiation_kernel(const gw_radiation *r, const gwi_rad_blocks *bl, gw_real omega,
                                gw_real *re, gw_real *im)
 {
-    gw_status st;
     gw_real kre = GWI_R(0.0), kim = GWI_R(0.0);
     if (r->order > 0) {
-        st = bl->modal ? kernel_modal(r, bl, omega, &kre, &kim) : kernel_dense(r, omega, &kre, &kim);
-        if (st != GW_OK) return st;
+        GWI_TRY(bl->modal ? kernel_modal(r, bl, omega, &kre, &kim) : kernel_dense(r, omega, &kre, &kim));
         if (!GWI_FINITE(kre) || !GWI_FINITE(kim)) return GW_ESING;
     }
     *re = kre;
@@ -262,8 +261,7 @@ gw_status gwi_hull_impedance(const gw_radiation *r, const gwi_rad_blocks *bl, gw
                              gw_real bv, gw_real g, gw_real omega, gw_real *re, gw_real *im)
 {
     gw_real kre = GWI_R(0.0), kim = GWI_R(0.0), zr, zi;
-    gw_status st = gwi_radiation_kernel(r, bl, omega, &kre, &kim);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_radiation_kernel(r, bl, omega, &kre, &kim));
     /* Z_h = jw m + K(jw) + b_v + G/(jw) */
     zr = kre + bv;
     zi = omega * mass + kim - g / omega;
@@ -275,11 +273,9 @@ gw_status gwi_hull_impedance(const gw_radiation *r, const gwi_rad_blocks *bl, gw
 
 gw_status gw_radiation_kernel(const gw_radiation *r, gw_real omega, gw_real *re, gw_real *im)
 {
-    gw_status st;
     gwi_rad_blocks bl;
     if (!r || !re || !im) return GW_EINVAL;
-    st = gwi_radiation_check(r);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_radiation_check(r));
     if (!GWI_FINITE(omega)) return GW_ENONFINITE;
     if (omega < GWI_R(0.0)) return GW_EINVAL;
     if (r->order > 0) gwi_radiation_blocks(r, &bl);
@@ -289,17 +285,14 @@ gw_status gw_radiation_kernel(const gw_radiation *r, gw_real omega, gw_real *re,
 
 gw_status gw_hull_response(const gw_hull_params *p, gw_real omega, gw_real *re, gw_real *im)
 {
-    gw_status st;
     gw_real kre, kim, dre, dim, dd;
     gw_hull_params lp;
     if (!re || !im) return GW_EINVAL;
-    st = gwi_hull_params_in(&lp, p);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_hull_params_in(&lp, p));
     p = &lp;
     if (!GWI_FINITE(omega)) return GW_ENONFINITE;
     if (!(omega > GWI_R(0.0))) return GW_EINVAL;
-    st = gw_radiation_kernel(&p->radiation, omega, &kre, &kim);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_radiation_kernel(&p->radiation, omega, &kre, &kim));
     /* D = -w^2 (I + A_inf) + G + jw (K + b_v) */
     dre = -omega * omega * (p->inertia + p->a_inf) + p->restoring - omega * kim;
     dim = omega * (kre + p->linear_damping);

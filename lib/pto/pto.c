@@ -10,6 +10,7 @@
  */
 #include <string.h>
 
+#include "common/error_private.h"
 #include "common/reason_private.h"
 #include "pto/pto_internal.h"
 
@@ -128,15 +129,13 @@ static gw_status law_validate(const gw_pto_law *l, gw_reason *why)
 
 gw_status gwi_pto_law_in_why(gw_pto_law *dst, const gw_pto_law *src, gw_reason *why)
 {
-    gw_status st;
     gwi_why_clear(why);
     if (!dst) return GW_EINVAL;
     if (!src) return GWI_WHY(why, GW_EINVAL, "law", "must not be NULL");
     (void)gw_pto_law_init(dst);
     if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_V010(gwi_pto_law_v020, limit_gain)) != GW_OK)
         return GWI_WHY(why, GW_EINVAL, "law.struct_size", "must be sizeof(gw_pto_law) (set by gw_pto_law_init)");
-    st = law_validate(dst, why);
-    if (st != GW_OK) return st;
+    GWI_TRY(law_validate(dst, why));
     gwi_pto_law_derive(dst);
     /* L - x0 so small that 1/(L - x0) overflows (float) */
     if (!GWI_FINITE(dst->limit_inv_span))
@@ -174,10 +173,8 @@ void gwi_pto_law_of(const gw_pto_params *p, gw_pto_law *law)
 gw_status gw_pto_law_from_params(const gw_pto_params *p, gw_pto_law *law)
 {
     gw_pto_params lp;
-    gw_status st;
     if (!law) return GW_EINVAL;
-    st = gwi_pto_params_in(&lp, p);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_pto_params_in(&lp, p));
     gwi_pto_law_of(&lp, law);
     return GW_OK;
 }
@@ -188,10 +185,8 @@ gw_status gw_pto_law_torque(const gw_pto_law *law, gw_real angle, gw_real rate, 
     gw_pto_law l;
     gw_real t, c = GWI_R(0.0);
     int sat = 0;
-    gw_status st;
     if (!torque) return GW_EINVAL;
-    st = gwi_pto_law_in(&l, law);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_pto_law_in(&l, law));
     if (!GWI_FINITE(angle) || !GWI_FINITE(rate)) return GW_ENONFINITE;
     t = gwi_pto_law_eval(&l, angle, rate, &c, &sat);
     if (!GWI_FINITE(t) || !GWI_FINITE(c)) return GW_ENONFINITE;
@@ -203,20 +198,16 @@ gw_status gw_pto_law_torque(const gw_pto_law *law, gw_real angle, gw_real rate, 
 gw_status gw_pto_torque(const gw_pto_params *p, gw_real angle, gw_real rate, gw_real *torque)
 {
     gw_pto_law l;
-    gw_status st;
     if (!torque) return GW_EINVAL;
-    st = gw_pto_law_from_params(p, &l);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_pto_law_from_params(p, &l));
     return gw_pto_law_torque(&l, angle, rate, torque, NULL);
 }
 
 gw_status gw_pto_resonant_stiffness(const gw_gyro_params *g, gw_real omega, gw_real *k)
 {
-    gw_status st;
     gw_gyro_params lg;
     if (!k) return GW_EINVAL;
-    st = gwi_gyro_params_in(&lg, g);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_gyro_params_in(&lg, g));
     g = &lg;
     if (!GWI_FINITE(omega)) return GW_ENONFINITE;
     if (omega < GWI_R(0.0)) return GW_EINVAL;

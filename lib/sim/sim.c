@@ -15,6 +15,7 @@
  */
 #include <stdlib.h>
 
+#include "common/error_private.h"
 #include "sim/sim_impl.h"
 
 /* The energy integrals the configuration needs stepped (see W_COUNT);
@@ -116,26 +117,20 @@ static gw_status check_all(const gw_sim_params *p, const gw_hull_params *hull,
                            const gw_gyro_params *gyro, const gw_pto_params *pto,
                            const gw_wave *wave, size_t *bytes, sim_in *in, gw_reason *why)
 {
-    gw_status st;
-    st = gwi_sim_params_in_why(&in->p, p, why);
-    if (st != GW_OK) return st;
-    st = gwi_hull_params_in_why(&in->hull, hull, why);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_sim_params_in_why(&in->p, p, why));
+    GWI_TRY(gwi_hull_params_in_why(&in->hull, hull, why));
     in->gyro = NULL;
     in->pto = NULL;
     if (gyro) {
-        st = gwi_gyro_params_in_why(&in->gyro_v, gyro, why);
-        if (st != GW_OK) return st;
+        GWI_TRY(gwi_gyro_params_in_why(&in->gyro_v, gyro, why));
         in->gyro = &in->gyro_v;
     }
     if (pto) {
-        st = pto_in(&in->pto_v, pto, why);
-        if (st != GW_OK) return st;
+        GWI_TRY(pto_in(&in->pto_v, pto, why));
         in->pto = &in->pto_v;
     }
     if (wave) {
-        st = gw_wave_check_reason(wave, why);
-        if (st != GW_OK) return st;
+        GWI_TRY(gw_wave_check_reason(wave, why));
         if (wave->n > (SIZE_MAX - 2 * GW_SIM_ALIGN - sizeof(gw_sim)) / sizeof(gwi_wave_comp))
             return GWI_WHY(why, GW_ESIZE, "wave.n", "is too large for the address space");
     }
@@ -149,8 +144,7 @@ gw_status gw_sim_check_reason(const gw_sim_params *p, const gw_hull_params *hull
     gwi_why_clear(why);
     size_t bytes = 0;
     sim_in in;
-    gw_status st = check_all(p, hull, gyro, pto, wave, &bytes, &in, why);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_all(p, hull, gyro, pto, wave, &bytes, &in, why));
     if (!GWI_HAVE_HEAP) return GWI_WHY(why, GW_EUNSUP, "gw_sim_create", "GW_NO_HEAP build: use gw_sim_init_static");
     return GW_OK;
 }
@@ -160,11 +154,9 @@ gw_status gw_sim_workspace_size(const gw_sim_params *p, const gw_hull_params *hu
                                 const gw_wave *wave, size_t *bytes)
 {
     size_t b = 0;
-    gw_status st;
     sim_in in;
     if (!bytes) return GW_EINVAL;
-    st = check_all(p, hull, gyro, pto, wave, &b, &in, NULL);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_all(p, hull, gyro, pto, wave, &b, &in, NULL));
     *bytes = b;
     return GW_OK;
 }
@@ -219,13 +211,11 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
                              const gw_wave *wave, void *mem, size_t bytes, gw_sim **out)
 {
     size_t need = 0, i;
-    gw_status st;
     gw_sim *s;
     if (!mem || !out) return GW_EINVAL;
     if (((uintptr_t)mem & (uintptr_t)(GW_SIM_ALIGN - 1)) != 0) return GW_EINVAL;
     sim_in in;
-    st = check_all(p, hull, gyro, pto, wave, &need, &in, NULL);
-    if (st != GW_OK) return st;
+    GWI_TRY(check_all(p, hull, gyro, pto, wave, &need, &in, NULL));
     if (bytes < need) return GW_ENOMEM;
     p = &in.p;
     hull = &in.hull;
@@ -306,8 +296,7 @@ gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hull,
     gw_sim *s = NULL;
     sim_in in;
     if (!out) return GW_EINVAL;
-    st = check_all(p, hull, gyro, pto, wave, &bytes, &in, NULL);
-    if (st != GW_OK) return st;
+    GWI_TRY(st = check_all(p, hull, gyro, pto, wave, &bytes, &in, NULL));
     if (!GWI_HAVE_HEAP) return GW_EUNSUP; /* GW_NO_HEAP build: use gw_sim_init_static */
     /* malloc's alignment (>= 16 on the supported ABIs) satisfies GW_SIM_ALIGN */
     mem = gwi_malloc(bytes);

@@ -4,6 +4,7 @@
  * I/O). The getters that report derived quantities evaluate the right-hand
  * side at the current state through gwi_sim_rhs_now (sim_step.c).
  */
+#include "common/error_private.h"
 #include "sim/sim_impl.h"
 
 /* Kinetic + potential energy of the state (PTO spring excluded: its energy
@@ -65,12 +66,10 @@ gw_status gw_sim_set_pto_torque(gw_sim *s, gw_real torque)
 
 gw_status gw_sim_set_pto(gw_sim *s, const gw_pto_params *pto)
 {
-    gw_status st;
     gw_pto_params lp;
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
-    st = gwi_pto_params_in(&lp, pto);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_pto_params_in(&lp, pto));
     if (!s->has_gyro) return GW_ESTATE;
     gwi_sim_set_pto_gains(s, &lp);
     return GW_OK;
@@ -186,8 +185,7 @@ gw_status gw_sim_reset(gw_sim *s)
 
 gw_status gwi_sim_set_law_source(gw_sim *s, gwi_law_fn fn, void *user, const gw_pto_law *initial)
 {
-    gw_status st = gwi_sim_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_sim_live(s));
     if (!s->has_gyro) return GW_ESTATE;
     s->law_fn = fn;
     s->law_user = fn ? user : NULL;
@@ -199,10 +197,8 @@ gw_status gwi_sim_set_law_source(gw_sim *s, gwi_law_fn fn, void *user, const gw_
 gw_status gw_sim_set_pto_law(gw_sim *s, const gw_pto_law *law)
 {
     gw_pto_law l;
-    gw_status st = gwi_sim_live(s);
-    if (st != GW_OK) return st;
-    st = gwi_pto_law_in(&l, law);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_sim_live(s));
+    GWI_TRY(gwi_pto_law_in(&l, law));
     if (!s->has_gyro) return GW_ESTATE;
     s->told = l;
     if (!s->law_fn) s->law = l;
@@ -211,20 +207,17 @@ gw_status gw_sim_set_pto_law(gw_sim *s, const gw_pto_law *law)
 
 gw_status gw_sim_get_pto_law(const gw_sim *s, gw_pto_law *law)
 {
-    gw_status st = gwi_sim_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_sim_live(s));
     if (!law || gwi_struct_out_check(law) != GW_OK) return GW_EINVAL;
     return gwi_struct_out(law, &s->law, sizeof s->law);
 }
 
 gw_status gw_sim_set_losses(gw_sim *s, const gw_sim_loss_params *loss)
 {
-    gw_status st;
     gw_sim_loss_params ll;
     gw_status live_ = gwi_sim_live(s);
     if (live_ != GW_OK) return live_;
-    st = gwi_loss_params_in(&ll, loss);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_loss_params_in(&ll, loss));
     if (!s->has_gyro) return GW_ESTATE;
     gwi_loss_set(&s->loss, &ll);
     gwi_sim_audit_span(s, 1);
@@ -233,15 +226,13 @@ gw_status gw_sim_set_losses(gw_sim *s, const gw_sim_loss_params *loss)
 
 gw_status gw_sim_get_stats(const gw_sim *s, gw_step_stats *out)
 {
-    gw_status st = gwi_sim_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_sim_live(s));
     return gwi_stats_out(&s->stats, s->step_count, out);
 }
 
 gw_status gw_sim_set_quadratic_damping(gw_sim *s, gw_real b_q)
 {
-    gw_status st = gwi_sim_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_sim_live(s));
     if (!GWI_FINITE(b_q)) return GW_ENONFINITE;
     if (b_q < GWI_R(0.0)) return GW_EINVAL;
     s->bq = b_q;
@@ -293,8 +284,7 @@ gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out)
 
 gw_status gwi_sim_set_test_flags(gw_sim *s, unsigned flags)
 {
-    gw_status st = gwi_sim_live(s);
-    if (st != GW_OK) return st;
+    GWI_TRY(gwi_sim_live(s));
     /* the test variant is a model of its own, chosen here once, so the
      * right-hand side tests no flags */
     if ((flags & GWI_SIM_TEST_ONE_SIDED_COS) && s->model == GW_GYRO_REDUCED)

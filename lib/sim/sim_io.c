@@ -12,6 +12,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "common/error_private.h"
 #include "common/gw_internal.h"
 #include "common/state_io.h"
 #include "sim/sim_internal.h"
@@ -44,16 +45,13 @@ static gw_status sample(const gw_sim *s, unsigned long mask, gw_real *row)
     gw_sim_state x;
     gw_sim_energy e;
     gw_real v[GW_SIM_CHANNEL_COUNT];
-    gw_status st;
     size_t k = 0;
     int c;
     GWI_OUT_INIT(x);
     GWI_OUT_INIT(e);
-    st = gw_sim_get_state(s, &x);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_sim_get_state(s, &x));
     if (mask & GWI_ENERGY_MASK) {
-        st = gw_sim_get_energy(s, &e);
-        if (st != GW_OK) return st;
+        GWI_TRY(gw_sim_get_energy(s, &e));
     }
     v[GW_SIM_CH_T] = x.t;
     v[GW_SIM_CH_PITCH] = x.pitch;

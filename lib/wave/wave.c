@@ -3,6 +3,7 @@
  * Prescribed excitation moment as a sum of cosines,
  * M(t) = sum_i a_i cos(w_i t + p_i): validation and evaluation.
  */
+#include "common/error_private.h"
 #include "common/gw_internal.h"
 #include "common/reason_private.h"
 #include <gyrowec/wave.h>
@@ -34,12 +35,10 @@ gw_status gw_wave_check_reason(const gw_wave *wave, gw_reason *why) { gwi_why_cl
 
 gw_status gw_wave_moment(const gw_wave *w, gw_real t, gw_real *m)
 {
-    gw_status st;
     size_t i;
     gw_real sum = GWI_R(0.0);
     if (!m) return GW_EINVAL;
-    st = gw_wave_check(w);
-    if (st != GW_OK) return st;
+    GWI_TRY(gw_wave_check(w));
     if (!GWI_FINITE(t)) return GW_ENONFINITE;
     for (i = 0; i < w->n; ++i) {
         const gw_wave_component *c = &w->components[i];
