@@ -321,6 +321,13 @@ GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw
     return gwi_fabs(y[Y_E]) + h * gwi_fabs(y[Y_ED]) > s->limit;
 }
 
+/* GCC at -O3 cannot see that rhs writes every energy integrand the loop
+ * below reads (the first GWI_NWA(s) of them: all W_COUNT when nwa > W_MOT + 1,
+ * else the first five) and warns that k may be used uninitialized. */
+#if defined(__GNUC__) && !defined(__clang__)
+#  pragma GCC diagnostic push
+#  pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 /* One classical RK4 step of size h from y into out, with the excitation
  * tau0, tau1, tau2 at t, t + h/2 and t + h; out[Y_EN .. Y_X) gets the
  * increments of the energy integrals (y's are not read). Returns GWI_STEP_NEAR_STOP,
@@ -366,6 +373,10 @@ GWI_INLINE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *restrict
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
                                                                                       : GWI_STEP_SMOOTH;
 }
+
+#if defined(__GNUC__) && !defined(__clang__)
+#  pragma GCC diagnostic pop
+#endif
 
 /* rk4_n over the s->ny states. For radiation of order 4 with one pair (the
  * paper's case) the state length and the radiation form are constants, so that the loops over it unroll fully
