@@ -1,6 +1,9 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Bulk trajectories and state save/restore of the six-DOF body (body_io.h). The saved state is the container of common/state_io.h; its payload is the
+ * Bulk trajectories and state save/restore of the six-DOF body (body_io.h):
+ * the row of channels, and the model's callbacks for the run loop and
+ * saved-state frame of engine/engine_io.h, which both simulators share.
+ * The saved state is the container of common/state_io.h; its payload is the
  * object's dynamic fields (step count, stop flag, external force) followed
  * by the block's persistent arrays (units, radiation, wave, state and reset
  * state; not the RK4 scratch): no pointers, relocatable. Restoring
@@ -10,15 +13,11 @@
 #include "common/error_private.h"
 #include "body/body_impl.h"
 #include "common/state_io.h"
+#include "engine/engine_io.h"
 
 #define GWI_BODY_STATE_MAGIC 0x53427767u /* "gwBS" */
 
 /* ---- trajectories ------------------------------------------------------ */
-
-static int body_mask_ok(unsigned long mask)
-{
-    return mask != 0 && (mask & ~(unsigned long)GW_BODY_MASK_ALL) == 0;
-}
 
 /* columns of channel c */
 static size_t body_ch_width(const gw_body_sim *s, int c)
@@ -95,46 +94,47 @@ void gwi_body_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
     }
 }
 
-gw_status gw_body_sim_row_width(const gw_body_sim *s, unsigned long mask, size_t *ncol)
+/* ---- the model's callbacks for the layer of engine/engine_io.h ---------- */
+
+static gw_status io_live(const void *o) { return gwi_body_live((const gw_body_sim *)o); }
+
+static size_t io_width(const void *o, unsigned long mask)
 {
     size_t n = 0;
     int c;
-    GWI_TRY(gwi_body_live(s));
-    if (!ncol || !body_mask_ok(mask)) return GW_EINVAL;
     for (c = 0; c < (int)GW_BODY_CHANNEL_COUNT; ++c)
-        if (mask & GW_BODY_MASK(c)) n += body_ch_width(s, c);
-    *ncol = n;
+        if (mask & GW_BODY_MASK(c)) n += body_ch_width((const gw_body_sim *)o, c);
+    return n;
+}
+
+static gw_status io_step(void *o, size_t n) { return gw_body_sim_step((gw_body_sim *)o, n); }
+
+static gw_status io_sample(const void *o, unsigned long mask, gw_real *row)
+{
+    gwi_body_sample((const gw_body_sim *)o, mask, row);
+    return GW_OK;
+}
+
+static const gwi_run_model body_run_model = {io_live, io_width, io_step, io_sample,
+                                             (unsigned long)GW_BODY_MASK_ALL};
+
+gw_status gw_body_sim_row_width(const gw_body_sim *s, unsigned long mask, size_t *ncol)
+{
+    GWI_TRY(gwi_body_live(s));
+    if (!ncol || !gwi_run_mask_ok(&body_run_model, mask)) return GW_EINVAL;
+    *ncol = io_width(s, mask);
     return GW_OK;
 }
 
 gw_status gw_body_sim_sample(const gw_body_sim *s, unsigned long mask, gw_real *row)
 {
-    GWI_TRY(gwi_body_live(s));
-    if (!row || !body_mask_ok(mask)) return GW_EINVAL;
-    gwi_body_sample(s, mask, row);
-    return GW_OK;
+    return gwi_run_sample(&body_run_model, s, mask, row);
 }
 
 gw_status gw_body_sim_run(gw_body_sim *s, size_t nsteps, size_t every, unsigned long mask,
                           gw_real *data, size_t capacity, size_t *rows)
 {
-    size_t nrow, ncol = 0, j, done = 0;
-    gw_status st;
-    GWI_TRY(st = gwi_body_live(s));
-    if (!rows || every == 0) return GW_EINVAL;
-    GWI_TRY(st = gw_body_sim_row_width(s, mask, &ncol));
-    nrow = nsteps / every;
-    if (nrow > 0 && !data) return GW_EINVAL;
-    if (capacity < nrow) return GW_ENOMEM;
-    for (j = 0; j < nrow; ++j) {
-        st = gw_body_sim_step(s, every);
-        if (st != GW_OK) break;
-        gwi_body_sample(s, mask, data + j * ncol);
-        ++done;
-    }
-    if (st == GW_OK && nsteps > nrow * every) st = gw_body_sim_step(s, nsteps - nrow * every);
-    *rows = done;
-    return st;
+    return gwi_run(&body_run_model, s, nsteps, every, mask, data, capacity, rows);
 }
 
 /* ---- save / restore ------------------------------------------------------ */
@@ -193,32 +193,27 @@ static uint64_t body_fingerprint(const gw_body_sim *s, const unsigned char *blk)
 
 /* 1 if a unit's law comes from a law source (a controller): its state is
  * not saved (gw_sim's rule), so save and restore refuse. */
-static int body_has_source(const gw_body_sim *s)
+static int io_has_source(const void *o)
 {
+    const gw_body_sim *s = (const gw_body_sim *)o;
     size_t u;
     for (u = 0; u < s->nu; ++u)
         if (s->unit[u].law_fn) return 1;
     return 0;
 }
 
-gw_status gw_body_sim_state_size(const gw_body_sim *s, size_t *bytes)
+static size_t io_payload_size(const void *o) { return body_payload_bytes((const gw_body_sim *)o); }
+
+static uint64_t io_fingerprint(const void *o)
 {
-    GWI_TRY(gwi_body_live(s));
-    if (!bytes) return GW_EINVAL;
-    *bytes = GWI_STATE_HEADER + body_payload_bytes(s);
-    return GW_OK;
+    const gw_body_sim *s = (const gw_body_sim *)o;
+    return body_fingerprint(s, (const unsigned char *)s->unit);
 }
 
-gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes)
+static void io_write(const void *o, unsigned char *dst)
 {
-    unsigned char *b = (unsigned char *)buf;
+    const gw_body_sim *s = (const gw_body_sim *)o;
     gwi_body_dyn d;
-    size_t need;
-    GWI_TRY(gwi_body_live(s));
-    if (!buf) return GW_EINVAL;
-    if (body_has_source(s)) return GW_EUNSUP;
-    need = GWI_STATE_HEADER + body_payload_bytes(s);
-    if (bytes < need) return GW_ENOMEM;
     memset(&d, 0, sizeof d);
     d.step_count = s->step_count;
     d.stopped = s->stopped;
@@ -228,29 +223,18 @@ gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes)
 #if GWI_LONG_RUN
     memcpy(d.wlo, s->wlo, sizeof d.wlo);
 #endif
-    memcpy(b + GWI_STATE_HEADER, &d, sizeof d);
-    memcpy(b + GWI_STATE_HEADER + sizeof d, s->unit, body_blk_bytes(s));
-    gwi_state_header_put(b, GWI_BODY_STATE_MAGIC, GW_BODY_STATE_VERSION, need,
-                         body_fingerprint(s, (const unsigned char *)s->unit));
-    return GW_OK;
+    memcpy(dst, &d, sizeof d);
+    memcpy(dst + sizeof d, s->unit, body_blk_bytes(s));
 }
 
-gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t bytes)
+/* fp: the target's fingerprint (the header's word matched it) */
+static gw_status io_read(void *o, const unsigned char *src, uint64_t fp)
 {
-    const unsigned char *b = (const unsigned char *)buf, *blk;
+    gw_body_sim *s = (gw_body_sim *)o;
+    const unsigned char *blk = src + sizeof(gwi_body_dyn);
     gwi_body_dyn d;
     size_t u;
-    uint64_t fp;
-    gw_status st;
-    GWI_TRY(st = gwi_body_live(s));
-    if (!buf) return GW_EINVAL;
-    if (body_has_source(s)) return GW_EUNSUP;
-    fp = body_fingerprint(s, (const unsigned char *)s->unit);
-    st = gwi_state_header_check(b, bytes, GWI_BODY_STATE_MAGIC, GW_BODY_STATE_VERSION,
-                                GWI_STATE_HEADER + body_payload_bytes(s), fp);
-    if (st != GW_OK) return st;
-    blk = b + GWI_STATE_HEADER + sizeof d;
-    memcpy(&d, b + GWI_STATE_HEADER, sizeof d);
+    memcpy(&d, src, sizeof d);
     if (d.stopped != 0 && d.stopped != 1) return GW_EPARSE;
     /* the payload's own constants must be the target's (not only the header's word) */
     if (body_fingerprint(s, blk) != fp) return GW_EINVAL;
@@ -282,4 +266,22 @@ gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t byte
         s->unit[u].restart = 0;
     }
     return GW_OK;
+}
+
+static const gwi_state_model body_state_model = {io_live,  io_has_source, io_payload_size,      io_fingerprint,
+                                                 io_write, io_read,       GWI_BODY_STATE_MAGIC, GW_BODY_STATE_VERSION};
+
+gw_status gw_body_sim_state_size(const gw_body_sim *s, size_t *bytes)
+{
+    return gwi_state_size(&body_state_model, s, bytes);
+}
+
+gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes)
+{
+    return gwi_state_save(&body_state_model, s, buf, bytes);
+}
+
+gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t bytes)
+{
+    return gwi_state_restore(&body_state_model, s, buf, bytes);
 }

@@ -1,8 +1,10 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Bulk trajectories (gw_sim_run, gw_sim_sample) and state save/restore of
- * the pitch-only simulator, on the public stepping API and the snapshot
- * hooks of sim_snapshot.h. Runtime tier: no heap, no I/O.
+ * the pitch-only simulator: the row of channels, and the model's callbacks
+ * (the public stepping API, the snapshot hooks of sim_snapshot.h) for the
+ * run loop and saved-state frame of engine/engine_io.h, which both
+ * simulators share. Runtime tier: no heap, no I/O.
  *
  * Saved-state layout: the container of common/state_io.h (40-byte header:
  * magic "gwSS" (0x53537767 read as little-endian bytes g w S S),
@@ -15,6 +17,7 @@
 #include "common/error_private.h"
 #include "common/gw_internal.h"
 #include "common/state_io.h"
+#include "engine/engine_io.h"
 #include "sim/sim_internal.h"
 #include "sim/sim_snapshot.h"
 #include <gyrowec/sim_io.h>
@@ -25,23 +28,16 @@
 
 #define GWI_STATE_MAGIC 0x53537767u
 
-static int mask_ok(unsigned long mask) { return mask != 0 && (mask & ~(unsigned long)GW_SIM_MASK_ALL) == 0; }
-
-static size_t popcount(unsigned long m)
-{
-    size_t n = 0;
-    for (; m; m &= m - 1) ++n;
-    return n;
-}
-
 /* energy channels need gw_sim_get_energy (a sin/cos for the mechanical energy) */
 #define GWI_ENERGY_MASK                                                                       \
     (GW_SIM_MASK(GW_SIM_CH_PTO_ENERGY) | GW_SIM_MASK(GW_SIM_CH_EXCITATION_WORK) |            \
      GW_SIM_MASK(GW_SIM_CH_RADIATED_ENERGY) | GW_SIM_MASK(GW_SIM_CH_DAMPING_LOSS) |          \
      GW_SIM_MASK(GW_SIM_CH_MOTOR_WORK) | GW_SIM_MASK(GW_SIM_CH_MECHANICAL_ENERGY))
 
-static gw_status sample(const gw_sim *s, unsigned long mask, gw_real *row)
+/* one row of mask (valid) at the current state */
+static gw_status io_sample(const void *o, unsigned long mask, gw_real *row)
 {
+    const gw_sim *s = (const gw_sim *)o;
     gw_sim_state x;
     gw_sim_energy e;
     gw_real v[GW_SIM_CHANNEL_COUNT];
@@ -77,78 +73,60 @@ static gw_status sample(const gw_sim *s, unsigned long mask, gw_real *row)
     return GW_OK;
 }
 
+/* ---- the model's callbacks for the layer of engine/engine_io.h ---------- */
+
+static gw_status io_live(const void *o) { return gwi_sim_live((const gw_sim *)o); }
+
+/* one column a channel */
+static size_t io_width(const void *o, unsigned long m)
+{
+    size_t n = 0;
+    (void)o;
+    for (; m; m &= m - 1) ++n;
+    return n;
+}
+
+static gw_status io_step(void *o, size_t n) { return gw_sim_step((gw_sim *)o, n); }
+
+static const gwi_run_model sim_run_model = {io_live, io_width, io_step, io_sample,
+                                            (unsigned long)GW_SIM_MASK_ALL};
+
+static int io_has_source(const void *o) { return gwi_sim_has_controller((const gw_sim *)o); }
+static size_t io_payload_size(const void *o) { return gwi_sim_payload_size((const gw_sim *)o); }
+static uint64_t io_fingerprint(const void *o) { return gwi_sim_fingerprint((const gw_sim *)o); }
+static void io_write(const void *o, unsigned char *dst) { gwi_sim_payload_write((const gw_sim *)o, dst); }
+
+/* the payload's own fingerprint is checked by gwi_sim_payload_read */
+static gw_status io_read(void *o, const unsigned char *src, uint64_t fp)
+{
+    (void)fp;
+    return gwi_sim_payload_read((gw_sim *)o, src);
+}
+
+static const gwi_state_model sim_state_model = {io_live,  io_has_source, io_payload_size, io_fingerprint,
+                                                io_write, io_read,       GWI_STATE_MAGIC, GW_SIM_STATE_VERSION};
+
+/* ---- public calls ------------------------------------------------------- */
+
 gw_status gw_sim_sample(const gw_sim *s, unsigned long mask, gw_real *row)
 {
-    if (gwi_sim_live(s) != GW_OK) return gwi_sim_live(s);
-    if (!row || !mask_ok(mask)) return GW_EINVAL;
-    return sample(s, mask, row);
+    return gwi_run_sample(&sim_run_model, s, mask, row);
 }
 
 gw_status gw_sim_run(gw_sim *s, size_t nsteps, size_t every, unsigned long mask, gw_real *data,
                      size_t capacity, size_t *rows)
 {
-    size_t nrow, ncol, j, done = 0;
-    gw_status st = GW_OK;
-    if (gwi_sim_live(s) != GW_OK) return gwi_sim_live(s);
-    if (!rows || every == 0 || !mask_ok(mask)) return GW_EINVAL;
-    nrow = nsteps / every;
-    ncol = popcount(mask);
-    if (nrow > 0 && !data) return GW_EINVAL;
-    if (capacity < nrow) return GW_ENOMEM;
-    for (j = 0; j < nrow; ++j) {
-        size_t k;
-        for (k = 0; k < every; ++k) {
-            st = gw_sim_step(s, 1);
-            if (st != GW_OK) break;
-        }
-        if (st != GW_OK) break;
-        st = sample(s, mask, data + j * ncol);
-        if (st != GW_OK) break;
-        ++done;
-    }
-    if (st == GW_OK) {
-        /* the steps after the last row */
-        size_t rest = nsteps - nrow * every;
-        if (rest) st = gw_sim_step(s, rest);
-    }
-    *rows = done;
-    return st;
+    return gwi_run(&sim_run_model, s, nsteps, every, mask, data, capacity, rows);
 }
 
-/* ------------------------------------------------------------------ */
-/* save / restore (the container of common/state_io.h)                   */
-
-gw_status gw_sim_state_size(const gw_sim *s, size_t *bytes)
-{
-    if (gwi_sim_live(s) != GW_OK) return gwi_sim_live(s);
-    if (!bytes) return GW_EINVAL;
-    *bytes = GWI_STATE_HEADER + gwi_sim_payload_size(s);
-    return GW_OK;
-}
+gw_status gw_sim_state_size(const gw_sim *s, size_t *bytes) { return gwi_state_size(&sim_state_model, s, bytes); }
 
 gw_status gw_sim_save_state(const gw_sim *s, void *buf, size_t bytes)
 {
-    unsigned char *b = (unsigned char *)buf;
-    size_t need;
-    if (gwi_sim_live(s) != GW_OK) return gwi_sim_live(s);
-    if (!buf) return GW_EINVAL;
-    if (gwi_sim_has_controller(s)) return GW_EUNSUP;
-    need = GWI_STATE_HEADER + gwi_sim_payload_size(s);
-    if (bytes < need) return GW_ENOMEM;
-    gwi_sim_payload_write(s, b + GWI_STATE_HEADER);
-    gwi_state_header_put(b, GWI_STATE_MAGIC, GW_SIM_STATE_VERSION, need, gwi_sim_fingerprint(s));
-    return GW_OK;
+    return gwi_state_save(&sim_state_model, s, buf, bytes);
 }
 
 gw_status gw_sim_restore_state(gw_sim *s, const void *buf, size_t bytes)
 {
-    const unsigned char *b = (const unsigned char *)buf;
-    gw_status st;
-    if (gwi_sim_live(s) != GW_OK) return gwi_sim_live(s);
-    if (!buf) return GW_EINVAL;
-    if (gwi_sim_has_controller(s)) return GW_EUNSUP;
-    st = gwi_state_header_check(b, bytes, GWI_STATE_MAGIC, GW_SIM_STATE_VERSION,
-                                GWI_STATE_HEADER + gwi_sim_payload_size(s), gwi_sim_fingerprint(s));
-    if (st != GW_OK) return st;
-    return gwi_sim_payload_read(s, b + GWI_STATE_HEADER);
+    return gwi_state_restore(&sim_state_model, s, buf, bytes);
 }
