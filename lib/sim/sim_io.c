@@ -1,10 +1,11 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Bulk trajectories (gw_sim_run, gw_sim_sample) and state save/restore of
- * the pitch-only simulator: the row of channels, and the model's callbacks
- * (the public stepping API, the snapshot hooks of sim_snapshot.h) for the
- * run loop and saved-state frame of engine/engine_io.h, which both
- * simulators share. Runtime tier: no heap, no I/O.
+ * the pitch-only simulator: the row of channels and the model's callbacks
+ * (on the public stepping API) for the run loop of engine/engine_io.h, and
+ * the saved-state frame of engine/engine_io.h on the table of
+ * sim_snapshot.c; both simulators share that layer. Runtime tier: no heap,
+ * no I/O.
  *
  * Saved-state layout: the container of common/state_io.h (40-byte header:
  * magic "gwSS" (0x53537767 read as little-endian bytes g w S S),
@@ -25,8 +26,6 @@
 /* Output structs are zeroed and sized (caller-set struct_size, v0.2 ABI
  * rule) before the getters fill them. */
 #define GWI_OUT_INIT(x) (memset(&(x), 0, sizeof(x)), (x).struct_size = sizeof(x))
-
-#define GWI_STATE_MAGIC 0x53537767u
 
 /* energy channels need gw_sim_get_energy (a sin/cos for the mechanical energy) */
 #define GWI_ENERGY_MASK                                                                       \
@@ -91,21 +90,6 @@ static gw_status io_step(void *o, size_t n) { return gw_sim_step((gw_sim *)o, n)
 static const gwi_run_model sim_run_model = {io_live, io_width, io_step, io_sample,
                                             (unsigned long)GW_SIM_MASK_ALL};
 
-static int io_has_source(const void *o) { return gwi_sim_has_controller((const gw_sim *)o); }
-static size_t io_payload_size(const void *o) { return gwi_sim_payload_size((const gw_sim *)o); }
-static uint64_t io_fingerprint(const void *o) { return gwi_sim_fingerprint((const gw_sim *)o); }
-static void io_write(const void *o, unsigned char *dst) { gwi_sim_payload_write((const gw_sim *)o, dst); }
-
-/* the payload's own fingerprint is checked by gwi_sim_payload_read */
-static gw_status io_read(void *o, const unsigned char *src, uint64_t fp)
-{
-    (void)fp;
-    return gwi_sim_payload_read((gw_sim *)o, src);
-}
-
-static const gwi_state_model sim_state_model = {io_live,  io_has_source, io_payload_size, io_fingerprint,
-                                                io_write, io_read,       GWI_STATE_MAGIC, GW_SIM_STATE_VERSION};
-
 /* ---- public calls ------------------------------------------------------- */
 
 gw_status gw_sim_sample(const gw_sim *s, unsigned long mask, gw_real *row)
@@ -119,14 +103,14 @@ gw_status gw_sim_run(gw_sim *s, size_t nsteps, size_t every, unsigned long mask,
     return gwi_run(&sim_run_model, s, nsteps, every, mask, data, capacity, rows);
 }
 
-gw_status gw_sim_state_size(const gw_sim *s, size_t *bytes) { return gwi_state_size(&sim_state_model, s, bytes); }
+gw_status gw_sim_state_size(const gw_sim *s, size_t *bytes) { return gwi_state_size(&gwi_sim_state_model, s, bytes); }
 
 gw_status gw_sim_save_state(const gw_sim *s, void *buf, size_t bytes)
 {
-    return gwi_state_save(&sim_state_model, s, buf, bytes);
+    return gwi_state_save(&gwi_sim_state_model, s, buf, bytes);
 }
 
 gw_status gw_sim_restore_state(gw_sim *s, const void *buf, size_t bytes)
 {
-    return gwi_state_restore(&sim_state_model, s, buf, bytes);
+    return gwi_state_restore(&gwi_sim_state_model, s, buf, bytes);
 }

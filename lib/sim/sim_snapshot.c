@@ -1,17 +1,21 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * State snapshot hooks (declared in sim_snapshot.h) for sim_io.c. The
- * payload is the struct itself with its pointers and identity fields
- * cleared (magic, self, heap, wave, law source), followed by the wave phasors: relocatable. Restoring checks the creation
- * constants against the target (fingerprint recomputed from the payload's
- * own fields, not just the header's) and the dynamic fields that bound
- * loops (ny, nsub), then copies everything but the target's pointers.
+ * State snapshots of the simulator: the model's table for the saved-state
+ * frame of engine/engine_io.h (gwi_sim_state_model, sim_snapshot.h), which
+ * sim_io.c's public calls use. The payload is the struct itself with its
+ * pointers and identity fields cleared (magic, self, heap, wave, law
+ * source), followed by the wave phasors: relocatable. Restoring checks the
+ * creation constants against the target (fingerprint recomputed from the
+ * payload's own fields, not just the header's) and the dynamic fields that
+ * bound loops (ny, nsub), then copies everything but the target's pointers.
  */
 #include <stddef.h>
 
 #include "common/state_io.h"
+#include "engine/engine_io.h"
 #include "sim/sim_impl.h"
 #include "sim/sim_snapshot.h"
+#include <gyrowec/sim_io.h>
 
 /* The creation constants of a simulator, as (offset, size) in struct gw_sim:
  * a table keeps the code small on firmware. */
@@ -53,17 +57,25 @@ static uint64_t fingerprint_of(const gw_sim *s, const unsigned char *wave_bytes)
     return h;
 }
 
-int gwi_sim_has_controller(const gw_sim *s) { return gwi_sim_live(s) == GW_OK && s->law_fn != NULL; }
+/* The callbacks of the saved-state frame (engine/engine_io.h); the frame
+ * has checked that the object is live. */
 
-size_t gwi_sim_payload_size(const gw_sim *s)
+static gw_status snap_live(const void *o) { return gwi_sim_live((const gw_sim *)o); }
+
+/* 1 if a law source (the controller glue) is attached (its state is not part of a snapshot) */
+static int snap_has_source(const void *o) { return ((const gw_sim *)o)->law_fn != NULL; }
+
+/* the struct and the wave phasors */
+static size_t snap_payload_size(const void *o)
 {
-    return sizeof(gw_sim) + s->nwave * sizeof(gwi_wave_comp);
+    return sizeof(gw_sim) + ((const gw_sim *)o)->nwave * sizeof(gwi_wave_comp);
 }
 
-uint64_t gwi_sim_fingerprint(const gw_sim *s) { return fingerprint_of(s, NULL); }
+static uint64_t snap_fingerprint(const void *o) { return fingerprint_of((const gw_sim *)o, NULL); }
 
-void gwi_sim_payload_write(const gw_sim *s, unsigned char *dst)
+static void snap_write(const void *o, unsigned char *dst)
 {
+    const gw_sim *s = (const gw_sim *)o;
     gw_sim c;
     memcpy(&c, s, sizeof c);
     c.magic = 0;
@@ -76,15 +88,20 @@ void gwi_sim_payload_write(const gw_sim *s, unsigned char *dst)
     if (s->nwave) memcpy(dst + sizeof c, s->wave, s->nwave * sizeof(gwi_wave_comp));
 }
 
-gw_status gwi_sim_payload_read(gw_sim *s, const unsigned char *src)
+/* Checks the payload against s (same creation constants: fp is the
+ * fingerprint of s; sane dynamic fields) and, if it passes, makes it the
+ * state of s. GW_EINVAL (other parameters); GW_EPARSE (insane contents);
+ * s unchanged on failure. */
+static gw_status snap_read(void *o, const unsigned char *src, uint64_t fp)
 {
+    gw_sim *s = (gw_sim *)o;
     gw_sim c;
     const unsigned char *wb = src + sizeof c;
     memcpy(&c, src, sizeof c);
     if (c.magic != 0 || c.heap != 0 || c.nwave != s->nwave || c.nrad != s->nrad ||
         c.nrad > GW_MAX_RAD_ORDER || 2 * c.npairs > c.nrad)
         return c.magic != 0 || c.heap != 0 ? GW_EPARSE : GW_EINVAL;
-    if (fingerprint_of(&c, wb) != fingerprint_of(s, NULL)) return GW_EINVAL;
+    if (fingerprint_of(&c, wb) != fp) return GW_EINVAL;
     if (c.ny != Y_X + c.nrad || c.nsub > GWI_STOP_MAXSUB || c.nwa > GWI_NW || (c.stopped != 0 && c.stopped != 1) ||
         (c.loss.has_fric != 0 && c.loss.has_fric != 1) || !(c.bq >= GWI_R(0.0)))
         return GW_EPARSE;
@@ -102,3 +119,8 @@ gw_status gwi_sim_payload_read(gw_sim *s, const unsigned char *src)
     gwi_sim_audit_span(s, 1); /* at least what the restored configuration needs */
     return GW_OK;
 }
+
+#define GWI_STATE_MAGIC 0x53537767u /* "gwSS" */
+
+const gwi_state_model gwi_sim_state_model = {snap_live,  snap_has_source, snap_payload_size, snap_fingerprint,
+                                             snap_write, snap_read,       GWI_STATE_MAGIC,   GW_SIM_STATE_VERSION};

@@ -1,33 +1,20 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Internal hooks of the simulator for state save/restore (sim_io.c). They
- * live in sim_snapshot.c, which includes sim_impl.h so that they
- * see struct gw_sim; sim_io.c adds the header, checksum and the public API.
+ * The simulator's saved states (sim_snapshot.c, which includes sim_impl.h
+ * so that it sees struct gw_sim): its table of callbacks for the
+ * saved-state frame of engine/engine_io.h; sim_io.c's public calls use it.
  * Not exported from the shared library.
  */
 #ifndef GW_SIM_SNAPSHOT_H
 #define GW_SIM_SNAPSHOT_H
 
-#include <stdint.h>
-#include <gyrowec/sim.h>
+#include "engine/engine_io.h"
 
-/** 1 if a law source (the controller glue) is attached (its state is not part of a snapshot). */
-int gwi_sim_has_controller(const gw_sim *s);
-
-/** Bytes of the payload of a snapshot of s (struct + wave phasors). */
-size_t gwi_sim_payload_size(const gw_sim *s);
-
-/** 64-bit FNV-1a fingerprint of the creation constants of s (hull,
- *  radiation, gyro, wave, dt, initial state, precision, layout size). */
-uint64_t gwi_sim_fingerprint(const gw_sim *s);
-
-/** Writes the payload (gwi_sim_payload_size bytes, no pointers) to dst. */
-void gwi_sim_payload_write(const gw_sim *s, unsigned char *dst);
-
-/** Checks a payload of gwi_sim_payload_size(s) bytes against s (same
- *  creation constants, sane dynamic fields) and, if it passes, makes it the
- *  state of s. GW_OK; GW_EINVAL (other parameters); GW_EPARSE (insane
- *  contents). s unchanged on failure. */
-gw_status gwi_sim_payload_read(gw_sim *s, const unsigned char *src);
+/** Saved states of a gw_sim: magic "gwSS" (0x53537767), GW_SIM_STATE_VERSION;
+ *  the payload is the struct with its pointers and identity fields cleared,
+ *  then the wave phasors; restoring checks the payload's own creation
+ *  constants and the dynamic fields that bound loops, then copies
+ *  everything but the target's pointers (sim_snapshot.c). */
+extern const gwi_state_model gwi_sim_state_model;
 
 #endif /* GW_SIM_SNAPSHOT_H */
