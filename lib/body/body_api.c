@@ -97,6 +97,8 @@ gw_status gw_body_sim_reset(gw_body_sim *s)
 #if GWI_LONG_RUN
     memset(s->wlo, 0, sizeof s->wlo);
 #endif
+    s->wneed = 0u; /* the stepped integrals start again from the configuration's */
+    s->nws = 0;
     memcpy(s->y, s->y0, s->nhead * sizeof(gw_real));
     s->step_count = 0;
     s->stopped = 0;

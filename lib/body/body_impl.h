@@ -99,6 +99,14 @@ struct gw_body_sim {
     gwi_wcomp *wave;
     gw_real *wac, *was;     /* nwave x na: amplitude cos(phase), amplitude sin(phase) */
     gw_real *y, *y0, *w, *yt, *yk, *yo, *ys; /* w: the nw energy integrals */
+    /* the integrals stepped (gwi_body_audit_span): bit k of wneed for slot
+     * k, their slots in wsel[0 .. nws); the others are identically zero in
+     * this configuration and keep their value (zero from a reset), except a
+     * lossless unit's U_GEN and U_MEL, which equal its U_PTO and U_MOT bit
+     * for bit (eta = 1) and are copied from them after each step */
+    uint32_t wneed;
+    size_t nws;
+    unsigned char wsel[GWI_NW_MAX];
 #if GWI_LONG_RUN
     gw_real wlo[GWI_NW_MAX]; /* the compensations of w (engine.h gwi_acc_add) */
 #endif
@@ -138,6 +146,10 @@ static inline gw_real gwi_body_unit_w(const gw_body_sim *s, size_t u, int k)
 }
 
 /* body_step.c */
+/** Brings the stepped integrals (wneed, wsel, nws) up to what the
+ *  configuration needs (never fewer than now; gw_body_sim_reset clears
+ *  wneed first). Cheap when nothing changed: gw_body_sim_step calls it. */
+void gwi_body_audit_span(gw_body_sim *s);
 /** The wave phasors at s->step_count (exact phase). */
 void gwi_body_wave_sync(gw_body_sim *s);
 /** Per-unit torques, powers and moments at the current state and time

@@ -566,14 +566,16 @@ GWI_INLINE int near_stop(const gw_body_sim *restrict s, const gw_real *restrict 
 }
 
 /* One RK4 step of size h from y into out (out != y) with the excitation at
- * t, t + h/2, t + h. Returns 1 near an end stop, 2 when a PTO saturation
+ * t, t + h/2, t + h; w and wout hold the stepped energy integrals only
+ * (s->wsel order, s->nws of them). Returns 1 near an end stop, 2 when a PTO saturation
  * switched between stages, 0 otherwise (lib/sim's rule). */
 static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict w,
                          gw_real h, const gw_real *f0, const gw_real *f1, const gw_real *f2,
                          gw_real *restrict out, gw_real *restrict wout)
 {
     gw_real *yt = s->yt, *k = s->yk, kw[GWI_NW_MAX];
-    const size_t ny = s->ny, nw = s->nw;
+    const unsigned char *sel = s->wsel;
+    const size_t ny = s->ny, nw = s->nws;
     const gw_real hh = GWI_R(0.5) * h, h6 = h / GWI_R(6.0), h3 = h / GWI_R(3.0);
     unsigned sat[4] = {0u, 0u, 0u, 0u};
     int near = near_stop(s, y, h);
@@ -588,9 +590,9 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
 #if GWI_LONG_RUN
     /* wout gets the increments (the caller adds them, compensated) */
     (void)w;
-    for (i = 0; i < nw; ++i) wout[i] = h6 * kw[i];
+    for (i = 0; i < nw; ++i) wout[i] = h6 * kw[sel[i]];
 #else
-    for (i = 0; i < nw; ++i) wout[i] = w[i] + h6 * kw[i];
+    for (i = 0; i < nw; ++i) wout[i] = w[i] + h6 * kw[sel[i]];
 #endif
     near |= near_stop(s, yt, h);
     trig_near(s, y, yt, t0, t);
@@ -599,7 +601,7 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
         out[i] += h3 * k[i];
         yt[i] = y[i] + hh * k[i];
     }
-    for (i = 0; i < nw; ++i) wout[i] += h3 * kw[i];
+    for (i = 0; i < nw; ++i) wout[i] += h3 * kw[sel[i]];
     near |= near_stop(s, yt, h);
     trig_near(s, y, yt, t0, t);
     rhs(s, yt, f1, t, k, kw, NULL, &sat[2]);
@@ -607,12 +609,12 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
         out[i] += h3 * k[i];
         yt[i] = y[i] + h * k[i];
     }
-    for (i = 0; i < nw; ++i) wout[i] += h3 * kw[i];
+    for (i = 0; i < nw; ++i) wout[i] += h3 * kw[sel[i]];
     near |= near_stop(s, yt, h);
     trig_near(s, y, yt, t0, t);
     rhs(s, yt, f2, t, k, kw, NULL, &sat[3]);
     for (i = 0; i < ny; ++i) out[i] += h6 * k[i];
-    for (i = 0; i < nw; ++i) wout[i] += h6 * kw[i];
+    for (i = 0; i < nw; ++i) wout[i] += h6 * kw[sel[i]];
     near |= near_stop(s, out, h);
     if (near) return GWI_STEP_NEAR_STOP;
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
@@ -645,6 +647,61 @@ static size_t max_nsub(const gw_body_sim *s)
     return n;
 }
 
+/* The energy integrals the configuration needs stepped: the hull's when
+ * their integrand can be non-zero (excitation: a wave; radiation: its
+ * states; external work: a non-zero external force; damping: B_v; the
+ * restoring work: a non-symmetric C; drag: a non-zero b_q), per unit the
+ * PTO's always, the motor's for a FULL model with HELD spin or with
+ * friction, the end stop's with a finite limit, friction's with friction,
+ * the generator's and motor's electrical energies with an efficiency < 1
+ * (lossless: copied from the PTO's and the motor's). Grows only: an
+ * integral once stepped stays stepped until a reset. */
+void gwi_body_audit_span(gw_body_sim *s)
+{
+    uint32_t need = 0u;
+    size_t i, u, n = 0;
+    if (s->nwave > 0) need |= 1u << W_EXC;
+    if (s->nrad > 0) need |= 1u << W_RAD;
+    if (s->has_bv) need |= 1u << W_DAMP;
+    if (s->has_ca) need |= 1u << W_REST;
+    for (i = 0; i < s->na; ++i) {
+        if (s->fext[s->act[i]] != GWI_R(0.0)) need |= 1u << W_EXT;
+        if (s->bq[i] != GWI_R(0.0)) need |= 1u << W_DRAG;
+    }
+    for (u = 0; u < s->nu; ++u) {
+        const gwi_unit *un = &s->unit[u];
+        const unsigned o = (unsigned)(W_HULL + GWI_UW * u);
+        need |= 1u << (o + U_PTO);
+        if ((un->model == GW_GYRO_FULL && !un->free_spin) || un->loss.has_fric) need |= 1u << (o + U_MOT);
+        if (un->limit < (gw_real)INFINITY) need |= 1u << (o + U_STOP);
+        if (un->loss.has_fric) need |= 1u << (o + U_FRIC);
+        if (!(un->loss.eta_g == GWI_R(1.0) && un->loss.eta_m == GWI_R(1.0)))
+            need |= (1u << (o + U_GEN)) | (1u << (o + U_MEL));
+    }
+    if ((need & ~s->wneed) == 0u) return;
+    need |= s->wneed;
+    for (i = 0; i < s->nw; ++i)
+        if (need & (1u << i)) s->wsel[n++] = (unsigned char)i;
+    s->wneed = need;
+    s->nws = n;
+}
+
+/* A lossless unit's electrical energies: its shaft energies (eta = 1). */
+static void audit_mirror(gw_body_sim *s)
+{
+    size_t u;
+    for (u = 0; u < s->nu; ++u) {
+        const size_t o = W_HULL + GWI_UW * u;
+        if (s->wneed & (1u << (o + U_GEN))) continue;
+        s->w[o + U_GEN] = s->w[o + U_PTO];
+        s->w[o + U_MEL] = s->w[o + U_MOT];
+#if GWI_LONG_RUN
+        s->wlo[o + U_GEN] = s->wlo[o + U_PTO];
+        s->wlo[o + U_MEL] = s->wlo[o + U_MOT];
+#endif
+    }
+}
+
 gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 {
     size_t st, i, k;
@@ -653,11 +710,14 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
     if (lv != GW_OK) return lv;
     if (s->stopped) return GW_ENONFINITE;
     h = s->dt;
+    gwi_body_audit_span(s);
     for (st = 0; st < nsteps; ++st) {
         const size_t na = s->na, ny = s->ny;
         const gw_real t = gwi_count_real(s->step_count) * h;
         gw_real f0[6], f1[6], f2[6], fq[6 * (2 * GWI_SUB_CHUNK + 1)];
         gw_real *yn = s->yo, wa[GWI_NW_MAX], wb[GWI_NW_MAX], *wn = wa;
+        const unsigned char *sel = s->wsel;
+        const size_t nws = s->nws;
         size_t mdamp, nsub, m, nrk = 1;
         int why, sub = 0;
         gwi_step_kind ev;
@@ -702,7 +762,12 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             ev = near_stop(s, s->y, h) && nsub > mdamp ? GWI_STEP_STIFF_AT_STOP : GWI_STEP_STIFF_DAMPING;
             nrk = 0;
         } else {
-            ev = rk4(s, s->y, s->w, h, f0, f1, f2, yn, wn);
+#if GWI_LONG_RUN
+            ev = rk4(s, s->y, NULL, h, f0, f1, f2, yn, wn); /* wn: increments */
+#else
+            for (i = 0; i < nws; ++i) wb[i] = s->w[sel[i]];
+            ev = rk4(s, s->y, wb, h, f0, f1, f2, yn, wn);
+#endif
         }
         m = gwi_step_substeps(ev, nsub, mdamp, &why);
         if (why != GWI_WHY_NONE) {
@@ -710,9 +775,9 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             size_t j;
             gw_real *cur = s->ys, *nxt = s->yo, *wc = wa, *wx = wb;
             memcpy(cur, s->y, ny * sizeof(gw_real));
-            memcpy(wc, s->w, s->nw * sizeof(gw_real));
+            for (i = 0; i < nws; ++i) wc[i] = s->w[sel[i]];
 #if GWI_LONG_RUN
-            memcpy(lo, s->wlo, sizeof lo);
+            for (i = 0; i < nws; ++i) lo[i] = s->wlo[sel[i]];
 #endif
             for (j = 0; j < m; ++j) {
                 const size_t q = 2 * (j % GWI_SUB_CHUNK);
@@ -723,7 +788,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
                 cur = nxt;
                 nxt = tmp;
 #if GWI_LONG_RUN
-                for (i = 0; i < s->nw; ++i) gwi_acc_add(&wc[i], &lo[i], wx[i]);
+                for (i = 0; i < nws; ++i) gwi_acc_add(&wc[i], &lo[i], wx[i]);
 #else
                 tmp = wc;
                 wc = wx;
@@ -734,22 +799,25 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             wn = wc;
             sub = 1;
         }
-        if (gwi_nonfinite(yn, ny) || gwi_nonfinite(wn, s->nw)) {
+        if (gwi_nonfinite(yn, ny) || gwi_nonfinite(wn, nws)) {
             s->stopped = 1;
             return GW_ENONFINITE;
         }
         memcpy(s->y, yn, ny * sizeof(gw_real));
 #if GWI_LONG_RUN
         if (sub) {
-            memcpy(s->w, wn, s->nw * sizeof(gw_real));
-            memcpy(s->wlo, lo, sizeof lo);
+            for (i = 0; i < nws; ++i) {
+                s->w[sel[i]] = wn[i];
+                s->wlo[sel[i]] = lo[i];
+            }
         } else {
-            for (i = 0; i < s->nw; ++i) gwi_acc_add(&s->w[i], &s->wlo[i], wn[i]);
+            for (i = 0; i < nws; ++i) gwi_acc_add(&s->w[sel[i]], &s->wlo[sel[i]], wn[i]);
         }
 #else
         (void)sub;
-        memcpy(s->w, wn, s->nw * sizeof(gw_real));
+        for (i = 0; i < nws; ++i) s->w[sel[i]] = wn[i];
 #endif
+        audit_mirror(s);
         s->step_count++;
         wave_advance(s);
         if (why != GWI_WHY_NONE) gwi_stats_step(&s->stats, m, why, nrk + m);
