@@ -283,7 +283,10 @@ GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real 
     du[U_MOT] = pmot;
     du[U_STOP] = us->diss;
     du[U_FRIC] = -us->tf * us->w;
-    gwi_electrical(&un->loss, du[U_PTO], pmot, &du[U_GEN], &du[U_MEL]);
+    /* the electrical powers where their energies are stepped or reported
+     * (a lossless unit's equal du[U_PTO], pmot: audit_mirror) */
+    if (ua || (s->wneed & (1u << (W_HULL + GWI_UW * u + U_GEN))))
+        gwi_electrical(&un->loss, du[U_PTO], pmot, &du[U_GEN], &du[U_MEL]);
     if (ua) {
         /* l' = I~ w' + I_eps e1 eps'' + beta; moment = -R (l' + w x l) */
         gw_real m1, m2, m3;
@@ -332,6 +335,8 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
     gwi_ustage us[GW_MAX_UNITS];
     gw_real p_exc = GWI_R(0.0), p_ext = GWI_R(0.0), p_rad = GWI_R(0.0), p_damp = GWI_R(0.0);
     gw_real p_rest = GWI_R(0.0), p_drag = GWI_R(0.0);
+    /* the external work's integrand only where it is stepped */
+    const int wext = (s->wneed & (1u << W_EXT)) != 0u;
     size_t i, j, u;
 
     rad_rhs(s, y + s->oz, v, dy + s->oz, mu, na);
@@ -345,10 +350,14 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
         dy[s->ox + i] = v[i];
         if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
         for (j = 0; j < na; ++j) cx += s->cr[i * na + j] * x[j];
-        if (s->has_bv)
+        if (s->has_bv) {
             for (j = 0; j < na; ++j) bvv += s->bv[i * na + j] * v[j];
-        if (s->has_ca)
+            p_damp += bvv * v[i];
+        }
+        if (s->has_ca) {
             for (j = 0; j < na; ++j) cax += GWI_R(0.5) * (s->cr[i * na + j] - s->cr[j * na + i]) * x[j];
+            p_rest += cax * v[i];
+        }
         F = f[i] + s->fext[s->act[i]] - mu[i] - bvv - cx;
         if (s->bq[i] != GWI_R(0.0)) {
             /* quadratic drag -b_q |v| v (physics.md section 10) */
@@ -358,10 +367,8 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
         }
         r[i] = F;
         p_exc += f[i] * v[i];
-        p_ext += s->fext[s->act[i]] * v[i];
+        if (wext) p_ext += s->fext[s->act[i]] * v[i];
         p_rad += mu[i] * v[i];
-        p_damp += bvv * v[i];
-        p_rest += cax * v[i];
     }
 
     for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, wh, S, r, &us[u], sat, d);
