@@ -406,6 +406,12 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
         rhs_at(s, y, f, trig, dy, dw, ua, sat, d1);
         return;
     }
+    if (s->na == 3 && s->nt == 1 && s->nu == 2) {
+        /* heave, roll, pitch with a twin pair (the firmware case) */
+        const gwi_dims d3 = {3, 2, 1, 2};
+        rhs_at(s, y, f, trig, dy, dw, ua, sat, d3);
+        return;
+    }
 #endif
     {
         const gwi_dims d = {s->na, s->nu, s->nt, s->nrot};
