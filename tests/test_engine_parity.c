@@ -21,6 +21,7 @@
 #include <math.h>
 #include <string.h>
 
+#include <gyrowec/body_io.h>
 #include <gyrowec/control.h>
 #include <gyrowec/sim.h>
 
@@ -516,6 +517,55 @@ static void test_two_units(void **st)
     gw_body_sim_free(s);
 }
 
+/* The body steps only the energy integrals its configuration can make
+ * non-zero (gwi_body_audit_span): the others read exactly zero, a lossless
+ * unit's electrical energies equal its shaft energies exactly; losses set
+ * mid-run are picked up (gw_sim's numbers), and so are losses that a
+ * restored state brings into a simulator that was stepping without them. */
+static void test_audit_span(void **st)
+{
+    (void)st;
+    const pcase pc = {GW_GYRO_FULL, GW_SPIN_HELD, 40, INFINITY, INFINITY, 1};
+    pair P, Q;
+    make_pair(&P, &pc, 0.01);
+    run_compare(&P, 200, GW_TOL(1e-12, 1e-3), "lossless");
+    GWT_OUT(gw_body_energy, e);
+    gw_assert_ok(gw_body_sim_get_energy(P.s, &e));
+    assert_true(e.external_work == 0 && e.endstop_loss == 0 && e.friction_loss == 0 && e.drag_loss == 0);
+    assert_true(e.restoring_work == 0);
+    assert_true(fabs(e.pto_energy) > 0 && fabs(e.motor_work) > 0 && fabs(e.excitation_work) > 0);
+    gw_sim_power pw = {.struct_size = sizeof pw};
+    gw_assert_ok(gw_body_sim_get_power(P.s, 0, &pw));
+    assert_true(pw.generator_energy == pw.pto_energy && pw.motor_electrical_energy == pw.motor_work);
+    /* losses from step 200 on, in both */
+    gw_sim_loss_params l;
+    losses(&l);
+    gw_assert_ok(gw_sim_set_losses(P.ref, &l));
+    gw_assert_ok(gw_body_sim_set_losses(P.s, 0, &l));
+    run_compare(&P, 200, GW_TOL(1e-12, 1e-3), "losses mid-run");
+    gw_assert_ok(gw_body_sim_get_power(P.s, 0, &pw));
+    assert_true(pw.generator_energy < pw.pto_energy && pw.friction_loss > 0);
+    /* Q steps lossless, then takes P's state (its losses with it): both go on the same bits */
+    make_pair(&Q, &pc, 0.01);
+    gw_assert_ok(gw_body_sim_step(Q.s, 50));
+    size_t nb = 0;
+    gw_assert_ok(gw_body_sim_state_size(P.s, &nb));
+    unsigned char *buf = test_malloc(nb);
+    gw_assert_ok(gw_body_sim_save_state(P.s, buf, nb));
+    gw_assert_ok(gw_body_sim_restore_state(Q.s, buf, nb));
+    test_free(buf);
+    gw_assert_ok(gw_body_sim_step(P.s, 100));
+    gw_assert_ok(gw_body_sim_step(Q.s, 100));
+    gw_sim_power qw = {.struct_size = sizeof qw};
+    gw_assert_ok(gw_body_sim_get_power(P.s, 0, &pw));
+    gw_assert_ok(gw_body_sim_get_power(Q.s, 0, &qw));
+    assert_true(qw.generator_energy == pw.generator_energy && qw.motor_electrical_energy == pw.motor_electrical_energy);
+    assert_true(qw.friction_loss == pw.friction_loss && qw.pto_energy == pw.pto_energy);
+    assert_true(qw.generator_energy != qw.pto_energy);
+    free_pair(&Q);
+    free_pair(&P);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -526,6 +576,7 @@ int main(void)
         cmocka_unit_test(test_stats_stop),
         cmocka_unit_test(test_drag),
         cmocka_unit_test(test_two_units),
+        cmocka_unit_test(test_audit_span),
     };
     return gw_run_tests(tests);
 }
