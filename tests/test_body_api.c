@@ -31,19 +31,7 @@ typedef struct setup {
 static void mk(setup *s)
 {
     memset(s, 0, sizeof *s);
-    gw_sim_params_init(&s->sp);
-    gwt_hull(&s->b, GW_DOF_ALL);
-    gwt_radiation(&s->R, 0);
-    s->b.radiation = &s->R.r;
-    for (int k = 0; k < 2; ++k) {
-        gwt_gyro(&s->g[k], GW_GYRO_FULL, GW_SPIN_HELD);
-        gw_pto_params_init(&s->p[k]);
-        s->p[k].damping = (gw_real)40;
-        gw_unit_params_init(&s->u[k]);
-        s->u[k].gyro = &s->g[k];
-        s->u[k].pto = &s->p[k];
-    }
-    gwt_mount(s->u[1].mount, 0.2, 0.1, -0.3);
+    gwt_body_twin(&s->sp, &s->b, &s->R, s->g, s->p, s->u);
     for (int k = 0; k < 2; ++k) s->om[k] = (gw_real)(1.0 + k);
     for (int i = 0; i < 12; ++i) {
         s->amp[i] = (gw_real)(100 * (i + 1));

@@ -189,6 +189,27 @@ static inline void gwt_twin(const gw_real R1[9], gw_real R2[9])
 
 /* Energy balance residual |in - out| / max term of a gw_body_energy, with
  * the mechanical energy at the start e0. */
+/* The six-DOF hull with the dense-free radiation of gwt_radiation and two
+ * FULL, HELD units (PTO damping 40 N m s/rad), the second mounted at roll
+ * 0.2, pitch 0.1, yaw -0.3 rad: the body tests' common set-up. */
+static inline void gwt_body_twin(gw_sim_params *sp, gw_body_params *b, gwt_rad *R, gw_gyro_params g[2],
+                                 gw_pto_params p[2], gw_unit_params u[2])
+{
+    gw_sim_params_init(sp);
+    gwt_hull(b, GW_DOF_ALL);
+    gwt_radiation(R, 0);
+    b->radiation = &R->r;
+    for (int k = 0; k < 2; ++k) {
+        gwt_gyro(&g[k], GW_GYRO_FULL, GW_SPIN_HELD);
+        gw_pto_params_init(&p[k]);
+        p[k].damping = (gw_real)40;
+        gw_unit_params_init(&u[k]);
+        u[k].gyro = &g[k];
+        u[k].pto = &p[k];
+    }
+    gwt_mount(u[1].mount, 0.2, 0.1, -0.3);
+}
+
 static inline double gwt_balance(const gw_body_energy *e, double e0, double *scale_out)
 {
     const double in = (double)e->excitation_work + (double)e->external_work + (double)e->motor_work;
