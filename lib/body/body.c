@@ -632,6 +632,7 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
     memset(s->y, 0, s->ny * sizeof(gw_real));
     memset(s->y0, 0, s->nhead * sizeof(gw_real));
     gwi_body_wave_sync(s);
+    gwi_body_audit_span(s);
     s->magic = GWI_BODY_MAGIC;
     s->self = s;
     *out = s;

@@ -84,6 +84,7 @@ gw_status gw_body_sim_set_force(gw_body_sim *s, const gw_real f[6])
     if (!f) return GW_EINVAL;
     if (!gwi_body_finite(f, 6)) return GW_ENONFINITE;
     memcpy(s->fext, f, sizeof s->fext);
+    gwi_body_audit_span(s);
     return GW_OK;
 }
 
@@ -105,6 +106,7 @@ gw_status gw_body_sim_reset(gw_body_sim *s)
     memset(&s->stats, 0, sizeof s->stats);
     for (u = 0; u < s->nu; ++u) s->unit[u].restart = s->unit[u].law_fn != NULL; /* told at the next step */
     gwi_body_wave_sync(s);
+    gwi_body_audit_span(s);
     return GW_OK;
 }
 
@@ -213,6 +215,7 @@ gw_status gw_body_sim_set_losses(gw_body_sim *s, size_t u, const gw_sim_loss_par
     GWI_TRY(gwi_loss_params_in(&ll, loss));
     if (u >= s->nu) return GW_ESIZE;
     gwi_loss_set(&s->unit[u].loss, &ll);
+    gwi_body_audit_span(s);
     return GW_OK;
 }
 
@@ -302,5 +305,6 @@ gw_status gw_body_sim_set_quadratic_damping(gw_body_sim *s, const gw_real b_q[6]
     for (i = 0; i < s->na; ++i)
         if (b_q[s->act[i]] < GWI_R(0.0)) return GW_EINVAL;
     for (i = 0; i < s->na; ++i) s->bq[i] = b_q[s->act[i]];
+    gwi_body_audit_span(s);
     return GW_OK;
 }

@@ -265,6 +265,7 @@ static gw_status io_read(void *o, const unsigned char *src, uint64_t fp)
         s->unit[u].eff = NULL;
         s->unit[u].restart = 0;
     }
+    gwi_body_audit_span(s); /* the buffer may bring losses, a force or drag */
     return GW_OK;
 }
 

@@ -668,7 +668,9 @@ static size_t max_nsub(const gw_body_sim *s)
  * friction, the end stop's with a finite limit, friction's with friction,
  * the generator's and motor's electrical energies with an efficiency < 1
  * (lossless: copied from the PTO's and the motor's). Grows only: an
- * integral once stepped stays stepped until a reset. */
+ * integral once stepped stays stepped until a reset. Called wherever the
+ * configuration changes (init_static, reset, set_losses, set_force,
+ * set_quadratic_damping, restore), never from the step. */
 void gwi_body_audit_span(gw_body_sim *s)
 {
     uint32_t need = 0u;
@@ -723,7 +725,6 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
     if (lv != GW_OK) return lv;
     if (s->stopped) return GW_ENONFINITE;
     h = s->dt;
-    gwi_body_audit_span(s);
     for (st = 0; st < nsteps; ++st) {
         const size_t na = s->na, ny = s->ny;
         const gw_real t = gwi_count_real(s->step_count) * h;
