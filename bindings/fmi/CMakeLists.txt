@@ -48,7 +48,7 @@ target_compile_options(gw_fmu_gen_model_description PRIVATE ${GW_WARNINGS})
 
 add_custom_command(OUTPUT "${GW_FMU_STAGE}/modelDescription.xml"
   COMMAND gw_fmu_gen_model_description "${GW_FMU_STAGE}/modelDescription.xml" "${GW_FMU_GUID}" "${PROJECT_VERSION}"
-  DEPENDS gw_fmu_gen_model_description "${CMAKE_CURRENT_SOURCE_DIR}/fmu_vars.h"
+  DEPENDS gw_fmu_gen_model_description "${CMAKE_CURRENT_SOURCE_DIR}/fmu_vars.h" "${CMAKE_CURRENT_SOURCE_DIR}/md_writer.h"
   COMMENT "modelDescription.xml of gyrowec_gyro_wec.fmu")
 add_custom_command(OUTPUT "${GW_FMU_FILE}"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${GW_FMU_STAGE}/resources"
@@ -111,7 +111,7 @@ target_compile_definitions(gw_fmu_gen_body_model_description PRIVATE ${GW_BODY_F
 
 add_custom_command(OUTPUT "${GW_BODY_FMU_STAGE}/modelDescription.xml"
   COMMAND gw_fmu_gen_body_model_description "${GW_BODY_FMU_STAGE}/modelDescription.xml" "${GW_BODY_FMU_GUID}" "${PROJECT_VERSION}"
-  DEPENDS gw_fmu_gen_body_model_description "${CMAKE_CURRENT_SOURCE_DIR}/body_vars.h"
+  DEPENDS gw_fmu_gen_body_model_description "${CMAKE_CURRENT_SOURCE_DIR}/body_vars.h" "${CMAKE_CURRENT_SOURCE_DIR}/md_writer.h"
   COMMENT "modelDescription.xml of gyrowec_body.fmu")
 add_custom_command(OUTPUT "${GW_BODY_FMU_FILE}"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${GW_BODY_FMU_STAGE}/resources"
