@@ -457,6 +457,8 @@ static void setup_solve(gw_body_sim *s)
     if (nt > 3) nt = 3; /* no-op: surge, sway and heave are the only translations (tells -O3 the bound) */
     s->nt = nt;
     s->nrot = na - nt;
+    s->poff = (unsigned char)(s->nrot > 0 ? 3 * s->rot[nt] : 0);
+    s->pstr = (unsigned char)(s->nrot > 1 ? 3 * (s->rot[nt + 1] - s->rot[nt]) : 3);
     memcpy(m, s->g0, na * na * sizeof(gw_real));
     for (u = 0; u < s->nu; ++u) {
         const gwi_unit *un = &s->unit[u];

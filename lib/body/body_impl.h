@@ -105,6 +105,10 @@ struct gw_body_sim {
      * lossless unit's U_GEN and U_MEL, which equal its U_PTO and U_MOT bit
      * for bit (eta = 1) and are copied from them after each step */
     uint32_t wneed;
+    /* the rotational active DOFs' rows of every unit's mount R (any subset of
+     * roll, pitch, yaw is evenly spaced): row i of them is R + poff + pstr i,
+     * i < nrot (body.c setup_solve; these two sit in wneed's padding) */
+    unsigned char poff, pstr;
     size_t nws;
     unsigned char wsel[GWI_NW_MAX];
 #if GWI_LONG_RUN

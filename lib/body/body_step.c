@@ -22,38 +22,46 @@ GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z
                         gw_real *restrict dz, gw_real *restrict mu, const size_t na)
 {
     const size_t nr = s->nrad;
+    const gw_real *rb = s->rb, *rc = s->rc;
     size_t i, j, k;
-    if (nr == 0) {
-        for (i = 0; i < na; ++i) mu[i] = GWI_R(0.0);
-        return;
-    }
+    for (i = 0; i < na; ++i) mu[i] = GWI_R(0.0);
+    if (nr == 0) return;
+    /* one pass over the states: A z + B v and the force terms C z (summed
+     * in state order, as a separate loop would) */
     if (s->modal) {
         const size_t np = s->npairs;
         for (k = 0; k < np; ++k) {
-            const gw_real *a = &s->ra[4 * k];
+            const gw_real *a = &s->ra[4 * k], *b1 = &rb[2 * k * na], *b2 = b1 + na;
             const gw_real z1 = z[2 * k], z2 = z[2 * k + 1];
-            dz[2 * k] = a[0] * z1 + a[1] * z2;
-            dz[2 * k + 1] = a[2] * z1 + a[3] * z2;
+            gw_real d1 = a[0] * z1 + a[1] * z2, d2 = a[2] * z1 + a[3] * z2;
+            for (i = 0; i < na; ++i) {
+                d1 += b1[i] * v[i];
+                d2 += b2[i] * v[i];
+            }
+            dz[2 * k] = d1;
+            dz[2 * k + 1] = d2;
+            for (i = 0; i < na; ++i) {
+                const gw_real *c = &rc[i * nr + 2 * k];
+                mu[i] += c[0] * z1;
+                mu[i] += c[1] * z2;
+            }
         }
-        for (k = 2 * np; k < nr; ++k) dz[k] = s->ra[2 * np + k] * z[k];
+        for (k = 2 * np; k < nr; ++k) {
+            const gw_real *b = &rb[k * na];
+            gw_real acc = s->ra[2 * np + k] * z[k];
+            for (i = 0; i < na; ++i) acc += b[i] * v[i];
+            dz[k] = acc;
+            for (i = 0; i < na; ++i) mu[i] += rc[i * nr + k] * z[k];
+        }
     } else {
         for (k = 0; k < nr; ++k) {
+            const gw_real *b = &rb[k * na];
             gw_real acc = GWI_R(0.0);
             for (j = 0; j < nr; ++j) acc += s->ra[k * nr + j] * z[j];
+            for (i = 0; i < na; ++i) acc += b[i] * v[i];
             dz[k] = acc;
+            for (i = 0; i < na; ++i) mu[i] += rc[i * nr + k] * z[k];
         }
-    }
-    for (k = 0; k < nr; ++k) {
-        const gw_real *b = &s->rb[k * na];
-        gw_real acc = dz[k];
-        for (i = 0; i < na; ++i) acc += b[i] * v[i];
-        dz[k] = acc;
-    }
-    for (i = 0; i < na; ++i) {
-        const gw_real *c = &s->rc[i * nr];
-        gw_real acc = GWI_R(0.0);
-        for (k = 0; k < nr; ++k) acc += c[k] * z[k];
-        mu[i] = acc;
     }
 }
 
@@ -63,26 +71,49 @@ typedef struct gwi_ustage {
     gw_real c, sn, a, q[3], T, ts, diss, tf, w, ceff;
 } gwi_ustage;
 
+/* R^T a_h of a unit from the rotational active components a (nr of them;
+ * the other hull components are zero) through the rows of R they multiply
+ * (P[ps i + k], P = R + s->poff, ps = s->pstr): the sums R[k] a_0 +
+ * R[3 + k] a_1 + R[6 + k] a_2 in the same order, without the inactive
+ * DOFs' zero terms. */
+GWI_INLINE void unit_rot(const gw_real *restrict P, const size_t ps, const gw_real *restrict a, const size_t nr,
+                         gw_real *restrict o1, gw_real *restrict o2, gw_real *restrict o3)
+{
+    gw_real x1 = GWI_R(0.0), x2 = GWI_R(0.0), x3 = GWI_R(0.0);
+    size_t i;
+    if (nr > 0) {
+        x1 = P[0] * a[0];
+        x2 = P[1] * a[0];
+        x3 = P[2] * a[0];
+    }
+    for (i = 1; i < nr; ++i) {
+        x1 += P[ps * i] * a[i];
+        x2 += P[ps * i + 1] * a[i];
+        x3 += P[ps * i + 2] * a[i];
+    }
+    *o1 = x1;
+    *o2 = x2;
+    *o3 = x3;
+}
+
 /* Unit u at a stage: its PTO law (the one evaluator of lib/pto, plus the
  * commanded torque), end stop (the engine's contact), bearing friction,
  * angular momentum l and q = beta + w x l; adds its rows to G (row na + u,
  * and the FULL model's rotational inertia) and its moments to r. */
 GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
-                         const gw_real *restrict trig, const gw_real *restrict wh, gw_real *restrict S,
+                         const gw_real *restrict trig, const gw_real *restrict vr, gw_real *restrict S,
                          gw_real *restrict r, gwi_ustage *restrict us, unsigned *restrict sat, const gwi_dims d)
 {
-    const size_t na = d.na, iu = na + u, nt = d.nt;
+    const size_t na = d.na, iu = na + u, nt = d.nt, nr = d.nr;
     const gwi_unit *un = &s->unit[u];
-    const gw_real *R = un->R;
+    const gw_real *P = un->R + s->poff; /* the rotational active rows of R, stride ps */
+    const size_t ps = s->pstr;
     const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
     gw_real w1, w2, w3, l1, l2, l3, b1 = GWI_R(0.0), b2, b3, gb, T, ts = GWI_R(0.0), diss = GWI_R(0.0);
-    gw_real q1, q2, q3, h1, h2, h3, tf = GWI_R(0.0), ws = un->omega0;
+    gw_real q1, q2, q3, tf = GWI_R(0.0), ws = un->omega0;
     size_t i, j;
     int clip = 0;
-    /* w = R^T w_h */
-    w1 = R[0] * wh[0] + R[3] * wh[1] + R[6] * wh[2];
-    w2 = R[1] * wh[0] + R[4] * wh[1] + R[7] * wh[2];
-    w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
+    unit_rot(P, ps, vr, nr, &w1, &w2, &w3); /* w = R^T w_h */
     T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &us->ceff, &clip) + un->ext_torque;
     if (clip) *sat |= 1u << u;
     gwi_endstop(e, ed, un->limit, un->stop_k, un->stop_beta, &ts, &diss);
@@ -98,9 +129,12 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
         const gw_real of = un->free_spin ? un->omega0 + y[s->orr + un->ir] + b : un->omega0 + b;
         const gw_real gy = un->iy * a, gz = un->igz * b + un->J * of;
         const gw_real ka = ed * (un->iy * b - gz), kb = ed * (gy - un->izs * a);
-        /* hull-axis directions of the gimbal's y and z axes */
-        const gw_real al[3] = {c * R[1] + sn * R[2], c * R[4] + sn * R[5], c * R[7] + sn * R[8]};
-        const gw_real be[3] = {-sn * R[1] + c * R[2], -sn * R[4] + c * R[5], -sn * R[7] + c * R[8]};
+        /* hull-axis directions of the gimbal's y and z axes (active rotational rows) */
+        gw_real al[3], be[3];
+        for (i = 0; i < nr; ++i) {
+            al[i] = c * P[ps * i + 1] + sn * P[ps * i + 2];
+            be[i] = -sn * P[ps * i + 1] + c * P[ps * i + 2];
+        }
         l2 = c * gy - sn * gz;
         l3 = sn * gy + c * gz;
         b2 = ka * c - kb * sn;
@@ -116,13 +150,8 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
         us->a = a;
         /* R I~ R^T = I_eps p p^T + I_y' al al^T + I_z* be be^T on the
          * rotational rows; I_eps p p^T cancels in the solve (solve_acc) */
-        for (i = nt; i < na; ++i) {
-            const int di = s->rot[i];
-            for (j = nt; j <= i; ++j) {
-                const int dj = s->rot[j];
-                S[3 * (i - nt) + (j - nt)] += un->iy * al[di] * al[dj] + un->izs * be[di] * be[dj];
-            }
-        }
+        for (i = 0; i < nr; ++i)
+            for (j = 0; j <= i; ++j) S[3 * i + j] += un->iy * al[i] * al[j] + un->izs * be[i] * be[j];
     } else {
         /* REDUCED / LINEAR: H = J spin_speed, except a FREE spin that bearing
          * friction decelerates (H = J phi', as gw_sim) */
@@ -151,13 +180,7 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     q1 = b1 + w2 * l3 - w3 * l2;
     q2 = b2 + w3 * l1 - w1 * l3;
     q3 = b3 + w1 * l2 - w2 * l1;
-    h1 = R[0] * q1 + R[1] * q2 + R[2] * q3;
-    h2 = R[3] * q1 + R[4] * q2 + R[5] * q3;
-    h3 = R[6] * q1 + R[7] * q2 + R[8] * q3;
-    for (i = nt; i < na; ++i) {
-        const int di = s->rot[i];
-        r[i] -= di == 0 ? h1 : di == 1 ? h2 : h3;
-    }
+    for (i = 0; i < nr; ++i) r[nt + i] -= P[ps * i] * q1 + P[ps * i + 1] * q2 + P[ps * i + 2] * q3;
     r[iu] = T + ts + gb;
     us->q[0] = q1;
     us->q[1] = q2;
@@ -170,7 +193,7 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
 }
 
 /* Solve the symmetric positive definite n x n (n <= 3) system S x = z by
- * its adjugate: one division. S full (row stride 3). NaN when S is not
+ * its adjugate: one division. S: the lower triangle (row stride 3). NaN when S is not
  * positive definite (the NaN guard then stops the step). */
 GWI_INLINE void solve_sym3(const gw_real *restrict S, const gw_real *restrict z, gw_real *restrict x, size_t n)
 {
@@ -218,11 +241,9 @@ GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw
     const size_t nt = d.nt, nr = d.nr, na = d.na, nu = d.nu;
     gw_real z[3], ar[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
     size_t i, j, u;
-    for (i = 0; i < nr; ++i)
-        for (j = 0; j < i; ++j) S[3 * j + i] = S[3 * i + j];
     for (u = 0; u < nu; ++u) {
-        const gw_real *R = s->unit[u].R, ru = r[na + u];
-        for (i = 0; i < nr; ++i) r[nt + i] -= R[3 * s->rot[nt + i]] * ru;
+        const gw_real *P = s->unit[u].R + s->poff, ru = r[na + u];
+        for (i = 0; i < nr; ++i) r[nt + i] -= P[s->pstr * i] * ru;
     }
     for (i = 0; i < nr; ++i) {
         gw_real acc = r[nt + i];
@@ -240,7 +261,7 @@ GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw
     for (u = 0; u < nu; ++u) {
         const gwi_unit *un = &s->unit[u];
         gw_real acc = r[na + u] * un->inv_ie;
-        for (i = 0; i < nr; ++i) acc -= un->R[3 * s->rot[nt + i]] * ar[i];
+        for (i = 0; i < nr; ++i) acc -= un->R[s->poff + s->pstr * i] * ar[i];
         r[na + u] = acc;
     }
 }
@@ -250,9 +271,9 @@ GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw
  * unit's powers (into du, its GWI_UW integrands) and, when ua is given,
  * its moment on the hull -R (l' + w x l). */
 GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
-                         const gw_real *restrict awh, const gw_real *restrict r,
+                         const gw_real *restrict ar, const gw_real *restrict r,
                          const gwi_ustage *restrict us, gw_real *restrict dy, gw_real *restrict du,
-                         gwi_uaux *restrict ua, const size_t na)
+                         gwi_uaux *restrict ua, const size_t na, const size_t nr)
 {
     const gwi_unit *un = &s->unit[u];
     const gw_real *R = un->R;
@@ -260,9 +281,7 @@ GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real 
     gw_real wd1, wd2, wd3, tm = GWI_R(0.0), pmot = GWI_R(0.0);
     dy[s->oe + 2 * u] = ed;
     dy[s->oe + 2 * u + 1] = eacc;
-    wd1 = R[0] * awh[0] + R[3] * awh[1] + R[6] * awh[2];
-    wd2 = R[1] * awh[0] + R[4] * awh[1] + R[7] * awh[2];
-    wd3 = R[2] * awh[0] + R[5] * awh[1] + R[8] * awh[2];
+    unit_rot(R + s->poff, s->pstr, ar, nr, &wd1, &wd2, &wd3); /* w' = R^T w_h' */
     if (un->model == GW_GYRO_FULL) {
         const gw_real bd = -wd2 * us->sn + wd3 * us->c - ed * us->a;
         if (un->free_spin) {
@@ -330,7 +349,6 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
     const size_t na = d.na, nu = d.nu;
     const gw_real *x = y + s->ox, *v = y + s->ov;
     gw_real S[9], r[GWI_NG_MAX];
-    gw_real wh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
     gw_real mu[6], F;
     gwi_ustage us[GW_MAX_UNITS];
     gw_real p_exc = GWI_R(0.0), p_ext = GWI_R(0.0), p_rad = GWI_R(0.0), p_damp = GWI_R(0.0);
@@ -344,11 +362,11 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
     /* hull: the rotational block of the mass matrix (lower triangle) and
      * forces; B_v and the non-symmetric part of C are skipped when zero
      * (their terms are then +0 exactly) */
-    for (i = 0; i < 9; ++i) S[i] = s->srr0[i];
+    for (i = 0; i < d.nr; ++i)
+        for (j = 0; j <= i; ++j) S[3 * i + j] = s->srr0[3 * i + j];
     for (i = 0; i < na; ++i) {
         gw_real bvv = GWI_R(0.0), cx = GWI_R(0.0), cax = GWI_R(0.0);
         dy[s->ox + i] = v[i];
-        if (s->rot[i] >= 0) wh[s->rot[i]] = v[i];
         for (j = 0; j < na; ++j) cx += s->cr[i * na + j] * x[j];
         if (s->has_bv) {
             for (j = 0; j < na; ++j) bvv += s->bv[i * na + j] * v[j];
@@ -371,16 +389,14 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
         p_rad += mu[i] * v[i];
     }
 
-    for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, wh, S, r, &us[u], sat, d);
+    for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, v + d.nt, S, r, &us[u], sat, d);
 
     /* the accelerations: gimbal rows direct, one division for the hull */
     solve_acc(s, S, r, dy + s->ov, d);
 
     if (nu > 0) {
-        gw_real awh[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
-        for (i = 0; i < na; ++i)
-            if (s->rot[i] >= 0) awh[s->rot[i]] = dy[s->ov + i];
-        for (u = 0; u < nu; ++u) unit_out(s, u, y, awh, r, &us[u], dy, dw + W_HULL + GWI_UW * u, ua, na);
+        for (u = 0; u < nu; ++u)
+            unit_out(s, u, y, dy + s->ov + d.nt, r, &us[u], dy, dw + W_HULL + GWI_UW * u, ua, na, d.nr);
     } else {
         for (i = 0; i < GWI_UW; ++i) dw[W_HULL + i] = GWI_R(0.0);
     }
