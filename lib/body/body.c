@@ -542,7 +542,7 @@ static void setup_radiation(gw_body_sim *s, const gw_radiation_mimo *r)
     for (k = 0; k < n; ++k)
         for (i = 0; i < na; ++i) {
             s->rb[k * na + i] = r->b[perm[k] * 6 + s->act[i]];
-            s->rc[i * n + k] = r->c[(size_t)s->act[i] * n + perm[k]];
+            s->rc[k * na + i] = r->c[(size_t)s->act[i] * n + perm[k]];
         }
 }
 

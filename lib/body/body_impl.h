@@ -95,7 +95,7 @@ struct gw_body_sim {
     gw_real inv_md[6];      /* 1 / (M + A_inf)_ii of the active DOFs (drag substep rule) */
     gwi_stats stats;
     gwi_unit *unit;
-    gw_real *ra, *rb, *rc;  /* radiation: A (modal blocks or dense), B (nrad x na), C (na x nrad) */
+    gw_real *ra, *rb, *rc;  /* radiation: A (modal blocks or dense), B (nrad x na), C (stored transposed, nrad x na) */
     gwi_wcomp *wave;
     gw_real *wac, *was;     /* nwave x na: amplitude cos(phase), amplitude sin(phase) */
     gw_real *y, *y0, *w, *yt, *yk, *yo, *ys; /* w: the nw energy integrals */

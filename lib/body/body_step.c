@@ -24,43 +24,45 @@ GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z
     const size_t nr = s->nrad;
     const gw_real *rb = s->rb, *rc = s->rc;
     size_t i, j, k;
-    for (i = 0; i < na; ++i) mu[i] = GWI_R(0.0);
+    for (i = 0; i < 6; ++i) mu[i] = GWI_R(0.0); /* a constant length: no memset call */
     if (nr == 0) return;
     /* one pass over the states: A z + B v and the force terms C z (summed
-     * in state order, as a separate loop would) */
+     * in state order, as a separate loop would); B and C both state-major */
     if (s->modal) {
         const size_t np = s->npairs;
         for (k = 0; k < np; ++k) {
             const gw_real *a = &s->ra[4 * k], *b1 = &rb[2 * k * na], *b2 = b1 + na;
+            const gw_real *c1 = &rc[2 * k * na], *c2 = c1 + na;
             const gw_real z1 = z[2 * k], z2 = z[2 * k + 1];
             gw_real d1 = a[0] * z1 + a[1] * z2, d2 = a[2] * z1 + a[3] * z2;
             for (i = 0; i < na; ++i) {
                 d1 += b1[i] * v[i];
                 d2 += b2[i] * v[i];
+                mu[i] += c1[i] * z1;
+                mu[i] += c2[i] * z2;
             }
             dz[2 * k] = d1;
             dz[2 * k + 1] = d2;
-            for (i = 0; i < na; ++i) {
-                const gw_real *c = &rc[i * nr + 2 * k];
-                mu[i] += c[0] * z1;
-                mu[i] += c[1] * z2;
-            }
         }
         for (k = 2 * np; k < nr; ++k) {
-            const gw_real *b = &rb[k * na];
+            const gw_real *b = &rb[k * na], *c = &rc[k * na];
             gw_real acc = s->ra[2 * np + k] * z[k];
-            for (i = 0; i < na; ++i) acc += b[i] * v[i];
+            for (i = 0; i < na; ++i) {
+                acc += b[i] * v[i];
+                mu[i] += c[i] * z[k];
+            }
             dz[k] = acc;
-            for (i = 0; i < na; ++i) mu[i] += rc[i * nr + k] * z[k];
         }
     } else {
         for (k = 0; k < nr; ++k) {
-            const gw_real *b = &rb[k * na];
+            const gw_real *b = &rb[k * na], *c = &rc[k * na];
             gw_real acc = GWI_R(0.0);
             for (j = 0; j < nr; ++j) acc += s->ra[k * nr + j] * z[j];
-            for (i = 0; i < na; ++i) acc += b[i] * v[i];
+            for (i = 0; i < na; ++i) {
+                acc += b[i] * v[i];
+                mu[i] += c[i] * z[k];
+            }
             dz[k] = acc;
-            for (i = 0; i < na; ++i) mu[i] += rc[i * nr + k] * z[k];
         }
     }
 }
@@ -239,7 +241,7 @@ GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw
                           gw_real *restrict acc_out, const gwi_dims d)
 {
     const size_t nt = d.nt, nr = d.nr, na = d.na, nu = d.nu;
-    gw_real z[3], ar[3] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
+    gw_real z[3], *ar = acc_out + nt; /* the rotational accelerations, solved in place */
     size_t i, j, u;
     for (u = 0; u < nu; ++u) {
         const gw_real *P = s->unit[u].R + s->poff, ru = r[na + u];
@@ -257,7 +259,6 @@ GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw
         for (i = 0; i < nr; ++i) acc -= s->kk[3 * j + i] * ar[i];
         acc_out[j] = acc;
     }
-    for (i = 0; i < nr; ++i) acc_out[nt + i] = ar[i];
     for (u = 0; u < nu; ++u) {
         const gwi_unit *un = &s->unit[u];
         gw_real acc = r[na + u] * un->inv_ie;
@@ -420,12 +421,6 @@ static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const 
     if (s->na == 1 && s->nt == 0 && s->nu == 1) {
         const gwi_dims d1 = {1, 1, 0, 1};
         rhs_at(s, y, f, trig, dy, dw, ua, sat, d1);
-        return;
-    }
-    if (s->na == 3 && s->nt == 1 && s->nu == 2) {
-        /* heave, roll, pitch with a twin pair (the firmware case) */
-        const gwi_dims d3 = {3, 2, 1, 2};
-        rhs_at(s, y, f, trig, dy, dw, ua, sat, d3);
         return;
     }
 #endif
