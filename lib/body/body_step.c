@@ -17,6 +17,13 @@ typedef struct gwi_dims {
     size_t na, nu, nt, nr;
 } gwi_dims;
 
+/* The state's offsets from the sizes (body.c: x, v, then eps, eps' per
+ * unit, then the spin states; s->ox, s->ov, s->oe, s->orr): constants in a
+ * fixed-layout instance. The radiation states start at s->oz. */
+#define GWI_OV(d) ((d).na)
+#define GWI_OE(d) (2 * (d).na)
+#define GWI_ORR(d) (2 * (d).na + 2 * (d).nu)
+
 /* Radiation z' = A z + B v, mu = C z (active DOFs). */
 GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z, const gw_real *restrict v,
                         gw_real *restrict dz, gw_real *restrict mu, const size_t na)
@@ -110,7 +117,8 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     const gwi_unit *un = &s->unit[u];
     const gw_real *P = un->R + s->poff; /* the rotational active rows of R, stride ps */
     const size_t ps = s->pstr;
-    const gw_real e = y[s->oe + 2 * u], ed = y[s->oe + 2 * u + 1];
+    const size_t oe = GWI_OE(d), orr = GWI_ORR(d);
+    const gw_real e = y[oe + 2 * u], ed = y[oe + 2 * u + 1];
     gw_real w1, w2, w3, l1, l2, l3, b1 = GWI_R(0.0), b2, b3, gb, T, ts = GWI_R(0.0), diss = GWI_R(0.0);
     gw_real q1, q2, q3, tf = GWI_R(0.0), ws = un->omega0;
     size_t i, j;
@@ -121,14 +129,14 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     gwi_endstop(e, ed, un->limit, un->stop_k, un->stop_beta, &ts, &diss);
     if (un->loss.has_fric) {
         /* bearing friction on the spin axis (relative rate ws) */
-        ws = un->spin_state ? un->omega0 + y[s->orr + un->ir] : un->omega0;
+        ws = un->spin_state ? un->omega0 + y[orr + un->ir] : un->omega0;
         tf = gwi_friction(&un->loss, ws);
     }
     l1 = un->ie * (w1 + ed);
     if (un->model == GW_GYRO_FULL) {
         const gw_real sn = trig[2 * u], c = trig[2 * u + 1];
         const gw_real a = w2 * c + w3 * sn, b = -w2 * sn + w3 * c;
-        const gw_real of = un->free_spin ? un->omega0 + y[s->orr + un->ir] + b : un->omega0 + b;
+        const gw_real of = un->free_spin ? un->omega0 + y[orr + un->ir] + b : un->omega0 + b;
         const gw_real gy = un->iy * a, gz = un->igz * b + un->J * of;
         const gw_real ka = ed * (un->iy * b - gz), kb = ed * (gy - un->izs * a);
         /* hull-axis directions of the gimbal's y and z axes (active rotational rows) */
@@ -274,27 +282,28 @@ GWI_INLINE void solve_acc(const gw_body_sim *restrict s, gw_real *restrict S, gw
 GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
                          const gw_real *restrict ar, const gw_real *restrict r,
                          const gwi_ustage *restrict us, gw_real *restrict dy, gw_real *restrict du,
-                         gwi_uaux *restrict ua, const size_t na, const size_t nr)
+                         gwi_uaux *restrict ua, const gwi_dims d)
 {
+    const size_t na = d.na, nr = d.nr, oe = GWI_OE(d), orr = GWI_ORR(d);
     const gwi_unit *un = &s->unit[u];
     const gw_real *R = un->R;
-    const gw_real ed = y[s->oe + 2 * u + 1], eacc = r[na + u];
+    const gw_real ed = y[oe + 2 * u + 1], eacc = r[na + u];
     gw_real wd1, wd2, wd3, tm = GWI_R(0.0), pmot = GWI_R(0.0);
-    dy[s->oe + 2 * u] = ed;
-    dy[s->oe + 2 * u + 1] = eacc;
+    dy[oe + 2 * u] = ed;
+    dy[oe + 2 * u + 1] = eacc;
     unit_rot(R + s->poff, s->pstr, ar, nr, &wd1, &wd2, &wd3); /* w' = R^T w_h' */
     if (un->model == GW_GYRO_FULL) {
         const gw_real bd = -wd2 * us->sn + wd3 * us->c - ed * us->a;
         if (un->free_spin) {
-            dy[s->orr + un->ir] = -bd;
-            if (un->loss.has_fric) dy[s->orr + un->ir] += us->tf / un->J;
+            dy[orr + un->ir] = -bd;
+            if (un->loss.has_fric) dy[orr + un->ir] += us->tf / un->J;
         } else {
             tm = un->J * bd;
             if (un->loss.has_fric) tm -= us->tf;
             pmot = tm * un->omega0;
         }
     } else if (un->spin_state) {
-        dy[s->orr + un->ir] = un->loss.has_fric ? us->tf / un->J : GWI_R(0.0);
+        dy[orr + un->ir] = un->loss.has_fric ? us->tf / un->J : GWI_R(0.0);
     } else if (un->loss.has_fric) {
         tm = -us->tf;
         pmot = tm * un->omega0;
@@ -348,7 +357,7 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
                        gwi_uaux *restrict ua, unsigned *restrict sat, const gwi_dims d)
 {
     const size_t na = d.na, nu = d.nu;
-    const gw_real *x = y + s->ox, *v = y + s->ov;
+    const gw_real *x = y, *v = y + GWI_OV(d); /* x at s->ox = 0 */
     gw_real S[9], r[GWI_NG_MAX];
     gw_real mu[6], F;
     gwi_ustage us[GW_MAX_UNITS];
@@ -367,7 +376,7 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
         for (j = 0; j <= i; ++j) S[3 * i + j] = s->srr0[3 * i + j];
     for (i = 0; i < na; ++i) {
         gw_real bvv = GWI_R(0.0), cx = GWI_R(0.0), cax = GWI_R(0.0);
-        dy[s->ox + i] = v[i];
+        dy[i] = v[i];
         for (j = 0; j < na; ++j) cx += s->cr[i * na + j] * x[j];
         if (s->has_bv) {
             for (j = 0; j < na; ++j) bvv += s->bv[i * na + j] * v[j];
@@ -393,11 +402,11 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
     for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, v + d.nt, S, r, &us[u], sat, d);
 
     /* the accelerations: gimbal rows direct, one division for the hull */
-    solve_acc(s, S, r, dy + s->ov, d);
+    solve_acc(s, S, r, dy + GWI_OV(d), d);
 
     if (nu > 0) {
         for (u = 0; u < nu; ++u)
-            unit_out(s, u, y, dy + s->ov + d.nt, r, &us[u], dy, dw + W_HULL + GWI_UW * u, ua, na, d.nr);
+            unit_out(s, u, y, dy + GWI_OV(d) + d.nt, r, &us[u], dy, dw + W_HULL + GWI_UW * u, ua, d);
     } else {
         for (i = 0; i < GWI_UW; ++i) dw[W_HULL + i] = GWI_R(0.0);
     }
