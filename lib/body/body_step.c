@@ -30,9 +30,10 @@ GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z
 {
     const size_t nr = s->nrad;
     const gw_real *rb = s->rb, *rc = s->rc;
+    /* the forces summed in a local array (registers where na is a constant),
+     * stored once: no store-to-load round trip per state */
+    gw_real m[6] = {GWI_R(0.0), GWI_R(0.0), GWI_R(0.0), GWI_R(0.0), GWI_R(0.0), GWI_R(0.0)};
     size_t i, j, k;
-    for (i = 0; i < 6; ++i) mu[i] = GWI_R(0.0); /* a constant length: no memset call */
-    if (nr == 0) return;
     /* one pass over the states: A z + B v and the force terms C z (summed
      * in state order, as a separate loop would); B and C both state-major */
     if (s->modal) {
@@ -45,8 +46,8 @@ GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z
             for (i = 0; i < na; ++i) {
                 d1 += b1[i] * v[i];
                 d2 += b2[i] * v[i];
-                mu[i] += c1[i] * z1;
-                mu[i] += c2[i] * z2;
+                m[i] += c1[i] * z1;
+                m[i] += c2[i] * z2;
             }
             dz[2 * k] = d1;
             dz[2 * k + 1] = d2;
@@ -56,7 +57,7 @@ GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z
             gw_real acc = s->ra[2 * np + k] * z[k];
             for (i = 0; i < na; ++i) {
                 acc += b[i] * v[i];
-                mu[i] += c[i] * z[k];
+                m[i] += c[i] * z[k];
             }
             dz[k] = acc;
         }
@@ -67,11 +68,12 @@ GWI_INLINE void rad_rhs(const gw_body_sim *restrict s, const gw_real *restrict z
             for (j = 0; j < nr; ++j) acc += s->ra[k * nr + j] * z[j];
             for (i = 0; i < na; ++i) {
                 acc += b[i] * v[i];
-                mu[i] += c[i] * z[k];
+                m[i] += c[i] * z[k];
             }
             dz[k] = acc;
         }
     }
+    for (i = 0; i < na; ++i) mu[i] = m[i];
 }
 
 /* What one unit's stage evaluation passes from the mass matrix assembly to
