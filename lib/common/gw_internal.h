@@ -109,4 +109,43 @@ gw_status gwi_sim_params_in(struct gw_sim_params *dst, const struct gw_sim_param
 #define GWI_LAYOUT_V010(v010, last) \
     sizeof(v010), (offsetof(v010, last) + sizeof(((v010 *)0)->last))
 
+/*
+ * Table-driven finiteness checks (lib/common/real_fields.c): one loop
+ * instead of a compare-and-branch per field in every module (flash, issue
+ * 26). A module lists the gw_real fields of a parameter struct in its check
+ * order,
+ *
+ *     #define CTL_REALS(X, A) X(A, stiffness, 0) X(A, torque_max, 1) ...
+ *     GWI_REAL_FIELDS(ctl_reals, gw_control_params, "p.", CTL_REALS)
+ *
+ * (third argument 1: +-INFINITY accepted, only NaN refused), and checks
+ * them with gwi_check_reals(p, &ctl_reals, why): GW_OK, or GW_ENONFINITE
+ * for the first refused field, named in why ("p.torque_max", "must not be
+ * NaN" / "must be finite"; the tables carry no names under GW_NO_REASONS).
+ * Byte offsets below 256; bit 0 of an offset (gw_real fields are at least
+ * 4-aligned) holds the INFINITY flag.
+ */
+typedef struct gwi_real_fields {
+    const unsigned char *off; /* byte offset | inf_ok, in check order */
+    size_t n;
+#ifndef GW_NO_REASONS
+    const char *const *name; /* field names for gw_reason */
+#endif
+} gwi_real_fields;
+gw_status gwi_check_reals(const void *base, const gwi_real_fields *t, gw_reason *why);
+#define GWI_REAL_OFF_(T, f, inf) (unsigned char)(offsetof(T, f) | (inf)),
+#define GWI_REAL_NAME_(P, f, inf) P #f,
+#ifndef GW_NO_REASONS
+#  define GWI_REAL_FIELD_NAME(t, i) ((t)->name[i])
+#  define GWI_REAL_FIELDS(tab, T, P, LIST)                                   \
+      static const unsigned char tab##_off[] = {LIST(GWI_REAL_OFF_, T)};   \
+      static const char *const tab##_name[] = {LIST(GWI_REAL_NAME_, P)};   \
+      static const gwi_real_fields tab = {tab##_off, sizeof tab##_off, tab##_name}
+#else
+#  define GWI_REAL_FIELD_NAME(t, i) ""
+#  define GWI_REAL_FIELDS(tab, T, P, LIST)                                   \
+      static const unsigned char tab##_off[] = {LIST(GWI_REAL_OFF_, T)};   \
+      static const gwi_real_fields tab = {tab##_off, sizeof tab##_off}
+#endif
+
 #endif /* GW_INTERNAL_H */

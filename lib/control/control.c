@@ -154,10 +154,15 @@ gw_status gw_control_params_init(gw_control_params *p)
 }
 
 #define CTL_BAD(st, field, reason) GWI_WHY(why, (st), "p." field, (reason))
-#define CTL_FINITE(f) \
-    do { if (!GWI_FINITE(p->f)) return CTL_BAD(GW_ENONFINITE, #f, "must be finite"); } while (0)
-#define CTL_NOTNAN(f) \
-    do { if (isnan(p->f)) return CTL_BAD(GW_ENONFINITE, #f, "must not be NaN"); } while (0)
+
+/* The gw_real fields in check order (1: INFINITY accepted, NaN refused). */
+#define CTL_REALS(X, A)                                                                             \
+    X(A, stiffness, 0) X(A, damping, 0) X(A, torque_max, 1) X(A, power_max, 1) X(A, precession_limit, 1) \
+    X(A, limit_onset, 0) X(A, limit_gain, 0) X(A, omega_init, 0) X(A, omega_min, 0) X(A, omega_max, 0)   \
+    X(A, hysteresis, 0) X(A, rms_time, 0) X(A, frequency_time, 0) X(A, amplitude_time, 0)              \
+    X(A, damping_scale, 0) X(A, df_min, 0) X(A, impedance_band, 0) X(A, reactive_scale, 0)
+GWI_REAL_FIELDS(ctl_reals, gw_control_params, "p.", CTL_REALS);
+_Static_assert(sizeof(gw_control_params) <= 256, "gwi_real_fields offsets");
 
 /* Written once: gw_control_params_check passes why NULL, _check_reason the
  * caller's. Fields are named relative to the argument p ("p.damping"). */
@@ -168,24 +173,7 @@ static gw_status control_validate(const gw_control_params *p, gw_reason *why)
     if (p->source != GW_CONTROL_SOURCE_PITCH_RATE && p->source != GW_CONTROL_SOURCE_PRECESSION_RATE)
         return CTL_BAD(GW_EINVAL, "source",
                        "must be GW_CONTROL_SOURCE_PITCH_RATE or GW_CONTROL_SOURCE_PRECESSION_RATE");
-    CTL_FINITE(stiffness);
-    CTL_FINITE(damping);
-    CTL_NOTNAN(torque_max);
-    CTL_NOTNAN(power_max);
-    CTL_NOTNAN(precession_limit);
-    CTL_FINITE(limit_onset);
-    CTL_FINITE(limit_gain);
-    CTL_FINITE(omega_init);
-    CTL_FINITE(omega_min);
-    CTL_FINITE(omega_max);
-    CTL_FINITE(hysteresis);
-    CTL_FINITE(rms_time);
-    CTL_FINITE(frequency_time);
-    CTL_FINITE(amplitude_time);
-    CTL_FINITE(damping_scale);
-    CTL_FINITE(df_min);
-    CTL_FINITE(impedance_band);
-    CTL_FINITE(reactive_scale);
+    GWI_TRY(gwi_check_reals(p, &ctl_reals, why));
     if (p->damping < GWI_R(0.0)) return CTL_BAD(GW_EINVAL, "damping", "must be >= 0");
     if (!(p->torque_max > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "torque_max", "must be > 0");
     if (!(p->power_max > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "power_max", "must be > 0");
@@ -218,8 +206,6 @@ static gw_status control_validate(const gw_control_params *p, gw_reason *why)
     return GW_OK;
 }
 
-#undef CTL_FINITE
-#undef CTL_NOTNAN
 #undef CTL_BAD
 
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
@@ -659,7 +645,7 @@ CTL_INLINE gw_status update(gw_control *c, int by_dt, gw_real t, gw_real dt, gw_
     st = adapt_in(c, by_dt, by_dt ? (c->d.started ? c->d.t_last + dt : GWI_R(0.0)) : t, dt, eps, eps_dot,
                   pitch_rate);
     if (st == GW_OK) {
-        T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
+        T = GWI_PTO_LAW_EVAL_COLD(&c->d.law, eps, eps_dot, &ceff, &sat);
         if (!GWI_FINITE(T)) st = GW_ENONFINITE;
     }
     if (st != GW_OK) {
@@ -690,7 +676,7 @@ gw_status gw_control_torque(const gw_control *c, gw_real eps, gw_real eps_dot, g
     GWI_TRY(gwi_control_live(c));
     if (!torque) return GW_EINVAL;
     if (!GWI_FINITE(eps) || !GWI_FINITE(eps_dot)) return GW_ENONFINITE;
-    T = gwi_pto_law_eval(&c->d.law, eps, eps_dot, &ceff, &sat);
+    T = GWI_PTO_LAW_EVAL_COLD(&c->d.law, eps, eps_dot, &ceff, &sat);
     if (!GWI_FINITE(T)) return GW_ENONFINITE;
     *torque = T;
     return GW_OK;

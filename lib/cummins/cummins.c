@@ -69,14 +69,15 @@ void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out)
             }
 }
 
+#define HULL_REALS(X, A) X(A, inertia, 0) X(A, a_inf, 0) X(A, restoring, 0) X(A, linear_damping, 0)
+GWI_REAL_FIELDS(hull_reals, gw_hull_params, "hull.", HULL_REALS);
+_Static_assert(offsetof(gw_hull_params, radiation) <= 256, "gwi_real_fields offsets");
+
 /* Non-finite first, then ranges, then the radiation model (the plain
  * check's statuses); fields relative to the argument "hull". */
 static gw_status hull_validate(const gw_hull_params *p, gw_reason *why)
 {
-    if (!GWI_FINITE(p->inertia)) return GWI_WHY(why, GW_ENONFINITE, "hull.inertia", "must be finite");
-    if (!GWI_FINITE(p->a_inf)) return GWI_WHY(why, GW_ENONFINITE, "hull.a_inf", "must be finite");
-    if (!GWI_FINITE(p->restoring)) return GWI_WHY(why, GW_ENONFINITE, "hull.restoring", "must be finite");
-    if (!GWI_FINITE(p->linear_damping)) return GWI_WHY(why, GW_ENONFINITE, "hull.linear_damping", "must be finite");
+    GWI_TRY(gwi_check_reals(p, &hull_reals, why));
     if (!(p->inertia > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "hull.inertia", "must be > 0");
     if (p->a_inf < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "hull.a_inf", "must be >= 0");
     if (p->linear_damping < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "hull.linear_damping", "must be >= 0");

@@ -5,6 +5,7 @@
  */
 #include <string.h>
 
+#include "common/error_private.h"
 #include "common/reason_private.h"
 #include "gyro/gyro_internal.h"
 
@@ -19,6 +20,13 @@ gw_status gw_gyro_params_init(gw_gyro_params *p)
     return GW_OK;
 }
 
+/* The finite fields, in check order (gwi_check_reals). */
+#define GYRO_REALS(X, A)                                                                      \
+    X(A, spin_inertia, 0) X(A, transverse_inertia, 0) X(A, spin_speed, 0) X(A, gimbal_inertia[0], 0) \
+    X(A, gimbal_inertia[1], 0) X(A, gimbal_inertia[2], 0)
+GWI_REAL_FIELDS(gyro_reals, gw_gyro_params, "gyro.", GYRO_REALS);
+_Static_assert(sizeof(gw_gyro_params) <= 256, "gwi_real_fields offsets");
+
 /* Non-finite first, then ranges (the plain check's statuses); fields
  * relative to the argument "gyro" (gw_sim_create's and gw_control_create's). */
 static gw_status gyro_validate(const gw_gyro_params *p, gw_reason *why)
@@ -27,13 +35,7 @@ static gw_status gyro_validate(const gw_gyro_params *p, gw_reason *why)
                                           GWI_REASON_STR("gyro.gimbal_inertia[1]"),
                                           GWI_REASON_STR("gyro.gimbal_inertia[2]")};
     int i;
-    if (!GWI_FINITE(p->spin_inertia)) return GWI_WHY(why, GW_ENONFINITE, "gyro.spin_inertia", "must be finite");
-    if (!GWI_FINITE(p->transverse_inertia))
-        return GWI_WHY(why, GW_ENONFINITE, "gyro.transverse_inertia", "must be finite");
-    if (!GWI_FINITE(p->spin_speed)) return GWI_WHY(why, GW_ENONFINITE, "gyro.spin_speed", "must be finite");
-    for (i = 0; i < 3; ++i)
-        if (!GWI_FINITE(p->gimbal_inertia[i]))
-            return gwi_why_set(why, GW_ENONFINITE, gimbal[i], GWI_REASON_STR("must be finite"));
+    GWI_TRY(gwi_check_reals(p, &gyro_reals, why));
     if (isnan(p->precession_limit))
         return GWI_WHY(why, GW_ENONFINITE, "gyro.precession_limit", "must not be NaN (INFINITY: no end stop)");
     if (!(p->spin_inertia > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "gyro.spin_inertia", "must be > 0");

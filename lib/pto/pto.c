@@ -23,13 +23,20 @@ gw_status gw_pto_params_init(gw_pto_params *p)
     return GW_OK;
 }
 
+#define PTO_REALS(X, A) X(A, stiffness, 0) X(A, damping, 0) X(A, torque_max, 1)
+GWI_REAL_FIELDS(pto_reals, gw_pto_params, "pto.", PTO_REALS);
+/* the law's, but for limit_angle ("0: not set", checked after them) */
+#define LAW_REALS(X, A)                                                                        \
+    X(A, stiffness, 0) X(A, damping, 0) X(A, torque_max, 1) X(A, power_max, 1) X(A, limit_onset, 1) \
+    X(A, limit_inv_span, 0) X(A, limit_gain, 0)
+GWI_REAL_FIELDS(law_reals, gw_pto_law, "law.", LAW_REALS);
+_Static_assert(sizeof(gw_pto_params) <= 256 && sizeof(gw_pto_law) <= 256, "gwi_real_fields offsets");
+
 /* The set's fields in the order the law's check visits them (non-finite
  * first, then ranges), so the status is the one its law would get. */
 static gw_status pto_validate(const gw_pto_params *p, gw_reason *why)
 {
-    if (!GWI_FINITE(p->stiffness)) return GWI_WHY(why, GW_ENONFINITE, "pto.stiffness", "must be finite");
-    if (!GWI_FINITE(p->damping)) return GWI_WHY(why, GW_ENONFINITE, "pto.damping", "must be finite");
-    if (isnan(p->torque_max)) return GWI_WHY(why, GW_ENONFINITE, "pto.torque_max", "must not be NaN");
+    GWI_TRY(gwi_check_reals(p, &pto_reals, why));
     if (p->damping < GWI_R(0.0))
         return GWI_WHY(why, GW_EINVAL, "pto.damping", "must be >= 0 (reactive damping: gw_pto_law.reactive)");
     if (!(p->torque_max > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "pto.torque_max", "must be > 0");
@@ -101,14 +108,7 @@ void gwi_pto_law_derive(gw_pto_law *l)
 
 static gw_status law_validate(const gw_pto_law *l, gw_reason *why)
 {
-    if (!GWI_FINITE(l->stiffness)) return GWI_WHY(why, GW_ENONFINITE, "law.stiffness", "must be finite");
-    if (!GWI_FINITE(l->damping)) return GWI_WHY(why, GW_ENONFINITE, "law.damping", "must be finite");
-    if (isnan(l->torque_max)) return GWI_WHY(why, GW_ENONFINITE, "law.torque_max", "must not be NaN");
-    if (isnan(l->power_max)) return GWI_WHY(why, GW_ENONFINITE, "law.power_max", "must not be NaN");
-    if (isnan(l->limit_onset)) return GWI_WHY(why, GW_ENONFINITE, "law.limit_onset", "must not be NaN");
-    if (!GWI_FINITE(l->limit_inv_span))
-        return GWI_WHY(why, GW_ENONFINITE, "law.limit_inv_span", "must be finite");
-    if (!GWI_FINITE(l->limit_gain)) return GWI_WHY(why, GW_ENONFINITE, "law.limit_gain", "must be finite");
+    GWI_TRY(gwi_check_reals(l, &law_reals, why));
     if (!GWI_FINITE(l->limit_angle))
         return GWI_WHY(why, GW_ENONFINITE, "law.limit_angle", "must be finite (0: not set)");
     if (l->reactive != 0 && l->reactive != 1) return GWI_WHY(why, GW_EINVAL, "law.reactive", "must be 0 or 1");
@@ -188,7 +188,7 @@ gw_status gw_pto_law_torque(const gw_pto_law *law, gw_real angle, gw_real rate, 
     if (!torque) return GW_EINVAL;
     GWI_TRY(gwi_pto_law_in(&l, law));
     if (!GWI_FINITE(angle) || !GWI_FINITE(rate)) return GW_ENONFINITE;
-    t = gwi_pto_law_eval(&l, angle, rate, &c, &sat);
+    t = GWI_PTO_LAW_EVAL_COLD(&l, angle, rate, &c, &sat);
     if (!GWI_FINITE(t) || !GWI_FINITE(c)) return GW_ENONFINITE;
     *torque = t;
     if (damping_used) *damping_used = c;
@@ -219,4 +219,9 @@ gw_status gw_pto_resonant_stiffness(const gw_gyro_params *g, gw_real omega, gw_r
         *k = kk;
     }
     return GW_OK;
+}
+
+gw_real gwi_pto_law_eval_call(const gw_pto_law *l, gw_real e, gw_real ed, gw_real *ceff, int *sat)
+{
+    return gwi_pto_law_eval(l, e, ed, ceff, sat);
 }

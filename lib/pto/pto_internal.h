@@ -45,6 +45,17 @@ static inline gw_real gwi_pto_law_eval(const gw_pto_law *l, gw_real e, gw_real e
     return T;
 }
 
+/* gwi_pto_law_eval out of line (pto.c): the one copy that the callers off
+ * the simulators' RK4 path (gw_pto_law_torque, lib/control) share in a
+ * size build (-Os, __OPTIMIZE_SIZE__); they inline gwi_pto_law_eval
+ * otherwise. The same operations: the same bits either way. */
+gw_real gwi_pto_law_eval_call(const gw_pto_law *l, gw_real e, gw_real ed, gw_real *ceff, int *sat);
+#ifdef __OPTIMIZE_SIZE__
+#  define GWI_PTO_LAW_EVAL_COLD gwi_pto_law_eval_call
+#else
+#  define GWI_PTO_LAW_EVAL_COLD gwi_pto_law_eval
+#endif
+
 /** Copy of a caller's law (any accepted struct_size), validated, with
  *  limit_inv_span derived from limit_angle when that is set (not 0)
  *  (gwi_pto_law_derive). Every call that accepts a law goes through it. */

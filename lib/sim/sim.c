@@ -57,16 +57,16 @@ gw_status gw_sim_params_init(gw_sim_params *p)
     return GW_OK;
 }
 
+#define SIM_REALS(X, A) \
+    X(A, dt, 0) X(A, pitch0, 0) X(A, pitch_rate0, 0) X(A, precession0, 0) X(A, precession_rate0, 0)
+GWI_REAL_FIELDS(sim_reals, gw_sim_params, "p.", SIM_REALS);
+_Static_assert(sizeof(gw_sim_params) <= 256, "gwi_real_fields offsets");
+
 /* Non-finite first, then dt's range; fields relative to gw_sim_create's
  * argument "p". */
 static gw_status sim_validate(const gw_sim_params *p, gw_reason *why)
 {
-    if (!GWI_FINITE(p->dt)) return GWI_WHY(why, GW_ENONFINITE, "p.dt", "must be finite");
-    if (!GWI_FINITE(p->pitch0)) return GWI_WHY(why, GW_ENONFINITE, "p.pitch0", "must be finite");
-    if (!GWI_FINITE(p->pitch_rate0)) return GWI_WHY(why, GW_ENONFINITE, "p.pitch_rate0", "must be finite");
-    if (!GWI_FINITE(p->precession0)) return GWI_WHY(why, GW_ENONFINITE, "p.precession0", "must be finite");
-    if (!GWI_FINITE(p->precession_rate0))
-        return GWI_WHY(why, GW_ENONFINITE, "p.precession_rate0", "must be finite");
+    GWI_TRY(gwi_check_reals(p, &sim_reals, why));
     if (!(p->dt > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "p.dt", "must be > 0");
     return GW_OK;
 }
