@@ -97,6 +97,25 @@ for prec in double float; do
       --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_main.elf"
   "$SIZE" "$dir/fw_main.elf" | tail -1 | awk -v p="$prec" \
       '{print "  firmware main (" p ", newlib nano, gc-sections): text " $1 " B, data " $2 " B, bss " $3 " B"}'
+  # The pitch-only simulator with the controller in the loop (fw_control.c),
+  # linked against the tier's archive with a map file: the image's text and
+  # the runtime tier's share of it (its .text/.rodata input sections).
+  "$CC" "${FLAGS[@]}" "${extra[@]}" "$here/tools/firmware/fw_control.c" "$dir/libgyrowec_rt.a" \
+      --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -Wl,-Map="$dir/fw_control.map" -lm \
+      -o "$dir/fw_control.elf"
+  fwtext=$("$SIZE" "$dir/fw_control.elf" | tail -1 | awk '{print $1}')
+  rtshare=0
+  mshare=0
+  while read -r tag h; do
+    if [ "$tag" = rt ]; then rtshare=$((rtshare + h)); else mshare=$((mshare + h)); fi
+  done < <(awk '
+    function put(f, h) { if (f ~ /libgyrowec_rt\.a\(/) print "rt", h; else if (f ~ /libm[._]/) print "m", h }
+    /^Linker script and memory map/ { on = 1 }
+    !on { next }
+    pend != "" { if ($2 ~ /^0x/) put($3, $2); pend = ""; next }
+    /^ \.(text|rodata)[^ ]*$/ { pend = $1; next }
+    /^ \.(text|rodata)[^ ]* +0x/ { put($4, $3) }' "$dir/fw_control.map")
+  echo "  simulator + controller firmware ($prec, fw_control.c; newlib nano, gc-sections): text $fwtext B, of it $rtshare B the runtime tier, $mshare B libm (map file)"
   "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_body.c" \
       --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_body.elf"
   "$SIZE" "$dir/fw_body.elf" | tail -1 | awk -v p="$prec" \
