@@ -113,12 +113,15 @@ struct gw_control {
     gw_control_params p;
     /* plant constants */
     gw_real ieps, H, m_hull, bv, g;   /* m_hull = I_h + A_inf + I_a */
-    gw_radiation rad;
-    gwi_rad_blocks bl;                /* block structure of rad (found once) */
     int has_hull;
     gw_real k0, c0;                   /* gains after creation */
     gwi_control_cache cache;
     gwi_control_dyn d;
+    /* last: the radiation model (1.2 KB in float) would put everything after
+     * it beyond the +-1020 B reach of the FPU's load/store offsets (an extra
+     * address add per access on the Cortex-M4F) */
+    gwi_rad_blocks bl;                /* block structure of rad (found once) */
+    gw_radiation rad;
 };
 
 _Static_assert(sizeof(gw_control) <= GW_CONTROL_WORKSPACE_BYTES, "GW_CONTROL_WORKSPACE_BYTES");

@@ -104,8 +104,7 @@ struct gw_sim {
     gw_real bq;
     gw_real ext_moment;
     gw_real ext_torque; /* commanded PTO torque added to the law (gw_sim_set_pto_torque) */
-    /* radiation: modal form (pairs first, then 1x1) or dense A */
-    gw_real ra[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
+    /* radiation: modal form (pairs first, then 1x1) or dense A (ra: last) */
     gw_real rb[GW_MAX_RAD_ORDER], rc[GW_MAX_RAD_ORDER];
     gw_real y[GWI_NY_MAX], y0[GWI_NY_MAX];
     /* compensations of the energy integrals y[Y_EN ..] (engine.h
@@ -114,6 +113,10 @@ struct gw_sim {
     size_t nwa; /* energy integrals stepped (audit_span) */
     gwi_stats stats;
     gwi_wave_comp *wave;
+    /* last: 1 KB in float, which would put the fields after it (y, the
+     * statistics) beyond the +-1020 B offsets of the FPU's loads and stores
+     * (an address add per access on a Cortex-M4F) */
+    gw_real ra[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
 };
 
 _Static_assert(sizeof(gwi_wave_comp) <= 9u * sizeof(gw_real), "GW_SIM_WORKSPACE_BYTES per component");
