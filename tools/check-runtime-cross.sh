@@ -74,19 +74,26 @@ for prec in double float; do
   # code stays under GW_NO_REASONS though their strings go, after the sim's
   # own cuts of ~130 B) and the controller 4 KiB -> 5 KiB (4076 B before;
   # 4711 B with the float clock of issue 25, gw_control_update_dt and the
-  # reasons). Issue 26's target (pitch-only + controller <= 16 KiB, about
-  # 21 KiB now) is NOT met: docs/embedding.md lists the figures and the
-  # largest functions.
+  # reasons). Issue 26's target (pitch-only + controller <= 16 KiB) is NOT
+  # met in this all-functions object figure: 21328 B before the "flash"
+  # branch, 20355 B after it (table-driven finiteness checks, one shared PTO
+  # law evaluation at -Os, the radiation arrays last in gw_sim and
+  # gw_control); the controller is back under 4 KiB (3995 B), so its gate is
+  # 4 KiB again; the pitch-only path (16360 B) keeps 17 KiB, as the end-stop
+  # contact integrator of this round adds to it. What the firmware links
+  # (fw_control.c, below) is smaller: 13.3 KiB of runtime tier.
+  # docs/embedding.md lists the figures and the largest functions.
   btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
   ctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
   ptext=$((text - btext - ctext))
   echo "  flash of the runtime tier ($prec, all functions, -Os): $text B text ($ptext B pitch-only simulator + $ctext B controller + $btext B six-DOF body)"
+  echo "  pitch-only simulator + controller ($prec, all functions, -Os): $((ptext + ctext)) B (issue 26 target: 16384 B in float)"
   if [ "$prec" = float ] && [ "$ptext" -gt 17408 ]; then
     echo "check-runtime-cross: the float pitch-only simulator tier is $ptext B of flash, over the 17 KiB budget" >&2
     status=1
   fi
-  if [ "$prec" = float ] && [ "$ctext" -gt 5120 ]; then
-    echo "check-runtime-cross: the float controller is $ctext B of flash, over its 5 KiB budget" >&2
+  if [ "$prec" = float ] && [ "$ctext" -gt 4096 ]; then
+    echo "check-runtime-cross: the float controller is $ctext B of flash, over its 4 KiB budget" >&2
     status=1
   fi
   if [ "$prec" = float ] && [ "$btext" -gt 20480 ]; then
