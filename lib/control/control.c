@@ -311,7 +311,11 @@ static gw_status rule_impedance(const gw_control *c, gw_real w, gw_real *mag, gw
     return GW_OK;
 }
 
-/* Tuned gains at w for the effective ratio he = H_eff. */
+/* Tuned gains at w for the effective ratio he = H_eff. One copy in a size
+ * build (gcc -Os would inline it into both callers, +44 B float). */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
 static void tuned_gains(const gw_control *c, gw_real w, gw_real he, gw_real z, gw_real react,
                         gw_real *k, gw_real *cd)
 {

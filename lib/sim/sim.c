@@ -161,7 +161,12 @@ gw_status gw_sim_workspace_size(const gw_sim_params *p, const gw_hull_params *hu
     return GW_OK;
 }
 
-/* Copies the radiation model into s, in modal (pairs first) or dense form. */
+/* Copies the radiation model into s, in modal (pairs first) or dense form.
+ * Out of line in a size build (inlined into its one caller it costs 40 B
+ * more at -Os, float). */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
 static void setup_radiation(gw_sim *s, const gw_radiation *r)
 {
     gwi_rad_blocks bl;
