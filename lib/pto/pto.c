@@ -225,3 +225,7 @@ gw_real gwi_pto_law_eval_call(const gw_pto_law *l, gw_real e, gw_real ed, gw_rea
 {
     return gwi_pto_law_eval(l, e, ed, ceff, sat);
 }
+
+#ifdef __OPTIMIZE_SIZE__
+gw_real gwi_pto_law_damping(const gw_pto_law *l, gw_real ae) { return gwi_pto_law_damping_inl(l, ae); }
+#endif

@@ -12,8 +12,15 @@
 
 /* The limiting damping c(|eps|) = c (1 + g_L u^3), u = max(0, (ae - x0) / (L - x0)),
  * at |eps| = ae: the library's one copy of the formula (the law below, the
- * simulators' substep rule in engine/engine.h). */
-static inline gw_real gwi_pto_law_damping(const gw_pto_law *l, gw_real ae)
+ * simulators' substep rule in engine/engine.h). Inline; in a size build
+ * (__OPTIMIZE_SIZE__) its callers share one out-of-line copy in pto.c
+ * (the same operations: the same bits). */
+#ifdef __OPTIMIZE_SIZE__
+gw_real gwi_pto_law_damping(const gw_pto_law *l, gw_real ae);
+#else
+#  define gwi_pto_law_damping gwi_pto_law_damping_inl
+#endif
+static inline gw_real gwi_pto_law_damping_inl(const gw_pto_law *l, gw_real ae)
 {
     gw_real c = l->damping;
     if (ae > l->limit_onset) {
