@@ -76,12 +76,12 @@ for prec in double float; do
   # 4711 B with the float clock of issue 25, gw_control_update_dt and the
   # reasons). Issue 26's target (pitch-only + controller <= 16 KiB) is NOT
   # met in this all-functions object figure: 21328 B before the "flash"
-  # branch, 20355 B after it (table-driven finiteness checks, one shared PTO
-  # law evaluation at -Os, the radiation arrays last in gw_sim and
-  # gw_control); the controller is back under 4 KiB (3995 B), so its gate is
-  # 4 KiB again; the pitch-only path (16360 B) keeps 17 KiB, as the end-stop
-  # contact integrator of this round adds to it. What the firmware links
-  # (fw_control.c, below) is smaller: 13.3 KiB of runtime tier.
+  # branch, 20235 B after it (table-driven finiteness checks, one shared PTO
+  # law evaluation and limiting damping at -Os, the radiation arrays last in
+  # gw_sim and gw_control); the controller is back under 4 KiB (3951 B), so
+  # its gate is 4 KiB again; the pitch-only path (16284 B) keeps 17 KiB, as
+  # the end-stop contact integrator of this round adds to it. What the
+  # firmware links (fw_control.c, below) is smaller: 13.2 KiB of runtime tier.
   # docs/embedding.md lists the figures and the largest functions.
   btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
   ctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
