@@ -74,19 +74,26 @@ for prec in double float; do
   # code stays under GW_NO_REASONS though their strings go, after the sim's
   # own cuts of ~130 B) and the controller 4 KiB -> 5 KiB (4076 B before;
   # 4711 B with the float clock of issue 25, gw_control_update_dt and the
-  # reasons). Issue 26's target (pitch-only + controller <= 16 KiB, about
-  # 21 KiB now) is NOT met: docs/embedding.md lists the figures and the
-  # largest functions.
+  # reasons). Issue 26's target (pitch-only + controller <= 16 KiB) is NOT
+  # met in this all-functions object figure: 21328 B before the "flash"
+  # branch, 20235 B after it (table-driven finiteness checks, one shared PTO
+  # law evaluation and limiting damping at -Os, the radiation arrays last in
+  # gw_sim and gw_control); the controller is back under 4 KiB (3951 B), so
+  # its gate is 4 KiB again; the pitch-only path (16284 B) keeps 17 KiB, as
+  # the end-stop contact integrator of this round adds to it. What the
+  # firmware links (fw_control.c, below) is smaller: 13.2 KiB of runtime tier.
+  # docs/embedding.md lists the figures and the largest functions.
   btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
   ctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
   ptext=$((text - btext - ctext))
   echo "  flash of the runtime tier ($prec, all functions, -Os): $text B text ($ptext B pitch-only simulator + $ctext B controller + $btext B six-DOF body)"
+  echo "  pitch-only simulator + controller ($prec, all functions, -Os): $((ptext + ctext)) B (issue 26 target: 16384 B in float)"
   if [ "$prec" = float ] && [ "$ptext" -gt 17408 ]; then
     echo "check-runtime-cross: the float pitch-only simulator tier is $ptext B of flash, over the 17 KiB budget" >&2
     status=1
   fi
-  if [ "$prec" = float ] && [ "$ctext" -gt 5120 ]; then
-    echo "check-runtime-cross: the float controller is $ctext B of flash, over its 5 KiB budget" >&2
+  if [ "$prec" = float ] && [ "$ctext" -gt 4096 ]; then
+    echo "check-runtime-cross: the float controller is $ctext B of flash, over its 4 KiB budget" >&2
     status=1
   fi
   if [ "$prec" = float ] && [ "$btext" -gt 20480 ]; then
@@ -97,6 +104,25 @@ for prec in double float; do
       --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_main.elf"
   "$SIZE" "$dir/fw_main.elf" | tail -1 | awk -v p="$prec" \
       '{print "  firmware main (" p ", newlib nano, gc-sections): text " $1 " B, data " $2 " B, bss " $3 " B"}'
+  # The pitch-only simulator with the controller in the loop (fw_control.c),
+  # linked against the tier's archive with a map file: the image's text and
+  # the runtime tier's share of it (its .text/.rodata input sections).
+  "$CC" "${FLAGS[@]}" "${extra[@]}" "$here/tools/firmware/fw_control.c" "$dir/libgyrowec_rt.a" \
+      --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -Wl,-Map="$dir/fw_control.map" -lm \
+      -o "$dir/fw_control.elf"
+  fwtext=$("$SIZE" "$dir/fw_control.elf" | tail -1 | awk '{print $1}')
+  rtshare=0
+  mshare=0
+  while read -r tag h; do
+    if [ "$tag" = rt ]; then rtshare=$((rtshare + h)); else mshare=$((mshare + h)); fi
+  done < <(awk '
+    function put(f, h) { if (f ~ /libgyrowec_rt\.a\(/) print "rt", h; else if (f ~ /libm[._]/) print "m", h }
+    /^Linker script and memory map/ { on = 1 }
+    !on { next }
+    pend != "" { if ($2 ~ /^0x/) put($3, $2); pend = ""; next }
+    /^ \.(text|rodata)[^ ]*$/ { pend = $1; next }
+    /^ \.(text|rodata)[^ ]* +0x/ { put($4, $3) }' "$dir/fw_control.map")
+  echo "  simulator + controller firmware ($prec, fw_control.c; newlib nano, gc-sections): text $fwtext B, of it $rtshare B the runtime tier, $mshare B libm (map file)"
   "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_body.c" \
       --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_body.elf"
   "$SIZE" "$dir/fw_body.elf" | tail -1 | awk -v p="$prec" \

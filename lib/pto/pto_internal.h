@@ -12,8 +12,15 @@
 
 /* The limiting damping c(|eps|) = c (1 + g_L u^3), u = max(0, (ae - x0) / (L - x0)),
  * at |eps| = ae: the library's one copy of the formula (the law below, the
- * simulators' substep rule in engine/engine.h). */
-static inline gw_real gwi_pto_law_damping(const gw_pto_law *l, gw_real ae)
+ * simulators' substep rule in engine/engine.h). Inline; in a size build
+ * (__OPTIMIZE_SIZE__) its callers share one out-of-line copy in pto.c
+ * (the same operations: the same bits). */
+#ifdef __OPTIMIZE_SIZE__
+gw_real gwi_pto_law_damping(const gw_pto_law *l, gw_real ae);
+#else
+#  define gwi_pto_law_damping gwi_pto_law_damping_inl
+#endif
+static inline gw_real gwi_pto_law_damping_inl(const gw_pto_law *l, gw_real ae)
 {
     gw_real c = l->damping;
     if (ae > l->limit_onset) {
@@ -44,6 +51,17 @@ static inline gw_real gwi_pto_law_eval(const gw_pto_law *l, gw_real e, gw_real e
     *ceff = c;
     return T;
 }
+
+/* gwi_pto_law_eval out of line (pto.c): the one copy that the callers off
+ * the simulators' RK4 path (gw_pto_law_torque, lib/control) share in a
+ * size build (-Os, __OPTIMIZE_SIZE__); they inline gwi_pto_law_eval
+ * otherwise. The same operations: the same bits either way. */
+gw_real gwi_pto_law_eval_call(const gw_pto_law *l, gw_real e, gw_real ed, gw_real *ceff, int *sat);
+#ifdef __OPTIMIZE_SIZE__
+#  define GWI_PTO_LAW_EVAL_COLD gwi_pto_law_eval_call
+#else
+#  define GWI_PTO_LAW_EVAL_COLD gwi_pto_law_eval
+#endif
 
 /** Copy of a caller's law (any accepted struct_size), validated, with
  *  limit_inv_span derived from limit_angle when that is set (not 0)
