@@ -113,6 +113,8 @@ int main(int argc, char **argv)
     double room = 0.3;
     unsigned tail = 7;
     int ai = 1;
+    double rtol = NAN;
+    int rlaw = -1;
     while (ai < argc && argv[ai][0] == '-') {
         if (strcmp(argv[ai], "-v") == 0)
             verbose = 1;
@@ -145,6 +147,10 @@ int main(int argc, char **argv)
             laword = 1;
         else if (strcmp(argv[ai], "-wcut") == 0 && ai + 1 < argc)
             wcut = atof(argv[++ai]);
+        else if (strcmp(argv[ai], "-rank") == 0 && ai + 1 < argc)
+            rtol = atof(argv[++ai]);
+        else if (strcmp(argv[ai], "-ranklaw") == 0 && ai + 1 < argc)
+            rlaw = atoi(argv[++ai]);
         else if (strcmp(argv[ai], "-np") == 0)
             nopass = 1;
         else if (strcmp(argv[ai], "-kw") == 0 && ai + 1 < argc)
@@ -209,6 +215,10 @@ int main(int argc, char **argv)
             if (law >= 0)
                 mo.vf_lawson = law;
             mo.vf_lawson_order = laword;
+            if (!isnan(rtol))
+                mo.vf_rank_tol = rtol;
+            if (rlaw >= 0)
+                mo.vf_rank_lawson = rlaw;
             double t[5];
             gw_radfit_mimo *keep = NULL;
             int nrep = vlog ? 1 : 5;

@@ -40,6 +40,9 @@
 #define VF_KAPPA 0.0           /* GW_RADFIT_VECFIT: weight of the uniform-K misfit */
 #define VF_KMODE 2             /* GW_RADFIT_VECFIT: both weightings per group, the better after repair (gwi_mimo_opts.vf_kmode) */
 #define VF_R2_ROOM 0.3         /* GW_RADFIT_VECFIT groups aim R^2 >= 1 - VF_R2_ROOM (1 - r2_min) */
+#define VF_RANK_TOL 0.0        /* GW_RADFIT_VECFIT: rank-one terms below this peak contribution
+                                  (of max|K_ii|) dropped (gwi_mimo_opts.vf_rank_tol; < 0: off) */
+#define VF_RANK_LAWSON 0       /* GW_RADFIT_VECFIT: Lawson steps of the scalar refit */
 #define VF_LAWSON 20           /* GW_RADFIT_VECFIT: Lawson steps of the minimax residue
                                   candidates (gwi_mimo_opts.vf_lawson; 0: none) */
 
@@ -58,6 +61,8 @@ void gwi_mimo_opts_init(gwi_mimo_opts *o)
     o->vf_escalate = 0;
     o->vf_lawson = VF_LAWSON;
     o->vf_lawson_order = 0;
+    o->vf_rank_tol = VF_RANK_TOL;
+    o->vf_rank_lawson = VF_RANK_LAWSON;
 }
 
 
@@ -282,7 +287,8 @@ static gw_status mimo_band(mimo_job *J, unsigned dof_mask)
         !(od->vf_room > 0.0 && od->vf_room <= 1.0) || od->vf_kmode < 0 || od->vf_kmode > 2 ||
         od->vf_iter_max < 0 || od->vf_iter_max > 200 || od->vf_escalate < 0 || od->vf_escalate > 10 ||
         od->vf_lawson < 0 || od->vf_lawson > 100 || od->vf_lawson_order < 0 ||
-        od->vf_lawson_order > 1)
+        od->vf_lawson_order > 1 || !isfinite(od->vf_rank_tol) || od->vf_rank_lawson < 0 ||
+        od->vf_rank_lawson > 100)
         return GW_EINVAL;
     if (n < GW_HYDRO_MIN_POINTS)
         return GW_ESIZE;
@@ -657,7 +663,9 @@ static gw_status mimo_build(mimo_job *J)
                 mimo_pair_quality(J, i, j);
         }
     GWI_TRY(gwi_mimo_margin(f, &f->margin, NULL));
-    return J->od->method == GW_RADFIT_VECFIT ? gwi_mimo_stack_groups(f) : stack(f);
+    if (J->od->method != GW_RADFIT_VECFIT)
+        return stack(f);
+    return J->od->vf_rank_tol >= 0.0 ? gwi_mimo_stack_gilbert(f) : gwi_mimo_stack_groups(f);
 }
 
 gw_status gwi_radfit_mimo_fit(size_t n, const double *omega, const double *added_mass,

@@ -112,5 +112,19 @@ gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                            const double *a_inf, size_t q0, size_t m, unsigned char *keepbuf,
                            const int *act, int k, const gwi_mimo_opts *od);
 gw_status gwi_mimo_stack_groups(gw_radfit_mimo *f);
-
+/* mimo_rank.c: the rank reduction of one group (pairs pis[0..ne-1], group
+   index grp; sym: symmetrised A, B per pair): the residue matrices of the
+   pre-repair fit (res0) factored (Takagi), terms whose peak contribution is
+   below tol (of max|K_ii|, scaled) dropped, the kept terms' scalars refitted
+   by weighted LS with K(0) = 0 (dgglse; lawson: Lawson steps towards the
+   minimax), res and res0 set; the terms appended to f->term. */
+gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                              const double *omega, const double *sym,
+                              const unsigned char *keepbuf, const size_t *pis, size_t ne,
+                              size_t grp, double tol, int lawson);
+/* mimo_rank.c: the map theta = T t from the scalars of the terms whose pairs
+   are all fitted to the residue parameters (pair pi at off[pi], npar in
+   all; off[pi] = SIZE_MAX: pair not a parameter); T npar x nt col-major
+   (room: npar x GWI_MIMO_TERMS x 2), nt returned. 0: no term applies. */
+size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar, double *T);
 #endif /* GW_RADFIT_MIMO_IMPL_H */

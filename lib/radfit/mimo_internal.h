@@ -37,6 +37,12 @@ typedef struct gwi_mimo_opts {
     int vf_escalate;          /* VECFIT: refits from higher orders (at most this many) while
                                  every variant's repair moves a pair by more than 1 % of its
                                  max|K|; default 0 */
+    double vf_rank_tol;       /* VECFIT: rank reduction of the residue matrices (mimo_rank.c):
+                                 a rank-one term is dropped when its peak contribution on the
+                                 band is below this fraction of max|K_ii| (scaled); the kept
+                                 terms' scalars are refitted; < 0: off (per-column
+                                 realisation, v0.3 before the reduction); default VF_RANK_TOL */
+    int vf_rank_lawson;       /* VECFIT: Lawson steps of the scalar refit (0: plain LS) */
 } gwi_mimo_opts;
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o);
@@ -61,6 +67,20 @@ typedef struct gwi_mimo_pair {
     double ainf_fit;                   /* A_inf of the pair's vecfit result (NaN: none) */
 } gwi_mimo_pair;
 
+/* One rank-one term of a shared-pole group's residue matrices (GW_RADFIT_VECFIT
+   with the rank reduction, mimo_rank.c): at pole m of group `group` (the
+   first of a conjugate pair), the residue matrix over the group's DOFs holds
+   t u u^T for a free scalar t (complex for a pair, real for a real pole, u
+   real then); the terms span the residues the passivity repair may reach. */
+typedef struct gwi_mimo_term {
+    size_t group, m;
+    int real;               /* real pole: u real, one parameter; else two (Re t, Im t) */
+    unsigned dofs;          /* DOFs of the group (bit i: DOF i, 0-based) */
+    double complex u[6];    /* over the DOFs, 0 outside the group */
+} gwi_mimo_term;
+
+#define GWI_MIMO_TERMS (6 * GW_MAX_RAD_ORDER)
+
 struct gw_radfit_mimo {
     unsigned mask;                     /* active DOFs (GW_DOF_*) */
     unsigned fitmask;                  /* active DOFs whose diagonal is fitted */
@@ -77,6 +97,9 @@ struct gw_radfit_mimo {
     double margin_before;              /* public MIMO margin before the repair */
     size_t order;                      /* total states */
     gw_real *a, *b, *c;                /* order^2, order x 6, 6 x order (one block) */
+    size_t nterm;                      /* rank-one terms (0: the residues are free) */
+    gwi_mimo_term term[GWI_MIMO_TERMS];
+    size_t order_columns;              /* states of the per-column realisation (comparison) */
 };
 
 /* index of pair (i, j), 0-based DOFs, any order */
@@ -166,6 +189,18 @@ typedef struct gwi_vf_out {
    run once for both. */
 gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_target,
                      gwi_vf_out *out, gwi_vf_out *out_law);
+
+
+/* mimo_rank.c: the minimal (Gilbert) realisation: per group and pole the
+   residue matrix factored (Takagi), one state per real-pole term and two
+   per conjugate-pair term of relative size > 1e-9 (lossless); also counts
+   the per-column realisation's states (f->order_columns). */
+gw_status gwi_mimo_stack_gilbert(gw_radfit_mimo *f);
+/* mimo_rank.c: Takagi factorisation of a complex symmetric g x g R (col-major):
+   R = sum sig_i u_i u_i^T, sig descending >= 0, U g x g col-major (unit columns);
+   real: R real (imaginary parts ignored), then signed eigenvalues by |.|
+   descending and real U. 0 on success. */
+int gwi_mimo_takagi(int g, const double complex *R, int real, double *sig, double complex *U);
 
 
 #endif /* GW_RADFIT_MIMO_INTERNAL_H */

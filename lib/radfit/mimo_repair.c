@@ -12,6 +12,7 @@
 #include "common/gw_internal.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -108,6 +109,9 @@ typedef struct repair_ctx {
     double *d;                      /* targets - value at th0 */
     unsigned char eq[MIMO_CON_MAX]; /* 1: equality row */
     size_t ncon;
+    size_t nt;                      /* rank-one terms' scalars (0: the residues are free) */
+    double *T;                      /* theta = theta0 + T dt: npar x nt (col-major) */
+    double *Rt;                     /* metric of dt: nt x nt upper triangular */
 } repair_ctx;
 
 void gwi_mimo_pair_dofs(size_t pi, int *i, int *j)
@@ -409,9 +413,24 @@ static gw_status repair_solve(repair_ctx *rc)
         free(y);
         return GW_ENOMEM;
     }
-    memcpy(GTc, rc->GT, sizeof(double) * N * nc);
     gw_status st = GW_OK;
-    for (size_t pi = 0; pi < 21 && st == GW_OK; ++pi) {
+    if (rc->nt) {
+        /* structured: the constraints on dt are G T; Rt^T X = (G T)^T */
+        N = rc->nt;
+        for (size_t r = 0; r < nc; ++r)
+            for (size_t c = 0; c < N; ++c) {
+                double v = 0.0;
+                for (size_t q = 0; q < rc->npar; ++q)
+                    v += rc->T[q + c * rc->npar] * rc->GT[q + r * rc->npar];
+                GTc[c + r * N] = v;
+            }
+        lapack_int info = LAPACKE_dtrtrs(LAPACK_COL_MAJOR, 'U', 'T', 'N', (lapack_int)N, (lapack_int)nc,
+                                         rc->Rt, (lapack_int)N, GTc, (lapack_int)N);
+        if (info != 0)
+            st = GW_ESING;
+    } else
+        memcpy(GTc, rc->GT, sizeof(double) * N * nc);
+    for (size_t pi = 0; pi < 21 && st == GW_OK && !rc->nt; ++pi) {
         gwi_mimo_pair *pp = &rc->f->pair[pi];
         if (pp->state != GWI_PAIR_FITTED)
             continue;
@@ -441,7 +460,26 @@ static gw_status repair_solve(repair_ctx *rc)
         }
         st = ldp(mi, N, Gi, hi, y);
     }
-    for (size_t pi = 0; pi < 21 && st == GW_OK; ++pi) {
+    if (st == GW_OK && rc->nt) {
+        lapack_int info = LAPACKE_dtrtrs(LAPACK_COL_MAJOR, 'U', 'N', 'N', (lapack_int)N, 1, rc->Rt,
+                                         (lapack_int)N, y, (lapack_int)N);
+        if (info != 0)
+            st = GW_ESING;
+        for (size_t pi = 0; pi < 21 && st == GW_OK; ++pi) {
+            gwi_mimo_pair *pp = &rc->f->pair[pi];
+            if (pp->state != GWI_PAIR_FITTED)
+                continue;
+            double th[GW_MAX_RAD_ORDER];
+            for (size_t c = 0; c < pp->n; ++c) {
+                double v = rc->th0[rc->off[pi] + c];
+                for (size_t t = 0; t < N; ++t)
+                    v += rc->T[rc->off[pi] + c + t * rc->npar] * y[t];
+                th[c] = v;
+            }
+            gwi_mimo_theta_set(pp, th);
+        }
+    }
+    for (size_t pi = 0; pi < 21 && st == GW_OK && !rc->nt; ++pi) {
         gwi_mimo_pair *pp = &rc->f->pair[pi];
         if (pp->state != GWI_PAIR_FITTED)
             continue;
@@ -520,6 +558,53 @@ gw_status gwi_mimo_repair(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n
         st = pair_metric(pp, nall, wall, keep + pi * nall, f->method == GW_RADFIT_VECFIT,
                          rc.R + pi * GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER);
     }
+    /* the rank-one structure (mimo_rank.c): dt of the terms' scalars, metric
+       from the QR of [R_pair T; ridge] */
+    if (st == GW_OK && f->nterm) {
+        size_t offs[21];
+        for (size_t pi = 0; pi < 21; ++pi)
+            offs[pi] = f->pair[pi].state == GWI_PAIR_FITTED ? rc.off[pi] : SIZE_MAX;
+        rc.T = malloc(sizeof(double) * rc.npar * 2 * GWI_MIMO_TERMS);
+        if (!rc.T)
+            st = GW_ENOMEM;
+        else
+            rc.nt = gwi_mimo_term_map(f, offs, rc.npar, rc.T);
+        if (rc.nt > rc.npar)
+            rc.nt = 0; /* more scalars than residue parameters: free residues */
+        if (rc.nt) {
+            size_t N = rc.nt, rows = rc.npar + N;
+            double *Mq = calloc(rows * N, sizeof(double));
+            double *tau = malloc(sizeof(double) * N);
+            rc.Rt = calloc(N * N, sizeof(double));
+            if (!Mq || !tau || !rc.Rt)
+                st = GW_ENOMEM;
+            for (size_t cc = 0; cc < N && st == GW_OK; ++cc) {
+                double cn = 0.0;
+                for (size_t pi = 0; pi < 21; ++pi) {
+                    if (offs[pi] == SIZE_MAX)
+                        continue;
+                    const double *Rp = rc.R + pi * GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER;
+                    size_t np = f->pair[pi].n;
+                    for (size_t r = 0; r < np; ++r) {
+                        double v = 0.0;
+                        for (size_t q = r; q < np; ++q)
+                            v += Rp[r + q * GW_MAX_RAD_ORDER] * rc.T[offs[pi] + q + cc * rc.npar];
+                        Mq[offs[pi] + r + cc * rows] = v;
+                        cn += v * v;
+                    }
+                }
+                Mq[rc.npar + cc + cc * rows] = 1e-7 * sqrt(cn);
+            }
+            if (st == GW_OK &&
+                LAPACKE_dgeqrf(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)N, Mq, (lapack_int)rows, tau) != 0)
+                st = GW_ESING;
+            for (size_t cc = 0; cc < N && st == GW_OK; ++cc)
+                for (size_t r = 0; r <= cc; ++r)
+                    rc.Rt[r + cc * N] = Mq[r + cc * rows];
+            free(Mq);
+            free(tau);
+        }
+    }
     /* stage 1: K(0) = 0 per pair (equalities), then in each round the
        current violations join the inequality set; every round solves from
        the SISO residues th0 */
@@ -584,6 +669,8 @@ gw_status gwi_mimo_repair(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n
     if (st == GW_OK && !c->passive)
         st = GW_ENOCONV;
     free(rc.R);
+    free(rc.T);
+    free(rc.Rt);
     free(rc.th0);
     free(rc.GT);
     free(rc.d);

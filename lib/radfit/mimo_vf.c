@@ -293,6 +293,10 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
     }
     double best_err = INFINITY;
     int have = 0, best_ok = 0, best_var = 0;
+    gwi_mimo_term *bterm = malloc(sizeof(f->term));
+    size_t nbt = 0;
+    if (!bterm)
+        return GW_ENOMEM;
     gw_radfit_params pv = *p;
     for (int esc = 0; esc <= od->vf_escalate && st == GW_OK; ++esc) {
         size_t nlow = (size_t)-1;
@@ -329,6 +333,14 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     continue;
                 }
                 vf_fill(f, p, in, vc, pis, n, omega, f->ngroups);
+                if (od->vf_rank_tol >= 0.0) {
+                    sv = gwi_mimo_rank_group(f, p, n, omega, sym, keepbuf, pis, in->ne, f->ngroups,
+                                             od->vf_rank_tol, od->vf_rank_lawson);
+                    if (sv == GW_ENOMEM) {
+                        st = sv;
+                        break;
+                    }
+                }
                 if (nvar == 1) {
                     have = 1;
                     break;
@@ -339,12 +351,18 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     st = sv;
                     break;
                 }
-                size_t nst = 0; /* states of the variant: DOFs of the group x order */
+                size_t nst = 0; /* states of the variant: DOFs of the group x order, or
+                                   the rank-one terms' */
                 for (size_t e = 0; e < in->ne; ++e) {
                     int i = 0, j = 0;
                     gwi_mimo_pair_dofs(pis[e], &i, &j);
                     nst += i == j ? vc->n : 0;
                 }
+                size_t nrk = 0;
+                for (size_t t = 0; t < f->nterm; ++t)
+                    nrk += f->term[t].group == f->ngroups ? (f->term[t].real ? 1 : 2) : 0;
+                if (nrk)
+                    nst = nrk;
                 gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting%s: %zu states, "
                                "largest error after its repair %.4g, repair change %.4g",
                                names, tails[var] ? " with tail matching" : " without tail matching",
@@ -357,6 +375,10 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     best_err = err;
                     have = 1;
                     memcpy(best, f->pair, sizeof(f->pair));
+                    nbt = 0;
+                    for (size_t t = 0; t < f->nterm; ++t)
+                        if (f->term[t].group == f->ngroups)
+                            bterm[nbt++] = f->term[t];
                 }
             }
             if (nvar == 1 && have)
@@ -375,6 +397,17 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
         st = GW_ESING;
         gwi_radfit_log(p, st, "mimo vecfit: group {%s} could not be fitted", names);
     }
+    if (st == GW_OK && nvar >= 2) {
+        /* the chosen variant's terms */
+        size_t nk = 0;
+        for (size_t t = 0; t < f->nterm; ++t)
+            if (f->term[t].group != f->ngroups)
+                f->term[nk++] = f->term[t];
+        for (size_t t = 0; t < nbt && nk < GWI_MIMO_TERMS; ++t)
+            f->term[nk++] = bterm[t];
+        f->nterm = nk;
+    }
+    free(bterm);
     GWI_TRY(st);
     if (nvar >= 2)
         for (size_t e = 0; e < in->ne; ++e) {

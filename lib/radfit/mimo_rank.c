@@ -1,0 +1,535 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Rank reduction and minimal realisation of the shared-pole MIMO model
+ * (GW_RADFIT_VECFIT; docs/radfit.md "Minimal realisation"). With one pole
+ * set per coupled group, K(s) = sum_k R_k / (s - p_k) (+ conjugates) with
+ * complex symmetric residue matrices R_k over the group's DOFs. Gilbert's
+ * realisation (Gilbert 1963) needs rank(R_k) states per real pole and
+ * 2 rank(R_k) per conjugate pair, against one column per DOF (dim R_k) for
+ * the per-column one. The residues of a fit are factored (Takagi: R = sum
+ * sig_i u_i u_i^T, from the real symmetric embedding [Re R, Im R; Im R,
+ * -Re R] whose positive eigenvalues are the sig_i), terms with a negligible
+ * peak contribution on the band are dropped, and the kept terms' scalars
+ * (t u u^T, u fixed) are refitted to the data by weighted least squares
+ * with K(0) = 0 (LAPACK dgglse); the passivity repair then moves only these
+ * scalars (gwi_mimo_term_map), so the repaired model keeps the rank.
+ * Reciprocity holds by construction (every term is symmetric).
+ */
+#include "radfit/mimo_impl.h"
+#include "common/gw_internal.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <lapacke.h>
+
+#define RANK_LOSSLESS 1e-9 /* realisation: terms below this x the pole's largest are zero */
+#define RANK_KINDS 1       /* refit equalities per pair: 1: K(0) = 0; 3: also the fit's two
+                              asymptotic coefficients (measured worse on the ellipsoid:
+                              ill-conditioned once terms are dropped) */
+
+int gwi_mimo_takagi(int g, const double complex *R, int real, double *sig, double complex *U)
+{
+    if (g < 1 || g > 6)
+        return -1;
+    double M[144], ev[12];
+    if (real) {
+        for (int a = 0; a < g; ++a)
+            for (int b = 0; b < g; ++b)
+                M[a + b * g] = 0.5 * (creal(R[a + b * g]) + creal(R[b + a * g]));
+        if (LAPACKE_dsyev(LAPACK_COL_MAJOR, 'V', 'U', g, M, g, ev) != 0)
+            return -1;
+        /* by |lambda| descending */
+        int idx[6];
+        for (int i = 0; i < g; ++i)
+            idx[i] = i;
+        for (int i = 0; i < g; ++i)
+            for (int j = i + 1; j < g; ++j)
+                if (fabs(ev[idx[j]]) > fabs(ev[idx[i]])) {
+                    int t = idx[i];
+                    idx[i] = idx[j];
+                    idx[j] = t;
+                }
+        for (int i = 0; i < g; ++i) {
+            sig[i] = ev[idx[i]];
+            for (int a = 0; a < g; ++a)
+                U[a + i * g] = M[a + idx[i] * g];
+        }
+        return 0;
+    }
+    int n2 = 2 * g;
+    for (int a = 0; a < g; ++a)
+        for (int b = 0; b < g; ++b) {
+            double complex r = 0.5 * (R[a + b * g] + R[b + a * g]);
+            M[a + b * n2] = creal(r);
+            M[a + (b + g) * n2] = cimag(r);
+            M[(a + g) + b * n2] = cimag(r);
+            M[(a + g) + (b + g) * n2] = -creal(r);
+        }
+    if (LAPACKE_dsyev(LAPACK_COL_MAJOR, 'V', 'U', n2, M, n2, ev) != 0)
+        return -1;
+    for (int i = 0; i < g; ++i) {
+        int c = n2 - 1 - i; /* ascending: the g largest, descending */
+        sig[i] = fmax(ev[c], 0.0);
+        for (int a = 0; a < g; ++a)
+            U[a + i * g] = M[a + c * n2] + I * M[(a + g) + c * n2];
+    }
+    return 0;
+}
+
+/* largest of |1/(jw - p)| (+ |1/(jw - conj p)| for a pair) over [wlo, whi] */
+static double peak_gain(double complex p, int real, double wlo, double whi)
+{
+    double ws[3] = {wlo, whi, fmin(fmax(fabs(cimag(p)), wlo), whi)}, h = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        double v = 1.0 / cabs(I * ws[k] - p);
+        if (!real)
+            v += 1.0 / cabs(I * ws[k] - conj(p));
+        h = fmax(h, v);
+    }
+    return h;
+}
+
+static int group_dofs(const gw_radfit_mimo *f, const size_t *pis, size_t ne, int *gd, unsigned *mask)
+{
+    int ng = 0;
+    *mask = 0;
+    for (size_t e = 0; e < ne; ++e) {
+        int i = 0, j = 0;
+        gwi_mimo_pair_dofs(pis[e], &i, &j);
+        if (i == j)
+            *mask |= 1u << i;
+    }
+    for (int i = 0; i < 6; ++i)
+        if (*mask & (1u << i))
+            gd[ng++] = i;
+    (void)f;
+    return ng;
+}
+
+/* basis of term tm in K_ab(jw): col 0 (Re t), col 1 (Im t; pairs only) */
+static void term_basis(const gwi_mimo_term *tm, double complex p, int a, int b, double w,
+                       double complex *c0, double complex *c1)
+{
+    double complex e = tm->u[a] * tm->u[b];
+    double complex g0 = 1.0 / (I * w - p);
+    if (tm->real) {
+        *c0 = creal(e) * g0;
+        *c1 = 0.0;
+        return;
+    }
+    double complex g1 = 1.0 / (I * w - conj(p));
+    *c0 = e * g0 + conj(e) * g1;
+    *c1 = I * e * g0 - I * conj(e) * g1;
+}
+
+gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                              const double *omega, const double *sym,
+                              const unsigned char *keepbuf, const size_t *pis, size_t ne,
+                              size_t grp, double tol, int lawson)
+{
+    int gd[6];
+    unsigned gmask = 0;
+    int ng = group_dofs(f, pis, ne, gd, &gmask);
+    if (ng < 1)
+        return GW_OK;
+    /* every pair of the group must be fitted: a dropped coupling is a
+       structural zero that rank-one terms cannot hold */
+    if (ne != (size_t)(ng * (ng + 1) / 2))
+        return GW_OK;
+    /* drop this group's old terms */
+    size_t nk = 0;
+    for (size_t k = 0; k < f->nterm; ++k)
+        if (f->term[k].group != grp)
+            f->term[nk++] = f->term[k];
+    f->nterm = nk;
+    const gwi_mimo_pair *p0 = &f->pair[gwi_pair_index(gd[0], gd[0])];
+    size_t np = p0->n, first = f->nterm;
+    double complex pole[GW_MAX_RAD_ORDER];
+    memcpy(pole, p0->pole, sizeof(pole));
+    size_t nfull = 0;
+    for (size_t m = 0; m < np;) {
+        int real = cimag(pole[m]) == 0.0;
+        double complex R[36], U[36];
+        double sig[6];
+        for (int x = 0; x < ng; ++x)
+            for (int y = 0; y < ng; ++y) {
+                const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(gd[x], gd[y])];
+                R[x + y * ng] = pp->res0[m] * f->ds[gd[x]] * f->ds[gd[y]];
+            }
+        if (gwi_mimo_takagi(ng, R, real, sig, U) != 0)
+            return GW_ESING;
+        double h = peak_gain(pole[m], real, f->wlo, f->whi);
+        char buf[160];
+        int len = 0;
+        for (int i = 0; i < ng; ++i) {
+            double umax = 0.0;
+            for (int a = 0; a < ng; ++a)
+                umax = fmax(umax, cabs(U[a + i * ng]));
+            double contrib = fabs(sig[i]) * umax * umax * h;
+            if (len < (int)sizeof(buf) - 16)
+                len += snprintf(buf + len, sizeof(buf) - (size_t)len, " %.3g", contrib);
+            if (sig[i] == 0.0)
+                continue;
+            nfull++;
+            if ((i > 0 && !(contrib >= tol)) || f->nterm >= GWI_MIMO_TERMS)
+                continue;
+            gwi_mimo_term *tm = &f->term[f->nterm++];
+            memset(tm, 0, sizeof(*tm));
+            tm->group = grp;
+            tm->m = m;
+            tm->real = real;
+            tm->dofs = gmask;
+            for (int a = 0; a < ng; ++a)
+                tm->u[gd[a]] = U[a + i * ng] / f->ds[gd[a]];
+        }
+        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu pole %.4g%+.4gj: term contributions%s",
+                       grp, creal(pole[m]), cimag(pole[m]), buf);
+        m += real ? 1 : 2;
+    }
+    /* refit of the scalars: columns */
+    size_t ncol = 0, col[GWI_MIMO_TERMS];
+    for (size_t k = first; k < f->nterm; ++k) {
+        col[k - first] = ncol;
+        ncol += f->term[k].real ? 1 : 2;
+    }
+    size_t nt = f->nterm - first;
+    size_t rows = 0;
+    for (size_t e = 0; e < ne; ++e)
+        for (size_t q = 0; q < n; ++q)
+            rows += keepbuf[pis[e] * n + q] ? 2 : 0;
+    if (nt == nfull) {
+        /* nothing dropped: the residues are the fit's, exactly, and stay free
+           (fixed Takagi vectors would restrict a full-rank pole's repair:
+           2 g reals against g (g + 1)) */
+        for (size_t e = 0; e < ne; ++e)
+            memcpy(f->pair[pis[e]].res, f->pair[pis[e]].res0, sizeof(f->pair[pis[e]].res));
+        f->nterm = first;
+        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu: every term kept (%zu)", grp, nt);
+        return GW_OK;
+    }
+    /* equality rows per pair, the fit's values kept: K(0) (= 0), and the
+       leading coefficients of Re K at w -> infinity (sum Re(r p)) and at
+       w -> 0 (sum Re(r / p^3)), which carry the asymptotes' passivity */
+    size_t nkind = RANK_KINDS;
+    while (nkind > 0 && ne * nkind > ncol)
+        nkind--;
+    size_t neq = ne * nkind;
+    if (ncol == 0 || rows < ncol)
+        return GW_ESIZE;
+    double *M0 = malloc(sizeof(double) * rows * ncol), *rhs0 = malloc(sizeof(double) * rows);
+    double *M = malloc(sizeof(double) * rows * ncol), *rhs = malloc(sizeof(double) * rows);
+    double *Bq = malloc(sizeof(double) * (neq ? neq : 1) * ncol), *dq = calloc(neq ? neq : 1, sizeof(double));
+    double *wt = malloc(sizeof(double) * rows / 2), *x = malloc(sizeof(double) * ncol);
+    double *xb = malloc(sizeof(double) * ncol);
+    gw_status st = GW_OK;
+    if (!M0 || !rhs0 || !M || !rhs || !Bq || !dq || !wt || !x || !xb) {
+        st = GW_ENOMEM;
+        goto done;
+    }
+    size_t r = 0;
+    for (size_t e = 0; e < ne; ++e) {
+        int a = 0, b = 0;
+        gwi_mimo_pair_dofs(pis[e], &a, &b);
+        const gwi_mimo_pair *pp = &f->pair[pis[e]];
+        const double *As = sym + pis[e] * 2 * n, *Bs = As + n;
+        double ainf = f->a_inf[a * 6 + b];
+        for (size_t q = 0; q < n; ++q) {
+            if (!keepbuf[pis[e] * n + q])
+                continue;
+            double w = omega[q];
+            double complex kd = (Bs[q] + I * w * (As[q] - ainf)) / pp->scale;
+            for (size_t k = 0; k < nt; ++k) {
+                const gwi_mimo_term *tm = &f->term[first + k];
+                double complex c0, c1;
+                term_basis(tm, pole[tm->m], a, b, w, &c0, &c1);
+                M0[r + col[k] * rows] = creal(c0) / pp->scale;
+                M0[r + 1 + col[k] * rows] = cimag(c0) / pp->scale;
+                if (!tm->real) {
+                    M0[r + (col[k] + 1) * rows] = creal(c1) / pp->scale;
+                    M0[r + 1 + (col[k] + 1) * rows] = cimag(c1) / pp->scale;
+                }
+            }
+            rhs0[r] = creal(kd);
+            rhs0[r + 1] = cimag(kd);
+            r += 2;
+        }
+        for (size_t kind = 0; kind < nkind; ++kind) {
+            size_t row = e * nkind + kind;
+            double tgt = 0.0, mx = 0.0;
+            for (size_t m = 0; m < pp->n; ++m) {
+                double complex pm = pp->pole[m];
+                double complex h = kind == 0 ? 1.0 / pm : kind == 1 ? pm : 1.0 / (pm * pm * pm);
+                tgt += creal(pp->res0[m] * h);
+            }
+            for (size_t k = 0; k < nt; ++k) {
+                const gwi_mimo_term *tm = &f->term[first + k];
+                double complex pm = pole[tm->m];
+                double complex h = kind == 0 ? 1.0 / pm : kind == 1 ? pm : 1.0 / (pm * pm * pm);
+                double complex eh = tm->u[a] * tm->u[b] * h;
+                if (tm->real) {
+                    Bq[row + col[k] * neq] = creal(eh);
+                } else {
+                    Bq[row + col[k] * neq] = 2.0 * creal(eh);
+                    Bq[row + (col[k] + 1) * neq] = -2.0 * cimag(eh);
+                }
+            }
+            for (size_t c = 0; c < ncol; ++c)
+                mx = fmax(mx, fabs(Bq[row + c * neq]));
+            if (!(mx > 0.0))
+                mx = 1.0;
+            for (size_t c = 0; c < ncol; ++c)
+                Bq[row + c * neq] /= mx;
+            dq[row] = tgt / mx;
+        }
+    }
+    for (size_t i = 0; i < rows / 2; ++i)
+        wt[i] = 1.0;
+    double best = INFINITY;
+    for (int it = 0; it <= lawson && st == GW_OK; ++it) {
+        for (size_t i = 0; i < rows; ++i) {
+            double sw = sqrt(wt[i / 2]);
+            rhs[i] = rhs0[i] * sw;
+            for (size_t c = 0; c < ncol; ++c)
+                M[i + c * rows] = M0[i + c * rows] * sw;
+        }
+        lapack_int info;
+        if (neq) {
+            double *B2 = malloc(sizeof(double) * neq * ncol), *d2 = malloc(sizeof(double) * neq);
+            if (!B2 || !d2) {
+                free(B2);
+                free(d2);
+                st = GW_ENOMEM;
+                break;
+            }
+            memcpy(B2, Bq, sizeof(double) * neq * ncol);
+            memcpy(d2, dq, sizeof(double) * neq);
+            info = LAPACKE_dgglse(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncol, (lapack_int)neq, M,
+                                  (lapack_int)rows, B2, (lapack_int)neq, rhs, d2, x);
+            free(B2);
+            free(d2);
+        } else {
+            info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)rows, (lapack_int)ncol, 1, M,
+                                 (lapack_int)rows, rhs, (lapack_int)rows);
+            if (info == 0)
+                memcpy(x, rhs, sizeof(double) * ncol);
+        }
+        if (info != 0) {
+            st = GW_ESING;
+            break;
+        }
+        /* errors per point, Lawson update */
+        double emax = 0.0, wsum = 0.0;
+        for (size_t i = 0; i < rows / 2; ++i) {
+            double re = -rhs0[2 * i], im = -rhs0[2 * i + 1];
+            for (size_t c = 0; c < ncol; ++c) {
+                re += M0[2 * i + c * rows] * x[c];
+                im += M0[2 * i + 1 + c * rows] * x[c];
+            }
+            double er = hypot(re, im);
+            emax = fmax(emax, er);
+            wt[i] *= er;
+            wsum += wt[i];
+        }
+        if (emax < best) {
+            best = emax;
+            memcpy(xb, x, sizeof(double) * ncol);
+        }
+        for (size_t i = 0; i < rows / 2 && wsum > 0.0; ++i)
+            wt[i] = fmax(wt[i] / wsum * (double)(rows / 2), 1e-8);
+    }
+    if (st == GW_OK) {
+        /* residues of the group's pairs from the terms */
+        for (size_t e = 0; e < ne; ++e) {
+            int a = 0, b = 0;
+            gwi_mimo_pair_dofs(pis[e], &a, &b);
+            gwi_mimo_pair *pp = &f->pair[pis[e]];
+            for (size_t m = 0; m < pp->n; ++m)
+                pp->res[m] = 0.0;
+            for (size_t k = 0; k < nt; ++k) {
+                const gwi_mimo_term *tm = &f->term[first + k];
+                double complex e2 = tm->u[a] * tm->u[b];
+                if (tm->real) {
+                    pp->res[tm->m] += xb[col[k]] * creal(e2);
+                } else {
+                    double complex rr = (xb[col[k]] + I * xb[col[k] + 1]) * e2;
+                    pp->res[tm->m] += rr;
+                    pp->res[tm->m + 1] += conj(rr);
+                }
+            }
+            memcpy(pp->res0, pp->res, sizeof(pp->res));
+        }
+        size_t nst = 0;
+        for (size_t k = 0; k < nt; ++k)
+            nst += f->term[first + k].real ? 1 : 2;
+        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu: %zu terms, %zu states (per column %zu), "
+                       "largest error of the refit %.4g", grp, nt, nst, np * (size_t)ng, best);
+    }
+done:
+    free(M0);
+    free(rhs0);
+    free(M);
+    free(rhs);
+    free(Bq);
+    free(dq);
+    free(wt);
+    free(x);
+    free(xb);
+    return st;
+}
+
+size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar, double *T)
+{
+    size_t nt = 0;
+    unsigned char covered[21] = {0};
+    for (size_t k = 0; k < f->nterm; ++k) {
+        const gwi_mimo_term *tm = &f->term[k];
+        int in = 0, out = 0;
+        for (int a = 0; a < 6; ++a)
+            for (int b = a; b < 6; ++b)
+                if ((tm->dofs >> a & 1u) && (tm->dofs >> b & 1u)) {
+                    if (off[gwi_pair_index(a, b)] == SIZE_MAX)
+                        out = 1;
+                    else
+                        in = 1;
+                }
+        if (in && out)
+            return 0; /* partly a parameter: the structure does not apply */
+        if (!in)
+            continue;
+        for (int cc = 0; cc < (tm->real ? 1 : 2); ++cc) {
+            double *col = T + nt * npar;
+            memset(col, 0, sizeof(double) * npar);
+            for (int a = 0; a < 6; ++a)
+                for (int b = a; b < 6; ++b) {
+                    if (!((tm->dofs >> a & 1u) && (tm->dofs >> b & 1u)))
+                        continue;
+                    size_t pi = gwi_pair_index(a, b);
+                    double complex e = tm->u[a] * tm->u[b];
+                    if (cc)
+                        e *= I;
+                    col[off[pi] + tm->m] = creal(e);
+                    if (!tm->real)
+                        col[off[pi] + tm->m + 1] = cimag(e);
+                    covered[pi] = 1;
+                }
+            nt++;
+        }
+    }
+    for (size_t pi = 0; pi < 21; ++pi)
+        if (off[pi] != SIZE_MAX && !covered[pi])
+            return 0; /* a free pair: the residues stay free */
+    return nt;
+}
+
+/* the terms (g: scaled Takagi vectors times sqrt(sig), unscaled) of pole m
+   of the group with DOFs gd (ng): returns their count */
+static int pole_terms(const gw_radfit_mimo *f, const int *gd, int ng, size_t m, int real,
+                      double complex *G, double *sgn)
+{
+    double complex R[36], U[36];
+    double sig[6];
+    for (int x = 0; x < ng; ++x)
+        for (int y = 0; y < ng; ++y) {
+            const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(gd[x], gd[y])];
+            R[x + y * ng] = pp->state == GWI_PAIR_FITTED && m < pp->n
+                                ? pp->res[m] * f->ds[gd[x]] * f->ds[gd[y]]
+                                : 0.0;
+        }
+    if (gwi_mimo_takagi(ng, R, real, sig, U) != 0)
+        return -1;
+    int nk = 0;
+    double s0 = fabs(sig[0]);
+    for (int i = 0; i < ng; ++i) {
+        if (!(fabs(sig[i]) > RANK_LOSSLESS * s0))
+            continue;
+        double complex sq = real ? sqrt(fabs(sig[i])) : sqrt(sig[i]);
+        for (int a = 0; a < ng; ++a)
+            G[a + nk * ng] = sq * U[a + i * ng] / f->ds[gd[a]];
+        sgn[nk] = real && sig[i] < 0.0 ? -1.0 : 1.0;
+        nk++;
+    }
+    return nk;
+}
+
+gw_status gwi_mimo_stack_gilbert(gw_radfit_mimo *f)
+{
+    /* groups: the DOFs with a fitted diagonal, by pole set */
+    int gd[6][6], ng[6] = {0};
+    size_t gid[6], ngr = 0, cols = 0;
+    for (int j = 0; j < 6; ++j) {
+        const gwi_mimo_pair *pd = &f->pair[gwi_pair_index(j, j)];
+        if (pd->state != GWI_PAIR_FITTED)
+            continue;
+        cols += pd->n;
+        size_t g = 0;
+        while (g < ngr && gid[g] != pd->group)
+            g++;
+        if (g == ngr)
+            gid[ngr++] = pd->group;
+        gd[g][ng[g]++] = j;
+    }
+    f->order_columns = cols;
+    size_t order = 0;
+    double complex G[36];
+    double sgn[6];
+    for (int pass = 0; pass < 2; ++pass) {
+        gw_real *A = NULL, *B = NULL, *C = NULL, *blk = NULL;
+        if (pass == 1) {
+            size_t tot = order * order + 12 * order;
+            blk = tot ? calloc(tot, sizeof(gw_real)) : NULL;
+            if (tot && !blk)
+                return GW_ENOMEM;
+            A = blk;
+            B = blk ? blk + order * order : NULL;
+            C = blk ? B + 6 * order : NULL;
+        }
+        size_t s = 0;
+        for (size_t g = 0; g < ngr; ++g) {
+            const gwi_mimo_pair *p0 = &f->pair[gwi_pair_index(gd[g][0], gd[g][0])];
+            for (size_t m = 0; m < p0->n;) {
+                double complex pl = p0->pole[m];
+                int real = cimag(pl) == 0.0;
+                int nk = pole_terms(f, gd[g], ng[g], m, real, G, sgn);
+                if (nk < 0) {
+                    free(blk);
+                    return GW_ESING;
+                }
+                for (int t = 0; t < nk; ++t) {
+                    if (pass == 1) {
+                        A[s * order + s] = (gw_real)creal(pl);
+                        for (int a = 0; a < ng[g]; ++a) {
+                            size_t dof = (size_t)gd[g][a];
+                            double complex gv = G[a + t * ng[g]];
+                            B[s * 6 + dof] = (gw_real)creal(gv);
+                            C[dof * order + s] = (gw_real)((real ? sgn[t] : 2.0) * creal(gv));
+                            if (!real) {
+                                B[(s + 1) * 6 + dof] = (gw_real)(-cimag(gv));
+                                C[dof * order + s + 1] = (gw_real)(2.0 * cimag(gv));
+                            }
+                        }
+                        if (!real) {
+                            A[s * order + s + 1] = (gw_real)cimag(pl);
+                            A[(s + 1) * order + s] = (gw_real)(-cimag(pl));
+                            A[(s + 1) * order + s + 1] = (gw_real)creal(pl);
+                        }
+                    }
+                    s += real ? 1 : 2;
+                }
+                m += real ? 1 : 2;
+            }
+        }
+        if (pass == 0)
+            order = s;
+        else {
+            free(f->a);
+            f->a = A;
+            f->b = B;
+            f->c = C;
+            f->order = order;
+        }
+    }
+    return GW_OK;
+}
