@@ -113,7 +113,7 @@ int main(int argc, char **argv)
     double room = 0.3;
     unsigned tail = 7;
     int ai = 1;
-    double rtol = NAN;
+    double rtol = NAN, cut_lo = 0.0, cut_hi = 0.0;
     int rlaw = -1;
     while (ai < argc && argv[ai][0] == '-') {
         if (strcmp(argv[ai], "-v") == 0)
@@ -147,7 +147,10 @@ int main(int argc, char **argv)
             laword = 1;
         else if (strcmp(argv[ai], "-wcut") == 0 && ai + 1 < argc)
             wcut = atof(argv[++ai]);
-        else if (strcmp(argv[ai], "-rank") == 0 && ai + 1 < argc)
+        else if (strcmp(argv[ai], "-cut") == 0 && ai + 2 < argc) {
+            cut_lo = atof(argv[++ai]);
+            cut_hi = atof(argv[++ai]);
+        } else if (strcmp(argv[ai], "-rank") == 0 && ai + 1 < argc)
             rtol = atof(argv[++ai]);
         else if (strcmp(argv[ai], "-ranklaw") == 0 && ai + 1 < argc)
             rlaw = atoi(argv[++ai]);
@@ -187,6 +190,20 @@ int main(int argc, char **argv)
         if (!load(path, &d)) {
             fprintf(stderr, "cannot load %s (skipped)\n", path);
             continue;
+        }
+        if (cut_hi > cut_lo) {
+            /* -cut W1 W2: the frequencies in [W1, W2] removed (a data
+               experiment: is the error floor there?) */
+            size_t k = 0;
+            for (size_t q = 0; q < d.n; ++q) {
+                if (d.omega[q] >= cut_lo && d.omega[q] <= cut_hi)
+                    continue;
+                d.omega[k] = d.omega[q];
+                memmove(d.A + k * 36, d.A + q * 36, 36 * sizeof(double));
+                memmove(d.B + k * 36, d.B + q * 36, 36 * sizeof(double));
+                k++;
+            }
+            d.n = k;
         }
         for (int me = 0; me < 2; ++me) {
             gw_radfit_params p;

@@ -7,7 +7,7 @@
  * definite: passive by construction, four poles shared by every pair,
  * K(0) = 0):
  * - noise-free: the four poles and every pair's residues recovered to 1e-6
- *   relative, no repair, 3 x 4 = 12 states, the state space equal to
+ *   relative, no repair, 12 states (Gilbert: 2 poles x 2 x rank 3), the state space equal to
  *   gw_radfit_mimo_eval, the reports through the public getters;
  * - with noise (uniform, 1e-3 of each pair's max |K| on A w and B): poles
  *   within 5e-3 relative and K(jw) within 1.5e-3 of max |K| (stated tolerance;
@@ -143,17 +143,17 @@ static void test_recover(void **state)
     assert_true(r.error < 1e-6 && r.r2_added_mass > 1.0 - 1e-10 && r.r2_damping_fit > 1.0 - 1e-10);
     assert_int_equal(gw_radfit_mimo_get_pair_report(f, 2, 2, &r), GW_ESTATE); /* sway inactive */
     assert_int_equal(gw_radfit_mimo_get_pair_report(f, 0, 1, &r), GW_ESIZE);
-    /* realisation: 1x1/2x2 blocks, one input per state, equal to eval */
+    /* realisation (Gilbert, mimo_rank.c): 1x1/2x2 blocks, a state's B row
+       over the active DOFs only (dense there: a Takagi vector of the
+       residue matrix), 12 states (the truth's M_m have full rank 3: 2 poles
+       x 2 x 3), equal to eval */
     gw_radiation_mimo v = {.struct_size = sizeof v};
     assert_int_equal(gw_radfit_mimo_radiation(f, &v), GW_OK);
     assert_int_equal(v.order, 12);
     for (size_t s = 0; s < v.order; ++s) {
-        int nin = 0;
         for (int c = 0; c < 6; ++c)
-            nin += v.b[s * 6 + (size_t)c] != 0;
-        assert_true(nin <= 1); /* the second state of a 2x2 block has none (B = [g, 0]) */
-        if (s + 1 < v.order && v.a[s * v.order + s + 1] != 0)
-            assert_int_equal(nin, 1);
+            if (!(GWT_MASK & (1u << c)))
+                assert_true(v.b[s * 6 + (size_t)c] == 0);
         for (size_t c = 0; c < v.order; ++c)
             if (c + 1 < s || c > s + 1)
                 assert_true(v.a[s * v.order + c] == 0);

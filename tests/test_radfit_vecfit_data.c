@@ -136,10 +136,63 @@ static void test_cylinder(void **state)
     run("hydro/raw/wamit_out_cylinder/cyl.out", 20, 0, 0.0, 0, 0.09);
 }
 
+/* the rank truncation option (gwi_mimo_opts.vf_rank_tol, off by default)
+   on the ellipsoid, orders 6..16, tol 0.03: measured 27 states (31 lossless),
+   diagonal 4.17 % (unchanged: heave, a one-DOF group, is the worst pair),
+   coupling 3.34 % (2.30 %), repair 0.98 %; the realisation equal to
+   gw_radfit_mimo_eval to 1e-9 of max|K| */
+static void test_ellipsoid_rank(void **state)
+{
+    (void)state;
+    GW_REQUIRE_DATA();
+    const char *rel = "hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc";
+    gwt_bem_data d;
+    if (!gwt_bem_data_load(rel, &d)) {
+        print_message("SKIP: %s absent (or no NetCDF support)\n", rel);
+        skip();
+    }
+    gw_radfit_params p;
+    gw_radfit_params_init(&p);
+    p.order_min = 6;
+    p.order_max = 16;
+    gwi_mimo_opts o;
+    gwi_mimo_opts_init(&o);
+    o.method = GW_RADFIT_VECFIT;
+    o.vf_rank_tol = 0.03;
+    gw_radfit_mimo *f = NULL;
+    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
+                                         GW_DOF_ALL, &p, &o, &f), GW_OK);
+    gw_radfit_mimo_quality q = {.struct_size = sizeof q};
+    assert_int_equal(gw_radfit_mimo_get_quality(f, &q), GW_OK);
+    print_message("rank 0.03: %zu states, diag %.4f, repair %.4f, margin %.3g\n", q.states,
+                  q.error_max_diagonal, q.repair_change_max, q.margin);
+    assert_true(q.states <= 27);
+    assert_true(q.error_max_diagonal <= 0.042);
+    assert_true(q.repair_change_max <= 0.01);
+    assert_true(q.margin >= 0.0);
+    gw_radiation_mimo v = {.struct_size = sizeof v};
+    assert_int_equal(gw_radfit_mimo_radiation(f, &v), GW_OK);
+    double km = 0.0, dm = 0.0;
+    for (int g = 0; g <= 200; ++g) {
+        double w = d.omega[0] * pow(d.omega[d.n - 1] / d.omega[0], g / 200.0), re[36], im[36];
+        double complex K[36];
+        assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
+        gwt_ss_eval(&v, w, K);
+        for (int e = 0; e < 36; ++e) {
+            km = fmax(km, hypot(re[e], im[e]));
+            dm = fmax(dm, cabs(K[e] - (re[e] + I * im[e])));
+        }
+    }
+    assert_true(dm <= 1e-9 * km);
+    gw_radfit_mimo_free(f);
+    gwt_bem_data_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_ellipsoid),
+        cmocka_unit_test(test_ellipsoid_rank),
         cmocka_unit_test(test_fpso),
         cmocka_unit_test(test_cylinder),
     };

@@ -11,7 +11,7 @@
  * -Re R] whose positive eigenvalues are the sig_i), terms with a negligible
  * peak contribution on the band are dropped, and the kept terms' scalars
  * (t u u^T, u fixed) are refitted to the data by weighted least squares
- * with K(0) = 0 (LAPACK dgglse); the passivity repair then moves only these
+ * with K(0) = 0 (heavily weighted rows, LAPACK dgelsy); the passivity repair then moves only these
  * scalars (gwi_mimo_term_map), so the repaired model keeps the rank.
  * Reciprocity holds by construction (every term is symmetric).
  */
@@ -26,6 +26,7 @@
 #include <lapacke.h>
 
 #define RANK_LOSSLESS 1e-9 /* realisation: terms below this x the pole's largest are zero */
+#define RANK_EQ_WEIGHT 1e3 /* weight of the refit's equality rows (data rows: K / max|K|) */
 #define RANK_KINDS 1       /* refit equalities per pair: 1: K(0) = 0; 3: also the fit's two
                               asymptotic coefficients (measured worse on the ellipsoid:
                               ill-conditioned once terms are dropped) */
@@ -214,8 +215,6 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
        leading coefficients of Re K at w -> infinity (sum Re(r p)) and at
        w -> 0 (sum Re(r / p^3)), which carry the asymptotes' passivity */
     size_t nkind = RANK_KINDS;
-    while (nkind > 0 && ne * nkind > ncol)
-        nkind--;
     size_t neq = ne * nkind;
     if (ncol == 0 || rows < ncol)
         return GW_ESIZE;
@@ -295,27 +294,34 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
             for (size_t c = 0; c < ncol; ++c)
                 M[i + c * rows] = M0[i + c * rows] * sw;
         }
-        lapack_int info;
-        if (neq) {
-            double *B2 = malloc(sizeof(double) * neq * ncol), *d2 = malloc(sizeof(double) * neq);
-            if (!B2 || !d2) {
-                free(B2);
-                free(d2);
-                st = GW_ENOMEM;
-                break;
-            }
-            memcpy(B2, Bq, sizeof(double) * neq * ncol);
-            memcpy(d2, dq, sizeof(double) * neq);
-            info = LAPACKE_dgglse(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncol, (lapack_int)neq, M,
-                                  (lapack_int)rows, B2, (lapack_int)neq, rhs, d2, x);
-            free(B2);
-            free(d2);
-        } else {
-            info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)rows, (lapack_int)ncol, 1, M,
-                                 (lapack_int)rows, rhs, (lapack_int)rows);
-            if (info == 0)
-                memcpy(x, rhs, sizeof(double) * ncol);
+        /* the equalities as heavily weighted rows (robust where they are
+           dependent, e.g. as many as the scalars), rank-revealing dgelsy */
+        size_t ra = rows + neq;
+        double *MM = malloc(sizeof(double) * ra * ncol), *bb = malloc(sizeof(double) * ra);
+        lapack_int *jp = calloc(ncol, sizeof(lapack_int));
+        if (!MM || !bb || !jp) {
+            free(MM);
+            free(bb);
+            free(jp);
+            st = GW_ENOMEM;
+            break;
         }
+        for (size_t c = 0; c < ncol; ++c) {
+            memcpy(MM + c * ra, M + c * rows, sizeof(double) * rows);
+            for (size_t q = 0; q < neq; ++q)
+                MM[rows + q + c * ra] = RANK_EQ_WEIGHT * Bq[q + c * neq];
+        }
+        memcpy(bb, rhs, sizeof(double) * rows);
+        for (size_t q = 0; q < neq; ++q)
+            bb[rows + q] = RANK_EQ_WEIGHT * dq[q];
+        lapack_int rank = 0;
+        lapack_int info = LAPACKE_dgelsy(LAPACK_COL_MAJOR, (lapack_int)ra, (lapack_int)ncol, 1, MM,
+                                         (lapack_int)ra, bb, (lapack_int)ra, jp, 1e-12, &rank);
+        if (info == 0)
+            memcpy(x, bb, sizeof(double) * ncol);
+        free(MM);
+        free(bb);
+        free(jp);
         if (info != 0) {
             st = GW_ESING;
             break;
