@@ -6,13 +6,13 @@
  * default gw_radfit_params as buoy_6dof uses them. Required of VECFIT:
  * passive (public margin >= 0, and lambda_min(Herm K) >= -1e-9 ||K|| on an
  * independent grid), every pair stable, at most the states stated per file
- * (measured: ellipsoid 31, FPSO 72, cylinder 20; per-pair 42, 150, 38), for
+ * (measured: ellipsoid 25, FPSO 54, cylinder 20; per-pair 42, 150, 38), for
  * the ellipsoid and the FPSO a largest diagonal error (max_w |K - K_data|
  * / max |K_data|, gw_radfit_mimo_pair_report.error) no larger than the
  * per-pair fit's, and for the ellipsoid a passivity repair that moves no
- * pair by more than 1 % of its max |K| (issue 24; measured 0.53 %). Not
+ * pair by more than 1 % of its max |K| (issue 24; measured 0.27 %). Not
  * reached (issue 24, docs/radfit.md): ellipsoid <= 24 states with 2 %
- * diagonal error; FPSO <= 60 states.
+ * diagonal error (heave's error floor is the data's 4-5.5 rad/s band).
  */
 #include "gw_test.h"
 #include "gw_mimo.h"
@@ -114,10 +114,10 @@ static void run(const char *rel, size_t max_states, int compare_error, double ma
 static void test_ellipsoid(void **state)
 {
     (void)state;
-    /* issue 24: repair <= 1 %; with the Lawson residue candidates measured
-       31 states, diagonal error 4.17 % (per-pair 7.21 %; 6.84 % without
-       Lawson), coupling 2.30 % (2.44 %), repair 0.51 % (2.04 %) */
-    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 31, 1, 0.01, 1, 0.045);
+    /* issue 24: repair <= 1 %; with the Lawson residue candidates and the
+       rank reduction measured 25 states, diagonal error 4.17 % (per-pair
+       7.21 %), coupling 2.06 % (2.44 %), repair 0.27 % (2.04 %) */
+    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 25, 1, 0.01, 1, 0.045);
 }
 
 static void test_fpso(void **state)
@@ -136,11 +136,13 @@ static void test_cylinder(void **state)
     run("hydro/raw/wamit_out_cylinder/cyl.out", 20, 0, 0.0, 0, 0.09);
 }
 
-/* the rank truncation option (gwi_mimo_opts.vf_rank_tol, off by default)
-   on the ellipsoid, orders 6..16, tol 0.03: measured 27 states (31 lossless),
-   diagonal 4.17 % (unchanged: heave, a one-DOF group, is the worst pair),
-   coupling 3.34 % (2.30 %), repair 0.98 %; the realisation equal to
-   gw_radfit_mimo_eval to 1e-9 of max|K| */
+/* the rank reduction (default) against the per-column realisation of the
+   same fits (vf_rank_tol < 0) on the ellipsoid: measured 25 states against
+   31, diagonal error 4.17 % both (heave, a one-DOF group, is the worst
+   pair), coupling 2.06 % (2.30 %), repair 0.27 % (0.51 %); the reduced
+   model's diagonal and coupling errors no larger than the unreduced one's
+   (the acceptance rule of the reduction), repair <= 1 %, passive, and its
+   realisation equal to gw_radfit_mimo_eval to 1e-9 of max|K| */
 static void test_ellipsoid_rank(void **state)
 {
     (void)state;
@@ -153,25 +155,34 @@ static void test_ellipsoid_rank(void **state)
     }
     gw_radfit_params p;
     gw_radfit_params_init(&p);
-    p.order_min = 6;
-    p.order_max = 16;
     gwi_mimo_opts o;
     gwi_mimo_opts_init(&o);
     o.method = GW_RADFIT_VECFIT;
-    o.vf_rank_tol = 0.03;
-    gw_radfit_mimo *f = NULL;
+    gw_radfit_mimo *f = NULL, *f0 = NULL;
     assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
                                          GW_DOF_ALL, &p, &o, &f), GW_OK);
-    gw_radfit_mimo_quality q = {.struct_size = sizeof q};
+    o.vf_rank_tol = -1.0;
+    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
+                                         GW_DOF_ALL, &p, &o, &f0), GW_OK);
+    gw_radfit_mimo_quality q = {.struct_size = sizeof q}, q0 = {.struct_size = sizeof q0};
     assert_int_equal(gw_radfit_mimo_get_quality(f, &q), GW_OK);
-    print_message("rank 0.03: %zu states, diag %.4f, repair %.4f, margin %.3g\n", q.states,
-                  q.error_max_diagonal, q.repair_change_max, q.margin);
-    assert_true(q.states <= 27);
-    assert_true(q.error_max_diagonal <= 0.042);
+    assert_int_equal(gw_radfit_mimo_get_quality(f0, &q0), GW_OK);
+    double ec, cc, ec0, cc0;
+    coupling_worst(f, &ec, &cc);
+    coupling_worst(f0, &ec0, &cc0);
+    print_message("rank reduction: %zu states (per column %zu), diag %.4f (%.4f), coupling %.4f "
+                  "(%.4f), repair %.4f (%.4f), margin %.3g\n", q.states, q0.states,
+                  q.error_max_diagonal, q0.error_max_diagonal, ec, ec0, q.repair_change_max,
+                  q0.repair_change_max, q.margin);
+    assert_true(q.states <= 25);
+    assert_int_equal(q0.states, 31);
+    assert_true(q.error_max_diagonal <= q0.error_max_diagonal);
+    assert_true(ec <= ec0);
     assert_true(q.repair_change_max <= 0.01);
     assert_true(q.margin >= 0.0);
     gw_radiation_mimo v = {.struct_size = sizeof v};
     assert_int_equal(gw_radfit_mimo_radiation(f, &v), GW_OK);
+    assert_int_equal(v.order, q.states);
     double km = 0.0, dm = 0.0;
     for (int g = 0; g <= 200; ++g) {
         double w = d.omega[0] * pow(d.omega[d.n - 1] / d.omega[0], g / 200.0), re[36], im[36];
@@ -185,6 +196,7 @@ static void test_ellipsoid_rank(void **state)
     }
     assert_true(dm <= 1e-9 * km);
     gw_radfit_mimo_free(f);
+    gw_radfit_mimo_free(f0);
     gwt_bem_data_free(&d);
 }
 

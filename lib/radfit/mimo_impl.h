@@ -125,6 +125,7 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
 /* mimo_rank.c: the map theta = T t from the scalars of the terms whose pairs
    are all fitted to the residue parameters (pair pi at off[pi], npar in
    all; off[pi] = SIZE_MAX: pair not a parameter); T npar x nt col-major
-   (room: npar x GWI_MIMO_TERMS x 2), nt returned. 0: no term applies. */
+   (room: npar x (npar + 2 GWI_MIMO_TERMS)), nt returned. 0: no term applies. */
+size_t gwi_mimo_term_states(const gwi_mimo_term *tm);
 size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar, double *T);
 #endif /* GW_RADFIT_MIMO_IMPL_H */

@@ -65,6 +65,7 @@ typedef struct gwi_mimo_pair {
     double error;                      /* max_w |K - K_data| / scale on the points used */
     int ainf_est;                      /* A_inf of the pair estimated */
     double ainf_fit;                   /* A_inf of the pair's vecfit result (NaN: none) */
+    unsigned tail;                     /* VECFIT: the asymptotes matched (gwi_vf_in.tail) */
 } gwi_mimo_pair;
 
 /* One rank-one term of a shared-pole group's residue matrices (GW_RADFIT_VECFIT
@@ -76,6 +77,8 @@ typedef struct gwi_mimo_term {
     size_t group, m;
     int real;               /* real pole: u real, one parameter; else two (Re t, Im t) */
     unsigned dofs;          /* DOFs of the group (bit i: DOF i, 0-based) */
+    int full;               /* 1: a pole that kept its full rank: every pair's residue
+                               free there (u unused), as without the reduction */
     double complex u[6];    /* over the DOFs, 0 outside the group */
 } gwi_mimo_term;
 

@@ -27,9 +27,6 @@
 
 #define RANK_LOSSLESS 1e-9 /* realisation: terms below this x the pole's largest are zero */
 #define RANK_EQ_WEIGHT 1e3 /* weight of the refit's equality rows (data rows: K / max|K|) */
-#define RANK_KINDS 1       /* refit equalities per pair: 1: K(0) = 0; 3: also the fit's two
-                              asymptotic coefficients (measured worse on the ellipsoid:
-                              ill-conditioned once terms are dropped) */
 
 int gwi_mimo_takagi(int g, const double complex *R, int real, double *sig, double complex *U)
 {
@@ -150,7 +147,7 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
     size_t np = p0->n, first = f->nterm;
     double complex pole[GW_MAX_RAD_ORDER];
     memcpy(pole, p0->pole, sizeof(pole));
-    size_t nfull = 0;
+    int dropped = 0;
     for (size_t m = 0; m < np;) {
         int real = cimag(pole[m]) == 0.0;
         double complex R[36], U[36];
@@ -164,7 +161,8 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
             return GW_ESING;
         double h = peak_gain(pole[m], real, f->wlo, f->whi);
         char buf[160];
-        int len = 0;
+        int len = 0, nz = 0;
+        size_t pole_first = f->nterm;
         for (int i = 0; i < ng; ++i) {
             double umax = 0.0;
             for (int a = 0; a < ng; ++a)
@@ -174,9 +172,11 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
                 len += snprintf(buf + len, sizeof(buf) - (size_t)len, " %.3g", contrib);
             if (sig[i] == 0.0)
                 continue;
-            nfull++;
-            if ((i > 0 && !(contrib >= tol)) || f->nterm >= GWI_MIMO_TERMS)
+            nz++;
+            if ((i > 0 && !(contrib >= tol)) || f->nterm >= GWI_MIMO_TERMS) {
+                dropped = 1;
                 continue;
+            }
             gwi_mimo_term *tm = &f->term[f->nterm++];
             memset(tm, 0, sizeof(*tm));
             tm->group = grp;
@@ -186,6 +186,11 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
             for (int a = 0; a < ng; ++a)
                 tm->u[gd[a]] = U[a + i * ng] / f->ds[gd[a]];
         }
+        if (ng > 1 && f->nterm - pole_first == (size_t)nz) {
+            /* full rank kept: the pole's residues stay free */
+            f->nterm = pole_first + 1;
+            f->term[pole_first].full = 1;
+        }
         gwi_radfit_log(p, GW_OK, "mimo rank: group %zu pole %.4g%+.4gj: term contributions%s",
                        grp, creal(pole[m]), cimag(pole[m]), buf);
         m += real ? 1 : 2;
@@ -194,14 +199,14 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
     size_t ncol = 0, col[GWI_MIMO_TERMS];
     for (size_t k = first; k < f->nterm; ++k) {
         col[k - first] = ncol;
-        ncol += f->term[k].real ? 1 : 2;
+        ncol += (f->term[k].full ? ne : 1) * (f->term[k].real ? 1 : 2);
     }
     size_t nt = f->nterm - first;
     size_t rows = 0;
     for (size_t e = 0; e < ne; ++e)
         for (size_t q = 0; q < n; ++q)
             rows += keepbuf[pis[e] * n + q] ? 2 : 0;
-    if (nt == nfull) {
+    if (!dropped) {
         /* nothing dropped: the residues are the fit's, exactly, and stay free
            (fixed Takagi vectors would restrict a full-rank pole's repair:
            2 g reals against g (g + 1)) */
@@ -214,8 +219,15 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
     /* equality rows per pair, the fit's values kept: K(0) (= 0), and the
        leading coefficients of Re K at w -> infinity (sum Re(r p)) and at
        w -> 0 (sum Re(r / p^3)), which carry the asymptotes' passivity */
-    size_t nkind = RANK_KINDS;
-    size_t neq = ne * nkind;
+    /* K(0), then the asymptotes the fit matched to the data's tails (bit 0:
+       w -> infinity, bit 1: w -> 0), kept */
+    unsigned tl = f->pair[pis[0]].tail;
+    int kinds[3] = {0, 1, 2}, nkind = 1;
+    if (tl & 1u)
+        kinds[nkind++] = 1;
+    if (tl & 2u)
+        kinds[nkind++] = 2;
+    size_t neq = ne * (size_t)nkind;
     if (ncol == 0 || rows < ncol)
         return GW_ESIZE;
     double *M0 = malloc(sizeof(double) * rows * ncol), *rhs0 = malloc(sizeof(double) * rows);
@@ -243,36 +255,59 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
             for (size_t k = 0; k < nt; ++k) {
                 const gwi_mimo_term *tm = &f->term[first + k];
                 double complex c0, c1;
-                term_basis(tm, pole[tm->m], a, b, w, &c0, &c1);
-                M0[r + col[k] * rows] = creal(c0) / pp->scale;
-                M0[r + 1 + col[k] * rows] = cimag(c0) / pp->scale;
+                size_t c = col[k];
+                if (tm->full) {
+                    /* the free residue of this pair; the other pairs' columns 0 */
+                    size_t nc = tm->real ? 1 : 2;
+                    for (size_t e2 = 0; e2 < ne * nc; ++e2) {
+                        M0[r + (c + e2) * rows] = 0.0;
+                        M0[r + 1 + (c + e2) * rows] = 0.0;
+                    }
+                    c += e * nc;
+                    double complex g0 = 1.0 / (I * w - pole[tm->m]);
+                    if (tm->real) {
+                        c0 = g0;
+                        c1 = 0.0;
+                    } else {
+                        double complex g1 = 1.0 / (I * w - conj(pole[tm->m]));
+                        c0 = g0 + g1;
+                        c1 = I * g0 - I * g1;
+                    }
+                } else
+                    term_basis(tm, pole[tm->m], a, b, w, &c0, &c1);
+                M0[r + c * rows] = creal(c0) / pp->scale;
+                M0[r + 1 + c * rows] = cimag(c0) / pp->scale;
                 if (!tm->real) {
-                    M0[r + (col[k] + 1) * rows] = creal(c1) / pp->scale;
-                    M0[r + 1 + (col[k] + 1) * rows] = cimag(c1) / pp->scale;
+                    M0[r + (c + 1) * rows] = creal(c1) / pp->scale;
+                    M0[r + 1 + (c + 1) * rows] = cimag(c1) / pp->scale;
                 }
             }
             rhs0[r] = creal(kd);
             rhs0[r + 1] = cimag(kd);
             r += 2;
         }
-        for (size_t kind = 0; kind < nkind; ++kind) {
-            size_t row = e * nkind + kind;
+        for (int kk = 0; kk < nkind; ++kk) {
+            int kind = kinds[kk];
+            size_t row = e * (size_t)nkind + (size_t)kk;
             double tgt = 0.0, mx = 0.0;
             for (size_t m = 0; m < pp->n; ++m) {
                 double complex pm = pp->pole[m];
                 double complex h = kind == 0 ? 1.0 / pm : kind == 1 ? pm : 1.0 / (pm * pm * pm);
                 tgt += creal(pp->res0[m] * h);
             }
+            for (size_t c = 0; c < ncol; ++c)
+                Bq[row + c * neq] = 0.0;
             for (size_t k = 0; k < nt; ++k) {
                 const gwi_mimo_term *tm = &f->term[first + k];
                 double complex pm = pole[tm->m];
                 double complex h = kind == 0 ? 1.0 / pm : kind == 1 ? pm : 1.0 / (pm * pm * pm);
-                double complex eh = tm->u[a] * tm->u[b] * h;
+                double complex eh = tm->full ? h : tm->u[a] * tm->u[b] * h;
+                size_t c = col[k] + (tm->full ? e * (tm->real ? 1 : 2) : 0);
                 if (tm->real) {
-                    Bq[row + col[k] * neq] = creal(eh);
+                    Bq[row + c * neq] = creal(eh);
                 } else {
-                    Bq[row + col[k] * neq] = 2.0 * creal(eh);
-                    Bq[row + (col[k] + 1) * neq] = -2.0 * cimag(eh);
+                    Bq[row + c * neq] = 2.0 * creal(eh);
+                    Bq[row + (c + 1) * neq] = -2.0 * cimag(eh);
                 }
             }
             for (size_t c = 0; c < ncol; ++c)
@@ -356,11 +391,12 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
                 pp->res[m] = 0.0;
             for (size_t k = 0; k < nt; ++k) {
                 const gwi_mimo_term *tm = &f->term[first + k];
-                double complex e2 = tm->u[a] * tm->u[b];
+                double complex e2 = tm->full ? 1.0 : tm->u[a] * tm->u[b];
+                size_t c = col[k] + (tm->full ? e * (tm->real ? 1 : 2) : 0);
                 if (tm->real) {
-                    pp->res[tm->m] += xb[col[k]] * creal(e2);
+                    pp->res[tm->m] += xb[c] * creal(e2);
                 } else {
-                    double complex rr = (xb[col[k]] + I * xb[col[k] + 1]) * e2;
+                    double complex rr = (xb[c] + I * xb[c + 1]) * e2;
                     pp->res[tm->m] += rr;
                     pp->res[tm->m + 1] += conj(rr);
                 }
@@ -369,7 +405,7 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
         }
         size_t nst = 0;
         for (size_t k = 0; k < nt; ++k)
-            nst += f->term[first + k].real ? 1 : 2;
+            nst += gwi_mimo_term_states(&f->term[first + k]);
         gwi_radfit_log(p, GW_OK, "mimo rank: group %zu: %zu terms, %zu states (per column %zu), "
                        "largest error of the refit %.4g", grp, nt, nst, np * (size_t)ng, best);
     }
@@ -384,6 +420,14 @@ done:
     free(x);
     free(xb);
     return st;
+}
+
+size_t gwi_mimo_term_states(const gwi_mimo_term *tm)
+{
+    size_t g = 0;
+    for (int a = 0; a < 6; ++a)
+        g += (tm->dofs >> a) & 1u;
+    return (tm->full ? g : 1) * (tm->real ? 1 : 2);
 }
 
 size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar, double *T)
@@ -405,6 +449,23 @@ size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar
             return 0; /* partly a parameter: the structure does not apply */
         if (!in)
             continue;
+        if (tm->full) {
+            /* free residues of every pair at the pole: unit columns */
+            for (int a = 0; a < 6; ++a)
+                for (int b = a; b < 6; ++b) {
+                    if (!((tm->dofs >> a & 1u) && (tm->dofs >> b & 1u)))
+                        continue;
+                    size_t pi = gwi_pair_index(a, b);
+                    for (size_t cc = 0; cc < (tm->real ? 1u : 2u); ++cc) {
+                        double *col = T + nt * npar;
+                        memset(col, 0, sizeof(double) * npar);
+                        col[off[pi] + tm->m + cc] = 1.0;
+                        nt++;
+                    }
+                    covered[pi] = 1;
+                }
+            continue;
+        }
         for (int cc = 0; cc < (tm->real ? 1 : 2); ++cc) {
             double *col = T + nt * npar;
             memset(col, 0, sizeof(double) * npar);

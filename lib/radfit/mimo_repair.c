@@ -564,7 +564,7 @@ gw_status gwi_mimo_repair(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n
         size_t offs[21];
         for (size_t pi = 0; pi < 21; ++pi)
             offs[pi] = f->pair[pi].state == GWI_PAIR_FITTED ? rc.off[pi] : SIZE_MAX;
-        rc.T = malloc(sizeof(double) * rc.npar * 2 * GWI_MIMO_TERMS);
+        rc.T = malloc(sizeof(double) * rc.npar * (rc.npar + 2 * GWI_MIMO_TERMS));
         if (!rc.T)
             st = GW_ENOMEM;
         else

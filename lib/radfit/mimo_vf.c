@@ -13,7 +13,16 @@
 #include <string.h>
 #include <lapacke.h>
 
+#define VF_NCAND 8        /* rank reduction: fitted variants kept per group */
+#define VF_RANK_LADDER 4  /* rank reduction: tolerances vf_rank_tol x 1, 2, 4, 8 */
 #define VF_CHANGE_OK 0.01 /* a variant whose repair moves no pair by more than this (of its max|K|) is preferred (issue 24) */
+
+/* every group's fitted variants (before their repair), for the rank
+   reduction (vf_rank_pass) */
+typedef struct vf_cands {
+    size_t n[6];
+    gwi_mimo_pair p[6][VF_NCAND][21];
+} vf_cands;
 
 /* ------------------------------------------------------------------------ */
 /* GW_RADFIT_VECFIT: one pole set per coupled group of DOFs (the connected
@@ -41,6 +50,7 @@ static void vf_fill(gw_radfit_mimo *f, const gw_radfit_params *p, const gwi_vf_i
         memcpy(pp->res0, vo->res[e], sizeof(pp->res0));
         pp->group = group;
         pp->ainf_fit = vo->ainf[e];
+        pp->tail = in->tail; /* (vf_rank_pass clears it where the matching was a choice) */
         f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = vo->ainf[e];
         pp->q.r2_added_mass = vo->r2a[e];
         pp->q.r2_damping = vo->r2b[e];
@@ -272,7 +282,7 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                              const double *omega, const double *sym, unsigned char *keepbuf,
                              gwi_vf_in *in, gwi_vf_out *vo, gwi_mimo_pair *best,
                              const size_t *pis, const char *names, double r2t,
-                             const gwi_mimo_opts *od)
+                             const gwi_mimo_opts *od, vf_cands *cs)
 {
     gw_status st = GW_OK;
     unsigned tails[4] = {in->tail, 0u, 0u, 0u};
@@ -293,10 +303,7 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
     }
     double best_err = INFINITY;
     int have = 0, best_ok = 0, best_var = 0;
-    gwi_mimo_term *bterm = malloc(sizeof(f->term));
-    size_t nbt = 0;
-    if (!bterm)
-        return GW_ENOMEM;
+
     gw_radfit_params pv = *p;
     for (int esc = 0; esc <= od->vf_escalate && st == GW_OK; ++esc) {
         size_t nlow = (size_t)-1;
@@ -333,14 +340,8 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     continue;
                 }
                 vf_fill(f, p, in, vc, pis, n, omega, f->ngroups);
-                if (od->vf_rank_tol >= 0.0) {
-                    sv = gwi_mimo_rank_group(f, p, n, omega, sym, keepbuf, pis, in->ne, f->ngroups,
-                                             od->vf_rank_tol, od->vf_rank_lawson);
-                    if (sv == GW_ENOMEM) {
-                        st = sv;
-                        break;
-                    }
-                }
+                if (cs && f->ngroups < 6 && cs->n[f->ngroups] < VF_NCAND)
+                    memcpy(cs->p[f->ngroups][cs->n[f->ngroups]++], f->pair, sizeof(f->pair));
                 if (nvar == 1) {
                     have = 1;
                     break;
@@ -351,18 +352,13 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     st = sv;
                     break;
                 }
-                size_t nst = 0; /* states of the variant: DOFs of the group x order, or
-                                   the rank-one terms' */
+                size_t nst = 0; /* states of the variant: DOFs of the group x order */
                 for (size_t e = 0; e < in->ne; ++e) {
                     int i = 0, j = 0;
                     gwi_mimo_pair_dofs(pis[e], &i, &j);
                     nst += i == j ? vc->n : 0;
                 }
-                size_t nrk = 0;
-                for (size_t t = 0; t < f->nterm; ++t)
-                    nrk += f->term[t].group == f->ngroups ? (f->term[t].real ? 1 : 2) : 0;
-                if (nrk)
-                    nst = nrk;
+
                 gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting%s: %zu states, "
                                "largest error after its repair %.4g, repair change %.4g",
                                names, tails[var] ? " with tail matching" : " without tail matching",
@@ -375,10 +371,6 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     best_err = err;
                     have = 1;
                     memcpy(best, f->pair, sizeof(f->pair));
-                    nbt = 0;
-                    for (size_t t = 0; t < f->nterm; ++t)
-                        if (f->term[t].group == f->ngroups)
-                            bterm[nbt++] = f->term[t];
                 }
             }
             if (nvar == 1 && have)
@@ -397,17 +389,6 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
         st = GW_ESING;
         gwi_radfit_log(p, st, "mimo vecfit: group {%s} could not be fitted", names);
     }
-    if (st == GW_OK && nvar >= 2) {
-        /* the chosen variant's terms */
-        size_t nk = 0;
-        for (size_t t = 0; t < f->nterm; ++t)
-            if (f->term[t].group != f->ngroups)
-                f->term[nk++] = f->term[t];
-        for (size_t t = 0; t < nbt && nk < GWI_MIMO_TERMS; ++t)
-            f->term[nk++] = bterm[t];
-        f->nterm = nk;
-    }
-    free(bterm);
     GWI_TRY(st);
     if (nvar >= 2)
         for (size_t e = 0; e < in->ne; ++e) {
@@ -417,6 +398,172 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
             /* the chosen fit's A_inf */
             f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = best_ainf(best, pis[e], f->a_inf[i * 6 + j]);
         }
+    return st;
+}
+
+/* the largest error against the data of the diagonal (ed) and the
+   coupling (ec) pairs of pis, and the largest change of the repair (chg:
+   res against res0), each relative to the pair's max|K|, on its points */
+static void vf_group_errors(const gw_radfit_mimo *f, size_t n, const double *omega,
+                            const double *sym, const unsigned char *keepbuf, const size_t *pis,
+                            size_t ne, double *ed, double *ec, double *chg)
+{
+    for (size_t k = 0; k < ne; ++k) {
+        const gwi_mimo_pair *pp = &f->pair[pis[k]];
+        gwi_mimo_pair p0 = *pp;
+        memcpy(p0.res, pp->res0, sizeof(p0.res));
+        int i = 0, j = 0;
+        gwi_mimo_pair_dofs(pis[k], &i, &j);
+        const double *As = sym + pis[k] * 2 * n, *Bs = As + n;
+        const unsigned char *kp = keepbuf + pis[k] * n;
+        double ainf = f->a_inf[i * 6 + j];
+        for (size_t q = 0; q < n; ++q)
+            if (kp[q]) {
+                double complex kv = gwi_mimo_pair_eval(pp, I * omega[q]);
+                double complex kd = Bs[q] + I * omega[q] * (As[q] - ainf);
+                double e = cabs(kv - kd) / pp->scale;
+                if (i == j)
+                    *ed = fmax(*ed, e);
+                else
+                    *ec = fmax(*ec, e);
+                *chg = fmax(*chg, cabs(kv - gwi_mimo_pair_eval(&p0, I * omega[q])) / pp->scale);
+            }
+    }
+}
+
+/* the fitted pairs of group g */
+static size_t vf_group_pairs(const gw_radfit_mimo *f, size_t g, size_t *pis)
+{
+    size_t ne = 0;
+    for (size_t pi = 0; pi < 21; ++pi)
+        if (f->pair[pi].state == GWI_PAIR_FITTED && f->pair[pi].group == g)
+            pis[ne++] = pi;
+    return ne;
+}
+
+/* The rank reduction (mimo_rank.c) of each group's chosen fit, kept only
+   where it costs the body nothing in its reported quality: after the
+   group's own repair its largest diagonal and coupling errors stay within
+   the body's largest ones without the reduction, its repair change within
+   max(VF_CHANGE_OK, the change without it), and it has fewer states; of the
+   tolerances vf_rank_tol x 1, 2, 4, 8 the accepted one with the fewest
+   states. */
+static gw_status vf_rank_pass(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                              const double *omega, const double *sym, unsigned char *keepbuf,
+                              const gwi_mimo_opts *od, const vf_cands *cs)
+{
+    double edb = 0.0, ecb = 0.0, chb = 0.0;
+    size_t pis[21];
+    for (size_t g = 0; g < f->ngroups; ++g) {
+        size_t ne = vf_group_pairs(f, g, pis);
+        vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &edb, &ecb, &chb);
+    }
+    gwi_mimo_pair *save = malloc(sizeof(f->pair)), *bestp = malloc(sizeof(f->pair));
+    gwi_mimo_term *bestt = malloc(sizeof(f->term));
+    gw_status st = GW_OK;
+    if (!save || !bestp || !bestt)
+        st = GW_ENOMEM;
+    for (size_t g = 0; g < f->ngroups && st == GW_OK; ++g) {
+        size_t ne = vf_group_pairs(f, g, pis);
+        double ed0 = 0.0, ec0 = 0.0, ch0 = 0.0;
+        vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed0, &ec0, &ch0);
+        memcpy(save, f->pair, sizeof(f->pair));
+        size_t nt0 = f->nterm, cols = 0, best_nst = 0, best_nt = 0;
+        for (size_t e = 0; e < ne; ++e) {
+            int i = 0, j = 0;
+            gwi_mimo_pair_dofs(pis[e], &i, &j);
+            cols += i == j ? f->pair[pis[e]].n : 0;
+        }
+        best_nst = cols;
+        double best_tol = 0.0, bestai[36];
+        /* the tolerances tol, 2 tol, 4 tol, 8 tol: the accepted one with the
+           fewest states */
+        double ainf0[36];
+        memcpy(ainf0, f->a_inf, sizeof(ainf0));
+        size_t ncand = cs->n[g] ? cs->n[g] : 1;
+        for (size_t ic = 0; ic < ncand * VF_RANK_LADDER && st == GW_OK; ++ic) {
+            int lad = (int)(ic % VF_RANK_LADDER);
+            double tol = od->vf_rank_tol * (double)(1u << lad);
+            memcpy(f->pair, save, sizeof(f->pair));
+            memcpy(f->a_inf, ainf0, sizeof(ainf0));
+            f->nterm = nt0;
+            if (cs->n[g]) {
+                /* the variant's fit (res = res0 = the fit) and its A_inf */
+                const gwi_mimo_pair *cp = cs->p[g][ic / VF_RANK_LADDER];
+                for (size_t e = 0; e < ne; ++e) {
+                    int i = 0, j = 0;
+                    gwi_mimo_pair_dofs(pis[e], &i, &j);
+                    f->pair[pis[e]] = cp[pis[e]];
+                    f->pair[pis[e]].group = g;
+                    /* the asymptote matching is kept by the refit when it was
+                       asked for (vf_tail without bit 2); when it was a choice
+                       of the variant (bit 2), the refit's own passivity and
+                       error checks below stand for it */
+                    if (od->vf_tail & 4u)
+                        f->pair[pis[e]].tail = 0;
+                    if (isfinite(cp[pis[e]].ainf_fit))
+                        f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = cp[pis[e]].ainf_fit;
+                }
+            }
+            st = gwi_mimo_rank_group(f, p, n, omega, sym, keepbuf, pis, ne, g, tol,
+                                     od->vf_rank_lawson);
+            if (st == GW_ENOMEM)
+                break;
+            size_t nst = 0;
+            for (size_t t = nt0; t < f->nterm; ++t)
+                nst += gwi_mimo_term_states(&f->term[t]);
+            int ok = st == GW_OK && f->nterm > nt0 && nst < best_nst;
+            double ed = 0.0, ec = 0.0, ch = 0.0, err = 0.0, chg = 0.0;
+            if (ok) {
+                /* the refit already outside the bounds: no repair tried (it
+                   moves the model away from the refit, measured only ever
+                   increasing the largest error) */
+                vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
+                ok = ed <= edb && ec <= ecb;
+                ed = ec = ch = 0.0;
+            }
+            if (ok) {
+                st = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, ne, &err, &chg);
+                if (st == GW_ENOMEM)
+                    break;
+                vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
+                ok = st == GW_OK && isfinite(err) && ed <= edb && ec <= ecb &&
+                     ch <= fmax(VF_CHANGE_OK, ch0);
+                gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, tolerance %g: %zu states against %zu "
+                               "per column; after its repair diagonal error %.4g (body %.4g), "
+                               "coupling %.4g (body %.4g), change %.4g (was %.4g)%s", g, tol, nst,
+                               cols, ed, edb, ec, ecb, ch, ch0, ok ? ": the best so far" : "");
+            }
+            st = st == GW_ENOMEM ? st : GW_OK;
+            if (ok) {
+                best_nst = nst;
+                best_tol = tol;
+                memcpy(bestai, f->a_inf, sizeof(bestai));
+                memcpy(bestp, f->pair, sizeof(f->pair));
+                best_nt = f->nterm - nt0;
+                memcpy(bestt, f->term + nt0, best_nt * sizeof(gwi_mimo_term));
+            }
+        }
+        if (st != GW_OK)
+            break;
+        if (best_tol > 0.0) {
+            memcpy(f->pair, bestp, sizeof(f->pair));
+            memcpy(f->a_inf, bestai, sizeof(bestai));
+            memcpy(f->term + nt0, bestt, best_nt * sizeof(gwi_mimo_term));
+            f->nterm = nt0 + best_nt;
+            gwi_radfit_log(p, GW_OK, "mimo rank: group %zu reduced to %zu states (tolerance %g)", g,
+                           best_nst, best_tol);
+        } else {
+            memcpy(f->pair, save, sizeof(f->pair));
+            memcpy(f->a_inf, ainf0, sizeof(ainf0));
+            f->nterm = nt0;
+            gwi_radfit_log(p, GW_OK, "mimo rank: group %zu kept at %zu states (no reduction within "
+                           "the body's quality)", g, cols);
+        }
+    }
+    free(save);
+    free(bestp);
+    free(bestt);
     return st;
 }
 
@@ -431,8 +578,9 @@ gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_
     gwi_vf_in *in = malloc(sizeof(*in));
     gwi_vf_out *vo = malloc(2 * sizeof(*vo)); /* LS and Lawson results */
     gwi_mimo_pair *best = malloc(sizeof(f->pair));
+    vf_cands *cs = od->vf_rank_tol > 0.0 ? calloc(1, sizeof(*cs)) : NULL;
     gw_status st = GW_OK;
-    if (!sym || !tmp || !in || !vo || !best)
+    if (!sym || !tmp || !in || !vo || !best || (od->vf_rank_tol > 0.0 && !cs))
         st = GW_ENOMEM;
     if (st == GW_OK)
         st = vf_sym(f, p, n, omega, added_mass, damping, q0, m, keepbuf, act, k, sym, tmp);
@@ -490,11 +638,14 @@ gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_
             }
         vf_tails(f, p, n, omega, sym, keepbuf, par, act, k, root, od->vf_tail, names, in);
         gwi_radfit_log(p, GW_OK, "mimo vecfit: group of DOFs {%s}: %zu pairs, one pole set", names, in->ne);
-        st = vf_variants(f, p, n, omega, sym, keepbuf, in, vo, best, pis, names, r2t, od);
+        st = vf_variants(f, p, n, omega, sym, keepbuf, in, vo, best, pis, names, r2t, od, cs);
         if (st != GW_OK)
             break;
         f->ngroups++;
     }
+    if (st == GW_OK && od->vf_rank_tol > 0.0)
+        st = vf_rank_pass(f, p, n, omega, sym, keepbuf, od, cs);
+    free(cs);
     free(sym);
     free(tmp);
     free(in);
