@@ -11,7 +11,7 @@
  * -Re R] whose positive eigenvalues are the sig_i), terms with a negligible
  * peak contribution on the band are dropped, and the kept terms' scalars
  * (t u u^T, u fixed) are refitted to the data by weighted least squares
- * with K(0) = 0 (heavily weighted rows, LAPACK dgelsy); the passivity repair then moves only these
+ * with K(0) = 0 (heavily weighted rows, LAPACK dgels); the passivity repair then moves only these
  * scalars (gwi_mimo_term_map), so the repaired model keeps the rank.
  * Reciprocity holds by construction (every term is symmetric).
  */
@@ -126,8 +126,10 @@ static void term_basis(const gwi_mimo_term *tm, double complex p, int a, int b, 
 gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                               const double *omega, const double *sym,
                               const unsigned char *keepbuf, const size_t *pis, size_t ne,
-                              size_t grp, double tol, int lawson)
+                              size_t grp, double tol, int lawson, size_t nst_max,
+                              size_t nst_skip, size_t *nst_out)
 {
+    *nst_out = 0;
     int gd[6];
     unsigned gmask = 0;
     int ng = group_dofs(f, pis, ne, gd, &gmask);
@@ -206,6 +208,16 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
     for (size_t e = 0; e < ne; ++e)
         for (size_t q = 0; q < n; ++q)
             rows += keepbuf[pis[e] * n + q] ? 2 : 0;
+    size_t nkept = 0;
+    for (size_t k = first; k < f->nterm; ++k)
+        nkept += gwi_mimo_term_states(&f->term[k]);
+    *nst_out = nkept;
+    if (dropped && (nkept >= nst_max || nkept == nst_skip)) {
+        /* no fewer states than already found, or the same terms as the
+           previous tolerance (the kept sets nest): no refit */
+        f->nterm = first;
+        return GW_OK;
+    }
     if (!dropped) {
         /* nothing dropped: the residues are the fit's, exactly, and stay free
            (fixed Takagi vectors would restrict a full-rank pole's repair:
@@ -330,14 +342,13 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
                 M[i + c * rows] = M0[i + c * rows] * sw;
         }
         /* the equalities as heavily weighted rows (robust where they are
-           dependent, e.g. as many as the scalars), rank-revealing dgelsy */
+           dependent, e.g. as many as the scalars; the data rows give full
+           column rank), QR by dgels */
         size_t ra = rows + neq;
         double *MM = malloc(sizeof(double) * ra * ncol), *bb = malloc(sizeof(double) * ra);
-        lapack_int *jp = calloc(ncol, sizeof(lapack_int));
-        if (!MM || !bb || !jp) {
+        if (!MM || !bb) {
             free(MM);
             free(bb);
-            free(jp);
             st = GW_ENOMEM;
             break;
         }
@@ -349,14 +360,12 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
         memcpy(bb, rhs, sizeof(double) * rows);
         for (size_t q = 0; q < neq; ++q)
             bb[rows + q] = RANK_EQ_WEIGHT * dq[q];
-        lapack_int rank = 0;
-        lapack_int info = LAPACKE_dgelsy(LAPACK_COL_MAJOR, (lapack_int)ra, (lapack_int)ncol, 1, MM,
-                                         (lapack_int)ra, bb, (lapack_int)ra, jp, 1e-12, &rank);
+        lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)ra, (lapack_int)ncol, 1, MM,
+                                        (lapack_int)ra, bb, (lapack_int)ra);
         if (info == 0)
             memcpy(x, bb, sizeof(double) * ncol);
         free(MM);
         free(bb);
-        free(jp);
         if (info != 0) {
             st = GW_ESING;
             break;

@@ -22,6 +22,7 @@
 typedef struct vf_cands {
     size_t n[6];
     gwi_mimo_pair p[6][VF_NCAND][21];
+    double err[6][VF_NCAND]; /* largest error after the variant's own repair */
 } vf_cands;
 
 /* ------------------------------------------------------------------------ */
@@ -340,8 +341,12 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     continue;
                 }
                 vf_fill(f, p, in, vc, pis, n, omega, f->ngroups);
-                if (cs && f->ngroups < 6 && cs->n[f->ngroups] < VF_NCAND)
-                    memcpy(cs->p[f->ngroups][cs->n[f->ngroups]++], f->pair, sizeof(f->pair));
+                size_t icand = (size_t)-1;
+                if (cs && f->ngroups < 6 && cs->n[f->ngroups] < VF_NCAND) {
+                    icand = cs->n[f->ngroups]++;
+                    memcpy(cs->p[f->ngroups][icand], f->pair, sizeof(f->pair));
+                    cs->err[f->ngroups][icand] = 0.0;
+                }
                 if (nvar == 1) {
                     have = 1;
                     break;
@@ -352,6 +357,8 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     st = sv;
                     break;
                 }
+                if (icand != (size_t)-1)
+                    cs->err[f->ngroups][icand] = err;
                 size_t nst = 0; /* states of the variant: DOFs of the group x order */
                 for (size_t e = 0; e < in->ne; ++e) {
                     int i = 0, j = 0;
@@ -481,8 +488,23 @@ static gw_status vf_rank_pass(gw_radfit_mimo *f, const gw_radfit_params *p, size
         double ainf0[36];
         memcpy(ainf0, f->a_inf, sizeof(ainf0));
         size_t ncand = cs->n[g] ? cs->n[g] : 1;
+        size_t prev = 0;
+        int done_cand = 0;
         for (size_t ic = 0; ic < ncand * VF_RANK_LADDER && st == GW_OK; ++ic) {
-            int lad = (int)(ic % VF_RANK_LADDER);
+            /* per candidate from the largest tolerance down (fewest states
+               first), to the first accepted */
+            int lad = VF_RANK_LADDER - 1 - (int)(ic % VF_RANK_LADDER);
+            if (lad == VF_RANK_LADDER - 1) {
+                prev = 0;
+                done_cand = 0;
+            }
+            if (done_cand)
+                continue;
+            /* a variant already outside the body's bounds after its own
+               repair: not tried (the reduction did not improve one on the
+               shared files; this keeps the pass within the fit's time) */
+            if (cs->n[g] && !(cs->err[g][ic / VF_RANK_LADDER] <= fmax(edb, ecb)))
+                continue;
             double tol = od->vf_rank_tol * (double)(1u << lad);
             memcpy(f->pair, save, sizeof(f->pair));
             memcpy(f->a_inf, ainf0, sizeof(ainf0));
@@ -505,13 +527,12 @@ static gw_status vf_rank_pass(gw_radfit_mimo *f, const gw_radfit_params *p, size
                         f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = cp[pis[e]].ainf_fit;
                 }
             }
+            size_t nst = 0;
             st = gwi_mimo_rank_group(f, p, n, omega, sym, keepbuf, pis, ne, g, tol,
-                                     od->vf_rank_lawson);
+                                     od->vf_rank_lawson, best_nst, prev, &nst);
             if (st == GW_ENOMEM)
                 break;
-            size_t nst = 0;
-            for (size_t t = nt0; t < f->nterm; ++t)
-                nst += gwi_mimo_term_states(&f->term[t]);
+            prev = nst;
             int ok = st == GW_OK && f->nterm > nt0 && nst < best_nst;
             double ed = 0.0, ec = 0.0, ch = 0.0, err = 0.0, chg = 0.0;
             if (ok) {
@@ -529,13 +550,14 @@ static gw_status vf_rank_pass(gw_radfit_mimo *f, const gw_radfit_params *p, size
                 vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
                 ok = st == GW_OK && isfinite(err) && ed <= edb && ec <= ecb &&
                      ch <= fmax(VF_CHANGE_OK, ch0);
-                gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, tolerance %g: %zu states against %zu "
+                gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, variant %zu, tolerance %g: %zu states against %zu "
                                "per column; after its repair diagonal error %.4g (body %.4g), "
-                               "coupling %.4g (body %.4g), change %.4g (was %.4g)%s", g, tol, nst,
+                               "coupling %.4g (body %.4g), change %.4g (was %.4g)%s", g, ic / VF_RANK_LADDER, tol, nst,
                                cols, ed, edb, ec, ecb, ch, ch0, ok ? ": the best so far" : "");
             }
             st = st == GW_ENOMEM ? st : GW_OK;
             if (ok) {
+                done_cand = 1;
                 best_nst = nst;
                 best_tol = tol;
                 memcpy(bestai, f->a_inf, sizeof(bestai));
