@@ -22,6 +22,10 @@
  * -law N: vecfit Lawson steps of the minimax residue candidates (default 20, 0: none);
  * -laworder: the Lawson candidates choose their own order by the R^2 rule; -wcut W: also
  * the largest diagonal error on w <= W only;
+ * -rank T: vecfit rank-reduction tolerance (gwi_mimo_opts.vf_rank_tol, default 0.025;
+ * < 0: the per-column realisation, no reduction); -ranklaw N: Lawson steps of its
+ * scalar refit (default 0); -cut W1 W2: the frequencies in [W1, W2] removed from
+ * the data before fitting (an experiment on where an error floor comes from);
  * -dump DIR: per pair the residual against the data, one file per body,
  * method and pair (DIR/<body>_<method>_<ij>.txt: w, A, B data, A, B model,
  * |K - K_data| / max|K_data|).
@@ -116,6 +120,27 @@ int main(int argc, char **argv)
     double rtol = NAN, cut_lo = 0.0, cut_hi = 0.0;
     int rlaw = -1;
     while (ai < argc && argv[ai][0] == '-') {
+        if (strcmp(argv[ai], "--help") == 0 || strcmp(argv[ai], "-h") == 0) {
+            printf("usage: bench_radfit_mimo [options] [DATA_DIR]\n"
+                   "  DATA_DIR      shared data folder (default $GW_DATA_DIR, else ../shared/data)\n"
+                   "  -v, -vv       per-pair table (stderr); also the fit's log\n"
+                   "  -body K       only file K (0 FPSO, 1 cylinder, 2 ellipsoid)\n"
+                   "  -mask M       active DOFs (GW_DOF_* bits, default all)\n"
+                   "  -orders LO HI order range of the fits (default 2 12)\n"
+                   "  -np           no passivity repair\n"
+                   "  -est          A_inf estimated even when the file has it\n"
+                   "  -kw K, -room X, -kmode 1, -tail T, -lin, -iter N, -best, -esc N\n"
+                   "                vecfit internals (see the source header)\n"
+                   "  -law N        vecfit Lawson steps of the minimax candidates (default 20)\n"
+                   "  -laworder     Lawson candidates choose their own order\n"
+                   "  -rank T       vecfit rank-reduction tolerance [of max|K_ii|] (default 0.025,\n"
+                   "                < 0: per-column realisation)\n"
+                   "  -ranklaw N    Lawson steps of the reduction's refit (default 0)\n"
+                   "  -cut W1 W2    frequencies in [W1, W2] rad/s removed before fitting\n"
+                   "  -wcut W       also the largest diagonal error on w <= W rad/s\n"
+                   "  -dump DIR     per-pair residual files into DIR (must exist)\n");
+            return 0;
+        }
         if (strcmp(argv[ai], "-v") == 0)
             verbose = 1;
         else if (strcmp(argv[ai], "-vv") == 0)
