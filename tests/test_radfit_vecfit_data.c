@@ -6,13 +6,13 @@
  * default gw_radfit_params as buoy_6dof uses them. Required of VECFIT:
  * passive (public margin >= 0, and lambda_min(Herm K) >= -1e-9 ||K|| on an
  * independent grid), every pair stable, at most the states stated per file
- * (measured: ellipsoid 25, FPSO 54, cylinder 20; per-pair 42, 150, 38), for
+ * (measured: ellipsoid 23, FPSO 54, cylinder 20; per-pair 42, 150, 38), for
  * the ellipsoid and the FPSO a largest diagonal error (max_w |K - K_data|
  * / max |K_data|, gw_radfit_mimo_pair_report.error) no larger than the
  * per-pair fit's, and for the ellipsoid a passivity repair that moves no
- * pair by more than 1 % of its max |K| (issue 24; measured 0.27 %). Not
- * reached (issue 24, docs/radfit.md): ellipsoid <= 24 states with 2 %
- * diagonal error (heave's error floor is the data's 4-5.5 rad/s band).
+ * pair by more than 1 % of its max |K| (issue 24; measured 0.19 %). Not
+ * reached (issue 24, docs/radfit.md): the ellipsoid's 2 % diagonal error
+ * (heave's error floor is the data's 4-5.5 rad/s band).
  */
 #include "gw_test.h"
 #include "gw_mimo.h"
@@ -114,10 +114,11 @@ static void run(const char *rel, size_t max_states, int compare_error, double ma
 static void test_ellipsoid(void **state)
 {
     (void)state;
-    /* issue 24: repair <= 1 %; with the Lawson residue candidates and the
-       rank reduction measured 25 states, diagonal error 4.17 % (per-pair
-       7.21 %), coupling 2.06 % (2.44 %), repair 0.27 % (2.04 %) */
-    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 25, 1, 0.01, 1, 0.045);
+    /* issue 24: <= 24 states, repair <= 1 %; with the Lawson residue
+       candidates and the rank reduction measured 23 states, diagonal error
+       4.17 % (per-pair 7.21 %), coupling 2.02 % (2.44 %), repair 0.19 %
+       (2.04 %) */
+    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 23, 1, 0.01, 1, 0.045);
 }
 
 static void test_fpso(void **state)
@@ -137,9 +138,10 @@ static void test_cylinder(void **state)
 }
 
 /* the rank reduction (default) against the per-column realisation of the
-   same fits (vf_rank_tol < 0) on the ellipsoid: measured 25 states against
-   31, diagonal error 4.17 % both (heave, a one-DOF group, is the worst
-   pair), coupling 2.06 % (2.30 %), repair 0.27 % (0.51 %); the reduced
+   same fits (vf_rank_tol < 0) on the ellipsoid: measured 23 states against
+   31 (issue 24's <= 24 met), diagonal error 4.17 % both (heave, a one-DOF
+   group, is the worst pair), coupling 2.02 % (2.30 %), repair 0.19 %
+   (0.51 %); the reduced
    model's diagonal and coupling errors no larger than the unreduced one's
    (the acceptance rule of the reduction), repair <= 1 %, passive, and its
    realisation equal to gw_radfit_mimo_eval to 1e-9 of max|K| */
@@ -174,7 +176,7 @@ static void test_ellipsoid_rank(void **state)
                   "(%.4f), repair %.4f (%.4f), margin %.3g\n", q.states, q0.states,
                   q.error_max_diagonal, q0.error_max_diagonal, ec, ec0, q.repair_change_max,
                   q0.repair_change_max, q.margin);
-    assert_true(q.states <= 25);
+    assert_true(q.states <= 23);
     assert_int_equal(q0.states, 31);
     assert_true(q.error_max_diagonal <= q0.error_max_diagonal);
     assert_true(ec <= ec0);

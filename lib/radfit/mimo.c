@@ -40,8 +40,9 @@
 #define VF_KAPPA 0.0           /* GW_RADFIT_VECFIT: weight of the uniform-K misfit */
 #define VF_KMODE 2             /* GW_RADFIT_VECFIT: both weightings per group, the better after repair (gwi_mimo_opts.vf_kmode) */
 #define VF_R2_ROOM 0.3         /* GW_RADFIT_VECFIT groups aim R^2 >= 1 - VF_R2_ROOM (1 - r2_min) */
-#define VF_RANK_TOL 0.025      /* GW_RADFIT_VECFIT: rank-one terms below this peak contribution
-                                  (of max|K_ii|) dropped (gwi_mimo_opts.vf_rank_tol; < 0: off) */
+#define VF_RANK_TOL 0.025      /* GW_RADFIT_VECFIT: the smallest peak contribution (of max|K_ii|)
+                                  of a Takagi term the rank reduction may drop
+                                  (gwi_mimo_opts.vf_rank_tol; 0: none; < 0: per column) */
 #define VF_RANK_LAWSON 0       /* GW_RADFIT_VECFIT: Lawson steps of the scalar refit */
 #define VF_LAWSON 20           /* GW_RADFIT_VECFIT: Lawson steps of the minimax residue
                                   candidates (gwi_mimo_opts.vf_lawson; 0: none) */

@@ -37,11 +37,15 @@ typedef struct gwi_mimo_opts {
     int vf_escalate;          /* VECFIT: refits from higher orders (at most this many) while
                                  every variant's repair moves a pair by more than 1 % of its
                                  max|K|; default 0 */
-    double vf_rank_tol;       /* VECFIT: rank reduction of the residue matrices (mimo_rank.c):
-                                 a rank-one term is dropped when its peak contribution on the
-                                 band is below this fraction of max|K_ii| (scaled); the kept
-                                 terms' scalars are refitted; < 0: off (per-column
-                                 realisation, v0.3 before the reduction); default VF_RANK_TOL */
+    double vf_rank_tol;       /* VECFIT: rank reduction of the residue matrices (mimo_rank.c,
+                                 mimo_vf.c vf_rank_pass): the smallest peak contribution (of
+                                 max|K_ii|, scaled) below which a Takagi term may be dropped;
+                                 the tolerances tried per group run from above its largest
+                                 droppable term down through each term's contribution to this
+                                 one, a reduction kept only where the body's reported maxima
+                                 do not grow; 0: none (the minimal realisation of the fit as
+                                 it is); < 0: the per-column realisation (v0.3 round 3);
+                                 default VF_RANK_TOL */
     int vf_rank_lawson;       /* VECFIT: Lawson steps of the scalar refit (0: plain LS) */
 } gwi_mimo_opts;
 

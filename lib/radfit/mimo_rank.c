@@ -123,6 +123,38 @@ static void term_basis(const gwi_mimo_term *tm, double complex p, int a, int b, 
     *c1 = I * e * g0 - I * conj(e) * g1;
 }
 
+size_t gwi_mimo_rank_contrib(const gw_radfit_mimo *f, const gwi_mimo_pair *pair, const size_t *pis,
+                             size_t ne, double *c, size_t cap)
+{
+    int gd[6];
+    unsigned gmask = 0;
+    int ng = group_dofs(f, pis, ne, gd, &gmask);
+    if (ng < 2 || ne != (size_t)(ng * (ng + 1) / 2))
+        return 0;
+    const gwi_mimo_pair *p0 = &pair[gwi_pair_index(gd[0], gd[0])];
+    size_t nc = 0;
+    for (size_t m = 0; m < p0->n;) {
+        int real = cimag(p0->pole[m]) == 0.0;
+        double complex R[36], U[36];
+        double sig[6];
+        for (int x = 0; x < ng; ++x)
+            for (int y = 0; y < ng; ++y)
+                R[x + y * ng] = pair[gwi_pair_index(gd[x], gd[y])].res0[m] * f->ds[gd[x]] * f->ds[gd[y]];
+        if (gwi_mimo_takagi(ng, R, real, sig, U) != 0)
+            return 0;
+        double h = peak_gain(p0->pole[m], real, f->wlo, f->whi);
+        for (int i = 1; i < ng && nc < cap; ++i) {
+            double umax = 0.0;
+            for (int a = 0; a < ng; ++a)
+                umax = fmax(umax, cabs(U[a + i * ng]));
+            if (sig[i] != 0.0)
+                c[nc++] = fabs(sig[i]) * umax * umax * h;
+        }
+        m += real ? 1 : 2;
+    }
+    return nc;
+}
+
 gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                               const double *omega, const double *sym,
                               const unsigned char *keepbuf, const size_t *pis, size_t ne,

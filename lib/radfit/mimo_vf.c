@@ -14,7 +14,7 @@
 #include <lapacke.h>
 
 #define VF_NCAND 8        /* rank reduction: fitted variants kept per group */
-#define VF_RANK_LADDER 4  /* rank reduction: tolerances vf_rank_tol x 1, 2, 4, 8 */
+#define VF_RANK_LADDER 16 /* rank reduction: tolerances tried per variant, at most */
 #define VF_CHANGE_OK 0.01 /* a variant whose repair moves no pair by more than this (of its max|K|) is preferred (issue 24) */
 
 /* every group's fitted variants (before their repair), for the rank
@@ -452,9 +452,11 @@ static size_t vf_group_pairs(const gw_radfit_mimo *f, size_t g, size_t *pis)
    where it costs the body nothing in its reported quality: after the
    group's own repair its largest diagonal and coupling errors stay within
    the body's largest ones without the reduction, its repair change within
-   max(VF_CHANGE_OK, the change without it), and it has fewer states; of the
-   tolerances vf_rank_tol x 1, 2, 4, 8 the accepted one with the fewest
-   states. */
+   max(VF_CHANGE_OK, the change without it), and it has fewer states; per
+   variant (those within the body's errors after their own repair) the
+   tolerances from just above its largest droppable term down through each
+   droppable term's contribution (>= vf_rank_tol), the first accepted; of
+   the variants, the fewest states. */
 static gw_status vf_rank_pass(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                               const double *omega, const double *sym, unsigned char *keepbuf,
                               const gwi_mimo_opts *od, const vf_cands *cs)
@@ -490,22 +492,45 @@ static gw_status vf_rank_pass(gw_radfit_mimo *f, const gw_radfit_params *p, size
         size_t ncand = cs->n[g] ? cs->n[g] : 1;
         size_t prev = 0;
         int done_cand = 0;
+        double lev[VF_RANK_LADDER];
+        size_t nlev = 0;
         for (size_t ic = 0; ic < ncand * VF_RANK_LADDER && st == GW_OK; ++ic) {
-            /* per candidate from the largest tolerance down (fewest states
-               first), to the first accepted */
-            int lad = VF_RANK_LADDER - 1 - (int)(ic % VF_RANK_LADDER);
-            if (lad == VF_RANK_LADDER - 1) {
+            /* per candidate the tolerances from the largest down (fewest
+               states first), to the first accepted: just above every
+               droppable term, then at each droppable term's contribution
+               (>= vf_rank_tol) in turn, then vf_rank_tol */
+            size_t lad = ic % VF_RANK_LADDER;
+            if (lad == 0) {
                 prev = 0;
                 done_cand = 0;
+                double c[GWI_MIMO_TERMS];
+                const gwi_mimo_pair *cp = cs->n[g] ? cs->p[g][ic / VF_RANK_LADDER] : save;
+                size_t nc = gwi_mimo_rank_contrib(f, cp, pis, ne, c, GWI_MIMO_TERMS);
+                /* descending */
+                for (size_t a2 = 0; a2 < nc; ++a2)
+                    for (size_t b2 = a2 + 1; b2 < nc; ++b2)
+                        if (c[b2] > c[a2]) {
+                            double t2 = c[a2];
+                            c[a2] = c[b2];
+                            c[b2] = t2;
+                        }
+                nlev = 0;
+                if (nc > 0)
+                    lev[nlev++] = c[0] * (1.0 + 1e-9);
+                for (size_t a2 = 0; a2 < nc && nlev < VF_RANK_LADDER - 1; ++a2)
+                    if (c[a2] >= od->vf_rank_tol && c[a2] < lev[nlev - 1])
+                        lev[nlev++] = c[a2];
+                if (nlev == 0 || lev[nlev - 1] > od->vf_rank_tol)
+                    lev[nlev++] = od->vf_rank_tol;
             }
-            if (done_cand)
+            if (done_cand || lad >= nlev)
                 continue;
             /* a variant already outside the body's bounds after its own
                repair: not tried (the reduction did not improve one on the
                shared files; this keeps the pass within the fit's time) */
             if (cs->n[g] && !(cs->err[g][ic / VF_RANK_LADDER] <= fmax(edb, ecb)))
                 continue;
-            double tol = od->vf_rank_tol * (double)(1u << lad);
+            double tol = lev[lad];
             memcpy(f->pair, save, sizeof(f->pair));
             memcpy(f->a_inf, ainf0, sizeof(ainf0));
             f->nterm = nt0;
@@ -535,6 +560,12 @@ static gw_status vf_rank_pass(gw_radfit_mimo *f, const gw_radfit_params *p, size
             prev = nst;
             int ok = st == GW_OK && f->nterm > nt0 && nst < best_nst;
             double ed = 0.0, ec = 0.0, ch = 0.0, err = 0.0, chg = 0.0;
+            if (ok) {
+                double ped = 0.0, pec = 0.0, pch = 0.0;
+                vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ped, &pec, &pch);
+                gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, variant %zu, tolerance %g: %zu states, "
+                               "refit errors %.4g / %.4g", g, ic / VF_RANK_LADDER, tol, nst, ped, pec);
+            }
             if (ok) {
                 /* the refit already outside the bounds: no repair tried (it
                    moves the model away from the refit, measured only ever
