@@ -42,7 +42,7 @@
  *
  * Usage: buoy_6dof [--data FILE] [--out DIR] [--seconds S] [--amplitude A]
  *                  [--omega W] [--hs HS] [--tp TP] [--heading DEG]
- *                  [--design [--refine-evals N]] [--help]
+ *                  [--design [--refine-evals N]] [--method per-pair|vecfit] [--help]
  * Writes DIR/buoy_6dof_<case>.csv (time series), DIR/buoy_6dof_summary.csv
  * and, when gnuplot is on PATH, DIR/buoy_6dof_motions.png and
  * DIR/buoy_6dof_yaw.png.
@@ -72,6 +72,7 @@ typedef struct opts {
     double seconds, amp, omega, hs, tp, heading_deg;
     int design;
     unsigned refine_evals;
+    gw_radfit_method method;
 } opts;
 
 typedef struct hull {
@@ -108,6 +109,8 @@ static void usage(const char *prog, FILE *f)
             "                  the time-domain run length (default 120 s: the figures of\n"
             "                  docs/design.md)\n"
             "  --refine-evals N  with --design: time-domain refinement budget (default 8; 0: none)\n"
+            "  --method M      whole-body radiation fit: per-pair (default) or vecfit (shared\n"
+            "                  poles per coupled DOF group, minimal realisation; docs/radfit.md)\n"
             "  --help          this text\n",
             prog);
 }
@@ -156,7 +159,7 @@ static size_t nearest_heading(const gw_bem *bem, double beta, double *got)
     return best;
 }
 
-static int load_hull(const char *path, double obl_deg, hull *H)
+static int load_hull(const char *path, double obl_deg, gw_radfit_method method, hull *H)
 {
     gw_body_params *b = &H->b;
     /* assumed mass properties (see the header comment) */
@@ -235,9 +238,12 @@ static int load_hull(const char *path, double obl_deg, hull *H)
     gw_radfit_params rp;
     gw_radfit_params_init(&rp);
     rp.log = fit_log;
-    st = gw_radfit_identify_body(bem, 0, GW_DOF_ALL, &rp, &H->mimo);
+    gw_radfit_body_params bp;
+    gw_radfit_body_params_init(&bp);
+    bp.method = method;
+    st = gw_radfit_body_identify(bem, 0, GW_DOF_ALL, &rp, &bp, &H->mimo);
     if (st != GW_OK) {
-        fprintf(stderr, "buoy_6dof: gw_radfit_identify_body: %s (%s)\n", gw_strerror(st), gw_status_name(st));
+        fprintf(stderr, "buoy_6dof: gw_radfit_body_identify: %s (%s)\n", gw_strerror(st), gw_status_name(st));
         goto fail;
     }
     double ai[36], margin = NAN;
@@ -251,9 +257,12 @@ static int load_hull(const char *path, double obl_deg, hull *H)
     {
         gw_radfit_mimo_quality mq = {.struct_size = sizeof mq};
         if (gw_radfit_mimo_get_quality(H->mimo, &mq) == GW_OK)
-            fprintf(stderr, " [per-pair fit (the v0.3 default; the shared-pole vecfit does not yet reach "
-                            "issue 24's accuracy); largest diagonal error %.2f %%, repair change %.2f %%, "
+            fprintf(stderr, " [%s; largest diagonal error %.2f %%, repair change %.2f %%, "
                             "A_inf %s]",
+                    mq.method == GW_RADFIT_VECFIT
+                        ? "shared-pole vecfit fit, minimal realisation (--method vecfit)"
+                        : "per-pair fit (the v0.3 default; the shared-pole vecfit does not reach "
+                          "issue 24's accuracy on every shared file, docs/radfit.md)",
                     100.0 * mq.error_max_diagonal, 100.0 * mq.repair_change_max,
                     mq.ainf_estimated ? "estimated" : "from the file");
     }
@@ -577,7 +586,7 @@ static int design(const opts *o, const hull *H)
 int main(int argc, char **argv)
 {
     static char defdata[4096], defout[4096];
-    opts o = {NULL, NULL, NAN, 0.25, 2.2, 1.0, 3.5, 30, 0, 8}; /* seconds: NAN = the default of the mode */
+    opts o = {NULL, NULL, NAN, 0.25, 2.2, 1.0, 3.5, 30, 0, 8, GW_RADFIT_PER_PAIR}; /* seconds: NAN = the default of the mode */
     for (int i = 1; i < argc; ++i) {
         const char *a = argv[i];
         int more = i + 1 < argc;
@@ -594,6 +603,15 @@ int main(int argc, char **argv)
         else if (strcmp(a, "--heading") == 0 && more) o.heading_deg = atof(argv[++i]);
         else if (strcmp(a, "--design") == 0) o.design = 1;
         else if (strcmp(a, "--refine-evals") == 0 && more) o.refine_evals = (unsigned)atoi(argv[++i]);
+        else if (strcmp(a, "--method") == 0 && more) {
+            const char *m = argv[++i];
+            if (strcmp(m, "vecfit") == 0) o.method = GW_RADFIT_VECFIT;
+            else if (strcmp(m, "per-pair") == 0) o.method = GW_RADFIT_PER_PAIR;
+            else {
+                fprintf(stderr, "buoy_6dof: --method wants per-pair or vecfit, not '%s'\n", m);
+                return 2;
+            }
+        }
         else {
             usage(argv[0], stderr);
             return 2;
@@ -615,7 +633,7 @@ int main(int argc, char **argv)
     o.out = defout;
     static hull H;
     fprintf(stderr, "buoy_6dof: reading %s\n", o.data);
-    if (load_hull(o.data, o.heading_deg, &H) != 0) {
+    if (load_hull(o.data, o.heading_deg, o.method, &H) != 0) {
         free_hull(&H);
         return 1;
     }

@@ -275,9 +275,10 @@ typedef enum gw_radfit_method {
  *  cannot grow (its _init would write past a v0.2 caller's struct). */
 typedef struct gw_radfit_body_params {
     size_t struct_size;        /**< sizeof(gw_radfit_body_params), set by init */
-    gw_radfit_method method;   /**< default GW_RADFIT_PER_PAIR (v0.3: the shared-pole fit
-                                    does not yet reach the state and accuracy targets of
-                                    issue 24 on the shared files; see docs/radfit.md) */
+    gw_radfit_method method;   /**< default GW_RADFIT_PER_PAIR (v0.3: the shared-pole fit,
+                                    with its minimal realisation, has fewer states and a
+                                    smaller error on the shared ellipsoid and FPSO but not
+                                    on the cylinder; see docs/radfit.md) */
 } gw_radfit_body_params;
 
 /**
@@ -355,8 +356,14 @@ GW_API gw_status gw_radfit_identify_body(const gw_bem *b, size_t body, unsigned 
  * the best order is kept with a warning. Bad points are removed per pair as
  * in gw_radfit_identify (negative damping on diagonals, spikes). The MIMO
  * passivity check and the smallest R^2-weighted residue repair are those
- * described above. The realisation has sum over groups of (DOFs x order)
- * states (gw_radfit_mimo_radiation). Of p, VECFIT uses order_min,
+ * described above. The realisation (gw_radfit_mimo_radiation) is the
+ * minimal one (Gilbert): per pole one state (real pole) or one 2x2 block
+ * per rank of its residue matrix over the group, A block diagonal, a
+ * state's B row dense over its group's DOFs; each group's residues are
+ * rank-reduced (small Takagi terms dropped, the rest refitted and
+ * repaired) where that leaves the body's largest diagonal and coupling
+ * errors and the repair change no larger, so at most sum over groups of
+ * (DOFs x order) states. Of p, VECFIT uses order_min,
  * order_max, r2_min, the band, ainf_mode, enforce_passivity and the log; it
  * ignores iterations (at most 12 pole relocations per order) and
  * enforce_stability (its poles are always stable).
