@@ -12,6 +12,8 @@
  *   the sign branch) against DOFs x poles for the per-column realisation,
  *   A block diagonal (1x1 / 2x2), C (jwI - A)^{-1} B equal to the residue
  *   model to 1e-10 of max|K| on a grid;
+ * - the repair's map from the terms' scalars to the residue parameters
+ *   (a reduced group beside a free one) reproduces t u u^T exactly;
  * - the whole fit, noise-free, with vf_rank_tol = 1e-5: the fitted residues'
  *   negligible terms dropped and the kept scalars refitted, states = sum of
  *   the true ranks (6, against 12 per column), the state space within 1e-6
@@ -26,6 +28,7 @@
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <lapacke.h>
@@ -184,12 +187,78 @@ static void test_rank_fit(void **state)
     free(d);
 }
 
+/* the repair's parameter map: a reduced group {surge, pitch} (one pole
+   pair, one rank-one term: 2 scalars) beside a free heave pair (its own 2
+   residue parameters): 4 columns; T t reproduces the residue parameters of
+   t u u^T exactly; a term whose pairs are only partly parameters turns the
+   structure off (0 columns) */
+static void test_term_map(void **state)
+{
+    (void)state;
+    gw_radfit_mimo *f = calloc(1, sizeof(*f));
+    assert_non_null(f);
+    const double complex p = -0.4 + 1.1 * I;
+    const int g[2] = {0, 4};
+    for (int a = 0; a < 2; ++a)
+        for (int b = a; b < 2; ++b) {
+            gwi_mimo_pair *pp = &f->pair[gwi_pair_index(g[a], g[b])];
+            pp->state = GWI_PAIR_FITTED;
+            pp->n = 2;
+            pp->pole[0] = p;
+            pp->pole[1] = conj(p);
+        }
+    gwi_mimo_pair *ph = &f->pair[gwi_pair_index(2, 2)];
+    ph->state = GWI_PAIR_FITTED;
+    ph->n = 2;
+    ph->pole[0] = -1.0 + 2.0 * I;
+    ph->pole[1] = conj(ph->pole[0]);
+    f->nterm = 1;
+    f->term[0].group = 0;
+    f->term[0].m = 0;
+    f->term[0].dofs = (1u << 0) | (1u << 4);
+    f->term[0].u[0] = 0.6 + 0.2 * I;
+    f->term[0].u[4] = -0.3 + 0.7 * I;
+    size_t off[21], npar = 0;
+    for (size_t pi = 0; pi < 21; ++pi) {
+        off[pi] = SIZE_MAX;
+        if (f->pair[pi].state == GWI_PAIR_FITTED) {
+            off[pi] = npar;
+            npar += f->pair[pi].n;
+        }
+    }
+    assert_int_equal(npar, 8);
+    double *T = calloc(npar * (npar + 2 * GWI_MIMO_TERMS), sizeof(double));
+    assert_non_null(T);
+    size_t nt = gwi_mimo_term_map(f, off, npar, T);
+    assert_int_equal(nt, 4);
+    /* t = 1.5 - 0.5j on the term, (0.3, -0.2) on heave's parameters */
+    const double t[4] = {1.5, -0.5, 0.3, -0.2};
+    double th[8] = {0};
+    for (size_t r = 0; r < npar; ++r)
+        for (size_t c = 0; c < nt; ++c)
+            th[r] += T[r + c * npar] * t[c];
+    for (int a = 0; a < 2; ++a)
+        for (int b = a; b < 2; ++b) {
+            size_t o = off[gwi_pair_index(g[a], g[b])];
+            double complex r = (1.5 - 0.5 * I) * f->term[0].u[g[a]] * f->term[0].u[g[b]];
+            assert_true(fabs(th[o] - creal(r)) <= 1e-15 && fabs(th[o + 1] - cimag(r)) <= 1e-15);
+        }
+    size_t oh = off[gwi_pair_index(2, 2)];
+    assert_true(th[oh] == 0.3 && th[oh + 1] == -0.2);
+    /* pitch-pitch not a parameter: the term applies to part of its pairs */
+    off[gwi_pair_index(4, 4)] = SIZE_MAX;
+    assert_int_equal(gwi_mimo_term_map(f, off, npar, T), 0);
+    free(T);
+    gw_radfit_mimo_free(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_takagi),
         cmocka_unit_test(test_gilbert_exact),
         cmocka_unit_test(test_rank_fit),
+        cmocka_unit_test(test_term_map),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -125,17 +125,5 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
                               const unsigned char *keepbuf, const size_t *pis, size_t ne,
                               size_t grp, double tol, int lawson, size_t nst_max,
                               size_t nst_skip, size_t *nst_out);
-/* mimo_rank.c: the map theta = T t from the scalars of the terms whose pairs
-   are all fitted to the residue parameters (pair pi at off[pi], npar in
-   all; off[pi] = SIZE_MAX: pair not a parameter); T npar x nt col-major
-   (room: npar x (npar + 2 GWI_MIMO_TERMS)), nt returned. 0: no term applies. */
-size_t gwi_mimo_term_states(const gwi_mimo_term *tm);
-/* mimo_rank.c: the peak contributions (the measure of gwi_mimo_rank_group's
-   tol) of the droppable terms (all but each pole's largest) of the group's
-   fit (res0 of pair[], a 21-pair array laid out as f->pair; f gives the
-   scaling and the band), at most cap into c; 0 for a one-DOF group or one
-   with a dropped pair. */
-size_t gwi_mimo_rank_contrib(const gw_radfit_mimo *f, const gwi_mimo_pair *pair, const size_t *pis,
-                             size_t ne, double *c, size_t cap);
-size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar, double *T);
+
 #endif /* GW_RADFIT_MIMO_IMPL_H */

@@ -210,4 +210,23 @@ gw_status gwi_mimo_stack_gilbert(gw_radfit_mimo *f);
 int gwi_mimo_takagi(int g, const double complex *R, int real, double *sig, double complex *U);
 
 
+/* mimo_rank.c: states of one term (2 per pair, 1 per real pole; a full pole:
+   that times the group's DOFs). */
+size_t gwi_mimo_term_states(const gwi_mimo_term *tm);
+/* mimo_rank.c: the map theta = T t from the scalars of the terms whose pairs
+   are all fitted to the residue parameters (pair pi at off[pi], npar in
+   all; off[pi] = SIZE_MAX: pair not a parameter; a parameter pair outside
+   every term stays free: unit columns); T npar x nt col-major (room:
+   npar x (npar + 2 GWI_MIMO_TERMS)), nt returned. 0: no term applies (or
+   one applies to part of its pairs only): the residues are free. */
+size_t gwi_mimo_term_states(const gwi_mimo_term *tm);
+/* mimo_rank.c: the peak contributions (the measure of gwi_mimo_rank_group's
+   tol) of the droppable terms (all but each pole's largest) of the group's
+   fit (res0 of pair[], a 21-pair array laid out as f->pair; f gives the
+   scaling and the band), at most cap into c; 0 for a one-DOF group or one
+   with a dropped pair. */
+size_t gwi_mimo_rank_contrib(const gw_radfit_mimo *f, const gwi_mimo_pair *pair, const size_t *pis,
+                             size_t ne, double *c, size_t cap);
+size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar, double *T);
+
 #endif /* GW_RADFIT_MIMO_INTERNAL_H */

@@ -526,9 +526,21 @@ size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar
             nt++;
         }
     }
-    for (size_t pi = 0; pi < 21; ++pi)
-        if (off[pi] != SIZE_MAX && !covered[pi])
-            return 0; /* a free pair: the residues stay free */
+    if (nt == 0)
+        return 0;
+    /* pairs outside every term (groups without a reduction): free, unit
+       columns for each of their residue parameters */
+    for (size_t pi = 0; pi < 21; ++pi) {
+        if (off[pi] == SIZE_MAX || covered[pi])
+            continue;
+        size_t np = f->pair[pi].n;
+        for (size_t c = 0; c < np; ++c) {
+            double *col = T + nt * npar;
+            memset(col, 0, sizeof(double) * npar);
+            col[off[pi] + c] = 1.0;
+            nt++;
+        }
+    }
     return nt;
 }
 
