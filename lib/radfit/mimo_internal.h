@@ -197,7 +197,6 @@ typedef struct gwi_vf_out {
 gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_target,
                      gwi_vf_out *out, gwi_vf_out *out_law);
 
-
 /* mimo_rank.c: the minimal (Gilbert) realisation: per group and pole the
    residue matrix factored (Takagi), one state per real-pole term and two
    per conjugate-pair term of relative size > 1e-9 (lossless); also counts
@@ -208,7 +207,6 @@ gw_status gwi_mimo_stack_gilbert(gw_radfit_mimo *f);
    real: R real (imaginary parts ignored), then signed eigenvalues by |.|
    descending and real U. 0 on success. */
 int gwi_mimo_takagi(int g, const double complex *R, int real, double *sig, double complex *U);
-
 
 /* mimo_rank.c: states of one term (2 per pair, 1 per real pole; a full pole:
    that times the group's DOFs). */
