@@ -18,7 +18,8 @@
  * problem solved exactly by Lawson-Hanson LDP/NNLS (subproblems by dgelsy);
  * the constraint set grows over rounds until the check passes. The state
  * space stacks a modal realisation per pair: a coupling pair gives two
- * copies (v_j -> mu_i and v_i -> mu_j).
+ * copies (v_j -> mu_i and v_i -> mu_j); GW_RADFIT_VECFIT realises its
+ * groups minimally instead (mimo_rank.c).
  *
  * Files: this one holds the fit's stages (arguments and band -> scales ->
  * dropped pairs -> pair fits -> passivity -> qualities -> realisation) and

@@ -2,8 +2,9 @@
 /*
  * Private to the MIMO fit's files (not for tests): what mimo.c (arguments,
  * pair fits, qualities, per-pair realisation, accessors), mimo_check.c (the
- * passivity check), mimo_repair.c (the residue repair) and mimo_vf.c (the
- * shared-pole groups of GW_RADFIT_VECFIT) share. Every symbol is gwi_ and
+ * passivity check), mimo_repair.c (the residue repair), mimo_vf.c (the
+ * shared-pole groups of GW_RADFIT_VECFIT) and mimo_rank.c (their rank
+ * reduction and minimal realisation) share. Every symbol is gwi_ and
  * hidden.
  */
 #ifndef GW_RADFIT_MIMO_IMPL_H
