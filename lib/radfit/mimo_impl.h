@@ -2,8 +2,9 @@
 /*
  * Private to the MIMO fit's files (not for tests): what mimo.c (arguments,
  * pair fits, qualities, per-pair realisation, accessors), mimo_check.c (the
- * passivity check), mimo_repair.c (the residue repair) and mimo_vf.c (the
- * shared-pole groups of GW_RADFIT_VECFIT) share. Every symbol is gwi_ and
+ * passivity check), mimo_repair.c (the residue repair), mimo_vf.c (the
+ * shared-pole groups of GW_RADFIT_VECFIT) and mimo_rank.c (their rank
+ * reduction and minimal realisation) share. Every symbol is gwi_ and
  * hidden.
  */
 #ifndef GW_RADFIT_MIMO_IMPL_H
@@ -112,5 +113,18 @@ gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                            const double *a_inf, size_t q0, size_t m, unsigned char *keepbuf,
                            const int *act, int k, const gwi_mimo_opts *od);
 gw_status gwi_mimo_stack_groups(gw_radfit_mimo *f);
+/* mimo_rank.c: the rank reduction of one group (pairs pis[0..ne-1], group
+   index grp; sym: symmetrised A, B per pair): the residue matrices of the
+   pre-repair fit (res0) factored (Takagi), terms whose peak contribution is
+   below tol (of max|K_ii|, scaled) dropped, the kept terms' scalars refitted
+   by weighted LS with K(0) = 0 (dgglse; lawson: Lawson steps towards the
+   minimax), res and res0 set; the terms appended to f->term. *nst_out: the
+   states the kept terms need; when some are dropped but that is >= nst_max
+   or == nst_skip, no refit and no terms (f->term unchanged). */
+gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                              const double *omega, const double *sym,
+                              const unsigned char *keepbuf, const size_t *pis, size_t ne,
+                              size_t grp, double tol, int lawson, size_t nst_max,
+                              size_t nst_skip, size_t *nst_out);
 
 #endif /* GW_RADFIT_MIMO_IMPL_H */

@@ -37,6 +37,16 @@ typedef struct gwi_mimo_opts {
     int vf_escalate;          /* VECFIT: refits from higher orders (at most this many) while
                                  every variant's repair moves a pair by more than 1 % of its
                                  max|K|; default 0 */
+    double vf_rank_tol;       /* VECFIT: rank reduction of the residue matrices (mimo_rank.c,
+                                 mimo_vf.c vf_rank_pass): the smallest peak contribution (of
+                                 max|K_ii|, scaled) below which a Takagi term may be dropped;
+                                 the tolerances tried per group run from above its largest
+                                 droppable term down through each term's contribution to this
+                                 one, a reduction kept only where the body's reported maxima
+                                 do not grow; 0: none (the minimal realisation of the fit as
+                                 it is); < 0: the per-column realisation (v0.3 round 3);
+                                 default VF_RANK_TOL */
+    int vf_rank_lawson;       /* VECFIT: Lawson steps of the scalar refit (0: plain LS) */
 } gwi_mimo_opts;
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o);
@@ -59,7 +69,24 @@ typedef struct gwi_mimo_pair {
     double error;                      /* max_w |K - K_data| / scale on the points used */
     int ainf_est;                      /* A_inf of the pair estimated */
     double ainf_fit;                   /* A_inf of the pair's vecfit result (NaN: none) */
+    unsigned tail;                     /* VECFIT: the asymptotes matched (gwi_vf_in.tail) */
 } gwi_mimo_pair;
+
+/* One rank-one term of a shared-pole group's residue matrices (GW_RADFIT_VECFIT
+   with the rank reduction, mimo_rank.c): at pole m of group `group` (the
+   first of a conjugate pair), the residue matrix over the group's DOFs holds
+   t u u^T for a free scalar t (complex for a pair, real for a real pole, u
+   real then); the terms span the residues the passivity repair may reach. */
+typedef struct gwi_mimo_term {
+    size_t group, m;
+    int real;               /* real pole: u real, one parameter; else two (Re t, Im t) */
+    unsigned dofs;          /* DOFs of the group (bit i: DOF i, 0-based) */
+    int full;               /* 1: a pole that kept its full rank: every pair's residue
+                               free there (u unused), as without the reduction */
+    double complex u[6];    /* over the DOFs, 0 outside the group */
+} gwi_mimo_term;
+
+#define GWI_MIMO_TERMS (6 * GW_MAX_RAD_ORDER)
 
 struct gw_radfit_mimo {
     unsigned mask;                     /* active DOFs (GW_DOF_*) */
@@ -77,6 +104,9 @@ struct gw_radfit_mimo {
     double margin_before;              /* public MIMO margin before the repair */
     size_t order;                      /* total states */
     gw_real *a, *b, *c;                /* order^2, order x 6, 6 x order (one block) */
+    size_t nterm;                      /* rank-one terms (0: the residues are free) */
+    gwi_mimo_term term[GWI_MIMO_TERMS];
+    size_t order_columns;              /* states of the per-column realisation (comparison) */
 };
 
 /* index of pair (i, j), 0-based DOFs, any order */
@@ -167,5 +197,34 @@ typedef struct gwi_vf_out {
 gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_target,
                      gwi_vf_out *out, gwi_vf_out *out_law);
 
+/* mimo_rank.c: the minimal (Gilbert) realisation: per group and pole the
+   residue matrix factored (Takagi), one state per real-pole term and two
+   per conjugate-pair term of relative size > 1e-9 (lossless); also counts
+   the per-column realisation's states (f->order_columns). */
+gw_status gwi_mimo_stack_gilbert(gw_radfit_mimo *f);
+/* mimo_rank.c: Takagi factorisation of a complex symmetric g x g R (col-major):
+   R = sum sig_i u_i u_i^T, sig descending >= 0, U g x g col-major (unit columns);
+   real: R real (imaginary parts ignored), then signed eigenvalues by |.|
+   descending and real U. 0 on success. */
+int gwi_mimo_takagi(int g, const double complex *R, int real, double *sig, double complex *U);
+
+/* mimo_rank.c: states of one term (2 per pair, 1 per real pole; a full pole:
+   that times the group's DOFs). */
+size_t gwi_mimo_term_states(const gwi_mimo_term *tm);
+/* mimo_rank.c: the map theta = T t from the scalars of the terms whose pairs
+   are all fitted to the residue parameters (pair pi at off[pi], npar in
+   all; off[pi] = SIZE_MAX: pair not a parameter; a parameter pair outside
+   every term stays free: unit columns); T npar x nt col-major (room:
+   npar x (npar + 2 GWI_MIMO_TERMS)), nt returned. 0: no term applies (or
+   one applies to part of its pairs only): the residues are free. */
+size_t gwi_mimo_term_states(const gwi_mimo_term *tm);
+/* mimo_rank.c: the peak contributions (the measure of gwi_mimo_rank_group's
+   tol) of the droppable terms (all but each pole's largest) of the group's
+   fit (res0 of pair[], a 21-pair array laid out as f->pair; f gives the
+   scaling and the band), at most cap into c; 0 for a one-DOF group or one
+   with a dropped pair. */
+size_t gwi_mimo_rank_contrib(const gw_radfit_mimo *f, const gwi_mimo_pair *pair, const size_t *pis,
+                             size_t ne, double *c, size_t cap);
+size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar, double *T);
 
 #endif /* GW_RADFIT_MIMO_INTERNAL_H */
