@@ -77,17 +77,20 @@ extern "C" {
  * 2 order modal), B and C (6 order each), per-component wave records
  * (7 + 2 x 6 reals), five state-length arrays (state and RK4 scratch: the
  * head, 12 energy integrals, 6 per unit, the radiation), the initial head,
- * and one alignment pad per block.
+ * the end-stop contact integrator's 10 vectors of the state and the
+ * energy integrals (v0.3; only with a finite precession limit), and one
+ * alignment pad per block.
  * Example: `static unsigned char buf[GW_BODY_WORKSPACE_BYTES(16, 2, 0)]`
  * (align it to GW_BODY_ALIGN).
  */
 #define GW_BODY_WORKSPACE_BYTES(order, nunits, ncomponents)                                  \
-    ((size_t)GW_BODY_FIXED_BYTES + (size_t)16 * GW_BODY_ALIGN +                              \
+    ((size_t)GW_BODY_FIXED_BYTES + (size_t)17 * GW_BODY_ALIGN +                              \
      (size_t)(nunits) * (size_t)GW_BODY_UNIT_BYTES +                                        \
      sizeof(gw_real) * ((size_t)(order) * (size_t)(order) + (size_t)14 * (size_t)(order) +     \
                         (size_t)19 * (size_t)(ncomponents) +                                 \
                         (size_t)5 * ((size_t)24 + (size_t)9 * (size_t)(nunits) + (size_t)(order)) + \
-                        (size_t)12 + (size_t)3 * (size_t)(nunits)))
+                        (size_t)12 + (size_t)3 * (size_t)(nunits) +                            \
+                        (size_t)10 * ((size_t)30 + (size_t)15 * (size_t)(nunits) + (size_t)(order))))
 
 /** MIMO radiation state space z' = A z + B v, mu = C z (v: the 6 DOF velocities). */
 typedef struct gw_radiation_mimo {

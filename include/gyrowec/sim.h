@@ -418,11 +418,15 @@ GW_API gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out);
  *   drag 2 b_q |v| dt / (M + A_inf) > 0.5 (m = the smallest count that
  *   brings it to 0.5, at most 256);
  * - stop: a gimbal in contact with its end stop or able to reach it within
- *   the step (m = the stop's substeps, gw_sim_set_endstop);
+ *   the step: the step is cut at the located contact entries and exits
+ *   (at most 2 per step) into pieces, one RK4 step out of contact and 3
+ *   order-6 Runge-Kutta steps (7 right-hand sides each) per dt in
+ *   contact (m = the pieces; docs/physics.md section 4);
  * - saturation: a PTO saturation switching on or off inside the step (m = 8).
- * Worst-case timing of a step is about max_substeps_in_step + 1 RK4 steps
- * (a step resubstepped for the stop or a saturation also ran one trial RK4
- * step, which rk4_steps counts).
+ * Worst-case timing of a step is its right-hand side count: max_rhs_in_step
+ * (4 for a plain RK4 step; a step at the stop evaluates at most 40 with
+ * one gimbal, 50 with several, a discarded trial RK4 step included, which
+ * rk4_steps also counts).
  */
 typedef struct gw_step_stats {
     size_t struct_size;               /**< set by the caller */
@@ -432,7 +436,9 @@ typedef struct gw_step_stats {
     uint64_t resubstepped_damping;    /**< steps substepped for stiff damping or drag */
     uint64_t resubstepped_stop;       /**< steps substepped at or near an end stop */
     uint64_t resubstepped_saturation; /**< steps substepped for a saturation switch */
-    uint64_t rk4_steps;               /**< RK4 (sub)steps executed, discarded trial steps included */
+    uint64_t rk4_steps;               /**< RK (sub)steps executed, discarded trial steps included */
+    uint64_t rhs_evaluations;         /**< right-hand sides evaluated (4 per RK4 step, 7 per order-6 contact piece; v0.3) */
+    uint64_t max_rhs_in_step;         /**< most right-hand sides of one step (0 before the first step; v0.3) */
 } gw_step_stats;
 
 /**

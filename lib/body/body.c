@@ -290,7 +290,7 @@ typedef struct gwi_layout {
     size_t na, nu, nfree, nrad, nwave, ny, nhead, ra_len;
     int modal;
     size_t nw;
-    size_t o_unit, o_ra, o_rb, o_rc, o_wave, o_wac, o_was, o_y, o_y0, o_w, o_yt, o_yk, o_yo, o_ys, bytes;
+    size_t o_unit, o_ra, o_rb, o_rc, o_wave, o_wac, o_was, o_y, o_y0, o_w, o_yt, o_yk, o_yo, o_ys, o_yc, bytes;
 } gwi_layout;
 
 /* The field of a gw_sim_params set that gwi_sim_params_in refused with st
@@ -377,6 +377,13 @@ static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
     off += GWI_UP(L->ny * sizeof(gw_real));
     L->o_ys = off;
     off += GWI_UP(L->ny * sizeof(gw_real));
+    /* the contact integrator's vectors, only with a finite end stop */
+    L->o_yc = off;
+    for (u = 0; u < nunits; ++u)
+        if (units[u].gyro->precession_limit < (gw_real)INFINITY) {
+            off += GWI_UP((size_t)GWI_CONTACT_VECS * (L->ny + L->nw) * sizeof(gw_real));
+            break;
+        }
     L->bytes = off;
     return GW_OK;
 }

@@ -98,13 +98,19 @@ struct gw_body_sim {
     gw_real *ra, *rb, *rc;  /* radiation: A (modal blocks or dense), B (nrad x na), C (na x nrad) */
     gwi_wcomp *wave;
     gw_real *wac, *was;     /* nwave x na: amplitude cos(phase), amplitude sin(phase) */
-    gw_real *y, *y0, *w, *yt, *yk, *yo, *ys; /* w: the nw energy integrals */
+    /* w: the nw energy integrals; after ys (aligned to GW_BODY_ALIGN), when
+     * some unit has a finite limit, the end-stop contact integrator's
+     * GWI_CONTACT_VECS x (ny + nw) reals (engine_contact.c) */
+    gw_real *y, *y0, *w, *yt, *yk, *yo, *ys;
     /* the integrals stepped (gwi_body_audit_span): bit k of wneed for slot
      * k, their slots in wsel[0 .. nws); the others are identically zero in
      * this configuration and keep their value (zero from a reset), except a
      * lossless unit's U_GEN and U_MEL, which equal its U_PTO and U_MOT bit
      * for bit (eta = 1) and are copied from them after each step */
     uint32_t wneed;
+    /* each unit's stop law while the contact integrator steps (GWI_STOP_*;
+     * GWI_STOP_AUTO otherwise; in wneed's padding) */
+    unsigned char smode[GW_MAX_UNITS];
     size_t nws;
     unsigned char wsel[GWI_NW_MAX];
 #if GWI_LONG_RUN

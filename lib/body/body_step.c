@@ -85,7 +85,7 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
     T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &us->ceff, &clip) + un->ext_torque;
     if (clip) *sat |= 1u << u;
-    gwi_endstop(e, ed, un->limit, un->stop_k, un->stop_beta, &ts, &diss);
+    gwi_endstop_mode(e, ed, un->limit, un->stop_k, un->stop_beta, s->smode[u], &ts, &diss);
     if (un->loss.has_fric) {
         /* bearing friction on the spin axis (relative rate ws) */
         ws = un->spin_state ? un->omega0 + y[s->orr + un->ir] : un->omega0;
@@ -717,6 +717,81 @@ static void audit_mirror(gw_body_sim *s)
     }
 }
 
+/* The contact integrator's view of the body (engine.h gwi_contact): the
+ * integrated vector is the state (ny) then the stepped energy integrals
+ * (nws, as increments); the excitation at t + tau from the phasors rotated
+ * by omega tau, the stage sin/cos from those of the step's start. */
+typedef struct body_contact_ctx {
+    gw_body_sim *s;
+    const gw_real *y0;
+    gw_real t0[2 * GW_MAX_UNITS];
+    unsigned sat_or, sat_and; /* the saturation bits of all evaluations */
+} body_contact_ctx;
+
+static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode)
+{
+    body_contact_ctx *x = (body_contact_ctx *)ctx;
+    gw_body_sim *s = x->s;
+    const size_t na = s->na, ny = s->ny;
+    gw_real f[6], trig[2 * GW_MAX_UNITS], kw[GWI_NW_MAX];
+    unsigned sat = 0u;
+    size_t i, k;
+    for (i = 0; i < na; ++i) f[i] = GWI_R(0.0);
+    for (k = 0; k < s->nwave; ++k) {
+        const gwi_wcomp *w = &s->wave[k];
+        const gw_real a = w->omega * tau;
+        const gw_real *ac = &s->wac[k * na], *as = &s->was[k * na];
+        gw_real rs, rc, c, sn;
+        gwi_sincos_near(GWI_R(0.0), GWI_R(1.0), a, a, &rs, &rc);
+        c = w->cn * rc - w->sn * rs;
+        sn = w->sn * rc + w->cn * rs;
+        for (i = 0; i < na; ++i) f[i] += ac[i] * c - as[i] * sn;
+    }
+    for (k = 0; k < s->nu && k < GW_MAX_UNITS; ++k) s->smode[k] = mode[k];
+    trig_near(s, x->y0, y, x->t0, trig);
+    rhs(s, y, f, trig, dy, kw, NULL, &sat);
+    x->sat_or |= sat;
+    x->sat_and &= sat;
+    for (k = 0; k < s->nu && k < GW_MAX_UNITS; ++k) s->smode[k] = GWI_STOP_AUTO;
+    for (i = 0; i < s->nws; ++i) dy[ny + i] = kw[s->wsel[i]];
+}
+
+/* A step at the end stop by the engine's contact integrator: yn gets the
+ * state, inc the stepped integrals' increments. Returns 1 when a PTO
+ * saturation switched during the step (gw_sim's rule). */
+static int contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gwi_contact_count *cnt)
+{
+    const size_t ny = s->ny, n = ny + s->nws;
+    /* the contact vectors follow ys (body.c's layout) */
+    const size_t al = GW_BODY_ALIGN / sizeof(gw_real);
+    gw_real *ws = s->ys + (ny + al - 1) / al * al, *y0 = ws + GWI_CONTACT_IO * n, *out = y0;
+    body_contact_ctx x;
+    gwi_contact c;
+    size_t u;
+    memcpy(y0, s->y, ny * sizeof(gw_real));
+    for (u = ny; u < n; ++u) y0[u] = GWI_R(0.0);
+    x.s = s;
+    x.y0 = s->y;
+    x.sat_or = 0u;
+    x.sat_and = ~0u;
+    trig_exact(s, s->y, x.t0);
+    c.rhs = contact_rhs;
+    c.ctx = &x;
+    c.n = n;
+    c.nu = s->nu;
+    c.oe = s->oe;
+    c.se = 2;
+    for (u = 0; u < s->nu; ++u) c.limit[u] = s->unit[u].limit;
+    c.nuni = max_nsub(s);
+    c.maxp = GWI_CONTACT_MAXP(c.nuni);
+    for (u = 0; u < s->nu; ++u) c.rate[u] = gwi_sqrt(s->unit[u].stop_k * s->unit[u].inv_ie);
+    for (u = 0; u < s->nu; ++u) c.beta[u] = s->unit[u].stop_beta;
+    gwi_contact_step(&c, h, y0, out, ws, cnt);
+    memcpy(yn, out, ny * sizeof(gw_real));
+    memcpy(inc, out + ny, s->nws * sizeof(gw_real));
+    return (x.sat_or & ((1u << s->nu) - 1u)) != (x.sat_and & ((1u << s->nu) - 1u));
+}
+
 gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 {
     size_t st, i, k;
@@ -732,7 +807,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
         gw_real *yn = s->yo, wa[GWI_NW_MAX], wb[GWI_NW_MAX], *wn = wa;
         const unsigned char *sel = s->wsel;
         const size_t nws = s->nws;
-        size_t mdamp, nsub, m, nrk = 1;
+        size_t mdamp, nsub, m, nrk = 1, nrhs;
         int why, sub = 0;
         gwi_step_kind ev;
 #if GWI_LONG_RUN
@@ -775,6 +850,10 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
         if (mdamp > 1) {
             ev = near_stop(s, s->y, h) && nsub > mdamp ? GWI_STEP_STIFF_AT_STOP : GWI_STEP_STIFF_DAMPING;
             nrk = 0;
+        } else if (near_stop(s, s->y, h)) {
+            /* at or near a stop from the start: no trial step */
+            ev = GWI_STEP_NEAR_STOP;
+            nrk = 0;
         } else {
 #if GWI_LONG_RUN
             ev = rk4(s, s->y, NULL, h, f0, f1, f2, yn, wn); /* wn: increments */
@@ -783,8 +862,32 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             ev = rk4(s, s->y, wb, h, f0, f1, f2, yn, wn);
 #endif
         }
-        m = gwi_step_substeps(ev, nsub, mdamp, &why);
-        if (why != GWI_WHY_NONE) {
+        if (ev == GWI_STEP_NEAR_STOP) {
+            /* the stop's contact integrator (engine_contact.c): located
+             * entries and exits, order-6 pieces in contact */
+            gwi_contact_count cc;
+            const int satsw = contact_step(s, h, yn, wa, &cc);
+#if !GWI_LONG_RUN
+            for (i = 0; i < nws; ++i) wa[i] += s->w[sel[i]];
+#endif
+            wn = wa;
+            why = GWI_WHY_STOP;
+            m = cc.pieces;
+            nrhs = 4 * nrk + cc.rhs;
+            nrk += m;
+            if (satsw) {
+                /* a saturation switched inside the contact: the uniform substeps */
+                m = nsub > GWI_SAT_SUB ? nsub : GWI_SAT_SUB;
+                nrhs += 4 * m;
+                nrk += m;
+                ev = GWI_STEP_STIFF_AT_STOP;
+            }
+        } else {
+            m = gwi_step_substeps(ev, nsub, mdamp, &why);
+            nrhs = 4 * (nrk + m);
+            nrk += m;
+        }
+        if (why != GWI_WHY_NONE && ev != GWI_STEP_NEAR_STOP) {
             const gw_real hs = h / (gw_real)m;
             size_t j;
             gw_real *cur = s->ys, *nxt = s->yo, *wc = wa, *wx = wb;
@@ -834,7 +937,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
         audit_mirror(s);
         s->step_count++;
         wave_advance(s);
-        if (why != GWI_WHY_NONE) gwi_stats_step(&s->stats, m, why, nrk + m);
+        if (why != GWI_WHY_NONE) gwi_stats_step(&s->stats, m, why, nrk, nrhs);
     }
     return GW_OK;
 }

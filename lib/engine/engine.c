@@ -98,5 +98,7 @@ gw_status gwi_stats_out(const gwi_stats *st, uint64_t nsteps, gw_step_stats *out
     o.resubstepped_stop = st->stop;
     o.resubstepped_saturation = st->saturation;
     o.rk4_steps = plain + st->rk4;
+    o.rhs_evaluations = 4 * plain + st->rhs;
+    o.max_rhs_in_step = st->max_rhs > 4 || plain == 0 ? st->max_rhs : 4;
     return gwi_struct_out(out, &o, sizeof o);
 }

@@ -176,6 +176,91 @@ GWI_INLINE void gwi_endstop(gw_real e, gw_real ed, gw_real limit, gw_real k, gw_
     }
 }
 
+/* ---- the end-stop contact integrator (engine_contact.c) ------------------ */
+
+/* The stop law a right-hand side applies to a unit (gwi_endstop_mode):
+ * AUTO the law as it is (gwi_endstop), OFF no stop torque, CLAMP the law
+ * where its no-pull clamp holds (p > 0, 1 + beta v_out <= 0: zero torque,
+ * the spring's energy dissipated, continued for any p), POS / NEG the
+ * law continued smoothly on the + / - side: k p (1 + beta v_out) for any
+ * sign of p and of 1 + beta v_out (the contact integrator locates where
+ * either changes sign: there the law's kinks are). */
+enum { GWI_STOP_AUTO = 0, GWI_STOP_OFF = 1, GWI_STOP_POS = 2, GWI_STOP_NEG = 3, GWI_STOP_CLAMP = 4 };
+
+/* Order-6 pieces per step in contact, events located per step (after
+ * them the rest of the step takes the law as it is in the stop's uniform
+ * RK4 substeps), samples of the event search per piece, the smallest piece
+ * fraction cut, most units. */
+#ifndef GWI_CONTACT_PIECES
+#  define GWI_CONTACT_PIECES 3
+#endif
+#define GWI_CONTACT_EVENTS 3
+#define GWI_CONTACT_SAMPLES 8
+/* The contact's rate times an order-6 piece (docs/physics.md section 4). */
+#define GWI_CONTACT_WH GWI_R(0.33)
+/* Most order-6 pieces of a step: as many right-hand sides as the stop's
+ * uniform RK4 substeps would take (nuni of them). */
+#define GWI_CONTACT_MAXP(nuni) ((nuni) * 4u / 7u > GWI_CONTACT_PIECES ? (nuni) * 4u / 7u : GWI_CONTACT_PIECES)
+#define GWI_CONTACT_EPS GWI_R(1e-6)
+#define GWI_CONTACT_UNITS 4
+/* Work vectors of the integrated vector's length a contact step needs. */
+#define GWI_CONTACT_VECS 10
+
+/* dy = f(t + tau, y) for the step starting at t, with unit u's stop law
+ * mode[u] (GWI_STOP_*). */
+typedef void (*gwi_contact_rhs)(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode);
+
+/* A model for the contact integrator: its right-hand side, the length n
+ * of the integrated vector (the state and the energy integrals stepped,
+ * as increments from 0), nu units whose precession is y[oe + se u] (its
+ * rate the entry after) and their limits. */
+typedef struct gwi_contact {
+    gwi_contact_rhs rhs;
+    void *ctx;
+    size_t n, nu, oe, se;
+    size_t nuni; /* the stop's uniform substeps per step (after the events) */
+    size_t maxp; /* most order-6 pieces per step (GWI_CONTACT_MAXP) */
+    /* per unit: limit, Hunt-Crossley beta, contact frequency sqrt(k / I_eps) */
+    gw_real limit[GWI_CONTACT_UNITS], beta[GWI_CONTACT_UNITS], rate[GWI_CONTACT_UNITS];
+} gwi_contact;
+
+/* What a contact step did: right-hand sides evaluated, pieces, events. */
+typedef struct gwi_contact_count {
+    size_t rhs, pieces, events;
+} gwi_contact_count;
+
+/* One step of size h from y0 into out (n entries each), with
+ * GWI_CONTACT_VECS n reals of work space ws; y0 and out may be
+ * ws + GWI_CONTACT_IO n (no copy), or lie outside ws. */
+#define GWI_CONTACT_IO 8
+void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_real *out, gw_real *ws,
+                      gwi_contact_count *cnt);
+
+/* gwi_endstop with the contact integrator's law mode (GWI_STOP_*). */
+GWI_INLINE void gwi_endstop_mode(gw_real e, gw_real ed, gw_real limit, gw_real k, gw_real beta,
+                                 unsigned mode, gw_real *ts, gw_real *diss)
+{
+    gw_real sg, pen, vout, f;
+    if (mode == GWI_STOP_AUTO) {
+        gwi_endstop(e, ed, limit, k, beta, ts, diss);
+        return;
+    }
+    if (mode == GWI_STOP_OFF) return;
+    if (mode == GWI_STOP_CLAMP) {
+        /* held by the no-pull clamp: no torque, the spring's energy
+         * dissipated (continued for any sign of p) */
+        sg = e > GWI_R(0.0) ? GWI_R(1.0) : GWI_R(-1.0);
+        *diss = -k * (sg * e - limit) * (sg * ed);
+        return;
+    }
+    sg = mode == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
+    pen = sg * e - limit;
+    vout = sg * ed;
+    f = k * pen * (GWI_R(1.0) + beta * vout);
+    *ts = -sg * f;
+    *diss = f * vout - k * pen * vout;
+}
+
 /* The loss model of one gyro unit (gw_sim_loss_params, validated). */
 typedef struct gwi_loss {
     gw_real eta_g, eta_m, inv_eta_g, inv_eta_m, fric_b, fric_c, fric_w;
@@ -360,11 +445,13 @@ enum { GWI_WHY_NONE = 0, GWI_WHY_DAMPING, GWI_WHY_STOP, GWI_WHY_SATURATION };
  * simulator's step count (each: one substep, one RK4 step). */
 typedef struct gwi_stats {
     uint64_t steps, substeps, max_sub, damping, stop, saturation, rk4;
+    uint64_t rhs, max_rhs; /* right-hand sides of those steps, most in one step */
 } gwi_stats;
 
 /* Count one accepted substepped step (why != GWI_WHY_NONE) of m substeps,
- * with rk4 RK4 (sub)steps executed (a discarded trial step included). */
-GWI_INLINE void gwi_stats_step(gwi_stats *st, size_t m, int why, size_t rk4)
+ * with rk4 RK (sub)steps executed (a discarded trial step included) and
+ * nrhs right-hand sides evaluated. */
+GWI_INLINE void gwi_stats_step(gwi_stats *st, size_t m, int why, size_t rk4, size_t nrhs)
 {
     st->steps++;
     st->substeps += m;
@@ -373,6 +460,8 @@ GWI_INLINE void gwi_stats_step(gwi_stats *st, size_t m, int why, size_t rk4)
     st->stop += why == GWI_WHY_STOP;
     st->saturation += why == GWI_WHY_SATURATION;
     st->rk4 += rk4;
+    st->rhs += nrhs;
+    if (nrhs > st->max_rhs) st->max_rhs = nrhs;
 }
 
 /* The substep count and reason of a step whose kind is ev (stop substeps

@@ -134,7 +134,7 @@ GWI_INLINE void reduced_model(const gw_sim *restrict s, gw_real v, gw_real ed, g
  * y[Y_E] (used by the FULL and REDUCED models). */
 GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real tau, gw_real sn,
                     gw_real cs, gw_real *restrict dy, gwi_aux *restrict aux, int *restrict saturated,
-                    const int rad4)
+                    const int rad4, const unsigned smode)
 {
     const gw_real *x = y + Y_X;
     gw_real *dx = dy + Y_X;
@@ -169,7 +169,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
             pfric = -tf * w;
         }
         /* end stop: Hunt-Crossley contact beyond |eps| = limit */
-        gwi_endstop(e, ed, s->limit, s->stop_k, s->stop_beta, &ts, &diss);
+        gwi_endstop_mode(e, ed, s->limit, s->stop_k, s->stop_beta, smode, &ts, &diss);
         if (s->model == GW_GYRO_FULL)
             full_model(s, y, hull_f, T + ts, tf, sn, cs, &vdot, &eacc, &wdot, &tm, &pmot, &w);
         else
@@ -293,7 +293,7 @@ gw_real gwi_sim_rhs_now(const gw_sim *s, gw_real *dy, gwi_aux *aux)
 {
     int sat = 0;
     const gw_real tau = moment_now(s);
-    rhs(s, s->y, tau, gwi_sin(s->y[Y_E]), gwi_cos(s->y[Y_E]), dy, aux, &sat, -1);
+    rhs(s, s->y, tau, gwi_sin(s->y[Y_E]), gwi_cos(s->y[Y_E]), dy, aux, &sat, -1, GWI_STOP_AUTO);
     return tau;
 }
 
@@ -349,7 +349,7 @@ GWI_INLINE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *restrict
         s0 = gwi_sin(y[Y_E]);
         c0 = gwi_cos(y[Y_E]);
     }
-    rhs(s, y, tau0, s0, c0, k[0], NULL, &sat[0], rad4);
+    rhs(s, y, tau0, s0, c0, k[0], NULL, &sat[0], rad4, GWI_STOP_AUTO);
     /* stages 2 to 4 at y + (h/2, h/2, h) k_{j-1}, excitation tau1, tau1,
      * tau2; the mechanical head (fixed size) and the radiation tail only:
      * the stages do not read the energy integrals, so they are not formed */
@@ -360,7 +360,7 @@ GWI_INLINE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *restrict
         GWI_UNROLL for (i = Y_X; i < ny; ++i) yt[i] = y[i] + a * kp[i];
         near |= stop && near_stop(s, yt, h);
         if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
-        rhs(s, yt, j < 3 ? tau1 : tau2, sn, cs, k[j], NULL, &sat[j], rad4);
+        rhs(s, yt, j < 3 ? tau1 : tau2, sn, cs, k[j], NULL, &sat[j], rad4, GWI_STOP_AUTO);
     }
     GWI_UNROLL for (i = 0; i < Y_EN; ++i)
         out[i] = y[i] + h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
@@ -403,6 +403,70 @@ static size_t damping_substeps(const gw_sim *s, const gw_real *y, gw_real h)
     return nd > n ? nd : n;
 }
 
+/* The contact integrator's view of the model (engine.h gwi_contact): the
+ * right-hand side at t + tau with the excitation of the phasors rotated by
+ * omega tau and the stage sin/cos from those of the step's start. */
+typedef struct sim_contact_ctx {
+    const gw_sim *s;
+    gw_real e0, s0, c0;
+    int trig, sat_or, sat_and; /* the saturation flags of all evaluations */
+} sim_contact_ctx;
+
+static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode)
+{
+    sim_contact_ctx *x = (sim_contact_ctx *)ctx;
+    const gw_sim *s = x->s;
+    gw_real m = s->ext_moment, sn = GWI_R(0.0), cs = GWI_R(1.0);
+    int sat = 0;
+    size_t i;
+    for (i = 0; i < s->nwave; ++i) {
+        const gwi_wave_comp *w = &s->wave[i];
+        const gw_real a = w->omega * tau;
+        gw_real rs, rc;
+        gwi_sincos_near(GWI_R(0.0), GWI_R(1.0), a, a, &rs, &rc);
+        m += w->amp * (w->cn * rc - w->sn * rs);
+    }
+    if (x->trig) gwi_sincos_near(x->s0, x->c0, y[Y_E], y[Y_E] - x->e0, &sn, &cs);
+    rhs(s, y, m, sn, cs, dy, NULL, &sat, -1, mode[0]);
+    x->sat_or |= sat;
+    x->sat_and &= sat;
+    for (i = Y_EN + GWI_NWA(s); i < Y_X; ++i) dy[i] = GWI_R(0.0); /* integrals not stepped */
+}
+
+/* A step at the end stop by the engine's contact integrator: yn gets the
+ * state and, in yn[Y_EN ..], the energy integrals' increments. Returns 1
+ * when a PTO saturation switched during the step (a kink the pieces do not
+ * locate: the caller takes the step with uniform substeps instead). */
+static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_count *cnt)
+{
+    gw_real ws[GWI_CONTACT_VECS * GWI_NY_MAX], y0[GWI_NY_MAX];
+    sim_contact_ctx x;
+    gwi_contact c;
+    size_t i;
+    memcpy(y0, s->y, s->ny * sizeof(gw_real));
+    for (i = Y_EN; i < Y_X; ++i) y0[i] = GWI_R(0.0);
+    x.s = s;
+    x.e0 = y0[Y_E];
+    x.trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
+    x.s0 = x.trig ? gwi_sin(x.e0) : GWI_R(0.0);
+    x.c0 = x.trig ? gwi_cos(x.e0) : GWI_R(1.0);
+    x.sat_or = 0;
+    x.sat_and = 1;
+    c.rhs = contact_rhs;
+    c.ctx = &x;
+    c.n = s->ny;
+    c.nu = 1;
+    c.oe = Y_E;
+    c.se = 2;
+    c.limit[0] = s->limit;
+    c.nuni = s->nsub;
+    c.maxp = GWI_CONTACT_MAXP(s->nsub);
+    c.rate[0] = gwi_sqrt(s->stop_k * s->inv_ieps);
+    c.beta[0] = s->stop_beta;
+    gwi_contact_step(&c, h, y0, yn, ws, cnt);
+    return x.sat_or != x.sat_and;
+}
+
 gw_status gw_sim_step(gw_sim *s, size_t nsteps)
 {
     gw_real yn[GWI_NY_MAX];
@@ -419,7 +483,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         int sub = 0;
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
         gw_real bad = GWI_R(0.0);
-        size_t mdamp, m, nrk = 1;
+        size_t mdamp, m, nrk = 1, nrhs;
         int why;
         gwi_step_kind ev;
         if (s->law_fn) {
@@ -443,11 +507,35 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             /* stiff PTO damping (c(eps) dt / I_eps > GWI_DAMP_H): substeps */
             ev = near_stop(s, s->y, h) && s->nsub > mdamp ? GWI_STEP_STIFF_AT_STOP : GWI_STEP_STIFF_DAMPING;
             nrk = 0;
+        } else if (s->has_gyro && s->limit < (gw_real)INFINITY && near_stop(s, s->y, h)) {
+            /* at or near the stop from the start: no trial step */
+            ev = GWI_STEP_NEAR_STOP;
+            nrk = 0;
         } else {
             ev = rk4(s, s->y, h, tau0, tau1, tau2, yn);
         }
-        m = gwi_step_substeps(ev, s->nsub, mdamp, &why);
-        if (why != GWI_WHY_NONE) {
+        if (ev == GWI_STEP_NEAR_STOP) {
+            /* the stop's contact integrator (engine_contact.c): located
+             * entries and exits, order-6 pieces in contact */
+            gwi_contact_count cc;
+            const int satsw = contact_step(s, h, yn, &cc);
+            why = GWI_WHY_STOP;
+            m = cc.pieces;
+            nrhs = 4 * nrk + cc.rhs;
+            nrk += m;
+            if (satsw) {
+                /* a saturation switched inside the contact: the uniform substeps */
+                m = s->nsub > GWI_SAT_SUB ? s->nsub : GWI_SAT_SUB;
+                nrhs += 4 * m;
+                nrk += m;
+                ev = GWI_STEP_STIFF_AT_STOP;
+            }
+        } else {
+            m = gwi_step_substeps(ev, s->nsub, mdamp, &why);
+            nrhs = 4 * (nrk + m);
+            nrk += m;
+        }
+        if (why != GWI_WHY_NONE && ev != GWI_STEP_NEAR_STOP) {
             /* stiff contact, a saturation switch or stiff damping: redo the
              * step with substeps that resolve it (the contact's period, the
              * kink, or the damping's time constant) */
@@ -497,7 +585,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         }
         s->step_count++;
         wave_advance(s);
-        if (why != GWI_WHY_NONE) gwi_stats_step(&s->stats, m, why, nrk + m);
+        if (why != GWI_WHY_NONE) gwi_stats_step(&s->stats, m, why, nrk, nrhs);
     }
     return GW_OK;
 }

@@ -1,0 +1,345 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * The engine's end-stop contact integrator (docs/physics.md section 4),
+ * shared by gw_sim_step and gw_body_sim_step: a step during which a gimbal
+ * is at or reaches its end stop is cut at the located contact entries and
+ * exits into pieces on which the right-hand side is smooth; out of contact
+ * a piece is one classical RK4 step with no stop torque, in contact the
+ * law is continued smoothly across zero penetration and the contact is
+ * stepped with GWI_CONTACT_PIECES steps of Butcher's seven-stage order-6
+ * Runge-Kutta method per step. The model supplies its right-hand side
+ * through gwi_contact.rhs (a function pointer: this path runs only at the
+ * stop, the plain step keeps its inlined RK4).
+ */
+#include <string.h>
+
+#include "engine/engine.h"
+
+/* Butcher's seven-stage order-6 method (J. C. Butcher, J. Austral. Math.
+ * Soc. 4 (1964) 179-194; Hairer, Norsett, Wanner, Solving ODE I, II.5):
+ * nodes, the lower triangle of a (row by row) and the weights. */
+static const gw_real B6_C[7] = {GWI_R(0.0),       GWI_R(1.0) / GWI_R(3.0), GWI_R(2.0) / GWI_R(3.0),
+                                GWI_R(1.0) / GWI_R(3.0), GWI_R(0.5),       GWI_R(0.5), GWI_R(1.0)};
+static const gw_real B6_A[21] = {
+    GWI_R(1.0) / GWI_R(3.0),
+    GWI_R(0.0),           GWI_R(2.0) / GWI_R(3.0),
+    GWI_R(1.0) / GWI_R(12.0), GWI_R(1.0) / GWI_R(3.0), GWI_R(-1.0) / GWI_R(12.0),
+    GWI_R(-1.0) / GWI_R(16.0), GWI_R(9.0) / GWI_R(8.0), GWI_R(-3.0) / GWI_R(16.0), GWI_R(-3.0) / GWI_R(8.0),
+    GWI_R(0.0),           GWI_R(9.0) / GWI_R(8.0), GWI_R(-3.0) / GWI_R(8.0), GWI_R(-3.0) / GWI_R(4.0), GWI_R(0.5),
+    GWI_R(9.0) / GWI_R(44.0), GWI_R(-9.0) / GWI_R(11.0), GWI_R(63.0) / GWI_R(44.0), GWI_R(18.0) / GWI_R(11.0),
+    GWI_R(0.0),           GWI_R(-16.0) / GWI_R(11.0)};
+static const gw_real B6_B[7] = {GWI_R(11.0) / GWI_R(120.0), GWI_R(0.0), GWI_R(27.0) / GWI_R(40.0),
+                                GWI_R(27.0) / GWI_R(40.0),  GWI_R(-4.0) / GWI_R(15.0),
+                                GWI_R(-4.0) / GWI_R(15.0),  GWI_R(11.0) / GWI_R(120.0)};
+
+/* One Butcher order-6 step of size hp from y (at tau) into out; k: 7 n, yt: n. */
+static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
+                    gw_real *k, gw_real *yt, const unsigned char *mode)
+{
+    const size_t n = c->n;
+    size_t st, j, i, a = 0;
+    c->rhs(c->ctx, tau, y, k, mode);
+    for (st = 1; st < 7; ++st) {
+        for (i = 0; i < n; ++i) {
+            gw_real acc = GWI_R(0.0);
+            for (j = 0; j < st; ++j) acc += B6_A[a + j] * k[j * n + i];
+            yt[i] = y[i] + hp * acc;
+        }
+        a += st;
+        c->rhs(c->ctx, tau + B6_C[st] * hp, yt, k + st * n, mode);
+    }
+    for (i = 0; i < n; ++i) {
+        gw_real acc = GWI_R(0.0);
+        for (j = 0; j < 7; ++j) acc += B6_B[j] * k[j * n + i];
+        out[i] = y[i] + hp * acc;
+    }
+}
+
+/* One classical RK4 step of size hp from y (at tau) into out, keeping the
+ * stages in k (4 n) for the dense output; yt: n. */
+static void rk4_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
+                     gw_real *k, gw_real *yt, const unsigned char *mode)
+{
+    const size_t n = c->n;
+    const gw_real hh = GWI_R(0.5) * hp, h6 = hp / GWI_R(6.0);
+    size_t i;
+    c->rhs(c->ctx, tau, y, k, mode);
+    for (i = 0; i < n; ++i) yt[i] = y[i] + hh * k[i];
+    c->rhs(c->ctx, tau + hh, yt, k + n, mode);
+    for (i = 0; i < n; ++i) yt[i] = y[i] + hh * k[n + i];
+    c->rhs(c->ctx, tau + hh, yt, k + 2 * n, mode);
+    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * k[2 * n + i];
+    c->rhs(c->ctx, tau + hp, yt, k + 3 * n, mode);
+    for (i = 0; i < n; ++i) out[i] = y[i] + h6 * (k[i] + GWI_R(2.0) * (k[n + i] + k[2 * n + i]) + k[3 * n + i]);
+}
+
+/* RK4's continuous extension (third order) at theta in [0, 1]: the
+ * weights b1..b4(theta) of the stages k (Hairer, Norsett, Wanner II.6). */
+static void rk4_weights(gw_real th, gw_real *b)
+{
+    const gw_real t2 = th * th, t3 = t2 * th;
+    b[0] = th - GWI_R(1.5) * t2 + (GWI_R(2.0) / GWI_R(3.0)) * t3;
+    b[1] = b[2] = t2 - (GWI_R(2.0) / GWI_R(3.0)) * t3;
+    b[3] = GWI_R(-0.5) * t2 + (GWI_R(2.0) / GWI_R(3.0)) * t3;
+}
+
+/* Component i of the RK4 piece's continuous extension at theta. */
+static gw_real rk4_dense_at(const gw_real *y, const gw_real *k, size_t n, gw_real hp, gw_real th, size_t i)
+{
+    gw_real b[4];
+    rk4_weights(th, b);
+    return y[i] + hp * (b[0] * k[i] + b[1] * k[n + i] + b[2] * k[2 * n + i] + b[3] * k[3 * n + i]);
+}
+
+/* Cubic Hermite interpolant of e over a piece (e, e' at both ends). */
+static gw_real hermite(gw_real e0, gw_real d0, gw_real e1, gw_real d1, gw_real hp, gw_real th)
+{
+    const gw_real t2 = th * th, t3 = t2 * th;
+    return (GWI_R(2.0) * t3 - GWI_R(3.0) * t2 + GWI_R(1.0)) * e0 + (t3 - GWI_R(2.0) * t2 + th) * hp * d0 +
+           (GWI_R(-2.0) * t3 + GWI_R(3.0) * t2) * e1 + (t3 - t2) * hp * d1;
+}
+
+/* Unit u's class at (e, e'): 0 out of contact (p <= 0), 1 held by the
+ * no-pull clamp (p > 0, 1 + beta v_out <= 0: zero torque, the spring's
+ * energy dissipated), 2 / 3 in contact on the + / - side. The law is
+ * smooth within a class; the contact integrator cuts where it changes. */
+static int cls_of(const gwi_contact *c, size_t u, gw_real e, gw_real ed)
+{
+    const gw_real sg = e > GWI_R(0.0) ? GWI_R(1.0) : GWI_R(-1.0);
+    if (!(sg * e - c->limit[u] > GWI_R(0.0))) return 0;
+    if (!(GWI_R(1.0) + c->beta[u] * sg * ed > GWI_R(0.0))) return 1;
+    return e > GWI_R(0.0) ? 2 : 3;
+}
+
+static int cls_at(const gwi_contact *c, const gw_real *y, size_t u)
+{
+    return cls_of(c, u, y[c->oe + c->se * u], y[c->oe + c->se * u + 1]);
+}
+
+/* The rate of unit u's contact at y [1/s]: w_s sqrt(1 + beta v_out) (the
+ * spring k p (1 + beta v_out) is that much stiffer while the gimbal goes
+ * in), or beta w_s^2 p, the rate at which the damping part changes the
+ * torque (deep in the stop, where it dominates), whichever is larger. */
+static gw_real contact_rate(const gwi_contact *c, const gw_real *y, size_t u, unsigned char mode)
+{
+    const gw_real sg = mode == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
+    const gw_real p = sg * y[c->oe + c->se * u] - c->limit[u];
+    const gw_real q = GWI_R(1.0) + c->beta[u] * sg * y[c->oe + c->se * u + 1];
+    const gw_real w = c->rate[u];
+    const gw_real rs = q > GWI_R(1.0) ? w * gwi_sqrt(q) : w;
+    const gw_real rb = c->beta[u] * w * w * p;
+    return rb > rs ? rb : rs;
+}
+
+/* The stop law of a class. */
+static unsigned char cls_mode(int cl)
+{
+    return cl == 2 ? GWI_STOP_POS : (cl == 3 ? GWI_STOP_NEG : (cl == 1 ? GWI_STOP_CLAMP : GWI_STOP_OFF));
+}
+
+/* Unit u's class at theta of the current piece: dense: the RK4 piece's
+ * extension (k given), else the cubic Hermite interpolant of e between
+ * ya and yb (and its derivative). */
+typedef struct ev_ctx {
+    const gwi_contact *c;
+    const gw_real *ya, *yb, *k;
+    const int *cls0; /* each unit's class at the piece's start */
+    gw_real hp;
+    int dense;
+} ev_ctx;
+
+static int ev_cls(const ev_ctx *x, size_t u, gw_real th)
+{
+    const gwi_contact *c = x->c;
+    const size_t ie = c->oe + c->se * u;
+    gw_real e, ed;
+    if (x->dense) {
+        e = rk4_dense_at(x->ya, x->k, c->n, x->hp, th, ie);
+        ed = rk4_dense_at(x->ya, x->k, c->n, x->hp, th, ie + 1);
+    } else {
+        const gw_real e0 = x->ya[ie], d0 = x->ya[ie + 1], e1 = x->yb[ie], d1 = x->yb[ie + 1], t2 = th * th;
+        e = hermite(e0, d0, e1, d1, x->hp, th);
+        ed = (GWI_R(6.0) * (t2 - th)) * (e0 - e1) / x->hp + (GWI_R(3.0) * t2 - GWI_R(4.0) * th + GWI_R(1.0)) * d0 +
+             (GWI_R(3.0) * t2 - GWI_R(2.0) * th) * d1;
+    }
+    return cls_of(c, u, e, ed);
+}
+
+/* The first theta in (0, 1] at which unit u's class changes on the piece
+ * (GWI_CONTACT_SAMPLES samples, then bisection to 2^-30), or 2 if none;
+ * *ncls: the class after the change. */
+static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
+{
+    gw_real lo = GWI_R(0.0), hi = GWI_R(2.0);
+    const int c0 = x->cls0[u];
+    int i, cl = c0;
+    for (i = 1; i <= GWI_CONTACT_SAMPLES; ++i) {
+        const gw_real th = (gw_real)i / (gw_real)GWI_CONTACT_SAMPLES;
+        cl = ev_cls(x, u, th);
+        if (cl != c0) {
+            hi = th;
+            break;
+        }
+        lo = th;
+    }
+    if (hi > GWI_R(1.0)) return hi;
+    for (i = 0; i < 30; ++i) {
+        const gw_real m = GWI_R(0.5) * (lo + hi);
+        const int cm = ev_cls(x, u, m);
+        if (cm != c0) {
+            hi = m;
+            cl = cm;
+        } else {
+            lo = m;
+        }
+    }
+    *ncls = cl;
+    return hi;
+}
+
+/* The earliest class change of the piece over the units: its theta (2:
+ * none), unit and new class. */
+static gw_real ev_earliest(const ev_ctx *x, const unsigned char *mode, size_t *unit, int *ncls)
+{
+    gw_real best = GWI_R(2.0);
+    size_t u;
+    for (u = 0; u < x->c->nu; ++u) {
+        gw_real th;
+        int cl = 0;
+        if (mode[u] == GWI_STOP_AUTO) continue;
+        th = ev_first(x, u, &cl);
+        if (th < best) {
+            best = th;
+            *unit = u;
+            *ncls = cl;
+        }
+    }
+    return best;
+}
+
+void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_real *out, gw_real *ws,
+                      gwi_contact_count *cnt)
+{
+    const size_t n = c->n;
+    gw_real *k = ws, *yt = ws + 7 * n, *ya = ws + 8 * n, *yb = ws + 9 * n;
+    unsigned char mode[GWI_CONTACT_UNITS];
+    int cls[GWI_CONTACT_UNITS];
+    gw_real tau = GWI_R(0.0);
+    size_t u, left = 0, nev = 0, rhs = 0, pieces = 0;
+    if (y0 != ya) memcpy(ya, y0, n * sizeof(gw_real));
+    for (u = 0; u < c->nu; ++u) {
+        cls[u] = cls_at(c, ya, u);
+        mode[u] = cls_mode(cls[u]);
+    }
+    for (;;) {
+        const gw_real rem = h - tau;
+        int contact = 0;
+        if (nev >= GWI_CONTACT_EVENTS) {
+            /* the events spent: the rest of the step with the law as it is,
+             * in the uniform substeps of the stop's rule (c->nuni per step) */
+            const gw_real mr = (gw_real)c->nuni * rem / h;
+            size_t m = (size_t)mr, j;
+            if ((gw_real)m < mr - GWI_CONTACT_EPS) m++;
+            if (m < 1) m = 1;
+            for (u = 0; u < c->nu; ++u) mode[u] = GWI_STOP_AUTO;
+            for (j = 0; j < m; ++j) {
+                const gw_real hs = rem / (gw_real)m;
+                rk4_step(c, tau + (gw_real)j * hs, hs, ya, yb, k, yt, mode);
+                memcpy(ya, yb, n * sizeof(gw_real));
+            }
+            rhs += 4 * m;
+            pieces += m;
+            break;
+        }
+        for (u = 0; u < c->nu; ++u) contact |= mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG;
+        if (!contact) {
+            /* out of contact: one RK4 piece to the step's end, cut at the
+             * first entry located on its continuous extension */
+            ev_ctx x = {c, ya, NULL, k, cls, rem, 1};
+            size_t eu = 0;
+            int ncl = 0;
+            gw_real th;
+            rk4_step(c, tau, rem, ya, yb, k, yt, mode);
+            rhs += 4;
+            pieces++;
+            th = ev_earliest(&x, mode, &eu, &ncl);
+            if (th <= GWI_R(1.0) && th < GWI_R(1.0) - GWI_CONTACT_EPS) {
+                gw_real b[4];
+                size_t i;
+                rk4_weights(th, b);
+                for (i = 0; i < n; ++i)
+                    yt[i] = ya[i] + rem * (b[0] * k[i] + b[1] * k[n + i] + b[2] * k[2 * n + i] + b[3] * k[3 * n + i]);
+                memcpy(ya, yt, n * sizeof(gw_real));
+                tau += th * rem;
+                cls[eu] = ncl;
+                mode[eu] = cls_mode(ncl);
+                nev++;
+                left = 0;
+                continue;
+            }
+            memcpy(ya, yb, n * sizeof(gw_real));
+            break;
+        }
+        /* in contact: GWI_CONTACT_PIECES order-6 pieces per step */
+        if (left == 0) {
+            /* r hp <= GWI_CONTACT_WH with the contact's rate r from the
+             * state, at least GWI_CONTACT_PIECES per step, at most c->maxp */
+            gw_real m = (gw_real)GWI_CONTACT_PIECES * rem / h;
+            for (u = 0; u < c->nu; ++u) {
+                if (mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG) {
+                    const gw_real r = contact_rate(c, ya, u, mode[u]) * rem / GWI_CONTACT_WH;
+                    if (r > m) m = r;
+                }
+            }
+            if (!(m < (gw_real)c->maxp)) m = (gw_real)c->maxp;
+            left = (size_t)m;
+            if ((gw_real)left < m - GWI_CONTACT_EPS) left++;
+            if (left < 1) left = 1;
+        }
+        {
+            const gw_real hp = rem / (gw_real)left;
+            ev_ctx x = {c, ya, yb, NULL, cls, hp, 0};
+            size_t eu = 0;
+            int ncl = 0;
+            gw_real th = GWI_R(2.0);
+            b6_step(c, tau, hp, ya, yb, k, yt, mode);
+            rhs += 7;
+            pieces++;
+            {
+                /* an exit shows as a negative continued penetration at the
+                 * piece's end, an entry on the interpolant */
+                int any = 0;
+                for (u = 0; u < c->nu; ++u) {
+                    if (mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG) any |= cls_at(c, yb, u) != cls[u];
+                    else if (mode[u] == GWI_STOP_OFF || mode[u] == GWI_STOP_CLAMP) any = 1;
+                }
+                if (any) th = ev_earliest(&x, mode, &eu, &ncl);
+            }
+            if (th < GWI_R(1.0) - GWI_CONTACT_EPS) {
+                /* redo the piece up to the event, then switch the unit's law */
+                b6_step(c, tau, th * hp, ya, yb, k, yt, mode);
+                rhs += 7;
+                pieces++;
+                memcpy(ya, yb, n * sizeof(gw_real));
+                tau += th * hp;
+                cls[eu] = ncl;
+                mode[eu] = cls_mode(ncl);
+                nev++;
+                left = 0;
+                continue;
+            }
+            memcpy(ya, yb, n * sizeof(gw_real));
+            /* an event at the piece's very end: the next piece takes the new law */
+            for (u = 0; u < c->nu; ++u) {
+                cls[u] = cls_at(c, ya, u);
+                mode[u] = cls_mode(cls[u]);
+            }
+            if (--left == 0) break;
+            tau += hp;
+        }
+    }
+    if (out != ya) memcpy(out, ya, n * sizeof(gw_real));
+    cnt->rhs = rhs;
+    cnt->pieces = pieces;
+    cnt->events = nev;
+}
