@@ -306,9 +306,14 @@ static void test_stats_damping(void **st)
 }
 
 /* Known counts: the gimbal starts at its stop and a commanded torque
- * presses it in (no wave): every step is in contact, so every step is
- * resubstepped with the stop's count ceil(100 x 0.01 / 0.03) = 34 after
- * its trial step. */
+ * presses it in (no wave): every step is at the stop, so every step is
+ * taken by the engine's contact integrator (docs/physics.md section 4).
+ * The first one starts exactly at the limit (not yet in contact, and
+ * not near it: |eps| + dt |eps'| = limit): its plain RK4 trial is
+ * discarded (4 right-hand sides), its first piece is one RK4 step cut at
+ * the located entry (4) and the rest of it 3 order-6 pieces (21): 29.
+ * Once the contact's ringing has decayed every step is 3 order-6 pieces
+ * (w_s dt = 1: the rate rule gives 3), 21 right-hand sides, no trial. */
 static void test_stats_stop(void **st)
 {
     (void)st;
@@ -330,9 +335,25 @@ static void test_stats_stop(void **st)
     run_compare(&P, 200, GW_TOL(1e-12, 1e-3), "pressed into the stop");
     gw_step_stats s = {.struct_size = sizeof s};
     gw_assert_ok(gw_sim_get_stats(P.ref, &s));
-    assert_true(s.steps == 200 && s.resubstepped_stop == 200 && s.substeps == 200 * 34);
-    assert_true(s.max_substeps_in_step == 34 && s.rk4_steps == 200 * 35);
+    print_message("  stop stats: substeps %llu max %llu rk4 %llu rhs %llu max rhs %llu\n",
+                  (unsigned long long)s.substeps, (unsigned long long)s.max_substeps_in_step,
+                  (unsigned long long)s.rk4_steps, (unsigned long long)s.rhs_evaluations,
+                  (unsigned long long)s.max_rhs_in_step);
+    assert_true(s.steps == 200 && s.resubstepped_stop == 200);
     assert_true(s.resubstepped_damping == 0 && s.resubstepped_saturation == 0);
+    /* the first step: trial + cut RK4 piece + 3 pieces; none costs more */
+    assert_true(s.max_rhs_in_step == 29 && s.rk4_steps == s.substeps + 1);
+    assert_true(s.substeps >= 3 * 200 && s.rhs_evaluations >= 21 * 200 + 8);
+    {
+        /* 100 more steps, settled: exactly 3 pieces and 21 right-hand sides each */
+        gw_step_stats s2 = {.struct_size = sizeof s2};
+        gw_assert_ok(gw_sim_step(P.ref, 100));
+        gw_assert_ok(gw_sim_get_stats(P.ref, &s2));
+        print_message("  +100: substeps %llu rhs %llu rk4 %llu\n", (unsigned long long)(s2.substeps - s.substeps), (unsigned long long)(s2.rhs_evaluations - s.rhs_evaluations), (unsigned long long)(s2.rk4_steps - s.rk4_steps));
+        assert_true(s2.resubstepped_stop == 300 && s2.substeps - s.substeps == 300);
+        assert_true(s2.rhs_evaluations - s.rhs_evaluations == 2100 && s2.rk4_steps - s.rk4_steps == 300);
+        assert_true(s2.max_rhs_in_step == 29);
+    }
     gw_sim_state a = {.struct_size = sizeof a};
     gw_assert_ok(gw_sim_get_state(P.ref, &a));
     /* pressed into the stop: k (eps - 0.5) + k_pto eps = 30 with k = I_eps 1e4

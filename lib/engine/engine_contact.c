@@ -32,27 +32,33 @@ static const gw_real B6_B[7] = {GWI_R(11.0) / GWI_R(120.0), GWI_R(0.0), GWI_R(27
                                 GWI_R(27.0) / GWI_R(40.0),  GWI_R(-4.0) / GWI_R(15.0),
                                 GWI_R(-4.0) / GWI_R(15.0),  GWI_R(11.0) / GWI_R(120.0)};
 
-/* One Butcher order-6 step of size hp from y (at tau) into out; k: 7 n, yt: n. */
+/* One Butcher order-6 step of size hp from y (at tau) into out; k: 7 n,
+ * yt: n. The stages written out with their non-zero coefficients only. */
 static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
                     gw_real *k, gw_real *yt, const unsigned char *mode)
 {
     const size_t n = c->n;
-    size_t st, j, i, a = 0;
+    const gw_real *k1 = k, *k2 = k + n, *k3 = k + 2 * n, *k4 = k + 3 * n, *k5 = k + 4 * n, *k6 = k + 5 * n,
+                  *k7 = k + 6 * n;
+    const gw_real *A = B6_A;
+    size_t i;
     c->rhs(c->ctx, tau, y, k, mode);
-    for (st = 1; st < 7; ++st) {
-        for (i = 0; i < n; ++i) {
-            gw_real acc = GWI_R(0.0);
-            for (j = 0; j < st; ++j) acc += B6_A[a + j] * k[j * n + i];
-            yt[i] = y[i] + hp * acc;
-        }
-        a += st;
-        c->rhs(c->ctx, tau + B6_C[st] * hp, yt, k + st * n, mode);
-    }
-    for (i = 0; i < n; ++i) {
-        gw_real acc = GWI_R(0.0);
-        for (j = 0; j < 7; ++j) acc += B6_B[j] * k[j * n + i];
-        out[i] = y[i] + hp * acc;
-    }
+    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * (A[0] * k1[i]);
+    c->rhs(c->ctx, tau + B6_C[1] * hp, yt, k + n, mode);
+    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * (A[2] * k2[i]);
+    c->rhs(c->ctx, tau + B6_C[2] * hp, yt, k + 2 * n, mode);
+    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * (A[3] * k1[i] + A[4] * k2[i] + A[5] * k3[i]);
+    c->rhs(c->ctx, tau + B6_C[3] * hp, yt, k + 3 * n, mode);
+    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * (A[6] * k1[i] + A[7] * k2[i] + A[8] * k3[i] + A[9] * k4[i]);
+    c->rhs(c->ctx, tau + B6_C[4] * hp, yt, k + 4 * n, mode);
+    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * (A[11] * k2[i] + A[12] * k3[i] + A[13] * k4[i] + A[14] * k5[i]);
+    c->rhs(c->ctx, tau + B6_C[5] * hp, yt, k + 5 * n, mode);
+    for (i = 0; i < n; ++i)
+        yt[i] = y[i] + hp * (A[15] * k1[i] + A[16] * k2[i] + A[17] * k3[i] + A[18] * k4[i] + A[20] * k6[i]);
+    c->rhs(c->ctx, tau + B6_C[6] * hp, yt, k + 6 * n, mode);
+    /* b2 = 0, b3 = b4, b5 = b6, b1 = b7 */
+    for (i = 0; i < n; ++i)
+        out[i] = y[i] + hp * (B6_B[0] * (k1[i] + k7[i]) + B6_B[2] * (k3[i] + k4[i]) + B6_B[4] * (k5[i] + k6[i]));
 }
 
 /* One classical RK4 step of size hp from y (at tau) into out, keeping the
@@ -116,18 +122,22 @@ static int cls_at(const gwi_contact *c, const gw_real *y, size_t u)
     return cls_of(c, u, y[c->oe + c->se * u], y[c->oe + c->se * u + 1]);
 }
 
-/* The rate of unit u's contact at y [1/s]: w_s sqrt(1 + beta v_out) (the
- * spring k p (1 + beta v_out) is that much stiffer while the gimbal goes
- * in), or beta w_s^2 p, the rate at which the damping part changes the
- * torque (deep in the stop, where it dominates), whichever is larger. */
+/* The rate of unit u's contact at y [1/s]: the largest eigenvalue modulus
+ * of the gimbal against the stop linearised there, p'' = -w_s^2 q p -
+ * d p' with q = 1 + beta v_out and the Hunt-Crossley damping rate
+ * d = beta w_s^2 p: w_s sqrt(q) while it rings (w_s at least), the fast
+ * root d/2 + sqrt(d^2/4 - w_s^2 q) once it is overdamped (deep in the
+ * stop, where the damping part of the torque dominates). */
 static gw_real contact_rate(const gwi_contact *c, const gw_real *y, size_t u, unsigned char mode)
 {
     const gw_real sg = mode == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
     const gw_real p = sg * y[c->oe + c->se * u] - c->limit[u];
     const gw_real q = GWI_R(1.0) + c->beta[u] * sg * y[c->oe + c->se * u + 1];
-    const gw_real w = c->rate[u];
-    const gw_real rs = q > GWI_R(1.0) ? w * gwi_sqrt(q) : w;
-    const gw_real rb = c->beta[u] * w * w * p;
+    const gw_real w = c->rate[u], w2q = w * w * (q > GWI_R(1.0) ? q : GWI_R(1.0));
+    const gw_real hd = GWI_R(0.5) * c->beta[u] * w * w * p;
+    const gw_real disc = hd * hd - w2q;
+    const gw_real rs = gwi_sqrt(w2q);
+    const gw_real rb = disc > GWI_R(0.0) ? hd + gwi_sqrt(disc) : GWI_R(0.0);
     return rb > rs ? rb : rs;
 }
 
