@@ -182,6 +182,64 @@ static void run_compare(pair *P, int n, double tol, const char *what)
     assert_true(sa.steps == sb.steps);
 }
 
+/* The bound of a step at the stop, counted: the Cortex-M4F case of
+ * tools/m4count (paper hull and wave, limit 30 deg, no PTO damping: the
+ * gyroscopic torque drives the gimbal up to 0.09 rad into the stop, an
+ * overdamped contact). Every step's right-hand sides from the statistics:
+ * plain steps 4, steps at the stop at least 3 order-6 pieces (21) less the
+ * part before a located entry, at most 60 (measured 57 in double;
+ * docs/physics.md section 4), and the total is the sum of the steps'.
+ * Deterministic: no timing. */
+static void test_stats_stop_bound(void **st)
+{
+    (void)st;
+    gw_sim_params sp;
+    gw_hull_params hull;
+    gw_gyro_params gyro;
+    gw_pto_params pto;
+    gw_wave_component comp = gw_paper_component();
+    gw_wave wave = {1, &comp};
+    gw_sim *s = NULL;
+    uint64_t prev = 0, sum = 0, worst = 0, at21 = 0, nstop = 0, pstop = 0;
+    gw_sim_params_init(&sp);
+    gw_paper_hull(&hull);
+    gw_paper_gyro(&gyro);
+    gyro.precession_limit = (gw_real)0.5235987756;
+    gw_pto_params_init(&pto);
+    gw_assert_ok(gw_pto_resonant_stiffness(&gyro, comp.omega, &pto.stiffness));
+    pto.damping = 0;
+    gw_assert_ok(gw_sim_create(&sp, &hull, &gyro, &pto, &wave, &s));
+    for (int i = 0; i < 400; ++i) {
+        gw_step_stats x = {.struct_size = sizeof x};
+        uint64_t d;
+        gw_assert_ok(gw_sim_step(s, 1));
+        gw_assert_ok(gw_sim_get_stats(s, &x));
+        d = x.rhs_evaluations - prev;
+        prev = x.rhs_evaluations;
+        sum += d;
+        if (d > worst) worst = d;
+        at21 += d == 21;
+        if (x.resubstepped_stop > pstop) {
+            /* a step at the stop: a piece out of contact (4) at least */
+            assert_true(d >= 4 && d <= 60);
+            nstop++;
+        } else {
+            assert_true(d == 4); /* a plain step */
+        }
+        pstop = x.resubstepped_stop;
+    }
+    {
+        gw_step_stats x = {.struct_size = sizeof x};
+        gw_assert_ok(gw_sim_get_stats(s, &x));
+        print_message("  paper stop case: %llu steps at the stop, %llu of 21 rhs, worst %llu rhs\n",
+                      (unsigned long long)nstop, (unsigned long long)at21, (unsigned long long)worst);
+        assert_true(x.rhs_evaluations == sum && x.max_rhs_in_step == worst);
+        assert_true(x.resubstepped_stop == nstop && nstop > 200 && at21 > 100);
+        assert_true(worst <= 60 && worst > 21);
+    }
+    gw_sim_free(s);
+}
+
 static void losses(gw_sim_loss_params *l)
 {
     gw_assert_ok(gw_sim_loss_params_init(l));
@@ -310,8 +368,9 @@ static void test_stats_damping(void **st)
  * taken by the engine's contact integrator (docs/physics.md section 4).
  * The first one starts exactly at the limit (not yet in contact, and
  * not near it: |eps| + dt |eps'| = limit): its plain RK4 trial is
- * discarded (4 right-hand sides), its first piece is one RK4 step cut at
- * the located entry (4) and the rest of it 3 order-6 pieces (21): 29.
+ * discarded (4 right-hand sides), its first piece (RK4, half a step: 4)
+ * finds the entry and is redone up to it (4), the rest of the step is 3
+ * order-6 pieces (21): 33.
  * Once the contact's ringing has decayed every step is 3 order-6 pieces
  * (w_s dt = 1: the rate rule gives 3), 21 right-hand sides, no trial. */
 static void test_stats_stop(void **st)
@@ -341,18 +400,20 @@ static void test_stats_stop(void **st)
                   (unsigned long long)s.max_rhs_in_step);
     assert_true(s.steps == 200 && s.resubstepped_stop == 200);
     assert_true(s.resubstepped_damping == 0 && s.resubstepped_saturation == 0);
-    /* the first step: trial + cut RK4 piece + 3 pieces; none costs more */
-    assert_true(s.max_rhs_in_step == 29 && s.rk4_steps == s.substeps + 1);
+    /* the first step: trial + RK4 piece + its redo + 3 pieces; none costs more */
+    assert_true(s.max_rhs_in_step == 33 && s.rk4_steps == s.substeps + 1);
     assert_true(s.substeps >= 3 * 200 && s.rhs_evaluations >= 21 * 200 + 8);
     {
         /* 100 more steps, settled: exactly 3 pieces and 21 right-hand sides each */
         gw_step_stats s2 = {.struct_size = sizeof s2};
         gw_assert_ok(gw_sim_step(P.ref, 100));
         gw_assert_ok(gw_sim_get_stats(P.ref, &s2));
-        print_message("  +100: substeps %llu rhs %llu rk4 %llu\n", (unsigned long long)(s2.substeps - s.substeps), (unsigned long long)(s2.rhs_evaluations - s.rhs_evaluations), (unsigned long long)(s2.rk4_steps - s.rk4_steps));
+        print_message("  +100: substeps %llu rhs %llu rk4 %llu\n", (unsigned long long)(s2.substeps - s.substeps),
+                      (unsigned long long)(s2.rhs_evaluations - s.rhs_evaluations),
+                      (unsigned long long)(s2.rk4_steps - s.rk4_steps));
         assert_true(s2.resubstepped_stop == 300 && s2.substeps - s.substeps == 300);
         assert_true(s2.rhs_evaluations - s.rhs_evaluations == 2100 && s2.rk4_steps - s.rk4_steps == 300);
-        assert_true(s2.max_rhs_in_step == 29);
+        assert_true(s2.max_rhs_in_step == 33);
     }
     gw_sim_state a = {.struct_size = sizeof a};
     gw_assert_ok(gw_sim_get_state(P.ref, &a));
@@ -595,6 +656,7 @@ int main(void)
         cmocka_unit_test(test_controller),
         cmocka_unit_test(test_stats_damping),
         cmocka_unit_test(test_stats_stop),
+        cmocka_unit_test(test_stats_stop_bound),
         cmocka_unit_test(test_drag),
         cmocka_unit_test(test_two_units),
         cmocka_unit_test(test_audit_span),

@@ -197,7 +197,9 @@ enum { GWI_STOP_AUTO = 0, GWI_STOP_OFF = 1, GWI_STOP_POS = 2, GWI_STOP_NEG = 3, 
 #define GWI_CONTACT_EVENTS 3
 #define GWI_CONTACT_SAMPLES 8
 /* The contact's rate times an order-6 piece (docs/physics.md section 4). */
-#define GWI_CONTACT_WH GWI_R(0.35)
+#ifndef GWI_CONTACT_WH
+#  define GWI_CONTACT_WH GWI_R(0.35)
+#endif
 /* Most order-6 pieces of a step: as many right-hand sides as the stop's
  * uniform RK4 substeps would take (nuni of them). */
 #define GWI_CONTACT_MAXP(nuni) ((nuni) * 4u / 7u > GWI_CONTACT_PIECES ? (nuni) * 4u / 7u : GWI_CONTACT_PIECES)

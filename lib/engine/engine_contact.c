@@ -33,7 +33,32 @@ static const gw_real B6_B[7] = {GWI_R(11.0) / GWI_R(120.0), GWI_R(0.0), GWI_R(27
                                 GWI_R(-4.0) / GWI_R(15.0),  GWI_R(11.0) / GWI_R(120.0)};
 
 /* One Butcher order-6 step of size hp from y (at tau) into out; k: 7 n,
- * yt: n. The stages written out with their non-zero coefficients only. */
+ * yt: n. A size build (-Os) keeps the loops over the tableau; otherwise
+ * the stages are written out with their non-zero coefficients only (the
+ * same sums with the zero terms left out: not the same bits as the loops). */
+#ifdef __OPTIMIZE_SIZE__
+static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
+                    gw_real *k, gw_real *yt, const unsigned char *mode)
+{
+    const size_t n = c->n;
+    size_t st, j, i, a = 0;
+    c->rhs(c->ctx, tau, y, k, mode);
+    for (st = 1; st < 7; ++st) {
+        for (i = 0; i < n; ++i) {
+            gw_real acc = GWI_R(0.0);
+            for (j = 0; j < st; ++j) acc += B6_A[a + j] * k[j * n + i];
+            yt[i] = y[i] + hp * acc;
+        }
+        a += st;
+        c->rhs(c->ctx, tau + B6_C[st] * hp, yt, k + st * n, mode);
+    }
+    for (i = 0; i < n; ++i) {
+        gw_real acc = GWI_R(0.0);
+        for (j = 0; j < 7; ++j) acc += B6_B[j] * k[j * n + i];
+        out[i] = y[i] + hp * acc;
+    }
+}
+#else
 static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
                     gw_real *k, gw_real *yt, const unsigned char *mode)
 {
@@ -60,6 +85,7 @@ static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real
     for (i = 0; i < n; ++i)
         out[i] = y[i] + hp * (B6_B[0] * (k1[i] + k7[i]) + B6_B[2] * (k3[i] + k4[i]) + B6_B[4] * (k5[i] + k6[i]));
 }
+#endif
 
 /* One classical RK4 step of size hp from y (at tau) into out, keeping the
  * stages in k (4 n) for the dense output; yt: n. */
@@ -263,24 +289,28 @@ void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_rea
         }
         for (u = 0; u < c->nu; ++u) contact |= mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG;
         if (!contact) {
-            /* out of contact: one RK4 piece to the step's end, cut at the
-             * first entry located on its continuous extension */
-            ev_ctx x = {c, ya, NULL, k, cls, rem, 1};
+            /* out of contact: RK4 pieces of at most half a step (a gimbal
+             * that reaches the stop is fast: a whole-step RK4 piece would
+             * leave more balance error than the contact), each cut at the
+             * first class change located on its continuous extension */
+            const gw_real hp = rem > GWI_R(0.5) * h * (GWI_R(1.0) + GWI_CONTACT_EPS) ? GWI_R(0.5) * h : rem;
+            ev_ctx x = {c, ya, NULL, k, cls, hp, 1};
             size_t eu = 0;
             int ncl = 0;
             gw_real th;
-            rk4_step(c, tau, rem, ya, yb, k, yt, mode);
+            rk4_step(c, tau, hp, ya, yb, k, yt, mode);
             rhs += 4;
             pieces++;
             th = ev_earliest(&x, mode, &eu, &ncl);
             if (th <= GWI_R(1.0) && th < GWI_R(1.0) - GWI_CONTACT_EPS) {
-                gw_real b[4];
-                size_t i;
-                rk4_weights(th, b);
-                for (i = 0; i < n; ++i)
-                    yt[i] = ya[i] + rem * (b[0] * k[i] + b[1] * k[n + i] + b[2] * k[2 * n + i] + b[3] * k[3 * n + i]);
-                memcpy(ya, yt, n * sizeof(gw_real));
-                tau += th * rem;
+                /* redo the piece up to the change: the extension's state there
+                 * is only third order (at a fast gimbal its energy is off by
+                 * more than the balance allows) */
+                rk4_step(c, tau, th * hp, ya, yb, k, yt, mode);
+                rhs += 4;
+                pieces++;
+                memcpy(ya, yb, n * sizeof(gw_real));
+                tau += th * hp;
                 cls[eu] = ncl;
                 mode[eu] = cls_mode(ncl);
                 nev++;
@@ -288,7 +318,9 @@ void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_rea
                 continue;
             }
             memcpy(ya, yb, n * sizeof(gw_real));
-            break;
+            if (hp == rem) break;
+            tau += hp;
+            continue;
         }
         /* in contact: GWI_CONTACT_PIECES order-6 pieces per step */
         if (left == 0) {

@@ -165,7 +165,7 @@ SIM_POWER_FIELDS = ("pto_power", "generator_power", "motor_power", "motor_electr
                     "friction_power", "net_electrical_power", "pto_energy", "generator_energy", "motor_work",
                     "motor_electrical_energy", "friction_loss", "net_electrical_energy")
 STEP_STATS_FIELDS = ("steps", "substeps", "max_substeps_in_step", "resubstepped_damping", "resubstepped_stop",
-                     "resubstepped_saturation", "rk4_steps")
+                     "resubstepped_saturation", "rk4_steps", "rhs_evaluations", "max_rhs_in_step")
 MAX_UNITS = 4  # GW_MAX_UNITS (checked against body.h by tests/test_constants.py)
 GW_PTO_SPRING_LINEAR, GW_PTO_SPRING_SINE = 0, 1
 GW_CONTROL_FIXED, GW_CONTROL_TRACKING = 0, 1
