@@ -2,12 +2,14 @@
 /*
  * The engine's end-stop contact integrator (docs/physics.md section 4),
  * shared by gw_sim_step and gw_body_sim_step: a step during which a gimbal
- * is at or reaches its end stop is cut at the located contact entries and
- * exits into pieces on which the right-hand side is smooth; out of contact
- * a piece is one classical RK4 step with no stop torque, in contact the
- * law is continued smoothly across zero penetration and the contact is
- * stepped with GWI_CONTACT_PIECES steps of Butcher's seven-stage order-6
- * Runge-Kutta method per step. The model supplies its right-hand side
+ * is at or reaches its end stop is cut where a gimbal's class changes (out
+ * of contact, in contact, held by the no-pull clamp: the law is smooth
+ * within a class) into pieces on which the right-hand side is smooth; out
+ * of contact the pieces are classical RK4 steps of at most half a step, in
+ * contact the law is continued smoothly across the class boundaries and
+ * the contact is stepped with Butcher's seven-stage order-6 Runge-Kutta
+ * method, at least GWI_CONTACT_PIECES pieces per step and more for a
+ * stiffer or overdamped contact. The model supplies its right-hand side
  * through gwi_contact.rhs (a function pointer: this path runs only at the
  * stop, the plain step keeps its inlined RK4).
  */
