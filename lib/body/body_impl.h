@@ -108,9 +108,9 @@ struct gw_body_sim {
      * lossless unit's U_GEN and U_MEL, which equal its U_PTO and U_MOT bit
      * for bit (eta = 1) and are copied from them after each step */
     uint32_t wneed;
-    /* each unit's stop law while the contact integrator steps (GWI_STOP_*;
-     * GWI_STOP_AUTO otherwise; in wneed's padding) */
-    unsigned char smode[GW_MAX_UNITS];
+    /* each unit's stop law while the contact integrator steps, 3 bits per
+     * unit (GWI_STOP_*; GWI_STOP_AUTO = 0 otherwise; in wneed's padding) */
+    uint16_t smode;
     size_t nws;
     unsigned char wsel[GWI_NW_MAX];
 #if GWI_LONG_RUN

@@ -85,7 +85,7 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     w3 = R[2] * wh[0] + R[5] * wh[1] + R[8] * wh[2];
     T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &us->ceff, &clip) + un->ext_torque;
     if (clip) *sat |= 1u << u;
-    gwi_endstop_mode(e, ed, un->limit, un->stop_k, un->stop_beta, s->smode[u], &ts, &diss);
+    gwi_endstop_mode(e, ed, un->limit, un->stop_k, un->stop_beta, (s->smode >> (3u * u)) & 7u, &ts, &diss);
     if (un->loss.has_fric) {
         /* bearing friction on the spin axis (relative rate ws) */
         ws = un->spin_state ? un->omega0 + y[s->orr + un->ir] : un->omega0;
@@ -747,12 +747,14 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
         sn = w->sn * rc + w->cn * rs;
         for (i = 0; i < na; ++i) f[i] += ac[i] * c - as[i] * sn;
     }
-    for (k = 0; k < s->nu && k < GW_MAX_UNITS; ++k) s->smode[k] = mode[k];
+    s->smode = 0u;
+    for (k = 0; k < s->nu && k < GW_MAX_UNITS; ++k)
+        s->smode = (uint16_t)(s->smode | ((unsigned)mode[k] << (3u * k)));
     trig_near(s, x->y0, y, x->t0, trig);
     rhs(s, y, f, trig, dy, kw, NULL, &sat);
     x->sat_or |= sat;
     x->sat_and &= sat;
-    for (k = 0; k < s->nu && k < GW_MAX_UNITS; ++k) s->smode[k] = GWI_STOP_AUTO;
+    s->smode = 0u; /* GWI_STOP_AUTO for every unit */
     for (i = 0; i < s->nws; ++i) dy[ny + i] = kw[s->wsel[i]];
 }
 
