@@ -98,7 +98,10 @@ struct gw_body_sim {
     gw_real *ra, *rb, *rc;  /* radiation: A (modal blocks or dense), B (nrad x na), C (stored transposed, nrad x na) */
     gwi_wcomp *wave;
     gw_real *wac, *was;     /* nwave x na: amplitude cos(phase), amplitude sin(phase) */
-    gw_real *y, *y0, *w, *yt, *yk, *yo, *ys; /* w: the nw energy integrals */
+    /* w: the nw energy integrals; after ys (aligned to GW_BODY_ALIGN), when
+     * some unit has a finite limit, the end-stop contact integrator's
+     * GWI_CONTACT_VECS x (ny + nw) reals (engine_contact.c) */
+    gw_real *y, *y0, *w, *yt, *yk, *yo, *ys;
     /* the integrals stepped (gwi_body_audit_span): bit k of wneed for slot
      * k, their slots in wsel[0 .. nws); the others are identically zero in
      * this configuration and keep their value (zero from a reset), except a
@@ -109,6 +112,9 @@ struct gw_body_sim {
      * roll, pitch, yaw is evenly spaced): row i of them is R + poff + pstr i,
      * i < nrot (body.c setup_solve; these two sit in wneed's padding) */
     unsigned char poff, pstr;
+    /* each unit's stop law while the contact integrator steps, 3 bits per
+     * unit (GWI_STOP_*; GWI_STOP_AUTO = 0 otherwise; in wneed's padding) */
+    uint16_t smode;
     size_t nws;
     unsigned char wsel[GWI_NW_MAX];
 #if GWI_LONG_RUN
