@@ -82,14 +82,21 @@ for prec in double float; do
   # its gate is 4 KiB again; the pitch-only path (16284 B) keeps 17 KiB, as
   # the end-stop contact integrator of this round adds to it. What the
   # firmware links (fw_control.c, below) is smaller: 13.2 KiB of runtime tier.
-  # docs/embedding.md lists the figures and the largest functions.
+  # The "stop2" branch (issue 25, the engine's end-stop contact integrator,
+  # engine_contact.c 2.8 KiB, and its call sites and contact right-hand
+  # sides in sim_step.c, +0.7 KiB) took the pitch-only path from 16284 B to
+  # 19875 B: its gate moves 17 KiB -> 20 KiB for that feature (the worst
+  # end-stop step 37.5x -> 28.1x a normal one, a gimbal resting on its stop
+  # 140 -> 21 right-hand sides per step), and issue 26's 16 KiB is further
+  # away (23826 B). docs/embedding.md lists the figures and the largest
+  # functions.
   btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
   ctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
   ptext=$((text - btext - ctext))
   echo "  flash of the runtime tier ($prec, all functions, -Os): $text B text ($ptext B pitch-only simulator + $ctext B controller + $btext B six-DOF body)"
   echo "  pitch-only simulator + controller ($prec, all functions, -Os): $((ptext + ctext)) B (issue 26 target: 16384 B in float)"
-  if [ "$prec" = float ] && [ "$ptext" -gt 17408 ]; then
-    echo "check-runtime-cross: the float pitch-only simulator tier is $ptext B of flash, over the 17 KiB budget" >&2
+  if [ "$prec" = float ] && [ "$ptext" -gt 20480 ]; then
+    echo "check-runtime-cross: the float pitch-only simulator tier is $ptext B of flash, over the 20 KiB budget" >&2
     status=1
   fi
   if [ "$prec" = float ] && [ "$ctext" -gt 4096 ]; then
