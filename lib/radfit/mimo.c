@@ -144,11 +144,7 @@ static gw_status stack(gw_radfit_mimo *f)
                 }
             }
         }
-    free(f->a);
-    f->a = A;
-    f->b = B;
-    f->c = C;
-    f->order = order;
+    gwi_mimo_take(f, A, B, C, order);
     return GW_OK;
 }
 

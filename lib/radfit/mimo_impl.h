@@ -10,6 +10,8 @@
 #ifndef GW_RADFIT_MIMO_IMPL_H
 #define GW_RADFIT_MIMO_IMPL_H
 
+#include <stdlib.h>
+
 #include "radfit/mimo_internal.h"
 
 #define MIMO_DELTA 1e-5        /* repaired lambda_min target, fraction of the local spectral
@@ -42,6 +44,17 @@ typedef struct gwi_mimo_chk {
     size_t nv;                /* violations stored */
     gwi_mimo_viol v[NVIOL];
 } gwi_mimo_chk;
+
+/* The fit takes the realisation A (order x order), B, C: one allocation
+ * that starts at A (B and C inside it), replacing the previous one. */
+static inline void gwi_mimo_take(gw_radfit_mimo *f, gw_real *A, gw_real *B, gw_real *C, size_t order)
+{
+    free(f->a);
+    f->a = A;
+    f->b = B;
+    f->c = C;
+    f->order = order;
+}
 
 /* the SISO identification's messages with a "mimo pair (i,j)" prefix
    (user: a gwi_mimo_pair_log) */

@@ -643,13 +643,8 @@ gw_status gwi_mimo_stack_gilbert(gw_radfit_mimo *f)
         }
         if (pass == 0)
             order = s;
-        else {
-            free(f->a);
-            f->a = A;
-            f->b = B;
-            f->c = C;
-            f->order = order;
-        }
+        else
+            gwi_mimo_take(f, A, B, C, order);
     }
     return GW_OK;
 }

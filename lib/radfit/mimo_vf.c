@@ -767,10 +767,6 @@ gw_status gwi_mimo_stack_groups(gw_radfit_mimo *f)
             mm += cplx ? 2 : 1;
         }
     }
-    free(f->a);
-    f->a = A;
-    f->b = B;
-    f->c = C;
-    f->order = order;
+    gwi_mimo_take(f, A, B, C, order);
     return GW_OK;
 }
