@@ -35,9 +35,11 @@ static const gw_real B6_B[7] = {GWI_R(11.0) / GWI_R(120.0), GWI_R(0.0), GWI_R(27
                                 GWI_R(-4.0) / GWI_R(15.0),  GWI_R(11.0) / GWI_R(120.0)};
 
 /* One Butcher order-6 step of size hp from y (at tau) into out; k: 7 n,
- * yt: n. A size build (-Os) keeps the loops over the tableau; otherwise
- * the stages are written out with their non-zero coefficients only (the
- * same sums with the zero terms left out: not the same bits as the loops). */
+ * yt: n. A size build (-Os) keeps the loops over the tableau's stages;
+ * otherwise the stages are written out with their non-zero coefficients
+ * only. The two give the same bits for finite stages: a zero term adds an
+ * exact zero, the sums run in the same order, and the weights are grouped
+ * alike. */
 #ifdef __OPTIMIZE_SIZE__
 static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
                     gw_real *k, gw_real *yt, const unsigned char *mode)
@@ -54,11 +56,11 @@ static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real
         a += st;
         c->rhs(c->ctx, tau + B6_C[st] * hp, yt, k + st * n, mode);
     }
-    for (i = 0; i < n; ++i) {
-        gw_real acc = GWI_R(0.0);
-        for (j = 0; j < 7; ++j) acc += B6_B[j] * k[j * n + i];
-        out[i] = y[i] + hp * acc;
-    }
+    /* the weights as the written-out form groups them (b2 = 0, b3 = b4,
+     * b5 = b6, b1 = b7), so that both builds give the same bits */
+    for (i = 0; i < n; ++i)
+        out[i] = y[i] + hp * (B6_B[0] * (k[i] + k[6 * n + i]) + B6_B[2] * (k[2 * n + i] + k[3 * n + i]) +
+                              B6_B[4] * (k[4 * n + i] + k[5 * n + i]));
 }
 #else
 static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
