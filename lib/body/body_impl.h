@@ -112,9 +112,6 @@ struct gw_body_sim {
      * roll, pitch, yaw is evenly spaced): row i of them is R + poff + pstr i,
      * i < nrot (body.c setup_solve; these two sit in wneed's padding) */
     unsigned char poff, pstr;
-    /* each unit's stop law while the contact integrator steps, 3 bits per
-     * unit (GWI_STOP_*; GWI_STOP_AUTO = 0 otherwise; in wneed's padding) */
-    uint16_t smode;
     size_t nws;
     unsigned char wsel[GWI_NW_MAX];
 #if GWI_LONG_RUN

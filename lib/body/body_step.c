@@ -113,7 +113,8 @@ GWI_INLINE void unit_rot(const gw_real *restrict P, const size_t ps, const gw_re
  * and the FULL model's rotational inertia) and its moments to r. */
 GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real *restrict y,
                          const gw_real *restrict trig, const gw_real *restrict vr, gw_real *restrict S,
-                         gw_real *restrict r, gwi_ustage *restrict us, unsigned *restrict sat, const gwi_dims d)
+                         gw_real *restrict r, gwi_ustage *restrict us, unsigned *restrict sat, const gwi_dims d,
+                         const unsigned smode)
 {
     const size_t na = d.na, iu = na + u, nt = d.nt, nr = d.nr;
     const gwi_unit *un = &s->unit[u];
@@ -128,7 +129,7 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     unit_rot(P, ps, vr, nr, &w1, &w2, &w3); /* w = R^T w_h */
     T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &us->ceff, &clip) + un->ext_torque;
     if (clip) *sat |= 1u << u;
-    gwi_endstop_mode(e, ed, un->limit, un->stop_k, un->stop_beta, (s->smode >> (3u * u)) & 7u, &ts, &diss);
+    gwi_endstop_mode(e, ed, un->limit, un->stop_k, un->stop_beta, (smode >> (3u * u)) & 7u, &ts, &diss);
     if (un->loss.has_fric) {
         /* bearing friction on the spin axis (relative rate ws) */
         ws = un->spin_state ? un->omega0 + y[orr + un->ir] : un->omega0;
@@ -356,7 +357,7 @@ GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real 
  * bit u set when unit u's PTO saturates. */
 GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
                        const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
-                       gwi_uaux *restrict ua, unsigned *restrict sat, const gwi_dims d)
+                       gwi_uaux *restrict ua, unsigned *restrict sat, const gwi_dims d, const unsigned smode)
 {
     const size_t na = d.na, nu = d.nu;
     const gw_real *x = y, *v = y + GWI_OV(d); /* x at s->ox = 0 */
@@ -401,7 +402,7 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
         p_rad += mu[i] * v[i];
     }
 
-    for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, v + d.nt, S, r, &us[u], sat, d);
+    for (u = 0; u < nu; ++u) unit_rhs(s, u, y, trig, v + d.nt, S, r, &us[u], sat, d, smode);
 
     /* the accelerations: gimbal rows direct, one division for the hull */
     solve_acc(s, S, r, dy + GWI_OV(d), d);
@@ -423,21 +424,23 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
 /* The right-hand side at y (rhs_at). Hosts (not -Os) get a second copy of
  * it instantiated for one rotational DOF and one unit, the layout of the
  * parity case with gw_sim (pitch mask, one unit): its loops fold to straight
- * code. The same operations in the same order: the same results. */
+ * code. The same operations in the same order: the same results. smode:
+ * each unit's stop law, 3 bits per unit (GWI_STOP_*, engine.h; 0: the law
+ * as it is, the plain step's), set by the contact integrator. */
 static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
                 const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
-                gwi_uaux *restrict ua, unsigned *restrict sat)
+                gwi_uaux *restrict ua, unsigned *restrict sat, const unsigned smode)
 {
 #if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
     if (s->na == 1 && s->nt == 0 && s->nu == 1) {
         const gwi_dims d1 = {1, 1, 0, 1};
-        rhs_at(s, y, f, trig, dy, dw, ua, sat, d1);
+        rhs_at(s, y, f, trig, dy, dw, ua, sat, d1, smode);
         return;
     }
 #endif
     {
         const gwi_dims d = {s->na, s->nu, s->nt, s->nrot};
-        rhs_at(s, y, f, trig, dy, dw, ua, sat, d);
+        rhs_at(s, y, f, trig, dy, dw, ua, sat, d, smode);
     }
 }
 
@@ -617,7 +620,7 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
     gw_real t0[2 * GW_MAX_UNITS], t[2 * GW_MAX_UNITS]; /* filled for the nu units */
     size_t i;
     trig_exact(s, y, t0);
-    rhs(s, y, f0, t0, k, kw, NULL, &sat[0]);
+    rhs(s, y, f0, t0, k, kw, NULL, &sat[0], 0u);
     for (i = 0; i < ny; ++i) {
         out[i] = y[i] + h6 * k[i];
         yt[i] = y[i] + hh * k[i];
@@ -631,7 +634,7 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
 #endif
     near |= near_stop(s, yt, h);
     trig_near(s, y, yt, t0, t);
-    rhs(s, yt, f1, t, k, kw, NULL, &sat[1]);
+    rhs(s, yt, f1, t, k, kw, NULL, &sat[1], 0u);
     for (i = 0; i < ny; ++i) {
         out[i] += h3 * k[i];
         yt[i] = y[i] + hh * k[i];
@@ -639,7 +642,7 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
     for (i = 0; i < nw; ++i) wout[i] += h3 * kw[sel[i]];
     near |= near_stop(s, yt, h);
     trig_near(s, y, yt, t0, t);
-    rhs(s, yt, f1, t, k, kw, NULL, &sat[2]);
+    rhs(s, yt, f1, t, k, kw, NULL, &sat[2], 0u);
     for (i = 0; i < ny; ++i) {
         out[i] += h3 * k[i];
         yt[i] = y[i] + h * k[i];
@@ -647,7 +650,7 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
     for (i = 0; i < nw; ++i) wout[i] += h3 * kw[sel[i]];
     near |= near_stop(s, yt, h);
     trig_near(s, y, yt, t0, t);
-    rhs(s, yt, f2, t, k, kw, NULL, &sat[3]);
+    rhs(s, yt, f2, t, k, kw, NULL, &sat[3], 0u);
     for (i = 0; i < ny; ++i) out[i] += h6 * k[i];
     for (i = 0; i < nw; ++i) wout[i] += h6 * kw[sel[i]];
     near |= near_stop(s, out, h);
@@ -744,7 +747,7 @@ static void audit_mirror(gw_body_sim *s)
  * (nws, as increments); the excitation at t + tau from the phasors rotated
  * by omega tau, the stage sin/cos from those of the step's start. */
 typedef struct body_contact_ctx {
-    gw_body_sim *s;
+    const gw_body_sim *s;
     const gw_real *y0;
     gw_real t0[2 * GW_MAX_UNITS];
     unsigned sat_or, sat_and; /* the saturation bits of all evaluations */
@@ -753,10 +756,10 @@ typedef struct body_contact_ctx {
 static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode)
 {
     body_contact_ctx *x = (body_contact_ctx *)ctx;
-    gw_body_sim *s = x->s;
+    const gw_body_sim *s = x->s;
     const size_t na = s->na, ny = s->ny;
     gw_real f[6], trig[2 * GW_MAX_UNITS], kw[GWI_NW_MAX];
-    unsigned sat = 0u;
+    unsigned sat = 0u, smode = 0u; /* 3 bits per unit: GWI_STOP_* */
     size_t i, k;
     for (i = 0; i < na; ++i) f[i] = GWI_R(0.0);
     for (k = 0; k < s->nwave; ++k) {
@@ -769,14 +772,11 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
         sn = w->sn * rc + w->cn * rs;
         for (i = 0; i < na; ++i) f[i] += ac[i] * c - as[i] * sn;
     }
-    s->smode = 0u;
-    for (k = 0; k < s->nu && k < GW_MAX_UNITS; ++k)
-        s->smode = (uint16_t)(s->smode | ((unsigned)mode[k] << (3u * k)));
+    for (k = 0; k < s->nu && k < GW_MAX_UNITS; ++k) smode |= (unsigned)mode[k] << (3u * k);
     trig_near(s, x->y0, y, x->t0, trig);
-    rhs(s, y, f, trig, dy, kw, NULL, &sat);
+    rhs(s, y, f, trig, dy, kw, NULL, &sat, smode);
     x->sat_or |= sat;
     x->sat_and &= sat;
-    s->smode = 0u; /* GWI_STOP_AUTO for every unit */
     for (i = 0; i < s->nws; ++i) dy[ny + i] = kw[s->wsel[i]];
 }
 
@@ -976,5 +976,5 @@ void gwi_body_unit_aux(const gw_body_sim *s, gwi_uaux *ua)
     memset(ua, 0, GW_MAX_UNITS * sizeof *ua);
     trig_exact(s, s->y, trig);
     gw_real kw[GWI_NW_MAX];
-    rhs(s, s->y, f, trig, s->yk, kw, ua, &sat);
+    rhs(s, s->y, f, trig, s->yk, kw, ua, &sat, 0u);
 }
