@@ -816,16 +816,63 @@ static int contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gw
     return (x.sat_or & ((1u << s->nu) - 1u)) != (x.sat_and & ((1u << s->nu) - 1u));
 }
 
+/* Each unit with a law source sets its law once per step from the state at
+ * the step's start t; the first status other than GW_OK is returned. */
+static gw_status sample_laws(gw_body_sim *s, gw_real t)
+{
+    size_t i, k;
+    for (k = 0; k < s->nu; ++k) {
+        gwi_unit *un = &s->unit[k];
+        gw_real w = GWI_R(0.0);
+        gwi_law_sample x;
+        gw_status cst;
+        if (!un->law_fn) continue;
+        for (i = 0; i < s->na; ++i)
+            if (s->rot[i] >= 0) w += un->R[3 * s->rot[i] + 1] * s->y[s->ov + i];
+        x.t = t;
+        x.pitch_rate = w;
+        x.precession = s->y[s->oe + 2 * k];
+        x.precession_rate = s->y[s->oe + 2 * k + 1];
+        x.restart = un->restart;
+        x.dt = s->dt;
+        cst = un->law_fn(un->law_user, &x, &un->eff);
+        if (cst != GW_OK) return cst;
+        un->restart = 0;
+    }
+    return GW_OK;
+}
+
+/* The wave forces at the step's start, middle and end (f0, f1, f2 on the
+ * active DOFs) from the phasors at the step's start. */
+static void force_step(const gw_body_sim *s, gw_real *f0, gw_real *f1, gw_real *f2)
+{
+    const size_t na = s->na;
+    size_t i, k;
+    for (i = 0; i < na; ++i) f0[i] = f1[i] = f2[i] = GWI_R(0.0);
+    for (k = 0; k < s->nwave; ++k) {
+        const gwi_wcomp *w = &s->wave[k];
+        const gw_real c0 = w->cn, s0 = w->sn;
+        const gw_real c1 = c0 * w->ch - s0 * w->sh, s1 = s0 * w->ch + c0 * w->sh;
+        const gw_real c2 = c0 * w->c1 - s0 * w->s1, s2 = s0 * w->c1 + c0 * w->s1;
+        const gw_real *ac = &s->wac[k * na], *as = &s->was[k * na];
+        for (i = 0; i < na; ++i) {
+            f0[i] += ac[i] * c0 - as[i] * s0;
+            f1[i] += ac[i] * c1 - as[i] * s1;
+            f2[i] += ac[i] * c2 - as[i] * s2;
+        }
+    }
+}
+
 gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 {
-    size_t st, i, k;
+    size_t st, i;
     gw_real h;
     gw_status lv = gwi_body_live(s);
     if (lv != GW_OK) return lv;
     if (s->stopped) return GW_ENONFINITE;
     h = s->dt;
     for (st = 0; st < nsteps; ++st) {
-        const size_t na = s->na, ny = s->ny;
+        const size_t ny = s->ny;
         const gw_real t = gwi_count_real(s->step_count) * h;
         gw_real f0[6], f1[6], f2[6], fq[6 * (2 * GWI_SUB_CHUNK + 1)];
         gw_real *yn = s->yo, wa[GWI_NW_MAX], wb[GWI_NW_MAX], *wn = wa;
@@ -837,39 +884,10 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 #if GWI_LONG_RUN
         gw_real lo[GWI_NW_MAX];
 #endif
-        for (k = 0; k < s->nu; ++k) {
-            /* a law source sets the unit's law once per step from the state at its start */
-            gwi_unit *un = &s->unit[k];
-            gw_real w = GWI_R(0.0);
-            gwi_law_sample x;
-            gw_status cst;
-            if (!un->law_fn) continue;
-            for (i = 0; i < na; ++i)
-                if (s->rot[i] >= 0) w += un->R[3 * s->rot[i] + 1] * s->y[s->ov + i];
-            x.t = t;
-            x.pitch_rate = w;
-            x.precession = s->y[s->oe + 2 * k];
-            x.precession_rate = s->y[s->oe + 2 * k + 1];
-            x.restart = un->restart;
-            x.dt = s->dt;
-            cst = un->law_fn(un->law_user, &x, &un->eff);
-            if (cst != GW_OK) return cst;
-            un->restart = 0;
-        }
+        gw_status cst = sample_laws(s, t);
+        if (cst != GW_OK) return cst;
         nsub = max_nsub(s);
-        for (i = 0; i < na; ++i) f0[i] = f1[i] = f2[i] = GWI_R(0.0);
-        for (k = 0; k < s->nwave; ++k) {
-            const gwi_wcomp *w = &s->wave[k];
-            const gw_real c0 = w->cn, s0 = w->sn;
-            const gw_real c1 = c0 * w->ch - s0 * w->sh, s1 = s0 * w->ch + c0 * w->sh;
-            const gw_real c2 = c0 * w->c1 - s0 * w->s1, s2 = s0 * w->c1 + c0 * w->s1;
-            const gw_real *ac = &s->wac[k * na], *as = &s->was[k * na];
-            for (i = 0; i < na; ++i) {
-                f0[i] += ac[i] * c0 - as[i] * s0;
-                f1[i] += ac[i] * c1 - as[i] * s1;
-                f2[i] += ac[i] * c2 - as[i] * s2;
-            }
-        }
+        force_step(s, f0, f1, f2);
         mdamp = damping_substeps(s, s->y, h);
         if (mdamp > 1) {
             ev = near_stop(s, s->y, h) && nsub > mdamp ? GWI_STEP_STIFF_AT_STOP : GWI_STEP_STIFF_DAMPING;

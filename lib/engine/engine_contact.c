@@ -257,6 +257,45 @@ static gw_real ev_earliest(const ev_ctx *x, const unsigned char *mode, size_t *u
     return best;
 }
 
+/* Order-6 pieces for the rest rem of the step in contact: r hp <=
+ * GWI_CONTACT_WH with the contact's rate r at ya, at least
+ * GWI_CONTACT_PIECES per step, at most c->maxp. */
+static size_t contact_pieces(const gwi_contact *c, gw_real h, gw_real rem, const gw_real *ya,
+                             const unsigned char *mode)
+{
+    gw_real m = (gw_real)GWI_CONTACT_PIECES * rem / h;
+    size_t u, left;
+    for (u = 0; u < c->nu; ++u) {
+        if (mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG) {
+            const gw_real r = contact_rate(c, ya, u, mode[u]) * rem / GWI_CONTACT_WH;
+            if (r > m) m = r;
+        }
+    }
+    if (!(m < (gw_real)c->maxp)) m = (gw_real)c->maxp;
+    left = (size_t)m;
+    if ((gw_real)left < m - GWI_CONTACT_EPS) left++;
+    return left < 1 ? 1 : left;
+}
+
+/* The events spent: the rest of the step, from tau, with the law as it is,
+ * in the uniform substeps of the stop's rule (c->nuni per step); ya holds
+ * the state. Returns the substeps taken. */
+static size_t uniform_rest(const gwi_contact *c, gw_real h, gw_real tau, gw_real *ya, gw_real *yb, gw_real *k,
+                           gw_real *yt, unsigned char *mode)
+{
+    const gw_real rem = h - tau, mr = (gw_real)c->nuni * rem / h;
+    size_t m = (size_t)mr, j, u;
+    if ((gw_real)m < mr - GWI_CONTACT_EPS) m++;
+    if (m < 1) m = 1;
+    for (u = 0; u < c->nu; ++u) mode[u] = GWI_STOP_AUTO;
+    for (j = 0; j < m; ++j) {
+        const gw_real hs = rem / (gw_real)m;
+        rk4_step(c, tau + (gw_real)j * hs, hs, ya, yb, k, yt, mode);
+        memcpy(ya, yb, c->n * sizeof(gw_real));
+    }
+    return m;
+}
+
 void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_real *out, gw_real *ws,
                       gwi_contact_count *cnt)
 {
@@ -275,18 +314,7 @@ void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_rea
         const gw_real rem = h - tau;
         int contact = 0;
         if (nev >= GWI_CONTACT_EVENTS) {
-            /* the events spent: the rest of the step with the law as it is,
-             * in the uniform substeps of the stop's rule (c->nuni per step) */
-            const gw_real mr = (gw_real)c->nuni * rem / h;
-            size_t m = (size_t)mr, j;
-            if ((gw_real)m < mr - GWI_CONTACT_EPS) m++;
-            if (m < 1) m = 1;
-            for (u = 0; u < c->nu; ++u) mode[u] = GWI_STOP_AUTO;
-            for (j = 0; j < m; ++j) {
-                const gw_real hs = rem / (gw_real)m;
-                rk4_step(c, tau + (gw_real)j * hs, hs, ya, yb, k, yt, mode);
-                memcpy(ya, yb, n * sizeof(gw_real));
-            }
+            const size_t m = uniform_rest(c, h, tau, ya, yb, k, yt, mode);
             rhs += 4 * m;
             pieces += m;
             break;
@@ -327,21 +355,7 @@ void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_rea
             continue;
         }
         /* in contact: GWI_CONTACT_PIECES order-6 pieces per step */
-        if (left == 0) {
-            /* r hp <= GWI_CONTACT_WH with the contact's rate r from the
-             * state, at least GWI_CONTACT_PIECES per step, at most c->maxp */
-            gw_real m = (gw_real)GWI_CONTACT_PIECES * rem / h;
-            for (u = 0; u < c->nu; ++u) {
-                if (mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG) {
-                    const gw_real r = contact_rate(c, ya, u, mode[u]) * rem / GWI_CONTACT_WH;
-                    if (r > m) m = r;
-                }
-            }
-            if (!(m < (gw_real)c->maxp)) m = (gw_real)c->maxp;
-            left = (size_t)m;
-            if ((gw_real)left < m - GWI_CONTACT_EPS) left++;
-            if (left < 1) left = 1;
-        }
+        if (left == 0) left = contact_pieces(c, h, rem, ya, mode);
         {
             const gw_real hp = rem / (gw_real)left;
             ev_ctx x = {c, ya, yb, NULL, cls, hp, 0};
