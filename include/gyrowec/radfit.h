@@ -251,6 +251,63 @@ GW_API gw_status gw_radfit_impulse_from_data(const gw_hydro *data, size_t nt, co
 GW_API gw_status gw_radfit_ogilvie_ainf(const gw_hydro *data, double omega_min, double omega_max,
                                         double *ainf, double *median);
 
+/** Causality of the data (v0.3, issue 24; output: set struct_size before the
+ *  call). Residual e(w) = w (A(w) - A_KK(w)); scale = max over the band of
+ *  |B + jw (A - a_inf)|; see gw_radfit_causality. */
+typedef struct gw_radfit_causality_report {
+    size_t struct_size;   /**< set by the caller; the library writes only the fields that fit */
+    double residual_max;  /**< max over the band of |e(w)| / scale (a fraction: 0.05 = 5 %) */
+    double omega_at_max;  /**< frequency of that maximum [rad/s] */
+    double residual_rms;  /**< sqrt(mean over the band's points of e^2) / scale */
+    double scale;         /**< max |K| on the band [N s/m, N s or N m s/rad] */
+    double a_inf;         /**< fitted A_inf: the constant c0 of the tail fit [kg, kg m, kg m^2] */
+    double tail_c1;       /**< fitted w^2 coefficient c1 of the tail [A's unit x s^2/rad^2] */
+    double tail_b;        /**< B at the last data point, the amplitude of the B tail
+                               B(v) = tail_b (Omega/v)^2 beyond it [B's unit] */
+    double omega_min, omega_max; /**< band actually used [rad/s] (data points in it) */
+    size_t points;        /**< data points in the band */
+} gw_radfit_causality_report;
+
+/**
+ * @brief Kramers-Kronig check of the data: are A(w) and B(w) a causal pair?
+ *
+ * For a causal kernel k(t) (every stable rational fit, and the true
+ * radiation), A(w) - A_inf = (2/pi) PV int_0^inf B(v) / (v^2 - w^2) dv. The
+ * integral is evaluated in closed form (the internals of
+ * gw_radfit_ogilvie_ainf) on B taken piecewise linear between the file's
+ * points, linear from B(0) = 0 to the first point, and beyond the last
+ * point Omega continued by the tail B(v) = B(Omega) (Omega / v)^2 (the
+ * high-frequency asymptote of a rational kernel of relative degree one;
+ * B stays continuous, so the result has no log singularity at the top and
+ * the whole band is used). That tail is not the truth: the difference of
+ * the true tail is smooth below Omega, c0' + c1 w^2 + O(w^4) (its expansion
+ * in w^2 / v^2), so c0 + c1 w^2 is fitted by least squares (unweighted, on
+ * the band's points) to A - A_KK and removed; c0 is the fitted A_inf. The
+ * residual e(w) = w (A - A_KK - c0 - c1 w^2), in K's units, is what no
+ * causal model can follow: a causal fit's worst error on the band is
+ * (heuristically, not a theorem in the max norm) at least about half of
+ * residual_max. docs/radfit.md, "Causality of the data".
+ * @param data   one DOF pair (gw_hydro_load, gw_bem_pair); the whole file
+ *               enters the integral; any pair (a coupling's B may be negative).
+ * @param omega_min, omega_max band of the residual and of the tail fit
+ *               [rad/s]; 0 = no bound (omega_max 0 = all); >= 0, max > min when
+ *               both set.
+ * @param r      out: the report.
+ * @param n      entries of residual: gw_hydro_size(data) when residual is
+ *               not NULL; ignored when it is NULL.
+ * @param residual out (optional): e(w_i) at each data point [K's unit],
+ *               signed; NaN outside the band.
+ * @return GW_OK; GW_EINVAL (NULL data or r, r->struct_size < sizeof(size_t),
+ *         negative band, max <= min); GW_ENONFINITE (band NaN/Inf);
+ *         GW_ESIZE (residual given and n != gw_hydro_size(data); fewer than
+ *         GW_HYDRO_MIN_POINTS points in the band); GW_ESING (K = 0 on the
+ *         band, or the least-squares solve fails); GW_ENOMEM. Outputs
+ *         untouched on failure.
+ * @note Host tier; allocates (O(n) doubles); O(n^2) time; reentrant.
+ */
+GW_API gw_status gw_radfit_causality(const gw_hydro *data, double omega_min, double omega_max,
+                                     gw_radfit_causality_report *r, size_t n, double *residual);
+
 
 /* ---- MIMO radiation of one body (added in v0.2, docs/api-changes.md) ---- */
 

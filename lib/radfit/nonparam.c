@@ -81,8 +81,8 @@ gw_status gw_radfit_impulse_from_data(const gw_hydro *hdata, size_t nt, const do
    1/(w^2 - v^2) = (1/(2w)) [1/(w - v) + 1/(w + v)] and
    (a + s v)/(w -+ v) = (a +- s w)/(w -+ v) -+ s integrated in closed form;
    the log|w - v| terms at v = w cancel between the two adjacent segments
-   (principal value) and are omitted. */
-static double kk_term(const gwi_hydro_view *h, double w)
+   (principal value) and are omitted (also shared by causality.c). */
+double gwi_radfit_kk_term(const gwi_hydro_view *h, double w)
 {
     size_t nn = h->n + 1;
     double acc = 0.0;
@@ -131,7 +131,7 @@ gw_status gw_radfit_ogilvie_ainf(const gw_hydro *hdata, double omega_min, double
         double est = NAN;
         /* the last point sits on the truncation discontinuity: no estimate */
         if (i + 1 < n && w >= omega_min && w <= hi)
-            est = data->added_mass[i] + kk_term(data, w);
+            est = data->added_mass[i] + gwi_radfit_kk_term(data, w);
         v[i] = est;
         if (isfinite(est))
             cnt++;

@@ -93,4 +93,12 @@ void gwi_radfit_log(const gw_radfit_params *p, gw_status s, const char *fmt, ...
 #endif
     ;
 
+/* (2/pi) PV int_0^inf B(v) / (w^2 - v^2) dv (= A_inf - A(w) for a causal
+   pair) for B piecewise linear through (0, 0) and the data of h, zero above
+   the last point; w > 0. The log|w - v_j| term of a data node v_j = w is
+   omitted (it cancels between the two segments meeting there; at the last
+   node the caller supplies the other half). nonparam.c. */
+struct gwi_hydro_view;
+double gwi_radfit_kk_term(const struct gwi_hydro_view *h, double w);
+
 #endif /* GW_RADFIT_INTERNAL_H */
