@@ -301,7 +301,8 @@ typedef struct gw_radfit_causality_report {
  *         negative band, max <= min); GW_ENONFINITE (band NaN/Inf);
  *         GW_ESIZE (residual given and n != gw_hydro_size(data); fewer than
  *         GW_HYDRO_MIN_POINTS points in the band); GW_ESING (K = 0 on the
- *         band, or the least-squares solve fails); GW_ENOMEM. Outputs
+ *         band to rounding: max|K| <= 1e-12 max|B + jw A|; or the
+ *         least-squares solve fails); GW_ENOMEM. Outputs
  *         untouched on failure.
  * @note Host tier; allocates (O(n) doubles); O(n^2) time; reentrant.
  */

@@ -97,7 +97,7 @@ gw_status gw_radfit_causality(const gw_hydro *hdata, double omega_min, double om
         return GW_ESING;
     }
     /* scale, residual */
-    double scale = 0.0, emax = -1.0, wmax = NAN, sum2 = 0.0;
+    double scale = 0.0, ref = 0.0, emax = -1.0, wmax = NAN, sum2 = 0.0;
     k = 0;
     for (size_t i = 0; i < h.n; ++i) {
         double w = h.omega[i];
@@ -106,6 +106,7 @@ gw_status gw_radfit_causality(const gw_hydro *hdata, double omega_min, double om
         double kk = hypot(h.damping[i], w * (h.added_mass[i] - c0));
         if (kk > scale)
             scale = kk;
+        ref = fmax(ref, hypot(h.damping[i], w * h.added_mass[i]));
         double e = w * (d[k] - c0 - c1 * w * w);
         d[k] = e;
         if (fabs(e) > emax) {
@@ -115,7 +116,8 @@ gw_status gw_radfit_causality(const gw_hydro *hdata, double omega_min, double om
         sum2 += e * e;
         k++;
     }
-    if (!(scale > 0.0) || !isfinite(scale) || !isfinite(sum2)) {
+    /* no radiation on the band (A = A_inf, B = 0, to rounding): nothing to check */
+    if (!(scale > 1e-12 * ref) || !isfinite(scale) || !isfinite(sum2)) {
         free(blk);
         return GW_ESING;
     }
