@@ -2,11 +2,13 @@
 /*
  * fit_radiation: identify a stable, passive radiation kernel K(s) = P(s)/Q(s)
  * from hydrodynamic data, print it (transfer function, poles, A_inf, fit
- * quality, Ogilvie cross-check), and optionally write a CSV of data vs fit
+ * quality, Ogilvie cross-check, the data's Kramers-Kronig causality
+ * residual), and optionally write a CSV of data vs fit
  * and a PNG plot (through gnuplot, when it is on PATH).
  *
  * With --whole-body, the MIMO fit of the whole body (gw_radfit_identify_body):
- * the pair table, the MIMO passivity margin, and a CSV + PNG of the diagonal
+ * the pair table, the MIMO passivity margin, per diagonal pair the data's
+ * causality residual next to the fit error, and a CSV + PNG of the diagonal
  * terms (data vs fit, dropped points marked) in the --out folder.
  *
  * Usage: fit_radiation FILE [--body N] [--dof I J] [--heading DEG]
@@ -41,6 +43,10 @@ static void usage(FILE *o, const char *prog)
     fprintf(o,
             "usage: %s FILE [options]\n"
             "  FILE               hydrodynamic data: CSV, WAMIT, NEMOH, AQWA, Capytaine, BEMIO .h5\n"
+            "  Prints the fit (transfer function, poles, A_inf, R2, passivity) and the data's\n"
+            "  causality: max |w (A - A_KK)| / max|K| [%%] with its frequency [rad/s] and RMS [%%]\n"
+            "  (Kramers-Kronig, gw_radfit_causality, on the fitted band), for the pair or, with\n"
+            "  --whole-body, per fitted diagonal pair next to its fit error\n"
             "  --body N           body index, 0-BASED: 0 is the first body (default 0)\n"
             "  --dof I J          DOF pair, 1..6 = surge sway heave roll pitch yaw (default 5 5)\n"
             "  --heading DEG      wave heading [deg] of the excitation read (default: file's first)\n"
@@ -107,6 +113,36 @@ static int have_gnuplot(void)
     int ok = fgets(buf, sizeof(buf), p) != NULL && strncmp(buf, "yes", 3) == 0;
     pclose(p);
     return ok;
+}
+
+/* The data's Kramers-Kronig residual (gw_radfit_causality) next to the fit
+   error of each fitted diagonal pair of a whole-body fit, on the pair's band. */
+static void causality_table(const gw_bem *b, size_t body, unsigned dofs, const gw_radfit_mimo *f)
+{
+    printf("\n  data causality (Kramers-Kronig, gw_radfit_causality; docs/radfit.md): e = w (A - A_KK)\n"
+           "  pair  DOF     fit error   data max|e|/max|K|  at [rad/s]  rms      A_inf (KK fit)\n");
+    for (int d = 1; d <= 6; ++d) {
+        gw_radfit_mimo_pair_report pr = {.struct_size = sizeof pr};
+        gw_radfit_quality q = {.struct_size = sizeof q};
+        if (!(dofs & (1u << (d - 1))) || gw_radfit_mimo_get_pair_report(f, d, d, &pr) != GW_OK ||
+            gw_radfit_mimo_pair_quality(f, d, d, &q) != GW_OK)
+            continue;
+        gw_hydro *h = NULL;
+        gw_radfit_causality_report r = {.struct_size = sizeof r};
+        gw_status st = gw_bem_pair(b, body, d, d, NAN, &h);
+        if (st == GW_OK)
+            st = gw_radfit_causality(h, q.omega_min, q.omega_max, &r, 0, NULL);
+        gw_hydro_free(h);
+        if (st != GW_OK) {
+            printf("  %d%d    %-6s  %8.2f%%   (causality check: %s)\n", d, d, gwx_dof_name[d - 1],
+                   100.0 * pr.error, gw_status_name(st));
+            continue;
+        }
+        printf("  %d%d    %-6s  %8.2f%%   %17.2f%%  %10.3f  %6.2f%%  %.6g %s\n", d, d,
+               gwx_dof_name[d - 1], 100.0 * pr.error, 100.0 * r.residual_max, r.omega_at_max,
+               100.0 * r.residual_rms, r.a_inf, gwx_unit_a(d, d));
+    }
+    printf("  (no causal model can follow a pair's data closer than about half its max|e|: a heuristic)\n");
 }
 
 /* CSV and PNG of the diagonal terms of a whole-body fit. */
@@ -260,6 +296,7 @@ static int whole_body(const char *file, int body, unsigned dofs, const gw_radfit
         return 1;
     }
     int ok = gwx_mimo_report(stdout, f, dofs, &lg);
+    causality_table(b, (size_t)body, dofs, f);
     write_diag(file, b, (size_t)body, dofs, f, &lg, dir);
     gw_radfit_mimo_free(f);
     gw_bem_free(b);
@@ -434,6 +471,15 @@ int main(int argc, char **argv)
     double k0 = NAN;
     (void)gw_radfit_impulse(f, 0.0, &k0);
     printf("  k(0+)      %.6g %s/s (impulse response at t = 0+)\n", k0, ub);
+    gw_radfit_causality_report cr = {.struct_size = sizeof cr};
+    st = gw_radfit_causality(h, q.omega_min, q.omega_max, &cr, 0, NULL);
+    if (st == GW_OK)
+        printf("  causality  data: max |w (A - A_KK)| = %.2f %% of max|K| at %.4g rad/s, rms %.2f %%\n"
+               "             (Kramers-Kronig, gw_radfit_causality; a causal fit's worst error is at\n"
+               "             least about half the max, a heuristic; KK A_inf %.6g %s)\n",
+               100.0 * cr.residual_max, cr.omega_at_max, 100.0 * cr.residual_rms, cr.a_inf, ua);
+    else
+        printf("  causality  not checked: %s (%s)\n", gw_strerror(st), gw_status_name(st));
 
     if (csv) {
         FILE *o = fopen(csv, "w");
