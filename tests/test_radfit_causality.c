@@ -130,6 +130,47 @@ static void test_causal_convergence(void **state)
     gw_radfit_free(f);
 }
 
+/* the stated tail handling: data cut at Omega. The assumed tail
+   B(Omega) (Omega/v)^2 differs from Eq. 19's c/v^2 + d/v^4 + ... by
+   d (Omega^2 - v^2) / (Omega^2 v^4): zero at Omega but with a slope, so the
+   error concentrates at the top of the band, where it is
+   w (2/pi) d / (3 Omega^5) ~ Omega^-4 of A; a band ending below the top
+   leaves most of it out */
+static void test_truncated_tail(void **state)
+{
+    (void)state;
+    gw_radfit *f = eq19();
+    const double h = 0.0125, tops[3] = {5.0, 10.0, 20.0};
+    double full[3], cut[3];
+    for (int k = 0; k < 3; ++k) {
+        size_t n = (size_t)lround(tops[k] / h);
+        grid g = sample(f, h, n);
+        gw_hydro *hy = hydro_of(&g);
+        gw_radfit_causality_report r = {.struct_size = sizeof r}, rc = {.struct_size = sizeof rc};
+        gw_assert_ok(gw_radfit_causality(hy, 0.0, 0.0, &r, 0, NULL));
+        gw_assert_ok(gw_radfit_causality(hy, 0.0, 0.8 * tops[k], &rc, 0, NULL));
+        full[k] = r.residual_max;
+        cut[k] = rc.residual_max;
+        print_message("  data to %.3g rad/s: max %.3e at %.4g rad/s (A_inf %.6g); band to 0.8 of "
+                      "it: max %.3e at %.4g\n",
+                      tops[k], r.residual_max, r.omega_at_max, r.a_inf, rc.residual_max,
+                      rc.omega_at_max);
+        /* the top point is the worst, and a band below it is better by 5x or more */
+        gw_assert_near(r.omega_at_max, g.w[n - 1], 1e-12, 0);
+        assert_true(cut[k] < 0.2 * full[k]);
+        gw_hydro_free(hy);
+        grid_free(&g);
+    }
+    /* 1.3 % with the data ending near the dynamics (|p| up to 3.3 rad/s), then
+       falling towards Omega^-4 */
+    assert_true(full[0] > 0.01 && full[0] < 0.016);
+    double p1 = log2(full[0] / full[1]), p2 = log2(full[1] / full[2]);
+    print_message("  observed order in Omega: %.2f, %.2f\n", p1, p2);
+    assert_true(p1 > 2.8 && p1 < 4.5);
+    assert_true(p2 > 3.2 && p2 < 4.5);
+    gw_radfit_free(f);
+}
+
 /* Dawson's function D(x) = exp(-x^2) int_0^x exp(t^2) dt: Simpson for
    |x| < 10 (the integrand is <= 1), the asymptotic series beyond */
 static double dawson(double x)
@@ -415,6 +456,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_causal_convergence),
+        cmocka_unit_test(test_truncated_tail),
         cmocka_unit_test(test_bump),
         cmocka_unit_test(test_ellipsoid),
         cmocka_unit_test(test_errors),
