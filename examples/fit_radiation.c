@@ -142,7 +142,8 @@ static void causality_table(const gw_bem *b, size_t body, unsigned dofs, const g
                gwx_dof_name[d - 1], 100.0 * pr.error, 100.0 * r.residual_max, r.omega_at_max,
                100.0 * r.residual_rms, r.a_inf, gwx_unit_a(d, d));
     }
-    printf("  (no causal model can follow a pair's data closer than about half its max|e|: a heuristic)\n");
+    printf("  (no causal model can follow a pair's data closer than about half its max|e|, a heuristic;\n"
+           "  the fit error is on the points the fit used, the check takes every point of the band)\n");
 }
 
 /* CSV and PNG of the diagonal terms of a whole-body fit. */
