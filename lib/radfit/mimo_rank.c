@@ -155,6 +155,319 @@ size_t gwi_mimo_rank_contrib(const gw_radfit_mimo *f, const gwi_mimo_pair *pair,
     return nc;
 }
 
+/* the Takagi terms of group grp (DOFs gd, mask gmask) kept at tolerance tol,
+   appended to f->term: per pole every term but the largest whose peak
+   contribution is below tol is dropped (*dropped set); a pole that keeps its
+   full rank becomes one "full" term (its residues stay free) */
+static gw_status rank_truncate(gw_radfit_mimo *f, const gw_radfit_params *p, const int *gd, int ng,
+                               unsigned gmask, size_t grp, double tol, const double complex *pole,
+                               size_t np, int *dropped)
+{
+    for (size_t m = 0; m < np;) {
+        int real = cimag(pole[m]) == 0.0;
+        double complex R[36], U[36];
+        double sig[6];
+        for (int x = 0; x < ng; ++x)
+            for (int y = 0; y < ng; ++y) {
+                const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(gd[x], gd[y])];
+                R[x + y * ng] = pp->res0[m] * f->ds[gd[x]] * f->ds[gd[y]];
+            }
+        if (gwi_mimo_takagi(ng, R, real, sig, U) != 0)
+            return GW_ESING;
+        double h = peak_gain(pole[m], real, f->wlo, f->whi);
+        char buf[160];
+        int len = 0, nz = 0;
+        size_t pole_first = f->nterm;
+        for (int i = 0; i < ng; ++i) {
+            double umax = 0.0;
+            for (int a = 0; a < ng; ++a)
+                umax = fmax(umax, cabs(U[a + i * ng]));
+            double contrib = fabs(sig[i]) * umax * umax * h;
+            if (len < (int)sizeof(buf) - 16)
+                len += snprintf(buf + len, sizeof(buf) - (size_t)len, " %.3g", contrib);
+            if (sig[i] == 0.0)
+                continue;
+            nz++;
+            if ((i > 0 && !(contrib >= tol)) || f->nterm >= GWI_MIMO_TERMS) {
+                *dropped = 1;
+                continue;
+            }
+            gwi_mimo_term *tm = &f->term[f->nterm++];
+            memset(tm, 0, sizeof(*tm));
+            tm->group = grp;
+            tm->m = m;
+            tm->real = real;
+            tm->dofs = gmask;
+            for (int a = 0; a < ng; ++a)
+                tm->u[gd[a]] = U[a + i * ng] / f->ds[gd[a]];
+        }
+        if (ng > 1 && f->nterm - pole_first == (size_t)nz) {
+            /* full rank kept: the pole's residues stay free */
+            f->nterm = pole_first + 1;
+            f->term[pole_first].full = 1;
+        }
+        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu pole %.4g%+.4gj: term contributions%s",
+                       grp, creal(pole[m]), cimag(pole[m]), buf);
+        m += real ? 1 : 2;
+    }
+    return GW_OK;
+}
+
+/* the refit's least-squares system over the kept terms f->term[first ..
+   first + nt): data rows M0 x = rhs0 (rows: Re, Im per used point and pair,
+   in K / scale), equality rows Bq x = dq (neq: per pair K(0) and the kept
+   asymptotes, each row normalised by its largest entry); col[k]: first
+   column of term k, ncol columns in all */
+typedef struct rank_sys {
+    size_t first, nt, ncol, rows, neq, nkind;
+    int kinds[3];
+    const size_t *col;
+    const double complex *pole;
+    double *M0, *rhs0, *Bq, *dq;
+} rank_sys;
+
+/* the data rows of pair e (index pi, DOFs a, b) from row r on; returns the next row */
+static size_t rank_data_rows(const gw_radfit_mimo *f, const rank_sys *s, size_t n,
+                             const double *omega, const double *sym, const unsigned char *keepbuf,
+                             size_t pi, size_t e, size_t ne, size_t r)
+{
+    int a = 0, b = 0;
+    gwi_mimo_pair_dofs(pi, &a, &b);
+    const gwi_mimo_pair *pp = &f->pair[pi];
+    const double *As = sym + pi * 2 * n, *Bs = As + n;
+    double ainf = f->a_inf[a * 6 + b];
+    size_t rows = s->rows;
+    for (size_t q = 0; q < n; ++q) {
+        if (!keepbuf[pi * n + q])
+            continue;
+        double w = omega[q];
+        double complex kd = (Bs[q] + I * w * (As[q] - ainf)) / pp->scale;
+        for (size_t k = 0; k < s->nt; ++k) {
+            const gwi_mimo_term *tm = &f->term[s->first + k];
+            double complex c0, c1;
+            size_t c = s->col[k];
+            if (tm->full) {
+                /* the free residue of this pair; the other pairs' columns 0 */
+                size_t nc = tm->real ? 1 : 2;
+                for (size_t e2 = 0; e2 < ne * nc; ++e2) {
+                    s->M0[r + (c + e2) * rows] = 0.0;
+                    s->M0[r + 1 + (c + e2) * rows] = 0.0;
+                }
+                c += e * nc;
+                double complex g0 = 1.0 / (I * w - s->pole[tm->m]);
+                if (tm->real) {
+                    c0 = g0;
+                    c1 = 0.0;
+                } else {
+                    double complex g1 = 1.0 / (I * w - conj(s->pole[tm->m]));
+                    c0 = g0 + g1;
+                    c1 = I * g0 - I * g1;
+                }
+            } else
+                term_basis(tm, s->pole[tm->m], a, b, w, &c0, &c1);
+            s->M0[r + c * rows] = creal(c0) / pp->scale;
+            s->M0[r + 1 + c * rows] = cimag(c0) / pp->scale;
+            if (!tm->real) {
+                s->M0[r + (c + 1) * rows] = creal(c1) / pp->scale;
+                s->M0[r + 1 + (c + 1) * rows] = cimag(c1) / pp->scale;
+            }
+        }
+        s->rhs0[r] = creal(kd);
+        s->rhs0[r + 1] = cimag(kd);
+        r += 2;
+    }
+    return r;
+}
+
+/* the equality rows of pair e (index pi): K(0) (= 0), and the leading
+   coefficients of Re K at w -> infinity (sum Re(r p)) and at w -> 0
+   (sum Re(r / p^3)) where the fit matched them, each the fit's value */
+static void rank_eq_rows(const gw_radfit_mimo *f, const rank_sys *s, size_t pi, size_t e)
+{
+    int a = 0, b = 0;
+    gwi_mimo_pair_dofs(pi, &a, &b);
+    const gwi_mimo_pair *pp = &f->pair[pi];
+    size_t neq = s->neq, ncol = s->ncol;
+    for (size_t kk = 0; kk < s->nkind; ++kk) {
+        int kind = s->kinds[kk];
+        size_t row = e * s->nkind + kk;
+        double tgt = 0.0, mx = 0.0;
+        for (size_t m = 0; m < pp->n; ++m) {
+            double complex pm = pp->pole[m];
+            double complex h = kind == 0 ? 1.0 / pm : kind == 1 ? pm : 1.0 / (pm * pm * pm);
+            tgt += creal(pp->res0[m] * h);
+        }
+        for (size_t c = 0; c < ncol; ++c)
+            s->Bq[row + c * neq] = 0.0;
+        for (size_t k = 0; k < s->nt; ++k) {
+            const gwi_mimo_term *tm = &f->term[s->first + k];
+            double complex pm = s->pole[tm->m];
+            double complex h = kind == 0 ? 1.0 / pm : kind == 1 ? pm : 1.0 / (pm * pm * pm);
+            double complex eh = tm->full ? h : tm->u[a] * tm->u[b] * h;
+            size_t c = s->col[k] + (tm->full ? e * (tm->real ? 1 : 2) : 0);
+            if (tm->real) {
+                s->Bq[row + c * neq] = creal(eh);
+            } else {
+                s->Bq[row + c * neq] = 2.0 * creal(eh);
+                s->Bq[row + (c + 1) * neq] = -2.0 * cimag(eh);
+            }
+        }
+        for (size_t c = 0; c < ncol; ++c)
+            mx = fmax(mx, fabs(s->Bq[row + c * neq]));
+        if (!(mx > 0.0))
+            mx = 1.0;
+        for (size_t c = 0; c < ncol; ++c)
+            s->Bq[row + c * neq] /= mx;
+        s->dq[row] = tgt / mx;
+    }
+}
+
+/* one weighted least-squares solve of the refit (row weights sw = sqrt(wt)
+   per point; the equalities as heavily weighted rows, robust where they
+   are dependent, e.g. as many as the scalars; the data rows give full
+   column rank), QR by dgels; x: the scalars */
+static gw_status rank_solve_once(const rank_sys *s, const double *wt, double *M, double *rhs,
+                                 double *x)
+{
+    size_t rows = s->rows, ncol = s->ncol, neq = s->neq;
+    for (size_t i = 0; i < rows; ++i) {
+        double sw = sqrt(wt[i / 2]);
+        rhs[i] = s->rhs0[i] * sw;
+        for (size_t c = 0; c < ncol; ++c)
+            M[i + c * rows] = s->M0[i + c * rows] * sw;
+    }
+    size_t ra = rows + neq;
+    double *MM = malloc(sizeof(double) * ra * ncol), *bb = malloc(sizeof(double) * ra);
+    if (!MM || !bb) {
+        free(MM);
+        free(bb);
+        return GW_ENOMEM;
+    }
+    for (size_t c = 0; c < ncol; ++c) {
+        memcpy(MM + c * ra, M + c * rows, sizeof(double) * rows);
+        for (size_t q = 0; q < neq; ++q)
+            MM[rows + q + c * ra] = RANK_EQ_WEIGHT * s->Bq[q + c * neq];
+    }
+    memcpy(bb, rhs, sizeof(double) * rows);
+    for (size_t q = 0; q < neq; ++q)
+        bb[rows + q] = RANK_EQ_WEIGHT * s->dq[q];
+    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)ra, (lapack_int)ncol, 1, MM,
+                                    (lapack_int)ra, bb, (lapack_int)ra);
+    if (info == 0)
+        memcpy(x, bb, sizeof(double) * ncol);
+    free(MM);
+    free(bb);
+    return info == 0 ? GW_OK : GW_ESING;
+}
+
+/* the refit with `lawson` Lawson reweightings (0: plain least squares):
+   xb gets the scalars of the smallest largest error (*best) */
+static gw_status rank_solve(const rank_sys *s, int lawson, double *wt, double *M, double *rhs,
+                            double *x, double *xb, double *best)
+{
+    size_t rows = s->rows, ncol = s->ncol;
+    for (size_t i = 0; i < rows / 2; ++i)
+        wt[i] = 1.0;
+    *best = INFINITY;
+    for (int it = 0; it <= lawson; ++it) {
+        gw_status st = rank_solve_once(s, wt, M, rhs, x);
+        if (st != GW_OK)
+            return st;
+        /* errors per point, Lawson update */
+        double emax = 0.0, wsum = 0.0;
+        for (size_t i = 0; i < rows / 2; ++i) {
+            double re = -s->rhs0[2 * i], im = -s->rhs0[2 * i + 1];
+            for (size_t c = 0; c < ncol; ++c) {
+                re += s->M0[2 * i + c * rows] * x[c];
+                im += s->M0[2 * i + 1 + c * rows] * x[c];
+            }
+            double er = hypot(re, im);
+            emax = fmax(emax, er);
+            wt[i] *= er;
+            wsum += wt[i];
+        }
+        if (emax < *best) {
+            *best = emax;
+            memcpy(xb, x, sizeof(double) * ncol);
+        }
+        for (size_t i = 0; i < rows / 2 && wsum > 0.0; ++i)
+            wt[i] = fmax(wt[i] / wsum * (double)(rows / 2), 1e-8);
+    }
+    return GW_OK;
+}
+
+/* the residues (res = res0) of the group's pairs from the terms' scalars xb */
+static void rank_set_residues(gw_radfit_mimo *f, const rank_sys *s, const size_t *pis, size_t ne,
+                              const double *xb)
+{
+    for (size_t e = 0; e < ne; ++e) {
+        int a = 0, b = 0;
+        gwi_mimo_pair_dofs(pis[e], &a, &b);
+        gwi_mimo_pair *pp = &f->pair[pis[e]];
+        for (size_t m = 0; m < pp->n; ++m)
+            pp->res[m] = 0.0;
+        for (size_t k = 0; k < s->nt; ++k) {
+            const gwi_mimo_term *tm = &f->term[s->first + k];
+            double complex e2 = tm->full ? 1.0 : tm->u[a] * tm->u[b];
+            size_t c = s->col[k] + (tm->full ? e * (tm->real ? 1 : 2) : 0);
+            if (tm->real) {
+                pp->res[tm->m] += xb[c] * creal(e2);
+            } else {
+                double complex rr = (xb[c] + I * xb[c + 1]) * e2;
+                pp->res[tm->m] += rr;
+                pp->res[tm->m + 1] += conj(rr);
+            }
+        }
+        memcpy(pp->res0, pp->res, sizeof(pp->res));
+    }
+}
+
+/* the refit of the kept terms' scalars (s: terms, columns and row counts
+   set; its arrays are allocated here) and the group's residues from it */
+static gw_status rank_refit(gw_radfit_mimo *f, const gw_radfit_params *p, rank_sys *s, size_t n,
+                            const double *omega, const double *sym, const unsigned char *keepbuf,
+                            const size_t *pis, size_t ne, size_t grp, int lawson, size_t np, int ng)
+{
+    size_t rows = s->rows, ncol = s->ncol, neq = s->neq;
+    s->M0 = malloc(sizeof(double) * rows * ncol);
+    s->rhs0 = malloc(sizeof(double) * rows);
+    double *M = malloc(sizeof(double) * rows * ncol), *rhs = malloc(sizeof(double) * rows);
+    s->Bq = malloc(sizeof(double) * (neq ? neq : 1) * ncol);
+    s->dq = calloc(neq ? neq : 1, sizeof(double));
+    double *wt = malloc(sizeof(double) * rows / 2), *x = malloc(sizeof(double) * ncol);
+    double *xb = malloc(sizeof(double) * ncol);
+    gw_status st = GW_OK;
+    if (!s->M0 || !s->rhs0 || !M || !rhs || !s->Bq || !s->dq || !wt || !x || !xb)
+        st = GW_ENOMEM;
+    if (st == GW_OK) {
+        size_t r = 0;
+        for (size_t e = 0; e < ne; ++e) {
+            r = rank_data_rows(f, s, n, omega, sym, keepbuf, pis[e], e, ne, r);
+            rank_eq_rows(f, s, pis[e], e);
+        }
+        double best = INFINITY;
+        st = rank_solve(s, lawson, wt, M, rhs, x, xb, &best);
+        if (st == GW_OK) {
+            rank_set_residues(f, s, pis, ne, xb);
+            size_t nst = 0;
+            for (size_t k = 0; k < s->nt; ++k)
+                nst += gwi_mimo_term_states(&f->term[s->first + k]);
+            gwi_radfit_log(p, GW_OK, "mimo rank: group %zu: %zu terms, %zu states (per column %zu), "
+                           "largest error of the refit %.4g", grp, s->nt, nst, np * (size_t)ng, best);
+        }
+    }
+    free(s->M0);
+    free(s->rhs0);
+    free(M);
+    free(rhs);
+    free(s->Bq);
+    free(s->dq);
+    free(wt);
+    free(x);
+    free(xb);
+    return st;
+}
+
 gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                               const double *omega, const double *sym,
                               const unsigned char *keepbuf, const size_t *pis, size_t ne,
@@ -182,53 +495,7 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
     double complex pole[GW_MAX_RAD_ORDER];
     memcpy(pole, p0->pole, sizeof(pole));
     int dropped = 0;
-    for (size_t m = 0; m < np;) {
-        int real = cimag(pole[m]) == 0.0;
-        double complex R[36], U[36];
-        double sig[6];
-        for (int x = 0; x < ng; ++x)
-            for (int y = 0; y < ng; ++y) {
-                const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(gd[x], gd[y])];
-                R[x + y * ng] = pp->res0[m] * f->ds[gd[x]] * f->ds[gd[y]];
-            }
-        if (gwi_mimo_takagi(ng, R, real, sig, U) != 0)
-            return GW_ESING;
-        double h = peak_gain(pole[m], real, f->wlo, f->whi);
-        char buf[160];
-        int len = 0, nz = 0;
-        size_t pole_first = f->nterm;
-        for (int i = 0; i < ng; ++i) {
-            double umax = 0.0;
-            for (int a = 0; a < ng; ++a)
-                umax = fmax(umax, cabs(U[a + i * ng]));
-            double contrib = fabs(sig[i]) * umax * umax * h;
-            if (len < (int)sizeof(buf) - 16)
-                len += snprintf(buf + len, sizeof(buf) - (size_t)len, " %.3g", contrib);
-            if (sig[i] == 0.0)
-                continue;
-            nz++;
-            if ((i > 0 && !(contrib >= tol)) || f->nterm >= GWI_MIMO_TERMS) {
-                dropped = 1;
-                continue;
-            }
-            gwi_mimo_term *tm = &f->term[f->nterm++];
-            memset(tm, 0, sizeof(*tm));
-            tm->group = grp;
-            tm->m = m;
-            tm->real = real;
-            tm->dofs = gmask;
-            for (int a = 0; a < ng; ++a)
-                tm->u[gd[a]] = U[a + i * ng] / f->ds[gd[a]];
-        }
-        if (ng > 1 && f->nterm - pole_first == (size_t)nz) {
-            /* full rank kept: the pole's residues stay free */
-            f->nterm = pole_first + 1;
-            f->term[pole_first].full = 1;
-        }
-        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu pole %.4g%+.4gj: term contributions%s",
-                       grp, creal(pole[m]), cimag(pole[m]), buf);
-        m += real ? 1 : 2;
-    }
+    GWI_TRY(rank_truncate(f, p, gd, ng, gmask, grp, tol, pole, np, &dropped));
     /* refit of the scalars: columns */
     size_t ncol = 0, col[GWI_MIMO_TERMS];
     for (size_t k = first; k < f->nterm; ++k) {
@@ -260,207 +527,19 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
         gwi_radfit_log(p, GW_OK, "mimo rank: group %zu: every term kept (%zu)", grp, nt);
         return GW_OK;
     }
-    /* equality rows per pair, the fit's values kept: K(0) (= 0), and the
-       leading coefficients of Re K at w -> infinity (sum Re(r p)) and at
-       w -> 0 (sum Re(r / p^3)), which carry the asymptotes' passivity */
-    /* K(0), then the asymptotes the fit matched to the data's tails (bit 0:
-       w -> infinity, bit 1: w -> 0), kept */
+    /* equality rows per pair: K(0), then the asymptotes the fit matched to
+       the data's tails (bit 0: w -> infinity, bit 1: w -> 0), kept */
+    rank_sys s = {.first = first, .nt = nt, .ncol = ncol, .rows = rows, .col = col, .pole = pole,
+                  .kinds = {0, 1, 2}, .nkind = 1};
     unsigned tl = f->pair[pis[0]].tail;
-    int kinds[3] = {0, 1, 2}, nkind = 1;
     if (tl & 1u)
-        kinds[nkind++] = 1;
+        s.kinds[s.nkind++] = 1;
     if (tl & 2u)
-        kinds[nkind++] = 2;
-    size_t neq = ne * (size_t)nkind;
+        s.kinds[s.nkind++] = 2;
+    s.neq = ne * s.nkind;
     if (ncol == 0 || rows < ncol)
         return GW_ESIZE;
-    double *M0 = malloc(sizeof(double) * rows * ncol), *rhs0 = malloc(sizeof(double) * rows);
-    double *M = malloc(sizeof(double) * rows * ncol), *rhs = malloc(sizeof(double) * rows);
-    double *Bq = malloc(sizeof(double) * (neq ? neq : 1) * ncol), *dq = calloc(neq ? neq : 1, sizeof(double));
-    double *wt = malloc(sizeof(double) * rows / 2), *x = malloc(sizeof(double) * ncol);
-    double *xb = malloc(sizeof(double) * ncol);
-    gw_status st = GW_OK;
-    if (!M0 || !rhs0 || !M || !rhs || !Bq || !dq || !wt || !x || !xb) {
-        st = GW_ENOMEM;
-        goto done;
-    }
-    size_t r = 0;
-    for (size_t e = 0; e < ne; ++e) {
-        int a = 0, b = 0;
-        gwi_mimo_pair_dofs(pis[e], &a, &b);
-        const gwi_mimo_pair *pp = &f->pair[pis[e]];
-        const double *As = sym + pis[e] * 2 * n, *Bs = As + n;
-        double ainf = f->a_inf[a * 6 + b];
-        for (size_t q = 0; q < n; ++q) {
-            if (!keepbuf[pis[e] * n + q])
-                continue;
-            double w = omega[q];
-            double complex kd = (Bs[q] + I * w * (As[q] - ainf)) / pp->scale;
-            for (size_t k = 0; k < nt; ++k) {
-                const gwi_mimo_term *tm = &f->term[first + k];
-                double complex c0, c1;
-                size_t c = col[k];
-                if (tm->full) {
-                    /* the free residue of this pair; the other pairs' columns 0 */
-                    size_t nc = tm->real ? 1 : 2;
-                    for (size_t e2 = 0; e2 < ne * nc; ++e2) {
-                        M0[r + (c + e2) * rows] = 0.0;
-                        M0[r + 1 + (c + e2) * rows] = 0.0;
-                    }
-                    c += e * nc;
-                    double complex g0 = 1.0 / (I * w - pole[tm->m]);
-                    if (tm->real) {
-                        c0 = g0;
-                        c1 = 0.0;
-                    } else {
-                        double complex g1 = 1.0 / (I * w - conj(pole[tm->m]));
-                        c0 = g0 + g1;
-                        c1 = I * g0 - I * g1;
-                    }
-                } else
-                    term_basis(tm, pole[tm->m], a, b, w, &c0, &c1);
-                M0[r + c * rows] = creal(c0) / pp->scale;
-                M0[r + 1 + c * rows] = cimag(c0) / pp->scale;
-                if (!tm->real) {
-                    M0[r + (c + 1) * rows] = creal(c1) / pp->scale;
-                    M0[r + 1 + (c + 1) * rows] = cimag(c1) / pp->scale;
-                }
-            }
-            rhs0[r] = creal(kd);
-            rhs0[r + 1] = cimag(kd);
-            r += 2;
-        }
-        for (int kk = 0; kk < nkind; ++kk) {
-            int kind = kinds[kk];
-            size_t row = e * (size_t)nkind + (size_t)kk;
-            double tgt = 0.0, mx = 0.0;
-            for (size_t m = 0; m < pp->n; ++m) {
-                double complex pm = pp->pole[m];
-                double complex h = kind == 0 ? 1.0 / pm : kind == 1 ? pm : 1.0 / (pm * pm * pm);
-                tgt += creal(pp->res0[m] * h);
-            }
-            for (size_t c = 0; c < ncol; ++c)
-                Bq[row + c * neq] = 0.0;
-            for (size_t k = 0; k < nt; ++k) {
-                const gwi_mimo_term *tm = &f->term[first + k];
-                double complex pm = pole[tm->m];
-                double complex h = kind == 0 ? 1.0 / pm : kind == 1 ? pm : 1.0 / (pm * pm * pm);
-                double complex eh = tm->full ? h : tm->u[a] * tm->u[b] * h;
-                size_t c = col[k] + (tm->full ? e * (tm->real ? 1 : 2) : 0);
-                if (tm->real) {
-                    Bq[row + c * neq] = creal(eh);
-                } else {
-                    Bq[row + c * neq] = 2.0 * creal(eh);
-                    Bq[row + (c + 1) * neq] = -2.0 * cimag(eh);
-                }
-            }
-            for (size_t c = 0; c < ncol; ++c)
-                mx = fmax(mx, fabs(Bq[row + c * neq]));
-            if (!(mx > 0.0))
-                mx = 1.0;
-            for (size_t c = 0; c < ncol; ++c)
-                Bq[row + c * neq] /= mx;
-            dq[row] = tgt / mx;
-        }
-    }
-    for (size_t i = 0; i < rows / 2; ++i)
-        wt[i] = 1.0;
-    double best = INFINITY;
-    for (int it = 0; it <= lawson && st == GW_OK; ++it) {
-        for (size_t i = 0; i < rows; ++i) {
-            double sw = sqrt(wt[i / 2]);
-            rhs[i] = rhs0[i] * sw;
-            for (size_t c = 0; c < ncol; ++c)
-                M[i + c * rows] = M0[i + c * rows] * sw;
-        }
-        /* the equalities as heavily weighted rows (robust where they are
-           dependent, e.g. as many as the scalars; the data rows give full
-           column rank), QR by dgels */
-        size_t ra = rows + neq;
-        double *MM = malloc(sizeof(double) * ra * ncol), *bb = malloc(sizeof(double) * ra);
-        if (!MM || !bb) {
-            free(MM);
-            free(bb);
-            st = GW_ENOMEM;
-            break;
-        }
-        for (size_t c = 0; c < ncol; ++c) {
-            memcpy(MM + c * ra, M + c * rows, sizeof(double) * rows);
-            for (size_t q = 0; q < neq; ++q)
-                MM[rows + q + c * ra] = RANK_EQ_WEIGHT * Bq[q + c * neq];
-        }
-        memcpy(bb, rhs, sizeof(double) * rows);
-        for (size_t q = 0; q < neq; ++q)
-            bb[rows + q] = RANK_EQ_WEIGHT * dq[q];
-        lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)ra, (lapack_int)ncol, 1, MM,
-                                        (lapack_int)ra, bb, (lapack_int)ra);
-        if (info == 0)
-            memcpy(x, bb, sizeof(double) * ncol);
-        free(MM);
-        free(bb);
-        if (info != 0) {
-            st = GW_ESING;
-            break;
-        }
-        /* errors per point, Lawson update */
-        double emax = 0.0, wsum = 0.0;
-        for (size_t i = 0; i < rows / 2; ++i) {
-            double re = -rhs0[2 * i], im = -rhs0[2 * i + 1];
-            for (size_t c = 0; c < ncol; ++c) {
-                re += M0[2 * i + c * rows] * x[c];
-                im += M0[2 * i + 1 + c * rows] * x[c];
-            }
-            double er = hypot(re, im);
-            emax = fmax(emax, er);
-            wt[i] *= er;
-            wsum += wt[i];
-        }
-        if (emax < best) {
-            best = emax;
-            memcpy(xb, x, sizeof(double) * ncol);
-        }
-        for (size_t i = 0; i < rows / 2 && wsum > 0.0; ++i)
-            wt[i] = fmax(wt[i] / wsum * (double)(rows / 2), 1e-8);
-    }
-    if (st == GW_OK) {
-        /* residues of the group's pairs from the terms */
-        for (size_t e = 0; e < ne; ++e) {
-            int a = 0, b = 0;
-            gwi_mimo_pair_dofs(pis[e], &a, &b);
-            gwi_mimo_pair *pp = &f->pair[pis[e]];
-            for (size_t m = 0; m < pp->n; ++m)
-                pp->res[m] = 0.0;
-            for (size_t k = 0; k < nt; ++k) {
-                const gwi_mimo_term *tm = &f->term[first + k];
-                double complex e2 = tm->full ? 1.0 : tm->u[a] * tm->u[b];
-                size_t c = col[k] + (tm->full ? e * (tm->real ? 1 : 2) : 0);
-                if (tm->real) {
-                    pp->res[tm->m] += xb[c] * creal(e2);
-                } else {
-                    double complex rr = (xb[c] + I * xb[c + 1]) * e2;
-                    pp->res[tm->m] += rr;
-                    pp->res[tm->m + 1] += conj(rr);
-                }
-            }
-            memcpy(pp->res0, pp->res, sizeof(pp->res));
-        }
-        size_t nst = 0;
-        for (size_t k = 0; k < nt; ++k)
-            nst += gwi_mimo_term_states(&f->term[first + k]);
-        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu: %zu terms, %zu states (per column %zu), "
-                       "largest error of the refit %.4g", grp, nt, nst, np * (size_t)ng, best);
-    }
-done:
-    free(M0);
-    free(rhs0);
-    free(M);
-    free(rhs);
-    free(Bq);
-    free(dq);
-    free(wt);
-    free(x);
-    free(xb);
-    return st;
+    return rank_refit(f, p, &s, n, omega, sym, keepbuf, pis, ne, grp, lawson, np, ng);
 }
 
 size_t gwi_mimo_term_states(const gwi_mimo_term *tm)

@@ -448,6 +448,199 @@ static size_t vf_group_pairs(const gw_radfit_mimo *f, size_t g, size_t *pis)
     return ne;
 }
 
+/* the falling tolerances of one variant's reduction (fewest states first),
+   lev[0 .. return): just above every droppable term of the variant's
+   residues cp, then each droppable term's contribution (>= vf_rank_tol) in
+   turn, then vf_rank_tol */
+static size_t vf_rank_ladder(const gw_radfit_mimo *f, const gwi_mimo_pair *cp, const size_t *pis,
+                             size_t ne, const gwi_mimo_opts *od, double *lev)
+{
+    double c[GWI_MIMO_TERMS];
+    size_t nc = gwi_mimo_rank_contrib(f, cp, pis, ne, c, GWI_MIMO_TERMS);
+    /* descending */
+    for (size_t a2 = 0; a2 < nc; ++a2)
+        for (size_t b2 = a2 + 1; b2 < nc; ++b2)
+            if (c[b2] > c[a2]) {
+                double t2 = c[a2];
+                c[a2] = c[b2];
+                c[b2] = t2;
+            }
+    size_t nlev = 0;
+    if (nc > 0)
+        lev[nlev++] = c[0] * (1.0 + 1e-9);
+    for (size_t a2 = 0; a2 < nc && nlev < VF_RANK_LADDER - 1; ++a2)
+        if (c[a2] >= od->vf_rank_tol && c[a2] < lev[nlev - 1])
+            lev[nlev++] = c[a2];
+    if (nlev == 0 || lev[nlev - 1] > od->vf_rank_tol)
+        lev[nlev++] = od->vf_rank_tol;
+    return nlev;
+}
+
+/* the body's state before group g's reduction (pairs, A_inf, terms) and the
+   group's own numbers without it: the reference of every trial */
+typedef struct vf_rank_ref {
+    const gwi_mimo_pair *save; /* every pair as fitted and chosen */
+    double ainf0[36];
+    size_t nt0;               /* terms of the groups before g */
+    size_t cols;              /* states of the group per column */
+    double edb, ecb;          /* the body's largest diagonal, coupling errors */
+    double ch0;               /* the group's repair change without the reduction */
+} vf_rank_ref;
+
+/* the model reset to the reference, with variant v of group g (when the
+   groups' variants were kept: res = res0 = its fit, and its A_inf) */
+static void vf_rank_load(gw_radfit_mimo *f, const vf_rank_ref *rf, const vf_cands *cs, size_t g,
+                         size_t v, const size_t *pis, size_t ne, const gwi_mimo_opts *od)
+{
+    memcpy(f->pair, rf->save, sizeof(f->pair));
+    memcpy(f->a_inf, rf->ainf0, sizeof(rf->ainf0));
+    f->nterm = rf->nt0;
+    if (!cs->n[g])
+        return;
+    const gwi_mimo_pair *cp = cs->p[g][v];
+    for (size_t e = 0; e < ne; ++e) {
+        int i = 0, j = 0;
+        gwi_mimo_pair_dofs(pis[e], &i, &j);
+        f->pair[pis[e]] = cp[pis[e]];
+        f->pair[pis[e]].group = g;
+        /* the asymptote matching is kept by the refit when it was asked for
+           (vf_tail without bit 2); when it was a choice of the variant
+           (bit 2), the refit's own passivity and error checks stand for it */
+        if (od->vf_tail & 4u)
+            f->pair[pis[e]].tail = 0;
+        if (isfinite(cp[pis[e]].ainf_fit))
+            f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = cp[pis[e]].ainf_fit;
+    }
+}
+
+/* one trial of the reduction of group g (variant v loaded) at tolerance
+   tol: *ok when it has fewer states than best_nst and, after the group's
+   own repair, stays within the body's errors and the allowed change;
+   *nst: its states (also without a refit) */
+static gw_status vf_rank_try(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                             const double *omega, const double *sym, unsigned char *keepbuf,
+                             const gwi_mimo_opts *od, const vf_rank_ref *rf, const size_t *pis,
+                             size_t ne, size_t g, size_t v, double tol, size_t best_nst,
+                             size_t prev, size_t *nst, int *ok)
+{
+    *nst = 0;
+    gw_status st = gwi_mimo_rank_group(f, p, n, omega, sym, keepbuf, pis, ne, g, tol,
+                                       od->vf_rank_lawson, best_nst, prev, nst);
+    if (st == GW_ENOMEM)
+        return st;
+    *ok = st == GW_OK && f->nterm > rf->nt0 && *nst < best_nst;
+    double ed = 0.0, ec = 0.0, ch = 0.0, err = 0.0, chg = 0.0;
+    if (*ok) {
+        double ped = 0.0, pec = 0.0, pch = 0.0;
+        vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ped, &pec, &pch);
+        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, variant %zu, tolerance %g: %zu states, "
+                       "refit errors %.4g / %.4g", g, v, tol, *nst, ped, pec);
+    }
+    if (*ok) {
+        /* the refit already outside the bounds: no repair tried (it moves
+           the model away from the refit, measured only ever increasing the
+           largest error) */
+        vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
+        *ok = ed <= rf->edb && ec <= rf->ecb;
+        ed = ec = ch = 0.0;
+    }
+    if (*ok) {
+        st = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, ne, &err, &chg);
+        if (st == GW_ENOMEM)
+            return st;
+        vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
+        *ok = st == GW_OK && isfinite(err) && ed <= rf->edb && ec <= rf->ecb &&
+              ch <= fmax(VF_CHANGE_OK, rf->ch0);
+        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, variant %zu, tolerance %g: %zu states against %zu "
+                       "per column; after its repair diagonal error %.4g (body %.4g), "
+                       "coupling %.4g (body %.4g), change %.4g (was %.4g)%s", g, v, tol, *nst,
+                       rf->cols, ed, rf->edb, ec, rf->ecb, ch, rf->ch0, *ok ? ": the best so far" : "");
+    }
+    return GW_OK;
+}
+
+/* the best reduction found for a group */
+typedef struct vf_rank_best {
+    gwi_mimo_pair *pair; /* every pair */
+    gwi_mimo_term *term; /* the group's terms */
+    size_t nt, nst;
+    double tol, ainf[36];
+} vf_rank_best;
+
+/* the reduction of group g (vf_rank_pass): per variant the ladder of
+   tolerances to the first accepted; the model left with the best one (the
+   fewest states), or as it was */
+static gw_status vf_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                               const double *omega, const double *sym, unsigned char *keepbuf,
+                               const gwi_mimo_opts *od, const vf_cands *cs, size_t g,
+                               vf_rank_ref *rf, vf_rank_best *bb)
+{
+    size_t pis[21];
+    size_t ne = vf_group_pairs(f, g, pis);
+    double ed0 = 0.0, ec0 = 0.0, ch0 = 0.0;
+    vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed0, &ec0, &ch0);
+    rf->ch0 = ch0;
+    rf->nt0 = f->nterm;
+    rf->cols = 0;
+    for (size_t e = 0; e < ne; ++e) {
+        int i = 0, j = 0;
+        gwi_mimo_pair_dofs(pis[e], &i, &j);
+        rf->cols += i == j ? f->pair[pis[e]].n : 0;
+    }
+    memcpy(rf->ainf0, f->a_inf, sizeof(rf->ainf0));
+    bb->nst = rf->cols;
+    bb->nt = 0;
+    bb->tol = 0.0;
+    size_t ncand = cs->n[g] ? cs->n[g] : 1;
+    gw_status st = GW_OK;
+    for (size_t v = 0; v < ncand && st == GW_OK; ++v) {
+        /* a variant already outside the body's bounds after its own repair:
+           not tried (the reduction did not improve one on the shared files;
+           this keeps the pass within the fit's time) */
+        if (cs->n[g] && !(cs->err[g][v] <= fmax(rf->edb, rf->ecb)))
+            continue;
+        double lev[VF_RANK_LADDER];
+        size_t nlev = vf_rank_ladder(f, cs->n[g] ? cs->p[g][v] : rf->save, pis, ne, od, lev);
+        size_t prev = 0;
+        for (size_t lad = 0; lad < nlev; ++lad) {
+            vf_rank_load(f, rf, cs, g, v, pis, ne, od);
+            size_t nst = 0;
+            int ok = 0;
+            st = vf_rank_try(f, p, n, omega, sym, keepbuf, od, rf, pis, ne, g, v, lev[lad], bb->nst,
+                             prev, &nst, &ok);
+            if (st != GW_OK)
+                break;
+            prev = nst;
+            if (ok) {
+                bb->nst = nst;
+                bb->tol = lev[lad];
+                memcpy(bb->ainf, f->a_inf, sizeof(bb->ainf));
+                memcpy(bb->pair, f->pair, sizeof(f->pair));
+                bb->nt = f->nterm - rf->nt0;
+                memcpy(bb->term, f->term + rf->nt0, bb->nt * sizeof(gwi_mimo_term));
+                break; /* the first accepted of this variant */
+            }
+        }
+    }
+    if (st != GW_OK)
+        return st;
+    if (bb->tol > 0.0) {
+        memcpy(f->pair, bb->pair, sizeof(f->pair));
+        memcpy(f->a_inf, bb->ainf, sizeof(bb->ainf));
+        memcpy(f->term + rf->nt0, bb->term, bb->nt * sizeof(gwi_mimo_term));
+        f->nterm = rf->nt0 + bb->nt;
+        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu reduced to %zu states (tolerance %g)", g,
+                       bb->nst, bb->tol);
+    } else {
+        memcpy(f->pair, rf->save, sizeof(f->pair));
+        memcpy(f->a_inf, rf->ainf0, sizeof(rf->ainf0));
+        f->nterm = rf->nt0;
+        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu kept at %zu states (no reduction within "
+                       "the body's quality)", g, rf->cols);
+    }
+    return GW_OK;
+}
+
 /* The rank reduction (mimo_rank.c) of each group's chosen fit, kept only
    where it costs the body nothing in its reported quality: after the
    group's own repair its largest diagonal and coupling errors stay within
@@ -461,162 +654,27 @@ static gw_status vf_rank_pass(gw_radfit_mimo *f, const gw_radfit_params *p, size
                               const double *omega, const double *sym, unsigned char *keepbuf,
                               const gwi_mimo_opts *od, const vf_cands *cs)
 {
-    double edb = 0.0, ecb = 0.0, chb = 0.0;
+    vf_rank_ref rf;
+    memset(&rf, 0, sizeof(rf));
+    double chb = 0.0;
     size_t pis[21];
     for (size_t g = 0; g < f->ngroups; ++g) {
         size_t ne = vf_group_pairs(f, g, pis);
-        vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &edb, &ecb, &chb);
+        vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &rf.edb, &rf.ecb, &chb);
     }
-    gwi_mimo_pair *save = malloc(sizeof(f->pair)), *bestp = malloc(sizeof(f->pair));
-    gwi_mimo_term *bestt = malloc(sizeof(f->term));
+    gwi_mimo_pair *save = malloc(sizeof(f->pair));
+    vf_rank_best bb = {.pair = malloc(sizeof(f->pair)), .term = malloc(sizeof(f->term))};
     gw_status st = GW_OK;
-    if (!save || !bestp || !bestt)
+    if (!save || !bb.pair || !bb.term)
         st = GW_ENOMEM;
+    rf.save = save;
     for (size_t g = 0; g < f->ngroups && st == GW_OK; ++g) {
-        size_t ne = vf_group_pairs(f, g, pis);
-        double ed0 = 0.0, ec0 = 0.0, ch0 = 0.0;
-        vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed0, &ec0, &ch0);
         memcpy(save, f->pair, sizeof(f->pair));
-        size_t nt0 = f->nterm, cols = 0, best_nst = 0, best_nt = 0;
-        for (size_t e = 0; e < ne; ++e) {
-            int i = 0, j = 0;
-            gwi_mimo_pair_dofs(pis[e], &i, &j);
-            cols += i == j ? f->pair[pis[e]].n : 0;
-        }
-        best_nst = cols;
-        double best_tol = 0.0, bestai[36];
-        /* the tolerances tol, 2 tol, 4 tol, 8 tol: the accepted one with the
-           fewest states */
-        double ainf0[36];
-        memcpy(ainf0, f->a_inf, sizeof(ainf0));
-        size_t ncand = cs->n[g] ? cs->n[g] : 1;
-        size_t prev = 0;
-        int done_cand = 0;
-        double lev[VF_RANK_LADDER];
-        size_t nlev = 0;
-        for (size_t ic = 0; ic < ncand * VF_RANK_LADDER && st == GW_OK; ++ic) {
-            /* per candidate the tolerances from the largest down (fewest
-               states first), to the first accepted: just above every
-               droppable term, then at each droppable term's contribution
-               (>= vf_rank_tol) in turn, then vf_rank_tol */
-            size_t lad = ic % VF_RANK_LADDER;
-            if (lad == 0) {
-                prev = 0;
-                done_cand = 0;
-                double c[GWI_MIMO_TERMS];
-                const gwi_mimo_pair *cp = cs->n[g] ? cs->p[g][ic / VF_RANK_LADDER] : save;
-                size_t nc = gwi_mimo_rank_contrib(f, cp, pis, ne, c, GWI_MIMO_TERMS);
-                /* descending */
-                for (size_t a2 = 0; a2 < nc; ++a2)
-                    for (size_t b2 = a2 + 1; b2 < nc; ++b2)
-                        if (c[b2] > c[a2]) {
-                            double t2 = c[a2];
-                            c[a2] = c[b2];
-                            c[b2] = t2;
-                        }
-                nlev = 0;
-                if (nc > 0)
-                    lev[nlev++] = c[0] * (1.0 + 1e-9);
-                for (size_t a2 = 0; a2 < nc && nlev < VF_RANK_LADDER - 1; ++a2)
-                    if (c[a2] >= od->vf_rank_tol && c[a2] < lev[nlev - 1])
-                        lev[nlev++] = c[a2];
-                if (nlev == 0 || lev[nlev - 1] > od->vf_rank_tol)
-                    lev[nlev++] = od->vf_rank_tol;
-            }
-            if (done_cand || lad >= nlev)
-                continue;
-            /* a variant already outside the body's bounds after its own
-               repair: not tried (the reduction did not improve one on the
-               shared files; this keeps the pass within the fit's time) */
-            if (cs->n[g] && !(cs->err[g][ic / VF_RANK_LADDER] <= fmax(edb, ecb)))
-                continue;
-            double tol = lev[lad];
-            memcpy(f->pair, save, sizeof(f->pair));
-            memcpy(f->a_inf, ainf0, sizeof(ainf0));
-            f->nterm = nt0;
-            if (cs->n[g]) {
-                /* the variant's fit (res = res0 = the fit) and its A_inf */
-                const gwi_mimo_pair *cp = cs->p[g][ic / VF_RANK_LADDER];
-                for (size_t e = 0; e < ne; ++e) {
-                    int i = 0, j = 0;
-                    gwi_mimo_pair_dofs(pis[e], &i, &j);
-                    f->pair[pis[e]] = cp[pis[e]];
-                    f->pair[pis[e]].group = g;
-                    /* the asymptote matching is kept by the refit when it was
-                       asked for (vf_tail without bit 2); when it was a choice
-                       of the variant (bit 2), the refit's own passivity and
-                       error checks below stand for it */
-                    if (od->vf_tail & 4u)
-                        f->pair[pis[e]].tail = 0;
-                    if (isfinite(cp[pis[e]].ainf_fit))
-                        f->a_inf[i * 6 + j] = f->a_inf[j * 6 + i] = cp[pis[e]].ainf_fit;
-                }
-            }
-            size_t nst = 0;
-            st = gwi_mimo_rank_group(f, p, n, omega, sym, keepbuf, pis, ne, g, tol,
-                                     od->vf_rank_lawson, best_nst, prev, &nst);
-            if (st == GW_ENOMEM)
-                break;
-            prev = nst;
-            int ok = st == GW_OK && f->nterm > nt0 && nst < best_nst;
-            double ed = 0.0, ec = 0.0, ch = 0.0, err = 0.0, chg = 0.0;
-            if (ok) {
-                double ped = 0.0, pec = 0.0, pch = 0.0;
-                vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ped, &pec, &pch);
-                gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, variant %zu, tolerance %g: %zu states, "
-                               "refit errors %.4g / %.4g", g, ic / VF_RANK_LADDER, tol, nst, ped, pec);
-            }
-            if (ok) {
-                /* the refit already outside the bounds: no repair tried (it
-                   moves the model away from the refit, measured only ever
-                   increasing the largest error) */
-                vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
-                ok = ed <= edb && ec <= ecb;
-                ed = ec = ch = 0.0;
-            }
-            if (ok) {
-                st = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, ne, &err, &chg);
-                if (st == GW_ENOMEM)
-                    break;
-                vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
-                ok = st == GW_OK && isfinite(err) && ed <= edb && ec <= ecb &&
-                     ch <= fmax(VF_CHANGE_OK, ch0);
-                gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, variant %zu, tolerance %g: %zu states against %zu "
-                               "per column; after its repair diagonal error %.4g (body %.4g), "
-                               "coupling %.4g (body %.4g), change %.4g (was %.4g)%s", g, ic / VF_RANK_LADDER, tol, nst,
-                               cols, ed, edb, ec, ecb, ch, ch0, ok ? ": the best so far" : "");
-            }
-            st = st == GW_ENOMEM ? st : GW_OK;
-            if (ok) {
-                done_cand = 1;
-                best_nst = nst;
-                best_tol = tol;
-                memcpy(bestai, f->a_inf, sizeof(bestai));
-                memcpy(bestp, f->pair, sizeof(f->pair));
-                best_nt = f->nterm - nt0;
-                memcpy(bestt, f->term + nt0, best_nt * sizeof(gwi_mimo_term));
-            }
-        }
-        if (st != GW_OK)
-            break;
-        if (best_tol > 0.0) {
-            memcpy(f->pair, bestp, sizeof(f->pair));
-            memcpy(f->a_inf, bestai, sizeof(bestai));
-            memcpy(f->term + nt0, bestt, best_nt * sizeof(gwi_mimo_term));
-            f->nterm = nt0 + best_nt;
-            gwi_radfit_log(p, GW_OK, "mimo rank: group %zu reduced to %zu states (tolerance %g)", g,
-                           best_nst, best_tol);
-        } else {
-            memcpy(f->pair, save, sizeof(f->pair));
-            memcpy(f->a_inf, ainf0, sizeof(ainf0));
-            f->nterm = nt0;
-            gwi_radfit_log(p, GW_OK, "mimo rank: group %zu kept at %zu states (no reduction within "
-                           "the body's quality)", g, cols);
-        }
+        st = vf_rank_group(f, p, n, omega, sym, keepbuf, od, cs, g, &rf, &bb);
     }
     free(save);
-    free(bestp);
-    free(bestt);
+    free(bb.pair);
+    free(bb.term);
     return st;
 }
 
