@@ -24,7 +24,8 @@
  * the largest diagonal error on w <= W only;
  * -rank T: vecfit rank-reduction tolerance (gwi_mimo_opts.vf_rank_tol, default 0.025;
  * < 0: the per-column realisation, no reduction); -ranklaw N: Lawson steps of its
- * scalar refit (default 0); -cut W1 W2: the frequencies in [W1, W2] removed from
+ * scalar refit (default 0); -rankgn N, -polishlaw N: Gauss-Newton and Lawson steps
+ * of the polish of each kept reduction (and of one-DOF groups; default 15, 3; 0 0: none); -cut W1 W2: the frequencies in [W1, W2] removed from
  * the data before fitting (an experiment on where an error floor comes from);
  * -dump DIR: per pair the residual against the data, one file per body,
  * method and pair (DIR/<body>_<method>_<ij>.txt: w, A, B data, A, B model,
@@ -118,7 +119,7 @@ int main(int argc, char **argv)
     unsigned tail = 7;
     int ai = 1;
     double rtol = NAN, cut_lo = 0.0, cut_hi = 0.0;
-    int rlaw = -1;
+    int rlaw = -1, rgn = -1, rpl = -1;
     while (ai < argc && argv[ai][0] == '-') {
         if (strcmp(argv[ai], "--help") == 0 || strcmp(argv[ai], "-h") == 0) {
             printf("usage: bench_radfit_mimo [options] [DATA_DIR]\n"
@@ -136,6 +137,8 @@ int main(int argc, char **argv)
                    "  -rank T       vecfit rank-reduction tolerance [of max|K_ii|] (default 0.025,\n"
                    "                < 0: per-column realisation)\n"
                    "  -ranklaw N    Lawson steps of the reduction's refit (default 0)\n"
+                   "  -rankgn N     Gauss-Newton steps of the reduction's polish (default 15)\n"
+                   "  -polishlaw N  Lawson steps of the reduction's polish (default 3)\n"
                    "  -cut W1 W2    frequencies in [W1, W2] rad/s removed before fitting\n"
                    "  -wcut W       also the largest diagonal error on w <= W rad/s\n"
                    "  -dump DIR     per-pair residual files into DIR (must exist)\n");
@@ -179,6 +182,10 @@ int main(int argc, char **argv)
             rtol = atof(argv[++ai]);
         else if (strcmp(argv[ai], "-ranklaw") == 0 && ai + 1 < argc)
             rlaw = atoi(argv[++ai]);
+        else if (strcmp(argv[ai], "-rankgn") == 0 && ai + 1 < argc)
+            rgn = atoi(argv[++ai]);
+        else if (strcmp(argv[ai], "-polishlaw") == 0 && ai + 1 < argc)
+            rpl = atoi(argv[++ai]);
         else if (strcmp(argv[ai], "-np") == 0)
             nopass = 1;
         else if (strcmp(argv[ai], "-kw") == 0 && ai + 1 < argc)
@@ -261,6 +268,10 @@ int main(int argc, char **argv)
                 mo.vf_rank_tol = rtol;
             if (rlaw >= 0)
                 mo.vf_rank_lawson = rlaw;
+            if (rgn >= 0)
+                mo.vf_rank_gn = rgn;
+            if (rpl >= 0)
+                mo.vf_rank_polish_lawson = rpl;
             double t[5];
             gw_radfit_mimo *keep = NULL;
             int nrep = vlog ? 1 : 5;

@@ -10,9 +10,11 @@
  * the ellipsoid and the FPSO a largest diagonal error (max_w |K - K_data|
  * / max |K_data|, gw_radfit_mimo_pair_report.error) no larger than the
  * per-pair fit's, and for the ellipsoid a passivity repair that moves no
- * pair by more than 1 % of its max |K| (issue 24; measured 0.19 %). Not
- * reached (issue 24, docs/radfit.md): the ellipsoid's 2 % diagonal error
- * (heave's error floor is the data's 4-5.5 rad/s band).
+ * pair by more than 1 % of its max |K| (issue 24; measured 0.16 %) and
+ * every diagonal pair but heave within issue 24's 2 % (measured surge 1.70,
+ * sway 1.83, roll 1.82, pitch 1.86 %). Not reached (issue 24,
+ * docs/radfit.md): heave's 2 % (measured 3.08 %; the data's A33/B33 are not
+ * a causal pair in the 4-5.5 rad/s band, a causal fit's floor ~2.8 %).
  */
 #include "gw_test.h"
 #include "gw_mimo.h"
@@ -115,10 +117,11 @@ static void test_ellipsoid(void **state)
 {
     (void)state;
     /* issue 24: <= 24 states, repair <= 1 %; with the Lawson residue
-       candidates and the rank reduction measured 23 states, diagonal error
-       4.17 % (per-pair 7.21 %), coupling 2.02 % (2.44 %), repair 0.19 %
-       (2.04 %) */
-    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 23, 1, 0.01, 1, 0.045);
+       candidates, the rank reduction and its polish measured 23 states,
+       diagonal error 3.08 % (heave; per-pair 7.21 %), coupling 1.80 %
+       (2.44 %), repair 0.16 % (2.04 %); bound 0.033 on the diagonal:
+       measured + 0.2 points */
+    run("hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc", 23, 1, 0.01, 1, 0.033);
 }
 
 static void test_fpso(void **state)
@@ -137,13 +140,15 @@ static void test_cylinder(void **state)
     run("hydro/raw/wamit_out_cylinder/cyl.out", 20, 0, 0.0, 0, 0.09);
 }
 
-/* the rank reduction (default) against the per-column realisation of the
-   same fits (vf_rank_tol < 0) on the ellipsoid: measured 23 states against
-   31 (issue 24's <= 24 met), diagonal error 4.17 % both (heave, a one-DOF
-   group, is the worst pair), coupling 2.02 % (2.30 %), repair 0.19 %
-   (0.51 %); the reduced
-   model's diagonal and coupling errors no larger than the unreduced one's
-   (the acceptance rule of the reduction), repair <= 1 %, passive, and its
+/* the rank reduction and its polish (default) against the per-column
+   realisation of the same fits (vf_rank_tol < 0, no polish) on the
+   ellipsoid: measured 23 states against 31 (issue 24's <= 24 met),
+   diagonal error 3.08 % (4.17 %; heave, a one-DOF group, is the worst
+   pair), coupling 1.80 % (2.30 %), repair 0.16 % (0.51 %); surge, sway,
+   roll, pitch 1.70, 1.83, 1.82, 1.86 % (2.26, 1.88, 1.94, 2.34 %). The
+   reduced model's diagonal and coupling errors no larger than the
+   unreduced one's (the acceptance rule of the reduction), every diagonal
+   but heave within issue 24's 2 %, repair <= 1 %, passive, and its
    realisation equal to gw_radfit_mimo_eval to 1e-9 of max|K| */
 static void test_ellipsoid_rank(void **state)
 {
@@ -178,6 +183,13 @@ static void test_ellipsoid_rank(void **state)
                   q0.repair_change_max, q.margin);
     assert_true(q.states <= 23);
     assert_int_equal(q0.states, 31);
+    for (int i = 1; i <= 5; ++i) {
+        gw_radfit_mimo_pair_report r = {.struct_size = sizeof r};
+        assert_int_equal(gw_radfit_mimo_get_pair_report(f, i, i, &r), GW_OK);
+        print_message("  DOF %d: error %.4f\n", i, r.error);
+        if (i != 3)
+            assert_true(r.error <= 0.02);
+    }
     assert_true(q.error_max_diagonal <= q0.error_max_diagonal);
     assert_true(ec <= ec0);
     assert_true(q.repair_change_max <= 0.01);

@@ -45,6 +45,8 @@
                                   of a Takagi term the rank reduction may drop
                                   (gwi_mimo_opts.vf_rank_tol; 0: none; < 0: per column) */
 #define VF_RANK_LAWSON 0       /* GW_RADFIT_VECFIT: Lawson steps of the scalar refit */
+#define VF_RANK_GN 15          /* GW_RADFIT_VECFIT: Gauss-Newton steps of the reduction's polish */
+#define VF_RANK_POLISH_LAWSON 3 /* GW_RADFIT_VECFIT: Lawson steps of the reduction's polish */
 #define VF_LAWSON 20           /* GW_RADFIT_VECFIT: Lawson steps of the minimax residue
                                   candidates (gwi_mimo_opts.vf_lawson; 0: none) */
 
@@ -65,6 +67,8 @@ void gwi_mimo_opts_init(gwi_mimo_opts *o)
     o->vf_lawson_order = 0;
     o->vf_rank_tol = VF_RANK_TOL;
     o->vf_rank_lawson = VF_RANK_LAWSON;
+    o->vf_rank_gn = VF_RANK_GN;
+    o->vf_rank_polish_lawson = VF_RANK_POLISH_LAWSON;
 }
 
 
@@ -286,7 +290,8 @@ static gw_status mimo_band(mimo_job *J, unsigned dof_mask)
         od->vf_iter_max < 0 || od->vf_iter_max > 200 || od->vf_escalate < 0 || od->vf_escalate > 10 ||
         od->vf_lawson < 0 || od->vf_lawson > 100 || od->vf_lawson_order < 0 ||
         od->vf_lawson_order > 1 || !isfinite(od->vf_rank_tol) || od->vf_rank_lawson < 0 ||
-        od->vf_rank_lawson > 100)
+        od->vf_rank_lawson > 100 || od->vf_rank_gn < 0 || od->vf_rank_gn > 100 ||
+        od->vf_rank_polish_lawson < 0 || od->vf_rank_polish_lawson > 100)
         return GW_EINVAL;
     if (n < GW_HYDRO_MIN_POINTS)
         return GW_ESIZE;

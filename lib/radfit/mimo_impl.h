@@ -131,13 +131,14 @@ gw_status gwi_mimo_stack_groups(gw_radfit_mimo *f);
    pre-repair fit (res0) factored (Takagi), terms whose peak contribution is
    below tol (of max|K_ii|, scaled) dropped, the kept terms' scalars refitted
    by weighted LS with K(0) = 0 (dgglse; lawson: Lawson steps towards the
-   minimax), res and res0 set; the terms appended to f->term. *nst_out: the
+   minimax; gn: Gauss-Newton steps that also move the
+   rank-one terms' vectors), res and res0 set; the terms appended to f->term. *nst_out: the
    states the kept terms need; when some are dropped but that is >= nst_max
    or == nst_skip, no refit and no terms (f->term unchanged). */
 gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                               const double *omega, const double *sym,
                               const unsigned char *keepbuf, const size_t *pis, size_t ne,
-                              size_t grp, double tol, int lawson, size_t nst_max,
+                              size_t grp, double tol, int lawson, int gn, size_t nst_max,
                               size_t nst_skip, size_t *nst_out);
 
 #endif /* GW_RADFIT_MIMO_IMPL_H */

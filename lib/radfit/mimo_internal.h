@@ -47,6 +47,11 @@ typedef struct gwi_mimo_opts {
                                  it is); < 0: the per-column realisation (v0.3 round 3);
                                  default VF_RANK_TOL */
     int vf_rank_lawson;       /* VECFIT: Lawson steps of the scalar refit (0: plain LS) */
+    int vf_rank_gn;           /* VECFIT: Gauss-Newton steps of the polish of each kept
+                                 reduction, moving its rank-one terms' vectors and its poles
+                                 too (0: none); default VF_RANK_GN */
+    int vf_rank_polish_lawson; /* VECFIT: Lawson steps of that polish (0: no polish without
+                                 Gauss-Newton); default VF_RANK_POLISH_LAWSON */
 } gwi_mimo_opts;
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o);

@@ -224,6 +224,8 @@ typedef struct rank_sys {
     const size_t *col;
     const double complex *pole;
     double *M0, *rhs0, *Bq, *dq;
+    const int *gd; /* the group's DOFs (ng) */
+    int ng;
 } rank_sys;
 
 /* the data rows of pair e (index pi, DOFs a, b) from row r on; returns the next row */
@@ -396,6 +398,393 @@ static gw_status rank_solve(const rank_sys *s, int lawson, double *wt, double *M
     return GW_OK;
 }
 
+/* ------------------------------------------------------------------------ */
+/* Gauss-Newton refinement of the kept rank-one terms (vf_rank_gn steps):
+   the refit above holds each term's Takagi vector u fixed (from the
+   unreduced fit) and fits its scalar t; here the vectors move too. Each
+   rank-one term is v v^T (v = sqrt(t) u; a real pole: s v v^T, s = +-1),
+   a full term keeps its free residues; the model is linear in those and
+   quadratic in v, and is linearised about the current point (Levenberg's
+   damping: columns equilibrated, a small ridge), with the refit's rows and
+   weights: the data in K / max|K_ij| (Lawson-reweighted towards the minimax
+   as the refit when asked for), the equalities as rows of weight 10^3. */
+typedef struct rank_gn {
+    size_t ncol;                  /* parameters */
+    size_t gcol[GWI_MIMO_TERMS];  /* first parameter of each term */
+    size_t pcol[GWI_MIMO_TERMS];  /* its pole: Re p (and Im p of a pair) */
+    double sg[GWI_MIMO_TERMS];    /* real rank-one terms: sign s */
+    int gd[6], ng;                /* the group's DOFs */
+} rank_gn;
+
+/* v_x of rank-one term k (group DOF index x) at parameters th */
+static double complex gn_v(const rank_gn *g, const gwi_mimo_term *tm, size_t k, const double *th, int x)
+{
+    return tm->real ? th[g->gcol[k] + (size_t)x] : th[g->gcol[k] + 2 * (size_t)x] + I * th[g->gcol[k] + 2 * (size_t)x + 1];
+}
+
+/* the pole of term k at th */
+static double complex gn_pole(const rank_gn *g, const gwi_mimo_term *tm, size_t k, const double *th)
+{
+    return tm->real ? th[g->pcol[k]] : th[g->pcol[k]] + I * th[g->pcol[k] + 1];
+}
+
+/* index of DOF d in the group */
+static int gn_index(const rank_gn *g, int d)
+{
+    for (int x = 0; x < g->ng; ++x)
+        if (g->gd[x] == d)
+            return x;
+    return 0;
+}
+
+/* Jacobian J (ld ldj; NULL: not built) and residual r (model - data) of
+   the data rows of pair e, weighted by sqrt(wt) per point, from row r0;
+   err: the unweighted |K - K_data| / scale per point; returns the next row */
+static size_t gn_data_rows(const gw_radfit_mimo *f, const rank_sys *s, const rank_gn *g,
+                           const double *th, size_t n, const double *omega, const double *sym,
+                           const unsigned char *keepbuf, size_t pi, size_t e,
+                           const double *wt, double *J, size_t ldj, double *r, double *err, size_t r0)
+{
+    int a = 0, b = 0;
+    gwi_mimo_pair_dofs(pi, &a, &b);
+    int ia = gn_index(g, a), ib = gn_index(g, b);
+    const gwi_mimo_pair *pp = &f->pair[pi];
+    const double *As = sym + pi * 2 * n, *Bs = As + n;
+    double ainf = f->a_inf[a * 6 + b];
+    size_t row = r0;
+    for (size_t q = 0; q < n; ++q) {
+        if (!keepbuf[pi * n + q])
+            continue;
+        double w = omega[q], sw = sqrt(wt[row / 2]);
+        double complex kd = Bs[q] + I * w * (As[q] - ainf), kv = 0.0;
+        if (J)
+            for (size_t c = 0; c < g->ncol; ++c)
+                J[row + c * ldj] = J[row + 1 + c * ldj] = 0.0;
+        for (size_t k = 0; k < s->nt; ++k) {
+            const gwi_mimo_term *tm = &f->term[s->first + k];
+            double complex p = gn_pole(g, tm, k, th);
+            double complex g0 = 1.0 / (I * w - p), g1 = tm->real ? 0.0 : 1.0 / (I * w - conj(p));
+            double complex ev; /* the pair's residue of the term */
+            if (tm->full) {
+                size_t c = g->gcol[k] + e * (tm->real ? 1 : 2);
+                double complex c0 = tm->real ? g0 : g0 + g1, c1 = I * g0 - I * g1;
+                ev = tm->real ? th[c] : th[c] + I * th[c + 1];
+                kv += th[c] * c0 + (tm->real ? 0.0 : th[c + 1] * c1);
+                if (J) {
+                    J[row + c * ldj] = sw * creal(c0) / pp->scale;
+                    J[row + 1 + c * ldj] = sw * cimag(c0) / pp->scale;
+                    if (!tm->real) {
+                        J[row + (c + 1) * ldj] = sw * creal(c1) / pp->scale;
+                        J[row + 1 + (c + 1) * ldj] = sw * cimag(c1) / pp->scale;
+                    }
+                }
+            } else {
+                double complex va = gn_v(g, tm, k, th, ia), vb = gn_v(g, tm, k, th, ib);
+                double sgn = tm->real ? g->sg[k] : 1.0;
+                ev = sgn * va * vb;
+                kv += tm->real ? ev * g0 : ev * g0 + conj(ev) * g1;
+                for (int x = 0; x < g->ng && J; ++x) {
+                    double complex d = sgn * ((x == ia ? vb : 0.0) + (x == ib ? va : 0.0));
+                    if (d == 0.0)
+                        continue;
+                    if (tm->real) {
+                        size_t c = g->gcol[k] + (size_t)x;
+                        J[row + c * ldj] = sw * creal(d * g0) / pp->scale;
+                        J[row + 1 + c * ldj] = sw * cimag(d * g0) / pp->scale;
+                    } else {
+                        size_t c = g->gcol[k] + 2 * (size_t)x;
+                        double complex jx = d * g0 + conj(d) * g1, jy = I * d * g0 - I * conj(d) * g1;
+                        J[row + c * ldj] = sw * creal(jx) / pp->scale;
+                        J[row + 1 + c * ldj] = sw * cimag(jx) / pp->scale;
+                        J[row + (c + 1) * ldj] = sw * creal(jy) / pp->scale;
+                        J[row + 1 + (c + 1) * ldj] = sw * cimag(jy) / pp->scale;
+                    }
+                }
+            }
+            if (J) {
+                /* d/d Re p and d/d Im p: d g0/dp = g0^2 */
+                size_t c = g->pcol[k];
+                double complex js = tm->real ? ev * g0 * g0 : ev * g0 * g0 + conj(ev) * g1 * g1;
+                J[row + c * ldj] = sw * creal(js) / pp->scale;
+                J[row + 1 + c * ldj] = sw * cimag(js) / pp->scale;
+                if (!tm->real) {
+                    double complex jo = I * ev * g0 * g0 - I * conj(ev) * g1 * g1;
+                    J[row + (c + 1) * ldj] = sw * creal(jo) / pp->scale;
+                    J[row + 1 + (c + 1) * ldj] = sw * cimag(jo) / pp->scale;
+                }
+            }
+        }
+        double complex ek = (kv - kd) / pp->scale;
+        r[row] = sw * creal(ek);
+        r[row + 1] = sw * cimag(ek);
+        err[row / 2] = cabs(ek);
+        row += 2;
+    }
+    return row;
+}
+
+/* the equality rows of pair e (rank_eq_rows' rows at the parameters th,
+   residual value - the fit's value), weighted RANK_EQ_WEIGHT / the row's
+   largest entry, at row r0 + e nkind + kk */
+static void gn_eq_rows(const gw_radfit_mimo *f, const rank_sys *s, const rank_gn *g,
+                       const double *th, size_t pi, size_t e, double *J, size_t ldj, double *r,
+                       size_t r0)
+{
+    int a = 0, b = 0;
+    gwi_mimo_pair_dofs(pi, &a, &b);
+    int ia = gn_index(g, a), ib = gn_index(g, b);
+    const gwi_mimo_pair *pp = &f->pair[pi];
+    for (size_t kk = 0; kk < s->nkind; ++kk) {
+        int kind = s->kinds[kk];
+        size_t row = r0 + e * s->nkind + kk;
+        double tgt = 0.0, val = 0.0, mx = 0.0;
+        for (size_t m = 0; m < pp->n; ++m) {
+            double complex pm = pp->pole[m];
+            tgt += creal(pp->res0[m] * (kind == 0 ? 1.0 / pm : kind == 1 ? pm : 1.0 / (pm * pm * pm)));
+        }
+        for (size_t c = 0; c < g->ncol; ++c)
+            J[row + c * ldj] = 0.0;
+        for (size_t k = 0; k < s->nt; ++k) {
+            const gwi_mimo_term *tm = &f->term[s->first + k];
+            double complex pm = gn_pole(g, tm, k, th);
+            double complex h = kind == 0 ? 1.0 / pm : kind == 1 ? pm : 1.0 / (pm * pm * pm);
+            double complex hp = kind == 0 ? -1.0 / (pm * pm) : kind == 1 ? 1.0 : -3.0 / (pm * pm * pm * pm);
+            double complex ev;
+            if (tm->full) {
+                size_t c = g->gcol[k] + e * (tm->real ? 1 : 2);
+                ev = tm->real ? th[c] : th[c] + I * th[c + 1];
+                if (tm->real) {
+                    J[row + c * ldj] = creal(h);
+                    val += th[c] * creal(h);
+                } else {
+                    J[row + c * ldj] = 2.0 * creal(h);
+                    J[row + (c + 1) * ldj] = -2.0 * cimag(h);
+                    val += 2.0 * creal((th[c] + I * th[c + 1]) * h);
+                }
+            } else {
+                double complex va = gn_v(g, tm, k, th, ia), vb = gn_v(g, tm, k, th, ib);
+                double sgn = tm->real ? g->sg[k] : 1.0;
+                ev = sgn * va * vb;
+                val += (tm->real ? 1.0 : 2.0) * creal(ev * h);
+                for (int x = 0; x < g->ng; ++x) {
+                    double complex d = sgn * ((x == ia ? vb : 0.0) + (x == ib ? va : 0.0)) * h;
+                    if (tm->real) {
+                        J[row + (g->gcol[k] + (size_t)x) * ldj] = creal(d);
+                    } else {
+                        J[row + (g->gcol[k] + 2 * (size_t)x) * ldj] = 2.0 * creal(d);
+                        J[row + (g->gcol[k] + 2 * (size_t)x + 1) * ldj] = -2.0 * cimag(d);
+                    }
+                }
+            }
+            {
+                size_t c = g->pcol[k];
+                J[row + c * ldj] = (tm->real ? 1.0 : 2.0) * creal(ev * hp);
+                if (!tm->real)
+                    J[row + (c + 1) * ldj] = 2.0 * creal(I * ev * hp);
+            }
+        }
+        for (size_t c = 0; c < g->ncol; ++c)
+            mx = fmax(mx, fabs(J[row + c * ldj]));
+        if (!(mx > 0.0))
+            mx = 1.0;
+        for (size_t c = 0; c < g->ncol; ++c)
+            J[row + c * ldj] *= RANK_EQ_WEIGHT / mx;
+        r[row] = RANK_EQ_WEIGHT * (val - tgt) / mx;
+    }
+}
+
+/* J, r and err at th for every pair of the group; returns sum r^2 */
+static double gn_build(const gw_radfit_mimo *f, const rank_sys *s, const rank_gn *g,
+                       const double *th, size_t n, const double *omega, const double *sym,
+                       const unsigned char *keepbuf, const size_t *pis, size_t ne,
+                       const double *wt, double *J, double *r, double *err)
+{
+    size_t ldj = s->rows + s->neq, row = 0;
+    for (size_t e = 0; e < ne; ++e)
+        row = gn_data_rows(f, s, g, th, n, omega, sym, keepbuf, pis[e], e, wt, J, ldj, r, err, row);
+    for (size_t e = 0; e < ne; ++e)
+        gn_eq_rows(f, s, g, th, pis[e], e, J, ldj, r, s->rows);
+    double phi = 0.0;
+    for (size_t i = 0; i < ldj; ++i)
+        phi += r[i] * r[i];
+    return phi;
+}
+
+/* the damped Gauss-Newton step d minimising |J d + r|^2 + lam^2 |d|^2 in
+   equilibrated columns (Levenberg 1944, Marquardt 1963); A: (ldj + ncol) x ncol work, b: ldj + ncol */
+static gw_status gn_step(const rank_gn *g, size_t ldj, const double *J, const double *r, double lam,
+                         double *A, double *b, double *d)
+{
+    size_t nc = g->ncol, ra = ldj + nc;
+    double cs[6 * GW_MAX_RAD_ORDER * 3];
+    for (size_t c = 0; c < nc; ++c) {
+        double s2 = 0.0;
+        for (size_t i = 0; i < ldj; ++i)
+            s2 += J[i + c * ldj] * J[i + c * ldj];
+        cs[c] = s2 > 0.0 ? 1.0 / sqrt(s2) : 1.0;
+        for (size_t i = 0; i < ldj; ++i)
+            A[i + c * ra] = J[i + c * ldj] * cs[c];
+        for (size_t i = 0; i < nc; ++i)
+            A[ldj + i + c * ra] = i == c ? lam : 0.0;
+    }
+    for (size_t i = 0; i < ldj; ++i)
+        b[i] = -r[i];
+    for (size_t i = 0; i < nc; ++i)
+        b[ldj + i] = 0.0;
+    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)ra, (lapack_int)nc, 1, A,
+                                    (lapack_int)ra, b, (lapack_int)ra);
+    if (info != 0)
+        return GW_ESING;
+    for (size_t c = 0; c < nc; ++c)
+        d[c] = b[c] * cs[c];
+    return GW_OK;
+}
+
+/* the parameters from the refit's scalars xb (or back: to_xb, the terms'
+   vectors set to v and their scalars to 1 (a real pole: s)) */
+static void gn_convert(gw_radfit_mimo *f, const rank_sys *s, rank_gn *g, double *th, double *xb,
+                       const size_t *pis, size_t ne, int to_xb)
+{
+    for (size_t k = 0; k < s->nt; ++k) {
+        gwi_mimo_term *tm = &f->term[s->first + k];
+        size_t c = s->col[k], gc = g->gcol[k];
+        {
+            size_t pc = g->pcol[k];
+            if (!to_xb) {
+                th[pc] = creal(s->pole[tm->m]);
+                if (!tm->real)
+                    th[pc + 1] = cimag(s->pole[tm->m]);
+            } else
+                for (size_t e = 0; e < ne; ++e) {
+                    /* the group's pairs share the poles */
+                    gwi_mimo_pair *pp = &f->pair[pis[e]];
+                    pp->pole[tm->m] = gn_pole(g, tm, k, th);
+                    if (!tm->real)
+                        pp->pole[tm->m + 1] = conj(pp->pole[tm->m]);
+                }
+        }
+        if (tm->full) {
+            size_t m = ne * (tm->real ? 1 : 2);
+            for (size_t i = 0; i < m; ++i) {
+                if (to_xb)
+                    xb[c + i] = th[gc + i];
+                else
+                    th[gc + i] = xb[c + i];
+            }
+            continue;
+        }
+        if (!to_xb) {
+            double complex t = tm->real ? xb[c] : xb[c] + I * xb[c + 1];
+            g->sg[k] = tm->real && creal(t) < 0.0 ? -1.0 : 1.0;
+            double complex sq = tm->real ? sqrt(fabs(creal(t))) : csqrt(t);
+            for (int x = 0; x < g->ng; ++x) {
+                double complex v = sq * tm->u[g->gd[x]];
+                if (tm->real)
+                    th[gc + (size_t)x] = creal(v);
+                else {
+                    th[gc + 2 * (size_t)x] = creal(v);
+                    th[gc + 2 * (size_t)x + 1] = cimag(v);
+                }
+            }
+            continue;
+        }
+        for (int x = 0; x < g->ng; ++x)
+            tm->u[g->gd[x]] = gn_v(g, tm, k, th, x);
+        xb[c] = tm->real ? g->sg[k] : 1.0;
+        if (!tm->real)
+            xb[c + 1] = 0.0;
+    }
+}
+
+/* steps Gauss-Newton steps from the refit xb (Lawson reweighting of wt
+   when lawson); xb and the terms' vectors get the parameters of the
+   smallest largest error, *best (unchanged when no step improves it) */
+static gw_status rank_gn_refine(gw_radfit_mimo *f, const rank_sys *s, const int *gd, int ng,
+                                size_t n, const double *omega, const double *sym,
+                                const unsigned char *keepbuf, const size_t *pis, size_t ne,
+                                int steps, int lawson, double *wt, double *xb, double *best)
+{
+    rank_gn g;
+    memset(&g, 0, sizeof(g));
+    g.ng = ng;
+    memcpy(g.gd, gd, sizeof(int) * (size_t)ng);
+    for (size_t k = 0; k < s->nt; ++k) {
+        const gwi_mimo_term *tm = &f->term[s->first + k];
+        g.gcol[k] = g.ncol;
+        g.ncol += tm->full ? ne * (tm->real ? 1 : 2) : (size_t)ng * (tm->real ? 1 : 2);
+        g.pcol[k] = g.ncol; /* its pole */
+        g.ncol += tm->real ? 1 : 2;
+    }
+    size_t ldj = s->rows + s->neq, npt = s->rows / 2;
+    if (steps < 1 || g.ncol > 6 * GW_MAX_RAD_ORDER * 3 || ldj < g.ncol)
+        return GW_OK;
+    double *J = malloc(sizeof(double) * ldj * g.ncol), *r = malloc(sizeof(double) * ldj);
+    double *A = malloc(sizeof(double) * (ldj + g.ncol) * g.ncol), *b = malloc(sizeof(double) * (ldj + g.ncol));
+    double *th = malloc(sizeof(double) * g.ncol * 4), *err = malloc(sizeof(double) * npt);
+    gw_status st = GW_OK;
+    if (!J || !r || !A || !b || !th || !err)
+        st = GW_ENOMEM;
+    double *thb = th ? th + g.ncol : NULL, *d = th ? th + 2 * g.ncol : NULL, *t1 = th ? th + 3 * g.ncol : NULL;
+    if (st == GW_OK) {
+        gn_convert(f, s, &g, th, xb, pis, ne, 0);
+        memcpy(thb, th, sizeof(double) * g.ncol);
+        double phi = gn_build(f, s, &g, th, n, omega, sym, keepbuf, pis, ne, wt, J, r, err);
+        int improved = 0;
+        double lam = 1e-3;
+        for (int it = 0; it < steps && st == GW_OK; ++it) {
+            double phi1 = INFINITY;
+            for (int h = 0; h < 8; ++h, lam *= 10.0) {
+                st = gn_step(&g, ldj, J, r, lam, A, b, d);
+                if (st != GW_OK)
+                    break;
+                for (size_t c = 0; c < g.ncol; ++c)
+                    t1[c] = th[c] + d[c];
+                int stable = 1;
+                for (size_t k = 0; k < s->nt; ++k)
+                    stable &= t1[g.pcol[k]] < 0.0 &&
+                              (f->term[s->first + k].real || t1[g.pcol[k] + 1] > 0.0);
+                if (!stable)
+                    continue; /* more damping */
+                /* the trial's J and r: J is rebuilt at the accepted point below */
+                phi1 = gn_build(f, s, &g, t1, n, omega, sym, keepbuf, pis, ne, wt, A, r, err);
+                if (phi1 < phi)
+                    break;
+                gn_build(f, s, &g, th, n, omega, sym, keepbuf, pis, ne, wt, J, r, err);
+            }
+            if (st != GW_OK || !(phi1 < phi))
+                break; /* no descent: converged */
+            lam = fmax(lam * 0.1, 1e-9);
+            memcpy(th, t1, sizeof(double) * g.ncol);
+            double emax = 0.0, wsum = 0.0;
+            for (size_t i = 0; i < npt; ++i)
+                emax = fmax(emax, err[i]);
+            if (emax < *best) {
+                *best = emax;
+                memcpy(thb, th, sizeof(double) * g.ncol);
+                improved = 1;
+            }
+            if (lawson > 0) {
+                for (size_t i = 0; i < npt; ++i) {
+                    wt[i] *= err[i];
+                    wsum += wt[i];
+                }
+                for (size_t i = 0; i < npt && wsum > 0.0; ++i)
+                    wt[i] = fmax(wt[i] / wsum * (double)npt, 1e-8);
+            }
+            phi = gn_build(f, s, &g, th, n, omega, sym, keepbuf, pis, ne, wt, J, r, err);
+        }
+        if (st == GW_OK && improved)
+            gn_convert(f, s, &g, thb, xb, pis, ne, 1);
+    }
+    free(J);
+    free(r);
+    free(A);
+    free(b);
+    free(th);
+    free(err);
+    return st;
+}
+
 /* the residues (res = res0) of the group's pairs from the terms' scalars xb */
 static void rank_set_residues(gw_radfit_mimo *f, const rank_sys *s, const size_t *pis, size_t ne,
                               const double *xb)
@@ -426,7 +815,7 @@ static void rank_set_residues(gw_radfit_mimo *f, const rank_sys *s, const size_t
    set; its arrays are allocated here) and the group's residues from it */
 static gw_status rank_refit(gw_radfit_mimo *f, const gw_radfit_params *p, rank_sys *s, size_t n,
                             const double *omega, const double *sym, const unsigned char *keepbuf,
-                            const size_t *pis, size_t ne, size_t grp, int lawson, size_t np, int ng)
+                            const size_t *pis, size_t ne, size_t grp, int lawson, int gn, size_t np)
 {
     size_t rows = s->rows, ncol = s->ncol, neq = s->neq;
     s->M0 = malloc(sizeof(double) * rows * ncol);
@@ -447,13 +836,22 @@ static gw_status rank_refit(gw_radfit_mimo *f, const gw_radfit_params *p, rank_s
         }
         double best = INFINITY;
         st = rank_solve(s, lawson, wt, M, rhs, x, xb, &best);
+        double best_ls = best;
+        if (st == GW_OK && gn > 0) {
+            if (lawson == 0)
+                for (size_t i = 0; i < rows / 2; ++i)
+                    wt[i] = 1.0; /* least squares */
+            st = rank_gn_refine(f, s, s->gd, s->ng, n, omega, sym, keepbuf, pis, ne, gn, lawson, wt,
+                                xb, &best);
+        }
         if (st == GW_OK) {
             rank_set_residues(f, s, pis, ne, xb);
             size_t nst = 0;
             for (size_t k = 0; k < s->nt; ++k)
                 nst += gwi_mimo_term_states(&f->term[s->first + k]);
             gwi_radfit_log(p, GW_OK, "mimo rank: group %zu: %zu terms, %zu states (per column %zu), "
-                           "largest error of the refit %.4g", grp, s->nt, nst, np * (size_t)ng, best);
+                           "largest error of the refit %.4g (scalars only %.4g)", grp, s->nt, nst,
+                           np * (size_t)s->ng, best, best_ls);
         }
     }
     free(s->M0);
@@ -471,7 +869,7 @@ static gw_status rank_refit(gw_radfit_mimo *f, const gw_radfit_params *p, rank_s
 gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                               const double *omega, const double *sym,
                               const unsigned char *keepbuf, const size_t *pis, size_t ne,
-                              size_t grp, double tol, int lawson, size_t nst_max,
+                              size_t grp, double tol, int lawson, int gn, size_t nst_max,
                               size_t nst_skip, size_t *nst_out)
 {
     *nst_out = 0;
@@ -494,7 +892,7 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
     size_t np = p0->n, first = f->nterm;
     double complex pole[GW_MAX_RAD_ORDER];
     memcpy(pole, p0->pole, sizeof(pole));
-    int dropped = 0;
+    int dropped = 0; /* tol < 0: every term kept, refitted all the same (a polish) */
     GWI_TRY(rank_truncate(f, p, gd, ng, gmask, grp, tol, pole, np, &dropped));
     /* refit of the scalars: columns */
     size_t ncol = 0, col[GWI_MIMO_TERMS];
@@ -517,7 +915,7 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
         f->nterm = first;
         return GW_OK;
     }
-    if (!dropped) {
+    if (!dropped && !(tol < 0.0)) {
         /* nothing dropped: the residues are the fit's, exactly, and stay free
            (fixed Takagi vectors would restrict a full-rank pole's repair:
            2 g reals against g (g + 1)) */
@@ -530,7 +928,7 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
     /* equality rows per pair: K(0), then the asymptotes the fit matched to
        the data's tails (bit 0: w -> infinity, bit 1: w -> 0), kept */
     rank_sys s = {.first = first, .nt = nt, .ncol = ncol, .rows = rows, .col = col, .pole = pole,
-                  .kinds = {0, 1, 2}, .nkind = 1};
+                  .kinds = {0, 1, 2}, .nkind = 1, .gd = gd, .ng = ng};
     unsigned tl = f->pair[pis[0]].tail;
     if (tl & 1u)
         s.kinds[s.nkind++] = 1;
@@ -539,7 +937,7 @@ gw_status gwi_mimo_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, size
     s.neq = ne * s.nkind;
     if (ncol == 0 || rows < ncol)
         return GW_ESIZE;
-    return rank_refit(f, p, &s, n, omega, sym, keepbuf, pis, ne, grp, lawson, np, ng);
+    return rank_refit(f, p, &s, n, omega, sym, keepbuf, pis, ne, grp, lawson, gn, np);
 }
 
 size_t gwi_mimo_term_states(const gwi_mimo_term *tm)

@@ -513,19 +513,42 @@ static void vf_rank_load(gw_radfit_mimo *f, const vf_rank_ref *rf, const vf_cand
     }
 }
 
+/* every pair of the group keeps R^2 >= r2_min for A and B after the
+   repair, or (one already below without the reduction) its unreduced
+   R^2: the reduction must not cost what the report shows (a minimax
+   refit can trade a pair's R^2 for its largest error) */
+static int vf_rank_r2_ok(const gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                         const double *omega, const double *sym, const unsigned char *keepbuf,
+                         const vf_rank_ref *rf, const size_t *pis, size_t ne)
+{
+    for (size_t e = 0; e < ne; ++e) {
+        int i = 0, j = 0;
+        gwi_mimo_pair_dofs(pis[e], &i, &j);
+        const double *As = sym + pis[e] * 2 * n, *Bs = As + n;
+        double r2a = 0.0, r2b = 0.0;
+        gwi_mimo_pair_r2(&f->pair[pis[e]], f->a_inf[i * 6 + j], n, omega, keepbuf + pis[e] * n, As,
+                         Bs, &r2a, &r2b);
+        const gwi_mimo_pair *p0 = &rf->save[pis[e]];
+        double lim = fmin(p->r2_min, fmin(p0->q.r2_added_mass, p0->q.r2_damping));
+        if (!(r2a >= lim) || !(r2b >= lim))
+            return 0;
+    }
+    return 1;
+}
+
 /* one trial of the reduction of group g (variant v loaded) at tolerance
    tol: *ok when it has fewer states than best_nst and, after the group's
    own repair, stays within the body's errors and the allowed change;
    *nst: its states (also without a refit) */
 static gw_status vf_rank_try(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                              const double *omega, const double *sym, unsigned char *keepbuf,
-                             const gwi_mimo_opts *od, const vf_rank_ref *rf, const size_t *pis,
-                             size_t ne, size_t g, size_t v, double tol, size_t best_nst,
-                             size_t prev, size_t *nst, int *ok)
+                             const vf_rank_ref *rf, const size_t *pis,
+                             size_t ne, size_t g, size_t v, double tol, int lawson, int gn,
+                             size_t best_nst, size_t prev, size_t *nst, int *ok, double *emax)
 {
     *nst = 0;
-    gw_status st = gwi_mimo_rank_group(f, p, n, omega, sym, keepbuf, pis, ne, g, tol,
-                                       od->vf_rank_lawson, best_nst, prev, nst);
+    gw_status st = gwi_mimo_rank_group(f, p, n, omega, sym, keepbuf, pis, ne, g, tol, lawson, gn,
+                                       best_nst, prev, nst);
     if (st == GW_ENOMEM)
         return st;
     *ok = st == GW_OK && f->nterm > rf->nt0 && *nst < best_nst;
@@ -537,11 +560,11 @@ static gw_status vf_rank_try(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                        "refit errors %.4g / %.4g", g, v, tol, *nst, ped, pec);
     }
     if (*ok) {
-        /* the refit already outside the bounds: no repair tried (it moves
-           the model away from the refit, measured only ever increasing the
-           largest error) */
+        /* the refit already outside the bounds (errors, R^2): no repair
+           tried (it moves the model away from the refit, measured only ever
+           increasing the largest error) */
         vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
-        *ok = ed <= rf->edb && ec <= rf->ecb;
+        *ok = ed <= rf->edb && ec <= rf->ecb && vf_rank_r2_ok(f, p, n, omega, sym, keepbuf, rf, pis, ne);
         ed = ec = ch = 0.0;
     }
     if (*ok) {
@@ -550,7 +573,8 @@ static gw_status vf_rank_try(gw_radfit_mimo *f, const gw_radfit_params *p, size_
             return st;
         vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
         *ok = st == GW_OK && isfinite(err) && ed <= rf->edb && ec <= rf->ecb &&
-              ch <= fmax(VF_CHANGE_OK, rf->ch0);
+              ch <= fmax(VF_CHANGE_OK, rf->ch0) && vf_rank_r2_ok(f, p, n, omega, sym, keepbuf, rf, pis, ne);
+        *emax = fmax(ed, ec);
         gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, variant %zu, tolerance %g: %zu states against %zu "
                        "per column; after its repair diagonal error %.4g (body %.4g), "
                        "coupling %.4g (body %.4g), change %.4g (was %.4g)%s", g, v, tol, *nst,
@@ -563,9 +587,34 @@ static gw_status vf_rank_try(gw_radfit_mimo *f, const gw_radfit_params *p, size_
 typedef struct vf_rank_best {
     gwi_mimo_pair *pair; /* every pair */
     gwi_mimo_term *term; /* the group's terms */
-    size_t nt, nst;
-    double tol, ainf[36];
+    size_t nt, nst, v;     /* terms, states, variant */
+    double tol, emax;      /* tolerance, largest error after the repair */
+    double ainf[36];
 } vf_rank_best;
+
+/* 1: the variant's pairs cp are the fit kept (save) of the group */
+static int vf_same_fit(const gwi_mimo_pair *cp, const gwi_mimo_pair *save, const size_t *pis, size_t ne)
+{
+    for (size_t e = 0; e < ne; ++e)
+        if (memcmp(cp[pis[e]].res0, save[pis[e]].res0, sizeof(save[pis[e]].res0)) != 0 ||
+            memcmp(cp[pis[e]].pole, save[pis[e]].pole, sizeof(save[pis[e]].pole)) != 0)
+            return 0;
+    return 1;
+}
+
+/* the current model as the best reduction of its group */
+static void vf_rank_keep(const gw_radfit_mimo *f, const vf_rank_ref *rf, vf_rank_best *bb, size_t nst,
+                         double tol, size_t v, double emax)
+{
+    bb->nst = nst;
+    bb->tol = tol;
+    bb->v = v;
+    bb->emax = emax;
+    memcpy(bb->ainf, f->a_inf, sizeof(bb->ainf));
+    memcpy(bb->pair, f->pair, sizeof(f->pair));
+    bb->nt = f->nterm - rf->nt0;
+    memcpy(bb->term, f->term + rf->nt0, bb->nt * sizeof(gwi_mimo_term));
+}
 
 /* the reduction of group g (vf_rank_pass): per variant the ladder of
    tolerances to the first accepted; the model left with the best one (the
@@ -591,6 +640,8 @@ static gw_status vf_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, siz
     bb->nst = rf->cols;
     bb->nt = 0;
     bb->tol = 0.0;
+    bb->v = SIZE_MAX; /* none */
+    bb->emax = INFINITY;
     size_t ncand = cs->n[g] ? cs->n[g] : 1;
     gw_status st = GW_OK;
     for (size_t v = 0; v < ncand && st == GW_OK; ++v) {
@@ -606,25 +657,57 @@ static gw_status vf_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, siz
             vf_rank_load(f, rf, cs, g, v, pis, ne, od);
             size_t nst = 0;
             int ok = 0;
-            st = vf_rank_try(f, p, n, omega, sym, keepbuf, od, rf, pis, ne, g, v, lev[lad], bb->nst,
-                             prev, &nst, &ok);
+            double em = INFINITY;
+            st = vf_rank_try(f, p, n, omega, sym, keepbuf, rf, pis, ne, g, v, lev[lad],
+                             od->vf_rank_lawson, 0, bb->nst, prev, &nst, &ok, &em);
             if (st != GW_OK)
                 break;
             prev = nst;
             if (ok) {
-                bb->nst = nst;
-                bb->tol = lev[lad];
-                memcpy(bb->ainf, f->a_inf, sizeof(bb->ainf));
-                memcpy(bb->pair, f->pair, sizeof(f->pair));
-                bb->nt = f->nterm - rf->nt0;
-                memcpy(bb->term, f->term + rf->nt0, bb->nt * sizeof(gwi_mimo_term));
+                vf_rank_keep(f, rf, bb, nst, lev[lad], v, em);
                 break; /* the first accepted of this variant */
             }
         }
     }
-    if (st != GW_OK)
-        return st;
-    if (bb->tol > 0.0) {
+    /* the polish of the reduction kept: its terms refitted towards the
+       minimax (vf_rank_polish_lawson Lawson steps) with the vectors and
+       poles moved too (vf_rank_gn Gauss-Newton steps), else the scalars
+       alone; kept when it passes the same bounds with a smaller largest
+       error after its repair */
+    if (bb->tol == 0.0 && cs->n[g] && ne == 1) {
+        /* a one-DOF group (its residues are rank one already, nothing to
+           reduce): the polish of its fit as it is (every term kept:
+           tolerance -1); measured on the shared files, the polish of an
+           unreduced coupled group did not improve it (cylinder, FPSO) */
+        bb->v = SIZE_MAX;
+        for (size_t v = 0; v < cs->n[g] && bb->v == SIZE_MAX; ++v)
+            if (vf_same_fit(cs->p[g][v], rf->save, pis, ne))
+                bb->v = v;
+        bb->emax = fmax(ed0, ec0);
+        bb->nst = rf->cols + 1;
+    }
+    for (int pass = 0; pass < 2 && st == GW_OK && bb->v != SIZE_MAX; ++pass) {
+        int gn = pass ? 0 : od->vf_rank_gn, law = od->vf_rank_polish_lawson;
+        /* (an unreduced group's Lawson residues of its own poles are a
+           candidate of vf_variants already) */
+        if ((pass == 0 && gn == 0) || (pass == 1 && (law == 0 || bb->tol == 0.0)))
+            continue;
+        double tol = bb->tol != 0.0 ? bb->tol : -1.0;
+        vf_rank_load(f, rf, cs, g, bb->v, pis, ne, od);
+        size_t nst = 0;
+        int ok = 0;
+        double em = INFINITY;
+        st = vf_rank_try(f, p, n, omega, sym, keepbuf, rf, pis, ne, g, bb->v, tol, law, gn,
+                         bb->nst + (bb->tol != 0.0), 0, &nst, &ok, &em);
+        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, polish (Lawson %d, Gauss-Newton %d): largest "
+                       "error after its repair %.4g (was %.4g)%s", g, law, gn, em, bb->emax,
+                       ok && em < bb->emax ? ": kept" : "");
+        if (st == GW_OK && ok && em < bb->emax) {
+            vf_rank_keep(f, rf, bb, nst, tol, bb->v, em);
+            break;
+        }
+    }
+    if (bb->tol != 0.0) {
         memcpy(f->pair, bb->pair, sizeof(f->pair));
         memcpy(f->a_inf, bb->ainf, sizeof(bb->ainf));
         memcpy(f->term + rf->nt0, bb->term, bb->nt * sizeof(gwi_mimo_term));
