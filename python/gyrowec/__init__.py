@@ -60,7 +60,8 @@ def _f64(x, name, n=None):
 class Hydro:
     """Frequency-domain pitch data: numpy arrays omega [rad/s], added_mass
     [kg m^2], damping [N m s/rad]; a_inf and restoring (float or None);
-    excitation (complex per metre of wave amplitude, or None); format."""
+    excitation (complex per metre of wave amplitude, or None); format.
+    causality() is the Kramers-Kronig check of the data (gw_radfit_causality)."""
 
     def __init__(self, handle, bulk=None):
         # The handle is owned (freed in __del__) only once everything is checked: a refused
@@ -129,6 +130,50 @@ class Hydro:
             _c.gw_hydro_free(h)
             raise
         return cls(h.value)
+
+    def causality(self, omega_min=0.0, omega_max=0.0):
+        """Kramers-Kronig check of this pair's data (gw_radfit_causality):
+        can A(w) and B(w) come from one causal kernel at all, before any fit?
+
+        The residual e(w) = w (A(w) - A_KK(w) - c0 - c1 w^2) [K's unit: N s/m,
+        N s or N m s/rad] is what no causal model can follow: A_KK is the
+        principal value (2/pi) PV int_0^inf B(v) / (v^2 - w^2) dv of B taken
+        piecewise linear through (0, 0) and the points and continued beyond
+        the last one by B(Omega) (Omega/v)^2; c0 + c1 w^2 (least squares on
+        the band) absorbs A_inf and that assumed tail's smooth error. Half of
+        residual_max is roughly the floor any causal fit's worst error on the
+        band can reach (a heuristic; docs/radfit.md, "Causality of the data").
+        Every point of the file enters the integral.
+
+        omega_min, omega_max: band of the residual and of the c0, c1 fit
+        [rad/s]; 0 = no bound (omega_max 0 = up to the last point); >= 0,
+        omega_max > omega_min when both are set.
+
+        Returns a dict (the fields of gw_radfit_causality_report):
+        residual_max (max |e| / scale on the band, a fraction: 0.05 = 5 %),
+        omega_at_max [rad/s], residual_rms (RMS of e on the band / scale),
+        scale (max |B + jw (A - a_inf)| on the band [K's unit]), a_inf (the
+        fitted c0 [kg, kg m or kg m^2]), tail_c1 (c1 [A's unit s^2/rad^2]),
+        tail_b (B at the last point [B's unit]), omega_min, omega_max (the
+        band's first and last data points [rad/s]), points (data points in
+        the band, int), and residual: e(w) at every point of self.omega
+        (numpy array [K's unit], signed, NaN outside the band).
+
+        Raises Error: GW_EINVAL (negative band, omega_max <= omega_min),
+        GW_ENONFINITE (NaN/Inf band), GW_ESIZE (fewer than 4 points in the
+        band), GW_ESING (K = 0 on the band to rounding)."""
+        where = "Hydro.causality"
+        lo = _real(omega_min, "omega_min", where, False)
+        hi = _real(omega_max, "omega_max", where, False)
+        if not self._h:
+            _bad(where, "the Hydro has no data handle")
+        n = int(_c.gw_hydro_size(self._h))
+        r = _out("gw_radfit_causality_report")
+        e = np.empty(n)
+        _check("gw_radfit_causality", _c.gw_radfit_causality(self._h, lo, hi, C.byref(r), n, _ptr(e)))
+        d = {k: getattr(r, k) for k, _ in r._fields_ if k != "struct_size"}
+        d["residual"] = e
+        return d
 
     def __del__(self):
         if getattr(self, "_h", None) and _c is not None:

@@ -156,6 +156,8 @@ def build(max_rad_order, real=C.c_double):
         "flux", "capture_width", "precession", "peak_torque", "peak_power", "motor_peak_power")] + [
         ("status", i), ("setting", d), ("energy_residual", d)])
     L["gw_step_stats"] = make("gw_step_stats", [("struct_size", z)] + [(n, C.c_uint64) for n in STEP_STATS_FIELDS])
+    L["gw_radfit_causality_report"] = make("gw_radfit_causality_report", [("struct_size", z)] + [
+        (n, d) for n in CAUSALITY_FIELDS] + [("points", z)])
     return L
 
 
@@ -166,6 +168,8 @@ SIM_POWER_FIELDS = ("pto_power", "generator_power", "motor_power", "motor_electr
                     "motor_electrical_energy", "friction_loss", "net_electrical_energy")
 STEP_STATS_FIELDS = ("steps", "substeps", "max_substeps_in_step", "resubstepped_damping", "resubstepped_stop",
                      "resubstepped_saturation", "rk4_steps", "rhs_evaluations", "max_rhs_in_step")
+CAUSALITY_FIELDS = ("residual_max", "omega_at_max", "residual_rms", "scale", "a_inf", "tail_c1", "tail_b",
+                    "omega_min", "omega_max")  # gw_radfit_causality_report (radfit.h), then size_t points
 MAX_UNITS = 4  # GW_MAX_UNITS (checked against body.h by tests/test_constants.py)
 GW_PTO_SPRING_LINEAR, GW_PTO_SPRING_SINE = 0, 1
 GW_CONTROL_FIXED, GW_CONTROL_TRACKING = 0, 1
@@ -181,7 +185,7 @@ INIT_CHECKED = ("gw_pto_law", "gw_body_params", "gw_unit_params", "gw_design_par
 # against sizeof() printed by tests/layouts.c (python_unittest)
 OUTPUT_ONLY = ("gw_radiation_mimo", "gw_body_wave", "gw_body_state", "gw_unit_state", "gw_body_energy",
                "gw_body_linear_result", "gw_linear_stability_result", "gw_design_result", "gw_design_sea",
-               "gw_step_stats")
+               "gw_step_stats", "gw_radfit_causality_report")
 
 
 # Structs whose layout is checked at import (the ones this package passes to

@@ -228,6 +228,7 @@ _proto = {
     "gw_radfit_state_space": (_i, [_vp, P(S["gw_radiation"])]),
     "gw_radfit_free": (None, [_vp]),
     "gw_radiation_kernel": (_i, [P(S["gw_radiation"]), _d, _pd, _pd]),
+    "gw_radfit_causality": (_i, [_vp, _d, _d, P(S["gw_radfit_causality_report"]), _z, _pd]),
     # sea
     "gw_sea_params_init": (_i, [P(S["gw_sea_params"])]),
     "gw_sea_params_check": (_i, [P(S["gw_sea_params"])]),

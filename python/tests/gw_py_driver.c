@@ -5,7 +5,7 @@
  * the Python test builds through the package, from the same literal inputs,
  * and prints every result as a C99 hex float (%a), which Python reads back
  * with float.fromhex: equality is then equality of the IEEE doubles.
- * Usage: gw_py_driver sizes | pitch | pitchdrag | bodyparity | body FILE | design FILE
+ * Usage: gw_py_driver sizes | pitch | pitchdrag | bodyparity | body FILE | design FILE | causality [FILE]
  */
 #include <math.h>
 #include <stdio.h>
@@ -39,7 +39,7 @@ static int sizes(void)
     SZ(gw_pto_law); SZ(gw_body_params); SZ(gw_radiation_mimo); SZ(gw_unit_params); SZ(gw_body_wave);
     SZ(gw_body_state); SZ(gw_unit_state); SZ(gw_body_energy); SZ(gw_sim_power); SZ(gw_body_linear_result);
     SZ(gw_linear_stability_result); SZ(gw_control_params); SZ(gw_design_params); SZ(gw_design_result);
-    SZ(gw_design_sea); SZ(gw_step_stats);
+    SZ(gw_design_sea); SZ(gw_step_stats); SZ(gw_radfit_causality_report);
 #undef SZ
     return 0;
 }
@@ -405,6 +405,70 @@ static int design(const char *path)
     return 0;
 }
 
+static void put_causality(const char *key, const gw_radfit_causality_report *r, size_t n, const double *e)
+{
+    char k[64];
+    const double v[10] = {r->residual_max, r->omega_at_max, r->residual_rms, r->scale, r->a_inf,
+                          r->tail_c1,      r->tail_b,       r->omega_min,    r->omega_max, (double)r->points};
+    snprintf(k, sizeof k, "%s_report", key);
+    put(k, v, 10);
+    snprintf(k, sizeof k, "%s_residual", key);
+    put(k, e, n);
+}
+
+/* the Kramers-Kronig check of the data (test_bitwise.Causality): the paper's
+   Eq. 19 kernel sampled at w_i = 0.05 i, i = 1..240, alone and with a
+   Gaussian bump 400 exp(-x^2), x = (w - 2) / 0.2, N m s/rad on B; band 0.3..9 rad/s.
+   With FILE: the heave pair of its body 0 (gw_bem_pair, the file's first
+   heading), whole band. */
+static int causality(const char *path)
+{
+    gw_radfit_causality_report r = {.struct_size = sizeof r};
+    gw_status st;
+    if (path) {
+        gw_hydro_load_params lp;
+        gw_hydro_load_params_init(&lp);
+        gw_bem *b = NULL;
+        gw_hydro *h = NULL;
+        if ((st = gw_bem_load(path, &lp, &b))) return fail("gw_bem_load", st);
+        if ((st = gw_bem_pair(b, 0, 3, 3, NAN, &h))) return fail("gw_bem_pair", st);
+        size_t n = gw_hydro_size(h);
+        double *e = malloc(n * sizeof(double));
+        if (!e) return fail("malloc", GW_ENOMEM);
+        if ((st = gw_radfit_causality(h, 0.0, 0.0, &r, n, e))) return fail("gw_radfit_causality", st);
+        put_causality("heave", &r, n, e);
+        free(e);
+        gw_hydro_free(h);
+        gw_bem_free(b);
+        return 0;
+    }
+    const double num[4] = {6.3731e04, 1.4265e05, 9.8207e04, 0.0};
+    const double den[5] = {1.0, 8.1557, 26.2967, 51.6648, 34.5994};
+    enum { N = 240 };
+    double w[N], a[N], b[N], e[N];
+    gw_radfit *f = NULL;
+    if ((st = gw_radfit_from_tf(4, num, den, 4453.64, &f))) return fail("gw_radfit_from_tf", st);
+    for (int i = 0; i < N; ++i) {
+        w[i] = 0.05 * (i + 1);
+        if ((st = gw_radfit_eval(f, w[i], &a[i], &b[i]))) return fail("gw_radfit_eval", st);
+    }
+    gw_radfit_free(f);
+    for (int pass = 0; pass < 2; ++pass) {
+        if (pass)
+            for (int i = 0; i < N; ++i) {
+                double x = (w[i] - 2.0) / 0.2;
+                b[i] += 400.0 * exp(-(x * x));
+            }
+        gw_hydro *h = NULL;
+        if ((st = gw_hydro_create(N, w, a, b, &h))) return fail("gw_hydro_create", st);
+        st = gw_radfit_causality(h, 0.3, 9.0, &r, N, e);
+        gw_hydro_free(h);
+        if (st) return fail("gw_radfit_causality", st);
+        put_causality(pass ? "bump" : "causal", &r, N, e);
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc >= 2 && !strcmp(argv[1], "sizes")) return sizes();
@@ -413,6 +477,8 @@ int main(int argc, char **argv)
     if (argc >= 2 && !strcmp(argv[1], "bodyparity")) return bodyparity();
     if (argc >= 3 && !strcmp(argv[1], "body")) return body(argv[2]);
     if (argc >= 3 && !strcmp(argv[1], "design")) return design(argv[2]);
-    fprintf(stderr, "usage: gw_py_driver sizes | pitch | pitchdrag | bodyparity | body FILE | design FILE\n");
+    if (argc >= 2 && !strcmp(argv[1], "causality")) return causality(argc >= 3 ? argv[2] : NULL);
+    fprintf(stderr, "usage: gw_py_driver sizes | pitch | pitchdrag | bodyparity | body FILE | design FILE | "
+            "causality [FILE]\n");
     return 2;
 }

@@ -15,7 +15,9 @@ with the v0.3 parity (losses, end stops in contact, commanded torques,
 per-DOF drag: energy, per-unit and summed power, end stops, statistics),
 six DOF with twin units (Capytaine ellipsoid: MIMO fit,
 Body run, a unit switched to a sine-spring reactive law, the linear
-response), the site design (design_evaluate and design_optimize on that body).
+response), the site design (design_evaluate and design_optimize on that body),
+the data's Kramers-Kronig check (Hydro.causality: the paper kernel's data
+alone and with a bump on B; the Capytaine ellipsoid's heave pair).
 """
 import math
 import os
@@ -73,6 +75,46 @@ class Layouts(unittest.TestCase):
         self.assertGreater(len(got), 10)
         for name, [[n]] in got.items():
             self.assertEqual(C_sizeof(name), int(n), name)
+
+
+CAUSALITY_KEYS = ("residual_max", "omega_at_max", "residual_rms", "scale", "a_inf", "tail_c1", "tail_b",
+                  "omega_min", "omega_max", "points")
+
+
+def causality_hexes(r):
+    return hexes([r[k] for k in CAUSALITY_KEYS]), hexes(r["residual"])
+
+
+class Causality(unittest.TestCase):
+    def test_paper_kernel_data_alone_and_with_a_bump(self):
+        c = run_driver("causality")
+        model = gyrowec.radiation_from_tf(gyrowec.PAPER_NUM, gyrowec.PAPER_DEN, 4453.64)
+        w = 0.05 * np.arange(1, 241)
+        a, b = model.evaluate(w)
+        bump = np.array([400.0 * math.exp(-(x * x)) for x in (w - 2.0) / 0.2])
+        for key, damping in (("causal", b), ("bump", b + bump)):
+            r = gyrowec.Hydro.from_arrays(w, a, damping).causality(0.3, 9.0)
+            rep, res = causality_hexes(r)
+            self.assertEqual(rep, c_hex(c[key + "_report"][0]), key)
+            self.assertEqual(res, c_hex(c[key + "_residual"][0]), key)
+            self.assertIsInstance(r["points"], int)
+            self.assertEqual(r["points"], 175)  # w = 0.30 .. 9.00
+        # the bump (400 of max|K| 1.4e4) is seen: 0.61-0.7 of its height, 0.924 widths from its centre
+        self.assertGreater(r["residual_max"] * r["scale"], 0.60 * 400.0)
+        self.assertLess(r["residual_max"] * r["scale"], 0.70 * 400.0)
+        self.assertAlmostEqual(r["omega_at_max"], 2.0 + 0.924 * 0.2, delta=0.025)
+
+    @unittest.skipUnless(NC_READABLE, "shared Capytaine ellipsoid not found (GW_DATA_DIR) or no NetCDF")
+    def test_ellipsoid_heave(self):
+        c = run_driver("causality", NC)
+        r = gyrowec.load_bem(NC).pair(0, (3, 3)).causality()
+        rep, res = causality_hexes(r)
+        self.assertEqual(rep, c_hex(c["heave_report"][0]))
+        self.assertEqual(res, c_hex(c["heave_residual"][0]))
+        # docs/radfit.md, "Causality of the data": heave 5.62 % at 4.47 rad/s, RMS 2.15 %
+        self.assertEqual(round(100 * r["residual_max"], 2), 5.62)
+        self.assertAlmostEqual(r["omega_at_max"], 4.47, delta=0.01)
+        self.assertEqual(round(100 * r["residual_rms"], 2), 2.15)
 
 
 def C_sizeof(name):
