@@ -46,6 +46,17 @@
  *   fit = gyrowec_mex('radiation_from_tf', num, den, a_inf)
  *         fit: order, a_inf, num, den, poles_re, poles_im, r2_added_mass,
  *         r2_damping, passivity_margin, A, B, C (state space).
+ *   rep = gyrowec_mex('radiation_causality', omega, added_mass, damping, opts)
+ *         the Kramers-Kronig check of one pair's data (gw_radfit_causality;
+ *         docs/radfit.md, "Causality of the data"): omega [rad/s] > 0
+ *         increasing, A, B of one pair; opts: struct with omega_min,
+ *         omega_max (the band [rad/s], 0 = no bound) or [] / absent.
+ *         rep: residual_max (max |e| / scale, a fraction), omega_at_max
+ *         [rad/s], residual_rms (/ scale), scale (max |B + jw (A - a_inf)|
+ *         on the band, K's unit), a_inf (the fitted c0), tail_c1, tail_b,
+ *         omega_min, omega_max (the band's data points), points, and
+ *         residual (column: e(w) = w (A - A_KK - c0 - c1 w^2) at every
+ *         omega [K's unit], NaN outside the band).
  * Errors: error ids gyrowec:<GW_STATUS> with the library's log in the message.
  */
 #include <math.h>
@@ -787,14 +798,59 @@ static void from_tf(int nrhs, const mxArray *prhs[], mxArray *plhs[], cleanup *c
     release(c);
 }
 
+static void causality(int nrhs, const mxArray *prhs[], mxArray *plhs[], cleanup *c)
+{
+    static const char *names[] = {"residual_max", "omega_at_max", "residual_rms", "scale",     "a_inf", "tail_c1",
+                                  "tail_b",       "omega_min",    "omega_max",    "points",    "residual"};
+    const double *w, *a, *b;
+    const mxArray *o;
+    gw_radfit_causality_report r = {.struct_size = sizeof r};
+    mxArray *out, *e;
+    size_t n;
+    double lo, hi;
+    gw_status st;
+    if (nrhs < 4 || nrhs > 5)
+        usage(c, "rep = gyrowec_mex('radiation_causality', omega, added_mass, damping, opts)");
+    n = mxGetNumberOfElements(prhs[1]);
+    w = doubles(c, prhs[1], n, "omega");
+    a = doubles(c, prhs[2], n, "added_mass");
+    b = doubles(c, prhs[3], n, "damping");
+    o = nrhs == 5 ? prhs[4] : NULL;
+    if (o && !mxIsEmpty(o) && !mxIsStruct(o)) usage(c, "opts: a struct (omega_min, omega_max) or []");
+    lo = field(c, o, "omega_min", 0.0);
+    hi = field(c, o, "omega_max", 0.0);
+    st = gw_hydro_create(n, w, a, b, &c->hydro);
+    if (st != GW_OK) fail(c, "gw_hydro_create", st);
+    e = mxCreateDoubleMatrix(n, 1, mxREAL);
+    st = gw_radfit_causality(c->hydro, lo, hi, &r, n, mxGetPr(e));
+    if (st != GW_OK) {
+        mxDestroyArray(e);
+        fail(c, "gw_radfit_causality", st);
+    }
+    out = mxCreateStructMatrix(1, 1, 11, names);
+    mxSetField(out, 0, "residual_max", mxCreateDoubleScalar(r.residual_max));
+    mxSetField(out, 0, "omega_at_max", mxCreateDoubleScalar(r.omega_at_max));
+    mxSetField(out, 0, "residual_rms", mxCreateDoubleScalar(r.residual_rms));
+    mxSetField(out, 0, "scale", mxCreateDoubleScalar(r.scale));
+    mxSetField(out, 0, "a_inf", mxCreateDoubleScalar(r.a_inf));
+    mxSetField(out, 0, "tail_c1", mxCreateDoubleScalar(r.tail_c1));
+    mxSetField(out, 0, "tail_b", mxCreateDoubleScalar(r.tail_b));
+    mxSetField(out, 0, "omega_min", mxCreateDoubleScalar(r.omega_min));
+    mxSetField(out, 0, "omega_max", mxCreateDoubleScalar(r.omega_max));
+    mxSetField(out, 0, "points", mxCreateDoubleScalar((double)r.points));
+    mxSetField(out, 0, "residual", e);
+    release(c);
+    plhs[0] = out;
+}
+
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     cleanup c;
     char cmd[64];
     memset(&c, 0, sizeof c);
     if (nrhs < 1 || !mxIsChar(prhs[0]) || mxGetString(prhs[0], cmd, sizeof cmd) != 0)
-        usage(&c, "gyrowec_mex(command, ...): command 'version', 'simulate', 'simulate_body', 'fit_radiation' or "
-              "'radiation_from_tf'");
+        usage(&c, "gyrowec_mex(command, ...): command 'version', 'simulate', 'simulate_body', 'fit_radiation', "
+              "'radiation_from_tf' or 'radiation_causality'");
     if (strcmp(cmd, "version") == 0) {
         plhs[0] = mxCreateString(gw_version_string());
     } else if (strcmp(cmd, "simulate") == 0) {
@@ -805,7 +861,10 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         fit_radiation(nrhs, prhs, plhs, &c);
     } else if (strcmp(cmd, "radiation_from_tf") == 0) {
         from_tf(nrhs, prhs, plhs, &c);
+    } else if (strcmp(cmd, "radiation_causality") == 0) {
+        causality(nrhs, prhs, plhs, &c);
     } else {
-        usage(&c, "unknown command (use 'version', 'simulate', 'simulate_body', 'fit_radiation' or 'radiation_from_tf')");
+        usage(&c, "unknown command (use 'version', 'simulate', 'simulate_body', 'fit_radiation', 'radiation_from_tf' "
+              "or 'radiation_causality')");
     }
 }

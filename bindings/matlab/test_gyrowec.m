@@ -4,7 +4,8 @@
 % environment variable GW_AUV_PAPER), the paper kernel's poles (roots of its
 % denominator), energy balances, the drag's dissipation against the integral
 % of b_q |pitch'|^3 of the returned samples, the six-DOF body with a pitch
-% mask against the pitch-only vehicle (drag included), and error ids
+% mask against the pitch-only vehicle (drag included), the Kramers-Kronig
+% relation of a causal kernel's data and of a bump on its B, and error ids
 % carrying the gw_status name.
 function test_gyrowec()
   p = gyrowec_paper_case();
@@ -56,6 +57,47 @@ function test_gyrowec()
   want = sort(roots([1 8.1557 26.2967 51.6648 34.5994]));
   got = sort(complex(fit.poles_re, fit.poles_im));
   assert(max(abs(got - want) ./ abs(want)) < 1e-4);
+
+  % the data's Kramers-Kronig check: the paper kernel's A, B are a causal pair
+  % (residual of the grid's O(h^2), A_inf recovered); a Gaussian bump of 5 %
+  % of max|K| on B alone is found where its closed form puts the largest
+  % residual, 0.924 widths from its centre, with about 0.61 of its height
+  oc = 0.0125 * (1:1600)';
+  Kc = zeros(size(oc));
+  for i = 1:numel(oc)
+    Kc(i) = model.C.' * ((1i * oc(i) * eye(4) - model.A) \ model.B);
+  end
+  Ac = 4453.64 + imag(Kc) ./ oc;
+  Bc = real(Kc);
+  kk = gyrowec_mex('radiation_causality', oc, Ac, Bc, struct('omega_max', 10));
+  band = oc <= 10;
+  assert(kk.points == sum(band) && kk.omega_min == oc(1) && kk.omega_max == max(oc(band)));
+  assert(all(isnan(kk.residual(~band))) && all(isfinite(kk.residual(band))));
+  assert(kk.residual_max < 1e-4, sprintf('causal residual %g', kk.residual_max));
+  assert(abs(kk.a_inf / 4453.64 - 1) < 1e-4);
+  [emax, k] = max(abs(kk.residual(band)));
+  assert(abs(emax / kk.scale / kk.residual_max - 1) < 1e-12 && kk.omega_at_max == oc(k));
+  assert(abs(kk.scale / max(abs(Bc(band) + 1i * oc(band) .* (Ac(band) - kk.a_inf))) - 1) < 1e-12);
+  assert(kk.tail_b == Bc(end));
+  beta = 0.05 * kk.scale;
+  kb = gyrowec_mex('radiation_causality', oc, Ac, Bc + beta * exp(-((oc - 2) / 0.15) .^ 2), ...
+                   struct('omega_min', 0, 'omega_max', 10));
+  assert(abs(abs(kb.omega_at_max - 2) - 0.924 * 0.15) < 0.1 * 0.15, sprintf('bump found at %g', kb.omega_at_max));
+  assert(kb.residual_max * kb.scale > 0.60 * beta && kb.residual_max * kb.scale < 0.70 * beta);
+  kw = gyrowec_mex('radiation_causality', oc, Ac, Bc);   % no band: every point
+  assert(kw.points == numel(oc) && all(isfinite(kw.residual)));
+  try
+    gyrowec_mex('radiation_causality', oc, Ac, Bc, struct('omega_min', 3, 'omega_max', 2));
+    error('no error');
+  catch err
+    assert(strcmp(err.identifier, 'gyrowec:GW_EINVAL'), err.identifier);
+  end
+  try
+    gyrowec_mex('radiation_causality', oc, Ac, Bc, struct('omega_min', 1, 'omega_max', 1.03));
+    error('no error');
+  catch err
+    assert(strcmp(err.identifier, 'gyrowec:GW_ESIZE'), err.identifier);
+  end
 
   % errors carry the status
   bad = p;
@@ -245,5 +287,6 @@ function test_gyrowec()
     assert(~isempty(strfind(err.message, 'p.units(1).pto.damping')), err.message);
   end
 
-  printf('test_gyrowec: %s, pitch amplitude %.2f deg, fit order %d: all passed\n', gyrowec_mex('version'), amp, fit.order);
+  printf('test_gyrowec: %s, pitch amplitude %.2f deg, fit order %d, causality residual %.3g (causal) %.3g (bump at %.4g rad/s): all passed\n', ...
+         gyrowec_mex('version'), amp, fit.order, kk.residual_max, kb.residual_max, kb.omega_at_max);
 end
