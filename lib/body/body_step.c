@@ -780,6 +780,31 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
     for (i = 0; i < s->nws; ++i) dy[ny + i] = kw[s->wsel[i]];
 }
 
+/* The body as a model for the contact integrator (engine.h gwi_contact):
+ * the state (ny) then the stepped integrals (nws), no rhs reads them. Out
+ * of line in a speed build (inlined, it cost the plain step's register
+ * allocation an instruction). */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
+static void contact_model(const gw_body_sim *s, body_contact_ctx *x, gwi_contact *c)
+{
+    size_t u;
+    c->rhs = contact_rhs;
+    c->ctx = x;
+    c->n = s->ny + s->nws;
+    c->wa = s->ny;
+    c->ww = c->wb = c->n;
+    c->nu = s->nu;
+    c->oe = s->oe;
+    c->se = 2;
+    for (u = 0; u < s->nu; ++u) c->limit[u] = s->unit[u].limit;
+    c->nuni = max_nsub(s);
+    c->maxp = GWI_CONTACT_MAXP(c->nuni);
+    for (u = 0; u < s->nu; ++u) c->rate[u] = gwi_sqrt(s->unit[u].stop_k * s->unit[u].inv_ie);
+    for (u = 0; u < s->nu; ++u) c->beta[u] = s->unit[u].stop_beta;
+}
+
 /* A step at the end stop by the engine's contact integrator: yn gets the
  * state, inc the stepped integrals' increments. Returns 1 when a PTO
  * saturation switched during the step (gw_sim's rule). */
@@ -799,17 +824,7 @@ static int contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gw
     x.sat_or = 0u;
     x.sat_and = ~0u;
     trig_exact(s, s->y, x.t0);
-    c.rhs = contact_rhs;
-    c.ctx = &x;
-    c.n = n;
-    c.nu = s->nu;
-    c.oe = s->oe;
-    c.se = 2;
-    for (u = 0; u < s->nu; ++u) c.limit[u] = s->unit[u].limit;
-    c.nuni = max_nsub(s);
-    c.maxp = GWI_CONTACT_MAXP(c.nuni);
-    for (u = 0; u < s->nu; ++u) c.rate[u] = gwi_sqrt(s->unit[u].stop_k * s->unit[u].inv_ie);
-    for (u = 0; u < s->nu; ++u) c.beta[u] = s->unit[u].stop_beta;
+    contact_model(s, &x, &c);
     gwi_contact_step(&c, h, y0, out, ws, cnt);
     memcpy(yn, out, ny * sizeof(gw_real));
     memcpy(inc, out + ny, s->nws * sizeof(gw_real));

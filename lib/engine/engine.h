@@ -215,7 +215,11 @@ typedef void (*gwi_contact_rhs)(void *ctx, gw_real tau, const gw_real *y, gw_rea
 /* A model for the contact integrator: its right-hand side, the length n
  * of the integrated vector (the state and the energy integrals stepped,
  * as increments from 0), nu units whose precession is y[oe + se u] (its
- * rate the entry after) and their limits. */
+ * rate the entry after) and their limits. The energy integrals are the
+ * entries [wa, wb), which no right-hand side reads: the stages do not form
+ * them (a piece's final combination does); of them [ww, wb) are not
+ * stepped at all (never formed, out's are left as they are; their
+ * derivatives need not be written). wa <= ww <= wb <= n. */
 typedef struct gwi_contact {
     gwi_contact_rhs rhs;
     void *ctx;
@@ -224,6 +228,7 @@ typedef struct gwi_contact {
     size_t maxp; /* most order-6 pieces per step (GWI_CONTACT_MAXP) */
     /* per unit: limit, Hunt-Crossley beta, contact frequency sqrt(k / I_eps) */
     gw_real limit[GWI_CONTACT_UNITS], beta[GWI_CONTACT_UNITS], rate[GWI_CONTACT_UNITS];
+    size_t wa, ww, wb; /* the energy integrals: stepped [wa, ww), not stepped [ww, wb) */
 } gwi_contact;
 
 /* What a contact step did: right-hand sides evaluated, pieces, events. */
@@ -231,9 +236,9 @@ typedef struct gwi_contact_count {
     size_t rhs, pieces, events;
 } gwi_contact_count;
 
-/* One step of size h from y0 into out (n entries each), with
- * GWI_CONTACT_VECS n reals of work space ws; y0 and out may be
- * ws + GWI_CONTACT_IO n (no copy), or lie outside ws. */
+/* One step of size h from y0 into out (n entries each; out's [ww, wb)
+ * are not written), with GWI_CONTACT_VECS n reals of work space ws; y0
+ * and out may be ws + GWI_CONTACT_IO n (no copy), or lie outside ws. */
 #define GWI_CONTACT_IO 8
 void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_real *out, gw_real *ws,
                       gwi_contact_count *cnt);

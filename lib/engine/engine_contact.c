@@ -34,6 +34,35 @@ static const gw_real B6_B[7] = {GWI_R(11.0) / GWI_R(120.0), GWI_R(0.0), GWI_R(27
                                 GWI_R(27.0) / GWI_R(40.0),  GWI_R(-4.0) / GWI_R(15.0),
                                 GWI_R(-4.0) / GWI_R(15.0),  GWI_R(11.0) / GWI_R(120.0)};
 
+/* The stages form only the entries a right-hand side reads, the runs
+ * [0, r1) and [r2, n) (the energy integrals [wa, wb) excluded); a piece's
+ * final combination forms the state and the stepped integrals, [0, s1)
+ * and [r2, n) (the integrals not stepped, [ww, wb), excluded). Each entry
+ * is formed by the same expression as when all were: the same bits.
+ * Without integrals the first run is all of [0, n). */
+typedef struct seg_runs {
+    size_t r1, s1, r2;
+} seg_runs;
+
+static seg_runs runs_of(const gwi_contact *c)
+{
+    seg_runs r;
+    r.r1 = c->wa < c->wb ? c->wa : c->n;
+    r.s1 = c->wa < c->wb ? c->ww : c->n;
+    r.r2 = c->wa < c->wb ? c->wb : c->n;
+    return r;
+}
+#define SEG_READ(i, stmt)                          \
+    do {                                          \
+        for (i = 0; i < sr.r1; ++i) stmt;         \
+        for (i = sr.r2; i < n; ++i) stmt;         \
+    } while (0)
+#define SEG_STEP(i, stmt)                          \
+    do {                                          \
+        for (i = 0; i < sr.s1; ++i) stmt;         \
+        for (i = sr.r2; i < n; ++i) stmt;         \
+    } while (0)
+
 /* One Butcher order-6 step of size hp from y (at tau) into out; k: 7 n,
  * yt: n. A size build (-Os) keeps the loops over the tableau's stages;
  * otherwise the stages are written out with their non-zero coefficients
@@ -45,49 +74,49 @@ static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real
                     gw_real *k, gw_real *yt, const unsigned char *mode)
 {
     const size_t n = c->n;
+    const seg_runs sr = runs_of(c);
     size_t st, j, i, a = 0;
     c->rhs(c->ctx, tau, y, k, mode);
     for (st = 1; st < 7; ++st) {
-        for (i = 0; i < n; ++i) {
+        SEG_READ(i, {
             gw_real acc = GWI_R(0.0);
             for (j = 0; j < st; ++j) acc += B6_A[a + j] * k[j * n + i];
             yt[i] = y[i] + hp * acc;
-        }
+        });
         a += st;
         c->rhs(c->ctx, tau + B6_C[st] * hp, yt, k + st * n, mode);
     }
     /* the weights as the written-out form groups them (b2 = 0, b3 = b4,
      * b5 = b6, b1 = b7), so that both builds give the same bits */
-    for (i = 0; i < n; ++i)
-        out[i] = y[i] + hp * (B6_B[0] * (k[i] + k[6 * n + i]) + B6_B[2] * (k[2 * n + i] + k[3 * n + i]) +
-                              B6_B[4] * (k[4 * n + i] + k[5 * n + i]));
+    SEG_STEP(i,
+             out[i] = y[i] + hp * (B6_B[0] * (k[i] + k[6 * n + i]) + B6_B[2] * (k[2 * n + i] + k[3 * n + i]) +
+                                   B6_B[4] * (k[4 * n + i] + k[5 * n + i])));
 }
 #else
 static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
                     gw_real *k, gw_real *yt, const unsigned char *mode)
 {
     const size_t n = c->n;
+    const seg_runs sr = runs_of(c);
     const gw_real *k1 = k, *k2 = k + n, *k3 = k + 2 * n, *k4 = k + 3 * n, *k5 = k + 4 * n, *k6 = k + 5 * n,
                   *k7 = k + 6 * n;
     const gw_real *A = B6_A;
     size_t i;
     c->rhs(c->ctx, tau, y, k, mode);
-    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * (A[0] * k1[i]);
+    SEG_READ(i, yt[i] = y[i] + hp * (A[0] * k1[i]));
     c->rhs(c->ctx, tau + B6_C[1] * hp, yt, k + n, mode);
-    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * (A[2] * k2[i]);
+    SEG_READ(i, yt[i] = y[i] + hp * (A[2] * k2[i]));
     c->rhs(c->ctx, tau + B6_C[2] * hp, yt, k + 2 * n, mode);
-    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * (A[3] * k1[i] + A[4] * k2[i] + A[5] * k3[i]);
+    SEG_READ(i, yt[i] = y[i] + hp * (A[3] * k1[i] + A[4] * k2[i] + A[5] * k3[i]));
     c->rhs(c->ctx, tau + B6_C[3] * hp, yt, k + 3 * n, mode);
-    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * (A[6] * k1[i] + A[7] * k2[i] + A[8] * k3[i] + A[9] * k4[i]);
+    SEG_READ(i, yt[i] = y[i] + hp * (A[6] * k1[i] + A[7] * k2[i] + A[8] * k3[i] + A[9] * k4[i]));
     c->rhs(c->ctx, tau + B6_C[4] * hp, yt, k + 4 * n, mode);
-    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * (A[11] * k2[i] + A[12] * k3[i] + A[13] * k4[i] + A[14] * k5[i]);
+    SEG_READ(i, yt[i] = y[i] + hp * (A[11] * k2[i] + A[12] * k3[i] + A[13] * k4[i] + A[14] * k5[i]));
     c->rhs(c->ctx, tau + B6_C[5] * hp, yt, k + 5 * n, mode);
-    for (i = 0; i < n; ++i)
-        yt[i] = y[i] + hp * (A[15] * k1[i] + A[16] * k2[i] + A[17] * k3[i] + A[18] * k4[i] + A[20] * k6[i]);
+    SEG_READ(i, yt[i] = y[i] + hp * (A[15] * k1[i] + A[16] * k2[i] + A[17] * k3[i] + A[18] * k4[i] + A[20] * k6[i]));
     c->rhs(c->ctx, tau + B6_C[6] * hp, yt, k + 6 * n, mode);
     /* b2 = 0, b3 = b4, b5 = b6, b1 = b7 */
-    for (i = 0; i < n; ++i)
-        out[i] = y[i] + hp * (B6_B[0] * (k1[i] + k7[i]) + B6_B[2] * (k3[i] + k4[i]) + B6_B[4] * (k5[i] + k6[i]));
+    SEG_STEP(i, out[i] = y[i] + hp * (B6_B[0] * (k1[i] + k7[i]) + B6_B[2] * (k3[i] + k4[i]) + B6_B[4] * (k5[i] + k6[i])));
 }
 #endif
 
@@ -97,16 +126,17 @@ static void rk4_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_rea
                      gw_real *k, gw_real *yt, const unsigned char *mode)
 {
     const size_t n = c->n;
+    const seg_runs sr = runs_of(c);
     const gw_real hh = GWI_R(0.5) * hp, h6 = hp / GWI_R(6.0);
     size_t i;
     c->rhs(c->ctx, tau, y, k, mode);
-    for (i = 0; i < n; ++i) yt[i] = y[i] + hh * k[i];
+    SEG_READ(i, yt[i] = y[i] + hh * k[i]);
     c->rhs(c->ctx, tau + hh, yt, k + n, mode);
-    for (i = 0; i < n; ++i) yt[i] = y[i] + hh * k[n + i];
+    SEG_READ(i, yt[i] = y[i] + hh * k[n + i]);
     c->rhs(c->ctx, tau + hh, yt, k + 2 * n, mode);
-    for (i = 0; i < n; ++i) yt[i] = y[i] + hp * k[2 * n + i];
+    SEG_READ(i, yt[i] = y[i] + hp * k[2 * n + i]);
     c->rhs(c->ctx, tau + hp, yt, k + 3 * n, mode);
-    for (i = 0; i < n; ++i) out[i] = y[i] + h6 * (k[i] + GWI_R(2.0) * (k[n + i] + k[2 * n + i]) + k[3 * n + i]);
+    SEG_STEP(i, out[i] = y[i] + h6 * (k[i] + GWI_R(2.0) * (k[n + i] + k[2 * n + i]) + k[3 * n + i]));
 }
 
 /* RK4's continuous extension (third order) at theta in [0, 1]: the
@@ -277,129 +307,167 @@ static size_t contact_pieces(const gwi_contact *c, gw_real h, gw_real rem, const
     return left < 1 ? 1 : left;
 }
 
-/* The events spent: the rest of the step, from tau, with the law as it is,
- * in the uniform substeps of the stop's rule (c->nuni per step); ya holds
- * the state. Returns the substeps taken. */
-static size_t uniform_rest(const gwi_contact *c, gw_real h, gw_real tau, gw_real *ya, gw_real *yb, gw_real *k,
-                           gw_real *yt, unsigned char *mode)
+/* A contact step in progress: the state ya at tau (the caller's y0, then
+ * one of the two work vectors), the vector yb a piece is formed into (the
+ * other), the stage work space, each unit's class and law, the pieces of
+ * the current run in contact still to take (0: none planned), counts. */
+typedef struct cstep {
+    const gw_real *ya;
+    gw_real *yb, *v0, *v1, *k, *yt;
+    gw_real tau;
+    size_t left, nev, rhs, pieces;
+    int cls[GWI_CONTACT_UNITS];
+    unsigned char mode[GWI_CONTACT_UNITS];
+} cstep;
+
+/* The piece just formed in yb is taken: it becomes ya (no copy). */
+static void take(cstep *w)
 {
-    const gw_real rem = h - tau, mr = (gw_real)c->nuni * rem / h;
+    w->ya = w->yb;
+    w->yb = w->yb == w->v0 ? w->v1 : w->v0;
+}
+
+/* One piece of size hp from ya (at tau) into yb: order 6 or RK4. */
+static void piece(const gwi_contact *c, cstep *w, gw_real hp, int order6)
+{
+    if (order6) {
+        b6_step(c, w->tau, hp, w->ya, w->yb, w->k, w->yt, w->mode);
+        w->rhs += 7;
+    } else {
+        rk4_step(c, w->tau, hp, w->ya, w->yb, w->k, w->yt, w->mode);
+        w->rhs += 4;
+    }
+    w->pieces++;
+}
+
+/* A class change located at th of the piece of size hp: redo the piece up
+ * to it (out of contact the RK4 extension's state there is only third
+ * order: at a fast gimbal its energy is off by more than the balance
+ * allows; in contact the order-6 piece), take it, and switch unit eu to
+ * its new class ncl. */
+static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th, int order6, size_t eu, int ncl)
+{
+    piece(c, w, th * hp, order6);
+    take(w);
+    w->tau += th * hp;
+    w->cls[eu] = ncl;
+    w->mode[eu] = cls_mode(ncl);
+    w->nev++;
+    w->left = 0;
+}
+
+/* The events spent: the rest of the step, from tau, with the law as it is,
+ * in the uniform substeps of the stop's rule (c->nuni per step). */
+static void uniform_rest(const gwi_contact *c, gw_real h, cstep *w)
+{
+    const gw_real tau = w->tau, rem = h - tau, mr = (gw_real)c->nuni * rem / h;
     size_t m = (size_t)mr, j, u;
     if ((gw_real)m < mr - GWI_CONTACT_EPS) m++;
     if (m < 1) m = 1;
-    for (u = 0; u < c->nu; ++u) mode[u] = GWI_STOP_AUTO;
+    for (u = 0; u < c->nu; ++u) w->mode[u] = GWI_STOP_AUTO;
     for (j = 0; j < m; ++j) {
         const gw_real hs = rem / (gw_real)m;
-        rk4_step(c, tau + (gw_real)j * hs, hs, ya, yb, k, yt, mode);
-        memcpy(ya, yb, c->n * sizeof(gw_real));
+        rk4_step(c, tau + (gw_real)j * hs, hs, w->ya, w->yb, w->k, w->yt, w->mode);
+        take(w);
     }
-    return m;
+    w->rhs += 4 * m;
+    w->pieces += m;
+}
+
+/* Out of contact: an RK4 piece of at most half a step (a gimbal that
+ * reaches the stop is fast: a whole-step RK4 piece would leave more
+ * balance error than the contact), cut at the first class change located
+ * on its continuous extension. Returns 1 when the step is done. */
+static int free_piece(const gwi_contact *c, gw_real h, cstep *w)
+{
+    const gw_real rem = h - w->tau;
+    const gw_real hp = rem > GWI_R(0.5) * h * (GWI_R(1.0) + GWI_CONTACT_EPS) ? GWI_R(0.5) * h : rem;
+    ev_ctx x = {c, w->ya, NULL, w->k, w->cls, hp, 1};
+    size_t eu = 0;
+    int ncl = 0;
+    gw_real th;
+    piece(c, w, hp, 0);
+    th = ev_earliest(&x, w->mode, &eu, &ncl);
+    if (th <= GWI_R(1.0) && th < GWI_R(1.0) - GWI_CONTACT_EPS) {
+        redo_to_event(c, w, hp, th, 0, eu, ncl);
+        return 0;
+    }
+    take(w);
+    if (hp == rem) return 1;
+    w->tau += hp;
+    return 0;
+}
+
+/* In contact: an order-6 piece of the run planned for the rest of the step
+ * (contact_pieces), cut at a located exit or entry. Returns 1 when the
+ * step is done. */
+static int contact_piece(const gwi_contact *c, gw_real h, cstep *w)
+{
+    const gw_real rem = h - w->tau;
+    gw_real hp, th = GWI_R(2.0);
+    size_t eu = 0, u;
+    int ncl = 0, any = 0;
+    if (w->left == 0) w->left = contact_pieces(c, h, rem, w->ya, w->mode);
+    hp = rem / (gw_real)w->left;
+    piece(c, w, hp, 1);
+    /* an exit shows as a negative continued penetration at the piece's
+     * end, an entry on the interpolant */
+    for (u = 0; u < c->nu; ++u) {
+        if (w->mode[u] == GWI_STOP_POS || w->mode[u] == GWI_STOP_NEG) any |= cls_at(c, w->yb, u) != w->cls[u];
+        else if (w->mode[u] == GWI_STOP_OFF || w->mode[u] == GWI_STOP_CLAMP) any = 1;
+    }
+    if (any) {
+        ev_ctx x = {c, w->ya, w->yb, NULL, w->cls, hp, 0};
+        th = ev_earliest(&x, w->mode, &eu, &ncl);
+    }
+    if (th < GWI_R(1.0) - GWI_CONTACT_EPS) {
+        redo_to_event(c, w, hp, th, 1, eu, ncl);
+        return 0;
+    }
+    take(w);
+    /* an event at the piece's very end: the next piece takes the new law */
+    for (u = 0; u < c->nu; ++u) {
+        w->cls[u] = cls_at(c, w->ya, u);
+        w->mode[u] = cls_mode(w->cls[u]);
+    }
+    if (--w->left == 0) return 1;
+    w->tau += hp;
+    return 0;
 }
 
 void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_real *out, gw_real *ws,
                       gwi_contact_count *cnt)
 {
     const size_t n = c->n;
-    gw_real *k = ws, *yt = ws + 7 * n, *ya = ws + 8 * n, *yb = ws + 9 * n;
-    unsigned char mode[GWI_CONTACT_UNITS];
-    int cls[GWI_CONTACT_UNITS];
-    gw_real tau = GWI_R(0.0);
-    size_t u, left = 0, nev = 0, rhs = 0, pieces = 0;
-    if (y0 != ya) memcpy(ya, y0, n * sizeof(gw_real));
+    cstep w;
+    size_t u;
+    w.ya = y0;
+    w.v0 = ws + GWI_CONTACT_IO * n;
+    w.v1 = ws + (GWI_CONTACT_IO + 1) * n;
+    w.yb = w.v1;
+    w.k = ws;
+    w.yt = ws + 7 * n;
+    w.tau = GWI_R(0.0);
+    w.left = w.nev = w.rhs = w.pieces = 0;
     for (u = 0; u < c->nu; ++u) {
-        cls[u] = cls_at(c, ya, u);
-        mode[u] = cls_mode(cls[u]);
+        w.cls[u] = cls_at(c, y0, u);
+        w.mode[u] = cls_mode(w.cls[u]);
     }
     for (;;) {
-        const gw_real rem = h - tau;
         int contact = 0;
-        if (nev >= GWI_CONTACT_EVENTS) {
-            const size_t m = uniform_rest(c, h, tau, ya, yb, k, yt, mode);
-            rhs += 4 * m;
-            pieces += m;
+        if (w.nev >= GWI_CONTACT_EVENTS) {
+            uniform_rest(c, h, &w);
             break;
         }
-        for (u = 0; u < c->nu; ++u) contact |= mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG;
-        if (!contact) {
-            /* out of contact: RK4 pieces of at most half a step (a gimbal
-             * that reaches the stop is fast: a whole-step RK4 piece would
-             * leave more balance error than the contact), each cut at the
-             * first class change located on its continuous extension */
-            const gw_real hp = rem > GWI_R(0.5) * h * (GWI_R(1.0) + GWI_CONTACT_EPS) ? GWI_R(0.5) * h : rem;
-            ev_ctx x = {c, ya, NULL, k, cls, hp, 1};
-            size_t eu = 0;
-            int ncl = 0;
-            gw_real th;
-            rk4_step(c, tau, hp, ya, yb, k, yt, mode);
-            rhs += 4;
-            pieces++;
-            th = ev_earliest(&x, mode, &eu, &ncl);
-            if (th <= GWI_R(1.0) && th < GWI_R(1.0) - GWI_CONTACT_EPS) {
-                /* redo the piece up to the change: the extension's state there
-                 * is only third order (at a fast gimbal its energy is off by
-                 * more than the balance allows) */
-                rk4_step(c, tau, th * hp, ya, yb, k, yt, mode);
-                rhs += 4;
-                pieces++;
-                memcpy(ya, yb, n * sizeof(gw_real));
-                tau += th * hp;
-                cls[eu] = ncl;
-                mode[eu] = cls_mode(ncl);
-                nev++;
-                left = 0;
-                continue;
-            }
-            memcpy(ya, yb, n * sizeof(gw_real));
-            if (hp == rem) break;
-            tau += hp;
-            continue;
-        }
-        /* in contact: GWI_CONTACT_PIECES order-6 pieces per step */
-        if (left == 0) left = contact_pieces(c, h, rem, ya, mode);
-        {
-            const gw_real hp = rem / (gw_real)left;
-            ev_ctx x = {c, ya, yb, NULL, cls, hp, 0};
-            size_t eu = 0;
-            int ncl = 0;
-            gw_real th = GWI_R(2.0);
-            b6_step(c, tau, hp, ya, yb, k, yt, mode);
-            rhs += 7;
-            pieces++;
-            {
-                /* an exit shows as a negative continued penetration at the
-                 * piece's end, an entry on the interpolant */
-                int any = 0;
-                for (u = 0; u < c->nu; ++u) {
-                    if (mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG) any |= cls_at(c, yb, u) != cls[u];
-                    else if (mode[u] == GWI_STOP_OFF || mode[u] == GWI_STOP_CLAMP) any = 1;
-                }
-                if (any) th = ev_earliest(&x, mode, &eu, &ncl);
-            }
-            if (th < GWI_R(1.0) - GWI_CONTACT_EPS) {
-                /* redo the piece up to the event, then switch the unit's law */
-                b6_step(c, tau, th * hp, ya, yb, k, yt, mode);
-                rhs += 7;
-                pieces++;
-                memcpy(ya, yb, n * sizeof(gw_real));
-                tau += th * hp;
-                cls[eu] = ncl;
-                mode[eu] = cls_mode(ncl);
-                nev++;
-                left = 0;
-                continue;
-            }
-            memcpy(ya, yb, n * sizeof(gw_real));
-            /* an event at the piece's very end: the next piece takes the new law */
-            for (u = 0; u < c->nu; ++u) {
-                cls[u] = cls_at(c, ya, u);
-                mode[u] = cls_mode(cls[u]);
-            }
-            if (--left == 0) break;
-            tau += hp;
-        }
+        for (u = 0; u < c->nu; ++u) contact |= w.mode[u] == GWI_STOP_POS || w.mode[u] == GWI_STOP_NEG;
+        if (contact ? contact_piece(c, h, &w) : free_piece(c, h, &w)) break;
     }
-    if (out != ya) memcpy(out, ya, n * sizeof(gw_real));
-    cnt->rhs = rhs;
-    cnt->pieces = pieces;
-    cnt->events = nev;
+    if (out != w.ya) {
+        /* the state and the stepped integrals */
+        memcpy(out, w.ya, c->ww * sizeof(gw_real));
+        memcpy(out + c->wb, w.ya + c->wb, (n - c->wb) * sizeof(gw_real));
+    }
+    cnt->rhs = w.rhs;
+    cnt->pieces = w.pieces;
+    cnt->events = w.nev;
 }

@@ -187,19 +187,22 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dw[W_RAD] = mu * v;
     dw[W_LOSS] = s->bv * v * v + diss + pfric;
     dw[W_MOT] = pmot;
-    /* the integrands of the integrals not stepped are not needed, except
-     * by the getters (aux given) */
-    if (aux || s->nwa > W_MOT + 1) {
+    /* the integrands of the integrals not stepped (audit_span: the first
+     * nwa are) are not needed, except by the getters (aux given) */
+    if (aux || s->nwa > W_STOP) {
         dw[W_STOP] = diss;
-        dw[W_FRIC] = pfric;
-        dw[W_DRAG] = pdrag;
-        /* electrical: eta P while generating, P / eta while supplying power */
-        gwi_electrical(&s->loss, -T * ed, pmot, &pel, &mel);
-        dw[W_GEN] = pel;
-        dw[W_MEL] = mel;
-    } else {
-        (void)pel, (void)mel;
+        if (aux || s->nwa > W_FRIC) {
+            dw[W_FRIC] = pfric;
+            dw[W_DRAG] = pdrag;
+            if (aux || s->nwa > W_GEN) {
+                /* electrical: eta P while generating, P / eta while supplying power */
+                gwi_electrical(&s->loss, -T * ed, pmot, &pel, &mel);
+                dw[W_GEN] = pel;
+                dw[W_MEL] = mel;
+            }
+        }
     }
+    (void)pel, (void)mel;
 #else /* the audit's terms are not needed */
     (void)pel, (void)mel, (void)pfric, (void)pdrag, (void)pmot, (void)diss;
 #endif
@@ -430,21 +433,28 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
     rhs(s, y, m, sn, cs, dy, NULL, &sat, -1, mode[0]);
     x->sat_or |= sat;
     x->sat_and &= sat;
-    for (i = Y_EN + GWI_NWA(s); i < Y_X; ++i) dy[i] = GWI_R(0.0); /* integrals not stepped */
 }
 
 /* A step at the end stop by the engine's contact integrator: yn gets the
- * state and, in yn[Y_EN ..], the energy integrals' increments. Returns 1
- * when a PTO saturation switched during the step (a kink the pieces do not
- * locate: the caller takes the step with uniform substeps instead). */
+ * state and, in yn[Y_EN ..], the stepped energy integrals' increments (the
+ * others are not written). Returns 1 when a PTO saturation switched during
+ * the step (a kink the pieces do not locate: the caller takes the step
+ * with uniform substeps instead). */
+/* Out of line in a speed build: inlined into gw_sim_step, it cost the
+ * plain step 2 M4F instructions (register pressure). */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
 static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_count *cnt)
 {
-    gw_real ws[GWI_CONTACT_VECS * GWI_NY_MAX], y0[GWI_NY_MAX];
+    gw_real ws[GWI_CONTACT_VECS * GWI_NY_MAX], *y0 = ws + GWI_CONTACT_IO * s->ny;
     sim_contact_ctx x;
     gwi_contact c;
     size_t i;
-    memcpy(y0, s->y, s->ny * sizeof(gw_real));
-    for (i = Y_EN; i < Y_X; ++i) y0[i] = GWI_R(0.0);
+    /* the state, and the stepped integrals' increments from 0 */
+    memcpy(y0, s->y, Y_EN * sizeof(gw_real));
+    for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) y0[i] = GWI_R(0.0);
+    memcpy(y0 + Y_X, s->y + Y_X, (s->ny - Y_X) * sizeof(gw_real));
     x.s = s;
     x.e0 = y0[Y_E];
     x.trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
@@ -458,6 +468,11 @@ static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_cou
     c.nu = 1;
     c.oe = Y_E;
     c.se = 2;
+    /* the energy integrals: no rhs reads them; those not stepped are not
+     * formed (gw_sim_step reads none of them) */
+    c.wa = Y_EN;
+    c.ww = Y_EN + GWI_NWA(s);
+    c.wb = Y_X;
     c.limit[0] = s->limit;
     c.nuni = s->nsub;
     c.maxp = GWI_CONTACT_MAXP(s->nsub);
