@@ -149,11 +149,10 @@ static void rk4_weights(gw_real th, gw_real *b)
     b[3] = GWI_R(-0.5) * t2 + (GWI_R(2.0) / GWI_R(3.0)) * t3;
 }
 
-/* Component i of the RK4 piece's continuous extension at theta. */
-static gw_real rk4_dense_at(const gw_real *y, const gw_real *k, size_t n, gw_real hp, gw_real th, size_t i)
+/* Component i of the RK4 piece's continuous extension with the weights b
+ * (rk4_weights) of its theta. */
+GWI_INLINE gw_real rk4_dense_at(const gw_real *y, const gw_real *k, size_t n, gw_real hp, const gw_real *b, size_t i)
 {
-    gw_real b[4];
-    rk4_weights(th, b);
     return y[i] + hp * (b[0] * k[i] + b[1] * k[n + i] + b[2] * k[2 * n + i] + b[3] * k[3 * n + i]);
 }
 
@@ -224,8 +223,10 @@ static int ev_cls(const ev_ctx *x, size_t u, gw_real th)
     const size_t ie = c->oe + c->se * u;
     gw_real e, ed;
     if (x->dense) {
-        e = rk4_dense_at(x->ya, x->k, c->n, x->hp, th, ie);
-        ed = rk4_dense_at(x->ya, x->k, c->n, x->hp, th, ie + 1);
+        gw_real b[4];
+        rk4_weights(th, b); /* once for both components */
+        e = rk4_dense_at(x->ya, x->k, c->n, x->hp, b, ie);
+        ed = rk4_dense_at(x->ya, x->k, c->n, x->hp, b, ie + 1);
     } else {
         const gw_real e0 = x->ya[ie], d0 = x->ya[ie + 1], e1 = x->yb[ie], d1 = x->yb[ie + 1], t2 = th * th;
         e = hermite(e0, d0, e1, d1, x->hp, th);
@@ -255,7 +256,12 @@ static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
     if (hi > GWI_R(1.0)) return hi;
     for (i = 0; i < 30; ++i) {
         const gw_real m = GWI_R(0.5) * (lo + hi);
-        const int cm = ev_cls(x, u, m);
+        int cm;
+        /* lo and hi adjacent (float, after some 24 halvings): the rest of
+         * the bisection would not move them (the classes at both are known:
+         * the same bits as going on) */
+        if (m == lo || m == hi) break;
+        cm = ev_cls(x, u, m);
         if (cm != c0) {
             hi = m;
             cl = cm;
@@ -406,15 +412,21 @@ static int contact_piece(const gwi_contact *c, gw_real h, cstep *w)
     const gw_real rem = h - w->tau;
     gw_real hp, th = GWI_R(2.0);
     size_t eu = 0, u;
-    int ncl = 0, any = 0;
+    int ncl = 0, any = 0, cend[GWI_CONTACT_UNITS];
     if (w->left == 0) w->left = contact_pieces(c, h, rem, w->ya, w->mode);
     hp = rem / (gw_real)w->left;
     piece(c, w, hp, 1);
     /* an exit shows as a negative continued penetration at the piece's
-     * end, an entry on the interpolant */
+     * end (cend: the classes there, -1 not formed), an entry on the
+     * interpolant */
     for (u = 0; u < c->nu; ++u) {
-        if (w->mode[u] == GWI_STOP_POS || w->mode[u] == GWI_STOP_NEG) any |= cls_at(c, w->yb, u) != w->cls[u];
-        else if (w->mode[u] == GWI_STOP_OFF || w->mode[u] == GWI_STOP_CLAMP) any = 1;
+        cend[u] = -1;
+        if (w->mode[u] == GWI_STOP_POS || w->mode[u] == GWI_STOP_NEG) {
+            cend[u] = cls_at(c, w->yb, u);
+            any |= cend[u] != w->cls[u];
+        } else if (w->mode[u] == GWI_STOP_OFF || w->mode[u] == GWI_STOP_CLAMP) {
+            any = 1;
+        }
     }
     if (any) {
         ev_ctx x = {c, w->ya, w->yb, NULL, w->cls, hp, 0};
@@ -427,7 +439,7 @@ static int contact_piece(const gwi_contact *c, gw_real h, cstep *w)
     take(w);
     /* an event at the piece's very end: the next piece takes the new law */
     for (u = 0; u < c->nu; ++u) {
-        w->cls[u] = cls_at(c, w->ya, u);
+        w->cls[u] = cend[u] >= 0 ? cend[u] : cls_at(c, w->ya, u);
         w->mode[u] = cls_mode(w->cls[u]);
     }
     if (--w->left == 0) return 1;

@@ -408,20 +408,26 @@ static size_t damping_substeps(const gw_sim *s, const gw_real *y, gw_real h)
 
 /* The contact integrator's view of the model (engine.h gwi_contact): the
  * right-hand side at t + tau with the excitation of the phasors rotated by
- * omega tau and the stage sin/cos from those of the step's start. */
+ * omega tau and the stage sin/cos from those of the step's start. The
+ * excitation of the last two tau is kept: an order-6 piece's stages
+ * repeat the nodes 1/3 and 1/2 and its last one is the next piece's first
+ * (the same tau bit for bit), an RK4 piece's repeat 1/2. */
 typedef struct sim_contact_ctx {
     const gw_sim *s;
     gw_real e0, s0, c0;
+    gw_real mt[2], mv[2]; /* tau and excitation of the last two */
     int trig, sat_or, sat_and; /* the saturation flags of all evaluations */
+    int mi;                    /* the slot written last */
 } sim_contact_ctx;
 
-static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode)
+/* The excitation at t + tau. */
+static gw_real contact_moment(sim_contact_ctx *x, gw_real tau)
 {
-    sim_contact_ctx *x = (sim_contact_ctx *)ctx;
     const gw_sim *s = x->s;
-    gw_real m = s->ext_moment, sn = GWI_R(0.0), cs = GWI_R(1.0);
-    int sat = 0;
+    gw_real m = s->ext_moment;
     size_t i;
+    if (tau == x->mt[0]) return x->mv[0];
+    if (tau == x->mt[1]) return x->mv[1];
     for (i = 0; i < s->nwave; ++i) {
         const gwi_wave_comp *w = &s->wave[i];
         const gw_real a = w->omega * tau;
@@ -429,6 +435,19 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
         gwi_sincos_near(GWI_R(0.0), GWI_R(1.0), a, a, &rs, &rc);
         m += w->amp * (w->cn * rc - w->sn * rs);
     }
+    x->mi ^= 1;
+    x->mt[x->mi] = tau;
+    x->mv[x->mi] = m;
+    return m;
+}
+
+static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode)
+{
+    sim_contact_ctx *x = (sim_contact_ctx *)ctx;
+    const gw_sim *s = x->s;
+    const gw_real m = contact_moment(x, tau);
+    gw_real sn = GWI_R(0.0), cs = GWI_R(1.0);
+    int sat = 0;
     if (x->trig) gwi_sincos_near(x->s0, x->c0, y[Y_E], y[Y_E] - x->e0, &sn, &cs);
     rhs(s, y, m, sn, cs, dy, NULL, &sat, -1, mode[0]);
     x->sat_or |= sat;
@@ -462,6 +481,9 @@ static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_cou
     x.c0 = x.trig ? gwi_cos(x.e0) : GWI_R(1.0);
     x.sat_or = 0;
     x.sat_and = 1;
+    x.mt[0] = x.mt[1] = GWI_R(-1.0); /* no tau: tau >= 0 */
+    x.mv[0] = x.mv[1] = GWI_R(0.0);
+    x.mi = 0;
     c.rhs = contact_rhs;
     c.ctx = &x;
     c.n = s->ny;
