@@ -52,16 +52,19 @@ static seg_runs runs_of(const gwi_contact *c)
     r.r2 = c->wa < c->wb ? c->wb : c->n;
     return r;
 }
-#define SEG_READ(i, stmt)                          \
-    do {                                          \
-        for (i = 0; i < sr.r1; ++i) stmt;         \
-        for (i = sr.r2; i < n; ++i) stmt;         \
-    } while (0)
-#define SEG_STEP(i, stmt)                          \
-    do {                                          \
-        for (i = 0; i < sr.s1; ++i) stmt;         \
-        for (i = sr.r2; i < n; ++i) stmt;         \
-    } while (0)
+#ifdef __OPTIMIZE_SIZE__
+/* one loop that jumps the gap (the statement once: flash) */
+#  define SEG_RUNS(i, e1, stmt) for (i = (e1) > 0 ? 0 : sr.r2; i < n; i = i + 1 == (e1) ? sr.r2 : i + 1) stmt
+#else
+/* two loops (no test per entry) */
+#  define SEG_RUNS(i, e1, stmt)               \
+      do {                                    \
+          for (i = 0; i < (e1); ++i) stmt;    \
+          for (i = sr.r2; i < n; ++i) stmt;   \
+      } while (0)
+#endif
+#define SEG_READ(i, stmt) SEG_RUNS(i, sr.r1, stmt)
+#define SEG_STEP(i, stmt) SEG_RUNS(i, sr.s1, stmt)
 
 /* One Butcher order-6 step of size hp from y (at tau) into out; k: 7 n,
  * yt: n. A size build (-Os) keeps the loops over the tableau's stages;
@@ -130,12 +133,24 @@ static void rk4_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_rea
     const gw_real hh = GWI_R(0.5) * hp, h6 = hp / GWI_R(6.0);
     size_t i;
     c->rhs(c->ctx, tau, y, k, mode);
+#ifdef __OPTIMIZE_SIZE__
+    {
+        /* the stages at y + (hh, hh, hp) k_{j-1} as a loop (the same bits) */
+        size_t j;
+        for (j = 1; j < 4; ++j) {
+            const gw_real a = j < 3 ? hh : hp;
+            SEG_READ(i, yt[i] = y[i] + a * k[(j - 1) * n + i]);
+            c->rhs(c->ctx, tau + a, yt, k + j * n, mode);
+        }
+    }
+#else
     SEG_READ(i, yt[i] = y[i] + hh * k[i]);
     c->rhs(c->ctx, tau + hh, yt, k + n, mode);
     SEG_READ(i, yt[i] = y[i] + hh * k[n + i]);
     c->rhs(c->ctx, tau + hh, yt, k + 2 * n, mode);
     SEG_READ(i, yt[i] = y[i] + hp * k[2 * n + i]);
     c->rhs(c->ctx, tau + hp, yt, k + 3 * n, mode);
+#endif
     SEG_STEP(i, out[i] = y[i] + h6 * (k[i] + GWI_R(2.0) * (k[n + i] + k[2 * n + i]) + k[3 * n + i]));
 }
 
@@ -151,7 +166,12 @@ static void rk4_weights(gw_real th, gw_real *b)
 
 /* Component i of the RK4 piece's continuous extension with the weights b
  * (rk4_weights) of its theta. */
-GWI_INLINE gw_real rk4_dense_at(const gw_real *y, const gw_real *k, size_t n, gw_real hp, const gw_real *b, size_t i)
+#ifdef __OPTIMIZE_SIZE__
+static gw_real rk4_dense_at(
+#else
+GWI_INLINE gw_real rk4_dense_at(
+#endif
+const gw_real *y, const gw_real *k, size_t n, gw_real hp, const gw_real *b, size_t i)
 {
     return y[i] + hp * (b[0] * k[i] + b[1] * k[n + i] + b[2] * k[2 * n + i] + b[3] * k[3 * n + i]);
 }

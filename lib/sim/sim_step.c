@@ -471,9 +471,8 @@ static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_cou
     gwi_contact c;
     size_t i;
     /* the state, and the stepped integrals' increments from 0 */
-    memcpy(y0, s->y, Y_EN * sizeof(gw_real));
+    memcpy(y0, s->y, s->ny * sizeof(gw_real));
     for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) y0[i] = GWI_R(0.0);
-    memcpy(y0 + Y_X, s->y + Y_X, (s->ny - Y_X) * sizeof(gw_real));
     x.s = s;
     x.e0 = y0[Y_E];
     x.trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
@@ -481,8 +480,7 @@ static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_cou
     x.c0 = x.trig ? gwi_cos(x.e0) : GWI_R(1.0);
     x.sat_or = 0;
     x.sat_and = 1;
-    x.mt[0] = x.mt[1] = GWI_R(-1.0); /* no tau: tau >= 0 */
-    x.mv[0] = x.mv[1] = GWI_R(0.0);
+    x.mt[0] = x.mt[1] = GWI_R(-1.0); /* no tau (tau >= 0): mv is not read */
     x.mi = 0;
     c.rhs = contact_rhs;
     c.ctx = &x;
