@@ -54,7 +54,8 @@ static seg_runs runs_of(const gwi_contact *c)
 }
 #ifdef __OPTIMIZE_SIZE__
 /* one loop that jumps the gap (the statement once: flash) */
-#  define SEG_RUNS(i, e1, stmt) for (i = (e1) > 0 ? 0 : sr.r2; i < n; i = i + 1 == (e1) ? sr.r2 : i + 1) stmt
+#  define SEG_RUNS(i, e1, stmt) \
+      for (i = (e1) > 0 ? 0 : sr.r2; i < n; i = i + 1 == (e1) ? sr.r2 : i + 1) stmt
 #else
 /* two loops (no test per entry) */
 #  define SEG_RUNS(i, e1, stmt)               \
@@ -112,14 +113,18 @@ static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real
     c->rhs(c->ctx, tau + B6_C[2] * hp, yt, k + 2 * n, mode);
     SEG_READ(i, yt[i] = y[i] + hp * (A[3] * k1[i] + A[4] * k2[i] + A[5] * k3[i]));
     c->rhs(c->ctx, tau + B6_C[3] * hp, yt, k + 3 * n, mode);
-    SEG_READ(i, yt[i] = y[i] + hp * (A[6] * k1[i] + A[7] * k2[i] + A[8] * k3[i] + A[9] * k4[i]));
+    SEG_READ(i,
+             yt[i] = y[i] + hp * (A[6] * k1[i] + A[7] * k2[i] + A[8] * k3[i] + A[9] * k4[i]));
     c->rhs(c->ctx, tau + B6_C[4] * hp, yt, k + 4 * n, mode);
-    SEG_READ(i, yt[i] = y[i] + hp * (A[11] * k2[i] + A[12] * k3[i] + A[13] * k4[i] + A[14] * k5[i]));
+    SEG_READ(i,
+             yt[i] = y[i] + hp * (A[11] * k2[i] + A[12] * k3[i] + A[13] * k4[i] + A[14] * k5[i]));
     c->rhs(c->ctx, tau + B6_C[5] * hp, yt, k + 5 * n, mode);
-    SEG_READ(i, yt[i] = y[i] + hp * (A[15] * k1[i] + A[16] * k2[i] + A[17] * k3[i] + A[18] * k4[i] + A[20] * k6[i]));
+    SEG_READ(i, yt[i] = y[i] + hp * (A[15] * k1[i] + A[16] * k2[i] + A[17] * k3[i] + A[18] * k4[i] +
+                                     A[20] * k6[i]));
     c->rhs(c->ctx, tau + B6_C[6] * hp, yt, k + 6 * n, mode);
     /* b2 = 0, b3 = b4, b5 = b6, b1 = b7 */
-    SEG_STEP(i, out[i] = y[i] + hp * (B6_B[0] * (k1[i] + k7[i]) + B6_B[2] * (k3[i] + k4[i]) + B6_B[4] * (k5[i] + k6[i])));
+    SEG_STEP(i, out[i] = y[i] + hp * (B6_B[0] * (k1[i] + k7[i]) + B6_B[2] * (k3[i] + k4[i]) +
+                                      B6_B[4] * (k5[i] + k6[i])));
 }
 #endif
 
