@@ -187,19 +187,22 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     dw[W_RAD] = mu * v;
     dw[W_LOSS] = s->bv * v * v + diss + pfric;
     dw[W_MOT] = pmot;
-    /* the integrands of the integrals not stepped are not needed, except
-     * by the getters (aux given) */
-    if (aux || s->nwa > W_MOT + 1) {
+    /* the integrands of the integrals not stepped (audit_span: the first
+     * nwa are) are not needed, except by the getters (aux given) */
+    if (aux || s->nwa > W_STOP) {
         dw[W_STOP] = diss;
-        dw[W_FRIC] = pfric;
-        dw[W_DRAG] = pdrag;
-        /* electrical: eta P while generating, P / eta while supplying power */
-        gwi_electrical(&s->loss, -T * ed, pmot, &pel, &mel);
-        dw[W_GEN] = pel;
-        dw[W_MEL] = mel;
-    } else {
-        (void)pel, (void)mel;
+        if (aux || s->nwa > W_FRIC) {
+            dw[W_FRIC] = pfric;
+            dw[W_DRAG] = pdrag;
+            if (aux || s->nwa > W_GEN) {
+                /* electrical: eta P while generating, P / eta while supplying power */
+                gwi_electrical(&s->loss, -T * ed, pmot, &pel, &mel);
+                dw[W_GEN] = pel;
+                dw[W_MEL] = mel;
+            }
+        }
     }
+    (void)pel, (void)mel;
 #else /* the audit's terms are not needed */
     (void)pel, (void)mel, (void)pfric, (void)pdrag, (void)pmot, (void)diss;
 #endif
@@ -405,20 +408,26 @@ static size_t damping_substeps(const gw_sim *s, const gw_real *y, gw_real h)
 
 /* The contact integrator's view of the model (engine.h gwi_contact): the
  * right-hand side at t + tau with the excitation of the phasors rotated by
- * omega tau and the stage sin/cos from those of the step's start. */
+ * omega tau and the stage sin/cos from those of the step's start. The
+ * excitation of the last two tau is kept: an order-6 piece's stages
+ * repeat the nodes 1/3 and 1/2 and its last one is the next piece's first
+ * (the same tau bit for bit), an RK4 piece's repeat 1/2. */
 typedef struct sim_contact_ctx {
     const gw_sim *s;
     gw_real e0, s0, c0;
+    gw_real mt[2], mv[2]; /* tau and excitation of the last two */
     int trig, sat_or, sat_and; /* the saturation flags of all evaluations */
+    int mi;                    /* the slot written last */
 } sim_contact_ctx;
 
-static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode)
+/* The excitation at t + tau. */
+static gw_real contact_moment(sim_contact_ctx *x, gw_real tau)
 {
-    sim_contact_ctx *x = (sim_contact_ctx *)ctx;
     const gw_sim *s = x->s;
-    gw_real m = s->ext_moment, sn = GWI_R(0.0), cs = GWI_R(1.0);
-    int sat = 0;
+    gw_real m = s->ext_moment;
     size_t i;
+    if (tau == x->mt[0]) return x->mv[0];
+    if (tau == x->mt[1]) return x->mv[1];
     for (i = 0; i < s->nwave; ++i) {
         const gwi_wave_comp *w = &s->wave[i];
         const gw_real a = w->omega * tau;
@@ -426,25 +435,44 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
         gwi_sincos_near(GWI_R(0.0), GWI_R(1.0), a, a, &rs, &rc);
         m += w->amp * (w->cn * rc - w->sn * rs);
     }
+    x->mi ^= 1;
+    x->mt[x->mi] = tau;
+    x->mv[x->mi] = m;
+    return m;
+}
+
+static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode)
+{
+    sim_contact_ctx *x = (sim_contact_ctx *)ctx;
+    const gw_sim *s = x->s;
+    const gw_real m = contact_moment(x, tau);
+    gw_real sn = GWI_R(0.0), cs = GWI_R(1.0);
+    int sat = 0;
     if (x->trig) gwi_sincos_near(x->s0, x->c0, y[Y_E], y[Y_E] - x->e0, &sn, &cs);
     rhs(s, y, m, sn, cs, dy, NULL, &sat, -1, mode[0]);
     x->sat_or |= sat;
     x->sat_and &= sat;
-    for (i = Y_EN + GWI_NWA(s); i < Y_X; ++i) dy[i] = GWI_R(0.0); /* integrals not stepped */
 }
 
 /* A step at the end stop by the engine's contact integrator: yn gets the
- * state and, in yn[Y_EN ..], the energy integrals' increments. Returns 1
- * when a PTO saturation switched during the step (a kink the pieces do not
- * locate: the caller takes the step with uniform substeps instead). */
+ * state and, in yn[Y_EN ..], the stepped energy integrals' increments (the
+ * others are not written). Returns 1 when a PTO saturation switched during
+ * the step (a kink the pieces do not locate: the caller takes the step
+ * with uniform substeps instead). */
+/* Out of line in a speed build: inlined into gw_sim_step, it cost the
+ * plain step 2 M4F instructions (register pressure). */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
 static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_count *cnt)
 {
-    gw_real ws[GWI_CONTACT_VECS * GWI_NY_MAX], y0[GWI_NY_MAX];
+    gw_real ws[GWI_CONTACT_VECS * GWI_NY_MAX], *y0 = ws + GWI_CONTACT_IO * s->ny;
     sim_contact_ctx x;
     gwi_contact c;
     size_t i;
+    /* the state, and the stepped integrals' increments from 0 */
     memcpy(y0, s->y, s->ny * sizeof(gw_real));
-    for (i = Y_EN; i < Y_X; ++i) y0[i] = GWI_R(0.0);
+    for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) y0[i] = GWI_R(0.0);
     x.s = s;
     x.e0 = y0[Y_E];
     x.trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
@@ -452,12 +480,19 @@ static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_cou
     x.c0 = x.trig ? gwi_cos(x.e0) : GWI_R(1.0);
     x.sat_or = 0;
     x.sat_and = 1;
+    x.mt[0] = x.mt[1] = GWI_R(-1.0); /* no tau (tau >= 0): mv is not read */
+    x.mi = 0;
     c.rhs = contact_rhs;
     c.ctx = &x;
     c.n = s->ny;
     c.nu = 1;
     c.oe = Y_E;
     c.se = 2;
+    /* the energy integrals: no rhs reads them; those not stepped are not
+     * formed (gw_sim_step reads none of them) */
+    c.wa = Y_EN;
+    c.ww = Y_EN + GWI_NWA(s);
+    c.wb = Y_X;
     c.limit[0] = s->limit;
     c.nuni = s->nsub;
     c.maxp = GWI_CONTACT_MAXP(s->nsub);
