@@ -16,6 +16,20 @@
 #include <string.h>
 #include <lapacke.h>
 
+/* spectral norm of a k x k (col-major) matrix (zgesvd) */
+static gw_status spec_norm(int k, const double complex *K, double *nrm)
+{
+    double complex C[36], work[64];
+    double sv[6], rw5[5 * 6];
+    memcpy(C, K, sizeof(double complex) * (size_t)(k * k));
+    lapack_int info = LAPACKE_zgesvd_work(LAPACK_COL_MAJOR, 'N', 'N', k, k, (lapack_complex_double *)C, k,
+                                          sv, NULL, 1, NULL, 1, (lapack_complex_double *)work, 64, rw5);
+    if (info != 0)
+        return GW_ESING;
+    *nrm = sv[0];
+    return GW_OK;
+}
+
 /* Eigenvalues of the Hermitian part of a k x k (col-major) matrix K (LAPACK
    zheev, ascending): lambda_min in *lam; all eigenvalues in ev (optional) and
    the eigenvectors as the columns of u (optional, k x k); the spectral norm
@@ -23,8 +37,8 @@
 gw_status gwi_mimo_herm_eig(int k, const double complex *K, double *lam, double *evs,
                           double complex *u, double *nrm)
 {
-    double complex H[36], C[36];
-    double ev[6], sv[6], rwork[3 * 6];
+    double complex H[36];
+    double ev[6], rwork[3 * 6];
     double complex work[64];
     if (k < 1 || k > 6)
         return GW_ESIZE;
@@ -41,16 +55,7 @@ gw_status gwi_mimo_herm_eig(int k, const double complex *K, double *lam, double 
         memcpy(evs, ev, sizeof(double) * (size_t)k);
     if (u)
         memcpy(u, H, sizeof(double complex) * (size_t)(k * k));
-    if (nrm) {
-        memcpy(C, K, sizeof(double complex) * (size_t)(k * k));
-        double rw5[5 * 6];
-        info = LAPACKE_zgesvd_work(LAPACK_COL_MAJOR, 'N', 'N', k, k, (lapack_complex_double *)C, k,
-                                   sv, NULL, 1, NULL, 1, (lapack_complex_double *)work, 64, rw5);
-        if (info != 0)
-            return GW_ESING;
-        *nrm = sv[0];
-    }
-    return GW_OK;
+    return nrm ? spec_norm(k, K, nrm) : GW_OK;
 }
 
 gw_status gwi_mimo_herm_min(int k, const double complex *K, double *lam, double complex *u,
@@ -134,6 +139,51 @@ static gw_status lam_at(const lam_eval *le, double w, double *lam, double comple
     return gwi_mimo_herm_min(le->k, K, lam, u, nrm);
 }
 
+static gw_status norm_at(const lam_eval *le, double w, double *nrm)
+{
+    double complex K[36];
+    gwi_mimo_kmat(le->f, le->act, le->k, w, le->scaled, K);
+    return spec_norm(le->k, K, nrm);
+}
+
+/* lambda_min at w and the Frobenius norm of K(w) (an upper bound of its
+   spectral norm) */
+static gw_status lam_fro(const lam_eval *le, double w, double *lam, double *fro)
+{
+    double complex K[36];
+    gwi_mimo_kmat(le->f, le->act, le->k, w, le->scaled, K);
+    double s = 0.0;
+    for (int a = 0; a < le->k * le->k; ++a)
+        s += creal(K[a]) * creal(K[a]) + cimag(K[a]) * cimag(K[a]);
+    *fro = sqrt(s);
+    return gwi_mimo_herm_min(le->k, K, lam, NULL, NULL);
+}
+
+/* max over the grid of ||K(w)||_2 (zgesvd) from fewer SVDs: first at the
+   largest Frobenius norm (an upper bound of the spectral norm), then only
+   at the points whose bound, with room for the rounding of both norms, is
+   not below the maximum so far: the points skipped cannot raise it, so the
+   maximum is the one over every point, bit for bit */
+static gw_status grid_kmax(const lam_eval *le, size_t ng, const double *gw, const double *gf,
+                           double *kmax)
+{
+    size_t top = 0;
+    for (size_t g = 1; g < ng; ++g)
+        if (!(gf[g] <= gf[top]))
+            top = g;
+    double nrm = 0.0;
+    GWI_TRY(norm_at(le, gw[top], &nrm));
+    *kmax = fmax(*kmax, nrm);
+    for (size_t g = 0; g < ng; ++g) {
+        if (g == top || gf[g] * (1.0 + 1e-8) < *kmax)
+            continue;
+        nrm = 0.0;
+        GWI_TRY(norm_at(le, gw[g], &nrm));
+        *kmax = fmax(*kmax, nrm);
+    }
+    return GW_OK;
+}
+
 /* golden-section minimum of lambda_min over log w in [w0, w1] */
 static gw_status golden(const lam_eval *le, double w0, double w1, double *wbest, double *lbest)
 {
@@ -210,10 +260,10 @@ gw_status gwi_mimo_check(const gw_radfit_mimo *f, int scaled, double trel, gwi_m
     size_t n1 = (size_t)ceil(MIMO_PER_DECADE * 2.0), n3 = n1;
     size_t n2 = (size_t)ceil(MIMO_BAND_PER_DECADE * log10(f->whi / f->wlo)) + 1;
     size_t ng = n1 + n2 + n3;
-    double *gw = malloc(sizeof(double) * 2 * ng);
+    double *gw = malloc(sizeof(double) * 3 * ng);
     if (!gw)
         return GW_ENOMEM;
-    double *gl = gw + ng;
+    double *gl = gw + ng, *gf = gl + ng;
     for (size_t g = 0; g < n1; ++g)
         gw[g] = wa * pow(f->wlo / wa, (double)g / (double)n1);
     for (size_t g = 0; g < n2; ++g)
@@ -222,12 +272,10 @@ gw_status gwi_mimo_check(const gw_radfit_mimo *f, int scaled, double trel, gwi_m
         gw[n1 + n2 + g - 1] = f->whi * pow(wb / f->whi, (double)g / (double)n3);
     gw_status st = GW_OK;
     double lmin = INFINITY, wmin = NAN;
-    for (size_t g = 0; g < ng && st == GW_OK; ++g) {
-        double nrm = 0.0;
-        st = lam_at(&le, gw[g], &gl[g], NULL, &nrm);
-        if (st == GW_OK)
-            c->kmax = fmax(c->kmax, nrm);
-    }
+    for (size_t g = 0; g < ng && st == GW_OK; ++g)
+        st = lam_fro(&le, gw[g], &gl[g], &gf[g]);
+    if (st == GW_OK)
+        st = grid_kmax(&le, ng, gw, gf, &c->kmax);
     for (size_t g = 0; g < ng && st == GW_OK; ++g) {
         int locmin = (g == 0 || gl[g] <= gl[g - 1]) && (g + 1 == ng || gl[g] <= gl[g + 1]);
         if (!locmin)
