@@ -67,7 +67,7 @@ static inline double complex gwi_mimo_pair_eval(const gwi_mimo_pair *pp, double 
 {
     double complex k = 0.0;
     for (size_t m = 0; m < pp->n; ++m)
-        k += pp->res[m] / (s - pp->pole[m]);
+        k += gwi_cdiv(pp->res[m], s - pp->pole[m]);
     return k;
 }
 

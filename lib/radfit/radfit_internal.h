@@ -15,6 +15,39 @@
 #include <gyrowec/radfit.h>
 #include "common/error_private.h"
 #include "common/gw_internal.h"
+#include <math.h>
+
+/* n / d, the same bits as C's complex division (libgcc's __divdc3: Smith's
+   method, the power-of-two scalings it applies being exact) inline on the
+   range where no scaling can change a bit: |Re n|, |Im n| zero or in
+   [2^-300, 2^300], max(|Re d|, |Im d|) in [2^-300, 2^300] and the ratio of
+   the smaller to the larger above 2^-300; elsewhere C's division itself.
+   (The radiation models' pole sums divide millions of times per fit.) */
+static inline double complex gwi_cdiv(double complex n, double complex d)
+{
+    const double lo = 0x1p-300, hi = 0x1p300;
+    double a = creal(n), b = cimag(n), c = creal(d), e = cimag(d);
+    double fa = fabs(a), fb = fabs(b), fc = fabs(c), fe = fabs(e);
+    if (!((fa == 0.0 || (fa >= lo && fa <= hi)) && (fb == 0.0 || (fb >= lo && fb <= hi))))
+        return n / d;
+    double x, y;
+    if (fc < fe) {
+        double r = c / e;
+        if (!(fe >= lo && fe <= hi && fabs(r) >= lo))
+            return n / d;
+        double den = c * r + e;
+        x = (a * r + b) / den;
+        y = (b * r - a) / den;
+    } else {
+        double r = e / c;
+        if (!(fc >= lo && fc <= hi && fabs(r) >= lo))
+            return n / d;
+        double den = e * r + c;
+        x = (b * r + a) / den;
+        y = (b - a * r) / den;
+    }
+    return CMPLX(x, y);
+}
 
 #define GWI_RF_MAX GW_MAX_RAD_ORDER
 

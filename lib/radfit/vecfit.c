@@ -45,12 +45,12 @@ static void vf_basis(size_t n, const double complex *pole, double w, double comp
 {
     size_t m = 0;
     while (m < n) {
-        double complex g0 = 1.0 / (I * w - pole[m]);
+        double complex g0 = gwi_cdiv(1.0, I * w - pole[m]);
         if (cimag(pole[m]) == 0.0) {
             phi[m] = g0;
             m += 1;
         } else {
-            double complex g1 = 1.0 / (I * w - pole[m + 1]);
+            double complex g1 = gwi_cdiv(1.0, I * w - pole[m + 1]);
             phi[m] = g0 + g1;
             phi[m + 1] = I * g0 - I * g1;
             m += 2;
@@ -161,7 +161,7 @@ static double complex vf_model(size_t n, const double complex *pole, const doubl
 {
     double complex k = 0.0;
     for (size_t c = 0; c < n; ++c)
-        k += res[c] / (I * w - pole[c]);
+        k += gwi_cdiv(res[c], I * w - pole[c]);
     return k;
 }
 
