@@ -30,6 +30,28 @@ static gw_status spec_norm(int k, const double complex *K, double *nrm)
     return GW_OK;
 }
 
+/* eigenvalues of the Hermitian k x k H (lower part, col-major), no vectors:
+   zheev's own steps (zhetrd, then dsterf) without its workspace query and
+   machine-constant calls, so the same bits, on the matrices zheev would not
+   rescale (every |Re|, |Im| within [1e-140, 1e140]: zheev scales outside
+   about [1e-146, 1e146]); -1: not done (then zheev itself) */
+static lapack_int heev_direct(int k, double complex *H, double *ev, double complex *work,
+                              double *rwork)
+{
+    double m = 0.0;
+    for (int b = 0; b < k; ++b)
+        for (int a = b; a < k; ++a)
+            m = fmax(m, fmax(fabs(creal(H[a + b * k])), fabs(cimag(H[a + b * k]))));
+    if (k < 2 || !(m >= 1e-140 && m <= 1e140))
+        return -1;
+    lapack_int info = LAPACKE_zhetrd_work(LAPACK_COL_MAJOR, 'L', k, (lapack_complex_double *)H, k, ev,
+                                          rwork, (lapack_complex_double *)work,
+                                          (lapack_complex_double *)(work + k), 64 - k);
+    if (info != 0)
+        return info > 0 ? info : 1;
+    return LAPACKE_dsterf_work(k, ev, rwork);
+}
+
 /* Eigenvalues of the Hermitian part of a k x k (col-major) matrix K (LAPACK
    zheev, ascending): lambda_min in *lam; all eigenvalues in ev (optional) and
    the eigenvectors as the columns of u (optional, k x k); the spectral norm
@@ -45,9 +67,10 @@ gw_status gwi_mimo_herm_eig(int k, const double complex *K, double *lam, double 
     for (int a = 0; a < k; ++a)
         for (int b = 0; b < k; ++b)
             H[a + b * k] = 0.5 * (K[a + b * k] + conj(K[b + a * k]));
-    lapack_int info = LAPACKE_zheev_work(LAPACK_COL_MAJOR, u ? 'V' : 'N', 'L', k,
-                                         (lapack_complex_double *)H, k, ev,
-                                         (lapack_complex_double *)work, 64, rwork);
+    lapack_int info = u ? -1 : heev_direct(k, H, ev, work, rwork);
+    if (info < 0)
+        info = LAPACKE_zheev_work(LAPACK_COL_MAJOR, u ? 'V' : 'N', 'L', k, (lapack_complex_double *)H,
+                                  k, ev, (lapack_complex_double *)work, 64, rwork);
     if (info != 0)
         return GW_ESING;
     *lam = ev[0];
