@@ -266,6 +266,39 @@ static gw_status candidate(const lam_eval *le, gwi_mimo_chk *c, double w, double
     return GW_OK;
 }
 
+/* the minima near each lightly damped pole in [wa, wb] (golden section
+   over wd -+ 3 sigma), each a candidate; a pole met again (the pairs of a
+   vecfit group share theirs) gives the same search: its result reused */
+static gw_status pole_minima(const lam_eval *le, gwi_mimo_chk *c, double trel, double wa, double wb,
+                             double *lmin, double *wmin)
+{
+    double seen[21 * GW_MAX_RAD_ORDER][4]; /* sigma, wd; w, l found */
+    size_t nseen = 0;
+    gw_status st = GW_OK;
+    for (size_t pi = 0; pi < 21 && st == GW_OK; ++pi) {
+        const gwi_mimo_pair *pp = &le->f->pair[pi];
+        if (pp->state != GWI_PAIR_FITTED)
+            continue;
+        for (size_t m = 0; m < pp->n && st == GW_OK; ++m) {
+            double sg = fabs(creal(pp->pole[m])), wd = cimag(pp->pole[m]);
+            if (!(wd > 0.0) || sg > 0.2 * wd || wd < wa || wd > wb)
+                continue;
+            size_t t = 0;
+            while (t < nseen && !(seen[t][0] == sg && seen[t][1] == wd))
+                t++;
+            if (t == nseen) {
+                seen[t][0] = sg;
+                seen[t][1] = wd;
+                st = golden(le, fmax(wd - 3.0 * sg, 0.5 * wd), wd + 3.0 * sg, &seen[t][2], &seen[t][3]);
+                nseen++;
+            }
+            if (st == GW_OK)
+                st = candidate(le, c, seen[t][2], seen[t][3], trel, lmin, wmin);
+        }
+    }
+    return st;
+}
+
 /* Check lambda_min(Hermitian part) >= 0 on a 60/decade log grid over
    [0.01 wlo, 100 whi], refined (golden section) at each local minimum and
    at each lightly damped pole, plus the exact asymptotes. scaled: on D K D
@@ -315,20 +348,8 @@ gw_status gwi_mimo_check(const gw_radfit_mimo *f, int scaled, double trel, gwi_m
         if (st == GW_OK)
             st = candidate(&le, c, w, l, trel, &lmin, &wmin);
     }
-    for (size_t pi = 0; pi < 21 && st == GW_OK; ++pi) {
-        const gwi_mimo_pair *pp = &f->pair[pi];
-        if (pp->state != GWI_PAIR_FITTED)
-            continue;
-        for (size_t m = 0; m < pp->n && st == GW_OK; ++m) {
-            double sg = fabs(creal(pp->pole[m])), wd = cimag(pp->pole[m]);
-            if (!(wd > 0.0) || sg > 0.2 * wd || wd < wa || wd > wb)
-                continue;
-            double w, l;
-            st = golden(&le, fmax(wd - 3.0 * sg, 0.5 * wd), wd + 3.0 * sg, &w, &l);
-            if (st == GW_OK)
-                st = candidate(&le, c, w, l, trel, &lmin, &wmin);
-        }
-    }
+    if (st == GW_OK)
+        st = pole_minima(&le, c, trel, wa, wb, &lmin, &wmin);
     free(gw);
     GWI_TRY(st);
     /* asymptotes (exact): the leading coefficient matrices must be PSD */
