@@ -195,6 +195,73 @@ static gw_status vf_lstsq(size_t rows, size_t ncol, double *M, double *rhs, doub
     return GW_OK;
 }
 
+/* vf_relocate's rows of element e: its block of M (rows x ncol) filled,
+   QR-factored, R22 into rows e ns.. of S (big_rows x ns); the relaxation
+   sums, the data norm and the point count updated; phc/phv: the basis per
+   frequency, computed on first use */
+static gw_status vf_reloc_rows(const gwi_vf_in *in, size_t e, size_t n, size_t ne,
+                               const double complex *pole, double complex *phc, unsigned char *phv,
+                               double *M, size_t mroom, double *S, size_t big_rows, double *relax,
+                               double *hnorm2, size_t *npts)
+{
+    size_t ns = n + 1;
+    size_t mpts = vf_npts(in, e);
+    size_t rows = 2 * mpts, n1 = n + ne, ncol = n1 + ns;
+    if (rows < ncol || rows * ncol > mroom)
+        return GW_ESIZE;
+    size_t t = 0;
+    for (size_t q = 0; q < in->nw; ++q) {
+        if (!in->keep[e][q])
+            continue;
+        double w = in->omega[q], wr, wi;
+        vf_weights(in, e, w, &wr, &wi);
+        double complex h = vf_data(in, e, q);
+        if (!phv[q]) {
+            vf_basis(n, pole, w, phc + q * n);
+            phv[q] = 1;
+        }
+        const double complex *phi = phc + q * n;
+        for (size_t c = 0; c < n; ++c) {
+            M[t + c * rows] = wr * creal(phi[c]);
+            M[mpts + t + c * rows] = wi * cimag(phi[c]);
+            double complex hp = h * phi[c];
+            M[t + (n1 + c) * rows] = -wr * creal(hp);
+            M[mpts + t + (n1 + c) * rows] = -wi * cimag(hp);
+            relax[c] += creal(phi[c]);
+        }
+        if (ne) {
+            M[t + n * rows] = 0.0;
+            M[mpts + t + n * rows] = wi * w;
+        }
+        M[t + (n1 + n) * rows] = -wr * creal(h);
+        M[mpts + t + (n1 + n) * rows] = -wi * cimag(h);
+        *hnorm2 += wr * wr * creal(h) * creal(h) + wi * wi * cimag(h) * cimag(h);
+        relax[n] += 1.0;
+        (*npts)++;
+        t++;
+    }
+    double tau[2 * GW_MAX_RAD_ORDER + 2];
+    /* columns of the element's residues equilibrated (does not change
+       the projection that R22 represents) */
+    for (size_t c = 0; c < ncol; ++c) {
+        double s = 0.0;
+        for (size_t r = 0; r < rows; ++r)
+            s += M[r + c * rows] * M[r + c * rows];
+        s = sqrt(s);
+        if (c < n1 && s > 0.0)
+            for (size_t r = 0; r < rows; ++r)
+                M[r + c * rows] /= s;
+    }
+    lapack_int info = LAPACKE_dgeqrf(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncol, M,
+                                     (lapack_int)rows, tau);
+    if (info != 0)
+        return GW_ESING;
+    for (size_t c = 0; c < ns; ++c)
+        for (size_t r = 0; r <= c; ++r)
+            S[e * ns + r + c * big_rows] = M[(n1 + r) + (n1 + c) * rows];
+    return GW_OK;
+}
+
 /* One pole relocation: new poles from the zeros of sigma. */
 static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole, double *work,
                              size_t lwork)
@@ -206,64 +273,22 @@ static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole
     double *rhs = S + big_rows * ns;      /* big_rows */
     double *S2 = rhs + big_rows;          /* copy of S for the non-relaxed retry */
     double *M = S2 + big_rows * ns;       /* rows x ncol of one element */
-    double complex phi[GW_MAX_RAD_ORDER];
     double relax[GW_MAX_RAD_ORDER + 1] = {0};
     double hnorm2 = 0.0;
     size_t npts = 0;
     memset(S, 0, sizeof(double) * big_rows * ns);
     memset(rhs, 0, sizeof(double) * big_rows);
-    for (size_t e = 0; e < in->ne; ++e) {
-        size_t mpts = vf_npts(in, e);
-        size_t rows = 2 * mpts, n1 = n + ne, ncol = n1 + ns;
-        if (rows < ncol || (size_t)(M - work) + rows * ncol > lwork)
-            return GW_ESIZE;
-        size_t t = 0;
-        for (size_t q = 0; q < in->nw; ++q) {
-            if (!in->keep[e][q])
-                continue;
-            double w = in->omega[q], wr, wi;
-            vf_weights(in, e, w, &wr, &wi);
-            double complex h = vf_data(in, e, q);
-            vf_basis(n, pole, w, phi);
-            for (size_t c = 0; c < n; ++c) {
-                M[t + c * rows] = wr * creal(phi[c]);
-                M[mpts + t + c * rows] = wi * cimag(phi[c]);
-                double complex hp = h * phi[c];
-                M[t + (n1 + c) * rows] = -wr * creal(hp);
-                M[mpts + t + (n1 + c) * rows] = -wi * cimag(hp);
-                relax[c] += creal(phi[c]);
-            }
-            if (ne) {
-                M[t + n * rows] = 0.0;
-                M[mpts + t + n * rows] = wi * w;
-            }
-            M[t + (n1 + n) * rows] = -wr * creal(h);
-            M[mpts + t + (n1 + n) * rows] = -wi * cimag(h);
-            hnorm2 += wr * wr * creal(h) * creal(h) + wi * wi * cimag(h) * cimag(h);
-            relax[n] += 1.0;
-            npts++;
-            t++;
-        }
-        double tau[2 * GW_MAX_RAD_ORDER + 2];
-        /* columns of the element's residues equilibrated (does not change
-           the projection that R22 represents) */
-        for (size_t c = 0; c < ncol; ++c) {
-            double s = 0.0;
-            for (size_t r = 0; r < rows; ++r)
-                s += M[r + c * rows] * M[r + c * rows];
-            s = sqrt(s);
-            if (c < n1 && s > 0.0)
-                for (size_t r = 0; r < rows; ++r)
-                    M[r + c * rows] /= s;
-        }
-        lapack_int info = LAPACKE_dgeqrf(LAPACK_COL_MAJOR, (lapack_int)rows, (lapack_int)ncol, M,
-                                         (lapack_int)rows, tau);
-        if (info != 0)
-            return GW_ESING;
-        for (size_t c = 0; c < ns; ++c)
-            for (size_t r = 0; r <= c; ++r)
-                S[e * ns + r + c * big_rows] = M[(n1 + r) + (n1 + c) * rows];
-    }
+    /* the basis at each frequency, computed once for all elements */
+    double complex *phc = malloc(sizeof(double complex) * (in->nw * n + 1));
+    unsigned char *phv = calloc(in->nw + 1, 1);
+    gw_status st = phc && phv ? GW_OK : GW_ENOMEM;
+    size_t mroom = (size_t)(M - work) <= lwork ? lwork - (size_t)(M - work) : 0;
+    for (size_t e = 0; e < in->ne && st == GW_OK; ++e)
+        st = vf_reloc_rows(in, e, n, ne, pole, phc, phv, M, mroom, S, big_rows, relax, &hnorm2, &npts);
+    free(phc);
+    free(phv);
+    GWI_TRY(st);
+
     if (npts == 0)
         return GW_ESIZE;
     /* relaxation: Re sum_q sigma(jw_q) = npts, weighted like the data */
@@ -514,9 +539,9 @@ static gw_status vf_residues(const gwi_vf_in *in, size_t e, size_t n, const doub
     return st;
 }
 
-/* R^2 of A and B of element e */
-static void vf_r2(const gwi_vf_in *in, size_t e, size_t n, const double complex *pole,
-                  const double complex *res, double ainf, double *r2a, double *r2b)
+/* R^2 of A and B of element e (kv: the model at each of its points) */
+static void vf_r2(const gwi_vf_in *in, size_t e, const double complex *kv, double ainf, double *r2a,
+                  double *r2b)
 {
     double ma = 0.0, mb = 0.0, ea = 0.0, eb = 0.0, sa = 0.0, sb = 0.0;
     size_t m = 0;
@@ -532,7 +557,7 @@ static void vf_r2(const gwi_vf_in *in, size_t e, size_t n, const double complex 
         if (!in->keep[e][q])
             continue;
         double w = in->omega[q];
-        double complex k = vf_model(n, pole, res, w);
+        double complex k = kv[q];
         double am = ainf + cimag(k) / w, bm = creal(k);
         ea += (in->A[e][q] - am) * (in->A[e][q] - am);
         eb += (in->B[e][q] - bm) * (in->B[e][q] - bm);
@@ -543,35 +568,40 @@ static void vf_r2(const gwi_vf_in *in, size_t e, size_t n, const double complex 
     *r2b = sb > 0.0 ? 1.0 - eb / sb : NAN;
 }
 
-/* residues, A_inf and R^2 of every element for the poles into o */
+/* residues, A_inf and R^2 of every element for the poles into o (the
+   model at each point evaluated once for the R^2 and the error) */
 static gw_status vf_eval_poles(const gwi_vf_in *in, size_t n, const double complex *pole,
                                gwi_vf_out *o, double *work, size_t lwork)
 {
-    gw_status st = GW_OK;
     o->n = n;
     memcpy(o->pole, pole, sizeof(double complex) * n);
     o->rcond_min = INFINITY;
     o->r2_min = INFINITY;
+    double complex *kv = malloc(sizeof(double complex) * (in->nw + 1));
+    gw_status st = kv ? GW_OK : GW_ENOMEM;
+    double err = 0.0;
     for (size_t e = 0; e < in->ne && st == GW_OK; ++e) {
         double rc = 0.0;
         st = vf_residues(in, e, n, pole, o->res[e], &o->ainf[e], &rc, work, lwork);
         if (st != GW_OK)
             break;
         o->rcond_min = fmin(o->rcond_min, rc);
-        vf_r2(in, e, n, pole, o->res[e], o->ainf[e], &o->r2a[e], &o->r2b[e]);
+        for (size_t q = 0; q < in->nw; ++q)
+            if (in->keep[e][q])
+                kv[q] = vf_model(n, pole, o->res[e], in->omega[q]);
+        vf_r2(in, e, kv, o->ainf[e], &o->r2a[e], &o->r2b[e]);
         double r2 = fmin(o->r2a[e], o->r2b[e]);
         o->r2_min = fmin(o->r2_min, isnan(r2) ? -INFINITY : r2);
-    }
-    o->err_max = 0.0;
-    for (size_t e = 0; e < in->ne && st == GW_OK; ++e)
         for (size_t q = 0; q < in->nw; ++q) {
             if (!in->keep[e][q])
                 continue;
             double w = in->omega[q];
-            double complex k = vf_model(n, pole, o->res[e], w);
             double complex kd = in->B[e][q] + I * w * (in->A[e][q] - o->ainf[e]);
-            o->err_max = fmax(o->err_max, cabs(k - kd) / in->scale[e]);
+            err = fmax(err, cabs(kv[q] - kd) / in->scale[e]);
         }
+    }
+    free(kv);
+    o->err_max = st == GW_OK ? err : 0.0;
     return st;
 }
 
