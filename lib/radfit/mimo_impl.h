@@ -11,7 +11,6 @@
 #define GW_RADFIT_MIMO_IMPL_H
 
 #include <stdlib.h>
-#include <string.h>
 
 #include "radfit/mimo_internal.h"
 
@@ -77,23 +76,10 @@ static inline double complex gwi_mimo_pair_eval(const gwi_mimo_pair *pp, double 
 static inline void gwi_mimo_kmat(const gw_radfit_mimo *f, const int *act, int k, double w, int scaled,
                         double complex *K)
 {
-    /* the pairs of a vecfit group share their poles: the denominators'
-       part of each division is kept from the last pair with the same poles */
-    gwi_cden dq[GW_MAX_RAD_ORDER];
-    const gwi_mimo_pair *last = NULL;
     for (int a = 0; a < k; ++a)
         for (int b = a; b < k; ++b) {
             const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(act[a], act[b])];
-            double complex v = 0.0;
-            if (pp->state == GWI_PAIR_FITTED) {
-                if (!last || last->n != pp->n || memcmp(last->pole, pp->pole, sizeof(double complex) * pp->n) != 0) {
-                    for (size_t m = 0; m < pp->n; ++m)
-                        dq[m] = gwi_cden_of(I * w - pp->pole[m]);
-                    last = pp;
-                }
-                for (size_t m = 0; m < pp->n; ++m)
-                    v += gwi_cdiv_by(pp->res[m], &dq[m]);
-            }
+            double complex v = pp->state == GWI_PAIR_FITTED ? gwi_mimo_pair_eval(pp, I * w) : 0.0;
             if (scaled)
                 v *= f->ds[act[a]] * f->ds[act[b]];
             K[a + b * k] = v;

@@ -17,48 +17,6 @@
 #include "common/gw_internal.h"
 #include <math.h>
 
-/* the part of gwi_cdiv that depends on the denominator only (reused for
-   several numerators over one denominator) */
-typedef struct gwi_cden {
-    double complex d; /* the denominator */
-    double r, den;    /* Smith's ratio and scaled denominator */
-    int mode;         /* 0: |Re d| < |Im d|; 1: else; 2: C's division */
-} gwi_cden;
-
-static inline gwi_cden gwi_cden_of(double complex d)
-{
-    const double lo = 0x1p-300, hi = 0x1p300;
-    double c = creal(d), e = cimag(d), fc = fabs(c), fe = fabs(e);
-    gwi_cden q = {d, 0.0, 0.0, 2};
-    if (fc < fe) {
-        double r = c / e;
-        if (fe >= lo && fe <= hi && fabs(r) >= lo) {
-            q.r = r;
-            q.den = c * r + e;
-            q.mode = 0;
-        }
-    } else {
-        double r = e / c;
-        if (fc >= lo && fc <= hi && fabs(r) >= lo) {
-            q.r = r;
-            q.den = e * r + c;
-            q.mode = 1;
-        }
-    }
-    return q;
-}
-
-static inline double complex gwi_cdiv_by(double complex n, const gwi_cden *q)
-{
-    const double lo = 0x1p-300, hi = 0x1p300;
-    double a = creal(n), b = cimag(n), fa = fabs(a), fb = fabs(b);
-    if (q->mode == 2 || !((fa == 0.0 || (fa >= lo && fa <= hi)) && (fb == 0.0 || (fb >= lo && fb <= hi))))
-        return n / q->d;
-    if (q->mode == 0)
-        return CMPLX((a * q->r + b) / q->den, (b * q->r - a) / q->den);
-    return CMPLX((b * q->r + a) / q->den, (b - a * q->r) / q->den);
-}
-
 /* n / d, the same bits as C's complex division (libgcc's __divdc3: Smith's
    method, the power-of-two scalings it applies being exact) inline on the
    range where no scaling can change a bit: |Re n|, |Im n| zero or in
@@ -67,8 +25,28 @@ static inline double complex gwi_cdiv_by(double complex n, const gwi_cden *q)
    (The radiation models' pole sums divide millions of times per fit.) */
 static inline double complex gwi_cdiv(double complex n, double complex d)
 {
-    gwi_cden q = gwi_cden_of(d);
-    return gwi_cdiv_by(n, &q);
+    const double lo = 0x1p-300, hi = 0x1p300;
+    double a = creal(n), b = cimag(n), c = creal(d), e = cimag(d);
+    double fa = fabs(a), fb = fabs(b), fc = fabs(c), fe = fabs(e);
+    if (!((fa == 0.0 || (fa >= lo && fa <= hi)) && (fb == 0.0 || (fb >= lo && fb <= hi))))
+        return n / d;
+    double x, y;
+    if (fc < fe) {
+        double r = c / e;
+        if (!(fe >= lo && fe <= hi && fabs(r) >= lo))
+            return n / d;
+        double den = c * r + e;
+        x = (a * r + b) / den;
+        y = (b * r - a) / den;
+    } else {
+        double r = e / c;
+        if (!(fc >= lo && fc <= hi && fabs(r) >= lo))
+            return n / d;
+        double den = e * r + c;
+        x = (b * r + a) / den;
+        y = (b - a * r) / den;
+    }
+    return CMPLX(x, y);
 }
 
 #define GWI_RF_MAX GW_MAX_RAD_ORDER
