@@ -45,10 +45,7 @@ function test_gyrowec()
   % radiation fit of the paper kernel's data recovers its poles
   model = gyrowec_mex('radiation_from_tf', [6.3731e04 1.4265e05 9.8207e04 0], [1 8.1557 26.2967 51.6648 34.5994], 4453.64);
   om = linspace(0.2, 8, 80)';
-  K = zeros(size(om));
-  for i = 1:numel(om)
-    K(i) = model.C.' * ((1i * om(i) * eye(4) - model.A) \ model.B);
-  end
+  K = kernel_of(model, om);
   A = 4453.64 + imag(K) ./ om;
   B = real(K);
   fit = gyrowec_mex('fit_radiation', om, A, B, 4453.64, struct('order_max', 8, 'r2_min', 0.9999));
@@ -63,10 +60,7 @@ function test_gyrowec()
   % of max|K| on B alone is found where its closed form puts the largest
   % residual, 0.924 widths from its centre, with about 0.61 of its height
   oc = 0.0125 * (1:1600)';
-  Kc = zeros(size(oc));
-  for i = 1:numel(oc)
-    Kc(i) = model.C.' * ((1i * oc(i) * eye(4) - model.A) \ model.B);
-  end
+  Kc = kernel_of(model, oc);
   Ac = 4453.64 + imag(Kc) ./ oc;
   Bc = real(Kc);
   kk = gyrowec_mex('radiation_causality', oc, Ac, Bc, struct('omega_max', 10));
@@ -289,4 +283,13 @@ function test_gyrowec()
 
   printf('test_gyrowec: %s, pitch amplitude %.2f deg, fit order %d, causality residual %.3g (causal) %.3g (bump at %.4g rad/s): all passed\n', ...
          gyrowec_mex('version'), amp, fit.order, kk.residual_max, kb.residual_max, kb.omega_at_max);
+end
+
+% K(j w) = C' (j w I - A)^-1 B of a state-space radiation model at each w
+function K = kernel_of(model, om)
+  K = zeros(size(om));
+  n = size(model.A, 1);
+  for i = 1:numel(om)
+    K(i) = model.C.' * ((1i * om(i) * eye(n) - model.A) \ model.B);
+  end
 end
