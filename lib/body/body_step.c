@@ -421,18 +421,36 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
     dw[W_DRAG] = p_drag;
 }
 
+/* The layout of the parity case with gw_sim (pitch mask, one unit): one
+ * rotational DOF, no translational one, one unit. */
+#define GWI_D1_LAYOUT(s) ((s)->na == 1 && (s)->nt == 0 && (s)->nu == 1)
+
+/* GCC's vectoriser packs the rhs's independent scalar chains into pairs of
+ * doubles (SLP): on x86-64 the shuffles, and the stage states stored as
+ * scalars and reloaded as pairs (no store-to-load forwarding), lengthen the
+ * step's dependent chain. Measured with it off (docs/benchmarks.md,
+ * maskspeed): the pitch-mask step 11 % faster, the six-DOF one 6 %, the
+ * same bits (it changes which instructions compute, not the operations).
+ * Hosts with GCC only (not -Os; a Cortex-M4F has no vector unit). */
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__OPTIMIZE_SIZE__)
+#  define GWI_SCALAR __attribute__((optimize("no-tree-vectorize")))
+#else
+#  define GWI_SCALAR
+#endif
+
 /* The right-hand side at y (rhs_at). Hosts (not -Os) get a second copy of
- * it instantiated for one rotational DOF and one unit, the layout of the
- * parity case with gw_sim (pitch mask, one unit): its loops fold to straight
- * code. The same operations in the same order: the same results. smode:
- * each unit's stop law, 3 bits per unit (GWI_STOP_*, engine.h; 0: the law
- * as it is, the plain step's), set by the contact integrator. */
-static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
-                const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
-                gwi_uaux *restrict ua, unsigned *restrict sat, const unsigned smode)
+ * it instantiated for the parity case's layout (GWI_D1_LAYOUT): its loops
+ * fold to straight code. The same operations in the same order: the same
+ * results. smode: each unit's stop law, 3 bits per unit (GWI_STOP_*,
+ * engine.h; 0: the law as it is, the plain step's), set by the contact
+ * integrator. */
+GWI_SCALAR static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y,
+                           const gw_real *restrict f, const gw_real *restrict trig,
+                           gw_real *restrict dy, gw_real *restrict dw, gwi_uaux *restrict ua,
+                           unsigned *restrict sat, const unsigned smode)
 {
 #if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
-    if (s->na == 1 && s->nt == 0 && s->nu == 1) {
+    if (GWI_D1_LAYOUT(s)) {
         const gwi_dims d1 = {1, 1, 0, 1};
         rhs_at(s, y, f, trig, dy, dw, ua, sat, d1, smode);
         return;
@@ -457,14 +475,21 @@ static void trig_exact(const gw_body_sim *s, const gw_real *y, gw_real *trig)
 
 /* sin, cos of each unit's precession at a stage from those at the step
  * start (the engine's angle addition, as gw_sim). */
-GWI_INLINE void trig_near(const gw_body_sim *restrict s, const gw_real *restrict y0,
-                          const gw_real *restrict y, const gw_real *restrict t0, gw_real *restrict t)
+GWI_INLINE void trig_near_n(const gw_body_sim *restrict s, const gw_real *restrict y0,
+                            const gw_real *restrict y, const gw_real *restrict t0, gw_real *restrict t,
+                            const size_t nu)
 {
     size_t u;
-    for (u = 0; u < s->nu; ++u) {
+    for (u = 0; u < nu; ++u) {
         const gw_real e = y[s->oe + 2 * u];
         gwi_sincos_near(t0[2 * u], t0[2 * u + 1], e, e - y0[s->oe + 2 * u], &t[2 * u], &t[2 * u + 1]);
     }
+}
+
+GWI_INLINE void trig_near(const gw_body_sim *restrict s, const gw_real *restrict y0,
+                          const gw_real *restrict y, const gw_real *restrict t0, gw_real *restrict t)
+{
+    trig_near_n(s, y0, y, t0, t, s->nu);
 }
 
 /* Kinetic + potential energy (PTO spring excluded: its energy is in the
@@ -595,32 +620,56 @@ static void wave_advance(gw_body_sim *s)
 /* ------------------------------------------------------------------ */
 /* stepping                                                              */
 
-GWI_INLINE int near_stop(const gw_body_sim *restrict s, const gw_real *restrict y, gw_real h)
+GWI_INLINE int near_stop_n(const gw_body_sim *restrict s, const gw_real *restrict y, gw_real h, const size_t nu)
 {
     size_t u;
-    for (u = 0; u < s->nu; ++u)
+    for (u = 0; u < nu; ++u)
         if (gwi_fabs(y[s->oe + 2 * u]) + h * gwi_fabs(y[s->oe + 2 * u + 1]) > s->unit[u].limit) return 1;
     return 0;
 }
 
+GWI_INLINE int near_stop(const gw_body_sim *restrict s, const gw_real *restrict y, gw_real h)
+{
+    return near_stop_n(s, y, h, s->nu);
+}
+
+/* One stage's right-hand side: the parity layout's instance of rhs_at
+ * inlined (d1), or rhs. */
+GWI_INLINE void stage_rhs(const gw_body_sim *restrict s, const gw_real *restrict y,
+                          const gw_real *restrict f, const gw_real *restrict trig,
+                          gw_real *restrict dy, gw_real *restrict dw, unsigned *restrict sat,
+                          const int d1)
+{
+    if (d1) {
+        const gwi_dims dd = {1, 1, 0, 1};
+        rhs_at(s, y, f, trig, dy, dw, NULL, sat, dd, 0u);
+    } else {
+        rhs(s, y, f, trig, dy, dw, NULL, sat, 0u);
+    }
+}
+
 /* One RK4 step of size h from y into out (out != y) with the excitation at
  * t, t + h/2, t + h; w and wout hold the stepped energy integrals only
- * (s->wsel order, s->nws of them). Returns 1 near an end stop, 2 when a PTO saturation
- * switched between stages, 0 otherwise (lib/sim's rule). */
-static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict w,
-                         gw_real h, const gw_real *f0, const gw_real *f1, const gw_real *f2,
-                         gw_real *restrict out, gw_real *restrict wout)
+ * (s->wsel order, s->nws of them); yt, k: ny scratch states. Returns 1 near
+ * an end stop, 2 when a PTO saturation switched between stages, 0
+ * otherwise (lib/sim's rule). nu: s->nu, or 1 as a constant with d1 (the
+ * parity layout, GWI_D1_LAYOUT, whose rhs instance then inlines). */
+GWI_INLINE gwi_step_kind rk4_n(gw_body_sim *restrict s, const gw_real *restrict y,
+                               const gw_real *restrict w, gw_real h, const gw_real *f0,
+                               const gw_real *f1, const gw_real *f2, gw_real *restrict out,
+                               gw_real *restrict wout, gw_real *restrict yt, gw_real *restrict k,
+                               const size_t ny, const size_t nu, const int d1)
 {
-    gw_real *yt = s->yt, *k = s->yk, kw[GWI_NW_MAX];
+    gw_real kw[GWI_NW_MAX];
     const unsigned char *sel = s->wsel;
-    const size_t ny = s->ny, nw = s->nws;
+    const size_t nw = s->nws;
     const gw_real hh = GWI_R(0.5) * h, h6 = h / GWI_R(6.0), h3 = h / GWI_R(3.0);
     unsigned sat[4] = {0u, 0u, 0u, 0u};
-    int near = near_stop(s, y, h);
+    int near = near_stop_n(s, y, h, nu);
     gw_real t0[2 * GW_MAX_UNITS], t[2 * GW_MAX_UNITS]; /* filled for the nu units */
     size_t i;
     trig_exact(s, y, t0);
-    rhs(s, y, f0, t0, k, kw, NULL, &sat[0], 0u);
+    stage_rhs(s, y, f0, t0, k, kw, &sat[0], d1);
     for (i = 0; i < ny; ++i) {
         out[i] = y[i] + h6 * k[i];
         yt[i] = y[i] + hh * k[i];
@@ -632,31 +681,59 @@ static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y, con
 #else
     for (i = 0; i < nw; ++i) wout[i] = w[i] + h6 * kw[sel[i]];
 #endif
-    near |= near_stop(s, yt, h);
-    trig_near(s, y, yt, t0, t);
-    rhs(s, yt, f1, t, k, kw, NULL, &sat[1], 0u);
+    near |= near_stop_n(s, yt, h, nu);
+    trig_near_n(s, y, yt, t0, t, nu);
+    stage_rhs(s, yt, f1, t, k, kw, &sat[1], d1);
     for (i = 0; i < ny; ++i) {
         out[i] += h3 * k[i];
         yt[i] = y[i] + hh * k[i];
     }
     for (i = 0; i < nw; ++i) wout[i] += h3 * kw[sel[i]];
-    near |= near_stop(s, yt, h);
-    trig_near(s, y, yt, t0, t);
-    rhs(s, yt, f1, t, k, kw, NULL, &sat[2], 0u);
+    near |= near_stop_n(s, yt, h, nu);
+    trig_near_n(s, y, yt, t0, t, nu);
+    stage_rhs(s, yt, f1, t, k, kw, &sat[2], d1);
     for (i = 0; i < ny; ++i) {
         out[i] += h3 * k[i];
         yt[i] = y[i] + h * k[i];
     }
     for (i = 0; i < nw; ++i) wout[i] += h3 * kw[sel[i]];
-    near |= near_stop(s, yt, h);
-    trig_near(s, y, yt, t0, t);
-    rhs(s, yt, f2, t, k, kw, NULL, &sat[3], 0u);
+    near |= near_stop_n(s, yt, h, nu);
+    trig_near_n(s, y, yt, t0, t, nu);
+    stage_rhs(s, yt, f2, t, k, kw, &sat[3], d1);
     for (i = 0; i < ny; ++i) out[i] += h6 * k[i];
     for (i = 0; i < nw; ++i) wout[i] += h6 * kw[sel[i]];
-    near |= near_stop(s, out, h);
+    near |= near_stop_n(s, out, h, nu);
     if (near) return GWI_STEP_NEAR_STOP;
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
                                                                                       : GWI_STEP_SMOOTH;
+}
+
+/* rk4_n for the parity layout (GWI_D1_LAYOUT) on hosts (not -Os): its rhs
+ * instance and everything it calls inlined into the stages (flatten), so
+ * that the stage states pass in registers and no call splits the chain,
+ * and not vectorised (GWI_SCALAR). The same operations in the same order:
+ * the same bits (docs/benchmarks.md, maskspeed: 18 % less time per step). */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+__attribute__((flatten, noinline)) GWI_SCALAR static gwi_step_kind
+rk4_d1(gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict w, gw_real h,
+       const gw_real *f0, const gw_real *f1, const gw_real *f2, gw_real *restrict out,
+       gw_real *restrict wout)
+{
+    return rk4_n(s, y, w, h, f0, f1, f2, out, wout, s->yt, s->yk, s->ny, 1, 1);
+}
+#endif
+
+/* One RK4 step (rk4_n) for any layout; the parity layout's own instance on
+ * hosts. A size build keeps one copy. */
+static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y,
+                         const gw_real *restrict w, gw_real h, const gw_real *f0,
+                         const gw_real *f1, const gw_real *f2, gw_real *restrict out,
+                         gw_real *restrict wout)
+{
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+    if (GWI_D1_LAYOUT(s)) return rk4_d1(s, y, w, h, f0, f1, f2, out, wout);
+#endif
+    return rk4_n(s, y, w, h, f0, f1, f2, out, wout, s->yt, s->yk, s->ny, s->nu, 0);
 }
 
 /* The engine's rules: per unit c(eps) h / I_eps <= GWI_DAMP_H with c(eps)
