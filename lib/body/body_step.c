@@ -431,10 +431,16 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
  * step's dependent chain. Measured with it off (docs/benchmarks.md,
  * maskspeed): the pitch-mask step 11 % faster, the six-DOF one 6 %, the
  * same bits (it changes which instructions compute, not the operations).
- * Hosts with GCC only (not -Os; a Cortex-M4F has no vector unit). */
-#if defined(__GNUC__) && !defined(__clang__) && !defined(__OPTIMIZE_SIZE__)
+ * GWI_HOST_X86: GCC on x86 (not -Os), the hosts measured; a Cortex-M4F
+ * has no vector unit, and there the pitch-mask instance (rk4_d1) would
+ * only add its test to every other layout's step (+12 instructions in the
+ * fw_body step, tools/check-m4-count.sh). */
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__OPTIMIZE_SIZE__) &&                     \
+    (defined(__x86_64__) || defined(__i386__))
+#  define GWI_HOST_X86 1
 #  define GWI_SCALAR __attribute__((optimize("no-tree-vectorize")))
 #else
+#  define GWI_HOST_X86 0
 #  define GWI_SCALAR
 #endif
 
@@ -476,8 +482,8 @@ static void trig_exact(const gw_body_sim *s, const gw_real *y, gw_real *trig)
 /* sin, cos of each unit's precession at a stage from those at the step
  * start (the engine's angle addition, as gw_sim). */
 GWI_INLINE void trig_near_n(const gw_body_sim *restrict s, const gw_real *restrict y0,
-                            const gw_real *restrict y, const gw_real *restrict t0, gw_real *restrict t,
-                            const size_t nu)
+                            const gw_real *restrict y, const gw_real *restrict t0,
+                            gw_real *restrict t, const size_t nu)
 {
     size_t u;
     for (u = 0; u < nu; ++u) {
@@ -487,7 +493,8 @@ GWI_INLINE void trig_near_n(const gw_body_sim *restrict s, const gw_real *restri
 }
 
 GWI_INLINE void trig_near(const gw_body_sim *restrict s, const gw_real *restrict y0,
-                          const gw_real *restrict y, const gw_real *restrict t0, gw_real *restrict t)
+                          const gw_real *restrict y, const gw_real *restrict t0,
+                          gw_real *restrict t)
 {
     trig_near_n(s, y0, y, t0, t, s->nu);
 }
@@ -620,7 +627,8 @@ static void wave_advance(gw_body_sim *s)
 /* ------------------------------------------------------------------ */
 /* stepping                                                              */
 
-GWI_INLINE int near_stop_n(const gw_body_sim *restrict s, const gw_real *restrict y, gw_real h, const size_t nu)
+GWI_INLINE int near_stop_n(const gw_body_sim *restrict s, const gw_real *restrict y, gw_real h,
+                           const size_t nu)
 {
     size_t u;
     for (u = 0; u < nu; ++u)
@@ -708,12 +716,12 @@ GWI_INLINE gwi_step_kind rk4_n(gw_body_sim *restrict s, const gw_real *restrict 
                                                                                       : GWI_STEP_SMOOTH;
 }
 
-/* rk4_n for the parity layout (GWI_D1_LAYOUT) on hosts (not -Os): its rhs
+/* rk4_n for the parity layout (GWI_D1_LAYOUT) on GWI_HOST_X86: its rhs
  * instance and everything it calls inlined into the stages (flatten), so
  * that the stage states pass in registers and no call splits the chain,
  * and not vectorised (GWI_SCALAR). The same operations in the same order:
  * the same bits (docs/benchmarks.md, maskspeed: 18 % less time per step). */
-#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+#if GWI_HOST_X86
 __attribute__((flatten, noinline)) GWI_SCALAR static gwi_step_kind
 rk4_d1(gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict w, gw_real h,
        const gw_real *f0, const gw_real *f1, const gw_real *f2, gw_real *restrict out,
@@ -724,13 +732,12 @@ rk4_d1(gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restri
 #endif
 
 /* One RK4 step (rk4_n) for any layout; the parity layout's own instance on
- * hosts. A size build keeps one copy. */
+ * GWI_HOST_X86. Other targets and a size build keep one copy. */
 static gwi_step_kind rk4(gw_body_sim *restrict s, const gw_real *restrict y,
-                         const gw_real *restrict w, gw_real h, const gw_real *f0,
-                         const gw_real *f1, const gw_real *f2, gw_real *restrict out,
-                         gw_real *restrict wout)
+                         const gw_real *restrict w, gw_real h, const gw_real *f0, const gw_real *f1,
+                         const gw_real *f2, gw_real *restrict out, gw_real *restrict wout)
 {
-#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+#if GWI_HOST_X86
     if (GWI_D1_LAYOUT(s)) return rk4_d1(s, y, w, h, f0, f1, f2, out, wout);
 #endif
     return rk4_n(s, y, w, h, f0, f1, f2, out, wout, s->yt, s->yk, s->ny, s->nu, 0);
