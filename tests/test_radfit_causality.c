@@ -322,7 +322,13 @@ static void test_ellipsoid(void **state)
     assert_non_null(gw_test_data_path(path, sizeof path,
                                       "hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc"));
     gw_bem *b = NULL;
-    gw_assert_ok(gw_bem_load(path, NULL, &b));
+    gw_status st = gw_bem_load(path, NULL, &b);
+    if (st == GW_EUNSUP) {
+        /* a build without NetCDF reads no Capytaine .nc */
+        print_message("[  SKIP    ] built without NetCDF: the Capytaine .nc is not readable: %s\n", __func__);
+        skip();
+    }
+    gw_assert_ok(st);
     /* measured (docs/radfit.md, "Causality of the data"): max, at, rms [%] */
     static const struct {
         int dof;
