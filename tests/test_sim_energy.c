@@ -5,7 +5,9 @@
  * to < 1e-6 of the largest term at dt = 0.01 for every gyro model, both
  * spin modes, with PTO saturation and with the end stop engaged; and, with
  * no radiation, no PTO and no excitation, conservation of the mechanical
- * energy to truncation error (the drift falls ~16x when dt halves).
+ * energy to truncation error (the drift falls ~16x when dt halves); and a
+ * gimbal hammering its stop, whose residual at dt = 0.01 is over 1e-6
+ * (docs/physics.md section 4), converges with dt: truncation, not a leak.
  */
 #include "gw_test.h"
 #include "gw_paper.h"
@@ -175,11 +177,87 @@ static void test_conservation(void **state)
         }
 }
 
+/* A gimbal hammering its stop (docs/physics.md section 4, "A gimbal
+ * hammering its stop"; bench/bench_stop's "no radiation, Igx 0.3" cases):
+ * the hull without radiation, the paper's gyro with I_gx = 0.3 kg m^2, the
+ * resonant PTO stiffness, 50 s of the paper's wave moment. At dt = 0.01 the
+ * balance residual is over the 1e-6 the milder stop cases above hold
+ * (measured 4.4e-6, 3.4e-6, 1.1e-5), for the uniform substeps of v0.2 as
+ * well. Both it and the precession converge as dt falls: the residual is
+ * under 1e-6 at dt = 0.005 (measured 3.8e-7, 1.5e-7, 1.6e-7) and under
+ * 1e-6 / 2^6 at dt = 0.00125 (third order from there; measured 1.9e-9,
+ * 6.8e-10, 9.3e-9), and the precession's successive differences at t = 50 s
+ * fall at least 6x per halving (order >= 2.6; measured 7.6-61x). */
+static double hammer(double damping, double limit_deg, double dt, double *eps)
+{
+    gw_hull_params h;
+    paper_hull(&h, 1);
+    h.radiation.order = 0;
+    gw_gyro_params g;
+    gw_gyro_params_init(&g);
+    g.spin_inertia = 3.07;
+    g.transverse_inertia = 1.53;
+    g.spin_speed = 2400 * 2 * PI / 60;
+    g.gimbal_inertia[0] = 0.3;
+    g.precession_limit = limit_deg * PI / 180;
+    gw_wave_component wc = {9434, 4.31, -PI / 2};
+    gw_wave w = {1, &wc};
+    gw_pto_params p;
+    gw_pto_params_init(&p);
+    gw_assert_ok(gw_pto_resonant_stiffness(&g, wc.omega, &p.stiffness));
+    p.damping = damping;
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    sp.dt = dt;
+    gw_sim *s = NULL;
+    gw_assert_ok(gw_sim_create(&sp, &h, &g, &p, &w, &s));
+    gw_sim_energy e0 = {.struct_size = sizeof e0}, e = {.struct_size = sizeof e};
+    gw_sim_state x = {.struct_size = sizeof x};
+    gw_assert_ok(gw_sim_get_energy(s, &e0));
+    gw_assert_ok(gw_sim_step(s, (size_t)(50.0 / dt + 0.5)));
+    gw_assert_ok(gw_sim_get_energy(s, &e));
+    gw_assert_ok(gw_sim_get_state(s, &x));
+    gw_real stop_loss = 0;
+    gw_assert_ok(gw_sim_get_endstop(s, NULL, NULL, NULL, &stop_loss));
+    double dE = e.mechanical_energy - e0.mechanical_energy;
+    double res = e.excitation_work + e.motor_work - dE - e.pto_energy - e.radiated_energy - e.damping_loss;
+    double scale = fabs(e.excitation_work) + fabs(e.motor_work) + fabs(dE) + fabs(e.pto_energy) +
+                   fabs(e.radiated_energy) + fabs(e.damping_loss);
+    assert_true(stop_loss > 0.05 * e.damping_loss || (damping == 0 && stop_loss > 0)); /* it hammers */
+    *eps = x.precession;
+    gw_sim_free(s);
+    return fabs(res) / scale;
+}
+
+static void test_stop_hammer_converges(void **state)
+{
+    (void)state;
+    if (GW_TEST_FLOAT) {
+        /* the float round-off floor (~1e-5, test_conservation) is above the
+           truncation error this test follows */
+        print_message("[  SKIP    ] float build: convergence below float round-off\n");
+        skip();
+    }
+    static const double cases[3][2] = {{0.0, 30.0}, {40.0, 30.0}, {0.0, 60.0}};
+    for (int c = 0; c < 3; ++c) {
+        double r[4], e[4], dt = 0.01;
+        for (int k = 0; k < 4; ++k, dt /= 2) r[k] = hammer(cases[c][0], cases[c][1], dt, &e[k]);
+        double d1 = fabs(e[0] - e[1]), d2 = fabs(e[1] - e[2]), d3 = fabs(e[2] - e[3]);
+        print_message("hammer c %g L %g: residual %.2e %.2e %.2e %.2e (dt 0.01 .. 0.00125); "
+                      "precession differences %.2e %.2e %.2e (ratios %.1f %.1f)\n",
+                      cases[c][0], cases[c][1], r[0], r[1], r[2], r[3], d1, d2, d3, d1 / d2, d2 / d3);
+        assert_true(r[1] < 1e-6);
+        assert_true(r[3] < 1e-6 / 64);
+        assert_true(d2 < d1 / 6 && d3 < d2 / 6);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_balance_all_models),
         cmocka_unit_test(test_conservation),
+        cmocka_unit_test(test_stop_hammer_converges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
