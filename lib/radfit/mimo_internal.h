@@ -222,7 +222,7 @@ size_t gwi_mimo_term_states(const gwi_mimo_term *tm);
    every term stays free: unit columns); T npar x nt col-major (room:
    npar x (npar + 2 GWI_MIMO_TERMS)), nt returned. 0: no term applies (or
    one applies to part of its pairs only): the residues are free. */
-size_t gwi_mimo_term_states(const gwi_mimo_term *tm);
+size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar, double *T);
 /* mimo_rank.c: the peak contributions (the measure of gwi_mimo_rank_group's
    tol) of the droppable terms (all but each pole's largest) of the group's
    fit (res0 of pair[], a 21-pair array laid out as f->pair; f gives the
@@ -230,6 +230,5 @@ size_t gwi_mimo_term_states(const gwi_mimo_term *tm);
    with a dropped pair. */
 size_t gwi_mimo_rank_contrib(const gw_radfit_mimo *f, const gwi_mimo_pair *pair, const size_t *pis,
                              size_t ne, double *c, size_t cap);
-size_t gwi_mimo_term_map(const gw_radfit_mimo *f, const size_t *off, size_t npar, double *T);
 
 #endif /* GW_RADFIT_MIMO_INTERNAL_H */

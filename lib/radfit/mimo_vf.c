@@ -554,16 +554,12 @@ static gw_status vf_rank_try(gw_radfit_mimo *f, const gw_radfit_params *p, size_
     *ok = st == GW_OK && f->nterm > rf->nt0 && *nst < best_nst;
     double ed = 0.0, ec = 0.0, ch = 0.0, err = 0.0, chg = 0.0;
     if (*ok) {
-        double ped = 0.0, pec = 0.0, pch = 0.0;
-        vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ped, &pec, &pch);
-        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, variant %zu, tolerance %g: %zu states, "
-                       "refit errors %.4g / %.4g", g, v, tol, *nst, ped, pec);
-    }
-    if (*ok) {
         /* the refit already outside the bounds (errors, R^2): no repair
            tried (it moves the model away from the refit, measured only ever
            increasing the largest error) */
         vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
+        gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, variant %zu, tolerance %g: %zu states, "
+                       "refit errors %.4g / %.4g", g, v, tol, *nst, ed, ec);
         *ok = ed <= rf->edb && ec <= rf->ecb && vf_rank_r2_ok(f, p, n, omega, sym, keepbuf, rf, pis, ne);
         ed = ec = ch = 0.0;
     }
@@ -721,7 +717,7 @@ static gw_status vf_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, siz
         gwi_radfit_log(p, GW_OK, "mimo rank: group %zu kept at %zu states (no reduction within "
                        "the body's quality)", g, rf->cols);
     }
-    return GW_OK;
+    return st; /* GW_OK, or GW_ENOMEM from a trial (the group restored above) */
 }
 
 /* The rank reduction (mimo_rank.c) of each group's chosen fit, kept only

@@ -22,7 +22,10 @@
    range where no scaling can change a bit: |Re n|, |Im n| zero or in
    [2^-300, 2^300], max(|Re d|, |Im d|) in [2^-300, 2^300] and the ratio of
    the smaller to the larger above 2^-300; elsewhere C's division itself.
-   (The radiation models' pole sums divide millions of times per fit.) */
+   (The radiation models' pole sums divide millions of times per fit.)
+   "The same bits" holds against GCC with libgcc; under clang (compiler-rt)
+   or -fcx-limited-range C's own division is another algorithm, and the two
+   agree to rounding only. */
 static inline double complex gwi_cdiv(double complex n, double complex d)
 {
     const double lo = 0x1p-300, hi = 0x1p300;
