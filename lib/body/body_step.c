@@ -7,6 +7,10 @@
  */
 #include "body/body_impl.h"
 
+/* the contact integrator's per-unit arrays and the 3-bit stop modes packed
+   into one unsigned hold every unit of a body */
+_Static_assert(GWI_CONTACT_UNITS >= GW_MAX_UNITS && 3 * GW_MAX_UNITS <= 32, "contact units");
+
 /* ------------------------------------------------------------------ */
 /* right-hand side                                                       */
 
@@ -856,7 +860,7 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
         sn = w->sn * rc + w->cn * rs;
         for (i = 0; i < na; ++i) f[i] += ac[i] * c - as[i] * sn;
     }
-    for (k = 0; k < s->nu && k < GW_MAX_UNITS; ++k) smode |= (unsigned)mode[k] << (3u * k);
+    for (k = 0; k < s->nu; ++k) smode |= (unsigned)mode[k] << (3u * k);
     trig_near(s, x->y0, y, x->t0, trig);
     rhs(s, y, f, trig, dy, kw, NULL, &sat, smode);
     x->sat_or |= sat;

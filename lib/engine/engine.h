@@ -472,10 +472,12 @@ GWI_INLINE void gwi_stats_step(gwi_stats *st, size_t m, int why, size_t rk4, siz
 }
 
 /* The substep count and reason of a step whose kind is ev (stop substeps
- * nsub, damping substeps mdamp); m = 1 and GWI_WHY_NONE for a plain step. */
+ * nsub, damping substeps mdamp); m = 1 and GWI_WHY_NONE for a plain step.
+ * A GWI_STEP_NEAR_STOP step never comes here: both simulators hand it to
+ * the contact integrator (gwi_contact_step). */
 GWI_INLINE size_t gwi_step_substeps(gwi_step_kind ev, size_t nsub, size_t mdamp, int *why)
 {
-    if ((ev == GWI_STEP_NEAR_STOP && nsub > 1) || ev == GWI_STEP_STIFF_AT_STOP) {
+    if (ev == GWI_STEP_STIFF_AT_STOP) {
         *why = GWI_WHY_STOP;
         return nsub;
     }
