@@ -128,6 +128,147 @@ static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real
 }
 #endif
 
+#if GWI_CONTACT_IF
+/* The integrating-factor (Lawson) RK4 piece in contact: the stop's law
+ * linearised at the piece's start, z = (p, v_out)' = L z with L = [[0, 1],
+ * [-w_s^2 q0, -d0]] (q0 = 1 + beta v0, d0 = beta w_s^2 p0), is taken
+ * exactly by exp(tau L) on each contacting unit's (e - sg limit, e');
+ * the rest N = f - L y by classical RK4 in the transformed variable. */
+typedef struct if_unit {
+    gw_real a1[4], a2[4]; /* exp(hp L / 2), exp(hp L), row-major */
+    gw_real la, lb, off;  /* w_s^2 q0, d0, sg limit */
+    size_t ie;
+    int on;
+} if_unit;
+
+static void if_expm(gw_real la, gw_real lb, gw_real t, gw_real *m)
+{
+    /* exp(t L) = e^{-lb t / 2} (C I + S (L + lb/2 I)), (L + lb/2 I)^2 = -mu2 I */
+    const gw_real hb = GWI_R(0.5) * lb, mu2 = la - hb * hb, g = gwi_exp(-hb * t);
+    gw_real C, S;
+    if (mu2 > GWI_R(0.0)) {
+        const gw_real mu = gwi_sqrt(mu2);
+        C = gwi_cos(mu * t);
+        S = gwi_sin(mu * t) / mu;
+    } else if (mu2 < GWI_R(0.0)) {
+        const gw_real nu = gwi_sqrt(-mu2), ep = gwi_exp(nu * t), em = GWI_R(1.0) / ep;
+        C = GWI_R(0.5) * (ep + em);
+        S = nu * t > GWI_R(1e-3) ? GWI_R(0.5) * (ep - em) / nu : t * (GWI_R(1.0) + nu * nu * t * t / GWI_R(6.0));
+    } else {
+        C = GWI_R(1.0);
+        S = t;
+    }
+    m[0] = g * (C + S * hb);
+    m[1] = g * S;
+    m[2] = -g * S * la;
+    m[3] = g * (C - S * hb);
+}
+
+static void if_units(const gwi_contact *c, const gw_real *y, gw_real hp, const unsigned char *mode, if_unit *iu)
+{
+    size_t u;
+    for (u = 0; u < c->nu; ++u) {
+        const size_t ie = c->oe + c->se * u;
+        iu[u].on = mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG;
+        if (!iu[u].on) continue;
+        {
+            const gw_real sg = mode[u] == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
+            const gw_real w2 = c->rate[u] * c->rate[u];
+            const gw_real p0 = sg * y[ie] - c->limit[u], v0 = sg * y[ie + 1];
+            iu[u].ie = ie;
+            iu[u].off = sg * c->limit[u];
+            iu[u].la = w2 * (GWI_R(1.0) + c->beta[u] * v0);
+            iu[u].lb = c->beta[u] * w2 * p0;
+            if_expm(iu[u].la, iu[u].lb, GWI_R(0.5) * hp, iu[u].a1);
+            if_expm(iu[u].la, iu[u].lb, hp, iu[u].a2);
+        }
+    }
+}
+
+/* N = f - L y at y (the rhs into k, then the linear part taken off) */
+static void if_rhs(const gwi_contact *c, gw_real tau, const gw_real *y, gw_real *k, const unsigned char *mode,
+                   const if_unit *iu)
+{
+    size_t u;
+    c->rhs(c->ctx, tau, y, k, mode);
+    for (u = 0; u < c->nu; ++u) {
+        if (!iu[u].on) continue;
+        {
+            const size_t ie = iu[u].ie;
+            k[ie] -= y[ie + 1];
+            k[ie + 1] += iu[u].la * (y[ie] - iu[u].off) + iu[u].lb * y[ie + 1];
+        }
+    }
+}
+
+static void if_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
+                    gw_real *k, gw_real *yt, const unsigned char *mode)
+{
+    const size_t n = c->n;
+    const seg_runs sr = runs_of(c);
+    const gw_real hh = GWI_R(0.5) * hp, h6 = hp / GWI_R(6.0);
+    gw_real *k1 = k, *k2 = k + n, *k3 = k + 2 * n, *k4 = k + 3 * n;
+    if_unit iu[GWI_CONTACT_UNITS];
+    size_t i, u;
+    if_units(c, y, hp, mode, iu);
+    if_rhs(c, tau, y, k1, mode, iu);
+    /* Y2 = Phi(h/2)(y + h/2 N1) */
+    SEG_READ(i, yt[i] = y[i] + hh * k1[i]);
+    for (u = 0; u < c->nu; ++u) {
+        if (!iu[u].on) continue;
+        {
+            const size_t ie = iu[u].ie;
+            const gw_real *m = iu[u].a1;
+            const gw_real z0 = yt[ie] - iu[u].off, z1 = yt[ie + 1];
+            yt[ie] = m[0] * z0 + m[1] * z1 + iu[u].off;
+            yt[ie + 1] = m[2] * z0 + m[3] * z1;
+        }
+    }
+    if_rhs(c, tau + hh, yt, k2, mode, iu);
+    /* Y3 = Phi(h/2) y + h/2 N2 */
+    SEG_READ(i, yt[i] = y[i] + hh * k2[i]);
+    for (u = 0; u < c->nu; ++u) {
+        if (!iu[u].on) continue;
+        {
+            const size_t ie = iu[u].ie;
+            const gw_real *m = iu[u].a1;
+            const gw_real z0 = y[ie] - iu[u].off, z1 = y[ie + 1];
+            yt[ie] = m[0] * z0 + m[1] * z1 + iu[u].off + hh * k2[ie];
+            yt[ie + 1] = m[2] * z0 + m[3] * z1 + hh * k2[ie + 1];
+        }
+    }
+    if_rhs(c, tau + hh, yt, k3, mode, iu);
+    /* Y4 = Phi(h) y + h A1 N3 */
+    SEG_READ(i, yt[i] = y[i] + hp * k3[i]);
+    for (u = 0; u < c->nu; ++u) {
+        if (!iu[u].on) continue;
+        {
+            const size_t ie = iu[u].ie;
+            const gw_real *m = iu[u].a1, *m2 = iu[u].a2;
+            const gw_real z0 = y[ie] - iu[u].off, z1 = y[ie + 1];
+            yt[ie] = m2[0] * z0 + m2[1] * z1 + iu[u].off + hp * (m[0] * k3[ie] + m[1] * k3[ie + 1]);
+            yt[ie + 1] = m2[2] * z0 + m2[3] * z1 + hp * (m[2] * k3[ie] + m[3] * k3[ie + 1]);
+        }
+    }
+    if_rhs(c, tau + hp, yt, k4, mode, iu);
+    SEG_STEP(i, out[i] = y[i] + h6 * (k1[i] + GWI_R(2.0) * (k2[i] + k3[i]) + k4[i]));
+    for (u = 0; u < c->nu; ++u) {
+        if (!iu[u].on) continue;
+        {
+            const size_t ie = iu[u].ie;
+            const gw_real *m = iu[u].a1, *m2 = iu[u].a2;
+            const gw_real z0 = y[ie] - iu[u].off, z1 = y[ie + 1];
+            const gw_real s0 = k2[ie] + k3[ie], s1 = k2[ie + 1] + k3[ie + 1];
+            out[ie] = m2[0] * z0 + m2[1] * z1 + iu[u].off +
+                      h6 * (m2[0] * k1[ie] + m2[1] * k1[ie + 1] + GWI_R(2.0) * (m[0] * s0 + m[1] * s1) + k4[ie]);
+            out[ie + 1] = m2[2] * z0 + m2[3] * z1 +
+                          h6 * (m2[2] * k1[ie] + m2[3] * k1[ie + 1] + GWI_R(2.0) * (m[2] * s0 + m[3] * s1) +
+                                k4[ie + 1]);
+        }
+    }
+}
+#endif
+
 /* One classical RK4 step of size hp from y (at tau) into out, keeping the
  * stages in k (4 n) for the dense output; yt: n. */
 static void rk4_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
@@ -362,8 +503,14 @@ static void take(cstep *w)
 static void piece(const gwi_contact *c, cstep *w, gw_real hp, int order6)
 {
     if (order6) {
+#if GWI_CONTACT_IF
+        (void)b6_step;
+        if_step(c, w->tau, hp, w->ya, w->yb, w->k, w->yt, w->mode);
+        w->rhs += 4;
+#else
         b6_step(c, w->tau, hp, w->ya, w->yb, w->k, w->yt, w->mode);
         w->rhs += 7;
+#endif
     } else {
         rk4_step(c, w->tau, hp, w->ya, w->yb, w->k, w->yt, w->mode);
         w->rhs += 4;
