@@ -502,6 +502,200 @@ static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_cou
     return x.sat_or != x.sat_and;
 }
 
+#ifndef GWI_CONTACT_MR
+#  define GWI_CONTACT_MR 0
+#endif
+#if GWI_CONTACT_MR
+/* Experiment (issue 25, stopexp; not the default): a multirate step at the
+ * stop for the HELD FULL model with the hull in momentum form, P = m_eff(e)
+ * v - H sin e (P' = hull force, no e'): the hull and radiation (d, P, x) by
+ * RK4 in GWI_MR_SLOW pieces with e(t) from the gimbal's sweep, the gimbal
+ * (e, e') and the energy integrals by GWI_MR_FAST RK4 substeps with (d, P,
+ * x)(t) from the slow pieces' cubic Hermite interpolant; GWI_MR_SWEEPS
+ * sweeps of both. For accuracy only: every evaluation here is the full rhs
+ * (a firmware version would give the gimbal its own cheap one). */
+#ifndef GWI_MR_FAST
+#  define GWI_MR_FAST 64
+#endif
+#ifndef GWI_MR_SLOW
+#  define GWI_MR_SLOW 2
+#endif
+#ifndef GWI_MR_SWEEPS
+#  define GWI_MR_SWEEPS 2
+#endif
+#define MR_NS (2 + GW_MAX_RAD_ORDER)
+typedef struct mr_ctx {
+    const gw_sim *s;
+    sim_contact_ctx *x;
+    size_t nr;
+    /* the slow interpolant: GWI_MR_SLOW + 1 knots, values and derivatives */
+    gw_real sv[GWI_MR_SLOW + 1][MR_NS], sd[GWI_MR_SLOW + 1][MR_NS];
+    /* the fast sweep's knots: e, e', e'' */
+    gw_real fe[GWI_MR_FAST + 1], fd[GWI_MR_FAST + 1], fa[GWI_MR_FAST + 1];
+    gw_real h;
+} mr_ctx;
+
+static gw_real mr_herm(gw_real a, gw_real da, gw_real b, gw_real db, gw_real hp, gw_real th)
+{
+    const gw_real t2 = th * th, t3 = t2 * th;
+    return (2 * t3 - 3 * t2 + 1) * a + (t3 - 2 * t2 + th) * hp * da + (-2 * t3 + 3 * t2) * b + (t3 - t2) * hp * db;
+}
+static gw_real mr_hermd(gw_real a, gw_real da, gw_real b, gw_real db, gw_real hp, gw_real th)
+{
+    const gw_real t2 = th * th;
+    return ((6 * t2 - 6 * th) * (a - b)) / hp + (3 * t2 - 4 * th + 1) * da + (3 * t2 - 2 * th) * db;
+}
+/* slow state at t */
+static void mr_slow_at(const mr_ctx *m, gw_real t, gw_real *S)
+{
+    const gw_real hs = m->h / GWI_MR_SLOW;
+    size_t j = (size_t)(t / hs), i;
+    gw_real th;
+    if (j >= GWI_MR_SLOW) j = GWI_MR_SLOW - 1;
+    th = (t - (gw_real)j * hs) / hs;
+    for (i = 0; i < 2 + m->nr; ++i) S[i] = mr_herm(m->sv[j][i], m->sd[j][i], m->sv[j + 1][i], m->sd[j + 1][i], hs, th);
+}
+/* gimbal at t */
+static void mr_fast_at(const mr_ctx *m, gw_real t, gw_real *e, gw_real *ed)
+{
+    const gw_real hf = m->h / GWI_MR_FAST;
+    size_t j = (size_t)(t / hf);
+    gw_real th;
+    if (j >= GWI_MR_FAST) j = GWI_MR_FAST - 1;
+    th = (t - (gw_real)j * hf) / hf;
+    *e = mr_herm(m->fe[j], m->fd[j], m->fe[j + 1], m->fd[j + 1], hf, th);
+    *ed = mr_hermd(m->fe[j], m->fd[j], m->fe[j + 1], m->fd[j + 1], hf, th);
+}
+/* the full rhs at (S, e, e') and t: dy, and the slow derivative dS */
+static void mr_eval(const mr_ctx *m, gw_real t, const gw_real *S, gw_real e, gw_real ed, gw_real *dy, gw_real *dS)
+{
+    const gw_sim *s = m->s;
+    gw_real y[GWI_NY_MAX];
+    const gw_real sn = gwi_sin(e), cs = gwi_cos(e);
+    const gw_real me = s->m0 + s->ia * cs * cs + s->jiz * sn * sn;
+    const gw_real v = (S[1] + s->H * sn) / me;
+    size_t i;
+    int sat = 0;
+    memcpy(y, s->y, s->ny * sizeof(gw_real));
+    y[Y_D] = S[0];
+    y[Y_DD] = v;
+    y[Y_E] = e;
+    y[Y_ED] = ed;
+    for (i = 0; i < m->nr; ++i) y[Y_X + i] = S[2 + i];
+    rhs(s, y, contact_moment(m->x, t), sn, cs, dy, NULL, &sat, -1, GWI_STOP_AUTO);
+    m->x->sat_or |= sat;
+    m->x->sat_and &= sat;
+    if (dS) {
+        dS[0] = dy[Y_D];
+        dS[1] = s->kc * sn * cs * ed * v + me * dy[Y_DD] - s->H * cs * ed;
+        for (i = 0; i < m->nr; ++i) dS[2 + i] = dy[Y_X + i];
+    }
+}
+static int mr_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_count *cnt)
+{
+    sim_contact_ctx x;
+    mr_ctx m;
+    const size_t nr = s->ny - Y_X, nw = GWI_NWA(s), ns = 2 + nr;
+    gw_real dy[GWI_NY_MAX], S[MR_NS], W[GWI_NW > 0 ? GWI_NW : 1];
+    size_t i, j, sw, nrhs = 0;
+    memset(&x, 0, sizeof x);
+    x.s = s;
+    x.mt[0] = x.mt[1] = GWI_R(-1.0);
+    x.sat_and = 1;
+    m.s = s;
+    m.x = &x;
+    m.nr = nr;
+    m.h = h;
+    {
+        const gw_real sn = gwi_sin(s->y[Y_E]), cs = gwi_cos(s->y[Y_E]);
+        const gw_real me = s->m0 + s->ia * cs * cs + s->jiz * sn * sn;
+        S[0] = s->y[Y_D];
+        S[1] = me * s->y[Y_DD] - s->H * sn;
+        for (i = 0; i < nr; ++i) S[2 + i] = s->y[Y_X + i];
+    }
+    /* guess: the slow state linear in t */
+    mr_eval(&m, 0, S, s->y[Y_E], s->y[Y_ED], dy, m.sd[0]);
+    nrhs++;
+    for (j = 0; j <= GWI_MR_SLOW; ++j)
+        for (i = 0; i < ns; ++i) {
+            m.sd[j][i] = m.sd[0][i];
+            m.sv[j][i] = S[i] + (h * (gw_real)j / GWI_MR_SLOW) * m.sd[0][i];
+        }
+    for (sw = 0; sw < GWI_MR_SWEEPS; ++sw) {
+        /* the gimbal and the integrals: RK4 substeps */
+        const gw_real hf = h / GWI_MR_FAST;
+        gw_real e = s->y[Y_E], ed = s->y[Y_ED];
+        for (i = 0; i < nw; ++i) W[i] = 0;
+        m.fe[0] = e;
+        m.fd[0] = ed;
+        for (j = 0; j < GWI_MR_FAST; ++j) {
+            const gw_real t = (gw_real)j * hf;
+            gw_real k[4][2 + GWI_NW], St[MR_NS], a;
+            int q;
+            for (q = 0; q < 4; ++q) {
+                const gw_real c = q == 0 ? 0 : (q < 3 ? GWI_R(0.5) : GWI_R(1.0));
+                const gw_real ee = q == 0 ? e : e + c * hf * k[q - 1][0];
+                const gw_real dd = q == 0 ? ed : ed + c * hf * k[q - 1][1];
+                mr_slow_at(&m, t + c * hf, St);
+                mr_eval(&m, t + c * hf, St, ee, dd, dy, NULL);
+                k[q][0] = dy[Y_E];
+                k[q][1] = dy[Y_ED];
+                for (i = 0; i < nw; ++i) k[q][2 + i] = dy[Y_EN + i];
+                if (q == 0) m.fa[j] = dy[Y_ED];
+            }
+            nrhs += 4;
+            e += hf / 6 * (k[0][0] + 2 * (k[1][0] + k[2][0]) + k[3][0]);
+            ed += hf / 6 * (k[0][1] + 2 * (k[1][1] + k[2][1]) + k[3][1]);
+            for (i = 0; i < nw; ++i) W[i] += hf / 6 * (k[0][2 + i] + 2 * (k[1][2 + i] + k[2][2 + i]) + k[3][2 + i]);
+            m.fe[j + 1] = e;
+            m.fd[j + 1] = ed;
+            (void)a;
+        }
+        /* the hull: RK4 pieces with e(t) from the sweep */
+        {
+            const gw_real hs = h / GWI_MR_SLOW;
+            gw_real Sa[MR_NS], kk[4][MR_NS], St[MR_NS], ee, dd;
+            memcpy(Sa, S, ns * sizeof(gw_real));
+            memcpy(m.sv[0], S, ns * sizeof(gw_real));
+            for (j = 0; j < GWI_MR_SLOW; ++j) {
+                const gw_real t = (gw_real)j * hs;
+                int q;
+                for (q = 0; q < 4; ++q) {
+                    const gw_real c = q == 0 ? 0 : (q < 3 ? GWI_R(0.5) : GWI_R(1.0));
+                    for (i = 0; i < ns; ++i) St[i] = q == 0 ? Sa[i] : Sa[i] + c * hs * kk[q - 1][i];
+                    mr_fast_at(&m, t + c * hs, &ee, &dd);
+                    mr_eval(&m, t + c * hs, St, ee, dd, dy, kk[q]);
+                }
+                nrhs += 4;
+                memcpy(m.sd[j], kk[0], ns * sizeof(gw_real));
+                for (i = 0; i < ns; ++i) Sa[i] += hs / 6 * (kk[0][i] + 2 * (kk[1][i] + kk[2][i]) + kk[3][i]);
+                memcpy(m.sv[j + 1], Sa, ns * sizeof(gw_real));
+            }
+            mr_fast_at(&m, h, &ee, &dd);
+            mr_eval(&m, h, Sa, ee, dd, dy, m.sd[GWI_MR_SLOW]);
+            nrhs++;
+        }
+    }
+    {
+        const gw_real *Sf = m.sv[GWI_MR_SLOW];
+        const gw_real e = m.fe[GWI_MR_FAST], ed = m.fd[GWI_MR_FAST];
+        const gw_real sn = gwi_sin(e), cs = gwi_cos(e);
+        const gw_real me = s->m0 + s->ia * cs * cs + s->jiz * sn * sn;
+        memcpy(yn, s->y, s->ny * sizeof(gw_real));
+        yn[Y_D] = Sf[0];
+        yn[Y_DD] = (Sf[1] + s->H * sn) / me;
+        yn[Y_E] = e;
+        yn[Y_ED] = ed;
+        for (i = 0; i < nr; ++i) yn[Y_X + i] = Sf[2 + i];
+        for (i = 0; i < nw; ++i) yn[Y_EN + i] = W[i];
+    }
+    cnt->rhs = nrhs;
+    cnt->pieces = GWI_MR_FAST;
+    cnt->events = 0;
+    return x.sat_or != x.sat_and;
+}
+#endif
+
 gw_status gw_sim_step(gw_sim *s, size_t nsteps)
 {
     gw_real yn[GWI_NY_MAX];
@@ -553,7 +747,13 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             /* the stop's contact integrator (engine_contact.c): located
              * entries and exits, order-6 pieces in contact */
             gwi_contact_count cc;
+#if GWI_CONTACT_MR
+            const int satsw = s->model == GW_GYRO_FULL && s->spin_mode == GW_SPIN_HELD && !s->loss.has_fric
+                                  ? mr_step(s, h, yn, &cc)
+                                  : contact_step(s, h, yn, &cc);
+#else
             const int satsw = contact_step(s, h, yn, &cc);
+#endif
             why = GWI_WHY_STOP;
             m = cc.pieces;
             nrhs = 4 * nrk + cc.rhs;
