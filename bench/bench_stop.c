@@ -82,7 +82,8 @@ static gw_status make(const stop_case *c, double dt, gw_sim **out)
 
 /* The precession and pitch rate every second (1 / dt steps) of steps steps
  * at dt into eps and rate (ns samples). */
-static gw_status sample(const stop_case *c, double dt, size_t steps, double *eps, double *rate, size_t ns)
+static gw_status sample(const stop_case *c, double dt, size_t steps, double *eps, double *rate,
+                        size_t ns)
 {
     gw_sim *s = NULL;
     const size_t per = (size_t)(1.0 / dt + 0.5);
@@ -178,10 +179,11 @@ int main(int argc, char **argv)
     long steps = 5000, reps = 3;
     if (argc > 1 && (argv[1][0] == '-' || gwx_parse_long(argv[1], 1, 100000000, &steps) != 0)) {
         const int help = strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0;
-        fprintf(help ? stdout : stderr, "usage: bench_stop [steps 1..1e8 (default 5000)] [repeats 1..51 (default 3)]\n"
-                        "  dt 0.01 s; prints per case the worst and mean right-hand sides per step,\n"
-                        "  the steps over 60 and 100, the balance residual, ns per step and the\n"
-                        "  motion error against a run at dt / 64 (precession, pitch rate)\n");
+        fprintf(help ? stdout : stderr,
+                "usage: bench_stop [steps 1..1e8 (default 5000)] [repeats 1..51 (default 3)]\n"
+                "  dt 0.01 s; prints per case the worst and mean right-hand sides per step,\n"
+                "  the steps over 60 and 100, the balance residual, ns per step and the\n"
+                "  motion error against a run at dt / 64 (precession, pitch rate)\n");
         return help ? 0 : 2;
     }
     if (argc > 2 && gwx_parse_long(argv[2], 1, 51, &reps) != 0) {
@@ -190,8 +192,8 @@ int main(int argc, char **argv)
     }
     printf("bench_stop: %ld steps of 0.01 s, fastest of %ld timed repeats (a plain step: 4 right-hand sides)\n",
            steps, reps);
-    printf("  %-36s %6s %7s %7s %7s %10s %9s %9s %9s\n", "case", "worst", "mean", ">60", ">100", "residual",
-           "ns/step", "eps err", "rate err");
+    printf("  %-36s %6s %7s %7s %7s %10s %9s %9s %9s\n", "case", "worst", "mean", ">60", ">100",
+           "residual", "ns/step", "eps err", "rate err");
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
         stop_result r;
         gw_status st = run(&cases[i], (size_t)steps, (int)reps, &r);
@@ -200,7 +202,8 @@ int main(int argc, char **argv)
             return 1;
         }
         printf("  %-36s %6llu %7.1f %7llu %7llu %10.2e %9.0f %9.2e %9.2e\n", cases[i].name, r.worst,
-               (double)r.rhs / (double)steps, r.over60, r.over100, r.residual, r.ns, r.eps_err, r.rate_err);
+               (double)r.rhs / (double)steps, r.over60, r.over100, r.residual, r.ns, r.eps_err,
+               r.rate_err);
     }
     return 0;
 }

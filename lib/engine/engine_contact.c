@@ -153,7 +153,8 @@ static void if_expm(gw_real la, gw_real lb, gw_real t, gw_real *m)
     } else if (mu2 < GWI_R(0.0)) {
         const gw_real nu = gwi_sqrt(-mu2), ep = gwi_exp(nu * t), em = GWI_R(1.0) / ep;
         C = GWI_R(0.5) * (ep + em);
-        S = nu * t > GWI_R(1e-3) ? GWI_R(0.5) * (ep - em) / nu : t * (GWI_R(1.0) + nu * nu * t * t / GWI_R(6.0));
+        S = nu * t > GWI_R(1e-3) ? GWI_R(0.5) * (ep - em) / nu
+                                 : t * (GWI_R(1.0) + nu * nu * t * t / GWI_R(6.0));
     } else {
         C = GWI_R(1.0);
         S = t;
@@ -164,7 +165,8 @@ static void if_expm(gw_real la, gw_real lb, gw_real t, gw_real *m)
     m[3] = g * (C - S * hb);
 }
 
-static void if_units(const gwi_contact *c, const gw_real *y, gw_real hp, const unsigned char *mode, if_unit *iu)
+static void if_units(const gwi_contact *c, const gw_real *y, gw_real hp, const unsigned char *mode,
+                     if_unit *iu)
 {
     size_t u;
     for (u = 0; u < c->nu; ++u) {
@@ -186,8 +188,8 @@ static void if_units(const gwi_contact *c, const gw_real *y, gw_real hp, const u
 }
 
 /* N = f - L y at y (the rhs into k, then the linear part taken off) */
-static void if_rhs(const gwi_contact *c, gw_real tau, const gw_real *y, gw_real *k, const unsigned char *mode,
-                   const if_unit *iu)
+static void if_rhs(const gwi_contact *c, gw_real tau, const gw_real *y, gw_real *k,
+                   const unsigned char *mode, const if_unit *iu)
 {
     size_t u;
     c->rhs(c->ctx, tau, y, k, mode);
@@ -260,10 +262,11 @@ static void if_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real
             const gw_real z0 = y[ie] - iu[u].off, z1 = y[ie + 1];
             const gw_real s0 = k2[ie] + k3[ie], s1 = k2[ie + 1] + k3[ie + 1];
             out[ie] = m2[0] * z0 + m2[1] * z1 + iu[u].off +
-                      h6 * (m2[0] * k1[ie] + m2[1] * k1[ie + 1] + GWI_R(2.0) * (m[0] * s0 + m[1] * s1) + k4[ie]);
+                      h6 * (m2[0] * k1[ie] + m2[1] * k1[ie + 1] +
+                            GWI_R(2.0) * (m[0] * s0 + m[1] * s1) + k4[ie]);
             out[ie + 1] = m2[2] * z0 + m2[3] * z1 +
-                          h6 * (m2[2] * k1[ie] + m2[3] * k1[ie + 1] + GWI_R(2.0) * (m[2] * s0 + m[3] * s1) +
-                                k4[ie + 1]);
+                          h6 * (m2[2] * k1[ie] + m2[3] * k1[ie + 1] +
+                                GWI_R(2.0) * (m[2] * s0 + m[3] * s1) + k4[ie + 1]);
         }
     }
 }

@@ -80,7 +80,8 @@ static void test_bounce_exact(void **st)
     const double d = bounce(&tc);
     /* w_s = 100 rad/s: a contact lasts pi / 100 = 31.4 ms, 3 or 4 steps */
     print_message("IF path, free gimbal between undamped stops: |eps'| change %.2e after 10 s, "
-                  "longest contact %.2f s\n", d, tc);
+                  "longest contact %.2f s\n",
+                  d, tc);
     assert_true(d < (GW_TEST_FLOAT ? 1e-5 : 1e-9));
     assert_true(tc > 0.025 && tc < 0.045);
 }
@@ -116,9 +117,10 @@ static double hc_residual(double wh, double *eps)
     gw_assert_ok(gw_sim_get_endstop(s, NULL, NULL, NULL, &loss));
     assert_true(loss > 0); /* it reaches the stop */
     const double dE = e.mechanical_energy - e0.mechanical_energy;
-    const double res = e.excitation_work + e.motor_work - dE - e.pto_energy - e.radiated_energy - e.damping_loss;
-    const double scale = fabs(e.excitation_work) + fabs(e.motor_work) + fabs(dE) + fabs(e.pto_energy) +
-                         fabs(e.radiated_energy) + fabs(e.damping_loss);
+    const double res =
+        e.excitation_work + e.motor_work - dE - e.pto_energy - e.radiated_energy - e.damping_loss;
+    const double scale = fabs(e.excitation_work) + fabs(e.motor_work) + fabs(dE) +
+                         fabs(e.pto_energy) + fabs(e.radiated_energy) + fabs(e.damping_loss);
     gw_sim_free(s);
     gw_test_contact_wh = 0.35;
     *eps = x.precession;
@@ -133,12 +135,14 @@ static void test_hc_converges(void **st)
         skip();
     }
     double e[4];
-    const double r0 = hc_residual(0.7, &e[0]), r1 = hc_residual(0.35, &e[1]), r2 = hc_residual(0.175, &e[2]);
+    const double r0 = hc_residual(0.7, &e[0]), r1 = hc_residual(0.35, &e[1]),
+                 r2 = hc_residual(0.175, &e[2]);
     (void)hc_residual(0.0875, &e[3]);
     const double d1 = fabs(e[0] - e[1]), d2 = fabs(e[1] - e[2]), d3 = fabs(e[2] - e[3]);
-    print_message("IF path, Hunt-Crossley stop, dt 0.01: residual %.2e %.2e %.2e (r h <= 0.7, 0.35, 0.175), "
-                  "ratios %.1f %.1f; precession differences %.2e %.2e %.2e\n",
-                  r0, r1, r2, r0 / r1, r1 / r2, d1, d2, d3);
+    print_message(
+        "IF path, Hunt-Crossley stop, dt 0.01: residual %.2e %.2e %.2e (r h <= 0.7, 0.35, 0.175), "
+        "ratios %.1f %.1f; precession differences %.2e %.2e %.2e\n",
+        r0, r1, r2, r0 / r1, r1 / r2, d1, d2, d3);
     assert_true(r1 > 1e-6); /* over the default path's tolerance: why it is not the default */
     assert_true(r0 / r1 > 2 && r1 / r2 > 4);
     assert_true(d3 < d2 / 4); /* the finer pieces converge (the coarse ones do not yet: d1 < d2) */
