@@ -118,7 +118,8 @@ int main(int argc, char **argv)
     double room = 0.3;
     unsigned tail = 7;
     int ai = 1;
-    double rtol = NAN, cut_lo = 0.0, cut_hi = 0.0;
+    double rtol = NAN, cut_lo = 0.0, cut_hi = 0.0, offrel = NAN, weak = NAN;
+    int vsel = -1, weakfit = 0;
     int rlaw = -1, rgn = -1, rpl = -1;
     while (ai < argc && argv[ai][0] == '-') {
         if (strcmp(argv[ai], "--help") == 0 || strcmp(argv[ai], "-h") == 0) {
@@ -139,6 +140,12 @@ int main(int argc, char **argv)
                    "  -ranklaw N    Lawson steps of the reduction's refit (default 0)\n"
                    "  -rankgn N     Gauss-Newton steps of the reduction's polish (default 15)\n"
                    "  -polishlaw N  Lawson steps of the reduction's polish (default 3)\n"
+                   "  -choice C     vecfit: a group's variant chosen by 0 the largest, 1 the mean\n"
+                   "                (default) of its pairs' errors\n"
+                   "  -weak X       vecfit: couplings below X sqrt(max|K_ii| max|K_jj|) count in the\n"
+                   "                choice in proportion to their size (default 0.1; 0: alike)\n"
+                   "  -weakfit      vecfit: that weight also in the fit (relocation, order rule)\n"
+                   "  -offrel X     coupling drop threshold (default 1e-3)\n"
                    "  -cut W1 W2    frequencies in [W1, W2] rad/s removed before fitting\n"
                    "  -wcut W       also the largest diagonal error on w <= W rad/s\n"
                    "  -dump DIR     per-pair residual files into DIR (must exist)\n");
@@ -186,6 +193,14 @@ int main(int argc, char **argv)
             rgn = atoi(argv[++ai]);
         else if (strcmp(argv[ai], "-polishlaw") == 0 && ai + 1 < argc)
             rpl = atoi(argv[++ai]);
+        else if (strcmp(argv[ai], "-choice") == 0 && ai + 1 < argc)
+            vsel = atoi(argv[++ai]);
+        else if (strcmp(argv[ai], "-weakfit") == 0)
+            weakfit = 1;
+        else if (strcmp(argv[ai], "-weak") == 0 && ai + 1 < argc)
+            weak = atof(argv[++ai]);
+        else if (strcmp(argv[ai], "-offrel") == 0 && ai + 1 < argc)
+            offrel = atof(argv[++ai]);
         else if (strcmp(argv[ai], "-np") == 0)
             nopass = 1;
         else if (strcmp(argv[ai], "-kw") == 0 && ai + 1 < argc)
@@ -266,6 +281,13 @@ int main(int argc, char **argv)
             mo.vf_lawson_order = laword;
             if (!isnan(rtol))
                 mo.vf_rank_tol = rtol;
+            if (vsel >= 0)
+                mo.vf_choice = vsel;
+            if (!isnan(offrel))
+                mo.off_rel = offrel;
+            if (!isnan(weak))
+                mo.vf_weak_rel = weak;
+            mo.vf_weak_fit = weakfit;
             if (rlaw >= 0)
                 mo.vf_rank_lawson = rlaw;
             if (rgn >= 0)

@@ -47,6 +47,10 @@
 #define VF_RANK_LAWSON 0       /* GW_RADFIT_VECFIT: Lawson steps of the scalar refit */
 #define VF_RANK_GN 15          /* GW_RADFIT_VECFIT: Gauss-Newton steps of the reduction's polish */
 #define VF_RANK_POLISH_LAWSON 3 /* GW_RADFIT_VECFIT: Lawson steps of the reduction's polish */
+#define VF_CHOICE 1            /* GW_RADFIT_VECFIT: a group's variant chosen by the mean of its
+                                  pairs' errors (gwi_mimo_opts.vf_choice; 0: the largest) */
+#define VF_WEAK_REL 0.1        /* GW_RADFIT_VECFIT: couplings below this x sqrt(max|K_ii| max|K_jj|)
+                                  count in the choice in proportion (gwi_mimo_opts.vf_weak_rel) */
 #define VF_LAWSON 20           /* GW_RADFIT_VECFIT: Lawson steps of the minimax residue
                                   candidates (gwi_mimo_opts.vf_lawson; 0: none) */
 
@@ -65,6 +69,9 @@ void gwi_mimo_opts_init(gwi_mimo_opts *o)
     o->vf_escalate = 0;
     o->vf_lawson = VF_LAWSON;
     o->vf_lawson_order = 0;
+    o->vf_choice = VF_CHOICE;
+    o->vf_weak_rel = VF_WEAK_REL;
+    o->vf_weak_fit = 0;
     o->vf_rank_tol = VF_RANK_TOL;
     o->vf_rank_lawson = VF_RANK_LAWSON;
     o->vf_rank_gn = VF_RANK_GN;

@@ -34,6 +34,17 @@ typedef struct gwi_mimo_opts {
                                  residues, a candidate when every pair keeps R^2 >= r2_min;
                                  default VF_LAWSON (20); 0: none */
     int vf_lawson_order;      /* VECFIT: gwi_vf_in.lawson_order; default 0 */
+    int vf_choice;            /* VECFIT: the measure that chooses between a group's variants
+                                 after their own repair: 0 the largest of its pairs' errors,
+                                 1 (default VF_CHOICE) their mean; each coupling's error times
+                                 its weak-coupling weight (vf_weak_rel) */
+    double vf_weak_rel;       /* VECFIT: a coupling with max|K_ij| below this x
+                                 sqrt(max|K_ii| max|K_jj|) is weak: its error counts in the
+                                 choice times max|K_ij| / (this x sqrt(max|K_ii| max|K_jj|));
+                                 default VF_WEAK_REL (0.1); 0: every pair counts alike */
+    int vf_weak_fit;          /* VECFIT: 1: the same weight also in the fit (gwi_vf_in.wt:
+                                 relocation rows, order rule, Lawson candidates' R^2 bar);
+                                 default 0 (measured: 8 states more on the FPSO, no pair better) */
     int vf_escalate;          /* VECFIT: refits from higher orders (at most this many) while
                                  every variant's repair moves a pair by more than 1 % of its
                                  max|K|; default 0 */
@@ -162,6 +173,12 @@ typedef struct gwi_vf_in {
     double ainf[21];
     double scale[21]; /* max |K| of each element (> 0) */
     double npts[21];  /* points each element uses */
+    double wt[21];    /* element weight in (0, 1] (1: a diagonal pair or a coupling of at
+                         least weak_rel sqrt(max|K_ii| max|K_jj|); a weaker coupling
+                         max|K_ij| / (weak_rel sqrt(max|K_ii| max|K_jj|))): its rows in
+                         the pole relocation and its R^2 deficit in the order rule and
+                         the candidates' bar, its error in err_max, are weighted by it
+                         (by wt^2 for the R^2); 0 is taken as 1 */
     double kappa;     /* weight of the uniform-K term: squared misfit per element
                          (1 - R2_B) + (1 - R2_A) + kappa mean|dK|^2 / scale^2 */
     int known; /* 1: A_inf known (fit K); 0: estimated with the residues */
@@ -183,9 +200,11 @@ typedef struct gwi_vf_out {
     double ainf[21];                           /* A_inf per element (known or estimated) */
     double r2a[21], r2b[21];
     double r2_min;                             /* min over elements of R2_A, R2_B */
+    double r2w_min;                            /* the same of 1 - wt^2 (1 - R2): the order
+                                                  rule's and the candidates' measure */
     double rcond_min;                          /* smallest rcond of the residue LS */
     double err_max;                            /* max over elements and points of
-                                                  |K - K_data| / scale (before any repair) */
+                                                  wt |K - K_data| / scale (before any repair) */
     int iterations;                            /* pole relocations at the chosen order */
     int accepted;                              /* r2_min >= the target */
 } gwi_vf_out;

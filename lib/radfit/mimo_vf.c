@@ -73,18 +73,74 @@ static void vf_fill(gw_radfit_mimo *f, const gw_radfit_params *p, const gwi_vf_i
     }
 }
 
+/* weight of pair (i, j) in the group fit's choices: 1 for a diagonal pair
+   and a coupling with max|K_ij| >= rel sqrt(max|K_ii| max|K_jj|); a weaker
+   coupling max|K_ij| / (rel sqrt(max|K_ii| max|K_jj|)): its error relative
+   to its own max|K| is weighted by its size in the matrix (rel <= 0: 1) */
+static double vf_weak_weight(const gw_radfit_mimo *f, int i, int j, double rel)
+{
+    if (i == j || !(rel > 0.0))
+        return 1.0;
+    double ref = rel * sqrt(f->pair[gwi_pair_index(i, i)].scale * f->pair[gwi_pair_index(j, j)].scale);
+    double s = f->pair[gwi_pair_index(i, j)].scale;
+    return s >= ref || !(ref > 0.0) ? 1.0 : s / ref;
+}
+
 static double best_ainf(const gwi_mimo_pair *best, size_t pi, double dflt)
 {
     return isfinite(best[pi].ainf_fit) ? best[pi].ainf_fit : dflt;
 }
 
-/* Check and repair of one group alone (the other pairs hidden), then the
-   largest error of its pairs against the data (sym: symmetrised A, B per
-   pair) on their points; the residues before the repair stay in res0. */
+/* the group's pairs pis against the data (sym: symmetrised A, B per pair)
+   on their points, each relative to its max|K|: *err the variant's measure
+   (choice 0: the largest of the pairs' errors; 1: their mean), each
+   pair's error times its weak-coupling weight vf_weak_weight(weak); *emax
+   the largest error (unweighted); *chg the largest repair change (res
+   against res0) */
+static void vf_trial_measure(const gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
+                             const double *omega, const double *sym,
+                             const unsigned char *keepbuf, const size_t *pis, size_t ne,
+                             int choice, double weak, double *err, double *emax, double *chg)
+{
+    double e = 0.0, em = 0.0, ch = 0.0, esum = 0.0;
+    for (size_t k = 0; k < ne; ++k) {
+        const gwi_mimo_pair *pp = &f->pair[pis[k]];
+        double ek = 0.0, ek0 = 0.0, ck = 0.0;
+        gwi_mimo_pair p0 = *pp;
+        memcpy(p0.res, pp->res0, sizeof(p0.res));
+        const double *As = sym + pis[k] * 2 * n, *Bs = As + n;
+        const unsigned char *kp = keepbuf + pis[k] * n;
+        for (size_t q = 0; q < n; ++q)
+            if (kp[q]) {
+                double complex kv = gwi_mimo_pair_eval(pp, I * omega[q]);
+                double complex k0 = gwi_mimo_pair_eval(&p0, I * omega[q]);
+                double complex kd = Bs[q] + I * omega[q] * (As[q] - pp->ainf_fit);
+                ek = fmax(ek, cabs(kv - kd) / pp->scale);
+                ek0 = fmax(ek0, cabs(k0 - kd) / pp->scale);
+                ck = fmax(ck, cabs(kv - k0) / pp->scale);
+            }
+        int di = 0, dj = 0;
+        gwi_mimo_pair_dofs(pis[k], &di, &dj);
+        gwi_radfit_log(p, GW_OK, "mimo vecfit: trial pair (%d,%d): error %.4g before the group's "
+                       "repair, %.4g after, change %.4g", di + 1, dj + 1, ek0, ek, ck);
+        em = fmax(em, ek);
+        ch = fmax(ch, ck);
+        ek *= vf_weak_weight(f, di, dj, weak);
+        e = fmax(e, ek);
+        esum += ek;
+    }
+    *err = choice == 1 && ne > 0 ? esum / (double)ne : e;
+    *emax = em;
+    *chg = ch;
+}
+
+/* Check and repair of one group alone (the other pairs hidden), then its
+   measure (vf_trial_measure: *err, *emax, *chg; INFINITY when it could not
+   be repaired alone); the residues before the repair stay in res0. */
 static gw_status vf_group_trial(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                                 const double *omega, const double *sym,
                                 const unsigned char *keepbuf, const size_t *pis, size_t ne,
-                                double *err, double *chg)
+                                int choice, double weak, double *err, double *emax, double *chg)
 {
     int states[21];
     unsigned fm = f->fitmask;
@@ -118,22 +174,11 @@ static gw_status vf_group_trial(gw_radfit_mimo *f, const gw_radfit_params *p, si
         pq.log = NULL; /* the trial rounds are not the result */
         st = gwi_mimo_repair(f, &pq, n, omega, keepbuf, &c);
     }
-    double e = 0.0, ch = 0.0;
-    for (size_t k = 0; k < ne && (st == GW_OK || st == GW_ENOCONV); ++k) {
-        const gwi_mimo_pair *pp = &f->pair[pis[k]];
-        gwi_mimo_pair p0 = *pp;
-        memcpy(p0.res, pp->res0, sizeof(p0.res));
-        const double *As = sym + pis[k] * 2 * n, *Bs = As + n;
-        const unsigned char *kp = keepbuf + pis[k] * n;
-        for (size_t q = 0; q < n; ++q)
-            if (kp[q]) {
-                double complex kv = gwi_mimo_pair_eval(pp, I * omega[q]);
-                double complex kd = Bs[q] + I * omega[q] * (As[q] - pp->ainf_fit);
-                e = fmax(e, cabs(kv - kd) / pp->scale);
-                ch = fmax(ch, cabs(kv - gwi_mimo_pair_eval(&p0, I * omega[q])) / pp->scale);
-            }
-    }
+    double e = INFINITY, em = INFINITY, ch = INFINITY;
+    if (st == GW_OK || st == GW_ENOCONV)
+        vf_trial_measure(f, p, n, omega, sym, keepbuf, pis, ne, choice, weak, &e, &em, &ch);
     *err = st == GW_OK ? e : INFINITY;
+    *emax = st == GW_OK ? em : INFINITY;
     *chg = st == GW_OK ? ch : INFINITY;
     if (st == GW_ENOCONV)
         st = GW_OK;
@@ -333,11 +378,11 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                 const gwi_vf_out *vc = vo + lw;
                 if (vc->n == 0)
                     continue;
-                if (lw && !(vc->r2_min >= p->r2_min)) {
+                if (lw && !(vc->r2w_min >= p->r2_min)) {
                     gwi_radfit_log(p, GW_OK, "mimo vecfit: group {%s}%s, %s weighting with Lawson "
                                    "residues: min R2 %.5f below r2_min (not a candidate)", names,
                                    tails[var] ? " with tail matching" : " without tail matching",
-                                   kmodes[var] ? "uniform-K" : "R^2", vc->r2_min);
+                                   kmodes[var] ? "uniform-K" : "R^2", vc->r2w_min);
                     continue;
                 }
                 vf_fill(f, p, in, vc, pis, n, omega, f->ngroups);
@@ -351,14 +396,15 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     have = 1;
                     break;
                 }
-                double err = INFINITY, chg = INFINITY;
-                sv = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, in->ne, &err, &chg);
+                double err = INFINITY, emax = INFINITY, chg = INFINITY;
+                sv = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, in->ne, od->vf_choice,
+                                    od->vf_weak_rel, &err, &emax, &chg);
                 if (sv == GW_ENOMEM) {
                     st = sv;
                     break;
                 }
                 if (icand != (size_t)-1)
-                    cs->err[f->ngroups][icand] = err;
+                    cs->err[f->ngroups][icand] = emax;
                 size_t nst = 0; /* states of the variant: DOFs of the group x order */
                 for (size_t e = 0; e < in->ne; ++e) {
                     int i = 0, j = 0;
@@ -564,7 +610,8 @@ static gw_status vf_rank_try(gw_radfit_mimo *f, const gw_radfit_params *p, size_
         ed = ec = ch = 0.0;
     }
     if (*ok) {
-        st = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, ne, &err, &chg);
+        double emx = INFINITY;
+        st = vf_group_trial(f, p, n, omega, sym, keepbuf, pis, ne, 0, 0.0, &err, &emx, &chg);
         if (st == GW_ENOMEM)
             return st;
         vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
@@ -821,6 +868,7 @@ gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                 in->ainf[e] = f->a_inf[i * 6 + j];
                 in->scale[e] = f->pair[pi].scale;
                 in->npts[e] = (double)f->pair[pi].q.points_used;
+                in->wt[e] = vf_weak_weight(f, i, j, od->vf_weak_fit ? od->vf_weak_rel : 0.0);
                 if (i == j) {
                     size_t l = strlen(names);
                     snprintf(names + l, sizeof(names) - l, "%s%d", l ? "," : "", i + 1);

@@ -125,17 +125,23 @@ static gw_status vf_eig_poles(size_t n, double *Z, double complex *pole)
 }
 
 /* weights of element e at point w */
+static inline double vf_wt(const gwi_vf_in *in, size_t e)
+{
+    return in->wt[e] > 0.0 ? in->wt[e] : 1.0;
+}
+
 static inline void vf_weights(const gwi_vf_in *in, size_t e, double w, double *wr, double *wi)
 {
     double u = in->scale[e] > 0.0 ? in->kappa / (in->npts[e] * in->scale[e] * in->scale[e]) : 0.0;
+    double we = vf_wt(in, e);
     if (in->kmode) {
         /* uniform in K relative to the pair's max |K| (the error measure);
            times the Lawson weight of the point when present */
-        *wr = *wi = sqrt(u > 0.0 ? u : 1.0 / (in->npts[e] * in->scale[e] * in->scale[e]));
+        *wr = *wi = we * sqrt(u > 0.0 ? u : 1.0 / (in->npts[e] * in->scale[e] * in->scale[e]));
         return;
     }
-    *wr = sqrt(1.0 / in->sst_b[e] + u);
-    *wi = sqrt(1.0 / (w * w * in->sst_a[e]) + u);
+    *wr = we * sqrt(1.0 / in->sst_b[e] + u);
+    *wi = we * sqrt(1.0 / (w * w * in->sst_a[e]) + u);
 }
 
 /* data value fitted for element e at point q: K (known A_inf) or B + jwA */
@@ -577,6 +583,7 @@ static gw_status vf_eval_poles(const gwi_vf_in *in, size_t n, const double compl
     memcpy(o->pole, pole, sizeof(double complex) * n);
     o->rcond_min = INFINITY;
     o->r2_min = INFINITY;
+    o->r2w_min = INFINITY;
     double complex *kv = malloc(sizeof(double complex) * (in->nw + 1));
     gw_status st = kv ? GW_OK : GW_ENOMEM;
     double err = 0.0;
@@ -592,12 +599,14 @@ static gw_status vf_eval_poles(const gwi_vf_in *in, size_t n, const double compl
         vf_r2(in, e, kv, o->ainf[e], &o->r2a[e], &o->r2b[e]);
         double r2 = fmin(o->r2a[e], o->r2b[e]);
         o->r2_min = fmin(o->r2_min, isnan(r2) ? -INFINITY : r2);
+        double we = vf_wt(in, e);
+        o->r2w_min = fmin(o->r2w_min, isnan(r2) ? -INFINITY : we == 1.0 ? r2 : 1.0 - we * we * (1.0 - r2));
         for (size_t q = 0; q < in->nw; ++q) {
             if (!in->keep[e][q])
                 continue;
             double w = in->omega[q];
             double complex kd = in->B[e][q] + I * w * (in->A[e][q] - o->ainf[e]);
-            err = fmax(err, cabs(kv[q] - kd) / in->scale[e]);
+            err = fmax(err, (we == 1.0 ? 1.0 : we) * cabs(kv[q] - kd) / in->scale[e]);
         }
     }
     free(kv);
@@ -609,7 +618,7 @@ static gw_status vf_eval_poles(const gwi_vf_in *in, size_t n, const double compl
    weighting by the largest |K - K_data| / max|K| (the measure it fits) */
 static int vf_better(const gwi_vf_in *in, const gwi_vf_out *a, const gwi_vf_out *b)
 {
-    return in->kmode ? a->err_max < b->err_max : a->r2_min > b->r2_min;
+    return in->kmode ? a->err_max < b->err_max : a->r2w_min > b->r2w_min;
 }
 
 /* Fit of one order n from the starting poles; result into o: the poles of
@@ -721,12 +730,12 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
         }
         if (st != GW_OK)
             break;
-        cur->accepted = cur->r2_min >= r2_target;
+        cur->accepted = cur->r2w_min >= r2_target;
         gwi_radfit_log(p, GW_OK,
                        "mimo vecfit: order %zu, %d relocations, min R2 over the group %.6f, "
                        "rcond of the residue LS %.2g",
                        n, cur->iterations, cur->r2_min, cur->rcond_min);
-        if (!done_law && in->lawson_order && cur->r2_min >= p->r2_min) {
+        if (!done_law && in->lawson_order && cur->r2w_min >= p->r2_min) {
             /* the same poles, the residues refitted towards the minimax fit
                (Lawson); its own order choice by the same R^2 rule. Skipped
                where the LS fit is below r2_min: the Lawson residues lower
@@ -739,11 +748,11 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
             }
             if (sl == GW_OK) {
                 tmp->iterations = cur->iterations;
-                tmp->accepted = tmp->r2_min >= r2_target;
+                tmp->accepted = tmp->r2w_min >= r2_target;
                 gwi_radfit_log(p, GW_OK,
                                "mimo vecfit: order %zu with Lawson residues, min R2 %.6f, "
                                "largest error %.4g", n, tmp->r2_min, tmp->err_max);
-                if (!have_law || tmp->r2_min > out_law->r2_min || tmp->accepted) {
+                if (!have_law || tmp->r2w_min > out_law->r2w_min || tmp->accepted) {
                     *out_law = *tmp;
                     have_law = 1;
                 }
@@ -751,7 +760,7 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
             }
         }
         if (!done) {
-            if (!have || cur->r2_min > out->r2_min || cur->accepted) {
+            if (!have || cur->r2w_min > out->r2w_min || cur->accepted) {
                 *out = *cur;
                 have = 1;
             }
@@ -766,7 +775,7 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
             st = sl;
         else if (sl == GW_OK) {
             out_law->iterations = out->iterations;
-            out_law->accepted = out_law->r2_min >= r2_target;
+            out_law->accepted = out_law->r2w_min >= r2_target;
             have_law = 1;
             gwi_radfit_log(p, GW_OK, "mimo vecfit: order %zu with Lawson residues, min R2 %.6f, "
                            "largest error %.4g", out->n, out_law->r2_min, out_law->err_max);
