@@ -23,6 +23,7 @@ typedef struct vf_cands {
     size_t n[6];
     gwi_mimo_pair p[6][VF_NCAND][21];
     double err[6][VF_NCAND]; /* largest error after the variant's own repair */
+    double chg[6][VF_NCAND]; /* largest change of that repair */
 } vf_cands;
 
 /* ------------------------------------------------------------------------ */
@@ -391,6 +392,7 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     icand = cs->n[f->ngroups]++;
                     memcpy(cs->p[f->ngroups][icand], f->pair, sizeof(f->pair));
                     cs->err[f->ngroups][icand] = 0.0;
+                    cs->chg[f->ngroups][icand] = 0.0;
                 }
                 if (nvar == 1) {
                     have = 1;
@@ -404,7 +406,10 @@ static gw_status vf_variants(gw_radfit_mimo *f, const gw_radfit_params *p, size_
                     break;
                 }
                 if (icand != (size_t)-1)
+                {
                     cs->err[f->ngroups][icand] = emax;
+                    cs->chg[f->ngroups][icand] = chg;
+                }
                 size_t nst = 0; /* states of the variant: DOFs of the group x order */
                 for (size_t e = 0; e < in->ne; ++e) {
                     int i = 0, j = 0;
@@ -589,8 +594,9 @@ static int vf_rank_r2_ok(const gw_radfit_mimo *f, const gw_radfit_params *p, siz
 static gw_status vf_rank_try(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                              const double *omega, const double *sym, unsigned char *keepbuf,
                              const vf_rank_ref *rf, const size_t *pis,
-                             size_t ne, size_t g, size_t v, double tol, int lawson, int gn,
-                             size_t best_nst, size_t prev, size_t *nst, int *ok, double *emax)
+                             size_t ne, size_t g, size_t v, double chv, double tol, int lawson,
+                             int gn, size_t best_nst, size_t prev, size_t *nst, int *ok,
+                             double *emax)
 {
     *nst = 0;
     gw_status st = gwi_mimo_rank_group(f, p, n, omega, sym, keepbuf, pis, ne, g, tol, lawson, gn,
@@ -616,12 +622,13 @@ static gw_status vf_rank_try(gw_radfit_mimo *f, const gw_radfit_params *p, size_
             return st;
         vf_group_errors(f, n, omega, sym, keepbuf, pis, ne, &ed, &ec, &ch);
         *ok = st == GW_OK && isfinite(err) && ed <= rf->edb && ec <= rf->ecb &&
-              ch <= fmax(VF_CHANGE_OK, rf->ch0) && vf_rank_r2_ok(f, p, n, omega, sym, keepbuf, rf, pis, ne);
+              ch <= fmax(VF_CHANGE_OK, fmin(rf->ch0, chv)) &&
+              vf_rank_r2_ok(f, p, n, omega, sym, keepbuf, rf, pis, ne);
         *emax = fmax(ed, ec);
         gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, variant %zu, tolerance %g: %zu states against %zu "
                        "per column; after its repair diagonal error %.4g (body %.4g), "
                        "coupling %.4g (body %.4g), change %.4g (was %.4g)%s", g, v, tol, *nst,
-                       rf->cols, ed, rf->edb, ec, rf->ecb, ch, rf->ch0, *ok ? ": the best so far" : "");
+                       rf->cols, ed, rf->edb, ec, rf->ecb, ch, fmin(rf->ch0, chv), *ok ? ": the best so far" : "");
     }
     return GW_OK;
 }
@@ -701,7 +708,8 @@ static gw_status vf_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, siz
             size_t nst = 0;
             int ok = 0;
             double em = INFINITY;
-            st = vf_rank_try(f, p, n, omega, sym, keepbuf, rf, pis, ne, g, v, lev[lad],
+            st = vf_rank_try(f, p, n, omega, sym, keepbuf, rf, pis, ne, g, v,
+                             cs->n[g] ? cs->chg[g][v] : rf->ch0, lev[lad],
                              od->vf_rank_lawson, 0, bb->nst, prev, &nst, &ok, &em);
             if (st != GW_OK)
                 break;
@@ -740,7 +748,8 @@ static gw_status vf_rank_group(gw_radfit_mimo *f, const gw_radfit_params *p, siz
         size_t nst = 0;
         int ok = 0;
         double em = INFINITY;
-        st = vf_rank_try(f, p, n, omega, sym, keepbuf, rf, pis, ne, g, bb->v, tol, law, gn,
+        st = vf_rank_try(f, p, n, omega, sym, keepbuf, rf, pis, ne, g, bb->v,
+                         cs->n[g] ? cs->chg[g][bb->v] : rf->ch0, tol, law, gn,
                          bb->nst + (bb->tol != 0.0), 0, &nst, &ok, &em);
         gwi_radfit_log(p, GW_OK, "mimo rank: group %zu, polish (Lawson %d, Gauss-Newton %d): largest "
                        "error after its repair %.4g (was %.4g)%s", g, law, gn, em, bb->emax,
