@@ -293,5 +293,5 @@ int main(void)
         cmocka_unit_test(test_fpso_pairs),
         cmocka_unit_test(test_cylinder),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return gw_run_tests(tests);
 }
