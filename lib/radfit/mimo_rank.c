@@ -329,7 +329,7 @@ static void rank_eq_rows(const gw_radfit_mimo *f, const rank_sys *s, size_t pi, 
    are dependent, e.g. as many as the scalars; the data rows give full
    column rank), QR by dgels; x: the scalars */
 static gw_status rank_solve_once(const rank_sys *s, const double *wt, double *M, double *rhs,
-                                 double *x)
+                                 double *MM, double *bb, double *x)
 {
     size_t rows = s->rows, ncol = s->ncol, neq = s->neq;
     for (size_t i = 0; i < rows; ++i) {
@@ -339,12 +339,6 @@ static gw_status rank_solve_once(const rank_sys *s, const double *wt, double *M,
             M[i + c * rows] = s->M0[i + c * rows] * sw;
     }
     size_t ra = rows + neq;
-    double *MM = malloc(sizeof(double) * ra * ncol), *bb = malloc(sizeof(double) * ra);
-    if (!MM || !bb) {
-        free(MM);
-        free(bb);
-        return GW_ENOMEM;
-    }
     for (size_t c = 0; c < ncol; ++c) {
         memcpy(MM + c * ra, M + c * rows, sizeof(double) * rows);
         for (size_t q = 0; q < neq; ++q)
@@ -357,8 +351,6 @@ static gw_status rank_solve_once(const rank_sys *s, const double *wt, double *M,
                                     (lapack_int)ra, bb, (lapack_int)ra);
     if (info == 0)
         memcpy(x, bb, sizeof(double) * ncol);
-    free(MM);
-    free(bb);
     return info == 0 ? GW_OK : GW_ESING;
 }
 
@@ -367,14 +359,17 @@ static gw_status rank_solve_once(const rank_sys *s, const double *wt, double *M,
 static gw_status rank_solve(const rank_sys *s, int lawson, double *wt, double *M, double *rhs,
                             double *x, double *xb, double *best)
 {
-    size_t rows = s->rows, ncol = s->ncol;
+    size_t rows = s->rows, ncol = s->ncol, ra = rows + s->neq;
     for (size_t i = 0; i < rows / 2; ++i)
         wt[i] = 1.0;
     *best = INFINITY;
-    for (int it = 0; it <= lawson; ++it) {
-        gw_status st = rank_solve_once(s, wt, M, rhs, x);
+    /* the least-squares matrix with the equality rows, for every step */
+    double *MM = malloc(sizeof(double) * ra * ncol), *bb = malloc(sizeof(double) * ra);
+    gw_status st = MM && bb ? GW_OK : GW_ENOMEM;
+    for (int it = 0; it <= lawson && st == GW_OK; ++it) {
+        st = rank_solve_once(s, wt, M, rhs, MM, bb, x);
         if (st != GW_OK)
-            return st;
+            break;
         /* errors per point, Lawson update */
         double emax = 0.0, wsum = 0.0;
         for (size_t i = 0; i < rows / 2; ++i) {
@@ -395,7 +390,9 @@ static gw_status rank_solve(const rank_sys *s, int lawson, double *wt, double *M
         for (size_t i = 0; i < rows / 2 && wsum > 0.0; ++i)
             wt[i] = fmax(wt[i] / wsum * (double)(rows / 2), 1e-8);
     }
-    return GW_OK;
+    free(MM);
+    free(bb);
+    return st;
 }
 
 /* ------------------------------------------------------------------------ */
@@ -720,10 +717,12 @@ static gw_status rank_gn_refine(gw_radfit_mimo *f, const rank_sys *s, const int 
         return GW_OK;
     double *J = malloc(sizeof(double) * ldj * g.ncol), *r = malloc(sizeof(double) * ldj);
     double *A = malloc(sizeof(double) * (ldj + g.ncol) * g.ncol), *b = malloc(sizeof(double) * (ldj + g.ncol));
-    double *th = malloc(sizeof(double) * g.ncol * 4), *err = malloc(sizeof(double) * npt);
+    double *th = malloc(sizeof(double) * g.ncol * 4), *err = malloc(sizeof(double) * 2 * npt);
+    double *r1 = malloc(sizeof(double) * ldj); /* a trial's residuals */
     gw_status st = GW_OK;
-    if (!J || !r || !A || !b || !th || !err)
+    if (!J || !r || !A || !b || !th || !err || !r1)
         st = GW_ENOMEM;
+    double *err1 = err ? err + npt : NULL; /* a trial's errors */
     double *thb = th ? th + g.ncol : NULL, *d = th ? th + 2 * g.ncol : NULL, *t1 = th ? th + 3 * g.ncol : NULL;
     if (st == GW_OK) {
         gn_convert(f, s, &g, th, xb, pis, ne, 0);
@@ -745,16 +744,17 @@ static gw_status rank_gn_refine(gw_radfit_mimo *f, const rank_sys *s, const int 
                               (f->term[s->first + k].real || t1[g.pcol[k] + 1] > 0.0);
                 if (!stable)
                     continue; /* more damping */
-                /* the trial's J and r: J is rebuilt at the accepted point below */
-                phi1 = gn_build(f, s, &g, t1, n, omega, sym, keepbuf, pis, ne, wt, A, r, err);
+                /* the trial's J (into A, rebuilt by gn_step), r and errors
+                   apart: J, r and err at th stay for the next damping */
+                phi1 = gn_build(f, s, &g, t1, n, omega, sym, keepbuf, pis, ne, wt, A, r1, err1);
                 if (phi1 < phi)
                     break;
-                gn_build(f, s, &g, th, n, omega, sym, keepbuf, pis, ne, wt, J, r, err);
             }
             if (st != GW_OK || !(phi1 < phi))
                 break; /* no descent: converged */
             lam = fmax(lam * 0.1, 1e-9);
             memcpy(th, t1, sizeof(double) * g.ncol);
+            memcpy(err, err1, sizeof(double) * npt);
             double emax = 0.0, wsum = 0.0;
             for (size_t i = 0; i < npt; ++i)
                 emax = fmax(emax, err[i]);
@@ -778,6 +778,7 @@ static gw_status rank_gn_refine(gw_radfit_mimo *f, const rank_sys *s, const int 
     }
     free(J);
     free(r);
+    free(r1);
     free(A);
     free(b);
     free(th);

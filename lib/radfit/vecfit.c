@@ -270,7 +270,7 @@ static gw_status vf_reloc_rows(const gwi_vf_in *in, size_t e, size_t n, size_t n
 
 /* One pole relocation: new poles from the zeros of sigma. */
 static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole, double *work,
-                             size_t lwork)
+                             size_t lwork, double complex *phc, unsigned char *phv)
 {
     size_t ne = in->known ? 0 : 1;
     size_t ns = n + 1;
@@ -284,15 +284,13 @@ static gw_status vf_relocate(const gwi_vf_in *in, size_t n, double complex *pole
     size_t npts = 0;
     memset(S, 0, sizeof(double) * big_rows * ns);
     memset(rhs, 0, sizeof(double) * big_rows);
-    /* the basis at each frequency, computed once for all elements */
-    double complex *phc = malloc(sizeof(double complex) * (in->nw * n + 1));
-    unsigned char *phv = calloc(in->nw + 1, 1);
-    gw_status st = phc && phv ? GW_OK : GW_ENOMEM;
+    /* the basis at each frequency, computed once for all elements (phc:
+       nw x n, phv: nw flags, the caller's) */
+    memset(phv, 0, in->nw + 1);
+    gw_status st = GW_OK;
     size_t mroom = (size_t)(M - work) <= lwork ? lwork - (size_t)(M - work) : 0;
     for (size_t e = 0; e < in->ne && st == GW_OK; ++e)
         st = vf_reloc_rows(in, e, n, ne, pole, phc, phv, M, mroom, S, big_rows, relax, &hnorm2, &npts);
-    free(phc);
-    free(phv);
     GWI_TRY(st);
 
     if (npts == 0)
@@ -627,7 +625,8 @@ static int vf_better(const gwi_vf_in *in, const gwi_vf_out *a, const gwi_vf_out 
    noisy data the relocation does not settle (the poles wander between
    nearby sets from one iteration to the next). */
 static gw_status vf_order(const gwi_vf_in *in, size_t n, double wlo, double whi, gwi_vf_out *o,
-                          gwi_vf_out *tmp, double *work, size_t lwork)
+                          gwi_vf_out *tmp, double *work, size_t lwork, double complex *phc,
+                          unsigned char *phv)
 {
     double complex pole[GW_MAX_RAD_ORDER], prev[GW_MAX_RAD_ORDER];
     vf_start(n, wlo, whi, in->start_lin, pole);
@@ -636,7 +635,7 @@ static gw_status vf_order(const gwi_vf_in *in, size_t n, double wlo, double whi,
     int itmax = in->iter_max > 0 ? in->iter_max : VF_ITER_MAX;
     for (it = 0; it < itmax; ++it) {
         memcpy(prev, pole, sizeof(double complex) * n);
-        st = vf_relocate(in, n, pole, work, lwork);
+        st = vf_relocate(in, n, pole, work, lwork, phc, phv);
         if (st != GW_OK)
             break;
         gw_status se = GW_OK;
@@ -710,7 +709,12 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
     gwi_vf_out *cur = malloc(sizeof(*cur));
     gwi_vf_out *tmp = malloc(sizeof(*tmp));
     gwi_vf_in *inp = malloc(sizeof(*inp)); /* the plain fit's options (no Lawson) */
-    if (!work || !cur || !tmp || !inp) {
+    /* the relocations' basis buffers (vf_relocate), once per fit */
+    double complex *phc = malloc(sizeof(double complex) * (in->nw * nmax + 1));
+    unsigned char *phv = malloc(in->nw + 1);
+    if (!work || !cur || !tmp || !inp || !phc || !phv) {
+        free(phc);
+        free(phv);
         free(work);
         free(cur);
         free(tmp);
@@ -722,7 +726,7 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
     gw_status st = GW_OK;
     int have = 0, have_law = 0, done = 0, done_law = out_law == NULL || !in->lawson_order;
     for (size_t n = nmin; n <= nmax && !(done && done_law); ++n) {
-        st = vf_order(inp, n, wlo, whi, cur, tmp, work, lwork);
+        st = vf_order(inp, n, wlo, whi, cur, tmp, work, lwork, phc, phv);
         if (st == GW_ESING || st == GW_ESIZE) {
             gwi_radfit_log(p, st, "mimo vecfit: order %zu failed (%s)", n, gw_strerror(st));
             st = GW_OK;
@@ -781,6 +785,8 @@ gw_status gwi_vf_fit(const gwi_vf_in *in, const gw_radfit_params *p, double r2_t
                            "largest error %.4g", out->n, out_law->r2_min, out_law->err_max);
         }
     }
+    free(phc);
+    free(phv);
     free(work);
     free(cur);
     free(tmp);
