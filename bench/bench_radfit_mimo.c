@@ -27,6 +27,11 @@
  * scalar refit (default 0); -rankgn N, -polishlaw N: Gauss-Newton and Lawson steps
  * of the polish of each kept reduction (and of one-DOF groups; default 15, 3; 0 0: none); -cut W1 W2: the frequencies in [W1, W2] removed from
  * the data before fitting (an experiment on where an error floor comes from);
+ * -choice C: vecfit's choice between a group's variants (gwi_mimo_opts.vf_choice:
+ * 0 the largest, 1 the mean of the pairs' errors after the repair; default 1);
+ * -weak X: couplings below X sqrt(max|K_ii| max|K_jj|) weighted by their size in
+ * that choice (vf_weak_rel, default 0.1); -weakfit: that weight in the fit too
+ * (vf_weak_fit); -offrel X: the coupling drop threshold (off_rel, default 1e-3);
  * -dump DIR: per pair the residual against the data, one file per body,
  * method and pair (DIR/<body>_<method>_<ij>.txt: w, A, B data, A, B model,
  * |K - K_data| / max|K_data|).
