@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The stepping engine's out-of-line parts (engine.h): the loss model's
- * parameter checks and the statistics record.
+ * parameter checks, the statistics record and, in a size build, the
+ * substep rules' one ceiling (gwi_ceil_sub).
  */
 #include <string.h>
 
@@ -102,3 +103,7 @@ gw_status gwi_stats_out(const gwi_stats *st, uint64_t nsteps, gw_step_stats *out
     o.max_rhs_in_step = st->max_rhs > 4 || plain == 0 ? st->max_rhs : 4;
     return gwi_struct_out(out, &o, sizeof o);
 }
+
+#ifdef __OPTIMIZE_SIZE__
+size_t gwi_ceil_sub(gw_real lam) { return gwi_ceil_sub_inl(lam); }
+#endif

@@ -65,8 +65,15 @@ typedef enum gwi_step_kind {
     GWI_STEP_STIFF_DAMPING    /* stiff damping or drag: the damping's substeps */
 } gwi_step_kind;
 
-/* n = ceil(lam) for lam > 1, clamped to [1, GWI_STOP_MAXSUB] (NaN: the cap). */
-GWI_INLINE size_t gwi_ceil_sub(gw_real lam)
+/* n = ceil(lam) for lam > 1, clamped to [1, GWI_STOP_MAXSUB] (NaN: 1).
+ * Inline; a size build (__OPTIMIZE_SIZE__) calls one out-of-line copy
+ * (engine.c) from every substep rule (the same operations: the same bits). */
+#ifdef __OPTIMIZE_SIZE__
+size_t gwi_ceil_sub(gw_real lam);
+#else
+#  define gwi_ceil_sub gwi_ceil_sub_inl
+#endif
+static inline size_t gwi_ceil_sub_inl(gw_real lam)
 {
     size_t n;
     if (!(lam > GWI_R(1.0))) return 1;
@@ -77,16 +84,12 @@ GWI_INLINE size_t gwi_ceil_sub(gw_real lam)
 }
 
 /* Substeps that resolve an end-stop contact whose squared frequency is
- * ws2 = k / I_eps: w_s (dt / nsub) <= GWI_STOP_WH. */
+ * ws2 = k / I_eps (> 0, finite or +INFINITY): w_s (dt / nsub) <= GWI_STOP_WH,
+ * nsub = ceil(w_s dt / GWI_STOP_WH) in [1, GWI_STOP_MAXSUB] (w_s dt is never
+ * NaN here, so gwi_ceil_sub's NaN rule does not apply). */
 static inline size_t gwi_stop_substeps(gw_real ws2, gw_real dt)
 {
-    gw_real ws = gwi_sqrt(ws2);
-    gw_real m = ws * dt / GWI_STOP_WH;
-    size_t n;
-    if (!(m < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
-    n = (size_t)m;
-    if ((gw_real)n < m) n++;
-    return n < 1 ? 1 : n;
+    return gwi_ceil_sub(gwi_sqrt(ws2) * dt / GWI_STOP_WH);
 }
 
 /* Substeps one gimbal's PTO damping needs: c(eps) h / I_eps <= GWI_DAMP_H

@@ -161,7 +161,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
         vdot = hull_f * s->inv_m0;
     } else {
         /* PTO law (spring-damper, limiting damping, torque/power ratings) */
-        T = gwi_pto_law_eval(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
+        T = GWI_PTO_LAW_EVAL_COLD(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
         /* bearing friction on the spin axis (relative rate w) */
         if (s->loss.has_fric) {
             w = (s->spin_mode == GW_SPIN_FREE) ? s->omega_held + y[Y_W] : s->omega_held;
@@ -594,7 +594,10 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             sub = 1;
         }
         {
-            /* NaN iff some yn[i] is not finite (independent partial sums) */
+            /* NaN iff some yn[i] is not finite: a sum of yn[i] * 0, whose
+             * order does not change that (independent partial sums in a
+             * speed build; one sum over the written entries in a size build) */
+#ifndef __OPTIMIZE_SIZE__
             gw_real b1 = GWI_R(0.0), b2 = GWI_R(0.0);
             for (i = 0; i < Y_EN; i += 2) {
                 bad += yn[i] * GWI_R(0.0);
@@ -603,6 +606,10 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) b1 += yn[i] * GWI_R(0.0);
             for (i = Y_X; i < ny; ++i) b2 += yn[i] * GWI_R(0.0);
             bad += b1 + b2;
+#else
+            for (i = 0; i < ny; ++i)
+                if (i < Y_EN + GWI_NWA(s) || i >= Y_X) bad += yn[i] * GWI_R(0.0); /* not the unstepped integrals */
+#endif
         }
         if (bad != GWI_R(0.0) || !GWI_FINITE(bad)) {
             s->stopped = 1; /* keep the last finite state */
