@@ -33,6 +33,13 @@
 #else
 #  define GWI_INLINE static inline
 #endif
+/* A helper with several call sites: inlined (GWI_INLINE) in a speed build,
+ * one out-of-line copy in a size build (gcc -Os would inline it into each). */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+#  define GWI_INLINE_SPEED static __attribute__((noinline))
+#else
+#  define GWI_INLINE_SPEED GWI_INLINE
+#endif
 
 /* ---- substep policy (docs/physics.md sections 2, 4 and 10) ------------- */
 

@@ -318,8 +318,9 @@ gw_status gwi_sim_live(const gw_sim *s)
 #  define GWI_UNROLL
 #endif
 
-/* 1 if the gimbal is in contact with the stop, or may reach it within h. */
-GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw_real h)
+/* 1 if the gimbal is in contact with the stop, or may reach it within h.
+ * One copy in a size build (gcc -Os inlines it into its five callers). */
+GWI_INLINE_SPEED int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw_real h)
 {
     return gwi_fabs(y[Y_E]) + h * gwi_fabs(y[Y_ED]) > s->limit;
 }
@@ -359,18 +360,32 @@ GWI_INLINE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *restrict
     GWI_UNROLL for (j = 1; j < 4; ++j) {
         const gw_real a = j < 3 ? hh : h;
         const gw_real *kp = k[j - 1];
+#ifndef __OPTIMIZE_SIZE__
         GWI_UNROLL for (i = 0; i < Y_EN; ++i) yt[i] = y[i] + a * kp[i];
         GWI_UNROLL for (i = Y_X; i < ny; ++i) yt[i] = y[i] + a * kp[i];
+#else /* one loop over both runs */
+        for (i = 0; i < ny; ++i)
+            if (i < Y_EN || i >= Y_X) yt[i] = y[i] + a * kp[i];
+#endif
         near |= stop && near_stop(s, yt, h);
         if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
         rhs(s, yt, j < 3 ? tau1 : tau2, sn, cs, k[j], NULL, &sat[j], rad4, GWI_STOP_AUTO);
     }
+#ifndef __OPTIMIZE_SIZE__
     GWI_UNROLL for (i = 0; i < Y_EN; ++i)
         out[i] = y[i] + h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
     /* the energy integrals: out holds their increments (the caller adds them) */
     for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) out[i] = h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
     GWI_UNROLL for (i = Y_X; i < ny; ++i)
         out[i] = y[i] + h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
+#else /* the same, one loop (the unstepped integrals skipped) */
+    for (i = 0; i < ny; ++i) {
+        gw_real d;
+        if (i >= Y_EN + GWI_NWA(s) && i < Y_X) continue;
+        d = h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
+        out[i] = i >= Y_EN && i < Y_X ? d : y[i] + d;
+    }
+#endif
     near |= stop && near_stop(s, out, h);
     if (near) return GWI_STEP_NEAR_STOP;
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
