@@ -154,91 +154,81 @@ static gw_status kernel_modal(const gw_radiation *r, const gwi_rad_blocks *bl, g
     return GW_OK;
 }
 
-/* K(jw) for a general A: solve (jwI - A) z = b by complex Gaussian elimination. */
+/* *a -= f x (complex: a[0] + j a[1], ...), the elimination's and the back
+ * substitution's one update. */
+static void csub_mul(gw_real *a, const gw_real *f, const gw_real *x)
+{
+    a[0] -= f[0] * x[0] - f[1] * x[1];
+    a[1] -= f[0] * x[1] + f[1] * x[0];
+}
+
+/* *q = a / p (complex), pd = |p|^2. */
+static void cdiv_by(gw_real *q, const gw_real *a, const gw_real *p, gw_real pd)
+{
+    const gw_real re = (a[0] * p[0] + a[1] * p[1]) / pd;
+    q[1] = (a[1] * p[0] - a[0] * p[1]) / pd;
+    q[0] = re;
+}
+
+/* K(jw) for a general A: solve (jwI - A) z = b by complex Gaussian
+ * elimination with partial pivoting, on [M | b] with M = jwI - A: row i,
+ * column j is m[i][j] (re, im), b is column n (and becomes z). */
 static gw_status kernel_dense(const gw_radiation *r, gw_real w, gw_real *kre, gw_real *kim)
 {
-    size_t n = r->order, i, j, k;
-    gw_real mre[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER], mim[GW_MAX_RAD_ORDER * GW_MAX_RAD_ORDER];
-    gw_real zre[GW_MAX_RAD_ORDER], zim[GW_MAX_RAD_ORDER];
+    const size_t n = r->order;
+    gw_real m[GW_MAX_RAD_ORDER][GW_MAX_RAD_ORDER + 1][2];
     gw_real scale = GWI_R(0.0), sre = GWI_R(0.0), sim = GWI_R(0.0);
+    size_t i, j, k;
     for (i = 0; i < n; ++i) {
         for (j = 0; j < n; ++j) {
-            mre[i * n + j] = -r->a[i * n + j];
-            mim[i * n + j] = GWI_R(0.0);
+            m[i][j][0] = -r->a[i * n + j];
+            m[i][j][1] = GWI_R(0.0);
             scale = gwi_fmax(scale, gwi_fabs(r->a[i * n + j]));
         }
-        mim[i * n + i] = w;
-        zre[i] = r->b[i];
-        zim[i] = GWI_R(0.0);
+        m[i][i][1] = w;
+        m[i][n][0] = r->b[i];
+        m[i][n][1] = GWI_R(0.0);
     }
     scale = gwi_fmax(scale, gwi_fabs(w));
     for (k = 0; k < n; ++k) {
         size_t piv = k;
-        gw_real best = gwi_hypot(mre[k * n + k], mim[k * n + k]);
+        gw_real best = gwi_hypot(m[k][k][0], m[k][k][1]), pd;
         for (i = k + 1; i < n; ++i) {
-            gw_real m = gwi_hypot(mre[i * n + k], mim[i * n + k]);
-            if (m > best) {
-                best = m;
+            gw_real a = gwi_hypot(m[i][k][0], m[i][k][1]);
+            if (a > best) {
+                best = a;
                 piv = i;
             }
         }
         if (!(best > scale * GWI_R(1e-13))) return GW_ESING;
         if (piv != k) {
-            for (j = 0; j < n; ++j) {
-                gw_real t = mre[k * n + j];
-                mre[k * n + j] = mre[piv * n + j];
-                mre[piv * n + j] = t;
-                t = mim[k * n + j];
-                mim[k * n + j] = mim[piv * n + j];
-                mim[piv * n + j] = t;
-            }
-            {
-                gw_real t = zre[k];
-                zre[k] = zre[piv];
-                zre[piv] = t;
-                t = zim[k];
-                zim[k] = zim[piv];
-                zim[piv] = t;
+            for (j = 0; j <= n; ++j) {
+                gw_real t0 = m[k][j][0], t1 = m[k][j][1];
+                m[k][j][0] = m[piv][j][0];
+                m[k][j][1] = m[piv][j][1];
+                m[piv][j][0] = t0;
+                m[piv][j][1] = t1;
             }
         }
-        {
-            gw_real pre = mre[k * n + k], pim = mim[k * n + k];
-            gw_real pd = pre * pre + pim * pim;
-            for (i = k + 1; i < n; ++i) {
-                /* f = m(i,k) / pivot */
-                gw_real are = mre[i * n + k], aim = mim[i * n + k];
-                gw_real fre = (are * pre + aim * pim) / pd;
-                gw_real fim = (aim * pre - are * pim) / pd;
-                for (j = k; j < n; ++j) {
-                    gw_real xre = mre[k * n + j], xim = mim[k * n + j];
-                    mre[i * n + j] -= fre * xre - fim * xim;
-                    mim[i * n + j] -= fre * xim + fim * xre;
-                }
-                {
-                    gw_real xre = zre[k], xim = zim[k];
-                    zre[i] -= fre * xre - fim * xim;
-                    zim[i] -= fre * xim + fim * xre;
-                }
-            }
+        pd = m[k][k][0] * m[k][k][0] + m[k][k][1] * m[k][k][1];
+        for (i = k + 1; i < n; ++i) {
+            /* f = m(i,k) / pivot; row i -= f row k (b's column too) */
+            gw_real f[2];
+            cdiv_by(f, m[i][k], m[k][k], pd);
+            for (j = k; j <= n; ++j) csub_mul(m[i][j], f, m[k][j]);
         }
     }
     for (k = n; k-- > 0;) {
-        gw_real are = zre[k], aim = zim[k];
-        gw_real pre, pim, pd;
-        for (j = k + 1; j < n; ++j) {
-            gw_real mr = mre[k * n + j], mi = mim[k * n + j];
-            are -= mr * zre[j] - mi * zim[j];
-            aim -= mr * zim[j] + mi * zre[j];
-        }
-        pre = mre[k * n + k];
-        pim = mim[k * n + k];
-        pd = pre * pre + pim * pim;
-        zre[k] = (are * pre + aim * pim) / pd;
-        zim[k] = (aim * pre - are * pim) / pd;
+        gw_real a[2], pd;
+        a[0] = m[k][n][0];
+        a[1] = m[k][n][1];
+        for (j = k + 1; j < n; ++j) csub_mul(a, m[k][j], m[j][n]);
+        pd = m[k][k][0] * m[k][k][0] + m[k][k][1] * m[k][k][1];
+        cdiv_by(m[k][n], a, m[k][k], pd);
     }
     for (i = 0; i < n; ++i) {
-        sre += r->c[i] * zre[i];
-        sim += r->c[i] * zim[i];
+        sre += r->c[i] * m[i][n][0];
+        sim += r->c[i] * m[i][n][1];
     }
     *kre = sre;
     *kim = sim;
