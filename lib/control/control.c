@@ -86,7 +86,7 @@ static inline gw_real stamp_diff(gwi_stamp a, gwi_stamp b) { return a - b; }
  * gw_control_update). */
 typedef struct gwi_control_dyn {
     gw_pto_law law;
-    int started, side, have_last;
+    int started, side, have_last; /* started first after the law (init_state) */
     gw_real t_last, s_prev;              /* t_last: the caller's last time stamp */
     gwi_stamp t_prev, t_up, t_dn, t_cross; /* the controller's clock (above) */
     gw_real rms2, amp2;
@@ -97,6 +97,7 @@ typedef struct gwi_control_dyn {
      * an update can write (ring[ring_pos]), not the whole ring */
     gw_real ring[GW_CONTROL_MAX_HALF_PERIODS];
 } gwi_control_dyn;
+_Static_assert(offsetof(gwi_control_dyn, started) == sizeof(gw_pto_law), "init_state zeroes all after the law");
 
 /* Pure functions of their inputs, cached so a steady tick skips them (the
  * same bits as recomputing): the filter factors 1 - exp(-dt/tau) of the last
@@ -395,15 +396,9 @@ static void retune(gw_control *c)
 static void init_state(gw_control *c)
 {
     const gw_control_params *p = &c->p;
-    c->d.started = 0;
-    c->d.side = 0;
-    c->d.have_last = 0;
-    c->d.t_last = c->d.s_prev = GWI_R(0.0);
-    c->d.t_prev = c->d.t_up = c->d.t_dn = c->d.t_cross = stamp_zero;
-    c->d.rms2 = c->d.amp2 = GWI_R(0.0);
-    memset(c->d.ring, 0, sizeof c->d.ring);
-    c->d.ring_n = c->d.ring_pos = 0;
-    c->d.crossings = c->d.rejected = 0;
+    /* everything after the law zero (flags, counts, sums, the ring; the
+     * stamps: stamp_zero is all bits zero), then the rest */
+    memset(&c->d.started, 0, sizeof c->d - offsetof(gwi_control_dyn, started));
     c->d.df = GWI_R(1.0);
     c->d.law.stiffness = c->k0;
     c->d.law.damping = c->c0;

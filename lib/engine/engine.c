@@ -6,21 +6,21 @@
  */
 #include <string.h>
 
+#include "common/error_private.h"
 #include "common/reason_private.h"
 #include "engine/engine.h"
 
 /* Non-finite first, then ranges (the plain check's statuses); fields
  * relative to gw_sim_set_losses' argument "loss". */
+#define LOSS_REALS(X, A)                                                                     \
+    X(A, generator_efficiency, 0) X(A, motor_efficiency, 0) X(A, bearing_viscous, 0)           \
+    X(A, bearing_coulomb, 0) X(A, coulomb_smoothing, 0)
+GWI_REAL_FIELDS(loss_reals, gw_sim_loss_params, "loss.", LOSS_REALS);
+_Static_assert(sizeof(gw_sim_loss_params) <= 256, "gwi_real_fields offsets");
+
 static gw_status loss_validate(const gw_sim_loss_params *p, gw_reason *why)
 {
-    if (!GWI_FINITE(p->generator_efficiency))
-        return GWI_WHY(why, GW_ENONFINITE, "loss.generator_efficiency", "must be finite");
-    if (!GWI_FINITE(p->motor_efficiency))
-        return GWI_WHY(why, GW_ENONFINITE, "loss.motor_efficiency", "must be finite");
-    if (!GWI_FINITE(p->bearing_viscous)) return GWI_WHY(why, GW_ENONFINITE, "loss.bearing_viscous", "must be finite");
-    if (!GWI_FINITE(p->bearing_coulomb)) return GWI_WHY(why, GW_ENONFINITE, "loss.bearing_coulomb", "must be finite");
-    if (!GWI_FINITE(p->coulomb_smoothing))
-        return GWI_WHY(why, GW_ENONFINITE, "loss.coulomb_smoothing", "must be finite");
+    GWI_TRY(gwi_check_reals(p, &loss_reals, why));
     if (!(p->generator_efficiency > GWI_R(0.0)) || p->generator_efficiency > GWI_R(1.0))
         return GWI_WHY(why, GW_EINVAL, "loss.generator_efficiency", "must be in (0, 1]");
     if (!(p->motor_efficiency > GWI_R(0.0)) || p->motor_efficiency > GWI_R(1.0))

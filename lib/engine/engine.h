@@ -461,9 +461,15 @@ enum { GWI_WHY_NONE = 0, GWI_WHY_DAMPING, GWI_WHY_STOP, GWI_WHY_SATURATION };
  * their RK4 (sub)steps; gwi_stats_out adds the plain ones from the
  * simulator's step count (each: one substep, one RK4 step). */
 typedef struct gwi_stats {
-    uint64_t steps, substeps, max_sub, damping, stop, saturation, rk4;
+    uint64_t steps, substeps, max_sub;
+    uint64_t damping, stop, saturation; /* in GWI_WHY_* order (gwi_stats_step) */
+    uint64_t rk4;
     uint64_t rhs, max_rhs; /* right-hand sides of those steps, most in one step */
 } gwi_stats;
+_Static_assert(GWI_WHY_STOP == GWI_WHY_DAMPING + 1 && GWI_WHY_SATURATION == GWI_WHY_DAMPING + 2 &&
+                   offsetof(gwi_stats, stop) == offsetof(gwi_stats, damping) + sizeof(uint64_t) &&
+                   offsetof(gwi_stats, saturation) == offsetof(gwi_stats, damping) + 2 * sizeof(uint64_t),
+               "gwi_stats_step indexes the reason counters");
 
 /* Count one accepted substepped step (why != GWI_WHY_NONE) of m substeps,
  * with rk4 RK (sub)steps executed (a discarded trial step included) and
@@ -473,9 +479,7 @@ GWI_INLINE void gwi_stats_step(gwi_stats *st, size_t m, int why, size_t rk4, siz
     st->steps++;
     st->substeps += m;
     if (m > st->max_sub) st->max_sub = m;
-    st->damping += why == GWI_WHY_DAMPING;
-    st->stop += why == GWI_WHY_STOP;
-    st->saturation += why == GWI_WHY_SATURATION;
+    (&st->damping)[why - GWI_WHY_DAMPING]++; /* damping, stop or saturation */
     st->rk4 += rk4;
     st->rhs += nrhs;
     if (nrhs > st->max_rhs) st->max_rhs = nrhs;

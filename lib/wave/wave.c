@@ -8,6 +8,10 @@
 #include "common/reason_private.h"
 #include <gyrowec/wave.h>
 
+#define WAVE_REALS(X, A) X(A, amplitude, 0) X(A, omega, 0) X(A, phase, 0)
+GWI_REAL_FIELDS(wave_reals, gw_wave_component, "wave.components.", WAVE_REALS);
+_Static_assert(sizeof(gw_wave_component) <= 256, "gwi_real_fields offsets");
+
 /* Per component: non-finite first, then omega's range (the plain check's
  * statuses); fields relative to the argument "wave" (the component's index
  * is not named). */
@@ -20,10 +24,7 @@ static gw_status wave_check(const gw_wave *w, gw_reason *why)
         return GWI_WHY(why, GW_EINVAL, "wave.components", "must not be NULL when n > 0");
     for (i = 0; i < w->n; ++i) {
         const gw_wave_component *c = &w->components[i];
-        if (!GWI_FINITE(c->amplitude))
-            return GWI_WHY(why, GW_ENONFINITE, "wave.components.amplitude", "must be finite");
-        if (!GWI_FINITE(c->omega)) return GWI_WHY(why, GW_ENONFINITE, "wave.components.omega", "must be finite");
-        if (!GWI_FINITE(c->phase)) return GWI_WHY(why, GW_ENONFINITE, "wave.components.phase", "must be finite");
+        GWI_TRY(gwi_check_reals(c, &wave_reals, why));
         if (c->omega < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "wave.components.omega", "must be >= 0");
     }
     return GW_OK;
