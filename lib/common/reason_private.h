@@ -23,6 +23,8 @@
 #ifndef GW_REASON_PRIVATE_H
 #define GW_REASON_PRIVATE_H
 
+#include <stddef.h>
+
 #include <gyrowec/common.h>
 
 #ifdef GW_NO_REASONS
@@ -61,5 +63,22 @@ static inline gw_status gwi_why_set(gw_reason *why, gw_status st, const char *fi
 #endif
 
 #define GWI_WHY(why, st, field, reason) gwi_why_set((why), (st), GWI_REASON_STR(field), GWI_REASON_STR(reason))
+
+/* The start every gwi_*_params_in_why shares (struct_io.c): why cleared,
+ * then GW_EINVAL for a NULL dst, a NULL src (field name, "must not be
+ * NULL") and a struct_size gwi_struct_in refuses (field sname, reason
+ * sreason); dst (size bytes) must hold its defaults already, layout is
+ * gwi_struct_in's old_size, old_end (GWI_LAYOUT_SAME, GWI_LAYOUT_V010). */
+#ifndef GW_NO_REASONS
+gw_status gwi_params_in(void *dst, size_t size, const void *src, size_t old_size, size_t old_end,
+                        gw_reason *why, const char *name, const char *sname, const char *sreason);
+#  define GWI_PARAMS_IN(dst, src, layout, why, name, sname, sreason) \
+      gwi_params_in((dst), sizeof *(dst), (src), layout, (why), (name), (sname), (sreason))
+#else
+gw_status gwi_params_in(void *dst, size_t size, const void *src, size_t old_size, size_t old_end,
+                        gw_reason *why);
+#  define GWI_PARAMS_IN(dst, src, layout, why, name, sname, sreason) \
+      gwi_params_in((dst), sizeof *(dst), (src), layout, (why))
+#endif
 
 #endif /* GW_REASON_PRIVATE_H */

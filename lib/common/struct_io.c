@@ -9,6 +9,7 @@
 
 #include "common/error_private.h"
 #include "common/gw_internal.h"
+#include "common/reason_private.h"
 
 gw_status gwi_struct_in(void *dst, size_t dst_size, const void *src, size_t old_size, size_t old_end)
 {
@@ -48,3 +49,24 @@ gw_status gwi_struct_out(void *dst, const void *src, size_t src_size)
                n - sizeof(size_t));
     return GW_OK;
 }
+
+#ifndef GW_NO_REASONS
+gw_status gwi_params_in(void *dst, size_t size, const void *src, size_t old_size, size_t old_end,
+                        gw_reason *why, const char *name, const char *sname, const char *sreason)
+{
+    gwi_why_clear(why);
+    if (!dst) return GW_EINVAL;
+    if (!src) return gwi_why_set(why, GW_EINVAL, name, "must not be NULL");
+    if (gwi_struct_in(dst, size, src, old_size, old_end) != GW_OK)
+        return gwi_why_set(why, GW_EINVAL, sname, sreason);
+    return GW_OK;
+}
+#else
+gw_status gwi_params_in(void *dst, size_t size, const void *src, size_t old_size, size_t old_end,
+                        gw_reason *why)
+{
+    gwi_why_clear(why);
+    if (!dst || !src) return GW_EINVAL;
+    return gwi_struct_in(dst, size, src, old_size, old_end) != GW_OK ? GW_EINVAL : GW_OK;
+}
+#endif

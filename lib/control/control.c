@@ -252,12 +252,9 @@ static gw_status control_validate(const gw_control_params *p, gw_reason *why)
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
 static gw_status control_params_in(gw_control_params *dst, const gw_control_params *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!src) return GWI_WHY(why, GW_EINVAL, "p", "must not be NULL");
-    (void)gw_control_params_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_control_params)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "p.struct_size",
-                       "must be sizeof(gw_control_params) (set by gw_control_params_init)");
+    (void)gw_control_params_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_SAME(gw_control_params), why, "p", "p.struct_size",
+                          "must be sizeof(gw_control_params) (set by gw_control_params_init)"));
     return control_validate(dst, why);
 }
 

@@ -86,13 +86,9 @@ static gw_status hull_validate(const gw_hull_params *p, gw_reason *why)
 
 gw_status gwi_hull_params_in_why(gw_hull_params *dst, const gw_hull_params *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!dst) return GW_EINVAL;
-    if (!src) return GWI_WHY(why, GW_EINVAL, "hull", "must not be NULL");
-    (void)gw_hull_params_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_hull_params)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "hull.struct_size",
-                       "must be sizeof(gw_hull_params) (set by gw_hull_params_init)");
+    (void)gw_hull_params_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_SAME(gw_hull_params), why, "hull",
+                          "hull.struct_size", "must be sizeof(gw_hull_params) (set by gw_hull_params_init)"));
     return hull_validate(dst, why);
 }
 

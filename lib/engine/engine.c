@@ -45,13 +45,9 @@ gw_status gw_sim_loss_params_init(gw_sim_loss_params *p)
 
 gw_status gwi_loss_params_in_why(gw_sim_loss_params *dst, const gw_sim_loss_params *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!dst) return GW_EINVAL;
-    if (!src) return GWI_WHY(why, GW_EINVAL, "loss", "must not be NULL");
-    (void)gw_sim_loss_params_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sim_loss_params)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "loss.struct_size",
-                       "must be sizeof(gw_sim_loss_params) (set by gw_sim_loss_params_init)");
+    (void)gw_sim_loss_params_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_SAME(gw_sim_loss_params), why, "loss",
+                          "loss.struct_size", "must be sizeof(gw_sim_loss_params) (set by gw_sim_loss_params_init)"));
     return loss_validate(dst, why);
 }
 

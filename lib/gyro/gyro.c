@@ -59,13 +59,9 @@ static gw_status gyro_validate(const gw_gyro_params *p, gw_reason *why)
 
 gw_status gwi_gyro_params_in_why(gw_gyro_params *dst, const gw_gyro_params *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!dst) return GW_EINVAL;
-    if (!src) return GWI_WHY(why, GW_EINVAL, "gyro", "must not be NULL");
-    (void)gw_gyro_params_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_gyro_params)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "gyro.struct_size",
-                       "must be sizeof(gw_gyro_params) (set by gw_gyro_params_init)");
+    (void)gw_gyro_params_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_SAME(gw_gyro_params), why, "gyro",
+                          "gyro.struct_size", "must be sizeof(gw_gyro_params) (set by gw_gyro_params_init)"));
     return gyro_validate(dst, why);
 }
 

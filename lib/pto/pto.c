@@ -45,13 +45,9 @@ static gw_status pto_validate(const gw_pto_params *p, gw_reason *why)
 
 gw_status gwi_pto_params_in_why(gw_pto_params *dst, const gw_pto_params *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!dst) return GW_EINVAL;
-    if (!src) return GWI_WHY(why, GW_EINVAL, "pto", "must not be NULL");
-    (void)gw_pto_params_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_pto_params)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "pto.struct_size",
-                       "must be sizeof(gw_pto_params) (set by gw_pto_params_init)");
+    (void)gw_pto_params_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_SAME(gw_pto_params), why, "pto", "pto.struct_size",
+                          "must be sizeof(gw_pto_params) (set by gw_pto_params_init)"));
     return pto_validate(dst, why);
 }
 
@@ -129,12 +125,9 @@ static gw_status law_validate(const gw_pto_law *l, gw_reason *why)
 
 gw_status gwi_pto_law_in_why(gw_pto_law *dst, const gw_pto_law *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!dst) return GW_EINVAL;
-    if (!src) return GWI_WHY(why, GW_EINVAL, "law", "must not be NULL");
-    (void)gw_pto_law_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_V010(gwi_pto_law_v020, limit_gain)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "law.struct_size", "must be sizeof(gw_pto_law) (set by gw_pto_law_init)");
+    (void)gw_pto_law_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_V010(gwi_pto_law_v020, limit_gain), why, "law",
+                          "law.struct_size", "must be sizeof(gw_pto_law) (set by gw_pto_law_init)"));
     GWI_TRY(law_validate(dst, why));
     gwi_pto_law_derive(dst);
     /* L - x0 so small that 1/(L - x0) overflows (float) */

@@ -73,12 +73,9 @@ static gw_status sim_validate(const gw_sim_params *p, gw_reason *why)
 
 gw_status gwi_sim_params_in_why(gw_sim_params *dst, const gw_sim_params *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!dst) return GW_EINVAL;
-    if (!src) return GWI_WHY(why, GW_EINVAL, "p", "must not be NULL");
-    (void)gw_sim_params_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sim_params)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "p.struct_size", "must be sizeof(gw_sim_params) (set by gw_sim_params_init)");
+    (void)gw_sim_params_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_SAME(gw_sim_params), why, "p", "p.struct_size",
+                          "must be sizeof(gw_sim_params) (set by gw_sim_params_init)"));
     return sim_validate(dst, why);
 }
 
