@@ -379,8 +379,8 @@ GWI_INLINE void gwi_acc_add(gw_real *sum, gw_real *comp, gw_real x)
 static inline uint64_t gwi_turns(float x)
 {
     static const uint32_t k[4] = {0x7d4d3770u, 0x7f09d5f4u, 0x9391054au, 0x28be60dbu};
-    uint32_t p[6] = {0, 0, 0, 0, 0, 0}, m;
-    uint64_t c = 0, r;
+    uint32_t p[7] = {0, 0, 0, 0, 0, 0, 0}, m, lo, hi;
+    uint64_t c = 0;
     int ex = 0, sh, q, b, i;
     const float f = frexpf(x, &ex);
     const int neg = f < 0.0f;
@@ -396,12 +396,17 @@ static inline uint64_t gwi_turns(float x)
     sh = 88 - ex;
     if (sh >= 160) return 0;
     if (sh < 0) return 0; /* |x| >= 2^88: no phase information left */
-    q = sh / 32;
+    q = sh / 32; /* <= 4 */
     b = sh % 32;
-    r = (uint64_t)p[q] | ((uint64_t)(q + 1 < 6 ? p[q + 1] : 0) << 32);
-    r >>= b;
-    if (b && q + 2 < 6) r |= (uint64_t)p[q + 2] << (64 - b);
-    return neg ? (uint64_t)0 - r : r;
+    /* the two 32-bit words of bits sh .. sh + 63 (p[5], p[6] are 0) */
+    lo = p[q] >> b;
+    hi = p[q + 1] >> b;
+    if (b) {
+        lo |= p[q + 1] << (32 - b);
+        hi |= p[q + 2] << (32 - b);
+    }
+    c = (uint64_t)hi << 32 | lo;
+    return neg ? (uint64_t)0 - c : c;
 }
 #endif
 

@@ -12,6 +12,7 @@
  * GW_SIM_STATE_VERSION, sizeof(gw_real), length, fingerprint, checksum),
  * then the payload of sim_snapshot.c.
  */
+#include <stddef.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -33,6 +34,13 @@
      GW_SIM_MASK(GW_SIM_CH_RADIATED_ENERGY) | GW_SIM_MASK(GW_SIM_CH_DAMPING_LOSS) |          \
      GW_SIM_MASK(GW_SIM_CH_MOTOR_WORK) | GW_SIM_MASK(GW_SIM_CH_MECHANICAL_ENERGY))
 
+/* io_sample copies runs of channels: the fields between the ends are gw_reals */
+_Static_assert(offsetof(gw_sim_state, motor_torque) - offsetof(gw_sim_state, t) ==
+                   (GW_SIM_CH_MOTOR_TORQUE - GW_SIM_CH_T) * sizeof(gw_real) &&
+                   offsetof(gw_sim_energy, mechanical_energy) - offsetof(gw_sim_energy, radiated_energy) ==
+                   (GW_SIM_CH_MECHANICAL_ENERGY - GW_SIM_CH_RADIATED_ENERGY) * sizeof(gw_real),
+               "sim_io channel runs");
+
 /* one row of mask (valid) at the current state */
 static gw_status io_sample(const void *o, unsigned long mask, gw_real *row)
 {
@@ -48,25 +56,13 @@ static gw_status io_sample(const void *o, unsigned long mask, gw_real *row)
     if (mask & GWI_ENERGY_MASK) {
         GWI_TRY(gw_sim_get_energy(s, &e));
     }
-    v[GW_SIM_CH_T] = x.t;
-    v[GW_SIM_CH_PITCH] = x.pitch;
-    v[GW_SIM_CH_PITCH_RATE] = x.pitch_rate;
-    v[GW_SIM_CH_PRECESSION] = x.precession;
-    v[GW_SIM_CH_PRECESSION_RATE] = x.precession_rate;
-    v[GW_SIM_CH_SPIN_SPEED] = x.spin_speed;
-    v[GW_SIM_CH_EXCITATION_MOMENT] = x.excitation_moment;
-    v[GW_SIM_CH_RADIATION_MOMENT] = x.radiation_moment;
-    v[GW_SIM_CH_GYRO_MOMENT] = x.gyro_moment;
-    v[GW_SIM_CH_PTO_TORQUE] = x.pto_torque;
-    v[GW_SIM_CH_PTO_POWER] = x.pto_power;
-    v[GW_SIM_CH_PTO_DAMPING_POWER] = x.pto_damping_power;
-    v[GW_SIM_CH_MOTOR_TORQUE] = x.motor_torque;
+    /* channels t .. motor_torque are gw_sim_state's fields in order, the
+     * energy channels gw_sim_energy's but for the first two (swapped) */
+    memcpy(&v[GW_SIM_CH_T], &x.t, (GW_SIM_CH_MOTOR_TORQUE + 1) * sizeof(gw_real));
     v[GW_SIM_CH_PTO_ENERGY] = e.pto_energy;
     v[GW_SIM_CH_EXCITATION_WORK] = e.excitation_work;
-    v[GW_SIM_CH_RADIATED_ENERGY] = e.radiated_energy;
-    v[GW_SIM_CH_DAMPING_LOSS] = e.damping_loss;
-    v[GW_SIM_CH_MOTOR_WORK] = e.motor_work;
-    v[GW_SIM_CH_MECHANICAL_ENERGY] = e.mechanical_energy;
+    memcpy(&v[GW_SIM_CH_RADIATED_ENERGY], &e.radiated_energy,
+           (GW_SIM_CH_MECHANICAL_ENERGY - GW_SIM_CH_RADIATED_ENERGY + 1) * sizeof(gw_real));
     for (c = 0; c < (int)GW_SIM_CHANNEL_COUNT; ++c)
         if (mask & GW_SIM_MASK(c)) row[k++] = v[c];
     return GW_OK;
