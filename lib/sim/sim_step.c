@@ -517,6 +517,15 @@ static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_cou
     return x.sat_or != x.sat_and;
 }
 
+/* sum[i] += inc[i] for the n stepped energy integrals, compensated
+ * (gwi_acc_add; comp[i] their compensations). */
+GWI_INLINE_SPEED void acc_run(gw_real *restrict sum, gw_real *restrict comp, const gw_real *restrict inc,
+                              size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) gwi_acc_add(&sum[i], &comp[i], inc[i]);
+}
+
 gw_status gw_sim_step(gw_sim *s, size_t nsteps)
 {
     gw_real yn[GWI_NY_MAX];
@@ -599,11 +608,8 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
                 gw_real ys[GWI_NY_MAX];
                 if (q == 0) moments_sub(s, t, hs, j, m - j < GWI_SUB_CHUNK ? m - j : GWI_SUB_CHUNK, tq);
                 (void)rk4(s, yn, hs, tq[q], tq[q + 1], tq[q + 2], ys);
-                for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) {
-                    gwi_acc_add(&yn[i], &lo[i - Y_EN], ys[i]);
-                    ys[i] = yn[i];
-                }
-                for (; i < Y_X; ++i) ys[i] = yn[i];
+                acc_run(yn + Y_EN, lo, ys + Y_EN, GWI_NWA(s));
+                for (i = Y_EN; i < Y_X; ++i) ys[i] = yn[i];
                 memcpy(yn, ys, ny * sizeof(gw_real));
             }
             sub = 1;
@@ -637,7 +643,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         } else {
             /* yn holds the integrals' increments */
             memcpy(s->y, yn, Y_EN * sizeof(gw_real));
-            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) gwi_acc_add(&s->y[i], &s->wlo[i - Y_EN], yn[i]);
+            acc_run(s->y + Y_EN, s->wlo, yn + Y_EN, GWI_NWA(s));
             memcpy(s->y + Y_X, yn + Y_X, (ny - Y_X) * sizeof(gw_real));
         }
         s->step_count++;
