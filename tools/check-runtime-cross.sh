@@ -88,8 +88,15 @@ for prec in double float; do
   # 19875 B: its gate moves 17 KiB -> 20 KiB for that feature (the worst
   # end-stop step 37.5x -> 28.1x a normal one, a gimbal resting on its stop
   # 140 -> 21 right-hand sides per step), and issue 26's 16 KiB is further
-  # away (23826 B). docs/embedding.md lists the figures and the largest
-  # functions.
+  # away (23826 B). The "flash16" branch (issue 26) cut waste with the
+  # same bits: the pitch-only path 20329 -> 19370 B, the controller 3951 ->
+  # 3778 B (object sum 24280 -> 23148 B: still not the 16 KiB, which the
+  # contact integrator's 3.7 KiB alone rules out for this all-functions
+  # figure); what fw_control links of the tier, issue 26's figure as
+  # firmware flashes it, 17197 -> 16185 B: gated at 16 KiB below. The
+  # pitch-only gate stays 20 KiB (19 KiB would leave 86 B for the contact
+  # integrator, which issue 25's work still changes). docs/embedding.md
+  # lists the figures and the largest functions.
   btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
   ctext=$("$SIZE" -t "$dir"/control_*.o | tail -1 | awk '{print $1}')
   ptext=$((text - btext - ctext))
@@ -130,6 +137,10 @@ for prec in double float; do
     /^ \.(text|rodata)[^ ]*$/ { pend = $1; next }
     /^ \.(text|rodata)[^ ]* +0x/ { put($4, $3) }' "$dir/fw_control.map")
   echo "  simulator + controller firmware ($prec, fw_control.c; newlib nano, gc-sections): text $fwtext B, of it $rtshare B the runtime tier, $mshare B libm (map file)"
+  if [ "$prec" = float ] && [ "$rtshare" -gt 16384 ]; then
+    echo "check-runtime-cross: fw_control links $rtshare B of the float runtime tier, over issue 26's 16 KiB" >&2
+    status=1
+  fi
   "$CC" "${FLAGS[@]}" "${extra[@]}" "${srcs[@]}" "$here/tools/firmware/fw_body.c" \
       --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm -o "$dir/fw_body.elf"
   "$SIZE" "$dir/fw_body.elf" | tail -1 | awk -v p="$prec" \
