@@ -148,4 +148,46 @@ gw_status gwi_check_reals(const void *base, const gwi_real_fields *t, gw_reason 
       static const gwi_real_fields tab = {tab##_off, sizeof tab##_off}
 #endif
 
+/*
+ * Table-driven range checks of single gw_real fields (real_fields.c), for
+ * fields already known to be finite (or +-INFINITY where accepted), never
+ * NaN: each entry is the field's byte offset, its lower and its upper
+ * bound as GWI_B_* (| GWI_B_X: the bound itself is refused), and the
+ * reason. A module lists them in its check order,
+ *
+ *     #define LOSS_RANGES(X, A) X(A, bearing_viscous, GWI_B_0, GWI_B_INF, "must be >= 0") ...
+ *     GWI_REAL_RANGES(loss_ranges, gw_sim_loss_params, "loss.", LOSS_RANGES);
+ *
+ * and checks the entries [i0, i1) with gwi_check_ranges(p, &loss_ranges,
+ * i0, i1, why): GW_OK, or GW_EINVAL for the first field out of range,
+ * named in why (a list interleaved with checks of other kinds runs the
+ * table in pieces, so the order stays). Used where a set has several
+ * range checks and firmware rarely links it (controller, PTO law, losses):
+ * a set with one or two (gyro, hull, sim) keeps its compare-and-branch.
+ */
+enum { GWI_B_0 = 0, GWI_B_1, GWI_B_2, GWI_B_09, GWI_B_INF, GWI_B_X = 8 };
+typedef struct gwi_real_ranges {
+    const unsigned char (*r)[3]; /* byte offset, lower bound, upper bound */
+#ifndef GW_NO_REASONS
+    const char *const *field, *const *reason;
+#endif
+} gwi_real_ranges;
+gw_status gwi_check_ranges(const void *base, const gwi_real_ranges *t, size_t i0, size_t i1,
+                           gw_reason *why);
+#define GWI_RANGE_(T, f, lo, hi, r) \
+    {(unsigned char)offsetof(T, f), (unsigned char)(lo), (unsigned char)(hi)},
+#define GWI_RANGE_FIELD_(P, f, lo, hi, r) P #f,
+#define GWI_RANGE_REASON_(P, f, lo, hi, r) r,
+#ifndef GW_NO_REASONS
+#  define GWI_REAL_RANGES(tab, T, P, LIST)                                                 \
+      static const unsigned char tab##_r[][3] = {LIST(GWI_RANGE_, T)};                   \
+      static const char *const tab##_field[] = {LIST(GWI_RANGE_FIELD_, P)};              \
+      static const char *const tab##_reason[] = {LIST(GWI_RANGE_REASON_, P)};            \
+      static const gwi_real_ranges tab = {tab##_r, tab##_field, tab##_reason}
+#else
+#  define GWI_REAL_RANGES(tab, T, P, LIST)                                                 \
+      static const unsigned char tab##_r[][3] = {LIST(GWI_RANGE_, T)};                   \
+      static const gwi_real_ranges tab = {tab##_r}
+#endif
+
 #endif /* GW_INTERNAL_H */

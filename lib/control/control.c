@@ -168,60 +168,30 @@ gw_status gw_control_params_init(gw_control_params *p)
 GWI_REAL_FIELDS(ctl_reals, gw_control_params, "p.", CTL_REALS);
 _Static_assert(sizeof(gw_control_params) <= 256, "gwi_real_fields offsets");
 
-/* The range checks of single gw_real fields, from a table (float -Os flash,
- * issue 26: a compare-and-branch per field costs more than a table entry),
- * in check order in three runs between the checks of other kinds:
- * field, lower and upper bound (an index into ctl_bound; CTL_X: the
- * bound itself is refused), the reason. The fields are finite (or
- * +-INFINITY where accepted) when these run, never NaN. */
-static const gw_real ctl_bound[] = {GWI_R(0.0), GWI_R(1.0), GWI_R(2.0), GWI_R(0.9), (gw_real)INFINITY};
-enum { CTL_B0 = 0, CTL_B1, CTL_B2, CTL_B09, CTL_BINF, CTL_X = 8 };
-#define CTL_RANGES(X)                                                                      \
-    X(damping, CTL_B0, CTL_BINF, "must be >= 0")                                          \
-    X(torque_max, CTL_B0 | CTL_X, CTL_BINF, "must be > 0")                                 \
-    X(power_max, CTL_B0 | CTL_X, CTL_BINF, "must be > 0")                                  \
-    X(precession_limit, CTL_B0 | CTL_X, CTL_BINF, "must be > 0 or INFINITY")               \
-    X(limit_onset, CTL_B0, CTL_B1 | CTL_X, "must be in [0, 1)")                            \
-    X(limit_gain, CTL_B0, CTL_BINF, "must be >= 0")                                        \
-    X(omega_min, CTL_B0 | CTL_X, CTL_BINF, "must be > 0")                                  \
-    /* run 2 (after omega_max and half_periods) */                                         \
-    X(hysteresis, CTL_B0, CTL_B2, "must be in [0, 2]")                                     \
-    X(rms_time, CTL_B0 | CTL_X, CTL_BINF, "must be > 0")                                   \
-    X(frequency_time, CTL_B0, CTL_BINF, "must be >= 0")                                    \
-    X(amplitude_time, CTL_B0 | CTL_X, CTL_BINF, "must be > 0")                             \
-    X(damping_scale, CTL_B0 | CTL_X, CTL_BINF, "must be > 0")                              \
-    /* run 3 (after describing_function) */                                                \
-    X(df_min, CTL_B0 | CTL_X, CTL_B1, "must be in (0, 1]")                                 \
-    X(impedance_band, CTL_B0, CTL_B09, "must be in [0, 0.9]")                              \
-    X(reactive_scale, CTL_B0, CTL_B1, "must be in [0, 1]")
+/* The range checks of single gw_real fields, from a table (GWI_REAL_RANGES,
+ * gw_internal.h), in check order in three runs between the checks of
+ * other kinds. */
+#define CTL_RANGES(X, A)                                                                   \
+    X(A, damping, GWI_B_0, GWI_B_INF, "must be >= 0")                                     \
+    X(A, torque_max, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                          \
+    X(A, power_max, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                           \
+    X(A, precession_limit, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0 or INFINITY")        \
+    X(A, limit_onset, GWI_B_0, GWI_B_1 | GWI_B_X, "must be in [0, 1)")                     \
+    X(A, limit_gain, GWI_B_0, GWI_B_INF, "must be >= 0")                                   \
+    X(A, omega_min, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                           \
+    /* run 2 (after omega_max and half_periods) */                                          \
+    X(A, hysteresis, GWI_B_0, GWI_B_2, "must be in [0, 2]")                                \
+    X(A, rms_time, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                            \
+    X(A, frequency_time, GWI_B_0, GWI_B_INF, "must be >= 0")                               \
+    X(A, amplitude_time, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                      \
+    X(A, damping_scale, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                       \
+    /* run 3 (after describing_function) */                                                 \
+    X(A, df_min, GWI_B_0 | GWI_B_X, GWI_B_1, "must be in (0, 1]")                          \
+    X(A, impedance_band, GWI_B_0, GWI_B_09, "must be in [0, 0.9]")                         \
+    X(A, reactive_scale, GWI_B_0, GWI_B_1, "must be in [0, 1]")
+GWI_REAL_RANGES(ctl_ranges, gw_control_params, "p.", CTL_RANGES);
 enum { CTL_RUN2 = 7, CTL_RUN3 = 12, CTL_NRANGES = 15 };
-#define CTL_RANGE_(f, lo, hi, r) {(unsigned char)offsetof(gw_control_params, f), (unsigned char)(lo), (unsigned char)(hi)},
-static const unsigned char ctl_range[][3] = {CTL_RANGES(CTL_RANGE_)};
-_Static_assert(sizeof ctl_range / sizeof ctl_range[0] == CTL_NRANGES, "ctl_range runs");
-#ifndef GW_NO_REASONS
-#  define CTL_RANGE_FIELD_(f, lo, hi, r) "p." #f,
-#  define CTL_RANGE_REASON_(f, lo, hi, r) r,
-static const char *const ctl_range_field[] = {CTL_RANGES(CTL_RANGE_FIELD_)};
-static const char *const ctl_range_reason[] = {CTL_RANGES(CTL_RANGE_REASON_)};
-#  define CTL_RANGE_WHY(i) ctl_range_field[i], ctl_range_reason[i]
-#else
-#  define CTL_RANGE_WHY(i) "", ""
-#endif
-
-/* The range checks i in [i0, i1) of ctl_range. */
-static gw_status ctl_ranges(const gw_control_params *p, size_t i0, size_t i1, gw_reason *why)
-{
-    size_t i;
-    for (i = i0; i < i1; ++i) {
-        const unsigned lo = ctl_range[i][1], hi = ctl_range[i][2];
-        const gw_real l = ctl_bound[lo & 7u], h = ctl_bound[hi & 7u];
-        gw_real x;
-        memcpy(&x, (const unsigned char *)p + ctl_range[i][0], sizeof x);
-        if (((lo & CTL_X) ? !(x > l) : x < l) || ((hi & CTL_X) ? !(x < h) : x > h))
-            return gwi_why_set(why, GW_EINVAL, CTL_RANGE_WHY(i));
-    }
-    return GW_OK;
-}
+_Static_assert(sizeof ctl_ranges_r / sizeof ctl_ranges_r[0] == CTL_NRANGES, "ctl_ranges runs");
 
 /* Written once: gw_control_params_check passes why NULL, _check_reason the
  * caller's. Fields are named relative to the argument p ("p.damping"). */
@@ -233,14 +203,14 @@ static gw_status control_validate(const gw_control_params *p, gw_reason *why)
         return CTL_BAD(GW_EINVAL, "source",
                        "must be GW_CONTROL_SOURCE_PITCH_RATE or GW_CONTROL_SOURCE_PRECESSION_RATE");
     GWI_TRY(gwi_check_reals(p, &ctl_reals, why));
-    GWI_TRY(ctl_ranges(p, 0, CTL_RUN2, why));
+    GWI_TRY(gwi_check_ranges(p, &ctl_ranges, 0, CTL_RUN2, why));
     if (!(p->omega_max > p->omega_min)) return CTL_BAD(GW_EINVAL, "omega_max", "must be > p.omega_min");
     if (p->half_periods < 2 || p->half_periods > GW_CONTROL_MAX_HALF_PERIODS || (p->half_periods & 1u))
         return CTL_BAD(GW_EINVAL, "half_periods", "must be even, 2..GW_CONTROL_MAX_HALF_PERIODS");
-    GWI_TRY(ctl_ranges(p, CTL_RUN2, CTL_RUN3, why));
+    GWI_TRY(gwi_check_ranges(p, &ctl_ranges, CTL_RUN2, CTL_RUN3, why));
     if (p->describing_function != 0 && p->describing_function != 1)
         return CTL_BAD(GW_EINVAL, "describing_function", "must be 0 or 1");
-    GWI_TRY(ctl_ranges(p, CTL_RUN3, CTL_NRANGES, why));
+    GWI_TRY(gwi_check_ranges(p, &ctl_ranges, CTL_RUN3, CTL_NRANGES, why));
     if (p->mode == GW_CONTROL_TRACKING &&
         (!(p->omega_init >= p->omega_min) || !(p->omega_init <= p->omega_max)))
         return CTL_BAD(GW_EINVAL, "omega_init", "must be in [p.omega_min, p.omega_max] in GW_CONTROL_TRACKING");

@@ -18,18 +18,18 @@
 GWI_REAL_FIELDS(loss_reals, gw_sim_loss_params, "loss.", LOSS_REALS);
 _Static_assert(sizeof(gw_sim_loss_params) <= 256, "gwi_real_fields offsets");
 
+#define LOSS_RANGES(X, A)                                                                  \
+    X(A, generator_efficiency, GWI_B_0 | GWI_B_X, GWI_B_1, "must be in (0, 1]")             \
+    X(A, motor_efficiency, GWI_B_0 | GWI_B_X, GWI_B_1, "must be in (0, 1]")                 \
+    X(A, bearing_viscous, GWI_B_0, GWI_B_INF, "must be >= 0")                               \
+    X(A, bearing_coulomb, GWI_B_0, GWI_B_INF, "must be >= 0")                               \
+    X(A, coulomb_smoothing, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")
+GWI_REAL_RANGES(loss_ranges, gw_sim_loss_params, "loss.", LOSS_RANGES);
+
 static gw_status loss_validate(const gw_sim_loss_params *p, gw_reason *why)
 {
     GWI_TRY(gwi_check_reals(p, &loss_reals, why));
-    if (!(p->generator_efficiency > GWI_R(0.0)) || p->generator_efficiency > GWI_R(1.0))
-        return GWI_WHY(why, GW_EINVAL, "loss.generator_efficiency", "must be in (0, 1]");
-    if (!(p->motor_efficiency > GWI_R(0.0)) || p->motor_efficiency > GWI_R(1.0))
-        return GWI_WHY(why, GW_EINVAL, "loss.motor_efficiency", "must be in (0, 1]");
-    if (p->bearing_viscous < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "loss.bearing_viscous", "must be >= 0");
-    if (p->bearing_coulomb < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "loss.bearing_coulomb", "must be >= 0");
-    if (!(p->coulomb_smoothing > GWI_R(0.0)))
-        return GWI_WHY(why, GW_EINVAL, "loss.coulomb_smoothing", "must be > 0");
-    return GW_OK;
+    return gwi_check_ranges(p, &loss_ranges, 0, 5, why);
 }
 
 gw_status gw_sim_loss_params_init(gw_sim_loss_params *p)

@@ -102,6 +102,14 @@ void gwi_pto_law_derive(gw_pto_law *l)
     if (l->limit_angle != GWI_R(0.0)) l->limit_inv_span = GWI_R(1.0) / (l->limit_angle - l->limit_onset);
 }
 
+#define LAW_RANGES(X, A)                                                                   \
+    X(A, torque_max, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                           \
+    X(A, power_max, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                            \
+    X(A, limit_onset, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0 or INFINITY")              \
+    X(A, limit_inv_span, GWI_B_0, GWI_B_INF, "must be >= 0")                                \
+    X(A, limit_gain, GWI_B_0, GWI_B_INF, "must be >= 0")
+GWI_REAL_RANGES(law_ranges, gw_pto_law, "law.", LAW_RANGES);
+
 static gw_status law_validate(const gw_pto_law *l, gw_reason *why)
 {
     GWI_TRY(gwi_check_reals(l, &law_reals, why));
@@ -112,12 +120,7 @@ static gw_status law_validate(const gw_pto_law *l, gw_reason *why)
         return GWI_WHY(why, GW_EINVAL, "law.spring", "must be GW_PTO_SPRING_LINEAR or GW_PTO_SPRING_SINE");
     if (!l->reactive && l->damping < GWI_R(0.0))
         return GWI_WHY(why, GW_EINVAL, "law.damping", "must be >= 0 unless law.reactive = 1");
-    if (!(l->torque_max > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "law.torque_max", "must be > 0");
-    if (!(l->power_max > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "law.power_max", "must be > 0");
-    if (!(l->limit_onset > GWI_R(0.0)))
-        return GWI_WHY(why, GW_EINVAL, "law.limit_onset", "must be > 0 or INFINITY");
-    if (l->limit_inv_span < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "law.limit_inv_span", "must be >= 0");
-    if (l->limit_gain < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "law.limit_gain", "must be >= 0");
+    GWI_TRY(gwi_check_ranges(l, &law_ranges, 0, 5, why));
     if (l->limit_angle != GWI_R(0.0) && !(l->limit_angle > l->limit_onset))
         return GWI_WHY(why, GW_EINVAL, "law.limit_angle", "must be > law.limit_onset, or 0 (not set)");
     return GW_OK;
