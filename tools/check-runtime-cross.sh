@@ -89,12 +89,12 @@ for prec in double float; do
   # end-stop step 37.5x -> 28.1x a normal one, a gimbal resting on its stop
   # 140 -> 21 right-hand sides per step), and issue 26's 16 KiB is further
   # away (23826 B). The "flash16" branch (issue 26) cut waste with the
-  # same bits: the pitch-only path 20329 -> 19370 B, the controller 3951 ->
-  # 3778 B (object sum 24280 -> 23148 B: still not the 16 KiB, which the
+  # same bits: the pitch-only path 20329 -> 19432 B, the controller 3951 ->
+  # 3666 B (object sum 24280 -> 23098 B: still not the 16 KiB, which the
   # contact integrator's 3.7 KiB alone rules out for this all-functions
   # figure); what fw_control links of the tier, issue 26's figure as
-  # firmware flashes it, 17197 -> 16185 B: gated at 16 KiB below. The
-  # pitch-only gate stays 20 KiB (19 KiB would leave 86 B for the contact
+  # firmware flashes it, 17197 -> 16217 B: gated at 16 KiB below. The
+  # pitch-only gate stays 20 KiB (19 KiB would leave 24 B for the contact
   # integrator, which issue 25's work still changes). docs/embedding.md
   # lists the figures and the largest functions.
   btext=$("$SIZE" -t "$dir"/body_*.o | tail -1 | awk '{print $1}')
