@@ -86,7 +86,7 @@ static inline gw_real stamp_diff(gwi_stamp a, gwi_stamp b) { return a - b; }
  * gw_control_update). */
 typedef struct gwi_control_dyn {
     gw_pto_law law;
-    int started, side, have_last;
+    int started, side, have_last; /* started first after the law (init_state) */
     gw_real t_last, s_prev;              /* t_last: the caller's last time stamp */
     gwi_stamp t_prev, t_up, t_dn, t_cross; /* the controller's clock (above) */
     gw_real rms2, amp2;
@@ -97,6 +97,7 @@ typedef struct gwi_control_dyn {
      * an update can write (ring[ring_pos]), not the whole ring */
     gw_real ring[GW_CONTROL_MAX_HALF_PERIODS];
 } gwi_control_dyn;
+_Static_assert(offsetof(gwi_control_dyn, started) == sizeof(gw_pto_law), "init_state zeroes all after the law");
 
 /* Pure functions of their inputs, cached so a steady tick skips them (the
  * same bits as recomputing): the filter factors 1 - exp(-dt/tau) of the last
@@ -167,6 +168,31 @@ gw_status gw_control_params_init(gw_control_params *p)
 GWI_REAL_FIELDS(ctl_reals, gw_control_params, "p.", CTL_REALS);
 _Static_assert(sizeof(gw_control_params) <= 256, "gwi_real_fields offsets");
 
+/* The range checks of single gw_real fields, from a table (GWI_REAL_RANGES,
+ * gw_internal.h), in check order in three runs between the checks of
+ * other kinds. */
+#define CTL_RANGES(X, A)                                                                   \
+    X(A, damping, GWI_B_0, GWI_B_INF, "must be >= 0")                                     \
+    X(A, torque_max, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                          \
+    X(A, power_max, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                           \
+    X(A, precession_limit, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0 or INFINITY")        \
+    X(A, limit_onset, GWI_B_0, GWI_B_1 | GWI_B_X, "must be in [0, 1)")                     \
+    X(A, limit_gain, GWI_B_0, GWI_B_INF, "must be >= 0")                                   \
+    X(A, omega_min, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                           \
+    /* run 2 (after omega_max and half_periods) */                                          \
+    X(A, hysteresis, GWI_B_0, GWI_B_2, "must be in [0, 2]")                                \
+    X(A, rms_time, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                            \
+    X(A, frequency_time, GWI_B_0, GWI_B_INF, "must be >= 0")                               \
+    X(A, amplitude_time, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                      \
+    X(A, damping_scale, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                       \
+    /* run 3 (after describing_function) */                                                 \
+    X(A, df_min, GWI_B_0 | GWI_B_X, GWI_B_1, "must be in (0, 1]")                          \
+    X(A, impedance_band, GWI_B_0, GWI_B_09, "must be in [0, 0.9]")                         \
+    X(A, reactive_scale, GWI_B_0, GWI_B_1, "must be in [0, 1]")
+GWI_REAL_RANGES(ctl_ranges, gw_control_params, "p.", CTL_RANGES);
+enum { CTL_RUN2 = 7, CTL_RUN3 = 12, CTL_NRANGES = 15 };
+_Static_assert(sizeof ctl_ranges_r / sizeof ctl_ranges_r[0] == CTL_NRANGES, "ctl_ranges runs");
+
 /* Written once: gw_control_params_check passes why NULL, _check_reason the
  * caller's. Fields are named relative to the argument p ("p.damping"). */
 static gw_status control_validate(const gw_control_params *p, gw_reason *why)
@@ -177,32 +203,14 @@ static gw_status control_validate(const gw_control_params *p, gw_reason *why)
         return CTL_BAD(GW_EINVAL, "source",
                        "must be GW_CONTROL_SOURCE_PITCH_RATE or GW_CONTROL_SOURCE_PRECESSION_RATE");
     GWI_TRY(gwi_check_reals(p, &ctl_reals, why));
-    if (p->damping < GWI_R(0.0)) return CTL_BAD(GW_EINVAL, "damping", "must be >= 0");
-    if (!(p->torque_max > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "torque_max", "must be > 0");
-    if (!(p->power_max > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "power_max", "must be > 0");
-    if (!(p->precession_limit > GWI_R(0.0)))
-        return CTL_BAD(GW_EINVAL, "precession_limit", "must be > 0 or INFINITY");
-    if (p->limit_onset < GWI_R(0.0) || !(p->limit_onset < GWI_R(1.0)))
-        return CTL_BAD(GW_EINVAL, "limit_onset", "must be in [0, 1)");
-    if (p->limit_gain < GWI_R(0.0)) return CTL_BAD(GW_EINVAL, "limit_gain", "must be >= 0");
-    if (!(p->omega_min > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "omega_min", "must be > 0");
+    GWI_TRY(gwi_check_ranges(p, &ctl_ranges, 0, CTL_RUN2, why));
     if (!(p->omega_max > p->omega_min)) return CTL_BAD(GW_EINVAL, "omega_max", "must be > p.omega_min");
     if (p->half_periods < 2 || p->half_periods > GW_CONTROL_MAX_HALF_PERIODS || (p->half_periods & 1u))
         return CTL_BAD(GW_EINVAL, "half_periods", "must be even, 2..GW_CONTROL_MAX_HALF_PERIODS");
-    if (p->hysteresis < GWI_R(0.0) || p->hysteresis > GWI_R(2.0))
-        return CTL_BAD(GW_EINVAL, "hysteresis", "must be in [0, 2]");
-    if (!(p->rms_time > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "rms_time", "must be > 0");
-    if (p->frequency_time < GWI_R(0.0)) return CTL_BAD(GW_EINVAL, "frequency_time", "must be >= 0");
-    if (!(p->amplitude_time > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "amplitude_time", "must be > 0");
-    if (!(p->damping_scale > GWI_R(0.0))) return CTL_BAD(GW_EINVAL, "damping_scale", "must be > 0");
+    GWI_TRY(gwi_check_ranges(p, &ctl_ranges, CTL_RUN2, CTL_RUN3, why));
     if (p->describing_function != 0 && p->describing_function != 1)
         return CTL_BAD(GW_EINVAL, "describing_function", "must be 0 or 1");
-    if (!(p->df_min > GWI_R(0.0)) || p->df_min > GWI_R(1.0))
-        return CTL_BAD(GW_EINVAL, "df_min", "must be in (0, 1]");
-    if (p->impedance_band < GWI_R(0.0) || p->impedance_band > GWI_R(0.9))
-        return CTL_BAD(GW_EINVAL, "impedance_band", "must be in [0, 0.9]");
-    if (p->reactive_scale < GWI_R(0.0) || p->reactive_scale > GWI_R(1.0))
-        return CTL_BAD(GW_EINVAL, "reactive_scale", "must be in [0, 1]");
+    GWI_TRY(gwi_check_ranges(p, &ctl_ranges, CTL_RUN3, CTL_NRANGES, why));
     if (p->mode == GW_CONTROL_TRACKING &&
         (!(p->omega_init >= p->omega_min) || !(p->omega_init <= p->omega_max)))
         return CTL_BAD(GW_EINVAL, "omega_init", "must be in [p.omega_min, p.omega_max] in GW_CONTROL_TRACKING");
@@ -214,12 +222,9 @@ static gw_status control_validate(const gw_control_params *p, gw_reason *why)
 /* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
 static gw_status control_params_in(gw_control_params *dst, const gw_control_params *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!src) return GWI_WHY(why, GW_EINVAL, "p", "must not be NULL");
-    (void)gw_control_params_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_control_params)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "p.struct_size",
-                       "must be sizeof(gw_control_params) (set by gw_control_params_init)");
+    (void)gw_control_params_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_SAME(gw_control_params), why, "p", "p.struct_size",
+                          "must be sizeof(gw_control_params) (set by gw_control_params_init)"));
     return control_validate(dst, why);
 }
 
@@ -358,15 +363,9 @@ static void retune(gw_control *c)
 static void init_state(gw_control *c)
 {
     const gw_control_params *p = &c->p;
-    c->d.started = 0;
-    c->d.side = 0;
-    c->d.have_last = 0;
-    c->d.t_last = c->d.s_prev = GWI_R(0.0);
-    c->d.t_prev = c->d.t_up = c->d.t_dn = c->d.t_cross = stamp_zero;
-    c->d.rms2 = c->d.amp2 = GWI_R(0.0);
-    memset(c->d.ring, 0, sizeof c->d.ring);
-    c->d.ring_n = c->d.ring_pos = 0;
-    c->d.crossings = c->d.rejected = 0;
+    /* everything after the law zero (flags, counts, sums, the ring; the
+     * stamps: stamp_zero is all bits zero), then the rest */
+    memset(&c->d.started, 0, sizeof c->d - offsetof(gwi_control_dyn, started));
     c->d.df = GWI_R(1.0);
     c->d.law.stiffness = c->k0;
     c->d.law.damping = c->c0;

@@ -1,34 +1,35 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The stepping engine's out-of-line parts (engine.h): the loss model's
- * parameter checks and the statistics record.
+ * parameter checks, the statistics record and, in a size build, the
+ * substep rules' one ceiling (gwi_ceil_sub).
  */
 #include <string.h>
 
+#include "common/error_private.h"
 #include "common/reason_private.h"
 #include "engine/engine.h"
 
 /* Non-finite first, then ranges (the plain check's statuses); fields
  * relative to gw_sim_set_losses' argument "loss". */
+#define LOSS_REALS(X, A)                                                                     \
+    X(A, generator_efficiency, 0) X(A, motor_efficiency, 0) X(A, bearing_viscous, 0)           \
+    X(A, bearing_coulomb, 0) X(A, coulomb_smoothing, 0)
+GWI_REAL_FIELDS(loss_reals, gw_sim_loss_params, "loss.", LOSS_REALS);
+_Static_assert(sizeof(gw_sim_loss_params) <= 256, "gwi_real_fields offsets");
+
+#define LOSS_RANGES(X, A)                                                                  \
+    X(A, generator_efficiency, GWI_B_0 | GWI_B_X, GWI_B_1, "must be in (0, 1]")             \
+    X(A, motor_efficiency, GWI_B_0 | GWI_B_X, GWI_B_1, "must be in (0, 1]")                 \
+    X(A, bearing_viscous, GWI_B_0, GWI_B_INF, "must be >= 0")                               \
+    X(A, bearing_coulomb, GWI_B_0, GWI_B_INF, "must be >= 0")                               \
+    X(A, coulomb_smoothing, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")
+GWI_REAL_RANGES(loss_ranges, gw_sim_loss_params, "loss.", LOSS_RANGES);
+
 static gw_status loss_validate(const gw_sim_loss_params *p, gw_reason *why)
 {
-    if (!GWI_FINITE(p->generator_efficiency))
-        return GWI_WHY(why, GW_ENONFINITE, "loss.generator_efficiency", "must be finite");
-    if (!GWI_FINITE(p->motor_efficiency))
-        return GWI_WHY(why, GW_ENONFINITE, "loss.motor_efficiency", "must be finite");
-    if (!GWI_FINITE(p->bearing_viscous)) return GWI_WHY(why, GW_ENONFINITE, "loss.bearing_viscous", "must be finite");
-    if (!GWI_FINITE(p->bearing_coulomb)) return GWI_WHY(why, GW_ENONFINITE, "loss.bearing_coulomb", "must be finite");
-    if (!GWI_FINITE(p->coulomb_smoothing))
-        return GWI_WHY(why, GW_ENONFINITE, "loss.coulomb_smoothing", "must be finite");
-    if (!(p->generator_efficiency > GWI_R(0.0)) || p->generator_efficiency > GWI_R(1.0))
-        return GWI_WHY(why, GW_EINVAL, "loss.generator_efficiency", "must be in (0, 1]");
-    if (!(p->motor_efficiency > GWI_R(0.0)) || p->motor_efficiency > GWI_R(1.0))
-        return GWI_WHY(why, GW_EINVAL, "loss.motor_efficiency", "must be in (0, 1]");
-    if (p->bearing_viscous < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "loss.bearing_viscous", "must be >= 0");
-    if (p->bearing_coulomb < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "loss.bearing_coulomb", "must be >= 0");
-    if (!(p->coulomb_smoothing > GWI_R(0.0)))
-        return GWI_WHY(why, GW_EINVAL, "loss.coulomb_smoothing", "must be > 0");
-    return GW_OK;
+    GWI_TRY(gwi_check_reals(p, &loss_reals, why));
+    return gwi_check_ranges(p, &loss_ranges, 0, 5, why);
 }
 
 gw_status gw_sim_loss_params_init(gw_sim_loss_params *p)
@@ -44,13 +45,9 @@ gw_status gw_sim_loss_params_init(gw_sim_loss_params *p)
 
 gw_status gwi_loss_params_in_why(gw_sim_loss_params *dst, const gw_sim_loss_params *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!dst) return GW_EINVAL;
-    if (!src) return GWI_WHY(why, GW_EINVAL, "loss", "must not be NULL");
-    (void)gw_sim_loss_params_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_sim_loss_params)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "loss.struct_size",
-                       "must be sizeof(gw_sim_loss_params) (set by gw_sim_loss_params_init)");
+    (void)gw_sim_loss_params_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_SAME(gw_sim_loss_params), why, "loss",
+                          "loss.struct_size", "must be sizeof(gw_sim_loss_params) (set by gw_sim_loss_params_init)"));
     return loss_validate(dst, why);
 }
 
@@ -102,3 +99,7 @@ gw_status gwi_stats_out(const gwi_stats *st, uint64_t nsteps, gw_step_stats *out
     o.max_rhs_in_step = st->max_rhs > 4 || plain == 0 ? st->max_rhs : 4;
     return gwi_struct_out(out, &o, sizeof o);
 }
+
+#ifdef __OPTIMIZE_SIZE__
+size_t gwi_ceil_sub(gw_real lam) { return gwi_ceil_sub_inl(lam); }
+#endif

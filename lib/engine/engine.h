@@ -33,6 +33,13 @@
 #else
 #  define GWI_INLINE static inline
 #endif
+/* A helper with several call sites: inlined (GWI_INLINE) in a speed build,
+ * one out-of-line copy in a size build (gcc -Os would inline it into each). */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+#  define GWI_INLINE_SPEED static __attribute__((noinline))
+#else
+#  define GWI_INLINE_SPEED GWI_INLINE
+#endif
 
 /* ---- substep policy (docs/physics.md sections 2, 4 and 10) ------------- */
 
@@ -65,8 +72,15 @@ typedef enum gwi_step_kind {
     GWI_STEP_STIFF_DAMPING    /* stiff damping or drag: the damping's substeps */
 } gwi_step_kind;
 
-/* n = ceil(lam) for lam > 1, clamped to [1, GWI_STOP_MAXSUB] (NaN: the cap). */
-GWI_INLINE size_t gwi_ceil_sub(gw_real lam)
+/* n = ceil(lam) for lam > 1, clamped to [1, GWI_STOP_MAXSUB] (NaN: 1).
+ * Inline; a size build (__OPTIMIZE_SIZE__) calls one out-of-line copy
+ * (engine.c) from every substep rule (the same operations: the same bits). */
+#ifdef __OPTIMIZE_SIZE__
+size_t gwi_ceil_sub(gw_real lam);
+#else
+#  define gwi_ceil_sub gwi_ceil_sub_inl
+#endif
+static inline size_t gwi_ceil_sub_inl(gw_real lam)
 {
     size_t n;
     if (!(lam > GWI_R(1.0))) return 1;
@@ -77,16 +91,12 @@ GWI_INLINE size_t gwi_ceil_sub(gw_real lam)
 }
 
 /* Substeps that resolve an end-stop contact whose squared frequency is
- * ws2 = k / I_eps: w_s (dt / nsub) <= GWI_STOP_WH. */
+ * ws2 = k / I_eps (> 0, finite or +INFINITY): w_s (dt / nsub) <= GWI_STOP_WH,
+ * nsub = ceil(w_s dt / GWI_STOP_WH) in [1, GWI_STOP_MAXSUB] (w_s dt is never
+ * NaN here, so gwi_ceil_sub's NaN rule does not apply). */
 static inline size_t gwi_stop_substeps(gw_real ws2, gw_real dt)
 {
-    gw_real ws = gwi_sqrt(ws2);
-    gw_real m = ws * dt / GWI_STOP_WH;
-    size_t n;
-    if (!(m < (gw_real)GWI_STOP_MAXSUB)) return GWI_STOP_MAXSUB;
-    n = (size_t)m;
-    if ((gw_real)n < m) n++;
-    return n < 1 ? 1 : n;
+    return gwi_ceil_sub(gwi_sqrt(ws2) * dt / GWI_STOP_WH);
 }
 
 /* Substeps one gimbal's PTO damping needs: c(eps) h / I_eps <= GWI_DAMP_H
@@ -373,8 +383,8 @@ GWI_INLINE void gwi_acc_add(gw_real *sum, gw_real *comp, gw_real x)
 static inline uint64_t gwi_turns(float x)
 {
     static const uint32_t k[4] = {0x7d4d3770u, 0x7f09d5f4u, 0x9391054au, 0x28be60dbu};
-    uint32_t p[6] = {0, 0, 0, 0, 0, 0}, m;
-    uint64_t c = 0, r;
+    uint32_t p[7] = {0, 0, 0, 0, 0, 0, 0}, m, lo, hi;
+    uint64_t c = 0;
     int ex = 0, sh, q, b, i;
     const float f = frexpf(x, &ex);
     const int neg = f < 0.0f;
@@ -390,12 +400,17 @@ static inline uint64_t gwi_turns(float x)
     sh = 88 - ex;
     if (sh >= 160) return 0;
     if (sh < 0) return 0; /* |x| >= 2^88: no phase information left */
-    q = sh / 32;
+    q = sh / 32; /* <= 4 */
     b = sh % 32;
-    r = (uint64_t)p[q] | ((uint64_t)(q + 1 < 6 ? p[q + 1] : 0) << 32);
-    r >>= b;
-    if (b && q + 2 < 6) r |= (uint64_t)p[q + 2] << (64 - b);
-    return neg ? (uint64_t)0 - r : r;
+    /* the two 32-bit words of bits sh .. sh + 63 (p[5], p[6] are 0) */
+    lo = p[q] >> b;
+    hi = p[q + 1] >> b;
+    if (b) {
+        lo |= p[q + 1] << (32 - b);
+        hi |= p[q + 2] << (32 - b);
+    }
+    c = (uint64_t)hi << 32 | lo;
+    return neg ? (uint64_t)0 - c : c;
 }
 #endif
 
@@ -455,9 +470,15 @@ enum { GWI_WHY_NONE = 0, GWI_WHY_DAMPING, GWI_WHY_STOP, GWI_WHY_SATURATION };
  * their RK4 (sub)steps; gwi_stats_out adds the plain ones from the
  * simulator's step count (each: one substep, one RK4 step). */
 typedef struct gwi_stats {
-    uint64_t steps, substeps, max_sub, damping, stop, saturation, rk4;
+    uint64_t steps, substeps, max_sub;
+    uint64_t damping, stop, saturation; /* in GWI_WHY_* order (gwi_stats_step) */
+    uint64_t rk4;
     uint64_t rhs, max_rhs; /* right-hand sides of those steps, most in one step */
 } gwi_stats;
+_Static_assert(GWI_WHY_STOP == GWI_WHY_DAMPING + 1 && GWI_WHY_SATURATION == GWI_WHY_DAMPING + 2 &&
+                   offsetof(gwi_stats, stop) == offsetof(gwi_stats, damping) + sizeof(uint64_t) &&
+                   offsetof(gwi_stats, saturation) == offsetof(gwi_stats, damping) + 2 * sizeof(uint64_t),
+               "gwi_stats_step indexes the reason counters");
 
 /* Count one accepted substepped step (why != GWI_WHY_NONE) of m substeps,
  * with rk4 RK (sub)steps executed (a discarded trial step included) and
@@ -467,9 +488,7 @@ GWI_INLINE void gwi_stats_step(gwi_stats *st, size_t m, int why, size_t rk4, siz
     st->steps++;
     st->substeps += m;
     if (m > st->max_sub) st->max_sub = m;
-    st->damping += why == GWI_WHY_DAMPING;
-    st->stop += why == GWI_WHY_STOP;
-    st->saturation += why == GWI_WHY_SATURATION;
+    (&st->damping)[why - GWI_WHY_DAMPING]++; /* damping, stop or saturation */
     st->rk4 += rk4;
     st->rhs += nrhs;
     if (nrhs > st->max_rhs) st->max_rhs = nrhs;

@@ -45,13 +45,9 @@ static gw_status pto_validate(const gw_pto_params *p, gw_reason *why)
 
 gw_status gwi_pto_params_in_why(gw_pto_params *dst, const gw_pto_params *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!dst) return GW_EINVAL;
-    if (!src) return GWI_WHY(why, GW_EINVAL, "pto", "must not be NULL");
-    (void)gw_pto_params_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_SAME(gw_pto_params)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "pto.struct_size",
-                       "must be sizeof(gw_pto_params) (set by gw_pto_params_init)");
+    (void)gw_pto_params_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_SAME(gw_pto_params), why, "pto", "pto.struct_size",
+                          "must be sizeof(gw_pto_params) (set by gw_pto_params_init)"));
     return pto_validate(dst, why);
 }
 
@@ -106,6 +102,14 @@ void gwi_pto_law_derive(gw_pto_law *l)
     if (l->limit_angle != GWI_R(0.0)) l->limit_inv_span = GWI_R(1.0) / (l->limit_angle - l->limit_onset);
 }
 
+#define LAW_RANGES(X, A)                                                                   \
+    X(A, torque_max, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                           \
+    X(A, power_max, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0")                            \
+    X(A, limit_onset, GWI_B_0 | GWI_B_X, GWI_B_INF, "must be > 0 or INFINITY")              \
+    X(A, limit_inv_span, GWI_B_0, GWI_B_INF, "must be >= 0")                                \
+    X(A, limit_gain, GWI_B_0, GWI_B_INF, "must be >= 0")
+GWI_REAL_RANGES(law_ranges, gw_pto_law, "law.", LAW_RANGES);
+
 static gw_status law_validate(const gw_pto_law *l, gw_reason *why)
 {
     GWI_TRY(gwi_check_reals(l, &law_reals, why));
@@ -116,12 +120,7 @@ static gw_status law_validate(const gw_pto_law *l, gw_reason *why)
         return GWI_WHY(why, GW_EINVAL, "law.spring", "must be GW_PTO_SPRING_LINEAR or GW_PTO_SPRING_SINE");
     if (!l->reactive && l->damping < GWI_R(0.0))
         return GWI_WHY(why, GW_EINVAL, "law.damping", "must be >= 0 unless law.reactive = 1");
-    if (!(l->torque_max > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "law.torque_max", "must be > 0");
-    if (!(l->power_max > GWI_R(0.0))) return GWI_WHY(why, GW_EINVAL, "law.power_max", "must be > 0");
-    if (!(l->limit_onset > GWI_R(0.0)))
-        return GWI_WHY(why, GW_EINVAL, "law.limit_onset", "must be > 0 or INFINITY");
-    if (l->limit_inv_span < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "law.limit_inv_span", "must be >= 0");
-    if (l->limit_gain < GWI_R(0.0)) return GWI_WHY(why, GW_EINVAL, "law.limit_gain", "must be >= 0");
+    GWI_TRY(gwi_check_ranges(l, &law_ranges, 0, 5, why));
     if (l->limit_angle != GWI_R(0.0) && !(l->limit_angle > l->limit_onset))
         return GWI_WHY(why, GW_EINVAL, "law.limit_angle", "must be > law.limit_onset, or 0 (not set)");
     return GW_OK;
@@ -129,12 +128,9 @@ static gw_status law_validate(const gw_pto_law *l, gw_reason *why)
 
 gw_status gwi_pto_law_in_why(gw_pto_law *dst, const gw_pto_law *src, gw_reason *why)
 {
-    gwi_why_clear(why);
-    if (!dst) return GW_EINVAL;
-    if (!src) return GWI_WHY(why, GW_EINVAL, "law", "must not be NULL");
-    (void)gw_pto_law_init(dst);
-    if (gwi_struct_in(dst, sizeof *dst, src, GWI_LAYOUT_V010(gwi_pto_law_v020, limit_gain)) != GW_OK)
-        return GWI_WHY(why, GW_EINVAL, "law.struct_size", "must be sizeof(gw_pto_law) (set by gw_pto_law_init)");
+    (void)gw_pto_law_init(dst); /* NULL: GW_EINVAL, nothing written */
+    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_V010(gwi_pto_law_v020, limit_gain), why, "law",
+                          "law.struct_size", "must be sizeof(gw_pto_law) (set by gw_pto_law_init)"));
     GWI_TRY(law_validate(dst, why));
     gwi_pto_law_derive(dst);
     /* L - x0 so small that 1/(L - x0) overflows (float) */

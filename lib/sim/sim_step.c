@@ -161,7 +161,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
         vdot = hull_f * s->inv_m0;
     } else {
         /* PTO law (spring-damper, limiting damping, torque/power ratings) */
-        T = gwi_pto_law_eval(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
+        T = GWI_PTO_LAW_EVAL_COLD(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
         /* bearing friction on the spin axis (relative rate w) */
         if (s->loss.has_fric) {
             w = (s->spin_mode == GW_SPIN_FREE) ? s->omega_held + y[Y_W] : s->omega_held;
@@ -318,8 +318,9 @@ gw_status gwi_sim_live(const gw_sim *s)
 #  define GWI_UNROLL
 #endif
 
-/* 1 if the gimbal is in contact with the stop, or may reach it within h. */
-GWI_INLINE int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw_real h)
+/* 1 if the gimbal is in contact with the stop, or may reach it within h.
+ * One copy in a size build (gcc -Os inlines it into its five callers). */
+GWI_INLINE_SPEED int near_stop(const gw_sim *restrict s, const gw_real *restrict y, gw_real h)
 {
     return gwi_fabs(y[Y_E]) + h * gwi_fabs(y[Y_ED]) > s->limit;
 }
@@ -359,18 +360,32 @@ GWI_INLINE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *restrict
     GWI_UNROLL for (j = 1; j < 4; ++j) {
         const gw_real a = j < 3 ? hh : h;
         const gw_real *kp = k[j - 1];
+#ifndef __OPTIMIZE_SIZE__
         GWI_UNROLL for (i = 0; i < Y_EN; ++i) yt[i] = y[i] + a * kp[i];
         GWI_UNROLL for (i = Y_X; i < ny; ++i) yt[i] = y[i] + a * kp[i];
+#else /* one loop over both runs */
+        for (i = 0; i < ny; ++i)
+            if (i < Y_EN || i >= Y_X) yt[i] = y[i] + a * kp[i];
+#endif
         near |= stop && near_stop(s, yt, h);
         if (trig) gwi_sincos_near(s0, c0, yt[Y_E], yt[Y_E] - y[Y_E], &sn, &cs);
         rhs(s, yt, j < 3 ? tau1 : tau2, sn, cs, k[j], NULL, &sat[j], rad4, GWI_STOP_AUTO);
     }
+#ifndef __OPTIMIZE_SIZE__
     GWI_UNROLL for (i = 0; i < Y_EN; ++i)
         out[i] = y[i] + h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
     /* the energy integrals: out holds their increments (the caller adds them) */
     for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) out[i] = h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
     GWI_UNROLL for (i = Y_X; i < ny; ++i)
         out[i] = y[i] + h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
+#else /* the same, one loop (the unstepped integrals skipped) */
+    for (i = 0; i < ny; ++i) {
+        gw_real d;
+        if (i >= Y_EN + GWI_NWA(s) && i < Y_X) continue;
+        d = h6 * (k[0][i] + GWI_R(2.0) * (k[1][i] + k[2][i]) + k[3][i]);
+        out[i] = i >= Y_EN && i < Y_X ? d : y[i] + d;
+    }
+#endif
     near |= stop && near_stop(s, out, h);
     if (near) return GWI_STEP_NEAR_STOP;
     return (sat[0] | sat[1] | sat[2] | sat[3]) != (sat[0] & sat[1] & sat[2] & sat[3]) ? GWI_STEP_SAT_SWITCH
@@ -502,6 +517,15 @@ static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_cou
     return x.sat_or != x.sat_and;
 }
 
+/* sum[i] += inc[i] for the n stepped energy integrals, compensated
+ * (gwi_acc_add; comp[i] their compensations). */
+GWI_INLINE_SPEED void acc_run(gw_real *restrict sum, gw_real *restrict comp, const gw_real *restrict inc,
+                              size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) gwi_acc_add(&sum[i], &comp[i], inc[i]);
+}
+
 gw_status gw_sim_step(gw_sim *s, size_t nsteps)
 {
     gw_real yn[GWI_NY_MAX];
@@ -584,17 +608,17 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
                 gw_real ys[GWI_NY_MAX];
                 if (q == 0) moments_sub(s, t, hs, j, m - j < GWI_SUB_CHUNK ? m - j : GWI_SUB_CHUNK, tq);
                 (void)rk4(s, yn, hs, tq[q], tq[q + 1], tq[q + 2], ys);
-                for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) {
-                    gwi_acc_add(&yn[i], &lo[i - Y_EN], ys[i]);
-                    ys[i] = yn[i];
-                }
-                for (; i < Y_X; ++i) ys[i] = yn[i];
+                acc_run(yn + Y_EN, lo, ys + Y_EN, GWI_NWA(s));
+                for (i = Y_EN; i < Y_X; ++i) ys[i] = yn[i];
                 memcpy(yn, ys, ny * sizeof(gw_real));
             }
             sub = 1;
         }
         {
-            /* NaN iff some yn[i] is not finite (independent partial sums) */
+            /* NaN iff some yn[i] is not finite: a sum of yn[i] * 0, whose
+             * order does not change that (independent partial sums in a
+             * speed build; one sum over the written entries in a size build) */
+#ifndef __OPTIMIZE_SIZE__
             gw_real b1 = GWI_R(0.0), b2 = GWI_R(0.0);
             for (i = 0; i < Y_EN; i += 2) {
                 bad += yn[i] * GWI_R(0.0);
@@ -603,6 +627,10 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) b1 += yn[i] * GWI_R(0.0);
             for (i = Y_X; i < ny; ++i) b2 += yn[i] * GWI_R(0.0);
             bad += b1 + b2;
+#else
+            for (i = 0; i < ny; ++i)
+                if (i < Y_EN + GWI_NWA(s) || i >= Y_X) bad += yn[i] * GWI_R(0.0); /* not the unstepped integrals */
+#endif
         }
         if (bad != GWI_R(0.0) || !GWI_FINITE(bad)) {
             s->stopped = 1; /* keep the last finite state */
@@ -615,7 +643,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         } else {
             /* yn holds the integrals' increments */
             memcpy(s->y, yn, Y_EN * sizeof(gw_real));
-            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) gwi_acc_add(&s->y[i], &s->wlo[i - Y_EN], yn[i]);
+            acc_run(s->y + Y_EN, s->wlo, yn + Y_EN, GWI_NWA(s));
             memcpy(s->y + Y_X, yn + Y_X, (ny - Y_X) * sizeof(gw_real));
         }
         s->step_count++;
