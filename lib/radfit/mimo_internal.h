@@ -63,6 +63,12 @@ typedef struct gwi_mimo_opts {
                                  too (0: none); default VF_RANK_GN */
     int vf_rank_polish_lawson; /* VECFIT: Lawson steps of that polish (0: no polish without
                                  Gauss-Newton); default VF_RANK_POLISH_LAWSON */
+    int vf_aug;               /* VECFIT: diagonal augmentation (issue 24, measured, off):
+                                 after the groups' fits, this many extra poles for each DOF
+                                 of vf_aug_mask in a group of two or more DOFs, with a
+                                 residue on that DOF's diagonal alone (e_i e_i^T r / (s - p)),
+                                 fitted to the pair's residual; 0: none (default) */
+    unsigned vf_aug_mask;     /* VECFIT: the DOFs augmented (bit i: DOF i, 0-based) */
 } gwi_mimo_opts;
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o);
