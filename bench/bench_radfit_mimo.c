@@ -124,8 +124,8 @@ int main(int argc, char **argv)
     unsigned tail = 7;
     int ai = 1;
     double rtol = NAN, cut_lo = 0.0, cut_hi = 0.0, offrel = NAN, weak = NAN;
-    int vsel = -1, weakfit = 0, aug = 0;
-    unsigned augmask = 0u;
+    int vsel = -1, weakfit = 0, aug[4] = {0}, naug = 0;
+    unsigned augmask[4] = {0};
     int rlaw = -1, rgn = -1, rpl = -1;
     while (ai < argc && argv[ai][0] == '-') {
         if (strcmp(argv[ai], "--help") == 0 || strcmp(argv[ai], "-h") == 0) {
@@ -151,8 +151,9 @@ int main(int argc, char **argv)
                    "  -weak X       vecfit: couplings below X sqrt(max|K_ii| max|K_jj|) count in the\n"
                    "                choice in proportion to their size (default 0.1; 0: alike)\n"
                    "  -weakfit      vecfit: that weight also in the fit (relocation, order rule)\n"
-                   "  -aug N M      vecfit: N extra poles on the diagonal of each DOF of mask M\n"
-                   "                (bit i: DOF i, 0-based), fitted to its residual (default 0: none)\n"
+                   "  -aug N M      vecfit: N extra poles on the pairs within the DOFs of mask M\n"
+                   "                (bit i: DOF i, 0-based; one group), fitted to their residual;\n"
+                   "                up to 4 times (default: none)\n"
                    "  -offrel X     coupling drop threshold (default 1e-3)\n"
                    "  -cut W1 W2    frequencies in [W1, W2] rad/s removed before fitting\n"
                    "  -wcut W       also the largest diagonal error on w <= W rad/s\n"
@@ -205,9 +206,9 @@ int main(int argc, char **argv)
             vsel = atoi(argv[++ai]);
         else if (strcmp(argv[ai], "-weakfit") == 0)
             weakfit = 1;
-        else if (strcmp(argv[ai], "-aug") == 0 && ai + 2 < argc) {
-            aug = atoi(argv[++ai]);
-            augmask = (unsigned)strtoul(argv[++ai], NULL, 0);
+        else if (strcmp(argv[ai], "-aug") == 0 && ai + 2 < argc && naug < 4) {
+            aug[naug] = atoi(argv[++ai]);
+            augmask[naug++] = (unsigned)strtoul(argv[++ai], NULL, 0);
         }
         else if (strcmp(argv[ai], "-weak") == 0 && ai + 1 < argc)
             weak = atof(argv[++ai]);
@@ -300,8 +301,10 @@ int main(int argc, char **argv)
             if (!isnan(weak))
                 mo.vf_weak_rel = weak;
             mo.vf_weak_fit = weakfit;
-            mo.vf_aug = aug;
-            mo.vf_aug_mask = augmask;
+            for (int k = 0; k < 4; ++k) {
+                mo.vf_aug[k] = aug[k];
+                mo.vf_aug_set[k] = augmask[k];
+            }
             if (rlaw >= 0)
                 mo.vf_rank_lawson = rlaw;
             if (rgn >= 0)

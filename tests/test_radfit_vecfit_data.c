@@ -284,6 +284,88 @@ static void test_fpso_pairs(void **state)
     gwt_bem_data_free(&d);
 }
 
+/* The augmentation (gwi_mimo_opts.vf_aug, off by default; docs/radfit.md,
+   "FPSO pair by pair", round 8) on the FPSO: 4 extra poles on surge's and
+   on yaw's diagonal alone, fitted to their residual after the group fits.
+   Measured: 66 states (58 + 4 + 4: each added pole pair a rank-one term, 2
+   states), surge 3.72 -> 2.58 % (per-pair 2.88 %), yaw 9.25 -> 6.06 %
+   (7.67 %), every other pair within 0.0002 of the default fit's error,
+   repair 4.65 %. Asserted: those states, surge and yaw at or below the
+   per-pair fit's error (fitted here), the other pairs within 0.001 of the
+   default's, repair within test_fpso_pairs' bound, passive, and the
+   realisation equal to gw_radfit_mimo_eval to 1e-9 of max|K| */
+static void test_fpso_augment(void **state)
+{
+    (void)state;
+    GW_REQUIRE_DATA();
+    const char *rel = "hydro/raw/wamit_numeric_fpso/fpso.1";
+    gwt_bem_data d;
+    if (!gwt_bem_data_load(rel, &d)) {
+        print_message("SKIP: %s absent\n", rel);
+        skip();
+    }
+    gw_radfit_params p;
+    gw_radfit_params_init(&p);
+    gwi_mimo_opts o;
+    gwi_mimo_opts_init(&o);
+    gw_radfit_mimo *fv = NULL, *fa = NULL, *fp = NULL;
+    o.method = GW_RADFIT_VECFIT;
+    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
+                                         GW_DOF_ALL, &p, &o, &fv), GW_OK);
+    o.vf_aug[0] = 4;
+    o.vf_aug_set[0] = 1u << 0; /* surge */
+    o.vf_aug[1] = 4;
+    o.vf_aug_set[1] = 1u << 5; /* yaw */
+    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
+                                         GW_DOF_ALL, &p, &o, &fa), GW_OK);
+    gwi_mimo_opts_init(&o);
+    o.method = GW_RADFIT_PER_PAIR;
+    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
+                                         GW_DOF_ALL, &p, &o, &fp), GW_OK);
+    gw_radfit_mimo_quality qv = {.struct_size = sizeof qv}, qa = {.struct_size = sizeof qa};
+    assert_int_equal(gw_radfit_mimo_get_quality(fv, &qv), GW_OK);
+    assert_int_equal(gw_radfit_mimo_get_quality(fa, &qa), GW_OK);
+    print_message("augmented: %zu states (default %zu), repair %.4f, margin %.3g\n", qa.states,
+                  qv.states, qa.repair_change_max, qa.margin);
+    assert_int_equal(qa.states, qv.states + 8);
+    assert_true(qa.margin >= 0.0);
+    assert_true(qa.repair_change_max <= 0.0484);
+    for (int i = 1; i <= 6; ++i)
+        for (int j = i; j <= 6; ++j) {
+            gw_radfit_mimo_pair_report rv = {.struct_size = sizeof rv}, ra = {.struct_size = sizeof ra},
+                                       rp = {.struct_size = sizeof rp};
+            if (gw_radfit_mimo_get_pair_report(fp, i, j, &rp) != GW_OK)
+                continue;
+            assert_int_equal(gw_radfit_mimo_get_pair_report(fv, i, j, &rv), GW_OK);
+            assert_int_equal(gw_radfit_mimo_get_pair_report(fa, i, j, &ra), GW_OK);
+            print_message("  (%d,%d): augmented %.4f, default %.4f, per-pair %.4f\n", i, j, ra.error,
+                          rv.error, rp.error);
+            if (i == j && (i == 1 || i == 6))
+                assert_true(ra.error <= rp.error);
+            else
+                assert_true(fabs(ra.error - rv.error) <= 0.001);
+        }
+    gw_radiation_mimo v = {.struct_size = sizeof v};
+    assert_int_equal(gw_radfit_mimo_radiation(fa, &v), GW_OK);
+    assert_int_equal(v.order, qa.states);
+    double km = 0.0, dm = 0.0;
+    for (int g = 0; g <= 200; ++g) {
+        double w = d.omega[0] * pow(d.omega[d.n - 1] / d.omega[0], g / 200.0), re[36], im[36];
+        double complex K[36];
+        assert_int_equal(gw_radfit_mimo_eval(fa, w, re, im), GW_OK);
+        gwt_ss_eval(&v, w, K);
+        for (int e = 0; e < 36; ++e) {
+            km = fmax(km, hypot(re[e], im[e]));
+            dm = fmax(dm, cabs(K[e] - (re[e] + I * im[e])));
+        }
+    }
+    assert_true(dm <= 1e-9 * km);
+    gw_radfit_mimo_free(fv);
+    gw_radfit_mimo_free(fa);
+    gw_radfit_mimo_free(fp);
+    gwt_bem_data_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -291,6 +373,7 @@ int main(void)
         cmocka_unit_test(test_ellipsoid_rank),
         cmocka_unit_test(test_fpso),
         cmocka_unit_test(test_fpso_pairs),
+        cmocka_unit_test(test_fpso_augment),
         cmocka_unit_test(test_cylinder),
     };
     return gw_run_tests(tests);

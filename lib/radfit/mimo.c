@@ -72,8 +72,10 @@ void gwi_mimo_opts_init(gwi_mimo_opts *o)
     o->vf_choice = VF_CHOICE;
     o->vf_weak_rel = VF_WEAK_REL;
     o->vf_weak_fit = 0;
-    o->vf_aug = 0;
-    o->vf_aug_mask = 0u;
+    for (int k = 0; k < 4; ++k) {
+        o->vf_aug[k] = 0;
+        o->vf_aug_set[k] = 0u;
+    }
     o->vf_rank_tol = VF_RANK_TOL;
     o->vf_rank_lawson = VF_RANK_LAWSON;
     o->vf_rank_gn = VF_RANK_GN;

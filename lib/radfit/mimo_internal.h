@@ -63,12 +63,14 @@ typedef struct gwi_mimo_opts {
                                  too (0: none); default VF_RANK_GN */
     int vf_rank_polish_lawson; /* VECFIT: Lawson steps of that polish (0: no polish without
                                  Gauss-Newton); default VF_RANK_POLISH_LAWSON */
-    int vf_aug;               /* VECFIT: diagonal augmentation (issue 24, measured, off):
-                                 after the groups' fits, this many extra poles for each DOF
-                                 of vf_aug_mask in a group of two or more DOFs, with a
-                                 residue on that DOF's diagonal alone (e_i e_i^T r / (s - p)),
-                                 fitted to the pair's residual; 0: none (default) */
-    unsigned vf_aug_mask;     /* VECFIT: the DOFs augmented (bit i: DOF i, 0-based) */
+    int vf_aug[4];            /* VECFIT: augmentation (issue 24, measured, off): after the
+                                 groups' fits, for each set k with vf_aug[k] > 0, this many
+                                 extra poles for the DOFs vf_aug_set[k] (bit i: DOF i,
+                                 0-based; within one group), with residues on the pairs
+                                 within the set alone, fitted to those pairs' residual
+                                 (one DOF: e_i e_i^T r / (s - p), a diagonal augmentation);
+                                 0: none (default) */
+    unsigned vf_aug_set[4];
 } gwi_mimo_opts;
 
 void gwi_mimo_opts_init(gwi_mimo_opts *o);

@@ -813,85 +813,107 @@ static gw_status vf_rank_pass(gw_radfit_mimo *f, const gw_radfit_params *p, size
     return st;
 }
 
-/* Diagonal augmentation (od->vf_aug extra poles, od->vf_aug_mask DOFs;
-   measured, off by default): for each such DOF i of a group of two or more
-   DOFs, the pair (i,i)'s residual against the data after the group's fit
-   (and its own repair) is fitted by vecfit at order vf_aug (uniform-K rows,
-   A_inf known: the residual's is 0), the LS or the Lawson residues,
-   whichever has the smaller largest error; its poles are appended to the
-   group's pole set with a residue on (i,i) alone (zero on every other pair
-   of the group), a rank-one term e_i e_i^T r / (s - p) (2 states per
-   conjugate pair, 1 per real pole in the minimal realisation). The
-   repair's parameters keep that structure: a term of u = e_i at each
-   added pole (and, for a group without a reduction, a full term at each
-   of its poles, which leaves them free). The passivity check and repair
-   over the whole model follow as for every vecfit model. */
+/* Augmentation (od->vf_aug[k] extra poles for the DOF set od->vf_aug_set[k];
+   measured, off by default): the residual against the data, after the
+   group's fit (and its own repair), of the pairs within the set is fitted
+   by vecfit at that order (uniform-K rows, A_inf known: the residual's is
+   0), the LS or the Lawson residues, whichever has the smaller largest
+   error; its poles are appended to the group's pole set with residues on
+   the set's pairs alone (zero on the group's other pairs): for one DOF i a
+   rank-one term e_i e_i^T r / (s - p) (2 states per conjugate pair, 1 per
+   real pole in the minimal realisation). The repair's parameters keep that
+   structure: a full term over the set at each added pole (and, for a group
+   without a reduction, a full term over the group at each of its poles,
+   which leaves them free). The passivity check and repair over the whole
+   model follow as for every vecfit model. */
 static gw_status vf_augment(gw_radfit_mimo *f, const gw_radfit_params *p, size_t n,
                             const double *omega, const double *sym, const unsigned char *keepbuf,
                             const gwi_mimo_opts *od)
 {
-    if (od->vf_aug < 1 || !od->vf_aug_mask)
+    int any = 0;
+    for (int k = 0; k < 4; ++k)
+        any |= od->vf_aug[k] > 0 && od->vf_aug_set[k];
+    if (!any)
         return GW_OK;
-    double *res = malloc(sizeof(double) * 2 * n);
+    double *res = malloc(sizeof(double) * 2 * n * 21);
     gwi_vf_in *in = malloc(sizeof(*in));
     gwi_vf_out *vo = malloc(2 * sizeof(*vo));
     gw_status st = GW_OK;
     if (!res || !in || !vo)
         st = GW_ENOMEM;
-    for (int i = 0; i < 6 && st == GW_OK; ++i) {
-        if (!(od->vf_aug_mask & (1u << i)))
+    for (int k = 0; k < 4 && st == GW_OK; ++k) {
+        unsigned sm = od->vf_aug_set[k] & 63u;
+        if (od->vf_aug[k] < 1 || !sm)
             continue;
-        size_t pii = gwi_pair_index(i, i);
-        gwi_mimo_pair *pd = &f->pair[pii];
-        if (pd->state != GWI_PAIR_FITTED)
+        int i0 = 0;
+        while (!(sm & (1u << i0)))
+            i0++;
+        if (f->pair[gwi_pair_index(i0, i0)].state != GWI_PAIR_FITTED)
             continue;
-        size_t g = pd->group, pis[21];
+        size_t g = f->pair[gwi_pair_index(i0, i0)].group, pis[21], sp[21], ns = 0;
         size_t ne = vf_group_pairs(f, g, pis);
         unsigned gm = 0;
         for (size_t e = 0; e < ne; ++e) {
             int a = 0, b = 0;
             gwi_mimo_pair_dofs(pis[e], &a, &b);
             gm |= (1u << a) | (1u << b);
+            if ((sm >> a & 1u) && (sm >> b & 1u))
+                sp[ns++] = pis[e];
         }
-        if (gm == (1u << i) || pd->n + (size_t)od->vf_aug > GW_MAX_RAD_ORDER)
+        size_t n0 = f->pair[pis[0]].n;
+        if ((sm & ~gm) || ns == 0 || n0 + (size_t)od->vf_aug[k] > GW_MAX_RAD_ORDER)
             continue;
-        /* the residual K_data - K, as A, B data with A_inf 0 */
-        const double *As = sym + pii * 2 * n, *Bs = As + n;
-        const unsigned char *kp = keepbuf + pii * n;
-        double ainf = f->a_inf[i * 6 + i];
-        double *Ar = res, *Br = res + n;
-        double ma = 0.0, mb = 0.0;
-        size_t cnt = 0;
-        for (size_t q = 0; q < n; ++q) {
-            double complex kv = gwi_mimo_pair_eval(pd, I * omega[q]);
-            Br[q] = Bs[q] - creal(kv);
-            Ar[q] = As[q] - ainf - cimag(kv) / omega[q];
-            if (kp[q]) {
-                ma += Ar[q];
-                mb += Br[q];
-                cnt++;
-            }
-        }
-        if (cnt == 0)
-            continue;
-        ma /= (double)cnt;
-        mb /= (double)cnt;
         memset(in, 0, sizeof(*in));
+        char names[64] = "";
+        for (size_t e = 0; e < ns; ++e) {
+            /* the residual K_data - K, as A, B data with A_inf 0 */
+            const gwi_mimo_pair *pd = &f->pair[sp[e]];
+            int a = 0, b = 0;
+            gwi_mimo_pair_dofs(sp[e], &a, &b);
+            if (a == b) {
+                size_t l = strlen(names);
+                snprintf(names + l, sizeof(names) - l, "%s%d", l ? "," : "", a + 1);
+            }
+            const double *As = sym + sp[e] * 2 * n, *Bs = As + n;
+            const unsigned char *kp = keepbuf + sp[e] * n;
+            double ainf = f->a_inf[a * 6 + b];
+            double *Ar = res + e * 2 * n, *Br = Ar + n;
+            double ma = 0.0, mb = 0.0;
+            size_t cnt = 0;
+            for (size_t q = 0; q < n; ++q) {
+                double complex kv = gwi_mimo_pair_eval(pd, I * omega[q]);
+                Br[q] = Bs[q] - creal(kv);
+                Ar[q] = As[q] - ainf - cimag(kv) / omega[q];
+                if (kp[q]) {
+                    ma += Ar[q];
+                    mb += Br[q];
+                    cnt++;
+                }
+            }
+            ma /= (double)(cnt ? cnt : 1);
+            mb /= (double)(cnt ? cnt : 1);
+            double ecur = 0.0;
+            for (size_t q = 0; q < n; ++q)
+                if (kp[q])
+                    ecur = fmax(ecur, hypot(Br[q], omega[q] * Ar[q]));
+            in->A[e] = Ar;
+            in->B[e] = Br;
+            in->keep[e] = kp;
+            for (size_t q = 0; q < n; ++q)
+                if (kp[q]) {
+                    in->sst_a[e] += (Ar[q] - ma) * (Ar[q] - ma);
+                    in->sst_b[e] += (Br[q] - mb) * (Br[q] - mb);
+                }
+            in->ainf[e] = 0.0;
+            /* each pair relative to its own largest residual: the fit lowers
+               the set's pairs' errors in proportion */
+            in->scale[e] = ecur > 0.0 ? ecur : pd->scale;
+            in->npts[e] = (double)cnt;
+            in->wt[e] = 1.0;
+        }
         in->nw = n;
         in->omega = omega;
-        in->ne = 1;
-        in->A[0] = Ar;
-        in->B[0] = Br;
-        in->keep[0] = kp;
-        for (size_t q = 0; q < n; ++q)
-            if (kp[q]) {
-                in->sst_a[0] += (Ar[q] - ma) * (Ar[q] - ma);
-                in->sst_b[0] += (Br[q] - mb) * (Br[q] - mb);
-            }
-        in->ainf[0] = 0.0;
-        in->scale[0] = pd->scale;
-        in->npts[0] = (double)cnt;
-        in->wt[0] = 1.0;
+        in->ne = ns;
         in->known = 1;
         in->kappa = od->vf_kappa;
         in->kmode = 1;
@@ -900,7 +922,7 @@ static gw_status vf_augment(gw_radfit_mimo *f, const gw_radfit_params *p, size_t
         in->best_iter = od->vf_best_iter;
         in->lawson = od->vf_lawson;
         gw_radfit_params pv = *p;
-        pv.order_min = pv.order_max = od->vf_aug;
+        pv.order_min = pv.order_max = od->vf_aug[k];
         pv.log = NULL;
         vo[1].n = 0;
         gw_status sv = gwi_vf_fit(in, &pv, 1.0, vo, in->lawson > 0 ? vo + 1 : NULL);
@@ -909,26 +931,30 @@ static gw_status vf_augment(gw_radfit_mimo *f, const gw_radfit_params *p, size_t
             break;
         }
         if (sv != GW_OK || vo->n == 0) {
-            gwi_radfit_log(p, GW_OK, "mimo vecfit: augmentation of (%d,%d): residual not fitted (%s)",
-                           i + 1, i + 1, gw_strerror(sv));
+            gwi_radfit_log(p, GW_OK, "mimo vecfit: augmentation {%s}: residual not fitted (%s)",
+                           names, gw_strerror(sv));
             continue;
         }
         const gwi_vf_out *va = vo[1].n == vo->n && vo[1].err_max < vo->err_max ? vo + 1 : vo;
         double e0 = 0.0;
-        for (size_t q = 0; q < n; ++q)
-            if (kp[q])
-                e0 = fmax(e0, hypot(Br[q], omega[q] * Ar[q]) / pd->scale);
-        gwi_radfit_log(p, GW_OK, "mimo vecfit: augmentation of (%d,%d): %zu poles (%s residues), "
-                       "error %.4g -> %.4g before the repair", i + 1, i + 1, va->n,
+        for (size_t e = 0; e < ns; ++e)
+            for (size_t q = 0; q < n; ++q)
+                if (in->keep[e][q])
+                    e0 = fmax(e0, hypot(in->B[e][q], omega[q] * in->A[e][q]) / in->scale[e]);
+        /* (relative to each pair's residual: e0 = 1, err_max the largest ratio) */
+        gwi_radfit_log(p, GW_OK, "mimo vecfit: augmentation {%s}: %zu poles (%s residues), "
+                       "largest error %.4g -> %.4g before the repair", names, va->n,
                        va == vo ? "LS" : "Lawson", e0, va->err_max);
         /* structure for the repair: a group without terms gets a full term per pole */
+        const gwi_mimo_pair *p0 = &f->pair[pis[0]];
         int has = 0;
         for (size_t t = 0; t < f->nterm; ++t)
             has |= f->term[t].group == g;
-        size_t n0 = pd->n;
-        size_t need = va->n;
+        size_t need = 0;
+        for (size_t m = 0; m < va->n; m += cimag(va->pole[m]) != 0.0 ? 2 : 1)
+            need++;
         if (!has)
-            for (size_t m = 0; m < n0; m += cimag(pd->pole[m]) != 0.0 ? 2 : 1)
+            for (size_t m = 0; m < n0; m += cimag(p0->pole[m]) != 0.0 ? 2 : 1)
                 need++;
         if (f->nterm + need > GWI_MIMO_TERMS)
             continue;
@@ -938,7 +964,7 @@ static gw_status vf_augment(gw_radfit_mimo *f, const gw_radfit_params *p, size_t
                 memset(tm, 0, sizeof(*tm));
                 tm->group = g;
                 tm->m = m;
-                tm->real = cimag(pd->pole[m]) == 0.0;
+                tm->real = cimag(p0->pole[m]) == 0.0;
                 tm->dofs = gm;
                 tm->full = 1;
                 m += tm->real ? 1 : 2;
@@ -949,15 +975,18 @@ static gw_status vf_augment(gw_radfit_mimo *f, const gw_radfit_params *p, size_t
             tm->group = g;
             tm->m = n0 + m;
             tm->real = cimag(va->pole[m]) == 0.0;
-            tm->dofs = 1u << i;
-            tm->u[i] = 1.0;
+            tm->dofs = sm;
+            tm->full = 1;
             m += tm->real ? 1 : 2;
         }
         for (size_t e = 0; e < ne; ++e) {
             gwi_mimo_pair *pp = &f->pair[pis[e]];
+            size_t es = 0;
+            while (es < ns && sp[es] != pis[e])
+                es++;
             for (size_t m = 0; m < va->n; ++m) {
                 pp->pole[n0 + m] = va->pole[m];
-                pp->res[n0 + m] = pp->res0[n0 + m] = pis[e] == pii ? va->res[0][m] : 0.0;
+                pp->res[n0 + m] = pp->res0[n0 + m] = es < ns ? va->res[es][m] : 0.0;
             }
             pp->n = n0 + va->n;
         }
