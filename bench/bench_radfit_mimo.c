@@ -31,7 +31,10 @@
  * 0 the largest, 1 the mean of the pairs' errors after the repair; default 1);
  * -weak X: couplings below X sqrt(max|K_ii| max|K_jj|) weighted by their size in
  * that choice (vf_weak_rel, default 0.1); -weakfit: that weight in the fit too
- * (vf_weak_fit); -offrel X: the coupling drop threshold (off_rel, default 1e-3);
+ * (vf_weak_fit); -aug N M: N extra poles with residues on the pairs within the
+ * DOFs of mask M alone (bit i: DOF i, 0-based; one group), fitted to their
+ * residual after the group fits (vf_aug, vf_aug_set; repeatable up to 4 times,
+ * default none); -offrel X: the coupling drop threshold (off_rel, default 1e-3);
  * -dump DIR: per pair the residual against the data, one file per body,
  * method and pair (DIR/<body>_<method>_<ij>.txt: w, A, B data, A, B model,
  * |K - K_data| / max|K_data|).
@@ -209,8 +212,7 @@ int main(int argc, char **argv)
         else if (strcmp(argv[ai], "-aug") == 0 && ai + 2 < argc && naug < 4) {
             aug[naug] = atoi(argv[++ai]);
             augmask[naug++] = (unsigned)strtoul(argv[++ai], NULL, 0);
-        }
-        else if (strcmp(argv[ai], "-weak") == 0 && ai + 1 < argc)
+        } else if (strcmp(argv[ai], "-weak") == 0 && ai + 1 < argc)
             weak = atof(argv[++ai]);
         else if (strcmp(argv[ai], "-offrel") == 0 && ai + 1 < argc)
             offrel = atof(argv[++ai]);

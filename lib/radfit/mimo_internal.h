@@ -63,7 +63,7 @@ typedef struct gwi_mimo_opts {
                                  too (0: none); default VF_RANK_GN */
     int vf_rank_polish_lawson; /* VECFIT: Lawson steps of that polish (0: no polish without
                                  Gauss-Newton); default VF_RANK_POLISH_LAWSON */
-    int vf_aug[4];            /* VECFIT: augmentation (issue 24, measured, off): after the
+    int vf_aug[4];             /* VECFIT: augmentation (issue 24, measured, off): after the
                                  groups' fits, for each set k with vf_aug[k] > 0, this many
                                  extra poles for the DOFs vf_aug_set[k] (bit i: DOF i,
                                  0-based; within one group), with residues on the pairs

@@ -942,9 +942,10 @@ static gw_status vf_augment(gw_radfit_mimo *f, const gw_radfit_params *p, size_t
                 if (in->keep[e][q])
                     e0 = fmax(e0, hypot(in->B[e][q], omega[q] * in->A[e][q]) / in->scale[e]);
         /* (relative to each pair's residual: e0 = 1, err_max the largest ratio) */
-        gwi_radfit_log(p, GW_OK, "mimo vecfit: augmentation {%s}: %zu poles (%s residues), "
-                       "largest error %.4g -> %.4g before the repair", names, va->n,
-                       va == vo ? "LS" : "Lawson", e0, va->err_max);
+        gwi_radfit_log(p, GW_OK,
+                       "mimo vecfit: augmentation {%s}: %zu poles (%s residues), "
+                       "largest error %.4g -> %.4g before the repair",
+                       names, va->n, va == vo ? "LS" : "Lawson", e0, va->err_max);
         /* structure for the repair: a group without terms gets a full term per pole */
         const gwi_mimo_pair *p0 = &f->pair[pis[0]];
         int has = 0;
