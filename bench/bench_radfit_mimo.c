@@ -31,7 +31,10 @@
  * 0 the largest, 1 the mean of the pairs' errors after the repair; default 1);
  * -weak X: couplings below X sqrt(max|K_ii| max|K_jj|) weighted by their size in
  * that choice (vf_weak_rel, default 0.1); -weakfit: that weight in the fit too
- * (vf_weak_fit); -offrel X: the coupling drop threshold (off_rel, default 1e-3);
+ * (vf_weak_fit); -aug N M: N extra poles with residues on the pairs within the
+ * DOFs of mask M alone (bit i: DOF i, 0-based; one group), fitted to their
+ * residual after the group fits (vf_aug, vf_aug_set; repeatable up to 4 times,
+ * default none); -offrel X: the coupling drop threshold (off_rel, default 1e-3);
  * -dump DIR: per pair the residual against the data, one file per body,
  * method and pair (DIR/<body>_<method>_<ij>.txt: w, A, B data, A, B model,
  * |K - K_data| / max|K_data|).
@@ -124,7 +127,8 @@ int main(int argc, char **argv)
     unsigned tail = 7;
     int ai = 1;
     double rtol = NAN, cut_lo = 0.0, cut_hi = 0.0, offrel = NAN, weak = NAN;
-    int vsel = -1, weakfit = 0;
+    int vsel = -1, weakfit = 0, aug[4] = {0}, naug = 0;
+    unsigned augmask[4] = {0};
     int rlaw = -1, rgn = -1, rpl = -1;
     while (ai < argc && argv[ai][0] == '-') {
         if (strcmp(argv[ai], "--help") == 0 || strcmp(argv[ai], "-h") == 0) {
@@ -150,6 +154,9 @@ int main(int argc, char **argv)
                    "  -weak X       vecfit: couplings below X sqrt(max|K_ii| max|K_jj|) count in the\n"
                    "                choice in proportion to their size (default 0.1; 0: alike)\n"
                    "  -weakfit      vecfit: that weight also in the fit (relocation, order rule)\n"
+                   "  -aug N M      vecfit: N extra poles on the pairs within the DOFs of mask M\n"
+                   "                (bit i: DOF i, 0-based; one group), fitted to their residual;\n"
+                   "                up to 4 times (default: none)\n"
                    "  -offrel X     coupling drop threshold (default 1e-3)\n"
                    "  -cut W1 W2    frequencies in [W1, W2] rad/s removed before fitting\n"
                    "  -wcut W       also the largest diagonal error on w <= W rad/s\n"
@@ -202,7 +209,10 @@ int main(int argc, char **argv)
             vsel = atoi(argv[++ai]);
         else if (strcmp(argv[ai], "-weakfit") == 0)
             weakfit = 1;
-        else if (strcmp(argv[ai], "-weak") == 0 && ai + 1 < argc)
+        else if (strcmp(argv[ai], "-aug") == 0 && ai + 2 < argc && naug < 4) {
+            aug[naug] = atoi(argv[++ai]);
+            augmask[naug++] = (unsigned)strtoul(argv[++ai], NULL, 0);
+        } else if (strcmp(argv[ai], "-weak") == 0 && ai + 1 < argc)
             weak = atof(argv[++ai]);
         else if (strcmp(argv[ai], "-offrel") == 0 && ai + 1 < argc)
             offrel = atof(argv[++ai]);
@@ -293,6 +303,10 @@ int main(int argc, char **argv)
             if (!isnan(weak))
                 mo.vf_weak_rel = weak;
             mo.vf_weak_fit = weakfit;
+            for (int k = 0; k < 4; ++k) {
+                mo.vf_aug[k] = aug[k];
+                mo.vf_aug_set[k] = augmask[k];
+            }
             if (rlaw >= 0)
                 mo.vf_rank_lawson = rlaw;
             if (rgn >= 0)
