@@ -142,6 +142,28 @@ static void test_cylinder(void **state)
     run("hydro/raw/wamit_out_cylinder/cyl.out", 20, 0, 0.0, 0, 0.09);
 }
 
+/* The fit's realisation for gw_body_sim (gw_radfit_mimo_radiation) has
+   the reported number of states and gives the fitted K(jw) to 1e-9 of
+   max |K| at 201 frequencies log-spaced over the data's band. */
+static void assert_realisation_exact(const gw_radfit_mimo *f, size_t states, const gwt_bem_data *d)
+{
+    gw_radiation_mimo v = {.struct_size = sizeof v};
+    assert_int_equal(gw_radfit_mimo_radiation(f, &v), GW_OK);
+    assert_int_equal(v.order, states);
+    double km = 0.0, dm = 0.0;
+    for (int g = 0; g <= 200; ++g) {
+        double w = d->omega[0] * pow(d->omega[d->n - 1] / d->omega[0], g / 200.0), re[36], im[36];
+        double complex K[36];
+        assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
+        gwt_ss_eval(&v, w, K);
+        for (int e = 0; e < 36; ++e) {
+            km = fmax(km, hypot(re[e], im[e]));
+            dm = fmax(dm, cabs(K[e] - (re[e] + I * im[e])));
+        }
+    }
+    assert_true(dm <= 1e-9 * km);
+}
+
 /* the rank reduction and its polish (default) against the per-column
    realisation of the same fits (vf_rank_tol < 0, no polish) on the
    ellipsoid: measured 23 states against 31 (issue 24's <= 24 met),
@@ -196,21 +218,7 @@ static void test_ellipsoid_rank(void **state)
     assert_true(ec <= ec0);
     assert_true(q.repair_change_max <= 0.01);
     assert_true(q.margin >= 0.0);
-    gw_radiation_mimo v = {.struct_size = sizeof v};
-    assert_int_equal(gw_radfit_mimo_radiation(f, &v), GW_OK);
-    assert_int_equal(v.order, q.states);
-    double km = 0.0, dm = 0.0;
-    for (int g = 0; g <= 200; ++g) {
-        double w = d.omega[0] * pow(d.omega[d.n - 1] / d.omega[0], g / 200.0), re[36], im[36];
-        double complex K[36];
-        assert_int_equal(gw_radfit_mimo_eval(f, w, re, im), GW_OK);
-        gwt_ss_eval(&v, w, K);
-        for (int e = 0; e < 36; ++e) {
-            km = fmax(km, hypot(re[e], im[e]));
-            dm = fmax(dm, cabs(K[e] - (re[e] + I * im[e])));
-        }
-    }
-    assert_true(dm <= 1e-9 * km);
+    assert_realisation_exact(f, q.states, &d);
     gw_radfit_mimo_free(f);
     gw_radfit_mimo_free(f0);
     gwt_bem_data_free(&d);
@@ -345,21 +353,7 @@ static void test_fpso_augment(void **state)
             else
                 assert_true(fabs(ra.error - rv.error) <= 0.001);
         }
-    gw_radiation_mimo v = {.struct_size = sizeof v};
-    assert_int_equal(gw_radfit_mimo_radiation(fa, &v), GW_OK);
-    assert_int_equal(v.order, qa.states);
-    double km = 0.0, dm = 0.0;
-    for (int g = 0; g <= 200; ++g) {
-        double w = d.omega[0] * pow(d.omega[d.n - 1] / d.omega[0], g / 200.0), re[36], im[36];
-        double complex K[36];
-        assert_int_equal(gw_radfit_mimo_eval(fa, w, re, im), GW_OK);
-        gwt_ss_eval(&v, w, K);
-        for (int e = 0; e < 36; ++e) {
-            km = fmax(km, hypot(re[e], im[e]));
-            dm = fmax(dm, cabs(K[e] - (re[e] + I * im[e])));
-        }
-    }
-    assert_true(dm <= 1e-9 * km);
+    assert_realisation_exact(fa, qa.states, &d);
     gw_radfit_mimo_free(fv);
     gw_radfit_mimo_free(fa);
     gw_radfit_mimo_free(fp);
