@@ -526,6 +526,30 @@ GWI_INLINE_SPEED void acc_run(gw_real *restrict sum, gw_real *restrict comp, con
     for (i = 0; i < n; ++i) gwi_acc_add(&sum[i], &comp[i], inc[i]);
 }
 
+/* NaN iff some yn[i] is not finite: a sum of yn[i] * 0, whose order does
+ * not change that (independent partial sums in a speed build; one sum over
+ * the written entries in a size build). */
+GWI_INLINE gw_real nonfinite_sum(const gw_sim *s, const gw_real *yn)
+{
+    const size_t ny = s->ny;
+    gw_real bad = GWI_R(0.0);
+    size_t i;
+#ifndef __OPTIMIZE_SIZE__
+    gw_real b1 = GWI_R(0.0), b2 = GWI_R(0.0);
+    for (i = 0; i < Y_EN; i += 2) {
+        bad += yn[i] * GWI_R(0.0);
+        if (i + 1 < Y_EN) b1 += yn[i + 1] * GWI_R(0.0);
+    }
+    for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) b1 += yn[i] * GWI_R(0.0);
+    for (i = Y_X; i < ny; ++i) b2 += yn[i] * GWI_R(0.0);
+    bad += b1 + b2;
+#else
+    for (i = 0; i < ny; ++i)
+        if (i < Y_EN + GWI_NWA(s) || i >= Y_X) bad += yn[i] * GWI_R(0.0); /* not the unstepped integrals */
+#endif
+    return bad;
+}
+
 gw_status gw_sim_step(gw_sim *s, size_t nsteps)
 {
     gw_real yn[GWI_NY_MAX];
@@ -541,7 +565,6 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         const gw_real t = gwi_count_real(s->step_count) * h;
         int sub = 0;
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
-        gw_real bad = GWI_R(0.0);
         size_t mdamp, m, nrk = 1, nrhs;
         int why;
         gwi_step_kind ev;
@@ -614,24 +637,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             }
             sub = 1;
         }
-        {
-            /* NaN iff some yn[i] is not finite: a sum of yn[i] * 0, whose
-             * order does not change that (independent partial sums in a
-             * speed build; one sum over the written entries in a size build) */
-#ifndef __OPTIMIZE_SIZE__
-            gw_real b1 = GWI_R(0.0), b2 = GWI_R(0.0);
-            for (i = 0; i < Y_EN; i += 2) {
-                bad += yn[i] * GWI_R(0.0);
-                if (i + 1 < Y_EN) b1 += yn[i + 1] * GWI_R(0.0);
-            }
-            for (i = Y_EN; i < Y_EN + GWI_NWA(s); ++i) b1 += yn[i] * GWI_R(0.0);
-            for (i = Y_X; i < ny; ++i) b2 += yn[i] * GWI_R(0.0);
-            bad += b1 + b2;
-#else
-            for (i = 0; i < ny; ++i)
-                if (i < Y_EN + GWI_NWA(s) || i >= Y_X) bad += yn[i] * GWI_R(0.0); /* not the unstepped integrals */
-#endif
-        }
+        const gw_real bad = nonfinite_sum(s, yn);
         if (bad != GWI_R(0.0) || !GWI_FINITE(bad)) {
             s->stopped = 1; /* keep the last finite state */
             return GW_ENONFINITE;
