@@ -813,6 +813,118 @@ static gw_status vf_rank_pass(gw_radfit_mimo *f, const gw_radfit_params *p, size
     return st;
 }
 
+/* vf_augment's input: the residual K_data - K of the set's pairs sp[0..ns)
+   as A, B data with A_inf 0 (in res), each relative to its own largest
+   residual; names: the set's diagonal DOFs (1-based) for the log. */
+static void aug_inputs(const gw_radfit_mimo *f, size_t n, const double *omega, const double *sym,
+                       const unsigned char *keepbuf, const size_t *sp, size_t ns, double *res,
+                       gwi_vf_in *in, char *names, size_t nsz)
+{
+    memset(in, 0, sizeof(*in));
+    names[0] = '\0';
+    for (size_t e = 0; e < ns; ++e) {
+        /* the residual K_data - K, as A, B data with A_inf 0 */
+        const gwi_mimo_pair *pd = &f->pair[sp[e]];
+        int a = 0, b = 0;
+        gwi_mimo_pair_dofs(sp[e], &a, &b);
+        if (a == b) {
+            size_t l = strlen(names);
+            snprintf(names + l, nsz - l, "%s%d", l ? "," : "", a + 1);
+        }
+        const double *As = sym + sp[e] * 2 * n, *Bs = As + n;
+        const unsigned char *kp = keepbuf + sp[e] * n;
+        double ainf = f->a_inf[a * 6 + b];
+        double *Ar = res + e * 2 * n, *Br = Ar + n;
+        double ma = 0.0, mb = 0.0;
+        size_t cnt = 0;
+        for (size_t q = 0; q < n; ++q) {
+            double complex kv = gwi_mimo_pair_eval(pd, I * omega[q]);
+            Br[q] = Bs[q] - creal(kv);
+            Ar[q] = As[q] - ainf - cimag(kv) / omega[q];
+            if (kp[q]) {
+                ma += Ar[q];
+                mb += Br[q];
+                cnt++;
+            }
+        }
+        ma /= (double)(cnt ? cnt : 1);
+        mb /= (double)(cnt ? cnt : 1);
+        double ecur = 0.0;
+        for (size_t q = 0; q < n; ++q)
+            if (kp[q])
+                ecur = fmax(ecur, hypot(Br[q], omega[q] * Ar[q]));
+        in->A[e] = Ar;
+        in->B[e] = Br;
+        in->keep[e] = kp;
+        for (size_t q = 0; q < n; ++q)
+            if (kp[q]) {
+                in->sst_a[e] += (Ar[q] - ma) * (Ar[q] - ma);
+                in->sst_b[e] += (Br[q] - mb) * (Br[q] - mb);
+            }
+        in->ainf[e] = 0.0;
+        /* each pair relative to its own largest residual: the fit lowers
+           the set's pairs' errors in proportion */
+        in->scale[e] = ecur > 0.0 ? ecur : pd->scale;
+        in->npts[e] = (double)cnt;
+        in->wt[e] = 1.0;
+    }
+}
+
+/* vf_augment's result va (poles appended after the group's n0) attached to
+   group g (DOFs gm, pairs pis[0..ne)) with residues on the set's pairs
+   sp[0..ns) (DOFs sm) alone, and the repair's terms that keep that
+   structure; 0 (nothing changed) when the terms do not fit. */
+static int aug_attach(gw_radfit_mimo *f, size_t g, unsigned gm, unsigned sm, const size_t *pis, size_t ne,
+                      const size_t *sp, size_t ns, size_t n0, const gwi_vf_out *va)
+{
+    /* structure for the repair: a group without terms gets a full term per pole */
+    const gwi_mimo_pair *p0 = &f->pair[pis[0]];
+    int has = 0;
+    for (size_t t = 0; t < f->nterm; ++t)
+        has |= f->term[t].group == g;
+    size_t need = 0;
+    for (size_t m = 0; m < va->n; m += cimag(va->pole[m]) != 0.0 ? 2 : 1)
+        need++;
+    if (!has)
+        for (size_t m = 0; m < n0; m += cimag(p0->pole[m]) != 0.0 ? 2 : 1)
+            need++;
+    if (f->nterm + need > GWI_MIMO_TERMS)
+        return 0;
+    if (!has)
+        for (size_t m = 0; m < n0;) {
+            gwi_mimo_term *tm = &f->term[f->nterm++];
+            memset(tm, 0, sizeof(*tm));
+            tm->group = g;
+            tm->m = m;
+            tm->real = cimag(p0->pole[m]) == 0.0;
+            tm->dofs = gm;
+            tm->full = 1;
+            m += tm->real ? 1 : 2;
+        }
+    for (size_t m = 0; m < va->n;) {
+        gwi_mimo_term *tm = &f->term[f->nterm++];
+        memset(tm, 0, sizeof(*tm));
+        tm->group = g;
+        tm->m = n0 + m;
+        tm->real = cimag(va->pole[m]) == 0.0;
+        tm->dofs = sm;
+        tm->full = 1;
+        m += tm->real ? 1 : 2;
+    }
+    for (size_t e = 0; e < ne; ++e) {
+        gwi_mimo_pair *pp = &f->pair[pis[e]];
+        size_t es = 0;
+        while (es < ns && sp[es] != pis[e])
+            es++;
+        for (size_t m = 0; m < va->n; ++m) {
+            pp->pole[n0 + m] = va->pole[m];
+            pp->res[n0 + m] = pp->res0[n0 + m] = es < ns ? va->res[es][m] : 0.0;
+        }
+        pp->n = n0 + va->n;
+    }
+    return 1;
+}
+
 /* Augmentation (od->vf_aug[k] extra poles for the DOF set od->vf_aug_set[k];
    measured, off by default): the residual against the data, after the
    group's fit (and its own repair), of the pairs within the set is fitted
@@ -863,54 +975,8 @@ static gw_status vf_augment(gw_radfit_mimo *f, const gw_radfit_params *p, size_t
         size_t n0 = f->pair[pis[0]].n;
         if ((sm & ~gm) || ns == 0 || n0 + (size_t)od->vf_aug[k] > GW_MAX_RAD_ORDER)
             continue;
-        memset(in, 0, sizeof(*in));
-        char names[64] = "";
-        for (size_t e = 0; e < ns; ++e) {
-            /* the residual K_data - K, as A, B data with A_inf 0 */
-            const gwi_mimo_pair *pd = &f->pair[sp[e]];
-            int a = 0, b = 0;
-            gwi_mimo_pair_dofs(sp[e], &a, &b);
-            if (a == b) {
-                size_t l = strlen(names);
-                snprintf(names + l, sizeof(names) - l, "%s%d", l ? "," : "", a + 1);
-            }
-            const double *As = sym + sp[e] * 2 * n, *Bs = As + n;
-            const unsigned char *kp = keepbuf + sp[e] * n;
-            double ainf = f->a_inf[a * 6 + b];
-            double *Ar = res + e * 2 * n, *Br = Ar + n;
-            double ma = 0.0, mb = 0.0;
-            size_t cnt = 0;
-            for (size_t q = 0; q < n; ++q) {
-                double complex kv = gwi_mimo_pair_eval(pd, I * omega[q]);
-                Br[q] = Bs[q] - creal(kv);
-                Ar[q] = As[q] - ainf - cimag(kv) / omega[q];
-                if (kp[q]) {
-                    ma += Ar[q];
-                    mb += Br[q];
-                    cnt++;
-                }
-            }
-            ma /= (double)(cnt ? cnt : 1);
-            mb /= (double)(cnt ? cnt : 1);
-            double ecur = 0.0;
-            for (size_t q = 0; q < n; ++q)
-                if (kp[q])
-                    ecur = fmax(ecur, hypot(Br[q], omega[q] * Ar[q]));
-            in->A[e] = Ar;
-            in->B[e] = Br;
-            in->keep[e] = kp;
-            for (size_t q = 0; q < n; ++q)
-                if (kp[q]) {
-                    in->sst_a[e] += (Ar[q] - ma) * (Ar[q] - ma);
-                    in->sst_b[e] += (Br[q] - mb) * (Br[q] - mb);
-                }
-            in->ainf[e] = 0.0;
-            /* each pair relative to its own largest residual: the fit lowers
-               the set's pairs' errors in proportion */
-            in->scale[e] = ecur > 0.0 ? ecur : pd->scale;
-            in->npts[e] = (double)cnt;
-            in->wt[e] = 1.0;
-        }
+        char names[64];
+        aug_inputs(f, n, omega, sym, keepbuf, sp, ns, res, in, names, sizeof names);
         in->nw = n;
         in->omega = omega;
         in->ne = ns;
@@ -946,51 +1012,7 @@ static gw_status vf_augment(gw_radfit_mimo *f, const gw_radfit_params *p, size_t
                        "mimo vecfit: augmentation {%s}: %zu poles (%s residues), "
                        "largest error %.4g -> %.4g before the repair",
                        names, va->n, va == vo ? "LS" : "Lawson", e0, va->err_max);
-        /* structure for the repair: a group without terms gets a full term per pole */
-        const gwi_mimo_pair *p0 = &f->pair[pis[0]];
-        int has = 0;
-        for (size_t t = 0; t < f->nterm; ++t)
-            has |= f->term[t].group == g;
-        size_t need = 0;
-        for (size_t m = 0; m < va->n; m += cimag(va->pole[m]) != 0.0 ? 2 : 1)
-            need++;
-        if (!has)
-            for (size_t m = 0; m < n0; m += cimag(p0->pole[m]) != 0.0 ? 2 : 1)
-                need++;
-        if (f->nterm + need > GWI_MIMO_TERMS)
-            continue;
-        if (!has)
-            for (size_t m = 0; m < n0;) {
-                gwi_mimo_term *tm = &f->term[f->nterm++];
-                memset(tm, 0, sizeof(*tm));
-                tm->group = g;
-                tm->m = m;
-                tm->real = cimag(p0->pole[m]) == 0.0;
-                tm->dofs = gm;
-                tm->full = 1;
-                m += tm->real ? 1 : 2;
-            }
-        for (size_t m = 0; m < va->n;) {
-            gwi_mimo_term *tm = &f->term[f->nterm++];
-            memset(tm, 0, sizeof(*tm));
-            tm->group = g;
-            tm->m = n0 + m;
-            tm->real = cimag(va->pole[m]) == 0.0;
-            tm->dofs = sm;
-            tm->full = 1;
-            m += tm->real ? 1 : 2;
-        }
-        for (size_t e = 0; e < ne; ++e) {
-            gwi_mimo_pair *pp = &f->pair[pis[e]];
-            size_t es = 0;
-            while (es < ns && sp[es] != pis[e])
-                es++;
-            for (size_t m = 0; m < va->n; ++m) {
-                pp->pole[n0 + m] = va->pole[m];
-                pp->res[n0 + m] = pp->res0[n0 + m] = es < ns ? va->res[es][m] : 0.0;
-            }
-            pp->n = n0 + va->n;
-        }
+        (void)aug_attach(f, g, gm, sm, pis, ne, sp, ns, n0, va);
     }
     free(res);
     free(in);
