@@ -43,6 +43,28 @@ static void coupling_worst(const gw_radfit_mimo *f, double *err, double *chg)
         }
 }
 
+/* The whole-body fit of d by method (gwi_radfit_mimo_fit, default
+   parameters and options); aug: the augmentation of test_fpso_augment, 4
+   extra poles on surge's and on yaw's diagonal alone. */
+static gw_radfit_mimo *fit_whole(const gwt_bem_data *d, gw_radfit_method method, int aug)
+{
+    gw_radfit_params p;
+    gw_radfit_params_init(&p);
+    gwi_mimo_opts o;
+    gwi_mimo_opts_init(&o);
+    o.method = method;
+    if (aug) {
+        o.vf_aug[0] = 4;
+        o.vf_aug_set[0] = 1u << 0; /* surge */
+        o.vf_aug[1] = 4;
+        o.vf_aug_set[1] = 1u << 5; /* yaw */
+    }
+    gw_radfit_mimo *f = NULL;
+    assert_int_equal(gwi_radfit_mimo_fit(d->n, d->omega, d->A, d->B, d->has_ainf ? d->ainf : NULL, GW_DOF_ALL,
+                                         &p, &o, &f), GW_OK);
+    return f;
+}
+
 /* compare_coupling: also the worst coupling error and the largest repair
    change no larger than the per-pair fit's (issue 24: "same or better
    error per pair") */
@@ -55,17 +77,7 @@ static void run(const char *rel, size_t max_states, int compare_error, double ma
         print_message("SKIP: %s absent (or no NetCDF support)\n", rel);
         skip();
     }
-    gw_radfit_params p;
-    gw_radfit_params_init(&p);
-    gwi_mimo_opts o;
-    gwi_mimo_opts_init(&o);
-    gw_radfit_mimo *fv = NULL, *fp = NULL;
-    o.method = GW_RADFIT_VECFIT;
-    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
-                                         GW_DOF_ALL, &p, &o, &fv), GW_OK);
-    o.method = GW_RADFIT_PER_PAIR;
-    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
-                                         GW_DOF_ALL, &p, &o, &fp), GW_OK);
+    gw_radfit_mimo *fv = fit_whole(&d, GW_RADFIT_VECFIT, 0), *fp = fit_whole(&d, GW_RADFIT_PER_PAIR, 0);
     gw_radfit_mimo_quality qv = {.struct_size = sizeof qv}, qp = {.struct_size = sizeof qp};
     assert_int_equal(gw_radfit_mimo_get_quality(fv, &qv), GW_OK);
     assert_int_equal(gw_radfit_mimo_get_quality(fp, &qp), GW_OK);
@@ -245,17 +257,7 @@ static void test_fpso_pairs(void **state)
         print_message("SKIP: %s absent\n", rel);
         skip();
     }
-    gw_radfit_params p;
-    gw_radfit_params_init(&p);
-    gwi_mimo_opts o;
-    gwi_mimo_opts_init(&o);
-    gw_radfit_mimo *fv = NULL, *fp = NULL;
-    o.method = GW_RADFIT_VECFIT;
-    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
-                                         GW_DOF_ALL, &p, &o, &fv), GW_OK);
-    o.method = GW_RADFIT_PER_PAIR;
-    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
-                                         GW_DOF_ALL, &p, &o, &fp), GW_OK);
+    gw_radfit_mimo *fv = fit_whole(&d, GW_RADFIT_VECFIT, 0), *fp = fit_whole(&d, GW_RADFIT_PER_PAIR, 0);
     gw_radfit_mimo_quality qv = {.struct_size = sizeof qv};
     assert_int_equal(gw_radfit_mimo_get_quality(fv, &qv), GW_OK);
     assert_true(qv.states <= 58);
@@ -312,24 +314,8 @@ static void test_fpso_augment(void **state)
         print_message("SKIP: %s absent\n", rel);
         skip();
     }
-    gw_radfit_params p;
-    gw_radfit_params_init(&p);
-    gwi_mimo_opts o;
-    gwi_mimo_opts_init(&o);
-    gw_radfit_mimo *fv = NULL, *fa = NULL, *fp = NULL;
-    o.method = GW_RADFIT_VECFIT;
-    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
-                                         GW_DOF_ALL, &p, &o, &fv), GW_OK);
-    o.vf_aug[0] = 4;
-    o.vf_aug_set[0] = 1u << 0; /* surge */
-    o.vf_aug[1] = 4;
-    o.vf_aug_set[1] = 1u << 5; /* yaw */
-    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
-                                         GW_DOF_ALL, &p, &o, &fa), GW_OK);
-    gwi_mimo_opts_init(&o);
-    o.method = GW_RADFIT_PER_PAIR;
-    assert_int_equal(gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
-                                         GW_DOF_ALL, &p, &o, &fp), GW_OK);
+    gw_radfit_mimo *fv = fit_whole(&d, GW_RADFIT_VECFIT, 0), *fa = fit_whole(&d, GW_RADFIT_VECFIT, 1),
+                   *fp = fit_whole(&d, GW_RADFIT_PER_PAIR, 0);
     gw_radfit_mimo_quality qv = {.struct_size = sizeof qv}, qa = {.struct_size = sizeof qa};
     assert_int_equal(gw_radfit_mimo_get_quality(fv, &qv), GW_OK);
     assert_int_equal(gw_radfit_mimo_get_quality(fa, &qa), GW_OK);
