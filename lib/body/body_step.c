@@ -131,9 +131,9 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     size_t i, j;
     int clip = 0;
     unit_rot(P, ps, vr, nr, &w1, &w2, &w3); /* w = R^T w_h */
-    T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &us->ceff, &clip) + un->ext_torque;
+    T = gwi_law_mode(GWI_LAW(un), e, ed, (smode >> (6u * u + 3u)) & 7u, &us->ceff, &clip) + un->ext_torque;
     if (clip) *sat |= 1u << u;
-    gwi_endstop_mode(e, ed, un->limit, un->stop_k, un->stop_beta, (smode >> (3u * u)) & 7u, &ts, &diss);
+    gwi_endstop_mode(e, ed, un->limit, un->stop_k, un->stop_beta, (smode >> (6u * u)) & 7u, &ts, &diss);
     if (un->loss.has_fric) {
         /* bearing friction on the spin axis (relative rate ws) */
         ws = un->spin_state ? un->omega0 + y[orr + un->ir] : un->omega0;
@@ -451,8 +451,8 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
 /* The right-hand side at y (rhs_at). Hosts (not -Os) get a second copy of
  * it instantiated for the parity case's layout (GWI_D1_LAYOUT): its loops
  * fold to straight code. The same operations in the same order: the same
- * results. smode: each unit's stop law, 3 bits per unit (GWI_STOP_*,
- * engine.h; 0: the law as it is, the plain step's), set by the contact
+ * results. smode: each unit's law mode, 6 bits per unit (engine.h GWI_MODE_*,
+ * 0: the law as it is, the plain step's), set by the contact
  * integrator. */
 GWI_SCALAR static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y,
                            const gw_real *restrict f, const gw_real *restrict trig,
@@ -838,7 +838,6 @@ typedef struct body_contact_ctx {
     const gw_body_sim *s;
     const gw_real *y0;
     gw_real t0[2 * GW_MAX_UNITS];
-    unsigned sat_or, sat_and; /* the saturation bits of all evaluations */
 } body_contact_ctx;
 
 static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode)
@@ -847,7 +846,7 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
     const gw_body_sim *s = x->s;
     const size_t na = s->na, ny = s->ny;
     gw_real f[6], trig[2 * GW_MAX_UNITS], kw[GWI_NW_MAX];
-    unsigned sat = 0u, smode = 0u; /* 3 bits per unit: GWI_STOP_* */
+    unsigned sat = 0u, smode = 0u; /* 6 bits per unit: its law mode (engine.h GWI_MODE_*) */
     size_t i, k;
     for (i = 0; i < na; ++i) f[i] = GWI_R(0.0);
     for (k = 0; k < s->nwave; ++k) {
@@ -860,11 +859,9 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
         sn = w->sn * rc + w->cn * rs;
         for (i = 0; i < na; ++i) f[i] += ac[i] * c - as[i] * sn;
     }
-    for (k = 0; k < s->nu; ++k) smode |= (unsigned)mode[k] << (3u * k);
+    for (k = 0; k < s->nu; ++k) smode |= (unsigned)mode[k] << (6u * k);
     trig_near(s, x->y0, y, x->t0, trig);
     rhs(s, y, f, trig, dy, kw, NULL, &sat, smode);
-    x->sat_or |= sat;
-    x->sat_and &= sat;
     for (i = 0; i < s->nws; ++i) dy[ny + i] = kw[s->wsel[i]];
 }
 
@@ -891,12 +888,13 @@ static void contact_model(const gw_body_sim *s, body_contact_ctx *x, gwi_contact
     c->maxp = GWI_CONTACT_MAXP(c->nuni);
     for (u = 0; u < s->nu; ++u) c->rate[u] = gwi_sqrt(s->unit[u].stop_k * s->unit[u].inv_ie);
     for (u = 0; u < s->nu; ++u) c->beta[u] = s->unit[u].stop_beta;
+    for (u = 0; u < s->nu; ++u) c->law[u] = gwi_contact_law(GWI_LAW(&s->unit[u]));
 }
 
 /* A step at the end stop by the engine's contact integrator: yn gets the
- * state, inc the stepped integrals' increments. Returns 1 when a PTO
- * saturation switched during the step (gw_sim's rule). */
-static int contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gwi_contact_count *cnt)
+ * state, inc the stepped integrals' increments (a PTO saturation switch is
+ * one of its located events). */
+static void contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gwi_contact_count *cnt)
 {
     const size_t ny = s->ny, n = ny + s->nws;
     /* the contact vectors follow ys (body.c's layout) */
@@ -909,14 +907,11 @@ static int contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gw
     for (u = ny; u < n; ++u) y0[u] = GWI_R(0.0);
     x.s = s;
     x.y0 = s->y;
-    x.sat_or = 0u;
-    x.sat_and = ~0u;
     trig_exact(s, s->y, x.t0);
     contact_model(s, &x, &c);
     gwi_contact_step(&c, h, y0, out, ws, cnt);
     memcpy(yn, out, ny * sizeof(gw_real));
     memcpy(inc, out + ny, s->nws * sizeof(gw_real));
-    return (x.sat_or & ((1u << s->nu) - 1u)) != (x.sat_and & ((1u << s->nu) - 1u));
 }
 
 /* Each unit with a law source sets its law once per step from the state at
@@ -1011,7 +1006,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             /* the stop's contact integrator (engine_contact.c): located
              * entries and exits, order-6 pieces in contact */
             gwi_contact_count cc;
-            const int satsw = contact_step(s, h, yn, wa, &cc);
+            contact_step(s, h, yn, wa, &cc);
 #if !GWI_LONG_RUN
             for (i = 0; i < nws; ++i) wa[i] += s->w[sel[i]];
 #endif
@@ -1020,13 +1015,6 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             m = cc.pieces;
             nrhs = 4 * nrk + cc.rhs;
             nrk += m;
-            if (satsw) {
-                /* a saturation switched inside the contact: the uniform substeps */
-                m = nsub > GWI_SAT_SUB ? nsub : GWI_SAT_SUB;
-                nrhs += 4 * m;
-                nrk += m;
-                ev = GWI_STEP_STIFF_AT_STOP;
-            }
         } else {
             m = gwi_step_substeps(ev, nsub, mdamp, &why);
             nrhs = 4 * (nrk + m);

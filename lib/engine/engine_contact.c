@@ -171,10 +171,10 @@ static void if_units(const gwi_contact *c, const gw_real *y, gw_real hp, const u
     size_t u;
     for (u = 0; u < c->nu; ++u) {
         const size_t ie = c->oe + c->se * u;
-        iu[u].on = mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG;
+        iu[u].on = GWI_MODE_STOP(mode[u]) == GWI_STOP_POS || GWI_MODE_STOP(mode[u]) == GWI_STOP_NEG;
         if (!iu[u].on) continue;
         {
-            const gw_real sg = mode[u] == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
+            const gw_real sg = GWI_MODE_STOP(mode[u]) == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
             const gw_real w2 = c->rate[u] * c->rate[u];
             const gw_real p0 = sg * y[ie] - c->limit[u], v0 = sg * y[ie + 1];
             iu[u].ie = ie;
@@ -333,16 +333,32 @@ static gw_real hermite(gw_real e0, gw_real d0, gw_real e1, gw_real d1, gw_real h
            (GWI_R(-2.0) * t3 + GWI_R(3.0) * t2) * e1 + (t3 - t2) * hp * d1;
 }
 
-/* Unit u's class at (e, e'): 0 out of contact (p <= 0), 1 held by the
- * no-pull clamp (p > 0, 1 + beta v_out <= 0: zero torque, the spring's
- * energy dissipated), 2 / 3 in contact on the + / - side. The law is
+/* The saturation region of unit u's PTO law at (e, e') (gwi_law_mode:
+ * 0 unclipped, 1 / 2 the torque rating +/-, 3 / 4 the power rating +/-;
+ * 0 for a law no rating can clip). */
+static int sat_region(const gwi_contact *c, size_t u, gw_real e, gw_real ed)
+{
+    const gw_pto_law *l = c->law[u];
+    gw_real ceff, T;
+    int sat = 0;
+    if (!l) return 0;
+    T = GWI_PTO_LAW_EVAL_COLD(l, e, ed, &ceff, &sat);
+    if (!sat) return 0;
+    return (gwi_fabs(T) == l->torque_max ? 1 : 3) + (T < GWI_R(0.0));
+}
+
+/* Unit u's class at (e, e'): bits 0-2 the stop's, 0 out of contact (p <=
+ * 0), 1 held by the no-pull clamp (p > 0, 1 + beta v_out <= 0: zero
+ * torque, the spring's energy dissipated), 2 / 3 in contact on the + / -
+ * side; bits 3-5 the PTO law's saturation region (sat_region). The law is
  * smooth within a class; the contact integrator cuts where it changes. */
 static int cls_of(const gwi_contact *c, size_t u, gw_real e, gw_real ed)
 {
     const gw_real sg = e > GWI_R(0.0) ? GWI_R(1.0) : GWI_R(-1.0);
-    if (!(sg * e - c->limit[u] > GWI_R(0.0))) return 0;
-    if (!(GWI_R(1.0) + c->beta[u] * sg * ed > GWI_R(0.0))) return 1;
-    return e > GWI_R(0.0) ? 2 : 3;
+    const int r = sat_region(c, u, e, ed) << 3;
+    if (!(sg * e - c->limit[u] > GWI_R(0.0))) return r;
+    if (!(GWI_R(1.0) + c->beta[u] * sg * ed > GWI_R(0.0))) return r | 1;
+    return r | (e > GWI_R(0.0) ? 2 : 3);
 }
 
 static int cls_at(const gwi_contact *c, const gw_real *y, size_t u)
@@ -358,7 +374,7 @@ static int cls_at(const gwi_contact *c, const gw_real *y, size_t u)
  * stop, where the damping part of the torque dominates). */
 static gw_real contact_rate(const gwi_contact *c, const gw_real *y, size_t u, unsigned char mode)
 {
-    const gw_real sg = mode == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
+    const gw_real sg = GWI_MODE_STOP(mode) == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
     const gw_real p = sg * y[c->oe + c->se * u] - c->limit[u];
     const gw_real q = GWI_R(1.0) + c->beta[u] * sg * y[c->oe + c->se * u + 1];
     const gw_real w = c->rate[u], w2q = w * w * (q > GWI_R(1.0) ? q : GWI_R(1.0));
@@ -369,10 +385,19 @@ static gw_real contact_rate(const gwi_contact *c, const gw_real *y, size_t u, un
     return rb > rs ? rb : rs;
 }
 
-/* The stop law of a class. */
-static unsigned char cls_mode(int cl)
+/* The law mode of unit u's class: the stop law, and the saturation region
+ * continued when a rating can clip the unit's law. */
+static unsigned char cls_mode(const gwi_contact *c, size_t u, int cl)
 {
-    return cl == 2 ? GWI_STOP_POS : (cl == 3 ? GWI_STOP_NEG : (cl == 1 ? GWI_STOP_CLAMP : GWI_STOP_OFF));
+    const int st = cl & 7;
+    const unsigned m = st == 2 ? GWI_STOP_POS : (st == 3 ? GWI_STOP_NEG : (st == 1 ? GWI_STOP_CLAMP : GWI_STOP_OFF));
+    return (unsigned char)(c->law[u] ? m | (unsigned)((cl >> 3) + 1) << 3 : m);
+}
+
+/* In contact: the stop law continued on the + or - side. */
+static int in_contact(unsigned char mode)
+{
+    return GWI_MODE_STOP(mode) == GWI_STOP_POS || GWI_MODE_STOP(mode) == GWI_STOP_NEG;
 }
 
 /* Unit u's class at theta of the current piece: dense: the RK4 piece's
@@ -471,7 +496,7 @@ static size_t contact_pieces(const gwi_contact *c, gw_real h, gw_real rem, const
     gw_real m = (gw_real)GWI_CONTACT_PIECES * rem / h;
     size_t u, left;
     for (u = 0; u < c->nu; ++u) {
-        if (mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG) {
+        if (in_contact(mode[u])) {
             const gw_real r = contact_rate(c, ya, u, mode[u]) * rem / GWI_CONTACT_WH;
             if (r > m) m = r;
         }
@@ -490,7 +515,7 @@ typedef struct cstep {
     const gw_real *ya;
     gw_real *yb, *v0, *v1, *k, *yt;
     gw_real tau;
-    size_t left, nev, rhs, pieces;
+    size_t left, nev, nsat, rhs, pieces;
     int cls[GWI_CONTACT_UNITS];
     unsigned char mode[GWI_CONTACT_UNITS];
 } cstep;
@@ -531,9 +556,13 @@ static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th
     piece(c, w, th * hp, order6);
     take(w);
     w->tau += th * hp;
+    /* a saturation switch alone, or a stop event */
+    if ((w->cls[eu] & 7) == (ncl & 7))
+        w->nsat++;
+    else
+        w->nev++;
     w->cls[eu] = ncl;
-    w->mode[eu] = cls_mode(ncl);
-    w->nev++;
+    w->mode[eu] = cls_mode(c, eu, ncl);
     w->left = 0;
 }
 
@@ -596,10 +625,10 @@ static int contact_piece(const gwi_contact *c, gw_real h, cstep *w)
      * interpolant */
     for (u = 0; u < c->nu; ++u) {
         cend[u] = -1;
-        if (w->mode[u] == GWI_STOP_POS || w->mode[u] == GWI_STOP_NEG) {
+        if (in_contact(w->mode[u])) {
             cend[u] = cls_at(c, w->yb, u);
             any |= cend[u] != w->cls[u];
-        } else if (w->mode[u] == GWI_STOP_OFF || w->mode[u] == GWI_STOP_CLAMP) {
+        } else if (w->mode[u] != GWI_STOP_AUTO) {
             any = 1;
         }
     }
@@ -615,7 +644,7 @@ static int contact_piece(const gwi_contact *c, gw_real h, cstep *w)
     /* an event at the piece's very end: the next piece takes the new law */
     for (u = 0; u < c->nu; ++u) {
         w->cls[u] = cend[u] >= 0 ? cend[u] : cls_at(c, w->ya, u);
-        w->mode[u] = cls_mode(w->cls[u]);
+        w->mode[u] = cls_mode(c, u, w->cls[u]);
     }
     if (--w->left == 0) return 1;
     w->tau += hp;
@@ -635,18 +664,18 @@ void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_rea
     w.k = ws;
     w.yt = ws + 7 * n;
     w.tau = GWI_R(0.0);
-    w.left = w.nev = w.rhs = w.pieces = 0;
+    w.left = w.nev = w.nsat = w.rhs = w.pieces = 0;
     for (u = 0; u < c->nu; ++u) {
         w.cls[u] = cls_at(c, y0, u);
-        w.mode[u] = cls_mode(w.cls[u]);
+        w.mode[u] = cls_mode(c, u, w.cls[u]);
     }
     for (;;) {
         int contact = 0;
-        if (w.nev >= GWI_CONTACT_EVENTS) {
+        if (w.nev >= GWI_CONTACT_EVENTS || w.nsat >= GWI_CONTACT_SAT_EVENTS) {
             uniform_rest(c, h, &w);
             break;
         }
-        for (u = 0; u < c->nu; ++u) contact |= w.mode[u] == GWI_STOP_POS || w.mode[u] == GWI_STOP_NEG;
+        for (u = 0; u < c->nu; ++u) contact |= in_contact(w.mode[u]);
         if (contact ? contact_piece(c, h, &w) : free_piece(c, h, &w)) break;
     }
     if (out != w.ya) {
@@ -656,5 +685,5 @@ void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_rea
     }
     cnt->rhs = w.rhs;
     cnt->pieces = w.pieces;
-    cnt->events = w.nev;
+    cnt->events = w.nev + w.nsat;
 }

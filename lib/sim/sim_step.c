@@ -161,7 +161,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
         vdot = hull_f * s->inv_m0;
     } else {
         /* PTO law (spring-damper, limiting damping, torque/power ratings) */
-        T = GWI_PTO_LAW_EVAL_COLD(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
+        T = gwi_law_mode(&s->law, e, ed, GWI_MODE_SAT(smode), &ceff, saturated) + s->ext_torque;
         /* bearing friction on the spin axis (relative rate w) */
         if (s->loss.has_fric) {
             w = (s->spin_mode == GW_SPIN_FREE) ? s->omega_held + y[Y_W] : s->omega_held;
@@ -169,7 +169,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
             pfric = -tf * w;
         }
         /* end stop: Hunt-Crossley contact beyond |eps| = limit */
-        gwi_endstop_mode(e, ed, s->limit, s->stop_k, s->stop_beta, smode, &ts, &diss);
+        gwi_endstop_mode(e, ed, s->limit, s->stop_k, s->stop_beta, GWI_MODE_STOP(smode), &ts, &diss);
         if (s->model == GW_GYRO_FULL)
             full_model(s, y, hull_f, T + ts, tf, sn, cs, &vdot, &eacc, &wdot, &tm, &pmot, &w);
         else
@@ -431,8 +431,8 @@ typedef struct sim_contact_ctx {
     const gw_sim *s;
     gw_real e0, s0, c0;
     gw_real mt[2], mv[2]; /* tau and excitation of the last two */
-    int trig, sat_or, sat_and; /* the saturation flags of all evaluations */
-    int mi;                    /* the slot written last */
+    int trig;
+    int mi; /* the slot written last */
 } sim_contact_ctx;
 
 /* The excitation at t + tau. */
@@ -465,21 +465,18 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
     int sat = 0;
     if (x->trig) gwi_sincos_near(x->s0, x->c0, y[Y_E], y[Y_E] - x->e0, &sn, &cs);
     rhs(s, y, m, sn, cs, dy, NULL, &sat, -1, mode[0]);
-    x->sat_or |= sat;
-    x->sat_and &= sat;
 }
 
 /* A step at the end stop by the engine's contact integrator: yn gets the
  * state and, in yn[Y_EN ..], the stepped energy integrals' increments (the
- * others are not written). Returns 1 when a PTO saturation switched during
- * the step (a kink the pieces do not locate: the caller takes the step
- * with uniform substeps instead). */
+ * others are not written). A PTO saturation switch is one of the
+ * integrator's located events (gwi_contact.law). */
 /* Out of line in a speed build: inlined into gw_sim_step, it cost the
  * plain step 2 M4F instructions (register pressure). */
 #if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
 __attribute__((noinline))
 #endif
-static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_count *cnt)
+static void contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_count *cnt)
 {
     gw_real ws[GWI_CONTACT_VECS * GWI_NY_MAX], *y0 = ws + GWI_CONTACT_IO * s->ny;
     sim_contact_ctx x;
@@ -493,8 +490,6 @@ static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_cou
     x.trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
     x.s0 = x.trig ? gwi_sin(x.e0) : GWI_R(0.0);
     x.c0 = x.trig ? gwi_cos(x.e0) : GWI_R(1.0);
-    x.sat_or = 0;
-    x.sat_and = 1;
     x.mt[0] = x.mt[1] = GWI_R(-1.0); /* no tau (tau >= 0): mv is not read */
     x.mi = 0;
     c.rhs = contact_rhs;
@@ -513,8 +508,8 @@ static int contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_cou
     c.maxp = GWI_CONTACT_MAXP(s->nsub);
     c.rate[0] = gwi_sqrt(s->stop_k * s->inv_ieps);
     c.beta[0] = s->stop_beta;
+    c.law[0] = s->has_gyro ? gwi_contact_law(&s->law) : NULL;
     gwi_contact_step(&c, h, y0, yn, ws, cnt);
-    return x.sat_or != x.sat_and;
 }
 
 /* sum[i] += inc[i] for the n stepped energy integrals, compensated
@@ -600,18 +595,11 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             /* the stop's contact integrator (engine_contact.c): located
              * entries and exits, order-6 pieces in contact */
             gwi_contact_count cc;
-            const int satsw = contact_step(s, h, yn, &cc);
+            contact_step(s, h, yn, &cc);
             why = GWI_WHY_STOP;
             m = cc.pieces;
             nrhs = 4 * nrk + cc.rhs;
             nrk += m;
-            if (satsw) {
-                /* a saturation switched inside the contact: the uniform substeps */
-                m = s->nsub > GWI_SAT_SUB ? s->nsub : GWI_SAT_SUB;
-                nrhs += 4 * m;
-                nrk += m;
-                ev = GWI_STEP_STIFF_AT_STOP;
-            }
         } else {
             m = gwi_step_substeps(ev, s->nsub, mdamp, &why);
             nrhs = 4 * (nrk + m);
