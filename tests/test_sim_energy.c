@@ -252,12 +252,118 @@ static void test_stop_hammer_converges(void **state)
     }
 }
 
+/* A PTO saturation switching inside end-stop steps (docs/physics.md
+ * section 4, "Saturation inside a contact step"): the paper case of
+ * run_balance with the stop at 0.9 rad, torque_max 250 N m and power_max
+ * 600 W, which engage and release while the gimbal is at or near the stop
+ * (27 stop steps in 20 s by the test's count). The contact integrator locates
+ * the switch as an event. At dt = 0.01 the balance residual is under 1e-6
+ * (measured 6.7e-7; 6.5e-7 with v0.3's uniform redo), and against a run at
+ * dt / 64 the precession error falls at least 3x per halving (measured
+ * 3.3e-5, 5.8e-6, 1.3e-6 rad) and the residual too (2.1e-7, 1.5e-8); the
+ * worst step's right-hand sides stay those of the contact pieces and the
+ * located events (measured 71; the uniform redo took 200). */
+typedef struct sat_run {
+    double rel, *eps;
+    size_t n, switching;
+    uint64_t max_rhs;
+} sat_run;
+
+static sat_run stop_sat_run(double dt, int every)
+{
+    const double secs = 20, tmax = 250, pmax = 600;
+    gw_hull_params h;
+    paper_hull(&h, 1);
+    h.linear_damping = 800;
+    gw_gyro_params g;
+    paper_gyro(&g, GW_GYRO_FULL, GW_SPIN_HELD, 0.9);
+    gw_pto_params p;
+    gw_pto_params_init(&p);
+    p.stiffness = 28.42;
+    p.damping = 40;
+    p.torque_max = tmax;
+    gw_wave_component wc = {9434, 4.31, -PI / 2};
+    gw_wave w = {1, &wc};
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    sp.dt = dt;
+    gw_sim *s = NULL;
+    gw_assert_ok(gw_sim_create(&sp, &h, &g, &p, &w, &s));
+    gw_pto_law law;
+    gw_assert_ok(gw_pto_law_init(&law));
+    gw_assert_ok(gw_sim_get_pto_law(s, &law));
+    law.power_max = pmax;
+    gw_assert_ok(gw_sim_set_pto_law(s, &law));
+    gw_sim_energy e0 = {.struct_size = sizeof e0}, e = {.struct_size = sizeof e};
+    gw_assert_ok(gw_sim_get_energy(s, &e0));
+    sat_run r = {0, NULL, 0, 0, 0};
+    const size_t n = (size_t)(secs / dt + 0.5);
+    r.n = n / (size_t)every;
+    r.eps = test_malloc(r.n * sizeof(double));
+    gw_step_stats a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
+    gw_sim_state x0 = {.struct_size = sizeof x0}, x = {.struct_size = sizeof x};
+    gw_assert_ok(gw_sim_get_state(s, &x0));
+    for (size_t i = 0; i < n; ++i) {
+        gw_assert_ok(gw_sim_get_stats(s, &a));
+        gw_assert_ok(gw_sim_step(s, 1));
+        gw_assert_ok(gw_sim_get_stats(s, &b));
+        gw_assert_ok(gw_sim_get_state(s, &x));
+        /* a stop step whose ends differ in saturation (a rating holds at one only) */
+        const int s0 = fabs(x0.pto_torque) > tmax * (1 - 1e-6) || fabs(x0.pto_torque * x0.precession_rate) > pmax * (1 - 1e-6);
+        const int s1 = fabs(x.pto_torque) > tmax * (1 - 1e-6) || fabs(x.pto_torque * x.precession_rate) > pmax * (1 - 1e-6);
+        if (b.resubstepped_stop > a.resubstepped_stop && s0 != s1) r.switching++;
+        x0 = x;
+        if ((i + 1) % (size_t)every == 0) r.eps[(i + 1) / (size_t)every - 1] = x.precession;
+    }
+    r.max_rhs = b.max_rhs_in_step;
+    gw_assert_ok(gw_sim_get_energy(s, &e));
+    double dE = e.mechanical_energy - e0.mechanical_energy;
+    double res = e.excitation_work + e.motor_work - dE - e.pto_energy - e.radiated_energy - e.damping_loss;
+    double scale = fmax(fmax(fabs(e.excitation_work), fabs(e.motor_work)),
+                        fmax(fmax(fabs(dE), fabs(e.pto_energy)), fmax(fabs(e.radiated_energy), fabs(e.damping_loss))));
+    r.rel = fabs(res) / scale;
+    gw_sim_free(s);
+    return r;
+}
+
+static void test_stop_saturation_event(void **state)
+{
+    (void)state;
+    sat_run r0 = stop_sat_run(0.01, 1);
+    print_message("stop + saturation: residual %.2e at dt 0.01, %zu switching stop steps, max rhs in a step %llu\n",
+                  r0.rel, r0.switching, (unsigned long long)r0.max_rhs);
+    assert_true(r0.switching > 20); /* the case does what it is for */
+    assert_true(r0.rel < GW_TOL(1e-6, 2e-4));
+    /* the contact pieces (at most GWI_CONTACT_MAXP of 7) and the located
+       events' redone pieces: well under the uniform redo's 200 */
+    assert_true(r0.max_rhs <= 100);
+    if (!GW_TEST_FLOAT) {
+        /* convergence of the motion against dt / 64 (below float round-off in float) */
+        sat_run ref = stop_sat_run(0.01 / 64, 64), r1 = stop_sat_run(0.005, 2), r2 = stop_sat_run(0.0025, 4);
+        double d[3] = {0, 0, 0};
+        const sat_run *rs[3] = {&r0, &r1, &r2};
+        for (int k = 0; k < 3; ++k)
+            for (size_t i = 0; i < ref.n; ++i) d[k] = fmax(d[k], fabs(rs[k]->eps[i] - ref.eps[i]));
+        print_message("stop + saturation: precession error vs dt/64 %.2e %.2e %.2e rad, residual %.2e %.2e %.2e "
+                      "(dt 0.01, 0.005, 0.0025; ref %.1e)\n",
+                      d[0], d[1], d[2], r0.rel, r1.rel, r2.rel, ref.rel);
+        assert_true(d[1] < d[0] / 3 && d[2] < d[1] / 3);
+        assert_true(r1.rel < r0.rel && r2.rel < r1.rel / 3);
+        assert_true(d[0] < 1e-4);
+        test_free(ref.eps);
+        test_free(r1.eps);
+        test_free(r2.eps);
+    }
+    test_free(r0.eps);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_balance_all_models),
         cmocka_unit_test(test_conservation),
         cmocka_unit_test(test_stop_hammer_converges),
+        cmocka_unit_test(test_stop_saturation_event),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
