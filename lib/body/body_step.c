@@ -131,9 +131,9 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     size_t i, j;
     int clip = 0;
     unit_rot(P, ps, vr, nr, &w1, &w2, &w3); /* w = R^T w_h */
-    T = gwi_law_mode(GWI_LAW(un), e, ed, (smode >> (6u * u + 3u)) & 7u, &us->ceff, &clip) + un->ext_torque;
+    T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &us->ceff, &clip) + un->ext_torque;
     if (clip) *sat |= 1u << u;
-    gwi_endstop_mode(e, ed, un->limit, un->stop_k, un->stop_beta, (smode >> (6u * u)) & 7u, &ts, &diss);
+    gwi_endstop_mode(e, ed, un->limit, un->stop_k, un->stop_beta, (smode >> (3u * u)) & 7u, &ts, &diss);
     if (un->loss.has_fric) {
         /* bearing friction on the spin axis (relative rate ws) */
         ws = un->spin_state ? un->omega0 + y[orr + un->ir] : un->omega0;
@@ -451,8 +451,8 @@ GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y,
 /* The right-hand side at y (rhs_at). Hosts (not -Os) get a second copy of
  * it instantiated for the parity case's layout (GWI_D1_LAYOUT): its loops
  * fold to straight code. The same operations in the same order: the same
- * results. smode: each unit's law mode, 6 bits per unit (engine.h GWI_MODE_*,
- * 0: the law as it is, the plain step's), set by the contact
+ * results. smode: each unit's stop law, 3 bits per unit (GWI_STOP_*,
+ * engine.h; 0: the law as it is, the plain step's), set by the contact
  * integrator. */
 GWI_SCALAR static void rhs(const gw_body_sim *restrict s, const gw_real *restrict y,
                            const gw_real *restrict f, const gw_real *restrict trig,
@@ -846,7 +846,7 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
     const gw_body_sim *s = x->s;
     const size_t na = s->na, ny = s->ny;
     gw_real f[6], trig[2 * GW_MAX_UNITS], kw[GWI_NW_MAX];
-    unsigned sat = 0u, smode = 0u; /* 6 bits per unit: its law mode (engine.h GWI_MODE_*) */
+    unsigned sat = 0u, smode = 0u; /* 3 bits per unit: GWI_STOP_* */
     size_t i, k;
     for (i = 0; i < na; ++i) f[i] = GWI_R(0.0);
     for (k = 0; k < s->nwave; ++k) {
@@ -859,7 +859,7 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
         sn = w->sn * rc + w->cn * rs;
         for (i = 0; i < na; ++i) f[i] += ac[i] * c - as[i] * sn;
     }
-    for (k = 0; k < s->nu; ++k) smode |= (unsigned)mode[k] << (6u * k);
+    for (k = 0; k < s->nu; ++k) smode |= (unsigned)mode[k] << (3u * k);
     trig_near(s, x->y0, y, x->t0, trig);
     rhs(s, y, f, trig, dy, kw, NULL, &sat, smode);
     for (i = 0; i < s->nws; ++i) dy[ny + i] = kw[s->wsel[i]];

@@ -196,30 +196,6 @@ GWI_INLINE void gwi_endstop(gw_real e, gw_real ed, gw_real limit, gw_real k, gw_
  * sign of p and of 1 + beta v_out (the contact integrator locates where
  * either changes sign: there the law's kinks are). */
 enum { GWI_STOP_AUTO = 0, GWI_STOP_OFF = 1, GWI_STOP_POS = 2, GWI_STOP_NEG = 3, GWI_STOP_CLAMP = 4 };
-/* A law mode's bits 0-2 are the stop law (GWI_STOP_*); bits 3-5 the PTO
- * law's saturation region continued (gwi_law_mode): 0 the law as it is,
- * 1 + r region r (0 unclipped, 1 / 2 the torque rating +/-, 3 / 4 the
- * power rating +/-), which the contact integrator locates the changes of
- * (docs/physics.md section 4). */
-#define GWI_MODE_STOP(m) ((unsigned)(m) & 7u)
-#define GWI_MODE_SAT(m) ((unsigned)(m) >> 3)
-
-/* The PTO law at (e, ed) in the saturation mode sm (GWI_MODE_SAT): 0 the
- * law as it is (GWI_PTO_LAW_EVAL_COLD); otherwise region sm - 1 continued
- * smoothly for any (e, ed): the unclipped law, +/- torque_max or +/-
- * power_max / |ed|. *ceff: c(eps); *sat set to 1 in a clipped region. */
-GWI_INLINE gw_real gwi_law_mode(const gw_pto_law *l, gw_real e, gw_real ed, unsigned sm, gw_real *ceff,
-                                int *sat)
-{
-    gw_real c;
-    if (sm == 0u) return GWI_PTO_LAW_EVAL_COLD(l, e, ed, ceff, sat);
-    c = gwi_pto_law_damping(l, gwi_fabs(e));
-    *ceff = c;
-    if (sm == 1u) return (l->spring == GW_PTO_SPRING_SINE ? -l->stiffness * gwi_sin(e) : -l->stiffness * e) - c * ed;
-    *sat = 1;
-    if (sm < 4u) return sm == 2u ? l->torque_max : -l->torque_max;
-    return (sm == 4u ? l->power_max : -l->power_max) / gwi_fabs(ed);
-}
 
 /* Order-6 pieces per step in contact, events located per step (after
  * them the rest of the step takes the law as it is in the stop's uniform
@@ -269,9 +245,9 @@ typedef struct gwi_contact {
     /* per unit: limit, Hunt-Crossley beta, contact frequency sqrt(k / I_eps) */
     gw_real limit[GWI_CONTACT_UNITS], beta[GWI_CONTACT_UNITS], rate[GWI_CONTACT_UNITS];
     size_t wa, ww, wb; /* the energy integrals: stepped [wa, ww), not stepped [ww, wb) */
-    /* per unit: its PTO law when a rating can clip it (the saturation
-     * region is then part of the class, the rhs gets it in its mode's bits
-     * 3-5: gwi_law_mode), NULL otherwise (the law as it is) */
+    /* per unit: its PTO law when a rating can clip it (whether one clips
+     * it is then part of the unit's class: a switch is a located event),
+     * NULL otherwise */
     const gw_pto_law *law[GWI_CONTACT_UNITS];
 } gwi_contact;
 

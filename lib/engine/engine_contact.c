@@ -4,7 +4,8 @@
  * shared by gw_sim_step and gw_body_sim_step: a step during which a gimbal
  * is at or reaches its end stop is cut where a gimbal's class changes (out
  * of contact, in contact, held by the no-pull clamp: the law is smooth
- * within a class) into pieces on which the right-hand side is smooth; out
+ * within a class; a PTO rating that starts or stops clipping the law is a
+ * class change too) into pieces on which the right-hand side is smooth; out
  * of contact the pieces are classical RK4 steps of at most half a step, in
  * contact the law is continued smoothly across the class boundaries and
  * the contact is stepped with Butcher's seven-stage order-6 Runge-Kutta
@@ -171,10 +172,10 @@ static void if_units(const gwi_contact *c, const gw_real *y, gw_real hp, const u
     size_t u;
     for (u = 0; u < c->nu; ++u) {
         const size_t ie = c->oe + c->se * u;
-        iu[u].on = GWI_MODE_STOP(mode[u]) == GWI_STOP_POS || GWI_MODE_STOP(mode[u]) == GWI_STOP_NEG;
+        iu[u].on = mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG;
         if (!iu[u].on) continue;
         {
-            const gw_real sg = GWI_MODE_STOP(mode[u]) == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
+            const gw_real sg = mode[u] == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
             const gw_real w2 = c->rate[u] * c->rate[u];
             const gw_real p0 = sg * y[ie] - c->limit[u], v0 = sg * y[ie + 1];
             iu[u].ie = ie;
@@ -333,29 +334,20 @@ static gw_real hermite(gw_real e0, gw_real d0, gw_real e1, gw_real d1, gw_real h
            (GWI_R(-2.0) * t3 + GWI_R(3.0) * t2) * e1 + (t3 - t2) * hp * d1;
 }
 
-/* The saturation region of unit u's PTO law at (e, e') (gwi_law_mode:
- * 0 unclipped, 1 / 2 the torque rating +/-, 3 / 4 the power rating +/-;
- * 0 for a law no rating can clip). */
-static int sat_region(const gwi_contact *c, size_t u, gw_real e, gw_real ed)
-{
-    const gw_pto_law *l = c->law[u];
-    gw_real ceff, T;
-    int sat = 0;
-    if (!l) return 0;
-    T = GWI_PTO_LAW_EVAL_COLD(l, e, ed, &ceff, &sat);
-    if (!sat) return 0;
-    return (gwi_fabs(T) == l->torque_max ? 1 : 3) + (T < GWI_R(0.0));
-}
-
-/* Unit u's class at (e, e'): bits 0-2 the stop's, 0 out of contact (p <=
- * 0), 1 held by the no-pull clamp (p > 0, 1 + beta v_out <= 0: zero
- * torque, the spring's energy dissipated), 2 / 3 in contact on the + / -
- * side; bits 3-5 the PTO law's saturation region (sat_region). The law is
- * smooth within a class; the contact integrator cuts where it changes. */
+/* Unit u's class at (e, e'): 0 out of contact (p <= 0), 1 held by the
+ * no-pull clamp (p > 0, 1 + beta v_out <= 0: zero torque, the spring's
+ * energy dissipated), 2 / 3 in contact on the + / - side; plus 4 while a
+ * rating clips the unit's PTO law (c->law[u] given). The law is smooth
+ * within a class; the contact integrator cuts where it changes. */
 static int cls_of(const gwi_contact *c, size_t u, gw_real e, gw_real ed)
 {
     const gw_real sg = e > GWI_R(0.0) ? GWI_R(1.0) : GWI_R(-1.0);
-    const int r = sat_region(c, u, e, ed) << 3;
+    int r = 0;
+    if (c->law[u]) {
+        gw_real ceff;
+        (void)GWI_PTO_LAW_EVAL_COLD(c->law[u], e, ed, &ceff, &r);
+        r <<= 2;
+    }
     if (!(sg * e - c->limit[u] > GWI_R(0.0))) return r;
     if (!(GWI_R(1.0) + c->beta[u] * sg * ed > GWI_R(0.0))) return r | 1;
     return r | (e > GWI_R(0.0) ? 2 : 3);
@@ -374,7 +366,7 @@ static int cls_at(const gwi_contact *c, const gw_real *y, size_t u)
  * stop, where the damping part of the torque dominates). */
 static gw_real contact_rate(const gwi_contact *c, const gw_real *y, size_t u, unsigned char mode)
 {
-    const gw_real sg = GWI_MODE_STOP(mode) == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
+    const gw_real sg = mode == GWI_STOP_POS ? GWI_R(1.0) : GWI_R(-1.0);
     const gw_real p = sg * y[c->oe + c->se * u] - c->limit[u];
     const gw_real q = GWI_R(1.0) + c->beta[u] * sg * y[c->oe + c->se * u + 1];
     const gw_real w = c->rate[u], w2q = w * w * (q > GWI_R(1.0) ? q : GWI_R(1.0));
@@ -385,19 +377,11 @@ static gw_real contact_rate(const gwi_contact *c, const gw_real *y, size_t u, un
     return rb > rs ? rb : rs;
 }
 
-/* The law mode of unit u's class: the stop law, and the saturation region
- * continued when a rating can clip the unit's law. */
-static unsigned char cls_mode(const gwi_contact *c, size_t u, int cl)
+/* The stop law of a class. */
+static unsigned char cls_mode(int cl)
 {
-    const int st = cl & 7;
-    const unsigned m = st == 2 ? GWI_STOP_POS : (st == 3 ? GWI_STOP_NEG : (st == 1 ? GWI_STOP_CLAMP : GWI_STOP_OFF));
-    return (unsigned char)(c->law[u] ? m | (unsigned)((cl >> 3) + 1) << 3 : m);
-}
-
-/* In contact: the stop law continued on the + or - side. */
-static int in_contact(unsigned char mode)
-{
-    return GWI_MODE_STOP(mode) == GWI_STOP_POS || GWI_MODE_STOP(mode) == GWI_STOP_NEG;
+    cl &= 3;
+    return cl == 2 ? GWI_STOP_POS : (cl == 3 ? GWI_STOP_NEG : (cl == 1 ? GWI_STOP_CLAMP : GWI_STOP_OFF));
 }
 
 /* Unit u's class at theta of the current piece: dense: the RK4 piece's
@@ -496,7 +480,7 @@ static size_t contact_pieces(const gwi_contact *c, gw_real h, gw_real rem, const
     gw_real m = (gw_real)GWI_CONTACT_PIECES * rem / h;
     size_t u, left;
     for (u = 0; u < c->nu; ++u) {
-        if (in_contact(mode[u])) {
+        if (mode[u] == GWI_STOP_POS || mode[u] == GWI_STOP_NEG) {
             const gw_real r = contact_rate(c, ya, u, mode[u]) * rem / GWI_CONTACT_WH;
             if (r > m) m = r;
         }
@@ -557,12 +541,12 @@ static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th
     take(w);
     w->tau += th * hp;
     /* a saturation switch alone, or a stop event */
-    if ((w->cls[eu] & 7) == (ncl & 7))
-        w->nsat++;
-    else
+    if ((w->cls[eu] ^ ncl) & 3)
         w->nev++;
+    else
+        w->nsat++;
     w->cls[eu] = ncl;
-    w->mode[eu] = cls_mode(c, eu, ncl);
+    w->mode[eu] = cls_mode(ncl);
     w->left = 0;
 }
 
@@ -625,10 +609,10 @@ static int contact_piece(const gwi_contact *c, gw_real h, cstep *w)
      * interpolant */
     for (u = 0; u < c->nu; ++u) {
         cend[u] = -1;
-        if (in_contact(w->mode[u])) {
+        if (w->mode[u] == GWI_STOP_POS || w->mode[u] == GWI_STOP_NEG) {
             cend[u] = cls_at(c, w->yb, u);
             any |= cend[u] != w->cls[u];
-        } else if (w->mode[u] != GWI_STOP_AUTO) {
+        } else if (w->mode[u] == GWI_STOP_OFF || w->mode[u] == GWI_STOP_CLAMP) {
             any = 1;
         }
     }
@@ -644,7 +628,7 @@ static int contact_piece(const gwi_contact *c, gw_real h, cstep *w)
     /* an event at the piece's very end: the next piece takes the new law */
     for (u = 0; u < c->nu; ++u) {
         w->cls[u] = cend[u] >= 0 ? cend[u] : cls_at(c, w->ya, u);
-        w->mode[u] = cls_mode(c, u, w->cls[u]);
+        w->mode[u] = cls_mode(w->cls[u]);
     }
     if (--w->left == 0) return 1;
     w->tau += hp;
@@ -667,7 +651,7 @@ void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_rea
     w.left = w.nev = w.nsat = w.rhs = w.pieces = 0;
     for (u = 0; u < c->nu; ++u) {
         w.cls[u] = cls_at(c, y0, u);
-        w.mode[u] = cls_mode(c, u, w.cls[u]);
+        w.mode[u] = cls_mode(w.cls[u]);
     }
     for (;;) {
         int contact = 0;
@@ -675,7 +659,7 @@ void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_rea
             uniform_rest(c, h, &w);
             break;
         }
-        for (u = 0; u < c->nu; ++u) contact |= in_contact(w.mode[u]);
+        for (u = 0; u < c->nu; ++u) contact |= w.mode[u] == GWI_STOP_POS || w.mode[u] == GWI_STOP_NEG;
         if (contact ? contact_piece(c, h, &w) : free_piece(c, h, &w)) break;
     }
     if (out != w.ya) {

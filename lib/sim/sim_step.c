@@ -161,7 +161,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
         vdot = hull_f * s->inv_m0;
     } else {
         /* PTO law (spring-damper, limiting damping, torque/power ratings) */
-        T = gwi_law_mode(&s->law, e, ed, GWI_MODE_SAT(smode), &ceff, saturated) + s->ext_torque;
+        T = GWI_PTO_LAW_EVAL_COLD(&s->law, e, ed, &ceff, saturated) + s->ext_torque;
         /* bearing friction on the spin axis (relative rate w) */
         if (s->loss.has_fric) {
             w = (s->spin_mode == GW_SPIN_FREE) ? s->omega_held + y[Y_W] : s->omega_held;
@@ -169,7 +169,7 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
             pfric = -tf * w;
         }
         /* end stop: Hunt-Crossley contact beyond |eps| = limit */
-        gwi_endstop_mode(e, ed, s->limit, s->stop_k, s->stop_beta, GWI_MODE_STOP(smode), &ts, &diss);
+        gwi_endstop_mode(e, ed, s->limit, s->stop_k, s->stop_beta, smode, &ts, &diss);
         if (s->model == GW_GYRO_FULL)
             full_model(s, y, hull_f, T + ts, tf, sn, cs, &vdot, &eacc, &wdot, &tm, &pmot, &w);
         else
