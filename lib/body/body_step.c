@@ -838,7 +838,6 @@ typedef struct body_contact_ctx {
     const gw_body_sim *s;
     const gw_real *y0;
     gw_real t0[2 * GW_MAX_UNITS];
-    unsigned sat_or, sat_and; /* the saturation bits of all evaluations */
 } body_contact_ctx;
 
 static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode)
@@ -863,8 +862,6 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
     for (k = 0; k < s->nu; ++k) smode |= (unsigned)mode[k] << (3u * k);
     trig_near(s, x->y0, y, x->t0, trig);
     rhs(s, y, f, trig, dy, kw, NULL, &sat, smode);
-    x->sat_or |= sat;
-    x->sat_and &= sat;
     for (i = 0; i < s->nws; ++i) dy[ny + i] = kw[s->wsel[i]];
 }
 
@@ -891,12 +888,13 @@ static void contact_model(const gw_body_sim *s, body_contact_ctx *x, gwi_contact
     c->maxp = GWI_CONTACT_MAXP(c->nuni);
     for (u = 0; u < s->nu; ++u) c->rate[u] = gwi_sqrt(s->unit[u].stop_k * s->unit[u].inv_ie);
     for (u = 0; u < s->nu; ++u) c->beta[u] = s->unit[u].stop_beta;
+    for (u = 0; u < s->nu; ++u) c->law[u] = gwi_contact_law(GWI_LAW(&s->unit[u]));
 }
 
 /* A step at the end stop by the engine's contact integrator: yn gets the
- * state, inc the stepped integrals' increments. Returns 1 when a PTO
- * saturation switched during the step (gw_sim's rule). */
-static int contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gwi_contact_count *cnt)
+ * state, inc the stepped integrals' increments (a PTO saturation switch is
+ * one of its located events). */
+static void contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gwi_contact_count *cnt)
 {
     const size_t ny = s->ny, n = ny + s->nws;
     /* the contact vectors follow ys (body.c's layout) */
@@ -909,14 +907,11 @@ static int contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gw
     for (u = ny; u < n; ++u) y0[u] = GWI_R(0.0);
     x.s = s;
     x.y0 = s->y;
-    x.sat_or = 0u;
-    x.sat_and = ~0u;
     trig_exact(s, s->y, x.t0);
     contact_model(s, &x, &c);
     gwi_contact_step(&c, h, y0, out, ws, cnt);
     memcpy(yn, out, ny * sizeof(gw_real));
     memcpy(inc, out + ny, s->nws * sizeof(gw_real));
-    return (x.sat_or & ((1u << s->nu) - 1u)) != (x.sat_and & ((1u << s->nu) - 1u));
 }
 
 /* Each unit with a law source sets its law once per step from the state at
@@ -1011,7 +1006,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             /* the stop's contact integrator (engine_contact.c): located
              * entries and exits, order-6 pieces in contact */
             gwi_contact_count cc;
-            const int satsw = contact_step(s, h, yn, wa, &cc);
+            contact_step(s, h, yn, wa, &cc);
 #if !GWI_LONG_RUN
             for (i = 0; i < nws; ++i) wa[i] += s->w[sel[i]];
 #endif
@@ -1020,13 +1015,6 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             m = cc.pieces;
             nrhs = 4 * nrk + cc.rhs;
             nrk += m;
-            if (satsw) {
-                /* a saturation switched inside the contact: the uniform substeps */
-                m = nsub > GWI_SAT_SUB ? nsub : GWI_SAT_SUB;
-                nrhs += 4 * m;
-                nrk += m;
-                ev = GWI_STEP_STIFF_AT_STOP;
-            }
         } else {
             m = gwi_step_substeps(ev, nsub, mdamp, &why);
             nrhs = 4 * (nrk + m);

@@ -205,6 +205,8 @@ enum { GWI_STOP_AUTO = 0, GWI_STOP_OFF = 1, GWI_STOP_POS = 2, GWI_STOP_NEG = 3, 
 #  define GWI_CONTACT_PIECES 3
 #endif
 #define GWI_CONTACT_EVENTS 3
+/* Saturation switches located per step (beyond them: the uniform rest) */
+#define GWI_CONTACT_SAT_EVENTS 4
 /* 1: integrating-factor RK4 pieces in contact (experiment, issue 25) */
 #ifndef GWI_CONTACT_IF
 #  define GWI_CONTACT_IF 0
@@ -243,7 +245,17 @@ typedef struct gwi_contact {
     /* per unit: limit, Hunt-Crossley beta, contact frequency sqrt(k / I_eps) */
     gw_real limit[GWI_CONTACT_UNITS], beta[GWI_CONTACT_UNITS], rate[GWI_CONTACT_UNITS];
     size_t wa, ww, wb; /* the energy integrals: stepped [wa, ww), not stepped [ww, wb) */
+    /* per unit: its PTO law when a rating can clip it (whether one clips
+     * it is then part of the unit's class: a switch is a located event),
+     * NULL otherwise */
+    const gw_pto_law *law[GWI_CONTACT_UNITS];
 } gwi_contact;
+
+/* The law of a unit for gwi_contact.law: l if a rating is finite, else NULL. */
+GWI_INLINE const gw_pto_law *gwi_contact_law(const gw_pto_law *l)
+{
+    return l->torque_max < (gw_real)INFINITY || l->power_max < (gw_real)INFINITY ? l : NULL;
+}
 
 /* What a contact step did: right-hand sides evaluated, pieces, events. */
 typedef struct gwi_contact_count {

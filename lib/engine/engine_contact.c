@@ -4,7 +4,8 @@
  * shared by gw_sim_step and gw_body_sim_step: a step during which a gimbal
  * is at or reaches its end stop is cut where a gimbal's class changes (out
  * of contact, in contact, held by the no-pull clamp: the law is smooth
- * within a class) into pieces on which the right-hand side is smooth; out
+ * within a class; a PTO rating that starts or stops clipping the law is a
+ * class change too) into pieces on which the right-hand side is smooth; out
  * of contact the pieces are classical RK4 steps of at most half a step, in
  * contact the law is continued smoothly across the class boundaries and
  * the contact is stepped with Butcher's seven-stage order-6 Runge-Kutta
@@ -335,14 +336,21 @@ static gw_real hermite(gw_real e0, gw_real d0, gw_real e1, gw_real d1, gw_real h
 
 /* Unit u's class at (e, e'): 0 out of contact (p <= 0), 1 held by the
  * no-pull clamp (p > 0, 1 + beta v_out <= 0: zero torque, the spring's
- * energy dissipated), 2 / 3 in contact on the + / - side. The law is
- * smooth within a class; the contact integrator cuts where it changes. */
+ * energy dissipated), 2 / 3 in contact on the + / - side; plus 4 while a
+ * rating clips the unit's PTO law (c->law[u] given). The law is smooth
+ * within a class; the contact integrator cuts where it changes. */
 static int cls_of(const gwi_contact *c, size_t u, gw_real e, gw_real ed)
 {
     const gw_real sg = e > GWI_R(0.0) ? GWI_R(1.0) : GWI_R(-1.0);
-    if (!(sg * e - c->limit[u] > GWI_R(0.0))) return 0;
-    if (!(GWI_R(1.0) + c->beta[u] * sg * ed > GWI_R(0.0))) return 1;
-    return e > GWI_R(0.0) ? 2 : 3;
+    int r = 0;
+    if (c->law[u]) {
+        gw_real ceff;
+        (void)GWI_PTO_LAW_EVAL_COLD(c->law[u], e, ed, &ceff, &r);
+        r <<= 2;
+    }
+    if (!(sg * e - c->limit[u] > GWI_R(0.0))) return r;
+    if (!(GWI_R(1.0) + c->beta[u] * sg * ed > GWI_R(0.0))) return r | 1;
+    return r | (e > GWI_R(0.0) ? 2 : 3);
 }
 
 static int cls_at(const gwi_contact *c, const gw_real *y, size_t u)
@@ -372,6 +380,7 @@ static gw_real contact_rate(const gwi_contact *c, const gw_real *y, size_t u, un
 /* The stop law of a class. */
 static unsigned char cls_mode(int cl)
 {
+    cl &= 3;
     return cl == 2 ? GWI_STOP_POS : (cl == 3 ? GWI_STOP_NEG : (cl == 1 ? GWI_STOP_CLAMP : GWI_STOP_OFF));
 }
 
@@ -490,7 +499,7 @@ typedef struct cstep {
     const gw_real *ya;
     gw_real *yb, *v0, *v1, *k, *yt;
     gw_real tau;
-    size_t left, nev, rhs, pieces;
+    size_t left, nev, nsat, rhs, pieces;
     int cls[GWI_CONTACT_UNITS];
     unsigned char mode[GWI_CONTACT_UNITS];
 } cstep;
@@ -531,9 +540,13 @@ static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th
     piece(c, w, th * hp, order6);
     take(w);
     w->tau += th * hp;
+    /* a saturation switch alone, or a stop event */
+    if ((w->cls[eu] ^ ncl) & 3)
+        w->nev++;
+    else
+        w->nsat++;
     w->cls[eu] = ncl;
     w->mode[eu] = cls_mode(ncl);
-    w->nev++;
     w->left = 0;
 }
 
@@ -635,14 +648,14 @@ void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_rea
     w.k = ws;
     w.yt = ws + 7 * n;
     w.tau = GWI_R(0.0);
-    w.left = w.nev = w.rhs = w.pieces = 0;
+    w.left = w.nev = w.nsat = w.rhs = w.pieces = 0;
     for (u = 0; u < c->nu; ++u) {
         w.cls[u] = cls_at(c, y0, u);
         w.mode[u] = cls_mode(w.cls[u]);
     }
     for (;;) {
         int contact = 0;
-        if (w.nev >= GWI_CONTACT_EVENTS) {
+        if (w.nev >= GWI_CONTACT_EVENTS || w.nsat >= GWI_CONTACT_SAT_EVENTS) {
             uniform_rest(c, h, &w);
             break;
         }
@@ -656,5 +669,5 @@ void gwi_contact_step(const gwi_contact *c, gw_real h, const gw_real *y0, gw_rea
     }
     cnt->rhs = w.rhs;
     cnt->pieces = w.pieces;
-    cnt->events = w.nev;
+    cnt->events = w.nev + w.nsat;
 }
