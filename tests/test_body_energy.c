@@ -270,6 +270,158 @@ static void test_conservation_order(void **st)
     }
 }
 
+/* A PTO saturation switching inside end-stop steps, six DOFs (docs/physics.md
+ * section 4, "Saturation inside a contact step"; the body's counterpart of
+ * tests/test_sim_energy.c test_stop_saturation_event): run()'s two tilted
+ * FULL, HELD units with modal radiation and the external force, torque_max
+ * 25 N m on both and the stop at 0.9 rad (the cfg {FULL, HELD, 1, 2, 0.9}
+ * of test_balance_full_held), 20 s. Measured (double, host, 2026-12-24):
+ * 993 stop steps at dt = 0.01, 103 of them switching (a unit's |T| at
+ * torque_max at one end of the step only); balance residual 7.2e-8 /
+ * 1.8e-9 / 5.9e-11 at dt 0.01 / 0.005 / 0.0025; the worst step 63 / 49 / 49
+ * right-hand sides; the largest precession error of either unit against
+ * the run at dt / 64, 2.85e-5 / 1.54e-5 / 2.50e-6 rad (only 1.85x at the
+ * first halving: the largest error enters at t = 13.72 s, a switching stop
+ * step 0.087 rad deep in the stop, where the contact's pieces are set by
+ * the stiffness rule r h <= 0.35 rather than by dt: 15 pieces over
+ * [13.70, 13.72] s at dt 0.01, 18 at 0.005, 28 at 0.0025; at 60 s the same
+ * case gives 3.2e-3 / 3.4e-3 / 4.8e-4 rad). Before the satevent merge (the
+ * uniform redo): residual 8.9e-8 / 7.8e-9 / 6.6e-10, precession error
+ * 2.82e-5 / 1.51e-5 / 1.78e-6 rad (the same 1.9x: the contact's error, not
+ * the switch's), the worst step 185 / 103 / 57 right-hand sides. */
+typedef struct sat_run {
+    double rel, *eps; /* balance residual; both units' precession every `every` steps */
+    size_t n, switching, stop_steps;
+    uint64_t max_rhs;
+} sat_run;
+
+static sat_run stop_sat_run(double dt, int every)
+{
+    const double tmax = 25, secs = 20;
+    gw_body_params b;
+    gwt_rad R;
+    gw_gyro_params g[2];
+    gw_pto_params p[2];
+    gw_unit_params u[2];
+    gw_real om[2], amp[12], ph[12];
+    for (int i = 0; i < 2; ++i) om[i] = (gw_real)W_OMEGA[i];
+    for (int i = 0; i < 12; ++i) {
+        amp[i] = (gw_real)W_AMP[i];
+        ph[i] = (gw_real)W_PH[i];
+    }
+    gw_body_wave w = {sizeof w, 2, om, amp, ph};
+    gwt_hull(&b, GW_DOF_ALL);
+    gwt_radiation(&R, 0);
+    b.radiation = &R.r;
+    for (int k = 0; k < 2; ++k) {
+        gwt_gyro(&g[k], GW_GYRO_FULL, GW_SPIN_HELD);
+        g[k].precession_limit = (gw_real)0.9;
+        gw_pto_params_init(&p[k]);
+        p[k].stiffness = (gw_real)(k == 0 ? 20.0 : 35.0);
+        p[k].damping = (gw_real)(k == 0 ? 30.0 : 45.0);
+        p[k].torque_max = (gw_real)tmax;
+        gw_unit_params_init(&u[k]);
+        u[k].gyro = &g[k];
+        u[k].pto = &p[k];
+    }
+    gwt_mount(u[0].mount, 0.3, -0.2, 0.5);
+    gwt_mount(u[1].mount, -0.7, 0.4, 2.0);
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    sp.dt = (gw_real)dt;
+    gw_body_sim *s = NULL;
+    gw_assert_ok(gw_body_sim_create(&sp, &b, u, 2, &w, &s));
+    const gw_real x0[6] = {0.01, -0.02, 0.03, 0.02, -0.01, 0.015};
+    const gw_real v0[6] = {0.02, 0.01, -0.03, 0.05, 0.04, -0.03};
+    gw_assert_ok(gw_body_sim_set_state(s, x0, v0));
+    gw_assert_ok(gw_body_sim_set_unit_state(s, 0, (gw_real)0.2, (gw_real)-0.5));
+    const gw_real fx[6] = {100, -50, 200, 30, -80, 20};
+    gw_assert_ok(gw_body_sim_set_force(s, fx));
+    GWT_OUT(gw_body_energy, e0);
+    GWT_OUT(gw_body_energy, e);
+    gw_assert_ok(gw_body_sim_get_energy(s, &e0));
+    sat_run r = {0, NULL, 0, 0, 0, 0};
+    const size_t n = (size_t)(secs / dt + 0.5);
+    r.n = n / (size_t)every;
+    r.eps = test_malloc(2 * r.n * sizeof(double));
+    GWT_OUT(gw_step_stats, a);
+    GWT_OUT(gw_step_stats, st);
+    int sat0[2];
+    for (size_t k = 0; k < 2; ++k) {
+        GWT_OUT(gw_unit_state, us);
+        gw_assert_ok(gw_body_sim_get_unit(s, k, &us));
+        sat0[k] = fabs((double)us.pto_torque) > tmax * (1 - 1e-6);
+    }
+    for (size_t i = 0; i < n; ++i) {
+        gw_assert_ok(gw_body_sim_get_stats(s, &a));
+        gw_assert_ok(gw_body_sim_step(s, 1));
+        gw_assert_ok(gw_body_sim_get_stats(s, &st));
+        int sw = 0;
+        for (size_t k = 0; k < 2; ++k) {
+            GWT_OUT(gw_unit_state, us);
+            gw_assert_ok(gw_body_sim_get_unit(s, k, &us));
+            /* the rating holds at one end of the step only */
+            const int s1 = fabs((double)us.pto_torque) > tmax * (1 - 1e-6);
+            sw |= s1 != sat0[k];
+            sat0[k] = s1;
+            if ((i + 1) % (size_t)every == 0) r.eps[2 * ((i + 1) / (size_t)every - 1) + k] = us.precession;
+        }
+        if (st.resubstepped_stop > a.resubstepped_stop) {
+            r.stop_steps++;
+            if (sw) r.switching++;
+        }
+    }
+    r.max_rhs = st.max_rhs_in_step;
+    gw_assert_ok(gw_body_sim_get_energy(s, &e));
+    double sc = 0;
+    r.rel = gwt_balance(&e, e0.mechanical_energy, &sc);
+    assert_true(e.endstop_loss > 0);
+    print_message("stop + saturation dt %g: residual %.2e of %.4g J, %zu stop steps, %zu switching, "
+                  "max rhs in a step %llu\n",
+                  dt, r.rel, sc, r.stop_steps, r.switching, (unsigned long long)r.max_rhs);
+    gw_body_sim_free(s);
+    return r;
+}
+
+static void test_stop_saturation_event(void **st)
+{
+    (void)st;
+    sat_run r0 = stop_sat_run(0.01, 1);
+    /* the case does what it is for (measured 103 switching stop steps, float too) */
+    assert_true(r0.switching > 50);
+    /* measured 7.2e-8 (double), 9.7e-7 (float: the bound of check_cfg) */
+    assert_true(r0.rel < GW_TOL(1e-6, 1e-3));
+    /* the contact pieces and the located events' redone pieces (measured 63,
+     * float 63; the uniform redo of main before the satevent merge took 185) */
+    assert_true(r0.max_rhs <= 100);
+    if (!GW_TEST_FLOAT) {
+        /* convergence against dt / 64 (below float round-off in float:
+         * measured 5e-4 rad at every dt) */
+        sat_run ref = stop_sat_run(0.01 / 64, 64), r1 = stop_sat_run(0.005, 2), r2 = stop_sat_run(0.0025, 4);
+        double d[3] = {0, 0, 0};
+        const sat_run *rs[3] = {&r0, &r1, &r2};
+        for (int k = 0; k < 3; ++k)
+            for (size_t i = 0; i < 2 * ref.n; ++i) d[k] = fmax(d[k], fabs(rs[k]->eps[i] - ref.eps[i]));
+        print_message("stop + saturation: precession error vs dt/64 %.2e %.2e %.2e rad, residual %.2e %.2e %.2e "
+                      "(dt 0.01, 0.005, 0.0025; ref %.1e), max rhs %llu %llu %llu\n",
+                      d[0], d[1], d[2], r0.rel, r1.rel, r2.rel, ref.rel, (unsigned long long)r0.max_rhs,
+                      (unsigned long long)r1.max_rhs, (unsigned long long)r2.max_rhs);
+        /* the residual falls >= 10x per halving (measured 40x, 31x) */
+        assert_true(r1.rel < r0.rel / 10 && r2.rel < r1.rel / 10);
+        /* the precession error: under 1e-4 rad at dt = 0.01 (measured 2.85e-5),
+         * falling at the first halving (measured 1.85x only, see above) and
+         * >= 3x at the second (measured 6.2x) */
+        assert_true(d[0] < 1e-4);
+        assert_true(d[1] < d[0] / 1.5 && d[2] < d[1] / 3);
+        assert_true(r1.switching > 50 && r2.switching > 50); /* measured 99, 93 */
+        assert_true(r1.max_rhs <= 100 && r2.max_rhs <= 100); /* measured 49, 49 */
+        test_free(ref.eps);
+        test_free(r1.eps);
+        test_free(r2.eps);
+    }
+    test_free(r0.eps);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -279,6 +431,7 @@ int main(void)
         cmocka_unit_test(test_balance_sine_reactive),
         cmocka_unit_test(test_balance_saturation_endstop),
         cmocka_unit_test(test_conservation_order),
+        cmocka_unit_test(test_stop_saturation_event),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
