@@ -5,7 +5,9 @@
  * to < 1e-6 of the largest term over long runs, for every variant (FULL
  * HELD / FREE, REDUCED, LINEAR), all six DOFs, two tilted units, with and
  * without radiation (modal and dense), PTO saturation, end stops and an
- * external force; no heap call while stepping; and, with every source and
+ * external force; no heap call while stepping; a saturation switching inside
+ * end-stop steps (balance and precession converging with dt, the worst
+ * step's right-hand sides bounded); and, with every source and
  * sink off, conservation of the mechanical energy with fourth-order
  * convergence in dt (an error in any gyroscopic term breaks it at O(1)).
  */

@@ -6,7 +6,7 @@
  * 1e-12 relative in double, for losses (efficiencies and bearing friction,
  * every model and spin mode), a commanded PTO torque, an end stop that is
  * hit (its constants set, its torque and dissipated energy), a saturating
- * PTO, a controller, the quadratic drag and the statistics. Statistics are
+ * PTO, a saturation switching inside end-stop steps, a controller, the quadratic drag and the statistics. Statistics are
  * checked against counts known in advance (a stiff-damping case substeps
  * every step, a gimbal pressed into its stop resubsteps every step with the
  * stop's substep count). Drag: a free decay closes the energy balance with
@@ -303,6 +303,78 @@ static void test_stop_saturation(void **st)
         gw_step_stats sa = {.struct_size = sizeof sa};
         gw_assert_ok(gw_sim_get_stats(P.ref, &sa));
         assert_true(sa.resubstepped_saturation > 0);
+        free_pair(&P);
+    }
+}
+
+/* Steps P's gw_sim n steps (its twin body is not stepped) and counts the stop
+ * steps (gw_step_stats.resubstepped_stop) whose ends differ in saturation
+ * (|T| at torque_max, or |T eps'| at power_max, at one end only). */
+static size_t switching_stop_steps(gw_sim *s, int n, double tmax, double pmax, size_t *stop_steps)
+{
+    size_t sw = 0, ns = 0;
+    gw_sim_state x0 = {.struct_size = sizeof x0}, x = {.struct_size = sizeof x};
+    gw_assert_ok(gw_sim_get_state(s, &x0));
+    for (int i = 0; i < n; ++i) {
+        gw_step_stats a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
+        gw_assert_ok(gw_sim_get_stats(s, &a));
+        gw_assert_ok(gw_sim_step(s, 1));
+        gw_assert_ok(gw_sim_get_stats(s, &b));
+        gw_assert_ok(gw_sim_get_state(s, &x));
+        const int s0 = fabs((double)x0.pto_torque) > tmax * (1 - 1e-6) ||
+                       fabs((double)x0.pto_torque * (double)x0.precession_rate) > pmax * (1 - 1e-6);
+        const int s1 = fabs((double)x.pto_torque) > tmax * (1 - 1e-6) ||
+                       fabs((double)x.pto_torque * (double)x.precession_rate) > pmax * (1 - 1e-6);
+        if (b.resubstepped_stop > a.resubstepped_stop) {
+            ns++;
+            sw += s0 != s1;
+        }
+        x0 = x;
+    }
+    *stop_steps = ns;
+    return sw;
+}
+
+static void sat_stop_pair(pair *P, double tmax, double pmax, double limit)
+{
+    const pcase pc = {GW_GYRO_FULL, GW_SPIN_HELD, 40, tmax, limit, 1};
+    make_pair(P, &pc, 0.01);
+    if (isfinite(pmax)) {
+        gw_pto_law law;
+        gw_assert_ok(gw_pto_law_init(&law));
+        gw_assert_ok(gw_sim_get_pto_law(P->ref, &law));
+        law.power_max = (gw_real)pmax;
+        gw_assert_ok(gw_sim_set_pto_law(P->ref, &law));
+        gw_assert_ok(gw_body_sim_set_pto_law(P->s, 0, &law));
+    }
+}
+
+/* A PTO saturation switching inside end-stop steps (the located event of
+ * the contact integrator, docs/physics.md section 4, "Saturation inside a
+ * contact step"): the stop at 0.9 rad (0.6 rad), PTO damping 40 N m s/rad,
+ * torque_max 250 N m and power_max 600 W, 20 s. The body gives gw_sim's
+ * numbers to 1e-12 and the same statistics; the case does what it is for:
+ * counted on a twin gw_sim, measured 26 (27) of 1208 (1408) stop steps
+ * switch. */
+static void test_stop_saturation_inside(void **st)
+{
+    (void)st;
+    const double cases[2][3] = {{250, 600, 0.9}, {250, 600, 0.6}};
+    for (int k = 0; k < 2; ++k) {
+        pair P, Q;
+        sat_stop_pair(&Q, cases[k][0], cases[k][1], cases[k][2]);
+        size_t ns = 0, sw = switching_stop_steps(Q.ref, 2000, cases[k][0], cases[k][1], &ns);
+        print_message("stop %g + saturation: %zu stop steps, %zu switching\n", cases[k][2], ns, sw);
+        assert_true(sw > 15 && ns > 1000); /* measured 26 of 1208, 27 of 1408 */
+        free_pair(&Q);
+        sat_stop_pair(&P, cases[k][0], cases[k][1], cases[k][2]);
+        run_compare(&P, 2000, GW_TOL(1e-12, 1e-3), "stop + saturation switching inside contact steps");
+        gw_step_stats sa = {.struct_size = sizeof sa};
+        gw_assert_ok(gw_sim_get_stats(P.ref, &sa));
+        assert_true(sa.resubstepped_stop == ns);
+        gw_real loss = 0;
+        gw_assert_ok(gw_body_sim_get_endstop(P.s, 0, NULL, NULL, NULL, &loss));
+        assert_true(loss > 0);
         free_pair(&P);
     }
 }
@@ -653,6 +725,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_losses_and_torque),
         cmocka_unit_test(test_stop_saturation),
+        cmocka_unit_test(test_stop_saturation_inside),
         cmocka_unit_test(test_controller),
         cmocka_unit_test(test_stats_damping),
         cmocka_unit_test(test_stats_stop),
