@@ -7,9 +7,10 @@
  * every model and spin mode), a commanded PTO torque, an end stop that is
  * hit (its constants set, its torque and dissipated energy), a saturating
  * PTO, a saturation switching inside end-stop steps, a controller, the
- * quadratic drag and the statistics. Statistics are checked against counts known in advance (a stiff-damping case substeps
- * every step, a gimbal pressed into its stop resubsteps every step with the
- * stop's substep count). Drag: a free decay closes the energy balance with
+ * quadratic drag and the statistics. Statistics are checked against counts
+ * known in advance (a stiff-damping case substeps every step, a gimbal
+ * pressed into its stop resubsteps every step with the stop's substep
+ * count). Drag: a free decay closes the energy balance with
  * drag_loss, and drag_loss is the quadrature of b_q |v|^3 of the samples.
  * A two-unit body: per-unit powers and energies sum to the u = nunits
  * figures, and the balance with friction and end stops closes.
