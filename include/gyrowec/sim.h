@@ -419,13 +419,15 @@ GW_API gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out);
  *   brings it to 0.5, at most 256);
  * - stop: a gimbal in contact with its end stop or able to reach it within
  *   the step: the step is cut where a gimbal enters the contact, reaches
- *   the no-pull clamp or leaves (located, at most 3 per step) into pieces:
- *   RK4 steps of at most dt/2 out of contact, order-6 Runge-Kutta steps
- *   (7 right-hand sides each) in contact, at least 3 per dt and more for
- *   a stiffer or overdamped contact (m = the pieces; docs/physics.md
- *   section 4); a step with a saturation switch or more changes takes the
- *   stop's uniform RK4 substeps (m = 34 by default);
- * - saturation: a PTO saturation switching on or off inside the step (m = 8).
+ *   the no-pull clamp or leaves (located, at most 3 per step) and where a
+ *   PTO saturation switches on or off (located, at most 4 per step) into
+ *   pieces: RK4 steps of at most dt/2 out of contact, order-6 Runge-Kutta
+ *   steps (7 right-hand sides each) in contact, at least 3 per dt and more
+ *   for a stiffer or overdamped contact (m = the pieces; docs/physics.md
+ *   section 4); a step with more changes than that takes the stop's
+ *   uniform RK4 substeps (m = 34 by default);
+ * - saturation: a PTO saturation switching on or off inside a step away
+ *   from the stops (m = 8).
  * Worst-case timing of a step is its right-hand side count: max_rhs_in_step
  * (4 for a plain RK4 step; a gimbal resting against the default stop at
  * dt = 0.01: 21; a step at the stop also counts a discarded trial RK4 step
