@@ -37,6 +37,7 @@ REGIONS = {
     2: "gw_sim_step at the end stop",
     3: "gw_body_sim_step, fw_body case",
     4: "gw_control_update, tracking",
+    5: "gw_sim_step, end stop, saturating",
 }
 FLASH, FLASH_SIZE = 0x08000000, 1 << 20
 RAM, RAM_SIZE = 0x20000000, 128 << 10
@@ -229,7 +230,8 @@ def stats(samples, overhead):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("elf")
-    ap.add_argument("--budgets", help="file of 'key value' lines: R.mean, R.max (instructions), stop_ratio")
+    ap.add_argument("--budgets", help="file of 'key value' lines: R.mean, R.max (instructions), stop_ratio, "
+                    "stop_sat_ratio")
     ap.add_argument("--top", type=int, default=6, help="functions listed per region (default 6)")
     ap.add_argument("--json", help="write the figures to this file")
     ap.add_argument("--blocks", type=int, default=0,
@@ -272,9 +274,15 @@ def main():
     if 1 in res and 2 in res:
         ratio = res[2]["max"] / res[1]["mean"]
         print(f"worst end-stop step / normal step: {ratio:.1f}x ({res[2]['max']} / {res[1]['mean']:.0f} instructions)")
+    sat_ratio = None
+    if 1 in res and 5 in res:
+        sat_ratio = res[5]["max"] / res[1]["mean"]
+        print(f"worst saturating end-stop step / normal step: {sat_ratio:.1f}x ({res[5]['max']} /"
+              f" {res[1]['mean']:.0f} instructions)")
     if a.json:
         with open(a.json, "w") as f:
-            json.dump({"regions": {REGIONS[r]: s for r, s in res.items()}, "stop_ratio": ratio}, f, indent=1)
+            json.dump({"regions": {REGIONS[r]: s for r, s in res.items()}, "stop_ratio": ratio,
+                   "stop_sat_ratio": sat_ratio}, f, indent=1)
     if a.budgets:
         bad = 0
         with open(a.budgets) as f:
@@ -285,6 +293,8 @@ def main():
                 key, lim = line[0], float(line[1])
                 if key == "stop_ratio":
                     val = ratio
+                elif key == "stop_sat_ratio":
+                    val = sat_ratio
                 else:
                     reg, what = key.split(".")
                     val = res.get(int(reg), {}).get(what)
