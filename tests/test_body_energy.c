@@ -34,6 +34,18 @@ static const double W_OMEGA[2] = {1.3, 2.1};
 static const double W_AMP[12] = {800, 500, 3000, 900, 2500, 400, 300, 200, 1500, 600, 1200, 300};
 static const double W_PH[12] = {0.1, 0.5, -0.3, 1.2, 0.7, -1.0, 2.0, -0.2, 0.4, 0.9, -0.6, 1.5};
 
+/* The test wave (W_OMEGA, W_AMP, W_PH) in gw_real arrays the caller owns. */
+static gw_body_wave wave_of(gw_real om[2], gw_real amp[12], gw_real ph[12])
+{
+    for (int i = 0; i < 2; ++i) om[i] = (gw_real)W_OMEGA[i];
+    for (int i = 0; i < 12; ++i) {
+        amp[i] = (gw_real)W_AMP[i];
+        ph[i] = (gw_real)W_PH[i];
+    }
+    gw_body_wave w = {sizeof w, 2, om, amp, ph};
+    return w;
+}
+
 static double run(const cfg *c, long *allocs, double *max_eps, double *stop_loss)
 {
     gw_body_params b;
@@ -42,12 +54,7 @@ static double run(const cfg *c, long *allocs, double *max_eps, double *stop_loss
     gw_pto_params p[2];
     gw_unit_params u[2];
     gw_real om[2], amp[12], ph[12];
-    for (int i = 0; i < 2; ++i) om[i] = (gw_real)W_OMEGA[i];
-    for (int i = 0; i < 12; ++i) {
-        amp[i] = (gw_real)W_AMP[i];
-        ph[i] = (gw_real)W_PH[i];
-    }
-    gw_body_wave w = {sizeof w, 2, om, amp, ph};
+    gw_body_wave w = wave_of(om, amp, ph);
     gwt_hull(&b, GW_DOF_ALL);
     if (c->rad) {
         gwt_radiation(&R, c->rad == 2);
@@ -306,12 +313,7 @@ static sat_run stop_sat_run(double dt, int every)
     gw_pto_params p[2];
     gw_unit_params u[2];
     gw_real om[2], amp[12], ph[12];
-    for (int i = 0; i < 2; ++i) om[i] = (gw_real)W_OMEGA[i];
-    for (int i = 0; i < 12; ++i) {
-        amp[i] = (gw_real)W_AMP[i];
-        ph[i] = (gw_real)W_PH[i];
-    }
-    gw_body_wave w = {sizeof w, 2, om, amp, ph};
+    gw_body_wave w = wave_of(om, amp, ph);
     gwt_hull(&b, GW_DOF_ALL);
     gwt_radiation(&R, 0);
     b.radiation = &R.r;

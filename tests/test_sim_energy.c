@@ -47,8 +47,12 @@ typedef struct run_result {
     gw_real stop_loss;
 } run_result;
 
-static run_result run_balance(gw_gyro_model model, gw_spin_mode spin, double limit, double tmax,
-                              double seconds)
+/* The balance case: the paper hull with viscous damping 800, the gyro
+   (model, spin, limit), the PTO spring 28.42 and damping 40 with torque_max
+   tmax, the paper's wave; dt > 0 sets the step, else the default (*dt_used,
+   if not NULL, gets the step taken). */
+static gw_sim *balance_sim(gw_gyro_model model, gw_spin_mode spin, double limit, double tmax, double dt,
+                           double *dt_used)
 {
     gw_hull_params h;
     paper_hull(&h, 1);
@@ -64,12 +68,33 @@ static run_result run_balance(gw_gyro_model model, gw_spin_mode spin, double lim
     gw_wave w = {1, &wc};
     gw_sim_params sp;
     gw_sim_params_init(&sp);
+    if (dt > 0) sp.dt = dt;
+    if (dt_used) *dt_used = sp.dt;
     gw_sim *s = NULL;
     gw_assert_ok(gw_sim_create(&sp, &h, &g, &p, &w, &s));
+    return s;
+}
+
+/* The energy balance's residual W_exc + W_mot - dE - W_pto - W_rad -
+   W_loss between e0 and e, relative to its largest term. */
+static double balance_rel(const gw_sim_energy *e0, const gw_sim_energy *e)
+{
+    double dE = e->mechanical_energy - e0->mechanical_energy;
+    double res = e->excitation_work + e->motor_work - dE - e->pto_energy - e->radiated_energy - e->damping_loss;
+    double scale = fmax(fmax(fabs(e->excitation_work), fabs(e->motor_work)),
+                        fmax(fmax(fabs(dE), fabs(e->pto_energy)), fmax(fabs(e->radiated_energy), fabs(e->damping_loss))));
+    return fabs(res) / scale;
+}
+
+static run_result run_balance(gw_gyro_model model, gw_spin_mode spin, double limit, double tmax,
+                              double seconds)
+{
+    double dt;
+    gw_sim *s = balance_sim(model, spin, limit, tmax, 0, &dt);
     gw_sim_energy e0 = {.struct_size = sizeof(gw_sim_energy)}, e = {.struct_size = sizeof(gw_sim_energy)};
     gw_assert_ok(gw_sim_get_energy(s, &e0));
     run_result rr = {0, 0, 0, 0};
-    size_t n = (size_t)(seconds / sp.dt + 0.5);
+    size_t n = (size_t)(seconds / dt + 0.5);
     for (size_t i = 0; i < n; ++i) {
         gw_sim_state x = {.struct_size = sizeof(gw_sim_state)};
         gw_assert_ok(gw_sim_step(s, 1));
@@ -79,10 +104,7 @@ static run_result run_balance(gw_gyro_model model, gw_spin_mode spin, double lim
     }
     gw_assert_ok(gw_sim_get_energy(s, &e));
     double dE = e.mechanical_energy - e0.mechanical_energy;
-    double res = e.excitation_work + e.motor_work - dE - e.pto_energy - e.radiated_energy - e.damping_loss;
-    double scale = fmax(fmax(fabs(e.excitation_work), fabs(e.motor_work)),
-                        fmax(fmax(fabs(dE), fabs(e.pto_energy)), fmax(fabs(e.radiated_energy), fabs(e.damping_loss))));
-    rr.rel_residual = fabs(res) / scale;
+    rr.rel_residual = balance_rel(&e0, &e);
     gw_assert_ok(gw_sim_get_endstop(s, NULL, NULL, NULL, &rr.stop_loss));
     print_message("model %d spin %d limit %g tmax %g: W_exc %.6e W_mot %.3e dE %.3e W_pto %.6e "
                   "W_rad %.6e W_loss %.6e (stop %.3e) residual %.2e relative\n",
@@ -272,23 +294,7 @@ typedef struct sat_run {
 static sat_run stop_sat_run(double dt, int every)
 {
     const double secs = 20, tmax = 250, pmax = 600;
-    gw_hull_params h;
-    paper_hull(&h, 1);
-    h.linear_damping = 800;
-    gw_gyro_params g;
-    paper_gyro(&g, GW_GYRO_FULL, GW_SPIN_HELD, 0.9);
-    gw_pto_params p;
-    gw_pto_params_init(&p);
-    p.stiffness = 28.42;
-    p.damping = 40;
-    p.torque_max = tmax;
-    gw_wave_component wc = {9434, 4.31, -PI / 2};
-    gw_wave w = {1, &wc};
-    gw_sim_params sp;
-    gw_sim_params_init(&sp);
-    sp.dt = dt;
-    gw_sim *s = NULL;
-    gw_assert_ok(gw_sim_create(&sp, &h, &g, &p, &w, &s));
+    gw_sim *s = balance_sim(GW_GYRO_FULL, GW_SPIN_HELD, 0.9, tmax, dt, NULL);
     gw_pto_law law;
     gw_assert_ok(gw_pto_law_init(&law));
     gw_assert_ok(gw_sim_get_pto_law(s, &law));
@@ -317,11 +323,7 @@ static sat_run stop_sat_run(double dt, int every)
     }
     r.max_rhs = b.max_rhs_in_step;
     gw_assert_ok(gw_sim_get_energy(s, &e));
-    double dE = e.mechanical_energy - e0.mechanical_energy;
-    double res = e.excitation_work + e.motor_work - dE - e.pto_energy - e.radiated_energy - e.damping_loss;
-    double scale = fmax(fmax(fabs(e.excitation_work), fabs(e.motor_work)),
-                        fmax(fmax(fabs(dE), fabs(e.pto_energy)), fmax(fabs(e.radiated_energy), fabs(e.damping_loss))));
-    r.rel = fabs(res) / scale;
+    r.rel = balance_rel(&e0, &e);
     gw_sim_free(s);
     return r;
 }
