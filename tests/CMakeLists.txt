@@ -112,16 +112,3 @@ target_link_options(test_sim_noreasons PRIVATE
 add_test(NAME test_sim_noreasons COMMAND test_sim_noreasons)
 set_tests_properties(test_sim_noreasons PROPERTIES LABELS "sim" TIMEOUT 600)
 
-# The contact integrator's experimental integrating-factor path
-# (GWI_CONTACT_IF, docs/physics.md section 4): the runtime sources compiled
-# with it, so that the measured alternative keeps building and converging.
-add_executable(test_contact_if contactif/test_contact_if.c ${GW_RUNTIME_SOURCES})
-target_compile_definitions(test_contact_if PRIVATE GWI_CONTACT_IF=1 GW_BUILDING_LIBRARY GW_BUILDING_RUNTIME)
-target_include_directories(test_contact_if PRIVATE "${CMAKE_SOURCE_DIR}/include" "${CMAKE_SOURCE_DIR}/lib")
-target_compile_options(test_contact_if PRIVATE ${GW_WARNINGS}
-  -include "${CMAKE_CURRENT_SOURCE_DIR}/contactif/contact_wh.h")
-target_link_libraries(test_contact_if PRIVATE gw_test_support PkgConfig::CMOCKA m)
-target_link_options(test_contact_if PRIVATE
-  "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")
-add_test(NAME test_contact_if COMMAND test_contact_if)
-set_tests_properties(test_contact_if PROPERTIES LABELS "sim" TIMEOUT 600 SKIP_RETURN_CODE 77)

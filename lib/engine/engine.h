@@ -207,10 +207,6 @@ enum { GWI_STOP_AUTO = 0, GWI_STOP_OFF = 1, GWI_STOP_POS = 2, GWI_STOP_NEG = 3, 
 #define GWI_CONTACT_EVENTS 3
 /* Saturation switches located per step (beyond them: the uniform rest) */
 #define GWI_CONTACT_SAT_EVENTS 4
-/* 1: integrating-factor RK4 pieces in contact (experiment, issue 25) */
-#ifndef GWI_CONTACT_IF
-#  define GWI_CONTACT_IF 0
-#endif
 #define GWI_CONTACT_SAMPLES 8
 /* The contact's rate times an order-6 piece (docs/physics.md section 4). */
 #ifndef GWI_CONTACT_WH
