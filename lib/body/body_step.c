@@ -961,6 +961,16 @@ static void force_step(const gw_body_sim *s, gw_real *f0, gw_real *f1, gw_real *
     }
 }
 
+/* Whether some unit has a finite end stop (the body then has the contact
+ * integrator's work space, body.c). */
+static int any_stop(const gw_body_sim *s)
+{
+    size_t u;
+    for (u = 0; u < s->nu; ++u)
+        if (s->unit[u].limit < (gw_real)INFINITY) return 1;
+    return 0;
+}
+
 gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 {
     size_t st, i;
@@ -977,7 +987,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
         const unsigned char *sel = s->wsel;
         const size_t nws = s->nws;
         size_t mdamp, nsub, m, nrk = 1, nrhs;
-        int why, sub = 0;
+        int why, sub = 0, located = 0;
         gwi_step_kind ev;
 #if GWI_LONG_RUN
         gw_real lo[GWI_NW_MAX];
@@ -1001,6 +1011,14 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             for (i = 0; i < nws; ++i) wb[i] = s->w[sel[i]];
             ev = rk4(s, s->y, wb, h, f0, f1, f2, yn, wn);
 #endif
+            /* a saturation switch in a body with a stop (the contact
+             * integrator's work space): located like one at the stop, not
+             * retaken in uniform substeps across the kink (physics.md
+             * section 4) */
+            if (ev == GWI_STEP_SAT_SWITCH && any_stop(s)) {
+                ev = GWI_STEP_NEAR_STOP;
+                located = 1;
+            }
         }
         if (ev == GWI_STEP_NEAR_STOP) {
             /* the stop's contact integrator (engine_contact.c): located
@@ -1011,7 +1029,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             for (i = 0; i < nws; ++i) wa[i] += s->w[sel[i]];
 #endif
             wn = wa;
-            why = GWI_WHY_STOP;
+            why = located ? GWI_WHY_SATURATION : GWI_WHY_STOP;
             m = cc.pieces;
             nrhs = 4 * nrk + cc.rhs;
             nrk += m;

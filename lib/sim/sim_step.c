@@ -561,7 +561,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         int sub = 0;
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
         size_t mdamp, m, nrk = 1, nrhs;
-        int why;
+        int why, located = 0;
         gwi_step_kind ev;
         if (s->law_fn) {
             /* the law source sets the law once per step from the state at its start */
@@ -590,13 +590,20 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             nrk = 0;
         } else {
             ev = rk4(s, s->y, h, tau0, tau1, tau2, yn);
+            /* a saturation switch with a stop: located by the contact
+             * integrator, not retaken in uniform substeps across the kink
+             * (as in gw_body_sim_step; physics.md section 4) */
+            if (ev == GWI_STEP_SAT_SWITCH && s->has_gyro && s->limit < (gw_real)INFINITY) {
+                ev = GWI_STEP_NEAR_STOP;
+                located = 1;
+            }
         }
         if (ev == GWI_STEP_NEAR_STOP) {
             /* the stop's contact integrator (engine_contact.c): located
              * entries and exits, order-6 pieces in contact */
             gwi_contact_count cc;
             contact_step(s, h, yn, &cc);
-            why = GWI_WHY_STOP;
+            why = located ? GWI_WHY_SATURATION : GWI_WHY_STOP;
             m = cc.pieces;
             nrhs = 4 * nrk + cc.rhs;
             nrk += m;
