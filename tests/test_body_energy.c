@@ -289,15 +289,16 @@ static void test_conservation_order(void **st)
  * torque_max at one end of the step only); balance residual 7.2e-8 /
  * 1.8e-9 / 5.9e-11 at dt 0.01 / 0.005 / 0.0025; the worst step 63 / 49 / 49
  * right-hand sides; the largest precession error of either unit against
- * the run at dt / 64, 2.85e-5 / 1.54e-5 / 2.50e-6 rad (only 1.85x at the
- * first halving: the largest error enters at t = 13.72 s, a switching stop
- * step 0.087 rad deep in the stop, where the contact's pieces are set by
- * the stiffness rule r h <= 0.35 rather than by dt: 15 pieces over
- * [13.70, 13.72] s at dt 0.01, 18 at 0.005, 28 at 0.0025; at 60 s the same
- * case gives 3.2e-3 / 3.4e-3 / 4.8e-4 rad). Before the satevent merge (the
- * uniform redo): residual 8.9e-8 / 7.8e-9 / 6.6e-10, precession error
- * 2.82e-5 / 1.51e-5 / 1.78e-6 rad (the same 1.9x: the contact's error, not
- * the switch's), the worst step 185 / 103 / 57 right-hand sides. */
+ * the run at dt / 64, 1.83e-5 / 2.03e-6 / 1.84e-7 rad (9.0x, 11.0x per
+ * halving). Before conv6 a saturation switch in a step away from the stop
+ * was retaken in 8 uniform RK4 substeps across the kink (locally second
+ * order, its error's sign and size set by where the kink falls in its
+ * substep): 2.85e-5 / 1.54e-5 / 2.50e-6 rad, only 1.85x at the first
+ * halving, the error's sign alternating with dt; the contact's own pieces
+ * made no difference (4x finer: 2.90e-5 / 1.50e-5 / 2.51e-6; docs/physics.md
+ * section 4). Before the satevent merge (the uniform redo at the stop too):
+ * residual 8.9e-8 / 7.8e-9 / 6.6e-10, precession error 2.82e-5 / 1.51e-5 /
+ * 1.78e-6 rad, the worst step 185 / 103 / 57 right-hand sides. */
 typedef struct sat_run {
     double rel, *eps; /* balance residual; both units' precession every `every` steps */
     size_t n, switching, stop_steps;
@@ -412,11 +413,11 @@ static void test_stop_saturation_event(void **st)
                       (unsigned long long)r1.max_rhs, (unsigned long long)r2.max_rhs);
         /* the residual falls >= 10x per halving (measured 40x, 31x) */
         assert_true(r1.rel < r0.rel / 10 && r2.rel < r1.rel / 10);
-        /* the precession error: under 1e-4 rad at dt = 0.01 (measured 2.85e-5),
-         * falling at the first halving (measured 1.85x only, see above) and
-         * >= 3x at the second (measured 6.2x) */
+        /* the precession error: under 1e-4 rad at dt = 0.01 (measured 1.83e-5),
+         * falling >= 4x per halving (measured 9.0x, 11.0x; 1.85x and 6.2x with
+         * the uniform substeps across a kink away from the stop, see above) */
         assert_true(d[0] < 1e-4);
-        assert_true(d[1] < d[0] / 1.5 && d[2] < d[1] / 3);
+        assert_true(d[1] < d[0] / 4 && d[2] < d[1] / 4);
         assert_true(r1.switching > 50 && r2.switching > 50); /* measured 99, 93 */
         assert_true(r1.max_rhs <= 100 && r2.max_rhs <= 100); /* measured 49, 49 */
         test_free(ref.eps);

@@ -280,9 +280,11 @@ static void test_stop_hammer_converges(void **state)
  * 600 W, which engage and release while the gimbal is at or near the stop
  * (27 stop steps in 20 s by the test's count). The contact integrator locates
  * the switch as an event. At dt = 0.01 the balance residual is under 1e-6
- * (measured 6.7e-7; 6.5e-7 with v0.3's uniform redo), and against a run at
- * dt / 64 the precession error falls at least 3x per halving (measured
- * 3.3e-5, 5.8e-6, 1.3e-6 rad) and the residual too (2.1e-7, 1.5e-8); the
+ * (measured 6.8e-7; 6.5e-7 with v0.3's uniform redo), and against a run at
+ * dt / 64 the precession error falls at least 8x per halving (measured
+ * 1.26e-5, 9.3e-7, 6.3e-8 rad since conv6 locates a switch away from the
+ * stop too; 3.3e-5, 5.8e-6, 1.3e-6 before) and the residual too (2.1e-7,
+ * 1.5e-8); the
  * worst step's right-hand sides stay those of the contact pieces and the
  * located events (measured 71; the uniform redo took 200). */
 typedef struct sat_run {
@@ -349,7 +351,11 @@ static void test_stop_saturation_event(void **state)
         print_message("stop + saturation: precession error vs dt/64 %.2e %.2e %.2e rad, residual %.2e %.2e %.2e "
                       "(dt 0.01, 0.005, 0.0025; ref %.1e)\n",
                       d[0], d[1], d[2], r0.rel, r1.rel, r2.rel, ref.rel);
-        assert_true(d[1] < d[0] / 3 && d[2] < d[1] / 3);
+        /* >= 8x per halving: measured 13.5x, 14.8x (1.26e-5 / 9.34e-7 /
+         * 6.33e-8 rad); 5.7x, 4.3x (3.32e-5 / 5.78e-6 / 1.33e-6) while a
+         * saturation switch away from the stop was retaken in 8 uniform RK4
+         * substeps across the kink (docs/physics.md section 4) */
+        assert_true(d[1] < d[0] / 8 && d[2] < d[1] / 8);
         assert_true(r1.rel < r0.rel && r2.rel < r1.rel / 3);
         assert_true(d[0] < 1e-4);
         test_free(ref.eps);
