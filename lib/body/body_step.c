@@ -132,7 +132,7 @@ GWI_INLINE void unit_rhs(const gw_body_sim *restrict s, size_t u, const gw_real 
     int clip = 0;
     unit_rot(P, ps, vr, nr, &w1, &w2, &w3); /* w = R^T w_h */
     T = gwi_pto_law_eval(GWI_LAW(un), e, ed, &us->ceff, &clip) + un->ext_torque;
-    if (clip) *sat |= 1u << u;
+    if (clip && sat) *sat |= 1u << u;
     gwi_endstop_mode(e, ed, un->limit, un->stop_k, un->stop_beta, (smode >> (3u * u)) & 7u, &ts, &diss);
     if (un->loss.has_fric) {
         /* bearing friction on the spin axis (relative rate ws) */
@@ -358,7 +358,7 @@ GWI_INLINE void unit_out(const gw_body_sim *restrict s, size_t u, const gw_real 
 /* Right-hand side at y with the active-DOF excitation f; trig holds
  * sin, cos of each unit's precession (2 per unit); ua (NULL or nu entries)
  * receives per-unit torques, powers and the moment on the hull; *sat gets
- * bit u set when unit u's PTO saturates. */
+ * bit u set when unit u's PTO saturates (sat NULL: not reported). */
 GWI_INLINE void rhs_at(const gw_body_sim *restrict s, const gw_real *restrict y, const gw_real *restrict f,
                        const gw_real *restrict trig, gw_real *restrict dy, gw_real *restrict dw,
                        gwi_uaux *restrict ua, unsigned *restrict sat, const gwi_dims d, const unsigned smode)
@@ -846,7 +846,7 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
     const gw_body_sim *s = x->s;
     const size_t na = s->na, ny = s->ny;
     gw_real f[6], trig[2 * GW_MAX_UNITS], kw[GWI_NW_MAX];
-    unsigned sat = 0u, smode = 0u; /* 3 bits per unit: GWI_STOP_* */
+    unsigned smode = 0u; /* 3 bits per unit: GWI_STOP_* */
     size_t i, k;
     for (i = 0; i < na; ++i) f[i] = GWI_R(0.0);
     for (k = 0; k < s->nwave; ++k) {
@@ -861,7 +861,9 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
     }
     for (k = 0; k < s->nu; ++k) smode |= (unsigned)mode[k] << (3u * k);
     trig_near(s, x->y0, y, x->t0, trig);
-    rhs(s, y, f, trig, dy, kw, NULL, &sat, smode);
+    /* no saturation flag: a switch is one of the contact integrator's
+     * located events (gwi_contact.law) */
+    rhs(s, y, f, trig, dy, kw, NULL, NULL, smode);
     for (i = 0; i < s->nws; ++i) dy[ny + i] = kw[s->wsel[i]];
 }
 
@@ -1080,10 +1082,9 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 void gwi_body_unit_aux(const gw_body_sim *s, gwi_uaux *ua)
 {
     gw_real f[6], trig[2 * GW_MAX_UNITS];
-    unsigned sat = 0u;
     force_now(s, f);
     memset(ua, 0, GW_MAX_UNITS * sizeof *ua);
     trig_exact(s, s->y, trig);
     gw_real kw[GWI_NW_MAX];
-    rhs(s, s->y, f, trig, s->yk, kw, ua, &sat, 0u);
+    rhs(s, s->y, f, trig, s->yk, kw, ua, NULL, 0u);
 }

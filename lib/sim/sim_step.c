@@ -131,7 +131,8 @@ GWI_INLINE void reduced_model(const gw_sim *restrict s, gw_real v, gw_real ed, g
 }
 
 /* Right-hand side at state y with excitation tau; sn, cs = sin, cos of
- * y[Y_E] (used by the FULL and REDUCED models). */
+ * y[Y_E] (used by the FULL and REDUCED models). *saturated (not NULL) is
+ * set to 1 when a rating clips the PTO torque, left alone otherwise. */
 GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real tau, gw_real sn,
                     gw_real cs, gw_real *restrict dy, gwi_aux *restrict aux, int *restrict saturated,
                     const int rad4, const unsigned smode)
@@ -294,9 +295,9 @@ static void wave_advance(gw_sim *s)
 
 gw_real gwi_sim_rhs_now(const gw_sim *s, gw_real *dy, gwi_aux *aux)
 {
-    int sat = 0;
+    int sat_unread = 0; /* the law evaluator's target (contact_rhs) */
     const gw_real tau = moment_now(s);
-    rhs(s, s->y, tau, gwi_sin(s->y[Y_E]), gwi_cos(s->y[Y_E]), dy, aux, &sat, -1, GWI_STOP_AUTO);
+    rhs(s, s->y, tau, gwi_sin(s->y[Y_E]), gwi_cos(s->y[Y_E]), dy, aux, &sat_unread, -1, GWI_STOP_AUTO);
     return tau;
 }
 
@@ -462,9 +463,13 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
     const gw_sim *s = x->s;
     const gw_real m = contact_moment(x, tau);
     gw_real sn = GWI_R(0.0), cs = GWI_R(1.0);
-    int sat = 0;
+    /* never read (a saturation switch is one of the contact integrator's
+     * located events, gwi_contact.law), but rhs hands it to the PTO law
+     * evaluator, which writes it: no NULL there (each NULL-tolerant form
+     * measured cost M4F instructions or -Os flash; issue 26) */
+    int sat_unread = 0;
     if (x->trig) gwi_sincos_near(x->s0, x->c0, y[Y_E], y[Y_E] - x->e0, &sn, &cs);
-    rhs(s, y, m, sn, cs, dy, NULL, &sat, -1, mode[0]);
+    rhs(s, y, m, sn, cs, dy, NULL, &sat_unread, -1, mode[0]);
 }
 
 /* A step at the end stop by the engine's contact integrator: yn gets the
