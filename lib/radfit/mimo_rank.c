@@ -123,6 +123,32 @@ static void term_basis(const gwi_mimo_term *tm, double complex p, int a, int b, 
     *c1 = I * e * g0 - I * conj(e) * g1;
 }
 
+/* pole m of a group's fit (DOFs gd, ng of them; the residues res0[m] of
+   pair[], laid out as f->pair, scaled by f->ds): the Takagi factors of its
+   residue matrix (sig, U: gwi_mimo_takagi) and each term's peak
+   contribution on the band, |sig_i| max_a |U_ai|^2 max_w |1/(jw - p)| (+ the
+   conjugate's), into contrib (ng entries); -1 when the factorisation fails.
+   The one measure of rank_truncate's tol and gwi_mimo_rank_contrib. */
+static int pole_contrib(const gw_radfit_mimo *f, const gwi_mimo_pair *pair, const int *gd, int ng,
+                      size_t m, double complex pole, int real, double *sig, double complex *U,
+                      double *contrib)
+{
+    double complex R[36];
+    for (int x = 0; x < ng; ++x)
+        for (int y = 0; y < ng; ++y)
+            R[x + y * ng] = pair[gwi_pair_index(gd[x], gd[y])].res0[m] * f->ds[gd[x]] * f->ds[gd[y]];
+    if (gwi_mimo_takagi(ng, R, real, sig, U) != 0)
+        return -1;
+    double h = peak_gain(pole, real, f->wlo, f->whi);
+    for (int i = 0; i < ng; ++i) {
+        double umax = 0.0;
+        for (int a = 0; a < ng; ++a)
+            umax = fmax(umax, cabs(U[a + i * ng]));
+        contrib[i] = fabs(sig[i]) * umax * umax * h;
+    }
+    return 0;
+}
+
 size_t gwi_mimo_rank_contrib(const gw_radfit_mimo *f, const gwi_mimo_pair *pair, const size_t *pis,
                              size_t ne, double *c, size_t cap)
 {
@@ -135,21 +161,13 @@ size_t gwi_mimo_rank_contrib(const gw_radfit_mimo *f, const gwi_mimo_pair *pair,
     size_t nc = 0;
     for (size_t m = 0; m < p0->n;) {
         int real = cimag(p0->pole[m]) == 0.0;
-        double complex R[36], U[36];
-        double sig[6];
-        for (int x = 0; x < ng; ++x)
-            for (int y = 0; y < ng; ++y)
-                R[x + y * ng] = pair[gwi_pair_index(gd[x], gd[y])].res0[m] * f->ds[gd[x]] * f->ds[gd[y]];
-        if (gwi_mimo_takagi(ng, R, real, sig, U) != 0)
+        double complex U[36];
+        double sig[6], contrib[6];
+        if (pole_contrib(f, pair, gd, ng, m, p0->pole[m], real, sig, U, contrib) != 0)
             return 0;
-        double h = peak_gain(p0->pole[m], real, f->wlo, f->whi);
-        for (int i = 1; i < ng && nc < cap; ++i) {
-            double umax = 0.0;
-            for (int a = 0; a < ng; ++a)
-                umax = fmax(umax, cabs(U[a + i * ng]));
+        for (int i = 1; i < ng && nc < cap; ++i)
             if (sig[i] != 0.0)
-                c[nc++] = fabs(sig[i]) * umax * umax * h;
-        }
+                c[nc++] = contrib[i];
         m += real ? 1 : 2;
     }
     return nc;
@@ -165,30 +183,20 @@ static gw_status rank_truncate(gw_radfit_mimo *f, const gw_radfit_params *p, con
 {
     for (size_t m = 0; m < np;) {
         int real = cimag(pole[m]) == 0.0;
-        double complex R[36], U[36];
-        double sig[6];
-        for (int x = 0; x < ng; ++x)
-            for (int y = 0; y < ng; ++y) {
-                const gwi_mimo_pair *pp = &f->pair[gwi_pair_index(gd[x], gd[y])];
-                R[x + y * ng] = pp->res0[m] * f->ds[gd[x]] * f->ds[gd[y]];
-            }
-        if (gwi_mimo_takagi(ng, R, real, sig, U) != 0)
+        double complex U[36];
+        double sig[6], contrib[6];
+        if (pole_contrib(f, f->pair, gd, ng, m, pole[m], real, sig, U, contrib) != 0)
             return GW_ESING;
-        double h = peak_gain(pole[m], real, f->wlo, f->whi);
         char buf[160];
         int len = 0, nz = 0;
         size_t pole_first = f->nterm;
         for (int i = 0; i < ng; ++i) {
-            double umax = 0.0;
-            for (int a = 0; a < ng; ++a)
-                umax = fmax(umax, cabs(U[a + i * ng]));
-            double contrib = fabs(sig[i]) * umax * umax * h;
             if (len < (int)sizeof(buf) - 16)
-                len += snprintf(buf + len, sizeof(buf) - (size_t)len, " %.3g", contrib);
+                len += snprintf(buf + len, sizeof(buf) - (size_t)len, " %.3g", contrib[i]);
             if (sig[i] == 0.0)
                 continue;
             nz++;
-            if ((i > 0 && !(contrib >= tol)) || f->nterm >= GWI_MIMO_TERMS) {
+            if ((i > 0 && !(contrib[i] >= tol)) || f->nterm >= GWI_MIMO_TERMS) {
                 *dropped = 1;
                 continue;
             }
