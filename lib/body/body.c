@@ -377,11 +377,13 @@ static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
     off += GWI_UP(L->ny * sizeof(gw_real));
     L->o_ys = off;
     off += GWI_UP(L->ny * sizeof(gw_real));
-    /* the contact integrator's vectors, only with a finite end stop */
+    /* the contact integrator's vectors and its model of the body
+     * (gwi_body_contact), only with a finite end stop */
     L->o_yc = off;
     for (u = 0; u < nunits; ++u)
         if (units[u].gyro->precession_limit < (gw_real)INFINITY) {
             off += GWI_UP((size_t)GWI_CONTACT_VECS * (L->ny + L->nw) * sizeof(gw_real));
+            off += GWI_UP(sizeof(gwi_body_contact));
             break;
         }
     L->bytes = off;
@@ -642,6 +644,7 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
     memset(s->y0, 0, s->nhead * sizeof(gw_real));
     gwi_body_wave_sync(s);
     gwi_body_audit_span(s);
+    gwi_body_contact_setup(s);
     s->magic = GWI_BODY_MAGIC;
     s->self = s;
     *out = s;
