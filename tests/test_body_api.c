@@ -4,8 +4,9 @@
  * M + A_inf, mount not orthonormal or a reflection, mask 0, too many
  * units, inconsistent radiation sizes, NaN/Inf in every field) gives a
  * clear status, builds nothing and leaves outputs untouched; caller memory
- * (workspace_size <= GW_BODY_WORKSPACE_BYTES, a static buffer, too small,
- * misaligned); output structs written only as far as struct_size; reset;
+ * (workspace_size <= GW_BODY_WORKSPACE_BYTES, a tight bound: its slack
+ * for the largest configuration is the alignment pads; a static buffer,
+ * too small, misaligned); output structs written only as far as struct_size; reset;
  * the 8 KiB target for 6 DOF, 2 units, 32 radiation states; live handles
  * (a memcpy'd or zeroed simulator gives GW_ESTATE on every call).
  */
@@ -340,6 +341,66 @@ static void test_workspace_target(void **st)
     assert_true(bytes <= GW_BODY_WORKSPACE_BYTES(N, 2, 0));
 }
 
+/* GW_BODY_WORKSPACE_BYTES is a tight bound: over a grid of orders (to
+ * GW_BODY_MAX_RAD_ORDER), units (to GW_MAX_UNITS) and wave components, the
+ * largest configuration (six DOFs, every unit FREE with an end stop, dense
+ * radiation) needs at most the macro and at least the macro less its
+ * alignment allowance (17 blocks x (GW_BODY_ALIGN - 4) B) less 64 B; the
+ * others (modal radiation, HELD spins, no stops, fewer DOFs) need no more. */
+static void test_workspace_macro_tight(void **st)
+{
+    (void)st;
+    enum { NMAX = GW_BODY_MAX_RAD_ORDER, CMAX = 64 };
+    static gw_real a[NMAX * NMAX], b[NMAX * 6], c[6 * NMAX];
+    static gw_real om[CMAX], am[CMAX * 6], ph[CMAX * 6];
+    const size_t orders[] = {0, 1, 2, 3, 4, 7, 16, 32, 100, NMAX};
+    const size_t comps[] = {0, 1, 2, 17, CMAX};
+    const size_t allow = (size_t)17 * (GW_BODY_ALIGN - 4) + 64;
+    size_t smin = (size_t)-1, smax = 0, nchecked = 0;
+    for (size_t i = 0; i < CMAX; ++i) om[i] = (gw_real)(0.5 + 0.01 * (double)i);
+    for (size_t i = 0; i < CMAX * 6; ++i) am[i] = ph[i] = (gw_real)0.1;
+    for (size_t i = 0; i < NMAX * 6; ++i) b[i] = c[i] = (gw_real)0.1;
+    gw_gyro_params g[2];
+    gwt_gyro(&g[0], GW_GYRO_FULL, GW_SPIN_FREE);
+    gwt_gyro(&g[1], GW_GYRO_REDUCED, GW_SPIN_HELD);
+    for (size_t oi = 0; oi < sizeof orders / sizeof orders[0]; ++oi)
+        for (int dense = 0; dense < 2; ++dense) {
+            const size_t n = orders[oi];
+            memset(a, 0, sizeof a);
+            for (size_t k = 0; k < n; ++k) a[k * n + k] = (gw_real)-1;
+            if (dense && n >= 3) a[n - 1] = (gw_real)0.01; /* row 0, last column: not block diagonal */
+            gw_radiation_mimo r = {sizeof r, n, a, b, c};
+            for (size_t ci = 0; ci < sizeof comps / sizeof comps[0]; ++ci)
+                for (size_t nu = 0; nu <= GW_MAX_UNITS; ++nu)
+                    for (int worst = 0; worst < 2; ++worst) {
+                        setup s;
+                        mk(&s);
+                        s.b.dof_mask = worst ? GW_DOF_ALL : (GW_DOF_HEAVE | GW_DOF_PITCH);
+                        s.b.radiation = n ? &r : NULL;
+                        gw_body_wave w = {sizeof w, comps[ci], om, am, ph};
+                        g[0].precession_limit = worst ? (gw_real)0.5 : (gw_real)INFINITY;
+                        gw_unit_params uu[GW_MAX_UNITS];
+                        for (size_t k = 0; k < nu; ++k) {
+                            gw_unit_params_init(&uu[k]);
+                            uu[k].gyro = &g[worst ? 0 : (int)(k % 2)];
+                        }
+                        size_t need = 0;
+                        gw_assert_ok(gw_body_sim_workspace_size(&s.sp, &s.b, nu ? uu : NULL, nu,
+                                                                comps[ci] ? &w : NULL, &need));
+                        const size_t bound = GW_BODY_WORKSPACE_BYTES(n, nu, comps[ci]);
+                        assert_true(need <= bound);
+                        nchecked++;
+                        if (!worst || !(dense || n <= 2)) continue;
+                        if (bound - need < smin) smin = bound - need;
+                        if (bound - need > smax) smax = bound - need;
+                        assert_true(bound - need <= allow);
+                    }
+        }
+    print_message("GW_BODY_WORKSPACE_BYTES: %zu configurations bounded; slack of the largest %zu..%zu B "
+                  "(alignment allowance %zu B); (32, 2, 0) = %zu B\n",
+                  nchecked, smin, smax, (size_t)17 * (GW_BODY_ALIGN - 4), (size_t)GW_BODY_WORKSPACE_BYTES(32, 2, 0));
+}
+
 static void test_outputs(void **st)
 {
     (void)st;
@@ -479,6 +540,7 @@ int main(void)
         cmocka_unit_test(test_bad_units_radiation_wave),
         cmocka_unit_test(test_memory),
         cmocka_unit_test(test_workspace_target),
+        cmocka_unit_test(test_workspace_macro_tight),
         cmocka_unit_test(test_outputs),
         cmocka_unit_test(test_live_handle),
     };

@@ -62,36 +62,63 @@ extern "C" {
 /** Alignment [bytes] that gw_body_sim_init_static() requires of its memory. */
 #define GW_BODY_ALIGN 16
 
-/** Bytes of the fixed part of the simulator object (an upper bound, checked at
- *  compile time inside the library). */
-#define GW_BODY_FIXED_BYTES 1792
+/** Bytes of the fixed part of the simulator object (an upper bound for the
+ *  precision of the build, checked at compile time inside the library;
+ *  the float build's object is smaller). */
+#ifdef GW_USE_FLOAT
+#  define GW_BODY_FIXED_BYTES 1176
+#else
+#  define GW_BODY_FIXED_BYTES 1664
+#endif
 
 /** Bytes per gyro unit inside the simulator (an upper bound, checked at compile time). */
-#define GW_BODY_UNIT_BYTES 448
+#ifdef GW_USE_FLOAT
+#  define GW_BODY_UNIT_BYTES 232
+#else
+#  define GW_BODY_UNIT_BYTES 376
+#endif
+
+/** Bytes of the end-stop contact integrator's model of the body (v0.3;
+ *  only allocated when a unit has a finite precession limit; an upper
+ *  bound, checked at compile time). */
+#ifdef GW_USE_FLOAT
+#  define GW_BODY_CONTACT_BYTES 208
+#else
+#  define GW_BODY_CONTACT_BYTES 288
+#endif
 
 /**
  * Upper bound of gw_body_sim_workspace_size() at compile time, for a static
  * buffer in firmware: @p order radiation states (dense or block diagonal),
- * @p nunits gyro units, @p ncomponents wave components, any DOF mask.
- * Terms: the object, per-unit records, radiation A (order^2 dense or
- * 2 order modal), B and C (6 order each), per-component wave records
- * (7 + 2 x 6 reals), five state-length arrays (state and RK4 scratch: the
- * head, 12 energy integrals, 6 per unit, the radiation), the initial head,
- * the end-stop contact integrator's 10 vectors of the state and the
- * energy integrals (v0.3; counted always, as an upper bound: the
- * simulator takes it only when a unit has a finite precession limit), and one
- * alignment pad per block.
+ * @p nunits gyro units, @p ncomponents wave components, any DOF mask and
+ * spin modes. Tight for six DOFs, every unit with a FREE spin and an end
+ * stop, and dense radiation (order >= 3): the exact size but for the
+ * alignment pads (at most GW_BODY_ALIGN - 4 bytes for each of the 17
+ * blocks). Terms: the object, per-unit records, radiation A (order^2 dense,
+ * 2 order modal: max(order^2, 2 order)), B and C (6 order each),
+ * per-component wave records (7 + 2 x 6 reals), five state-length arrays
+ * (state and RK4 scratch: 12 hull states, 3 per unit, the radiation), the
+ * initial head (12 + 3 per unit), the 6 + 6 max(nunits, 1) energy
+ * integrals, and with units the end-stop contact integrator's 10 vectors
+ * of the state and the energy integrals and its model of the body (counted
+ * always, as an upper bound: the simulator takes them only when a unit has
+ * a finite precession limit).
  * Example: `static unsigned char buf[GW_BODY_WORKSPACE_BYTES(16, 2, 0)]`
  * (align it to GW_BODY_ALIGN).
  */
-#define GW_BODY_WORKSPACE_BYTES(order, nunits, ncomponents)                                  \
-    ((size_t)GW_BODY_FIXED_BYTES + (size_t)17 * GW_BODY_ALIGN +                              \
-     (size_t)(nunits) * (size_t)GW_BODY_UNIT_BYTES +                                        \
-     sizeof(gw_real) * ((size_t)(order) * (size_t)(order) + (size_t)14 * (size_t)(order) +     \
-                        (size_t)19 * (size_t)(ncomponents) +                                 \
-                        (size_t)5 * ((size_t)24 + (size_t)9 * (size_t)(nunits) + (size_t)(order)) + \
-                        (size_t)12 + (size_t)3 * (size_t)(nunits) +                            \
-                        (size_t)10 * ((size_t)30 + (size_t)15 * (size_t)(nunits) + (size_t)(order))))
+#define GW_BODY_WORKSPACE_BYTES(order, nunits, ncomponents)                                        \
+    ((size_t)GW_BODY_FIXED_BYTES + (size_t)17 * (size_t)(GW_BODY_ALIGN - 4) +                     \
+     (size_t)(nunits) * (size_t)GW_BODY_UNIT_BYTES +                                              \
+     ((size_t)(nunits) > 0 ? (size_t)GW_BODY_CONTACT_BYTES : (size_t)0) +                         \
+     sizeof(gw_real) *                                                                            \
+         ((size_t)(order) * ((size_t)(order) > 2 ? (size_t)(order) : (size_t)2) +                 \
+          (size_t)12 * (size_t)(order) + (size_t)19 * (size_t)(ncomponents) +                     \
+          (size_t)5 * ((size_t)12 + (size_t)3 * (size_t)(nunits) + (size_t)(order)) +             \
+          (size_t)12 + (size_t)3 * (size_t)(nunits) +                                             \
+          (size_t)6 + (size_t)6 * ((size_t)(nunits) > 0 ? (size_t)(nunits) : (size_t)1) +         \
+          ((size_t)(nunits) > 0                                                                   \
+               ? (size_t)10 * ((size_t)18 + (size_t)9 * (size_t)(nunits) + (size_t)(order))       \
+               : (size_t)0)))
 
 /** MIMO radiation state space z' = A z + B v, mu = C z (v: the 6 DOF velocities). */
 typedef struct gw_radiation_mimo {

@@ -38,6 +38,11 @@
 
 _Static_assert(sizeof(struct gw_body_sim) <= GW_BODY_FIXED_BYTES, "raise GW_BODY_FIXED_BYTES");
 _Static_assert(sizeof(gwi_unit) <= GW_BODY_UNIT_BYTES, "raise GW_BODY_UNIT_BYTES");
+_Static_assert(sizeof(gwi_body_contact) <= GW_BODY_CONTACT_BYTES, "raise GW_BODY_CONTACT_BYTES");
+/* GW_BODY_WORKSPACE_BYTES's pads: every block is a multiple of 4 bytes */
+_Static_assert(sizeof(struct gw_body_sim) % 4 == 0 && sizeof(gwi_unit) % 4 == 0 &&
+                   sizeof(gwi_body_contact) % 4 == 0 && sizeof(gw_real) % 4 == 0,
+               "GW_BODY_WORKSPACE_BYTES: pads of at most GW_BODY_ALIGN - 4 bytes");
 /* the flags after act[6] use its padding: the saved-state fingerprint hashes sizeof(gw_body_sim) */
 _Static_assert(offsetof(gw_body_sim, act) % _Alignof(int) == 0 && _Alignof(int) == 4 &&
                    offsetof(gw_body_sim, rot) == offsetof(gw_body_sim, act) + 8,
