@@ -127,9 +127,11 @@ static gw_status check_all(const gw_sim_params *p, const gw_hull_params *hull,
         in->pto = &in->pto_v;
     }
     if (wave) {
-        GWI_TRY(gw_wave_check_reason(wave, why));
+        /* the count first: a caller's array of more components than the
+         * address space holds cannot exist, so it is not read */
         if (wave->n > (SIZE_MAX - 2 * GW_SIM_ALIGN - sizeof(gw_sim)) / sizeof(gwi_wave_comp))
             return GWI_WHY(why, GW_ESIZE, "wave.n", "is too large for the address space");
+        GWI_TRY(gw_wave_check_reason(wave, why));
     }
     *bytes = GWI_ALIGN_UP(sizeof(gw_sim)) + (wave ? wave->n : 0) * sizeof(gwi_wave_comp);
     return GW_OK;
