@@ -87,7 +87,8 @@ typedef struct gw_sim gw_sim;
  *             from gw_sim_set_moment() (co-simulation), initially 0.
  * @param out  receives the handle; untouched on failure.
  * @return GW_OK; GW_EINVAL / GW_ENONFINITE (a parameter set is invalid:
- *         nothing is built); GW_ENOMEM.
+ *         nothing is built); GW_ESIZE (wave->n more components than the
+ *         address space holds: not read); GW_ENOMEM.
  */
 GW_API gw_status gw_sim_create(const gw_sim_params *p, const gw_hull_params *hull,
                                const gw_gyro_params *gyro, const gw_pto_params *pto,
@@ -129,7 +130,8 @@ GW_API gw_status gw_sim_check_reason(const gw_sim_params *p, const gw_hull_param
  *              by gyrowec.
  * @param bytes size of mem.
  * @return GW_OK; GW_EINVAL (NULL, misaligned mem, invalid parameters);
- *         GW_ENONFINITE; GW_ENOMEM (bytes too small).
+ *         GW_ENONFINITE; GW_ESIZE (wave->n, as gw_sim_create); GW_ENOMEM
+ *         (bytes too small).
  * @note Do not call gw_sim_free() on a static simulator: just drop the memory.
  */
 GW_API gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
