@@ -76,7 +76,9 @@ typedef struct gw_bem_arrays {
     const double *exc_im;      /**< same layout */
     double rho, g;             /**< [kg/m^3], [m/s^2]: both > 0, or both 0 (not stated; default) */
     double depth;              /**< [m] > 0, INFINITY (deep) or NAN (not stated; default) */
-    const char *const *body_names; /**< Nb strings (copied, at most 255 bytes), or NULL */
+    const char *const *body_names; /**< Nb strings, or NULL; each is copied as the file readers
+                                        copy names: leading and trailing blanks dropped, control
+                                        characters made blanks, cut after its first 255 bytes */
 } gw_bem_arrays;
 
 /**
