@@ -222,7 +222,8 @@ GW_API gw_status gw_control_reset(gw_control *c);
  * @param pitch_rate hull pitch rate [rad/s]: finite when source is PITCH_RATE
  *                   in TRACKING; ignored otherwise (NaN allowed: not measured).
  * @param torque     receives T [N m] on the precession axis (positive along +eps).
- * @return GW_OK; GW_EINVAL (NULL, t not increasing); GW_ENONFINITE.
+ * @return GW_OK; GW_EINVAL (NULL, t not increasing); GW_ENONFINITE;
+ *         GW_ESTATE (c not a live controller).
  *         On failure the controller and *torque are unchanged.
  */
 GW_API gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_real eps_dot,
@@ -241,8 +242,9 @@ GW_API gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_rea
  * intervals given here.
  * @param dt [s] since the previous sample, finite, > 0 (ignored on the first
  *           call after create/reset).
- * @return GW_OK; GW_EINVAL (NULL, dt <= 0); GW_ENONFINITE.
- *         On failure the controller and *torque are unchanged.
+ * @return GW_OK; GW_EINVAL (NULL, dt <= 0); GW_ENONFINITE (also when the
+ *         controller's clock plus dt overflows); GW_ESTATE (c not a live
+ *         controller). On failure the controller and *torque are unchanged.
  */
 GW_API gw_status gw_control_update_dt(gw_control *c, gw_real dt, gw_real eps, gw_real eps_dot,
                                       gw_real pitch_rate, gw_real *torque);
