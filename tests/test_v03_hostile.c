@@ -19,6 +19,7 @@
 #include <gyrowec/bem.h>
 #include <gyrowec/body.h>
 #include <gyrowec/body_analysis.h>
+#include <gyrowec/body_io.h>
 #include <gyrowec/control.h>
 #include <gyrowec/decay.h>
 #include <gyrowec/design.h>
@@ -1030,6 +1031,289 @@ static void test_body_reasons(void **st)
     gw_assert_status(gw_body_sim_check_reason(&c.sp, NULL, c.u, 2, &c.w, &why), GW_EINVAL);
     gw_assert_status(gw_body_sim_check_reason(&c.sp, &c.b, NULL, 2, &c.w, &why), GW_EINVAL);
     gw_assert_status(gw_body_sim_check_reason(&c.sp, &c.b, NULL, 2, &c.w, NULL), GW_EINVAL);
+}
+
+/* ========================================================================
+ * gw_body_sim: trajectories, saved states, PTO law, controller (body_io.h,
+ * body.h, control.h; added after the v0.2.0 headers)
+ * ====================================================================== */
+
+static void test_body_io_hostile(void **st)
+{
+    (void)st;
+    bodycfg c;
+    body_cfg(&c);
+    gw_body_sim *s = NULL, *ref = NULL, *other = NULL;
+    gw_assert_ok(gw_body_sim_create(&c.sp, &c.b, c.u, 2, &c.w, &s));
+    gw_assert_ok(gw_body_sim_create(&c.sp, &c.b, c.u, 2, &c.w, &ref));
+    gw_assert_ok(gw_body_sim_create(&c.sp, &c.b, c.u, 1, &c.w, &other));
+    memset(dead_block, 0, sizeof dead_block);
+    gw_body_sim *dead = (gw_body_sim *)(void *)dead_block;
+    const unsigned long bad_mask[4] = {0ul, GW_BODY_MASK(GW_BODY_CHANNEL_COUNT), GW_BODY_MASK_ALL + 1ul, ~0ul};
+
+    /* ---- gw_body_sim_row_width ---- */
+    size_t nc = 77;
+    gw_assert_status(gw_body_sim_row_width(NULL, GW_BODY_MASK_ALL, &nc), GW_EINVAL);
+    gw_assert_status(gw_body_sim_row_width(s, GW_BODY_MASK_ALL, NULL), GW_EINVAL);
+    gw_assert_status(gw_body_sim_row_width(dead, GW_BODY_MASK_ALL, &nc), GW_ESTATE);
+    for (int k = 0; k < 4; ++k) gw_assert_status(gw_body_sim_row_width(s, bad_mask[k], &nc), GW_EINVAL);
+    assert_int_equal(nc, 77);
+    gw_assert_ok(gw_body_sim_row_width(s, GW_BODY_MASK_ALL, &nc));
+    assert_int_equal(nc, 1 + 6 + 6 + 6 * 2 + 3 * 2 + 10);
+
+    /* ---- gw_body_sim_sample ---- */
+    gw_real row[64], row0[64];
+    fill_sentinel(row, sizeof row);
+    memcpy(row0, row, sizeof row);
+    gw_assert_status(gw_body_sim_sample(NULL, GW_BODY_MASK_ALL, row), GW_EINVAL);
+    gw_assert_status(gw_body_sim_sample(s, GW_BODY_MASK_ALL, NULL), GW_EINVAL);
+    gw_assert_status(gw_body_sim_sample(dead, GW_BODY_MASK_ALL, row), GW_ESTATE);
+    for (int k = 0; k < 4; ++k) gw_assert_status(gw_body_sim_sample(s, bad_mask[k], row), GW_EINVAL);
+    assert_memory_equal(row, row0, sizeof row);
+    gw_assert_ok(gw_body_sim_sample(s, GW_BODY_MASK_ALL, row));
+    assert_true(all_sentinel(row + nc, sizeof row - nc * sizeof(gw_real)));
+
+    /* ---- gw_body_sim_run ---- */
+    static gw_real data[10 * 64], data0[10 * 64];
+    size_t rows = 77;
+    fill_sentinel(data, sizeof data);
+    memcpy(data0, data, sizeof data);
+    gw_assert_status(gw_body_sim_run(NULL, 10, 1, GW_BODY_MASK_ALL, data, 10, &rows), GW_EINVAL);
+    gw_assert_status(gw_body_sim_run(s, 10, 1, GW_BODY_MASK_ALL, data, 10, NULL), GW_EINVAL);
+    gw_assert_status(gw_body_sim_run(s, 10, 0, GW_BODY_MASK_ALL, data, 10, &rows), GW_EINVAL);
+    gw_assert_status(gw_body_sim_run(s, 10, 1, GW_BODY_MASK_ALL, NULL, 10, &rows), GW_EINVAL);
+    gw_assert_status(gw_body_sim_run(dead, 10, 1, GW_BODY_MASK_ALL, data, 10, &rows), GW_ESTATE);
+    for (int k = 0; k < 4; ++k)
+        gw_assert_status(gw_body_sim_run(s, 10, 1, bad_mask[k], data, 10, &rows), GW_EINVAL);
+    gw_assert_status(gw_body_sim_run(s, 10, 1, GW_BODY_MASK_ALL, data, 9, &rows), GW_ENOMEM);
+    gw_assert_status(gw_body_sim_run(s, 20, 2, GW_BODY_MASK_ALL, data, 9, &rows), GW_ENOMEM);
+    gw_assert_status(gw_body_sim_run(s, SIZE_MAX, 1, GW_BODY_MASK_ALL, data, 10, &rows), GW_ENOMEM);
+    gw_assert_status(gw_body_sim_run(s, 10, 1, GW_BODY_MASK_ALL, data, 0, &rows), GW_ENOMEM);
+    assert_memory_equal(data, data0, sizeof data);
+    /* nothing stepped so far: no rows wanted, data may be NULL */
+    gw_assert_ok(gw_body_sim_run(s, 0, 1, GW_BODY_MASK_ALL, NULL, 0, &rows));
+    assert_int_equal(rows, 0);
+    gw_assert_ok(gw_body_sim_run(s, 3, 5, GW_BODY_MASK_ALL, NULL, 0, &rows)); /* 3 steps, no row */
+    assert_int_equal(rows, 0);
+    gw_assert_ok(gw_body_sim_step(ref, 3));
+    gw_assert_ok(gw_body_sim_run(s, 10, 1, GW_BODY_MASK_ALL, data, 10, &rows));
+    assert_int_equal(rows, 10);
+    assert_true(all_sentinel(data + 10 * nc, sizeof data - 10 * nc * sizeof(gw_real)));
+    gw_assert_ok(gw_body_sim_step(ref, 10));
+    gw_assert_ok(gw_body_sim_sample(ref, GW_BODY_MASK_ALL, row));
+    assert_memory_equal(row, data + 9 * nc, nc * sizeof(gw_real));
+
+    /* ---- gw_body_sim_state_size / save / restore ---- */
+    size_t sz = 0, sz0;
+    fill_sentinel(&sz0, sizeof sz0);
+    sz = sz0;
+    gw_assert_status(gw_body_sim_state_size(NULL, &sz), GW_EINVAL);
+    gw_assert_status(gw_body_sim_state_size(s, NULL), GW_EINVAL);
+    gw_assert_status(gw_body_sim_state_size(dead, &sz), GW_ESTATE);
+    assert_memory_equal(&sz, &sz0, sizeof sz);
+    gw_assert_ok(gw_body_sim_state_size(s, &sz));
+    unsigned char *buf = malloc(sz + 64), *buf0 = malloc(sz + 64), *bad = malloc(sz + 64);
+    assert_non_null(buf);
+    assert_non_null(buf0);
+    assert_non_null(bad);
+    fill_sentinel(buf, sz + 64);
+    memcpy(buf0, buf, sz + 64);
+    gw_assert_status(gw_body_sim_save_state(NULL, buf, sz), GW_EINVAL);
+    gw_assert_status(gw_body_sim_save_state(s, NULL, sz), GW_EINVAL);
+    gw_assert_status(gw_body_sim_save_state(dead, buf, sz), GW_ESTATE);
+    gw_assert_status(gw_body_sim_save_state(s, buf, sz - 1), GW_ENOMEM);
+    gw_assert_status(gw_body_sim_save_state(s, buf, 0), GW_ENOMEM);
+    assert_memory_equal(buf, buf0, sz + 64);
+    gw_assert_ok(gw_body_sim_save_state(s, buf + 1, sz + 8)); /* any alignment, more room */
+    assert_true(all_sentinel(buf + 1 + sz, 63));
+    memmove(buf, buf + 1, sz);
+    /* restore refusals leave s as it was */
+    gw_assert_status(gw_body_sim_restore_state(NULL, buf, sz), GW_EINVAL);
+    gw_assert_status(gw_body_sim_restore_state(s, NULL, sz), GW_EINVAL);
+    gw_assert_status(gw_body_sim_restore_state(dead, buf, sz), GW_ESTATE);
+    gw_assert_status(gw_body_sim_restore_state(s, buf, 0), GW_ESIZE);
+    gw_assert_status(gw_body_sim_restore_state(s, buf, 39), GW_ESIZE);
+    gw_assert_status(gw_body_sim_restore_state(s, buf, sz - 1), GW_ESIZE);
+    /* more bytes than the header states: GW_EPARSE ("length"), only the header's length read */
+    gw_assert_status(gw_body_sim_restore_state(s, buf, sz + 1), GW_EPARSE);
+    gw_assert_status(gw_body_sim_restore_state(s, buf, SIZE_MAX), GW_EPARSE);
+    gw_assert_status(gw_body_sim_restore_state(other, buf, sz), GW_ESIZE); /* another configuration's length */
+    for (size_t at = 0; at < sz; at += (at < 64 ? 1 : 97)) {
+        memcpy(bad, buf, sz);
+        bad[at] ^= 0x5a;
+        gw_status sr = gw_body_sim_restore_state(s, bad, sz);
+        /* every flipped byte is found: the header's fields or the checksum */
+        if (sr != GW_EPARSE && sr != GW_EUNSUP && sr != GW_ESIZE && sr != GW_EINVAL)
+            fail_msg("restore with byte %zu flipped: %s", at, gw_status_name(sr));
+    }
+    /* a state of a simulator made from other parameters (same length) */
+    {
+        bodycfg c2;
+        body_cfg(&c2);
+        c2.amp[2] *= 2;
+        gw_body_sim *s2 = NULL;
+        gw_assert_ok(gw_body_sim_create(&c2.sp, &c2.b, c2.u, 2, &c2.w, &s2));
+        size_t sz2 = 0;
+        gw_assert_ok(gw_body_sim_state_size(s2, &sz2));
+        assert_int_equal(sz2, sz);
+        gw_assert_ok(gw_body_sim_save_state(s2, bad, sz));
+        gw_assert_status(gw_body_sim_restore_state(s, bad, sz), GW_EINVAL);
+        gw_body_sim_free(s2);
+    }
+    body_obs oa, ob;
+    body_observe(s, 100, &oa);
+    body_observe(ref, 100, &ob);
+    assert_memory_equal(&oa, &ob, sizeof oa);
+    /* and the saved state restores: s steps as ref from the moment of saving */
+    gw_assert_ok(gw_body_sim_restore_state(s, buf, sz));
+    gw_assert_ok(gw_body_sim_reset(ref));
+    gw_assert_ok(gw_body_sim_step(ref, 13));
+    body_observe(s, 50, &oa);
+    body_observe(ref, 50, &ob);
+    assert_memory_equal(&oa.x, &ob.x, sizeof oa.x);
+
+    /* ---- gw_body_sim_set_pto_law / gw_body_sim_get_pto_law ---- */
+    gw_pto_law law, got, got0;
+    gw_pto_law_init(&law);
+    law.damping = 55;
+    law.torque_max = 400;
+    gw_assert_status(gw_body_sim_set_pto_law(NULL, 0, &law), GW_EINVAL);
+    gw_assert_status(gw_body_sim_set_pto_law(dead, 0, &law), GW_ESTATE);
+    const size_t bad_u[3] = {2, 3, SIZE_MAX};
+    for (int k = 0; k < 3; ++k) gw_assert_status(gw_body_sim_set_pto_law(s, bad_u[k], &law), GW_ESIZE);
+    gw_pto_law lb = law;
+    lb.damping = -1;
+    gw_assert_status(gw_body_sim_set_pto_law(s, 0, &lb), GW_EINVAL);
+    lb = law;
+    lb.reactive = 3;
+    gw_assert_status(gw_body_sim_set_pto_law(s, 0, &lb), GW_EINVAL);
+    lb = law;
+    lb.struct_size = 0;
+    gw_assert_status(gw_body_sim_set_pto_law(s, 0, &lb), GW_EINVAL);
+    for (int k = 0; k < 3; ++k) {
+        lb = law;
+        lb.stiffness = (gw_real)nonfinite[k];
+        gw_assert_status(gw_body_sim_set_pto_law(s, 1, &lb), GW_ENONFINITE);
+        lb = law;
+        lb.damping = (gw_real)nonfinite[k];
+        gw_assert_status(gw_body_sim_set_pto_law(s, 1, &lb), GW_ENONFINITE);
+    }
+    FILL_OUT(got, sizeof got);
+    got0 = got;
+    gw_assert_status(gw_body_sim_get_pto_law(NULL, 0, &got), GW_EINVAL);
+    gw_assert_status(gw_body_sim_get_pto_law(s, 0, NULL), GW_EINVAL);
+    gw_assert_status(gw_body_sim_get_pto_law(dead, 0, &got), GW_ESTATE);
+    for (int k = 0; k < 3; ++k) gw_assert_status(gw_body_sim_get_pto_law(s, bad_u[k], &got), GW_ESIZE);
+    got.struct_size = 1;
+    got0.struct_size = 1;
+    gw_assert_status(gw_body_sim_get_pto_law(s, 0, &got), GW_EINVAL);
+    assert_memory_equal(&got, &got0, sizeof got);
+    /* the refused laws left the units' laws: as ref's */
+    gw_pto_law gr;
+    memset(&got, 0, sizeof got);
+    memset(&gr, 0, sizeof gr);
+    got.struct_size = gr.struct_size = sizeof got;
+    for (size_t u = 0; u < 2; ++u) {
+        gw_assert_ok(gw_body_sim_get_pto_law(s, u, &got));
+        gw_assert_ok(gw_body_sim_get_pto_law(ref, u, &gr));
+        assert_memory_equal(&got, &gr, sizeof got);
+    }
+
+    /* ---- gw_body_sim_set_controller ---- */
+    gw_control_params cp;
+    gw_control_params_init(&cp);
+    cp.damping = 40;
+    gw_hull_params hh;
+    gw_paper_hull(&hh);
+    gw_control *ctl = NULL;
+    gw_assert_ok(gw_control_create(&cp, &hh, &c.g[0], &ctl));
+    gw_assert_status(gw_body_sim_set_controller(NULL, 0, ctl), GW_EINVAL);
+    gw_assert_status(gw_body_sim_set_controller(dead, 0, ctl), GW_ESTATE);
+    gw_assert_status(gw_body_sim_set_controller(s, 0, (gw_control *)(void *)dead_block), GW_ESTATE);
+    for (int k = 0; k < 3; ++k) gw_assert_status(gw_body_sim_set_controller(s, bad_u[k], ctl), GW_ESIZE);
+    gw_assert_ok(gw_body_sim_set_controller(s, 0, NULL)); /* detach: nothing attached */
+    body_observe(s, 20, &oa);
+    body_observe(ref, 20, &ob);
+    gw_assert_ok(gw_body_sim_restore_state(s, buf, sz)); /* no controller: restores */
+    /* with a controller attached: save and restore are refused (control.h) */
+    gw_assert_ok(gw_body_sim_set_controller(s, 1, ctl));
+    fill_sentinel(bad, sz + 64);
+    memcpy(buf0, bad, sz + 64);
+    gw_assert_status(gw_body_sim_save_state(s, bad, sz), GW_EUNSUP);
+    assert_memory_equal(bad, buf0, sz + 64);
+    gw_assert_status(gw_body_sim_restore_state(s, buf, sz), GW_EUNSUP);
+    gw_assert_ok(gw_body_sim_set_controller(s, 1, NULL));
+    gw_control_free(ctl);
+
+    free(buf);
+    free(buf0);
+    free(bad);
+    gw_body_sim_free(s);
+    gw_body_sim_free(ref);
+    gw_body_sim_free(other);
+}
+
+/* ========================================================================
+ * host tier: coupled LINEAR body eigenvalues and stability verdict
+ * ====================================================================== */
+
+static void test_body_eigen_hostile(void **st)
+{
+    (void)st;
+    bodycfg c;
+    body_cfg(&c);
+    double re[64], im[64], re0[64], im0[64];
+    size_t n = 0, n0;
+    fill_sentinel(re, sizeof re);
+    fill_sentinel(im, sizeof im);
+    fill_sentinel(&n0, sizeof n0);
+    memcpy(re0, re, sizeof re);
+    memcpy(im0, im, sizeof im);
+    n = n0;
+#define EIG(body, units, nu, r, i, cap, np, want)                                                   \
+    do {                                                                                          \
+        gw_assert_status(gw_body_linear_eigenvalues((body), (units), (nu), (r), (i), (cap), (np)), (want)); \
+        assert_memory_equal(re, re0, sizeof re);                                                  \
+        assert_memory_equal(im, im0, sizeof im);                                                  \
+        assert_memory_equal(&n, &n0, sizeof n);                                                   \
+    } while (0)
+    EIG(NULL, c.u, 2, re, im, 64, &n, GW_EINVAL);
+    EIG(&c.b, NULL, 2, re, im, 64, &n, GW_EINVAL);
+    EIG(&c.b, c.u, 2, NULL, im, 64, &n, GW_EINVAL);
+    EIG(&c.b, c.u, 2, re, NULL, 64, &n, GW_EINVAL);
+    EIG(&c.b, c.u, 2, re, im, 64, NULL, GW_EINVAL);
+    EIG(&c.b, c.u, GW_MAX_UNITS + 1, re, im, 64, &n, GW_ESIZE);
+    EIG(&c.b, c.u, SIZE_MAX, re, im, 64, &n, GW_ESIZE);
+    const size_t need = 2 * (6 + 2) + GWT_NRAD;
+    EIG(&c.b, c.u, 2, re, im, need - 1, &n, GW_ENOMEM);
+    EIG(&c.b, c.u, 2, re, im, 0, &n, GW_ENOMEM);
+    c.b.mass[0] = NAN;
+    EIG(&c.b, c.u, 2, re, im, 64, &n, GW_ENONFINITE);
+    body_cfg(&c);
+    c.u[1].mount[0] = INFINITY;
+    EIG(&c.b, c.u, 2, re, im, 64, &n, GW_ENONFINITE);
+    body_cfg(&c);
+    gw_assert_ok(gw_body_linear_eigenvalues(&c.b, c.u, 2, re, im, need, &n));
+    assert_int_equal(n, need);
+    assert_true(all_sentinel(re + need, sizeof re - need * sizeof(double)));
+#undef EIG
+    gw_linear_stability_result r, r0;
+    FILL_OUT(r, sizeof r);
+    r0 = r;
+    gw_assert_status(gw_body_linear_stability(NULL, c.u, 2, &r), GW_EINVAL);
+    gw_assert_status(gw_body_linear_stability(&c.b, c.u, 2, NULL), GW_EINVAL);
+    gw_assert_status(gw_body_linear_stability(&c.b, c.u, GW_MAX_UNITS + 1, &r), GW_ESIZE);
+    c.b.a_inf[3] = NAN;
+    gw_assert_status(gw_body_linear_stability(&c.b, c.u, 2, &r), GW_ENONFINITE);
+    assert_memory_equal(&r, &r0, sizeof r);
+    body_cfg(&c);
+    FILL_OUT(r, 1);
+    r0 = r;
+    gw_assert_status(gw_body_linear_stability(&c.b, c.u, 2, &r), GW_EINVAL);
+    assert_memory_equal(&r, &r0, sizeof r);
+    GWT_OUT(gw_linear_stability_result, ok);
+    gw_assert_ok(gw_body_linear_stability(&c.b, c.u, 2, &ok));
+    assert_int_equal(ok.order, need);
 }
 
 /* ========================================================================
@@ -2148,6 +2432,8 @@ int main(void)
         cmocka_unit_test(test_body_parity),
         cmocka_unit_test(test_body_drag_inactive),
         cmocka_unit_test(test_body_reasons),
+        cmocka_unit_test(test_body_io_hostile),
+        cmocka_unit_test(test_body_eigen_hostile),
         HOST_TESTS
     };
     return gw_run_tests(tests);

@@ -124,7 +124,9 @@ GW_API gw_status gw_body_sim_state_size(const gw_body_sim *s, size_t *bytes);
  * @param buf   at least gw_body_sim_state_size() bytes, any alignment.
  * @param bytes size of buf.
  * @return GW_OK; GW_EINVAL (NULL); GW_ENOMEM (bytes too small: buf
- *         untouched); GW_ESTATE (s not live).
+ *         untouched); GW_ESTATE (s not live); GW_EUNSUP (a unit is driven
+ *         by a controller, gw_body_sim_set_controller: its state is not
+ *         saved; buf untouched).
  */
 GW_API gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t bytes);
 
@@ -135,9 +137,10 @@ GW_API gw_status gw_body_sim_save_state(const gw_body_sim *s, void *buf, size_t 
  * @return GW_OK; GW_EINVAL (NULL; a state of a simulator made from other
  *         parameters: fingerprint); GW_ESIZE (shorter than a header,
  *         truncated, or another configuration's length); GW_EPARSE (not a
- *         saved body state: magic, length, checksum or contents); GW_EUNSUP
- *         (other format version or real precision); GW_ESTATE (s not
- *         live). s is unchanged on failure.
+ *         saved body state: magic, length, checksum or contents; also
+ *         more bytes than the state's length); GW_EUNSUP (other format
+ *         version or real precision; a unit of s driven by a controller);
+ *         GW_ESTATE (s not live). s is unchanged on failure.
  */
 GW_API gw_status gw_body_sim_restore_state(gw_body_sim *s, const void *buf, size_t bytes);
 
