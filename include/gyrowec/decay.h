@@ -110,7 +110,8 @@ typedef struct gw_timeseries {
  * @param out    out->struct_size = sizeof(gw_timeseries); receives n, t, x;
  *               untouched on failure.
  * @return GW_OK; GW_EINVAL (NULL path or out, wrong struct_size); GW_EIO
- *         (cannot open or read); GW_EPARSE (no header, a malformed row, a
+ *         (cannot open or read; not a regular file: a device, FIFO, socket
+ *         or folder is refused without blocking; larger than 1 GiB); GW_EPARSE (no header, a malformed row, a
  *         non-finite number, t not increasing, fewer than 2 rows); GW_ENOMEM.
  */
 GW_API gw_status gw_timeseries_load(const char *path, gw_log_fn log, void *log_user,
