@@ -860,6 +860,15 @@ static void test_body_parity(void **st)
     body_observe(ref, 200, &ob);
     assert_memory_equal(&oa, &ob, sizeof oa);
     assert_true(oa.e.drag_loss > 0 && oa.e.friction_loss > 0);
+    /* u = nunits is the sum over the units; the stops' energies are parts of endstop_loss */
+    gw_assert_near(oa.pw[2].net_electrical_power, oa.pw[0].net_electrical_power + oa.pw[1].net_electrical_power,
+                   GW_TOL(1e-12, 1e-5), 1e-9);
+    gw_assert_near(oa.pw[2].net_electrical_energy, oa.pw[0].net_electrical_energy + oa.pw[1].net_electrical_energy,
+                   GW_TOL(1e-12, 1e-5), 1e-9);
+    gw_assert_near(oa.pw[2].friction_loss, oa.e.friction_loss, GW_TOL(1e-12, 1e-5), 1e-12);
+    gw_assert_near(oa.pw[1].generator_energy, 0.9 * oa.pw[1].pto_energy, GW_TOL(0.05, 0.05), 0); /* eta_g 0.9 */
+    gw_assert_near(oa.es[0][3] + oa.es[1][3], oa.e.endstop_loss, GW_TOL(1e-12, 1e-5), 1e-12);
+    assert_true(oa.es[0][3] > 0 && oa.es[1][3] > 0); /* both stops were hit */
     gw_body_sim_free(s);
     gw_body_sim_free(ref);
 
@@ -1495,6 +1504,13 @@ static void test_timeseries(void **st)
     expect_ts(p2, GW_EIO);
     expect_ts(gw_test_tmp_dir(), GW_EIO); /* a folder */
     expect_ts("", GW_EIO);
+    expect_ts("/dev/zero", GW_EIO); /* a device: refused, not read forever */
+    snprintf(p2, sizeof p2, "%s/v03h_fifo", gw_test_tmp_dir());
+    remove(p2);
+    if (mkfifo(p2, 0600) == 0) {
+        expect_ts(p2, GW_EIO); /* a FIFO without a writer: refused without blocking */
+        remove(p2);
+    }
     static const struct {
         const char *name, *text;
     } bad[] = {
@@ -2409,6 +2425,126 @@ static void test_design_sweep_v03(void **st)
     }
 }
 
+/* ========================================================================
+ * host tier: the sweep's drag field (v0.3) and gw_sweep_run_law
+ * ====================================================================== */
+
+typedef struct sweepcfg {
+    simcfg c;
+    gw_sweep_params p;
+    double damp[2];
+} sweepcfg;
+
+static void sweep_cfg(sweepcfg *w)
+{
+    memset(w, 0, sizeof *w);
+    sim_cfg(&w->c);
+    gw_assert_ok(gw_sweep_params_init(&w->p));
+    w->p.sim = &w->c.sp;
+    w->p.hull = &w->c.h;
+    w->p.gyro = &w->c.g;
+    w->p.pto = &w->c.p;
+    w->p.n_waves = 1;
+    w->p.waves = &w->c.w;
+    w->damp[0] = 800, w->damp[1] = 2500;
+    w->p.n_damping = 2;
+    w->p.damping = w->damp;
+    w->p.duration = 3;
+    w->p.window = 1;
+    w->p.threads = 1;
+}
+
+static void test_sweep_v03(void **st)
+{
+    (void)st;
+    sweepcfg W;
+    sweep_cfg(&W);
+    gw_pto_law law;
+    gw_assert_ok(gw_pto_law_from_params(&W.c.p, &law));
+    gw_sweep_result res[3], res0[3], ref[3];
+    size_t cnt = 0;
+    gw_assert_ok(gw_sweep_check(&W.p, &cnt));
+    assert_int_equal(cnt, 2);
+    memset(ref, 0, sizeof ref);
+    ref[0].struct_size = sizeof ref[0];
+    W.p.quadratic_damping = 2e4;
+    gw_assert_ok(gw_sweep_run_law(&W.p, &law, ref, 3));
+#define SWEEP_REFUSED(pp, lw, want)                                                      \
+    do {                                                                                 \
+        fill_sentinel(res, sizeof res);                                                  \
+        res[0].struct_size = sizeof res[0];                                              \
+        memcpy(res0, res, sizeof res);                                                   \
+        size_t c_ = 77;                                                                  \
+        gw_assert_status(gw_sweep_run_law((pp), (lw), res, 3), (want));                  \
+        assert_memory_equal(res, res0, sizeof res);                                      \
+        if ((lw) == &law) {                                                              \
+            gw_assert_status(gw_sweep_run((pp), res, 3), (want));                        \
+            assert_memory_equal(res, res0, sizeof res);                                  \
+            gw_assert_status(gw_sweep_point((pp), 0, res), (want));                      \
+            assert_memory_equal(res, res0, sizeof res);                                  \
+            gw_assert_status(gw_sweep_check((pp), &c_), (want));                         \
+            assert_int_equal(c_, 77);                                                    \
+        }                                                                                \
+    } while (0)
+    /* the drag field */
+    W.p.quadratic_damping = -1;
+    SWEEP_REFUSED(&W.p, &law, GW_EINVAL);
+    W.p.quadratic_damping = -DBL_MIN;
+    SWEEP_REFUSED(&W.p, &law, GW_EINVAL);
+    for (int k = 0; k < 3; ++k) {
+        W.p.quadratic_damping = nonfinite[k];
+        SWEEP_REFUSED(&W.p, &law, GW_ENONFINITE);
+    }
+    /* a v0.2-layout struct does not have the field: whatever lies there is not read */
+    W.p.struct_size = offsetof(gw_sweep_params, quadratic_damping);
+    W.p.quadratic_damping = NAN;
+    gw_assert_ok(gw_sweep_check(&W.p, &cnt));
+    W.p.struct_size = sizeof W.p;
+    W.p.quadratic_damping = 2e4;
+    /* the law */
+    SWEEP_REFUSED(&W.p, NULL, GW_EINVAL);
+    gw_pto_law lb = law;
+    lb.damping = -1;
+    SWEEP_REFUSED(&W.p, &lb, GW_EINVAL);
+    lb = law;
+    lb.power_max = 0;
+    SWEEP_REFUSED(&W.p, &lb, GW_EINVAL);
+    lb = law;
+    lb.reactive = -1;
+    SWEEP_REFUSED(&W.p, &lb, GW_EINVAL);
+    lb = law;
+    lb.struct_size = 2;
+    SWEEP_REFUSED(&W.p, &lb, GW_EINVAL);
+    for (int k = 0; k < 3; ++k) {
+        lb = law;
+        lb.stiffness = (gw_real)nonfinite[k];
+        SWEEP_REFUSED(&W.p, &lb, GW_ENONFINITE);
+        lb = law;
+        lb.limit_gain = (gw_real)nonfinite[k];
+        SWEEP_REFUSED(&W.p, &lb, GW_ENONFINITE);
+    }
+#undef SWEEP_REFUSED
+    /* results: stride too small, cap too small */
+    fill_sentinel(res, sizeof res);
+    res[0].struct_size = 1;
+    memcpy(res0, res, sizeof res);
+    gw_assert_status(gw_sweep_run_law(&W.p, &law, res, 3), GW_EINVAL);
+    assert_memory_equal(res, res0, sizeof res);
+    res[0].struct_size = sizeof res[0];
+    memcpy(res0, res, sizeof res);
+    gw_assert_status(gw_sweep_run_law(&W.p, &law, res, 1), GW_ENOMEM);
+    gw_assert_status(gw_sweep_run_law(&W.p, &law, res, 0), GW_ENOMEM);
+    assert_memory_equal(res, res0, sizeof res);
+    gw_assert_status(gw_sweep_run_law(NULL, &law, res, 3), GW_EINVAL);
+    gw_assert_status(gw_sweep_run_law(&W.p, &law, NULL, 3), GW_EINVAL);
+    /* after the refusals: the same results */
+    memset(res, 0, sizeof res);
+    res[0].struct_size = sizeof res[0];
+    gw_assert_ok(gw_sweep_run_law(&W.p, &law, res, 3));
+    assert_memory_equal(res, ref, 2 * sizeof res[0]);
+    assert_true(res[0].status == GW_OK && res[0].mean_power > 0);
+}
+
 #undef HOST_TESTS
 #define HOST_TESTS                                           \
     cmocka_unit_test(test_decay_identify),                   \
@@ -2420,7 +2556,8 @@ static void test_design_sweep_v03(void **st)
         cmocka_unit_test(test_radfit_mimo),                  \
         cmocka_unit_test(test_radfit_causality_hostile),     \
         cmocka_unit_test(test_analysis_drag),                \
-        cmocka_unit_test(test_design_sweep_v03),
+        cmocka_unit_test(test_design_sweep_v03),              \
+        cmocka_unit_test(test_sweep_v03),
 
 int main(void)
 {
