@@ -97,7 +97,7 @@ gw_status gw_radfit_causality(const gw_hydro *hdata, double omega_min, double om
         return GW_ESING;
     }
     /* scale, residual */
-    double scale = 0.0, ref = 0.0, emax = -1.0, wmax = NAN, sum2 = 0.0;
+    double scale = 0.0, ref = 0.0, emax = -1.0, wmax = NAN, sum2 = 0.0, efin = 0.0;
     k = 0;
     for (size_t i = 0; i < h.n; ++i) {
         double w = h.omega[i];
@@ -113,20 +113,24 @@ gw_status gw_radfit_causality(const gw_hydro *hdata, double omega_min, double om
             emax = fabs(e);
             wmax = w;
         }
-        sum2 += e * e;
+        efin += e; /* NaN/Inf if any e is */
         k++;
     }
     /* no radiation on the band (A = A_inf, B = 0, to rounding): nothing to check */
-    if (!(scale > 1e-12 * ref) || !isfinite(scale) || !isfinite(sum2)) {
+    if (!(scale > 1e-12 * ref) || !isfinite(scale) || !isfinite(efin)) {
         free(blk);
         return GW_ESING;
     }
+    /* the mean square in units of scale: neither overflows for large data
+       (e^2 beyond DBL_MAX) nor underflows to 0 for tiny data */
+    for (k = 0; k < m; ++k)
+        sum2 += (d[k] / scale) * (d[k] / scale);
     gw_radfit_causality_report out;
     memset(&out, 0, sizeof out);
     out.struct_size = sizeof out;
     out.residual_max = emax / scale;
     out.omega_at_max = wmax;
-    out.residual_rms = sqrt(sum2 / (double)m) / scale;
+    out.residual_rms = sqrt(sum2 / (double)m);
     out.scale = scale;
     out.a_inf = c0;
     out.tail_c1 = c1;
