@@ -1043,6 +1043,166 @@ static void test_body_reasons(void **st)
 }
 
 /* ========================================================================
+ * the _check_reason functions against the calls they mirror: random
+ * double mutations (NaN, +-Inf, 0, negative, huge, tiny) of one or two
+ * fields at once, the same status from the reason function, the plain
+ * check and create / workspace_size (a deterministic generator)
+ * ====================================================================== */
+
+static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
+static unsigned rnd(unsigned n)
+{
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 7;
+    rng_state ^= rng_state << 17;
+    return (unsigned)(rng_state % n);
+}
+static const double bad_values[10] = {NAN, INFINITY, -INFINITY, 0.0, -1.0, -1e-300, 1e300, 1e-300, 2.0, -DBL_MAX};
+
+typedef struct field_ref {
+    void *base;
+    size_t off;
+} field_ref;
+
+static void mutate(const field_ref *f, size_t nf)
+{
+    const field_ref *r = &f[rnd((unsigned)nf)];
+    gw_real v = (gw_real)bad_values[rnd(10)];
+    memcpy((char *)r->base + r->off, &v, sizeof v);
+}
+
+#define FLD(obj, member) {(void *)&(obj), (size_t)((char *)&(obj).member - (char *)&(obj))}
+
+static void test_reason_differential(void **st)
+{
+    (void)st;
+    gw_reason why;
+    /* ---- pitch-only simulator: p, hull, gyro, pto, wave ---- */
+    for (int it = 0; it < 3000; ++it) {
+        simcfg c;
+        sim_cfg(&c);
+        field_ref f[] = {FLD(c.sp, dt), FLD(c.sp, pitch0), FLD(c.sp, pitch_rate0), FLD(c.sp, precession0),
+                         FLD(c.sp, precession_rate0), FLD(c.h, inertia), FLD(c.h, a_inf), FLD(c.h, restoring),
+                         FLD(c.h, linear_damping), FLD(c.h, radiation.a[5]), FLD(c.h, radiation.b[2]),
+                         FLD(c.h, radiation.c[3]), FLD(c.g, spin_inertia), FLD(c.g, transverse_inertia),
+                         FLD(c.g, gimbal_inertia[0]), FLD(c.g, gimbal_inertia[2]), FLD(c.g, spin_speed),
+                         FLD(c.g, precession_limit), FLD(c.p, stiffness), FLD(c.p, damping), FLD(c.p, torque_max),
+                         FLD(c.comp, amplitude), FLD(c.comp, omega), FLD(c.comp, phase)};
+        const size_t nf = sizeof f / sizeof f[0];
+        mutate(f, nf);
+        if (rnd(2)) mutate(f, nf);
+        const int use_g = rnd(8) != 0, use_p = rnd(8) != 0, use_w = rnd(8) != 0;
+        const gw_gyro_params *g = use_g ? &c.g : NULL;
+        const gw_pto_params *p = use_p ? &c.p : NULL;
+        const gw_wave *w = use_w ? &c.w : NULL;
+        gw_status sr = gw_sim_check_reason(&c.sp, &c.h, g, p, w, &why);
+        gw_sim *o = NULL;
+        gw_status sc = gw_sim_create(&c.sp, &c.h, g, p, w, &o);
+        if (sc == GW_OK) gw_sim_free(o);
+        size_t bytes = 0;
+        gw_status sw = gw_sim_workspace_size(&c.sp, &c.h, g, p, w, &bytes);
+        if (sr != sc || sr != sw)
+            fail_msg("iteration %d: gw_sim_check_reason %s (%s), gw_sim_create %s, workspace_size %s", it,
+                     gw_status_name(sr), why.field, gw_status_name(sc), gw_status_name(sw));
+        if (sr != GW_OK) assert_true(why.field[0] != '\0' && why.reason[0] != '\0');
+        /* the sets' own checks */
+        gw_assert_status(gw_hull_params_check_reason(&c.h, &why), gw_hull_params_check(&c.h));
+        gw_assert_status(gw_gyro_params_check_reason(&c.g, &why), gw_gyro_params_check(&c.g));
+        gw_assert_status(gw_pto_params_check_reason(&c.p, &why), gw_pto_params_check(&c.p));
+        gw_assert_status(gw_wave_check_reason(&c.w, &why), gw_wave_check(&c.w));
+    }
+    /* ---- losses and PTO laws ---- */
+    for (int it = 0; it < 3000; ++it) {
+        gw_sim_loss_params L;
+        gw_sim_loss_params_init(&L);
+        gw_pto_law law;
+        gw_pto_law_init(&law);
+        law.damping = 100, law.limit_onset = (gw_real)0.5, law.limit_angle = (gw_real)0.9, law.limit_gain = 20;
+        field_ref f[] = {FLD(L, generator_efficiency), FLD(L, motor_efficiency), FLD(L, bearing_viscous),
+                         FLD(L, bearing_coulomb), FLD(L, coulomb_smoothing), FLD(law, stiffness),
+                         FLD(law, damping), FLD(law, torque_max), FLD(law, power_max), FLD(law, limit_onset),
+                         FLD(law, limit_inv_span), FLD(law, limit_gain), FLD(law, limit_angle)};
+        mutate(f, sizeof f / sizeof f[0]);
+        if (rnd(2)) mutate(f, sizeof f / sizeof f[0]);
+        if (rnd(4) == 0) law.reactive = 1;
+        gw_assert_status(gw_sim_loss_params_check_reason(&L, &why), gw_sim_loss_params_check(&L));
+        gw_status sl = gw_pto_law_check_reason(&law, &why);
+        gw_assert_status(sl, gw_pto_law_check(&law));
+        /* a simulator told this law says the same */
+        simcfg c;
+        sim_cfg(&c);
+        gw_sim *s = NULL;
+        gw_assert_ok(gw_sim_create(&c.sp, &c.h, &c.g, &c.p, &c.w, &s));
+        gw_assert_status(gw_sim_set_pto_law(s, &law), sl);
+        gw_assert_status(gw_sim_set_losses(s, &L), gw_sim_loss_params_check(&L));
+        gw_sim_free(s);
+    }
+    /* ---- the six-DOF body ---- */
+    for (int it = 0; it < 1500; ++it) {
+        bodycfg c;
+        body_cfg(&c);
+        unsigned i1 = rnd(36);
+        field_ref f[] = {FLD(c.sp, dt), FLD(c.b, mass[0]), FLD(c.b, mass[14]), FLD(c.b, a_inf[28]),
+                         FLD(c.b, a_inf[4]), FLD(c.b, restoring[21]), FLD(c.b, damping[35]),
+                         {(void *)c.b.mass, i1 * sizeof(gw_real)}, {(void *)c.R.a, rnd(64) * sizeof(gw_real)},
+                         {(void *)c.R.b, rnd(48) * sizeof(gw_real)}, {(void *)c.R.c, rnd(48) * sizeof(gw_real)},
+                         FLD(c.g[1], spin_inertia), FLD(c.g[0], precession_limit), FLD(c.g[1], spin_speed),
+                         FLD(c.p[0], damping), FLD(c.p[1], torque_max),
+                         {(void *)c.u[1].mount, rnd(9) * sizeof(gw_real)}, {(void *)c.om, 0},
+                         {(void *)c.amp, rnd(6) * sizeof(gw_real)}, {(void *)c.ph, rnd(6) * sizeof(gw_real)}};
+        const size_t nf = sizeof f / sizeof f[0];
+        mutate(f, nf);
+        if (rnd(2)) mutate(f, nf);
+        size_t nu = rnd(8) ? 2 : rnd(6);
+        const gw_body_wave *w = rnd(8) ? &c.w : NULL;
+        gw_status sr = gw_body_sim_check_reason(&c.sp, &c.b, nu ? c.u : NULL, nu, w, &why);
+        gw_body_sim *o = NULL;
+        gw_status sc = gw_body_sim_create(&c.sp, &c.b, nu ? c.u : NULL, nu, w, &o);
+        if (sc == GW_OK) gw_body_sim_free(o);
+        size_t bytes = 0;
+        gw_status sw = gw_body_sim_workspace_size(&c.sp, &c.b, nu ? c.u : NULL, nu, w, &bytes);
+        if (sr != sc || sr != sw)
+            fail_msg("iteration %d: gw_body_sim_check_reason %s (%s), create %s, workspace_size %s", it,
+                     gw_status_name(sr), why.field, gw_status_name(sc), gw_status_name(sw));
+        gw_assert_status(gw_body_params_check_reason(&c.b, &why), gw_body_params_check(&c.b));
+        gw_assert_status(gw_unit_params_check_reason(&c.u[1], &why), gw_unit_params_check(&c.u[1]));
+        gw_assert_status(gw_unit_params_check_reason(&c.u[0], &why), gw_unit_params_check(&c.u[0]));
+    }
+    /* ---- the controller ---- */
+    for (int it = 0; it < 3000; ++it) {
+        gw_control_params cp;
+        gw_control_params_init(&cp);
+        cp.mode = rnd(2) ? GW_CONTROL_TRACKING : GW_CONTROL_FIXED;
+        cp.damping = 1500;
+        cp.omega_init = (gw_real)GW_PAPER_OMEGA;
+        gw_hull_params h;
+        gw_gyro_params g;
+        gw_paper_hull(&h);
+        gw_paper_gyro(&g);
+        field_ref f[] = {FLD(cp, stiffness), FLD(cp, damping), FLD(cp, torque_max), FLD(cp, power_max),
+                         FLD(cp, precession_limit), FLD(cp, limit_onset), FLD(cp, limit_gain),
+                         FLD(cp, omega_init), FLD(cp, omega_min), FLD(cp, omega_max), FLD(cp, hysteresis),
+                         FLD(cp, rms_time), FLD(cp, frequency_time), FLD(cp, amplitude_time),
+                         FLD(cp, damping_scale), FLD(cp, df_min), FLD(cp, impedance_band),
+                         FLD(cp, reactive_scale), FLD(h, inertia), FLD(h, a_inf), FLD(h, restoring),
+                         FLD(h, radiation.a[0]), FLD(g, spin_inertia), FLD(g, spin_speed),
+                         FLD(g, transverse_inertia), FLD(g, gimbal_inertia[0])};
+        mutate(f, sizeof f / sizeof f[0]);
+        if (rnd(2)) mutate(f, sizeof f / sizeof f[0]);
+        const gw_hull_params *hp = rnd(8) ? &h : NULL;
+        const gw_gyro_params *gp = rnd(8) ? &g : NULL;
+        gw_status sr = gw_control_check_reason(&cp, hp, gp, &why);
+        gw_control *o = NULL;
+        gw_status sc = gw_control_create(&cp, hp, gp, &o);
+        if (sc == GW_OK) gw_control_free(o);
+        if (sr != sc)
+            fail_msg("iteration %d: gw_control_check_reason %s (%s), gw_control_create %s", it,
+                     gw_status_name(sr), why.field, gw_status_name(sc));
+        gw_assert_status(gw_control_params_check_reason(&cp, &why), gw_control_params_check(&cp));
+    }
+}
+
+/* ========================================================================
  * gw_body_sim: trajectories, saved states, PTO law, controller (body_io.h,
  * body.h, control.h; added after the v0.2.0 headers)
  * ====================================================================== */
@@ -2168,6 +2328,27 @@ static void test_radfit_causality_hostile(void **st)
         expect_caus(hz, 0, 0, GWT_NW, 1, GW_ESING);
         gw_hydro_free(hz);
     }
+    /* the report is scale-free: data in tiny or huge (finite) units give the
+     * same fractions (the mean square underflowed to 0 at 1e-300 and
+     * overflowed, GW_ESING, at 1e150) */
+    {
+        const double sc[4] = {1e-300, 1e-150, 1e150, 1e250};
+        for (int k = 0; k < 4; ++k) {
+            double As[GWT_NW], Bs[GWT_NW];
+            for (int q = 0; q < GWT_NW; ++q) As[q] = A[q] * sc[k], Bs[q] = B[q] * sc[k];
+            gw_hydro *hs = NULL;
+            gw_assert_ok(gw_hydro_create(GWT_NW, S.d->omega, As, Bs, &hs));
+            GWT_OUT(gw_radfit_causality_report, rs);
+            GWT_OUT(gw_radfit_causality_report, r1);
+            gw_assert_ok(gw_radfit_causality(hs, 0.5, 5.0, &rs, 0, NULL));
+            gw_assert_ok(gw_radfit_causality(h, 0.5, 5.0, &r1, 0, NULL));
+            gw_assert_near(rs.residual_max, r1.residual_max, 1e-9, 0);
+            gw_assert_near(rs.residual_rms, r1.residual_rms, 1e-9, 0);
+            gw_assert_near(rs.scale, r1.scale * sc[k], 1e-12, 0);
+            assert_true(r1.residual_rms > 0 && r1.residual_rms <= r1.residual_max);
+            gw_hydro_free(hs);
+        }
+    }
     /* the valid call after the refusals gives the same report */
     GWT_OUT(gw_radfit_causality_report, again);
     gw_assert_ok(gw_radfit_causality(h, 0, 0, &again, 0, NULL));
@@ -2570,6 +2751,7 @@ int main(void)
         cmocka_unit_test(test_body_drag_inactive),
         cmocka_unit_test(test_body_reasons),
         cmocka_unit_test(test_body_io_hostile),
+        cmocka_unit_test(test_reason_differential),
         cmocka_unit_test(test_body_eigen_hostile),
         HOST_TESTS
     };
