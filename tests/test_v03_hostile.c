@@ -257,6 +257,33 @@ static void test_sim_get_channel(void **st)
 }
 
 /* ========================================================================
+ * common.h / sim_io.h: the v0.3 status, gw_struct_size's index status
+ * ====================================================================== */
+
+static void test_common_v03(void **st)
+{
+    (void)st;
+    assert_int_equal(gw_status_count(), 13);
+    assert_int_equal((int)GW_ENOFEASIBLE, -12);
+    assert_string_equal(gw_status_name(GW_ENOFEASIBLE), "GW_ENOFEASIBLE");
+    assert_non_null(strstr(gw_strerror(GW_ENOFEASIBLE), "feasible"));
+    const int unknown[5] = {1, -13, INT_MIN, INT_MAX, -gw_status_count()};
+    for (int k = 0; k < 5; ++k) {
+        assert_string_equal(gw_status_name((gw_status)unknown[k]), "GW_UNKNOWN");
+        assert_string_equal(gw_strerror((gw_status)unknown[k]), "unknown status");
+    }
+    size_t sz = 77;
+    const int bad[5] = {-1, GW_STRUCT_COUNT, GW_STRUCT_COUNT + 1, INT_MAX, INT_MIN};
+    for (int k = 0; k < 5; ++k) gw_assert_status(gw_struct_size(bad[k], &sz), GW_ESIZE);
+    assert_int_equal(sz, 77);
+    gw_assert_status(gw_struct_size(GW_STRUCT_SIM_POWER, NULL), GW_EINVAL);
+    gw_assert_ok(gw_struct_size(GW_STRUCT_SIM_POWER, &sz));
+    assert_int_equal(sz, sizeof(gw_sim_power));
+    gw_assert_ok(gw_struct_size(GW_STRUCT_SIM_LOSS_PARAMS, &sz));
+    assert_int_equal(sz, sizeof(gw_sim_loss_params));
+}
+
+/* ========================================================================
  * the runtime _check_reason functions (status exactly the plain check's)
  * ====================================================================== */
 
@@ -1792,6 +1819,8 @@ static void test_bem_create(void **st)
     expect_bem_create(&a, GW_ESIZE);
     a = S.a, a.n_bodies = 1000, a.n_frequencies = SIZE_MAX / 1000;
     expect_bem_create(&a, GW_ESIZE);
+    a = S.a, a.n_bodies = 100; /* 240 x 600 x 600 values: more than 2^25 per array */
+    expect_bem_create(&a, GW_ESIZE);
     /* omega */
     double om[GWT_NW];
     memcpy(om, S.d->omega, sizeof om);
@@ -1887,6 +1916,10 @@ static void test_bem_create(void **st)
         expect_bem_create(&e, GW_ENONFINITE);
     }
     e = a, e.n_headings = SIZE_MAX;
+    expect_bem_create(&e, GW_ESIZE);
+    e = a, e.n_headings = (size_t)1 << 20; /* 2^20 x 240 x 6 excitation values */
+    expect_bem_create(&e, GW_ESIZE);
+    e = a, e.n_headings = SIZE_MAX / 6 + 1; /* nh x n x Nm wraps around */
     expect_bem_create(&e, GW_ESIZE);
     {
         double keep = S.exc_im[2 * GWT_NW * 6 - 1];
@@ -2381,6 +2414,10 @@ static void test_analysis_drag(void **st)
     r.struct_size = sizeof r;
     gw_assert_ok(gw_linear_response_drag(&h, &g, &p, GW_PAPER_OMEGA, GW_PAPER_MOMENT, 0, &r, NULL));
     assert_memory_equal(&r, &plain, sizeof r);
+    h.linear_damping = 321;
+    gw_assert_ok(gw_linear_response_drag(&h, &g, &p, GW_PAPER_OMEGA, GW_PAPER_MOMENT, 0, &r, &beq));
+    assert_true(beq == 321); /* b_v when b_q = 0 */
+    gw_paper_hull(&h);
 #define DRAG1(hh, om, mo, bq, want)                                                                 \
     do {                                                                                            \
         FILL_OUT(r, sizeof r);                                                                      \
@@ -2459,6 +2496,21 @@ static void test_analysis_drag(void **st)
     double b6[6], b60[6];
     FILL_OUT(br, sizeof br);
     gw_assert_ok(gw_body_linear_response_drag(&c.b, c.u, 2, 1.3, er, ei, bq, &br, b6));
+    {
+        /* no drag: gw_body_linear_response bit for bit, b_eq = diag(B_v) */
+        const double zero6[6] = {0, 0, 0, 0, 0, 0};
+        gw_body_linear_result p1, p2;
+        memset(&p1, 0, sizeof p1);
+        memset(&p2, 0, sizeof p2);
+        p1.struct_size = p2.struct_size = sizeof p1;
+        gw_assert_ok(gw_body_linear_response(&c.b, c.u, 2, 1.3, er, ei, &p1));
+        gw_assert_ok(gw_body_linear_response_drag(&c.b, c.u, 2, 1.3, er, ei, zero6, &p2, b6));
+        assert_memory_equal(&p1, &p2, sizeof p1);
+        for (int i = 0; i < 6; ++i) assert_true(b6[i] == (double)c.b.damping[7 * i]);
+        /* drag damps: the equivalent damping grows on every active DOF */
+        gw_assert_ok(gw_body_linear_response_drag(&c.b, c.u, 2, 1.3, er, ei, bq, &p2, b6));
+        for (int i = 0; i < 6; ++i) assert_true(b6[i] > (double)c.b.damping[7 * i]);
+    }
 #define BDRAG(om, xr, xi, q, want)                                                                   \
     do {                                                                                             \
         FILL_OUT(br, sizeof br);                                                                     \
@@ -2745,6 +2797,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sim_stats_and_drag),
         cmocka_unit_test(test_sim_get_channel),
+        cmocka_unit_test(test_common_v03),
         cmocka_unit_test(test_reason_sim_side),
         cmocka_unit_test(test_control_v03),
         cmocka_unit_test(test_body_parity),
