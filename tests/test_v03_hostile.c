@@ -2267,6 +2267,27 @@ static void test_radfit_mimo(void **st)
     r0 = r;
     gw_assert_status(gw_radfit_mimo_get_pair_report(f, 5, 5, &r), GW_EINVAL);
     assert_memory_equal(&r, &r0, sizeof r);
+    /* gw_radfit_mimo_pair_quality: a DOF outside 1..6 is GW_ESIZE since v0.3 */
+    {
+        gw_radfit_quality pq, pq0;
+        FILL_OUT(pq, sizeof pq);
+        pq0 = pq;
+        for (int k = 0; k < 5; ++k) {
+            gw_assert_status(gw_radfit_mimo_pair_quality(f, bad_dof[k], 5, &pq), GW_ESIZE);
+            gw_assert_status(gw_radfit_mimo_pair_quality(f, 3, bad_dof[k], &pq), GW_ESIZE);
+        }
+        gw_assert_status(gw_radfit_mimo_pair_quality(f, 2, 4, &pq), GW_ESTATE);
+        gw_assert_status(gw_radfit_mimo_pair_quality(NULL, 5, 5, &pq), GW_EINVAL);
+        assert_memory_equal(&pq, &pq0, sizeof pq);
+    }
+    /* gw_radfit_identify_body (the v0.2 entry): body out of range is GW_ESIZE since v0.3 */
+    {
+        gw_radfit_mimo *fs = (gw_radfit_mimo *)(void *)&q, *fs0 = fs;
+        gw_assert_status(gw_radfit_identify_body(b, 1, GWT_MASK, &p, &fs), GW_ESIZE);
+        gw_assert_status(gw_radfit_identify_body(b, SIZE_MAX, GWT_MASK, &p, &fs), GW_ESIZE);
+        gw_assert_status(gw_radfit_identify_body(b, 0, 0, &p, &fs), GW_EINVAL);
+        assert_true(fs == fs0);
+    }
     /* either order of the DOFs; the refusals changed nothing: f reports as f2 */
     gw_radfit_mimo_pair_report ra, rb;
     memset(&ra, 0, sizeof ra);
@@ -2284,6 +2305,25 @@ static void test_radfit_mimo(void **st)
     assert_memory_equal(&qa, &qb, sizeof qa);
     gw_radfit_mimo_free(f);
     gw_radfit_mimo_free(f2);
+    /* the shared-pole method: the same getters, the same refusals */
+    bb = bp;
+    bb.method = GW_RADFIT_VECFIT;
+    gw_assert_ok(gw_radfit_body_identify(b, 0, GWT_MASK, &p, &bb, &f));
+    memset(&qa, 0, sizeof qa);
+    qa.struct_size = sizeof qa;
+    gw_assert_ok(gw_radfit_mimo_get_quality(f, &qa));
+    assert_int_equal(qa.method, GW_RADFIT_VECFIT);
+    assert_int_equal(qa.pole_sets, 1); /* one coupled group: surge, heave, pitch */
+    FILL_OUT(r, sizeof r);
+    r0 = r;
+    gw_assert_status(gw_radfit_mimo_get_pair_report(f, 6, 6, &r), GW_ESTATE);
+    gw_assert_status(gw_radfit_mimo_get_pair_report(f, 0, 6, &r), GW_ESIZE);
+    assert_memory_equal(&r, &r0, sizeof r);
+    gw_assert_ok(gw_radfit_mimo_get_pair_report(f, 1, 5, &ra));
+    gw_assert_ok(gw_radfit_mimo_get_pair_report(f, 3, 3, &rb));
+    assert_int_equal(ra.pole_set, rb.pole_set);
+    assert_true(ra.error < 0.05 && rb.error < 0.05);
+    gw_radfit_mimo_free(f);
     gw_bem_free(b);
     bem_src_free(&S);
 }
