@@ -74,10 +74,11 @@ typedef struct gw_decay_result {
  *        file comment for the model and the method).
  * @param t          n sample times [s], finite, strictly increasing.
  * @param x          n samples [rad or m] (units consistent with restoring), finite.
- * @param n          samples, >= 16.
+ * @param n          samples, >= 16 (and no more than the address space holds).
  * @param restoring  C [N m/rad or N/m], finite, > 0.
  * @param out        receives the result; untouched on failure.
- * @return GW_OK; GW_EINVAL (NULL, n < 16, restoring <= 0, t not strictly
+ * @return GW_OK; GW_EINVAL (NULL, n < 16 or more samples than the address
+ *         space holds: nothing read, restoring <= 0, t not strictly
  *         increasing, out->struct_size < sizeof(size_t)); GW_ENONFINITE (NaN
  *         or Inf in t, x or restoring, or a range of x beyond double);
  *         GW_ENOCONV (a constant x, fewer than three half

@@ -491,7 +491,9 @@ gw_status gw_decay_identify(const double *t, const double *x_in, size_t n, doubl
     gw_decay_result r;
 
     if (!t || !x_in || !out || gwi_struct_out_check(out) != GW_OK) return GW_EINVAL;
-    if (n < DK_MIN_SAMPLES) return GW_EINVAL;
+    /* more samples than the address space holds cannot be the caller's
+       arrays (and would wrap the work sizes): refused before any is read */
+    if (n < DK_MIN_SAMPLES || n > SIZE_MAX / sizeof(dk_ext)) return GW_EINVAL;
     if (!isfinite(restoring)) return GW_ENONFINITE;
     if (!(restoring > 0.0)) return GW_EINVAL;
     for (i = 0; i < n; ++i)
