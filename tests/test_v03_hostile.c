@@ -1575,6 +1575,8 @@ static void test_decay_identify(void **st)
     gw_assert_status(gw_decay_identify(t, x, NDEC, 2.0, NULL), GW_EINVAL);
     expect_decay(t, x, 0, 2.0, GW_EINVAL);
     expect_decay(t, x, 15, 2.0, GW_EINVAL);
+    expect_decay(t, x, SIZE_MAX, 2.0, GW_EINVAL); /* cannot be arrays: not read */
+    expect_decay(t, x, SIZE_MAX / 8 + 1, 2.0, GW_EINVAL);
     /* restoring */
     expect_decay(t, x, NDEC, 0.0, GW_EINVAL);
     expect_decay(t, x, NDEC, -2.0, GW_EINVAL);
