@@ -28,7 +28,8 @@ typedef struct gw_wave {
 
 /**
  * @brief Check a wave: components non-NULL when n > 0, all finite, omega >= 0.
- * @return GW_OK; GW_EINVAL; GW_ENONFINITE.
+ * @return GW_OK; GW_EINVAL (also n beyond the address space: nothing read);
+ *         GW_ENONFINITE.
  */
 GW_API gw_status gw_wave_check(const gw_wave *w);
 

@@ -8,6 +8,8 @@
 #include "common/reason_private.h"
 #include <gyrowec/wave.h>
 
+#include <stdint.h>
+
 #define WAVE_REALS(X, A) X(A, amplitude, 0) X(A, omega, 0) X(A, phase, 0)
 GWI_REAL_FIELDS(wave_reals, gw_wave_component, "wave.components.", WAVE_REALS);
 _Static_assert(sizeof(gw_wave_component) <= 256, "gwi_real_fields offsets");
@@ -22,6 +24,9 @@ static gw_status wave_check(const gw_wave *w, gw_reason *why)
     if (!w) return GWI_WHY(why, GW_EINVAL, "wave", "must not be NULL");
     if (w->n > 0 && !w->components)
         return GWI_WHY(why, GW_EINVAL, "wave.components", "must not be NULL when n > 0");
+    /* more components than the address space holds cannot be the caller's array: not read */
+    if (w->n > SIZE_MAX / sizeof(gw_wave_component))
+        return GWI_WHY(why, GW_EINVAL, "wave.n", "must fit the address space");
     for (i = 0; i < w->n; ++i) {
         const gw_wave_component *c = &w->components[i];
         GWI_TRY(gwi_check_reals(c, &wave_reals, why));
