@@ -81,8 +81,9 @@ GW_API gw_status gw_body_linear_response(const gw_body_params *body, const gw_un
  * @param unit_power NULL or nunits values: each unit's mean power [W].
  * @param power receives the total mean power [W].
  * @return as gw_body_linear_response; GW_EINVAL (wave NULL, wrong
- *         struct_size, arrays NULL with n > 0); GW_ENONFINITE also when the sum
- *         over the components overflows. Outputs untouched on failure.
+ *         struct_size, arrays NULL with n > 0); GW_ESIZE also for wave->n
+ *         beyond the address space (nothing read); GW_ENONFINITE also when
+ *         the sum over the components overflows. Outputs untouched on failure.
  */
 GW_API gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_params *units,
                                           size_t nunits, const gw_body_wave *wave, double *unit_power,

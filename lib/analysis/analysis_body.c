@@ -340,6 +340,8 @@ gw_status gw_body_linear_sea_power(const gw_body_params *body, const gw_unit_par
     if (!power || !wave || wave->struct_size != sizeof(gw_body_wave)) return GW_EINVAL;
     if (wave->n > 0 && (!wave->omega || !wave->amplitude || !wave->phase)) return GW_EINVAL;
     if (nunits > GW_MAX_UNITS) return GW_ESIZE;
+    /* more components than the address space holds cannot be the caller's arrays: not read */
+    if (wave->n > SIZE_MAX / (6 * sizeof(gw_real))) return GW_ESIZE;
     for (k = 0; k < wave->n; ++k) {
         double re[6], im[6];
         gw_body_linear_result r;
@@ -598,6 +600,8 @@ gw_status gw_body_linear_sea_power_drag(const gw_body_params *body, const gw_uni
     if (!power || !wave || wave->struct_size != sizeof(gw_body_wave)) return GW_EINVAL;
     if (wave->n > 0 && (!wave->omega || !wave->amplitude || !wave->phase)) return GW_EINVAL;
     if (nunits > GW_MAX_UNITS) return GW_ESIZE;
+    /* more components than the address space holds cannot be the caller's arrays: not read */
+    if (wave->n > SIZE_MAX / (6 * sizeof(gw_real))) return GW_ESIZE;
     GWI_TRY(body_drag_setup(&c, body, units, nunits, quadratic_damping, k, &any, GWI_EQLIN_GAUSS));
     if (!any) {
         st = gw_body_linear_sea_power(body, units, nunits, wave, unit_power, power);
