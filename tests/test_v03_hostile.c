@@ -492,6 +492,12 @@ static void test_reason_sim_side(void **st)
         expect_reason(gw_wave_check_reason(&w, &why), GW_ENONFINITE, &why, "wave.components.omega");
     }
     comp[1] = gw_paper_component();
+    w.n = SIZE_MAX; /* cannot be the caller's array: refused, not read */
+    expect_reason(gw_wave_check_reason(&w, &why), GW_EINVAL, &why, "wave.n");
+    gw_assert_status(gw_wave_check(&w), GW_EINVAL);
+    w.n = SIZE_MAX / sizeof(gw_wave_component) + 1;
+    gw_assert_status(gw_wave_check(&w), GW_EINVAL);
+    w.n = 2;
     comp[1].omega = -1;
     expect_reason(gw_wave_check_reason(&w, &why), gw_wave_check(&w), &why, "wave.components.omega");
     gw_assert_status(gw_wave_check(&w), GW_EINVAL);
@@ -2527,6 +2533,9 @@ static void test_analysis_drag(void **st)
         comp[2].omega = 5.5;
     }
     gw_assert_status(gw_linear_sea_response_drag(&h, &g, &p, &w, 1.0, NULL, NULL), GW_EINVAL);
+    w.n = SIZE_MAX; /* not read */
+    DRAGS(&w, 1.0, GW_EINVAL);
+    w.n = 3;
 #undef DRAGS
 
     /* the six-DOF body */
@@ -2618,6 +2627,16 @@ static void test_analysis_drag(void **st)
         amp[7] = 1700;
     }
     gw_assert_status(gw_body_linear_sea_power_drag(&c.b, c.u, 2, &bw, bq, up, NULL, b6), GW_EINVAL);
+    const size_t huge_n[2] = {SIZE_MAX, SIZE_MAX / (6 * sizeof(gw_real)) + 1}; /* not read */
+    for (int k = 0; k < 2; ++k) {
+        bw.n = huge_n[k];
+        BSEA(&bw, bq, GW_ESIZE);
+        fill_sentinel(&pw, sizeof pw);
+        pw0 = pw;
+        gw_assert_status(gw_body_linear_sea_power(&c.b, c.u, 2, &bw, NULL, &pw), GW_ESIZE);
+        assert_memory_equal(&pw, &pw0, sizeof pw);
+    }
+    bw.n = 2;
 #undef BSEA
 }
 
