@@ -177,7 +177,9 @@ GW_API gw_status gw_sweep_params_init_sized(gw_sweep_params *p, size_t size);
  *         than 1e15 steps per point (duration / sim.dt > 1e15), invalid
  *         base parameter sets, quadratic_damping < 0); GW_ENONFINITE (also a
  *         non-finite quadratic_damping); GW_ESIZE (the grid overflows
- *         size_t). *count untouched on failure.
+ *         size_t, or a count (n_waves, n_speeds, n_stiffness, n_damping)
+ *         beyond the address space: its array is not read). *count
+ *         untouched on failure.
  */
 GW_API gw_status gw_sweep_check(const gw_sweep_params *p, size_t *count);
 

@@ -104,6 +104,8 @@ static gw_status check_list(size_t n, const double *v, int nonneg)
 {
     size_t i;
     if (n > 0 && !v) return GW_EINVAL;
+    /* more values than the address space holds cannot be the caller's array: not read */
+    if (n > SIZE_MAX / sizeof(double)) return GW_ESIZE;
     for (i = 0; i < n; ++i) {
         if (!isfinite(v[i])) return GW_ENONFINITE;
         if (nonneg && v[i] < 0.0) return GW_EINVAL;
@@ -140,6 +142,7 @@ static gw_status check_all(const gw_sweep_params *src, sweep_in *in, grid *g)
     const gw_sweep_params *p = &in->q;
     GWI_TRY(load(src, in));
     if (p->n_waves < 1 || !p->waves) return GW_EINVAL;
+    if (p->n_waves > SIZE_MAX / sizeof(gw_wave)) return GW_ESIZE; /* not read */
     if (p->k_rule != GW_SWEEP_K_LIST && p->k_rule != GW_SWEEP_K_RESONANT &&
         p->k_rule != GW_SWEEP_K_SPIN_INERTIA)
         return GW_EINVAL;
