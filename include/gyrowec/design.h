@@ -90,8 +90,9 @@ typedef struct gw_design_scatter gw_design_scatter;
  * @param kind   a gw_design_period.
  * @param log, log_user optional log callback.
  * @param out    receives the new scatter; untouched on failure.
- * @return GW_OK; GW_EINVAL (NULL, n = 0, hs < 0, period <= 0, weight < 0,
- *         all weights 0, unknown kind); GW_ENONFINITE; GW_ENOMEM.
+ * @return GW_OK; GW_EINVAL (NULL, n = 0 or beyond the address space: not
+ *         read, hs < 0, period <= 0, weight < 0, all weights 0, unknown
+ *         kind); GW_ENONFINITE; GW_ENOMEM.
  */
 GW_API gw_status gw_design_scatter_create(size_t n, const double *hs, const double *period,
                                           const double *weight, int kind, gw_log_fn log,

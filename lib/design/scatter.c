@@ -10,6 +10,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,6 +36,11 @@ gw_status gw_design_scatter_create(size_t n, const double *hs, const double *per
     if (!out || !hs || !period || !weight) return GW_EINVAL;
     if (n == 0) {
         logf_(log, log_user, GW_EINVAL, "scatter: no sea states");
+        return GW_EINVAL;
+    }
+    /* more bins than the address space holds cannot be the caller's arrays: not read */
+    if (n > SIZE_MAX / sizeof(double)) {
+        logf_(log, log_user, GW_EINVAL, "scatter: %zu bins do not fit the address space", n);
         return GW_EINVAL;
     }
     if (kind != GW_DESIGN_PERIOD_TP && kind != GW_DESIGN_PERIOD_TE) {
