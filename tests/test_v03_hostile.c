@@ -2673,6 +2673,12 @@ static void test_design_sweep_v03(void **st)
     gw_assert_ok(gw_design_scatter_get_period(s, &kind));
     assert_int_equal(kind, GW_DESIGN_PERIOD_TP);
     gw_design_scatter_free(s);
+    s = (gw_design_scatter *)(void *)&n;
+    gw_design_scatter *s0 = s;
+    gw_assert_status(gw_design_scatter_create(SIZE_MAX, hs, tp, wt, GW_DESIGN_PERIOD_TP, NULL, NULL, &s), GW_EINVAL);
+    gw_assert_status(gw_design_scatter_create(SIZE_MAX / 8 + 1, hs, tp, wt, GW_DESIGN_PERIOD_TP, NULL, NULL, &s),
+                     GW_EINVAL);
+    assert_true(s == s0);
 
     /* gw_design_params_init_sized */
     {
@@ -2836,6 +2842,26 @@ static void test_sweep_v03(void **st)
     res[0].struct_size = sizeof res[0];
     gw_assert_ok(gw_sweep_run_law(&W.p, &law, res, 3));
     assert_memory_equal(res, ref, 2 * sizeof res[0]);
+    /* counts beyond the address space: refused, their arrays not read */
+    {
+        sweepcfg V;
+        sweep_cfg(&V);
+        size_t c0 = 77;
+        V.p.n_waves = SIZE_MAX;
+        gw_assert_status(gw_sweep_check(&V.p, &c0), GW_ESIZE);
+        sweep_cfg(&V);
+        V.p.n_damping = SIZE_MAX;
+        gw_assert_status(gw_sweep_check(&V.p, &c0), GW_ESIZE);
+        sweep_cfg(&V);
+        V.p.n_speeds = SIZE_MAX / sizeof(double) + 1;
+        V.p.speeds = V.damp;
+        gw_assert_status(gw_sweep_check(&V.p, &c0), GW_ESIZE);
+        sweep_cfg(&V);
+        V.p.n_stiffness = SIZE_MAX;
+        V.p.stiffness = V.damp;
+        gw_assert_status(gw_sweep_run_law(&V.p, &law, res, 3), GW_ESIZE);
+        assert_int_equal(c0, 77);
+    }
     assert_true(res[0].status == GW_OK && res[0].mean_power > 0);
 }
 
