@@ -641,6 +641,8 @@ static gw_status vf_order(const gwi_vf_in *in, size_t n, double wlo, double whi,
         gw_status se = GW_OK;
         if (in->best_iter || it + 1 == itmax)
             se = vf_eval_poles(in, n, pole, tmp, work, lwork);
+        if (se == GW_ENOMEM)
+            return se; /* not a worse pole set: the fit cannot be made as documented */
         if ((in->best_iter || it + 1 == itmax) && se == GW_OK && (!have || vf_better(in, tmp, o))) {
             *o = *tmp;
             o->iterations = it + 1;
@@ -656,16 +658,26 @@ static gw_status vf_order(const gwi_vf_in *in, size_t n, double wlo, double whi,
             dmax = fmax(dmax, best);
         }
         if (dmax < VF_ITER_TOL) {
-            if (!in->best_iter && vf_eval_poles(in, n, pole, o, work, lwork) == GW_OK) {
-                o->iterations = it + 1;
-                have = 1;
+            if (!in->best_iter) {
+                se = vf_eval_poles(in, n, pole, o, work, lwork);
+                if (se == GW_ENOMEM)
+                    return se;
+                if (se == GW_OK) {
+                    o->iterations = it + 1;
+                    have = 1;
+                }
             }
             break;
         }
     }
+    if (st == GW_ENOMEM)
+        return st; /* a relocation ran out of memory: no fallback to other poles */
     if (!have && !in->best_iter && st != GW_OK && it > 0) {
         /* the last relocation failed: the poles of the one before */
-        if (vf_eval_poles(in, n, prev, o, work, lwork) == GW_OK) {
+        gw_status se = vf_eval_poles(in, n, prev, o, work, lwork);
+        if (se == GW_ENOMEM)
+            return se;
+        if (se == GW_OK) {
             o->iterations = it;
             have = 1;
         }
