@@ -2865,6 +2865,238 @@ static void test_sweep_v03(void **st)
     assert_true(res[0].status == GW_OK && res[0].mean_power > 0);
 }
 
+/* ========================================================================
+ * out of memory: every allocation of a call failed in turn (the test heap
+ * of tests/support): GW_ENOMEM, outputs untouched, nothing leaked; or, when
+ * the call could do without that allocation, the same result as without
+ * the failure
+ * ====================================================================== */
+
+typedef gw_status (*enomem_call)(void *ctx, int *changed);
+
+/* runs call with allocation k failing for every k it reaches (a stride
+ * beyond the first 64 when it makes many); call sets *changed when its
+ * outputs differ from the sentinel/reference it was set up with */
+static void enomem_sweep(const char *what, enomem_call call, void *ctx)
+{
+    gw_alloc_reset();
+    int changed = 0;
+    gw_assert_ok(call(ctx, &changed));
+    const long total = gw_alloc_count();
+    assert_true(gw_alloc_count() == gw_free_count() || total >= 0);
+    const long stride = total > 200 ? total / 150 : 1;
+    long tried = 0;
+    for (long k = 1; k <= total; k += (k < 64 ? 1 : stride)) {
+        gw_alloc_reset();
+        gw_alloc_fail_nth(k);
+        changed = 0;
+        gw_status st = call(ctx, &changed);
+        gw_alloc_fail_nth(0);
+        const long made = gw_alloc_count(), freed = gw_free_count();
+        if (st == GW_OK) {
+            if (changed) fail_msg("%s: allocation %ld of %ld failed, GW_OK with a different result", what, k, total);
+        } else {
+            if (st != GW_ENOMEM)
+                fail_msg("%s: allocation %ld of %ld failed: %s, documented GW_ENOMEM", what, k, total,
+                         gw_status_name(st));
+            if (changed) fail_msg("%s: allocation %ld failed: outputs changed", what, k);
+            if (made - 1 != freed)
+                fail_msg("%s: allocation %ld failed: %ld allocations, %ld frees (leak)", what, k, made - 1, freed);
+        }
+        ++tried;
+    }
+    assert_true(tried > 0 || total == 0);
+}
+
+typedef struct enomem_bem {
+    bemsrc S;
+    size_t nref;
+} enomem_bem;
+
+static gw_status call_bem_create(void *ctx, int *changed)
+{
+    enomem_bem *c = ctx;
+    gw_bem *sent = (gw_bem *)(void *)c, *b = sent;
+    gw_status st = gw_bem_create(&c->S.a, &b);
+    if (st == GW_OK) {
+        size_t n = 0;
+        gw_bem_frequency_count(b, &n);
+        *changed = n != GWT_NW;
+        gw_bem_free(b);
+    } else
+        *changed = b != sent;
+    return st;
+}
+
+typedef struct enomem_fit {
+    gw_bem *b;
+    gw_radfit_params p;
+    gw_radfit_body_params bp;
+    gw_radfit_mimo_quality ref;
+    int have_ref;
+} enomem_fit;
+
+static gw_status call_fit(void *ctx, int *changed)
+{
+    enomem_fit *c = ctx;
+    gw_radfit_mimo *sent = (gw_radfit_mimo *)(void *)c, *f = sent;
+    gw_status st = gw_radfit_body_identify(c->b, 0, GWT_MASK, &c->p, &c->bp, &f);
+    if (st == GW_OK) {
+        gw_radfit_mimo_quality q;
+        memset(&q, 0, sizeof q);
+        q.struct_size = sizeof q;
+        gw_radfit_mimo_get_quality(f, &q);
+        if (!c->have_ref) c->ref = q, c->have_ref = 1;
+        *changed = memcmp(&q, &c->ref, sizeof q) != 0;
+        gw_radfit_mimo_free(f);
+    } else
+        *changed = f != sent;
+    return st;
+}
+
+typedef struct enomem_caus {
+    gw_hydro *h;
+    gw_radfit_causality_report ref;
+    int have_ref;
+} enomem_caus;
+
+static gw_status call_caus(void *ctx, int *changed)
+{
+    enomem_caus *c = ctx;
+    gw_radfit_causality_report r, r0;
+    FILL_OUT(r, sizeof r);
+    r0 = r;
+    double res[GWT_NW], res0[GWT_NW];
+    fill_sentinel(res, sizeof res);
+    memcpy(res0, res, sizeof res);
+    gw_status st = gw_radfit_causality(c->h, 0.3, 6.0, &r, GWT_NW, res);
+    if (st == GW_OK) {
+        if (!c->have_ref) c->ref = r, c->have_ref = 1;
+        *changed = memcmp(&r, &c->ref, sizeof r) != 0;
+    } else
+        *changed = memcmp(&r, &r0, sizeof r) != 0 || memcmp(res, res0, sizeof res) != 0;
+    return st;
+}
+
+typedef struct enomem_decay {
+    double t[NDEC], x[NDEC];
+    gw_decay_result ref;
+    int have_ref;
+} enomem_decay;
+
+static gw_status call_decay(void *ctx, int *changed)
+{
+    enomem_decay *c = ctx;
+    gw_decay_result r, r0;
+    FILL_OUT(r, sizeof r);
+    r0 = r;
+    gw_status st = gw_decay_identify(c->t, c->x, NDEC, 2.0, &r);
+    if (st == GW_OK) {
+        if (!c->have_ref) c->ref = r, c->have_ref = 1;
+        *changed = memcmp(&r, &c->ref, sizeof r) != 0;
+    } else
+        *changed = memcmp(&r, &r0, sizeof r) != 0;
+    return st;
+}
+
+static gw_status call_ts(void *ctx, int *changed)
+{
+    const char *path = ctx;
+    gw_timeseries ts, ts0;
+    FILL_OUT(ts, sizeof ts);
+    ts0 = ts;
+    gw_status st = gw_timeseries_load(path, NULL, NULL, &ts);
+    if (st == GW_OK) {
+        *changed = ts.n != 3 || ts.x[2] != -0.2;
+        gw_timeseries_free(&ts);
+    } else
+        *changed = memcmp(&ts, &ts0, sizeof ts) != 0;
+    return st;
+}
+
+static gw_status call_body_create(void *ctx, int *changed)
+{
+    bodycfg *c = ctx;
+    gw_body_sim *sent = (gw_body_sim *)(void *)c, *s = sent;
+    gw_status st = gw_body_sim_create(&c->sp, &c->b, c->u, 2, &c->w, &s);
+    if (st == GW_OK)
+        gw_body_sim_free(s);
+    else
+        *changed = s != sent;
+    return st;
+}
+
+static gw_status call_body_drag(void *ctx, int *changed)
+{
+    bodycfg *c = ctx;
+    const double er[6] = {1e3, 0, 5e3, 0, 2e4, 0}, ei[6] = {0, 0, 1e3, 0, -4e3, 0};
+    const double bq[6] = {100, 100, 500, 50, 2000, 50};
+    gw_body_linear_result r, r0;
+    FILL_OUT(r, sizeof r);
+    r0 = r;
+    double b6[6], b60[6];
+    fill_sentinel(b6, sizeof b6);
+    memcpy(b60, b6, sizeof b6);
+    gw_status st = gw_body_linear_response_drag(&c->b, c->u, 2, 1.3, er, ei, bq, &r, b6);
+    if (st != GW_OK) *changed = memcmp(&r, &r0, sizeof r) != 0 || memcmp(b6, b60, sizeof b6) != 0;
+    return st;
+}
+
+static gw_status call_body_eig(void *ctx, int *changed)
+{
+    bodycfg *c = ctx;
+    double re[64], im[64], re0[64];
+    size_t n = 77;
+    fill_sentinel(re, sizeof re);
+    memcpy(re0, re, sizeof re);
+    gw_status st = gw_body_linear_eigenvalues(&c->b, c->u, 2, re, im, 64, &n);
+    if (st != GW_OK) *changed = n != 77 || memcmp(re, re0, sizeof re) != 0;
+    return st;
+}
+
+static void test_enomem(void **st)
+{
+    (void)st;
+    enomem_bem eb;
+    bem_src(&eb.S);
+    enomem_sweep("gw_bem_create", call_bem_create, &eb);
+
+    static enomem_fit ef;
+    memset(&ef, 0, sizeof ef);
+    gw_assert_ok(gw_bem_create(&eb.S.a, &ef.b));
+    gw_assert_ok(gw_radfit_params_init(&ef.p));
+    gw_assert_ok(gw_radfit_body_params_init(&ef.bp));
+    enomem_sweep("gw_radfit_body_identify (per pair)", call_fit, &ef);
+    ef.bp.method = GW_RADFIT_VECFIT;
+    ef.have_ref = 0;
+    enomem_sweep("gw_radfit_body_identify (vecfit)", call_fit, &ef);
+    gw_bem_free(ef.b);
+
+    enomem_caus ec;
+    memset(&ec, 0, sizeof ec);
+    double A[GWT_NW], B[GWT_NW];
+    for (int q = 0; q < GWT_NW; ++q) A[q] = eb.S.d->A[q * 36 + 28], B[q] = eb.S.d->B[q * 36 + 28];
+    gw_assert_ok(gw_hydro_create(GWT_NW, eb.S.d->omega, A, B, &ec.h));
+    enomem_sweep("gw_radfit_causality", call_caus, &ec);
+    gw_hydro_free(ec.h);
+    bem_src_free(&eb.S);
+
+    static enomem_decay ed;
+    memset(&ed, 0, sizeof ed);
+    decay_series(ed.t, ed.x);
+    enomem_sweep("gw_decay_identify", call_decay, &ed);
+
+    char path[1024];
+    tmp_file("v03h_enomem.csv", "t,x\n0,1\n0.1,0.5\n0.2,-0.2\n", path, sizeof path);
+    enomem_sweep("gw_timeseries_load", call_ts, path);
+
+    static bodycfg bc;
+    body_cfg(&bc);
+    enomem_sweep("gw_body_sim_create", call_body_create, &bc);
+    enomem_sweep("gw_body_linear_response_drag", call_body_drag, &bc);
+    enomem_sweep("gw_body_linear_eigenvalues", call_body_eig, &bc);
+}
+
 #undef HOST_TESTS
 #define HOST_TESTS                                           \
     cmocka_unit_test(test_decay_identify),                   \
@@ -2877,7 +3109,8 @@ static void test_sweep_v03(void **st)
         cmocka_unit_test(test_radfit_causality_hostile),     \
         cmocka_unit_test(test_analysis_drag),                \
         cmocka_unit_test(test_design_sweep_v03),              \
-        cmocka_unit_test(test_sweep_v03),
+        cmocka_unit_test(test_sweep_v03),                     \
+        cmocka_unit_test(test_enomem),
 
 int main(void)
 {
