@@ -3097,6 +3097,78 @@ static void test_enomem(void **st)
     enomem_sweep("gw_body_linear_eigenvalues", call_body_eig, &bc);
 }
 
+static gw_status call_bem_pair(void *ctx, int *changed)
+{
+    gw_bem *b = ctx;
+    gw_hydro *sent = (gw_hydro *)(void *)changed, *h = sent;
+    gw_status st = gw_bem_pair(b, 0, 5, 3, NAN, &h);
+    if (st == GW_OK)
+        gw_hydro_free(h);
+    else
+        *changed = h != sent;
+    return st;
+}
+
+static gw_status call_body_sea_drag(void *ctx, int *changed)
+{
+    bodycfg *c = ctx;
+    const double bq[6] = {100, 100, 500, 50, 2000, 50};
+    double up[2], pw, b6[6], ref[9];
+    fill_sentinel(up, sizeof up);
+    fill_sentinel(&pw, sizeof pw);
+    fill_sentinel(b6, sizeof b6);
+    memcpy(ref, up, sizeof up);
+    memcpy(ref + 2, &pw, sizeof pw);
+    memcpy(ref + 3, b6, sizeof b6);
+    gw_status st = gw_body_linear_sea_power_drag(&c->b, c->u, 2, &c->w, bq, up, &pw, b6);
+    if (st != GW_OK)
+        *changed = memcmp(up, ref, sizeof up) != 0 || memcmp(&pw, ref + 2, sizeof pw) != 0 ||
+                   memcmp(b6, ref + 3, sizeof b6) != 0;
+    return st;
+}
+
+static gw_status call_body_stab(void *ctx, int *changed)
+{
+    bodycfg *c = ctx;
+    gw_linear_stability_result r, r0;
+    FILL_OUT(r, sizeof r);
+    r0 = r;
+    gw_status st = gw_body_linear_stability(&c->b, c->u, 2, &r);
+    if (st != GW_OK) *changed = memcmp(&r, &r0, sizeof r) != 0;
+    return st;
+}
+
+static gw_status call_sea_drag(void *ctx, int *changed)
+{
+    simcfg *c = ctx;
+    gw_linear_sea_result r, r0;
+    FILL_OUT(r, sizeof r);
+    r0 = r;
+    double beq = -7;
+    gw_status st = gw_linear_sea_response_drag(&c->h, &c->g, &c->p, &c->w, 2e4, &r, &beq);
+    if (st != GW_OK) *changed = memcmp(&r, &r0, sizeof r) != 0 || beq != -7;
+    return st;
+}
+
+static void test_enomem_more(void **st)
+{
+    (void)st;
+    bemsrc S;
+    bem_src(&S);
+    gw_bem *b = NULL;
+    gw_assert_ok(gw_bem_create(&S.a, &b));
+    enomem_sweep("gw_bem_pair", call_bem_pair, b);
+    gw_bem_free(b);
+    bem_src_free(&S);
+    static bodycfg bc;
+    body_cfg(&bc);
+    enomem_sweep("gw_body_linear_sea_power_drag", call_body_sea_drag, &bc);
+    enomem_sweep("gw_body_linear_stability", call_body_stab, &bc);
+    static simcfg sc;
+    sim_cfg(&sc);
+    enomem_sweep("gw_linear_sea_response_drag", call_sea_drag, &sc);
+}
+
 #undef HOST_TESTS
 #define HOST_TESTS                                           \
     cmocka_unit_test(test_decay_identify),                   \
@@ -3110,7 +3182,8 @@ static void test_enomem(void **st)
         cmocka_unit_test(test_analysis_drag),                \
         cmocka_unit_test(test_design_sweep_v03),              \
         cmocka_unit_test(test_sweep_v03),                     \
-        cmocka_unit_test(test_enomem),
+        cmocka_unit_test(test_enomem),                        \
+        cmocka_unit_test(test_enomem_more),
 
 int main(void)
 {
