@@ -1,14 +1,24 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Hostile caller of the v0.3 public additions (the v0.2 functions had their
- * audit in test_hostile_input.c, test_hostile_nonfinite.c and
- * test_hostile_files.c). For every v0.3 function: NULL for each pointer,
- * zero and oversized sizes and counts, NaN/+-Inf in each double (and in the
- * arrays), values outside the documented ranges, a block that is not a live
- * handle. Each refusal is checked against the status the header documents,
- * the outputs are filled with a sentinel byte pattern first and compared
- * byte for byte afterwards, and the handles that saw the refusals are then
- * compared with fresh ones on the same valid calls (bit for bit).
+ * Hostile caller of the public functions added since the v0.2.0 headers
+ * (the v0.2 functions had their audit in test_hostile_input.c,
+ * test_hostile_nonfinite.c and test_hostile_files.c). For each: NULL for
+ * each pointer, zero and oversized sizes and counts (up to SIZE_MAX: a count
+ * no caller's array can have must be refused before anything is read),
+ * NaN/+-Inf in each double and in the arrays, values outside the documented
+ * ranges, a block that is not a live handle, a simulator with a controller
+ * attached, every allocation failing in turn. Each refusal is checked
+ * against the status the header documents, the outputs are filled with a
+ * sentinel byte pattern first and compared byte for byte afterwards (and
+ * the bytes past an output struct's struct_size), and the handles that saw
+ * the refusals are compared with fresh ones on the same valid calls, bit
+ * for bit. The _check_reason functions are also run against the calls they
+ * mirror under random mutations (a fixed-seed generator).
+ * Defects this file found (fixed): wave counts, decay, sweep, scatter and
+ * body sea-power counts read past the caller's arrays; the causality RMS
+ * underflowed to 0 for tiny data (GW_ESING for huge data); the shared-pole
+ * MIMO fit returned GW_OK with another model after an allocation failure;
+ * statuses the functions returned but their headers did not list.
  */
 #include "gw_test.h"
 #include "gw_body_fixture.h"
@@ -2001,12 +2011,10 @@ static void test_bem_getters(void **st)
     s1 = sent;
     gw_assert_status(gw_bem_get_writer(NULL, &s1, &s2), GW_EINVAL);
     assert_true(s1 == sent && s2 == sent);
-    {
-        gw_status sw = gw_bem_get_writer(b, &s1, &s2);
-        assert_true(sw == GW_OK || sw == GW_ESTATE);
-        if (sw == GW_ESTATE) assert_true(s1 == sent && s2 == sent);
-        gw_assert_status(gw_bem_get_writer(b, NULL, NULL), sw);
-    }
+    /* gw_bem_create's data come from no file: it states neither writer nor version */
+    gw_assert_status(gw_bem_get_writer(b, &s1, &s2), GW_ESTATE);
+    assert_true(s1 == sent && s2 == sent);
+    gw_assert_status(gw_bem_get_writer(b, NULL, NULL), GW_ESTATE);
     s1 = sent;
     gw_assert_status(gw_bem_get_solver(NULL, &s1), GW_EINVAL);
     gw_assert_status(gw_bem_get_solver(b, NULL), GW_EINVAL);
