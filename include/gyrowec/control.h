@@ -240,8 +240,9 @@ GW_API gw_status gw_control_update(gw_control *c, gw_real t, gw_real eps, gw_rea
  * at 0.01 s), and gw_control_update() then refuses it. Mixing the two is
  * allowed: a later gw_control_update(t) needs t > the previous stamp plus the
  * intervals given here.
- * @param dt [s] since the previous sample, finite, > 0 (ignored on the first
- *           call after create/reset).
+ * @param dt [s] since the previous sample, finite, > 0 (on the first call
+ *           after create/reset its value is not used: it must still be
+ *           finite, any sign).
  * @return GW_OK; GW_EINVAL (NULL, dt <= 0); GW_ENONFINITE (also when the
  *         controller's clock plus dt overflows); GW_ESTATE (c not a live
  *         controller). On failure the controller and *torque are unchanged.
