@@ -637,7 +637,9 @@ static void test_control_v03(void **st)
     gw_assert_status(gw_control_update_dt(NULL, (gw_real)0.01, 0, 0, 0, &tq), GW_EINVAL);
     gw_assert_status(gw_control_update_dt(c, (gw_real)0.01, 0, 0, 0, NULL), GW_EINVAL);
     assert_memory_equal(&tq, &tq0, sizeof tq);
-    /* the first call ignores dt (documented) */
+    /* the first call does not use dt's value (documented), but it must be finite */
+    gw_assert_status(gw_control_update_dt(c, NAN, (gw_real)0.01, (gw_real)0.02, (gw_real)0.03, &tq), GW_ENONFINITE);
+    assert_memory_equal(&tq, &tq0, sizeof tq);
     gw_assert_ok(gw_control_update_dt(c, -1, (gw_real)0.01, (gw_real)0.02, (gw_real)0.03, &tq));
     gw_real tr0;
     gw_assert_ok(gw_control_update_dt(ref, (gw_real)0.01, (gw_real)0.01, (gw_real)0.02, (gw_real)0.03, &tr0));
