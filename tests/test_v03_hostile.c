@@ -214,6 +214,19 @@ static void test_sim_stats_and_drag(void **st)
     assert_memory_equal(&a, &b, sizeof a);
     assert_true(a.e.drag_loss > 0);
 
+    /* statistics restart at reset; the drag is kept across it (documented):
+     * s after a reset runs as ref after a reset */
+    gw_assert_ok(gw_sim_reset(s));
+    GWT_OUT(gw_step_stats, zr);
+    gw_assert_ok(gw_sim_get_stats(s, &zr));
+    assert_true(zr.steps == 0 && zr.substeps == 0 && zr.max_substeps_in_step == 0 && zr.rk4_steps == 0 &&
+                zr.rhs_evaluations == 0 && zr.max_rhs_in_step == 0 && zr.resubstepped_damping == 0);
+    gw_assert_ok(gw_sim_reset(ref));
+    sim_observe(s, 150, &a);
+    sim_observe(ref, 150, &b);
+    assert_memory_equal(&a, &b, sizeof a);
+    assert_true(a.e.drag_loss > 0);
+
     /* valid extremes (finite, >= 0): huge drag or a huge stop stiffness must
      * not overflow the substep counts (UBSan: float to integer); the step
      * either succeeds or reports GW_ENONFINITE and keeps its last state */
@@ -905,6 +918,19 @@ static void test_body_parity(void **st)
     body_observe(ref, 200, &ob);
     assert_memory_equal(&oa, &ob, sizeof oa);
     assert_true(oa.e.drag_loss > 0 && oa.e.friction_loss > 0);
+    /* reset: statistics from zero, the settings kept (drag, losses, torque, stop) */
+    {
+        gw_assert_ok(gw_body_sim_reset(s));
+        GWT_OUT(gw_step_stats, zr);
+        gw_assert_ok(gw_body_sim_get_stats(s, &zr));
+        assert_true(zr.steps == 0 && zr.substeps == 0 && zr.max_substeps_in_step == 0 && zr.rhs_evaluations == 0);
+        body_obs oc;
+        body_observe(s, 200, &oc);
+        assert_true(oc.st.steps == 200 && oc.e.drag_loss > 0 && oc.e.friction_loss > 0);
+        gw_assert_ok(gw_body_sim_reset(ref));
+        body_observe(ref, 200, &ob);
+        assert_memory_equal(&oc, &ob, sizeof oc);
+    }
     /* u = nunits is the sum over the units; the stops' energies are parts of endstop_loss */
     gw_assert_near(oa.pw[2].net_electrical_power, oa.pw[0].net_electrical_power + oa.pw[1].net_electrical_power,
                    GW_TOL(1e-12, 1e-5), 1e-9);
