@@ -1089,6 +1089,14 @@ static void test_body_reasons(void **st)
     c.u[1].mount[2] = 5;
     SAME_AS_CREATE("units[1].mount");
     body_cfg(&c);
+    c.u[0].gyro = NULL;
+    SAME_AS_CREATE(NULL);
+    assert_true(strncmp(why.field, "units[0]", 8) == 0);
+    body_cfg(&c);
+    c.p[1].damping = NAN;
+    SAME_AS_CREATE(NULL);
+    assert_true(strncmp(why.field, "units[1]", 8) == 0);
+    body_cfg(&c);
     c.om[0] = NAN;
     SAME_AS_CREATE("wave.omega");
     body_cfg(&c);
@@ -1199,6 +1207,8 @@ static void test_reason_differential(void **st)
         gw_assert_status(gw_sim_loss_params_check_reason(&L, &why), gw_sim_loss_params_check(&L));
         gw_status sl = gw_pto_law_check_reason(&law, &why);
         gw_assert_status(sl, gw_pto_law_check(&law));
+        if (sl != GW_OK) assert_true(why.field[0] != '\0' && why.reason[0] != '\0');
+        else assert_true(why.field[0] == '\0' && why.reason[0] == '\0');
         /* a simulator told this law says the same */
         simcfg c;
         sim_cfg(&c);
@@ -1235,6 +1245,7 @@ static void test_reason_differential(void **st)
         if (sr != sc || sr != sw)
             fail_msg("iteration %d: gw_body_sim_check_reason %s (%s), create %s, workspace_size %s", it,
                      gw_status_name(sr), why.field, gw_status_name(sc), gw_status_name(sw));
+        if (sr != GW_OK) assert_true(why.field[0] != '\0' && why.reason[0] != '\0');
         gw_assert_status(gw_body_params_check_reason(&c.b, &why), gw_body_params_check(&c.b));
         gw_assert_status(gw_unit_params_check_reason(&c.u[1], &why), gw_unit_params_check(&c.u[1]));
         gw_assert_status(gw_unit_params_check_reason(&c.u[0], &why), gw_unit_params_check(&c.u[0]));
@@ -1269,6 +1280,7 @@ static void test_reason_differential(void **st)
         if (sr != sc)
             fail_msg("iteration %d: gw_control_check_reason %s (%s), gw_control_create %s", it,
                      gw_status_name(sr), why.field, gw_status_name(sc));
+        if (sr != GW_OK) assert_true(why.field[0] != '\0' && why.reason[0] != '\0');
         gw_assert_status(gw_control_params_check_reason(&cp, &why), gw_control_params_check(&cp));
     }
 }
