@@ -66,6 +66,20 @@ foreach(src IN LISTS GW_TEST_SOURCES)
   endif()
 endforeach()
 
+# The hostile caller of the v0.3 additions (test_v03_hostile.c, label v03,
+# built above) again against the float runtime: its runtime-tier part only
+# (the host-tier tests are compiled out under GW_USE_FLOAT).
+if(GW_BUILD_FLOAT AND TEST test_v03_hostile)
+  add_executable(test_v03_hostile_f test_v03_hostile.c)
+  target_compile_options(test_v03_hostile_f PRIVATE ${GW_WARNINGS})
+  target_include_directories(test_v03_hostile_f PRIVATE "${CMAKE_SOURCE_DIR}/lib")
+  target_link_libraries(test_v03_hostile_f PRIVATE gw_test_support gyrowec_f_static PkgConfig::CMOCKA m)
+  target_link_options(test_v03_hostile_f PRIVATE
+    "LINKER:--wrap=malloc" "LINKER:--wrap=calloc" "LINKER:--wrap=realloc" "LINKER:--wrap=free")
+  add_test(NAME test_v03_hostile_f COMMAND test_v03_hostile_f)
+  set_tests_properties(test_v03_hostile_f PROPERTIES LABELS "v03;float" TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()
+
 # ---- "old caller": the v0.1.0 public headers (frozen in tests/abi_v010/gyrowec)
 # against the current shared library, compared with a current-header build.
 foreach(_v old new)

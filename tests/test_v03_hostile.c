@@ -22,23 +22,28 @@
  */
 #include "gw_test.h"
 #include "gw_body_fixture.h"
-#include "gw_mimo.h"
 #include "gw_paper.h"
 
-#include <gyrowec/analysis.h>
-#include <gyrowec/bem.h>
 #include <gyrowec/body.h>
-#include <gyrowec/body_analysis.h>
 #include <gyrowec/body_io.h>
 #include <gyrowec/control.h>
-#include <gyrowec/decay.h>
-#include <gyrowec/design.h>
-#include <gyrowec/hydro.h>
 #include <gyrowec/pto.h>
-#include <gyrowec/radfit.h>
 #include <gyrowec/sim.h>
 #include <gyrowec/sim_io.h>
-#include <gyrowec/sweep.h>
+
+/* The runtime-tier part runs again against the float runtime
+ * (test_v03_hostile_f, tests/CMakeLists.txt); the host tier is double only. */
+#ifndef GW_USE_FLOAT
+#  include "gw_mimo.h"
+#  include <gyrowec/analysis.h>
+#  include <gyrowec/bem.h>
+#  include <gyrowec/body_analysis.h>
+#  include <gyrowec/decay.h>
+#  include <gyrowec/design.h>
+#  include <gyrowec/hydro.h>
+#  include <gyrowec/radfit.h>
+#  include <gyrowec/sweep.h>
+#endif
 
 #include <float.h>
 #include <limits.h>
@@ -260,6 +265,10 @@ static void test_sim_stats_and_drag(void **st)
 
 static void test_sim_get_channel(void **st)
 {
+#ifdef GW_USE_FLOAT
+    (void)st;
+    skip(); /* sim_io's channel names: libgyrowec only */
+#else
     (void)st;
     const char *sent = "sentinel";
     const char *name = sent, *unit = sent;
@@ -277,6 +286,7 @@ static void test_sim_get_channel(void **st)
         assert_string_equal(name, gw_sim_channel_name(c, NULL));
         assert_non_null(unit);
     }
+#endif
 }
 
 /* ========================================================================
@@ -295,6 +305,7 @@ static void test_common_v03(void **st)
         assert_string_equal(gw_status_name((gw_status)unknown[k]), "GW_UNKNOWN");
         assert_string_equal(gw_strerror((gw_status)unknown[k]), "unknown status");
     }
+#ifndef GW_USE_FLOAT /* gw_struct_size: libgyrowec only */
     size_t sz = 77;
     const int bad[5] = {-1, GW_STRUCT_COUNT, GW_STRUCT_COUNT + 1, INT_MAX, INT_MIN};
     for (int k = 0; k < 5; ++k) gw_assert_status(gw_struct_size(bad[k], &sz), GW_ESIZE);
@@ -304,6 +315,7 @@ static void test_common_v03(void **st)
     assert_int_equal(sz, sizeof(gw_sim_power));
     gw_assert_ok(gw_struct_size(GW_STRUCT_SIM_LOSS_PARAMS, &sz));
     assert_int_equal(sz, sizeof(gw_sim_loss_params));
+#endif
 }
 
 /* ========================================================================
@@ -355,7 +367,7 @@ static void test_reason_sim_side(void **st)
             expect_reason(gw_sim_check_reason(&c.sp, &c.h, &c.g, &c.p, &c.w, &why), GW_ENONFINITE, &why,
                           fld[f].field);
         }
-    const double bad_dt[3] = {0.0, -0.01, -DBL_MAX};
+    const double bad_dt[3] = {0.0, -0.01, GW_TEST_FLOAT ? -FLT_MAX : -DBL_MAX};
     for (int k = 0; k < 3; ++k) {
         sim_cfg(&c);
         c.sp.dt = (gw_real)bad_dt[k];
@@ -657,7 +669,7 @@ static void test_control_v03(void **st)
     gw_real tr0;
     gw_assert_ok(gw_control_update_dt(ref, (gw_real)0.01, (gw_real)0.01, (gw_real)0.02, (gw_real)0.03, &tr0));
     assert_memory_equal(&tq, &tr0, sizeof tq);
-    const double bad_dt[3] = {0.0, -0.01, -DBL_MAX};
+    const double bad_dt[3] = {0.0, -0.01, GW_TEST_FLOAT ? -FLT_MAX : -DBL_MAX};
     for (int k = 0; k < 3; ++k) {
         memset(&tq, SENTINEL, sizeof tq);
         gw_assert_status(gw_control_update_dt(c, (gw_real)bad_dt[k], 0, 0, 0, &tq), GW_EINVAL);
@@ -696,7 +708,7 @@ static void test_control_v03(void **st)
     gw_assert_ok(gw_control_create(&cp, &h, &g, &c));
     gw_assert_ok(gw_control_update_dt(c, (gw_real)0.01, (gw_real)0.1, (gw_real)0.2, NAN, &tq));
     gw_assert_ok(gw_control_update_dt(c, (gw_real)0.01, (gw_real)0.1, (gw_real)0.2, INFINITY, &tq));
-    gw_assert_near(tq, -(-2000 * 0.1) - 1500 * 0.2, 1e-12, 0); /* T = -k eps - c eps' */
+    gw_assert_near(tq, -(-2000 * 0.1) - 1500 * 0.2, GW_TOL(1e-12, 1e-5), 0); /* T = -k eps - c eps' */
     gw_control_free(c);
 }
 
@@ -1504,6 +1516,8 @@ static void test_body_io_hostile(void **st)
     gw_body_sim_free(ref);
     gw_body_sim_free(other);
 }
+
+#ifndef GW_USE_FLOAT /* ---- the host tier (double only) ---- */
 
 /* ========================================================================
  * host tier: coupled LINEAR body eigenvalues and stability verdict
@@ -3217,9 +3231,9 @@ static void test_enomem_more(void **st)
     enomem_sweep("gw_linear_sea_response_drag", call_sea_drag, &sc);
 }
 
-#undef HOST_TESTS
 #define HOST_TESTS                                           \
-    cmocka_unit_test(test_decay_identify),                   \
+    cmocka_unit_test(test_body_eigen_hostile),               \
+        cmocka_unit_test(test_decay_identify),               \
         cmocka_unit_test(test_timeseries),                   \
         cmocka_unit_test(test_bem_create),                   \
         cmocka_unit_test(test_bem_getters),                  \
@@ -3232,6 +3246,9 @@ static void test_enomem_more(void **st)
         cmocka_unit_test(test_sweep_v03),                     \
         cmocka_unit_test(test_enomem),                        \
         cmocka_unit_test(test_enomem_more),
+#else
+#define HOST_TESTS
+#endif /* GW_USE_FLOAT */
 
 int main(void)
 {
@@ -3246,7 +3263,6 @@ int main(void)
         cmocka_unit_test(test_body_reasons),
         cmocka_unit_test(test_body_io_hostile),
         cmocka_unit_test(test_reason_differential),
-        cmocka_unit_test(test_body_eigen_hostile),
         HOST_TESTS
     };
     return gw_run_tests(tests);
