@@ -1,9 +1,11 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * The six-DOF body's model for the end-stop contact integrator is filled
- * once, when the configuration it comes from changes (issue 26: the end
+ * The six-DOF body's setters mid-run at the end stops: whatever the
+ * end-stop contact integrator takes from the configuration (the end
  * stop's rate and damping, whether a PTO rating can clip a unit's torque,
- * the stepped integrals), not at every step at the stop. Truth: a body
+ * the stepped integrals) must follow every change (written for a cache of
+ * those fields, 9ed6b4a, since reverted: the body fills them at each step
+ * at the stop; the tests hold either way). Truth: a body
  * whose end stops and PTO laws are changed mid-run, while it is pressed
  * into its stops, continues bit for bit as a fresh simulator that restores
  * the state saved right after the change (its model filled from the

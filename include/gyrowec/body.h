@@ -78,15 +78,6 @@ extern "C" {
 #  define GW_BODY_UNIT_BYTES 376
 #endif
 
-/** Bytes of the end-stop contact integrator's model of the body (v0.3;
- *  only allocated when a unit has a finite precession limit; an upper
- *  bound, checked at compile time). */
-#ifdef GW_USE_FLOAT
-#  define GW_BODY_CONTACT_BYTES 208
-#else
-#  define GW_BODY_CONTACT_BYTES 288
-#endif
-
 /**
  * Upper bound of gw_body_sim_workspace_size() at compile time, for a static
  * buffer in firmware: @p order radiation states (dense or block diagonal),
@@ -100,16 +91,15 @@ extern "C" {
  * (state and RK4 scratch: 12 hull states, 3 per unit, the radiation), the
  * initial head (12 + 3 per unit), the 6 + 6 max(nunits, 1) energy
  * integrals, and with units the end-stop contact integrator's 10 vectors
- * of the state and the energy integrals and its model of the body (counted
- * always, as an upper bound: the simulator takes them only when a unit has
- * a finite precession limit).
+ * of the state and the energy integrals (counted always, as an upper
+ * bound: the simulator takes them only when a unit has a finite precession
+ * limit or torque_max at creation).
  * Example: `static unsigned char buf[GW_BODY_WORKSPACE_BYTES(16, 2, 0)]`
  * (align it to GW_BODY_ALIGN).
  */
 #define GW_BODY_WORKSPACE_BYTES(order, nunits, ncomponents)                                        \
     ((size_t)GW_BODY_FIXED_BYTES + (size_t)17 * (size_t)(GW_BODY_ALIGN - 4) +                     \
      (size_t)(nunits) * (size_t)GW_BODY_UNIT_BYTES +                                              \
-     ((size_t)(nunits) > 0 ? (size_t)GW_BODY_CONTACT_BYTES : (size_t)0) +                         \
      sizeof(gw_real) *                                                                            \
          ((size_t)(order) * ((size_t)(order) > 2 ? (size_t)(order) : (size_t)2) +                 \
           (size_t)12 * (size_t)(order) + (size_t)19 * (size_t)(ncomponents) +                     \

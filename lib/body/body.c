@@ -38,10 +38,9 @@
 
 _Static_assert(sizeof(struct gw_body_sim) <= GW_BODY_FIXED_BYTES, "raise GW_BODY_FIXED_BYTES");
 _Static_assert(sizeof(gwi_unit) <= GW_BODY_UNIT_BYTES, "raise GW_BODY_UNIT_BYTES");
-_Static_assert(sizeof(gwi_body_contact) <= GW_BODY_CONTACT_BYTES, "raise GW_BODY_CONTACT_BYTES");
 /* GW_BODY_WORKSPACE_BYTES's pads: every block is a multiple of 4 bytes */
 _Static_assert(sizeof(struct gw_body_sim) % 4 == 0 && sizeof(gwi_unit) % 4 == 0 &&
-                   sizeof(gwi_body_contact) % 4 == 0 && sizeof(gw_real) % 4 == 0,
+                   sizeof(gw_real) % 4 == 0,
                "GW_BODY_WORKSPACE_BYTES: pads of at most GW_BODY_ALIGN - 4 bytes");
 /* the flags after act[6] use its padding: the saved-state fingerprint hashes sizeof(gw_body_sim) */
 _Static_assert(offsetof(gw_body_sim, act) % _Alignof(int) == 0 && _Alignof(int) == 4 &&
@@ -382,13 +381,11 @@ static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
     off += GWI_UP(L->ny * sizeof(gw_real));
     L->o_ys = off;
     off += GWI_UP(L->ny * sizeof(gw_real));
-    /* the contact integrator's vectors and its model of the body
-     * (gwi_body_contact), only with a finite end stop */
+    /* the contact integrator's vectors, only with a finite end stop */
     L->o_yc = off;
     for (u = 0; u < nunits; ++u)
         if (units[u].gyro->precession_limit < (gw_real)INFINITY) {
             off += GWI_UP((size_t)GWI_CONTACT_VECS * (L->ny + L->nw) * sizeof(gw_real));
-            off += GWI_UP(sizeof(gwi_body_contact));
             break;
         }
     L->bytes = off;
@@ -649,7 +646,6 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
     memset(s->y0, 0, s->nhead * sizeof(gw_real));
     gwi_body_wave_sync(s);
     gwi_body_audit_span(s);
-    gwi_body_contact_setup(s);
     s->magic = GWI_BODY_MAGIC;
     s->self = s;
     *out = s;

@@ -52,7 +52,6 @@ gw_status gw_body_sim_set_pto(gw_body_sim *s, size_t u, const gw_pto_params *pto
         GWI_TRY(gw_pto_law_from_params(pto, &l));
     }
     s->unit[u].law = l;
-    gwi_body_contact_setup(s); /* whether a rating can clip it */
     return GW_OK;
 }
 
@@ -67,7 +66,6 @@ gw_status gw_body_sim_set_pto_law(gw_body_sim *s, size_t u, const gw_pto_law *la
         (void)gw_pto_law_init(&l);
     }
     s->unit[u].law = l;
-    gwi_body_contact_setup(s); /* whether a rating can clip it */
     return GW_OK;
 }
 
@@ -125,7 +123,6 @@ gw_status gwi_body_set_law_source(gw_body_sim *s, size_t u, gwi_law_fn fn, void 
     un->law_user = fn ? user : NULL;
     un->eff = fn ? initial : NULL;
     un->restart = 0;
-    gwi_body_contact_setup(s); /* the law in effect */
     return GW_OK;
 }
 /* the getters' structs hold the channels' values in channel order */
@@ -273,7 +270,6 @@ gw_status gw_body_sim_set_endstop(gw_body_sim *s, size_t u, gw_real stiffness, g
     un->stop_k = stiffness;
     un->stop_beta = damping;
     un->nsub = gwi_body_stop_substeps(un, s->dt);
-    gwi_body_contact_setup(s);
     return GW_OK;
 }
 

@@ -119,20 +119,6 @@ struct gw_body_sim {
 #endif
 };
 
-/* The body as a model for the contact integrator (engine.h gwi_contact),
- * kept in the block after the contact vectors (body.c's layout: only when
- * a unit has a finite precession limit). c's fields are filled by
- * gwi_body_contact_setup whenever the configuration they come from changes
- * (creation, end stop, PTO law, law source, restore); per step at the stop
- * only the step start's sin/cos t0, the vector length (the stepped
- * integrals) and the laws of units with a law source (c.ctx is this
- * record). */
-typedef struct gwi_body_contact {
-    gwi_contact c;
-    const struct gw_body_sim *s;
-    gw_real t0[2 * GW_MAX_UNITS];
-} gwi_body_contact;
-
 /* The live-handle check of every call on a simulator (gw_sim's rule):
  * GW_EINVAL for NULL, GW_ESTATE for a block that is not a live simulator
  * at this address (zeroed, freed, copied with memcpy). */
@@ -171,11 +157,6 @@ static inline gw_real gwi_body_unit_w(const gw_body_sim *s, size_t u, int k)
  *  configuration needs (never fewer than now; gw_body_sim_reset clears
  *  wneed first). Cheap when nothing changed: gw_body_sim_step calls it. */
 void gwi_body_audit_span(gw_body_sim *s);
-/** Fills the contact model's fields that the configuration sets (a no-op
- *  without a finite end stop: no contact area). Called wherever they can
- *  change (creation, the end-stop, PTO and law-source setters, restore),
- *  never from the step. */
-void gwi_body_contact_setup(gw_body_sim *s);
 /** The wave phasors at s->step_count (exact phase). */
 void gwi_body_wave_sync(gw_body_sim *s);
 /** Per-unit torques, powers and moments at the current state and time

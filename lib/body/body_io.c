@@ -266,7 +266,6 @@ static gw_status io_read(void *o, const unsigned char *src, uint64_t fp)
         s->unit[u].restart = 0;
     }
     gwi_body_audit_span(s); /* the buffer may bring losses, a force or drag */
-    gwi_body_contact_setup(s); /* and its end stops and laws */
     return GW_OK;
 }
 

@@ -830,23 +830,19 @@ static void audit_mirror(gw_body_sim *s)
     }
 }
 
-/* The contact model (body_impl.h gwi_body_contact): after the contact
- * vectors, GWI_CONTACT_VECS x (ny + nw) reals from the first aligned
- * entry after ys (body.c's layout). */
-static gwi_body_contact *contact_of(gw_body_sim *s)
-{
-    const size_t al = GW_BODY_ALIGN / sizeof(gw_real);
-    const size_t nv = (size_t)GWI_CONTACT_VECS * (s->ny + s->nw);
-    return (gwi_body_contact *)(void *)(s->ys + (s->ny + al - 1) / al * al + (nv + al - 1) / al * al);
-}
-
 /* The contact integrator's view of the body (engine.h gwi_contact): the
  * integrated vector is the state (ny) then the stepped energy integrals
  * (nws, as increments); the excitation at t + tau from the phasors rotated
- * by omega tau, the stage sin/cos from those of the step's start (x->t0). */
+ * by omega tau, the stage sin/cos from those of the step's start. */
+typedef struct body_contact_ctx {
+    const gw_body_sim *s;
+    const gw_real *y0;
+    gw_real t0[2 * GW_MAX_UNITS];
+} body_contact_ctx;
+
 static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, const unsigned char *mode)
 {
-    const gwi_body_contact *x = (const gwi_body_contact *)ctx;
+    body_contact_ctx *x = (body_contact_ctx *)ctx;
     const gw_body_sim *s = x->s;
     const size_t na = s->na, ny = s->ny;
     gw_real f[6], trig[2 * GW_MAX_UNITS], kw[GWI_NW_MAX];
@@ -864,63 +860,58 @@ static void contact_rhs(void *ctx, gw_real tau, const gw_real *y, gw_real *dy, c
         for (i = 0; i < na; ++i) f[i] += ac[i] * c - as[i] * sn;
     }
     for (k = 0; k < s->nu; ++k) smode |= (unsigned)mode[k] << (3u * k);
-    /* the step starts at s->y (contact_step leaves it until the step is done) */
-    trig_near(s, s->y, y, x->t0, trig);
+    trig_near(s, x->y0, y, x->t0, trig);
     /* no saturation flag: a switch is one of the contact integrator's
      * located events (gwi_contact.law) */
     rhs(s, y, f, trig, dy, kw, NULL, NULL, smode);
     for (i = 0; i < s->nws; ++i) dy[ny + i] = kw[s->wsel[i]];
 }
 
-void gwi_body_contact_setup(gw_body_sim *s)
+/* The body as a model for the contact integrator (engine.h gwi_contact):
+ * the state (ny) then the stepped integrals (nws), no rhs reads them. Out
+ * of line in a speed build (inlined, it cost the plain step's register
+ * allocation an instruction). */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
+static void contact_model(const gw_body_sim *s, body_contact_ctx *x, gwi_contact *c)
 {
-    gwi_body_contact *x;
-    gwi_contact *c;
     size_t u;
-    for (u = 0; u < s->nu; ++u)
-        if (s->unit[u].limit < (gw_real)INFINITY) break;
-    if (u == s->nu) return; /* no end stop: no contact area */
-    x = contact_of(s);
-    c = &x->c;
-    x->s = s;
     c->rhs = contact_rhs;
     c->ctx = x;
-    c->wa = s->ny; /* the state (ny) then the stepped integrals (n - ny), no rhs reads them */
+    c->n = s->ny + s->nws;
+    c->wa = s->ny;
+    c->ww = c->wb = c->n;
     c->nu = s->nu;
     c->oe = s->oe;
     c->se = 2;
-    for (u = 0; u < s->nu; ++u) {
-        const gwi_unit *un = &s->unit[u];
-        c->limit[u] = un->limit;
-        c->rate[u] = gwi_sqrt(un->stop_k * un->inv_ie);
-        c->beta[u] = un->stop_beta;
-        c->law[u] = gwi_contact_law(GWI_LAW(un));
-    }
+    for (u = 0; u < s->nu; ++u) c->limit[u] = s->unit[u].limit;
     c->nuni = max_nsub(s);
     c->maxp = GWI_CONTACT_MAXP(c->nuni);
+    for (u = 0; u < s->nu; ++u) c->rate[u] = gwi_sqrt(s->unit[u].stop_k * s->unit[u].inv_ie);
+    for (u = 0; u < s->nu; ++u) c->beta[u] = s->unit[u].stop_beta;
+    for (u = 0; u < s->nu; ++u) c->law[u] = gwi_contact_law(GWI_LAW(&s->unit[u]));
 }
 
 /* A step at the end stop by the engine's contact integrator: yn gets the
  * state, inc the stepped integrals' increments (a PTO saturation switch is
- * one of its located events). The model's fields are set
- * (gwi_body_contact_setup) but the step start's sin/cos, the vector's
- * length (nws: gwi_body_audit_span, which the step calls) and the laws
- * that a law source sets at each step. */
+ * one of its located events). */
 static void contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gwi_contact_count *cnt)
 {
     const size_t ny = s->ny, n = ny + s->nws;
     /* the contact vectors follow ys (body.c's layout) */
     const size_t al = GW_BODY_ALIGN / sizeof(gw_real);
     gw_real *ws = s->ys + (ny + al - 1) / al * al, *y0 = ws + GWI_CONTACT_IO * n, *out = y0;
-    gwi_body_contact *x = contact_of(s);
+    body_contact_ctx x;
+    gwi_contact c;
     size_t u;
     memcpy(y0, s->y, ny * sizeof(gw_real));
     for (u = ny; u < n; ++u) y0[u] = GWI_R(0.0);
-    trig_exact(s, s->y, x->t0);
-    x->c.n = x->c.ww = x->c.wb = n; /* the stepped integrals grow with the configuration */
-    for (u = 0; u < s->nu; ++u)
-        if (s->unit[u].law_fn) x->c.law[u] = gwi_contact_law(s->unit[u].eff);
-    gwi_contact_step(&x->c, h, y0, out, ws, cnt);
+    x.s = s;
+    x.y0 = s->y;
+    trig_exact(s, s->y, x.t0);
+    contact_model(s, &x, &c);
+    gwi_contact_step(&c, h, y0, out, ws, cnt);
     memcpy(yn, out, ny * sizeof(gw_real));
     memcpy(inc, out + ny, s->nws * sizeof(gw_real));
 }
