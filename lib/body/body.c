@@ -377,13 +377,12 @@ static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
     off += GWI_UP(L->ny * sizeof(gw_real));
     L->o_ys = off;
     off += GWI_UP(L->ny * sizeof(gw_real));
-    /* the contact integrator's vectors, only with a finite end stop */
+    /* the contact integrator's vectors, with any unit: it takes a step at
+     * a finite end stop and one in which a PTO rating starts or stops
+     * clipping, and a rating can be made finite after creation
+     * (gw_body_sim_set_pto, gw_body_sim_set_pto_law, a controller's law) */
     L->o_yc = off;
-    for (u = 0; u < nunits; ++u)
-        if (units[u].gyro->precession_limit < (gw_real)INFINITY) {
-            off += GWI_UP((size_t)GWI_CONTACT_VECS * (L->ny + L->nw) * sizeof(gw_real));
-            break;
-        }
+    if (nunits > 0) off += GWI_UP((size_t)GWI_CONTACT_VECS * (L->ny + L->nw) * sizeof(gw_real));
     L->bytes = off;
     return GW_OK;
 }

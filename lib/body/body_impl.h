@@ -99,8 +99,9 @@ struct gw_body_sim {
     gwi_wcomp *wave;
     gw_real *wac, *was;     /* nwave x na: amplitude cos(phase), amplitude sin(phase) */
     /* w: the nw energy integrals; after ys (aligned to GW_BODY_ALIGN), when
-     * some unit has a finite limit, the end-stop contact integrator's
-     * GWI_CONTACT_VECS x (ny + nw) reals (engine_contact.c) */
+     * the body has a unit, the end-stop contact integrator's
+     * GWI_CONTACT_VECS x (ny + nw) reals (engine_contact.c; it also
+     * locates PTO saturation switches, with or without a stop) */
     gw_real *y, *y0, *w, *yt, *yk, *yo, *ys;
     /* the integrals stepped (gwi_body_audit_span): bit k of wneed for slot
      * k, their slots in wsel[0 .. nws); the others are identically zero in

@@ -961,16 +961,6 @@ static void force_step(const gw_body_sim *s, gw_real *f0, gw_real *f1, gw_real *
     }
 }
 
-/* Whether some unit has a finite end stop (the body then has the contact
- * integrator's work space, body.c). */
-static int any_stop(const gw_body_sim *s)
-{
-    size_t u;
-    for (u = 0; u < s->nu; ++u)
-        if (s->unit[u].limit < (gw_real)INFINITY) return 1;
-    return 0;
-}
-
 gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 {
     size_t st, i;
@@ -1011,11 +1001,11 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             for (i = 0; i < nws; ++i) wb[i] = s->w[sel[i]];
             ev = rk4(s, s->y, wb, h, f0, f1, f2, yn, wn);
 #endif
-            /* a saturation switch in a body with a stop (the contact
-             * integrator's work space): located like one at the stop, not
-             * retaken in uniform substeps across the kink (physics.md
-             * section 4) */
-            if (ev == GWI_STEP_SAT_SWITCH && any_stop(s)) {
+            /* a saturation switch, with or without a stop (every body has
+             * the contact integrator's work space, body.c): located like
+             * one at the stop, not retaken in uniform substeps across the
+             * kink (physics.md section 4) */
+            if (ev == GWI_STEP_SAT_SWITCH) {
                 ev = GWI_STEP_NEAR_STOP;
                 located = 1;
             }
