@@ -302,10 +302,11 @@ static void test_conservation_order(void **st)
 typedef struct sat_run {
     double rel, *eps; /* balance residual; both units' precession every `every` steps */
     size_t n, switching, stop_steps;
-    uint64_t max_rhs;
+    uint64_t max_rhs, rhs, sat_steps;
 } sat_run;
 
-static sat_run stop_sat_run(double dt, int every)
+/* the case at dt with the stop at limit (INFINITY: none) */
+static sat_run sat_run_at(double limit, double dt, int every)
 {
     const double tmax = 25, secs = 20;
     gw_body_params b;
@@ -320,7 +321,7 @@ static sat_run stop_sat_run(double dt, int every)
     b.radiation = &R.r;
     for (int k = 0; k < 2; ++k) {
         gwt_gyro(&g[k], GW_GYRO_FULL, GW_SPIN_HELD);
-        g[k].precession_limit = (gw_real)0.9;
+        g[k].precession_limit = (gw_real)limit;
         gw_pto_params_init(&p[k]);
         p[k].stiffness = (gw_real)(k == 0 ? 20.0 : 35.0);
         p[k].damping = (gw_real)(k == 0 ? 30.0 : 45.0);
@@ -345,7 +346,7 @@ static sat_run stop_sat_run(double dt, int every)
     GWT_OUT(gw_body_energy, e0);
     GWT_OUT(gw_body_energy, e);
     gw_assert_ok(gw_body_sim_get_energy(s, &e0));
-    sat_run r = {0, NULL, 0, 0, 0, 0};
+    sat_run r = {0, NULL, 0, 0, 0, 0, 0, 0};
     const size_t n = (size_t)(secs / dt + 0.5);
     r.n = n / (size_t)every;
     r.eps = test_malloc(2 * r.n * sizeof(double));
@@ -375,18 +376,24 @@ static sat_run stop_sat_run(double dt, int every)
             r.stop_steps++;
             if (sw) r.switching++;
         }
+        if (st.resubstepped_saturation > a.resubstepped_saturation && !isfinite(limit) && sw) r.switching++;
     }
     r.max_rhs = st.max_rhs_in_step;
+    r.rhs = st.rhs_evaluations;
+    r.sat_steps = st.resubstepped_saturation;
     gw_assert_ok(gw_body_sim_get_energy(s, &e));
     double sc = 0;
     r.rel = gwt_balance(&e, e0.mechanical_energy, &sc);
-    assert_true(e.endstop_loss > 0);
-    print_message("stop + saturation dt %g: residual %.2e of %.4g J, %zu stop steps, %zu switching, "
+    assert_true(isfinite(limit) ? e.endstop_loss > 0 : e.endstop_loss == 0);
+    print_message("%s dt %g: residual %.2e of %.4g J, %zu stop steps, %zu switching, "
                   "max rhs in a step %llu\n",
-                  dt, r.rel, sc, r.stop_steps, r.switching, (unsigned long long)r.max_rhs);
+                  isfinite(limit) ? "stop + saturation" : "saturation, no stop", dt, r.rel, sc, r.stop_steps,
+                  r.switching, (unsigned long long)r.max_rhs);
     gw_body_sim_free(s);
     return r;
 }
+
+static sat_run stop_sat_run(double dt, int every) { return sat_run_at(0.9, dt, every); }
 
 static void test_stop_saturation_event(void **st)
 {
@@ -427,6 +434,51 @@ static void test_stop_saturation_event(void **st)
     test_free(r0.eps);
 }
 
+/* The same case without the stop (precession_limit infinite, the
+ * default): the gimbals go over the top (5.5 rad), a step whose stages see
+ * torque_max start or stop clipping is taken by the contact integrator,
+ * which locates the switch (docs/physics.md section 4). Measured (double,
+ * host, 2026-12-24) at dt 0.01 / 0.005 / 0.0025: 117 / 117 / 118 switching
+ * steps; the largest precession error of either unit against the run at
+ * dt / 64 5.85e-4 / 4.08e-5 / 2.61e-6 rad (14.3x, 15.6x per halving);
+ * balance residual 6.0e-7 / 4.2e-8 / 2.7e-9; the worst step 28 right-hand
+ * sides, 9888 in all at dt 0.01. Before (8 uniform RK4 substeps across
+ * the kink without a stop): 5.07e-4 / 3.77e-5 / 1.07e-5 rad (13.5x, 3.5x),
+ * the same residuals to 2 digits, the worst step 36, 11744 in all. */
+static void test_saturation_no_stop(void **st)
+{
+    (void)st;
+    sat_run r0 = sat_run_at(INFINITY, 0.01, 1);
+    assert_true(r0.switching > 100); /* the case does what it is for (measured 117) */
+    assert_true(r0.stop_steps == 0);
+    assert_true(r0.rel < GW_TOL(1e-6, 1e-3)); /* measured 6.0e-7 */
+    assert_true(r0.max_rhs <= 32);            /* measured 28 (36 with the uniform substeps) */
+    if (!GW_TEST_FLOAT) {
+        sat_run ref = sat_run_at(INFINITY, 0.01 / 64, 64), r1 = sat_run_at(INFINITY, 0.005, 2),
+                r2 = sat_run_at(INFINITY, 0.0025, 4);
+        double d[3] = {0, 0, 0};
+        const sat_run *rs[3] = {&r0, &r1, &r2};
+        for (int k = 0; k < 3; ++k)
+            for (size_t i = 0; i < 2 * ref.n; ++i) d[k] = fmax(d[k], fabs(rs[k]->eps[i] - ref.eps[i]));
+        print_message("saturation, no stop: precession error vs dt/64 %.2e %.2e %.2e rad (%.1fx, %.1fx), "
+                      "residual %.2e %.2e %.2e (dt 0.01, 0.005, 0.0025; ref %.1e), switching %zu %zu %zu, "
+                      "rhs %llu %llu %llu, max rhs %llu %llu %llu\n",
+                      d[0], d[1], d[2], d[0] / d[1], d[1] / d[2], r0.rel, r1.rel, r2.rel, ref.rel, r0.switching,
+                      r1.switching, r2.switching, (unsigned long long)r0.rhs, (unsigned long long)r1.rhs,
+                      (unsigned long long)r2.rhs, (unsigned long long)r0.max_rhs, (unsigned long long)r1.max_rhs,
+                      (unsigned long long)r2.max_rhs);
+        /* >= 8x per halving (measured 14.3x, 15.6x; 13.5x, 3.5x with the
+         * uniform substeps), under 1e-3 rad at dt 0.01 */
+        assert_true(d[1] < d[0] / 8 && d[2] < d[1] / 8);
+        assert_true(d[0] < 1e-3);
+        assert_true(r1.rel < r0.rel / 10 && r2.rel < r1.rel / 10); /* measured 14x, 15x */
+        test_free(ref.eps);
+        test_free(r1.eps);
+        test_free(r2.eps);
+    }
+    test_free(r0.eps);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -437,6 +489,7 @@ int main(void)
         cmocka_unit_test(test_balance_saturation_endstop),
         cmocka_unit_test(test_conservation_order),
         cmocka_unit_test(test_stop_saturation_event),
+        cmocka_unit_test(test_saturation_no_stop),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

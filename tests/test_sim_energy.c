@@ -290,13 +290,14 @@ static void test_stop_hammer_converges(void **state)
 typedef struct sat_run {
     double rel, *eps;
     size_t n, switching;
-    uint64_t max_rhs;
+    uint64_t max_rhs, rhs, sat_steps;
 } sat_run;
 
-static sat_run stop_sat_run(double dt, int every)
+/* the case at dt with the stop at limit (INFINITY: none); eps every `every` steps */
+static sat_run sat_run_tp(double limit, double tmax, double pmax, double dt, int every)
 {
-    const double secs = 20, tmax = 250, pmax = 600;
-    gw_sim *s = balance_sim(GW_GYRO_FULL, GW_SPIN_HELD, 0.9, tmax, dt, NULL);
+    const double secs = 20;
+    gw_sim *s = balance_sim(GW_GYRO_FULL, GW_SPIN_HELD, limit, tmax, dt, NULL);
     gw_pto_law law;
     gw_assert_ok(gw_pto_law_init(&law));
     gw_assert_ok(gw_sim_get_pto_law(s, &law));
@@ -304,7 +305,7 @@ static sat_run stop_sat_run(double dt, int every)
     gw_assert_ok(gw_sim_set_pto_law(s, &law));
     gw_sim_energy e0 = {.struct_size = sizeof e0}, e = {.struct_size = sizeof e};
     gw_assert_ok(gw_sim_get_energy(s, &e0));
-    sat_run r = {0, NULL, 0, 0, 0};
+    sat_run r = {0, NULL, 0, 0, 0, 0, 0};
     const size_t n = (size_t)(secs / dt + 0.5);
     r.n = n / (size_t)every;
     r.eps = test_malloc(r.n * sizeof(double));
@@ -324,11 +325,15 @@ static sat_run stop_sat_run(double dt, int every)
         if ((i + 1) % (size_t)every == 0) r.eps[(i + 1) / (size_t)every - 1] = x.precession;
     }
     r.max_rhs = b.max_rhs_in_step;
+    r.rhs = b.rhs_evaluations;
+    r.sat_steps = b.resubstepped_saturation;
     gw_assert_ok(gw_sim_get_energy(s, &e));
     r.rel = balance_rel(&e0, &e);
     gw_sim_free(s);
     return r;
 }
+
+static sat_run stop_sat_run(double dt, int every) { return sat_run_tp(0.9, 250, 600, dt, every); }
 
 static void test_stop_saturation_event(void **state)
 {
@@ -365,6 +370,61 @@ static void test_stop_saturation_event(void **state)
     test_free(r0.eps);
 }
 
+/* PTO ratings without an end stop (precession_limit infinite, the
+ * default): the paper case of run_balance, 20 s, (a) torque_max 250 N m
+ * (the gimbal swings to 1.53 rad), (b) torque_max 300 N m and power_max
+ * 800 W (it goes over the top: 3.5 rad). A step whose RK4 stages see a
+ * rating start or stop clipping is taken by the contact integrator, which
+ * locates the switch (docs/physics.md section 4). Measured (double, host,
+ * 2026-12-24), precession error against the run at dt / 64 at dt 0.01 /
+ * 0.005 / 0.0025: (a) 2.39e-6 / 3.01e-7 / 4.54e-8 rad (7.9x, 6.6x per
+ * halving), (b) 8.13e-5 / 8.06e-6 / 4.62e-7 (10.1x, 17.5x); balance
+ * residual (a) 4.6e-7 / 3.0e-8 / 1.9e-9, (b) 3.1e-6 / 2.0e-7 / 1.2e-8; 50
+ * and 73 saturation steps at dt 0.01, the worst step 20 right-hand sides,
+ * 8800 and 9160 in all. Before (8 uniform RK4 substeps across the kink
+ * without a stop): (a) 1.24e-5 / 4.12e-6 / 1.35e-6 rad (3.0x, 3.1x), (b)
+ * 1.96e-4 / 3.86e-5 / 1.53e-5 (5.1x, 2.5x), the worst step 36, 9600 and
+ * 10336 in all; the residuals the same to 2 digits. The same case without
+ * ratings: 1.07e-6 / 6.45e-8 / 3.95e-9 rad (16.6x, 16.3x). */
+static void test_saturation_no_stop(void **state)
+{
+    (void)state;
+    static const double tp[2][3] = {{250, INFINITY, 5}, {300, 800, 8}}; /* tmax, pmax, ratio asserted */
+    static const double dmax[2] = {5e-6, 1.5e-4};
+    for (int c = 0; c < 2; ++c) {
+        sat_run r0 = sat_run_tp(INFINITY, tp[c][0], tp[c][1], 0.01, 1);
+        print_message("saturation, no stop (%g N m, %g W): residual %.2e at dt 0.01, %llu saturation steps, "
+                      "rhs %llu, max rhs in a step %llu\n",
+                      tp[c][0], tp[c][1], r0.rel, (unsigned long long)r0.sat_steps, (unsigned long long)r0.rhs,
+                      (unsigned long long)r0.max_rhs);
+        assert_true(r0.sat_steps > 40); /* the case does what it is for (measured 50, 73) */
+        assert_true(r0.rel < GW_TOL(1e-5, 1e-4));
+        /* the located switch's pieces: 20 (8 uniform substeps took 36) */
+        assert_true(r0.max_rhs <= 24);
+        if (!GW_TEST_FLOAT) {
+            sat_run ref = sat_run_tp(INFINITY, tp[c][0], tp[c][1], 0.01 / 64, 64),
+                    r1 = sat_run_tp(INFINITY, tp[c][0], tp[c][1], 0.005, 2),
+                    r2 = sat_run_tp(INFINITY, tp[c][0], tp[c][1], 0.0025, 4);
+            double d[3] = {0, 0, 0};
+            const sat_run *rs[3] = {&r0, &r1, &r2};
+            for (int k = 0; k < 3; ++k)
+                for (size_t i = 0; i < ref.n; ++i) d[k] = fmax(d[k], fabs(rs[k]->eps[i] - ref.eps[i]));
+            print_message("saturation, no stop: precession error vs dt/64 %.2e %.2e %.2e rad (%.1fx, %.1fx), "
+                          "residual %.2e %.2e %.2e (dt 0.01, 0.005, 0.0025; ref %.1e)\n",
+                          d[0], d[1], d[2], d[0] / d[1], d[1] / d[2], r0.rel, r1.rel, r2.rel, ref.rel);
+            /* (a) >= 5x, (b) >= 8x per halving (measured 7.9x, 6.6x; 10.1x,
+             * 17.5x; the uniform substeps gave 3.0x, 3.1x; 5.1x, 2.5x) */
+            assert_true(d[1] < d[0] / tp[c][2] && d[2] < d[1] / tp[c][2]);
+            assert_true(d[0] < dmax[c]); /* measured 2.39e-6, 8.13e-5 (1.24e-5, 1.96e-4 before) */
+            assert_true(r1.rel < r0.rel / 8 && r2.rel < r1.rel / 8); /* measured 15x, 16x */
+            test_free(ref.eps);
+            test_free(r1.eps);
+            test_free(r2.eps);
+        }
+        test_free(r0.eps);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -372,6 +432,7 @@ int main(void)
         cmocka_unit_test(test_conservation),
         cmocka_unit_test(test_stop_hammer_converges),
         cmocka_unit_test(test_stop_saturation_event),
+        cmocka_unit_test(test_saturation_no_stop),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
