@@ -78,8 +78,9 @@ extern "C" {
  * (7 + 2 x 6 reals), five state-length arrays (state and RK4 scratch: the
  * head, 12 energy integrals, 6 per unit, the radiation), the initial head,
  * the end-stop contact integrator's 10 vectors of the state and the
- * energy integrals (v0.3; the simulator takes it whenever it has a unit:
- * it locates end-stop contacts and PTO saturation switches), and one
+ * energy integrals (v0.3; counted always, as an upper bound: the
+ * simulator takes it only when a unit has a finite precession limit or a
+ * PTO set with a finite torque_max), and one
  * alignment pad per block.
  * Example: `static unsigned char buf[GW_BODY_WORKSPACE_BYTES(16, 2, 0)]`
  * (align it to GW_BODY_ALIGN).

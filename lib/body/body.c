@@ -291,6 +291,7 @@ typedef struct gwi_layout {
     int modal;
     size_t nw;
     size_t o_unit, o_ra, o_rb, o_rc, o_wave, o_wac, o_was, o_y, o_y0, o_w, o_yt, o_yk, o_yo, o_ys, o_yc, bytes;
+    int cws; /* the contact integrator's vectors are placed (o_yc) */
 } gwi_layout;
 
 /* The field of a gw_sim_params set that gwi_sim_params_in refused with st
@@ -377,12 +378,19 @@ static gw_status check_all(const gw_sim_params *p, const gw_body_params *body,
     off += GWI_UP(L->ny * sizeof(gw_real));
     L->o_ys = off;
     off += GWI_UP(L->ny * sizeof(gw_real));
-    /* the contact integrator's vectors, with any unit: it takes a step at
-     * a finite end stop and one in which a PTO rating starts or stops
-     * clipping, and a rating can be made finite after creation
-     * (gw_body_sim_set_pto, gw_body_sim_set_pto_law, a controller's law) */
+    /* the contact integrator's vectors, when a unit has a finite end stop
+     * or its PTO set a finite torque_max: the integrator takes a step at
+     * the stop and one in which a rating starts or stops clipping. Not
+     * otherwise (the issue 12 size target; a rating made finite only after
+     * creation, by gw_body_sim_set_pto, gw_body_sim_set_pto_law or a
+     * controller's law, keeps the 8 uniform substeps across the kink:
+     * docs/physics.md section 4) */
     L->o_yc = off;
-    if (nunits > 0) off += GWI_UP((size_t)GWI_CONTACT_VECS * (L->ny + L->nw) * sizeof(gw_real));
+    for (u = 0; u < nunits; ++u)
+        if (units[u].gyro->precession_limit < (gw_real)INFINITY ||
+            (units[u].pto && units[u].pto->torque_max < (gw_real)INFINITY))
+            L->cws = 1;
+    if (L->cws) off += GWI_UP((size_t)GWI_CONTACT_VECS * (L->ny + L->nw) * sizeof(gw_real));
     L->bytes = off;
     return GW_OK;
 }
@@ -593,6 +601,7 @@ gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *
     s->yk = (gw_real *)(void *)(base + L.o_yk);
     s->yo = (gw_real *)(void *)(base + L.o_yo);
     s->ys = (gw_real *)(void *)(base + L.o_ys);
+    s->cws = (unsigned char)L.cws;
     s->ox = 0;
     s->ov = na;
     s->oe = 2 * na;

@@ -99,9 +99,8 @@ struct gw_body_sim {
     gwi_wcomp *wave;
     gw_real *wac, *was;     /* nwave x na: amplitude cos(phase), amplitude sin(phase) */
     /* w: the nw energy integrals; after ys (aligned to GW_BODY_ALIGN), when
-     * the body has a unit, the end-stop contact integrator's
-     * GWI_CONTACT_VECS x (ny + nw) reals (engine_contact.c; it also
-     * locates PTO saturation switches, with or without a stop) */
+     * cws, the end-stop contact integrator's GWI_CONTACT_VECS x (ny + nw)
+     * reals (engine_contact.c; it also locates PTO saturation switches) */
     gw_real *y, *y0, *w, *yt, *yk, *yo, *ys;
     /* the integrals stepped (gwi_body_audit_span): bit k of wneed for slot
      * k, their slots in wsel[0 .. nws); the others are identically zero in
@@ -111,8 +110,10 @@ struct gw_body_sim {
     uint32_t wneed;
     /* the rotational active DOFs' rows of every unit's mount R (any subset of
      * roll, pitch, yaw is evenly spaced): row i of them is R + poff + pstr i,
-     * i < nrot (body.c setup_solve; these two sit in wneed's padding) */
-    unsigned char poff, pstr;
+     * i < nrot (body.c setup_solve; these two sit in wneed's padding);
+     * cws: the contact integrator's vectors are there (some unit has a
+     * finite end stop or was created with a finite torque_max; body.c) */
+    unsigned char poff, pstr, cws;
     size_t nws;
     unsigned char wsel[GWI_NW_MAX];
 #if GWI_LONG_RUN

@@ -1001,11 +1001,12 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             for (i = 0; i < nws; ++i) wb[i] = s->w[sel[i]];
             ev = rk4(s, s->y, wb, h, f0, f1, f2, yn, wn);
 #endif
-            /* a saturation switch, with or without a stop (every body has
-             * the contact integrator's work space, body.c): located like
-             * one at the stop, not retaken in uniform substeps across the
-             * kink (physics.md section 4) */
-            if (ev == GWI_STEP_SAT_SWITCH) {
+            /* a saturation switch, with or without a stop, in a body with
+             * the contact integrator's work space (body.c: a finite stop
+             * or torque_max at creation): located like one at the stop,
+             * not retaken in uniform substeps across the kink (physics.md
+             * section 4) */
+            if (ev == GWI_STEP_SAT_SWITCH && s->cws) {
                 ev = GWI_STEP_NEAR_STOP;
                 located = 1;
             }
