@@ -479,6 +479,86 @@ static void test_saturation_no_stop(void **st)
     test_free(r0.eps);
 }
 
+/* The rule of docs/physics.md section 4 (satloc): the contact integrator's
+ * work space, and with it the located switch, comes with a finite stop or
+ * torque_max at creation; a body created without either and given the
+ * rating later keeps its size and the 8 uniform substeps per switching
+ * step. The case of test_saturation_no_stop, 2 s. */
+static void body_no_stop(double tmax_create, gw_body_sim **out, size_t *bytes)
+{
+    gw_body_params b;
+    gwt_rad R;
+    gw_gyro_params g[2];
+    gw_pto_params p[2];
+    gw_unit_params u[2];
+    static gw_real om[2], amp[12], ph[12];
+    gw_body_wave w = wave_of(om, amp, ph);
+    gwt_hull(&b, GW_DOF_ALL);
+    gwt_radiation(&R, 0);
+    b.radiation = &R.r;
+    for (int k = 0; k < 2; ++k) {
+        gwt_gyro(&g[k], GW_GYRO_FULL, GW_SPIN_HELD);
+        gw_pto_params_init(&p[k]);
+        p[k].stiffness = (gw_real)(k == 0 ? 20.0 : 35.0);
+        p[k].damping = (gw_real)(k == 0 ? 30.0 : 45.0);
+        p[k].torque_max = (gw_real)tmax_create;
+        gw_unit_params_init(&u[k]);
+        u[k].gyro = &g[k];
+        u[k].pto = &p[k];
+    }
+    gwt_mount(u[0].mount, 0.3, -0.2, 0.5);
+    gwt_mount(u[1].mount, -0.7, 0.4, 2.0);
+    gw_sim_params sp;
+    gw_sim_params_init(&sp);
+    gw_assert_ok(gw_body_sim_workspace_size(&sp, &b, u, 2, &w, bytes));
+    gw_assert_ok(gw_body_sim_create(&sp, &b, u, 2, &w, out));
+    const gw_real x0[6] = {0.01, -0.02, 0.03, 0.02, -0.01, 0.015};
+    const gw_real v0[6] = {0.02, 0.01, -0.03, 0.05, 0.04, -0.03};
+    gw_assert_ok(gw_body_sim_set_state(*out, x0, v0));
+    gw_assert_ok(gw_body_sim_set_unit_state(*out, 0, (gw_real)0.2, (gw_real)-0.5));
+    for (size_t k = 0; k < 2; ++k) {
+        gw_pto_law law;
+        gw_assert_ok(gw_pto_law_init(&law));
+        gw_assert_ok(gw_body_sim_get_pto_law(*out, k, &law));
+        law.torque_max = (gw_real)25;
+        gw_assert_ok(gw_body_sim_set_pto_law(*out, k, &law));
+    }
+}
+
+static void test_saturation_rule(void **st)
+{
+    (void)st;
+    gw_body_sim *a = NULL, *b = NULL;
+    size_t ba = 0, bb = 0;
+    body_no_stop(25, &a, &ba);       /* the rating at creation */
+    body_no_stop(INFINITY, &b, &bb); /* set only after creation */
+    /* 10 (ny + nw) reals more (measured 8208 against 4848 B in double,
+     * 4560 against 2880 B in float; the workspace of a body without a stop
+     * or rating is that of before) */
+    print_message("workspace: rating at creation %zu B, without %zu B\n", ba, bb);
+    assert_true(ba >= bb + 10 * 24 * sizeof(gw_real)); /* ny = 24 */
+    gw_assert_ok(gw_body_sim_step(a, 200));
+    gw_assert_ok(gw_body_sim_step(b, 200));
+    GWT_OUT(gw_step_stats, sa);
+    GWT_OUT(gw_step_stats, sb);
+    gw_assert_ok(gw_body_sim_get_stats(a, &sa));
+    gw_assert_ok(gw_body_sim_get_stats(b, &sb));
+    print_message("2 s: saturation steps %llu / %llu, substeps %llu / %llu, max substeps %llu / %llu\n",
+                  (unsigned long long)sa.resubstepped_saturation, (unsigned long long)sb.resubstepped_saturation,
+                  (unsigned long long)sa.substeps, (unsigned long long)sb.substeps,
+                  (unsigned long long)sa.max_substeps_in_step, (unsigned long long)sb.max_substeps_in_step);
+    assert_true(sa.resubstepped_saturation > 0 && sb.resubstepped_saturation > 0);
+    assert_true(sa.resubstepped_stop == 0 && sb.resubstepped_stop == 0 && sb.resubstepped_damping == 0);
+    /* later: every switching step in 8 uniform substeps */
+    assert_true(sb.substeps == 200 - sb.resubstepped_saturation + 8 * sb.resubstepped_saturation);
+    assert_true(sb.max_substeps_in_step == 8);
+    /* at creation: located, a few pieces of at most dt / 2 (measured 14
+     * switching steps, 242 / 298 substeps in all, at most 4 / 8 in one) */
+    assert_true(sa.max_substeps_in_step < 8);
+    gw_body_sim_free(a);
+    gw_body_sim_free(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -490,6 +570,7 @@ int main(void)
         cmocka_unit_test(test_conservation_order),
         cmocka_unit_test(test_stop_saturation_event),
         cmocka_unit_test(test_saturation_no_stop),
+        cmocka_unit_test(test_saturation_rule),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
