@@ -479,13 +479,18 @@ static void test_saturation_no_stop(void **st)
     test_free(r0.eps);
 }
 
-/* The rule of docs/physics.md section 4 (satloc): the contact integrator's
- * work space, and with it the located switch, comes with a finite stop or
- * torque_max at creation; a body created without either and given the
- * rating later keeps its size and the 8 uniform substeps per switching
- * step. The case of test_saturation_no_stop, 2 s. */
-static void body_no_stop(double tmax_create, gw_body_sim **out, size_t *bytes)
+/* The rule of docs/physics.md section 4 (satloc): a saturation switch is
+ * located when the body has the contact integrator's work space (a finite
+ * stop or torque_max at creation) or its integrated vector (ny + the
+ * stepped integrals) is at most 32 long (the vectors then on the stack);
+ * a body with neither, given the rating after creation, keeps its size and
+ * the 8 uniform substeps per switching step. The case of
+ * test_saturation_no_stop, 2 s, with its 8 radiation states or with 32
+ * (big: 16 lightly damped modal pairs added to no DOF's B, C row). */
+static void body_no_stop(double tmax_create, int big, gw_body_sim **out, size_t *bytes)
 {
+    enum { N = 32 };
+    static gw_real ra[N * N], rb[N * 6], rc[6 * N];
     gw_body_params b;
     gwt_rad R;
     gw_gyro_params g[2];
@@ -496,6 +501,18 @@ static void body_no_stop(double tmax_create, gw_body_sim **out, size_t *bytes)
     gwt_hull(&b, GW_DOF_ALL);
     gwt_radiation(&R, 0);
     b.radiation = &R.r;
+    gw_radiation_mimo rbig = {sizeof rbig, N, ra, rb, rc};
+    if (big) {
+        memset(ra, 0, sizeof ra);
+        memset(rb, 0, sizeof rb);
+        memset(rc, 0, sizeof rc);
+        for (int k = 0; k < N / 2; ++k) {
+            ra[(2 * k) * N + 2 * k] = ra[(2 * k + 1) * N + 2 * k + 1] = (gw_real)-1;
+            ra[(2 * k) * N + 2 * k + 1] = (gw_real)(1 + k);
+            ra[(2 * k + 1) * N + 2 * k] = (gw_real)-(1 + k);
+        }
+        b.radiation = &rbig;
+    }
     for (int k = 0; k < 2; ++k) {
         gwt_gyro(&g[k], GW_GYRO_FULL, GW_SPIN_HELD);
         gw_pto_params_init(&p[k]);
@@ -528,35 +545,48 @@ static void body_no_stop(double tmax_create, gw_body_sim **out, size_t *bytes)
 static void test_saturation_rule(void **st)
 {
     (void)st;
-    gw_body_sim *a = NULL, *b = NULL;
-    size_t ba = 0, bb = 0;
-    body_no_stop(25, &a, &ba);       /* the rating at creation */
-    body_no_stop(INFINITY, &b, &bb); /* set only after creation */
-    /* 10 (ny + nw) reals more (measured 8208 against 4848 B in double,
-     * 4560 against 2880 B in float; the workspace of a body without a stop
-     * or rating is that of before) */
-    print_message("workspace: rating at creation %zu B, without %zu B\n", ba, bb);
-    assert_true(ba >= bb + 10 * 24 * sizeof(gw_real)); /* ny = 24 */
-    gw_assert_ok(gw_body_sim_step(a, 200));
-    gw_assert_ok(gw_body_sim_step(b, 200));
-    GWT_OUT(gw_step_stats, sa);
-    GWT_OUT(gw_step_stats, sb);
-    gw_assert_ok(gw_body_sim_get_stats(a, &sa));
-    gw_assert_ok(gw_body_sim_get_stats(b, &sb));
-    print_message("2 s: saturation steps %llu / %llu, substeps %llu / %llu, max substeps %llu / %llu\n",
-                  (unsigned long long)sa.resubstepped_saturation, (unsigned long long)sb.resubstepped_saturation,
-                  (unsigned long long)sa.substeps, (unsigned long long)sb.substeps,
-                  (unsigned long long)sa.max_substeps_in_step, (unsigned long long)sb.max_substeps_in_step);
-    assert_true(sa.resubstepped_saturation > 0 && sb.resubstepped_saturation > 0);
-    assert_true(sa.resubstepped_stop == 0 && sb.resubstepped_stop == 0 && sb.resubstepped_damping == 0);
-    /* later: every switching step in 8 uniform substeps */
-    assert_true(sb.substeps == 200 - sb.resubstepped_saturation + 8 * sb.resubstepped_saturation);
-    assert_true(sb.max_substeps_in_step == 8);
-    /* at creation: located, a few pieces of at most dt / 2 (measured 14
-     * switching steps, 242 / 298 substeps in all, at most 4 / 8 in one) */
-    assert_true(sa.max_substeps_in_step < 8);
-    gw_body_sim_free(a);
-    gw_body_sim_free(b);
+    for (int big = 0; big < 2; ++big) {
+        gw_body_sim *a = NULL, *b = NULL;
+        size_t ba = 0, bb = 0;
+        body_no_stop(25, big, &a, &ba);       /* the rating at creation */
+        body_no_stop(INFINITY, big, &b, &bb); /* set only after creation */
+        /* 10 (ny + nw) reals more with the rating at creation (measured
+         * 8208 against 4848 B in double, 4560 against 2880 B in float, 8
+         * radiation states); without, the size of before */
+        print_message("%d radiation states: workspace with the rating at creation %zu B, without %zu B\n",
+                      big ? 32 : 8, ba, bb);
+        assert_true(ba >= bb + 10 * (big ? 48 : 24) * sizeof(gw_real)); /* ny */
+        gw_assert_ok(gw_body_sim_step(a, 200));
+        gw_assert_ok(gw_body_sim_step(b, 200));
+        GWT_OUT(gw_step_stats, sa);
+        GWT_OUT(gw_step_stats, sb);
+        gw_assert_ok(gw_body_sim_get_stats(a, &sa));
+        gw_assert_ok(gw_body_sim_get_stats(b, &sb));
+        print_message("2 s: saturation steps %llu / %llu, substeps %llu / %llu, max substeps %llu / %llu\n",
+                      (unsigned long long)sa.resubstepped_saturation, (unsigned long long)sb.resubstepped_saturation,
+                      (unsigned long long)sa.substeps, (unsigned long long)sb.substeps,
+                      (unsigned long long)sa.max_substeps_in_step, (unsigned long long)sb.max_substeps_in_step);
+        assert_true(sa.resubstepped_saturation > 5 && sb.resubstepped_saturation > 5);
+        assert_true(sa.resubstepped_stop == 0 && sb.resubstepped_stop == 0 && sb.resubstepped_damping == 0);
+        /* at creation: located, a few pieces of at most dt / 2 (measured 14
+         * switching steps, at most 4 pieces in one) */
+        assert_true(sa.max_substeps_in_step < 8);
+        if (big) {
+            /* later, 48 + integrals > 32: every switching step in 8 uniform substeps */
+            assert_true(sb.substeps == 200 - sb.resubstepped_saturation + 8 * sb.resubstepped_saturation);
+            assert_true(sb.max_substeps_in_step == 8);
+        } else {
+            /* later, 24 + integrals <= 32: located with the vectors on the stack, the same steps */
+            assert_true(sb.substeps == sa.substeps && sb.max_substeps_in_step == sa.max_substeps_in_step);
+            GWT_OUT(gw_body_state, xa);
+            GWT_OUT(gw_body_state, xb);
+            gw_assert_ok(gw_body_sim_get_state(a, &xa));
+            gw_assert_ok(gw_body_sim_get_state(b, &xb));
+            assert_true(memcmp(&xa, &xb, sizeof xa) == 0);
+        }
+        gw_body_sim_free(a);
+        gw_body_sim_free(b);
+    }
 }
 
 int main(void)

@@ -894,12 +894,11 @@ static void contact_model(const gw_body_sim *s, body_contact_ctx *x, gwi_contact
 /* A step at the end stop by the engine's contact integrator: yn gets the
  * state, inc the stepped integrals' increments (a PTO saturation switch is
  * one of its located events). */
-static void contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gwi_contact_count *cnt)
+static void contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gwi_contact_count *cnt,
+                         gw_real *ws)
 {
     const size_t ny = s->ny, n = ny + s->nws;
-    /* the contact vectors follow ys (body.c's layout) */
-    const size_t al = GW_BODY_ALIGN / sizeof(gw_real);
-    gw_real *ws = s->ys + (ny + al - 1) / al * al, *y0 = ws + GWI_CONTACT_IO * n, *out = y0;
+    gw_real *y0 = ws + GWI_CONTACT_IO * n, *out = y0;
     body_contact_ctx x;
     gwi_contact c;
     size_t u;
@@ -912,6 +911,28 @@ static void contact_step(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, g
     gwi_contact_step(&c, h, y0, out, ws, cnt);
     memcpy(yn, out, ny * sizeof(gw_real));
     memcpy(inc, out + ny, s->nws * sizeof(gw_real));
+}
+
+/* contact_step in the body's work space: the contact vectors follow ys
+ * (body.c's layout; s->cws) */
+static void contact_step_cws(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gwi_contact_count *cnt)
+{
+    const size_t al = GW_BODY_ALIGN / sizeof(gw_real);
+    contact_step(s, h, yn, inc, cnt, s->ys + (s->ny + al - 1) / al * al);
+}
+
+/* contact_step with its vectors on the stack, for a saturation switch in a
+ * body without that work space whose integrated vector (ny + nws) is at
+ * most GWI_BODY_CONTACT_STACK long (as gw_sim keeps its contact vectors:
+ * 10 x 32 reals, 2.5 KB in double, only during such a step) */
+#define GWI_BODY_CONTACT_STACK 32
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static void contact_step_stack(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *inc, gwi_contact_count *cnt)
+{
+    gw_real ws[GWI_CONTACT_VECS * GWI_BODY_CONTACT_STACK];
+    contact_step(s, h, yn, inc, cnt, ws);
 }
 
 /* Each unit with a law source sets its law once per step from the state at
@@ -1003,10 +1024,10 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
 #endif
             /* a saturation switch, with or without a stop, in a body with
              * the contact integrator's work space (body.c: a finite stop
-             * or torque_max at creation): located like one at the stop,
-             * not retaken in uniform substeps across the kink (physics.md
-             * section 4) */
-            if (ev == GWI_STEP_SAT_SWITCH && s->cws) {
+             * or torque_max at creation) or a short enough state for it on
+             * the stack: located like one at the stop, not retaken in
+             * uniform substeps across the kink (physics.md section 4) */
+            if (ev == GWI_STEP_SAT_SWITCH && (s->cws || ny + nws <= GWI_BODY_CONTACT_STACK)) {
                 ev = GWI_STEP_NEAR_STOP;
                 located = 1;
             }
@@ -1015,7 +1036,10 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             /* the stop's contact integrator (engine_contact.c): located
              * entries and exits, order-6 pieces in contact */
             gwi_contact_count cc;
-            contact_step(s, h, yn, wa, &cc);
+            if (s->cws)
+                contact_step_cws(s, h, yn, wa, &cc);
+            else
+                contact_step_stack(s, h, yn, wa, &cc);
 #if !GWI_LONG_RUN
             for (i = 0; i < nws; ++i) wa[i] += s->w[sel[i]];
 #endif

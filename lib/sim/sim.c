@@ -258,7 +258,6 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
         s->stop_beta = GWI_STOP_BETA;
         s->nsub = gwi_sim_stop_substeps(s);
         gwi_sim_set_pto_gains(s, pto);
-        s->locate_sat = s->limit < (gw_real)INFINITY || (pto && pto->torque_max < (gw_real)INFINITY);
     }
     s->nwave = wave ? wave->n : 0;
     s->wave = (gwi_wave_comp *)(void *)((unsigned char *)mem + GWI_ALIGN_UP(sizeof(gw_sim)));

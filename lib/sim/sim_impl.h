@@ -79,10 +79,6 @@ struct gw_sim {
     int heap;         /* 1: made by gw_sim_create (gw_sim_free frees it) */
     int stopped;      /* non-finite state seen: stays stopped until reset */
     int has_gyro;
-    /* a PTO saturation switch away from the stop is located by the contact
-     * integrator (a finite stop or a finite torque_max at creation, as the
-     * body, whose work space is sized then; otherwise 8 uniform substeps) */
-    int locate_sat;
     int model, spin_mode;
     int modal;
     int rad4; /* order 4, modal, with 1 or 2 pairs (rad_rhs unrolled); 0 otherwise (derived) */

@@ -590,13 +590,11 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             nrk = 0;
         } else {
             ev = rk4(s, s->y, h, tau0, tau1, tau2, yn);
-            /* a saturation switch, with or without a stop, in a simulator
-             * created with a finite stop or torque_max (locate_sat, the
-             * body's rule for its work space: the same steps as
-             * gw_body_sim_step): located by the contact integrator, not
-             * retaken in uniform substeps across the kink (physics.md
-             * section 4) */
-            if (ev == GWI_STEP_SAT_SWITCH && s->locate_sat) {
+            /* a saturation switch, with or without a stop: located by the
+             * contact integrator (its vectors on contact_step's stack), not
+             * retaken in uniform substeps across the kink (as in
+             * gw_body_sim_step; physics.md section 4) */
+            if (ev == GWI_STEP_SAT_SWITCH && s->has_gyro) {
                 ev = GWI_STEP_NEAR_STOP;
                 located = 1;
             }
