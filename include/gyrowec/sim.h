@@ -427,11 +427,12 @@ GW_API gw_status gw_sim_get_power(const gw_sim *s, gw_sim_power *out);
  *   section 4); a step with more changes than that takes the stop's
  *   uniform RK4 substeps (m = 34 by default);
  * - saturation: a PTO saturation switching on or off inside a step away
- *   from the stops: in a simulator created with a finite end stop or a
- *   finite torque_max (gw_pto_params), the switch located by the stop's
- *   contact integrator as above (m = its pieces, RK4 steps of at most
- *   dt/2); in one created with neither (a rating set later by
- *   gw_sim_set_pto_law, a controller, ...), m = 8 uniform substeps.
+ *   from the stops: the switch located by the stop's contact integrator as
+ *   above (m = its pieces, RK4 steps of at most dt/2), with or without a
+ *   stop; in gw_body_sim only m = 8 uniform substeps when the body has
+ *   neither the integrator's work space (a finite stop or torque_max at
+ *   creation) nor a state short enough for it on the stack (ny plus the
+ *   stepped energy integrals <= 32; docs/physics.md section 4).
  * Worst-case timing of a step is its right-hand side count: max_rhs_in_step
  * (4 for a plain RK4 step; a gimbal resting against the default stop at
  * dt = 0.01: 21; a step at the stop also counts a discarded trial RK4 step
