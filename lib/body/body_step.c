@@ -937,6 +937,28 @@ static void contact_step_stack(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *
     contact_step(s, h, yn, inc, cnt, ws);
 }
 
+/* A step the stop's contact integrator takes (engine_contact.c: located
+ * entries, exits and saturation switches, order-6 pieces in contact), in
+ * the work space or on the stack: the state into yn, the stepped integrals
+ * into wa (their increments in a long-run build), its pieces into *m and
+ * right-hand sides into *nrhs. */
+static void contact_take(gw_body_sim *s, gw_real h, gw_real *yn, gw_real *wa, size_t *m, size_t *nrhs)
+{
+    gwi_contact_count cc;
+    if (s->cws)
+        contact_step_cws(s, h, yn, wa, &cc);
+    else
+        contact_step_stack(s, h, yn, wa, &cc);
+#if !GWI_LONG_RUN
+    {
+        size_t i;
+        for (i = 0; i < s->nws; ++i) wa[i] += s->w[s->wsel[i]];
+    }
+#endif
+    *m = cc.pieces;
+    *nrhs = cc.rhs;
+}
+
 /* Each unit with a law source sets its law once per step from the state at
  * the step's start t; the first status other than GW_OK is returned. */
 static gw_status sample_laws(gw_body_sim *s, gw_real t)
@@ -1035,20 +1057,10 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             }
         }
         if (ev == GWI_STEP_NEAR_STOP) {
-            /* the stop's contact integrator (engine_contact.c): located
-             * entries and exits, order-6 pieces in contact */
-            gwi_contact_count cc;
-            if (s->cws)
-                contact_step_cws(s, h, yn, wa, &cc);
-            else
-                contact_step_stack(s, h, yn, wa, &cc);
-#if !GWI_LONG_RUN
-            for (i = 0; i < nws; ++i) wa[i] += s->w[sel[i]];
-#endif
+            contact_take(s, h, yn, wa, &m, &nrhs);
             wn = wa;
             why = located ? GWI_WHY_SATURATION : GWI_WHY_STOP;
-            m = cc.pieces;
-            nrhs = 4 * nrk + cc.rhs;
+            nrhs += 4 * nrk;
             nrk += m;
         } else {
             m = gwi_step_substeps(ev, nsub, mdamp, &why);
