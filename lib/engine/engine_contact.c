@@ -270,24 +270,13 @@ static int ev_cls(const ev_ctx *x, size_t u, gw_real th)
     return cls_of(c, u, e, ed);
 }
 
-/* The first theta in (0, 1] at which unit u's class changes on the piece
- * (GWI_CONTACT_SAMPLES samples, then bisection to 2^-30), or 2 if none;
- * *ncls: the class after the change. */
-static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
+/* Bisection of unit u's class change on the piece between lo (the class
+ * at the piece's start) and hi (another, *ncls) to 2^-30, or until float
+ * cannot halve the bracket any more; *ncls: the class at the returned hi. */
+static gw_real ev_bisect(const ev_ctx *x, size_t u, gw_real lo, gw_real hi, int *ncls)
 {
-    gw_real lo = GWI_R(0.0), hi = GWI_R(2.0);
     const int c0 = x->cls0[u];
-    int i, cl = c0;
-    for (i = 1; i <= GWI_CONTACT_SAMPLES; ++i) {
-        const gw_real th = (gw_real)i / (gw_real)GWI_CONTACT_SAMPLES;
-        cl = ev_cls(x, u, th);
-        if (cl != c0) {
-            hi = th;
-            break;
-        }
-        lo = th;
-    }
-    if (hi > GWI_R(1.0)) return hi;
+    int i, cl = *ncls;
     for (i = 0; i < 30; ++i) {
         const gw_real m = GWI_R(0.5) * (lo + hi);
         int cm;
@@ -305,6 +294,28 @@ static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
     }
     *ncls = cl;
     return hi;
+}
+
+/* The first theta in (0, 1] at which unit u's class changes on the piece
+ * (GWI_CONTACT_SAMPLES samples, then ev_bisect), or 2 if none; *ncls: the
+ * class after the change. */
+static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
+{
+    gw_real lo = GWI_R(0.0), hi = GWI_R(2.0);
+    const int c0 = x->cls0[u];
+    int i, cl = c0;
+    for (i = 1; i <= GWI_CONTACT_SAMPLES; ++i) {
+        const gw_real th = (gw_real)i / (gw_real)GWI_CONTACT_SAMPLES;
+        cl = ev_cls(x, u, th);
+        if (cl != c0) {
+            hi = th;
+            break;
+        }
+        lo = th;
+    }
+    if (hi > GWI_R(1.0)) return hi;
+    *ncls = cl;
+    return ev_bisect(x, u, lo, hi, ncls);
 }
 
 /* The earliest class change of the piece over the units: its theta (2:
@@ -418,6 +429,36 @@ static void uniform_rest(const gwi_contact *c, gw_real h, cstep *w)
     w->pieces += m;
 }
 
+/* A saturation switch located at th of the RK4 piece of size hp from ya:
+ * the piece's stages straddle the law's kink, so its extension places the
+ * switch only to O(hp^2) (a torque or power rating clips a law that is
+ * continuous there, with a kink), and the redone pieces then straddle it
+ * by that much: an O(hp^3) error per switch, the pitch-only torque_max
+ * case's 6.6-8x per halving (docs/physics.md section 4, satconv). Once
+ * more on the piece redone to th, whose stages are on one side of the
+ * kink (the switch not reached at its end: the piece is smooth, its
+ * extension continued past it, up to twice its length within hp) or
+ * only its last one is not (the switch passed): the switch to O(hp^4)
+ * for 4 right-hand sides more. Returns the new th (the old one when the
+ * second extension does not bracket it). */
+static gw_real sat_refine(const gwi_contact *c, cstep *w, gw_real hp, gw_real th, size_t eu, int *ncl)
+{
+    const gw_real h1 = th * hp;
+    const ev_ctx x = {c, w->ya, NULL, w->k, w->cls, h1, 1};
+    const int c0 = w->cls[eu];
+    gw_real lo = GWI_R(0.0), hi = GWI_R(1.0);
+    int cl;
+    piece(c, w, h1, 0);
+    if (cls_at(c, w->yb, eu) == c0) {
+        lo = GWI_R(1.0);
+        hi = hp / h1 < GWI_R(2.0) ? hp / h1 : GWI_R(2.0);
+    }
+    cl = ev_cls(&x, eu, hi);
+    if (cl == c0) return th;
+    *ncl = cl;
+    return ev_bisect(&x, eu, lo, hi, ncl) * th;
+}
+
 /* Out of contact: an RK4 piece of at most half a step (a gimbal that
  * reaches the stop is fast: a whole-step RK4 piece would leave more
  * balance error than the contact), cut at the first class change located
@@ -433,6 +474,7 @@ static int free_piece(const gwi_contact *c, gw_real h, cstep *w)
     piece(c, w, hp, 0);
     th = ev_earliest(&x, w->mode, &eu, &ncl);
     if (th <= GWI_R(1.0) && th < GWI_R(1.0) - GWI_CONTACT_EPS) {
+        if (!((w->cls[eu] ^ ncl) & 3)) th = sat_refine(c, w, hp, th, eu, &ncl);
         redo_to_event(c, w, hp, th, 0, eu, ncl);
         return 0;
     }
