@@ -391,16 +391,12 @@ static void piece(const gwi_contact *c, cstep *w, gw_real hp, int order6)
     w->pieces++;
 }
 
-/* A class change located at th of the piece of size hp: redo the piece up
- * to it (out of contact the RK4 extension's state there is only third
- * order: at a fast gimbal its energy is off by more than the balance
- * allows; in contact the order-6 piece), take it, and switch unit eu to
- * its new class ncl. */
-static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th, int order6, size_t eu, int ncl)
+/* The piece just formed in yb ends at a class change hs after tau: take
+ * it and switch unit eu to its new class ncl. */
+static void event_taken(cstep *w, gw_real hs, size_t eu, int ncl)
 {
-    piece(c, w, th * hp, order6);
     take(w);
-    w->tau += th * hp;
+    w->tau += hs;
     /* a saturation switch alone, or a stop event */
     if ((w->cls[eu] ^ ncl) & 3)
         w->nev++;
@@ -409,6 +405,17 @@ static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th
     w->cls[eu] = ncl;
     w->mode[eu] = cls_mode(ncl);
     w->left = 0;
+}
+
+/* A class change located at th of the piece of size hp: redo the piece up
+ * to it (out of contact the RK4 extension's state there is only third
+ * order: at a fast gimbal its energy is off by more than the balance
+ * allows; in contact the order-6 piece), take it, and switch unit eu to
+ * its new class ncl. */
+static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th, int order6, size_t eu, int ncl)
+{
+    piece(c, w, th * hp, order6);
+    event_taken(w, th * hp, eu, ncl);
 }
 
 /* The events spent: the rest of the step, from tau, with the law as it is,
@@ -432,31 +439,52 @@ static void uniform_rest(const gwi_contact *c, gw_real h, cstep *w)
 /* A saturation switch located at th of the RK4 piece of size hp from ya:
  * the piece's stages straddle the law's kink, so its extension places the
  * switch only to O(hp^2) (a torque or power rating clips a law that is
- * continuous there, with a kink), and the redone pieces then straddle it
+ * continuous there, with a kink), and the redone piece then straddles it
  * by that much: an O(hp^3) error per switch, the pitch-only torque_max
- * case's 6.6-8x per halving (docs/physics.md section 4, satconv). Once
- * more on the piece redone to th, whose stages are on one side of the
- * kink (the switch not reached at its end: the piece is smooth, its
- * extension continued past it, up to twice its length within hp) or
- * only its last one is not (the switch passed): the switch to O(hp^4)
- * for 4 right-hand sides more. Returns the new th (the old one when the
- * second extension does not bracket it). */
-static gw_real sat_refine(const gwi_contact *c, cstep *w, gw_real hp, gw_real th, size_t eu, int *ncl)
+ * case's 6.6-8x per halving (docs/physics.md section 4, satconv). The
+ * piece is redone to th (P1) and the switch placed once more on P1's
+ * extension: P1 ends short of it (P1's stages all on one side of the
+ * kink): on the extension continued past P1's end (up to twice P1, within
+ * hp), whose state there is taken (next to P1's end it is P1's order-4
+ * state: no right-hand side more); P1 passed it (only P1's last stage
+ * beyond the kink): inside P1, then redone to it (4 right-hand sides
+ * more). Either way the switch to O(hp^4). Returns 1 when the switch is
+ * taken (else *th: where to redo the piece to). */
+static int sat_refine(const gwi_contact *c, cstep *w, gw_real hp, gw_real *th, size_t eu, int *ncl)
 {
-    const gw_real h1 = th * hp;
+    const size_t n = c->n;
+    const seg_runs sr = runs_of(c);
+    const gw_real h1 = *th * hp;
     const ev_ctx x = {c, w->ya, NULL, w->k, w->cls, h1, 1};
     const int c0 = w->cls[eu];
-    gw_real lo = GWI_R(0.0), hi = GWI_R(1.0);
+    gw_real b[4], t2;
+    size_t i;
     int cl;
     piece(c, w, h1, 0);
-    if (cls_at(c, w->yb, eu) == c0) {
-        lo = GWI_R(1.0);
-        hi = hp / h1 < GWI_R(2.0) ? hp / h1 : GWI_R(2.0);
+    if (cls_at(c, w->yb, eu) != c0) {
+        /* passed: inside P1 (P1 itself if its extension does not bracket it) */
+        cl = ev_cls(&x, eu, GWI_R(1.0));
+        if (cl == c0) {
+            event_taken(w, h1, eu, cls_at(c, w->yb, eu));
+            return 1;
+        }
+        *ncl = cl;
+        *th *= ev_bisect(&x, eu, GWI_R(0.0), GWI_R(1.0), ncl);
+        return 0;
     }
-    cl = ev_cls(&x, eu, hi);
-    if (cl == c0) return th;
+    t2 = hp / h1 < GWI_R(2.0) ? hp / h1 : GWI_R(2.0);
+    cl = ev_cls(&x, eu, t2);
+    if (cl == c0) {
+        /* not bracketed: the switch at P1's end (as before satconv) */
+        event_taken(w, h1, eu, *ncl);
+        return 1;
+    }
     *ncl = cl;
-    return ev_bisect(&x, eu, lo, hi, ncl) * th;
+    t2 = ev_bisect(&x, eu, GWI_R(1.0), t2, ncl);
+    rk4_weights(t2, b);
+    SEG_STEP(i, w->yb[i] = rk4_dense_at(w->ya, w->k, n, h1, b, i));
+    event_taken(w, t2 * h1, eu, *ncl);
+    return 1;
 }
 
 /* Out of contact: an RK4 piece of at most half a step (a gimbal that
@@ -474,7 +502,7 @@ static int free_piece(const gwi_contact *c, gw_real h, cstep *w)
     piece(c, w, hp, 0);
     th = ev_earliest(&x, w->mode, &eu, &ncl);
     if (th <= GWI_R(1.0) && th < GWI_R(1.0) - GWI_CONTACT_EPS) {
-        if (!((w->cls[eu] ^ ncl) & 3)) th = sat_refine(c, w, hp, th, eu, &ncl);
+        if (!((w->cls[eu] ^ ncl) & 3) && sat_refine(c, w, hp, &th, eu, &ncl)) return 0;
         redo_to_event(c, w, hp, th, 0, eu, ncl);
         return 0;
     }
