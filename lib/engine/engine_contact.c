@@ -457,33 +457,28 @@ static int sat_refine(const gwi_contact *c, cstep *w, gw_real hp, gw_real *th, s
     const gw_real h1 = *th * hp;
     const ev_ctx x = {c, w->ya, NULL, w->k, w->cls, h1, 1};
     const int c0 = w->cls[eu];
-    gw_real b[4], t2;
+    gw_real b[4], lo, hi;
     size_t i;
-    int cl;
+    int passed, cl;
     piece(c, w, h1, 0);
-    if (cls_at(c, w->yb, eu) != c0) {
-        /* passed: inside P1 (P1 itself if its extension does not bracket it) */
-        cl = ev_cls(&x, eu, GWI_R(1.0));
-        if (cl == c0) {
-            event_taken(w, h1, eu, cls_at(c, w->yb, eu));
-            return 1;
-        }
+    passed = cls_at(c, w->yb, eu) != c0;
+    lo = passed ? GWI_R(0.0) : GWI_R(1.0);
+    hi = passed || hp / h1 > GWI_R(2.0) ? lo + GWI_R(1.0) : hp / h1;
+    cl = ev_cls(&x, eu, hi);
+    if (cl != c0) {
         *ncl = cl;
-        *th *= ev_bisect(&x, eu, GWI_R(0.0), GWI_R(1.0), ncl);
-        return 0;
-    }
-    t2 = hp / h1 < GWI_R(2.0) ? hp / h1 : GWI_R(2.0);
-    cl = ev_cls(&x, eu, t2);
-    if (cl == c0) {
+        hi = ev_bisect(&x, eu, lo, hi, ncl);
+        if (passed) {
+            *th *= hi;
+            return 0;
+        }
+        rk4_weights(hi, b);
+        SEG_STEP(i, w->yb[i] = rk4_dense_at(w->ya, w->k, n, h1, b, i));
+    } else {
         /* not bracketed: the switch at P1's end (as before satconv) */
-        event_taken(w, h1, eu, *ncl);
-        return 1;
+        hi = GWI_R(1.0);
     }
-    *ncl = cl;
-    t2 = ev_bisect(&x, eu, GWI_R(1.0), t2, ncl);
-    rk4_weights(t2, b);
-    SEG_STEP(i, w->yb[i] = rk4_dense_at(w->ya, w->k, n, h1, b, i));
-    event_taken(w, t2 * h1, eu, *ncl);
+    event_taken(w, hi * h1, eu, *ncl);
     return 1;
 }
 
