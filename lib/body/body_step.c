@@ -1022,7 +1022,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
         const unsigned char *sel = s->wsel;
         const size_t nws = s->nws;
         size_t mdamp, nsub, m, nrk = 1, nrhs;
-        int why, sub = 0, located = 0;
+        int why, sub = 0, contact;
         gwi_step_kind ev;
 #if GWI_LONG_RUN
         gw_real lo[GWI_NW_MAX];
@@ -1046,20 +1046,19 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             for (i = 0; i < nws; ++i) wb[i] = s->w[sel[i]];
             ev = rk4(s, s->y, wb, h, f0, f1, f2, yn, wn);
 #endif
-            /* a saturation switch, with or without a stop, in a body with
-             * the contact integrator's work space (body.c: a finite stop
-             * or torque_max at creation) or a short enough state for it on
-             * the stack: located like one at the stop, not retaken in
-             * uniform substeps across the kink (physics.md section 4) */
-            if (ev == GWI_STEP_SAT_SWITCH && (s->cws || ny + nws <= GWI_BODY_CONTACT_STACK)) {
-                ev = GWI_STEP_NEAR_STOP;
-                located = 1;
-            }
         }
-        if (ev == GWI_STEP_NEAR_STOP) {
+        /* the contact integrator takes a step at the stop, and one whose
+         * PTO rating starts or stops clipping (with or without a stop) in a
+         * body with its work space (body.c: a finite stop or torque_max at
+         * creation) or a short enough state for it on the stack; else
+         * that one takes uniform substeps across the kink (physics.md
+         * section 4) */
+        contact = ev == GWI_STEP_NEAR_STOP ||
+                  (ev == GWI_STEP_SAT_SWITCH && (s->cws || ny + nws <= GWI_BODY_CONTACT_STACK));
+        if (contact) {
             contact_take(s, h, yn, wa, &m, &nrhs);
             wn = wa;
-            why = located ? GWI_WHY_SATURATION : GWI_WHY_STOP;
+            why = ev == GWI_STEP_SAT_SWITCH ? GWI_WHY_SATURATION : GWI_WHY_STOP;
             nrhs += 4 * nrk;
             nrk += m;
         } else {
@@ -1067,7 +1066,7 @@ gw_status gw_body_sim_step(gw_body_sim *s, size_t nsteps)
             nrhs = 4 * (nrk + m);
             nrk += m;
         }
-        if (why != GWI_WHY_NONE && ev != GWI_STEP_NEAR_STOP) {
+        if (why != GWI_WHY_NONE && !contact) {
             const gw_real hs = h / (gw_real)m;
             size_t j;
             gw_real *cur = s->ys, *nxt = s->yo, *wc = wa, *wx = wb;

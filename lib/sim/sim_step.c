@@ -566,7 +566,7 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
         int sub = 0;
         gw_real tau0 = s->ext_moment, tau1 = s->ext_moment, tau2 = s->ext_moment;
         size_t mdamp, m, nrk = 1, nrhs;
-        int why, located = 0;
+        int why, contact;
         gwi_step_kind ev;
         if (s->law_fn) {
             /* the law source sets the law once per step from the state at its start */
@@ -595,21 +595,17 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             nrk = 0;
         } else {
             ev = rk4(s, s->y, h, tau0, tau1, tau2, yn);
-            /* a saturation switch, with or without a stop: located by the
-             * contact integrator (its vectors on contact_step's stack), not
-             * retaken in uniform substeps across the kink (as in
-             * gw_body_sim_step; physics.md section 4) */
-            if (ev == GWI_STEP_SAT_SWITCH && s->has_gyro) {
-                ev = GWI_STEP_NEAR_STOP;
-                located = 1;
-            }
         }
-        if (ev == GWI_STEP_NEAR_STOP) {
-            /* the stop's contact integrator (engine_contact.c): located
-             * entries and exits, order-6 pieces in contact */
+        /* the engine's contact integrator (engine_contact.c) takes a step at
+         * the stop and one whose PTO rating starts or stops clipping, with
+         * or without a stop: located entries, exits and switches, order-6
+         * pieces in contact (its vectors on contact_step's stack; not uniform
+         * substeps across the kink: physics.md section 4) */
+        contact = ev == GWI_STEP_NEAR_STOP || ev == GWI_STEP_SAT_SWITCH;
+        if (contact) {
             gwi_contact_count cc;
             contact_step(s, h, yn, &cc);
-            why = located ? GWI_WHY_SATURATION : GWI_WHY_STOP;
+            why = ev == GWI_STEP_SAT_SWITCH ? GWI_WHY_SATURATION : GWI_WHY_STOP;
             m = cc.pieces;
             nrhs = 4 * nrk + cc.rhs;
             nrk += m;
@@ -618,10 +614,9 @@ gw_status gw_sim_step(gw_sim *s, size_t nsteps)
             nrhs = 4 * (nrk + m);
             nrk += m;
         }
-        if (why != GWI_WHY_NONE && ev != GWI_STEP_NEAR_STOP) {
-            /* stiff contact, a saturation switch or stiff damping: redo the
-             * step with substeps that resolve it (the contact's period, the
-             * kink, or the damping's time constant) */
+        if (why != GWI_WHY_NONE && !contact) {
+            /* stiff damping (at the stop or not): redo the step with
+             * substeps that resolve its time constant */
             const gw_real hs = h / (gw_real)m;
             gw_real tq[2 * GWI_SUB_CHUNK + 1];
             size_t j;
