@@ -306,19 +306,10 @@ typedef struct sat_run {
 } sat_run;
 
 /* the case at dt with the stop at limit (INFINITY: none) */
-static sat_run sat_run_at(double limit, double dt, int every)
+/* The saturation cases' two units (FULL, HELD spin; PTO 20 / 35 N m/rad,
+ * 30 / 45 N m s/rad, torque_max tmax, end stop at limit) and their mounts. */
+static void sat_units(gw_gyro_params g[2], gw_pto_params p[2], gw_unit_params u[2], double limit, double tmax)
 {
-    const double tmax = 25, secs = 20;
-    gw_body_params b;
-    gwt_rad R;
-    gw_gyro_params g[2];
-    gw_pto_params p[2];
-    gw_unit_params u[2];
-    gw_real om[2], amp[12], ph[12];
-    gw_body_wave w = wave_of(om, amp, ph);
-    gwt_hull(&b, GW_DOF_ALL);
-    gwt_radiation(&R, 0);
-    b.radiation = &R.r;
     for (int k = 0; k < 2; ++k) {
         gwt_gyro(&g[k], GW_GYRO_FULL, GW_SPIN_HELD);
         g[k].precession_limit = (gw_real)limit;
@@ -332,6 +323,22 @@ static sat_run sat_run_at(double limit, double dt, int every)
     }
     gwt_mount(u[0].mount, 0.3, -0.2, 0.5);
     gwt_mount(u[1].mount, -0.7, 0.4, 2.0);
+}
+
+static sat_run sat_run_at(double limit, double dt, int every)
+{
+    const double tmax = 25, secs = 20;
+    gw_body_params b;
+    gwt_rad R;
+    gw_gyro_params g[2];
+    gw_pto_params p[2];
+    gw_unit_params u[2];
+    gw_real om[2], amp[12], ph[12];
+    gw_body_wave w = wave_of(om, amp, ph);
+    gwt_hull(&b, GW_DOF_ALL);
+    gwt_radiation(&R, 0);
+    b.radiation = &R.r;
+    sat_units(g, p, u, limit, tmax);
     gw_sim_params sp;
     gw_sim_params_init(&sp);
     sp.dt = (gw_real)dt;
@@ -513,18 +520,7 @@ static void body_no_stop(double tmax_create, int big, gw_body_sim **out, size_t 
         }
         b.radiation = &rbig;
     }
-    for (int k = 0; k < 2; ++k) {
-        gwt_gyro(&g[k], GW_GYRO_FULL, GW_SPIN_HELD);
-        gw_pto_params_init(&p[k]);
-        p[k].stiffness = (gw_real)(k == 0 ? 20.0 : 35.0);
-        p[k].damping = (gw_real)(k == 0 ? 30.0 : 45.0);
-        p[k].torque_max = (gw_real)tmax_create;
-        gw_unit_params_init(&u[k]);
-        u[k].gyro = &g[k];
-        u[k].pto = &p[k];
-    }
-    gwt_mount(u[0].mount, 0.3, -0.2, 0.5);
-    gwt_mount(u[1].mount, -0.7, 0.4, 2.0);
+    sat_units(g, p, u, INFINITY, tmax_create);
     gw_sim_params sp;
     gw_sim_params_init(&sp);
     gw_assert_ok(gw_body_sim_workspace_size(&sp, &b, u, 2, &w, bytes));
