@@ -165,8 +165,8 @@ static void plot(const char *dir, const char *csv)
         printf("gnuplot not on PATH: no plot\n");
         return;
     }
-    snprintf(gp, sizeof gp, "%s/auv_paper.gp", dir);
-    snprintf(png, sizeof png, "%s/auv_paper.png", dir);
+    if (gwx_fmt(gp, sizeof gp, "%s/auv_paper.gp", dir) || gwx_fmt(png, sizeof png, "%s/auv_paper.png", dir))
+        return;
     f = fopen(gp, "w");
     if (!f) return;
     /* CSV columns: 1 t, 2 pitch (no gyro); k57: 3 pitch 4 precession 5 P_d 6 P_shaft 7 T_m;
@@ -191,7 +191,7 @@ static void plot(const char *dir, const char *csv)
             "unset multiplot\n",
             png, csv, csv, csv);
     fclose(f);
-    snprintf(cmd, sizeof cmd, "gnuplot '%s'", gp);
+    if (gwx_fmt(cmd, sizeof cmd, "gnuplot '%s'", gp)) return;
     if (system(cmd) == 0) printf("plot:  %s\n", png);
     else printf("gnuplot failed: no plot\n");
 }
@@ -317,8 +317,7 @@ int main(int argc, char **argv)
     printf("energy balance residual |W_exc + W_mot - dE - W_pto - W_rad - W_loss| / W_exc: %.1e, %.1e, %.1e\n",
            runs[0].energy_residual, runs[1].energy_residual, runs[2].energy_residual);
 
-    snprintf(csv, sizeof csv, "%s/auv_paper.csv", dir);
-    if (write_csv(csv, runs, 3)) {
+    if (gwx_fmt(csv, sizeof csv, "%s/auv_paper.csv", dir) || write_csv(csv, runs, 3)) {
         rc = 1;
         goto done;
     }

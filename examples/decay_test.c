@@ -237,7 +237,7 @@ static void plot(const char *dir, int have_true, int td)
     }
     g = popen("gnuplot", "w");
     if (!g) return;
-    snprintf(cmd, sizeof cmd,
+    if (gwx_fmt(cmd, sizeof cmd,
              "set terminal pngcairo size 1000,600\nset datafile separator ','\n"
              "set output '%s/decay.png'\nset xlabel 't [s]'\nset ylabel 'pitch [rad]'\nset grid\n"
              "plot '%s/decay.csv' skip 1 u 1:2 w l lw 1 t 'measured'%s\n"
@@ -247,7 +247,10 @@ static void plot(const char *dir, int have_true, int td)
              dir, dir, have_true ? ", '' skip 1 u 1:3 w l lw 2 t 'without noise'" : "", dir, dir,
              td ? ", '' skip 1 u 1:5 w p pt 6 t 'without drag (gw\\_sim)', '' skip 1 u 1:6 w p pt 7 t "
                   "'with the identified drag (gw\\_sim)'"
-                : "");
+                : "")) {
+        pclose(g);
+        return;
+    }
     fputs(cmd, g);
     if (pclose(g) == 0) printf("wrote %s/decay.png, %s/power.png\n", dir, dir);
     else fprintf(stderr, "gnuplot failed\n");
@@ -366,16 +369,14 @@ int main(int argc, char **argv)
     }
     printf("r2 of the fit %.6f over %zu half cycles of the decrement stage\n", r.r2, r.half_cycles);
 
-    snprintf(path, sizeof path, "%s/decay.csv", dir);
-    if (!(f = fopen(path, "w"))) return 1;
+    if (gwx_fmt(path, sizeof path, "%s/decay.csv", dir) || !(f = fopen(path, "w"))) return 1;
     fprintf(f, op.in ? "t [s],x [rad]\n" : "t [s],x [rad],x without noise and offset [rad]\n");
     for (size_t i = 0; i < n; ++i) {
         if (op.in) fprintf(f, "%.9g,%.9g\n", t[i], x[i]);
         else fprintf(f, "%.9g,%.9g,%.9g\n", t[i], x[i], xt[i]);
     }
     fclose(f);
-    snprintf(path, sizeof path, "%s/identified.csv", dir);
-    if (!(f = fopen(path, "w"))) return 1;
+    if (gwx_fmt(path, sizeof path, "%s/identified.csv", dir) || !(f = fopen(path, "w"))) return 1;
     fprintf(f, "quantity,true,identified,standard error\n");
     fprintf(f, "omega_n [rad/s],%.9g,%.9g,%.3g\n", op.in ? NAN : wn_true, r.natural_frequency, r.natural_frequency_se);
     fprintf(f, "I_tot [kg m^2],%.9g,%.9g,\n", op.in ? NAN : op.inertia, r.inertia);
@@ -427,8 +428,7 @@ int main(int argc, char **argv)
                        "  with drag:     mean power %8.2f W (%.1f %% less)\n",
                        op.td_duration, op.td_window, p0, p1, 100.0 * (1.0 - p1 / p0));
             }
-            snprintf(path, sizeof path, "%s/power.csv", dir);
-            if (!(f = fopen(path, "w"))) return 1;
+            if (gwx_fmt(path, sizeof path, "%s/power.csv", dir) || !(f = fopen(path, "w"))) return 1;
             fprintf(f, "omega [rad/s],power without drag [W],power with drag [W],b_eq [N m s/rad]%s\n",
                     op.td ? ",time domain without drag [W],time domain with drag [W]" : "");
             for (int i = 0; i < NW; ++i) {

@@ -181,8 +181,9 @@ static void write_diag(const char *file, const gw_bem *b, size_t body, unsigned 
     snprintf(stem, sizeof stem, "whole_body_%s_b%zu_d%s", bn, body, dl);
     for (char *c = stem; *c; ++c)
         if (!isalnum((unsigned char)*c) && *c != '_' && *c != '-') *c = '_';
-    snprintf(csv, sizeof csv, "%s/%s_diag.csv", dir, stem);
-    snprintf(png, sizeof png, "%s/%s_diag.png", dir, stem);
+    if (gwx_fmt(csv, sizeof csv, "%s/%s_diag.csv", dir, stem) ||
+        gwx_fmt(png, sizeof png, "%s/%s_diag.png", dir, stem))
+        return;
     FILE *prev = fopen(csv, "r");
     if (prev) {
         fclose(prev);

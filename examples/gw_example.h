@@ -14,6 +14,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,6 +57,26 @@ static inline int gwx_out_dir(const char *name, const char *given, char *buf, si
     }
     if (gwx_mkdirs(buf) != 0) {
         fprintf(stderr, "%s: cannot create the output folder %s: %s\n", name, buf, strerror(errno));
+        return 1;
+    }
+    return 0;
+}
+
+/* printf into buf of cap bytes; prints "path too long" (with the start of
+ * the text) and returns nonzero when it does not fit, so that a long --out
+ * never writes a truncated path. Output paths and commands go through it. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static inline int gwx_fmt(char *buf, size_t cap, const char *fmt, ...)
+{
+    va_list ap;
+    int n;
+    va_start(ap, fmt);
+    n = vsnprintf(buf, cap, fmt, ap);
+    va_end(ap);
+    if (n < 0 || (size_t)n >= cap) {
+        fprintf(stderr, "path too long (%d bytes, room for %zu): %.60s...\n", n, cap ? cap - 1 : 0, buf);
         return 1;
     }
     return 0;

@@ -225,8 +225,9 @@ static void plot(const char *dir, const char *dat, const double ylo[NHS], const 
         printf("gnuplot not on PATH: no plot\n");
         return;
     }
-    snprintf(png, sizeof png, "%s/irregular_control.png", dir);
-    snprintf(gp, sizeof gp, "%s/irregular_control.gp", dir);
+    if (gwx_fmt(png, sizeof png, "%s/irregular_control.png", dir) ||
+        gwx_fmt(gp, sizeof gp, "%s/irregular_control.gp", dir))
+        return;
     f = fopen(gp, "w");
     if (!f) return;
     /* one panel per Hs, each on its own scale (Hs = 2 m gives ~6x the power
@@ -250,7 +251,7 @@ static void plot(const char *dir, const char *dat, const double ylo[NHS], const 
     }
     fprintf(f, "unset multiplot\n");
     fclose(f);
-    snprintf(cmd, sizeof cmd, "gnuplot '%s'", gp);
+    if (gwx_fmt(cmd, sizeof cmd, "gnuplot '%s'", gp)) return;
     if (system(cmd) == 0) printf("plot: %s\n", png);
     else printf("gnuplot failed: no plot\n");
 }
