@@ -389,8 +389,8 @@ static void test_stop_saturation_event(void **state)
 static void test_saturation_no_stop(void **state)
 {
     (void)state;
-    static const double tp[2][3] = {{250, INFINITY, 5}, {300, 800, 8}}; /* tmax, pmax, ratio asserted */
-    static const double dmax[2] = {5e-6, 1.5e-4};
+    static const double tp[2][3] = {{250, INFINITY, 12}, {300, 800, 10}}; /* tmax, pmax, ratio asserted */
+    static const double dmax[2] = {2e-6, 1.5e-4};
     for (int c = 0; c < 2; ++c) {
         sat_run r0 = sat_run_tp(INFINITY, tp[c][0], tp[c][1], 0.01, 1);
         print_message("saturation, no stop (%g N m, %g W): residual %.2e at dt 0.01, %llu saturation steps, "
@@ -412,10 +412,16 @@ static void test_saturation_no_stop(void **state)
             print_message("saturation, no stop: precession error vs dt/64 %.2e %.2e %.2e rad (%.1fx, %.1fx), "
                           "residual %.2e %.2e %.2e (dt 0.01, 0.005, 0.0025; ref %.1e)\n",
                           d[0], d[1], d[2], d[0] / d[1], d[1] / d[2], r0.rel, r1.rel, r2.rel, ref.rel);
-            /* (a) >= 5x, (b) >= 8x per halving (measured 7.9x, 6.6x; 10.1x,
-             * 17.5x; the uniform substeps gave 3.0x, 3.1x; 5.1x, 2.5x) */
+            /* (a) >= 12x, (b) >= 10x per halving: measured 16.8x, 16.8x;
+             * 13.2x, 20.0x with the switch located once more on the piece
+             * redone to it (satconv; physics.md section 4); 7.9x, 6.6x;
+             * 10.1x, 17.5x with the switch placed by the extension of a
+             * piece straddling the kink (O(h^2)); the uniform substeps
+             * gave 3.0x, 3.1x; 5.1x, 2.5x */
             assert_true(d[1] < d[0] / tp[c][2] && d[2] < d[1] / tp[c][2]);
-            assert_true(d[0] < dmax[c]); /* measured 2.39e-6, 8.13e-5 (1.24e-5, 1.96e-4 before) */
+            /* measured 1.33e-6, 8.29e-5 (2.39e-6, 8.13e-5 placed by the
+             * straddling piece; 1.24e-5, 1.96e-4 by the substeps) */
+            assert_true(d[0] < dmax[c]);
             assert_true(r1.rel < r0.rel / 8 && r2.rel < r1.rel / 8); /* measured 15x, 16x */
             test_free(ref.eps);
             test_free(r1.eps);

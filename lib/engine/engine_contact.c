@@ -270,24 +270,13 @@ static int ev_cls(const ev_ctx *x, size_t u, gw_real th)
     return cls_of(c, u, e, ed);
 }
 
-/* The first theta in (0, 1] at which unit u's class changes on the piece
- * (GWI_CONTACT_SAMPLES samples, then bisection to 2^-30), or 2 if none;
- * *ncls: the class after the change. */
-static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
+/* Bisection of unit u's class change on the piece between lo (the class
+ * at the piece's start) and hi (another, *ncls) to 2^-30, or until float
+ * cannot halve the bracket any more; *ncls: the class at the returned hi. */
+static gw_real ev_bisect(const ev_ctx *x, size_t u, gw_real lo, gw_real hi, int *ncls)
 {
-    gw_real lo = GWI_R(0.0), hi = GWI_R(2.0);
     const int c0 = x->cls0[u];
-    int i, cl = c0;
-    for (i = 1; i <= GWI_CONTACT_SAMPLES; ++i) {
-        const gw_real th = (gw_real)i / (gw_real)GWI_CONTACT_SAMPLES;
-        cl = ev_cls(x, u, th);
-        if (cl != c0) {
-            hi = th;
-            break;
-        }
-        lo = th;
-    }
-    if (hi > GWI_R(1.0)) return hi;
+    int i, cl = *ncls;
     for (i = 0; i < 30; ++i) {
         const gw_real m = GWI_R(0.5) * (lo + hi);
         int cm;
@@ -305,6 +294,28 @@ static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
     }
     *ncls = cl;
     return hi;
+}
+
+/* The first theta in (0, 1] at which unit u's class changes on the piece
+ * (GWI_CONTACT_SAMPLES samples, then ev_bisect), or 2 if none; *ncls: the
+ * class after the change. */
+static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
+{
+    gw_real lo = GWI_R(0.0), hi = GWI_R(2.0);
+    const int c0 = x->cls0[u];
+    int i, cl = c0;
+    for (i = 1; i <= GWI_CONTACT_SAMPLES; ++i) {
+        const gw_real th = (gw_real)i / (gw_real)GWI_CONTACT_SAMPLES;
+        cl = ev_cls(x, u, th);
+        if (cl != c0) {
+            hi = th;
+            break;
+        }
+        lo = th;
+    }
+    if (hi > GWI_R(1.0)) return hi;
+    *ncls = cl;
+    return ev_bisect(x, u, lo, hi, ncls);
 }
 
 /* The earliest class change of the piece over the units: its theta (2:
@@ -380,16 +391,12 @@ static void piece(const gwi_contact *c, cstep *w, gw_real hp, int order6)
     w->pieces++;
 }
 
-/* A class change located at th of the piece of size hp: redo the piece up
- * to it (out of contact the RK4 extension's state there is only third
- * order: at a fast gimbal its energy is off by more than the balance
- * allows; in contact the order-6 piece), take it, and switch unit eu to
- * its new class ncl. */
-static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th, int order6, size_t eu, int ncl)
+/* The piece just formed in yb ends at a class change hs after tau: take
+ * it and switch unit eu to its new class ncl. */
+static void event_taken(cstep *w, gw_real hs, size_t eu, int ncl)
 {
-    piece(c, w, th * hp, order6);
     take(w);
-    w->tau += th * hp;
+    w->tau += hs;
     /* a saturation switch alone, or a stop event */
     if ((w->cls[eu] ^ ncl) & 3)
         w->nev++;
@@ -398,6 +405,17 @@ static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th
     w->cls[eu] = ncl;
     w->mode[eu] = cls_mode(ncl);
     w->left = 0;
+}
+
+/* A class change located at th of the piece of size hp: redo the piece up
+ * to it (out of contact the RK4 extension's state there is only third
+ * order: at a fast gimbal its energy is off by more than the balance
+ * allows; in contact the order-6 piece), take it, and switch unit eu to
+ * its new class ncl. */
+static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th, int order6, size_t eu, int ncl)
+{
+    piece(c, w, th * hp, order6);
+    event_taken(w, th * hp, eu, ncl);
 }
 
 /* The events spent: the rest of the step, from tau, with the law as it is,
@@ -418,6 +436,52 @@ static void uniform_rest(const gwi_contact *c, gw_real h, cstep *w)
     w->pieces += m;
 }
 
+/* A saturation switch located at th of the RK4 piece of size hp from ya:
+ * the piece's stages straddle the law's kink, so its extension places the
+ * switch only to O(hp^2) (a torque or power rating clips a law that is
+ * continuous there, with a kink), and the redone piece then straddles it
+ * by that much: an O(hp^3) error per switch, the pitch-only torque_max
+ * case's 6.6-8x per halving (docs/physics.md section 4, satconv). The
+ * piece is redone to th (P1) and the switch placed once more on P1's
+ * extension: P1 ends short of it (P1's stages all on one side of the
+ * kink): on the extension continued past P1's end (up to twice P1, within
+ * hp), whose state there is taken (next to P1's end it is P1's order-4
+ * state: no right-hand side more); P1 passed it (only P1's last stage
+ * beyond the kink): inside P1, then redone to it (4 right-hand sides
+ * more). Either way the switch to O(hp^4). Returns 1 when the switch is
+ * taken (else *th: where to redo the piece to). */
+static int sat_refine(const gwi_contact *c, cstep *w, gw_real hp, gw_real *th, size_t eu, int *ncl)
+{
+    const size_t n = c->n;
+    const seg_runs sr = runs_of(c);
+    const gw_real h1 = *th * hp;
+    const ev_ctx x = {c, w->ya, NULL, w->k, w->cls, h1, 1};
+    const int c0 = w->cls[eu];
+    gw_real b[4], lo, hi;
+    size_t i;
+    int passed, cl;
+    piece(c, w, h1, 0);
+    passed = cls_at(c, w->yb, eu) != c0;
+    lo = passed ? GWI_R(0.0) : GWI_R(1.0);
+    hi = passed || hp / h1 > GWI_R(2.0) ? lo + GWI_R(1.0) : hp / h1;
+    cl = ev_cls(&x, eu, hi);
+    if (cl != c0) {
+        *ncl = cl;
+        hi = ev_bisect(&x, eu, lo, hi, ncl);
+        if (passed) {
+            *th *= hi;
+            return 0;
+        }
+        rk4_weights(hi, b);
+        SEG_STEP(i, w->yb[i] = rk4_dense_at(w->ya, w->k, n, h1, b, i));
+    } else {
+        /* not bracketed: the switch at P1's end (as before satconv) */
+        hi = GWI_R(1.0);
+    }
+    event_taken(w, hi * h1, eu, *ncl);
+    return 1;
+}
+
 /* Out of contact: an RK4 piece of at most half a step (a gimbal that
  * reaches the stop is fast: a whole-step RK4 piece would leave more
  * balance error than the contact), cut at the first class change located
@@ -433,6 +497,7 @@ static int free_piece(const gwi_contact *c, gw_real h, cstep *w)
     piece(c, w, hp, 0);
     th = ev_earliest(&x, w->mode, &eu, &ncl);
     if (th <= GWI_R(1.0) && th < GWI_R(1.0) - GWI_CONTACT_EPS) {
+        if (!((w->cls[eu] ^ ncl) & 3) && sat_refine(c, w, hp, &th, eu, &ncl)) return 0;
         redo_to_event(c, w, hp, th, 0, eu, ncl);
         return 0;
     }
