@@ -68,35 +68,49 @@ static seg_runs runs_of(const gwi_contact *c)
 #define SEG_READ(i, stmt) SEG_RUNS(i, sr.r1, stmt)
 #define SEG_STEP(i, stmt) SEG_RUNS(i, sr.s1, stmt)
 
-/* One Butcher order-6 step of size hp from y (at tau) into out; k: 7 n,
- * yt: n. A size build (-Os) keeps the loops over the tableau's stages;
- * otherwise the stages are written out with their non-zero coefficients
- * only. The two give the same bits for finite stages: a zero term adds an
- * exact zero, the sums run in the same order, and the weights are grouped
- * alike. */
+/* One Butcher order-6 step (order6) or classical RK4 step of size hp
+ * from y (at tau) into out; k: 7 n (RK4: 4 n, kept for the dense output),
+ * yt: n. A size build (-Os) forms either method's stages by one loop over
+ * its tableau (RK4's as one: the same bits, below); otherwise the stages
+ * are written out with their non-zero coefficients only. The two give the
+ * same bits for finite stages: a zero term adds an exact zero, the sums
+ * run in the same order, and the weights are grouped alike. */
 #ifdef __OPTIMIZE_SIZE__
-static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
-                    gw_real *k, gw_real *yt, const unsigned char *mode)
+/* RK4's tableau for the loop: its stage y + a k_{j-1} (a = hp/2, hp/2,
+ * hp) is formed as y + hp (0 + 0 k_0 + ... + c k_{j-1}) with c = 1/2, 1/2,
+ * 1: the zero terms add exact zeros and the halving is exact (for a
+ * normal c k), so the same bits. */
+static const gw_real RK4_C[4] = {GWI_R(0.0), GWI_R(0.5), GWI_R(0.5), GWI_R(1.0)};
+static const gw_real RK4_A[6] = {GWI_R(0.5), GWI_R(0.0), GWI_R(0.5), GWI_R(0.0), GWI_R(0.0), GWI_R(1.0)};
+static void rk_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
+                    gw_real *k, gw_real *yt, const unsigned char *mode, int order6)
 {
-    const size_t n = c->n;
+    const size_t n = c->n, ns = order6 ? 7 : 4;
+    const gw_real *A = order6 ? B6_A : RK4_A, *C = order6 ? B6_C : RK4_C;
     const seg_runs sr = runs_of(c);
     size_t st, j, i, a = 0;
     c->rhs(c->ctx, tau, y, k, mode);
-    for (st = 1; st < 7; ++st) {
+    for (st = 1; st < ns; ++st) {
         SEG_READ(i, {
             gw_real acc = GWI_R(0.0);
-            for (j = 0; j < st; ++j) acc += B6_A[a + j] * k[j * n + i];
+            for (j = 0; j < st; ++j) acc += A[a + j] * k[j * n + i];
             yt[i] = y[i] + hp * acc;
         });
         a += st;
-        c->rhs(c->ctx, tau + B6_C[st] * hp, yt, k + st * n, mode);
+        c->rhs(c->ctx, tau + C[st] * hp, yt, k + st * n, mode);
     }
-    /* the weights as the written-out form groups them (b2 = 0, b3 = b4,
-     * b5 = b6, b1 = b7), so that both builds give the same bits */
-    SEG_STEP(i,
-             out[i] = y[i] + hp * (B6_B[0] * (k[i] + k[6 * n + i]) + B6_B[2] * (k[2 * n + i] + k[3 * n + i]) +
-                                   B6_B[4] * (k[4 * n + i] + k[5 * n + i])));
+    if (order6) {
+        /* the weights as the written-out form groups them (b2 = 0, b3 = b4,
+         * b5 = b6, b1 = b7), so that both builds give the same bits */
+        SEG_STEP(i, out[i] = y[i] + hp * (B6_B[0] * (k[i] + k[6 * n + i]) + B6_B[2] * (k[2 * n + i] + k[3 * n + i]) +
+                                          B6_B[4] * (k[4 * n + i] + k[5 * n + i])));
+    } else {
+        const gw_real h6 = hp / GWI_R(6.0);
+        SEG_STEP(i, out[i] = y[i] + h6 * (k[i] + GWI_R(2.0) * (k[n + i] + k[2 * n + i]) + k[3 * n + i]));
+    }
 }
+#  define b6_step(c, tau, hp, y, out, k, yt, mode) rk_step(c, tau, hp, y, out, k, yt, mode, 1)
+#  define rk4_step(c, tau, hp, y, out, k, yt, mode) rk_step(c, tau, hp, y, out, k, yt, mode, 0)
 #else
 static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
                     gw_real *k, gw_real *yt, const unsigned char *mode)
@@ -127,7 +141,6 @@ static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real
     SEG_STEP(i, out[i] = y[i] + hp * (B6_B[0] * (k1[i] + k7[i]) + B6_B[2] * (k3[i] + k4[i]) +
                                       B6_B[4] * (k5[i] + k6[i])));
 }
-#endif
 
 /* One classical RK4 step of size hp from y (at tau) into out, keeping the
  * stages in k (4 n) for the dense output; yt: n. */
@@ -139,26 +152,15 @@ static void rk4_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_rea
     const gw_real hh = GWI_R(0.5) * hp, h6 = hp / GWI_R(6.0);
     size_t i;
     c->rhs(c->ctx, tau, y, k, mode);
-#ifdef __OPTIMIZE_SIZE__
-    {
-        /* the stages at y + (hh, hh, hp) k_{j-1} as a loop (the same bits) */
-        size_t j;
-        for (j = 1; j < 4; ++j) {
-            const gw_real a = j < 3 ? hh : hp;
-            SEG_READ(i, yt[i] = y[i] + a * k[(j - 1) * n + i]);
-            c->rhs(c->ctx, tau + a, yt, k + j * n, mode);
-        }
-    }
-#else
     SEG_READ(i, yt[i] = y[i] + hh * k[i]);
     c->rhs(c->ctx, tau + hh, yt, k + n, mode);
     SEG_READ(i, yt[i] = y[i] + hh * k[n + i]);
     c->rhs(c->ctx, tau + hh, yt, k + 2 * n, mode);
     SEG_READ(i, yt[i] = y[i] + hp * k[2 * n + i]);
     c->rhs(c->ctx, tau + hp, yt, k + 3 * n, mode);
-#endif
     SEG_STEP(i, out[i] = y[i] + h6 * (k[i] + GWI_R(2.0) * (k[n + i] + k[2 * n + i]) + k[3 * n + i]));
 }
+#endif
 
 /* RK4's continuous extension (third order) at theta in [0, 1]: the
  * weights b1..b4(theta) of the stages k (Hairer, Norsett, Wanner II.6). */
