@@ -164,6 +164,9 @@ static void rk4_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_rea
 
 /* RK4's continuous extension (third order) at theta in [0, 1]: the
  * weights b1..b4(theta) of the stages k (Hairer, Norsett, Wanner II.6). */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline)) /* one copy in a size build (gcc -Os inlines it into its callers) */
+#endif
 static void rk4_weights(gw_real th, gw_real *b)
 {
     const gw_real t2 = th * th, t3 = t2 * th;
