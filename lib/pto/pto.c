@@ -223,5 +223,9 @@ gw_real gwi_pto_law_eval_call(const gw_pto_law *l, gw_real e, gw_real ed, gw_rea
 }
 
 #ifdef __OPTIMIZE_SIZE__
-gw_real gwi_pto_law_damping(const gw_pto_law *l, gw_real ae) { return gwi_pto_law_damping_inl(l, ae); }
+/* not inlined into gwi_pto_law_eval_call above either: one copy (flash) */
+__attribute__((noinline)) gw_real gwi_pto_law_damping(const gw_pto_law *l, gw_real ae)
+{
+    return gwi_pto_law_damping_inl(l, ae);
+}
 #endif
