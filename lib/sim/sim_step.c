@@ -13,9 +13,10 @@
 /* right-hand side                                                       */
 
 /* Radiation x' = A x + B v (modal blocks or dense); returns mu = C x. rad4:
- * s->rad4 as a constant, or -1 (read s->rad4). */
-GWI_INLINE gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, gw_real v, gw_real *restrict dx,
-                           const int rad4)
+ * s->rad4 as a constant, or -1 (read s->rad4). Out of line in a size build
+ * (inlined into the rhs, its loops cost the rhs registers: 20 B more). */
+GWI_INLINE_SPEED gw_real rad_rhs(const gw_sim *restrict s, const gw_real *restrict x, gw_real v,
+                                 gw_real *restrict dx, const int rad4)
 {
     const size_t n = s->nrad;
     gw_real mu = GWI_R(0.0);
