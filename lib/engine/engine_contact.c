@@ -99,14 +99,18 @@ static void rk_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real
         a += st;
         c->rhs(c->ctx, tau + C[st] * hp, yt, k + st * n, mode);
     }
-    if (order6) {
-        /* the weights as the written-out form groups them (b2 = 0, b3 = b4,
-         * b5 = b6, b1 = b7), so that both builds give the same bits */
-        SEG_STEP(i, out[i] = y[i] + hp * (B6_B[0] * (k[i] + k[6 * n + i]) + B6_B[2] * (k[2 * n + i] + k[3 * n + i]) +
-                                          B6_B[4] * (k[4 * n + i] + k[5 * n + i])));
-    } else {
-        const gw_real h6 = hp / GWI_R(6.0);
-        SEG_STEP(i, out[i] = y[i] + h6 * (k[i] + GWI_R(2.0) * (k[n + i] + k[2 * n + i]) + k[3 * n + i]));
+    /* the final combination, one loop for both: order 6 with the weights
+     * grouped as the written-out form groups them (b2 = 0, b3 = b4, b5 =
+     * b6, b1 = b7), so that both builds give the same bits; RK4's */
+    {
+        const gw_real sc = order6 ? hp : hp / GWI_R(6.0);
+        SEG_STEP(i, {
+            const gw_real *ki = k + i;
+            const gw_real d = order6 ? B6_B[0] * (ki[0] + ki[6 * n]) + B6_B[2] * (ki[2 * n] + ki[3 * n]) +
+                                           B6_B[4] * (ki[4 * n] + ki[5 * n])
+                                     : ki[0] + GWI_R(2.0) * (ki[n] + ki[2 * n]) + ki[3 * n];
+            out[i] = y[i] + sc * d;
+        });
     }
 }
 #  define b6_step(c, tau, hp, y, out, k, yt, mode) rk_step(c, tau, hp, y, out, k, yt, mode, 1)
