@@ -222,6 +222,18 @@ GWI_INLINE void rhs(const gw_sim *restrict s, const gw_real *restrict y, gw_real
     }
 }
 
+/* *sn, *cs = sin, cos of x (libm): one out-of-line copy of the pair in a
+ * size build; the two calls in place otherwise (x has no side effects). */
+#ifdef __OPTIMIZE_SIZE__
+GWI_INLINE_SPEED void sin_cos(gw_real x, gw_real *sn, gw_real *cs)
+{
+    *sn = gwi_sin(x);
+    *cs = gwi_cos(x);
+}
+#else
+#  define sin_cos(x, sn, cs) (*(cs) = gwi_cos(x), *(sn) = gwi_sin(x))
+#endif
+
 /* Excitation at the current step time: the phasors are at s->step_count. */
 static gw_real moment_now(const gw_sim *s)
 {
@@ -246,8 +258,8 @@ static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_
     for (q = 0; q < nq; ++q) tq[q] = s->ext_moment;
     for (i = 0; i < s->nwave; ++i) {
         const gwi_wave_comp *w = &s->wave[i];
-        const gw_real rc = gwi_cos(w->omega * hh), rs = gwi_sin(w->omega * hh);
-        gw_real c, sn;
+        gw_real rc, rs, c, sn;
+        sin_cos(w->omega * hh, &rs, &rc);
         if (j0 == 0) {
             c = w->cn, sn = w->sn;
         } else {
@@ -259,7 +271,7 @@ static void moments_sub(const gw_sim *s, gw_real t, gw_real hs, size_t j0, size_
 #else
             const gw_real th = w->omega * t0 + w->phase;
 #endif
-            c = gwi_cos(th), sn = gwi_sin(th);
+            sin_cos(th, &sn, &c);
         }
         for (q = 0; q < nq; ++q) {
             tq[q] += w->amp * c;
@@ -275,8 +287,7 @@ void gwi_sim_wave_sync(gw_sim *s)
     for (i = 0; i < s->nwave; ++i) {
         gwi_wave_comp *w = &s->wave[i];
         gw_real th = gwi_wave_phase(w->omega, s->dt, w->phase, s->step_count);
-        w->cn = gwi_cos(th);
-        w->sn = gwi_sin(th);
+        sin_cos(th, &w->sn, &w->cn);
     }
 }
 
@@ -298,7 +309,9 @@ gw_real gwi_sim_rhs_now(const gw_sim *s, gw_real *dy, gwi_aux *aux)
 {
     int sat_unread = 0; /* the law evaluator's target (contact_rhs) */
     const gw_real tau = moment_now(s);
-    rhs(s, s->y, tau, gwi_sin(s->y[Y_E]), gwi_cos(s->y[Y_E]), dy, aux, &sat_unread, -1, GWI_STOP_AUTO);
+    gw_real sn, cs;
+    sin_cos(s->y[Y_E], &sn, &cs);
+    rhs(s, s->y, tau, sn, cs, dy, aux, &sat_unread, -1, GWI_STOP_AUTO);
     return tau;
 }
 
@@ -358,10 +371,7 @@ GWI_RK4N_INLINE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *res
     const int trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
     gw_real s0 = GWI_R(0.0), c0 = GWI_R(1.0), sn = GWI_R(0.0), cs = GWI_R(1.0);
     size_t i, j;
-    if (trig) {
-        s0 = gwi_sin(y[Y_E]);
-        c0 = gwi_cos(y[Y_E]);
-    }
+    if (trig) sin_cos(y[Y_E], &s0, &c0);
     rhs(s, y, tau0, s0, c0, k[0], NULL, &sat[0], rad4, GWI_STOP_AUTO);
     /* stages 2 to 4 at y + (h/2, h/2, h) k_{j-1}, excitation tau1, tau1,
      * tau2; the mechanical head (fixed size) and the radiation tail only:
@@ -501,8 +511,9 @@ static void contact_step(const gw_sim *s, gw_real h, gw_real *yn, gwi_contact_co
     x.s = s;
     x.e0 = y0[Y_E];
     x.trig = s->has_gyro && s->model != GW_GYRO_LINEAR;
-    x.s0 = x.trig ? gwi_sin(x.e0) : GWI_R(0.0);
-    x.c0 = x.trig ? gwi_cos(x.e0) : GWI_R(1.0);
+    x.s0 = GWI_R(0.0);
+    x.c0 = GWI_R(1.0);
+    if (x.trig) sin_cos(x.e0, &x.s0, &x.c0);
     x.mt[0] = x.mt[1] = GWI_R(-1.0); /* no tau (tau >= 0): mv is not read */
     x.mi = 0;
     c.rhs = contact_rhs;
