@@ -68,35 +68,53 @@ static seg_runs runs_of(const gwi_contact *c)
 #define SEG_READ(i, stmt) SEG_RUNS(i, sr.r1, stmt)
 #define SEG_STEP(i, stmt) SEG_RUNS(i, sr.s1, stmt)
 
-/* One Butcher order-6 step of size hp from y (at tau) into out; k: 7 n,
- * yt: n. A size build (-Os) keeps the loops over the tableau's stages;
- * otherwise the stages are written out with their non-zero coefficients
- * only. The two give the same bits for finite stages: a zero term adds an
- * exact zero, the sums run in the same order, and the weights are grouped
- * alike. */
+/* One Butcher order-6 step (order6) or classical RK4 step of size hp
+ * from y (at tau) into out; k: 7 n (RK4: 4 n, kept for the dense output),
+ * yt: n. A size build (-Os) forms either method's stages by one loop over
+ * its tableau (RK4's as one: the same bits, below); otherwise the stages
+ * are written out with their non-zero coefficients only. The two give the
+ * same bits for finite stages: a zero term adds an exact zero, the sums
+ * run in the same order, and the weights are grouped alike. */
 #ifdef __OPTIMIZE_SIZE__
-static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
-                    gw_real *k, gw_real *yt, const unsigned char *mode)
+/* RK4's tableau for the loop: its stage y + a k_{j-1} (a = hp/2, hp/2,
+ * hp) is formed as y + hp (0 + 0 k_0 + ... + c k_{j-1}) with c = 1/2, 1/2,
+ * 1: the zero terms add exact zeros and the halving is exact (for a
+ * normal c k), so the same bits. */
+static const gw_real RK4_C[4] = {GWI_R(0.0), GWI_R(0.5), GWI_R(0.5), GWI_R(1.0)};
+static const gw_real RK4_A[6] = {GWI_R(0.5), GWI_R(0.0), GWI_R(0.5), GWI_R(0.0), GWI_R(0.0), GWI_R(1.0)};
+static void rk_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
+                    gw_real *k, gw_real *yt, const unsigned char *mode, int order6)
 {
-    const size_t n = c->n;
+    const size_t n = c->n, ns = order6 ? 7 : 4;
+    const gw_real *A = order6 ? B6_A : RK4_A, *C = order6 ? B6_C : RK4_C;
     const seg_runs sr = runs_of(c);
     size_t st, j, i, a = 0;
     c->rhs(c->ctx, tau, y, k, mode);
-    for (st = 1; st < 7; ++st) {
+    for (st = 1; st < ns; ++st) {
         SEG_READ(i, {
             gw_real acc = GWI_R(0.0);
-            for (j = 0; j < st; ++j) acc += B6_A[a + j] * k[j * n + i];
+            for (j = 0; j < st; ++j) acc += A[a + j] * k[j * n + i];
             yt[i] = y[i] + hp * acc;
         });
         a += st;
-        c->rhs(c->ctx, tau + B6_C[st] * hp, yt, k + st * n, mode);
+        c->rhs(c->ctx, tau + C[st] * hp, yt, k + st * n, mode);
     }
-    /* the weights as the written-out form groups them (b2 = 0, b3 = b4,
-     * b5 = b6, b1 = b7), so that both builds give the same bits */
-    SEG_STEP(i,
-             out[i] = y[i] + hp * (B6_B[0] * (k[i] + k[6 * n + i]) + B6_B[2] * (k[2 * n + i] + k[3 * n + i]) +
-                                   B6_B[4] * (k[4 * n + i] + k[5 * n + i])));
+    /* the final combination, one loop for both: order 6 with the weights
+     * grouped as the written-out form groups them (b2 = 0, b3 = b4, b5 =
+     * b6, b1 = b7), so that both builds give the same bits; RK4's */
+    {
+        const gw_real sc = order6 ? hp : hp / GWI_R(6.0);
+        SEG_STEP(i, {
+            const gw_real *ki = k + i;
+            const gw_real d = order6 ? B6_B[0] * (ki[0] + ki[6 * n]) + B6_B[2] * (ki[2 * n] + ki[3 * n]) +
+                                           B6_B[4] * (ki[4 * n] + ki[5 * n])
+                                     : ki[0] + GWI_R(2.0) * (ki[n] + ki[2 * n]) + ki[3 * n];
+            out[i] = y[i] + sc * d;
+        });
+    }
 }
+#  define b6_step(c, tau, hp, y, out, k, yt, mode) rk_step(c, tau, hp, y, out, k, yt, mode, 1)
+#  define rk4_step(c, tau, hp, y, out, k, yt, mode) rk_step(c, tau, hp, y, out, k, yt, mode, 0)
 #else
 static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real *y, gw_real *out,
                     gw_real *k, gw_real *yt, const unsigned char *mode)
@@ -127,7 +145,6 @@ static void b6_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_real
     SEG_STEP(i, out[i] = y[i] + hp * (B6_B[0] * (k1[i] + k7[i]) + B6_B[2] * (k3[i] + k4[i]) +
                                       B6_B[4] * (k5[i] + k6[i])));
 }
-#endif
 
 /* One classical RK4 step of size hp from y (at tau) into out, keeping the
  * stages in k (4 n) for the dense output; yt: n. */
@@ -139,29 +156,21 @@ static void rk4_step(const gwi_contact *c, gw_real tau, gw_real hp, const gw_rea
     const gw_real hh = GWI_R(0.5) * hp, h6 = hp / GWI_R(6.0);
     size_t i;
     c->rhs(c->ctx, tau, y, k, mode);
-#ifdef __OPTIMIZE_SIZE__
-    {
-        /* the stages at y + (hh, hh, hp) k_{j-1} as a loop (the same bits) */
-        size_t j;
-        for (j = 1; j < 4; ++j) {
-            const gw_real a = j < 3 ? hh : hp;
-            SEG_READ(i, yt[i] = y[i] + a * k[(j - 1) * n + i]);
-            c->rhs(c->ctx, tau + a, yt, k + j * n, mode);
-        }
-    }
-#else
     SEG_READ(i, yt[i] = y[i] + hh * k[i]);
     c->rhs(c->ctx, tau + hh, yt, k + n, mode);
     SEG_READ(i, yt[i] = y[i] + hh * k[n + i]);
     c->rhs(c->ctx, tau + hh, yt, k + 2 * n, mode);
     SEG_READ(i, yt[i] = y[i] + hp * k[2 * n + i]);
     c->rhs(c->ctx, tau + hp, yt, k + 3 * n, mode);
-#endif
     SEG_STEP(i, out[i] = y[i] + h6 * (k[i] + GWI_R(2.0) * (k[n + i] + k[2 * n + i]) + k[3 * n + i]));
 }
+#endif
 
 /* RK4's continuous extension (third order) at theta in [0, 1]: the
  * weights b1..b4(theta) of the stages k (Hairer, Norsett, Wanner II.6). */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline)) /* one copy in a size build (gcc -Os inlines it into its callers) */
+#endif
 static void rk4_weights(gw_real th, gw_real *b)
 {
     const gw_real t2 = th * th, t3 = t2 * th;
@@ -270,24 +279,13 @@ static int ev_cls(const ev_ctx *x, size_t u, gw_real th)
     return cls_of(c, u, e, ed);
 }
 
-/* The first theta in (0, 1] at which unit u's class changes on the piece
- * (GWI_CONTACT_SAMPLES samples, then bisection to 2^-30), or 2 if none;
- * *ncls: the class after the change. */
-static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
+/* Bisection of unit u's class change on the piece between lo (the class
+ * at the piece's start) and hi (another, *ncls) to 2^-30, or until float
+ * cannot halve the bracket any more; *ncls: the class at the returned hi. */
+static gw_real ev_bisect(const ev_ctx *x, size_t u, gw_real lo, gw_real hi, int *ncls)
 {
-    gw_real lo = GWI_R(0.0), hi = GWI_R(2.0);
     const int c0 = x->cls0[u];
-    int i, cl = c0;
-    for (i = 1; i <= GWI_CONTACT_SAMPLES; ++i) {
-        const gw_real th = (gw_real)i / (gw_real)GWI_CONTACT_SAMPLES;
-        cl = ev_cls(x, u, th);
-        if (cl != c0) {
-            hi = th;
-            break;
-        }
-        lo = th;
-    }
-    if (hi > GWI_R(1.0)) return hi;
+    int i, cl = *ncls;
     for (i = 0; i < 30; ++i) {
         const gw_real m = GWI_R(0.5) * (lo + hi);
         int cm;
@@ -305,6 +303,28 @@ static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
     }
     *ncls = cl;
     return hi;
+}
+
+/* The first theta in (0, 1] at which unit u's class changes on the piece
+ * (GWI_CONTACT_SAMPLES samples, then ev_bisect), or 2 if none; *ncls: the
+ * class after the change. */
+static gw_real ev_first(const ev_ctx *x, size_t u, int *ncls)
+{
+    gw_real lo = GWI_R(0.0), hi = GWI_R(2.0);
+    const int c0 = x->cls0[u];
+    int i, cl = c0;
+    for (i = 1; i <= GWI_CONTACT_SAMPLES; ++i) {
+        const gw_real th = (gw_real)i / (gw_real)GWI_CONTACT_SAMPLES;
+        cl = ev_cls(x, u, th);
+        if (cl != c0) {
+            hi = th;
+            break;
+        }
+        lo = th;
+    }
+    if (hi > GWI_R(1.0)) return hi;
+    *ncls = cl;
+    return ev_bisect(x, u, lo, hi, ncls);
 }
 
 /* The earliest class change of the piece over the units: its theta (2:
@@ -380,16 +400,12 @@ static void piece(const gwi_contact *c, cstep *w, gw_real hp, int order6)
     w->pieces++;
 }
 
-/* A class change located at th of the piece of size hp: redo the piece up
- * to it (out of contact the RK4 extension's state there is only third
- * order: at a fast gimbal its energy is off by more than the balance
- * allows; in contact the order-6 piece), take it, and switch unit eu to
- * its new class ncl. */
-static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th, int order6, size_t eu, int ncl)
+/* The piece just formed in yb ends at a class change hs after tau: take
+ * it and switch unit eu to its new class ncl. */
+static void event_taken(cstep *w, gw_real hs, size_t eu, int ncl)
 {
-    piece(c, w, th * hp, order6);
     take(w);
-    w->tau += th * hp;
+    w->tau += hs;
     /* a saturation switch alone, or a stop event */
     if ((w->cls[eu] ^ ncl) & 3)
         w->nev++;
@@ -398,6 +414,17 @@ static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th
     w->cls[eu] = ncl;
     w->mode[eu] = cls_mode(ncl);
     w->left = 0;
+}
+
+/* A class change located at th of the piece of size hp: redo the piece up
+ * to it (out of contact the RK4 extension's state there is only third
+ * order: at a fast gimbal its energy is off by more than the balance
+ * allows; in contact the order-6 piece), take it, and switch unit eu to
+ * its new class ncl. */
+static void redo_to_event(const gwi_contact *c, cstep *w, gw_real hp, gw_real th, int order6, size_t eu, int ncl)
+{
+    piece(c, w, th * hp, order6);
+    event_taken(w, th * hp, eu, ncl);
 }
 
 /* The events spent: the rest of the step, from tau, with the law as it is,
@@ -418,6 +445,52 @@ static void uniform_rest(const gwi_contact *c, gw_real h, cstep *w)
     w->pieces += m;
 }
 
+/* A saturation switch located at th of the RK4 piece of size hp from ya:
+ * the piece's stages straddle the law's kink, so its extension places the
+ * switch only to O(hp^2) (a torque or power rating clips a law that is
+ * continuous there, with a kink), and the redone piece then straddles it
+ * by that much: an O(hp^3) error per switch, the pitch-only torque_max
+ * case's 6.6-8x per halving (docs/physics.md section 4, satconv). The
+ * piece is redone to th (P1) and the switch placed once more on P1's
+ * extension: P1 ends short of it (P1's stages all on one side of the
+ * kink): on the extension continued past P1's end (up to twice P1, within
+ * hp), whose state there is taken (next to P1's end it is P1's order-4
+ * state: no right-hand side more); P1 passed it (only P1's last stage
+ * beyond the kink): inside P1, then redone to it (4 right-hand sides
+ * more). Either way the switch to O(hp^4). Returns 1 when the switch is
+ * taken (else *th: where to redo the piece to). */
+static int sat_refine(const gwi_contact *c, cstep *w, gw_real hp, gw_real *th, size_t eu, int *ncl)
+{
+    const size_t n = c->n;
+    const seg_runs sr = runs_of(c);
+    const gw_real h1 = *th * hp;
+    const ev_ctx x = {c, w->ya, NULL, w->k, w->cls, h1, 1};
+    const int c0 = w->cls[eu];
+    gw_real b[4], lo, hi;
+    size_t i;
+    int passed, cl;
+    piece(c, w, h1, 0);
+    passed = cls_at(c, w->yb, eu) != c0;
+    lo = passed ? GWI_R(0.0) : GWI_R(1.0);
+    hi = passed || hp / h1 > GWI_R(2.0) ? lo + GWI_R(1.0) : hp / h1;
+    cl = ev_cls(&x, eu, hi);
+    if (cl != c0) {
+        *ncl = cl;
+        hi = ev_bisect(&x, eu, lo, hi, ncl);
+        if (passed) {
+            *th *= hi;
+            return 0;
+        }
+        rk4_weights(hi, b);
+        SEG_STEP(i, w->yb[i] = rk4_dense_at(w->ya, w->k, n, h1, b, i));
+    } else {
+        /* not bracketed: the switch at P1's end (as before satconv) */
+        hi = GWI_R(1.0);
+    }
+    event_taken(w, hi * h1, eu, *ncl);
+    return 1;
+}
+
 /* Out of contact: an RK4 piece of at most half a step (a gimbal that
  * reaches the stop is fast: a whole-step RK4 piece would leave more
  * balance error than the contact), cut at the first class change located
@@ -433,6 +506,7 @@ static int free_piece(const gwi_contact *c, gw_real h, cstep *w)
     piece(c, w, hp, 0);
     th = ev_earliest(&x, w->mode, &eu, &ncl);
     if (th <= GWI_R(1.0) && th < GWI_R(1.0) - GWI_CONTACT_EPS) {
+        if (!((w->cls[eu] ^ ncl) & 3) && sat_refine(c, w, hp, &th, eu, &ncl)) return 0;
         redo_to_event(c, w, hp, th, 0, eu, ncl);
         return 0;
     }
