@@ -116,7 +116,11 @@ int main(int argc, char **argv)
     printf("\nfull order search (orders 2..12 until R^2_A and R^2_B >= 0.99)\n");
     for (size_t i = 0; i < sizeof(ds) / sizeof(ds[0]); ++i) {
         char path[2048];
-        snprintf(path, sizeof(path), "%s/hydro/%s", dir, ds[i].file);
+        int np = snprintf(path, sizeof(path), "%s/hydro/%s", dir, ds[i].file);
+        if (np < 0 || (size_t)np >= sizeof(path)) {
+            fprintf(stderr, "bench_radfit: data path too long: %s\n", dir);
+            return 1;
+        }
         gw_hydro_load_params lp;
         gw_hydro_load_params_init(&lp);
         gw_hydro *hd = NULL;
