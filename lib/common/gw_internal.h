@@ -38,6 +38,15 @@
 #  define GWI_REAL_MAX 1.7976931348623157e+308
 #endif
 
+/* A static function with one call site, inlined in every build: gcc -Os
+ * may keep such a function out of line (or a specialised copy of it),
+ * which costs flash for nothing (docs/embedding.md, satflash). */
+#if defined(__GNUC__)
+#  define GWI_INLINE_ONE static inline __attribute__((always_inline))
+#else
+#  define GWI_INLINE_ONE static inline
+#endif
+
 /*
  * The runtime tier's only heap entry points, used by the create and free
  * conveniences (malloc + init_static). Firmware builds define GW_NO_HEAP:

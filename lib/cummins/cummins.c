@@ -169,14 +169,9 @@ static void cdiv_by(gw_real *q, const gw_real *a, const gw_real *p, gw_real pd)
 /* K(jw) for a general A: solve (jwI - A) z = b by complex Gaussian
  * elimination with partial pivoting, on [M | b] with M = jwI - A: row i,
  * column j is m[i][j] (re, im), b is column n (and becomes z). Inlined
- * into its one caller in a size build too (gcc -Os kept an out-of-line
- * copy specialised for it: 76 B more). */
-#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
-#  define GWI_KDENSE_INLINE inline __attribute__((always_inline))
-#else
-#  define GWI_KDENSE_INLINE
-#endif
-static GWI_KDENSE_INLINE gw_status kernel_dense(const gw_radiation *r, gw_real w, gw_real *kre, gw_real *kim)
+ * into its one caller (gcc -Os kept an out-of-line copy specialised for
+ * it: 76 B more). */
+GWI_INLINE_ONE gw_status kernel_dense(const gw_radiation *r, gw_real w, gw_real *kre, gw_real *kim)
 {
     const size_t n = r->order;
     gw_real m[GW_MAX_RAD_ORDER][GW_MAX_RAD_ORDER + 1][2];

@@ -351,16 +351,11 @@ GWI_INLINE_SPEED int near_stop(const gw_sim *restrict s, const gw_real *restrict
  * tau0, tau1, tau2 at t, t + h/2 and t + h; out[Y_EN .. Y_X) gets the
  * increments of the energy integrals (y's are not read). Returns GWI_STEP_NEAR_STOP,
  * GWI_STEP_SAT_SWITCH or GWI_STEP_SMOOTH. */
-/* Always inlined: a size build has one call (rk4, below), which gcc -Os
- * left out of line with its wrapper (12 B more). */
-#if defined(__GNUC__)
-#  define GWI_RK4N_INLINE static inline __attribute__((always_inline))
-#else
-#  define GWI_RK4N_INLINE GWI_INLINE
-#endif
-GWI_RK4N_INLINE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *restrict y, gw_real h,
-                                    gw_real tau0, gw_real tau1, gw_real tau2, gw_real *restrict out,
-                                    const size_t ny, const int rad4)
+/* Inlined in every build: a size build has one call (rk4, below), which
+ * gcc -Os left out of line with its wrapper (12 B more). */
+GWI_INLINE_ONE gwi_step_kind rk4_n(const gw_sim *restrict s, const gw_real *restrict y, gw_real h,
+                                   gw_real tau0, gw_real tau1, gw_real tau2, gw_real *restrict out,
+                                   const size_t ny, const int rad4)
 {
     gw_real k[4][GWI_NY_MAX], yt[GWI_NY_MAX];
     const gw_real hh = GWI_R(0.5) * h, h6 = h / GWI_R(6.0);
