@@ -7,7 +7,11 @@
  * diagonal and of a coupling pair against the data (max_w |K - K_data| /
  * max |K_data| of the pair), the largest change of the passivity repair
  * (same measure), the smallest R^2 before/after the repair, the MIMO margin
- * and the CPU seconds per fit (process CPU time, median of 5 repeats; the files are
+ * and the seconds per fit, median of 5 repeats, as process CPU time and as
+ * wall time (a multithreaded BLAS counts its worker threads' CPU time too:
+ * OpenBLAS's pthread build doubles the FPSO's CPU seconds at 2 threads for
+ * about the same wall time; OPENBLAS_NUM_THREADS=1 makes the two agree on an
+ * idle machine); the files are
  * loaded pair by pair with gw_hydro_load into n x 36 arrays, not timed).
  * Targets (issue 24): fit < 0.5 s per body; ellipsoid <= 24 states, diagonal
  * error <= 2 %, repair change <= 1 %; FPSO <= 60 states.
@@ -52,6 +56,13 @@ static double now_s(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts); /* CPU time: the VM is shared */
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static double wall_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts); /* wall time: what a caller waits */
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
@@ -240,9 +251,9 @@ int main(int argc, char **argv)
                             "hydro/raw/wamit_out_cylinder/cyl.out",
                             "hydro/raw/capytaine_ellipsoid/ellipsoid_hydrodynamics.nc"};
     printf("| body | method | pole sets | states | max diag error | max coupling error | max repair change | "
-           "min R2 fit -> repaired | margin | s per fit |\n");
-    printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-    int worst = 0;
+           "min R2 fit -> repaired | margin | CPU s per fit | wall s per fit |\n");
+    printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    int worst = 0, worst_wall = 0;
     for (int fi = 0; fi < 3; ++fi) {
         if (only >= 0 && fi != only)
             continue;
@@ -313,15 +324,16 @@ int main(int argc, char **argv)
                 mo.vf_rank_gn = rgn;
             if (rpl >= 0)
                 mo.vf_rank_polish_lawson = rpl;
-            double t[5];
+            double t[5], tw[5];
             gw_radfit_mimo *keep = NULL;
             int nrep = vlog ? 1 : 5;
             for (int r = 0; r < nrep; ++r) {
                 gw_radfit_mimo *f = NULL;
-                double t0 = now_s();
+                double t0 = now_s(), w0 = wall_s();
                 gw_status st = gwi_radfit_mimo_fit(d.n, d.omega, d.A, d.B, d.has_ainf ? d.ainf : NULL,
                                                    mask, &p, &mo, &f);
                 t[r] = now_s() - t0;
+                tw[r] = wall_s() - w0;
                 if (st != GW_OK) {
                     fprintf(stderr, "%s: %s\n", files[fi], gw_strerror(st));
                     return 1;
@@ -332,6 +344,7 @@ int main(int argc, char **argv)
                     gw_radfit_mimo_free(f);
             }
             qsort(t, (size_t)nrep, sizeof(double), cmp);
+            qsort(tw, (size_t)nrep, sizeof(double), cmp);
             gw_radfit_mimo_quality mq = {.struct_size = sizeof mq};
             gw_radfit_mimo_get_quality(keep, &mq);
             double ec = 0.0, r2f = 1.0, r2r = 1.0;
@@ -434,18 +447,21 @@ int main(int argc, char **argv)
                 printf("  (%s: largest diagonal error on w <= %g rad/s: %.2f %% (DOF %d))\n",
                        me == 0 ? "vecfit" : "per-pair", wcut, 100.0 * ecut, icut);
             }
-            printf("| %s | %s | %zu | %zu | %.2f %% | %.2f %% | %.2f %% | %.4f -> %.4f | %.2g | %.3f |\n",
+            printf("| %s | %s | %zu | %zu | %.2f %% | %.2f %% | %.2f %% | %.4f -> %.4f | %.2g | %.3f | %.3f |\n",
                    files[fi], me == 0 ? "vecfit" : "per-pair", mq.pole_sets, mq.states,
                    100.0 * mq.error_max_diagonal, 100.0 * ec, 100.0 * mq.repair_change_max, r2f, r2r,
-                   mq.margin, t[nrep / 2]);
+                   mq.margin, t[nrep / 2], tw[nrep / 2]);
             if (me == 0 && t[nrep / 2] >= 0.5)
                 worst = 1;
+            if (me == 0 && tw[nrep / 2] >= 0.5)
+                worst_wall = 1;
             gw_radfit_mimo_free(keep);
         }
         free(d.omega);
         free(d.A);
         free(d.B);
     }
-    printf(worst ? "target < 0.5 s per body (vecfit): MISSED\n" : "target < 0.5 s per body (vecfit): met\n");
+    printf("target < 0.5 s per body (vecfit): %s in CPU time, %s in wall time\n", worst ? "MISSED" : "met",
+           worst_wall ? "MISSED" : "met");
     return 0;
 }
