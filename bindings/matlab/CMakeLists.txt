@@ -20,15 +20,11 @@ if(NOT GW_MKOCTFILE)
   return()
 endif()
 set(_mex "${CMAKE_CURRENT_BINARY_DIR}/gyrowec_mex.mex")
-# per-unit losses, end stops and commanded torque of the body (API.md v0.3
-# body parity) when the library declares them
-file(STRINGS "${CMAKE_SOURCE_DIR}/include/gyrowec/body.h" _gw_body_parity REGEX "gw_body_sim_set_losses")
-set(_gw_mex_defs)
-if(_gw_body_parity)
-  set(_gw_mex_defs -DGWB_BODY_PARITY=1)
-endif()
+# The flags of the by-hand build of docs/embedding.md section 9 (no -D): the
+# gateway detects the v0.3 body parity from the headers itself, so the test
+# below covers what an installed-library user builds.
 add_custom_command(OUTPUT "${_mex}"
-  COMMAND "${GW_MKOCTFILE}" --mex "-I${CMAKE_SOURCE_DIR}/include" ${_gw_mex_defs}
+  COMMAND "${GW_MKOCTFILE}" --mex "-I${CMAKE_SOURCE_DIR}/include"
           -o "${_mex}" "${CMAKE_CURRENT_SOURCE_DIR}/gyrowec_mex.c"
           "-L$<TARGET_FILE_DIR:gyrowec>" -lgyrowec "-Wl,-rpath,$<TARGET_FILE_DIR:gyrowec>"
   DEPENDS gyrowec "${CMAKE_CURRENT_SOURCE_DIR}/gyrowec_mex.c"

@@ -29,7 +29,8 @@
  *         (struct array, 0..4 units: the gyro fields of 'simulate', mount
  *         (3 x 3 R_u: columns precession axis, second axis, spin axis in
  *         hull axes; default eye(3)), pto (as 'simulate'); with a library
- *         of the v0.3 body parity (built with GWB_BODY_PARITY) also losses,
+ *         of the v0.3 body parity (GWB_BODY_PARITY, detected from the
+ *         headers) also losses,
  *         endstop (as 'simulate') and pto_torque [N m]), p.wave (omega
  *         n x 1, amplitude n x 6, phase n x 6) or [], p.force (6 constant
  *         generalised forces, N / N m), p.quadratic_damping (6 drag
@@ -70,6 +71,17 @@
 #include <gyrowec/body.h>
 #include <gyrowec/body_io.h>
 #include <gyrowec/sim_io.h>
+
+/* The v0.3 body parity (gw_body_sim_set_losses, _set_endstop,
+ * _set_pto_torque, _set_quadratic_damping) is detected from the headers,
+ * so a by-hand mkoctfile or MATLAB mex build needs no -D flag: it came with
+ * body state format 2 (docs/api-changes.md, "engine" branch). A library
+ * before v0.3 (format 1) builds without it; -DGWB_BODY_PARITY=1 forces it. */
+#if !defined(GWB_BODY_PARITY) && defined(GW_BODY_STATE_VERSION)
+#  if GW_BODY_STATE_VERSION >= 2
+#    define GWB_BODY_PARITY 1
+#  endif
+#endif
 
 /* resources released before an error unwinds the MEX call */
 typedef struct cleanup {

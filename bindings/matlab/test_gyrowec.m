@@ -206,16 +206,14 @@ function test_gyrowec()
   assert(rel(ob.pto_energy, o3.pto_energy) < 1e-11);
   assert(all(all(ob.x(:, [1 2 3 4 6]) == 0)));
   printf('body (pitch mask) vs pitch-only: pitch %.2g, precession %.2g relative\n', rel(ob.x(:, 5), o3.pitch), rel(ob.precession, o3.precession));
-  % per-unit bearing losses (a library with the v0.3 body parity; else a clear usage error)
+  % per-unit bearing losses (the v0.3 body parity: this library has it, so the
+  % gateway must take them however it was built, e.g. by hand as docs/embedding.md
+  % section 9 says, without -D flags)
   bl = b;
   bl.units.losses = struct('bearing_viscous', 0.002, 'bearing_coulomb', 0.05);
-  try
-    ol = gyrowec_mex('simulate_body', bl, 10, 1);
-    assert(ol.friction_loss(end) > 0 && ob.friction_loss(1001) == 0);
-    assert(ol.motor_work(end) > ob.motor_work(1001));
-  catch err
-    assert(strcmp(err.identifier, 'gyrowec:usage') && ~isempty(strfind(err.message, 'v0.3 body parity')), err.message);
-  end
+  ol = gyrowec_mex('simulate_body', bl, 10, 1);
+  assert(ol.friction_loss(end) > 0 && ob.friction_loss(1001) == 0);
+  assert(ol.motor_work(end) > ob.motor_work(1001));
   % quadratic drag (p.quadratic_damping): the balance closes with drag_loss and
   % not without; drag_loss is the integral of b_q |pitch'|^3 of the samples
   % (composite Simpson over every step: 1e-4); drag lowers the pitch
