@@ -18,6 +18,11 @@ cp -R "$src/python" "$scratch/src/python"
 rm -rf "$scratch/src/python/build" "$scratch/src/python"/*.egg-info
 cp "$src/include/gyrowec/version.h" "$scratch/src/include/gyrowec/"
 export PIP_NO_INDEX=1 PIP_DISABLE_PIP_VERSION_CHECK=1 PYTHONDONTWRITEBYTECODE=1
+# ctest's PYTHONPATH (the source tree's python/) must not reach pip either: after
+# a `pip install ./python` in the source tree (docs/python.md section 1) it holds
+# python/gyrowec.egg-info, pip then takes gyrowec as "already installed" and
+# skips the wheel, and the venv has no gyrowec.
+unset PYTHONPATH
 # scratch files of the tests go here, not where python_unittest (maybe running in parallel) writes
 export GW_TMP_DIR="$scratch"
 "$py" -m venv --system-site-packages "$scratch/venv" > "$scratch/venv.log" 2>&1 || { cat "$scratch/venv.log"; exit 1; }
