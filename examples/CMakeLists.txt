@@ -48,6 +48,17 @@ if(TARGET hydro_info)
     TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
 
+# fit_radiation --csv/--png: the CSV's folder created, write failures and
+# --png without --csv are errors (exit status), on the repository's paper kernel
+if(TARGET fit_radiation)
+  add_test(NAME example_fit_radiation_csv
+           COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/tests/fit_radiation_csv.sh"
+                   $<TARGET_FILE:fit_radiation> "${CMAKE_CURRENT_SOURCE_DIR}/data/paper_kernel.csv"
+                   "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(example_fit_radiation_csv PROPERTIES LABELS "examples;radfit"
+    ENVIRONMENT "OPENBLAS_NUM_THREADS=1" TIMEOUT 120)
+endif()
+
 # auv_budget reads CSV tables: through the library's regular-file-only,
 # size-capped open (lib/common/file_io.h), compiled into the program since
 # the gwi_ functions are hidden in libgyrowec.

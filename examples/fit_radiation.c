@@ -79,7 +79,9 @@ static void usage(FILE *o, const char *prog)
             "  --no-passivity     do not enforce a passive kernel\n"
             "  --verbose          print the fit log\n"
             "  --csv OUT.csv      write omega [rad/s], A, B (data and fit, SI) and in-band flags\n"
-            "  --png OUT.png      plot the CSV with gnuplot (needs --csv)\n",
+            "                     (default: no CSV; its folder is created if missing)\n"
+            "  --png OUT.png      plot the CSV with gnuplot (needs --csv; default: no plot)\n"
+            "  --help             this text\n",
             prog);
 }
 
@@ -396,6 +398,10 @@ int main(int argc, char **argv)
     }
     if (whole)
         return whole_body(file, body, dofs, &p, method, outdir);
+    if (png && !csv) {
+        fprintf(stderr, "--png needs --csv (the plot reads it)\n");
+        return 2;
+    }
     gw_hydro_load_params lp;
     gw_hydro_load_params_init(&lp);
     lp.log = print_log;
@@ -483,10 +489,25 @@ int main(int argc, char **argv)
     else
         printf("  causality  not checked: %s (%s)\n", gw_strerror(st), gw_status_name(st));
 
+    int rc = 0;
     if (csv) {
-        FILE *o = fopen(csv, "w");
+        /* the CSV's folder is created, as --out and hydro_info --export-h5 do */
+        char dir[4096] = "";
+        const char *slash = strrchr(csv, '/');
+        size_t dl = slash ? (size_t)(slash - csv) : 0;
+        FILE *o = NULL;
+        if (dl < sizeof dir) {
+            memcpy(dir, csv, dl);
+            dir[dl] = '\0';
+        }
+        if (dl >= sizeof dir)
+            fprintf(stderr, "cannot write %s: path too long\n", csv);
+        else if (dl > 0 && gwx_mkdirs(dir) != 0)
+            fprintf(stderr, "cannot create the folder %s of %s: %s\n", dir, csv, strerror(errno));
+        else if ((o = fopen(csv, "w")) == NULL)
+            fprintf(stderr, "cannot write %s: %s\n", csv, strerror(errno));
         if (!o) {
-            fprintf(stderr, "cannot write %s\n", csv);
+            rc = 1;
         } else {
             fprintf(o, "# fit_radiation %s: order %zu, A_inf %.9g\n", file, ord, gw_radfit_ainf(f));
             fprintf(o, "omega_rad_s,A_data,B_data,A_fit,B_fit,in_band\n");
@@ -501,10 +522,8 @@ int main(int argc, char **argv)
             printf("\nwrote %s\n", csv);
         }
     }
-    if (png) {
-        if (!csv) {
-            fprintf(stderr, "--png needs --csv (the plot reads it)\n");
-        } else if (!have_gnuplot()) {
+    if (png && rc == 0) {
+        if (!have_gnuplot()) {
             fprintf(stderr, "gnuplot not on PATH: no %s\n", png);
         } else {
             FILE *g = popen("gnuplot", "w");
@@ -529,5 +548,5 @@ int main(int argc, char **argv)
     }
     gw_radfit_free(f);
     gw_hydro_free(h);
-    return 0;
+    return rc;
 }
