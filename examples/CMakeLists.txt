@@ -59,6 +59,14 @@ if(TARGET fit_radiation)
     ENVIRONMENT "OPENBLAS_NUM_THREADS=1" TIMEOUT 120)
 endif()
 
+# malformed option values are refused (exit 2) before any work
+if(TARGET fit_radiation AND TARGET hydro_info)
+  add_test(NAME example_bad_options
+           COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/tests/bad_options.sh" "${CMAKE_CURRENT_BINARY_DIR}"
+                   "${CMAKE_CURRENT_SOURCE_DIR}/data/paper_kernel.csv" "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(example_bad_options PROPERTIES LABELS examples TIMEOUT 120)
+endif()
+
 # auv_budget reads CSV tables: through the library's regular-file-only,
 # size-capped open (lib/common/file_io.h), compiled into the program since
 # the gwi_ functions are hidden in libgyrowec.

@@ -108,7 +108,8 @@ static void usage(const char *prog, FILE *f)
             "                  (3 x 3 head-sea scatter; see the file comment); --seconds is then\n"
             "                  the time-domain run length (default 120 s: the figures of\n"
             "                  docs/design.md)\n"
-            "  --refine-evals N  with --design: time-domain refinement budget (default 8; 0: none)\n"
+            "  --refine-evals N  with --design: time-domain refinement budget, 0..100000 (default 8;\n"
+            "                  0: none)\n"
             "  --method M      whole-body radiation fit: per-pair (default) or vecfit (shared\n"
             "                  poles per coupled DOF group, minimal realisation; docs/radfit.md)\n"
             "  --help          this text\n",
@@ -595,14 +596,22 @@ int main(int argc, char **argv)
             return 0;
         } else if (strcmp(a, "--data") == 0 && more) o.data = argv[++i];
         else if (strcmp(a, "--out") == 0 && more) o.out = argv[++i];
-        else if (strcmp(a, "--seconds") == 0 && more) o.seconds = atof(argv[++i]);
-        else if (strcmp(a, "--amplitude") == 0 && more) o.amp = atof(argv[++i]);
-        else if (strcmp(a, "--omega") == 0 && more) o.omega = atof(argv[++i]);
-        else if (strcmp(a, "--hs") == 0 && more) o.hs = atof(argv[++i]);
-        else if (strcmp(a, "--tp") == 0 && more) o.tp = atof(argv[++i]);
-        else if (strcmp(a, "--heading") == 0 && more) o.heading_deg = atof(argv[++i]);
-        else if (strcmp(a, "--design") == 0) o.design = 1;
-        else if (strcmp(a, "--refine-evals") == 0 && more) o.refine_evals = (unsigned)atoi(argv[++i]);
+        else if (strcmp(a, "--seconds") == 0 && more) {
+            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.seconds)) return 2;
+        } else if (strcmp(a, "--amplitude") == 0 && more) {
+            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.amp)) return 2;
+        } else if (strcmp(a, "--omega") == 0 && more) {
+            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.omega)) return 2;
+        } else if (strcmp(a, "--hs") == 0 && more) {
+            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.hs)) return 2;
+        } else if (strcmp(a, "--tp") == 0 && more) {
+            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.tp)) return 2;
+        } else if (strcmp(a, "--heading") == 0 && more) {
+            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.heading_deg)) return 2;
+        } else if (strcmp(a, "--design") == 0) o.design = 1;
+        else if (strcmp(a, "--refine-evals") == 0 && more) {
+            if (gwx_arg_uint("buoy_6dof", a, argv[++i], 100000u, &o.refine_evals)) return 2;
+        }
         else if (strcmp(a, "--method") == 0 && more) {
             const char *m = argv[++i];
             if (strcmp(m, "vecfit") == 0) o.method = GW_RADFIT_VECFIT;

@@ -84,11 +84,11 @@ static void usage(FILE *f, const char *argv0)
             "  --df                  linear stage with the describing-function rule (analysis.h)\n"
             "  --no-refine           skip the time-domain refinement\n"
             "  --refine-evals N      time-domain refinement budget [runs of all sea states; with\n"
-            "                        --schedule: runs per sea state]; default 25\n"
+            "                        --schedule: runs per sea state], 0..100000; default 25\n"
             "  --duration S          time-domain run length [s] (statistics over the last 3/4); default 160\n"
             "  --model M             time-domain model full|reduced|linear; default full\n"
             "  --threads N           threads for the time domain and the schedule's sea states;\n"
-            "                        default 0 = all processors\n"
+            "                        0..256, default 0 = all processors\n"
             "  --quiet               no progress\n"
             "  --help                this text\n",
             argv0, GW_EXAMPLE_OUT_DEFAULT);
@@ -112,37 +112,79 @@ int main(int argc, char **argv)
         } else if (!strcmp(a, "--scatter") && more) scatter_path = argv[++i];
         else if (!strcmp(a, "--out") && more) out = argv[++i];
         else if (!strcmp(a, "--csv")) csv = 1;
-        else if (!strcmp(a, "--j-min") && more) jmin = atof(argv[++i]);
-        else if (!strcmp(a, "--j-max") && more) jmax = atof(argv[++i]);
-        else if (!strcmp(a, "--rpm-min") && more) rpm_min = atof(argv[++i]);
-        else if (!strcmp(a, "--rpm-max") && more) rpm_max = atof(argv[++i]);
-        else if (!strcmp(a, "--rim-radius") && more) rim_r = atof(argv[++i]);
-        else if (!strcmp(a, "--rim-speed") && more) rim_v = atof(argv[++i]);
-        else if (!strcmp(a, "--precession-limit") && more) prec_deg = atof(argv[++i]);
-        else if (!strcmp(a, "--power-max") && more) pmax = atof(argv[++i]);
-        else if (!strcmp(a, "--torque-max") && more) tmax = atof(argv[++i]);
-        else if (!strcmp(a, "--motor-power-max") && more) mmax = atof(argv[++i]);
-        else if (!strcmp(a, "--eta-g") && more) eta_g = atof(argv[++i]);
-        else if (!strcmp(a, "--eta-m") && more) eta_m = atof(argv[++i]);
+        else if (!strcmp(a, "--j-min") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &jmin)) return 2;
+        }
+        else if (!strcmp(a, "--j-max") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &jmax)) return 2;
+        }
+        else if (!strcmp(a, "--rpm-min") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &rpm_min)) return 2;
+        }
+        else if (!strcmp(a, "--rpm-max") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &rpm_max)) return 2;
+        }
+        else if (!strcmp(a, "--rim-radius") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &rim_r)) return 2;
+        }
+        else if (!strcmp(a, "--rim-speed") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &rim_v)) return 2;
+        }
+        else if (!strcmp(a, "--precession-limit") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &prec_deg)) return 2;
+        }
+        else if (!strcmp(a, "--power-max") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &pmax)) return 2;
+        }
+        else if (!strcmp(a, "--torque-max") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &tmax)) return 2;
+        }
+        else if (!strcmp(a, "--motor-power-max") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &mmax)) return 2;
+        }
+        else if (!strcmp(a, "--eta-g") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &eta_g)) return 2;
+        }
+        else if (!strcmp(a, "--eta-m") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &eta_m)) return 2;
+        }
         else if (!strcmp(a, "--schedule")) schedule = 1;
-        else if (!strcmp(a, "--setting-min") && more) set_min = atof(argv[++i]) * PI / 180;
-        else if (!strcmp(a, "--setting-max") && more) set_max = atof(argv[++i]) * PI / 180;
+        else if (!strcmp(a, "--setting-min") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &set_min)) return 2;
+            set_min *= PI / 180;
+        }
+        else if (!strcmp(a, "--setting-max") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &set_max)) return 2;
+            set_max *= PI / 180;
+        }
         else if (!strcmp(a, "--power-saturates")) psat = 1;
         else if (!strcmp(a, "--df")) dfrule = 1;
         else if (!strcmp(a, "--no-refine")) refine = 0;
-        else if (!strcmp(a, "--refine-evals") && more) refine_evals = (unsigned)atoi(argv[++i]);
-        else if (!strcmp(a, "--duration") && more) dur = atof(argv[++i]);
-        else if (!strcmp(a, "--threads") && more) threads = (unsigned)atoi(argv[++i]);
+        else if (!strcmp(a, "--refine-evals") && more) {
+            if (gwx_arg_uint("design_site", a, argv[++i], 100000u, &refine_evals)) return 2;
+        }
+        else if (!strcmp(a, "--duration") && more) {
+            if (gwx_arg_double("design_site", a, argv[++i], &dur)) return 2;
+        }
+        else if (!strcmp(a, "--threads") && more) {
+            if (gwx_arg_uint("design_site", a, argv[++i], 256u, &threads)) return 2;
+        }
         else if (!strcmp(a, "--quiet")) quiet = 1;
         else if (!strcmp(a, "--model") && more) {
             const char *m = argv[++i];
-            model = !strcmp(m, "linear") ? GW_GYRO_LINEAR : !strcmp(m, "reduced") ? GW_GYRO_REDUCED : GW_GYRO_FULL;
+            if (!strcmp(m, "linear")) model = GW_GYRO_LINEAR;
+            else if (!strcmp(m, "reduced")) model = GW_GYRO_REDUCED;
+            else if (!strcmp(m, "full")) model = GW_GYRO_FULL;
+            else {
+                fprintf(stderr, "design_site: --model wants full, reduced or linear, not '%s'\n", m);
+                return 2;
+            }
         } else {
             usage(stderr, argv[0]);
             return 2;
         }
     }
-    if (mkdir(out, 0777) != 0 && errno != EEXIST) {
+    if (gwx_mkdirs(out) != 0) {
         fprintf(stderr, "design_site: cannot create %s: %s\n", out, strerror(errno));
         return 1;
     }

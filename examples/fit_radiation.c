@@ -326,12 +326,13 @@ int main(int argc, char **argv)
         const char *a = argv[i];
         int more = argc - i - 1;
         if (strcmp(a, "--body") == 0 && more >= 1) {
-            body = atoi(argv[++i]);
+            if (gwx_arg_int(argv[0], a, argv[++i], &body)) return 2;
         } else if (strcmp(a, "--dof") == 0 && more >= 2) {
-            di = atoi(argv[++i]);
-            dj = atoi(argv[++i]);
+            if (gwx_arg_int(argv[0], a, argv[++i], &di) || gwx_arg_int(argv[0], a, argv[++i], &dj))
+                return 2;
         } else if (strcmp(a, "--heading") == 0 && more >= 1) {
-            heading = atof(argv[++i]) * 3.14159265358979323846 / 180.0;
+            if (gwx_arg_double(argv[0], a, argv[++i], &heading)) return 2;
+            heading *= 3.14159265358979323846 / 180.0;
         } else if (strcmp(a, "--whole-body") == 0) {
             whole = 1;
         } else if (strcmp(a, "--method") == 0 && more >= 1) {
@@ -353,12 +354,13 @@ int main(int argc, char **argv)
         } else if (strcmp(a, "--out") == 0 && more >= 1) {
             outdir = argv[++i];
         } else if (strcmp(a, "--order-min") == 0 && more >= 1) {
-            p.order_min = atoi(argv[++i]);
+            if (gwx_arg_int(argv[0], a, argv[++i], &p.order_min)) return 2;
         } else if (strcmp(a, "--order-max") == 0 && more >= 1) {
-            p.order_max = atoi(argv[++i]);
+            if (gwx_arg_int(argv[0], a, argv[++i], &p.order_max)) return 2;
         } else if (strcmp(a, "--band") == 0 && more >= 2) {
-            p.omega_min = atof(argv[++i]);
-            p.omega_max = atof(argv[++i]);
+            if (gwx_arg_double(argv[0], a, argv[++i], &p.omega_min) ||
+                gwx_arg_double(argv[0], a, argv[++i], &p.omega_max))
+                return 2;
         } else if (strcmp(a, "--ainf") == 0 && more >= 1) {
             const char *m = argv[++i];
             if (strcmp(m, "known") == 0)
@@ -372,9 +374,9 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else if (strcmp(a, "--r2") == 0 && more >= 1) {
-            p.r2_min = atof(argv[++i]);
+            if (gwx_arg_double(argv[0], a, argv[++i], &p.r2_min)) return 2;
         } else if (strcmp(a, "--iterations") == 0 && more >= 1) {
-            p.iterations = atoi(argv[++i]);
+            if (gwx_arg_int(argv[0], a, argv[++i], &p.iterations)) return 2;
         } else if (strcmp(a, "--no-stability") == 0) {
             p.enforce_stability = 0;
         } else if (strcmp(a, "--no-passivity") == 0) {

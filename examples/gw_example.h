@@ -13,6 +13,7 @@
 #define GW_EXAMPLE_H
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -106,6 +107,41 @@ static inline int gwx_parse_long(const char *s, long lo, long hi, long *v)
     if (errno || *end || x < lo || x > hi) return -1;
     *v = x;
     return 0;
+}
+
+/* An option's value, parsed whole: a finite number (gwx_arg_double), an
+ * integer in [INT_MIN, INT_MAX] (gwx_arg_int) or in [0, max] (gwx_arg_uint).
+ * On anything else ("abc", "30x", "-1" for a count) prints
+ * "PROG: OPT wants ..., not 'S'" and returns nonzero: the caller exits 2.
+ * Ranges beyond these are the program's or the library's to check. */
+static inline int gwx_arg_double(const char *prog, const char *opt, const char *s, double *v)
+{
+    if (gwx_parse_double(s, -HUGE_VAL, HUGE_VAL, v) == 0) return 0;
+    fprintf(stderr, "%s: %s wants a finite number, not '%s'\n", prog, opt, s ? s : "");
+    return 1;
+}
+
+static inline int gwx_arg_int(const char *prog, const char *opt, const char *s, int *v)
+{
+    long x;
+    if (gwx_parse_long(s, INT_MIN, INT_MAX, &x) == 0) {
+        *v = (int)x;
+        return 0;
+    }
+    fprintf(stderr, "%s: %s wants an integer, not '%s'\n", prog, opt, s ? s : "");
+    return 1;
+}
+
+static inline int gwx_arg_uint(const char *prog, const char *opt, const char *s, unsigned max,
+                               unsigned *v)
+{
+    long x;
+    if (gwx_parse_long(s, 0, (long)max, &x) == 0) {
+        *v = (unsigned)x;
+        return 0;
+    }
+    fprintf(stderr, "%s: %s wants an integer in 0..%u, not '%s'\n", prog, opt, max, s ? s : "");
+    return 1;
 }
 
 /* 1 when gnuplot is on PATH. */

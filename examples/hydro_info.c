@@ -107,15 +107,17 @@ static int parse(int argc, char **argv, opts *o)
         const char *a = argv[i];
         int more = argc - i - 1;
         if (strcmp(a, "--dof") == 0 && more >= 2) {
-            o->di = atoi(argv[i + 1]);
-            o->dj = atoi(argv[i + 2]);
+            if (gwx_arg_int(argv[0], a, argv[i + 1], &o->di) || gwx_arg_int(argv[0], a, argv[i + 2], &o->dj))
+                return 0;
             i += 2;
         } else if (strcmp(a, "--body") == 0 && more >= 1) {
-            o->body = atoi(argv[++i]);
+            if (gwx_arg_int(argv[0], a, argv[++i], &o->body)) return 0;
         } else if (strcmp(a, "--heading") == 0 && more >= 1) {
-            o->heading_deg = atof(argv[++i]);
+            if (gwx_arg_double(argv[0], a, argv[++i], &o->heading_deg)) return 0;
         } else if (strcmp(a, "--rows") == 0 && more >= 1) {
-            o->rows = (size_t)strtoul(argv[++i], NULL, 10);
+            unsigned r;
+            if (gwx_arg_uint(argv[0], a, argv[++i], 1000000000u, &r)) return 0;
+            o->rows = r;
         } else if (strcmp(a, "--fit") == 0) {
             o->fit = 1;
         } else if (strcmp(a, "--whole-body") == 0) {
@@ -127,22 +129,24 @@ static int parse(int argc, char **argv, opts *o)
                 return 0;
             }
         } else if (strcmp(a, "--r2") == 0 && more >= 1) {
-            o->fp.r2_min = atof(argv[++i]);
+            if (gwx_arg_double(argv[0], a, argv[++i], &o->fp.r2_min)) return 0;
         } else if (strcmp(a, "--geometry") == 0 && more >= 8) {
             if (o->ngeo >= 64) {
                 fprintf(stderr, "--geometry: at most 64 bodies\n");
                 return 0;
             }
-            o->geo_body[o->ngeo] = atoi(argv[++i]);
-            for (int q = 0; q < 7; ++q) o->geo[o->ngeo][q] = atof(argv[++i]);
+            if (gwx_arg_int(argv[0], a, argv[++i], &o->geo_body[o->ngeo])) return 0;
+            for (int q = 0; q < 7; ++q)
+                if (gwx_arg_double(argv[0], a, argv[++i], &o->geo[o->ngeo][q])) return 0;
             o->ngeo++;
         } else if (strcmp(a, "--export-h5") == 0 && more >= 1) {
             o->export_h5 = argv[++i];
         } else if (strcmp(a, "--verbose") == 0) {
             o->verbose = 1;
         } else if (strcmp(a, "--band") == 0 && more >= 2) {
-            o->fp.omega_min = atof(argv[++i]);
-            o->fp.omega_max = atof(argv[++i]);
+            if (gwx_arg_double(argv[0], a, argv[++i], &o->fp.omega_min) ||
+                gwx_arg_double(argv[0], a, argv[++i], &o->fp.omega_max))
+                return 0;
             o->fit = 1;
         } else if (strcmp(a, "--ainf") == 0 && more >= 1) {
             const char *m = argv[++i];
