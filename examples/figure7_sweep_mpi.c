@@ -23,16 +23,26 @@
 
 #define PI 3.14159265358979323846
 
+/* rank 0's shard on stderr (every rank runs about as many points) */
+static void progress(void *user, size_t done, size_t total)
+{
+    (void)user;
+    if (done == total || done % 16 == 0)
+        fprintf(stderr, "\rfigure7_sweep_mpi: rank 0: %zu/%zu points of its shard%s", done, total,
+                done == total ? "\n" : "");
+}
+
 static void usage(FILE *f, const char *prog)
 {
     fprintf(f,
-            "usage: mpiexec -n NRANKS %s [--out DIR] [--full] [--threads N]\n"
+            "usage: mpiexec -n NRANKS %s [--out DIR] [--full] [--threads N] [--quiet]\n"
             "The Figure 7 sweep of figure7_sweep (resonant k = I_eps w^2, FULL model) sharded over MPI ranks;\n"
             "rank 0 combines the shards (bit-identical to one process) and writes figure7_mpi.csv.\n"
             "  --out DIR     output folder, created by rank 0 if needed\n"
             "                (default: figure7_sweep_mpi_out/ in the build tree)\n"
             "  --full        40 c x 30 speeds, 200 s runs; default 12 x 8, 100 s runs\n"
             "  --threads N   worker threads per rank, 0..256 (default 1; 0 = online processors)\n"
+            "  --quiet       no progress on stderr (default: rank 0 reports its shard's points)\n"
             "  --help        this text (exit 0)\n",
             prog);
 }
@@ -45,7 +55,7 @@ int main(int argc, char **argv)
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     const char *given = NULL;
     char out[4096];
-    int full = 0, bad = 0;
+    int full = 0, bad = 0, quiet = 0;
     unsigned threads = 1;
     for (int i = 1; i < argc && !bad; ++i) {
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -56,6 +66,7 @@ int main(int argc, char **argv)
             return 0;
         } else if (!strcmp(argv[i], "--out") && v) given = v, ++i;
         else if (!strcmp(argv[i], "--full")) full = 1;
+        else if (!strcmp(argv[i], "--quiet")) quiet = 1;
         else if (!strcmp(argv[i], "--threads") && !gwx_parse_long(v, 0, 256, &l)) threads = (unsigned)l, ++i;
         else {
             if (rank == 0) {
@@ -96,6 +107,7 @@ int main(int argc, char **argv)
     p.duration = full ? 200.0 : 100.0, p.window = full ? 100.0 : 40.0;
     p.threads = threads;
     p.shard_index = (size_t)rank, p.shard_count = (size_t)size;
+    if (rank == 0 && !quiet) p.progress = progress;
 
     size_t n = 0;
     if (gw_sweep_check(&p, &n) != GW_OK) MPI_Abort(MPI_COMM_WORLD, 1);
