@@ -43,7 +43,8 @@ class BuildPy(build_py):
         super().run()
         if BUNDLE:
             if not os.path.isfile(BUNDLE):
-                raise SystemExit("gyrowec setup: GYROWEC_BUNDLE_LIBRARY=%s is not a file" % BUNDLE)
+                raise SystemExit("gyrowec setup: GYROWEC_BUNDLE_LIBRARY=%s is not a file (looked up from %s; "
+                                 "give an absolute path)" % (BUNDLE, os.getcwd()))
             dst = os.path.join(self.build_lib, "gyrowec", "libgyrowec.so")
             shutil.copyfile(os.path.realpath(BUNDLE), dst)
             os.chmod(dst, 0o755)
