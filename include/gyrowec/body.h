@@ -87,7 +87,7 @@ extern "C" {
  * alignment pads (at most GW_BODY_ALIGN - 4 bytes for each of the 17
  * blocks) on a 64-bit host; on a 32-bit target the object and the unit
  * records are smaller than these 64-bit figures and the slack is larger
- * (Cortex-M4F, float: 304-444 B for 1-4 units, docs/embedding.md).
+ * (Cortex-M4F: 304-444 B float, 284-396 B double for 1-4 units, docs/embedding.md).
  * Terms: the object, per-unit records, radiation A (order^2 dense,
  * 2 order modal: max(order^2, 2 order)), B and C (6 order each),
  * per-component wave records (7 + 2 x 6 reals), five state-length arrays
