@@ -41,9 +41,37 @@ for prec in double float; do
   objs=()
   for s in "${srcs[@]}"; do
     o="$dir/$(basename "$(dirname "$s")")_$(basename "${s%.c}").o"
-    "$CC" "${FLAGS[@]}" "${extra[@]}" -c "$s" -o "$o"
+    "$CC" "${FLAGS[@]}" "${extra[@]}" -fstack-usage -c "$s" -o "$o"
     objs+=("$o")
   done
+  # Stack: gcc's static frame (-fstack-usage, a .su beside each object) of
+  # the functions a step or a control tick runs through, in float, against
+  # budgets (measured + about 7 %). A large frame belongs out of line on the
+  # branch that needs it: kernel_dense's 2264 B elimination matrix inlined
+  # into gwi_radiation_kernel made every retuning tick take 2896 B of stack
+  # instead of 672 B (docs/embedding.md "Stack").
+  if [ "$prec" = float ]; then
+    while read -r f fn budget; do
+      fr=$(awk -F'\t' -v f="$f" -v fn="$fn" '{n = split($1, a, ":"); if (a[n] == fn && index(a[1], f) > 0) print $2}' \
+           "$dir"/*.su | sort -n | tail -1)
+      if [ -z "$fr" ]; then
+        echo "check-runtime-cross: no stack figure for $fn ($f)" >&2
+        status=1
+      elif [ "$fr" -gt "$budget" ]; then
+        echo "check-runtime-cross: $fn ($f) reserves $fr B of stack, over its $budget B budget" >&2
+        status=1
+      fi
+      printf '%s %s B (budget %s); ' "$fn" "${fr:-?}" "$budget"
+    done > "$dir/frames.txt" <<'FRAMES'
+lib/sim/sim_step.c gw_sim_step 1800
+lib/sim/sim_step.c rk4 816
+lib/body/body_step.c gw_body_sim_step 880
+lib/control/control.c gw_control_update 64
+lib/control/control.c update 488
+lib/cummins/cummins.c gwi_radiation_kernel 64
+FRAMES
+    echo "  stack frames (float, -Os, gcc -fstack-usage): $(cat "$dir/frames.txt")"
+  fi
   arm-none-eabi-ar rcs "$dir/libgyrowec_rt.a" "${objs[@]}"
   "$LD" -r -o "$dir/runtime_all.o" "${objs[@]}"
   und=$("$NM" -u "$dir/runtime_all.o" | awk '{print $NF}' | sort -u)

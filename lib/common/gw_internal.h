@@ -46,6 +46,14 @@
 #else
 #  define GWI_INLINE_ONE static inline
 #endif
+/* A static function with a large stack frame that its caller reaches on
+ * one branch only: kept out of line, so that the caller's frame does not
+ * reserve that stack on its other paths (docs/embedding.md "Stack"). */
+#if defined(__GNUC__)
+#  define GWI_NOINLINE static __attribute__((noinline))
+#else
+#  define GWI_NOINLINE static
+#endif
 
 /*
  * The runtime tier's only heap entry points, used by the create and free

@@ -168,10 +168,13 @@ static void cdiv_by(gw_real *q, const gw_real *a, const gw_real *p, gw_real pd)
 
 /* K(jw) for a general A: solve (jwI - A) z = b by complex Gaussian
  * elimination with partial pivoting, on [M | b] with M = jwI - A: row i,
- * column j is m[i][j] (re, im), b is column n (and becomes z). Inlined
- * into its one caller (gcc -Os kept an out-of-line copy specialised for
- * it: 76 B more). */
-GWI_INLINE_ONE gw_status kernel_dense(const gw_radiation *r, gw_real w, gw_real *kre, gw_real *kim)
+ * column j is m[i][j] (re, im), b is column n (and becomes z). Out of
+ * line: its 2.2 KiB elimination matrix (float, GW_MAX_RAD_ORDER) would
+ * otherwise sit in gwi_radiation_kernel's frame on every call, modal
+ * models and the controller's retuning ticks included (2896 B of stack
+ * for gw_control_update instead of 672 B on a Cortex-M4F, the rv_fw
+ * review); 76 B of float -Os flash. */
+GWI_NOINLINE gw_status kernel_dense(const gw_radiation *r, gw_real w, gw_real *kre, gw_real *kim)
 {
     const size_t n = r->order;
     gw_real m[GW_MAX_RAD_ORDER][GW_MAX_RAD_ORDER + 1][2];
