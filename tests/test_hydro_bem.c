@@ -194,12 +194,12 @@ static double xpha(int i, int h, double w) { return (double)((i * 7 + h * 30 + (
 static double cbar(int b, int i, int j) { return (i == j) ? 1.0 + b + i : 0.1 * (i + j) + b; }
 static double period(int f) { return 2.0 * M_PI / (0.2 + 0.3 * f); }
 
-static void gen_out(const char *path)
+static void gen_out_l(const char *path, double ulen)
 {
     FILE *fp = fopen(path, "w");
     assert_non_null(fp);
     fprintf(fp, " WAMIT  Version 7.2 (generated test fixture)\n\n");
-    fprintf(fp, " Gravity:     9.80665                Length scale:        1.00000\n");
+    fprintf(fp, " Gravity:     9.80665                Length scale:        %.5f\n", ulen);
     fprintf(fp, " Water depth:        infinite\n\n");
     for (int b = 0; b < NB; ++b) {
         fprintf(fp, " Hydrostatic and gravitational restoring coefficients: \n");
@@ -235,6 +235,8 @@ static void gen_out(const char *path)
     }
     fclose(fp);
 }
+
+static void gen_out(const char *path) { gen_out_l(path, 1.0); }
 
 static const char *gen_path(void)
 {
@@ -316,6 +318,57 @@ static void two_body_out(void **state)
     assert_int_equal(body, 1);
     assert_int_equal(gw_hydro_body_count(h), 2);
     gw_hydro_free(h);
+    gw_bem_free(b);
+}
+
+/* The same file with Length scale: 2 (WAMIT manual ch. 4, the .out's ULEN):
+   A = rho Abar L^k, B = rho w Bbar L^k, k = 3 + (#rotational of i, j);
+   X = rho g Xbar L^(2 + rot i); C = rho g Cbar L^(2 + #rotational of i, j).
+   With L = 2 every exponent is a factor 2 apart, so a wrong one (or a
+   rotational test that misses the second body's modes 9..11) is 50 % off. */
+static void length_scale_out(void **state)
+{
+    (void)state;
+    char path[1024];
+    snprintf(path, sizeof path, "%s/bem_two_body_ulen2.out", gw_test_tmp_dir());
+    gen_out_l(path, 2.0);
+    gw_test_log lg;
+    gw_bem *b = bem_load(path, GW_OK, &lg);
+    const double rho = 1025.0, g = 9.80665, L = 2.0;
+    double w[NF], A[36 * NF], B[36 * NF], ai[36], C[36], xr[6 * NF], xi[6 * NF];
+    gw_assert_ok(gw_bem_get_omega(b, w));
+    for (int bi = 0; bi < NB; ++bi)
+        for (int bj = 0; bj < NB; ++bj) {
+            gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
+            gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
+            for (int r = 0; r < 6; ++r)
+                for (int c = 0; c < 6; ++c) {
+                    int I = 6 * bi + r, J = 6 * bj + c;
+                    double s = pow(L, 3 + (r >= 3) + (c >= 3));
+                    gw_assert_near(ai[6 * r + c], s * rho * 0.5 * abar(I, J, 1e3), 1e-8, 0);
+                    for (int f = 0; f < NF; ++f) {
+                        gw_assert_near(A[36 * f + 6 * r + c], s * rho * abar(I, J, w[f]), 1e-8, 0);
+                        gw_assert_near(B[36 * f + 6 * r + c], s * rho * w[f] * bbar(I, J, w[f]), 1e-8, 0);
+                    }
+                }
+        }
+    for (int bb = 0; bb < NB; ++bb) {
+        gw_assert_ok(gw_bem_get_restoring(b, (size_t)bb, C));
+        gw_assert_near(C[6 * 2 + 2], L * L * rho * g * cbar(bb, 2, 2), 1e-8, 0);     /* heave-heave */
+        gw_assert_near(C[6 * 2 + 4], L * L * L * rho * g * cbar(bb, 2, 4), 1e-8, 0); /* heave-pitch */
+        gw_assert_near(C[6 * 4 + 2], L * L * L * rho * g * cbar(bb, 2, 4), 1e-8, 0); /* its mirror */
+        gw_assert_near(C[6 * 3 + 4], L * L * L * L * rho * g * cbar(bb, 3, 4), 1e-8, 0);
+        gw_assert_near(C[6 * 4 + 4], L * L * L * L * rho * g * cbar(bb, 4, 4), 1e-8, 0);
+        for (int h = 0; h < NH; ++h) {
+            gw_assert_ok(gw_bem_get_excitation(b, (size_t)bb, (size_t)h, xr, xi));
+            for (int f = 0; f < NF; ++f)
+                for (int d = 0; d < 6; ++d) {
+                    int I = 6 * bb + d;
+                    double m = pow(L, 2 + (d >= 3)) * rho * g * xmod(I, h, w[f]);
+                    gw_assert_near(hypot(xr[6 * f + d], xi[6 * f + d]), m, 1e-8, 0);
+                }
+        }
+    }
     gw_bem_free(b);
 }
 
@@ -441,6 +494,7 @@ int main(void)
         cmocka_unit_test(raw_files),        cmocka_unit_test(two_body_out),
         cmocka_unit_test(wrong_requests),   cmocka_unit_test(getter_arguments),
         cmocka_unit_test(only_zero_and_infinite), cmocka_unit_test(csv_body_and_devices),
+        cmocka_unit_test(length_scale_out),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
