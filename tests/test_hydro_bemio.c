@@ -282,6 +282,53 @@ static void scaled_flag(void **state)
     }
 }
 
+/* No /simulation_parameters/scaled and no heave added mass (A33 = 0 in
+   added_mass/all): the order of magnitude is judged by C33 / disp_vol^(2/3),
+   about 1 normalised (here 3 / 2^(2/3) = 1.9) and rho g times that
+   dimensional (1.9e4), the split at sqrt(rho g) = 100. Both the normalised
+   and the SI file must come out SI: C33 = rho g cn, A11 = rho an, X = rho g x. */
+static void scaled_by_restoring(void **state)
+{
+    (void)state;
+    for (int dim = 0; dim < 2; ++dim) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/bemio_scaled_c33_%d.h5", gw_test_tmp_dir(), dim);
+        fixture_opts o = {-1, dim, 2.0, NULL};
+        write_fixture_opts(path, 0, &o);
+        static double A[6 * NT * NF];
+        hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+        assert_true(f >= 0);
+        get(f, "/body1/hydro_coeffs/added_mass/all", A);
+        for (int k = 0; k < NF; ++k) A[(2 * NT + 2) * NF + k] = 0.0; /* A33 of body 1 */
+        hid_t d = H5Dopen2(f, "/body1/hydro_coeffs/added_mass/all", H5P_DEFAULT);
+        assert_true(d >= 0);
+        assert_true(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, A) >= 0);
+        H5Dclose(d);
+        H5Fclose(f);
+        gw_test_log lg;
+        gw_hydro_load_params p = logged(&lg);
+        gw_bem *b = NULL;
+        gw_assert_ok(gw_bem_load(path, &p, &b));
+        assert_true(gw_test_log_contains(&lg, "C33 / disp_vol^(2/3)"));
+        assert_true(gw_test_log_contains(&lg, dim ? "dimensional SI" : "normalised"));
+        double C[36], Ar[36 * NF], Br[36 * NF], xr[6 * NF], xi[6 * NF];
+        gw_assert_ok(gw_bem_get_restoring(b, 0, C));
+        gw_assert_near(C[6 * 2 + 2], RHO * G * cn(0, 2, 2), 1e-14, 0);
+        gw_assert_near(C[6 * 4 + 4], RHO * G * cn(0, 4, 4), 1e-14, 0);
+        gw_assert_ok(gw_bem_get_radiation(b, 0, 0, Ar, Br));
+        gw_assert_near(Ar[36 * 1 + 0], RHO * an(0, 0, 1), 1e-14, 0);
+        gw_assert_near(Br[36 * 1 + 0], RHO * wf(1) * bn(0, 0, 1), 1e-14, 0);
+        gw_assert_near(Ar[36 * 1 + 6 * 2 + 2], 0.0, 0, 0);
+        gw_assert_ok(gw_bem_get_excitation(b, 0, 0, xr, xi));
+        gw_assert_near(xr[6 * 1 + 4], RHO * G * xre(4, 0, 1), 1e-14, 0);
+        int rs = -1;
+        const char *basis = NULL;
+        gw_assert_ok(gw_bem_get_rescaled(b, &rs, &basis));
+        assert_int_equal(rs, !dim);
+        gw_bem_free(b);
+    }
+}
+
 /* Issue 21 class 8: /bem_data/code = NEMOH. BEMIO's readNEMOH stores A and B
    as (motion, force), so the fixture's non-symmetric an(i, j) written at
    (i, j) is A of force j due to motion i: gw_bem must hold A[J][I] = an(I, J),
@@ -489,7 +536,7 @@ static void wrong_shape(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(round_trip), cmocka_unit_test(wrong_shape),
-                                       cmocka_unit_test(scaled_flag), cmocka_unit_test(nemoh_transposed),
+                                       cmocka_unit_test(scaled_flag), cmocka_unit_test(scaled_by_restoring), cmocka_unit_test(nemoh_transposed),
                                        cmocka_unit_test(pre10_layout), cmocka_unit_test(export_layout)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
