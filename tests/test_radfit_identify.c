@@ -265,6 +265,112 @@ static void test_noise(void **state)
     }
 }
 
+/* The reported R^2 are 1 - SSE/SST of A and of B on the points used
+   (radfit.h), recomputed here from the data and gw_radfit_eval. The fits are
+   of too low an order (2 or 4 for a true order 6 or 8) and of noisy data,
+   so that 1 - R^2 is far from 0 and R2_A differs from R2_B: a report that
+   swaps or mixes the two, or takes SST about a wrong mean, is off by far
+   more than the rounding (1e-9). */
+static void test_r2_truth(void **state)
+{
+    (void)state;
+    static const struct {
+        size_t n_true;
+        int order;
+        double noise;
+        gw_ainf_mode mode;
+    } cases[] = {
+        {6, 2, 0.0, GW_AINF_KNOWN},    {8, 4, 0.0, GW_AINF_KNOWN}, {8, 2, 0.0, GW_AINF_ESTIMATE},
+        {6, 6, 0.02, GW_AINF_KNOWN}, {6, 4, 0.02, GW_AINF_ESTIMATE},
+    };
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; ++c) {
+        sys s = make_sys(cases[c].n_true);
+        const size_t npts = 90;
+        gw_hydro *h = make_data(&s, 0.05, 30.0, npts, cases[c].noise, cases[c].mode == GW_AINF_KNOWN);
+        gw_radfit_params p;
+        gw_assert_ok(gw_radfit_params_init(&p));
+        p.order_min = p.order_max = cases[c].order;
+        p.r2_min = 0.01;
+        p.ainf_mode = cases[c].mode;
+        gw_radfit *f = NULL;
+        gw_assert_ok(gw_radfit_identify(h, &p, &f));
+        gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
+        gw_assert_ok(gw_radfit_get_quality(f, &q));
+        assert_int_equal(q.points_used, npts);
+        double ma = 0.0, mb = 0.0;
+        for (size_t i = 0; i < npts; ++i) {
+            double w, a, b;
+            gw_assert_ok(gw_hydro_get(h, i, &w, &a, &b));
+            ma += a / (double)npts;
+            mb += b / (double)npts;
+        }
+        double ea = 0.0, eb = 0.0, sa = 0.0, sb = 0.0;
+        for (size_t i = 0; i < npts; ++i) {
+            double w, a, b, am, bm;
+            gw_assert_ok(gw_hydro_get(h, i, &w, &a, &b));
+            gw_assert_ok(gw_radfit_eval(f, w, &am, &bm));
+            ea += (a - am) * (a - am);
+            eb += (b - bm) * (b - bm);
+            sa += (a - ma) * (a - ma);
+            sb += (b - mb) * (b - mb);
+        }
+        double r2a = 1.0 - ea / sa, r2b = 1.0 - eb / sb;
+        print_message("  true order %zu, fit %d%s: R2_A %.9f (recomputed %.9f), R2_B %.9f (%.9f)\n",
+                      cases[c].n_true, cases[c].order, cases[c].noise > 0 ? " noisy" : "",
+                      q.r2_added_mass, r2a, q.r2_damping, r2b);
+        assert_true(r2a < 1.0 - 1e-6 || r2b < 1.0 - 1e-6); /* not a trivial exact fit */
+        gw_assert_near(q.r2_added_mass, r2a, 1e-9, 1e-7 * (1.0 - r2a));
+        gw_assert_near(q.r2_damping, r2b, 1e-9, 1e-7 * (1.0 - r2b));
+        gw_radfit_free(f);
+        gw_hydro_free(h);
+    }
+}
+
+/* The order search stops at the first order where BOTH R^2 reach r2_min
+   (radfit.h). On a true order 8 kernel the fourth-order fit has R2_A 0.997
+   but R2_B 0.93 (test_r2_truth): with r2_min 0.99 the search must go on,
+   and the chosen fit's two R^2 (recomputed from the data) both reach it. */
+static void test_both_r2(void **state)
+{
+    (void)state;
+    sys s = make_sys(8);
+    const size_t npts = 90;
+    gw_hydro *h = make_data(&s, 0.05, 30.0, npts, 0.0, 1);
+    gw_radfit_params p;
+    gw_assert_ok(gw_radfit_params_init(&p));
+    p.order_min = 2;
+    p.order_max = 10;
+    p.r2_min = 0.99;
+    p.ainf_mode = GW_AINF_KNOWN;
+    gw_radfit *f = NULL;
+    gw_assert_ok(gw_radfit_identify(h, &p, &f));
+    gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
+    gw_assert_ok(gw_radfit_get_quality(f, &q));
+    double ma = 0.0, mb = 0.0, ea = 0.0, eb = 0.0, sa = 0.0, sb = 0.0;
+    for (size_t i = 0; i < npts; ++i) {
+        double w, a, b;
+        gw_assert_ok(gw_hydro_get(h, i, &w, &a, &b));
+        ma += a / (double)npts;
+        mb += b / (double)npts;
+    }
+    for (size_t i = 0; i < npts; ++i) {
+        double w, a, b, am, bm;
+        gw_assert_ok(gw_hydro_get(h, i, &w, &a, &b));
+        gw_assert_ok(gw_radfit_eval(f, w, &am, &bm));
+        ea += (a - am) * (a - am);
+        eb += (b - bm) * (b - bm);
+        sa += (a - ma) * (a - ma);
+        sb += (b - mb) * (b - mb);
+    }
+    print_message("  order %zu: R2_A %.6f, R2_B %.6f (recomputed %.6f, %.6f)\n", gw_radfit_order(f),
+                  q.r2_added_mass, q.r2_damping, 1.0 - ea / sa, 1.0 - eb / sb);
+    assert_true(gw_radfit_order(f) > 4);
+    assert_true(1.0 - ea / sa >= p.r2_min);
+    assert_true(1.0 - eb / sb >= p.r2_min);
+    gw_radfit_free(f);
+    gw_hydro_free(h);
+}
+
 /* Non-parametric k(t) from B and Ogilvie's A_inf against the exact kernel,
    and the identified model's k_hat(t) against the non-parametric one. */
 static void test_nonparametric(void **state)
@@ -426,7 +532,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_roundtrip_known), cmocka_unit_test(test_roundtrip_estimate),
         cmocka_unit_test(test_noise),           cmocka_unit_test(test_nonparametric),
-        cmocka_unit_test(test_bad_inputs),
+        cmocka_unit_test(test_bad_inputs),        cmocka_unit_test(test_r2_truth), cmocka_unit_test(test_both_r2),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
