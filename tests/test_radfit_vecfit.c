@@ -365,6 +365,41 @@ static void test_repair_bound(void **state)
     assert_int_equal(gw_radfit_mimo_get_quality(f1, &q), GW_OK);
     assert_int_equal(q.repaired, 1);
     assert_true(q.margin_before < 0.0 && q.margin >= 0.0);
+    /* each pair's report against the two models on the data points: scale
+       = max |K_data|, repair_change = max |K_repaired - K_fit| / scale (the
+       unrepaired fit f0 is the repair's starting point), error = max
+       |K_repaired - K_data| / scale; repair_change_max the largest change.
+       Measured: equal to 1e-9 for five pairs; for the coupling (1,3) the
+       report (on the pair's own model) is 2.2 % below the figure from
+       gw_radfit_mimo_eval (the stacked realisation): hence 5 %, which a
+       change or error not divided by the scale (1e5 x) cannot meet. */
+    double ai[36], chmax = 0.0;
+    gw_assert_ok(gw_radfit_mimo_ainf(f1, ai));
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+            int e = gwt_dofs[a] * 6 + gwt_dofs[b];
+            double sc = 0.0, cg = 0.0, er = 0.0;
+            for (int qq = 0; qq < GWT_NW; ++qq) {
+                double w = d->omega[qq], r0[36], i0[36], r1[36], i1[36];
+                gw_assert_ok(gw_radfit_mimo_eval(f0, w, r0, i0));
+                gw_assert_ok(gw_radfit_mimo_eval(f1, w, r1, i1));
+                double kr = d->B[qq * 36 + e], ki = w * (d->A[qq * 36 + e] - ai[e]);
+                sc = fmax(sc, hypot(kr, ki));
+                cg = fmax(cg, hypot(r1[e] - r0[e], i1[e] - i0[e]));
+                er = fmax(er, hypot(r1[e] - kr, i1[e] - ki));
+            }
+            gw_radfit_mimo_pair_report r = {.struct_size = sizeof r};
+            gw_assert_ok(gw_radfit_mimo_get_pair_report(f1, gwt_dofs[a] + 1, gwt_dofs[b] + 1, &r));
+            print_message("  (%d,%d): scale %.6g (recomputed %.6g), change %.6g (%.6g), error %.6g (%.6g)\n",
+                          gwt_dofs[a] + 1, gwt_dofs[b] + 1, r.scale, sc, r.repair_change, cg / sc,
+                          r.error, er / sc);
+            gw_assert_near(r.scale, sc, 1e-12, 0);
+            gw_assert_near(r.repair_change, cg / sc, 0.05, 1e-12);
+            gw_assert_near(r.error, er / sc, 0.05, 1e-12);
+            chmax = fmax(chmax, r.repair_change);
+        }
+    assert_true(chmax > 1e-4); /* a real repair */
+    gw_assert_near(q.repair_change_max, chmax, 1e-12, 0);
     gw_radfit_mimo_free(f0);
     gw_radfit_mimo_free(f1);
     free(d);
@@ -569,6 +604,84 @@ static void test_lawson(void **state)
     free(o);
 }
 
+/* R^2 = 1 - SSE/SST of A and of B of each pair (radfit.h), recomputed from the
+   data and gw_radfit_mimo_eval, for a fit of too low an order (2 poles for a
+   4-pole truth: 1 - R^2 well above rounding): r2_* after the repair always,
+   r2_*_fit (the vector fit's own figure) where the pair was not repaired
+   (repair_change 0: the fitted model is the one evaluated). */
+static void test_r2_truth(void **state)
+{
+    (void)state;
+    gwt_truth t;
+    gwt_truth_init(&t, 1.0);
+    gwt_data *d = gwt_data_new(&t);
+    gw_radfit_params p;
+    params(&p, 0.01);
+    p.order_min = p.order_max = 2;
+    gwi_mimo_opts o = vf_opts();
+    gw_radfit_mimo *f = NULL;
+    assert_int_equal(gwt_fit(d, &t, &p, &o, &f), GW_OK);
+    double ai[36];
+    gw_assert_ok(gw_radfit_mimo_ainf(f, ai));
+    static double re[GWT_NW][36], im[GWT_NW][36];
+    for (int q = 0; q < GWT_NW; ++q)
+        gw_assert_ok(gw_radfit_mimo_eval(f, d->omega[q], re[q], im[q]));
+    int unrepaired = 0;
+    for (int a = 0; a < 3; ++a)
+        for (int b = a; b < 3; ++b) {
+            int e = gwt_dofs[a] * 6 + gwt_dofs[b];
+            double ma = 0.0, mb = 0.0, ea = 0.0, eb = 0.0, sa = 0.0, sb = 0.0;
+            for (int q = 0; q < GWT_NW; ++q) {
+                ma += d->A[q * 36 + e] / GWT_NW;
+                mb += d->B[q * 36 + e] / GWT_NW;
+            }
+            for (int q = 0; q < GWT_NW; ++q) {
+                double w = d->omega[q], A = d->A[q * 36 + e], B = d->B[q * 36 + e];
+                double am = ai[e] + im[q][e] / w, bm = re[q][e];
+                ea += (A - am) * (A - am);
+                eb += (B - bm) * (B - bm);
+                sa += (A - ma) * (A - ma);
+                sb += (B - mb) * (B - mb);
+            }
+            double r2a = 1.0 - ea / sa, r2b = 1.0 - eb / sb;
+            gw_radfit_mimo_pair_report r = {.struct_size = sizeof r};
+            gw_assert_ok(gw_radfit_mimo_get_pair_report(f, gwt_dofs[a] + 1, gwt_dofs[b] + 1, &r));
+            print_message("  (%d,%d): order %zu, R2_A %.9f (recomputed %.9f, fit %.9f), R2_B %.9f "
+                          "(%.9f, fit %.9f), repair change %.3g\n",
+                          gwt_dofs[a] + 1, gwt_dofs[b] + 1, r.order, r.r2_added_mass, r2a,
+                          r.r2_added_mass_fit, r.r2_damping, r2b, r.r2_damping_fit, r.repair_change);
+            assert_int_equal(r.order, 2);
+            assert_true(r2a < 1.0 - 1e-6 || r2b < 1.0 - 1e-6); /* not an exact fit */
+            gw_assert_near(r.r2_added_mass, r2a, 1e-9, 1e-9 * (1.0 - r2a));
+            gw_assert_near(r.r2_damping, r2b, 1e-9, 1e-9 * (1.0 - r2b));
+            if (a == b) {
+                /* the SISO margin min Re K_ii / max |K_ii| of gw_radfit_mimo_pair_quality,
+                   on 0.01x..100x the band (recomputed on a 10x finer log grid) */
+                gw_radfit_quality pq = {.struct_size = sizeof pq};
+                gw_assert_ok(gw_radfit_mimo_pair_quality(f, gwt_dofs[a] + 1, gwt_dofs[a] + 1, &pq));
+                double lo = 0.01 * d->omega[0], hi = 100.0 * d->omega[GWT_NW - 1];
+                double mn = INFINITY, mk = 0.0, kr[36], ki[36];
+                for (int g = 0; g <= 6000; ++g) {
+                    gw_assert_ok(gw_radfit_mimo_eval(f, lo * pow(hi / lo, g / 6000.0), kr, ki));
+                    mn = fmin(mn, kr[e]);
+                    mk = fmax(mk, hypot(kr[e], ki[e]));
+                }
+                print_message("        margin %.6g (recomputed %.6g)\n", pq.passivity_margin, mn / mk);
+                gw_assert_near(pq.passivity_margin, mn / mk, 0.02, 0);
+                gw_assert_near(pq.r2_added_mass, r2a, 1e-9, 1e-9 * (1.0 - r2a));
+                gw_assert_near(pq.r2_damping, r2b, 1e-9, 1e-9 * (1.0 - r2b));
+            }
+            if (r.repair_change == 0.0) {
+                unrepaired++;
+                gw_assert_near(r.r2_added_mass_fit, r2a, 1e-9, 1e-9 * (1.0 - r2a));
+                gw_assert_near(r.r2_damping_fit, r2b, 1e-9, 1e-9 * (1.0 - r2b));
+            }
+        }
+    assert_true(unrepaired > 0);
+    gw_radfit_mimo_free(f);
+    free(d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -579,6 +692,7 @@ int main(void)
         cmocka_unit_test(test_recover_modes),
         cmocka_unit_test(test_bad_method),
         cmocka_unit_test(test_lawson),
+        cmocka_unit_test(test_r2_truth),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
