@@ -100,16 +100,25 @@ static void test_causal_convergence(void **state)
         gw_assert_near(r.omega_min, hs[k], 1e-12, 0);
         gw_assert_near(r.omega_max, 10.0, 1e-9, 0);
         gw_assert_near(r.tail_b, g.b[n - 1], 0, 0);
-        /* the per-point residual is the reported one */
-        double emax = 0.0;
+        /* the per-point residual is the reported one: its max, its rms over
+           the band's points (radfit.h: sqrt(mean e^2) / scale) and the
+           scale max |B + jw (A - a_inf)| on the band */
+        double emax = 0.0, e2 = 0.0, kmax = 0.0;
+        size_t nb = 0;
         for (size_t i = 0; i < n; ++i) {
             if (g.w[i] > 10.0 + 1e-9) {
                 assert_true(isnan(e[i]));
                 continue;
             }
             emax = fmax(emax, fabs(e[i]));
+            e2 += e[i] * e[i];
+            nb++;
+            kmax = fmax(kmax, hypot(g.b[i], g.w[i] * (g.a[i] - r.a_inf)));
         }
+        assert_int_equal(nb, r.points);
         gw_assert_near(emax, r.residual_max * r.scale, 1e-12, 0);
+        gw_assert_near(r.scale, kmax, 1e-12, 0);
+        gw_assert_near(r.residual_rms, sqrt(e2 / (double)nb) / r.scale, 1e-10, 0);
         /* A_inf within 0.1 % already at the coarsest grid */
         gw_assert_near(r.a_inf, eq19_ainf, 1e-3, 0);
         if (k == 3) {

@@ -167,6 +167,21 @@ static void noisy(double noise, double rel_b, double rel_w)
         assert_true(r.quadratic_damping_se < 0.5 * rel_b * HULL.b2);
         /* r2 of a fit to noise sigma: about 1 - sigma^2 / var(x) */
         assert_true(r.r2 > 0.9);
+        /* more precisely 1 - R^2 = SSR / SST on the samples fitted: those
+           from the first returned extremum (lobe 1, the first trough: the
+           smallest sample of the first period) to the end, SSR = sigma^2
+           (n - i0 - 5) in expectation (five parameters: omega_n, beta_1,
+           beta_2 and the state at i0; the model error ~1e-6 of the noise-free
+           test is negligible), relative spread sqrt(2 / n) = 1.8 % */
+        size_t i0 = 0;
+        for (size_t i = 1; t[i] < 2.0 * PI / wn; ++i)
+            if (x[i] < x[i0]) i0 = i;
+        double mean = 0.0, sst = 0.0, sg = noise * X0;
+        for (size_t i = i0; i < N60; ++i) mean += x[i] / (double)(N60 - i0);
+        for (size_t i = i0; i < N60; ++i) sst += (x[i] - mean) * (x[i] - mean);
+        double want = sg * sg * (double)(N60 - i0 - 5) / sst;
+        print_message("  1 - R^2 %.5g, sigma^2 (n - i0 - 5) / SST %.5g (i0 %zu)\n", 1.0 - r.r2, want, i0);
+        gw_assert_near(1.0 - r.r2, want, 0.08, 0.0);
     }
 }
 static void test_noise_1pct(void **state)
