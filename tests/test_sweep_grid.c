@@ -465,15 +465,21 @@ static void drag_points_equal_direct_runs(void **state)
         gw_assert_ok(gw_sim_get_energy(sim, &e0));
         gw_assert_ok(gw_sim_get_state(sim, &x));
         emax = fabs((double)x.precession);
+        /* rms_power: over the window's nwin + 1 states (its start included) */
+        double p2 = (double)x.pto_power * (double)x.pto_power;
+        size_t np = 1;
         for (size_t k = 0; k < nwin; ++k) {
             gw_assert_ok(gw_sim_step(sim, 1));
             gw_assert_ok(gw_sim_get_state(sim, &x));
             emax = fmax(emax, fabs((double)x.precession));
+            p2 += (double)x.pto_power * (double)x.pto_power;
+            np++;
         }
         gw_assert_ok(gw_sim_get_energy(sim, &e1));
         gw_sim_free(sim);
         const double mean = (e1.pto_energy - e0.pto_energy) / d[i].window;
         assert_true(d[i].mean_power == mean); /* bit for bit */
+        gw_assert_near(d[i].rms_power, sqrt(p2 / (double)np), 1e-13, 0.0);
             {
             /* the parabolic refinement lies between the sampled maximum and the sampling
                error bound of a sinusoid, (w dt)^2 / 8 (measured 4e-7..2e-6) */
