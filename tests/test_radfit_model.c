@@ -332,13 +332,49 @@ static void test_bad_inputs(void **state)
     gw_radfit_free(NULL);
 }
 
+/* The margin of a model from gw_radfit_from_tf: min Re K(jw) / max |K(jw)| on
+   0.01 min|p| .. 100 max|p| (radfit.h), recomputed on a fine log grid. Eq. 19
+   with its s^2 coefficient negated (same stable poles) is not passive: Re K
+   dips below zero inside the band, where the exact check locates the
+   minimum; Eq. 19 itself is passive (margin >= 0, at the band's ends). */
+static void test_margin_truth(void **state)
+{
+    (void)state;
+    double num[4];
+    memcpy(num, eq19_num, sizeof num);
+    num[1] = -num[1];
+    gw_radfit *f = NULL;
+    gw_assert_ok(gw_radfit_from_tf(4, num, eq19_den, eq19_ainf, &f));
+    gw_radfit_quality q = {.struct_size = sizeof q};
+    gw_assert_ok(gw_radfit_get_quality(f, &q));
+    double re[4], im[4], pmin = INFINITY, pmax = 0.0;
+    gw_assert_ok(gw_radfit_poles(f, re, im));
+    for (int k = 0; k < 4; ++k) {
+        pmin = fmin(pmin, hypot(re[k], im[k]));
+        pmax = fmax(pmax, hypot(re[k], im[k]));
+    }
+    assert_true(q.max_pole_real < 0.0);
+    double lo = 0.01 * pmin, hi = 100.0 * pmax, mn = INFINITY, mk = 0.0;
+    for (int g = 0; g <= 200000; ++g) {
+        double w = lo * pow(hi / lo, g / 200000.0), kr, ki;
+        gw_assert_ok(gw_radfit_kernel(f, w, &kr, &ki));
+        mn = fmin(mn, kr);
+        mk = fmax(mk, hypot(kr, ki));
+    }
+    print_message("  margin %.8g (recomputed %.8g: min Re K %.6g, max |K| %.6g)\n",
+                  q.passivity_margin, mn / mk, mn, mk);
+    assert_true(mn < 0.0);
+    gw_assert_near(q.passivity_margin, mn / mk, 1e-4, 0); /* measured 6e-6: max |K| on 60 points/decade */
+    gw_radfit_free(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_eq19_tf_roundtrip), cmocka_unit_test(test_eq19_poles),
         cmocka_unit_test(test_eq19_state_space),  cmocka_unit_test(test_eq19_impulse),
         cmocka_unit_test(test_repeated_pole),     cmocka_unit_test(test_real_poles_and_high_order),
-        cmocka_unit_test(test_bad_inputs),
+        cmocka_unit_test(test_bad_inputs),        cmocka_unit_test(test_margin_truth),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
