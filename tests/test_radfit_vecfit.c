@@ -369,10 +369,12 @@ static void test_repair_bound(void **state)
        = max |K_data|, repair_change = max |K_repaired - K_fit| / scale (the
        unrepaired fit f0 is the repair's starting point), error = max
        |K_repaired - K_data| / scale; repair_change_max the largest change.
-       Measured: equal to 1e-9 for five pairs; for the coupling (1,3) the
-       report (on the pair's own model) is 2.2 % below the figure from
-       gw_radfit_mimo_eval (the stacked realisation): hence 5 %, which a
-       change or error not divided by the scale (1e5 x) cannot meet. */
+       Measured: equal to 1e-9 for five pairs; for the coupling (1,3) both
+       change and error are 2.2 % below the figures here over every point
+       (the report is documented on the points the pair's fit used, bad
+       points removed, which may be fewer; gw_radfit_mimo_eval is the same
+       pair model): hence 5 %, which a change or error not divided by the
+       scale (1e5 x) cannot meet. */
     double ai[36], chmax = 0.0;
     gw_assert_ok(gw_radfit_mimo_ainf(f1, ai));
     for (int a = 0; a < 3; ++a)
