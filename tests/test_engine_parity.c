@@ -639,6 +639,43 @@ static void test_two_units(void **st)
     CLOSE(pw[2].friction_loss, e.friction_loss, GW_TOL(1e-15, 1e-6), es);
     CLOSE(pw[2].motor_work, e.motor_work, GW_TOL(1e-15, 1e-6), es);
     assert_true(pw[0].friction_loss > 0 && pw[1].friction_loss > 0 && e.drag_loss > 0);
+    /* the instantaneous figures: the total (u = nu) is the sum of the units,
+     * and each unit's against the loss model of losses() (independent of the
+     * library's: T_f = -b_s w - T_c w / sqrt(w^2 + w_c^2) at the unit's spin
+     * rate, eta_g P generating and P / eta_g supplying, P_m / eta_m driving
+     * the spin and eta_m P_m braking it) */
+    {
+        const double ps = fabs(pw[0].pto_power) + fabs(pw[1].pto_power) + fabs(pw[0].motor_power) +
+                          fabs(pw[1].motor_power) + fabs(pw[0].friction_power) + fabs(pw[1].friction_power) + 1;
+        CLOSE(pw[0].pto_power + pw[1].pto_power, pw[2].pto_power, GW_TOL(1e-14, 1e-6), ps);
+        CLOSE(pw[0].generator_power + pw[1].generator_power, pw[2].generator_power, GW_TOL(1e-14, 1e-6), ps);
+        CLOSE(pw[0].motor_power + pw[1].motor_power, pw[2].motor_power, GW_TOL(1e-14, 1e-6), ps);
+        CLOSE(pw[0].motor_electrical_power + pw[1].motor_electrical_power, pw[2].motor_electrical_power,
+              GW_TOL(1e-14, 1e-6), ps);
+        CLOSE(pw[0].friction_torque + pw[1].friction_torque, pw[2].friction_torque, GW_TOL(1e-14, 1e-6),
+              fabs(pw[0].friction_torque) + fabs(pw[1].friction_torque));
+        CLOSE(pw[0].friction_power + pw[1].friction_power, pw[2].friction_power, GW_TOL(1e-14, 1e-6), ps);
+        for (size_t k = 0; k < 2; ++k) {
+            GWT_OUT(gw_unit_state, us);
+            gw_assert_ok(gw_body_sim_get_unit(s, k, &us));
+            const double w = us.spin_rate, wc = l.coulomb_smoothing;
+            const double tf = -(l.bearing_viscous * w + l.bearing_coulomb * w / sqrt(w * w + wc * wc));
+            const double pp = us.pto_power, pm = pw[k].motor_power;
+            const double pel = pp > 0 ? l.generator_efficiency * pp : pp / l.generator_efficiency;
+            const double mel = pm > 0 ? pm / l.motor_efficiency : l.motor_efficiency * pm;
+            print_message("unit %zu: spin %.6g rad/s, T_f %.6g N m, P_pto %.6g W, P_gen %.6g W, P_mot %.6g W, "
+                          "P_mel %.6g W\n",
+                          k, w, (double)pw[k].friction_torque, pp, (double)pw[k].generator_power, pm,
+                          (double)pw[k].motor_electrical_power);
+            assert_true(fabs(pp) > 0 && (k == 0 || fabs(pm) > 0)); /* unit 0: a FREE spin, no motor */
+            CLOSE(pw[k].friction_torque, tf, GW_TOL(1e-12, 1e-5), fabs(tf));
+            CLOSE(pw[k].friction_power, -tf * w, GW_TOL(1e-12, 1e-5), fabs(tf * w));
+            CLOSE(pw[k].pto_power, pp, GW_TOL(1e-14, 1e-6), fabs(pp));
+            CLOSE(pw[k].generator_power, pel, GW_TOL(1e-12, 1e-5), fabs(pp));
+            CLOSE(pw[k].motor_electrical_power, mel, GW_TOL(1e-12, 1e-5), fabs(pm));
+            CLOSE(pw[k].net_electrical_power, pel - mel, GW_TOL(1e-12, 1e-5), fabs(pp) + fabs(pm));
+        }
+    }
     /* efficiency < 1: less electrical energy than shaft energy on the generating side */
     assert_true(pw[2].generator_energy < pw[2].pto_energy);
     gw_real sl0 = 0, sl1 = 0;
