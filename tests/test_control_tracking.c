@@ -349,6 +349,38 @@ static void test_bad_inputs(void **state)
     gw_control_free(ch);
 }
 
+/* The precession-amplitude estimate is a first-order low pass discretised
+ * exactly (control.c: alpha = 1 - exp(-dt / tau)): held at a constant eps
+ * from an empty estimator, its eps0^2 / 2 follows the continuous step
+ * response eps^2 (1 - exp(-t / tau)) at every sample, however coarse the
+ * tick (dt = tau / 5 here: the forward-Euler alpha = dt / tau is off by 9 %
+ * after one tick). The first sample only starts the clock (its dt unused). */
+static void test_amplitude_filter_exact(void **state)
+{
+    (void)state;
+    gw_gyro_params g;
+    gw_paper_gyro(&g);
+    gw_control_params p;
+    gw_assert_ok(gw_control_params_init(&p));
+    p.stiffness = 28;
+    p.damping = 40;
+    p.amplitude_time = 0.5;
+    gw_control *c = NULL;
+    gw_assert_ok(gw_control_create(&p, NULL, &g, &c));
+    const double e = 0.3, dt = 0.1;
+    gw_real T = 0;
+    for (int n = 0; n <= 20; ++n) {
+        gw_assert_ok(gw_control_update_dt(c, (gw_real)dt, (gw_real)e, (gw_real)0.2, (gw_real)NAN, &T));
+        gw_control_status st;
+        memset(&st, 0, sizeof st);
+        st.struct_size = sizeof st;
+        gw_assert_ok(gw_control_get_status(c, &st));
+        const double want = sqrt(2 * e * e * (1 - exp(-n * dt / 0.5)));
+        gw_assert_near(st.precession_amplitude, want, GW_TOL(1e-12, 1e-5), GW_TOL(1e-15, 1e-6));
+    }
+    gw_control_free(c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -357,6 +389,7 @@ int main(void)
         cmocka_unit_test(test_converges_regular),
         cmocka_unit_test(test_follows_step),
         cmocka_unit_test(test_bad_inputs),
+        cmocka_unit_test(test_amplitude_filter_exact),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
