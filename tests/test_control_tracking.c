@@ -381,6 +381,56 @@ static void test_amplitude_filter_exact(void **state)
     gw_control_free(c);
 }
 
+/* The reactive term (reactive_scale kappa > 0): k = I_eps w^2 - kappa H^2
+ * w X_h / |Z_h|^2 at the initial frequency (no crossing yet), never below
+ * zero (control.h reactive_scale: bounded below by 0). Z_h from the
+ * hull's own frequency response as zh_mag; kappa = 1 over a frequency
+ * sweep of the paper hull: below its resonance X_h < 0 raises k, above it
+ * (5 and 6 rad/s) the reactive term exceeds I_eps w^2 and k is held at 0. */
+static void test_reactive_stiffness_clamped(void **state)
+{
+    (void)state;
+    gw_hull_params h;
+    gw_gyro_params g;
+    gw_paper_hull(&h);
+    gw_paper_gyro(&g);
+    const double H = g.spin_inertia * g.spin_speed, ie = ieps_of(&g);
+    const double ws[] = {0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 12.0};
+    int clamped = 0, raised = 0;
+    for (size_t i = 0; i < sizeof ws / sizeof ws[0]; ++i) {
+        const double w = ws[i];
+        gw_control_params p;
+        gw_assert_ok(gw_control_params_init(&p));
+        p.mode = GW_CONTROL_TRACKING;
+        p.omega_init = (gw_real)w;
+        p.reactive_scale = 1;
+        gw_control *c = NULL;
+        gw_assert_ok(gw_control_create(&p, &h, &g, &c));
+        /* Z_h = (1/H(jw)) / (jw) + jw I_a, as zh_mag */
+        gw_real re = 0, im = 0;
+        gw_assert_ok(gw_hull_response(&h, (gw_real)w, &re, &im));
+        const double d = (double)re * re + (double)im * im, inv_re = re / d, inv_im = -im / d;
+        const double zr = inv_im / w, zi = -inv_re / w + w * (g.transverse_inertia + g.gimbal_inertia[1]);
+        const double react = H * H * w * zi / (zr * zr + zi * zi);
+        const double kk = ie * w * w - react, want = kk > 0 ? kk : 0;
+        gw_control_status st;
+        memset(&st, 0, sizeof st);
+        st.struct_size = sizeof st;
+        gw_assert_ok(gw_control_get_status(c, &st));
+        print_message("w %.1f: I_eps w^2 %.4g, reactive %.4g, k %.6g (want %.6g)\n", w, ie * w * w, react,
+                      (double)st.stiffness, want);
+        gw_assert_near(st.stiffness, want, 0, GW_TOL(1e-10, 1e-5) * (ie * w * w + fabs(react)));
+        assert_true(st.stiffness >= 0);
+        gw_real T = 0;
+        gw_assert_ok(gw_control_torque(c, (gw_real)0.2, 0, &T));
+        gw_assert_near(T, -0.2 * want, 0, GW_TOL(1e-10, 1e-5) * (ie * w * w + fabs(react)));
+        clamped += kk < 0;
+        raised += react < 0;
+        gw_control_free(c);
+    }
+    assert_true(clamped >= 1 && raised >= 1); /* both sides of the resonance */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -390,6 +440,7 @@ int main(void)
         cmocka_unit_test(test_follows_step),
         cmocka_unit_test(test_bad_inputs),
         cmocka_unit_test(test_amplitude_filter_exact),
+        cmocka_unit_test(test_reactive_stiffness_clamped),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
