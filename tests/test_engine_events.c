@@ -187,12 +187,40 @@ static void test_power_rating(void **state)
     sat_case(INFINITY, 11.5, root(4000.0, 400.0, -1.5));
 }
 
+/* The stage trigonometry (gwi_sincos_near): sin and cos of e0 + d from
+ * those of e0 by angle addition with Taylor polynomials of d, claimed
+ * exact to rounding for |d| <= 0.3 (truncation < 1e-16; float: < 6e-11),
+ * libm beyond. Truth: sinl / cosl of e0 + d in long double. A wrong
+ * coefficient of the d^7 term (8.7e-8 at |d| = 0.3) survived every other
+ * test: the stages' d = h eps' is small in the simulators' cases. */
+static void test_sincos_near(void **state)
+{
+    (void)state;
+    const double e0s[] = {-2.5, -1.0, -0.3, 0.0, 0.4, 1.2, 3.0};
+    double worst = 0;
+    for (size_t i = 0; i < sizeof e0s / sizeof e0s[0]; ++i) {
+        const gw_real e0 = (gw_real)e0s[i], s0 = (gw_real)sin((double)e0), c0 = (gw_real)cos((double)e0);
+        for (int j = -32; j <= 32; ++j) {
+            /* |d| up to 0.3 exactly, then the libm side (0.31, 0.32) */
+            const gw_real d = j == -31 || j == 31 ? (gw_real)(j < 0 ? -0.3 : 0.3) : (gw_real)(0.01 * j);
+            const gw_real e = e0 + d;
+            gw_real sn = 2, cs = 2;
+            gwi_sincos_near(s0, c0, e, e - e0, &sn, &cs);
+            const long double x = (long double)e;
+            const double es = fabs((double)((long double)sn - sinl(x))), ec = fabs((double)((long double)cs - cosl(x)));
+            worst = fmax(worst, fmax(es, ec));
+        }
+    }
+    print_message("sincos_near: worst error %.3g over |d| <= 0.32\n", worst);
+    assert_true(worst < GW_TOL(1e-15, 5e-7));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_entry),         cmocka_unit_test(test_exit),
         cmocka_unit_test(test_clamp),         cmocka_unit_test(test_torque_rating),
-        cmocka_unit_test(test_power_rating),
+        cmocka_unit_test(test_power_rating),  cmocka_unit_test(test_sincos_near),
     };
     return gw_run_tests(tests);
 }
