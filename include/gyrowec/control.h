@@ -100,7 +100,8 @@ typedef struct gw_control_params {
                                       eps0 = sqrt(2) RMS(eps) [s], > 0; default 5 */
     gw_real damping_scale;       /**< multiplies the tuned c, > 0; default 1 */
     int describing_function;     /**< 1: use H_eff (default), 0: H */
-    gw_real df_min;              /**< lower bound of 2 J1(eps0)/eps0, in (0, 1]; default 0.5 */
+    gw_real df_min;              /**< lower bound of 2 J1(eps0)/eps0, in (0, 1]; default 0.5; the factor is df_min
+                                      itself for eps0 past J1's first zero, 3.83 rad */
     /* TRACKING, irregular-sea rule (docs/control.md sections 2 and 7); both 0 = the
        tuned-gimbal rule above. Measured on the paper's AUV in JONSWAP seas:
        impedance_band = 0.3 with reactive_scale = 0.5. */
