@@ -265,6 +265,30 @@ static void test_noise(void **state)
     }
 }
 
+/* R^2 = 1 - SSE/SST of A and of B of fit f over the npts points of h
+   (radfit.h's definition), recomputed from the data and gw_radfit_eval. */
+static void r2_recomputed(const gw_hydro *h, const gw_radfit *f, size_t npts, double *r2a, double *r2b)
+{
+    double ma = 0.0, mb = 0.0, ea = 0.0, eb = 0.0, sa = 0.0, sb = 0.0;
+    for (size_t i = 0; i < npts; ++i) {
+        double w, a, b;
+        gw_assert_ok(gw_hydro_get(h, i, &w, &a, &b));
+        ma += a / (double)npts;
+        mb += b / (double)npts;
+    }
+    for (size_t i = 0; i < npts; ++i) {
+        double w, a, b, am, bm;
+        gw_assert_ok(gw_hydro_get(h, i, &w, &a, &b));
+        gw_assert_ok(gw_radfit_eval(f, w, &am, &bm));
+        ea += (a - am) * (a - am);
+        eb += (b - bm) * (b - bm);
+        sa += (a - ma) * (a - ma);
+        sb += (b - mb) * (b - mb);
+    }
+    *r2a = 1.0 - ea / sa;
+    *r2b = 1.0 - eb / sb;
+}
+
 /* The reported R^2 are 1 - SSE/SST of A and of B on the points used
    (radfit.h), recomputed here from the data and gw_radfit_eval. The fits are
    of too low an order (2 or 4 for a true order 6 or 8) and of noisy data,
@@ -297,24 +321,8 @@ static void test_r2_truth(void **state)
         gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
         gw_assert_ok(gw_radfit_get_quality(f, &q));
         assert_int_equal(q.points_used, npts);
-        double ma = 0.0, mb = 0.0;
-        for (size_t i = 0; i < npts; ++i) {
-            double w, a, b;
-            gw_assert_ok(gw_hydro_get(h, i, &w, &a, &b));
-            ma += a / (double)npts;
-            mb += b / (double)npts;
-        }
-        double ea = 0.0, eb = 0.0, sa = 0.0, sb = 0.0;
-        for (size_t i = 0; i < npts; ++i) {
-            double w, a, b, am, bm;
-            gw_assert_ok(gw_hydro_get(h, i, &w, &a, &b));
-            gw_assert_ok(gw_radfit_eval(f, w, &am, &bm));
-            ea += (a - am) * (a - am);
-            eb += (b - bm) * (b - bm);
-            sa += (a - ma) * (a - ma);
-            sb += (b - mb) * (b - mb);
-        }
-        double r2a = 1.0 - ea / sa, r2b = 1.0 - eb / sb;
+        double r2a, r2b;
+        r2_recomputed(h, f, npts, &r2a, &r2b);
         print_message("  true order %zu, fit %d%s: R2_A %.9f (recomputed %.9f), R2_B %.9f (%.9f)\n",
                       cases[c].n_true, cases[c].order, cases[c].noise > 0 ? " noisy" : "",
                       q.r2_added_mass, r2a, q.r2_damping, r2b);
@@ -346,27 +354,13 @@ static void test_both_r2(void **state)
     gw_assert_ok(gw_radfit_identify(h, &p, &f));
     gw_radfit_quality q = {.struct_size = sizeof(gw_radfit_quality)};
     gw_assert_ok(gw_radfit_get_quality(f, &q));
-    double ma = 0.0, mb = 0.0, ea = 0.0, eb = 0.0, sa = 0.0, sb = 0.0;
-    for (size_t i = 0; i < npts; ++i) {
-        double w, a, b;
-        gw_assert_ok(gw_hydro_get(h, i, &w, &a, &b));
-        ma += a / (double)npts;
-        mb += b / (double)npts;
-    }
-    for (size_t i = 0; i < npts; ++i) {
-        double w, a, b, am, bm;
-        gw_assert_ok(gw_hydro_get(h, i, &w, &a, &b));
-        gw_assert_ok(gw_radfit_eval(f, w, &am, &bm));
-        ea += (a - am) * (a - am);
-        eb += (b - bm) * (b - bm);
-        sa += (a - ma) * (a - ma);
-        sb += (b - mb) * (b - mb);
-    }
+    double r2a, r2b;
+    r2_recomputed(h, f, npts, &r2a, &r2b);
     print_message("  order %zu: R2_A %.6f, R2_B %.6f (recomputed %.6f, %.6f)\n", gw_radfit_order(f),
-                  q.r2_added_mass, q.r2_damping, 1.0 - ea / sa, 1.0 - eb / sb);
+                  q.r2_added_mass, q.r2_damping, r2a, r2b);
     assert_true(gw_radfit_order(f) > 4);
-    assert_true(1.0 - ea / sa >= p.r2_min);
-    assert_true(1.0 - eb / sb >= p.r2_min);
+    assert_true(r2a >= p.r2_min);
+    assert_true(r2b >= p.r2_min);
     gw_radfit_free(f);
     gw_hydro_free(h);
 }
