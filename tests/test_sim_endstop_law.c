@@ -22,7 +22,6 @@
 
 #include <gyrowec/sim.h>
 
-static const double PI = 3.14159265358979323846;
 static const double LIMIT = 0.5;
 
 /* The paper's hull, the paper's gyro with the stop at LIMIT and the
@@ -32,10 +31,7 @@ static gw_sim *stop_sim(double e0, double ed0, double c)
     gw_hull_params h;
     gw_paper_hull(&h);
     gw_gyro_params g;
-    gw_gyro_params_init(&g);
-    g.spin_inertia = 3.07;
-    g.transverse_inertia = 1.53;
-    g.spin_speed = 2400 * 2 * PI / 60;
+    gw_paper_gyro(&g);
     g.model = GW_GYRO_REDUCED;
     g.precession_limit = LIMIT;
     gw_pto_params p;
