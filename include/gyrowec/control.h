@@ -142,7 +142,10 @@ GW_API gw_status gw_control_params_check_reason(const gw_control_params *p, gw_r
 /**
  * @brief Would gw_control_create(p, hull, gyro, &out) succeed? Its status
  *        for these inputs (v0.3), with the first offending field and why;
- *        allocates nothing.
+ *        allocates nothing: it initialises a scratch controller on its own
+ *        stack (3104 B of static frame on a Cortex-M4F in float, -Os; 6032 B
+ *        in double; tools/check-runtime-cross.sh prints it), so call it at
+ *        start-up, not from a small task stack.
  * @param why receives the field ("p.damping", "hull" (NULL in TRACKING),
  *            "gyro.spin_speed" (H^2 overflows), "p.omega_init" (|Z_h| singular
  *            there), the gyro and hull fields as their checks name them) and the
