@@ -494,18 +494,9 @@ int main(int argc, char **argv)
     int rc = 0;
     if (csv) {
         /* the CSV's folder is created, as --out and hydro_info --export-h5 do */
-        char dir[4096] = "";
-        const char *slash = strrchr(csv, '/');
-        size_t dl = slash ? (size_t)(slash - csv) : 0;
         FILE *o = NULL;
-        if (dl < sizeof dir) {
-            memcpy(dir, csv, dl);
-            dir[dl] = '\0';
-        }
-        if (dl >= sizeof dir)
-            fprintf(stderr, "cannot write %s: path too long\n", csv);
-        else if (dl > 0 && gwx_mkdirs(dir) != 0)
-            fprintf(stderr, "cannot create the folder %s of %s: %s\n", dir, csv, strerror(errno));
+        if (gwx_mkdirs_for(csv) != 0)
+            fprintf(stderr, "cannot create the folder of %s: %s\n", csv, strerror(errno));
         else if ((o = fopen(csv, "w")) == NULL)
             fprintf(stderr, "cannot write %s: %s\n", csv, strerror(errno));
         if (!o) {

@@ -46,6 +46,23 @@ static inline int gwx_mkdirs(const char *path)
     return (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) ? 0 : -1;
 }
 
+/* mkdir -p of the folder of the file path `file` (nothing to do for a bare
+ * name or a file in "/"): 0 on success, -1 (errno set) otherwise. */
+static inline int gwx_mkdirs_for(const char *file)
+{
+    char dir[4096];
+    const char *slash = strrchr(file, '/');
+    size_t dl = slash ? (size_t)(slash - file) : 0;
+    if (dl == 0) return 0;
+    if (dl >= sizeof dir) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    memcpy(dir, file, dl);
+    dir[dl] = '\0';
+    return gwx_mkdirs(dir);
+}
+
 /* The output folder of example `name` into buf (created); prints and returns
  * nonzero on failure. given: the --out argument or NULL. */
 static inline int gwx_out_dir(const char *name, const char *given, char *buf, size_t cap)

@@ -352,13 +352,8 @@ int main(int argc, char **argv)
     }
     overview(argv[1], b);
     if (o.export_h5) {
-        char dir[1024];
-        snprintf(dir, sizeof dir, "%s", o.export_h5);
-        char *slash = strrchr(dir, '/');
-        if (slash && slash != dir) {
-            *slash = '\0';
-            if (gwx_mkdirs(dir) != 0) fprintf(stderr, "--export-h5: cannot create %s\n", dir);
-        }
+        if (gwx_mkdirs_for(o.export_h5) != 0)
+            fprintf(stderr, "--export-h5: cannot create the folder of %s: %s\n", o.export_h5, strerror(errno));
         size_t nbb = gw_bem_bodies(b);
         double *cg = calloc(3 * nbb, sizeof *cg), *cb = calloc(3 * nbb, sizeof *cb),
                *vol = calloc(nbb, sizeof *vol);
