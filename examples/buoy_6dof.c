@@ -588,27 +588,20 @@ int main(int argc, char **argv)
 {
     static char defdata[4096], defout[4096];
     opts o = {NULL, NULL, NAN, 0.25, 2.2, 1.0, 3.5, 30, 0, 8, GW_RADFIT_PER_PAIR}; /* seconds: NAN = the default of the mode */
+    const gwx_num_opt num[] = {{"--seconds", &o.seconds}, {"--amplitude", &o.amp}, {"--omega", &o.omega},
+                               {"--hs", &o.hs}, {"--tp", &o.tp}, {"--heading", &o.heading_deg}};
     for (int i = 1; i < argc; ++i) {
         const char *a = argv[i];
         int more = i + 1 < argc;
+        const int nr = gwx_num_option("buoy_6dof", num, sizeof num / sizeof num[0], argc, argv, &i);
+        if (nr < 0) return 2;
+        if (nr > 0) continue;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(argv[0], stdout);
             return 0;
         } else if (strcmp(a, "--data") == 0 && more) o.data = argv[++i];
         else if (strcmp(a, "--out") == 0 && more) o.out = argv[++i];
-        else if (strcmp(a, "--seconds") == 0 && more) {
-            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.seconds)) return 2;
-        } else if (strcmp(a, "--amplitude") == 0 && more) {
-            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.amp)) return 2;
-        } else if (strcmp(a, "--omega") == 0 && more) {
-            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.omega)) return 2;
-        } else if (strcmp(a, "--hs") == 0 && more) {
-            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.hs)) return 2;
-        } else if (strcmp(a, "--tp") == 0 && more) {
-            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.tp)) return 2;
-        } else if (strcmp(a, "--heading") == 0 && more) {
-            if (gwx_arg_double("buoy_6dof", a, argv[++i], &o.heading_deg)) return 2;
-        } else if (strcmp(a, "--design") == 0) o.design = 1;
+        else if (strcmp(a, "--design") == 0) o.design = 1;
         else if (strcmp(a, "--refine-evals") == 0 && more) {
             if (gwx_arg_uint("buoy_6dof", a, argv[++i], 100000u, &o.refine_evals)) return 2;
         }

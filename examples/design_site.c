@@ -103,68 +103,42 @@ int main(int argc, char **argv)
     double prec_deg = 60, pmax = 3000, tmax = INFINITY, mmax = 5000, eta_g = 0.9, eta_m = 0.85, dur = 160;
     unsigned refine_evals = 25, threads = 0;
     gw_gyro_model model = GW_GYRO_FULL;
+    /* the number options (the setting limits in degrees here, in radians
+     * after the loop) */
+    const gwx_num_opt num[] = {
+        {"--j-min", &jmin},
+        {"--j-max", &jmax},
+        {"--rpm-min", &rpm_min},
+        {"--rpm-max", &rpm_max},
+        {"--rim-radius", &rim_r},
+        {"--rim-speed", &rim_v},
+        {"--precession-limit", &prec_deg},
+        {"--power-max", &pmax},
+        {"--torque-max", &tmax},
+        {"--motor-power-max", &mmax},
+        {"--eta-g", &eta_g},
+        {"--eta-m", &eta_m},
+        {"--setting-min", &set_min},
+        {"--setting-max", &set_max},
+        {"--duration", &dur}};
     for (int i = 1; i < argc; ++i) {
         const char *a = argv[i];
         int more = i + 1 < argc;
+        const int nr = gwx_num_option("design_site", num, sizeof num / sizeof num[0], argc, argv, &i);
+        if (nr < 0) return 2;
+        if (nr > 0) continue;
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
             usage(stdout, argv[0]);
             return 0;
         } else if (!strcmp(a, "--scatter") && more) scatter_path = argv[++i];
         else if (!strcmp(a, "--out") && more) out = argv[++i];
         else if (!strcmp(a, "--csv")) csv = 1;
-        else if (!strcmp(a, "--j-min") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &jmin)) return 2;
-        }
-        else if (!strcmp(a, "--j-max") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &jmax)) return 2;
-        }
-        else if (!strcmp(a, "--rpm-min") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &rpm_min)) return 2;
-        }
-        else if (!strcmp(a, "--rpm-max") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &rpm_max)) return 2;
-        }
-        else if (!strcmp(a, "--rim-radius") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &rim_r)) return 2;
-        }
-        else if (!strcmp(a, "--rim-speed") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &rim_v)) return 2;
-        }
-        else if (!strcmp(a, "--precession-limit") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &prec_deg)) return 2;
-        }
-        else if (!strcmp(a, "--power-max") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &pmax)) return 2;
-        }
-        else if (!strcmp(a, "--torque-max") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &tmax)) return 2;
-        }
-        else if (!strcmp(a, "--motor-power-max") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &mmax)) return 2;
-        }
-        else if (!strcmp(a, "--eta-g") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &eta_g)) return 2;
-        }
-        else if (!strcmp(a, "--eta-m") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &eta_m)) return 2;
-        }
         else if (!strcmp(a, "--schedule")) schedule = 1;
-        else if (!strcmp(a, "--setting-min") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &set_min)) return 2;
-            set_min *= PI / 180;
-        }
-        else if (!strcmp(a, "--setting-max") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &set_max)) return 2;
-            set_max *= PI / 180;
-        }
         else if (!strcmp(a, "--power-saturates")) psat = 1;
         else if (!strcmp(a, "--df")) dfrule = 1;
         else if (!strcmp(a, "--no-refine")) refine = 0;
         else if (!strcmp(a, "--refine-evals") && more) {
             if (gwx_arg_uint("design_site", a, argv[++i], 100000u, &refine_evals)) return 2;
-        }
-        else if (!strcmp(a, "--duration") && more) {
-            if (gwx_arg_double("design_site", a, argv[++i], &dur)) return 2;
         }
         else if (!strcmp(a, "--threads") && more) {
             if (gwx_arg_uint("design_site", a, argv[++i], 256u, &threads)) return 2;
@@ -184,6 +158,8 @@ int main(int argc, char **argv)
             return 2;
         }
     }
+    set_min *= PI / 180; /* NAN (not given) stays NAN */
+    set_max *= PI / 180;
     if (gwx_mkdirs(out) != 0) {
         fprintf(stderr, "design_site: cannot create %s: %s\n", out, strerror(errno));
         return 1;

@@ -161,6 +161,26 @@ static inline int gwx_arg_uint(const char *prog, const char *opt, const char *s,
     return 1;
 }
 
+/* A table of number options: "--name VALUE" parsed whole into *v. */
+typedef struct gwx_num_opt {
+    const char *name;
+    double *v;
+} gwx_num_opt;
+
+/* When argv[*i] is one of the n options of t and a value follows it: parses
+ * it (gwx_arg_double) and steps *i past it. Returns 1 (parsed), 0 (not one
+ * of them, or no value after it) or -1 (a bad value, printed: exit 2). */
+static inline int gwx_num_option(const char *prog, const gwx_num_opt *t, size_t n, int argc, char **argv,
+                                 int *i)
+{
+    for (size_t k = 0; k < n; ++k)
+        if (*i + 1 < argc && strcmp(argv[*i], t[k].name) == 0) {
+            *i += 1;
+            return gwx_arg_double(prog, t[k].name, argv[*i], t[k].v) ? -1 : 1;
+        }
+    return 0;
+}
+
 /* 1 when gnuplot is on PATH. */
 static inline int gwx_have_gnuplot(void)
 {
