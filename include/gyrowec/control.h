@@ -145,8 +145,7 @@ GW_API gw_status gw_control_params_check_reason(const gw_control_params *p, gw_r
  *        allocates nothing: it initialises a scratch controller on its own
  *        stack (3104 B of static frame on a Cortex-M4F in float, -Os; 6032 B
  *        in double; tools/check-runtime-cross.sh holds the float figure to
- *        3328 B), so call it at
- *        start-up, not from a small task stack.
+ *        3328 B), so call it at start-up, not from a small task stack.
  * @param why receives the field ("p.damping", "hull" (NULL in TRACKING),
  *            "gyro.spin_speed" (H^2 overflows), "p.omega_init" (|Z_h| singular
  *            there), the gyro and hull fields as their checks name them) and the
