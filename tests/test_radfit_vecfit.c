@@ -596,6 +596,29 @@ static void test_lawson(void **state)
     print_message("Lawson: largest error %.4g (LS %.4g), RMS %.4g (LS %.4g), of max|K|\n", emax[1],
                   emax[0], rms[1], rms[0]);
     assert_true(fabs(emax[0] - o[0].err_max) <= 1e-9);
+    /* the fit's own R^2 of A and B (what the order rule reads: o->r2a, r2b,
+       r2_min), recomputed from its poles and residues: 1 - SSE / SST about
+       the data's mean, A's model A_inf + Im K / w */
+    {
+        double ea = 0.0, eb = 0.0, sa = 0.0, sb = 0.0;
+        for (int q = 0; q < GWT_NW; ++q) {
+            double complex k = 0.0;
+            for (size_t m = 0; m < o[0].n; ++m)
+                k += o[0].res[0][m] / (I * om[q] - o[0].pole[m]);
+            double am = o[0].ainf[0] + cimag(k) / om[q], bm = creal(k);
+            ea += (A[q] - am) * (A[q] - am);
+            eb += (B[q] - bm) * (B[q] - bm);
+            sa += (A[q] - ma) * (A[q] - ma);
+            sb += (B[q] - mb) * (B[q] - mb);
+        }
+        double r2a = 1.0 - ea / sa, r2b = 1.0 - eb / sb;
+        print_message("LS fit: R2_A %.9f (recomputed %.9f), R2_B %.9f (%.9f)\n", o[0].r2a[0], r2a,
+                      o[0].r2b[0], r2b);
+        assert_true(r2a < 1.0 - 1e-6 && r2b < 1.0 - 1e-6); /* the noise: not an exact fit */
+        gw_assert_near(o[0].r2a[0], r2a, 1e-9, 1e-9 * (1.0 - r2a));
+        gw_assert_near(o[0].r2b[0], r2b, 1e-9, 1e-9 * (1.0 - r2b));
+        assert_true(o[0].r2_min == fmin(o[0].r2a[0], o[0].r2b[0]));
+    }
     assert_true(rms[1] >= rms[0] * (1.0 - 1e-12));
     assert_true(rms[0] <= emax[1]);
     assert_true(emax[1] <= 0.9 * emax[0]);
