@@ -15,7 +15,7 @@ foreach(src IN LISTS GW_EXAMPLE_SOURCES)
   target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L
     GW_EXAMPLES_OUT_BASE="${CMAKE_CURRENT_BINARY_DIR}" GW_EXAMPLES_DATA_DIR="${GW_DATA_DIR}")
   target_compile_options(${name} PRIVATE ${GW_WARNINGS})
-  target_link_libraries(${name} PRIVATE gyrowec::gyrowec m Threads::Threads)
+  target_link_libraries(${name} PRIVATE gyrowec::gyrowec m Threads::Threads ${CMAKE_DL_LIBS})
 endforeach()
 
 # The main example run by `cmake --workflow --preset demo`.

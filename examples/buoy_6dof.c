@@ -112,7 +112,9 @@ static void usage(const char *prog, FILE *f)
             "                  0: none)\n"
             "  --method M      whole-body radiation fit: per-pair (default) or vecfit (shared\n"
             "                  poles per coupled DOF group, minimal realisation; docs/radfit.md)\n"
-            "  --help          this text\n",
+            "  --help          this text\n\n"
+            "  BLAS runs one thread unless OPENBLAS_NUM_THREADS (or OMP_NUM_THREADS) is set:\n"
+            "  the fits' matrices are small (docs/user-guide.md, section 4)\n",
             prog);
 }
 
@@ -590,6 +592,7 @@ int main(int argc, char **argv)
     opts o = {NULL, NULL, NAN, 0.25, 2.2, 1.0, 3.5, 30, 0, 8, GW_RADFIT_PER_PAIR}; /* seconds: NAN = the default of the mode */
     const gwx_num_opt num[] = {{"--seconds", &o.seconds}, {"--amplitude", &o.amp}, {"--omega", &o.omega},
                                {"--hs", &o.hs}, {"--tp", &o.tp}, {"--heading", &o.heading_deg}};
+    gwx_blas_one_thread(); /* unless OPENBLAS_NUM_THREADS is set: gw_example.h */
     for (int i = 1; i < argc; ++i) {
         const char *a = argv[i];
         int more = i + 1 < argc;

@@ -90,7 +90,9 @@ static void usage(FILE *f, const char *argv0)
             "  --threads N           threads for the time domain and the schedule's sea states;\n"
             "                        0..256, default 0 = all processors\n"
             "  --quiet               no progress\n"
-            "  --help                this text\n",
+            "  --help                this text\n\n"
+            "  BLAS runs one thread unless OPENBLAS_NUM_THREADS (or OMP_NUM_THREADS) is set:\n"
+            "  the fits' matrices are small (docs/user-guide.md, section 4)\n",
             argv0, GW_EXAMPLE_OUT_DEFAULT);
 }
 
@@ -121,6 +123,7 @@ int main(int argc, char **argv)
         {"--setting-min", &set_min},
         {"--setting-max", &set_max},
         {"--duration", &dur}};
+    gwx_blas_one_thread(); /* unless OPENBLAS_NUM_THREADS is set: gw_example.h */
     for (int i = 1; i < argc; ++i) {
         const char *a = argv[i];
         int more = i + 1 < argc;

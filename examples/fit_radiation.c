@@ -81,7 +81,9 @@ static void usage(FILE *o, const char *prog)
             "  --csv OUT.csv      write omega [rad/s], A, B (data and fit, SI) and in-band flags\n"
             "                     (default: no CSV; its folder is created if missing)\n"
             "  --png OUT.png      plot the CSV with gnuplot (needs --csv; default: no plot)\n"
-            "  --help             this text\n",
+            "  --help             this text\n\n"
+            "  BLAS runs one thread unless OPENBLAS_NUM_THREADS (or OMP_NUM_THREADS) is set:\n"
+            "  the fits' matrices are small (docs/user-guide.md, section 4)\n",
             prog);
 }
 
@@ -322,6 +324,7 @@ int main(int argc, char **argv)
     gw_radfit_params p;
     gw_radfit_params_init(&p);
     p.log = print_log;
+    gwx_blas_one_thread(); /* unless OPENBLAS_NUM_THREADS is set: gw_example.h */
     for (int i = 2; i < argc; ++i) {
         const char *a = argv[i];
         int more = argc - i - 1;

@@ -20,12 +20,39 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#if defined(__unix__) || defined(__APPLE__)
+#  include <dlfcn.h>
+#  define GWX_HAVE_DLOPEN 1
+#endif
 
 #include <gyrowec/gyrowec.h>
 
 #ifndef GW_EXAMPLES_OUT_BASE
 #  define GW_EXAMPLES_OUT_BASE "."
 #endif
+
+/* One BLAS thread, unless the user chose a count (OPENBLAS_NUM_THREADS,
+ * GOTO_NUM_THREADS or OMP_NUM_THREADS set): the radiation fits' and the
+ * designs' matrices are small, and OpenBLAS's extra threads only spin
+ * (docs/user-guide.md section 4). The thread count is process-wide state,
+ * which a program may set and the library must not: hence here. Looked up
+ * at run time (openblas_set_num_threads), so that the examples link against
+ * any BLAS; without OpenBLAS this does nothing. */
+static inline void gwx_blas_one_thread(void)
+{
+#ifdef GWX_HAVE_DLOPEN
+    if (getenv("OPENBLAS_NUM_THREADS") || getenv("GOTO_NUM_THREADS") || getenv("OMP_NUM_THREADS")) return;
+    void *self = dlopen(NULL, RTLD_LAZY);
+    if (!self) return;
+    void *sym = dlsym(self, "openblas_set_num_threads");
+    if (sym) {
+        void (*set)(int);
+        memcpy(&set, &sym, sizeof set); /* ISO C has no object-to-function pointer cast */
+        set(1);
+    }
+    dlclose(self);
+#endif
+}
 
 /* mkdir -p: 0 on success (the folder exists afterwards). */
 static inline int gwx_mkdirs(const char *path)
