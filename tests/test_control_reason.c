@@ -117,6 +117,39 @@ static void test_create_reason(void **state)
     gb.spin_inertia = (gw_real)(GW_TEST_FLOAT ? 1e20 : 1e160);
     gb.spin_speed = (gw_real)(GW_TEST_FLOAT ? 1e20 : 1e160);
     expect_create(&p, &h, &gb, GW_ENONFINITE, "gyro.spin_speed");
+    hb = h;
+    hb.struct_size = 8;
+    expect_create(&p, &hb, &g, GW_EINVAL, "hull.struct_size");
+    /* |Z_h| zero at a sample of the rule: no radiation memory or damping and
+     * G = m w^2 at w = 1, m = I_h + I_eps = 2.5 + 1.5 = 4 (all exact), so
+     * Z_h(1) = j (1 m - G/1) = 0 exactly in both precisions */
+    {
+        gw_hull_params hz;
+        gw_gyro_params gz = g;
+        _Alignas(GW_CONTROL_ALIGN) static unsigned char mem[GW_CONTROL_WORKSPACE_BYTES];
+        gw_control *c = (gw_control *)&p; /* a sentinel: must stay */
+        gw_hull_params_init(&hz);
+        hz.inertia = (gw_real)2.5;
+        hz.restoring = 4;
+        gz.transverse_inertia = (gw_real)1.5;
+        gz.gimbal_inertia[1] = 0;
+        p.omega_init = 1;
+        expect_create(&p, &hz, &gz, GW_ESING, "p.omega_init");
+        gw_assert_status(gw_control_init_static(&p, &hz, &gz, mem, sizeof mem, &c), GW_ESING);
+        assert_ptr_equal(c, (gw_control *)&p);
+        /* a band of 0.5: the sample w (1 + 0.5) = 1.5 is the resonance of
+         * G = 9 (1.5 m = 6 = 9/1.5), the others are not */
+        hz.restoring = 9;
+        expect_create(&p, &hz, &gz, GW_OK, "");
+        p.impedance_band = (gw_real)0.5;
+        expect_create(&p, &hz, &gz, GW_ESING, "p.omega_init");
+        p.impedance_band = (gw_real)0.25; /* samples 0.75..1.25: none singular */
+        expect_create(&p, &hz, &gz, GW_OK, "");
+        /* FIXED mode evaluates no impedance */
+        p.mode = GW_CONTROL_FIXED;
+        p.impedance_band = (gw_real)0.5;
+        expect_create(&p, &hz, &gz, GW_OK, "");
+    }
 }
 
 /* gw_control_update_dt: the controller told intervals. Truth: a pitch rate

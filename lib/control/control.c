@@ -241,32 +241,25 @@ gw_status gw_control_params_check_reason(const gw_control_params *p, gw_reason *
     return control_params_in(&tmp, p, why);
 }
 
-/* The caller's sets copied (any accepted struct_size) and validated. */
+/* The caller's control and gyro sets copied (any accepted struct_size) and
+ * validated. The hull's (1.2 KB in float, 2.3 KB in double: its radiation
+ * model) is validated where it is, not copied onto the stack: its one
+ * accepted layout is the current one, so a copy would hold the caller's bits
+ * (gwi_hull_params_check_why). */
 typedef struct ctl_in {
     gw_control_params p;
-    gw_hull_params hull;
     gw_gyro_params gyro;
 } ctl_in;
 
 /* The gyro and hull sets are checked by their modules (lib/gyro,
  * lib/cummins), which name the field ("gyro.spin_speed", "hull.inertia"). */
-static gw_status gyro_in(gw_gyro_params *dst, const gw_gyro_params *src, gw_reason *why)
-{
-    return gwi_gyro_params_in_why(dst, src, why);
-}
-
-static gw_status hull_in(gw_hull_params *dst, const gw_hull_params *src, gw_reason *why)
-{
-    return gwi_hull_params_in_why(dst, src, why);
-}
-
 static gw_status check_all(const gw_control_params *p, const gw_hull_params *hull,
                            const gw_gyro_params *gyro, ctl_in *in, gw_reason *why)
 {
     GWI_TRY(control_params_in(&in->p, p, why));
-    GWI_TRY(gyro_in(&in->gyro, gyro, why));
+    GWI_TRY(gwi_gyro_params_in_why(&in->gyro, gyro, why));
     if (hull) {
-        GWI_TRY(hull_in(&in->hull, hull, why));
+        GWI_TRY(gwi_hull_params_check_why(hull, why));
     } else if (in->p.mode == GW_CONTROL_TRACKING) {
         return GWI_WHY(why, GW_EINVAL, "hull", "must not be NULL in GW_CONTROL_TRACKING");
     }
@@ -283,11 +276,22 @@ gw_status gw_control_workspace_size(const gw_control_params *p, const gw_hull_pa
     return GW_OK;
 }
 
-/* |Z_h(w)| and *xh = Im Z_h (gwi_hull_impedance; the model was checked at creation). */
-static gw_status hull_impedance(const gw_control *c, gw_real w, gw_real *mag, gw_real *xh)
+/* The inertia the hull carries with it: I_h + A_inf + the gyro's about the
+ * pitch axis (m_hull). */
+CTL_INLINE gw_real hull_mass(const gw_hull_params *hull, const gw_gyro_params *gyro)
+{
+    return hull->inertia + hull->a_inf + gyro->transverse_inertia + gyro->gimbal_inertia[1];
+}
+
+/* |Z_h(w)| and *xh = Im Z_h (gwi_hull_impedance) of a validated radiation
+ * model rad with its blocks bl, carried inertia m, damping bv, restoring g:
+ * the controller's (rule_impedance) or, before any controller exists, the
+ * caller's sets (gw_control_check_reason). */
+CTL_INLINE gw_status hull_impedance(const gw_radiation *rad, const gwi_rad_blocks *bl, gw_real m, gw_real bv,
+                                    gw_real g, gw_real w, gw_real *mag, gw_real *xh)
 {
     gw_real re, im, z;
-    GWI_TRY(gwi_hull_impedance(&c->rad, &c->bl, c->m_hull, c->bv, c->g, w, &re, &im));
+    GWI_TRY(gwi_hull_impedance(rad, bl, m, bv, g, w, &re, &im));
     z = gwi_hypot(re, im);
     if (!GWI_FINITE(z) || !(z > GWI_R(0.0))) return GW_ESING;
     *mag = z;
@@ -295,24 +299,48 @@ static gw_status hull_impedance(const gw_control *c, gw_real w, gw_real *mag, gw
     return GW_OK;
 }
 
+/* The rule's samples of band b about w: w_j = w (1 + b j/2), j = -n..n,
+ * n = rule_n(b) (one sample, w, for band 0). */
+CTL_INLINE int rule_n(gw_real b) { return b > GWI_R(0.0) ? 2 : 0; }
+CTL_INLINE gw_real rule_w(gw_real w, gw_real b, int j) { return w * (GWI_R(1.0) + GWI_R(0.5) * b * (gw_real)j); }
+
 /* The rule's impedance at w: |Z_h(w)| (band 0), or the RMS of |Z_h| at the
  * 5 samples w_j = w (1 + b j/2), j = -2..2 (for a flat band, the resistive
  * load H^2/c that maximises the summed linear power is near this RMS).
  * *react receives mean(w_j X_h(w_j)/|Z_h(w_j)|^2), the conjugate-optimum
- * reactive term of physics.md section 4 averaged over the same samples. */
+ * reactive term of physics.md section 4 averaged over the same samples.
+ * It fails (the status of the first failing sample) exactly where
+ * rule_check does. */
 static gw_status rule_impedance(const gw_control *c, gw_real w, gw_real *mag, gw_real *react)
 {
     const gw_real b = c->p.impedance_band;
     gw_real z, x, z2 = GWI_R(0.0), r = GWI_R(0.0);
-    int j, n = b > GWI_R(0.0) ? 2 : 0;
+    int j, n = rule_n(b);
     for (j = -n; j <= n; ++j) {
-        gw_real wj = w * (GWI_R(1.0) + GWI_R(0.5) * b * (gw_real)j);
-        GWI_TRY(hull_impedance(c, wj, &z, &x));
+        gw_real wj = rule_w(w, b, j);
+        GWI_TRY(hull_impedance(&c->rad, &c->bl, c->m_hull, c->bv, c->g, wj, &z, &x));
         z2 += z * z;
         r += wj * x / (z * z);
     }
     *mag = n ? gwi_sqrt(z2 / (gw_real)(2 * n + 1)) : z;
     *react = r / (gw_real)(2 * n + 1);
+    return GW_OK;
+}
+
+/* Would rule_impedance at p->omega_init fail for a controller created from
+ * these validated sets (TRACKING, hull not NULL)? Its samples, evaluated
+ * from the caller's sets where they are (no scratch controller): its
+ * status. */
+static gw_status rule_check(const gw_control_params *p, const gw_hull_params *hull, const gw_gyro_params *gyro)
+{
+    gwi_rad_blocks bl;
+    gw_real z, x;
+    const gw_real m = hull_mass(hull, gyro), b = p->impedance_band;
+    int j, n = rule_n(b);
+    gwi_radiation_blocks(&hull->radiation, &bl);
+    for (j = -n; j <= n; ++j)
+        GWI_TRY(hull_impedance(&hull->radiation, &bl, m, hull->linear_damping, hull->restoring,
+                               rule_w(p->omega_init, b, j), &z, &x));
     return GW_OK;
 }
 
@@ -390,8 +418,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     ctl_in in;
     GWI_TRY(st = check_all(p, hull, gyro, &in, NULL));
     p = &in.p;
-    gyro = &in.gyro;
-    if (hull) hull = &in.hull;
+    gyro = &in.gyro; /* hull: the caller's set, validated where it is (check_all) */
     if (bytes < sizeof(gw_control)) return GW_ENOMEM;
     ieps = gyro->transverse_inertia + gyro->gimbal_inertia[0];
     H = gyro->spin_inertia * gyro->spin_speed;
@@ -405,7 +432,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     c->H = H;
     if (hull) {
         c->has_hull = 1;
-        c->m_hull = hull->inertia + hull->a_inf + gyro->transverse_inertia + gyro->gimbal_inertia[1];
+        c->m_hull = hull_mass(hull, gyro);
         c->bv = hull->linear_damping;
         c->g = hull->restoring;
         c->rad = hull->radiation;
@@ -466,18 +493,18 @@ gw_status gw_control_create(const gw_control_params *p, const gw_hull_params *hu
 gw_status gw_control_check_reason(const gw_control_params *p, const gw_hull_params *hull,
                                   const gw_gyro_params *gyro, gw_reason *why)
 {
-    gwi_why_clear(why);
-    _Alignas(GW_CONTROL_ALIGN) gw_control tmp;
-    gw_control *c = NULL;
     gw_status st;
+    gw_real H;
     ctl_in in;
+    gwi_why_clear(why);
     GWI_TRY(st = check_all(p, hull, gyro, &in, why));
-    /* what creation computes beyond the checks, in a scratch object on the stack */
-    st = gw_control_init_static(p, hull, gyro, &tmp, sizeof tmp, &c);
-    memset(&tmp, 0, sizeof tmp);
-    if (st == GW_ENONFINITE)
-        return GWI_WHY(why, st, "gyro.spin_speed", "H = spin_inertia spin_speed so large that H^2 overflows");
-    if (st != GW_OK)
+    /* what creation computes beyond the checks (gw_control_init_static),
+     * from the validated sets: no scratch controller */
+    H = in.gyro.spin_inertia * in.gyro.spin_speed;
+    if (!GWI_FINITE(H * H))
+        return GWI_WHY(why, GW_ENONFINITE, "gyro.spin_speed", "H = spin_inertia spin_speed so large that H^2 overflows");
+    /* TRACKING: hull is not NULL (check_all) */
+    if (in.p.mode == GW_CONTROL_TRACKING && (st = rule_check(&in.p, hull, &in.gyro)) != GW_OK)
         return GWI_WHY(why, st, "p.omega_init", "|Z_h| of the hull is 0 or not finite there");
     if (!GWI_HAVE_HEAP)
         return GWI_WHY(why, GW_EUNSUP, "gw_control_create", "GW_NO_HEAP build: use gw_control_init_static");

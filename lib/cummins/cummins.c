@@ -84,15 +84,23 @@ static gw_status hull_validate(const gw_hull_params *p, gw_reason *why)
     return radiation_check(&p->radiation, why);
 }
 
-gw_status gwi_hull_params_in_why(gw_hull_params *dst, const gw_hull_params *src, gw_reason *why)
+/* The caller's set validated where it is, without a copy: gw_hull_params
+ * has one accepted layout, the current one (gwi_struct_in with
+ * GWI_LAYOUT_SAME: struct_size must be sizeof(gw_hull_params)), so a copy
+ * would hold the caller's bits. For a caller that must not put 1.2 KB
+ * (float) of radiation model on its stack (gw_control_init_static and
+ * _check_reason, the hull checks below). */
+gw_status gwi_hull_params_check_why(const gw_hull_params *src, gw_reason *why)
 {
-    (void)gw_hull_params_init(dst); /* NULL: GW_EINVAL, nothing written */
-    GWI_TRY(GWI_PARAMS_IN(dst, src, GWI_LAYOUT_SAME(gw_hull_params), why, "hull",
-                          "hull.struct_size", "must be sizeof(gw_hull_params) (set by gw_hull_params_init)"));
-    return hull_validate(dst, why);
+    gwi_why_clear(why);
+    if (!src) return GWI_WHY(why, GW_EINVAL, "hull", "must not be NULL");
+    if (src->struct_size != sizeof *src)
+        return GWI_WHY(why, GW_EINVAL, "hull.struct_size", "must be sizeof(gw_hull_params) (set by gw_hull_params_init)");
+    return hull_validate(src, why);
 }
 
-/* Copy of the caller's set (any accepted struct_size) over the defaults, validated. */
+/* Copy of the caller's set (its one accepted layout), validated; dst is not
+ * written on failure. */
 gw_status gwi_hull_params_in(gw_hull_params *dst, const gw_hull_params *src)
 {
     return gwi_hull_params_in_why(dst, src, NULL);
@@ -100,15 +108,12 @@ gw_status gwi_hull_params_in(gw_hull_params *dst, const gw_hull_params *src)
 
 gw_status gw_hull_params_check(const gw_hull_params *p)
 {
-    gw_hull_params tmp;
-    return gwi_hull_params_in(&tmp, p);
+    return gwi_hull_params_check_why(p, NULL);
 }
 
 gw_status gw_hull_params_check_reason(const gw_hull_params *hull, gw_reason *why)
 {
-    gwi_why_clear(why);
-    gw_hull_params tmp;
-    return gwi_hull_params_in_why(&tmp, hull, why);
+    return gwi_hull_params_check_why(hull, why);
 }
 
 /* K(jw) of a modal state space, block by block. */
