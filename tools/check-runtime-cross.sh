@@ -49,8 +49,11 @@ for prec in double float; do
   # budgets (measured + about 7 %). A large frame belongs out of line on the
   # branch that needs it: kernel_dense's 2264 B elimination matrix inlined
   # into gwi_radiation_kernel made every retuning tick take 2896 B of stack
-  # instead of 672 B (docs/embedding.md "Stack"). The last one is setup
-  # only (a scratch controller on its frame; control.h says so).
+  # instead of 672 B (docs/embedding.md "Stack"). The last two are setup,
+  # held so that a firmware can validate and create its controller from a
+  # small task stack: gw_control_check_reason's frame held a scratch
+  # controller (3104 B) and gw_control_init_static's a copy of the hull's
+  # radiation model (1360 B) until the ctlstack branch (224 B, 184 B).
   if [ "$prec" = float ]; then
     while read -r f fn budget; do
       fr=$(awk -F'\t' -v f="$f" -v fn="$fn" '{n = split($1, a, ":"); if (a[n] == fn && index(a[1], f) > 0) print $2}' \
@@ -70,7 +73,8 @@ lib/body/body_step.c gw_body_sim_step 880
 lib/control/control.c gw_control_update 64
 lib/control/control.c update 488
 lib/cummins/cummins.c gwi_radiation_kernel 64
-lib/control/control.c gw_control_check_reason 3328
+lib/control/control.c gw_control_check_reason 240
+lib/control/control.c gw_control_init_static 200
 FRAMES
     echo "  stack frames (float, -Os, gcc -fstack-usage): $(cat "$dir/frames.txt")"
   fi
