@@ -142,10 +142,14 @@ GW_API gw_status gw_control_params_check_reason(const gw_control_params *p, gw_r
 /**
  * @brief Would gw_control_create(p, hull, gyro, &out) succeed? Its status
  *        for these inputs (v0.3), with the first offending field and why;
- *        allocates nothing: it initialises a scratch controller on its own
- *        stack (3104 B of static frame on a Cortex-M4F in float, -Os; 6032 B
- *        in double; tools/check-runtime-cross.sh holds the float figure to
- *        3328 B), so call it at start-up, not from a small task stack.
+ *        allocates nothing and builds no scratch controller: it computes
+ *        what creation computes beyond the checks (H^2, the rule's |Z_h| at
+ *        omega_init) from the sets where they are. Stack on a Cortex-M4F
+ *        (-Os, GW_NO_REASONS, arm-none-eabi-gcc 12.2.1, 2026-12-24): a 224 B static frame
+ *        in float (368 B in double; tools/check-runtime-cross.sh holds the
+ *        float frame to 240 B), 312 B (676 B) for the whole call with libm,
+ *        the paper hull; it was 3104 B (6032 B) of frame before v0.3's
+ *        fix, 4624 B (9148 B) in all, too much for a small task stack.
  * @param why receives the field ("p.damping", "hull" (NULL in TRACKING),
  *            "gyro.spin_speed" (H^2 overflows), "p.omega_init" (|Z_h| singular
  *            there), the gyro and hull fields as their checks name them) and the
@@ -185,9 +189,17 @@ GW_API gw_status gw_control_workspace_size(const gw_control_params *p, const gw_
                                            const gw_gyro_params *gyro, size_t *bytes);
 
 /**
- * @brief Place a controller in caller memory (no heap).
+ * @brief Place a controller in caller memory (no heap). Stack on a
+ *        Cortex-M4F (-Os, GW_NO_REASONS, arm-none-eabi-gcc 12.2.1,
+ *        2026-12-24): a 184 B static frame in float (328 B in double; held
+ *        to 200 B by tools/check-runtime-cross.sh), 344 B (764 B) for the
+ *        whole call with the rule's |Z_h| and libm, the paper hull; 1360 B
+ *        of frame, 1520 B in all, before v0.3's fix (a stack copy of the
+ *        hull set).
  * @param mem   at least gw_control_workspace_size() bytes, aligned to
- *              GW_CONTROL_ALIGN; must outlive the controller; never freed by gyrowec.
+ *              GW_CONTROL_ALIGN; must outlive the controller; never freed by
+ *              gyrowec; must not overlap p, hull or gyro (the sets are read,
+ *              the hull's where it is, after mem is cleared).
  * @return GW_OK; GW_EINVAL (NULL, misaligned, invalid parameters);
  *         GW_ENONFINITE; GW_ENOMEM (bytes too small); GW_ESING (|Z_h(omega_init)| = 0).
  *         *out untouched on failure.
