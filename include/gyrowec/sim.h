@@ -123,11 +123,16 @@ GW_API gw_status gw_sim_check_reason(const gw_sim_params *p, const gw_hull_param
                                      const gw_wave *wave, gw_reason *why);
 
 /**
- * @brief Place a simulator in caller memory (no heap at all).
+ * @brief Place a simulator in caller memory (no heap at all). Stack on a
+ *        Cortex-M4F (-Os, GW_NO_REASONS, arm-none-eabi-gcc 12.2.1,
+ *        2026-12-24): a 176 B static frame in float; 1344 B before v0.3's
+ *        fix (a stack copy of the hull set).
  * @param mem   at least gw_sim_workspace_size() bytes, aligned to
  *              GW_SIM_ALIGN; must outlive the simulator and must not be
  *              moved or copied (the object points into it); never freed
- *              by gyrowec.
+ *              by gyrowec; must not overlap p, hull, gyro, pto or wave (the
+ *              hull set and the wave are read where they are, after mem is
+ *              cleared).
  * @param bytes size of mem.
  * @return GW_OK; GW_EINVAL (NULL, misaligned mem, invalid parameters);
  *         GW_ENONFINITE; GW_ESIZE (wave->n, as gw_sim_create); GW_ENOMEM

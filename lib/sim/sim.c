@@ -98,10 +98,13 @@ static gw_status pto_in(gw_pto_params *dst, const gw_pto_params *src, gw_reason 
 }
 
 /* The caller's sets copied (any accepted struct_size) and validated; gyro
- * and pto point into it or are NULL. */
+ * and pto point into it or are NULL. The hull set (its one accepted layout
+ * is the current one: a copy would hold the caller's bits) is validated
+ * where it is: a copy would put its radiation model, 1.2 KB in float, on
+ * the stack of every set-up call. */
 typedef struct sim_in {
     gw_sim_params p;
-    gw_hull_params hull;
+    const gw_hull_params *hull;
     gw_gyro_params gyro_v;
     gw_pto_params pto_v;
     const gw_gyro_params *gyro;
@@ -115,7 +118,8 @@ static gw_status check_all(const gw_sim_params *p, const gw_hull_params *hull,
                            const gw_wave *wave, size_t *bytes, sim_in *in, gw_reason *why)
 {
     GWI_TRY(gwi_sim_params_in_why(&in->p, p, why));
-    GWI_TRY(gwi_hull_params_in_why(&in->hull, hull, why));
+    GWI_TRY(gwi_hull_params_check_why(hull, why));
+    in->hull = hull;
     in->gyro = NULL;
     in->pto = NULL;
     if (gyro) {
@@ -222,7 +226,7 @@ gw_status gw_sim_init_static(const gw_sim_params *p, const gw_hull_params *hull,
     GWI_TRY(check_all(p, hull, gyro, pto, wave, &need, &in, NULL));
     if (bytes < need) return GW_ENOMEM;
     p = &in.p;
-    hull = &in.hull;
+    hull = in.hull;
     gyro = in.gyro;
     pto = in.pto;
 
