@@ -17,7 +17,8 @@
  * The order is raised from order_min until both R^2 reach r2_min.
  * This file holds the stages (arguments -> band and bad points -> scales ->
  * workspace -> order search -> model); the fit of one order is in
- * identify_sk.c (shared types in identify_impl.h).
+ * identify_sk.c (shared types in identify_impl.h), the bad-point rule in
+ * badpoints.c.
  */
 #include "radfit/identify_impl.h"
 #include "common/gw_internal.h"
@@ -64,85 +65,6 @@ void gwi_radfit_log(const gw_radfit_params *p, gw_status s, const char *fmt, ...
     va_end(ap);
 }
 
-
-/* ------------------------------------------------------------------------ */
-/* bad points                                                                */
-
-/* Lagrange cubic through 4 neighbours, evaluated at xi */
-static double lagr4(const double *xs, const double *ys, double xi)
-{
-    double v = 0.0;
-    for (int a = 0; a < 4; ++a) {
-        double l = 1.0;
-        for (int b = 0; b < 4; ++b)
-            if (b != a)
-                l *= (xi - xs[b]) / (xs[a] - xs[b]);
-        v += l * ys[a];
-    }
-    return v;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-/* Mark points: keep[i] = 0 for negative damping and isolated spikes. */
-static size_t detect_bad(const gw_radfit_params *p, int offdiag, size_t n, const double *w,
-                         const double *A, const double *B, unsigned char *keep, double *tmp)
-{
-    size_t dropped = 0;
-    double bmax = 0.0, amin = INFINITY, amax = -INFINITY;
-    for (size_t i = 0; i < n; ++i) {
-        bmax = fmax(bmax, offdiag ? fabs(B[i]) : B[i]);
-        amin = fmin(amin, A[i]);
-        amax = fmax(amax, A[i]);
-    }
-    for (size_t i = 0; i < n && !offdiag; ++i) {
-        if (keep[i] && B[i] < 0.0) {
-            keep[i] = 0;
-            dropped++;
-            gwi_radfit_log(p, GW_OK, "radfit: dropped w = %.6g rad/s: negative damping B = %.4g (%.2g %% of max B)",
-                   w[i], B[i], 100.0 * B[i] / bmax);
-        }
-    }
-    if (n < 9)
-        return dropped;
-    /* spikes: deviation from the cubic through the two neighbours on each
-       side, compared with the median deviation (robust scale) */
-    for (int which = 0; which < 2; ++which) {
-        const double *y = which ? A : B;
-        double range = which ? amax - amin : bmax;
-        size_t cnt = 0;
-        for (size_t i = 2; i + 2 < n; ++i) {
-            double xs[4] = {w[i - 2], w[i - 1], w[i + 1], w[i + 2]};
-            double ys[4] = {y[i - 2], y[i - 1], y[i + 1], y[i + 2]};
-            tmp[cnt++] = fabs(y[i] - lagr4(xs, ys, w[i]));
-        }
-        double *dev = tmp + n;
-        memcpy(dev, tmp, sizeof(double) * cnt);
-        qsort(tmp, cnt, sizeof(double), cmp_double);
-        double med = tmp[cnt / 2];
-        for (size_t i = 2; i + 2 < n; ++i) {
-            double d = dev[i - 2];
-            if (keep[i] && d > 50.0 * med && d > 0.05 * range) {
-                keep[i] = 0;
-                dropped++;
-                gwi_radfit_log(p, GW_OK,
-                       "radfit: dropped w = %.6g rad/s: %s spike (%.3g off its neighbours, %.2g %% of range)",
-                       w[i], which ? "added-mass" : "damping", d, 100.0 * d / range);
-            }
-        }
-    }
-    return dropped;
-}
-
-size_t gwi_radfit_bad_points(const gw_radfit_params *p, int offdiag, size_t n, const double *w,
-                             const double *A, const double *B, unsigned char *keep, double *tmp)
-{
-    return detect_bad(p, offdiag, n, w, A, B, keep, tmp);
-}
 
 /* ------------------------------------------------------------------------ */
 
@@ -310,7 +232,7 @@ static gw_status rf_band(const gwi_hydro_view *data, const gw_radfit_params *p, 
                 ck[c] = 1;
                 idx[c++] = i;
             }
-        dropped = detect_bad(p, offdiag, c, cw, ca, cb, ck, pts + 3 * N);
+        dropped = gwi_radfit_bad_points(p, offdiag, c, cw, ca, cb, ck, pts + 3 * N);
         for (size_t j = 0; j < c; ++j)
             keep[idx[j]] = ck[j];
         free(idx);

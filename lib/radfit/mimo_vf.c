@@ -1027,7 +1027,7 @@ gw_status gwi_mimo_vf_groups(gw_radfit_mimo *f, const gw_radfit_params *p, size_
 {
     int known = a_inf && p->ainf_mode != GW_AINF_ESTIMATE;
     double *sym = malloc(sizeof(double) * 2 * n * 21);
-    double *tmp = malloc(sizeof(double) * (2 * m + 16));
+    double *tmp = malloc(sizeof(double) * (3 * m + 16));
     gwi_vf_in *in = malloc(sizeof(*in));
     gwi_vf_out *vo = malloc(2 * sizeof(*vo)); /* LS and Lawson results */
     gwi_mimo_pair *best = malloc(sizeof(f->pair));

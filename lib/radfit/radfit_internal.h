@@ -114,7 +114,8 @@ gw_status gwi_radfit_identify(const gw_hydro *data, const gw_radfit_params *p,
 
 /* Bad points of one pair's band data (n points, w increasing): keep[i] = 0
    for negative damping (diagonal pairs only, offdiag = 0) and isolated
-   spikes, each logged; tmp: 2 n doubles. Returns the number dropped. */
+   spikes (a resolved peak of a smooth response is kept), each logged
+   (badpoints.c); tmp: 3 n doubles. Returns the number dropped. */
 size_t gwi_radfit_bad_points(const gw_radfit_params *p, int offdiag, size_t n, const double *w,
                              const double *A, const double *B, unsigned char *keep, double *tmp);
 

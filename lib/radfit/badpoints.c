@@ -1,0 +1,277 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Bad points of one pair's band data (docs/radfit.md, "Identification",
+ * step 1), used by the SISO fit (identify.c) and by every pair of the MIMO
+ * fit (mimo_vf.c):
+ * - negative diagonal damping;
+ * - isolated spikes: a point whose A or B lies more than 5 % of the range,
+ *   and more than 50 times the median such deviation, off the cubic through
+ *   its two neighbours on each side is a candidate;
+ * - a candidate is kept when it is a resolved peak of a smooth response: a
+ *   local model of one complex pole plus a linear background,
+ *   K(x) = c0 + c1 x + r / (x - q), x = (w - w_i) / h (h the local
+ *   spacing), fitted to the complex K = B + j w (A - a0) of its eight
+ *   nearest other points (or, when that fails, to the best seven of them,
+ *   one left out, so that a spike beside the candidate does not spoil its
+ *   neighbourhood), fits them to 1/10 of the spike thresholds, has its
+ *   pole within 4 spacings, stable and resolved (Im q >= 1/2: a
+ *   half-power band 2 Im q of at least one spacing; the irregular
+ *   frequencies of the shared BEM files fit as 0.25-0.58 spacings), and
+ *   predicts the candidate's A and B both to within 1/5 of the
+ *   thresholds. An isolated spike is off the trend its neighbours follow,
+ *   whatever that trend is, and stays dropped.
+ * The local fit is Levy's linearisation with two Sanathanan-Koerner
+ * re-weightings, each a 16 x 8 (at most) real least-squares problem
+ * (LAPACK dgelsy, workspace on the stack); it runs for candidates only.
+ */
+#include "radfit/radfit_internal.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <lapacke.h>
+
+#define PK_NB 8           /* neighbours of a candidate in the local pole fit */
+#define PK_FIT_TOL 0.1    /* neighbours fitted to this fraction of the thresholds */
+#define PK_PRED_TOL 0.2   /* candidate predicted to this fraction of the thresholds */
+#define PK_IMQ_MIN 0.5    /* resolved: half-power band 2 Im q >= 1 spacing */
+#define PK_Q_MAX 4.0      /* the pole within the neighbourhood (spacings) */
+#define PK_SK_STEPS 2     /* Sanathanan-Koerner re-weightings after Levy */
+
+/* Lagrange cubic through 4 neighbours, evaluated at xi */
+static double lagr4(const double *xs, const double *ys, double xi)
+{
+    double v = 0.0;
+    for (int a = 0; a < 4; ++a) {
+        double l = 1.0;
+        for (int b = 0; b < 4; ++b)
+            if (b != a)
+                l *= (xi - xs[b]) / (xs[a] - xs[b]);
+        v += l * ys[a];
+    }
+    return v;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* the local data of candidate i: x (scaled offsets), K (scaled), w */
+typedef struct pk_local {
+    size_t m;                      /* points in the neighbourhood */
+    double x[PK_NB], w[PK_NB];
+    double complex k[PK_NB];
+    double complex ki;             /* the candidate's own K */
+    double wi;
+    double tb, ta;                 /* thresholds of B and A, in the units of k */
+} pk_local;
+
+/* one local pole model: K(x) = (n0 + n1 x + n2 x^2) / (x - q) */
+typedef struct pk_model {
+    double complex q, n0, n1, n2;
+} pk_model;
+
+static double complex pk_eval(const pk_model *md, double x)
+{
+    return (md->n0 + x * (md->n1 + x * md->n2)) / (x - md->q);
+}
+
+/* largest deviation of K from the model at (x, w), in units of the
+   thresholds (B: Re K, A: Im K / w) */
+static double pk_dev(const pk_local *L, const pk_model *md, double x, double w,
+                     double complex k)
+{
+    double complex d = k - pk_eval(md, x);
+    return fmax(fabs(creal(d)) / L->tb, fabs(cimag(d)) / (w * L->ta));
+}
+
+/* Levy + SK fit of the model to the neighbourhood points but skip (skip =
+   L->m: none); *res: the largest deviation over the points fitted (units of
+   the thresholds). Returns 0 when the least squares fail. */
+static int pk_fit(const pk_local *L, size_t skip, pk_model *md, double *res)
+{
+    double complex qprev = 0.0;
+    int have_prev = 0;
+    for (int step = 0; step <= PK_SK_STEPS; ++step) {
+        double M[2 * PK_NB * 8], rhs[2 * PK_NB], work[256];
+        lapack_int jpvt[8] = {0}, rank = 0;
+        size_t rows = 0, mr = 2 * (L->m - (skip < L->m));
+        for (size_t j = 0; j < L->m; ++j) {
+            if (j == skip)
+                continue;
+            double x = L->x[j], kr = creal(L->k[j]), kim = cimag(L->k[j]);
+            double wt = have_prev ? 1.0 / fmax(cabs(x - qprev), 1e-6) : 1.0;
+            /* K x = q K + n0 + n1 x + n2 x^2: columns qr qi n0r n0i n1r n1i n2r n2i */
+            const double re[8] = {kr, -kim, 1.0, 0.0, x, 0.0, x * x, 0.0};
+            const double im[8] = {kim, kr, 0.0, 1.0, 0.0, x, 0.0, x * x};
+            for (int c = 0; c < 8; ++c) {
+                M[rows + (size_t)c * mr] = wt * re[c];
+                M[rows + 1 + (size_t)c * mr] = wt * im[c];
+            }
+            rhs[rows] = wt * kr * x;
+            rhs[rows + 1] = wt * kim * x;
+            rows += 2;
+        }
+        if (LAPACKE_dgelsy_work(LAPACK_COL_MAJOR, (lapack_int)rows, 8, 1, M, (lapack_int)rows,
+                                rhs, (lapack_int)rows, jpvt, 1e-12, &rank, work, 256) != 0)
+            return 0;
+        md->q = rhs[0] + I * rhs[1];
+        md->n0 = rhs[2] + I * rhs[3];
+        md->n1 = rhs[4] + I * rhs[5];
+        md->n2 = rhs[6] + I * rhs[7];
+        qprev = md->q;
+        have_prev = 1;
+    }
+    double r = 0.0;
+    for (size_t j = 0; j < L->m; ++j)
+        if (j != skip)
+            r = fmax(r, pk_dev(L, md, L->x[j], L->w[j], L->k[j]));
+    *res = isfinite(r) ? r : INFINITY;
+    return isfinite(creal(md->q)) && isfinite(cimag(md->q));
+}
+
+/* the neighbourhood of candidate i (2 <= i < n - 2, n >= 9): the PK_NB
+   nearest other points, K scaled by its largest modulus there */
+static void pk_gather(size_t n, const double *w, const double *A, const double *B, size_t i,
+                      double thr_b, double thr_a, pk_local *L)
+{
+    size_t lo = i >= PK_NB / 2 ? i - PK_NB / 2 : 0;
+    if (lo + PK_NB >= n)
+        lo = n - 1 - PK_NB;
+    double h = 0.5 * (w[i + 1] - w[i - 1]), a0 = 0.0, ks = 0.0;
+    L->m = 0;
+    for (size_t j = lo; j <= lo + PK_NB; ++j)
+        if (j != i)
+            a0 += A[j] / PK_NB;
+    for (size_t j = lo; j <= lo + PK_NB; ++j) {
+        double complex k = B[j] + I * w[j] * (A[j] - a0);
+        if (j == i) {
+            L->ki = k;
+            continue;
+        }
+        L->x[L->m] = (w[j] - w[i]) / h;
+        L->w[L->m] = w[j];
+        L->k[L->m++] = k;
+        ks = fmax(ks, cabs(k));
+    }
+    if (!(ks > 0.0))
+        ks = 1.0;
+    for (size_t j = 0; j < L->m; ++j)
+        L->k[j] /= ks;
+    L->ki /= ks;
+    L->wi = w[i];
+    L->tb = thr_b / ks;
+    L->ta = thr_a / ks;
+}
+
+/* 1 when candidate i is a resolved peak of a smooth response (see the top
+   of the file); *wp, *zeta: the local pole's frequency and damping ratio */
+static int pk_resolved_peak(size_t n, const double *w, const double *A, const double *B, size_t i,
+                            double thr_b, double thr_a, double *wp, double *zeta, double *band)
+{
+    pk_local L;
+    memset(&L, 0, sizeof L);
+    pk_gather(n, w, A, B, i, thr_b, thr_a, &L);
+    if (!(L.tb > 0.0) || !(L.ta > 0.0))
+        return 0;
+    pk_model md, best = {0.0, 0.0, 0.0, 0.0};
+    double res = INFINITY, r = INFINITY;
+    if (pk_fit(&L, L.m, &md, &r) && r < res) {
+        res = r;
+        best = md;
+    }
+    for (size_t k = 0; k < L.m && res > PK_FIT_TOL; ++k)
+        if (pk_fit(&L, k, &md, &r) && r < res) {
+            res = r;
+            best = md;
+        }
+    if (!(res <= PK_FIT_TOL))
+        return 0;
+    double h = 0.5 * (w[i + 1] - w[i - 1]);
+    if (!(cimag(best.q) >= PK_IMQ_MIN) || !(cabs(best.q) <= PK_Q_MAX))
+        return 0;
+    if (!(pk_dev(&L, &best, 0.0, L.wi, L.ki) <= PK_PRED_TOL))
+        return 0;
+    /* pole of r / (jw - p) at w = w_i + h q: p = j (w_i + h q) */
+    double complex p = I * (L.wi + h * best.q);
+    *wp = cabs(p);
+    *zeta = -creal(p) / cabs(p);
+    *band = 2.0 * cimag(best.q);
+    return 1;
+}
+
+/* cubic deviations of y at 2..n-3 into dev[0..n-4), their median */
+static double spike_dev(size_t n, const double *w, const double *y, double *dev, double *sorted)
+{
+    size_t cnt = 0;
+    for (size_t i = 2; i + 2 < n; ++i) {
+        double xs[4] = {w[i - 2], w[i - 1], w[i + 1], w[i + 2]};
+        double ys[4] = {y[i - 2], y[i - 1], y[i + 1], y[i + 2]};
+        dev[cnt++] = fabs(y[i] - lagr4(xs, ys, w[i]));
+    }
+    memcpy(sorted, dev, sizeof(double) * cnt);
+    qsort(sorted, cnt, sizeof(double), cmp_double);
+    return sorted[cnt / 2];
+}
+
+/* the spike test of A and B (which 1: A) with the resolved-peak exception */
+static size_t drop_spikes(const gw_radfit_params *p, size_t n, const double *w, const double *A,
+                          const double *B, double range_b, double range_a, unsigned char *keep,
+                          double *tmp)
+{
+    size_t dropped = 0;
+    double *dev_b = tmp, *dev_a = tmp + n, *sorted = tmp + 2 * n;
+    double thr_b = fmax(50.0 * spike_dev(n, w, B, dev_b, sorted), 0.05 * range_b);
+    double thr_a = fmax(50.0 * spike_dev(n, w, A, dev_a, sorted), 0.05 * range_a);
+    for (int which = 0; which < 2; ++which) {
+        const double *dev = which ? dev_a : dev_b;
+        double thr = which ? thr_a : thr_b, range = which ? range_a : range_b;
+        for (size_t i = 2; i + 2 < n; ++i) {
+            double d = dev[i - 2], wp = 0.0, z = 0.0, hb = 0.0;
+            /* the old test's two strict inequalities, as one */
+            if (!keep[i] || !(d > thr))
+                continue;
+            if (pk_resolved_peak(n, w, A, B, i, thr_b, thr_a, &wp, &z, &hb)) {
+                gwi_radfit_log(p, GW_OK,
+                               "radfit: kept w = %.6g rad/s: %s off its neighbours' cubic by %.3g "
+                               "(%.2g %% of range), but a resolved peak (a local pole at %.4g "
+                               "rad/s, damping ratio %.3g, half-power band %.2g spacings, "
+                               "explains it)",
+                               w[i], which ? "A" : "B", d, 100.0 * d / range, wp, z, hb);
+                continue;
+            }
+            keep[i] = 0;
+            dropped++;
+            gwi_radfit_log(p, GW_OK,
+                           "radfit: dropped w = %.6g rad/s: %s spike (%.3g off its neighbours, %.2g %% of range)",
+                           w[i], which ? "added-mass" : "damping", d, 100.0 * d / range);
+        }
+    }
+    return dropped;
+}
+
+size_t gwi_radfit_bad_points(const gw_radfit_params *p, int offdiag, size_t n, const double *w,
+                             const double *A, const double *B, unsigned char *keep, double *tmp)
+{
+    size_t dropped = 0;
+    double bmax = 0.0, amin = INFINITY, amax = -INFINITY;
+    for (size_t i = 0; i < n; ++i) {
+        bmax = fmax(bmax, offdiag ? fabs(B[i]) : B[i]);
+        amin = fmin(amin, A[i]);
+        amax = fmax(amax, A[i]);
+    }
+    for (size_t i = 0; i < n && !offdiag; ++i) {
+        if (keep[i] && B[i] < 0.0) {
+            keep[i] = 0;
+            dropped++;
+            gwi_radfit_log(p, GW_OK, "radfit: dropped w = %.6g rad/s: negative damping B = %.4g (%.2g %% of max B)",
+                   w[i], B[i], 100.0 * B[i] / bmax);
+        }
+    }
+    if (n < 9)
+        return dropped;
+    return dropped + drop_spikes(p, n, w, A, B, bmax, amax - amin, keep, tmp);
+}
