@@ -370,11 +370,12 @@ static void test_repair_bound(void **state)
        unrepaired fit f0 is the repair's starting point), error = max
        |K_repaired - K_data| / scale; repair_change_max the largest change.
        The report is over the points the pair's fit used (bad points
-       removed), a subset of these, so it can only be lower: measured equal
-       to 1e-9 for five pairs; for the coupling (1,3) 2.2 % lower, because
-       the spike rule drops its peak point at 2.12 rad/s (its largest error
-       over every point). Asserted: never above, and at most 5 % below,
-       which a change or error not divided by the scale (1e5 x) cannot meet. */
+       removed), here every point: the spike rule keeps the (1,3)
+       coupling's resonance peak at 2.12 rad/s (a resolved peak, half-power
+       band 4.5 spacings; the rule before v0.3 dropped it as a spike and the
+       report was 2.2 % below this recomputation). Asserted equal to 1e-9
+       for every pair, which a change or error not divided by the scale
+       (1e5 x) or over fewer points cannot meet. */
     double ai[36], chmax = 0.0;
     gw_assert_ok(gw_radfit_mimo_ainf(f1, ai));
     for (int a = 0; a < 3; ++a)
@@ -396,8 +397,8 @@ static void test_repair_bound(void **state)
                           gwt_dofs[a] + 1, gwt_dofs[b] + 1, r.scale, sc, r.repair_change, cg / sc,
                           r.error, er / sc);
             gw_assert_near(r.scale, sc, 1e-12, 0);
-            assert_true(r.repair_change <= cg / sc * (1 + 1e-9) && r.repair_change >= 0.95 * cg / sc);
-            assert_true(r.error <= er / sc * (1 + 1e-9) && r.error >= 0.95 * er / sc);
+            gw_assert_near(r.repair_change, cg / sc, 1e-9, 0);
+            gw_assert_near(r.error, er / sc, 1e-9, 0);
             chmax = fmax(chmax, r.repair_change);
         }
     assert_true(chmax > 1e-4); /* a real repair */

@@ -31,6 +31,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <lapacke.h>
+#ifdef PK_DEBUG
+#include <stdio.h>
+#endif
 
 #define PK_NB 8           /* neighbours of a candidate in the local pole fit */
 #define PK_FIT_TOL 0.1    /* neighbours fitted to this fraction of the thresholds */
@@ -38,6 +41,8 @@
 #define PK_IMQ_MIN 0.5    /* resolved: half-power band 2 Im q >= 1 spacing */
 #define PK_Q_MAX 4.0      /* the pole within the neighbourhood (spacings) */
 #define PK_SK_STEPS 2     /* Sanathanan-Koerner re-weightings after Levy */
+#define PK_NUM 4          /* numerator coefficients: a quadratic background */
+#define PK_COLS (2 + 2 * PK_NUM)
 
 /* Lagrange cubic through 4 neighbours, evaluated at xi */
 static double lagr4(const double *xs, const double *ys, double xi)
@@ -69,14 +74,17 @@ typedef struct pk_local {
     double tb, ta;                 /* thresholds of B and A, in the units of k */
 } pk_local;
 
-/* one local pole model: K(x) = (n0 + n1 x + n2 x^2) / (x - q) */
+/* one local pole model: K(x) = (n0 + n1 x + n2 x^2 + n3 x^3) / (x - q) */
 typedef struct pk_model {
-    double complex q, n0, n1, n2;
+    double complex q, n[PK_NUM];
 } pk_model;
 
 static double complex pk_eval(const pk_model *md, double x)
 {
-    return (md->n0 + x * (md->n1 + x * md->n2)) / (x - md->q);
+    double complex v = 0.0;
+    for (int c = PK_NUM; c-- > 0;)
+        v = v * x + md->n[c];
+    return v / (x - md->q);
 }
 
 /* largest deviation of K from the model at (x, w), in units of the
@@ -96,32 +104,37 @@ static int pk_fit(const pk_local *L, size_t skip, pk_model *md, double *res)
     double complex qprev = 0.0;
     int have_prev = 0;
     for (int step = 0; step <= PK_SK_STEPS; ++step) {
-        double M[2 * PK_NB * 8], rhs[2 * PK_NB], work[256];
-        lapack_int jpvt[8] = {0}, rank = 0;
+        double M[2 * PK_NB * PK_COLS], rhs[2 * PK_NB], work[256];
+        lapack_int jpvt[PK_COLS] = {0}, rank = 0;
         size_t rows = 0, mr = 2 * (L->m - (skip < L->m));
         for (size_t j = 0; j < L->m; ++j) {
             if (j == skip)
                 continue;
             double x = L->x[j], kr = creal(L->k[j]), kim = cimag(L->k[j]);
             double wt = have_prev ? 1.0 / fmax(cabs(x - qprev), 1e-6) : 1.0;
-            /* K x = q K + n0 + n1 x + n2 x^2: columns qr qi n0r n0i n1r n1i n2r n2i */
-            const double re[8] = {kr, -kim, 1.0, 0.0, x, 0.0, x * x, 0.0};
-            const double im[8] = {kim, kr, 0.0, 1.0, 0.0, x, 0.0, x * x};
-            for (int c = 0; c < 8; ++c) {
-                M[rows + (size_t)c * mr] = wt * re[c];
-                M[rows + 1 + (size_t)c * mr] = wt * im[c];
+            /* K x = q K + sum n_c x^c: columns Re q, Im q, then Re n_c, Im n_c */
+            M[rows] = wt * kr;
+            M[rows + 1] = wt * kim;
+            M[rows + mr] = -wt * kim;
+            M[rows + 1 + mr] = wt * kr;
+            double xc = 1.0;
+            for (int c = 0; c < PK_NUM; ++c, xc *= x) {
+                size_t c0 = (size_t)(2 + 2 * c) * mr, c1 = c0 + mr;
+                M[rows + c0] = wt * xc;
+                M[rows + 1 + c0] = 0.0;
+                M[rows + c1] = 0.0;
+                M[rows + 1 + c1] = wt * xc;
             }
             rhs[rows] = wt * kr * x;
             rhs[rows + 1] = wt * kim * x;
             rows += 2;
         }
-        if (LAPACKE_dgelsy_work(LAPACK_COL_MAJOR, (lapack_int)rows, 8, 1, M, (lapack_int)rows,
+        if (LAPACKE_dgelsy_work(LAPACK_COL_MAJOR, (lapack_int)rows, PK_COLS, 1, M, (lapack_int)rows,
                                 rhs, (lapack_int)rows, jpvt, 1e-12, &rank, work, 256) != 0)
             return 0;
         md->q = rhs[0] + I * rhs[1];
-        md->n0 = rhs[2] + I * rhs[3];
-        md->n1 = rhs[4] + I * rhs[5];
-        md->n2 = rhs[6] + I * rhs[7];
+        for (int c = 0; c < PK_NUM; ++c)
+            md->n[c] = rhs[2 + 2 * c] + I * rhs[3 + 2 * c];
         qprev = md->q;
         have_prev = 1;
     }
@@ -177,17 +190,18 @@ static int pk_resolved_peak(size_t n, const double *w, const double *A, const do
     pk_gather(n, w, A, B, i, thr_b, thr_a, &L);
     if (!(L.tb > 0.0) || !(L.ta > 0.0))
         return 0;
-    pk_model md, best = {0.0, 0.0, 0.0, 0.0};
+    pk_model md, best;
+    memset(&best, 0, sizeof best);
     double res = INFINITY, r = INFINITY;
-    if (pk_fit(&L, L.m, &md, &r) && r < res) {
-        res = r;
-        best = md;
-    }
-    for (size_t k = 0; k < L.m && res > PK_FIT_TOL; ++k)
+    /* each seven of the eight: a spike among them is left out by one */
+    for (size_t k = 0; k < L.m; ++k)
         if (pk_fit(&L, k, &md, &r) && r < res) {
             res = r;
             best = md;
         }
+#ifdef PK_DEBUG
+    fprintf(stderr, "w %.4g res %.3g q %.3g %+.3gj pred %.3g\n", w[i], res, creal(best.q), cimag(best.q), pk_dev(&L, &best, 0.0, L.wi, L.ki));
+#endif
     if (!(res <= PK_FIT_TOL))
         return 0;
     double h = 0.5 * (w[i + 1] - w[i - 1]);
