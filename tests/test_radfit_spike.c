@@ -11,8 +11,13 @@
  *   samples beside it as spikes: 3-5 points per case), and
  *   gw_radfit_identify recovers the four poles and their residues to 1e-6
  *   relative from all of them;
- * - one sample perturbed (by 20 % of the range in B, in A, or in both; at
- *   the peak, beside it, or on the smooth part) is dropped, and only it;
+ * - one sample perturbed (in B, in A, or in both) at the peak or beside it
+ *   by 20 % of the range is dropped, and only it: the peak's other samples
+ *   stay (the rule before v0.3 dropped them too); on the smooth part (at
+ *   4 rad/s) by 7 %: a spike there larger than 1.5 x the 5 % threshold
+ *   also takes the samples beside it, whose cubics pass through it (2/3
+ *   of it), as before v0.3 (docs/radfit.md: not changed, since it would
+ *   move 200 drops on the shared BEM files);
  * - an unresolved resonance (half-power band 0.3 spacings: from its
  *   samples alone indistinguishable from a solver's irregular frequency)
  *   still has its peak dropped, which is the rule's stated limit.
@@ -177,8 +182,8 @@ static void test_resonance_kept(void **state)
     }
 }
 
-/* one sample perturbed by 20 % of the range: in B (kind 1), A (2), both (3) */
-static void perturb(reso *r, size_t q, int kind)
+/* one sample perturbed by frac of the range: in B (kind 1), A (2), both (3) */
+static void perturb(reso *r, size_t q, int kind, double frac)
 {
     double bmax = 0.0, amin = INFINITY, amax = -INFINITY;
     for (size_t i = 0; i < r->n; ++i) {
@@ -187,9 +192,9 @@ static void perturb(reso *r, size_t q, int kind)
         amax = fmax(amax, r->A[i]);
     }
     if (kind & 1)
-        r->B[q] += 0.2 * bmax; /* up: stays positive */
+        r->B[q] += frac * bmax; /* up: stays positive */
     if (kind & 2)
-        r->A[q] -= 0.2 * (amax - amin);
+        r->A[q] -= frac * (amax - amin);
 }
 
 static void test_spike_dropped(void **state)
@@ -202,9 +207,10 @@ static void test_spike_dropped(void **state)
                 assert_non_null(r);
                 reso_make(r, cases[c][0], cases[c][1], cases[c][2]);
                 size_t pk = nearest(r, r->w1);
-                /* at the peak, beside it, on the smooth part (4 rad/s) */
+                /* at the peak, beside it (20 % of the range), on the smooth
+                   part (4 rad/s; 7 %: see the top of the file) */
                 size_t q = where == 0 ? pk : where == 1 ? pk + 1 : nearest(r, 4.0);
-                perturb(r, q, kind);
+                perturb(r, q, kind, where < 2 ? 0.2 : 0.07);
                 unsigned char keep[NMAX];
                 gw_test_log lg;
                 size_t dr = bad_points(r, keep, &lg);

@@ -7,22 +7,24 @@
  * - isolated spikes: a point whose A or B lies more than 5 % of the range,
  *   and more than 50 times the median such deviation, off the cubic through
  *   its two neighbours on each side is a candidate;
- * - a candidate is kept when it is a resolved peak of a smooth response: a
- *   local model of one complex pole plus a linear background,
- *   K(x) = c0 + c1 x + r / (x - q), x = (w - w_i) / h (h the local
- *   spacing), fitted to the complex K = B + j w (A - a0) of its eight
- *   nearest other points (or, when that fails, to the best seven of them,
- *   one left out, so that a spike beside the candidate does not spoil its
- *   neighbourhood), fits them to 1/10 of the spike thresholds, has its
- *   pole within 4 spacings, stable and resolved (Im q >= 1/2: a
- *   half-power band 2 Im q of at least one spacing; the irregular
- *   frequencies of the shared BEM files fit as 0.25-0.58 spacings), and
- *   predicts the candidate's A and B both to within 1/5 of the
- *   thresholds. An isolated spike is off the trend its neighbours follow,
- *   whatever that trend is, and stays dropped.
+ * - a candidate is kept when it is a resolved peak of a smooth response.
+ *   A local model of one complex pole plus a quadratic background,
+ *   K(x) = c0 + c1 x + c2 x^2 + r / (x - q), x = (w - w_i) / h (h the
+ *   local spacing), is fitted to the complex K = B + j w (A - a0) of each
+ *   seven of the candidate's eight nearest other points (so that a spike
+ *   among them is left out by one of the fits; the best fit is used). The
+ *   candidate is kept when that fit passes within 0.2 of the spike
+ *   thresholds at its seven points, its pole is stable, within 4 spacings
+ *   and resolved (Im q >= 1/2: a half-power band 2 Im q of at least one
+ *   spacing), and it predicts the candidate's A and B both within 0.4 of
+ *   the thresholds. An isolated spike is off the trend its neighbours
+ *   follow, whatever that trend is, and stays dropped; so is an
+ *   unresolved peak, which its samples cannot tell from a solver's
+ *   irregular frequency (those of the shared BEM files fit as half-power
+ *   bands of 0.16-0.63 spacings; measured margins in docs/radfit.md).
  * The local fit is Levy's linearisation with two Sanathanan-Koerner
- * re-weightings, each a 16 x 8 (at most) real least-squares problem
- * (LAPACK dgelsy, workspace on the stack); it runs for candidates only.
+ * re-weightings, each a 14 x 10 real least-squares problem (LAPACK dgelsy,
+ * workspace on the stack); it runs for the candidates only.
  */
 #include "radfit/radfit_internal.h"
 
@@ -31,13 +33,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <lapacke.h>
-#ifdef PK_DEBUG
-#include <stdio.h>
-#endif
 
 #define PK_NB 8           /* neighbours of a candidate in the local pole fit */
-#define PK_FIT_TOL 0.1    /* neighbours fitted to this fraction of the thresholds */
-#define PK_PRED_TOL 0.2   /* candidate predicted to this fraction of the thresholds */
+#define PK_FIT_TOL 0.2    /* neighbours fitted to this fraction of the thresholds */
+#define PK_PRED_TOL 0.4   /* candidate predicted to this fraction of the thresholds */
 #define PK_IMQ_MIN 0.5    /* resolved: half-power band 2 Im q >= 1 spacing */
 #define PK_Q_MAX 4.0      /* the pole within the neighbourhood (spacings) */
 #define PK_SK_STEPS 2     /* Sanathanan-Koerner re-weightings after Levy */
@@ -199,9 +198,6 @@ static int pk_resolved_peak(size_t n, const double *w, const double *A, const do
             res = r;
             best = md;
         }
-#ifdef PK_DEBUG
-    fprintf(stderr, "w %.4g res %.3g q %.3g %+.3gj pred %.3g\n", w[i], res, creal(best.q), cimag(best.q), pk_dev(&L, &best, 0.0, L.wi, L.ki));
-#endif
     if (!(res <= PK_FIT_TOL))
         return 0;
     double h = 0.5 * (w[i + 1] - w[i - 1]);
