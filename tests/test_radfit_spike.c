@@ -8,7 +8,7 @@
  * sampled uniformly (a BEM-like grid) so that 1-3 samples fall within the
  * sharp mode's half-power band [w1 - z1 w1, w1 + z1 w1]:
  * - every point is kept (the rule before v0.3 dropped the peak and the
- *   samples beside it as spikes: 3-5 points per case), and
+ *   samples beside it as spikes: 4 points in each case), and
  *   gw_radfit_identify recovers the four poles and their residues to 1e-6
  *   relative from all of them;
  * - one sample perturbed (in B, in A, or in both) at the peak or beside it
@@ -16,8 +16,8 @@
  *   stay (the rule before v0.3 dropped them too); on the smooth part (at
  *   4 rad/s) by 7 %: a spike there larger than 1.5 x the 5 % threshold
  *   also takes the samples beside it, whose cubics pass through it (2/3
- *   of it), as before v0.3 (docs/radfit.md: not changed, since it would
- *   move 200 drops on the shared BEM files);
+ *   of it), as before v0.3 (docs/radfit.md "Spikes and resolved peaks":
+ *   not changed, since it would move 111 drops on the shared BEM files);
  * - an unresolved resonance (half-power band 0.3 spacings: from its
  *   samples alone indistinguishable from a solver's irregular frequency)
  *   still has its peak dropped, which is the rule's stated limit.

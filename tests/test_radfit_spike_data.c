@@ -9,8 +9,8 @@
  * "kept" line in the log). So the fit numbers documented in docs/radfit.md
  * do not move. The files' irregular frequencies (NEMOH at 10.36 rad/s, AQWA
  * near 10.3, the FPSO's above 1.27) are fitted by the local pole model as
- * unresolved (half-power bands of 0.16-0.63 spacings, under the rule's one)
- * and stay dropped. Skipped (exit 77) without ../shared/data.
+ * unresolved (half-power bands of at most 0.63 spacings, under the rule's
+ * one) and stay dropped. Skipped (exit 77) without ../shared/data.
  */
 #include "gw_test.h"
 #include "gw_mimo.h"
