@@ -20,7 +20,10 @@
  *   not changed, since it would move 111 drops on the shared BEM files);
  * - an unresolved resonance (half-power band 0.3 spacings: from its
  *   samples alone indistinguishable from a solver's irregular frequency)
- *   still has its peak dropped, which is the rule's stated limit.
+ *   still has its peak dropped, which is the rule's stated limit;
+ * - a resolved dip (a negative-residue term, the shape of NEMOH's irregular
+ *   frequency in B) is dropped on a diagonal pair (passive: no such peak)
+ *   and kept on a coupling.
  */
 #include "gw_test.h"
 
@@ -36,12 +39,12 @@
 #define AINF 5.0e4
 
 typedef struct reso {
-    double z1, w1, dw; /* the sharp mode and the grid spacing */
+    double a1, z1, w1, dw; /* the sharp mode and the grid spacing */
     size_t n;
     double w[NMAX], A[NMAX], B[NMAX];
 } reso;
 
-static const double a0 = 1.0e5, z0 = 0.4, w0 = 0.8, a1 = 2.0e4;
+static const double a0 = 1.0e5, z0 = 0.4, w0 = 0.8, a1_peak = 2.0e4;
 
 static double complex kmode(double a, double z, double wn, double complex s)
 {
@@ -50,7 +53,7 @@ static double complex kmode(double a, double z, double wn, double complex s)
 
 static double complex ktrue(const reso *r, double w)
 {
-    return kmode(a0, z0, w0, I * w) + kmode(a1, r->z1, r->w1, I * w);
+    return kmode(a0, z0, w0, I * w) + kmode(r->a1, r->z1, r->w1, I * w);
 }
 
 /* the grid dw, 2 dw, ... up to 6 rad/s, with the resonance 0.3 spacings
@@ -58,6 +61,7 @@ static double complex ktrue(const reso *r, double w)
 static void reso_make(reso *r, double z1, double w1, double dw)
 {
     memset(r, 0, sizeof *r);
+    r->a1 = a1_peak;
     r->z1 = z1;
     r->dw = dw;
     r->w1 = (floor(w1 / dw) + 0.3) * dw;
@@ -90,8 +94,9 @@ static size_t nearest(const reso *r, double w)
     return b;
 }
 
-/* the rule on the data: keep[] and the count dropped */
-static size_t bad_points(const reso *r, unsigned char *keep, gw_test_log *lg)
+/* the rule on the data (a diagonal pair unless offdiag): keep[] and the
+   count dropped */
+static size_t bad_points_of(const reso *r, int offdiag, unsigned char *keep, gw_test_log *lg)
 {
     double tmp[3 * NMAX + 16];
     gw_radfit_params p;
@@ -99,7 +104,12 @@ static size_t bad_points(const reso *r, unsigned char *keep, gw_test_log *lg)
     memset(lg, 0, sizeof *lg);
     GW_TEST_LOG_INTO(p, *lg);
     memset(keep, 1, r->n);
-    return gwi_radfit_bad_points(&p, 0, r->n, r->w, r->A, r->B, keep, tmp);
+    return gwi_radfit_bad_points(&p, offdiag, r->n, r->w, r->A, r->B, keep, tmp);
+}
+
+static size_t bad_points(const reso *r, unsigned char *keep, gw_test_log *lg)
+{
+    return bad_points_of(r, 0, keep, lg);
 }
 
 static const double cases[3][3] = {
@@ -112,7 +122,7 @@ static const double cases[3][3] = {
 /* residue of K at pole p: a p / (p - conj p) for the mode it belongs to */
 static double complex true_res(const reso *r, double complex p)
 {
-    const double a[2] = {a0, a1}, z[2] = {z0, r->z1}, wn[2] = {w0, r->w1};
+    const double a[2] = {a0, r->a1}, z[2] = {z0, r->z1}, wn[2] = {w0, r->w1};
     for (int m = 0; m < 2; ++m) {
         double complex pm = -z[m] * wn[m] + I * wn[m] * sqrt(1.0 - z[m] * z[m]);
         if (cabs(p - pm) < 1e-3 * wn[m] || cabs(p - conj(pm)) < 1e-3 * wn[m])
@@ -248,12 +258,46 @@ static void test_unresolved_dropped(void **state)
     free(r);
 }
 
+/* a resolved dip: the sharp term with a negative residue (a1 = -2400,
+   z1 = 0.02 at 1 rad/s: B falls by half there, 38 % of its range, and
+   stays positive; half-power band 1.6 spacings), the shape of NEMOH's
+   irregular frequency in B. A diagonal
+   pair is passive, so this is no peak of it: dropped. The same curve as a
+   coupling, whose K has no sign, is a resolved feature and kept. */
+static void test_resolved_dip(void **state)
+{
+    (void)state;
+    reso *r = malloc(sizeof *r);
+    assert_non_null(r);
+    reso_make(r, 0.02, 1.0, 0.025);
+    r->a1 = -2400.0;
+    double bmin = INFINITY;
+    for (size_t q = 0; q < r->n; ++q) {
+        double complex k = ktrue(r, r->w[q]);
+        r->B[q] = creal(k);
+        r->A[q] = AINF + cimag(k) / r->w[q];
+        bmin = fmin(bmin, r->B[q]);
+    }
+    assert_true(bmin > 0.0);
+    unsigned char keep[NMAX];
+    gw_test_log lg;
+    size_t dr = bad_points_of(r, 0, keep, &lg);
+    print_message("  dip, diagonal: %zu dropped\n%s", dr, lg.text);
+    assert_true(dr >= 1);
+    assert_int_equal(keep[nearest(r, r->w1)], 0);
+    dr = bad_points_of(r, 1, keep, &lg);
+    print_message("  dip, coupling: %zu dropped\n", dr);
+    assert_int_equal(dr, 0);
+    free(r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_resonance_kept),
         cmocka_unit_test(test_spike_dropped),
         cmocka_unit_test(test_unresolved_dropped),
+        cmocka_unit_test(test_resolved_dip),
     };
     return gw_run_tests(tests);
 }

@@ -16,12 +16,14 @@
  *   candidate is kept when that fit passes within 0.2 of the spike
  *   thresholds at its seven points, its pole is stable, within 4 spacings
  *   and resolved (Im q >= 1/2: a half-power band 2 Im q of at least one
- *   spacing), and it predicts the candidate's A and B both within 0.4 of
- *   the thresholds. An isolated spike is off the trend its neighbours
- *   follow, whatever that trend is, and stays dropped; so is an
- *   unresolved peak, which its samples cannot tell from a solver's
- *   irregular frequency (those of the shared BEM files fit as half-power
- *   bands of 0.16-0.63 spacings; measured margins in docs/radfit.md).
+ *   spacing), on a diagonal pair passive (the pole's own term raises B at
+ *   its peak: a dip is no peak of a passive K_ii), and it predicts the
+ *   candidate's A and B both within 0.4 of the thresholds. An isolated
+ *   spike is off the trend its neighbours follow, whatever that trend is,
+ *   and stays dropped; so is an unresolved peak, which its samples cannot
+ *   tell from a solver's irregular frequency (those of the shared BEM
+ *   files fit as half-power bands of at most 0.63 spacings, and on the
+ *   diagonals mostly as dips; measured margins in docs/radfit.md).
  * The local fit is Levy's linearisation with two Sanathanan-Koerner
  * re-weightings, each a 14 x 10 real least-squares problem (LAPACK dgelsy,
  * workspace on the stack); it runs for the candidates only.
@@ -78,13 +80,25 @@ typedef struct pk_model {
     double complex q, n[PK_NUM];
 } pk_model;
 
-static double complex pk_eval(const pk_model *md, double x)
+/* the numerator at z */
+static double complex pk_num(const pk_model *md, double complex z)
 {
     double complex v = 0.0;
     for (int c = PK_NUM; c-- > 0;)
-        v = v * x + md->n[c];
-    return v / (x - md->q);
+        v = v * z + md->n[c];
+    return v;
 }
+
+static double complex pk_eval(const pk_model *md, double x)
+{
+    return pk_num(md, x) / (x - md->q);
+}
+
+/* the spike thresholds of B and A, and whether the pair is a coupling */
+typedef struct pk_thr {
+    double b, a;
+    int offdiag;
+} pk_thr;
 
 /* largest deviation of K from the model at (x, w), in units of the
    thresholds (B: Re K, A: Im K / w) */
@@ -182,11 +196,11 @@ static void pk_gather(size_t n, const double *w, const double *A, const double *
 /* 1 when candidate i is a resolved peak of a smooth response (see the top
    of the file); *wp, *zeta: the local pole's frequency and damping ratio */
 static int pk_resolved_peak(size_t n, const double *w, const double *A, const double *B, size_t i,
-                            double thr_b, double thr_a, double *wp, double *zeta, double *band)
+                            const pk_thr *t, double *wp, double *zeta, double *band)
 {
     pk_local L;
     memset(&L, 0, sizeof L);
-    pk_gather(n, w, A, B, i, thr_b, thr_a, &L);
+    pk_gather(n, w, A, B, i, t->b, t->a, &L);
     if (!(L.tb > 0.0) || !(L.ta > 0.0))
         return 0;
     pk_model md, best;
@@ -202,6 +216,12 @@ static int pk_resolved_peak(size_t n, const double *w, const double *A, const do
         return 0;
     double h = 0.5 * (w[i + 1] - w[i - 1]);
     if (!(cimag(best.q) >= PK_IMQ_MIN) || !(cabs(best.q) <= PK_Q_MAX))
+        return 0;
+    /* a diagonal pair is passive: its peak's own term raises B there. In
+       s = jw the residue is j h N(q), its term at the peak j h N(q) / sigma:
+       Re > 0 <=> Im N(q) < 0 (a dip, as NEMOH's irregular frequency makes
+       in B, is no resolved peak of a diagonal) */
+    if (!t->offdiag && !(cimag(pk_num(&best, best.q)) < 0.0))
         return 0;
     if (!(pk_dev(&L, &best, 0.0, L.wi, L.ki) <= PK_PRED_TOL))
         return 0;
@@ -228,9 +248,9 @@ static double spike_dev(size_t n, const double *w, const double *y, double *dev,
 }
 
 /* the spike test of A and B (which 1: A) with the resolved-peak exception */
-static size_t drop_spikes(const gw_radfit_params *p, size_t n, const double *w, const double *A,
-                          const double *B, double range_b, double range_a, unsigned char *keep,
-                          double *tmp)
+static size_t drop_spikes(const gw_radfit_params *p, int offdiag, size_t n, const double *w,
+                          const double *A, const double *B, double range_b, double range_a,
+                          unsigned char *keep, double *tmp)
 {
     size_t dropped = 0;
     double *dev_b = tmp, *dev_a = tmp + n, *sorted = tmp + 2 * n;
@@ -244,7 +264,8 @@ static size_t drop_spikes(const gw_radfit_params *p, size_t n, const double *w, 
             /* the old test's two strict inequalities, as one */
             if (!keep[i] || !(d > thr))
                 continue;
-            if (pk_resolved_peak(n, w, A, B, i, thr_b, thr_a, &wp, &z, &hb)) {
+            const pk_thr t = {thr_b, thr_a, offdiag};
+            if (pk_resolved_peak(n, w, A, B, i, &t, &wp, &z, &hb)) {
                 gwi_radfit_log(p, GW_OK,
                                "radfit: kept w = %.6g rad/s: %s off its neighbours' cubic by %.3g "
                                "(%.2g %% of range), but a resolved peak (a local pole at %.4g "
@@ -283,5 +304,5 @@ size_t gwi_radfit_bad_points(const gw_radfit_params *p, int offdiag, size_t n, c
     }
     if (n < 9)
         return dropped;
-    return dropped + drop_spikes(p, n, w, A, B, bmax, amax - amin, keep, tmp);
+    return dropped + drop_spikes(p, offdiag, n, w, A, B, bmax, amax - amin, keep, tmp);
 }
