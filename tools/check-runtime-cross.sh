@@ -53,7 +53,9 @@ for prec in double float; do
   # held so that a firmware can validate and create its controller from a
   # small task stack: gw_control_check_reason's frame held a scratch
   # controller (3104 B) and gw_control_init_static's a copy of the hull's
-  # radiation model (1360 B) until the ctlstack branch (224 B, 184 B).
+  # radiation model (1360 B) until the ctlstack branch (224 B, 184 B);
+  # gw_sim_init_static's a copy of the hull set (1344 B) until session 8
+  # (176 B).
   if [ "$prec" = float ]; then
     while read -r f fn budget; do
       fr=$(awk -F'\t' -v f="$f" -v fn="$fn" '{n = split($1, a, ":"); if (a[n] == fn && index(a[1], f) > 0) print $2}' \
@@ -75,6 +77,7 @@ lib/control/control.c update 488
 lib/cummins/cummins.c gwi_radiation_kernel 64
 lib/control/control.c gw_control_check_reason 240
 lib/control/control.c gw_control_init_static 200
+lib/sim/sim.c gw_sim_init_static 192
 FRAMES
     echo "  stack frames (float, -Os, gcc -fstack-usage): $(cat "$dir/frames.txt")"
   fi
