@@ -14,10 +14,13 @@
  * - one sample perturbed (in B, in A, or in both) at the peak or beside it
  *   by 20 % of the range is dropped, and only it: the peak's other samples
  *   stay (the rule before v0.3 dropped them too); on the smooth part (at
- *   4 rad/s) by 7 %: a spike there larger than 1.5 x the 5 % threshold
- *   also takes the samples beside it, whose cubics pass through it (2/3
- *   of it), as before v0.3 (docs/radfit.md "Spikes and resolved peaks":
- *   not changed, since it would move 111 drops on the shared BEM files);
+ *   4 rad/s) by 7 %;
+ * - a large spike on the smooth part (at 4 and at 5 rad/s; 2, 5 and 20
+ *   times the 5 % threshold of the unperturbed range, in B, in A, or in
+ *   both) is dropped, and only it: the samples beside it, whose plain
+ *   cubics pass through it (2/3 of it beside it, 1/6 two samples away),
+ *   are re-tested with cubics that leave it out (the rule until
+ *   2026-12-24 dropped them too from 1.5 x the threshold: 3 or 5 points);
  * - an unresolved resonance (half-power band 0.3 spacings: from its
  *   samples alone indistinguishable from a solver's irregular frequency)
  *   still has its peak dropped, which is the rule's stated limit;
@@ -233,6 +236,34 @@ static void test_spike_dropped(void **state)
             }
 }
 
+/* a large isolated spike on the smooth part takes only itself */
+static void test_large_spike_alone(void **state)
+{
+    (void)state;
+    static const double times[3] = {2.0, 5.0, 20.0}; /* x the 5 % threshold */
+    static const double at[2] = {4.0, 5.0};
+    for (int c = 0; c < 3; ++c)
+        for (int t = 0; t < 3; ++t)
+            for (int a = 0; a < 2; ++a)
+                for (int kind = 1; kind <= 3; ++kind) {
+                    reso *r = malloc(sizeof *r);
+                    assert_non_null(r);
+                    reso_make(r, cases[c][0], cases[c][1], cases[c][2]);
+                    size_t q = nearest(r, at[a]);
+                    perturb(r, q, kind, 0.05 * times[t]);
+                    unsigned char keep[NMAX];
+                    gw_test_log lg;
+                    size_t dr = bad_points(r, keep, &lg);
+                    if (dr != 1 || keep[q])
+                        print_message("  case %d, %gx spike at sample %zu (w = %.4g), kind %d: "
+                                      "%zu dropped\n%s", c, times[t], q, r->w[q], kind, dr,
+                                      lg.text);
+                    assert_int_equal(dr, 1);
+                    assert_int_equal(keep[q], 0);
+                    free(r);
+                }
+}
+
 /* an unresolved resonance: half-power band 2 z1 w1 = 0.3 dw; its peak
    sample stands alone, like an irregular frequency's, and is dropped */
 static void test_unresolved_dropped(void **state)
@@ -296,6 +327,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_resonance_kept),
         cmocka_unit_test(test_spike_dropped),
+        cmocka_unit_test(test_large_spike_alone),
         cmocka_unit_test(test_unresolved_dropped),
         cmocka_unit_test(test_resolved_dip),
     };

@@ -6,7 +6,10 @@
  * - negative diagonal damping;
  * - isolated spikes: a point whose A or B lies more than 5 % of the range,
  *   and more than 50 times the median such deviation, off the cubic through
- *   its two neighbours on each side is a candidate;
+ *   its two neighbours on each side is a candidate; the worst candidate
+ *   is decided first, and once it is dropped the points beside it are
+ *   re-tested with the cubic that leaves it (one dropped point) out, so
+ *   that a large isolated spike takes only itself (2026-12-24);
  * - a candidate is kept when it is a resolved peak of a smooth response.
  *   A local model of one complex pole plus a quadratic background,
  *   K(x) = c0 + c1 x + c2 x^2 + r / (x - q), x = (w - w_i) / h (h the
@@ -44,6 +47,11 @@
 #define PK_SK_STEPS 2     /* Sanathanan-Koerner re-weightings after Levy */
 #define PK_NUM 4          /* numerator coefficients: a quadratic background */
 #define PK_COLS (2 + 2 * PK_NUM)
+#define SP_SKIP 1         /* a re-tested cubic leaves out one dropped point */
+#define SP_REACH (2 + SP_SKIP)
+#define SP_OPEN 0         /* spike test states of a point */
+#define SP_DROPPED 1
+#define SP_KEPT 2
 
 /* Lagrange cubic through 4 neighbours, evaluated at xi */
 static double lagr4(const double *xs, const double *ys, double xi)
@@ -247,7 +255,62 @@ static double spike_dev(size_t n, const double *w, const double *y, double *dev,
     return sorted[cnt / 2];
 }
 
-/* the spike test of A and B (which 1: A) with the resolved-peak exception */
+/* the deviation of y at i (2 <= i < n - 2) that the spike test uses once
+   some points are dropped (keep[j] == 0: negative damping; sp[j] ==
+   SP_DROPPED: a spike): the smaller of the plain cubic's (through i - 2,
+   i - 1, i + 1, i + 2) and that of the cubic through the two nearest
+   remaining points on each side, when that cubic leaves out at most
+   SP_SKIP dropped points (an isolated bad point beside i; a cubic across
+   a run of bad points, an irregular frequency's band, is not trusted) */
+static double clean_dev(size_t n, const double *w, const double *y, const unsigned char *keep,
+                        const unsigned char *sp, size_t i)
+{
+    double xs[4], ys[4];
+    size_t c = 0, lo = 0, hi = 0, skip = 0;
+    for (size_t j = i; j-- > 0 && i - j <= SP_REACH && lo < 2;) {
+        if (!keep[j] || sp[j] == SP_DROPPED) {
+            skip++;
+            continue;
+        }
+        xs[1 - lo] = w[j];
+        ys[1 - lo] = y[j];
+        lo++;
+    }
+    for (size_t j = i + 1; j < n && j - i <= SP_REACH && hi < 2; ++j) {
+        if (!keep[j] || sp[j] == SP_DROPPED) {
+            skip++;
+            continue;
+        }
+        xs[2 + hi] = w[j];
+        ys[2 + hi] = y[j];
+        hi++;
+    }
+    double d = INFINITY;
+    if (lo == 2 && hi == 2 && skip <= SP_SKIP)
+        d = fabs(y[i] - lagr4(xs, ys, w[i]));
+    for (size_t j = i - 2; j <= i + 2; ++j)
+        if (j != i) {
+            xs[c] = w[j];
+            ys[c++] = y[j];
+        }
+    return fmin(d, fabs(y[i] - lagr4(xs, ys, w[i])));
+}
+
+/* how far d lies past thr, in units of thr (> 1: a candidate) */
+static double excess(double d, double thr)
+{
+    return thr > 0.0 ? d / thr : d > 0.0 ? INFINITY : 0.0;
+}
+
+/* the spike test of A and B with the resolved-peak exception. The worst
+   candidate (the largest deviation in units of its threshold) is decided
+   first; when it is dropped, the points whose cubics passed through it
+   are re-tested (clean_dev) with a cubic that leaves it out, so that a
+   large isolated spike takes only itself (its genuine neighbours' plain
+   cubics pass through it: 2/3 of it beside it, 1/6 two samples away). A
+   point is dropped only when it is off both its plain cubic and that one,
+   so no point is dropped that the plain test keeps; the thresholds stay
+   those of the plain deviations. Each point is decided once. */
 static size_t drop_spikes(const gw_radfit_params *p, int offdiag, size_t n, const double *w,
                           const double *A, const double *B, double range_b, double range_a,
                           unsigned char *keep, double *tmp)
@@ -256,30 +319,53 @@ static size_t drop_spikes(const gw_radfit_params *p, int offdiag, size_t n, cons
     double *dev_b = tmp, *dev_a = tmp + n, *sorted = tmp + 2 * n;
     double thr_b = fmax(50.0 * spike_dev(n, w, B, dev_b, sorted), 0.05 * range_b);
     double thr_a = fmax(50.0 * spike_dev(n, w, A, dev_a, sorted), 0.05 * range_a);
-    for (int which = 0; which < 2; ++which) {
-        const double *dev = which ? dev_a : dev_b;
-        double thr = which ? thr_a : thr_b, range = which ? range_a : range_b;
-        for (size_t i = 2; i + 2 < n; ++i) {
-            double d = dev[i - 2], wp = 0.0, z = 0.0, hb = 0.0;
-            /* the old test's two strict inequalities, as one */
-            if (!keep[i] || !(d > thr))
-                continue;
-            const pk_thr t = {thr_b, thr_a, offdiag};
-            if (pk_resolved_peak(n, w, A, B, i, &t, &wp, &z, &hb)) {
-                gwi_radfit_log(p, GW_OK,
-                               "radfit: kept w = %.6g rad/s: %s off its neighbours' cubic by %.3g "
-                               "(%.2g %% of range), but a resolved peak (a local pole at %.4g "
-                               "rad/s, damping ratio %.3g, half-power band %.2g spacings, "
-                               "explains it)",
-                               w[i], which ? "A" : "B", d, 100.0 * d / range, wp, z, hb);
-                continue;
+    /* the sorted copy is no longer needed: its storage holds each point's
+       state (SP_OPEN, SP_DROPPED, SP_KEPT) */
+    unsigned char *sp = (unsigned char *)sorted;
+    memset(sp, SP_OPEN, n);
+    const pk_thr t = {thr_b, thr_a, offdiag};
+    for (;;) {
+        size_t i = n;
+        double worst = 1.0;
+        for (size_t q = 2; q + 2 < n; ++q) {
+            double e = fmax(excess(dev_b[q - 2], thr_b), excess(dev_a[q - 2], thr_a));
+            if (keep[q] && sp[q] == SP_OPEN && e > worst) {
+                worst = e;
+                i = q;
             }
-            keep[i] = 0;
-            dropped++;
-            gwi_radfit_log(p, GW_OK,
-                           "radfit: dropped w = %.6g rad/s: %s spike (%.3g off its neighbours, %.2g %% of range)",
-                           w[i], which ? "added-mass" : "damping", d, 100.0 * d / range);
         }
+        if (i == n)
+            break;
+        /* named by B when B is past its threshold (as the test of B ran first before) */
+        int which = !(dev_b[i - 2] > thr_b);
+        double d = which ? dev_a[i - 2] : dev_b[i - 2], range = which ? range_a : range_b;
+        double wp = 0.0, z = 0.0, hb = 0.0;
+        if (pk_resolved_peak(n, w, A, B, i, &t, &wp, &z, &hb)) {
+            sp[i] = SP_KEPT;
+            gwi_radfit_log(p, GW_OK,
+                           "radfit: kept w = %.6g rad/s: %s off its neighbours' cubic by %.3g "
+                           "(%.2g %% of range), but a resolved peak (a local pole at %.4g "
+                           "rad/s, damping ratio %.3g, half-power band %.2g spacings, "
+                           "explains it)",
+                           w[i], which ? "A" : "B", d, 100.0 * d / range, wp, z, hb);
+            continue;
+        }
+        sp[i] = SP_DROPPED;
+        keep[i] = 0;
+        dropped++;
+        gwi_radfit_log(p, GW_OK,
+                       "radfit: dropped w = %.6g rad/s: %s spike (%.3g off its neighbours, %.2g %% of range)",
+                       w[i], which ? "added-mass" : "damping", d, 100.0 * d / range);
+        /* re-test the points whose cubics may reach it, without the
+           points dropped so far: a point stays a candidate only while it
+           is one both ways (the smaller deviation counts), so that no point
+           is dropped which the plain test keeps */
+        size_t lo = i >= 2 + SP_REACH ? i - SP_REACH : 2;
+        for (size_t q = lo; q <= i + SP_REACH && q + 2 < n; ++q)
+            if (sp[q] == SP_OPEN) {
+                dev_b[q - 2] = clean_dev(n, w, B, keep, sp, q);
+                dev_a[q - 2] = clean_dev(n, w, A, keep, sp, q);
+            }
     }
     return dropped;
 }
