@@ -20,7 +20,8 @@
  *   both) is dropped, and only it: the samples beside it, whose plain
  *   cubics pass through it (2/3 of it beside it, 1/6 two samples away),
  *   are re-tested with cubics that leave it out (the rule until
- *   2026-12-24 dropped them too from 1.5 x the threshold: 3 or 5 points);
+ *   2026-12-24 dropped them too from 1.5 x the threshold: 3 points at 2x
+ *   and 5x, 5 at 20x);
  * - an unresolved resonance (half-power band 0.3 spacings: from its
  *   samples alone indistinguishable from a solver's irregular frequency)
  *   still has its peak dropped, which is the rule's stated limit;
