@@ -55,7 +55,8 @@ for prec in double float; do
   # controller (3104 B) and gw_control_init_static's a copy of the hull's
   # radiation model (1360 B) until the ctlstack branch (224 B, 184 B);
   # gw_sim_init_static's a copy of the hull set (1344 B) until session 8
-  # (176 B).
+  # (176 B), and the simulator's save/restore (a firmware's checkpoint) a
+  # whole gw_sim (snap_write 1840 B, snap_read 1848 B; now 8 B and 56 B).
   if [ "$prec" = float ]; then
     while read -r f fn budget; do
       fr=$(awk -F'\t' -v f="$f" -v fn="$fn" '{n = split($1, a, ":"); if (a[n] == fn && index(a[1], f) > 0) print $2}' \
@@ -78,6 +79,8 @@ lib/cummins/cummins.c gwi_radiation_kernel 64
 lib/control/control.c gw_control_check_reason 240
 lib/control/control.c gw_control_init_static 200
 lib/sim/sim.c gw_sim_init_static 192
+lib/sim/sim_snapshot.c snap_write 16
+lib/sim/sim_snapshot.c snap_read 64
 FRAMES
     echo "  stack frames (float, -Os, gcc -fstack-usage): $(cat "$dir/frames.txt")"
   fi
