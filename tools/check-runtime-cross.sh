@@ -56,7 +56,9 @@ for prec in double float; do
   # radiation model (1360 B) until the ctlstack branch (224 B, 184 B);
   # gw_sim_init_static's a copy of the hull set (1344 B) until session 8
   # (176 B), and the simulator's save/restore (a firmware's checkpoint) a
-  # whole gw_sim (snap_write 1840 B, snap_read 1848 B; now 8 B and 56 B).
+  # whole gw_sim (snap_write 1840 B, snap_read 1848 B; now 8 B and 56 B),
+  # and gw_body_sim_init_static a permutation array of 256 size_t (464 B
+  # plus setup_radiation's 1856 B; now 1048 B, the two inlined).
   if [ "$prec" = float ]; then
     while read -r f fn budget; do
       fr=$(awk -F'\t' -v f="$f" -v fn="$fn" '{n = split($1, a, ":"); if (a[n] == fn && index(a[1], f) > 0) print $2}' \
@@ -81,6 +83,7 @@ lib/control/control.c gw_control_init_static 200
 lib/sim/sim.c gw_sim_init_static 192
 lib/sim/sim_snapshot.c snap_write 16
 lib/sim/sim_snapshot.c snap_read 64
+lib/body/body.c gw_body_sim_init_static 1124
 FRAMES
     echo "  stack frames (float, -Os, gcc -fstack-usage): $(cat "$dir/frames.txt")"
   fi

@@ -524,17 +524,31 @@ static void setup_solve(gw_body_sim *s)
         }
 }
 
-static void setup_radiation(gw_body_sim *s, const gw_radiation_mimo *r)
+/* Column pos of the stepped radiation's B and C from the model's state i0
+ * (B's rows and C's columns of the active DOFs). */
+static void rad_column(gw_body_sim *s, const gw_radiation_mimo *r, size_t pos, size_t i0)
 {
     const size_t n = s->nrad, na = s->na;
-    size_t perm[GW_BODY_MAX_RAD_ORDER];
-    size_t i, k, pos = 0;
+    size_t i;
+    for (i = 0; i < na; ++i) {
+        s->rb[pos * na + i] = r->b[i0 * 6 + s->act[i]];
+        s->rc[pos * na + i] = r->c[(size_t)s->act[i] * n + i0];
+    }
+}
+
+static void setup_radiation(gw_body_sim *s, const gw_radiation_mimo *r)
+{
+    const size_t n = s->nrad;
+    size_t k, pos = 0;
     s->npairs = 0;
     if (n == 0) return;
     if (!s->modal) {
         memcpy(s->ra, r->a, n * n * sizeof(gw_real));
-        for (k = 0; k < n; ++k) perm[k] = k;
+        for (k = 0; k < n; ++k) rad_column(s, r, k, k);
     } else {
+        /* the 2x2 blocks first, then the 1x1 ones, each state's B and C
+         * column moved with it (no permutation array on the stack: 1 KB of
+         * size_t for 256 states on a Cortex-M4F until session 8) */
         unsigned short start[GW_BODY_MAX_RAD_ORDER];
         unsigned char size[GW_BODY_MAX_RAD_ORDER];
         size_t nb = 0, b;
@@ -546,22 +560,17 @@ static void setup_radiation(gw_body_sim *s, const gw_radiation_mimo *r)
             s->ra[4 * s->npairs + 1] = r->a[i0 * n + i0 + 1];
             s->ra[4 * s->npairs + 2] = r->a[(i0 + 1) * n + i0];
             s->ra[4 * s->npairs + 3] = r->a[(i0 + 1) * n + i0 + 1];
-            perm[pos++] = i0;
-            perm[pos++] = i0 + 1;
+            rad_column(s, r, pos++, i0);
+            rad_column(s, r, pos++, i0 + 1);
             s->npairs++;
         }
         for (b = 0; b < nb; ++b) {
             size_t i0 = start[b];
             if (size[b] != 1) continue;
             s->ra[2 * s->npairs + pos] = r->a[i0 * n + i0];
-            perm[pos++] = i0;
+            rad_column(s, r, pos++, i0);
         }
     }
-    for (k = 0; k < n; ++k)
-        for (i = 0; i < na; ++i) {
-            s->rb[k * na + i] = r->b[perm[k] * 6 + s->act[i]];
-            s->rc[k * na + i] = r->c[(size_t)s->act[i] * n + perm[k]];
-        }
 }
 
 gw_status gw_body_sim_init_static(const gw_sim_params *p, const gw_body_params *body,
