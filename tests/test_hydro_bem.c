@@ -246,6 +246,30 @@ static const char *gen_path(void)
     return path;
 }
 
+/* Every body pair's A, B and A_inf of the fixture at the frequencies w, in
+   SI for the length scale L: A = rho Abar L^k, B = rho w Bbar L^k, k = 3 +
+   the number of rotational modes of the pair (WAMIT manual ch. 4). */
+static void check_radiation(const gw_bem *b, const double *w, double L)
+{
+    const double rho = 1025.0;
+    double A[36 * NF], B[36 * NF], ai[36];
+    for (int bi = 0; bi < NB; ++bi)
+        for (int bj = 0; bj < NB; ++bj) {
+            gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
+            gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
+            for (int r = 0; r < 6; ++r)
+                for (int c = 0; c < 6; ++c) {
+                    int I = 6 * bi + r, J = 6 * bj + c;
+                    double s = pow(L, 3 + (r >= 3) + (c >= 3));
+                    gw_assert_near(ai[6 * r + c], s * rho * 0.5 * abar(I, J, 1e3), 1e-8, 0);
+                    for (int f = 0; f < NF; ++f) {
+                        gw_assert_near(A[36 * f + 6 * r + c], s * rho * abar(I, J, w[f]), 1e-8, 0);
+                        gw_assert_near(B[36 * f + 6 * r + c], s * rho * w[f] * bbar(I, J, w[f]), 1e-8, 0);
+                    }
+                }
+        }
+}
+
 static void two_body_out(void **state)
 {
     (void)state;
@@ -256,25 +280,10 @@ static void two_body_out(void **state)
     assert_int_equal(gw_bem_bodies(b), NB);
     assert_int_equal(gw_bem_frequencies(b), NF);
     assert_int_equal(gw_bem_headings(b), NH);
-    double w[NF], A[36 * NF], B[36 * NF], ai[36], C[36], xr[6 * NF], xi[6 * NF];
+    double w[NF], C[36], xr[6 * NF], xi[6 * NF];
     gw_assert_ok(gw_bem_get_omega(b, w));
     for (int f = 0; f < NF; ++f) gw_assert_near(w[f], 2.0 * M_PI / period(NF - 1 - f) * 0 + 0.2 + 0.3 * f, 1e-8, 0);
-    for (int bi = 0; bi < NB; ++bi)
-        for (int bj = 0; bj < NB; ++bj) {
-            gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
-            gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
-            for (int r = 0; r < 6; ++r)
-                for (int c = 0; c < 6; ++c) {
-                    int I = 6 * bi + r, J = 6 * bj + c;
-                    int k = 3 + (r >= 3) + (c >= 3); /* L = 1: the exponent does not matter */
-                    (void)k;
-                    gw_assert_near(ai[6 * r + c], rho * 0.5 * abar(I, J, 1e3), 1e-8, 0);
-                    for (int f = 0; f < NF; ++f) {
-                        gw_assert_near(A[36 * f + 6 * r + c], rho * abar(I, J, w[f]), 1e-8, 0);
-                        gw_assert_near(B[36 * f + 6 * r + c], rho * w[f] * bbar(I, J, w[f]), 1e-8, 0);
-                    }
-                }
-        }
+    check_radiation(b, w, 1.0);
     for (int bb = 0; bb < NB; ++bb) {
         gw_assert_ok(gw_bem_get_restoring(b, (size_t)bb, C));
         gw_assert_near(C[6 * 2 + 2], rho * g * cbar(bb, 2, 2), 1e-8, 0);
@@ -335,23 +344,9 @@ static void length_scale_out(void **state)
     gw_test_log lg;
     gw_bem *b = bem_load(path, GW_OK, &lg);
     const double rho = 1025.0, g = 9.80665, L = 2.0;
-    double w[NF], A[36 * NF], B[36 * NF], ai[36], C[36], xr[6 * NF], xi[6 * NF];
+    double w[NF], C[36], xr[6 * NF], xi[6 * NF];
     gw_assert_ok(gw_bem_get_omega(b, w));
-    for (int bi = 0; bi < NB; ++bi)
-        for (int bj = 0; bj < NB; ++bj) {
-            gw_assert_ok(gw_bem_get_radiation(b, (size_t)bi, (size_t)bj, A, B));
-            gw_assert_ok(gw_bem_get_ainf(b, (size_t)bi, (size_t)bj, ai));
-            for (int r = 0; r < 6; ++r)
-                for (int c = 0; c < 6; ++c) {
-                    int I = 6 * bi + r, J = 6 * bj + c;
-                    double s = pow(L, 3 + (r >= 3) + (c >= 3));
-                    gw_assert_near(ai[6 * r + c], s * rho * 0.5 * abar(I, J, 1e3), 1e-8, 0);
-                    for (int f = 0; f < NF; ++f) {
-                        gw_assert_near(A[36 * f + 6 * r + c], s * rho * abar(I, J, w[f]), 1e-8, 0);
-                        gw_assert_near(B[36 * f + 6 * r + c], s * rho * w[f] * bbar(I, J, w[f]), 1e-8, 0);
-                    }
-                }
-        }
+    check_radiation(b, w, L);
     for (int bb = 0; bb < NB; ++bb) {
         gw_assert_ok(gw_bem_get_restoring(b, (size_t)bb, C));
         gw_assert_near(C[6 * 2 + 2], L * L * rho * g * cbar(bb, 2, 2), 1e-8, 0);     /* heave-heave */
