@@ -103,7 +103,9 @@ gw_status gwi_hull_params_check_why(const gw_hull_params *src, gw_reason *why)
  * written on failure. */
 gw_status gwi_hull_params_in(gw_hull_params *dst, const gw_hull_params *src)
 {
-    return gwi_hull_params_in_why(dst, src, NULL);
+    GWI_TRY(gwi_hull_params_check_why(src, NULL));
+    memcpy(dst, src, sizeof *dst);
+    return GW_OK;
 }
 
 gw_status gw_hull_params_check(const gw_hull_params *p)

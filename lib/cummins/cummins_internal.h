@@ -8,8 +8,6 @@
 #ifndef GW_CUMMINS_INTERNAL_H
 #define GW_CUMMINS_INTERNAL_H
 
-#include <string.h>
-
 #include <gyrowec/cummins.h>
 
 /** Block structure of a radiation A matrix. */
@@ -28,17 +26,6 @@ gw_status gwi_radiation_check(const gw_radiation *r);
  *  refused field in why (may be NULL): "hull.inertia", "hull.radiation.a",
  *  "hull.struct_size", "hull" (NULL). */
 gw_status gwi_hull_params_check_why(const gw_hull_params *src, gw_reason *why);
-
-/** gwi_hull_params_in (gw_internal.h) naming a refused field in why: the
- *  checks above, then the copy (the caller's bits); dst (not NULL) is not
- *  written on failure. Inline: its callers' call and copy cost less flash
- *  than a function of its own. */
-static inline gw_status gwi_hull_params_in_why(gw_hull_params *dst, const gw_hull_params *src, gw_reason *why)
-{
-    gw_status st = gwi_hull_params_check_why(src, why);
-    if (st == GW_OK) memcpy(dst, src, sizeof *dst);
-    return st;
-}
 
 /** Detects the block-diagonal structure of r->a (r must be valid). */
 void gwi_radiation_blocks(const gw_radiation *r, gwi_rad_blocks *out);
