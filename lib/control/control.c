@@ -299,6 +299,15 @@ CTL_INLINE gw_status hull_impedance(const gw_radiation *rad, const gwi_rad_block
     return GW_OK;
 }
 
+/* The spin's angular momentum H = J Omega of a validated gyro set into *H;
+ * GW_ENONFINITE when H^2 overflows (what creation refuses beyond the
+ * checks, and check_reason reports). */
+CTL_INLINE gw_status spin_momentum(const gw_gyro_params *gyro, gw_real *H)
+{
+    *H = gyro->spin_inertia * gyro->spin_speed;
+    return GWI_FINITE(*H * *H) ? GW_OK : GW_ENONFINITE;
+}
+
 /* The rule's samples of band b about w: w_j = w (1 + b j/2), j = -n..n,
  * n = rule_n(b) (one sample, w, for band 0). */
 CTL_INLINE int rule_n(gw_real b) { return b > GWI_R(0.0) ? 2 : 0; }
@@ -421,8 +430,7 @@ gw_status gw_control_init_static(const gw_control_params *p, const gw_hull_param
     gyro = &in.gyro; /* hull: the caller's set, validated where it is (check_all) */
     if (bytes < sizeof(gw_control)) return GW_ENOMEM;
     ieps = gyro->transverse_inertia + gyro->gimbal_inertia[0];
-    H = gyro->spin_inertia * gyro->spin_speed;
-    if (!GWI_FINITE(H * H)) return GW_ENONFINITE;
+    GWI_TRY(spin_momentum(gyro, &H));
 
     c = (gw_control *)mem;
     memset(c, 0, sizeof *c);
@@ -500,8 +508,7 @@ gw_status gw_control_check_reason(const gw_control_params *p, const gw_hull_para
     GWI_TRY(st = check_all(p, hull, gyro, &in, why));
     /* what creation computes beyond the checks (gw_control_init_static),
      * from the validated sets: no scratch controller */
-    H = in.gyro.spin_inertia * in.gyro.spin_speed;
-    if (!GWI_FINITE(H * H))
+    if (spin_momentum(&in.gyro, &H) != GW_OK)
         return GWI_WHY(why, GW_ENONFINITE, "gyro.spin_speed", "H = spin_inertia spin_speed so large that H^2 overflows");
     /* TRACKING: hull is not NULL (check_all) */
     if (in.p.mode == GW_CONTROL_TRACKING && (st = rule_check(&in.p, hull, &in.gyro)) != GW_OK)
